@@ -1,0 +1,76 @@
+// fw::core::Context: instance, validation, physical-device choice, logical device, queue and
+// command pool. Everything else in the library borrows a Context&.
+//
+// CONTRACT (shared by core, gpu, render, debug; extend, do not break):
+//  - ContextOptions::validation turns on VK_LAYER_KHRONOS_validation plus a debug messenger;
+//    every warning/error message is printed to stderr and counted: validationMessageCount().
+//    Tests assert it is zero. Validation is on by default in Debug builds and whenever the
+//    environment variable TESTBED_VALIDATION=1 is set (CTest sets it for every test).
+//  - Device choice: discrete GPU, then integrated, then virtual, then CPU (lavapipe).
+//    ContextOptions::deviceName (from --device NAME) or env TESTBED_DEVICE picks the first device
+//    whose name contains that text (case-insensitive); no match is an fw::Error listing the names.
+//  - One graphics queue family that also supports presentation when a surface is given.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fw/core/error.hpp"
+
+namespace fw::core {
+
+/// Throws fw::Error naming `what` and the VkResult when result is not VK_SUCCESS.
+void check(VkResult result, const char* what);
+
+struct ContextOptions {
+  std::string applicationName = "testbed";
+  bool validation = false;            ///< see header comment; also forced on by TESTBED_VALIDATION=1
+  std::string deviceName;             ///< substring match; empty = automatic choice (or TESTBED_DEVICE)
+  std::vector<const char*> instanceExtensions;  ///< e.g. GLFW's surface extensions
+  bool presentation = false;          ///< enable VK_KHR_swapchain on the device
+};
+
+class Context {
+ public:
+  explicit Context(const ContextOptions& options = {});
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  [[nodiscard]] VkInstance instance() const;
+  [[nodiscard]] VkPhysicalDevice physicalDevice() const;
+  [[nodiscard]] VkDevice device() const;
+  [[nodiscard]] VkQueue graphicsQueue() const;
+  [[nodiscard]] std::uint32_t graphicsQueueFamily() const;
+  [[nodiscard]] VkCommandPool commandPool() const;   ///< resettable command buffers
+  [[nodiscard]] const VkPhysicalDeviceProperties& properties() const;
+  [[nodiscard]] std::string deviceName() const;
+
+  /// Memory type index with the given bits and properties; throws fw::Error if none.
+  [[nodiscard]] std::uint32_t findMemoryType(std::uint32_t typeBits, VkMemoryPropertyFlags properties) const;
+  /// First of `candidates` that supports `features` with optimal tiling; throws if none.
+  [[nodiscard]] VkFormat findSupportedFormat(const std::vector<VkFormat>& candidates, VkFormatFeatureFlags features) const;
+  /// Depth format for attachments (D32_SFLOAT where supported).
+  [[nodiscard]] VkFormat depthFormat() const;
+
+  /// Records `record` into a one-time command buffer, submits it and waits (uploads, readbacks).
+  void submitImmediate(const std::function<void(VkCommandBuffer)>& record) const;
+
+  /// Validation-layer warnings and errors seen so far (0 when validation is off).
+  [[nodiscard]] std::uint32_t validationMessageCount() const;
+  [[nodiscard]] bool validationEnabled() const;
+
+  /// Waits for the device to be idle.
+  void waitIdle() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;  // pimpl keeps set-up details (messenger, queues) out of the header
+};
+
+}  // namespace fw::core
