@@ -1,0 +1,122 @@
+// fw::scene: the course's scene JSON (assets, models, textures, instances grouped by technique)
+// plus camera, lights and render settings, loaded into plain data that both the Vulkan renderer
+// and the CPU shading reference consume. No Vulkan here.
+//
+// CONTRACT (shared by scene, render, oracle/cpu_shading, testbed; extend, do not break).
+// Conventions: metres, degrees, right-handed, +Y up. An instance's world matrix is either
+// "matrix" (16 numbers, column-major as glm stores it) or
+//   world = T(translate) * Ry(eulerAngles.y) * Rx(eulerAngles.x) * Rz(eulerAngles.z) * S(scale)
+// (the course's order). Relative paths resolve against the scene file's folder.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fw/core/error.hpp"
+#include "fw/scene/mesh.hpp"
+
+namespace fw::scene {
+
+/// A scene that failed to load: `problems` holds every problem found, each naming the file, the
+/// JSON path (e.g. /instances/0/elements/2/translate) and what was expected; what() joins them.
+struct SceneError : fw::Error {
+  SceneError(std::string message, std::vector<std::string> problems);
+  std::vector<std::string> problems;
+};
+
+/// A collider as written in a model's "collider" field, in the model's local space.
+struct ColliderDef {
+  std::string type;                 ///< "point" | "sphere" | "aabb" | "obb" | "capsule" | "bvh" (lower-cased)
+  bool visible = false;             ///< draw its wireframe in the debugger
+  std::vector<float> params;        ///< as DESIGN.md's SHAPE params (fitted from the mesh when "fit")
+  glm::mat4 local{1.0f};            ///< placement inside the model (a fitted OBB's frame)
+  std::vector<ColliderDef> children;  ///< only for "bvh"
+  bool fitted = false;              ///< params were computed from the mesh ("collider": "AABB"/"OBB" or empty params)
+};
+
+struct Model {
+  std::string id;
+  std::string vertexDescriptor;     ///< the course's "VD" name (informational)
+  std::filesystem::path file;       ///< resolved path of the OBJ/glTF file
+  MeshFormat format = MeshFormat::Obj;
+  std::string node;                 ///< glTF mesh name or index, for models taken from an asset
+  MeshData mesh;                    ///< loaded at scene-load time
+  std::optional<ColliderDef> collider;
+};
+
+struct Texture {
+  std::string id;
+  std::filesystem::path file;
+  bool srgb = true;                 ///< course "format": "C" (colour, sRGB) or "D" (linear data)
+};
+
+struct Instance {
+  std::string id;
+  std::string model;                ///< Model::id
+  std::vector<std::string> textures;  ///< Texture::id, first = albedo
+  glm::mat4 world{1.0f};
+  glm::vec3 color{1.0f};            ///< albedo multiplier ("color", default white)
+  float specular = 0.5f;            ///< specular intensity, the G-buffer albedo alpha ("specular")
+  float shininess = 32.0f;          ///< Blinn-Phong exponent ("shininess")
+};
+
+struct Technique {
+  std::string name;                 ///< the course's "technique" (pipeline) name
+  std::vector<Instance> instances;
+};
+
+struct Camera {
+  glm::vec3 position{0.0f, 2.0f, 6.0f};
+  glm::vec3 target{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float fovYDegrees = 60.0f;
+  float nearPlane = 0.1f;
+  float farPlane = 100.0f;
+  /// Right-handed look-at view matrix.
+  [[nodiscard]] glm::mat4 view() const;
+  /// Vulkan clip space: Y down, depth 0..1.
+  [[nodiscard]] glm::mat4 projection(float aspect) const;
+};
+
+/// Point light with a finite radius; the shading formula is in shaders/include/lighting.glsl.
+struct PointLight {
+  glm::vec3 position{0.0f};
+  glm::vec3 color{1.0f};
+  float intensity = 1.0f;
+  float radius = 10.0f;
+};
+
+struct Lights {
+  glm::vec3 ambient{0.05f};
+  std::vector<PointLight> points;
+};
+
+struct RenderSettings {
+  std::string mode = "forward";     ///< "forward" | "deferred"
+  std::string view = "composite";   ///< "composite" | "albedo" | "normal" | "position" | "depth"
+  glm::vec3 clearColor{0.1f, 0.1f, 0.12f};
+  std::uint32_t width = 800;
+  std::uint32_t height = 600;
+};
+
+struct Scene {
+  std::filesystem::path file;
+  std::vector<Model> models;
+  std::vector<Texture> textures;
+  std::vector<Technique> techniques;
+  Camera camera;
+  Lights lights;
+  RenderSettings render;
+
+  [[nodiscard]] const Model& model(const std::string& id) const;  ///< throws fw::Error if unknown
+};
+
+/// Loads and validates; throws SceneError listing every problem (never crashes on bad input).
+[[nodiscard]] Scene loadScene(const std::filesystem::path& file);
+
+}  // namespace fw::scene
