@@ -33,6 +33,9 @@ struct ContextOptions {
   std::string deviceName;             ///< substring match; empty = automatic choice (or TESTBED_DEVICE)
   std::vector<const char*> instanceExtensions;  ///< e.g. GLFW's surface extensions
   bool presentation = false;          ///< enable VK_KHR_swapchain on the device
+  /// When set (WindowTarget::presentationSupport does it), the graphics queue family must also
+  /// pass this test: (instance, physical device, queue family) -> can present to the window.
+  std::function<bool(VkInstance, VkPhysicalDevice, std::uint32_t)> presentationSupport;
 };
 
 class Context {
@@ -67,6 +70,16 @@ class Context {
 
   /// Waits for the device to be idle.
   void waitIdle() const;
+
+  /// Vulkan version the device is used at: min(instance API version, device API version).
+  [[nodiscard]] std::uint32_t apiVersion() const;
+  /// Core features turned on at device creation (the supported ones of samplerAnisotropy,
+  /// fillModeNonSolid, wideLines, independentBlend, depthClamp, shaderInt64... see context.cpp).
+  [[nodiscard]] const VkPhysicalDeviceFeatures& enabledFeatures() const;
+  /// Names of every Vulkan device the loader reports (for messages and --help).
+  [[nodiscard]] std::vector<std::string> availableDeviceNames() const;
+  /// Gives a handle a name shown in validation messages (no-op without validation).
+  void setObjectName(std::uint64_t handle, VkObjectType type, const char* name) const;
 
  private:
   struct Impl;

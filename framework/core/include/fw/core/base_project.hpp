@@ -1,0 +1,145 @@
+// fw::core::BaseProject: the course's application lifecycle (Starter.hpp), so a sample is one
+// readable file. It owns the window, the Context, the render target and the frame loop; the
+// sample owns its pipelines, render passes, descriptors and draws.
+//
+//   class MySample : public fw::core::BaseProject {
+//     void setWindowParameters() override { windowWidth = 800; windowHeight = 600; windowTitle = "My sample"; }
+//     void localInit() override { /* models, textures, descriptor set layouts */ }
+//     void pipelinesAndDescriptorSetsInit() override { /* render pass, framebuffers, pipelines, sets */ }
+//     void pipelinesAndDescriptorSetsCleanup() override { /* what the above created */ }
+//     void localCleanup() override { /* what localInit created */ }
+//     void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override { ... }
+//     void updateUniformBuffer(std::uint32_t frameIndex) override { ... }
+//   };
+//   int main(int argc, char** argv) {
+//     auto options = fw::core::parseRunOptions(argc, argv);   // --offscreen --frames N --device --validation
+//     if (!options) return 0;                                 // --help was printed
+//     MySample app; app.run(*options);
+//   }
+//
+// Call order: setWindowParameters, (window, Context, target, frame loop), localInit,
+// pipelinesAndDescriptorSetsInit, then per frame updateUniformBuffer + populateCommandBuffer;
+// when the target's images are recreated (window resized): pipelinesAndDescriptorSetsCleanup,
+// onResize, pipelinesAndDescriptorSetsInit (the course's behaviour); at the end
+// pipelinesAndDescriptorSetsCleanup, localCleanup. The Context lives until the BaseProject is
+// destroyed, so RAII members of the sample (destroyed first) may still use it.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <glm/vec4.hpp>
+
+#include "fw/core/context.hpp"
+#include "fw/core/frame_loop.hpp"
+#include "fw/core/offscreen_target.hpp"
+#include "fw/core/render_target.hpp"
+#include "fw/core/window_target.hpp"
+
+namespace fw::core {
+
+/// How a sample runs; parseRunOptions fills it from the command line.
+struct RunOptions {
+  bool offscreen = false;   ///< render into offscreen images, no window (CI, lavapipe)
+  std::uint32_t frames = 0; ///< frames to render; 0 = until the window is closed (offscreen: 1)
+  std::string deviceName;   ///< substring of the Vulkan device name; empty = automatic choice
+  bool validation = false;  ///< turn on the Khronos validation layer (also TESTBED_VALIDATION=1)
+};
+
+/// Parses `--offscreen`, `--frames N`, `--device NAME`, `--validation`, `--help`. Returns nullopt
+/// after printing the help for --help; throws fw::Error on an unknown option or a bad value.
+[[nodiscard]] std::optional<RunOptions> parseRunOptions(int argc, const char* const* argv);
+
+class BaseProject {
+ public:
+  BaseProject();
+  virtual ~BaseProject();
+  BaseProject(const BaseProject&) = delete;
+  BaseProject& operator=(const BaseProject&) = delete;
+
+  /// init + frames until done (or window closed) + cleanup.
+  void run(const RunOptions& options);
+
+  // The steps of run(), public so tests and tools can drive frames one at a time.
+  /// Creates window (unless offscreen), Context, target and frame loop, then calls localInit and
+  /// pipelinesAndDescriptorSetsInit.
+  void init(const RunOptions& options);
+  /// Processes window events and renders one frame; false when the frame was skipped (minimised).
+  bool drawFrame();
+  /// Waits for the device, then calls pipelinesAndDescriptorSetsCleanup and localCleanup.
+  void cleanup();
+  /// True when the window was asked to close (never offscreen).
+  [[nodiscard]] bool shouldClose() const;
+
+  /// The Vulkan context (valid after init until destruction).
+  [[nodiscard]] const Context& context() const { return *context_; }
+  /// What populateCommandBuffer draws into (framebuffers: one per target().imageView(i)).
+  [[nodiscard]] RenderTarget& target() const { return *target_; }
+  /// The offscreen target, or nullptr in a window.
+  [[nodiscard]] OffscreenTarget* offscreenTarget() const { return offscreen_; }
+  /// The GLFW window, or nullptr offscreen.
+  [[nodiscard]] GLFWwindow* window() const { return window_ ? window_->handle() : nullptr; }
+  /// The Window wrapper (resize, iconify), or nullptr offscreen.
+  [[nodiscard]] Window* windowObject() const { return window_.get(); }
+  /// Current target size in pixels.
+  [[nodiscard]] VkExtent2D extent() const { return target_->extent(); }
+  /// width / height of the target (for projection matrices).
+  [[nodiscard]] float aspectRatio() const;
+  /// Seconds since init().
+  [[nodiscard]] double time() const;
+  /// Seconds between the last two frames (0 on the first).
+  [[nodiscard]] double deltaTime() const { return deltaTime_; }
+  /// Frames rendered so far.
+  [[nodiscard]] std::uint64_t frameCount() const { return framesDrawn_; }
+  /// Frames in flight (size of per-frame resources such as uniform buffers).
+  [[nodiscard]] std::uint32_t framesInFlight() const { return frameLoop_->framesInFlight(); }
+  /// The options init() was given.
+  [[nodiscard]] const RunOptions& runOptions() const { return options_; }
+
+ protected:
+  // ---- set in setWindowParameters() ----
+  int windowWidth = 800;                        ///< window / offscreen width in pixels
+  int windowHeight = 600;                       ///< window / offscreen height in pixels
+  std::string windowTitle = "testbed";          ///< window title
+  glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f}; ///< background colour for the sample's render pass
+
+  /// Sets windowWidth, windowHeight, windowTitle and clearColor. Called first.
+  virtual void setWindowParameters() {}
+  /// Creates what lives for the whole run (models, textures, descriptor set layouts).
+  virtual void localInit() {}
+  /// Creates what depends on the target's images (render passes, framebuffers, pipelines, sets).
+  virtual void pipelinesAndDescriptorSetsInit() {}
+  /// Destroys what pipelinesAndDescriptorSetsInit created.
+  virtual void pipelinesAndDescriptorSetsCleanup() {}
+  /// Destroys what localInit created.
+  virtual void localCleanup() {}
+  /// Records the frame's commands for target image `imageIndex` (the buffer is already begun).
+  virtual void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) = 0;
+  /// Updates per-frame data (uniform buffers of frame slot `frameIndex`, input, game logic).
+  virtual void updateUniformBuffer(std::uint32_t /*frameIndex*/) {}
+  /// Called after the target's images were recreated, between cleanup and init of the pipelines.
+  virtual void onResize() {}
+
+ private:
+  RunOptions options_;
+  // Declaration order is destruction order reversed: frame loop, target, context, window.
+  std::unique_ptr<Window> window_;
+  std::unique_ptr<Context> context_;
+  std::unique_ptr<RenderTarget> target_;
+  OffscreenTarget* offscreen_ = nullptr;
+  std::unique_ptr<FrameLoop> frameLoop_;
+  std::uint64_t generation_ = 0;
+  std::uint64_t framesDrawn_ = 0;
+  bool initialised_ = false;
+  bool pipelinesAlive_ = false;
+  std::chrono::steady_clock::time_point start_{};
+  std::chrono::steady_clock::time_point lastFrame_{};
+  double deltaTime_ = 0.0;
+};
+
+}  // namespace fw::core

@@ -1,0 +1,129 @@
+// fw::core::Window and fw::core::WindowTarget: a GLFW window and the swapchain that presents to it.
+//
+// Order of life (BaseProject does this for you):
+//   Window window({800, 600, "title"});                     // glfwInit + the window
+//   ContextOptions o; o.instanceExtensions = Window::requiredInstanceExtensions();
+//   o.presentation = true; o.presentationSupport = Window::presentationSupport;
+//   Context context(o);
+//   WindowTarget target(context, window);                    // surface + swapchain
+// and destruction in the reverse order (target, context, window): the surface must die before
+// the instance, the window after the surface.
+#pragma once
+
+#include <vulkan/vulkan.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fw/core/context.hpp"
+#include "fw/core/render_target.hpp"
+
+namespace fw::core {
+
+/// What the window looks like when it opens.
+struct WindowOptions {
+  int width = 800;                ///< client area width in screen coordinates
+  int height = 600;               ///< client area height in screen coordinates
+  std::string title = "testbed";  ///< window title
+  bool resizable = true;          ///< the user may resize it
+};
+
+/// A GLFW window (no OpenGL context). Initialises GLFW on first use and terminates it when the
+/// last Window dies. Not copyable, not movable (GLFW keeps a pointer to it).
+class Window {
+ public:
+  /// Opens the window; throws fw::Error when there is no display (run under `xvfb-run -a` or set
+  /// DISPLAY) or GLFW lacks Vulkan support.
+  explicit Window(const WindowOptions& options = {});
+  ~Window();
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+
+  [[nodiscard]] GLFWwindow* handle() const { return window_; }
+  /// Instance extensions the surface needs (VK_KHR_surface + the platform one).
+  [[nodiscard]] static std::vector<const char*> requiredInstanceExtensions();
+  /// For ContextOptions::presentationSupport: can this queue family present to GLFW windows?
+  [[nodiscard]] static bool presentationSupport(VkInstance instance, VkPhysicalDevice device, std::uint32_t family);
+
+  /// Current framebuffer size in pixels (0x0 while minimised).
+  [[nodiscard]] VkExtent2D framebufferExtent() const;
+  /// True while the window is minimised: iconified (as GLFW reports it, or through iconify()) or
+  /// with a 0x0 framebuffer.
+  [[nodiscard]] bool minimised() const;
+  /// Minimises the window. Also records the state itself, because without a window manager
+  /// (Xvfb in tests) X11 never reports iconification back.
+  void iconify();
+  /// Restores a minimised window.
+  void restore();
+  /// Resizes the client area (screen coordinates) and processes the resulting events.
+  void setSize(int width, int height);
+  /// True once the user asked to close the window.
+  [[nodiscard]] bool shouldClose() const;
+  /// Processes pending window events (non-blocking).
+  static void pollEvents();
+  /// Returns and clears the "framebuffer size changed" flag set by GLFW's callback.
+  [[nodiscard]] bool consumeResized();
+
+ private:
+  static void onFramebufferSize(GLFWwindow* window, int width, int height);
+  static void onIconify(GLFWwindow* window, int iconified);
+
+  GLFWwindow* window_ = nullptr;
+  bool resized_ = false;
+  bool iconified_ = false;
+};
+
+/// The swapchain of one Window: FIFO present mode, B8G8R8A8_UNORM (else another 8-bit UNORM or
+/// SRGB format the surface offers), recreated when out of date, suboptimal or resized.
+class WindowTarget final : public RenderTarget {
+ public:
+  /// Creates the surface and the swapchain; throws fw::Error if the context's queue cannot
+  /// present to this window (create the Context with Window::presentationSupport).
+  WindowTarget(const Context& context, Window& window);
+  ~WindowTarget() override;
+
+  [[nodiscard]] VkFormat colorFormat() const override { return format_; }
+  [[nodiscard]] VkExtent2D extent() const override { return extent_; }
+  [[nodiscard]] std::uint32_t imageCount() const override { return static_cast<std::uint32_t>(images_.size()); }
+  [[nodiscard]] VkImageView imageView(std::uint32_t i) const override;
+  [[nodiscard]] VkImage image(std::uint32_t i) const override;
+  /// PRESENT_SRC_KHR.
+  [[nodiscard]] VkImageLayout finalLayout() const override { return VK_IMAGE_LAYOUT_PRESENT_SRC_KHR; }
+  [[nodiscard]] VkImageUsageFlags imageUsage() const override { return usage_; }
+
+  /// Recreates first if the window was resized; returns nullopt while minimised (after waiting up
+  /// to ~20 ms for events, so a minimised loop does not spin the CPU) or when the swapchain was
+  /// out of date (it is recreated; try again).
+  [[nodiscard]] std::optional<std::uint32_t> acquire(VkSemaphore signalWhenReady) override;
+  /// Queues the image for presentation; false when the swapchain is out of date or suboptimal.
+  [[nodiscard]] bool present(std::uint32_t image, VkSemaphore waitRenderFinished) override;
+  /// Rebuilds the swapchain at the window's current size (no-op while minimised).
+  void recreate() override;
+  [[nodiscard]] std::uint64_t generation() const override { return generation_; }
+  [[nodiscard]] bool isWindow() const override { return true; }
+
+  [[nodiscard]] VkSwapchainKHR swapchain() const { return swapchain_; }
+  [[nodiscard]] VkSurfaceKHR surface() const { return surface_; }
+  [[nodiscard]] Window& window() const { return window_; }
+
+ private:
+  void createSwapchain();
+  void destroyViews();
+
+  const Context& context_;
+  Window& window_;
+  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+  VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+  VkFormat format_ = VK_FORMAT_UNDEFINED;
+  VkExtent2D extent_{0, 0};
+  VkImageUsageFlags usage_ = 0;
+  std::vector<VkImage> images_;
+  std::vector<VkImageView> views_;
+  std::uint64_t generation_ = 0;
+  bool needsRecreate_ = false;
+};
+
+}  // namespace fw::core

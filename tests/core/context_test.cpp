@@ -1,0 +1,253 @@
+// fw::core::Context on the machine's Vulkan devices (lavapipe in CI), with validation on.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <string>
+
+#include "fw/core/context.hpp"
+
+namespace {
+
+using fw::core::Context;
+using fw::core::ContextOptions;
+
+ContextOptions validated(std::string device = {}) {
+  ContextOptions o;
+  o.validation = true;
+  o.deviceName = std::move(device);
+  return o;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+int typeRank(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
+    default: return 4;
+  }
+}
+
+TEST(Context, AutomaticChoicePrefersTheBestDeviceType) {
+  ::unsetenv("TESTBED_DEVICE");
+  Context context(validated());
+  ASSERT_NE(context.physicalDevice(), VK_NULL_HANDLE);
+  ASSERT_NE(context.device(), VK_NULL_HANDLE);
+  EXPECT_TRUE(context.validationEnabled());
+  EXPECT_FALSE(context.deviceName().empty());
+  EXPECT_GE(context.apiVersion(), VK_API_VERSION_1_1);
+  // Oracle: no enumerated device has a better type than the chosen one.
+  std::uint32_t n = 0;
+  ASSERT_EQ(vkEnumeratePhysicalDevices(context.instance(), &n, nullptr), VK_SUCCESS);
+  std::vector<VkPhysicalDevice> devices(n);
+  ASSERT_EQ(vkEnumeratePhysicalDevices(context.instance(), &n, devices.data()), VK_SUCCESS);
+  for (VkPhysicalDevice d : devices) {
+    VkPhysicalDeviceProperties p{};
+    vkGetPhysicalDeviceProperties(d, &p);
+    EXPECT_GE(typeRank(p.deviceType), typeRank(context.properties().deviceType)) << p.deviceName;
+  }
+  EXPECT_EQ(context.validationMessageCount(), 0u);
+}
+
+TEST(Context, GraphicsQueueFamilyIsValid) {
+  Context context(validated());
+  std::uint32_t n = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(context.physicalDevice(), &n, nullptr);
+  std::vector<VkQueueFamilyProperties> families(n);
+  vkGetPhysicalDeviceQueueFamilyProperties(context.physicalDevice(), &n, families.data());
+  ASSERT_LT(context.graphicsQueueFamily(), n);
+  EXPECT_NE(families[context.graphicsQueueFamily()].queueFlags & VK_QUEUE_GRAPHICS_BIT, 0u);
+  EXPECT_NE(context.graphicsQueue(), VK_NULL_HANDLE);
+  EXPECT_NE(context.commandPool(), VK_NULL_HANDLE);
+  EXPECT_EQ(context.validationMessageCount(), 0u);
+}
+
+TEST(Context, FindMemoryTypeFindsHostVisibleCoherentMemory) {
+  Context context(validated());
+  const VkMemoryPropertyFlags wanted = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  const std::uint32_t index = context.findMemoryType(~0u, wanted);
+  VkPhysicalDeviceMemoryProperties mem{};
+  vkGetPhysicalDeviceMemoryProperties(context.physicalDevice(), &mem);
+  ASSERT_LT(index, mem.memoryTypeCount);
+  EXPECT_EQ(mem.memoryTypes[index].propertyFlags & wanted, wanted);
+  // Restricting the allowed types to exactly that one still finds it; excluding every type throws.
+  EXPECT_EQ(context.findMemoryType(1u << index, wanted), index);
+  EXPECT_THROW((void)context.findMemoryType(0u, wanted), fw::Error);
+  EXPECT_EQ(context.validationMessageCount(), 0u);
+}
+
+TEST(Context, DepthFormatSupportsDepthAttachments) {
+  Context context(validated());
+  const VkFormat depth = context.depthFormat();
+  VkFormatProperties props{};
+  vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), depth, &props);
+  EXPECT_NE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT, 0u);
+  vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), VK_FORMAT_D32_SFLOAT, &props);
+  if (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) {
+    EXPECT_EQ(depth, VK_FORMAT_D32_SFLOAT);
+  }
+  EXPECT_EQ(context.validationMessageCount(), 0u);
+}
+
+TEST(Context, SubmitImmediateRunsTheRecordedCommands) {
+  Context context(validated());
+  VkDevice dev = context.device();
+  constexpr VkDeviceSize kSize = 1024;
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = kSize;
+  info.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  ASSERT_EQ(vkCreateBuffer(dev, &info, nullptr, &buffer), VK_SUCCESS);
+  VkMemoryRequirements req{};
+  vkGetBufferMemoryRequirements(dev, buffer, &req);
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = context.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  ASSERT_EQ(vkAllocateMemory(dev, &alloc, nullptr, &memory), VK_SUCCESS);
+  ASSERT_EQ(vkBindBufferMemory(dev, buffer, memory, 0), VK_SUCCESS);
+  constexpr std::uint32_t kPattern = 0xC0FFEE11u;
+  context.submitImmediate([&](VkCommandBuffer cmd) {
+    vkCmdFillBuffer(cmd, buffer, 0, kSize, kPattern);
+    VkMemoryBarrier toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &toHost, 0, nullptr, 0, nullptr);
+  });
+  void* mapped = nullptr;
+  ASSERT_EQ(vkMapMemory(dev, memory, 0, kSize, 0, &mapped), VK_SUCCESS);
+  const auto* words = static_cast<const std::uint32_t*>(mapped);
+  for (std::size_t i = 0; i < kSize / 4; ++i) ASSERT_EQ(words[i], kPattern) << "word " << i;
+  vkUnmapMemory(dev, memory);
+  vkDestroyBuffer(dev, buffer, nullptr);
+  vkFreeMemory(dev, memory, nullptr);
+  EXPECT_EQ(context.validationMessageCount(), 0u);
+}
+
+// The messenger must see real problems, or "zero messages" in every other test means nothing.
+// A fill at an offset that is not a multiple of 4 is invalid (VUID-vkCmdFillBuffer-dstOffset-00025);
+// it is only recorded, never submitted, so the driver never executes it.
+TEST(Context, ValidationMessagesAreCounted) {
+  Context context(validated());
+  ASSERT_TRUE(context.validationEnabled());
+  VkDevice dev = context.device();
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = 64;
+  info.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  ASSERT_EQ(vkCreateBuffer(dev, &info, nullptr, &buffer), VK_SUCCESS);
+  VkMemoryRequirements req{};
+  vkGetBufferMemoryRequirements(dev, buffer, &req);
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = context.findMemoryType(req.memoryTypeBits, 0);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  ASSERT_EQ(vkAllocateMemory(dev, &alloc, nullptr, &memory), VK_SUCCESS);
+  ASSERT_EQ(vkBindBufferMemory(dev, buffer, memory, 0), VK_SUCCESS);
+  VkCommandBufferAllocateInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  cmdInfo.commandPool = context.commandPool();
+  cmdInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  cmdInfo.commandBufferCount = 1;
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  ASSERT_EQ(vkAllocateCommandBuffers(dev, &cmdInfo, &cmd), VK_SUCCESS);
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  ASSERT_EQ(vkBeginCommandBuffer(cmd, &begin), VK_SUCCESS);
+  EXPECT_EQ(context.validationMessageCount(), 0u);
+  std::fprintf(stderr, "(the next validation error is expected)\n");
+  vkCmdFillBuffer(cmd, buffer, 1, 4, 0u);
+  EXPECT_GE(context.validationMessageCount(), 1u);
+  (void)vkEndCommandBuffer(cmd);
+  vkFreeCommandBuffers(dev, context.commandPool(), 1, &cmd);
+  vkDestroyBuffer(dev, buffer, nullptr);
+  vkFreeMemory(dev, memory, nullptr);
+}
+
+TEST(Context, SelectsLlvmpipeByCaseInsensitiveName) {
+  Context probe(validated());
+  const auto names = probe.availableDeviceNames();
+  const bool hasLavapipe = std::any_of(names.begin(), names.end(), [](const std::string& n) { return lower(n).find("llvmpipe") != std::string::npos; });
+  if (!hasLavapipe) GTEST_SKIP() << "lavapipe (mesa-vulkan-drivers) is not installed";
+  Context context(validated("LLVMpipe"));
+  EXPECT_NE(lower(context.deviceName()).find("llvmpipe"), std::string::npos);
+  EXPECT_EQ(context.properties().deviceType, VK_PHYSICAL_DEVICE_TYPE_CPU);
+  EXPECT_EQ(context.validationMessageCount(), 0u);
+  EXPECT_EQ(probe.validationMessageCount(), 0u);
+}
+
+TEST(Context, EnvironmentVariableSelectsTheDevice) {
+  Context probe(validated());
+  const std::string first = probe.availableDeviceNames().front();
+  ::setenv("TESTBED_DEVICE", lower(first).c_str(), 1);
+  Context context(validated());
+  ::unsetenv("TESTBED_DEVICE");
+  EXPECT_EQ(context.deviceName(), first);
+  EXPECT_EQ(context.validationMessageCount(), 0u);
+}
+
+TEST(Context, UnknownDeviceNameThrowsListingTheDevices) {
+  Context probe(validated());
+  const auto names = probe.availableDeviceNames();
+  ASSERT_FALSE(names.empty());
+  try {
+    Context context(validated("no-such-gpu-7f3a"));
+    FAIL() << "an unknown device name must throw";
+  } catch (const fw::Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("no-such-gpu-7f3a"), std::string::npos) << message;
+    for (const std::string& name : names) EXPECT_NE(message.find(name), std::string::npos) << message;
+  }
+  EXPECT_EQ(probe.validationMessageCount(), 0u);
+}
+
+// Sets an environment variable for one scope and restores it afterwards.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    ::setenv(name, value, 1);
+  }
+  ~ScopedEnv() {
+    if (old_) ::setenv(name_, old_->c_str(), 1);
+    else ::unsetenv(name_);
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+TEST(Context, MissingValidationLayerSaysWhatToInstall) {
+  ScopedEnv noLayers("VK_LAYER_PATH", "/nonexistent-layer-dir");
+  ScopedEnv noImplicit("VK_ADD_LAYER_PATH", "/nonexistent-layer-dir");
+  try {
+    Context context(validated());
+    GTEST_SKIP() << "the loader still found the validation layer (it ignores VK_LAYER_PATH here)";
+  } catch (const fw::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("vulkan-validationlayers"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Context, NoVulkanDriverSaysToInstallLavapipe) {
+  ScopedEnv noDrivers("VK_ICD_FILENAMES", "/nonexistent-icd.json");
+  ScopedEnv noDrivers2("VK_DRIVER_FILES", "/nonexistent-icd.json");
+  try {
+    Context context(validated());
+    FAIL() << "a Context without any driver must throw";
+  } catch (const fw::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("mesa-vulkan-drivers"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace

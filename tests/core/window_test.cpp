@@ -1,0 +1,133 @@
+// WindowTarget + FrameLoop + BaseProject in a real GLFW window (Xvfb under CTest): render,
+// resize five times, minimise and restore, all with validation on and zero messages.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+#include "clear_pass.hpp"
+#include "fw/core/base_project.hpp"
+
+namespace {
+
+using namespace fw::core;
+
+class WindowSample : public BaseProject {
+ public:
+  int pipelineInits = 0, pipelineCleanups = 0, resizes = 0;
+  bool extentMismatch = false;
+  std::optional<test::ClearPass> pass;
+
+ protected:
+  void setWindowParameters() override {
+    windowWidth = 320;
+    windowHeight = 240;
+    windowTitle = "core window test";
+    clearColor = {0.1f, 0.2f, 0.7f, 1.0f};
+  }
+  void pipelinesAndDescriptorSetsInit() override {
+    ++pipelineInits;
+    pass.emplace(context(), target());
+  }
+  void pipelinesAndDescriptorSetsCleanup() override {
+    ++pipelineCleanups;
+    pass.reset();
+  }
+  void onResize() override { ++resizes; }
+  void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
+    const VkExtent2D e = target().extent();
+    if (pass->extent().width != e.width || pass->extent().height != e.height) extentMismatch = true;
+    const float t = static_cast<float>(frameCount() % 60) / 60.0f;  // a changing colour
+    pass->record(cmd, imageIndex, {clearColor.r, clearColor.g + 0.2f * t, clearColor.b, clearColor.a});
+  }
+};
+
+RunOptions windowed() {
+  RunOptions o;
+  o.offscreen = false;
+  o.validation = true;
+  return o;
+}
+
+// Renders until `count` frames were drawn, giving up after `attempts` tries; returns frames drawn.
+int drawFrames(WindowSample& app, int count, int attempts) {
+  int drawn = 0;
+  for (int i = 0; i < attempts && drawn < count; ++i)
+    if (app.drawFrame()) ++drawn;
+  return drawn;
+}
+
+TEST(CoreWindow, NoDisplayGivesAnActionableError) {
+  const char* display = std::getenv("DISPLAY");
+  const std::string saved = display ? display : "";
+  ::unsetenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  const std::string savedWayland = wayland ? wayland : "";
+  ::unsetenv("WAYLAND_DISPLAY");
+  try {
+    Window window;
+    ADD_FAILURE() << "a window without a display must throw";
+  } catch (const fw::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("xvfb-run"), std::string::npos) << e.what();
+  }
+  if (!saved.empty()) ::setenv("DISPLAY", saved.c_str(), 1);
+  if (!savedWayland.empty()) ::setenv("WAYLAND_DISPLAY", savedWayland.c_str(), 1);
+}
+
+TEST(CoreWindow, RendersResizesMinimisesAndRestores) {
+  if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "no DISPLAY: run under xvfb-run -a";
+  WindowSample app;
+  app.init(windowed());
+  ASSERT_NE(app.window(), nullptr);
+  ASSERT_EQ(app.offscreenTarget(), nullptr);
+  EXPECT_TRUE(app.target().isWindow());
+  EXPECT_EQ(app.target().finalLayout(), VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+  EXPECT_EQ(app.pipelineInits, 1);
+
+  EXPECT_EQ(drawFrames(app, 30, 90), 30);
+
+  const VkExtent2D sizes[] = {{640, 480}, {200, 150}, {800, 600}, {256, 256}, {333, 222}};
+  for (const VkExtent2D size : sizes) {
+    const std::uint64_t generationBefore = app.target().generation();
+    app.windowObject()->setSize(static_cast<int>(size.width), static_cast<int>(size.height));
+    // The X server applies the size asynchronously: draw (which pumps events) until it arrives.
+    for (int i = 0; i < 200; ++i) {
+      const VkExtent2D e = app.extent();
+      if (e.width == size.width && e.height == size.height) break;
+      (void)app.drawFrame();
+    }
+    EXPECT_EQ(app.extent().width, size.width);
+    EXPECT_EQ(app.extent().height, size.height);
+    EXPECT_GT(app.target().generation(), generationBefore);
+    EXPECT_EQ(drawFrames(app, 3, 20), 3) << "after resizing to " << size.width << "x" << size.height;
+  }
+  EXPECT_GE(app.resizes, 5);
+  EXPECT_EQ(app.pipelineInits, app.pipelineCleanups + 1);  // every rebuild paired with a cleanup
+  EXPECT_FALSE(app.extentMismatch) << "framebuffers were used with a stale extent";
+
+  // Minimised: frames are skipped (and acquire sleeps instead of spinning); restored: they resume.
+  app.windowObject()->iconify();
+  const std::uint64_t framesBefore = app.frameCount();
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(app.drawFrame());
+  EXPECT_EQ(app.frameCount(), framesBefore);
+  app.windowObject()->restore();
+  EXPECT_EQ(drawFrames(app, 10, 100), 10);
+  EXPECT_GT(app.frameCount(), framesBefore);
+
+  app.cleanup();
+  EXPECT_EQ(app.pipelineInits, app.pipelineCleanups);
+  EXPECT_EQ(app.context().validationMessageCount(), 0u);
+}
+
+TEST(CoreWindow, RunWithFrameCountStops) {
+  if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "no DISPLAY: run under xvfb-run -a";
+  WindowSample app;
+  RunOptions options = windowed();
+  options.frames = 5;
+  app.run(options);
+  EXPECT_EQ(app.frameCount(), 5u);
+  EXPECT_EQ(app.context().validationMessageCount(), 0u);
+}
+
+}  // namespace
