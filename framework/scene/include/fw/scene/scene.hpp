@@ -112,11 +112,22 @@ struct Scene {
   Camera camera;
   Lights lights;
   RenderSettings render;
+  /// Non-fatal remarks (e.g. a top-level key that looks like a typo of a known one: "modles").
+  std::vector<std::string> warnings;
 
   [[nodiscard]] const Model& model(const std::string& id) const;  ///< throws fw::Error if unknown
+  [[nodiscard]] const Texture& texture(const std::string& id) const;  ///< throws fw::Error if unknown
+  [[nodiscard]] std::size_t instanceCount() const;  ///< instances over all techniques
 };
 
 /// Loads and validates; throws SceneError listing every problem (never crashes on bad input).
+/// Limits: files up to 64 MiB, JSON nesting up to 64 levels, transform/camera numbers |x| <= 1e6.
+/// Unknown keys are ignored (course files carry extra keys), except that a top-level key within
+/// two edits of a known one is reported in Scene::warnings.
 [[nodiscard]] Scene loadScene(const std::filesystem::path& file);
+
+/// The same checks on JSON text already in memory; `file` names it in messages and is the folder
+/// relative paths resolve against.
+[[nodiscard]] Scene loadSceneFromText(const std::string& text, const std::filesystem::path& file);
 
 }  // namespace fw::scene

@@ -1,0 +1,58 @@
+// fw::gpu::Texture: the course's bundle of VkImage + VkImageView + VkSampler, loaded with stb_image
+// from a file or built from RGBA8 pixels in memory.
+//
+// Colour textures (albedo; the scene's "format": "C") use R8G8B8A8_SRGB, so sampling returns linear
+// values; data textures (normal maps, masks; "D") use R8G8B8A8_UNORM and are returned as stored.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <vector>
+
+#include "fw/core/context.hpp"
+#include "fw/gpu/handle.hpp"
+#include "fw/gpu/image.hpp"
+
+namespace fw::gpu {
+
+/// Colour (sRGB-encoded) or linear data.
+enum class TextureKind { Color, Data };
+
+class Texture {
+ public:
+  /// Loads PNG/JPEG/… with stb_image (forced to RGBA); throws fw::Error naming the file and stb's reason.
+  [[nodiscard]] static Texture fromFile(const core::Context& context, const std::filesystem::path& file, TextureKind kind);
+  /// From `width*height` RGBA8 pixels (row-major, top row first); throws fw::Error on a size mismatch.
+  [[nodiscard]] static Texture fromPixels(const core::Context& context, std::uint32_t width, std::uint32_t height,
+                                          std::span<const std::uint8_t> rgba, TextureKind kind);
+  /// A 1x1 opaque white texture (the albedo of an instance without one).
+  [[nodiscard]] static Texture white(const core::Context& context);
+
+  /// Reads the pixels back as RGBA8, exactly as stored (for tests).
+  [[nodiscard]] std::vector<std::uint8_t> download() const;
+
+  [[nodiscard]] const Image& image() const { return image_; }        ///< the image (SHADER_READ_ONLY layout)
+  [[nodiscard]] VkSampler sampler() const { return sampler_.get(); }  ///< linear filter, repeat
+  [[nodiscard]] TextureKind kind() const { return kind_; }            ///< colour or data
+  /// Descriptor info for a combined image sampler binding.
+  [[nodiscard]] VkDescriptorImageInfo descriptorInfo() const {
+    return {sampler_.get(), image_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  }
+
+ private:
+  Texture(const core::Context& context, std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> rgba,
+          TextureKind kind);
+  Image image_;
+  DeviceHandle<VkSampler> sampler_;
+  TextureKind kind_;
+};
+
+/// Creates the framework's default sampler: linear min/mag filter, repeat addressing, no anisotropy.
+[[nodiscard]] DeviceHandle<VkSampler> createSampler(const core::Context& context,
+                                                    VkSamplerAddressMode address = VK_SAMPLER_ADDRESS_MODE_REPEAT,
+                                                    VkFilter filter = VK_FILTER_LINEAR);
+
+}  // namespace fw::gpu

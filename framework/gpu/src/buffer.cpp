@@ -1,0 +1,95 @@
+#include "fw/gpu/buffer.hpp"
+
+#include <cstring>
+#include <string>
+
+namespace fw::gpu {
+
+DeviceHandle<VkDeviceMemory> allocateMemory(const core::Context& context, const VkMemoryRequirements& requirements,
+                                            VkMemoryPropertyFlags properties) {
+  VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  info.allocationSize = requirements.size;
+  info.memoryTypeIndex = context.findMemoryType(requirements.memoryTypeBits, properties);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  core::check(vkAllocateMemory(context.device(), &info, nullptr, &memory), "vkAllocateMemory");
+  return {context.device(), memory, vkFreeMemory};
+}
+
+Buffer::Buffer(const core::Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryKind memory)
+    : context_(&context), size_(size), memory_(memory) {
+  if (size == 0) throw Error("fw::gpu::Buffer: size must be > 0 (an empty mesh or light list?)");
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = size;
+  info.usage = usage;
+  if (memory == MemoryKind::DeviceLocal) info.usage |= VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  core::check(vkCreateBuffer(context.device(), &info, nullptr, &buffer), "vkCreateBuffer");
+  buffer_ = {context.device(), buffer, vkDestroyBuffer};
+
+  VkMemoryRequirements requirements{};
+  vkGetBufferMemoryRequirements(context.device(), buffer, &requirements);
+  const VkMemoryPropertyFlags properties = memory == MemoryKind::HostVisible
+                                               ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                               : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+  memoryHandle_ = allocateMemory(context, requirements, properties);
+  core::check(vkBindBufferMemory(context.device(), buffer, memoryHandle_.get(), 0), "vkBindBufferMemory");
+  if (memory == MemoryKind::HostVisible) {
+    core::check(vkMapMemory(context.device(), memoryHandle_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
+  }
+}
+
+Buffer Buffer::withData(const core::Context& context, std::span<const std::byte> data, VkBufferUsageFlags usage,
+                        MemoryKind memory) {
+  Buffer buffer(context, data.size(), usage, memory);
+  buffer.write(data);
+  return buffer;
+}
+
+void Buffer::write(std::span<const std::byte> data, VkDeviceSize offset) {
+  if (offset + data.size() > size_) {
+    throw Error("fw::gpu::Buffer::write: " + std::to_string(data.size()) + " bytes at offset " + std::to_string(offset) +
+                " do not fit in a buffer of " + std::to_string(size_) + " bytes");
+  }
+  if (data.empty()) return;
+  if (memory_ == MemoryKind::HostVisible) {
+    std::memcpy(static_cast<std::byte*>(mapped_) + offset, data.data(), data.size());
+    return;
+  }
+  // Note: device-local memory is not reachable from the CPU; copy through a host-visible staging buffer.
+  Buffer staging(*context_, data.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryKind::HostVisible);
+  std::memcpy(staging.mapped_, data.data(), data.size());
+  context_->submitImmediate([&](VkCommandBuffer cmd) {
+    VkBufferCopy region{0, offset, data.size()};
+    vkCmdCopyBuffer(cmd, staging.handle(), buffer_.get(), 1, &region);
+    // Make the copy visible to whatever reads the buffer next (vertex input, shaders, transfers).
+    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 1, &barrier, 0,
+                         nullptr, 0, nullptr);
+  });
+}
+
+std::vector<std::byte> Buffer::download() const {
+  std::vector<std::byte> out(size_);
+  if (memory_ == MemoryKind::HostVisible) {
+    std::memcpy(out.data(), mapped_, size_);
+    return out;
+  }
+  Buffer staging(*context_, size_, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::HostVisible);
+  context_->submitImmediate([&](VkCommandBuffer cmd) {
+    VkBufferCopy region{0, 0, size_};
+    vkCmdCopyBuffer(cmd, buffer_.get(), staging.handle(), 1, &region);
+    // Note: a fence wait alone does not make device writes visible to the host; this barrier does.
+    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0, nullptr, 0,
+                         nullptr);
+  });
+  std::memcpy(out.data(), staging.mapped_, size_);
+  return out;
+}
+
+}  // namespace fw::gpu

@@ -1,0 +1,119 @@
+#include "fw/gpu/pipeline.hpp"
+
+#include "fw/gpu/shader_dir.hpp"
+
+namespace fw::gpu {
+
+namespace {
+DeviceHandle<VkShaderModule> loadShader(const core::Context& context, const std::filesystem::path& name) {
+  const std::vector<std::uint32_t> code = readSpirv(shaderPath(name));
+  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  info.codeSize = code.size() * sizeof(std::uint32_t);
+  info.pCode = code.data();
+  VkShaderModule module = VK_NULL_HANDLE;
+  core::check(vkCreateShaderModule(context.device(), &info, nullptr, &module), "vkCreateShaderModule");
+  return {context.device(), module, vkDestroyShaderModule};
+}
+}  // namespace
+
+Pipeline::Pipeline(const core::Context& context, const RenderPass& renderPass, const PipelineDesc& desc)
+    : pushStages_(desc.pushConstantStages), colorAttachments_(renderPass.colorAttachmentCount(desc.subpass)) {
+  const VkPushConstantRange range{desc.pushConstantStages, 0, desc.pushConstantSize};
+  VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layoutInfo.setLayoutCount = static_cast<std::uint32_t>(desc.setLayouts.size());
+  layoutInfo.pSetLayouts = desc.setLayouts.data();
+  layoutInfo.pushConstantRangeCount = desc.pushConstantSize > 0 ? 1 : 0;
+  layoutInfo.pPushConstantRanges = &range;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  core::check(vkCreatePipelineLayout(context.device(), &layoutInfo, nullptr, &layout), "vkCreatePipelineLayout");
+  layout_ = {context.device(), layout, vkDestroyPipelineLayout};
+
+  const DeviceHandle<VkShaderModule> vert = loadShader(context, desc.vertexShader);
+  const DeviceHandle<VkShaderModule> frag = loadShader(context, desc.fragmentShader);
+  VkPipelineShaderStageCreateInfo stages[2]{};
+  stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert.get(),
+               "main", nullptr};
+  stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT,
+               frag.get(), "main", nullptr};
+
+  const VkVertexInputBindingDescription binding = desc.vertex.binding();
+  const std::vector<VkVertexInputAttributeDescription> attributes = desc.vertex.attributes();
+  VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  if (!desc.vertex.empty()) {
+    vertexInput.vertexBindingDescriptionCount = 1;
+    vertexInput.pVertexBindingDescriptions = &binding;
+    vertexInput.vertexAttributeDescriptionCount = static_cast<std::uint32_t>(attributes.size());
+    vertexInput.pVertexAttributeDescriptions = attributes.data();
+  }
+
+  VkPipelineInputAssemblyStateCreateInfo inputAssembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  inputAssembly.topology =
+      desc.topology == Topology::Lines ? VK_PRIMITIVE_TOPOLOGY_LINE_LIST : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+
+  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  viewport.viewportCount = 1;
+  viewport.scissorCount = 1;
+
+  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = desc.cullMode;
+  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  raster.lineWidth = desc.lineWidth;
+
+  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+
+  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  depth.depthTestEnable = desc.depthTest ? VK_TRUE : VK_FALSE;
+  depth.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
+  depth.depthCompareOp = desc.depthCompare;
+
+  // One blend state per colour attachment of the subpass (MRT), all the same.
+  VkPipelineColorBlendAttachmentState blendState{};
+  blendState.colorWriteMask =
+      VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  if (desc.alphaBlend) {
+    blendState.blendEnable = VK_TRUE;
+    blendState.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    blendState.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blendState.colorBlendOp = VK_BLEND_OP_ADD;
+    blendState.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blendState.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+    blendState.alphaBlendOp = VK_BLEND_OP_ADD;
+  }
+  const std::vector<VkPipelineColorBlendAttachmentState> blends(colorAttachments_, blendState);
+  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  blend.attachmentCount = colorAttachments_;
+  blend.pAttachments = blends.data();
+
+  const VkDynamicState dynamicStates[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dynamic.dynamicStateCount = 2;
+  dynamic.pDynamicStates = dynamicStates;
+
+  const bool hasDepth = renderPass.desc().subpasses.at(desc.subpass).depth.has_value();
+  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+  info.stageCount = 2;
+  info.pStages = stages;
+  info.pVertexInputState = &vertexInput;
+  info.pInputAssemblyState = &inputAssembly;
+  info.pViewportState = &viewport;
+  info.pRasterizationState = &raster;
+  info.pMultisampleState = &multisample;
+  info.pDepthStencilState = hasDepth ? &depth : nullptr;
+  info.pColorBlendState = &blend;
+  info.pDynamicState = &dynamic;
+  info.layout = layout;
+  info.renderPass = renderPass.handle();
+  info.subpass = desc.subpass;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  core::check(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
+              "vkCreateGraphicsPipelines");
+  pipeline_ = {context.device(), pipeline, vkDestroyPipeline};
+}
+
+void Pipeline::push(VkCommandBuffer cmd, const void* data, std::uint32_t size) const {
+  vkCmdPushConstants(cmd, layout_.get(), pushStages_, 0, size, data);
+}
+
+}  // namespace fw::gpu

@@ -1,0 +1,90 @@
+#include "fw/gpu/texture.hpp"
+
+#include <memory>
+#include <string>
+
+// stb_image's implementation lives here, with static linkage so that it cannot clash with another
+// copy (tinygltf, or Debian's libstb) elsewhere in the program.
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#endif
+#include <stb_image.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+namespace fw::gpu {
+
+namespace {
+VkFormat formatFor(TextureKind kind) {
+  return kind == TextureKind::Color ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+}
+}  // namespace
+
+DeviceHandle<VkSampler> createSampler(const core::Context& context, VkSamplerAddressMode address, VkFilter filter) {
+  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  info.magFilter = filter;
+  info.minFilter = filter;
+  info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  info.addressModeU = address;
+  info.addressModeV = address;
+  info.addressModeW = address;
+  info.maxLod = 0.0f;
+  info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK;
+  VkSampler sampler = VK_NULL_HANDLE;
+  core::check(vkCreateSampler(context.device(), &info, nullptr, &sampler), "vkCreateSampler");
+  return {context.device(), sampler, vkDestroySampler};
+}
+
+Texture::Texture(const core::Context& context, std::uint32_t width, std::uint32_t height,
+                 std::span<const std::uint8_t> rgba, TextureKind kind)
+    : image_(context, ImageDesc{width, height, formatFor(kind),
+                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                    VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                VK_IMAGE_ASPECT_COLOR_BIT}),
+      sampler_(createSampler(context)),
+      kind_(kind) {
+  image_.upload(std::as_bytes(rgba), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+}
+
+Texture Texture::fromPixels(const core::Context& context, std::uint32_t width, std::uint32_t height,
+                            std::span<const std::uint8_t> rgba, TextureKind kind) {
+  if (width == 0 || height == 0 || rgba.size() != std::size_t{width} * height * 4) {
+    throw Error("fw::gpu::Texture::fromPixels: expected " + std::to_string(std::size_t{width} * height * 4) +
+                " bytes of RGBA8 for " + std::to_string(width) + "x" + std::to_string(height) + ", got " +
+                std::to_string(rgba.size()));
+  }
+  return Texture(context, width, height, rgba, kind);
+}
+
+Texture Texture::fromFile(const core::Context& context, const std::filesystem::path& file, TextureKind kind) {
+  int width = 0, height = 0, channels = 0;
+  std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load(file.string().c_str(), &width, &height, &channels, 4),
+                                                    stbi_image_free);
+  if (!pixels) {
+    const char* reason = stbi_failure_reason();
+    throw Error("cannot load texture '" + file.string() + "': " + (reason ? reason : "unknown error") +
+                " (is the path right, relative to the scene file, and is it a PNG/JPEG/TGA/BMP?)");
+  }
+  const auto w = static_cast<std::uint32_t>(width), h = static_cast<std::uint32_t>(height);
+  return Texture(context, w, h, std::span<const std::uint8_t>(pixels.get(), std::size_t{w} * h * 4), kind);
+}
+
+Texture Texture::white(const core::Context& context) {
+  const std::uint8_t pixel[4] = {255, 255, 255, 255};
+  return Texture(context, 1, 1, pixel, TextureKind::Color);
+}
+
+std::vector<std::uint8_t> Texture::download() const {
+  const std::vector<std::byte> bytes = image_.download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  std::vector<std::uint8_t> out(bytes.size());
+  for (std::size_t i = 0; i < bytes.size(); ++i) out[i] = static_cast<std::uint8_t>(bytes[i]);
+  return out;
+}
+
+}  // namespace fw::gpu

@@ -1,0 +1,9 @@
+# fw::render — renderers over fw::gpu: the ForwardRenderer (the baseline every scene can use, with
+# the debug views) and the headless renderOffscreen() behind `testbed render`.
+add_library(fw_render
+  src/debug_view.cpp
+  src/forward_renderer.cpp
+  src/offscreen.cpp)
+add_library(fw::render ALIAS fw_render)
+target_include_directories(fw_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(fw_render PUBLIC fw_gpu fw_core fw_scene glm::glm PRIVATE testbed_warnings)

@@ -1,0 +1,117 @@
+// fw::render::ForwardRenderer: the baseline renderer. One pass, one pipeline (shaders/forward/),
+// every instance of every technique lit by every point light of the scene (shaders/include/lighting.glsl).
+//
+//   ForwardRenderer renderer(context, scene, target);
+//   per frame: renderer.updateUniforms(frame.frameIndex);
+//              renderer.record(frame.cmd, frame.imageIndex, frame.frameIndex);
+//
+// All uploads (meshes, textures) happen once in the constructor; a frame only memcpys uniforms and
+// records commands (no allocation unless the target was recreated).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "fw/core/context.hpp"
+#include "fw/core/render_target.hpp"
+#include "fw/gpu/descriptor.hpp"
+#include "fw/gpu/model.hpp"
+#include "fw/gpu/pipeline.hpp"
+#include "fw/gpu/render_pass.hpp"
+#include "fw/gpu/texture.hpp"
+#include "fw/render/debug_view.hpp"
+#include "fw/scene/scene.hpp"
+
+namespace fw::render {
+
+/// Set 0, binding 0 (std140; mirrors FrameUniforms in shaders/include/forward_interface.glsl).
+struct FrameUniforms {
+  glm::mat4 view{1.0f};
+  glm::mat4 proj{1.0f};
+  glm::vec4 cameraPosition{0.0f, 0.0f, 0.0f, 1.0f};
+  glm::vec4 ambient{0.0f};
+  float nearPlane = 0.1f;
+  float farPlane = 100.0f;
+  std::uint32_t lightCount = 0;
+  std::uint32_t pad0 = 0;
+};
+static_assert(sizeof(FrameUniforms) == 176, "must match the std140 block");
+
+/// One light in the storage buffer (std430; mirrors PointLight in lighting.glsl).
+struct GpuPointLight {
+  glm::vec4 positionRadius{0.0f};   ///< xyz position, w radius
+  glm::vec4 colorIntensity{0.0f};   ///< rgb colour, a intensity
+};
+static_assert(sizeof(GpuPointLight) == 32);
+
+/// The storage buffer's header: the count, padded to 16 bytes; GpuPointLight[count] follows.
+struct GpuLightsHeader {
+  std::uint32_t count = 0;
+  std::uint32_t pad[3] = {0, 0, 0};
+};
+static_assert(sizeof(GpuLightsHeader) == 16);
+
+/// Per-instance push constants (mirrors Instance in forward_interface.glsl).
+struct InstancePush {
+  glm::mat4 model{1.0f};
+  glm::vec4 colorSpecular{1.0f, 1.0f, 1.0f, 0.5f};  ///< rgb colour, a specular intensity
+  float shininess = 32.0f;
+  std::uint32_t view = 0;                            ///< DebugView
+};
+static_assert(sizeof(InstancePush) == 88);
+
+/// The light buffer content for `lights` (header + one entry per light; at least one entry so the
+/// buffer is never empty).
+[[nodiscard]] std::vector<std::byte> packLights(const scene::Lights& lights);
+
+class ForwardRenderer {
+ public:
+  /// Uploads every model and texture of `scene` and builds the pass and pipeline for `target`.
+  /// `scene` and `target` must outlive the renderer. Throws fw::Error naming a missing model/texture.
+  ForwardRenderer(const core::Context& context, const scene::Scene& scene, core::RenderTarget& target,
+                  std::uint32_t framesInFlight = 2, DebugView view = DebugView::Composite);
+
+  /// Writes frame slot `frameIndex`'s uniforms: camera (aspect from the target's extent), ambient, lights.
+  void updateUniforms(std::uint32_t frameIndex);
+  /// Records the whole pass into `cmd` for target image `imageIndex`, using frame slot `frameIndex`'s
+  /// uniforms; rebuilds framebuffers first if the target's generation() changed.
+  void record(VkCommandBuffer cmd, std::uint32_t imageIndex, std::uint32_t frameIndex = 0);
+
+  /// Selects the debug view of later record() calls.
+  void setView(DebugView view) { view_ = view; }
+  [[nodiscard]] DebugView view() const { return view_; }                   ///< the current view
+  [[nodiscard]] const gpu::RenderPass& renderPass() const { return pass_; }  ///< its pass
+  [[nodiscard]] const FrameUniforms& lastUniforms() const { return uniforms_; }  ///< last written
+  /// Draws recorded per record() call (one per instance).
+  [[nodiscard]] std::size_t drawCount() const { return draws_.size(); }
+
+ private:
+  struct Draw {
+    std::size_t model;        // index into models_
+    std::size_t textureSet;   // index into textureSets_
+    InstancePush push;
+  };
+  const core::Context& context_;
+  const scene::Scene& scene_;
+  core::RenderTarget& target_;
+  DebugView view_;
+  gpu::RenderPass pass_;
+  gpu::DescriptorSetLayout frameLayout_;
+  gpu::DescriptorSetLayout materialLayout_;
+  gpu::Pipeline pipeline_;
+  gpu::DescriptorSet frameSets_;
+  std::vector<gpu::Model> models_;
+  std::vector<gpu::Texture> textures_;          // scene textures, then the white fallback last
+  std::vector<gpu::DescriptorSet> textureSets_;  // one per texture
+  std::vector<Draw> draws_;
+  std::vector<std::byte> lightBytes_;            // packed once; rewritten per frame without allocating
+  FrameUniforms uniforms_;
+};
+
+}  // namespace fw::render

@@ -1,0 +1,31 @@
+// fw::render::renderOffscreen: one headless frame of a scene with the ForwardRenderer, read back to
+// host memory (`testbed render`, tests, the reference comparison).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fw/core/context.hpp"
+#include "fw/render/debug_view.hpp"
+#include "fw/scene/scene.hpp"
+
+namespace fw::render {
+
+/// An 8-bit RGBA image, rows top first.
+struct Image8 {
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+  std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes
+};
+
+/// Renders one frame on `context`'s device into an R8G8B8A8_UNORM offscreen target and reads it back.
+[[nodiscard]] Image8 renderOffscreen(const core::Context& context, const scene::Scene& scene, std::uint32_t width,
+                                     std::uint32_t height, DebugView view);
+/// The same on a fresh Context: `deviceName` picks the device (empty: automatic, lavapipe on CI);
+/// validation follows ContextOptions' rules (TESTBED_VALIDATION=1 or `validation`). With validation
+/// on, any validation message makes it throw fw::Error after the frame.
+[[nodiscard]] Image8 renderOffscreen(const scene::Scene& scene, std::uint32_t width, std::uint32_t height,
+                                     DebugView view, const std::string& deviceName, bool validation = false);
+
+}  // namespace fw::render

@@ -1,0 +1,135 @@
+#include "fw/render/forward_renderer.hpp"
+
+#include <cstring>
+#include <string>
+
+namespace fw::render {
+
+namespace {
+constexpr std::uint32_t kLightsBinding = 1;
+
+std::size_t lightBufferSize(std::size_t count) {
+  return sizeof(GpuLightsHeader) + sizeof(GpuPointLight) * (count == 0 ? 1 : count);
+}
+
+glm::vec4 clearColorOf(const scene::Scene& scene) { return glm::vec4(scene.render.clearColor, 1.0f); }
+
+gpu::RenderPassPreset presetFor(const core::RenderTarget& target) {
+  return target.isWindow() ? gpu::RenderPassPreset::WindowColorDepth : gpu::RenderPassPreset::OffscreenColorDepth;
+}
+}  // namespace
+
+std::vector<std::byte> packLights(const scene::Lights& lights) {
+  std::vector<std::byte> out(lightBufferSize(lights.points.size()));
+  GpuLightsHeader header;
+  header.count = static_cast<std::uint32_t>(lights.points.size());
+  std::memcpy(out.data(), &header, sizeof header);
+  for (std::size_t i = 0; i < lights.points.size(); ++i) {
+    const scene::PointLight& p = lights.points[i];
+    const GpuPointLight g{glm::vec4(p.position, p.radius), glm::vec4(p.color, p.intensity)};
+    std::memcpy(out.data() + sizeof header + i * sizeof g, &g, sizeof g);
+  }
+  return out;
+}
+
+ForwardRenderer::ForwardRenderer(const core::Context& context, const scene::Scene& scene, core::RenderTarget& target,
+                                 std::uint32_t framesInFlight, DebugView view)
+    : context_(context),
+      scene_(scene),
+      target_(target),
+      view_(view),
+      pass_(context, presetFor(target), target, clearColorOf(scene)),
+      frameLayout_(context,
+                   {{0, gpu::DescriptorKind::UniformBuffer, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+                     sizeof(FrameUniforms)},
+                    {kLightsBinding, gpu::DescriptorKind::StorageBuffer, VK_SHADER_STAGE_FRAGMENT_BIT,
+                     lightBufferSize(scene.lights.points.size())}}),
+      materialLayout_(context, {{0, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0}}),
+      pipeline_(context, pass_, [&] {
+        gpu::PipelineDesc d;
+        d.vertexShader = "forward.vert";
+        d.fragmentShader = "forward.frag";
+        d.vertex = gpu::VertexDescriptor::positionNormalUv();
+        d.setLayouts = {frameLayout_.handle(), materialLayout_.handle()};
+        d.pushConstantSize = sizeof(InstancePush);
+        return d;
+      }()),
+      frameSets_(context, frameLayout_, framesInFlight),
+      lightBytes_(packLights(scene.lights)) {
+  // Upload once: every model, every texture, plus the white fallback for untextured instances.
+  models_.reserve(scene.models.size());
+  for (const scene::Model& m : scene.models) {
+    models_.emplace_back(context, m.mesh, gpu::VertexDescriptor::positionNormalUv());
+  }
+  textures_.reserve(scene.textures.size() + 1);
+  for (const scene::Texture& t : scene.textures) {
+    textures_.push_back(
+        gpu::Texture::fromFile(context, t.file, t.srgb ? gpu::TextureKind::Color : gpu::TextureKind::Data));
+  }
+  textures_.push_back(gpu::Texture::white(context));
+  textureSets_.reserve(textures_.size());
+  for (const gpu::Texture& t : textures_) {
+    textureSets_.emplace_back(context, materialLayout_, 1);
+    textureSets_.back().setImage(0, t.image().view(), t.sampler());
+  }
+
+  auto modelIndex = [&](const std::string& id) {
+    for (std::size_t i = 0; i < scene.models.size(); ++i) {
+      if (scene.models[i].id == id) return i;
+    }
+    throw Error("ForwardRenderer: an instance uses model '" + id + "', which the scene does not define");
+  };
+  auto textureIndex = [&](const std::string& id) {
+    for (std::size_t i = 0; i < scene.textures.size(); ++i) {
+      if (scene.textures[i].id == id) return i;
+    }
+    throw Error("ForwardRenderer: an instance uses texture '" + id + "', which the scene does not define");
+  };
+  for (const scene::Technique& technique : scene.techniques) {
+    for (const scene::Instance& inst : technique.instances) {
+      Draw d;
+      d.model = modelIndex(inst.model);
+      d.textureSet = inst.textures.empty() ? textures_.size() - 1 : textureIndex(inst.textures.front());
+      d.push.model = inst.world;
+      d.push.colorSpecular = glm::vec4(inst.color, inst.specular);
+      d.push.shininess = inst.shininess;
+      draws_.push_back(d);
+    }
+  }
+  pass_.prepare(target_);
+}
+
+void ForwardRenderer::updateUniforms(std::uint32_t frameIndex) {
+  const VkExtent2D extent = target_.extent();
+  const float aspect = extent.height == 0 ? 1.0f : static_cast<float>(extent.width) / static_cast<float>(extent.height);
+  const scene::Camera& cam = scene_.camera;
+  uniforms_.view = cam.view();
+  uniforms_.proj = cam.projection(aspect);
+  uniforms_.cameraPosition = glm::vec4(cam.position, 1.0f);
+  uniforms_.ambient = glm::vec4(scene_.lights.ambient, 0.0f);
+  uniforms_.nearPlane = cam.nearPlane;
+  uniforms_.farPlane = cam.farPlane;
+  uniforms_.lightCount = static_cast<std::uint32_t>(scene_.lights.points.size());
+  frameSets_.update(frameIndex, 0, std::as_bytes(std::span(&uniforms_, 1)));
+  frameSets_.update(frameIndex, kLightsBinding, lightBytes_);
+}
+
+void ForwardRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std::uint32_t frameIndex) {
+  pass_.prepare(target_);
+  pass_.begin(cmd, imageIndex);
+  pipeline_.bind(cmd);
+  frameSets_.bind(cmd, pipeline_.layout(), 0, frameIndex);
+  std::size_t boundTexture = textureSets_.size();
+  for (Draw& d : draws_) {
+    if (d.textureSet != boundTexture) {
+      textureSets_[d.textureSet].bind(cmd, pipeline_.layout(), 1, 0);
+      boundTexture = d.textureSet;
+    }
+    d.push.view = static_cast<std::uint32_t>(view_);
+    pipeline_.push(cmd, &d.push, sizeof d.push);
+    models_[d.model].draw(cmd);
+  }
+  gpu::RenderPass::end(cmd);
+}
+
+}  // namespace fw::render

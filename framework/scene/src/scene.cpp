@@ -1,0 +1,47 @@
+// Scene's small members: SceneError, camera matrices, look-ups.
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "fw/scene/scene.hpp"
+
+namespace fw::scene {
+namespace {
+std::string joinProblems(const std::string& message, const std::vector<std::string>& problems) {
+  std::string out = message;
+  for (const auto& p : problems) out += "\n" + p;
+  return out;
+}
+}  // namespace
+
+SceneError::SceneError(std::string message, std::vector<std::string> problemList)
+    : fw::Error(joinProblems(message, problemList)), problems(std::move(problemList)) {}
+
+glm::mat4 Camera::view() const { return glm::lookAtRH(position, target, up); }
+
+glm::mat4 Camera::projection(float aspect) const {
+  // glm's right-handed, depth 0..1 projection; Vulkan's clip space has Y pointing down.
+  glm::mat4 p = glm::perspectiveRH_ZO(glm::radians(fovYDegrees), aspect, nearPlane, farPlane);
+  p[1][1] *= -1.0f;
+  return p;
+}
+
+const Model& Scene::model(const std::string& id) const {
+  for (const auto& m : models) {
+    if (m.id == id) return m;
+  }
+  throw fw::Error(file.string() + ": no model with id \"" + id + "\"");
+}
+
+const Texture& Scene::texture(const std::string& id) const {
+  for (const auto& t : textures) {
+    if (t.id == id) return t;
+  }
+  throw fw::Error(file.string() + ": no texture with id \"" + id + "\"");
+}
+
+std::size_t Scene::instanceCount() const {
+  std::size_t n = 0;
+  for (const auto& t : techniques) n += t.instances.size();
+  return n;
+}
+
+}  // namespace fw::scene

@@ -1,0 +1,45 @@
+// Resources of the forward shaders (shared by forward.vert and forward.frag; the C++ mirror is
+// fw::render::FrameUniforms / GpuLights / InstancePush in framework/render/include/fw/render/forward_renderer.hpp).
+#ifndef TESTBED_FORWARD_INTERFACE_GLSL
+#define TESTBED_FORWARD_INTERFACE_GLSL
+
+#include "lighting.glsl"
+
+/// Per frame (set 0, binding 0).
+layout(std140, set = 0, binding = 0) uniform FrameUniforms {
+  mat4 view;
+  mat4 proj;
+  vec4 cameraPosition;  // xyz, w = 1
+  vec4 ambient;         // rgb
+  float nearPlane;
+  float farPlane;
+  uint lightCount;      // mirrors lights.count
+  uint pad0;
+} frame;
+
+/// Every point light (set 0, binding 1): any count.
+layout(std430, set = 0, binding = 1) readonly buffer Lights {
+  uint count;
+  uint pad1, pad2, pad3;
+  PointLight items[];
+} lights;
+
+/// Albedo texture of the instance (set 1, binding 0); a 1x1 white texture when it has none.
+layout(set = 1, binding = 0) uniform sampler2D albedoTexture;
+
+// Debug views, selected per draw by Instance.view.
+const uint kViewComposite = 0u;  // the lit frame (lighting.glsl)
+const uint kViewAlbedo = 1u;     // albedo (texture * colour), unlit, linear
+const uint kViewNormal = 2u;     // N * 0.5 + 0.5, world space
+const uint kViewPosition = 3u;   // world position, clamped to [0, 1] by the UNORM target
+const uint kViewDepth = 4u;      // linear view depth: (z_view - near) / (far - near), grey
+
+/// Per instance (push constants, 88 bytes).
+layout(push_constant) uniform Instance {
+  mat4 model;
+  vec4 colorSpecular;  // rgb = albedo multiplier, a = specular intensity
+  float shininess;
+  uint view;           // one of kView*
+} instance;
+
+#endif

@@ -1,0 +1,67 @@
+// lighting.glsl — the project's ONE Blinn–Phong point-light formula. The forward renderer, the
+// deferred lighting passes and the CPU shading reference (oracle/cpu_shading, in double precision)
+// all implement exactly this; change it here and there together.
+//
+// Inputs, all in world space:
+//   x        surface point               N  unit surface normal (interpolated, re-normalised)
+//   V        unit vector from x to the camera: normalize(cameraPosition - x)
+//   albedo   linear base colour (texture sample, sRGB-decoded by the sampler, times the instance colour)
+//   ks       specular intensity (instance "specular", the G-buffer albedo alpha)
+//   n        shininess (Blinn–Phong exponent, instance "shininess")
+//   ambient  the scene's ambient colour
+// Per point light L with position p, colour c, intensity I, radius R:
+//   d           = |p - x|
+//   Ldir        = (p - x) / d
+//   window      = clamp(1 - (d/R)^4, 0, 1)^2            (smooth, exactly 0 for d >= R: lights can be culled)
+//   attenuation = I * window / (1 + d^2)
+//   diffuse     = albedo * max(dot(N, Ldir), 0)
+//   H           = normalize(Ldir + V)
+//   specular    = ks * pow(max(dot(N, H), 0), n)   if dot(N, Ldir) > 0, else 0
+//   (a light with d < 1e-6, i.e. sitting on the point, contributes nothing: Ldir is undefined there)
+// Result:
+//   colour = ambient * albedo + sum_L c * attenuation * (diffuse + specular)
+// Output: the LINEAR colour clamped to [0, 1], written to an 8-bit UNORM target as round(255 * v);
+// there is no sRGB encode anywhere (DESIGN.md: 8-bit UNORM output), so the CPU reference must not
+// encode either. The specular term is white (not tinted by albedo).
+
+#ifndef TESTBED_LIGHTING_GLSL
+#define TESTBED_LIGHTING_GLSL
+
+/// One point light as stored in the lights storage buffer (std430: 32 bytes).
+struct PointLight {
+  vec4 positionRadius;   // xyz = position p, w = radius R
+  vec4 colorIntensity;   // rgb = colour c,   a = intensity I
+};
+
+/// The smooth window: clamp(1 - (d/R)^4, 0, 1)^2.
+float lightWindow(float d, float radius) {
+  float q = d / radius;
+  float q2 = q * q;
+  float w = clamp(1.0 - q2 * q2, 0.0, 1.0);
+  return w * w;
+}
+
+/// c * attenuation * (diffuse + specular) of one light (see the formula above).
+vec3 pointLightContribution(PointLight light, vec3 x, vec3 N, vec3 V, vec3 albedo, float ks, float n) {
+  vec3 toLight = light.positionRadius.xyz - x;
+  float d = length(toLight);
+  if (d < 1e-6) return vec3(0.0);
+  vec3 Ldir = toLight / d;
+  float attenuation = light.colorIntensity.a * lightWindow(d, light.positionRadius.w) / (1.0 + d * d);
+  float nDotL = dot(N, Ldir);
+  vec3 diffuse = albedo * max(nDotL, 0.0);
+  float specular = 0.0;
+  if (nDotL > 0.0) {
+    vec3 H = normalize(Ldir + V);
+    specular = ks * pow(max(dot(N, H), 0.0), n);
+  }
+  return light.colorIntensity.rgb * attenuation * (diffuse + vec3(specular));
+}
+
+/// ambient * albedo: the start of the sum.
+vec3 ambientTerm(vec3 ambient, vec3 albedo) { return ambient * albedo; }
+
+/// The value written to the 8-bit UNORM target: linear, clamped, no sRGB encode.
+vec3 outputColor(vec3 linearColor) { return clamp(linearColor, 0.0, 1.0); }
+
+#endif

@@ -1,0 +1,330 @@
+// Forward renderer properties checked against geometry computed here, independently of the GPU:
+// coverage equals the analytic projected area of a cube, the background is exactly the clear colour,
+// lighting follows the light, the normal view of axis-aligned faces has the exact normal colour.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "fw/core/context.hpp"
+#include "fw/render/offscreen.hpp"
+#include "fw/scene/scene.hpp"
+
+namespace {
+
+using namespace fw;
+
+// A unit cube [-0.5, 0.5]^3: 24 vertices, flat outward normals, counter-clockwise seen from outside.
+// Built here (not by fw::scene) so the test does not trust the code it checks.
+scene::MeshData unitCube() {
+  scene::MeshData m;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int sign = -1; sign <= 1; sign += 2) {
+      glm::vec3 n(0.0f);
+      n[axis] = static_cast<float>(sign);
+      // Two tangents with u x v = n, so (0,0),(1,0),(1,1),(0,1) in (u,v) is counter-clockwise about n.
+      glm::vec3 u(0.0f), v(0.0f);
+      u[(axis + 1) % 3] = 1.0f;
+      v[(axis + 2) % 3] = 1.0f;
+      if (sign < 0) std::swap(u, v);
+      const auto base = static_cast<std::uint32_t>(m.positions.size());
+      const float corners[4][2] = {{-0.5f, -0.5f}, {0.5f, -0.5f}, {0.5f, 0.5f}, {-0.5f, 0.5f}};
+      for (const auto& c : corners) {
+        m.positions.push_back(0.5f * n + c[0] * u + c[1] * v);
+        m.normals.push_back(n);
+        m.uvs.push_back({c[0] + 0.5f, c[1] + 0.5f});
+      }
+      for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
+    }
+  }
+  return m;
+}
+
+scene::Scene cubeScene(const glm::mat4& world) {
+  scene::Scene s;
+  scene::Model model;
+  model.id = "cube";
+  model.mesh = unitCube();
+  s.models.push_back(model);
+  scene::Instance inst;
+  inst.id = "c";
+  inst.model = "cube";
+  inst.world = world;
+  inst.color = glm::vec3(1.0f);
+  inst.specular = 0.0f;
+  s.techniques.push_back({"forward", {inst}});
+  s.render.clearColor = glm::vec3(0.2f, 0.4f, 0.6f);  // 51, 102, 153: no rounding ties
+  s.lights.ambient = glm::vec3(0.2f);
+  return s;
+}
+
+class Render : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    core::ContextOptions options;
+    options.applicationName = "render_tests";
+    options.validation = true;
+    context = std::make_unique<core::Context>(options);
+    ASSERT_TRUE(context->validationEnabled()) << "these tests need the Khronos validation layer";
+  }
+  void TearDown() override {
+    if (!context) return;  // SetUp failed (no device): already reported
+    context->waitIdle();
+    EXPECT_EQ(context->validationMessageCount(), 0u) << "validation messages were printed above";
+  }
+  std::unique_ptr<core::Context> context;
+};
+
+struct Pixel {
+  int r, g, b, a;
+};
+Pixel at(const render::Image8& img, int x, int y) {
+  const std::size_t i = (static_cast<std::size_t>(y) * img.width + static_cast<std::size_t>(x)) * 4;
+  return {img.rgba[i], img.rgba[i + 1], img.rgba[i + 2], img.rgba[i + 3]};
+}
+int to8(double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
+
+// Framebuffer coordinates (pixels, y down) of a world point, with the renderer's conventions.
+glm::dvec2 toPixel(const glm::dmat4& clipFromWorld, glm::dvec3 p, double w, double h) {
+  const glm::dvec4 c = clipFromWorld * glm::dvec4(p, 1.0);
+  return {(c.x / c.w * 0.5 + 0.5) * w, (c.y / c.w * 0.5 + 0.5) * h};
+}
+
+double cross(glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+
+// Andrew's monotone chain.
+std::vector<glm::dvec2> convexHull(std::vector<glm::dvec2> pts) {
+  std::sort(pts.begin(), pts.end(), [](auto a, auto b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::vector<glm::dvec2> hull(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) --k;
+    hull[k++] = pts[i - 1];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+double polygonArea(const std::vector<glm::dvec2>& poly) {
+  double a = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const glm::dvec2 p = poly[i], q = poly[(i + 1) % poly.size()];
+    a += p.x * q.y - q.x * p.y;
+  }
+  return std::abs(a) * 0.5;
+}
+
+// Distance from p to the polygon's boundary, negative inside (counter-clockwise hull in these coordinates).
+double signedDistance(const std::vector<glm::dvec2>& poly, glm::dvec2 p) {
+  double best = 1e300;
+  bool inside = true;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const glm::dvec2 a = poly[i], b = poly[(i + 1) % poly.size()];
+    const glm::dvec2 ab = b - a;
+    const double t = std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0, 1.0);
+    best = std::min(best, glm::length(p - (a + t * ab)));
+    if (cross(a, b, p) < 0) inside = false;
+  }
+  return inside ? -best : best;
+}
+
+constexpr std::uint32_t kWidth = 320, kHeight = 240;
+
+// Faces of the transformed cube: world normal, centre, and whether the camera sees it.
+struct Face {
+  glm::dvec3 normal, centre;
+  bool visible;
+};
+std::vector<Face> faces(const glm::mat4& world, glm::vec3 camera) {
+  std::vector<Face> out;
+  const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(glm::dmat4(world))));
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int sign = -1; sign <= 1; sign += 2) {
+      glm::dvec3 n(0.0);
+      n[axis] = sign;
+      const glm::dvec3 c = glm::dvec3(glm::dmat4(world) * glm::dvec4(0.5 * n, 1.0));
+      const glm::dvec3 wn = glm::normalize(normalMatrix * n);
+      out.push_back({wn, c, glm::dot(wn, glm::dvec3(camera) - c) > 0.0});
+    }
+  }
+  return out;
+}
+
+struct CubeSetup {
+  glm::mat4 world;
+  scene::Scene scene;
+};
+
+CubeSetup rotatedCube() {
+  glm::mat4 world = glm::translate(glm::mat4(1.0f), glm::vec3(0.2f, -0.1f, 0.0f));
+  world = glm::rotate(world, glm::radians(30.0f), glm::vec3(0, 1, 0));
+  world = glm::rotate(world, glm::radians(20.0f), glm::vec3(1, 0, 0));
+  world = glm::scale(world, glm::vec3(1.0f, 1.2f, 0.8f));
+  CubeSetup s{world, cubeScene(world)};
+  s.scene.camera.position = {2.5f, 2.0f, 4.0f};
+  s.scene.camera.target = {0.0f, 0.0f, 0.0f};
+  s.scene.camera.fovYDegrees = 45.0f;
+  s.scene.camera.nearPlane = 0.1f;
+  s.scene.camera.farPlane = 20.0f;
+  scene::PointLight light;
+  // The light sits 2 m in front of the first visible face, so that face faces it and the visible
+  // faces next to it face away (N.L < 0).
+  for (const Face& f : faces(world, s.scene.camera.position)) {
+    if (f.visible) {
+      light.position = glm::vec3(f.centre + 2.0 * f.normal);
+      break;
+    }
+  }
+  light.color = glm::vec3(1.0f);
+  light.intensity = 8.0f;
+  light.radius = 20.0f;
+  s.scene.lights.points.push_back(light);
+  return s;
+}
+
+TEST_F(Render, CubeCoverageEqualsProjectedHullAndBackgroundIsClearColour) {
+  const CubeSetup setup = rotatedCube();
+  const render::Image8 img = render::renderOffscreen(*context, setup.scene, kWidth, kHeight, render::DebugView::Composite);
+  ASSERT_EQ(img.rgba.size(), std::size_t{kWidth} * kHeight * 4);
+
+  const glm::dmat4 clipFromWorld = glm::dmat4(setup.scene.camera.projection(float(kWidth) / float(kHeight))) *
+                                   glm::dmat4(setup.scene.camera.view());
+  std::vector<glm::dvec2> corners;
+  for (int i = 0; i < 8; ++i) {
+    const glm::dvec3 local((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
+    corners.push_back(toPixel(clipFromWorld, glm::dvec3(glm::dmat4(setup.world) * glm::dvec4(local, 1.0)), kWidth, kHeight));
+  }
+  const std::vector<glm::dvec2> hull = convexHull(corners);
+  const double area = polygonArea(hull);
+  ASSERT_GT(area, 0.05 * kWidth * kHeight) << "the cube should fill a good part of the frame";
+
+  const Pixel clear{to8(0.2), to8(0.4), to8(0.6), 255};
+  std::size_t covered = 0, backgroundChecked = 0;
+  for (int y = 0; y < int(kHeight); ++y) {
+    for (int x = 0; x < int(kWidth); ++x) {
+      const Pixel p = at(img, x, y);
+      const bool isClear = p.r == clear.r && p.g == clear.g && p.b == clear.b && p.a == clear.a;
+      if (!isClear) ++covered;
+      // Pixel centres clearly outside the hull (more than one pixel away) are background.
+      if (signedDistance(hull, {x + 0.5, y + 0.5}) > 1.0) {
+        ++backgroundChecked;
+        ASSERT_TRUE(isClear) << "background pixel (" << x << ", " << y << ") is " << p.r << "," << p.g << "," << p.b
+                             << "," << p.a << ", expected the clear colour " << clear.r << "," << clear.g << ","
+                             << clear.b;
+      }
+    }
+  }
+  EXPECT_GT(backgroundChecked, std::size_t{kWidth} * kHeight / 3);
+  EXPECT_NEAR(double(covered), area, 0.01 * area) << "covered pixels vs analytic projected area";
+}
+
+TEST_F(Render, FaceTowardTheLightIsBrighterThanFaceAwayFromIt) {
+  const CubeSetup setup = rotatedCube();
+  const render::Image8 img = render::renderOffscreen(*context, setup.scene, kWidth, kHeight, render::DebugView::Composite);
+  const glm::dmat4 clipFromWorld = glm::dmat4(setup.scene.camera.projection(float(kWidth) / float(kHeight))) *
+                                   glm::dmat4(setup.scene.camera.view());
+  const glm::dvec3 light(setup.scene.lights.points[0].position);
+  const Face* toward = nullptr;
+  const Face* away = nullptr;
+  double best = -2, worst = 2;
+  const std::vector<Face> all = faces(setup.world, setup.scene.camera.position);
+  for (const Face& f : all) {
+    if (!f.visible) continue;
+    const double nl = glm::dot(f.normal, glm::normalize(light - f.centre));
+    if (nl > best) best = nl, toward = &f;
+    if (nl < worst) worst = nl, away = &f;
+  }
+  ASSERT_TRUE(toward && away && toward != away);
+  ASSERT_GT(best, 0.3) << "set-up: a visible face should face the light";
+  ASSERT_LT(worst, 0.0) << "set-up: a visible face should face away from the light";
+
+  auto brightness = [&](const Face& f) {
+    const glm::dvec2 p = toPixel(clipFromWorld, f.centre, kWidth, kHeight);
+    double sum = 0;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Pixel q = at(img, int(p.x) + dx, int(p.y) + dy);
+        sum += q.r + q.g + q.b;
+      }
+    }
+    return sum / 27.0;
+  };
+  const double lit = brightness(*toward), unlit = brightness(*away);
+  EXPECT_GT(lit, unlit + 10.0);
+  // A face with N.L < 0 receives only the ambient term: ambient * albedo = 0.2 -> 51 (within one step).
+  EXPECT_NEAR(unlit, to8(0.2), 1.0);
+}
+
+TEST_F(Render, NormalViewOfAxisAlignedFacesIsTheNormalColour) {
+  scene::Scene s = cubeScene(glm::mat4(1.0f));
+  s.camera.position = {2.0f, 2.5f, 3.0f};  // sees +X, +Y, +Z
+  s.camera.target = {0.0f, 0.0f, 0.0f};
+  const render::Image8 img = render::renderOffscreen(*context, s, kWidth, kHeight, render::DebugView::Normal);
+  const glm::dmat4 clipFromWorld =
+      glm::dmat4(s.camera.projection(float(kWidth) / float(kHeight))) * glm::dmat4(s.camera.view());
+  for (int axis = 0; axis < 3; ++axis) {
+    glm::dvec3 n(0.0);
+    n[axis] = 1.0;
+    const glm::dvec2 p = toPixel(clipFromWorld, 0.5 * n, kWidth, kHeight);
+    const Pixel q = at(img, int(p.x), int(p.y));
+    const int got[3] = {q.r, q.g, q.b};
+    for (int c = 0; c < 3; ++c) {
+      // N*0.5+0.5: 1.0 -> 255; 0.5 -> 127.5, which an implementation may round either way.
+      if (c == axis) {
+        EXPECT_EQ(got[c], 255) << "face +" << "XYZ"[axis] << " channel " << c;
+      } else {
+        EXPECT_TRUE(got[c] == 127 || got[c] == 128) << "face +" << "XYZ"[axis] << " channel " << c << " = " << got[c];
+      }
+    }
+    EXPECT_EQ(q.a, 255);
+  }
+}
+
+TEST_F(Render, DepthViewIsLinearViewDepth) {
+  scene::Scene s = cubeScene(glm::mat4(1.0f));
+  s.camera.position = {0.0f, 0.0f, 3.0f};  // looks straight at the +Z face, at view depth 2.5
+  s.camera.target = {0.0f, 0.0f, 0.0f};
+  s.camera.nearPlane = 0.5f;
+  s.camera.farPlane = 8.5f;
+  const render::Image8 img = render::renderOffscreen(*context, s, kWidth, kHeight, render::DebugView::Depth);
+  const Pixel q = at(img, kWidth / 2, kHeight / 2);
+  const int expected = to8((2.5 - 0.5) / (8.5 - 0.5));  // 0.25 -> 63.75 -> 64
+  EXPECT_NEAR(q.r, expected, 1);
+  EXPECT_EQ(q.r, q.g);
+  EXPECT_EQ(q.g, q.b);
+}
+
+TEST_F(Render, SceneFileFromScenesFolderRendersCleanly) {
+  const std::filesystem::path dir = std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes";
+  std::vector<std::filesystem::path> files;
+  if (std::filesystem::is_directory(dir)) {
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      if (e.path().extension() == ".json") files.push_back(e.path());
+    }
+  }
+  if (files.empty()) GTEST_SKIP() << "no scenes/*.json yet";
+  std::sort(files.begin(), files.end());
+  const scene::Scene s = scene::loadScene(files.front());
+  const render::Image8 img = render::renderOffscreen(*context, s, 160, 120, render::DebugView::Composite);
+  const Pixel clear{to8(s.render.clearColor.r), to8(s.render.clearColor.g), to8(s.render.clearColor.b), 255};
+  std::size_t covered = 0;
+  for (int y = 0; y < 120; ++y) {
+    for (int x = 0; x < 160; ++x) {
+      const Pixel p = at(img, x, y);
+      if (p.r != clear.r || p.g != clear.g || p.b != clear.b) ++covered;
+    }
+  }
+  EXPECT_GT(covered, 0u) << files.front() << " rendered nothing but the clear colour";
+}
+
+}  // namespace
