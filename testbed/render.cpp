@@ -16,7 +16,8 @@ namespace {
 int runRender(std::span<const std::string> argv) {
   testbed::Args args("render", "SCENE.json --out FILE.png [options]",
                      "Renders one frame of SCENE.json headless on the Vulkan device (lavapipe by default) with the\n"
-                     "forward renderer and writes it as an 8-bit RGBA PNG.");
+                     "forward renderer and writes it as an 8-bit RGBA PNG: composite and albedo sRGB-encoded for\n"
+                     "display, the data views (normal, position, depth) as their linear values.");
   args.positional("SCENE.json", "the scene to render");
   args.option("out", "FILE.png", "where the image goes").required();
   args.option("view", "VIEW", "composite|albedo|normal|position|depth (default: the scene's render.view)");

@@ -1,6 +1,6 @@
 #version 450
 // Forward renderer, fragment stage: Blinn–Phong over every point light (lighting.glsl), or one of
-// the debug views (forward_interface.glsl).
+// the debug views (forward_interface.glsl). Colours leave sRGB-encoded, data views linear.
 #extension GL_GOOGLE_include_directive : require
 #include "forward_interface.glsl"
 
@@ -14,8 +14,10 @@ void main() {
   vec3 N = normalize(inWorldNormal);
   vec3 albedo = texture(albedoTexture, inUv).rgb * instance.colorSpecular.rgb;
   vec3 color;
+  bool isData = true;  // debug views of data are written as the linear values
   if (instance.view == kViewAlbedo) {
     color = albedo;
+    isData = false;
   } else if (instance.view == kViewNormal) {
     color = N * 0.5 + 0.5;
   } else if (instance.view == kViewPosition) {
@@ -30,6 +32,15 @@ void main() {
       color += pointLightContribution(lights.items[i], inWorldPosition, N, V, albedo, instance.colorSpecular.a,
                                       instance.shininess);
     }
+    isData = false;
   }
-  outColor = vec4(outputColor(color), 1.0);
+  // Note: colours (composite, albedo) are sRGB-encoded for display (lighting.glsl, "Output"); data
+  // views keep their linear values. An *_SRGB target encodes on store itself, so there the colours
+  // go out linear and the data views are pre-decoded, which stores the same bytes as a UNORM target.
+  color = clamp(color, 0.0, 1.0);
+  if (frame.encodeSrgb != 0u) {
+    outColor = vec4(isData ? color : outputColor(color), 1.0);
+  } else {
+    outColor = vec4(isData ? srgbDecode(color) : color, 1.0);
+  }
 }

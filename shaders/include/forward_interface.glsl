@@ -14,7 +14,7 @@ layout(std140, set = 0, binding = 0) uniform FrameUniforms {
   float nearPlane;
   float farPlane;
   uint lightCount;      // mirrors lights.count
-  uint pad0;
+  uint encodeSrgb;      // 1: the shader sRGB-encodes composite/albedo (UNORM target); 0: the target is *_SRGB
 } frame;
 
 /// Every point light (set 0, binding 1): any count.
@@ -28,11 +28,11 @@ layout(std430, set = 0, binding = 1) readonly buffer Lights {
 layout(set = 1, binding = 0) uniform sampler2D albedoTexture;
 
 // Debug views, selected per draw by Instance.view.
-const uint kViewComposite = 0u;  // the lit frame (lighting.glsl)
-const uint kViewAlbedo = 1u;     // albedo (texture * colour), unlit, linear
-const uint kViewNormal = 2u;     // N * 0.5 + 0.5, world space
-const uint kViewPosition = 3u;   // world position, clamped to [0, 1] by the UNORM target
-const uint kViewDepth = 4u;      // linear view depth: (z_view - near) / (far - near), grey
+const uint kViewComposite = 0u;  // the lit frame (lighting.glsl), sRGB-encoded
+const uint kViewAlbedo = 1u;     // albedo (texture * colour), unlit, sRGB-encoded like the composite
+const uint kViewNormal = 2u;     // N * 0.5 + 0.5, world space, linear (data)
+const uint kViewPosition = 3u;   // world position, clamped to [0, 1] by the UNORM target, linear (data)
+const uint kViewDepth = 4u;      // linear view depth: (z_view - near) / (far - near), grey, linear (data)
 
 /// Per instance (push constants, 88 bytes).
 layout(push_constant) uniform Instance {

@@ -20,9 +20,21 @@
 //   (a light with d < 1e-6, i.e. sitting on the point, contributes nothing: Ldir is undefined there)
 // Result:
 //   colour = ambient * albedo + sum_L c * attenuation * (diffuse + specular)
-// Output: the LINEAR colour clamped to [0, 1], written to an 8-bit UNORM target as round(255 * v);
-// there is no sRGB encode anywhere (DESIGN.md: 8-bit UNORM output), so the CPU reference must not
-// encode either. The specular term is white (not tinted by albedo).
+// Output (composite and albedo views): the linear colour is clamped to [0, 1], then encoded with
+// the exact sRGB transfer function (IEC 61966-2-1), per channel:
+//   srgbEncode(c) = 12.92 * c                      for c <= 0.0031308
+//                 = 1.055 * c^(1/2.4) - 0.055      otherwise
+// and written to the 8-bit UNORM target, which stores round(255 * v). So a pixel of the composite
+// is round(255 * srgbEncode(clamp(colour, 0, 1))). Note: the shading itself stays linear (sRGB
+// textures are decoded by the sampler); encoding only the final value is what makes the picture
+// look right on an sRGB display. Where the target itself is an *_SRGB format (a window surface
+// that offers no UNORM format), the hardware encodes on store and the shader must not: the
+// renderer says which through FrameUniforms.encodeSrgb. Data views (normal, position, depth) are
+// never encoded: their pixels are the linear values. The clear colour (background) is stored as
+// given, round(255 * clearColor), no encode (on an *_SRGB target the renderer decodes it first, so
+// the stored bytes are the same). The CPU reference
+// (oracle/cpu_shading) reproduces all of this in double precision. The specular term is white
+// (not tinted by albedo).
 
 #ifndef TESTBED_LIGHTING_GLSL
 #define TESTBED_LIGHTING_GLSL
@@ -61,7 +73,20 @@ vec3 pointLightContribution(PointLight light, vec3 x, vec3 N, vec3 V, vec3 albed
 /// ambient * albedo: the start of the sum.
 vec3 ambientTerm(vec3 ambient, vec3 albedo) { return ambient * albedo; }
 
-/// The value written to the 8-bit UNORM target: linear, clamped, no sRGB encode.
-vec3 outputColor(vec3 linearColor) { return clamp(linearColor, 0.0, 1.0); }
+/// The sRGB transfer function (IEC 61966-2-1) of one channel in [0, 1]: linear -> encoded.
+float srgbEncode(float c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055; }
+
+/// srgbEncode per channel.
+vec3 srgbEncode(vec3 c) { return vec3(srgbEncode(c.r), srgbEncode(c.g), srgbEncode(c.b)); }
+
+/// The inverse of srgbEncode: encoded -> linear. Only for *_SRGB targets, whose store encodes: data
+/// views pass through it so the stored bytes are still their linear values.
+float srgbDecode(float v) { return v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4); }
+
+/// srgbDecode per channel.
+vec3 srgbDecode(vec3 v) { return vec3(srgbDecode(v.r), srgbDecode(v.g), srgbDecode(v.b)); }
+
+/// The value written to an 8-bit UNORM target for a linear colour: clamp to [0, 1], then sRGB-encode.
+vec3 outputColor(vec3 linearColor) { return srgbEncode(clamp(linearColor, 0.0, 1.0)); }
 
 #endif

@@ -8,3 +8,29 @@ if(TARGET fw_render)
     PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}"
     DISCOVERY_TIMEOUT 60)
 endif()
+
+# The real `testbed view` in a window under a private X server (xvfb-run), validation layer on:
+# it exits 1 on any validation message, and run_view.cmake also fails on any "[vulkan ...]" line.
+find_program(XVFB_RUN xvfb-run)
+if(TARGET testbed AND XVFB_RUN)
+  add_test(NAME RenderView.XvfbThirtyFramesWithoutValidationMessages
+           COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DTESTBED=$<TARGET_FILE:testbed>
+                   -DSCENE=${CMAKE_SOURCE_DIR}/scenes/shapes.json -DFRAMES=30 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_view.cmake)
+  add_test(NAME RenderView.XvfbResizedWindowRebuildsSwapchainObjectsCleanly
+           COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DTESTBED=$<TARGET_FILE:testbed>
+                   -DSCENE=${CMAKE_SOURCE_DIR}/scenes/shapes.json -DFRAMES=30 -DRESIZE_EVERY=6
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_view.cmake)
+  set_tests_properties(RenderView.XvfbThirtyFramesWithoutValidationMessages
+                       RenderView.XvfbResizedWindowRebuildsSwapchainObjectsCleanly PROPERTIES
+    ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}"
+    TIMEOUT 180 LABELS "render;vulkan;window")
+elseif(TARGET testbed)
+  message(STATUS "tests/render: xvfb-run not found, the window test of `testbed view` is not registered")
+endif()
+# Without a display `testbed view` must exit 2 and say how to get one (xvfb-run -a).
+if(TARGET testbed)
+  add_test(NAME RenderView.NoDisplayExitsTwoNamingXvfbRun
+           COMMAND ${CMAKE_COMMAND} -DTESTBED=$<TARGET_FILE:testbed> -DSCENE=${CMAKE_SOURCE_DIR}/scenes/shapes.json
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/no_display.cmake)
+  set_tests_properties(RenderView.NoDisplayExitsTwoNamingXvfbRun PROPERTIES TIMEOUT 60 LABELS "render")
+endif()

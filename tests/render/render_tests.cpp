@@ -1,6 +1,8 @@
-// Forward renderer properties checked against geometry computed here, independently of the GPU:
-// coverage equals the analytic projected area of a cube, the background is exactly the clear colour,
-// lighting follows the light, the normal view of axis-aligned faces has the exact normal colour.
+// Forward renderer properties checked against geometry and shading computed here, independently of
+// the GPU: coverage equals the analytic projected area of a cube, the background is exactly the clear
+// colour, lighting follows the light, a lit pixel equals the documented formula of
+// shaders/include/lighting.glsl (Blinn-Phong, then the sRGB encode) evaluated here in double
+// precision, data views (normal, depth) stay linear, and every shipped scene renders cleanly.
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -9,10 +11,14 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "fw/core/context.hpp"
+#include "fw/core/offscreen_target.hpp"
+#include "fw/render/forward_renderer.hpp"
 #include "fw/render/offscreen.hpp"
 #include "fw/scene/scene.hpp"
 
@@ -89,6 +95,14 @@ Pixel at(const render::Image8& img, int x, int y) {
   return {img.rgba[i], img.rgba[i + 1], img.rgba[i + 2], img.rgba[i + 3]};
 }
 int to8(double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
+
+// The sRGB transfer function as lighting.glsl documents it (IEC 61966-2-1), written out here.
+double srgbEncode(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+// The 8-bit value of a linear colour channel in the composite and albedo views.
+int encoded8(double linear) { return to8(srgbEncode(linear)); }
 
 // Framebuffer coordinates (pixels, y down) of a world point, with the renderer's conventions.
 glm::dvec2 toPixel(const glm::dmat4& clipFromWorld, glm::dvec3 p, double w, double h) {
@@ -261,8 +275,9 @@ TEST_F(Render, FaceTowardTheLightIsBrighterThanFaceAwayFromIt) {
   };
   const double lit = brightness(*toward), unlit = brightness(*away);
   EXPECT_GT(lit, unlit + 10.0);
-  // A face with N.L < 0 receives only the ambient term: ambient * albedo = 0.2 -> 51 (within one step).
-  EXPECT_NEAR(unlit, to8(0.2), 1.0);
+  // A face with N.L < 0 receives only the ambient term: ambient * albedo = 0.2, sRGB-encoded
+  // (0.4845 -> 124), within one step.
+  EXPECT_NEAR(unlit, encoded8(0.2), 1.0);
 }
 
 TEST_F(Render, NormalViewOfAxisAlignedFacesIsTheNormalColour) {
@@ -304,27 +319,156 @@ TEST_F(Render, DepthViewIsLinearViewDepth) {
   EXPECT_EQ(q.g, q.b);
 }
 
-TEST_F(Render, SceneFileFromScenesFolderRendersCleanly) {
+// A cube seen straight on its +Z face from (0, 0, 3): with an odd image size the centre pixel's
+// centre is the image centre, whose ray hits the face exactly at (0, 0, 0.5).
+scene::Scene frontFaceScene() {
+  scene::Scene s = cubeScene(glm::mat4(1.0f));
+  s.camera.position = {0.0f, 0.0f, 3.0f};
+  s.camera.target = {0.0f, 0.0f, 0.0f};
+  s.camera.fovYDegrees = 40.0f;
+  return s;
+}
+constexpr std::uint32_t kOddWidth = 161, kOddHeight = 121;
+
+TEST_F(Render, AlbedoViewIsTheSrgbEncodedInstanceColour) {
+  // Values on both pieces of the transfer function: the linear toe (c <= 0.0031308) and the power
+  // curve; a plain gamma 2.2 would miss the toe values by several steps.
+  const double values[] = {0.0, 0.001, 0.0031308, 0.01, 0.05, 0.2, 0.5, 0.8, 1.0};
+  for (std::size_t first = 0; first < std::size(values); first += 3) {
+    scene::Scene s = frontFaceScene();
+    const glm::dvec3 c(values[first], values[first + 1], values[first + 2]);
+    s.techniques[0].instances[0].color = glm::vec3(c);  // untextured: the white fallback texture
+    const render::Image8 img = render::renderOffscreen(*context, s, kOddWidth, kOddHeight, render::DebugView::Albedo);
+    const Pixel q = at(img, kOddWidth / 2, kOddHeight / 2);
+    const int got[3] = {q.r, q.g, q.b};
+    for (int ch = 0; ch < 3; ++ch) {
+      EXPECT_NEAR(got[ch], encoded8(c[ch]), 1) << "linear albedo " << c[ch] << " (expected round(255 * srgbEncode))";
+    }
+    EXPECT_EQ(q.a, 255);
+  }
+}
+
+TEST_F(Render, CompositePixelEqualsTheDocumentedFormula) {
+  scene::Scene s = frontFaceScene();
+  scene::Instance& inst = s.techniques[0].instances[0];
+  inst.color = {0.7f, 0.5f, 0.3f};
+  inst.specular = 0.5f;
+  inst.shininess = 16.0f;
+  s.lights.ambient = {0.05f, 0.06f, 0.07f};
+  scene::PointLight front;  // in front of the face, off axis: diffuse and specular both matter
+  front.position = {0.3f, 0.4f, 2.0f};
+  front.color = {1.0f, 0.8f, 0.6f};
+  front.intensity = 1.5f;
+  front.radius = 4.0f;
+  scene::PointLight outOfRange = front;  // beyond its radius: the window makes it exactly 0
+  outOfRange.position = {0.0f, 0.0f, 4.0f};
+  outOfRange.radius = 3.0f;
+  s.lights.points = {front, outOfRange};
+
+  // lighting.glsl's formula, in double precision, at x = (0, 0, 0.5), N = V = +Z.
+  const glm::dvec3 x(0.0, 0.0, 0.5), N(0.0, 0.0, 1.0);
+  const glm::dvec3 V = glm::normalize(glm::dvec3(s.camera.position) - x);
+  const glm::dvec3 albedo(inst.color);
+  glm::dvec3 colour = glm::dvec3(s.lights.ambient) * albedo;
+  for (const scene::PointLight& L : s.lights.points) {
+    const glm::dvec3 toLight = glm::dvec3(L.position) - x;
+    const double d = glm::length(toLight);
+    const glm::dvec3 Ldir = toLight / d;
+    const double q = d / double(L.radius);
+    const double window = std::pow(std::clamp(1.0 - q * q * q * q, 0.0, 1.0), 2.0);
+    const double attenuation = double(L.intensity) * window / (1.0 + d * d);
+    const double nDotL = glm::dot(N, Ldir);
+    const glm::dvec3 diffuse = albedo * std::max(nDotL, 0.0);
+    double specular = 0.0;
+    if (nDotL > 0.0) {
+      const glm::dvec3 H = glm::normalize(Ldir + V);
+      specular = double(inst.specular) * std::pow(std::max(glm::dot(N, H), 0.0), double(inst.shininess));
+    }
+    colour += glm::dvec3(L.color) * attenuation * (diffuse + glm::dvec3(specular));
+  }
+  ASSERT_LT(std::max({colour.r, colour.g, colour.b}), 0.95) << "set-up: keep the pixel away from clipping";
+  ASSERT_GT(std::min({colour.r, colour.g, colour.b}), 0.1) << "set-up: the light should matter";
+
+  const render::Image8 img = render::renderOffscreen(*context, s, kOddWidth, kOddHeight, render::DebugView::Composite);
+  const Pixel p = at(img, kOddWidth / 2, kOddHeight / 2);
+  const int got[3] = {p.r, p.g, p.b};
+  for (int ch = 0; ch < 3; ++ch) {
+    EXPECT_NEAR(got[ch], encoded8(colour[ch]), 1)
+        << "channel " << ch << ": linear " << colour[ch] << ", without the sRGB encode it would be " << to8(colour[ch]);
+  }
+}
+
+// A window surface may offer only an *_SRGB format, which encodes on store: the renderer must then
+// leave the encode to the hardware (and pre-decode data views and the clear colour), so the stored
+// bytes equal those of the UNORM target, the reference of every other test here.
+TEST_F(Render, SrgbTargetStoresTheSameBytesAsUnormTarget) {
+  const CubeSetup setup = rotatedCube();
+  for (render::DebugView view : {render::DebugView::Composite, render::DebugView::Normal}) {
+    std::vector<std::uint8_t> bytes[2];
+    const VkFormat formats[2] = {VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8B8A8_SRGB};
+    for (int i = 0; i < 2; ++i) {
+      core::OffscreenTarget target(*context, VkExtent2D{kWidth, kHeight}, 1, formats[i]);
+      render::ForwardRenderer renderer(*context, setup.scene, target, 1, view);
+      renderer.updateUniforms(0);
+      context->submitImmediate([&](VkCommandBuffer cmd) { renderer.record(cmd, 0, 0); });
+      bytes[i] = target.readback(0);
+    }
+    ASSERT_EQ(bytes[0].size(), bytes[1].size());
+    int largest = 0;
+    for (std::size_t i = 0; i < bytes[0].size(); ++i) largest = std::max(largest, std::abs(bytes[0][i] - bytes[1][i]));
+    EXPECT_LE(largest, 1) << "view " << render::debugViewName(view) << ": largest difference in 8-bit steps";
+  }
+}
+
+// ---- every shipped scene (scenes/*.json) ----
+
+std::vector<std::string> shippedSceneNames() {
+  std::vector<std::string> names;
   const std::filesystem::path dir = std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes";
-  std::vector<std::filesystem::path> files;
   if (std::filesystem::is_directory(dir)) {
     for (const auto& e : std::filesystem::directory_iterator(dir)) {
-      if (e.path().extension() == ".json") files.push_back(e.path());
+      if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
     }
   }
-  if (files.empty()) GTEST_SKIP() << "no scenes/*.json yet";
-  std::sort(files.begin(), files.end());
-  const scene::Scene s = scene::loadScene(files.front());
-  const render::Image8 img = render::renderOffscreen(*context, s, 160, 120, render::DebugView::Composite);
-  const Pixel clear{to8(s.render.clearColor.r), to8(s.render.clearColor.g), to8(s.render.clearColor.b), 255};
-  std::size_t covered = 0;
-  for (int y = 0; y < 120; ++y) {
-    for (int x = 0; x < 160; ++x) {
-      const Pixel p = at(img, x, y);
-      if (p.r != clear.r || p.g != clear.g || p.b != clear.b) ++covered;
-    }
-  }
-  EXPECT_GT(covered, 0u) << files.front() << " rendered nothing but the clear colour";
+  std::sort(names.begin(), names.end());
+  return names;
 }
+
+class ShippedSceneRender : public Render, public ::testing::WithParamInterface<std::string> {};
+
+// Every shipped scene renders with zero validation messages (TearDown), frames its objects (the
+// covered pixels, those not of the clear colour, are a sensible share of the picture: neither a speck
+// nor a wall) and is well exposed: the median brightest channel of covered pixels is a mid-tone
+// (the scenes before the sRGB encode had medians of 9-15 out of 255) and few pixels clip at 255.
+TEST_P(ShippedSceneRender, RendersCleanlyFramedAndWellExposed) {
+  const std::filesystem::path file = std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes" / (GetParam() + ".json");
+  const scene::Scene s = scene::loadScene(file);
+  constexpr int w = 320, h = 240;
+  const render::Image8 img = render::renderOffscreen(*context, s, w, h, render::DebugView::Composite);
+  const Pixel clear{to8(s.render.clearColor.r), to8(s.render.clearColor.g), to8(s.render.clearColor.b), 255};
+  std::vector<int> brightest;  // max(r, g, b) of each covered pixel
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const Pixel p = at(img, x, y);
+      if (p.r == clear.r && p.g == clear.g && p.b == clear.b) continue;
+      brightest.push_back(std::max({p.r, p.g, p.b}));
+    }
+  }
+  const double share = double(brightest.size()) / double(w * h);
+  EXPECT_GE(share, 0.05) << file << ": the objects cover only " << 100 * share << "% of the picture";
+  EXPECT_LE(share, 0.95) << file << ": the objects cover " << 100 * share << "% of the picture";
+  if (brightest.empty()) return;
+  std::sort(brightest.begin(), brightest.end());
+  const int median = brightest[brightest.size() / 2];
+  const auto clipped = static_cast<std::size_t>(std::count(brightest.begin(), brightest.end(), 255));
+  EXPECT_GE(median, 64) << file << ": under-exposed (median brightest channel " << median << " of 255)";
+  EXPECT_LE(median, 224) << file << ": over-exposed (median brightest channel " << median << " of 255)";
+  EXPECT_LT(double(clipped), 0.1 * double(brightest.size()))
+      << file << ": " << clipped << " of " << brightest.size() << " covered pixels clip at 255";
+}
+
+INSTANTIATE_TEST_SUITE_P(SceneFiles, ShippedSceneRender, ::testing::ValuesIn(shippedSceneNames()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ShippedSceneRender);
 
 }  // namespace

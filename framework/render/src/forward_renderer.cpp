@@ -1,5 +1,6 @@
 #include "fw/render/forward_renderer.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -12,12 +13,36 @@ std::size_t lightBufferSize(std::size_t count) {
   return sizeof(GpuLightsHeader) + sizeof(GpuPointLight) * (count == 0 ? 1 : count);
 }
 
-glm::vec4 clearColorOf(const scene::Scene& scene) { return glm::vec4(scene.render.clearColor, 1.0f); }
+// The exact sRGB decode (IEC 61966-2-1), the inverse of srgbEncode in lighting.glsl.
+float srgbDecode(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
+
+// The background is stored as round(255 * clearColor) (lighting.glsl, "Output"): on an *_SRGB
+// target, which encodes on store, the clear value is decoded first so the stored bytes match.
+glm::vec4 clearColorOf(const scene::Scene& scene, const core::RenderTarget& target) {
+  glm::vec3 c = scene.render.clearColor;
+  if (isSrgbFormat(target.colorFormat())) c = {srgbDecode(c.r), srgbDecode(c.g), srgbDecode(c.b)};
+  return glm::vec4(c, 1.0f);
+}
 
 gpu::RenderPassPreset presetFor(const core::RenderTarget& target) {
   return target.isWindow() ? gpu::RenderPassPreset::WindowColorDepth : gpu::RenderPassPreset::OffscreenColorDepth;
 }
 }  // namespace
+
+bool isSrgbFormat(VkFormat format) {
+  switch (format) {
+    case VK_FORMAT_R8_SRGB:
+    case VK_FORMAT_R8G8_SRGB:
+    case VK_FORMAT_R8G8B8_SRGB:
+    case VK_FORMAT_B8G8R8_SRGB:
+    case VK_FORMAT_R8G8B8A8_SRGB:
+    case VK_FORMAT_B8G8R8A8_SRGB:
+    case VK_FORMAT_A8B8G8R8_SRGB_PACK32:
+      return true;
+    default:
+      return false;
+  }
+}
 
 std::vector<std::byte> packLights(const scene::Lights& lights) {
   std::vector<std::byte> out(lightBufferSize(lights.points.size()));
@@ -38,7 +63,7 @@ ForwardRenderer::ForwardRenderer(const core::Context& context, const scene::Scen
       scene_(scene),
       target_(target),
       view_(view),
-      pass_(context, presetFor(target), target, clearColorOf(scene)),
+      pass_(context, presetFor(target), target, clearColorOf(scene, target)),
       frameLayout_(context,
                    {{0, gpu::DescriptorKind::UniformBuffer, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
                      sizeof(FrameUniforms)},
@@ -99,10 +124,11 @@ ForwardRenderer::ForwardRenderer(const core::Context& context, const scene::Scen
   pass_.prepare(target_);
 }
 
-void ForwardRenderer::updateUniforms(std::uint32_t frameIndex) {
+void ForwardRenderer::updateUniforms(std::uint32_t frameIndex) { updateUniforms(frameIndex, scene_.camera); }
+
+void ForwardRenderer::updateUniforms(std::uint32_t frameIndex, const scene::Camera& cam) {
   const VkExtent2D extent = target_.extent();
   const float aspect = extent.height == 0 ? 1.0f : static_cast<float>(extent.width) / static_cast<float>(extent.height);
-  const scene::Camera& cam = scene_.camera;
   uniforms_.view = cam.view();
   uniforms_.proj = cam.projection(aspect);
   uniforms_.cameraPosition = glm::vec4(cam.position, 1.0f);
@@ -110,6 +136,7 @@ void ForwardRenderer::updateUniforms(std::uint32_t frameIndex) {
   uniforms_.nearPlane = cam.nearPlane;
   uniforms_.farPlane = cam.farPlane;
   uniforms_.lightCount = static_cast<std::uint32_t>(scene_.lights.points.size());
+  uniforms_.encodeSrgb = isSrgbFormat(target_.colorFormat()) ? 0u : 1u;
   frameSets_.update(frameIndex, 0, std::as_bytes(std::span(&uniforms_, 1)));
   frameSets_.update(frameIndex, kLightsBinding, lightBytes_);
 }

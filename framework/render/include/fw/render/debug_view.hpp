@@ -11,11 +11,11 @@ namespace fw::render {
 
 /// Values match the kView* constants of shaders/include/forward_interface.glsl.
 enum class DebugView : std::uint32_t {
-  Composite = 0,  ///< the lit frame (shaders/include/lighting.glsl)
-  Albedo = 1,     ///< albedo = texture * instance colour, unlit, linear
-  Normal = 2,     ///< world normal as N * 0.5 + 0.5
-  Position = 3,   ///< world position, clamped to [0, 1]
-  Depth = 4,      ///< linear view depth (z_view - near) / (far - near), grey
+  Composite = 0,  ///< the lit frame (shaders/include/lighting.glsl), sRGB-encoded for display
+  Albedo = 1,     ///< albedo = texture * instance colour, unlit, sRGB-encoded like the composite
+  Normal = 2,     ///< world normal as N * 0.5 + 0.5 (data: linear, not encoded)
+  Position = 3,   ///< world position, clamped to [0, 1] (data: linear)
+  Depth = 4,      ///< linear view depth (z_view - near) / (far - near), grey (data: linear)
 };
 
 /// "composite" | "albedo" | "normal" | "position" | "depth"; throws fw::Error listing them otherwise.

@@ -39,7 +39,7 @@ struct FrameUniforms {
   float nearPlane = 0.1f;
   float farPlane = 100.0f;
   std::uint32_t lightCount = 0;
-  std::uint32_t pad0 = 0;
+  std::uint32_t encodeSrgb = 1;  ///< 1: the shader sRGB-encodes colours (UNORM target); 0: *_SRGB target
 };
 static_assert(sizeof(FrameUniforms) == 176, "must match the std140 block");
 
@@ -66,6 +66,9 @@ struct InstancePush {
 };
 static_assert(sizeof(InstancePush) == 88);
 
+/// True for the *_SRGB colour formats, where the hardware encodes on store (the shader must not).
+[[nodiscard]] bool isSrgbFormat(VkFormat format);
+
 /// The light buffer content for `lights` (header + one entry per light; at least one entry so the
 /// buffer is never empty).
 [[nodiscard]] std::vector<std::byte> packLights(const scene::Lights& lights);
@@ -79,6 +82,11 @@ class ForwardRenderer {
 
   /// Writes frame slot `frameIndex`'s uniforms: camera (aspect from the target's extent), ambient, lights.
   void updateUniforms(std::uint32_t frameIndex);
+  /// The same with `camera` in place of the scene's (an interactive viewer's orbit camera).
+  void updateUniforms(std::uint32_t frameIndex, const scene::Camera& camera);
+  /// (Re)creates what depends on the target's images (framebuffers, depth) if they changed; record()
+  /// does it too, but a BaseProject calls it from pipelinesAndDescriptorSetsInit after a resize.
+  void prepareTarget() { pass_.prepare(target_); }
   /// Records the whole pass into `cmd` for target image `imageIndex`, using frame slot `frameIndex`'s
   /// uniforms; rebuilds framebuffers first if the target's generation() changed.
   void record(VkCommandBuffer cmd, std::uint32_t imageIndex, std::uint32_t frameIndex = 0);

@@ -19,7 +19,8 @@ struct Image8 {
   std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes
 };
 
-/// Renders one frame on `context`'s device into an R8G8B8A8_UNORM offscreen target and reads it back.
+/// Renders one frame on `context`'s device into an R8G8B8A8_UNORM offscreen target and reads it back
+/// (composite and albedo sRGB-encoded by the shader, data views linear: shaders/include/lighting.glsl).
 [[nodiscard]] Image8 renderOffscreen(const core::Context& context, const scene::Scene& scene, std::uint32_t width,
                                      std::uint32_t height, DebugView view);
 /// The same on a fresh Context: `deviceName` picks the device (empty: automatic, lavapipe on CI);

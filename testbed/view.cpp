@@ -1,0 +1,236 @@
+// `testbed view SCENE.json [--frames N] [--width W --height H] [--device NAME] [--validation]`:
+// the scene in a real GLFW window, drawn every frame by the ForwardRenderer through the window's
+// swapchain, with an orbit camera around the scene camera's target.
+//
+// It is the smallest complete BaseProject sample: localInit uploads the scene once (ForwardRenderer),
+// pipelinesAndDescriptorSetsInit rebuilds what depends on the swapchain images (framebuffers and
+// depth) after every resize, updateUniformBuffer moves the camera, populateCommandBuffer records the
+// pass. Exit 0; 1 when the validation layer reported anything; 2 on bad input or no display.
+#include <GLFW/glfw3.h>
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+#include "args.hpp"
+#include "command.hpp"
+#include "fw/core/base_project.hpp"
+#include "fw/render/debug_view.hpp"
+#include "fw/render/forward_renderer.hpp"
+#include "fw/scene/scene.hpp"
+
+namespace {
+
+// GLFW delivers scroll offsets only through a callback, and the window's user pointer belongs to
+// fw::core::Window, so the callback adds to this counter and the viewer takes it once per frame.
+// (One viewer window per process.)
+double pendingScroll = 0.0;
+void onScroll(GLFWwindow* /*window*/, double /*dx*/, double dy) { pendingScroll += dy; }
+
+/// Spherical coordinates of the camera around its target, +Y up: the orbit the keys and mouse drive.
+struct Orbit {
+  glm::vec3 target{0.0f};
+  float radius = 1.0f;
+  float yawDegrees = 0.0f;    // about +Y, 0 = camera on +Z of the target
+  float pitchDegrees = 0.0f;  // above the target's horizontal plane
+
+  static Orbit around(const fw::scene::Camera& camera) {
+    Orbit o;
+    o.target = camera.target;
+    const glm::vec3 offset = camera.position - camera.target;
+    o.radius = std::max(glm::length(offset), 1e-3f);
+    o.yawDegrees = glm::degrees(std::atan2(offset.x, offset.z));
+    o.pitchDegrees = glm::degrees(std::asin(std::clamp(offset.y / o.radius, -1.0f, 1.0f)));
+    return o;
+  }
+  [[nodiscard]] glm::vec3 position() const {
+    const float yaw = glm::radians(yawDegrees), pitch = glm::radians(pitchDegrees);
+    return target + radius * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+  }
+};
+
+constexpr float kKeyYawRate = 90.0f;     // degrees per second (left / right)
+constexpr float kKeyPitchRate = 60.0f;   // degrees per second (up / down)
+constexpr float kDragRate = 0.3f;        // degrees per pixel of mouse drag
+constexpr float kZoomStep = 0.9f;        // radius factor per scroll notch
+constexpr float kMaxPitch = 89.0f;       // keeps the look-at matrix away from the up vector
+
+const char* const kKeysHelp =
+    "keys: arrows or left-drag rotate around the target, scroll zooms, R resets the camera,\n"
+    "      1-5 pick the view (composite, albedo, normal, position, depth), ESC closes\n";
+
+class SceneViewer final : public fw::core::BaseProject {
+ public:
+  SceneViewer(const fw::scene::Scene& scene, int width, int height)
+      : scene_(scene), width_(width), height_(height), home_(Orbit::around(scene.camera)), orbit_(home_) {}
+
+  /// How many times the swapchain-dependent objects were built (1 + one per resize).
+  [[nodiscard]] int targetBuilds() const { return targetBuilds_; }
+
+ protected:
+  void setWindowParameters() override {
+    windowWidth = width_;
+    windowHeight = height_;
+    windowTitle = "testbed view: " + scene_.file.filename().string();
+    clearColor = glm::vec4(scene_.render.clearColor, 1.0f);
+  }
+
+  void localInit() override {
+    renderer_.emplace(context(), scene_, target(), framesInFlight(), fw::render::parseDebugView(scene_.render.view));
+    glfwSetScrollCallback(window(), &onScroll);
+    pendingScroll = 0.0;
+  }
+  // Note: the pipeline uses a dynamic viewport, so only the framebuffers and the depth image follow
+  // the swapchain; prepareTarget() rebuilds them for the new images.
+  void pipelinesAndDescriptorSetsInit() override {
+    renderer_->prepareTarget();
+    ++targetBuilds_;
+  }
+  void localCleanup() override {
+    glfwSetScrollCallback(window(), nullptr);
+    renderer_.reset();
+  }
+
+  void updateUniformBuffer(std::uint32_t frameIndex) override {
+    frameIndex_ = frameIndex;  // populateCommandBuffer, called next, records with this slot's uniforms
+    handleInput(static_cast<float>(deltaTime()));
+    fw::scene::Camera camera = scene_.camera;
+    camera.position = orbit_.position();
+    camera.target = orbit_.target;
+    camera.up = glm::vec3(0.0f, 1.0f, 0.0f);  // the orbit is about +Y (DESIGN.md: +Y up)
+    renderer_->updateUniforms(frameIndex, camera);
+  }
+
+  void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
+    renderer_->record(cmd, imageIndex, frameIndex_);
+  }
+
+ private:
+  void handleInput(float dt) {
+    GLFWwindow* w = window();
+    if (glfwGetKey(w, GLFW_KEY_ESCAPE) == GLFW_PRESS) glfwSetWindowShouldClose(w, GLFW_TRUE);
+    if (glfwGetKey(w, GLFW_KEY_LEFT) == GLFW_PRESS) orbit_.yawDegrees -= kKeyYawRate * dt;
+    if (glfwGetKey(w, GLFW_KEY_RIGHT) == GLFW_PRESS) orbit_.yawDegrees += kKeyYawRate * dt;
+    if (glfwGetKey(w, GLFW_KEY_UP) == GLFW_PRESS) orbit_.pitchDegrees += kKeyPitchRate * dt;
+    if (glfwGetKey(w, GLFW_KEY_DOWN) == GLFW_PRESS) orbit_.pitchDegrees -= kKeyPitchRate * dt;
+    if (glfwGetKey(w, GLFW_KEY_R) == GLFW_PRESS) orbit_ = home_;
+    for (int i = 0; i < 5; ++i) {
+      if (glfwGetKey(w, GLFW_KEY_1 + i) == GLFW_PRESS) renderer_->setView(static_cast<fw::render::DebugView>(i));
+    }
+
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(w, &x, &y);
+    if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+      if (dragging_) {
+        orbit_.yawDegrees -= kDragRate * static_cast<float>(x - lastX_);
+        orbit_.pitchDegrees += kDragRate * static_cast<float>(y - lastY_);
+      }
+      dragging_ = true;
+    } else {
+      dragging_ = false;
+    }
+    lastX_ = x;
+    lastY_ = y;
+
+    if (pendingScroll != 0.0) {
+      orbit_.radius *= std::pow(kZoomStep, static_cast<float>(pendingScroll));
+      pendingScroll = 0.0;
+    }
+    // Stay between the clip planes, so the target never leaves the view frustum by zooming.
+    const float nearest = 2.0f * scene_.camera.nearPlane, farthest = 0.9f * scene_.camera.farPlane;
+    orbit_.radius = std::clamp(orbit_.radius, nearest, std::max(nearest, farthest));
+    orbit_.pitchDegrees = std::clamp(orbit_.pitchDegrees, -kMaxPitch, kMaxPitch);
+  }
+
+  const fw::scene::Scene& scene_;
+  int width_, height_;
+  Orbit home_, orbit_;
+  std::optional<fw::render::ForwardRenderer> renderer_;
+  std::uint32_t frameIndex_ = 0;
+  int targetBuilds_ = 0;
+  bool dragging_ = false;
+  double lastX_ = 0.0, lastY_ = 0.0;
+};
+
+int runView(std::span<const std::string> argv) {
+  testbed::Args args("view", "SCENE.json [options]",
+                     "Opens a window and draws SCENE.json every frame with the forward renderer through the\n"
+                     "window's swapchain (resizable). Needs a display: on a machine without one, run it under\n"
+                     "`xvfb-run -a testbed view ...`.\n\n" +
+                         std::string(kKeysHelp) +
+                         "\nexit: 0; 1 if the validation layer reported any message (--validation or\n"
+                         "TESTBED_VALIDATION=1); 2 on bad input or when no display is available.");
+  args.positional("SCENE.json", "the scene to show");
+  args.option("frames", "N", "stop after N frames (for tests; default: until the window is closed)", "0");
+  args.option("width", "W", "window width (default: the scene's render.width)");
+  args.option("height", "H", "window height (default: the scene's render.height)");
+  args.option("device", "NAME", "use the first Vulkan device whose name contains NAME (default: automatic)");
+  args.option("resize-every", "K",
+              "resize the window every K frames, cycling through three sizes (tests swapchain rebuilds)", "0");
+  args.flag("validation", "turn on the Khronos validation layer; any message makes the exit status 1");
+  if (!args.parse(argv)) return testbed::kExitOk;
+
+  const auto frames = static_cast<std::uint32_t>(args.getInt("frames", 0, 1000000000));
+  const auto resizeEvery = static_cast<std::uint64_t>(args.getInt("resize-every", 0, 1000000000));
+  const fw::scene::Scene scene = fw::scene::loadScene(args.positionalValue(0));
+  const int width = args.has("width") ? static_cast<int>(args.getInt("width", 1, 16384)) : static_cast<int>(scene.render.width);
+  const int height =
+      args.has("height") ? static_cast<int>(args.getInt("height", 1, 16384)) : static_cast<int>(scene.render.height);
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0')) {
+    throw testbed::UsageError(
+        "no display (neither DISPLAY nor WAYLAND_DISPLAY is set): this command opens a window; on a machine "
+        "without a screen run it under a virtual X server: xvfb-run -a testbed view " +
+        args.positionalValue(0) + " ...");
+  }
+  if (scene.render.mode != "forward") {
+    std::fprintf(stderr, "testbed view: note: the scene asks for the '%s' renderer; this command renders forward\n",
+                 scene.render.mode.c_str());
+  }
+
+  fw::core::RunOptions options;
+  options.frames = frames;
+  options.deviceName = args.getOptional("device").value_or("");
+  options.validation = args.flagSet("validation");
+
+  SceneViewer viewer(scene, width, height);
+  viewer.init(options);
+  std::printf("testbed view: %s on %s\n%s", scene.file.string().c_str(), viewer.context().deviceName().c_str(),
+              kKeysHelp);
+  std::fflush(stdout);
+  try {
+    std::uint64_t lastResize = 0;
+    int nextSize = 0;
+    while (!viewer.shouldClose() && (frames == 0 || viewer.frameCount() < frames)) {
+      if (resizeEvery != 0 && viewer.frameCount() >= lastResize + resizeEvery) {
+        // Between frames, as a user's drag would: smaller, larger, back to the start.
+        const int sizes[3][2] = {{width * 3 / 4 + 1, height * 3 / 4 + 1}, {width + 64, height + 48}, {width, height}};
+        viewer.windowObject()->setSize(sizes[nextSize][0], sizes[nextSize][1]);
+        nextSize = (nextSize + 1) % 3;
+        lastResize = viewer.frameCount();
+      }
+      viewer.drawFrame();
+    }
+  } catch (...) {
+    try {
+      viewer.cleanup();  // release the renderer before the Context goes
+    } catch (...) {
+    }
+    throw;
+  }
+  viewer.cleanup();
+  const std::uint32_t messages = viewer.context().validationMessageCount();
+  std::printf("testbed view: %llu frames, swapchain objects built %d time(s), %u validation message(s)\n",
+              static_cast<unsigned long long>(viewer.frameCount()), viewer.targetBuilds(), messages);
+  return messages > 0 ? testbed::kExitCheckFailed : testbed::kExitOk;
+}
+
+}  // namespace
+
+TESTBED_COMMAND("view", "the scene in a window (forward renderer, orbit camera); --frames N for tests", runView);
