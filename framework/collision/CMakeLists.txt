@@ -1,0 +1,16 @@
+# fw::collision: shapes (point, sphere, aabb, obb, capsule, bvh), pairwise tests in two
+# implementations (robust, legacy), the Collider value and its dispatcher, and box fitting.
+# No Vulkan: it builds and tests on any machine.
+add_library(fw_collision
+  src/collider.cpp
+  src/robust.cpp
+  src/gjk.cpp
+  src/legacy.cpp
+  src/fit.cpp
+  src/broad_phase.cpp
+  src/ray.cpp)
+add_library(fw::collision ALIAS fw_collision)
+target_include_directories(fw_collision PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${PROJECT_SOURCE_DIR}/framework/core/include)   # fw/core/error.hpp only (fw_core needs Vulkan)
+target_link_libraries(fw_collision PUBLIC glm::glm PRIVATE testbed_warnings Eigen3::Eigen)

@@ -1,0 +1,121 @@
+// The broad phase: a bounding volume hierarchy over colliders, its queries (one collider against
+// the tree, tree against tree, self-collision of one tree) and ray casts.
+//
+// Layout: a flat node array. Node 0 is the root; an inner node's children are `count` consecutive
+// nodes starting at `first` (always after their parent, so a reverse sweep refits bottom-up); a leaf
+// holds `count` leaf ids starting at leafOrder()[first]. Every node bound is the union of what it
+// holds (float world bounds, rounded outward by worldBounds(), so pruning never drops a pair or hit).
+//
+// Two ways to build:
+//  - BroadPhase::build(objects): binned SAH (16 bins, 3 axes) over the objects' world bounds; leaf id
+//    i is objects[i] (a bvh collider is one object, its own hierarchy is the narrow phase's business).
+//  - BroadPhase::fromHierarchy(root): the course's manual nodes (a bvh Collider tree from the scene
+//    JSON) kept as they are; leaf ids number the non-bvh leaves in depth-first order.
+// The tree does not own the colliders: it keeps pointers to them (like a std::span), so they must
+// outlive it and stay where they are; refit() re-reads their world matrices.
+//
+// Queries use an explicit stack with inline storage (it only spills to the heap for trees deeper than
+// any SAH build makes, e.g. pathological manual hierarchies), then the chosen narrow phase
+// (collidesWithPlaced, robust by default). Results are sorted, so they compare with brute force.
+#pragma once
+
+#include "fw/collision/aabb.hpp"
+#include "fw/collision/collider.hpp"
+#include "fw/collision/ray.hpp"
+
+#include <glm/glm.hpp>
+
+#include <compare>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace fw::collision {
+
+/// One node of the flat array.
+struct BvhNode {
+  Aabb bounds = Aabb::empty();  ///< union of the world bounds below (empty if nothing)
+  std::uint32_t first = 0;      ///< inner: first child node; leaf: first slot of leafOrder()
+  std::uint32_t count = 0;      ///< inner: number of child nodes; leaf: number of leaf ids
+  bool isLeaf = true;           ///< leaf or inner node
+};
+
+/// Two colliding leaves: for selfPairs() a < b; for pairs(other) a is ours and b is other's.
+struct LeafPair {
+  std::uint32_t a = 0;  ///< first leaf id
+  std::uint32_t b = 0;  ///< second leaf id
+  friend auto operator<=>(const LeafPair&, const LeafPair&) = default;
+};
+
+/// The closest hit of a ray: which leaf and where (origin + t * dir).
+struct RayHit {
+  std::uint32_t id = 0;  ///< leaf id (the smallest one among leaves hit at the same t)
+  double t = 0.0;        ///< hit parameter, 0 <= t <= tmax
+};
+
+/// Build parameters of the SAH tree.
+struct BuildOptions {
+  int binCount = 16;    ///< SAH bins per axis (2 .. 64)
+  int maxLeafSize = 4;  ///< a node with more leaves is always split
+};
+
+class BroadPhase {
+ public:
+  /// The empty tree: no leaves, every query answers nothing.
+  BroadPhase() = default;
+
+  /// Binned-SAH tree over `objects` (validated; fw::Error on NaN/Inf etc.). Leaf id = index.
+  [[nodiscard]] static BroadPhase build(std::span<const Collider> objects, const BuildOptions& options = {});
+  /// The manual hierarchy of a bvh collider, node for node (a non-bvh root is a single leaf).
+  [[nodiscard]] static BroadPhase fromHierarchy(const Collider& root);
+
+  /// Recomputes leaf world bounds from the colliders' current world matrices and every node bound
+  /// bottom-up; the topology stays. For fromHierarchy trees the tree shape must be unchanged.
+  void refit();
+  /// The same after the objects moved to `objects` (same count, same order; build() trees only).
+  void refit(std::span<const Collider> objects);
+
+  /// Ids of the leaves colliding with `collider` (its own world matrix), sorted.
+  [[nodiscard]] std::vector<std::uint32_t> query(const Collider& collider, Impl impl = Impl::Robust) const;
+  /// Every colliding pair of leaves of this tree, each once, a < b, sorted.
+  [[nodiscard]] std::vector<LeafPair> selfPairs(Impl impl = Impl::Robust) const;
+  /// Every colliding pair (leaf of this tree, leaf of `other`), sorted.
+  [[nodiscard]] std::vector<LeafPair> pairs(const BroadPhase& other, Impl impl = Impl::Robust) const;
+
+  /// The closest hit along the ray (ties: smallest id); nullopt on a miss. Validates the ray.
+  [[nodiscard]] std::optional<RayHit> closestHit(const Ray& ray) const;
+  /// True if the ray hits any leaf within [0, tmax] (stops at the first one found).
+  [[nodiscard]] bool anyHit(const Ray& ray) const;
+
+  /// Number of leaves (ids are 0 .. leafCount() - 1).
+  [[nodiscard]] std::size_t leafCount() const { return leaves_.size(); }
+  /// The collider of a leaf.
+  [[nodiscard]] const Collider& leafCollider(std::uint32_t id) const { return *leaves_[id].collider; }
+  /// The world matrix a leaf is placed by (composed in double for manual hierarchies).
+  [[nodiscard]] const glm::dmat4& leafWorld(std::uint32_t id) const { return leaves_[id].world; }
+  /// The world bounds of a leaf, as used for pruning.
+  [[nodiscard]] const Aabb& leafBounds(std::uint32_t id) const { return leaves_[id].bounds; }
+  /// The node array (node 0 is the root when not empty).
+  [[nodiscard]] std::span<const BvhNode> nodes() const { return nodes_; }
+  /// Leaf ids in node order (BvhNode::first of a leaf indexes it).
+  [[nodiscard]] std::span<const std::uint32_t> leafOrder() const { return leafOrder_; }
+  /// Longest root-to-leaf path in nodes (0 for the empty tree, 1 for a single leaf node).
+  [[nodiscard]] int depth() const;
+
+ private:
+  struct Leaf {
+    const Collider* collider = nullptr;  // not owned
+    glm::dmat4 world{1.0};
+    Aabb bounds = Aabb::empty();
+  };
+  std::vector<BvhNode> nodes_;
+  std::vector<std::uint32_t> leafOrder_;
+  std::vector<Leaf> leaves_;
+  const Collider* hierarchyRoot_ = nullptr;  // fromHierarchy trees only (not owned)
+
+  void refitNodes();
+  void placeHierarchy(std::vector<Leaf>& out) const;
+};
+
+}  // namespace fw::collision

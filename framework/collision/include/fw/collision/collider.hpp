@@ -1,0 +1,83 @@
+// The Collider value (type, local parameters, world matrix, BVH children) and the dispatcher
+// `collidesWith`, which routes every ordered pair of shape types through one table to the pair
+// tests of the chosen implementation.
+//
+// Semantics (../shared/DESIGN.md, "Collider semantics"): closed sets, touching collides; an obb is
+// exactly Wm * box (a parallelepiped under shear); an aabb is the world bounds of Wm * box; radii
+// scale by the largest column length of Wm; a bvh collides iff one of its leaves does (empty: never);
+// NaN / Inf / non-affine matrices / negative radii / min > max are rejected with fw::Error.
+#pragma once
+
+#include "fw/collision/aabb.hpp"
+#include "fw/collision/capsule.hpp"
+#include "fw/collision/obb.hpp"
+#include "fw/collision/point.hpp"
+#include "fw/collision/sphere.hpp"
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace fw::collision {
+
+/// The shape of a collider. The order is the row/column order of the dispatch table.
+enum class ShapeType : std::uint8_t { Point, Sphere, Aabb, Obb, Capsule, Bvh };
+inline constexpr int kShapeTypeCount = 6;
+
+/// Which pair tests answer: ours (exact up to the band for every shape), or the course's.
+enum class Impl : std::uint8_t { Robust, Legacy };
+
+/// The lower-case name used in case files and scenes ("point", ..., "bvh").
+[[nodiscard]] std::string_view shapeTypeName(ShapeType type);
+/// Parses a name (case-insensitive, "oobb" accepted for obb); nullopt if unknown.
+[[nodiscard]] std::optional<ShapeType> parseShapeType(std::string_view name);
+/// How many params a type takes: point 3, sphere 4, aabb/obb 6, capsule 7, bvh 0.
+[[nodiscard]] int paramCount(ShapeType type);
+
+/// One collider: what it is, where it is, and (for a bvh) what it holds.
+struct Collider {
+  ShapeType type = ShapeType::Point;   ///< shape
+  std::array<float, 7> params{};       ///< local parameters, the first paramCount(type) are used
+  glm::mat4 world{1.0f};               ///< affine, column-major; a child's composes with its parent's
+  std::vector<Collider> children;      ///< bvh only: the subtrees, owned by value
+
+  [[nodiscard]] static Collider point(glm::vec3 p, const glm::mat4& world = glm::mat4(1.0f));
+  [[nodiscard]] static Collider sphere(glm::vec3 centre, float radius, const glm::mat4& world = glm::mat4(1.0f));
+  [[nodiscard]] static Collider aabb(glm::vec3 min, glm::vec3 max, const glm::mat4& world = glm::mat4(1.0f));
+  [[nodiscard]] static Collider obb(glm::vec3 min, glm::vec3 max, const glm::mat4& world = glm::mat4(1.0f));
+  [[nodiscard]] static Collider capsule(glm::vec3 p1, glm::vec3 p2, float radius,
+                                        const glm::mat4& world = glm::mat4(1.0f));
+  [[nodiscard]] static Collider bvh(std::vector<Collider> children, const glm::mat4& world = glm::mat4(1.0f));
+
+  /// The local shape (the type must match, else fw::Error).
+  [[nodiscard]] Point asPoint() const;
+  [[nodiscard]] Sphere asSphere() const;
+  [[nodiscard]] Aabb asAabb() const;
+  [[nodiscard]] Obb asObb() const;
+  [[nodiscard]] Capsule asCapsule() const;
+};
+
+/// Throws fw::Error (naming the problem) unless every number is finite, every matrix affine,
+/// radii >= 0 and boxes have min <= max, in the whole tree.
+void validate(const Collider& collider);
+
+/// True iff the two colliders (closed sets) share a point. Symmetric. Validates both first.
+[[nodiscard]] bool collidesWith(const Collider& a, const Collider& b, Impl impl = Impl::Robust);
+
+/// The same with explicit world matrices (in double), which replace a.world / b.world: used for
+/// BVH traversal, where the matrices compose. No validation.
+[[nodiscard]] bool collidesWithPlaced(const Collider& a, const glm::dmat4& worldA, const Collider& b,
+                                      const glm::dmat4& worldB, Impl impl);
+
+/// The float world bounds of a collider (rounded outward so they contain the exact set); a bvh's is
+/// the union of its children's; an empty bvh's is Aabb::empty().
+[[nodiscard]] Aabb worldBounds(const Collider& collider);
+/// The same under an explicit world matrix (replacing collider.world).
+[[nodiscard]] Aabb worldBounds(const Collider& collider, const glm::dmat4& world);
+
+}  // namespace fw::collision

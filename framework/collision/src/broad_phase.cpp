@@ -1,0 +1,518 @@
+// BVH build (binned SAH, manual hierarchies), refit, pair queries and ray casts.
+#include "fw/collision/broad_phase.hpp"
+
+#include "fw/core/error.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+
+namespace fw::collision {
+namespace {
+
+/// A LIFO stack with inline storage for the common depth; spills to the heap only beyond it.
+template <class T, std::size_t N>
+class SmallStack {
+ public:
+  void push(const T& v) {
+    if (size_ < N) fixed_[size_] = v;
+    else spill_.push_back(v);
+    ++size_;
+  }
+  T pop() {
+    --size_;
+    if (size_ >= N) {
+      T v = spill_.back();
+      spill_.pop_back();
+      return v;
+    }
+    return fixed_[size_];
+  }
+  [[nodiscard]] bool empty() const { return size_ == 0; }
+
+ private:
+  std::array<T, N> fixed_{};
+  std::vector<T> spill_;
+  std::size_t size_ = 0;
+};
+
+constexpr std::size_t kStack = 256;
+
+/// Surface area (half of it: the constant factor does not matter for SAH).
+double halfArea(const Aabb& b) {
+  if (b.isEmpty()) return 0.0;
+  const glm::dvec3 e = glm::dvec3(b.max) - glm::dvec3(b.min);
+  return e.x * e.y + e.y * e.z + e.z * e.x;
+}
+
+/// The centre of a (non-empty) box in double, finite even when the box reaches +-FLT_MAX or inf.
+glm::dvec3 centroidOf(const Aabb& b) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  const glm::dvec3 lo = glm::clamp(glm::dvec3(b.min), -kMax, kMax);
+  const glm::dvec3 hi = glm::clamp(glm::dvec3(b.max), -kMax, kMax);
+  return (lo + hi) * 0.5;
+}
+
+struct BuildItem {
+  Aabb bounds;
+  glm::dvec3 centroid;
+  std::uint32_t id;
+};
+
+class SahBuilder {
+ public:
+  SahBuilder(std::vector<BuildItem>& items, std::vector<BvhNode>& nodes, const BuildOptions& options)
+      : items_(items), nodes_(nodes), options_(options) {}
+
+  void run() {
+    if (items_.empty()) return;
+    nodes_.emplace_back();
+    build(0, 0, items_.size(), 0);
+  }
+
+ private:
+  std::vector<BuildItem>& items_;
+  std::vector<BvhNode>& nodes_;
+  BuildOptions options_;
+  static constexpr int kMedianDepth = 48;  // beyond it: median splits, so depth stays logarithmic
+
+  void makeLeaf(std::size_t node, std::size_t begin, std::size_t end) {
+    nodes_[node].isLeaf = true;
+    nodes_[node].first = static_cast<std::uint32_t>(begin);
+    nodes_[node].count = static_cast<std::uint32_t>(end - begin);
+  }
+
+  void build(std::size_t node, std::size_t begin, std::size_t end, int depth) {
+    Aabb bounds = Aabb::empty();
+    glm::dvec3 cmin(std::numeric_limits<double>::infinity()), cmax(-std::numeric_limits<double>::infinity());
+    for (std::size_t i = begin; i < end; ++i) {
+      bounds = bounds.unite(items_[i].bounds);
+      cmin = glm::min(cmin, items_[i].centroid);
+      cmax = glm::max(cmax, items_[i].centroid);
+    }
+    nodes_[node].bounds = bounds;
+    const std::size_t n = end - begin;
+    if (n <= 1) return makeLeaf(node, begin, end);
+
+    std::size_t mid = begin;
+    const glm::dvec3 extent = cmax - cmin;
+    int axis = 0;
+    if (extent.y > extent[axis]) axis = 1;
+    if (extent.z > extent[axis]) axis = 2;
+    if (extent[axis] <= 0.0 || depth >= kMedianDepth) {
+      // Coincident centroids (or too deep): SAH cannot separate; split by count.
+      if (n <= static_cast<std::size_t>(options_.maxLeafSize) && extent[axis] <= 0.0) return makeLeaf(node, begin, end);
+      mid = begin + n / 2;
+      std::nth_element(items_.begin() + static_cast<std::ptrdiff_t>(begin), items_.begin() + static_cast<std::ptrdiff_t>(mid),
+                       items_.begin() + static_cast<std::ptrdiff_t>(end),
+                       [axis](const BuildItem& a, const BuildItem& b) { return a.centroid[axis] < b.centroid[axis]; });
+    } else {
+      mid = sahSplit(begin, end, cmin, extent, halfArea(bounds));
+      if (mid == begin || mid == end) return makeLeaf(node, begin, end);
+    }
+    const std::size_t left = nodes_.size();
+    nodes_.emplace_back();
+    nodes_.emplace_back();
+    nodes_[node].isLeaf = false;
+    nodes_[node].first = static_cast<std::uint32_t>(left);
+    nodes_[node].count = 2;
+    build(left, begin, mid, depth + 1);
+    build(left + 1, mid, end, depth + 1);
+  }
+
+  /// Best binned SAH split over the three axes; returns the partition point, or begin/end when a
+  /// leaf is cheaper (only allowed up to maxLeafSize leaves).
+  std::size_t sahSplit(std::size_t begin, std::size_t end, const glm::dvec3& cmin, const glm::dvec3& extent,
+                       double parentArea) {
+    constexpr int kMaxBins = 64;
+    const int bins = std::clamp(options_.binCount, 2, kMaxBins);
+    const std::size_t n = end - begin;
+    double bestCost = std::numeric_limits<double>::infinity();
+    int bestAxis = -1, bestSplit = 0;
+    auto binOf = [&](const BuildItem& it, int axis) {
+      const double f = (it.centroid[axis] - cmin[axis]) / extent[axis] * bins;
+      return std::clamp(static_cast<int>(f), 0, bins - 1);
+    };
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!(extent[axis] > 0.0)) continue;
+      std::array<Aabb, kMaxBins> binBounds;
+      std::array<std::size_t, kMaxBins> binCount{};
+      binBounds.fill(Aabb::empty());
+      for (std::size_t i = begin; i < end; ++i) {
+        const int b = binOf(items_[i], axis);
+        binBounds[b] = binBounds[b].unite(items_[i].bounds);
+        ++binCount[b];
+      }
+      // Right sweep: suffix areas and counts.
+      std::array<double, kMaxBins> rightArea{};
+      std::array<std::size_t, kMaxBins> rightCount{};
+      Aabb acc = Aabb::empty();
+      std::size_t cnt = 0;
+      for (int b = bins - 1; b > 0; --b) {
+        acc = acc.unite(binBounds[b]);
+        cnt += binCount[b];
+        rightArea[b] = halfArea(acc);
+        rightCount[b] = cnt;
+      }
+      acc = Aabb::empty();
+      cnt = 0;
+      for (int b = 0; b < bins - 1; ++b) {
+        acc = acc.unite(binBounds[b]);
+        cnt += binCount[b];
+        if (cnt == 0 || rightCount[b + 1] == 0) continue;
+        const double cost = halfArea(acc) * static_cast<double>(cnt) +
+                            rightArea[b + 1] * static_cast<double>(rightCount[b + 1]);
+        if (cost < bestCost) {
+          bestCost = cost;
+          bestAxis = axis;
+          bestSplit = b;
+        }
+      }
+    }
+    if (bestAxis < 0) {
+      // Every item fell in one bin on every axis (huge range, clustered centroids): split by count.
+      const std::size_t mid = begin + n / 2;
+      int axis = 0;
+      if (extent.y > extent[axis]) axis = 1;
+      if (extent.z > extent[axis]) axis = 2;
+      std::nth_element(items_.begin() + static_cast<std::ptrdiff_t>(begin), items_.begin() + static_cast<std::ptrdiff_t>(mid),
+                       items_.begin() + static_cast<std::ptrdiff_t>(end),
+                       [axis](const BuildItem& a, const BuildItem& b) { return a.centroid[axis] < b.centroid[axis]; });
+      return mid;
+    }
+    // Leaf cost n (one test per leaf) against traversal 1 + weighted children (areas relative).
+    const double splitCost = parentArea > 0.0 ? 1.0 + bestCost / parentArea : 1.0;
+    if (n <= static_cast<std::size_t>(options_.maxLeafSize) && static_cast<double>(n) <= splitCost) return begin;
+    auto it = std::partition(items_.begin() + static_cast<std::ptrdiff_t>(begin), items_.begin() + static_cast<std::ptrdiff_t>(end),
+                             [&](const BuildItem& item) { return binOf(item, bestAxis) <= bestSplit; });
+    return static_cast<std::size_t>(it - items_.begin());
+  }
+};
+
+glm::dmat4 worldOf(const Collider& c) { return glm::dmat4(c.world); }
+
+}  // namespace
+
+// ---------------------------------------------------------------- build / refit
+
+BroadPhase BroadPhase::build(std::span<const Collider> objects, const BuildOptions& options) {
+  if (objects.size() >= std::numeric_limits<std::uint32_t>::max()) throw fw::Error("BroadPhase: too many objects");
+  BroadPhase tree;
+  tree.leaves_.resize(objects.size());
+  std::vector<BuildItem> items;
+  items.reserve(objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    try {
+      validate(objects[i]);
+    } catch (const fw::Error& e) {
+      throw fw::Error("BroadPhase: object " + std::to_string(i) + ": " + e.what());
+    }
+    Leaf& leaf = tree.leaves_[i];
+    leaf.collider = &objects[i];
+    leaf.world = worldOf(objects[i]);
+    leaf.bounds = worldBounds(objects[i], leaf.world);
+    // Leaves with empty bounds (empty bvh colliders) collide with nothing: they stay out of the tree.
+    if (!leaf.bounds.isEmpty()) items.push_back({leaf.bounds, centroidOf(leaf.bounds), static_cast<std::uint32_t>(i)});
+  }
+  SahBuilder(items, tree.nodes_, options).run();
+  tree.leafOrder_.reserve(items.size());
+  for (const BuildItem& it : items) tree.leafOrder_.push_back(it.id);
+  return tree;
+}
+
+void BroadPhase::placeHierarchy(std::vector<Leaf>& out) const {
+  std::function<void(const Collider&, const glm::dmat4&)> walk = [&](const Collider& c, const glm::dmat4& w) {
+    if (c.type == ShapeType::Bvh) {
+      for (const Collider& child : c.children) walk(child, w * glm::dmat4(child.world));
+      return;
+    }
+    out.push_back({&c, w, worldBounds(c, w)});
+  };
+  walk(*hierarchyRoot_, worldOf(*hierarchyRoot_));
+}
+
+BroadPhase BroadPhase::fromHierarchy(const Collider& root) {
+  validate(root);
+  BroadPhase tree;
+  tree.hierarchyRoot_ = &root;
+  tree.placeHierarchy(tree.leaves_);
+  // Nodes: the children of a bvh are allocated together, right after... wherever the array ends,
+  // which is always after their parent. A non-bvh child becomes a one-leaf leaf node.
+  std::uint32_t nextLeaf = 0;
+  std::function<void(const Collider&, std::size_t)> fill = [&](const Collider& c, std::size_t node) {
+    if (c.type != ShapeType::Bvh) {
+      tree.nodes_[node].isLeaf = true;
+      tree.nodes_[node].first = static_cast<std::uint32_t>(tree.leafOrder_.size());
+      tree.nodes_[node].count = 1;
+      tree.leafOrder_.push_back(nextLeaf++);
+      return;
+    }
+    const std::size_t first = tree.nodes_.size();
+    tree.nodes_.resize(first + c.children.size());
+    tree.nodes_[node].isLeaf = false;
+    tree.nodes_[node].first = static_cast<std::uint32_t>(first);
+    tree.nodes_[node].count = static_cast<std::uint32_t>(c.children.size());
+    for (std::size_t i = 0; i < c.children.size(); ++i) fill(c.children[i], first + i);
+  };
+  tree.nodes_.emplace_back();
+  fill(root, 0);
+  tree.refitNodes();
+  return tree;
+}
+
+void BroadPhase::refitNodes() {
+  for (std::size_t k = nodes_.size(); k-- > 0;) {
+    BvhNode& node = nodes_[k];
+    Aabb b = Aabb::empty();
+    if (node.isLeaf) {
+      for (std::uint32_t i = 0; i < node.count; ++i) b = b.unite(leaves_[leafOrder_[node.first + i]].bounds);
+    } else {
+      for (std::uint32_t i = 0; i < node.count; ++i) b = b.unite(nodes_[node.first + i].bounds);
+    }
+    node.bounds = b;
+  }
+}
+
+void BroadPhase::refit() {
+  if (hierarchyRoot_ != nullptr) {
+    validate(*hierarchyRoot_);
+    std::vector<Leaf> placed;
+    placed.reserve(leaves_.size());
+    placeHierarchy(placed);
+    if (placed.size() != leaves_.size()) {
+      throw fw::Error("BroadPhase::refit: the hierarchy changed shape (" + std::to_string(placed.size()) +
+                      " leaves, the tree has " + std::to_string(leaves_.size()) + "); build a new tree");
+    }
+    leaves_ = std::move(placed);
+  } else {
+    for (std::size_t i = 0; i < leaves_.size(); ++i) {
+      validate(*leaves_[i].collider);
+      leaves_[i].world = worldOf(*leaves_[i].collider);
+      leaves_[i].bounds = worldBounds(*leaves_[i].collider, leaves_[i].world);
+      // A leaf left out of the tree at build (empty bounds) stays out; it still collides with nothing.
+    }
+  }
+  refitNodes();
+}
+
+void BroadPhase::refit(std::span<const Collider> objects) {
+  if (hierarchyRoot_ != nullptr) throw fw::Error("BroadPhase::refit(objects): this tree mirrors a hierarchy; use refit()");
+  if (objects.size() != leaves_.size()) {
+    throw fw::Error("BroadPhase::refit: " + std::to_string(objects.size()) + " objects given, the tree was built over " +
+                    std::to_string(leaves_.size()) + "; build a new tree");
+  }
+  for (std::size_t i = 0; i < objects.size(); ++i) leaves_[i].collider = &objects[i];
+  refit();
+}
+
+int BroadPhase::depth() const {
+  if (nodes_.empty()) return 0;
+  std::vector<int> d(nodes_.size(), 1);
+  int best = 1;
+  for (std::size_t k = 0; k < nodes_.size(); ++k) {
+    best = std::max(best, d[k]);
+    if (!nodes_[k].isLeaf) {
+      for (std::uint32_t i = 0; i < nodes_[k].count; ++i) d[nodes_[k].first + i] = d[k] + 1;
+    }
+  }
+  return best;
+}
+
+// ---------------------------------------------------------------- pair queries
+
+std::vector<std::uint32_t> BroadPhase::query(const Collider& collider, Impl impl) const {
+  validate(collider);
+  std::vector<std::uint32_t> out;
+  const glm::dmat4 w = worldOf(collider);
+  const Aabb box = worldBounds(collider, w);
+  if (nodes_.empty() || box.isEmpty()) return out;
+  SmallStack<std::uint32_t, kStack> stack;
+  stack.push(0);
+  while (!stack.empty()) {
+    const BvhNode& node = nodes_[stack.pop()];
+    if (!node.bounds.overlaps(box)) continue;
+    if (!node.isLeaf) {
+      for (std::uint32_t i = 0; i < node.count; ++i) stack.push(node.first + i);
+      continue;
+    }
+    for (std::uint32_t i = 0; i < node.count; ++i) {
+      const std::uint32_t id = leafOrder_[node.first + i];
+      const Leaf& leaf = leaves_[id];
+      if (leaf.bounds.overlaps(box) && collidesWithPlaced(*leaf.collider, leaf.world, collider, w, impl)) out.push_back(id);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+namespace {
+
+struct NodePair {
+  std::uint32_t a, b;
+};
+
+/// Simultaneous descent of two trees (or one tree with itself when `self`): prune node pairs whose
+/// bounds are disjoint, expand the side that is not a leaf (the larger one when both are inner), and
+/// test leaf pairs by their bounds, then the narrow phase.
+template <class LeafTest>
+void descend(std::span<const BvhNode> na, std::span<const BvhNode> nb, bool self, LeafTest&& leafPair) {
+  if (na.empty() || nb.empty()) return;
+  SmallStack<NodePair, kStack> stack;
+  stack.push({0, 0});
+  while (!stack.empty()) {
+    const NodePair p = stack.pop();
+    const BvhNode& A = na[p.a];
+    const BvhNode& B = nb[p.b];
+    if (self && p.a == p.b) {
+      if (A.isLeaf) {
+        leafPair(A, B, true);
+        continue;
+      }
+      for (std::uint32_t i = 0; i < A.count; ++i) {
+        stack.push({A.first + i, A.first + i});
+        for (std::uint32_t j = i + 1; j < A.count; ++j) {
+          if (na[A.first + i].bounds.overlaps(na[A.first + j].bounds)) stack.push({A.first + i, A.first + j});
+        }
+      }
+      continue;
+    }
+    if (!A.bounds.overlaps(B.bounds)) continue;
+    if (A.isLeaf && B.isLeaf) {
+      leafPair(A, B, false);
+      continue;
+    }
+    const bool splitA = !A.isLeaf && (B.isLeaf || halfArea(A.bounds) >= halfArea(B.bounds));
+    if (splitA) {
+      for (std::uint32_t i = 0; i < A.count; ++i) {
+        if (na[A.first + i].bounds.overlaps(B.bounds)) stack.push({A.first + i, p.b});
+      }
+    } else {
+      for (std::uint32_t i = 0; i < B.count; ++i) {
+        if (nb[B.first + i].bounds.overlaps(A.bounds)) stack.push({p.a, B.first + i});
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<LeafPair> BroadPhase::selfPairs(Impl impl) const {
+  std::vector<LeafPair> out;
+  descend(nodes_, nodes_, true, [&](const BvhNode& A, const BvhNode& B, bool same) {
+    for (std::uint32_t i = 0; i < A.count; ++i) {
+      const std::uint32_t ia = leafOrder_[A.first + i];
+      for (std::uint32_t j = same ? i + 1 : 0; j < B.count; ++j) {
+        const std::uint32_t ib = leafOrder_[B.first + j];
+        const Leaf& la = leaves_[ia];
+        const Leaf& lb = leaves_[ib];
+        if (la.bounds.overlaps(lb.bounds) && collidesWithPlaced(*la.collider, la.world, *lb.collider, lb.world, impl)) {
+          out.push_back({std::min(ia, ib), std::max(ia, ib)});
+        }
+      }
+    }
+  });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<LeafPair> BroadPhase::pairs(const BroadPhase& other, Impl impl) const {
+  std::vector<LeafPair> out;
+  descend(nodes_, other.nodes_, false, [&](const BvhNode& A, const BvhNode& B, bool) {
+    for (std::uint32_t i = 0; i < A.count; ++i) {
+      const std::uint32_t ia = leafOrder_[A.first + i];
+      const Leaf& la = leaves_[ia];
+      for (std::uint32_t j = 0; j < B.count; ++j) {
+        const std::uint32_t ib = other.leafOrder_[B.first + j];
+        const Leaf& lb = other.leaves_[ib];
+        if (la.bounds.overlaps(lb.bounds) && collidesWithPlaced(*la.collider, la.world, *lb.collider, lb.world, impl)) {
+          out.push_back({ia, ib});
+        }
+      }
+    }
+  });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// ---------------------------------------------------------------- rays
+
+namespace {
+struct RayEntry {
+  std::uint32_t node;
+  double t;
+};
+}  // namespace
+
+std::optional<RayHit> BroadPhase::closestHit(const Ray& ray) const {
+  validate(ray);
+  std::optional<RayHit> best;
+  if (nodes_.empty()) return best;
+  const glm::dvec3 o(ray.origin), d(ray.dir);
+  double limit = ray.tmax;
+  const auto rootT = rayBoxEntry(nodes_[0].bounds, o, d, limit);
+  if (!rootT) return best;
+  SmallStack<RayEntry, kStack> stack;
+  stack.push({0, *rootT});
+  while (!stack.empty()) {
+    const RayEntry e = stack.pop();
+    if (e.t > limit) continue;  // equal entries are kept: a tie may have a smaller id
+    const BvhNode& node = nodes_[e.node];
+    if (node.isLeaf) {
+      for (std::uint32_t i = 0; i < node.count; ++i) {
+        const std::uint32_t id = leafOrder_[node.first + i];
+        const Leaf& leaf = leaves_[id];
+        if (!rayBoxEntry(leaf.bounds, o, d, limit)) continue;
+        const auto t = raycast(*leaf.collider, leaf.world, ray);
+        if (t && *t <= limit && (!best || *t < best->t || (*t == best->t && id < best->id))) {
+          best = RayHit{id, *t};
+          limit = *t;
+        }
+      }
+      continue;
+    }
+    // Push the children far to near, so the nearest is visited first.
+    std::array<RayEntry, 8> local{};
+    std::uint32_t k = 0;
+    for (std::uint32_t i = 0; i < node.count; ++i) {
+      const auto t = rayBoxEntry(nodes_[node.first + i].bounds, o, d, limit);
+      if (!t) continue;
+      if (k == local.size()) {  // wide manual node: no ordering for the rest
+        stack.push({node.first + i, *t});
+        continue;
+      }
+      local[k++] = {node.first + i, *t};
+    }
+    for (std::uint32_t i = 1; i < k; ++i) {  // insertion sort, far first
+      for (std::uint32_t j = i; j > 0 && local[j - 1].t < local[j].t; --j) std::swap(local[j - 1], local[j]);
+    }
+    for (std::uint32_t i = 0; i < k; ++i) stack.push(local[i]);
+  }
+  return best;
+}
+
+bool BroadPhase::anyHit(const Ray& ray) const {
+  validate(ray);
+  if (nodes_.empty()) return false;
+  const glm::dvec3 o(ray.origin), d(ray.dir);
+  const double limit = ray.tmax;
+  SmallStack<std::uint32_t, kStack> stack;
+  stack.push(0);
+  while (!stack.empty()) {
+    const BvhNode& node = nodes_[stack.pop()];
+    if (!rayBoxEntry(node.bounds, o, d, limit)) continue;
+    if (!node.isLeaf) {
+      for (std::uint32_t i = 0; i < node.count; ++i) stack.push(node.first + i);
+      continue;
+    }
+    for (std::uint32_t i = 0; i < node.count; ++i) {
+      const Leaf& leaf = leaves_[leafOrder_[node.first + i]];
+      if (rayBoxEntry(leaf.bounds, o, d, limit) && raycast(*leaf.collider, leaf.world, ray)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace fw::collision

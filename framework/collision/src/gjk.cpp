@@ -1,0 +1,217 @@
+// GJK distance decision between two convex hulls of a few points, each swept by a ball.
+//
+// The Minkowski difference D = A - B is explored through its support function
+// s_D(d) = s_A(d) - s_B(-d). Each iteration keeps a simplex W of D points and the point v of conv(W)
+// nearest the origin; then
+//   upper bound: dist(A, B) <= |v|                 (v is a point of D)
+//   lower bound: dist(A, B) >= v.w / |v|,  w = s_D(-v)   (the plane through w normal to v bounds D)
+// so the decision "dist <= R" is made as soon as one bound settles it. When the bounds meet to within
+// kGapTolerance * scale (scale = largest |coordinate| + 1) the upper bound decides: the answer can
+// then only be wrong in that sliver, ~1e-10 of the band of DESIGN.md. Everything is in double
+// precision from float inputs (products of floats are exact in double).
+#include "fw/collision/pair_tests.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fw::collision {
+namespace {
+
+constexpr double kGapTolerance = 1e-11;
+constexpr int kMaxIterations = 64;
+
+glm::dvec3 support(const ConvexHull& h, const glm::dvec3& d) {
+  int best = 0;
+  double bestDot = glm::dot(h.points[0], d);
+  for (int i = 1; i < h.count; ++i) {
+    const double t = glm::dot(h.points[i], d);
+    if (t > bestDot) {
+      bestDot = t;
+      best = i;
+    }
+  }
+  return h.points[best];
+}
+
+/// A simplex of up to 4 points of D.
+struct Simplex {
+  std::array<glm::dvec3, 4> p{};
+  int n = 0;
+};
+
+/// Nearest point to the origin on segment ab; reduces s to the supporting vertices.
+glm::dvec3 nearestSegment(const glm::dvec3 a, const glm::dvec3 b, Simplex& s) {
+  const glm::dvec3 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  const double t = len2 > 0.0 ? -glm::dot(a, ab) / len2 : 0.0;
+  if (t <= 0.0) {
+    s.p[0] = a;
+    s.n = 1;
+    return a;
+  }
+  if (t >= 1.0) {
+    s.p[0] = b;
+    s.n = 1;
+    return b;
+  }
+  s.p[0] = a;
+  s.p[1] = b;
+  s.n = 2;
+  return a + ab * t;
+}
+
+/// Nearest point to the origin on triangle abc (Ericson, Real-Time Collision Detection 5.1.5, with
+/// p = 0); a degenerate (collinear) triangle falls back to its three edges.
+glm::dvec3 nearestTriangle(const glm::dvec3 a, const glm::dvec3 b, const glm::dvec3 c, Simplex& s) {
+  const glm::dvec3 ab = b - a, ac = c - a;
+  const glm::dvec3 n = glm::cross(ab, ac);
+  const double n2 = glm::dot(n, n);
+  if (!(n2 > 1e-24 * glm::dot(ab, ab) * glm::dot(ac, ac))) {
+    glm::dvec3 best{};
+    double bestD = std::numeric_limits<double>::infinity();
+    Simplex tmp, bestS;
+    const glm::dvec3 pts[3] = {a, b, c};
+    for (int i = 0; i < 3; ++i) {
+      const glm::dvec3 q = nearestSegment(pts[i], pts[(i + 1) % 3], tmp);
+      const double d = glm::dot(q, q);
+      if (d < bestD) {
+        bestD = d;
+        best = q;
+        bestS = tmp;
+      }
+    }
+    s = bestS;
+    return best;
+  }
+  const glm::dvec3 ap = -a;
+  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0) {
+    s.p[0] = a;
+    s.n = 1;
+    return a;
+  }
+  const glm::dvec3 bp = -b;
+  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3) {
+    s.p[0] = b;
+    s.n = 1;
+    return b;
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
+    const double v = d1 / (d1 - d3);
+    s.p[0] = a;
+    s.p[1] = b;
+    s.n = 2;
+    return a + v * ab;
+  }
+  const glm::dvec3 cp = -c;
+  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6) {
+    s.p[0] = c;
+    s.n = 1;
+    return c;
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
+    const double w = d2 / (d2 - d6);
+    s.p[0] = a;
+    s.p[1] = c;
+    s.n = 2;
+    return a + w * ac;
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    s.p[0] = b;
+    s.p[1] = c;
+    s.n = 2;
+    return b + w * (c - b);
+  }
+  // Inside the face: the projection of the origin on the plane.
+  s.p[0] = a;
+  s.p[1] = b;
+  s.p[2] = c;
+  s.n = 3;
+  return n * (glm::dot(a, n) / n2);
+}
+
+/// Nearest point to the origin on tetrahedron abcd. Returns false (and leaves the simplex whole)
+/// when the origin is strictly inside a solid tetrahedron.
+bool nearestTetrahedron(Simplex& s, glm::dvec3& v) {
+  const glm::dvec3 a = s.p[0], b = s.p[1], c = s.p[2], d = s.p[3];
+  // Faces and the vertex opposite each.
+  const glm::dvec3 face[4][3] = {{a, b, c}, {a, c, d}, {a, d, b}, {b, d, c}};
+  const glm::dvec3 opposite[4] = {d, b, c, a};
+  bool inside = true;
+  bool candidate[4];
+  for (int f = 0; f < 4; ++f) {
+    const glm::dvec3 n = glm::cross(face[f][1] - face[f][0], face[f][2] - face[f][0]);
+    const double signOrigin = glm::dot(-face[f][0], n);
+    const double signOpposite = glm::dot(opposite[f] - face[f][0], n);
+    // The origin is on the opposite vertex's side only when both are strictly non-zero and agree;
+    // a flat tetrahedron makes every face a candidate, which is right.
+    candidate[f] = !(signOrigin * signOpposite > 0.0);
+    inside = inside && !candidate[f];
+  }
+  if (inside) return false;
+  double bestD = std::numeric_limits<double>::infinity();
+  Simplex bestS;
+  for (int f = 0; f < 4; ++f) {
+    if (!candidate[f]) continue;
+    Simplex t;
+    const glm::dvec3 q = nearestTriangle(face[f][0], face[f][1], face[f][2], t);
+    const double dq = glm::dot(q, q);
+    if (dq < bestD) {
+      bestD = dq;
+      v = q;
+      bestS = t;
+    }
+  }
+  s = bestS;
+  return true;
+}
+
+}  // namespace
+
+bool hullsWithin(const ConvexHull& a, const ConvexHull& b) {
+  const double radius = a.radius + b.radius;
+  double scale = 1.0;
+  for (int i = 0; i < a.count; ++i) scale = std::max(scale, glm::length(a.points[i]) + 1.0);
+  for (int i = 0; i < b.count; ++i) scale = std::max(scale, glm::length(b.points[i]) + 1.0);
+  scale += radius;
+  const double tolerance = kGapTolerance * scale;
+
+  Simplex s;
+  glm::dvec3 v = a.points[0] - b.points[0];
+  s.p[0] = v;
+  s.n = 1;
+  double lower = 0.0;
+  for (int iter = 0; iter < kMaxIterations; ++iter) {
+    const double vv = glm::dot(v, v);
+    const double upper = std::sqrt(vv);
+    if (upper <= radius) return true;
+    if (upper <= tolerance) return true;  // touching to within rounding: in band either way
+    const glm::dvec3 w = support(a, -v) - support(b, v);
+    const double vw = glm::dot(v, w);
+    lower = std::max(lower, vw / upper);
+    if (lower > radius) return false;
+    if (upper - lower <= tolerance) return upper <= radius + tolerance;
+    // w must be new; a repeat means no progress is possible at this precision.
+    for (int i = 0; i < s.n; ++i) {
+      if (s.p[i] == w) return upper <= radius + tolerance;
+    }
+    s.p[s.n++] = w;
+    switch (s.n) {
+      case 2: v = nearestSegment(s.p[0], s.p[1], s); break;
+      case 3: v = nearestTriangle(s.p[0], s.p[1], s.p[2], s); break;
+      default:
+        if (!nearestTetrahedron(s, v)) return true;  // origin inside D: overlap
+        break;
+    }
+  }
+  // Not converged (does not happen on the tested families): decide on the midpoint of the bounds.
+  return 0.5 * (lower + glm::length(v)) <= radius;
+}
+
+}  // namespace fw::collision

@@ -1,0 +1,140 @@
+// The robust pair tests: exact shapes in double precision, correct outside the band.
+#include "fw/collision/pair_tests.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fw::collision {
+
+ConvexHull toHull(const WorldPoint& s) {
+  ConvexHull h;
+  h.points[0] = s.position;
+  h.count = 1;
+  return h;
+}
+
+ConvexHull toHull(const WorldSphere& s) {
+  ConvexHull h;
+  h.points[0] = s.centre;
+  h.count = 1;
+  h.radius = s.radius;
+  return h;
+}
+
+ConvexHull toHull(const WorldAabb& s) {
+  ConvexHull h;
+  for (int k = 0; k < 8; ++k) {
+    h.points[k] = {(k & 1) ? s.max.x : s.min.x, (k & 2) ? s.max.y : s.min.y, (k & 4) ? s.max.z : s.min.z};
+  }
+  h.count = 8;
+  return h;
+}
+
+ConvexHull toHull(const WorldObb& s) {
+  ConvexHull h;
+  h.points = s.corners();
+  h.count = 8;
+  return h;
+}
+
+ConvexHull toHull(const WorldCapsule& s) {
+  ConvexHull h;
+  h.points[0] = s.p1;
+  h.points[1] = s.p2;
+  h.count = 2;
+  h.radius = s.radius;
+  return h;
+}
+
+// Closed intervals overlap on x, y and z.
+bool intersects(const WorldAabb& a, const WorldAabb& b) {
+  return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y &&
+         a.min.z <= b.max.z && b.min.z <= a.max.z;
+}
+
+// min <= p <= max on each axis.
+bool intersects(const WorldPoint& p, const WorldAabb& b) {
+  return glm::all(glm::lessThanEqual(b.min, p.position)) && glm::all(glm::lessThanEqual(p.position, b.max));
+}
+
+// The closest point of an axis-aligned box to c is clamp(c, min, max); collide iff it lies within r.
+bool intersects(const WorldSphere& s, const WorldAabb& b) {
+  const glm::dvec3 q = glm::clamp(s.centre, b.min, b.max);
+  const glm::dvec3 d = s.centre - q;
+  return glm::dot(d, d) <= s.radius * s.radius;
+}
+
+// |c1 - c2| <= r1 + r2, squared.
+bool intersects(const WorldSphere& a, const WorldSphere& b) {
+  const glm::dvec3 d = a.centre - b.centre;
+  const double r = a.radius + b.radius;
+  return glm::dot(d, d) <= r * r;
+}
+
+namespace {
+
+double norm1(const glm::dvec3& v) { return std::abs(v.x) + std::abs(v.y) + std::abs(v.z); }
+
+/// sin^2 of the angle between u and v is at least 1e-6 (and neither is zero).
+bool wellConditioned(const glm::dvec3& u, const glm::dvec3& v, const glm::dvec3& cross) {
+  return glm::dot(cross, cross) >= 1e-6 * glm::dot(u, u) * glm::dot(v, v) && glm::dot(cross, cross) > 0.0;
+}
+
+/// The SAT of intersects(WorldObb, WorldObb); nullopt-like -1 when it cannot decide an overlap.
+/// Returns 0 (separated, certain), 1 (overlap, all axes well-conditioned), -1 (ask GJK).
+int satParallelepipeds(const WorldObb& a, const WorldObb& b) {
+  const glm::dvec3 t = b.centre - a.centre;
+  const std::array<glm::dvec3, 3>& e = a.halfEdges;
+  const std::array<glm::dvec3, 3>& f = b.halfEdges;
+  // Magnitude of every projected quantity, for the rounding bound of a separation.
+  const double size = norm1(t) + norm1(e[0]) + norm1(e[1]) + norm1(e[2]) + norm1(f[0]) + norm1(f[1]) +
+                      norm1(f[2]) + norm1(a.centre) + norm1(b.centre);
+  bool decisive = true;
+  auto separates = [&](const glm::dvec3& axis) {
+    const double ra = std::abs(glm::dot(e[0], axis)) + std::abs(glm::dot(e[1], axis)) + std::abs(glm::dot(e[2], axis));
+    const double rb = std::abs(glm::dot(f[0], axis)) + std::abs(glm::dot(f[1], axis)) + std::abs(glm::dot(f[2], axis));
+    return std::abs(glm::dot(t, axis)) - (ra + rb) > 1e-12 * size * norm1(axis);
+  };
+  for (int i = 0; i < 3; ++i) {
+    const glm::dvec3& u = e[(i + 1) % 3];
+    const glm::dvec3& v = e[(i + 2) % 3];
+    const glm::dvec3 n = glm::cross(u, v);
+    if (separates(n)) return 0;
+    decisive = decisive && wellConditioned(u, v, n) &&
+               std::abs(glm::dot(n, e[i])) >= 1e-3 * std::sqrt(glm::dot(n, n) * glm::dot(e[i], e[i]));
+  }
+  for (int i = 0; i < 3; ++i) {
+    const glm::dvec3& u = f[(i + 1) % 3];
+    const glm::dvec3& v = f[(i + 2) % 3];
+    const glm::dvec3 n = glm::cross(u, v);
+    if (separates(n)) return 0;
+    decisive = decisive && wellConditioned(u, v, n) &&
+               std::abs(glm::dot(n, f[i])) >= 1e-3 * std::sqrt(glm::dot(n, n) * glm::dot(f[i], f[i]));
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const glm::dvec3 n = glm::cross(e[i], f[j]);
+      if (separates(n)) return 0;
+      decisive = decisive && wellConditioned(e[i], f[j], n);
+    }
+  }
+  return decisive ? 1 : -1;
+}
+
+}  // namespace
+
+bool intersects(const WorldObb& a, const WorldObb& b) {
+  const int sat = satParallelepipeds(a, b);
+  if (sat >= 0) return sat == 1;
+  return hullsWithin(toHull(a), toHull(b));
+}
+
+bool intersects(const WorldAabb& a, const WorldObb& b) {
+  WorldObb box;
+  box.centre = (a.min + a.max) * 0.5;
+  const glm::dvec3 half = (a.max - a.min) * 0.5;
+  box.halfEdges = {glm::dvec3(half.x, 0, 0), glm::dvec3(0, half.y, 0), glm::dvec3(0, 0, half.z)};
+  return intersects(box, b);
+}
+
+}  // namespace fw::collision

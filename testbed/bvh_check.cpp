@@ -1,0 +1,84 @@
+// `testbed bvh-check --objects N --rays R --seed S`: builds a random scene of mixed shapes (spheres,
+// aabbs, obbs incl. sheared and flat ones, capsules, points, small bvh colliders; see
+// oracle/embree/random_scene.hpp), then compares fw::collision::BroadPhase with Embree + the exact
+// CGAL oracle (oracle/embree/bvh_check.hpp): pairs missing, pairs extra, ray hits differing, each
+// outside and inside the band of DESIGN.md. Exit 1 on any mismatch outside the band.
+// --skip-oracle only times our BVH (build, refit, self pairs, rays) for large scenes.
+#include "args.hpp"
+#include "command.hpp"
+#include "fw/collision/broad_phase.hpp"
+#include "oracle/embree/bvh_check.hpp"
+#include "oracle/embree/random_scene.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+int timingOnly(const std::vector<fw::collision::Collider>& objects, const std::vector<fw::collision::Ray>& rays) {
+  auto t = Clock::now();
+  auto tree = fw::collision::BroadPhase::build(objects);
+  const double build = since(t);
+  t = Clock::now();
+  tree.refit();
+  const double refit = since(t);
+  t = Clock::now();
+  const auto pairs = tree.selfPairs();
+  const double pairTime = since(t);
+  t = Clock::now();
+  std::size_t hits = 0;
+  for (const auto& r : rays) hits += tree.closestHit(r) ? 1 : 0;
+  const double rayTime = since(t);
+  std::printf("objects %zu: build %.3f s, refit %.3f s, %zu nodes, depth %d\n", objects.size(), build, refit,
+              tree.nodes().size(), tree.depth());
+  std::printf("self pairs: %zu in %.3f s\n", pairs.size(), pairTime);
+  std::printf("rays: %zu, %zu hits in %.3f s (%.2f us/ray)\n", rays.size(), hits, rayTime,
+              rays.empty() ? 0.0 : 1e6 * rayTime / static_cast<double>(rays.size()));
+  return testbed::kExitOk;
+}
+
+int runBvhCheck(std::span<const std::string> argv) {
+  testbed::Args args("bvh-check", "--objects N --rays R --seed S [--threads T] [--skip-oracle]",
+                     "Compares the BVH's pairs and ray hits on a random scene with Embree + the exact CGAL oracle.\n"
+                     "Prints agreement; exit 1 on a mismatch outside the band of DESIGN.md.");
+  args.option("objects", "N", "objects in the random scene", "1000");
+  args.option("rays", "R", "random rays", "10000");
+  args.option("seed", "S", "random seed", "1");
+  args.option("threads", "T", "threads for the oracle (0: all cores)", "0");
+  args.flag("skip-oracle", "only time our BVH (build, refit, self pairs, rays)");
+  if (!args.parse(argv)) return testbed::kExitOk;
+  const auto n = static_cast<std::size_t>(args.getInt("objects", 0, 50'000'000));
+  const auto r = static_cast<std::size_t>(args.getInt("rays", 0, 500'000'000));
+  const auto seed = static_cast<std::uint64_t>(args.getInt("seed", 0, INT64_MAX));
+  const auto threads = static_cast<unsigned>(args.getInt("threads", 0, 1024));
+
+  const auto objects = oracle::embree::randomScene(n, seed);
+  const auto rays = oracle::embree::randomRays(r, seed, objects);
+  if (args.flagSet("skip-oracle")) return timingOnly(objects, rays);
+
+  auto last = Clock::now();
+  const auto progress = [&](const char* phase, std::size_t done, std::size_t total) {
+    if (done < total && since(last) < 2.0) return;
+    last = Clock::now();
+    std::fprintf(stderr, "bvh-check: %s %zu/%zu\n", phase, done, total);
+  };
+  const auto rep = oracle::embree::checkBvh(objects, rays, progress, threads);
+  std::printf("scene: %zu objects, %zu rays, seed %llu\n", rep.objects, rep.rays, static_cast<unsigned long long>(seed));
+  std::printf("ours: build %.3f s, self pairs %.3f s, rays %.3f s\n", rep.buildSeconds, rep.pairSeconds, rep.raySeconds);
+  std::printf("pairs: %zu ours, %zu true (exact), %zu Embree candidates; %zu missing, %zu extra outside the band, "
+              "%zu in band; %zu true pairs Embree did not propose\n",
+              rep.ourPairs, rep.truePairs, rep.candidates, rep.pairsMissing, rep.pairsExtra, rep.pairsInBand,
+              rep.embreeMissed);
+  std::printf("rays: %zu hit; %zu differing outside the band (%zu ours wrong), %zu in band\n", rep.raysHit,
+              rep.rayMismatches, rep.rayMismatchesOurs, rep.raysInBand);
+  for (const auto& e : rep.examples) std::printf("  %s\n", e.c_str());
+  std::printf("%zu mismatches outside the band\n", rep.mismatches());
+  return rep.mismatches() == 0 ? testbed::kExitOk : testbed::kExitCheckFailed;
+}
+
+}  // namespace
+
+TESTBED_COMMAND("bvh-check", "BVH pairs and ray hits against Embree + the exact oracle", runBvhCheck);

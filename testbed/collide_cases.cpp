@@ -1,0 +1,378 @@
+// Case files and the case generator (see collide_cases.hpp).
+#include "collide_cases.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <stdexcept>
+
+namespace testbed::collide {
+
+using fw::collision::Collider;
+using fw::collision::ShapeType;
+
+namespace {
+
+float toFloat(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_number()) throw std::runtime_error(where + " must be a number");
+  return static_cast<float>(j.get<double>());
+}
+
+Collider parseShape(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_object()) throw std::runtime_error(where + " must be an object");
+  if (!j.contains("type") || !j["type"].is_string()) throw std::runtime_error(where + ".type must be a string");
+  const auto type = fw::collision::parseShapeType(j["type"].get<std::string>());
+  if (!type) throw std::runtime_error(where + ".type: unknown shape \"" + j["type"].get<std::string>() + "\"");
+  Collider c;
+  c.type = *type;
+  const int n = fw::collision::paramCount(c.type);
+  if (n > 0 || j.contains("params")) {
+    if (!j.contains("params") || !j["params"].is_array()) throw std::runtime_error(where + ".params must be an array");
+    if (static_cast<int>(j["params"].size()) != n) {
+      throw std::runtime_error(where + ".params: a " + std::string(fw::collision::shapeTypeName(c.type)) + " takes " +
+                               std::to_string(n) + " numbers, got " + std::to_string(j["params"].size()));
+    }
+    for (int i = 0; i < n; ++i) c.params[i] = toFloat(j["params"][i], where + ".params[" + std::to_string(i) + "]");
+  }
+  if (j.contains("world")) {
+    const auto& w = j["world"];
+    if (!w.is_array() || w.size() != 16) throw std::runtime_error(where + ".world must be an array of 16 numbers");
+    for (int i = 0; i < 16; ++i) c.world[i / 4][i % 4] = toFloat(w[i], where + ".world[" + std::to_string(i) + "]");
+  }
+  if (j.contains("children")) {
+    if (c.type != ShapeType::Bvh) throw std::runtime_error(where + ".children: only a bvh has children");
+    if (!j["children"].is_array()) throw std::runtime_error(where + ".children must be an array");
+    for (std::size_t i = 0; i < j["children"].size(); ++i) {
+      c.children.push_back(parseShape(j["children"][i], where + ".children[" + std::to_string(i) + "]"));
+    }
+  }
+  return c;
+}
+
+void appendFloat(std::string& out, float f) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f));
+  out += buf;
+}
+
+void appendShape(std::string& out, const Collider& c) {
+  out += "{\"type\": \"";
+  out += fw::collision::shapeTypeName(c.type);
+  out += "\", \"params\": [";
+  for (int i = 0; i < fw::collision::paramCount(c.type); ++i) {
+    if (i) out += ", ";
+    appendFloat(out, c.params[i]);
+  }
+  out += "], \"world\": [";
+  for (int i = 0; i < 16; ++i) {
+    if (i) out += ", ";
+    appendFloat(out, c.world[i / 4][i % 4]);
+  }
+  out += "]";
+  if (c.type == ShapeType::Bvh) {
+    out += ", \"children\": [";
+    for (std::size_t i = 0; i < c.children.size(); ++i) {
+      if (i) out += ", ";
+      appendShape(out, c.children[i]);
+    }
+    out += "]";
+  }
+  out += "}";
+}
+
+}  // namespace
+
+Case parseCase(std::string_view line) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(line);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("not JSON: ") + e.what());
+  }
+  if (!j.is_object() || !j.contains("a") || !j.contains("b")) throw std::runtime_error("a case is {\"a\": SHAPE, \"b\": SHAPE}");
+  Case c{parseShape(j["a"], "a"), parseShape(j["b"], "b"), {}};
+  if (j.contains("family") && j["family"].is_string()) c.family = j["family"].get<std::string>();
+  return c;
+}
+
+std::string formatCase(const Case& c) {
+  std::string out = "{\"a\": ";
+  appendShape(out, c.a);
+  out += ", \"b\": ";
+  appendShape(out, c.b);
+  if (!c.family.empty()) out += ", \"family\": \"" + c.family + "\"";
+  out += "}";
+  return out;
+}
+
+std::string pairName(const Case& c) {
+  ShapeType x = c.a.type, y = c.b.type;
+  if (y < x) std::swap(x, y);
+  return std::string(fw::collision::shapeTypeName(x)) + "-" + std::string(fw::collision::shapeTypeName(y));
+}
+
+// ---- Draw ----
+std::uint32_t Draw::bits() {
+  if (!fromBytes_) return static_cast<std::uint32_t>(engine_() >> 32);
+  if (pos_ == SIZE_MAX || pos_ + 4 > bytes_.size()) {
+    // Bytes used up: continue with an engine seeded by them (rejection loops must terminate).
+    if (pos_ != SIZE_MAX) {
+      std::uint64_t h = 1469598103934665603ull;
+      for (std::uint8_t b : bytes_) h = (h ^ b) * 1099511628211ull;
+      engine_.seed(h);
+      pos_ = SIZE_MAX;
+    }
+    return static_cast<std::uint32_t>(engine_() >> 32);
+  }
+  std::uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v = (v << 8) | bytes_[pos_++];
+  return v;
+}
+double Draw::unit() { return bits() / 4294967296.0; }
+double Draw::uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
+int Draw::index(int n) { return static_cast<int>(bits() % static_cast<std::uint32_t>(n)); }
+bool Draw::chance(double p) { return unit() < p; }
+
+// ---- generator ----
+namespace {
+
+enum Family { kRandom, kParallel, kNearParallel, kTouching, kNested, kFlat, kSingular, kLarge, kBvh, kFamilyCount };
+
+glm::vec3 randomUnit(Draw& d) {
+  for (;;) {
+    const glm::vec3 v(d.uniform(-1, 1), d.uniform(-1, 1), d.uniform(-1, 1));
+    const float l = glm::length(v);
+    if (l > 0.1f && l <= 1.0f) return v / l;
+  }
+}
+
+glm::mat4 randomRotation(Draw& d) { return glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(0, 6.2831853)), randomUnit(d)); }
+
+/// A linear part: rotation, or rotation * non-uniform scale * rotation (shear), or plain scale.
+glm::mat4 randomLinear(Draw& d, bool allowShear) {
+  const int kind = d.index(allowShear ? 4 : 3);
+  const glm::vec3 s(d.uniform(0.3, 2.0), d.uniform(0.3, 2.0), d.uniform(0.3, 2.0));
+  switch (kind) {
+    case 0: return randomRotation(d);
+    case 1: return glm::scale(glm::mat4(1.0f), s);
+    case 2: return randomRotation(d) * glm::scale(glm::mat4(1.0f), s);
+    default: return randomRotation(d) * glm::scale(glm::mat4(1.0f), s) * randomRotation(d);  // shear
+  }
+}
+
+/// A leaf shape of `type` centred near the local origin with size ~ `size`.
+Collider randomLeaf(Draw& d, ShapeType type, float size) {
+  const glm::vec3 c(d.uniform(-0.2, 0.2) * size, d.uniform(-0.2, 0.2) * size, d.uniform(-0.2, 0.2) * size);
+  const glm::vec3 h(d.uniform(0.2, 1.0) * size, d.uniform(0.2, 1.0) * size, d.uniform(0.2, 1.0) * size);
+  switch (type) {
+    case ShapeType::Point: return Collider::point(c);
+    case ShapeType::Sphere: return Collider::sphere(c, static_cast<float>(d.uniform(0.2, 1.0) * size));
+    case ShapeType::Aabb: return Collider::aabb(c - h, c + h);
+    case ShapeType::Obb: return Collider::obb(c - h, c + h);
+    case ShapeType::Capsule: {
+      const glm::vec3 e = randomUnit(d) * static_cast<float>(d.uniform(0.0, 1.0) * size);
+      return Collider::capsule(c - e, c + e, static_cast<float>(d.uniform(0.1, 0.6) * size));
+    }
+    case ShapeType::Bvh: break;
+  }
+  return Collider::point(c);
+}
+
+ShapeType randomLeafType(Draw& d) { return static_cast<ShapeType>(d.index(5)); }
+
+Collider randomBvh(Draw& d, float size, int depth) {
+  std::vector<Collider> children;
+  const int n = d.index(depth == 0 ? 5 : 3);  // 0 children sometimes: an empty node
+  for (int i = 0; i < n; ++i) {
+    Collider child = (depth < 1 && d.chance(0.3)) ? randomBvh(d, size * 0.6f, depth + 1)
+                                                  : randomLeaf(d, randomLeafType(d), size * 0.5f);
+    child.world = glm::translate(glm::mat4(1.0f), randomUnit(d) * static_cast<float>(d.uniform(0, 0.8) * size)) *
+                  randomLinear(d, true);
+    children.push_back(std::move(child));
+  }
+  return Collider::bvh(std::move(children));
+}
+
+float boundRadius(const Collider& c) {
+  const fw::collision::Aabb b = fw::collision::worldBounds(c);
+  if (b.isEmpty()) return 0.0f;
+  return 0.5f * glm::length(b.max - b.min);
+}
+
+glm::vec3 boundCentre(const Collider& c) {
+  const fw::collision::Aabb b = fw::collision::worldBounds(c);
+  if (b.isEmpty()) return glm::vec3(c.world[3]);
+  return 0.5f * (b.min + b.max);
+}
+
+/// Moves b so that its bound centre sits at distance t * (rA + rB) from a's, in a random direction.
+void place(Draw& d, const Collider& a, Collider& b, double tLo, double tHi) {
+  const float ra = boundRadius(a), rb = boundRadius(b);
+  const glm::vec3 target = boundCentre(a) + randomUnit(d) * static_cast<float>(d.uniform(tLo, tHi) * (ra + rb));
+  const glm::vec3 shift = target - boundCentre(b);
+  b.world[3] += glm::vec4(shift, 0.0f);
+}
+
+Collider withWorld(Collider c, const glm::mat4& w) {
+  c.world = w * c.world;
+  return c;
+}
+
+}  // namespace
+
+const std::vector<std::string>& familyNames() {
+  static const std::vector<std::string> kNames = {"random", "parallel_faces", "near_parallel_edges", "touching",
+                                                  "nested", "flat", "singular", "large_coordinates", "bvh"};
+  return kNames;
+}
+
+Case generateCase(Draw& d, int family) {
+  Case out;
+  out.family = familyNames().at(static_cast<std::size_t>(family));
+  switch (family) {
+    case kRandom:
+    default: {
+      out.a = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), randomLinear(d, true));
+      out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.3, 2.0))), randomLinear(d, true));
+      place(d, out.a, out.b, 0.0, 0.9);
+      break;
+    }
+    case kParallel: {
+      // Two boxes with the same orientation (obb, or an aabb under a plain scale), face to face
+      // along one local axis with a gap of a tiny fraction of their size (either sign or zero).
+      const bool aligned = d.chance(0.3);
+      const glm::mat4 lin = aligned ? glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)))
+                                    : randomLinear(d, true);
+      const ShapeType ta = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
+      const ShapeType tb = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
+      const glm::vec3 ha(d.uniform(0.3, 1), d.uniform(0.3, 1), d.uniform(0.3, 1));
+      const glm::vec3 hb(d.uniform(0.3, 1), d.uniform(0.3, 1), d.uniform(0.3, 1));
+      const int axis = d.index(3);
+      const double gaps[] = {-1e-2, -1e-3, 0.0, 1e-3, 1e-2, 3e-2};
+      glm::vec3 offset(d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5));
+      offset[axis] = static_cast<float>((ha[axis] + hb[axis]) * (1.0 + gaps[d.index(6)])) * (d.chance(0.5) ? 1.0f : -1.0f);
+      out.a = Collider{ta, {-ha.x, -ha.y, -ha.z, ha.x, ha.y, ha.z}, lin, {}};
+      out.b = Collider{tb, {offset.x - hb.x, offset.y - hb.y, offset.z - hb.z, offset.x + hb.x, offset.y + hb.y, offset.z + hb.z}, lin, {}};
+      const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(d.uniform(-10, 10), d.uniform(-10, 10), d.uniform(-10, 10)));
+      out.a.world = shift * out.a.world;
+      out.b.world = shift * out.b.world;
+      break;
+    }
+    case kNearParallel: {
+      // Boxes far from the origin, the second turned by a tiny angle from the first, edge to edge.
+      const glm::vec3 far = randomUnit(d) * static_cast<float>(d.uniform(1e3, 1e4));
+      const glm::mat4 r = randomRotation(d);
+      const double angle = std::pow(10.0, d.uniform(-5, -1));
+      const glm::mat4 r2 = glm::rotate(glm::mat4(1.0f), static_cast<float>(angle), randomUnit(d)) * r;
+      const ShapeType tb = d.chance(0.7) ? ShapeType::Obb : static_cast<ShapeType>(d.index(5));
+      out.a = withWorld(randomLeaf(d, ShapeType::Obb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r);
+      out.b = withWorld(randomLeaf(d, tb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r2);
+      // Edge to edge: offset along a diagonal of the first box's frame.
+      const glm::vec3 dir = glm::normalize(glm::vec3(r * glm::vec4(d.chance(0.5) ? 1 : -1, d.chance(0.5) ? 1 : -1, d.index(3) - 1, 0)));
+      const float ra = boundRadius(out.a), rb = boundRadius(out.b);
+      out.b.world[3] += glm::vec4(dir * static_cast<float>(d.uniform(0.35, 0.85) * (ra + rb)), 0.0f);
+      break;
+    }
+    case kTouching: {
+      // Axis-aligned contact at exactly representable coordinates: a shared face plane, a point on
+      // a face, a sphere or capsule tangent to a face, or a gap of +-1/4.
+      const float q[] = {-0.25f, 0.0f, 0.0f, 0.25f, 0.25f};
+      const float gap = q[d.index(5)];
+      const float h = static_cast<float>(1 + d.index(4));
+      out.a = Collider::aabb(glm::vec3(-h), glm::vec3(h));
+      if (d.chance(0.5)) out.a.type = ShapeType::Obb;
+      const int axis = d.index(3);
+      glm::vec3 c(static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f);
+      switch (d.index(4)) {
+        case 0: {
+          const float hb = static_cast<float>(1 + d.index(3));
+          c[axis] = h + hb + gap;
+          out.b = Collider{d.chance(0.5) ? ShapeType::Obb : ShapeType::Aabb, {c.x - hb, c.y - hb, c.z - hb, c.x + hb, c.y + hb, c.z + hb}, glm::mat4(1.0f), {}};
+          break;
+        }
+        case 1: c[axis] = h + gap; out.b = Collider::point(c); break;
+        case 2: {
+          const float r = static_cast<float>(1 + d.index(3));
+          c[axis] = h + r + gap;
+          out.b = Collider::sphere(c, r);
+          break;
+        }
+        default: {
+          const float r = 0.5f * static_cast<float>(1 + d.index(3));
+          c[axis] = h + r + gap;
+          glm::vec3 c2 = c;
+          c2[(axis + 1) % 3] += 2.0f;
+          out.b = Collider::capsule(c, c2, r);
+          break;
+        }
+      }
+      const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(static_cast<float>(d.index(64)) - 32.0f));
+      out.a.world = shift * out.a.world;
+      out.b.world = shift * out.b.world;
+      if (d.chance(0.5)) std::swap(out.a, out.b);
+      break;
+    }
+    case kNested: {
+      // A small shape deep inside a large one, or just outside it.
+      out.a = withWorld(randomLeaf(d, static_cast<ShapeType>(1 + d.index(4)), 4.0f), randomLinear(d, true));
+      out.b = withWorld(randomLeaf(d, randomLeafType(d), 0.1f), randomLinear(d, true));
+      place(d, out.a, out.b, 0.0, 0.75);
+      break;
+    }
+    case kFlat: {
+      // Boxes with a zero extent, capsules of zero length / radius, spheres of radius zero.
+      auto flatten = [&](Collider c) {
+        if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
+          const int axis = d.index(3);
+          c.params[axis + 3] = c.params[axis];
+          if (d.chance(0.3)) c.params[(axis + 1) % 3 + 3] = c.params[(axis + 1) % 3];
+        } else if (c.type == ShapeType::Capsule) {
+          if (d.chance(0.5)) c.params[6] = 0.0f; else { c.params[3] = c.params[0]; c.params[4] = c.params[1]; c.params[5] = c.params[2]; }
+        } else if (c.type == ShapeType::Sphere && d.chance(0.5)) {
+          c.params[3] = 0.0f;
+        }
+        return c;
+      };
+      const ShapeType boxes[] = {ShapeType::Aabb, ShapeType::Obb, ShapeType::Obb, ShapeType::Capsule, ShapeType::Sphere};
+      out.a = withWorld(flatten(randomLeaf(d, boxes[d.index(5)], 1.0f)), randomLinear(d, true));
+      out.b = withWorld(flatten(randomLeaf(d, d.chance(0.6) ? boxes[d.index(3)] : randomLeafType(d), 1.0f)), randomLinear(d, true));
+      place(d, out.a, out.b, 0.0, 0.6);
+      break;
+    }
+    case kSingular: {
+      // World matrices of rank 2 or 1: shapes squashed to a plane or a line.
+      auto singular = [&]() {
+        glm::mat4 s = glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)));
+        s[2] = glm::vec4(0.0f);
+        if (d.chance(0.3)) s[1] = glm::vec4(0.0f);
+        s[3] = glm::vec4(0, 0, 0, 1);
+        return randomRotation(d) * s * randomRotation(d);
+      };
+      out.a = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), d.chance(0.8) ? singular() : randomLinear(d, true));
+      out.b = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), d.chance(0.5) ? singular() : randomLinear(d, true));
+      place(d, out.a, out.b, 0.0, 0.6);
+      break;
+    }
+    case kLarge: {
+      const glm::vec3 far = randomUnit(d) * static_cast<float>(d.uniform(5e3, 1.2e4));
+      out.a = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))), glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
+      out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))), glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
+      place(d, out.a, out.b, 0.0, 0.9);
+      break;
+    }
+    case kBvh: {
+      out.a = withWorld(randomBvh(d, 2.0f, 0), glm::translate(glm::mat4(1.0f), randomUnit(d) * 3.0f) * randomLinear(d, true));
+      out.b = d.chance(0.4) ? withWorld(randomBvh(d, 1.5f, 0), randomLinear(d, true))
+                            : withWorld(randomLeaf(d, randomLeafType(d), 1.0f), randomLinear(d, true));
+      place(d, out.a, out.b, 0.0, 0.8);
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace testbed::collide

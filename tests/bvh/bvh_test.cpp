@@ -1,0 +1,448 @@
+// tests/bvh: fw::collision::BroadPhase against brute force, Embree + the exact CGAL oracle, and an
+// independent reference ray cast; refit against rebuild; degenerate trees.
+#include "fw/collision/broad_phase.hpp"
+#include "fw/collision/ray.hpp"
+#include "fw/core/error.hpp"
+#include "oracle/embree/bvh_check.hpp"
+#include "oracle/embree/embree_scene.hpp"
+#include "oracle/embree/random_scene.hpp"
+#include "oracle/embree/reference_ray.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+using fw::collision::BroadPhase;
+using fw::collision::Collider;
+using fw::collision::LeafPair;
+using fw::collision::Ray;
+using fw::collision::RayHit;
+
+/// All pairs i < j by the narrow phase alone (no tree, no bounds).
+std::vector<LeafPair> bruteForcePairs(const std::vector<Collider>& objects, bool prefilterByBounds) {
+  std::vector<fw::collision::Aabb> bounds;
+  for (const auto& c : objects) bounds.push_back(fw::collision::worldBounds(c));
+  std::vector<LeafPair> out;
+  for (std::uint32_t i = 0; i < objects.size(); ++i) {
+    for (std::uint32_t j = i + 1; j < objects.size(); ++j) {
+      if (prefilterByBounds && !bounds[i].overlaps(bounds[j])) continue;
+      if (fw::collision::collidesWith(objects[i], objects[j])) out.push_back({i, j});
+    }
+  }
+  return out;
+}
+
+/// Closest hit by casting against every object (ties: smallest id).
+std::optional<RayHit> bruteForceHit(const std::vector<Collider>& objects, const Ray& ray) {
+  std::optional<RayHit> best;
+  for (std::uint32_t i = 0; i < objects.size(); ++i) {
+    const auto t = fw::collision::raycast(objects[i], ray);
+    if (t && (!best || *t < best->t)) best = RayHit{i, *t};
+  }
+  return best;
+}
+
+void expectSameHits(const BroadPhase& tree, const std::vector<Collider>& objects, const std::vector<Ray>& rays,
+                    std::size_t* hitCount = nullptr) {
+  std::size_t hits = 0;
+  for (std::size_t r = 0; r < rays.size(); ++r) {
+    const auto a = tree.closestHit(rays[r]);
+    const auto b = bruteForceHit(objects, rays[r]);
+    ASSERT_EQ(a.has_value(), b.has_value()) << "ray " << r;
+    EXPECT_EQ(tree.anyHit(rays[r]), b.has_value()) << "ray " << r;
+    if (a) {
+      ++hits;
+      EXPECT_EQ(a->id, b->id) << "ray " << r;
+      EXPECT_EQ(a->t, b->t) << "ray " << r;
+    }
+  }
+  if (hitCount) *hitCount = hits;
+}
+
+// ---------------------------------------------------------------- pairs
+
+TEST(BvhPairs, SelfPairsEqualBruteForceOn5kObjects) {
+  const auto objects = oracle::embree::randomScene(5000, 11);
+  const auto tree = BroadPhase::build(objects);
+  const auto pairs = tree.selfPairs();
+  EXPECT_EQ(pairs, bruteForcePairs(objects, true));
+  EXPECT_GT(pairs.size(), objects.size() / 2);  // not a vacuous scene
+  for (const auto& p : pairs) EXPECT_LT(p.a, p.b);
+}
+
+TEST(BvhPairs, SelfPairsEqualUnprunedBruteForceOn1kObjects) {
+  const auto objects = oracle::embree::randomScene(1000, 12);
+  EXPECT_EQ(BroadPhase::build(objects).selfPairs(), bruteForcePairs(objects, false));
+}
+
+TEST(BvhPairs, SelfPairsMatchEmbreeAndExactOracleOn2kObjects) {
+  const auto objects = oracle::embree::randomScene(2000, 13);
+  const auto rays = oracle::embree::randomRays(4000, 13, objects);
+  const auto report = oracle::embree::checkBvh(objects, rays, {}, 0);
+  for (const auto& e : report.examples) ADD_FAILURE() << e;
+  EXPECT_EQ(report.pairsMissing, 0u);
+  EXPECT_EQ(report.pairsExtra, 0u);
+  EXPECT_EQ(report.rayMismatches, 0u);
+  EXPECT_EQ(report.embreeMissed, 0u);
+  EXPECT_GT(report.truePairs, 1000u);
+  // Hit-rate bounds: the rays neither all hit nor all miss.
+  EXPECT_GT(report.raysHit, rays.size() / 10);
+  EXPECT_LT(report.raysHit, rays.size() * 9 / 10);
+}
+
+TEST(BvhPairs, TreeAgainstTreeEqualsBruteForce) {
+  const auto a = oracle::embree::randomScene(800, 21);
+  const auto b = oracle::embree::randomScene(700, 22);
+  const auto ta = BroadPhase::build(a);
+  const auto tb = BroadPhase::build(b);
+  std::vector<LeafPair> expected;
+  for (std::uint32_t i = 0; i < a.size(); ++i) {
+    for (std::uint32_t j = 0; j < b.size(); ++j) {
+      if (fw::collision::collidesWith(a[i], b[j])) expected.push_back({i, j});
+    }
+  }
+  EXPECT_EQ(ta.pairs(tb), expected);
+  EXPECT_GT(expected.size(), 100u);
+}
+
+TEST(BvhQuery, OneColliderEqualsBruteForce) {
+  const auto objects = oracle::embree::randomScene(2000, 31);
+  const auto probes = oracle::embree::randomScene(200, 32);
+  const auto tree = BroadPhase::build(objects);
+  std::size_t total = 0;
+  for (const auto& probe : probes) {
+    std::vector<std::uint32_t> expected;
+    for (std::uint32_t i = 0; i < objects.size(); ++i) {
+      if (fw::collision::collidesWith(probe, objects[i])) expected.push_back(i);
+    }
+    EXPECT_EQ(tree.query(probe), expected);
+    total += expected.size();
+  }
+  EXPECT_GT(total, 0u);
+}
+
+// ---------------------------------------------------------------- rays
+
+TEST(BvhRays, ClosestAndAnyHitEqualBruteForce) {
+  const auto objects = oracle::embree::randomScene(3000, 41);
+  const auto rays = oracle::embree::randomRays(3000, 42, objects);
+  std::size_t hits = 0;
+  expectSameHits(BroadPhase::build(objects), objects, rays, &hits);
+  EXPECT_GT(hits, rays.size() / 10);
+  EXPECT_LT(hits, rays.size() * 9 / 10);
+}
+
+TEST(BvhRays, ClosestHitMatchesEmbreeWithin1e4Relative) {
+  const auto objects = oracle::embree::randomScene(1500, 43);
+  const auto rays = oracle::embree::randomRays(3000, 44, objects);
+  const auto tree = BroadPhase::build(objects);
+  const oracle::embree::EmbreeScene embree(objects);
+  std::size_t both = 0, differing = 0;
+  for (const auto& ray : rays) {
+    const auto a = tree.closestHit(ray);
+    const auto b = embree.firstHit(ray);
+    EXPECT_EQ(embree.occluded(ray), b.has_value());
+    if (a.has_value() != b.has_value()) {
+      ++differing;
+      continue;
+    }
+    if (!a) continue;
+    ++both;
+    const double tol = 1e-4 * std::max(a->t, b->t) + 1e-9;
+    if (std::abs(a->t - b->t) > tol) ++differing;
+  }
+  // Differences are only allowed in the band (checked exactly by SelfPairsMatchEmbree...); here
+  // random rays almost never graze, so at most a handful may differ.
+  EXPECT_LE(differing, 3u);
+  EXPECT_GT(both, rays.size() / 10);
+}
+
+/// Per shape type: our ray test against the independent bisection reference.
+void checkShapeRays(const std::vector<Collider>& shapes, std::uint64_t seed, const char* what, double minHitRate = 0.2) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::size_t hits = 0, total = 0, inside = 0;
+  for (const auto& shape : shapes) {
+    const auto b = fw::collision::worldBounds(shape);
+    const glm::dvec3 c = (glm::dvec3(b.min) + glm::dvec3(b.max)) * 0.5;
+    const double r = glm::length(glm::dvec3(b.max) - glm::dvec3(b.min)) + 1e-3;
+    for (int k = 0; k < 40; ++k) {
+      Ray ray;
+      ray.origin = glm::vec3(c + r * glm::dvec3(u(rng), u(rng), u(rng)));
+      const glm::dvec3 target = c + 0.5 * r * glm::dvec3(u(rng), u(rng), u(rng));
+      ray.dir = glm::vec3((target - glm::dvec3(ray.origin)) * (0.5 + u(rng) * 0.4));
+      ray.tmax = 4.0f;
+      const auto ours = fw::collision::raycast(shape, ray);
+      const auto ref = oracle::embree::referenceRaycast(shape, glm::dvec3(ray.origin), glm::dvec3(ray.dir), ray.tmax);
+      ++total;
+      if (ours.has_value() != ref.has_value()) {
+        // Only a graze may flip: the reference's segment must then pass within 1e-6 of the shape.
+        const double t = ours ? *ours : *ref;
+        const auto seg = oracle::embree::segmentCollider(ray, t);
+        ADD_FAILURE() << what << ": hit/miss differ (ours " << (ours ? *ours : -1.0) << ", reference "
+                      << (ref ? *ref : -1.0) << ")";
+        (void)seg;
+        continue;
+      }
+      if (!ours) continue;
+      ++hits;
+      if (*ours == 0.0) ++inside;
+      EXPECT_NEAR(*ours, *ref, 1e-4 * std::max(*ours, *ref) + 1e-7) << what;
+    }
+  }
+  EXPECT_GT(static_cast<double>(hits), minHitRate * static_cast<double>(total)) << what;
+  EXPECT_LT(hits, total) << what;
+  (void)inside;
+}
+
+glm::mat4 randomPlacement(std::mt19937_64& rng, bool shear) {
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), s(0.3f, 2.0f);
+  glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(u(rng), u(rng), u(rng)) * 3.0f);
+  m = glm::rotate(m, u(rng) * 3.0f, glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(1e-3f)));
+  m = glm::scale(m, glm::vec3(s(rng), s(rng), s(rng)));
+  if (shear) m = glm::rotate(m, u(rng) * 3.0f, glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(1e-3f)));
+  return m;
+}
+
+TEST(RayShapes, SphereMatchesReference) {
+  std::mt19937_64 rng(1);
+  std::vector<Collider> s;
+  for (int i = 0; i < 30; ++i) s.push_back(Collider::sphere({0.1f, 0.2f, -0.1f}, 0.7f, randomPlacement(rng, true)));
+  checkShapeRays(s, 2, "sphere");
+}
+
+TEST(RayShapes, AabbMatchesReference) {
+  std::mt19937_64 rng(3);
+  std::vector<Collider> s;
+  for (int i = 0; i < 30; ++i) s.push_back(Collider::aabb({-0.5f, -0.2f, -1.0f}, {0.5f, 0.3f, 0.1f}, randomPlacement(rng, true)));
+  checkShapeRays(s, 4, "aabb");
+}
+
+TEST(RayShapes, ShearedObbMatchesReference) {
+  std::mt19937_64 rng(5);
+  std::vector<Collider> s;
+  for (int i = 0; i < 40; ++i) s.push_back(Collider::obb({-0.5f, -0.2f, -1.0f}, {0.5f, 0.3f, 0.1f}, randomPlacement(rng, true)));
+  checkShapeRays(s, 6, "sheared obb");
+}
+
+TEST(RayShapes, FlatObbMatchesReference) {
+  std::mt19937_64 rng(7);
+  std::vector<Collider> s;
+  for (int i = 0; i < 40; ++i) s.push_back(Collider::obb({-0.5f, -0.2f, 0.0f}, {0.5f, 0.3f, 0.0f}, randomPlacement(rng, true)));
+  checkShapeRays(s, 8, "flat obb", 0.1);
+}
+
+TEST(RayShapes, SingularMatrixObbMatchesReference) {
+  // A rank-2 world matrix: the box collapses into a plane hexagon (all three edges nonzero).
+  std::mt19937_64 rng(9);
+  std::vector<Collider> s;
+  for (int i = 0; i < 30; ++i) {
+    glm::mat4 m = randomPlacement(rng, true);
+    m[2] = glm::vec4(glm::vec3(m[0]) * 0.5f + glm::vec3(m[1]) * 0.7f, 0.0f);
+    s.push_back(Collider::obb({-0.5f, -0.2f, -1.0f}, {0.5f, 0.3f, 0.1f}, m));
+  }
+  checkShapeRays(s, 10, "singular obb", 0.1);
+}
+
+TEST(RayShapes, CapsuleMatchesReference) {
+  std::mt19937_64 rng(11);
+  std::vector<Collider> s;
+  for (int i = 0; i < 30; ++i) s.push_back(Collider::capsule({-0.5f, 0.1f, 0.0f}, {0.6f, -0.3f, 0.2f}, 0.3f, randomPlacement(rng, true)));
+  checkShapeRays(s, 12, "capsule");
+}
+
+TEST(RayShapes, BvhColliderMatchesReference) {
+  std::mt19937_64 rng(13);
+  std::vector<Collider> s;
+  for (int i = 0; i < 20; ++i) {
+    std::vector<Collider> kids;
+    kids.push_back(Collider::sphere({0.5f, 0, 0}, 0.3f));
+    kids.push_back(Collider::obb({-0.3f, -0.3f, -0.3f}, {0.3f, 0.3f, 0.3f}, randomPlacement(rng, true)));
+    kids.push_back(Collider::capsule({-1, 0, 0}, {-0.5f, 0.5f, 0}, 0.2f));
+    s.push_back(Collider::bvh(std::move(kids), randomPlacement(rng, false)));
+  }
+  checkShapeRays(s, 14, "bvh", 0.05);
+}
+
+TEST(RayShapes, RayStartingInsideHitsAtZero) {
+  const Ray ray{{0.1f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, 10.0f};
+  const glm::mat4 shear = glm::rotate(glm::scale(glm::rotate(glm::mat4(1.0f), 0.7f, glm::vec3(0, 0, 1)), {3.0f, 0.5f, 1.0f}),
+                                      0.4f, glm::vec3(1, 0, 0));
+  for (const Collider& c : {Collider::sphere({}, 1.0f), Collider::aabb(glm::vec3(-1.0f), glm::vec3(1.0f)),
+                            Collider::obb(glm::vec3(-1.0f), glm::vec3(1.0f), shear),
+                            Collider::capsule({-1, 0, 0}, {1, 0, 0}, 0.5f),
+                            Collider::bvh({Collider::sphere({5, 0, 0}, 1.0f), Collider::sphere({}, 1.0f)})}) {
+    const auto t = fw::collision::raycast(c, ray);
+    ASSERT_TRUE(t.has_value()) << fw::collision::shapeTypeName(c.type);
+    EXPECT_EQ(*t, 0.0) << fw::collision::shapeTypeName(c.type);
+  }
+}
+
+TEST(RayShapes, NonUnitDirectionScalesT) {
+  // t is in units of dir: doubling dir halves t; a hit beyond tmax is a miss.
+  const Collider s = Collider::sphere({5, 0, 0}, 1.0f);
+  const auto t1 = fw::collision::raycast(s, Ray{{0, 0, 0}, {1, 0, 0}, 100.0f});
+  const auto t2 = fw::collision::raycast(s, Ray{{0, 0, 0}, {2, 0, 0}, 100.0f});
+  ASSERT_TRUE(t1 && t2);
+  EXPECT_DOUBLE_EQ(*t1, 4.0);
+  EXPECT_DOUBLE_EQ(*t2, 2.0);
+  EXPECT_FALSE(fw::collision::raycast(s, Ray{{0, 0, 0}, {1, 0, 0}, 3.9f}).has_value());
+}
+
+TEST(RayShapes, InvalidRayIsRejected) {
+  const auto tree = BroadPhase::build(std::vector<Collider>{Collider::sphere({}, 1.0f)});
+  EXPECT_THROW((void)tree.closestHit(Ray{{NAN, 0, 0}, {1, 0, 0}, 1.0f}), fw::Error);
+  EXPECT_THROW((void)tree.closestHit(Ray{{0, 0, 0}, {1, 0, 0}, -1.0f}), fw::Error);
+}
+
+// ---------------------------------------------------------------- refit
+
+TEST(BvhRefit, RefitAfterMotionAnswersAsRebuild) {
+  auto objects = oracle::embree::randomScene(3000, 51);
+  auto tree = BroadPhase::build(objects);
+  std::mt19937_64 rng(52);
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+  for (auto& c : objects) {
+    c.world = glm::translate(glm::mat4(1.0f), glm::vec3(u(rng), u(rng), u(rng))) * c.world;
+    if (u(rng) > 2.0f) c.world = c.world * glm::rotate(glm::mat4(1.0f), u(rng), glm::vec3(0, 1, 0));
+  }
+  tree.refit();
+  const auto rebuilt = BroadPhase::build(objects);
+  EXPECT_EQ(tree.selfPairs(), rebuilt.selfPairs());
+  EXPECT_EQ(tree.selfPairs(), bruteForcePairs(objects, true));
+  const auto rays = oracle::embree::randomRays(1000, 53, objects);
+  for (const auto& ray : rays) {
+    const auto a = tree.closestHit(ray);
+    const auto b = rebuilt.closestHit(ray);
+    ASSERT_EQ(a.has_value(), b.has_value());
+    if (a) {
+      EXPECT_EQ(a->id, b->id);
+      EXPECT_EQ(a->t, b->t);
+    }
+  }
+  // refit(objects) after the vector moved (a copy) gives the same answers too.
+  const auto copy = objects;
+  tree.refit(copy);
+  EXPECT_EQ(tree.selfPairs(), rebuilt.selfPairs());
+  EXPECT_THROW(tree.refit(std::span<const Collider>(copy.data(), copy.size() - 1)), fw::Error);
+}
+
+// ---------------------------------------------------------------- degenerate trees
+
+TEST(BvhDegenerate, EmptyTreeAnswersNothing) {
+  const BroadPhase empty = BroadPhase::build({});
+  EXPECT_TRUE(empty.selfPairs().empty());
+  EXPECT_TRUE(empty.query(Collider::sphere({}, 1e6f)).empty());
+  EXPECT_FALSE(empty.closestHit(Ray{{0, 0, 0}, {1, 0, 0}, 1e6f}).has_value());
+  EXPECT_FALSE(empty.anyHit(Ray{{0, 0, 0}, {1, 0, 0}, 1e6f}));
+  EXPECT_EQ(empty.depth(), 0);
+  const BroadPhase other = BroadPhase::build(std::vector<Collider>{Collider::sphere({}, 1.0f)});
+  EXPECT_TRUE(empty.pairs(other).empty());
+  EXPECT_TRUE(other.pairs(empty).empty());
+  // Empty bvh colliders are leaves that collide with nothing.
+  const std::vector<Collider> hollow = {Collider::bvh({}), Collider::sphere({}, 1.0f), Collider::bvh({})};
+  const auto t = BroadPhase::build(hollow);
+  EXPECT_TRUE(t.selfPairs().empty());
+  EXPECT_EQ(t.query(Collider::sphere({}, 2.0f)), std::vector<std::uint32_t>{1});
+}
+
+TEST(BvhDegenerate, OneLeaf) {
+  const std::vector<Collider> one = {Collider::obb({-1, -1, -1}, {1, 1, 1})};
+  const auto tree = BroadPhase::build(one);
+  EXPECT_EQ(tree.depth(), 1);
+  EXPECT_TRUE(tree.selfPairs().empty());
+  EXPECT_EQ(tree.query(Collider::point({1, 1, 1})), std::vector<std::uint32_t>{0});  // touching counts
+  EXPECT_TRUE(tree.query(Collider::point({1, 1, 1.001f})).empty());
+  const auto hit = tree.closestHit(Ray{{-3, 0, 0}, {1, 0, 0}, 10.0f});
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(hit->id, 0u);
+  EXPECT_DOUBLE_EQ(hit->t, 2.0);
+}
+
+TEST(BvhDegenerate, AllLeavesCoincident) {
+  const std::vector<Collider> same(300, Collider::capsule({0, 0, 0}, {1, 0, 0}, 0.25f));
+  const auto tree = BroadPhase::build(same);
+  const auto pairs = tree.selfPairs();
+  EXPECT_EQ(pairs.size(), 300u * 299u / 2u);
+  EXPECT_EQ(pairs, bruteForcePairs(same, false));
+  EXPECT_LE(tree.depth(), 20);
+  const auto hit = tree.closestHit(Ray{{0.5f, 3, 0}, {0, -1, 0}, 10.0f});
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(hit->id, 0u);  // ties go to the smallest id
+  EXPECT_DOUBLE_EQ(hit->t, 2.75);
+}
+
+TEST(BvhDegenerate, HugeAndTinyObjectsMixed) {
+  std::vector<Collider> objects = oracle::embree::randomScene(1500, 61);
+  std::mt19937_64 rng(62);
+  std::uniform_real_distribution<float> u(-20.0f, 20.0f);
+  for (int i = 0; i < 100; ++i) objects.push_back(Collider::sphere({u(rng), u(rng), u(rng)}, 1e-6f));
+  for (int i = 0; i < 100; ++i) objects.push_back(Collider::point({u(rng), u(rng), u(rng)}));
+  objects.push_back(Collider::aabb(glm::vec3(-1e6f), glm::vec3(1e6f)));  // contains everything
+  objects.push_back(Collider::obb(glm::vec3(-3e4f, -1e-3f, -3e4f), glm::vec3(3e4f, 1e-3f, 3e4f)));  // huge thin slab
+  const auto tree = BroadPhase::build(objects);
+  const auto pairs = tree.selfPairs();
+  EXPECT_EQ(pairs, bruteForcePairs(objects, false));
+  std::size_t withHuge = 0, nonEmpty = 0;
+  for (const auto& p : pairs) withHuge += (p.a == objects.size() - 2 || p.b == objects.size() - 2) ? 1 : 0;
+  for (const auto& c : objects) nonEmpty += fw::collision::worldBounds(c).isEmpty() ? 0 : 1;
+  EXPECT_EQ(withHuge, nonEmpty - 1);  // the huge box touches everything but itself (and empty bvhs)
+  expectSameHits(tree, objects, oracle::embree::randomRays(500, 63, objects));
+}
+
+/// A chain of nested bvh nodes `depth` deep: an obb per level (overlapping its neighbours), a sphere at the bottom.
+Collider chain(int depth) {
+  Collider node = Collider::bvh({Collider::sphere({0, 0, 0}, 0.3f)});
+  for (int d = 1; d < depth; ++d) {
+    const glm::mat4 step = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f, 0.0f, 0.0f));
+    node = Collider::bvh({Collider::obb({-0.3f, -0.3f, -0.3f}, {0.3f, 0.3f, 0.3f}), std::move(node)}, step);
+  }
+  return node;
+}
+
+TEST(BvhDegenerate, DeepManualHierarchyMatchesFlatLeaves) {
+  const int kDepth = 400;
+  const Collider root = chain(kDepth);
+  const auto tree = BroadPhase::fromHierarchy(root);
+  EXPECT_EQ(tree.leafCount(), static_cast<std::size_t>(kDepth));
+  EXPECT_EQ(tree.depth(), kDepth + 1);
+  // The same leaves as a flat list of placed colliders: brute force on them.
+  std::vector<Collider> flat;
+  for (std::uint32_t i = 0; i < tree.leafCount(); ++i) {
+    Collider c = tree.leafCollider(i);
+    c.world = glm::mat4(tree.leafWorld(i));
+    flat.push_back(c);
+  }
+  EXPECT_EQ(tree.selfPairs(), bruteForcePairs(flat, false));
+  EXPECT_GE(tree.selfPairs().size(), static_cast<std::size_t>(kDepth - 2));
+  const auto rays = oracle::embree::randomRays(300, 71, flat);
+  expectSameHits(tree, flat, rays);
+  // A query against the hierarchy collides iff the whole bvh collider does.
+  for (const Collider& probe : oracle::embree::randomScene(100, 72)) {
+    EXPECT_EQ(!tree.query(probe).empty(), fw::collision::collidesWith(root, probe));
+  }
+}
+
+TEST(BvhDegenerate, ManualHierarchyRefitFollowsParentMatrix) {
+  Collider root = chain(30);
+  auto tree = BroadPhase::fromHierarchy(root);
+  const Collider probe = Collider::sphere({100.0f, 0, 0}, 1.0f);
+  EXPECT_TRUE(tree.query(probe).empty());
+  root.world = glm::translate(glm::mat4(1.0f), glm::vec3(100.0f, 0, 0));
+  tree.refit();
+  EXPECT_FALSE(tree.query(probe).empty());
+  EXPECT_EQ(!tree.query(probe).empty(), fw::collision::collidesWith(root, probe));
+  root.children.pop_back();
+  EXPECT_THROW(tree.refit(), fw::Error);
+}
+
+TEST(BvhDegenerate, InvalidObjectIsRejected) {
+  const std::vector<Collider> bad = {Collider::sphere({}, 1.0f), Collider::sphere({NAN, 0, 0}, 1.0f)};
+  EXPECT_THROW((void)BroadPhase::build(bad), fw::Error);
+}
+
+}  // namespace
