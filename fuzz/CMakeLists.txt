@@ -19,3 +19,7 @@ if(TESTBED_FUZZ)
 endif()
 
 # The replay test is registered in tests/collision/CMakeLists.txt (testing is enabled after this folder).
+
+# fuzz/bvh: the broad phase against brute force, Embree and the exact oracle (libFuzzer target only
+# with TESTBED_FUZZ; its corpus replay is built by tests/bvh).
+add_subdirectory(bvh)
