@@ -17,6 +17,11 @@ option(TESTBED_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(TESTBED_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(TESTBED_SANITIZE "Build everything with ASan + UBSan" OFF)
 
+if(TESTBED_FUZZ)
+  # Coverage instrumentation for every library, so libFuzzer is guided by the code under test,
+  # not only by the fuzz target's own file; the targets add -fsanitize=fuzzer at link time.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(TESTBED_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
