@@ -3,7 +3,7 @@
 set(tb ${PROJECT_SOURCE_DIR}/testbed)
 
 add_executable(collision_tests
-  shapes_test.cpp differential_test.cpp legacy_test.cpp fit_test.cpp ${tb}/collide_cases.cpp)
+  shapes_test.cpp differential_test.cpp legacy_test.cpp fit_test.cpp oracle_test.cpp ${tb}/collide_cases.cpp)
 target_include_directories(collision_tests PRIVATE ${tb})
 target_link_libraries(collision_tests PRIVATE fw_collision oracle_cgal nlohmann_json::nlohmann_json
                       GTest::gtest_main testbed_warnings)

@@ -4,7 +4,10 @@
 // segment ends, computed exactly in CGAL::Gmpzf from the float params and the exactly composed
 // float matrices) plus an exact squared radius (r^2 * max column length^2). A leaf pair collides iff
 //   dist(core A, core B) <= rA + rB,
-// decided exactly: CGAL::Polytope_distance_d gives dist^2 = num / den exactly, and with a = rA^2,
+// decided exactly: dist^2 = num / den exactly - from a certificate (the min-norm point of
+// conv(core A - core B) on a simplex found in double, proved optimal by exact barycentric and KKT
+// checks; or dist = 0 proved by an exact separating-axis test over a complete axis set), else from
+// CGAL::Polytope_distance_d (last resort; see oracleStats). With a = rA^2,
 // b = rB^2 the test sqrt(num/den) <= sqrt(a) + sqrt(b) is, with t = num - den (a + b),
 //   t <= 0  or  t^2 <= 4 a b den^2          (all exact dyadic arithmetic).
 // A bvh is the OR over its leaves (empty: false).
@@ -27,6 +30,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <span>
 
 namespace oracle::cgal {
@@ -38,8 +42,28 @@ struct Verdict {
   double delta = 0.0;     ///< the band half-width used
 };
 
+/// Counts of leaf pairs that needed an exact distance (past the bounding-box filter): settled by
+/// the exact certificates (min-norm simplex of the Minkowski difference with exact KKT check, or
+/// exact separating-axis overlap proof), or by the last-resort CGAL::Polytope_distance_d QP.
+struct OracleStats {
+  std::uint64_t certified = 0;  ///< leaf pairs settled by a certificate
+  std::uint64_t qp = 0;         ///< leaf pairs that still reached the QP
+};
+
+/// Process-wide counters since start (set ORACLE_CGAL_STATS=1 to print them at exit).
+[[nodiscard]] OracleStats oracleStats();
+
 /// Judges one pair exactly. Throws fw::Error on invalid colliders (NaN, Inf, ...).
 [[nodiscard]] Verdict judge(const fw::collision::Collider& a, const fw::collision::Collider& b);
+
+/// How the exact squared distance of a leaf pair is found.
+enum class Method {
+  Certified,  ///< exact certificates first, CGAL::Polytope_distance_d only when none applies
+  QpOnly,     ///< always CGAL::Polytope_distance_d (the reference for testing the certificates)
+};
+
+/// Judges one pair exactly with the given method (the verdict does not depend on it).
+[[nodiscard]] Verdict judge(const fw::collision::Collider& a, const fw::collision::Collider& b, Method method);
 
 /// Volume of CGAL's optimal oriented bounding box of the points (CGAL::oriented_bounding_box).
 [[nodiscard]] double optimalBoxVolume(std::span<const glm::vec3> points);
