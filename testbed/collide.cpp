@@ -11,7 +11,7 @@
 #include "command.hpp"
 
 #include "fw/collision/collider.hpp"
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 #include "oracle/cgal/oracle.hpp"
 
 #include <chrono>

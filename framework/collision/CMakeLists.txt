@@ -10,7 +10,5 @@ add_library(fw_collision
   src/broad_phase.cpp
   src/ray.cpp)
 add_library(fw::collision ALIAS fw_collision)
-target_include_directories(fw_collision PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/include
-  ${PROJECT_SOURCE_DIR}/framework/core/include)   # fw/core/error.hpp only (fw_core needs Vulkan)
-target_link_libraries(fw_collision PUBLIC glm::glm PRIVATE testbed_warnings Eigen3::Eigen)
+target_include_directories(fw_collision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(fw_collision PUBLIC fw_base glm::glm PRIVATE testbed_warnings Eigen3::Eigen)

@@ -9,4 +9,4 @@ add_library(fw_core
   src/base_project.cpp)
 add_library(fw::core ALIAS fw_core)
 target_include_directories(fw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fw_core PUBLIC Vulkan::Vulkan glfw glm::glm PRIVATE testbed_warnings)
+target_link_libraries(fw_core PUBLIC fw_base Vulkan::Vulkan glfw glm::glm PRIVATE testbed_warnings)

@@ -7,12 +7,9 @@ add_library(fw_scene
   src/primitives.cpp
   src/png.cpp)
 add_library(fw::scene ALIAS fw_scene)
-target_include_directories(fw_scene PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/include
-  # fw::Error is header-only; fw_core itself links Vulkan, so only its headers are used here.
-  ${CMAKE_SOURCE_DIR}/framework/core/include)
+target_include_directories(fw_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fw_scene
-  PUBLIC glm::glm
+  PUBLIC fw_base glm::glm
   PRIVATE testbed_warnings nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader testbed_stb)
 # Collider shorthand fitting ("collider": "AABB"/"OBB") comes from fw::collision when it is built.
 if(TARGET fw_collision)

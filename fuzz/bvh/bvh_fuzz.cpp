@@ -12,7 +12,7 @@
 //    the band.
 #include "fw/collision/broad_phase.hpp"
 #include "fw/collision/ray.hpp"
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 #include "oracle/cgal/oracle.hpp"
 #include "oracle/embree/bvh_check.hpp"
 #include "oracle/embree/reference_ray.hpp"

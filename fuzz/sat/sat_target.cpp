@@ -6,7 +6,7 @@
 #include "collide_cases.hpp"
 
 #include "fw/collision/collider.hpp"
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 #include "oracle/cgal/oracle.hpp"
 
 #include <cmath>

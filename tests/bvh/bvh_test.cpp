@@ -2,7 +2,7 @@
 // independent reference ray cast; refit against rebuild; degenerate trees.
 #include "fw/collision/broad_phase.hpp"
 #include "fw/collision/ray.hpp"
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 #include "oracle/embree/bvh_check.hpp"
 #include "oracle/embree/embree_scene.hpp"
 #include "oracle/embree/random_scene.hpp"

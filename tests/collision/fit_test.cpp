@@ -1,7 +1,7 @@
 // Box fitting: both fits contain every point; fitOBB's volume is never above fitAABB's, and is
 // compared with CGAL's optimal oriented bounding box (the ratio is recorded and bounded).
 #include "fw/collision/fit.hpp"
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 #include "oracle/cgal/oracle.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>

@@ -2,7 +2,7 @@
 // flat, singular matrix, coordinates near 1e4, NaN/Inf rejection. Each expectation is checked both
 // against the exact oracle (so the hand-made expectation is itself verified) and against robust.
 #include "fw/collision/collider.hpp"
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 #include "oracle/cgal/oracle.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>

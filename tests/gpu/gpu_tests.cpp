@@ -128,7 +128,7 @@ TEST(VertexDescriptor, OffsetsAndStrideMatchDocumentedLayout) {
 }
 
 TEST(VertexDescriptor, InterleaveEqualsStructArray) {
-  scene::MeshData mesh;
+  MeshData mesh;
   std::mt19937 rng(4);
   std::uniform_real_distribution<float> u(-10.0f, 10.0f);
   for (int i = 0; i < 17; ++i) {

@@ -28,8 +28,8 @@ using namespace fw;
 
 // A unit cube [-0.5, 0.5]^3: 24 vertices, flat outward normals, counter-clockwise seen from outside.
 // Built here (not by fw::scene) so the test does not trust the code it checks.
-scene::MeshData unitCube() {
-  scene::MeshData m;
+MeshData unitCube() {
+  MeshData m;
   for (int axis = 0; axis < 3; ++axis) {
     for (int sign = -1; sign <= 1; sign += 2) {
       glm::vec3 n(0.0f);

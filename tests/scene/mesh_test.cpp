@@ -8,14 +8,14 @@
 #include <fstream>
 #include <map>
 
-#include "fw/scene/mesh.hpp"
+#include "fw/base/mesh_data.hpp"
 #include "fw/scene/primitives.hpp"
 #include "fw/scene/scene.hpp"
 #include "test_util.hpp"
 
 namespace {
 
-using fw::scene::MeshData;
+using fw::MeshData;
 using fw::scene::MeshFormat;
 using scene_test::scenesDir;
 

@@ -1,7 +1,7 @@
 // BVH build (binned SAH, manual hierarchies), refit, pair queries and ray casts.
 #include "fw/collision/broad_phase.hpp"
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 
 #include <algorithm>
 #include <array>

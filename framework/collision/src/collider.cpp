@@ -8,7 +8,7 @@
 #include "fw/collision/collider.hpp"
 
 #include "fw/collision/pair_tests.hpp"
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 #include "legacy.hpp"
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 // each principal axis).
 #include "fw/collision/fit.hpp"
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <glm/gtc/matrix_transform.hpp>

@@ -2,7 +2,7 @@
 #include "fw/collision/ray.hpp"
 
 #include "fw/collision/pair_tests.hpp"
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 
 #include <algorithm>
 #include <array>

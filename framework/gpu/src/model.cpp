@@ -5,7 +5,7 @@
 namespace fw::gpu {
 
 namespace {
-const scene::MeshData& validated(const scene::MeshData& mesh) {
+const MeshData& validated(const MeshData& mesh) {
   if (mesh.positions.empty() || mesh.indices.empty()) {
     throw Error("fw::gpu::Model: the mesh is empty (" + std::to_string(mesh.positions.size()) + " vertices, " +
                 std::to_string(mesh.indices.size()) + " indices)");
@@ -20,7 +20,7 @@ const scene::MeshData& validated(const scene::MeshData& mesh) {
 }
 }  // namespace
 
-Model::Model(const core::Context& context, const scene::MeshData& mesh, const VertexDescriptor& vertex)
+Model::Model(const core::Context& context, const MeshData& mesh, const VertexDescriptor& vertex)
     : vertices_(Buffer::withData(context, vertex.interleave(validated(mesh)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                                  MemoryKind::DeviceLocal)),
       indices_(Buffer::withData(context, std::as_bytes(std::span(mesh.indices)), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 
 #ifndef TESTBED_SHADER_DIR
 #define TESTBED_SHADER_DIR "shaders"

@@ -3,7 +3,7 @@
 #include <cstring>
 #include <string>
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 
 namespace fw::gpu {
 
@@ -47,7 +47,7 @@ std::vector<VkVertexInputAttributeDescription> VertexDescriptor::attributes() co
   return out;
 }
 
-std::vector<std::byte> VertexDescriptor::interleave(const scene::MeshData& mesh) const {
+std::vector<std::byte> VertexDescriptor::interleave(const MeshData& mesh) const {
   const std::size_t n = mesh.positions.size();
   if (has(VertexComponent::Normal) && mesh.normals.size() != n) {
     throw Error("VertexDescriptor::interleave: the descriptor needs normals but the mesh has " +

@@ -1,6 +1,6 @@
 #include "fw/render/debug_view.hpp"
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 
 namespace fw::render {
 

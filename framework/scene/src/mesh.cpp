@@ -10,7 +10,7 @@
 #include <map>
 #include <tuple>
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 
 namespace fw::scene {
 namespace {

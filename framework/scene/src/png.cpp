@@ -2,7 +2,7 @@
 // symbols that could clash with libstb or another module).
 #include "fw/scene/png.hpp"
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION

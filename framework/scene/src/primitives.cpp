@@ -12,7 +12,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 
 namespace fw::scene {
 namespace {

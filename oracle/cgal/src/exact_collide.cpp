@@ -16,7 +16,7 @@
 // are further apart than 2 delta is certainly separated and outside the band: no QP is needed.
 #include "oracle/cgal/oracle.hpp"
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 
 #include <CGAL/Gmpzf.h>
 #include <CGAL/Homogeneous.h>

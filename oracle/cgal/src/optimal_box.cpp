@@ -1,7 +1,7 @@
 // CGAL's optimal oriented bounding box, to judge fw::collision::fitOBB.
 #include "oracle/cgal/oracle.hpp"
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/optimal_bounding_box.h>

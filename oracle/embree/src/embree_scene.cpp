@@ -1,7 +1,7 @@
 // Embree 3 user geometry over our objects: bounds, intersect, occluded, collide.
 #include "oracle/embree/embree_scene.hpp"
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 #include "oracle/embree/reference_ray.hpp"
 
 #include <embree3/rtcore.h>

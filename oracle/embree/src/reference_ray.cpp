@@ -1,7 +1,7 @@
 // Reference ray casts by bisection on "the segment [0, t] touches the shape" (GJK decision).
 #include "oracle/embree/reference_ray.hpp"
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 
 #include <algorithm>
 

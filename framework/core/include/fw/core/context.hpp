@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 
 namespace fw::core {
 

@@ -9,7 +9,7 @@
 #include "fw/core/context.hpp"
 #include "fw/gpu/buffer.hpp"
 #include "fw/gpu/vertex_descriptor.hpp"
-#include "fw/scene/mesh.hpp"
+#include "fw/base/mesh_data.hpp"
 
 namespace fw::gpu {
 
@@ -17,7 +17,7 @@ class Model {
  public:
   /// Uploads `mesh` interleaved by `vertex`; throws fw::Error for an empty mesh, a missing component
   /// or an index out of range.
-  Model(const core::Context& context, const scene::MeshData& mesh, const VertexDescriptor& vertex);
+  Model(const core::Context& context, const MeshData& mesh, const VertexDescriptor& vertex);
 
   /// Binds the buffers and records one indexed draw (instanceCount instances).
   void draw(VkCommandBuffer cmd, std::uint32_t instanceCount = 1) const;

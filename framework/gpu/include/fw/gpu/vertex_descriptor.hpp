@@ -16,7 +16,7 @@
 #include <initializer_list>
 #include <vector>
 
-#include "fw/scene/mesh.hpp"
+#include "fw/base/mesh_data.hpp"
 
 namespace fw::gpu {
 
@@ -51,7 +51,7 @@ class VertexDescriptor {
 
   /// The mesh's vertices interleaved into this layout (stride() bytes each). Throws fw::Error when the
   /// mesh lacks a component this descriptor needs (normals/uvs must have one entry per position).
-  [[nodiscard]] std::vector<std::byte> interleave(const scene::MeshData& mesh) const;
+  [[nodiscard]] std::vector<std::byte> interleave(const MeshData& mesh) const;
 
  private:
   bool present_[3] = {false, false, false};

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "fw/core/error.hpp"
+#include "fw/base/error.hpp"
 #include "fw/scene/mesh.hpp"
 
 namespace fw::scene {
