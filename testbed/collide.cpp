@@ -7,7 +7,7 @@
 // Output: one line per case, then "N cases, M wrong, K in band" (wrong = disagrees with the oracle
 // outside the band). Exit 0, 1 when M > 0, 2 on bad input (a malformed line is named by number).
 #include "args.hpp"
-#include "collide_cases.hpp"
+#include "fw/cases/cases.hpp"
 #include "command.hpp"
 
 #include "fw/collision/collider.hpp"
@@ -23,7 +23,7 @@
 
 namespace {
 
-using testbed::collide::Case;
+using fw::cases::Case;
 
 int generate(const testbed::Args& args) {
   const auto n = args.getInt("generate", 0, 1'000'000'000);
@@ -35,9 +35,9 @@ int generate(const testbed::Args& args) {
     if (!file) throw testbed::UsageError("--out: cannot write " + *path);
     out = &file;
   }
-  testbed::collide::Draw draw(static_cast<std::uint64_t>(seed));
-  const int families = static_cast<int>(testbed::collide::familyNames().size());
-  for (std::int64_t i = 0; i < n; ++i) *out << testbed::collide::formatCase(testbed::collide::generateCase(draw, static_cast<int>(i % families))) << '\n';
+  fw::cases::Draw draw(static_cast<std::uint64_t>(seed));
+  const int families = static_cast<int>(fw::cases::familyNames().size());
+  for (std::int64_t i = 0; i < n; ++i) *out << fw::cases::formatCase(fw::cases::generateCase(draw, static_cast<int>(i % families))) << '\n';
   return testbed::kExitOk;
 }
 
@@ -69,7 +69,7 @@ int run(std::span<const std::string> argv) {
   for (std::size_t lineNo = 1; std::getline(in, line); ++lineNo) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     try {
-      cases.push_back(testbed::collide::parseCase(line));
+      cases.push_back(fw::cases::parseCase(line));
       fw::collision::validate(cases.back().a);
       fw::collision::validate(cases.back().b);
     } catch (const std::exception& e) {
@@ -90,9 +90,9 @@ int run(std::span<const std::string> argv) {
       const bool isWrong = collides != v.collides && !v.inBand;
       wrong += isWrong;
       inBand += v.inBand;
-      ++totalByPair[testbed::collide::pairName(c)];
+      ++totalByPair[fw::cases::pairName(c)];
       if (isWrong) {
-        ++wrongByPair[testbed::collide::pairName(c)];
+        ++wrongByPair[fw::cases::pairName(c)];
         ++wrongByFamily[c.family.empty() ? "(none)" : c.family];
       }
       if (json) {

@@ -1,7 +1,7 @@
 // Shapes and rays files (see shape_io.hpp).
 #include "shape_io.hpp"
 
-#include "collide_cases.hpp"
+#include "fw/cases/cases.hpp"
 #include "command.hpp"
 
 #include <nlohmann/json.hpp>
@@ -26,7 +26,7 @@ fw::collision::Collider parseShape(std::string_view line) {
   }
   fw::collision::Collider c;
   try {
-    c = testbed::collide::parseCase(wrapped).a;
+    c = fw::cases::parseCase(wrapped).a;
   } catch (const std::runtime_error& e) {
     std::string what = e.what();
     if (what.rfind("a.", 0) == 0 || what.rfind("a ", 0) == 0) what = "shape" + what.substr(1);

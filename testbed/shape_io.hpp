@@ -1,7 +1,7 @@
 // Shapes and rays files for `testbed pairs` and `testbed raycast` (DESIGN.md): one SHAPE per line
 // (numbered from 0 in file order; blank lines are skipped and not numbered), one
 // {"origin": [x,y,z], "dir": [x,y,z], "tmax": t} per line (tmax optional: the largest float).
-// A SHAPE is parsed by testbed::collide::parseCase (collide_cases.hpp), the one SHAPE parser.
+// A SHAPE is parsed by fw::cases::parseCase (fw/cases/cases.hpp), the one SHAPE parser.
 #pragma once
 
 #include "fw/collision/collider.hpp"

@@ -3,7 +3,7 @@
 // large offsets, touching, nested, flat, singular, bvh), then a few raw bytes may overwrite
 // parameters or matrix entries with arbitrary floats. Aborts when robust disagrees with the exact
 // oracle outside the band; invalid inputs must throw fw::Error (never be answered).
-#include "collide_cases.hpp"
+#include "fw/cases/cases.hpp"
 
 #include "fw/collision/collider.hpp"
 #include "fw/base/error.hpp"
@@ -17,10 +17,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 2) return 0;
-  const int family = data[0] % static_cast<int>(testbed::collide::familyNames().size());
+  const int family = data[0] % static_cast<int>(fw::cases::familyNames().size());
   const int overwrites = data[1] % 4;
-  testbed::collide::Draw draw(std::span<const std::uint8_t>(data + 2, size - 2));
-  testbed::collide::Case c = testbed::collide::generateCase(draw, family);
+  fw::cases::Draw draw(std::span<const std::uint8_t>(data + 2, size - 2));
+  fw::cases::Case c = fw::cases::generateCase(draw, family);
   // Raw overwrites from the tail of the input: any float, in a param or a world entry of a leaf.
   std::size_t tail = size;
   for (int k = 0; k < overwrites && tail >= 2 + 6; ++k) {
@@ -50,11 +50,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
   if (robust != v.collides && !v.inBand) {
     std::fprintf(stderr, "robust %d, oracle %d outside the band (delta %g):\n%s\n", robust, v.collides, v.delta,
-                 testbed::collide::formatCase(c).c_str());
+                 fw::cases::formatCase(c).c_str());
     std::abort();
   }
   if (fw::collision::collidesWith(c.b, c.a) != robust) {
-    std::fprintf(stderr, "asymmetric answer:\n%s\n", testbed::collide::formatCase(c).c_str());
+    std::fprintf(stderr, "asymmetric answer:\n%s\n", fw::cases::formatCase(c).c_str());
     std::abort();
   }
   return 0;

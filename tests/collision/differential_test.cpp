@@ -1,7 +1,7 @@
 // Seeded random differential tests: robust against the exact oracle on every generator family
 // (>= 100k pairs in all), with each family's hit rate bounded so no test passes on trivial data;
 // symmetry; invariance under a shared rigid motion outside the band.
-#include "collide_cases.hpp"
+#include "fw/cases/cases.hpp"
 
 #include "fw/collision/collider.hpp"
 #include "oracle/cgal/oracle.hpp"
@@ -16,7 +16,7 @@ namespace {
 using fw::collision::Collider;
 using fw::collision::collidesWith;
 using fw::collision::Impl;
-using testbed::collide::Case;
+using fw::cases::Case;
 
 constexpr int kPairsPerFamily = 11200;  // x 9 families = 100800 pairs
 
@@ -24,17 +24,17 @@ class Differential : public ::testing::TestWithParam<int> {};
 
 TEST_P(Differential, RobustAgreesWithOracleOutsideBand) {
   const int family = GetParam();
-  testbed::collide::Draw draw(1000 + static_cast<std::uint64_t>(family));
+  fw::cases::Draw draw(1000 + static_cast<std::uint64_t>(family));
   int hits = 0, wrong = 0, band = 0;
   std::string firstWrong;
   for (int i = 0; i < kPairsPerFamily; ++i) {
-    const Case c = testbed::collide::generateCase(draw, family);
+    const Case c = fw::cases::generateCase(draw, family);
     const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
     const bool robust = collidesWith(c.a, c.b, Impl::Robust);
     hits += v.collides;
     band += v.inBand;
     if (robust != v.collides && !v.inBand) {
-      if (++wrong == 1) firstWrong = testbed::collide::formatCase(c);
+      if (++wrong == 1) firstWrong = fw::cases::formatCase(c);
     }
   }
   EXPECT_EQ(wrong, 0) << "first wrong case: " << firstWrong;
@@ -47,24 +47,24 @@ TEST_P(Differential, RobustAgreesWithOracleOutsideBand) {
 
 INSTANTIATE_TEST_SUITE_P(Families, Differential, ::testing::Range(0, 9),
                          [](const ::testing::TestParamInfo<int>& info) {
-                           return testbed::collide::familyNames()[static_cast<std::size_t>(info.param)];
+                           return fw::cases::familyNames()[static_cast<std::size_t>(info.param)];
                          });
 
 TEST(Symmetry, EveryOrderedPairGivesTheSameAnswer) {
-  testbed::collide::Draw draw(77);
+  fw::cases::Draw draw(77);
   for (int i = 0; i < 20000; ++i) {
-    const Case c = testbed::collide::generateCase(draw, i % 9);
+    const Case c = fw::cases::generateCase(draw, i % 9);
     for (Impl impl : {Impl::Robust, Impl::Legacy}) {
-      ASSERT_EQ(collidesWith(c.a, c.b, impl), collidesWith(c.b, c.a, impl)) << testbed::collide::formatCase(c);
+      ASSERT_EQ(collidesWith(c.a, c.b, impl), collidesWith(c.b, c.a, impl)) << fw::cases::formatCase(c);
     }
   }
 }
 
 TEST(RigidMotion, SharedRotationAndTranslationKeepTheVerdictOutsideBand) {
-  testbed::collide::Draw draw(99);
+  fw::cases::Draw draw(99);
   int checked = 0;
   for (int i = 0; i < 4000; ++i) {
-    Case c = testbed::collide::generateCase(draw, i % 9);
+    Case c = fw::cases::generateCase(draw, i % 9);
     const oracle::cgal::Verdict before = oracle::cgal::judge(c.a, c.b);
     const glm::mat4 motion = glm::translate(glm::mat4(1.0f), glm::vec3(draw.uniform(-5, 5), draw.uniform(-5, 5), draw.uniform(-5, 5))) *
                              glm::rotate(glm::mat4(1.0f), static_cast<float>(draw.uniform(0, 6.28)), glm::normalize(glm::vec3(1, 2, 3)));
@@ -74,10 +74,10 @@ TEST(RigidMotion, SharedRotationAndTranslationKeepTheVerdictOutsideBand) {
     // The float rounding of the moved matrices perturbs the shapes by far less than the band; aabbs
     // change shape under rotation (their world bounds), so they are excluded.
     if (before.inBand || after.inBand) continue;
-    const bool hasAabb = testbed::collide::formatCase(c).find("\"aabb\"") != std::string::npos;
+    const bool hasAabb = fw::cases::formatCase(c).find("\"aabb\"") != std::string::npos;
     if (hasAabb) continue;
     ++checked;
-    EXPECT_EQ(collidesWith(c.a, c.b), before.collides) << testbed::collide::formatCase(c);
+    EXPECT_EQ(collidesWith(c.a, c.b), before.collides) << fw::cases::formatCase(c);
   }
   EXPECT_GT(checked, 1000);
 }

@@ -1,7 +1,7 @@
 // legacy (the course's algorithms) against the exact oracle: it is right where its assumptions hold
 // and wrong, outside the band, exactly where the thesis's algorithms are known to fail. These tests
 // assert both, so the comparison stays honest.
-#include "collide_cases.hpp"
+#include "fw/cases/cases.hpp"
 
 #include "fw/collision/collider.hpp"
 #include "oracle/cgal/oracle.hpp"
@@ -39,7 +39,7 @@ TEST(Legacy, SphereObbClampingFailsUnderShear) {
 
 TEST(Legacy, ObbObbSatFailsUnderShear) {
   // Legacy uses the sheared box's edge directions as its face normals.
-  testbed::collide::Draw draw(5);
+  fw::cases::Draw draw(5);
   int wrong = 0, robustWrong = 0;
   for (int i = 0; i < 3000; ++i) {
     const Collider a = Collider::obb(glm::vec3(-1), glm::vec3(1), shearXY());
@@ -66,7 +66,7 @@ TEST(Legacy, ObbObbFailsOnSingularMatrix) {
 
 TEST(Legacy, RightOnAxisAlignedAndRigidCases) {
   // Where the course's assumptions hold (orthonormal frames, non-degenerate boxes), it is right.
-  testbed::collide::Draw draw(11);
+  fw::cases::Draw draw(11);
   int wrong = 0, total = 0;
   for (int i = 0; i < 3000; ++i) {
     const glm::mat4 ra = glm::rotate(kId, static_cast<float>(draw.uniform(0, 6.28)), glm::normalize(glm::vec3(1, draw.uniform(-1, 1), 0.5)));
@@ -85,13 +85,13 @@ TEST(Legacy, WrongCountsOnTheGeneratorFamilies) {
   // wrong somewhere on the shear families and that robust never is.
   int legacyTotal = 0;
   for (int family = 0; family < 9; ++family) {
-    testbed::collide::Draw draw(500 + static_cast<std::uint64_t>(family));
+    fw::cases::Draw draw(500 + static_cast<std::uint64_t>(family));
     int wrong = 0;
     for (int i = 0; i < 600; ++i) {
-      const testbed::collide::Case c = testbed::collide::generateCase(draw, family);
+      const fw::cases::Case c = fw::cases::generateCase(draw, family);
       wrong += legacyWrong(c.a, c.b);
     }
-    RecordProperty(testbed::collide::familyNames()[static_cast<std::size_t>(family)], wrong);
+    RecordProperty(fw::cases::familyNames()[static_cast<std::size_t>(family)], wrong);
     legacyTotal += wrong;
   }
   EXPECT_GT(legacyTotal, 0);

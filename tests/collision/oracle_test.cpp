@@ -1,7 +1,7 @@
 // The exact oracle's certificates (oracle::cgal): they must give the same verdict and band flag as
 // CGAL::Polytope_distance_d alone, and they must settle the far near-parallel cases on which that
 // QP runs practically forever (the regression: an obb and a sphere near (2e3, -4e3, -2e3)).
-#include "collide_cases.hpp"
+#include "fw/cases/cases.hpp"
 
 #include "fw/collision/collider.hpp"
 #include "oracle/cgal/oracle.hpp"
@@ -15,7 +15,7 @@ namespace {
 using fw::collision::collidesWith;
 using fw::collision::Impl;
 using oracle::cgal::Method;
-using testbed::collide::Case;
+using fw::cases::Case;
 
 // The case that hung CGAL::Polytope_distance_d (family near_parallel_edges, coordinates ~4e3).
 constexpr const char* kHangCase =
@@ -27,7 +27,7 @@ constexpr const char* kHangCase =
     R"(-1749.41785, 1]}})";
 
 TEST(OracleCertificates, FarNearParallelObbSphereIsSettledWithoutTheQp) {
-  const Case c = testbed::collide::parseCase(kHangCase);
+  const Case c = fw::cases::parseCase(kHangCase);
   const oracle::cgal::OracleStats before = oracle::cgal::oracleStats();
   const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
   const oracle::cgal::OracleStats after = oracle::cgal::oracleStats();
@@ -42,15 +42,15 @@ TEST(OracleCertificates, FarNearParallelObbSphereIsSettledWithoutTheQp) {
 // Siblings: near_parallel_edges cases (coordinates 1e3..1e4) must be settled by certificates
 // (almost always) and agree with robust outside the band.
 TEST(OracleCertificates, FarNearParallelCasesRarelyReachTheQp) {
-  testbed::collide::Draw draw(4000);
+  fw::cases::Draw draw(4000);
   const oracle::cgal::OracleStats before = oracle::cgal::oracleStats();
   int wrong = 0;
   std::string firstWrong;
   for (int i = 0; i < 3000; ++i) {
-    const Case c = testbed::collide::generateCase(draw, 2);
+    const Case c = fw::cases::generateCase(draw, 2);
     const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
     if (v.collides != collidesWith(c.a, c.b, Impl::Robust) && !v.inBand && ++wrong == 1) {
-      firstWrong = testbed::collide::formatCase(c);
+      firstWrong = fw::cases::formatCase(c);
     }
   }
   const oracle::cgal::OracleStats after = oracle::cgal::oracleStats();
@@ -68,14 +68,14 @@ class OracleMethods : public ::testing::TestWithParam<int> {};
 
 TEST_P(OracleMethods, CertificatesGiveTheQpVerdictAndBand) {
   const int family = GetParam();
-  testbed::collide::Draw draw(7000 + static_cast<std::uint64_t>(family));
+  fw::cases::Draw draw(7000 + static_cast<std::uint64_t>(family));
   int verdicts = 0, bands = 0;
   std::string first;
   for (int i = 0; i < 1500; ++i) {
-    const Case c = testbed::collide::generateCase(draw, family);
+    const Case c = fw::cases::generateCase(draw, family);
     const oracle::cgal::Verdict fast = oracle::cgal::judge(c.a, c.b, Method::Certified);
     const oracle::cgal::Verdict qp = oracle::cgal::judge(c.a, c.b, Method::QpOnly);
-    if (fast.collides != qp.collides && ++verdicts == 1) first = testbed::collide::formatCase(c);
+    if (fast.collides != qp.collides && ++verdicts == 1) first = fw::cases::formatCase(c);
     bands += fast.inBand != qp.inBand;
   }
   EXPECT_EQ(verdicts, 0) << "first differing case: " << first;
@@ -84,7 +84,7 @@ TEST_P(OracleMethods, CertificatesGiveTheQpVerdictAndBand) {
 
 INSTANTIATE_TEST_SUITE_P(Families, OracleMethods, ::testing::Values(0, 1, 3, 4, 5, 6, 7, 8),
                          [](const ::testing::TestParamInfo<int>& info) {
-                           return testbed::collide::familyNames()[static_cast<std::size_t>(info.param)];
+                           return fw::cases::familyNames()[static_cast<std::size_t>(info.param)];
                          });
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace testbed::collide {
+namespace fw::cases {
 
 /// One case: two colliders and (for generated cases) the family that made it.
 struct Case {
@@ -52,4 +52,4 @@ class Draw {
 /// One case of family `family` (index into familyNames()).
 [[nodiscard]] Case generateCase(Draw& draw, int family);
 
-}  // namespace testbed::collide
+}  // namespace fw::cases

@@ -1,5 +1,5 @@
-// Case files and the case generator (see collide_cases.hpp).
-#include "collide_cases.hpp"
+// Case files and the case generator (see fw/cases/cases.hpp).
+#include "fw/cases/cases.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-namespace testbed::collide {
+namespace fw::cases {
 
 using fw::collision::Collider;
 using fw::collision::ShapeType;
@@ -375,4 +375,4 @@ Case generateCase(Draw& d, int family) {
   return out;
 }
 
-}  // namespace testbed::collide
+}  // namespace fw::cases
