@@ -69,9 +69,7 @@ int run(std::span<const std::string> argv) {
   for (std::size_t lineNo = 1; std::getline(in, line); ++lineNo) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     try {
-      cases.push_back(fw::cases::parseCase(line));
-      fw::collision::validate(cases.back().a);
-      fw::collision::validate(cases.back().b);
+      cases.push_back(fw::cases::parseCase(line));  // decoded and validated by the shape codec
     } catch (const std::exception& e) {
       throw testbed::UsageError(*casesPath + ":" + std::to_string(lineNo) + ": " + e.what());
     }

@@ -5,3 +5,9 @@ add_library(fw_base INTERFACE)
 add_library(fw::base ALIAS fw_base)
 target_include_directories(fw_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fw_base INTERFACE glm::glm)
+
+# fw::json: the JSON reader with path-carrying typed getters and the one error dialect
+# ("FILE: /json/pointer: expected ..., got ..."), shared by the shape codec and the scene loader.
+add_library(fw_json STATIC src/json_reader.cpp)
+add_library(fw::json ALIAS fw_json)
+target_link_libraries(fw_json PUBLIC fw_base nlohmann_json::nlohmann_json glm::glm PRIVATE testbed_warnings)

@@ -5,4 +5,4 @@
 add_library(fw_cases src/cases.cpp)
 add_library(fw::cases ALIAS fw_cases)
 target_include_directories(fw_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fw_cases PUBLIC fw_collision PRIVATE nlohmann_json::nlohmann_json testbed_warnings)
+target_link_libraries(fw_cases PUBLIC fw_collision PRIVATE fw_json testbed_warnings)

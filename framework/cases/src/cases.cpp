@@ -1,8 +1,11 @@
 // Case files and the case generator (see fw/cases/cases.hpp).
 #include "fw/cases/cases.hpp"
 
+#include "fw/base/error.hpp"
+#include "fw/collision/shape_json.hpp"
+#include "fw/collision/shape_layout.hpp"
+
 #include <glm/gtc/matrix_transform.hpp>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -15,95 +18,32 @@ namespace fw::cases {
 using fw::collision::Collider;
 using fw::collision::ShapeType;
 
-namespace {
-
-float toFloat(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_number()) throw std::runtime_error(where + " must be a number");
-  return static_cast<float>(j.get<double>());
-}
-
-Collider parseShape(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_object()) throw std::runtime_error(where + " must be an object");
-  if (!j.contains("type") || !j["type"].is_string()) throw std::runtime_error(where + ".type must be a string");
-  const auto type = fw::collision::parseShapeType(j["type"].get<std::string>());
-  if (!type) throw std::runtime_error(where + ".type: unknown shape \"" + j["type"].get<std::string>() + "\"");
-  Collider c;
-  c.type = *type;
-  const int n = fw::collision::paramCount(c.type);
-  if (n > 0 || j.contains("params")) {
-    if (!j.contains("params") || !j["params"].is_array()) throw std::runtime_error(where + ".params must be an array");
-    if (static_cast<int>(j["params"].size()) != n) {
-      throw std::runtime_error(where + ".params: a " + std::string(fw::collision::shapeTypeName(c.type)) + " takes " +
-                               std::to_string(n) + " numbers, got " + std::to_string(j["params"].size()));
-    }
-    for (int i = 0; i < n; ++i) c.params[i] = toFloat(j["params"][i], where + ".params[" + std::to_string(i) + "]");
-  }
-  if (j.contains("world")) {
-    const auto& w = j["world"];
-    if (!w.is_array() || w.size() != 16) throw std::runtime_error(where + ".world must be an array of 16 numbers");
-    for (int i = 0; i < 16; ++i) c.world[i / 4][i % 4] = toFloat(w[i], where + ".world[" + std::to_string(i) + "]");
-  }
-  if (j.contains("children")) {
-    if (c.type != ShapeType::Bvh) throw std::runtime_error(where + ".children: only a bvh has children");
-    if (!j["children"].is_array()) throw std::runtime_error(where + ".children must be an array");
-    for (std::size_t i = 0; i < j["children"].size(); ++i) {
-      c.children.push_back(parseShape(j["children"][i], where + ".children[" + std::to_string(i) + "]"));
-    }
-  }
-  return c;
-}
-
-void appendFloat(std::string& out, float f) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f));
-  out += buf;
-}
-
-void appendShape(std::string& out, const Collider& c) {
-  out += "{\"type\": \"";
-  out += fw::collision::shapeTypeName(c.type);
-  out += "\", \"params\": [";
-  for (int i = 0; i < fw::collision::paramCount(c.type); ++i) {
-    if (i) out += ", ";
-    appendFloat(out, c.params[i]);
-  }
-  out += "], \"world\": [";
-  for (int i = 0; i < 16; ++i) {
-    if (i) out += ", ";
-    appendFloat(out, c.world[i / 4][i % 4]);
-  }
-  out += "]";
-  if (c.type == ShapeType::Bvh) {
-    out += ", \"children\": [";
-    for (std::size_t i = 0; i < c.children.size(); ++i) {
-      if (i) out += ", ";
-      appendShape(out, c.children[i]);
-    }
-    out += "]";
-  }
-  out += "}";
-}
-
-}  // namespace
-
 Case parseCase(std::string_view line) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(line);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(std::string("not JSON: ") + e.what());
+  const fw::json::Json j = fw::collision::parseJson(line);
+  fw::json::Reader reader;
+  const fw::json::Path root;
+  if (!j.is_object()) {
+    reader.expected(root, "a case object {\"a\": SHAPE, \"b\": SHAPE}", &j);
+    throw fw::Error(reader.problems.front());
   }
-  if (!j.is_object() || !j.contains("a") || !j.contains("b")) throw std::runtime_error("a case is {\"a\": SHAPE, \"b\": SHAPE}");
-  Case c{parseShape(j["a"], "a"), parseShape(j["b"], "b"), {}};
-  if (j.contains("family") && j["family"].is_string()) c.family = j["family"].get<std::string>();
+  Case c;
+  for (const char* side : {"a", "b"}) {
+    const fw::json::Json* shape = reader.member(j, side, root, true, "a SHAPE object");
+    if (shape == nullptr) break;
+    auto collider = fw::collision::readShape(reader, *shape, root / side);
+    if (!collider) break;
+    (side[0] == 'a' ? c.a : c.b) = std::move(*collider);
+  }
+  if (!reader.ok()) throw fw::Error(reader.problems.front());
+  if (auto it = j.find("family"); it != j.end() && it->is_string()) c.family = it->get<std::string>();
   return c;
 }
 
 std::string formatCase(const Case& c) {
   std::string out = "{\"a\": ";
-  appendShape(out, c.a);
+  fw::collision::appendShape(out, c.a);
   out += ", \"b\": ";
-  appendShape(out, c.b);
+  fw::collision::appendShape(out, c.b);
   if (!c.family.empty()) out += ", \"family\": \"" + c.family + "\"";
   out += "}";
   return out;
@@ -217,6 +157,11 @@ void place(Draw& d, const Collider& a, Collider& b, double tLo, double tHi) {
   b.world[3] += glm::vec4(shift, 0.0f);
 }
 
+/// An aabb or obb (same layout) from its corners.
+Collider box(ShapeType type, glm::vec3 lo, glm::vec3 hi, const glm::mat4& world) {
+  return type == ShapeType::Aabb ? Collider::aabb(lo, hi, world) : Collider::obb(lo, hi, world);
+}
+
 Collider withWorld(Collider c, const glm::mat4& w) {
   c.world = w * c.world;
   return c;
@@ -255,8 +200,8 @@ Case generateCase(Draw& d, int family) {
       const double gaps[] = {-1e-2, -1e-3, 0.0, 1e-3, 1e-2, 3e-2};
       glm::vec3 offset(d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5));
       offset[axis] = static_cast<float>((ha[axis] + hb[axis]) * (1.0 + gaps[d.index(6)])) * (d.chance(0.5) ? 1.0f : -1.0f);
-      out.a = Collider{ta, {-ha.x, -ha.y, -ha.z, ha.x, ha.y, ha.z}, lin, {}};
-      out.b = Collider{tb, {offset.x - hb.x, offset.y - hb.y, offset.z - hb.z, offset.x + hb.x, offset.y + hb.y, offset.z + hb.z}, lin, {}};
+      out.a = box(ta, -ha, ha, lin);
+      out.b = box(tb, offset - hb, offset + hb, lin);
       const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(d.uniform(-10, 10), d.uniform(-10, 10), d.uniform(-10, 10)));
       out.a.world = shift * out.a.world;
       out.b.world = shift * out.b.world;
@@ -291,7 +236,7 @@ Case generateCase(Draw& d, int family) {
         case 0: {
           const float hb = static_cast<float>(1 + d.index(3));
           c[axis] = h + hb + gap;
-          out.b = Collider{d.chance(0.5) ? ShapeType::Obb : ShapeType::Aabb, {c.x - hb, c.y - hb, c.z - hb, c.x + hb, c.y + hb, c.z + hb}, glm::mat4(1.0f), {}};
+          out.b = box(d.chance(0.5) ? ShapeType::Obb : ShapeType::Aabb, c - hb, c + hb, glm::mat4(1.0f));
           break;
         }
         case 1: c[axis] = h + gap; out.b = Collider::point(c); break;
@@ -326,14 +271,17 @@ Case generateCase(Draw& d, int family) {
     case kFlat: {
       // Boxes with a zero extent, capsules of zero length / radius, spheres of radius zero.
       auto flatten = [&](Collider c) {
+        using namespace fw::collision::param;
+        auto& p = c.params;
         if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
           const int axis = d.index(3);
-          c.params[axis + 3] = c.params[axis];
-          if (d.chance(0.3)) c.params[(axis + 1) % 3 + 3] = c.params[(axis + 1) % 3];
+          p[kBoxMax + axis] = p[kBoxMin + axis];
+          if (d.chance(0.3)) p[kBoxMax + (axis + 1) % 3] = p[kBoxMin + (axis + 1) % 3];
         } else if (c.type == ShapeType::Capsule) {
-          if (d.chance(0.5)) c.params[6] = 0.0f; else { c.params[3] = c.params[0]; c.params[4] = c.params[1]; c.params[5] = c.params[2]; }
+          if (d.chance(0.5)) p[kCapsuleRadius] = 0.0f;
+          else std::copy_n(p.begin() + kCapsuleP1, 3, p.begin() + kCapsuleP2);  // zero length
         } else if (c.type == ShapeType::Sphere && d.chance(0.5)) {
-          c.params[3] = 0.0f;
+          p[kSphereRadius] = 0.0f;
         }
         return c;
       };

@@ -21,84 +21,8 @@
 
 namespace fw::collision {
 
-std::string_view shapeTypeName(ShapeType type) {
-  constexpr std::string_view kNames[kShapeTypeCount] = {"point", "sphere", "aabb", "obb", "capsule", "bvh"};
-  return kNames[static_cast<int>(type)];
-}
-
-std::optional<ShapeType> parseShapeType(std::string_view name) {
-  std::string lower(name);
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (lower == "oobb") return ShapeType::Obb;
-  for (int t = 0; t < kShapeTypeCount; ++t) {
-    if (shapeTypeName(static_cast<ShapeType>(t)) == lower) return static_cast<ShapeType>(t);
-  }
-  return std::nullopt;
-}
-
-int paramCount(ShapeType type) {
-  constexpr int kCounts[kShapeTypeCount] = {3, 4, 6, 6, 7, 0};
-  return kCounts[static_cast<int>(type)];
-}
-
-namespace {
-
-Collider make(ShapeType type, std::initializer_list<float> params, const glm::mat4& world) {
-  Collider c;
-  c.type = type;
-  std::copy(params.begin(), params.end(), c.params.begin());
-  c.world = world;
-  return c;
-}
-
-void requireType(const Collider& c, ShapeType type) {
-  if (c.type != type) {
-    throw fw::Error("collider is a " + std::string(shapeTypeName(c.type)) + ", not a " +
-                    std::string(shapeTypeName(type)));
-  }
-}
-
-}  // namespace
-
-Collider Collider::point(glm::vec3 p, const glm::mat4& world) { return make(ShapeType::Point, {p.x, p.y, p.z}, world); }
-Collider Collider::sphere(glm::vec3 c, float r, const glm::mat4& world) {
-  return make(ShapeType::Sphere, {c.x, c.y, c.z, r}, world);
-}
-Collider Collider::aabb(glm::vec3 lo, glm::vec3 hi, const glm::mat4& world) {
-  return make(ShapeType::Aabb, {lo.x, lo.y, lo.z, hi.x, hi.y, hi.z}, world);
-}
-Collider Collider::obb(glm::vec3 lo, glm::vec3 hi, const glm::mat4& world) {
-  return make(ShapeType::Obb, {lo.x, lo.y, lo.z, hi.x, hi.y, hi.z}, world);
-}
-Collider Collider::capsule(glm::vec3 p1, glm::vec3 p2, float r, const glm::mat4& world) {
-  return make(ShapeType::Capsule, {p1.x, p1.y, p1.z, p2.x, p2.y, p2.z, r}, world);
-}
-Collider Collider::bvh(std::vector<Collider> children, const glm::mat4& world) {
-  Collider c = make(ShapeType::Bvh, {}, world);
-  c.children = std::move(children);
-  return c;
-}
-
-Point Collider::asPoint() const {
-  requireType(*this, ShapeType::Point);
-  return {{params[0], params[1], params[2]}};
-}
-Sphere Collider::asSphere() const {
-  requireType(*this, ShapeType::Sphere);
-  return {{params[0], params[1], params[2]}, params[3]};
-}
-Aabb Collider::asAabb() const {
-  requireType(*this, ShapeType::Aabb);
-  return {{params[0], params[1], params[2]}, {params[3], params[4], params[5]}};
-}
-Obb Collider::asObb() const {
-  requireType(*this, ShapeType::Obb);
-  return {{params[0], params[1], params[2]}, {params[3], params[4], params[5]}};
-}
-Capsule Collider::asCapsule() const {
-  requireType(*this, ShapeType::Capsule);
-  return {{params[0], params[1], params[2]}, {params[3], params[4], params[5]}, params[6]};
-}
+// shapeTypeName, parseShapeType, paramCount, the factories and the typed views (asSphere, ...)
+// live with the params layout table in shape_layout.cpp.
 
 void validate(const Collider& c) {
   const std::string what(shapeTypeName(c.type));

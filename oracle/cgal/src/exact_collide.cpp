@@ -113,23 +113,40 @@ NT maxColumn2(const Affine& a) {
 Leaf makeLeaf(const Collider& c, const Affine& w) {
   Leaf leaf;
   leaf.type = c.type;
-  const auto& p = c.params;
+  auto at = [&](const glm::vec3& p) { return apply(w, p.x, p.y, p.z); };
+  auto setRadius = [&](float r) {
+    leaf.radius2 = NT(static_cast<double>(r)) * NT(static_cast<double>(r)) * maxColumn2(w);
+    leaf.radius = std::sqrt(CGAL::to_double(leaf.radius2));
+  };
   switch (c.type) {
-    case ShapeType::Point: leaf.points.push_back(apply(w, p[0], p[1], p[2])); break;
-    case ShapeType::Sphere:
+    case ShapeType::Point: leaf.points.push_back(at(c.asPoint().position)); break;
+    case ShapeType::Sphere: {
+      const fw::collision::Sphere s = c.asSphere();
+      leaf.points.push_back(at(s.centre));
+      setRadius(s.radius);
+      break;
+    }
     case ShapeType::Capsule: {
-      const bool sphere = c.type == ShapeType::Sphere;
-      const double r = sphere ? p[3] : p[6];
-      leaf.points.push_back(apply(w, p[0], p[1], p[2]));
-      if (!sphere) leaf.points.push_back(apply(w, p[3], p[4], p[5]));
-      leaf.radius2 = NT(r) * NT(r) * maxColumn2(w);
-      leaf.radius = std::sqrt(CGAL::to_double(leaf.radius2));
+      const fw::collision::Capsule s = c.asCapsule();
+      leaf.points.push_back(at(s.p1));
+      leaf.points.push_back(at(s.p2));
+      setRadius(s.radius);
       break;
     }
     case ShapeType::Aabb:
     case ShapeType::Obb: {
+      glm::vec3 bmin, bmax;
+      if (c.type == ShapeType::Aabb) {
+        const fw::collision::Aabb box = c.asAabb();
+        bmin = box.min, bmax = box.max;
+      } else {
+        const fw::collision::Obb box = c.asObb();
+        bmin = box.min, bmax = box.max;
+      }
       std::array<std::array<NT, 3>, 8> corners;
-      for (int k = 0; k < 8; ++k) corners[k] = apply(w, (k & 1) ? p[3] : p[0], (k & 2) ? p[4] : p[1], (k & 4) ? p[5] : p[2]);
+      for (int k = 0; k < 8; ++k) {
+        corners[k] = apply(w, (k & 1) ? bmax.x : bmin.x, (k & 2) ? bmax.y : bmin.y, (k & 4) ? bmax.z : bmin.z);
+      }
       if (c.type == ShapeType::Obb) {
         leaf.points.assign(corners.begin(), corners.end());
       } else {

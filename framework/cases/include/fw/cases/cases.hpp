@@ -20,7 +20,8 @@ struct Case {
   std::string family;  ///< "" when the file does not say
 };
 
-/// Parses one JSON line; throws std::runtime_error naming the problem (the caller adds the line).
+/// Parses one JSON line (through the shape codec); throws fw::Error "/a/params/2: expected ..."
+/// naming the JSON pointer (the caller adds the file and line).
 [[nodiscard]] Case parseCase(std::string_view line);
 /// One JSON line (no newline) that parses back to the same floats (9 significant digits).
 [[nodiscard]] std::string formatCase(const Case& c);

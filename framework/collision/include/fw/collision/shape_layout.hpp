@@ -1,0 +1,41 @@
+// The SHAPE params layout of DESIGN.md ("Collision case format"), in one place: where each quantity
+// sits in Collider::params, and one table row per shape type (name, count, field list, which
+// entry is a radius, whether the params are a box). Collider's factories (Collider::sphere, ...)
+// and typed views (asSphere, ...) are implemented over these constants (src/shape_layout.cpp),
+// and the codec (shape_codec.hpp), the oracle and the case generator read and write params
+// through them, never through bare positions.
+#pragma once
+
+#include "fw/collision/collider.hpp"
+
+#include <string_view>
+
+namespace fw::collision {
+
+/// Positions in Collider::params.
+namespace param {
+inline constexpr int kPoint = 0;           ///< point: [x,y,z]
+inline constexpr int kSphereCentre = 0;    ///< sphere: [x,y,z,r]
+inline constexpr int kSphereRadius = 3;
+inline constexpr int kBoxMin = 0;          ///< aabb / obb: [xmin,ymin,zmin,xmax,ymax,zmax]
+inline constexpr int kBoxMax = 3;
+inline constexpr int kCapsuleP1 = 0;       ///< capsule: [x1,y1,z1,x2,y2,z2,r]
+inline constexpr int kCapsuleP2 = 3;
+inline constexpr int kCapsuleRadius = 6;
+}  // namespace param
+
+/// One row of the layout table.
+struct ShapeLayout {
+  ShapeType type;            ///< the row's type
+  std::string_view name;     ///< lower-case name in files: "sphere"
+  std::string_view title;    ///< as error messages list the types: "Sphere", "AABB"
+  int count;                 ///< how many params
+  std::string_view fields;   ///< "[x,y,z,r]" ("" for bvh)
+  int radius;                ///< index of the radius in params, -1 if none
+  bool box;                  ///< params are [min xyz, max xyz] (aabb, obb)
+};
+
+/// The row of `type`.
+[[nodiscard]] const ShapeLayout& shapeLayout(ShapeType type);
+
+}  // namespace fw::collision
