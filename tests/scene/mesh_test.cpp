@@ -131,10 +131,11 @@ TEST(Primitive, CompositeBoxesMatchTheBvhColliderInTheScene) {
   const auto& collider = scene.model("BVH").collider;
   ASSERT_TRUE(collider.has_value());
   const auto boxes = fw::scene::compositeBoxes();
-  ASSERT_EQ(collider->children.size(), boxes.size());
+  ASSERT_EQ(collider->shape.children.size(), boxes.size());
   for (std::size_t i = 0; i < boxes.size(); ++i) {
-    const auto& p = collider->children[i].params;
-    ASSERT_EQ(p.size(), 6u);
+    const auto& child = collider->shape.children[i];
+    const auto& p = child.params;
+    ASSERT_EQ(fw::collision::paramCount(child.type), 6);  // a box: [min xyz, max xyz]
     for (int a = 0; a < 3; ++a) {
       EXPECT_EQ(p[static_cast<std::size_t>(a)], boxes[i].first[a]);
       EXPECT_EQ(p[static_cast<std::size_t>(a + 3)], boxes[i].second[a]);
@@ -148,10 +149,11 @@ TEST(FittedCollider, AabbContainsEveryVertexAndTouchesEachFace) {
   const auto scene = fw::scene::loadScene(scenesDir() / "colliders.json");
   std::size_t checked = 0;
   for (const auto& m : scene.models) {
-    if (!m.collider || !m.collider->fitted || m.collider->type != "aabb") continue;
+    if (!m.collider || !m.collider->fitted || m.collider->shape.type != fw::collision::ShapeType::Aabb) continue;
     ++checked;
-    const auto& p = m.collider->params;
-    ASSERT_EQ(p.size(), 6u) << m.id;
+    const auto& p = m.collider->shape.params;
+    ASSERT_EQ(fw::collision::paramCount(m.collider->shape.type), 6) << m.id;
+    EXPECT_EQ(m.collider->shape.world, glm::mat4(1.0f)) << m.id << ": a fitted aabb sits in the model's own axes";
     std::array<bool, 6> touched{};
     for (const auto& v : m.mesh.positions) {
       for (int a = 0; a < 3; ++a) {
@@ -171,11 +173,11 @@ TEST(FittedCollider, ObbContainsEveryVertexInItsFrame) {
   const auto scene = fw::scene::loadScene(scenesDir() / "colliders.json");
   std::size_t checked = 0;
   for (const auto& m : scene.models) {
-    if (!m.collider || !m.collider->fitted || m.collider->type != "obb") continue;
+    if (!m.collider || !m.collider->fitted || m.collider->shape.type != fw::collision::ShapeType::Obb) continue;
     ++checked;
-    const auto& p = m.collider->params;
-    ASSERT_EQ(p.size(), 6u) << m.id;
-    const glm::mat4 toBox = glm::inverse(m.collider->local);
+    const auto& p = m.collider->shape.params;
+    ASSERT_EQ(fw::collision::paramCount(m.collider->shape.type), 6) << m.id;
+    const glm::mat4 toBox = glm::inverse(m.collider->shape.world);
     for (const auto& v : m.mesh.positions) {
       const glm::vec3 q = glm::vec3(toBox * glm::vec4(v, 1.0f));
       for (int a = 0; a < 3; ++a) {

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <fstream>
 #include <functional>
 
 #include "fw/scene/scene.hpp"
@@ -205,6 +208,56 @@ TEST(SceneErrors, MisspeltRequiredKeyErrorCarriesTheHint) {
   bool hint = false;
   for (const auto& p : problems) hint = hint || p.find("did you mean \"models\"") != std::string::npos;
   EXPECT_TRUE(hint);
+}
+
+TEST(SceneErrors, CorruptTextureIsASceneErrorNamingTheFileAndPath) {
+  const auto dir = std::filesystem::temp_directory_path() / "fw_scene_texture_errors";
+  std::filesystem::create_directories(dir);
+  const auto bad = dir / "corrupt.png";
+  std::ofstream(bad, std::ios::binary) << "\x89PNG\r\n\x1a\n this is not a PNG stream";
+  const auto text = dir / "notes.png";
+  std::ofstream(text, std::ios::binary) << "just text";
+  for (const auto& file : {bad, text}) {
+    Json j = baseScene();
+    j["textures"][0]["texture"] = file.string();  // absolute: resolves to itself
+    const auto problems = problemsOf(j);
+    ASSERT_EQ(problems.size(), 1u) << file;
+    EXPECT_EQ(problems[0].rfind(kFile + ": /textures/0/texture: expected an image stb_image can read", 0), 0u) << problems[0];
+    EXPECT_NE(problems[0].find(file.string()), std::string::npos) << problems[0];
+  }
+  // The shipped palette (a real PNG) passes the same check: BaseSceneIsValid.
+}
+
+TEST(SceneErrors, ColliderIsARealColliderReadyToPlace) {
+  Json j = baseScene();
+  j["models"][0]["collider"] = {{"type", "Sphere"}, {"visible", true}, {"params", {1, 2, 3, 0.5}}};
+  const auto scene = fw::scene::loadSceneFromText(j.dump(), kFile);
+  const auto& c = scene.model("cube").collider;
+  ASSERT_TRUE(c.has_value());
+  EXPECT_TRUE(c->visible);
+  EXPECT_FALSE(c->fitted);
+  ASSERT_EQ(c->shape.type, fw::collision::ShapeType::Sphere);
+  const fw::collision::Sphere s = c->shape.asSphere();
+  EXPECT_EQ(s.centre, glm::vec3(1, 2, 3));
+  EXPECT_EQ(s.radius, 0.5f);
+  // Placed at x = 10 it touches a point at x = 10 + 1 + 0.5 and misses one just beyond.
+  const glm::mat4 at = glm::translate(glm::mat4(1.0f), glm::vec3(10, 0, 0));
+  const fw::collision::Collider placed = c->placed(at);
+  EXPECT_TRUE(fw::collision::collidesWith(placed, fw::collision::Collider::point({11.5f, 2, 3})));
+  EXPECT_FALSE(fw::collision::collidesWith(placed, fw::collision::Collider::point({11.6f, 2, 3})));
+}
+
+TEST(SceneErrors, DeepColliderIsRejectedAtTheDepthLimit) {
+  Json j = baseScene();
+  // 20 nested BVHs (the JSON nesting stays under the 64-level file limit): the 17th may not have children.
+  Json shape = {{"type", "point"}, {"params", {0, 0, 0}}};
+  for (int i = 0; i < 20; ++i) shape = Json{{"type", "BVH"}, {"children", Json::array({shape})}};
+  j["models"][0]["collider"] = shape;
+  std::string path = "/models/0/collider";
+  for (int i = 0; i < 16; ++i) path += "/children/0";
+  const auto problems = problemsOf(j);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0], kFile + ": " + path + "/children: expected a BVH at most 16 levels deep");
 }
 
 struct FileCase {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "fw/base/error.hpp"
+#include "fw/collision/collider.hpp"
 #include "fw/scene/mesh.hpp"
 
 namespace fw::scene {
@@ -29,14 +30,20 @@ struct SceneError : fw::Error {
   std::vector<std::string> problems;
 };
 
-/// A collider as written in a model's "collider" field, in the model's local space.
-struct ColliderDef {
-  std::string type;                 ///< "point" | "sphere" | "aabb" | "obb" | "capsule" | "bvh" (lower-cased)
-  bool visible = false;             ///< draw its wireframe in the debugger
-  std::vector<float> params;        ///< as DESIGN.md's SHAPE params (fitted from the mesh when "fit")
-  glm::mat4 local{1.0f};            ///< placement inside the model (a fitted OBB's frame)
-  std::vector<ColliderDef> children;  ///< only for "bvh"
-  bool fitted = false;              ///< params were computed from the mesh ("collider": "AABB"/"OBB" or empty params)
+/// A model's collider: a real fw::collision value in the model's local space (the SHAPE of
+/// DESIGN.md, decoded by the shape codec; a fitted OBB's frame is its world matrix), ready to be
+/// placed per instance with placed().
+struct ModelCollider {
+  collision::Collider shape;  ///< local space; shape.world places it inside the model
+  bool visible = false;       ///< draw its wireframe in the debugger (the collider's "visible")
+  bool fitted = false;        ///< some box was fitted to the mesh ("AABB"/"OBB" shorthand or no params)
+
+  /// The collider of one instance: shape with world = instanceWorld * shape.world.
+  [[nodiscard]] collision::Collider placed(const glm::mat4& instanceWorld) const {
+    collision::Collider c = shape;
+    c.world = instanceWorld * shape.world;
+    return c;
+  }
 };
 
 struct Model {
@@ -46,7 +53,7 @@ struct Model {
   MeshFormat format = MeshFormat::Obj;
   std::string node;                 ///< glTF mesh name or index, for models taken from an asset
   MeshData mesh;                    ///< loaded at scene-load time
-  std::optional<ColliderDef> collider;
+  std::optional<ModelCollider> collider;  ///< "collider", if any
 };
 
 struct Texture {

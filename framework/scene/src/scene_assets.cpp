@@ -1,0 +1,207 @@
+// fw::scene sections that load files: "assets", "models" (meshes and colliders), "textures".
+#include "image_info.hpp"
+#include "scene_reader.hpp"
+
+#include "fw/collision/fit.hpp"
+#include "fw/collision/shape_json.hpp"
+
+#include <algorithm>
+
+namespace fw::scene::detail {
+
+namespace {
+
+/// A model's "collider": a SHAPE decoded by the shape codec (fw/collision/shape_json.hpp) with the
+/// scene's rules (coordinates |x| <= 1e6, a bvh at most 16 levels deep and with "children", boxes
+/// without params or given as "AABB"/"OBB" fitted to the mesh), plus the scene's own key "visible"
+/// (on the collider object; children may repeat it, it must then be a boolean).
+std::optional<ModelCollider> parseCollider(SceneReader& p, const Json& v, const std::string& path, const MeshData* mesh) {
+  ModelCollider out;
+  collision::ShapeOptions options;
+  options.maxMagnitude = 1e6;
+  options.maxDepth = 16;
+  options.bvhNeedsChildren = true;
+  options.fitBox = [&](collision::ShapeType type) -> std::optional<collision::Collider> {
+    if (mesh == nullptr || mesh->positions.empty()) return std::nullopt;  // the mesh's problem is reported already
+    out.fitted = true;
+    const collision::FittedBox box =
+        type == collision::ShapeType::Aabb ? collision::fitAABB(mesh->positions) : collision::fitOBB(mesh->positions);
+    return type == collision::ShapeType::Aabb ? collision::Collider::aabb(box.min, box.max, box.frame)
+                                              : collision::Collider::obb(box.min, box.max, box.frame);
+  };
+  const auto checkNode = [&](const Json& node, const fw::json::Path& at) {
+    p.warnTypos(node, at, {"type", "visible", "params", "children", "world"});
+    if (auto it = node.find("visible"); it != node.end()) (void)p.boolean(*it, at / "visible");
+  };
+  auto shape = collision::readShape(p, v, path, options, checkNode);
+  if (!shape) return std::nullopt;
+  out.shape = std::move(*shape);
+  if (v.is_object()) {
+    if (auto it = v.find("visible"); it != v.end()) out.visible = it->get<bool>();
+  }
+  return out;
+}
+
+std::optional<MeshFormat> meshFormat(SceneReader& p, const std::string& value, const std::string& path, bool allowAsset,
+                                     bool& isAsset) {
+  const std::string f = lower(value);
+  isAsset = false;
+  if (f == "obj") return MeshFormat::Obj;
+  if (f == "gltf" || f == "glb") return MeshFormat::Gltf;
+  if (f == "asset" && allowAsset) {
+    isAsset = true;
+    return MeshFormat::Gltf;
+  }
+  if (f == "mgcg") {
+    p.problem(path, "the course's encrypted MGCG container is not supported; convert the model to glTF or OBJ");
+    return std::nullopt;
+  }
+  p.problem(path, std::string("expected \"OBJ\", \"GLTF\"") + (allowAsset ? " or \"ASSET\"" : "") + ", got \"" + value + "\"");
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::map<std::string, AssetDef> parseAssets(SceneReader& p, const Json& root) {
+  std::map<std::string, AssetDef> assets;
+  const Json* list = p.array(root, "assets", "", false);
+  if (list == nullptr) return assets;
+  std::map<std::string, std::string> seen;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const std::string path = child("/assets", i);
+    const Json& a = (*list)[i];
+    if (!a.is_object()) {
+      p.expected(path, "an asset object {\"id\", \"file\", \"format\"}", &a);
+      continue;
+    }
+    p.warnTypos(a, path, {"id", "file", "format"});
+    auto id = p.string(a, "id", path, true);
+    auto file = p.string(a, "file", path, true);
+    auto format = p.string(a, "format", path, false);
+    if (id) claimId(p, seen, *id, child(path, "id"), "asset");
+    AssetDef def;
+    bool isAsset = false;
+    if (format) {
+      auto f = meshFormat(p, *format, child(path, "format"), false, isAsset);
+      if (!f) continue;
+      def.format = *f;
+    } else if (file) {
+      def.format = lower(std::filesystem::path(*file).extension().string()) == ".obj" ? MeshFormat::Obj : MeshFormat::Gltf;
+    }
+    if (!id || !file) continue;
+    def.file = p.resolve(*file);
+    def.fileOk = p.checkFile(def.file, child(path, "file"));
+    assets.emplace(*id, def);
+  }
+  return assets;
+}
+
+void parseModels(SceneReader& p, const Json& root, const std::map<std::string, AssetDef>& assets, Scene& scene) {
+  const Json* list = p.array(root, "models", "", true);
+  if (list == nullptr) return;
+  std::map<std::string, std::string> seen;
+  std::vector<std::string> assetIds;
+  for (const auto& [id, a] : assets) assetIds.push_back(id);
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const std::string path = child("/models", i);
+    const Json& m = (*list)[i];
+    if (!m.is_object()) {
+      p.expected(path, "a model object {\"id\", \"VD\", \"model\", \"format\"}", &m);
+      continue;
+    }
+    p.warnTypos(m, path, {"id", "VD", "model", "format", "node", "collider"});
+    Model model;
+    auto id = p.string(m, "id", path, true);
+    if (id) claimId(p, seen, *id, child(path, "id"), "model");
+    if (auto vd = p.string(m, "VD", path, false)) model.vertexDescriptor = *vd;
+    auto file = p.string(m, "model", path, true);
+    auto format = p.string(m, "format", path, false);
+    if (const Json* node = p.member(m, "node", path, false, "a mesh name or index")) {
+      if (node->is_string()) model.node = node->get<std::string>();
+      else if (node->is_number_unsigned()) model.node = std::to_string(node->get<std::uint64_t>());
+      else p.expected(child(path, "node"), "a mesh name (string) or index (integer >= 0)", node);
+    }
+    bool isAsset = false;
+    bool fileOk = false;
+    if (format) {
+      if (auto f = meshFormat(p, *format, child(path, "format"), true, isAsset)) model.format = *f;
+    } else if (file) {
+      model.format = lower(std::filesystem::path(*file).extension().string()) == ".obj" ? MeshFormat::Obj : MeshFormat::Gltf;
+    }
+    if (file && isAsset) {
+      auto it = assets.find(*file);
+      if (it == assets.end()) {
+        p.problem(child(path, "model"), "unknown asset id \"" + *file + "\" (known assets: " + listIds(assetIds) + ")");
+      } else {
+        model.file = it->second.file;
+        model.format = it->second.format;
+        fileOk = it->second.fileOk;  // a missing asset file is reported once, at /assets
+      }
+    } else if (file && format) {
+      model.file = p.resolve(*file);
+      fileOk = p.checkFile(model.file, child(path, "model"));
+    } else if (file) {
+      model.file = p.resolve(*file);
+      fileOk = p.checkFile(model.file, child(path, "model"));
+    }
+    if (fileOk) {
+      try {
+        model.mesh = loadMesh(model.file, model.format, model.node);
+      } catch (const std::exception& e) {
+        p.problem(child(path, "model"), e.what());
+      }
+    }
+    if (const Json* c = p.member(m, "collider", path, false, "a collider")) {
+      const MeshData* mesh = model.mesh.positions.empty() ? nullptr : &model.mesh;
+      try {
+        model.collider = parseCollider(p, *c, child(path, "collider"), mesh);
+      } catch (const std::exception& e) {  // fitting rejects NaN/Inf vertices
+        p.problem(child(path, "collider"), std::string("cannot fit the collider: ") + e.what());
+      }
+    }
+    if (id) {
+      model.id = *id;
+      scene.models.push_back(std::move(model));
+    }
+  }
+}
+
+void parseTextures(SceneReader& p, const Json& root, Scene& scene) {
+  const Json* list = p.array(root, "textures", "", false);
+  if (list == nullptr) return;
+  std::map<std::string, std::string> seen;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const std::string path = child("/textures", i);
+    const Json& t = (*list)[i];
+    if (!t.is_object()) {
+      p.expected(path, "a texture object {\"id\", \"texture\", \"format\"}", &t);
+      continue;
+    }
+    p.warnTypos(t, path, {"id", "texture", "format"});
+    Texture tex;
+    auto id = p.string(t, "id", path, true);
+    if (id) claimId(p, seen, *id, child(path, "id"), "texture");
+    if (auto file = p.string(t, "texture", path, true)) {
+      tex.file = p.resolve(*file);
+      if (p.checkFile(tex.file, child(path, "texture"))) {
+        // A corrupt image is a scene error now, not a render-time one: stb_image reads its header.
+        const ImageInfo info = imageInfo(tex.file);
+        if (!info.ok) {
+          p.problem(child(path, "texture"), "expected an image stb_image can read (PNG, JPEG, ...), got " +
+                                                tex.file.string() + " (" + info.reason + ")");
+        }
+      }
+    }
+    if (auto format = p.string(t, "format", path, false)) {
+      if (*format == "C" || *format == "c") tex.srgb = true;
+      else if (*format == "D" || *format == "d") tex.srgb = false;
+      else p.problem(child(path, "format"), "expected \"C\" (colour, sRGB) or \"D\" (linear data), got \"" + *format + "\"");
+    }
+    if (id) {
+      tex.id = *id;
+      scene.textures.push_back(std::move(tex));
+    }
+  }
+}
+
+}  // namespace fw::scene::detail

@@ -1,0 +1,259 @@
+// fw::scene sections of the frame: "instances" (grouped by technique), "camera", "lights", "render".
+#include "scene_reader.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+
+namespace fw::scene::detail {
+
+namespace {
+
+/// world = T * Ry * Rx * Rz * S (the course's order), or "matrix" (column-major).
+std::optional<glm::mat4> parseTransform(SceneReader& p, const Json& e, const std::string& path) {
+  const Json* matrix = p.member(e, "matrix", path, false, "");
+  const bool hasTrs = e.contains("translate") || e.contains("eulerAngles") || e.contains("scale");
+  if (matrix != nullptr) {
+    if (hasTrs) {
+      p.problem(path, "expected either \"matrix\" or \"translate\"/\"eulerAngles\"/\"scale\", got both");
+      return std::nullopt;
+    }
+    auto xs = p.floats(*matrix, child(path, "matrix"), 16, kCoordinate);
+    if (!xs) return std::nullopt;
+    const glm::mat4 m = glm::make_mat4(xs->data());
+    if (m[0][3] != 0.0f || m[1][3] != 0.0f || m[2][3] != 0.0f || m[3][3] != 1.0f) {
+      p.problem(child(path, "matrix"), "expected an affine matrix (column-major: elements 3, 7, 11 = 0 and 15 = 1), got " +
+                                           fw::json::numberText(m[0][3]) + ", " + fw::json::numberText(m[1][3]) + ", " + fw::json::numberText(m[2][3]) +
+                                           ", " + fw::json::numberText(m[3][3]));
+      return std::nullopt;
+    }
+    return m;
+  }
+  bool ok = true;
+  glm::vec3 t{0.0f}, r{0.0f}, s{1.0f};
+  if (e.contains("translate")) {
+    auto v = p.vec3(e, "translate", path, kCoordinate);
+    ok = ok && v.has_value();
+    if (v) t = *v;
+  }
+  if (e.contains("eulerAngles")) {
+    auto v = p.vec3(e, "eulerAngles", path, kCoordinate);
+    ok = ok && v.has_value();
+    if (v) r = *v;
+  }
+  if (const Json* sc = p.member(e, "scale", path, false, "")) {
+    if (sc->is_number()) {  // uniform scale
+      auto v = p.number(*sc, child(path, "scale"), kCoordinate);
+      ok = ok && v.has_value();
+      if (v) s = glm::vec3{static_cast<float>(*v)};
+    } else {
+      auto v = p.vec3(e, "scale", path, kCoordinate);
+      ok = ok && v.has_value();
+      if (v) s = *v;
+    }
+  }
+  if (!ok) return std::nullopt;
+  glm::mat4 w = glm::translate(glm::mat4{1.0f}, t);
+  w = glm::rotate(w, glm::radians(r.y), glm::vec3{0, 1, 0});
+  w = glm::rotate(w, glm::radians(r.x), glm::vec3{1, 0, 0});
+  w = glm::rotate(w, glm::radians(r.z), glm::vec3{0, 0, 1});
+  return glm::scale(w, s);
+}
+
+}  // namespace
+
+void parseInstances(SceneReader& p, const Json& root, Scene& scene) {
+  const Json* groups = p.array(root, "instances", "", true);
+  if (groups == nullptr) return;
+  std::vector<std::string> modelIds, textureIds;
+  for (const auto& m : scene.models) modelIds.push_back(m.id);
+  for (const auto& t : scene.textures) textureIds.push_back(t.id);
+  std::map<std::string, std::string> seen;
+  for (std::size_t g = 0; g < groups->size(); ++g) {
+    const std::string gpath = child("/instances", g);
+    const Json& group = (*groups)[g];
+    if (!group.is_object()) {
+      p.expected(gpath, "an object {\"technique\", \"elements\"}", &group);
+      continue;
+    }
+    p.warnTypos(group, gpath, {"technique", "elements"});
+    Technique technique;
+    if (auto name = p.string(group, "technique", gpath, true)) technique.name = *name;
+    const Json* elements = p.array(group, "elements", gpath, true);
+    if (elements == nullptr) continue;
+    for (std::size_t i = 0; i < elements->size(); ++i) {
+      const std::string path = child(child(gpath, "elements"), i);
+      const Json& e = (*elements)[i];
+      if (!e.is_object()) {
+        p.expected(path, "an instance object {\"id\", \"model\", \"texture\", transform}", &e);
+        continue;
+      }
+      p.warnTypos(e, path, {"id", "model", "texture", "matrix", "translate", "eulerAngles", "scale", "color",
+                            "specular", "shininess"});
+      Instance inst;
+      bool ok = true;
+      auto model = p.string(e, "model", path, true);
+      if (model) {
+        inst.model = *model;
+        if (std::find(modelIds.begin(), modelIds.end(), *model) == modelIds.end()) {
+          p.problem(child(path, "model"), "unknown model id \"" + *model + "\" (known models: " + listIds(modelIds) + ")");
+          ok = false;
+        }
+      } else {
+        ok = false;
+      }
+      if (e.contains("id")) {
+        auto id = p.string(e, "id", path, false);
+        if (id) {
+          inst.id = *id;
+          claimId(p, seen, *id, child(path, "id"), "instance");
+        }
+        ok = ok && id.has_value();
+      } else if (model) {
+        inst.id = *model + "#" + std::to_string(scene.instanceCount() + technique.instances.size());
+      }
+      if (const Json* tex = p.member(e, "texture", path, false, "")) {
+        std::vector<const Json*> names;
+        if (tex->is_string()) names.push_back(tex);
+        else if (tex->is_array()) for (const auto& t : *tex) names.push_back(&t);
+        else p.expected(child(path, "texture"), "an array of texture ids", tex), ok = false;
+        for (std::size_t k = 0; k < names.size(); ++k) {
+          const std::string tpath = tex->is_string() ? child(path, "texture") : child(child(path, "texture"), k);
+          if (!names[k]->is_string()) {
+            p.expected(tpath, "a texture id (string)", names[k]);
+            ok = false;
+            continue;
+          }
+          const std::string name = names[k]->get<std::string>();
+          if (std::find(textureIds.begin(), textureIds.end(), name) == textureIds.end()) {
+            p.problem(tpath, "unknown texture id \"" + name + "\" (known textures: " + listIds(textureIds) + ")");
+            ok = false;
+          }
+          inst.textures.push_back(name);
+        }
+      }
+      if (auto w = parseTransform(p, e, path)) inst.world = *w;
+      else ok = false;
+      if (e.contains("color")) {
+        auto c = p.vec3(e, "color", path, kNonNegative);
+        if (c) inst.color = *c;
+        else ok = false;
+      }
+      if (e.contains("specular")) {
+        auto s = p.number(e, "specular", path, kNonNegative);
+        if (s) inst.specular = *s;
+        else ok = false;
+      }
+      if (e.contains("shininess")) {
+        auto s = p.number(e, "shininess", path, kPositive);
+        if (s) inst.shininess = *s;
+        else ok = false;
+      }
+      if (ok) technique.instances.push_back(std::move(inst));
+    }
+    scene.techniques.push_back(std::move(technique));
+  }
+}
+
+void parseCamera(SceneReader& p, const Json& root, Scene& scene) {
+  const Json* cam = p.object(root, "camera", "", false);
+  if (cam == nullptr) return;
+  const std::string path = "/camera";
+  p.warnTypos(*cam, path, {"position", "target", "up", "fovY", "near", "far"});
+  Camera& c = scene.camera;
+  bool ok = true;
+  auto take = [&](auto value, auto& into) {
+    if (value) into = *value;
+    else ok = false;
+  };
+  if (cam->contains("position")) take(p.vec3(*cam, "position", path, kCoordinate), c.position);
+  if (cam->contains("target")) take(p.vec3(*cam, "target", path, kCoordinate), c.target);
+  if (cam->contains("up")) take(p.vec3(*cam, "up", path, kCoordinate), c.up);
+  if (cam->contains("fovY")) take(p.number(*cam, "fovY", path, Range{0.0, 180.0, true, true}), c.fovYDegrees);
+  if (cam->contains("near")) take(p.number(*cam, "near", path, kPositive), c.nearPlane);
+  if (cam->contains("far")) take(p.number(*cam, "far", path, kPositive), c.farPlane);
+  if (!ok) return;
+  const glm::vec3 d = c.target - c.position;
+  if (glm::length(d) == 0.0f) {
+    p.problem(child(path, "target"), "expected a target different from the camera position, got the same point");
+  } else if (glm::length(c.up) == 0.0f || glm::length(glm::cross(glm::normalize(d), glm::normalize(c.up))) < 1e-6f) {
+    p.problem(child(path, "up"), "expected an up vector not parallel to the view direction (target - position), got a parallel or zero one");
+  }
+  if (c.farPlane <= c.nearPlane) {
+    p.problem(child(path, "far"), "expected far > near (" + fw::json::numberText(c.nearPlane) + "), got " + fw::json::numberText(c.farPlane));
+  }
+}
+
+void parseLights(SceneReader& p, const Json& root, Scene& scene) {
+  const Json* lights = p.object(root, "lights", "", false);
+  if (lights == nullptr) return;
+  const std::string path = "/lights";
+  p.warnTypos(*lights, path, {"ambient", "point"});
+  if (lights->contains("ambient")) {
+    if (auto a = p.vec3(*lights, "ambient", path, kNonNegative)) scene.lights.ambient = *a;
+  }
+  const Json* points = p.array(*lights, "point", path, false);
+  if (points == nullptr) return;
+  for (std::size_t i = 0; i < points->size(); ++i) {
+    const std::string lpath = child(child(path, "point"), i);
+    const Json& l = (*points)[i];
+    if (!l.is_object()) {
+      p.expected(lpath, "a point light {\"position\", \"color\", \"intensity\", \"radius\"}", &l);
+      continue;
+    }
+    p.warnTypos(l, lpath, {"position", "color", "intensity", "radius"});
+    PointLight light;
+    bool ok = true;
+    if (auto v = p.vec3(l, "position", lpath, kCoordinate, true)) light.position = *v;
+    else ok = false;
+    if (l.contains("color")) {
+      if (auto v = p.vec3(l, "color", lpath, kNonNegative)) light.color = *v;
+      else ok = false;
+    }
+    if (l.contains("intensity")) {
+      if (auto v = p.number(l, "intensity", lpath, kNonNegative)) light.intensity = *v;
+      else ok = false;
+    }
+    if (l.contains("radius")) {
+      if (auto v = p.number(l, "radius", lpath, kPositive)) light.radius = *v;
+      else ok = false;
+    }
+    if (ok) scene.lights.points.push_back(light);
+  }
+}
+
+void parseRender(SceneReader& p, const Json& root, Scene& scene) {
+  const Json* r = p.object(root, "render", "", false);
+  if (r == nullptr) return;
+  const std::string path = "/render";
+  p.warnTypos(*r, path, {"mode", "view", "clearColor", "width", "height"});
+  RenderSettings& s = scene.render;
+  auto choice = [&](std::string_view key, const std::vector<std::string>& choices, std::string& into) {
+    auto v = p.string(*r, key, path, false);
+    if (!v) return;
+    if (std::find(choices.begin(), choices.end(), *v) == choices.end()) {
+      std::string list;
+      for (const auto& c : choices) list += (list.empty() ? "" : "|") + c;
+      p.problem(child(path, key), "expected one of " + list + ", got \"" + *v + "\"");
+      return;
+    }
+    into = *v;
+  };
+  choice("mode", {"forward", "deferred"}, s.mode);
+  choice("view", {"composite", "albedo", "normal", "position", "depth"}, s.view);
+  if (r->contains("clearColor")) {
+    if (auto c = p.vec3(*r, "clearColor", path, kUnit)) s.clearColor = *c;
+  }
+  for (std::string_view key : {"width", "height"}) {
+    const Json* v = p.member(*r, key, path, false, "");
+    if (v == nullptr) continue;
+    if (!v->is_number_integer() || v->get<std::int64_t>() < 1 || v->get<std::int64_t>() > 16384) {
+      p.expected(child(path, key), "an integer in [1, 16384]", v);
+      continue;
+    }
+    (key == "width" ? s.width : s.height) = static_cast<std::uint32_t>(v->get<std::int64_t>());
+  }
+}
+
+}  // namespace fw::scene::detail
