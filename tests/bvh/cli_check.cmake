@@ -4,7 +4,8 @@
 #   pairs: (0,1), (2,3).
 #   rays: 0 from (-5,0,0) along +x hits sphere 0 at t 4; 1 from (0,20,-5) with dir (0,0,2) hits the
 #         obb face z = -1 at t 2; 2 misses; 3 starts inside the aabb (and on the point): shape 2, t 0.
-# A shapes file with a bad line 2 must exit 2 and name line 2.
+# A shapes file with a bad line 2 must exit 2 and name line 2. A ray whose dir is zero, or whose
+# squared length underflows (1e-45), is bad input: exit 2 naming the line and the field.
 function(run_expect expected_rc expected_out)
   execute_process(COMMAND ${TESTBED} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL expected_rc)
@@ -25,6 +26,14 @@ run_expect(0 "0 hit\n1 hit\n2 miss\n3 hit\n4 rays, 3 hits\n"
 run_expect(2 "" pairs --shapes ${DATA}/bad_shapes.jsonl)
 if(NOT last_err MATCHES "bad_shapes.jsonl:2:")
   message(FATAL_ERROR "the error does not name line 2: ${last_err}")
+endif()
+run_expect(2 "" raycast --shapes ${DATA}/shapes.jsonl --rays ${DATA}/zero_dir_rays.jsonl)
+if(NOT last_err MATCHES "zero_dir_rays.jsonl:2: /dir: expected a nonzero direction")
+  message(FATAL_ERROR "the zero direction is not named with its line and field: ${last_err}")
+endif()
+run_expect(2 "" raycast --shapes ${DATA}/shapes.jsonl --rays ${DATA}/tiny_dir_rays.jsonl)
+if(NOT last_err MATCHES "tiny_dir_rays.jsonl:1: /dir: expected a direction whose squared length is a normal float")
+  message(FATAL_ERROR "the underflowing direction is not named with its line and field: ${last_err}")
 endif()
 run_expect(0 "" pairs --help)
 run_expect(0 "" raycast --help)

@@ -1,7 +1,7 @@
 # Collision tests: hand-made cases per pair type, seeded differential tests against the exact
 # oracle (oracle::cgal), symmetry, rigid-motion invariance, legacy's known failures, fitting.
 add_executable(collision_tests
-  shapes_test.cpp differential_test.cpp legacy_test.cpp fit_test.cpp oracle_test.cpp)
+  shapes_test.cpp differential_test.cpp legacy_test.cpp fit_test.cpp oracle_test.cpp codec_test.cpp)
 target_link_libraries(collision_tests PRIVATE fw_collision fw_cases oracle_cgal nlohmann_json::nlohmann_json
                       GTest::gtest_main testbed_warnings)
 gtest_discover_tests(collision_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 300)
@@ -14,4 +14,15 @@ add_test(NAME CollideCommand.GeneratedCasesHaveNoWrongAnswer
 # The fuzz corpus, replayed through the plain driver (fuzz/CMakeLists.txt builds it).
 if(TARGET fuzz_sat_replay)
   add_test(NAME FuzzSat.CorpusReplaysClean COMMAND fuzz_sat_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/sat)
+endif()
+
+# Deep nesting through the real commands (issue 12): exit 0 or 2, never a crash. The parser and
+# codec take any depth (codec_test.cpp checks 100,000 levels directly); the commands' later stages
+# (validate, world bounds, the broad phase and rays) recurse until the hardening branch lands, so
+# for now only what passes at 10,000 levels is run here: add raycast and 100000 after that merge.
+if(TARGET testbed)
+  add_test(NAME DeepNesting.CommandsExitZeroOrTwoAt10000Levels
+           COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:testbed> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DDEPTH=10000
+                   "-DCOMMANDS=collide;pairs" -P ${CMAKE_CURRENT_SOURCE_DIR}/deep_nesting.cmake)
+  set_tests_properties(DeepNesting.CommandsExitZeroOrTwoAt10000Levels PROPERTIES TIMEOUT 120)
 endif()
