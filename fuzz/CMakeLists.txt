@@ -5,7 +5,7 @@
 add_library(fuzz_sat_target STATIC sat/sat_target.cpp)
 target_link_libraries(fuzz_sat_target PUBLIC fw_collision fw_cases oracle_cgal PRIVATE testbed_warnings)
 
-add_executable(fuzz_sat_replay sat/replay_main.cpp)
+add_executable(fuzz_sat_replay replay_main.cpp)
 target_link_libraries(fuzz_sat_replay PRIVATE fuzz_sat_target testbed_warnings)
 
 if(TESTBED_FUZZ)

@@ -1,6 +1,6 @@
 // `testbed bvh-check --objects N --rays R --seed S`: builds a random scene of mixed shapes (spheres,
 // aabbs, obbs incl. sheared and flat ones, capsules, points, small bvh colliders; see
-// oracle/embree/random_scene.hpp), then compares fw::collision::BroadPhase with Embree + the exact
+// fw/cases/random_scene.hpp), then compares fw::collision::BroadPhase with Embree + the exact
 // CGAL oracle (oracle/embree/bvh_check.hpp): pairs missing, pairs extra, ray hits differing, each
 // outside and inside the band of DESIGN.md. Exit 1 on any mismatch outside the band.
 // --skip-oracle only times our BVH (build, refit, self pairs, rays) for large scenes.
@@ -8,7 +8,7 @@
 #include "command.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "oracle/embree/bvh_check.hpp"
-#include "oracle/embree/random_scene.hpp"
+#include "fw/cases/random_scene.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -55,8 +55,8 @@ int runBvhCheck(std::span<const std::string> argv) {
   const auto seed = static_cast<std::uint64_t>(args.getInt("seed", 0, INT64_MAX));
   const auto threads = static_cast<unsigned>(args.getInt("threads", 0, 1024));
 
-  const auto objects = oracle::embree::randomScene(n, seed);
-  const auto rays = oracle::embree::randomRays(r, seed, objects);
+  const auto objects = fw::cases::randomScene(n, seed);
+  const auto rays = fw::cases::randomRays(r, seed, objects);
   if (args.flagSet("skip-oracle")) return timingOnly(objects, rays);
 
   auto last = Clock::now();

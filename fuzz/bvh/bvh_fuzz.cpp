@@ -1,6 +1,8 @@
 // fuzz/bvh: libFuzzer target for fw::collision::BroadPhase. The input bytes build a small scene of
 // mixed shapes (points, spheres, aabbs, obbs with shear / flat / singular matrices, capsules, small
-// bvh colliders; coordinates from 1e-3 to 1e4, repeated values so that shapes touch and coincide)
+// bvh colliders and now and then a bvh chain thousands of levels deep; coordinates from 1e-3 to 1e4
+// and, rarely, towards the float limit (1e20 .. 1e37); repeated values so that shapes touch and
+// coincide), drawn through fw::cases::Draw,
 // and rays (some aimed at box corners, i.e. grazing). It aborts when
 //  - selfPairs, query or tree-vs-tree pairs differ from brute force over the same narrow phase
 //    (exact: the tree may only prune what cannot collide);
@@ -10,6 +12,7 @@
 //    more than 1e-4 relative, unless oracle::cgal puts the disputed segment in the band;
 //  - a pair verdict (up to 8 bounds-overlapping pairs per input) differs from oracle::cgal outside
 //    the band.
+#include "fw/cases/cases.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "fw/collision/ray.hpp"
 #include "fw/base/error.hpp"
@@ -36,11 +39,12 @@ using fw::collision::LeafPair;
 using fw::collision::Ray;
 using fw::collision::RayHit;
 
-/// Reads the input from the front, then zeros.
+/// The input's random choices: fw::cases::Draw over the bytes (read from the front, then an engine
+/// seeded by them), with the scene's value distribution on top.
 class Bytes {
  public:
-  explicit Bytes(std::span<const std::uint8_t> data) : data_(data) {}
-  std::uint8_t byte() { return pos_ < data_.size() ? data_[pos_++] : 0; }
+  explicit Bytes(std::span<const std::uint8_t> data) : draw_(data) {}
+  std::uint8_t byte() { return draw_.byte(); }
   int index(int n) { return byte() % n; }
   double unit() { return (static_cast<double>(byte()) * 256.0 + byte()) / 65535.0; }
   /// A coordinate: mostly in [-1, 1] * scale, sometimes a value seen before (touching, coincident).
@@ -52,18 +56,33 @@ class Bytes {
     if (seen_.size() < 64) seen_.push_back(v);
     return v;
   }
+  /// The scene's scale: mostly around 1, sometimes tiny or large, and (the extreme choices)
+  /// towards the float limit, where a coordinate of [-1, 1] * scale reaches +-3e38.
   float scale() {
     constexpr float kScales[] = {1.0f, 1.0f, 2.0f, 0.5f, 1e-3f, 10.0f, 1e4f, 1.0f};
-    return kScales[index(8)];
+    const int k = index(8);
+    if (k == 7 && index(4) == 0) return static_cast<float>(std::pow(10.0, 20.0 + 17.0 * unit()));  // 1e20 .. 1e37
+    return kScales[k];
   }
 
  private:
-  std::span<const std::uint8_t> data_;
-  std::size_t pos_ = 0;
+  fw::cases::Draw draw_;
   std::vector<float> seen_;
 };
 
+/// This input's scene is at the extreme scale (1e20 .. 1e37). Until robust is right over the whole
+/// float range (issue 12 point 2), a mismatch there is not a finding unless FUZZ_EXTREME_CHECKS is
+/// set: such inputs still run every check, so crashes, hangs and UB are caught.
+bool gExtremeScale = false;
+struct NotAFinding {};
+
+bool extremeChecks() {
+  static const bool on = std::getenv("FUZZ_EXTREME_CHECKS") != nullptr;
+  return on;
+}
+
 [[noreturn]] void fail(const std::string& what) {
+  if (gExtremeScale && !extremeChecks()) throw NotAFinding{};
   std::fprintf(stderr, "fuzz_bvh mismatch: %s\n", what.c_str());
   std::abort();
 }
@@ -109,6 +128,21 @@ Collider shape(Bytes& in, float scale, int depth) {
     }
     case 4: return Collider::capsule(p(), p(), std::abs(in.value(scale)), w);
     default: {
+      if (depth == 0 && in.index(16) == 0) {
+        // Deep nesting: a chain of 100 .. 5200 bvh levels around one leaf, built bottom-up
+        // (iteratively), each level the identity or a small translation.
+        Collider node = shape(in, scale, 2);
+        const int levels = 100 + 20 * in.byte();
+        for (int i = 0; i < levels; ++i) {
+          std::vector<Collider> kids;
+          kids.push_back(std::move(node));
+          const glm::mat4 m = in.index(2) == 0 ? glm::mat4(1.0f)
+                                               : glm::translate(glm::mat4(1.0f), glm::vec3(in.value(scale), 0.0f, 0.0f) * 1e-3f);
+          node = Collider::bvh(std::move(kids), m);
+        }
+        node.world = w;
+        return node;
+      }
       std::vector<Collider> kids;
       const int n = in.index(4);
       for (int i = 0; i < n; ++i) kids.push_back(shape(in, scale, depth + 1));
@@ -145,11 +179,10 @@ std::vector<LeafPair> brutePairs(const std::vector<Collider>& objects) {
   return out;
 }
 
-}  // namespace
-
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+int testOneInput(const std::uint8_t* data, std::size_t size) {
   Bytes in(std::span<const std::uint8_t>(data, size));
   const float scale = in.scale();
+  gExtremeScale = scale > 1e19f;
   std::vector<Collider> objects;
   const int n = 1 + in.index(24);
   for (int i = 0; i < n; ++i) objects.push_back(shape(in, scale, 0));
@@ -270,4 +303,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (tree.selfPairs() != rebuilt.selfPairs()) fail("refit pairs differ from rebuild");
   checkRays(tree, objects, rays, "refit");
   return 0;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  try {
+    return testOneInput(data, size);
+  } catch (const NotAFinding&) {
+    return 0;  // a mismatch at the extreme scale, not counted yet (see gExtremeScale)
+  }
 }

@@ -1,12 +1,12 @@
 # tests/bvh: fw::collision::BroadPhase (pairs, queries, rays, refit, degenerate trees) against brute
 # force, Embree + the exact CGAL oracle and an independent ray reference; the fuzz/bvh corpus replay.
 add_executable(bvh_tests bvh_test.cpp)
-target_link_libraries(bvh_tests PRIVATE oracle_embree fw_collision GTest::gtest_main testbed_warnings)
+target_link_libraries(bvh_tests PRIVATE oracle_embree fw_collision fw_cases GTest::gtest_main testbed_warnings)
 gtest_discover_tests(bvh_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 600)
 
 # Replays every input of fuzz/corpus/bvh through the fuzz target's check (no libFuzzer needed).
-add_executable(bvh_fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/bvh/bvh_fuzz.cpp ${PROJECT_SOURCE_DIR}/fuzz/bvh/replay_main.cpp)
-target_link_libraries(bvh_fuzz_replay PRIVATE oracle_embree fw_collision testbed_warnings)
+add_executable(bvh_fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/bvh/bvh_fuzz.cpp ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
+target_link_libraries(bvh_fuzz_replay PRIVATE oracle_embree fw_collision fw_cases testbed_warnings)
 add_test(NAME BvhFuzz.CorpusReplaysWithoutMismatch COMMAND bvh_fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/bvh)
 set_tests_properties(BvhFuzz.CorpusReplaysWithoutMismatch PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 600)
 

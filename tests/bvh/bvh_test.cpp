@@ -1,18 +1,18 @@
 // tests/bvh: fw::collision::BroadPhase against brute force, Embree + the exact CGAL oracle, and an
 // independent reference ray cast; refit against rebuild; degenerate trees.
+#include "fw/cases/cases.hpp"
+#include "fw/cases/random_scene.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "fw/collision/ray.hpp"
 #include "fw/base/error.hpp"
 #include "oracle/embree/bvh_check.hpp"
 #include "oracle/embree/embree_scene.hpp"
-#include "oracle/embree/random_scene.hpp"
 #include "oracle/embree/reference_ray.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 namespace {
 
@@ -66,7 +66,7 @@ void expectSameHits(const BroadPhase& tree, const std::vector<Collider>& objects
 // ---------------------------------------------------------------- pairs
 
 TEST(BvhPairs, SelfPairsEqualBruteForceOn5kObjects) {
-  const auto objects = oracle::embree::randomScene(5000, 11);
+  const auto objects = fw::cases::randomScene(5000, 11);
   const auto tree = BroadPhase::build(objects);
   const auto pairs = tree.selfPairs();
   EXPECT_EQ(pairs, bruteForcePairs(objects, true));
@@ -75,13 +75,13 @@ TEST(BvhPairs, SelfPairsEqualBruteForceOn5kObjects) {
 }
 
 TEST(BvhPairs, SelfPairsEqualUnprunedBruteForceOn1kObjects) {
-  const auto objects = oracle::embree::randomScene(1000, 12);
+  const auto objects = fw::cases::randomScene(1000, 12);
   EXPECT_EQ(BroadPhase::build(objects).selfPairs(), bruteForcePairs(objects, false));
 }
 
 TEST(BvhPairs, SelfPairsMatchEmbreeAndExactOracleOn2kObjects) {
-  const auto objects = oracle::embree::randomScene(2000, 13);
-  const auto rays = oracle::embree::randomRays(4000, 13, objects);
+  const auto objects = fw::cases::randomScene(2000, 13);
+  const auto rays = fw::cases::randomRays(4000, 13, objects);
   const auto report = oracle::embree::checkBvh(objects, rays, {}, 0);
   for (const auto& e : report.examples) ADD_FAILURE() << e;
   EXPECT_EQ(report.pairsMissing, 0u);
@@ -95,8 +95,8 @@ TEST(BvhPairs, SelfPairsMatchEmbreeAndExactOracleOn2kObjects) {
 }
 
 TEST(BvhPairs, TreeAgainstTreeEqualsBruteForce) {
-  const auto a = oracle::embree::randomScene(800, 21);
-  const auto b = oracle::embree::randomScene(700, 22);
+  const auto a = fw::cases::randomScene(800, 21);
+  const auto b = fw::cases::randomScene(700, 22);
   const auto ta = BroadPhase::build(a);
   const auto tb = BroadPhase::build(b);
   std::vector<LeafPair> expected;
@@ -110,8 +110,8 @@ TEST(BvhPairs, TreeAgainstTreeEqualsBruteForce) {
 }
 
 TEST(BvhQuery, OneColliderEqualsBruteForce) {
-  const auto objects = oracle::embree::randomScene(2000, 31);
-  const auto probes = oracle::embree::randomScene(200, 32);
+  const auto objects = fw::cases::randomScene(2000, 31);
+  const auto probes = fw::cases::randomScene(200, 32);
   const auto tree = BroadPhase::build(objects);
   std::size_t total = 0;
   for (const auto& probe : probes) {
@@ -128,8 +128,8 @@ TEST(BvhQuery, OneColliderEqualsBruteForce) {
 // ---------------------------------------------------------------- rays
 
 TEST(BvhRays, ClosestAndAnyHitEqualBruteForce) {
-  const auto objects = oracle::embree::randomScene(3000, 41);
-  const auto rays = oracle::embree::randomRays(3000, 42, objects);
+  const auto objects = fw::cases::randomScene(3000, 41);
+  const auto rays = fw::cases::randomRays(3000, 42, objects);
   std::size_t hits = 0;
   expectSameHits(BroadPhase::build(objects), objects, rays, &hits);
   EXPECT_GT(hits, rays.size() / 10);
@@ -137,8 +137,8 @@ TEST(BvhRays, ClosestAndAnyHitEqualBruteForce) {
 }
 
 TEST(BvhRays, ClosestHitMatchesEmbreeWithin1e4Relative) {
-  const auto objects = oracle::embree::randomScene(1500, 43);
-  const auto rays = oracle::embree::randomRays(3000, 44, objects);
+  const auto objects = fw::cases::randomScene(1500, 43);
+  const auto rays = fw::cases::randomRays(3000, 44, objects);
   const auto tree = BroadPhase::build(objects);
   const oracle::embree::EmbreeScene embree(objects);
   std::size_t both = 0, differing = 0;
@@ -163,8 +163,8 @@ TEST(BvhRays, ClosestHitMatchesEmbreeWithin1e4Relative) {
 
 /// Per shape type: our ray test against the independent bisection reference.
 void checkShapeRays(const std::vector<Collider>& shapes, std::uint64_t seed, const char* what, double minHitRate = 0.2) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  fw::cases::Draw rng(seed);
+  const auto u = [](fw::cases::Draw& d) { return d.uniform(-1.0, 1.0); };
   std::size_t hits = 0, total = 0, inside = 0;
   for (const auto& shape : shapes) {
     const auto b = fw::collision::worldBounds(shape);
@@ -199,8 +199,9 @@ void checkShapeRays(const std::vector<Collider>& shapes, std::uint64_t seed, con
   (void)inside;
 }
 
-glm::mat4 randomPlacement(std::mt19937_64& rng, bool shear) {
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f), s(0.3f, 2.0f);
+glm::mat4 randomPlacement(fw::cases::Draw& rng, bool shear) {
+  const auto u = [](fw::cases::Draw& d) { return static_cast<float>(d.uniform(-1.0, 1.0)); };
+  const auto s = [](fw::cases::Draw& d) { return static_cast<float>(d.uniform(0.3, 2.0)); };
   glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(u(rng), u(rng), u(rng)) * 3.0f);
   m = glm::rotate(m, u(rng) * 3.0f, glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(1e-3f)));
   m = glm::scale(m, glm::vec3(s(rng), s(rng), s(rng)));
@@ -209,28 +210,28 @@ glm::mat4 randomPlacement(std::mt19937_64& rng, bool shear) {
 }
 
 TEST(RayShapes, SphereMatchesReference) {
-  std::mt19937_64 rng(1);
+  fw::cases::Draw rng(1);
   std::vector<Collider> s;
   for (int i = 0; i < 30; ++i) s.push_back(Collider::sphere({0.1f, 0.2f, -0.1f}, 0.7f, randomPlacement(rng, true)));
   checkShapeRays(s, 2, "sphere");
 }
 
 TEST(RayShapes, AabbMatchesReference) {
-  std::mt19937_64 rng(3);
+  fw::cases::Draw rng(3);
   std::vector<Collider> s;
   for (int i = 0; i < 30; ++i) s.push_back(Collider::aabb({-0.5f, -0.2f, -1.0f}, {0.5f, 0.3f, 0.1f}, randomPlacement(rng, true)));
   checkShapeRays(s, 4, "aabb");
 }
 
 TEST(RayShapes, ShearedObbMatchesReference) {
-  std::mt19937_64 rng(5);
+  fw::cases::Draw rng(5);
   std::vector<Collider> s;
   for (int i = 0; i < 40; ++i) s.push_back(Collider::obb({-0.5f, -0.2f, -1.0f}, {0.5f, 0.3f, 0.1f}, randomPlacement(rng, true)));
   checkShapeRays(s, 6, "sheared obb");
 }
 
 TEST(RayShapes, FlatObbMatchesReference) {
-  std::mt19937_64 rng(7);
+  fw::cases::Draw rng(7);
   std::vector<Collider> s;
   for (int i = 0; i < 40; ++i) s.push_back(Collider::obb({-0.5f, -0.2f, 0.0f}, {0.5f, 0.3f, 0.0f}, randomPlacement(rng, true)));
   checkShapeRays(s, 8, "flat obb", 0.1);
@@ -238,7 +239,7 @@ TEST(RayShapes, FlatObbMatchesReference) {
 
 TEST(RayShapes, SingularMatrixObbMatchesReference) {
   // A rank-2 world matrix: the box collapses into a plane hexagon (all three edges nonzero).
-  std::mt19937_64 rng(9);
+  fw::cases::Draw rng(9);
   std::vector<Collider> s;
   for (int i = 0; i < 30; ++i) {
     glm::mat4 m = randomPlacement(rng, true);
@@ -249,14 +250,14 @@ TEST(RayShapes, SingularMatrixObbMatchesReference) {
 }
 
 TEST(RayShapes, CapsuleMatchesReference) {
-  std::mt19937_64 rng(11);
+  fw::cases::Draw rng(11);
   std::vector<Collider> s;
   for (int i = 0; i < 30; ++i) s.push_back(Collider::capsule({-0.5f, 0.1f, 0.0f}, {0.6f, -0.3f, 0.2f}, 0.3f, randomPlacement(rng, true)));
   checkShapeRays(s, 12, "capsule");
 }
 
 TEST(RayShapes, BvhColliderMatchesReference) {
-  std::mt19937_64 rng(13);
+  fw::cases::Draw rng(13);
   std::vector<Collider> s;
   for (int i = 0; i < 20; ++i) {
     std::vector<Collider> kids;
@@ -302,10 +303,10 @@ TEST(RayShapes, InvalidRayIsRejected) {
 // ---------------------------------------------------------------- refit
 
 TEST(BvhRefit, RefitAfterMotionAnswersAsRebuild) {
-  auto objects = oracle::embree::randomScene(3000, 51);
+  auto objects = fw::cases::randomScene(3000, 51);
   auto tree = BroadPhase::build(objects);
-  std::mt19937_64 rng(52);
-  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+  fw::cases::Draw rng(52);
+  const auto u = [](fw::cases::Draw& d) { return static_cast<float>(d.uniform(-3.0, 3.0)); };
   for (auto& c : objects) {
     c.world = glm::translate(glm::mat4(1.0f), glm::vec3(u(rng), u(rng), u(rng))) * c.world;
     if (u(rng) > 2.0f) c.world = c.world * glm::rotate(glm::mat4(1.0f), u(rng), glm::vec3(0, 1, 0));
@@ -314,7 +315,7 @@ TEST(BvhRefit, RefitAfterMotionAnswersAsRebuild) {
   const auto rebuilt = BroadPhase::build(objects);
   EXPECT_EQ(tree.selfPairs(), rebuilt.selfPairs());
   EXPECT_EQ(tree.selfPairs(), bruteForcePairs(objects, true));
-  const auto rays = oracle::embree::randomRays(1000, 53, objects);
+  const auto rays = fw::cases::randomRays(1000, 53, objects);
   for (const auto& ray : rays) {
     const auto a = tree.closestHit(ray);
     const auto b = rebuilt.closestHit(ray);
@@ -377,9 +378,9 @@ TEST(BvhDegenerate, AllLeavesCoincident) {
 }
 
 TEST(BvhDegenerate, HugeAndTinyObjectsMixed) {
-  std::vector<Collider> objects = oracle::embree::randomScene(1500, 61);
-  std::mt19937_64 rng(62);
-  std::uniform_real_distribution<float> u(-20.0f, 20.0f);
+  std::vector<Collider> objects = fw::cases::randomScene(1500, 61);
+  fw::cases::Draw rng(62);
+  const auto u = [](fw::cases::Draw& d) { return static_cast<float>(d.uniform(-20.0, 20.0)); };
   for (int i = 0; i < 100; ++i) objects.push_back(Collider::sphere({u(rng), u(rng), u(rng)}, 1e-6f));
   for (int i = 0; i < 100; ++i) objects.push_back(Collider::point({u(rng), u(rng), u(rng)}));
   objects.push_back(Collider::aabb(glm::vec3(-1e6f), glm::vec3(1e6f)));  // contains everything
@@ -391,7 +392,7 @@ TEST(BvhDegenerate, HugeAndTinyObjectsMixed) {
   for (const auto& p : pairs) withHuge += (p.a == objects.size() - 2 || p.b == objects.size() - 2) ? 1 : 0;
   for (const auto& c : objects) nonEmpty += fw::collision::worldBounds(c).isEmpty() ? 0 : 1;
   EXPECT_EQ(withHuge, nonEmpty - 1);  // the huge box touches everything but itself (and empty bvhs)
-  expectSameHits(tree, objects, oracle::embree::randomRays(500, 63, objects));
+  expectSameHits(tree, objects, fw::cases::randomRays(500, 63, objects));
 }
 
 /// A chain of nested bvh nodes `depth` deep: an obb per level (overlapping its neighbours), a sphere at the bottom.
@@ -419,10 +420,10 @@ TEST(BvhDegenerate, DeepManualHierarchyMatchesFlatLeaves) {
   }
   EXPECT_EQ(tree.selfPairs(), bruteForcePairs(flat, false));
   EXPECT_GE(tree.selfPairs().size(), static_cast<std::size_t>(kDepth - 2));
-  const auto rays = oracle::embree::randomRays(300, 71, flat);
+  const auto rays = fw::cases::randomRays(300, 71, flat);
   expectSameHits(tree, flat, rays);
   // A query against the hierarchy collides iff the whole bvh collider does.
-  for (const Collider& probe : oracle::embree::randomScene(100, 72)) {
+  for (const Collider& probe : fw::cases::randomScene(100, 72)) {
     EXPECT_EQ(!tree.query(probe).empty(), fw::collision::collidesWith(root, probe));
   }
 }

@@ -235,3 +235,51 @@ TEST_P(DeepShape, CaseParserTakesTheSameDepth) {
 INSTANTIATE_TEST_SUITE_P(Levels, DeepShape, ::testing::Values(std::size_t{10'000}, std::size_t{100'000}));
 
 }  // namespace
+
+namespace {
+
+/// Largest |number| of params and world entries, and the deepest level, of a tree (iteratively).
+std::pair<double, std::size_t> extent(const Collider& root) {
+  double largest = 0.0;
+  std::size_t deepest = 0;
+  std::vector<std::pair<const Collider*, std::size_t>> todo{{&root, 0}};
+  while (!todo.empty()) {
+    const auto [c, depth] = todo.back();
+    todo.pop_back();
+    deepest = std::max(deepest, depth);
+    for (int i = 0; i < fw::collision::paramCount(c->type); ++i) largest = std::max(largest, std::abs(double(c->params[static_cast<std::size_t>(i)])));
+    for (int i = 0; i < 16; ++i) largest = std::max(largest, std::abs(double(c->world[i / 4][i % 4])));
+    for (const Collider& child : c->children) todo.push_back({&child, depth + 1});
+  }
+  return {largest, deepest};
+}
+
+TEST(ExtremeFamilies, ReachTheFloatLimitAndThousandsOfLevelsWithValidInput) {
+  const int standard = static_cast<int>(fw::cases::familyNames().size());
+  fw::cases::Draw draw(2024);
+  double largest = 0.0;
+  std::size_t deepest = 0, over1e37 = 0;
+  for (int i = 0; i < 200; ++i) {
+    const fw::cases::Case huge = fw::cases::generateCase(draw, standard);
+    EXPECT_EQ(huge.family, "huge_magnitudes");
+    fw::collision::validate(huge.a);  // every number a finite float, every matrix affine
+    fw::collision::validate(huge.b);
+    const double m = std::max(extent(huge.a).first, extent(huge.b).first);
+    largest = std::max(largest, m);
+    over1e37 += m > 1e37;
+  }
+  for (int i = 0; i < 20; ++i) {
+    fw::cases::Case deep = fw::cases::generateCase(draw, standard + 1);
+    EXPECT_EQ(deep.family, "deep_nesting");
+    deepest = std::max({deepest, extent(deep.a).second, extent(deep.b).second});
+    // The codec writes and reads them back (any depth).
+    const fw::cases::Case back = fw::cases::parseCase(fw::cases::formatCase(deep));
+    EXPECT_TRUE(sameFloats(back.a, deep.a) && sameFloats(back.b, deep.b));
+  }
+  EXPECT_GT(largest, 1e38);
+  EXPECT_LE(largest, static_cast<double>(std::numeric_limits<float>::max()));
+  EXPECT_GT(over1e37, 20u);
+  EXPECT_GE(deepest, 2000u);
+}
+
+}  // namespace

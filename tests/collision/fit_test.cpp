@@ -1,5 +1,6 @@
 // Box fitting: both fits contain every point; fitOBB's volume is never above fitAABB's, and is
 // compared with CGAL's optimal oriented bounding box (the ratio is recorded and bounded).
+#include "fw/cases/cases.hpp"
 #include "fw/collision/fit.hpp"
 #include "fw/base/error.hpp"
 #include "oracle/cgal/oracle.hpp"
@@ -7,7 +8,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include <random>
 #include <vector>
 
 namespace {
@@ -28,8 +28,8 @@ bool contains(const FittedBox& b, const glm::vec3& p) {
 
 /// Points of a rotated, non-uniformly scaled box-ish cloud.
 std::vector<glm::vec3> cloud(unsigned seed, int n) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-1, 1);
+  fw::cases::Draw rng(seed);
+  const auto u = [](fw::cases::Draw& d) { return static_cast<float>(d.uniform(-1.0, 1.0)); };
   const glm::mat4 m = glm::rotate(glm::mat4(1.0f), 0.3f + static_cast<float>(seed), glm::normalize(glm::vec3(1, 2, 3 + seed))) *
                       glm::scale(glm::mat4(1.0f), glm::vec3(3, 1, 0.5f));
   std::vector<glm::vec3> out;

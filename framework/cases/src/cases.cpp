@@ -56,31 +56,48 @@ std::string pairName(const Case& c) {
 }
 
 // ---- Draw ----
-std::uint32_t Draw::bits() {
-  if (!fromBytes_) return static_cast<std::uint32_t>(engine_() >> 32);
-  if (pos_ == SIZE_MAX || pos_ + 4 > bytes_.size()) {
+std::uint64_t Draw::engineBits() {
+  if (fromBytes_ && pos_ != SIZE_MAX) {
     // Bytes used up: continue with an engine seeded by them (rejection loops must terminate).
-    if (pos_ != SIZE_MAX) {
-      std::uint64_t h = 1469598103934665603ull;
-      for (std::uint8_t b : bytes_) h = (h ^ b) * 1099511628211ull;
-      engine_.seed(h);
-      pos_ = SIZE_MAX;
-    }
-    return static_cast<std::uint32_t>(engine_() >> 32);
+    std::uint64_t h = 1469598103934665603ull;
+    for (std::uint8_t b : bytes_) h = (h ^ b) * 1099511628211ull;
+    engine_.seed(h);
+    pos_ = SIZE_MAX;
   }
+  return engine_();
+}
+
+std::uint32_t Draw::bits() {
+  if (!fromBytes_ || pos_ == SIZE_MAX || pos_ + 4 > bytes_.size()) return static_cast<std::uint32_t>(engineBits() >> 32);
   std::uint32_t v = 0;
   for (int i = 0; i < 4; ++i) v = (v << 8) | bytes_[pos_++];
   return v;
 }
-double Draw::unit() { return bits() / 4294967296.0; }
+
+std::uint8_t Draw::byte() {
+  if (!fromBytes_ || pos_ == SIZE_MAX || pos_ >= bytes_.size()) return static_cast<std::uint8_t>(engineBits() >> 56);
+  return bytes_[pos_++];
+}
+
+double Draw::unit() {
+  if (resolution_ == Resolution::Bits32) return bits() / 4294967296.0;
+  if (!fromBytes_ || pos_ == SIZE_MAX) return static_cast<double>(engineBits() >> 11) * 0x1.0p-53;
+  const std::uint64_t hi = bits(), lo = bits();
+  return static_cast<double>(((hi << 32) | lo) >> 11) * 0x1.0p-53;
+}
 double Draw::uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
 int Draw::index(int n) { return static_cast<int>(bits() % static_cast<std::uint32_t>(n)); }
 bool Draw::chance(double p) { return unit() < p; }
+double Draw::normal() {
+  const double u1 = std::max(unit(), 1e-300), u2 = unit();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+}
 
 // ---- generator ----
 namespace {
 
 enum Family { kRandom, kParallel, kNearParallel, kTouching, kNested, kFlat, kSingular, kLarge, kBvh, kFamilyCount };
+enum ExtremeFamily { kHuge = kFamilyCount, kDeep, kAllFamilies };
 
 glm::vec3 randomUnit(Draw& d) {
   for (;;) {
@@ -175,7 +192,14 @@ const std::vector<std::string>& familyNames() {
   return kNames;
 }
 
-Case generateCase(Draw& d, int family) {
+const std::vector<std::string>& extremeFamilyNames() {
+  static const std::vector<std::string> kNames = {"huge_magnitudes", "deep_nesting"};
+  return kNames;
+}
+
+namespace {
+
+Case generateStandard(Draw& d, int family) {
   Case out;
   out.family = familyNames().at(static_cast<std::size_t>(family));
   switch (family) {
@@ -321,6 +345,89 @@ Case generateCase(Draw& d, int family) {
     }
   }
   return out;
+}
+
+constexpr double kFloatLimit = 3.0e38;  // just under FLT_MAX (3.4e38): every scaled number stays finite
+
+/// Every collider of the tree, parents first (explicit stack).
+std::vector<Collider*> nodesOf(Collider& root) {
+  std::vector<Collider*> out{&root};
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    for (Collider& child : out[i]->children) out.push_back(&child);
+  }
+  return out;
+}
+
+/// huge_magnitudes: a standard case blown up towards the float limit, as a uniform scaling of the
+/// whole configuration by s1 * s2 (so the exact verdict is that of the base case, up to the
+/// rounding of the scaled floats): params and every translation times s1 (params up to +-3e38),
+/// then the roots' world matrices times a uniform scale s2 (world scales up to 3e38).
+Case generateHuge(Draw& d) {
+  Case out = generateStandard(d, d.index(kFamilyCount));
+  out.family = extremeFamilyNames()[0];
+  const int mode = d.index(3);  // 0: params only, 1: world only, 2: both (world coordinates to ~1e77)
+  double paramMax = 1e-30, translationMax = 1e-30, linearMax = 1e-30;
+  std::vector<Collider*> nodes = nodesOf(out.a), nodesB = nodesOf(out.b);
+  nodes.insert(nodes.end(), nodesB.begin(), nodesB.end());
+  for (const Collider* c : nodes) {
+    for (int i = 0; i < fw::collision::paramCount(c->type); ++i) paramMax = std::max(paramMax, std::abs(double(c->params[i])));
+    for (int i = 0; i < 3; ++i) translationMax = std::max(translationMax, std::abs(double(c->world[3][i])));
+  }
+  for (const Collider* root : {&out.a, &out.b}) {
+    for (int col = 0; col < 3; ++col)
+      for (int row = 0; row < 3; ++row) linearMax = std::max(linearMax, std::abs(double(root->world[col][row])));
+  }
+  const double s1Limit = kFloatLimit / std::max(paramMax, translationMax);
+  const double s1 = mode == 1 ? 1.0 : std::min(s1Limit, std::pow(10.0, d.uniform(20.0, std::log10(s1Limit))));
+  for (Collider* c : nodes) {
+    for (int i = 0; i < fw::collision::paramCount(c->type); ++i) c->params[i] = static_cast<float>(c->params[i] * s1);
+    for (int i = 0; i < 3; ++i) c->world[3][i] = static_cast<float>(c->world[3][i] * s1);
+  }
+  if (mode != 0) {
+    // The roots' translations were scaled by s1 already; s2 multiplies their whole affine map.
+    translationMax = 1e-30;
+    for (const Collider* root : {&out.a, &out.b})
+      for (int i = 0; i < 3; ++i) translationMax = std::max(translationMax, std::abs(double(root->world[3][i])));
+    const double s2Limit = kFloatLimit / std::max(linearMax, translationMax);
+    const double s2 = std::min(s2Limit, std::pow(10.0, d.uniform(20.0, std::log10(s2Limit))));
+    for (Collider* root : {&out.a, &out.b}) {
+      for (int col = 0; col < 4; ++col)
+        for (int row = 0; row < 3; ++row) root->world[col][row] = static_cast<float>(root->world[col][row] * s2);
+    }
+  }
+  return out;
+}
+
+/// deep_nesting: a chain of bvhs hundreds to thousands of levels deep (each level a small rigid
+/// step, now and then with an empty sibling) around one leaf, against a leaf placed near it.
+Case generateDeep(Draw& d) {
+  Case out;
+  out.family = extremeFamilyNames()[1];
+  const int depth = static_cast<int>(std::pow(10.0, d.uniform(2.0, 3.7)));  // 100 .. 5000 levels
+  Collider node = randomLeaf(d, randomLeafType(d), 1.0f);
+  const float step = 1.0f / static_cast<float>(depth);
+  for (int i = 0; i < depth; ++i) {
+    std::vector<Collider> kids;
+    kids.push_back(std::move(node));
+    if (d.chance(0.05)) kids.push_back(Collider::bvh({}));
+    const glm::mat4 m = d.chance(0.5) ? glm::mat4(1.0f)
+                                      : glm::translate(glm::mat4(1.0f), randomUnit(d) * step) *
+                                            glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(-0.01, 0.01)), randomUnit(d));
+    node = Collider::bvh(std::move(kids), m);
+  }
+  out.a = std::move(node);
+  out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.3, 2.0))), randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.9);
+  if (d.chance(0.5)) std::swap(out.a, out.b);
+  return out;
+}
+
+}  // namespace
+
+Case generateCase(Draw& d, int family) {
+  if (family == kHuge) return generateHuge(d);
+  if (family == kDeep) return generateDeep(d);
+  return generateStandard(d, family);
 }
 
 }  // namespace fw::cases

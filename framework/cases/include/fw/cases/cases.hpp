@@ -28,29 +28,49 @@ struct Case {
 /// "point-obb" style name of the unordered pair of types (lower type first).
 [[nodiscard]] std::string pairName(const Case& c);
 
-/// A source of random choices: a seeded engine, or a byte string (the fuzzer) that is read from
-/// the front and then continues with an engine seeded by a hash of the bytes.
+/// The project's one seeded random source: a seeded engine (mt19937_64), or a byte string (the
+/// fuzzers) that is read from the front and then continues with an engine seeded by a hash of the
+/// bytes (so rejection loops terminate). Every generator (the case families, the random scenes and
+/// rays, the fuzz targets, the randomised tests) draws through it.
 class Draw {
  public:
-  explicit Draw(std::uint64_t seed) : engine_(seed) {}
-  explicit Draw(std::span<const std::uint8_t> bytes) : bytes_(bytes), fromBytes_(true) {}
+  /// How many random bits a unit() draw carries: 32 (the case generator's, kept so that generated
+  /// files stay the same) or 53 (a full double mantissa: the random scenes').
+  enum class Resolution : std::uint8_t { Bits32, Bits53 };
+
+  explicit Draw(std::uint64_t seed, Resolution resolution = Resolution::Bits32)
+      : engine_(seed), resolution_(resolution) {}
+  explicit Draw(std::span<const std::uint8_t> bytes, Resolution resolution = Resolution::Bits32)
+      : bytes_(bytes), fromBytes_(true), resolution_(resolution) {}
   [[nodiscard]] std::uint32_t bits();                   ///< 32 random bits
-  [[nodiscard]] double unit();                          ///< in [0, 1)
+  [[nodiscard]] std::uint8_t byte();                    ///< 8 random bits (one input byte while they last)
+  [[nodiscard]] double unit();                          ///< in [0, 1), with the draw's resolution
   [[nodiscard]] double uniform(double lo, double hi);   ///< in [lo, hi)
   [[nodiscard]] int index(int n);                       ///< in [0, n)
   [[nodiscard]] bool chance(double p);                  ///< true with probability p
+  [[nodiscard]] double normal();                        ///< standard normal (Box-Muller on two unit() draws)
 
  private:
+  [[nodiscard]] std::uint64_t engineBits();             ///< 64 bits from the engine (reseeded from the bytes when they run out)
   std::mt19937_64 engine_{0};
   std::span<const std::uint8_t> bytes_;
   std::size_t pos_ = 0;
   bool fromBytes_ = false;
+  Resolution resolution_ = Resolution::Bits32;
 };
 
 /// The generator's families, in order: random, parallel_faces, near_parallel_edges, touching,
-/// nested, flat, singular, large_coordinates, bvh.
+/// nested, flat, singular, large_coordinates, bvh. These are the ones `collide --generate` cycles
+/// through and the differential tests hold to 0 wrong outside the band.
 [[nodiscard]] const std::vector<std::string>& familyNames();
-/// One case of family `family` (index into familyNames()).
+/// The extreme families, numbered after familyNames() (generateCase(draw, familyNames().size() + k)):
+///   huge_magnitudes  params up to +-3e38 and world scales up to 3e38 (every number a finite float);
+///   deep_nesting     a bvh chain hundreds to thousands of levels deep around a leaf.
+/// Kept out of familyNames() (and so out of `collide --generate` and the 0-wrong assertions) until
+/// robust and the oracle are right over the whole float range and at any depth (issue 12); the
+/// fuzz targets draw them.
+[[nodiscard]] const std::vector<std::string>& extremeFamilyNames();
+/// One case of family `family`: an index into familyNames(), or past it into extremeFamilyNames().
 [[nodiscard]] Case generateCase(Draw& draw, int family);
 
 }  // namespace fw::cases

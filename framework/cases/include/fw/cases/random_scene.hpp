@@ -1,4 +1,5 @@
-// Random scenes of mixed shapes and rays, as `testbed bvh-check`, tests/bvh and fuzz/bvh use them.
+// Random scenes of mixed shapes and rays, as `testbed bvh-check` and tests/bvh use them (drawn
+// through fw::cases::Draw at 53-bit resolution: the one random source).
 //
 // Objects: spheres, aabbs, obbs (rotated; a third sheared by R1 * S * R2; some flat), capsules,
 // points and small bvh colliders (0-4 children with their own matrices), sizes log-normal around
@@ -16,7 +17,7 @@
 #include <span>
 #include <vector>
 
-namespace oracle::embree {
+namespace fw::cases {
 
 /// `count` random objects from `seed` (the same on every run and machine with this library).
 [[nodiscard]] std::vector<fw::collision::Collider> randomScene(std::size_t count, std::uint64_t seed);
@@ -24,4 +25,4 @@ namespace oracle::embree {
 [[nodiscard]] std::vector<fw::collision::Ray> randomRays(std::size_t count, std::uint64_t seed,
                                                          std::span<const fw::collision::Collider> objects);
 
-}  // namespace oracle::embree
+}  // namespace fw::cases

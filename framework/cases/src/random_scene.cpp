@@ -1,61 +1,50 @@
-// Random mixed-shape scenes and rays (deterministic per seed: our own uniform draws on mt19937_64).
-#include "oracle/embree/random_scene.hpp"
+// Random mixed-shape scenes and rays (deterministic per seed, drawn through fw::cases::Draw).
+#include "fw/cases/random_scene.hpp"
+
+#include "fw/cases/cases.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include <cmath>
-#include <random>
 
-namespace oracle::embree {
+namespace fw::cases {
 
 using fw::collision::Collider;
 using fw::collision::Ray;
 
 namespace {
 
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  bool chance(double p) { return uniform() < p; }
-  double normal() {  // Box-Muller
-    const double u1 = std::max(uniform(), 1e-300), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
-  }
-  glm::vec3 inCube(double half) {
-    return glm::vec3(uniform(-half, half), uniform(-half, half), uniform(-half, half));
-  }
-  glm::vec3 unitVector() {
-    glm::dvec3 v(normal(), normal(), normal());
-    const double l = glm::length(v);
-    return l > 0.0 ? glm::vec3(v / l) : glm::vec3(0, 0, 1);
-  }
-  glm::mat4 rotation() {
-    const glm::quat q = glm::normalize(glm::quat(static_cast<float>(normal()), static_cast<float>(normal()),
-                                                 static_cast<float>(normal()), static_cast<float>(normal())));
-    return glm::mat4_cast(q);
-  }
+// The scene draws: uniform doubles with 53 random bits (Draw::Resolution::Bits53), so that the
+// scenes are the same as when this generator had its own engine.
+glm::vec3 inCube(Draw& d, double half) { return glm::vec3(d.uniform(-half, half), d.uniform(-half, half), d.uniform(-half, half)); }
 
- private:
-  std::mt19937_64 engine_;
-};
+glm::vec3 unitVector(Draw& d) {
+  glm::dvec3 v(d.normal(), d.normal(), d.normal());
+  const double l = glm::length(v);
+  return l > 0.0 ? glm::vec3(v / l) : glm::vec3(0, 0, 1);
+}
+
+glm::mat4 rotation(Draw& d) {
+  const glm::quat q = glm::normalize(glm::quat(static_cast<float>(d.normal()), static_cast<float>(d.normal()),
+                                               static_cast<float>(d.normal()), static_cast<float>(d.normal())));
+  return glm::mat4_cast(q);
+}
 
 /// A placement: translation, rotation and scale, sometimes sheared (R1 * S * R2), sometimes flat.
-glm::mat4 placement(Rng& rng, glm::vec3 at, bool allowShear) {
-  glm::mat4 m = glm::translate(glm::mat4(1.0f), at) * rng.rotation();
+glm::mat4 placement(Draw& rng, glm::vec3 at, bool allowShear) {
+  glm::mat4 m = glm::translate(glm::mat4(1.0f), at) * rotation(rng);
   const glm::vec3 scale(static_cast<float>(rng.uniform(0.5, 2.0)), static_cast<float>(rng.uniform(0.5, 2.0)),
                         static_cast<float>(rng.uniform(0.5, 2.0)));
   if (rng.chance(0.6)) m = m * glm::scale(glm::mat4(1.0f), scale);
-  if (allowShear && rng.chance(0.3)) m = m * rng.rotation();  // S between two rotations: shear
+  if (allowShear && rng.chance(0.3)) m = m * rotation(rng);  // S between two rotations: shear
   return m;
 }
 
-Collider leafShape(Rng& rng, double size, const glm::mat4& world, bool allowBvh, int depth) {
+Collider leafShape(Draw& rng, double size, const glm::mat4& world, bool allowBvh, int depth) {
   const float s = static_cast<float>(size);
-  const double pick = rng.uniform();
-  const glm::vec3 offset = rng.inCube(0.2 * size);
+  const double pick = rng.unit();
+  const glm::vec3 offset = inCube(rng, 0.2 * size);
   if (pick < 0.05) return Collider::point(offset, world);
   if (pick < 0.25) return Collider::sphere(offset, s * static_cast<float>(rng.uniform(0.3, 1.0)), world);
   if (pick < 0.60) {
@@ -65,13 +54,13 @@ Collider leafShape(Rng& rng, double size, const glm::mat4& world, bool allowBvh,
     return pick < 0.38 ? Collider::aabb(offset - half, offset + half, world) : Collider::obb(offset - half, offset + half, world);
   }
   if (pick < 0.85 || !allowBvh || depth > 1) {
-    const glm::vec3 axis = rng.unitVector() * (s * static_cast<float>(rng.uniform(0.1, 1.0)));
+    const glm::vec3 axis = unitVector(rng) * (s * static_cast<float>(rng.uniform(0.1, 1.0)));
     return Collider::capsule(offset - axis, offset + axis, s * static_cast<float>(rng.uniform(0.1, 0.5)), world);
   }
   std::vector<Collider> children;
   const int n = static_cast<int>(rng.uniform(0, 3.999));  // 0 .. 3 children: an empty bvh now and then
   for (int i = 0; i < n + 1 - (rng.chance(0.1) ? 1 : 0); ++i) {
-    const glm::mat4 local = placement(rng, rng.inCube(0.6 * size), true);
+    const glm::mat4 local = placement(rng, inCube(rng, 0.6 * size), true);
     children.push_back(leafShape(rng, size * 0.5, local, true, depth + 1));
   }
   return Collider::bvh(std::move(children), world);
@@ -80,7 +69,7 @@ Collider leafShape(Rng& rng, double size, const glm::mat4& world, bool allowBvh,
 }  // namespace
 
 std::vector<Collider> randomScene(std::size_t count, std::uint64_t seed) {
-  Rng rng(seed * 0x9E3779B97F4A7C15ull + 1);
+  Draw rng(seed * 0x9E3779B97F4A7C15ull + 1, Draw::Resolution::Bits53);
   // About 0.5 m objects; 4 m^3 of room per object gives a couple of neighbours each.
   const double half = 0.5 * std::cbrt(static_cast<double>(std::max<std::size_t>(count, 1)) * 4.0);
   std::vector<Collider> out;
@@ -91,7 +80,7 @@ std::vector<Collider> randomScene(std::size_t count, std::uint64_t seed) {
     else if (rng.chance(0.02)) size *= 1e-3;
     if (!out.empty() && rng.chance(0.03)) {
       // A face-touching twin: an axis-aligned box and the same box shifted by its own width.
-      const glm::vec3 at = rng.inCube(half);
+      const glm::vec3 at = inCube(rng, half);
       const glm::vec3 extent(static_cast<float>(size), static_cast<float>(size * 0.7), static_cast<float>(size * 1.3));
       out.push_back(Collider::aabb(-extent * 0.5f, extent * 0.5f, glm::translate(glm::mat4(1.0f), at)));
       if (++i == count) break;
@@ -99,13 +88,13 @@ std::vector<Collider> randomScene(std::size_t count, std::uint64_t seed) {
       out.push_back(Collider::aabb(-extent * 0.5f, extent * 0.5f, glm::translate(glm::mat4(1.0f), next)));
       continue;
     }
-    out.push_back(leafShape(rng, size, placement(rng, rng.inCube(half), true), true, 0));
+    out.push_back(leafShape(rng, size, placement(rng, inCube(rng, half), true), true, 0));
   }
   return out;
 }
 
 std::vector<Ray> randomRays(std::size_t count, std::uint64_t seed, std::span<const Collider> objects) {
-  Rng rng(seed * 0xD1B54A32D192ED03ull + 7);
+  Draw rng(seed * 0xD1B54A32D192ED03ull + 7, Draw::Resolution::Bits53);
   fw::collision::Aabb box = fw::collision::Aabb::empty();
   for (const Collider& c : objects) box = box.unite(fw::collision::worldBounds(c));
   if (box.isEmpty()) box = {glm::vec3(-1.0f), glm::vec3(1.0f)};
@@ -116,18 +105,18 @@ std::vector<Ray> randomRays(std::size_t count, std::uint64_t seed, std::span<con
   out.reserve(count);
   for (std::size_t i = 0; i < count; ++i) {
     Ray ray;
-    const double kind = rng.uniform();
+    const double kind = rng.unit();
     const auto objectCentre = [&] {
-      const Collider& c = objects[static_cast<std::size_t>(rng.uniform() * static_cast<double>(objects.size())) % objects.size()];
+      const Collider& c = objects[static_cast<std::size_t>(rng.unit() * static_cast<double>(objects.size())) % objects.size()];
       const fw::collision::Aabb b = fw::collision::worldBounds(c);
       return b.isEmpty() ? centre : (b.min + b.max) * 0.5f;
     };
     ray.origin = centre + glm::vec3(rng.uniform(-1, 1) * half.x, rng.uniform(-1, 1) * half.y, rng.uniform(-1, 1) * half.z);
     if (!objects.empty() && kind < 0.2) ray.origin = objectCentre();
-    glm::vec3 dir = rng.unitVector();
+    glm::vec3 dir = unitVector(rng);
     if (!objects.empty() && kind >= 0.5 && kind < 0.55) {
       // Grazing: aimed exactly at a corner of an object's world bounds.
-      const fw::collision::Aabb b = fw::collision::worldBounds(objects[static_cast<std::size_t>(rng.uniform() * static_cast<double>(objects.size())) % objects.size()]);
+      const fw::collision::Aabb b = fw::collision::worldBounds(objects[static_cast<std::size_t>(rng.unit() * static_cast<double>(objects.size())) % objects.size()]);
       if (!b.isEmpty()) {
         const glm::vec3 corner(rng.chance(0.5) ? b.min.x : b.max.x, rng.chance(0.5) ? b.min.y : b.max.y, rng.chance(0.5) ? b.min.z : b.max.z);
         if (glm::length(corner - ray.origin) > 0.0f) dir = glm::normalize(corner - ray.origin);
@@ -145,4 +134,4 @@ std::vector<Ray> randomRays(std::size_t count, std::uint64_t seed, std::span<con
   return out;
 }
 
-}  // namespace oracle::embree
+}  // namespace fw::cases

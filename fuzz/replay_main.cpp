@@ -1,5 +1,6 @@
-// Replays fuzz inputs without libFuzzer: every file under the given directories (or the files
-// given) goes through LLVMFuzzerTestOneInput, which aborts on a mismatch.
+// Plain replay driver for the fuzz targets (no clang, no libFuzzer): runs every file of the given
+// directories (or the files given) through the target's LLVMFuzzerTestOneInput, which aborts on a
+// finding. Linked with fuzz/sat (fuzz_sat_replay) and fuzz/bvh (bvh_fuzz_replay, in tests/bvh).
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -22,15 +23,15 @@ int main(int argc, char** argv) {
     }
     for (const auto& f : files) {
       std::ifstream in(f, std::ios::binary);
-      const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      LLVMFuzzerTestOneInput(bytes.data(), bytes.size());
+      const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
       ++count;
     }
   }
-  std::printf("%zu inputs replayed, no mismatch\n", count);
+  std::printf("replayed %zu inputs, no finding\n", count);
   if (count == 0) {
     std::fprintf(stderr, "no inputs found\n");
-    return 1;
+    return 2;
   }
   return 0;
 }
