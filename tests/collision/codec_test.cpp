@@ -13,11 +13,7 @@
 
 namespace {
 
-using fw::collision::Collider;
-using fw::collision::decodeRay;
-using fw::collision::decodeShape;
-using fw::collision::encodeShape;
-using fw::collision::ShapeType;
+using namespace fw::collision;  // the codec's API is the subject of every test here
 
 /// The message decodeShape / decodeRay / parseCase throws for `text` ("" if it decodes).
 template <class Decode>

@@ -201,22 +201,22 @@ std::optional<glm::vec3> Reader::vec3(const Json& obj, std::string_view key, con
   return xs ? std::optional(glm::vec3{(*xs)[0], (*xs)[1], (*xs)[2]}) : std::nullopt;
 }
 
-const Json* Reader::object(const Json& obj, std::string_view key, const Path& path, bool required) {
-  const Json* v = member(obj, key, path, required, "an object");
-  if (v != nullptr && !v->is_object()) {
-    expected(path / key, "an object", v);
+const Json* Reader::typed(const Json& obj, std::string_view key, const Path& path, bool required, const char* expectation,
+                          bool (Json::*is)() const noexcept) {
+  const Json* v = member(obj, key, path, required, expectation);
+  if (v != nullptr && !(v->*is)()) {
+    expected(path / key, expectation, v);
     return nullptr;
   }
   return v;
 }
 
+const Json* Reader::object(const Json& obj, std::string_view key, const Path& path, bool required) {
+  return typed(obj, key, path, required, "an object", &Json::is_object);
+}
+
 const Json* Reader::array(const Json& obj, std::string_view key, const Path& path, bool required) {
-  const Json* v = member(obj, key, path, required, "an array");
-  if (v != nullptr && !v->is_array()) {
-    expected(path / key, "an array", v);
-    return nullptr;
-  }
-  return v;
+  return typed(obj, key, path, required, "an array", &Json::is_array);
 }
 
 }  // namespace fw::json

@@ -64,17 +64,9 @@ std::optional<MeshFormat> meshFormat(SceneReader& p, const std::string& value, c
 
 std::map<std::string, AssetDef> parseAssets(SceneReader& p, const Json& root) {
   std::map<std::string, AssetDef> assets;
-  const Json* list = p.array(root, "assets", "", false);
-  if (list == nullptr) return assets;
   std::map<std::string, std::string> seen;
-  for (std::size_t i = 0; i < list->size(); ++i) {
-    const std::string path = child("/assets", i);
-    const Json& a = (*list)[i];
-    if (!a.is_object()) {
-      p.expected(path, "an asset object {\"id\", \"file\", \"format\"}", &a);
-      continue;
-    }
-    p.warnTypos(a, path, {"id", "file", "format"});
+  forEachObject(p, p.array(root, "assets", "", false), "/assets", "an asset object {\"id\", \"file\", \"format\"}",
+                {"id", "file", "format"}, [&](const Json& a, const std::string& path) {
     auto id = p.string(a, "id", path, true);
     auto file = p.string(a, "file", path, true);
     auto format = p.string(a, "format", path, false);
@@ -83,33 +75,25 @@ std::map<std::string, AssetDef> parseAssets(SceneReader& p, const Json& root) {
     bool isAsset = false;
     if (format) {
       auto f = meshFormat(p, *format, child(path, "format"), false, isAsset);
-      if (!f) continue;
+      if (!f) return;
       def.format = *f;
     } else if (file) {
       def.format = lower(std::filesystem::path(*file).extension().string()) == ".obj" ? MeshFormat::Obj : MeshFormat::Gltf;
     }
-    if (!id || !file) continue;
+    if (!id || !file) return;
     def.file = p.resolve(*file);
     def.fileOk = p.checkFile(def.file, child(path, "file"));
     assets.emplace(*id, def);
-  }
+  });
   return assets;
 }
 
 void parseModels(SceneReader& p, const Json& root, const std::map<std::string, AssetDef>& assets, Scene& scene) {
-  const Json* list = p.array(root, "models", "", true);
-  if (list == nullptr) return;
   std::map<std::string, std::string> seen;
   std::vector<std::string> assetIds;
   for (const auto& [id, a] : assets) assetIds.push_back(id);
-  for (std::size_t i = 0; i < list->size(); ++i) {
-    const std::string path = child("/models", i);
-    const Json& m = (*list)[i];
-    if (!m.is_object()) {
-      p.expected(path, "a model object {\"id\", \"VD\", \"model\", \"format\"}", &m);
-      continue;
-    }
-    p.warnTypos(m, path, {"id", "VD", "model", "format", "node", "collider"});
+  forEachObject(p, p.array(root, "models", "", true), "/models", "a model object {\"id\", \"VD\", \"model\", \"format\"}",
+                {"id", "VD", "model", "format", "node", "collider"}, [&](const Json& m, const std::string& path) {
     Model model;
     auto id = p.string(m, "id", path, true);
     if (id) claimId(p, seen, *id, child(path, "id"), "model");
@@ -163,21 +147,13 @@ void parseModels(SceneReader& p, const Json& root, const std::map<std::string, A
       model.id = *id;
       scene.models.push_back(std::move(model));
     }
-  }
+  });
 }
 
 void parseTextures(SceneReader& p, const Json& root, Scene& scene) {
-  const Json* list = p.array(root, "textures", "", false);
-  if (list == nullptr) return;
   std::map<std::string, std::string> seen;
-  for (std::size_t i = 0; i < list->size(); ++i) {
-    const std::string path = child("/textures", i);
-    const Json& t = (*list)[i];
-    if (!t.is_object()) {
-      p.expected(path, "a texture object {\"id\", \"texture\", \"format\"}", &t);
-      continue;
-    }
-    p.warnTypos(t, path, {"id", "texture", "format"});
+  forEachObject(p, p.array(root, "textures", "", false), "/textures", "a texture object {\"id\", \"texture\", \"format\"}",
+                {"id", "texture", "format"}, [&](const Json& t, const std::string& path) {
     Texture tex;
     auto id = p.string(t, "id", path, true);
     if (id) claimId(p, seen, *id, child(path, "id"), "texture");
@@ -201,7 +177,7 @@ void parseTextures(SceneReader& p, const Json& root, Scene& scene) {
       tex.id = *id;
       scene.textures.push_back(std::move(tex));
     }
-  }
+  });
 }
 
 }  // namespace fw::scene::detail

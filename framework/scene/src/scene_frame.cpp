@@ -70,27 +70,15 @@ void parseInstances(SceneReader& p, const Json& root, Scene& scene) {
   for (const auto& m : scene.models) modelIds.push_back(m.id);
   for (const auto& t : scene.textures) textureIds.push_back(t.id);
   std::map<std::string, std::string> seen;
-  for (std::size_t g = 0; g < groups->size(); ++g) {
-    const std::string gpath = child("/instances", g);
-    const Json& group = (*groups)[g];
-    if (!group.is_object()) {
-      p.expected(gpath, "an object {\"technique\", \"elements\"}", &group);
-      continue;
-    }
-    p.warnTypos(group, gpath, {"technique", "elements"});
+  forEachObject(p, groups, "/instances", "an object {\"technique\", \"elements\"}", {"technique", "elements"},
+                [&](const Json& group, const std::string& gpath) {
     Technique technique;
     if (auto name = p.string(group, "technique", gpath, true)) technique.name = *name;
     const Json* elements = p.array(group, "elements", gpath, true);
-    if (elements == nullptr) continue;
-    for (std::size_t i = 0; i < elements->size(); ++i) {
-      const std::string path = child(child(gpath, "elements"), i);
-      const Json& e = (*elements)[i];
-      if (!e.is_object()) {
-        p.expected(path, "an instance object {\"id\", \"model\", \"texture\", transform}", &e);
-        continue;
-      }
-      p.warnTypos(e, path, {"id", "model", "texture", "matrix", "translate", "eulerAngles", "scale", "color",
-                            "specular", "shininess"});
+    if (elements == nullptr) return;
+    forEachObject(p, elements, child(gpath, "elements"), "an instance object {\"id\", \"model\", \"texture\", transform}",
+                  {"id", "model", "texture", "matrix", "translate", "eulerAngles", "scale", "color", "specular", "shininess"},
+                  [&](const Json& e, const std::string& path) {
       Instance inst;
       bool ok = true;
       auto model = p.string(e, "model", path, true);
@@ -151,9 +139,9 @@ void parseInstances(SceneReader& p, const Json& root, Scene& scene) {
         else ok = false;
       }
       if (ok) technique.instances.push_back(std::move(inst));
-    }
+    });
     scene.techniques.push_back(std::move(technique));
-  }
+  });
 }
 
 void parseCamera(SceneReader& p, const Json& root, Scene& scene) {
@@ -193,16 +181,9 @@ void parseLights(SceneReader& p, const Json& root, Scene& scene) {
   if (lights->contains("ambient")) {
     if (auto a = p.vec3(*lights, "ambient", path, kNonNegative)) scene.lights.ambient = *a;
   }
-  const Json* points = p.array(*lights, "point", path, false);
-  if (points == nullptr) return;
-  for (std::size_t i = 0; i < points->size(); ++i) {
-    const std::string lpath = child(child(path, "point"), i);
-    const Json& l = (*points)[i];
-    if (!l.is_object()) {
-      p.expected(lpath, "a point light {\"position\", \"color\", \"intensity\", \"radius\"}", &l);
-      continue;
-    }
-    p.warnTypos(l, lpath, {"position", "color", "intensity", "radius"});
+  forEachObject(p, p.array(*lights, "point", path, false), child(path, "point"),
+                "a point light {\"position\", \"color\", \"intensity\", \"radius\"}",
+                {"position", "color", "intensity", "radius"}, [&](const Json& l, const std::string& lpath) {
     PointLight light;
     bool ok = true;
     if (auto v = p.vec3(l, "position", lpath, kCoordinate, true)) light.position = *v;
@@ -220,7 +201,7 @@ void parseLights(SceneReader& p, const Json& root, Scene& scene) {
       else ok = false;
     }
     if (ok) scene.lights.points.push_back(light);
-  }
+  });
 }
 
 void parseRender(SceneReader& p, const Json& root, Scene& scene) {

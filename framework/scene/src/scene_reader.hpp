@@ -9,6 +9,7 @@
 #include "fw/scene/scene.hpp"
 
 #include <filesystem>
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <string_view>
@@ -49,6 +50,25 @@ class SceneReader : public fw::json::Reader {
 /// Records `id` at `path` in `seen`, reporting a duplicate of `kind`.
 void claimId(SceneReader& p, std::map<std::string, std::string>& seen, const std::string& id, const std::string& path,
              const std::string& kind);
+
+/// Calls fn(element, elementPath) for each element of the array `list` (nullptr: none) that is an
+/// object, after warning about keys within two edits of `known`; any other element is a problem
+/// "expected WHAT". Paths are listPath/0, listPath/1, ...
+template <class Fn>
+void forEachObject(SceneReader& p, const Json* list, const std::string& listPath, const std::string& what,
+                   std::initializer_list<std::string_view> known, Fn&& fn) {
+  if (list == nullptr) return;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const std::string path = child(listPath, i);
+    const Json& item = (*list)[i];
+    if (!item.is_object()) {
+      p.expected(path, what, &item);
+      continue;
+    }
+    p.warnTypos(item, path, known);
+    fn(item, path);
+  }
+}
 
 /// One entry of "assets": a glTF/OBJ file that models refer to by id.
 struct AssetDef {

@@ -138,6 +138,9 @@ class Reader {
 
  private:
   [[nodiscard]] std::string line(const Path& path, const std::string& what) const;
+  /// obj[key] if it passes (v.*is)(), else nullptr (a problem when present or required).
+  [[nodiscard]] const Json* typed(const Json& obj, std::string_view key, const Path& path, bool required,
+                                  const char* expectation, bool (Json::*is)() const noexcept);
   std::string label_;
   std::size_t maxProblems_;
   std::size_t count_ = 0;
