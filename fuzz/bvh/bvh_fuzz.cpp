@@ -15,6 +15,7 @@
 #include "fw/cases/cases.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "fw/collision/ray.hpp"
+#include "fw/collision/shape_codec.hpp"
 #include "fw/base/error.hpp"
 #include "oracle/cgal/oracle.hpp"
 #include "oracle/embree/bvh_check.hpp"
@@ -75,6 +76,8 @@ class Bytes {
 /// set: such inputs still run every check, so crashes, hangs and UB are caught.
 bool gExtremeScale = false;
 struct NotAFinding {};
+/// The input's objects, printed as a shapes file (the codec's SHAPE lines) with a finding.
+const std::vector<Collider>* gObjects = nullptr;
 
 bool extremeChecks() {
   static const bool on = std::getenv("FUZZ_EXTREME_CHECKS") != nullptr;
@@ -84,6 +87,10 @@ bool extremeChecks() {
 [[noreturn]] void fail(const std::string& what) {
   if (gExtremeScale && !extremeChecks()) throw NotAFinding{};
   std::fprintf(stderr, "fuzz_bvh mismatch: %s\n", what.c_str());
+  if (gObjects != nullptr) {
+    std::fprintf(stderr, "the objects (a shapes file for `testbed pairs` / `testbed raycast`):\n");
+    for (const Collider& c : *gObjects) std::fprintf(stderr, "%s\n", fw::collision::encodeShape(c).c_str());
+  }
   std::abort();
 }
 
@@ -186,6 +193,7 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<Collider> objects;
   const int n = 1 + in.index(24);
   for (int i = 0; i < n; ++i) objects.push_back(shape(in, scale, 0));
+  gObjects = &objects;
   for (const Collider& c : objects) {
     try {
       fw::collision::validate(c);
