@@ -11,8 +11,8 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools vulkan-tools
   # window system and headless display for the window tests
   libglfw3-dev xvfb xauth
-  # header-only and asset libraries
-  libglm-dev libtinygltf-dev libtinyobjloader-dev libstb-dev nlohmann-json3-dev
+  # header-only and asset libraries (CLI11: the command-line parser)
+  libglm-dev libtinygltf-dev libtinyobjloader-dev libstb-dev nlohmann-json3-dev libcli11-dev
   # exact oracle and ray ground truth
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev libembree-dev
   # tests and benchmarks (FCL and Bullet are benchmark peers)

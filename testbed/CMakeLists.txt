@@ -1,9 +1,10 @@
-# The `testbed` program: main.cpp dispatches to one file per subcommand (*.cpp here), each
-# registered with TESTBED_COMMAND. It links every framework module and oracle that exists.
+# The `testbed` program: main.cpp parses the command line with CLI11 and dispatches to one file per
+# subcommand (*.cpp here), each added by the function command.hpp declares for it. It links every
+# framework module and oracle that exists.
 file(GLOB testbed_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(testbed ${testbed_sources})
 target_include_directories(testbed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(testbed PRIVATE testbed_warnings nlohmann_json::nlohmann_json testbed_stb)
+target_link_libraries(testbed PRIVATE testbed_warnings CLI11::CLI11 nlohmann_json::nlohmann_json testbed_stb)
 foreach(lib fw_core fw_gpu fw_render fw_collision fw_cases fw_debug fw_scene oracle_cgal oracle_embree oracle_cpu_shading)
   if(TARGET ${lib})
     target_link_libraries(testbed PRIVATE ${lib})

@@ -4,14 +4,15 @@
 // CGAL oracle (oracle/embree/bvh_check.hpp): pairs missing, pairs extra, ray hits differing, each
 // outside and inside the band of DESIGN.md. Exit 1 on any mismatch outside the band.
 // --skip-oracle only times our BVH (build, refit, self pairs, rays) for large scenes.
-#include "args.hpp"
 #include "command.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "oracle/embree/bvh_check.hpp"
 #include "oracle/embree/random_scene.hpp"
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <memory>
 
 namespace {
 
@@ -40,24 +41,24 @@ int timingOnly(const std::vector<fw::collision::Collider>& objects, const std::v
   return testbed::kExitOk;
 }
 
-int runBvhCheck(std::span<const std::string> argv) {
-  testbed::Args args("bvh-check", "--objects N --rays R --seed S [--threads T] [--skip-oracle]",
-                     "Compares the BVH's pairs and ray hits on a random scene with Embree + the exact CGAL oracle.\n"
-                     "Prints agreement; exit 1 on a mismatch outside the band of DESIGN.md.");
-  args.option("objects", "N", "objects in the random scene", "1000");
-  args.option("rays", "R", "random rays", "10000");
-  args.option("seed", "S", "random seed", "1");
-  args.option("threads", "T", "threads for the oracle (0: all cores)", "0");
-  args.flag("skip-oracle", "only time our BVH (build, refit, self pairs, rays)");
-  if (!args.parse(argv)) return testbed::kExitOk;
-  const auto n = static_cast<std::size_t>(args.getInt("objects", 0, 50'000'000));
-  const auto r = static_cast<std::size_t>(args.getInt("rays", 0, 500'000'000));
-  const auto seed = static_cast<std::uint64_t>(args.getInt("seed", 0, INT64_MAX));
-  const auto threads = static_cast<unsigned>(args.getInt("threads", 0, 1024));
+/// The command line of `testbed bvh-check`.
+struct BvhCheckArgs {
+  std::size_t objects = 1000;
+  std::size_t rays = 10000;
+  std::uint64_t seed = 1;
+  unsigned threads = 0;
+  bool skipOracle = false;
+};
+
+int runBvhCheck(const BvhCheckArgs& args) {
+  const auto n = args.objects;
+  const auto r = args.rays;
+  const auto seed = args.seed;
+  const auto threads = args.threads;
 
   const auto objects = oracle::embree::randomScene(n, seed);
   const auto rays = oracle::embree::randomRays(r, seed, objects);
-  if (args.flagSet("skip-oracle")) return timingOnly(objects, rays);
+  if (args.skipOracle) return timingOnly(objects, rays);
 
   auto last = Clock::now();
   const auto progress = [&](const char* phase, std::size_t done, std::size_t total) {
@@ -81,4 +82,28 @@ int runBvhCheck(std::span<const std::string> argv) {
 
 }  // namespace
 
-TESTBED_COMMAND("bvh-check", "BVH pairs and ray hits against Embree + the exact oracle", runBvhCheck);
+void testbed::addBvhCheckCommand(CLI::App& program, int& exitStatus) {
+  auto args = std::make_shared<BvhCheckArgs>();
+  CLI::App* cmd = addCommand(program, "bvh-check", "BVH pairs and ray hits against Embree + the exact oracle",
+                             "--objects N --rays R --seed S [--threads T] [--skip-oracle]",
+                             "Compares the BVH's pairs and ray hits on a random scene with Embree + the exact CGAL oracle.\n"
+                             "Prints agreement; exit 1 on a mismatch outside the band of DESIGN.md.");
+  cmd->add_option("--objects", args->objects, "objects in the random scene")
+      ->type_name("N")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{0}, std::size_t{50'000'000}));
+  cmd->add_option("--rays", args->rays, "random rays")
+      ->type_name("R")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{0}, std::size_t{500'000'000}));
+  cmd->add_option("--seed", args->seed, "random seed")
+      ->type_name("S")
+      ->capture_default_str()
+      ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
+  cmd->add_option("--threads", args->threads, "threads for the oracle (0: all cores)")
+      ->type_name("T")
+      ->capture_default_str()
+      ->check(CLI::Range(0u, 1024u));
+  cmd->add_flag("--skip-oracle", args->skipOracle, "only time our BVH (build, refit, self pairs, rays)");
+  cmd->callback([args, &exitStatus] { exitStatus = runBvhCheck(*args); });
+}

@@ -6,7 +6,6 @@
 //
 // Output: one line per case, then "N cases, M wrong, K in band" (wrong = disagrees with the oracle
 // outside the band). Exit 0, 1 when M > 0, 2 on bad input (a malformed line is named by number).
-#include "args.hpp"
 #include "fw/cases/cases.hpp"
 #include "command.hpp"
 
@@ -19,18 +18,31 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <optional>
 #include <string>
 
 namespace {
 
 using fw::cases::Case;
 
-int generate(const testbed::Args& args) {
-  const auto n = args.getInt("generate", 0, 1'000'000'000);
-  const auto seed = args.getInt("seed", 0, INT64_MAX);
+/// The command line of `testbed collide`: --cases to run cases, or --generate to write them.
+struct CollideArgs {
+  std::optional<std::string> cases;
+  std::string impl = "robust";
+  std::optional<std::string> oracle;
+  bool json = false, stats = false;
+  std::optional<std::int64_t> generate;
+  std::int64_t seed = 1;
+  std::optional<std::string> out;
+};
+
+int generate(const CollideArgs& args) {
+  const auto n = *args.generate;
+  const auto seed = args.seed;
   std::ofstream file;
   std::ostream* out = &std::cout;
-  if (const auto path = args.getOptional("out")) {
+  if (const auto& path = args.out) {
     file.open(*path);
     if (!file) throw testbed::UsageError("--out: cannot write " + *path);
     out = &file;
@@ -41,25 +53,13 @@ int generate(const testbed::Args& args) {
   return testbed::kExitOk;
 }
 
-int run(std::span<const std::string> argv) {
-  testbed::Args args("collide", "--cases FILE.jsonl [--impl robust|legacy] [--oracle cgal] [--json] [--stats] | --generate N --seed S [--out FILE.jsonl]",
-                     "Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.");
-  args.option("cases", "FILE.jsonl", "the cases, one {\"a\": SHAPE, \"b\": SHAPE} per line");
-  args.option("impl", "robust|legacy", "which pair tests answer", "robust");
-  args.option("oracle", "cgal", "judge every case with the exact oracle");
-  args.flag("json", "one JSON object per result line");
-  args.flag("stats", "with --oracle: wrong answers grouped by pair type and family");
-  args.option("generate", "N", "write N generated cases instead (families in turn)");
-  args.option("seed", "S", "seed for --generate", "1");
-  args.option("out", "FILE.jsonl", "where --generate writes (default stdout)");
-  if (!args.parse(argv)) return testbed::kExitOk;
-  if (args.getOptional("generate")) return generate(args);
-  const auto casesPath = args.getOptional("cases");
+int run(const CollideArgs& args) {
+  if (args.generate) return generate(args);
+  const auto& casesPath = args.cases;
   if (!casesPath) throw testbed::UsageError("give --cases FILE.jsonl (or --generate N)");
-  const fw::collision::Impl impl = args.getChoice("impl", {"robust", "legacy"}) == "legacy" ? fw::collision::Impl::Legacy : fw::collision::Impl::Robust;
-  const bool useOracle = args.getOptional("oracle").has_value();
-  if (useOracle && args.get("oracle") != "cgal") throw testbed::UsageError("--oracle: only cgal is available");
-  const bool json = args.flagSet("json"), stats = args.flagSet("stats");
+  const fw::collision::Impl impl = args.impl == "legacy" ? fw::collision::Impl::Legacy : fw::collision::Impl::Robust;
+  const bool useOracle = args.oracle.has_value();  // CLI11 admits only "cgal"
+  const bool json = args.json, stats = args.stats;
 
   std::ifstream in(*casesPath);
   if (!in) throw testbed::UsageError("--cases: cannot read " + *casesPath);
@@ -129,4 +129,29 @@ int run(std::span<const std::string> argv) {
 
 }  // namespace
 
-TESTBED_COMMAND("collide", "run collision cases against the exact oracle, or generate cases", run);
+void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
+  auto args = std::make_shared<CollideArgs>();
+  CLI::App* cmd = addCommand(
+      program, "collide", "run collision cases against the exact oracle, or generate cases",
+      "--cases FILE.jsonl [--impl robust|legacy] [--oracle cgal] [--json] [--stats] | --generate N --seed S [--out FILE.jsonl]",
+      "Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.");
+  cmd->add_option("--cases", args->cases, "the cases, one {\"a\": SHAPE, \"b\": SHAPE} per line")->type_name("FILE.jsonl");
+  cmd->add_option("--impl", args->impl, "which pair tests answer")
+      ->type_name("IMPL")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"robust", "legacy"}));
+  cmd->add_option("--oracle", args->oracle, "judge every case with the exact oracle")
+      ->type_name("ORACLE")
+      ->check(CLI::IsMember({"cgal"}));
+  cmd->add_flag("--json", args->json, "one JSON object per result line");
+  cmd->add_flag("--stats", args->stats, "with --oracle: wrong answers grouped by pair type and family");
+  cmd->add_option("--generate", args->generate, "write N generated cases instead (families in turn)")
+      ->type_name("N")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000'000}));
+  cmd->add_option("--seed", args->seed, "seed for --generate")
+      ->type_name("S")
+      ->capture_default_str()
+      ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
+  cmd->add_option("--out", args->out, "where --generate writes (default stdout)")->type_name("FILE.jsonl");
+  cmd->callback([args, &exitStatus] { exitStatus = run(*args); });
+}

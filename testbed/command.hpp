@@ -1,15 +1,18 @@
 // The `testbed` program: one binary, one file per subcommand.
 //
-// A subcommand file defines a run function and registers it with TESTBED_COMMAND; main.cpp only
-// dispatches. Exit codes are part of the contract (../shared/DESIGN.md): 0 success, 1 a check
-// failed, 2 bad input or usage. Throw testbed::UsageError (or fw::Error) for exit 2.
+// A subcommand file holds a small options struct, a run function that takes it, and one add
+// function that declares the subcommand on the program's CLI::App: its options bound to the
+// struct's fields (CLI11 validators check ranges and choices), the run function as the callback CLI11
+// calls after a good parse. main.cpp calls every add function from one list and only dispatches.
+// Exit codes are part of the contract (../shared/DESIGN.md): 0 success, 1 a check failed, 2 bad
+// input or usage. A command-line error is exit 2 before anything runs; while running, throw
+// testbed::UsageError (or fw::Error) for exit 2.
 #pragma once
 
-#include <span>
+#include <CLI/CLI.hpp>
+
 #include <stdexcept>
 #include <string>
-#include <string_view>
-#include <vector>
 
 namespace testbed {
 
@@ -17,30 +20,25 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitCheckFailed = 1;
 inline constexpr int kExitBadInput = 2;
 
-/// Bad command line or bad input file: main prints "testbed <cmd>: <what>" and exits 2.
+/// Bad input found while running: main prints "testbed <cmd>: <what>" and exits 2.
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// One subcommand: its name, a one-line summary for `testbed --help`, and its entry point.
-/// `args` excludes the program and subcommand names.
-struct Command {
-  std::string_view name;
-  std::string_view summary;
-  int (*run)(std::span<const std::string> args);
-};
+/// Adds subcommand `name` to `program`. `summary` is its line in `testbed --help`; its own --help
+/// starts "usage: testbed NAME SYNOPSIS", then `details`, then the options CLI11 lists.
+[[nodiscard]] CLI::App* addCommand(CLI::App& program, const std::string& name, const std::string& summary,
+                                   const std::string& synopsis, const std::string& details);
 
-/// Adds a command to the table main.cpp dispatches on (called from static initialisers).
-void registerCommand(const Command& command);
-/// All registered commands, sorted by name.
-[[nodiscard]] const std::vector<Command>& commands();
-
-struct CommandRegistrar {
-  explicit CommandRegistrar(const Command& command) { registerCommand(command); }
-};
+// One add function per subcommand file (main.cpp calls them in order). Each stores its run
+// function's result, the exit status, in `exitStatus`.
+void addBvhCheckCommand(CLI::App& program, int& exitStatus);    ///< bvh_check.cpp
+void addCollideCommand(CLI::App& program, int& exitStatus);     ///< collide.cpp
+void addMakeAssetsCommand(CLI::App& program, int& exitStatus);  ///< make_assets.cpp
+void addPairsCommand(CLI::App& program, int& exitStatus);       ///< pairs.cpp
+void addRaycastCommand(CLI::App& program, int& exitStatus);     ///< raycast.cpp
+void addRenderCommand(CLI::App& program, int& exitStatus);      ///< render.cpp
+void addSceneCheckCommand(CLI::App& program, int& exitStatus);  ///< scene_check.cpp
+void addViewCommand(CLI::App& program, int& exitStatus);        ///< view.cpp
 
 }  // namespace testbed
-
-/// Registers `fn` as subcommand `name` (a string literal) with a one-line summary.
-#define TESTBED_COMMAND(name, summary, fn) \
-  static const ::testbed::CommandRegistrar testbedRegistrar_##fn{::testbed::Command{name, summary, fn}}

@@ -1,68 +1,96 @@
 // `testbed`: every user-facing job of the project is a subcommand of this one program.
 // See ../shared/DESIGN.md for the contracts; `testbed --help` lists what is built in.
-#include <algorithm>
+//
+// The command line is parsed by CLI11. main maps its outcomes onto the exit codes of command.hpp:
+// --help is exit 0, every parse error (unknown option, missing or out-of-range value, ...) is exit 2
+// with CLI11's message, which names the option; errors thrown while a command runs are exit 2 as
+// "testbed <cmd>: <what>".
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <string>
-#include <vector>
+#include <string_view>
+#include <utility>
 
 #include "command.hpp"
 
-namespace testbed {
-
 namespace {
-std::vector<Command>& table() {
-  static std::vector<Command> t;
-  return t;
-}
-}  // namespace
 
-void registerCommand(const Command& command) {
-  auto& t = table();
-  t.push_back(command);
-  std::sort(t.begin(), t.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
-}
+/// Help text laid out as "usage: testbed CMD SYNOPSIS", a blank line, the details, then CLI11's
+/// lists of arguments, options and subcommands. (CLI11's own usage line would only say
+/// "[OPTIONS] SCENE.json"; the synopsis also says which options belong together.)
+class CommandHelp final : public CLI::Formatter {
+ public:
+  CommandHelp(std::string synopsis, std::string details) : synopsis_(std::move(synopsis)), details_(std::move(details)) {}
 
-const std::vector<Command>& commands() { return table(); }
-
-}  // namespace testbed
-
-namespace {
-void printUsage(std::FILE* out) {
-  std::fputs("usage: testbed <command> [options]   (testbed <command> --help for details)\n\ncommands:\n", out);
-  for (const auto& c : testbed::commands()) {
-    std::fprintf(out, "  %-14.*s %.*s\n", static_cast<int>(c.name.size()), c.name.data(),
-                 static_cast<int>(c.summary.size()), c.summary.data());
+  std::string make_description(const CLI::App* /*app*/) const override { return {}; }
+  std::string make_usage(const CLI::App* /*app*/, std::string name) const override {
+    return "usage: " + name + " " + synopsis_ + "\n\n" + details_ + "\n";
   }
+
+ private:
+  std::string synopsis_, details_;
+};
+
+/// "testbed" or "testbed <cmd>" for the command the parse reached.
+std::string commandPath(const CLI::App& program) {
+  const auto selected = program.get_subcommands();
+  return selected.empty() ? program.get_name() : program.get_name() + " " + selected.front()->get_name();
 }
+
 }  // namespace
+
+CLI::App* testbed::addCommand(CLI::App& program, const std::string& name, const std::string& summary,
+                              const std::string& synopsis, const std::string& details) {
+  CLI::App* command = program.add_subcommand(name, summary);
+  command->formatter(std::make_shared<CommandHelp>(synopsis, details));
+  return command;
+}
 
 int main(int argc, char** argv) {
+  CLI::App program{"", "testbed"};
+  program.formatter(std::make_shared<CommandHelp>("<command> [options]   (testbed <command> --help for details)",
+                                                  "Every user-facing job of the project is a subcommand."));
+  program.require_subcommand(1);
+  // As before CLI11, an option given twice keeps its last value. Subcommands inherit this default.
+  program.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+
+  int exitStatus = testbed::kExitOk;
+  for (const auto add : {&testbed::addBvhCheckCommand, &testbed::addCollideCommand, &testbed::addMakeAssetsCommand,
+                         &testbed::addPairsCommand, &testbed::addRaycastCommand, &testbed::addRenderCommand,
+                         &testbed::addSceneCheckCommand, &testbed::addViewCommand}) {
+    add(program, exitStatus);
+  }
+
   if (argc < 2) {
-    printUsage(stderr);
+    std::fputs(program.help().c_str(), stderr);
     return testbed::kExitBadInput;
   }
-  const std::string name = argv[1];
-  if (name == "--help" || name == "-h" || name == "help") {
-    printUsage(stdout);
+  const std::string_view first = argv[1];
+  if (first == "help") {
+    std::fputs(program.help().c_str(), stdout);
     return testbed::kExitOk;
   }
-  const auto& cmds = testbed::commands();
-  auto it = std::find_if(cmds.begin(), cmds.end(), [&](const testbed::Command& c) { return c.name == name; });
-  if (it == cmds.end()) {
-    std::fprintf(stderr, "testbed: unknown command '%s'\n", name.c_str());
-    printUsage(stderr);
+  if (first != "--help" && first != "-h" &&
+      std::as_const(program).get_subcommands([&](const CLI::App* c) { return c->get_name() == first; }).empty()) {
+    std::fprintf(stderr, "testbed: unknown command '%s'\n%s", argv[1], program.help().c_str());
     return testbed::kExitBadInput;
   }
-  const std::vector<std::string> args(argv + 2, argv + argc);
+
   try {
-    return it->run(args);
+    program.parse(argc, argv);  // runs the chosen command's callback after a good parse
+    return exitStatus;
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return program.exit(e);  // --help
+    const std::string path = commandPath(program);
+    std::fprintf(stderr, "%s: %s (see %s --help)\n", path.c_str(), e.what(), path.c_str());
+    return testbed::kExitBadInput;
   } catch (const testbed::UsageError& e) {
-    std::fprintf(stderr, "testbed %s: %s\n", name.c_str(), e.what());
+    std::fprintf(stderr, "%s: %s\n", commandPath(program).c_str(), e.what());
     return testbed::kExitBadInput;
   } catch (const std::exception& e) {
     // Library errors (fw::Error and friends) carry a message that names the file/field at fault.
-    std::fprintf(stderr, "testbed %s: error: %s\n", name.c_str(), e.what());
+    std::fprintf(stderr, "%s: error: %s\n", commandPath(program).c_str(), e.what());
     return testbed::kExitBadInput;
   }
 }

@@ -3,9 +3,10 @@
 // The files under scenes/assets/ were made with this command.
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <string>
 #include <vector>
 
-#include "args.hpp"
 #include "command.hpp"
 #include "fw/scene/png.hpp"
 #include "fw/scene/primitives.hpp"
@@ -32,14 +33,13 @@ std::vector<std::uint8_t> paletteChecker(int size) {
   return px;
 }
 
-int runMakeAssets(std::span<const std::string> argv) {
-  testbed::Args args("make-assets", "--out DIR",
-                     "Writes the generated primitive meshes (cube, sphere, torus, cylinder, cone, capsule, plane,\n"
-                     "composite, point) as DIR/<name>.obj and DIR/<name>.gltf, all of them in DIR/primitives.gltf,\n"
-                     "the torus as DIR/torus.glb, and the texture DIR/palette.png.");
-  args.option("out", "DIR", "output folder (created if missing)").required();
-  if (!args.parse(argv)) return testbed::kExitOk;
-  const std::filesystem::path out = args.get("out");
+/// The command line of `testbed make-assets`.
+struct MakeAssetsArgs {
+  std::string out;
+};
+
+int runMakeAssets(const MakeAssetsArgs& args) {
+  const std::filesystem::path out = args.out;
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) throw testbed::UsageError("cannot create " + out.string() + ": " + ec.message());
@@ -61,4 +61,13 @@ int runMakeAssets(std::span<const std::string> argv) {
 
 }  // namespace
 
-TESTBED_COMMAND("make-assets", "write the generated primitive meshes and texture (scenes/assets)", runMakeAssets);
+void testbed::addMakeAssetsCommand(CLI::App& program, int& exitStatus) {
+  auto args = std::make_shared<MakeAssetsArgs>();
+  CLI::App* cmd =
+      addCommand(program, "make-assets", "write the generated primitive meshes and texture (scenes/assets)", "--out DIR",
+                 "Writes the generated primitive meshes (cube, sphere, torus, cylinder, cone, capsule, plane,\n"
+                 "composite, point) as DIR/<name>.obj and DIR/<name>.gltf, all of them in DIR/primitives.gltf,\n"
+                 "the torus as DIR/torus.glb, and the texture DIR/palette.png.");
+  cmd->add_option("--out", args->out, "output folder (created if missing)")->type_name("DIR")->required();
+  cmd->callback([args, &exitStatus] { exitStatus = runMakeAssets(*args); });
+}

@@ -3,31 +3,32 @@
 // {"index": r, "hit": true, "shape": i, "t": d} / {"index": r, "hit": false, "shape": null, "t": null};
 // then "R rays, H hits". t is in units of dir (origin + t dir), 0 when the ray starts inside; ties go
 // to the smaller shape index. --any answers any-hit instead (hit or miss, no shape or t).
-#include "args.hpp"
 #include "command.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "shape_io.hpp"
 
 #include <cstdio>
+#include <memory>
+#include <string>
 
 namespace {
 
-int runRaycast(std::span<const std::string> argv) {
-  testbed::Args args("raycast", "--shapes FILE.jsonl --rays FILE.jsonl [--json] [--any]",
-                     "Casts each ray (one {\"origin\": [x,y,z], \"dir\": [x,y,z], \"tmax\": t} per line) against the\n"
-                     "shapes (one SHAPE per line, numbered from 0) and prints the closest hit per ray.");
-  args.option("shapes", "FILE.jsonl", "the shapes, one SHAPE JSON object per line").required();
-  args.option("rays", "FILE.jsonl", "the rays, one JSON object per line").required();
-  args.flag("json", "one JSON object per ray line");
-  args.flag("any", "any-hit queries (hit or not) instead of closest hits");
-  if (!args.parse(argv)) return testbed::kExitOk;
-  const auto shapes = testbed::shape_io::readShapes(args.get("shapes"));
-  const auto rays = testbed::shape_io::readRays(args.get("rays"));
+/// The command line of `testbed raycast`.
+struct RaycastArgs {
+  std::string shapes;
+  std::string rays;
+  bool json = false;
+  bool any = false;
+};
+
+int runRaycast(const RaycastArgs& args) {
+  const auto shapes = testbed::shape_io::readShapes(args.shapes);
+  const auto rays = testbed::shape_io::readRays(args.rays);
   const auto tree = fw::collision::BroadPhase::build(shapes);
-  const bool json = args.flagSet("json");
+  const bool json = args.json;
   std::size_t hits = 0;
   for (std::size_t r = 0; r < rays.size(); ++r) {
-    if (args.flagSet("any")) {
+    if (args.any) {
       const bool hit = tree.anyHit(rays[r]);
       hits += hit ? 1 : 0;
       if (json) std::printf("{\"index\": %zu, \"hit\": %s}\n", r, hit ? "true" : "false");
@@ -50,4 +51,18 @@ int runRaycast(std::span<const std::string> argv) {
 
 }  // namespace
 
-TESTBED_COMMAND("raycast", "closest hit of each ray among the shapes of a file, through the BVH", runRaycast);
+void testbed::addRaycastCommand(CLI::App& program, int& exitStatus) {
+  auto args = std::make_shared<RaycastArgs>();
+  CLI::App* cmd =
+      addCommand(program, "raycast", "closest hit of each ray among the shapes of a file, through the BVH",
+                 "--shapes FILE.jsonl --rays FILE.jsonl [--json] [--any]",
+                 "Casts each ray (one {\"origin\": [x,y,z], \"dir\": [x,y,z], \"tmax\": t} per line) against the\n"
+                 "shapes (one SHAPE per line, numbered from 0) and prints the closest hit per ray.");
+  cmd->add_option("--shapes", args->shapes, "the shapes, one SHAPE JSON object per line")
+      ->type_name("FILE.jsonl")
+      ->required();
+  cmd->add_option("--rays", args->rays, "the rays, one JSON object per line")->type_name("FILE.jsonl")->required();
+  cmd->add_flag("--json", args->json, "one JSON object per ray line");
+  cmd->add_flag("--any", args->any, "any-hit queries (hit or not) instead of closest hits");
+  cmd->callback([args, &exitStatus] { exitStatus = runRaycast(*args); });
+}

@@ -2,21 +2,22 @@
 // JSON path (exit 2), or a one-line summary (exit 0). Warnings (likely typos of known keys) are
 // printed but do not fail the check.
 #include <cstdio>
+#include <memory>
+#include <string>
 
-#include "args.hpp"
 #include "command.hpp"
 #include "fw/scene/scene.hpp"
 
 namespace {
 
-int runSceneCheck(std::span<const std::string> argv) {
-  testbed::Args args("scene-check", "SCENE.json",
-                     "Loads and validates a scene (models, textures, instances, colliders, camera, lights,\n"
-                     "render settings); prints every problem as FILE: /json/path: what was expected.");
-  args.positional("SCENE.json", "the scene file");
-  if (!args.parse(argv)) return testbed::kExitOk;
+/// The command line of `testbed scene-check`.
+struct SceneCheckArgs {
+  std::string scene;
+};
+
+int runSceneCheck(const SceneCheckArgs& args) {
   try {
-    const fw::scene::Scene scene = fw::scene::loadScene(args.positionalValue(0));
+    const fw::scene::Scene scene = fw::scene::loadScene(args.scene);
     for (const auto& w : scene.warnings) std::printf("warning: %s\n", w.c_str());
     std::printf("ok: %zu models, %zu instances, %zu lights\n", scene.models.size(), scene.instanceCount(),
                 scene.lights.points.size());
@@ -31,4 +32,12 @@ int runSceneCheck(std::span<const std::string> argv) {
 
 }  // namespace
 
-TESTBED_COMMAND("scene-check", "load and validate a scene JSON, listing every problem", runSceneCheck);
+void testbed::addSceneCheckCommand(CLI::App& program, int& exitStatus) {
+  auto args = std::make_shared<SceneCheckArgs>();
+  CLI::App* cmd = addCommand(program, "scene-check", "load and validate a scene JSON, listing every problem",
+                             "SCENE.json",
+                             "Loads and validates a scene (models, textures, instances, colliders, camera, lights,\n"
+                             "render settings); prints every problem as FILE: /json/path: what was expected.");
+  cmd->add_option("SCENE.json", args->scene, "the scene file")->required();
+  cmd->callback([args, &exitStatus] { exitStatus = runSceneCheck(*args); });
+}

@@ -14,10 +14,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <optional>
 #include <string>
 
-#include "args.hpp"
 #include "command.hpp"
 #include "fw/core/base_project.hpp"
 #include "fw/render/debug_view.hpp"
@@ -157,37 +157,29 @@ class SceneViewer final : public fw::core::BaseProject {
   double lastX_ = 0.0, lastY_ = 0.0;
 };
 
-int runView(std::span<const std::string> argv) {
-  testbed::Args args("view", "SCENE.json [options]",
-                     "Opens a window and draws SCENE.json every frame with the forward renderer through the\n"
-                     "window's swapchain (resizable). Needs a display: on a machine without one, run it under\n"
-                     "`xvfb-run -a testbed view ...`.\n\n" +
-                         std::string(kKeysHelp) +
-                         "\nexit: 0; 1 if the validation layer reported any message (--validation or\n"
-                         "TESTBED_VALIDATION=1); 2 on bad input or when no display is available.");
-  args.positional("SCENE.json", "the scene to show");
-  args.option("frames", "N", "stop after N frames (for tests; default: until the window is closed)", "0");
-  args.option("width", "W", "window width (default: the scene's render.width)");
-  args.option("height", "H", "window height (default: the scene's render.height)");
-  args.option("device", "NAME", "use the first Vulkan device whose name contains NAME (default: automatic)");
-  args.option("resize-every", "K",
-              "resize the window every K frames, cycling through three sizes (tests swapchain rebuilds)", "0");
-  args.flag("validation", "turn on the Khronos validation layer; any message makes the exit status 1");
-  if (!args.parse(argv)) return testbed::kExitOk;
+/// The command line of `testbed view`; absent optionals take the scene's "render" values.
+struct ViewArgs {
+  std::string scene;
+  std::uint32_t frames = 0;
+  std::optional<int> width, height;
+  std::string device;
+  std::uint64_t resizeEvery = 0;
+  bool validation = false;
+};
 
-  const auto frames = static_cast<std::uint32_t>(args.getInt("frames", 0, 1000000000));
-  const auto resizeEvery = static_cast<std::uint64_t>(args.getInt("resize-every", 0, 1000000000));
-  const fw::scene::Scene scene = fw::scene::loadScene(args.positionalValue(0));
-  const int width = args.has("width") ? static_cast<int>(args.getInt("width", 1, 16384)) : static_cast<int>(scene.render.width);
-  const int height =
-      args.has("height") ? static_cast<int>(args.getInt("height", 1, 16384)) : static_cast<int>(scene.render.height);
+int runView(const ViewArgs& args) {
+  const auto frames = args.frames;
+  const auto resizeEvery = args.resizeEvery;
+  const fw::scene::Scene scene = fw::scene::loadScene(args.scene);
+  const int width = args.width.value_or(static_cast<int>(scene.render.width));
+  const int height = args.height.value_or(static_cast<int>(scene.render.height));
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0')) {
     throw testbed::UsageError(
         "no display (neither DISPLAY nor WAYLAND_DISPLAY is set): this command opens a window; on a machine "
         "without a screen run it under a virtual X server: xvfb-run -a testbed view " +
-        args.positionalValue(0) + " ...");
+        args.scene + " ...");
   }
   if (scene.render.mode != "forward") {
     std::fprintf(stderr, "testbed view: note: the scene asks for the '%s' renderer; this command renders forward\n",
@@ -196,8 +188,8 @@ int runView(std::span<const std::string> argv) {
 
   fw::core::RunOptions options;
   options.frames = frames;
-  options.deviceName = args.getOptional("device").value_or("");
-  options.validation = args.flagSet("validation");
+  options.deviceName = args.device;
+  options.validation = args.validation;
 
   SceneViewer viewer(scene, width, height);
   viewer.init(options);
@@ -233,4 +225,37 @@ int runView(std::span<const std::string> argv) {
 
 }  // namespace
 
-TESTBED_COMMAND("view", "the scene in a window (forward renderer, orbit camera); --frames N for tests", runView);
+void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
+  auto args = std::make_shared<ViewArgs>();
+  CLI::App* cmd = addCommand(program, "view",
+                             "the scene in a window (forward renderer, orbit camera); --frames N for tests",
+                             "SCENE.json [options]",
+                             "Opens a window and draws SCENE.json every frame with the forward renderer through the\n"
+                             "window's swapchain (resizable). Needs a display: on a machine without one, run it under\n"
+                             "`xvfb-run -a testbed view ...`.\n\n" +
+                                 std::string(kKeysHelp) +
+                                 "\nexit: 0; 1 if the validation layer reported any message (--validation or\n"
+                                 "TESTBED_VALIDATION=1); 2 on bad input or when no display is available.");
+  cmd->add_option("SCENE.json", args->scene, "the scene to show")->required();
+  cmd->add_option("--frames", args->frames, "stop after N frames (for tests; default: until the window is closed)")
+      ->type_name("N")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000000));
+  cmd->add_option("--width", args->width, "window width (default: the scene's render.width)")
+      ->type_name("W")
+      ->check(CLI::Range(1, 16384));
+  cmd->add_option("--height", args->height, "window height (default: the scene's render.height)")
+      ->type_name("H")
+      ->check(CLI::Range(1, 16384));
+  cmd->add_option("--device", args->device,
+                  "use the first Vulkan device whose name contains NAME (default: automatic)")
+      ->type_name("NAME");
+  cmd->add_option("--resize-every", args->resizeEvery,
+                  "resize the window every K frames, cycling through three sizes (tests swapchain rebuilds)")
+      ->type_name("K")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000000));
+  cmd->add_flag("--validation", args->validation,
+                "turn on the Khronos validation layer; any message makes the exit status 1");
+  cmd->callback([args, &exitStatus] { exitStatus = runView(*args); });
+}

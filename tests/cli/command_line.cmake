@@ -1,0 +1,145 @@
+# The command-line contract of `testbed` (DESIGN.md: exit 0 ok, 1 a check failed, 2 bad input or
+# usage), checked for every subcommand against the synopses and flags that DESIGN.md and the README
+# document, written out here by hand:
+#   - `testbed <cmd> --help` exits 0 and prints "usage: testbed <cmd> <synopsis>" and every flag;
+#   - an unknown flag exits 2 and the message names it;
+#   - a missing required option or argument exits 2 and the message names it;
+#   - a number out of its range, or a value outside its choices, exits 2 naming the option, before
+#     the command does anything (no output file appears).
+# Plus the program itself: --help and `help` list every command (exit 0), no command or an unknown
+# one exits 2, an option given twice keeps its last value, and --name=value works.
+# cmake -DTESTBED=<testbed> -DSOURCE=<source dir> -DWORK=<scratch dir> -P command_line.cmake
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(scene ${SOURCE}/scenes/shapes.json)
+set(shapes ${SOURCE}/tests/bvh/data/shapes.jsonl)
+set(rays ${SOURCE}/tests/bvh/data/rays.jsonl)
+set(failures 0)
+
+# run(<expected exit> <text that must appear in stdout+stderr or ""> args...)
+function(run expected_rc needle)
+  execute_process(COMMAND ${TESTBED} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+  set(text "${out}${err}")
+  string(JOIN " " command ${ARGN})
+  if(NOT rc STREQUAL "${expected_rc}")
+    message(SEND_ERROR "testbed ${command}: exit '${rc}', expected ${expected_rc}\n${text}")
+    math(EXPR failures "${failures} + 1")
+  elseif(NOT "${needle}" STREQUAL "")
+    string(FIND "${text}" "${needle}" pos)
+    if(pos LESS 0)
+      message(SEND_ERROR "testbed ${command}: exit ${rc} as expected, but the output lacks '${needle}':\n${text}")
+      math(EXPR failures "${failures} + 1")
+    endif()
+  endif()
+  set(failures ${failures} PARENT_SCOPE)
+  set(last_out "${out}" PARENT_SCOPE)
+endfunction()
+
+# help(<cmd> <synopsis> <flag>...): exit 0, the usage line, every flag.
+function(help cmd synopsis)
+  run(0 "usage: testbed ${cmd} ${synopsis}\n" ${cmd} --help)
+  foreach(flag IN LISTS ARGN)
+    string(FIND "${last_out}" "${flag}" pos)
+    if(pos LESS 0)
+      message(SEND_ERROR "testbed ${cmd} --help does not list ${flag}:\n${last_out}")
+      math(EXPR failures "${failures} + 1")
+    endif()
+  endforeach()
+  set(failures ${failures} PARENT_SCOPE)
+endfunction()
+
+# ---- the program ----
+set(commands bvh-check collide make-assets pairs raycast render scene-check view)
+foreach(form --help -h help)
+  run(0 "usage: testbed <command>" ${form})
+  foreach(cmd IN LISTS commands)
+    string(FIND "${last_out}" "  ${cmd} " pos)
+    if(pos LESS 0)
+      message(SEND_ERROR "testbed ${form} does not list ${cmd}:\n${last_out}")
+      math(EXPR failures "${failures} + 1")
+    endif()
+  endforeach()
+endforeach()
+run(2 "usage: testbed <command>")
+run(2 "unknown command 'no-such-command'" no-such-command)
+run(2 "--no-such-flag" --no-such-flag)
+
+# ---- render ----
+help(render "SCENE.json --out FILE.png [options]" --out --view --width --height --device --validation)
+run(2 "--no-such-flag" render ${scene} --out ${WORK}/r.png --no-such-flag)
+run(2 "--out" render ${scene})
+run(2 "SCENE.json" render --out ${WORK}/r.png)
+foreach(bad "--width;0" "--width;16385" "--height;0" "--width;wide" "--view;sideways")
+  list(GET bad 0 flag)
+  run(2 "${flag}" render ${scene} --out ${WORK}/r.png ${bad})
+endforeach()
+if(EXISTS ${WORK}/r.png)
+  message(SEND_ERROR "testbed render wrote ${WORK}/r.png although its command line was rejected")
+  math(EXPR failures "${failures} + 1")
+endif()
+
+# ---- view (every error here is found before a window or a display is needed) ----
+help(view "SCENE.json [options]" --frames --width --height --device --resize-every --validation)
+run(2 "--no-such-flag" view ${scene} --no-such-flag)
+run(2 "SCENE.json" view --frames 1)
+foreach(bad "--width;0" "--height;16385" "--frames;-1" "--frames;1000000001" "--resize-every;-2")
+  list(GET bad 0 flag)
+  run(2 "${flag}" view ${scene} ${bad})
+endforeach()
+
+# ---- scene-check ----
+help(scene-check "SCENE.json")
+run(2 "--no-such-flag" scene-check ${scene} --no-such-flag)
+run(2 "SCENE.json" scene-check)
+run(2 "unexpected.json" scene-check ${scene} unexpected.json)
+
+# ---- make-assets ----
+help(make-assets "--out DIR" --out)
+run(2 "--no-such-flag" make-assets --out ${WORK}/assets --no-such-flag)
+run(2 "--out" make-assets)
+if(EXISTS ${WORK}/assets)
+  message(SEND_ERROR "testbed make-assets created ${WORK}/assets although its command line was rejected")
+  math(EXPR failures "${failures} + 1")
+endif()
+
+# ---- collide ----
+help(collide "--cases FILE.jsonl [--impl robust|legacy] [--oracle cgal] [--json] [--stats] | --generate N --seed S [--out FILE.jsonl]"
+     --cases --impl --oracle --json --stats --generate --seed --out)
+run(2 "--no-such-flag" collide --generate 1 --no-such-flag)
+run(2 "--cases" collide)
+foreach(bad "--generate;-1" "--generate;1000000001" "--seed;-1" "--impl;fast" "--oracle;bullet")
+  list(GET bad 0 flag)
+  run(2 "${flag}" collide --generate 1 --out ${WORK}/cases.jsonl ${bad})
+endforeach()
+if(EXISTS ${WORK}/cases.jsonl)
+  message(SEND_ERROR "testbed collide wrote ${WORK}/cases.jsonl although its command line was rejected")
+  math(EXPR failures "${failures} + 1")
+endif()
+
+# ---- bvh-check (every option has a default, so none is required) ----
+help(bvh-check "--objects N --rays R --seed S [--threads T] [--skip-oracle]"
+     --objects --rays --seed --threads --skip-oracle)
+run(2 "--no-such-flag" bvh-check --objects 1 --rays 1 --skip-oracle --no-such-flag)
+foreach(bad "--objects;-1" "--objects;50000001" "--rays;500000001" "--seed;-1" "--threads;1025")
+  list(GET bad 0 flag)
+  run(2 "${flag}" bvh-check --objects 1 --rays 1 --skip-oracle ${bad})
+endforeach()
+# The last of a repeated option wins; --name=value is the same as --name value.
+run(0 "objects 7:" bvh-check --objects 3 --objects 7 --rays 1 --skip-oracle)
+run(0 "objects 5:" bvh-check --objects=5 --rays=1 --seed=2 --skip-oracle)
+
+# ---- pairs ----
+help(pairs "--shapes FILE.jsonl [--json] [--impl robust|legacy]" --shapes --json --impl)
+run(2 "--no-such-flag" pairs --shapes ${shapes} --no-such-flag)
+run(2 "--shapes" pairs --json)
+run(2 "--impl" pairs --shapes ${shapes} --impl fast)
+
+# ---- raycast ----
+help(raycast "--shapes FILE.jsonl --rays FILE.jsonl [--json] [--any]" --shapes --rays --json --any)
+run(2 "--no-such-flag" raycast --shapes ${shapes} --rays ${rays} --no-such-flag)
+run(2 "--shapes" raycast --rays ${rays})
+run(2 "--rays" raycast --shapes ${shapes})
+
+if(failures GREATER 0)
+  message(FATAL_ERROR "${failures} command-line check(s) failed")
+endif()
