@@ -38,8 +38,10 @@ class Draw {
   /// files stay the same) or 53 (a full double mantissa: the random scenes').
   enum class Resolution : std::uint8_t { Bits32, Bits53 };
 
+  /// Draws from mt19937_64 seeded with `seed`.
   explicit Draw(std::uint64_t seed, Resolution resolution = Resolution::Bits32)
       : engine_(seed), resolution_(resolution) {}
+  /// Draws from `bytes` (which must outlive the Draw), then from an engine seeded by their hash.
   explicit Draw(std::span<const std::uint8_t> bytes, Resolution resolution = Resolution::Bits32)
       : bytes_(bytes), fromBytes_(true), resolution_(resolution) {}
   [[nodiscard]] std::uint32_t bits();                   ///< 32 random bits
