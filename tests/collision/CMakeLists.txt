@@ -26,4 +26,13 @@ if(TARGET testbed)
            COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:testbed> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DDEPTH=10000
                    "-DCOMMANDS=collide;pairs" -P ${CMAKE_CURRENT_SOURCE_DIR}/deep_nesting.cmake)
   set_tests_properties(DeepNesting.CommandsExitZeroOrTwoAt10000Levels PROPERTIES TIMEOUT 120)
+  # Ready for the hardening merge: every command at 10,000 and 100,000 levels (today raycast
+  # crashes in worldBounds at 10,000, and collide and pairs in validate at 100,000). Remove
+  # DISABLED once those recursions are gone.
+  foreach(depth 10000 100000)
+    add_test(NAME DeepNesting.AllCommandsExitZeroOrTwoAt${depth}Levels
+             COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:testbed> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DDEPTH=${depth}
+                     "-DCOMMANDS=collide;pairs;raycast" -P ${CMAKE_CURRENT_SOURCE_DIR}/deep_nesting.cmake)
+    set_tests_properties(DeepNesting.AllCommandsExitZeroOrTwoAt${depth}Levels PROPERTIES TIMEOUT 120 DISABLED TRUE)
+  endforeach()
 endif()
