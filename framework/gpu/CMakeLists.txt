@@ -1,8 +1,6 @@
-# fw::gpu — the course's resource wrappers over a borrowed fw::core::Context: Buffer, Image,
-# Texture, VertexDescriptor, Model, DescriptorSetLayout/DescriptorSet, Pipeline, RenderPass.
+# fw::gpu — the course's pipeline-side wrappers over fw::core's Context, Buffer and Image: Texture,
+# VertexDescriptor, Model, DescriptorSetLayout/DescriptorSet, Pipeline, RenderPass, shader lookup.
 add_library(fw_gpu
-  src/buffer.cpp
-  src/image.cpp
   src/texture.cpp
   src/vertex_descriptor.cpp
   src/model.cpp

@@ -11,7 +11,7 @@
 
 #include "fw/core/context.hpp"
 #include "fw/core/offscreen_target.hpp"
-#include "fw/gpu/buffer.hpp"
+#include "fw/core/buffer.hpp"
 #include "fw/gpu/descriptor.hpp"
 #include "fw/gpu/pipeline.hpp"
 #include "fw/gpu/render_pass.hpp"
@@ -48,14 +48,14 @@ std::vector<std::byte> randomBytes(std::size_t n, unsigned seed) {
 
 TEST_F(Gpu, BufferDeviceLocalUploadDownloadRoundTrip) {
   const std::vector<std::byte> data = randomBytes(4099, 1);  // odd size on purpose
-  const gpu::Buffer buffer =
-      gpu::Buffer::withData(*context, data, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryKind::DeviceLocal);
+  const core::Buffer buffer =
+      core::Buffer::withData(*context, data, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, core::MemoryKind::DeviceLocal);
   EXPECT_EQ(buffer.size(), data.size());
   EXPECT_EQ(buffer.download(), data);
 }
 
 TEST_F(Gpu, BufferHostVisiblePartialWriteLandsAtOffset) {
-  gpu::Buffer buffer(*context, 256, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryKind::HostVisible);
+  core::Buffer buffer(*context, 256, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, core::MemoryKind::HostVisible);
   const std::vector<std::byte> zeros(256);
   buffer.write(zeros);
   const std::vector<std::byte> part = randomBytes(40, 2);
@@ -162,8 +162,8 @@ TEST_F(Gpu, GBufferPipelineWithThreeColourTargetsCreatesCleanly) {
   gpu::DescriptorSetLayout material(*context,
                                     {{0, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0}});
   gpu::PipelineDesc desc;
-  desc.vertexShader = "forward.vert";
-  desc.fragmentShader = "gbuffer.frag";
+  desc.vertexShader = "forward/forward.vert";
+  desc.fragmentShader = "tests/mrt.frag";
   desc.vertex = gpu::VertexDescriptor::positionNormalUv();
   desc.setLayouts = {frame.handle(), material.handle()};
   desc.pushConstantSize = 88;
@@ -184,8 +184,8 @@ TEST_F(Gpu, LineTopologyPipelineCreates) {
   gpu::RenderPass pass(*context, gpu::RenderPassPreset::OffscreenColorDepth, target);
   pass.prepare(target);
   gpu::PipelineDesc desc;
-  desc.vertexShader = "lines.vert";
-  desc.fragmentShader = "lines.frag";
+  desc.vertexShader = "tests/lines.vert";
+  desc.fragmentShader = "tests/lines.frag";
   desc.vertex = gpu::VertexDescriptor{gpu::VertexComponent::Position};
   desc.pushConstantSize = 80;
   desc.topology = gpu::Topology::Lines;
@@ -200,7 +200,7 @@ TEST_F(Gpu, MissingShaderErrorNamesTheFile) {
   gpu::RenderPass pass(*context, gpu::RenderPassPreset::OffscreenColorDepth, target);
   gpu::PipelineDesc desc;
   desc.vertexShader = "does_not_exist.vert";
-  desc.fragmentShader = "lines.frag";
+  desc.fragmentShader = "tests/lines.frag";
   try {
     const gpu::Pipeline pipeline(*context, pass, desc);
     FAIL() << "expected fw::Error";

@@ -16,39 +16,6 @@ namespace fw::core {
 
 namespace {
 
-const char* resultName(VkResult result) {
-  switch (result) {
-#define FW_CASE(r) \
-  case r:          \
-    return #r;
-    FW_CASE(VK_SUCCESS)
-    FW_CASE(VK_NOT_READY)
-    FW_CASE(VK_TIMEOUT)
-    FW_CASE(VK_INCOMPLETE)
-    FW_CASE(VK_SUBOPTIMAL_KHR)
-    FW_CASE(VK_ERROR_OUT_OF_HOST_MEMORY)
-    FW_CASE(VK_ERROR_OUT_OF_DEVICE_MEMORY)
-    FW_CASE(VK_ERROR_INITIALIZATION_FAILED)
-    FW_CASE(VK_ERROR_DEVICE_LOST)
-    FW_CASE(VK_ERROR_MEMORY_MAP_FAILED)
-    FW_CASE(VK_ERROR_LAYER_NOT_PRESENT)
-    FW_CASE(VK_ERROR_EXTENSION_NOT_PRESENT)
-    FW_CASE(VK_ERROR_FEATURE_NOT_PRESENT)
-    FW_CASE(VK_ERROR_INCOMPATIBLE_DRIVER)
-    FW_CASE(VK_ERROR_TOO_MANY_OBJECTS)
-    FW_CASE(VK_ERROR_FORMAT_NOT_SUPPORTED)
-    FW_CASE(VK_ERROR_FRAGMENTED_POOL)
-    FW_CASE(VK_ERROR_OUT_OF_POOL_MEMORY)
-    FW_CASE(VK_ERROR_SURFACE_LOST_KHR)
-    FW_CASE(VK_ERROR_NATIVE_WINDOW_IN_USE_KHR)
-    FW_CASE(VK_ERROR_OUT_OF_DATE_KHR)
-    FW_CASE(VK_ERROR_VALIDATION_FAILED_EXT)
-#undef FW_CASE
-    default:
-      return "VkResult";
-  }
-}
-
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
@@ -82,26 +49,45 @@ constexpr const char* kNoDeviceHint =
 
 }  // namespace
 
-void check(VkResult result, const char* what) {
-  if (result == VK_SUCCESS) return;
-  std::ostringstream os;
-  os << what << " failed: " << resultName(result) << " (" << static_cast<int>(result) << ")";
-  if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
-    os << "; reduce the image size or the number of objects";
-  if (result == VK_ERROR_DEVICE_LOST) os << "; the driver reset the device (a shader hung or crashed)";
-  throw Error(os.str());
+std::size_t chooseDevice(const std::vector<DeviceCandidate>& candidates, const std::string& wanted) {
+  auto listNames = [&] {
+    std::string s;
+    for (const DeviceCandidate& c : candidates) {
+      s += "\n  - " + c.name;
+      if (!c.whyNot.empty()) s += " (unusable: " + c.whyNot + ")";
+    }
+    return s;
+  };
+  if (!wanted.empty()) {
+    const std::string needle = lower(wanted);
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      const DeviceCandidate& c = candidates[i];
+      if (lower(c.name).find(needle) == std::string::npos) continue;
+      if (!c.whyNot.empty())
+        throw Error("Vulkan device '" + c.name + "' matches '" + wanted + "' but cannot be used: " + c.whyNot);
+      return i;
+    }
+    throw Error("no Vulkan device name contains '" + wanted + "' (--device / TESTBED_DEVICE); available devices:" +
+                listNames());
+  }
+  std::optional<std::size_t> best;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (!candidates[i].whyNot.empty()) continue;
+    // Strictly better only: among equals the first enumerated wins (the loader's order).
+    if (!best || typeRank(candidates[i].type) < typeRank(candidates[*best].type)) best = i;
+  }
+  if (!best) throw Error(std::string("no usable Vulkan device; devices found:") + listNames());
+  return *best;
 }
 
 struct Context::Impl {
-  VkInstance instance = VK_NULL_HANDLE;
-  VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+  VkInstance instance = VK_NULL_HANDLE;  // = instanceOwner.get(), kept for brevity
+  VkDevice device = VK_NULL_HANDLE;      // = deviceOwner.get()
   VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties properties{};
   VkPhysicalDeviceFeatures enabledFeatures{};
-  VkDevice device = VK_NULL_HANDLE;
   VkQueue queue = VK_NULL_HANDLE;
   std::uint32_t queueFamily = 0;
-  VkCommandPool commandPool = VK_NULL_HANDLE;
   std::uint32_t apiVersion = VK_API_VERSION_1_1;
   bool validation = false;
   bool debugUtils = false;
@@ -109,6 +95,12 @@ struct Context::Impl {
   std::vector<std::string> deviceNames;
   mutable std::mutex submitMutex;  // the queue and the pool need external synchronisation
   PFN_vkSetDebugUtilsObjectNameEXT setObjectName = nullptr;
+  // The owners come last, so they go first (reverse declaration order: pool, device, messenger,
+  // instance), while the message counter the messenger writes to is still alive.
+  UniqueInstance instanceOwner;
+  InstanceHandle<VkDebugUtilsMessengerEXT> messenger;
+  UniqueDevice deviceOwner;
+  DeviceHandle<VkCommandPool> commandPool;
 
   static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                   VkDebugUtilsMessageTypeFlagsEXT types,
@@ -139,7 +131,6 @@ struct Context::Impl {
   void createInstance(const ContextOptions& options);
   void pickDevice(const ContextOptions& options);
   void createDevice(const ContextOptions& options);
-  void destroy();
 };
 
 void Context::Impl::createInstance(const ContextOptions& options) {
@@ -229,14 +220,19 @@ void Context::Impl::createInstance(const ContextOptions& options) {
   const VkResult r = vkCreateInstance(&info, nullptr, &instance);
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER) throw Error(kNoDeviceHint);
   check(r, "vkCreateInstance");
+  instanceOwner.reset(instance);
   apiVersion = requested;
 
   if (debugUtils) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
     setObjectName = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(vkGetInstanceProcAddr(instance, "vkSetDebugUtilsObjectNameEXT"));
-    if (create == nullptr) throw Error("vkCreateDebugUtilsMessengerEXT missing although VK_EXT_debug_utils is enabled");
+    if (create == nullptr || destroy == nullptr)
+      throw Error("vkCreate/DestroyDebugUtilsMessengerEXT missing although VK_EXT_debug_utils is enabled");
     VkDebugUtilsMessengerCreateInfoEXT mi = messengerInfo();
-    check(create(instance, &mi, nullptr, &messenger), "vkCreateDebugUtilsMessengerEXT");
+    VkDebugUtilsMessengerEXT created = VK_NULL_HANDLE;
+    check(create(instance, &mi, nullptr, &created), "vkCreateDebugUtilsMessengerEXT");
+    messenger = {instance, created, destroy};
   }
 }
 
@@ -285,39 +281,13 @@ void Context::Impl::pickDevice(const ContextOptions& options) {
     candidates.push_back(c);
   }
 
-  auto listNames = [&] {
-    std::string s;
-    for (const Candidate& c : candidates) {
-      s += "\n  - ";
-      s += c.props.deviceName;
-      if (!c.whyNot.empty()) s += " (unusable: " + c.whyNot + ")";
-    }
-    return s;
-  };
-
+  std::vector<DeviceCandidate> pure;
+  for (const Candidate& c : candidates) pure.push_back({c.props.deviceName, c.props.deviceType, c.whyNot});
   std::string wanted = options.deviceName;
   if (wanted.empty()) {
     if (const char* env = std::getenv("TESTBED_DEVICE")) wanted = env;
   }
-  const Candidate* chosen = nullptr;
-  if (!wanted.empty()) {
-    const std::string needle = lower(wanted);
-    for (const Candidate& c : candidates) {
-      if (lower(c.props.deviceName).find(needle) == std::string::npos) continue;
-      if (!c.whyNot.empty())
-        throw Error("Vulkan device '" + std::string(c.props.deviceName) + "' matches '" + wanted + "' but cannot be used: " + c.whyNot);
-      chosen = &c;
-      break;
-    }
-    if (chosen == nullptr)
-      throw Error("no Vulkan device name contains '" + wanted + "' (--device / TESTBED_DEVICE); available devices:" + listNames());
-  } else {
-    for (const Candidate& c : candidates) {
-      if (!c.whyNot.empty()) continue;
-      if (chosen == nullptr || typeRank(c.props.deviceType) < typeRank(chosen->props.deviceType)) chosen = &c;
-    }
-    if (chosen == nullptr) throw Error(std::string("no usable Vulkan device; devices found:") + listNames());
-  }
+  const Candidate* chosen = &candidates.at(chooseDevice(pure, wanted));
   physicalDevice = chosen->device;
   properties = chosen->props;
   queueFamily = *chosen->family;
@@ -359,49 +329,32 @@ void Context::Impl::createDevice(const ContextOptions& options) {
   info.ppEnabledExtensionNames = extensions.data();
   info.pEnabledFeatures = &enabledFeatures;
   check(vkCreateDevice(physicalDevice, &info, nullptr, &device), "vkCreateDevice");
+  deviceOwner.reset(device);
   vkGetDeviceQueue(device, queueFamily, 0, &queue);
 
   VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   poolInfo.queueFamilyIndex = queueFamily;
-  check(vkCreateCommandPool(device, &poolInfo, nullptr, &commandPool), "vkCreateCommandPool");
+  VkCommandPool pool = VK_NULL_HANDLE;
+  check(vkCreateCommandPool(device, &poolInfo, nullptr, &pool), "vkCreateCommandPool");
+  commandPool = {device, pool, vkDestroyCommandPool};
 }
 
-void Context::Impl::destroy() {
-  if (device != VK_NULL_HANDLE) {
-    vkDeviceWaitIdle(device);
-    if (commandPool != VK_NULL_HANDLE) vkDestroyCommandPool(device, commandPool, nullptr);
-    vkDestroyDevice(device, nullptr);
-  }
-  if (messenger != VK_NULL_HANDLE) {
-    auto destroyFn = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
-    if (destroyFn != nullptr) destroyFn(instance, messenger, nullptr);
-  }
-  if (instance != VK_NULL_HANDLE) vkDestroyInstance(instance, nullptr);
-  device = VK_NULL_HANDLE;
-  messenger = VK_NULL_HANDLE;
-  instance = VK_NULL_HANDLE;
-}
-
+// A throwing step leaves impl_'s owners to release what was created so far, in reverse order.
 Context::Context(const ContextOptions& options) : impl_(std::make_unique<Impl>()) {
-  try {
-    impl_->createInstance(options);
-    impl_->pickDevice(options);
-    impl_->createDevice(options);
-  } catch (...) {
-    impl_->destroy();  // the destructor does not run for a throwing constructor
-    throw;
-  }
+  impl_->createInstance(options);
+  impl_->pickDevice(options);
+  impl_->createDevice(options);
 }
 
-Context::~Context() { impl_->destroy(); }
+Context::~Context() = default;
 
 VkInstance Context::instance() const { return impl_->instance; }
 VkPhysicalDevice Context::physicalDevice() const { return impl_->physicalDevice; }
 VkDevice Context::device() const { return impl_->device; }
 VkQueue Context::graphicsQueue() const { return impl_->queue; }
 std::uint32_t Context::graphicsQueueFamily() const { return impl_->queueFamily; }
-VkCommandPool Context::commandPool() const { return impl_->commandPool; }
+VkCommandPool Context::commandPool() const { return impl_->commandPool.get(); }
 const VkPhysicalDeviceProperties& Context::properties() const { return impl_->properties; }
 std::string Context::deviceName() const { return impl_->properties.deviceName; }
 std::uint32_t Context::validationMessageCount() const { return impl_->messageCount.load(); }
@@ -442,39 +395,22 @@ VkFormat Context::depthFormat() const {
 
 void Context::submitImmediate(const std::function<void(VkCommandBuffer)>& record) const {
   std::lock_guard lock(impl_->submitMutex);
-  VkDevice dev = impl_->device;
-  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = impl_->commandPool;
-  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  alloc.commandBufferCount = 1;
-  VkCommandBuffer cmd = VK_NULL_HANDLE;
-  check(vkAllocateCommandBuffers(dev, &alloc, &cmd), "vkAllocateCommandBuffers");
-  VkFence fence = VK_NULL_HANDLE;
-  // Frees the command buffer and the fence on every path, exceptions included.
-  struct Cleanup {
-    VkDevice dev;
-    VkCommandPool pool;
-    VkCommandBuffer& cmd;
-    VkFence& fence;
-    ~Cleanup() {
-      if (fence != VK_NULL_HANDLE) vkDestroyFence(dev, fence, nullptr);
-      vkFreeCommandBuffers(dev, pool, 1, &cmd);
-    }
-  } cleanup{dev, impl_->commandPool, cmd, fence};
-
+  // Both freed on every path, exceptions included.
+  const CommandBuffer cmd(impl_->device, impl_->commandPool.get());
+  const DeviceHandle<VkFence> fence = createFence(impl_->device);
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  check(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
-  record(cmd);
-  check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
+  check(vkBeginCommandBuffer(cmd.get(), &begin), "vkBeginCommandBuffer");
+  record(cmd.get());
+  check(vkEndCommandBuffer(cmd.get()), "vkEndCommandBuffer");
 
-  VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  check(vkCreateFence(dev, &fenceInfo, nullptr, &fence), "vkCreateFence");
+  const VkCommandBuffer raw = cmd.get();
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.commandBufferCount = 1;
-  submit.pCommandBuffers = &cmd;
-  check(vkQueueSubmit(impl_->queue, 1, &submit, fence), "vkQueueSubmit");
-  check(vkWaitForFences(dev, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  submit.pCommandBuffers = &raw;
+  check(vkQueueSubmit(impl_->queue, 1, &submit, fence.get()), "vkQueueSubmit");
+  const VkFence f = fence.get();
+  check(vkWaitForFences(impl_->device, 1, &f, VK_TRUE, UINT64_MAX), "vkWaitForFences");
 }
 
 void Context::setObjectName(std::uint64_t handle, VkObjectType type, const char* name) const {

@@ -1,6 +1,8 @@
 // fw::core::Window (GLFW) and fw::core::WindowTarget (surface + swapchain).
 #include "fw/core/window_target.hpp"
 
+#include "fw/core/image.hpp"
+
 #include <algorithm>
 #include <mutex>
 #include <string>
@@ -122,36 +124,27 @@ void Window::onIconify(GLFWwindow* window, int iconified) {
 // ---------------------------------------------------------------- WindowTarget
 
 WindowTarget::WindowTarget(const Context& context, Window& window) : context_(context), window_(window) {
-  check(glfwCreateWindowSurface(context.instance(), window.handle(), nullptr, &surface_), "glfwCreateWindowSurface");
+  VkSurfaceKHR surface = VK_NULL_HANDLE;
+  check(glfwCreateWindowSurface(context.instance(), window.handle(), nullptr, &surface), "glfwCreateWindowSurface");
+  surface_ = {context.instance(), surface, vkDestroySurfaceKHR};
   VkBool32 supported = VK_FALSE;
-  check(vkGetPhysicalDeviceSurfaceSupportKHR(context.physicalDevice(), context.graphicsQueueFamily(), surface_, &supported),
+  check(vkGetPhysicalDeviceSurfaceSupportKHR(context.physicalDevice(), context.graphicsQueueFamily(), surface, &supported),
         "vkGetPhysicalDeviceSurfaceSupportKHR");
   if (supported != VK_TRUE) {
-    vkDestroySurfaceKHR(context.instance(), surface_, nullptr);
     throw Error("the graphics queue of '" + context.deviceName() +
                 "' cannot present to this window; create the Context with presentation = true and "
                 "presentationSupport = Window::presentationSupport");
   }
-  try {
-    createSwapchain();
-  } catch (...) {
-    destroyViews();
-    if (swapchain_ != VK_NULL_HANDLE) vkDestroySwapchainKHR(context.device(), swapchain_, nullptr);
-    vkDestroySurfaceKHR(context.instance(), surface_, nullptr);
-    throw;
-  }
+  createSwapchain();  // on a throw, the owners release what was made
 }
 
-WindowTarget::~WindowTarget() {
-  vkDeviceWaitIdle(context_.device());
-  destroyViews();
-  if (swapchain_ != VK_NULL_HANDLE) vkDestroySwapchainKHR(context_.device(), swapchain_, nullptr);
-  vkDestroySurfaceKHR(context_.instance(), surface_, nullptr);  // before the instance, after the swapchain
-}
+// The device may still present or render into the images: wait, then the owners go (views,
+// swapchain, then the surface, which must die before the instance and after the swapchain).
+WindowTarget::~WindowTarget() { (void)vkDeviceWaitIdle(context_.device()); }
 
 VkImageView WindowTarget::imageView(std::uint32_t i) const {
   if (i >= views_.size()) throw Error("WindowTarget::imageView: index out of range");
-  return views_[i];
+  return views_[i].get();
 }
 
 VkImage WindowTarget::image(std::uint32_t i) const {
@@ -159,16 +152,10 @@ VkImage WindowTarget::image(std::uint32_t i) const {
   return images_[i];
 }
 
-void WindowTarget::destroyViews() {
-  for (VkImageView v : views_) vkDestroyImageView(context_.device(), v, nullptr);
-  views_.clear();
-  images_.clear();
-}
-
 void WindowTarget::createSwapchain() {
   VkPhysicalDevice pd = context_.physicalDevice();
   VkSurfaceCapabilitiesKHR caps{};
-  check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(pd, surface_, &caps), "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
+  check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(pd, surface_.get(), &caps), "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
 
   VkExtent2D extent = caps.currentExtent;
   if (extent.width == 0xFFFFFFFFu) {  // the surface lets the swapchain decide: use the framebuffer size
@@ -182,9 +169,9 @@ void WindowTarget::createSwapchain() {
   }
 
   std::uint32_t n = 0;
-  check(vkGetPhysicalDeviceSurfaceFormatsKHR(pd, surface_, &n, nullptr), "vkGetPhysicalDeviceSurfaceFormatsKHR");
+  check(vkGetPhysicalDeviceSurfaceFormatsKHR(pd, surface_.get(), &n, nullptr), "vkGetPhysicalDeviceSurfaceFormatsKHR");
   std::vector<VkSurfaceFormatKHR> formats(n);
-  check(vkGetPhysicalDeviceSurfaceFormatsKHR(pd, surface_, &n, formats.data()), "vkGetPhysicalDeviceSurfaceFormatsKHR");
+  check(vkGetPhysicalDeviceSurfaceFormatsKHR(pd, surface_.get(), &n, formats.data()), "vkGetPhysicalDeviceSurfaceFormatsKHR");
   if (formats.empty()) throw Error("the window surface offers no formats");
   // UNORM first so that window output matches the 8-bit UNORM offscreen images byte for byte.
   const VkFormat preferred[] = {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_B8G8R8A8_SRGB,
@@ -219,9 +206,8 @@ void WindowTarget::createSwapchain() {
       }
   }
 
-  VkSwapchainKHR old = swapchain_;
   VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
-  info.surface = surface_;
+  info.surface = surface_.get();
   info.minImageCount = imageCount;
   info.imageFormat = chosen.format;
   info.imageColorSpace = chosen.colorSpace;
@@ -233,28 +219,19 @@ void WindowTarget::createSwapchain() {
   info.compositeAlpha = alpha;
   info.presentMode = VK_PRESENT_MODE_FIFO_KHR;  // always supported; vsync
   info.clipped = VK_TRUE;
-  info.oldSwapchain = old;
+  info.oldSwapchain = swapchain_.get();
   VkSwapchainKHR created = VK_NULL_HANDLE;
   check(vkCreateSwapchainKHR(context_.device(), &info, nullptr, &created), "vkCreateSwapchainKHR");
-  destroyViews();
-  if (old != VK_NULL_HANDLE) vkDestroySwapchainKHR(context_.device(), old, nullptr);
-  swapchain_ = created;
+  views_.clear();
+  images_.clear();
+  swapchain_ = {context_.device(), created, vkDestroySwapchainKHR};  // the old one goes here
   format_ = chosen.format;
   extent_ = extent;
 
-  check(vkGetSwapchainImagesKHR(context_.device(), swapchain_, &n, nullptr), "vkGetSwapchainImagesKHR");
+  check(vkGetSwapchainImagesKHR(context_.device(), created, &n, nullptr), "vkGetSwapchainImagesKHR");
   images_.resize(n);
-  check(vkGetSwapchainImagesKHR(context_.device(), swapchain_, &n, images_.data()), "vkGetSwapchainImagesKHR");
-  for (VkImage image : images_) {
-    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    view.image = image;
-    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    view.format = format_;
-    view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkImageView v = VK_NULL_HANDLE;
-    check(vkCreateImageView(context_.device(), &view, nullptr, &v), "vkCreateImageView (swapchain)");
-    views_.push_back(v);
-  }
+  check(vkGetSwapchainImagesKHR(context_.device(), created, &n, images_.data()), "vkGetSwapchainImagesKHR");
+  for (VkImage image : images_) views_.push_back(createImageView(context_, image, format_, VK_IMAGE_ASPECT_COLOR_BIT));
   needsRecreate_ = false;
   ++generation_;
 }
@@ -275,22 +252,22 @@ std::optional<std::uint32_t> WindowTarget::acquire(VkSemaphore signalWhenReady) 
     glfwWaitEventsTimeout(0.02);
     return std::nullopt;
   }
-  bool stale = needsRecreate_ || swapchain_ == VK_NULL_HANDLE;
+  bool stale = needsRecreate_ || !swapchain_;
   if (window_.consumeResized() && !stale) {
     // A size event: recreate only if the surface really changed size (GLFW also reports moves
     // to the same size, e.g. when the window is first mapped).
     VkSurfaceCapabilitiesKHR caps{};
-    check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(context_.physicalDevice(), surface_, &caps),
+    check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(context_.physicalDevice(), surface_.get(), &caps),
           "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
     const VkExtent2D now = caps.currentExtent.width == 0xFFFFFFFFu ? window_.framebufferExtent() : caps.currentExtent;
     stale = now.width != extent_.width || now.height != extent_.height;
   }
   if (stale) {
     recreate();
-    if (needsRecreate_ || swapchain_ == VK_NULL_HANDLE) return std::nullopt;
+    if (needsRecreate_ || !swapchain_) return std::nullopt;
   }
   std::uint32_t index = 0;
-  const VkResult r = vkAcquireNextImageKHR(context_.device(), swapchain_, UINT64_MAX, signalWhenReady, VK_NULL_HANDLE, &index);
+  const VkResult r = vkAcquireNextImageKHR(context_.device(), swapchain_.get(), UINT64_MAX, signalWhenReady, VK_NULL_HANDLE, &index);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) {
     recreate();
     return std::nullopt;
@@ -309,8 +286,9 @@ bool WindowTarget::present(std::uint32_t image, VkSemaphore waitRenderFinished) 
     info.waitSemaphoreCount = 1;
     info.pWaitSemaphores = &waitRenderFinished;
   }
+  const VkSwapchainKHR swapchain = swapchain_.get();
   info.swapchainCount = 1;
-  info.pSwapchains = &swapchain_;
+  info.pSwapchains = &swapchain;
   info.pImageIndices = &image;
   const VkResult r = vkQueuePresentKHR(context_.graphicsQueue(), &info);
   if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) return false;

@@ -79,7 +79,7 @@ DescriptorSet::DescriptorSet(const core::Context& context, const DescriptorSetLa
     const VkBufferUsageFlags usage = b.kind == DescriptorKind::UniformBuffer ? VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT
                                                                              : VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     for (std::uint32_t f = 0; f < frameCount; ++f) {
-      owned.perFrame.emplace_back(context, b.size, usage, MemoryKind::HostVisible);
+      owned.perFrame.emplace_back(context, b.size, usage, core::MemoryKind::HostVisible);
       std::vector<std::byte> zeros(b.size);
       owned.perFrame.back().write(zeros);
       const VkDescriptorBufferInfo info = owned.perFrame.back().descriptorInfo();
@@ -111,7 +111,7 @@ void DescriptorSet::update(std::uint32_t frame, std::span<const std::byte> data)
   owned_.front().perFrame.at(frame).write(data);
 }
 
-const Buffer& DescriptorSet::buffer(std::uint32_t frame, std::uint32_t binding) const {
+const core::Buffer& DescriptorSet::buffer(std::uint32_t frame, std::uint32_t binding) const {
   for (const Owned& o : owned_) {
     if (o.binding == binding) return o.perFrame.at(frame);
   }

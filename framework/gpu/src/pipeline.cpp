@@ -5,7 +5,7 @@
 namespace fw::gpu {
 
 namespace {
-DeviceHandle<VkShaderModule> loadShader(const core::Context& context, const std::filesystem::path& name) {
+core::DeviceHandle<VkShaderModule> loadShader(const core::Context& context, const std::filesystem::path& name) {
   const std::vector<std::uint32_t> code = readSpirv(shaderPath(name));
   VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   info.codeSize = code.size() * sizeof(std::uint32_t);
@@ -28,8 +28,8 @@ Pipeline::Pipeline(const core::Context& context, const RenderPass& renderPass, c
   core::check(vkCreatePipelineLayout(context.device(), &layoutInfo, nullptr, &layout), "vkCreatePipelineLayout");
   layout_ = {context.device(), layout, vkDestroyPipelineLayout};
 
-  const DeviceHandle<VkShaderModule> vert = loadShader(context, desc.vertexShader);
-  const DeviceHandle<VkShaderModule> frag = loadShader(context, desc.fragmentShader);
+  const core::DeviceHandle<VkShaderModule> vert = loadShader(context, desc.vertexShader);
+  const core::DeviceHandle<VkShaderModule> frag = loadShader(context, desc.fragmentShader);
   VkPipelineShaderStageCreateInfo stages[2]{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert.get(),
                "main", nullptr};

@@ -155,7 +155,7 @@ bool RenderPass::prepare(const core::RenderTarget& target) {
     }
     const VkImageUsageFlags usage =
         (a.depth ? VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT : VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT) | a.extraUsage;
-    owned_.emplace_back(Image(*context_, ImageDesc{extent.width, extent.height, a.format, usage,
+    owned_.emplace_back(core::Image(*context_, core::ImageDesc{extent.width, extent.height, a.format, usage,
                                                    a.depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT}));
   }
   const std::uint32_t count = usesTarget ? target.imageCount() : 1;
@@ -186,7 +186,7 @@ VkFramebuffer RenderPass::framebuffer(std::uint32_t imageIndex) const {
   return framebuffers_.size() == 1 ? framebuffers_[0].get() : framebuffers_.at(imageIndex).get();
 }
 
-const Image& RenderPass::attachment(std::uint32_t index) const {
+const core::Image& RenderPass::attachment(std::uint32_t index) const {
   if (index >= owned_.size() || !owned_[index]) {
     throw Error("RenderPass::attachment: attachment " + std::to_string(index) +
                 " is not owned by the pass (it is the target's image, or prepare() was not called)");

@@ -26,7 +26,7 @@ VkFormat formatFor(TextureKind kind) {
 }
 }  // namespace
 
-DeviceHandle<VkSampler> createSampler(const core::Context& context, VkSamplerAddressMode address, VkFilter filter) {
+core::DeviceHandle<VkSampler> createSampler(const core::Context& context, VkSamplerAddressMode address, VkFilter filter) {
   VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   info.magFilter = filter;
   info.minFilter = filter;
@@ -43,7 +43,7 @@ DeviceHandle<VkSampler> createSampler(const core::Context& context, VkSamplerAdd
 
 Texture::Texture(const core::Context& context, std::uint32_t width, std::uint32_t height,
                  std::span<const std::uint8_t> rgba, TextureKind kind)
-    : image_(context, ImageDesc{width, height, formatFor(kind),
+    : image_(context, core::ImageDesc{width, height, formatFor(kind),
                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                                     VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                 VK_IMAGE_ASPECT_COLOR_BIT}),

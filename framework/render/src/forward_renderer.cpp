@@ -4,6 +4,8 @@
 #include <cstring>
 #include <string>
 
+#include "fw/core/format.hpp"
+
 namespace fw::render {
 
 namespace {
@@ -20,7 +22,7 @@ float srgbDecode(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.
 // target, which encodes on store, the clear value is decoded first so the stored bytes match.
 glm::vec4 clearColorOf(const scene::Scene& scene, const core::RenderTarget& target) {
   glm::vec3 c = scene.render.clearColor;
-  if (isSrgbFormat(target.colorFormat())) c = {srgbDecode(c.r), srgbDecode(c.g), srgbDecode(c.b)};
+  if (core::isSrgbFormat(target.colorFormat())) c = {srgbDecode(c.r), srgbDecode(c.g), srgbDecode(c.b)};
   return glm::vec4(c, 1.0f);
 }
 
@@ -28,21 +30,6 @@ gpu::RenderPassPreset presetFor(const core::RenderTarget& target) {
   return target.isWindow() ? gpu::RenderPassPreset::WindowColorDepth : gpu::RenderPassPreset::OffscreenColorDepth;
 }
 }  // namespace
-
-bool isSrgbFormat(VkFormat format) {
-  switch (format) {
-    case VK_FORMAT_R8_SRGB:
-    case VK_FORMAT_R8G8_SRGB:
-    case VK_FORMAT_R8G8B8_SRGB:
-    case VK_FORMAT_B8G8R8_SRGB:
-    case VK_FORMAT_R8G8B8A8_SRGB:
-    case VK_FORMAT_B8G8R8A8_SRGB:
-    case VK_FORMAT_A8B8G8R8_SRGB_PACK32:
-      return true;
-    default:
-      return false;
-  }
-}
 
 std::vector<std::byte> packLights(const scene::Lights& lights) {
   std::vector<std::byte> out(lightBufferSize(lights.points.size()));
@@ -72,8 +59,8 @@ ForwardRenderer::ForwardRenderer(const core::Context& context, const scene::Scen
       materialLayout_(context, {{0, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0}}),
       pipeline_(context, pass_, [&] {
         gpu::PipelineDesc d;
-        d.vertexShader = "forward.vert";
-        d.fragmentShader = "forward.frag";
+        d.vertexShader = "forward/forward.vert";
+        d.fragmentShader = "forward/forward.frag";
         d.vertex = gpu::VertexDescriptor::positionNormalUv();
         d.setLayouts = {frameLayout_.handle(), materialLayout_.handle()};
         d.pushConstantSize = sizeof(InstancePush);
@@ -136,7 +123,7 @@ void ForwardRenderer::updateUniforms(std::uint32_t frameIndex, const scene::Came
   uniforms_.nearPlane = cam.nearPlane;
   uniforms_.farPlane = cam.farPlane;
   uniforms_.lightCount = static_cast<std::uint32_t>(scene_.lights.points.size());
-  uniforms_.encodeSrgb = isSrgbFormat(target_.colorFormat()) ? 0u : 1u;
+  uniforms_.encodeSrgb = core::isSrgbFormat(target_.colorFormat()) ? 0u : 1u;
   frameSets_.update(frameIndex, 0, std::as_bytes(std::span(&uniforms_, 1)));
   frameSets_.update(frameIndex, kLightsBinding, lightBytes_);
 }

@@ -21,11 +21,9 @@
 #include <vector>
 
 #include "fw/base/error.hpp"
+#include "fw/core/handle.hpp"
 
 namespace fw::core {
-
-/// Throws fw::Error naming `what` and the VkResult when result is not VK_SUCCESS.
-void check(VkResult result, const char* what);
 
 struct ContextOptions {
   std::string applicationName = "testbed";
@@ -37,6 +35,20 @@ struct ContextOptions {
   /// pass this test: (instance, physical device, queue family) -> can present to the window.
   std::function<bool(VkInstance, VkPhysicalDevice, std::uint32_t)> presentationSupport;
 };
+
+/// What the device choice knows about one enumerated device.
+struct DeviceCandidate {
+  std::string name;                                       ///< VkPhysicalDeviceProperties::deviceName
+  VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;  ///< discrete, integrated, virtual, CPU, other
+  std::string whyNot;                                     ///< non-empty: why it cannot be used
+};
+
+/// The device choice of the header comment, as a pure function over the enumerated devices (in the
+/// loader's order): with `wanted` non-empty, the first whose name contains it (case-insensitive),
+/// an fw::Error listing every name if none does or if that one is unusable; else the first usable
+/// device of the best type (discrete > integrated > virtual > CPU > other), an fw::Error if none is
+/// usable. Returns the index into `candidates`.
+[[nodiscard]] std::size_t chooseDevice(const std::vector<DeviceCandidate>& candidates, const std::string& wanted);
 
 class Context {
  public:

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "fw/core/context.hpp"
+#include "fw/core/handle.hpp"
 #include "fw/core/render_target.hpp"
 
 namespace fw::core {
@@ -51,18 +52,16 @@ class FrameLoop {
 
  private:
   struct Slot {
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    VkFence inFlight = VK_NULL_HANDLE;
-    VkSemaphore imageAvailable = VK_NULL_HANDLE;
+    CommandBuffer cmd;
+    DeviceHandle<VkFence> inFlight;
+    DeviceHandle<VkSemaphore> imageAvailable;  // empty offscreen
   };
   void syncWithTarget();
-  void destroyPerImage();
-  void release();
 
   const Context& context_;
   RenderTarget& target_;
   std::vector<Slot> slots_;
-  std::vector<VkSemaphore> renderFinished_;  // per target image
+  std::vector<DeviceHandle<VkSemaphore>> renderFinished_;  // per target image
   std::vector<VkFence> imageFence_;          // fence of the frame that last used each image
   std::uint64_t targetGeneration_ = 0;
   std::uint32_t current_ = 0;

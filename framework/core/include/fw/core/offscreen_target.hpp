@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fw/core/context.hpp"
+#include "fw/core/image.hpp"
 #include "fw/core/render_target.hpp"
 
 namespace fw::core {
@@ -24,6 +25,8 @@ class OffscreenTarget final : public RenderTarget {
   [[nodiscard]] VkFormat colorFormat() const override { return format_; }
   [[nodiscard]] VkExtent2D extent() const override { return extent_; }
   [[nodiscard]] std::uint32_t imageCount() const override { return static_cast<std::uint32_t>(images_.size()); }
+  /// The colour image i itself (its Image object: format, extent, download).
+  [[nodiscard]] const Image& colorImage(std::uint32_t i) const;
   [[nodiscard]] VkImageView imageView(std::uint32_t i) const override;
   [[nodiscard]] VkImage image(std::uint32_t i) const override;
   /// TRANSFER_SRC_OPTIMAL: ready for readback() or a copy.
@@ -46,21 +49,18 @@ class OffscreenTarget final : public RenderTarget {
   /// Copies image `i` to the host and returns tightly packed RGBA8 rows, top row first
   /// (width*height*4 bytes). The image must be in finalLayout(), which every render pass built
   /// for this target leaves it in. Works for R8G8B8A8_* and B8G8R8A8_* (swizzled to RGBA);
-  /// other formats throw fw::Error. Waits for the device.
+  /// other formats throw fw::Error. Waits for the device. (Image::download underneath.)
   [[nodiscard]] std::vector<std::uint8_t> readback(std::uint32_t i) const;
 
  private:
   void createImages();
-  void destroyImages();
   void emptySubmit(VkSemaphore wait, VkSemaphore signal) const;
 
   const Context& context_;
   VkExtent2D extent_;
   VkFormat format_;
   std::uint32_t count_;
-  std::vector<VkImage> images_;
-  std::vector<VkImageView> views_;
-  std::vector<VkDeviceMemory> memory_;
+  std::vector<Image> images_;
   std::uint32_t next_ = 0;
   std::uint64_t generation_ = 0;
 };

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "fw/core/context.hpp"
+#include "fw/core/handle.hpp"
 #include "fw/core/render_target.hpp"
 
 namespace fw::core {
@@ -105,23 +106,23 @@ class WindowTarget final : public RenderTarget {
   [[nodiscard]] std::uint64_t generation() const override { return generation_; }
   [[nodiscard]] bool isWindow() const override { return true; }
 
-  [[nodiscard]] VkSwapchainKHR swapchain() const { return swapchain_; }
-  [[nodiscard]] VkSurfaceKHR surface() const { return surface_; }
-  [[nodiscard]] Window& window() const { return window_; }
+  [[nodiscard]] VkSwapchainKHR swapchain() const { return swapchain_.get(); }  ///< the swapchain
+  [[nodiscard]] VkSurfaceKHR surface() const { return surface_.get(); }        ///< the window's surface
+  [[nodiscard]] Window& window() const { return window_; }                     ///< the window
 
  private:
   void createSwapchain();
-  void destroyViews();
 
   const Context& context_;
   Window& window_;
-  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
-  VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+  // Declaration order is destruction order reversed: views, swapchain, surface.
+  InstanceHandle<VkSurfaceKHR> surface_;
+  DeviceHandle<VkSwapchainKHR> swapchain_;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkExtent2D extent_{0, 0};
   VkImageUsageFlags usage_ = 0;
-  std::vector<VkImage> images_;
-  std::vector<VkImageView> views_;
+  std::vector<VkImage> images_;                   // owned by the swapchain
+  std::vector<DeviceHandle<VkImageView>> views_;  // one per swapchain image
   std::uint64_t generation_ = 0;
   bool needsRecreate_ = false;
 };

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "fw/core/context.hpp"
-#include "fw/gpu/buffer.hpp"
-#include "fw/gpu/handle.hpp"
+#include "fw/core/buffer.hpp"
+#include "fw/core/handle.hpp"
 
 namespace fw::gpu {
 
@@ -45,7 +45,7 @@ class DescriptorSetLayout {
 
  private:
   std::vector<DescriptorBinding> bindings_;
-  DeviceHandle<VkDescriptorSetLayout> layout_;
+  core::DeviceHandle<VkDescriptorSetLayout> layout_;
 };
 
 class DescriptorSet {
@@ -71,16 +71,16 @@ class DescriptorSet {
   [[nodiscard]] VkDescriptorSet handle(std::uint32_t frame) const { return sets_.at(frame); }  ///< frame's set
   [[nodiscard]] std::uint32_t frameCount() const { return static_cast<std::uint32_t>(sets_.size()); }  ///< frames
   /// The buffer the set owns for `binding` in `frame` (throws if it owns none).
-  [[nodiscard]] const Buffer& buffer(std::uint32_t frame, std::uint32_t binding) const;
+  [[nodiscard]] const core::Buffer& buffer(std::uint32_t frame, std::uint32_t binding) const;
 
  private:
   struct Owned {
     std::uint32_t binding;
-    std::vector<Buffer> perFrame;
+    std::vector<core::Buffer> perFrame;
   };
   const core::Context* context_;
   const DescriptorSetLayout* layout_;
-  DeviceHandle<VkDescriptorPool> pool_;
+  core::DeviceHandle<VkDescriptorPool> pool_;
   std::vector<VkDescriptorSet> sets_;  // freed with the pool
   std::vector<Owned> owned_;
 };

@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "fw/core/context.hpp"
-#include "fw/gpu/buffer.hpp"
+#include "fw/core/buffer.hpp"
 #include "fw/gpu/vertex_descriptor.hpp"
 #include "fw/base/mesh_data.hpp"
 
@@ -24,12 +24,12 @@ class Model {
 
   [[nodiscard]] std::uint32_t indexCount() const { return indexCount_; }    ///< indices (3 per triangle)
   [[nodiscard]] std::uint32_t vertexCount() const { return vertexCount_; }  ///< vertices
-  [[nodiscard]] const Buffer& vertexBuffer() const { return vertices_; }    ///< interleaved vertices
-  [[nodiscard]] const Buffer& indexBuffer() const { return indices_; }      ///< uint32 indices
+  [[nodiscard]] const core::Buffer& vertexBuffer() const { return vertices_; }    ///< interleaved vertices
+  [[nodiscard]] const core::Buffer& indexBuffer() const { return indices_; }      ///< uint32 indices
 
  private:
-  Buffer vertices_;
-  Buffer indices_;
+  core::Buffer vertices_;
+  core::Buffer indices_;
   std::uint32_t indexCount_ = 0;
   std::uint32_t vertexCount_ = 0;
 };

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "fw/core/context.hpp"
-#include "fw/gpu/handle.hpp"
+#include "fw/core/handle.hpp"
 #include "fw/gpu/render_pass.hpp"
 #include "fw/gpu/vertex_descriptor.hpp"
 
@@ -22,8 +22,8 @@ namespace fw::gpu {
 enum class Topology { Triangles, Lines };
 
 struct PipelineDesc {
-  std::filesystem::path vertexShader;    ///< e.g. "forward.vert" (resolved by shaderPath())
-  std::filesystem::path fragmentShader;  ///< e.g. "forward.frag"
+  std::filesystem::path vertexShader;    ///< e.g. "forward/forward.vert": the path under shaders/ (resolved by shaderPath())
+  std::filesystem::path fragmentShader;  ///< e.g. "forward/forward.frag"
   VertexDescriptor vertex;               ///< vertex input (empty: no vertex buffers)
   std::vector<VkDescriptorSetLayout> setLayouts;  ///< set 0, 1, ...
   std::uint32_t pushConstantSize = 0;    ///< bytes at offset 0 (0: none); at most 128 is portable
@@ -53,8 +53,8 @@ class Pipeline {
   [[nodiscard]] std::uint32_t colorAttachmentCount() const { return colorAttachments_; }  ///< blend states made
 
  private:
-  DeviceHandle<VkPipelineLayout> layout_;
-  DeviceHandle<VkPipeline> pipeline_;
+  core::DeviceHandle<VkPipelineLayout> layout_;
+  core::DeviceHandle<VkPipeline> pipeline_;
   VkShaderStageFlags pushStages_ = 0;
   std::uint32_t colorAttachments_ = 0;
 };

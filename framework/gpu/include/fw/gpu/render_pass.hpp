@@ -20,8 +20,8 @@
 
 #include "fw/core/context.hpp"
 #include "fw/core/render_target.hpp"
-#include "fw/gpu/handle.hpp"
-#include "fw/gpu/image.hpp"
+#include "fw/core/handle.hpp"
+#include "fw/core/image.hpp"
 
 namespace fw::gpu {
 
@@ -87,17 +87,17 @@ class RenderPass {
   [[nodiscard]] VkExtent2D extent() const { return extent_; }  ///< framebuffer size (after prepare)
   [[nodiscard]] const RenderPassDesc& desc() const { return desc_; }  ///< the attachments and subpasses
   /// The owned image of attachment `index` (G-buffer targets, depth); throws for a target attachment.
-  [[nodiscard]] const Image& attachment(std::uint32_t index) const;
+  [[nodiscard]] const core::Image& attachment(std::uint32_t index) const;
   /// Framebuffer for `imageIndex`.
   [[nodiscard]] VkFramebuffer framebuffer(std::uint32_t imageIndex) const;
 
  private:
   const core::Context* context_;
   RenderPassDesc desc_;
-  DeviceHandle<VkRenderPass> pass_;
+  core::DeviceHandle<VkRenderPass> pass_;
   std::vector<VkClearValue> clears_;  // one per attachment, kept so begin() allocates nothing
-  std::vector<std::optional<Image>> owned_;  // per attachment; nullopt for target attachments
-  std::vector<DeviceHandle<VkFramebuffer>> framebuffers_;
+  std::vector<std::optional<core::Image>> owned_;  // per attachment; nullopt for target attachments
+  std::vector<core::DeviceHandle<VkFramebuffer>> framebuffers_;
   VkExtent2D extent_{0, 0};
   const core::RenderTarget* target_ = nullptr;
   std::uint64_t generation_ = 0;

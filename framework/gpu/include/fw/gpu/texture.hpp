@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "fw/core/context.hpp"
-#include "fw/gpu/handle.hpp"
-#include "fw/gpu/image.hpp"
+#include "fw/core/handle.hpp"
+#include "fw/core/image.hpp"
 
 namespace fw::gpu {
 
@@ -34,7 +34,7 @@ class Texture {
   /// Reads the pixels back as RGBA8, exactly as stored (for tests).
   [[nodiscard]] std::vector<std::uint8_t> download() const;
 
-  [[nodiscard]] const Image& image() const { return image_; }        ///< the image (SHADER_READ_ONLY layout)
+  [[nodiscard]] const core::Image& image() const { return image_; }        ///< the image (SHADER_READ_ONLY layout)
   [[nodiscard]] VkSampler sampler() const { return sampler_.get(); }  ///< linear filter, repeat
   [[nodiscard]] TextureKind kind() const { return kind_; }            ///< colour or data
   /// Descriptor info for a combined image sampler binding.
@@ -45,13 +45,13 @@ class Texture {
  private:
   Texture(const core::Context& context, std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> rgba,
           TextureKind kind);
-  Image image_;
-  DeviceHandle<VkSampler> sampler_;
+  core::Image image_;
+  core::DeviceHandle<VkSampler> sampler_;
   TextureKind kind_;
 };
 
 /// Creates the framework's default sampler: linear min/mag filter, repeat addressing, no anisotropy.
-[[nodiscard]] DeviceHandle<VkSampler> createSampler(const core::Context& context,
+[[nodiscard]] core::DeviceHandle<VkSampler> createSampler(const core::Context& context,
                                                     VkSamplerAddressMode address = VK_SAMPLER_ADDRESS_MODE_REPEAT,
                                                     VkFilter filter = VK_FILTER_LINEAR);
 

@@ -66,9 +66,6 @@ struct InstancePush {
 };
 static_assert(sizeof(InstancePush) == 88);
 
-/// True for the *_SRGB colour formats, where the hardware encodes on store (the shader must not).
-[[nodiscard]] bool isSrgbFormat(VkFormat format);
-
 /// The light buffer content for `lights` (header + one entry per light; at least one entry so the
 /// buffer is never empty).
 [[nodiscard]] std::vector<std::byte> packLights(const scene::Lights& lights);

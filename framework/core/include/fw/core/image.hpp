@@ -1,4 +1,4 @@
-// fw::gpu::Image: a 2-D VkImage with its memory and one VkImageView, plus the layout-transition
+// fw::core::Image: a 2-D VkImage with its memory and one VkImageView, plus the layout-transition
 // helper every pass needs, and upload/download of whole images (textures, test readbacks).
 #pragma once
 
@@ -10,9 +10,10 @@
 #include <vector>
 
 #include "fw/core/context.hpp"
-#include "fw/gpu/handle.hpp"
+#include "fw/core/format.hpp"
+#include "fw/core/handle.hpp"
 
-namespace fw::gpu {
+namespace fw::core {
 
 /// What to create: size, format, usage and which aspect the view sees.
 struct ImageDesc {
@@ -23,10 +24,6 @@ struct ImageDesc {
   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
 };
 
-/// Bytes per texel of the formats this framework uses (8-bit RGBA/BGRA, RGBA16F, RGBA32F, D32);
-/// throws fw::Error for others.
-[[nodiscard]] std::uint32_t texelSize(VkFormat format);
-
 /// Records a full-image layout transition of `image` with the access masks and stages implied by
 /// the two layouts (e.g. TRANSFER_DST -> SHADER_READ_ONLY waits for the copy before fragment reads).
 void transitionImageLayout(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
@@ -35,7 +32,7 @@ void transitionImageLayout(VkCommandBuffer cmd, VkImage image, VkImageAspectFlag
 class Image {
  public:
   /// Creates the image (optimal tiling, device-local memory, one mip level) and its 2-D view.
-  Image(const core::Context& context, const ImageDesc& desc);
+  Image(const Context& context, const ImageDesc& desc);
 
   /// Records a transition of this image (see transitionImageLayout).
   void transition(VkCommandBuffer cmd, VkImageLayout oldLayout, VkImageLayout newLayout) const;
@@ -43,7 +40,8 @@ class Image {
   /// buffer; the image goes UNDEFINED -> TRANSFER_DST -> `finalLayout`. Needs TRANSFER_DST usage.
   void upload(std::span<const std::byte> texels, VkImageLayout finalLayout);
   /// Reads the whole image back as tightly packed texels; the image is in `currentLayout` before and
-  /// after. Needs TRANSFER_SRC usage. For tests and tools, not per frame.
+  /// after (every earlier write on the queue is waited for). Needs TRANSFER_SRC usage. For tests,
+  /// tools and read-backs of finished frames, not per frame.
   [[nodiscard]] std::vector<std::byte> download(VkImageLayout currentLayout) const;
 
   [[nodiscard]] VkImage handle() const { return image_.get(); }      ///< the VkImage
@@ -53,15 +51,15 @@ class Image {
   [[nodiscard]] const ImageDesc& desc() const { return desc_; }      ///< how it was created
 
  private:
-  const core::Context* context_;
+  const Context* context_;
   ImageDesc desc_;
   DeviceHandle<VkImage> image_;
   DeviceHandle<VkDeviceMemory> memory_;
   DeviceHandle<VkImageView> view_;
 };
 
-/// Creates a 2-D view of `image` (used for images the framework does not own, e.g. swapchain images).
-[[nodiscard]] DeviceHandle<VkImageView> createImageView(const core::Context& context, VkImage image, VkFormat format,
+/// Creates a 2-D view of `image` (also for images the framework does not own: swapchain images).
+[[nodiscard]] DeviceHandle<VkImageView> createImageView(const Context& context, VkImage image, VkFormat format,
                                                         VkImageAspectFlags aspect);
 
-}  // namespace fw::gpu
+}  // namespace fw::core

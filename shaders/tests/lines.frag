@@ -1,4 +1,5 @@
 #version 450
+// Test shader (tests/gpu): a line-topology pipeline.
 // Unlit coloured lines: the push-constant colour, as is.
 layout(push_constant) uniform Line {
   mat4 clipFromObject;

@@ -1,9 +1,7 @@
 #version 450
-// G-buffer geometry pass (DESIGN.md): no lighting here, only what the lighting pass needs.
-//   location 0 -> position RGBA16F: world position, w = 1 (0 where nothing was drawn: the clear value)
-//   location 1 -> normal   RGBA16F: unit world normal, w unused
-//   location 2 -> albedo   RGBA8:   linear albedo, a = specular intensity
-// Runs behind forward.vert (same interface); the shininess travels in normal.w.
+// Test shader (tests/gpu): a fragment stage with three colour outputs, so a pipeline over the GBuffer
+// render-pass preset (position RGBA16F, normal RGBA16F, albedo RGBA8) is built and validated. Runs behind
+// forward/forward.vert (same interface). The deferred renderer brings its own G-buffer shaders.
 #extension GL_GOOGLE_include_directive : require
 #include "forward_interface.glsl"
 

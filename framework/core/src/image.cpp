@@ -1,30 +1,11 @@
-#include "fw/gpu/image.hpp"
+#include "fw/core/image.hpp"
 
 #include <cstring>
 #include <string>
 
-#include "fw/gpu/buffer.hpp"
+#include "fw/core/buffer.hpp"
 
-namespace fw::gpu {
-
-std::uint32_t texelSize(VkFormat format) {
-  switch (format) {
-    case VK_FORMAT_R8G8B8A8_UNORM:
-    case VK_FORMAT_R8G8B8A8_SRGB:
-    case VK_FORMAT_B8G8R8A8_UNORM:
-    case VK_FORMAT_B8G8R8A8_SRGB:
-    case VK_FORMAT_D32_SFLOAT:
-    case VK_FORMAT_R32_SFLOAT:
-      return 4;
-    case VK_FORMAT_R16G16B16A16_SFLOAT:
-      return 8;
-    case VK_FORMAT_R32G32B32A32_SFLOAT:
-      return 16;
-    default:
-      throw Error("fw::gpu::texelSize: format " + std::to_string(static_cast<int>(format)) +
-                  " is not one the framework reads or writes; add it to texelSize()");
-  }
-}
+namespace fw::core {
 
 namespace {
 struct AccessStage {
@@ -73,7 +54,7 @@ void transitionImageLayout(VkCommandBuffer cmd, VkImage image, VkImageAspectFlag
   vkCmdPipelineBarrier(cmd, src.stage, dst.stage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
 }
 
-DeviceHandle<VkImageView> createImageView(const core::Context& context, VkImage image, VkFormat format,
+DeviceHandle<VkImageView> createImageView(const Context& context, VkImage image, VkFormat format,
                                           VkImageAspectFlags aspect) {
   VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   info.image = image;
@@ -81,12 +62,12 @@ DeviceHandle<VkImageView> createImageView(const core::Context& context, VkImage 
   info.format = format;
   info.subresourceRange = {aspect, 0, 1, 0, 1};
   VkImageView view = VK_NULL_HANDLE;
-  core::check(vkCreateImageView(context.device(), &info, nullptr, &view), "vkCreateImageView");
+  check(vkCreateImageView(context.device(), &info, nullptr, &view), "vkCreateImageView");
   return {context.device(), view, vkDestroyImageView};
 }
 
-Image::Image(const core::Context& context, const ImageDesc& desc) : context_(&context), desc_(desc) {
-  if (desc.width == 0 || desc.height == 0) throw Error("fw::gpu::Image: width and height must be > 0");
+Image::Image(const Context& context, const ImageDesc& desc) : context_(&context), desc_(desc) {
+  if (desc.width == 0 || desc.height == 0) throw Error("fw::core::Image: width and height must be > 0");
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = desc.format;
@@ -99,13 +80,13 @@ Image::Image(const core::Context& context, const ImageDesc& desc) : context_(&co
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   VkImage image = VK_NULL_HANDLE;
-  core::check(vkCreateImage(context.device(), &info, nullptr, &image), "vkCreateImage");
+  check(vkCreateImage(context.device(), &info, nullptr, &image), "vkCreateImage");
   image_ = {context.device(), image, vkDestroyImage};
 
   VkMemoryRequirements requirements{};
   vkGetImageMemoryRequirements(context.device(), image, &requirements);
   memory_ = allocateMemory(context, requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  core::check(vkBindImageMemory(context.device(), image, memory_.get(), 0), "vkBindImageMemory");
+  check(vkBindImageMemory(context.device(), image, memory_.get(), 0), "vkBindImageMemory");
   view_ = createImageView(context, image, desc.format, desc.aspect);
 }
 
@@ -116,7 +97,7 @@ void Image::transition(VkCommandBuffer cmd, VkImageLayout oldLayout, VkImageLayo
 void Image::upload(std::span<const std::byte> texels, VkImageLayout finalLayout) {
   const VkDeviceSize expected = VkDeviceSize{desc_.width} * desc_.height * texelSize(desc_.format);
   if (texels.size() != expected) {
-    throw Error("fw::gpu::Image::upload: expected " + std::to_string(expected) + " bytes for " +
+    throw Error("fw::core::Image::upload: expected " + std::to_string(expected) + " bytes for " +
                 std::to_string(desc_.width) + "x" + std::to_string(desc_.height) + ", got " +
                 std::to_string(texels.size()));
   }
@@ -136,13 +117,25 @@ std::vector<std::byte> Image::download(VkImageLayout currentLayout) const {
   const VkDeviceSize size = VkDeviceSize{desc_.width} * desc_.height * texelSize(desc_.format);
   Buffer staging(*context_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::HostVisible);
   context_->submitImmediate([&](VkCommandBuffer cmd) {
-    if (currentLayout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL) {
-      transition(cmd, currentLayout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-    }
+    // Note: whatever wrote the image before (a render pass in an earlier submission, a copy, a
+    // compute shader) must be finished and visible to the copy, also when the layout already is
+    // TRANSFER_SRC_OPTIMAL: hence one barrier from every earlier write, not accessFor(currentLayout).
+    VkImageMemoryBarrier before{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    before.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
+    before.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    before.oldLayout = currentLayout;
+    before.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    before.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    before.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    before.image = image_.get();
+    before.subresourceRange = {desc_.aspect, 0, 1, 0, 1};
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
+                         nullptr, 1, &before);
     VkBufferImageCopy region{};
     region.imageSubresource = {desc_.aspect, 0, 0, 1};
     region.imageExtent = {desc_.width, desc_.height, 1};
     vkCmdCopyImageToBuffer(cmd, image_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.handle(), 1, &region);
+    // Note: a fence wait alone does not make device writes visible to the host; this barrier does.
     VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
@@ -157,4 +150,4 @@ std::vector<std::byte> Image::download(VkImageLayout currentLayout) const {
   return out;
 }
 
-}  // namespace fw::gpu
+}  // namespace fw::core

@@ -1,30 +1,30 @@
-#include "fw/gpu/buffer.hpp"
+#include "fw/core/buffer.hpp"
 
 #include <cstring>
 #include <string>
 
-namespace fw::gpu {
+namespace fw::core {
 
-DeviceHandle<VkDeviceMemory> allocateMemory(const core::Context& context, const VkMemoryRequirements& requirements,
+DeviceHandle<VkDeviceMemory> allocateMemory(const Context& context, const VkMemoryRequirements& requirements,
                                             VkMemoryPropertyFlags properties) {
   VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   info.allocationSize = requirements.size;
   info.memoryTypeIndex = context.findMemoryType(requirements.memoryTypeBits, properties);
   VkDeviceMemory memory = VK_NULL_HANDLE;
-  core::check(vkAllocateMemory(context.device(), &info, nullptr, &memory), "vkAllocateMemory");
+  check(vkAllocateMemory(context.device(), &info, nullptr, &memory), "vkAllocateMemory");
   return {context.device(), memory, vkFreeMemory};
 }
 
-Buffer::Buffer(const core::Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryKind memory)
+Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryKind memory)
     : context_(&context), size_(size), memory_(memory) {
-  if (size == 0) throw Error("fw::gpu::Buffer: size must be > 0 (an empty mesh or light list?)");
+  if (size == 0) throw Error("fw::core::Buffer: size must be > 0 (an empty mesh or light list?)");
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = size;
   info.usage = usage;
   if (memory == MemoryKind::DeviceLocal) info.usage |= VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   VkBuffer buffer = VK_NULL_HANDLE;
-  core::check(vkCreateBuffer(context.device(), &info, nullptr, &buffer), "vkCreateBuffer");
+  check(vkCreateBuffer(context.device(), &info, nullptr, &buffer), "vkCreateBuffer");
   buffer_ = {context.device(), buffer, vkDestroyBuffer};
 
   VkMemoryRequirements requirements{};
@@ -33,13 +33,13 @@ Buffer::Buffer(const core::Context& context, VkDeviceSize size, VkBufferUsageFla
                                                ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
                                                : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
   memoryHandle_ = allocateMemory(context, requirements, properties);
-  core::check(vkBindBufferMemory(context.device(), buffer, memoryHandle_.get(), 0), "vkBindBufferMemory");
+  check(vkBindBufferMemory(context.device(), buffer, memoryHandle_.get(), 0), "vkBindBufferMemory");
   if (memory == MemoryKind::HostVisible) {
-    core::check(vkMapMemory(context.device(), memoryHandle_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
+    check(vkMapMemory(context.device(), memoryHandle_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
   }
 }
 
-Buffer Buffer::withData(const core::Context& context, std::span<const std::byte> data, VkBufferUsageFlags usage,
+Buffer Buffer::withData(const Context& context, std::span<const std::byte> data, VkBufferUsageFlags usage,
                         MemoryKind memory) {
   Buffer buffer(context, data.size(), usage, memory);
   buffer.write(data);
@@ -48,7 +48,7 @@ Buffer Buffer::withData(const core::Context& context, std::span<const std::byte>
 
 void Buffer::write(std::span<const std::byte> data, VkDeviceSize offset) {
   if (offset + data.size() > size_) {
-    throw Error("fw::gpu::Buffer::write: " + std::to_string(data.size()) + " bytes at offset " + std::to_string(offset) +
+    throw Error("fw::core::Buffer::write: " + std::to_string(data.size()) + " bytes at offset " + std::to_string(offset) +
                 " do not fit in a buffer of " + std::to_string(size_) + " bytes");
   }
   if (data.empty()) return;
@@ -92,4 +92,4 @@ std::vector<std::byte> Buffer::download() const {
   return out;
 }
 
-}  // namespace fw::gpu
+}  // namespace fw::core

@@ -1,4 +1,4 @@
-// fw::gpu::Buffer: a VkBuffer with its own memory, either host-visible (persistently mapped, for
+// fw::core::Buffer: a VkBuffer with its own memory, either host-visible (persistently mapped, for
 // data that changes every frame: uniforms, lights) or device-local (vertices, indices; filled once
 // through a staging buffer and Context::submitImmediate).
 #pragma once
@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "fw/core/context.hpp"
-#include "fw/gpu/handle.hpp"
+#include "fw/core/handle.hpp"
 
-namespace fw::gpu {
+namespace fw::core {
 
 /// Where a buffer's memory lives.
 enum class MemoryKind {
@@ -22,7 +22,7 @@ enum class MemoryKind {
 
 /// Allocates memory for `requirements` with `properties` (one allocation per resource: simple and
 /// plenty for a teaching framework; a production engine would sub-allocate).
-[[nodiscard]] DeviceHandle<VkDeviceMemory> allocateMemory(const core::Context& context,
+[[nodiscard]] DeviceHandle<VkDeviceMemory> allocateMemory(const Context& context,
                                                           const VkMemoryRequirements& requirements,
                                                           VkMemoryPropertyFlags properties);
 
@@ -30,11 +30,11 @@ class Buffer {
  public:
   /// An uninitialised buffer of `size` bytes. Device-local buffers also get TRANSFER_DST|SRC usage
   /// so that they can be uploaded to and read back.
-  Buffer(const core::Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryKind memory);
+  Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryKind memory);
 
   /// A buffer holding `data`: host-visible ones are written directly, device-local ones through a
   /// staging buffer and one submitImmediate (call at init time, never per frame).
-  [[nodiscard]] static Buffer withData(const core::Context& context, std::span<const std::byte> data,
+  [[nodiscard]] static Buffer withData(const Context& context, std::span<const std::byte> data,
                                        VkBufferUsageFlags usage, MemoryKind memory);
 
   /// Writes `data` at `offset`: a memcpy into the mapping (host-visible) or a staging upload
@@ -51,7 +51,7 @@ class Buffer {
   [[nodiscard]] VkDescriptorBufferInfo descriptorInfo() const { return {buffer_.get(), 0, size_}; }
 
  private:
-  const core::Context* context_;
+  const Context* context_;
   DeviceHandle<VkBuffer> buffer_;
   DeviceHandle<VkDeviceMemory> memoryHandle_;
   VkDeviceSize size_ = 0;
@@ -65,4 +65,4 @@ template <typename T>
   return std::as_bytes(values);
 }
 
-}  // namespace fw::gpu
+}  // namespace fw::core
