@@ -19,12 +19,14 @@ void check(VkResult result, const char* what) {
   throw Error(os.str());
 }
 
-CommandBuffer::CommandBuffer(VkDevice device, VkCommandPool pool) : device_(device), pool_(pool) {
+CommandBuffer::CommandBuffer(VkDevice device, VkCommandPool pool) {
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   alloc.commandPool = pool;
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc.commandBufferCount = 1;
-  check(vkAllocateCommandBuffers(device, &alloc, &cmd_), "vkAllocateCommandBuffers");
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  check(vkAllocateCommandBuffers(device, &alloc, &cmd), "vkAllocateCommandBuffers");
+  cmd_ = {cmd, CommandBufferFree{device, pool}};
 }
 
 DeviceHandle<VkFence> createFence(VkDevice device, bool signalled) {

@@ -36,12 +36,8 @@ AccessStage accessFor(VkImageLayout layout) {
       return {VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT};
   }
 }
-}  // namespace
-
-void transitionImageLayout(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
-                           VkImageLayout newLayout) {
-  const AccessStage src = accessFor(oldLayout);
-  const AccessStage dst = accessFor(newLayout);
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
+                  VkImageLayout newLayout, AccessStage src, AccessStage dst) {
   VkImageMemoryBarrier barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
   barrier.srcAccessMask = src.access;
   barrier.dstAccessMask = dst.access;
@@ -53,6 +49,13 @@ void transitionImageLayout(VkCommandBuffer cmd, VkImage image, VkImageAspectFlag
   barrier.subresourceRange = {aspect, 0, 1, 0, 1};
   vkCmdPipelineBarrier(cmd, src.stage, dst.stage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
 }
+}  // namespace
+
+void transitionImageLayout(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
+                           VkImageLayout newLayout) {
+  imageBarrier(cmd, image, aspect, oldLayout, newLayout, accessFor(oldLayout), accessFor(newLayout));
+}
+
 
 DeviceHandle<VkImageView> createImageView(const Context& context, VkImage image, VkFormat format,
                                           VkImageAspectFlags aspect) {
@@ -120,17 +123,9 @@ std::vector<std::byte> Image::download(VkImageLayout currentLayout) const {
     // Note: whatever wrote the image before (a render pass in an earlier submission, a copy, a
     // compute shader) must be finished and visible to the copy, also when the layout already is
     // TRANSFER_SRC_OPTIMAL: hence one barrier from every earlier write, not accessFor(currentLayout).
-    VkImageMemoryBarrier before{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-    before.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
-    before.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-    before.oldLayout = currentLayout;
-    before.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    before.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    before.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    before.image = image_.get();
-    before.subresourceRange = {desc_.aspect, 0, 1, 0, 1};
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
-                         nullptr, 1, &before);
+    imageBarrier(cmd, image_.get(), desc_.aspect, currentLayout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                 {VK_ACCESS_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT},
+                 {VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT});
     VkBufferImageCopy region{};
     region.imageSubresource = {desc_.aspect, 0, 0, 1};
     region.imageExtent = {desc_.width, desc_.height, 1};

@@ -84,37 +84,26 @@ using UniqueInstance = std::unique_ptr<std::remove_pointer_t<VkInstance>, Instan
 /// The owned VkDevice.
 using UniqueDevice = std::unique_ptr<std::remove_pointer_t<VkDevice>, DeviceDeleter>;
 
+/// Frees one command buffer back to its pool (CommandBuffer's deleter).
+struct CommandBufferFree {
+  VkDevice device = VK_NULL_HANDLE;  ///< the pool's device
+  VkCommandPool pool = VK_NULL_HANDLE;  ///< the pool it came from
+  void operator()(VkCommandBuffer cmd) const { vkFreeCommandBuffers(device, pool, 1, &cmd); }
+};
+
 /// One primary command buffer allocated from `pool`, freed back to it. Move-only.
 class CommandBuffer {
  public:
   CommandBuffer() = default;
   /// Allocates a primary command buffer from `pool` (throws fw::Error on failure).
   CommandBuffer(VkDevice device, VkCommandPool pool);
-  ~CommandBuffer() { reset(); }
-  CommandBuffer(const CommandBuffer&) = delete;
-  CommandBuffer& operator=(const CommandBuffer&) = delete;
-  CommandBuffer(CommandBuffer&& other) noexcept { *this = std::move(other); }
-  CommandBuffer& operator=(CommandBuffer&& other) noexcept {
-    if (this != &other) {
-      reset();
-      device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-      pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
-      cmd_ = std::exchange(other.cmd_, VK_NULL_HANDLE);
-    }
-    return *this;
-  }
-  /// The raw handle.
-  [[nodiscard]] VkCommandBuffer get() const { return cmd_; }
+  /// The raw handle (VK_NULL_HANDLE when empty).
+  [[nodiscard]] VkCommandBuffer get() const { return cmd_.get(); }
   /// Frees it now (no-op when empty).
-  void reset() {
-    if (cmd_ != VK_NULL_HANDLE) vkFreeCommandBuffers(device_, pool_, 1, &cmd_);
-    cmd_ = VK_NULL_HANDLE;
-  }
+  void reset() { cmd_.reset(); }
 
  private:
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkCommandPool pool_ = VK_NULL_HANDLE;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  std::unique_ptr<std::remove_pointer_t<VkCommandBuffer>, CommandBufferFree> cmd_;
 };
 
 /// Creates an unsignalled (or, with `signalled`, signalled) fence.
