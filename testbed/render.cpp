@@ -1,6 +1,6 @@
 // `testbed render SCENE.json --out FILE.png [--view ...] [--width W --height H] [--device NAME]`:
-// one headless frame of a scene with the forward renderer, written as a PNG. Defaults come from the
-// scene's "render" block. Exit 0, or 2 on bad input (the scene's problems are printed).
+// one headless frame of a scene with the renderer of the scene's render.mode (fw::render::makeRenderer),
+// written as a PNG. Defaults come from the scene's "render" block. Exit 0, or 2 on bad input (the scene's problems are printed).
 #include <cstdio>
 #include <string>
 
@@ -33,10 +33,6 @@ int runRender(std::span<const std::string> argv) {
   const auto width = args.has("width") ? static_cast<std::uint32_t>(args.getInt("width", 1, 16384)) : scene.render.width;
   const auto height =
       args.has("height") ? static_cast<std::uint32_t>(args.getInt("height", 1, 16384)) : scene.render.height;
-  if (scene.render.mode != "forward") {
-    std::fprintf(stderr, "testbed render: note: the scene asks for the '%s' renderer; this command renders forward\n",
-                 scene.render.mode.c_str());
-  }
   const fw::render::Image8 image = fw::render::renderOffscreen(scene, width, height, view,
                                                                args.getOptional("device").value_or(""),
                                                                args.flagSet("validation"));

@@ -1,7 +1,11 @@
-# fw::render — renderers over fw::gpu: the ForwardRenderer (the baseline every scene can use, with
-# the debug views) and the headless renderOffscreen() behind `testbed render`.
+# fw::render — renderers over fw::gpu: the GpuScene every renderer shares, the Renderer interface
+# and its one factory (makeRenderer by mode name), the ForwardRenderer (the baseline every scene can
+# use, with the debug views), orbit and fly cameras, and the headless renderOffscreen() behind
+# `testbed render`.
 add_library(fw_render
   src/debug_view.cpp
+  src/gpu_scene.cpp
+  src/renderer.cpp
   src/forward_renderer.cpp
   src/offscreen.cpp)
 add_library(fw::render ALIAS fw_render)

@@ -3,6 +3,7 @@
 // validation layer accepts. Every test ends by asserting that validation reported nothing.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstddef>
 #include <cstring>
 #include <memory>
@@ -223,6 +224,116 @@ TEST_F(Gpu, FramebuffersRebuiltWhenTargetGenerationChanges) {
   EXPECT_TRUE(pass.prepare(target));
   EXPECT_EQ(pass.extent().width, 24u);
   EXPECT_EQ(pass.extent().height, 20u);
+}
+
+// ---- a second pass over a finished frame (RenderPassPreset::Overlay) ----
+
+// Push constants of shaders/tests/lines.vert|frag: clip-from-object matrix and a colour.
+struct FlatPush {
+  glm::mat4 clipFromObject{1.0f};
+  glm::vec4 color{1.0f};
+};
+
+// Two triangles covering the NDC rectangle [x0, x1] x [y0, y1] at depth z.
+void appendQuad(std::vector<glm::vec3>& out, float x0, float x1, float y0, float y1, float z) {
+  const glm::vec3 a{x0, y0, z}, b{x1, y0, z}, c{x1, y1, z}, d{x0, y1, z};
+  for (const glm::vec3& v : {a, b, c, a, c, d}) out.push_back(v);
+}
+
+// The first pass draws a red quad over the left half at depth 0.5 on a cleared frame; the overlay
+// pass LOADs that frame and its depth and draws a green band over the middle at depth 0.7 and a
+// white square over the top-left quarter at depth 0.3, depth-tested (LESS) against pass 1's depth.
+// Expected colours come from the geometry, pixel centres at +0.5 (no edge falls on a centre):
+// columns 0-15 rows 0-15 white (0.3 < 0.5), rows 16-31 red (not drawn); 16-31 red (0.7 fails
+// against 0.5); 32-47 green (0.7 < the cleared 1.0); 48-63 the clear colour (not drawn).
+TEST_F(Gpu, OverlayPassLoadsTheFrameAndTestsAgainstItsDepth) {
+  constexpr std::uint32_t kW = 64, kH = 32;
+  core::OffscreenTarget target(*context, VkExtent2D{kW, kH}, 1);
+  const glm::vec4 clear{0.2f, 0.4f, 0.6f, 1.0f};  // 51, 102, 153
+  gpu::RenderPass first(*context, gpu::RenderPassPreset::OffscreenColorDepth, target, clear);
+  gpu::RenderPass overlay(*context, gpu::RenderPassPreset::Overlay, target);
+  ASSERT_TRUE(first.depthAttachment().has_value());
+  first.prepare(target);
+  overlay.prepare(target, {&first.attachment(*first.depthAttachment())});
+
+  std::vector<glm::vec3> vertices;
+  appendQuad(vertices, -1.0f, 0.0f, -1.0f, 1.0f, 0.5f);   // pass 1: left half
+  appendQuad(vertices, -0.5f, 0.5f, -1.0f, 1.0f, 0.7f);   // overlay: middle band
+  appendQuad(vertices, -1.0f, -0.5f, -1.0f, 0.0f, 0.3f);  // overlay: top-left quarter
+  const core::Buffer buffer = core::Buffer::withData(*context, std::as_bytes(std::span(vertices)),
+                                                     VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, core::MemoryKind::HostVisible);
+  auto pipelineFor = [&](const gpu::RenderPass& pass, bool depthWrite) {
+    gpu::PipelineDesc desc;
+    desc.vertexShader = "tests/lines.vert";
+    desc.fragmentShader = "tests/lines.frag";
+    desc.vertex = gpu::VertexDescriptor{gpu::VertexComponent::Position};
+    desc.pushConstantSize = sizeof(FlatPush);
+    desc.cullMode = VK_CULL_MODE_NONE;
+    desc.depthWrite = depthWrite;
+    return gpu::Pipeline(*context, pass, desc);
+  };
+  const gpu::Pipeline firstPipeline = pipelineFor(first, true);
+  const gpu::Pipeline overlayPipeline = pipelineFor(overlay, false);
+  auto draw = [&](VkCommandBuffer cmd, const gpu::Pipeline& p, std::uint32_t quad, glm::vec4 color) {
+    const FlatPush push{glm::mat4(1.0f), color};
+    p.push(cmd, &push, sizeof push);
+    vkCmdDraw(cmd, 6, 1, 6 * quad, 0);
+  };
+  const VkBuffer vb = buffer.handle();
+  const VkDeviceSize offset = 0;
+
+  context->submitImmediate([&](VkCommandBuffer cmd) {
+    first.begin(cmd, 0);
+    firstPipeline.bind(cmd);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    draw(cmd, firstPipeline, 0, {1.0f, 0.0f, 0.0f, 1.0f});
+    gpu::RenderPass::end(cmd);
+  });
+  const std::vector<std::uint8_t> afterFirst = target.readback(0);
+  context->submitImmediate([&](VkCommandBuffer cmd) {
+    overlay.begin(cmd, 0);
+    overlayPipeline.bind(cmd);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    draw(cmd, overlayPipeline, 1, {0.0f, 1.0f, 0.0f, 1.0f});
+    draw(cmd, overlayPipeline, 2, {1.0f, 1.0f, 1.0f, 1.0f});
+    gpu::RenderPass::end(cmd);
+  });
+  const std::vector<std::uint8_t> afterOverlay = target.readback(0);
+
+  using Rgba = std::array<int, 4>;
+  auto expected = [](std::uint32_t x, std::uint32_t y) -> Rgba {
+    if (x < 16) return y < 16 ? Rgba{255, 255, 255, 255} : Rgba{255, 0, 0, 255};
+    if (x < 32) return {255, 0, 0, 255};
+    if (x < 48) return {0, 255, 0, 255};
+    return {51, 102, 153, 255};
+  };
+  int wrong = 0, changedOutsideOverlay = 0;
+  for (std::uint32_t y = 0; y < kH; ++y) {
+    for (std::uint32_t x = 0; x < kW; ++x) {
+      const std::size_t i = (std::size_t{y} * kW + x) * 4;
+      const Rgba e = expected(x, y);
+      for (int c = 0; c < 4; ++c) {
+        if (afterOverlay[i + c] != e[c]) ++wrong;
+      }
+      // Pixels the overlay's geometry does not cover keep pass 1's bytes exactly.
+      const bool covered = (x >= 16 && x < 48) || (x < 16 && y < 16);
+      if (!covered && std::memcmp(&afterOverlay[i], &afterFirst[i], 4) != 0) ++changedOutsideOverlay;
+    }
+  }
+  EXPECT_EQ(wrong, 0) << "channels differing from the geometric expectation";
+  EXPECT_EQ(changedOutsideOverlay, 0) << "pixels outside the overlay's geometry changed (LOAD lost the frame)";
+  // Sanity of pass 1 itself against the same geometry: red left, clear right.
+  EXPECT_EQ(afterFirst[(std::size_t{20} * kW + 40) * 4 + 2], 153);
+  EXPECT_EQ(afterFirst[(std::size_t{20} * kW + 20) * 4 + 0], 255);
+}
+
+TEST_F(Gpu, LoadWithUndefinedInitialLayoutIsRejected) {
+  gpu::RenderPassDesc desc;
+  desc.attachments.push_back({gpu::AttachmentSource::Owned, VK_FORMAT_R8G8B8A8_UNORM, false,
+                              VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, 0, true, {}, VK_ATTACHMENT_LOAD_OP_LOAD,
+                              VK_IMAGE_LAYOUT_UNDEFINED});
+  desc.subpasses.push_back({{0}, std::nullopt, {}});
+  EXPECT_THROW(gpu::RenderPass(*context, desc), fw::Error);
 }
 
 }  // namespace

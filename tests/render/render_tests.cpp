@@ -19,6 +19,8 @@
 #include "fw/core/context.hpp"
 #include "fw/core/offscreen_target.hpp"
 #include "fw/render/forward_renderer.hpp"
+#include "fw/render/gpu_scene.hpp"
+#include "fw/render/renderer.hpp"
 #include "fw/render/offscreen.hpp"
 #include "fw/scene/scene.hpp"
 
@@ -242,6 +244,101 @@ TEST_F(Render, CubeCoverageEqualsProjectedHullAndBackgroundIsClearColour) {
   EXPECT_NEAR(double(covered), area, 0.01 * area) << "covered pixels vs analytic projected area";
 }
 
+// Covered pixels of a cube rendered with world matrix `world` by the GpuScene path, judged against
+// the analytic hull of its projected corners (computed here).
+struct HullCheck {
+  std::size_t covered = 0, wrongOutside = 0;
+  double area = 0.0;
+};
+HullCheck checkAgainstHull(const std::vector<std::uint8_t>& rgba, const scene::Camera& camera, const glm::mat4& world) {
+  const glm::dmat4 clipFromWorld = glm::dmat4(camera.projection(float(kWidth) / float(kHeight))) * glm::dmat4(camera.view());
+  std::vector<glm::dvec2> corners;
+  for (int i = 0; i < 8; ++i) {
+    const glm::dvec3 local((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
+    corners.push_back(toPixel(clipFromWorld, glm::dvec3(glm::dmat4(world) * glm::dvec4(local, 1.0)), kWidth, kHeight));
+  }
+  const std::vector<glm::dvec2> hull = convexHull(corners);
+  HullCheck out;
+  out.area = polygonArea(hull);
+  const int clear[4] = {to8(0.2), to8(0.4), to8(0.6), 255};
+  for (int y = 0; y < int(kHeight); ++y) {
+    for (int x = 0; x < int(kWidth); ++x) {
+      const std::size_t i = (std::size_t(y) * kWidth + std::size_t(x)) * 4;
+      const bool isClear = rgba[i] == clear[0] && rgba[i + 1] == clear[1] && rgba[i + 2] == clear[2] && rgba[i + 3] == clear[3];
+      if (!isClear) ++out.covered;
+      if (!isClear && signedDistance(hull, {x + 0.5, y + 0.5}) > 1.0) ++out.wrongOutside;
+    }
+  }
+  return out;
+}
+
+// A sample moves an instance with GpuScene::setWorld between frames, without rebuilding anything:
+// the next frame covers exactly the new projected hull (out of view: nothing at all).
+TEST_F(Render, SetWorldMovesTheInstanceInTheNextFrame) {
+  const CubeSetup setup = rotatedCube();
+  core::OffscreenTarget target(*context, VkExtent2D{kWidth, kHeight}, 1);
+  render::GpuScene gpuScene(*context, setup.scene);
+  ASSERT_EQ(gpuScene.instanceCount(), 1u);
+  EXPECT_EQ(gpuScene.instanceIndex("c"), 0u);
+  EXPECT_THROW((void)gpuScene.instanceIndex("no-such-instance"), fw::Error);
+  const std::unique_ptr<render::Renderer> renderer = render::makeRenderer("forward", *context, gpuScene, target, {1});
+  auto frame = [&] {
+    renderer->update(0, setup.scene.camera);
+    context->submitImmediate([&](VkCommandBuffer cmd) { renderer->record(cmd, 0, 0); });
+    return target.readback(0);
+  };
+  const glm::mat4 moved = glm::translate(glm::mat4(1.0f), glm::vec3(-0.6f, 0.4f, -0.5f)) * setup.world;
+  const glm::mat4 away = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 100.0f)) * setup.world;  // behind the camera
+  for (const glm::mat4& world : {setup.world, moved, away}) {
+    gpuScene.setWorld(0, world);
+    const HullCheck check = checkAgainstHull(frame(), setup.scene.camera, world);
+    EXPECT_EQ(check.wrongOutside, 0u) << "covered pixels more than a pixel outside the moved cube's hull";
+    if (world == away) {
+      EXPECT_EQ(check.covered, 0u) << "a cube behind the camera covers nothing";
+    } else {
+      ASSERT_GT(check.area, 1000.0);
+      EXPECT_NEAR(double(check.covered), check.area, 0.01 * check.area) << "covered pixels vs the moved hull's area";
+    }
+  }
+  EXPECT_THROW(gpuScene.setWorld(1, setup.world), fw::Error);
+}
+
+TEST_F(Render, MirroredFlagFollowsTheDeterminant) {
+  const CubeSetup setup = rotatedCube();
+  render::GpuScene gpuScene(*context, setup.scene);
+  EXPECT_FALSE(gpuScene.instances()[0].mirrored);
+  gpuScene.setWorld(0, glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f)));
+  EXPECT_TRUE(gpuScene.instances()[0].mirrored);
+  gpuScene.setWorld(0, glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, -1.0f, 1.0f)));  // a half turn, not a mirror
+  EXPECT_FALSE(gpuScene.instances()[0].mirrored);
+}
+
+TEST_F(Render, FactoryBuildsForwardAndNamesTheModesItLacks) {
+  const CubeSetup setup = rotatedCube();
+  core::OffscreenTarget target(*context, VkExtent2D{16, 16}, 1);
+  const render::GpuScene gpuScene(*context, setup.scene);
+  EXPECT_EQ(render::makeRenderer("forward", *context, gpuScene, target)->mode(), "forward");
+  for (const char* mode : {"deferred", "deferred-subpass", "deferred-volumes", "deferred-tiled"}) {
+    try {
+      (void)render::makeRenderer(mode, *context, gpuScene, target);
+      ADD_FAILURE() << mode << " is not built yet and must throw";
+    } catch (const fw::Error& e) {
+      EXPECT_EQ(std::string(e.what()), "render mode '" + std::string(mode) + "' is not built yet; available: forward");
+    }
+  }
+  try {
+    (void)render::makeRenderer("defered", *context, gpuScene, target);
+    ADD_FAILURE() << "an unknown mode must throw";
+  } catch (const fw::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("deferred-tiled"), std::string::npos) << "should list the modes: " << e.what();
+  }
+  scene::Scene deferredScene = setup.scene;
+  deferredScene.render.mode = "deferred";
+  EXPECT_THROW((void)render::renderOffscreen(*context, deferredScene, 16, 16, render::DebugView::Composite), fw::Error)
+      << "renderOffscreen follows the scene's mode";
+  EXPECT_NO_THROW((void)render::renderOffscreen(*context, deferredScene, 16, 16, render::DebugView::Composite, "forward"));
+}
+
 TEST_F(Render, FaceTowardTheLightIsBrighterThanFaceAwayFromIt) {
   const CubeSetup setup = rotatedCube();
   const render::Image8 img = render::renderOffscreen(*context, setup.scene, kWidth, kHeight, render::DebugView::Composite);
@@ -408,8 +505,9 @@ TEST_F(Render, SrgbTargetStoresTheSameBytesAsUnormTarget) {
     const VkFormat formats[2] = {VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8B8A8_SRGB};
     for (int i = 0; i < 2; ++i) {
       core::OffscreenTarget target(*context, VkExtent2D{kWidth, kHeight}, 1, formats[i]);
-      render::ForwardRenderer renderer(*context, setup.scene, target, 1, view);
-      renderer.updateUniforms(0);
+      const render::GpuScene gpuScene(*context, setup.scene);
+      render::ForwardRenderer renderer(*context, gpuScene, target, 1, view);
+      renderer.update(0, setup.scene.camera);
       context->submitImmediate([&](VkCommandBuffer cmd) { renderer.record(cmd, 0, 0); });
       bytes[i] = target.readback(0);
     }

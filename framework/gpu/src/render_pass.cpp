@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "fw/core/format.hpp"
+
 namespace fw::gpu {
 
 namespace {
@@ -21,41 +23,55 @@ const char* presetName(RenderPassPreset preset) {
     case RenderPassPreset::WindowColorDepth: return "WindowColorDepth";
     case RenderPassPreset::OffscreenColorDepth: return "OffscreenColorDepth";
     case RenderPassPreset::GBuffer: return "GBuffer";
+    case RenderPassPreset::Overlay: return "Overlay";
   }
   return "?";
 }
 }  // namespace
 
 RenderPassDesc presetDesc(const core::Context& context, RenderPassPreset preset, VkFormat targetFormat,
-                          glm::vec4 clearColor) {
+                          glm::vec4 clearColor, VkImageLayout targetFinalLayout) {
   RenderPassDesc d;
   const VkImageUsageFlags readable = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT |
                                      VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   if (preset == RenderPassPreset::GBuffer) {
     const VkFormat formats[3] = {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R8G8B8A8_UNORM};
     for (VkFormat f : formats) {
-      d.attachments.push_back({false, f, false, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, readable, true,
-                               colorClear(clearColor)});
+      d.attachments.push_back({AttachmentSource::Owned, f, false, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, readable,
+                               true, colorClear(clearColor)});
     }
-    d.attachments.push_back({false, context.depthFormat(), true, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+    d.attachments.push_back({AttachmentSource::Owned, context.depthFormat(), true,
+                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, true, depthClear()});
     d.subpasses.push_back({{0, 1, 2}, 3, {}});
     return d;
   }
+  constexpr VkImageLayout kDepthLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  if (preset == RenderPassPreset::Overlay) {
+    // Note: LOAD keeps the finished frame; the initial layouts are what the first pass left.
+    d.attachments.push_back({AttachmentSource::Target, targetFormat, false, targetFinalLayout, 0, true, {},
+                             VK_ATTACHMENT_LOAD_OP_LOAD, targetFinalLayout});
+    d.attachments.push_back({AttachmentSource::Borrowed, context.depthFormat(), true, kDepthLayout, 0, true, {},
+                             VK_ATTACHMENT_LOAD_OP_LOAD, kDepthLayout});
+    d.subpasses.push_back({{0}, 1, {}});
+    return d;
+  }
   const VkImageLayout final = preset == RenderPassPreset::WindowColorDepth ? VK_IMAGE_LAYOUT_PRESENT_SRC_KHR
                                                                            : VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-  d.attachments.push_back({true, targetFormat, false, final, 0, true, colorClear(clearColor)});
-  // Depth is only needed during the pass; keeping it (store) lets tests read the depth buffer too.
-  d.attachments.push_back({false, context.depthFormat(), true, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
-                           VK_IMAGE_USAGE_TRANSFER_SRC_BIT, false, depthClear()});
+  d.attachments.push_back({AttachmentSource::Target, targetFormat, false, final, 0, true, colorClear(clearColor)});
+  // Depth is stored (and readable) so that an Overlay pass can draw over the frame depth-tested
+  // against it, and tests can read it back.
+  d.attachments.push_back({AttachmentSource::Owned, context.depthFormat(), true, kDepthLayout,
+                           VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, true, depthClear()});
   d.subpasses.push_back({{0}, 1, {}});
   return d;
 }
 
 RenderPass::RenderPass(const core::Context& context, RenderPassPreset preset, const core::RenderTarget& target,
                        glm::vec4 clearColor)
-    : RenderPass(context, presetDesc(context, preset, target.colorFormat(), clearColor)) {
-  if (preset != RenderPassPreset::GBuffer && desc_.attachments[0].finalLayout != target.finalLayout()) {
+    : RenderPass(context, presetDesc(context, preset, target.colorFormat(), clearColor, target.finalLayout())) {
+  if (preset != RenderPassPreset::GBuffer && preset != RenderPassPreset::Overlay &&
+      desc_.attachments[0].finalLayout != target.finalLayout()) {
     throw Error(std::string("RenderPass preset ") + presetName(preset) + " does not fit this render target (" +
                 (target.isWindow() ? "a window" : "offscreen") + "); use " +
                 (target.isWindow() ? "WindowColorDepth" : "OffscreenColorDepth"));
@@ -65,16 +81,22 @@ RenderPass::RenderPass(const core::Context& context, RenderPassPreset preset, co
 RenderPass::RenderPass(const core::Context& context, RenderPassDesc desc) : context_(&context), desc_(std::move(desc)) {
   if (desc_.subpasses.empty()) throw Error("RenderPass: at least one subpass is needed");
   std::vector<VkAttachmentDescription> attachments;
-  for (const AttachmentDesc& a : desc_.attachments) {
+  for (std::size_t i = 0; i < desc_.attachments.size(); ++i) {
+    const AttachmentDesc& a = desc_.attachments[i];
+    if (a.load == VK_ATTACHMENT_LOAD_OP_LOAD && a.initialLayout == VK_IMAGE_LAYOUT_UNDEFINED) {
+      throw Error("RenderPass: attachment " + std::to_string(i) +
+                  " loads its contents (LOAD_OP_LOAD) but its initialLayout is UNDEFINED, which discards them; "
+                  "give the layout the previous pass left it in");
+    }
     clears_.push_back(a.clear);
     VkAttachmentDescription v{};
     v.format = a.format;
     v.samples = VK_SAMPLE_COUNT_1_BIT;
-    v.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    v.loadOp = a.load;
     v.storeOp = a.store ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
     v.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     v.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    v.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;  // cleared anyway: the old contents are not needed
+    v.initialLayout = a.initialLayout;
     v.finalLayout = a.finalLayout;
     attachments.push_back(v);
   }
@@ -134,35 +156,58 @@ RenderPass::RenderPass(const core::Context& context, RenderPassDesc desc) : cont
   pass_ = {context.device(), pass, vkDestroyRenderPass};
 }
 
-bool RenderPass::prepare(const core::RenderTarget& target) {
-  if (target_ == &target && generation_ == target.generation() && !framebuffers_.empty()) return false;
+bool RenderPass::prepare(const core::RenderTarget& target, const std::vector<const core::Image*>& borrowed) {
   const VkExtent2D extent = target.extent();
+  std::vector<VkImageView> borrowedViews;
+  for (const core::Image* image : borrowed) {
+    if (image == nullptr) throw Error("RenderPass::prepare: a borrowed image is null");
+    if (image->extent().width != extent.width || image->extent().height != extent.height) {
+      throw Error("RenderPass::prepare: a borrowed image is " + std::to_string(image->extent().width) + "x" +
+                  std::to_string(image->extent().height) + " but the target is " + std::to_string(extent.width) + "x" +
+                  std::to_string(extent.height) + "; prepare the pass that owns it first");
+    }
+    borrowedViews.push_back(image->view());
+  }
+  const auto borrowedCount = static_cast<std::size_t>(std::count_if(
+      desc_.attachments.begin(), desc_.attachments.end(),
+      [](const AttachmentDesc& a) { return a.source == AttachmentSource::Borrowed; }));
+  if (borrowedViews.size() != borrowedCount) {
+    throw Error("RenderPass::prepare: the pass has " + std::to_string(borrowedCount) + " borrowed attachment(s), " +
+                std::to_string(borrowedViews.size()) + " image(s) were given");
+  }
+  if (target_ == &target && generation_ == target.generation() && !framebuffers_.empty() &&
+      borrowedViews == borrowedViews_)
+    return false;
   const bool usesTarget = std::any_of(desc_.attachments.begin(), desc_.attachments.end(),
-                                      [](const AttachmentDesc& a) { return a.fromTarget; });
+                                      [](const AttachmentDesc& a) { return a.source == AttachmentSource::Target; });
   for (const AttachmentDesc& a : desc_.attachments) {
-    if (a.fromTarget && a.format != target.colorFormat()) {
-      throw Error("RenderPass: the render target's colour format changed (" +
-                  std::to_string(static_cast<int>(target.colorFormat())) + " vs " +
-                  std::to_string(static_cast<int>(a.format)) + "); build the pass for this target");
+    if (a.source == AttachmentSource::Target && a.format != target.colorFormat()) {
+      throw Error("RenderPass: the render target's colour format changed (" + core::formatName(target.colorFormat()) +
+                  " vs " + core::formatName(a.format) + "); build the pass for this target");
     }
   }
   framebuffers_.clear();
   owned_.clear();
   for (const AttachmentDesc& a : desc_.attachments) {
-    if (a.fromTarget) {
+    if (a.source != AttachmentSource::Owned) {
       owned_.emplace_back(std::nullopt);
       continue;
     }
     const VkImageUsageFlags usage =
         (a.depth ? VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT : VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT) | a.extraUsage;
     owned_.emplace_back(core::Image(*context_, core::ImageDesc{extent.width, extent.height, a.format, usage,
-                                                   a.depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT}));
+                                                               a.depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT}));
   }
   const std::uint32_t count = usesTarget ? target.imageCount() : 1;
   for (std::uint32_t i = 0; i < count; ++i) {
     std::vector<VkImageView> views;
+    std::size_t nextBorrowed = 0;
     for (std::size_t a = 0; a < desc_.attachments.size(); ++a) {
-      views.push_back(desc_.attachments[a].fromTarget ? target.imageView(i) : owned_[a]->view());
+      switch (desc_.attachments[a].source) {
+        case AttachmentSource::Target: views.push_back(target.imageView(i)); break;
+        case AttachmentSource::Borrowed: views.push_back(borrowedViews[nextBorrowed++]); break;
+        case AttachmentSource::Owned: views.push_back(owned_[a]->view()); break;
+      }
     }
     VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
     info.renderPass = pass_.get();
@@ -178,6 +223,7 @@ bool RenderPass::prepare(const core::RenderTarget& target) {
   extent_ = extent;
   target_ = &target;
   generation_ = target.generation();
+  borrowedViews_ = std::move(borrowedViews);
   return true;
 }
 
@@ -189,7 +235,7 @@ VkFramebuffer RenderPass::framebuffer(std::uint32_t imageIndex) const {
 const core::Image& RenderPass::attachment(std::uint32_t index) const {
   if (index >= owned_.size() || !owned_[index]) {
     throw Error("RenderPass::attachment: attachment " + std::to_string(index) +
-                " is not owned by the pass (it is the target's image, or prepare() was not called)");
+                " is not owned by the pass (it is the target's or a borrowed image, or prepare() was not called)");
   }
   return *owned_[index];
 }

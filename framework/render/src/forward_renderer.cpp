@@ -1,6 +1,7 @@
 #include "fw/render/forward_renderer.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
 
@@ -44,85 +45,43 @@ std::vector<std::byte> packLights(const scene::Lights& lights) {
   return out;
 }
 
-ForwardRenderer::ForwardRenderer(const core::Context& context, const scene::Scene& scene, core::RenderTarget& target,
+ForwardRenderer::ForwardRenderer(const core::Context& context, const GpuScene& scene, core::RenderTarget& target,
                                  std::uint32_t framesInFlight, DebugView view)
     : context_(context),
       scene_(scene),
       target_(target),
       view_(view),
-      pass_(context, presetFor(target), target, clearColorOf(scene, target)),
+      pass_(context, presetFor(target), target, clearColorOf(scene.scene(), target)),
       frameLayout_(context,
                    {{0, gpu::DescriptorKind::UniformBuffer, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
                      sizeof(FrameUniforms)},
                     {kLightsBinding, gpu::DescriptorKind::StorageBuffer, VK_SHADER_STAGE_FRAGMENT_BIT,
-                     lightBufferSize(scene.lights.points.size())}}),
-      materialLayout_(context, {{0, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0}}),
+                     lightBufferSize(scene.scene().lights.points.size())}}),
       pipeline_(context, pass_, [&] {
         gpu::PipelineDesc d;
         d.vertexShader = "forward/forward.vert";
         d.fragmentShader = "forward/forward.frag";
-        d.vertex = gpu::VertexDescriptor::positionNormalUv();
-        d.setLayouts = {frameLayout_.handle(), materialLayout_.handle()};
+        d.vertex = GpuScene::vertexLayout();
+        d.setLayouts = {frameLayout_.handle(), scene.materialLayout().handle()};
         d.pushConstantSize = sizeof(InstancePush);
         return d;
       }()),
       frameSets_(context, frameLayout_, framesInFlight),
-      lightBytes_(packLights(scene.lights)) {
-  // Upload once: every model, every texture, plus the white fallback for untextured instances.
-  models_.reserve(scene.models.size());
-  for (const scene::Model& m : scene.models) {
-    models_.emplace_back(context, m.mesh, gpu::VertexDescriptor::positionNormalUv());
-  }
-  textures_.reserve(scene.textures.size() + 1);
-  for (const scene::Texture& t : scene.textures) {
-    textures_.push_back(
-        gpu::Texture::fromFile(context, t.file, t.srgb ? gpu::TextureKind::Color : gpu::TextureKind::Data));
-  }
-  textures_.push_back(gpu::Texture::white(context));
-  textureSets_.reserve(textures_.size());
-  for (const gpu::Texture& t : textures_) {
-    textureSets_.emplace_back(context, materialLayout_, 1);
-    textureSets_.back().setImage(0, t.image().view(), t.sampler());
-  }
-
-  auto modelIndex = [&](const std::string& id) {
-    for (std::size_t i = 0; i < scene.models.size(); ++i) {
-      if (scene.models[i].id == id) return i;
-    }
-    throw Error("ForwardRenderer: an instance uses model '" + id + "', which the scene does not define");
-  };
-  auto textureIndex = [&](const std::string& id) {
-    for (std::size_t i = 0; i < scene.textures.size(); ++i) {
-      if (scene.textures[i].id == id) return i;
-    }
-    throw Error("ForwardRenderer: an instance uses texture '" + id + "', which the scene does not define");
-  };
-  for (const scene::Technique& technique : scene.techniques) {
-    for (const scene::Instance& inst : technique.instances) {
-      Draw d;
-      d.model = modelIndex(inst.model);
-      d.textureSet = inst.textures.empty() ? textures_.size() - 1 : textureIndex(inst.textures.front());
-      d.push.model = inst.world;
-      d.push.colorSpecular = glm::vec4(inst.color, inst.specular);
-      d.push.shininess = inst.shininess;
-      draws_.push_back(d);
-    }
-  }
+      lightBytes_(packLights(scene.scene().lights)) {
   pass_.prepare(target_);
 }
 
-void ForwardRenderer::updateUniforms(std::uint32_t frameIndex) { updateUniforms(frameIndex, scene_.camera); }
-
-void ForwardRenderer::updateUniforms(std::uint32_t frameIndex, const scene::Camera& cam) {
+void ForwardRenderer::update(std::uint32_t frameIndex, const scene::Camera& cam) {
   const VkExtent2D extent = target_.extent();
   const float aspect = extent.height == 0 ? 1.0f : static_cast<float>(extent.width) / static_cast<float>(extent.height);
+  const scene::Scene& s = scene_.scene();
   uniforms_.view = cam.view();
   uniforms_.proj = cam.projection(aspect);
   uniforms_.cameraPosition = glm::vec4(cam.position, 1.0f);
-  uniforms_.ambient = glm::vec4(scene_.lights.ambient, 0.0f);
+  uniforms_.ambient = glm::vec4(s.lights.ambient, 0.0f);
   uniforms_.nearPlane = cam.nearPlane;
   uniforms_.farPlane = cam.farPlane;
-  uniforms_.lightCount = static_cast<std::uint32_t>(scene_.lights.points.size());
+  uniforms_.lightCount = static_cast<std::uint32_t>(s.lights.points.size());
   uniforms_.encodeSrgb = core::isSrgbFormat(target_.colorFormat()) ? 0u : 1u;
   frameSets_.update(frameIndex, 0, std::as_bytes(std::span(&uniforms_, 1)));
   frameSets_.update(frameIndex, kLightsBinding, lightBytes_);
@@ -133,15 +92,19 @@ void ForwardRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std:
   pass_.begin(cmd, imageIndex);
   pipeline_.bind(cmd);
   frameSets_.bind(cmd, pipeline_.layout(), 0, frameIndex);
-  std::size_t boundTexture = textureSets_.size();
-  for (Draw& d : draws_) {
-    if (d.textureSet != boundTexture) {
-      textureSets_[d.textureSet].bind(cmd, pipeline_.layout(), 1, 0);
-      boundTexture = d.textureSet;
+  std::size_t boundMaterial = SIZE_MAX;
+  for (const GpuInstance& inst : scene_.instances()) {
+    if (inst.material != boundMaterial) {
+      scene_.material(inst.material).bind(cmd, pipeline_.layout(), 1, 0);
+      boundMaterial = inst.material;
     }
-    d.push.view = static_cast<std::uint32_t>(view_);
-    pipeline_.push(cmd, &d.push, sizeof d.push);
-    models_[d.model].draw(cmd);
+    InstancePush push;
+    push.model = inst.world;
+    push.colorSpecular = glm::vec4(inst.color, inst.specular);
+    push.shininess = inst.shininess;
+    push.view = static_cast<std::uint32_t>(view_);
+    pipeline_.push(cmd, &push, sizeof push);
+    scene_.model(inst.model).draw(cmd);
   }
   gpu::RenderPass::end(cmd);
 }

@@ -3,31 +3,34 @@
 #include <string>
 
 #include "fw/core/offscreen_target.hpp"
-#include "fw/render/forward_renderer.hpp"
+#include "fw/render/gpu_scene.hpp"
+#include "fw/render/renderer.hpp"
 
 namespace fw::render {
 
 Image8 renderOffscreen(const core::Context& context, const scene::Scene& scene, std::uint32_t width,
-                       std::uint32_t height, DebugView view) {
+                       std::uint32_t height, DebugView view, std::string_view mode) {
   if (width == 0 || height == 0 || width > 16384 || height > 16384) {
     throw Error("renderOffscreen: image size " + std::to_string(width) + "x" + std::to_string(height) +
                 " is out of range (1..16384)");
   }
   core::OffscreenTarget target(context, VkExtent2D{width, height}, 1, VK_FORMAT_R8G8B8A8_UNORM);
-  ForwardRenderer renderer(context, scene, target, 1, view);
-  renderer.updateUniforms(0);
-  context.submitImmediate([&](VkCommandBuffer cmd) { renderer.record(cmd, 0, 0); });
+  const GpuScene gpuScene(context, scene);
+  const std::unique_ptr<Renderer> renderer =
+      makeRenderer(mode.empty() ? std::string_view(scene.render.mode) : mode, context, gpuScene, target, {1, view});
+  renderer->update(0, scene.camera);
+  context.submitImmediate([&](VkCommandBuffer cmd) { renderer->record(cmd, 0, 0); });
   return Image8{width, height, target.readback(0)};
 }
 
 Image8 renderOffscreen(const scene::Scene& scene, std::uint32_t width, std::uint32_t height, DebugView view,
-                       const std::string& deviceName, bool validation) {
+                       const std::string& deviceName, bool validation, std::string_view mode) {
   core::ContextOptions options;
   options.applicationName = "testbed render";
   options.deviceName = deviceName;
   options.validation = validation;
   core::Context context(options);
-  Image8 image = renderOffscreen(context, scene, width, height, view);
+  Image8 image = renderOffscreen(context, scene, width, height, view, mode);
   context.waitIdle();
   if (context.validationMessageCount() > 0) {
     throw Error("the validation layer reported " + std::to_string(context.validationMessageCount()) +

@@ -3,8 +3,12 @@
 // changes (window resize).
 //
 // Presets:
-//  - WindowColorDepth:    target colour (final PRESENT_SRC_KHR) + owned depth.
+//  - WindowColorDepth:    target colour (final PRESENT_SRC_KHR) + owned depth (stored, so a later pass
+//                         can test against it).
 //  - OffscreenColorDepth: target colour (final TRANSFER_SRC_OPTIMAL, ready for readback) + owned depth.
+//  - Overlay:             target colour and a borrowed depth (another pass's stored depth), both
+//                         LOADed: draws over a finished frame, depth-tested against what it holds
+//                         (the collider wireframes over any renderer's output).
 //  - GBuffer (DESIGN.md): owned position RGBA16F, normal RGBA16F, albedo RGBA8 UNORM (alpha = specular
 //    intensity), depth D32; all end in SHADER_READ_ONLY_OPTIMAL and are created SAMPLED | INPUT_ATTACHMENT,
 //    so a later lighting pass can read them as sampler2D (attachment(i)).
@@ -25,15 +29,26 @@
 
 namespace fw::gpu {
 
+/// Where an attachment's image comes from.
+enum class AttachmentSource {
+  Owned,     ///< created by the pass in prepare() (depth, G-buffer targets)
+  Target,    ///< the RenderTarget's colour image i (format = the target's colorFormat())
+  Borrowed,  ///< an image another object owns, handed to prepare() (e.g. a finished frame's depth)
+};
+
 /// One attachment of a render pass.
 struct AttachmentDesc {
-  bool fromTarget = false;  ///< true: the RenderTarget's colour image i (format = target's colorFormat())
-  VkFormat format = VK_FORMAT_UNDEFINED;  ///< for owned attachments (and the expected target format)
-  bool depth = false;                     ///< a depth attachment (owned)
+  AttachmentSource source = AttachmentSource::Owned;  ///< who owns the image
+  VkFormat format = VK_FORMAT_UNDEFINED;  ///< its format (for Target: the expected target format)
+  bool depth = false;                     ///< a depth attachment
   VkImageLayout finalLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;  ///< layout after the pass
   VkImageUsageFlags extraUsage = 0;       ///< owned images: usage besides the attachment bit
   bool store = true;                      ///< keep the contents after the pass
-  VkClearValue clear{};                   ///< loaded as this at the start of the pass
+  VkClearValue clear{};                   ///< with load = CLEAR: the value the pass starts from
+  VkAttachmentLoadOp load = VK_ATTACHMENT_LOAD_OP_CLEAR;  ///< CLEAR, LOAD (keep what is there) or DONT_CARE
+  /// Layout the image is in when the pass begins; UNDEFINED (contents discarded) only with CLEAR or
+  /// DONT_CARE. With LOAD, the layout the previous pass left it in (its finalLayout).
+  VkImageLayout initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
 };
 
 /// One subpass: indices into the attachment list.
@@ -48,12 +63,15 @@ struct RenderPassDesc {
   std::vector<SubpassDesc> subpasses;  ///< chained 0 -> 1 -> ... with by-region dependencies
 };
 
-enum class RenderPassPreset { WindowColorDepth, OffscreenColorDepth, GBuffer };
+enum class RenderPassPreset { WindowColorDepth, OffscreenColorDepth, GBuffer, Overlay };
 
 /// The attachments of a preset (see header). `targetFormat` is the target's colour format (ignored
-/// for GBuffer); `clearColor` clears every colour attachment, depth clears to 1.
+/// for GBuffer); `clearColor` clears every colour attachment, depth clears to 1. For Overlay the
+/// target's final layout comes from `targetFinalLayout` (PRESENT_SRC_KHR or TRANSFER_SRC_OPTIMAL) and
+/// attachment 1 is the borrowed depth, in DEPTH_STENCIL_ATTACHMENT_OPTIMAL before and after.
 [[nodiscard]] RenderPassDesc presetDesc(const core::Context& context, RenderPassPreset preset, VkFormat targetFormat,
-                                        glm::vec4 clearColor = glm::vec4(0.0f));
+                                        glm::vec4 clearColor = glm::vec4(0.0f),
+                                        VkImageLayout targetFinalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
 
 class RenderPass {
  public:
@@ -64,9 +82,11 @@ class RenderPass {
   RenderPass(const core::Context& context, RenderPassPreset preset, const core::RenderTarget& target,
              glm::vec4 clearColor = glm::vec4(0.0f));
 
-  /// (Re)creates framebuffers and owned images when `target` is new or its generation() changed.
-  /// Cheap when nothing changed: call it once per frame before begin(). Returns true if it rebuilt.
-  bool prepare(const core::RenderTarget& target);
+  /// (Re)creates framebuffers and owned images when `target` is new, its generation() changed or a
+  /// borrowed image changed. `borrowed` supplies the Borrowed attachments in order (each of the
+  /// target's extent; throws fw::Error otherwise). Cheap when nothing changed: call it once per
+  /// frame before begin(). Returns true if it rebuilt.
+  bool prepare(const core::RenderTarget& target, const std::vector<const core::Image*>& borrowed = {});
   /// Begins the pass on framebuffer `imageIndex` (0 when no attachment comes from the target), with
   /// the clear values, and sets the dynamic viewport and scissor to the whole extent.
   void begin(VkCommandBuffer cmd, std::uint32_t imageIndex) const;
@@ -88,6 +108,8 @@ class RenderPass {
   [[nodiscard]] const RenderPassDesc& desc() const { return desc_; }  ///< the attachments and subpasses
   /// The owned image of attachment `index` (G-buffer targets, depth); throws for a target attachment.
   [[nodiscard]] const core::Image& attachment(std::uint32_t index) const;
+  /// Index of the first depth attachment of subpass 0, if any.
+  [[nodiscard]] std::optional<std::uint32_t> depthAttachment() const { return desc_.subpasses.at(0).depth; }
   /// Framebuffer for `imageIndex`.
   [[nodiscard]] VkFramebuffer framebuffer(std::uint32_t imageIndex) const;
 
@@ -101,6 +123,7 @@ class RenderPass {
   VkExtent2D extent_{0, 0};
   const core::RenderTarget* target_ = nullptr;
   std::uint64_t generation_ = 0;
+  std::vector<VkImageView> borrowedViews_;  // what the framebuffers were built with
 };
 
 }  // namespace fw::gpu

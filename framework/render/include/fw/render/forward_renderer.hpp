@@ -1,12 +1,14 @@
-// fw::render::ForwardRenderer: the baseline renderer. One pass, one pipeline (shaders/forward/),
-// every instance of every technique lit by every point light of the scene (shaders/include/lighting.glsl).
+// fw::render::ForwardRenderer: the baseline renderer ("forward" mode). One pass, one pipeline
+// (shaders/forward/), every instance of a borrowed GpuScene lit by every point light of the scene
+// (shaders/include/lighting.glsl).
 //
-//   ForwardRenderer renderer(context, scene, target);
-//   per frame: renderer.updateUniforms(frame.frameIndex);
-//              renderer.record(frame.cmd, frame.imageIndex, frame.frameIndex);
+//   GpuScene gpuScene(context, scene);
+//   auto renderer = makeRenderer("forward", context, gpuScene, target);   // or ForwardRenderer(...)
+//   per frame: renderer->update(frame.frameIndex, scene.camera);
+//              renderer->record(frame.cmd, frame.imageIndex, frame.frameIndex);
 //
-// All uploads (meshes, textures) happen once in the constructor; a frame only memcpys uniforms and
-// records commands (no allocation unless the target was recreated).
+// The GpuScene uploaded meshes and textures; a frame only memcpys uniforms and records commands
+// (no allocation unless the target was recreated).
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -21,11 +23,11 @@
 #include "fw/core/context.hpp"
 #include "fw/core/render_target.hpp"
 #include "fw/gpu/descriptor.hpp"
-#include "fw/gpu/model.hpp"
 #include "fw/gpu/pipeline.hpp"
 #include "fw/gpu/render_pass.hpp"
-#include "fw/gpu/texture.hpp"
 #include "fw/render/debug_view.hpp"
+#include "fw/render/gpu_scene.hpp"
+#include "fw/render/renderer.hpp"
 #include "fw/scene/scene.hpp"
 
 namespace fw::render {
@@ -70,52 +72,36 @@ static_assert(sizeof(InstancePush) == 88);
 /// buffer is never empty).
 [[nodiscard]] std::vector<std::byte> packLights(const scene::Lights& lights);
 
-class ForwardRenderer {
+class ForwardRenderer final : public Renderer {
  public:
-  /// Uploads every model and texture of `scene` and builds the pass and pipeline for `target`.
-  /// `scene` and `target` must outlive the renderer. Throws fw::Error naming a missing model/texture.
-  ForwardRenderer(const core::Context& context, const scene::Scene& scene, core::RenderTarget& target,
+  /// Builds the pass and pipeline for `target` over `scene` (both must outlive the renderer).
+  ForwardRenderer(const core::Context& context, const GpuScene& scene, core::RenderTarget& target,
                   std::uint32_t framesInFlight = 2, DebugView view = DebugView::Composite);
 
-  /// Writes frame slot `frameIndex`'s uniforms: camera (aspect from the target's extent), ambient, lights.
-  void updateUniforms(std::uint32_t frameIndex);
-  /// The same with `camera` in place of the scene's (an interactive viewer's orbit camera).
-  void updateUniforms(std::uint32_t frameIndex, const scene::Camera& camera);
-  /// (Re)creates what depends on the target's images (framebuffers, depth) if they changed; record()
-  /// does it too, but a BaseProject calls it from pipelinesAndDescriptorSetsInit after a resize.
-  void prepareTarget() { pass_.prepare(target_); }
-  /// Records the whole pass into `cmd` for target image `imageIndex`, using frame slot `frameIndex`'s
-  /// uniforms; rebuilds framebuffers first if the target's generation() changed.
-  void record(VkCommandBuffer cmd, std::uint32_t imageIndex, std::uint32_t frameIndex = 0);
+  void prepareTarget() override { pass_.prepare(target_); }
+  void update(std::uint32_t frameIndex, const scene::Camera& camera) override;
+  void record(VkCommandBuffer cmd, std::uint32_t imageIndex, std::uint32_t frameIndex) override;
+  void setView(DebugView view) override { view_ = view; }
+  [[nodiscard]] DebugView view() const override { return view_; }
+  [[nodiscard]] std::string_view mode() const override { return "forward"; }
+  [[nodiscard]] const core::Image& depth() const override { return pass_.attachment(kDepthAttachment); }
 
-  /// Selects the debug view of later record() calls.
-  void setView(DebugView view) { view_ = view; }
-  [[nodiscard]] DebugView view() const { return view_; }                   ///< the current view
   [[nodiscard]] const gpu::RenderPass& renderPass() const { return pass_; }  ///< its pass
   [[nodiscard]] const FrameUniforms& lastUniforms() const { return uniforms_; }  ///< last written
   /// Draws recorded per record() call (one per instance).
-  [[nodiscard]] std::size_t drawCount() const { return draws_.size(); }
+  [[nodiscard]] std::size_t drawCount() const { return scene_.instanceCount(); }
 
  private:
-  struct Draw {
-    std::size_t model;        // index into models_
-    std::size_t textureSet;   // index into textureSets_
-    InstancePush push;
-  };
+  static constexpr std::uint32_t kDepthAttachment = 1;
   const core::Context& context_;
-  const scene::Scene& scene_;
+  const GpuScene& scene_;
   core::RenderTarget& target_;
   DebugView view_;
   gpu::RenderPass pass_;
   gpu::DescriptorSetLayout frameLayout_;
-  gpu::DescriptorSetLayout materialLayout_;
   gpu::Pipeline pipeline_;
   gpu::DescriptorSet frameSets_;
-  std::vector<gpu::Model> models_;
-  std::vector<gpu::Texture> textures_;          // scene textures, then the white fallback last
-  std::vector<gpu::DescriptorSet> textureSets_;  // one per texture
-  std::vector<Draw> draws_;
-  std::vector<std::byte> lightBytes_;            // packed once; rewritten per frame without allocating
+  std::vector<std::byte> lightBytes_;  // packed once; rewritten per frame without allocating
   FrameUniforms uniforms_;
 };
 

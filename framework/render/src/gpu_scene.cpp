@@ -1,0 +1,65 @@
+#include "fw/render/gpu_scene.hpp"
+
+#include <string>
+
+namespace fw::render {
+
+namespace {
+bool isMirror(const glm::mat4& world) { return glm::determinant(glm::mat3(world)) < 0.0f; }
+}  // namespace
+
+GpuScene::GpuScene(const core::Context& context, const scene::Scene& scene)
+    : context_(context),
+      scene_(scene),
+      materialLayout_(context, {{kAlbedoBinding, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0}}) {
+  models_.reserve(scene.models.size());
+  for (const scene::Model& m : scene.models) models_.emplace_back(context, m.mesh, vertexLayout());
+  textures_.reserve(scene.textures.size() + 1);
+  for (const scene::Texture& t : scene.textures) {
+    textures_.push_back(
+        gpu::Texture::fromFile(context, t.file, t.srgb ? gpu::TextureKind::Color : gpu::TextureKind::Data));
+  }
+  textures_.push_back(gpu::Texture::white(context));
+  materialSets_.reserve(textures_.size());
+  for (const gpu::Texture& t : textures_) {
+    materialSets_.emplace_back(context, materialLayout_, 1);
+    materialSets_.back().setImage(kAlbedoBinding, t.image().view(), t.sampler());
+  }
+
+  // Indices through the scene's own lookups (which name an unknown id in their error).
+  const std::size_t white = textures_.size() - 1;
+  for (const scene::Technique& technique : scene.techniques) {
+    for (const scene::Instance& inst : technique.instances) {
+      GpuInstance g;
+      g.model = static_cast<std::size_t>(&scene.model(inst.model) - scene.models.data());
+      g.material = inst.textures.empty()
+                       ? white
+                       : static_cast<std::size_t>(&scene.texture(inst.textures.front()) - scene.textures.data());
+      g.world = inst.world;
+      g.mirrored = isMirror(inst.world);
+      g.color = inst.color;
+      g.specular = inst.specular;
+      g.shininess = inst.shininess;
+      instances_.push_back(g);
+      instanceIds_.emplace_back(inst.id);
+    }
+  }
+}
+
+std::size_t GpuScene::instanceIndex(std::string_view id) const {
+  for (std::size_t i = 0; i < instanceIds_.size(); ++i) {
+    if (instanceIds_[i] == id) return i;
+  }
+  throw Error("GpuScene: no instance has the id '" + std::string(id) + "' (scene " + scene_.file.string() + ")");
+}
+
+void GpuScene::setWorld(std::size_t index, const glm::mat4& world) {
+  if (index >= instances_.size()) {
+    throw Error("GpuScene::setWorld: instance " + std::to_string(index) + " does not exist (the scene has " +
+                std::to_string(instances_.size()) + ")");
+  }
+  instances_[index].world = world;
+  instances_[index].mirrored = isMirror(world);
+}
+
+}  // namespace fw::render
