@@ -1,11 +1,13 @@
 // `testbed view SCENE.json [--frames N] [--width W --height H] [--device NAME] [--validation]`:
-// the scene in a real GLFW window, drawn every frame by the ForwardRenderer through the window's
-// swapchain, with an orbit camera around the scene camera's target.
+// the scene in a real GLFW window, drawn every frame through the window's swapchain by the renderer
+// of the scene's render.mode, with an orbit camera around the scene camera's target.
 //
-// It is the smallest complete BaseProject sample: localInit uploads the scene once (ForwardRenderer),
-// pipelinesAndDescriptorSetsInit rebuilds what depends on the swapchain images (framebuffers and
-// depth) after every resize, updateUniformBuffer moves the camera, populateCommandBuffer records the
-// pass. Exit 0; 1 when the validation layer reported anything; 2 on bad input or no display.
+// It is the smallest complete BaseProject sample: localInit uploads the scene once (GpuScene) and
+// makes its renderer (makeRenderer), pipelinesAndDescriptorSetsInit rebuilds what depends on the
+// swapchain images (framebuffers and depth) after every resize, onFrame turns input into the orbit
+// camera (fw::render::OrbitCamera over the Window's input state), updateUniformBuffer hands the
+// camera to the renderer, populateCommandBuffer records the frame. BaseProject::run drives it.
+// Exit 0; 1 when the validation layer reported anything; 2 on bad input or no display.
 #include <GLFW/glfw3.h>
 
 #include <glm/glm.hpp>
@@ -14,51 +16,25 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "args.hpp"
 #include "command.hpp"
 #include "fw/core/base_project.hpp"
+#include "fw/render/camera_control.hpp"
 #include "fw/render/debug_view.hpp"
-#include "fw/render/forward_renderer.hpp"
+#include "fw/render/gpu_scene.hpp"
+#include "fw/render/renderer.hpp"
 #include "fw/scene/scene.hpp"
 
 namespace {
-
-// GLFW delivers scroll offsets only through a callback, and the window's user pointer belongs to
-// fw::core::Window, so the callback adds to this counter and the viewer takes it once per frame.
-// (One viewer window per process.)
-double pendingScroll = 0.0;
-void onScroll(GLFWwindow* /*window*/, double /*dx*/, double dy) { pendingScroll += dy; }
-
-/// Spherical coordinates of the camera around its target, +Y up: the orbit the keys and mouse drive.
-struct Orbit {
-  glm::vec3 target{0.0f};
-  float radius = 1.0f;
-  float yawDegrees = 0.0f;    // about +Y, 0 = camera on +Z of the target
-  float pitchDegrees = 0.0f;  // above the target's horizontal plane
-
-  static Orbit around(const fw::scene::Camera& camera) {
-    Orbit o;
-    o.target = camera.target;
-    const glm::vec3 offset = camera.position - camera.target;
-    o.radius = std::max(glm::length(offset), 1e-3f);
-    o.yawDegrees = glm::degrees(std::atan2(offset.x, offset.z));
-    o.pitchDegrees = glm::degrees(std::asin(std::clamp(offset.y / o.radius, -1.0f, 1.0f)));
-    return o;
-  }
-  [[nodiscard]] glm::vec3 position() const {
-    const float yaw = glm::radians(yawDegrees), pitch = glm::radians(pitchDegrees);
-    return target + radius * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
-  }
-};
 
 constexpr float kKeyYawRate = 90.0f;     // degrees per second (left / right)
 constexpr float kKeyPitchRate = 60.0f;   // degrees per second (up / down)
 constexpr float kDragRate = 0.3f;        // degrees per pixel of mouse drag
 constexpr float kZoomStep = 0.9f;        // radius factor per scroll notch
-constexpr float kMaxPitch = 89.0f;       // keeps the look-at matrix away from the up vector
 
 const char* const kKeysHelp =
     "keys: arrows or left-drag rotate around the target, scroll zooms, R resets the camera,\n"
@@ -66,8 +42,8 @@ const char* const kKeysHelp =
 
 class SceneViewer final : public fw::core::BaseProject {
  public:
-  SceneViewer(const fw::scene::Scene& scene, int width, int height)
-      : scene_(scene), width_(width), height_(height), home_(Orbit::around(scene.camera)), orbit_(home_) {}
+  SceneViewer(const fw::scene::Scene& scene, int width, int height, std::uint64_t resizeEvery)
+      : scene_(scene), width_(width), height_(height), resizeEvery_(resizeEvery), home_(homeOrbit(scene)), orbit_(home_) {}
 
   /// How many times the swapchain-dependent objects were built (1 + one per resize).
   [[nodiscard]] int targetBuilds() const { return targetBuilds_; }
@@ -81,9 +57,11 @@ class SceneViewer final : public fw::core::BaseProject {
   }
 
   void localInit() override {
-    renderer_.emplace(context(), scene_, target(), framesInFlight(), fw::render::parseDebugView(scene_.render.view));
-    glfwSetScrollCallback(window(), &onScroll);
-    pendingScroll = 0.0;
+    gpuScene_.emplace(context(), scene_);
+    renderer_ = fw::render::makeRenderer(scene_.render.mode, context(), *gpuScene_, target(),
+                                         {framesInFlight(), fw::render::parseDebugView(scene_.render.view)});
+    std::printf("testbed view: %s on %s\n%s", scene_.file.string().c_str(), context().deviceName().c_str(), kKeysHelp);
+    std::fflush(stdout);
   }
   // Note: the pipeline uses a dynamic viewport, so only the framebuffers and the depth image follow
   // the swapchain; prepareTarget() rebuilds them for the new images.
@@ -92,18 +70,24 @@ class SceneViewer final : public fw::core::BaseProject {
     ++targetBuilds_;
   }
   void localCleanup() override {
-    glfwSetScrollCallback(window(), nullptr);
     renderer_.reset();
+    gpuScene_.reset();
+  }
+
+  void onFrame() override {
+    if (resizeEvery_ != 0 && frameCount() >= lastResize_ + resizeEvery_) {
+      // Between frames, as a user's drag would: smaller, larger, back to the start.
+      const int sizes[3][2] = {{width_ * 3 / 4 + 1, height_ * 3 / 4 + 1}, {width_ + 64, height_ + 48}, {width_, height_}};
+      windowObject()->setSize(sizes[nextSize_][0], sizes[nextSize_][1]);
+      nextSize_ = (nextSize_ + 1) % 3;
+      lastResize_ = frameCount();
+    }
+    handleInput(static_cast<float>(deltaTime()));
   }
 
   void updateUniformBuffer(std::uint32_t frameIndex) override {
     frameIndex_ = frameIndex;  // populateCommandBuffer, called next, records with this slot's uniforms
-    handleInput(static_cast<float>(deltaTime()));
-    fw::scene::Camera camera = scene_.camera;
-    camera.position = orbit_.position();
-    camera.target = orbit_.target;
-    camera.up = glm::vec3(0.0f, 1.0f, 0.0f);  // the orbit is about +Y (DESIGN.md: +Y up)
-    renderer_->updateUniforms(frameIndex, camera);
+    renderer_->update(frameIndex, orbit_.camera(scene_.camera));
   }
 
   void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
@@ -111,50 +95,42 @@ class SceneViewer final : public fw::core::BaseProject {
   }
 
  private:
+  // Zooming stays between the clip planes, so the target never leaves the view frustum.
+  static fw::render::OrbitCamera homeOrbit(const fw::scene::Scene& scene) {
+    fw::render::OrbitCamera o = fw::render::OrbitCamera::around(scene.camera);
+    o.minRadius = 2.0f * scene.camera.nearPlane;
+    o.maxRadius = std::max(o.minRadius, 0.9f * scene.camera.farPlane);
+    o.zoom(1.0f);
+    return o;
+  }
+
   void handleInput(float dt) {
-    GLFWwindow* w = window();
-    if (glfwGetKey(w, GLFW_KEY_ESCAPE) == GLFW_PRESS) glfwSetWindowShouldClose(w, GLFW_TRUE);
-    if (glfwGetKey(w, GLFW_KEY_LEFT) == GLFW_PRESS) orbit_.yawDegrees -= kKeyYawRate * dt;
-    if (glfwGetKey(w, GLFW_KEY_RIGHT) == GLFW_PRESS) orbit_.yawDegrees += kKeyYawRate * dt;
-    if (glfwGetKey(w, GLFW_KEY_UP) == GLFW_PRESS) orbit_.pitchDegrees += kKeyPitchRate * dt;
-    if (glfwGetKey(w, GLFW_KEY_DOWN) == GLFW_PRESS) orbit_.pitchDegrees -= kKeyPitchRate * dt;
-    if (glfwGetKey(w, GLFW_KEY_R) == GLFW_PRESS) orbit_ = home_;
+    const fw::core::InputState& in = input();
+    if (in.keyDown(GLFW_KEY_ESCAPE)) windowObject()->requestClose();
+    const float yaw = (in.keyDown(GLFW_KEY_RIGHT) ? 1.0f : 0.0f) - (in.keyDown(GLFW_KEY_LEFT) ? 1.0f : 0.0f);
+    const float pitch = (in.keyDown(GLFW_KEY_UP) ? 1.0f : 0.0f) - (in.keyDown(GLFW_KEY_DOWN) ? 1.0f : 0.0f);
+    orbit_.rotate(kKeyYawRate * dt * yaw, kKeyPitchRate * dt * pitch);
+    if (in.keyDown(GLFW_KEY_R)) orbit_ = home_;
     for (int i = 0; i < 5; ++i) {
-      if (glfwGetKey(w, GLFW_KEY_1 + i) == GLFW_PRESS) renderer_->setView(static_cast<fw::render::DebugView>(i));
+      if (in.keyPressed(GLFW_KEY_1 + i)) renderer_->setView(static_cast<fw::render::DebugView>(i));
     }
-
-    double x = 0.0, y = 0.0;
-    glfwGetCursorPos(w, &x, &y);
-    if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
-      if (dragging_) {
-        orbit_.yawDegrees -= kDragRate * static_cast<float>(x - lastX_);
-        orbit_.pitchDegrees += kDragRate * static_cast<float>(y - lastY_);
-      }
-      dragging_ = true;
-    } else {
-      dragging_ = false;
+    if (in.mouseDown(GLFW_MOUSE_BUTTON_LEFT)) {
+      const glm::dvec2 d = in.cursorDelta();
+      orbit_.rotate(-kDragRate * static_cast<float>(d.x), kDragRate * static_cast<float>(d.y));
     }
-    lastX_ = x;
-    lastY_ = y;
-
-    if (pendingScroll != 0.0) {
-      orbit_.radius *= std::pow(kZoomStep, static_cast<float>(pendingScroll));
-      pendingScroll = 0.0;
-    }
-    // Stay between the clip planes, so the target never leaves the view frustum by zooming.
-    const float nearest = 2.0f * scene_.camera.nearPlane, farthest = 0.9f * scene_.camera.farPlane;
-    orbit_.radius = std::clamp(orbit_.radius, nearest, std::max(nearest, farthest));
-    orbit_.pitchDegrees = std::clamp(orbit_.pitchDegrees, -kMaxPitch, kMaxPitch);
+    if (in.scroll() != 0.0) orbit_.zoom(std::pow(kZoomStep, static_cast<float>(in.scroll())));
   }
 
   const fw::scene::Scene& scene_;
   int width_, height_;
-  Orbit home_, orbit_;
-  std::optional<fw::render::ForwardRenderer> renderer_;
+  std::uint64_t resizeEvery_;
+  fw::render::OrbitCamera home_, orbit_;
+  std::optional<fw::render::GpuScene> gpuScene_;
+  std::unique_ptr<fw::render::Renderer> renderer_;
   std::uint32_t frameIndex_ = 0;
   int targetBuilds_ = 0;
-  bool dragging_ = false;
-  double lastX_ = 0.0, lastY_ = 0.0;
+  std::uint64_t lastResize_ = 0;
+  int nextSize_ = 0;
 };
 
 int runView(std::span<const std::string> argv) {
@@ -189,42 +165,13 @@ int runView(std::span<const std::string> argv) {
         "without a screen run it under a virtual X server: xvfb-run -a testbed view " +
         args.positionalValue(0) + " ...");
   }
-  if (scene.render.mode != "forward") {
-    std::fprintf(stderr, "testbed view: note: the scene asks for the '%s' renderer; this command renders forward\n",
-                 scene.render.mode.c_str());
-  }
-
   fw::core::RunOptions options;
   options.frames = frames;
   options.deviceName = args.getOptional("device").value_or("");
   options.validation = args.flagSet("validation");
 
-  SceneViewer viewer(scene, width, height);
-  viewer.init(options);
-  std::printf("testbed view: %s on %s\n%s", scene.file.string().c_str(), viewer.context().deviceName().c_str(),
-              kKeysHelp);
-  std::fflush(stdout);
-  try {
-    std::uint64_t lastResize = 0;
-    int nextSize = 0;
-    while (!viewer.shouldClose() && (frames == 0 || viewer.frameCount() < frames)) {
-      if (resizeEvery != 0 && viewer.frameCount() >= lastResize + resizeEvery) {
-        // Between frames, as a user's drag would: smaller, larger, back to the start.
-        const int sizes[3][2] = {{width * 3 / 4 + 1, height * 3 / 4 + 1}, {width + 64, height + 48}, {width, height}};
-        viewer.windowObject()->setSize(sizes[nextSize][0], sizes[nextSize][1]);
-        nextSize = (nextSize + 1) % 3;
-        lastResize = viewer.frameCount();
-      }
-      viewer.drawFrame();
-    }
-  } catch (...) {
-    try {
-      viewer.cleanup();  // release the renderer before the Context goes
-    } catch (...) {
-    }
-    throw;
-  }
-  viewer.cleanup();
+  SceneViewer viewer(scene, width, height, resizeEvery);
+  viewer.run(options);
   const std::uint32_t messages = viewer.context().validationMessageCount();
   std::printf("testbed view: %llu frames, swapchain objects built %d time(s), %u validation message(s)\n",
               static_cast<unsigned long long>(viewer.frameCount()), viewer.targetBuilds(), messages);

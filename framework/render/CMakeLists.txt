@@ -6,6 +6,7 @@ add_library(fw_render
   src/debug_view.cpp
   src/gpu_scene.cpp
   src/renderer.cpp
+  src/camera_control.cpp
   src/forward_renderer.cpp
   src/offscreen.cpp)
 add_library(fw::render ALIAS fw_render)

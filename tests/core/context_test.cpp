@@ -250,4 +250,82 @@ TEST(Context, NoVulkanDriverSaysToInstallLavapipe) {
   }
 }
 
+// ---- the device choice as a pure function, on synthetic device lists (so it does not hold
+// trivially on a one-device machine) ----
+
+using fw::core::chooseDevice;
+using fw::core::DeviceCandidate;
+
+constexpr VkPhysicalDeviceType kCpu = VK_PHYSICAL_DEVICE_TYPE_CPU;
+constexpr VkPhysicalDeviceType kDiscrete = VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU;
+constexpr VkPhysicalDeviceType kIntegrated = VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU;
+constexpr VkPhysicalDeviceType kVirtual = VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU;
+constexpr VkPhysicalDeviceType kOther = VK_PHYSICAL_DEVICE_TYPE_OTHER;
+
+TEST(DeviceChoice, BestTypeWinsWhateverTheEnumerationOrder) {
+  const std::vector<DeviceCandidate> devices = {{"llvmpipe (LLVM 15)", kCpu, ""},
+                                                {"Virtio GPU", kVirtual, ""},
+                                                {"Intel UHD 770", kIntegrated, ""},
+                                                {"NVIDIA H100", kDiscrete, ""},
+                                                {"Mystery", kOther, ""}};
+  EXPECT_EQ(chooseDevice(devices, ""), 3u);  // discrete
+  // Every rotation of the list: the discrete GPU still wins; without it, the integrated one; then
+  // virtual; then the CPU; then other.
+  for (std::size_t r = 0; r < devices.size(); ++r) {
+    std::vector<DeviceCandidate> rotated(devices.begin() + static_cast<std::ptrdiff_t>(r), devices.end());
+    rotated.insert(rotated.end(), devices.begin(), devices.begin() + static_cast<std::ptrdiff_t>(r));
+    EXPECT_EQ(rotated[chooseDevice(rotated, "")].name, "NVIDIA H100") << "rotation " << r;
+  }
+  std::vector<DeviceCandidate> remaining = devices;
+  for (const char* expected : {"NVIDIA H100", "Intel UHD 770", "Virtio GPU", "llvmpipe (LLVM 15)", "Mystery"}) {
+    const std::size_t chosen = chooseDevice(remaining, "");
+    EXPECT_EQ(remaining[chosen].name, expected);
+    remaining.erase(remaining.begin() + static_cast<std::ptrdiff_t>(chosen));
+  }
+}
+
+TEST(DeviceChoice, UnusableDevicesAreSkippedAndTiesGoToTheFirst) {
+  const std::vector<DeviceCandidate> devices = {{"NVIDIA A", kDiscrete, "no graphics queue"},
+                                                {"llvmpipe", kCpu, ""},
+                                                {"NVIDIA B", kDiscrete, ""},
+                                                {"NVIDIA C", kDiscrete, ""}};
+  EXPECT_EQ(chooseDevice(devices, ""), 2u);
+  const std::vector<DeviceCandidate> none = {{"old GPU", kDiscrete, "supports only Vulkan 1.0"}};
+  try {
+    (void)chooseDevice(none, "");
+    ADD_FAILURE() << "no usable device must throw";
+  } catch (const fw::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("old GPU (unusable: supports only Vulkan 1.0)"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)chooseDevice({}, ""), fw::Error);
+}
+
+TEST(DeviceChoice, NameMatchesCaseInsensitivelyAndOverridesTheType) {
+  const std::vector<DeviceCandidate> devices = {{"NVIDIA H100 80GB", kDiscrete, ""},
+                                                {"llvmpipe (LLVM 15.0.6, 256 bits)", kCpu, ""},
+                                                {"Intel Arc", kIntegrated, "no VK_KHR_swapchain"}};
+  EXPECT_EQ(chooseDevice(devices, "LLVMPIPE"), 1u);
+  EXPECT_EQ(chooseDevice(devices, "h100"), 0u);
+  EXPECT_EQ(chooseDevice(devices, "nv"), 0u);  // a part of the name is enough
+  try {
+    (void)chooseDevice(devices, "arc");
+    ADD_FAILURE() << "a matching but unusable device must throw";
+  } catch (const fw::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no VK_KHR_swapchain"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DeviceChoice, ANameThatMatchesNothingThrowsListingEveryDevice) {
+  const std::vector<DeviceCandidate> devices = {{"NVIDIA H100", kDiscrete, ""}, {"llvmpipe", kCpu, ""}};
+  try {
+    (void)chooseDevice(devices, "radeon");
+    ADD_FAILURE() << "a name that matches nothing must throw";
+  } catch (const fw::Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("'radeon'"), std::string::npos) << message;
+    EXPECT_NE(message.find("NVIDIA H100"), std::string::npos) << message;
+    EXPECT_NE(message.find("llvmpipe"), std::string::npos) << message;
+  }
+}
+
 }  // namespace

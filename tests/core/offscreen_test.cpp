@@ -145,7 +145,8 @@ TEST(Offscreen, NullSemaphoresAndRealSemaphoresAreBothValid) {
 // The course lifecycle, headless: a sample that clears to its clearColor.
 class ClearSample : public BaseProject {
  public:
-  int initCalls = 0, cleanupCalls = 0, localInitCalls = 0, localCleanupCalls = 0, uniformCalls = 0;
+  int initCalls = 0, cleanupCalls = 0, localInitCalls = 0, localCleanupCalls = 0, uniformCalls = 0, frameHooks = 0;
+  std::vector<std::uint64_t> framesSeenByHook;  // frameCount() when onFrame ran: before each frame
   std::optional<test::ClearPass> pass;
 
  protected:
@@ -165,6 +166,10 @@ class ClearSample : public BaseProject {
     pass.reset();
   }
   void localCleanup() override { ++localCleanupCalls; }
+  void onFrame() override {
+    ++frameHooks;
+    framesSeenByHook.push_back(frameCount());
+  }
   void updateUniformBuffer(std::uint32_t frameIndex) override {
     ++uniformCalls;
     EXPECT_LT(frameIndex, framesInFlight());
@@ -183,6 +188,9 @@ TEST(BaseProjectOffscreen, RunsTheCourseLifecycleAndClears) {
   app.run(options);
   EXPECT_EQ(app.frameCount(), 3u);
   EXPECT_EQ(app.uniformCalls, 3);
+  EXPECT_EQ(app.frameHooks, 3);
+  EXPECT_EQ(app.framesSeenByHook, (std::vector<std::uint64_t>{0, 1, 2})) << "the hook runs before each frame";
+  EXPECT_TRUE(app.lastFrame().empty()) << "no --out: nothing kept";
   EXPECT_EQ(app.localInitCalls, 1);
   EXPECT_EQ(app.initCalls, 1);
   EXPECT_EQ(app.cleanupCalls, 1);
@@ -194,6 +202,19 @@ TEST(BaseProjectOffscreen, RunsTheCourseLifecycleAndClears) {
   // Frame 3 used image (3-1) % 2 = 0 of the two offscreen images; both were cleared the same way.
   for (std::uint32_t i = 0; i < app.offscreenTarget()->imageCount(); ++i)
     EXPECT_EQ(countMismatches(app.offscreenTarget()->readback(i), toUnorm8({0.07f, 0.61f, 0.25f, 1.0f})), 0u);
+  EXPECT_EQ(app.context().validationMessageCount(), 0u);
+}
+
+TEST(BaseProjectOffscreen, OutKeepsTheLastFrame) {
+  ClearSample app;
+  RunOptions options;
+  options.offscreen = true;
+  options.frames = 2;
+  options.validation = true;
+  options.out = "last.png";
+  app.run(options);
+  ASSERT_EQ(app.lastFrame().size(), std::size_t{40} * 30 * 4);
+  EXPECT_EQ(countMismatches(app.lastFrame(), toUnorm8({0.07f, 0.61f, 0.25f, 1.0f})), 0u);
   EXPECT_EQ(app.context().validationMessageCount(), 0u);
 }
 
@@ -213,6 +234,24 @@ TEST(RunOptions, ParsesTheSampleFlags) {
   EXPECT_THROW((void)parseRunOptions(2, unknown), fw::Error);
   const char* missing[] = {"sample", "--device"};
   EXPECT_THROW((void)parseRunOptions(2, missing), fw::Error);
+  const char* out[] = {"sample", "--offscreen", "--out", "frame.png"};
+  const auto withOut = parseRunOptions(4, out);
+  ASSERT_TRUE(withOut.has_value());
+  EXPECT_EQ(withOut->out, std::filesystem::path("frame.png"));
+  EXPECT_EQ(withOut->frames, 0u);
+  // Errors name the flag they are about.
+  try {
+    (void)parseRunOptions(3, bad);
+    ADD_FAILURE() << "--frames x must throw";
+  } catch (const fw::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--frames"), std::string::npos) << e.what();
+  }
+  try {
+    (void)parseRunOptions(2, unknown);
+    ADD_FAILURE() << "--fast must throw";
+  } catch (const fw::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--fast"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 
 #include "fw/core/context.hpp"
 #include "fw/core/offscreen_target.hpp"
+#include "fw/render/camera_control.hpp"
 #include "fw/render/forward_renderer.hpp"
 #include "fw/render/gpu_scene.hpp"
 #include "fw/render/renderer.hpp"
@@ -516,6 +517,90 @@ TEST_F(Render, SrgbTargetStoresTheSameBytesAsUnormTarget) {
     for (std::size_t i = 0; i < bytes[0].size(); ++i) largest = std::max(largest, std::abs(bytes[0][i] - bytes[1][i]));
     EXPECT_LE(largest, 1) << "view " << render::debugViewName(view) << ": largest difference in 8-bit steps";
   }
+}
+
+// ---- the interactive cameras (plain math, hand-computed expectations) ----
+
+void expectNear(glm::vec3 got, glm::vec3 want, const char* what) {
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], want[i], 1e-5f) << what << " component " << i;
+}
+
+TEST(OrbitCamera, PositionFollowsYawAndPitchAroundTheTarget) {
+  render::OrbitCamera o;
+  o.target = {1.0f, 2.0f, 3.0f};
+  o.radius = 2.0f;
+  expectNear(o.position(), {1.0f, 2.0f, 5.0f}, "yaw 0: on +Z of the target");
+  o.yawDegrees = 90.0f;
+  expectNear(o.position(), {3.0f, 2.0f, 3.0f}, "yaw 90: on +X");
+  o.yawDegrees = 180.0f;
+  expectNear(o.position(), {1.0f, 2.0f, 1.0f}, "yaw 180: on -Z");
+  o.yawDegrees = 0.0f;
+  o.pitchDegrees = 30.0f;  // height r sin 30 = 1, horizontal r cos 30 = sqrt(3)
+  expectNear(o.position(), {1.0f, 3.0f, 3.0f + std::sqrt(3.0f)}, "pitch 30");
+}
+
+TEST(OrbitCamera, AroundInvertsPositionAndRotateClampsThePitch) {
+  scene::Camera c;
+  c.target = {1.0f, 0.0f, -2.0f};
+  c.position = {1.0f + 3.0f, 0.0f, -2.0f};  // 3 m on +X: yaw 90, pitch 0
+  render::OrbitCamera o = render::OrbitCamera::around(c);
+  EXPECT_NEAR(o.radius, 3.0f, 1e-5f);
+  EXPECT_NEAR(o.yawDegrees, 90.0f, 1e-4f);
+  EXPECT_NEAR(o.pitchDegrees, 0.0f, 1e-4f);
+  expectNear(o.position(), c.position, "around() then position()");
+  o.rotate(10.0f, 200.0f);
+  EXPECT_NEAR(o.yawDegrees, 100.0f, 1e-4f);
+  EXPECT_EQ(o.pitchDegrees, render::OrbitCamera::kMaxPitch);
+  o.rotate(0.0f, -500.0f);
+  EXPECT_EQ(o.pitchDegrees, -render::OrbitCamera::kMaxPitch);
+  o.minRadius = 1.0f;
+  o.maxRadius = 4.0f;
+  o.zoom(0.1f);
+  EXPECT_EQ(o.radius, 1.0f);
+  o.zoom(100.0f);
+  EXPECT_EQ(o.radius, 4.0f);
+  o.zoom(0.5f);
+  EXPECT_EQ(o.radius, 2.0f);
+  // The camera it gives looks at the target from position(), up +Y, the base's lens kept.
+  c.fovYDegrees = 33.0f;
+  const scene::Camera out = o.camera(c);
+  expectNear(out.position, o.position(), "camera position");
+  expectNear(out.target, c.target, "camera target");
+  EXPECT_EQ(out.fovYDegrees, 33.0f);
+  expectNear(out.up, {0.0f, 1.0f, 0.0f}, "up");
+}
+
+TEST(FlyCamera, ForwardRightAndMoveFollowTheHeading) {
+  render::FlyCamera f;
+  expectNear(f.forward(), {0.0f, 0.0f, -1.0f}, "yaw 0 looks along -Z");
+  expectNear(f.right(), {1.0f, 0.0f, 0.0f}, "yaw 0: right is +X");
+  f.yawDegrees = 90.0f;  // turned left
+  expectNear(f.forward(), {-1.0f, 0.0f, 0.0f}, "yaw 90 looks along -X");
+  expectNear(f.right(), {0.0f, 0.0f, -1.0f}, "yaw 90: right is -Z");
+  f.move(2.0f, 1.0f, 0.5f);
+  expectNear(f.position, {-2.0f, 0.5f, -1.0f}, "2 ahead, 1 right, 0.5 up");
+  f.yawDegrees = 0.0f;
+  f.pitchDegrees = 45.0f;
+  const float h = std::sqrt(0.5f);
+  expectNear(f.forward(), {0.0f, h, -h}, "pitch 45 looks up at 45 degrees");
+  expectNear(f.right(), {1.0f, 0.0f, 0.0f}, "right stays horizontal");
+  f.turn(0.0f, 90.0f);
+  EXPECT_EQ(f.pitchDegrees, render::FlyCamera::kMaxPitch);
+}
+
+TEST(FlyCamera, FromLooksAtTheTargetAndTheViewPutsItAhead) {
+  scene::Camera c;
+  c.position = {0.0f, 1.0f, 0.0f};
+  c.target = {-3.0f, 1.0f, 0.0f};  // along -X: yaw 90
+  const render::FlyCamera f = render::FlyCamera::from(c);
+  EXPECT_NEAR(f.yawDegrees, 90.0f, 1e-4f);
+  EXPECT_NEAR(f.pitchDegrees, 0.0f, 1e-4f);
+  // A point 5 m ahead is on the view axis, 5 m in front (-Z in view space, right-handed).
+  const glm::vec4 ahead = f.camera(c).view() * glm::vec4(f.position + 5.0f * f.forward(), 1.0f);
+  expectNear(glm::vec3(ahead), {0.0f, 0.0f, -5.0f}, "view space of a point ahead");
+  // A point 1 m to the right lands on +X in view space.
+  const glm::vec4 right = f.camera(c).view() * glm::vec4(f.position + f.forward() * 5.0f + f.right(), 1.0f);
+  expectNear(glm::vec3(right), {1.0f, 0.0f, -5.0f}, "view space of a point to the right");
 }
 
 // ---- every shipped scene (scenes/*.json) ----

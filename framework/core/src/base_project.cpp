@@ -1,49 +1,33 @@
 // fw::core::BaseProject: the course's lifecycle over Window, Context, RenderTarget and FrameLoop.
 #include "fw/core/base_project.hpp"
 
-#include <charconv>
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
-#include <cstring>
-#include <string_view>
 
 namespace fw::core {
 
 std::optional<RunOptions> parseRunOptions(int argc, const char* const* argv) {
   RunOptions options;
-  const char* program = argc > 0 && argv[0] != nullptr ? argv[0] : "sample";
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    auto value = [&](const char* name) -> std::string_view {
-      if (i + 1 >= argc) throw Error(std::string(name) + " needs a value (see --help)");
-      return argv[++i];
-    };
-    if (arg == "--help" || arg == "-h") {
-      std::printf(
-          "usage: %s [--offscreen] [--frames N] [--device NAME] [--validation]\n"
-          "  --offscreen      render without a window (offscreen images; CI, lavapipe)\n"
-          "  --frames N       stop after N frames (default: until the window is closed; offscreen: 1)\n"
-          "  --device NAME    use the Vulkan device whose name contains NAME (e.g. llvmpipe)\n"
-          "  --validation     turn on the Khronos validation layer (also TESTBED_VALIDATION=1)\n"
-          "  --help           this text\n",
-          program);
-      return std::nullopt;
-    } else if (arg == "--offscreen") {
-      options.offscreen = true;
-    } else if (arg == "--validation") {
-      options.validation = true;
-    } else if (arg == "--frames") {
-      const std::string_view v = value("--frames");
-      std::uint32_t n = 0;
-      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-      if (ec != std::errc() || end != v.data() + v.size())
-        throw Error("--frames expects a non-negative integer, got '" + std::string(v) + "'");
-      options.frames = n;
-    } else if (arg == "--device") {
-      options.deviceName = std::string(value("--device"));
-      if (options.deviceName.empty()) throw Error("--device expects a device name (part of it is enough)");
-    } else {
-      throw Error("unknown option '" + std::string(arg) + "' (see --help)");
-    }
+  CLI::App app("A sample of the testbed framework: opens a window, or renders offscreen with --offscreen.",
+               argc > 0 && argv[0] != nullptr ? argv[0] : "sample");
+  app.add_flag("--offscreen", options.offscreen, "render without a window (offscreen images; CI, lavapipe)");
+  app.add_option("--frames", options.frames, "stop after N frames (default: until the window is closed; offscreen: 1)")
+      ->type_name("N");
+  app.add_option("--out", options.out, "offscreen: keep the last frame for the sample to write as FILE (PNG)")
+      ->type_name("FILE");
+  app.add_option("--device", options.deviceName, "use the Vulkan device whose name contains NAME (e.g. llvmpipe)")
+      ->type_name("NAME")
+      ->check(CLI::Validator([](const std::string& v) { return v.empty() ? std::string("expects a device name") : std::string(); },
+                             "NAME"));
+  app.add_flag("--validation", options.validation, "turn on the Khronos validation layer (also TESTBED_VALIDATION=1)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::printf("%s", app.help().c_str());
+    return std::nullopt;
+  } catch (const CLI::ParseError& e) {
+    throw Error(std::string(e.what()) + " (see --help)");
   }
   return options;
 }
@@ -59,7 +43,9 @@ void BaseProject::run(const RunOptions& options) {
   init(options);
   const std::uint64_t frames = options.frames != 0 ? options.frames : (options.offscreen ? 1 : 0);
   try {
-    while (frames == 0 ? !shouldClose() : framesDrawn_ < frames) drawFrame();
+    // Until N frames are drawn or the window is closed (Esc, the close button), whichever comes first.
+    while (!shouldClose() && (frames == 0 || framesDrawn_ < frames)) drawFrame();
+    if (offscreen_ != nullptr && !options.out.empty() && framesDrawn_ > 0) lastPixels_ = offscreen_->readback(lastImage_);
   } catch (...) {
     try {
       cleanup();  // release the sample's objects before the Context goes
@@ -107,7 +93,11 @@ void BaseProject::init(const RunOptions& options) {
 
 bool BaseProject::drawFrame() {
   if (!initialised_) throw Error("BaseProject::drawFrame before init");
-  if (window_) Window::pollEvents();
+  if (window_) window_->pollInput();
+  const auto now = std::chrono::steady_clock::now();
+  deltaTime_ = framesDrawn_ == 0 ? 0.0 : std::chrono::duration<double>(now - lastFrame_).count();
+  lastFrame_ = now;
+  onFrame();
   std::optional<Frame> frame = frameLoop_->beginFrame();
 
   if (target_->generation() != generation_) {
@@ -122,12 +112,10 @@ bool BaseProject::drawFrame() {
   }
   if (!frame) return false;
 
-  const auto now = std::chrono::steady_clock::now();
-  deltaTime_ = framesDrawn_ == 0 ? 0.0 : std::chrono::duration<double>(now - lastFrame_).count();
-  lastFrame_ = now;
   updateUniformBuffer(frame->frameIndex);
   populateCommandBuffer(frame->cmd, frame->imageIndex);
   frameLoop_->endFrame(*frame);
+  lastImage_ = frame->imageIndex;
   ++framesDrawn_;
   return true;
 }
@@ -139,6 +127,11 @@ void BaseProject::cleanup() {
   if (pipelinesAlive_) pipelinesAndDescriptorSetsCleanup();
   pipelinesAlive_ = false;
   localCleanup();
+}
+
+const InputState& BaseProject::input() const {
+  static const InputState idle;  // offscreen: nothing is ever pressed
+  return window_ ? window_->input() : idle;
 }
 
 bool BaseProject::shouldClose() const { return window_ != nullptr && window_->shouldClose(); }

@@ -57,6 +57,12 @@ Window::Window(const WindowOptions& options) {
   glfwSetWindowUserPointer(window_, this);
   glfwSetFramebufferSizeCallback(window_, &Window::onFramebufferSize);
   glfwSetWindowIconifyCallback(window_, &Window::onIconify);
+  glfwSetKeyCallback(window_, &Window::onKey);
+  glfwSetMouseButtonCallback(window_, &Window::onMouseButton);
+  glfwSetScrollCallback(window_, &Window::onScroll);
+  double x = 0.0, y = 0.0;
+  glfwGetCursorPos(window_, &x, &y);
+  input_.cursor_ = input_.previousCursor_ = {x, y};
 }
 
 Window::~Window() {
@@ -109,6 +115,36 @@ bool Window::shouldClose() const { return glfwWindowShouldClose(window_) == GLFW
 void Window::pollEvents() { glfwPollEvents(); }
 
 bool Window::consumeResized() { return std::exchange(resized_, false); }
+
+void Window::pollInput() {
+  input_.keysPressed_.fill(false);
+  input_.scroll_ = 0.0;
+  input_.previousCursor_ = input_.cursor_;
+  pollEvents();
+  double x = 0.0, y = 0.0;
+  glfwGetCursorPos(window_, &x, &y);
+  input_.cursor_ = {x, y};
+}
+
+void Window::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+
+void Window::onKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods*/) {
+  auto* self = static_cast<Window*>(glfwGetWindowUserPointer(window));
+  if (self == nullptr || !InputState::valid(key)) return;  // GLFW_KEY_UNKNOWN is -1
+  const auto k = static_cast<std::size_t>(key);
+  if (action == GLFW_PRESS) self->input_.keysPressed_[k] = true;
+  if (action != GLFW_REPEAT) self->input_.keysDown_[k] = action == GLFW_PRESS;
+}
+
+void Window::onMouseButton(GLFWwindow* window, int button, int action, int /*mods*/) {
+  auto* self = static_cast<Window*>(glfwGetWindowUserPointer(window));
+  if (self == nullptr || button < 0 || button >= InputState::kButtons) return;
+  self->input_.buttonsDown_[static_cast<std::size_t>(button)] = action == GLFW_PRESS;
+}
+
+void Window::onScroll(GLFWwindow* window, double /*dx*/, double dy) {
+  if (auto* self = static_cast<Window*>(glfwGetWindowUserPointer(window))) self->input_.scroll_ += dy;
+}
 
 void Window::onFramebufferSize(GLFWwindow* window, int /*width*/, int /*height*/) {
   if (auto* self = static_cast<Window*>(glfwGetWindowUserPointer(window))) self->resized_ = true;

@@ -8,17 +8,19 @@
 //     void pipelinesAndDescriptorSetsInit() override { /* render pass, framebuffers, pipelines, sets */ }
 //     void pipelinesAndDescriptorSetsCleanup() override { /* what the above created */ }
 //     void localCleanup() override { /* what localInit created */ }
+//     void onFrame() override { /* input(), game logic, move instances: runs before each frame */ }
 //     void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override { ... }
 //     void updateUniformBuffer(std::uint32_t frameIndex) override { ... }
 //   };
 //   int main(int argc, char** argv) {
-//     auto options = fw::core::parseRunOptions(argc, argv);   // --offscreen --frames N --device --validation
+//     auto options = fw::core::parseRunOptions(argc, argv);   // --offscreen --frames N --out --device --validation
 //     if (!options) return 0;                                 // --help was printed
-//     MySample app; app.run(*options);
+//     MySample app; app.run(*options);                        // never copy run(): use onFrame()
 //   }
 //
 // Call order: setWindowParameters, (window, Context, target, frame loop), localInit,
-// pipelinesAndDescriptorSetsInit, then per frame updateUniformBuffer + populateCommandBuffer;
+// pipelinesAndDescriptorSetsInit, then per frame onFrame (input already polled),
+// updateUniformBuffer + populateCommandBuffer;
 // when the target's images are recreated (window resized): pipelinesAndDescriptorSetsCleanup,
 // onResize, pipelinesAndDescriptorSetsInit (the course's behaviour); at the end
 // pipelinesAndDescriptorSetsCleanup, localCleanup. The Context lives until the BaseProject is
@@ -29,9 +31,11 @@
 
 #include <chrono>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/vec4.hpp>
 
@@ -49,10 +53,13 @@ struct RunOptions {
   std::uint32_t frames = 0; ///< frames to render; 0 = until the window is closed (offscreen: 1)
   std::string deviceName;   ///< substring of the Vulkan device name; empty = automatic choice
   bool validation = false;  ///< turn on the Khronos validation layer (also TESTBED_VALIDATION=1)
+  /// Offscreen: keep the last frame for the sample to write there (lastFrame()); empty = none.
+  std::filesystem::path out;
 };
 
-/// Parses `--offscreen`, `--frames N`, `--device NAME`, `--validation`, `--help`. Returns nullopt
-/// after printing the help for --help; throws fw::Error on an unknown option or a bad value.
+/// Parses `--offscreen`, `--frames N`, `--out FILE`, `--device NAME`, `--validation`, `--help`
+/// with CLI11. Returns nullopt after printing the help for --help; throws fw::Error naming the flag
+/// on an unknown option or a bad value.
 [[nodiscard]] std::optional<RunOptions> parseRunOptions(int argc, const char* const* argv);
 
 class BaseProject {
@@ -100,6 +107,11 @@ class BaseProject {
   [[nodiscard]] std::uint32_t framesInFlight() const { return frameLoop_->framesInFlight(); }
   /// The options init() was given.
   [[nodiscard]] const RunOptions& runOptions() const { return options_; }
+  /// Keyboard, mouse and scroll of this frame (all idle offscreen).
+  [[nodiscard]] const InputState& input() const;
+  /// After run() offscreen with RunOptions::out set: the last frame as RGBA8 rows, top row first
+  /// (empty otherwise). The sample writes it (e.g. fw::scene::writePng(options.out, ...)).
+  [[nodiscard]] const std::vector<std::uint8_t>& lastFrame() const { return lastPixels_; }
 
  protected:
   // ---- set in setWindowParameters() ----
@@ -120,7 +132,11 @@ class BaseProject {
   virtual void localCleanup() {}
   /// Records the frame's commands for target image `imageIndex` (the buffer is already begun).
   virtual void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) = 0;
-  /// Updates per-frame data (uniform buffers of frame slot `frameIndex`, input, game logic).
+  /// The per-frame hook: runs once per drawFrame() after input was polled, before a target image is
+  /// acquired (also while minimised): read input(), run game logic, move instances, resize or close
+  /// the window. deltaTime() is already this frame's.
+  virtual void onFrame() {}
+  /// Updates per-frame data of frame slot `frameIndex` (uniform buffers), once an image is acquired.
   virtual void updateUniformBuffer(std::uint32_t /*frameIndex*/) {}
   /// Called after the target's images were recreated, between cleanup and init of the pipelines.
   virtual void onResize() {}
@@ -135,6 +151,8 @@ class BaseProject {
   std::unique_ptr<FrameLoop> frameLoop_;
   std::uint64_t generation_ = 0;
   std::uint64_t framesDrawn_ = 0;
+  std::uint32_t lastImage_ = 0;
+  std::vector<std::uint8_t> lastPixels_;
   bool initialised_ = false;
   bool pipelinesAlive_ = false;
   std::chrono::steady_clock::time_point start_{};

@@ -14,6 +14,9 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <glm/vec2.hpp>
+
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,6 +33,39 @@ struct WindowOptions {
   int height = 600;               ///< client area height in screen coordinates
   std::string title = "testbed";  ///< window title
   bool resizable = true;          ///< the user may resize it
+};
+
+/// Keyboard and mouse as a sample reads them once per frame (Window::input()). Keys and buttons are
+/// GLFW's codes (GLFW_KEY_*, GLFW_MOUSE_BUTTON_*). "Pressed" means it went down since the previous
+/// frame (an edge, for toggles such as view switches); "down" means it is held now.
+class InputState {
+ public:
+  /// True while `key` is held.
+  [[nodiscard]] bool keyDown(int key) const { return valid(key) && keysDown_[static_cast<std::size_t>(key)]; }
+  /// True when `key` went down since the previous frame (also for a press and release in between).
+  [[nodiscard]] bool keyPressed(int key) const { return valid(key) && keysPressed_[static_cast<std::size_t>(key)]; }
+  /// True while mouse button `button` is held.
+  [[nodiscard]] bool mouseDown(int button) const {
+    return button >= 0 && button < kButtons && buttonsDown_[static_cast<std::size_t>(button)];
+  }
+  /// Cursor position in screen coordinates (origin top-left).
+  [[nodiscard]] glm::dvec2 cursor() const { return cursor_; }
+  /// Cursor movement since the previous frame.
+  [[nodiscard]] glm::dvec2 cursorDelta() const { return cursor_ - previousCursor_; }
+  /// Vertical scroll since the previous frame, in notches (positive: away from the user).
+  [[nodiscard]] double scroll() const { return scroll_; }
+
+ private:
+  friend class Window;
+  static constexpr int kKeys = GLFW_KEY_LAST + 1;
+  static constexpr int kButtons = GLFW_MOUSE_BUTTON_LAST + 1;
+  [[nodiscard]] static bool valid(int key) { return key >= 0 && key < kKeys; }
+  std::array<bool, kKeys> keysDown_{};
+  std::array<bool, kKeys> keysPressed_{};
+  std::array<bool, kButtons> buttonsDown_{};
+  glm::dvec2 cursor_{0.0};
+  glm::dvec2 previousCursor_{0.0};
+  double scroll_ = 0.0;
 };
 
 /// A GLFW window (no OpenGL context). Initialises GLFW on first use and terminates it when the
@@ -68,11 +104,24 @@ class Window {
   /// Returns and clears the "framebuffer size changed" flag set by GLFW's callback.
   [[nodiscard]] bool consumeResized();
 
+  /// Keyboard, mouse and scroll as of the last pollInput() (no global callbacks: GLFW's callbacks
+  /// reach this Window through its user pointer).
+  [[nodiscard]] const InputState& input() const { return input_; }
+  /// Starts a new input frame (clears presses and scroll), processes pending events and samples the
+  /// cursor. BaseProject calls it once per frame.
+  void pollInput();
+  /// Asks the window to close (as the user's close button does).
+  void requestClose();
+
  private:
   static void onFramebufferSize(GLFWwindow* window, int width, int height);
   static void onIconify(GLFWwindow* window, int iconified);
+  static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
+  static void onMouseButton(GLFWwindow* window, int button, int action, int mods);
+  static void onScroll(GLFWwindow* window, double dx, double dy);
 
   GLFWwindow* window_ = nullptr;
+  InputState input_;
   bool resized_ = false;
   bool iconified_ = false;
 };
