@@ -9,14 +9,16 @@ packages=(
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
   # Vulkan: loader, Mesa's lavapipe (CPU device), validation layer, GLSL compiler, vulkaninfo
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools vulkan-tools
-  # window system and headless display for the window tests
-  libglfw3-dev xvfb xauth
+  # window system, headless display and a small window manager (minimise) for the window tests
+  libglfw3-dev xvfb xauth jwm
   # header-only and asset libraries
   libglm-dev libtinygltf-dev libtinyobjloader-dev libstb-dev nlohmann-json3-dev
   # exact oracle and ray ground truth
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev libembree-dev
   # tests and benchmarks (FCL and Bullet are benchmark peers)
   libgtest-dev libgmock-dev libbenchmark-dev libfcl-dev libbullet-dev
+  # command lines (fw::core run options, testbed subcommands)
+  libcli11-dev
 )
 
 if [[ "${1:-}" == "--print" ]]; then printf '%s\n' "${packages[@]}"; exit 0; fi

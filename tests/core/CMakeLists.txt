@@ -8,11 +8,28 @@ gtest_discover_tests(core_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" LA
 add_executable(core_window_tests window_test.cpp)
 target_link_libraries(core_window_tests PRIVATE fw_core GTest::gtest_main testbed_warnings)
 find_program(XVFB_RUN xvfb-run)
+find_program(JWM jwm)  # a small window manager (Debian jwm): X11 windows are iconified only by one
+# A GTEST_SKIP inside these entries is reported by CTest as "skipped", not as "passed".
+set(gtest_skipped "\\[  SKIPPED \\]")
 if(XVFB_RUN)
   add_test(NAME CoreWindow.XvfbSwapchain
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:core_window_tests>)
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:core_window_tests>
+                   --gtest_filter=-CoreWindow.MinimisedByTheWindowManager*)
   set_tests_properties(CoreWindow.XvfbSwapchain PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 120
-                       LABELS "core;vulkan;window")
+                       LABELS "core;vulkan;window" SKIP_REGULAR_EXPRESSION "${gtest_skipped}")
+  if(JWM)
+    # jwm manages the Xvfb display from the start; the test waits for it to iconify the window.
+    # (twm was tried: it exits on a server without core fonts, as Xvfb here is.)
+    add_test(NAME CoreWindow.XvfbMinimiseUnderWindowManager
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+                     sh -c "${JWM} & exec \"$0\" --gtest_filter=CoreWindow.MinimisedByTheWindowManager*"
+                     $<TARGET_FILE:core_window_tests>)
+    set_tests_properties(CoreWindow.XvfbMinimiseUnderWindowManager PROPERTIES
+                         ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_WINDOW_MANAGER=jwm" TIMEOUT 120
+                         LABELS "core;vulkan;window" SKIP_REGULAR_EXPRESSION "${gtest_skipped}")
+  else()
+    message(STATUS "tests/core: jwm not found (apt-get install jwm), the minimise test is not registered")
+  endif()
 else()
   message(STATUS "tests/core: xvfb-run not found, the window test is not registered")
 endif()

@@ -1,5 +1,7 @@
-// WindowTarget + FrameLoop + BaseProject in a real GLFW window (Xvfb under CTest): render,
-// resize five times, minimise and restore, all with validation on and zero messages.
+// WindowTarget + FrameLoop + BaseProject in a real GLFW window (Xvfb under CTest): render, resize
+// five times; and, under a real window manager (jwm, started by the CTest entry), minimise and
+// restore, all with validation on and zero messages. Without a display or a window manager the
+// tests GTEST_SKIP, and CTest reports them as skipped (SKIP_REGULAR_EXPRESSION), never as passed.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -75,7 +77,7 @@ TEST(CoreWindow, NoDisplayGivesAnActionableError) {
   if (!savedWayland.empty()) ::setenv("WAYLAND_DISPLAY", savedWayland.c_str(), 1);
 }
 
-TEST(CoreWindow, RendersResizesMinimisesAndRestores) {
+TEST(CoreWindow, RendersAndResizes) {
   if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "no DISPLAY: run under xvfb-run -a";
   WindowSample app;
   app.init(windowed());
@@ -106,15 +108,48 @@ TEST(CoreWindow, RendersResizesMinimisesAndRestores) {
   EXPECT_EQ(app.pipelineInits, app.pipelineCleanups + 1);  // every rebuild paired with a cleanup
   EXPECT_FALSE(app.extentMismatch) << "framebuffers were used with a stale extent";
 
-  // Minimised: frames are skipped (and acquire sleeps instead of spinning); restored: they resume.
-  app.windowObject()->iconify();
-  const std::uint64_t framesBefore = app.frameCount();
-  for (int i = 0; i < 5; ++i) EXPECT_FALSE(app.drawFrame());
-  EXPECT_EQ(app.frameCount(), framesBefore);
-  app.windowObject()->restore();
-  EXPECT_EQ(drawFrames(app, 10, 100), 10);
-  EXPECT_GT(app.frameCount(), framesBefore);
+  app.cleanup();
+  EXPECT_EQ(app.pipelineInits, app.pipelineCleanups);
+  EXPECT_EQ(app.context().validationMessageCount(), 0u);
+}
 
+// Polls window events until `done()` holds or about `seconds` pass; returns done().
+template <typename Done>
+bool waitFor(Done done, double seconds) {
+  for (int i = 0; i < static_cast<int>(seconds * 100) && !done(); ++i) glfwWaitEventsTimeout(0.01);
+  return done();
+}
+
+// A real minimise: the window manager iconifies the window and GLFW reports it (nothing in the
+// wrapper pretends), frames are skipped while it is, and they resume after the restore.
+TEST(CoreWindow, MinimisedByTheWindowManagerSkipsFramesAndResumesWhenRestored) {
+  if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "no DISPLAY: run under xvfb-run -a";
+  const char* manager = std::getenv("TESTBED_WINDOW_MANAGER");
+  if (manager == nullptr || *manager == '\0')
+    GTEST_SKIP() << "no window manager (TESTBED_WINDOW_MANAGER unset): X11 windows are only iconified by one";
+  WindowSample app;
+  app.init(windowed());
+  struct Cleanup {  // also on a failed ASSERT: finish the frames before the objects go
+    WindowSample& app;
+    ~Cleanup() { app.cleanup(); }
+  } cleanup{app};
+  EXPECT_EQ(drawFrames(app, 5, 50), 5);
+  Window& window = *app.windowObject();
+  EXPECT_FALSE(window.minimised());
+
+  window.iconify();
+  ASSERT_TRUE(waitFor([&] { return glfwGetWindowAttrib(app.window(), GLFW_ICONIFIED) == GLFW_TRUE; }, 5.0))
+      << manager << " did not iconify the window within 5 s";
+  EXPECT_TRUE(window.minimised());
+  const std::uint64_t framesBefore = app.frameCount();
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(app.drawFrame()) << "a minimised window draws nothing";
+  EXPECT_EQ(app.frameCount(), framesBefore);
+
+  window.restore();
+  ASSERT_TRUE(waitFor([&] { return glfwGetWindowAttrib(app.window(), GLFW_ICONIFIED) == GLFW_FALSE; }, 5.0))
+      << manager << " did not restore the window within 5 s";
+  EXPECT_EQ(drawFrames(app, 10, 200), 10) << "frames resume after the restore";
+  EXPECT_FALSE(window.minimised());
   app.cleanup();
   EXPECT_EQ(app.pipelineInits, app.pipelineCleanups);
   EXPECT_EQ(app.context().validationMessageCount(), 0u);

@@ -94,14 +94,10 @@ bool Window::minimised() const {
   return iconified_ || glfwGetWindowAttrib(window_, GLFW_ICONIFIED) == GLFW_TRUE || e.width == 0 || e.height == 0;
 }
 
-void Window::iconify() {
-  glfwIconifyWindow(window_);
-  iconified_ = true;
-}
+void Window::iconify() { glfwIconifyWindow(window_); }
 
 void Window::restore() {
   glfwRestoreWindow(window_);
-  iconified_ = false;
   resized_ = true;  // the swapchain may be out of date after a restore
 }
 

@@ -87,13 +87,13 @@ class Window {
 
   /// Current framebuffer size in pixels (0x0 while minimised).
   [[nodiscard]] VkExtent2D framebufferExtent() const;
-  /// True while the window is minimised: iconified (as GLFW reports it, or through iconify()) or
-  /// with a 0x0 framebuffer.
+  /// True while the window is minimised: iconified as the window system reports it (GLFW's
+  /// iconify callback / attribute), or with a 0x0 framebuffer.
   [[nodiscard]] bool minimised() const;
-  /// Minimises the window. Also records the state itself, because without a window manager
-  /// (Xvfb in tests) X11 never reports iconification back.
+  /// Asks the window manager to minimise the window. Note: only a window manager iconifies X11
+  /// windows; without one (bare Xvfb) nothing happens and minimised() stays false, as it should.
   void iconify();
-  /// Restores a minimised window.
+  /// Asks the window manager to restore a minimised window.
   void restore();
   /// Resizes the client area (screen coordinates) and processes the resulting events.
   void setSize(int width, int height);
