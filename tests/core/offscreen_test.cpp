@@ -179,13 +179,17 @@ class ClearSample : public BaseProject {
   }
 };
 
-TEST(BaseProjectOffscreen, RunsTheCourseLifecycleAndClears) {
-  ClearSample app;
+RunOptions offscreenRun(std::uint32_t frames) {
   RunOptions options;
   options.offscreen = true;
-  options.frames = 3;
+  options.frames = frames;
   options.validation = true;
-  app.run(options);
+  return options;
+}
+
+TEST(BaseProjectOffscreen, RunsTheCourseLifecycleAndClears) {
+  ClearSample app;
+  app.run(offscreenRun(3));
   EXPECT_EQ(app.frameCount(), 3u);
   EXPECT_EQ(app.uniformCalls, 3);
   EXPECT_EQ(app.frameHooks, 3);
@@ -207,10 +211,7 @@ TEST(BaseProjectOffscreen, RunsTheCourseLifecycleAndClears) {
 
 TEST(BaseProjectOffscreen, OutKeepsTheLastFrame) {
   ClearSample app;
-  RunOptions options;
-  options.offscreen = true;
-  options.frames = 2;
-  options.validation = true;
+  RunOptions options = offscreenRun(2);
   options.out = "last.png";
   app.run(options);
   ASSERT_EQ(app.lastFrame().size(), std::size_t{40} * 30 * 4);

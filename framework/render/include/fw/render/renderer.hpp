@@ -27,12 +27,10 @@
 
 namespace fw::render {
 
+/// Held through std::unique_ptr (makeRenderer); a renderer borrows its scene and target.
 class Renderer {
  public:
   virtual ~Renderer() = default;
-  Renderer() = default;
-  Renderer(const Renderer&) = delete;
-  Renderer& operator=(const Renderer&) = delete;
 
   /// (Re)creates what depends on the target's images (framebuffers, depth, G-buffer) if they
   /// changed; record() does it too, but a BaseProject calls it after a resize.
