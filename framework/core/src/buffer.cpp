@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 namespace fw::core {
 
@@ -15,6 +16,26 @@ DeviceHandle<VkDeviceMemory> allocateMemory(const Context& context, const VkMemo
   return {context.device(), memory, vkFreeMemory};
 }
 
+template <typename Resource>
+DeviceHandle<VkDeviceMemory> bindNewMemory(const Context& context, Resource resource, VkMemoryPropertyFlags properties) {
+  static_assert(std::is_same_v<Resource, VkBuffer> || std::is_same_v<Resource, VkImage>);
+  VkMemoryRequirements requirements{};
+  if constexpr (std::is_same_v<Resource, VkBuffer>) {
+    vkGetBufferMemoryRequirements(context.device(), resource, &requirements);
+  } else {
+    vkGetImageMemoryRequirements(context.device(), resource, &requirements);
+  }
+  DeviceHandle<VkDeviceMemory> memory = allocateMemory(context, requirements, properties);
+  if constexpr (std::is_same_v<Resource, VkBuffer>) {
+    check(vkBindBufferMemory(context.device(), resource, memory.get(), 0), "vkBindBufferMemory");
+  } else {
+    check(vkBindImageMemory(context.device(), resource, memory.get(), 0), "vkBindImageMemory");
+  }
+  return memory;
+}
+template DeviceHandle<VkDeviceMemory> bindNewMemory<VkBuffer>(const Context&, VkBuffer, VkMemoryPropertyFlags);
+template DeviceHandle<VkDeviceMemory> bindNewMemory<VkImage>(const Context&, VkImage, VkMemoryPropertyFlags);
+
 Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryKind memory)
     : context_(&context), size_(size), memory_(memory) {
   if (size == 0) throw Error("fw::core::Buffer: size must be > 0 (an empty mesh or light list?)");
@@ -26,14 +47,10 @@ Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usa
   VkBuffer buffer = VK_NULL_HANDLE;
   check(vkCreateBuffer(context.device(), &info, nullptr, &buffer), "vkCreateBuffer");
   buffer_ = {context.device(), buffer, vkDestroyBuffer};
-
-  VkMemoryRequirements requirements{};
-  vkGetBufferMemoryRequirements(context.device(), buffer, &requirements);
-  const VkMemoryPropertyFlags properties = memory == MemoryKind::HostVisible
-                                               ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                               : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
-  memoryHandle_ = allocateMemory(context, requirements, properties);
-  check(vkBindBufferMemory(context.device(), buffer, memoryHandle_.get(), 0), "vkBindBufferMemory");
+  memoryHandle_ = bindNewMemory(context, buffer,
+                                memory == MemoryKind::HostVisible
+                                    ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                    : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   if (memory == MemoryKind::HostVisible) {
     check(vkMapMemory(context.device(), memoryHandle_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
   }

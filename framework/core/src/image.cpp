@@ -85,11 +85,7 @@ Image::Image(const Context& context, const ImageDesc& desc) : context_(&context)
   VkImage image = VK_NULL_HANDLE;
   check(vkCreateImage(context.device(), &info, nullptr, &image), "vkCreateImage");
   image_ = {context.device(), image, vkDestroyImage};
-
-  VkMemoryRequirements requirements{};
-  vkGetImageMemoryRequirements(context.device(), image, &requirements);
-  memory_ = allocateMemory(context, requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  check(vkBindImageMemory(context.device(), image, memory_.get(), 0), "vkBindImageMemory");
+  memory_ = bindNewMemory(context, image, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   view_ = createImageView(context, image, desc.format, desc.aspect);
 }
 

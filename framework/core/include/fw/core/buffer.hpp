@@ -25,6 +25,11 @@ enum class MemoryKind {
 [[nodiscard]] DeviceHandle<VkDeviceMemory> allocateMemory(const Context& context,
                                                           const VkMemoryRequirements& requirements,
                                                           VkMemoryPropertyFlags properties);
+/// Allocates memory of `properties` for `resource` (a VkBuffer or VkImage, by its own
+/// requirements) and binds it at offset 0.
+template <typename Resource>
+[[nodiscard]] DeviceHandle<VkDeviceMemory> bindNewMemory(const Context& context, Resource resource,
+                                                         VkMemoryPropertyFlags properties);
 
 class Buffer {
  public:
