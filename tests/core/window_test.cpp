@@ -165,4 +165,30 @@ TEST(CoreWindow, RunWithFrameCountStops) {
   EXPECT_EQ(app.context().validationMessageCount(), 0u);
 }
 
+// The per-frame hook runs in a window too, and closing the window from it ends run() (a sample's
+// Esc key): the frame of the request is still drawn, then the loop stops.
+class ClosingSample : public WindowSample {
+ public:
+  bool sawInputIdle = true;
+
+ protected:
+  void onFrame() override {
+    // Nobody types on the private Xvfb display: no key is down or pressed, no scroll.
+    for (int key = GLFW_KEY_SPACE; key <= GLFW_KEY_LAST; ++key)
+      if (input().keyDown(key) || input().keyPressed(key)) sawInputIdle = false;
+    if (input().scroll() != 0.0 || input().mouseDown(GLFW_MOUSE_BUTTON_LEFT)) sawInputIdle = false;
+    if (frameCount() == 3) windowObject()->requestClose();
+  }
+};
+
+TEST(CoreWindow, CloseRequestedFromTheFrameHookEndsRun) {
+  if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "no DISPLAY: run under xvfb-run -a";
+  ClosingSample app;
+  app.run(windowed());  // frames = 0: until the window is closed
+  EXPECT_EQ(app.frameCount(), 4u);
+  EXPECT_TRUE(app.shouldClose());
+  EXPECT_TRUE(app.sawInputIdle);
+  EXPECT_EQ(app.context().validationMessageCount(), 0u);
+}
+
 }  // namespace
