@@ -9,8 +9,8 @@ packages=(
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
   # Vulkan: loader, Mesa's lavapipe (CPU device), validation layer, GLSL compiler, vulkaninfo
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools vulkan-tools
-  # window system and headless display for the window tests
-  libglfw3-dev xvfb xauth
+  # window system, headless display and a small window manager (minimise) for the window tests
+  libglfw3-dev xvfb xauth jwm
   # header-only and asset libraries (CLI11: the command-line parser)
   libglm-dev libtinygltf-dev libtinyobjloader-dev libstb-dev nlohmann-json3-dev libcli11-dev
   # exact oracle and ray ground truth
