@@ -506,7 +506,7 @@ Frame renderReference(const fw::scene::Scene& scene, const Options& options) {
     for (std::size_t li = 0; li < scene.lights.points.size(); ++li) {
       const fw::scene::PointLight& L = scene.lights.points[li];
       const double r = L.radius;
-      if (boxDistance2(glm::dvec3(L.position), lo, hi) <= r * r * (1.0 + kLightMargin)) {
+      if (!options.cullLights || boxDistance2(glm::dvec3(L.position), lo, hi) <= r * r * (1.0 + kLightMargin)) {
         lightList.push_back(static_cast<std::uint32_t>(li));
       }
     }

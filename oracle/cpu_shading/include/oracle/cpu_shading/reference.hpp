@@ -107,6 +107,9 @@ struct Options {
   bool fromGBuffer = false;
   /// Compute the lit composite (the costly part); false leaves Frame::linear empty.
   bool lighting = true;
+  /// Skip, per 16x16 tile, the lights that cannot reach its points (where the formula is exactly 0);
+  /// false evaluates every light at every pixel (the test that the culling loses nothing).
+  bool cullLights = true;
   /// Worker threads; 0: std::thread::hardware_concurrency().
   unsigned threads = 0;
 };
