@@ -1,7 +1,8 @@
 // `testbed check-render SCENE.json [--mode MODE] [--view VIEW] [--width W --height H] [--keep DIR]
 // [--device NAME]`: renders the frame on the Vulkan device and with the CPU shading reference, then
 // compares them pixel by pixel (oracle/cpu_shading/compare.hpp: pixels compared, coverage
-// mismatches, share within 2 steps, largest difference, PSNR; DESIGN.md's tolerance). On failure,
+// mismatches, share within 2 steps, largest difference, PSNR; DESIGN.md's tolerance, or a tighter one
+// with --steps / --min-within / --max-mismatch). On failure,
 // and always with --keep, writes <stem>-result.png, -reference.png and -diff.png (a heat-map).
 // Exit 0 within tolerance, 1 over it, 2 on bad input.
 #include <algorithm>
@@ -38,7 +39,14 @@ int runCheckRender(std::span<const std::string> argv) {
   args.option("keep", "DIR", "always write the three PNGs into DIR (default: only on failure, into ./check-render)");
   args.option("device", "NAME", "use the first Vulkan device whose name contains NAME (default: automatic)");
   args.flag("validation", "turn on the Khronos validation layer; any message fails the command");
+  args.option("steps", "N", "a tighter tolerance: a covered pixel is within when its difference is <= N steps", "2");
+  args.option("min-within", "PERCENT", "a tighter tolerance: required share of covered pixels within", "99.5");
+  args.option("max-mismatch", "PERCENT", "a tighter tolerance: allowed coverage mismatches", "0.2");
   if (!args.parse(argv)) return testbed::kExitOk;
+  ref::Tolerance tolerance;
+  tolerance.steps = static_cast<int>(args.getInt("steps", 0, 2));
+  tolerance.minWithinShare = args.getDouble("min-within", 99.5, 100.0) / 100.0;
+  tolerance.maxMismatchShare = args.getDouble("max-mismatch", 0.0, 0.2) / 100.0;
 
   const std::filesystem::path file = args.positionalValue(0);
   const fw::scene::Scene scene = fw::scene::loadScene(file);
@@ -68,7 +76,7 @@ int runCheckRender(std::span<const std::string> argv) {
   const ref::Image8 reference = ref::viewImage(frame, view);
   const ref::Image8 result{gpu.width, gpu.height, std::move(gpu.rgba)};
   const ref::Comparison comparison =
-      ref::compareImages(result, reference, frame.coverage, ref::clearColor8(scene.render.clearColor));
+      ref::compareImages(result, reference, frame.coverage, ref::clearColor8(scene.render.clearColor), tolerance);
   std::printf("%s %s %s %ux%u: %s\n", file.filename().string().c_str(), mode.c_str(), viewName.c_str(), options.width,
               options.height, comparison.summary().c_str());
   if (!comparison.passes() || args.has("keep")) {

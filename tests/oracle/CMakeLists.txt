@@ -23,3 +23,12 @@ if(TARGET oracle_cpu_shading AND TARGET test_image_check AND TARGET fw_render)
                LABELS "render;vulkan;oracle"
     DISCOVERY_TIMEOUT 60)
 endif()
+
+# The commands themselves.
+if(TARGET testbed)
+  add_test(NAME CheckRenderCli.ExitCodesMetricsAndImages
+           COMMAND ${CMAKE_COMMAND} -DTESTBED=$<TARGET_FILE:testbed> -DSOURCE=${CMAKE_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/check_render_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render_cli.cmake)
+  set_tests_properties(CheckRenderCli.ExitCodesMetricsAndImages PROPERTIES
+    ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 300 LABELS "render;vulkan;oracle")
+endif()

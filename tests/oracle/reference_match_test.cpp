@@ -189,9 +189,10 @@ TEST_F(ReferenceMatch, GpuFollowsTheTopLeftRuleOnEdgesThroughPixelCentres) {
 }
 
 // A 2x2 texture stretched over the view (linear filter, repeat, sRGB decode): every albedo pixel
-// within 2 steps (the GPU rounds the filter weights to 8 bits, subTexelPrecisionBits; the reference
-// does not: lavapipe differs by 2 steps on about 1% of the pixels of the sRGB texture).
-TEST_F(ReferenceMatch, StretchedTextureMatchesReferenceWithinOneStep) {
+// within 1 step for the sRGB texture, 2 for the data texture (the GPU rounds the filter weights to
+// 8 bits, subTexelPrecisionBits, the reference does not; the output encode's slope magnifies that
+// in dark blends of linear texels). Measured on lavapipe: largest differences 1 and 2.
+TEST_F(ReferenceMatch, StretchedTextureMatchesReferenceWithinFilterPrecision) {
   const std::uint8_t rgba[16] = {200, 40, 10, 255, 30, 180, 90, 255, 120, 60, 250, 255, 10, 220, 140, 255};
   const std::filesystem::path png = std::filesystem::temp_directory_path() / "reference_match_2x2.png";
   scene::writePng(png, 2, 2, rgba);
@@ -208,7 +209,7 @@ TEST_F(ReferenceMatch, StretchedTextureMatchesReferenceWithinOneStep) {
     s.textures = {{"tex", png, srgb}};
     s.techniques[0].instances = {test_scenes::instance("quad")};
     s.techniques[0].instances[0].textures = {"tex"};
-    EXPECT_TRUE(matches(s, 96, 72, "albedo", {2, 1.0, 0.0})) << (srgb ? "sRGB texture" : "data texture");
+    EXPECT_TRUE(matches(s, 96, 72, "albedo", {srgb ? 1 : 2, 1.0, 0.0})) << (srgb ? "sRGB texture" : "data texture");
   }
   std::filesystem::remove(png);
 }

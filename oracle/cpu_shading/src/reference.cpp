@@ -140,7 +140,8 @@ struct ClipVertex {
 
 // A triangle after clipping, snapping and culling, oriented so that its doubled area is positive.
 struct ScreenTriangle {
-  std::int64_t x[3], y[3];  // framebuffer coordinates in 1/256 pixel
+  std::int64_t x[3], y[3];  // framebuffer coordinates in 1/256 pixel (coverage)
+  double fx[3], fy[3];      // the same, unsnapped (attribute interpolation)
   double z[3];              // z_f
   double invW[3];           // 1 / w_c
   Attributes attributes[3];
@@ -229,12 +230,14 @@ void instanceTriangles(const fw::MeshData& mesh, const glm::dmat4& world, const 
     const int count = clipTriangle(poly, 3);
     if (count < 3) continue;
     std::int64_t sx[16], sy[16];
-    double sz[16], invW[16];
+    double fx[16], fy[16], sz[16], invW[16];
     for (int k = 0; k < count; ++k) {
       const glm::dvec4& c = poly[k].clip;
       invW[k] = 1.0 / c.w;
-      sx[k] = std::llround((c.x * invW[k] + 1.0) * 0.5 * W * kSubPixel);
-      sy[k] = std::llround((c.y * invW[k] + 1.0) * 0.5 * H * kSubPixel);
+      fx[k] = (c.x * invW[k] + 1.0) * 0.5 * W;
+      fy[k] = (c.y * invW[k] + 1.0) * 0.5 * H;
+      sx[k] = std::llround(fx[k] * kSubPixel);
+      sy[k] = std::llround(fy[k] * kSubPixel);
       sz[k] = std::clamp(c.z * invW[k], 0.0, 1.0);
     }
     for (int k = 1; k + 1 < count; ++k) {  // the clipped polygon as a fan
@@ -250,6 +253,8 @@ void instanceTriangles(const fw::MeshData& mesh, const glm::dmat4& world, const 
         const int v = idx[j];
         s.x[j] = sx[v];
         s.y[j] = sy[v];
+        s.fx[j] = fx[v];
+        s.fy[j] = fy[v];
         s.z[j] = sz[v];
         s.invW[j] = invW[v];
         s.attributes[j] = poly[v].attributes;
@@ -443,7 +448,13 @@ Frame renderReference(const fw::scene::Scene& scene, const Options& options) {
       const bool tl0 = topLeft(s.x[2] - s.x[1], s.y[2] - s.y[1]);  // edge 1 -> 2 (opposite vertex 0)
       const bool tl1 = topLeft(s.x[0] - s.x[2], s.y[0] - s.y[2]);  // edge 2 -> 0
       const bool tl2 = topLeft(s.x[1] - s.x[0], s.y[1] - s.y[0]);  // edge 0 -> 1
-      const double invArea = 1.0 / static_cast<double>(s.area2);
+      // Barycentrics for interpolation from the unsnapped positions (as lavapipe's setup does);
+      // coverage above uses the snapped ones.
+      const double invArea =
+          1.0 / ((s.fx[1] - s.fx[0]) * (s.fy[2] - s.fy[0]) - (s.fy[1] - s.fy[0]) * (s.fx[2] - s.fx[0]));
+      auto bary0 = [&](double px, double py, int a, int b) {
+        return (s.fx[b] - s.fx[a]) * (py - s.fy[a]) - (s.fy[b] - s.fy[a]) * (px - s.fx[a]);
+      };
       for (int y = ay; y <= by; ++y) {
         const std::int64_t py = 256 * std::int64_t{y} + 128;
         for (int x = ax; x <= bx; ++x) {
@@ -453,7 +464,9 @@ Frame renderReference(const fw::scene::Scene& scene, const Options& options) {
           const std::int64_t e2 = edge(s.x[0], s.y[0], s.x[1], s.y[1], px, py);
           if (e0 < 0 || e1 < 0 || e2 < 0) continue;
           if ((e0 == 0 && !tl0) || (e1 == 0 && !tl1) || (e2 == 0 && !tl2)) continue;
-          const double l0 = e0 * invArea, l1 = e1 * invArea, l2 = e2 * invArea;
+          const double cx = x + 0.5, cy = y + 0.5;
+          const double l0 = bary0(cx, cy, 1, 2) * invArea, l1 = bary0(cx, cy, 2, 0) * invArea;
+          const double l2 = 1.0 - l0 - l1;
           const float z = static_cast<float>(std::clamp(l0 * s.z[0] + l1 * s.z[1] + l2 * s.z[2], 0.0, 1.0));
           const int local = (y - y0) * kTile + (x - x0);
           if (!(z < depth[local])) continue;  // VK_COMPARE_OP_LESS against the D32 value

@@ -24,7 +24,9 @@
 //    exact integer arithmetic on the snapped coordinates; a centre exactly on an edge counts only for
 //    a top edge (horizontal, interior below) or a left edge (the top-left rule).
 // 7. Attributes: screen-space barycentrics for depth (z_f is linear in screen space), perspective-
-//    correct ones (divided by w, renormalised) for world position, normal and uv.
+//    correct ones (divided by w, renormalised) for world position, normal and uv; both computed from
+//    the unsnapped positions (lavapipe does so: with the snapped ones, minified textures picked other
+//    texels at 0.5% of the pixels of shapes.json at 96x64, up to 202 steps off; now at most 1 step).
 // 8. Depth: the fragment depth rounded to float (D32_SFLOAT) passes when less than the stored value
 //    (VK_COMPARE_OP_LESS, cleared to 1.0); so the first of equal-depth fragments wins, as in draw order.
 // 9. Textures: the first texture of an instance (white when it has none), as gpu::createSampler sets
