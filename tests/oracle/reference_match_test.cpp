@@ -93,6 +93,27 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ShippedSceneMatchesReference,
                                   std::to_string(size.width) + "x" + std::to_string(size.height);
                          });
 
+// ---- scenes/checks: the hard cases (geometry cut by the near and far planes, a sheared and a
+// squashed instance, a grazing floor, a light inside an object and one on a surface, saturated
+// highlights, a minified texture) and 256 small lights; every view at the odd size 333x217.
+// scenes/checks/mirrored.json is not here yet: the forward renderer draws mirrored instances inside
+// out (DESIGN.md's mirror rule is the deferred issue's fix); add it when that lands.
+
+class CheckSceneMatchesReference : public ReferenceMatch,
+                                   public ::testing::WithParamInterface<std::tuple<std::string, std::string>> {};
+
+TEST_P(CheckSceneMatchesReference, WithinToleranceAt333x217) {
+  const auto& [name, view] = GetParam();
+  const scene::Scene s =
+      scene::loadScene(std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes" / "checks" / (name + ".json"));
+  EXPECT_TRUE(matches(s, 333, 217, view));
+}
+
+INSTANTIATE_TEST_SUITE_P(Checks, CheckSceneMatchesReference,
+                         ::testing::Combine(::testing::Values("hard_cases", "lights_256"),
+                                            ::testing::ValuesIn(render::debugViewNames())),
+                         [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param); });
+
 // ---- lights ----
 
 // Four in-range lights of different colours: the comparison fails a shader that drops any of them.
