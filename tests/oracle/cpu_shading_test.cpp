@@ -234,6 +234,28 @@ TEST(GBuffer, AttachmentsHoldTheNearestValueOfTheirFormat) {
   EXPECT_GT(covered, frame.coverage.size() / 4);
 }
 
+// Deferred shading lights the G-buffer's rounded values: its views are the stored values (the
+// albedo view is the stored byte, encoded), and its composite stays within DESIGN.md's tolerance of
+// the exact (forward) one, so one GPU image can be held to either.
+TEST(GBuffer, ShadingFromTheGBufferMatchesExactShadingWithinTolerance) {
+  const fw::scene::Scene s = test_scenes::colouredLightsScene();
+  const cs::Frame exact = cs::renderReference(s, {.width = 160, .height = 120});
+  const cs::Frame deferred = cs::renderReference(s, {.width = 160, .height = 120, .fromGBuffer = true});
+  const cs::Image8 albedo = cs::viewImage(deferred, cs::View::Albedo);
+  for (std::size_t p = 0; p < deferred.coverage.size(); ++p) {
+    if (!deferred.coverage[p]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const double stored = deferred.gbuffer.albedo[p][k] / 255.0;
+      ASSERT_EQ(int(albedo.rgba[4 * p + k]), int(std::lround(cs::srgbEncode(stored) * 255.0))) << "pixel " << p;
+    }
+  }
+  const glm::u8vec3 clear = cs::clearColor8(s.render.clearColor);
+  for (cs::View v : {cs::View::Composite, cs::View::Albedo, cs::View::Normal, cs::View::Position, cs::View::Depth}) {
+    EXPECT_TRUE(test_images::imagesMatch(cs::viewImage(deferred, v), cs::viewImage(exact, v), exact.coverage, clear, {},
+                                         std::string(cs::viewName(v))));
+  }
+}
+
 // DESIGN.md's mirror rule: scale (-1, 1, 1) flips the winding, and the reference flips the front-face
 // rule with it, so the cube still shows its outside: every visible normal faces the camera, and it
 // covers exactly the pixels of the same cube without the mirror (the same set in space).
