@@ -33,10 +33,12 @@ struct UsageError : std::runtime_error {
 // One add function per subcommand file (main.cpp calls them in order). Each stores its run
 // function's result, the exit status, in `exitStatus`.
 void addBvhCheckCommand(CLI::App& program, int& exitStatus);    ///< bvh_check.cpp
+void addCheckRenderCommand(CLI::App& program, int& exitStatus);  ///< check_render.cpp
 void addCollideCommand(CLI::App& program, int& exitStatus);     ///< collide.cpp
 void addMakeAssetsCommand(CLI::App& program, int& exitStatus);  ///< make_assets.cpp
 void addPairsCommand(CLI::App& program, int& exitStatus);       ///< pairs.cpp
 void addRaycastCommand(CLI::App& program, int& exitStatus);     ///< raycast.cpp
+void addReferenceCommand(CLI::App& program, int& exitStatus);   ///< reference.cpp
 void addRenderCommand(CLI::App& program, int& exitStatus);      ///< render.cpp
 void addSceneCheckCommand(CLI::App& program, int& exitStatus);  ///< scene_check.cpp
 void addViewCommand(CLI::App& program, int& exitStatus);        ///< view.cpp

@@ -56,9 +56,10 @@ int main(int argc, char** argv) {
   program.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 
   int exitStatus = testbed::kExitOk;
-  for (const auto add : {&testbed::addBvhCheckCommand, &testbed::addCollideCommand, &testbed::addMakeAssetsCommand,
-                         &testbed::addPairsCommand, &testbed::addRaycastCommand, &testbed::addRenderCommand,
-                         &testbed::addSceneCheckCommand, &testbed::addViewCommand}) {
+  for (const auto add : {&testbed::addBvhCheckCommand, &testbed::addCheckRenderCommand, &testbed::addCollideCommand,
+                         &testbed::addMakeAssetsCommand, &testbed::addPairsCommand, &testbed::addRaycastCommand,
+                         &testbed::addReferenceCommand, &testbed::addRenderCommand, &testbed::addSceneCheckCommand,
+                         &testbed::addViewCommand}) {
     add(program, exitStatus);
   }
 

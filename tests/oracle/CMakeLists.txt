@@ -1,0 +1,34 @@
+# tests/oracle: the CPU shading reference's own properties, against hand-built expectations (no GPU):
+# its projection and the library camera's against the pinhole frustum, the top-left fill rule on
+# pixel centres, the sampler, the G-buffer rounding, the mirror rule, light superposition, the
+# culling, and the image comparison's metrics.
+if(TARGET oracle_cpu_shading AND TARGET test_image_check)
+  add_executable(cpu_shading_tests cpu_shading_test.cpp compare_test.cpp)
+  target_include_directories(cpu_shading_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+  target_link_libraries(cpu_shading_tests PRIVATE oracle_cpu_shading test_image_check fw_scene GTest::gtest_main
+                                                  testbed_warnings)
+  gtest_discover_tests(cpu_shading_tests PROPERTIES TIMEOUT 300 LABELS "oracle" DISCOVERY_TIMEOUT 60)
+endif()
+
+# The Vulkan renderer against the reference (lavapipe on CI, validation layer on: any message fails).
+if(TARGET oracle_cpu_shading AND TARGET test_image_check AND TARGET fw_render)
+  add_executable(reference_match_tests reference_match_test.cpp)
+  target_include_directories(reference_match_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+  target_link_libraries(reference_match_tests PRIVATE oracle_cpu_shading test_image_check fw_render fw_scene
+                                                      GTest::gtest_main testbed_warnings)
+  target_compile_definitions(reference_match_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(reference_match_tests testbed_shaders)
+  gtest_discover_tests(reference_match_tests
+    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 300
+               LABELS "render;vulkan;oracle"
+    DISCOVERY_TIMEOUT 60)
+endif()
+
+# The commands themselves.
+if(TARGET testbed)
+  add_test(NAME CheckRenderCli.ExitCodesMetricsAndImages
+           COMMAND ${CMAKE_COMMAND} -DTESTBED=$<TARGET_FILE:testbed> -DSOURCE=${CMAKE_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/check_render_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render_cli.cmake)
+  set_tests_properties(CheckRenderCli.ExitCodesMetricsAndImages PROPERTIES
+    ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 300 LABELS "render;vulkan;oracle")
+endif()
