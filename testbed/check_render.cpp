@@ -16,6 +16,7 @@
 #include "command.hpp"
 #include "fw/render/debug_view.hpp"
 #include "fw/render/offscreen.hpp"
+#include "fw/render/renderer.hpp"
 #include "fw/scene/scene.hpp"
 #include "oracle/cpu_shading/compare.hpp"
 #include "oracle/cpu_shading/reference.hpp"
@@ -24,7 +25,6 @@ namespace {
 
 namespace ref = oracle::cpu_shading;
 
-const std::vector<std::string> kModes = {"forward", "deferred", "deferred-subpass", "deferred-volumes", "deferred-tiled"};
 
 /// The command line of `testbed check-render`; absent optionals take the scene's "render" values.
 struct CheckRenderArgs {
@@ -45,12 +45,12 @@ int runCheckRender(const CheckRenderArgs& args) {
   if (std::find(gpuViews.begin(), gpuViews.end(), viewName) == gpuViews.end()) {
     throw testbed::UsageError("view '" + viewName + "' exists in the reference but not in this build's renderer");
   }
-  std::string mode = args.mode.value_or(scene.render.mode);
-  if (mode != "forward") {
-    if (args.mode) throw testbed::UsageError("--mode " + mode + ": this build's renderer has only 'forward'");
-    std::fprintf(stderr, "testbed check-render: note: the scene asks for '%s'; this build renders forward\n",
-                 mode.c_str());
-    mode = "forward";
+  const std::string mode = args.mode.value_or(scene.render.mode);
+  const auto& built = fw::render::builtRenderModes();
+  if (std::find(built.begin(), built.end(), mode) == built.end()) {
+    std::string names;
+    for (const std::string& m : built) names += (names.empty() ? "" : ", ") + m;
+    throw testbed::UsageError("render mode '" + mode + "' is not built yet; available: " + names);
   }
   ref::Options options;
   options.width = args.width.value_or(scene.render.width);
@@ -62,12 +62,13 @@ int runCheckRender(const CheckRenderArgs& args) {
 
   fw::render::Image8 gpu = fw::render::renderOffscreen(scene, options.width, options.height,
                                                        fw::render::parseDebugView(viewName), args.device,
-                                                       args.validation);
+                                                       args.validation, mode);
   const ref::Frame frame = ref::renderReference(scene, options);
   const ref::Image8 reference = ref::viewImage(frame, view);
   const ref::Image8 result{gpu.width, gpu.height, std::move(gpu.rgba)};
   const ref::Comparison comparison =
       ref::compareImages(result, reference, frame.coverage, ref::clearColor8(scene.render.clearColor), tolerance);
+  std::printf("device: %s\n", gpu.device.c_str());
   std::printf("%s %s %s %ux%u: %s\n", file.filename().string().c_str(), mode.c_str(), viewName.c_str(), options.width,
               options.height, comparison.summary().c_str());
   if (!comparison.passes() || args.keep) {
@@ -96,8 +97,8 @@ void testbed::addCheckRenderCommand(CLI::App& program, int& exitStatus) {
   cmd->add_option("--mode", args->mode,
                   "forward|deferred|deferred-subpass|deferred-volumes|deferred-tiled (default: the scene's)")
       ->type_name("MODE")
-      ->check(CLI::IsMember(kModes));
-  cmd->add_option("--view", args->view, "composite|albedo|normal|position|depth (default: the scene's render.view)")
+      ->check(CLI::IsMember(fw::render::renderModeNames()));
+  cmd->add_option("--view", args->view, "composite|albedo|normal|position|depth|specular (default: the scene's render.view)")
       ->type_name("VIEW")
       ->check(CLI::IsMember(fw::render::debugViewNames()));  // the views both renderers have
   cmd->add_option("--width", args->width, "image width in pixels (default: the scene's render.width)")

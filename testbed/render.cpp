@@ -9,6 +9,7 @@
 #include "command.hpp"
 #include "fw/render/debug_view.hpp"
 #include "fw/render/offscreen.hpp"
+#include "fw/render/renderer.hpp"
 #include "fw/scene/png.hpp"
 #include "fw/scene/scene.hpp"
 
@@ -18,7 +19,7 @@ namespace {
 struct RenderArgs {
   std::string scene;
   std::string out;
-  std::optional<std::string> view;
+  std::optional<std::string> view, mode;
   std::optional<std::uint32_t> width, height;
   std::string device;
   bool validation = false;
@@ -31,10 +32,12 @@ int runRender(const RenderArgs& args) {
   const auto width = args.width.value_or(scene.render.width);
   const auto height = args.height.value_or(scene.render.height);
   const fw::render::Image8 image = fw::render::renderOffscreen(scene, width, height, view,
-                                                               args.device, args.validation);
+                                                               args.device, args.validation,
+                                                               args.mode.value_or(scene.render.mode));
   const std::string& out = args.out;
   fw::scene::writePng(out, static_cast<int>(image.width), static_cast<int>(image.height), image.rgba);
-  std::printf("wrote %s (%ux%u, view %s)\n", out.c_str(), image.width, image.height, viewName.c_str());
+  std::printf("wrote %s (%ux%u, mode %s, view %s, device %s)\n", out.c_str(), image.width, image.height,
+              args.mode.value_or(scene.render.mode).c_str(), viewName.c_str(), image.device.c_str());
   return testbed::kExitOk;
 }
 
@@ -43,14 +46,20 @@ int runRender(const RenderArgs& args) {
 void testbed::addRenderCommand(CLI::App& program, int& exitStatus) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = addCommand(
-      program, "render", "headless render of one frame of a scene to a PNG (forward renderer)",
+      program, "render", "headless render of one frame of a scene to a PNG",
       "SCENE.json --out FILE.png [options]",
       "Renders one frame of SCENE.json headless on the Vulkan device (lavapipe by default) with the\n"
-      "forward renderer and writes it as an 8-bit RGBA PNG: composite and albedo sRGB-encoded for\n"
-      "display, the data views (normal, position, depth) as their linear values.");
+      "renderer of --mode (default: the scene's render.mode) and writes it as an 8-bit RGBA PNG:\n"
+      "composite and albedo sRGB-encoded for display, the data views (normal, position, depth,\n"
+      "specular) as their linear values.");
   cmd->add_option("SCENE.json", args->scene, "the scene to render")->required();
   cmd->add_option("--out", args->out, "where the image goes")->type_name("FILE.png")->required();
-  cmd->add_option("--view", args->view, "composite|albedo|normal|position|depth (default: the scene's render.view)")
+  cmd->add_option("--mode", args->mode,
+                  "forward|deferred|deferred-subpass|deferred-volumes|deferred-tiled (default: the scene's render.mode)")
+      ->type_name("MODE")
+      ->check(CLI::IsMember(fw::render::renderModeNames()));
+  cmd->add_option("--view", args->view,
+                  "composite|albedo|normal|position|depth|specular (default: the scene's render.view)")
       ->type_name("VIEW")
       ->check(CLI::IsMember(fw::render::debugViewNames()));
   cmd->add_option("--width", args->width, "image width in pixels (default: the scene's render.width)")

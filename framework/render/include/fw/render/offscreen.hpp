@@ -18,6 +18,7 @@ struct Image8 {
   std::uint32_t width = 0;
   std::uint32_t height = 0;
   std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes
+  std::string device;              ///< the Vulkan device that rendered it (VkPhysicalDeviceProperties::deviceName)
 };
 
 /// Renders one frame on `context`'s device into an R8G8B8A8_UNORM offscreen target and reads it back
