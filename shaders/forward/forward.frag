@@ -25,6 +25,8 @@ void main() {
   } else if (instance.view == kViewDepth) {
     float zView = -(frame.view * vec4(inWorldPosition, 1.0)).z;
     color = vec3((zView - frame.nearPlane) / (frame.farPlane - frame.nearPlane));
+  } else if (instance.view == kViewSpecular) {
+    color = vec3(instance.colorSpecular.a);
   } else {
     vec3 V = normalize(frame.cameraPosition.xyz - inWorldPosition);
     color = ambientTerm(frame.ambient.rgb, albedo);

@@ -33,6 +33,7 @@ const uint kViewAlbedo = 1u;     // albedo (texture * colour), unlit, sRGB-encod
 const uint kViewNormal = 2u;     // N * 0.5 + 0.5, world space, linear (data)
 const uint kViewPosition = 3u;   // world position, clamped to [0, 1] by the UNORM target, linear (data)
 const uint kViewDepth = 4u;      // linear view depth: (z_view - near) / (far - near), grey, linear (data)
+const uint kViewSpecular = 5u;   // the instance's specular intensity, grey, linear (data)
 
 /// Per instance (push constants, 88 bytes).
 layout(push_constant) uniform Instance {

@@ -12,7 +12,7 @@ endif()
 
 # The Vulkan renderer against the reference (lavapipe on CI, validation layer on: any message fails).
 if(TARGET oracle_cpu_shading AND TARGET test_image_check AND TARGET fw_render)
-  add_executable(reference_match_tests reference_match_test.cpp)
+  add_executable(reference_match_tests reference_match_test.cpp deferred_gbuffer_test.cpp)
   target_include_directories(reference_match_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
   target_link_libraries(reference_match_tests PRIVATE oracle_cpu_shading test_image_check fw_render fw_scene
                                                       GTest::gtest_main testbed_warnings)

@@ -24,7 +24,7 @@ function(expect_files)
   endforeach()
 endfunction()
 
-# reference: every view, the specular one included (the reference has it, the forward renderer not yet).
+# reference: every view, the specular one included.
 foreach(view composite albedo normal position depth specular)
   run(0 reference ${scene} --out ${view}.png --view ${view} --width 64 --height 48)
   expect_files(${view}.png)
@@ -47,7 +47,13 @@ run(1 check-render ${scene} --width 96 --height 64 --steps 0 --min-within 100)
 expect_files(check-render/shapes-forward-composite-result.png check-render/shapes-forward-composite-diff.png)
 # Bad input: exit 2.
 run(2 check-render ${WORK}/missing.json)
-run(2 check-render ${scene} --view specular --width 32 --height 32)
+run(2 check-render ${scene} --view shiny --width 32 --height 32)
+# The deferred mode and the specular view, on the device it names.
+run(0 check-render ${scene} --mode deferred --view specular --width 64 --height 48)
+if(NOT last_output MATCHES "device: ")
+  message(FATAL_ERROR "check-render did not print the device name:\n${last_output}")
+endif()
+run(2 check-render ${scene} --mode deferred-volumes --width 32 --height 32)  # not built yet
 run(2 check-render ${scene} --mode deferred-sideways)
 run(2 check-render ${scene} --width 0)
 message(STATUS "reference / check-render: every exit code and file as expected")

@@ -314,17 +314,19 @@ TEST_F(Render, MirroredFlagFollowsTheDeterminant) {
   EXPECT_FALSE(gpuScene.instances()[0].mirrored);
 }
 
-TEST_F(Render, FactoryBuildsForwardAndNamesTheModesItLacks) {
+TEST_F(Render, FactoryBuildsForwardAndDeferredAndNamesTheModesItLacks) {
   const CubeSetup setup = rotatedCube();
   core::OffscreenTarget target(*context, VkExtent2D{16, 16}, 1);
   const render::GpuScene gpuScene(*context, setup.scene);
   EXPECT_EQ(render::makeRenderer("forward", *context, gpuScene, target)->mode(), "forward");
-  for (const char* mode : {"deferred", "deferred-subpass", "deferred-volumes", "deferred-tiled"}) {
+  EXPECT_EQ(render::makeRenderer("deferred", *context, gpuScene, target)->mode(), "deferred");
+  for (const char* mode : {"deferred-subpass", "deferred-volumes", "deferred-tiled"}) {
     try {
       (void)render::makeRenderer(mode, *context, gpuScene, target);
       ADD_FAILURE() << mode << " is not built yet and must throw";
     } catch (const fw::Error& e) {
-      EXPECT_EQ(std::string(e.what()), "render mode '" + std::string(mode) + "' is not built yet; available: forward");
+      EXPECT_EQ(std::string(e.what()),
+                "render mode '" + std::string(mode) + "' is not built yet; available: forward, deferred");
     }
   }
   try {
@@ -333,11 +335,11 @@ TEST_F(Render, FactoryBuildsForwardAndNamesTheModesItLacks) {
   } catch (const fw::Error& e) {
     EXPECT_NE(std::string(e.what()).find("deferred-tiled"), std::string::npos) << "should list the modes: " << e.what();
   }
-  scene::Scene deferredScene = setup.scene;
-  deferredScene.render.mode = "deferred";
-  EXPECT_THROW((void)render::renderOffscreen(*context, deferredScene, 16, 16, render::DebugView::Composite), fw::Error)
+  scene::Scene tiledScene = setup.scene;
+  tiledScene.render.mode = "deferred-tiled";
+  EXPECT_THROW((void)render::renderOffscreen(*context, tiledScene, 16, 16, render::DebugView::Composite), fw::Error)
       << "renderOffscreen follows the scene's mode";
-  EXPECT_NO_THROW((void)render::renderOffscreen(*context, deferredScene, 16, 16, render::DebugView::Composite, "forward"));
+  EXPECT_NO_THROW((void)render::renderOffscreen(*context, tiledScene, 16, 16, render::DebugView::Composite, "forward"));
 }
 
 TEST_F(Render, FaceTowardTheLightIsBrighterThanFaceAwayFromIt) {

@@ -16,21 +16,34 @@ std::size_t lightBufferSize(std::size_t count) {
   return sizeof(GpuLightsHeader) + sizeof(GpuPointLight) * (count == 0 ? 1 : count);
 }
 
-// The exact sRGB decode (IEC 61966-2-1), the inverse of srgbEncode in lighting.glsl.
-float srgbDecode(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
-
-// The background is stored as round(255 * clearColor) (lighting.glsl, "Output"): on an *_SRGB
-// target, which encodes on store, the clear value is decoded first so the stored bytes match.
-glm::vec4 clearColorOf(const scene::Scene& scene, const core::RenderTarget& target) {
-  glm::vec3 c = scene.render.clearColor;
-  if (core::isSrgbFormat(target.colorFormat())) c = {srgbDecode(c.r), srgbDecode(c.g), srgbDecode(c.b)};
-  return glm::vec4(c, 1.0f);
+gpu::PipelineDesc pipelineDesc(const GpuScene& scene, const gpu::DescriptorSetLayout& frameLayout, VkFrontFace front) {
+  gpu::PipelineDesc d;
+  d.vertexShader = "forward/forward.vert";
+  d.fragmentShader = "forward/forward.frag";
+  d.vertex = GpuScene::vertexLayout();
+  d.setLayouts = {frameLayout.handle(), scene.materialLayout().handle()};
+  d.pushConstantSize = sizeof(InstancePush);
+  d.frontFace = front;
+  return d;
 }
 
 gpu::RenderPassPreset presetFor(const core::RenderTarget& target) {
   return target.isWindow() ? gpu::RenderPassPreset::WindowColorDepth : gpu::RenderPassPreset::OffscreenColorDepth;
 }
 }  // namespace
+
+namespace {
+// The exact sRGB decode (IEC 61966-2-1), the inverse of srgbEncode in lighting.glsl.
+float srgbDecode(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
+}  // namespace
+
+// The background is stored as round(255 * clearColor) (lighting.glsl, "Output"): on an *_SRGB
+// target, which encodes on store, the clear value is decoded first so the stored bytes match.
+glm::vec4 storedClearColor(const scene::Scene& scene, const core::RenderTarget& target) {
+  glm::vec3 c = scene.render.clearColor;
+  if (core::isSrgbFormat(target.colorFormat())) c = {srgbDecode(c.r), srgbDecode(c.g), srgbDecode(c.b)};
+  return glm::vec4(c, 1.0f);
+}
 
 std::vector<std::byte> packLights(const scene::Lights& lights) {
   std::vector<std::byte> out(lightBufferSize(lights.points.size()));
@@ -51,21 +64,14 @@ ForwardRenderer::ForwardRenderer(const core::Context& context, const GpuScene& s
       scene_(scene),
       target_(target),
       view_(view),
-      pass_(context, presetFor(target), target, clearColorOf(scene.scene(), target)),
+      pass_(context, presetFor(target), target, storedClearColor(scene.scene(), target)),
       frameLayout_(context,
                    {{0, gpu::DescriptorKind::UniformBuffer, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
                      sizeof(FrameUniforms)},
                     {kLightsBinding, gpu::DescriptorKind::StorageBuffer, VK_SHADER_STAGE_FRAGMENT_BIT,
                      lightBufferSize(scene.scene().lights.points.size())}}),
-      pipeline_(context, pass_, [&] {
-        gpu::PipelineDesc d;
-        d.vertexShader = "forward/forward.vert";
-        d.fragmentShader = "forward/forward.frag";
-        d.vertex = GpuScene::vertexLayout();
-        d.setLayouts = {frameLayout_.handle(), scene.materialLayout().handle()};
-        d.pushConstantSize = sizeof(InstancePush);
-        return d;
-      }()),
+      pipeline_(context, pass_, pipelineDesc(scene, frameLayout_, VK_FRONT_FACE_COUNTER_CLOCKWISE)),
+      mirroredPipeline_(context, pass_, pipelineDesc(scene, frameLayout_, VK_FRONT_FACE_CLOCKWISE)),
       frameSets_(context, frameLayout_, framesInFlight),
       lightBytes_(packLights(scene.scene().lights)) {
   pass_.prepare(target_);
@@ -93,7 +99,13 @@ void ForwardRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std:
   pipeline_.bind(cmd);
   frameSets_.bind(cmd, pipeline_.layout(), 0, frameIndex);
   std::size_t boundMaterial = SIZE_MAX;
+  bool boundMirrored = false;
   for (const GpuInstance& inst : scene_.instances()) {
+    if (inst.mirrored != boundMirrored) {
+      // Both pipelines share one layout, so the bound descriptor sets stay valid.
+      (inst.mirrored ? mirroredPipeline_ : pipeline_).bind(cmd);
+      boundMirrored = inst.mirrored;
+    }
     if (inst.material != boundMaterial) {
       scene_.material(inst.material).bind(cmd, pipeline_.layout(), 1, 0);
       boundMaterial = inst.material;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "fw/render/deferred_renderer.hpp"
 #include "fw/render/forward_renderer.hpp"
 
 namespace fw::render {
@@ -21,7 +22,7 @@ const std::vector<std::string>& renderModeNames() {
 }
 
 const std::vector<std::string>& builtRenderModes() {
-  static const std::vector<std::string> names = {"forward"};
+  static const std::vector<std::string> names = {"forward", "deferred"};
   return names;
 }
 
@@ -31,6 +32,10 @@ std::unique_ptr<Renderer> makeRenderer(std::string_view mode, const core::Contex
   if (std::find(all.begin(), all.end(), mode) == all.end())
     throw Error("unknown render mode '" + std::string(mode) + "': expected " + joined(all, "|"));
   if (mode == "forward") return std::make_unique<ForwardRenderer>(context, scene, target, options.framesInFlight, options.view);
+  if (mode == "deferred") {
+    return std::make_unique<DeferredRenderer>(context, scene, target, std::string(mode), options.framesInFlight,
+                                              options.view);
+  }
   throw Error("render mode '" + std::string(mode) + "' is not built yet; available: " + joined(builtRenderModes(), ", "));
 }
 

@@ -29,7 +29,9 @@ struct PipelineDesc {
   std::uint32_t pushConstantSize = 0;    ///< bytes at offset 0 (0: none); at most 128 is portable
   VkShaderStageFlags pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   Topology topology = Topology::Triangles;
-  VkCullModeFlags cullMode = VK_CULL_MODE_BACK_BIT;  ///< front faces are counter-clockwise (DESIGN.md)
+  VkCullModeFlags cullMode = VK_CULL_MODE_BACK_BIT;  ///< which faces to drop
+  /// Counter-clockwise (DESIGN.md); CLOCKWISE for mirrored instances (negative determinant).
+  VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   bool depthTest = true;
   bool depthWrite = true;
   VkCompareOp depthCompare = VK_COMPARE_OP_LESS;

@@ -16,9 +16,10 @@ enum class DebugView : std::uint32_t {
   Normal = 2,     ///< world normal as N * 0.5 + 0.5 (data: linear, not encoded)
   Position = 3,   ///< world position, clamped to [0, 1] (data: linear)
   Depth = 4,      ///< linear view depth (z_view - near) / (far - near), grey (data: linear)
+  Specular = 5,   ///< specular intensity (the G-buffer albedo alpha), grey (data: linear)
 };
 
-/// "composite" | "albedo" | "normal" | "position" | "depth"; throws fw::Error listing them otherwise.
+/// "composite" | "albedo" | "normal" | "position" | "depth" | "specular"; throws fw::Error listing them otherwise.
 [[nodiscard]] DebugView parseDebugView(std::string_view name);
 /// The name parseDebugView accepts.
 [[nodiscard]] std::string_view debugViewName(DebugView view);

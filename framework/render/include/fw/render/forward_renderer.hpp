@@ -1,6 +1,7 @@
 // fw::render::ForwardRenderer: the baseline renderer ("forward" mode). One pass, one pipeline
 // (shaders/forward/), every instance of a borrowed GpuScene lit by every point light of the scene
-// (shaders/include/lighting.glsl).
+// (shaders/include/lighting.glsl). Mirrored instances (negative determinant) are drawn with a
+// second pipeline whose front face is clockwise, so their outside faces stay visible.
 //
 //   GpuScene gpuScene(context, scene);
 //   auto renderer = makeRenderer("forward", context, gpuScene, target);   // or ForwardRenderer(...)
@@ -72,6 +73,10 @@ static_assert(sizeof(InstancePush) == 88);
 /// buffer is never empty).
 [[nodiscard]] std::vector<std::byte> packLights(const scene::Lights& lights);
 
+/// The clear value that makes `target` store round(255 * the scene's clearColor) (lighting.glsl,
+/// "Output"): the colour itself on a UNORM target, its sRGB decode on an *_SRGB one; alpha 1.
+[[nodiscard]] glm::vec4 storedClearColor(const scene::Scene& scene, const core::RenderTarget& target);
+
 class ForwardRenderer final : public Renderer {
  public:
   /// Builds the pass and pipeline for `target` over `scene` (both must outlive the renderer).
@@ -100,6 +105,7 @@ class ForwardRenderer final : public Renderer {
   gpu::RenderPass pass_;
   gpu::DescriptorSetLayout frameLayout_;
   gpu::Pipeline pipeline_;
+  gpu::Pipeline mirroredPipeline_;  // the same with VK_FRONT_FACE_CLOCKWISE
   gpu::DescriptorSet frameSets_;
   std::vector<std::byte> lightBytes_;  // packed once; rewritten per frame without allocating
   FrameUniforms uniforms_;

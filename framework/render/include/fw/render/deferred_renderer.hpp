@@ -1,0 +1,115 @@
+// fw::render::DeferredRenderer: the deferred modes of DESIGN.md over a borrowed GpuScene.
+//
+//   mode "deferred": a G-buffer pass (shaders/deferred/gbuffer.*) writes every visible surface's
+//   position, normal, albedo + specular and depth at once, then a full-screen triangle
+//   (shaders/deferred/fullscreen.vert + lighting.frag) reads each pixel's texel and loops over ALL
+//   lights (shaders/include/lighting.glsl, unchanged), or writes one of the views.
+//
+// G-buffer layout (also in shaders/include/deferred_interface.glsl):
+//   attachment 0  position RGBA16F  xyz = world position,    w = 1 where drawn, 0 = background
+//   attachment 1  normal   RGBA16F  xyz = unit world normal,  w = shininess (Blinn-Phong exponent)
+//   attachment 2  albedo   RGBA8    rgb = linear albedo,      a = specular intensity
+//   attachment 3  depth    D32      (left in DEPTH_STENCIL_ATTACHMENT_OPTIMAL for the overlay)
+// The depth view is computed from the stored position (as the CPU reference's fromGBuffer does).
+//
+// Lights live in a storage buffer per frame slot, sized for the scene's count (no fixed array);
+// setLights() with more lights re-allocates that buffer and re-points the descriptor, never the
+// pipelines. Mirrored instances (negative determinant) use a second G-buffer pipeline whose front
+// face is clockwise.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fw/core/buffer.hpp"
+#include "fw/core/context.hpp"
+#include "fw/core/handle.hpp"
+#include "fw/core/render_target.hpp"
+#include "fw/gpu/descriptor.hpp"
+#include "fw/gpu/pipeline.hpp"
+#include "fw/gpu/render_pass.hpp"
+#include "fw/render/debug_view.hpp"
+#include "fw/render/gpu_scene.hpp"
+#include "fw/render/renderer.hpp"
+#include "fw/scene/scene.hpp"
+
+namespace fw::render {
+
+/// Set 0, binding 0 of every deferred pass (std140; mirrors FrameUniforms in deferred_interface.glsl).
+struct DeferredUniforms {
+  glm::mat4 viewMatrix{1.0f};                    ///< world -> view
+  glm::mat4 proj{1.0f};                          ///< view -> clip
+  glm::vec4 cameraPosition{0.0f, 0.0f, 0.0f, 1.0f};  ///< xyz camera position
+  glm::vec4 ambient{0.0f};                       ///< rgb ambient colour
+  glm::vec4 clearColor{0.0f};                    ///< rgb background as the target stores it
+  float nearPlane = 0.1f;                        ///< camera near distance
+  float farPlane = 100.0f;                       ///< camera far distance
+  std::uint32_t lightCount = 0;                  ///< number of lights
+  std::uint32_t encodeSrgb = 1;                  ///< 1: the shader sRGB-encodes colours (UNORM target)
+  std::uint32_t view = 0;                        ///< DebugView
+  std::uint32_t width = 0;                       ///< target width
+  std::uint32_t height = 0;                      ///< target height
+  std::uint32_t pad = 0;                         ///< std140 padding
+};
+static_assert(sizeof(DeferredUniforms) == 208, "must match the std140 block");
+
+class DeferredRenderer final : public Renderer {
+ public:
+  /// The G-buffer attachments (render pass attachment indices).
+  static constexpr std::uint32_t kPosition = 0, kNormal = 1, kAlbedo = 2, kDepth = 3;
+
+  /// Builds the passes and pipelines of `mode` ("deferred") for `target` over `scene` (both must
+  /// outlive the renderer); throws fw::Error for a mode it does not implement.
+  DeferredRenderer(const core::Context& context, const GpuScene& scene, core::RenderTarget& target,
+                   std::string mode = "deferred", std::uint32_t framesInFlight = 2,
+                   DebugView view = DebugView::Composite);
+
+  void prepareTarget() override;
+  void update(std::uint32_t frameIndex, const scene::Camera& camera) override;
+  void record(VkCommandBuffer cmd, std::uint32_t imageIndex, std::uint32_t frameIndex) override;
+  void setView(DebugView view) override { view_ = view; }
+  [[nodiscard]] DebugView view() const override { return view_; }
+  [[nodiscard]] std::string_view mode() const override { return mode_; }
+  [[nodiscard]] const core::Image& depth() const override { return gbuffer_.attachment(kDepth); }
+
+  /// Replaces the lights (any count); a frame slot's buffer grows at its next update() if needed.
+  void setLights(const scene::Lights& lights);
+  /// The G-buffer pass (attachment(kPosition) ... attachment(kDepth) after a record()).
+  [[nodiscard]] const gpu::RenderPass& gbufferPass() const { return gbuffer_; }
+  /// Bytes of frame slot `frameIndex`'s light buffer (header + lights).
+  [[nodiscard]] VkDeviceSize lightBufferSize(std::uint32_t frameIndex) const { return lightBuffers_.at(frameIndex)->size(); }
+
+ private:
+  void bindGBuffer();  // points the lighting set at the current G-buffer images
+
+  const core::Context& context_;
+  const GpuScene& scene_;
+  core::RenderTarget& target_;
+  std::string mode_;
+  DebugView view_;
+  scene::Lights lights_;
+  std::vector<std::byte> lightBytes_;
+  DeferredUniforms uniforms_;
+
+  gpu::RenderPass gbuffer_;
+  gpu::RenderPass lighting_;
+  gpu::DescriptorSetLayout frameLayout_;   // set 0: uniforms + lights
+  gpu::DescriptorSetLayout gbufferLayout_; // set 1 of the lighting pass: the three G-buffer textures
+  gpu::Pipeline gbufferPipeline_;
+  gpu::Pipeline gbufferMirroredPipeline_;
+  gpu::Pipeline lightingPipeline_;
+  std::vector<gpu::DescriptorSet> frameSets_;         // one single-frame set per slot
+  std::vector<std::optional<core::Buffer>> lightBuffers_;  // per slot, attached to frameSets_[slot]
+  gpu::DescriptorSet gbufferSet_;
+  core::DeviceHandle<VkSampler> sampler_;
+  VkImageView boundPosition_ = VK_NULL_HANDLE;  // the G-buffer image gbufferSet_ points at
+};
+
+}  // namespace fw::render

@@ -1,0 +1,108 @@
+// Resources of the deferred shaders (shaders/deferred/; the C++ mirror is fw::render::DeferredUniforms
+// and GBufferPush in framework/render/include/fw/render/deferred_renderer.hpp).
+//
+// G-buffer layout (DESIGN.md, "Rendering conventions"):
+//   position RGBA16F  xyz = world position,   w = 1 where a triangle wrote the pixel, 0 = background
+//   normal   RGBA16F  xyz = unit world normal, w = shininess (the Blinn-Phong exponent; half floats hold
+//                     every integer up to 2048 exactly)
+//   albedo   RGBA8    rgb = linear albedo (texture * instance colour), a = specular intensity
+//   depth    D32      the fragment depth (only the G-buffer pass and the overlay test against it)
+#ifndef TESTBED_DEFERRED_INTERFACE_GLSL
+#define TESTBED_DEFERRED_INTERFACE_GLSL
+
+#include "lighting.glsl"
+
+/// Per frame (set 0, binding 0), shared by every deferred pass.
+layout(std140, set = 0, binding = 0) uniform FrameUniforms {
+  mat4 viewMatrix;
+  mat4 proj;
+  vec4 cameraPosition;  // xyz, w = 1
+  vec4 ambient;         // rgb
+  vec4 clearColor;      // rgb as stored for the background (already decoded for an *_SRGB target)
+  float nearPlane;
+  float farPlane;
+  uint lightCount;      // mirrors lights.count
+  uint encodeSrgb;      // 1: the shader sRGB-encodes composite/albedo (UNORM target); 0: the target is *_SRGB
+  uint view;            // one of kView*
+  uint width;           // the target's extent
+  uint height;
+  uint pad0;
+} frame;
+
+/// Every point light (set 0, binding 1): any count, sized for the scene.
+layout(std430, set = 0, binding = 1) readonly buffer Lights {
+  uint count;
+  uint pad1, pad2, pad3;
+  PointLight items[];
+} lights;
+
+// Views (fw::render::DebugView).
+const uint kViewComposite = 0u;  // the lit frame, sRGB-encoded
+const uint kViewAlbedo = 1u;     // G-buffer albedo, sRGB-encoded like the composite
+const uint kViewNormal = 2u;     // stored normal * 0.5 + 0.5 (data)
+const uint kViewPosition = 3u;   // stored world position, clamped to [0, 1] by the UNORM target (data)
+const uint kViewDepth = 4u;      // (z_view - near) / (far - near) of the stored position, grey (data)
+const uint kViewSpecular = 5u;   // the stored specular intensity (albedo alpha), grey (data)
+
+/// `x` rounded to the nearest half float (ties to even), returned as the float of that value, so
+/// that the RGBA16F store is exact whatever rounding the device's float -> half conversion uses
+/// (lavapipe truncates toward zero; the Vulkan spec allows either). This makes every device store
+/// the values the CPU reference's roundToHalf computes. Finite |x| < 65520 only (G-buffer data).
+float roundToHalf(float x) {
+  if (x == 0.0) return x;
+  // The half step around x is 2^(E - 10) with E = floor(log2|x|), at least 2^-24 (subnormals).
+  int E = max(int((floatBitsToUint(x) >> 23) & 0xffu) - 127, -14);
+  return ldexp(roundEven(ldexp(x, 10 - E)), E - 10);
+}
+
+vec3 roundToHalf(vec3 v) { return vec3(roundToHalf(v.x), roundToHalf(v.y), roundToHalf(v.z)); }
+
+/// One G-buffer texel, as the lighting passes read it.
+struct GSample {
+  vec4 position;
+  vec4 normal;
+  vec4 albedo;
+};
+
+/// The value a lighting pass writes for view frame.view from one G-buffer texel; `lit` is the
+/// composite's linear colour (ignored by the other views). Background texels give the clear colour.
+vec4 viewOutput(GSample g, vec3 lit) {
+  if (g.position.w == 0.0) return vec4(frame.clearColor.rgb, 1.0);
+  vec3 color;
+  bool isData = true;
+  if (frame.view == kViewAlbedo) {
+    color = g.albedo.rgb;
+    isData = false;
+  } else if (frame.view == kViewNormal) {
+    color = g.normal.xyz * 0.5 + 0.5;
+  } else if (frame.view == kViewPosition) {
+    color = g.position.xyz;
+  } else if (frame.view == kViewDepth) {
+    float zView = -(frame.viewMatrix * vec4(g.position.xyz, 1.0)).z;
+    color = vec3((zView - frame.nearPlane) / (frame.farPlane - frame.nearPlane));
+  } else if (frame.view == kViewSpecular) {
+    color = vec3(g.albedo.a);
+  } else {
+    color = lit;
+    isData = false;
+  }
+  // As forward.frag: colours sRGB-encoded on a UNORM target, data views linear; on an *_SRGB
+  // target (which encodes on store) colours go out linear and data views pre-decoded.
+  color = clamp(color, 0.0, 1.0);
+  if (frame.encodeSrgb != 0u) return vec4(isData ? color : outputColor(color), 1.0);
+  return vec4(isData ? srgbDecode(color) : color, 1.0);
+}
+
+/// ambient * albedo + every light of `lights` at texel g (lighting.glsl).
+vec3 shadeAll(GSample g) {
+  vec3 x = g.position.xyz;
+  vec3 N = g.normal.xyz;
+  vec3 V = normalize(frame.cameraPosition.xyz - x);
+  vec3 color = ambientTerm(frame.ambient.rgb, g.albedo.rgb);
+  for (uint i = 0u; i < lights.count; ++i) {
+    color += pointLightContribution(lights.items[i], x, N, V, g.albedo.rgb, g.albedo.a, g.normal.w);
+  }
+  return color;
+}
+
+#endif

@@ -1,0 +1,147 @@
+// The deferred renderer's G-buffer against the CPU reference's (oracle/cpu_shading), attachment by
+// attachment, read back and compared as the stored values: position and normal (RGBA16F) within one
+// half-float step of the reference's rounded value (the GPU interpolates in float, so a value
+// within float error of a rounding tie may round to the other neighbour), albedo (RGBA8) within
+// one step (the GPU's texture filter rounds its weights to 8 bits, the reference does not: about
+// 30% of textured texels land one byte away), depth (D32) within float error, the same pixels
+// covered. The G-buffer shader rounds position and normal to half itself (roundToHalf in
+// deferred_interface.glsl; lavapipe's own conversion truncates), so nearly all are bit-exact.
+// Validation layer on.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/packing.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "fw/core/context.hpp"
+#include "fw/core/offscreen_target.hpp"
+#include "fw/render/deferred_renderer.hpp"
+#include "fw/render/gpu_scene.hpp"
+#include "fw/scene/scene.hpp"
+#include "oracle/cpu_shading/reference.hpp"
+
+namespace {
+
+namespace cs = oracle::cpu_shading;
+using namespace fw;
+
+// The spacing of half floats around `v` (one step of the format: 2^(e - 10), subnormals 2^-24).
+double halfStep(double v) {
+  const double a = std::abs(v);
+  if (a < std::ldexp(1.0, -14)) return std::ldexp(1.0, -24);
+  return std::ldexp(1.0, std::ilogb(a) - 10);
+}
+
+struct Readback {
+  std::vector<glm::vec4> position, normal;
+  std::vector<std::uint8_t> albedo;
+  std::vector<float> depth;
+};
+
+std::vector<glm::vec4> halfTexels(const std::vector<std::byte>& bytes) {
+  std::vector<glm::vec4> out(bytes.size() / 8);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    std::uint16_t h[4];
+    std::memcpy(h, bytes.data() + 8 * i, 8);
+    out[i] = glm::vec4(glm::unpackHalf1x16(h[0]), glm::unpackHalf1x16(h[1]), glm::unpackHalf1x16(h[2]),
+                       glm::unpackHalf1x16(h[3]));
+  }
+  return out;
+}
+
+class DeferredGBuffer : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    core::ContextOptions options;
+    options.applicationName = "deferred_gbuffer_tests";
+    options.validation = true;
+    context = std::make_unique<core::Context>(options);
+    ASSERT_TRUE(context->validationEnabled()) << "these tests need the Khronos validation layer";
+  }
+  void TearDown() override {
+    if (!context) return;
+    context->waitIdle();
+    EXPECT_EQ(context->validationMessageCount(), 0u) << "validation messages were printed above";
+  }
+  [[nodiscard]] Readback render(const scene::Scene& s, std::uint32_t w, std::uint32_t h) const {
+    core::OffscreenTarget target(*context, VkExtent2D{w, h}, 1, VK_FORMAT_R8G8B8A8_UNORM);
+    const render::GpuScene gpuScene(*context, s);
+    render::DeferredRenderer renderer(*context, gpuScene, target, "deferred", 1);
+    renderer.update(0, s.camera);
+    context->submitImmediate([&](VkCommandBuffer cmd) { renderer.record(cmd, 0, 0); });
+    const gpu::RenderPass& g = renderer.gbufferPass();
+    Readback r;
+    r.position = halfTexels(g.attachment(render::DeferredRenderer::kPosition).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+    r.normal = halfTexels(g.attachment(render::DeferredRenderer::kNormal).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+    const auto albedo = g.attachment(render::DeferredRenderer::kAlbedo).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    r.albedo.resize(albedo.size());
+    std::memcpy(r.albedo.data(), albedo.data(), albedo.size());
+    const auto depth = g.attachment(render::DeferredRenderer::kDepth).download(VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
+    r.depth.resize(depth.size() / 4);
+    std::memcpy(r.depth.data(), depth.data(), depth.size());
+    return r;
+  }
+  std::unique_ptr<core::Context> context;
+};
+
+TEST_P(DeferredGBuffer, EveryAttachmentMatchesTheReferenceWithinItsFormatsRounding) {
+  const scene::Scene s = scene::loadScene(std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes" / GetParam());
+  constexpr std::uint32_t w = 160, h = 120;
+  const Readback gpu = render(s, w, h);
+  const cs::Frame ref = cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
+  const cs::GBuffer& g = ref.gbuffer;
+  ASSERT_EQ(gpu.position.size(), g.position.size());
+  std::size_t covered = 0, coverageMismatch = 0, offPixels = 0, exactPixels = 0;
+  std::size_t positionOff = 0, normalOff = 0, albedoOff = 0, depthOff = 0;  // pixels per attachment
+  for (std::size_t p = 0; p < g.position.size(); ++p) {
+    const bool gpuCovered = gpu.position[p].w == 1.0f;
+    if (gpuCovered != (ref.coverage[p] != 0)) {
+      ++coverageMismatch;
+      continue;
+    }
+    if (!gpuCovered) {
+      EXPECT_EQ(gpu.depth[p], 1.0f) << "background depth at pixel " << p;
+      continue;
+    }
+    ++covered;
+    bool pos = false, nrm = gpu.normal[p].w != g.normal[p].w, alb = false, exact = true;  // shininess is exact
+    for (int k = 0; k < 3; ++k) {
+      pos = pos || std::abs(double(gpu.position[p][k]) - g.position[p][k]) > halfStep(g.position[p][k]);
+      nrm = nrm || std::abs(double(gpu.normal[p][k]) - g.normal[p][k]) > halfStep(g.normal[p][k]);
+      exact = exact && gpu.position[p][k] == g.position[p][k] && gpu.normal[p][k] == g.normal[p][k];
+    }
+    for (int k = 0; k < 4; ++k) alb = alb || std::abs(int(gpu.albedo[4 * p + k]) - int(g.albedo[p][k])) > 1;
+    const bool dep = std::abs(double(gpu.depth[p]) - g.depth[p]) > 1e-6;
+    positionOff += pos, normalOff += nrm, albedoOff += alb, depthOff += dep;
+    offPixels += pos || nrm || alb || dep;
+    exactPixels += exact;
+  }
+  ASSERT_GT(covered, std::size_t{w} * h / 10) << "set-up: the scene should cover the image";
+  // Allowed: 0.2% of the covered pixels (DESIGN.md's coverage share), where a pixel centre within
+  // float error of an edge or a depth tie lets another triangle or surface win on one side.
+  const std::string counts = "of " + std::to_string(covered) + " covered pixels: position off at " +
+                             std::to_string(positionOff) + ", normal " + std::to_string(normalOff) + ", albedo " +
+                             std::to_string(albedoOff) + ", depth " + std::to_string(depthOff) +
+                             "; position and normal bit-exact at " + std::to_string(exactPixels);
+  EXPECT_LE(coverageMismatch, covered / 500) << "coverage mismatches; " << counts;
+  EXPECT_LE(offPixels, covered / 500) << counts;
+  EXPECT_GE(exactPixels, covered * 99 / 100) << "the shader's round-to-nearest-even should make nearly all exact; "
+                                             << counts;
+  std::printf("%s\n", counts.c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, DeferredGBuffer,
+                         ::testing::Values("shapes.json", "colliders.json", "many_lights.json", "checks/mirrored.json",
+                                           "checks/hard_cases.json"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return n;
+                         });
+
+}  // namespace
