@@ -3,7 +3,7 @@
 # A normal build builds only the plain replay driver (tests replay fuzz/corpus/sat through it);
 # -DTESTBED_FUZZ=ON (preset "fuzz", clang) also builds the libFuzzer binary.
 add_library(fuzz_sat_target STATIC sat/sat_target.cpp)
-target_link_libraries(fuzz_sat_target PUBLIC fw_collision fw_cases oracle_cgal PRIVATE testbed_warnings)
+target_link_libraries(fuzz_sat_target PUBLIC fw_collision fw_cases fw_plugin oracle_cgal PRIVATE testbed_warnings)
 
 add_executable(fuzz_sat_replay sat/replay_main.cpp)
 target_link_libraries(fuzz_sat_replay PRIVATE fuzz_sat_target testbed_warnings)
@@ -12,7 +12,7 @@ if(TESTBED_FUZZ)
   add_executable(fuzz_sat sat/sat_target.cpp)
   target_compile_options(fuzz_sat PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_sat PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_sat PRIVATE fw_collision fw_cases oracle_cgal testbed_warnings)
+  target_link_libraries(fuzz_sat PRIVATE fw_collision fw_cases fw_plugin oracle_cgal testbed_warnings)
 endif()
 
 # The replay test is registered in tests/collision/CMakeLists.txt (testing is enabled after this folder).

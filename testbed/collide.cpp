@@ -1,13 +1,17 @@
 // `testbed collide`: runs collision cases through fw::collision (robust or legacy) and optionally
 // the exact oracle, or generates case files.
 //
-//   testbed collide --cases F.jsonl [--impl robust|legacy] [--oracle cgal] [--json] [--stats]
+//   testbed collide --cases F.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats]
+//                   [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS]
 //   testbed collide --generate N --seed S [--out F.jsonl]
 //
 // Output: one line per case, then "N cases, M wrong, K in band" (wrong = disagrees with the oracle
 // outside the band). Exit 0, 1 when M > 0, 2 on bad input (a malformed line is named by number).
+// This file parses the command line and reads or writes case files; running the implementations
+// (built-in or plug-ins), comparing them and shrinking is judge.cpp's.
 #include "fw/cases/cases.hpp"
 #include "command.hpp"
+#include "judge.hpp"
 
 #include "fw/collision/collider.hpp"
 #include "fw/base/error.hpp"
@@ -29,9 +33,9 @@ using fw::cases::Case;
 /// The command line of `testbed collide`: --cases to run cases, or --generate to write them.
 struct CollideArgs {
   std::optional<std::string> cases;
-  std::string impl = "robust";
+  testbed::JudgeOptions judge;  // --impl (repeatable), --oracle, --json, --stats, --shrink, --regress
   std::optional<std::string> oracle;
-  bool json = false, stats = false;
+  std::int64_t pluginTimeoutMs = 2000;
   std::optional<std::int64_t> generate;
   std::int64_t seed = 1;
   std::optional<std::string> out;
@@ -57,10 +61,6 @@ int run(const CollideArgs& args) {
   if (args.generate) return generate(args);
   const auto& casesPath = args.cases;
   if (!casesPath) throw testbed::UsageError("give --cases FILE.jsonl (or --generate N)");
-  const fw::collision::Impl impl = args.impl == "legacy" ? fw::collision::Impl::Legacy : fw::collision::Impl::Robust;
-  const bool useOracle = args.oracle.has_value();  // CLI11 admits only "cgal"
-  const bool json = args.json, stats = args.stats;
-
   std::ifstream in(*casesPath);
   if (!in) throw testbed::UsageError("--cases: cannot read " + *casesPath);
   // Read and parse everything first: a malformed line anywhere is exit 2 before any output.
@@ -77,54 +77,8 @@ int run(const CollideArgs& args) {
     }
   }
 
-  std::size_t wrong = 0, inBand = 0;
-  std::map<std::string, std::size_t> wrongByPair, wrongByFamily, totalByPair;
-  auto last = std::chrono::steady_clock::now();
-  std::string outLine;
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const Case& c = cases[i];
-    const bool collides = fw::collision::collidesWith(c.a, c.b, impl);
-    outLine.clear();
-    if (useOracle) {
-      const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
-      const bool isWrong = collides != v.collides && !v.inBand;
-      wrong += isWrong;
-      inBand += v.inBand;
-      ++totalByPair[fw::cases::pairName(c)];
-      if (isWrong) {
-        ++wrongByPair[fw::cases::pairName(c)];
-        ++wrongByFamily[c.family.empty() ? "(none)" : c.family];
-      }
-      if (json) {
-        outLine = "{\"index\": " + std::to_string(i) + ", \"collides\": " + (collides ? "true" : "false") +
-                  ", \"oracle\": " + (v.collides ? "true" : "false") + ", \"in_band\": " + (v.inBand ? "true" : "false") +
-                  ", \"wrong\": " + (isWrong ? "true" : "false") + "}";
-      } else {
-        outLine = std::to_string(i) + (collides ? " collides" : " separate") + " oracle=" + (v.collides ? "collides" : "separate") +
-                  (v.inBand ? " in-band" : "") + (isWrong ? " WRONG" : "");
-      }
-    } else {
-      outLine = json ? "{\"index\": " + std::to_string(i) + ", \"collides\": " + (collides ? "true" : "false") + "}"
-                     : std::to_string(i) + (collides ? " collides" : " separate");
-    }
-    std::fputs(outLine.c_str(), stdout);
-    std::fputc('\n', stdout);
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last > std::chrono::seconds(3)) {
-      std::fprintf(stderr, "collide: %zu / %zu cases, %zu wrong so far\n", i + 1, cases.size(), wrong);
-      last = now;
-    }
-  }
-  if (stats && useOracle) {
-    std::printf("wrong by pair type:\n");
-    for (const auto& [name, total] : totalByPair) {
-      std::printf("  %-16s %zu wrong of %zu\n", name.c_str(), wrongByPair.count(name) ? wrongByPair[name] : 0, total);
-    }
-    std::printf("wrong by family:\n");
-    for (const auto& [name, count] : wrongByFamily) std::printf("  %-20s %zu\n", name.c_str(), count);
-  }
-  std::printf("%zu cases, %zu wrong, %zu in band\n", cases.size(), wrong, inBand);
-  return wrong > 0 ? testbed::kExitCheckFailed : testbed::kExitOk;
+  // Every implementation, the oracle, the result lines, stats and shrinking: judge.cpp.
+  return testbed::judgeCases(cases, args.judge);
 }
 
 }  // namespace
@@ -133,18 +87,33 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
   auto args = std::make_shared<CollideArgs>();
   CLI::App* cmd = addCommand(
       program, "collide", "run collision cases against the exact oracle, or generate cases",
-      "--cases FILE.jsonl [--impl robust|legacy] [--oracle cgal] [--json] [--stats] | --generate N --seed S [--out FILE.jsonl]",
+      "--cases FILE.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--shrink OUT.jsonl] "
+      "[--regress FILE.jsonl] [--plugin-timeout-ms MS] | --generate N --seed S [--out FILE.jsonl]",
       "Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.");
   cmd->add_option("--cases", args->cases, "the cases, one {\"a\": SHAPE, \"b\": SHAPE} per line")->type_name("FILE.jsonl");
-  cmd->add_option("--impl", args->impl, "which pair tests answer")
+  cmd->add_option("--impl", args->judge.impls,
+                  "which implementation answers: robust, legacy or plugin:PATH.so (include/testbed/collider_plugin.h); "
+                  "repeat it to compare several side by side")
       ->type_name("IMPL")
       ->capture_default_str()
-      ->check(CLI::IsMember({"robust", "legacy"}));
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->check(testbed::implValidator());
   cmd->add_option("--oracle", args->oracle, "judge every case with the exact oracle")
       ->type_name("ORACLE")
       ->check(CLI::IsMember({"cgal"}));
-  cmd->add_flag("--json", args->json, "one JSON object per result line");
-  cmd->add_flag("--stats", args->stats, "with --oracle: wrong answers grouped by pair type and family");
+  cmd->add_flag("--json", args->judge.json, "one JSON object per result line");
+  cmd->add_flag("--stats", args->judge.stats, "with --oracle: wrong answers by pair type and family, per implementation");
+  cmd->add_option("--shrink", args->judge.shrink,
+                  "with --oracle: shrink every wrong case (outside the band) to a minimal one that fails the same way, "
+                  "written here in the case format")
+      ->type_name("OUT.jsonl");
+  cmd->add_option("--regress", args->judge.regress, "with --oracle: append the shrunk cases (new ones only) to this regression file")
+      ->type_name("FILE.jsonl");
+  cmd->add_option("--plugin-timeout-ms", args->pluginTimeoutMs, "a plug-in's watchdog: the longest it may take on one case")
+      ->type_name("MS")
+      ->capture_default_str()
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{3'600'000}));
   cmd->add_option("--generate", args->generate, "write N generated cases instead (families in turn)")
       ->type_name("N")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000'000}));
@@ -153,5 +122,9 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
       ->capture_default_str()
       ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
   cmd->add_option("--out", args->out, "where --generate writes (default stdout)")->type_name("FILE.jsonl");
-  cmd->callback([args, &exitStatus] { exitStatus = run(*args); });
+  cmd->callback([args, &exitStatus] {
+    args->judge.oracle = args->oracle.has_value();  // CLI11 admits only "cgal"
+    args->judge.pluginTimeout = std::chrono::milliseconds(args->pluginTimeoutMs);
+    exitStatus = run(*args);
+  });
 }

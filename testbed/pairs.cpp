@@ -1,10 +1,14 @@
 // `testbed pairs --shapes FILE.jsonl [--json]`: every colliding pair among the shapes, found through
 // fw::collision::BroadPhase (binned SAH tree, robust narrow phase), one per line with i < j, sorted,
 // then a count line. Shapes are numbered from 0 in file order. Exit 0, or 2 on bad input.
+// `--impl plugin:PATH.so`: the same BVH's candidate pairs answered by a plug-in in its worker
+// (judge.cpp); exit 1 when it failed on or did not support a candidate pair.
 #include "command.hpp"
+#include "judge.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "shape_io.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -16,9 +20,14 @@ struct PairsArgs {
   std::string shapes;
   std::string impl = "robust";
   bool json = false;
+  std::int64_t pluginTimeoutMs = 2000;
 };
 
 int runPairs(const PairsArgs& args) {
+  if (args.impl.starts_with("plugin:")) {
+    return testbed::pluginPairs(testbed::shape_io::readShapes(args.shapes), args.impl, args.json,
+                                std::chrono::milliseconds(args.pluginTimeoutMs));
+  }
   const auto impl = args.impl == "legacy" ? fw::collision::Impl::Legacy : fw::collision::Impl::Robust;
   const std::vector<fw::collision::Collider> shapes = testbed::shape_io::readShapes(args.shapes);
   const auto tree = fw::collision::BroadPhase::build(shapes);
@@ -37,7 +46,7 @@ int runPairs(const PairsArgs& args) {
 void testbed::addPairsCommand(CLI::App& program, int& exitStatus) {
   auto args = std::make_shared<PairsArgs>();
   CLI::App* cmd = addCommand(program, "pairs", "every colliding pair among the shapes of a file, through the BVH",
-                             "--shapes FILE.jsonl [--json] [--impl robust|legacy]",
+                             "--shapes FILE.jsonl [--json] [--impl robust|legacy|plugin:PATH.so] [--plugin-timeout-ms MS]",
                              "Prints every colliding pair of shapes (one SHAPE per line, numbered from 0) as \"i j\",\n"
                              "or {\"a\": i, \"b\": j} with --json, i < j, then \"N pairs\". Found through the BVH.");
   cmd->add_option("--shapes", args->shapes, "the shapes, one SHAPE JSON object per line")
@@ -46,7 +55,11 @@ void testbed::addPairsCommand(CLI::App& program, int& exitStatus) {
   cmd->add_option("--impl", args->impl, "narrow phase implementation")
       ->type_name("IMPL")
       ->capture_default_str()
-      ->check(CLI::IsMember({"robust", "legacy"}));
+      ->check(testbed::implValidator());
+  cmd->add_option("--plugin-timeout-ms", args->pluginTimeoutMs, "a plug-in's watchdog: the longest it may take on one pair")
+      ->type_name("MS")
+      ->capture_default_str()
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{3'600'000}));
   cmd->add_flag("--json", args->json, "one JSON object per pair line");
   cmd->callback([args, &exitStatus] { exitStatus = runPairs(*args); });
 }

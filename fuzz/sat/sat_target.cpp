@@ -3,9 +3,13 @@
 // large offsets, touching, nested, flat, singular, bvh), then a few raw bytes may overwrite
 // parameters or matrix entries with arbitrary floats. Aborts when robust disagrees with the exact
 // oracle outside the band; invalid inputs must throw fw::Error (never be answered).
+// TESTBED_FUZZ_PLUGIN=PATH.so puts a collider plug-in (include/testbed/collider_plugin.h) under test
+// instead of robust: loaded in this process (fw::plugin::Library), so its crash or hang is the
+// fuzzer's finding (libFuzzer's -timeout); its wrong answers and asymmetries abort as robust's do.
 #include "fw/cases/cases.hpp"
 
 #include "fw/collision/collider.hpp"
+#include "fw/plugin/plugin.hpp"
 #include "fw/base/error.hpp"
 #include "oracle/cgal/oracle.hpp"
 
@@ -14,6 +18,40 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
+
+namespace {
+
+/// The plug-in named by TESTBED_FUZZ_PLUGIN, loaded once (nullptr: robust is under test).
+const fw::plugin::Library* pluginUnderTest() {
+  static const std::optional<fw::plugin::Library> lib = []() -> std::optional<fw::plugin::Library> {
+    const char* path = std::getenv("TESTBED_FUZZ_PLUGIN");
+    if (!path || !*path) return std::nullopt;
+    try {
+      return fw::plugin::Library::open(path);
+    } catch (const fw::Error& e) {
+      std::fprintf(stderr, "TESTBED_FUZZ_PLUGIN: %s\n", e.what());
+      std::exit(2);
+    }
+  }();
+  return lib ? &*lib : nullptr;
+}
+
+/// The answer of the implementation under test: 0 / 1, or -1 when a plug-in does not support the pair.
+int underTest(const fw::collision::Collider& a, const fw::collision::Collider& b) {
+  const fw::plugin::Library* lib = pluginUnderTest();
+  if (!lib) return fw::collision::collidesWith(a, b) ? 1 : 0;
+  fw::collision::validate(a);  // invalid input is rejected before the plug-in sees it
+  fw::collision::validate(b);
+  const int r = lib->collide(a, b);
+  if (r != 0 && r != 1 && r != TESTBED_COLLIDE_UNSUPPORTED) {
+    std::fprintf(stderr, "plug-in %s returned %d (not 0, 1 or TESTBED_COLLIDE_UNSUPPORTED)\n", lib->name().c_str(), r);
+    std::abort();
+  }
+  return r;
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 2) return 0;
@@ -33,9 +71,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (slot < 7) target.params[static_cast<std::size_t>(slot)] = value;
     else target.world[(slot - 7) / 3][(slot - 7) % 3] = value;
   }
-  bool robust = false;
+  bool robust = false;  // the answer of the implementation under test (robust or the plug-in)
   try {
-    robust = fw::collision::collidesWith(c.a, c.b);
+    const int r = underTest(c.a, c.b);
+    if (r == TESTBED_COLLIDE_UNSUPPORTED) return 0;
+    robust = r == 1;
   } catch (const fw::Error&) {
     return 0;  // rejected invalid input (NaN, Inf, min > max, negative radius): right
   }
@@ -49,11 +89,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
   if (robust != v.collides && !v.inBand) {
-    std::fprintf(stderr, "robust %d, oracle %d outside the band (delta %g):\n%s\n", robust, v.collides, v.delta,
+    std::fprintf(stderr, "%s %d, oracle %d outside the band (delta %g):\n%s\n",
+                 pluginUnderTest() ? ("plug-in " + pluginUnderTest()->name()).c_str() : "robust", robust, v.collides, v.delta,
                  fw::cases::formatCase(c).c_str());
     std::abort();
   }
-  if (fw::collision::collidesWith(c.b, c.a) != robust) {
+  if (underTest(c.b, c.a) != static_cast<int>(robust)) {
     std::fprintf(stderr, "asymmetric answer:\n%s\n", fw::cases::formatCase(c).c_str());
     std::abort();
   }

@@ -103,8 +103,8 @@ if(EXISTS ${WORK}/assets)
 endif()
 
 # ---- collide ----
-help(collide "--cases FILE.jsonl [--impl robust|legacy] [--oracle cgal] [--json] [--stats] | --generate N --seed S [--out FILE.jsonl]"
-     --cases --impl --oracle --json --stats --generate --seed --out)
+help(collide "--cases FILE.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] | --generate N --seed S [--out FILE.jsonl]"
+     --cases --impl --oracle --json --stats --shrink --regress --plugin-timeout-ms --generate --seed --out)
 run(2 "--no-such-flag" collide --generate 1 --no-such-flag)
 run(2 "--cases" collide)
 foreach(bad "--generate;-1" "--generate;1000000001" "--seed;-1" "--impl;fast" "--oracle;bullet")
@@ -129,7 +129,7 @@ run(0 "objects 7:" bvh-check --objects 3 --objects 7 --rays 1 --skip-oracle)
 run(0 "objects 5:" bvh-check --objects=5 --rays=1 --seed=2 --skip-oracle)
 
 # ---- pairs ----
-help(pairs "--shapes FILE.jsonl [--json] [--impl robust|legacy]" --shapes --json --impl)
+help(pairs "--shapes FILE.jsonl [--json] [--impl robust|legacy|plugin:PATH.so] [--plugin-timeout-ms MS]" --shapes --json --impl --plugin-timeout-ms)
 run(2 "--no-such-flag" pairs --shapes ${shapes} --no-such-flag)
 run(2 "--shapes" pairs --json)
 run(2 "--impl" pairs --shapes ${shapes} --impl fast)

@@ -1,0 +1,43 @@
+# tests/plugin: bring your own collider (issue 11). The example plug-ins (examples/plugins) judged
+# against the exact oracle; plug-ins that crash, hang, answer garbage or report another ABI version,
+# each built here like a user's (include/testbed/collider_plugin.h alone); shrinking; the regression
+# files data/regress*.jsonl replayed; and the `testbed collide / pairs --impl plugin:` command lines.
+set(bad_names segfault hang garbage wrong_abi)  # BAD_MODE 1, 2, 3, 4 of bad_plugin.c
+set(mode 1)
+foreach(name IN LISTS bad_names)
+  add_library(bad_plugin_${name} MODULE bad_plugin.c)
+  set_target_properties(bad_plugin_${name} PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} C_STANDARD 90 C_VISIBILITY_PRESET hidden
+    INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/include)
+  target_compile_definitions(bad_plugin_${name} PRIVATE BAD_MODE=${mode})
+  math(EXPR mode "${mode} + 1")
+endforeach()
+
+add_executable(plugin_tests plugin_test.cpp)
+target_link_libraries(plugin_tests PRIVATE fw_plugin fw_cases oracle_cgal GTest::gtest_main testbed_warnings)
+target_compile_definitions(plugin_tests PRIVATE
+  CORNER_SAT_PLUGIN="$<TARGET_FILE:corner_sat>" ERICSON_SAT_PLUGIN="$<TARGET_FILE:ericson_sat>"
+  SEGFAULT_PLUGIN="$<TARGET_FILE:bad_plugin_segfault>" HANG_PLUGIN="$<TARGET_FILE:bad_plugin_hang>"
+  GARBAGE_PLUGIN="$<TARGET_FILE:bad_plugin_garbage>" WRONG_ABI_PLUGIN="$<TARGET_FILE:bad_plugin_wrong_abi>"
+  PLUGIN_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(plugin_tests corner_sat ericson_sat bad_plugin_segfault bad_plugin_hang bad_plugin_garbage bad_plugin_wrong_abi)
+gtest_discover_tests(plugin_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 300)
+
+if(TARGET testbed)
+  add_test(NAME PluginCli.CollidePairsShrinkAndFailuresThroughTheCommandLine
+           COMMAND ${CMAKE_COMMAND} -DTESTBED=$<TARGET_FILE:testbed> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work
+                   -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+                   -DCORNER=$<TARGET_FILE:corner_sat> -DERICSON=$<TARGET_FILE:ericson_sat>
+                   -DSEGFAULT=$<TARGET_FILE:bad_plugin_segfault> -DHANG=$<TARGET_FILE:bad_plugin_hang>
+                   -DGARBAGE=$<TARGET_FILE:bad_plugin_garbage> -DWRONG_ABI=$<TARGET_FILE:bad_plugin_wrong_abi>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_cli.cmake)
+  set_tests_properties(PluginCli.CollidePairsShrinkAndFailuresThroughTheCommandLine PROPERTIES TIMEOUT 300)
+endif()
+if(TARGET fuzz_sat_replay)
+  # The SAT fuzz target with a plug-in under test: the corpus finds the corner SAT's shear bug.
+  add_test(NAME PluginFuzz.CornerSatUnderTestIsCaughtByTheSatCorpus
+           COMMAND ${CMAKE_COMMAND} -DREPLAY=$<TARGET_FILE:fuzz_sat_replay> -DCORPUS=${PROJECT_SOURCE_DIR}/fuzz/corpus/sat
+                   -DCORNER=$<TARGET_FILE:corner_sat> -DWRONG_ABI=$<TARGET_FILE:bad_plugin_wrong_abi>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_fuzz.cmake)
+  set_tests_properties(PluginFuzz.CornerSatUnderTestIsCaughtByTheSatCorpus PROPERTIES TIMEOUT 300)
+endif()
