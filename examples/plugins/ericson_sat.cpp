@@ -9,14 +9,16 @@
 // axes from being misjudged when two edges are parallel and their cross product is near zero), and
 // the 15 axes are tested with projected radii, never with corners.
 //   - sphere against obb: ClosestPtPointOBB, then the squared distance against r^2;
-//   - a point is a sphere of radius 0; an aabb is the box of its world bounds with the world axes;
+//   - point against obb: the offset from the centre projected on each axis against the half extent;
+//   - a point is otherwise a sphere of radius 0; an aabb is the box of its world bounds with the world axes;
 //   - bvh: every leaf of one against every leaf of the other.
 // Capsules answer TESTBED_COLLIDE_UNSUPPORTED.
 //
 // What is wrong with it (the testbed's oracle finds it): the representation has no room for shear -
 // a sheared obb (a non-uniform scale under a rotation) is not c + sum(e_i u_i) with orthonormal u,
-// so the test answers for a different box; and a singular world matrix (a column of length 0) gives
-// a box of zero extent in that direction, right, but a flattened direction under shear is lost.
+// so the test answers for a different box; the epsilon in AbsR makes boxes a little larger than they
+// are on every axis (false hits at small gaps); and the closest-point test of a sphere of radius 0
+// inside a box compares a rounded reconstruction of the centre against r^2 = 0 (false misses).
 //
 // Build: c++ -std=c++17 -O2 -fPIC -shared -I<testbed>/include ericson_sat.cpp -o libericson_sat.so
 #include "testbed/collider_plugin.h"
@@ -193,6 +195,15 @@ int TestSphereOBB(const Sphere& s, const OBB& b) {
   return Dot(v, v) <= s.r * s.r;
 }
 
+// A point is inside the OBB iff its offset from the centre projects within the half extents.
+int TestPointOBB(Vec3 p, const OBB& b) {
+  const Vec3 d = p - b.c;
+  for (int i = 0; i < 3; i++) {
+    if (std::fabs(Dot(d, b.u[i])) > b.e[i]) return 0;
+  }
+  return 1;
+}
+
 int TestSphereSphere(const Sphere& a, const Sphere& b) {
   const Vec3 d = a.c - b.c;
   const float radiusSum = a.r + b.r;
@@ -238,6 +249,8 @@ int LeafPair(const Leaf& a, const Leaf& b) {
   const int ta = a.shape->type, tb = b.shape->type;
   if (ta == TESTBED_SHAPE_CAPSULE || tb == TESTBED_SHAPE_CAPSULE) return TESTBED_COLLIDE_UNSUPPORTED;
   if (IsBox(ta) && IsBox(tb)) return TestOBBOBB(MakeObb(*a.shape, a.world), MakeObb(*b.shape, b.world));
+  if (IsBox(ta) && tb == TESTBED_SHAPE_POINT) return TestPointOBB(MakeSphere(*b.shape, b.world).c, MakeObb(*a.shape, a.world));
+  if (IsBox(tb) && ta == TESTBED_SHAPE_POINT) return TestPointOBB(MakeSphere(*a.shape, a.world).c, MakeObb(*b.shape, b.world));
   if (IsBox(ta)) return TestSphereOBB(MakeSphere(*b.shape, b.world), MakeObb(*a.shape, a.world));
   if (IsBox(tb)) return TestSphereOBB(MakeSphere(*a.shape, a.world), MakeObb(*b.shape, b.world));
   return TestSphereSphere(MakeSphere(*a.shape, a.world), MakeSphere(*b.shape, b.world));
