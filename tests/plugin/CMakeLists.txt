@@ -20,6 +20,9 @@ target_compile_definitions(plugin_tests PRIVATE
   SEGFAULT_PLUGIN="$<TARGET_FILE:bad_plugin_segfault>" HANG_PLUGIN="$<TARGET_FILE:bad_plugin_hang>"
   GARBAGE_PLUGIN="$<TARGET_FILE:bad_plugin_garbage>" WRONG_ABI_PLUGIN="$<TARGET_FILE:bad_plugin_wrong_abi>"
   PLUGIN_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+if(TESTBED_SANITIZE)
+  target_compile_definitions(plugin_tests PRIVATE TESTBED_SANITIZED)
+endif()
 add_dependencies(plugin_tests corner_sat ericson_sat bad_plugin_segfault bad_plugin_hang bad_plugin_garbage bad_plugin_wrong_abi)
 gtest_discover_tests(plugin_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 300)
 

@@ -187,7 +187,12 @@ TEST(IsolatedPlugin, SegfaultFailsOnlyItsCaseEvenInsideABatch) {
   const FiveCases five;
   const auto pairs = five.pairs();
   const auto answers = plugin.answer(pairs);
+#ifdef TESTBED_SANITIZED
+  // Under ASan/UBSan the sanitizer catches the bad store in the plug-in and ends the worker itself.
+  EXPECT_NE(answers[2].detail.find("the worker"), std::string::npos) << answers[2].detail;
+#else
   EXPECT_NE(answers[2].detail.find("SIGSEGV"), std::string::npos) << answers[2].detail;
+#endif
 }
 
 TEST(IsolatedPlugin, HangIsKilledByTheWatchdog) {
