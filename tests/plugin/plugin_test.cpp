@@ -273,6 +273,28 @@ TEST(Shrink, BvhCaseLosesItsHierarchy) {
   EXPECT_TRUE(wrongByOracle(legacy->answer(r.shrunk).outcome, r.shrunk));
 }
 
+TEST(Shrink, DeepChainGoesToItsLeafInOneStep) {
+  // The legacy failure at the bottom of 2000 nested single-child bvhs (identity matrices).
+  const std::vector<Case> input = readCases(PLUGIN_DATA_DIR "/sheared_obb_legacy.jsonl");
+  Case c = input[0];
+  for (int i = 0; i < 2000; ++i) {
+    Collider parent = Collider::bvh({});
+    parent.children.push_back(std::move(c.a));
+    c.a = std::move(parent);
+  }
+  auto legacy = fw::plugin::makeImplementation("legacy");
+  const Outcome original = legacy->answer(c).outcome;
+  ASSERT_TRUE(wrongByOracle(original, c));
+  std::size_t calls = 0;
+  const auto r = fw::plugin::shrinkCase(c, [&](const Case& k) {
+    ++calls;
+    return legacy->answer(k).outcome == original && wrongByOracle(original, k);
+  });
+  EXPECT_EQ(fw::plugin::measure(r.shrunk).shapes, 2u);
+  EXPECT_TRUE(wrongByOracle(legacy->answer(r.shrunk).outcome, r.shrunk));
+  EXPECT_LT(calls, 2000u);  // not one level at a time
+}
+
 // ---- regression files ----
 
 TEST(Regression, ShrunkCasesReplayRightForRobustAndStillWrongForTheirImplementation) {

@@ -175,13 +175,18 @@ class Shrinker {
       for (int s = 0; s < 2 && !again; ++s) {
         const Collider& root = side(current_, s);
         const std::vector<Path> paths = nodePaths(root);
-        // A subtree or leaf instead of the whole shape (pre-order: big cuts first).
-        for (std::size_t i = 1; i < paths.size() && !again; ++i) {
-          Case cand = current_;
-          Collider node = at(side(cand, s), paths[i]);
-          node.world = composedWorld(side(current_, s), paths[i]);
-          side(cand, s) = std::move(node);
-          again = tryCase(std::move(cand));
+        // A leaf instead of the whole shape first (the biggest cut: a deep chain goes in one step),
+        // then a subtree (pre-order).
+        for (const bool leaves : {true, false}) {
+          for (std::size_t i = 1; i < paths.size() && !again; ++i) {
+            const Collider& original = at(side(current_, s), paths[i]);
+            if ((original.type != ShapeType::Bvh) != leaves) continue;
+            Case cand = current_;
+            Collider node = original;
+            node.world = composedWorld(side(current_, s), paths[i]);
+            side(cand, s) = std::move(node);
+            again = tryCase(std::move(cand));
+          }
         }
         // One bvh child fewer; a single-child bvh replaced by its child.
         for (std::size_t i = 0; i < paths.size() && !again; ++i) {
