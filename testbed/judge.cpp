@@ -134,10 +134,13 @@ void shrinkWrong(const std::vector<Case>& cases, const Impls& impls, const std::
     Implementation& impl = *impls[k];
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const Outcome original = outcomes[k][i];
-      if (!wrong[k][i] || !isVerdict(original)) continue;  // failures are reported, not shrunk
-      // "Fails the same way": the same wrong verdict, still outside the band, by the exact oracle.
+      // Hangs are reported, not shrunk (every check would wait for the watchdog).
+      if (!wrong[k][i] || original == Outcome::Hung) continue;
+      // "Fails the same way": the same wrong verdict, still outside the band, by the exact oracle;
+      // or the same failure (a crash or a garbage answer) again.
       const fw::plugin::StillFails stillFails = [&](const Case& c) {
         if (impl.answer(c).outcome != original) return false;
+        if (!isVerdict(original)) return true;
         const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
         return !v.inBand && v.collides != (original == Outcome::Collides);
       };

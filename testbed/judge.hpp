@@ -14,6 +14,10 @@
 // got wrong, and a line "NAME: W wrong, F failed, U unsupported" per implementation precedes the
 // summary. Exit 0; 1 when M > 0 or any case failed; 2 on bad input (a plug-in that does not load or
 // has another ABI version is bad input, reported before any case runs).
+// --shrink / --regress (with --oracle) shrink every wrong case of every implementation with
+// fw::plugin::shrinkCase: a wrong verdict to a smaller case with the same wrong verdict outside the
+// band, a crash or garbage answer to a smaller case with the same failure (hangs are not shrunk).
+// Each shrunk case is written once, with "impl", "answer" and "source_index" keys added.
 #pragma once
 
 #include "fw/cases/cases.hpp"

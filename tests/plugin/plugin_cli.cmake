@@ -51,6 +51,14 @@ foreach(kind segfault hang garbage)
   endif()
 endforeach()
 
+# A crash shrinks too: to a case that still crashes the plug-in, with the trigger point kept.
+execute_process(COMMAND ${TESTBED} collide --cases ${WORK}/five.jsonl --impl plugin:${SEGFAULT} --oracle cgal --shrink ${WORK}/crash.jsonl
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+file(READ ${WORK}/crash.jsonl crash)
+if(NOT rc EQUAL 1 OR NOT crash MATCHES "^\\{\"a\": \\{\"type\": \"point\", \"params\": \\[666, 0, 0\\][^\n]*\"answer\": \"crash\", \"source_index\": 2\\}\n$")
+  fail("shrinking the crash: exit ${rc}, file:\n${crash}\n${err}")
+endif()
+
 execute_process(COMMAND ${TESTBED} collide --cases ${WORK}/five.jsonl --impl plugin:${WRONG_ABI}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "ABI version 999, the testbed needs 1" OR NOT out STREQUAL "")
