@@ -265,7 +265,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       return 0;
     }
   }
-  tree.refit();
+  tree.refit(objects);
   const BroadPhase rebuilt = BroadPhase::build(objects);
   if (tree.selfPairs() != rebuilt.selfPairs()) fail("refit pairs differ from rebuild");
   checkRays(tree, objects, rays, "refit");

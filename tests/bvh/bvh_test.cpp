@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <random>
 
 namespace {
@@ -297,6 +299,106 @@ TEST(RayShapes, InvalidRayIsRejected) {
   const auto tree = BroadPhase::build(std::vector<Collider>{Collider::sphere({}, 1.0f)});
   EXPECT_THROW((void)tree.closestHit(Ray{{NAN, 0, 0}, {1, 0, 0}, 1.0f}), fw::Error);
   EXPECT_THROW((void)tree.closestHit(Ray{{0, 0, 0}, {1, 0, 0}, -1.0f}), fw::Error);
+  EXPECT_THROW((void)tree.closestHit(Ray{{0, 0, 0}, {0, 0, 0}, 1.0f}), fw::Error);      // no direction
+  EXPECT_THROW((void)tree.anyHit(Ray{{0, 0, 0}, {1e-45f, 0, 0}, 1.0f}), fw::Error);     // |dir|^2 underflows
+  EXPECT_NO_THROW((void)tree.closestHit(Ray{{0, 0, 0}, {1e-19f, 0, 0}, 1.0f}));         // tiny but valid
+}
+
+// ---------------------------------------------------------------- analytic world-space hits
+// Expected t from textbook formulas written here (the quadratic with its discriminant; slabs in
+// the box's own local space through the hand-inverted matrix), sharing no code with ray.cpp.
+
+/// First t >= 0 of |o + t d - c| = r (or 0 inside), by the plain quadratic formula.
+std::optional<double> quadraticHit(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& c, double r, double tmax) {
+  const glm::dvec3 f = o - c;
+  const double a = glm::dot(d, d), b = glm::dot(d, f), k = glm::dot(f, f) - r * r;
+  if (k <= 0) return 0.0;
+  const double disc = b * b - a * k;
+  if (disc < 0 || b > 0) return std::nullopt;
+  const double t = (-b - std::sqrt(disc)) / a;
+  return t <= tmax ? std::optional<double>(t) : std::nullopt;
+}
+
+/// Slabs against [-1, 1]^3 in local coordinates (o, d already mapped by the inverse matrix).
+std::optional<double> localSlabs(const glm::dvec3& o, const glm::dvec3& d, double tmax) {
+  double enter = -INFINITY, exit = INFINITY;
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] == 0) {
+      if (std::abs(o[i]) > 1) return std::nullopt;
+      continue;
+    }
+    double t1 = (-1 - o[i]) / d[i], t2 = (1 - o[i]) / d[i];
+    if (t1 > t2) std::swap(t1, t2);
+    enter = std::max(enter, t1);
+    exit = std::min(exit, t2);
+  }
+  if (enter > exit || exit < 0 || enter > tmax) return std::nullopt;
+  return std::max(enter, 0.0);
+}
+
+void expectSameT(const std::optional<double>& got, const std::optional<double>& want, const Ray& ray) {
+  ASSERT_EQ(got.has_value(), want.has_value()) << "origin " << ray.origin.x << " " << ray.origin.y << " " << ray.origin.z
+                                               << " dir " << ray.dir.x << " " << ray.dir.y << " " << ray.dir.z;
+  if (want) {
+    EXPECT_NEAR(*got, *want, 1e-9 * (1 + *want));
+  }
+}
+
+TEST(RayAnalytic, ScaledSphereHitsWhereTheQuadraticSays) {
+  // centre (1, 2, 3) under translate(4, 0, 0) * scale(2, 3, 1): (6, 6, 3); radius 0.5 * 3 (largest column).
+  const glm::mat4 w = glm::translate(glm::mat4(1.0f), glm::vec3(4, 0, 0)) * glm::scale(glm::mat4(1.0f), glm::vec3(2, 3, 1));
+  const Collider ball = Collider::sphere({1, 2, 3}, 0.5f, w);
+  const glm::dvec3 c(6, 6, 3);
+  const double r = 1.5;
+  // By hand: from (0, 6, 3) along (2, 0, 0), (2t - 6)^2 = 2.25 at t = 2.25.
+  const auto t = fw::collision::raycast(ball, Ray{{0, 6, 3}, {2, 0, 0}, 10.0f});
+  ASSERT_TRUE(t.has_value());
+  EXPECT_NEAR(*t, 2.25, 1e-12);
+  std::mt19937_64 rng(91);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  int hits = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const glm::vec3 origin(6 + 6 * u(rng), 6 + 6 * u(rng), 3 + 6 * u(rng));
+    const glm::vec3 target(6 + 2 * u(rng), 6 + 2 * u(rng), 3 + 2 * u(rng));
+    const Ray ray{origin, (target - origin) * (0.5f + u(rng) * 0.25f), 4.0f};
+    const auto want = quadraticHit(glm::dvec3(ray.origin), glm::dvec3(ray.dir), c, r, ray.tmax);
+    expectSameT(fw::collision::raycast(ball, ray), want, ray);
+    hits += want.has_value();
+  }
+  EXPECT_GT(hits, 400);
+  EXPECT_LT(hits, 1800);
+}
+
+TEST(RayAnalytic, ShearedBoxHitsWhereLocalSlabsSay) {
+  // x' = x + 2y (then scaled by (1, 1, 0.5) and moved by (1, -2, 3)): the local box [-1, 1]^3 is a
+  // parallelepiped. Its inverse, by hand: x = x' - 2y', y = y', z = 2 z' (after the translation).
+  glm::mat4 shear(1.0f);
+  shear[1][0] = 2.0f;
+  const glm::mat4 w = glm::translate(glm::mat4(1.0f), glm::vec3(1, -2, 3)) * shear * glm::scale(glm::mat4(1.0f), glm::vec3(1, 1, 0.5f));
+  const Collider box = Collider::obb(glm::vec3(-1), glm::vec3(1), w);
+  auto toLocal = [](const glm::dvec3& p) {
+    const glm::dvec3 q = p - glm::dvec3(1, -2, 3);
+    return glm::dvec3(q.x - 2 * q.y, q.y, 2 * q.z);
+  };
+  auto dirToLocal = [](const glm::dvec3& d) { return glm::dvec3(d.x - 2 * d.y, d.y, 2 * d.z); };
+  // By hand: along +x at y' = -1.5 (local y = 0.5), z' = 3: x' = x + 2 * 0.5 + 1 enters at local x = -1,
+  // i.e. x' = 1, so from x' = -10 at t = 11.
+  const auto t = fw::collision::raycast(box, Ray{{-10, -1.5f, 3}, {1, 0, 0}, 100.0f});
+  ASSERT_TRUE(t.has_value());
+  EXPECT_NEAR(*t, 11.0, 1e-12);
+  std::mt19937_64 rng(92);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  int hits = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const glm::vec3 origin(1 + 8 * u(rng), -2 + 8 * u(rng), 3 + 8 * u(rng));
+    const glm::vec3 target(1 + 3 * u(rng), -2 + 1.5f * u(rng), 3 + 0.6f * u(rng));
+    const Ray ray{origin, target - origin, 1.5f};
+    const auto want = localSlabs(toLocal(glm::dvec3(ray.origin)), dirToLocal(glm::dvec3(ray.dir)), ray.tmax);
+    expectSameT(fw::collision::raycast(box, ray), want, ray);
+    hits += want.has_value();
+  }
+  EXPECT_GT(hits, 400);
+  EXPECT_LT(hits, 1800);
 }
 
 // ---------------------------------------------------------------- refit
@@ -310,7 +412,7 @@ TEST(BvhRefit, RefitAfterMotionAnswersAsRebuild) {
     c.world = glm::translate(glm::mat4(1.0f), glm::vec3(u(rng), u(rng), u(rng))) * c.world;
     if (u(rng) > 2.0f) c.world = c.world * glm::rotate(glm::mat4(1.0f), u(rng), glm::vec3(0, 1, 0));
   }
-  tree.refit();
+  tree.refit(objects);
   const auto rebuilt = BroadPhase::build(objects);
   EXPECT_EQ(tree.selfPairs(), rebuilt.selfPairs());
   EXPECT_EQ(tree.selfPairs(), bruteForcePairs(objects, true));
@@ -329,6 +431,42 @@ TEST(BvhRefit, RefitAfterMotionAnswersAsRebuild) {
   tree.refit(copy);
   EXPECT_EQ(tree.selfPairs(), rebuilt.selfPairs());
   EXPECT_THROW(tree.refit(std::span<const Collider>(copy.data(), copy.size() - 1)), fw::Error);
+}
+
+TEST(BvhStableIds, TreeOutlivesAndIgnoresTheCallersVector) {
+  // The tree refers to its colliders by id and owns copies: the vector it was built from may grow
+  // (reallocate), change or die without the tree's answers changing.
+  auto objects = std::make_unique<std::vector<Collider>>(oracle::embree::randomScene(500, 81));
+  const std::vector<Collider> reference = *objects;
+  const auto tree = BroadPhase::build(*objects);
+  const auto expected = bruteForcePairs(reference, false);
+  objects->reserve(objects->capacity() * 4 + 1);  // every element moves
+  for (auto& c : *objects) c = Collider::point({1e4f, 1e4f, 1e4f});
+  EXPECT_EQ(tree.selfPairs(), expected);
+  objects.reset();  // and dies
+  EXPECT_EQ(tree.selfPairs(), expected);
+  for (std::uint32_t i = 0; i < tree.leafCount(); ++i) {
+    EXPECT_EQ(tree.leafCollider(i).type, reference[i].type);
+    EXPECT_EQ(tree.leafCollider(i).params, reference[i].params);
+  }
+  expectSameHits(tree, reference, oracle::embree::randomRays(200, 82, reference));
+}
+
+TEST(BvhStableIds, SetWorldByIdAnswersAsRebuild) {
+  auto objects = oracle::embree::randomScene(800, 83);
+  auto tree = BroadPhase::build(objects);
+  std::mt19937_64 rng(84);
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+  for (std::uint32_t i = 0; i < objects.size(); i += 3) {
+    objects[i].world = glm::translate(glm::mat4(1.0f), glm::vec3(u(rng), u(rng), u(rng))) * objects[i].world;
+    tree.setWorld(i, objects[i].world);
+  }
+  tree.refit();
+  EXPECT_EQ(tree.selfPairs(), bruteForcePairs(objects, false));
+  EXPECT_THROW(tree.setWorld(static_cast<std::uint32_t>(objects.size()), glm::mat4(1.0f)), fw::Error);
+  glm::mat4 bad(1.0f);
+  bad[0][0] = NAN;
+  EXPECT_THROW(tree.setWorld(0, bad), fw::Error);
 }
 
 // ---------------------------------------------------------------- degenerate trees
@@ -433,11 +571,14 @@ TEST(BvhDegenerate, ManualHierarchyRefitFollowsParentMatrix) {
   const Collider probe = Collider::sphere({100.0f, 0, 0}, 1.0f);
   EXPECT_TRUE(tree.query(probe).empty());
   root.world = glm::translate(glm::mat4(1.0f), glm::vec3(100.0f, 0, 0));
-  tree.refit();
+  tree.refit();  // the tree owns its leaves: the caller's motion is not seen without refit(root)
+  EXPECT_TRUE(tree.query(probe).empty());
+  tree.refit(root);
   EXPECT_FALSE(tree.query(probe).empty());
   EXPECT_EQ(!tree.query(probe).empty(), fw::collision::collidesWith(root, probe));
   root.children.pop_back();
-  EXPECT_THROW(tree.refit(), fw::Error);
+  EXPECT_THROW(tree.refit(root), fw::Error);
+  EXPECT_THROW(tree.refit(std::vector<Collider>{}), fw::Error);  // a manual tree takes no object list
 }
 
 TEST(BvhDegenerate, InvalidObjectIsRejected) {

@@ -1,7 +1,7 @@
 # Collision tests: hand-made cases per pair type, seeded differential tests against the exact
 # oracle (oracle::cgal), symmetry, rigid-motion invariance, legacy's known failures, fitting.
 add_executable(collision_tests
-  shapes_test.cpp differential_test.cpp legacy_test.cpp fit_test.cpp oracle_test.cpp)
+  shapes_test.cpp differential_test.cpp legacy_test.cpp fit_test.cpp oracle_test.cpp deep_test.cpp extreme_test.cpp)
 target_link_libraries(collision_tests PRIVATE fw_collision fw_cases oracle_cgal nlohmann_json::nlohmann_json
                       GTest::gtest_main testbed_warnings)
 gtest_discover_tests(collision_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 300)

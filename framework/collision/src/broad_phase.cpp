@@ -2,42 +2,18 @@
 #include "fw/collision/broad_phase.hpp"
 
 #include "fw/base/error.hpp"
+#include "tree_walk.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <string>
 
 namespace fw::collision {
 namespace {
 
-/// A LIFO stack with inline storage for the common depth; spills to the heap only beyond it.
-template <class T, std::size_t N>
-class SmallStack {
- public:
-  void push(const T& v) {
-    if (size_ < N) fixed_[size_] = v;
-    else spill_.push_back(v);
-    ++size_;
-  }
-  T pop() {
-    --size_;
-    if (size_ >= N) {
-      T v = spill_.back();
-      spill_.pop_back();
-      return v;
-    }
-    return fixed_[size_];
-  }
-  [[nodiscard]] bool empty() const { return size_ == 0; }
-
- private:
-  std::array<T, N> fixed_{};
-  std::vector<T> spill_;
-  std::size_t size_ = 0;
-};
+using detail::SmallStack;
 
 constexpr std::size_t kStack = 256;
 
@@ -202,18 +178,19 @@ BroadPhase BroadPhase::build(std::span<const Collider> objects, const BuildOptio
   if (objects.size() >= std::numeric_limits<std::uint32_t>::max()) throw fw::Error("BroadPhase: too many objects");
   BroadPhase tree;
   tree.leaves_.resize(objects.size());
+  tree.colliders_.reserve(objects.size());
   std::vector<BuildItem> items;
   items.reserve(objects.size());
   for (std::size_t i = 0; i < objects.size(); ++i) {
+    Leaf& leaf = tree.leaves_[i];
     try {
       validate(objects[i]);
+      leaf.world = worldOf(objects[i]);
+      leaf.bounds = worldBounds(objects[i], leaf.world);
     } catch (const fw::Error& e) {
       throw fw::Error("BroadPhase: object " + std::to_string(i) + ": " + e.what());
     }
-    Leaf& leaf = tree.leaves_[i];
-    leaf.collider = &objects[i];
-    leaf.world = worldOf(objects[i]);
-    leaf.bounds = worldBounds(objects[i], leaf.world);
+    tree.colliders_.push_back(objects[i]);
     // Leaves with empty bounds (empty bvh colliders) collide with nothing: they stay out of the tree.
     if (!leaf.bounds.isEmpty()) items.push_back({leaf.bounds, centroidOf(leaf.bounds), static_cast<std::uint32_t>(i)});
   }
@@ -223,42 +200,54 @@ BroadPhase BroadPhase::build(std::span<const Collider> objects, const BuildOptio
   return tree;
 }
 
-void BroadPhase::placeHierarchy(std::vector<Leaf>& out) const {
-  std::function<void(const Collider&, const glm::dmat4&)> walk = [&](const Collider& c, const glm::dmat4& w) {
-    if (c.type == ShapeType::Bvh) {
-      for (const Collider& child : c.children) walk(child, w * glm::dmat4(child.world));
-      return;
+void BroadPhase::placeHierarchy(const Collider& root, std::vector<Collider>& colliders, std::vector<Leaf>& leaves) {
+  colliders.clear();
+  leaves.clear();
+  detail::forEachLeaf(root, worldOf(root), [&](const Collider& c, const glm::dmat4& w) {
+    Leaf leaf;
+    leaf.world = w;
+    try {
+      leaf.bounds = worldBounds(c, w);
+    } catch (const fw::Error& e) {
+      throw fw::Error("BroadPhase: leaf " + std::to_string(leaves.size()) + " of the hierarchy: " + e.what());
     }
-    out.push_back({&c, w, worldBounds(c, w)});
-  };
-  walk(*hierarchyRoot_, worldOf(*hierarchyRoot_));
+    leaves.push_back(leaf);
+    colliders.push_back(c);  // a leaf: no children, a shallow copy
+  });
 }
 
 BroadPhase BroadPhase::fromHierarchy(const Collider& root) {
   validate(root);
   BroadPhase tree;
-  tree.hierarchyRoot_ = &root;
-  tree.placeHierarchy(tree.leaves_);
-  // Nodes: the children of a bvh are allocated together, right after... wherever the array ends,
-  // which is always after their parent. A non-bvh child becomes a one-leaf leaf node.
+  tree.manual_ = true;
+  placeHierarchy(root, tree.colliders_, tree.leaves_);
+  // Nodes, breadth by breadth of each bvh: the children of a bvh are allocated together wherever the
+  // array ends, which is always after their parent; a non-bvh child becomes a one-leaf leaf node.
+  // Leaf ids must be the depth-first order of placeHierarchy, so the walk is depth first with an
+  // explicit stack of (collider, node) whose children are pushed in reverse.
   std::uint32_t nextLeaf = 0;
-  std::function<void(const Collider&, std::size_t)> fill = [&](const Collider& c, std::size_t node) {
-    if (c.type != ShapeType::Bvh) {
+  std::vector<std::pair<const Collider*, std::size_t>> stack{{&root, 0}};
+  tree.nodes_.emplace_back();
+  while (!stack.empty()) {
+    const auto [c, node] = stack.back();
+    stack.pop_back();
+    if (c->type != ShapeType::Bvh) {
       tree.nodes_[node].isLeaf = true;
       tree.nodes_[node].first = static_cast<std::uint32_t>(tree.leafOrder_.size());
       tree.nodes_[node].count = 1;
       tree.leafOrder_.push_back(nextLeaf++);
-      return;
+      continue;
     }
     const std::size_t first = tree.nodes_.size();
-    tree.nodes_.resize(first + c.children.size());
+    if (first + c->children.size() >= std::numeric_limits<std::uint32_t>::max()) {
+      throw fw::Error("BroadPhase: the hierarchy has too many nodes");
+    }
+    tree.nodes_.resize(first + c->children.size());
     tree.nodes_[node].isLeaf = false;
     tree.nodes_[node].first = static_cast<std::uint32_t>(first);
-    tree.nodes_[node].count = static_cast<std::uint32_t>(c.children.size());
-    for (std::size_t i = 0; i < c.children.size(); ++i) fill(c.children[i], first + i);
-  };
-  tree.nodes_.emplace_back();
-  fill(root, 0);
+    tree.nodes_[node].count = static_cast<std::uint32_t>(c->children.size());
+    for (std::size_t i = c->children.size(); i-- > 0;) stack.emplace_back(&c->children[i], first + i);
+  }
   tree.refitNodes();
   return tree;
 }
@@ -276,36 +265,64 @@ void BroadPhase::refitNodes() {
   }
 }
 
+void BroadPhase::setWorld(std::uint32_t id, const glm::mat4& world) {
+  if (manual_) throw fw::Error("BroadPhase::setWorld: this tree mirrors a hierarchy; use refit(root)");
+  if (id >= colliders_.size()) {
+    throw fw::Error("BroadPhase::setWorld: leaf id " + std::to_string(id) + " out of range (" +
+                    std::to_string(colliders_.size()) + " leaves)");
+  }
+  Collider moved = colliders_[id];
+  moved.world = world;
+  validate(moved);
+  colliders_[id].world = world;
+}
+
 void BroadPhase::refit() {
-  if (hierarchyRoot_ != nullptr) {
-    validate(*hierarchyRoot_);
-    std::vector<Leaf> placed;
-    placed.reserve(leaves_.size());
-    placeHierarchy(placed);
-    if (placed.size() != leaves_.size()) {
-      throw fw::Error("BroadPhase::refit: the hierarchy changed shape (" + std::to_string(placed.size()) +
-                      " leaves, the tree has " + std::to_string(leaves_.size()) + "); build a new tree");
+  for (std::size_t i = 0; i < leaves_.size(); ++i) {
+    // Manual trees keep their composed matrices (refit(root) replaces them).
+    if (!manual_) leaves_[i].world = worldOf(colliders_[i]);
+    try {
+      leaves_[i].bounds = worldBounds(colliders_[i], leaves_[i].world);
+    } catch (const fw::Error& e) {
+      throw fw::Error("BroadPhase::refit: leaf " + std::to_string(i) + ": " + e.what());
     }
-    leaves_ = std::move(placed);
-  } else {
-    for (std::size_t i = 0; i < leaves_.size(); ++i) {
-      validate(*leaves_[i].collider);
-      leaves_[i].world = worldOf(*leaves_[i].collider);
-      leaves_[i].bounds = worldBounds(*leaves_[i].collider, leaves_[i].world);
-      // A leaf left out of the tree at build (empty bounds) stays out; it still collides with nothing.
-    }
+    // A leaf left out of the tree at build (empty bounds) stays out; it still collides with nothing.
   }
   refitNodes();
 }
 
 void BroadPhase::refit(std::span<const Collider> objects) {
-  if (hierarchyRoot_ != nullptr) throw fw::Error("BroadPhase::refit(objects): this tree mirrors a hierarchy; use refit()");
+  if (manual_) throw fw::Error("BroadPhase::refit(objects): this tree mirrors a hierarchy; use refit(root)");
   if (objects.size() != leaves_.size()) {
     throw fw::Error("BroadPhase::refit: " + std::to_string(objects.size()) + " objects given, the tree was built over " +
                     std::to_string(leaves_.size()) + "; build a new tree");
   }
-  for (std::size_t i = 0; i < objects.size(); ++i) leaves_[i].collider = &objects[i];
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    try {
+      validate(objects[i]);
+    } catch (const fw::Error& e) {
+      throw fw::Error("BroadPhase::refit: object " + std::to_string(i) + ": " + e.what());
+    }
+  }
+  for (std::size_t i = 0; i < objects.size(); ++i) colliders_[i] = objects[i];
   refit();
+}
+
+void BroadPhase::refit(const Collider& root) {
+  if (!manual_) throw fw::Error("BroadPhase::refit(root): this tree was built over objects; use refit(objects)");
+  validate(root);
+  std::vector<Collider> colliders;
+  std::vector<Leaf> leaves;
+  colliders.reserve(colliders_.size());
+  leaves.reserve(leaves_.size());
+  placeHierarchy(root, colliders, leaves);
+  if (leaves.size() != leaves_.size()) {
+    throw fw::Error("BroadPhase::refit: the hierarchy changed shape (" + std::to_string(leaves.size()) +
+                    " leaves, the tree has " + std::to_string(leaves_.size()) + "); build a new tree");
+  }
+  colliders_ = std::move(colliders);
+  leaves_ = std::move(leaves);
+  refitNodes();
 }
 
 int BroadPhase::depth() const {
@@ -341,7 +358,7 @@ std::vector<std::uint32_t> BroadPhase::query(const Collider& collider, Impl impl
     for (std::uint32_t i = 0; i < node.count; ++i) {
       const std::uint32_t id = leafOrder_[node.first + i];
       const Leaf& leaf = leaves_[id];
-      if (leaf.bounds.overlaps(box) && collidesWithPlaced(*leaf.collider, leaf.world, collider, w, impl)) out.push_back(id);
+      if (leaf.bounds.overlaps(box) && collidesWithPlaced(colliders_[id], leaf.world, collider, w, impl)) out.push_back(id);
     }
   }
   std::sort(out.begin(), out.end());
@@ -408,7 +425,8 @@ std::vector<LeafPair> BroadPhase::selfPairs(Impl impl) const {
         const std::uint32_t ib = leafOrder_[B.first + j];
         const Leaf& la = leaves_[ia];
         const Leaf& lb = leaves_[ib];
-        if (la.bounds.overlaps(lb.bounds) && collidesWithPlaced(*la.collider, la.world, *lb.collider, lb.world, impl)) {
+        if (la.bounds.overlaps(lb.bounds) &&
+            collidesWithPlaced(colliders_[ia], la.world, colliders_[ib], lb.world, impl)) {
           out.push_back({std::min(ia, ib), std::max(ia, ib)});
         }
       }
@@ -427,7 +445,8 @@ std::vector<LeafPair> BroadPhase::pairs(const BroadPhase& other, Impl impl) cons
       for (std::uint32_t j = 0; j < B.count; ++j) {
         const std::uint32_t ib = other.leafOrder_[B.first + j];
         const Leaf& lb = other.leaves_[ib];
-        if (la.bounds.overlaps(lb.bounds) && collidesWithPlaced(*la.collider, la.world, *lb.collider, lb.world, impl)) {
+        if (la.bounds.overlaps(lb.bounds) &&
+            collidesWithPlaced(colliders_[ia], la.world, other.colliders_[ib], lb.world, impl)) {
           out.push_back({ia, ib});
         }
       }
@@ -465,7 +484,7 @@ std::optional<RayHit> BroadPhase::closestHit(const Ray& ray) const {
         const std::uint32_t id = leafOrder_[node.first + i];
         const Leaf& leaf = leaves_[id];
         if (!rayBoxEntry(leaf.bounds, o, d, limit)) continue;
-        const auto t = raycast(*leaf.collider, leaf.world, ray);
+        const auto t = raycast(colliders_[id], leaf.world, ray);
         if (t && *t <= limit && (!best || *t < best->t || (*t == best->t && id < best->id))) {
           best = RayHit{id, *t};
           limit = *t;
@@ -508,8 +527,9 @@ bool BroadPhase::anyHit(const Ray& ray) const {
       continue;
     }
     for (std::uint32_t i = 0; i < node.count; ++i) {
-      const Leaf& leaf = leaves_[leafOrder_[node.first + i]];
-      if (rayBoxEntry(leaf.bounds, o, d, limit) && raycast(*leaf.collider, leaf.world, ray)) return true;
+      const std::uint32_t id = leafOrder_[node.first + i];
+      const Leaf& leaf = leaves_[id];
+      if (rayBoxEntry(leaf.bounds, o, d, limit) && raycast(colliders_[id], leaf.world, ray)) return true;
     }
   }
   return false;

@@ -19,6 +19,13 @@ namespace {
 
 constexpr double kGapTolerance = 1e-11;
 constexpr int kMaxIterations = 64;
+// Magnitudes above kSafeMax are scaled down (every intermediate stays in range below it); below
+// kSafeMin = 1 scaled up, so that the tolerance kGapTolerance * (magnitude + 1) is relative to the
+// pair's size at every scale (tiny shapes are judged as finely as unit ones).
+constexpr double kSafeMax = 0x1p100;
+constexpr double kSafeMin = 1.0;
+
+bool hullsWithinScaled(const ConvexHull& a, const ConvexHull& b, double radius, double longest);
 
 glm::dvec3 support(const ConvexHull& h, const glm::dvec3& d) {
   int best = 0;
@@ -172,14 +179,54 @@ bool nearestTetrahedron(Simplex& s, glm::dvec3& v) {
   return true;
 }
 
+/// The hull scaled by s (a power of two: exact, unless a coordinate falls below 2^-1022 * s).
+ConvexHull scaledHull(const ConvexHull& h, double s) {
+  ConvexHull out = h;
+  for (int i = 0; i < h.count; ++i) out.points[i] *= s;
+  out.radius *= s;
+  return out;
+}
+
+/// Largest |coordinate| or radius of the two hulls.
+double maxMagnitude(const ConvexHull& a, const ConvexHull& b) {
+  double m = std::max(a.radius, b.radius);
+  for (const ConvexHull* h : {&a, &b}) {
+    for (int i = 0; i < h->count; ++i) {
+      m = std::max({m, std::abs(h->points[i].x), std::abs(h->points[i].y), std::abs(h->points[i].z)});
+    }
+  }
+  return m;
+}
+
 }  // namespace
 
 bool hullsWithin(const ConvexHull& a, const ConvexHull& b) {
   const double radius = a.radius + b.radius;
-  double scale = 1.0;
-  for (int i = 0; i < a.count; ++i) scale = std::max(scale, glm::length(a.points[i]) + 1.0);
-  for (int i = 0; i < b.count; ++i) scale = std::max(scale, glm::length(b.points[i]) + 1.0);
-  scale += radius;
+  double longest = 0.0;
+  for (int i = 0; i < a.count; ++i) longest = std::max(longest, glm::length(a.points[i]));
+  for (int i = 0; i < b.count; ++i) longest = std::max(longest, glm::length(b.points[i]));
+  // Range: the triangle and tetrahedron steps form products of up to six lengths (and 1e-24 times
+  // four), so they are only safe for magnitudes up to 2^100; below 1 the tolerance's "+ 1" would make
+  // it absolute. Outside [1, 2^100] (finite floats reach world coordinates of ~1e77 and ~1e-76) both
+  // hulls are scaled by an exact power of two that brings the largest magnitude to [1, 2): the
+  // verdict is scale-invariant and the tolerance stays relative.
+  const double magnitude = std::max(longest, radius);
+  if (!(magnitude <= kSafeMax) || (magnitude < kSafeMin && magnitude > 0.0)) {
+    const double m = maxMagnitude(a, b);
+    if (m > 0.0 && std::isfinite(m)) {
+      const double s = std::ldexp(1.0, -std::ilogb(m));
+      const ConvexHull as = scaledHull(a, s), bs = scaledHull(b, s);
+      return hullsWithinScaled(as, bs, as.radius + bs.radius,
+                               std::isfinite(longest) ? longest * s : maxMagnitude(as, bs) * std::sqrt(3.0));
+    }
+  }
+  return hullsWithinScaled(a, b, radius, longest);
+}
+
+namespace {
+
+bool hullsWithinScaled(const ConvexHull& a, const ConvexHull& b, double radius, double longest) {
+  const double scale = longest + 1.0 + radius;
   const double tolerance = kGapTolerance * scale;
 
   Simplex s;
@@ -213,5 +260,7 @@ bool hullsWithin(const ConvexHull& a, const ConvexHull& b) {
   // Not converged (does not happen on the tested families): decide on the midpoint of the bounds.
   return 0.5 * (lower + glm::length(v)) <= radius;
 }
+
+}  // namespace
 
 }  // namespace fw::collision

@@ -3,6 +3,7 @@
 
 #include "fw/collision/pair_tests.hpp"
 #include "fw/base/error.hpp"
+#include "tree_walk.hpp"
 
 #include <algorithm>
 #include <array>
@@ -18,11 +19,18 @@ void validate(const Ray& ray) {
     }
   }
   if (!std::isfinite(ray.tmax) || ray.tmax < 0.0f) throw fw::Error("ray: tmax must be finite and >= 0");
+  // A zero direction has no ray; one whose squared length underflows in float (|dir| < ~1e-19 per
+  // component, e.g. [1e-45, 0, 0]) is refused the same way rather than answered "no hit".
+  if (glm::dot(ray.dir, ray.dir) == 0.0f) {
+    throw fw::Error("ray: dir is zero or its squared length underflows in float (|dir|^2 == 0)");
+  }
 }
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kSafeMax = 0x1p100;  // edge magnitudes for which every intermediate stays in range
+constexpr double kSafeMin = 0x1p-100;
 
 /// Ray in double: o + t d, t in [0, tmax].
 struct DRay {
@@ -118,6 +126,16 @@ std::optional<double> rayCapsule(const DRay& ray, const glm::dvec3& p1, const gl
 
 /// The parallelepiped centre + sum s_i e_i, |s_i| <= 1 (any rank).
 std::optional<double> rayParallelepiped(const DRay& ray, const glm::dvec3& centre, const std::array<glm::dvec3, 3>& e) {
+  // The in-plane slabs of a flat box reach four edge lengths (|m x e| |e|): safe for edges in
+  // [2^-100, 2^100]. Outside it (finite floats make edges of ~1e77 or ~1e-76), the box and the ray
+  // (origin relative to the centre, and dir) are scaled by one exact power of two: t is unchanged.
+  double m = 0.0;
+  for (const glm::dvec3& v : e) m = std::max({m, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (std::isfinite(m) && (m > kSafeMax || (m < kSafeMin && m > 0.0))) {
+    const double s = std::ldexp(1.0, -std::ilogb(m));
+    const DRay scaled{(ray.o - centre) * s, ray.d * s, ray.tmax};
+    return rayParallelepiped(scaled, glm::dvec3(0.0), {e[0] * s, e[1] * s, e[2] * s});
+  }
   auto support = [&](const glm::dvec3& n) {
     return std::abs(glm::dot(n, e[0])) + std::abs(glm::dot(n, e[1])) + std::abs(glm::dot(n, e[2]));
   };
@@ -193,17 +211,17 @@ std::optional<double> castPlaced(const Collider& c, const glm::dmat4& w, const D
       return rayCapsule(ray, s.p1, s.p2, s.radius);
     }
     case ShapeType::Bvh: {
+      // Every leaf in depth-first order (explicit stack: any depth), the limit shrinking to the
+      // closest hit so far; a leaf is never a bvh, so castPlaced goes one level down at most.
       std::optional<double> best;
       DRay r = ray;
-      for (const Collider& child : c.children) {
-        const glm::dmat4 wc = w * glm::dmat4(child.world);
-        if (!rayBoxEntry(worldBounds(child, wc), r.o, r.d, r.tmax)) continue;
-        const std::optional<double> t = castPlaced(child, wc, r);
+      detail::forEachLeaf(c, w, [&](const Collider& leaf, const glm::dmat4& wl) {
+        const std::optional<double> t = castPlaced(leaf, wl, r);
         if (t && (!best || *t < *best)) {
           best = t;
           r.tmax = *t;
         }
-      }
+      });
       return best;
     }
   }

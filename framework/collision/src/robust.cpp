@@ -80,8 +80,13 @@ bool wellConditioned(const glm::dvec3& u, const glm::dvec3& v, const glm::dvec3&
   return glm::dot(cross, cross) >= 1e-6 * glm::dot(u, u) * glm::dot(v, v) && glm::dot(cross, cross) > 0.0;
 }
 
+constexpr double kSafeMax = 0x1p100;  // magnitudes for which every intermediate stays in range
+constexpr double kSafeMin = 0x1p-100;
+constexpr int kRescale = 2;
+
 /// The SAT of intersects(WorldObb, WorldObb); nullopt-like -1 when it cannot decide an overlap.
-/// Returns 0 (separated, certain), 1 (overlap, all axes well-conditioned), -1 (ask GJK).
+/// Returns 0 (separated, certain), 1 (overlap, all axes well-conditioned), -1 (ask GJK), kRescale
+/// (magnitudes outside the safe range: scale first).
 int satParallelepipeds(const WorldObb& a, const WorldObb& b) {
   const glm::dvec3 t = b.centre - a.centre;
   const std::array<glm::dvec3, 3>& e = a.halfEdges;
@@ -89,6 +94,8 @@ int satParallelepipeds(const WorldObb& a, const WorldObb& b) {
   // Magnitude of every projected quantity, for the rounding bound of a separation.
   const double size = norm1(t) + norm1(e[0]) + norm1(e[1]) + norm1(e[2]) + norm1(f[0]) + norm1(f[1]) +
                       norm1(f[2]) + norm1(a.centre) + norm1(b.centre);
+  // Products below reach six lengths (sqrt(|n|^2 |e|^2)): safe for sizes in [2^-100, 2^100] only.
+  if (!(size <= kSafeMax) || (size < kSafeMin && size > 0.0)) return kRescale;
   bool decisive = true;
   auto separates = [&](const glm::dvec3& axis) {
     const double ra = std::abs(glm::dot(e[0], axis)) + std::abs(glm::dot(e[1], axis)) + std::abs(glm::dot(e[2], axis));
@@ -121,10 +128,40 @@ int satParallelepipeds(const WorldObb& a, const WorldObb& b) {
   return decisive ? 1 : -1;
 }
 
+/// The box scaled by s (a power of two: exact, unless a coordinate falls below 2^-1022 * s).
+WorldObb scaledBox(const WorldObb& box, double s) {
+  WorldObb out{box.centre * s, {box.halfEdges[0] * s, box.halfEdges[1] * s, box.halfEdges[2] * s}};
+  return out;
+}
+
+/// Largest |coordinate| of the two boxes' centres and half edges.
+double maxMagnitude(const WorldObb& a, const WorldObb& b) {
+  double m = 0.0;
+  for (const WorldObb* box : {&a, &b}) {
+    for (const glm::dvec3& v : {box->centre, box->halfEdges[0], box->halfEdges[1], box->halfEdges[2]}) {
+      m = std::max({m, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    }
+  }
+  return m;
+}
+
 }  // namespace
 
 bool intersects(const WorldObb& a, const WorldObb& b) {
-  const int sat = satParallelepipeds(a, b);
+  int sat = satParallelepipeds(a, b);
+  if (sat == kRescale) {
+    // World coordinates far outside [2^-100, 2^100] (finite floats reach ~1e77 and ~1e-76): the
+    // verdict is invariant under an exact power-of-two scale that brings the largest to [1, 2).
+    const double m = maxMagnitude(a, b);
+    if (m > 0.0 && std::isfinite(m)) {
+      const double s = std::ldexp(1.0, -std::ilogb(m));
+      const WorldObb as = scaledBox(a, s), bs = scaledBox(b, s);
+      sat = satParallelepipeds(as, bs);
+      if (sat == 0 || sat == 1) return sat == 1;
+      return hullsWithin(toHull(as), toHull(bs));
+    }
+    sat = -1;
+  }
   if (sat >= 0) return sat == 1;
   return hullsWithin(toHull(a), toHull(b));
 }

@@ -154,13 +154,51 @@ Leaf makeLeaf(const Collider& c, const Affine& w) {
   return leaf;
 }
 
-void collectLeaves(const Collider& c, const Affine& parent, std::vector<Leaf>& out) {
-  const Affine w = compose(parent, toAffine(c.world));
-  if (c.type == ShapeType::Bvh) {
-    for (const Collider& child : c.children) collectLeaves(child, w, out);
-  } else {
-    out.push_back(makeLeaf(c, w));
+/// Every non-bvh leaf of `root` in depth-first order, placed by the exactly composed matrices.
+/// Explicit stack (a tree may nest 100,000 levels): one frame per level of the current path.
+void collectLeaves(const Collider& root, const Affine& parent, std::vector<Leaf>& out) {
+  struct Frame {
+    const Collider* node;
+    Affine world;
+    std::size_t next;
+  };
+  std::vector<Frame> stack;
+  const Affine w = compose(parent, toAffine(root.world));
+  if (root.type != ShapeType::Bvh) {
+    out.push_back(makeLeaf(root, w));
+    return;
   }
+  stack.push_back({&root, w, 0});
+  while (!stack.empty()) {
+    Frame& top = stack.back();
+    if (top.next == top.node->children.size()) {
+      stack.pop_back();
+      continue;
+    }
+    const Collider& child = top.node->children[top.next++];
+    Affine cw = compose(top.world, toAffine(child.world));
+    if (child.type == ShapeType::Bvh) {
+      stack.push_back({&child, std::move(cw), 0});  // `top` is not used after this
+    } else {
+      out.push_back(makeLeaf(child, cw));
+    }
+  }
+}
+
+/// sqrt(num / den) in double for exact num >= 0, den > 0, without overflow or underflow of the
+/// intermediate conversions: each is converted as mantissa * 2^exponent and the exponents are
+/// combined before the root (a plain to_double(num) / to_double(den) overflows to inf / inf = NaN
+/// once the world coordinates reach ~1e35, since num grows like the tenth power of a length).
+double sqrtRatio(const NT& num, const NT& den) {
+  if (CGAL::is_zero(num)) return 0.0;
+  const std::pair<double, long> n = num.to_double_exp(), d = den.to_double_exp();
+  double q = n.first / d.first;
+  long e = n.second - d.second;
+  if (e % 2 != 0) {
+    q *= 2.0;
+    e -= 1;
+  }
+  return std::ldexp(std::sqrt(q), static_cast<int>(std::clamp<long>(e / 2, -100000, 100000)));
 }
 
 Affine identity() {
@@ -451,7 +489,10 @@ PairResult judgeLeaves(const Leaf& a, const Leaf& b, double delta, double scale,
   if (boxGap - margin > radius + 2.0 * delta + margin) return {false, false};
 
   // Translating both by the same exact point changes no distance; a short (integer) origin keeps
-  // the exact numbers short.
+  // the exact numbers short. Then both are scaled by one exact power of two s that brings the
+  // largest translated coordinate or radius to [1, 2): the verdict is invariant, and every double
+  // taken from the exact numbers below (candidate search, distance, depth) stays in range for any
+  // finite float input (world coordinates reach ~1e77 and ~1e-76).
   const std::array<NT, 3> origin = {NT(std::round(a.approx[0].x)), NT(std::round(a.approx[0].y)),
                                     NT(std::round(a.approx[0].z))};
   std::vector<Vec> ta, tb;
@@ -459,6 +500,23 @@ PairResult judgeLeaves(const Leaf& a, const Leaf& b, double delta, double scale,
   tb.reserve(b.points.size());
   for (const auto& p : a.points) ta.push_back(sub(p, origin));
   for (const auto& p : b.points) tb.push_back(sub(p, origin));
+  double magnitude = radius;
+  for (const auto* pts : {&ta, &tb}) {
+    for (const Vec& p : *pts) {
+      const glm::dvec3 q = toDouble(p);
+      magnitude = std::max({magnitude, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+    }
+  }
+  const int exponent = magnitude > 0.0 ? std::ilogb(magnitude) : 0;
+  const double s = std::ldexp(1.0, -exponent);
+  const NT exactS(s), exactS2(s * s);  // s^2 = 2^-2e is a double too: |e| <= ~260
+  for (auto* pts : {&ta, &tb}) {
+    for (Vec& p : *pts) {
+      for (NT& x : p) x = x * exactS;
+    }
+  }
+  const NT ra2 = a.radius2 * exactS2, rb2 = b.radius2 * exactS2;
+  const double radiusS = radius * s, deltaS = delta * s;
   NT num, den;
   std::optional<ExactDistance> cd;
   if (method == Method::Certified) cd = certifiedDistance(ta, a.type, tb, b.type);
@@ -479,21 +537,26 @@ PairResult judgeLeaves(const Leaf& a, const Leaf& b, double delta, double scale,
     num = distance.squared_distance_numerator();
     den = distance.squared_distance_denominator();
   }
+  if (den < NT(0)) {
+    num = -num;
+    den = -den;
+  }
   // sqrt(num / den) <= sqrt(ra2) + sqrt(rb2)  <=>  t <= 0 or t^2 <= 4 ra2 rb2 den^2.
-  const NT t = num - den * (a.radius2 + b.radius2);
-  const bool collides = !(t > NT(0)) || !(t * t > NT(4) * a.radius2 * b.radius2 * den * den);
-  const double dist = std::sqrt(std::max(0.0, CGAL::to_double(num) / CGAL::to_double(den)));
-  if (!collides) return {false, dist <= radius + 2.0 * delta};
-  double depth = radius - dist;
+  const NT t = num - den * (ra2 + rb2);
+  const bool collides = !(t > NT(0)) || !(t * t > NT(4) * ra2 * rb2 * den * den);
+  // Everything below is in the scaled frame (distances times s).
+  const double dist = sqrtRatio(num, den);
+  if (!collides) return {false, dist <= radiusS + 2.0 * deltaS};
+  double depth = radiusS - dist;
   if (CGAL::is_zero(num)) {
     std::vector<glm::dvec3> diff;
-    diff.reserve(a.approx.size() * b.approx.size());
-    for (const glm::dvec3& p : a.approx) {
-      for (const glm::dvec3& q : b.approx) diff.push_back(p - q);
+    diff.reserve(ta.size() * tb.size());
+    for (const Vec& p : ta) {
+      for (const Vec& q : tb) diff.push_back(toDouble(sub(p, q)));
     }
-    depth = radius + depthInside(diff);
+    depth = radiusS + depthInside(diff);
   }
-  return {true, depth <= 2.0 * delta};
+  return {true, depth <= 2.0 * deltaS};
 }
 
 /// With ORACLE_CGAL_STATS set, prints at exit how often the QP was still reached.

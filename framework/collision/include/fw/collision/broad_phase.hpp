@@ -11,12 +11,17 @@
 //    i is objects[i] (a bvh collider is one object, its own hierarchy is the narrow phase's business).
 //  - BroadPhase::fromHierarchy(root): the course's manual nodes (a bvh Collider tree from the scene
 //    JSON) kept as they are; leaf ids number the non-bvh leaves in depth-first order.
-// The tree does not own the colliders: it keeps pointers to them (like a std::span), so they must
-// outlive it and stay where they are; refit() re-reads their world matrices.
+// Ownership: the tree refers to its colliders by stable id only. It owns a copy of each leaf's
+// collider (leaf id i is leafCollider(i)), so no pointer into the caller's vector is kept and a
+// vector that grows, moves or dies cannot leave it dangling. Motion goes in by id (setWorld) or as a
+// whole new span of the same objects (refit(objects)), or for manual trees as the moved hierarchy
+// (refit(root)); then every bound is recomputed bottom-up.
 //
-// Queries use an explicit stack with inline storage (it only spills to the heap for trees deeper than
-// any SAH build makes, e.g. pathological manual hierarchies), then the chosen narrow phase
-// (collidesWithPlaced, robust by default). Results are sorted, so they compare with brute force.
+// Every walk uses an explicit stack with inline storage (it only spills to the heap for trees deeper
+// than any SAH build makes, e.g. a manual hierarchy nested 100,000 levels), then the chosen narrow
+// phase (collidesWithPlaced, robust by default). Results are sorted, so they compare with brute force.
+// Bounds are float: colliders whose world coordinates leave the float range are refused with
+// fw::Error (see worldBounds()).
 #pragma once
 
 #include "fw/collision/aabb.hpp"
@@ -70,11 +75,17 @@ class BroadPhase {
   /// The manual hierarchy of a bvh collider, node for node (a non-bvh root is a single leaf).
   [[nodiscard]] static BroadPhase fromHierarchy(const Collider& root);
 
-  /// Recomputes leaf world bounds from the colliders' current world matrices and every node bound
-  /// bottom-up; the topology stays. For fromHierarchy trees the tree shape must be unchanged.
+  /// Moves leaf `id` of a build() tree: its collider's world matrix becomes `world` (validated);
+  /// the bounds follow at the next refit().
+  void setWorld(std::uint32_t id, const glm::mat4& world);
+  /// Recomputes every leaf's world bounds from the owned colliders' current world matrices, and every
+  /// node bound bottom-up; the topology stays.
   void refit();
-  /// The same after the objects moved to `objects` (same count, same order; build() trees only).
+  /// Copies `objects` (the same objects, moved: same count, same order; build() trees only) in place
+  /// of the owned colliders, then refit().
   void refit(std::span<const Collider> objects);
+  /// For fromHierarchy trees: re-reads the moved hierarchy `root` (same tree shape), then refit().
+  void refit(const Collider& root);
 
   /// Ids of the leaves colliding with `collider` (its own world matrix), sorted.
   [[nodiscard]] std::vector<std::uint32_t> query(const Collider& collider, Impl impl = Impl::Robust) const;
@@ -90,8 +101,9 @@ class BroadPhase {
 
   /// Number of leaves (ids are 0 .. leafCount() - 1).
   [[nodiscard]] std::size_t leafCount() const { return leaves_.size(); }
-  /// The collider of a leaf.
-  [[nodiscard]] const Collider& leafCollider(std::uint32_t id) const { return *leaves_[id].collider; }
+  /// The collider of a leaf (the tree's own copy; for manual trees a leaf without its parents'
+  /// matrices: leafWorld() places it).
+  [[nodiscard]] const Collider& leafCollider(std::uint32_t id) const { return colliders_[id]; }
   /// The world matrix a leaf is placed by (composed in double for manual hierarchies).
   [[nodiscard]] const glm::dmat4& leafWorld(std::uint32_t id) const { return leaves_[id].world; }
   /// The world bounds of a leaf, as used for pruning.
@@ -105,17 +117,18 @@ class BroadPhase {
 
  private:
   struct Leaf {
-    const Collider* collider = nullptr;  // not owned
-    glm::dmat4 world{1.0};
+    glm::dmat4 world{1.0};  // build trees: colliders_[id].world; manual trees: composed in double
     Aabb bounds = Aabb::empty();
   };
   std::vector<BvhNode> nodes_;
   std::vector<std::uint32_t> leafOrder_;
-  std::vector<Leaf> leaves_;
-  const Collider* hierarchyRoot_ = nullptr;  // fromHierarchy trees only (not owned)
+  std::vector<Leaf> leaves_;         // by leaf id
+  std::vector<Collider> colliders_;  // by leaf id: owned copies
+  bool manual_ = false;              // built by fromHierarchy
 
   void refitNodes();
-  void placeHierarchy(std::vector<Leaf>& out) const;
+  /// The non-bvh leaves of `root` in depth-first order, as shallow copies and composed matrices.
+  static void placeHierarchy(const Collider& root, std::vector<Collider>& colliders, std::vector<Leaf>& leaves);
 };
 
 }  // namespace fw::collision

@@ -39,12 +39,34 @@ enum class Impl : std::uint8_t { Robust, Legacy };
 /// How many params a type takes: point 3, sphere 4, aabb/obb 6, capsule 7, bvh 0.
 [[nodiscard]] int paramCount(ShapeType type);
 
+struct Collider;
+
+/// The children of a bvh collider: a std::vector<Collider> whose copy, copy/move assignment and
+/// destruction walk the tree with an explicit stack, so a tree nested 100,000 levels deep is copied
+/// and freed without recursion (the implicit members of a vector of vectors would recurse per level).
+class ColliderChildren : public std::vector<Collider> {
+ public:
+  using std::vector<Collider>::vector;
+  ColliderChildren() = default;
+  /// Takes over a plain vector (no copy).
+  ColliderChildren(std::vector<Collider>&& children) noexcept;  // NOLINT(google-explicit-constructor)
+  /// Deep copy, iterative.
+  ColliderChildren(const ColliderChildren& other);
+  ColliderChildren(ColliderChildren&& other) noexcept = default;
+  /// Deep copy, iterative; the old children are freed iteratively.
+  ColliderChildren& operator=(const ColliderChildren& other);
+  /// Takes over `other`'s children; the old ones are freed iteratively.
+  ColliderChildren& operator=(ColliderChildren&& other) noexcept;
+  /// Frees the whole subtree iteratively.
+  ~ColliderChildren();
+};
+
 /// One collider: what it is, where it is, and (for a bvh) what it holds.
 struct Collider {
   ShapeType type = ShapeType::Point;   ///< shape
   std::array<float, 7> params{};       ///< local parameters, the first paramCount(type) are used
   glm::mat4 world{1.0f};               ///< affine, column-major; a child's composes with its parent's
-  std::vector<Collider> children;      ///< bvh only: the subtrees, owned by value
+  ColliderChildren children;          ///< bvh only: the subtrees, owned by value
 
   [[nodiscard]] static Collider point(glm::vec3 p, const glm::mat4& world = glm::mat4(1.0f));
   [[nodiscard]] static Collider sphere(glm::vec3 centre, float radius, const glm::mat4& world = glm::mat4(1.0f));
@@ -66,7 +88,9 @@ struct Collider {
 /// radii >= 0 and boxes have min <= max, in the whole tree.
 void validate(const Collider& collider);
 
-/// True iff the two colliders (closed sets) share a point. Symmetric. Validates both first.
+/// True iff the two colliders (closed sets) share a point. Symmetric. Validates both first. Any
+/// finite input (world coordinates up to ~1e77 and down to subnormal sizes) gets the right verdict
+/// outside the band; bvh trees of any depth are walked with explicit stacks.
 [[nodiscard]] bool collidesWith(const Collider& a, const Collider& b, Impl impl = Impl::Robust);
 
 /// The same with explicit world matrices (in double), which replace a.world / b.world: used for
@@ -75,7 +99,10 @@ void validate(const Collider& collider);
                                       const glm::dmat4& worldB, Impl impl);
 
 /// The float world bounds of a collider (rounded outward so they contain the exact set); a bvh's is
-/// the union of its children's; an empty bvh's is Aabb::empty().
+/// the union of its children's; an empty bvh's is Aabb::empty(). Never infinite: finite inputs whose
+/// world coordinates leave the float range (|x| > 3.4e38, e.g. params 2e38 under a scale of 3e38)
+/// throw fw::Error (float bounds cannot hold them; the pair tests themselves take any finite input).
+/// Walks the tree with an explicit stack (any depth).
 [[nodiscard]] Aabb worldBounds(const Collider& collider);
 /// The same under an explicit world matrix (replacing collider.world).
 [[nodiscard]] Aabb worldBounds(const Collider& collider, const glm::dmat4& world);

@@ -35,7 +35,8 @@ struct Ray {
   float tmax = std::numeric_limits<float>::max();  ///< farthest t considered (>= 0)
 };
 
-/// Throws fw::Error unless origin, dir and tmax are finite and tmax >= 0.
+/// Throws fw::Error unless origin, dir and tmax are finite, tmax >= 0 and dir.dir > 0 in float
+/// (a zero direction, or one whose squared length underflows, is bad input).
 void validate(const Ray& ray);
 
 /// The first t in [0, tmax] where the ray meets the collider (under `world`, replacing

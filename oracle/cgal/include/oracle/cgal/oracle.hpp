@@ -23,7 +23,10 @@
 //               when they meet (CGAL::convex_hull_3; 0 when that hull is flat).
 // For a bvh: colliding and in band iff every colliding leaf pair is in band; separated and in band
 // iff some leaf pair is. The verdict is exact; the band's edges are placed in double precision
-// (delta is a tolerance, not an exact quantity).
+// (delta is a tolerance, not an exact quantity), after scaling each leaf pair by an exact power of
+// two to unit magnitude and converting exact ratios by mantissa and exponent, so no conversion
+// overflows or underflows at any finite float input (world coordinates ~1e-76 .. ~1e77).
+// Trees of any depth are walked with explicit stacks.
 #pragma once
 
 #include "fw/collision/collider.hpp"
