@@ -2,7 +2,8 @@
 // the case generator (shape types, transforms with shear, parallel faces, near-parallel edges at
 // large offsets, touching, nested, flat, singular, bvh), then a few raw bytes may overwrite
 // parameters or matrix entries with arbitrary floats. Aborts when robust disagrees with the exact
-// oracle outside the band; invalid inputs must throw fw::Error (never be answered).
+// oracle outside the band; invalid inputs must throw fw::Error (never be answered), and valid ones
+// (by an independent check of the input contract) must never be rejected.
 #include "fw/cases/cases.hpp"
 
 #include "fw/collision/collider.hpp"
@@ -14,6 +15,42 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
+
+namespace {
+
+/// The input contract of DESIGN.md ("Collider semantics"), checked here independently of
+/// fw::collision::validate: finite numbers, affine matrices, radii >= 0, min <= max, children only
+/// in a bvh. Explicit stack (generated trees are shallow, but the rule holds everywhere).
+bool validInput(const fw::collision::Collider& root) {
+  using fw::collision::ShapeType;
+  std::vector<const fw::collision::Collider*> stack{&root};
+  while (!stack.empty()) {
+    const fw::collision::Collider& c = *stack.back();
+    stack.pop_back();
+    for (int i = 0; i < fw::collision::paramCount(c.type); ++i) {
+      if (!std::isfinite(c.params[static_cast<std::size_t>(i)])) return false;
+    }
+    for (int col = 0; col < 4; ++col) {
+      for (int row = 0; row < 4; ++row) {
+        if (!std::isfinite(c.world[col][row])) return false;
+      }
+    }
+    if (c.world[0][3] != 0.0f || c.world[1][3] != 0.0f || c.world[2][3] != 0.0f || c.world[3][3] != 1.0f) return false;
+    if (c.type == ShapeType::Sphere && c.params[3] < 0.0f) return false;
+    if (c.type == ShapeType::Capsule && c.params[6] < 0.0f) return false;
+    if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
+      for (std::size_t i = 0; i < 3; ++i) {
+        if (c.params[i] > c.params[i + 3]) return false;
+      }
+    }
+    if (c.type != ShapeType::Bvh && !c.children.empty()) return false;
+    for (const auto& child : c.children) stack.push_back(&child);
+  }
+  return true;
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 2) return 0;
@@ -33,21 +70,42 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (slot < 7) target.params[static_cast<std::size_t>(slot)] = value;
     else target.world[(slot - 7) / 3][(slot - 7) % 3] = value;
   }
+  const bool valid = validInput(c.a) && validInput(c.b);
   bool robust = false;
   try {
     robust = fw::collision::collidesWith(c.a, c.b);
-  } catch (const fw::Error&) {
+  } catch (const fw::Error& e) {
+    if (valid) {
+      // A valid pair must be answered: rejecting what the contract (and the oracle) accepts is a bug.
+      std::fprintf(stderr, "robust rejected a valid pair (%s):\n%s\n", e.what(), fw::cases::formatCase(c).c_str());
+      std::abort();
+    }
     return 0;  // rejected invalid input (NaN, Inf, min > max, negative radius): right
   }
-  // Keep the exact oracle on sane magnitudes (it is exact for any float, but slow for huge spans).
-  const fw::collision::Aabb ba = fw::collision::worldBounds(c.a), bb = fw::collision::worldBounds(c.b);
-  for (const fw::collision::Aabb* b : {&ba, &bb}) {
-    if (!b->isEmpty() && (glm::any(glm::greaterThan(glm::abs(b->min), glm::vec3(1e6f))) ||
-                          glm::any(glm::greaterThan(glm::abs(b->max), glm::vec3(1e6f))))) {
-      return 0;
-    }
+  if (!valid) {
+    std::fprintf(stderr, "robust answered an invalid pair:\n%s\n", fw::cases::formatCase(c).c_str());
+    std::abort();
   }
-  const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
+  // Keep the exact oracle on sane magnitudes (it is exact for any float, but slow for huge spans);
+  // world bounds beyond the float range are refused by worldBounds (fw::Error): skipped too.
+  try {
+    const fw::collision::Aabb ba = fw::collision::worldBounds(c.a), bb = fw::collision::worldBounds(c.b);
+    for (const fw::collision::Aabb* b : {&ba, &bb}) {
+      if (!b->isEmpty() && (glm::any(glm::greaterThan(glm::abs(b->min), glm::vec3(1e6f))) ||
+                            glm::any(glm::greaterThan(glm::abs(b->max), glm::vec3(1e6f))))) {
+        return 0;
+      }
+    }
+  } catch (const fw::Error&) {
+    return 0;
+  }
+  oracle::cgal::Verdict v;
+  try {
+    v = oracle::cgal::judge(c.a, c.b);
+  } catch (const fw::Error& e) {
+    std::fprintf(stderr, "the oracle rejected a pair robust answered (%s):\n%s\n", e.what(), fw::cases::formatCase(c).c_str());
+    std::abort();
+  }
   if (robust != v.collides && !v.inBand) {
     std::fprintf(stderr, "robust %d, oracle %d outside the band (delta %g):\n%s\n", robust, v.collides, v.delta,
                  fw::cases::formatCase(c).c_str());

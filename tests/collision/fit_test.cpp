@@ -51,9 +51,16 @@ TEST(Fit, ObbContainsEveryPointAndIsNoLargerThanAabb) {
     const FittedBox obb = fw::collision::fitOBB(pts);
     for (const glm::vec3& p : pts) ASSERT_TRUE(contains(obb, p));
     EXPECT_LE(volume(obb), volume(fw::collision::fitAABB(pts)));
-    // A rotation: orthonormal columns.
-    const glm::mat3 r(obb.frame);
-    EXPECT_NEAR(glm::determinant(r), 1.0f, 1e-4f);
+    // A rotation: orthonormal columns (R^T R = I entry by entry; a determinant of 1 would let a
+    // shear through) and no reflection (det = +1).
+    const glm::dmat3 r = glm::dmat3(glm::dmat4(obb.frame));
+    const glm::dmat3 rtr = glm::transpose(r) * r;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) EXPECT_NEAR(rtr[i][j], i == j ? 1.0 : 0.0, 1e-5) << "R^T R (" << i << ", " << j << ")";
+    }
+    EXPECT_NEAR(glm::determinant(r), 1.0, 1e-5);
+    // The last row of the frame is affine.
+    EXPECT_EQ(glm::vec4(obb.frame[0][3], obb.frame[1][3], obb.frame[2][3], obb.frame[3][3]), glm::vec4(0, 0, 0, 1));
   }
 }
 

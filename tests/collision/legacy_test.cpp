@@ -83,18 +83,24 @@ TEST(Legacy, RightOnAxisAlignedAndRigidCases) {
 TEST(Legacy, WrongCountsOnTheGeneratorFamilies) {
   // Recorded per family (the numbers go into the test's XML properties), asserting that legacy is
   // wrong somewhere on the shear families and that robust never is.
-  int legacyTotal = 0;
+  int legacyTotal = 0, robustTotal = 0;
   for (int family = 0; family < 9; ++family) {
     fw::cases::Draw draw(500 + static_cast<std::uint64_t>(family));
     int wrong = 0;
     for (int i = 0; i < 600; ++i) {
       const fw::cases::Case c = fw::cases::generateCase(draw, family);
-      wrong += legacyWrong(c.a, c.b);
+      const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
+      if (v.inBand) continue;
+      wrong += collidesWith(c.a, c.b, Impl::Legacy) != v.collides;
+      const bool robustWrong = collidesWith(c.a, c.b, Impl::Robust) != v.collides;
+      EXPECT_FALSE(robustWrong) << "robust is wrong: " << fw::cases::formatCase(c);
+      robustTotal += robustWrong;
     }
     RecordProperty(fw::cases::familyNames()[static_cast<std::size_t>(family)], wrong);
     legacyTotal += wrong;
   }
   EXPECT_GT(legacyTotal, 0);
+  EXPECT_EQ(robustTotal, 0);
 }
 
 }  // namespace

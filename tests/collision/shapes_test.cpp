@@ -155,12 +155,48 @@ TEST(Validation, NanAndInfAreRejected) {
   EXPECT_THROW((void)collidesWith(Collider::bvh({Collider::point({inf, 0, 0})}), Collider::point({0, 0, 0})), fw::Error);
   EXPECT_THROW((void)oracle::cgal::judge(Collider::point({nan, 0, 0}), Collider::point({0, 0, 0})), fw::Error);
 }
-TEST(WorldBounds, ContainTheShapeAndUniteChildren) {
-  const Collider tree = Collider::bvh({unitObb(translate(-3, 0, 0)), Collider::sphere({3, 0, 0}, 1)});
-  const fw::collision::Aabb b = fw::collision::worldBounds(tree);
-  EXPECT_LE(b.min.x, -4.0f);
-  EXPECT_GE(b.max.x, 4.0f);
-  EXPECT_TRUE(fw::collision::worldBounds(Collider::bvh({})).isEmpty());
+/// Float bounds of a set whose exact double bounds are [lo, hi] on every axis: they must contain it
+/// (rounded outward) and be tight (within two float steps), finite on every axis.
+void expectTightBounds(int line, const fw::collision::Aabb& b, const glm::dvec3& lo, const glm::dvec3& hi) {
+  SCOPED_TRACE(line);
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(std::isfinite(b.min[i]) && std::isfinite(b.max[i])) << "axis " << i;
+    EXPECT_LE(static_cast<double>(b.min[i]), lo[i]) << "axis " << i;
+    EXPECT_GE(static_cast<double>(b.max[i]), hi[i]) << "axis " << i;
+    const float loDown = std::nextafter(std::nextafter(static_cast<float>(lo[i]), -INFINITY), -INFINITY);
+    const float hiUp = std::nextafter(std::nextafter(static_cast<float>(hi[i]), INFINITY), INFINITY);
+    EXPECT_GE(b.min[i], loDown) << "axis " << i;
+    EXPECT_LE(b.max[i], hiUp) << "axis " << i;
+  }
+}
+
+TEST(WorldBounds, ExactOnEveryAxisAndUniteChildren) {
+  using fw::collision::worldBounds;
+  // Worked by hand: the box [-1, 1]^3 at (-3, 0, 0) and the ball of radius 1 at (3, 0, 0.5).
+  const Collider tree = Collider::bvh({unitObb(translate(-3, 0, 0)), Collider::sphere({3, 0, 0.5f}, 1)});
+  expectTightBounds(__LINE__, worldBounds(tree), {-4, -1, -1}, {4, 1, 1.5});
+  // A box turned 45 degrees about z and moved by (1, 2, 3): x and y reach about +-sqrt(2), z stays
+  // +-1; exactly, the min/max over its 8 corners (in double from the float matrix).
+  const glm::mat4 turned = translate(1, 2, 3) * rotate(45, {0, 0, 1});
+  glm::dvec3 lo(INFINITY), hi(-INFINITY);
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec4 corner((k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1, 1);
+    const glm::dvec3 p(glm::dmat4(turned) * corner);
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  EXPECT_NEAR(hi.x - 1, std::sqrt(2.0), 1e-6);
+  expectTightBounds(__LINE__, worldBounds(unitObb(turned)), lo, hi);
+  // A sheared box (x' = x + 2y): x in [-3, 3], y and z in [-1, 1].
+  glm::mat4 shear = kId;
+  shear[1][0] = 2.0f;
+  expectTightBounds(__LINE__, worldBounds(unitObb(shear)), {-3, -1, -1}, {3, 1, 1});
+  // A capsule scaled by (1, 3, 1): ends (0, +-3, 0), radius 3 (largest column).
+  expectTightBounds(__LINE__, worldBounds(Collider::capsule({0, -1, 0}, {0, 1, 0}, 1, glm::scale(kId, {1, 3, 1}))),
+                    {-3, -6, -3}, {3, 6, 3});
+  // A point: a degenerate box; an empty bvh: the empty box.
+  expectTightBounds(__LINE__, worldBounds(Collider::point({0.1f, -0.2f, 0.3f})), {0.1f, -0.2f, 0.3f}, {0.1f, -0.2f, 0.3f});
+  EXPECT_TRUE(worldBounds(Collider::bvh({})).isEmpty());
 }
 
 }  // namespace
