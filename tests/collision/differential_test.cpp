@@ -25,9 +25,11 @@ using fw::cases::Case;
 using fw::collision::ShapeType;
 
 constexpr int kPairsPerFamily = 11200;  // x 9 families = 100800 pairs
-/// Largest in-band share per family (in familyNames() order), about 1.5x what the seeded run shows
-/// (0.039, 0.165, 0.071, 0.413, 0, 0.014, 0.039, 0.097, 0.005); touching is every zero-gap contact.
-constexpr std::array<double, 9> kMaxBandShare = {0.06, 0.25, 0.11, 0.45, 0.01, 0.03, 0.06, 0.15, 0.01};
+/// Largest in-band share per family (in familyNames() order), about 1.15x what the seeded run shows
+/// (0.039, 0.165, 0.071, 0.413, 0, 0.014, 0.039, 0.097, 0.005; the seeds are fixed, so this cannot
+/// flake): a band flag that grows (a 4x wider band takes parallel_faces to 0.21) fails here.
+/// touching is every zero-gap contact, in band by definition; BandEdge checks its neighbourhood.
+constexpr std::array<double, 9> kMaxBandShare = {0.045, 0.19, 0.082, 0.43, 0.002, 0.017, 0.045, 0.11, 0.007};
 
 class Differential : public ::testing::TestWithParam<int> {};
 
