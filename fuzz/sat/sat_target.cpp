@@ -3,7 +3,9 @@
 // large offsets, touching, nested, flat, singular, bvh), then a few raw bytes may overwrite
 // parameters or matrix entries with arbitrary floats. Aborts when robust disagrees with the exact
 // oracle outside the band; invalid inputs must throw fw::Error (never be answered), and valid ones
-// (by an independent check of the input contract) must never be rejected.
+// (by an independent check of the input contract) must never be rejected. The upper bits of the
+// second byte scale the pair by an exact power of two (world coordinates ~1e-37 .. ~1e37 and
+// beyond): the scaled pair must get the unit-scale oracle's verdict.
 #include "fw/cases/cases.hpp"
 
 #include "fw/collision/collider.hpp"
@@ -46,6 +48,21 @@ bool validInput(const fw::collision::Collider& root) {
     }
     if (c.type != ShapeType::Bvh && !c.children.empty()) return false;
     for (const auto& child : c.children) stack.push_back(&child);
+  }
+  return true;
+}
+
+/// Multiplies the top-level world matrix (linear part and translation) by 2^e: all world
+/// coordinates scale by exactly 2^e, which changes no verdict. False (nothing usable) when an entry
+/// would leave the normal float range, where the product is no longer exact.
+bool scaleWorld(fw::collision::Collider& c, int e) {
+  for (int col = 0; col < 4; ++col) {
+    for (int row = 0; row < 3; ++row) {
+      const float x = c.world[col][row];
+      const float y = std::ldexp(x, e);
+      if (x != 0.0f && (!std::isnormal(y) || std::ldexp(y, -e) != x)) return false;
+      c.world[col][row] = y;
+    }
   }
   return true;
 }
@@ -114,6 +131,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (fw::collision::collidesWith(c.b, c.a) != robust) {
     std::fprintf(stderr, "asymmetric answer:\n%s\n", fw::cases::formatCase(c).c_str());
     std::abort();
+  }
+  // Extreme magnitudes: the same pair with every world coordinate times 2^e, e in [-124, 124] by
+  // the upper bits of data[1] (0: none), judged by the unit-scale oracle verdict (exact scaling).
+  const int code = (data[1] >> 2) & 63;
+  fw::cases::Case scaled = c;
+  if (code != 0 && scaleWorld(scaled.a, (code - 32) * 4) && scaleWorld(scaled.b, (code - 32) * 4) && !v.inBand) {
+    bool far = false;
+    try {
+      far = fw::collision::collidesWith(scaled.a, scaled.b);
+    } catch (const fw::Error& e) {
+      std::fprintf(stderr, "robust rejected a valid scaled pair (%s):\n%s\n", e.what(), fw::cases::formatCase(scaled).c_str());
+      std::abort();
+    }
+    if (far != v.collides) {
+      std::fprintf(stderr, "robust %d at scale 2^%d, oracle %d outside the band:\n%s\n", far, (code - 32) * 4, v.collides,
+                   fw::cases::formatCase(scaled).c_str());
+      std::abort();
+    }
   }
   return 0;
 }
