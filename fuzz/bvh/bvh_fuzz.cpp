@@ -1,6 +1,7 @@
 // fuzz/bvh: libFuzzer target for fw::collision::BroadPhase. The input bytes build a small scene of
 // mixed shapes (points, spheres, aabbs, obbs with shear / flat / singular matrices, capsules, small
-// bvh colliders; coordinates from 1e-3 to 1e4, repeated values so that shapes touch and coincide)
+// bvh colliders, one sometimes wrapped in a chain of up to 500 bvh levels; coordinates from 1e-3
+// to 1e4, repeated values so that shapes touch and coincide)
 // and rays (some aimed at box corners, i.e. grazing). It aborts when
 //  - selfPairs, query or tree-vs-tree pairs differ from brute force over the same narrow phase
 //    (exact: the tree may only prune what cannot collide);
@@ -173,7 +174,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     ray.tmax = static_cast<float>(in.unit() * 3.0);
     if (!std::isfinite(ray.dir.x + ray.dir.y + ray.dir.z)) continue;
+    if (glm::dot(ray.dir, ray.dir) == 0.0f) continue;  // no direction: rejected by validate(Ray)
     rays.push_back(ray);
+  }
+  // Deep nesting: one object wrapped in a chain of up to 500 bvh levels (identity matrices, so the
+  // scene is unchanged and every answer must be too; read last so earlier bytes mean what they did).
+  if (in.index(4) == 0) {
+    Collider& deep = objects[static_cast<std::size_t>(in.index(static_cast<int>(objects.size())))];
+    const int levels = 1 + in.index(500);
+    for (int l = 0; l < levels; ++l) {
+      std::vector<Collider> kids;
+      kids.push_back(std::move(deep));
+      deep = Collider::bvh(std::move(kids));
+    }
   }
 
   // ---- tree against brute force
