@@ -4,6 +4,7 @@ add_executable(collision_tests
   shapes_test.cpp differential_test.cpp legacy_test.cpp fit_test.cpp oracle_test.cpp deep_test.cpp extreme_test.cpp)
 target_link_libraries(collision_tests PRIVATE fw_collision fw_cases oracle_cgal nlohmann_json::nlohmann_json
                       GTest::gtest_main testbed_warnings)
+target_compile_definitions(collision_tests PRIVATE COLLISION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(collision_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 300)
 
 # The `collide` subcommand of the real program: exit codes, summary line, generated cases.

@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
 #include <string>
 
@@ -64,6 +65,24 @@ TEST(FloatRange, ObbAgainstSphereAndCapsuleAt1e77) {
     expectClear(box, Collider::obb({gap * u, -u, -u}, {(gap + 2) * u, u, u}, scaledTurnAboutX(3e38f, 1.1f)), expected,
                 true, "obb gap " + std::to_string(gap));
   }
+}
+
+// Random OBBs (params up to 3.3e38, world scale up to 3.4e38: coordinates ~1e77) against capsules
+// and boxes, the 29 of 23,000 where the old robust said "collides": the exact verdict is
+// "separated" (old oracle: 5 of them outside the band, the other 24 wrongly flagged in band).
+TEST(FloatRange, RecordedOldFailuresNear1e77AreSeparated) {
+  std::ifstream in(std::string(COLLISION_TEST_DATA) + "/float_limit_cases.jsonl");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  int count = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const fw::cases::Case c = fw::cases::parseCase(line);
+    SCOPED_TRACE("line " + std::to_string(count + 1));
+    expectClear(c.a, c.b, false, true, line.substr(0, 80));
+    ++count;
+  }
+  EXPECT_EQ(count, 29);
 }
 
 /// One clear pair around the plane x = 0: A (obb or aabb) spans x in [-2, 0], B starts at x = gap
