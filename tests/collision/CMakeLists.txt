@@ -1,8 +1,10 @@
 # Collision tests: hand-made cases per pair type, seeded differential tests against the exact
-# oracle (oracle::cgal), symmetry, rigid-motion invariance, legacy's known failures, fitting.
+# oracle (oracle::cgal), symmetry, rigid-motion invariance, legacy's known failures, fitting, and
+# the shape codec (round trips, error pointers, 100,000-level nesting, the extreme families).
 add_executable(collision_tests
-  shapes_test.cpp differential_test.cpp legacy_test.cpp fit_test.cpp oracle_test.cpp deep_test.cpp extreme_test.cpp)
-target_link_libraries(collision_tests PRIVATE fw_collision fw_cases oracle_cgal nlohmann_json::nlohmann_json
+  shapes_test.cpp differential_test.cpp legacy_test.cpp fit_test.cpp oracle_test.cpp codec_test.cpp deep_test.cpp
+  extreme_test.cpp)
+target_link_libraries(collision_tests PRIVATE fw_collision fw_cases oracle_cgal
                       GTest::gtest_main testbed_warnings)
 target_compile_definitions(collision_tests PRIVATE COLLISION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(collision_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 300)
@@ -15,4 +17,16 @@ add_test(NAME CollideCommand.GeneratedCasesHaveNoWrongAnswer
 # The fuzz corpus, replayed through the plain driver (fuzz/CMakeLists.txt builds it).
 if(TARGET fuzz_sat_replay)
   add_test(NAME FuzzSat.CorpusReplaysClean COMMAND fuzz_sat_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/sat)
+endif()
+
+# Deep nesting through the real commands (issue 12): exit 0 or 2, never a crash, at 10,000 and
+# 100,000 levels, for every command that reads shapes (the parser and codec, validate, world
+# bounds, the dispatcher, the broad phase and rays all walk with explicit stacks).
+if(TARGET testbed)
+  foreach(depth 10000 100000)
+    add_test(NAME DeepNesting.AllCommandsExitZeroOrTwoAt${depth}Levels
+             COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:testbed> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DDEPTH=${depth}
+                     "-DCOMMANDS=collide;pairs;raycast" -P ${CMAKE_CURRENT_SOURCE_DIR}/deep_nesting.cmake)
+    set_tests_properties(DeepNesting.AllCommandsExitZeroOrTwoAt${depth}Levels PROPERTIES TIMEOUT 120)
+  endforeach()
 endif()

@@ -20,7 +20,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <random>
 #include <string>
 
 namespace {
@@ -92,8 +91,8 @@ struct ClearPair {
   bool collides;
 };
 
-ClearPair clearPair(std::mt19937& rng, ShapeType typeB, float m, float s) {
-  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+ClearPair clearPair(fw::cases::Draw& rng, ShapeType typeB, float m, float s) {
+  const auto unit = [](fw::cases::Draw& d) { return static_cast<float>(d.unit()); };
   const bool separated = unit(rng) < 0.5f;
   const float gap = (0.1f + 1.1f * unit(rng)) * (separated ? 1.0f : -1.0f);
   const float y0 = unit(rng) - 0.5f, z0 = unit(rng) - 0.5f;
@@ -119,7 +118,7 @@ TEST(FloatRange, ClearCasesAreRightAndOutOfBandAtEveryMagnitude) {
       {1.0f, 1.0f},   {1e30f, 1.0f}, {1.0f, 1e35f}, {1e35f, 1.0f}, {1e36f, 10.0f}, {1e37f, 10.0f}, {1e38f, 1.0f},
       {1e19f, 1e19f}, {1e38f, 3e38f}, {5e37f, 3.4e38f}, {1e-38f, 1.0f}, {1e-30f, 1e-30f}, {1e-38f, 1e-30f}, {1e-20f, 1e-25f}};
   const std::vector<ShapeType> types = {ShapeType::Obb, ShapeType::Aabb, ShapeType::Sphere, ShapeType::Capsule, ShapeType::Point};
-  std::mt19937 rng(2024);
+  fw::cases::Draw rng(2024);
   int cases = 0;
   for (const auto& [m, s] : magnitudes) {
     for (ShapeType t : types) {
