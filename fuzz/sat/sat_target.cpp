@@ -3,7 +3,10 @@
 // large offsets, touching, nested, flat, singular, bvh, and the extreme families: magnitudes up to
 // the float limit, bvh chains thousands of levels deep), then a few raw bytes may overwrite
 // parameters or matrix entries with arbitrary floats. Aborts when robust disagrees with the exact
-// oracle outside the band; invalid inputs must throw fw::Error (never be answered).
+// oracle outside the band; invalid inputs must throw fw::Error (never be answered), and valid ones
+// (by an independent check of the input contract) must never be rejected. The upper bits of the
+// second byte scale the pair by an exact power of two (world coordinates ~1e-37 .. ~1e37 and
+// beyond): the scaled pair must get the unit-scale oracle's verdict.
 // TESTBED_FUZZ_PLUGIN=PATH.so puts a collider plug-in (include/testbed/collider_plugin.h) under test
 // instead of robust: loaded in this process (fw::plugin::Library), so its crash or hang is the
 // fuzzer's finding (libFuzzer's -timeout); its wrong answers and asymmetries abort as robust's do.
@@ -20,8 +23,55 @@
 #include <cstdlib>
 #include <cstring>
 #include <optional>
+#include <vector>
 
 namespace {
+
+/// The input contract of DESIGN.md ("Collider semantics"), checked here independently of
+/// fw::collision::validate: finite numbers, affine matrices, radii >= 0, min <= max, children only
+/// in a bvh. Explicit stack (generated trees are shallow, but the rule holds everywhere).
+bool validInput(const fw::collision::Collider& root) {
+  using fw::collision::ShapeType;
+  std::vector<const fw::collision::Collider*> stack{&root};
+  while (!stack.empty()) {
+    const fw::collision::Collider& c = *stack.back();
+    stack.pop_back();
+    for (int i = 0; i < fw::collision::paramCount(c.type); ++i) {
+      if (!std::isfinite(c.params[static_cast<std::size_t>(i)])) return false;
+    }
+    for (int col = 0; col < 4; ++col) {
+      for (int row = 0; row < 4; ++row) {
+        if (!std::isfinite(c.world[col][row])) return false;
+      }
+    }
+    if (c.world[0][3] != 0.0f || c.world[1][3] != 0.0f || c.world[2][3] != 0.0f || c.world[3][3] != 1.0f) return false;
+    if (c.type == ShapeType::Sphere && c.params[3] < 0.0f) return false;
+    if (c.type == ShapeType::Capsule && c.params[6] < 0.0f) return false;
+    if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
+      for (std::size_t i = 0; i < 3; ++i) {
+        if (c.params[i] > c.params[i + 3]) return false;
+      }
+    }
+    if (c.type != ShapeType::Bvh && !c.children.empty()) return false;
+    for (const auto& child : c.children) stack.push_back(&child);
+  }
+  return true;
+}
+
+/// Multiplies the top-level world matrix (linear part and translation) by 2^e: all world
+/// coordinates scale by exactly 2^e, which changes no verdict. False (nothing usable) when an entry
+/// would leave the normal float range, where the product is no longer exact.
+bool scaleWorld(fw::collision::Collider& c, int e) {
+  for (int col = 0; col < 4; ++col) {
+    for (int row = 0; row < 3; ++row) {
+      const float x = c.world[col][row];
+      const float y = std::ldexp(x, e);
+      if (x != 0.0f && (!std::isnormal(y) || std::ldexp(y, -e) != x)) return false;
+      c.world[col][row] = y;
+    }
+  }
+  return true;
+}
 
 /// The plug-in named by TESTBED_FUZZ_PLUGIN, loaded once (nullptr: robust is under test).
 const fw::plugin::Library* pluginUnderTest() {
@@ -76,28 +126,49 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (slot < 7) target.params[static_cast<std::size_t>(slot)] = value;
     else target.world[(slot - 7) / 3][(slot - 7) % 3] = value;
   }
+  const bool valid = validInput(c.a) && validInput(c.b);
   bool robust = false;  // the answer of the implementation under test (robust or the plug-in)
   try {
     const int r = underTest(c.a, c.b);
     if (r == TESTBED_COLLIDE_UNSUPPORTED) return 0;
     robust = r == 1;
-  } catch (const fw::Error&) {
+  } catch (const fw::Error& e) {
+    if (valid) {
+      // A valid pair must be answered: rejecting what the contract (and the oracle) accepts is a bug.
+      std::fprintf(stderr, "robust rejected a valid pair (%s):\n%s\n", e.what(), fw::cases::formatCase(c).c_str());
+      std::abort();
+    }
     return 0;  // rejected invalid input (NaN, Inf, min > max, negative radius): right
   }
+  if (!valid) {
+    std::fprintf(stderr, "robust answered an invalid pair:\n%s\n", fw::cases::formatCase(c).c_str());
+    std::abort();
+  }
   // Keep the exact oracle on sane magnitudes (it is exact for any float, but slow for huge spans);
-  // beyond them (the huge_magnitudes family) only crashes, hangs, UB and asymmetry are caught, until
-  // robust and the oracle's band are right over the whole float range (issue 12 point 2, 3).
-  // FUZZ_EXTREME_CHECKS=1 judges those too (for when issue 12's float-range fixes have landed).
+  // beyond them (the huge_magnitudes family) only crashes, hangs, UB and asymmetry are caught by
+  // default; FUZZ_EXTREME_CHECKS=1 judges those too. World bounds beyond the float range are refused
+  // by worldBounds (fw::Error): such pairs are skipped by the gate as well.
   static const bool extremeChecks = std::getenv("FUZZ_EXTREME_CHECKS") != nullptr;
-  const fw::collision::Aabb ba = fw::collision::worldBounds(c.a), bb = fw::collision::worldBounds(c.b);
-  for (const fw::collision::Aabb* b : {&ba, &bb}) {
-    if (extremeChecks) break;
-    if (!b->isEmpty() && (glm::any(glm::greaterThan(glm::abs(b->min), glm::vec3(1e6f))) ||
-                          glm::any(glm::greaterThan(glm::abs(b->max), glm::vec3(1e6f))))) {
+  if (!extremeChecks) {
+    try {
+      const fw::collision::Aabb ba = fw::collision::worldBounds(c.a), bb = fw::collision::worldBounds(c.b);
+      for (const fw::collision::Aabb* b : {&ba, &bb}) {
+        if (!b->isEmpty() && (glm::any(glm::greaterThan(glm::abs(b->min), glm::vec3(1e6f))) ||
+                              glm::any(glm::greaterThan(glm::abs(b->max), glm::vec3(1e6f))))) {
+          return 0;
+        }
+      }
+    } catch (const fw::Error&) {
       return 0;
     }
   }
-  const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
+  oracle::cgal::Verdict v;
+  try {
+    v = oracle::cgal::judge(c.a, c.b);
+  } catch (const fw::Error& e) {
+    std::fprintf(stderr, "the oracle rejected a pair robust answered (%s):\n%s\n", e.what(), fw::cases::formatCase(c).c_str());
+    std::abort();
+  }
   if (robust != v.collides && !v.inBand) {
     std::fprintf(stderr, "%s %d, oracle %d outside the band (delta %g):\n%s\n",
                  pluginUnderTest() ? ("plug-in " + pluginUnderTest()->name()).c_str() : "robust", robust, v.collides, v.delta,
@@ -107,6 +178,26 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (underTest(c.b, c.a) != static_cast<int>(robust)) {
     std::fprintf(stderr, "asymmetric answer:\n%s\n", fw::cases::formatCase(c).c_str());
     std::abort();
+  }
+  // Extreme magnitudes: the same pair with every world coordinate times 2^e, e in [-124, 124] by
+  // the upper bits of data[1] (0: none), judged by the unit-scale oracle verdict (exact scaling).
+  const int code = (data[1] >> 2) & 63;
+  fw::cases::Case scaled = c;
+  if (code != 0 && scaleWorld(scaled.a, (code - 32) * 4) && scaleWorld(scaled.b, (code - 32) * 4) && !v.inBand) {
+    bool far = false;
+    try {
+      const int r = underTest(scaled.a, scaled.b);
+      if (r == TESTBED_COLLIDE_UNSUPPORTED) return 0;
+      far = r == 1;
+    } catch (const fw::Error& e) {
+      std::fprintf(stderr, "robust rejected a valid scaled pair (%s):\n%s\n", e.what(), fw::cases::formatCase(scaled).c_str());
+      std::abort();
+    }
+    if (far != v.collides) {
+      std::fprintf(stderr, "robust %d at scale 2^%d, oracle %d outside the band:\n%s\n", far, (code - 32) * 4, v.collides,
+                   fw::cases::formatCase(scaled).c_str());
+      std::abort();
+    }
   }
   return 0;
 }
