@@ -7,6 +7,7 @@ if(TARGET oracle_cpu_shading AND TARGET test_image_check)
   target_include_directories(cpu_shading_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
   target_link_libraries(cpu_shading_tests PRIVATE oracle_cpu_shading test_image_check fw_scene GTest::gtest_main
                                                   testbed_warnings)
+  target_compile_definitions(cpu_shading_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(cpu_shading_tests PROPERTIES TIMEOUT 300 LABELS "oracle" DISCOVERY_TIMEOUT 60)
 endif()
 

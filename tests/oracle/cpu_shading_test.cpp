@@ -284,6 +284,39 @@ TEST(Mirror, MirroredInstanceShowsItsOutsideFaces) {
                                        cs::clearColor8(glm::vec3(frames[0].clearColor)), {1, 1.0, 0.0}, "normal"));
 }
 
+// The same through the scene file: scenes/checks/mirrored.json mirrors a cube and a cone by
+// "scale": [-1, 1, 1] and a torus by [1, -1, 1]; each is symmetric under its mirror, so undoing the
+// mirrors (world * S, S * S = I) gives the same surfaces: the depth views must agree within
+// DESIGN.md's tolerance (inside faces lie behind the outside ones) and the normals nearly (only the
+// tessellation differs, which moves interpolated normals by up to ~20 steps; an inside face's
+// normal would point the other way).
+TEST(Mirror, MirroredSceneFileLooksLikeItsUnmirroredTwin) {
+  const fw::scene::Scene mirrored =
+      fw::scene::loadScene(std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes" / "checks" / "mirrored.json");
+  fw::scene::Scene twin = mirrored;
+  int undone = 0;
+  for (fw::scene::Instance& inst : twin.techniques[0].instances) {
+    if (inst.id.rfind("mirrored-", 0) != 0) continue;
+    ASSERT_LT(glm::determinant(glm::mat3(inst.world)), 0.0f) << inst.id;
+    const glm::vec3 flip = inst.id == "mirrored-torus" ? glm::vec3(1, -1, 1) : glm::vec3(-1, 1, 1);
+    inst.world = inst.world * glm::scale(glm::mat4(1.0f), flip);
+    ++undone;
+  }
+  ASSERT_EQ(undone, 3);
+  const cs::Options options{.width = 160, .height = 120, .lighting = false};
+  const cs::Frame a = cs::renderReference(mirrored, options), b = cs::renderReference(twin, options);
+  const glm::u8vec3 clear = cs::clearColor8(mirrored.render.clearColor);
+  EXPECT_TRUE(test_images::imagesMatch(cs::viewImage(a, cs::View::Depth), cs::viewImage(b, cs::View::Depth), b.coverage,
+                                       clear, {}, "depth"));
+  std::size_t both = 0;
+  for (std::size_t p = 0; p < a.coverage.size(); ++p) {
+    if (!a.coverage[p] || !b.coverage[p]) continue;
+    ++both;
+    ASSERT_GT(glm::dot(a.normal[p], b.normal[p]), 0.8) << "pixel (" << p % 160 << ", " << p / 160 << ")";
+  }
+  EXPECT_GT(both, a.coverage.size() / 4);
+}
+
 // Light is additive: with ambient 0, the linear image of lights A and B together equals the sum of
 // the images of A alone and B alone, pixel by pixel (before clamping and encoding).
 TEST(Lighting, TwoLightsImageIsTheSumOfEachLightsImage) {
