@@ -16,6 +16,7 @@
 #include "command.hpp"
 #include "fw/render/debug_view.hpp"
 #include "fw/render/offscreen.hpp"
+#include "fw/render/renderer.hpp"
 #include "fw/scene/scene.hpp"
 #include "oracle/cpu_shading/compare.hpp"
 #include "oracle/cpu_shading/reference.hpp"
@@ -23,8 +24,6 @@
 namespace {
 
 namespace ref = oracle::cpu_shading;
-
-const std::vector<std::string> kModes = {"forward", "deferred", "deferred-subpass", "deferred-volumes", "deferred-tiled"};
 
 /// The command line of `testbed check-render`; absent optionals take the scene's "render" values.
 struct CheckRenderArgs {
@@ -45,24 +44,19 @@ int runCheckRender(const CheckRenderArgs& args) {
   if (std::find(gpuViews.begin(), gpuViews.end(), viewName) == gpuViews.end()) {
     throw testbed::UsageError("view '" + viewName + "' exists in the reference but not in this build's renderer");
   }
-  std::string mode = args.mode.value_or(scene.render.mode);
-  if (mode != "forward") {
-    if (args.mode) throw testbed::UsageError("--mode " + mode + ": this build's renderer has only 'forward'");
-    std::fprintf(stderr, "testbed check-render: note: the scene asks for '%s'; this build renders forward\n",
-                 mode.c_str());
-    mode = "forward";
-  }
+  // A mode that is not built yet is refused by makeRenderer (fw::Error: exit 2, naming the built ones).
+  const std::string mode = args.mode.value_or(scene.render.mode);
   ref::Options options;
   options.width = args.width.value_or(scene.render.width);
   options.height = args.height.value_or(scene.render.height);
-  options.fromGBuffer = mode != "forward";
+  options.fromGBuffer = mode != "forward";  // the deferred modes light their G-buffer's rounded values
   const ref::View view = ref::parseView(viewName);
   options.lighting = view == ref::View::Composite;
   const ref::Tolerance tolerance{args.steps, args.minWithin / 100.0, args.maxMismatch / 100.0};
 
   fw::render::Image8 gpu = fw::render::renderOffscreen(scene, options.width, options.height,
                                                        fw::render::parseDebugView(viewName), args.device,
-                                                       args.validation);
+                                                       args.validation, mode);
   const ref::Frame frame = ref::renderReference(scene, options);
   const ref::Image8 reference = ref::viewImage(frame, view);
   const ref::Image8 result{gpu.width, gpu.height, std::move(gpu.rgba)};
@@ -96,7 +90,7 @@ void testbed::addCheckRenderCommand(CLI::App& program, int& exitStatus) {
   cmd->add_option("--mode", args->mode,
                   "forward|deferred|deferred-subpass|deferred-volumes|deferred-tiled (default: the scene's)")
       ->type_name("MODE")
-      ->check(CLI::IsMember(kModes));
+      ->check(CLI::IsMember(fw::render::renderModeNames()));
   cmd->add_option("--view", args->view, "composite|albedo|normal|position|depth (default: the scene's render.view)")
       ->type_name("VIEW")
       ->check(CLI::IsMember(fw::render::debugViewNames()));  // the views both renderers have

@@ -1,6 +1,6 @@
 // `testbed render SCENE.json --out FILE.png [--view ...] [--width W --height H] [--device NAME]`:
-// one headless frame of a scene with the forward renderer, written as a PNG. Defaults come from the
-// scene's "render" block. Exit 0, or 2 on bad input (the scene's problems are printed).
+// one headless frame of a scene with the renderer of the scene's render.mode (fw::render::makeRenderer),
+// written as a PNG. Defaults come from the scene's "render" block. Exit 0, or 2 on bad input (the scene's problems are printed).
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -30,10 +30,6 @@ int runRender(const RenderArgs& args) {
   const fw::render::DebugView view = fw::render::parseDebugView(viewName);
   const auto width = args.width.value_or(scene.render.width);
   const auto height = args.height.value_or(scene.render.height);
-  if (scene.render.mode != "forward") {
-    std::fprintf(stderr, "testbed render: note: the scene asks for the '%s' renderer; this command renders forward\n",
-                 scene.render.mode.c_str());
-  }
   const fw::render::Image8 image = fw::render::renderOffscreen(scene, width, height, view,
                                                                args.device, args.validation);
   const std::string& out = args.out;

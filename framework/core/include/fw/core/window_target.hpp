@@ -14,11 +14,15 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <glm/vec2.hpp>
+
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "fw/core/context.hpp"
+#include "fw/core/handle.hpp"
 #include "fw/core/render_target.hpp"
 
 namespace fw::core {
@@ -29,6 +33,39 @@ struct WindowOptions {
   int height = 600;               ///< client area height in screen coordinates
   std::string title = "testbed";  ///< window title
   bool resizable = true;          ///< the user may resize it
+};
+
+/// Keyboard and mouse as a sample reads them once per frame (Window::input()). Keys and buttons are
+/// GLFW's codes (GLFW_KEY_*, GLFW_MOUSE_BUTTON_*). "Pressed" means it went down since the previous
+/// frame (an edge, for toggles such as view switches); "down" means it is held now.
+class InputState {
+ public:
+  /// True while `key` is held.
+  [[nodiscard]] bool keyDown(int key) const { return valid(key) && keysDown_[static_cast<std::size_t>(key)]; }
+  /// True when `key` went down since the previous frame (also for a press and release in between).
+  [[nodiscard]] bool keyPressed(int key) const { return valid(key) && keysPressed_[static_cast<std::size_t>(key)]; }
+  /// True while mouse button `button` is held.
+  [[nodiscard]] bool mouseDown(int button) const {
+    return button >= 0 && button < kButtons && buttonsDown_[static_cast<std::size_t>(button)];
+  }
+  /// Cursor position in screen coordinates (origin top-left).
+  [[nodiscard]] glm::dvec2 cursor() const { return cursor_; }
+  /// Cursor movement since the previous frame.
+  [[nodiscard]] glm::dvec2 cursorDelta() const { return cursor_ - previousCursor_; }
+  /// Vertical scroll since the previous frame, in notches (positive: away from the user).
+  [[nodiscard]] double scroll() const { return scroll_; }
+
+ private:
+  friend class Window;
+  static constexpr int kKeys = GLFW_KEY_LAST + 1;
+  static constexpr int kButtons = GLFW_MOUSE_BUTTON_LAST + 1;
+  [[nodiscard]] static bool valid(int key) { return key >= 0 && key < kKeys; }
+  std::array<bool, kKeys> keysDown_{};
+  std::array<bool, kKeys> keysPressed_{};
+  std::array<bool, kButtons> buttonsDown_{};
+  glm::dvec2 cursor_{0.0};
+  glm::dvec2 previousCursor_{0.0};
+  double scroll_ = 0.0;
 };
 
 /// A GLFW window (no OpenGL context). Initialises GLFW on first use and terminates it when the
@@ -50,13 +87,13 @@ class Window {
 
   /// Current framebuffer size in pixels (0x0 while minimised).
   [[nodiscard]] VkExtent2D framebufferExtent() const;
-  /// True while the window is minimised: iconified (as GLFW reports it, or through iconify()) or
-  /// with a 0x0 framebuffer.
+  /// True while the window is minimised: iconified as the window system reports it (GLFW's
+  /// iconify callback / attribute), or with a 0x0 framebuffer.
   [[nodiscard]] bool minimised() const;
-  /// Minimises the window. Also records the state itself, because without a window manager
-  /// (Xvfb in tests) X11 never reports iconification back.
+  /// Asks the window manager to minimise the window. Note: only a window manager iconifies X11
+  /// windows; without one (bare Xvfb) nothing happens and minimised() stays false, as it should.
   void iconify();
-  /// Restores a minimised window.
+  /// Asks the window manager to restore a minimised window.
   void restore();
   /// Resizes the client area (screen coordinates) and processes the resulting events.
   void setSize(int width, int height);
@@ -67,11 +104,24 @@ class Window {
   /// Returns and clears the "framebuffer size changed" flag set by GLFW's callback.
   [[nodiscard]] bool consumeResized();
 
+  /// Keyboard, mouse and scroll as of the last pollInput() (no global callbacks: GLFW's callbacks
+  /// reach this Window through its user pointer).
+  [[nodiscard]] const InputState& input() const { return input_; }
+  /// Starts a new input frame (clears presses and scroll), processes pending events and samples the
+  /// cursor. BaseProject calls it once per frame.
+  void pollInput();
+  /// Asks the window to close (as the user's close button does).
+  void requestClose();
+
  private:
   static void onFramebufferSize(GLFWwindow* window, int width, int height);
   static void onIconify(GLFWwindow* window, int iconified);
+  static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
+  static void onMouseButton(GLFWwindow* window, int button, int action, int mods);
+  static void onScroll(GLFWwindow* window, double dx, double dy);
 
   GLFWwindow* window_ = nullptr;
+  InputState input_;
   bool resized_ = false;
   bool iconified_ = false;
 };
@@ -105,23 +155,23 @@ class WindowTarget final : public RenderTarget {
   [[nodiscard]] std::uint64_t generation() const override { return generation_; }
   [[nodiscard]] bool isWindow() const override { return true; }
 
-  [[nodiscard]] VkSwapchainKHR swapchain() const { return swapchain_; }
-  [[nodiscard]] VkSurfaceKHR surface() const { return surface_; }
-  [[nodiscard]] Window& window() const { return window_; }
+  [[nodiscard]] VkSwapchainKHR swapchain() const { return swapchain_.get(); }  ///< the swapchain
+  [[nodiscard]] VkSurfaceKHR surface() const { return surface_.get(); }        ///< the window's surface
+  [[nodiscard]] Window& window() const { return window_; }                     ///< the window
 
  private:
   void createSwapchain();
-  void destroyViews();
 
   const Context& context_;
   Window& window_;
-  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
-  VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+  // Declaration order is destruction order reversed: views, swapchain, surface.
+  InstanceHandle<VkSurfaceKHR> surface_;
+  DeviceHandle<VkSwapchainKHR> swapchain_;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkExtent2D extent_{0, 0};
   VkImageUsageFlags usage_ = 0;
-  std::vector<VkImage> images_;
-  std::vector<VkImageView> views_;
+  std::vector<VkImage> images_;                   // owned by the swapchain
+  std::vector<DeviceHandle<VkImageView>> views_;  // one per swapchain image
   std::uint64_t generation_ = 0;
   bool needsRecreate_ = false;
 };
