@@ -25,7 +25,6 @@ namespace {
 
 namespace ref = oracle::cpu_shading;
 
-
 /// The command line of `testbed check-render`; absent optionals take the scene's "render" values.
 struct CheckRenderArgs {
   std::string scene;
@@ -45,17 +44,12 @@ int runCheckRender(const CheckRenderArgs& args) {
   if (std::find(gpuViews.begin(), gpuViews.end(), viewName) == gpuViews.end()) {
     throw testbed::UsageError("view '" + viewName + "' exists in the reference but not in this build's renderer");
   }
+  // A mode that is not built yet is refused by makeRenderer (fw::Error: exit 2, naming the built ones).
   const std::string mode = args.mode.value_or(scene.render.mode);
-  const auto& built = fw::render::builtRenderModes();
-  if (std::find(built.begin(), built.end(), mode) == built.end()) {
-    std::string names;
-    for (const std::string& m : built) names += (names.empty() ? "" : ", ") + m;
-    throw testbed::UsageError("render mode '" + mode + "' is not built yet; available: " + names);
-  }
   ref::Options options;
   options.width = args.width.value_or(scene.render.width);
   options.height = args.height.value_or(scene.render.height);
-  options.fromGBuffer = mode != "forward";
+  options.fromGBuffer = mode != "forward";  // the deferred modes light their G-buffer's rounded values
   const ref::View view = ref::parseView(viewName);
   options.lighting = view == ref::View::Composite;
   const ref::Tolerance tolerance{args.steps, args.minWithin / 100.0, args.maxMismatch / 100.0};

@@ -197,6 +197,7 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
   for (const Collider& c : objects) {
     try {
       fw::collision::validate(c);
+      (void)fw::collision::worldBounds(c);  // world bounds beyond the float range: refused (documented)
     } catch (const fw::Error&) {
       return 0;  // e.g. overflow to inf at 1e4 scale: rejected inputs are not answered
     }
@@ -214,6 +215,7 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
     }
     ray.tmax = static_cast<float>(in.unit() * 3.0);
     if (!std::isfinite(ray.dir.x + ray.dir.y + ray.dir.z)) continue;
+    if (glm::dot(ray.dir, ray.dir) == 0.0f) continue;  // no direction: rejected by validate(Ray)
     rays.push_back(ray);
   }
 
@@ -302,11 +304,12 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
   for (const Collider& c : objects) {
     try {
       fw::collision::validate(c);
+      (void)fw::collision::worldBounds(c);
     } catch (const fw::Error&) {
       return 0;
     }
   }
-  tree.refit();
+  tree.refit(objects);
   const BroadPhase rebuilt = BroadPhase::build(objects);
   if (tree.selfPairs() != rebuilt.selfPairs()) fail("refit pairs differ from rebuild");
   checkRays(tree, objects, rays, "refit");

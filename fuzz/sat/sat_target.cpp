@@ -3,10 +3,17 @@
 // large offsets, touching, nested, flat, singular, bvh, and the extreme families: magnitudes up to
 // the float limit, bvh chains thousands of levels deep), then a few raw bytes may overwrite
 // parameters or matrix entries with arbitrary floats. Aborts when robust disagrees with the exact
-// oracle outside the band; invalid inputs must throw fw::Error (never be answered).
+// oracle outside the band; invalid inputs must throw fw::Error (never be answered), and valid ones
+// (by an independent check of the input contract) must never be rejected. The upper bits of the
+// second byte scale the pair by an exact power of two (world coordinates ~1e-37 .. ~1e37 and
+// beyond): the scaled pair must get the unit-scale oracle's verdict.
+// TESTBED_FUZZ_PLUGIN=PATH.so puts a collider plug-in (include/testbed/collider_plugin.h) under test
+// instead of robust: loaded in this process (fw::plugin::Library), so its crash or hang is the
+// fuzzer's finding (libFuzzer's -timeout); its wrong answers and asymmetries abort as robust's do.
 #include "fw/cases/cases.hpp"
 
 #include "fw/collision/collider.hpp"
+#include "fw/plugin/plugin.hpp"
 #include "fw/base/error.hpp"
 #include "oracle/cgal/oracle.hpp"
 
@@ -15,6 +22,87 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
+#include <vector>
+
+namespace {
+
+/// The input contract of DESIGN.md ("Collider semantics"), checked here independently of
+/// fw::collision::validate: finite numbers, affine matrices, radii >= 0, min <= max, children only
+/// in a bvh. Explicit stack (generated trees are shallow, but the rule holds everywhere).
+bool validInput(const fw::collision::Collider& root) {
+  using fw::collision::ShapeType;
+  std::vector<const fw::collision::Collider*> stack{&root};
+  while (!stack.empty()) {
+    const fw::collision::Collider& c = *stack.back();
+    stack.pop_back();
+    for (int i = 0; i < fw::collision::paramCount(c.type); ++i) {
+      if (!std::isfinite(c.params[static_cast<std::size_t>(i)])) return false;
+    }
+    for (int col = 0; col < 4; ++col) {
+      for (int row = 0; row < 4; ++row) {
+        if (!std::isfinite(c.world[col][row])) return false;
+      }
+    }
+    if (c.world[0][3] != 0.0f || c.world[1][3] != 0.0f || c.world[2][3] != 0.0f || c.world[3][3] != 1.0f) return false;
+    if (c.type == ShapeType::Sphere && c.params[3] < 0.0f) return false;
+    if (c.type == ShapeType::Capsule && c.params[6] < 0.0f) return false;
+    if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
+      for (std::size_t i = 0; i < 3; ++i) {
+        if (c.params[i] > c.params[i + 3]) return false;
+      }
+    }
+    if (c.type != ShapeType::Bvh && !c.children.empty()) return false;
+    for (const auto& child : c.children) stack.push_back(&child);
+  }
+  return true;
+}
+
+/// Multiplies the top-level world matrix (linear part and translation) by 2^e: all world
+/// coordinates scale by exactly 2^e, which changes no verdict. False (nothing usable) when an entry
+/// would leave the normal float range, where the product is no longer exact.
+bool scaleWorld(fw::collision::Collider& c, int e) {
+  for (int col = 0; col < 4; ++col) {
+    for (int row = 0; row < 3; ++row) {
+      const float x = c.world[col][row];
+      const float y = std::ldexp(x, e);
+      if (x != 0.0f && (!std::isnormal(y) || std::ldexp(y, -e) != x)) return false;
+      c.world[col][row] = y;
+    }
+  }
+  return true;
+}
+
+/// The plug-in named by TESTBED_FUZZ_PLUGIN, loaded once (nullptr: robust is under test).
+const fw::plugin::Library* pluginUnderTest() {
+  static const std::optional<fw::plugin::Library> lib = []() -> std::optional<fw::plugin::Library> {
+    const char* path = std::getenv("TESTBED_FUZZ_PLUGIN");
+    if (!path || !*path) return std::nullopt;
+    try {
+      return fw::plugin::Library::open(path);
+    } catch (const fw::Error& e) {
+      std::fprintf(stderr, "TESTBED_FUZZ_PLUGIN: %s\n", e.what());
+      std::exit(2);
+    }
+  }();
+  return lib ? &*lib : nullptr;
+}
+
+/// The answer of the implementation under test: 0 / 1, or -1 when a plug-in does not support the pair.
+int underTest(const fw::collision::Collider& a, const fw::collision::Collider& b) {
+  const fw::plugin::Library* lib = pluginUnderTest();
+  if (!lib) return fw::collision::collidesWith(a, b) ? 1 : 0;
+  fw::collision::validate(a);  // invalid input is rejected before the plug-in sees it
+  fw::collision::validate(b);
+  const int r = lib->collide(a, b);
+  if (r != 0 && r != 1 && r != TESTBED_COLLIDE_UNSUPPORTED) {
+    std::fprintf(stderr, "plug-in %s returned %d (not 0, 1 or TESTBED_COLLIDE_UNSUPPORTED)\n", lib->name().c_str(), r);
+    std::abort();
+  }
+  return r;
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 2) return 0;
@@ -38,34 +126,78 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (slot < 7) target.params[static_cast<std::size_t>(slot)] = value;
     else target.world[(slot - 7) / 3][(slot - 7) % 3] = value;
   }
-  bool robust = false;
+  const bool valid = validInput(c.a) && validInput(c.b);
+  bool robust = false;  // the answer of the implementation under test (robust or the plug-in)
   try {
-    robust = fw::collision::collidesWith(c.a, c.b);
-  } catch (const fw::Error&) {
+    const int r = underTest(c.a, c.b);
+    if (r == TESTBED_COLLIDE_UNSUPPORTED) return 0;
+    robust = r == 1;
+  } catch (const fw::Error& e) {
+    if (valid) {
+      // A valid pair must be answered: rejecting what the contract (and the oracle) accepts is a bug.
+      std::fprintf(stderr, "robust rejected a valid pair (%s):\n%s\n", e.what(), fw::cases::formatCase(c).c_str());
+      std::abort();
+    }
     return 0;  // rejected invalid input (NaN, Inf, min > max, negative radius): right
   }
+  if (!valid) {
+    std::fprintf(stderr, "robust answered an invalid pair:\n%s\n", fw::cases::formatCase(c).c_str());
+    std::abort();
+  }
   // Keep the exact oracle on sane magnitudes (it is exact for any float, but slow for huge spans);
-  // beyond them (the huge_magnitudes family) only crashes, hangs, UB and asymmetry are caught, until
-  // robust and the oracle's band are right over the whole float range (issue 12 point 2, 3).
-  // FUZZ_EXTREME_CHECKS=1 judges those too (for when issue 12's float-range fixes have landed).
+  // beyond them (the huge_magnitudes family) only crashes, hangs, UB and asymmetry are caught by
+  // default; FUZZ_EXTREME_CHECKS=1 judges those too. World bounds beyond the float range are refused
+  // by worldBounds (fw::Error): such pairs are skipped by the gate as well.
   static const bool extremeChecks = std::getenv("FUZZ_EXTREME_CHECKS") != nullptr;
-  const fw::collision::Aabb ba = fw::collision::worldBounds(c.a), bb = fw::collision::worldBounds(c.b);
-  for (const fw::collision::Aabb* b : {&ba, &bb}) {
-    if (extremeChecks) break;
-    if (!b->isEmpty() && (glm::any(glm::greaterThan(glm::abs(b->min), glm::vec3(1e6f))) ||
-                          glm::any(glm::greaterThan(glm::abs(b->max), glm::vec3(1e6f))))) {
+  if (!extremeChecks) {
+    try {
+      const fw::collision::Aabb ba = fw::collision::worldBounds(c.a), bb = fw::collision::worldBounds(c.b);
+      for (const fw::collision::Aabb* b : {&ba, &bb}) {
+        if (!b->isEmpty() && (glm::any(glm::greaterThan(glm::abs(b->min), glm::vec3(1e6f))) ||
+                              glm::any(glm::greaterThan(glm::abs(b->max), glm::vec3(1e6f))))) {
+          return 0;
+        }
+      }
+    } catch (const fw::Error&) {
       return 0;
     }
   }
-  const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
+  oracle::cgal::Verdict v;
+  try {
+    v = oracle::cgal::judge(c.a, c.b);
+  } catch (const fw::Error& e) {
+    std::fprintf(stderr, "the oracle rejected a pair robust answered (%s):\n%s\n", e.what(), fw::cases::formatCase(c).c_str());
+    std::abort();
+  }
   if (robust != v.collides && !v.inBand) {
-    std::fprintf(stderr, "robust %d, oracle %d outside the band (delta %g):\n%s\n", robust, v.collides, v.delta,
+    std::fprintf(stderr, "%s %d, oracle %d outside the band (delta %g):\n%s\n",
+                 pluginUnderTest() ? ("plug-in " + pluginUnderTest()->name()).c_str() : "robust", robust, v.collides, v.delta,
                  fw::cases::formatCase(c).c_str());
     std::abort();
   }
-  if (fw::collision::collidesWith(c.b, c.a) != robust) {
+  if (underTest(c.b, c.a) != static_cast<int>(robust)) {
     std::fprintf(stderr, "asymmetric answer:\n%s\n", fw::cases::formatCase(c).c_str());
     std::abort();
+  }
+  // Extreme magnitudes: the same pair with every world coordinate times 2^e, e in [-124, 124] by
+  // the upper bits of data[1] (0: none), judged by the unit-scale oracle verdict (exact scaling).
+  const int code = (data[1] >> 2) & 63;
+  fw::cases::Case scaled = c;
+  if (code != 0 && scaleWorld(scaled.a, (code - 32) * 4) && scaleWorld(scaled.b, (code - 32) * 4) && !v.inBand) {
+    bool far = false;
+    try {
+      const int r = underTest(scaled.a, scaled.b);
+      if (r == TESTBED_COLLIDE_UNSUPPORTED) return 0;
+      far = r == 1;
+    } catch (const fw::Error& e) {
+      std::fprintf(stderr, "robust rejected a valid scaled pair (%s):\n%s\n", e.what(), fw::cases::formatCase(scaled).c_str());
+      std::abort();
+    }
+    if (far != v.collides) {
+      std::fprintf(stderr, "robust %d at scale 2^%d, oracle %d outside the band:\n%s\n", far, (code - 32) * 4, v.collides,
+                   fw::cases::formatCase(scaled).c_str());
+      std::abort();
+    }
   }
   return 0;
 }

@@ -2,9 +2,11 @@
 # oracle (oracle::cgal), symmetry, rigid-motion invariance, legacy's known failures, fitting, and
 # the shape codec (round trips, error pointers, 100,000-level nesting, the extreme families).
 add_executable(collision_tests
-  shapes_test.cpp differential_test.cpp legacy_test.cpp fit_test.cpp oracle_test.cpp codec_test.cpp)
+  shapes_test.cpp differential_test.cpp legacy_test.cpp fit_test.cpp oracle_test.cpp codec_test.cpp deep_test.cpp
+  extreme_test.cpp)
 target_link_libraries(collision_tests PRIVATE fw_collision fw_cases oracle_cgal
                       GTest::gtest_main testbed_warnings)
+target_compile_definitions(collision_tests PRIVATE COLLISION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(collision_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 300)
 
 # The `collide` subcommand of the real program: exit codes, summary line, generated cases.
@@ -17,22 +19,14 @@ if(TARGET fuzz_sat_replay)
   add_test(NAME FuzzSat.CorpusReplaysClean COMMAND fuzz_sat_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/sat)
 endif()
 
-# Deep nesting through the real commands (issue 12): exit 0 or 2, never a crash. The parser and
-# codec take any depth (codec_test.cpp checks 100,000 levels directly); the commands' later stages
-# (validate, world bounds, the broad phase and rays) recurse until the hardening branch lands, so
-# for now only what passes at 10,000 levels is run here: add raycast and 100000 after that merge.
+# Deep nesting through the real commands (issue 12): exit 0 or 2, never a crash, at 10,000 and
+# 100,000 levels, for every command that reads shapes (the parser and codec, validate, world
+# bounds, the dispatcher, the broad phase and rays all walk with explicit stacks).
 if(TARGET testbed)
-  add_test(NAME DeepNesting.CommandsExitZeroOrTwoAt10000Levels
-           COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:testbed> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DDEPTH=10000
-                   "-DCOMMANDS=collide;pairs" -P ${CMAKE_CURRENT_SOURCE_DIR}/deep_nesting.cmake)
-  set_tests_properties(DeepNesting.CommandsExitZeroOrTwoAt10000Levels PROPERTIES TIMEOUT 120)
-  # Ready for the hardening merge: every command at 10,000 and 100,000 levels (today raycast
-  # crashes in worldBounds at 10,000, and collide and pairs in validate at 100,000). Remove
-  # DISABLED once those recursions are gone.
   foreach(depth 10000 100000)
     add_test(NAME DeepNesting.AllCommandsExitZeroOrTwoAt${depth}Levels
              COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:testbed> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DDEPTH=${depth}
                      "-DCOMMANDS=collide;pairs;raycast" -P ${CMAKE_CURRENT_SOURCE_DIR}/deep_nesting.cmake)
-    set_tests_properties(DeepNesting.AllCommandsExitZeroOrTwoAt${depth}Levels PROPERTIES TIMEOUT 120 DISABLED TRUE)
+    set_tests_properties(DeepNesting.AllCommandsExitZeroOrTwoAt${depth}Levels PROPERTIES TIMEOUT 120)
   endforeach()
 endif()
