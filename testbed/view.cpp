@@ -1,6 +1,7 @@
-// `testbed view SCENE.json [--frames N] [--width W --height H] [--device NAME] [--validation]`:
+// `testbed view SCENE.json [--mode MODE] [--frames N] [--width W --height H] [--device NAME] [--validation]`:
 // the scene in a real GLFW window, drawn every frame through the window's swapchain by the renderer
-// of the scene's render.mode, with an orbit camera around the scene camera's target.
+// of --mode (default: the scene's render.mode), with an orbit camera around the scene camera's
+// target. M cycles through the built modes, 1-6 pick the view; the title names both.
 //
 // It is the smallest complete BaseProject sample: localInit uploads the scene once (GpuScene) and
 // makes its renderer (makeRenderer), pipelinesAndDescriptorSetsInit rebuilds what depends on the
@@ -19,6 +20,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "command.hpp"
 #include "fw/core/base_project.hpp"
@@ -37,12 +40,18 @@ constexpr float kZoomStep = 0.9f;        // radius factor per scroll notch
 
 const char* const kKeysHelp =
     "keys: arrows or left-drag rotate around the target, scroll zooms, R resets the camera,\n"
-    "      1-5 pick the view (composite, albedo, normal, position, depth), ESC closes\n";
+    "      1-6 pick the view (composite, albedo, normal, position, depth, specular),\n"
+    "      M cycles the render mode (forward, deferred, ...: the built ones), ESC closes\n";
 
 class SceneViewer final : public fw::core::BaseProject {
  public:
-  SceneViewer(const fw::scene::Scene& scene, int width, int height, std::uint64_t resizeEvery)
-      : scene_(scene), width_(width), height_(height), resizeEvery_(resizeEvery), home_(homeOrbit(scene)), orbit_(home_) {}
+  SceneViewer(const fw::scene::Scene& scene, std::string mode, int width, int height, std::uint64_t resizeEvery,
+              std::uint64_t modeEvery)
+      : scene_(scene), mode_(std::move(mode)), width_(width), height_(height), resizeEvery_(resizeEvery),
+        modeEvery_(modeEvery), home_(homeOrbit(scene)), orbit_(home_) {}
+
+  /// The modes shown, in order (each one once per switch).
+  [[nodiscard]] const std::vector<std::string>& modesShown() const { return modesShown_; }
 
   /// How many times the swapchain-dependent objects were built (1 + one per resize).
   [[nodiscard]] int targetBuilds() const { return targetBuilds_; }
@@ -51,14 +60,13 @@ class SceneViewer final : public fw::core::BaseProject {
   void setWindowParameters() override {
     windowWidth = width_;
     windowHeight = height_;
-    windowTitle = "testbed view: " + scene_.file.filename().string();
+    windowTitle = title();
     clearColor = glm::vec4(scene_.render.clearColor, 1.0f);
   }
 
   void localInit() override {
     gpuScene_.emplace(context(), scene_);
-    renderer_ = fw::render::makeRenderer(scene_.render.mode, context(), *gpuScene_, target(),
-                                         {framesInFlight(), fw::render::parseDebugView(scene_.render.view)});
+    makeRendererFor(mode_, fw::render::parseDebugView(scene_.render.view));
     std::printf("testbed view: %s on %s\n%s", scene_.file.string().c_str(), context().deviceName().c_str(), kKeysHelp);
     std::fflush(stdout);
   }
@@ -80,6 +88,10 @@ class SceneViewer final : public fw::core::BaseProject {
       windowObject()->setSize(sizes[nextSize_][0], sizes[nextSize_][1]);
       nextSize_ = (nextSize_ + 1) % 3;
       lastResize_ = frameCount();
+    }
+    if (modeEvery_ != 0 && frameCount() >= lastModeSwitch_ + modeEvery_) {
+      nextMode();
+      lastModeSwitch_ = frameCount();
     }
     handleInput(static_cast<float>(deltaTime()));
   }
@@ -103,6 +115,29 @@ class SceneViewer final : public fw::core::BaseProject {
     return o;
   }
 
+  [[nodiscard]] std::string title() const {
+    std::string t = "testbed view: " + scene_.file.filename().string() + " - " + mode_;
+    if (renderer_) t += " - " + std::string(fw::render::debugViewName(renderer_->view()));
+    return t + "  [M: mode, 1-6: view]";
+  }
+
+  void makeRendererFor(const std::string& mode, fw::render::DebugView view) {
+    if (renderer_) context().waitIdle();  // the old renderer's resources may still be in flight
+    renderer_.reset();
+    renderer_ = fw::render::makeRenderer(mode, context(), *gpuScene_, target(), {framesInFlight(), view});
+    mode_ = mode;
+    modesShown_.push_back(mode);
+    if (windowObject() != nullptr) glfwSetWindowTitle(windowObject()->handle(), title().c_str());
+  }
+
+  // The next built mode after the current one (wrapping), keeping the view.
+  void nextMode() {
+    const auto& modes = fw::render::builtRenderModes();
+    auto it = std::find(modes.begin(), modes.end(), mode_);
+    const std::size_t next = it == modes.end() ? 0 : (static_cast<std::size_t>(it - modes.begin()) + 1) % modes.size();
+    makeRendererFor(modes[next], renderer_->view());
+  }
+
   void handleInput(float dt) {
     const fw::core::InputState& in = input();
     if (in.keyDown(GLFW_KEY_ESCAPE)) windowObject()->requestClose();
@@ -110,9 +145,14 @@ class SceneViewer final : public fw::core::BaseProject {
     const float pitch = (in.keyDown(GLFW_KEY_UP) ? 1.0f : 0.0f) - (in.keyDown(GLFW_KEY_DOWN) ? 1.0f : 0.0f);
     orbit_.rotate(kKeyYawRate * dt * yaw, kKeyPitchRate * dt * pitch);
     if (in.keyDown(GLFW_KEY_R)) orbit_ = home_;
-    for (int i = 0; i < 5; ++i) {
-      if (in.keyPressed(GLFW_KEY_1 + i)) renderer_->setView(static_cast<fw::render::DebugView>(i));
+    const int views = static_cast<int>(fw::render::debugViewNames().size());
+    for (int i = 0; i < views; ++i) {
+      if (in.keyPressed(GLFW_KEY_1 + i)) {
+        renderer_->setView(static_cast<fw::render::DebugView>(i));
+        glfwSetWindowTitle(windowObject()->handle(), title().c_str());
+      }
     }
+    if (in.keyPressed(GLFW_KEY_M)) nextMode();
     if (in.mouseDown(GLFW_MOUSE_BUTTON_LEFT)) {
       const glm::dvec2 d = in.cursorDelta();
       orbit_.rotate(-kDragRate * static_cast<float>(d.x), kDragRate * static_cast<float>(d.y));
@@ -121,8 +161,11 @@ class SceneViewer final : public fw::core::BaseProject {
   }
 
   const fw::scene::Scene& scene_;
+  std::string mode_;
   int width_, height_;
-  std::uint64_t resizeEvery_;
+  std::uint64_t resizeEvery_, modeEvery_;
+  std::uint64_t lastModeSwitch_ = 0;
+  std::vector<std::string> modesShown_;
   fw::render::OrbitCamera home_, orbit_;
   std::optional<fw::render::GpuScene> gpuScene_;
   std::unique_ptr<fw::render::Renderer> renderer_;
@@ -138,7 +181,8 @@ struct ViewArgs {
   std::uint32_t frames = 0;
   std::optional<int> width, height;
   std::string device;
-  std::uint64_t resizeEvery = 0;
+  std::uint64_t resizeEvery = 0, modeEvery = 0;
+  std::optional<std::string> mode;
   bool validation = false;
 };
 
@@ -161,8 +205,11 @@ int runView(const ViewArgs& args) {
   options.deviceName = args.device;
   options.validation = args.validation;
 
-  SceneViewer viewer(scene, width, height, resizeEvery);
+  SceneViewer viewer(scene, args.mode.value_or(scene.render.mode), width, height, resizeEvery, args.modeEvery);
   viewer.run(options);
+  std::string shown;
+  for (const std::string& m : viewer.modesShown()) shown += (shown.empty() ? "" : " ") + m;
+  std::printf("testbed view: modes shown: %s\n", shown.c_str());
   const std::uint32_t messages = viewer.context().validationMessageCount();
   std::printf("testbed view: %llu frames, swapchain objects built %d time(s), %u validation message(s)\n",
               static_cast<unsigned long long>(viewer.frameCount()), viewer.targetBuilds(), messages);
@@ -174,15 +221,25 @@ int runView(const ViewArgs& args) {
 void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* cmd = addCommand(program, "view",
-                             "the scene in a window (forward renderer, orbit camera); --frames N for tests",
+                             "the scene in a window (any render mode, orbit camera); --frames N for tests",
                              "SCENE.json [options]",
-                             "Opens a window and draws SCENE.json every frame with the forward renderer through the\n"
-                             "window's swapchain (resizable). Needs a display: on a machine without one, run it under\n"
+                             "Opens a window and draws SCENE.json every frame with the renderer of --mode through the\n"
+                             "window's swapchain (resizable); the title names the mode and the view. Needs a display:\n"
+                             "on a machine without one, run it under\n"
                              "`xvfb-run -a testbed view ...`.\n\n" +
                                  std::string(kKeysHelp) +
                                  "\nexit: 0; 1 if the validation layer reported any message (--validation or\n"
                                  "TESTBED_VALIDATION=1); 2 on bad input or when no display is available.");
   cmd->add_option("SCENE.json", args->scene, "the scene to show")->required();
+  cmd->add_option("--mode", args->mode,
+                  "forward|deferred|deferred-subpass|deferred-volumes|deferred-tiled (default: the scene's render.mode)")
+      ->type_name("MODE")
+      ->check(CLI::IsMember(fw::render::renderModeNames()));
+  cmd->add_option("--mode-every", args->modeEvery,
+                  "switch to the next built mode every K frames, as the M key does (tests every mode in a window)")
+      ->type_name("K")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000000));
   cmd->add_option("--frames", args->frames, "stop after N frames (for tests; default: until the window is closed)")
       ->type_name("N")
       ->capture_default_str()

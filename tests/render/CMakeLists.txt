@@ -20,8 +20,14 @@ if(TARGET testbed AND XVFB_RUN)
            COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DTESTBED=$<TARGET_FILE:testbed>
                    -DSCENE=${CMAKE_SOURCE_DIR}/scenes/shapes.json -DFRAMES=30 -DRESIZE_EVERY=6
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_view.cmake)
+  # Every built mode in turn (the M key's switch, every 8 frames), each with frames drawn.
+  add_test(NAME RenderView.XvfbEveryModeInTurnWithoutValidationMessages
+           COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DTESTBED=$<TARGET_FILE:testbed>
+                   -DSCENE=${CMAKE_SOURCE_DIR}/scenes/shapes.json -DFRAMES=20 -DMODE_EVERY=8
+                   "-DEXPECT_MODES=forward deferred forward" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_view.cmake)
   set_tests_properties(RenderView.XvfbThirtyFramesWithoutValidationMessages
-                       RenderView.XvfbResizedWindowRebuildsSwapchainObjectsCleanly PROPERTIES
+                       RenderView.XvfbResizedWindowRebuildsSwapchainObjectsCleanly
+                       RenderView.XvfbEveryModeInTurnWithoutValidationMessages PROPERTIES
     ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}"
     TIMEOUT 180 LABELS "render;vulkan;window")
 elseif(TARGET testbed)

@@ -1,10 +1,13 @@
 # Runs the real `testbed view` under xvfb-run and checks what a person would: exit 0, no validation
 # message ("[vulkan ...]" lines from fw::core::Context), every frame drawn, and, with resizes, the
 # swapchain objects rebuilt after each one.
-# cmake -DXVFB_RUN=... -DTESTBED=... -DSCENE=... -DFRAMES=N [-DRESIZE_EVERY=K] -P run_view.cmake
+# cmake -DXVFB_RUN=... -DTESTBED=... -DSCENE=... -DFRAMES=N [-DRESIZE_EVERY=K] [-DMODE_EVERY=K -DEXPECT_MODES="a b"] -P run_view.cmake
 set(extra)
 if(DEFINED RESIZE_EVERY)
   set(extra --resize-every ${RESIZE_EVERY})
+endif()
+if(DEFINED MODE_EVERY)
+  list(APPEND extra --mode forward --mode-every ${MODE_EVERY})
 endif()
 execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
                         ${TESTBED} view ${SCENE} --frames ${FRAMES} --validation --width 400 --height 300 ${extra}
@@ -20,6 +23,9 @@ if(NOT out MATCHES "testbed view: ${FRAMES} frames, swapchain objects built ([0-
   message(FATAL_ERROR "expected the summary line with ${FRAMES} frames")
 endif()
 set(builds ${CMAKE_MATCH_1})
+if(DEFINED EXPECT_MODES AND NOT out MATCHES "modes shown: ${EXPECT_MODES}\n")
+  message(FATAL_ERROR "expected the modes '${EXPECT_MODES}' to be shown in turn")
+endif()
 if(DEFINED RESIZE_EVERY)
   # 1 build at start + one per resize; the window system may deliver the last resize after the
   # final frame, so that one is not required.
