@@ -54,7 +54,7 @@ std::vector<glm::vec4> halfTexels(const std::vector<std::byte>& bytes) {
   return out;
 }
 
-class DeferredGBuffer : public ::testing::TestWithParam<std::string> {
+class DeferredGBufferFixture : public ::testing::Test {
  protected:
   void SetUp() override {
     core::ContextOptions options;
@@ -88,6 +88,8 @@ class DeferredGBuffer : public ::testing::TestWithParam<std::string> {
   }
   std::unique_ptr<core::Context> context;
 };
+
+class DeferredGBuffer : public DeferredGBufferFixture, public ::testing::WithParamInterface<std::string> {};
 
 TEST_P(DeferredGBuffer, EveryAttachmentMatchesTheReferenceWithinItsFormatsRounding) {
   const scene::Scene s = scene::loadScene(std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes" / GetParam());
@@ -133,6 +135,34 @@ TEST_P(DeferredGBuffer, EveryAttachmentMatchesTheReferenceWithinItsFormatsRoundi
   EXPECT_GE(exactPixels, covered * 99 / 100) << "the shader's round-to-nearest-even should make nearly all exact; "
                                              << counts;
   std::printf("%s\n", counts.c_str());
+}
+
+// More lights than the buffer was made for (65,540, beyond 65,536): setLights re-allocates the light
+// buffer (the pipelines stay), and since the added lights have intensity 0 (each adds exactly 0.0)
+// the image equals the one of the original three lights byte for byte.
+TEST_F(DeferredGBufferFixture, SixtyFiveThousandLightsReallocateTheBufferAndAddExactZeros) {
+  scene::Scene s = scene::loadScene(std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes" / "shapes.json");
+  constexpr std::uint32_t w = 48, h = 32;
+  core::OffscreenTarget target(*context, VkExtent2D{w, h}, 1, VK_FORMAT_R8G8B8A8_UNORM);
+  const render::GpuScene gpuScene(*context, s);
+  render::DeferredRenderer renderer(*context, gpuScene, target, "deferred", 1);
+  auto frame = [&] {
+    renderer.update(0, s.camera);
+    context->submitImmediate([&](VkCommandBuffer cmd) { renderer.record(cmd, 0, 0); });
+    return target.readback(0);
+  };
+  const auto before = frame();
+  const VkDeviceSize sizeBefore = renderer.lightBufferSize(0);
+  scene::Lights many = s.lights;
+  ASSERT_FALSE(many.points.empty()) << "set-up: shapes.json has lights";
+  scene::PointLight dark = many.points[0];
+  dark.intensity = 0.0f;
+  many.points.resize(65540, dark);
+  renderer.setLights(many);
+  const auto after = frame();
+  EXPECT_GE(renderer.lightBufferSize(0), 16u + 32u * 65540u) << "the buffer holds every light";
+  EXPECT_GT(renderer.lightBufferSize(0), sizeBefore);
+  EXPECT_EQ(before, after) << "zero-intensity lights must change nothing";
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, DeferredGBuffer,

@@ -154,6 +154,12 @@ INSTANTIATE_TEST_SUITE_P(Deferred, DeferredSceneMatchesReference,
                            return n;
                          });
 
+// The deferred mode at an odd size (not a multiple of 16 in either direction), every view.
+TEST_F(ReferenceMatch, DeferredAt333x217MatchesReferenceInEveryView) {
+  const scene::Scene s = scene::loadScene(std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes" / "shapes.json");
+  for (const std::string& view : render::debugViewNames()) EXPECT_TRUE(matches(s, 333, 217, view, {}, "deferred"));
+}
+
 // ---- lights ----
 
 // Four in-range lights of different colours: the comparison fails a shader that drops any of them.
@@ -179,7 +185,9 @@ TEST_F(ReferenceMatch, SeveralColouredLightsInRangeMatchReference) {
 // plus the value of B. Values are decoded from the 8-bit sRGB bytes; the bound per pixel is the
 // linear width of 1.5 steps around each of the three bytes (half a step of rounding, one of float
 // error), and clipped pixels (255) are left out.
-TEST_F(ReferenceMatch, GpuImageOfTwoLightsIsTheSumOfEachLightsImage) {
+TEST_F(ReferenceMatch, GpuImageOfTwoLightsIsTheSumOfEachLightsImageInEveryMode) {
+  for (const std::string& mode : render::builtRenderModes()) {
+    SCOPED_TRACE(mode);
   scene::Scene both = test_scenes::colouredLightsScene();
   both.lights.points.resize(2);
   both.lights.points[0].intensity = 1.2f;
@@ -188,7 +196,8 @@ TEST_F(ReferenceMatch, GpuImageOfTwoLightsIsTheSumOfEachLightsImage) {
   onlyA.lights.points = {both.lights.points[0]};
   onlyB.lights.points = {both.lights.points[1]};
   constexpr std::uint32_t w = 160, h = 120;
-  const cs::Image8 ab = gpu(both, w, h, "composite"), a = gpu(onlyA, w, h, "composite"), b = gpu(onlyB, w, h, "composite");
+  const cs::Image8 ab = gpu(both, w, h, "composite", mode), a = gpu(onlyA, w, h, "composite", mode),
+                     b = gpu(onlyB, w, h, "composite", mode);
   const cs::Frame ref = cs::renderReference(both, {.width = w, .height = h, .lighting = false});
   auto decode = [](double byte) { return cs::srgbDecode(std::clamp(byte, 0.0, 255.0) / 255.0); };
   auto width = [&](int byte) { return 0.5 * (decode(byte + 1.5) - decode(byte - 1.5)); };
@@ -206,6 +215,7 @@ TEST_F(ReferenceMatch, GpuImageOfTwoLightsIsTheSumOfEachLightsImage) {
   }
   ASSERT_GT(litByBoth, checked / 20) << "set-up: both lights should reach many pixels";
   EXPECT_EQ(bad, 0u) << "of " << checked << " channels, " << bad << " break additivity";
+  }
 }
 
 // ---- the camera and the rasteriser ----
