@@ -23,6 +23,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace {
@@ -88,6 +89,12 @@ const fw::plugin::Library* pluginUnderTest() {
   return lib ? &*lib : nullptr;
 }
 
+/// "robust", or "plug-in NAME" when TESTBED_FUZZ_PLUGIN names one: how messages name what is under test.
+std::string underTestName() {
+  const fw::plugin::Library* lib = pluginUnderTest();
+  return lib ? "plug-in " + lib->name() : "robust";
+}
+
 /// The answer of the implementation under test: 0 / 1, or -1 when a plug-in does not support the pair.
 int underTest(const fw::collision::Collider& a, const fw::collision::Collider& b) {
   const fw::plugin::Library* lib = pluginUnderTest();
@@ -135,13 +142,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const fw::Error& e) {
     if (valid) {
       // A valid pair must be answered: rejecting what the contract (and the oracle) accepts is a bug.
-      std::fprintf(stderr, "robust rejected a valid pair (%s):\n%s\n", e.what(), fw::cases::formatCase(c).c_str());
+      std::fprintf(stderr, "%s rejected a valid pair (%s):\n%s\n", underTestName().c_str(), e.what(),
+                   fw::cases::formatCase(c).c_str());
       std::abort();
     }
     return 0;  // rejected invalid input (NaN, Inf, min > max, negative radius): right
   }
   if (!valid) {
-    std::fprintf(stderr, "robust answered an invalid pair:\n%s\n", fw::cases::formatCase(c).c_str());
+    std::fprintf(stderr, "%s answered an invalid pair:\n%s\n", underTestName().c_str(), fw::cases::formatCase(c).c_str());
     std::abort();
   }
   // Keep the exact oracle on sane magnitudes (it is exact for any float, but slow for huge spans);
@@ -171,7 +179,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (robust != v.collides && !v.inBand) {
     std::fprintf(stderr, "%s %d, oracle %d outside the band (delta %g):\n%s\n",
-                 pluginUnderTest() ? ("plug-in " + pluginUnderTest()->name()).c_str() : "robust", robust, v.collides, v.delta,
+                 underTestName().c_str(), robust, v.collides, v.delta,
                  fw::cases::formatCase(c).c_str());
     std::abort();
   }
@@ -190,11 +198,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (r == TESTBED_COLLIDE_UNSUPPORTED) return 0;
       far = r == 1;
     } catch (const fw::Error& e) {
-      std::fprintf(stderr, "robust rejected a valid scaled pair (%s):\n%s\n", e.what(), fw::cases::formatCase(scaled).c_str());
+      std::fprintf(stderr, "%s rejected a valid scaled pair (%s):\n%s\n", underTestName().c_str(), e.what(),
+                   fw::cases::formatCase(scaled).c_str());
       std::abort();
     }
     if (far != v.collides) {
-      std::fprintf(stderr, "robust %d at scale 2^%d, oracle %d outside the band:\n%s\n", far, (code - 32) * 4, v.collides,
+      std::fprintf(stderr, "%s %d at scale 2^%d, oracle %d outside the band:\n%s\n", underTestName().c_str(), far,
+                   (code - 32) * 4, v.collides,
                    fw::cases::formatCase(scaled).c_str());
       std::abort();
     }

@@ -4,7 +4,7 @@
 # cmake -DREPLAY=... -DCORPUS=... -DCORNER=... -DWRONG_ABI=... -P plugin_fuzz.cmake
 execute_process(COMMAND ${CMAKE_COMMAND} -E env TESTBED_FUZZ_PLUGIN=${CORNER} ${REPLAY} ${CORPUS}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 240)
-if(rc EQUAL 0 OR NOT err MATCHES "plug-in corner_sat [01], oracle [01] outside the band" OR NOT err MATCHES "\"world\"")
+if(rc EQUAL 0 OR NOT err MATCHES "plug-in corner_sat [01]( at scale 2\\^-?[0-9]+)?, oracle [01] outside the band" OR NOT err MATCHES "\"world\"")
   message(FATAL_ERROR "the corner SAT under the fuzz target was not caught: exit ${rc}\n${out}${err}")
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -E env TESTBED_FUZZ_PLUGIN=${WRONG_ABI} ${REPLAY} ${CORPUS}
