@@ -17,6 +17,8 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev libembree-dev
   # tests and benchmarks (FCL and Bullet are benchmark peers)
   libgtest-dev libgmock-dev libbenchmark-dev libfcl-dev libbullet-dev
+  # benchmark plots (scripts/bench.sh)
+  gnuplot-nox
 )
 
 if [[ "${1:-}" == "--print" ]]; then printf '%s\n' "${packages[@]}"; exit 0; fi

@@ -1,0 +1,36 @@
+# Google Benchmark programs (bench/README.md): the narrow phase against FCL and Bullet, the broad
+# phase and rays against Bullet's dbvt and Embree. scripts/bench.sh builds and runs them; the quick
+# smoke test (bench_quick) runs that script with tiny sizes.
+if(NOT fcl_FOUND)
+  message(FATAL_ERROR "bench/: FCL not found (Debian libfcl-dev; or configure with -DTESTBED_BUILD_BENCH=OFF)")
+endif()
+if(NOT BULLET_FOUND)
+  message(FATAL_ERROR "bench/: Bullet not found (Debian libbullet-dev; or configure with -DTESTBED_BUILD_BENCH=OFF)")
+endif()
+
+# Bullet's config (Debian 3.24, single precision) sets variables with paths relative to its root.
+add_library(bench_bullet INTERFACE)
+target_include_directories(bench_bullet SYSTEM INTERFACE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
+target_link_libraries(bench_bullet INTERFACE BulletCollision LinearMath)
+target_compile_definitions(bench_bullet INTERFACE ${BULLET_DEFINITIONS})
+
+# What both programs share: flags, help, the check that fails the run loudly.
+add_library(bench_common STATIC src/bench_common.cpp)
+target_include_directories(bench_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(bench_common PUBLIC benchmark::benchmark fw_cases fw_collision PRIVATE testbed_warnings)
+
+add_executable(bench_narrow src/narrow_main.cpp src/pair_sets.cpp src/narrow_peers.cpp)
+target_link_libraries(bench_narrow PRIVATE bench_common oracle_cgal fcl bench_bullet testbed_warnings)
+
+add_executable(bench_broad src/broad_main.cpp src/broad_scene.cpp src/broad_peers.cpp)
+target_link_libraries(bench_broad PRIVATE bench_common oracle_embree embree bench_bullet Threads::Threads testbed_warnings)
+
+if(TESTBED_BUILD_TESTS)
+  # The smoke test: both programs at tiny sizes through scripts/bench.sh (no build, no timing
+  # assertions); it fails when a pair count disagrees or an output (JSON, CSV, PNG) is missing.
+  enable_testing()
+  add_test(NAME bench_quick
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/bench.sh --quick --no-build --build-dir ${PROJECT_BINARY_DIR}
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
+  set_tests_properties(bench_quick PROPERTIES TIMEOUT 600 LABELS bench)
+endif()

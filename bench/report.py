@@ -1,0 +1,255 @@
+#!/usr/bin/env python3
+"""Turns the Google Benchmark JSON of bench_narrow and bench_broad into CSV tables, Markdown tables
+with the ratios ours/peer, and gnuplot data + scripts for the PNG plots (python3 standard library
+only; scripts/bench.sh runs gnuplot on the scripts).
+
+Usage: report.py OUT_DIR     (reads OUT_DIR/narrow.json, broad.json, narrow_agreement.csv;
+                              writes OUT_DIR/narrow.csv, broad.csv, rays.csv, tables.md, plots/*.gp|*.dat)
+
+Every figure is the median over the repetitions of CPU time (the process's, all threads), which
+the other processes of a shared machine disturb less than wall time; with one repetition (--quick)
+it is that run's value.
+"""
+import csv
+import json
+import os
+import re
+import sys
+
+NARROW_IMPLS = ["robust", "legacy", "fcl", "bullet"]
+NARROW_SETS = ["random", "separated", "overlapping", "near_parallel", "sheared"]
+PAIR_TYPES = ["obb-obb", "sphere-obb"]
+
+
+def load(path):
+    """{base benchmark name: entry} with the median aggregate when there is one."""
+    with open(path) as f:
+        data = json.load(f)
+    runs, medians = {}, {}
+    for b in data.get("benchmarks", []):
+        if b.get("error_occurred"):
+            raise SystemExit(f"report.py: {path}: benchmark {b['name']} failed: {b.get('error_message')}")
+        base = re.sub(r"/(min_time|process_time|real_time)[^/]*", "", b.get("run_name", b["name"]))
+        if b.get("run_type") == "aggregate":
+            if b.get("aggregate_name") == "median":
+                medians[base] = b
+        else:
+            runs.setdefault(base, []).append(b)
+    out = {}
+    for base, entries in runs.items():
+        out[base] = dict(medians.get(base, entries[0]))
+        out[base]["repetitions"] = len(entries)
+    return out, data.get("context", {})
+
+
+def fmt(v, digits=3):
+    if v is None:
+        return "–"
+    if v == 0:
+        return "0"
+    mag = abs(v)
+    if mag >= 100:
+        return f"{v:.0f}"
+    if mag >= 10:
+        return f"{v:.1f}"
+    return f"{v:.{digits - 1}f}" if mag >= 1 else f"{v:.{digits}f}"
+
+
+def narrow(out_dir, md, plots):
+    runs, _ = load(os.path.join(out_dir, "narrow.json"))
+    agreement = {}
+    path = os.path.join(out_dir, "narrow_agreement.csv")
+    if os.path.exists(path):
+        with open(path) as f:
+            for row in csv.DictReader(f):
+                agreement[(row["pair_type"], row["set"], row["peer"])] = row
+    rows = []
+    for key, b in runs.items():
+        _, pair_type, set_name, impl = key.split("/")
+        rows.append({"pair_type": pair_type, "set": set_name, "impl": impl, "ns_per_test": b["cpu_time"],
+                     "ns_per_test_wall": b["real_time"], "repetitions": b["repetitions"],
+                     "collide_fraction": b.get("collide_fraction")})
+    ns = {(r["pair_type"], r["set"], r["impl"]): r["ns_per_test"] for r in rows}
+    for r in rows:
+        robust = ns.get((r["pair_type"], r["set"], "robust"))
+        r["robust_over_impl"] = robust / r["ns_per_test"] if robust else None
+        a = agreement.get((r["pair_type"], r["set"], r["impl"]))
+        for k in ["disagree", "oracle_agrees_with_robust", "oracle_agrees_with_peer", "in_band",
+                  "robust_wrong_outside_band", "peer_wrong_outside_band"]:
+            r[k] = a[k] if a else ""
+    rows.sort(key=lambda r: (PAIR_TYPES.index(r["pair_type"]), NARROW_SETS.index(r["set"]), NARROW_IMPLS.index(r["impl"])))
+    with open(os.path.join(out_dir, "narrow.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+
+    md.append("## Narrow phase: ns per test (median CPU time), ratio robust/peer (< 1: robust faster)\n")
+    for t in PAIR_TYPES:
+        md.append(f"### {t}\n")
+        md.append("| set | collide | robust | legacy | FCL | Bullet | robust/legacy | robust/FCL | robust/Bullet |")
+        md.append("|---|---|---|---|---|---|---|---|---|")
+        for s in NARROW_SETS:
+            if (t, s, "robust") not in ns:
+                continue
+            cells = [ns.get((t, s, i)) for i in NARROW_IMPLS]
+            frac = next(r["collide_fraction"] for r in rows if r["pair_type"] == t and r["set"] == s and r["impl"] == "robust")
+            ratios = [cells[0] / c if c else None for c in cells[1:]]
+            md.append(f"| {s}{' (ours only)' if s == 'sheared' else ''} | {100 * frac:.0f}% | "
+                      + " | ".join(fmt(c) for c in cells) + " | " + " | ".join(fmt(x, 2) for x in ratios) + " |")
+        md.append("")
+    md.append("### Verdict agreement with robust (untimed pass over the same sets; oracle::cgal on every disagreement)\n")
+    md.append("| pair type | set | peer | pairs | differ | oracle sides with robust | with peer | in band | peer wrong outside band | robust wrong outside band |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|")
+    for (t, s, p), a in sorted(agreement.items(), key=lambda kv: (PAIR_TYPES.index(kv[0][0]), NARROW_SETS.index(kv[0][1]), NARROW_IMPLS.index(kv[0][2]))):
+        md.append(f"| {t} | {s} | {p} | {a['pairs']} | {a['disagree']} | {a['oracle_agrees_with_robust']} | "
+                  f"{a['oracle_agrees_with_peer']} | {a['in_band']} | {a['peer_wrong_outside_band']} | {a['robust_wrong_outside_band']} |")
+    md.append("")
+
+    for t in PAIR_TYPES:
+        dat = os.path.join(plots, f"narrow_{t}.dat")
+        with open(dat, "w") as f:
+            f.write("set " + " ".join(NARROW_IMPLS) + "\n")
+            for s in NARROW_SETS:
+                f.write(s + " " + " ".join(f"{ns[(t, s, i)]:.3f}" if (t, s, i) in ns else "?" for i in NARROW_IMPLS) + "\n")
+        with open(os.path.join(plots, f"narrow_{t}.gp"), "w") as f:
+            f.write(f"""set terminal pngcairo size 900,480 font ',10' noenhanced
+set output '{os.path.join(out_dir, f"narrow_{t}.png")}'
+set title 'Narrow phase, {t}: ns per test (median CPU time; lower is better; sheared: ours only)'
+set style data histogram
+set style histogram clustered gap 1
+set style fill solid 0.85 border -1
+set boxwidth 0.9
+set datafile missing '?'
+set ylabel 'ns per test'
+set yrange [0:*]
+set grid ytics
+set key top left
+plot for [c=2:{len(NARROW_IMPLS) + 1}] '{dat}' using c:xtic(1) title columnhead
+""")
+
+
+BROAD_IMPLS = ["ours_frame", "ours_rebuild_frame", "ours_build", "ours_refit", "ours_selfpairs", "brute_frame",
+               "bullet_frame", "embree_rebuild_frame", "embree_refit_frame"]
+FRAME_IMPLS = ["ours_frame", "ours_rebuild_frame", "brute_frame", "bullet_frame", "embree_rebuild_frame", "embree_refit_frame"]
+
+
+def broad(out_dir, md, plots):
+    runs, _ = load(os.path.join(out_dir, "broad.json"))
+    rows, ray_rows = [], []
+    for key, b in runs.items():
+        parts = key.split("/")
+        if parts[0] == "broad":
+            rows.append({"motion": parts[1], "objects": int(parts[2]), "impl": parts[3], "ms_per_frame": b["cpu_time"],
+                         "ms_per_frame_wall": b["real_time"], "repetitions": b["repetitions"], "pairs": b.get("pairs")})
+        else:
+            ray_rows.append({"objects": int(parts[1]), "impl": parts[2], "ns_per_ray": b["cpu_time"],
+                             "rays_per_second": 1e9 / b["cpu_time"], "repetitions": b["repetitions"],
+                             "hit_fraction": b.get("hit_fraction"), "disagree": b.get("disagree")})
+    ms = {(r["motion"], r["objects"], r["impl"]): r["ms_per_frame"] for r in rows}
+    for r in rows:
+        ours = ms.get((r["motion"], r["objects"], "ours_frame"))
+        r["ours_frame_over_impl"] = ours / r["ms_per_frame"] if ours and r["impl"] in FRAME_IMPLS else None
+    rows.sort(key=lambda r: (r["motion"] != "replace", r["objects"], BROAD_IMPLS.index(r["impl"])))
+    with open(os.path.join(out_dir, "broad.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    ns = {(r["objects"], r["impl"]): r["ns_per_ray"] for r in ray_rows}
+    for r in ray_rows:
+        ours = ns.get((r["objects"], "ours"))
+        r["ours_over_impl"] = ours / r["ns_per_ray"] if ours else None
+    ray_rows.sort(key=lambda r: (r["objects"], r["impl"] != "ours"))
+    with open(os.path.join(out_dir, "rays.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(ray_rows[0].keys()))
+        w.writeheader()
+        w.writerows(ray_rows)
+
+    sizes = sorted({r["objects"] for r in rows})
+    titles = {"replace": "everything re-placed every frame", "small": "small motion (each object moves a little)"}
+    md.append("## Broad phase: ms per frame (median CPU time), same exact filter everywhere; ratio ours/peer (< 1: ours faster)\n")
+    for motion in ["replace", "small"]:
+        md.append(f"### {motion}: {titles[motion]}\n")
+        if motion == "replace":
+            cols = [("ours: build + selfPairs", "ours_frame"), ("ours: build", "ours_build"), ("ours: selfPairs", "ours_selfpairs"),
+                    ("brute force", "brute_frame"), ("Bullet dbvt", "bullet_frame"), ("Embree rebuild + rtcCollide", "embree_rebuild_frame")]
+            ratio = [("ours/Bullet", "bullet_frame"), ("ours/Embree", "embree_rebuild_frame"), ("ours/brute", "brute_frame")]
+        else:
+            cols = [("ours: refit + selfPairs", "ours_frame"), ("ours: refit", "ours_refit"), ("ours: selfPairs", "ours_selfpairs"),
+                    ("ours: build + selfPairs", "ours_rebuild_frame"), ("brute force", "brute_frame"), ("Bullet dbvt", "bullet_frame"),
+                    ("Embree rebuild", "embree_rebuild_frame"), ("Embree refit", "embree_refit_frame")]
+            ratio = [("ours/Bullet", "bullet_frame"), ("ours/Embree rebuild", "embree_rebuild_frame"),
+                     ("ours/Embree refit", "embree_refit_frame"), ("ours/brute", "brute_frame")]
+        md.append("| objects | pairs | " + " | ".join(c for c, _ in cols) + " | " + " | ".join(c for c, _ in ratio) + " |")
+        md.append("|---" * (2 + len(cols) + len(ratio)) + "|")
+        for n in sizes:
+            pairs = next((r["pairs"] for r in rows if r["motion"] == motion and r["objects"] == n and r["impl"] == "ours_frame"), None)
+            ours = ms.get((motion, n, "ours_frame"))
+            md.append(f"| {n} | {fmt(pairs)} | " + " | ".join(fmt(ms.get((motion, n, k))) for _, k in cols) + " | "
+                      + " | ".join(fmt(ours / ms[(motion, n, k)] if ours and (motion, n, k) in ms else None, 2) for _, k in ratio) + " |")
+        md.append("")
+        dat = os.path.join(plots, f"broad_{motion}.dat")
+        impls = [k for _, k in cols if k in FRAME_IMPLS]
+        with open(dat, "w") as f:
+            f.write("objects " + " ".join(impls) + "\n")
+            for n in sizes:
+                f.write(f"{n} " + " ".join(f"{ms[(motion, n, k)]:.6f}" if (motion, n, k) in ms else "?" for k in impls) + "\n")
+        with open(os.path.join(plots, f"broad_{motion}.gp"), "w") as f:
+            f.write(f"""set terminal pngcairo size 800,500 font ',10' noenhanced
+set output '{os.path.join(out_dir, f"broad_{motion}.png")}'
+set title 'Broad phase, {titles[motion]}: ms per frame (median CPU time)'
+set logscale xy
+set datafile missing '?'
+set xlabel 'objects'
+set ylabel 'ms per frame'
+set grid
+set key top left
+plot for [c=2:{len(impls) + 1}] '{dat}' using 1:c with linespoints lw 2 title columnhead
+""")
+    md.append("## Rays: ns per ray and rays per second (median CPU time); ratio ours/Embree (< 1: ours faster)\n")
+    md.append("| objects | hit fraction | ours ns/ray | Embree ns/ray | ours Mrays/s | Embree Mrays/s | ours/Embree | answers differ |")
+    md.append("|---|---|---|---|---|---|---|---|")
+    ray_sizes = sorted({r["objects"] for r in ray_rows})
+    for n in ray_sizes:
+        o, e = ns.get((n, "ours")), ns.get((n, "embree"))
+        hit = next(r["hit_fraction"] for r in ray_rows if r["objects"] == n)
+        dis = next(r["disagree"] for r in ray_rows if r["objects"] == n)
+        md.append(f"| {n} | {hit:.2f} | {fmt(o)} | {fmt(e)} | {fmt(1e3 / o)} | {fmt(1e3 / e)} | {fmt(o / e, 2)} | {fmt(dis)} |")
+    md.append("")
+    dat = os.path.join(plots, "rays.dat")
+    with open(dat, "w") as f:
+        f.write("objects ours embree\n")
+        for n in ray_sizes:
+            f.write(f"{n} {1e3 / ns[(n, 'ours')]:.4f} {1e3 / ns[(n, 'embree')]:.4f}\n")
+    with open(os.path.join(plots, "rays.gp"), "w") as f:
+        f.write(f"""set terminal pngcairo size 800,500 font ',10' noenhanced
+set output '{os.path.join(out_dir, "rays.png")}'
+set title 'Closest hit: million rays per second (median CPU time; higher is better)'
+set logscale x
+set xlabel 'objects'
+set ylabel 'Mrays/s'
+set yrange [0:*]
+set grid
+set key top right
+plot for [c=2:3] '{dat}' using 1:c with linespoints lw 2 title columnhead
+""")
+
+
+def main():
+    if len(sys.argv) != 2 or sys.argv[1] in ("-h", "--help"):
+        print(__doc__)
+        return 0 if len(sys.argv) == 2 else 2
+    out_dir = os.path.abspath(sys.argv[1])
+    plots = os.path.join(out_dir, "plots")
+    os.makedirs(plots, exist_ok=True)
+    md = []
+    if os.path.exists(os.path.join(out_dir, "narrow.json")):
+        narrow(out_dir, md, plots)
+    if os.path.exists(os.path.join(out_dir, "broad.json")):
+        broad(out_dir, md, plots)
+    with open(os.path.join(out_dir, "tables.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

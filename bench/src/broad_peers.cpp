@@ -1,0 +1,212 @@
+#include "broad_peers.hpp"
+
+#include "fw/base/error.hpp"
+
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <limits>
+#include <string>
+
+namespace bench {
+
+using fw::collision::Aabb;
+using fw::collision::Collider;
+using fw::collision::LeafPair;
+
+void Placement::update(std::span<const Collider> objects) {
+  bounds.resize(objects.size());
+  world.resize(objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    world[i] = glm::dmat4(objects[i].world);
+    bounds[i] = fw::collision::worldBounds(objects[i], world[i]);
+  }
+}
+
+std::vector<LeafPair> bruteForcePairs(std::span<const Collider> objects, Placement& placement) {
+  placement.update(objects);
+  std::vector<LeafPair> out;
+  const auto n = static_cast<std::uint32_t>(objects.size());
+  for (std::uint32_t a = 0; a < n; ++a)
+    for (std::uint32_t b = a + 1; b < n; ++b)
+      if (placement.bounds[a].overlaps(placement.bounds[b]) && placement.collide(objects, a, b)) out.push_back({a, b});
+  return out;
+}
+
+// ------------------------------------------------------------------------------------------ Bullet
+
+namespace {
+
+btVector3 bt(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+
+}  // namespace
+
+struct BulletDbvt::State {
+  std::span<const Collider> objects;
+  Placement placement;
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  std::vector<btBroadphaseProxy*> proxies;
+  std::vector<LeafPair> pairs;
+};
+
+BulletDbvt::BulletDbvt(std::span<const Collider> objects) : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.objects = objects;
+  s.placement.update(objects);
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const Aabb& b = s.placement.bounds[i];
+    // The object index travels as the proxy's client pointer.
+    s.proxies.push_back(s.broadphase.createProxy(bt(b.min), bt(b.max), BOX_SHAPE_PROXYTYPE,
+                                                 reinterpret_cast<void*>(static_cast<std::uintptr_t>(i)),
+                                                 btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter,
+                                                 &s.dispatcher));
+  }
+}
+
+BulletDbvt::~BulletDbvt() {
+  for (btBroadphaseProxy* p : state_->proxies) state_->broadphase.destroyProxy(p, &state_->dispatcher);
+}
+
+const std::vector<LeafPair>& BulletDbvt::frame() {
+  State& s = *state_;
+  s.placement.update(s.objects);
+  for (std::size_t i = 0; i < s.proxies.size(); ++i)
+    s.broadphase.setAabb(s.proxies[i], bt(s.placement.bounds[i].min), bt(s.placement.bounds[i].max), &s.dispatcher);
+  s.broadphase.calculateOverlappingPairs(&s.dispatcher);
+  const btBroadphasePairArray& cache = s.broadphase.getOverlappingPairCache()->getOverlappingPairArray();
+  s.pairs.clear();
+  for (int k = 0; k < cache.size(); ++k) {
+    auto a = static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(cache[k].m_pProxy0->m_clientObject));
+    auto b = static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(cache[k].m_pProxy1->m_clientObject));
+    if (a > b) std::swap(a, b);
+    if (s.placement.bounds[a].overlaps(s.placement.bounds[b]) && s.placement.collide(s.objects, a, b)) s.pairs.push_back({a, b});
+  }
+  return s.pairs;
+}
+
+// ------------------------------------------------------------------------------------------ Embree
+
+struct EmbreeBroad::State {
+  std::span<const Collider> objects;
+  Placement placement;
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  RTCGeometry geometry = nullptr;
+  std::vector<LeafPair> candidates, pairs;
+
+  ~State() {
+    if (scene != nullptr) rtcReleaseScene(scene);
+    if (device != nullptr) rtcReleaseDevice(device);
+  }
+};
+
+namespace {
+
+void check(RTCDevice device, const char* what) {
+  const RTCError e = rtcGetDeviceError(device);
+  if (e != RTC_ERROR_NONE) throw fw::Error(std::string("Embree: ") + what + " failed (RTCError " + std::to_string(e) + ")");
+}
+
+void boundsFn(const RTCBoundsFunctionArguments* args) {
+  const auto* s = static_cast<const EmbreeBroad::State*>(args->geometryUserPtr);
+  const Aabb& b = s->placement.bounds[args->primID];
+  *args->bounds_o = RTCBounds{b.min.x, b.min.y, b.min.z, 0.0f, b.max.x, b.max.y, b.max.z, 0.0f};
+}
+
+void intersectFn(const RTCIntersectFunctionNArguments* args) {
+  if (args->N != 1 || args->valid[0] == 0) return;
+  const auto* s = static_cast<const EmbreeBroad::State*>(args->geometryUserPtr);
+  auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
+  fw::collision::Ray ray;
+  ray.origin = {rh->ray.org_x, rh->ray.org_y, rh->ray.org_z};
+  ray.dir = {rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z};
+  ray.tmax = rh->ray.tfar;
+  const auto t = fw::collision::raycast(s->objects[args->primID], s->placement.world[args->primID], ray);
+  if (!t) return;
+  const float tf = static_cast<float>(*t);
+  // Ties (equal float t): keep the smaller object index, as BroadPhase::closestHit does.
+  if (tf > rh->ray.tfar) return;
+  if (tf == rh->ray.tfar && rh->hit.geomID != RTC_INVALID_GEOMETRY_ID && rh->hit.primID < args->primID) return;
+  rh->ray.tfar = tf;
+  rh->hit.geomID = args->geomID;
+  rh->hit.primID = args->primID;
+}
+
+void collideFn(void* user, RTCCollision* collisions, unsigned int count) {
+  auto* s = static_cast<EmbreeBroad::State*>(user);
+  for (unsigned int i = 0; i < count; ++i) {
+    // Colliding a scene with itself, Embree reports every pair in both orders (and each primitive
+    // with itself): keep one order. (Were a pair ever reported in one order only, the per-frame
+    // pair count check would say so.)
+    const std::uint32_t a = collisions[i].primID0, b = collisions[i].primID1;
+    if (a < b) s->candidates.push_back({a, b});
+  }
+}
+
+}  // namespace
+
+EmbreeBroad::EmbreeBroad(std::span<const Collider> objects, bool refit) : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.objects = objects;
+  s.placement.update(objects);
+  // One thread, like ours and Bullet's: the times compare algorithms, not the core count.
+  s.device = rtcNewDevice("threads=1");
+  if (s.device == nullptr) throw fw::Error("Embree: rtcNewDevice failed");
+  s.scene = rtcNewScene(s.device);
+  rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_DYNAMIC);
+  rtcSetSceneBuildQuality(s.scene, RTC_BUILD_QUALITY_LOW);
+  s.geometry = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryBuildQuality(s.geometry, refit ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_LOW);
+  rtcSetGeometryUserPrimitiveCount(s.geometry, static_cast<unsigned int>(objects.size()));
+  rtcSetGeometryUserData(s.geometry, &s);
+  rtcSetGeometryBoundsFunction(s.geometry, boundsFn, &s);
+  rtcSetGeometryIntersectFunction(s.geometry, intersectFn);
+  rtcCommitGeometry(s.geometry);
+  rtcAttachGeometry(s.scene, s.geometry);
+  rtcReleaseGeometry(s.geometry);  // the scene keeps it
+  rtcCommitScene(s.scene);
+  check(s.device, "building the scene");
+}
+
+EmbreeBroad::~EmbreeBroad() = default;
+
+const std::vector<LeafPair>& EmbreeBroad::frame() {
+  State& s = *state_;
+  s.placement.update(s.objects);
+  rtcCommitGeometry(s.geometry);
+  rtcCommitScene(s.scene);
+  s.candidates.clear();
+  if (s.objects.size() >= 2) rtcCollide(s.scene, s.scene, collideFn, &s);
+  check(s.device, "rtcCollide");
+  s.pairs.clear();
+  for (const LeafPair& p : s.candidates)
+    if (s.placement.collide(s.objects, p.a, p.b)) s.pairs.push_back(p);
+  return s.pairs;
+}
+
+std::optional<fw::collision::RayHit> EmbreeBroad::closestHit(const fw::collision::Ray& ray) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh{};
+  rh.ray.org_x = ray.origin.x;
+  rh.ray.org_y = ray.origin.y;
+  rh.ray.org_z = ray.origin.z;
+  rh.ray.dir_x = ray.dir.x;
+  rh.ray.dir_y = ray.dir.y;
+  rh.ray.dir_z = ray.dir.z;
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = ray.tmax;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(state_->scene, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  return fw::collision::RayHit{rh.hit.primID, static_cast<double>(rh.ray.tfar)};
+}
+
+}  // namespace bench

@@ -1,0 +1,83 @@
+// The broad-phase peers. Each frame every peer starts from the objects' current world matrices,
+// computes what it needs (bounds: fw::collision::worldBounds, rounded outward; double matrices) and
+// ends with the same exact filter as ours (collidesWithPlaced, robust), so that the pair counts
+// must be equal and the times compare the broad phases:
+//  - BruteForce:  every pair's bounds, then the filter (O(n^2); run up to 10k objects);
+//  - BulletDbvt:  btDbvtBroadphase (Bullet 3.24, its dynamic AABB tree): setAabb per proxy and
+//                 calculateOverlappingPairs; its pair cache keeps stale pairs (it removes them
+//                 lazily), so its pairs are first filtered against the current boxes;
+//  - EmbreeBroad: an Embree 3 user geometry of one primitive per object (one device, one thread,
+//                 made once), recommitted each frame (a rebuild, or RTC_BUILD_QUALITY_REFIT), then
+//                 rtcCollide of the scene with itself. Rays: rtcIntersect1 with fw::collision::raycast
+//                 as the primitive test (the same leaf test as ours, so rays time the traversal).
+// oracle::embree::EmbreeScene is the ground truth the tests use (reference ray test, padded bounds,
+// a device per scene); it is used here only to check frame 0's pairs, not timed.
+#pragma once
+
+#include "fw/collision/aabb.hpp"
+#include "fw/collision/broad_phase.hpp"
+#include "fw/collision/collider.hpp"
+#include "fw/collision/ray.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace bench {
+
+/// Per-frame placement every peer computes first: float bounds and double matrices.
+struct Placement {
+  std::vector<fw::collision::Aabb> bounds;  ///< worldBounds of each object
+  std::vector<glm::dmat4> world;            ///< its world matrix in double
+
+  /// Recomputes both from the objects' current matrices (reusing the arrays).
+  void update(std::span<const fw::collision::Collider> objects);
+  /// The exact filter: do objects a and b collide (robust, the same test as BroadPhase's)?
+  [[nodiscard]] bool collide(std::span<const fw::collision::Collider> objects, std::uint32_t a, std::uint32_t b) const {
+    return fw::collision::collidesWithPlaced(objects[a], world[a], objects[b], world[b], fw::collision::Impl::Robust);
+  }
+};
+
+/// All pairs: bounds overlap, then the exact filter. Returns the colliding pairs (a < b, sorted).
+[[nodiscard]] std::vector<fw::collision::LeafPair> bruteForcePairs(std::span<const fw::collision::Collider> objects,
+                                                                   Placement& placement);
+
+/// Bullet's dynamic AABB tree broadphase over the objects (proxies made at their current bounds).
+class BulletDbvt {
+ public:
+  explicit BulletDbvt(std::span<const fw::collision::Collider> objects);
+  ~BulletDbvt();
+  BulletDbvt(const BulletDbvt&) = delete;
+  BulletDbvt& operator=(const BulletDbvt&) = delete;
+  /// One frame: bounds from the current matrices, setAabb, calculateOverlappingPairs, filters.
+  /// Returns the colliding pairs (a < b, unsorted).
+  [[nodiscard]] const std::vector<fw::collision::LeafPair>& frame();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+/// Embree's BVH over the objects, recommitted per frame.
+class EmbreeBroad {
+ public:
+  /// refit: RTC_BUILD_QUALITY_REFIT (topology kept) instead of a rebuild per commit.
+  EmbreeBroad(std::span<const fw::collision::Collider> objects, bool refit);
+  ~EmbreeBroad();
+  EmbreeBroad(const EmbreeBroad&) = delete;
+  EmbreeBroad& operator=(const EmbreeBroad&) = delete;
+  /// One frame: bounds from the current matrices, commit, rtcCollide, the exact filter.
+  /// Returns the colliding pairs (a < b, unsorted).
+  [[nodiscard]] const std::vector<fw::collision::LeafPair>& frame();
+  /// rtcIntersect1 against the placement of the last frame() (id = object index).
+  [[nodiscard]] std::optional<fw::collision::RayHit> closestHit(const fw::collision::Ray& ray) const;
+
+  struct State;
+
+ private:
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace bench
