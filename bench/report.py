@@ -29,7 +29,7 @@ def load(path):
     for b in data.get("benchmarks", []):
         if b.get("error_occurred"):
             raise SystemExit(f"report.py: {path}: benchmark {b['name']} failed: {b.get('error_message')}")
-        base = re.sub(r"/(min_time|process_time|real_time)[^/]*", "", b.get("run_name", b["name"]))
+        base = re.sub(r"/(min_time|iterations|repeats|process_time|real_time)[^/]*", "", b.get("run_name", b["name"]))
         if b.get("run_type") == "aggregate":
             if b.get("aggregate_name") == "median":
                 medians[base] = b

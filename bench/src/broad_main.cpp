@@ -146,7 +146,6 @@ int main(int argc, char** argv) {
     const std::size_t frames = std::max<std::uint64_t>(2, flags.number("frames", quick ? 3 : 8));
     const std::size_t rayCount = flags.number("rays", quick ? 512 : 65536);
     const std::uint64_t seed = flags.number("seed", 1);
-    const double minTime = quick ? 0.001 : 0.5;
 
     std::vector<std::unique_ptr<SceneData>> scenes;
     for (const Motion motion : {Motion::Replace, Motion::Small}) {
@@ -169,8 +168,15 @@ int main(int argc, char** argv) {
 
     for (const auto& dp : scenes) {
       SceneData& d = *dp;
+      // A fixed number of frames per repetition (about 0.1 .. 1 s each here), so that a repetition is
+      // one call: Google Benchmark's iteration search would re-run the slow setups (Bullet's proxies).
       const auto add = [&](const std::string& impl, auto fn) {
-        benchmark::RegisterBenchmark((d.label + "/" + impl).c_str(), fn)->Unit(benchmark::kMillisecond)->MinTime(minTime)->MeasureProcessCPUTime();
+        const bool brute = impl.rfind("brute", 0) == 0;
+        const std::size_t frameCount = quick ? 2 : std::max<std::size_t>(3, (brute ? 10000 : 100000) / d.count);
+        benchmark::RegisterBenchmark((d.label + "/" + impl).c_str(), fn)
+            ->Unit(benchmark::kMillisecond)
+            ->Iterations(static_cast<benchmark::IterationCount>(frameCount))
+            ->MeasureProcessCPUTime();
       };
       const bool small = d.motion == Motion::Small;
       struct None {};

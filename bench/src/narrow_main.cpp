@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
       const auto add = [&](const std::string& name, auto fn) {
         benchmark::internal::Benchmark* b = benchmark::RegisterBenchmark((prefix + name).c_str(), fn);
         b->Unit(benchmark::kNanosecond)->MeasureProcessCPUTime();
-        if (quick) b->MinTime(0.002);
+        b->MinTime(quick ? 0.002 : 0.3);  // 0.3 s: ~1.5M tests, the whole buffer about three times
       };
       const auto counters = [&s, collideFraction](benchmark::State& state, const char* peer) {
         state.counters["collide_fraction"] = collideFraction;
