@@ -189,8 +189,9 @@ def broad(out_dir, md, plots):
         md.append("")
         dat = os.path.join(plots, f"broad_{motion}.dat")
         impls = [k for _, k in cols if k in FRAME_IMPLS]
+        labels = {k: c for c, k in cols}
         with open(dat, "w") as f:
-            f.write("objects " + " ".join(impls) + "\n")
+            f.write("objects " + " ".join(f'"{labels[k]}"' for k in impls) + "\n")
             for n in sizes:
                 f.write(f"{n} " + " ".join(f"{ms[(motion, n, k)]:.6f}" if (motion, n, k) in ms else "?" for k in impls) + "\n")
         with open(os.path.join(plots, f"broad_{motion}.gp"), "w") as f:
@@ -198,6 +199,7 @@ def broad(out_dir, md, plots):
 set output '{os.path.join(out_dir, f"broad_{motion}.png")}'
 set title 'Broad phase, {titles[motion]}: ms per frame (median CPU time)'
 set logscale xy
+set xrange [{sizes[0] / 1.5}:{sizes[-1] * 1.5}]
 set datafile missing '?'
 set xlabel 'objects'
 set ylabel 'ms per frame'
@@ -225,6 +227,7 @@ plot for [c=2:{len(impls) + 1}] '{dat}' using 1:c with linespoints lw 2 title co
 set output '{os.path.join(out_dir, "rays.png")}'
 set title 'Closest hit: million rays per second (median CPU time; higher is better)'
 set logscale x
+set xrange [{ray_sizes[0] / 1.5}:{ray_sizes[-1] * 1.5}]
 set xlabel 'objects'
 set ylabel 'Mrays/s'
 set yrange [0:*]
