@@ -5,7 +5,7 @@
 # peer versions). Exits non-zero when a benchmark check fails (a pair count that disagrees).
 #
 # Usage: scripts/bench.sh [--quick] [--out DIR] [--repetitions N] [--only narrow|broad]
-#                         [--no-build] [--build-dir DIR] [-- extra flags for both programs]
+#                         [--no-build] [--build-dir DIR] [-- Google Benchmark flags for both]
 #   --quick          tiny sizes, one repetition (the smoke test; numbers mean nothing)
 #   --out DIR        results folder (default out/bench, or out/bench-quick with --quick)
 #   --repetitions N  repetitions of every benchmark, interleaved at random (default 5)
@@ -24,7 +24,7 @@ while [[ $# -gt 0 ]]; do
     --repetitions) reps=$2; shift ;;
     --only) only=$2; shift ;;
     --build-dir) build_dir=$2; shift ;;
-    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "bench.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
