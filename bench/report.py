@@ -16,7 +16,7 @@ import os
 import re
 import sys
 
-NARROW_IMPLS = ["robust", "legacy", "fcl", "bullet"]
+NARROW_IMPLS = ["robust", "robust_placed", "legacy", "fcl", "bullet"]
 NARROW_SETS = ["random", "separated", "overlapping", "near_parallel", "sheared"]
 PAIR_TYPES = ["obb-obb", "sphere-obb"]
 
@@ -86,14 +86,14 @@ def narrow(out_dir, md, plots):
     md.append("## Narrow phase: ns per test (median CPU time), ratio robust/peer (< 1: robust faster)\n")
     for t in PAIR_TYPES:
         md.append(f"### {t}\n")
-        md.append("| set | collide | robust | legacy | FCL | Bullet | robust/legacy | robust/FCL | robust/Bullet |")
-        md.append("|---|---|---|---|---|---|---|---|---|")
+        md.append("| set | collide | robust | robust, no validation | legacy | FCL | Bullet | robust/legacy | robust/FCL | robust/Bullet |")
+        md.append("|---|---|---|---|---|---|---|---|---|---|")
         for s in NARROW_SETS:
             if (t, s, "robust") not in ns:
                 continue
             cells = [ns.get((t, s, i)) for i in NARROW_IMPLS]
             frac = next(r["collide_fraction"] for r in rows if r["pair_type"] == t and r["set"] == s and r["impl"] == "robust")
-            ratios = [cells[0] / c if c else None for c in cells[1:]]
+            ratios = [cells[0] / c if c else None for c in cells[2:]]
             md.append(f"| {s}{' (ours only)' if s == 'sheared' else ''} | {100 * frac:.0f}% | "
                       + " | ".join(fmt(c) for c in cells) + " | " + " | ".join(fmt(x, 2) for x in ratios) + " |")
         md.append("")

@@ -55,6 +55,7 @@ struct SetData {
   PairSet set{};
   std::vector<ColliderPair> pairs;
   std::unique_ptr<bench::OursPeer> robust, legacy;
+  std::unique_ptr<bench::OursPlacedPeer> placed;
   std::unique_ptr<bench::FclObbPeer> fclObb;
   std::unique_ptr<bench::FclSphereBoxPeer> fclSphere;
   std::unique_ptr<bench::BulletBoxPeer> bulletBox;
@@ -72,6 +73,7 @@ std::string csvHeader() {
 void checkAgreement(SetData& s, std::ostream* details) {
   std::vector<std::pair<std::string, std::function<bool(std::size_t)>>> peers;
   peers.emplace_back("legacy", [&](std::size_t i) { return s.legacy->test(i); });
+  peers.emplace_back("robust_placed", [&](std::size_t i) { return s.placed->test(i); });
   if (s.fclObb) peers.emplace_back("fcl", [&](std::size_t i) { return s.fclObb->test(i); });
   if (s.fclSphere) peers.emplace_back("fcl", [&](std::size_t i) { return s.fclSphere->test(i); });
   if (s.bulletBox) peers.emplace_back("bullet", [&](std::size_t i) { return s.bulletBox->test(i); });
@@ -114,6 +116,7 @@ int main(int argc, char** argv) {
                            "bench_narrow: ns per pair test, ours (robust, legacy) against FCL and Bullet, on streamed\n"
                            "shuffled pair sets (obb-obb, sphere-obb x random, separated, overlapping, near_parallel,\n"
                            "sheared = ours only), plus verdict agreement judged by the exact oracle (untimed).\n"
+                           "robust_placed = robust without collidesWith's validation (collidesWithPlaced).\n"
                            "Benchmark names: narrow/<pair type>/<set>/<implementation>.",
                            {{"pairs", "pairs per set (default 524288 = 2^19, ~126 MB of colliders per set)"},
                             {"quick", "tiny sets (4096 pairs) and short runs: the smoke test", true},
@@ -141,6 +144,7 @@ int main(int argc, char** argv) {
         s->pairs = bench::makePairSet(s->type, s->set, count, seed);
         s->robust = std::make_unique<bench::OursPeer>(s->pairs, Impl::Robust);
         s->legacy = std::make_unique<bench::OursPeer>(s->pairs, Impl::Legacy);
+        s->placed = std::make_unique<bench::OursPlacedPeer>(s->pairs);
         if (bench::peersCanTake(s->set)) {
           if (s->type == PairType::ObbObb) {
             s->fclObb = std::make_unique<bench::FclObbPeer>(s->pairs);
@@ -187,6 +191,7 @@ int main(int argc, char** argv) {
         }
       };
       add("robust", [&s, counters](benchmark::State& st) { streamTests(st, *s.robust); counters(st, nullptr); });
+      add("robust_placed", [&s, counters](benchmark::State& st) { streamTests(st, *s.placed); counters(st, "robust_placed"); });
       add("legacy", [&s, counters](benchmark::State& st) { streamTests(st, *s.legacy); counters(st, "legacy"); });
       if (s.fclObb) add("fcl", [&s, counters](benchmark::State& st) { streamTests(st, *s.fclObb); counters(st, "fcl"); });
       if (s.fclSphere) add("fcl", [&s, counters](benchmark::State& st) { streamTests(st, *s.fclSphere); counters(st, "fcl"); });

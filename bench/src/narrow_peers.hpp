@@ -42,6 +42,23 @@ class OursPeer {
   fw::collision::Impl impl_;
 };
 
+/// Our robust pair test without the validation collidesWith does first: collidesWithPlaced with
+/// the float world matrices converted to double in the loop (what the speed issue splits out).
+class OursPlacedPeer {
+ public:
+  explicit OursPlacedPeer(std::span<const ColliderPair> pairs) : pairs_(pairs) {}
+  [[nodiscard]] std::size_t size() const { return pairs_.size(); }
+  /// Verdict of pair i.
+  [[nodiscard]] bool test(std::size_t i) const {
+    const ColliderPair& p = pairs_[i];
+    return fw::collision::collidesWithPlaced(p.a, glm::dmat4(p.a.world), p.b, glm::dmat4(p.b.world),
+                                             fw::collision::Impl::Robust);
+  }
+
+ private:
+  std::span<const ColliderPair> pairs_;
+};
+
 /// FCL's OBB overlap over obb-obb pairs.
 class FclObbPeer {
  public:
