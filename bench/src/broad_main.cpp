@@ -191,7 +191,7 @@ int main(int argc, char** argv) {
       } else {
         add("ours_refit", [&d](benchmark::State& st) {
           runFrames(st, d, "ours_refit", [&d] { return BroadPhase::build(d.scene.objects); }, [&d](BroadPhase& tree) {
-            tree.refit();
+            tree.refit(d.scene.objects);
             benchmark::DoNotOptimize(tree.nodes().data());
             return d.expected[d.scene.sequence[d.scene.current]];  // refit alone finds no pairs
           });
@@ -203,7 +203,7 @@ int main(int argc, char** argv) {
             st, d, "ours_selfpairs", [&d] { return BroadPhase::build(d.scene.objects); },
             [](BroadPhase& tree) { return tree.selfPairs().size(); },
             [&d, small](BroadPhase& tree) {
-              if (small) tree.refit();
+              if (small) tree.refit(d.scene.objects);
               else tree = BroadPhase::build(d.scene.objects);
             });
       });
@@ -213,8 +213,8 @@ int main(int argc, char** argv) {
       });
       if (small) {
         add("ours_frame", [&d](benchmark::State& st) {
-          runFrames(st, d, "ours_frame", [&d] { return BroadPhase::build(d.scene.objects); }, [](BroadPhase& tree) {
-            tree.refit();
+          runFrames(st, d, "ours_frame", [&d] { return BroadPhase::build(d.scene.objects); }, [&d](BroadPhase& tree) {
+            tree.refit(d.scene.objects);
             return tree.selfPairs().size();
           });
         });
