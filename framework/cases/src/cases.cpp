@@ -1,8 +1,11 @@
 // Case files and the case generator (see fw/cases/cases.hpp).
 #include "fw/cases/cases.hpp"
 
+#include "fw/base/error.hpp"
+#include "fw/collision/shape_json.hpp"
+#include "fw/collision/shape_layout.hpp"
+
 #include <glm/gtc/matrix_transform.hpp>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -15,95 +18,32 @@ namespace fw::cases {
 using fw::collision::Collider;
 using fw::collision::ShapeType;
 
-namespace {
-
-float toFloat(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_number()) throw std::runtime_error(where + " must be a number");
-  return static_cast<float>(j.get<double>());
-}
-
-Collider parseShape(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_object()) throw std::runtime_error(where + " must be an object");
-  if (!j.contains("type") || !j["type"].is_string()) throw std::runtime_error(where + ".type must be a string");
-  const auto type = fw::collision::parseShapeType(j["type"].get<std::string>());
-  if (!type) throw std::runtime_error(where + ".type: unknown shape \"" + j["type"].get<std::string>() + "\"");
-  Collider c;
-  c.type = *type;
-  const int n = fw::collision::paramCount(c.type);
-  if (n > 0 || j.contains("params")) {
-    if (!j.contains("params") || !j["params"].is_array()) throw std::runtime_error(where + ".params must be an array");
-    if (static_cast<int>(j["params"].size()) != n) {
-      throw std::runtime_error(where + ".params: a " + std::string(fw::collision::shapeTypeName(c.type)) + " takes " +
-                               std::to_string(n) + " numbers, got " + std::to_string(j["params"].size()));
-    }
-    for (int i = 0; i < n; ++i) c.params[i] = toFloat(j["params"][i], where + ".params[" + std::to_string(i) + "]");
-  }
-  if (j.contains("world")) {
-    const auto& w = j["world"];
-    if (!w.is_array() || w.size() != 16) throw std::runtime_error(where + ".world must be an array of 16 numbers");
-    for (int i = 0; i < 16; ++i) c.world[i / 4][i % 4] = toFloat(w[i], where + ".world[" + std::to_string(i) + "]");
-  }
-  if (j.contains("children")) {
-    if (c.type != ShapeType::Bvh) throw std::runtime_error(where + ".children: only a bvh has children");
-    if (!j["children"].is_array()) throw std::runtime_error(where + ".children must be an array");
-    for (std::size_t i = 0; i < j["children"].size(); ++i) {
-      c.children.push_back(parseShape(j["children"][i], where + ".children[" + std::to_string(i) + "]"));
-    }
-  }
-  return c;
-}
-
-void appendFloat(std::string& out, float f) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f));
-  out += buf;
-}
-
-void appendShape(std::string& out, const Collider& c) {
-  out += "{\"type\": \"";
-  out += fw::collision::shapeTypeName(c.type);
-  out += "\", \"params\": [";
-  for (int i = 0; i < fw::collision::paramCount(c.type); ++i) {
-    if (i) out += ", ";
-    appendFloat(out, c.params[i]);
-  }
-  out += "], \"world\": [";
-  for (int i = 0; i < 16; ++i) {
-    if (i) out += ", ";
-    appendFloat(out, c.world[i / 4][i % 4]);
-  }
-  out += "]";
-  if (c.type == ShapeType::Bvh) {
-    out += ", \"children\": [";
-    for (std::size_t i = 0; i < c.children.size(); ++i) {
-      if (i) out += ", ";
-      appendShape(out, c.children[i]);
-    }
-    out += "]";
-  }
-  out += "}";
-}
-
-}  // namespace
-
 Case parseCase(std::string_view line) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(line);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(std::string("not JSON: ") + e.what());
+  const fw::json::Json j = fw::collision::parseJson(line);
+  fw::json::Reader reader;
+  const fw::json::Path root;
+  if (!j.is_object()) {
+    reader.expected(root, "a case object {\"a\": SHAPE, \"b\": SHAPE}", &j);
+    throw fw::Error(reader.problems.front());
   }
-  if (!j.is_object() || !j.contains("a") || !j.contains("b")) throw std::runtime_error("a case is {\"a\": SHAPE, \"b\": SHAPE}");
-  Case c{parseShape(j["a"], "a"), parseShape(j["b"], "b"), {}};
-  if (j.contains("family") && j["family"].is_string()) c.family = j["family"].get<std::string>();
+  Case c;
+  for (const char* side : {"a", "b"}) {
+    const fw::json::Json* shape = reader.member(j, side, root, true, "a SHAPE object");
+    if (shape == nullptr) break;
+    auto collider = fw::collision::readShape(reader, *shape, root / side);
+    if (!collider) break;
+    (side[0] == 'a' ? c.a : c.b) = std::move(*collider);
+  }
+  if (!reader.ok()) throw fw::Error(reader.problems.front());
+  if (auto it = j.find("family"); it != j.end() && it->is_string()) c.family = it->get<std::string>();
   return c;
 }
 
 std::string formatCase(const Case& c) {
   std::string out = "{\"a\": ";
-  appendShape(out, c.a);
+  fw::collision::appendShape(out, c.a);
   out += ", \"b\": ";
-  appendShape(out, c.b);
+  fw::collision::appendShape(out, c.b);
   if (!c.family.empty()) out += ", \"family\": \"" + c.family + "\"";
   out += "}";
   return out;
@@ -116,31 +56,48 @@ std::string pairName(const Case& c) {
 }
 
 // ---- Draw ----
-std::uint32_t Draw::bits() {
-  if (!fromBytes_) return static_cast<std::uint32_t>(engine_() >> 32);
-  if (pos_ == SIZE_MAX || pos_ + 4 > bytes_.size()) {
+std::uint64_t Draw::engineBits() {
+  if (fromBytes_ && pos_ != SIZE_MAX) {
     // Bytes used up: continue with an engine seeded by them (rejection loops must terminate).
-    if (pos_ != SIZE_MAX) {
-      std::uint64_t h = 1469598103934665603ull;
-      for (std::uint8_t b : bytes_) h = (h ^ b) * 1099511628211ull;
-      engine_.seed(h);
-      pos_ = SIZE_MAX;
-    }
-    return static_cast<std::uint32_t>(engine_() >> 32);
+    std::uint64_t h = 1469598103934665603ull;
+    for (std::uint8_t b : bytes_) h = (h ^ b) * 1099511628211ull;
+    engine_.seed(h);
+    pos_ = SIZE_MAX;
   }
+  return engine_();
+}
+
+std::uint32_t Draw::bits() {
+  if (!fromBytes_ || pos_ == SIZE_MAX || pos_ + 4 > bytes_.size()) return static_cast<std::uint32_t>(engineBits() >> 32);
   std::uint32_t v = 0;
   for (int i = 0; i < 4; ++i) v = (v << 8) | bytes_[pos_++];
   return v;
 }
-double Draw::unit() { return bits() / 4294967296.0; }
+
+std::uint8_t Draw::byte() {
+  if (!fromBytes_ || pos_ == SIZE_MAX || pos_ >= bytes_.size()) return static_cast<std::uint8_t>(engineBits() >> 56);
+  return bytes_[pos_++];
+}
+
+double Draw::unit() {
+  if (resolution_ == Resolution::Bits32) return bits() / 4294967296.0;
+  if (!fromBytes_ || pos_ == SIZE_MAX) return static_cast<double>(engineBits() >> 11) * 0x1.0p-53;
+  const std::uint64_t hi = bits(), lo = bits();
+  return static_cast<double>(((hi << 32) | lo) >> 11) * 0x1.0p-53;
+}
 double Draw::uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
 int Draw::index(int n) { return static_cast<int>(bits() % static_cast<std::uint32_t>(n)); }
 bool Draw::chance(double p) { return unit() < p; }
+double Draw::normal() {
+  const double u1 = std::max(unit(), 1e-300), u2 = unit();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+}
 
 // ---- generator ----
 namespace {
 
 enum Family { kRandom, kParallel, kNearParallel, kTouching, kNested, kFlat, kSingular, kLarge, kBvh, kFamilyCount };
+enum ExtremeFamily { kHuge = kFamilyCount, kDeep, kAllFamilies };
 
 glm::vec3 randomUnit(Draw& d) {
   for (;;) {
@@ -217,6 +174,11 @@ void place(Draw& d, const Collider& a, Collider& b, double tLo, double tHi) {
   b.world[3] += glm::vec4(shift, 0.0f);
 }
 
+/// An aabb or obb (same layout) from its corners.
+Collider box(ShapeType type, glm::vec3 lo, glm::vec3 hi, const glm::mat4& world) {
+  return type == ShapeType::Aabb ? Collider::aabb(lo, hi, world) : Collider::obb(lo, hi, world);
+}
+
 Collider withWorld(Collider c, const glm::mat4& w) {
   c.world = w * c.world;
   return c;
@@ -230,7 +192,14 @@ const std::vector<std::string>& familyNames() {
   return kNames;
 }
 
-Case generateCase(Draw& d, int family) {
+const std::vector<std::string>& extremeFamilyNames() {
+  static const std::vector<std::string> kNames = {"huge_magnitudes", "deep_nesting"};
+  return kNames;
+}
+
+namespace {
+
+Case generateStandard(Draw& d, int family) {
   Case out;
   out.family = familyNames().at(static_cast<std::size_t>(family));
   switch (family) {
@@ -255,8 +224,8 @@ Case generateCase(Draw& d, int family) {
       const double gaps[] = {-1e-2, -1e-3, 0.0, 1e-3, 1e-2, 3e-2};
       glm::vec3 offset(d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5));
       offset[axis] = static_cast<float>((ha[axis] + hb[axis]) * (1.0 + gaps[d.index(6)])) * (d.chance(0.5) ? 1.0f : -1.0f);
-      out.a = Collider{ta, {-ha.x, -ha.y, -ha.z, ha.x, ha.y, ha.z}, lin, {}};
-      out.b = Collider{tb, {offset.x - hb.x, offset.y - hb.y, offset.z - hb.z, offset.x + hb.x, offset.y + hb.y, offset.z + hb.z}, lin, {}};
+      out.a = box(ta, -ha, ha, lin);
+      out.b = box(tb, offset - hb, offset + hb, lin);
       const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(d.uniform(-10, 10), d.uniform(-10, 10), d.uniform(-10, 10)));
       out.a.world = shift * out.a.world;
       out.b.world = shift * out.b.world;
@@ -291,7 +260,7 @@ Case generateCase(Draw& d, int family) {
         case 0: {
           const float hb = static_cast<float>(1 + d.index(3));
           c[axis] = h + hb + gap;
-          out.b = Collider{d.chance(0.5) ? ShapeType::Obb : ShapeType::Aabb, {c.x - hb, c.y - hb, c.z - hb, c.x + hb, c.y + hb, c.z + hb}, glm::mat4(1.0f), {}};
+          out.b = box(d.chance(0.5) ? ShapeType::Obb : ShapeType::Aabb, c - hb, c + hb, glm::mat4(1.0f));
           break;
         }
         case 1: c[axis] = h + gap; out.b = Collider::point(c); break;
@@ -326,14 +295,17 @@ Case generateCase(Draw& d, int family) {
     case kFlat: {
       // Boxes with a zero extent, capsules of zero length / radius, spheres of radius zero.
       auto flatten = [&](Collider c) {
+        using namespace fw::collision::param;
+        auto& p = c.params;
         if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
           const int axis = d.index(3);
-          c.params[axis + 3] = c.params[axis];
-          if (d.chance(0.3)) c.params[(axis + 1) % 3 + 3] = c.params[(axis + 1) % 3];
+          p[kBoxMax + axis] = p[kBoxMin + axis];
+          if (d.chance(0.3)) p[kBoxMax + (axis + 1) % 3] = p[kBoxMin + (axis + 1) % 3];
         } else if (c.type == ShapeType::Capsule) {
-          if (d.chance(0.5)) c.params[6] = 0.0f; else { c.params[3] = c.params[0]; c.params[4] = c.params[1]; c.params[5] = c.params[2]; }
+          if (d.chance(0.5)) p[kCapsuleRadius] = 0.0f;
+          else std::copy_n(p.begin() + kCapsuleP1, 3, p.begin() + kCapsuleP2);  // zero length
         } else if (c.type == ShapeType::Sphere && d.chance(0.5)) {
-          c.params[3] = 0.0f;
+          p[kSphereRadius] = 0.0f;
         }
         return c;
       };
@@ -373,6 +345,89 @@ Case generateCase(Draw& d, int family) {
     }
   }
   return out;
+}
+
+constexpr double kFloatLimit = 3.0e38;  // just under FLT_MAX (3.4e38): every scaled number stays finite
+
+/// Every collider of the tree, parents first (explicit stack).
+std::vector<Collider*> nodesOf(Collider& root) {
+  std::vector<Collider*> out{&root};
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    for (Collider& child : out[i]->children) out.push_back(&child);
+  }
+  return out;
+}
+
+/// huge_magnitudes: a standard case blown up towards the float limit, as a uniform scaling of the
+/// whole configuration by s1 * s2 (so the exact verdict is that of the base case, up to the
+/// rounding of the scaled floats): params and every translation times s1 (params up to +-3e38),
+/// then the roots' world matrices times a uniform scale s2 (world scales up to 3e38).
+Case generateHuge(Draw& d) {
+  Case out = generateStandard(d, d.index(kFamilyCount));
+  out.family = extremeFamilyNames()[0];
+  const int mode = d.index(3);  // 0: params only, 1: world only, 2: both (world coordinates to ~1e77)
+  double paramMax = 1e-30, translationMax = 1e-30, linearMax = 1e-30;
+  std::vector<Collider*> nodes = nodesOf(out.a), nodesB = nodesOf(out.b);
+  nodes.insert(nodes.end(), nodesB.begin(), nodesB.end());
+  for (const Collider* c : nodes) {
+    for (int i = 0; i < fw::collision::paramCount(c->type); ++i) paramMax = std::max(paramMax, std::abs(double(c->params[i])));
+    for (int i = 0; i < 3; ++i) translationMax = std::max(translationMax, std::abs(double(c->world[3][i])));
+  }
+  for (const Collider* root : {&out.a, &out.b}) {
+    for (int col = 0; col < 3; ++col)
+      for (int row = 0; row < 3; ++row) linearMax = std::max(linearMax, std::abs(double(root->world[col][row])));
+  }
+  const double s1Limit = kFloatLimit / std::max(paramMax, translationMax);
+  const double s1 = mode == 1 ? 1.0 : std::min(s1Limit, std::pow(10.0, d.uniform(20.0, std::log10(s1Limit))));
+  for (Collider* c : nodes) {
+    for (int i = 0; i < fw::collision::paramCount(c->type); ++i) c->params[i] = static_cast<float>(c->params[i] * s1);
+    for (int i = 0; i < 3; ++i) c->world[3][i] = static_cast<float>(c->world[3][i] * s1);
+  }
+  if (mode != 0) {
+    // The roots' translations were scaled by s1 already; s2 multiplies their whole affine map.
+    translationMax = 1e-30;
+    for (const Collider* root : {&out.a, &out.b})
+      for (int i = 0; i < 3; ++i) translationMax = std::max(translationMax, std::abs(double(root->world[3][i])));
+    const double s2Limit = kFloatLimit / std::max(linearMax, translationMax);
+    const double s2 = std::min(s2Limit, std::pow(10.0, d.uniform(20.0, std::log10(s2Limit))));
+    for (Collider* root : {&out.a, &out.b}) {
+      for (int col = 0; col < 4; ++col)
+        for (int row = 0; row < 3; ++row) root->world[col][row] = static_cast<float>(root->world[col][row] * s2);
+    }
+  }
+  return out;
+}
+
+/// deep_nesting: a chain of bvhs hundreds to thousands of levels deep (each level a small rigid
+/// step, now and then with an empty sibling) around one leaf, against a leaf placed near it.
+Case generateDeep(Draw& d) {
+  Case out;
+  out.family = extremeFamilyNames()[1];
+  const int depth = static_cast<int>(std::pow(10.0, d.uniform(2.0, 3.7)));  // 100 .. 5000 levels
+  Collider node = randomLeaf(d, randomLeafType(d), 1.0f);
+  const float step = 1.0f / static_cast<float>(depth);
+  for (int i = 0; i < depth; ++i) {
+    std::vector<Collider> kids;
+    kids.push_back(std::move(node));
+    if (d.chance(0.05)) kids.push_back(Collider::bvh({}));
+    const glm::mat4 m = d.chance(0.5) ? glm::mat4(1.0f)
+                                      : glm::translate(glm::mat4(1.0f), randomUnit(d) * step) *
+                                            glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(-0.01, 0.01)), randomUnit(d));
+    node = Collider::bvh(std::move(kids), m);
+  }
+  out.a = std::move(node);
+  out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.3, 2.0))), randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.9);
+  if (d.chance(0.5)) std::swap(out.a, out.b);
+  return out;
+}
+
+}  // namespace
+
+Case generateCase(Draw& d, int family) {
+  if (family == kHuge) return generateHuge(d);
+  if (family == kDeep) return generateDeep(d);
+  return generateStandard(d, family);
 }
 
 }  // namespace fw::cases
