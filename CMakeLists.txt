@@ -53,6 +53,7 @@ if(TESTBED_BUILD_BENCH)
 endif()
 
 include(cmake/Shaders.cmake)
+include(cmake/FwModule.cmake)
 
 # Warnings for our own code only (imported targets are SYSTEM).
 add_library(testbed_warnings INTERFACE)

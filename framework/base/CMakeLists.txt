@@ -8,6 +8,4 @@ target_link_libraries(fw_base INTERFACE glm::glm)
 
 # fw::json: the JSON reader with path-carrying typed getters and the one error dialect
 # ("FILE: /json/pointer: expected ..., got ..."), shared by the shape codec and the scene loader.
-add_library(fw_json STATIC src/json_reader.cpp)
-add_library(fw::json ALIAS fw_json)
-target_link_libraries(fw_json PUBLIC fw_base nlohmann_json::nlohmann_json glm::glm PRIVATE testbed_warnings)
+fw_add_module(json STATIC SOURCES src/json_reader.cpp PUBLIC_DEPS fw_base nlohmann_json::nlohmann_json glm::glm)

@@ -3,7 +3,4 @@
 # `testbed collide --generate` and the random mixed-shape scenes and rays of `testbed bvh-check`.
 # Linked by testbed, the tests, the fuzz targets and the benchmarks, so that every one of them
 # draws the same cases from the same seed.
-add_library(fw_cases src/cases.cpp src/random_scene.cpp)
-add_library(fw::cases ALIAS fw_cases)
-target_include_directories(fw_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fw_cases PUBLIC fw_collision PRIVATE fw_json testbed_warnings)
+fw_add_module(cases SOURCES src/cases.cpp src/random_scene.cpp PUBLIC_DEPS fw_collision PRIVATE_DEPS fw_json)

@@ -3,16 +3,8 @@
 # and the format facts (vulkan_format_traits.hpp), render targets built on Image (GLFW window
 # swapchain | offscreen images), the frame loop, input, and the course's BaseProject lifecycle.
 find_package(CLI11 CONFIG REQUIRED)
-add_library(fw_core
-  src/handle.cpp
-  src/format.cpp
-  src/context.cpp
-  src/buffer.cpp
-  src/image.cpp
-  src/offscreen_target.cpp
-  src/window_target.cpp
-  src/frame_loop.cpp
-  src/base_project.cpp)
-add_library(fw::core ALIAS fw_core)
-target_include_directories(fw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fw_core PUBLIC fw_base Vulkan::Vulkan glfw glm::glm PRIVATE CLI11::CLI11 testbed_warnings)
+fw_add_module(core
+  SOURCES src/handle.cpp src/format.cpp src/context.cpp src/buffer.cpp src/image.cpp
+          src/offscreen_target.cpp src/window_target.cpp src/frame_loop.cpp src/base_project.cpp
+  PUBLIC_DEPS fw_base Vulkan::Vulkan glfw glm::glm
+  PRIVATE_DEPS CLI11::CLI11)

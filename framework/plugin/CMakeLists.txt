@@ -4,7 +4,8 @@
 # built-in implementations behind one interface, and shrinks failing cases to minimal regression
 # cases. No oracle here: the testbed and the tests pass the judge in (the library never depends on
 # oracle/).
-add_library(fw_plugin src/c_shapes.cpp src/library.cpp src/worker.cpp src/implementation.cpp src/shrink.cpp)
-add_library(fw::plugin ALIAS fw_plugin)
-target_include_directories(fw_plugin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(fw_plugin PUBLIC fw_collision fw_cases PRIVATE testbed_warnings ${CMAKE_DL_LIBS})
+fw_add_module(plugin
+  SOURCES src/c_shapes.cpp src/library.cpp src/worker.cpp src/implementation.cpp src/shrink.cpp
+  INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/include
+  PUBLIC_DEPS fw_collision fw_cases
+  PRIVATE_DEPS ${CMAKE_DL_LIBS})
