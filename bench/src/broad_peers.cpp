@@ -1,6 +1,7 @@
 #include "broad_peers.hpp"
 
 #include "fw/base/error.hpp"
+#include "oracle/embree/rtc.hpp"
 
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
@@ -107,10 +108,7 @@ struct EmbreeBroad::State {
 
 namespace {
 
-void check(RTCDevice device, const char* what) {
-  const RTCError e = rtcGetDeviceError(device);
-  if (e != RTC_ERROR_NONE) throw fw::Error(std::string("Embree: ") + what + " failed (RTCError " + std::to_string(e) + ")");
-}
+using oracle::embree::checkDevice;
 
 void boundsFn(const RTCBoundsFunctionArguments* args) {
   const auto* s = static_cast<const EmbreeBroad::State*>(args->geometryUserPtr);
@@ -170,7 +168,7 @@ EmbreeBroad::EmbreeBroad(std::span<const Collider> objects, bool refit) : state_
   rtcAttachGeometry(s.scene, s.geometry);
   rtcReleaseGeometry(s.geometry);  // the scene keeps it
   rtcCommitScene(s.scene);
-  check(s.device, "building the scene");
+  checkDevice(s.device, "building the scene");
 }
 
 EmbreeBroad::~EmbreeBroad() = default;
@@ -182,7 +180,7 @@ const std::vector<LeafPair>& EmbreeBroad::frame() {
   rtcCommitScene(s.scene);
   s.candidates.clear();
   if (s.objects.size() >= 2) rtcCollide(s.scene, s.scene, collideFn, &s);
-  check(s.device, "rtcCollide");
+  checkDevice(s.device, "rtcCollide");
   s.pairs.clear();
   for (const LeafPair& p : s.candidates)
     if (s.placement.collide(s.objects, p.a, p.b)) s.pairs.push_back(p);
@@ -192,18 +190,7 @@ const std::vector<LeafPair>& EmbreeBroad::frame() {
 std::optional<fw::collision::RayHit> EmbreeBroad::closestHit(const fw::collision::Ray& ray) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRayHit rh{};
-  rh.ray.org_x = ray.origin.x;
-  rh.ray.org_y = ray.origin.y;
-  rh.ray.org_z = ray.origin.z;
-  rh.ray.dir_x = ray.dir.x;
-  rh.ray.dir_y = ray.dir.y;
-  rh.ray.dir_z = ray.dir.z;
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = ray.tmax;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = oracle::embree::toRtcRayHit(ray);
   rtcIntersect1(state_->scene, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   return fw::collision::RayHit{rh.hit.primID, static_cast<double>(rh.ray.tfar)};

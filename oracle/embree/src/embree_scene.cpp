@@ -3,6 +3,7 @@
 
 #include "fw/base/error.hpp"
 #include "oracle/embree/reference_ray.hpp"
+#include "oracle/embree/rtc.hpp"
 
 #include <embree3/rtcore.h>
 
@@ -33,11 +34,6 @@ struct EmbreeScene::Impl {
 };
 
 namespace {
-
-void check(RTCDevice device, const char* what) {
-  const RTCError e = rtcGetDeviceError(device);
-  if (e != RTC_ERROR_NONE) throw fw::Error(std::string("Embree: ") + what + " failed (RTCError " + std::to_string(e) + ")");
-}
 
 float padDown(float v) {
   const float p = std::nextafter(v - 1e-6f * (std::abs(v) + 1e-30f), -std::numeric_limits<float>::infinity());
@@ -134,7 +130,7 @@ EmbreeScene::EmbreeScene(std::span<const Collider> objects) : impl_(std::make_un
   rtcAttachGeometry(impl_->scene, geometry);
   rtcReleaseGeometry(geometry);
   rtcCommitScene(impl_->scene);
-  check(impl_->device, "building the scene");
+  checkDevice(impl_->device, "building the scene");
 }
 
 EmbreeScene::~EmbreeScene() = default;
@@ -144,7 +140,7 @@ std::vector<LeafPair> EmbreeScene::candidatePairs() const {
   state.impl = impl_.get();
   if (impl_->primToObject.size() >= 2) {
     rtcCollide(impl_->scene, impl_->scene, collideFn, &state);
-    check(impl_->device, "rtcCollide");
+    checkDevice(impl_->device, "rtcCollide");
   }
   std::sort(state.pairs.begin(), state.pairs.end());
   state.pairs.erase(std::unique(state.pairs.begin(), state.pairs.end()), state.pairs.end());
@@ -155,19 +151,7 @@ std::optional<RayHit> EmbreeScene::firstHit(const Ray& ray) const {
   fw::collision::validate(ray);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRayHit rh{};
-  rh.ray.org_x = ray.origin.x;
-  rh.ray.org_y = ray.origin.y;
-  rh.ray.org_z = ray.origin.z;
-  rh.ray.dir_x = ray.dir.x;
-  rh.ray.dir_y = ray.dir.y;
-  rh.ray.dir_z = ray.dir.z;
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = ray.tmax;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.flags = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = toRtcRayHit(ray);
   rtcIntersect1(impl_->scene, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   // The float tfar is only for Embree's pruning: report the reference t in double.
@@ -180,16 +164,7 @@ bool EmbreeScene::occluded(const Ray& ray) const {
   fw::collision::validate(ray);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRay r{};
-  r.org_x = ray.origin.x;
-  r.org_y = ray.origin.y;
-  r.org_z = ray.origin.z;
-  r.dir_x = ray.dir.x;
-  r.dir_y = ray.dir.y;
-  r.dir_z = ray.dir.z;
-  r.tnear = 0.0f;
-  r.tfar = ray.tmax;
-  r.mask = 0xFFFFFFFFu;
+  RTCRay r = toRtcRay(ray);
   rtcOccluded1(impl_->scene, &context, &r);
   return r.tfar < 0.0f;
 }
