@@ -11,6 +11,7 @@
 // instead of robust: loaded in this process (fw::plugin::Library), so its crash or hang is the
 // fuzzer's finding (libFuzzer's -timeout); its wrong answers and asymmetries abort as robust's do.
 #include "fw/cases/cases.hpp"
+#include "fw/cases/exact_scale.hpp"
 
 #include "fw/collision/collider.hpp"
 #include "fw/plugin/plugin.hpp"
@@ -55,21 +56,6 @@ bool validInput(const fw::collision::Collider& root) {
     }
     if (c.type != ShapeType::Bvh && !c.children.empty()) return false;
     for (const auto& child : c.children) stack.push_back(&child);
-  }
-  return true;
-}
-
-/// Multiplies the top-level world matrix (linear part and translation) by 2^e: all world
-/// coordinates scale by exactly 2^e, which changes no verdict. False (nothing usable) when an entry
-/// would leave the normal float range, where the product is no longer exact.
-bool scaleWorld(fw::collision::Collider& c, int e) {
-  for (int col = 0; col < 4; ++col) {
-    for (int row = 0; row < 3; ++row) {
-      const float x = c.world[col][row];
-      const float y = std::ldexp(x, e);
-      if (x != 0.0f && (!std::isnormal(y) || std::ldexp(y, -e) != x)) return false;
-      c.world[col][row] = y;
-    }
   }
   return true;
 }
@@ -191,7 +177,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // the upper bits of data[1] (0: none), judged by the unit-scale oracle verdict (exact scaling).
   const int code = (data[1] >> 2) & 63;
   fw::cases::Case scaled = c;
-  if (code != 0 && scaleWorld(scaled.a, (code - 32) * 4) && scaleWorld(scaled.b, (code - 32) * 4) && !v.inBand) {
+  if (code != 0 && fw::cases::scaleWorldExactly(scaled.a, (code - 32) * 4) &&
+      fw::cases::scaleWorldExactly(scaled.b, (code - 32) * 4) && !v.inBand) {
     bool far = false;
     try {
       const int r = underTest(scaled.a, scaled.b);

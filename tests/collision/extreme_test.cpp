@@ -8,6 +8,7 @@
 // construction; the generator families are judged by the exact oracle at unit scale and then scaled
 // by exact powers of two (which change no verdict).
 #include "fw/cases/cases.hpp"
+#include "fw/cases/exact_scale.hpp"
 
 #include "fw/collision/broad_phase.hpp"
 #include "fw/collision/collider.hpp"
@@ -136,20 +137,6 @@ TEST(FloatRange, ClearCasesAreRightAndOutOfBandAtEveryMagnitude) {
   EXPECT_EQ(cases, 14 * 5 * 12);
 }
 
-/// Multiplies the top-level world matrix (linear part and translation) by 2^e: world coordinates
-/// scale by exactly 2^e. False when an entry would leave the normal float range (then inexact).
-bool scaleWorld(Collider& c, int e) {
-  for (int col = 0; col < 4; ++col) {
-    for (int row = 0; row < 3; ++row) {
-      const float x = c.world[col][row];
-      const float y = std::ldexp(x, e);
-      if (x != 0.0f && (!std::isnormal(y) || std::ldexp(y, -e) != x)) return false;
-      c.world[col][row] = y;
-    }
-  }
-  return true;
-}
-
 TEST(FloatRange, GeneratorFamiliesScaledByPowersOfTwoKeepTheirVerdicts) {
   // Every family, judged exactly at unit scale, then all world coordinates multiplied by 2^e. The
   // oracle must give the same verdict (an exact property), and robust the right one outside the
@@ -162,7 +149,7 @@ TEST(FloatRange, GeneratorFamiliesScaledByPowersOfTwoKeepTheirVerdicts) {
       const oracle::cgal::Verdict v = oracle::cgal::judge(unit.a, unit.b);
       for (int e : {-110, -90, 90, 115}) {
         fw::cases::Case scaled = unit;
-        if (!scaleWorld(scaled.a, e) || !scaleWorld(scaled.b, e)) continue;
+        if (!fw::cases::scaleWorldExactly(scaled.a, e) || !fw::cases::scaleWorldExactly(scaled.b, e)) continue;
         SCOPED_TRACE("family " + fw::cases::familyNames()[static_cast<std::size_t>(family)] + ", 2^" + std::to_string(e) +
                      ": " + fw::cases::formatCase(unit));
         EXPECT_EQ(oracle::cgal::judge(scaled.a, scaled.b).collides, v.collides);
