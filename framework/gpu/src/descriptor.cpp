@@ -20,6 +20,23 @@ namespace {
 bool isBuffer(DescriptorKind kind) {
   return kind == DescriptorKind::UniformBuffer || kind == DescriptorKind::StorageBuffer;
 }
+
+/// A write of one descriptor at `binding`; the caller points it at its image or buffer info.
+VkWriteDescriptorSet singleWrite(std::uint32_t binding, VkDescriptorType type) {
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = type;
+  return write;
+}
+
+/// Applies `write` to every frame's set (the same binding is updated in each).
+void writeEverySet(VkDevice device, const std::vector<VkDescriptorSet>& sets, VkWriteDescriptorSet write) {
+  for (VkDescriptorSet set : sets) {
+    write.dstSet = set;
+    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+  }
+}
 }  // namespace
 
 DescriptorSetLayout::DescriptorSetLayout(const core::Context& context, std::vector<DescriptorBinding> bindings)
@@ -124,30 +141,18 @@ void DescriptorSet::setImage(std::uint32_t binding, VkImageView view, VkSampler 
     throw Error("DescriptorSet::setImage: binding " + std::to_string(binding) + " is not an image binding");
   }
   const VkDescriptorImageInfo info{b.kind == DescriptorKind::InputAttachment ? VK_NULL_HANDLE : sampler, view, layout};
-  for (VkDescriptorSet set : sets_) {
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = set;
-    write.dstBinding = binding;
-    write.descriptorCount = 1;
-    write.descriptorType = descriptorType(b.kind);
-    write.pImageInfo = &info;
-    vkUpdateDescriptorSets(context_->device(), 1, &write, 0, nullptr);
-  }
+  VkWriteDescriptorSet write = singleWrite(binding, descriptorType(b.kind));
+  write.pImageInfo = &info;
+  writeEverySet(context_->device(), sets_, write);
 }
 
 void DescriptorSet::setBuffer(std::uint32_t binding, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range) {
   const DescriptorBinding& b = layout_->binding(binding);
   if (!isBuffer(b.kind)) throw Error("DescriptorSet::setBuffer: binding " + std::to_string(binding) + " is not a buffer");
   const VkDescriptorBufferInfo info{buffer, offset, range};
-  for (VkDescriptorSet set : sets_) {
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = set;
-    write.dstBinding = binding;
-    write.descriptorCount = 1;
-    write.descriptorType = descriptorType(b.kind);
-    write.pBufferInfo = &info;
-    vkUpdateDescriptorSets(context_->device(), 1, &write, 0, nullptr);
-  }
+  VkWriteDescriptorSet write = singleWrite(binding, descriptorType(b.kind));
+  write.pBufferInfo = &info;
+  writeEverySet(context_->device(), sets_, write);
 }
 
 void DescriptorSet::bind(VkCommandBuffer cmd, VkPipelineLayout layout, std::uint32_t setIndex,
