@@ -228,26 +228,29 @@ class ScopedEnv {
   std::optional<std::string> old_;
 };
 
-TEST(Context, MissingValidationLayerSaysWhatToInstall) {
-  ScopedEnv noLayers("VK_LAYER_PATH", "/nonexistent-layer-dir");
-  ScopedEnv noImplicit("VK_ADD_LAYER_PATH", "/nonexistent-layer-dir");
+/// The fw::Error message of creating a validated Context with both environment variables set to
+/// `value`; nullopt when the Context was created.
+std::optional<std::string> contextErrorWith(const char* var1, const char* var2, const char* value) {
+  ScopedEnv env1(var1, value);
+  ScopedEnv env2(var2, value);
   try {
     Context context(validated());
-    GTEST_SKIP() << "the loader still found the validation layer (it ignores VK_LAYER_PATH here)";
+    return std::nullopt;
   } catch (const fw::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("vulkan-validationlayers"), std::string::npos) << e.what();
+    return std::string(e.what());
   }
 }
 
+TEST(Context, MissingValidationLayerSaysWhatToInstall) {
+  const auto error = contextErrorWith("VK_LAYER_PATH", "VK_ADD_LAYER_PATH", "/nonexistent-layer-dir");
+  if (!error) GTEST_SKIP() << "the loader still found the validation layer (it ignores VK_LAYER_PATH here)";
+  EXPECT_NE(error->find("vulkan-validationlayers"), std::string::npos) << *error;
+}
+
 TEST(Context, NoVulkanDriverSaysToInstallLavapipe) {
-  ScopedEnv noDrivers("VK_ICD_FILENAMES", "/nonexistent-icd.json");
-  ScopedEnv noDrivers2("VK_DRIVER_FILES", "/nonexistent-icd.json");
-  try {
-    Context context(validated());
-    FAIL() << "a Context without any driver must throw";
-  } catch (const fw::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("mesa-vulkan-drivers"), std::string::npos) << e.what();
-  }
+  const auto error = contextErrorWith("VK_ICD_FILENAMES", "VK_DRIVER_FILES", "/nonexistent-icd.json");
+  ASSERT_TRUE(error.has_value()) << "a Context without any driver must throw";
+  EXPECT_NE(error->find("mesa-vulkan-drivers"), std::string::npos) << *error;
 }
 
 // ---- the device choice as a pure function, on synthetic device lists (so it does not hold
