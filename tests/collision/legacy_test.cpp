@@ -28,13 +28,18 @@ glm::mat4 shearXY() {
   return s;
 }
 
+/// a and b touch (the exact oracle says so), robust finds it, legacy gets it wrong.
+void expectContactOnlyLegacyMisses(const Collider& a, const Collider& b) {
+  EXPECT_TRUE(oracle::cgal::judge(a, b).collides);
+  EXPECT_TRUE(legacyWrong(a, b));
+  EXPECT_TRUE(collidesWith(a, b, Impl::Robust));
+}
+
 TEST(Legacy, SphereObbClampingFailsUnderShear) {
   // Clamping in the (assumed orthonormal) frame of a sheared box misses its real closest point.
   const Collider box = Collider::obb(glm::vec3(-1), glm::vec3(1), shearXY());
   const Collider sphere = Collider::sphere({1.5f, 0, 0}, 0.3f);  // 0.224 from the slanted face
-  EXPECT_TRUE(oracle::cgal::judge(box, sphere).collides);
-  EXPECT_TRUE(legacyWrong(box, sphere));
-  EXPECT_TRUE(collidesWith(box, sphere, Impl::Robust));
+  expectContactOnlyLegacyMisses(box, sphere);
 }
 
 TEST(Legacy, ObbObbSatFailsUnderShear) {
@@ -59,9 +64,7 @@ TEST(Legacy, ObbObbFailsOnSingularMatrix) {
   // the flat box's space, and misses a flat box lying deep inside a cube.
   const Collider flat = Collider::obb(glm::vec3(-1), glm::vec3(1), glm::scale(kId, glm::vec3(1, 1, 0)));
   const Collider cube = Collider::obb(glm::vec3(-1.5f), glm::vec3(1.5f), kId);
-  EXPECT_TRUE(oracle::cgal::judge(flat, cube).collides);
-  EXPECT_TRUE(legacyWrong(flat, cube));
-  EXPECT_TRUE(collidesWith(flat, cube, Impl::Robust));
+  expectContactOnlyLegacyMisses(flat, cube);
 }
 
 TEST(Legacy, RightOnAxisAlignedAndRigidCases) {
