@@ -33,13 +33,18 @@ WorldBox worldBox(const Collider& c) {
   return out;
 }
 
+/// A sphere collider in world form.
+struct WorldSphere {
+  glm::dvec3 centre;
+  double radius = 0;
+};
+
 /// World centre and radius of a sphere collider.
-void worldSphere(const Collider& c, glm::dvec3& centre, double& radius) {
+WorldSphere worldSphere(const Collider& c) {
   const fw::collision::Sphere s = c.asSphere();
   const glm::dmat4 w(c.world);
-  centre = glm::dvec3(w * glm::dvec4(glm::dvec3(s.centre), 1.0));
   const double scale = std::max({glm::length(glm::dvec3(w[0])), glm::length(glm::dvec3(w[1])), glm::length(glm::dvec3(w[2]))});
-  radius = static_cast<double>(s.radius) * scale;
+  return {glm::dvec3(w * glm::dvec4(glm::dvec3(s.centre), 1.0)), static_cast<double>(s.radius) * scale};
 }
 
 fcl::OBBd fclObb(const WorldBox& b) {
@@ -88,9 +93,7 @@ FclObbPeer::FclObbPeer(std::span<const ColliderPair> pairs) {
 FclSphereBoxPeer::FclSphereBoxPeer(std::span<const ColliderPair> pairs) {
   pairs_.resize(pairs.size());
   for (std::size_t i = 0; i < pairs.size(); ++i) {
-    glm::dvec3 c;
-    double r = 0;
-    worldSphere(pairs[i].a, c, r);
+    const auto [c, r] = worldSphere(pairs[i].a);
     const WorldBox b = worldBox(pairs[i].b);
     Pair& out = pairs_[i];
     out.sphere = fcl::Sphered(r);
@@ -137,9 +140,7 @@ bool BulletBoxPeer::test(std::size_t i) const {
 BulletSphereBoxPeer::BulletSphereBoxPeer(std::span<const ColliderPair> pairs) {
   pairs_.resize(pairs.size());
   for (std::size_t i = 0; i < pairs.size(); ++i) {
-    glm::dvec3 c;
-    double r = 0;
-    worldSphere(pairs[i].a, c, r);
+    const auto [c, r] = worldSphere(pairs[i].a);
     const WorldBox b = worldBox(pairs[i].b);
     setBox(pairs_[i].box, b);
     pairs_[i].boxWorld = bulletTransform(b);
