@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fw/core/context.hpp"
+#include "fw/core/handle.hpp"
 
 namespace {
 
@@ -99,38 +100,54 @@ TEST(Context, DepthFormatSupportsDepthAttachments) {
   EXPECT_EQ(context.validationMessageCount(), 0u);
 }
 
+/// A raw TRANSFER_DST VkBuffer of `size` bytes bound to its own memory of `properties`, freed on
+/// destruction. Raw on purpose: these tests exercise Context alone, not fw::core::Buffer.
+struct RawBuffer {
+  RawBuffer(const Context& context, VkDeviceSize size, VkMemoryPropertyFlags properties) : device(context.device()) {
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = size;
+    info.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    fw::core::check(vkCreateBuffer(device, &info, nullptr, &buffer), "vkCreateBuffer");
+    VkMemoryRequirements req{};
+    vkGetBufferMemoryRequirements(device, buffer, &req);
+    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex = context.findMemoryType(req.memoryTypeBits, properties);
+    fw::core::check(vkAllocateMemory(device, &alloc, nullptr, &memory), "vkAllocateMemory");
+    fw::core::check(vkBindBufferMemory(device, buffer, memory, 0), "vkBindBufferMemory");
+  }
+  ~RawBuffer() {
+    vkDestroyBuffer(device, buffer, nullptr);
+    vkFreeMemory(device, memory, nullptr);
+  }
+  RawBuffer(const RawBuffer&) = delete;
+  RawBuffer& operator=(const RawBuffer&) = delete;
+
+  VkDevice device;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+};
+
 TEST(Context, SubmitImmediateRunsTheRecordedCommands) {
   Context context(validated());
   VkDevice dev = context.device();
   constexpr VkDeviceSize kSize = 1024;
-  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-  info.size = kSize;
-  info.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-  VkBuffer buffer = VK_NULL_HANDLE;
-  ASSERT_EQ(vkCreateBuffer(dev, &info, nullptr, &buffer), VK_SUCCESS);
-  VkMemoryRequirements req{};
-  vkGetBufferMemoryRequirements(dev, buffer, &req);
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = context.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  ASSERT_EQ(vkAllocateMemory(dev, &alloc, nullptr, &memory), VK_SUCCESS);
-  ASSERT_EQ(vkBindBufferMemory(dev, buffer, memory, 0), VK_SUCCESS);
-  constexpr std::uint32_t kPattern = 0xC0FFEE11u;
-  context.submitImmediate([&](VkCommandBuffer cmd) {
-    vkCmdFillBuffer(cmd, buffer, 0, kSize, kPattern);
-    VkMemoryBarrier toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-    toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &toHost, 0, nullptr, 0, nullptr);
-  });
-  void* mapped = nullptr;
-  ASSERT_EQ(vkMapMemory(dev, memory, 0, kSize, 0, &mapped), VK_SUCCESS);
-  const auto* words = static_cast<const std::uint32_t*>(mapped);
-  for (std::size_t i = 0; i < kSize / 4; ++i) ASSERT_EQ(words[i], kPattern) << "word " << i;
-  vkUnmapMemory(dev, memory);
-  vkDestroyBuffer(dev, buffer, nullptr);
-  vkFreeMemory(dev, memory, nullptr);
+  {
+    const RawBuffer raw(context, kSize, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    constexpr std::uint32_t kPattern = 0xC0FFEE11u;
+    context.submitImmediate([&](VkCommandBuffer cmd) {
+      vkCmdFillBuffer(cmd, raw.buffer, 0, kSize, kPattern);
+      VkMemoryBarrier toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+      toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+      toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+      vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &toHost, 0, nullptr, 0, nullptr);
+    });
+    void* mapped = nullptr;
+    ASSERT_EQ(vkMapMemory(dev, raw.memory, 0, kSize, 0, &mapped), VK_SUCCESS);
+    const auto* words = static_cast<const std::uint32_t*>(mapped);
+    for (std::size_t i = 0; i < kSize / 4; ++i) ASSERT_EQ(words[i], kPattern) << "word " << i;
+    vkUnmapMemory(dev, raw.memory);
+  }  // the buffer and its memory are destroyed here, before the message count is read
   EXPECT_EQ(context.validationMessageCount(), 0u);
 }
 
@@ -141,19 +158,7 @@ TEST(Context, ValidationMessagesAreCounted) {
   Context context(validated());
   ASSERT_TRUE(context.validationEnabled());
   VkDevice dev = context.device();
-  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-  info.size = 64;
-  info.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-  VkBuffer buffer = VK_NULL_HANDLE;
-  ASSERT_EQ(vkCreateBuffer(dev, &info, nullptr, &buffer), VK_SUCCESS);
-  VkMemoryRequirements req{};
-  vkGetBufferMemoryRequirements(dev, buffer, &req);
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = context.findMemoryType(req.memoryTypeBits, 0);
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  ASSERT_EQ(vkAllocateMemory(dev, &alloc, nullptr, &memory), VK_SUCCESS);
-  ASSERT_EQ(vkBindBufferMemory(dev, buffer, memory, 0), VK_SUCCESS);
+  const RawBuffer raw(context, 64, 0);
   VkCommandBufferAllocateInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   cmdInfo.commandPool = context.commandPool();
   cmdInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
@@ -164,12 +169,10 @@ TEST(Context, ValidationMessagesAreCounted) {
   ASSERT_EQ(vkBeginCommandBuffer(cmd, &begin), VK_SUCCESS);
   EXPECT_EQ(context.validationMessageCount(), 0u);
   std::fprintf(stderr, "(the next validation error is expected)\n");
-  vkCmdFillBuffer(cmd, buffer, 1, 4, 0u);
+  vkCmdFillBuffer(cmd, raw.buffer, 1, 4, 0u);
   EXPECT_GE(context.validationMessageCount(), 1u);
   (void)vkEndCommandBuffer(cmd);
   vkFreeCommandBuffers(dev, context.commandPool(), 1, &cmd);
-  vkDestroyBuffer(dev, buffer, nullptr);
-  vkFreeMemory(dev, memory, nullptr);
 }
 
 TEST(Context, SelectsLlvmpipeByCaseInsensitiveName) {
