@@ -126,13 +126,7 @@ void intersectFn(const RTCIntersectFunctionNArguments* args) {
   ray.tmax = rh->ray.tfar;
   const auto t = fw::collision::raycast(s->objects[args->primID], s->placement.world[args->primID], ray);
   if (!t) return;
-  const float tf = static_cast<float>(*t);
-  // Ties (equal float t): keep the smaller object index, as BroadPhase::closestHit does.
-  if (tf > rh->ray.tfar) return;
-  if (tf == rh->ray.tfar && rh->hit.geomID != RTC_INVALID_GEOMETRY_ID && rh->hit.primID < args->primID) return;
-  rh->ray.tfar = tf;
-  rh->hit.geomID = args->geomID;
-  rh->hit.primID = args->primID;
+  (void)oracle::embree::recordNearerHit(args, *t);
 }
 
 void collideFn(void* user, RTCCollision* collisions, unsigned int count) {

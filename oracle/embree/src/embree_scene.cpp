@@ -64,13 +64,7 @@ void intersectFn(const RTCIntersectFunctionNArguments* args) {
   const std::uint32_t object = impl->primToObject[args->primID];
   const auto t = referenceRaycast(impl->objects[object], o, d, rh->ray.tfar);
   if (!t || *t < rh->ray.tnear) return;
-  const float tf = static_cast<float>(*t);
-  // Ties (equal float t): keep the smaller object index, as BroadPhase::closestHit does.
-  if (tf > rh->ray.tfar) return;
-  if (tf == rh->ray.tfar && rh->hit.geomID != RTC_INVALID_GEOMETRY_ID && rh->hit.primID < args->primID) return;
-  rh->ray.tfar = tf;
-  rh->hit.geomID = args->geomID;
-  rh->hit.primID = args->primID;
+  if (!recordNearerHit(args, *t)) return;
   rh->hit.instID[0] = args->context->instID[0];
   rh->hit.u = rh->hit.v = 0.0f;
   rh->hit.Ng_x = rh->hit.Ng_y = 0.0f;

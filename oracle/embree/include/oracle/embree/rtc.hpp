@@ -1,5 +1,6 @@
 // oracle::embree: the small Embree 3 glue shared by the oracle and the benchmarks' Embree peer —
-// device error checks and fw::collision::Ray -> RTCRay / RTCRayHit (t in [0, tmax], every mask bit).
+// device error checks, fw::collision::Ray -> RTCRay / RTCRayHit (t in [0, tmax], every mask bit), and
+// the nearest-hit rule of the intersect callbacks.
 #pragma once
 
 #include "fw/base/error.hpp"
@@ -39,6 +40,20 @@ inline void checkDevice(RTCDevice device, const char* what) {
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   return rh;
+}
+
+/// In a user geometry's intersect callback: records a hit at `t` on the primitive of `args` unless
+/// the ray already holds a nearer one, or an equally near one (in float) of a smaller primitive id
+/// (ties keep the smaller object index, as BroadPhase::closestHit does). True when recorded.
+inline bool recordNearerHit(const RTCIntersectFunctionNArguments* args, double t) {
+  auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
+  const float tf = static_cast<float>(t);
+  if (tf > rh->ray.tfar) return false;
+  if (tf == rh->ray.tfar && rh->hit.geomID != RTC_INVALID_GEOMETRY_ID && rh->hit.primID < args->primID) return false;
+  rh->ray.tfar = tf;
+  rh->hit.geomID = args->geomID;
+  rh->hit.primID = args->primID;
+  return true;
 }
 
 }  // namespace oracle::embree
