@@ -18,6 +18,7 @@
 #include "fw/collision/shape_codec.hpp"
 #include "fw/base/error.hpp"
 #include "oracle/cgal/oracle.hpp"
+#include "oracle/embree/brute_force.hpp"
 #include "oracle/embree/bvh_check.hpp"
 #include "oracle/embree/reference_ray.hpp"
 
@@ -158,32 +159,15 @@ Collider shape(Bytes& in, float scale, int depth) {
   }
 }
 
-std::optional<RayHit> bruteHit(const std::vector<Collider>& objects, const Ray& ray) {
-  std::optional<RayHit> best;
-  for (std::uint32_t i = 0; i < objects.size(); ++i) {
-    const auto t = fw::collision::raycast(objects[i], ray);
-    if (t && (!best || *t < best->t)) best = RayHit{i, *t};
-  }
-  return best;
-}
-
 void checkRays(const BroadPhase& tree, const std::vector<Collider>& objects, const std::vector<Ray>& rays, const char* when) {
   for (std::size_t r = 0; r < rays.size(); ++r) {
     const auto a = tree.closestHit(rays[r]);
-    const auto b = bruteHit(objects, rays[r]);
+    const auto b = oracle::embree::bruteForceHit(objects, rays[r]);
     if (a.has_value() != b.has_value() || (a && (a->id != b->id || a->t != b->t))) {
       fail(std::string(when) + ": closestHit differs from brute force on ray " + std::to_string(r));
     }
     if (tree.anyHit(rays[r]) != b.has_value()) fail(std::string(when) + ": anyHit differs on ray " + std::to_string(r));
   }
-}
-
-std::vector<LeafPair> brutePairs(const std::vector<Collider>& objects) {
-  std::vector<LeafPair> out;
-  for (std::uint32_t i = 0; i < objects.size(); ++i)
-    for (std::uint32_t j = i + 1; j < objects.size(); ++j)
-      if (fw::collision::collidesWith(objects[i], objects[j])) out.push_back({i, j});
-  return out;
 }
 
 int testOneInput(const std::uint8_t* data, std::size_t size) {
@@ -222,7 +206,7 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
   // ---- tree against brute force
   BroadPhase tree = BroadPhase::build(objects);
   const auto pairs = tree.selfPairs();
-  if (pairs != brutePairs(objects)) fail("selfPairs differs from brute force");
+  if (pairs != oracle::embree::bruteForcePairs(objects, false)) fail("selfPairs differs from brute force");
   {
     std::vector<std::uint32_t> expected;
     for (std::uint32_t i = 0; i < objects.size(); ++i)

@@ -7,6 +7,7 @@
 #include "fw/base/error.hpp"
 #include "oracle/embree/bvh_check.hpp"
 #include "oracle/embree/embree_scene.hpp"
+#include "oracle/embree/brute_force.hpp"
 #include "oracle/embree/reference_ray.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -24,29 +25,8 @@ using fw::collision::LeafPair;
 using fw::collision::Ray;
 using fw::collision::RayHit;
 
-/// All pairs i < j by the narrow phase alone (no tree, no bounds).
-std::vector<LeafPair> bruteForcePairs(const std::vector<Collider>& objects, bool prefilterByBounds) {
-  std::vector<fw::collision::Aabb> bounds;
-  for (const auto& c : objects) bounds.push_back(fw::collision::worldBounds(c));
-  std::vector<LeafPair> out;
-  for (std::uint32_t i = 0; i < objects.size(); ++i) {
-    for (std::uint32_t j = i + 1; j < objects.size(); ++j) {
-      if (prefilterByBounds && !bounds[i].overlaps(bounds[j])) continue;
-      if (fw::collision::collidesWith(objects[i], objects[j])) out.push_back({i, j});
-    }
-  }
-  return out;
-}
-
-/// Closest hit by casting against every object (ties: smallest id).
-std::optional<RayHit> bruteForceHit(const std::vector<Collider>& objects, const Ray& ray) {
-  std::optional<RayHit> best;
-  for (std::uint32_t i = 0; i < objects.size(); ++i) {
-    const auto t = fw::collision::raycast(objects[i], ray);
-    if (t && (!best || *t < best->t)) best = RayHit{i, *t};
-  }
-  return best;
-}
+using oracle::embree::bruteForceHit;
+using oracle::embree::bruteForcePairs;
 
 void expectSameHits(const BroadPhase& tree, const std::vector<Collider>& objects, const std::vector<Ray>& rays,
                     std::size_t* hitCount = nullptr) {
