@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -380,6 +381,44 @@ TEST(RayAnalytic, ShearedBoxHitsWhereLocalSlabsSay) {
   }
   EXPECT_GT(hits, 400);
   EXPECT_LT(hits, 1800);
+}
+
+TEST(RayAnalytic, SingularBoxHitsInsideItsPlaneHexagon) {
+  // A bvh whose world matrix has a zero second column (rank 2) holding a rotated, sheared box: the
+  // placed box is a hexagon in the plane of the parent's first and third columns, flat to double
+  // rounding, and its three cross-product normals are all that plane's normal up to rounding. Every
+  // ray aimed at a point c + sum s_i e_i with |s_i| <= 0.8 (strictly inside the hexagon) from off the
+  // plane must hit it where it crosses the plane, by hand: t = n . (c - o) / n . d, n = W0 x W2.
+  // (fuzz/bvh found a miss here: the thin slabs of the three normals were intersected together and
+  // their rounded intervals, e.g. [2.569344699720951, 2.569344699720952], did not overlap.)
+  fw::cases::Draw rng(93);
+  const auto u = [](fw::cases::Draw& d) { return d.uniform(-1.0, 1.0); };
+  const glm::vec3 lo(-0.5f, -0.2f, -1.0f), hi(0.5f, 0.3f, 0.1f);
+  int rays = 0;
+  for (int b = 0; b < 400; ++b) {
+    glm::mat4 parent = randomPlacement(rng, true);
+    parent[1] = glm::vec4(0.0f);
+    const glm::mat4 child = randomPlacement(rng, true);
+    const Collider tree = Collider::bvh({Collider::obb(lo, hi, child)}, parent);
+    const glm::dmat4 w = glm::dmat4(parent) * glm::dmat4(child);
+    const glm::dvec3 c = glm::dvec3(w * glm::dvec4((glm::dvec3(lo) + glm::dvec3(hi)) * 0.5, 1.0));
+    std::array<glm::dvec3, 3> e{};
+    for (int i = 0; i < 3; ++i) e[i] = glm::dvec3(w[i]) * ((static_cast<double>(hi[i]) - lo[i]) * 0.5);
+    const glm::dvec3 n = glm::normalize(glm::cross(glm::dvec3(glm::dmat4(parent)[0]), glm::dvec3(glm::dmat4(parent)[2])));
+    for (int k = 0; k < 50; ++k) {
+      const glm::dvec3 target = c + 0.8 * (u(rng) * e[0] + u(rng) * e[1] + u(rng) * e[2]);
+      const glm::vec3 origin = glm::vec3(c + 4.0 * glm::dvec3(u(rng), u(rng), u(rng)));
+      const Ray ray{origin, glm::vec3((target - glm::dvec3(origin)) * 0.5), 4.0f};
+      const glm::dvec3 d(ray.dir), o(ray.origin);
+      if (std::abs(glm::dot(n, d)) < 0.1 * glm::length(d)) continue;  // keep well clear of grazing
+      const double want = glm::dot(n, c - o) / glm::dot(n, d);
+      const auto got = fw::collision::raycast(tree, ray);
+      ++rays;
+      ASSERT_TRUE(got.has_value()) << "box " << b << " ray " << k << " should hit at t = " << want;
+      EXPECT_NEAR(*got, want, 1e-9 * (1.0 + want)) << "box " << b << " ray " << k;
+    }
+  }
+  EXPECT_GT(rays, 10000);
 }
 
 // ---------------------------------------------------------------- refit

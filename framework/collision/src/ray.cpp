@@ -143,13 +143,17 @@ std::optional<double> rayParallelepiped(const DRay& ray, const glm::dvec3& centr
   const std::array<double, 3> len = {glm::length(e[0]), glm::length(e[1]), glm::length(e[2])};
   const double det = glm::dot(e[0], n[0]);
   const double volumeScale = len[0] * len[1] * len[2];
-  std::array<Slab, 7> slabs{};
+  std::array<Slab, 4> slabs{};
   int count = 0;
   for (int i = 0; i < 3; ++i) {
     if (glm::dot(n[i], n[i]) > 0.0) slabs[count++] = {n[i], support(n[i])};
   }
   if (volumeScale > 0.0 && std::abs(det) > 1e-10 * volumeScale) return raySlabs(ray, centre, slabs, count);
   // Flat (rank 2): the plane normal m, largest of the cross products, plus the in-plane edge normals.
+  // The cross products are then all that one normal up to rounding, and their slabs are rounding-thin:
+  // intersecting several of them can come out empty (t intervals of width ~1e-17 that miss each other by
+  // ~1e-16), so the flat box keeps only the m slab of them.
+  count = 0;
   int mi = 0;
   for (int i = 1; i < 3; ++i) {
     if (glm::dot(n[i], n[i]) > glm::dot(n[mi], n[mi])) mi = i;
@@ -160,7 +164,7 @@ std::optional<double> rayParallelepiped(const DRay& ray, const glm::dvec3& centr
     slabs[count++] = {m, support(m)};
     for (int k = 0; k < 3; ++k) {
       const glm::dvec3 inPlane = glm::cross(m, e[k]);
-      if (glm::dot(inPlane, inPlane) > 0.0 && count < 7) slabs[count++] = {inPlane, support(inPlane)};
+      if (glm::dot(inPlane, inPlane) > 0.0) slabs[count++] = {inPlane, support(inPlane)};
     }
     return raySlabs(ray, centre, slabs, count);
   }
