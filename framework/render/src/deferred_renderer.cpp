@@ -168,6 +168,7 @@ void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std
     scene_.model(inst.model).draw(cmd);
   }
   gpu::RenderPass::end(cmd);
+  markPass(cmd, "gbuffer");
 
   // Pass 2: lighting (or a view) per pixel from the G-buffer.
   lighting_.begin(cmd, imageIndex);
@@ -176,6 +177,7 @@ void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std
   gbufferSet_.bind(cmd, lightingPipeline_.layout(), 1, 0);
   vkCmdDraw(cmd, 3, 1, 0, 0);
   gpu::RenderPass::end(cmd);
+  markPass(cmd, "lighting");
 }
 
 }  // namespace fw::render

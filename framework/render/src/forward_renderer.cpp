@@ -119,6 +119,7 @@ void ForwardRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std:
     scene_.model(inst.model).draw(cmd);
   }
   gpu::RenderPass::end(cmd);
+  markPass(cmd, "forward");
 }
 
 }  // namespace fw::render

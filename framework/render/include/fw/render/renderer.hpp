@@ -20,6 +20,7 @@
 
 #include "fw/core/context.hpp"
 #include "fw/core/image.hpp"
+#include "fw/core/pass_timer.hpp"
 #include "fw/core/render_target.hpp"
 #include "fw/render/debug_view.hpp"
 #include "fw/render/gpu_scene.hpp"
@@ -50,6 +51,20 @@ class Renderer {
   /// The depth of the last recorded frame, D32 in DEPTH_STENCIL_ATTACHMENT_OPTIMAL (valid after
   /// prepareTarget() until the target's generation changes).
   [[nodiscard]] virtual const core::Image& depth() const = 0;
+
+  /// Makes later record() calls mark the end of each of their passes on `timer` (e.g. "gbuffer",
+  /// "lighting"; the caller calls timer->begin() before record()); nullptr stops it. The timer
+  /// must outlive its use.
+  void setPassTimer(core::PassTimer* timer) { timer_ = timer; }
+
+ protected:
+  /// For record(): ends pass `pass` on the timer, if one is set.
+  void markPass(VkCommandBuffer cmd, std::string_view pass) const {
+    if (timer_ != nullptr) timer_->mark(cmd, pass);
+  }
+
+ private:
+  core::PassTimer* timer_ = nullptr;
 };
 
 /// Every mode name of DESIGN.md, in its order ("forward" first).
