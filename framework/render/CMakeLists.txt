@@ -8,6 +8,7 @@ add_library(fw_render
   src/renderer.cpp
   src/camera_control.cpp
   src/forward_renderer.cpp
+  src/deferred_frame.cpp
   src/deferred_renderer.cpp
   src/offscreen.cpp)
 add_library(fw::render ALIAS fw_render)

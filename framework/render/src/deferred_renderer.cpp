@@ -1,22 +1,14 @@
 #include "fw/render/deferred_renderer.hpp"
 
-#include <span>
 #include <string>
 #include <utility>
 
 #include "fw/base/error.hpp"
-#include "fw/core/format.hpp"
 #include "fw/gpu/texture.hpp"
-#include "fw/render/forward_renderer.hpp"
 
 namespace fw::render {
 
 namespace {
-constexpr std::uint32_t kUniformBinding = 0;
-constexpr std::uint32_t kLightsBinding = 1;
-constexpr VkShaderStageFlags kAllStages =
-    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
-
 // The G-buffer preset with every colour target cleared to 0 (position.w = 0 marks the background)
 // and depth left as an attachment, so that the overlay pass can depth-test against it.
 gpu::RenderPassDesc gbufferDesc(const core::Context& context) {
@@ -38,28 +30,6 @@ gpu::RenderPassDesc lightingDesc(const core::RenderTarget& target) {
   return d;
 }
 
-gpu::PipelineDesc gbufferPipelineDesc(const GpuScene& scene, const gpu::DescriptorSetLayout& frameLayout,
-                                      VkFrontFace front) {
-  gpu::PipelineDesc d;
-  d.vertexShader = "deferred/gbuffer.vert";
-  d.fragmentShader = "deferred/gbuffer.frag";
-  d.vertex = GpuScene::vertexLayout();
-  d.setLayouts = {frameLayout.handle(), scene.materialLayout().handle()};
-  d.pushConstantSize = sizeof(InstancePush);
-  d.frontFace = front;
-  return d;
-}
-
-gpu::PipelineDesc fullscreenPipelineDesc(const char* fragment, std::vector<VkDescriptorSetLayout> sets) {
-  gpu::PipelineDesc d;
-  d.vertexShader = "deferred/fullscreen.vert";
-  d.fragmentShader = fragment;
-  d.setLayouts = std::move(sets);
-  d.cullMode = VK_CULL_MODE_NONE;
-  d.depthTest = false;
-  d.depthWrite = false;
-  return d;
-}
 }  // namespace
 
 DeferredRenderer::DeferredRenderer(const core::Context& context, const GpuScene& scene, core::RenderTarget& target,
@@ -69,36 +39,20 @@ DeferredRenderer::DeferredRenderer(const core::Context& context, const GpuScene&
       target_(target),
       mode_(std::move(mode)),
       view_(view),
-      lights_(scene.scene().lights),
-      lightBytes_(packLights(lights_)),
+      frame_(context, scene.scene().lights, framesInFlight),
       gbuffer_(context, gbufferDesc(context)),
       lighting_(context, lightingDesc(target)),
-      frameLayout_(context, {{kUniformBinding, gpu::DescriptorKind::UniformBuffer, kAllStages, sizeof(DeferredUniforms)},
-                             {kLightsBinding, gpu::DescriptorKind::StorageBuffer, kAllStages, 0}}),
       gbufferLayout_(context, {{0, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0},
                                {1, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0},
                                {2, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0}}),
-      gbufferPipeline_(context, gbuffer_, gbufferPipelineDesc(scene, frameLayout_, VK_FRONT_FACE_COUNTER_CLOCKWISE)),
-      gbufferMirroredPipeline_(context, gbuffer_, gbufferPipelineDesc(scene, frameLayout_, VK_FRONT_FACE_CLOCKWISE)),
+      gbufferPipeline_(context, gbuffer_, gbufferPipelineDesc(scene, frame_.layout(), VK_FRONT_FACE_COUNTER_CLOCKWISE)),
+      gbufferMirroredPipeline_(context, gbuffer_, gbufferPipelineDesc(scene, frame_.layout(), VK_FRONT_FACE_CLOCKWISE)),
       lightingPipeline_(context, lighting_,
-                        fullscreenPipelineDesc("deferred/lighting.frag", {frameLayout_.handle(), gbufferLayout_.handle()})),
+                        fullscreenPipelineDesc("deferred/lighting.frag", {frame_.layout().handle(), gbufferLayout_.handle()})),
       gbufferSet_(context, gbufferLayout_, 1),
       sampler_(gpu::createSampler(context, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_FILTER_NEAREST)) {
   if (mode_ != "deferred") throw Error("DeferredRenderer: render mode '" + mode_ + "' is not built yet");
-  if (framesInFlight == 0) throw Error("DeferredRenderer: framesInFlight must be at least 1");
-  frameSets_.reserve(framesInFlight);
-  for (std::uint32_t i = 0; i < framesInFlight; ++i) {
-    frameSets_.emplace_back(context, frameLayout_, 1);
-    lightBuffers_.emplace_back(std::in_place, context, lightBytes_.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                               core::MemoryKind::HostVisible);
-    frameSets_.back().setBuffer(kLightsBinding, lightBuffers_.back()->handle());
-  }
   prepareTarget();
-}
-
-void DeferredRenderer::setLights(const scene::Lights& lights) {
-  lights_ = lights;
-  lightBytes_ = packLights(lights_);
 }
 
 void DeferredRenderer::prepareTarget() {
@@ -114,59 +68,19 @@ void DeferredRenderer::bindGBuffer() {
   boundPosition_ = gbuffer_.attachment(kPosition).view();
 }
 
-void DeferredRenderer::update(std::uint32_t frameIndex, const scene::Camera& cam) {
-  const VkExtent2D extent = target_.extent();
-  const float aspect = extent.height == 0 ? 1.0f : static_cast<float>(extent.width) / static_cast<float>(extent.height);
-  uniforms_.viewMatrix = cam.view();
-  uniforms_.proj = cam.projection(aspect);
-  uniforms_.cameraPosition = glm::vec4(cam.position, 1.0f);
-  uniforms_.ambient = glm::vec4(lights_.ambient, 0.0f);
-  uniforms_.clearColor = storedClearColor(scene_.scene(), target_);
-  uniforms_.nearPlane = cam.nearPlane;
-  uniforms_.farPlane = cam.farPlane;
-  uniforms_.lightCount = static_cast<std::uint32_t>(lights_.points.size());
-  uniforms_.encodeSrgb = core::isSrgbFormat(target_.colorFormat()) ? 0u : 1u;
-  uniforms_.view = static_cast<std::uint32_t>(view_);
-  uniforms_.width = extent.width;
-  uniforms_.height = extent.height;
-  gpu::DescriptorSet& set = frameSets_.at(frameIndex);
-  set.update(0, kUniformBinding, std::as_bytes(std::span(&uniforms_, 1)));
-  std::optional<core::Buffer>& buffer = lightBuffers_.at(frameIndex);
-  if (buffer->size() < lightBytes_.size()) {
-    // More lights than this slot's buffer holds: a new buffer (the slot's previous frame has
-    // finished, the caller's contract for update()), the same pipelines and layouts.
-    buffer.emplace(context_, lightBytes_.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryKind::HostVisible);
-    set.setBuffer(kLightsBinding, buffer->handle());
-  }
-  buffer->write(lightBytes_);
+void DeferredRenderer::update(std::uint32_t frameIndex, const scene::Camera& camera) {
+  frame_.write(frameIndex, deferredUniforms(scene_, target_, camera, frame_.lights(), view_));
 }
 
 void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std::uint32_t frameIndex) {
   prepareTarget();
-  const gpu::DescriptorSet& frameSet = frameSets_.at(frameIndex);
+  const gpu::DescriptorSet& frameSet = frame_.set(frameIndex);
 
   // Pass 1: the G-buffer.
   gbuffer_.begin(cmd, 0);
   gbufferPipeline_.bind(cmd);
   frameSet.bind(cmd, gbufferPipeline_.layout(), 0, 0);
-  std::size_t boundMaterial = SIZE_MAX;
-  bool boundMirrored = false;
-  for (const GpuInstance& inst : scene_.instances()) {
-    if (inst.mirrored != boundMirrored) {
-      (inst.mirrored ? gbufferMirroredPipeline_ : gbufferPipeline_).bind(cmd);  // compatible layouts
-      boundMirrored = inst.mirrored;
-    }
-    if (inst.material != boundMaterial) {
-      scene_.material(inst.material).bind(cmd, gbufferPipeline_.layout(), 1, 0);
-      boundMaterial = inst.material;
-    }
-    InstancePush push;
-    push.model = inst.world;
-    push.colorSpecular = glm::vec4(inst.color, inst.specular);
-    push.shininess = inst.shininess;
-    gbufferPipeline_.push(cmd, &push, sizeof push);
-    scene_.model(inst.model).draw(cmd);
-  }
+  scene_.draw(cmd, gbufferPipeline_, gbufferMirroredPipeline_, 1, static_cast<std::uint32_t>(view_));
   gpu::RenderPass::end(cmd);
   markPass(cmd, "gbuffer");
 

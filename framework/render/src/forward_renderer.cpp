@@ -98,26 +98,7 @@ void ForwardRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std:
   pass_.begin(cmd, imageIndex);
   pipeline_.bind(cmd);
   frameSets_.bind(cmd, pipeline_.layout(), 0, frameIndex);
-  std::size_t boundMaterial = SIZE_MAX;
-  bool boundMirrored = false;
-  for (const GpuInstance& inst : scene_.instances()) {
-    if (inst.mirrored != boundMirrored) {
-      // Both pipelines share one layout, so the bound descriptor sets stay valid.
-      (inst.mirrored ? mirroredPipeline_ : pipeline_).bind(cmd);
-      boundMirrored = inst.mirrored;
-    }
-    if (inst.material != boundMaterial) {
-      scene_.material(inst.material).bind(cmd, pipeline_.layout(), 1, 0);
-      boundMaterial = inst.material;
-    }
-    InstancePush push;
-    push.model = inst.world;
-    push.colorSpecular = glm::vec4(inst.color, inst.specular);
-    push.shininess = inst.shininess;
-    push.view = static_cast<std::uint32_t>(view_);
-    pipeline_.push(cmd, &push, sizeof push);
-    scene_.model(inst.model).draw(cmd);
-  }
+  scene_.draw(cmd, pipeline_, mirroredPipeline_, 1, static_cast<std::uint32_t>(view_));
   gpu::RenderPass::end(cmd);
   markPass(cmd, "forward");
 }

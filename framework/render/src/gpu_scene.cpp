@@ -62,4 +62,29 @@ void GpuScene::setWorld(std::size_t index, const glm::mat4& world) {
   instances_[index].mirrored = isMirror(world);
 }
 
+void GpuScene::draw(VkCommandBuffer cmd, const gpu::Pipeline& pipeline, const gpu::Pipeline& mirroredPipeline,
+                    std::uint32_t materialSet, std::uint32_t view) const {
+  pipeline.bind(cmd);
+  std::size_t boundMaterial = SIZE_MAX;
+  bool boundMirrored = false;
+  for (const GpuInstance& inst : instances_) {
+    if (inst.mirrored != boundMirrored) {
+      // Both pipelines share one layout, so the bound descriptor sets stay valid.
+      (inst.mirrored ? mirroredPipeline : pipeline).bind(cmd);
+      boundMirrored = inst.mirrored;
+    }
+    if (inst.material != boundMaterial) {
+      materialSets_.at(inst.material).bind(cmd, pipeline.layout(), materialSet, 0);
+      boundMaterial = inst.material;
+    }
+    InstancePush push;
+    push.model = inst.world;
+    push.colorSpecular = glm::vec4(inst.color, inst.specular);
+    push.shininess = inst.shininess;
+    push.view = view;
+    pipeline.push(cmd, &push, sizeof push);
+    models_.at(inst.model).draw(cmd);
+  }
+}
+
 }  // namespace fw::render

@@ -28,7 +28,6 @@
 #include <string>
 #include <vector>
 
-#include "fw/core/buffer.hpp"
 #include "fw/core/context.hpp"
 #include "fw/core/handle.hpp"
 #include "fw/core/render_target.hpp"
@@ -36,29 +35,12 @@
 #include "fw/gpu/pipeline.hpp"
 #include "fw/gpu/render_pass.hpp"
 #include "fw/render/debug_view.hpp"
+#include "fw/render/deferred_frame.hpp"
 #include "fw/render/gpu_scene.hpp"
 #include "fw/render/renderer.hpp"
 #include "fw/scene/scene.hpp"
 
 namespace fw::render {
-
-/// Set 0, binding 0 of every deferred pass (std140; mirrors FrameUniforms in deferred_interface.glsl).
-struct DeferredUniforms {
-  glm::mat4 viewMatrix{1.0f};                    ///< world -> view
-  glm::mat4 proj{1.0f};                          ///< view -> clip
-  glm::vec4 cameraPosition{0.0f, 0.0f, 0.0f, 1.0f};  ///< xyz camera position
-  glm::vec4 ambient{0.0f};                       ///< rgb ambient colour
-  glm::vec4 clearColor{0.0f};                    ///< rgb background as the target stores it
-  float nearPlane = 0.1f;                        ///< camera near distance
-  float farPlane = 100.0f;                       ///< camera far distance
-  std::uint32_t lightCount = 0;                  ///< number of lights
-  std::uint32_t encodeSrgb = 1;                  ///< 1: the shader sRGB-encodes colours (UNORM target)
-  std::uint32_t view = 0;                        ///< DebugView
-  std::uint32_t width = 0;                       ///< target width
-  std::uint32_t height = 0;                      ///< target height
-  std::uint32_t pad = 0;                         ///< std140 padding
-};
-static_assert(sizeof(DeferredUniforms) == 208, "must match the std140 block");
 
 class DeferredRenderer final : public Renderer {
  public:
@@ -80,11 +62,11 @@ class DeferredRenderer final : public Renderer {
   [[nodiscard]] const core::Image& depth() const override { return gbuffer_.attachment(kDepth); }
 
   /// Replaces the lights (any count); a frame slot's buffer grows at its next update() if needed.
-  void setLights(const scene::Lights& lights);
+  void setLights(const scene::Lights& lights) { frame_.setLights(lights); }
   /// The G-buffer pass (attachment(kPosition) ... attachment(kDepth) after a record()).
   [[nodiscard]] const gpu::RenderPass& gbufferPass() const { return gbuffer_; }
   /// Bytes of frame slot `frameIndex`'s light buffer (header + lights).
-  [[nodiscard]] VkDeviceSize lightBufferSize(std::uint32_t frameIndex) const { return lightBuffers_.at(frameIndex)->size(); }
+  [[nodiscard]] VkDeviceSize lightBufferSize(std::uint32_t frameIndex) const { return frame_.lightBufferSize(frameIndex); }
 
  private:
   void bindGBuffer();  // points the lighting set at the current G-buffer images
@@ -94,19 +76,14 @@ class DeferredRenderer final : public Renderer {
   core::RenderTarget& target_;
   std::string mode_;
   DebugView view_;
-  scene::Lights lights_;
-  std::vector<std::byte> lightBytes_;
-  DeferredUniforms uniforms_;
+  DeferredFrame frame_;  // set 0: uniforms + lights, per frame slot
 
   gpu::RenderPass gbuffer_;
   gpu::RenderPass lighting_;
-  gpu::DescriptorSetLayout frameLayout_;   // set 0: uniforms + lights
   gpu::DescriptorSetLayout gbufferLayout_; // set 1 of the lighting pass: the three G-buffer textures
   gpu::Pipeline gbufferPipeline_;
   gpu::Pipeline gbufferMirroredPipeline_;
   gpu::Pipeline lightingPipeline_;
-  std::vector<gpu::DescriptorSet> frameSets_;         // one single-frame set per slot
-  std::vector<std::optional<core::Buffer>> lightBuffers_;  // per slot, attached to frameSets_[slot]
   gpu::DescriptorSet gbufferSet_;
   core::DeviceHandle<VkSampler> sampler_;
   VkImageView boundPosition_ = VK_NULL_HANDLE;  // the G-buffer image gbufferSet_ points at

@@ -60,14 +60,6 @@ struct GpuLightsHeader {
 };
 static_assert(sizeof(GpuLightsHeader) == 16);
 
-/// Per-instance push constants (mirrors Instance in forward_interface.glsl).
-struct InstancePush {
-  glm::mat4 model{1.0f};
-  glm::vec4 colorSpecular{1.0f, 1.0f, 1.0f, 0.5f};  ///< rgb colour, a specular intensity
-  float shininess = 32.0f;
-  std::uint32_t view = 0;                            ///< DebugView
-};
-static_assert(sizeof(InstancePush) == 88);
 
 /// The light buffer content for `lights` (header + one entry per light; at least one entry so the
 /// buffer is never empty).

@@ -25,6 +25,7 @@
 #include "fw/core/context.hpp"
 #include "fw/gpu/descriptor.hpp"
 #include "fw/gpu/model.hpp"
+#include "fw/gpu/pipeline.hpp"
 #include "fw/gpu/texture.hpp"
 #include "fw/gpu/vertex_descriptor.hpp"
 #include "fw/scene/scene.hpp"
@@ -43,6 +44,16 @@ struct GpuInstance {
   /// front-face rule for it (DESIGN.md, "Rendering conventions").
   bool mirrored = false;
 };
+
+/// Per-instance push constants of every scene pipeline (mirrors Instance in forward_interface.glsl
+/// and in shaders/deferred/gbuffer.frag).
+struct InstancePush {
+  glm::mat4 model{1.0f};
+  glm::vec4 colorSpecular{1.0f, 1.0f, 1.0f, 0.5f};  ///< rgb colour, a specular intensity
+  float shininess = 32.0f;
+  std::uint32_t view = 0;                            ///< DebugView
+};
+static_assert(sizeof(InstancePush) == 88);
 
 class GpuScene {
  public:
@@ -78,6 +89,13 @@ class GpuScene {
   [[nodiscard]] const gpu::DescriptorSetLayout& materialLayout() const { return materialLayout_; }
   /// Material set `index`: textures in scene order, then the white fallback.
   [[nodiscard]] const gpu::DescriptorSet& material(std::size_t index) const { return materialSets_.at(index); }
+
+  /// Records every instance inside the current render pass: its material set at set
+  /// `materialSet`, an InstancePush (with `view`), its model. `pipeline` draws the instances,
+  /// `mirroredPipeline` (the same layout, clockwise front faces) the mirrored ones; the caller has
+  /// bound the pipeline's other sets.
+  void draw(VkCommandBuffer cmd, const gpu::Pipeline& pipeline, const gpu::Pipeline& mirroredPipeline,
+            std::uint32_t materialSet, std::uint32_t view) const;
 
  private:
   const core::Context& context_;

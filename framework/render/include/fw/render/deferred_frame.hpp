@@ -1,0 +1,97 @@
+// fw::render deferred building blocks shared by every deferred mode (DeferredRenderer and the
+// modes built beside it):
+//   - DeferredUniforms + deferredUniforms(): set 0, binding 0 of every deferred pass;
+//   - DeferredFrame: per frame slot, that uniform buffer and the light storage buffer (binding 1),
+//     sized for the scene's light count and re-allocated (never the pipelines) when it grows;
+//   - the G-buffer pipeline and the full-screen-triangle pipeline descriptions.
+// The GLSL side of all of it is shaders/include/deferred_interface.glsl.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "fw/core/buffer.hpp"
+#include "fw/core/context.hpp"
+#include "fw/core/render_target.hpp"
+#include "fw/gpu/descriptor.hpp"
+#include "fw/gpu/pipeline.hpp"
+#include "fw/render/debug_view.hpp"
+#include "fw/render/gpu_scene.hpp"
+#include "fw/scene/scene.hpp"
+
+namespace fw::render {
+
+/// Set 0, binding 0 of every deferred pass (std140; mirrors FrameUniforms in deferred_interface.glsl).
+struct DeferredUniforms {
+  glm::mat4 viewMatrix{1.0f};                    ///< world -> view
+  glm::mat4 proj{1.0f};                          ///< view -> clip
+  glm::vec4 cameraPosition{0.0f, 0.0f, 0.0f, 1.0f};  ///< xyz camera position
+  glm::vec4 ambient{0.0f};                       ///< rgb ambient colour
+  glm::vec4 clearColor{0.0f};                    ///< rgb background as the target stores it
+  float nearPlane = 0.1f;                        ///< camera near distance
+  float farPlane = 100.0f;                       ///< camera far distance
+  std::uint32_t lightCount = 0;                  ///< number of lights
+  std::uint32_t encodeSrgb = 1;                  ///< 1: the shader sRGB-encodes colours (UNORM target)
+  std::uint32_t view = 0;                        ///< DebugView
+  std::uint32_t width = 0;                       ///< target width
+  std::uint32_t height = 0;                      ///< target height
+  std::uint32_t pad = 0;                         ///< std140 padding
+};
+static_assert(sizeof(DeferredUniforms) == 208, "must match the std140 block");
+
+/// The uniforms of one frame: `camera` with the aspect of `target`'s extent, `lights`' ambient and
+/// count, the scene's clear colour as `target` stores it, `view`.
+[[nodiscard]] DeferredUniforms deferredUniforms(const GpuScene& scene, const core::RenderTarget& target,
+                                                const scene::Camera& camera, const scene::Lights& lights,
+                                                DebugView view);
+
+/// Set 0 of every deferred pass, one copy per frame slot: binding 0 DeferredUniforms, binding 1 the
+/// lights (std430 header + PointLight[], packLights), visible to vertex, fragment and compute.
+class DeferredFrame {
+ public:
+  static constexpr std::uint32_t kUniformBinding = 0;  ///< DeferredUniforms
+  static constexpr std::uint32_t kLightsBinding = 1;   ///< the light storage buffer
+
+  /// `framesInFlight` slots, each with a light buffer sized for `lights`.
+  DeferredFrame(const core::Context& context, const scene::Lights& lights, std::uint32_t framesInFlight);
+
+  /// The layout of set 0.
+  [[nodiscard]] const gpu::DescriptorSetLayout& layout() const { return layout_; }
+  /// Replaces the lights (any count); a slot's buffer grows at its next write() if needed.
+  void setLights(const scene::Lights& lights);
+  /// The current lights.
+  [[nodiscard]] const scene::Lights& lights() const { return lights_; }
+  /// Writes slot `frameIndex`'s uniforms and lights (the slot's previous frame must have finished,
+  /// the Renderer::update contract); re-allocates its light buffer if the lights outgrew it.
+  void write(std::uint32_t frameIndex, const DeferredUniforms& uniforms);
+  /// Slot `frameIndex`'s set (bind it with frame index 0: each slot is a one-frame set).
+  [[nodiscard]] const gpu::DescriptorSet& set(std::uint32_t frameIndex) const { return sets_.at(frameIndex); }
+  /// Bytes of slot `frameIndex`'s light buffer (header + lights).
+  [[nodiscard]] VkDeviceSize lightBufferSize(std::uint32_t frameIndex) const { return lightBuffers_.at(frameIndex)->size(); }
+
+ private:
+  const core::Context& context_;
+  scene::Lights lights_;
+  std::vector<std::byte> lightBytes_;
+  gpu::DescriptorSetLayout layout_;
+  std::vector<gpu::DescriptorSet> sets_;                   // one single-frame set per slot
+  std::vector<std::optional<core::Buffer>> lightBuffers_;  // per slot, attached to sets_[slot]
+};
+
+/// The G-buffer pipeline (shaders/deferred/gbuffer.*) for subpass `subpass` of a render pass whose
+/// subpass writes the three G-buffer colours + depth: set 0 `frameLayout`, set 1 the scene's
+/// material, InstancePush; `front` is the front face (clockwise for mirrored instances).
+[[nodiscard]] gpu::PipelineDesc gbufferPipelineDesc(const GpuScene& scene, const gpu::DescriptorSetLayout& frameLayout,
+                                                    VkFrontFace front, std::uint32_t subpass = 0);
+
+/// A full-screen-triangle pipeline (shaders/deferred/fullscreen.vert + `fragment`), no depth, no culling.
+[[nodiscard]] gpu::PipelineDesc fullscreenPipelineDesc(const char* fragment, std::vector<VkDescriptorSetLayout> sets,
+                                                       std::uint32_t subpass = 0);
+
+}  // namespace fw::render

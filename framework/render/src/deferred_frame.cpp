@@ -1,0 +1,97 @@
+#include "fw/render/deferred_frame.hpp"
+
+#include <span>
+#include <utility>
+
+#include "fw/base/error.hpp"
+#include "fw/core/format.hpp"
+#include "fw/render/forward_renderer.hpp"
+
+namespace fw::render {
+
+namespace {
+constexpr VkShaderStageFlags kAllStages =
+    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+}  // namespace
+
+DeferredUniforms deferredUniforms(const GpuScene& scene, const core::RenderTarget& target, const scene::Camera& cam,
+                                  const scene::Lights& lights, DebugView view) {
+  const VkExtent2D extent = target.extent();
+  const float aspect = extent.height == 0 ? 1.0f : static_cast<float>(extent.width) / static_cast<float>(extent.height);
+  DeferredUniforms u;
+  u.viewMatrix = cam.view();
+  u.proj = cam.projection(aspect);
+  u.cameraPosition = glm::vec4(cam.position, 1.0f);
+  u.ambient = glm::vec4(lights.ambient, 0.0f);
+  u.clearColor = storedClearColor(scene.scene(), target);
+  u.nearPlane = cam.nearPlane;
+  u.farPlane = cam.farPlane;
+  u.lightCount = static_cast<std::uint32_t>(lights.points.size());
+  u.encodeSrgb = core::isSrgbFormat(target.colorFormat()) ? 0u : 1u;
+  u.view = static_cast<std::uint32_t>(view);
+  u.width = extent.width;
+  u.height = extent.height;
+  return u;
+}
+
+DeferredFrame::DeferredFrame(const core::Context& context, const scene::Lights& lights, std::uint32_t framesInFlight)
+    : context_(context),
+      lights_(lights),
+      lightBytes_(packLights(lights_)),
+      layout_(context, {{kUniformBinding, gpu::DescriptorKind::UniformBuffer, kAllStages, sizeof(DeferredUniforms)},
+                        {kLightsBinding, gpu::DescriptorKind::StorageBuffer, kAllStages, 0}}) {
+  if (framesInFlight == 0) throw Error("DeferredFrame: framesInFlight must be at least 1");
+  sets_.reserve(framesInFlight);
+  for (std::uint32_t i = 0; i < framesInFlight; ++i) {
+    sets_.emplace_back(context, layout_, 1);
+    lightBuffers_.emplace_back(std::in_place, context, lightBytes_.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                               core::MemoryKind::HostVisible);
+    sets_.back().setBuffer(kLightsBinding, lightBuffers_.back()->handle());
+  }
+}
+
+void DeferredFrame::setLights(const scene::Lights& lights) {
+  lights_ = lights;
+  lightBytes_ = packLights(lights_);
+}
+
+void DeferredFrame::write(std::uint32_t frameIndex, const DeferredUniforms& uniforms) {
+  gpu::DescriptorSet& set = sets_.at(frameIndex);
+  set.update(0, kUniformBinding, std::as_bytes(std::span(&uniforms, 1)));
+  std::optional<core::Buffer>& buffer = lightBuffers_.at(frameIndex);
+  if (buffer->size() < lightBytes_.size()) {
+    // More lights than this slot's buffer holds: a new buffer (the slot's previous frame has
+    // finished), the same pipelines and layouts.
+    buffer.emplace(context_, lightBytes_.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryKind::HostVisible);
+    set.setBuffer(kLightsBinding, buffer->handle());
+  }
+  buffer->write(lightBytes_);
+}
+
+gpu::PipelineDesc gbufferPipelineDesc(const GpuScene& scene, const gpu::DescriptorSetLayout& frameLayout,
+                                      VkFrontFace front, std::uint32_t subpass) {
+  gpu::PipelineDesc d;
+  d.vertexShader = "deferred/gbuffer.vert";
+  d.fragmentShader = "deferred/gbuffer.frag";
+  d.vertex = GpuScene::vertexLayout();
+  d.setLayouts = {frameLayout.handle(), scene.materialLayout().handle()};
+  d.pushConstantSize = sizeof(InstancePush);
+  d.frontFace = front;
+  d.subpass = subpass;
+  return d;
+}
+
+gpu::PipelineDesc fullscreenPipelineDesc(const char* fragment, std::vector<VkDescriptorSetLayout> sets,
+                                         std::uint32_t subpass) {
+  gpu::PipelineDesc d;
+  d.vertexShader = "deferred/fullscreen.vert";
+  d.fragmentShader = fragment;
+  d.setLayouts = std::move(sets);
+  d.cullMode = VK_CULL_MODE_NONE;
+  d.depthTest = false;
+  d.depthWrite = false;
+  d.subpass = subpass;
+  return d;
+}
+
+}  // namespace fw::render
