@@ -25,6 +25,18 @@ if(TARGET oracle_cpu_shading AND TARGET test_image_check AND TARGET fw_render)
     DISCOVERY_TIMEOUT 60)
 endif()
 
+# deferred-tiled and deferred-volumes against the full-screen deferred loop (GPU, validation on).
+if(TARGET test_image_check AND TARGET fw_render AND TARGET fw_cases)
+  add_executable(deferred_modes_tests deferred_modes_test.cpp)
+  target_include_directories(deferred_modes_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+  target_link_libraries(deferred_modes_tests PRIVATE test_image_check fw_render fw_cases GTest::gtest_main testbed_warnings)
+  add_dependencies(deferred_modes_tests testbed_shaders)
+  gtest_discover_tests(deferred_modes_tests
+    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 300
+               LABELS "render;vulkan;oracle"
+    DISCOVERY_TIMEOUT 60)
+endif()
+
 # The commands themselves.
 if(TARGET testbed)
   add_test(NAME CheckRenderCli.ExitCodesMetricsAndImages

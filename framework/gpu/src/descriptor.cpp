@@ -12,6 +12,7 @@ VkDescriptorType descriptorType(DescriptorKind kind) {
     case DescriptorKind::CombinedImageSampler: return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     case DescriptorKind::StorageBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     case DescriptorKind::InputAttachment: return VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT;
+    case DescriptorKind::StorageImage: return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
   }
   throw Error("fw::gpu::descriptorType: unknown kind");
 }
@@ -137,10 +138,11 @@ const core::Buffer& DescriptorSet::buffer(std::uint32_t frame, std::uint32_t bin
 
 void DescriptorSet::setImage(std::uint32_t binding, VkImageView view, VkSampler sampler, VkImageLayout layout) {
   const DescriptorBinding& b = layout_->binding(binding);
-  if (b.kind != DescriptorKind::CombinedImageSampler && b.kind != DescriptorKind::InputAttachment) {
+  if (b.kind != DescriptorKind::CombinedImageSampler && b.kind != DescriptorKind::InputAttachment &&
+      b.kind != DescriptorKind::StorageImage) {
     throw Error("DescriptorSet::setImage: binding " + std::to_string(binding) + " is not an image binding");
   }
-  const VkDescriptorImageInfo info{b.kind == DescriptorKind::InputAttachment ? VK_NULL_HANDLE : sampler, view, layout};
+  const VkDescriptorImageInfo info{b.kind == DescriptorKind::CombinedImageSampler ? sampler : VK_NULL_HANDLE, view, layout};
   VkWriteDescriptorSet write = singleWrite(binding, descriptorType(b.kind));
   write.pImageInfo = &info;
   writeEverySet(context_->device(), sets_, write);

@@ -14,19 +14,25 @@ core::DeviceHandle<VkShaderModule> loadShader(const core::Context& context, cons
   core::check(vkCreateShaderModule(context.device(), &info, nullptr, &module), "vkCreateShaderModule");
   return {context.device(), module, vkDestroyShaderModule};
 }
+
+core::DeviceHandle<VkPipelineLayout> createLayout(const core::Context& context,
+                                                  const std::vector<VkDescriptorSetLayout>& setLayouts,
+                                                  const VkPushConstantRange* range) {
+  VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layoutInfo.setLayoutCount = static_cast<std::uint32_t>(setLayouts.size());
+  layoutInfo.pSetLayouts = setLayouts.data();
+  layoutInfo.pushConstantRangeCount = range != nullptr ? 1 : 0;
+  layoutInfo.pPushConstantRanges = range;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  core::check(vkCreatePipelineLayout(context.device(), &layoutInfo, nullptr, &layout), "vkCreatePipelineLayout");
+  return {context.device(), layout, vkDestroyPipelineLayout};
+}
 }  // namespace
 
 Pipeline::Pipeline(const core::Context& context, const RenderPass& renderPass, const PipelineDesc& desc)
     : pushStages_(desc.pushConstantStages), colorAttachments_(renderPass.colorAttachmentCount(desc.subpass)) {
   const VkPushConstantRange range{desc.pushConstantStages, 0, desc.pushConstantSize};
-  VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  layoutInfo.setLayoutCount = static_cast<std::uint32_t>(desc.setLayouts.size());
-  layoutInfo.pSetLayouts = desc.setLayouts.data();
-  layoutInfo.pushConstantRangeCount = desc.pushConstantSize > 0 ? 1 : 0;
-  layoutInfo.pPushConstantRanges = &range;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  core::check(vkCreatePipelineLayout(context.device(), &layoutInfo, nullptr, &layout), "vkCreatePipelineLayout");
-  layout_ = {context.device(), layout, vkDestroyPipelineLayout};
+  layout_ = createLayout(context, desc.setLayouts, desc.pushConstantSize > 0 ? &range : nullptr);
 
   const core::DeviceHandle<VkShaderModule> vert = loadShader(context, desc.vertexShader);
   const core::DeviceHandle<VkShaderModule> frag = loadShader(context, desc.fragmentShader);
@@ -80,6 +86,11 @@ Pipeline::Pipeline(const core::Context& context, const RenderPass& renderPass, c
     blendState.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
     blendState.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
     blendState.alphaBlendOp = VK_BLEND_OP_ADD;
+  } else if (desc.additiveBlend) {
+    blendState.blendEnable = VK_TRUE;
+    blendState.srcColorBlendFactor = blendState.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+    blendState.srcAlphaBlendFactor = blendState.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blendState.colorBlendOp = blendState.alphaBlendOp = VK_BLEND_OP_ADD;
   }
   const std::vector<VkPipelineColorBlendAttachmentState> blends(colorAttachments_, blendState);
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
@@ -103,7 +114,7 @@ Pipeline::Pipeline(const core::Context& context, const RenderPass& renderPass, c
   info.pDepthStencilState = hasDepth ? &depth : nullptr;
   info.pColorBlendState = &blend;
   info.pDynamicState = &dynamic;
-  info.layout = layout;
+  info.layout = layout_.get();
   info.renderPass = renderPass.handle();
   info.subpass = desc.subpass;
   VkPipeline pipeline = VK_NULL_HANDLE;
@@ -114,6 +125,20 @@ Pipeline::Pipeline(const core::Context& context, const RenderPass& renderPass, c
 
 void Pipeline::push(VkCommandBuffer cmd, const void* data, std::uint32_t size) const {
   vkCmdPushConstants(cmd, layout_.get(), pushStages_, 0, size, data);
+}
+
+ComputePipeline::ComputePipeline(const core::Context& context, const std::filesystem::path& shader,
+                                 const std::vector<VkDescriptorSetLayout>& setLayouts)
+    : layout_(createLayout(context, setLayouts, nullptr)) {
+  const core::DeviceHandle<VkShaderModule> module = loadShader(context, shader);
+  VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
+                module.get(), "main", nullptr};
+  info.layout = layout_.get();
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  core::check(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
+              "vkCreateComputePipelines");
+  pipeline_ = {context.device(), pipeline, vkDestroyPipeline};
 }
 
 }  // namespace fw::gpu

@@ -9,6 +9,9 @@
 namespace fw::render {
 
 namespace {
+// The G-buffer textures are read by fragment shaders (lighting, resolve, volumes) and by tiled.comp.
+constexpr VkShaderStageFlags kGBufferReaders = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+
 // The G-buffer preset with every colour target cleared to 0 (position.w = 0 marks the background)
 // and depth left as an attachment, so that the overlay pass can depth-test against it.
 gpu::RenderPassDesc gbufferDesc(const core::Context& context) {
@@ -30,6 +33,21 @@ gpu::RenderPassDesc lightingDesc(const core::RenderTarget& target) {
   return d;
 }
 
+// The last pass's full-screen pipeline: `deferred` loops over the lights itself (lighting.frag);
+// the tiled and volume modes only encode the lit image their stage left (resolve.frag, set 2).
+gpu::PipelineDesc lastPassDesc(const std::string& mode, const gpu::DescriptorSetLayout& frame,
+                               const gpu::DescriptorSetLayout& gbuffer, const gpu::DescriptorSetLayout& lit) {
+  if (mode == "deferred") return fullscreenPipelineDesc("deferred/lighting.frag", {frame.handle(), gbuffer.handle()});
+  return fullscreenPipelineDesc("deferred/resolve.frag", {frame.handle(), gbuffer.handle(), lit.handle()});
+}
+
+std::string checkedMode(std::string mode) {
+  if (mode != "deferred" && mode != "deferred-tiled" && mode != "deferred-volumes") {
+    throw Error("DeferredRenderer: render mode '" + mode + "' is not built yet");
+  }
+  return mode;
+}
+
 }  // namespace
 
 DeferredRenderer::DeferredRenderer(const core::Context& context, const GpuScene& scene, core::RenderTarget& target,
@@ -37,21 +55,24 @@ DeferredRenderer::DeferredRenderer(const core::Context& context, const GpuScene&
     : context_(context),
       scene_(scene),
       target_(target),
-      mode_(std::move(mode)),
+      mode_(checkedMode(std::move(mode))),
       view_(view),
       frame_(context, scene.scene().lights, framesInFlight),
       gbuffer_(context, gbufferDesc(context)),
       lighting_(context, lightingDesc(target)),
-      gbufferLayout_(context, {{0, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0},
-                               {1, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0},
-                               {2, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0}}),
+      gbufferLayout_(context, {{0, gpu::DescriptorKind::CombinedImageSampler, kGBufferReaders, 0},
+                               {1, gpu::DescriptorKind::CombinedImageSampler, kGBufferReaders, 0},
+                               {2, gpu::DescriptorKind::CombinedImageSampler, kGBufferReaders, 0}}),
+      litLayout_(context, {{0, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0}}),
       gbufferPipeline_(context, gbuffer_, gbufferPipelineDesc(scene, frame_.layout(), VK_FRONT_FACE_COUNTER_CLOCKWISE)),
       gbufferMirroredPipeline_(context, gbuffer_, gbufferPipelineDesc(scene, frame_.layout(), VK_FRONT_FACE_CLOCKWISE)),
-      lightingPipeline_(context, lighting_,
-                        fullscreenPipelineDesc("deferred/lighting.frag", {frame_.layout().handle(), gbufferLayout_.handle()})),
+      lightingPipeline_(context, lighting_, lastPassDesc(mode_, frame_.layout(), gbufferLayout_, litLayout_)),
       gbufferSet_(context, gbufferLayout_, 1),
-      sampler_(gpu::createSampler(context, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_FILTER_NEAREST)) {
-  if (mode_ != "deferred") throw Error("DeferredRenderer: render mode '" + mode_ + "' is not built yet");
+      litSet_(context, litLayout_, 1),
+      sampler_(gpu::createSampler(context, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_FILTER_NEAREST)),
+      lightCounts_(framesInFlight, 0) {
+  if (mode_ == "deferred-tiled") tiled_.emplace(context, frame_.layout(), gbufferLayout_);
+  if (mode_ == "deferred-volumes") volumes_.emplace(context, frame_.layout(), gbufferLayout_);
   prepareTarget();
 }
 
@@ -59,6 +80,13 @@ void DeferredRenderer::prepareTarget() {
   gbuffer_.prepare(target_);
   lighting_.prepare(target_);
   if (gbuffer_.attachment(kPosition).view() != boundPosition_) bindGBuffer();
+  if (tiled_) tiled_->prepare(target_.extent());
+  if (volumes_) volumes_->prepare(target_);
+  const core::Image* lit = tiled_ ? &tiled_->litImage() : volumes_ ? &volumes_->litImage() : nullptr;
+  if (lit != nullptr && lit->view() != boundLit_) {
+    litSet_.setImage(0, lit->view(), sampler_.get(), tiled_ ? TiledLighting::litLayout() : VolumeLighting::litLayout());
+    boundLit_ = lit->view();
+  }
 }
 
 void DeferredRenderer::bindGBuffer() {
@@ -70,6 +98,7 @@ void DeferredRenderer::bindGBuffer() {
 
 void DeferredRenderer::update(std::uint32_t frameIndex, const scene::Camera& camera) {
   frame_.write(frameIndex, deferredUniforms(scene_, target_, camera, frame_.lights(), view_));
+  lightCounts_.at(frameIndex) = static_cast<std::uint32_t>(frame_.lights().points.size());
 }
 
 void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std::uint32_t frameIndex) {
@@ -84,14 +113,21 @@ void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std
   gpu::RenderPass::end(cmd);
   markPass(cmd, "gbuffer");
 
-  // Pass 2: lighting (or a view) per pixel from the G-buffer.
+  // Tiled and volumes: the lighting stage sums the linear lit value into its lit image.
+  if (tiled_) tiled_->record(cmd, frameSet, gbufferSet_);
+  if (volumes_) volumes_->record(cmd, frameSet, gbufferSet_, lightCounts_.at(frameIndex), view_ == DebugView::Composite);
+  if (tiled_ || volumes_) markPass(cmd, "lighting");
+
+  // Last pass, per pixel from the G-buffer: `deferred` lights (or writes a view) here; the other
+  // modes encode their lit image (or write the view) with the same viewOutput().
   lighting_.begin(cmd, imageIndex);
   lightingPipeline_.bind(cmd);
   frameSet.bind(cmd, lightingPipeline_.layout(), 0, 0);
   gbufferSet_.bind(cmd, lightingPipeline_.layout(), 1, 0);
+  if (tiled_ || volumes_) litSet_.bind(cmd, lightingPipeline_.layout(), 2, 0);
   vkCmdDraw(cmd, 3, 1, 0, 0);
   gpu::RenderPass::end(cmd);
-  markPass(cmd, "lighting");
+  markPass(cmd, tiled_ || volumes_ ? "resolve" : "lighting");
 }
 
 }  // namespace fw::render

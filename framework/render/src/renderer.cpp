@@ -22,7 +22,7 @@ const std::vector<std::string>& renderModeNames() {
 }
 
 const std::vector<std::string>& builtRenderModes() {
-  static const std::vector<std::string> names = {"forward", "deferred"};
+  static const std::vector<std::string> names = {"forward", "deferred", "deferred-volumes", "deferred-tiled"};
   return names;
 }
 
@@ -32,7 +32,7 @@ std::unique_ptr<Renderer> makeRenderer(std::string_view mode, const core::Contex
   if (std::find(all.begin(), all.end(), mode) == all.end())
     throw Error("unknown render mode '" + std::string(mode) + "': expected " + joined(all, "|"));
   if (mode == "forward") return std::make_unique<ForwardRenderer>(context, scene, target, options.framesInFlight, options.view);
-  if (mode == "deferred") {
+  if (mode == "deferred" || mode == "deferred-tiled" || mode == "deferred-volumes") {
     return std::make_unique<DeferredRenderer>(context, scene, target, std::string(mode), options.framesInFlight,
                                               options.view);
   }

@@ -18,7 +18,7 @@
 namespace fw::gpu {
 
 /// The resource kinds the course's shaders use.
-enum class DescriptorKind { UniformBuffer, CombinedImageSampler, StorageBuffer, InputAttachment };
+enum class DescriptorKind { UniformBuffer, CombinedImageSampler, StorageBuffer, InputAttachment, StorageImage };
 
 /// One binding of a set. For UniformBuffer/StorageBuffer with `size` > 0 the DescriptorSet owns one
 /// host-visible buffer of that size per frame (written with update()); with size 0 you attach your
@@ -59,7 +59,8 @@ class DescriptorSet {
   void update(std::uint32_t frame, std::uint32_t binding, std::span<const std::byte> data);
   /// update() for the set's first owned buffer binding (the course's "one UBO per set" case).
   void update(std::uint32_t frame, std::span<const std::byte> data);
-  /// Points binding `binding` of every frame's set at an image (sampler may be null for input attachments).
+  /// Points binding `binding` of every frame's set at an image (sampler may be null for input
+  /// attachments and storage images; a storage image is used in `layout` GENERAL).
   void setImage(std::uint32_t binding, VkImageView view, VkSampler sampler,
                 VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   /// Points binding `binding` of every frame's set at an external buffer.

@@ -1,4 +1,4 @@
-// fw::gpu::Pipeline: a graphics VkPipeline and its VkPipelineLayout, from SPIR-V files, a
+// fw::gpu::Pipeline: a graphics VkPipeline (and fw::gpu::ComputePipeline: a compute one) and its VkPipelineLayout, from SPIR-V files, a
 // VertexDescriptor, descriptor set layouts and one push-constant range. Viewport and scissor are
 // dynamic (set by RenderPass::begin), so a resize never rebuilds pipelines.
 //
@@ -36,6 +36,7 @@ struct PipelineDesc {
   bool depthWrite = true;
   VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
   bool alphaBlend = false;               ///< src-alpha blending on every colour attachment
+  bool additiveBlend = false;            ///< ONE, ONE blending (dst += src) on every colour attachment
   float lineWidth = 1.0f;                ///< only 1.0 is portable
   std::uint32_t subpass = 0;             ///< subpass of the render pass it runs in
 };
@@ -59,6 +60,25 @@ class Pipeline {
   core::DeviceHandle<VkPipeline> pipeline_;
   VkShaderStageFlags pushStages_ = 0;
   std::uint32_t colorAttachments_ = 0;
+};
+
+/// A compute VkPipeline and its VkPipelineLayout from one SPIR-V file (e.g. "deferred/tiled.comp").
+class ComputePipeline {
+ public:
+  /// Builds the pipeline over `setLayouts` (set 0, 1, ...), no push constants; throws fw::Error
+  /// naming a missing shader.
+  ComputePipeline(const core::Context& context, const std::filesystem::path& shader,
+                  const std::vector<VkDescriptorSetLayout>& setLayouts);
+
+  /// Binds the pipeline at the compute bind point.
+  void bind(VkCommandBuffer cmd) const { vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get()); }
+
+  [[nodiscard]] VkPipeline handle() const { return pipeline_.get(); }      ///< the VkPipeline
+  [[nodiscard]] VkPipelineLayout layout() const { return layout_.get(); }  ///< its layout
+
+ private:
+  core::DeviceHandle<VkPipelineLayout> layout_;
+  core::DeviceHandle<VkPipeline> pipeline_;
 };
 
 }  // namespace fw::gpu

@@ -1,9 +1,51 @@
-// fw::render::DeferredRenderer: the deferred modes of DESIGN.md over a borrowed GpuScene.
+// fw::render::DeferredRenderer: the deferred modes of DESIGN.md over a borrowed GpuScene. Every mode
+// starts with the same G-buffer pass (shaders/deferred/gbuffer.*: position, normal, albedo +
+// specular and depth of every visible surface at once, layout below) and ends with a full-screen
+// triangle into the target that applies the same view and encoding rules (viewOutput() in
+// deferred_interface.glsl). Every light term is lighting.glsl's pointLightContribution, unchanged.
 //
-//   mode "deferred": a G-buffer pass (shaders/deferred/gbuffer.*) writes every visible surface's
-//   position, normal, albedo + specular and depth at once, then a full-screen triangle
-//   (shaders/deferred/fullscreen.vert + lighting.frag) reads each pixel's texel and loops over ALL
-//   lights (shaders/include/lighting.glsl, unchanged), or writes one of the views.
+//   mode "deferred": the full-screen triangle (fullscreen.vert + lighting.frag) reads each pixel's
+//   texel and loops over ALL lights, or writes one of the views. Passes marked: "gbuffer", "lighting".
+//
+//   mode "deferred-tiled" (TiledLighting, shaders/deferred/tiled.comp): a compute pass, one 16x16
+//   workgroup per screen tile (ceil(w/16) x ceil(h/16): threads beyond the image edge take part in
+//   the barriers only, so any size works, 333x217 included). Per tile: the min/max view depth
+//   zView = -(view * position).z of its covered pixels (background excluded; shared atomics on the
+//   float bits); the tile frustum from M = proj * view with rows r_i: a point p is inside the tile's
+//   NDC x range [a, b] iff (r_0 - a r_3).(p,1) >= 0 and (b r_3 - r_0).(p,1) >= 0 (the same with r_1
+//   for y), four world-space planes, normalised so that plane.(c,1) is a signed distance, plus the
+//   slab zMin <= zView <= zMax. A light (centre c, radius R) is kept unless it lies wholly beyond one
+//   of them: dist(c) >= -(R + pad) for each plane and [zView(c) - R - pad, zView(c) + R + pad] meets
+//   [zMin, zMax]. This can only keep extra lights: a light reaches a stored point s only when
+//   |c - s| < R (the window is exactly 0 beyond R), and s, the half-float rounding of a point on a
+//   pixel centre of the tile, strays at most sqrt(3) 2^-11 max|s_i| outside the tile's planes; pad =
+//   2^-9 max|s_i| over the tile + 2^-16 (|c| + R) covers that and the test's own float rounding
+//   (pixel centres lie half a pixel inside the tile's edges, which absorbs the interpolation error).
+//   Lights are culled in chunks of 256 (one per thread) into a 256-entry shared list, the tile shades
+//   with that list, then the next chunk reuses it, so the list can never overflow and no light is
+//   dropped at any count. Each pixel stores its LINEAR lit value (ambient * albedo + its tile's
+//   lights) in an RGBA32F storage image (the lit image: storage support for RGBA32F is mandatory,
+//   the target's format may have none); the last pass (resolve.frag) encodes it with viewOutput().
+//   Passes marked: "gbuffer", "lighting" (the compute), "resolve".
+//
+//   mode "deferred-volumes" (VolumeLighting, shaders/deferred/light_volume.* + volume_ambient.frag):
+//   a render pass into a LINEAR accumulation image (RGBA32F where the device blends it, else
+//   RGBA16F; never the 8-bit target, whose sRGB-encoded bytes must not be summed), cleared to 0:
+//   a full-screen triangle writes ambient * albedo per covered pixel, then one instanced sphere proxy
+//   per light (lightProxyTriangles(): an icosphere whose inscribed radius is >= 1, scaled by the
+//   light's radius, so it covers the whole light sphere) adds that light's term for its pixel's
+//   texel, blend ONE + ONE. The proxies draw their BACK faces only (front faces culled), no depth
+//   test, and z_clip = w - near (the infinite-far-plane projection): a pixel's camera ray leaves a
+//   convex proxy exactly once, so each pixel gets exactly one fragment per light whose exit point is
+//   beyond the near plane - wherever the camera is, inside the volume included. Every surface point
+//   inside the light sphere lies before that exit point on its ray, so it is shaded once; exits
+//   nearer than the near plane have no stored surface before them; the far plane clips nothing, so
+//   a volume cut by it still lights the surfaces in front. The last pass (resolve.frag) encodes the
+//   sum with viewOutput(); the views other than composite skip the lights. Passes marked: "gbuffer",
+//   "lighting" (the accumulation pass), "resolve".
+//
+// Both lit images hold linear values in float; the resolve is the only place a value is encoded, as
+// lighting.frag does, so the three modes differ only in the order in which float terms are summed.
 //
 // G-buffer layout (also in shaders/include/deferred_interface.glsl):
 //   attachment 0  position RGBA16F  xyz = world position,    w = 1 where drawn, 0 = background
@@ -38,6 +80,8 @@
 #include "fw/render/deferred_frame.hpp"
 #include "fw/render/gpu_scene.hpp"
 #include "fw/render/renderer.hpp"
+#include "fw/render/tiled_lighting.hpp"
+#include "fw/render/volume_lighting.hpp"
 #include "fw/scene/scene.hpp"
 
 namespace fw::render {
@@ -47,7 +91,7 @@ class DeferredRenderer final : public Renderer {
   /// The G-buffer attachments (render pass attachment indices).
   static constexpr std::uint32_t kPosition = 0, kNormal = 1, kAlbedo = 2, kDepth = 3;
 
-  /// Builds the passes and pipelines of `mode` ("deferred") for `target` over `scene` (both must
+  /// Builds the passes and pipelines of `mode` ("deferred", "deferred-tiled", "deferred-volumes") for `target` over `scene` (both must
   /// outlive the renderer); throws fw::Error for a mode it does not implement.
   DeferredRenderer(const core::Context& context, const GpuScene& scene, core::RenderTarget& target,
                    std::string mode = "deferred", std::uint32_t framesInFlight = 2,
@@ -81,12 +125,18 @@ class DeferredRenderer final : public Renderer {
   gpu::RenderPass gbuffer_;
   gpu::RenderPass lighting_;
   gpu::DescriptorSetLayout gbufferLayout_; // set 1 of the lighting pass: the three G-buffer textures
+  gpu::DescriptorSetLayout litLayout_;     // set 2 of the resolve (tiled, volumes): the lit image
   gpu::Pipeline gbufferPipeline_;
   gpu::Pipeline gbufferMirroredPipeline_;
   gpu::Pipeline lightingPipeline_;
   gpu::DescriptorSet gbufferSet_;
+  gpu::DescriptorSet litSet_;
   core::DeviceHandle<VkSampler> sampler_;
+  std::vector<std::uint32_t> lightCounts_;      // per frame slot: the lights its update() wrote
+  std::optional<TiledLighting> tiled_;          // mode deferred-tiled
+  std::optional<VolumeLighting> volumes_;       // mode deferred-volumes
   VkImageView boundPosition_ = VK_NULL_HANDLE;  // the G-buffer image gbufferSet_ points at
+  VkImageView boundLit_ = VK_NULL_HANDLE;       // the lit image litSet_ points at
 };
 
 }  // namespace fw::render

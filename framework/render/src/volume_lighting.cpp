@@ -1,0 +1,133 @@
+#include "fw/render/volume_lighting.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <span>
+#include <utility>
+
+#include "fw/render/deferred_frame.hpp"
+
+namespace fw::render {
+
+namespace {
+
+// RGBA32F if the device blends into it (sums in float, like the full-screen loop), else RGBA16F.
+VkFormat accumulationFormat(const core::Context& context) {
+  VkFormatProperties properties{};
+  vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), VK_FORMAT_R32G32B32A32_SFLOAT, &properties);
+  constexpr VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
+  return (properties.optimalTilingFeatures & needed) == needed ? VK_FORMAT_R32G32B32A32_SFLOAT
+                                                                 : VK_FORMAT_R16G16B16A16_SFLOAT;
+}
+
+// One colour attachment, cleared to 0 (the sum starts empty), sampled afterwards by the resolve.
+gpu::RenderPassDesc accumulationDesc(const core::Context& context) {
+  gpu::AttachmentDesc sum;
+  sum.format = accumulationFormat(context);
+  sum.extraUsage = VK_IMAGE_USAGE_SAMPLED_BIT;
+  sum.finalLayout = VolumeLighting::litLayout();
+  gpu::RenderPassDesc d;
+  d.attachments.push_back(sum);
+  d.subpasses.push_back({{0}, std::nullopt, {}});
+  return d;
+}
+
+// The proxies: back faces only (front faces culled), no depth attachment, added ONE + ONE.
+gpu::PipelineDesc volumeDesc(const std::vector<VkDescriptorSetLayout>& sets) {
+  gpu::PipelineDesc d;
+  d.vertexShader = "deferred/light_volume.vert";
+  d.fragmentShader = "deferred/light_volume.frag";
+  d.vertex = gpu::VertexDescriptor{gpu::VertexComponent::Position};
+  d.setLayouts = sets;
+  d.cullMode = VK_CULL_MODE_FRONT_BIT;
+  d.depthTest = false;
+  d.depthWrite = false;
+  d.additiveBlend = true;
+  return d;
+}
+
+std::vector<std::byte> proxyBytes() {
+  const std::vector<glm::vec3> triangles = lightProxyTriangles();
+  const auto bytes = std::as_bytes(std::span(triangles));
+  return {bytes.begin(), bytes.end()};
+}
+
+}  // namespace
+
+std::vector<glm::vec3> lightProxyTriangles() {
+  // The icosahedron: 12 vertices (0, +-1, +-t) cyclically, t the golden ratio; 20 faces.
+  const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
+  std::vector<glm::vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                              {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  for (glm::vec3& p : v) p = glm::normalize(p);
+  std::vector<std::array<std::uint32_t, 3>> faces = {
+      {0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+      {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  // One subdivision: each edge's midpoint pushed onto the unit sphere, each face split in four.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
+  auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+    const auto key = std::minmax(a, b);
+    const auto [it, added] = midpoints.try_emplace({key.first, key.second}, static_cast<std::uint32_t>(v.size()));
+    if (added) v.push_back(glm::normalize(v[a] + v[b]));
+    return it->second;
+  };
+  std::vector<std::array<std::uint32_t, 3>> split;
+  for (const auto& [a, b, c] : faces) {
+    const std::uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    split.insert(split.end(), {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}});
+  }
+  // Counter-clockwise from outside (the normal cross(b - a, c - a) points away from the centre),
+  // and the inscribed radius: the smallest centre-to-face-plane distance.
+  std::vector<glm::vec3> triangles;
+  double inscribed = std::numeric_limits<double>::max();
+  for (const auto& [a, b, c] : split) {
+    glm::dvec3 pa(v[a]), pb(v[b]), pc(v[c]);
+    glm::dvec3 n = glm::cross(pb - pa, pc - pa);
+    if (glm::dot(n, pa) < 0.0) {
+      std::swap(pb, pc);
+      n = -n;
+    }
+    inscribed = std::min(inscribed, glm::dot(glm::normalize(n), pa));
+    triangles.insert(triangles.end(), {glm::vec3(pa), glm::vec3(pb), glm::vec3(pc)});
+  }
+  // Scale so the inscribed radius is 1, plus 1% so that float rounding of the scaled vertices (and
+  // of the shader's centre + radius * vertex) cannot bring a face inside the light sphere.
+  const float scale = static_cast<float>(1.01 / inscribed);
+  for (glm::vec3& p : triangles) p *= scale;
+  return triangles;
+}
+
+VolumeLighting::VolumeLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
+                               const gpu::DescriptorSetLayout& gbufferLayout)
+    : pass_(context, accumulationDesc(context)),
+      ambientPipeline_(context, pass_,
+                       fullscreenPipelineDesc("deferred/volume_ambient.frag", {frameLayout.handle(), gbufferLayout.handle()})),
+      volumePipeline_(context, pass_, volumeDesc({frameLayout.handle(), gbufferLayout.handle()})),
+      proxy_(core::Buffer::withData(context, proxyBytes(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, core::MemoryKind::DeviceLocal)),
+      proxyVertexCount_(static_cast<std::uint32_t>(proxy_.size() / sizeof(glm::vec3))) {}
+
+void VolumeLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet,
+                            const gpu::DescriptorSet& gbufferSet, std::uint32_t lightCount, bool composite) const {
+  pass_.begin(cmd, 0);
+  if (composite) {
+    ambientPipeline_.bind(cmd);
+    frameSet.bind(cmd, ambientPipeline_.layout(), 0, 0);
+    gbufferSet.bind(cmd, ambientPipeline_.layout(), 1, 0);
+    vkCmdDraw(cmd, 3, 1, 0, 0);
+    if (lightCount > 0) {
+      volumePipeline_.bind(cmd);
+      frameSet.bind(cmd, volumePipeline_.layout(), 0, 0);
+      gbufferSet.bind(cmd, volumePipeline_.layout(), 1, 0);
+      const VkBuffer buffer = proxy_.handle();
+      const VkDeviceSize offset = 0;
+      vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
+      vkCmdDraw(cmd, proxyVertexCount_, lightCount, 0, 0);
+    }
+  }
+  gpu::RenderPass::end(cmd);
+}
+
+}  // namespace fw::render

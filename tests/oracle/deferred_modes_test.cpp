@@ -1,0 +1,180 @@
+// deferred-tiled and deferred-volumes against the full-screen `deferred` loop over every light, on
+// the GPU (lavapipe on CI, validation layer on: any message fails): the same scene, camera and image
+// size must give the same bytes within 1 step at every pixel (largest channel difference <= 1; the
+// modes only sum the same lighting.glsl terms in another order and another pass), so culling loses
+// no light that reaches a pixel. Random lights (1 to 4096, fixed seeds) in and around the geometry
+// at the odd size 173x97 (neither side a multiple of 16), the camera inside a light volume, and
+// light volumes cut by the near and by the far plane. Plus the light proxy's geometry on the CPU.
+#include <gtest/gtest.h>
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fw/cases/cases.hpp"
+#include "fw/core/context.hpp"
+#include "fw/render/offscreen.hpp"
+#include "fw/render/volume_lighting.hpp"
+#include "image_check.hpp"
+#include "oracle/cpu_shading/compare.hpp"
+#include "test_scenes.hpp"
+
+namespace {
+
+namespace cs = oracle::cpu_shading;
+using namespace fw;
+
+constexpr std::uint32_t kWidth = 173, kHeight = 97;
+const char* const kModes[] = {"deferred-tiled", "deferred-volumes"};
+
+// One validated Context for the whole suite (a Context per image would dominate the run time); each
+// test checks that it added no validation message.
+class DeferredModes : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    core::ContextOptions options;
+    options.applicationName = "deferred_modes_tests";
+    options.validation = true;
+    context_ = new core::Context(options);
+  }
+  static void TearDownTestSuite() {
+    delete context_;
+    context_ = nullptr;
+  }
+  void SetUp() override {
+    ASSERT_TRUE(context_->validationEnabled()) << "these tests need the Khronos validation layer";
+    messagesBefore_ = context_->validationMessageCount();
+  }
+  void TearDown() override {
+    context_->waitIdle();
+    EXPECT_EQ(context_->validationMessageCount(), messagesBefore_) << "validation messages were printed above";
+  }
+
+  [[nodiscard]] static cs::Image8 render(const scene::Scene& s, const std::string& mode) {
+    render::Image8 img = render::renderOffscreen(*context_, s, kWidth, kHeight, render::DebugView::Composite, mode);
+    return cs::Image8{img.width, img.height, std::move(img.rgba)};
+  }
+
+  // Pixels whose largest channel differs by more than 4 steps between `a` and `b`.
+  [[nodiscard]] static std::size_t changedPixels(const cs::Image8& a, const cs::Image8& b) {
+    std::size_t changed = 0;
+    for (std::size_t p = 0; p < a.rgba.size(); p += 4) {
+      int d = 0;
+      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a.rgba[p + k]) - int(b.rgba[p + k])));
+      changed += d > 4;
+    }
+    return changed;
+  }
+  // Adds `lights` to `s`; the tiled and volume images must then equal the `deferred` one within 1
+  // step at every pixel. First checks that the lights change more than `minShare` of the pixels of
+  // the `deferred` image (else the comparison could not fail).
+  static void expectLightsMatchDeferred(scene::Scene s, const std::vector<scene::PointLight>& lights, double minShare,
+                                        const std::string& label) {
+    const cs::Image8 unlit = render(s, "deferred");
+    s.lights.points.insert(s.lights.points.end(), lights.begin(), lights.end());
+    const cs::Image8 full = render(s, "deferred");
+    ASSERT_GT(double(changedPixels(full, unlit)), minShare * kWidth * kHeight)
+        << "set-up: the lights of " << label << " should change many pixels";
+    const std::vector<std::uint8_t> everyPixel(std::size_t{kWidth} * kHeight, 1);
+    for (const char* mode : kModes) {
+      const cs::Image8 image = render(s, mode);
+      const cs::Comparison c = cs::compareImages(image, full, everyPixel, glm::u8vec3(0), {1, 1.0, 1.0});
+      EXPECT_LE(c.largestDifference, 1) << label << ", " << mode << " vs deferred: " << c.summary() << "; "
+                                        << test_images::keepImages(image, full, c, label + "_" + mode);
+    }
+  }
+
+  static inline core::Context* context_ = nullptr;
+  std::uint32_t messagesBefore_ = 0;
+};
+
+// The coloured-lights test scene (a floor and a cube, camera above the front edge) with ambient 0.05
+// and `count` random lights: centres in the box around the geometry (some inside the cube, some under
+// the floor), radii 0.15 to 0.9 (small against the 6 x 6 floor: most tiles see few of them; 0.8 to 2.2
+// for up to 16 lights, so that they reach the floor), random colours, intensity scaled so that the
+// sum stays mostly below saturation (so differences show).
+constexpr double kLightBoxLow[3] = {-2.5, -0.3, -2.5}, kLightBoxHigh[3] = {2.5, 1.5, 1.5};  // the visible part
+
+scene::Scene randomLights(int count, std::uint64_t seed) {
+  scene::Scene s = test_scenes::colouredLightsScene();
+  s.lights.ambient = glm::vec3(0.05f);
+  s.lights.points.clear();
+  cases::Draw draw(seed);
+  const float intensity = 1.0f / std::max(0.25f, 0.005f * static_cast<float>(count));
+  const double radiusLow = count <= 16 ? 0.8 : 0.15, radiusHigh = count <= 16 ? 2.2 : 0.9;
+  for (int i = 0; i < count; ++i) {
+    glm::vec3 p, color;  // drawn in this order (function arguments would be evaluated in any order)
+    for (int k = 0; k < 3; ++k) p[k] = static_cast<float>(draw.uniform(kLightBoxLow[k], kLightBoxHigh[k]));
+    for (int k = 0; k < 3; ++k) color[k] = static_cast<float>(draw.uniform(0.2, 1.0));
+    const float radius = static_cast<float>(draw.uniform(radiusLow, radiusHigh));
+    s.lights.points.push_back(test_scenes::light(p, color, intensity, radius));
+  }
+  return s;
+}
+
+TEST_F(DeferredModes, TiledAndVolumesEqualTheFullScreenLoopOnRandomLights) {
+  for (const int count : {1, 16, 256, 4096}) {
+    scene::Scene s = randomLights(count, 1000 + static_cast<std::uint64_t>(count));
+    const std::vector<scene::PointLight> lights = std::move(s.lights.points);
+    s.lights.points.clear();
+    expectLightsMatchDeferred(s, lights, 0.005, std::to_string(count) + "_lights");
+  }
+}
+
+// A light of radius 8 around the camera (the camera is inside its volume: a volume drawn by its front
+// faces, or a tile test that mishandled it, would lose it), beside one ordinary light.
+TEST_F(DeferredModes, CameraInsideALightVolumeMatchesTheFullScreenLoop) {
+  scene::Scene s = randomLights(1, 7);
+  const scene::PointLight around =
+      test_scenes::light(s.camera.position + glm::vec3(0.2f, -0.3f, -0.4f), {0.9f, 0.8f, 0.6f}, 6.0f, 8.0f);
+  expectLightsMatchDeferred(s, {around}, 0.25, "camera_inside");
+}
+
+// The camera close over the floor (near plane 0.5), a light beside it whose sphere straddles the near
+// plane (centre at view depth 0.3, 1.7 to the right: the camera is outside it) and reaches the floor
+// in front: part of its volume is clipped away, the lit floor is not.
+TEST_F(DeferredModes, LightVolumeCutByTheNearPlaneMatchesTheFullScreenLoop) {
+  scene::Scene s = randomLights(1, 11);
+  s.camera = test_scenes::camera({0.0f, 0.6f, 1.5f}, {0.0f, 0.0f, -1.0f}, 60.0f, 0.5f, 20.0f);
+  const glm::vec3 forward = glm::normalize(s.camera.target - s.camera.position);
+  const glm::vec3 right = glm::normalize(glm::cross(forward, s.camera.up));
+  const scene::PointLight cut =
+      test_scenes::light(s.camera.position + 0.3f * forward + 1.7f * right, {1.0f, 0.6f, 0.3f}, 3.0f, 1.6f);
+  expectLightsMatchDeferred(s, {cut}, 0.1, "near_cut");
+}
+
+// A far plane at 4.6 cuts the far part of the floor and a light sphere whose centre lies beyond it:
+// the surfaces in front of the far plane inside the sphere must still be lit (a proxy whose back
+// faces the far plane clipped would lose them).
+TEST_F(DeferredModes, LightVolumeCutByTheFarPlaneMatchesTheFullScreenLoop) {
+  scene::Scene s = randomLights(1, 13);
+  s.camera = test_scenes::camera({0.0f, 1.0f, 3.0f}, {0.0f, 0.0f, -2.0f}, 60.0f, 0.1f, 4.6f);
+  const scene::PointLight cut = test_scenes::light({0.0f, 0.4f, -2.0f}, {0.4f, 0.7f, 1.0f}, 8.0f, 2.5f);
+  expectLightsMatchDeferred(s, {cut}, 0.025, "far_cut");
+}
+
+// The proxy covers the unit sphere: a closed triangle list whose every face, counter-clockwise seen
+// from outside, has its plane at distance >= 1 from the centre (for a convex polyhedron, the
+// inscribed radius), recomputed here in double precision.
+TEST(LightProxy, EveryFacePlaneIsOutsideTheUnitSphereAndFacesOutward) {
+  const std::vector<glm::vec3> t = render::lightProxyTriangles();
+  ASSERT_EQ(t.size() % 3, 0u);
+  ASSERT_GE(t.size(), 3u * 20u);
+  double inscribed = std::numeric_limits<double>::max(), circumscribed = 0.0;
+  for (std::size_t i = 0; i < t.size(); i += 3) {
+    const glm::dvec3 a(t[i]), b(t[i + 1]), c(t[i + 2]);
+    const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+    EXPECT_GT(glm::dot(n, a), 0.0) << "face " << i / 3 << " is clockwise seen from outside";
+    inscribed = std::min(inscribed, glm::dot(n, a));
+    circumscribed = std::max({circumscribed, glm::length(a), glm::length(b), glm::length(c)});
+  }
+  EXPECT_GE(inscribed, 1.0);
+  EXPECT_LT(circumscribed, 1.2) << "a much larger proxy would shade needless fragments";
+}
+
+}  // namespace
