@@ -320,13 +320,16 @@ TEST_F(Render, FactoryBuildsForwardAndDeferredAndNamesTheModesItLacks) {
   const render::GpuScene gpuScene(*context, setup.scene);
   EXPECT_EQ(render::makeRenderer("forward", *context, gpuScene, target)->mode(), "forward");
   EXPECT_EQ(render::makeRenderer("deferred", *context, gpuScene, target)->mode(), "deferred");
-  for (const char* mode : {"deferred-subpass", "deferred-volumes", "deferred-tiled"}) {
+  EXPECT_EQ(render::makeRenderer("deferred-volumes", *context, gpuScene, target)->mode(), "deferred-volumes");
+  EXPECT_EQ(render::makeRenderer("deferred-tiled", *context, gpuScene, target)->mode(), "deferred-tiled");
+  for (const char* mode : {"deferred-subpass"}) {
     try {
       (void)render::makeRenderer(mode, *context, gpuScene, target);
       ADD_FAILURE() << mode << " is not built yet and must throw";
     } catch (const fw::Error& e) {
       EXPECT_EQ(std::string(e.what()),
-                "render mode '" + std::string(mode) + "' is not built yet; available: forward, deferred");
+                "render mode '" + std::string(mode) +
+                    "' is not built yet; available: forward, deferred, deferred-volumes, deferred-tiled");
     }
   }
   try {
@@ -335,11 +338,11 @@ TEST_F(Render, FactoryBuildsForwardAndDeferredAndNamesTheModesItLacks) {
   } catch (const fw::Error& e) {
     EXPECT_NE(std::string(e.what()).find("deferred-tiled"), std::string::npos) << "should list the modes: " << e.what();
   }
-  scene::Scene tiledScene = setup.scene;
-  tiledScene.render.mode = "deferred-tiled";
-  EXPECT_THROW((void)render::renderOffscreen(*context, tiledScene, 16, 16, render::DebugView::Composite), fw::Error)
+  scene::Scene unbuiltScene = setup.scene;
+  unbuiltScene.render.mode = "deferred-subpass";
+  EXPECT_THROW((void)render::renderOffscreen(*context, unbuiltScene, 16, 16, render::DebugView::Composite), fw::Error)
       << "renderOffscreen follows the scene's mode";
-  EXPECT_NO_THROW((void)render::renderOffscreen(*context, tiledScene, 16, 16, render::DebugView::Composite, "forward"));
+  EXPECT_NO_THROW((void)render::renderOffscreen(*context, unbuiltScene, 16, 16, render::DebugView::Composite, "forward"));
 }
 
 TEST_F(Render, FaceTowardTheLightIsBrighterThanFaceAwayFromIt) {
