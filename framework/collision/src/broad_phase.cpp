@@ -170,6 +170,27 @@ class SahBuilder {
 
 glm::dmat4 worldOf(const Collider& c) { return glm::dmat4(c.world); }
 
+/// Depth-first walk of the tree with an explicit stack: descends into every node whose bounds pass
+/// `enters`, and calls `visit(id)` for each leaf id held by an entered leaf node. A visit that
+/// returns true ends the walk early, and then so does walkLeaves (it returns true).
+template <class Enters, class Visit>
+bool walkLeaves(std::span<const BvhNode> nodes, std::span<const std::uint32_t> leafOrder, Enters enters, Visit visit) {
+  SmallStack<std::uint32_t, kStack> stack;
+  stack.push(0);
+  while (!stack.empty()) {
+    const BvhNode& node = nodes[stack.pop()];
+    if (!enters(node.bounds)) continue;
+    if (!node.isLeaf) {
+      for (std::uint32_t i = 0; i < node.count; ++i) stack.push(node.first + i);
+      continue;
+    }
+    for (std::uint32_t i = 0; i < node.count; ++i) {
+      if (visit(leafOrder[node.first + i])) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------- build / refit
@@ -346,21 +367,13 @@ std::vector<std::uint32_t> BroadPhase::query(const Collider& collider, Impl impl
   const glm::dmat4 w = worldOf(collider);
   const Aabb box = worldBounds(collider, w);
   if (nodes_.empty() || box.isEmpty()) return out;
-  SmallStack<std::uint32_t, kStack> stack;
-  stack.push(0);
-  while (!stack.empty()) {
-    const BvhNode& node = nodes_[stack.pop()];
-    if (!node.bounds.overlaps(box)) continue;
-    if (!node.isLeaf) {
-      for (std::uint32_t i = 0; i < node.count; ++i) stack.push(node.first + i);
-      continue;
-    }
-    for (std::uint32_t i = 0; i < node.count; ++i) {
-      const std::uint32_t id = leafOrder_[node.first + i];
-      const Leaf& leaf = leaves_[id];
-      if (leaf.bounds.overlaps(box) && collidesWithPlaced(colliders_[id], leaf.world, collider, w, impl)) out.push_back(id);
-    }
-  }
+  walkLeaves(
+      nodes_, leafOrder_, [&](const Aabb& bounds) { return bounds.overlaps(box); },
+      [&](std::uint32_t id) {
+        const Leaf& leaf = leaves_[id];
+        if (leaf.bounds.overlaps(box) && collidesWithPlaced(colliders_[id], leaf.world, collider, w, impl)) out.push_back(id);
+        return false;
+      });
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -517,22 +530,12 @@ bool BroadPhase::anyHit(const Ray& ray) const {
   if (nodes_.empty()) return false;
   const glm::dvec3 o(ray.origin), d(ray.dir);
   const double limit = ray.tmax;
-  SmallStack<std::uint32_t, kStack> stack;
-  stack.push(0);
-  while (!stack.empty()) {
-    const BvhNode& node = nodes_[stack.pop()];
-    if (!rayBoxEntry(node.bounds, o, d, limit)) continue;
-    if (!node.isLeaf) {
-      for (std::uint32_t i = 0; i < node.count; ++i) stack.push(node.first + i);
-      continue;
-    }
-    for (std::uint32_t i = 0; i < node.count; ++i) {
-      const std::uint32_t id = leafOrder_[node.first + i];
-      const Leaf& leaf = leaves_[id];
-      if (rayBoxEntry(leaf.bounds, o, d, limit) && raycast(colliders_[id], leaf.world, ray)) return true;
-    }
-  }
-  return false;
+  return walkLeaves(
+      nodes_, leafOrder_, [&](const Aabb& bounds) { return rayBoxEntry(bounds, o, d, limit).has_value(); },
+      [&](std::uint32_t id) {
+        const Leaf& leaf = leaves_[id];
+        return rayBoxEntry(leaf.bounds, o, d, limit) && raycast(colliders_[id], leaf.world, ray);
+      });
 }
 
 }  // namespace fw::collision

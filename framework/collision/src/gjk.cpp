@@ -90,51 +90,33 @@ glm::dvec3 nearestTriangle(const glm::dvec3 a, const glm::dvec3 b, const glm::dv
     s = bestS;
     return best;
   }
+  // The simplex is reduced to the feature the nearest point lies on: one vertex or one edge p->q.
+  const auto vertex = [&s](const glm::dvec3& p) {
+    s.p[0] = p;
+    s.n = 1;
+    return p;
+  };
+  const auto edge = [&s](const glm::dvec3& p, const glm::dvec3& q, double t) {
+    s.p[0] = p;
+    s.p[1] = q;
+    s.n = 2;
+    return p + t * (q - p);
+  };
   const glm::dvec3 ap = -a;
   const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
-  if (d1 <= 0.0 && d2 <= 0.0) {
-    s.p[0] = a;
-    s.n = 1;
-    return a;
-  }
+  if (d1 <= 0.0 && d2 <= 0.0) return vertex(a);
   const glm::dvec3 bp = -b;
   const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
-  if (d3 >= 0.0 && d4 <= d3) {
-    s.p[0] = b;
-    s.n = 1;
-    return b;
-  }
+  if (d3 >= 0.0 && d4 <= d3) return vertex(b);
   const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-    const double v = d1 / (d1 - d3);
-    s.p[0] = a;
-    s.p[1] = b;
-    s.n = 2;
-    return a + v * ab;
-  }
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return edge(a, b, d1 / (d1 - d3));
   const glm::dvec3 cp = -c;
   const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
-  if (d6 >= 0.0 && d5 <= d6) {
-    s.p[0] = c;
-    s.n = 1;
-    return c;
-  }
+  if (d6 >= 0.0 && d5 <= d6) return vertex(c);
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-    const double w = d2 / (d2 - d6);
-    s.p[0] = a;
-    s.p[1] = c;
-    s.n = 2;
-    return a + w * ac;
-  }
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return edge(a, c, d2 / (d2 - d6));
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    s.p[0] = b;
-    s.p[1] = c;
-    s.n = 2;
-    return b + w * (c - b);
-  }
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) return edge(b, c, (d4 - d3) / ((d4 - d3) + (d5 - d6)));
   // Inside the face: the projection of the origin on the plane.
   s.p[0] = a;
   s.p[1] = b;
