@@ -46,6 +46,24 @@ struct Simplex {
   int n = 0;
 };
 
+/// The nearest to the origin of several candidate points, with the simplex each was found on.
+struct Nearest {
+  double distance2 = std::numeric_limits<double>::infinity();
+  glm::dvec3 point{};
+  Simplex simplex;
+  bool found = false;  // whether any candidate was kept
+  /// Keeps q (found on simplex t) when it is strictly nearer than the best so far.
+  void offer(const glm::dvec3& q, const Simplex& t) {
+    const double d = glm::dot(q, q);
+    if (d < distance2) {
+      distance2 = d;
+      point = q;
+      simplex = t;
+      found = true;
+    }
+  }
+};
+
 /// Nearest point to the origin on segment ab; reduces s to the supporting vertices.
 glm::dvec3 nearestSegment(const glm::dvec3 a, const glm::dvec3 b, Simplex& s) {
   const glm::dvec3 ab = b - a;
@@ -74,21 +92,12 @@ glm::dvec3 nearestTriangle(const glm::dvec3 a, const glm::dvec3 b, const glm::dv
   const glm::dvec3 n = glm::cross(ab, ac);
   const double n2 = glm::dot(n, n);
   if (!(n2 > 1e-24 * glm::dot(ab, ab) * glm::dot(ac, ac))) {
-    glm::dvec3 best{};
-    double bestD = std::numeric_limits<double>::infinity();
-    Simplex tmp, bestS;
+    Nearest nearest;
+    Simplex tmp;
     const glm::dvec3 pts[3] = {a, b, c};
-    for (int i = 0; i < 3; ++i) {
-      const glm::dvec3 q = nearestSegment(pts[i], pts[(i + 1) % 3], tmp);
-      const double d = glm::dot(q, q);
-      if (d < bestD) {
-        bestD = d;
-        best = q;
-        bestS = tmp;
-      }
-    }
-    s = bestS;
-    return best;
+    for (int i = 0; i < 3; ++i) nearest.offer(nearestSegment(pts[i], pts[(i + 1) % 3], tmp), tmp);
+    s = nearest.simplex;
+    return nearest.point;
   }
   // The simplex is reduced to the feature the nearest point lies on: one vertex or one edge p->q.
   const auto vertex = [&s](const glm::dvec3& p) {
@@ -144,20 +153,15 @@ bool nearestTetrahedron(Simplex& s, glm::dvec3& v) {
     inside = inside && !candidate[f];
   }
   if (inside) return false;
-  double bestD = std::numeric_limits<double>::infinity();
-  Simplex bestS;
+  Nearest nearest;
   for (int f = 0; f < 4; ++f) {
     if (!candidate[f]) continue;
     Simplex t;
     const glm::dvec3 q = nearestTriangle(face[f][0], face[f][1], face[f][2], t);
-    const double dq = glm::dot(q, q);
-    if (dq < bestD) {
-      bestD = dq;
-      v = q;
-      bestS = t;
-    }
+    nearest.offer(q, t);
   }
-  s = bestS;
+  if (nearest.found) v = nearest.point;
+  s = nearest.simplex;
   return true;
 }
 
