@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace fw::collision {
 
@@ -102,21 +103,17 @@ int satParallelepipeds(const WorldObb& a, const WorldObb& b) {
     const double rb = std::abs(glm::dot(f[0], axis)) + std::abs(glm::dot(f[1], axis)) + std::abs(glm::dot(f[2], axis));
     return std::abs(glm::dot(t, axis)) - (ra + rb) > 1e-12 * size * norm1(axis);
   };
-  for (int i = 0; i < 3; ++i) {
-    const glm::dvec3& u = e[(i + 1) % 3];
-    const glm::dvec3& v = e[(i + 2) % 3];
-    const glm::dvec3 n = glm::cross(u, v);
-    if (separates(n)) return 0;
-    decisive = decisive && wellConditioned(u, v, n) &&
-               std::abs(glm::dot(n, e[i])) >= 1e-3 * std::sqrt(glm::dot(n, n) * glm::dot(e[i], e[i]));
-  }
-  for (int i = 0; i < 3; ++i) {
-    const glm::dvec3& u = f[(i + 1) % 3];
-    const glm::dvec3& v = f[(i + 2) % 3];
-    const glm::dvec3 n = glm::cross(u, v);
-    if (separates(n)) return 0;
-    decisive = decisive && wellConditioned(u, v, n) &&
-               std::abs(glm::dot(n, f[i])) >= 1e-3 * std::sqrt(glm::dot(n, n) * glm::dot(f[i], f[i]));
+  // The face normals of a, then of b (the cross product of a face's two edges).
+  for (const std::array<glm::dvec3, 3>* edges : {&e, &f}) {
+    const std::array<glm::dvec3, 3>& g = *edges;
+    for (int i = 0; i < 3; ++i) {
+      const glm::dvec3& u = g[(i + 1) % 3];
+      const glm::dvec3& v = g[(i + 2) % 3];
+      const glm::dvec3 n = glm::cross(u, v);
+      if (separates(n)) return 0;
+      decisive = decisive && wellConditioned(u, v, n) &&
+                 std::abs(glm::dot(n, g[i])) >= 1e-3 * std::sqrt(glm::dot(n, n) * glm::dot(g[i], g[i]));
+    }
   }
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
