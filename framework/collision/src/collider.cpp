@@ -205,26 +205,30 @@ bool leafPair(const Collider& a, const glm::dmat4& wa, const Collider& b, const 
   return table[static_cast<int>(x.type) * kLeafTypeCount + static_cast<int>(y.type)](x, wx, y, wy);
 }
 
-/// The course's BVH test of one placed leaf against a flattened tree: every bvh node is first
-/// tested as its aggregate AABB (an aabb collider) against the leaf and its subtree skipped on a
-/// miss; the leaves that remain are tested directly.
-bool legacyLeafVsTree(const Collider& leaf, const glm::dmat4& wl, const std::vector<detail::FlatNode>& tree) {
+/// The course's walk of a flattened tree: every bvh node is first tested as its aggregate AABB (an
+/// aabb collider, identity world) with `keepNode` and its subtree skipped on a miss (an empty node
+/// is skipped too); true at the first leaf for which `leafHits(node)` is true.
+template <class KeepNode, class LeafHits>
+bool anyLeafOfPrunedTree(const std::vector<detail::FlatNode>& tree, KeepNode keepNode, LeafHits leafHits) {
   std::size_t i = 0;
   while (i < tree.size()) {
     const detail::FlatNode& node = tree[i];
     if (node.collider->type == ShapeType::Bvh) {
-      if (node.bounds.isEmpty()) {
-        i = node.end;
-        continue;
-      }
-      const Collider box = Collider::aabb(node.bounds.min, node.bounds.max);
-      i = leafPair(box, glm::dmat4(1.0), leaf, wl, Impl::Legacy) ? i + 1 : node.end;
+      i = !node.bounds.isEmpty() && keepNode(Collider::aabb(node.bounds.min, node.bounds.max)) ? i + 1 : node.end;
       continue;
     }
-    if (leafPair(*node.collider, node.world, leaf, wl, Impl::Legacy)) return true;
+    if (leafHits(node)) return true;
     ++i;
   }
   return false;
+}
+
+/// The course's BVH test of one placed leaf against a flattened tree: bvh nodes pruned by their
+/// aggregate box against the leaf, the remaining leaves tested directly.
+bool legacyLeafVsTree(const Collider& leaf, const glm::dmat4& wl, const std::vector<detail::FlatNode>& tree) {
+  return anyLeafOfPrunedTree(
+      tree, [&](const Collider& box) { return leafPair(box, glm::dmat4(1.0), leaf, wl, Impl::Legacy); },
+      [&](const detail::FlatNode& node) { return leafPair(*node.collider, node.world, leaf, wl, Impl::Legacy); });
 }
 
 /// legacy with at least one bvh. Against a leaf: legacyLeafVsTree. Two bvhs: the first (in the
@@ -243,22 +247,9 @@ bool legacyTree(const Collider& a, const glm::dmat4& wa, const Collider& b, cons
   const std::vector<detail::FlatNode> tx = detail::flatten(x, wx), ty = detail::flatten(y, wy);
   if (ty[0].bounds.isEmpty()) return false;
   const Collider boxY = Collider::aabb(ty[0].bounds.min, ty[0].bounds.max);
-  std::size_t i = 0;
-  while (i < tx.size()) {
-    const detail::FlatNode& node = tx[i];
-    if (node.collider->type == ShapeType::Bvh) {
-      if (node.bounds.isEmpty()) {
-        i = node.end;
-        continue;
-      }
-      const Collider box = Collider::aabb(node.bounds.min, node.bounds.max);
-      i = leafPair(box, glm::dmat4(1.0), boxY, glm::dmat4(1.0), Impl::Legacy) ? i + 1 : node.end;
-      continue;
-    }
-    if (legacyLeafVsTree(*node.collider, node.world, ty)) return true;
-    ++i;
-  }
-  return false;
+  return anyLeafOfPrunedTree(
+      tx, [&](const Collider& box) { return leafPair(box, glm::dmat4(1.0), boxY, glm::dmat4(1.0), Impl::Legacy); },
+      [&](const detail::FlatNode& node) { return legacyLeafVsTree(*node.collider, node.world, ty); });
 }
 
 bool dispatch(const Collider& a, const glm::dmat4& wa, const Collider& b, const glm::dmat4& wb, Impl impl) {
