@@ -521,6 +521,20 @@ TEST_F(Render, SrgbTargetStoresTheSameBytesAsUnormTarget) {
   }
 }
 
+// A clear colour on a rounding tie (0.1 * 255 = 25.5) must not be handed to the device as such:
+// conforming devices round a tie either way (lavapipe 26, NVIDIA 25 were seen), so the value
+// given is the byte the contract names, round(255 c), as k / 255, which every device stores as k.
+TEST_F(Render, ClearValueIsTheContractsByteWhateverTheDevicesTieRule) {
+  scene::Scene s = rotatedCube().scene;
+  s.render.clearColor = glm::vec3(0.1f, 0.5f, 0.3f);  // 25.5, 127.5, 76.5: every channel a tie
+  core::OffscreenTarget target(*context, VkExtent2D{4, 4}, 1);
+  const glm::vec4 clear = render::storedClearColor(s, target);
+  for (int i = 0; i < 3; ++i) {
+    const double scaled = static_cast<double>(clear[i]) * 255.0;
+    EXPECT_NEAR(scaled, static_cast<double>(to8(s.render.clearColor[i])), 1e-4) << "channel " << i;
+  }
+}
+
 // ---- the interactive cameras (plain math, hand-computed expectations) ----
 
 void expectNear(glm::vec3 got, glm::vec3 want, const char* what) {

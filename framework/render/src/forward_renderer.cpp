@@ -1,5 +1,6 @@
 #include "fw/render/forward_renderer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -37,10 +38,16 @@ namespace {
 float srgbDecode(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
 }  // namespace
 
-// The background is stored as round(255 * clearColor) (lighting.glsl, "Output"): on an *_SRGB
-// target, which encodes on store, the clear value is decoded first so the stored bytes match.
+// The background is stored as round(255 * clearColor) (lighting.glsl, "Output"). The value handed
+// to the device is that byte k as k / 255, not clearColor itself: a colour such as 0.1 lies on a tie
+// (25.5) that conforming devices round either way (NVIDIA and lavapipe differ), while k / 255
+// converts to k on every device. On an *_SRGB target, which encodes on store, it is decoded first.
 glm::vec4 storedClearColor(const scene::Scene& scene, const core::RenderTarget& target) {
-  glm::vec3 c = scene.render.clearColor;
+  glm::vec3 c;
+  for (int i = 0; i < 3; ++i) {
+    const double byte = std::round(std::clamp(static_cast<double>(scene.render.clearColor[i]), 0.0, 1.0) * 255.0);
+    c[i] = static_cast<float>(byte / 255.0);
+  }
   if (core::isSrgbFormat(target.colorFormat())) c = {srgbDecode(c.r), srgbDecode(c.g), srgbDecode(c.b)};
   return glm::vec4(c, 1.0f);
 }
