@@ -1,7 +1,7 @@
 # tests/core: Context on lavapipe, offscreen render + readback, window swapchain under Xvfb.
 # Every test runs with TESTBED_VALIDATION=1 and ends asserting zero validation messages.
 add_executable(core_tests context_test.cpp offscreen_test.cpp pass_timer_test.cpp)
-target_link_libraries(core_tests PRIVATE fw_core GTest::gtest_main testbed_warnings)
+target_link_libraries(core_tests PRIVATE fw_core test_vulkan GTest::gtest_main testbed_warnings)
 gtest_discover_tests(core_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" LABELS core TIMEOUT 120)
 
 # The window test needs an X server: xvfb-run starts a private one for the whole executable.

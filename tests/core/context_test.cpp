@@ -11,18 +11,11 @@
 
 #include "fw/core/context.hpp"
 #include "fw/core/handle.hpp"
+#include "vulkan_fixture.hpp"
 
 namespace {
 
 using fw::core::Context;
-using fw::core::ContextOptions;
-
-ContextOptions validated(std::string device = {}) {
-  ContextOptions o;
-  o.validation = true;
-  o.deviceName = std::move(device);
-  return o;
-}
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -41,7 +34,7 @@ int typeRank(VkPhysicalDeviceType t) {
 
 TEST(Context, AutomaticChoicePrefersTheBestDeviceType) {
   ::unsetenv("TESTBED_DEVICE");
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   ASSERT_NE(context.physicalDevice(), VK_NULL_HANDLE);
   ASSERT_NE(context.device(), VK_NULL_HANDLE);
   EXPECT_TRUE(context.validationEnabled());
@@ -61,7 +54,7 @@ TEST(Context, AutomaticChoicePrefersTheBestDeviceType) {
 }
 
 TEST(Context, GraphicsQueueFamilyIsValid) {
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   std::uint32_t n = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(context.physicalDevice(), &n, nullptr);
   std::vector<VkQueueFamilyProperties> families(n);
@@ -74,7 +67,7 @@ TEST(Context, GraphicsQueueFamilyIsValid) {
 }
 
 TEST(Context, FindMemoryTypeFindsHostVisibleCoherentMemory) {
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   const VkMemoryPropertyFlags wanted = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
   const std::uint32_t index = context.findMemoryType(~0u, wanted);
   VkPhysicalDeviceMemoryProperties mem{};
@@ -88,7 +81,7 @@ TEST(Context, FindMemoryTypeFindsHostVisibleCoherentMemory) {
 }
 
 TEST(Context, DepthFormatSupportsDepthAttachments) {
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   const VkFormat depth = context.depthFormat();
   VkFormatProperties props{};
   vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), depth, &props);
@@ -129,7 +122,7 @@ struct RawBuffer {
 };
 
 TEST(Context, SubmitImmediateRunsTheRecordedCommands) {
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   VkDevice dev = context.device();
   constexpr VkDeviceSize kSize = 1024;
   {
@@ -155,7 +148,7 @@ TEST(Context, SubmitImmediateRunsTheRecordedCommands) {
 // A fill at an offset that is not a multiple of 4 is invalid (VUID-vkCmdFillBuffer-dstOffset-00025);
 // it is only recorded, never submitted, so the driver never executes it.
 TEST(Context, ValidationMessagesAreCounted) {
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   ASSERT_TRUE(context.validationEnabled());
   VkDevice dev = context.device();
   const RawBuffer raw(context, 64, 0);
@@ -176,11 +169,11 @@ TEST(Context, ValidationMessagesAreCounted) {
 }
 
 TEST(Context, SelectsLlvmpipeByCaseInsensitiveName) {
-  Context probe(validated());
+  Context probe(test_vulkan::validatedOptions());
   const auto names = probe.availableDeviceNames();
   const bool hasLavapipe = std::any_of(names.begin(), names.end(), [](const std::string& n) { return lower(n).find("llvmpipe") != std::string::npos; });
   if (!hasLavapipe) GTEST_SKIP() << "lavapipe (mesa-vulkan-drivers) is not installed";
-  Context context(validated("LLVMpipe"));
+  Context context(test_vulkan::validatedOptions("LLVMpipe"));
   EXPECT_NE(lower(context.deviceName()).find("llvmpipe"), std::string::npos);
   EXPECT_EQ(context.properties().deviceType, VK_PHYSICAL_DEVICE_TYPE_CPU);
   EXPECT_EQ(context.validationMessageCount(), 0u);
@@ -188,21 +181,21 @@ TEST(Context, SelectsLlvmpipeByCaseInsensitiveName) {
 }
 
 TEST(Context, EnvironmentVariableSelectsTheDevice) {
-  Context probe(validated());
+  Context probe(test_vulkan::validatedOptions());
   const std::string first = probe.availableDeviceNames().front();
   ::setenv("TESTBED_DEVICE", lower(first).c_str(), 1);
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   ::unsetenv("TESTBED_DEVICE");
   EXPECT_EQ(context.deviceName(), first);
   EXPECT_EQ(context.validationMessageCount(), 0u);
 }
 
 TEST(Context, UnknownDeviceNameThrowsListingTheDevices) {
-  Context probe(validated());
+  Context probe(test_vulkan::validatedOptions());
   const auto names = probe.availableDeviceNames();
   ASSERT_FALSE(names.empty());
   try {
-    Context context(validated("no-such-gpu-7f3a"));
+    Context context(test_vulkan::validatedOptions("no-such-gpu-7f3a"));
     FAIL() << "an unknown device name must throw";
   } catch (const fw::Error& e) {
     const std::string message = e.what();
@@ -237,7 +230,7 @@ std::optional<std::string> contextErrorWith(const char* var1, const char* var2, 
   ScopedEnv env1(var1, value);
   ScopedEnv env2(var2, value);
   try {
-    Context context(validated());
+    Context context(test_vulkan::validatedOptions());
     return std::nullopt;
   } catch (const fw::Error& e) {
     return std::string(e.what());

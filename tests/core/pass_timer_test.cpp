@@ -9,19 +9,14 @@
 #include "fw/core/buffer.hpp"
 #include "fw/core/context.hpp"
 #include "fw/core/pass_timer.hpp"
+#include "vulkan_fixture.hpp"
 
 namespace {
 
 using namespace fw::core;
 
-ContextOptions validated() {
-  ContextOptions o;
-  o.validation = true;
-  return o;
-}
-
 TEST(PassTimer, MarksComeBackInOrderAndWithinTheHostsWallTime) {
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   PassTimer timer(context, 4);
   // Real work between the marks: two fills of a 64 MiB device buffer.
   constexpr VkDeviceSize kBytes = VkDeviceSize{64} << 20;
@@ -50,7 +45,7 @@ TEST(PassTimer, MarksComeBackInOrderAndWithinTheHostsWallTime) {
 }
 
 TEST(PassTimer, MoreMarksThanRoomIsAnError) {
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   PassTimer timer(context, 1);
   EXPECT_THROW(context.submitImmediate([&](VkCommandBuffer cmd) {
                  timer.begin(cmd);

@@ -18,27 +18,13 @@
 #include "fw/gpu/render_pass.hpp"
 #include "fw/gpu/texture.hpp"
 #include "fw/gpu/vertex_descriptor.hpp"
+#include "vulkan_fixture.hpp"
 
 namespace {
 
 using namespace fw;
 
-class Gpu : public ::testing::Test {
- protected:
-  void SetUp() override {
-    core::ContextOptions options;
-    options.applicationName = "gpu_tests";
-    options.validation = true;
-    context = std::make_unique<core::Context>(options);
-    ASSERT_TRUE(context->validationEnabled()) << "these tests need the Khronos validation layer";
-  }
-  void TearDown() override {
-    if (!context) return;  // SetUp failed (no device): already reported
-    context->waitIdle();
-    EXPECT_EQ(context->validationMessageCount(), 0u) << "validation messages were printed above";
-  }
-  std::unique_ptr<core::Context> context;
-};
+class Gpu : public test_vulkan::ValidatedContextTest {};
 
 std::vector<std::byte> randomBytes(std::size_t n, unsigned seed) {
   std::mt19937 rng(seed);

@@ -15,7 +15,7 @@ endif()
 if(TARGET oracle_cpu_shading AND TARGET test_image_check AND TARGET fw_render)
   add_executable(reference_match_tests reference_match_test.cpp deferred_gbuffer_test.cpp)
   target_include_directories(reference_match_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
-  target_link_libraries(reference_match_tests PRIVATE oracle_cpu_shading test_image_check fw_render fw_scene
+  target_link_libraries(reference_match_tests PRIVATE oracle_cpu_shading test_image_check test_vulkan fw_render fw_scene
                                                       GTest::gtest_main testbed_warnings)
   target_compile_definitions(reference_match_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(reference_match_tests testbed_shaders)

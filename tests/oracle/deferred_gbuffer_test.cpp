@@ -25,6 +25,7 @@
 #include "fw/render/gpu_scene.hpp"
 #include "fw/scene/scene.hpp"
 #include "oracle/cpu_shading/reference.hpp"
+#include "vulkan_fixture.hpp"
 
 namespace {
 
@@ -55,20 +56,8 @@ std::vector<glm::vec4> halfTexels(const std::vector<std::byte>& bytes) {
   return out;
 }
 
-class DeferredGBufferFixture : public ::testing::Test {
+class DeferredGBufferFixture : public test_vulkan::ValidatedContextTest {
  protected:
-  void SetUp() override {
-    core::ContextOptions options;
-    options.applicationName = "deferred_gbuffer_tests";
-    options.validation = true;
-    context = std::make_unique<core::Context>(options);
-    ASSERT_TRUE(context->validationEnabled()) << "these tests need the Khronos validation layer";
-  }
-  void TearDown() override {
-    if (!context) return;
-    context->waitIdle();
-    EXPECT_EQ(context->validationMessageCount(), 0u) << "validation messages were printed above";
-  }
   [[nodiscard]] Readback render(const scene::Scene& s, std::uint32_t w, std::uint32_t h) const {
     core::OffscreenTarget target(*context, VkExtent2D{w, h}, 1, VK_FORMAT_R8G8B8A8_UNORM);
     const render::GpuScene gpuScene(*context, s);
@@ -87,7 +76,6 @@ class DeferredGBufferFixture : public ::testing::Test {
     std::memcpy(r.depth.data(), depth.data(), depth.size());
     return r;
   }
-  std::unique_ptr<core::Context> context;
 };
 
 class DeferredGBuffer : public DeferredGBufferFixture, public ::testing::WithParamInterface<std::string> {};

@@ -24,27 +24,15 @@
 #include "image_check.hpp"
 #include "oracle/cpu_shading/reference.hpp"
 #include "test_scenes.hpp"
+#include "vulkan_fixture.hpp"
 
 namespace {
 
 namespace cs = oracle::cpu_shading;
 using namespace fw;
 
-class ReferenceMatch : public ::testing::Test {
+class ReferenceMatch : public test_vulkan::ValidatedContextTest {
  protected:
-  void SetUp() override {
-    core::ContextOptions options;
-    options.applicationName = "reference_match_tests";
-    options.validation = true;
-    context = std::make_unique<core::Context>(options);
-    ASSERT_TRUE(context->validationEnabled()) << "these tests need the Khronos validation layer";
-  }
-  void TearDown() override {
-    if (!context) return;
-    context->waitIdle();
-    EXPECT_EQ(context->validationMessageCount(), 0u) << "validation messages were printed above";
-  }
-
   [[nodiscard]] cs::Image8 gpu(const scene::Scene& s, std::uint32_t w, std::uint32_t h, const std::string& view,
                                const std::string& mode = "forward") const {
     render::Image8 img = render::renderOffscreen(*context, s, w, h, render::parseDebugView(view), mode);
@@ -60,7 +48,6 @@ class ReferenceMatch : public ::testing::Test {
     return test_images::imagesMatch(gpu(s, w, h, view, mode), cs::viewImage(frame, v), frame.coverage,
                                     cs::clearColor8(s.render.clearColor), tolerance, view + "_" + mode);
   }
-  std::unique_ptr<core::Context> context;
 };
 
 // ---- every shipped scene x every view of the renderer x two sizes ----

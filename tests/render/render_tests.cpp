@@ -24,6 +24,7 @@
 #include "fw/render/renderer.hpp"
 #include "fw/render/offscreen.hpp"
 #include "fw/scene/scene.hpp"
+#include "vulkan_fixture.hpp"
 
 namespace {
 
@@ -73,22 +74,7 @@ scene::Scene cubeScene(const glm::mat4& world) {
   return s;
 }
 
-class Render : public ::testing::Test {
- protected:
-  void SetUp() override {
-    core::ContextOptions options;
-    options.applicationName = "render_tests";
-    options.validation = true;
-    context = std::make_unique<core::Context>(options);
-    ASSERT_TRUE(context->validationEnabled()) << "these tests need the Khronos validation layer";
-  }
-  void TearDown() override {
-    if (!context) return;  // SetUp failed (no device): already reported
-    context->waitIdle();
-    EXPECT_EQ(context->validationMessageCount(), 0u) << "validation messages were printed above";
-  }
-  std::unique_ptr<core::Context> context;
-};
+class Render : public test_vulkan::ValidatedContextTest {};
 
 struct Pixel {
   int r, g, b, a;
