@@ -1,5 +1,6 @@
 // A minimal raw-Vulkan clear pass for the core tests: one render pass that clears the target's
-// colour image and leaves it in target.finalLayout(), plus one framebuffer per target image.
+// colour image and leaves it in target.finalLayout(), plus one framebuffer per target image; and
+// ClearPassSample, the BaseProject sample the tests run that draws nothing but it.
 // Deliberately independent of fw::gpu so that core is tested on its own.
 #pragma once
 
@@ -7,8 +8,10 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "fw/core/base_project.hpp"
 #include "fw/core/context.hpp"
 #include "fw/core/render_target.hpp"
 
@@ -109,6 +112,32 @@ class ClearPass {
   VkRenderPass renderPass_ = VK_NULL_HANDLE;
   std::vector<VkFramebuffer> framebuffers_;
   VkExtent2D extent_{};
+};
+
+/// A sample whose only pass is a ClearPass to frameColor(): made in pipelinesAndDescriptorSetsInit
+/// and dropped in pipelinesAndDescriptorSetsCleanup, as a sample's swapchain-dependent objects are
+/// (both calls counted).
+class ClearPassSample : public BaseProject {
+ public:
+  int pipelineInits = 0, pipelineCleanups = 0;
+  std::optional<ClearPass> pass;
+
+ protected:
+  void pipelinesAndDescriptorSetsInit() override {
+    ++pipelineInits;
+    pass.emplace(context(), target());
+  }
+  void pipelinesAndDescriptorSetsCleanup() override {
+    ++pipelineCleanups;
+    pass.reset();
+  }
+  void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
+    pass->record(cmd, imageIndex, frameColor());
+  }
+  /// The colour this frame clears to: clearColor.
+  [[nodiscard]] virtual std::array<float, 4> frameColor() const {
+    return {clearColor.r, clearColor.g, clearColor.b, clearColor.a};
+  }
 };
 
 }  // namespace fw::core::test

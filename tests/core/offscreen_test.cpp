@@ -13,16 +13,11 @@
 #include "fw/core/context.hpp"
 #include "fw/core/frame_loop.hpp"
 #include "fw/core/offscreen_target.hpp"
+#include "vulkan_fixture.hpp"
 
 namespace {
 
 using namespace fw::core;
-
-ContextOptions validated() {
-  ContextOptions o;
-  o.validation = true;
-  return o;
-}
 
 // The oracle: Vulkan's float -> 8-bit UNORM conversion, round(c * 255). Test colours must stay
 // clear of .5 ties (0.9 * 255 = 229.5 in float arithmetic), where single-precision devices may
@@ -53,7 +48,7 @@ std::size_t countMismatches(const std::vector<std::uint8_t>& pixels, std::array<
 
 
 TEST(Offscreen, ClearColourReadsBackExactly) {
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   OffscreenTarget target(context, {64, 48}, 1);
   test::ClearPass pass(context, target);
   FrameLoop loop(context, target);
@@ -69,7 +64,7 @@ TEST(Offscreen, ClearColourReadsBackExactly) {
 }
 
 TEST(Offscreen, EachImageKeepsItsOwnFrame) {
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   OffscreenTarget target(context, {32, 32}, 3);
   test::ClearPass pass(context, target);
   FrameLoop loop(context, target, 2);
@@ -93,7 +88,7 @@ TEST(Offscreen, EachImageKeepsItsOwnFrame) {
 }
 
 TEST(Offscreen, BgraImagesReadBackAsRgba) {
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   OffscreenTarget target(context, {16, 8}, 1, VK_FORMAT_B8G8R8A8_UNORM);
   test::ClearPass pass(context, target);
   FrameLoop loop(context, target, 1);
@@ -107,14 +102,14 @@ TEST(Offscreen, BgraImagesReadBackAsRgba) {
 }
 
 TEST(Offscreen, ImagesStartClearedToZero) {
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   OffscreenTarget target(context, {8, 8}, 2);
   EXPECT_EQ(countMismatches(target.readback(1), {0, 0, 0, 0}), 0u);
   EXPECT_EQ(context.validationMessageCount(), 0u);
 }
 
 TEST(Offscreen, ResizeRecreatesImagesAndBumpsGeneration) {
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   OffscreenTarget target(context, {8, 8}, 2);
   const std::uint64_t before = target.generation();
   target.resize({20, 10});
@@ -126,7 +121,7 @@ TEST(Offscreen, ResizeRecreatesImagesAndBumpsGeneration) {
 }
 
 TEST(Offscreen, NullSemaphoresAndRealSemaphoresAreBothValid) {
-  Context context(validated());
+  Context context(test_vulkan::validatedOptions());
   OffscreenTarget target(context, {4, 4}, 2);
   VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
   VkSemaphore sem = VK_NULL_HANDLE;
@@ -143,11 +138,10 @@ TEST(Offscreen, NullSemaphoresAndRealSemaphoresAreBothValid) {
 }
 
 // The course lifecycle, headless: a sample that clears to its clearColor.
-class ClearSample : public BaseProject {
+class ClearSample : public test::ClearPassSample {
  public:
-  int initCalls = 0, cleanupCalls = 0, localInitCalls = 0, localCleanupCalls = 0, uniformCalls = 0, frameHooks = 0;
+  int localInitCalls = 0, localCleanupCalls = 0, uniformCalls = 0, frameHooks = 0;
   std::vector<std::uint64_t> framesSeenByHook;  // frameCount() when onFrame ran: before each frame
-  std::optional<test::ClearPass> pass;
 
  protected:
   void setWindowParameters() override {
@@ -157,14 +151,6 @@ class ClearSample : public BaseProject {
     clearColor = {0.07f, 0.61f, 0.25f, 1.0f};
   }
   void localInit() override { ++localInitCalls; }
-  void pipelinesAndDescriptorSetsInit() override {
-    ++initCalls;
-    pass.emplace(context(), target());
-  }
-  void pipelinesAndDescriptorSetsCleanup() override {
-    ++cleanupCalls;
-    pass.reset();
-  }
   void localCleanup() override { ++localCleanupCalls; }
   void onFrame() override {
     ++frameHooks;
@@ -173,9 +159,6 @@ class ClearSample : public BaseProject {
   void updateUniformBuffer(std::uint32_t frameIndex) override {
     ++uniformCalls;
     EXPECT_LT(frameIndex, framesInFlight());
-  }
-  void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
-    pass->record(cmd, imageIndex, {clearColor.r, clearColor.g, clearColor.b, clearColor.a});
   }
 };
 
@@ -196,8 +179,8 @@ TEST(BaseProjectOffscreen, RunsTheCourseLifecycleAndClears) {
   EXPECT_EQ(app.framesSeenByHook, (std::vector<std::uint64_t>{0, 1, 2})) << "the hook runs before each frame";
   EXPECT_TRUE(app.lastFrame().empty()) << "no --out: nothing kept";
   EXPECT_EQ(app.localInitCalls, 1);
-  EXPECT_EQ(app.initCalls, 1);
-  EXPECT_EQ(app.cleanupCalls, 1);
+  EXPECT_EQ(app.pipelineInits, 1);
+  EXPECT_EQ(app.pipelineCleanups, 1);
   EXPECT_EQ(app.localCleanupCalls, 1);
   ASSERT_NE(app.offscreenTarget(), nullptr);
   EXPECT_EQ(app.window(), nullptr);

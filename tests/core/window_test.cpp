@@ -4,8 +4,8 @@
 // tests GTEST_SKIP, and CTest reports them as skipped (SKIP_REGULAR_EXPRESSION), never as passed.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdlib>
-#include <optional>
 #include <string>
 
 #include "clear_pass.hpp"
@@ -15,11 +15,10 @@ namespace {
 
 using namespace fw::core;
 
-class WindowSample : public BaseProject {
+class WindowSample : public test::ClearPassSample {
  public:
-  int pipelineInits = 0, pipelineCleanups = 0, resizes = 0;
+  int resizes = 0;
   bool extentMismatch = false;
-  std::optional<test::ClearPass> pass;
 
  protected:
   void setWindowParameters() override {
@@ -28,20 +27,15 @@ class WindowSample : public BaseProject {
     windowTitle = "core window test";
     clearColor = {0.1f, 0.2f, 0.7f, 1.0f};
   }
-  void pipelinesAndDescriptorSetsInit() override {
-    ++pipelineInits;
-    pass.emplace(context(), target());
-  }
-  void pipelinesAndDescriptorSetsCleanup() override {
-    ++pipelineCleanups;
-    pass.reset();
-  }
   void onResize() override { ++resizes; }
   void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
     const VkExtent2D e = target().extent();
     if (pass->extent().width != e.width || pass->extent().height != e.height) extentMismatch = true;
+    ClearPassSample::populateCommandBuffer(cmd, imageIndex);
+  }
+  [[nodiscard]] std::array<float, 4> frameColor() const override {
     const float t = static_cast<float>(frameCount() % 60) / 60.0f;  // a changing colour
-    pass->record(cmd, imageIndex, {clearColor.r, clearColor.g + 0.2f * t, clearColor.b, clearColor.a});
+    return {clearColor.r, clearColor.g + 0.2f * t, clearColor.b, clearColor.a};
   }
 };
 
