@@ -1,21 +1,13 @@
 #include "fw/render/debug_view.hpp"
 
-#include "fw/base/error.hpp"
+#include "fw/scene/scene.hpp"
 
 namespace fw::render {
 
-const std::vector<std::string>& debugViewNames() {
-  static const std::vector<std::string> names = {"composite", "albedo", "normal", "position", "depth", "specular"};
-  return names;
-}
+// The names are the scene's (fw::scene::viewNames), in the enum's order.
+const std::vector<std::string>& debugViewNames() { return scene::viewNames(); }
 
-DebugView parseDebugView(std::string_view name) {
-  const auto& names = debugViewNames();
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == name) return static_cast<DebugView>(i);
-  }
-  throw Error("unknown view '" + std::string(name) + "': expected composite|albedo|normal|position|depth|specular");
-}
+DebugView parseDebugView(std::string_view name) { return static_cast<DebugView>(scene::viewIndex(name)); }
 
 std::string_view debugViewName(DebugView view) { return debugViewNames().at(static_cast<std::size_t>(view)); }
 

@@ -4,6 +4,7 @@
 
 #include "fw/render/deferred_renderer.hpp"
 #include "fw/render/forward_renderer.hpp"
+#include "fw/scene/scene.hpp"
 
 namespace fw::render {
 
@@ -15,11 +16,7 @@ std::string joined(const std::vector<std::string>& names, const char* separator)
 }
 }  // namespace
 
-const std::vector<std::string>& renderModeNames() {
-  static const std::vector<std::string> names = {"forward", "deferred", "deferred-subpass", "deferred-volumes",
-                                                 "deferred-tiled"};
-  return names;
-}
+const std::vector<std::string>& renderModeNames() { return scene::renderModeNames(); }
 
 const std::vector<std::string>& builtRenderModes() {
   static const std::vector<std::string> names = {"forward", "deferred"};

@@ -12,6 +12,25 @@ std::string joinProblems(const std::string& message, const std::vector<std::stri
 }
 }  // namespace
 
+const std::vector<std::string>& renderModeNames() {
+  static const std::vector<std::string> names = {"forward", "deferred", "deferred-subpass", "deferred-volumes",
+                                                 "deferred-tiled"};
+  return names;
+}
+
+const std::vector<std::string>& viewNames() {
+  static const std::vector<std::string> names = {"composite", "albedo", "normal", "position", "depth", "specular"};
+  return names;
+}
+
+std::size_t viewIndex(std::string_view name) {
+  const auto& names = viewNames();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return i;
+  }
+  throw Error("unknown view '" + std::string(name) + "': expected composite|albedo|normal|position|depth|specular");
+}
+
 SceneError::SceneError(std::string message, std::vector<std::string> problemList)
     : fw::Error(joinProblems(message, problemList)), problems(std::move(problemList)) {}
 

@@ -49,18 +49,10 @@ std::uint8_t unorm8(double v) {
 
 // ---- views ----
 
-const std::vector<std::string>& viewNames() {
-  static const std::vector<std::string> names = {"composite", "albedo", "normal", "position", "depth", "specular"};
-  return names;
-}
+// The names are the scene's (fw::scene::viewNames), in the enum's order.
+const std::vector<std::string>& viewNames() { return fw::scene::viewNames(); }
 
-View parseView(std::string_view name) {
-  const auto& names = viewNames();
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == name) return static_cast<View>(i);
-  }
-  throw fw::Error("unknown view '" + std::string(name) + "': expected composite|albedo|normal|position|depth|specular");
-}
+View parseView(std::string_view name) { return static_cast<View>(fw::scene::viewIndex(name)); }
 
 std::string_view viewName(View view) { return viewNames().at(static_cast<std::size_t>(view)); }
 

@@ -23,7 +23,7 @@ enum class DebugView : std::uint32_t {
 [[nodiscard]] DebugView parseDebugView(std::string_view name);
 /// The name parseDebugView accepts.
 [[nodiscard]] std::string_view debugViewName(DebugView view);
-/// All names, in enum order.
+/// All names, in enum order: fw::scene::viewNames().
 [[nodiscard]] const std::vector<std::string>& debugViewNames();
 
 }  // namespace fw::render

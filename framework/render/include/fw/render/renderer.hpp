@@ -67,7 +67,7 @@ class Renderer {
   core::PassTimer* timer_ = nullptr;
 };
 
-/// Every mode name of DESIGN.md, in its order ("forward" first).
+/// Every mode name of DESIGN.md, in its order ("forward" first): fw::scene::renderModeNames().
 [[nodiscard]] const std::vector<std::string>& renderModeNames();
 /// The modes built so far (a subset of renderModeNames()).
 [[nodiscard]] const std::vector<std::string>& builtRenderModes();

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fw/base/error.hpp"
@@ -110,6 +111,18 @@ struct RenderSettings {
   std::uint32_t width = 800;
   std::uint32_t height = 600;
 };
+
+// The names of DESIGN.md's render modes and frame views, read by the Vulkan renderer, the CPU
+// shading reference and the commands alike (neither of the two renderers owns them).
+
+/// Every render mode, in DESIGN.md's order: forward, deferred, deferred-subpass, deferred-volumes, deferred-tiled.
+[[nodiscard]] const std::vector<std::string>& renderModeNames();
+/// Every frame view, in the order of the shaders' kView* constants (forward_interface.glsl):
+/// composite, albedo, normal, position, depth, specular.
+[[nodiscard]] const std::vector<std::string>& viewNames();
+/// The position of `name` in viewNames(); throws fw::Error "unknown view '<name>': expected
+/// composite|albedo|...|specular" otherwise.
+[[nodiscard]] std::size_t viewIndex(std::string_view name);
 
 struct Scene {
   std::filesystem::path file;
