@@ -5,6 +5,7 @@
 // outside and inside the band of DESIGN.md. Exit 1 on any mismatch outside the band.
 // --skip-oracle only times our BVH (build, refit, self pairs, rays) for large scenes.
 #include "command.hpp"
+#include "options.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "oracle/embree/bvh_check.hpp"
 #include "fw/cases/random_scene.hpp"
@@ -96,10 +97,7 @@ void testbed::addBvhCheckCommand(CLI::App& program, int& exitStatus) {
       ->type_name("R")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t{0}, std::size_t{500'000'000}));
-  cmd->add_option("--seed", args->seed, "random seed")
-      ->type_name("S")
-      ->capture_default_str()
-      ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
+  addSeedOption(*cmd, args->seed, "random seed");
   cmd->add_option("--threads", args->threads, "threads for the oracle (0: all cores)")
       ->type_name("T")
       ->capture_default_str()

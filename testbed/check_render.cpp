@@ -5,15 +5,14 @@
 // with --steps / --min-within / --max-mismatch). On failure, and always with --keep, writes
 // <stem>-result.png, -reference.png and -diff.png (a heat-map). Exit 0 within tolerance, 1 over it,
 // 2 on bad input.
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <optional>
 #include <string>
-#include <vector>
+#include <utility>
 
 #include "command.hpp"
+#include "options.hpp"
 #include "fw/render/debug_view.hpp"
 #include "fw/render/offscreen.hpp"
 #include "fw/render/renderer.hpp"
@@ -25,38 +24,33 @@ namespace {
 
 namespace ref = oracle::cpu_shading;
 
-/// The command line of `testbed check-render`; absent optionals take the scene's "render" values.
+/// The command line of `testbed check-render`.
 struct CheckRenderArgs {
-  std::string scene;
-  std::optional<std::string> mode, view, keep;
-  std::optional<std::uint32_t> width, height;
-  std::string device;
-  bool validation = false;
+  testbed::FrameArgs frame;
+  std::optional<std::string> keep;
+  testbed::DeviceArgs device;
   int steps = 2;
   double minWithin = 99.5, maxMismatch = 0.2;  // percent
 };
 
 int runCheckRender(const CheckRenderArgs& args) {
-  const std::filesystem::path file = args.scene;
+  const std::filesystem::path file = args.frame.scene;
   const fw::scene::Scene scene = fw::scene::loadScene(file);
-  const std::string viewName = args.view.value_or(scene.render.view);
-  const auto& gpuViews = fw::render::debugViewNames();
-  if (std::find(gpuViews.begin(), gpuViews.end(), viewName) == gpuViews.end()) {
-    throw testbed::UsageError("view '" + viewName + "' exists in the reference but not in this build's renderer");
-  }
   // A mode that is not built yet is refused by makeRenderer (fw::Error: exit 2, naming the built ones).
-  const std::string mode = args.mode.value_or(scene.render.mode);
+  const testbed::Frame settings = testbed::resolveFrame(args.frame, scene.render);
+  const std::string& viewName = settings.view;
+  const std::string& mode = settings.mode;
   ref::Options options;
-  options.width = args.width.value_or(scene.render.width);
-  options.height = args.height.value_or(scene.render.height);
+  options.width = settings.width;
+  options.height = settings.height;
   options.fromGBuffer = mode != "forward";  // the deferred modes light their G-buffer's rounded values
   const ref::View view = ref::parseView(viewName);
   options.lighting = view == ref::View::Composite;
   const ref::Tolerance tolerance{args.steps, args.minWithin / 100.0, args.maxMismatch / 100.0};
 
   fw::render::Image8 gpu = fw::render::renderOffscreen(scene, options.width, options.height,
-                                                       fw::render::parseDebugView(viewName), args.device,
-                                                       args.validation, mode);
+                                                       fw::render::parseDebugView(viewName), args.device.device,
+                                                       args.device.validation, mode);
   const ref::Frame frame = ref::renderReference(scene, options);
   const ref::Image8 reference = ref::viewImage(frame, view);
   const ref::Image8 result{gpu.width, gpu.height, std::move(gpu.rgba)};
@@ -87,28 +81,11 @@ void testbed::addCheckRenderCommand(CLI::App& program, int& exitStatus) {
       "least 99.5% of covered pixels are within 2 steps and coverage mismatches (background in one\n"
       "image only) are at most 0.2% of covered pixels. On failure, or always with --keep, writes the\n"
       "result, the reference and a difference heat-map as PNGs. Exit 0 within tolerance, 1 over it.");
-  cmd->add_option("SCENE.json", args->scene, "the scene to check")->required();
-  cmd->add_option("--mode", args->mode,
-                  "forward|deferred|deferred-subpass|deferred-volumes|deferred-tiled (default: the scene's)")
-      ->type_name("MODE")
-      ->check(CLI::IsMember(fw::render::renderModeNames()));
-  cmd->add_option("--view", args->view, "composite|albedo|normal|position|depth|specular (default: the scene's render.view)")
-      ->type_name("VIEW")
-      ->check(CLI::IsMember(fw::render::debugViewNames()));  // the views both renderers have
-  cmd->add_option("--width", args->width, "image width in pixels (default: the scene's render.width)")
-      ->type_name("W")
-      ->check(CLI::Range(1, 16384));
-  cmd->add_option("--height", args->height, "image height in pixels (default: the scene's render.height)")
-      ->type_name("H")
-      ->check(CLI::Range(1, 16384));
+  addFrameOptions(*cmd, args->frame, "the scene to check");
   cmd->add_option("--keep", args->keep,
                   "always write the three PNGs into DIR (default: only on failure, into ./check-render)")
       ->type_name("DIR");
-  cmd->add_option("--device", args->device,
-                  "use the first Vulkan device whose name contains NAME (default: automatic)")
-      ->type_name("NAME");
-  cmd->add_flag("--validation", args->validation,
-                "turn on the Khronos validation layer; any message fails the command");
+  addDeviceOptions(*cmd, args->device, "fails the command");
   cmd->add_option("--steps", args->steps,
                   "a tighter tolerance: a covered pixel is within when its difference is <= N steps (default 2)")
       ->type_name("N")

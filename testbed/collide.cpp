@@ -12,6 +12,7 @@
 #include "fw/cases/cases.hpp"
 #include "command.hpp"
 #include "judge.hpp"
+#include "options.hpp"
 
 #include "fw/collision/collider.hpp"
 #include "fw/base/error.hpp"
@@ -108,17 +109,11 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
       ->type_name("OUT.jsonl");
   cmd->add_option("--regress", args->judge.regress, "with --oracle: append the shrunk cases (new ones only) to this regression file")
       ->type_name("FILE.jsonl");
-  cmd->add_option("--plugin-timeout-ms", args->pluginTimeoutMs, "a plug-in's watchdog: the longest it may take on one case")
-      ->type_name("MS")
-      ->capture_default_str()
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{3'600'000}));
+  addPluginTimeoutOption(*cmd, args->pluginTimeoutMs, "case");
   cmd->add_option("--generate", args->generate, "write N generated cases instead (families in turn)")
       ->type_name("N")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000'000}));
-  cmd->add_option("--seed", args->seed, "seed for --generate")
-      ->type_name("S")
-      ->capture_default_str()
-      ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
+  addSeedOption(*cmd, args->seed, "seed for --generate");
   cmd->add_option("--out", args->out, "where --generate writes (default stdout)")->type_name("FILE.jsonl");
   cmd->callback([args, &exitStatus] {
     args->judge.oracle = args->oracle.has_value();  // CLI11 admits only "cgal"

@@ -5,6 +5,7 @@
 // (judge.cpp); exit 1 when it failed on or did not support a candidate pair.
 #include "command.hpp"
 #include "judge.hpp"
+#include "options.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "shape_io.hpp"
 
@@ -49,17 +50,12 @@ void testbed::addPairsCommand(CLI::App& program, int& exitStatus) {
                              "--shapes FILE.jsonl [--json] [--impl robust|legacy|plugin:PATH.so] [--plugin-timeout-ms MS]",
                              "Prints every colliding pair of shapes (one SHAPE per line, numbered from 0) as \"i j\",\n"
                              "or {\"a\": i, \"b\": j} with --json, i < j, then \"N pairs\". Found through the BVH.");
-  cmd->add_option("--shapes", args->shapes, "the shapes, one SHAPE JSON object per line")
-      ->type_name("FILE.jsonl")
-      ->required();
+  addShapesOption(*cmd, args->shapes);
   cmd->add_option("--impl", args->impl, "narrow phase implementation")
       ->type_name("IMPL")
       ->capture_default_str()
       ->check(testbed::implValidator());
-  cmd->add_option("--plugin-timeout-ms", args->pluginTimeoutMs, "a plug-in's watchdog: the longest it may take on one pair")
-      ->type_name("MS")
-      ->capture_default_str()
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{3'600'000}));
+  addPluginTimeoutOption(*cmd, args->pluginTimeoutMs, "pair");
   cmd->add_flag("--json", args->json, "one JSON object per pair line");
   cmd->callback([args, &exitStatus] { exitStatus = runPairs(*args); });
 }

@@ -4,6 +4,7 @@
 // then "R rays, H hits". t is in units of dir (origin + t dir), 0 when the ray starts inside; ties go
 // to the smaller shape index. --any answers any-hit instead (hit or miss, no shape or t).
 #include "command.hpp"
+#include "options.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "shape_io.hpp"
 
@@ -58,9 +59,7 @@ void testbed::addRaycastCommand(CLI::App& program, int& exitStatus) {
                  "--shapes FILE.jsonl --rays FILE.jsonl [--json] [--any]",
                  "Casts each ray (one {\"origin\": [x,y,z], \"dir\": [x,y,z], \"tmax\": t} per line) against the\n"
                  "shapes (one SHAPE per line, numbered from 0) and prints the closest hit per ray.");
-  cmd->add_option("--shapes", args->shapes, "the shapes, one SHAPE JSON object per line")
-      ->type_name("FILE.jsonl")
-      ->required();
+  addShapesOption(*cmd, args->shapes);
   cmd->add_option("--rays", args->rays, "the rays, one JSON object per line")->type_name("FILE.jsonl")->required();
   cmd->add_flag("--json", args->json, "one JSON object per ray line");
   cmd->add_flag("--any", args->any, "any-hit queries (hit or not) instead of closest hits");

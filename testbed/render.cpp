@@ -2,11 +2,10 @@
 // one headless frame of a scene with the renderer of the scene's render.mode (fw::render::makeRenderer),
 // written as a PNG. Defaults come from the scene's "render" block. Exit 0, or 2 on bad input (the scene's problems are printed).
 #include <cstdio>
-#include <memory>
-#include <optional>
 #include <string>
 
 #include "command.hpp"
+#include "options.hpp"
 #include "fw/render/debug_view.hpp"
 #include "fw/render/offscreen.hpp"
 #include "fw/render/renderer.hpp"
@@ -15,29 +14,23 @@
 
 namespace {
 
-/// The command line of `testbed render`; absent optionals take the scene's "render" values.
+/// The command line of `testbed render`.
 struct RenderArgs {
-  std::string scene;
+  testbed::FrameArgs frame;
   std::string out;
-  std::optional<std::string> view, mode;
-  std::optional<std::uint32_t> width, height;
-  std::string device;
-  bool validation = false;
+  testbed::DeviceArgs device;
 };
 
 int runRender(const RenderArgs& args) {
-  const fw::scene::Scene scene = fw::scene::loadScene(args.scene);
-  const std::string viewName = args.view.value_or(scene.render.view);
-  const fw::render::DebugView view = fw::render::parseDebugView(viewName);
-  const auto width = args.width.value_or(scene.render.width);
-  const auto height = args.height.value_or(scene.render.height);
-  const fw::render::Image8 image = fw::render::renderOffscreen(scene, width, height, view,
-                                                               args.device, args.validation,
-                                                               args.mode.value_or(scene.render.mode));
+  const fw::scene::Scene scene = fw::scene::loadScene(args.frame.scene);
+  const testbed::Frame frame = testbed::resolveFrame(args.frame, scene.render);
+  const fw::render::Image8 image =
+      fw::render::renderOffscreen(scene, frame.width, frame.height, fw::render::parseDebugView(frame.view),
+                                  args.device.device, args.device.validation, frame.mode);
   const std::string& out = args.out;
   fw::scene::writePng(out, static_cast<int>(image.width), static_cast<int>(image.height), image.rgba);
   std::printf("wrote %s (%ux%u, mode %s, view %s, device %s)\n", out.c_str(), image.width, image.height,
-              args.mode.value_or(scene.render.mode).c_str(), viewName.c_str(), image.device.c_str());
+              frame.mode.c_str(), frame.view.c_str(), image.device.c_str());
   return testbed::kExitOk;
 }
 
@@ -52,26 +45,8 @@ void testbed::addRenderCommand(CLI::App& program, int& exitStatus) {
       "renderer of --mode (default: the scene's render.mode) and writes it as an 8-bit RGBA PNG:\n"
       "composite and albedo sRGB-encoded for display, the data views (normal, position, depth,\n"
       "specular) as their linear values.");
-  cmd->add_option("SCENE.json", args->scene, "the scene to render")->required();
   cmd->add_option("--out", args->out, "where the image goes")->type_name("FILE.png")->required();
-  cmd->add_option("--mode", args->mode,
-                  "forward|deferred|deferred-subpass|deferred-volumes|deferred-tiled (default: the scene's render.mode)")
-      ->type_name("MODE")
-      ->check(CLI::IsMember(fw::render::renderModeNames()));
-  cmd->add_option("--view", args->view,
-                  "composite|albedo|normal|position|depth|specular (default: the scene's render.view)")
-      ->type_name("VIEW")
-      ->check(CLI::IsMember(fw::render::debugViewNames()));
-  cmd->add_option("--width", args->width, "image width in pixels (default: the scene's render.width)")
-      ->type_name("W")
-      ->check(CLI::Range(1, 16384));
-  cmd->add_option("--height", args->height, "image height in pixels (default: the scene's render.height)")
-      ->type_name("H")
-      ->check(CLI::Range(1, 16384));
-  cmd->add_option("--device", args->device,
-                  "use the first Vulkan device whose name contains NAME (default: automatic)")
-      ->type_name("NAME");
-  cmd->add_flag("--validation", args->validation,
-                "turn on the Khronos validation layer; any message fails the command");
+  addFrameOptions(*cmd, args->frame, "the scene to render");
+  addDeviceOptions(*cmd, args->device, "fails the command");
   cmd->callback([args, &exitStatus] { exitStatus = runRender(*args); });
 }

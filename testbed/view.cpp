@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "options.hpp"
 #include "fw/core/base_project.hpp"
 #include "fw/render/camera_control.hpp"
 #include "fw/render/debug_view.hpp"
@@ -175,37 +176,35 @@ class SceneViewer final : public fw::core::BaseProject {
   int nextSize_ = 0;
 };
 
-/// The command line of `testbed view`; absent optionals take the scene's "render" values.
+/// The command line of `testbed view` (its frame has no --view: the keys pick it).
 struct ViewArgs {
-  std::string scene;
+  testbed::FrameArgs frame;
   std::uint32_t frames = 0;
-  std::optional<int> width, height;
-  std::string device;
   std::uint64_t resizeEvery = 0, modeEvery = 0;
-  std::optional<std::string> mode;
-  bool validation = false;
+  testbed::DeviceArgs device;
 };
 
 int runView(const ViewArgs& args) {
   const auto frames = args.frames;
   const auto resizeEvery = args.resizeEvery;
-  const fw::scene::Scene scene = fw::scene::loadScene(args.scene);
-  const int width = args.width.value_or(static_cast<int>(scene.render.width));
-  const int height = args.height.value_or(static_cast<int>(scene.render.height));
+  const fw::scene::Scene scene = fw::scene::loadScene(args.frame.scene);
+  const testbed::Frame frame = testbed::resolveFrame(args.frame, scene.render);
+  const int width = static_cast<int>(frame.width);
+  const int height = static_cast<int>(frame.height);
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0')) {
     throw testbed::UsageError(
         "no display (neither DISPLAY nor WAYLAND_DISPLAY is set): this command opens a window; on a machine "
         "without a screen run it under a virtual X server: xvfb-run -a testbed view " +
-        args.scene + " ...");
+        args.frame.scene + " ...");
   }
   fw::core::RunOptions options;
   options.frames = frames;
-  options.deviceName = args.device;
-  options.validation = args.validation;
+  options.deviceName = args.device.device;
+  options.validation = args.device.validation;
 
-  SceneViewer viewer(scene, args.mode.value_or(scene.render.mode), width, height, resizeEvery, args.modeEvery);
+  SceneViewer viewer(scene, frame.mode, width, height, resizeEvery, args.modeEvery);
   viewer.run(options);
   std::string shown;
   for (const std::string& m : viewer.modesShown()) shown += (shown.empty() ? "" : " ") + m;
@@ -230,11 +229,7 @@ void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
                                  std::string(kKeysHelp) +
                                  "\nexit: 0; 1 if the validation layer reported any message (--validation or\n"
                                  "TESTBED_VALIDATION=1); 2 on bad input or when no display is available.");
-  cmd->add_option("SCENE.json", args->scene, "the scene to show")->required();
-  cmd->add_option("--mode", args->mode,
-                  "forward|deferred|deferred-subpass|deferred-volumes|deferred-tiled (default: the scene's render.mode)")
-      ->type_name("MODE")
-      ->check(CLI::IsMember(fw::render::renderModeNames()));
+  addFrameOptions(*cmd, args->frame, "the scene to show", "window", /*withView=*/false);
   cmd->add_option("--mode-every", args->modeEvery,
                   "switch to the next built mode every K frames, as the M key does (tests every mode in a window)")
       ->type_name("K")
@@ -244,21 +239,11 @@ void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
       ->type_name("N")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000000000));
-  cmd->add_option("--width", args->width, "window width (default: the scene's render.width)")
-      ->type_name("W")
-      ->check(CLI::Range(1, 16384));
-  cmd->add_option("--height", args->height, "window height (default: the scene's render.height)")
-      ->type_name("H")
-      ->check(CLI::Range(1, 16384));
-  cmd->add_option("--device", args->device,
-                  "use the first Vulkan device whose name contains NAME (default: automatic)")
-      ->type_name("NAME");
   cmd->add_option("--resize-every", args->resizeEvery,
                   "resize the window every K frames, cycling through three sizes (tests swapchain rebuilds)")
       ->type_name("K")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000000000));
-  cmd->add_flag("--validation", args->validation,
-                "turn on the Khronos validation layer; any message makes the exit status 1");
+  addDeviceOptions(*cmd, args->device, "makes the exit status 1");
   cmd->callback([args, &exitStatus] { exitStatus = runView(*args); });
 }

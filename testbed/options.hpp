@@ -1,0 +1,61 @@
+// The options several subcommands share, declared once: the frame of a scene (render, reference,
+// check-render, view), the Vulkan device (render, check-render, view), and the collision commands'
+// shapes file, seed and plug-in watchdog (pairs, raycast, collide, bvh-check).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "fw/scene/scene.hpp"
+
+namespace testbed {
+
+/// The frame a scene command makes, as the command line gives it.
+struct FrameArgs {
+  std::string scene;                           ///< SCENE.json
+  std::optional<std::string> mode, view;       ///< --mode, --view
+  std::optional<std::uint32_t> width, height;  ///< --width, --height
+};
+
+/// The frame with every option left out taken from the scene's "render" block.
+struct Frame {
+  std::string mode, view;
+  std::uint32_t width = 0, height = 0;
+};
+
+/// `args` completed by `render` (the scene's "render" values).
+[[nodiscard]] Frame resolveFrame(const FrameArgs& args, const fw::scene::RenderSettings& render);
+
+/// Declares SCENE.json (`sceneHelp`: what the command does with it), --mode, --view (unless
+/// `withView` is false) and the --width / --height of the `surface` ("image" or "window"), bound to
+/// `args`. Modes and views are checked against fw::scene's names.
+void addFrameOptions(CLI::App& cmd, FrameArgs& args, const std::string& sceneHelp, const std::string& surface = "image",
+                     bool withView = true);
+
+/// The Vulkan device of a command that draws on one.
+struct DeviceArgs {
+  std::string device;       ///< --device: a part of the device name; empty = automatic
+  bool validation = false;  ///< --validation
+};
+
+/// Declares --device and --validation, bound to `args`; `onMessage` says what a validation
+/// message does to the command ("fails the command").
+void addDeviceOptions(CLI::App& cmd, DeviceArgs& args, const std::string& onMessage);
+
+/// Declares --shapes FILE.jsonl (required), one SHAPE per line.
+void addShapesOption(CLI::App& cmd, std::string& shapes);
+
+/// Declares --seed S (0 to INT64_MAX, default shown) for an integer `seed`; `help` says what it seeds.
+template <class Int>
+void addSeedOption(CLI::App& cmd, Int& seed, const std::string& help) {
+  cmd.add_option("--seed", seed, help)->type_name("S")->capture_default_str()->check(CLI::Range(std::int64_t{0}, INT64_MAX));
+}
+
+/// Declares --plugin-timeout-ms MS (1 ms to 1 hour, default shown): a plug-in's watchdog for one
+/// `unit` of work ("pair", "case").
+void addPluginTimeoutOption(CLI::App& cmd, std::int64_t& milliseconds, const std::string& unit);
+
+}  // namespace testbed
