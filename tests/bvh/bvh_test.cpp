@@ -20,11 +20,7 @@
 
 namespace {
 
-using fw::collision::BroadPhase;
-using fw::collision::Collider;
-using fw::collision::LeafPair;
-using fw::collision::Ray;
-using fw::collision::RayHit;
+using namespace fw::collision;
 
 using oracle::embree::bruteForceHit;
 using oracle::embree::bruteForcePairs;
@@ -326,6 +322,24 @@ void expectSameT(const std::optional<double>& got, const std::optional<double>& 
   }
 }
 
+/// A float uniform in [-1, 1).
+float signedUnit(fw::cases::Draw& d) { return static_cast<float>(d.uniform(-1.0, 1.0)); }
+
+/// Casts 2000 rays made by `makeRay(rng)` (one fw::cases::Draw seeded `seed`) at `shape` and
+/// compares each hit with `want(ray)`, the test's own answer; returns how many of them `want` hits.
+template <class MakeRay, class Want>
+int castRandomRays(const Collider& shape, std::uint64_t seed, MakeRay makeRay, Want want) {
+  fw::cases::Draw rng(seed);
+  int hits = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Ray ray = makeRay(rng);
+    const std::optional<double> expected = want(ray);
+    expectSameT(fw::collision::raycast(shape, ray), expected, ray);
+    hits += expected.has_value();
+  }
+  return hits;
+}
+
 TEST(RayAnalytic, ScaledSphereHitsWhereTheQuadraticSays) {
   // centre (1, 2, 3) under translate(4, 0, 0) * scale(2, 3, 1): (6, 6, 3); radius 0.5 * 3 (largest column).
   const glm::mat4 w = glm::translate(glm::mat4(1.0f), glm::vec3(4, 0, 0)) * glm::scale(glm::mat4(1.0f), glm::vec3(2, 3, 1));
@@ -336,17 +350,15 @@ TEST(RayAnalytic, ScaledSphereHitsWhereTheQuadraticSays) {
   const auto t = fw::collision::raycast(ball, Ray{{0, 6, 3}, {2, 0, 0}, 10.0f});
   ASSERT_TRUE(t.has_value());
   EXPECT_NEAR(*t, 2.25, 1e-12);
-  fw::cases::Draw rng(91);
-  const auto u = [](fw::cases::Draw& d) { return static_cast<float>(d.uniform(-1.0, 1.0)); };
-  int hits = 0;
-  for (int i = 0; i < 2000; ++i) {
-    const glm::vec3 origin(6 + 6 * u(rng), 6 + 6 * u(rng), 3 + 6 * u(rng));
-    const glm::vec3 target(6 + 2 * u(rng), 6 + 2 * u(rng), 3 + 2 * u(rng));
-    const Ray ray{origin, (target - origin) * (0.5f + u(rng) * 0.25f), 4.0f};
-    const auto want = quadraticHit(glm::dvec3(ray.origin), glm::dvec3(ray.dir), c, r, ray.tmax);
-    expectSameT(fw::collision::raycast(ball, ray), want, ray);
-    hits += want.has_value();
-  }
+  const auto u = signedUnit;
+  const int hits = castRandomRays(
+      ball, 91,
+      [&](fw::cases::Draw& rng) {
+        const glm::vec3 origin(6 + 6 * u(rng), 6 + 6 * u(rng), 3 + 6 * u(rng));
+        const glm::vec3 target(6 + 2 * u(rng), 6 + 2 * u(rng), 3 + 2 * u(rng));
+        return Ray{origin, (target - origin) * (0.5f + u(rng) * 0.25f), 4.0f};
+      },
+      [&](const Ray& ray) { return quadraticHit(glm::dvec3(ray.origin), glm::dvec3(ray.dir), c, r, ray.tmax); });
   EXPECT_GT(hits, 400);
   EXPECT_LT(hits, 1800);
 }
@@ -368,17 +380,15 @@ TEST(RayAnalytic, ShearedBoxHitsWhereLocalSlabsSay) {
   const auto t = fw::collision::raycast(box, Ray{{-10, -1.5f, 3}, {1, 0, 0}, 100.0f});
   ASSERT_TRUE(t.has_value());
   EXPECT_NEAR(*t, 11.0, 1e-12);
-  fw::cases::Draw rng(92);
-  const auto u = [](fw::cases::Draw& d) { return static_cast<float>(d.uniform(-1.0, 1.0)); };
-  int hits = 0;
-  for (int i = 0; i < 2000; ++i) {
-    const glm::vec3 origin(1 + 8 * u(rng), -2 + 8 * u(rng), 3 + 8 * u(rng));
-    const glm::vec3 target(1 + 3 * u(rng), -2 + 1.5f * u(rng), 3 + 0.6f * u(rng));
-    const Ray ray{origin, target - origin, 1.5f};
-    const auto want = localSlabs(toLocal(glm::dvec3(ray.origin)), dirToLocal(glm::dvec3(ray.dir)), ray.tmax);
-    expectSameT(fw::collision::raycast(box, ray), want, ray);
-    hits += want.has_value();
-  }
+  const auto u = signedUnit;
+  const int hits = castRandomRays(
+      box, 92,
+      [&](fw::cases::Draw& rng) {
+        const glm::vec3 origin(1 + 8 * u(rng), -2 + 8 * u(rng), 3 + 8 * u(rng));
+        const glm::vec3 target(1 + 3 * u(rng), -2 + 1.5f * u(rng), 3 + 0.6f * u(rng));
+        return Ray{origin, target - origin, 1.5f};
+      },
+      [&](const Ray& ray) { return localSlabs(toLocal(glm::dvec3(ray.origin)), dirToLocal(glm::dvec3(ray.dir)), ray.tmax); });
   EXPECT_GT(hits, 400);
   EXPECT_LT(hits, 1800);
 }

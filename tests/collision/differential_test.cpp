@@ -18,11 +18,8 @@
 
 namespace {
 
-using fw::collision::Collider;
-using fw::collision::collidesWith;
-using fw::collision::Impl;
+using namespace fw::collision;
 using fw::cases::Case;
-using fw::collision::ShapeType;
 
 constexpr int kPairsPerFamily = 11200;  // x 9 families = 100800 pairs
 /// Largest in-band share per family (in familyNames() order), about 1.15x what the seeded run shows

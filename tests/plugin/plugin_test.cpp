@@ -19,11 +19,9 @@
 
 namespace {
 
+using namespace fw::plugin;
 using fw::cases::Case;
 using fw::collision::Collider;
-using fw::plugin::Answer;
-using fw::plugin::IsolatedPlugin;
-using fw::plugin::Outcome;
 
 std::vector<Case> readCases(const std::string& path) {
   std::ifstream in(path);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <vector>
 
 #include "fw/base/mesh_data.hpp"
 #include "fw/scene/primitives.hpp"
@@ -145,14 +146,22 @@ TEST(Primitive, CompositeBoxesMatchTheBvhColliderInTheScene) {
 
 // ---- fitted colliders ("collider": "AABB"/"OBB" or empty params) ----
 
+/// The models of `scene` whose collider was fitted as a box of `type`.
+std::vector<const fw::scene::Model*> fittedModels(const fw::scene::Scene& scene, fw::collision::ShapeType type) {
+  std::vector<const fw::scene::Model*> out;
+  for (const auto& m : scene.models) {
+    if (m.collider && m.collider->fitted && m.collider->shape.type == type) out.push_back(&m);
+  }
+  return out;
+}
+
 TEST(FittedCollider, AabbContainsEveryVertexAndTouchesEachFace) {
   const auto scene = fw::scene::loadScene(scenesDir() / "colliders.json");
-  std::size_t checked = 0;
-  for (const auto& m : scene.models) {
-    if (!m.collider || !m.collider->fitted || m.collider->shape.type != fw::collision::ShapeType::Aabb) continue;
-    ++checked;
+  const auto fitted = fittedModels(scene, fw::collision::ShapeType::Aabb);
+  ASSERT_EQ(fw::collision::paramCount(fw::collision::ShapeType::Aabb), 6);
+  for (const fw::scene::Model* model : fitted) {
+    const fw::scene::Model& m = *model;
     const auto& p = m.collider->shape.params;
-    ASSERT_EQ(fw::collision::paramCount(m.collider->shape.type), 6) << m.id;
     EXPECT_EQ(m.collider->shape.world, glm::mat4(1.0f)) << m.id << ": a fitted aabb sits in the model's own axes";
     std::array<bool, 6> touched{};
     for (const auto& v : m.mesh.positions) {
@@ -166,17 +175,16 @@ TEST(FittedCollider, AabbContainsEveryVertexAndTouchesEachFace) {
     }
     for (std::size_t f = 0; f < 6; ++f) EXPECT_TRUE(touched[f]) << m.id << " face " << f << " is not tight";
   }
-  EXPECT_GE(checked, 2u);  // Torus (empty params) and Cube (shorthand)
+  EXPECT_GE(fitted.size(), 2u);  // Torus (empty params) and Cube (shorthand)
 }
 
 TEST(FittedCollider, ObbContainsEveryVertexInItsFrame) {
   const auto scene = fw::scene::loadScene(scenesDir() / "colliders.json");
-  std::size_t checked = 0;
-  for (const auto& m : scene.models) {
-    if (!m.collider || !m.collider->fitted || m.collider->shape.type != fw::collision::ShapeType::Obb) continue;
-    ++checked;
+  const auto fitted = fittedModels(scene, fw::collision::ShapeType::Obb);
+  ASSERT_EQ(fw::collision::paramCount(fw::collision::ShapeType::Obb), 6);
+  for (const fw::scene::Model* model : fitted) {
+    const fw::scene::Model& m = *model;
     const auto& p = m.collider->shape.params;
-    ASSERT_EQ(fw::collision::paramCount(m.collider->shape.type), 6) << m.id;
     const glm::mat4 toBox = glm::inverse(m.collider->shape.world);
     for (const auto& v : m.mesh.positions) {
       const glm::vec3 q = glm::vec3(toBox * glm::vec4(v, 1.0f));
@@ -187,7 +195,7 @@ TEST(FittedCollider, ObbContainsEveryVertexInItsFrame) {
     }
     EXPECT_FALSE(m.collider->visible && m.id == "Cylinder") << "the shorthand is invisible";
   }
-  EXPECT_GE(checked, 2u);  // Cone (no params) and Cylinder (shorthand)
+  EXPECT_GE(fitted.size(), 2u);  // Cone (no params) and Cylinder (shorthand)
 }
 
 // ---- loader errors and generated normals ----
