@@ -29,7 +29,8 @@ endif()
 if(TARGET test_image_check AND TARGET fw_render AND TARGET fw_cases)
   add_executable(deferred_modes_tests deferred_modes_test.cpp)
   target_include_directories(deferred_modes_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
-  target_link_libraries(deferred_modes_tests PRIVATE test_image_check fw_render fw_cases GTest::gtest_main testbed_warnings)
+  target_link_libraries(deferred_modes_tests PRIVATE test_image_check test_vulkan fw_render fw_cases GTest::gtest_main
+                                             testbed_warnings)
   add_dependencies(deferred_modes_tests testbed_shaders)
   gtest_discover_tests(deferred_modes_tests
     PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 300

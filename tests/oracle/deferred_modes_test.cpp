@@ -12,17 +12,16 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "fw/cases/cases.hpp"
-#include "fw/core/context.hpp"
 #include "fw/render/offscreen.hpp"
 #include "fw/render/volume_lighting.hpp"
 #include "image_check.hpp"
 #include "oracle/cpu_shading/compare.hpp"
 #include "test_scenes.hpp"
+#include "vulkan_fixture.hpp"
 
 namespace {
 
@@ -32,31 +31,11 @@ using namespace fw;
 constexpr std::uint32_t kWidth = 173, kHeight = 97;
 const char* const kModes[] = {"deferred-tiled", "deferred-volumes"};
 
-// One validated Context for the whole suite (a Context per image would dominate the run time); each
-// test checks that it added no validation message.
-class DeferredModes : public ::testing::Test {
+// A validated Context per test (test_vulkan::ValidatedContextTest: any validation message fails it).
+class DeferredModes : public test_vulkan::ValidatedContextTest {
  protected:
-  static void SetUpTestSuite() {
-    core::ContextOptions options;
-    options.applicationName = "deferred_modes_tests";
-    options.validation = true;
-    context_ = new core::Context(options);
-  }
-  static void TearDownTestSuite() {
-    delete context_;
-    context_ = nullptr;
-  }
-  void SetUp() override {
-    ASSERT_TRUE(context_->validationEnabled()) << "these tests need the Khronos validation layer";
-    messagesBefore_ = context_->validationMessageCount();
-  }
-  void TearDown() override {
-    context_->waitIdle();
-    EXPECT_EQ(context_->validationMessageCount(), messagesBefore_) << "validation messages were printed above";
-  }
-
-  [[nodiscard]] static cs::Image8 render(const scene::Scene& s, const std::string& mode) {
-    render::Image8 img = render::renderOffscreen(*context_, s, kWidth, kHeight, render::DebugView::Composite, mode);
+  [[nodiscard]] cs::Image8 render(const scene::Scene& s, const std::string& mode) const {
+    render::Image8 img = render::renderOffscreen(*context, s, kWidth, kHeight, render::DebugView::Composite, mode);
     return cs::Image8{img.width, img.height, std::move(img.rgba)};
   }
 
@@ -73,8 +52,8 @@ class DeferredModes : public ::testing::Test {
   // Adds `lights` to `s`; the tiled and volume images must then equal the `deferred` one within 1
   // step at every pixel. First checks that the lights change more than `minShare` of the pixels of
   // the `deferred` image (else the comparison could not fail).
-  static void expectLightsMatchDeferred(scene::Scene s, const std::vector<scene::PointLight>& lights, double minShare,
-                                        const std::string& label) {
+  void expectLightsMatchDeferred(scene::Scene s, const std::vector<scene::PointLight>& lights, double minShare,
+                                 const std::string& label) const {
     const cs::Image8 unlit = render(s, "deferred");
     s.lights.points.insert(s.lights.points.end(), lights.begin(), lights.end());
     const cs::Image8 full = render(s, "deferred");
@@ -88,9 +67,6 @@ class DeferredModes : public ::testing::Test {
                                         << test_images::keepImages(image, full, c, label + "_" + mode);
     }
   }
-
-  static inline core::Context* context_ = nullptr;
-  std::uint32_t messagesBefore_ = 0;
 };
 
 // The coloured-lights test scene (a floor and a cube, camera above the front edge) with ambient 0.05
