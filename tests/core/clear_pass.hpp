@@ -9,6 +9,8 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "fw/core/base_project.hpp"
@@ -114,15 +116,24 @@ class ClearPass {
   VkExtent2D extent_{};
 };
 
-/// A sample whose only pass is a ClearPass to frameColor(): made in pipelinesAndDescriptorSetsInit
-/// and dropped in pipelinesAndDescriptorSetsCleanup, as a sample's swapchain-dependent objects are
-/// (both calls counted).
+/// A sample of the given size, title and clear colour whose only pass is a ClearPass to
+/// frameColor(): made in pipelinesAndDescriptorSetsInit and dropped in
+/// pipelinesAndDescriptorSetsCleanup, as a sample's swapchain-dependent objects are (both counted).
 class ClearPassSample : public BaseProject {
  public:
+  ClearPassSample(int width, int height, std::string title, glm::vec4 clear)
+      : width_(width), height_(height), title_(std::move(title)), clear_(clear) {}
+
   int pipelineInits = 0, pipelineCleanups = 0;
   std::optional<ClearPass> pass;
 
  protected:
+  void setWindowParameters() override {
+    windowWidth = width_;
+    windowHeight = height_;
+    windowTitle = title_;
+    clearColor = clear_;
+  }
   void pipelinesAndDescriptorSetsInit() override {
     ++pipelineInits;
     pass.emplace(context(), target());
@@ -138,6 +149,11 @@ class ClearPassSample : public BaseProject {
   [[nodiscard]] virtual std::array<float, 4> frameColor() const {
     return {clearColor.r, clearColor.g, clearColor.b, clearColor.a};
   }
+
+ private:
+  int width_, height_;
+  std::string title_;
+  glm::vec4 clear_;
 };
 
 }  // namespace fw::core::test

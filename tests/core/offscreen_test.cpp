@@ -140,16 +140,12 @@ TEST(Offscreen, NullSemaphoresAndRealSemaphoresAreBothValid) {
 // The course lifecycle, headless: a sample that clears to its clearColor.
 class ClearSample : public test::ClearPassSample {
  public:
+  ClearSample() : ClearPassSample(40, 30, "clear sample", {0.07f, 0.61f, 0.25f, 1.0f}) {}
+
   int localInitCalls = 0, localCleanupCalls = 0, uniformCalls = 0, frameHooks = 0;
   std::vector<std::uint64_t> framesSeenByHook;  // frameCount() when onFrame ran: before each frame
 
  protected:
-  void setWindowParameters() override {
-    windowWidth = 40;
-    windowHeight = 30;
-    windowTitle = "clear sample";
-    clearColor = {0.07f, 0.61f, 0.25f, 1.0f};
-  }
   void localInit() override { ++localInitCalls; }
   void localCleanup() override { ++localCleanupCalls; }
   void onFrame() override {

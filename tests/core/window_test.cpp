@@ -17,16 +17,12 @@ using namespace fw::core;
 
 class WindowSample : public test::ClearPassSample {
  public:
+  WindowSample() : ClearPassSample(320, 240, "core window test", {0.1f, 0.2f, 0.7f, 1.0f}) {}
+
   int resizes = 0;
   bool extentMismatch = false;
 
  protected:
-  void setWindowParameters() override {
-    windowWidth = 320;
-    windowHeight = 240;
-    windowTitle = "core window test";
-    clearColor = {0.1f, 0.2f, 0.7f, 1.0f};
-  }
   void onResize() override { ++resizes; }
   void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
     const VkExtent2D e = target().extent();
