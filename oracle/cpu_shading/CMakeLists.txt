@@ -8,4 +8,4 @@
 add_library(oracle_cpu_shading src/reference.cpp src/texture.cpp src/compare.cpp)
 add_library(oracle::cpu_shading ALIAS oracle_cpu_shading)
 target_include_directories(oracle_cpu_shading PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(oracle_cpu_shading PUBLIC fw_scene glm::glm PRIVATE Threads::Threads testbed_stb testbed_warnings)
+target_link_libraries(oracle_cpu_shading PUBLIC fw_scene glm::glm PRIVATE Threads::Threads testbed_warnings)

@@ -66,15 +66,6 @@ TEST_F(Gpu, TextureFromMemoryReadsBackSamePixels) {
   }
 }
 
-TEST_F(Gpu, TextureMissingFileErrorNamesTheFile) {
-  try {
-    (void)gpu::Texture::fromFile(*context, "no/such/texture.png", gpu::TextureKind::Color);
-    FAIL() << "expected fw::Error";
-  } catch (const fw::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("no/such/texture.png"), std::string::npos) << e.what();
-  }
-}
-
 // The documented layout, recomputed by the compiler: structs with exactly the present components in
 // the documented order, no padding (all float members).
 struct Pnu { glm::vec3 p; glm::vec3 n; glm::vec2 uv; };

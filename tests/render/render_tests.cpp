@@ -290,6 +290,17 @@ TEST_F(Render, SetWorldMovesTheInstanceInTheNextFrame) {
   EXPECT_THROW(gpuScene.setWorld(1, setup.world), fw::Error);
 }
 
+TEST_F(Render, MissingTextureFileErrorNamesTheFile) {
+  scene::Scene s = cubeScene(glm::mat4(1.0f));
+  s.textures.push_back({"missing", "no/such/texture.png", true});
+  try {
+    const render::GpuScene gpuScene(*context, s);
+    FAIL() << "expected fw::Error";
+  } catch (const fw::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no/such/texture.png"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(Render, MirroredFlagFollowsTheDeterminant) {
   const CubeSetup setup = rotatedCube();
   render::GpuScene gpuScene(*context, setup.scene);

@@ -3,7 +3,12 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <vector>
 
+#include "fw/scene/image_file.hpp"
+#include "fw/scene/png.hpp"
 #include "fw/scene/scene.hpp"
 #include "test_util.hpp"
 
@@ -114,6 +119,27 @@ TEST(Camera, ProjectionMapsNearAndFarToVulkanDepthWithYDown) {
   EXPECT_NEAR(ndc({0, 0, 5 - c.nearPlane}).z, 0.0f, 1e-4);
   EXPECT_NEAR(ndc({0, 0, 5 - c.farPlane}).z, 1.0f, 1e-4);
   EXPECT_LT(ndc({0, 1, 0}).y, 0.0f);  // world up is clip-space up (negative y) in Vulkan
+}
+
+// The one image decoder: a PNG written byte by byte decodes to the same bytes (odd size, every
+// channel and alpha varied), and a missing file is a failure with a reason, not a throw.
+TEST(DecodeImage, PngRoundTripGivesTheWrittenBytes) {
+  constexpr std::uint32_t w = 7, h = 5;
+  std::vector<std::uint8_t> rgba(std::size_t{w} * h * 4);
+  for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = static_cast<std::uint8_t>((i * 37 + 11) % 256);
+  const auto file = std::filesystem::temp_directory_path() / "fw_scene_decode_image_test.png";
+  fw::scene::writePng(file, static_cast<int>(w), static_cast<int>(h), rgba);
+  const fw::scene::DecodedImage image = fw::scene::decodeImage(file);
+  EXPECT_TRUE(image.failure.empty()) << image.failure;
+  EXPECT_EQ(image.width, w);
+  EXPECT_EQ(image.height, h);
+  EXPECT_EQ(image.rgba, rgba);
+}
+
+TEST(DecodeImage, MissingFileIsAFailureWithAReason) {
+  const fw::scene::DecodedImage image = fw::scene::decodeImage("no/such/texture.png");
+  EXPECT_FALSE(image.failure.empty());
+  EXPECT_TRUE(image.rgba.empty());
 }
 
 }  // namespace

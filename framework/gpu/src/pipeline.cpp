@@ -68,20 +68,21 @@ Pipeline::Pipeline(const core::Context& context, const RenderPass& renderPass, c
   depth.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
   depth.depthCompareOp = desc.depthCompare;
 
-  // One blend state per colour attachment of the subpass (MRT), all the same.
-  VkPipelineColorBlendAttachmentState blendState{};
-  blendState.colorWriteMask =
+  // One blend state per colour attachment of the subpass (MRT), all the same: every channel
+  // written, either replacing the target or, with alphaBlend, straight alpha blending
+  // (rgb = a * src + (1 - a) * dst, alpha = src alpha).
+  constexpr VkColorComponentFlags kRgba =
       VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  if (desc.alphaBlend) {
-    blendState.blendEnable = VK_TRUE;
-    blendState.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-    blendState.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    blendState.colorBlendOp = VK_BLEND_OP_ADD;
-    blendState.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    blendState.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
-    blendState.alphaBlendOp = VK_BLEND_OP_ADD;
-  }
-  const std::vector<VkPipelineColorBlendAttachmentState> blends(colorAttachments_, blendState);
+  constexpr VkPipelineColorBlendAttachmentState kReplace{.colorWriteMask = kRgba};
+  constexpr VkPipelineColorBlendAttachmentState kAlphaBlend{
+      .blendEnable = VK_TRUE,
+      .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA, .dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+      .colorBlendOp = VK_BLEND_OP_ADD,
+      .srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE, .dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO,
+      .alphaBlendOp = VK_BLEND_OP_ADD,
+      .colorWriteMask = kRgba};
+  const std::vector<VkPipelineColorBlendAttachmentState> blends(colorAttachments_,
+                                                                desc.alphaBlend ? kAlphaBlend : kReplace);
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = colorAttachments_;
   blend.pAttachments = blends.data();

@@ -1,22 +1,6 @@
 #include "fw/gpu/texture.hpp"
 
-#include <memory>
 #include <string>
-
-// stb_image's implementation lives here, with static linkage so that it cannot clash with another
-// copy (tinygltf, or Debian's libstb) elsewhere in the program.
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#endif
-#include <stb_image.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
 
 namespace fw::gpu {
 
@@ -27,15 +11,13 @@ VkFormat formatFor(TextureKind kind) {
 }  // namespace
 
 core::DeviceHandle<VkSampler> createSampler(const core::Context& context, VkSamplerAddressMode address, VkFilter filter) {
-  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  info.magFilter = filter;
-  info.minFilter = filter;
-  info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  info.addressModeU = address;
-  info.addressModeV = address;
-  info.addressModeW = address;
-  info.maxLod = 0.0f;
-  info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK;
+  // One level (maxLod 0), the same filter both ways and the same address mode on every axis.
+  const VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
+                                 .magFilter = filter, .minFilter = filter,
+                                 .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                 .addressModeU = address, .addressModeV = address, .addressModeW = address,
+                                 .maxLod = 0.0f,
+                                 .borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK};
   VkSampler sampler = VK_NULL_HANDLE;
   core::check(vkCreateSampler(context.device(), &info, nullptr, &sampler), "vkCreateSampler");
   return {context.device(), sampler, vkDestroySampler};
@@ -60,19 +42,6 @@ Texture Texture::fromPixels(const core::Context& context, std::uint32_t width, s
                 std::to_string(rgba.size()));
   }
   return Texture(context, width, height, rgba, kind);
-}
-
-Texture Texture::fromFile(const core::Context& context, const std::filesystem::path& file, TextureKind kind) {
-  int width = 0, height = 0, channels = 0;
-  std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load(file.string().c_str(), &width, &height, &channels, 4),
-                                                    stbi_image_free);
-  if (!pixels) {
-    const char* reason = stbi_failure_reason();
-    throw Error("cannot load texture '" + file.string() + "': " + (reason ? reason : "unknown error") +
-                " (is the path right, relative to the scene file, and is it a PNG/JPEG/TGA/BMP?)");
-  }
-  const auto w = static_cast<std::uint32_t>(width), h = static_cast<std::uint32_t>(height);
-  return Texture(context, w, h, std::span<const std::uint8_t>(pixels.get(), std::size_t{w} * h * 4), kind);
 }
 
 Texture Texture::white(const core::Context& context) {

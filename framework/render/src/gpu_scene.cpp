@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "fw/scene/image_file.hpp"
+
 namespace fw::render {
 
 namespace {
@@ -16,8 +18,13 @@ GpuScene::GpuScene(const core::Context& context, const scene::Scene& scene)
   for (const scene::Model& m : scene.models) models_.emplace_back(context, m.mesh, vertexLayout());
   textures_.reserve(scene.textures.size() + 1);
   for (const scene::Texture& t : scene.textures) {
-    textures_.push_back(
-        gpu::Texture::fromFile(context, t.file, t.srgb ? gpu::TextureKind::Color : gpu::TextureKind::Data));
+    const scene::DecodedImage image = scene::decodeImage(t.file);
+    if (!image.failure.empty()) {
+      throw Error("cannot load texture '" + t.file.string() + "': " + image.failure +
+                  " (is the path right, relative to the scene file, and is it a PNG/JPEG/TGA/BMP?)");
+    }
+    textures_.push_back(gpu::Texture::fromPixels(context, image.width, image.height, image.rgba,
+                                                 t.srgb ? gpu::TextureKind::Color : gpu::TextureKind::Data));
   }
   textures_.push_back(gpu::Texture::white(context));
   materialSets_.reserve(textures_.size());

@@ -20,7 +20,7 @@ Image8 renderOffscreen(const core::Context& context, const scene::Scene& scene, 
       makeRenderer(mode.empty() ? std::string_view(scene.render.mode) : mode, context, gpuScene, target, {1, view});
   renderer->update(0, scene.camera);
   context.submitImmediate([&](VkCommandBuffer cmd) { renderer->record(cmd, 0, 0); });
-  return Image8{width, height, target.readback(0), context.deviceName()};
+  return Image8{{width, height, target.readback(0)}, context.deviceName()};
 }
 
 Image8 renderOffscreen(const scene::Scene& scene, std::uint32_t width, std::uint32_t height, DebugView view,

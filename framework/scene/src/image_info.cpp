@@ -1,6 +1,10 @@
-// Image headers for the scene loader's texture check. stb_image is compiled here with static
-// linkage (as in fw::gpu's texture loader), so the two copies cannot clash; only stbi_info is used.
+// Image files: the headers for the scene loader's texture check and the project's one decoder
+// (fw/scene/image_file.hpp). stb_image is compiled only here, with static linkage.
 #include "image_info.hpp"
+
+#include <memory>
+
+#include "fw/scene/image_file.hpp"
 
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
@@ -25,3 +29,23 @@ ImageInfo imageInfo(const std::filesystem::path& file) {
 }
 
 }  // namespace fw::scene::detail
+
+namespace fw::scene {
+
+DecodedImage decodeImage(const std::filesystem::path& file) {
+  DecodedImage image;
+  int width = 0, height = 0, channels = 0;
+  const std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load(file.string().c_str(), &width, &height, &channels, 4),
+                                                          stbi_image_free);
+  if (!pixels) {
+    const char* reason = stbi_failure_reason();
+    image.failure = reason != nullptr ? reason : "unknown error";
+    return image;
+  }
+  image.width = static_cast<std::uint32_t>(width);
+  image.height = static_cast<std::uint32_t>(height);
+  image.rgba.assign(pixels.get(), pixels.get() + std::size_t{image.width} * image.height * 4);
+  return image;
+}
+
+}  // namespace fw::scene

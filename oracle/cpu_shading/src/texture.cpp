@@ -1,47 +1,31 @@
 #include "texture.hpp"
 
 #include <cmath>
-#include <memory>
 #include <string>
 
 #include "fw/base/error.hpp"
+#include "fw/scene/image_file.hpp"
 #include "oracle/cpu_shading/reference.hpp"
-
-// The reference's own copy of stb_image (static linkage): decoding a PNG is data input, not
-// rendering, and the same decoder keeps the texel bytes identical to what the GPU was given.
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#endif
-#include <stb_image.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
 
 namespace oracle::cpu_shading {
 
 LinearTexture LinearTexture::load(const std::filesystem::path& file, bool srgb) {
-  int width = 0, height = 0, channels = 0;
-  std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load(file.string().c_str(), &width, &height, &channels, 4),
-                                                    stbi_image_free);
-  if (!pixels) {
-    const char* reason = stbi_failure_reason();
-    throw fw::Error("cpu_shading: cannot load texture '" + file.string() + "': " + (reason ? reason : "unknown error"));
+  // The scene's decoder (the scene data is all the reference shares with the GPU path): the texel
+  // bytes are the ones the GPU was given.
+  const fw::scene::DecodedImage image = fw::scene::decodeImage(file);
+  if (!image.failure.empty()) {
+    throw fw::Error("cpu_shading: cannot load texture '" + file.string() + "': " + image.failure);
   }
   LinearTexture t;
-  t.width_ = static_cast<std::uint32_t>(width);
-  t.height_ = static_cast<std::uint32_t>(height);
+  t.width_ = image.width;
+  t.height_ = image.height;
   // Decode table: the 256 byte values of one channel.
   double table[256];
   for (int b = 0; b < 256; ++b) table[b] = srgb ? srgbDecode(b / 255.0) : b / 255.0;
   const std::size_t count = std::size_t{t.width_} * t.height_;
   t.texels_.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
-    const stbi_uc* p = pixels.get() + 4 * i;
+    const std::uint8_t* p = image.rgba.data() + 4 * i;
     t.texels_[i] = {table[p[0]], table[p[1]], table[p[2]]};
   }
   return t;

@@ -13,7 +13,7 @@ namespace oracle::cpu_shading {
 /// min/mag filter, VK_SAMPLER_ADDRESS_MODE_REPEAT and maxLod 0 (so no other level is ever chosen).
 class LinearTexture {
  public:
-  /// Loads an image file (stb_image, 4 channels, the same decoder settings as fw::gpu::Texture);
+  /// Loads an image file (fw::scene::decodeImage, the decoder whose bytes the GPU is given);
   /// `srgb`: an R8G8B8A8_SRGB texture (texels decoded by the exact sRGB curve), else UNORM (byte/255).
   /// Throws fw::Error naming the file.
   [[nodiscard]] static LinearTexture load(const std::filesystem::path& file, bool srgb);

@@ -1,5 +1,5 @@
-// fw::gpu::Texture: the course's bundle of VkImage + VkImageView + VkSampler, loaded with stb_image
-// from a file or built from RGBA8 pixels in memory.
+// fw::gpu::Texture: the course's bundle of VkImage + VkImageView + VkSampler, built from RGBA8
+// pixels in memory (a file is decoded by fw::scene::decodeImage: gpu reads no file formats).
 //
 // Colour textures (albedo; the scene's "format": "C") use R8G8B8A8_SRGB, so sampling returns linear
 // values; data textures (normal maps, masks; "D") use R8G8B8A8_UNORM and are returned as stored.
@@ -23,8 +23,6 @@ enum class TextureKind { Color, Data };
 
 class Texture {
  public:
-  /// Loads PNG/JPEG/… with stb_image (forced to RGBA); throws fw::Error naming the file and stb's reason.
-  [[nodiscard]] static Texture fromFile(const core::Context& context, const std::filesystem::path& file, TextureKind kind);
   /// From `width*height` RGBA8 pixels (row-major, top row first); throws fw::Error on a size mismatch.
   [[nodiscard]] static Texture fromPixels(const core::Context& context, std::uint32_t width, std::uint32_t height,
                                           std::span<const std::uint8_t> rgba, TextureKind kind);

@@ -9,16 +9,14 @@
 
 #include "fw/core/context.hpp"
 #include "fw/render/debug_view.hpp"
+#include "fw/scene/image_file.hpp"
 #include "fw/scene/scene.hpp"
 
 namespace fw::render {
 
-/// An 8-bit RGBA image, rows top first.
-struct Image8 {
-  std::uint32_t width = 0;
-  std::uint32_t height = 0;
-  std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes
-  std::string device;              ///< the Vulkan device that rendered it (VkPhysicalDeviceProperties::deviceName)
+/// A read-back frame: the scene's plain 8-bit RGBA image (rows top first) and the device that drew it.
+struct Image8 : scene::Image8 {
+  std::string device;  ///< the Vulkan device that rendered it (VkPhysicalDeviceProperties::deviceName)
 };
 
 /// Renders one frame on `context`'s device into an R8G8B8A8_UNORM offscreen target and reads it back

@@ -27,14 +27,12 @@
 #include <string>
 #include <vector>
 
+#include "fw/scene/image_file.hpp"
+
 namespace oracle::cpu_shading {
 
-/// An 8-bit RGBA image, rows top first (the same layout as fw::render::Image8 and fw::scene::writePng).
-struct Image8 {
-  std::uint32_t width = 0;
-  std::uint32_t height = 0;
-  std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes
-};
+/// An 8-bit RGBA image, rows top first: the scene's plain image type (fw::render::Image8 is one too).
+using Image8 = fw::scene::Image8;
 
 /// DESIGN.md's tolerance; a test may state a tighter one.
 struct Tolerance {
