@@ -322,6 +322,13 @@ void expectSameT(const std::optional<double>& got, const std::optional<double>& 
   }
 }
 
+/// The worked example of a test: `ray` hits `shape` at `t` (worked out by hand).
+void expectHitAt(const Collider& shape, const Ray& ray, double t) {
+  const auto got = fw::collision::raycast(shape, ray);
+  ASSERT_TRUE(got.has_value());
+  EXPECT_NEAR(*got, t, 1e-12);
+}
+
 /// A float uniform in [-1, 1).
 float signedUnit(fw::cases::Draw& d) { return static_cast<float>(d.uniform(-1.0, 1.0)); }
 
@@ -347,9 +354,7 @@ TEST(RayAnalytic, ScaledSphereHitsWhereTheQuadraticSays) {
   const glm::dvec3 c(6, 6, 3);
   const double r = 1.5;
   // By hand: from (0, 6, 3) along (2, 0, 0), (2t - 6)^2 = 2.25 at t = 2.25.
-  const auto t = fw::collision::raycast(ball, Ray{{0, 6, 3}, {2, 0, 0}, 10.0f});
-  ASSERT_TRUE(t.has_value());
-  EXPECT_NEAR(*t, 2.25, 1e-12);
+  expectHitAt(ball, Ray{{0, 6, 3}, {2, 0, 0}, 10.0f}, 2.25);
   const auto u = signedUnit;
   const int hits = castRandomRays(
       ball, 91,
@@ -377,9 +382,7 @@ TEST(RayAnalytic, ShearedBoxHitsWhereLocalSlabsSay) {
   auto dirToLocal = [](const glm::dvec3& d) { return glm::dvec3(d.x - 2 * d.y, d.y, 2 * d.z); };
   // By hand: along +x at y' = -1.5 (local y = 0.5), z' = 3: x' = x + 2 * 0.5 + 1 enters at local x = -1,
   // i.e. x' = 1, so from x' = -10 at t = 11.
-  const auto t = fw::collision::raycast(box, Ray{{-10, -1.5f, 3}, {1, 0, 0}, 100.0f});
-  ASSERT_TRUE(t.has_value());
-  EXPECT_NEAR(*t, 11.0, 1e-12);
+  expectHitAt(box, Ray{{-10, -1.5f, 3}, {1, 0, 0}, 100.0f}, 11.0);
   const auto u = signedUnit;
   const int hits = castRandomRays(
       box, 92,

@@ -146,22 +146,26 @@ TEST(Primitive, CompositeBoxesMatchTheBvhColliderInTheScene) {
 
 // ---- fitted colliders ("collider": "AABB"/"OBB" or empty params) ----
 
-/// The models of `scene` whose collider was fitted as a box of `type`.
-std::vector<const fw::scene::Model*> fittedModels(const fw::scene::Scene& scene, fw::collision::ShapeType type) {
-  std::vector<const fw::scene::Model*> out;
+/// A model whose collider was fitted as a box, and the box's params (min x, y, z, max x, y, z).
+struct FittedBox {
+  const fw::scene::Model& model;
+  const std::array<float, 7>& params;
+};
+
+/// The models of `scene` whose collider was fitted as a box of `type` (aabb or obb: 6 params).
+std::vector<FittedBox> fittedBoxes(const fw::scene::Scene& scene, fw::collision::ShapeType type) {
+  EXPECT_EQ(fw::collision::paramCount(type), 6);
+  std::vector<FittedBox> out;
   for (const auto& m : scene.models) {
-    if (m.collider && m.collider->fitted && m.collider->shape.type == type) out.push_back(&m);
+    if (m.collider && m.collider->fitted && m.collider->shape.type == type) out.push_back({m, m.collider->shape.params});
   }
   return out;
 }
 
 TEST(FittedCollider, AabbContainsEveryVertexAndTouchesEachFace) {
   const auto scene = fw::scene::loadScene(scenesDir() / "colliders.json");
-  const auto fitted = fittedModels(scene, fw::collision::ShapeType::Aabb);
-  ASSERT_EQ(fw::collision::paramCount(fw::collision::ShapeType::Aabb), 6);
-  for (const fw::scene::Model* model : fitted) {
-    const fw::scene::Model& m = *model;
-    const auto& p = m.collider->shape.params;
+  const auto fitted = fittedBoxes(scene, fw::collision::ShapeType::Aabb);
+  for (const auto& [m, p] : fitted) {
     EXPECT_EQ(m.collider->shape.world, glm::mat4(1.0f)) << m.id << ": a fitted aabb sits in the model's own axes";
     std::array<bool, 6> touched{};
     for (const auto& v : m.mesh.positions) {
@@ -180,11 +184,8 @@ TEST(FittedCollider, AabbContainsEveryVertexAndTouchesEachFace) {
 
 TEST(FittedCollider, ObbContainsEveryVertexInItsFrame) {
   const auto scene = fw::scene::loadScene(scenesDir() / "colliders.json");
-  const auto fitted = fittedModels(scene, fw::collision::ShapeType::Obb);
-  ASSERT_EQ(fw::collision::paramCount(fw::collision::ShapeType::Obb), 6);
-  for (const fw::scene::Model* model : fitted) {
-    const fw::scene::Model& m = *model;
-    const auto& p = m.collider->shape.params;
+  const auto fitted = fittedBoxes(scene, fw::collision::ShapeType::Obb);
+  for (const auto& [m, p] : fitted) {
     const glm::mat4 toBox = glm::inverse(m.collider->shape.world);
     for (const auto& v : m.mesh.positions) {
       const glm::vec3 q = glm::vec3(toBox * glm::vec4(v, 1.0f));
