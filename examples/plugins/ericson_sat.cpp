@@ -130,42 +130,17 @@ int TestOBBOBB(const OBB& a, const OBB& b) {
     rb = b.e[i];
     if (std::fabs(t[0] * R[0][i] + t[1] * R[1][i] + t[2] * R[2][i]) > ra + rb) return 0;
   }
-  // Test axis L = A0 x B0
-  ra = a.e[1] * AbsR[2][0] + a.e[2] * AbsR[1][0];
-  rb = b.e[1] * AbsR[0][2] + b.e[2] * AbsR[0][1];
-  if (std::fabs(t[2] * R[1][0] - t[1] * R[2][0]) > ra + rb) return 0;
-  // Test axis L = A0 x B1
-  ra = a.e[1] * AbsR[2][1] + a.e[2] * AbsR[1][1];
-  rb = b.e[0] * AbsR[0][2] + b.e[2] * AbsR[0][0];
-  if (std::fabs(t[2] * R[1][1] - t[1] * R[2][1]) > ra + rb) return 0;
-  // Test axis L = A0 x B2
-  ra = a.e[1] * AbsR[2][2] + a.e[2] * AbsR[1][2];
-  rb = b.e[0] * AbsR[0][1] + b.e[1] * AbsR[0][0];
-  if (std::fabs(t[2] * R[1][2] - t[1] * R[2][2]) > ra + rb) return 0;
-  // Test axis L = A1 x B0
-  ra = a.e[0] * AbsR[2][0] + a.e[2] * AbsR[0][0];
-  rb = b.e[1] * AbsR[1][2] + b.e[2] * AbsR[1][1];
-  if (std::fabs(t[0] * R[2][0] - t[2] * R[0][0]) > ra + rb) return 0;
-  // Test axis L = A1 x B1
-  ra = a.e[0] * AbsR[2][1] + a.e[2] * AbsR[0][1];
-  rb = b.e[0] * AbsR[1][2] + b.e[2] * AbsR[1][0];
-  if (std::fabs(t[0] * R[2][1] - t[2] * R[0][1]) > ra + rb) return 0;
-  // Test axis L = A1 x B2
-  ra = a.e[0] * AbsR[2][2] + a.e[2] * AbsR[0][2];
-  rb = b.e[0] * AbsR[1][1] + b.e[1] * AbsR[1][0];
-  if (std::fabs(t[0] * R[2][2] - t[2] * R[0][2]) > ra + rb) return 0;
-  // Test axis L = A2 x B0
-  ra = a.e[0] * AbsR[1][0] + a.e[1] * AbsR[0][0];
-  rb = b.e[1] * AbsR[2][2] + b.e[2] * AbsR[2][1];
-  if (std::fabs(t[1] * R[0][0] - t[0] * R[1][0]) > ra + rb) return 0;
-  // Test axis L = A2 x B1
-  ra = a.e[0] * AbsR[1][1] + a.e[1] * AbsR[0][1];
-  rb = b.e[0] * AbsR[2][2] + b.e[2] * AbsR[2][0];
-  if (std::fabs(t[1] * R[0][1] - t[0] * R[1][1]) > ra + rb) return 0;
-  // Test axis L = A2 x B2
-  ra = a.e[0] * AbsR[1][2] + a.e[1] * AbsR[0][2];
-  rb = b.e[0] * AbsR[2][1] + b.e[1] * AbsR[2][0];
-  if (std::fabs(t[1] * R[0][2] - t[0] * R[1][2]) > ra + rb) return 0;
+  // Test axes L = Ai x Bj. Ericson writes the nine out; each is this, with i1, i2 and j1, j2 the
+  // other two indices of i and of j in cyclic order (A0 x B0: ra = e1 AbsR20 + e2 AbsR10, ...).
+  for (int i = 0; i < 3; i++) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; j++) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      ra = a.e[i1] * AbsR[i2][j] + a.e[i2] * AbsR[i1][j];
+      rb = b.e[j1] * AbsR[i][j2] + b.e[j2] * AbsR[i][j1];
+      if (std::fabs(t[i2] * R[i1][j] - t[i1] * R[i2][j]) > ra + rb) return 0;
+    }
+  }
   // Since no separating axis is found, the OBBs must be intersecting
   return 1;
 }
