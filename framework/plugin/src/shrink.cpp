@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <compare>
 #include <cstdlib>
+#include <functional>
 #include <vector>
 
 namespace fw::plugin {
@@ -166,6 +167,24 @@ class Shrinker {
     return true;
   }
 
+  /// tryCase on a copy of the current case changed by `edit`.
+  bool tryEdit(const std::function<void(Case&)>& edit) {
+    Case candidate = current_;
+    edit(candidate);
+    return tryCase(std::move(candidate));
+  }
+
+  /// Runs `step(side, path)` on every node of both sides (a side's paths are taken when its turn
+  /// starts: the case may shrink under them); whether any step shrank the case.
+  bool anyNode(const std::function<bool(int, const Path&)>& step) {
+    bool any = false;
+    for (int s = 0; s < 2; ++s) {
+      const std::vector<Path> paths = nodePaths(side(current_, s));
+      for (const Path& p : paths) any = step(s, p) || any;
+    }
+    return any;
+  }
+
   static Collider& side(Case& c, int s) { return s == 0 ? c.a : c.b; }
 
   bool structure() {
@@ -181,29 +200,29 @@ class Shrinker {
           for (std::size_t i = 1; i < paths.size() && !again; ++i) {
             const Collider& original = at(side(current_, s), paths[i]);
             if ((original.type != ShapeType::Bvh) != leaves) continue;
-            Case cand = current_;
-            Collider node = original;
-            node.world = composedWorld(side(current_, s), paths[i]);
-            side(cand, s) = std::move(node);
-            again = tryCase(std::move(cand));
+            again = tryEdit([&](Case& cand) {
+              Collider node = original;
+              node.world = composedWorld(side(current_, s), paths[i]);
+              side(cand, s) = std::move(node);
+            });
           }
         }
         // One bvh child fewer; a single-child bvh replaced by its child.
         for (std::size_t i = 0; i < paths.size() && !again; ++i) {
           const Collider& node = at(side(current_, s), paths[i]);
           for (std::size_t k = 0; k < node.children.size() && !again; ++k) {
-            Case cand = current_;
-            Collider& n = at(side(cand, s), paths[i]);
-            n.children.erase(n.children.begin() + static_cast<std::ptrdiff_t>(k));
-            again = tryCase(std::move(cand));
+            again = tryEdit([&](Case& cand) {
+              Collider& n = at(side(cand, s), paths[i]);
+              n.children.erase(n.children.begin() + static_cast<std::ptrdiff_t>(k));
+            });
           }
           if (!again && node.children.size() == 1) {
-            Case cand = current_;
-            Collider& n = at(side(cand, s), paths[i]);
-            Collider child = n.children[0];
-            child.world = n.world * child.world;
-            n = std::move(child);
-            again = tryCase(std::move(cand));
+            again = tryEdit([&](Case& cand) {
+              Collider& n = at(side(cand, s), paths[i]);
+              Collider child = n.children[0];
+              child.world = n.world * child.world;
+              n = std::move(child);
+            });
           }
         }
       }
@@ -219,10 +238,10 @@ class Shrinker {
       for (int digits = 1; digits <= 9; ++digits) {
         const glm::vec3 r(roundToDigits(t.x, digits), roundToDigits(t.y, digits), roundToDigits(t.z, digits));
         if (r == glm::vec3(0.0f)) continue;
-        Case cand = current_;
-        cand.a.world[3] -= glm::vec4(r, 0.0f);
-        cand.b.world[3] -= glm::vec4(r, 0.0f);
-        if (tryCase(std::move(cand))) {
+        if (tryEdit([&](Case& cand) {
+              cand.a.world[3] -= glm::vec4(r, 0.0f);
+              cand.b.world[3] -= glm::vec4(r, 0.0f);
+            })) {
           any = true;
           break;
         }
@@ -232,66 +251,50 @@ class Shrinker {
   }
 
   bool matrices() {
-    bool any = false;
-    for (int s = 0; s < 2; ++s) {
-      const std::vector<Path> paths = nodePaths(side(current_, s));
-      for (const Path& p : paths) {
-        const glm::mat4 m = at(side(current_, s), p).world;
-        const int cls = matrixClass(m);
-        glm::mat4 translation(1.0f);
-        translation[3] = m[3];
-        glm::mat4 noTranslation = m;
-        noTranslation[3] = glm::vec4(0, 0, 0, 1);
-        const std::pair<glm::mat4, bool> candidates[] = {
-            {glm::mat4(1.0f), cls > 0},
-            {translation, cls > 1},
-            {rotationPart(m), cls > 2},
-            {noTranslation, true},
+    return anyNode([&](int s, const Path& p) {
+      const glm::mat4 m = at(side(current_, s), p).world;
+      const int cls = matrixClass(m);
+      glm::mat4 translation(1.0f);
+      translation[3] = m[3];
+      glm::mat4 noTranslation = m;
+      noTranslation[3] = glm::vec4(0, 0, 0, 1);
+      const std::pair<glm::mat4, bool> candidates[] = {
+          {glm::mat4(1.0f), cls > 0},
+          {translation, cls > 1},
+          {rotationPart(m), cls > 2},
+          {noTranslation, true},
+      };
+      for (const auto& [w, worthTrying] : candidates) {
+        if (worthTrying && w != m && tryEdit([&](Case& cand) { at(side(cand, s), p).world = w; })) return true;
+      }
+      return false;
+    });
+  }
+
+  bool numbers() {
+    return anyNode([&](int s, const Path& p) {
+      bool shrank = false;
+      const int nParams = fw::collision::paramCount(at(side(current_, s), p).type);
+      for (int slot = 0; slot < nParams + 12; ++slot) {
+        const auto ref = [&](Case& c) -> float& {
+          Collider& n = at(side(c, s), p);
+          return slot < nParams ? n.params[static_cast<std::size_t>(slot)] : n.world[(slot - nParams) / 3][(slot - nParams) % 3];
         };
-        for (const auto& [w, worthTrying] : candidates) {
-          if (!worthTrying || w == m) continue;
-          Case cand = current_;
-          at(side(cand, s), p).world = w;
-          if (tryCase(std::move(cand))) {
-            any = true;
+        const float v = ref(current_);
+        const int digits = significantDigits(v);
+        // The trivial value first (1 on the matrix diagonal, else 0), then 0, then the fewest digits.
+        const bool diagonal = slot >= nParams && (slot - nParams) / 3 == (slot - nParams) % 3;
+        std::vector<float> candidates{diagonal ? 1.0f : 0.0f, 0.0f};
+        for (int k = 1; k < digits; ++k) candidates.push_back(roundToDigits(v, k));
+        for (const float r : candidates) {
+          if (r != v && tryEdit([&](Case& cand) { ref(cand) = r; })) {
+            shrank = true;
             break;
           }
         }
       }
-    }
-    return any;
-  }
-
-  bool numbers() {
-    bool any = false;
-    for (int s = 0; s < 2; ++s) {
-      const std::vector<Path> paths = nodePaths(side(current_, s));
-      for (const Path& p : paths) {
-        const int nParams = fw::collision::paramCount(at(side(current_, s), p).type);
-        for (int slot = 0; slot < nParams + 12; ++slot) {
-          const auto ref = [&](Case& c) -> float& {
-            Collider& n = at(side(c, s), p);
-            return slot < nParams ? n.params[static_cast<std::size_t>(slot)] : n.world[(slot - nParams) / 3][(slot - nParams) % 3];
-          };
-          const float v = ref(current_);
-          const int digits = significantDigits(v);
-          // The trivial value first (1 on the matrix diagonal, else 0), then 0, then the fewest digits.
-          const bool diagonal = slot >= nParams && (slot - nParams) / 3 == (slot - nParams) % 3;
-          std::vector<float> candidates{diagonal ? 1.0f : 0.0f, 0.0f};
-          for (int k = 1; k < digits; ++k) candidates.push_back(roundToDigits(v, k));
-          for (const float r : candidates) {
-            if (r == v) continue;
-            Case cand = current_;
-            ref(cand) = r;
-            if (tryCase(std::move(cand))) {
-              any = true;
-              break;
-            }
-          }
-        }
-      }
-    }
-    return any;
+      return shrank;
+    });
   }
 };
 
