@@ -116,4 +116,20 @@ void progress(const std::string& message) {
   std::fprintf(stderr, "[%7.1f s] %s\n", s, message.c_str());
 }
 
+void runBenchmarks() {
+  progress("timing");
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}
+
+int guarded(const char* program, const std::function<void()>& body) {
+  try {
+    body();
+  } catch (const std::exception& e) {
+    std::cerr << program << ": " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace bench

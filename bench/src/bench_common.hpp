@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -53,5 +54,12 @@ void fail(const std::string& message);
 
 /// Prints a progress line to stderr (benchmark output stays on stdout).
 void progress(const std::string& message);
+
+/// Runs the registered benchmarks after a "timing" progress line, then shuts Google Benchmark down.
+void runBenchmarks();
+
+/// A program's main body: runs `body` (which registers and runs the benchmarks) and prints an
+/// exception out of it as "<program>: <what>". Returns 0, or 1 after an exception.
+[[nodiscard]] int guarded(const char* program, const std::function<void()>& body);
 
 }  // namespace bench

@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
        {"rays", "rays per scene (default 65536)"},
        {"seed", "seed of the scenes (default 1)"},
        {"quick", "tiny scenes (300, 2000 objects), few frames and rays, short runs: the smoke test", true}});
-  try {
+  const int status = bench::guarded("bench_broad", [&] {
     const bool quick = flags.has("quick");
     const std::vector<std::size_t> sizes = parseSizes(flags.value("sizes", quick ? "300,2000" : "1000,10000,100000"));
     const std::size_t bruteMax = flags.number("brute_max", 10000);
@@ -288,13 +288,9 @@ int main(int argc, char** argv) {
       rayScenes.push_back(std::move(r));
     }
 
-    bench::progress("timing");
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-  } catch (const std::exception& e) {
-    std::cerr << "bench_broad: " << e.what() << '\n';
-    return 1;
-  }
+    bench::runBenchmarks();
+  });
+  if (status != 0) return status;
   if (bench::failureCount() != 0) {
     std::cerr << "bench_broad: " << bench::failureCount() << " check(s) FAILED (see above)\n";
     return 1;

@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
                             {"seed", "seed of the pair sets (default 1)"},
                             {"agreement_out", "write the agreement table (CSV) here"},
                             {"disagreements_out", "write every disagreement (JSON lines, with the case) here"}});
-  try {
+  const int status = bench::guarded("bench_narrow", [&] {
     const bool quick = flags.has("quick");
     const std::size_t count = flags.number("pairs", quick ? 4096 : (1u << 19));
     const std::uint64_t seed = flags.number("seed", 1);
@@ -198,12 +198,8 @@ int main(int argc, char** argv) {
       if (s.bulletBox) add("bullet", [&s, counters](benchmark::State& st) { streamTests(st, *s.bulletBox); counters(st, "bullet"); });
       if (s.bulletSphere) add("bullet", [&s, counters](benchmark::State& st) { streamTests(st, *s.bulletSphere); counters(st, "bullet"); });
     }
-    bench::progress("timing");
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-  } catch (const std::exception& e) {
-    std::cerr << "bench_narrow: " << e.what() << '\n';
-    return 1;
-  }
+    bench::runBenchmarks();
+  });
+  if (status != 0) return status;
   return bench::failureCount() == 0 ? 0 : 1;
 }
