@@ -39,6 +39,11 @@ void addFrameOptions(CLI::App& cmd, FrameArgs& args, const std::string& sceneHel
       ->check(CLI::Range(1, 16384));
 }
 
+void addImageOptions(CLI::App& cmd, FrameArgs& frame, std::string& out, const std::string& sceneHelp) {
+  cmd.add_option("--out", out, "where the image goes")->type_name("FILE.png")->required();
+  addFrameOptions(cmd, frame, sceneHelp);
+}
+
 void addDeviceOptions(CLI::App& cmd, DeviceArgs& args, const std::string& onMessage) {
   cmd.add_option("--device", args.device, "use the first Vulkan device whose name contains NAME (default: automatic)")
       ->type_name("NAME");

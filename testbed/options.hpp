@@ -35,6 +35,10 @@ struct Frame {
 void addFrameOptions(CLI::App& cmd, FrameArgs& args, const std::string& sceneHelp, const std::string& surface = "image",
                      bool withView = true);
 
+/// Declares --out FILE.png (required: where the frame goes as a PNG), then addFrameOptions: the
+/// options of the commands that write one frame (render, reference).
+void addImageOptions(CLI::App& cmd, FrameArgs& frame, std::string& out, const std::string& sceneHelp);
+
 /// The Vulkan device of a command that draws on one.
 struct DeviceArgs {
   std::string device;       ///< --device: a part of the device name; empty = automatic

@@ -53,7 +53,6 @@ void testbed::addReferenceCommand(CLI::App& program, int& exitStatus) {
       "and writes it as an 8-bit RGBA PNG, with the same conventions as `testbed render`: composite\n"
       "and albedo sRGB-encoded, the data views linear. The deferred modes light the G-buffer's\n"
       "stored (half-float / 8-bit) values, forward the exact interpolated ones.");
-  cmd->add_option("--out", args->out, "where the image goes")->type_name("FILE.png")->required();
-  addFrameOptions(*cmd, args->frame, "the scene to render");
+  addImageOptions(*cmd, args->frame, args->out, "the scene to render");
   cmd->callback([args, &exitStatus] { exitStatus = runReference(*args); });
 }

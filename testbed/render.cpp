@@ -45,8 +45,7 @@ void testbed::addRenderCommand(CLI::App& program, int& exitStatus) {
       "renderer of --mode (default: the scene's render.mode) and writes it as an 8-bit RGBA PNG:\n"
       "composite and albedo sRGB-encoded for display, the data views (normal, position, depth,\n"
       "specular) as their linear values.");
-  cmd->add_option("--out", args->out, "where the image goes")->type_name("FILE.png")->required();
-  addFrameOptions(*cmd, args->frame, "the scene to render");
+  addImageOptions(*cmd, args->frame, args->out, "the scene to render");
   addDeviceOptions(*cmd, args->device, "fails the command");
   cmd->callback([args, &exitStatus] { exitStatus = runRender(*args); });
 }
