@@ -74,24 +74,22 @@ Pipeline::Pipeline(const core::Context& context, const RenderPass& renderPass, c
   depth.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
   depth.depthCompareOp = desc.depthCompare;
 
-  // One blend state per colour attachment of the subpass (MRT), all the same.
-  VkPipelineColorBlendAttachmentState blendState{};
-  blendState.colorWriteMask =
+  // One blend state per colour attachment of the subpass (MRT), all the same: every channel
+  // written, replacing the target, or blended as rgb = srcColor * src + dstColor * dst and
+  // alpha = srcAlpha * src + dstAlpha * dst: straight alpha blending (alphaBlend) or a sum (additiveBlend).
+  constexpr VkColorComponentFlags kRgba =
       VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  if (desc.alphaBlend) {
-    blendState.blendEnable = VK_TRUE;
-    blendState.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-    blendState.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    blendState.colorBlendOp = VK_BLEND_OP_ADD;
-    blendState.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    blendState.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
-    blendState.alphaBlendOp = VK_BLEND_OP_ADD;
-  } else if (desc.additiveBlend) {
-    blendState.blendEnable = VK_TRUE;
-    blendState.srcColorBlendFactor = blendState.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
-    blendState.srcAlphaBlendFactor = blendState.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    blendState.colorBlendOp = blendState.alphaBlendOp = VK_BLEND_OP_ADD;
-  }
+  constexpr auto blending = [](VkBlendFactor srcColor, VkBlendFactor dstColor, VkBlendFactor srcAlpha,
+                               VkBlendFactor dstAlpha) {
+    return VkPipelineColorBlendAttachmentState{VK_TRUE,  srcColor, dstColor,       VK_BLEND_OP_ADD,
+                                               srcAlpha, dstAlpha, VK_BLEND_OP_ADD, kRgba};
+  };
+  const VkPipelineColorBlendAttachmentState blendState =
+      desc.alphaBlend ? blending(VK_BLEND_FACTOR_SRC_ALPHA, VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA, VK_BLEND_FACTOR_ONE,
+                                 VK_BLEND_FACTOR_ZERO)
+      : desc.additiveBlend
+          ? blending(VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE)
+          : VkPipelineColorBlendAttachmentState{.colorWriteMask = kRgba};
   const std::vector<VkPipelineColorBlendAttachmentState> blends(colorAttachments_, blendState);
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = colorAttachments_;
