@@ -4,10 +4,14 @@
 // accumulation image (blend ONE, ONE). The background adds nothing.
 #extension GL_GOOGLE_include_directive : require
 #include "deferred_interface.glsl"
+#include "light_reach.glsl"
 
 layout(set = 1, binding = 0) uniform sampler2D gPosition;
 layout(set = 1, binding = 1) uniform sampler2D gNormal;
 layout(set = 1, binding = 2) uniform sampler2D gAlbedo;
+
+// Early tests: the depth test (where the pipeline has one) rejects before the G-buffer fetches.
+layout(early_fragment_tests) in;
 
 layout(location = 0) flat in uint inLight;
 
@@ -17,6 +21,8 @@ void main() {
   ivec2 texel = ivec2(gl_FragCoord.xy);
   vec4 position = texelFetch(gPosition, texel, 0);
   if (position.w == 0.0) discard;
+  // Beyond the radius the term is exactly 0: skip the other fetches and the formula.
+  if (!lightMayReach(lights.items[inLight], position.xyz)) discard;
   vec4 normal = texelFetch(gNormal, texel, 0);
   vec4 albedo = texelFetch(gAlbedo, texel, 0);
   vec3 V = normalize(frame.cameraPosition.xyz - position.xyz);

@@ -1,23 +1,33 @@
 #version 450
 // `deferred-volumes`: one instance per light (gl_InstanceIndex indexes the light buffer) of a unit
 // sphere proxy whose inscribed radius is >= 1, scaled by the light's radius: the proxy covers the
-// whole light sphere. The pipeline draws back faces only (front faces culled) with no depth test, so
-// each pixel whose camera ray leaves the proxy in front of the near plane gets exactly one fragment
-// (a convex proxy is left exactly once), wherever the camera is, inside the volume included; and
-// every surface point inside the light sphere lies before that exit point along its ray.
-// Note: z_clip = w - near is the infinite-far-plane projection: the near plane (w = near) clips as
-// usual (an exit nearer than it has no stored surface before it), the far plane never does, so a
-// volume cut by the far plane still shades the surfaces in front of it.
+// whole light sphere. The pipeline draws back faces only (front faces culled), so each pixel whose
+// camera ray leaves the proxy in front of the camera gets at most one fragment (a convex proxy is left
+// exactly once), wherever the camera is, inside the volume included; and every surface point inside
+// the light sphere lies before that exit point along its ray.
+//   depthTested = 1 (the device has depthClamp): the G-buffer's projection, depth clamped instead
+//   of clipped, and the test GREATER_OR_EQUAL against the stored depth: only exits at or behind the
+//   stored surface survive, which are all those whose surface can be lit. The depth is pushed back
+//   by kDepthSlack (in NDC) so that rounding in the two rasterisations cannot reject a surface that
+//   lies just before the exit; this can only keep extra fragments, never add a second one per pixel.
+//   Exits beyond the far plane clamp to 1 (>= any stored depth): a volume cut by it still lights.
+//   depthTested = 0: no depth test and z_clip = w - near (the infinite-far-plane projection): the near
+//   plane clips as usual (an exit nearer than it has no stored surface before it), the far plane never.
 #extension GL_GOOGLE_include_directive : require
 #include "deferred_interface.glsl"
 
+const float kDepthSlack = 1.0 / 65536.0;
+
 layout(location = 0) in vec3 inPosition;  // the unit proxy
+
+layout(push_constant) uniform VolumePush { uint depthTested; } push;
 
 layout(location = 0) flat out uint outLight;
 
 void main() {
   vec4 sphere = lights.items[gl_InstanceIndex].positionRadius;
   gl_Position = frame.proj * frame.viewMatrix * vec4(sphere.xyz + sphere.w * inPosition, 1.0);
-  gl_Position.z = gl_Position.w - frame.nearPlane;
+  if (push.depthTested != 0u) gl_Position.z += kDepthSlack * gl_Position.w;
+  else gl_Position.z = gl_Position.w - frame.nearPlane;
   outLight = uint(gl_InstanceIndex);
 }

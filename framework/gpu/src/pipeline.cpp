@@ -65,6 +65,7 @@ Pipeline::Pipeline(const core::Context& context, const RenderPass& renderPass, c
   raster.cullMode = desc.cullMode;
   raster.frontFace = desc.frontFace;
   raster.lineWidth = desc.lineWidth;
+  raster.depthClampEnable = desc.depthClamp ? VK_TRUE : VK_FALSE;
 
   VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;

@@ -81,7 +81,7 @@ void DeferredRenderer::prepareTarget() {
   lighting_.prepare(target_);
   if (gbuffer_.attachment(kPosition).view() != boundPosition_) bindGBuffer();
   if (tiled_) tiled_->prepare(target_.extent());
-  if (volumes_) volumes_->prepare(target_);
+  if (volumes_) volumes_->prepare(target_, gbuffer_.attachment(kDepth));
   const core::Image* lit = tiled_ ? &tiled_->litImage() : volumes_ ? &volumes_->litImage() : nullptr;
   if (lit != nullptr && lit->view() != boundLit_) {
     litSet_.setImage(0, lit->view(), sampler_.get(), tiled_ ? TiledLighting::litLayout() : VolumeLighting::litLayout());

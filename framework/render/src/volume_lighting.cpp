@@ -23,28 +23,46 @@ VkFormat accumulationFormat(const core::Context& context) {
                                                                  : VK_FORMAT_R16G16B16A16_SFLOAT;
 }
 
-// One colour attachment, cleared to 0 (the sum starts empty), sampled afterwards by the resolve.
-gpu::RenderPassDesc accumulationDesc(const core::Context& context) {
+// One colour attachment, cleared to 0 (the sum starts empty), sampled afterwards by the resolve; with
+// `depthTested`, the G-buffer's depth as a borrowed, loaded, read-only depth attachment.
+gpu::RenderPassDesc accumulationDesc(const core::Context& context, bool depthTested) {
   gpu::AttachmentDesc sum;
   sum.format = accumulationFormat(context);
   sum.extraUsage = VK_IMAGE_USAGE_SAMPLED_BIT;
   sum.finalLayout = VolumeLighting::litLayout();
   gpu::RenderPassDesc d;
   d.attachments.push_back(sum);
-  d.subpasses.push_back({{0}, std::nullopt, {}});
+  if (!depthTested) {
+    d.subpasses.push_back({{0}, std::nullopt, {}});
+    return d;
+  }
+  gpu::AttachmentDesc depth;
+  depth.source = gpu::AttachmentSource::Borrowed;
+  depth.format = context.depthFormat();  // the G-buffer's
+  depth.depth = true;
+  depth.load = VK_ATTACHMENT_LOAD_OP_LOAD;
+  depth.initialLayout = depth.finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  d.attachments.push_back(depth);
+  d.subpasses.push_back({{0}, 1u, {}});
   return d;
 }
 
-// The proxies: back faces only (front faces culled), no depth attachment, added ONE + ONE.
-gpu::PipelineDesc volumeDesc(const std::vector<VkDescriptorSetLayout>& sets) {
+// The proxies: back faces only (front faces culled), added ONE + ONE; with `depthTested`, kept only
+// where their depth is >= the stored surface's (GREATER_OR_EQUAL, no writes, depth clamped instead
+// of clipped at near and far), else no depth test. The push constant tells the vertex shader which.
+gpu::PipelineDesc volumeDesc(const std::vector<VkDescriptorSetLayout>& sets, bool depthTested) {
   gpu::PipelineDesc d;
   d.vertexShader = "deferred/light_volume.vert";
   d.fragmentShader = "deferred/light_volume.frag";
   d.vertex = gpu::VertexDescriptor{gpu::VertexComponent::Position};
   d.setLayouts = sets;
   d.cullMode = VK_CULL_MODE_FRONT_BIT;
-  d.depthTest = false;
+  d.depthTest = depthTested;
   d.depthWrite = false;
+  d.depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;
+  d.depthClamp = depthTested;
+  d.pushConstantSize = sizeof(std::uint32_t);
+  d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT;
   d.additiveBlend = true;
   return d;
 }
@@ -102,12 +120,17 @@ std::vector<glm::vec3> lightProxyTriangles() {
 
 VolumeLighting::VolumeLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
                                const gpu::DescriptorSetLayout& gbufferLayout)
-    : pass_(context, accumulationDesc(context)),
+    : depthTested_(context.enabledFeatures().depthClamp == VK_TRUE),
+      pass_(context, accumulationDesc(context, depthTested_)),
       ambientPipeline_(context, pass_,
                        fullscreenPipelineDesc("deferred/volume_ambient.frag", {frameLayout.handle(), gbufferLayout.handle()})),
-      volumePipeline_(context, pass_, volumeDesc({frameLayout.handle(), gbufferLayout.handle()})),
+      volumePipeline_(context, pass_, volumeDesc({frameLayout.handle(), gbufferLayout.handle()}, depthTested_)),
       proxy_(core::Buffer::withData(context, proxyBytes(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, core::MemoryKind::DeviceLocal)),
       proxyVertexCount_(static_cast<std::uint32_t>(proxy_.size() / sizeof(glm::vec3))) {}
+
+bool VolumeLighting::prepare(const core::RenderTarget& target, const core::Image& depth) {
+  return depthTested_ ? pass_.prepare(target, {&depth}) : pass_.prepare(target);
+}
 
 void VolumeLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet,
                             const gpu::DescriptorSet& gbufferSet, std::uint32_t lightCount, bool composite) const {
@@ -124,6 +147,8 @@ void VolumeLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& frame
       const VkBuffer buffer = proxy_.handle();
       const VkDeviceSize offset = 0;
       vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
+      const std::uint32_t depthTested = depthTested_ ? 1u : 0u;
+      volumePipeline_.push(cmd, &depthTested, sizeof(depthTested));
       vkCmdDraw(cmd, proxyVertexCount_, lightCount, 0, 0);
     }
   }

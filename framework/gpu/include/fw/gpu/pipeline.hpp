@@ -35,6 +35,7 @@ struct PipelineDesc {
   bool depthTest = true;
   bool depthWrite = true;
   VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+  bool depthClamp = false;               ///< clamp depth instead of clipping at near/far (needs the depthClamp feature)
   bool alphaBlend = false;               ///< src-alpha blending on every colour attachment
   bool additiveBlend = false;            ///< ONE, ONE blending (dst += src) on every colour attachment
   float lineWidth = 1.0f;                ///< only 1.0 is portable

@@ -1,7 +1,9 @@
 // fw::render::TiledLighting: the lighting stage of mode `deferred-tiled` (see deferred_renderer.hpp
-// for the whole mode): a compute pass (shaders/deferred/tiled.comp) that culls the lights per 16x16
-// tile against the tile's frustum and depth range and writes each pixel's linear lit value into an
-// RGBA32F storage image, the lit image that DeferredRenderer's resolve pass encodes into the target.
+// for the whole mode): two compute passes. The first (shaders/deferred/tiled_coarse.comp) culls all
+// lights per 128x128-pixel coarse tile into per-coarse-tile index lists in a storage buffer; the
+// second (shaders/deferred/tiled.comp) culls its coarse tile's list per 16x16 tile against the tile's
+// frustum and depth range and writes each pixel's linear lit value into an RGBA32F storage image,
+// the lit image that DeferredRenderer's resolve pass encodes into the target.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -9,6 +11,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "fw/core/buffer.hpp"
 #include "fw/core/context.hpp"
 #include "fw/core/image.hpp"
 #include "fw/gpu/descriptor.hpp"
@@ -20,6 +23,11 @@ class TiledLighting {
  public:
   /// Pixels per tile side (one workgroup of kTileSize x kTileSize threads per tile).
   static constexpr std::uint32_t kTileSize = 16;
+  /// Pixels per coarse tile side (8 x 8 tiles; kCoarseSize in shaders/include/tile_cull.glsl).
+  static constexpr std::uint32_t kCoarseSize = 128;
+  /// Entries of a coarse tile's light list (kCoarseCapacity in tile_cull.glsl); a coarse tile with
+  /// more lights makes its fine tiles test all lights instead.
+  static constexpr std::uint32_t kCoarseCapacity = 8192;
   /// The lit image's format (storage support for it is mandatory in Vulkan).
   static constexpr VkFormat kLitFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
@@ -28,11 +36,13 @@ class TiledLighting {
   TiledLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
                 const gpu::DescriptorSetLayout& gbufferLayout);
 
-  /// (Re)creates the lit image when `extent` differs from its size; returns true if it did.
+  /// (Re)creates the lit image and the coarse lists when `extent` differs from its size; returns true if it did.
   bool prepare(VkExtent2D extent);
-  /// Records the pass: a barrier (G-buffer writes and the previous resolve's reads before the
-  /// compute), one dispatch over ceil(width / 16) x ceil(height / 16) tiles, and a barrier (the
-  /// compute's writes before the resolve's fragment reads). Needs prepare() for this extent.
+  /// Records the passes: a barrier (G-buffer writes, the previous resolve's reads and the previous
+  /// frame's compute before the compute), the coarse dispatch over ceil(width / 128) x ceil(height / 128)
+  /// coarse tiles, a barrier (its lists before the fine pass reads them), the fine dispatch over
+  /// ceil(width / 16) x ceil(height / 16) tiles, and a barrier (the compute's writes before the
+  /// resolve's fragment reads). Needs prepare() for this extent.
   void record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet, const gpu::DescriptorSet& gbufferSet) const;
 
   /// The lit image (linear ambient + lights per pixel; composite view only).
@@ -42,10 +52,12 @@ class TiledLighting {
 
  private:
   const core::Context& context_;
-  gpu::DescriptorSetLayout outputLayout_;  // set 2: the lit image as a storage image
+  gpu::DescriptorSetLayout outputLayout_;  // set 2: the lit image as a storage image, the coarse lists
+  gpu::ComputePipeline coarsePipeline_;
   gpu::ComputePipeline pipeline_;
   gpu::DescriptorSet outputSet_;
   std::optional<core::Image> lit_;
+  std::optional<core::Buffer> coarseLists_;  // per coarse tile: its count, then (after all counts) its list
 };
 
 }  // namespace fw::render

@@ -35,8 +35,12 @@ class VolumeLighting {
   VolumeLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
                  const gpu::DescriptorSetLayout& gbufferLayout);
 
-  /// (Re)creates the accumulation image for `target`'s extent if it changed; returns true if it did.
-  bool prepare(const core::RenderTarget& target) { return pass_.prepare(target); }
+  /// (Re)creates the accumulation image for `target`'s extent if it changed, and points the pass at
+  /// `depth` (the G-buffer's D32 depth, in DEPTH_STENCIL_ATTACHMENT_OPTIMAL before and after) where
+  /// the proxies are depth-tested; returns true if it rebuilt.
+  bool prepare(const core::RenderTarget& target, const core::Image& depth);
+  /// True where the proxies are depth-tested against the G-buffer depth (the device has depthClamp).
+  [[nodiscard]] bool depthTested() const { return depthTested_; }
   /// Records the pass: clear to 0, then (composite view only: `lightCount` > 0 or not) the ambient
   /// triangle and `lightCount` proxies, lights 0 .. lightCount - 1 of frameSet's light buffer.
   void record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet, const gpu::DescriptorSet& gbufferSet,
@@ -50,6 +54,7 @@ class VolumeLighting {
   [[nodiscard]] VkFormat format() const { return pass_.desc().attachments.at(0).format; }
 
  private:
+  bool depthTested_;  // first: the pass and the pipeline depend on it
   gpu::RenderPass pass_;
   gpu::Pipeline ambientPipeline_;
   gpu::Pipeline volumePipeline_;
