@@ -32,6 +32,7 @@ struct UsageError : std::runtime_error {
 
 // One add function per subcommand file (main.cpp calls them in order). Each stores its run
 // function's result, the exit status, in `exitStatus`.
+void addBenchLightsCommand(CLI::App& program, int& exitStatus);  ///< bench_lights.cpp
 void addBvhCheckCommand(CLI::App& program, int& exitStatus);    ///< bvh_check.cpp
 void addCheckRenderCommand(CLI::App& program, int& exitStatus);  ///< check_render.cpp
 void addCollideCommand(CLI::App& program, int& exitStatus);     ///< collide.cpp

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   program.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 
   int exitStatus = testbed::kExitOk;
-  for (const auto add : {&testbed::addBvhCheckCommand, &testbed::addCheckRenderCommand, &testbed::addCollideCommand,
+  for (const auto add : {&testbed::addBenchLightsCommand, &testbed::addBvhCheckCommand, &testbed::addCheckRenderCommand, &testbed::addCollideCommand,
                          &testbed::addMakeAssetsCommand, &testbed::addPairsCommand, &testbed::addRaycastCommand,
                          &testbed::addReferenceCommand, &testbed::addRenderCommand, &testbed::addSceneCheckCommand,
                          &testbed::addViewCommand}) {

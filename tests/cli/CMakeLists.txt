@@ -7,3 +7,12 @@ if(TARGET testbed)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line.cmake)
   set_tests_properties(TestbedCli.EveryCommandHelpsAndRejectsBadOptionsWithExitTwo PROPERTIES TIMEOUT 300)
 endif()
+# `testbed bench-lights --quick`: the lighting benchmark's smoke test (rows, columns and the
+# properties of its measured coverage; no timing is checked), with the validation layer on.
+if(TARGET testbed)
+  add_test(NAME BenchLights.QuickRunWritesEveryRowWithSaneCoverage
+           COMMAND ${CMAKE_COMMAND} -DTESTBED=$<TARGET_FILE:testbed> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bench_lights
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_lights_quick.cmake)
+  set_tests_properties(BenchLights.QuickRunWritesEveryRowWithSaneCoverage PROPERTIES
+                       ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 600 LABELS bench)
+endif()

@@ -56,7 +56,7 @@ function(help cmd synopsis)
 endfunction()
 
 # ---- the program ----
-set(commands bvh-check collide make-assets pairs raycast render scene-check view)
+set(commands bench-lights bvh-check collide make-assets pairs raycast render scene-check view)
 foreach(form --help -h help)
   run(0 "usage: testbed <command>" ${form})
   foreach(cmd IN LISTS commands)
@@ -127,6 +127,20 @@ endforeach()
 # The last of a repeated option wins; --name=value is the same as --name value.
 run(0 "objects 7:" bvh-check --objects 3 --objects 7 --rays 1 --skip-oracle)
 run(0 "objects 5:" bvh-check --objects=5 --rays=1 --seed=2 --skip-oracle)
+
+# ---- bench-lights (every bad list item is refused before a device is opened) ----
+help(bench-lights "[--modes M,...] [--counts 1,4,...] [--sizes WxH,...] [--sweeps ...] [--out DIR] [options]"
+     --modes --counts --sizes --width --height --sweeps --out --radius --coverage --min-frames --slow-frames
+     --slow-frame-ms --max-seconds --quick --device --validation)
+run(2 "--no-such-flag" bench-lights --out ${WORK}/bl --no-such-flag)
+foreach(bad "--counts;0" "--counts;1,,4" "--counts;1048577" "--counts;four" "--sizes;1280" "--sizes;0x10"
+            "--sweeps;fixed" "--modes;deferred-magic" "--width;16385" "--radius;0" "--width;64")
+  list(GET bad 0 flag)
+  run(2 "${flag}" bench-lights --out ${WORK}/bl ${bad})
+endforeach()
+if(EXISTS ${WORK}/bl)
+  fail("testbed bench-lights created ${WORK}/bl although its command line was rejected")
+endif()
 
 # ---- pairs ----
 help(pairs "--shapes FILE.jsonl [--json] [--impl robust|legacy|plugin:PATH.so] [--plugin-timeout-ms MS]" --shapes --json --impl --plugin-timeout-ms)
