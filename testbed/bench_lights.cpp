@@ -332,13 +332,17 @@ class ShadeKernel {
 
   /// Records the dispatch, ending pass "lighting" on `timer`.
   void record(VkCommandBuffer cmd, fw::core::PassTimer& timer) const {
+    // Note: an execution dependency from everything before (the timer's first timestamp) to the
+    // dispatch. lavapipe runs a dispatch at once but resolves timestamps with its rasteriser's
+    // work, so without it both timestamps land after the dispatch (0.13 ms seen for a 180 ms one).
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr,
+                         0, nullptr, 0, nullptr);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
     const VkDescriptorSet set = set_.handle(0);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push_, &push_);
     vkCmdDispatch(cmd, (width_ + 7) / 8, (height_ + 7) / 8, 1);
-    // Note: the sums are for a later download (transfer); the barrier also makes lavapipe finish the
-    // dispatch before the timestamp, which it otherwise writes as soon as the grid is launched.
+    // The sums are for a later download (transfer).
     VkMemoryBarrier written{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     written.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
     written.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
