@@ -1,21 +1,24 @@
 #!/usr/bin/env bash
 # Builds the release preset and runs the benchmarks (bench/README.md): narrow phase against FCL and
-# Bullet, broad phase and rays against Bullet and Embree. Writes Google Benchmark JSON, CSV tables,
-# Markdown tables (tables.md) and PNG plots into the results folder, plus machine.txt (CPU, load,
+# Bullet, broad phase and rays against Bullet and Embree, lighting cost against light count
+# (`testbed bench-lights`). Writes Google Benchmark JSON, CSV tables, Markdown tables (tables.md) and
+# PNG plots into the results folder (the lighting sweep in lights/), plus machine.txt (CPU, load,
 # peer versions). Exits non-zero when a benchmark check fails (a pair count that disagrees).
 #
-# Usage: scripts/bench.sh [--quick] [--out DIR] [--repetitions N] [--only narrow|broad]
-#                         [--no-build] [--build-dir DIR] [-- Google Benchmark flags for both]
+# Usage: scripts/bench.sh [--quick] [--out DIR] [--repetitions N] [--only narrow|broad|lights]
+#                         [--lights-args "ARGS"] [--no-build] [--build-dir DIR] [-- Google Benchmark flags]
 #   --quick          tiny sizes, one repetition (the smoke test; numbers mean nothing)
 #   --out DIR        results folder (default out/bench, or out/bench-quick with --quick)
 #   --repetitions N  repetitions of every benchmark, interleaved at random (default 5)
-#   --only WHICH     run only bench_narrow or only bench_broad
+#   --only WHICH     run only bench_narrow, only bench_broad or only testbed bench-lights
+#   --lights-args A  more arguments for bench-lights (e.g. "--device NVIDIA --counts 1,...,65536");
+#                    default "--sizes 1280x720" (lavapipe takes about an hour for all modes there)
 #   --no-build       use the programs already built in the build folder
 #   --build-dir DIR  the build folder (default build/release)
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
-quick=0 build=1 out="" reps=5 only="" build_dir="$root/build/release" extra=()
+quick=0 build=1 out="" reps=5 only="" build_dir="$root/build/release" extra=() lights_args="--sizes 1280x720"
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --quick) quick=1 ;;
@@ -23,16 +26,19 @@ while [[ $# -gt 0 ]]; do
     --out) out=$2; shift ;;
     --repetitions) reps=$2; shift ;;
     --only) only=$2; shift ;;
+    --lights-args) lights_args=$2; shift ;;
     --build-dir) build_dir=$2; shift ;;
-    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "bench.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
 done
-if [[ -n "$only" && "$only" != narrow && "$only" != broad ]]; then
-  echo "bench.sh: --only takes narrow or broad, not '$only'" >&2; exit 2
+if [[ -n "$only" && "$only" != narrow && "$only" != broad && "$only" != lights ]]; then
+  echo "bench.sh: --only takes narrow, broad or lights, not '$only'" >&2; exit 2
 fi
+# run WHICH: whether step WHICH (narrow, broad, lights) is on.
+run() { [[ -z "$only" || "$only" == "$1" ]]; }
 if [[ $quick -eq 1 ]]; then reps=1; fi
 if [[ -z "$out" ]]; then out="$root/out/bench$([[ $quick -eq 1 ]] && echo -quick)"; fi
 mkdir -p "$out"
@@ -47,11 +53,15 @@ for tool in python3 gnuplot; do
 done
 
 if [[ $build -eq 1 ]]; then
-  step "building the release preset (bench_narrow, bench_broad)"
-  (cd "$root" && cmake --preset release >/dev/null && cmake --build --preset release --target bench_narrow bench_broad)
+  step "building the release preset (bench_narrow, bench_broad, testbed)"
+  (cd "$root" && cmake --preset release >/dev/null && cmake --build --preset release --target bench_narrow bench_broad testbed)
 fi
-for p in bench_narrow bench_broad; do
-  if [[ ! -x "$build_dir/bench/$p" ]]; then echo "bench.sh: $build_dir/bench/$p not built" >&2; exit 1; fi
+needed=()
+if run narrow; then needed+=(bench/bench_narrow); fi
+if run broad; then needed+=(bench/bench_broad); fi
+if run lights; then needed+=(testbed/testbed); fi
+for p in "${needed[@]}"; do
+  if [[ ! -x "$build_dir/$p" ]]; then echo "bench.sh: $build_dir/$p not built" >&2; exit 1; fi
 done
 
 # The machine and the peers, for bench/README.md.
@@ -77,31 +87,42 @@ qflag=()
 if [[ $quick -eq 1 ]]; then qflag=(--quick); fi
 
 status=0
-if [[ "$only" != broad ]]; then
+if run narrow; then
   step "bench_narrow: pair sets, verdict agreement (oracle on disagreements), then timing -> $out/narrow.json"
   rm -f "$out/narrow.json"
   "$build_dir/bench/bench_narrow" "${qflag[@]}" "${common[@]}" --benchmark_out="$out/narrow.json" \
     --agreement_out="$out/narrow_agreement.csv" --disagreements_out="$out/narrow_disagreements.jsonl" \
     "${extra[@]}" | tee "$out/narrow.txt" || status=1
 fi
-if [[ "$only" != narrow ]]; then
+if run broad; then
   step "bench_broad: scenes, reference pair counts, then timing -> $out/broad.json"
   rm -f "$out/broad.json"
   "$build_dir/bench/bench_broad" "${qflag[@]}" "${common[@]}" --benchmark_out="$out/broad.json" \
     "${extra[@]}" | tee "$out/broad.txt" || status=1
 fi
+if run lights; then
+  # The lighting sweep (testbed bench-lights): its own CSV, JSON and gnuplot PNGs in lights/, progress on stderr.
+  step "testbed bench-lights ${qflag[*]} $lights_args -> $out/lights"
+  read -r -a largs <<< "$lights_args"
+  if [[ $quick -eq 1 ]]; then largs=(--quick); fi
+  "$build_dir/testbed/testbed" bench-lights "${largs[@]}" --out "$out/lights" | tee "$out/lights.txt" || status=1
+fi
 if [[ $status -ne 0 ]]; then
   echo "bench.sh: a benchmark program FAILED (a check above says which); no report written" >&2; exit 1
 fi
 
-step "tables and plots"
-python3 "$root/bench/report.py" "$out"
-for gp in "$out"/plots/*.gp; do gnuplot "$gp"; done
+expected=(machine.txt)
+if run narrow || run broad; then
+  step "tables and plots"
+  python3 "$root/bench/report.py" "$out"
+  for gp in "$out"/plots/*.gp; do gnuplot "$gp"; done
+  expected+=(tables.md)
+fi
 
 # Everything the run promises must be there.
-expected=(machine.txt tables.md)
-if [[ "$only" != broad ]]; then expected+=(narrow.json narrow.csv narrow_agreement.csv narrow_obb-obb.png narrow_sphere-obb.png); fi
-if [[ "$only" != narrow ]]; then expected+=(broad.json broad.csv rays.csv broad_replace.png broad_small.png rays.png); fi
+if run narrow; then expected+=(narrow.json narrow.csv narrow_agreement.csv narrow_obb-obb.png narrow_sphere-obb.png); fi
+if run lights; then expected+=(lights/lights.csv lights/lights.json); fi
+if run broad; then expected+=(broad.json broad.csv rays.csv broad_replace.png broad_small.png rays.png); fi
 for f in "${expected[@]}"; do
   if [[ ! -s "$out/$f" ]]; then echo "bench.sh: $out/$f was not written" >&2; exit 1; fi
 done

@@ -27,7 +27,7 @@
 // light on every covered pixel with lighting.glsl's pointLightContribution, the sums written back.
 // Points up to --check-budget light-pixels compare those sums with the CPU reference's linear colour.
 //
-// Output in --out DIR: lights.csv, lights.json, one gnuplot script and PNG per sweep x size
+// Output in --out DIR: lights.csv, lights.json, lights.md (tables), one gnuplot script and PNG per sweep x size
 // (shading ms against light count, log-log, one line per mode) when gnuplot is on the PATH.
 #include <vulkan/vulkan.h>
 
@@ -624,6 +624,64 @@ void writeJson(const fs::path& file, const std::vector<Row>& rows, const nlohman
   std::ofstream(file) << doc.dump(1) << '\n';
 }
 
+/// lights.md: per sweep x size, the shading ms of every mode against the light count (with the
+/// measured coverage and each mode's ratio to the kernel), then ns per light-pixel.
+void writeMarkdown(const fs::path& file, const std::vector<Row>& rows, const std::vector<std::string>& modes,
+                   const std::vector<std::string>& sweeps, const std::vector<Size>& sizes) {
+  std::ofstream out(file);
+  const auto find = [&](const std::string& mode, const std::string& sweep, Size size, std::uint32_t lights) -> const Row* {
+    for (const Row& r : rows) {
+      if (r.mode == mode && r.sweep == sweep && r.size == size && r.lights == lights) return &r;
+    }
+    return nullptr;
+  };
+  for (const std::string& sweep : sweeps) {
+    for (const Size size : sizes) {
+      std::vector<std::uint32_t> counts;
+      std::string device;
+      for (const Row& r : rows) {
+        if (r.sweep == sweep && r.size == size) addOnce(counts, r.lights), device = r.device;
+      }
+      if (counts.empty()) continue;
+      std::sort(counts.begin(), counts.end());
+      out << "#### " << sweep << ", " << sizeName(size) << ", " << device << "\n";
+      for (const bool nanoseconds : {false, true}) {
+        out << (nanoseconds ? "\nns per light-pixel: per light reaching a pixel (lighting ms / (covered pixels × "
+                              "lights/px)) / per pixel × light (lighting ms / (W × H × lights), = ms per light per megapixel):"
+                            : "\nLighting ms (frame minus G-buffer pass; median), in parentheses ÷ kernel at the same point:")
+            << "\n\n| lights | radius (m) | lights/px |";
+        for (const std::string& mode : modes) out << ' ' << mode << " |";
+        out << "\n| ---: | ---: | ---: |";
+        for (std::size_t m = 0; m < modes.size(); ++m) out << " ---: |";
+        out << '\n';
+        for (const std::uint32_t n : counts) {
+          const Row* any = nullptr;
+          std::string cells;
+          for (const std::string& mode : modes) {
+            const Row* r = find(mode, sweep, size, n);
+            if (r == nullptr) {
+              cells += " |";
+              continue;
+            }
+            any = r;
+            const Row* k = kernelRow(rows, *r);
+            if (nanoseconds) {
+              cells += ' ' + (r->lightsPerPixel > 0.0 ? number(r->nsPerLightPixel(), 3) : std::string("–")) + " / " +
+                       number(r->nsPerPixelLight(), 3);
+            } else {
+              cells += ' ' + number(r->shadingMs(), 4);
+            }
+            if (!nanoseconds && k != nullptr && k != r && k->shadingMs() > 0.0) cells += " (" + number(r->shadingMs() / k->shadingMs(), 3) + ")";
+            cells += " |";
+          }
+          out << "| " << n << " | " << number(any->radius, 3) << " | " << number(any->lightsPerPixel, 3) << " |" << cells << '\n';
+        }
+      }
+      out << '\n';
+    }
+  }
+}
+
 /// One gnuplot script (and data file) per sweep x size; runs gnuplot when it is on the PATH.
 /// Returns the PNGs written.
 std::vector<fs::path> writePlots(const fs::path& dir, const std::vector<Row>& rows, const std::vector<std::string>& modes,
@@ -826,8 +884,9 @@ int runBenchLights(BenchLightsArgs args) {
     addOnce(plotSizes, r.size);
   }
   const std::vector<fs::path> pngs = writePlots(outDir, all, plotModes, plotSweeps, plotSizes);
-  std::printf("device: %s\nwrote %s, %s and %zu plot(s) in %s\n", device.c_str(), (outDir / "lights.csv").string().c_str(),
-              (outDir / "lights.json").string().c_str(), pngs.size(), outDir.string().c_str());
+  writeMarkdown(outDir / "lights.md", all, plotModes, plotSweeps, plotSizes);
+  std::printf("device: %s\nwrote lights.csv, lights.json, lights.md and %zu plot(s) in %s\n", device.c_str(), pngs.size(),
+              outDir.string().c_str());
   context.waitIdle();
   if (context.validationMessageCount() > 0) {
     throw fw::Error("the validation layer reported " + std::to_string(context.validationMessageCount()) +
