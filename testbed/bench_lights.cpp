@@ -87,6 +87,7 @@ struct BenchLightsArgs {
   std::string sweeps = "fixed-radius,fixed-coverage";
   std::string out = "out/bench-lights";
   std::string device;
+  std::string assets = std::string(TESTBED_SOURCE_DIR) + "/scenes/assets";
   bool validation = false;
   bool quick = false;
   bool append = false;
@@ -194,8 +195,8 @@ LightBox visibleFloor(const fw::scene::Camera& camera, double aspect) {
 }
 
 /// The benchmark scene for image aspect `aspect` (no lights yet), loaded through the scene loader
-/// so that the assets resolve as in any scene file, and the light box over its visible floor.
-std::pair<fw::scene::Scene, LightBox> benchScene(double aspect, std::uint64_t seed) {
+/// (the models and texture from `assets`), and the light box over its visible floor.
+std::pair<fw::scene::Scene, LightBox> benchScene(double aspect, std::uint64_t seed, const fs::path& assets) {
   using nlohmann::json;
   fw::scene::Camera camera;
   camera.position = {0.0f, 16.0f, 10.0f};
@@ -206,9 +207,9 @@ std::pair<fw::scene::Scene, LightBox> benchScene(double aspect, std::uint64_t se
   const LightBox box = visibleFloor(camera, aspect);
 
   const std::array<const char*, 5> shapes{"cube", "sphere", "torus", "cylinder", "cone"};
-  json models = json::array({{{"id", "floor"}, {"VD", "VDmesh"}, {"model", "assets/plane.obj"}, {"format", "OBJ"}}});
+  json models = json::array({{{"id", "floor"}, {"VD", "VDmesh"}, {"model", "plane.obj"}, {"format", "OBJ"}}});
   for (const char* shape : shapes) {
-    models.push_back({{"id", shape}, {"VD", "VDmesh"}, {"model", std::string("assets/") + shape + ".obj"}, {"format", "OBJ"}});
+    models.push_back({{"id", shape}, {"VD", "VDmesh"}, {"model", std::string(shape) + ".obj"}, {"format", "OBJ"}});
   }
   const glm::vec3 centre = (box.lo + box.hi) * 0.5f, half = (box.hi - box.lo) * 0.5f;
   json elements = json::array({{{"id", "floor"}, {"model", "floor"}, {"texture", {"palette"}},
@@ -232,11 +233,11 @@ std::pair<fw::scene::Scene, LightBox> benchScene(double aspect, std::uint64_t se
   }
   const json doc = {
       {"models", models},
-      {"textures", json::array({{{"id", "palette"}, {"texture", "assets/palette.png"}, {"format", "C"}}})},
+      {"textures", json::array({{{"id", "palette"}, {"texture", "palette.png"}, {"format", "C"}}})},
       {"instances", json::array({{{"technique", "Lit"}, {"elements", elements}}})},
   };
   fw::scene::Scene scene =
-      fw::scene::loadSceneFromText(doc.dump(), fs::path(TESTBED_SOURCE_DIR) / "scenes" / "bench_lights.json");
+      fw::scene::loadSceneFromText(doc.dump(), assets / "bench_lights.json");  // paths resolve in `assets`
   scene.camera = camera;  // the box above was made for this camera
   scene.lights.ambient = glm::vec3(0.02f);
   scene.lights.points.clear();
@@ -786,7 +787,7 @@ int runBenchLights(BenchLightsArgs args) {
   bool kernelOk = true;
   const Clock::time_point start = Clock::now();
   for (const Size size : sizes) {
-    auto [scene, box] = benchScene(double(size.width) / size.height, args.seed);
+    auto [scene, box] = benchScene(double(size.width) / size.height, args.seed, args.assets);
     // The G-buffer of this view (the lights do not change it): the CPU reference's, as the GPU stores it.
     ref::Options refOptions;
     refOptions.width = size.width;
@@ -951,6 +952,9 @@ void testbed::addBenchLightsCommand(CLI::App& program, int& exitStatus) {
   cmd->add_option("--check-budget", args->checkBudget,
                   "check the kernel's sums against the CPU reference up to this many light-pixels per point")
       ->check(CLI::Range(0.0, 1e12))
+      ->capture_default_str();
+  cmd->add_option("--assets", args->assets, "the folder of the scene's meshes and texture (plane.obj, cube.obj, ..., palette.png)")
+      ->type_name("DIR")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "scene and light seed")->capture_default_str();
   cmd->add_flag("--append", args->append,
