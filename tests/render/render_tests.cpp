@@ -24,6 +24,7 @@
 #include "fw/render/renderer.hpp"
 #include "fw/render/offscreen.hpp"
 #include "fw/scene/scene.hpp"
+#include "vulkan_fixture.hpp"
 
 namespace {
 
@@ -73,22 +74,7 @@ scene::Scene cubeScene(const glm::mat4& world) {
   return s;
 }
 
-class Render : public ::testing::Test {
- protected:
-  void SetUp() override {
-    core::ContextOptions options;
-    options.applicationName = "render_tests";
-    options.validation = true;
-    context = std::make_unique<core::Context>(options);
-    ASSERT_TRUE(context->validationEnabled()) << "these tests need the Khronos validation layer";
-  }
-  void TearDown() override {
-    if (!context) return;  // SetUp failed (no device): already reported
-    context->waitIdle();
-    EXPECT_EQ(context->validationMessageCount(), 0u) << "validation messages were printed above";
-  }
-  std::unique_ptr<core::Context> context;
-};
+class Render : public test_vulkan::ValidatedContextTest {};
 
 struct Pixel {
   int r, g, b, a;
@@ -518,6 +504,20 @@ TEST_F(Render, SrgbTargetStoresTheSameBytesAsUnormTarget) {
     int largest = 0;
     for (std::size_t i = 0; i < bytes[0].size(); ++i) largest = std::max(largest, std::abs(bytes[0][i] - bytes[1][i]));
     EXPECT_LE(largest, 1) << "view " << render::debugViewName(view) << ": largest difference in 8-bit steps";
+  }
+}
+
+// A clear colour on a rounding tie (0.1 * 255 = 25.5) must not be handed to the device as such:
+// conforming devices round a tie either way (lavapipe 26, NVIDIA 25 were seen), so the value
+// given is the byte the contract names, round(255 c), as k / 255, which every device stores as k.
+TEST_F(Render, ClearValueIsTheContractsByteWhateverTheDevicesTieRule) {
+  scene::Scene s = rotatedCube().scene;
+  s.render.clearColor = glm::vec3(0.1f, 0.5f, 0.3f);  // 25.5, 127.5, 76.5: every channel a tie
+  core::OffscreenTarget target(*context, VkExtent2D{4, 4}, 1);
+  const glm::vec4 clear = render::storedClearColor(s, target);
+  for (int i = 0; i < 3; ++i) {
+    const double scaled = static_cast<double>(clear[i]) * 255.0;
+    EXPECT_NEAR(scaled, static_cast<double>(to8(s.render.clearColor[i])), 1e-4) << "channel " << i;
   }
 }
 

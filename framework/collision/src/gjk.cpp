@@ -46,6 +46,24 @@ struct Simplex {
   int n = 0;
 };
 
+/// The nearest to the origin of several candidate points, with the simplex each was found on.
+struct Nearest {
+  double distance2 = std::numeric_limits<double>::infinity();
+  glm::dvec3 point{};
+  Simplex simplex;
+  bool found = false;  // whether any candidate was kept
+  /// Keeps q (found on simplex t) when it is strictly nearer than the best so far.
+  void offer(const glm::dvec3& q, const Simplex& t) {
+    const double d = glm::dot(q, q);
+    if (d < distance2) {
+      distance2 = d;
+      point = q;
+      simplex = t;
+      found = true;
+    }
+  }
+};
+
 /// Nearest point to the origin on segment ab; reduces s to the supporting vertices.
 glm::dvec3 nearestSegment(const glm::dvec3 a, const glm::dvec3 b, Simplex& s) {
   const glm::dvec3 ab = b - a;
@@ -74,67 +92,40 @@ glm::dvec3 nearestTriangle(const glm::dvec3 a, const glm::dvec3 b, const glm::dv
   const glm::dvec3 n = glm::cross(ab, ac);
   const double n2 = glm::dot(n, n);
   if (!(n2 > 1e-24 * glm::dot(ab, ab) * glm::dot(ac, ac))) {
-    glm::dvec3 best{};
-    double bestD = std::numeric_limits<double>::infinity();
-    Simplex tmp, bestS;
+    Nearest nearest;
+    Simplex tmp;
     const glm::dvec3 pts[3] = {a, b, c};
-    for (int i = 0; i < 3; ++i) {
-      const glm::dvec3 q = nearestSegment(pts[i], pts[(i + 1) % 3], tmp);
-      const double d = glm::dot(q, q);
-      if (d < bestD) {
-        bestD = d;
-        best = q;
-        bestS = tmp;
-      }
-    }
-    s = bestS;
-    return best;
+    for (int i = 0; i < 3; ++i) nearest.offer(nearestSegment(pts[i], pts[(i + 1) % 3], tmp), tmp);
+    s = nearest.simplex;
+    return nearest.point;
   }
+  // The simplex is reduced to the feature the nearest point lies on: one vertex or one edge p->q.
+  const auto vertex = [&s](const glm::dvec3& p) {
+    s.p[0] = p;
+    s.n = 1;
+    return p;
+  };
+  const auto edge = [&s](const glm::dvec3& p, const glm::dvec3& q, double t) {
+    s.p[0] = p;
+    s.p[1] = q;
+    s.n = 2;
+    return p + t * (q - p);
+  };
   const glm::dvec3 ap = -a;
   const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
-  if (d1 <= 0.0 && d2 <= 0.0) {
-    s.p[0] = a;
-    s.n = 1;
-    return a;
-  }
+  if (d1 <= 0.0 && d2 <= 0.0) return vertex(a);
   const glm::dvec3 bp = -b;
   const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
-  if (d3 >= 0.0 && d4 <= d3) {
-    s.p[0] = b;
-    s.n = 1;
-    return b;
-  }
+  if (d3 >= 0.0 && d4 <= d3) return vertex(b);
   const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-    const double v = d1 / (d1 - d3);
-    s.p[0] = a;
-    s.p[1] = b;
-    s.n = 2;
-    return a + v * ab;
-  }
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return edge(a, b, d1 / (d1 - d3));
   const glm::dvec3 cp = -c;
   const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
-  if (d6 >= 0.0 && d5 <= d6) {
-    s.p[0] = c;
-    s.n = 1;
-    return c;
-  }
+  if (d6 >= 0.0 && d5 <= d6) return vertex(c);
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-    const double w = d2 / (d2 - d6);
-    s.p[0] = a;
-    s.p[1] = c;
-    s.n = 2;
-    return a + w * ac;
-  }
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return edge(a, c, d2 / (d2 - d6));
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    s.p[0] = b;
-    s.p[1] = c;
-    s.n = 2;
-    return b + w * (c - b);
-  }
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) return edge(b, c, (d4 - d3) / ((d4 - d3) + (d5 - d6)));
   // Inside the face: the projection of the origin on the plane.
   s.p[0] = a;
   s.p[1] = b;
@@ -162,20 +153,15 @@ bool nearestTetrahedron(Simplex& s, glm::dvec3& v) {
     inside = inside && !candidate[f];
   }
   if (inside) return false;
-  double bestD = std::numeric_limits<double>::infinity();
-  Simplex bestS;
+  Nearest nearest;
   for (int f = 0; f < 4; ++f) {
     if (!candidate[f]) continue;
     Simplex t;
     const glm::dvec3 q = nearestTriangle(face[f][0], face[f][1], face[f][2], t);
-    const double dq = glm::dot(q, q);
-    if (dq < bestD) {
-      bestD = dq;
-      v = q;
-      bestS = t;
-    }
+    nearest.offer(q, t);
   }
-  s = bestS;
+  if (nearest.found) v = nearest.point;
+  s = nearest.simplex;
   return true;
 }
 
