@@ -55,6 +55,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "options.hpp"
 #include "fw/cases/cases.hpp"
 #include "fw/core/buffer.hpp"
 #include "fw/core/context.hpp"
@@ -86,9 +87,8 @@ struct BenchLightsArgs {
   std::optional<std::uint32_t> width, height;
   std::string sweeps = "fixed-radius,fixed-coverage";
   std::string out = "out/bench-lights";
-  std::string device;
+  testbed::DeviceArgs device;  // --device, --validation
   std::string assets = std::string(TESTBED_SOURCE_DIR) + "/scenes/assets";
-  bool validation = false;
   bool quick = false;
   bool append = false;
   std::uint32_t warmup = 1, minFrames = 50, slowFrames = 3;
@@ -768,8 +768,8 @@ int runBenchLights(BenchLightsArgs args) {
 
   fw::core::ContextOptions options;
   options.applicationName = "testbed bench-lights";
-  options.deviceName = args.device;
-  options.validation = args.validation;
+  options.deviceName = args.device.device;
+  options.validation = args.device.validation;
   fw::core::Context context(options);
   fw::core::PassTimer timer(context);
   const std::string device = context.deviceName();
@@ -956,12 +956,10 @@ void testbed::addBenchLightsCommand(CLI::App& program, int& exitStatus) {
   cmd->add_option("--assets", args->assets, "the folder of the scene's meshes and texture (plane.obj, cube.obj, ..., palette.png)")
       ->type_name("DIR")
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "scene and light seed")->capture_default_str();
+  addSeedOption(*cmd, args->seed, "seeds the scene's shapes and the lights");
   cmd->add_flag("--append", args->append,
                 "keep the rows of DIR/lights.csv that this run does not measure (e.g. modes built later) and plot them all");
   cmd->add_flag("--quick", args->quick, "the smoke test: 64x48, counts 1,16, 3 frames (numbers mean nothing)");
-  cmd->add_option("--device", args->device, "use the first Vulkan device whose name contains NAME (default: automatic)")
-      ->type_name("NAME");
-  cmd->add_flag("--validation", args->validation, "turn on the Khronos validation layer; any message fails the command");
+  addDeviceOptions(*cmd, args->device, "fails the command");
   cmd->callback([args, &exitStatus] { exitStatus = runBenchLights(*args); });
 }
