@@ -16,8 +16,8 @@
 //
 // Timing: core::PassTimer (Vulkan timestamps) around renderer->record(), one submitted frame at a
 // time; after --warmup frames the median of --min-frames frames, or of --slow-frames frames when a
-// warm-up frame took over --slow-frame-ms; no point runs more than --max-seconds once it has
-// --slow-frames frames (the row says how many). The "shading" time of a row is its total minus its
+// warm-up frame took over --slow-frame-ms (one over 10x that is kept as the first of them); no point
+// runs more than --max-seconds once it has --slow-frames frames (the row says how many). The "shading" time of a row is its total minus its
 // "gbuffer" pass (forward, deferred-subpass: the whole frame); ns per light-pixel divides it by
 // covered pixels x measured lights per pixel, ns per pixel-light by W x H x N (= ms per light per
 // megapixel), vs_kernel by the kernel's shading time at the same point.
@@ -27,8 +27,10 @@
 // light on every covered pixel with lighting.glsl's pointLightContribution, the sums written back.
 // Points up to --check-budget light-pixels compare those sums with the CPU reference's linear colour.
 //
-// Output in --out DIR: lights.csv, lights.json, lights.md (tables), one gnuplot script and PNG per sweep x size
-// (shading ms against light count, log-log, one line per mode) when gnuplot is on the PATH.
+// Output in --out DIR: lights.csv, lights.json, lights.md (tables), one gnuplot script and PNG per
+// sweep x size (shading ms against light count, log-log, one line per mode) when gnuplot is on the
+// PATH. --append keeps an earlier run's rows of points this run does not measure (modes merged
+// later, a sweep run apart), so one folder can collect a sweep made in several runs.
 #include <vulkan/vulkan.h>
 
 #include <glm/glm.hpp>
