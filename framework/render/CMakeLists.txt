@@ -10,6 +10,7 @@ add_library(fw_render
   src/forward_renderer.cpp
   src/deferred_frame.cpp
   src/deferred_renderer.cpp
+  src/subpass_renderer.cpp
   src/offscreen.cpp)
 add_library(fw::render ALIAS fw_render)
 target_include_directories(fw_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

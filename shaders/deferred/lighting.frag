@@ -13,6 +13,5 @@ layout(location = 0) out vec4 outColor;
 void main() {
   ivec2 texel = ivec2(gl_FragCoord.xy);
   GSample g = GSample(texelFetch(gPosition, texel, 0), texelFetch(gNormal, texel, 0), texelFetch(gAlbedo, texel, 0));
-  vec3 lit = (frame.view == kViewComposite && g.position.w != 0.0) ? shadeAll(g) : vec3(0.0);
-  outColor = viewOutput(g, lit);
+  outColor = deferredPixel(g);
 }

@@ -105,4 +105,11 @@ vec3 shadeAll(GSample g) {
   return color;
 }
 
+/// What every full-screen deferred pass writes for one G-buffer texel: the lit composite (every
+/// light, shadeAll) or the view frame.view of it (viewOutput).
+vec4 deferredPixel(GSample g) {
+  vec3 lit = (frame.view == kViewComposite && g.position.w != 0.0) ? shadeAll(g) : vec3(0.0);
+  return viewOutput(g, lit);
+}
+
 #endif

@@ -24,9 +24,15 @@ if(TARGET testbed AND XVFB_RUN)
   add_test(NAME RenderView.XvfbEveryModeInTurnWithoutValidationMessages
            COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DTESTBED=$<TARGET_FILE:testbed>
                    -DSCENE=${CMAKE_SOURCE_DIR}/scenes/shapes.json -DFRAMES=20 -DMODE_EVERY=8
-                   "-DEXPECT_MODES=forward deferred forward" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_view.cmake)
+                   "-DEXPECT_MODES=forward deferred deferred-subpass" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_view.cmake)
+  # deferred-subpass keeps input attachment descriptors that must follow the G-buffer across resizes.
+  add_test(NAME RenderView.XvfbResizedSubpassWindowRepointsInputAttachmentsCleanly
+           COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DTESTBED=$<TARGET_FILE:testbed>
+                   -DSCENE=${CMAKE_SOURCE_DIR}/scenes/shapes.json -DFRAMES=30 -DRESIZE_EVERY=6 -DMODE=deferred-subpass
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_view.cmake)
   set_tests_properties(RenderView.XvfbThirtyFramesWithoutValidationMessages
                        RenderView.XvfbResizedWindowRebuildsSwapchainObjectsCleanly
+                       RenderView.XvfbResizedSubpassWindowRepointsInputAttachmentsCleanly
                        RenderView.XvfbEveryModeInTurnWithoutValidationMessages PROPERTIES
     ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}"
     TIMEOUT 180 LABELS "render;vulkan;window")

@@ -320,13 +320,14 @@ TEST_F(Render, FactoryBuildsForwardAndDeferredAndNamesTheModesItLacks) {
   const render::GpuScene gpuScene(*context, setup.scene);
   EXPECT_EQ(render::makeRenderer("forward", *context, gpuScene, target)->mode(), "forward");
   EXPECT_EQ(render::makeRenderer("deferred", *context, gpuScene, target)->mode(), "deferred");
-  for (const char* mode : {"deferred-subpass", "deferred-volumes", "deferred-tiled"}) {
+  EXPECT_EQ(render::makeRenderer("deferred-subpass", *context, gpuScene, target)->mode(), "deferred-subpass");
+  for (const char* mode : {"deferred-volumes", "deferred-tiled"}) {
     try {
       (void)render::makeRenderer(mode, *context, gpuScene, target);
       ADD_FAILURE() << mode << " is not built yet and must throw";
     } catch (const fw::Error& e) {
       EXPECT_EQ(std::string(e.what()),
-                "render mode '" + std::string(mode) + "' is not built yet; available: forward, deferred");
+                "render mode '" + std::string(mode) + "' is not built yet; available: forward, deferred, deferred-subpass");
     }
   }
   try {

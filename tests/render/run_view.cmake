@@ -1,8 +1,11 @@
 # Runs the real `testbed view` under xvfb-run and checks what a person would: exit 0, no validation
 # message ("[vulkan ...]" lines from fw::core::Context), every frame drawn, and, with resizes, the
 # swapchain objects rebuilt after each one.
-# cmake -DXVFB_RUN=... -DTESTBED=... -DSCENE=... -DFRAMES=N [-DRESIZE_EVERY=K] [-DMODE_EVERY=K -DEXPECT_MODES="a b"] -P run_view.cmake
+# cmake -DXVFB_RUN=... -DTESTBED=... -DSCENE=... -DFRAMES=N [-DMODE=M] [-DRESIZE_EVERY=K] [-DMODE_EVERY=K -DEXPECT_MODES="a b"] -P run_view.cmake
 set(extra)
+if(DEFINED MODE)
+  list(APPEND extra --mode ${MODE})
+endif()
 if(DEFINED RESIZE_EVERY)
   set(extra --resize-every ${RESIZE_EVERY})
 endif()

@@ -81,6 +81,21 @@ gpu::PipelineDesc gbufferPipelineDesc(const GpuScene& scene, const gpu::Descript
   return d;
 }
 
+void drawGBuffer(VkCommandBuffer cmd, const GpuScene& scene, const gpu::DescriptorSet& frameSet,
+                 const gpu::Pipeline& pipeline, const gpu::Pipeline& mirroredPipeline, DebugView view) {
+  pipeline.bind(cmd);
+  frameSet.bind(cmd, pipeline.layout(), 0, 0);  // a one-frame set per slot (DeferredFrame)
+  scene.draw(cmd, pipeline, mirroredPipeline, 1, static_cast<std::uint32_t>(view));
+}
+
+void drawFullscreen(VkCommandBuffer cmd, const gpu::Pipeline& pipeline, const gpu::DescriptorSet& frameSet,
+                    const gpu::DescriptorSet& inputs) {
+  pipeline.bind(cmd);
+  frameSet.bind(cmd, pipeline.layout(), 0, 0);
+  inputs.bind(cmd, pipeline.layout(), 1, 0);
+  vkCmdDraw(cmd, 3, 1, 0, 0);  // fullscreen.vert makes the triangle from gl_VertexIndex
+}
+
 gpu::PipelineDesc fullscreenPipelineDesc(const char* fragment, std::vector<VkDescriptorSetLayout> sets,
                                          std::uint32_t subpass) {
   gpu::PipelineDesc d;

@@ -4,6 +4,7 @@
 
 #include "fw/render/deferred_renderer.hpp"
 #include "fw/render/forward_renderer.hpp"
+#include "fw/render/subpass_renderer.hpp"
 
 namespace fw::render {
 
@@ -22,7 +23,7 @@ const std::vector<std::string>& renderModeNames() {
 }
 
 const std::vector<std::string>& builtRenderModes() {
-  static const std::vector<std::string> names = {"forward", "deferred"};
+  static const std::vector<std::string> names = {"forward", "deferred", "deferred-subpass"};
   return names;
 }
 
@@ -35,6 +36,9 @@ std::unique_ptr<Renderer> makeRenderer(std::string_view mode, const core::Contex
   if (mode == "deferred") {
     return std::make_unique<DeferredRenderer>(context, scene, target, std::string(mode), options.framesInFlight,
                                               options.view);
+  }
+  if (mode == "deferred-subpass") {
+    return std::make_unique<SubpassRenderer>(context, scene, target, options.framesInFlight, options.view);
   }
   throw Error("render mode '" + std::string(mode) + "' is not built yet; available: " + joined(builtRenderModes(), ", "));
 }

@@ -90,6 +90,16 @@ class DeferredFrame {
 [[nodiscard]] gpu::PipelineDesc gbufferPipelineDesc(const GpuScene& scene, const gpu::DescriptorSetLayout& frameLayout,
                                                     VkFrontFace front, std::uint32_t subpass = 0);
 
+/// Records the G-buffer draws into the current (sub)pass: binds `pipeline` with set 0 = `frameSet`
+/// and draws every instance of `scene` (the mirrored ones with `mirroredPipeline`; set 1 = material).
+void drawGBuffer(VkCommandBuffer cmd, const GpuScene& scene, const gpu::DescriptorSet& frameSet,
+                 const gpu::Pipeline& pipeline, const gpu::Pipeline& mirroredPipeline, DebugView view);
+
+/// Records one full-screen triangle into the current (sub)pass: `pipeline` with set 0 = `frameSet`
+/// and set 1 = `inputs` (what the lighting pass reads of the G-buffer).
+void drawFullscreen(VkCommandBuffer cmd, const gpu::Pipeline& pipeline, const gpu::DescriptorSet& frameSet,
+                    const gpu::DescriptorSet& inputs);
+
 /// A full-screen-triangle pipeline (shaders/deferred/fullscreen.vert + `fragment`), no depth, no culling.
 [[nodiscard]] gpu::PipelineDesc fullscreenPipelineDesc(const char* fragment, std::vector<VkDescriptorSetLayout> sets,
                                                        std::uint32_t subpass = 0);
