@@ -75,7 +75,7 @@ TEST_F(Gpu, TextureFromMemoryReadsBackSamePixels) {
   for (gpu::TextureKind kind : {gpu::TextureKind::Color, gpu::TextureKind::Data}) {
     const gpu::Texture texture = gpu::Texture::fromPixels(*context, w, h, pixels, kind);
     EXPECT_EQ(texture.image().format(),
-              kind == gpu::TextureKind::Color ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM);
+              kind == gpu::TextureKind::Color ? VK_FORMAT_R16G16B16A16_UNORM : VK_FORMAT_R8G8B8A8_UNORM);
     EXPECT_EQ(texture.download(), pixels);
   }
 }

@@ -1,7 +1,12 @@
 #include "fw/gpu/texture.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 // stb_image's implementation lives here, with static linkage so that it cannot clash with another
 // copy (tinygltf, or Debian's libstb) elsewhere in the program.
@@ -22,7 +27,41 @@ namespace fw::gpu {
 
 namespace {
 VkFormat formatFor(TextureKind kind) {
-  return kind == TextureKind::Color ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+  return kind == TextureKind::Color ? VK_FORMAT_R16G16B16A16_UNORM : VK_FORMAT_R8G8B8A8_UNORM;
+}
+
+// The 16-bit linear value a colour texture stores for sRGB byte b: round(65535 * decode(b / 255))
+// with the exact IEC 61966-2-1 curve. Note: not R8G8B8A8_SRGB, whose decode a device may
+// approximate (Mesa 22's lavapipe uses a cubic polynomial, up to 12% off near byte 11, which moved
+// a third of the textured albedo bytes of the deferred G-buffer one step away from the exact
+// value); decoding once here makes every device filter the same linear texels. Distinct bytes map
+// to values at least 19 apart, so the mapping inverts exactly (download()).
+const std::array<std::uint16_t, 256>& linearFromSrgb() {
+  static const std::array<std::uint16_t, 256> table = [] {
+    std::array<std::uint16_t, 256> t{};
+    for (int b = 0; b < 256; ++b) {
+      const double v = b / 255.0;
+      const double linear = v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+      t[b] = static_cast<std::uint16_t>(std::lround(linear * 65535.0));
+    }
+    return t;
+  }();
+  return table;
+}
+
+// The texels as the image stores them: RGBA8 as given (Data), or per channel 16-bit, rgb decoded
+// and alpha (linear) widened as b * 257 = round(65535 * b / 255) (Color).
+std::vector<std::byte> storedTexels(std::span<const std::uint8_t> rgba, TextureKind kind) {
+  if (kind == TextureKind::Data) {
+    const auto bytes = std::as_bytes(rgba);
+    return {bytes.begin(), bytes.end()};
+  }
+  std::vector<std::uint16_t> wide(rgba.size());
+  for (std::size_t i = 0; i < rgba.size(); ++i) {
+    wide[i] = i % 4 == 3 ? static_cast<std::uint16_t>(rgba[i] * 257u) : linearFromSrgb()[rgba[i]];
+  }
+  const auto bytes = std::as_bytes(std::span(wide));
+  return {bytes.begin(), bytes.end()};
 }
 }  // namespace
 
@@ -49,7 +88,7 @@ Texture::Texture(const core::Context& context, std::uint32_t width, std::uint32_
                                 VK_IMAGE_ASPECT_COLOR_BIT}),
       sampler_(createSampler(context)),
       kind_(kind) {
-  image_.upload(std::as_bytes(rgba), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  image_.upload(storedTexels(rgba, kind), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 }
 
 Texture Texture::fromPixels(const core::Context& context, std::uint32_t width, std::uint32_t height,
@@ -82,8 +121,20 @@ Texture Texture::white(const core::Context& context) {
 
 std::vector<std::uint8_t> Texture::download() const {
   const std::vector<std::byte> bytes = image_.download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-  std::vector<std::uint8_t> out(bytes.size());
-  for (std::size_t i = 0; i < bytes.size(); ++i) out[i] = static_cast<std::uint8_t>(bytes[i]);
+  if (kind_ == TextureKind::Data) {
+    std::vector<std::uint8_t> out(bytes.size());
+    for (std::size_t i = 0; i < bytes.size(); ++i) out[i] = static_cast<std::uint8_t>(bytes[i]);
+    return out;
+  }
+  // Colour: back from the 16-bit values to the bytes they were made from (storedTexels inverted).
+  std::vector<std::uint16_t> wide(bytes.size() / 2);
+  std::memcpy(wide.data(), bytes.data(), wide.size() * 2);
+  const auto& table = linearFromSrgb();
+  std::vector<std::uint8_t> out(wide.size());
+  for (std::size_t i = 0; i < wide.size(); ++i) {
+    out[i] = i % 4 == 3 ? static_cast<std::uint8_t>(wide[i] / 257u)
+                        : static_cast<std::uint8_t>(std::lower_bound(table.begin(), table.end(), wide[i]) - table.begin());
+  }
   return out;
 }
 

@@ -1,8 +1,11 @@
 // fw::gpu::Texture: the course's bundle of VkImage + VkImageView + VkSampler, loaded with stb_image
 // from a file or built from RGBA8 pixels in memory.
 //
-// Colour textures (albedo; the scene's "format": "C") use R8G8B8A8_SRGB, so sampling returns linear
-// values; data textures (normal maps, masks; "D") use R8G8B8A8_UNORM and are returned as stored.
+// Colour textures (albedo; the scene's "format": "C") hold sRGB-encoded bytes; they are decoded to
+// linear once at load, by the exact sRGB curve, into R16G16B16A16_UNORM (round(65535 * linear);
+// alpha b * 257), so sampling filters linear values and returns the same ones on every device (a
+// device's R8G8B8A8_SRGB decode may be approximate: lavapipe's is a cubic polynomial). Data
+// textures (normal maps, masks; "D") use R8G8B8A8_UNORM and are returned as stored.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -31,7 +34,8 @@ class Texture {
   /// A 1x1 opaque white texture (the albedo of an instance without one).
   [[nodiscard]] static Texture white(const core::Context& context);
 
-  /// Reads the pixels back as RGBA8, exactly as stored (for tests).
+  /// Reads the pixels back as the RGBA8 bytes they were made from (a colour texture's 16-bit
+  /// values map back exactly; for tests).
   [[nodiscard]] std::vector<std::uint8_t> download() const;
 
   [[nodiscard]] const core::Image& image() const { return image_; }        ///< the image (SHADER_READ_ONLY layout)
