@@ -21,7 +21,7 @@ void main() {
   } else if (instance.view == kViewNormal) {
     color = N * 0.5 + 0.5;
   } else if (instance.view == kViewPosition) {
-    color = inWorldPosition;
+    color = positionViewColor(inWorldPosition, frame.boundsMin.xyz, frame.boundsMax.xyz);
   } else if (instance.view == kViewDepth) {
     float zView = -(frame.view * vec4(inWorldPosition, 1.0)).z;
     color = vec3((zView - frame.nearPlane) / (frame.farPlane - frame.nearPlane));

@@ -1,5 +1,16 @@
-// Resources of the deferred shaders (shaders/deferred/; the C++ mirror is fw::render::DeferredUniforms
-// and GBufferPush in framework/render/include/fw/render/deferred_renderer.hpp).
+// Resources of the deferred shaders (shaders/deferred/; the C++ mirrors are fw::render::DeferredUniforms
+// in framework/render/include/fw/render/deferred_frame.hpp and InstancePush in gpu_scene.hpp).
+//
+// Views (frame.view), written by viewOutput from the G-buffer texel:
+//   composite, albedo  colours: sRGB-encoded (lighting.glsl, "Output")
+//   normal             stored normal * 0.5 + 0.5
+//   position           stored world position over the scene's bounds [boundsMin, boundsMax]
+//                      (fw::scene::sceneBounds, the world AABB of every instance's mesh vertices):
+//                      per axis (p - boundsMin) / (boundsMax - boundsMin), 0.5 on an axis where the
+//                      scene is flat (position_view.glsl); red = +X, green = +Y, blue = +Z
+//   depth              (z_view - near) / (far - near) of the stored position, grey
+//   specular           the stored specular intensity (albedo alpha), grey
+// Data views (all but composite and albedo) are written linear, round(255 * clamp(v, 0, 1)).
 //
 // G-buffer layout (DESIGN.md, "Rendering conventions"):
 //   position RGBA16F  xyz = world position,   w = 1 where a triangle wrote the pixel, 0 = background
@@ -11,6 +22,7 @@
 #define TESTBED_DEFERRED_INTERFACE_GLSL
 
 #include "lighting.glsl"
+#include "position_view.glsl"
 
 /// Per frame (set 0, binding 0), shared by every deferred pass.
 layout(std140, set = 0, binding = 0) uniform FrameUniforms {
@@ -27,6 +39,8 @@ layout(std140, set = 0, binding = 0) uniform FrameUniforms {
   uint width;           // the target's extent
   uint height;
   uint pad0;
+  vec4 boundsMin;       // xyz: the scene's bounds (fw::scene::sceneBounds), for the position view
+  vec4 boundsMax;
 } frame;
 
 /// Every point light (set 0, binding 1): any count, sized for the scene.
@@ -40,7 +54,7 @@ layout(std430, set = 0, binding = 1) readonly buffer Lights {
 const uint kViewComposite = 0u;  // the lit frame, sRGB-encoded
 const uint kViewAlbedo = 1u;     // G-buffer albedo, sRGB-encoded like the composite
 const uint kViewNormal = 2u;     // stored normal * 0.5 + 0.5 (data)
-const uint kViewPosition = 3u;   // stored world position, clamped to [0, 1] by the UNORM target (data)
+const uint kViewPosition = 3u;   // stored world position over the scene's bounds (position_view.glsl) (data)
 const uint kViewDepth = 4u;      // (z_view - near) / (far - near) of the stored position, grey (data)
 const uint kViewSpecular = 5u;   // the stored specular intensity (albedo alpha), grey (data)
 
@@ -76,7 +90,7 @@ vec4 viewOutput(GSample g, vec3 lit) {
   } else if (frame.view == kViewNormal) {
     color = g.normal.xyz * 0.5 + 0.5;
   } else if (frame.view == kViewPosition) {
-    color = g.position.xyz;
+    color = positionViewColor(g.position.xyz, frame.boundsMin.xyz, frame.boundsMax.xyz);
   } else if (frame.view == kViewDepth) {
     float zView = -(frame.viewMatrix * vec4(g.position.xyz, 1.0)).z;
     color = vec3((zView - frame.nearPlane) / (frame.farPlane - frame.nearPlane));

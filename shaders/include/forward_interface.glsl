@@ -4,6 +4,7 @@
 #define TESTBED_FORWARD_INTERFACE_GLSL
 
 #include "lighting.glsl"
+#include "position_view.glsl"
 
 /// Per frame (set 0, binding 0).
 layout(std140, set = 0, binding = 0) uniform FrameUniforms {
@@ -15,6 +16,8 @@ layout(std140, set = 0, binding = 0) uniform FrameUniforms {
   float farPlane;
   uint lightCount;      // mirrors lights.count
   uint encodeSrgb;      // 1: the shader sRGB-encodes composite/albedo (UNORM target); 0: the target is *_SRGB
+  vec4 boundsMin;       // xyz: the scene's bounds (fw::scene::sceneBounds), for the position view
+  vec4 boundsMax;
 } frame;
 
 /// Every point light (set 0, binding 1): any count.
@@ -31,7 +34,7 @@ layout(set = 1, binding = 0) uniform sampler2D albedoTexture;
 const uint kViewComposite = 0u;  // the lit frame (lighting.glsl), sRGB-encoded
 const uint kViewAlbedo = 1u;     // albedo (texture * colour), unlit, sRGB-encoded like the composite
 const uint kViewNormal = 2u;     // N * 0.5 + 0.5, world space, linear (data)
-const uint kViewPosition = 3u;   // world position, clamped to [0, 1] by the UNORM target, linear (data)
+const uint kViewPosition = 3u;   // world position over the scene's bounds (position_view.glsl), linear (data)
 const uint kViewDepth = 4u;      // linear view depth: (z_view - near) / (far - near), grey, linear (data)
 const uint kViewSpecular = 5u;   // the instance's specular intensity, grey, linear (data)
 

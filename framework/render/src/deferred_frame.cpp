@@ -31,6 +31,8 @@ DeferredUniforms deferredUniforms(const GpuScene& scene, const core::RenderTarge
   u.view = static_cast<std::uint32_t>(view);
   u.width = extent.width;
   u.height = extent.height;
+  u.boundsMin = glm::vec4(scene.bounds().min, 0.0f);
+  u.boundsMax = glm::vec4(scene.bounds().max, 0.0f);
   return u;
 }
 

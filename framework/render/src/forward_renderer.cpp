@@ -89,6 +89,8 @@ void ForwardRenderer::update(std::uint32_t frameIndex, const scene::Camera& cam)
   uniforms_.farPlane = cam.farPlane;
   uniforms_.lightCount = static_cast<std::uint32_t>(s.lights.points.size());
   uniforms_.encodeSrgb = core::isSrgbFormat(target_.colorFormat()) ? 0u : 1u;
+  uniforms_.boundsMin = glm::vec4(scene_.bounds().min, 0.0f);
+  uniforms_.boundsMax = glm::vec4(scene_.bounds().max, 0.0f);
   frameSets_.update(frameIndex, 0, std::as_bytes(std::span(&uniforms_, 1)));
   frameSets_.update(frameIndex, kLightsBinding, lightBytes_);
 }

@@ -44,6 +44,7 @@ GpuScene::GpuScene(const core::Context& context, const scene::Scene& scene)
       instanceIds_.emplace_back(inst.id);
     }
   }
+  bounds_ = scene::sceneBounds(scene);
 }
 
 std::size_t GpuScene::instanceIndex(std::string_view id) const {

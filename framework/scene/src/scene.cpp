@@ -1,6 +1,8 @@
 // Scene's small members: SceneError, camera matrices, look-ups.
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <limits>
+
 #include "fw/scene/scene.hpp"
 
 namespace fw::scene {
@@ -42,6 +44,22 @@ std::size_t Scene::instanceCount() const {
   std::size_t n = 0;
   for (const auto& t : techniques) n += t.instances.size();
   return n;
+}
+
+Bounds sceneBounds(const Scene& scene) {
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (const Technique& technique : scene.techniques) {
+    for (const Instance& instance : technique.instances) {
+      const glm::dmat4 world(instance.world);
+      for (const glm::vec3& v : scene.model(instance.model).mesh.positions) {
+        const glm::dvec3 p(world * glm::dvec4(glm::dvec3(v), 1.0));
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+    }
+  }
+  if (!(lo.x <= hi.x)) return {};  // no vertices
+  return {glm::vec3(lo), glm::vec3(hi)};
 }
 
 }  // namespace fw::scene

@@ -328,6 +328,11 @@ glm::dvec3 shade(const fw::scene::Lights& lights, const std::vector<std::uint32_
   return colour;
 }
 
+// The linear albedo a G-buffer albedo texel holds: its RGBA8 UNORM bytes / 255 (step 10).
+glm::dvec3 storedAlbedo(const std::array<std::uint8_t, 4>& texel) {
+  return glm::dvec3(texel[0], texel[1], texel[2]) / 255.0;
+}
+
 // Squared distance from p to the box [lo, hi].
 double boxDistance2(glm::dvec3 p, glm::dvec3 lo, glm::dvec3 hi) {
   const glm::dvec3 d = glm::max(glm::max(lo - p, p - hi), glm::dvec3(0.0));
@@ -348,6 +353,7 @@ Frame renderReference(const fw::scene::Scene& scene, const Options& options) {
   frame.options = options;
   frame.camera = CameraFrame::make(scene.camera, options.width, options.height);
   frame.clearColor = glm::dvec3(scene.render.clearColor);
+  frame.bounds = fw::scene::sceneBounds(scene);
   const CameraFrame& cam = frame.camera;
 
   // Materials and textures (each texture decoded once).
@@ -532,7 +538,7 @@ Frame renderReference(const fw::scene::Scene& scene, const Options& options) {
         if (options.fromGBuffer) {
           xs = glm::dvec3(g.position[p]);
           N = glm::dvec3(g.normal[p]);
-          albedo = glm::dvec3(g.albedo[p][0], g.albedo[p][1], g.albedo[p][2]) / 255.0;
+          albedo = storedAlbedo(g.albedo[p]);
           ks = g.albedo[p][3] / 255.0;
           n = g.normal[p].w;
         } else {
@@ -576,15 +582,18 @@ Image8 viewImage(const Frame& frame, View view) {
         encode = true;
         break;
       case View::Albedo:
-        c = fromG ? glm::dvec3(g.albedo[p][0], g.albedo[p][1], g.albedo[p][2]) / 255.0 : frame.albedo[p];
+        c = fromG ? storedAlbedo(g.albedo[p]) : frame.albedo[p];
         encode = true;
         break;
       case View::Normal:
         c = (fromG ? glm::dvec3(g.normal[p]) : frame.normal[p]) * 0.5 + 0.5;
         break;
-      case View::Position:
-        c = fromG ? glm::dvec3(g.position[p]) : frame.worldPosition[p];
+      case View::Position: {
+        const glm::dvec3 x = fromG ? glm::dvec3(g.position[p]) : frame.worldPosition[p];
+        const glm::dvec3 lo(frame.bounds.min), extent = glm::dvec3(frame.bounds.max) - lo;
+        for (int k = 0; k < 3; ++k) c[k] = extent[k] > 0.0 ? (x[k] - lo[k]) / extent[k] : 0.5;
         break;
+      }
       case View::Depth: {
         const glm::dvec3 x = fromG ? glm::dvec3(g.position[p]) : frame.worldPosition[p];
         const double zView = -(cam.view * glm::dvec4(x, 1.0)).z;

@@ -42,8 +42,10 @@ struct DeferredUniforms {
   std::uint32_t width = 0;                       ///< target width
   std::uint32_t height = 0;                      ///< target height
   std::uint32_t pad = 0;                         ///< std140 padding
+  glm::vec4 boundsMin{0.0f};                     ///< xyz GpuScene::bounds().min (the position view)
+  glm::vec4 boundsMax{0.0f};                     ///< xyz GpuScene::bounds().max
 };
-static_assert(sizeof(DeferredUniforms) == 208, "must match the std140 block");
+static_assert(sizeof(DeferredUniforms) == 240, "must match the std140 block");
 
 /// The uniforms of one frame: `camera` with the aspect of `target`'s extent, `lights`' ambient and
 /// count, the scene's clear colour as `target` stores it, `view`.

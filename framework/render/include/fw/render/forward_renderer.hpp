@@ -43,8 +43,10 @@ struct FrameUniforms {
   float farPlane = 100.0f;
   std::uint32_t lightCount = 0;
   std::uint32_t encodeSrgb = 1;  ///< 1: the shader sRGB-encodes colours (UNORM target); 0: *_SRGB target
+  glm::vec4 boundsMin{0.0f};     ///< xyz GpuScene::bounds().min (the position view)
+  glm::vec4 boundsMax{0.0f};     ///< xyz GpuScene::bounds().max
 };
-static_assert(sizeof(FrameUniforms) == 176, "must match the std140 block");
+static_assert(sizeof(FrameUniforms) == 208, "must match the std140 block");
 
 /// One light in the storage buffer (std430; mirrors PointLight in lighting.glsl).
 struct GpuPointLight {

@@ -70,6 +70,9 @@ class GpuScene {
 
   /// The scene it was built from (camera, lights, render settings).
   [[nodiscard]] const scene::Scene& scene() const { return scene_; }
+  /// scene::sceneBounds of the scene, computed once at upload (the position view's range; an
+  /// instance moved by setWorld outside it shows clamped colours).
+  [[nodiscard]] const scene::Bounds& bounds() const { return bounds_; }
   /// The context it lives on.
   [[nodiscard]] const core::Context& context() const { return context_; }
 
@@ -100,6 +103,7 @@ class GpuScene {
  private:
   const core::Context& context_;
   const scene::Scene& scene_;
+  scene::Bounds bounds_;
   std::vector<gpu::Model> models_;
   std::vector<gpu::Texture> textures_;  // scene textures, then the white fallback last
   gpu::DescriptorSetLayout materialLayout_;

@@ -127,6 +127,17 @@ struct Scene {
   [[nodiscard]] std::size_t instanceCount() const;  ///< instances over all techniques
 };
 
+/// An axis-aligned box in world space.
+struct Bounds {
+  glm::vec3 min{0.0f};  ///< the smallest x, y, z
+  glm::vec3 max{0.0f};  ///< the largest x, y, z
+};
+
+/// The scene's bounds: the world AABB of every instance's mesh vertices (world * vertex, in double,
+/// rounded to float), over all techniques; all zero for a scene without vertices. The position view
+/// maps it to colours (shaders/include/position_view.glsl), on the GPU and in the CPU reference.
+[[nodiscard]] Bounds sceneBounds(const Scene& scene);
+
 /// Loads and validates; throws SceneError listing every problem (never crashes on bad input).
 /// Limits: files up to 64 MiB, JSON nesting up to 64 levels, transform/camera numbers |x| <= 1e6.
 /// Unknown keys are ignored (course files carry extra keys), except that a top-level key within

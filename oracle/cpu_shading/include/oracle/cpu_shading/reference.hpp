@@ -34,7 +34,7 @@
 //    decoded per texel by the exact IEC 61966-2-1 curve before filtering, data textures ("D") as
 //    byte/255. albedo = sample.rgb * instance colour.
 // 10. G-buffer (DESIGN.md): position RGBA16F (xyz, w = 1), normal RGBA16F (unit normal, w = shininess,
-//    as shaders/gbuffer/gbuffer.frag stores it), albedo RGBA8 UNORM (linear albedo, a = specular),
+//    as shaders/deferred/gbuffer.frag stores it), albedo RGBA8 UNORM (linear albedo, a = specular),
 //    depth D32; every value rounded as that format stores it (half: round to nearest even; UNORM:
 //    round(255 v)). Pixels nothing covers keep the clear values: all zero, depth 1.
 // 11. Lighting: shaders/include/lighting.glsl's formula in double. The forward renderer lights the
@@ -43,7 +43,10 @@
 //    its radius, tested conservatively per 16x16 tile and per pixel).
 // 12. Output (lighting.glsl "Output"): composite and albedo clamped to [0, 1], sRGB-encoded, then
 //    round(255 v); data views (normal, position, depth, specular) linear; background
-//    round(255 * clearColor); alpha 255.
+//    round(255 * clearColor); alpha 255. The position view maps each axis over the scene's bounds
+//    B = fw::scene::sceneBounds(scene) (the same float box the GPU gets in its uniforms):
+//    (x_k - B.min_k) / (B.max_k - B.min_k) in double, 0.5 where B.max_k == B.min_k
+//    (shaders/include/position_view.glsl documents the GPU side).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -64,7 +67,7 @@ enum class View {
   Composite,  ///< the lit frame, sRGB-encoded
   Albedo,     ///< texture * instance colour, unlit, sRGB-encoded
   Normal,     ///< N * 0.5 + 0.5 (world space), linear
-  Position,   ///< world position clamped to [0, 1], linear
+  Position,   ///< world position over the scene's bounds (step 12), linear
   Depth,      ///< (z_view - near) / (far - near) as grey, linear
   Specular,   ///< the G-buffer's specular intensity (albedo alpha byte) as grey, linear
 };
@@ -133,6 +136,7 @@ struct Frame {
   Options options;                       ///< how it was rendered
   CameraFrame camera;                    ///< the camera it used
   glm::dvec3 clearColor{0.0};            ///< the scene's clear colour
+  fw::scene::Bounds bounds;              ///< fw::scene::sceneBounds (the position view's range)
   std::vector<std::uint8_t> coverage;    ///< 1 where a triangle wrote the pixel
   GBuffer gbuffer;                       ///< the G-buffer (always filled)
   std::vector<glm::dvec3> worldPosition; ///< exact interpolated world position (covered pixels)
