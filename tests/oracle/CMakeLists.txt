@@ -11,18 +11,26 @@ if(TARGET oracle_cpu_shading AND TARGET test_image_check)
   gtest_discover_tests(cpu_shading_tests PROPERTIES TIMEOUT 300 LABELS "oracle" DISCOVERY_TIMEOUT 60)
 endif()
 
-# The Vulkan renderer against the reference (lavapipe on CI, validation layer on: any message fails).
-if(TARGET oracle_cpu_shading AND TARGET test_image_check AND TARGET fw_render)
-  add_executable(reference_match_tests reference_match_test.cpp deferred_gbuffer_test.cpp)
-  target_include_directories(reference_match_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
-  target_link_libraries(reference_match_tests PRIVATE oracle_cpu_shading test_image_check fw_render fw_scene
-                                                      GTest::gtest_main testbed_warnings)
-  target_compile_definitions(reference_match_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  add_dependencies(reference_match_tests testbed_shaders)
-  gtest_discover_tests(reference_match_tests
+# oracle_render_tests(<target> <sources>...): a test executable of the Vulkan renderers against the
+# reference (lavapipe on CI, validation layer on: any message fails), with tests/common's helpers.
+function(oracle_render_tests target)
+  add_executable(${target} ${ARGN})
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+  target_link_libraries(${target} PRIVATE oracle_cpu_shading test_image_check fw_render fw_scene GTest::gtest_main
+                                          testbed_warnings)
+  target_compile_definitions(${target} PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(${target} testbed_shaders)
+  gtest_discover_tests(${target}
     PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 300
                LABELS "render;vulkan;oracle"
     DISCOVERY_TIMEOUT 60)
+endfunction()
+
+if(TARGET oracle_cpu_shading AND TARGET test_image_check AND TARGET fw_render)
+  # The shipped scenes in every view, lights, the rasteriser's rules, the deferred G-buffer.
+  oracle_render_tests(reference_match_tests reference_match_test.cpp deferred_gbuffer_test.cpp)
+  # Every built mode on the textured and the unseen check scenes, the position view, deferred-subpass.
+  oracle_render_tests(deferred_modes_tests deferred_modes_test.cpp)
 endif()
 
 # The commands themselves.
