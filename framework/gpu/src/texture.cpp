@@ -26,8 +26,12 @@
 namespace fw::gpu {
 
 namespace {
-VkFormat formatFor(TextureKind kind) {
-  return kind == TextureKind::Color ? VK_FORMAT_R16G16B16A16_UNORM : VK_FORMAT_R8G8B8A8_UNORM;
+// The image format of `kind`; throws fw::Error naming the device if it cannot filter it linearly
+// (every desktop driver and lavapipe can; Vulkan does not require it of R16G16B16A16_UNORM).
+VkFormat formatFor(const core::Context& context, TextureKind kind) {
+  if (kind == TextureKind::Data) return VK_FORMAT_R8G8B8A8_UNORM;
+  return context.findSupportedFormat({VK_FORMAT_R16G16B16A16_UNORM},
+                                     VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
 }
 
 // The 16-bit linear value a colour texture stores for sRGB byte b: round(65535 * decode(b / 255))
@@ -82,7 +86,7 @@ core::DeviceHandle<VkSampler> createSampler(const core::Context& context, VkSamp
 
 Texture::Texture(const core::Context& context, std::uint32_t width, std::uint32_t height,
                  std::span<const std::uint8_t> rgba, TextureKind kind)
-    : image_(context, core::ImageDesc{width, height, formatFor(kind),
+    : image_(context, core::ImageDesc{width, height, formatFor(context, kind),
                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                                     VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                 VK_IMAGE_ASPECT_COLOR_BIT}),
