@@ -16,8 +16,8 @@ endif()
 function(oracle_render_tests target)
   add_executable(${target} ${ARGN})
   target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
-  target_link_libraries(${target} PRIVATE oracle_cpu_shading test_image_check fw_render fw_scene GTest::gtest_main
-                                          testbed_warnings)
+  target_link_libraries(${target} PRIVATE oracle_cpu_shading test_image_check test_vulkan fw_render fw_scene
+                                          GTest::gtest_main testbed_warnings)
   target_compile_definitions(${target} PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(${target} testbed_shaders)
   gtest_discover_tests(${target}

@@ -40,7 +40,7 @@
 #include "image_check.hpp"
 #include "oracle/cpu_shading/reference.hpp"
 #include "test_scenes.hpp"
-#include "validated_context.hpp"
+#include "vulkan_fixture.hpp"
 
 namespace {
 
@@ -57,7 +57,7 @@ std::string testName(std::string n) {
   return n;
 }
 
-class ModesFixture : public test_vulkan::ValidatedContext {
+class ModesFixture : public test_vulkan::ValidatedContextTest {
  protected:
   // The GPU image of `view` in `mode` against `reference`'s (a deferred mode shades the G-buffer's
   // stored values, so its reference frame must be rendered with fromGBuffer).
