@@ -30,7 +30,12 @@ if(TARGET oracle_cpu_shading AND TARGET test_image_check AND TARGET fw_render)
   # The shipped scenes in every view, lights, the rasteriser's rules, the deferred G-buffer.
   oracle_render_tests(reference_match_tests reference_match_test.cpp deferred_gbuffer_test.cpp)
   # Every built mode on the textured and the unseen check scenes, the position view, deferred-subpass.
-  oracle_render_tests(deferred_modes_tests deferred_modes_test.cpp)
+  oracle_render_tests(reference_modes_tests reference_modes_test.cpp)
+  # deferred-tiled and deferred-volumes against the full-screen deferred loop (GPU, validation on).
+  if(TARGET fw_cases)
+    oracle_render_tests(deferred_modes_tests deferred_modes_test.cpp)
+    target_link_libraries(deferred_modes_tests PRIVATE fw_cases)
+  endif()
 endif()
 
 # The commands themselves.

@@ -1,44 +1,25 @@
-// Every built render mode against the CPU shading reference on the scenes that were hard for the
-// deferred G-buffer and on scenes written to be unseen by the renderers (lavapipe on CI, validation
-// layer on: any message fails), plus properties checked against values computed here:
-//   - every built deferred mode on the textured scenes many_lights and checks/hard_cases, composite,
-//     at 333x217 and 160x120 (DESIGN.md's tolerance; 99.20% and 99.29% within 2 steps before colour
-//     textures were decoded exactly, fw::gpu::Texture);
-//   - scenes/checks/{inside_volumes, small_lights, transforms, grazing} in every built mode and view
-//     at the odd size 97x61 (issue 8's unseen cases: the camera inside light volumes, lights on and
-//     inside surfaces, geometry and volumes cut by the near and far planes, 480 small lights,
-//     non-uniform scale, shear, mirrors, grazing views, minified textures, saturated highlights);
-//   - the position view maps the scene's bounds to [0, 1] per axis (colours from the camera ray);
-//   - fw::scene::sceneBounds against boxes worked out by hand;
-//   - deferred-subpass: its G-buffer (subpass 0) against the reference's, its depth left for the
-//     overlay, and a resized target re-pointing the input attachments.
-// A failing image comparison leaves result/reference/diff PNGs (tests/common/image_check.hpp).
+// deferred-tiled and deferred-volumes against the full-screen `deferred` loop over every light, on
+// the GPU (lavapipe on CI, validation layer on: any message fails): the same scene, camera and image
+// size must give the same bytes within 1 step at every pixel (largest channel difference <= 1; the
+// modes only sum the same lighting.glsl terms in another order and another pass), so culling loses
+// no light that reaches a pixel. Random lights (1 to 4096, fixed seeds) in and around the geometry
+// at the odd size 173x97 (neither side a multiple of 16), the camera inside a light volume, and
+// light volumes cut by the near and by the far plane. Plus the light proxy's geometry on the CPU.
 #include <gtest/gtest.h>
 
-#include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/packing.hpp>
+#include <glm/glm.hpp>
 
 #include <algorithm>
-#include <cctype>
-#include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <ostream>
+#include <limits>
 #include <string>
-#include <tuple>
 #include <vector>
 
-#include "fw/core/context.hpp"
-#include "fw/core/offscreen_target.hpp"
-#include "fw/render/debug_view.hpp"
+#include "fw/cases/cases.hpp"
 #include "fw/render/offscreen.hpp"
-#include "fw/render/renderer.hpp"
-#include "fw/render/subpass_renderer.hpp"
-#include "fw/scene/scene.hpp"
+#include "fw/render/volume_lighting.hpp"
 #include "image_check.hpp"
-#include "oracle/cpu_shading/reference.hpp"
+#include "oracle/cpu_shading/compare.hpp"
 #include "test_scenes.hpp"
 #include "vulkan_fixture.hpp"
 
@@ -47,242 +28,129 @@ namespace {
 namespace cs = oracle::cpu_shading;
 using namespace fw;
 
-std::filesystem::path scenePath(const std::string& name) {
-  return std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes" / (name + ".json");
-}
+constexpr std::uint32_t kWidth = 173, kHeight = 97;
+const char* const kModes[] = {"deferred-tiled", "deferred-volumes"};
 
-// A test name from parameters: letters and digits kept, everything else '_'.
-std::string testName(std::string n) {
-  for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return n;
-}
-
-class ModesFixture : public test_vulkan::ValidatedContextTest {
+// A validated Context per test (test_vulkan::ValidatedContextTest: any validation message fails it).
+class DeferredModes : public test_vulkan::ValidatedContextTest {
  protected:
-  // The GPU image of `view` in `mode` against `reference`'s (a deferred mode shades the G-buffer's
-  // stored values, so its reference frame must be rendered with fromGBuffer).
-  [[nodiscard]] ::testing::AssertionResult sameAsReference(const scene::Scene& s, const cs::Frame& reference,
-                                                           const std::string& mode, const std::string& view) const {
-    render::Image8 gpu = render::renderOffscreen(*context, s, reference.width, reference.height,
-                                                 render::parseDebugView(view), mode);
-    return test_images::imagesMatch(cs::Image8{gpu.width, gpu.height, std::move(gpu.rgba)},
-                                    cs::viewImage(reference, cs::parseView(view)), reference.coverage,
-                                    cs::clearColor8(s.render.clearColor), {}, mode + "_" + view);
+  [[nodiscard]] cs::Image8 render(const scene::Scene& s, const std::string& mode) const {
+    render::Image8 img = render::renderOffscreen(*context, s, kWidth, kHeight, render::DebugView::Composite, mode);
+    return cs::Image8{img.width, img.height, std::move(img.rgba)};
   }
-};
 
-std::vector<std::string> deferredModes() {
-  std::vector<std::string> modes;
-  for (const std::string& m : render::builtRenderModes()) {
-    if (m != "forward") modes.push_back(m);
-  }
-  return modes;
-}
-
-cs::Frame referenceFrame(const scene::Scene& s, const std::string& mode, std::uint32_t w, std::uint32_t h) {
-  return cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = mode != "forward"});
-}
-
-// ---- the textured scenes, every deferred mode, composite ----
-
-struct Size {
-  std::uint32_t width, height;
-};
-void PrintTo(const Size& s, std::ostream* os) { *os << s.width << "x" << s.height; }
-
-class TexturedSceneInDeferredMode
-    : public ModesFixture,
-      public ::testing::WithParamInterface<std::tuple<std::string, std::string, Size>> {};
-
-TEST_P(TexturedSceneInDeferredMode, CompositeWithinTolerance) {
-  const auto& [mode, name, size] = GetParam();
-  const scene::Scene s = scene::loadScene(scenePath(name));
-  EXPECT_TRUE(sameAsReference(s, referenceFrame(s, mode, size.width, size.height), mode, "composite"));
-}
-
-INSTANTIATE_TEST_SUITE_P(Textured, TexturedSceneInDeferredMode,
-                         ::testing::Combine(::testing::ValuesIn(deferredModes()),
-                                            ::testing::Values("many_lights", "checks/hard_cases"),
-                                            ::testing::Values(Size{333, 217}, Size{160, 120})),
-                         [](const auto& info) {
-                           const Size size = std::get<2>(info.param);
-                           return testName(std::get<0>(info.param) + "_" + std::get<1>(info.param) + "_" +
-                                           std::to_string(size.width) + "x" + std::to_string(size.height));
-                         });
-
-// ---- the unseen scenes, every built mode x every view at 97x61 ----
-
-class UnseenSceneInMode : public ModesFixture, public ::testing::WithParamInterface<std::tuple<std::string, std::string>> {};
-
-TEST_P(UnseenSceneInMode, EveryViewWithinTolerance) {
-  const auto& [name, mode] = GetParam();
-  const scene::Scene s = scene::loadScene(scenePath("checks/" + name));
-  const cs::Frame reference = referenceFrame(s, mode, 97, 61);  // one frame serves every view
-  for (const std::string& view : render::debugViewNames()) EXPECT_TRUE(sameAsReference(s, reference, mode, view));
-}
-
-INSTANTIATE_TEST_SUITE_P(Unseen, UnseenSceneInMode,
-                         ::testing::Combine(::testing::Values("inside_volumes", "small_lights", "transforms", "grazing"),
-                                            ::testing::ValuesIn(render::builtRenderModes())),
-                         [](const auto& info) { return testName(std::get<0>(info.param) + "_" + std::get<1>(info.param)); });
-
-// ---- the position view ----
-
-// A square [-1, 1]^2 in the plane z = 0 seen head-on: the scene's bounds are that square, flat in z,
-// so pixel colours must be ((x + 1) / 2, (y + 1) / 2, 0.5) at the world point (x, y) each pixel
-// centre's ray meets (worked out here from the pinhole camera: fovY 90 at distance 2).
-TEST_F(ModesFixture, PositionViewMapsTheSceneBoundsToZeroToOnePerAxisAndAFlatAxisToHalf) {
-  scene::Scene s = test_scenes::scene({{"square", test_scenes::quad({-1, -1, 0}, {2, 0, 0}, {0, 2, 0})}},
-                                      {test_scenes::instance("square")});
-  s.camera = test_scenes::camera({0, 0, 2}, {0, 0, 0}, 90.0f, 0.1f, 10.0f);
-  constexpr std::uint32_t w = 64, h = 48;
-  const double aspect = double(w) / h, distance = 2.0;  // tan(45 deg) = 1
-  const cs::Frame ref = cs::renderReference(s, {.width = w, .height = h, .lighting = false});
-  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> images = {
-      {"reference", cs::viewImage(ref, cs::View::Position).rgba}};
-  for (const std::string& mode : render::builtRenderModes()) {
-    images.emplace_back(mode, render::renderOffscreen(*context, s, w, h, render::DebugView::Position, mode).rgba);
-  }
-  for (const auto& [who, rgba] : images) {
-    SCOPED_TRACE(who);
-    std::size_t checked = 0, wrong = 0;
-    for (std::uint32_t py = 0; py < h; ++py) {
-      for (std::uint32_t px = 0; px < w; ++px) {
-        const double x = (2.0 * (px + 0.5) / w - 1.0) * aspect * distance, y = -(2.0 * (py + 0.5) / h - 1.0) * distance;
-        if (std::abs(x) > 0.95 || std::abs(y) > 0.95) continue;  // well inside the square
-        const double expected[3] = {255.0 * (x + 1.0) / 2.0, 255.0 * (y + 1.0) / 2.0, 127.5};
-        ++checked;
-        for (int k = 0; k < 3; ++k) wrong += std::abs(rgba[4 * (py * w + px) + k] - expected[k]) > 1.0;
-      }
+  // Pixels whose largest channel differs by more than 4 steps between `a` and `b`.
+  [[nodiscard]] static std::size_t changedPixels(const cs::Image8& a, const cs::Image8& b) {
+    std::size_t changed = 0;
+    for (std::size_t p = 0; p < a.rgba.size(); p += 4) {
+      int d = 0;
+      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a.rgba[p + k]) - int(b.rgba[p + k])));
+      changed += d > 4;
     }
-    ASSERT_GT(checked, 300u) << "set-up: the square should cover many pixels";
-    EXPECT_EQ(wrong, 0u) << "channels more than one step from the bounds mapping, of " << 3 * checked;
+    return changed;
   }
-}
-
-// The world AABB of every vertex: a unit cube scaled (2, 1, 1) then turned 90 degrees about +Y
-// spans x in [-0.5, 0.5], z in [-1, 1] before its translation; a second instance extends it.
-TEST(SceneBounds, AreTheWorldBoxOfEveryInstancesVertices) {
-  const glm::mat4 turned = glm::rotate(glm::translate(glm::mat4(1.0f), {1, 2, 3}), glm::radians(90.0f), {0, 1, 0}) *
-                           glm::scale(glm::mat4(1.0f), {2, 1, 1});
-  const glm::mat4 small = glm::translate(glm::mat4(1.0f), {-4, 2, 3.5f}) * glm::scale(glm::mat4(1.0f), glm::vec3(0.1f));
-  const scene::Scene s = test_scenes::scene({{"cube", test_scenes::unitCube()}},
-                                            {test_scenes::instance("cube", turned), test_scenes::instance("cube", small)});
-  const scene::Bounds b = scene::sceneBounds(s);
-  const glm::vec3 lo(-4.05f, 1.5f, 2.0f), hi(1.5f, 2.5f, 4.0f);
-  for (int k = 0; k < 3; ++k) {
-    EXPECT_NEAR(b.min[k], lo[k], 1e-6) << "axis " << k;
-    EXPECT_NEAR(b.max[k], hi[k], 1e-6) << "axis " << k;
+  // Adds `lights` to `s`; the tiled and volume images must then equal the `deferred` one within 1
+  // step at every pixel. First checks that the lights change more than `minShare` of the pixels of
+  // the `deferred` image (else the comparison could not fail).
+  void expectLightsMatchDeferred(scene::Scene s, const std::vector<scene::PointLight>& lights, double minShare,
+                                 const std::string& label) const {
+    const cs::Image8 unlit = render(s, "deferred");
+    s.lights.points.insert(s.lights.points.end(), lights.begin(), lights.end());
+    const cs::Image8 full = render(s, "deferred");
+    ASSERT_GT(double(changedPixels(full, unlit)), minShare * kWidth * kHeight)
+        << "set-up: the lights of " << label << " should change many pixels";
+    const std::vector<std::uint8_t> everyPixel(std::size_t{kWidth} * kHeight, 1);
+    for (const char* mode : kModes) {
+      const cs::Image8 image = render(s, mode);
+      const cs::Comparison c = cs::compareImages(image, full, everyPixel, glm::u8vec3(0), {1, 1.0, 1.0});
+      EXPECT_LE(c.largestDifference, 1) << label << ", " << mode << " vs deferred: " << c.summary() << "; "
+                                        << test_images::keepImages(image, full, c, label + "_" + mode);
+    }
   }
-  const scene::Bounds none = scene::sceneBounds(test_scenes::scene({{"cube", test_scenes::unitCube()}}, {}));
-  EXPECT_EQ(none.min, glm::vec3(0.0f));
-  EXPECT_EQ(none.max, glm::vec3(0.0f));
-}
-
-// ---- deferred-subpass ----
-
-struct SubpassReadback {
-  std::vector<glm::vec4> position, normal;  // RGBA16F texels
-  std::vector<std::uint8_t> albedo;         // RGBA8 bytes
-  std::vector<float> depth;                 // D32
 };
 
-std::vector<glm::vec4> halfFloats(const std::vector<std::byte>& bytes) {
-  std::vector<glm::vec4> out(bytes.size() / 8);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    glm::uint64 packed = 0;
-    std::memcpy(&packed, bytes.data() + 8 * i, 8);
-    out[i] = glm::unpackHalf4x16(packed);
+// The coloured-lights test scene (a floor and a cube, camera above the front edge) with ambient 0.05
+// and `count` random lights: centres in the box around the geometry (some inside the cube, some under
+// the floor), radii 0.15 to 0.9 (small against the 6 x 6 floor: most tiles see few of them; 0.8 to 2.2
+// for up to 16 lights, so that they reach the floor), random colours, intensity scaled so that the
+// sum stays mostly below saturation (so differences show).
+constexpr double kLightBoxLow[3] = {-2.5, -0.3, -2.5}, kLightBoxHigh[3] = {2.5, 1.5, 1.5};  // the visible part
+
+scene::Scene randomLights(int count, std::uint64_t seed) {
+  scene::Scene s = test_scenes::colouredLightsScene();
+  s.lights.ambient = glm::vec3(0.05f);
+  s.lights.points.clear();
+  cases::Draw draw(seed);
+  const float intensity = 1.0f / std::max(0.25f, 0.005f * static_cast<float>(count));
+  const double radiusLow = count <= 16 ? 0.8 : 0.15, radiusHigh = count <= 16 ? 2.2 : 0.9;
+  for (int i = 0; i < count; ++i) {
+    glm::vec3 p, color;  // drawn in this order (function arguments would be evaluated in any order)
+    for (int k = 0; k < 3; ++k) p[k] = static_cast<float>(draw.uniform(kLightBoxLow[k], kLightBoxHigh[k]));
+    for (int k = 0; k < 3; ++k) color[k] = static_cast<float>(draw.uniform(0.2, 1.0));
+    const float radius = static_cast<float>(draw.uniform(radiusLow, radiusHigh));
+    s.lights.points.push_back(test_scenes::light(p, color, intensity, radius));
   }
-  return out;
+  return s;
 }
 
-// One frame of `s` by the SubpassRenderer; its G-buffer attachments and depth read back in the
-// layouts the pass leaves them in (a wrong layout is a validation message).
-SubpassReadback renderSubpass(const core::Context& context, const scene::Scene& s, std::uint32_t w, std::uint32_t h) {
-  core::OffscreenTarget target(context, VkExtent2D{w, h}, 1);
-  const render::GpuScene gpuScene(context, s);
-  render::SubpassRenderer renderer(context, gpuScene, target, 1);
-  renderer.update(0, s.camera);
-  context.submitImmediate([&](VkCommandBuffer cmd) { renderer.record(cmd, 0, 0); });
-  const gpu::RenderPass& pass = renderer.renderPass();
-  using R = render::SubpassRenderer;
-  SubpassReadback r;
-  r.position = halfFloats(pass.attachment(R::kPosition).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
-  r.normal = halfFloats(pass.attachment(R::kNormal).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
-  for (std::byte b : pass.attachment(R::kAlbedo).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)) {
-    r.albedo.push_back(static_cast<std::uint8_t>(b));
+TEST_F(DeferredModes, TiledAndVolumesEqualTheFullScreenLoopOnRandomLights) {
+  for (const int count : {1, 16, 256, 4096}) {
+    scene::Scene s = randomLights(count, 1000 + static_cast<std::uint64_t>(count));
+    const std::vector<scene::PointLight> lights = std::move(s.lights.points);
+    s.lights.points.clear();
+    expectLightsMatchDeferred(s, lights, 0.005, std::to_string(count) + "_lights");
   }
-  const std::vector<std::byte> depth = renderer.depth().download(VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
-  r.depth.resize(depth.size() / 4);
-  std::memcpy(r.depth.data(), depth.data(), depth.size());
-  return r;
 }
 
-class SubpassGBuffer : public ModesFixture, public ::testing::WithParamInterface<std::string> {};
-
-// Subpass 0's attachments against the reference's G-buffer as stored. Albedo bytes are equal (colour
-// textures are decoded exactly; before that, 39% of many_lights' covered pixels had a byte one step
-// off); position and normal are bit-exact nearly everywhere (the shader rounds to half itself) and
-// within one half-float step elsewhere (a value within float error of a rounding tie); depth within
-// float error. Allowed exceptions: 0.2% of the covered pixels (DESIGN.md's coverage share), where a
-// pixel centre within float error of an edge or a depth tie lets another surface win.
-TEST_P(SubpassGBuffer, AttachmentsAndDepthEqualTheReferencesStoredValues) {
-  const scene::Scene s = scene::loadScene(scenePath(GetParam()));
-  constexpr std::uint32_t w = 160, h = 120;
-  const SubpassReadback gpu = renderSubpass(*context, s, w, h);
-  const cs::Frame ref = cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
-  const cs::GBuffer& g = ref.gbuffer;
-  // One step of the half floats around v: 2^(e - 10), e = the exponent of |v| (at least -14).
-  auto halfStep = [](float v) { return std::ldexp(1.0, std::max(std::ilogb(std::max(std::abs(v), 0x1p-14f)), -14) - 10); };
-  std::size_t covered = 0, albedoOff = 0, otherOff = 0, inexact = 0;
-  for (std::size_t p = 0; p < g.position.size(); ++p) {
-    if (ref.coverage[p] == 0 && gpu.position[p].w == 0.0f) continue;
-    ++covered;
-    albedoOff += std::memcmp(&gpu.albedo[4 * p], g.albedo[p].data(), 4) != 0;
-    bool off = std::abs(double(gpu.depth[p]) - g.depth[p]) > 1e-6 || gpu.position[p].w != g.position[p].w ||
-               gpu.normal[p].w != g.normal[p].w;
-    for (int k = 0; k < 3; ++k) {
-      off = off || std::abs(gpu.position[p][k] - g.position[p][k]) > halfStep(g.position[p][k]) ||
-            std::abs(gpu.normal[p][k] - g.normal[p][k]) > halfStep(g.normal[p][k]);
-    }
-    otherOff += off;
-    inexact += gpu.position[p] != g.position[p] || gpu.normal[p] != g.normal[p];
-  }
-  ASSERT_GT(covered, std::size_t{w} * h / 10) << "set-up: the scene should cover the image";
-  const std::string counts = "of " + std::to_string(covered) + " covered pixels: albedo differs at " +
-                             std::to_string(albedoOff) + ", position/normal/depth beyond rounding at " +
-                             std::to_string(otherOff) + ", position/normal not bit-exact at " + std::to_string(inexact);
-  EXPECT_LE(albedoOff, covered / 500) << counts;
-  EXPECT_LE(otherOff, covered / 500) << counts;
-  EXPECT_LE(inexact, covered / 100) << counts;
-  std::printf("%s\n", counts.c_str());
+// A light of radius 8 around the camera (the camera is inside its volume: a volume drawn by its front
+// faces, or a tile test that mishandled it, would lose it), beside one ordinary light.
+TEST_F(DeferredModes, CameraInsideALightVolumeMatchesTheFullScreenLoop) {
+  scene::Scene s = randomLights(1, 7);
+  const scene::PointLight around =
+      test_scenes::light(s.camera.position + glm::vec3(0.2f, -0.3f, -0.4f), {0.9f, 0.8f, 0.6f}, 6.0f, 8.0f);
+  expectLightsMatchDeferred(s, {around}, 0.25, "camera_inside");
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, SubpassGBuffer, ::testing::Values("many_lights", "checks/hard_cases", "checks/transforms"),
-                         [](const auto& info) { return testName(info.param); });
+// The camera close over the floor (near plane 0.5), a light beside it whose sphere straddles the near
+// plane (centre at view depth 0.3, 1.7 to the right: the camera is outside it) and reaches the floor
+// in front: part of its volume is clipped away, the lit floor is not.
+TEST_F(DeferredModes, LightVolumeCutByTheNearPlaneMatchesTheFullScreenLoop) {
+  scene::Scene s = randomLights(1, 11);
+  s.camera = test_scenes::camera({0.0f, 0.6f, 1.5f}, {0.0f, 0.0f, -1.0f}, 60.0f, 0.5f, 20.0f);
+  const glm::vec3 forward = glm::normalize(s.camera.target - s.camera.position);
+  const glm::vec3 right = glm::normalize(glm::cross(forward, s.camera.up));
+  const scene::PointLight cut =
+      test_scenes::light(s.camera.position + 0.3f * forward + 1.7f * right, {1.0f, 0.6f, 0.3f}, 3.0f, 1.6f);
+  expectLightsMatchDeferred(s, {cut}, 0.1, "near_cut");
+}
 
-// A resized target (a new generation): the pass rebuilds its framebuffers and G-buffer, the input
-// attachments follow, and the frame at the new size matches the reference (a stale descriptor
-// would read the destroyed images: a validation message, or the old frame).
-TEST_F(ModesFixture, SubpassRendererFollowsAResizedTarget) {
-  const scene::Scene s = scene::loadScene(scenePath("shapes"));
-  core::OffscreenTarget target(*context, VkExtent2D{64, 48}, 1);
-  const render::GpuScene gpuScene(*context, s);
-  render::SubpassRenderer renderer(*context, gpuScene, target, 1);
-  auto frame = [&] {
-    renderer.update(0, s.camera);
-    context->submitImmediate([&](VkCommandBuffer cmd) { renderer.record(cmd, 0, 0); });
-    return target.readback(0);
-  };
-  (void)frame();
-  target.resize(VkExtent2D{97, 61});
-  const std::vector<std::uint8_t> after = frame();
-  EXPECT_EQ(renderer.renderPass().extent().width, 97u);
-  EXPECT_EQ(renderer.renderPass().attachment(render::SubpassRenderer::kPosition).extent().height, 61u);
-  const cs::Frame ref = referenceFrame(s, "deferred-subpass", 97, 61);
-  EXPECT_TRUE(test_images::imagesMatch(test_images::image(97, 61, after), cs::viewImage(ref, cs::View::Composite),
-                                       ref.coverage, cs::clearColor8(s.render.clearColor)));
+// A far plane at 4.6 cuts the far part of the floor and a light sphere whose centre lies beyond it:
+// the surfaces in front of the far plane inside the sphere must still be lit (a proxy whose back
+// faces the far plane clipped would lose them).
+TEST_F(DeferredModes, LightVolumeCutByTheFarPlaneMatchesTheFullScreenLoop) {
+  scene::Scene s = randomLights(1, 13);
+  s.camera = test_scenes::camera({0.0f, 1.0f, 3.0f}, {0.0f, 0.0f, -2.0f}, 60.0f, 0.1f, 4.6f);
+  const scene::PointLight cut = test_scenes::light({0.0f, 0.4f, -2.0f}, {0.4f, 0.7f, 1.0f}, 8.0f, 2.5f);
+  expectLightsMatchDeferred(s, {cut}, 0.025, "far_cut");
+}
+
+// The proxy covers the unit sphere: a closed triangle list whose every face, counter-clockwise seen
+// from outside, has its plane at distance >= 1 from the centre (for a convex polyhedron, the
+// inscribed radius), recomputed here in double precision.
+TEST(LightProxy, EveryFacePlaneIsOutsideTheUnitSphereAndFacesOutward) {
+  const std::vector<glm::vec3> t = render::lightProxyTriangles();
+  ASSERT_EQ(t.size() % 3, 0u);
+  ASSERT_GE(t.size(), 3u * 20u);
+  double inscribed = std::numeric_limits<double>::max(), circumscribed = 0.0;
+  for (std::size_t i = 0; i < t.size(); i += 3) {
+    const glm::dvec3 a(t[i]), b(t[i + 1]), c(t[i + 2]);
+    const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+    EXPECT_GT(glm::dot(n, a), 0.0) << "face " << i / 3 << " is clockwise seen from outside";
+    inscribed = std::min(inscribed, glm::dot(n, a));
+    circumscribed = std::max({circumscribed, glm::length(a), glm::length(b), glm::length(c)});
+  }
+  EXPECT_GE(inscribed, 1.0);
+  EXPECT_LT(circumscribed, 1.2) << "a much larger proxy would shade needless fragments";
 }
 
 }  // namespace

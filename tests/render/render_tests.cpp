@@ -290,6 +290,17 @@ TEST_F(Render, SetWorldMovesTheInstanceInTheNextFrame) {
   EXPECT_THROW(gpuScene.setWorld(1, setup.world), fw::Error);
 }
 
+TEST_F(Render, MissingTextureFileErrorNamesTheFile) {
+  scene::Scene s = cubeScene(glm::mat4(1.0f));
+  s.textures.push_back({"missing", "no/such/texture.png", true});
+  try {
+    const render::GpuScene gpuScene(*context, s);
+    FAIL() << "expected fw::Error";
+  } catch (const fw::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no/such/texture.png"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(Render, MirroredFlagFollowsTheDeterminant) {
   const CubeSetup setup = rotatedCube();
   render::GpuScene gpuScene(*context, setup.scene);
@@ -300,21 +311,13 @@ TEST_F(Render, MirroredFlagFollowsTheDeterminant) {
   EXPECT_FALSE(gpuScene.instances()[0].mirrored);
 }
 
-TEST_F(Render, FactoryBuildsForwardAndDeferredAndNamesTheModesItLacks) {
+TEST_F(Render, FactoryBuildsEveryModeAndNamesThemForAnUnknownOne) {
   const CubeSetup setup = rotatedCube();
   core::OffscreenTarget target(*context, VkExtent2D{16, 16}, 1);
   const render::GpuScene gpuScene(*context, setup.scene);
-  EXPECT_EQ(render::makeRenderer("forward", *context, gpuScene, target)->mode(), "forward");
-  EXPECT_EQ(render::makeRenderer("deferred", *context, gpuScene, target)->mode(), "deferred");
-  EXPECT_EQ(render::makeRenderer("deferred-subpass", *context, gpuScene, target)->mode(), "deferred-subpass");
-  for (const char* mode : {"deferred-volumes", "deferred-tiled"}) {
-    try {
-      (void)render::makeRenderer(mode, *context, gpuScene, target);
-      ADD_FAILURE() << mode << " is not built yet and must throw";
-    } catch (const fw::Error& e) {
-      EXPECT_EQ(std::string(e.what()),
-                "render mode '" + std::string(mode) + "' is not built yet; available: forward, deferred, deferred-subpass");
-    }
+  EXPECT_EQ(render::builtRenderModes(), render::renderModeNames()) << "every mode of DESIGN.md is built";
+  for (const std::string& mode : render::renderModeNames()) {
+    EXPECT_EQ(render::makeRenderer(mode, *context, gpuScene, target)->mode(), mode);
   }
   try {
     (void)render::makeRenderer("defered", *context, gpuScene, target);
@@ -322,11 +325,11 @@ TEST_F(Render, FactoryBuildsForwardAndDeferredAndNamesTheModesItLacks) {
   } catch (const fw::Error& e) {
     EXPECT_NE(std::string(e.what()).find("deferred-tiled"), std::string::npos) << "should list the modes: " << e.what();
   }
-  scene::Scene tiledScene = setup.scene;
-  tiledScene.render.mode = "deferred-tiled";
-  EXPECT_THROW((void)render::renderOffscreen(*context, tiledScene, 16, 16, render::DebugView::Composite), fw::Error)
+  scene::Scene misnamed = setup.scene;
+  misnamed.render.mode = "deferred-tiles";
+  EXPECT_THROW((void)render::renderOffscreen(*context, misnamed, 16, 16, render::DebugView::Composite), fw::Error)
       << "renderOffscreen follows the scene's mode";
-  EXPECT_NO_THROW((void)render::renderOffscreen(*context, tiledScene, 16, 16, render::DebugView::Composite, "forward"));
+  EXPECT_NO_THROW((void)render::renderOffscreen(*context, misnamed, 16, 16, render::DebugView::Composite, "forward"));
 }
 
 TEST_F(Render, FaceTowardTheLightIsBrighterThanFaceAwayFromIt) {
