@@ -15,8 +15,10 @@ if(XVFB_RUN)
   add_test(NAME CoreWindow.XvfbSwapchain
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:core_window_tests>
                    --gtest_filter=-CoreWindow.MinimisedByTheWindowManager*)
+  # RESOURCE_LOCK: two xvfb-run -a started at once can pick the same display number (one server
+  # fails, both clients use the other's, which goes away when that test ends).
   set_tests_properties(CoreWindow.XvfbSwapchain PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 120
-                       LABELS "core;vulkan;window" SKIP_REGULAR_EXPRESSION "${gtest_skipped}")
+                       LABELS "core;vulkan;window" SKIP_REGULAR_EXPRESSION "${gtest_skipped}" RESOURCE_LOCK xvfb)
   if(JWM)
     # jwm manages the Xvfb display from the start; the test waits for it to iconify the window.
     # (twm was tried: it exits on a server without core fonts, as Xvfb here is.)
@@ -26,7 +28,7 @@ if(XVFB_RUN)
                      $<TARGET_FILE:core_window_tests>)
     set_tests_properties(CoreWindow.XvfbMinimiseUnderWindowManager PROPERTIES
                          ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_WINDOW_MANAGER=jwm" TIMEOUT 120
-                         LABELS "core;vulkan;window" SKIP_REGULAR_EXPRESSION "${gtest_skipped}")
+                         LABELS "core;vulkan;window" SKIP_REGULAR_EXPRESSION "${gtest_skipped}" RESOURCE_LOCK xvfb)
   else()
     message(STATUS "tests/core: jwm not found (apt-get install jwm), the minimise test is not registered")
   endif()

@@ -53,7 +53,7 @@ run(0 check-render ${scene} --mode deferred --view specular --width 64 --height 
 if(NOT last_output MATCHES "device: ")
   message(FATAL_ERROR "check-render did not print the device name:\n${last_output}")
 endif()
-run(2 check-render ${scene} --mode deferred-subpass --width 32 --height 32)  # not built yet
+run(0 check-render ${scene} --mode deferred-subpass --width 32 --height 32)  # every mode of DESIGN.md is built
 run(2 check-render ${scene} --mode deferred-sideways)
 run(2 check-render ${scene} --width 0)
 message(STATUS "reference / check-render: every exit code and file as expected")

@@ -35,7 +35,7 @@ if(TARGET testbed AND XVFB_RUN)
                        RenderView.XvfbResizedSubpassWindowRepointsInputAttachmentsCleanly
                        RenderView.XvfbEveryModeInTurnWithoutValidationMessages PROPERTIES
     ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}"
-    TIMEOUT 180 LABELS "render;vulkan;window")
+    TIMEOUT 180 LABELS "render;vulkan;window" RESOURCE_LOCK xvfb)  # xvfb-run -a races for a display number
 elseif(TARGET testbed)
   message(STATUS "tests/render: xvfb-run not found, the window test of `testbed view` is not registered")
 endif()
