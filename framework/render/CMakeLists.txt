@@ -10,6 +10,7 @@ add_library(fw_render
   src/forward_renderer.cpp
   src/deferred_frame.cpp
   src/deferred_renderer.cpp
+  src/subpass_renderer.cpp
   src/tiled_lighting.cpp
   src/volume_lighting.cpp
   src/offscreen.cpp)

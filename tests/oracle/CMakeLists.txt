@@ -11,31 +11,31 @@ if(TARGET oracle_cpu_shading AND TARGET test_image_check)
   gtest_discover_tests(cpu_shading_tests PROPERTIES TIMEOUT 300 LABELS "oracle" DISCOVERY_TIMEOUT 60)
 endif()
 
-# The Vulkan renderer against the reference (lavapipe on CI, validation layer on: any message fails).
-if(TARGET oracle_cpu_shading AND TARGET test_image_check AND TARGET fw_render)
-  add_executable(reference_match_tests reference_match_test.cpp deferred_gbuffer_test.cpp)
-  target_include_directories(reference_match_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
-  target_link_libraries(reference_match_tests PRIVATE oracle_cpu_shading test_image_check test_vulkan fw_render fw_scene
-                                                      GTest::gtest_main testbed_warnings)
-  target_compile_definitions(reference_match_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  add_dependencies(reference_match_tests testbed_shaders)
-  gtest_discover_tests(reference_match_tests
+# oracle_render_tests(<target> <sources>...): a test executable of the Vulkan renderers against the
+# reference (lavapipe on CI, validation layer on: any message fails), with tests/common's helpers.
+function(oracle_render_tests target)
+  add_executable(${target} ${ARGN})
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+  target_link_libraries(${target} PRIVATE oracle_cpu_shading test_image_check test_vulkan fw_render fw_scene
+                                          GTest::gtest_main testbed_warnings)
+  target_compile_definitions(${target} PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(${target} testbed_shaders)
+  gtest_discover_tests(${target}
     PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 300
                LABELS "render;vulkan;oracle"
     DISCOVERY_TIMEOUT 60)
-endif()
+endfunction()
 
-# deferred-tiled and deferred-volumes against the full-screen deferred loop (GPU, validation on).
-if(TARGET test_image_check AND TARGET fw_render AND TARGET fw_cases)
-  add_executable(deferred_modes_tests deferred_modes_test.cpp)
-  target_include_directories(deferred_modes_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
-  target_link_libraries(deferred_modes_tests PRIVATE test_image_check test_vulkan fw_render fw_cases GTest::gtest_main
-                                             testbed_warnings)
-  add_dependencies(deferred_modes_tests testbed_shaders)
-  gtest_discover_tests(deferred_modes_tests
-    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 300
-               LABELS "render;vulkan;oracle"
-    DISCOVERY_TIMEOUT 60)
+if(TARGET oracle_cpu_shading AND TARGET test_image_check AND TARGET fw_render)
+  # The shipped scenes in every view, lights, the rasteriser's rules, the deferred G-buffer.
+  oracle_render_tests(reference_match_tests reference_match_test.cpp deferred_gbuffer_test.cpp)
+  # Every built mode on the textured and the unseen check scenes, the position view, deferred-subpass.
+  oracle_render_tests(reference_modes_tests reference_modes_test.cpp)
+  # deferred-tiled and deferred-volumes against the full-screen deferred loop (GPU, validation on).
+  if(TARGET fw_cases)
+    oracle_render_tests(deferred_modes_tests deferred_modes_test.cpp)
+    target_link_libraries(deferred_modes_tests PRIVATE fw_cases)
+  endif()
 endif()
 
 # The commands themselves.

@@ -23,13 +23,19 @@ if(TARGET testbed AND XVFB_RUN)
   # Every built mode in turn (the M key's switch, every 8 frames), each with frames drawn.
   add_test(NAME RenderView.XvfbEveryModeInTurnWithoutValidationMessages
            COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DTESTBED=$<TARGET_FILE:testbed>
-                   -DSCENE=${CMAKE_SOURCE_DIR}/scenes/shapes.json -DFRAMES=36 -DMODE_EVERY=8
-                   "-DEXPECT_MODES=forward deferred deferred-volumes deferred-tiled forward" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_view.cmake)
+                   -DSCENE=${CMAKE_SOURCE_DIR}/scenes/shapes.json -DFRAMES=44 -DMODE_EVERY=8
+                   "-DEXPECT_MODES=forward deferred deferred-subpass deferred-volumes deferred-tiled forward" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_view.cmake)
+  # deferred-subpass keeps input attachment descriptors that must follow the G-buffer across resizes.
+  add_test(NAME RenderView.XvfbResizedSubpassWindowRepointsInputAttachmentsCleanly
+           COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DTESTBED=$<TARGET_FILE:testbed>
+                   -DSCENE=${CMAKE_SOURCE_DIR}/scenes/shapes.json -DFRAMES=30 -DRESIZE_EVERY=6 -DMODE=deferred-subpass
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_view.cmake)
   set_tests_properties(RenderView.XvfbThirtyFramesWithoutValidationMessages
                        RenderView.XvfbResizedWindowRebuildsSwapchainObjectsCleanly
+                       RenderView.XvfbResizedSubpassWindowRepointsInputAttachmentsCleanly
                        RenderView.XvfbEveryModeInTurnWithoutValidationMessages PROPERTIES
     ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}"
-    TIMEOUT 180 LABELS "render;vulkan;window")
+    TIMEOUT 180 LABELS "render;vulkan;window" RESOURCE_LOCK xvfb)  # xvfb-run -a races for a display number
 elseif(TARGET testbed)
   message(STATUS "tests/render: xvfb-run not found, the window test of `testbed view` is not registered")
 endif()

@@ -4,6 +4,7 @@
 
 #include "fw/render/deferred_renderer.hpp"
 #include "fw/render/forward_renderer.hpp"
+#include "fw/render/subpass_renderer.hpp"
 #include "fw/scene/scene.hpp"
 
 namespace fw::render {
@@ -19,7 +20,8 @@ std::string joined(const std::vector<std::string>& names, const char* separator)
 const std::vector<std::string>& renderModeNames() { return scene::renderModeNames(); }
 
 const std::vector<std::string>& builtRenderModes() {
-  static const std::vector<std::string> names = {"forward", "deferred", "deferred-volumes", "deferred-tiled"};
+  static const std::vector<std::string> names = {"forward", "deferred", "deferred-subpass", "deferred-volumes",
+                                                 "deferred-tiled"};
   return names;
 }
 
@@ -32,6 +34,9 @@ std::unique_ptr<Renderer> makeRenderer(std::string_view mode, const core::Contex
   if (mode == "deferred" || mode == "deferred-tiled" || mode == "deferred-volumes") {
     return std::make_unique<DeferredRenderer>(context, scene, target, std::string(mode), options.framesInFlight,
                                               options.view);
+  }
+  if (mode == "deferred-subpass") {
+    return std::make_unique<SubpassRenderer>(context, scene, target, options.framesInFlight, options.view);
   }
   throw Error("render mode '" + std::string(mode) + "' is not built yet; available: " + joined(builtRenderModes(), ", "));
 }

@@ -42,8 +42,10 @@ struct DeferredUniforms {
   std::uint32_t width = 0;                       ///< target width
   std::uint32_t height = 0;                      ///< target height
   std::uint32_t pad = 0;                         ///< std140 padding
+  glm::vec4 boundsMin{0.0f};                     ///< xyz GpuScene::bounds().min (the position view)
+  glm::vec4 boundsMax{0.0f};                     ///< xyz GpuScene::bounds().max
 };
-static_assert(sizeof(DeferredUniforms) == 208, "must match the std140 block");
+static_assert(sizeof(DeferredUniforms) == 240, "must match the std140 block");
 
 /// The uniforms of one frame: `camera` with the aspect of `target`'s extent, `lights`' ambient and
 /// count, the scene's clear colour as `target` stores it, `view`.
@@ -89,6 +91,16 @@ class DeferredFrame {
 /// material, InstancePush; `front` is the front face (clockwise for mirrored instances).
 [[nodiscard]] gpu::PipelineDesc gbufferPipelineDesc(const GpuScene& scene, const gpu::DescriptorSetLayout& frameLayout,
                                                     VkFrontFace front, std::uint32_t subpass = 0);
+
+/// Records the G-buffer draws into the current (sub)pass: binds `pipeline` with set 0 = `frameSet`
+/// and draws every instance of `scene` (the mirrored ones with `mirroredPipeline`; set 1 = material).
+void drawGBuffer(VkCommandBuffer cmd, const GpuScene& scene, const gpu::DescriptorSet& frameSet,
+                 const gpu::Pipeline& pipeline, const gpu::Pipeline& mirroredPipeline, DebugView view);
+
+/// Records one full-screen triangle into the current (sub)pass: `pipeline` with set 0 = `frameSet`
+/// and set 1 = `inputs` (what the lighting pass reads of the G-buffer).
+void drawFullscreen(VkCommandBuffer cmd, const gpu::Pipeline& pipeline, const gpu::DescriptorSet& frameSet,
+                    const gpu::DescriptorSet& inputs);
 
 /// A full-screen-triangle pipeline (shaders/deferred/fullscreen.vert + `fragment`), no depth, no culling.
 [[nodiscard]] gpu::PipelineDesc fullscreenPipelineDesc(const char* fragment, std::vector<VkDescriptorSetLayout> sets,
