@@ -72,15 +72,7 @@ void DeferredFrame::write(std::uint32_t frameIndex, const DeferredUniforms& unif
 
 gpu::PipelineDesc gbufferPipelineDesc(const GpuScene& scene, const gpu::DescriptorSetLayout& frameLayout,
                                       VkFrontFace front, std::uint32_t subpass) {
-  gpu::PipelineDesc d;
-  d.vertexShader = "deferred/gbuffer.vert";
-  d.fragmentShader = "deferred/gbuffer.frag";
-  d.vertex = GpuScene::vertexLayout();
-  d.setLayouts = {frameLayout.handle(), scene.materialLayout().handle()};
-  d.pushConstantSize = sizeof(InstancePush);
-  d.frontFace = front;
-  d.subpass = subpass;
-  return d;
+  return scene.pipelineDesc("deferred/gbuffer.vert", "deferred/gbuffer.frag", frameLayout, front, subpass);
 }
 
 void drawGBuffer(VkCommandBuffer cmd, const GpuScene& scene, const gpu::DescriptorSet& frameSet,

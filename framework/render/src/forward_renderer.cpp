@@ -17,17 +17,6 @@ std::size_t lightBufferSize(std::size_t count) {
   return sizeof(GpuLightsHeader) + sizeof(GpuPointLight) * (count == 0 ? 1 : count);
 }
 
-gpu::PipelineDesc pipelineDesc(const GpuScene& scene, const gpu::DescriptorSetLayout& frameLayout, VkFrontFace front) {
-  gpu::PipelineDesc d;
-  d.vertexShader = "forward/forward.vert";
-  d.fragmentShader = "forward/forward.frag";
-  d.vertex = GpuScene::vertexLayout();
-  d.setLayouts = {frameLayout.handle(), scene.materialLayout().handle()};
-  d.pushConstantSize = sizeof(InstancePush);
-  d.frontFace = front;
-  return d;
-}
-
 gpu::RenderPassPreset presetFor(const core::RenderTarget& target) {
   return target.isWindow() ? gpu::RenderPassPreset::WindowColorDepth : gpu::RenderPassPreset::OffscreenColorDepth;
 }
@@ -77,8 +66,8 @@ ForwardRenderer::ForwardRenderer(const core::Context& context, const GpuScene& s
                      sizeof(FrameUniforms)},
                     {kLightsBinding, gpu::DescriptorKind::StorageBuffer, VK_SHADER_STAGE_FRAGMENT_BIT,
                      lightBufferSize(scene.scene().lights.points.size())}}),
-      pipeline_(context, pass_, pipelineDesc(scene, frameLayout_, VK_FRONT_FACE_COUNTER_CLOCKWISE)),
-      mirroredPipeline_(context, pass_, pipelineDesc(scene, frameLayout_, VK_FRONT_FACE_CLOCKWISE)),
+      pipeline_(context, pass_, scene.pipelineDesc("forward/forward.vert", "forward/forward.frag", frameLayout_, VK_FRONT_FACE_COUNTER_CLOCKWISE)),
+      mirroredPipeline_(context, pass_, scene.pipelineDesc("forward/forward.vert", "forward/forward.frag", frameLayout_, VK_FRONT_FACE_CLOCKWISE)),
       frameSets_(context, frameLayout_, framesInFlight),
       lightBytes_(packLights(scene.scene().lights)) {
   pass_.prepare(target_);

@@ -70,6 +70,20 @@ void GpuScene::setWorld(std::size_t index, const glm::mat4& world) {
   instances_[index].mirrored = isMirror(world);
 }
 
+gpu::PipelineDesc GpuScene::pipelineDesc(const char* vertexShader, const char* fragmentShader,
+                                         const gpu::DescriptorSetLayout& frameLayout, VkFrontFace front,
+                                         std::uint32_t subpass) const {
+  gpu::PipelineDesc d;
+  d.vertexShader = vertexShader;
+  d.fragmentShader = fragmentShader;
+  d.vertex = vertexLayout();
+  d.setLayouts = {frameLayout.handle(), materialLayout_.handle()};
+  d.pushConstantSize = sizeof(InstancePush);
+  d.frontFace = front;
+  d.subpass = subpass;
+  return d;
+}
+
 void GpuScene::draw(VkCommandBuffer cmd, const gpu::Pipeline& pipeline, const gpu::Pipeline& mirroredPipeline,
                     std::uint32_t materialSet, std::uint32_t view) const {
   pipeline.bind(cmd);

@@ -93,6 +93,13 @@ class GpuScene {
   /// Material set `index`: textures in scene order, then the white fallback.
   [[nodiscard]] const gpu::DescriptorSet& material(std::size_t index) const { return materialSets_.at(index); }
 
+  /// A pipeline description for drawing this scene's instances (draw()): `vertexShader` and
+  /// `fragmentShader`, the models' vertex layout, set 0 `frameLayout`, set 1 the material layout,
+  /// InstancePush constants, front face `front` (clockwise for the mirrored pipeline), `subpass`.
+  [[nodiscard]] gpu::PipelineDesc pipelineDesc(const char* vertexShader, const char* fragmentShader,
+                                               const gpu::DescriptorSetLayout& frameLayout, VkFrontFace front,
+                                               std::uint32_t subpass = 0) const;
+
   /// Records every instance inside the current render pass: its material set at set
   /// `materialSet`, an InstancePush (with `view`), its model. `pipeline` draws the instances,
   /// `mirroredPipeline` (the same layout, clockwise front faces) the mirrored ones; the caller has
