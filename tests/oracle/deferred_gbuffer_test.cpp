@@ -2,10 +2,10 @@
 // attachment, read back and compared as the stored values: position and normal (RGBA16F) within one
 // half-float step of the reference's rounded value (the GPU interpolates in float, so a value
 // within float error of a rounding tie may round to the other neighbour), albedo (RGBA8) within
-// one step (lavapipe's filtered texture value differs from the reference's exact one by less than
-// a byte, so about 30% of textured texels round to the neighbouring byte; quantising the
-// reference's filter weights to 1/256 did not reduce that), depth (D32) within float error, the same pixels
-// covered. The G-buffer shader rounds position and normal to half itself (roundToHalf in
+// one step (colour textures are decoded exactly at load into R16G16B16A16_UNORM, so only a few
+// texels whose filtered value lies within float error of a byte's rounding tie differ; with
+// lavapipe's own R8G8B8A8_SRGB decode about 30% did), depth (D32) within float error, the same
+// pixels covered. The G-buffer shader rounds position and normal to half itself (roundToHalf in
 // deferred_interface.glsl; lavapipe's own conversion truncates), so nearly all are bit-exact.
 // Validation layer on.
 #include <gtest/gtest.h>

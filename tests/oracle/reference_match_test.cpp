@@ -106,11 +106,9 @@ INSTANTIATE_TEST_SUITE_P(Checks, CheckSceneMatchesReference,
                          [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param); });
 
 // ---- the deferred modes x two shipped scenes x every view at 160x120 ----
-// Not here yet (over DESIGN.md's tolerance in the composite, measured on lavapipe): many_lights
-// (99.20% within 2 steps), checks/hard_cases (99.29%), checks/mirrored at 160x120 (99.47%; 99.86%
-// at 333x217): the G-buffer's 8-bit linear albedo turns the texture filter's one-byte differences
-// (deferred_gbuffer_test.cpp) into 3-4 steps in dark pixels after the sRGB encode. The mirrored
-// G-buffer itself is checked in deferred_gbuffer_test.cpp.
+// The textured scenes (many_lights, checks/hard_cases) in every deferred mode are in
+// reference_modes_test.cpp: they passed only once colour textures were decoded exactly
+// (fw::gpu::Texture; lavapipe's R8G8B8A8_SRGB decode is a polynomial approximation).
 
 class DeferredSceneMatchesReference
     : public ReferenceMatch,
