@@ -107,9 +107,7 @@ void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std
 
   // Pass 1: the G-buffer.
   gbuffer_.begin(cmd, 0);
-  gbufferPipeline_.bind(cmd);
-  frameSet.bind(cmd, gbufferPipeline_.layout(), 0, 0);
-  scene_.draw(cmd, gbufferPipeline_, gbufferMirroredPipeline_, 1, static_cast<std::uint32_t>(view_));
+  drawGBuffer(cmd, scene_, frameSet, gbufferPipeline_, gbufferMirroredPipeline_, view_);
   gpu::RenderPass::end(cmd);
   markPass(cmd, "gbuffer");
 
