@@ -2,6 +2,8 @@
 // Vulkan-Hpp format traits shipped with the headers).
 #include "fw/core/format.hpp"
 
+#include <cmath>
+
 #include <vulkan/vulkan.hpp>
 #include <vulkan/vulkan_format_traits.hpp>
 
@@ -23,6 +25,8 @@ std::uint32_t texelSize(VkFormat format) {
     throw Error("fw::core::texelSize: " + formatName(format) + " has no single texel size (compressed, planar or undefined)");
   return vk::blockSize(f);
 }
+
+double srgbDecode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 
 bool isSrgbFormat(VkFormat format) {
   const vk::Format f = cpp(format);

@@ -1,5 +1,7 @@
 #include "fw/gpu/texture.hpp"
 
+#include "fw/core/format.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -28,8 +30,7 @@ const std::array<std::uint16_t, 256>& linearFromSrgb() {
   static const std::array<std::uint16_t, 256> table = [] {
     std::array<std::uint16_t, 256> t{};
     for (int b = 0; b < 256; ++b) {
-      const double v = b / 255.0;
-      const double linear = v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+      const double linear = core::srgbDecode(b / 255.0);
       t[b] = static_cast<std::uint16_t>(std::lround(linear * 65535.0));
     }
     return t;

@@ -22,23 +22,19 @@ gpu::RenderPassPreset presetFor(const core::RenderTarget& target) {
 }
 }  // namespace
 
-namespace {
-// The exact sRGB decode (IEC 61966-2-1), the inverse of srgbEncode in lighting.glsl.
-float srgbDecode(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
-}  // namespace
 
 // The background is stored as round(255 * clearColor) (lighting.glsl, "Output"). The value handed
 // to the device is that byte k as k / 255, not clearColor itself: a colour such as 0.1 lies on a tie
 // (25.5) that conforming devices round either way (NVIDIA and lavapipe differ), while k / 255
 // converts to k on every device. On an *_SRGB target, which encodes on store, it is decoded first.
 glm::vec4 storedClearColor(const scene::Scene& scene, const core::RenderTarget& target) {
-  glm::vec3 c;
+  const bool srgb = core::isSrgbFormat(target.colorFormat());
+  glm::vec4 c(1.0f);
   for (int i = 0; i < 3; ++i) {
     const double byte = std::round(std::clamp(static_cast<double>(scene.render.clearColor[i]), 0.0, 1.0) * 255.0);
-    c[i] = static_cast<float>(byte / 255.0);
+    c[i] = static_cast<float>(srgb ? core::srgbDecode(byte / 255.0) : byte / 255.0);
   }
-  if (core::isSrgbFormat(target.colorFormat())) c = {srgbDecode(c.r), srgbDecode(c.g), srgbDecode(c.b)};
-  return glm::vec4(c, 1.0f);
+  return c;
 }
 
 std::vector<std::byte> packLights(const scene::Lights& lights) {

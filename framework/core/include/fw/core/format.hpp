@@ -14,6 +14,9 @@ namespace fw::core {
 [[nodiscard]] std::uint32_t texelSize(VkFormat format);
 /// True for the *_SRGB colour formats, where the hardware encodes on store and decodes on sampling.
 [[nodiscard]] bool isSrgbFormat(VkFormat format);
+/// The exact sRGB decode (IEC 61966-2-1) of one encoded channel in [0, 1]: encoded -> linear (the
+/// inverse of srgbEncode in shaders/include/lighting.glsl).
+[[nodiscard]] double srgbDecode(double encoded);
 /// True for 8-bit, four-channel colour formats (RGBA or BGRA order, UNORM or SRGB): what a PNG holds.
 [[nodiscard]] bool isRgba8Like(VkFormat format);
 /// True when the first channel in memory is blue (B8G8R8A8_*): read-backs swap it to RGBA.
