@@ -1,9 +1,7 @@
-// collideBatch: many placed pairs at once. Box pairs are gathered, 16 at a time, into a
-// structure-of-arrays block for the float filter (batch_kernel.cpp); the lanes it cannot decide
-// and every other pair type take the scalar collides(), so every verdict is the scalar one.
+// collideBatch: many placed pairs at once, through the batch loop of batch_run.hpp.
 #include "fw/collision/batch.hpp"
 
-#include "batch_kernel.hpp"
+#include "batch_run.hpp"
 
 #include "fw/base/error.hpp"
 
@@ -14,22 +12,17 @@
 
 namespace fw::collision {
 
-namespace {
-
 using detail::BoxLaneBlock;
-using detail::kBlockLanes;
+using detail::compactBox;
+using detail::fillLane;
+using detail::filterTakes;
+using detail::kAabbBox;
+using detail::kNotBox;
+using detail::kObbBox;
+using detail::runBatch;
+using detail::toFilterFloat;
 
-enum BoxKind : std::uint32_t { kNotBox = 0, kAabbBox = 1, kObbBox = 2 };
-
-/// A double rounded to float, clamped first so that magnitudes beyond float's range stay finite
-/// (2^30 is already far outside the filter's range: such a lane is undecided).
-float toFilterFloat(double x) { return static_cast<float>(std::clamp(x, -0x1p30, 0x1p30)); }
-
-/// Whether the filter takes the pair: two boxes, not both aabbs (two aabbs are an interval test,
-/// and their parallel edges would leave every overlap undecided).
-bool filterTakes(std::uint32_t a, std::uint32_t b) {
-  return a != kNotBox && b != kNotBox && (a == kObbBox || b == kObbBox);
-}
+namespace {
 
 /// The kind compactBox gives `collider`.
 std::uint32_t boxKind(const PlacedCollider& collider) {
@@ -40,9 +33,16 @@ std::uint32_t boxKind(const PlacedCollider& collider) {
   }
 }
 
-/// The compact box of a placed collider: an obb's parallelepiped, an aabb as the box with axis
-/// half edges (asBox), kind 0 for the rest.
-BoxBatch::Box compactBox(const PlacedCollider& collider) {
+void checkSizes(std::size_t pairs, std::size_t out) {
+  if (pairs != out) {
+    throw fw::Error("collideBatch: " + std::to_string(pairs) + " pairs but " + std::to_string(out) +
+                    " verdict slots (the spans must have the same size)");
+  }
+}
+
+}  // namespace
+
+BoxBatch::Box detail::compactBox(const PlacedCollider& collider) {
   BoxBatch::Box box;
   box.kind = boxKind(collider);
   if (box.kind == kNotBox) return box;
@@ -55,85 +55,10 @@ BoxBatch::Box compactBox(const PlacedCollider& collider) {
   return box;
 }
 
-/// Writes the pair into lane `lane` of the block (t from the double centres, then rounded).
-void fillLane(BoxLaneBlock& block, std::size_t lane, const BoxBatch::Box& a, const BoxBatch::Box& b) {
-  for (int k = 0; k < 3; ++k) block.field[k][lane] = toFilterFloat(b.centre[k] - a.centre[k]);
-  for (int k = 0; k < 9; ++k) {
-    block.field[3 + k][lane] = a.halfEdges[k];
-    block.field[12 + k][lane] = b.halfEdges[k];
-  }
-}
-
-void checkSizes(std::size_t pairs, std::size_t out) {
-  if (pairs != out) {
-    throw fw::Error("collideBatch: " + std::to_string(pairs) + " pairs but " + std::to_string(out) +
-                    " verdict slots (the spans must have the same size)");
-  }
-}
-
-/// Box pairs sent straight to the scalar test after a block whose lanes were mostly undecided:
-/// 16, doubling while the probe blocks stay mostly undecided, at most kMaxBypass. Near-parallel
-/// resting contact (face on face: the cross axes are degenerate) leaves most lanes undecided, and
-/// there the filter would only add its cost to the scalar one.
-constexpr std::size_t kMinBypass = 16;
-constexpr std::size_t kMaxBypass = 1024;
-
-/// The batch loop: takes(i) says whether the filter takes pair i, fill(i, block, lane) writes it
-/// into a lane, scalar(i) is its scalar verdict. Lanes fill in pair order; each full block is
-/// filtered, its undecided lanes tested one by one.
-template <class Takes, class Fill, class Scalar>
-void runBatch(std::size_t count, const Takes& takes, const Fill& fill, const Scalar& scalar, std::span<bool> out,
-              BatchStats* stats) {
-  BoxLaneBlock block{};
-  std::array<std::size_t, kBlockLanes> pairOfLane{};
-  std::size_t lanes = 0, bypass = 0, nextBypass = kMinBypass;
-  BatchStats counts;
-  auto flush = [&] {
-    std::uint32_t decided = 0, overlap = 0;
-    detail::filterBoxLanes(block, decided, overlap);
-    std::size_t undecided = 0;
-    for (std::size_t l = 0; l < lanes; ++l) {
-      const std::size_t i = pairOfLane[l];
-      if ((decided >> l) & 1u) {
-        out[i] = ((overlap >> l) & 1u) != 0;
-      } else {
-        out[i] = scalar(i);
-        ++undecided;
-      }
-    }
-    counts.filtered += lanes;
-    counts.undecided += undecided;
-    if (2 * undecided > lanes) {
-      bypass = nextBypass;
-      nextBypass = std::min(2 * nextBypass, kMaxBypass);
-    } else {
-      nextBypass = kMinBypass;
-    }
-    lanes = 0;
-  };
-  for (std::size_t i = 0; i < count; ++i) {
-    if (!takes(i)) {
-      out[i] = scalar(i);
-    } else if (bypass > 0) {
-      --bypass;
-      ++counts.bypassed;
-      out[i] = scalar(i);
-    } else {
-      fill(i, block, lanes);
-      pairOfLane[lanes++] = i;
-      if (lanes == kBlockLanes) flush();
-    }
-  }
-  if (lanes > 0) flush();  // the lanes past `lanes` hold older pairs: their bits are ignored
-  if (stats != nullptr) *stats = counts;
-}
-
-}  // namespace
-
 void BoxBatch::assign(std::span<const PlacedCollider> colliders) {
   colliders_ = colliders;
   boxes_.resize(colliders.size());
-  std::transform(colliders.begin(), colliders.end(), boxes_.begin(), compactBox);
+  std::transform(colliders.begin(), colliders.end(), boxes_.begin(), detail::compactBox);
 }
 
 void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out, BatchStats* stats) {

@@ -2,6 +2,7 @@
 #include "fw/collision/broad_phase.hpp"
 
 #include "fw/base/error.hpp"
+#include "batch_run.hpp"
 #include "tree_walk.hpp"
 
 #include <algorithm>
@@ -388,8 +389,7 @@ void BroadPhase::rebuild(std::span<const Collider> objects, const BuildOptions& 
     try {
       assignCollider(colliders_[i], objects[i]);
       leaves_[i].world = worldOf(colliders_[i]);
-      leaves_[i].placed = PlacedCollider::place(colliders_[i], leaves_[i].world);  // validates
-      leaves_[i].bounds = worldBounds(colliders_[i], leaves_[i].world);
+      leaves_[i].place(colliders_[i]);  // validates
     } catch (const fw::Error& e) {
       *this = BroadPhase();  // documented: a failed rebuild leaves the empty tree
       throw fw::Error("BroadPhase: object " + std::to_string(i) + ": " + e.what());
@@ -404,14 +404,19 @@ void BroadPhase::rebuild(const BuildOptions& options) {
   buildNodes(options);
 }
 
+void BroadPhase::Leaf::place(const Collider& collider) {
+  placed = PlacedCollider::place(collider, world);  // validates
+  bounds = worldBounds(collider, world);
+  box = detail::compactBox(placed);
+}
+
 void BroadPhase::placeLeaves(const char* who, std::span<const Collider> from) {
   for (std::size_t i = 0; i < leaves_.size(); ++i) {
     if (!from.empty()) assignCollider(colliders_[i], from[i]);
     // Manual trees keep their composed matrices (refit(root) replaces them).
     if (!manual_) leaves_[i].world = worldOf(colliders_[i]);
     try {
-      leaves_[i].placed = PlacedCollider::place(colliders_[i], leaves_[i].world);
-      leaves_[i].bounds = worldBounds(colliders_[i], leaves_[i].world);
+      leaves_[i].place(colliders_[i]);
     } catch (const fw::Error& e) {
       throw fw::Error(who + std::to_string(i) + ": " + e.what());
     }
@@ -468,8 +473,7 @@ void BroadPhase::placeHierarchy(const Collider& root, std::vector<Collider>& col
     Leaf leaf;
     leaf.world = w;
     try {
-      leaf.bounds = worldBounds(c, w);
-      leaf.placed = PlacedCollider::place(c, w);
+      leaf.place(c);
     } catch (const fw::Error& e) {
       throw fw::Error("BroadPhase: leaf " + std::to_string(leaves.size()) + " of the hierarchy: " + e.what());
     }
@@ -516,7 +520,12 @@ BroadPhase BroadPhase::fromHierarchy(const Collider& root) {
 
 void BroadPhase::orderLeafBounds() {
   orderedBounds_.resize(leafOrder_.size());
-  for (std::size_t k = 0; k < leafOrder_.size(); ++k) orderedBounds_[k] = leaves_[leafOrder_[k]].bounds;
+  orderedBoxes_.resize(leafOrder_.size());
+  for (std::size_t k = 0; k < leafOrder_.size(); ++k) {
+    const Leaf& leaf = leaves_[leafOrder_[k]];
+    orderedBounds_[k] = leaf.bounds;
+    orderedBoxes_[k] = leaf.box;
+  }
 }
 
 void BroadPhase::refitNodes() {
@@ -602,13 +611,31 @@ int BroadPhase::depth() const {
 
 namespace {
 
-/// The candidate pairs of the calling thread's last query (bounds overlap), reused so that a query
-/// allocates only its result once the buffer has grown.
-std::vector<LeafPair>& candidateBuffer() {
-  thread_local std::vector<LeafPair> buffer;
-  buffer.clear();
-  return buffer;
-}
+/// A growable array used as a stack or an append buffer, one per thread and element type, reused
+/// so that a query allocates only its result once the buffer has grown. An element is written
+/// first and kept only where `keep` (size advances by 0 or 1), so the walks need no branch per
+/// tested pair; reserve() makes room for a node pair's worth of elements beforehand.
+template <class T>
+struct GrowBuffer {
+  std::vector<T> slots;
+  std::size_t size = 0;
+
+  /// The calling thread's buffer, emptied.
+  static GrowBuffer& get() {
+    thread_local GrowBuffer buffer;
+    buffer.size = 0;
+    return buffer;
+  }
+  void reserve(std::size_t more) {
+    if (size + more > slots.size()) slots.resize(std::max<std::size_t>(2 * slots.size(), size + more + 64));
+  }
+  void pushIf(const T& v, bool keep) {
+    slots[size] = v;
+    size += keep ? 1u : 0u;
+  }
+  [[nodiscard]] T pop() { return slots[--size]; }
+  [[nodiscard]] std::span<const T> view() const { return {slots.data(), size}; }
+};
 
 /// The batch the robust narrow phase runs (one pair of placed leaves and one verdict per
 /// candidate), per thread and reused like the candidates.
@@ -617,20 +644,24 @@ struct Batch {
   std::unique_ptr<bool[]> verdicts;  // std::vector<bool> has no span
   std::size_t capacity = 0;
 
-  /// Room for n pairs; pairs cleared.
+  /// The calling thread's batch, with room for n pairs; pairs cleared.
   static Batch& get(std::size_t n) {
     thread_local Batch batch;
     batch.pairs.clear();
     batch.pairs.reserve(n);
-    if (batch.capacity < n) {
-      batch.verdicts = std::make_unique<bool[]>(n);
-      batch.capacity = n;
-    }
     return batch;
+  }
+  /// n verdict slots (reused).
+  std::span<bool> verdictsFor(std::size_t n) {
+    if (capacity < n) {
+      verdicts = std::make_unique<bool[]>(n);
+      capacity = n;
+    }
+    return {verdicts.get(), n};
   }
   /// collideBatch over the pairs added; the verdict of pair k.
   std::span<const bool> run() {
-    const std::span<bool> out(verdicts.get(), pairs.size());
+    const std::span<bool> out = verdictsFor(pairs.size());
     collideBatch(pairs, out);
     return out;
   }
@@ -645,23 +676,24 @@ std::vector<std::uint32_t> BroadPhase::query(const Collider& collider, Impl impl
   const Aabb box = worldBounds(collider, w);
   if (nodes_.empty() || box.isEmpty()) return out;
   // Candidates (bounds overlap) first, as leaf pairs with the query as b, then one narrow pass.
-  std::vector<LeafPair>& candidates = candidateBuffer();
+  GrowBuffer<std::uint32_t>& candidates = GrowBuffer<std::uint32_t>::get();
   walkLeaves(
       nodes_, leafOrder_, [&](const Aabb& bounds) { return bounds.overlaps(box); },
       [&](std::uint32_t id) {
-        if (leaves_[id].bounds.overlaps(box)) candidates.push_back({id, 0});
+        candidates.reserve(1);
+        candidates.pushIf(id, leaves_[id].bounds.overlaps(box));
         return false;
       });
   if (impl == Impl::Robust) {
-    Batch& batch = Batch::get(candidates.size());
-    for (const LeafPair& p : candidates) batch.pairs.push_back({&leaves_[p.a].placed, &placed});
+    Batch& batch = Batch::get(candidates.size);
+    for (const std::uint32_t id : candidates.view()) batch.pairs.push_back({&leaves_[id].placed, &placed});
     const std::span<const bool> verdicts = batch.run();
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      if (verdicts[k]) out.push_back(candidates[k].a);
+    for (std::size_t k = 0; k < candidates.size; ++k) {
+      if (verdicts[k]) out.push_back(candidates.slots[k]);
     }
   } else {
-    for (const LeafPair& p : candidates) {
-      if (collidesWithPlaced(colliders_[p.a], leaves_[p.a].world, collider, w, impl)) out.push_back(p.a);
+    for (const std::uint32_t id : candidates.view()) {
+      if (collidesWithPlaced(colliders_[id], leaves_[id].world, collider, w, impl)) out.push_back(id);
     }
   }
   std::sort(out.begin(), out.end());
@@ -681,17 +713,18 @@ bool touch(const Aabb& a, const Aabb& b) {
          (a.min.z <= b.max.z) & (b.min.z <= a.max.z);
 }
 
-/// Simultaneous descent of two trees (or one tree with itself when `self`): a node pair is pushed
+/// Simultaneous descent of two trees (or one tree with itself when `self`): a node pair is kept
 /// only when its bounds overlap (so a popped pair is never tested again), the inner side is opened
 /// (both sides at once when both are inner), and leaf pairs go to `leafPair`, which tests their
-/// leaves' bounds.
+/// leaves' bounds. The stack grows as needed, so any depth and arity is walked.
 template <class LeafTest>
 void descend(std::span<const BvhNode> na, std::span<const BvhNode> nb, bool self, LeafTest&& leafPair) {
   if (na.empty() || nb.empty()) return;
   if (!self && !touch(na[0].bounds, nb[0].bounds)) return;
-  SmallStack<NodePair, kStack> stack;
-  stack.push({0, 0});
-  while (!stack.empty()) {
+  GrowBuffer<NodePair>& stack = GrowBuffer<NodePair>::get();
+  stack.reserve(1);
+  stack.pushIf({0, 0}, true);
+  while (stack.size > 0) {
     const NodePair p = stack.pop();
     const BvhNode& A = na[p.a];
     const BvhNode& B = nb[p.b];
@@ -700,11 +733,11 @@ void descend(std::span<const BvhNode> na, std::span<const BvhNode> nb, bool self
         leafPair(A, B, true);
         continue;
       }
+      stack.reserve(std::size_t{A.count} * (A.count + 1) / 2);
       for (std::uint32_t i = 0; i < A.count; ++i) {
-        stack.push({A.first + i, A.first + i});
-        for (std::uint32_t j = i + 1; j < A.count; ++j) {
-          if (touch(na[A.first + i].bounds, na[A.first + j].bounds)) stack.push({A.first + i, A.first + j});
-        }
+        stack.pushIf({A.first + i, A.first + i}, true);
+        const Aabb& ai = na[A.first + i].bounds;
+        for (std::uint32_t j = i + 1; j < A.count; ++j) stack.pushIf({A.first + i, A.first + j}, touch(ai, na[A.first + j].bounds));
       }
       continue;
     }
@@ -714,20 +747,16 @@ void descend(std::span<const BvhNode> na, std::span<const BvhNode> nb, bool self
     }
     // Open the inner side(s): both at once when both are inner (every child pair tested here).
     if (A.isLeaf) {
-      for (std::uint32_t j = 0; j < B.count; ++j) {
-        if (touch(A.bounds, nb[B.first + j].bounds)) stack.push({p.a, B.first + j});
-      }
+      stack.reserve(B.count);
+      for (std::uint32_t j = 0; j < B.count; ++j) stack.pushIf({p.a, B.first + j}, touch(A.bounds, nb[B.first + j].bounds));
     } else if (B.isLeaf) {
-      for (std::uint32_t i = 0; i < A.count; ++i) {
-        if (touch(na[A.first + i].bounds, B.bounds)) stack.push({A.first + i, p.b});
-      }
+      stack.reserve(A.count);
+      for (std::uint32_t i = 0; i < A.count; ++i) stack.pushIf({A.first + i, p.b}, touch(na[A.first + i].bounds, B.bounds));
     } else {
+      stack.reserve(std::size_t{A.count} * B.count);
       for (std::uint32_t i = 0; i < A.count; ++i) {
         const Aabb& ai = na[A.first + i].bounds;
-        if (!touch(ai, B.bounds)) continue;
-        for (std::uint32_t j = 0; j < B.count; ++j) {
-          if (touch(ai, nb[B.first + j].bounds)) stack.push({A.first + i, B.first + j});
-        }
+        for (std::uint32_t j = 0; j < B.count; ++j) stack.pushIf({A.first + i, B.first + j}, touch(ai, nb[B.first + j].bounds));
       }
     }
   }
@@ -735,56 +764,71 @@ void descend(std::span<const BvhNode> na, std::span<const BvhNode> nb, bool self
 
 }  // namespace
 
-void BroadPhase::collideCandidates(std::span<const LeafPair> candidates, const BroadPhase& other, Impl impl,
-                                   std::vector<LeafPair>& out) const {
-  if (impl == Impl::Robust) {
-    Batch& batch = Batch::get(candidates.size());
-    for (const LeafPair& p : candidates) batch.pairs.push_back({&leaves_[p.a].placed, &other.leaves_[p.b].placed});
-    const std::span<const bool> verdicts = batch.run();
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      if (verdicts[k]) out.push_back(candidates[k]);
+namespace {
+
+/// Appends the slot pairs (a of leaf node A, b of leaf node B; b after a when `same`, a leaf node
+/// with itself) whose leaf bounds touch.
+void appendTouching(const BvhNode& A, std::span<const Aabb> boundsA, const BvhNode& B, std::span<const Aabb> boundsB,
+                    bool same, GrowBuffer<LeafPair>& out) {
+  out.reserve(std::size_t{A.count} * B.count);
+  for (std::uint32_t i = 0; i < A.count; ++i) {
+    const Aabb& ba = boundsA[A.first + i];
+    for (std::uint32_t j = same ? i + 1 : 0; j < B.count; ++j) {
+      out.pushIf({A.first + i, B.first + j}, touch(ba, boundsB[B.first + j]));
     }
-    return;
   }
-  for (const LeafPair& p : candidates) {
-    const Leaf& la = leaves_[p.a];
-    const Leaf& lb = other.leaves_[p.b];
-    if (collidesWithPlaced(colliders_[p.a], la.world, other.colliders_[p.b], lb.world, impl)) out.push_back(p);
+}
+
+}  // namespace
+
+std::vector<LeafPair> BroadPhase::collidingSlots(std::span<const LeafPair> candidates, const BroadPhase& other,
+                                                 Impl impl, bool self) const {
+  const std::span<bool> verdicts = Batch::get(0).verdictsFor(candidates.size());
+  const auto leafA = [&](std::size_t i) { return leafOrder_[candidates[i].a]; };
+  const auto leafB = [&](std::size_t i) { return other.leafOrder_[candidates[i].b]; };
+  if (impl != Impl::Robust) {
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      const std::uint32_t a = leafA(i), b = leafB(i);
+      verdicts[i] = collidesWithPlaced(colliders_[a], leaves_[a].world, other.colliders_[b], other.leaves_[b].world, impl);
+    }
+  } else {
+    // Both sides' compact boxes are in node order, so that spatially close candidates read close
+    // memory; only the undecided lanes and the other pair types read the placed leaves.
+    detail::runBatch(
+        candidates.size(),
+        [&](std::size_t i) {
+          return detail::filterTakes(orderedBoxes_[candidates[i].a].kind, other.orderedBoxes_[candidates[i].b].kind);
+        },
+        [&](std::size_t i, detail::BoxLaneBlock& block, std::size_t lane) {
+          detail::fillLane(block, lane, orderedBoxes_[candidates[i].a], other.orderedBoxes_[candidates[i].b]);
+        },
+        [&](std::size_t i) { return collides(leaves_[leafA(i)].placed, other.leaves_[leafB(i)].placed); }, verdicts,
+        nullptr);
   }
+  std::vector<LeafPair> out;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (!verdicts[i]) continue;
+    const std::uint32_t a = leafA(i), b = leafB(i);
+    out.push_back(self ? LeafPair{std::min(a, b), std::max(a, b)} : LeafPair{a, b});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 std::vector<LeafPair> BroadPhase::selfPairs(Impl impl) const {
-  std::vector<LeafPair>& candidates = candidateBuffer();
+  GrowBuffer<LeafPair>& candidates = GrowBuffer<LeafPair>::get();
   descend(nodes_, nodes_, true, [&](const BvhNode& A, const BvhNode& B, bool same) {
-    for (std::uint32_t i = 0; i < A.count; ++i) {
-      const Aabb& ba = orderedBounds_[A.first + i];
-      for (std::uint32_t j = same ? i + 1 : 0; j < B.count; ++j) {
-        if (!touch(ba, orderedBounds_[B.first + j])) continue;
-        const std::uint32_t ia = leafOrder_[A.first + i], ib = leafOrder_[B.first + j];
-        candidates.push_back({std::min(ia, ib), std::max(ia, ib)});
-      }
-    }
+    appendTouching(A, orderedBounds_, B, orderedBounds_, same, candidates);
   });
-  std::vector<LeafPair> out;
-  collideCandidates(candidates, *this, impl, out);
-  std::sort(out.begin(), out.end());
-  return out;
+  return collidingSlots(candidates.view(), *this, impl, true);
 }
 
 std::vector<LeafPair> BroadPhase::pairs(const BroadPhase& other, Impl impl) const {
-  std::vector<LeafPair>& candidates = candidateBuffer();
+  GrowBuffer<LeafPair>& candidates = GrowBuffer<LeafPair>::get();
   descend(nodes_, other.nodes_, false, [&](const BvhNode& A, const BvhNode& B, bool) {
-    for (std::uint32_t i = 0; i < A.count; ++i) {
-      const Aabb& ba = orderedBounds_[A.first + i];
-      for (std::uint32_t j = 0; j < B.count; ++j) {
-        if (touch(ba, other.orderedBounds_[B.first + j])) candidates.push_back({leafOrder_[A.first + i], other.leafOrder_[B.first + j]});
-      }
-    }
+    appendTouching(A, orderedBounds_, B, other.orderedBounds_, false, candidates);
   });
-  std::vector<LeafPair> out;
-  collideCandidates(candidates, other, impl, out);
-  std::sort(out.begin(), out.end());
-  return out;
+  return collidingSlots(candidates.view(), other, impl, false);
 }
 
 // ---------------------------------------------------------------- rays

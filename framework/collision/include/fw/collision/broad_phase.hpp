@@ -37,6 +37,7 @@
 #pragma once
 
 #include "fw/collision/aabb.hpp"
+#include "fw/collision/batch.hpp"
 #include "fw/collision/collider.hpp"
 #include "fw/collision/placed.hpp"
 #include "fw/collision/ray.hpp"
@@ -164,11 +165,16 @@ class BroadPhase {
   struct Leaf {
     glm::dmat4 world{1.0};  // build trees: colliders_[id].world; manual trees: composed in double
     Aabb bounds = Aabb::empty();
+    BoxBatch::Box box;      // the compact form of `placed` (the leaf stage's filter reads it, in node order)
     PlacedCollider placed;  // the collider placed by `world`, once per build / refit (robust pair tests)
+
+    /// Places `collider` by `world` (validates it; fw::Error otherwise): placed, bounds and box.
+    void place(const Collider& collider);
   };
   std::vector<BvhNode> nodes_;
   std::vector<std::uint32_t> leafOrder_;
   std::vector<Aabb> orderedBounds_;  // leafBounds(leafOrder_[k]) at k: what the pair walks read, in node order
+  std::vector<BoxBatch::Box> orderedBoxes_;  // the compact box of leaf leafOrder_[k] at k: the leaf stage's filter input
   std::vector<Leaf> leaves_;         // by leaf id
   std::vector<Collider> colliders_;  // by leaf id: owned copies
   bool manual_ = false;              // built by fromHierarchy
@@ -184,12 +190,12 @@ class BroadPhase {
   void buildNodes(const BuildOptions& options);
   /// Every node bound bottom-up from the leaves' (orderLeafBounds first).
   void refitNodes();
-  /// orderedBounds_ from leaves_ and leafOrder_.
+  /// orderedBounds_ and orderedBoxes_ from leaves_ and leafOrder_.
   void orderLeafBounds();
-  /// The narrow phase over candidate pairs (bounds overlap; a: ours, b: other's): appends the
-  /// colliding ones to `out` in the candidates' order.
-  void collideCandidates(std::span<const LeafPair> candidates, const BroadPhase& other, Impl impl,
-                         std::vector<LeafPair>& out) const;
+  /// The narrow phase over candidate pairs of leaf slots (positions in leafOrder(): a ours, b
+  /// other's; their bounds overlap): the colliding ones as leaf ids, sorted (a < b when `self`).
+  [[nodiscard]] std::vector<LeafPair> collidingSlots(std::span<const LeafPair> candidates, const BroadPhase& other,
+                                                     Impl impl, bool self) const;
   /// The non-bvh leaves of `root` in depth-first order, as shallow copies and composed matrices.
   static void placeHierarchy(const Collider& root, std::vector<Collider>& colliders, std::vector<Leaf>& leaves);
 };
