@@ -165,10 +165,10 @@ plot for [c=2:{len(NARROW_IMPLS) + 1}] '{dat}' using c:xtic(1) title columnhead
 """)
 
 
-BROAD_IMPLS = ["ours_frame", "ours_rebuild_frame", "ours_par_frame", "ours_par_rebuild_frame", "ours_fresh_frame",
+BROAD_IMPLS = ["ours_frame", "ours_cached_frame", "ours_rebuild_frame", "ours_par_frame", "ours_par_rebuild_frame", "ours_fresh_frame",
                "ours_build", "ours_par_build", "ours_refit", "ours_selfpairs", "brute_frame",
                "bullet_frame", "embree_rebuild_frame", "embree_refit_frame"]
-FRAME_IMPLS = ["ours_frame", "ours_rebuild_frame", "ours_par_frame", "ours_par_rebuild_frame", "ours_fresh_frame",
+FRAME_IMPLS = ["ours_frame", "ours_cached_frame", "ours_rebuild_frame", "ours_par_frame", "ours_par_rebuild_frame", "ours_fresh_frame",
                "brute_frame", "bullet_frame", "embree_rebuild_frame", "embree_refit_frame"]
 
 
@@ -212,20 +212,26 @@ def broad(out_dir, md, plots):
             cols = [("ours: build + selfPairs", "ours_frame"), ("ours: build", "ours_build"), ("ours: selfPairs", "ours_selfpairs"),
                     ("ours: parallel build + selfPairs", "ours_par_frame"), ("ours: parallel build", "ours_par_build"),
                     ("ours: new tree + selfPairs", "ours_fresh_frame"), ("brute force", "brute_frame"), ("Bullet dbvt", "bullet_frame"), ("Embree rebuild + rtcCollide", "embree_rebuild_frame")]
-            ratio = [("ours/Bullet", "bullet_frame"), ("ours/Embree", "embree_rebuild_frame"), ("ours/brute", "brute_frame")]
+            ratio = [("ours/Bullet", "ours_frame", "bullet_frame"), ("ours/Embree", "ours_frame", "embree_rebuild_frame"),
+                     ("ours/brute", "ours_frame", "brute_frame")]
         else:
-            cols = [("ours: refit + selfPairs", "ours_frame"), ("ours: refit", "ours_refit"), ("ours: selfPairs", "ours_selfpairs"),
+            cols = [("ours: refit + selfPairs", "ours_frame"), ("ours: refit + selfPairs(cache)", "ours_cached_frame"),
+                    ("ours: refit", "ours_refit"), ("ours: selfPairs", "ours_selfpairs"),
                     ("ours: build + selfPairs", "ours_rebuild_frame"), ("brute force", "brute_frame"), ("Bullet dbvt", "bullet_frame"),
                     ("Embree rebuild", "embree_rebuild_frame"), ("Embree refit", "embree_refit_frame")]
-            ratio = [("ours/Bullet", "bullet_frame"), ("ours/Embree rebuild", "embree_rebuild_frame"),
-                     ("ours/Embree refit", "embree_refit_frame"), ("ours/brute", "brute_frame")]
-        md.append("| objects | pairs | " + " | ".join(c for c, _ in cols) + " | " + " | ".join(c for c, _ in ratio) + " |")
+            ratio = [("ours/Bullet", "ours_frame", "bullet_frame"), ("ours/Embree rebuild", "ours_frame", "embree_rebuild_frame"),
+                     ("ours/Embree refit", "ours_frame", "embree_refit_frame"), ("ours/brute", "ours_frame", "brute_frame"),
+                     ("cached/Bullet", "ours_cached_frame", "bullet_frame"),
+                     ("cached/Embree rebuild", "ours_cached_frame", "embree_rebuild_frame"),
+                     ("cached/Embree refit", "ours_cached_frame", "embree_refit_frame")]
+        md.append("| objects | pairs | " + " | ".join(c for c, _ in cols) + " | " + " | ".join(c for c, _, _ in ratio) + " |")
         md.append("|---" * (2 + len(cols) + len(ratio)) + "|")
         for n in sizes:
             pairs = next((r["pairs"] for r in rows if r["motion"] == motion and r["objects"] == n and r["impl"] == "ours_frame"), None)
-            ours = ms.get((motion, n, "ours_frame"))
+            def quotient(a, b):
+                return ms[(motion, n, a)] / ms[(motion, n, b)] if (motion, n, a) in ms and (motion, n, b) in ms else None
             md.append(f"| {n} | {fmt(pairs)} | " + " | ".join(fmt(ms.get((motion, n, k))) for _, k in cols) + " | "
-                      + " | ".join(fmt(ours / ms[(motion, n, k)] if ours and (motion, n, k) in ms else None, 2) for _, k in ratio) + " |")
+                      + " | ".join(fmt(quotient(a, b), 2) for _, a, b in ratio) + " |")
         md.append("")
         dat = os.path.join(plots, f"broad_{motion}.dat")
         impls = [k for _, k in cols if k in FRAME_IMPLS]

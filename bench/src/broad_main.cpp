@@ -237,6 +237,29 @@ int main(int argc, char** argv) {
             return tree.selfPairs().size();
           });
         });
+        // refit + selfPairs(cache): the pairs of the leaves' bounds grown by PairCache's default
+        // margin (a tenth of each leaf's largest side) kept between frames; per frame, how often
+        // the whole tree was walked again (fills) and how many leaves were regrown one by one.
+        add("ours_cached_frame", [&d, start](benchmark::State& st) {
+          struct Cached {
+            BroadPhase tree;
+            fw::collision::PairCache cache;
+          };
+          std::size_t frames = 0;
+          Cached* last = nullptr;
+          runFrames(
+              st, d, "ours_cached_frame", [&] { return std::make_unique<Cached>(Cached{start(), fw::collision::PairCache()}); },
+              [&](std::unique_ptr<Cached>& c) {
+                last = c.get();
+                ++frames;
+                c->tree.refit(d.scene.objects);
+                return c->tree.selfPairs(c->cache).size();
+              });
+          if (last != nullptr && frames > 0) {
+            st.counters["fills"] = static_cast<double>(last->cache.fills()) / static_cast<double>(frames);
+            st.counters["regrown"] = static_cast<double>(last->cache.regrown()) / static_cast<double>(frames);
+          }
+        });
       }
       if (d.count <= bruteMax) {
         add("brute_frame", [&d](benchmark::State& st) {

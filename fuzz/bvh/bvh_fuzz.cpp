@@ -7,7 +7,8 @@
 //  - selfPairs, query or tree-vs-tree pairs differ from brute force over the same narrow phase
 //    (exact: the tree may only prune what cannot collide);
 //  - closestHit / anyHit differ from casting against every object (exact, ties to the smaller id);
-//  - refit after moving the objects answers differently from a rebuild;
+//  - refit after moving the objects answers differently from a rebuild, with or without a
+//    PairCache (margins from the input) kept from before the motion;
 //  - a per-object ray hit differs from the independent bisection reference (reference_ray.hpp) by
 //    more than 1e-4 relative, unless oracle::cgal puts the disputed segment in the band;
 //  - a pair verdict (up to 8 bounds-overlapping pairs per input) differs from oracle::cgal outside
@@ -207,6 +208,9 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
   BroadPhase tree = BroadPhase::build(objects);
   const auto pairs = tree.selfPairs();
   if (pairs != oracle::embree::bruteForcePairs(objects, false)) fail("selfPairs differs from brute force");
+  // A pair cache with margins from the input (zero included); checked again after the motion below.
+  fw::collision::PairCache cache(static_cast<float>(in.unit() * 0.5), static_cast<float>(in.unit() * in.unit() * scale));
+  if (tree.selfPairs(cache) != pairs) fail("selfPairs(cache) differs from selfPairs");
   {
     std::vector<std::uint32_t> expected;
     for (std::uint32_t i = 0; i < objects.size(); ++i)
@@ -296,6 +300,7 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
   tree.refit(objects);
   const BroadPhase rebuilt = BroadPhase::build(objects);
   if (tree.selfPairs() != rebuilt.selfPairs()) fail("refit pairs differ from rebuild");
+  if (tree.selfPairs(cache) != rebuilt.selfPairs()) fail("selfPairs(cache) after the motion differs from a rebuild");
   checkRays(tree, objects, rays, "refit");
   return 0;
 }

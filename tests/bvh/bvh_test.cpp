@@ -469,6 +469,89 @@ TEST(BvhRefit, RefitAfterMotionAnswersAsRebuild) {
   EXPECT_THROW(tree.refit(std::span<const Collider>(copy.data(), copy.size() - 1)), fw::Error);
 }
 
+// ---------------------------------------------------------------- pair cache (small motion)
+
+/// Every object moved by `step` along a fixed random direction of its own (turning a little too).
+void drift(std::vector<Collider>& objects, float step, std::uint64_t seed) {
+  fw::cases::Draw rng(seed);
+  for (auto& c : objects) {
+    const glm::vec3 d(static_cast<float>(rng.uniform(-1.0, 1.0)), static_cast<float>(rng.uniform(-1.0, 1.0)),
+                      static_cast<float>(rng.uniform(-1.0, 1.0)));
+    c.world = glm::translate(glm::mat4(1.0f), step * d) * c.world * glm::rotate(glm::mat4(1.0f), step, glm::vec3(0, 0, 1));
+  }
+}
+
+TEST(BvhPairCache, SmallMotionAnswersAsBruteForceAndRefillsOnlyWhenALeafEscapes) {
+  auto objects = fw::cases::randomScene(3000, 61);
+  auto tree = BroadPhase::build(objects);
+  PairCache cache(0.1f, 0.01f);  // the absolute part covers points (no size) and turns of far leaves
+  std::size_t frames = 0;
+  for (int f = 0; f < 12; ++f) {
+    // Tiny steps first (far inside a tenth of any box's size), then large ones that leave it.
+    drift(objects, f < 6 ? 1e-4f : 0.5f, 62);
+    tree.refit(objects);
+    const auto cached = tree.selfPairs(cache);
+    ASSERT_EQ(cached, bruteForcePairs(objects, true)) << "frame " << f;
+    ASSERT_EQ(cached, tree.selfPairs()) << "frame " << f;
+    ++frames;
+    if (f < 6) {
+      EXPECT_EQ(cache.fills(), 1u) << "frame " << f << ": no leaf left its grown bounds";
+    }
+  }
+  EXPECT_GT(cache.fills(), 1u);  // the large steps did leave them
+  EXPECT_LE(cache.fills(), frames);
+  EXPECT_GE(cache.size(), tree.selfPairs().size());
+}
+
+TEST(BvhPairCache, AFewEscapedLeavesAreRegrownOneByOne) {
+  auto objects = fw::cases::randomScene(3000, 67);
+  auto tree = BroadPhase::build(objects);
+  PairCache cache(0.1f, 0.01f);
+  ASSERT_EQ(tree.selfPairs(cache), tree.selfPairs());
+  fw::cases::Draw rng(68);
+  for (int f = 0; f < 5; ++f) {
+    // Ten objects (some the same twice, so pairs of two escaped leaves occur) jump across the scene.
+    for (int k = 0; k < 10; ++k) {
+      Collider& c = objects[static_cast<std::size_t>(rng.uniform(0.0, 299.0)) * 10 % objects.size()];
+      c.world = glm::translate(glm::mat4(1.0f), glm::vec3(static_cast<float>(rng.uniform(-5.0, 5.0)), 0.0f, 0.0f)) * c.world;
+    }
+    tree.refit(objects);
+    ASSERT_EQ(tree.selfPairs(cache), bruteForcePairs(objects, true)) << "frame " << f;
+  }
+  EXPECT_EQ(cache.fills(), 1u);
+  EXPECT_GE(cache.regrown(), 5u);
+  EXPECT_LE(cache.regrown(), 50u);
+}
+
+TEST(BvhPairCache, RebuildOtherTreeAndLegacyAnswerAsWithoutCache) {
+  auto objects = fw::cases::randomScene(1500, 63);
+  auto tree = BroadPhase::build(objects);
+  PairCache cache(0.0f, 0.05f);
+  EXPECT_EQ(tree.selfPairs(cache), tree.selfPairs());
+  // A rebuilt tree has a new topology: the cache must not reuse its slot pairs.
+  drift(objects, 0.01f, 64);
+  tree.rebuild(objects);
+  EXPECT_EQ(tree.selfPairs(cache), bruteForcePairs(objects, true));
+  EXPECT_EQ(cache.fills(), 2u);
+  // Another tree over other objects, then back: each use refills for its own tree.
+  const auto others = fw::cases::randomScene(800, 65);
+  const auto otherTree = BroadPhase::build(others);
+  EXPECT_EQ(otherTree.selfPairs(cache), bruteForcePairs(others, true));
+  EXPECT_EQ(tree.selfPairs(cache, Impl::Legacy), tree.selfPairs(Impl::Legacy));
+  EXPECT_EQ(cache.fills(), 4u);
+  // A copy of a tree refitted to other positions: same topology, the containment test decides.
+  auto copy = tree;
+  drift(objects, 2.0f, 66);
+  copy.refit(objects);
+  EXPECT_EQ(copy.selfPairs(cache), bruteForcePairs(objects, true));
+  // The empty tree and a manual hierarchy.
+  EXPECT_TRUE(BroadPhase().selfPairs(cache).empty());
+  const auto manual = BroadPhase::fromHierarchy(Collider::bvh(std::vector<Collider>(objects.begin(), objects.begin() + 200)));
+  EXPECT_EQ(manual.selfPairs(cache), manual.selfPairs());
+  EXPECT_THROW(PairCache(-1.0f), fw::Error);
+  EXPECT_THROW(PairCache(0.1f, std::nanf("")), fw::Error);
+}
+
 TEST(BvhStableIds, TreeOutlivesAndIgnoresTheCallersVector) {
   // The tree refers to its colliders by id and owns copies: the vector it was built from may grow
   // (reallocate), change or die without the tree's answers changing.

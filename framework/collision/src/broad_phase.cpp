@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -311,10 +312,11 @@ class SahBuilder {
 glm::dmat4 worldOf(const Collider& c) { return glm::dmat4(c.world); }
 
 /// Depth-first walk of the tree with an explicit stack: descends into every node whose bounds pass
-/// `enters`, and calls `visit(id)` for each leaf id held by an entered leaf node. A visit that
-/// returns true ends the walk early, and then so does walkLeaves (it returns true).
+/// `enters`, and calls `visit(slot)` for each leaf slot (position in leafOrder) held by an entered
+/// leaf node. A visit that returns true ends the walk early, and then so does walkSlots (it
+/// returns true).
 template <class Enters, class Visit>
-bool walkLeaves(std::span<const BvhNode> nodes, std::span<const std::uint32_t> leafOrder, Enters enters, Visit visit) {
+bool walkSlots(std::span<const BvhNode> nodes, Enters enters, Visit visit) {
   SmallStack<std::uint32_t, kStack> stack;
   stack.push(0);
   while (!stack.empty()) {
@@ -325,7 +327,7 @@ bool walkLeaves(std::span<const BvhNode> nodes, std::span<const std::uint32_t> l
       continue;
     }
     for (std::uint32_t i = 0; i < node.count; ++i) {
-      if (visit(leafOrder[node.first + i])) return true;
+      if (visit(node.first + i)) return true;
     }
   }
   return false;
@@ -338,6 +340,26 @@ bool walkLeaves(std::span<const BvhNode> nodes, std::span<const std::uint32_t> l
 bool parallelBuildAvailable() { return kHaveTbb; }
 
 namespace {
+
+/// Every node bound of `nodes`, bottom-up, from the leaf bounds in node order.
+void refitBounds(std::span<BvhNode> nodes, std::span<const Aabb> leafBounds) {
+  for (std::size_t k = nodes.size(); k-- > 0;) {
+    BvhNode& node = nodes[k];
+    Aabb b = Aabb::empty();
+    if (node.isLeaf) {
+      for (std::uint32_t i = 0; i < node.count; ++i) b = b.unite(leafBounds[node.first + i]);
+    } else {
+      for (std::uint32_t i = 0; i < node.count; ++i) b = b.unite(nodes[node.first + i].bounds);
+    }
+    node.bounds = b;
+  }
+}
+
+/// A number no tree has had: every build takes one, so a PairCache knows its tree's topology.
+std::uint64_t newGeneration() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
 
 /// `to = from`, without the copy-and-swap of the children when neither has any (every non-bvh
 /// collider): the per-frame copy of a rebuild or refit(objects).
@@ -424,6 +446,7 @@ void BroadPhase::placeLeaves(const char* who, std::span<const Collider> from) {
 }
 
 void BroadPhase::buildNodes(const BuildOptions& options) {
+  generation_ = newGeneration();
   nodes_.clear();
   leafOrder_.clear();
   items_.clear();
@@ -486,6 +509,7 @@ BroadPhase BroadPhase::fromHierarchy(const Collider& root) {
   validate(root);
   BroadPhase tree;
   tree.manual_ = true;
+  tree.generation_ = newGeneration();
   placeHierarchy(root, tree.colliders_, tree.leaves_);
   // Nodes, breadth by breadth of each bvh: the children of a bvh are allocated together wherever the
   // array ends, which is always after their parent; a non-bvh child becomes a one-leaf leaf node.
@@ -528,18 +552,10 @@ void BroadPhase::orderLeafBounds() {
   }
 }
 
+
 void BroadPhase::refitNodes() {
   orderLeafBounds();
-  for (std::size_t k = nodes_.size(); k-- > 0;) {
-    BvhNode& node = nodes_[k];
-    Aabb b = Aabb::empty();
-    if (node.isLeaf) {
-      for (std::uint32_t i = 0; i < node.count; ++i) b = b.unite(orderedBounds_[node.first + i]);
-    } else {
-      for (std::uint32_t i = 0; i < node.count; ++i) b = b.unite(nodes_[node.first + i].bounds);
-    }
-    node.bounds = b;
-  }
+  refitBounds(nodes_, orderedBounds_);
 }
 
 void BroadPhase::setWorld(std::uint32_t id, const glm::mat4& world) {
@@ -677,11 +693,11 @@ std::vector<std::uint32_t> BroadPhase::query(const Collider& collider, Impl impl
   if (nodes_.empty() || box.isEmpty()) return out;
   // Candidates (bounds overlap) first, as leaf pairs with the query as b, then one narrow pass.
   GrowBuffer<std::uint32_t>& candidates = GrowBuffer<std::uint32_t>::get();
-  walkLeaves(
-      nodes_, leafOrder_, [&](const Aabb& bounds) { return bounds.overlaps(box); },
-      [&](std::uint32_t id) {
+  walkSlots(
+      nodes_, [&](const Aabb& bounds) { return bounds.overlaps(box); },
+      [&](std::uint32_t slot) {
         candidates.reserve(1);
-        candidates.pushIf(id, leaves_[id].bounds.overlaps(box));
+        candidates.pushIf(leafOrder_[slot], orderedBounds_[slot].overlaps(box));
         return false;
       });
   if (impl == Impl::Robust) {
@@ -805,13 +821,20 @@ std::vector<LeafPair> BroadPhase::collidingSlots(std::span<const LeafPair> candi
         [&](std::size_t i) { return collides(leaves_[leafA(i)].placed, other.leaves_[leafB(i)].placed); }, verdicts,
         nullptr);
   }
-  std::vector<LeafPair> out;
+  // Sorted as one 64-bit key per pair (a in the high half), which sorts faster than the pairs.
+  thread_local std::vector<std::uint64_t> keys;
+  keys.clear();
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     if (!verdicts[i]) continue;
-    const std::uint32_t a = leafA(i), b = leafB(i);
-    out.push_back(self ? LeafPair{std::min(a, b), std::max(a, b)} : LeafPair{a, b});
+    std::uint32_t a = leafA(i), b = leafB(i);
+    if (self && b < a) std::swap(a, b);
+    keys.push_back((std::uint64_t{a} << 32) | b);
   }
-  std::sort(out.begin(), out.end());
+  std::sort(keys.begin(), keys.end());
+  std::vector<LeafPair> out(keys.size());
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    out[k] = {static_cast<std::uint32_t>(keys[k] >> 32), static_cast<std::uint32_t>(keys[k])};
+  }
   return out;
 }
 
@@ -820,6 +843,84 @@ std::vector<LeafPair> BroadPhase::selfPairs(Impl impl) const {
   descend(nodes_, nodes_, true, [&](const BvhNode& A, const BvhNode& B, bool same) {
     appendTouching(A, orderedBounds_, B, orderedBounds_, same, candidates);
   });
+  return collidingSlots(candidates.view(), *this, impl, true);
+}
+
+PairCache::PairCache(float relative, float absolute) : relative_(relative), absolute_(absolute) {
+  if (!(relative >= 0.0f && absolute >= 0.0f && std::isfinite(relative) && std::isfinite(absolute))) {
+    throw fw::Error("PairCache: the margins must be finite and >= 0 (relative " + std::to_string(relative) +
+                    ", absolute " + std::to_string(absolute) + ")");
+  }
+}
+
+Aabb PairCache::grow(const Aabb& b) const {
+  // Any box holding b would do (the walks and the containment test all compare these floats);
+  // an overflow to infinity only keeps more pairs (and 0 * infinity, a NaN, is never formed).
+  const glm::vec3 side = b.max - b.min;
+  const float largest = std::max({side.x, side.y, side.z});
+  const float g = (relative_ > 0.0f ? relative_ * largest : 0.0f) + absolute_;
+  return {b.min - g, b.max + g};
+}
+
+void BroadPhase::fill(PairCache& cache) const {
+  cache.tree_ = generation_;
+  ++cache.fills_;
+  cache.grown_.resize(orderedBounds_.size());
+  for (std::size_t k = 0; k < orderedBounds_.size(); ++k) cache.grown_[k] = cache.grow(orderedBounds_[k]);
+  cache.nodes_.assign(nodes_.begin(), nodes_.end());
+  refitBounds(cache.nodes_, cache.grown_);
+  GrowBuffer<LeafPair>& found = GrowBuffer<LeafPair>::get();
+  descend(cache.nodes_, cache.nodes_, true, [&](const BvhNode& A, const BvhNode& B, bool same) {
+    appendTouching(A, cache.grown_, B, cache.grown_, same, found);
+  });
+  cache.candidates_.assign(found.view().begin(), found.view().end());
+}
+
+void BroadPhase::update(PairCache& cache) const {
+  std::vector<std::uint32_t>& escaped = cache.escaped_;
+  escaped.clear();
+  for (std::size_t k = 0; k < orderedBounds_.size(); ++k) {
+    const Aabb& b = orderedBounds_[k];
+    const Aabb& g = cache.grown_[k];
+    const bool inside = (b.min.x >= g.min.x) & (b.min.y >= g.min.y) & (b.min.z >= g.min.z) & (b.max.x <= g.max.x) &
+                        (b.max.y <= g.max.y) & (b.max.z <= g.max.z);
+    if (!inside) escaped.push_back(static_cast<std::uint32_t>(k));
+  }
+  if (escaped.empty()) return;
+  if (escaped.size() > orderedBounds_.size() / 8) {  // a walk of the whole tree costs less
+    fill(cache);
+    return;
+  }
+  // The escaped leaves get new grown bounds and lose their pairs; each then finds its pairs again
+  // with one walk of the grown tree (a pair of two escaped leaves is kept by its lower slot only).
+  cache.regrown_ += escaped.size();
+  cache.escapedMark_.resize(orderedBounds_.size());
+  for (const std::uint32_t e : escaped) {
+    cache.grown_[e] = cache.grow(orderedBounds_[e]);
+    cache.escapedMark_[e] = 1;
+  }
+  refitBounds(cache.nodes_, cache.grown_);
+  const std::vector<std::uint8_t>& mark = cache.escapedMark_;
+  std::erase_if(cache.candidates_, [&](const LeafPair& p) { return (mark[p.a] | mark[p.b]) != 0; });
+  for (const std::uint32_t e : escaped) {
+    const Aabb& ge = cache.grown_[e];
+    walkSlots(
+        cache.nodes_, [&](const Aabb& bounds) { return touch(bounds, ge); },
+        [&](std::uint32_t j) {
+          if (j != e && touch(ge, cache.grown_[j]) && (mark[j] == 0 || e < j)) cache.candidates_.push_back({e, j});
+          return false;
+        });
+  }
+  for (const std::uint32_t e : escaped) cache.escapedMark_[e] = 0;
+}
+
+std::vector<LeafPair> BroadPhase::selfPairs(PairCache& cache, Impl impl) const {
+  // The cache holds every pair whose bounds can touch while each leaf is inside its grown bounds.
+  if (cache.tree_ != generation_ || cache.grown_.size() != orderedBounds_.size()) fill(cache);
+  else update(cache);
+  GrowBuffer<LeafPair>& candidates = GrowBuffer<LeafPair>::get();
+  candidates.reserve(cache.candidates_.size());
+  for (const LeafPair& p : cache.candidates_) candidates.pushIf(p, touch(orderedBounds_[p.a], orderedBounds_[p.b]));
   return collidingSlots(candidates.view(), *this, impl, true);
 }
 
@@ -892,9 +993,10 @@ bool BroadPhase::anyHit(const Ray& ray) const {
   if (nodes_.empty()) return false;
   const glm::dvec3 o(ray.origin), d(ray.dir);
   const double limit = ray.tmax;
-  return walkLeaves(
-      nodes_, leafOrder_, [&](const Aabb& bounds) { return rayBoxEntry(bounds, o, d, limit).has_value(); },
-      [&](std::uint32_t id) {
+  return walkSlots(
+      nodes_, [&](const Aabb& bounds) { return rayBoxEntry(bounds, o, d, limit).has_value(); },
+      [&](std::uint32_t slot) {
+        const std::uint32_t id = leafOrder_[slot];
         const Leaf& leaf = leaves_[id];
         return rayBoxEntry(leaf.bounds, o, d, limit) && raycast(colliders_[id], leaf.world, ray);
       });

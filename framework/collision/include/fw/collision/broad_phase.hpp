@@ -25,13 +25,18 @@
 // whole new span of the same objects (refit(objects)), or for manual trees as the moved hierarchy
 // (refit(root)); then every bound is recomputed bottom-up.
 //
-// Every walk uses an explicit stack with inline storage (it only spills to the heap for trees deeper
-// than any SAH build makes, e.g. a manual hierarchy nested 100,000 levels). The pair walks collect
-// the leaf pairs whose bounds overlap into a reusable per-thread buffer (leaf bounds are kept in
-// node order, so the walk reads them contiguously), then run the chosen narrow phase over that
-// buffer in one pass: robust (the default) through collideBatch over the leaves' PlacedColliders
-// (each leaf placed once per build / refit, not per pair), legacy through collidesWithPlaced.
-// Results are sorted, so they compare with brute force.
+// Every walk uses an explicit stack (never recursion), so a manual hierarchy nested 100,000 levels
+// is walked too. The pair walks collect the leaf pairs whose bounds overlap into a reusable
+// per-thread buffer, without a branch per tested pair (leaf bounds are kept in node order, so the
+// walk reads them contiguously), then run the chosen narrow phase over that buffer in one pass:
+// robust (the default) through the batch filter over the leaves' compact boxes, also kept in node
+// order, with the leaves' PlacedColliders (each leaf placed once per build / refit, not per pair)
+// for what the filter leaves undecided; legacy through collidesWithPlaced. Results are sorted, so
+// they compare with brute force.
+// Small motion: selfPairs(cache) keeps, in a PairCache, the leaf pairs whose bounds grown by a
+// margin overlap; while every leaf stays inside its grown bounds, a frame re-tests only those
+// pairs (their current bounds, then the narrow phase) instead of walking the tree. Any pair whose
+// current bounds touch has touching grown bounds, so it is among them: the answer is selfPairs()'s.
 // Bounds are float: colliders whose world coordinates leave the float range are refused with
 // fw::Error (see worldBounds()).
 #pragma once
@@ -71,6 +76,40 @@ struct LeafPair {
 struct RayHit {
   std::uint32_t id = 0;  ///< leaf id (the smallest one among leaves hit at the same t)
   double t = 0.0;        ///< hit parameter, 0 <= t <= tmax
+};
+
+class BroadPhase;
+
+/// The candidate pairs selfPairs(cache) keeps between frames of small motion (see the file
+/// comment). It belongs to whichever tree last used it: a rebuilt tree, another tree, or a leaf
+/// that left its grown bounds makes the next selfPairs(cache) walk the tree again and refill it.
+class PairCache {
+ public:
+  /// Each leaf's bounds are grown on every side by relative * (their largest side) + absolute:
+  /// the room it may move in before the cache is refilled (a larger margin keeps more pairs).
+  explicit PairCache(float relative = 0.1f, float absolute = 0.0f);
+
+  /// How many times the cache was filled (the whole tree walked) so far.
+  [[nodiscard]] std::size_t fills() const { return fills_; }
+  /// How many leaves left their grown bounds and were given new ones one by one (their pairs
+  /// found again with one walk each; when more than an eighth of the leaves leave, it is a fill).
+  [[nodiscard]] std::size_t regrown() const { return regrown_; }
+  /// Candidate pairs kept (grown bounds overlap).
+  [[nodiscard]] std::size_t size() const { return candidates_.size(); }
+
+ private:
+  friend class BroadPhase;
+  float relative_, absolute_;
+  std::uint64_t tree_ = 0;                 // generation of the tree it was filled for (0: none)
+  std::vector<Aabb> grown_;                // by leaf slot (position in leafOrder())
+  std::vector<BvhNode> nodes_;             // the tree's nodes over the grown bounds (the walks' input)
+  std::vector<LeafPair> candidates_;       // slot pairs whose grown bounds touch
+  std::vector<std::uint32_t> escaped_;     // this frame's leaves outside their grown bounds
+  std::vector<std::uint8_t> escapedMark_;  // by slot: 1 while escaped (all 0 between frames)
+  std::size_t fills_ = 0, regrown_ = 0;
+
+  /// `b` grown by the margins.
+  [[nodiscard]] Aabb grow(const Aabb& b) const;
 };
 
 /// Build parameters of the SAH tree.
@@ -137,6 +176,9 @@ class BroadPhase {
   [[nodiscard]] std::vector<std::uint32_t> query(const Collider& collider, Impl impl = Impl::Robust) const;
   /// Every colliding pair of leaves of this tree, each once, a < b, sorted.
   [[nodiscard]] std::vector<LeafPair> selfPairs(Impl impl = Impl::Robust) const;
+  /// selfPairs(impl), re-testing the pairs `cache` kept while every leaf stays inside its grown
+  /// bounds (small motion), else walking the tree and refilling `cache` first. Same answer.
+  [[nodiscard]] std::vector<LeafPair> selfPairs(PairCache& cache, Impl impl = Impl::Robust) const;
   /// Every colliding pair (leaf of this tree, leaf of `other`), sorted.
   [[nodiscard]] std::vector<LeafPair> pairs(const BroadPhase& other, Impl impl = Impl::Robust) const;
 
@@ -178,6 +220,7 @@ class BroadPhase {
   std::vector<Leaf> leaves_;         // by leaf id
   std::vector<Collider> colliders_;  // by leaf id: owned copies
   bool manual_ = false;              // built by fromHierarchy
+  std::uint64_t generation_ = 0;     // a number no other topology has had (new at every build)
   // Build scratch, kept between rebuilds so that a frame allocates nothing.
   std::vector<detail::BuildItem> items_, spare_;  // a split moves items from one to the other
   std::vector<detail::BuildTask> tasks_;
@@ -192,6 +235,10 @@ class BroadPhase {
   void refitNodes();
   /// orderedBounds_ and orderedBoxes_ from leaves_ and leafOrder_.
   void orderLeafBounds();
+  /// Walks the tree over `cache`'s grown leaf bounds and keeps the slot pairs whose grown bounds touch.
+  void fill(PairCache& cache) const;
+  /// Gives the leaves that left their grown bounds new ones and their pairs again (or fills).
+  void update(PairCache& cache) const;
   /// The narrow phase over candidate pairs of leaf slots (positions in leafOrder(): a ours, b
   /// other's; their bounds overlap): the colliding ones as leaf ids, sorted (a < b when `self`).
   [[nodiscard]] std::vector<LeafPair> collidingSlots(std::span<const LeafPair> candidates, const BroadPhase& other,
