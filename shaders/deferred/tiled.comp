@@ -8,8 +8,15 @@
 //   3. The candidates are its coarse tile's list (tiled_coarse.comp: the lights that touch the
 //      128x128 coarse tile, a superset of those touching any of its fine tiles), or all lights where
 //      that list overflowed. They are culled in chunks of 256 (one per thread) into a 256-entry shared
-//      list, the tile's pixels shade with that chunk's list, and the next chunk reuses the list: the
-//      list never overflows, so no light is ever dropped, whatever the count.
+//      list that holds the kept lights themselves (copied once, so the pixels' loop reads shared
+//      memory, not the light buffer), the tile's pixels shade with that chunk's list, and the next
+//      chunk reuses the list: the list never overflows, so no light is ever dropped, whatever the count.
+//      Each pixel walks the list on its own: it skips, with the cheap distance test of
+//      light_reach.glsl, the lights whose term is exactly 0 at its point, and evaluates the formula
+//      only for the others. The skip is a loop, not an `if` around the formula, on purpose: a SIMD
+//      CPU device (lavapipe) runs both sides of an `if` under a lane mask, so an `if` saves nothing,
+//      while a loop runs only as long as one of its lanes still needs it; a group of pixels then pays
+//      the formula about as often as the lights reaching its pixels, not once per light of the tile.
 //   4. Each pixel writes its linear lit value (ambient * albedo + the sum of its tile's lights, the
 //      formula of lighting.glsl, unchanged) to an RGBA32F storage image; resolve.frag then writes the
 //      target through viewOutput(), exactly like lighting.frag. Pixels outside the image (sizes not a
@@ -31,8 +38,9 @@ layout(set = 2, binding = 0, rgba32f) uniform writeonly image2D litImage;
 /// The coarse tiles' light lists (tiled_coarse.comp).
 layout(set = 2, binding = 1, std430) readonly buffer CoarseLists { uint coarse[]; };
 
-shared uint tileLightCount;    // entries of tileLights for the current chunk
-shared uint tileLights[kChunk];
+shared uint tileLightCount;          // entries of the lists below for the current chunk
+shared vec4 tileSpheres[kChunk];     // the kept lights' positionRadius
+shared vec4 tileColours[kChunk];     // ... and colorIntensity
 
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -67,20 +75,28 @@ void main() {
     if (overflow) candidates = lights.count;
 
     for (uint base = 0u; base < candidates; base += kChunk) {
-      // Cull: thread t tests candidate base + t.
+      // Cull: thread t tests candidate base + t and copies a kept light into the shared list.
       uint k = base + thread;
       if (k < candidates) {
         uint i = overflow ? k : coarse[listBase + k];
-        if (lightTouchesTile(i, volume)) tileLights[atomicAdd(tileLightCount, 1u)] = i;
+        vec4 sphere = lights.items[i].positionRadius;
+        if (sphereTouchesTile(sphere, volume)) {
+          uint slot = atomicAdd(tileLightCount, 1u);
+          tileSpheres[slot] = sphere;
+          tileColours[slot] = lights.items[i].colorIntensity;
+        }
       }
       barrier();
-      // Shade: every covered pixel of the tile with this chunk's list (skipping the lights whose term
-      // is exactly 0 there, light_reach.glsl).
-      if (covered) {
-        for (uint j = 0u; j < tileLightCount; ++j) {
-          PointLight light = lights.items[tileLights[j]];
-          if (lightMayReach(light, x)) lit += pointLightContribution(light, x, N, V, g.albedo.rgb, g.albedo.a, g.normal.w);
-        }
+      // Shade: every covered pixel of the tile with this chunk's list, skipping the lights whose term
+      // is exactly 0 there (light_reach.glsl) in the inner loop.
+      uint count = covered ? tileLightCount : 0u;
+      uint j = 0u;
+      for (;;) {
+        while (j < count && !sphereMayReach(tileSpheres[j], x)) ++j;
+        if (j >= count) break;
+        lit += pointLightContribution(PointLight(tileSpheres[j], tileColours[j]), x, N, V, g.albedo.rgb, g.albedo.a,
+                                      g.normal.w);
+        ++j;
       }
       barrier();
       if (thread == 0u) tileLightCount = 0u;

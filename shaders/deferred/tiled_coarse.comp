@@ -1,7 +1,7 @@
 #version 450
 // `deferred-tiled`, first pass: one 16x16 workgroup per 128x128-pixel coarse tile (8x8 fine tiles).
 //   1. The coarse tile's bounds (tile_cull.glsl) over all its covered pixels, 64 per thread (each
-//      thread reduces its own in registers, then merges them with three shared atomics).
+//      thread reduces its own in registers, then merges them with eight shared atomics).
 //   2. Every light tested against the coarse tile's volume (the same padded test as the fine pass);
 //      the kept indices go to the tile's list in the coarse buffer: word `index` holds the count,
 //      coarseListBase(index) + k the k-th kept light. A count above kCoarseCapacity keeps only the

@@ -3,14 +3,20 @@
 // 16x16 fine tiles against their coarse tile's list). Include after deferred_interface.glsl, in a
 // compute shader with a 16x16 workgroup. The math (see deferred_renderer.hpp):
 //   - bounds of a tile: min/max view depth zView = -(viewMatrix * s).z of its covered stored points s
-//     (background excluded; shared atomics on the float bits: non-negative floats order like their
-//     bits) and the largest |coordinate| of s;
+//     (background excluded) and their world-space box [lo, hi] (per axis min/max of s), reduced with
+//     shared atomics on order-preserving integer keys of the floats (orderedKey);
 //   - frustum (Gribb-Hartmann): with M = proj * view and rows r_i, p projects inside the NDC x range
 //     [a, b] iff (r_0 - a r_3) . (p, 1) >= 0 and (b r_3 - r_0) . (p, 1) >= 0, the same with r_1 for y;
 //     the planes are normalised so that plane . (c, 1) is a signed distance;
-//   - light (c, R) kept unless wholly beyond one plane or the slab [zMin, zMax], each widened by
+//   - light (c, R) kept unless wholly beyond one plane or the slab [zMin, zMax], or farther than R
+//     from the box (the distance from c to its nearest box point clamp(c, lo, hi)), each widened by
 //     pad = 2^-9 max|s_i| (twice the half-float rounding bound sqrt(3) 2^-11 max|s_i| of a stored
 //     point) + 2^-16 (|c| + R) (the test's own float arithmetic).
+//     The box test is what keeps the list short when lights are small: a tile of a flat floor has a
+//     flat box, so a light hovering higher than R above it is dropped, while its frustum and depth
+//     slab (deep on a grazing floor) still hold it. The box holds the stored points exactly (they
+//     are the very values the shading reads), so |c - s| < R for a stored s implies a distance < R
+//     to the box; the pad only absorbs the rounding of the distance itself (a few ulp, far below it).
 // A coarse tile's pixels are a superset of each of its fine tiles', so its bounds contain theirs and
 // its pad is at least theirs: every light a fine tile's test keeps, the coarse test keeps too.
 
@@ -25,38 +31,55 @@ const float kArithmeticPad = 1.0 / 65536.0;
 
 shared uint tileMinDepthBits;  // floatBitsToUint of the covered pixels' smallest zView
 shared uint tileMaxDepthBits;  // ... largest zView
-shared uint tileMaxAbsBits;    // ... largest |coordinate| of their stored positions
+shared uint tileBoxLo[3];      // orderedKey of the smallest stored coordinate, per axis
+shared uint tileBoxHi[3];      // ... largest
 
 /// Row 2 of the view matrix: zView(p) = -dot(viewRow2(), (p, 1)).
 vec4 viewRow2() { return vec4(frame.viewMatrix[0][2], frame.viewMatrix[1][2], frame.viewMatrix[2][2], frame.viewMatrix[3][2]); }
+
+/// An unsigned key that orders like the float `f` (any sign): negative floats order reversed by
+/// their bits, so they are all flipped; non-negative ones get the sign bit set to sort above them.
+uint orderedKey(float f) {
+  uint b = floatBitsToUint(f);
+  return (b & 0x80000000u) != 0u ? ~b : b | 0x80000000u;
+}
+/// The float of an orderedKey (its exact inverse).
+float fromOrderedKey(uint k) { return uintBitsToFloat((k & 0x80000000u) != 0u ? k & 0x7fffffffu : ~k); }
 
 /// Empties the tile bounds (one thread, before a barrier).
 void resetTileBounds() {
   tileMinDepthBits = floatBitsToUint(1.0 / 0.0);
   tileMaxDepthBits = 0u;
-  tileMaxAbsBits = 0u;
+  for (int k = 0; k < 3; ++k) {
+    tileBoxLo[k] = 0xffffffffu;
+    tileBoxHi[k] = 0u;
+  }
 }
 
-/// A thread's own part of the tile bounds, as float bits (empty: min = +inf bits, max = 0).
+/// A thread's own part of the tile bounds, as keys (empty: min = +inf bits / all ones, max = 0).
 struct PartialBounds {
-  uint minDepthBits, maxDepthBits, maxAbsBits;
+  uint minDepthBits, maxDepthBits;
+  uvec3 lo, hi;  // orderedKey per axis
 };
 
-PartialBounds emptyBounds() { return PartialBounds(floatBitsToUint(1.0 / 0.0), 0u, 0u); }
+PartialBounds emptyBounds() { return PartialBounds(floatBitsToUint(1.0 / 0.0), 0u, uvec3(0xffffffffu), uvec3(0u)); }
 
 /// `b` grown by the covered stored point `s` (zView clamped at 0 so the bits order like the floats).
 PartialBounds grownBounds(PartialBounds b, vec3 s) {
   float zView = max(-dot(viewRow2(), vec4(s, 1.0)), 0.0);
-  vec3 a = abs(s);
+  uvec3 key = uvec3(orderedKey(s.x), orderedKey(s.y), orderedKey(s.z));
   return PartialBounds(min(b.minDepthBits, floatBitsToUint(zView)), max(b.maxDepthBits, floatBitsToUint(zView)),
-                       max(b.maxAbsBits, floatBitsToUint(max(a.x, max(a.y, a.z)))));
+                       min(b.lo, key), max(b.hi, key));
 }
 
-/// Merges a thread's part into the tile bounds (three shared atomics per thread, not per pixel).
+/// Merges a thread's part into the tile bounds (eight shared atomics per thread, not per pixel).
 void addToTileBounds(PartialBounds b) {
   atomicMin(tileMinDepthBits, b.minDepthBits);
   atomicMax(tileMaxDepthBits, b.maxDepthBits);
-  atomicMax(tileMaxAbsBits, b.maxAbsBits);
+  for (int k = 0; k < 3; ++k) {
+    atomicMin(tileBoxLo[k], b.lo[k]);
+    atomicMax(tileBoxHi[k], b.hi[k]);
+  }
 }
 
 /// True if the tile has a covered pixel (after the barrier that follows addToTileBounds).
@@ -68,6 +91,7 @@ vec4 normalisedPlane(vec4 a) { return a / length(a.xyz); }
 /// The culling volume of the pixel rectangle [lo, hi) with the current tile bounds.
 struct TileVolume {
   vec4 planes[4];
+  vec3 boxLo, boxHi;
   float zMin, zMax, storagePad;
 };
 
@@ -80,22 +104,28 @@ TileVolume tileVolume(uvec2 lo, uvec2 hi) {
   TileVolume t;
   t.planes = vec4[4](normalisedPlane(rows[0] - a.x * rows[3]), normalisedPlane(b.x * rows[3] - rows[0]),
                      normalisedPlane(rows[1] - a.y * rows[3]), normalisedPlane(b.y * rows[3] - rows[1]));
+  t.boxLo = vec3(fromOrderedKey(tileBoxLo[0]), fromOrderedKey(tileBoxLo[1]), fromOrderedKey(tileBoxLo[2]));
+  t.boxHi = vec3(fromOrderedKey(tileBoxHi[0]), fromOrderedKey(tileBoxHi[1]), fromOrderedKey(tileBoxHi[2]));
   t.zMin = uintBitsToFloat(tileMinDepthBits);
   t.zMax = uintBitsToFloat(tileMaxDepthBits);
-  t.storagePad = kStoragePad * uintBitsToFloat(tileMaxAbsBits);
+  vec3 maxAbs = max(abs(t.boxLo), abs(t.boxHi));  // the largest |coordinate| of a stored point, per axis
+  t.storagePad = kStoragePad * max(maxAbs.x, max(maxAbs.y, maxAbs.z));
   return t;
 }
 
-/// False only if light `i` lies wholly outside the tile's volume (so it reaches none of its stored points).
-bool lightTouchesTile(uint i, TileVolume t) {
-  vec3 c = lights.items[i].positionRadius.xyz;
-  float R = lights.items[i].positionRadius.w;
+/// False only if the sphere (c, R) lies wholly outside the tile's volume (so it reaches none of its stored points).
+bool sphereTouchesTile(vec4 sphere, TileVolume t) {
+  vec3 c = sphere.xyz;
+  float R = sphere.w;
   float reach = R + t.storagePad + kArithmeticPad * (length(c) + R);
   float zc = -dot(viewRow2(), vec4(c, 1.0));
-  bool touches = zc + reach >= t.zMin && zc - reach <= t.zMax;
+  bool touches = zc + reach >= t.zMin && zc - reach <= t.zMax && length(c - clamp(c, t.boxLo, t.boxHi)) <= reach;
   for (int k = 0; k < 4; ++k) touches = touches && dot(t.planes[k], vec4(c, 1.0)) >= -reach;
   return touches;
 }
+
+/// sphereTouchesTile for light `i` of the light buffer.
+bool lightTouchesTile(uint i, TileVolume t) { return sphereTouchesTile(lights.items[i].positionRadius, t); }
 
 /// Coarse tiles per row and column of the image.
 uvec2 coarseGrid() { return (uvec2(frame.width, frame.height) + kCoarseSize - 1u) / kCoarseSize; }

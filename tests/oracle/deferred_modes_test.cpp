@@ -102,6 +102,27 @@ TEST_F(DeferredModes, TiledAndVolumesEqualTheFullScreenLoopOnRandomLights) {
   }
 }
 
+// Small bright lights hovering over the floor (y = 0) and over the cube's top (y = 1) at heights of
+// 0.9 R to 0.999 R: each reaches only a small disk of its surface, at the very edge of its sphere.
+// A tile whose stored points are that flat surface has a flat world box, so a cull that measured the
+// distance to it too tightly, or rounded it the wrong way, would drop exactly these lights.
+TEST_F(DeferredModes, LightsBarelyReachingAFlatSurfaceAreKept) {
+  scene::Scene s = randomLights(1, 17);
+  cases::Draw draw(23);
+  std::vector<scene::PointLight> lights;
+  for (int i = 0; i < 600; ++i) {
+    const bool onCube = i % 4 == 0;
+    const float radius = static_cast<float>(draw.uniform(0.2, 0.5));
+    const float height = radius * static_cast<float>(draw.uniform(0.9, 0.999));
+    glm::vec3 p;  // drawn in this order (function arguments would be evaluated in any order)
+    p.x = static_cast<float>(onCube ? draw.uniform(-0.2, 0.8) : draw.uniform(-2.5, 2.5));
+    p.z = static_cast<float>(onCube ? draw.uniform(-0.7, 0.3) : draw.uniform(-2.5, 1.5));
+    p.y = (onCube ? 1.0f : 0.0f) + height;
+    lights.push_back(test_scenes::light(p, {1.0f, 0.9f, 0.7f}, 60.0f, radius));
+  }
+  expectLightsMatchDeferred(s, lights, 0.02, "barely_reaching");
+}
+
 // A light of radius 8 around the camera (the camera is inside its volume: a volume drawn by its front
 // faces, or a tile test that mishandled it, would lose it), beside one ordinary light.
 TEST_F(DeferredModes, CameraInsideALightVolumeMatchesTheFullScreenLoop) {

@@ -10,12 +10,16 @@
 //   mode "deferred-tiled" (TiledLighting, shaders/deferred/tiled_coarse.comp + tiled.comp, the
 //   shared test in shaders/include/tile_cull.glsl): two compute passes over the same conservative
 //   light-vs-tile test. A tile's bounds are the min/max view depth zView = -(view * s).z of its covered
-//   stored points s (background excluded; shared atomics on the float bits) and max|s_i|; its volume
+//   stored points s (background excluded; shared atomics on order-preserving keys of the floats) and
+//   their world box [lo, hi] (per-axis min/max of s; max|s_i| follows from it); its volume
 //   is four world-space planes from M = proj * view with rows r_i (a point p is inside the NDC x range
 //   [a, b] iff (r_0 - a r_3).(p,1) >= 0 and (b r_3 - r_0).(p,1) >= 0, the same with r_1 for y),
-//   normalised so that plane.(c,1) is a signed distance, plus the slab zMin <= zView <= zMax. A light
-//   (centre c, radius R) is kept unless it lies wholly beyond one of them: dist(c) >= -(R + pad) for
-//   each plane and [zView(c) - R - pad, zView(c) + R + pad] meets [zMin, zMax]. This can only keep
+//   normalised so that plane.(c,1) is a signed distance, plus the slab zMin <= zView <= zMax, plus the
+//   box. A light (centre c, radius R) is kept unless it lies wholly beyond one of them: dist(c) >=
+//   -(R + pad) for each plane, [zView(c) - R - pad, zView(c) + R + pad] meets [zMin, zMax] and
+//   |c - clamp(c, lo, hi)| <= R + pad (the box holds the stored points themselves, so only the
+//   distance's own rounding needs the pad; the box is what drops small lights hovering over a flat
+//   floor whose deep depth slab, at a grazing angle, would keep them). This can only keep
 //   extra lights: a light reaches a stored point s only when |c - s| < R (the window is exactly 0
 //   beyond R), and s, the half-float rounding of a point on a pixel centre of the tile, strays at most
 //   sqrt(3) 2^-11 max|s_i| outside the tile's planes; pad = 2^-9 max|s_i| over the tile + 2^-16 (|c| + R)
@@ -29,12 +33,17 @@
 //     2. tiled.comp, one 16x16 workgroup per tile (ceil(w/16) x ceil(h/16): threads beyond the image
 //        edge take part in the barriers only, so any size works, 333x217 included): the tile's
 //        bounds, then its coarse tile's list culled with the same test in chunks of 256 (one per
-//        thread) into a 256-entry shared list, the tile shades with that list, then the next chunk
-//        reuses it, so the list can never overflow and no light is dropped at any count.
+//        thread) into a 256-entry shared list of the kept lights themselves (position, radius,
+//        colour, intensity: the pixels read shared memory, not the light buffer), the tile shades
+//        with that list, then the next chunk reuses it, so the list can never overflow and no light
+//        is dropped at any count.
 //   Two levels lose nothing: a coarse tile's stored points include each of its tiles', so its depth
 //   slab contains theirs, its planes enclose theirs and its pad is at least theirs; any light the
 //   fine test keeps, the coarse test kept. Each pixel skips a listed light where the formula is
-//   exactly 0 (|c - x| >= 1.0001 R: q = d / R > 1 despite division rounding; light_reach.glsl) and
+//   exactly 0 (|c - x| >= 1.0001 R: q = d / R > 1 despite division rounding; light_reach.glsl) in an
+//   inner loop, not an `if` (a SIMD CPU device such as lavapipe runs both sides of an `if` under a
+//   lane mask, but leaves a loop once no lane needs it: a group of pixels pays the formula about as
+//   often as the most lights reaching one of its pixels, not once per light of the tile), and
 //   stores its LINEAR lit value (ambient * albedo + its tile's lights) in an RGBA32F storage image
 //   (the lit image: storage support for RGBA32F is mandatory, the target's format may have none);
 //   the last pass (resolve.frag) encodes it with viewOutput(). Passes marked: "gbuffer", "lighting"

@@ -2,7 +2,7 @@
 // for the whole mode): two compute passes. The first (shaders/deferred/tiled_coarse.comp) culls all
 // lights per 128x128-pixel coarse tile into per-coarse-tile index lists in a storage buffer; the
 // second (shaders/deferred/tiled.comp) culls its coarse tile's list per 16x16 tile against the tile's
-// frustum and depth range and writes each pixel's linear lit value into an RGBA32F storage image,
+// frustum, depth range and world box (shaders/include/tile_cull.glsl) and writes each pixel's linear lit value into an RGBA32F storage image,
 // the lit image that DeferredRenderer's resolve pass encodes into the target.
 #pragma once
 
