@@ -28,16 +28,7 @@ void main() {
   barrier();
 
   uvec2 origin = gl_WorkGroupID.xy * kCoarseSize;
-  PartialBounds bounds = emptyBounds();
-  for (uint j = 0u; j < kCoarseTiles; ++j) {
-    for (uint i = 0u; i < kCoarseTiles; ++i) {
-      uvec2 pixel = origin + gl_LocalInvocationID.xy + uvec2(i, j) * kTileSize;
-      if (pixel.x >= frame.width || pixel.y >= frame.height) continue;
-      vec4 s = texelFetch(gPosition, ivec2(pixel), 0);
-      if (s.w != 0.0) bounds = grownBounds(bounds, s.xyz);
-    }
-  }
-  addToTileBounds(bounds);
+  addCoarseTileBounds(gPosition, origin);
   barrier();
 
   uint index = gl_WorkGroupID.y * coarseGrid().x + gl_WorkGroupID.x;

@@ -1,6 +1,7 @@
 // The conservative light-vs-tile test of `deferred-tiled`, shared by its two compute passes
 // (deferred/tiled_coarse.comp: 128x128-pixel coarse tiles against all lights; deferred/tiled.comp:
-// 16x16 fine tiles against their coarse tile's list). Include after deferred_interface.glsl, in a
+// 16x16 fine tiles against their coarse tile's list) and by the light cull of `deferred-volumes`
+// (deferred/volume_cull.comp: coarse tiles against all lights). Include after deferred_interface.glsl, in a
 // compute shader with a 16x16 workgroup. The math (see deferred_renderer.hpp):
 //   - bounds of a tile: min/max view depth zView = -(viewMatrix * s).z of its covered stored points s
 //     (background excluded) and their world-space box [lo, hi] (per axis min/max of s), reduced with
@@ -80,6 +81,22 @@ void addToTileBounds(PartialBounds b) {
     atomicMin(tileBoxLo[k], b.lo[k]);
     atomicMax(tileBoxHi[k], b.hi[k]);
   }
+}
+
+/// Adds the covered stored points of the coarse tile whose first pixel is `origin` to the tile
+/// bounds (one 16x16 workgroup per coarse tile): each thread reduces its kCoarseTiles^2 pixels, one
+/// per fine tile, in registers, then merges them with addToTileBounds.
+void addCoarseTileBounds(sampler2D positions, uvec2 origin) {
+  PartialBounds bounds = emptyBounds();
+  for (uint j = 0u; j < kCoarseTiles; ++j) {
+    for (uint i = 0u; i < kCoarseTiles; ++i) {
+      uvec2 pixel = origin + gl_LocalInvocationID.xy + uvec2(i, j) * kTileSize;
+      if (pixel.x >= frame.width || pixel.y >= frame.height) continue;
+      vec4 s = texelFetch(positions, ivec2(pixel), 0);
+      if (s.w != 0.0) bounds = grownBounds(bounds, s.xyz);
+    }
+  }
+  addToTileBounds(bounds);
 }
 
 /// True if the tile has a covered pixel (after the barrier that follows addToTileBounds).

@@ -159,7 +159,12 @@ TEST_F(DeferredModes, LightVolumeCutByTheFarPlaneMatchesTheFullScreenLoop) {
 // from outside, has its plane at distance >= 1 from the centre (for a convex polyhedron, the
 // inscribed radius), recomputed here in double precision.
 TEST(LightProxy, EveryFacePlaneIsOutsideTheUnitSphereAndFacesOutward) {
-  const std::vector<glm::vec3> t = render::lightProxyTriangles();
+  const render::LightProxy proxy = render::lightProxy();
+  std::vector<glm::vec3> t;  // the triangles' corners, three per triangle
+  for (const std::uint32_t i : proxy.indices) {
+    ASSERT_LT(i, proxy.vertices.size());
+    t.push_back(proxy.vertices[i]);
+  }
   ASSERT_EQ(t.size() % 3, 0u);
   ASSERT_GE(t.size(), 3u * 20u);
   double inscribed = std::numeric_limits<double>::max(), circumscribed = 0.0;
