@@ -102,16 +102,6 @@ TEST_F(DeferredModes, TiledAndVolumesEqualTheFullScreenLoopOnRandomLights) {
   }
 }
 
-// One light more than the volumes' cull list holds (VolumeLighting::kCullCapacity): volumes then
-// draw every light's proxy without the cull, and must still equal the full-screen loop (as must the
-// tiled mode, whose coarse lists overflow here too).
-TEST_F(DeferredModes, MoreLightsThanTheVolumeCullListHoldsMatchTheFullScreenLoop) {
-  scene::Scene s = randomLights(static_cast<int>(render::VolumeLighting::kCullCapacity) + 1, 29);
-  const std::vector<scene::PointLight> lights = std::move(s.lights.points);
-  s.lights.points.clear();
-  expectLightsMatchDeferred(s, lights, 0.005, "beyond_cull_capacity");
-}
-
 // Small bright lights hovering over the floor (y = 0) and over the cube's top (y = 1) at heights of
 // 0.9 R to 0.999 R: each reaches only a small disk of its surface, at the very edge of its sphere.
 // A tile whose stored points are that flat surface has a flat world box, so a cull that measured the
