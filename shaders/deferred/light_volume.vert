@@ -1,5 +1,5 @@
 #version 450
-// `deferred-volumes`: one instance per light (see `culled` below for which) of a unit
+// `deferred-volumes`: one instance per light (gl_InstanceIndex indexes the light buffer) of a unit
 // sphere proxy whose inscribed radius is >= 1, scaled by the light's radius: the proxy covers the
 // whole light sphere. The pipeline draws back faces only (front faces culled), so each pixel whose
 // camera ray leaves the proxy in front of the camera gets at most one fragment (a convex proxy is left
@@ -13,29 +13,21 @@
 //   Exits beyond the far plane clamp to 1 (>= any stored depth): a volume cut by it still lights.
 //   depthTested = 0: no depth test and z_clip = w - near (the infinite-far-plane projection): the near
 //   plane clips as usual (an exit nearer than it has no stored surface before it), the far plane never.
-// culled = 1: instance k draws light culled.words[k], the list of volume_cull.comp (the indirect
-// draw's instanceCount is its length); culled = 0: instance k draws light k (every light).
 #extension GL_GOOGLE_include_directive : require
 #include "deferred_interface.glsl"
-#define VOLUME_CULL_ACCESS readonly
-#include "volume_cull.glsl"
 
 const float kDepthSlack = 1.0 / 65536.0;
 
 layout(location = 0) in vec3 inPosition;  // the unit proxy
 
-layout(push_constant) uniform VolumePush {
-  uint depthTested;
-  uint culled;
-} push;
+layout(push_constant) uniform VolumePush { uint depthTested; } push;
 
 layout(location = 0) flat out uint outLight;
 
 void main() {
-  uint light = push.culled != 0u ? culled.words[gl_InstanceIndex] : uint(gl_InstanceIndex);
-  vec4 sphere = lights.items[light].positionRadius;
+  vec4 sphere = lights.items[gl_InstanceIndex].positionRadius;
   gl_Position = frame.proj * frame.viewMatrix * vec4(sphere.xyz + sphere.w * inPosition, 1.0);
   if (push.depthTested != 0u) gl_Position.z += kDepthSlack * gl_Position.w;
   else gl_Position.z = gl_Position.w - frame.nearPlane;
-  outLight = light;
+  outLight = uint(gl_InstanceIndex);
 }

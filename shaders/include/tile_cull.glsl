@@ -1,7 +1,6 @@
 // The conservative light-vs-tile test of `deferred-tiled`, shared by its two compute passes
 // (deferred/tiled_coarse.comp: 128x128-pixel coarse tiles against all lights; deferred/tiled.comp:
-// 16x16 fine tiles against their coarse tile's list) and by the light cull of `deferred-volumes`
-// (deferred/volume_cull.comp: coarse tiles against all lights). Include after deferred_interface.glsl, in a
+// 16x16 fine tiles against their coarse tile's list). Include after deferred_interface.glsl, in a
 // compute shader with a 16x16 workgroup. The math (see deferred_renderer.hpp):
 //   - bounds of a tile: min/max view depth zView = -(viewMatrix * s).z of its covered stored points s
 //     (background excluded) and their world-space box [lo, hi] (per axis min/max of s), reduced with

@@ -48,8 +48,7 @@ gpu::RenderPassDesc accumulationDesc(const core::Context& context, bool depthTes
 
 // The proxies: back faces only (front faces culled), added ONE + ONE; with `depthTested`, kept only
 // where their depth is >= the stored surface's (GREATER_OR_EQUAL, no writes, depth clamped instead
-// of clipped at near and far), else no depth test. The push constants tell the vertex shader which,
-// and whether its instances index the cull's light list.
+// of clipped at near and far), else no depth test. The push constant tells the vertex shader which.
 gpu::PipelineDesc volumeDesc(const std::vector<VkDescriptorSetLayout>& sets, bool depthTested) {
   gpu::PipelineDesc d;
   d.vertexShader = "deferred/light_volume.vert";
@@ -61,7 +60,7 @@ gpu::PipelineDesc volumeDesc(const std::vector<VkDescriptorSetLayout>& sets, boo
   d.depthWrite = false;
   d.depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;
   d.depthClamp = depthTested;
-  d.pushConstantSize = 2 * sizeof(std::uint32_t);  // depthTested, culled (light_volume.vert)
+  d.pushConstantSize = sizeof(std::uint32_t);
   d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT;
   d.additiveBlend = true;
   return d;
@@ -116,72 +115,19 @@ VolumeLighting::VolumeLighting(const core::Context& context, const gpu::Descript
       pass_(context, accumulationDesc(context, depthTested_)),
       ambientPipeline_(context, pass_,
                        fullscreenPipelineDesc("deferred/volume_ambient.frag", {frameLayout.handle(), gbufferLayout.handle()})),
-      cullLayout_(context, {{0, gpu::DescriptorKind::StorageBuffer, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_COMPUTE_BIT, 0}}),
-      volumePipeline_(context, pass_,
-                      volumeDesc({frameLayout.handle(), gbufferLayout.handle(), cullLayout_.handle()}, depthTested_)),
-      cullPipeline_(context, "deferred/volume_cull.comp", {frameLayout.handle(), gbufferLayout.handle(), cullLayout_.handle()}),
-      cullSet_(context, cullLayout_, 1),
-      cullList_(context, (kCullHeaderWords + 2 * VkDeviceSize{kCullCapacity}) * sizeof(std::uint32_t),
-                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, core::MemoryKind::DeviceLocal),
+      volumePipeline_(context, pass_, volumeDesc({frameLayout.handle(), gbufferLayout.handle()}, depthTested_)),
       proxy_(lightProxy()),
       proxyVertices_(core::Buffer::withData(context, bytesOf(proxy_.vertices), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                                             core::MemoryKind::DeviceLocal)),
       proxyIndices_(core::Buffer::withData(context, bytesOf(proxy_.indices), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                                           core::MemoryKind::DeviceLocal)) {
-  cullSet_.setBuffer(0, cullList_.handle());
-}
+                                           core::MemoryKind::DeviceLocal)) {}
 
 bool VolumeLighting::prepare(const core::RenderTarget& target, const core::Image& depth) {
   return depthTested_ ? pass_.prepare(target, {&depth}) : pass_.prepare(target);
 }
 
-void VolumeLighting::recordCull(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet,
-                                const gpu::DescriptorSet& gbufferSet, std::uint32_t lightCount) const {
-  // Before the clear: the previous frame's indirect draw and vertex shaders have finished reading the
-  // list and its cull has finished writing it.
-  VkMemoryBarrier reuse{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  reuse.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-  reuse.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  vkCmdPipelineBarrier(cmd,
-                       VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_VERTEX_SHADER_BIT |
-                           VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                       VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &reuse, 0, nullptr, 0, nullptr);
-  // The draw's header (indexCount, instanceCount = 0, firstIndex, vertexOffset, firstInstance) and
-  // the lights' "listed" flags, zeroed.
-  const std::array<std::uint32_t, 5> header = {static_cast<std::uint32_t>(proxy_.indices.size()), 0, 0, 0, 0};
-  vkCmdUpdateBuffer(cmd, cullList_.handle(), 0, sizeof(header), header.data());
-  vkCmdFillBuffer(cmd, cullList_.handle(), (kCullHeaderWords + VkDeviceSize{kCullCapacity}) * sizeof(std::uint32_t),
-                  VkDeviceSize{lightCount} * sizeof(std::uint32_t), 0);
-  // The clear, and the G-buffer pass's colour writes (and its final layout transition, which its
-  // exit dependency orders before the fragment stage), before the cull reads them.
-  VkMemoryBarrier cleared{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  cleared.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-  cleared.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
-  vkCmdPipelineBarrier(cmd,
-                       VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
-                           VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
-                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &cleared, 0, nullptr, 0, nullptr);
-
-  cullPipeline_.bind(cmd);
-  const VkDescriptorSet sets[3] = {frameSet.handle(0), gbufferSet.handle(0), cullSet_.handle(0)};
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cullPipeline_.layout(), 0, 3, sets, 0, nullptr);
-  const VkExtent2D extent = pass_.attachment(0).extent();
-  vkCmdDispatch(cmd, (extent.width + kCullTileSize - 1) / kCullTileSize, (extent.height + kCullTileSize - 1) / kCullTileSize,
-                1);
-
-  // The list and its count before the indirect draw and the vertex shaders read them.
-  VkMemoryBarrier listed{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  listed.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-  listed.dstAccessMask = VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_SHADER_READ_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                       VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_VERTEX_SHADER_BIT, 0, 1, &listed, 0,
-                       nullptr, 0, nullptr);
-}
-
 void VolumeLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet,
                             const gpu::DescriptorSet& gbufferSet, std::uint32_t lightCount, bool composite) const {
-  const bool cull = composite && lightCount > 0 && lightCount <= kCullCapacity;
-  if (cull) recordCull(cmd, frameSet, gbufferSet, lightCount);
   pass_.begin(cmd, 0);
   if (composite) {
     ambientPipeline_.bind(cmd);
@@ -192,18 +138,13 @@ void VolumeLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& frame
       volumePipeline_.bind(cmd);
       frameSet.bind(cmd, volumePipeline_.layout(), 0, 0);
       gbufferSet.bind(cmd, volumePipeline_.layout(), 1, 0);
-      cullSet_.bind(cmd, volumePipeline_.layout(), 2, 0);
       const VkBuffer buffer = proxyVertices_.handle();
       const VkDeviceSize offset = 0;
       vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
       vkCmdBindIndexBuffer(cmd, proxyIndices_.handle(), 0, VK_INDEX_TYPE_UINT32);
-      const std::array<std::uint32_t, 2> push = {depthTested_ ? 1u : 0u, cull ? 1u : 0u};
-      volumePipeline_.push(cmd, push.data(), sizeof(push));
-      if (cull) {
-        vkCmdDrawIndexedIndirect(cmd, cullList_.handle(), 0, 1, sizeof(VkDrawIndexedIndirectCommand));
-      } else {
-        vkCmdDrawIndexed(cmd, static_cast<std::uint32_t>(proxy_.indices.size()), lightCount, 0, 0, 0);
-      }
+      const std::uint32_t depthTested = depthTested_ ? 1u : 0u;
+      volumePipeline_.push(cmd, &depthTested, sizeof(depthTested));
+      vkCmdDrawIndexed(cmd, static_cast<std::uint32_t>(proxy_.indices.size()), lightCount, 0, 0, 0);
     }
   }
   gpu::RenderPass::end(cmd);

@@ -49,17 +49,13 @@
 //   the last pass (resolve.frag) encodes it with viewOutput(). Passes marked: "gbuffer", "lighting"
 //   (both computes), "resolve".
 //
-//   mode "deferred-volumes" (VolumeLighting, shaders/deferred/light_volume.* + volume_ambient.frag +
-//   volume_cull.comp): first (composite view, up to VolumeLighting::kCullCapacity lights) a compute
-//   pass lists the lights that can reach a stored surface: one workgroup per 128x128-pixel coarse
-//   tile, the tiled mode's conservative test (tile_cull.glsl) against every light, each kept light
-//   listed once (a per-light flag) and counted in an indirect draw's instanceCount, so a light that
-//   reaches no surface draws no proxy at all. Then a render pass into a LINEAR accumulation image (RGBA32F where the device blends it, else
+//   mode "deferred-volumes" (VolumeLighting, shaders/deferred/light_volume.* + volume_ambient.frag):
+//   a render pass into a LINEAR accumulation image (RGBA32F where the device blends it, else
 //   RGBA16F; never the 8-bit target, whose sRGB-encoded bytes must not be summed), cleared to 0:
 //   a full-screen triangle writes ambient * albedo per covered pixel, then one instanced sphere proxy
 //   per light (lightProxy(): an indexed icosahedron whose inscribed radius is >= 1, scaled by the
 //   light's radius, so it covers the whole light sphere) adds that light's term for its pixel's
-//   texel, blend ONE + ONE (one instance per listed light, or per light without the list). The proxies draw their BACK faces only (front faces culled): a pixel's
+//   texel, blend ONE + ONE. The proxies draw their BACK faces only (front faces culled): a pixel's
 //   camera ray leaves a convex proxy exactly once, so each pixel gets at most one fragment per light,
 //   wherever the camera is, inside the volume included, and every surface point inside the light
 //   sphere lies before that exit point on its ray. Where the device has depthClamp, the pass also
@@ -74,7 +70,7 @@
 //   (the infinite-far-plane projection; near clips, far never does). A fragment whose texel is
 //   beyond the radius (light_reach.glsl, exactly 0 there) is discarded before the other fetches.
 //   The last pass (resolve.frag) encodes the sum with viewOutput(); the views other than composite
-//   skip the lights. Passes marked: "gbuffer", "lighting" (the cull and the accumulation pass), "resolve".
+//   skip the lights. Passes marked: "gbuffer", "lighting" (the accumulation pass), "resolve".
 //
 // Both lit images hold linear values in float; the resolve is the only place a value is encoded, as
 // lighting.frag does, so the three modes differ only in the order in which float terms are summed.

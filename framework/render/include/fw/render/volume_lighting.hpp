@@ -1,10 +1,8 @@
 // fw::render::VolumeLighting: the lighting stage of mode `deferred-volumes` (see
-// deferred_renderer.hpp for the whole mode): a compute pass (shaders/deferred/volume_cull.comp)
-// that lists the lights able to reach a stored surface (the conservative coarse-tile test of
-// shaders/include/tile_cull.glsl) with the count of an indirect draw, then a render pass into a
-// linear floating-point accumulation image, first ambient * albedo per covered pixel (a full-screen
-// triangle), then one instanced sphere proxy per listed light whose back faces add that light's
-// contribution (blend ONE, ONE). DeferredRenderer's resolve pass encodes the result into the target.
+// deferred_renderer.hpp for the whole mode): a render pass into a linear floating-point
+// accumulation image, first ambient * albedo per covered pixel (a full-screen triangle), then one
+// instanced sphere proxy per light whose back faces add that light's contribution (blend ONE, ONE).
+// DeferredRenderer's resolve pass encodes the result into the target.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -37,9 +35,6 @@ struct LightProxy {
 
 class VolumeLighting {
  public:
-  /// Lights the cull's list holds (kCullCapacity in shaders/include/volume_cull.glsl); with more,
-  /// the proxies of all lights are drawn without the cull.
-  static constexpr std::uint32_t kCullCapacity = 65536;
 
   /// The pass and its two pipelines over set 0 `frameLayout` (DeferredFrame) and set 1 `gbufferLayout`
   /// (the three G-buffer samplers); the accumulation format is RGBA32F where the device blends it,
@@ -53,11 +48,8 @@ class VolumeLighting {
   bool prepare(const core::RenderTarget& target, const core::Image& depth);
   /// True where the proxies are depth-tested against the G-buffer depth (the device has depthClamp).
   [[nodiscard]] bool depthTested() const { return depthTested_; }
-  /// Records the cull (composite view, 1 to kCullCapacity lights: the list cleared, a barrier that
-  /// also makes the G-buffer visible to compute, one workgroup per 128x128 pixels, a barrier before
-  /// the indirect draw), then the pass: clear to 0, then (composite view only: `lightCount` > 0 or
-  /// not) the ambient triangle and one proxy per listed light of lights 0 .. lightCount - 1 of
-  /// frameSet's light buffer (every light where the cull did not run).
+  /// Records the pass: clear to 0, then (composite view only: `lightCount` > 0 or not) the ambient
+  /// triangle and `lightCount` proxies, lights 0 .. lightCount - 1 of frameSet's light buffer.
   void record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet, const gpu::DescriptorSet& gbufferSet,
               std::uint32_t lightCount, bool composite) const;
 
@@ -69,20 +61,10 @@ class VolumeLighting {
   [[nodiscard]] VkFormat format() const { return pass_.desc().attachments.at(0).format; }
 
  private:
-  static constexpr std::uint32_t kCullHeaderWords = 8;  // the indirect command, padded (volume_cull.glsl)
-  static constexpr std::uint32_t kCullTileSize = 128;   // pixels per cull workgroup side (kCoarseSize)
-
-  void recordCull(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet, const gpu::DescriptorSet& gbufferSet,
-                  std::uint32_t lightCount) const;
-
   bool depthTested_;  // first: the pass and the pipeline depend on it
   gpu::RenderPass pass_;
   gpu::Pipeline ambientPipeline_;
-  gpu::DescriptorSetLayout cullLayout_;  // set 2 of the proxies and the cull: the light list
   gpu::Pipeline volumePipeline_;
-  gpu::ComputePipeline cullPipeline_;
-  gpu::DescriptorSet cullSet_;
-  core::Buffer cullList_;  // the indirect command, the listed lights, their flags (volume_cull.glsl)
   LightProxy proxy_;
   core::Buffer proxyVertices_;
   core::Buffer proxyIndices_;
