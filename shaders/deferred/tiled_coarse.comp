@@ -1,7 +1,7 @@
 #version 450
 // `deferred-tiled`, first pass: one 16x16 workgroup per 128x128-pixel coarse tile (8x8 fine tiles).
 //   1. The coarse tile's bounds (tile_cull.glsl) over all its covered pixels, 64 per thread (each
-//      thread reduces its own in registers, then merges them with three shared atomics).
+//      thread reduces its own in registers, then merges them with eight shared atomics).
 //   2. Every light tested against the coarse tile's volume (the same padded test as the fine pass);
 //      the kept indices go to the tile's list in the coarse buffer: word `index` holds the count,
 //      coarseListBase(index) + k the k-th kept light. A count above kCoarseCapacity keeps only the
@@ -28,16 +28,7 @@ void main() {
   barrier();
 
   uvec2 origin = gl_WorkGroupID.xy * kCoarseSize;
-  PartialBounds bounds = emptyBounds();
-  for (uint j = 0u; j < kCoarseTiles; ++j) {
-    for (uint i = 0u; i < kCoarseTiles; ++i) {
-      uvec2 pixel = origin + gl_LocalInvocationID.xy + uvec2(i, j) * kTileSize;
-      if (pixel.x >= frame.width || pixel.y >= frame.height) continue;
-      vec4 s = texelFetch(gPosition, ivec2(pixel), 0);
-      if (s.w != 0.0) bounds = grownBounds(bounds, s.xyz);
-    }
-  }
-  addToTileBounds(bounds);
+  addCoarseTileBounds(gPosition, origin);
   barrier();
 
   uint index = gl_WorkGroupID.y * coarseGrid().x + gl_WorkGroupID.x;

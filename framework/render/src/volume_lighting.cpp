@@ -66,47 +66,47 @@ gpu::PipelineDesc volumeDesc(const std::vector<VkDescriptorSetLayout>& sets, boo
   return d;
 }
 
-std::vector<std::byte> proxyBytes() {
-  const std::vector<glm::vec3> triangles = lightProxyTriangles();
-  const auto bytes = std::as_bytes(std::span(triangles));
+template <typename T>
+std::vector<std::byte> bytesOf(const std::vector<T>& values) {
+  const auto bytes = std::as_bytes(std::span(values));
   return {bytes.begin(), bytes.end()};
 }
 
 }  // namespace
 
-std::vector<glm::vec3> lightProxyTriangles() {
+LightProxy lightProxy() {
   // The icosahedron: 12 vertices (0, +-1, +-t) cyclically, t the golden ratio; 20 faces.
   const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
-  std::vector<glm::vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                              {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  for (glm::vec3& p : v) p = glm::normalize(p);
-  std::vector<std::array<std::uint32_t, 3>> faces = {
+  LightProxy proxy;
+  proxy.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  for (glm::vec3& p : proxy.vertices) p = glm::normalize(p);
+  const std::array<std::array<std::uint32_t, 3>, 20> faces = {{
       {0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-      {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
-  // The faces as they are, not subdivided: 20 triangles per light. Its inscribed sphere is 0.79 of
-  // its circumscribed one, so the proxy covers ~21% more volume than the light sphere (one
-  // subdivision: 80 triangles, ~5%); on a CPU rasteriser, per-triangle set-up of thousands of small
-  // proxies costs more than that overdraw (lavapipe: see bench/README.md, fixed coverage).
-  const std::vector<std::array<std::uint32_t, 3>>& split = faces;
+      {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}}};
+  // The faces as they are, not subdivided: 20 triangles per light, indexed (12 vertices to shade, not
+  // 60). Its inscribed sphere is 0.79 of its circumscribed one, so the proxy covers ~21% more volume
+  // than the light sphere (one subdivision: 80 triangles, ~5%); on a CPU rasteriser, per-triangle
+  // set-up of thousands of small proxies costs more than that overdraw (lavapipe: see
+  // bench/README.md, fixed coverage).
   // Counter-clockwise from outside (the normal cross(b - a, c - a) points away from the centre),
   // and the inscribed radius: the smallest centre-to-face-plane distance.
-  std::vector<glm::vec3> triangles;
   double inscribed = std::numeric_limits<double>::max();
-  for (const auto& [a, b, c] : split) {
-    glm::dvec3 pa(v[a]), pb(v[b]), pc(v[c]);
+  for (auto [a, b, c] : faces) {
+    const glm::dvec3 pa(proxy.vertices[a]), pb(proxy.vertices[b]), pc(proxy.vertices[c]);
     glm::dvec3 n = glm::cross(pb - pa, pc - pa);
     if (glm::dot(n, pa) < 0.0) {
-      std::swap(pb, pc);
+      std::swap(b, c);
       n = -n;
     }
     inscribed = std::min(inscribed, glm::dot(glm::normalize(n), pa));
-    triangles.insert(triangles.end(), {glm::vec3(pa), glm::vec3(pb), glm::vec3(pc)});
+    proxy.indices.insert(proxy.indices.end(), {a, b, c});
   }
   // Scale so the inscribed radius is 1, plus 1% so that float rounding of the scaled vertices (and
   // of the shader's centre + radius * vertex) cannot bring a face inside the light sphere.
   const float scale = static_cast<float>(1.01 / inscribed);
-  for (glm::vec3& p : triangles) p *= scale;
-  return triangles;
+  for (glm::vec3& p : proxy.vertices) p *= scale;
+  return proxy;
 }
 
 VolumeLighting::VolumeLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
@@ -116,8 +116,11 @@ VolumeLighting::VolumeLighting(const core::Context& context, const gpu::Descript
       ambientPipeline_(context, pass_,
                        fullscreenPipelineDesc("deferred/volume_ambient.frag", {frameLayout.handle(), gbufferLayout.handle()})),
       volumePipeline_(context, pass_, volumeDesc({frameLayout.handle(), gbufferLayout.handle()}, depthTested_)),
-      proxy_(core::Buffer::withData(context, proxyBytes(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, core::MemoryKind::DeviceLocal)),
-      proxyVertexCount_(static_cast<std::uint32_t>(proxy_.size() / sizeof(glm::vec3))) {}
+      proxy_(lightProxy()),
+      proxyVertices_(core::Buffer::withData(context, bytesOf(proxy_.vertices), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                            core::MemoryKind::DeviceLocal)),
+      proxyIndices_(core::Buffer::withData(context, bytesOf(proxy_.indices), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                           core::MemoryKind::DeviceLocal)) {}
 
 bool VolumeLighting::prepare(const core::RenderTarget& target, const core::Image& depth) {
   return depthTested_ ? pass_.prepare(target, {&depth}) : pass_.prepare(target);
@@ -135,12 +138,13 @@ void VolumeLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& frame
       volumePipeline_.bind(cmd);
       frameSet.bind(cmd, volumePipeline_.layout(), 0, 0);
       gbufferSet.bind(cmd, volumePipeline_.layout(), 1, 0);
-      const VkBuffer buffer = proxy_.handle();
+      const VkBuffer buffer = proxyVertices_.handle();
       const VkDeviceSize offset = 0;
       vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
+      vkCmdBindIndexBuffer(cmd, proxyIndices_.handle(), 0, VK_INDEX_TYPE_UINT32);
       const std::uint32_t depthTested = depthTested_ ? 1u : 0u;
       volumePipeline_.push(cmd, &depthTested, sizeof(depthTested));
-      vkCmdDraw(cmd, proxyVertexCount_, lightCount, 0, 0);
+      vkCmdDrawIndexed(cmd, static_cast<std::uint32_t>(proxy_.indices.size()), lightCount, 0, 0, 0);
     }
   }
   gpu::RenderPass::end(cmd);

@@ -22,13 +22,20 @@
 
 namespace fw::render {
 
-/// The light proxy: the icosahedron (20 faces) as a triangle list,
+/// The light proxy: the icosahedron (12 vertices, 20 faces) as an indexed triangle list,
 /// counter-clockwise seen from outside, scaled so that its inscribed radius (the smallest distance
 /// from the centre to a face plane) is at least 1: scaled by a light's radius, it covers the light's sphere.
-[[nodiscard]] std::vector<glm::vec3> lightProxyTriangles();
+struct LightProxy {
+  std::vector<glm::vec3> vertices;     ///< the corners
+  std::vector<std::uint32_t> indices;  ///< three per triangle, into vertices
+};
+
+/// The proxy every light volume draws (see LightProxy).
+[[nodiscard]] LightProxy lightProxy();
 
 class VolumeLighting {
  public:
+
   /// The pass and its two pipelines over set 0 `frameLayout` (DeferredFrame) and set 1 `gbufferLayout`
   /// (the three G-buffer samplers); the accumulation format is RGBA32F where the device blends it,
   /// else RGBA16F (whose blending Vulkan guarantees).
@@ -58,8 +65,9 @@ class VolumeLighting {
   gpu::RenderPass pass_;
   gpu::Pipeline ambientPipeline_;
   gpu::Pipeline volumePipeline_;
-  core::Buffer proxy_;
-  std::uint32_t proxyVertexCount_;
+  LightProxy proxy_;
+  core::Buffer proxyVertices_;
+  core::Buffer proxyIndices_;
 };
 
 }  // namespace fw::render
