@@ -6,7 +6,6 @@
 #include "fw/base/error.hpp"
 
 #include <algorithm>
-#include <array>
 #include <string>
 #include <variant>
 

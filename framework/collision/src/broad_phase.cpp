@@ -552,7 +552,6 @@ void BroadPhase::orderLeafBounds() {
   }
 }
 
-
 void BroadPhase::refitNodes() {
   orderLeafBounds();
   refitBounds(nodes_, orderedBounds_);
