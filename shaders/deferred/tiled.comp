@@ -11,12 +11,15 @@
 //      list that holds the kept lights themselves (copied once, so the pixels' loop reads shared
 //      memory, not the light buffer), the tile's pixels shade with that chunk's list, and the next
 //      chunk reuses the list: the list never overflows, so no light is ever dropped, whatever the count.
-//      Each pixel walks the list on its own: it skips, with the cheap distance test of
-//      light_reach.glsl, the lights whose term is exactly 0 at its point, and evaluates the formula
-//      only for the others. The skip is a loop, not an `if` around the formula, on purpose: a SIMD
-//      CPU device (lavapipe) runs both sides of an `if` under a lane mask, so an `if` saves nothing,
-//      while a loop runs only as long as one of its lanes still needs it; a group of pixels then pays
-//      the formula about as often as the lights reaching its pixels, not once per light of the tile.
+//      Each pixel walks the list in windows of 32 lights: first, for every light of the window (the
+//      same light in every thread), the cheap distance test of light_reach.glsl sets a bit where the
+//      light's term can be non-zero at the pixel's point; then it evaluates the formula only for its
+//      set bits, lowest first. Both are loops, not an `if` around the formula, on purpose: a SIMD CPU
+//      device (lavapipe) runs both sides of an `if` under a lane mask, so an `if` saves nothing, while
+//      a loop runs only as long as one of its lanes still needs it. A group of pixels then pays the
+//      formula about as often as the lights reaching its pixels, not once per light of the tile, and
+//      the test loop reads the same light in every lane (no per-lane gather, which lavapipe pays per
+//      lane and which made a per-pixel skip loop cost more than the formula once lights are small).
 //   4. Each pixel writes its linear lit value (ambient * albedo + the sum of its tile's lights, the
 //      formula of lighting.glsl, unchanged) to an RGBA32F storage image; resolve.frag then writes the
 //      target through viewOutput(), exactly like lighting.frag. Pixels outside the image (sizes not a
@@ -87,16 +90,19 @@ void main() {
         }
       }
       barrier();
-      // Shade: every covered pixel of the tile with this chunk's list, skipping the lights whose term
-      // is exactly 0 there (light_reach.glsl) in the inner loop.
-      uint count = covered ? tileLightCount : 0u;
-      uint j = 0u;
-      for (;;) {
-        while (j < count && !sphereMayReach(tileSpheres[j], x)) ++j;
-        if (j >= count) break;
-        lit += pointLightContribution(PointLight(tileSpheres[j], tileColours[j]), x, N, V, g.albedo.rgb, g.albedo.a,
-                                      g.normal.w);
-        ++j;
+      // Shade: every covered pixel of the tile with this chunk's list, window by window (see 3.).
+      uint count = tileLightCount;
+      for (uint first = 0u; first < count; first += 32u) {
+        uint window = min(32u, count - first);
+        uint reaching = 0u;  // bit k: light first + k may reach x
+        for (uint k = 0u; k < window; ++k) reaching |= (sphereMayReach(tileSpheres[first + k], x) ? 1u : 0u) << k;
+        if (!covered) reaching = 0u;
+        while (reaching != 0u) {
+          uint j = first + uint(findLSB(reaching));
+          reaching &= reaching - 1u;
+          lit += pointLightContribution(PointLight(tileSpheres[j], tileColours[j]), x, N, V, g.albedo.rgb, g.albedo.a,
+                                        g.normal.w);
+        }
       }
       barrier();
       if (thread == 0u) tileLightCount = 0u;

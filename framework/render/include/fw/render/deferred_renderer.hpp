@@ -40,10 +40,12 @@
 //   Two levels lose nothing: a coarse tile's stored points include each of its tiles', so its depth
 //   slab contains theirs, its planes enclose theirs and its pad is at least theirs; any light the
 //   fine test keeps, the coarse test kept. Each pixel skips a listed light where the formula is
-//   exactly 0 (|c - x| >= 1.0001 R: q = d / R > 1 despite division rounding; light_reach.glsl) in an
-//   inner loop, not an `if` (a SIMD CPU device such as lavapipe runs both sides of an `if` under a
-//   lane mask, but leaves a loop once no lane needs it: a group of pixels pays the formula about as
-//   often as the most lights reaching one of its pixels, not once per light of the tile), and
+//   exactly 0 (|c - x| >= 1.0001 R: q = d / R > 1 despite division rounding; light_reach.glsl): per
+//   window of 32 listed lights it sets a bit for each light that may reach it, then loops over its
+//   set bits, not an `if` around the formula (a SIMD CPU device such as lavapipe runs both sides of
+//   an `if` under a lane mask, but leaves a loop once no lane needs it: a group of pixels pays the
+//   formula about as often as the most lights reaching one of its pixels, not once per light of the
+//   tile), and
 //   stores its LINEAR lit value (ambient * albedo + its tile's lights) in an RGBA32F storage image
 //   (the lit image: storage support for RGBA32F is mandatory, the target's format may have none);
 //   the last pass (resolve.frag) encodes it with viewOutput(). Passes marked: "gbuffer", "lighting"
