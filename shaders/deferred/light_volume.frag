@@ -13,7 +13,8 @@ layout(set = 1, binding = 2) uniform sampler2D gAlbedo;
 // Early tests: the depth test (where the pipeline has one) rejects before the G-buffer fetches.
 layout(early_fragment_tests) in;
 
-layout(location = 0) flat in uint inLight;
+layout(location = 0) flat in vec4 inSphere;  // the light (light_volume.vert)
+layout(location = 1) flat in vec4 inColour;
 
 layout(location = 0) out vec4 outLinear;
 
@@ -22,10 +23,10 @@ void main() {
   vec4 position = texelFetch(gPosition, texel, 0);
   if (position.w == 0.0) discard;
   // Beyond the radius the term is exactly 0: skip the other fetches and the formula.
-  if (!lightMayReach(lights.items[inLight], position.xyz)) discard;
+  if (!sphereMayReach(inSphere, position.xyz)) discard;
   vec4 normal = texelFetch(gNormal, texel, 0);
   vec4 albedo = texelFetch(gAlbedo, texel, 0);
   vec3 V = normalize(frame.cameraPosition.xyz - position.xyz);
-  outLinear = vec4(pointLightContribution(lights.items[inLight], position.xyz, normal.xyz, V, albedo.rgb, albedo.a,
-                                          normal.w), 0.0);
+  PointLight light = PointLight(inSphere, inColour);
+  outLinear = vec4(pointLightContribution(light, position.xyz, normal.xyz, V, albedo.rgb, albedo.a, normal.w), 0.0);
 }

@@ -19,6 +19,7 @@
 //     to the box; the pad only absorbs the rounding of the distance itself (a few ulp, far below it).
 // A coarse tile's pixels are a superset of each of its fine tiles', so its bounds contain theirs and
 // its pad is at least theirs: every light a fine tile's test keeps, the coarse test keeps too.
+#include "light_reach.glsl"  // the pads
 
 const uint kTileSize = 16u;                  // fine tile side in pixels, = the workgroup side
 const uint kCoarseTiles = 8u;                // fine tiles per coarse tile side
@@ -26,8 +27,6 @@ const uint kCoarseSize = kTileSize * kCoarseTiles;  // 128 pixels
 /// Entries of a coarse tile's list (TiledLighting::kCoarseCapacity must match); a tile with more
 /// lights stores only its count, and the fine pass then reads all lights (nothing is ever dropped).
 const uint kCoarseCapacity = 8192u;
-const float kStoragePad = 1.0 / 512.0;       // 2^-9: twice the half-float rounding bound
-const float kArithmeticPad = 1.0 / 65536.0;
 
 shared uint tileMinDepthBits;  // floatBitsToUint of the covered pixels' smallest zView
 shared uint tileMaxDepthBits;  // ... largest zView

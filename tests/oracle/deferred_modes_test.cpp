@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -143,6 +144,26 @@ TEST_F(DeferredModes, LightVolumeCutByTheNearPlaneMatchesTheFullScreenLoop) {
   const scene::PointLight cut =
       test_scenes::light(s.camera.position + 0.3f * forward + 1.7f * right, {1.0f, 0.6f, 0.3f}, 3.0f, 1.6f);
   expectLightsMatchDeferred(s, {cut}, 0.1, "near_cut");
+}
+
+// Lights whose centres lie behind the camera plane, around the camera (outside every sphere), and
+// that still reach the floor in view: a cull that dropped a light behind the camera, or trusted the
+// projected rectangle of a bounding box partly behind it (x / w with w < 0 lands on the wrong side;
+// volume_tiles.glsl tests every tile then), would lose them.
+TEST_F(DeferredModes, LightsBehindTheCameraPlaneThatReachTheViewAreKept) {
+  scene::Scene s = randomLights(1, 19);
+  s.camera = test_scenes::camera({0.0f, 0.6f, 1.5f}, {0.0f, 0.0f, -1.0f}, 60.0f, 0.5f, 20.0f);
+  const glm::vec3 forward = glm::normalize(s.camera.target - s.camera.position);
+  const glm::vec3 right = glm::normalize(glm::cross(forward, s.camera.up));
+  const glm::vec3 up = glm::cross(right, forward);
+  std::vector<scene::PointLight> lights;
+  for (int k = 0; k < 8; ++k) {
+    const float angle = 0.785398f * static_cast<float>(k);
+    const glm::vec3 side = std::cos(angle) * right + std::sin(angle) * up;
+    const glm::vec3 colour(0.4f + 0.075f * static_cast<float>(k), 0.9f - 0.075f * static_cast<float>(k), 0.6f);
+    lights.push_back(test_scenes::light(s.camera.position - 0.4f * forward + 0.9f * side, colour, 1.5f, 1.6f));
+  }
+  expectLightsMatchDeferred(s, lights, 0.1, "behind_camera");
 }
 
 // A far plane at 4.6 cuts the far part of the floor and a light sphere whose centre lies beyond it:

@@ -72,7 +72,7 @@ DeferredRenderer::DeferredRenderer(const core::Context& context, const GpuScene&
       sampler_(gpu::createSampler(context, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_FILTER_NEAREST)),
       lightCounts_(framesInFlight, 0) {
   if (mode_ == "deferred-tiled") tiled_.emplace(context, frame_.layout(), gbufferLayout_);
-  if (mode_ == "deferred-volumes") volumes_.emplace(context, frame_.layout(), gbufferLayout_);
+  if (mode_ == "deferred-volumes") volumes_.emplace(context, frame_.layout(), gbufferLayout_, framesInFlight);
   prepareTarget();
 }
 
@@ -113,7 +113,7 @@ void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std
 
   // Tiled and volumes: the lighting stage sums the linear lit value into its lit image.
   if (tiled_) tiled_->record(cmd, frameSet, gbufferSet_);
-  if (volumes_) volumes_->record(cmd, frameSet, gbufferSet_, lightCounts_.at(frameIndex), view_ == DebugView::Composite);
+  if (volumes_) volumes_->record(cmd, frameIndex, frameSet, gbufferSet_, lightCounts_.at(frameIndex), view_ == DebugView::Composite);
   if (tiled_ || volumes_) markPass(cmd, "lighting");
 
   // Last pass, per pixel from the G-buffer: `deferred` lights (or writes a view) here; the other

@@ -66,6 +66,9 @@ gpu::PipelineDesc volumeDesc(const std::vector<VkDescriptorSetLayout>& sets, boo
   return d;
 }
 
+// The cull's buffers: written by the computes, read by the proxies' vertex shader.
+constexpr VkShaderStageFlags kCullStages = VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_VERTEX_BIT;
+
 template <typename T>
 std::vector<std::byte> bytesOf(const std::vector<T>& values) {
   const auto bytes = std::as_bytes(std::span(values));
@@ -110,24 +113,92 @@ LightProxy lightProxy() {
 }
 
 VolumeLighting::VolumeLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
-                               const gpu::DescriptorSetLayout& gbufferLayout)
-    : depthTested_(context.enabledFeatures().depthClamp == VK_TRUE),
+                               const gpu::DescriptorSetLayout& gbufferLayout, std::uint32_t framesInFlight)
+    : context_(context),
+      depthTested_(context.enabledFeatures().depthClamp == VK_TRUE),
       pass_(context, accumulationDesc(context, depthTested_)),
       ambientPipeline_(context, pass_,
                        fullscreenPipelineDesc("deferred/volume_ambient.frag", {frameLayout.handle(), gbufferLayout.handle()})),
-      volumePipeline_(context, pass_, volumeDesc({frameLayout.handle(), gbufferLayout.handle()}, depthTested_)),
+      cullLayout_(context, {{0, gpu::DescriptorKind::StorageBuffer, kCullStages, 0}, {1, gpu::DescriptorKind::StorageBuffer, kCullStages, 0}}),
+      tilesPipeline_(context, "deferred/volume_tiles.comp", {frameLayout.handle(), gbufferLayout.handle(), cullLayout_.handle()}),
+      cullPipeline_(context, "deferred/volume_cull.comp", {frameLayout.handle(), gbufferLayout.handle(), cullLayout_.handle()}),
+      volumePipeline_(context, pass_,
+                      volumeDesc({frameLayout.handle(), gbufferLayout.handle(), cullLayout_.handle()}, depthTested_)),
       proxy_(lightProxy()),
       proxyVertices_(core::Buffer::withData(context, bytesOf(proxy_.vertices), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                                             core::MemoryKind::DeviceLocal)),
       proxyIndices_(core::Buffer::withData(context, bytesOf(proxy_.indices), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                                           core::MemoryKind::DeviceLocal)) {}
-
-bool VolumeLighting::prepare(const core::RenderTarget& target, const core::Image& depth) {
-  return depthTested_ ? pass_.prepare(target, {&depth}) : pass_.prepare(target);
+                                           core::MemoryKind::DeviceLocal)) {
+  if (framesInFlight == 0) throw Error("VolumeLighting: framesInFlight must be at least 1");
+  slots_.reserve(framesInFlight);
+  for (std::uint32_t i = 0; i < framesInFlight; ++i) slots_.push_back({gpu::DescriptorSet(context, cullLayout_, 1), std::nullopt});
 }
 
-void VolumeLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet,
-                            const gpu::DescriptorSet& gbufferSet, std::uint32_t lightCount, bool composite) const {
+bool VolumeLighting::prepare(const core::RenderTarget& target, const core::Image& depth) {
+  const bool rebuilt = depthTested_ ? pass_.prepare(target, {&depth}) : pass_.prepare(target);
+  if (rebuilt || !tiles_) {
+    // The old buffer goes first: the previous frames using it have finished (a resize waits).
+    const VkExtent2D extent = pass_.attachment(0).extent();
+    const VkDeviceSize tiles = VkDeviceSize{(extent.width + kTileSize - 1) / kTileSize} * ((extent.height + kTileSize - 1) / kTileSize);
+    tiles_.reset();
+    tiles_.emplace(context_, tiles * 2 * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryKind::DeviceLocal);
+    for (Slot& slot : slots_) slot.set.setBuffer(0, tiles_->handle());
+  }
+  return rebuilt;
+}
+
+void VolumeLighting::recordCull(VkCommandBuffer cmd, Slot& slot, const gpu::DescriptorSet& frameSet,
+                                const gpu::DescriptorSet& gbufferSet, std::uint32_t lightCount) {
+  const VkDeviceSize answers = VkDeviceSize{lightCount} * sizeof(std::uint32_t);
+  if (!slot.lightReaches || slot.lightReaches->size() < answers) {
+    // More lights than this slot's buffer holds: a new buffer (the slot's previous frame has finished).
+    slot.lightReaches.emplace(context_, answers, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryKind::DeviceLocal);
+    slot.set.setBuffer(1, slot.lightReaches->handle());
+  }
+
+  // Before: the G-buffer pass's colour writes (and its final layout transition, which its exit
+  // dependency orders before the fragment stage) visible to the compute's reads, and the previous
+  // frame's proxies done reading the boxes this pass overwrites.
+  VkMemoryBarrier before{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  before.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  before.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+  vkCmdPipelineBarrier(cmd,
+                       VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
+                           VK_PIPELINE_STAGE_VERTEX_SHADER_BIT,
+                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &before, 0, nullptr, 0, nullptr);
+  const VkDescriptorSet sets[3] = {frameSet.handle(0), gbufferSet.handle(0), slot.set.handle(0)};
+
+  // The tile boxes: one thread per tile, 8 x 8 threads per workgroup.
+  tilesPipeline_.bind(cmd);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tilesPipeline_.layout(), 0, 3, sets, 0, nullptr);
+  const VkExtent2D extent = pass_.attachment(0).extent();
+  constexpr std::uint32_t kGroupPixels = 8 * kTileSize;
+  vkCmdDispatch(cmd, (extent.width + kGroupPixels - 1) / kGroupPixels, (extent.height + kGroupPixels - 1) / kGroupPixels, 1);
+
+  // The boxes before the light pass reads them.
+  VkMemoryBarrier boxes{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  boxes.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+  boxes.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &boxes, 0,
+                       nullptr, 0, nullptr);
+
+  // The lights: one thread per light, 64 per workgroup.
+  cullPipeline_.bind(cmd);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cullPipeline_.layout(), 0, 3, sets, 0, nullptr);
+  vkCmdDispatch(cmd, (lightCount + 63) / 64, 1, 1);
+
+  // The answers before the proxies' vertex shaders read them.
+  VkMemoryBarrier answered{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  answered.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+  answered.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_VERTEX_SHADER_BIT, 0, 1, &answered, 0,
+                       nullptr, 0, nullptr);
+}
+
+void VolumeLighting::record(VkCommandBuffer cmd, std::uint32_t frameIndex, const gpu::DescriptorSet& frameSet,
+                            const gpu::DescriptorSet& gbufferSet, std::uint32_t lightCount, bool composite) {
+  Slot& slot = slots_.at(frameIndex);
+  if (composite && lightCount > 0) recordCull(cmd, slot, frameSet, gbufferSet, lightCount);
   pass_.begin(cmd, 0);
   if (composite) {
     ambientPipeline_.bind(cmd);
@@ -138,6 +209,7 @@ void VolumeLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& frame
       volumePipeline_.bind(cmd);
       frameSet.bind(cmd, volumePipeline_.layout(), 0, 0);
       gbufferSet.bind(cmd, volumePipeline_.layout(), 1, 0);
+      slot.set.bind(cmd, volumePipeline_.layout(), 2, 0);
       const VkBuffer buffer = proxyVertices_.handle();
       const VkDeviceSize offset = 0;
       vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);

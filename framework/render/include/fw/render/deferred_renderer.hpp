@@ -51,7 +51,14 @@
 //   the last pass (resolve.frag) encodes it with viewOutput(). Passes marked: "gbuffer", "lighting"
 //   (both computes), "resolve".
 //
-//   mode "deferred-volumes" (VolumeLighting, shaders/deferred/light_volume.* + volume_ambient.frag):
+//   mode "deferred-volumes" (VolumeLighting, shaders/deferred/light_volume.* + volume_ambient.frag +
+//   volume_tiles.comp + volume_cull.comp): first (composite view, with lights) the light cull, two
+//   computes: one thread per 16x16-pixel tile reduces the world box of its stored points, then one
+//   thread per light tests its sphere against the boxes of the tiles its projection can touch
+//   (volume_tiles.glsl, lightReachesAStoredPoint: the rectangle of the projected corners of its
+//   padded bounding box, grown by a pixel, or every tile where a corner is not in front of the camera)
+//   and writes one answer per light; a light that reaches no stored point (hovering over a floor,
+//   hidden, off screen) collapses its proxy outside the clip volume, so it costs no fragment. Then
 //   a render pass into a LINEAR accumulation image (RGBA32F where the device blends it, else
 //   RGBA16F; never the 8-bit target, whose sRGB-encoded bytes must not be summed), cleared to 0:
 //   a full-screen triangle writes ambient * albedo per covered pixel, then one instanced sphere proxy
@@ -70,9 +77,10 @@
 //   volume cut by it still lights the surfaces in front; exits nearer than the near plane clamp to 0
 //   and have no stored surface before them. Without depthClamp: no depth test and z_clip = w - near
 //   (the infinite-far-plane projection; near clips, far never does). A fragment whose texel is
-//   beyond the radius (light_reach.glsl, exactly 0 there) is discarded before the other fetches.
+//   beyond the radius (light_reach.glsl, exactly 0 there) is discarded before the other fetches;
+//   the light reaches the fragment shader as flat values from the vertex shader, not as an index.
 //   The last pass (resolve.frag) encodes the sum with viewOutput(); the views other than composite
-//   skip the lights. Passes marked: "gbuffer", "lighting" (the accumulation pass), "resolve".
+//   skip the lights. Passes marked: "gbuffer", "lighting" (the cull and the accumulation pass), "resolve".
 //
 // Both lit images hold linear values in float; the resolve is the only place a value is encoded, as
 // lighting.frag does, so the three modes differ only in the order in which float terms are summed.

@@ -1,8 +1,11 @@
 // fw::render::VolumeLighting: the lighting stage of mode `deferred-volumes` (see
-// deferred_renderer.hpp for the whole mode): a render pass into a linear floating-point
-// accumulation image, first ambient * albedo per covered pixel (a full-screen triangle), then one
-// instanced sphere proxy per light whose back faces add that light's contribution (blend ONE, ONE).
-// DeferredRenderer's resolve pass encodes the result into the target.
+// deferred_renderer.hpp for the whole mode): two compute passes, one that reduces the world box of
+// the stored points of every 16x16-pixel G-buffer tile (shaders/deferred/volume_tiles.comp), one that
+// tests every light against the boxes its projection touches (volume_cull.comp), then a render pass
+// into a linear floating-point accumulation image, first ambient * albedo per covered pixel (a
+// full-screen triangle), then one instanced sphere proxy per light whose back faces add that light's
+// contribution (blend ONE, ONE); a light whose sphere reaches none of the tile boxes its projection
+// touches draws nothing. DeferredRenderer's resolve pass encodes the result into the target.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -10,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "fw/core/buffer.hpp"
@@ -35,23 +39,31 @@ struct LightProxy {
 
 class VolumeLighting {
  public:
+  /// Pixels per side of a G-buffer tile whose box the lights are tested against (kVolumeTileSize in
+  /// shaders/include/volume_tiles.glsl).
+  static constexpr std::uint32_t kTileSize = 16;
 
-  /// The pass and its two pipelines over set 0 `frameLayout` (DeferredFrame) and set 1 `gbufferLayout`
-  /// (the three G-buffer samplers); the accumulation format is RGBA32F where the device blends it,
-  /// else RGBA16F (whose blending Vulkan guarantees).
+  /// The pass, its two pipelines and the two cull computes over set 0 `frameLayout` (DeferredFrame),
+  /// set 1 `gbufferLayout` (the three G-buffer samplers) and set 2 the cull's buffers (one set and one
+  /// per-light buffer per frame slot, like DeferredFrame's lights); the accumulation format is
+  /// RGBA32F where the device blends it, else RGBA16F (whose blending Vulkan guarantees).
   VolumeLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
-                 const gpu::DescriptorSetLayout& gbufferLayout);
+                 const gpu::DescriptorSetLayout& gbufferLayout, std::uint32_t framesInFlight);
 
-  /// (Re)creates the accumulation image for `target`'s extent if it changed, and points the pass at
+  /// (Re)creates the accumulation image and the tile boxes for `target`'s extent if it changed, and points the pass at
   /// `depth` (the G-buffer's D32 depth, in DEPTH_STENCIL_ATTACHMENT_OPTIMAL before and after) where
   /// the proxies are depth-tested; returns true if it rebuilt.
   bool prepare(const core::RenderTarget& target, const core::Image& depth);
   /// True where the proxies are depth-tested against the G-buffer depth (the device has depthClamp).
   [[nodiscard]] bool depthTested() const { return depthTested_; }
-  /// Records the pass: clear to 0, then (composite view only: `lightCount` > 0 or not) the ambient
+  /// Records, for frame slot `frameIndex` (composite view with lights), the cull: a barrier (the
+  /// G-buffer's writes and the previous frame's proxy reads before it), the tile pass, a barrier, the
+  /// light pass (its per-light buffer grown first where `lightCount` outgrew it: the slot's previous
+  /// frame has finished), a barrier (its answers before the proxies' vertex shaders); then the
+  /// accumulation pass: clear to 0, then (composite view only: `lightCount` > 0 or not) the ambient
   /// triangle and `lightCount` proxies, lights 0 .. lightCount - 1 of frameSet's light buffer.
-  void record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet, const gpu::DescriptorSet& gbufferSet,
-              std::uint32_t lightCount, bool composite) const;
+  void record(VkCommandBuffer cmd, std::uint32_t frameIndex, const gpu::DescriptorSet& frameSet,
+              const gpu::DescriptorSet& gbufferSet, std::uint32_t lightCount, bool composite);
 
   /// The accumulation image (linear ambient + lights per pixel; composite view only).
   [[nodiscard]] const core::Image& litImage() const { return pass_.attachment(0); }
@@ -61,10 +73,25 @@ class VolumeLighting {
   [[nodiscard]] VkFormat format() const { return pass_.desc().attachments.at(0).format; }
 
  private:
-  bool depthTested_;  // first: the pass and the pipeline depend on it
+  /// Per frame slot: set 2 (the shared tile boxes, the slot's per-light answers) and that buffer.
+  struct Slot {
+    gpu::DescriptorSet set;
+    std::optional<core::Buffer> lightReaches;  // one uint per light (volume_tiles.glsl)
+  };
+
+  void recordCull(VkCommandBuffer cmd, Slot& slot, const gpu::DescriptorSet& frameSet,
+                  const gpu::DescriptorSet& gbufferSet, std::uint32_t lightCount);
+
+  const core::Context& context_;
+  bool depthTested_;  // before the pass and the pipelines, which depend on it
   gpu::RenderPass pass_;
   gpu::Pipeline ambientPipeline_;
+  gpu::DescriptorSetLayout cullLayout_;  // set 2 of the computes and the proxies (volume_tiles.glsl)
+  gpu::ComputePipeline tilesPipeline_;
+  gpu::ComputePipeline cullPipeline_;
   gpu::Pipeline volumePipeline_;
+  std::optional<core::Buffer> tiles_;  // two vec4 per tile (volume_tiles.glsl), shared by the slots
+  std::vector<Slot> slots_;
   LightProxy proxy_;
   core::Buffer proxyVertices_;
   core::Buffer proxyIndices_;
