@@ -16,8 +16,8 @@
 // A light that can reach no stored point (volume_cull.comp's answer: its sphere against the world
 // boxes of the G-buffer tiles its projection touches) collapses its proxy to a point outside the
 // clip volume, so it costs no set-up and no fragment: a light hovering over a floor, hidden or off
-// screen. The light itself reaches the
-// fragment shader as flat values, not as an index, so that no fragment reads the light buffer.
+// screen. The light itself reaches the fragment shader as flat values, not as an index, so that no
+// fragment reads the light buffer.
 #extension GL_GOOGLE_include_directive : require
 #include "deferred_interface.glsl"
 #define VOLUME_TILES_ACCESS readonly
