@@ -59,6 +59,7 @@
 #include "command.hpp"
 #include "options.hpp"
 #include "fw/cases/cases.hpp"
+#include "fw/core/barrier.hpp"
 #include "fw/core/buffer.hpp"
 #include "fw/core/context.hpp"
 #include "fw/core/handle.hpp"
@@ -346,11 +347,8 @@ class ShadeKernel {
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push_, &push_);
     vkCmdDispatch(cmd, (width_ + 7) / 8, (height_ + 7) / 8, 1);
     // The sums are for a later download (transfer).
-    VkMemoryBarrier written{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-    written.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-    written.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &written, 0,
-                         nullptr, 0, nullptr);
+    fw::core::memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                            VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
     timer.mark(cmd, "lighting");
   }
 

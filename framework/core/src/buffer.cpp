@@ -4,6 +4,8 @@
 #include <string>
 #include <type_traits>
 
+#include "fw/core/barrier.hpp"
+
 namespace fw::core {
 
 DeviceHandle<VkDeviceMemory> allocateMemory(const Context& context, const VkMemoryRequirements& requirements,
@@ -80,11 +82,8 @@ void Buffer::write(std::span<const std::byte> data, VkDeviceSize offset) {
     VkBufferCopy region{0, offset, data.size()};
     vkCmdCopyBuffer(cmd, staging.handle(), buffer_.get(), 1, &region);
     // Make the copy visible to whatever reads the buffer next (vertex input, shaders, transfers).
-    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-    barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    barrier.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 1, &barrier, 0,
-                         nullptr, 0, nullptr);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_ACCESS_MEMORY_READ_BIT);
   });
 }
 
@@ -99,11 +98,8 @@ std::vector<std::byte> Buffer::download() const {
     VkBufferCopy region{0, 0, size_};
     vkCmdCopyBuffer(cmd, buffer_.get(), staging.handle(), 1, &region);
     // Note: a fence wait alone does not make device writes visible to the host; this barrier does.
-    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-    barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0, nullptr, 0,
-                         nullptr);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
   });
   std::memcpy(out.data(), staging.mapped_, size_);
   return out;

@@ -1,5 +1,7 @@
 #include "fw/render/tiled_lighting.hpp"
 
+#include "fw/core/barrier.hpp"
+
 namespace fw::render {
 
 TiledLighting::TiledLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
@@ -57,11 +59,8 @@ void TiledLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameS
   vkCmdDispatch(cmd, (extent.width + kCoarseSize - 1) / kCoarseSize, (extent.height + kCoarseSize - 1) / kCoarseSize, 1);
 
   // The coarse lists before the fine pass reads them.
-  VkMemoryBarrier lists{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  lists.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-  lists.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &lists, 0,
-                       nullptr, 0, nullptr);
+  core::memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
 
   pipeline_.bind(cmd);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout(), 0, 3, sets, 0, nullptr);

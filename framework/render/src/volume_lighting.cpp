@@ -7,6 +7,7 @@
 #include <span>
 #include <utility>
 
+#include "fw/core/barrier.hpp"
 #include "fw/render/deferred_frame.hpp"
 
 namespace fw::render {
@@ -159,13 +160,11 @@ void VolumeLighting::recordCull(VkCommandBuffer cmd, Slot& slot, const gpu::Desc
   // Before: the G-buffer pass's colour writes (and its final layout transition, which its exit
   // dependency orders before the fragment stage) visible to the compute's reads, and the previous
   // frame's proxies done reading the boxes this pass overwrites.
-  VkMemoryBarrier before{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  before.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-  before.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
-  vkCmdPipelineBarrier(cmd,
-                       VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
-                           VK_PIPELINE_STAGE_VERTEX_SHADER_BIT,
-                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &before, 0, nullptr, 0, nullptr);
+  core::memoryBarrier(cmd,
+                      VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
+                          VK_PIPELINE_STAGE_VERTEX_SHADER_BIT,
+                      VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
   const VkDescriptorSet sets[3] = {frameSet.handle(0), gbufferSet.handle(0), slot.set.handle(0)};
 
   // The tile boxes: one thread per tile, 8 x 8 threads per workgroup.
@@ -176,11 +175,8 @@ void VolumeLighting::recordCull(VkCommandBuffer cmd, Slot& slot, const gpu::Desc
   vkCmdDispatch(cmd, (extent.width + kGroupPixels - 1) / kGroupPixels, (extent.height + kGroupPixels - 1) / kGroupPixels, 1);
 
   // The boxes before the light pass reads them.
-  VkMemoryBarrier boxes{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  boxes.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-  boxes.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &boxes, 0,
-                       nullptr, 0, nullptr);
+  core::memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
 
   // The lights: one thread per light, 64 per workgroup.
   cullPipeline_.bind(cmd);
@@ -188,11 +184,8 @@ void VolumeLighting::recordCull(VkCommandBuffer cmd, Slot& slot, const gpu::Desc
   vkCmdDispatch(cmd, (lightCount + 63) / 64, 1, 1);
 
   // The answers before the proxies' vertex shaders read them.
-  VkMemoryBarrier answered{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  answered.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-  answered.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_VERTEX_SHADER_BIT, 0, 1, &answered, 0,
-                       nullptr, 0, nullptr);
+  core::memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_VERTEX_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
 }
 
 void VolumeLighting::record(VkCommandBuffer cmd, std::uint32_t frameIndex, const gpu::DescriptorSet& frameSet,
