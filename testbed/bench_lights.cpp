@@ -5,11 +5,18 @@
 //
 // The scene (built here, seeded): a floor under a grid of the shapes of scenes/assets, seen from
 // above at an angle so that every pixel is covered, and N point lights drawn uniformly in the box
-// over the visible floor (the "scene volume", y in [0.1, 3] m). Two sweeps:
-//   fixed-radius    every light has --radius: lights get denser as N grows;
-//   fixed-coverage  the radius shrinks with N so that about --coverage lights reach a covered pixel:
-//                   r = cbrt(3 K V / (4 pi N)) for density N / V, then calibrated on the measured count
-//                   (r *= cbrt(K / measured), a few rounds; capped at the box's diagonal).
+// over the visible floor (the "scene volume", y in [0.1, 3] m). Three sweeps:
+//   fixed-radius      every light has --radius: lights get denser as N grows;
+//   fixed-coverage    the radius shrinks with N so that about --coverage lights reach a covered pixel:
+//                     r = cbrt(3 K V / (4 pi N)) for density N / V, then calibrated on the measured
+//                     count (r *= cbrt(K / measured), a few rounds; capped at the box's diagonal). The
+//                     lights fill the whole slab, so the proxies' total cross-section N pi r^2 grows as
+//                     N^(1/3) while the light-pixels stay fixed;
+//   surface-coverage  the same target, but each light's height over the floor shrinks with the radius
+//                     (y = 0.1 + u min(r, 2.9), u drawn once per light in [0, 1]): the lights stay
+//                     within reach of the floor, N pi r^2 stays about constant (r *= sqrt(K / measured)).
+//                     Against fixed-coverage it tells a cost that follows the rasterised area of light
+//                     volumes from one that follows their number or size (bench/README.md).
 // Every row reports the MEASURED average number of lights whose sphere holds a covered pixel's world
 // position (the G-buffer's, from the CPU reference's rasteriser: d < R, where lighting.glsl's window
 // is non-zero), over every covered pixel or an even subsample of them (at most 1e8 light tests).
@@ -728,24 +735,43 @@ std::vector<fs::path> writePlots(const fs::path& dir, const std::vector<Row>& ro
 
 // ---- the run ----
 
-/// The radius of `sweep` for `count` lights: fixed, or calibrated to about args.coverage lights per pixel.
+/// The radius of `sweep` for `count` lights: fixed, or calibrated to about args.coverage lights per
+/// pixel. For surface-coverage it also sets the lights' heights for that radius (from the heights
+/// drawLights gave them, read as fractions of the box's height).
 double sweepRadius(const BenchLightsArgs& args, const std::string& sweep, const LightBox& box,
                    std::vector<fw::scene::PointLight>& lights, const ref::GBuffer& gbuffer, const Coverage& coverage) {
   if (sweep == "fixed-radius") return args.radius;
+  const bool surface = sweep == "surface-coverage";
+  const float height = box.hi.y - box.lo.y;
+  std::vector<float> fractions;  // u per light: y = lo.y + u * height (fixed-coverage), u * min(r, height)
+  for (const fw::scene::PointLight& light : lights) fractions.push_back((light.position.y - box.lo.y) / height);
+  const auto place = [&](double r) {
+    if (!surface) return;
+    const float top = std::min(static_cast<float>(r), height);
+    for (std::size_t i = 0; i < lights.size(); ++i) lights[i].position.y = box.lo.y + fractions[i] * top;
+  };
   const double target = std::min(args.coverage, double(lights.size()));
   double r = std::cbrt(3.0 * target * box.volume() / (4.0 * std::numbers::pi * double(lights.size())));
-  for (int round = 0; round < 4; ++round) {
+  for (int round = 0; round < (surface ? 8 : 4); ++round) {
     r = std::min(r, box.diagonal());
+    place(r);
     const double measured = lightsPerPixel(gbuffer, coverage, lights, r);
-    r *= measured > 0.0 ? std::cbrt(target / measured) : 2.0;
+    if (measured <= 0.0) {
+      r *= 2.0;
+    } else {
+      r *= surface ? std::sqrt(target / measured) : std::cbrt(target / measured);
+    }
   }
-  return std::min(r, box.diagonal());
+  r = std::min(r, box.diagonal());
+  place(r);
+  return r;
 }
 
 int runBenchLights(BenchLightsArgs args) {
   if (args.quick) {
     args.counts = "1,16";
     args.sizes = "64x48";
+    args.sweeps = "fixed-radius,fixed-coverage,surface-coverage";
     args.minFrames = args.slowFrames = 3;
   }
   const std::vector<std::uint32_t> counts = parseCounts(args.counts);
@@ -754,7 +780,7 @@ int runBenchLights(BenchLightsArgs args) {
     if (!args.width || !args.height) throw testbed::UsageError("--width and --height go together (or use --sizes)");
     sizes = {{*args.width, *args.height}};
   }
-  const std::vector<std::string> sweeps = parseChoices(args.sweeps, "--sweeps", {"fixed-radius", "fixed-coverage"});
+  const std::vector<std::string> sweeps = parseChoices(args.sweeps, "--sweeps", {"fixed-radius", "fixed-coverage", "surface-coverage"});
   std::vector<std::string> allModes = fw::render::builtRenderModes();
   allModes.emplace_back(kKernel);
   const std::vector<std::string> modes = args.modes.empty() ? allModes : parseChoices(args.modes, "--modes", allModes);
@@ -906,8 +932,9 @@ void testbed::addBenchLightsCommand(CLI::App& program, int& exitStatus) {
       "Times every built render mode (and a bare compute kernel running lighting.glsl's formula over\n"
       "the same frame's G-buffer) on a seeded scene with N random point lights, with Vulkan timestamp\n"
       "queries: the median of --min-frames frames, or of --slow-frames when a frame takes over\n"
-      "--slow-frame-ms. Sweeps: fixed-radius (--radius) and fixed-coverage (the radius shrinks with N\n"
-      "so that about --coverage lights reach a pixel). Every row reports the measured average lights\n"
+      "--slow-frame-ms. Sweeps: fixed-radius (--radius), fixed-coverage (the radius shrinks with N\n"
+      "so that about --coverage lights reach a pixel) and surface-coverage (the same, with the lights'\n"
+      "heights shrinking with the radius). Every row reports the measured average lights\n"
       "per covered pixel. Writes lights.csv, lights.json and one gnuplot PNG per sweep x size into\n"
       "--out; progress on stderr. Exit 0, 1 if the kernel's sums differ from the CPU reference, 2 on\n"
       "bad input.");
@@ -928,13 +955,13 @@ void testbed::addBenchLightsCommand(CLI::App& program, int& exitStatus) {
   cmd->add_option("--height", args->height, "one image size instead of --sizes (with --width)")
       ->type_name("H")
       ->check(CLI::Range(1, 16384));
-  cmd->add_option("--sweeps", args->sweeps, "fixed-radius and/or fixed-coverage")->type_name("S,...")->capture_default_str();
+  cmd->add_option("--sweeps", args->sweeps, "fixed-radius, fixed-coverage and/or surface-coverage")->type_name("S,...")->capture_default_str();
   cmd->add_option("--out", args->out, "results folder")->type_name("DIR")->capture_default_str();
   cmd->add_option("--radius", args->radius, "the light radius of the fixed-radius sweep (m)")
       ->type_name("R")
       ->check(CLI::Range(0.01, 1000.0))
       ->capture_default_str();
-  cmd->add_option("--coverage", args->coverage, "lights per covered pixel aimed at by the fixed-coverage sweep")
+  cmd->add_option("--coverage", args->coverage, "lights per covered pixel aimed at by the coverage sweeps")
       ->type_name("K")
       ->check(CLI::Range(0.01, 100000.0))
       ->capture_default_str();
@@ -959,7 +986,7 @@ void testbed::addBenchLightsCommand(CLI::App& program, int& exitStatus) {
   addSeedOption(*cmd, args->seed, "seeds the scene's shapes and the lights");
   cmd->add_flag("--append", args->append,
                 "keep the rows of DIR/lights.csv that this run does not measure (e.g. modes built later) and plot them all");
-  cmd->add_flag("--quick", args->quick, "the smoke test: 64x48, counts 1,16, 3 frames (numbers mean nothing)");
+  cmd->add_flag("--quick", args->quick, "the smoke test: 64x48, counts 1,16, every sweep, 3 frames (numbers mean nothing)");
   addDeviceOptions(*cmd, args->device, "fails the command");
   cmd->callback([args, &exitStatus] { exitStatus = runBenchLights(*args); });
 }

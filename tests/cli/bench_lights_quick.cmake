@@ -7,8 +7,8 @@
 #   - every row has 3 frames and a positive total time; the kernel's vs_kernel is 1;
 #   - the measured lights per pixel is in [0, N] and the same for every mode at one point (one scene);
 #   - fixed-radius: one radius for both counts, and more lights reach a pixel at 16 than at 1;
-#   - fixed-coverage: the radius shrinks from 1 to 16 lights, and at 16 the measured coverage is
-#     within a factor 2 of the default target (8 lights per pixel).
+#   - fixed-coverage and surface-coverage: the radius shrinks from 1 to 16 lights, and at 16 the
+#     measured coverage is within a factor 2 of the default target (8 lights per pixel).
 # cmake -DTESTBED=<testbed> -DWORK=<scratch dir> -P bench_lights_quick.cmake
 cmake_minimum_required(VERSION 3.20)  # list() keeps the empty fields of a CSV row, if() has IN_LIST
 file(REMOVE_RECURSE ${WORK})
@@ -17,7 +17,8 @@ execute_process(COMMAND ${TESTBED} bench-lights --quick --out ${WORK} RESULT_VAR
 if(NOT rc STREQUAL "0")
   message(FATAL_ERROR "testbed bench-lights --quick: exit '${rc}'\n${out}${err}")
 endif()
-foreach(f lights.csv lights.json lights-fixed-radius-64x48.png lights-fixed-coverage-64x48.png)
+foreach(f lights.csv lights.json lights-fixed-radius-64x48.png lights-fixed-coverage-64x48.png
+        lights-surface-coverage-64x48.png)
   if(NOT EXISTS ${WORK}/${f})
     message(FATAL_ERROR "testbed bench-lights --quick did not write ${WORK}/${f}\n${out}${err}")
   endif()
@@ -71,7 +72,7 @@ foreach(needed forward deferred kernel)
   endif()
 endforeach()
 
-foreach(sweep fixed-radius fixed-coverage)
+foreach(sweep fixed-radius fixed-coverage surface-coverage)
   foreach(n 1 16)
     set(first "kernel.${sweep}.${n}")
     foreach(mode IN LISTS modes)
@@ -110,15 +111,17 @@ set(l16 "${kernel.fixed-radius.16_avg_lights_per_pixel}")
 if(NOT l16 GREATER l1)
   list(APPEND problems "fixed-radius: ${l16} lights per pixel at 16 lights, not more than ${l1} at 1")
 endif()
-set(r1 "${kernel.fixed-coverage.1_radius}")
-set(r16 "${kernel.fixed-coverage.16_radius}")
-if(NOT r16 LESS r1)
-  list(APPEND problems "fixed-coverage: radius ${r16} at 16 lights, not less than ${r1} at 1")
-endif()
-set(l16 "${kernel.fixed-coverage.16_avg_lights_per_pixel}")
-if(l16 LESS 4 OR l16 GREATER 16)
-  list(APPEND problems "fixed-coverage: ${l16} lights per pixel at 16 lights, not within a factor 2 of the target 8")
-endif()
+foreach(sweep fixed-coverage surface-coverage)
+  set(r1 "${kernel.${sweep}.1_radius}")
+  set(r16 "${kernel.${sweep}.16_radius}")
+  if(NOT r16 LESS r1)
+    list(APPEND problems "${sweep}: radius ${r16} at 16 lights, not less than ${r1} at 1")
+  endif()
+  set(l16 "${kernel.${sweep}.16_avg_lights_per_pixel}")
+  if(l16 LESS 4 OR l16 GREATER 16)
+    list(APPEND problems "${sweep}: ${l16} lights per pixel at 16 lights, not within a factor 2 of the target 8")
+  endif()
+endforeach()
 
 if(problems)
   list(LENGTH problems n)
