@@ -50,9 +50,9 @@ class VolumeLighting {
   VolumeLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
                  const gpu::DescriptorSetLayout& gbufferLayout, std::uint32_t framesInFlight);
 
-  /// (Re)creates the accumulation image and the tile boxes for `target`'s extent if it changed, and points the pass at
-  /// `depth` (the G-buffer's D32 depth, in DEPTH_STENCIL_ATTACHMENT_OPTIMAL before and after) where
-  /// the proxies are depth-tested; returns true if it rebuilt.
+  /// (Re)creates the accumulation image and the tile boxes for `target`'s extent if it changed, and
+  /// points the pass at `depth` (the G-buffer's D32 depth, in DEPTH_STENCIL_ATTACHMENT_OPTIMAL before
+  /// and after) where the proxies are depth-tested; returns true if it rebuilt.
   bool prepare(const core::RenderTarget& target, const core::Image& depth);
   /// True where the proxies are depth-tested against the G-buffer depth (the device has depthClamp).
   [[nodiscard]] bool depthTested() const { return depthTested_; }
