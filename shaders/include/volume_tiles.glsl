@@ -55,10 +55,14 @@ bool lightReachesAStoredPoint(vec4 sphere) {
     ndcLo = min(ndcLo, ndc);
     ndcHi = max(ndcHi, ndc);
   }
-  if (inFront) {
-    // The viewport maps NDC [-1, 1] to [0, width] and [0, height].
-    lo = max((ndcLo * 0.5 + 0.5) * size - 1.0, vec2(0.0));
-    hi = min((ndcHi * 0.5 + 0.5) * size + 1.0, size);
+  // A NaN or overflowing projection (a corner barely in front of the camera, huge coordinates)
+  // fails these comparisons too: then every tile is tested.
+  bool finite = all(lessThan(abs(ndcLo), vec2(1e30))) && all(lessThan(abs(ndcHi), vec2(1e30)));
+  if (inFront && finite) {
+    // The viewport maps NDC [-1, 1] to [0, width] and [0, height]; clamped to the image before the
+    // conversion to integers below.
+    lo = clamp((ndcLo * 0.5 + 0.5) * size - 1.0, vec2(0.0), size);
+    hi = clamp((ndcHi * 0.5 + 0.5) * size + 1.0, vec2(0.0), size);
     if (any(greaterThanEqual(lo, hi))) return false;  // wholly off screen
   }
   uvec2 grid = volumeTileGrid();
