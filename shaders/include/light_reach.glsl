@@ -17,4 +17,8 @@ bool sphereMayReach(vec4 positionRadius, vec3 x) { return length(positionRadius.
 /// sphereMayReach of a light.
 bool lightMayReach(PointLight light, vec3 x) { return sphereMayReach(light.positionRadius, x); }
 
+/// The distance from `c` to the box [lo, hi] (0 inside): to its nearest point clamp(c, lo, hi). The
+/// culls compare it with a padded reach.
+float distanceToBox(vec3 c, vec3 lo, vec3 hi) { return length(c - clamp(c, lo, hi)); }
+
 #endif  // TESTBED_LIGHT_REACH_GLSL

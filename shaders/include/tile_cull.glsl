@@ -19,7 +19,7 @@
 //     to the box; the pad only absorbs the rounding of the distance itself (a few ulp, far below it).
 // A coarse tile's pixels are a superset of each of its fine tiles', so its bounds contain theirs and
 // its pad is at least theirs: every light a fine tile's test keeps, the coarse test keeps too.
-#include "light_reach.glsl"  // the pads
+#include "light_reach.glsl"  // the pads, distanceToBox
 
 const uint kTileSize = 16u;                  // fine tile side in pixels, = the workgroup side
 const uint kCoarseTiles = 8u;                // fine tiles per coarse tile side
@@ -134,7 +134,7 @@ bool sphereTouchesTile(vec4 sphere, TileVolume t) {
   float R = sphere.w;
   float reach = R + t.storagePad + kArithmeticPad * (length(c) + R);
   float zc = -dot(viewRow2(), vec4(c, 1.0));
-  bool touches = zc + reach >= t.zMin && zc - reach <= t.zMax && length(c - clamp(c, t.boxLo, t.boxHi)) <= reach;
+  bool touches = zc + reach >= t.zMin && zc - reach <= t.zMax && distanceToBox(c, t.boxLo, t.boxHi) <= reach;
   for (int k = 0; k < 4; ++k) touches = touches && dot(t.planes[k], vec4(c, 1.0)) >= -reach;
   return touches;
 }

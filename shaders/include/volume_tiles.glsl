@@ -73,7 +73,7 @@ bool lightReachesAStoredPoint(vec4 sphere) {
       uint index = 2u * (y * grid.x + x);
       vec4 boxLo = volumeTiles.boxes[index];
       vec3 boxHi = volumeTiles.boxes[index + 1u].xyz;
-      if (boxLo.w != 0.0 && length(c - clamp(c, boxLo.xyz, boxHi)) <= reach) return true;
+      if (boxLo.w != 0.0 && distanceToBox(c, boxLo.xyz, boxHi) <= reach) return true;
     }
   }
   return false;
