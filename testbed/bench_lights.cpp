@@ -743,8 +743,10 @@ double sweepRadius(const BenchLightsArgs& args, const std::string& sweep, const 
   if (sweep == "fixed-radius") return args.radius;
   const bool surface = sweep == "surface-coverage";
   const float height = box.hi.y - box.lo.y;
-  std::vector<float> fractions;  // u per light: y = lo.y + u * height (fixed-coverage), u * min(r, height)
-  for (const fw::scene::PointLight& light : lights) fractions.push_back((light.position.y - box.lo.y) / height);
+  std::vector<float> fractions;  // surface-coverage: u per light, y = lo.y + u * min(r, height)
+  if (surface) {
+    for (const fw::scene::PointLight& light : lights) fractions.push_back((light.position.y - box.lo.y) / height);
+  }
   const auto place = [&](double r) {
     if (!surface) return;
     const float top = std::min(static_cast<float>(r), height);
