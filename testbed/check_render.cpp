@@ -53,9 +53,11 @@ int runCheckRender(const CheckRenderArgs& args) {
                                                        args.device.validation, mode);
   const ref::Frame frame = ref::renderReference(scene, options);
   const ref::Image8 reference = ref::viewImage(frame, view);
+  // Where a G-buffer byte may round either way (reference.hpp, step 10), either image is right.
+  const ref::Image8 alternative = ref::viewImage(frame, view, true);
   const ref::Image8 result{gpu.width, gpu.height, std::move(gpu.rgba)};
-  const ref::Comparison comparison =
-      ref::compareImages(result, reference, frame.coverage, ref::clearColor8(scene.render.clearColor), tolerance);
+  const ref::Comparison comparison = ref::compareImages(result, reference, frame.coverage,
+                                                        ref::clearColor8(scene.render.clearColor), tolerance, &alternative);
   std::printf("device: %s\n", gpu.device.c_str());
   std::printf("%s %s %s %ux%u: %s\n", file.filename().string().c_str(), mode.c_str(), viewName.c_str(), options.width,
               options.height, comparison.summary().c_str());
@@ -79,8 +81,11 @@ void testbed::addCheckRenderCommand(CLI::App& program, int& exitStatus) {
       "Renders SCENE.json on the Vulkan device (lavapipe by default) and with the CPU shading reference,\n"
       "then compares them: per pixel the largest channel difference in 8-bit steps. Passes when at\n"
       "least 99.5% of covered pixels are within 2 steps and coverage mismatches (background in one\n"
-      "image only) are at most 0.2% of covered pixels. On failure, or always with --keep, writes the\n"
-      "result, the reference and a difference heat-map as PNGs. Exit 0 within tolerance, 1 over it.");
+      "image only) are at most 0.2% of covered pixels. Where a deferred mode's 8-bit G-buffer albedo\n"
+      "or specular value lies within 0.02 steps of a rounding boundary, the GPU may store either\n"
+      "neighbour, and a channel matching the reference lit from either counts. On failure, or always\n"
+      "with --keep, writes the result, the reference and a difference heat-map as PNGs. Exit 0 within\n"
+      "tolerance, 1 over it.");
   addFrameOptions(*cmd, args->frame, "the scene to check");
   cmd->add_option("--keep", args->keep,
                   "always write the three PNGs into DIR (default: only on failure, into ./check-render)")

@@ -43,8 +43,9 @@ std::string keepImages(const cs::Image8& result, const cs::Image8& reference, co
 
 ::testing::AssertionResult imagesMatch(const cs::Image8& result, const cs::Image8& reference,
                                        std::span<const std::uint8_t> coverage, glm::u8vec3 clear,
-                                       const cs::Tolerance& tolerance, const std::string& label) {
-  const cs::Comparison c = cs::compareImages(result, reference, coverage, clear, tolerance);
+                                       const cs::Tolerance& tolerance, const std::string& label,
+                                       const cs::Image8* alternative) {
+  const cs::Comparison c = cs::compareImages(result, reference, coverage, clear, tolerance, alternative);
   if (c.passes()) return ::testing::AssertionSuccess() << c.summary();
   return ::testing::AssertionFailure() << (label.empty() ? "" : label + ": ") << c.summary() << "\n"
                                        << keepImages(result, reference, c, label);

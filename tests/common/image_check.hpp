@@ -31,12 +31,14 @@ namespace test_images {
                                                 std::span<const std::uint8_t> rgba);
 
 /// `result` is within `tolerance` of `reference` (whose coverage mask is `coverage`; `clear` the clear
-/// colour in 8-bit steps). The message carries Comparison::summary(); on failure the PNGs are written.
+/// colour in 8-bit steps), or of `alternative` channel by channel where given (compareImages). The
+/// message carries Comparison::summary(); on failure the PNGs are written.
 [[nodiscard]] ::testing::AssertionResult imagesMatch(const oracle::cpu_shading::Image8& result,
                                                      const oracle::cpu_shading::Image8& reference,
                                                      std::span<const std::uint8_t> coverage, glm::u8vec3 clear,
                                                      const oracle::cpu_shading::Tolerance& tolerance = {},
-                                                     const std::string& label = {});
+                                                     const std::string& label = {},
+                                                     const oracle::cpu_shading::Image8* alternative = nullptr);
 
 /// The two images are equal byte for byte (RGB); on failure the PNGs are written (coverage from
 /// `expected`'s non-`clear` pixels is not used: every pixel counts).

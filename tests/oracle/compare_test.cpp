@@ -101,6 +101,31 @@ TEST(Compare, PsnrIsOverAllRgbChannels) {
   EXPECT_EQ(c.largestDifference, 10);
 }
 
+// With an alternative reference, each channel may match either image; a channel matching neither
+// still counts, and so does a pixel whose channels match different ones.
+TEST(Compare, AnAlternativeReferenceIsAcceptedChannelByChannel) {
+  Pair p;
+  cs::Image8 alternative = p.reference;
+  p.set(alternative, 0, {109, 150, 200});
+  p.set(alternative, 1, {100, 141, 200});
+  p.set(p.result, 0, {109, 150, 200});  // the alternative exactly
+  p.set(p.result, 1, {100, 141, 200});  // the alternative exactly
+  p.set(p.result, 2, {109, 150, 200});  // no alternative at this pixel: 9 steps
+  cs::Comparison c = cs::compareImages(p.result, p.reference, p.coverage, kClear, {}, &alternative);
+  EXPECT_EQ(c.difference[0], 0);
+  EXPECT_EQ(c.difference[1], 0);
+  EXPECT_EQ(c.difference[2], 9);
+  EXPECT_EQ(c.within, 999u);
+  p.set(p.result, 0, {109, 141, 200});  // red as the alternative, green 9 off both
+  c = cs::compareImages(p.result, p.reference, p.coverage, kClear, {}, &alternative);
+  EXPECT_EQ(c.difference[0], 9);
+  // Without it, the same images differ where the result took the alternative.
+  c = cs::compareImages(p.result, p.reference, p.coverage, kClear);
+  EXPECT_EQ(c.difference[1], 9);
+  cs::Image8 small{2, 2, std::vector<std::uint8_t>(16, 0)};
+  EXPECT_THROW((void)cs::compareImages(p.result, p.reference, p.coverage, kClear, {}, &small), std::exception);
+}
+
 TEST(Compare, SizeMismatchThrows) {
   Pair p;
   p.result.width = 20;

@@ -234,6 +234,56 @@ TEST(GBuffer, AttachmentsHoldTheNearestValueOfTheirFormat) {
   EXPECT_GT(covered, frame.coverage.size() / 4);
 }
 
+// The other byte a GPU may store: only within kUnormAmbiguity (0.02 steps) of a half step.
+TEST(GBuffer, AlternativeUnormByteOnlyNearAHalfStep) {
+  EXPECT_EQ(cs::alternativeUnorm8(9.498 / 255.0), 10);  // rounds to 9; 10 is as good
+  EXPECT_EQ(cs::alternativeUnorm8(9.502 / 255.0), 9);   // rounds to 10
+  EXPECT_EQ(cs::alternativeUnorm8(9.47 / 255.0), 9);    // 0.03 from the half step: no alternative
+  EXPECT_EQ(cs::alternativeUnorm8(9.3 / 255.0), 9);
+  EXPECT_EQ(cs::alternativeUnorm8(9.0 / 255.0), 9);
+  EXPECT_EQ(cs::alternativeUnorm8(254.5 / 255.0), 254);  // unorm8 gives 255
+  EXPECT_EQ(cs::alternativeUnorm8(0.5 / 255.0), 0);      // unorm8 gives 1
+  EXPECT_EQ(cs::alternativeUnorm8(0.0), 0);
+  EXPECT_EQ(cs::alternativeUnorm8(1.0), 255);
+  EXPECT_EQ(cs::alternativeUnorm8(-1.0), 0);
+  EXPECT_EQ(cs::alternativeUnorm8(2.0), 255);
+}
+
+// Per covered pixel and byte, the alternative differs from the stored byte exactly where the exact
+// value lies within kUnormAmbiguity of a half step, and then by one; the alternative composite
+// differs from the composite only at such pixels, and the alternative image only there.
+TEST(GBuffer, AlternativeBytesAndColoursOnlyWhereAByteIsAmbiguous) {
+  const fw::scene::Scene s = test_scenes::colouredLightsScene();
+  const cs::Frame frame = cs::renderReference(s, {.width = 96, .height = 64, .fromGBuffer = true});
+  ASSERT_EQ(frame.linearAlternative.size(), frame.linear.size());
+  const cs::Image8 base = cs::viewImage(frame, cs::View::Albedo), other = cs::viewImage(frame, cs::View::Albedo, true);
+  std::size_t ambiguous = 0;
+  for (std::size_t p = 0; p < frame.coverage.size(); ++p) {
+    const auto& stored = frame.gbuffer.albedo[p];
+    const auto& alt = frame.gbuffer.albedoAlternative[p];
+    bool any = false;
+    for (int k = 0; k < 4 && frame.coverage[p]; ++k) {
+      const double exact = std::clamp(k < 3 ? frame.albedo[p][k] : frame.specular[p], 0.0, 1.0) * 255.0;
+      const bool nearHalf = exact > 0.0 && exact < 255.0 && std::abs(exact - std::floor(exact) - 0.5) < cs::kUnormAmbiguity;
+      EXPECT_EQ(alt[k] != stored[k], nearHalf) << "pixel " << p << " byte " << k << " exact " << exact;
+      if (alt[k] != stored[k]) {
+        EXPECT_EQ(std::abs(int(alt[k]) - int(stored[k])), 1);
+      }
+      any = any || alt[k] != stored[k];
+    }
+    ambiguous += any;
+    if (!any) {
+      EXPECT_EQ(frame.linearAlternative[p], frame.linear[p]);
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(base.rgba[4 * p + k], other.rgba[4 * p + k]);
+    }
+  }
+  // A forward frame has no alternative composite, and its alternative image is its image.
+  const cs::Frame forward = cs::renderReference(s, {.width = 96, .height = 64});
+  EXPECT_TRUE(forward.linearAlternative.empty());
+  EXPECT_EQ(cs::viewImage(forward, cs::View::Composite, true).rgba, cs::viewImage(forward, cs::View::Composite).rgba);
+  std::printf("ambiguous pixels: %zu of %zu\n", ambiguous, frame.coverage.size());
+}
+
 // Deferred shading lights the G-buffer's rounded values: its views are the stored values (the
 // albedo view is the stored byte, encoded), and its composite stays within DESIGN.md's tolerance of
 // the exact (forward) one, so one GPU image can be held to either.

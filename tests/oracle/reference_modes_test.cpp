@@ -7,7 +7,10 @@
 //   - scenes/checks/{inside_volumes, small_lights, transforms, grazing} in every built mode and view
 //     at the odd size 97x61 (issue 8's unseen cases: the camera inside light volumes, lights on and
 //     inside surfaces, geometry and volumes cut by the near and far planes, 480 small lights,
-//     non-uniform scale, shear, mirrors, grazing views, minified textures, saturated highlights);
+//     non-uniform scale, shear, mirrors, grazing views, minified textures, saturated highlights), and
+//     checks/rounding_boundary (a random scene whose torus band has a red albedo of 9.498 / 255:
+//     lavapipe stores 10, the exact value rounds to 9; 94% within 2 steps in the deferred albedo view
+//     before the reference offered the other byte, cpu_shading step 10);
 //   - the position view maps the scene's bounds to [0, 1] per axis (colours from the camera ray);
 //   - fw::scene::sceneBounds against boxes worked out by hand;
 //   - deferred-subpass: its G-buffer (subpass 0) against the reference's, its depth left for the
@@ -65,9 +68,11 @@ class ModesFixture : public test_vulkan::ValidatedContextTest {
                                                            const std::string& mode, const std::string& view) const {
     render::Image8 gpu = render::renderOffscreen(*context, s, reference.width, reference.height,
                                                  render::parseDebugView(view), mode);
+    // Where a G-buffer byte may round either way, either reference image is right (reference.hpp, step 10).
+    const cs::Image8 alternative = cs::viewImage(reference, cs::parseView(view), true);
     return test_images::imagesMatch(cs::Image8{gpu.width, gpu.height, std::move(gpu.rgba)},
                                     cs::viewImage(reference, cs::parseView(view)), reference.coverage,
-                                    cs::clearColor8(s.render.clearColor), {}, mode + "_" + view);
+                                    cs::clearColor8(s.render.clearColor), {}, mode + "_" + view, &alternative);
   }
 };
 
@@ -122,7 +127,7 @@ TEST_P(UnseenSceneInMode, EveryViewWithinTolerance) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Unseen, UnseenSceneInMode,
-                         ::testing::Combine(::testing::Values("inside_volumes", "small_lights", "transforms", "grazing"),
+                         ::testing::Combine(::testing::Values("inside_volumes", "small_lights", "transforms", "grazing", "rounding_boundary"),
                                             ::testing::ValuesIn(render::builtRenderModes())),
                          [](const auto& info) { return testName(std::get<0>(info.param) + "_" + std::get<1>(info.param)); });
 

@@ -46,7 +46,7 @@ glm::u8vec3 clearColor8(glm::vec3 c) {
 }
 
 Comparison compareImages(const Image8& result, const Image8& reference, std::span<const std::uint8_t> referenceCoverage,
-                         glm::u8vec3 clear, const Tolerance& tolerance) {
+                         glm::u8vec3 clear, const Tolerance& tolerance, const Image8* alternative) {
   const std::size_t n = std::size_t{reference.width} * reference.height;
   if (result.width != reference.width || result.height != reference.height || result.rgba.size() != n * 4 ||
       reference.rgba.size() != n * 4 || referenceCoverage.size() != n) {
@@ -54,6 +54,12 @@ Comparison compareImages(const Image8& result, const Image8& reference, std::spa
                     std::to_string(result.height) + ", the reference " + std::to_string(reference.width) + "x" +
                     std::to_string(reference.height) + " with " + std::to_string(referenceCoverage.size()) +
                     " coverage entries: sizes must match");
+  }
+  if (alternative && (alternative->width != reference.width || alternative->height != reference.height ||
+                      alternative->rgba.size() != n * 4)) {
+    throw fw::Error("compareImages: the alternative reference is " + std::to_string(alternative->width) + "x" +
+                    std::to_string(alternative->height) + ", the reference " + std::to_string(reference.width) + "x" +
+                    std::to_string(reference.height) + ": sizes must match");
   }
   Comparison c;
   c.width = reference.width;
@@ -67,8 +73,9 @@ Comparison compareImages(const Image8& result, const Image8& reference, std::spa
     const std::uint8_t* r = &result.rgba[4 * p];
     const std::uint8_t* e = &reference.rgba[4 * p];
     int diff = 0;
+    const std::uint8_t* a = alternative ? &alternative->rgba[4 * p] : e;
     for (int k = 0; k < 3; ++k) {
-      const int d = std::abs(int(r[k]) - int(e[k]));
+      const int d = std::min(std::abs(int(r[k]) - int(e[k])), std::abs(int(r[k]) - int(a[k])));
       diff = std::max(diff, d);
       squared += double(d) * d;
     }

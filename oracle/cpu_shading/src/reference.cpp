@@ -47,6 +47,14 @@ std::uint8_t unorm8(double v) {
   return static_cast<std::uint8_t>(std::lround(v * 255.0));
 }
 
+std::uint8_t alternativeUnorm8(double v) {
+  const std::uint8_t k = unorm8(v);
+  if (!(v > 0.0) || v >= 1.0) return k;
+  const double x = v * 255.0, below = std::floor(x);
+  if (std::abs(x - below - 0.5) >= kUnormAmbiguity) return k;
+  return static_cast<std::uint8_t>(double(k) == below ? k + 1 : k - 1);
+}
+
 // ---- views ----
 
 // The names are the scene's (fw::scene::viewNames), in the enum's order.
@@ -420,12 +428,14 @@ Frame renderReference(const fw::scene::Scene& scene, const Options& options) {
   frame.specular.assign(pixels, 0.0);
   frame.shininess.assign(pixels, 0.0);
   if (options.lighting) frame.linear.assign(pixels, frame.clearColor);
+  if (options.lighting && options.fromGBuffer) frame.linearAlternative.assign(pixels, frame.clearColor);
   GBuffer& g = frame.gbuffer;
   g.width = options.width;
   g.height = options.height;
   g.position.assign(pixels, glm::vec4(0.0f));
   g.normal.assign(pixels, glm::vec4(0.0f));
   g.albedo.assign(pixels, {0, 0, 0, 0});
+  g.albedoAlternative.assign(pixels, {0, 0, 0, 0});
   g.depth.assign(pixels, 1.0f);
 
   parallelFor(bins.size(), threads, [&](std::size_t tileIndex) {
@@ -504,6 +514,8 @@ Frame renderReference(const fw::scene::Scene& scene, const Options& options) {
         g.position[p] = glm::vec4(roundToHalf(a.position.x), roundToHalf(a.position.y), roundToHalf(a.position.z), 1.0f);
         g.normal[p] = glm::vec4(roundToHalf(N.x), roundToHalf(N.y), roundToHalf(N.z), roundToHalf(mat.shininess));
         g.albedo[p] = {unorm8(albedo.r), unorm8(albedo.g), unorm8(albedo.b), unorm8(mat.specular)};
+        g.albedoAlternative[p] = {alternativeUnorm8(albedo.r), alternativeUnorm8(albedo.g), alternativeUnorm8(albedo.b),
+                                  alternativeUnorm8(mat.specular)};
         g.depth[p] = depth[local];
         const glm::dvec3 x3 = options.fromGBuffer ? glm::dvec3(g.position[p]) : a.position;
         lo = glm::min(lo, x3);
@@ -542,13 +554,19 @@ Frame renderReference(const fw::scene::Scene& scene, const Options& options) {
         }
         const glm::dvec3 V = glm::normalize(cam.position - xs);
         frame.linear[p] = shade(scene.lights, lightList, xs, N, V, albedo, ks, n);
+        if (options.fromGBuffer) {
+          const std::array<std::uint8_t, 4>& other = g.albedoAlternative[p];
+          frame.linearAlternative[p] = other == g.albedo[p] ? frame.linear[p]
+                                                            : shade(scene.lights, lightList, xs, N, V, storedAlbedo(other),
+                                                                    other[3] / 255.0, n);
+        }
       }
     }
   });
   return frame;
 }
 
-Image8 viewImage(const Frame& frame, View view) {
+Image8 viewImage(const Frame& frame, View view, bool alternative) {
   if (view == View::Composite && frame.linear.empty()) {
     throw fw::Error("cpu_shading: the composite view needs a frame rendered with Options::lighting");
   }
@@ -558,6 +576,9 @@ Image8 viewImage(const Frame& frame, View view) {
   const glm::u8vec3 clear = clearColor8(glm::vec3(frame.clearColor));
   const bool fromG = frame.options.fromGBuffer;
   const GBuffer& g = frame.gbuffer;
+  const bool other = alternative && fromG;
+  const std::vector<std::array<std::uint8_t, 4>>& bytes = other ? g.albedoAlternative : g.albedo;
+  const std::vector<glm::dvec3>& lit = other && !frame.linearAlternative.empty() ? frame.linearAlternative : frame.linear;
   const CameraFrame& cam = frame.camera;
   for (std::size_t p = 0; p < pixels; ++p) {
     std::uint8_t* out = &img.rgba[4 * p];
@@ -570,11 +591,11 @@ Image8 viewImage(const Frame& frame, View view) {
     bool encode = false;  // colours are sRGB-encoded, data views linear
     switch (view) {
       case View::Composite:
-        c = frame.linear[p];
+        c = lit[p];
         encode = true;
         break;
       case View::Albedo:
-        c = fromG ? storedAlbedo(g.albedo[p]) : frame.albedo[p];
+        c = fromG ? storedAlbedo(bytes[p]) : frame.albedo[p];
         encode = true;
         break;
       case View::Normal:
@@ -593,7 +614,7 @@ Image8 viewImage(const Frame& frame, View view) {
         break;
       }
       case View::Specular:
-        c = glm::dvec3(g.albedo[p][3] / 255.0);
+        c = glm::dvec3(bytes[p][3] / 255.0);
         break;
     }
     for (int k = 0; k < 3; ++k) out[k] = unorm8(encode ? srgbEncode(c[k]) : c[k]);

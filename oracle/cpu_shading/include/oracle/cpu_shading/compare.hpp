@@ -4,7 +4,8 @@
 //
 // Definitions (all counts are pixels):
 //   difference(p)  the largest of |result - reference| over the R, G, B channels, in 8-bit steps
-//                  (alpha is not compared: both images are opaque).
+//                  (alpha is not compared: both images are opaque); given an alternative reference,
+//                  each channel's the smaller of its differences to the two.
 //   reference covered(p)  the reference's own coverage mask: some triangle wrote the pixel.
 //   result covered(p)     the result pixel differs from the clear colour round(255 * clearColor);
 //                  a result pixel equal to the clear colour counts as covered too where the
@@ -68,10 +69,12 @@ struct Comparison {
 
 /// Compares `result` (the GPU image) with `reference`, whose coverage mask is `referenceCoverage`
 /// (one byte per pixel, non-zero = covered); `clear` is the scene's clear colour in 8-bit steps.
-/// Throws fw::Error when the sizes differ.
+/// With `alternative` (viewImage(frame, view, true): the reference where the GPU stored the other
+/// neighbour of an ambiguous G-buffer byte), a channel's difference is the smaller of those to the
+/// two images; coverage still follows `reference`. Throws fw::Error when the sizes differ.
 [[nodiscard]] Comparison compareImages(const Image8& result, const Image8& reference,
                                        std::span<const std::uint8_t> referenceCoverage, glm::u8vec3 clear,
-                                       const Tolerance& tolerance = {});
+                                       const Tolerance& tolerance = {}, const Image8* alternative = nullptr);
 
 /// The difference heat-map: black where equal, dark blue for 1..steps, then yellow -> red as the
 /// difference grows to 32 steps and beyond, magenta where coverage differs.
