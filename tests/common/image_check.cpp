@@ -51,6 +51,12 @@ std::string keepImages(const cs::Image8& result, const cs::Image8& reference, co
                                        << keepImages(result, reference, c, label);
 }
 
+::testing::AssertionResult matchesFrame(const cs::Image8& result, const cs::Frame& frame, cs::View view,
+                                        glm::u8vec3 clear, const cs::Tolerance& tolerance, const std::string& label) {
+  const cs::Image8 alternative = cs::viewImage(frame, view, true);
+  return imagesMatch(result, cs::viewImage(frame, view), frame.coverage, clear, tolerance, label, &alternative);
+}
+
 ::testing::AssertionResult imagesEqual(const cs::Image8& result, const cs::Image8& expected, const std::string& label) {
   // Every pixel counts as covered: a mask of ones, and a tolerance of zero steps for all of them.
   const std::vector<std::uint8_t> all(std::size_t{expected.width} * expected.height, 1);

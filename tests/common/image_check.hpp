@@ -19,6 +19,7 @@
 #include <string>
 
 #include "oracle/cpu_shading/compare.hpp"
+#include "oracle/cpu_shading/reference.hpp"
 
 namespace test_images {
 
@@ -39,6 +40,15 @@ namespace test_images {
                                                      const oracle::cpu_shading::Tolerance& tolerance = {},
                                                      const std::string& label = {},
                                                      const oracle::cpu_shading::Image8* alternative = nullptr);
+
+/// `result` (a GPU image of `view`) against `frame`'s image of it, with imagesMatch: coverage from
+/// the frame, and its alternative image accepted too, where a G-buffer byte may round either way
+/// (cpu_shading step 10). Every GPU-against-reference check goes through here.
+[[nodiscard]] ::testing::AssertionResult matchesFrame(const oracle::cpu_shading::Image8& result,
+                                                      const oracle::cpu_shading::Frame& frame,
+                                                      oracle::cpu_shading::View view, glm::u8vec3 clear,
+                                                      const oracle::cpu_shading::Tolerance& tolerance = {},
+                                                      const std::string& label = {});
 
 /// The two images are equal byte for byte (RGB); on failure the PNGs are written (coverage from
 /// `expected`'s non-`clear` pixels is not used: every pixel counts).

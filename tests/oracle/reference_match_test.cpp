@@ -45,8 +45,8 @@ class ReferenceMatch : public test_vulkan::ValidatedContextTest {
     const cs::View v = cs::parseView(view);
     const cs::Frame frame = cs::renderReference(
         s, {.width = w, .height = h, .fromGBuffer = mode != "forward", .lighting = v == cs::View::Composite});
-    return test_images::imagesMatch(gpu(s, w, h, view, mode), cs::viewImage(frame, v), frame.coverage,
-                                    cs::clearColor8(s.render.clearColor), tolerance, view + "_" + mode);
+    return test_images::matchesFrame(gpu(s, w, h, view, mode), frame, v, cs::clearColor8(s.render.clearColor),
+                                     tolerance, view + "_" + mode);
   }
 };
 

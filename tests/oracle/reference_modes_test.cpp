@@ -68,11 +68,8 @@ class ModesFixture : public test_vulkan::ValidatedContextTest {
                                                            const std::string& mode, const std::string& view) const {
     render::Image8 gpu = render::renderOffscreen(*context, s, reference.width, reference.height,
                                                  render::parseDebugView(view), mode);
-    // Where a G-buffer byte may round either way, either reference image is right (reference.hpp, step 10).
-    const cs::Image8 alternative = cs::viewImage(reference, cs::parseView(view), true);
-    return test_images::imagesMatch(cs::Image8{gpu.width, gpu.height, std::move(gpu.rgba)},
-                                    cs::viewImage(reference, cs::parseView(view)), reference.coverage,
-                                    cs::clearColor8(s.render.clearColor), {}, mode + "_" + view, &alternative);
+    return test_images::matchesFrame(cs::Image8{gpu.width, gpu.height, std::move(gpu.rgba)}, reference,
+                                     cs::parseView(view), cs::clearColor8(s.render.clearColor), {}, mode + "_" + view);
   }
 };
 
@@ -286,8 +283,8 @@ TEST_F(ModesFixture, SubpassRendererFollowsAResizedTarget) {
   EXPECT_EQ(renderer.renderPass().extent().width, 97u);
   EXPECT_EQ(renderer.renderPass().attachment(render::SubpassRenderer::kPosition).extent().height, 61u);
   const cs::Frame ref = referenceFrame(s, "deferred-subpass", 97, 61);
-  EXPECT_TRUE(test_images::imagesMatch(test_images::image(97, 61, after), cs::viewImage(ref, cs::View::Composite),
-                                       ref.coverage, cs::clearColor8(s.render.clearColor)));
+  EXPECT_TRUE(test_images::matchesFrame(test_images::image(97, 61, after), ref, cs::View::Composite,
+                                        cs::clearColor8(s.render.clearColor)));
 }
 
 }  // namespace
