@@ -1,6 +1,6 @@
 # Reference-checked physics-and-rendering testbed.
-# One CMake target per framework module (fw::core, fw::gpu, fw::render, fw::collision, fw::debug,
-# fw::scene), the oracles, the `testbed` program, tests, fuzzers and benchmarks.
+# One CMake target per framework module (fw::<module>; the module map is docs/architecture.md), the
+# oracles, the `testbed` program, tests, fuzzers and benchmarks.
 cmake_minimum_required(VERSION 3.25)
 project(testbed VERSION 0.1 LANGUAGES CXX C)
 

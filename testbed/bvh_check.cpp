@@ -2,7 +2,7 @@
 // aabbs, obbs incl. sheared and flat ones, capsules, points, small bvh colliders; see
 // fw/cases/random_scene.hpp), then compares fw::collision::BroadPhase with Embree + the exact
 // CGAL oracle (oracle/embree/bvh_check.hpp): pairs missing, pairs extra, ray hits differing, each
-// outside and inside the band of DESIGN.md. Exit 1 on any mismatch outside the band.
+// outside and inside the band of docs/collision.md. Exit 1 on any mismatch outside the band.
 // --skip-oracle only times our BVH (build, refit, self pairs, rays) for large scenes.
 #include "command.hpp"
 #include "options.hpp"
@@ -88,7 +88,7 @@ void testbed::addBvhCheckCommand(CLI::App& program, int& exitStatus) {
   CLI::App* cmd = addCommand(program, "bvh-check", "BVH pairs and ray hits against Embree + the exact oracle",
                              "--objects N --rays R --seed S [--threads T] [--skip-oracle]",
                              "Compares the BVH's pairs and ray hits on a random scene with Embree + the exact CGAL oracle.\n"
-                             "Prints agreement; exit 1 on a mismatch outside the band of DESIGN.md.");
+                             "Prints agreement; exit 1 on a mismatch outside the band of docs/collision.md.");
   cmd->add_option("--objects", args->objects, "objects in the random scene")
       ->type_name("N")
       ->capture_default_str()

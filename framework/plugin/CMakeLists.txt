@@ -1,4 +1,4 @@
-# fw::plugin: bring your own collider (issue 11). Loads a user's shared library written against
+# fw::plugin: bring your own collider (README.md). Loads a user's shared library written against
 # include/testbed/collider_plugin.h (the C ABI), converts fw::collision::Collider trees to its C
 # structs, runs it isolated in a forked worker process with a per-case watchdog, puts it beside the
 # built-in implementations behind one interface, and shrinks failing cases to minimal regression

@@ -74,7 +74,7 @@ class Bytes {
 };
 
 /// This input's scene is at the extreme scale (1e20 .. 1e37). Until robust is right over the whole
-/// float range (issue 12 point 2), a mismatch there is not a finding unless FUZZ_EXTREME_CHECKS is
+/// float range (docs/collision.md, "Extreme inputs"), a mismatch there is not a finding unless FUZZ_EXTREME_CHECKS is
 /// set: such inputs still run every check, so crashes, hangs and UB are caught.
 bool gExtremeScale = false;
 struct NotAFinding {};

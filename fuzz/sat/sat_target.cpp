@@ -32,7 +32,7 @@
 
 namespace {
 
-/// The input contract of DESIGN.md ("Collider semantics"), checked here independently of
+/// The input contract of docs/collision.md ("Valid input"), checked here independently of
 /// fw::collision::validate: finite numbers, affine matrices, radii >= 0, min <= max, children only
 /// in a bvh. Explicit stack (generated trees are shallow, but the rule holds everywhere).
 bool validInput(const fw::collision::Collider& root) {

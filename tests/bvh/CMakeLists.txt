@@ -10,7 +10,7 @@ target_link_libraries(bvh_fuzz_replay PRIVATE oracle_embree fw_collision fw_case
 add_test(NAME BvhFuzz.CorpusReplaysWithoutMismatch COMMAND bvh_fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/bvh)
 set_tests_properties(BvhFuzz.CorpusReplaysWithoutMismatch PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 600)
 
-# The command-line contracts of DESIGN.md on hand-made files (answers worked out by hand).
+# The command-line contracts of docs/commands.md on hand-made files (answers worked out by hand).
 if(TARGET testbed)
   add_test(NAME BvhCli.PairsAndRaycastAnswerHandWorkedFiles
            COMMAND ${CMAKE_COMMAND} -DTESTBED=$<TARGET_FILE:testbed> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data

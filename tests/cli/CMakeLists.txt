@@ -1,5 +1,5 @@
 # The command line of every `testbed` subcommand (CLI11): --help, unknown and missing options, values
-# out of range or outside their choices, each with the exit code of DESIGN.md and a message that names
+# out of range or outside their choices, each with the exit code of docs/commands.md and a message that names
 # the option.
 if(TARGET testbed)
   add_test(NAME TestbedCli.EveryCommandHelpsAndRejectsBadOptionsWithExitTwo

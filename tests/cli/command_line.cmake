@@ -1,5 +1,5 @@
-# The command-line contract of `testbed` (DESIGN.md: exit 0 ok, 1 a check failed, 2 bad input or
-# usage), checked for every subcommand against the synopses and flags that DESIGN.md and the README
+# The command-line contract of `testbed` (docs/commands.md: exit 0 ok, 1 a check failed, 2 bad input or
+# usage), checked for every subcommand against the synopses and flags that docs/commands.md and the README
 # document, written out here by hand:
 #   - `testbed <cmd> --help` exits 0 and prints "usage: testbed <cmd> <synopsis>" and every flag;
 #   - an unknown flag exits 2 and the message names it;

@@ -20,7 +20,7 @@ if(TARGET fuzz_sat_replay)
   add_test(NAME FuzzSat.CorpusReplaysClean COMMAND fuzz_sat_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/sat)
 endif()
 
-# Deep nesting through the real commands (issue 12): exit 0 or 2, never a crash, at 10,000 and
+# Deep nesting through the real commands (docs/collision.md, "Deep trees"): exit 0 or 2, never a crash, at 10,000 and
 # 100,000 levels, for every command that reads shapes (the parser and codec, validate, world
 # bounds, the dispatcher, the broad phase and rays all walk with explicit stacks).
 if(TARGET testbed)

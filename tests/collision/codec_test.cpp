@@ -85,7 +85,7 @@ TEST(ShapeCodec, ReadsTheCaseFormatAsDesignMdWritesIt) {
   EXPECT_EQ(box.min, glm::vec3(-1, -2, -3));
   EXPECT_EQ(box.max, glm::vec3(1, 2, 3));
   EXPECT_EQ(c.children[0].world[0][0], 2.0f);
-  // World bounds as DESIGN.md defines them: x in 5 + 2 * [-1, 1].
+  // World bounds as docs/collision.md defines them: x in 5 + 2 * [-1, 1].
   const fw::collision::Aabb b = fw::collision::worldBounds(c);
   EXPECT_LE(b.min.x, 3.0f);
   EXPECT_FLOAT_EQ(b.min.x, 3.0f);

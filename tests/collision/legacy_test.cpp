@@ -1,5 +1,5 @@
 // legacy (the course's algorithms) against the exact oracle: it is right where its assumptions hold
-// and wrong, outside the band, exactly where the thesis's algorithms are known to fail. These tests
+// and wrong, outside the band, exactly where the course's algorithms are known to fail. These tests
 // assert both, so the comparison stays honest.
 #include "fw/cases/cases.hpp"
 

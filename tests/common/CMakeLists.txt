@@ -1,5 +1,5 @@
 # tests/common: helpers shared by the test areas. test_image_check compares a rendered image with a
-# reference (oracle/cpu_shading's metrics and DESIGN.md's tolerance) and, when it fails, leaves the
+# reference (oracle/cpu_shading's metrics and tolerance, docs/rendering.md) and, when it fails, leaves the
 # result, reference and difference heat-map PNGs for a person to look at (README "a test fails with
 # images"). Link it: target_link_libraries(<tests> PRIVATE test_image_check).
 if(TARGET oracle_cpu_shading)

@@ -1,4 +1,4 @@
-# tests/plugin: bring your own collider (issue 11). The example plug-ins (examples/plugins) judged
+# tests/plugin: bring your own collider (README.md). The example plug-ins (examples/plugins) judged
 # against the exact oracle; plug-ins that crash, hang, answer garbage or report another ABI version,
 # each built here like a user's (include/testbed/collider_plugin.h alone); shrinking; the regression
 # files data/regress*.jsonl replayed; and the `testbed collide / pairs --impl plugin:` command lines.

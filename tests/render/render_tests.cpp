@@ -315,7 +315,7 @@ TEST_F(Render, FactoryBuildsEveryModeAndNamesThemForAnUnknownOne) {
   const CubeSetup setup = rotatedCube();
   core::OffscreenTarget target(*context, VkExtent2D{16, 16}, 1);
   const render::GpuScene gpuScene(*context, setup.scene);
-  EXPECT_EQ(render::builtRenderModes(), render::renderModeNames()) << "every mode of DESIGN.md is built";
+  EXPECT_EQ(render::builtRenderModes(), render::renderModeNames()) << "every mode of docs/render-modes.md is built";
   for (const std::string& mode : render::renderModeNames()) {
     EXPECT_EQ(render::makeRenderer(mode, *context, gpuScene, target)->mode(), mode);
   }

@@ -1,4 +1,4 @@
-// Collision case files (DESIGN.md "Collision case format"): parsing, writing, and the generator of
+// Collision case files (docs/formats.md, "Collision cases"): parsing, writing, and the generator of
 // random and adversarial families used by `testbed collide --generate`, the tests and the fuzzer.
 #pragma once
 
@@ -69,8 +69,8 @@ class Draw {
 ///   huge_magnitudes  params up to +-3e38 and world scales up to 3e38 (every number a finite float);
 ///   deep_nesting     a bvh chain hundreds to thousands of levels deep around a leaf.
 /// Kept out of familyNames() (and so out of `collide --generate` and the 0-wrong assertions) until
-/// robust and the oracle are right over the whole float range and at any depth (issue 12); the
-/// fuzz targets draw them.
+/// robust and the oracle are right over the whole float range and at any depth (docs/collision.md,
+/// "Extreme inputs"); the fuzz targets draw them.
 [[nodiscard]] const std::vector<std::string>& extremeFamilyNames();
 /// One case of family `family`: an index into familyNames(), or past it into extremeFamilyNames().
 [[nodiscard]] Case generateCase(Draw& draw, int family);
