@@ -1,6 +1,6 @@
 # The library: one folder and one CMake target per module (fw::<module>).
 # Dependencies point down: render, debug -> scene, gpu -> collision, core -> base.
-foreach(module base collision cases plugin core scene gpu render debug)
+foreach(module base collision cases differential plugin core scene gpu render debug)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -8,10 +8,10 @@
 // Output: one line per case, then "N cases, M wrong, K in band" (wrong = disagrees with the oracle
 // outside the band). Exit 0, 1 when M > 0, 2 on bad input (a malformed line is named by number).
 // This file parses the command line and reads or writes case files; running the implementations
-// (built-in or plug-ins), comparing them and shrinking is judge.cpp's.
+// (built-in or plug-ins), comparing them and shrinking is differential.cpp's.
 #include "fw/cases/cases.hpp"
 #include "command.hpp"
-#include "judge.hpp"
+#include "differential.hpp"
 #include "options.hpp"
 
 #include "fw/collision/collider.hpp"
@@ -34,7 +34,7 @@ using fw::cases::Case;
 /// The command line of `testbed collide`: --cases to run cases, or --generate to write them.
 struct CollideArgs {
   std::optional<std::string> cases;
-  testbed::JudgeOptions judge;  // --impl (repeatable), --oracle, --json, --stats, --shrink, --regress
+  testbed::DifferentialOptions differential;  // --impl (repeatable), --oracle, --json, --stats, --shrink, --regress
   std::optional<std::string> oracle;
   std::int64_t pluginTimeoutMs = 2000;
   std::optional<std::int64_t> generate;
@@ -76,8 +76,8 @@ int run(const CollideArgs& args) {
     }
   }
 
-  // Every implementation, the oracle, the result lines, stats and shrinking: judge.cpp.
-  return testbed::judgeCases(cases, args.judge);
+  // Every implementation, the oracle, the result lines, stats and shrinking: differential.cpp.
+  return testbed::runDifferential(cases, args.differential);
 }
 
 }  // namespace
@@ -90,7 +90,7 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
       "[--regress FILE.jsonl] [--plugin-timeout-ms MS] | --generate N --seed S [--out FILE.jsonl]",
       "Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.");
   cmd->add_option("--cases", args->cases, "the cases, one {\"a\": SHAPE, \"b\": SHAPE} per line")->type_name("FILE.jsonl");
-  cmd->add_option("--impl", args->judge.impls,
+  cmd->add_option("--impl", args->differential.impls,
                   "which implementation answers: robust, legacy or plugin:PATH.so (include/testbed/collider_plugin.h); "
                   "repeat it to compare several side by side")
       ->type_name("IMPL")
@@ -101,13 +101,13 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
   cmd->add_option("--oracle", args->oracle, "judge every case with the exact oracle")
       ->type_name("ORACLE")
       ->check(CLI::IsMember({"cgal"}));
-  cmd->add_flag("--json", args->judge.json, "one JSON object per result line");
-  cmd->add_flag("--stats", args->judge.stats, "with --oracle: wrong answers by pair type and family, per implementation");
-  cmd->add_option("--shrink", args->judge.shrink,
+  cmd->add_flag("--json", args->differential.json, "one JSON object per result line");
+  cmd->add_flag("--stats", args->differential.stats, "with --oracle: wrong answers by pair type and family, per implementation");
+  cmd->add_option("--shrink", args->differential.shrink,
                   "with --oracle: shrink every wrong case (outside the band) to a minimal one that fails the same way, "
                   "written here in the case format")
       ->type_name("OUT.jsonl");
-  cmd->add_option("--regress", args->judge.regress, "with --oracle: append the shrunk cases (new ones only) to this regression file")
+  cmd->add_option("--regress", args->differential.regress, "with --oracle: append the shrunk cases (new ones only) to this regression file")
       ->type_name("FILE.jsonl");
   addPluginTimeoutOption(*cmd, args->pluginTimeoutMs, "case");
   cmd->add_option("--generate", args->generate, "write N generated cases instead (families in turn)")
@@ -116,8 +116,8 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
   addSeedOption(*cmd, args->seed, "seed for --generate");
   cmd->add_option("--out", args->out, "where --generate writes (default stdout)")->type_name("FILE.jsonl");
   cmd->callback([args, &exitStatus] {
-    args->judge.oracle = args->oracle.has_value();  // CLI11 admits only "cgal"
-    args->judge.pluginTimeout = std::chrono::milliseconds(args->pluginTimeoutMs);
+    args->differential.oracle = args->oracle.has_value();  // CLI11 admits only "cgal"
+    args->differential.pluginTimeout = std::chrono::milliseconds(args->pluginTimeoutMs);
     exitStatus = run(*args);
   });
 }

@@ -2,9 +2,9 @@
 // fw::collision::BroadPhase (binned SAH tree, robust narrow phase), one per line with i < j, sorted,
 // then a count line. Shapes are numbered from 0 in file order. Exit 0, or 2 on bad input.
 // `--impl plugin:PATH.so`: the same BVH's candidate pairs answered by a plug-in in its worker
-// (judge.cpp); exit 1 when it failed on or did not support a candidate pair.
+// (differential.cpp); exit 1 when it failed on or did not support a candidate pair.
 #include "command.hpp"
-#include "judge.hpp"
+#include "differential.hpp"
 #include "options.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "shape_io.hpp"

@@ -1,11 +1,9 @@
-# fw::plugin: bring your own collider (issue 11). Loads a user's shared library written against
+# fw::plugin: bring your own collider. Loads a user's shared library written against
 # include/testbed/collider_plugin.h (the C ABI), converts fw::collision::Collider trees to its C
-# structs, runs it isolated in a forked worker process with a per-case watchdog, puts it beside the
-# built-in implementations behind one interface, and shrinks failing cases to minimal regression
-# cases. No oracle here: the testbed and the tests pass the judge in (the library never depends on
-# oracle/).
+# structs, runs it isolated in a forked worker process with a per-case watchdog, and puts it behind
+# fw::differential's Implementation beside the built-in ones (makeImplementation parses --impl).
 fw_add_module(plugin
-  SOURCES src/c_shapes.cpp src/library.cpp src/worker.cpp src/implementation.cpp src/shrink.cpp
+  SOURCES src/c_shapes.cpp src/library.cpp src/worker.cpp src/plugin_implementation.cpp
   INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/include
-  PUBLIC_DEPS fw_collision fw_cases
+  PUBLIC_DEPS fw_collision fw_differential
   PRIVATE_DEPS ${CMAKE_DL_LIBS})

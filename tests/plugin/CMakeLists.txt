@@ -1,4 +1,4 @@
-# tests/plugin: bring your own collider (issue 11). The example plug-ins (examples/plugins) judged
+# tests/plugin: bring your own collider. The example plug-ins (examples/plugins) judged
 # against the exact oracle; plug-ins that crash, hang, answer garbage or report another ABI version,
 # each built here like a user's (include/testbed/collider_plugin.h alone); shrinking; the regression
 # files data/regress*.jsonl replayed; and the `testbed collide / pairs --impl plugin:` command lines.
@@ -14,7 +14,7 @@ foreach(name IN LISTS bad_names)
 endforeach()
 
 add_executable(plugin_tests plugin_test.cpp)
-target_link_libraries(plugin_tests PRIVATE fw_plugin fw_cases oracle_cgal GTest::gtest_main testbed_warnings)
+target_link_libraries(plugin_tests PRIVATE fw_plugin fw_differential fw_cases oracle_cgal GTest::gtest_main testbed_warnings)
 target_compile_definitions(plugin_tests PRIVATE
   CORNER_SAT_PLUGIN="$<TARGET_FILE:corner_sat>" ERICSON_SAT_PLUGIN="$<TARGET_FILE:ericson_sat>"
   SEGFAULT_PLUGIN="$<TARGET_FILE:bad_plugin_segfault>" HANG_PLUGIN="$<TARGET_FILE:bad_plugin_hang>"

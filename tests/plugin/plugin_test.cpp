@@ -1,11 +1,12 @@
-// tests/plugin: bring your own collider (fw::plugin). The example plug-ins judged by the exact oracle
+// tests/plugin: bring your own collider (fw::plugin, fw::differential). The example plug-ins judged by the exact oracle
 // (not by counts from the code under test), the isolation of misbehaving plug-ins, the ABI check,
 // the C shape conversion, shrinking a known legacy failure, and the regression files replayed.
 #include "fw/base/error.hpp"
 #include "fw/cases/cases.hpp"
-#include "fw/plugin/implementation.hpp"
+#include "fw/differential/implementation.hpp"
+#include "fw/differential/shrink.hpp"
 #include "fw/plugin/plugin.hpp"
-#include "fw/plugin/shrink.hpp"
+#include "fw/plugin/plugin_implementation.hpp"
 #include "oracle/cgal/oracle.hpp"
 
 #include <gtest/gtest.h>
@@ -19,6 +20,7 @@
 
 namespace {
 
+using namespace fw::differential;
 using namespace fw::plugin;
 using fw::cases::Case;
 using fw::collision::Collider;
@@ -94,13 +96,13 @@ struct Judged {
   std::map<std::string, std::size_t> wrongByFamily;
 };
 
-Judged judge(fw::plugin::Implementation& impl, const std::vector<Case>& cases) {
+Judged judge(fw::differential::Implementation& impl, const std::vector<Case>& cases) {
   Judged j;
   const std::vector<Answer> answers = impl.answerAll(cases);
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Outcome o = answers[i].outcome;
     if (o == Outcome::Unsupported) ++j.unsupported;
-    else if (fw::plugin::isFailure(o)) ++j.failed;
+    else if (fw::differential::isFailure(o)) ++j.failed;
     else ++j.answered;
     if (wrongByOracle(o, cases[i])) {
       ++j.wrong;
@@ -153,8 +155,8 @@ struct FiveCases {
                           Collider::point({5, 5, 5})};
   std::vector<Collider> b{Collider::point({1, 2, 3}), Collider::point({3, 2, 1}), Collider::point({0, 0, 0}),
                           Collider::point({4, 4, 4}), Collider::point({0, 5, 5})};
-  std::vector<fw::plugin::ColliderPair> pairs() const {
-    std::vector<fw::plugin::ColliderPair> p;
+  std::vector<fw::differential::ColliderPair> pairs() const {
+    std::vector<fw::differential::ColliderPair> p;
     for (std::size_t i = 0; i < a.size(); ++i) p.emplace_back(&a[i], &b[i]);
     return p;
   }
@@ -220,18 +222,18 @@ TEST(Shrink, ShearedObbLegacyFailureShrinksToAStableMinimalCaseStillWrongByTheOr
   IsolatedPlugin corner(CORNER_SAT_PLUGIN);
   const Outcome original = corner.answer(input[0].a, input[0].b).outcome;
   ASSERT_TRUE(wrongByOracle(original, input[0])) << "the data file no longer holds a corner-SAT failure";
-  const fw::plugin::StillFails stillFails = [&](const Case& c) {
+  const fw::differential::StillFails stillFails = [&](const Case& c) {
     return corner.answer(c.a, c.b).outcome == original && wrongByOracle(original, c);
   };
-  const fw::plugin::ShrinkResult first = fw::plugin::shrinkCase(input[0], stillFails);
-  const fw::plugin::ShrinkResult second = fw::plugin::shrinkCase(input[0], stillFails);
+  const fw::differential::ShrinkResult first = fw::differential::shrinkCase(input[0], stillFails);
+  const fw::differential::ShrinkResult second = fw::differential::shrinkCase(input[0], stillFails);
   EXPECT_FALSE(first.budgetExhausted);
   EXPECT_EQ(fw::cases::formatCase(first.shrunk), fw::cases::formatCase(second.shrunk));  // deterministic
 
   // Still wrong, judged here by the exact oracle on the plug-in's own answer.
   EXPECT_TRUE(wrongByOracle(corner.answer(first.shrunk.a, first.shrunk.b).outcome, first.shrunk));
   // Smaller: no more shapes, far fewer numbers and digits.
-  const auto before = fw::plugin::measure(input[0]), after = fw::plugin::measure(first.shrunk);
+  const auto before = fw::differential::measure(input[0]), after = fw::differential::measure(first.shrunk);
   EXPECT_LE(after.shapes, 2u);
   EXPECT_LT(after.nontrivialNumbers, before.nontrivialNumbers);
   EXPECT_LE(after.digits, before.digits / 4);
@@ -265,7 +267,7 @@ TEST(Shrink, BvhCaseLosesItsHierarchy) {
   auto legacy = fw::plugin::makeImplementation("legacy");
   const Outcome original = legacy->answer(c).outcome;
   ASSERT_TRUE(wrongByOracle(original, c));
-  const auto r = fw::plugin::shrinkCase(c, [&](const Case& k) { return legacy->answer(k).outcome == original && wrongByOracle(original, k); });
+  const auto r = fw::differential::shrinkCase(c, [&](const Case& k) { return legacy->answer(k).outcome == original && wrongByOracle(original, k); });
   EXPECT_NE(r.shrunk.a.type, fw::collision::ShapeType::Bvh);
   EXPECT_NE(r.shrunk.b.type, fw::collision::ShapeType::Bvh);
   EXPECT_TRUE(wrongByOracle(legacy->answer(r.shrunk).outcome, r.shrunk));
@@ -284,11 +286,11 @@ TEST(Shrink, DeepChainGoesToItsLeafInOneStep) {
   const Outcome original = legacy->answer(c).outcome;
   ASSERT_TRUE(wrongByOracle(original, c));
   std::size_t calls = 0;
-  const auto r = fw::plugin::shrinkCase(c, [&](const Case& k) {
+  const auto r = fw::differential::shrinkCase(c, [&](const Case& k) {
     ++calls;
     return legacy->answer(k).outcome == original && wrongByOracle(original, k);
   });
-  EXPECT_EQ(fw::plugin::measure(r.shrunk).shapes, 2u);
+  EXPECT_EQ(fw::differential::measure(r.shrunk).shapes, 2u);
   EXPECT_TRUE(wrongByOracle(legacy->answer(r.shrunk).outcome, r.shrunk));
   EXPECT_LT(calls, 2000u);  // not one level at a time
 }
@@ -297,7 +299,7 @@ TEST(Shrink, DeepChainGoesToItsLeafInOneStep) {
 
 TEST(Regression, ShrunkCasesReplayRightForRobustAndStillWrongForTheirImplementation) {
   std::size_t replayed = 0;
-  std::map<std::string, std::unique_ptr<fw::plugin::Implementation>> impls;
+  std::map<std::string, std::unique_ptr<fw::differential::Implementation>> impls;
   impls["robust"] = fw::plugin::makeImplementation("robust");
   impls["legacy"] = fw::plugin::makeImplementation("legacy");
   impls["plugin:corner_sat"] = fw::plugin::makeImplementation(std::string("plugin:") + CORNER_SAT_PLUGIN);

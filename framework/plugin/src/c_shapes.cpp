@@ -9,6 +9,8 @@
 namespace fw::plugin {
 
 using fw::collision::Collider;
+using fw::differential::Answer;
+using fw::differential::Outcome;
 
 CShapeTree::CShapeTree(const Collider& root) {
   // Breadth-first: a node's children are appended together when the node is visited, so they are
@@ -62,18 +64,6 @@ void CShapeTree::relink() {
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     nodes_[i].children = nodes_[i].child_count ? nodes_.data() + first_[i] : nullptr;
   }
-}
-
-const char* outcomeName(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::Separate: return "separate";
-    case Outcome::Collides: return "collides";
-    case Outcome::Unsupported: return "unsupported";
-    case Outcome::Crashed: return "crash";
-    case Outcome::Hung: return "hang";
-    case Outcome::Garbage: return "garbage";
-  }
-  return "?";
 }
 
 Answer fromReturnValue(int value) {

@@ -25,7 +25,9 @@
 
 namespace fw::plugin {
 
-using Pairs = std::span<const std::pair<const fw::collision::Collider*, const fw::collision::Collider*>>;
+using fw::differential::Answer;
+using fw::differential::Outcome;
+using Pairs = std::span<const fw::differential::ColliderPair>;
 using Clock = std::chrono::steady_clock;
 
 struct IsolatedPlugin::Worker {

@@ -14,6 +14,7 @@
 #pragma once
 
 #include "fw/collision/collider.hpp"
+#include "fw/differential/answer.hpp"
 #include "testbed/collider_plugin.h"
 
 #include <chrono>
@@ -53,29 +54,8 @@ class CShapeTree {
   std::vector<std::uint32_t> first_;
 };
 
-/// What an implementation did with one case.
-enum class Outcome : std::uint8_t {
-  Separate,     ///< answered 0
-  Collides,     ///< answered 1
-  Unsupported,  ///< the plug-in does not handle this pair of types (never counted as wrong)
-  Crashed,      ///< the worker died on this case (signal or exit)
-  Hung,         ///< no answer within the timeout (the worker was killed)
-  Garbage,      ///< an answer other than 0, 1, TESTBED_COLLIDE_UNSUPPORTED
-};
-
-/// "separate", "collides", "unsupported", "crash", "hang", "garbage".
-[[nodiscard]] const char* outcomeName(Outcome outcome);
-/// True for Crashed, Hung, Garbage: the implementation failed on the case.
-[[nodiscard]] inline bool isFailure(Outcome o) { return o == Outcome::Crashed || o == Outcome::Hung || o == Outcome::Garbage; }
-
-/// One answer, with what happened when it is a failure ("SIGSEGV (Segmentation fault)", ...).
-struct Answer {
-  Outcome outcome = Outcome::Separate;  ///< the verdict or the failure
-  std::string detail;                   ///< empty for verdicts
-};
-
 /// Maps a raw plug-in return value to an Answer (0, 1, -1 are verdicts; anything else garbage).
-[[nodiscard]] Answer fromReturnValue(int value);
+[[nodiscard]] fw::differential::Answer fromReturnValue(int value);
 
 /// A plug-in loaded in this process: no isolation (a crash is this process's crash). The fuzzer uses
 /// it, where a crash is a finding. Throws fw::Error when the file does not load, a required symbol
@@ -127,10 +107,9 @@ class IsolatedPlugin {
   IsolatedPlugin& operator=(const IsolatedPlugin&) = delete;
 
   /// One answer per pair, in order. Failures are answers (never exceptions).
-  [[nodiscard]] std::vector<Answer> answer(
-      std::span<const std::pair<const fw::collision::Collider*, const fw::collision::Collider*>> pairs);
+  [[nodiscard]] std::vector<fw::differential::Answer> answer(std::span<const fw::differential::ColliderPair> pairs);
   /// One pair.
-  [[nodiscard]] Answer answer(const fw::collision::Collider& a, const fw::collision::Collider& b);
+  [[nodiscard]] fw::differential::Answer answer(const fw::collision::Collider& a, const fw::collision::Collider& b);
 
   /// The plug-in's name (testbed_collider_name or the file name).
   [[nodiscard]] const std::string& name() const { return name_; }
@@ -145,8 +124,8 @@ class IsolatedPlugin {
   void stop();
   /// Answers pairs[begin, end) one request; fills out; returns how many got an answer before a
   /// failure (the failing one included, marked as failed), or all.
-  std::size_t runRequest(std::span<const std::pair<const fw::collision::Collider*, const fw::collision::Collider*>> pairs,
-                         bool asBatch, std::vector<Answer>& out);
+  std::size_t runRequest(std::span<const fw::differential::ColliderPair> pairs, bool asBatch,
+                         std::vector<fw::differential::Answer>& out);
 
   std::string path_;
   WorkerOptions options_;

@@ -1,21 +1,19 @@
 // Implementations under test behind one interface: the framework's own pair tests (robust, legacy)
-// and plug-ins (plugin:PATH.so, run isolated). `testbed collide`, `testbed pairs`, the shrinker and
-// the tests hold a list of these and never ask which kind they are.
+// and plug-ins (plugin:PATH.so, run isolated: fw/plugin/plugin_implementation.hpp). `testbed
+// collide`, `testbed pairs`, the shrinker and the tests hold a list of these and never ask which
+// kind they are.
 #pragma once
 
 #include "fw/cases/cases.hpp"
-#include "fw/plugin/plugin.hpp"
+#include "fw/differential/answer.hpp"
 
 #include <memory>
 #include <span>
 #include <string>
-#include <utility>
+#include <string_view>
 #include <vector>
 
-namespace fw::plugin {
-
-/// A pair of colliders to answer (not owned).
-using ColliderPair = std::pair<const fw::collision::Collider*, const fw::collision::Collider*>;
+namespace fw::differential {
 
 /// Something that answers collision pairs.
 class Implementation {
@@ -33,8 +31,7 @@ class Implementation {
   [[nodiscard]] std::vector<Answer> answerAll(std::span<const fw::cases::Case> cases);
 };
 
-/// Parses an --impl value: "robust", "legacy" or "plugin:PATH" (a plug-in is started at once, so a
-/// broken one is reported here). Throws fw::Error for anything else or a plug-in that does not load.
-[[nodiscard]] std::unique_ptr<Implementation> makeImplementation(const std::string& spec, const WorkerOptions& options = {});
+/// fw::collision's own pair test named `name` ("robust" or "legacy"); nullptr for any other name.
+[[nodiscard]] std::unique_ptr<Implementation> makeBuiltin(std::string_view name);
 
-}  // namespace fw::plugin
+}  // namespace fw::differential

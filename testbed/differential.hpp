@@ -32,8 +32,8 @@
 
 namespace testbed {
 
-/// What `collide` asks of the judge.
-struct JudgeOptions {
+/// What `collide` asks of the differential run.
+struct DifferentialOptions {
   std::vector<std::string> impls{"robust"};        ///< --impl values, in order
   bool oracle = false;                             ///< --oracle cgal
   bool json = false;                               ///< --json
@@ -44,7 +44,7 @@ struct JudgeOptions {
 };
 
 /// Runs every case through every implementation (and the oracle); prints, shrinks; the exit status.
-[[nodiscard]] int judgeCases(const std::vector<fw::cases::Case>& cases, const JudgeOptions& options);
+[[nodiscard]] int runDifferential(const std::vector<fw::cases::Case>& cases, const DifferentialOptions& options);
 
 /// The colliding pairs among `shapes` with the narrow phase of a plug-in ("plugin:PATH"): candidate
 /// pairs from the same BVH as the built-in path (fw::collision::BroadPhase, pruned by its node and

@@ -1,8 +1,8 @@
 // Shrinking a failing collision case to a minimal one that still fails the same way, for regression
-// files (`testbed collide --shrink`). The judge is passed in (the testbed uses the implementation
-// under test and the exact oracle), so this library stays free of oracle/.
+// files (`testbed collide --shrink`). The still-fails check is passed in (the testbed's check asks
+// the implementation under test and the exact oracle), so this library stays free of oracle/.
 //
-// Greedy and deterministic (the same case and judge give the same result on every run): passes are
+// Greedy and deterministic (the same case and check give the same result on every run): passes are
 // tried in a fixed order until none makes progress, each change kept only when `stillFails` says the
 // smaller case fails the same way:
 //  1. structure: replace a shape by one of its subtrees or leaves (world matrices composed), drop a
@@ -11,7 +11,7 @@
 //  3. matrices: identity, translation only, pure rotation (Gram-Schmidt of the linear part), no
 //     translation;
 //  4. numbers: each parameter and matrix entry to 0, else to fewer significant digits.
-// Every change strictly simplifies one measure, and the number of judge calls is capped, so it ends.
+// Every change strictly simplifies one measure, and the number of checks is capped, so it ends.
 #pragma once
 
 #include "fw/cases/cases.hpp"
@@ -19,20 +19,20 @@
 #include <cstddef>
 #include <functional>
 
-namespace fw::plugin {
+namespace fw::differential {
 
 /// True when the candidate (always valid: validate() passed) still fails the way the original did.
 using StillFails = std::function<bool(const fw::cases::Case&)>;
 
 /// Limits of one shrink.
 struct ShrinkOptions {
-  std::size_t maxChecks = 20000;  ///< judge calls at most (then the best case so far is returned)
+  std::size_t maxChecks = 20000;  ///< stillFails calls at most (then the best case so far is returned)
 };
 
 /// The outcome of one shrink.
 struct ShrinkResult {
   fw::cases::Case shrunk;      ///< the smallest failing case found (the input if nothing was smaller)
-  std::size_t checks = 0;      ///< judge calls made
+  std::size_t checks = 0;      ///< stillFails calls made
   bool budgetExhausted = false;  ///< maxChecks was reached before a fixed point
 };
 
@@ -52,4 +52,4 @@ struct CaseSize {
 /// Significant decimal digits needed to write f so that it reads back as the same float (0 for 0).
 [[nodiscard]] int significantDigits(float f);
 
-}  // namespace fw::plugin
+}  // namespace fw::differential

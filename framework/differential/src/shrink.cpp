@@ -1,5 +1,5 @@
-// Case shrinking (see fw/plugin/shrink.hpp).
-#include "fw/plugin/shrink.hpp"
+// Case shrinking (see fw/differential/shrink.hpp).
+#include "fw/differential/shrink.hpp"
 
 #include "fw/base/error.hpp"
 
@@ -10,7 +10,7 @@
 #include <functional>
 #include <vector>
 
-namespace fw::plugin {
+namespace fw::differential {
 
 using fw::cases::Case;
 using fw::collision::Collider;
@@ -134,10 +134,11 @@ bool isValid(const Case& c) {
   }
 }
 
-/// The greedy search state: the current case, the judge and its budget.
+/// The greedy search state: the current case, the still-fails check and its budget.
 class Shrinker {
  public:
-  Shrinker(const Case& c, const StillFails& judge, const ShrinkOptions& options) : current_(c), judge_(judge), options_(options) {}
+  Shrinker(const Case& c, const StillFails& stillFails, const ShrinkOptions& options)
+      : current_(c), stillFails_(stillFails), options_(options) {}
 
   ShrinkResult run() {
     for (int round = 0; round < 1000 && !exhausted(); ++round) {  // Rank falls every round: a safety cap
@@ -152,7 +153,7 @@ class Shrinker {
 
  private:
   Case current_;
-  const StillFails& judge_;
+  const StillFails& stillFails_;
   ShrinkOptions options_;
   std::size_t checks_ = 0;
 
@@ -162,7 +163,7 @@ class Shrinker {
   bool tryCase(Case candidate) {
     if (exhausted() || !(rankOf(candidate) < rankOf(current_)) || !isValid(candidate)) return false;
     ++checks_;
-    if (!judge_(candidate)) return false;
+    if (!stillFails_(candidate)) return false;
     current_ = std::move(candidate);
     return true;
   }
@@ -340,4 +341,4 @@ ShrinkResult shrinkCase(const Case& failing, const StillFails& stillFails, const
   return Shrinker(failing, stillFails, options).run();
 }
 
-}  // namespace fw::plugin
+}  // namespace fw::differential

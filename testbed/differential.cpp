@@ -1,11 +1,12 @@
-// Judging implementations against the oracle, comparing them, shrinking their failures (see judge.hpp).
-#include "judge.hpp"
+// The differential run: implementations against the oracle, compared, their failures shrunk (see differential.hpp).
+#include "differential.hpp"
 
 #include "command.hpp"
 #include "fw/base/error.hpp"
 #include "fw/collision/broad_phase.hpp"
-#include "fw/plugin/implementation.hpp"
-#include "fw/plugin/shrink.hpp"
+#include "fw/differential/implementation.hpp"
+#include "fw/differential/shrink.hpp"
+#include "fw/plugin/plugin_implementation.hpp"
 #include "oracle/cgal/oracle.hpp"
 
 #include <algorithm>
@@ -18,9 +19,9 @@
 namespace testbed {
 
 using fw::cases::Case;
-using fw::plugin::Answer;
-using fw::plugin::Implementation;
-using fw::plugin::Outcome;
+using fw::differential::Answer;
+using fw::differential::Implementation;
+using fw::differential::Outcome;
 
 CLI::Validator implValidator() {
   return CLI::Validator(
@@ -53,7 +54,7 @@ bool isVerdict(Outcome o) { return o == Outcome::Collides || o == Outcome::Separ
 
 /// Wrong by the oracle: a failure, or a verdict that differs outside the band.
 bool isWrong(const Answer& a, const oracle::cgal::Verdict& v) {
-  if (fw::plugin::isFailure(a.outcome)) return true;
+  if (fw::differential::isFailure(a.outcome)) return true;
   return isVerdict(a.outcome) && (a.outcome == Outcome::Collides) != v.collides && !v.inBand;
 }
 
@@ -127,7 +128,7 @@ void printStats(const Impls& impls, const std::vector<Tally>& tallies, const std
 
 /// Shrinks the wrong cases of every implementation; writes --shrink, appends to --regress.
 void shrinkWrong(const std::vector<Case>& cases, const Impls& impls, const std::vector<std::vector<Outcome>>& outcomes,
-                 const std::vector<std::vector<char>>& wrong, const JudgeOptions& options) {
+                 const std::vector<std::vector<char>>& wrong, const DifferentialOptions& options) {
   std::vector<std::string> lines;
   std::set<std::string> seen;
   for (std::size_t k = 0; k < impls.size(); ++k) {
@@ -138,22 +139,22 @@ void shrinkWrong(const std::vector<Case>& cases, const Impls& impls, const std::
       if (!wrong[k][i] || original == Outcome::Hung) continue;
       // "Fails the same way": the same wrong verdict, still outside the band, by the exact oracle;
       // or the same failure (a crash or a garbage answer) again.
-      const fw::plugin::StillFails stillFails = [&](const Case& c) {
+      const fw::differential::StillFails stillFails = [&](const Case& c) {
         if (impl.answer(c).outcome != original) return false;
         if (!isVerdict(original)) return true;
         const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
         return !v.inBand && v.collides != (original == Outcome::Collides);
       };
-      const fw::plugin::ShrinkResult r = fw::plugin::shrinkCase(cases[i], stillFails);
-      const fw::plugin::CaseSize before = fw::plugin::measure(cases[i]), after = fw::plugin::measure(r.shrunk);
+      const fw::differential::ShrinkResult r = fw::differential::shrinkCase(cases[i], stillFails);
+      const fw::differential::CaseSize before = fw::differential::measure(cases[i]), after = fw::differential::measure(r.shrunk);
       std::fprintf(stderr,
                    "collide: case %zu (%s answers %s): shrunk from %zu shapes, %zu numbers, %zu digits to %zu shapes, %zu "
                    "numbers, %zu digits in %zu checks%s\n",
-                   i, impl.name().c_str(), fw::plugin::outcomeName(original), before.shapes, before.nontrivialNumbers,
+                   i, impl.name().c_str(), fw::differential::outcomeName(original), before.shapes, before.nontrivialNumbers,
                    before.digits, after.shapes, after.nontrivialNumbers, after.digits, r.checks,
                    r.budgetExhausted ? " (check budget used up)" : "");
       const std::string line = caseLine(r.shrunk, ", \"impl\": " + jsonString(impl.name()) + ", \"answer\": \"" +
-                                                      fw::plugin::outcomeName(original) + "\", \"source_index\": " + std::to_string(i));
+                                                      fw::differential::outcomeName(original) + "\", \"source_index\": " + std::to_string(i));
       // Identical shrunk cases (the same bug reached from several cases) are written once.
       if (seen.insert(fw::cases::formatCase(r.shrunk)).second) lines.push_back(line);
     }
@@ -193,7 +194,7 @@ void shrinkWrong(const std::vector<Case>& cases, const Impls& impls, const std::
 
 }  // namespace
 
-int judgeCases(const std::vector<Case>& cases, const JudgeOptions& options) {
+int runDifferential(const std::vector<Case>& cases, const DifferentialOptions& options) {
   if ((options.shrink || options.regress) && !options.oracle) throw UsageError("--shrink and --regress need --oracle cgal (the judge)");
   const Impls impls = makeImpls(options.impls, options.pluginTimeout);
   const std::size_t n = cases.size(), m = impls.size();
@@ -228,11 +229,11 @@ int judgeCases(const std::vector<Case>& cases, const JudgeOptions& options) {
         outcomes[k][i] = a.outcome;
         Tally& t = tallies[k];
         if (a.outcome == Outcome::Unsupported) ++t.unsupported;
-        if (fw::plugin::isFailure(a.outcome)) {
+        if (fw::differential::isFailure(a.outcome)) {
           ++t.failed;
           anyFailed = true;
           std::fprintf(stderr, "testbed collide: %s failed on case %zu: %s (%s); a fresh worker takes the next case. The case:\n%s\n",
-                       impls[k]->name().c_str(), i, fw::plugin::outcomeName(a.outcome), a.detail.c_str(),
+                       impls[k]->name().c_str(), i, fw::differential::outcomeName(a.outcome), a.detail.c_str(),
                        fw::cases::formatCase(c).c_str());
         }
         if (options.oracle && isWrong(a, v)) {
@@ -251,14 +252,14 @@ int judgeCases(const std::vector<Case>& cases, const JudgeOptions& options) {
       line = options.json ? "{\"index\": " + std::to_string(i) : std::to_string(i);
       const auto value = [&](const Answer& a) -> std::string {
         if (options.json) return isVerdict(a.outcome) ? (a.outcome == Outcome::Collides ? "true" : "false") : "null";
-        if (fw::plugin::isFailure(a.outcome)) return std::string("FAILED(") + fw::plugin::outcomeName(a.outcome) + ")";
-        return fw::plugin::outcomeName(a.outcome);
+        if (fw::differential::isFailure(a.outcome)) return std::string("FAILED(") + fw::differential::outcomeName(a.outcome) + ")";
+        return fw::differential::outcomeName(a.outcome);
       };
       if (single) {
         const Answer& a = answers[0][i - begin];
         line += options.json ? ", \"collides\": " + value(a) : " " + value(a);
-        if (options.json && !isVerdict(a.outcome)) line += ", \"outcome\": \"" + std::string(fw::plugin::outcomeName(a.outcome)) + "\"";
-        if (options.json && fw::plugin::isFailure(a.outcome)) line += ", \"detail\": " + jsonString(a.detail);
+        if (options.json && !isVerdict(a.outcome)) line += ", \"outcome\": \"" + std::string(fw::differential::outcomeName(a.outcome)) + "\"";
+        if (options.json && fw::differential::isFailure(a.outcome)) line += ", \"detail\": " + jsonString(a.detail);
       } else {
         if (options.json) line += ", \"collides\": {";
         for (std::size_t k = 0; k < m; ++k) {
@@ -358,7 +359,7 @@ int pluginPairs(const std::vector<fw::collision::Collider>& shapes, const std::s
     }
   }
   std::sort(candidates.begin(), candidates.end());
-  std::vector<fw::plugin::ColliderPair> pairs;
+  std::vector<fw::differential::ColliderPair> pairs;
   pairs.reserve(candidates.size());
   for (const auto& [a, b] : candidates) pairs.emplace_back(&shapes[a], &shapes[b]);
   const std::vector<Answer> answers = impls[0]->answer(pairs);
@@ -375,10 +376,10 @@ int pluginPairs(const std::vector<fw::collision::Collider>& shapes, const std::s
       std::fprintf(stderr, "testbed pairs: %s does not support shapes %u and %u (%s-%s)\n", impls[0]->name().c_str(), a, b,
                    std::string(fw::collision::shapeTypeName(shapes[a].type)).c_str(),
                    std::string(fw::collision::shapeTypeName(shapes[b].type)).c_str());
-    } else if (fw::plugin::isFailure(ans.outcome)) {
+    } else if (fw::differential::isFailure(ans.outcome)) {
       ++failed;
       std::fprintf(stderr, "testbed pairs: %s failed on shapes %u and %u: %s (%s)\n", impls[0]->name().c_str(), a, b,
-                   fw::plugin::outcomeName(ans.outcome), ans.detail.c_str());
+                   fw::differential::outcomeName(ans.outcome), ans.detail.c_str());
     }
   }
   std::printf("%zu pairs\n", count);
