@@ -226,7 +226,7 @@ std::pair<fw::scene::Scene, LightBox> benchScene(double aspect, std::uint64_t se
                                 {"translate", {centre.x, 0.0f, centre.z}}, {"scale", {half.x + 1.0f, 1.0f, half.z + 1.0f}},
                                 {"color", {0.6, 0.6, 0.6}}, {"specular", 0.2}, {"shininess", 16}}});
   // A grid of shapes, 3 m apart, over the visible floor; each turned and tinted at random.
-  fw::cases::Draw draw(seed);
+  fw::cases::RandomSource draw(seed);
   int index = 0;
   for (float z = box.lo.z + 1.5f; z < box.hi.z - 1.0f; z += 3.0f) {
     for (float x = box.lo.x + 1.5f; x < box.hi.x - 1.0f; x += 3.0f, ++index) {
@@ -256,7 +256,7 @@ std::pair<fw::scene::Scene, LightBox> benchScene(double aspect, std::uint64_t se
 
 /// `count` lights drawn uniformly in `box` (seeded), each of radius `radius`.
 std::vector<fw::scene::PointLight> drawLights(const LightBox& box, std::uint32_t count, std::uint64_t seed) {
-  fw::cases::Draw draw(seed);
+  fw::cases::RandomSource draw(seed);
   std::vector<fw::scene::PointLight> lights(count);
   for (fw::scene::PointLight& light : lights) {
     light.position = {draw.uniform(box.lo.x, box.hi.x), draw.uniform(box.lo.y, box.hi.y), draw.uniform(box.lo.z, box.hi.z)};

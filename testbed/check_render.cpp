@@ -37,7 +37,7 @@ int runCheckRender(const CheckRenderArgs& args) {
   const std::filesystem::path file = args.frame.scene;
   const fw::scene::Scene scene = fw::scene::loadScene(file);
   // A mode that is not built yet is refused by makeRenderer (fw::Error: exit 2, naming the built ones).
-  const testbed::Frame settings = testbed::resolveFrame(args.frame, scene.render);
+  const testbed::FrameSettings settings = testbed::resolveFrame(args.frame, scene.render);
   const std::string& viewName = settings.view;
   const std::string& mode = settings.mode;
   ref::Options options;

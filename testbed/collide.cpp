@@ -52,7 +52,7 @@ int generate(const CollideArgs& args) {
     if (!file) throw testbed::UsageError("--out: cannot write " + *path);
     out = &file;
   }
-  fw::cases::Draw draw(static_cast<std::uint64_t>(seed));
+  fw::cases::RandomSource draw(static_cast<std::uint64_t>(seed));
   const int families = static_cast<int>(fw::cases::familyNames().size());
   for (std::int64_t i = 0; i < n; ++i) *out << fw::cases::formatCase(fw::cases::generateCase(draw, static_cast<int>(i % families))) << '\n';
   return testbed::kExitOk;

@@ -15,7 +15,7 @@ std::string joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
-Frame resolveFrame(const FrameArgs& args, const fw::scene::RenderSettings& render) {
+FrameSettings resolveFrame(const FrameArgs& args, const fw::scene::RenderSettings& render) {
   return {args.mode.value_or(render.mode), args.view.value_or(render.view), args.width.value_or(render.width),
           args.height.value_or(render.height)};
 }

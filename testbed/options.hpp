@@ -20,14 +20,14 @@ struct FrameArgs {
   std::optional<std::uint32_t> width, height;  ///< --width, --height
 };
 
-/// The frame with every option left out taken from the scene's "render" block.
-struct Frame {
+/// The frame settings (mode, view, size): every option left out taken from the scene's "render" block.
+struct FrameSettings {
   std::string mode, view;
   std::uint32_t width = 0, height = 0;
 };
 
 /// `args` completed by `render` (the scene's "render" values).
-[[nodiscard]] Frame resolveFrame(const FrameArgs& args, const fw::scene::RenderSettings& render);
+[[nodiscard]] FrameSettings resolveFrame(const FrameArgs& args, const fw::scene::RenderSettings& render);
 
 /// Declares SCENE.json (`sceneHelp`: what the command does with it), --mode, --view (unless
 /// `withView` is false) and the --width / --height of the `surface` ("image" or "window"), bound to

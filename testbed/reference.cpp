@@ -24,7 +24,7 @@ struct ReferenceArgs {
 
 int runReference(const ReferenceArgs& args) {
   const fw::scene::Scene scene = fw::scene::loadScene(args.frame.scene);
-  const testbed::Frame frame = testbed::resolveFrame(args.frame, scene.render);
+  const testbed::FrameSettings frame = testbed::resolveFrame(args.frame, scene.render);
   const ref::View view = ref::parseView(frame.view);
   ref::Options options;
   options.width = frame.width;

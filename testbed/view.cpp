@@ -188,7 +188,7 @@ int runView(const ViewArgs& args) {
   const auto frames = args.frames;
   const auto resizeEvery = args.resizeEvery;
   const fw::scene::Scene scene = fw::scene::loadScene(args.frame.scene);
-  const testbed::Frame frame = testbed::resolveFrame(args.frame, scene.render);
+  const testbed::FrameSettings frame = testbed::resolveFrame(args.frame, scene.render);
   const int width = static_cast<int>(frame.width);
   const int height = static_cast<int>(frame.height);
   const char* display = std::getenv("DISPLAY");

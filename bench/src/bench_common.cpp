@@ -90,7 +90,7 @@ void fail(const std::string& message) {
 
 int failureCount() { return gFailures; }
 
-glm::mat3 randomRotation(fw::cases::Draw& draw) {
+glm::mat3 randomRotation(fw::cases::RandomSource& draw) {
   // Shoemake: a uniformly distributed unit quaternion from three uniform numbers.
   const double u1 = draw.unit(), u2 = draw.unit() * 6.283185307179586, u3 = draw.unit() * 6.283185307179586;
   const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
@@ -101,7 +101,7 @@ glm::mat3 randomRotation(fw::cases::Draw& draw) {
   return glm::mat3(r);
 }
 
-glm::vec3 randomUnit(fw::cases::Draw& draw) { return randomRotation(draw)[0]; }
+glm::vec3 randomUnit(fw::cases::RandomSource& draw) { return randomRotation(draw)[0]; }
 
 glm::mat4 affine(const glm::mat3& linear, const glm::vec3& translation) {
   glm::mat4 m(linear);

@@ -46,9 +46,9 @@ void fail(const std::string& message);
 [[nodiscard]] int failureCount();
 
 /// A uniformly random rotation (Shoemake's method from three draws).
-[[nodiscard]] glm::mat3 randomRotation(fw::cases::Draw& draw);
+[[nodiscard]] glm::mat3 randomRotation(fw::cases::RandomSource& draw);
 /// A uniformly random unit vector.
-[[nodiscard]] glm::vec3 randomUnit(fw::cases::Draw& draw);
+[[nodiscard]] glm::vec3 randomUnit(fw::cases::RandomSource& draw);
 /// A 4x4 affine matrix from a linear part and a translation.
 [[nodiscard]] glm::mat4 affine(const glm::mat3& linear, const glm::vec3& translation);
 

@@ -9,7 +9,7 @@
 
 namespace bench {
 
-using fw::cases::Draw;
+using fw::cases::RandomSource;
 using fw::collision::Collider;
 
 std::string_view motionName(Motion motion) { return motion == Motion::Replace ? "replace" : "small"; }
@@ -29,14 +29,14 @@ namespace {
 
 double cubeHalf(std::size_t count) { return 0.5 * std::cbrt(static_cast<double>(std::max<std::size_t>(count, 1)) * 4.0); }
 
-glm::vec3 inCube(Draw& d, double half) {
+glm::vec3 inCube(RandomSource& d, double half) {
   return {d.uniform(-half, half), d.uniform(-half, half), d.uniform(-half, half)};
 }
 
 }  // namespace
 
 BroadScene makeBroadScene(std::size_t count, Motion motion, std::size_t frameCount, std::uint64_t seed) {
-  Draw d(seed * 0xD1B54A32D192ED03ull + static_cast<std::uint64_t>(motion) + count * 7);
+  RandomSource d(seed * 0xD1B54A32D192ED03ull + static_cast<std::uint64_t>(motion) + count * 7);
   const double half = cubeHalf(count);
   BroadScene s;
   s.objects.reserve(count);
@@ -69,7 +69,7 @@ BroadScene makeBroadScene(std::size_t count, Motion motion, std::size_t frameCou
 }
 
 std::vector<fw::collision::Ray> makeRays(const BroadScene& scene, std::size_t count, std::uint64_t seed) {
-  Draw d(seed * 0x9E3779B97F4A7C15ull + 99);
+  RandomSource d(seed * 0x9E3779B97F4A7C15ull + 99);
   const double half = cubeHalf(scene.objects.size()) * 1.1;
   std::vector<fw::collision::Ray> rays(count);
   for (fw::collision::Ray& r : rays) {

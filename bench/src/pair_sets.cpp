@@ -9,7 +9,7 @@
 
 namespace bench {
 
-using fw::cases::Draw;
+using fw::cases::RandomSource;
 using fw::collision::Collider;
 
 std::string_view pairTypeName(PairType type) {
@@ -38,7 +38,7 @@ bool peersCanTake(PairSet set) { return set != PairSet::Sheared; }
 namespace {
 
 /// Half extents of a box of size ~ `size`.
-glm::vec3 halfExtents(Draw& d, double size) {
+glm::vec3 halfExtents(RandomSource& d, double size) {
   return {d.uniform(0.2, 1.0) * size, d.uniform(0.2, 1.0) * size, d.uniform(0.2, 1.0) * size};
 }
 
@@ -71,19 +71,19 @@ void distanceRange(PairSet set, double& lo, double& hi) {
 constexpr double kGaps[] = {-1e-3, -1e-5, 0.0, 0.0, 1e-5, 1e-3};
 
 /// A relative gap of the near-parallel sets: 0 (twice as likely), +-1e-5 or +-1e-3.
-double gap(Draw& d) { return kGaps[d.index(6)]; }
+double gap(RandomSource& d) { return kGaps[d.index(6)]; }
 
 /// A rotation by 1e-6 .. 1e-2 rad (log-uniform) about a random axis.
-glm::mat3 smallTurn(Draw& d) {
+glm::mat3 smallTurn(RandomSource& d) {
   const float angle = static_cast<float>(std::pow(10.0, d.uniform(-6, -2)));
   return glm::mat3(glm::rotate(glm::mat4(1.0f), angle, randomUnit(d)));
 }
 
 /// The random source of a set. The sheared set shares the random set's source, so that its pairs
 /// are the random pairs with sheared frames; its shears come from a second source.
-Draw setSource(PairType type, PairSet set, std::uint64_t seed) {
+RandomSource setSource(PairType type, PairSet set, std::uint64_t seed) {
   const PairSet drawn = set == PairSet::Sheared ? PairSet::Random : set;
-  return Draw(seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(type) * 131 + static_cast<std::uint64_t>(drawn));
+  return RandomSource(seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(type) * 131 + static_cast<std::uint64_t>(drawn));
 }
 
 /// The first shape of a pair before placement: what it is and its size, centred at its origin.
@@ -98,7 +98,7 @@ struct FirstShape {
 /// The pair generator of one set: draws come from `d` (and the shears from `shear`).
 class Generator {
  public:
-  Generator(PairType type, PairSet set, Draw& d, Draw& shear) : type_(type), set_(set), d_(d), shear_(shear) {}
+  Generator(PairType type, PairSet set, RandomSource& d, RandomSource& shear) : type_(type), set_(set), d_(d), shear_(shear) {}
 
   ColliderPair next() {
     const glm::vec3 origin(d_.uniform(-10, 10), d_.uniform(-10, 10), d_.uniform(-10, 10));
@@ -215,15 +215,15 @@ class Generator {
 
   PairType type_;
   PairSet set_;
-  Draw& d_;
-  Draw& shear_;
+  RandomSource& d_;
+  RandomSource& shear_;
 };
 
 }  // namespace
 
 std::vector<ColliderPair> makePairSet(PairType type, PairSet set, std::size_t count, std::uint64_t seed) {
-  Draw d = setSource(type, set, seed);
-  Draw shear(seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(type) * 131 + 977);
+  RandomSource d = setSource(type, set, seed);
+  RandomSource shear(seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(type) * 131 + 977);
   Generator generate(type, set, d, shear);
   std::vector<ColliderPair> out;
   out.reserve(count);

@@ -1,4 +1,4 @@
-// The narrow-phase pair sets, made from one random source (fw::cases::Draw) and stored in shuffled
+// The narrow-phase pair sets, made from one random source (fw::cases::RandomSource) and stored in shuffled
 // order, so that streaming a set front to back shows the branch predictor no pattern.
 //
 // Pair types: obb-obb, sphere-obb, aabb-obb and capsule-obb; the obb is always the second shape.

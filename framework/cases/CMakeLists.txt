@@ -1,5 +1,5 @@
-# fw::cases: collision cases as data. The case file format of DESIGN.md (parse/format), the seeded
-# random source (Draw: an engine or the fuzzer's bytes), the generator families behind
+# fw::cases: collision cases as data. The case file format of docs/formats.md (parse/format), the
+# seeded random source (RandomSource: an engine or the fuzzer's bytes), the generator families behind
 # `testbed collide --generate` and the random mixed-shape scenes and rays of `testbed bvh-check`.
 # Linked by testbed, the tests, the fuzz targets and the benchmarks, so that every one of them
 # draws the same cases from the same seed.

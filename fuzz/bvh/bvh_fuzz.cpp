@@ -2,7 +2,7 @@
 // mixed shapes (points, spheres, aabbs, obbs with shear / flat / singular matrices, capsules, small
 // bvh colliders and now and then a bvh chain thousands of levels deep; coordinates from 1e-3 to 1e4
 // and, rarely, towards the float limit (1e20 .. 1e37); repeated values so that shapes touch and
-// coincide), drawn through fw::cases::Draw,
+// coincide), drawn through fw::cases::RandomSource,
 // and rays (some aimed at box corners, i.e. grazing). It aborts when
 //  - selfPairs, query or tree-vs-tree pairs differ from brute force over the same narrow phase
 //    (exact: the tree may only prune what cannot collide);
@@ -42,7 +42,7 @@ using fw::collision::LeafPair;
 using fw::collision::Ray;
 using fw::collision::RayHit;
 
-/// The input's random choices: fw::cases::Draw over the bytes (read from the front, then an engine
+/// The input's random choices: fw::cases::RandomSource over the bytes (read from the front, then an engine
 /// seeded by them), with the scene's value distribution on top.
 class Bytes {
  public:
@@ -69,7 +69,7 @@ class Bytes {
   }
 
  private:
-  fw::cases::Draw draw_;
+  fw::cases::RandomSource draw_;
   std::vector<float> seen_;
 };
 

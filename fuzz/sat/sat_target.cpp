@@ -108,7 +108,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int family = data[0] < 252 ? data[0] % standard
                                    : standard + (data[0] - 252) % static_cast<int>(fw::cases::extremeFamilyNames().size());
   const int overwrites = data[1] % 4;
-  fw::cases::Draw draw(std::span<const std::uint8_t>(data + 2, size - 2));
+  fw::cases::RandomSource draw(std::span<const std::uint8_t>(data + 2, size - 2));
   fw::cases::Case c = fw::cases::generateCase(draw, family);
   // Raw overwrites from the tail of the input: any float, in a param or a world entry of a leaf.
   std::size_t tail = size;

@@ -145,8 +145,8 @@ TEST(BvhRays, ClosestHitMatchesEmbreeWithin1e4Relative) {
 
 /// Per shape type: our ray test against the independent bisection reference.
 void checkShapeRays(const std::vector<Collider>& shapes, std::uint64_t seed, const char* what, double minHitRate = 0.2) {
-  fw::cases::Draw rng(seed);
-  const auto u = [](fw::cases::Draw& d) { return d.uniform(-1.0, 1.0); };
+  fw::cases::RandomSource rng(seed);
+  const auto u = [](fw::cases::RandomSource& d) { return d.uniform(-1.0, 1.0); };
   std::size_t hits = 0, total = 0, inside = 0;
   for (const auto& shape : shapes) {
     const auto b = fw::collision::worldBounds(shape);
@@ -181,9 +181,9 @@ void checkShapeRays(const std::vector<Collider>& shapes, std::uint64_t seed, con
   (void)inside;
 }
 
-glm::mat4 randomPlacement(fw::cases::Draw& rng, bool shear) {
-  const auto u = [](fw::cases::Draw& d) { return static_cast<float>(d.uniform(-1.0, 1.0)); };
-  const auto s = [](fw::cases::Draw& d) { return static_cast<float>(d.uniform(0.3, 2.0)); };
+glm::mat4 randomPlacement(fw::cases::RandomSource& rng, bool shear) {
+  const auto u = [](fw::cases::RandomSource& d) { return static_cast<float>(d.uniform(-1.0, 1.0)); };
+  const auto s = [](fw::cases::RandomSource& d) { return static_cast<float>(d.uniform(0.3, 2.0)); };
   glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(u(rng), u(rng), u(rng)) * 3.0f);
   m = glm::rotate(m, u(rng) * 3.0f, glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(1e-3f)));
   m = glm::scale(m, glm::vec3(s(rng), s(rng), s(rng)));
@@ -192,28 +192,28 @@ glm::mat4 randomPlacement(fw::cases::Draw& rng, bool shear) {
 }
 
 TEST(RayShapes, SphereMatchesReference) {
-  fw::cases::Draw rng(1);
+  fw::cases::RandomSource rng(1);
   std::vector<Collider> s;
   for (int i = 0; i < 30; ++i) s.push_back(Collider::sphere({0.1f, 0.2f, -0.1f}, 0.7f, randomPlacement(rng, true)));
   checkShapeRays(s, 2, "sphere");
 }
 
 TEST(RayShapes, AabbMatchesReference) {
-  fw::cases::Draw rng(3);
+  fw::cases::RandomSource rng(3);
   std::vector<Collider> s;
   for (int i = 0; i < 30; ++i) s.push_back(Collider::aabb({-0.5f, -0.2f, -1.0f}, {0.5f, 0.3f, 0.1f}, randomPlacement(rng, true)));
   checkShapeRays(s, 4, "aabb");
 }
 
 TEST(RayShapes, ShearedObbMatchesReference) {
-  fw::cases::Draw rng(5);
+  fw::cases::RandomSource rng(5);
   std::vector<Collider> s;
   for (int i = 0; i < 40; ++i) s.push_back(Collider::obb({-0.5f, -0.2f, -1.0f}, {0.5f, 0.3f, 0.1f}, randomPlacement(rng, true)));
   checkShapeRays(s, 6, "sheared obb");
 }
 
 TEST(RayShapes, FlatObbMatchesReference) {
-  fw::cases::Draw rng(7);
+  fw::cases::RandomSource rng(7);
   std::vector<Collider> s;
   for (int i = 0; i < 40; ++i) s.push_back(Collider::obb({-0.5f, -0.2f, 0.0f}, {0.5f, 0.3f, 0.0f}, randomPlacement(rng, true)));
   checkShapeRays(s, 8, "flat obb", 0.1);
@@ -221,7 +221,7 @@ TEST(RayShapes, FlatObbMatchesReference) {
 
 TEST(RayShapes, SingularMatrixObbMatchesReference) {
   // A rank-2 world matrix: the box collapses into a plane hexagon (all three edges nonzero).
-  fw::cases::Draw rng(9);
+  fw::cases::RandomSource rng(9);
   std::vector<Collider> s;
   for (int i = 0; i < 30; ++i) {
     glm::mat4 m = randomPlacement(rng, true);
@@ -232,14 +232,14 @@ TEST(RayShapes, SingularMatrixObbMatchesReference) {
 }
 
 TEST(RayShapes, CapsuleMatchesReference) {
-  fw::cases::Draw rng(11);
+  fw::cases::RandomSource rng(11);
   std::vector<Collider> s;
   for (int i = 0; i < 30; ++i) s.push_back(Collider::capsule({-0.5f, 0.1f, 0.0f}, {0.6f, -0.3f, 0.2f}, 0.3f, randomPlacement(rng, true)));
   checkShapeRays(s, 12, "capsule");
 }
 
 TEST(RayShapes, BvhColliderMatchesReference) {
-  fw::cases::Draw rng(13);
+  fw::cases::RandomSource rng(13);
   std::vector<Collider> s;
   for (int i = 0; i < 20; ++i) {
     std::vector<Collider> kids;
@@ -333,13 +333,13 @@ void expectHitAt(const Collider& shape, const Ray& ray, double t) {
 }
 
 /// A float uniform in [-1, 1).
-float signedUnit(fw::cases::Draw& d) { return static_cast<float>(d.uniform(-1.0, 1.0)); }
+float signedUnit(fw::cases::RandomSource& d) { return static_cast<float>(d.uniform(-1.0, 1.0)); }
 
-/// Casts 2000 rays made by `makeRay(rng)` (one fw::cases::Draw seeded `seed`) at `shape` and
+/// Casts 2000 rays made by `makeRay(rng)` (one fw::cases::RandomSource seeded `seed`) at `shape` and
 /// compares each hit with `want(ray)`, the test's own answer; returns how many of them `want` hits.
 template <class MakeRay, class Want>
 int castRandomRays(const Collider& shape, std::uint64_t seed, MakeRay makeRay, Want want) {
-  fw::cases::Draw rng(seed);
+  fw::cases::RandomSource rng(seed);
   int hits = 0;
   for (int i = 0; i < 2000; ++i) {
     const Ray ray = makeRay(rng);
@@ -361,7 +361,7 @@ TEST(RayAnalytic, ScaledSphereHitsWhereTheQuadraticSays) {
   const auto u = signedUnit;
   const int hits = castRandomRays(
       ball, 91,
-      [&](fw::cases::Draw& rng) {
+      [&](fw::cases::RandomSource& rng) {
         const glm::vec3 origin(6 + 6 * u(rng), 6 + 6 * u(rng), 3 + 6 * u(rng));
         const glm::vec3 target(6 + 2 * u(rng), 6 + 2 * u(rng), 3 + 2 * u(rng));
         return Ray{origin, (target - origin) * (0.5f + u(rng) * 0.25f), 4.0f};
@@ -389,7 +389,7 @@ TEST(RayAnalytic, ShearedBoxHitsWhereLocalSlabsSay) {
   const auto u = signedUnit;
   const int hits = castRandomRays(
       box, 92,
-      [&](fw::cases::Draw& rng) {
+      [&](fw::cases::RandomSource& rng) {
         const glm::vec3 origin(1 + 8 * u(rng), -2 + 8 * u(rng), 3 + 8 * u(rng));
         const glm::vec3 target(1 + 3 * u(rng), -2 + 1.5f * u(rng), 3 + 0.6f * u(rng));
         return Ray{origin, target - origin, 1.5f};
@@ -407,8 +407,8 @@ TEST(RayAnalytic, SingularBoxHitsInsideItsPlaneHexagon) {
   // plane must hit it where it crosses the plane, by hand: t = n . (c - o) / n . d, n = W0 x W2.
   // (fuzz/bvh found a miss here: the thin slabs of the three normals were intersected together and
   // their rounded intervals, e.g. [2.569344699720951, 2.569344699720952], did not overlap.)
-  fw::cases::Draw rng(93);
-  const auto u = [](fw::cases::Draw& d) { return d.uniform(-1.0, 1.0); };
+  fw::cases::RandomSource rng(93);
+  const auto u = [](fw::cases::RandomSource& d) { return d.uniform(-1.0, 1.0); };
   const glm::vec3 lo(-0.5f, -0.2f, -1.0f), hi(0.5f, 0.3f, 0.1f);
   int rays = 0;
   for (int b = 0; b < 400; ++b) {
@@ -442,8 +442,8 @@ TEST(RayAnalytic, SingularBoxHitsInsideItsPlaneHexagon) {
 TEST(BvhRefit, RefitAfterMotionAnswersAsRebuild) {
   auto objects = fw::cases::randomScene(3000, 51);
   auto tree = BroadPhase::build(objects);
-  fw::cases::Draw rng(52);
-  const auto u = [](fw::cases::Draw& d) { return static_cast<float>(d.uniform(-3.0, 3.0)); };
+  fw::cases::RandomSource rng(52);
+  const auto u = [](fw::cases::RandomSource& d) { return static_cast<float>(d.uniform(-3.0, 3.0)); };
   for (auto& c : objects) {
     c.world = glm::translate(glm::mat4(1.0f), glm::vec3(u(rng), u(rng), u(rng))) * c.world;
     if (u(rng) > 2.0f) c.world = c.world * glm::rotate(glm::mat4(1.0f), u(rng), glm::vec3(0, 1, 0));
@@ -473,7 +473,7 @@ TEST(BvhRefit, RefitAfterMotionAnswersAsRebuild) {
 
 /// Every object moved by `step` along a fixed random direction of its own (turning a little too).
 void drift(std::vector<Collider>& objects, float step, std::uint64_t seed) {
-  fw::cases::Draw rng(seed);
+  fw::cases::RandomSource rng(seed);
   for (auto& c : objects) {
     const glm::vec3 d(static_cast<float>(rng.uniform(-1.0, 1.0)), static_cast<float>(rng.uniform(-1.0, 1.0)),
                       static_cast<float>(rng.uniform(-1.0, 1.0)));
@@ -508,7 +508,7 @@ TEST(BvhPairCache, AFewEscapedLeavesAreRegrownOneByOne) {
   auto tree = BroadPhase::build(objects);
   PairCache cache(0.1f, 0.01f);
   ASSERT_EQ(tree.selfPairs(cache), tree.selfPairs());
-  fw::cases::Draw rng(68);
+  fw::cases::RandomSource rng(68);
   for (int f = 0; f < 5; ++f) {
     // Ten objects (some the same twice, so pairs of two escaped leaves occur) jump across the scene.
     for (int k = 0; k < 10; ++k) {
@@ -579,8 +579,8 @@ TEST(BvhStableIds, SetWorldByIdAnswersAsRebuild) {
   auto objects = fw::cases::randomScene(800, 83);
   auto tree = BroadPhase::build(objects);
   auto rebuilt = BroadPhase::build(objects);
-  fw::cases::Draw rng(84);
-  const auto u = [](fw::cases::Draw& d) { return static_cast<float>(d.uniform(-3.0, 3.0)); };
+  fw::cases::RandomSource rng(84);
+  const auto u = [](fw::cases::RandomSource& d) { return static_cast<float>(d.uniform(-3.0, 3.0)); };
   for (std::uint32_t i = 0; i < objects.size(); i += 3) {
     objects[i].world = glm::translate(glm::mat4(1.0f), glm::vec3(u(rng), u(rng), u(rng))) * objects[i].world;
     tree.setWorld(i, objects[i].world);
@@ -722,8 +722,8 @@ TEST(BvhDegenerate, AllLeavesCoincident) {
 
 TEST(BvhDegenerate, HugeAndTinyObjectsMixed) {
   std::vector<Collider> objects = fw::cases::randomScene(1500, 61);
-  fw::cases::Draw rng(62);
-  const auto u = [](fw::cases::Draw& d) { return static_cast<float>(d.uniform(-20.0, 20.0)); };
+  fw::cases::RandomSource rng(62);
+  const auto u = [](fw::cases::RandomSource& d) { return static_cast<float>(d.uniform(-20.0, 20.0)); };
   for (int i = 0; i < 100; ++i) objects.push_back(Collider::sphere({u(rng), u(rng), u(rng)}, 1e-6f));
   for (int i = 0; i < 100; ++i) objects.push_back(Collider::point({u(rng), u(rng), u(rng)}));
   objects.push_back(Collider::aabb(glm::vec3(-1e6f), glm::vec3(1e6f)));  // contains everything

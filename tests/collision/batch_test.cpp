@@ -100,7 +100,7 @@ std::string familyName(int family) {
 
 /// `count` generated cases, case i from family familyOf(i), placed as pairs of a pool.
 template <class FamilyOf>
-std::vector<PlacedCollider> generatedPool(fw::cases::Draw& draw, int count, const FamilyOf& familyOf) {
+std::vector<PlacedCollider> generatedPool(fw::cases::RandomSource& draw, int count, const FamilyOf& familyOf) {
   std::vector<PlacedCollider> pool;
   for (int i = 0; i < count; ++i) {
     const fw::cases::Case c = fw::cases::generateCase(draw, familyOf(i));
@@ -114,7 +114,7 @@ class BatchFamilies : public ::testing::TestWithParam<int> {};
 
 TEST_P(BatchFamilies, BatchGivesTheScalarVerdictInBothOrders) {
   const int family = GetParam();
-  fw::cases::Draw draw(9100 + static_cast<std::uint64_t>(family));
+  fw::cases::RandomSource draw(9100 + static_cast<std::uint64_t>(family));
   const int count = family < static_cast<int>(fw::cases::familyNames().size()) ? 20000 : 400;
   (void)expectBatchEqualsScalar(generatedPool(draw, count, [&](int) { return family; }), familyName(family));
 }
@@ -122,12 +122,12 @@ TEST_P(BatchFamilies, BatchGivesTheScalarVerdictInBothOrders) {
 INSTANTIATE_TEST_SUITE_P(EveryFamily, BatchFamilies, ::testing::Range(0, familyCount()));
 
 /// A random rotation (a normalised Gaussian quaternion).
-glm::dmat3 randomRotation(fw::cases::Draw& draw) {
+glm::dmat3 randomRotation(fw::cases::RandomSource& draw) {
   const glm::dquat q = glm::normalize(glm::dquat(draw.normal(), draw.normal(), draw.normal(), draw.normal()));
   return glm::mat3_cast(q);
 }
 
-glm::dvec3 randomUnit(fw::cases::Draw& draw) {
+glm::dvec3 randomUnit(fw::cases::RandomSource& draw) {
   return glm::normalize(glm::dvec3(draw.normal(), draw.normal(), draw.normal()));
 }
 
@@ -150,7 +150,7 @@ TEST(Batch, NearContactBoxPairsGetTheScalarVerdict) {
   // (support_A + support_B) (1 + gap): touching for gap 0, separated by a relative gap > 0 (when
   // that axis is a separating one), overlapping by |gap| for gap < 0. B is A turned by 0 or
   // 1e-7 .. 1e-2 rad (near-parallel faces and edges) or by a random rotation.
-  fw::cases::Draw draw(4242);
+  fw::cases::RandomSource draw(4242);
   const std::array<double, 11> gaps = {-1e-3, -1e-4, -1e-5, -1e-6, -1e-7, 0.0, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3};
   for (const double gap : gaps) {
     std::vector<PlacedCollider> pool;
@@ -200,7 +200,7 @@ TEST(Batch, NearContactBoxPairsGetTheScalarVerdict) {
 
 /// Random well-separated or deeply overlapping box pairs (every fourth an aabb-obb pair).
 std::vector<PlacedCollider> clearBoxPairs() {
-  fw::cases::Draw draw(31337);
+  fw::cases::RandomSource draw(31337);
   std::vector<PlacedCollider> pool;
   for (int i = 0; i < 4000; ++i) {
     const glm::dvec3 half(draw.uniform(0.2, 1.0), draw.uniform(0.2, 1.0), draw.uniform(0.2, 1.0));
@@ -228,7 +228,7 @@ TEST(Batch, FilterDecidesClearBoxPairs) {
 TEST(Batch, MostlyUndecidedStretchesBypassTheFilterAndItComesBack) {
   // 2000 overlapping boxes face to face with the same rotation (every cross axis degenerate: the
   // filter cannot prove those overlaps), then the 4000 clear pairs.
-  fw::cases::Draw draw(5150);
+  fw::cases::RandomSource draw(5150);
   std::vector<PlacedCollider> pool;
   for (int i = 0; i < 2000; ++i) {
     const glm::dvec3 half(draw.uniform(0.2, 1.0), draw.uniform(0.2, 1.0), draw.uniform(0.2, 1.0));
@@ -261,7 +261,7 @@ TEST(Batch, EverySimdTargetGivesTheScalarVerdicts) {
 TEST(Batch, MixedPairTypesInOneBatch) {
   // Pairs of every family interleaved, so boxes, spheres, capsules and bvhs share blocks and the
   // lanes of a block belong to scattered pairs.
-  fw::cases::Draw draw(2718);
+  fw::cases::RandomSource draw(2718);
   const int families = static_cast<int>(fw::cases::familyNames().size());
   const BatchStats stats =
       expectBatchEqualsScalar(generatedPool(draw, 30000, [&](int i) { return i % families; }), "mixed families");
@@ -271,7 +271,7 @@ TEST(Batch, MixedPairTypesInOneBatch) {
 
 TEST(Batch, SizesThatAreNotMultiplesOfTheLanes) {
   // Random pairs over a small pool of boxes and spheres, each size run through both entries.
-  fw::cases::Draw draw(99);
+  fw::cases::RandomSource draw(99);
   std::vector<PlacedCollider> pool;
   for (int i = 0; i < 64; ++i) {
     const glm::dvec3 centre(draw.uniform(-2, 2), draw.uniform(-2, 2), draw.uniform(-2, 2));

@@ -57,7 +57,7 @@ void dismantle(Collider&& root) {
 }
 
 TEST(ShapeCodec, GeneratedCasesRoundTripToTheSameFloats) {
-  fw::cases::Draw draw(31);
+  fw::cases::RandomSource draw(31);
   for (int i = 0; i < 3000; ++i) {
     const fw::cases::Case c = fw::cases::generateCase(draw, i % static_cast<int>(fw::cases::familyNames().size()));
     for (const Collider* side : {&c.a, &c.b}) {
@@ -252,7 +252,7 @@ std::pair<double, std::size_t> extent(const Collider& root) {
 
 TEST(ExtremeFamilies, ReachTheFloatLimitAndThousandsOfLevelsWithValidInput) {
   const int standard = static_cast<int>(fw::cases::familyNames().size());
-  fw::cases::Draw draw(2024);
+  fw::cases::RandomSource draw(2024);
   double largest = 0.0;
   std::size_t deepest = 0, over1e37 = 0;
   for (int i = 0; i < 200; ++i) {

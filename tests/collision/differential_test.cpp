@@ -32,7 +32,7 @@ class Differential : public ::testing::TestWithParam<int> {};
 
 TEST_P(Differential, RobustAgreesWithOracleOutsideBand) {
   const int family = GetParam();
-  fw::cases::Draw draw(1000 + static_cast<std::uint64_t>(family));
+  fw::cases::RandomSource draw(1000 + static_cast<std::uint64_t>(family));
   int hits = 0, wrong = 0, band = 0;
   std::string firstWrong;
   for (int i = 0; i < kPairsPerFamily; ++i) {
@@ -92,7 +92,7 @@ bool pairFunction(const Collider& a, const Collider& b) {
 
 /// A random leaf of the given type near the origin, under a random rotation, scale and sometimes
 /// shear (for the type pairs the generator families do not make, e.g. point-point).
-Collider randomLeaf(fw::cases::Draw& draw, ShapeType type) {
+Collider randomLeaf(fw::cases::RandomSource& draw, ShapeType type) {
   auto v = [&](double r) {
     return glm::vec3(static_cast<float>(draw.uniform(-r, r)), static_cast<float>(draw.uniform(-r, r)),
                      static_cast<float>(draw.uniform(-r, r)));
@@ -115,7 +115,7 @@ Collider randomLeaf(fw::cases::Draw& draw, ShapeType type) {
 TEST(Symmetry, PairFunctionsAgreeInBothArgumentOrders) {
   // The dispatcher orders every pair before testing, so symmetry is only a property worth testing
   // on the pair functions: both orders must give the exact verdict outside the band.
-  fw::cases::Draw draw(77);
+  fw::cases::RandomSource draw(77);
   int checked = 0;
   std::array<int, 25> perTypePair{};
   for (int i = 0; i < 9000 + 25 * 120; ++i) {
@@ -151,7 +151,7 @@ TEST(Symmetry, PairFunctionsAgreeInBothArgumentOrders) {
 /// (delta from the oracle for the touching pair). The verdict is known by construction; it must
 /// not be in band, and robust and the oracle must both get it.
 TEST(BandEdge, ContactsFourDeltaOutsideTheBandAreRight) {
-  fw::cases::Draw draw(4321);
+  fw::cases::RandomSource draw(4321);
   int checked = 0;
   for (int i = 0; i < 400; ++i) {
     const glm::mat4 w = glm::translate(glm::mat4(1.0f), glm::vec3(draw.uniform(-50, 50), draw.uniform(-50, 50), draw.uniform(-50, 50))) *
@@ -190,7 +190,7 @@ TEST(BandEdge, ContactsFourDeltaOutsideTheBandAreRight) {
 }
 
 TEST(RigidMotion, SharedRotationAndTranslationKeepTheVerdictOutsideBand) {
-  fw::cases::Draw draw(99);
+  fw::cases::RandomSource draw(99);
   int checked = 0;
   for (int i = 0; i < 4000; ++i) {
     Case c = fw::cases::generateCase(draw, i % 9);

@@ -92,8 +92,8 @@ struct ClearPair {
   bool collides;
 };
 
-ClearPair clearPair(fw::cases::Draw& rng, ShapeType typeB, float m, float s) {
-  const auto unit = [](fw::cases::Draw& d) { return static_cast<float>(d.unit()); };
+ClearPair clearPair(fw::cases::RandomSource& rng, ShapeType typeB, float m, float s) {
+  const auto unit = [](fw::cases::RandomSource& d) { return static_cast<float>(d.unit()); };
   const bool separated = unit(rng) < 0.5f;
   const float gap = (0.1f + 1.1f * unit(rng)) * (separated ? 1.0f : -1.0f);
   const float y0 = unit(rng) - 0.5f, z0 = unit(rng) - 0.5f;
@@ -119,7 +119,7 @@ TEST(FloatRange, ClearCasesAreRightAndOutOfBandAtEveryMagnitude) {
       {1.0f, 1.0f},   {1e30f, 1.0f}, {1.0f, 1e35f}, {1e35f, 1.0f}, {1e36f, 10.0f}, {1e37f, 10.0f}, {1e38f, 1.0f},
       {1e19f, 1e19f}, {1e38f, 3e38f}, {5e37f, 3.4e38f}, {1e-38f, 1.0f}, {1e-30f, 1e-30f}, {1e-38f, 1e-30f}, {1e-20f, 1e-25f}};
   const std::vector<ShapeType> types = {ShapeType::Obb, ShapeType::Aabb, ShapeType::Sphere, ShapeType::Capsule, ShapeType::Point};
-  fw::cases::Draw rng(2024);
+  fw::cases::RandomSource rng(2024);
   int cases = 0;
   for (const auto& [m, s] : magnitudes) {
     for (ShapeType t : types) {
@@ -143,7 +143,7 @@ TEST(FloatRange, GeneratorFamiliesScaledByPowersOfTwoKeepTheirVerdicts) {
   // unit-scale band (the scaled pair is the same geometry).
   int checked = 0;
   for (int family = 0; family < static_cast<int>(fw::cases::familyNames().size()); ++family) {
-    fw::cases::Draw draw(4200 + static_cast<std::uint64_t>(family));
+    fw::cases::RandomSource draw(4200 + static_cast<std::uint64_t>(family));
     for (int i = 0; i < 60; ++i) {
       const fw::cases::Case unit = fw::cases::generateCase(draw, family);
       const oracle::cgal::Verdict v = oracle::cgal::judge(unit.a, unit.b);

@@ -28,8 +28,8 @@ bool contains(const FittedBox& b, const glm::vec3& p) {
 
 /// Points of a rotated, non-uniformly scaled box-ish cloud.
 std::vector<glm::vec3> cloud(unsigned seed, int n) {
-  fw::cases::Draw rng(seed);
-  const auto u = [](fw::cases::Draw& d) { return static_cast<float>(d.uniform(-1.0, 1.0)); };
+  fw::cases::RandomSource rng(seed);
+  const auto u = [](fw::cases::RandomSource& d) { return static_cast<float>(d.uniform(-1.0, 1.0)); };
   const glm::mat4 m = glm::rotate(glm::mat4(1.0f), 0.3f + static_cast<float>(seed), glm::normalize(glm::vec3(1, 2, 3 + seed))) *
                       glm::scale(glm::mat4(1.0f), glm::vec3(3, 1, 0.5f));
   std::vector<glm::vec3> out;

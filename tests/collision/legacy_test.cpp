@@ -44,7 +44,7 @@ TEST(Legacy, SphereObbClampingFailsUnderShear) {
 
 TEST(Legacy, ObbObbSatFailsUnderShear) {
   // Legacy uses the sheared box's edge directions as its face normals.
-  fw::cases::Draw draw(5);
+  fw::cases::RandomSource draw(5);
   int wrong = 0, robustWrong = 0;
   for (int i = 0; i < 3000; ++i) {
     const Collider a = Collider::obb(glm::vec3(-1), glm::vec3(1), shearXY());
@@ -69,7 +69,7 @@ TEST(Legacy, ObbObbFailsOnSingularMatrix) {
 
 TEST(Legacy, RightOnAxisAlignedAndRigidCases) {
   // Where the course's assumptions hold (orthonormal frames, non-degenerate boxes), it is right.
-  fw::cases::Draw draw(11);
+  fw::cases::RandomSource draw(11);
   int wrong = 0, total = 0;
   for (int i = 0; i < 3000; ++i) {
     const glm::mat4 ra = glm::rotate(kId, static_cast<float>(draw.uniform(0, 6.28)), glm::normalize(glm::vec3(1, draw.uniform(-1, 1), 0.5)));
@@ -88,7 +88,7 @@ TEST(Legacy, WrongCountsOnTheGeneratorFamilies) {
   // wrong somewhere on the shear families and that robust never is.
   int legacyTotal = 0, robustTotal = 0;
   for (int family = 0; family < 9; ++family) {
-    fw::cases::Draw draw(500 + static_cast<std::uint64_t>(family));
+    fw::cases::RandomSource draw(500 + static_cast<std::uint64_t>(family));
     int wrong = 0;
     for (int i = 0; i < 600; ++i) {
       const fw::cases::Case c = fw::cases::generateCase(draw, family);

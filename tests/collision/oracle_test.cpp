@@ -42,7 +42,7 @@ TEST(OracleCertificates, FarNearParallelObbSphereIsSettledWithoutTheQp) {
 // Siblings: near_parallel_edges cases (coordinates 1e3..1e4) must be settled by certificates
 // (almost always) and agree with robust outside the band.
 TEST(OracleCertificates, FarNearParallelCasesRarelyReachTheQp) {
-  fw::cases::Draw draw(4000);
+  fw::cases::RandomSource draw(4000);
   const oracle::cgal::OracleStats before = oracle::cgal::oracleStats();
   int wrong = 0;
   std::string firstWrong;
@@ -68,7 +68,7 @@ class OracleMethods : public ::testing::TestWithParam<int> {};
 
 TEST_P(OracleMethods, CertificatesGiveTheQpVerdictAndBand) {
   const int family = GetParam();
-  fw::cases::Draw draw(7000 + static_cast<std::uint64_t>(family));
+  fw::cases::RandomSource draw(7000 + static_cast<std::uint64_t>(family));
   int verdicts = 0, bands = 0;
   std::string first;
   for (int i = 0; i < 1500; ++i) {

@@ -30,7 +30,7 @@ class PlacedFamilies : public ::testing::TestWithParam<int> {};
 
 TEST_P(PlacedFamilies, CollidesGivesCollidesWithsVerdictInBothOrders) {
   const int family = GetParam();
-  fw::cases::Draw draw(500 + static_cast<std::uint64_t>(family));
+  fw::cases::RandomSource draw(500 + static_cast<std::uint64_t>(family));
   const int count = family < static_cast<int>(fw::cases::familyNames().size()) ? 6000 : 300;
   int hits = 0;
   for (int i = 0; i < count; ++i) {
@@ -85,7 +85,7 @@ TEST(Placed, BvhCollidesIffALeafDoes) {
 }
 
 TEST(Placed, BatchGivesTheScalarVerdicts) {
-  fw::cases::Draw draw(77);
+  fw::cases::RandomSource draw(77);
   std::vector<PlacedCollider> placed;
   std::vector<fw::cases::Case> cases;
   for (int i = 0; i < 4000; ++i) {

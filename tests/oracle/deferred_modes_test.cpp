@@ -81,7 +81,7 @@ scene::Scene randomLights(int count, std::uint64_t seed) {
   scene::Scene s = test_scenes::colouredLightsScene();
   s.lights.ambient = glm::vec3(0.05f);
   s.lights.points.clear();
-  cases::Draw draw(seed);
+  cases::RandomSource draw(seed);
   const float intensity = 1.0f / std::max(0.25f, 0.005f * static_cast<float>(count));
   const double radiusLow = count <= 16 ? 0.8 : 0.15, radiusHigh = count <= 16 ? 2.2 : 0.9;
   for (int i = 0; i < count; ++i) {
@@ -109,7 +109,7 @@ TEST_F(DeferredModes, TiledAndVolumesEqualTheFullScreenLoopOnRandomLights) {
 // distance to it too tightly, or rounded it the wrong way, would drop exactly these lights.
 TEST_F(DeferredModes, LightsBarelyReachingAFlatSurfaceAreKept) {
   scene::Scene s = randomLights(1, 17);
-  cases::Draw draw(23);
+  cases::RandomSource draw(23);
   std::vector<scene::PointLight> lights;
   for (int i = 0; i < 600; ++i) {
     const bool onCube = i % 4 == 0;

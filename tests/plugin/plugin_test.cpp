@@ -113,7 +113,7 @@ Judged judge(fw::differential::Implementation& impl, const std::vector<Case>& ca
 }
 
 std::vector<Case> generated(std::uint64_t seed, int count) {
-  fw::cases::Draw draw(seed);
+  fw::cases::RandomSource draw(seed);
   std::vector<Case> out;
   const int families = static_cast<int>(fw::cases::familyNames().size());
   for (int i = 0; i < count; ++i) out.push_back(fw::cases::generateCase(draw, i % families));

@@ -55,8 +55,8 @@ std::string pairName(const Case& c) {
   return std::string(fw::collision::shapeTypeName(x)) + "-" + std::string(fw::collision::shapeTypeName(y));
 }
 
-// ---- Draw ----
-std::uint64_t Draw::engineBits() {
+// ---- RandomSource ----
+std::uint64_t RandomSource::engineBits() {
   if (fromBytes_ && pos_ != SIZE_MAX) {
     // Bytes used up: continue with an engine seeded by them (rejection loops must terminate).
     std::uint64_t h = 1469598103934665603ull;
@@ -67,28 +67,28 @@ std::uint64_t Draw::engineBits() {
   return engine_();
 }
 
-std::uint32_t Draw::bits() {
+std::uint32_t RandomSource::bits() {
   if (!fromBytes_ || pos_ == SIZE_MAX || pos_ + 4 > bytes_.size()) return static_cast<std::uint32_t>(engineBits() >> 32);
   std::uint32_t v = 0;
   for (int i = 0; i < 4; ++i) v = (v << 8) | bytes_[pos_++];
   return v;
 }
 
-std::uint8_t Draw::byte() {
+std::uint8_t RandomSource::byte() {
   if (!fromBytes_ || pos_ == SIZE_MAX || pos_ >= bytes_.size()) return static_cast<std::uint8_t>(engineBits() >> 56);
   return bytes_[pos_++];
 }
 
-double Draw::unit() {
+double RandomSource::unit() {
   if (resolution_ == Resolution::Bits32) return bits() / 4294967296.0;
   if (!fromBytes_ || pos_ == SIZE_MAX) return static_cast<double>(engineBits() >> 11) * 0x1.0p-53;
   const std::uint64_t hi = bits(), lo = bits();
   return static_cast<double>(((hi << 32) | lo) >> 11) * 0x1.0p-53;
 }
-double Draw::uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
-int Draw::index(int n) { return static_cast<int>(bits() % static_cast<std::uint32_t>(n)); }
-bool Draw::chance(double p) { return unit() < p; }
-double Draw::normal() {
+double RandomSource::uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
+int RandomSource::index(int n) { return static_cast<int>(bits() % static_cast<std::uint32_t>(n)); }
+bool RandomSource::chance(double p) { return unit() < p; }
+double RandomSource::normal() {
   const double u1 = std::max(unit(), 1e-300), u2 = unit();
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
@@ -99,7 +99,7 @@ namespace {
 enum Family { kRandom, kParallel, kNearParallel, kTouching, kNested, kFlat, kSingular, kLarge, kBvh, kFamilyCount };
 enum ExtremeFamily { kHuge = kFamilyCount, kDeep, kAllFamilies };
 
-glm::vec3 randomUnit(Draw& d) {
+glm::vec3 randomUnit(RandomSource& d) {
   for (;;) {
     const glm::vec3 v(d.uniform(-1, 1), d.uniform(-1, 1), d.uniform(-1, 1));
     const float l = glm::length(v);
@@ -107,10 +107,10 @@ glm::vec3 randomUnit(Draw& d) {
   }
 }
 
-glm::mat4 randomRotation(Draw& d) { return glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(0, 6.2831853)), randomUnit(d)); }
+glm::mat4 randomRotation(RandomSource& d) { return glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(0, 6.2831853)), randomUnit(d)); }
 
 /// A linear part: rotation, or rotation * non-uniform scale * rotation (shear), or plain scale.
-glm::mat4 randomLinear(Draw& d, bool allowShear) {
+glm::mat4 randomLinear(RandomSource& d, bool allowShear) {
   const int kind = d.index(allowShear ? 4 : 3);
   const glm::vec3 s(d.uniform(0.3, 2.0), d.uniform(0.3, 2.0), d.uniform(0.3, 2.0));
   switch (kind) {
@@ -122,7 +122,7 @@ glm::mat4 randomLinear(Draw& d, bool allowShear) {
 }
 
 /// A leaf shape of `type` centred near the local origin with size ~ `size`.
-Collider randomLeaf(Draw& d, ShapeType type, float size) {
+Collider randomLeaf(RandomSource& d, ShapeType type, float size) {
   const glm::vec3 c(d.uniform(-0.2, 0.2) * size, d.uniform(-0.2, 0.2) * size, d.uniform(-0.2, 0.2) * size);
   const glm::vec3 h(d.uniform(0.2, 1.0) * size, d.uniform(0.2, 1.0) * size, d.uniform(0.2, 1.0) * size);
   switch (type) {
@@ -139,9 +139,9 @@ Collider randomLeaf(Draw& d, ShapeType type, float size) {
   return Collider::point(c);
 }
 
-ShapeType randomLeafType(Draw& d) { return static_cast<ShapeType>(d.index(5)); }
+ShapeType randomLeafType(RandomSource& d) { return static_cast<ShapeType>(d.index(5)); }
 
-Collider randomBvh(Draw& d, float size, int depth) {
+Collider randomBvh(RandomSource& d, float size, int depth) {
   std::vector<Collider> children;
   const int n = d.index(depth == 0 ? 5 : 3);  // 0 children sometimes: an empty node
   for (int i = 0; i < n; ++i) {
@@ -167,7 +167,7 @@ glm::vec3 boundCentre(const Collider& c) {
 }
 
 /// Moves b so that its bound centre sits at distance t * (rA + rB) from a's, in a random direction.
-void place(Draw& d, const Collider& a, Collider& b, double tLo, double tHi) {
+void place(RandomSource& d, const Collider& a, Collider& b, double tLo, double tHi) {
   const float ra = boundRadius(a), rb = boundRadius(b);
   const glm::vec3 target = boundCentre(a) + randomUnit(d) * static_cast<float>(d.uniform(tLo, tHi) * (ra + rb));
   const glm::vec3 shift = target - boundCentre(b);
@@ -199,7 +199,7 @@ const std::vector<std::string>& extremeFamilyNames() {
 
 namespace {
 
-Case generateStandard(Draw& d, int family) {
+Case generateStandard(RandomSource& d, int family) {
   Case out;
   out.family = familyNames().at(static_cast<std::size_t>(family));
   switch (family) {
@@ -362,7 +362,7 @@ std::vector<Collider*> nodesOf(Collider& root) {
 /// whole configuration by s1 * s2 (so the exact verdict is that of the base case, up to the
 /// rounding of the scaled floats): params and every translation times s1 (params up to +-3e38),
 /// then the roots' world matrices times a uniform scale s2 (world scales up to 3e38).
-Case generateHuge(Draw& d) {
+Case generateHuge(RandomSource& d) {
   Case out = generateStandard(d, d.index(kFamilyCount));
   out.family = extremeFamilyNames()[0];
   const int mode = d.index(3);  // 0: params only, 1: world only, 2: both (world coordinates to ~1e77)
@@ -400,7 +400,7 @@ Case generateHuge(Draw& d) {
 
 /// deep_nesting: a chain of bvhs hundreds to thousands of levels deep (each level a small rigid
 /// step, now and then with an empty sibling) around one leaf, against a leaf placed near it.
-Case generateDeep(Draw& d) {
+Case generateDeep(RandomSource& d) {
   Case out;
   out.family = extremeFamilyNames()[1];
   const int depth = static_cast<int>(std::pow(10.0, d.uniform(2.0, 3.7)));  // 100 .. 5000 levels
@@ -424,7 +424,7 @@ Case generateDeep(Draw& d) {
 
 }  // namespace
 
-Case generateCase(Draw& d, int family) {
+Case generateCase(RandomSource& d, int family) {
   if (family == kHuge) return generateHuge(d);
   if (family == kDeep) return generateDeep(d);
   return generateStandard(d, family);

@@ -1,4 +1,4 @@
-// Random mixed-shape scenes and rays (deterministic per seed, drawn through fw::cases::Draw).
+// Random mixed-shape scenes and rays (deterministic per seed, drawn through fw::cases::RandomSource).
 #include "fw/cases/random_scene.hpp"
 
 #include "fw/cases/cases.hpp"
@@ -15,24 +15,24 @@ using fw::collision::Ray;
 
 namespace {
 
-// The scene draws: uniform doubles with 53 random bits (Draw::Resolution::Bits53), so that the
+// The scene draws: uniform doubles with 53 random bits (RandomSource::Resolution::Bits53), so that the
 // scenes are the same as when this generator had its own engine.
-glm::vec3 inCube(Draw& d, double half) { return glm::vec3(d.uniform(-half, half), d.uniform(-half, half), d.uniform(-half, half)); }
+glm::vec3 inCube(RandomSource& d, double half) { return glm::vec3(d.uniform(-half, half), d.uniform(-half, half), d.uniform(-half, half)); }
 
-glm::vec3 unitVector(Draw& d) {
+glm::vec3 unitVector(RandomSource& d) {
   glm::dvec3 v(d.normal(), d.normal(), d.normal());
   const double l = glm::length(v);
   return l > 0.0 ? glm::vec3(v / l) : glm::vec3(0, 0, 1);
 }
 
-glm::mat4 rotation(Draw& d) {
+glm::mat4 rotation(RandomSource& d) {
   const glm::quat q = glm::normalize(glm::quat(static_cast<float>(d.normal()), static_cast<float>(d.normal()),
                                                static_cast<float>(d.normal()), static_cast<float>(d.normal())));
   return glm::mat4_cast(q);
 }
 
 /// A placement: translation, rotation and scale, sometimes sheared (R1 * S * R2), sometimes flat.
-glm::mat4 placement(Draw& rng, glm::vec3 at, bool allowShear) {
+glm::mat4 placement(RandomSource& rng, glm::vec3 at, bool allowShear) {
   glm::mat4 m = glm::translate(glm::mat4(1.0f), at) * rotation(rng);
   const glm::vec3 scale(static_cast<float>(rng.uniform(0.5, 2.0)), static_cast<float>(rng.uniform(0.5, 2.0)),
                         static_cast<float>(rng.uniform(0.5, 2.0)));
@@ -41,7 +41,7 @@ glm::mat4 placement(Draw& rng, glm::vec3 at, bool allowShear) {
   return m;
 }
 
-Collider leafShape(Draw& rng, double size, const glm::mat4& world, bool allowBvh, int depth) {
+Collider leafShape(RandomSource& rng, double size, const glm::mat4& world, bool allowBvh, int depth) {
   const float s = static_cast<float>(size);
   const double pick = rng.unit();
   const glm::vec3 offset = inCube(rng, 0.2 * size);
@@ -69,7 +69,7 @@ Collider leafShape(Draw& rng, double size, const glm::mat4& world, bool allowBvh
 }  // namespace
 
 std::vector<Collider> randomScene(std::size_t count, std::uint64_t seed) {
-  Draw rng(seed * 0x9E3779B97F4A7C15ull + 1, Draw::Resolution::Bits53);
+  RandomSource rng(seed * 0x9E3779B97F4A7C15ull + 1, RandomSource::Resolution::Bits53);
   // About 0.5 m objects; 4 m^3 of room per object gives a couple of neighbours each.
   const double half = 0.5 * std::cbrt(static_cast<double>(std::max<std::size_t>(count, 1)) * 4.0);
   std::vector<Collider> out;
@@ -94,7 +94,7 @@ std::vector<Collider> randomScene(std::size_t count, std::uint64_t seed) {
 }
 
 std::vector<Ray> randomRays(std::size_t count, std::uint64_t seed, std::span<const Collider> objects) {
-  Draw rng(seed * 0xD1B54A32D192ED03ull + 7, Draw::Resolution::Bits53);
+  RandomSource rng(seed * 0xD1B54A32D192ED03ull + 7, RandomSource::Resolution::Bits53);
   fw::collision::Aabb box = fw::collision::Aabb::empty();
   for (const Collider& c : objects) box = box.unite(fw::collision::worldBounds(c));
   if (box.isEmpty()) box = {glm::vec3(-1.0f), glm::vec3(1.0f)};

@@ -1,4 +1,4 @@
-// Collision case files (DESIGN.md "Collision case format"): parsing, writing, and the generator of
+// Collision case files (the case format of docs/formats.md): parsing, writing, and the generator of
 // random and adversarial families used by `testbed collide --generate`, the tests and the fuzzer.
 #pragma once
 
@@ -32,17 +32,17 @@ struct Case {
 /// fuzzers) that is read from the front and then continues with an engine seeded by a hash of the
 /// bytes (so rejection loops terminate). Every generator (the case families, the random scenes and
 /// rays, the fuzz targets, the randomised tests) draws through it.
-class Draw {
+class RandomSource {
  public:
   /// How many random bits a unit() draw carries: 32 (the case generator's, kept so that generated
   /// files stay the same) or 53 (a full double mantissa: the random scenes').
   enum class Resolution : std::uint8_t { Bits32, Bits53 };
 
   /// Draws from mt19937_64 seeded with `seed`.
-  explicit Draw(std::uint64_t seed, Resolution resolution = Resolution::Bits32)
+  explicit RandomSource(std::uint64_t seed, Resolution resolution = Resolution::Bits32)
       : engine_(seed), resolution_(resolution) {}
-  /// Draws from `bytes` (which must outlive the Draw), then from an engine seeded by their hash.
-  explicit Draw(std::span<const std::uint8_t> bytes, Resolution resolution = Resolution::Bits32)
+  /// Draws from `bytes` (which must outlive this source), then from an engine seeded by their hash.
+  explicit RandomSource(std::span<const std::uint8_t> bytes, Resolution resolution = Resolution::Bits32)
       : bytes_(bytes), fromBytes_(true), resolution_(resolution) {}
   [[nodiscard]] std::uint32_t bits();                   ///< 32 random bits
   [[nodiscard]] std::uint8_t byte();                    ///< 8 random bits (one input byte while they last)
@@ -65,14 +65,14 @@ class Draw {
 /// nested, flat, singular, large_coordinates, bvh. These are the ones `collide --generate` cycles
 /// through and the differential tests hold to 0 wrong outside the band.
 [[nodiscard]] const std::vector<std::string>& familyNames();
-/// The extreme families, numbered after familyNames() (generateCase(draw, familyNames().size() + k)):
+/// The extreme families, numbered after familyNames() (generateCase(random, familyNames().size() + k)):
 ///   huge_magnitudes  params up to +-3e38 and world scales up to 3e38 (every number a finite float);
 ///   deep_nesting     a bvh chain hundreds to thousands of levels deep around a leaf.
 /// Kept out of familyNames() (and so out of `collide --generate` and the 0-wrong assertions) until
-/// robust and the oracle are right over the whole float range and at any depth (issue 12); the
+/// robust and the oracle are right over the whole float range and at any depth; the
 /// fuzz targets draw them.
 [[nodiscard]] const std::vector<std::string>& extremeFamilyNames();
 /// One case of family `family`: an index into familyNames(), or past it into extremeFamilyNames().
-[[nodiscard]] Case generateCase(Draw& draw, int family);
+[[nodiscard]] Case generateCase(RandomSource& random, int family);
 
 }  // namespace fw::cases

@@ -1,5 +1,5 @@
 // Random scenes of mixed shapes and rays, as `testbed bvh-check` and tests/bvh use them (drawn
-// through fw::cases::Draw at 53-bit resolution: the one random source).
+// through fw::cases::RandomSource at 53-bit resolution: the one random source).
 //
 // Objects: spheres, aabbs, obbs (rotated; a third sheared by R1 * S * R2; some flat), capsules,
 // points and small bvh colliders (0-4 children with their own matrices), sizes log-normal around
