@@ -2,7 +2,7 @@
 // aabbs, obbs incl. sheared and flat ones, capsules, points, small bvh colliders; see
 // fw/cases/random_scene.hpp), then compares fw::collision::BroadPhase with Embree + the exact
 // CGAL oracle (oracle/embree/bvh_check.hpp): pairs missing, pairs extra, ray hits differing, each
-// outside and inside the band of DESIGN.md. Exit 1 on any mismatch outside the band.
+// outside and inside the band of docs/collision.md. Exit 1 on any mismatch outside the band.
 // --skip-oracle only times our BVH (build, refit, self pairs, rays) for large scenes.
 #include "command.hpp"
 #include "options.hpp"

@@ -1,7 +1,7 @@
 // `testbed check-render SCENE.json [--mode MODE] [--view VIEW] [--width W --height H] [--keep DIR]
 // [--device NAME]`: renders the frame on the Vulkan device and with the CPU shading reference, then
 // compares them pixel by pixel (oracle/cpu_shading/compare.hpp: pixels compared, coverage
-// mismatches, share within 2 steps, largest difference, PSNR; DESIGN.md's tolerance, or a tighter one
+// mismatches, share within 2 steps, largest difference, PSNR; the tolerance of docs/rendering.md, or a tighter one
 // with --steps / --min-within / --max-mismatch). On failure, and always with --keep, writes
 // <stem>-result.png, -reference.png and -diff.png (a heat-map). Exit 0 within tolerance, 1 over it,
 // 2 on bad input.

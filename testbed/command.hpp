@@ -4,7 +4,7 @@
 // function that declares the subcommand on the program's CLI::App: its options bound to the
 // struct's fields (CLI11 validators check ranges and choices), the run function as the callback CLI11
 // calls after a good parse. main.cpp calls every add function from one list and only dispatches.
-// Exit codes are part of the contract (../shared/DESIGN.md): 0 success, 1 a check failed, 2 bad
+// Exit codes are part of the contract (docs/commands.md): 0 success, 1 a check failed, 2 bad
 // input or usage. A command-line error is exit 2 before anything runs; while running, throw
 // testbed::UsageError (or fw::Error) for exit 2.
 #pragma once

@@ -9,12 +9,18 @@
 #include "fw/plugin/plugin_implementation.hpp"
 #include "oracle/cgal/oracle.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <set>
+#include <span>
+#include <string>
+#include <vector>
 
 namespace testbed {
 
@@ -58,20 +64,39 @@ bool isWrong(const Answer& a, const oracle::cgal::Verdict& v) {
   return isVerdict(a.outcome) && (a.outcome == Outcome::Collides) != v.collides && !v.inBand;
 }
 
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    if (static_cast<unsigned char>(ch) < 0x20) continue;
-    out += ch;
+/// The family's name in the stats ("(none)" for cases whose file does not say).
+std::string familyOf(const Case& c) { return c.family.empty() ? "(none)" : c.family; }
+
+// ---- JSON ----
+using JsonValue = nlohmann::ordered_json;
+
+/// Appends `value` as the result lines write JSON: ", " between members and ": " after keys (which
+/// nlohmann's dump() does not do), members in insertion order; every string and scalar dumped by
+/// nlohmann (escaped, invalid UTF-8 replaced).
+void appendJson(std::string& out, const JsonValue& value) {
+  const auto dump = [](const JsonValue& v) { return v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); };
+  if (!value.is_object()) {
+    out += dump(value);
+    return;
   }
-  return out + "\"";
+  out += '{';
+  bool first = true;
+  for (const auto& member : value.items()) {
+    if (!first) out += ", ";
+    first = false;
+    out += dump(JsonValue(member.key()));
+    out += ": ";
+    appendJson(out, member.value());
+  }
+  out += '}';
 }
 
-/// The case as a line of the case format, with extra keys (ignored by readers) before the last '}'.
-std::string caseLine(const Case& c, const std::string& extra) {
-  std::string line = fw::cases::formatCase(c);
-  if (!extra.empty()) line.insert(line.size() - 1, extra);
+/// The case as a line of the case format, with `extra`'s members (ignored by readers) before the
+/// last '}'.
+std::string caseLine(const Case& c, const JsonValue& extra) {
+  std::string line = fw::cases::formatCase(c), members;
+  appendJson(members, extra);
+  if (members.size() > 2) line.insert(line.size() - 1, ", " + members.substr(1, members.size() - 2));
   return line;
 }
 
@@ -81,8 +106,164 @@ struct Tally {
   std::map<std::string, std::size_t> wrongByPair, wrongByFamily;
 };
 
-void printStats(const Impls& impls, const std::vector<Tally>& tallies, const std::map<std::string, std::size_t>& totalByPair,
-                const std::map<std::string, std::size_t>& totalByFamily, const std::vector<std::vector<std::size_t>>& onlyWrong) {
+/// What the run learns, case by case: the inputs of the stats, the shrinker and the summary.
+struct Results {
+  Results(std::size_t impls, std::size_t cases)
+      : outcomes(impls, std::vector<Outcome>(cases)), wrong(impls, std::vector<char>(cases, 0)), tallies(impls) {}
+  std::vector<std::vector<Outcome>> outcomes;  ///< [implementation][case]
+  std::vector<std::vector<char>> wrong;        ///< [implementation][case]: wrong by the oracle
+  std::vector<Tally> tallies;                  ///< per implementation
+  std::map<std::string, std::size_t> totalByPair, totalByFamily;  ///< cases per pair type / family (with the oracle)
+  std::size_t wrongCases = 0, inBand = 0, failedCases = 0;
+};
+
+/// The answers of every implementation to one case, and what they mean.
+struct CaseAnswers {
+  std::size_t index = 0;             ///< the case's number in the file
+  std::vector<const Answer*> byImpl;  ///< one per implementation, in --impl order
+  oracle::cgal::Verdict verdict;     ///< the oracle's (only with --oracle)
+  bool anyWrong = false;
+  std::string wrongNames;            ///< the implementations wrong on it, space-separated
+};
+
+/// The oracle's verdict on the case, counted into the totals.
+oracle::cgal::Verdict askOracle(const Case& c, Results& results) {
+  const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
+  results.inBand += v.inBand;
+  ++results.totalByPair[fw::cases::pairName(c)];
+  ++results.totalByFamily[familyOf(c)];
+  return v;
+}
+
+/// Counts each implementation's answer to the case (reporting failures on stderr with the case)
+/// and marks the wrong ones.
+void scoreCase(const Case& c, CaseAnswers& ca, const Impls& impls, bool withOracle, Results& results) {
+  bool anyFailed = false;
+  for (std::size_t k = 0; k < impls.size(); ++k) {
+    const Answer& a = *ca.byImpl[k];
+    results.outcomes[k][ca.index] = a.outcome;
+    Tally& t = results.tallies[k];
+    if (a.outcome == Outcome::Unsupported) ++t.unsupported;
+    if (fw::differential::isFailure(a.outcome)) {
+      ++t.failed;
+      anyFailed = true;
+      std::fprintf(stderr, "testbed collide: %s failed on case %zu: %s (%s); a fresh worker takes the next case. The case:\n%s\n",
+                   impls[k]->name().c_str(), ca.index, fw::differential::outcomeName(a.outcome), a.detail.c_str(),
+                   fw::cases::formatCase(c).c_str());
+    }
+    if (withOracle && isWrong(a, ca.verdict)) {
+      results.wrong[k][ca.index] = 1;
+      ca.anyWrong = true;
+      ++t.wrong;
+      ++t.wrongByPair[fw::cases::pairName(c)];
+      ++t.wrongByFamily[familyOf(c)];
+      ca.wrongNames += (ca.wrongNames.empty() ? "" : " ") + impls[k]->name();
+    }
+  }
+  results.wrongCases += ca.anyWrong;
+  results.failedCases += anyFailed;
+}
+
+/// The result line of a case as text: "i collides [oracle=separate [in-band] [WRONG]]" with one
+/// implementation, "i NAME=collides NAME=FAILED(crash) ... [oracle=...] [WRONG: NAME ...]" with several.
+std::string textLine(const CaseAnswers& ca, const Impls& impls, bool withOracle) {
+  const auto value = [](const Answer& a) -> std::string {
+    if (fw::differential::isFailure(a.outcome)) return std::string("FAILED(") + fw::differential::outcomeName(a.outcome) + ")";
+    return fw::differential::outcomeName(a.outcome);
+  };
+  const bool single = impls.size() == 1;
+  std::string line = std::to_string(ca.index);
+  for (std::size_t k = 0; k < impls.size(); ++k) line += " " + (single ? "" : impls[k]->name() + "=") + value(*ca.byImpl[k]);
+  if (withOracle) {
+    line += std::string(" oracle=") + (ca.verdict.collides ? "collides" : "separate") + (ca.verdict.inBand ? " in-band" : "");
+    if (ca.anyWrong) line += single ? " WRONG" : " WRONG: " + ca.wrongNames;
+  }
+  return line;
+}
+
+/// The result line of a case as JSON: {"index": i, "collides": b|null, ...}; with several
+/// implementations "collides" and "wrong" are objects keyed by implementation name.
+std::string jsonLine(const CaseAnswers& ca, const Impls& impls, const Results& results, bool withOracle) {
+  const auto verdict = [](const Answer& a) -> JsonValue {
+    if (!isVerdict(a.outcome)) return nullptr;
+    return a.outcome == Outcome::Collides;
+  };
+  JsonValue line = {{"index", ca.index}};
+  if (impls.size() == 1) {
+    const Answer& a = *ca.byImpl[0];
+    line["collides"] = verdict(a);
+    if (!isVerdict(a.outcome)) line["outcome"] = fw::differential::outcomeName(a.outcome);
+    if (fw::differential::isFailure(a.outcome)) line["detail"] = a.detail;
+  } else {
+    JsonValue& collides = line["collides"] = JsonValue::object();
+    for (std::size_t k = 0; k < impls.size(); ++k) collides[impls[k]->name()] = verdict(*ca.byImpl[k]);
+  }
+  if (withOracle) {
+    line["oracle"] = ca.verdict.collides;
+    line["in_band"] = ca.verdict.inBand;
+    if (impls.size() == 1) {
+      line["wrong"] = ca.anyWrong;
+    } else {
+      JsonValue& wrong = line["wrong"] = JsonValue::object();
+      for (std::size_t k = 0; k < impls.size(); ++k) wrong[impls[k]->name()] = results.wrong[k][ca.index] != 0;
+    }
+  }
+  std::string out;
+  appendJson(out, line);
+  return out;
+}
+
+/// Answers every case with every implementation (in blocks: plug-ins batch them), asks the oracle,
+/// scores and prints one result line per case, with progress on stderr.
+void runCases(const std::vector<Case>& cases, const Impls& impls, const DifferentialOptions& options, Results& results) {
+  const std::size_t n = cases.size(), m = impls.size();
+  auto last = std::chrono::steady_clock::now();
+  constexpr std::size_t kBlock = 512;  // cases answered per implementation at a time (plug-ins batch them)
+  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+    const std::size_t end = std::min(n, begin + kBlock);
+    const std::span<const Case> block(cases.data() + begin, end - begin);
+    std::vector<std::vector<Answer>> answers(m);
+    for (std::size_t k = 0; k < m; ++k) answers[k] = impls[k]->answerAll(block);
+    for (std::size_t i = begin; i < end; ++i) {
+      CaseAnswers ca;
+      ca.index = i;
+      for (std::size_t k = 0; k < m; ++k) ca.byImpl.push_back(&answers[k][i - begin]);
+      if (options.oracle) ca.verdict = askOracle(cases[i], results);
+      scoreCase(cases[i], ca, impls, options.oracle, results);
+      const std::string line = options.json ? jsonLine(ca, impls, results, options.oracle) : textLine(ca, impls, options.oracle);
+      std::fputs(line.c_str(), stdout);
+      std::fputc('\n', stdout);
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last > std::chrono::seconds(3)) {
+      std::fprintf(stderr, "collide: %zu / %zu cases, %zu wrong so far\n", end, n, results.wrongCases);
+      last = now;
+    }
+  }
+}
+
+/// Per implementation, the cases where it alone is wrong.
+std::vector<std::vector<std::size_t>> onlyWrongCases(const Results& results) {
+  const std::size_t m = results.wrong.size(), n = m ? results.wrong[0].size() : 0;
+  std::vector<std::vector<std::size_t>> onlyWrong(m);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t count = 0, who = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      if (results.wrong[k][i]) {
+        ++count;
+        who = k;
+      }
+    }
+    if (count == 1) onlyWrong[who].push_back(i);
+  }
+  return onlyWrong;
+}
+
+/// The --stats tables: wrong answers by pair type and by family, the totals, and the cases where
+/// exactly one implementation is wrong.
+void printStats(const Impls& impls, const Results& results) {
+  const std::vector<Tally>& tallies = results.tallies;
+  const std::vector<std::vector<std::size_t>> onlyWrong = onlyWrongCases(results);
   std::size_t width = 8;
   for (const auto& impl : impls) width = std::max(width, impl->name().size());
   const auto header = [&](const char* title) {
@@ -103,9 +284,9 @@ void printStats(const Impls& impls, const std::vector<Tally>& tallies, const std
     }
   };
   header("wrong by pair type (cases)");
-  rows(totalByPair, &Tally::wrongByPair);
+  rows(results.totalByPair, &Tally::wrongByPair);
   header("wrong by family (cases)");
-  rows(totalByFamily, &Tally::wrongByFamily);
+  rows(results.totalByFamily, &Tally::wrongByFamily);
   header("totals");
   const auto total = [&](const char* label, auto member) {
     std::printf("  %-32s", label);
@@ -126,17 +307,17 @@ void printStats(const Impls& impls, const std::vector<Tally>& tallies, const std
   }
 }
 
-/// Shrinks the wrong cases of every implementation; writes --shrink, appends to --regress.
-void shrinkWrong(const std::vector<Case>& cases, const Impls& impls, const std::vector<std::vector<Outcome>>& outcomes,
-                 const std::vector<std::vector<char>>& wrong, const DifferentialOptions& options) {
+/// The shrunk case of every wrong answer (a hang excepted) of every implementation, each a case
+/// line with "impl", "answer" and "source_index" added; identical shrunk cases once.
+std::vector<std::string> shrinkWrong(const std::vector<Case>& cases, const Impls& impls, const Results& results) {
   std::vector<std::string> lines;
   std::set<std::string> seen;
   for (std::size_t k = 0; k < impls.size(); ++k) {
     Implementation& impl = *impls[k];
     for (std::size_t i = 0; i < cases.size(); ++i) {
-      const Outcome original = outcomes[k][i];
+      const Outcome original = results.outcomes[k][i];
       // Hangs are reported, not shrunk (every check would wait for the watchdog).
-      if (!wrong[k][i] || original == Outcome::Hung) continue;
+      if (!results.wrong[k][i] || original == Outcome::Hung) continue;
       // "Fails the same way": the same wrong verdict, still outside the band, by the exact oracle;
       // or the same failure (a crash or a garbage answer) again.
       const fw::differential::StillFails stillFails = [&](const Case& c) {
@@ -153,43 +334,62 @@ void shrinkWrong(const std::vector<Case>& cases, const Impls& impls, const std::
                    i, impl.name().c_str(), fw::differential::outcomeName(original), before.shapes, before.nontrivialNumbers,
                    before.digits, after.shapes, after.nontrivialNumbers, after.digits, r.checks,
                    r.budgetExhausted ? " (check budget used up)" : "");
-      const std::string line = caseLine(r.shrunk, ", \"impl\": " + jsonString(impl.name()) + ", \"answer\": \"" +
-                                                      fw::differential::outcomeName(original) + "\", \"source_index\": " + std::to_string(i));
+      const JsonValue extra = {{"impl", impl.name()}, {"answer", fw::differential::outcomeName(original)}, {"source_index", i}};
       // Identical shrunk cases (the same bug reached from several cases) are written once.
-      if (seen.insert(fw::cases::formatCase(r.shrunk)).second) lines.push_back(line);
+      if (seen.insert(fw::cases::formatCase(r.shrunk)).second) lines.push_back(caseLine(r.shrunk, extra));
     }
   }
-  if (options.shrink) {
-    std::ofstream out(*options.shrink);
-    if (!out) throw UsageError("--shrink: cannot write " + *options.shrink);
-    for (const auto& l : lines) out << l << '\n';
-    std::fprintf(stderr, "collide: %zu shrunk cases written to %s\n", lines.size(), options.shrink->c_str());
-  }
-  if (options.regress) {
-    // Append only cases the file does not hold yet (compared as cases, without the extra keys).
-    std::set<std::string> present;
-    {
-      std::ifstream in(*options.regress);
-      std::string line;
-      while (std::getline(in, line)) {
-        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-        try {
-          present.insert(fw::cases::formatCase(fw::cases::parseCase(line)));
-        } catch (const std::exception&) {
-        }
+  return lines;
+}
+
+/// Writes the shrunk cases to `path` (--shrink).
+void writeShrunk(const std::vector<std::string>& lines, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw UsageError("--shrink: cannot write " + path);
+  for (const auto& l : lines) out << l << '\n';
+  std::fprintf(stderr, "collide: %zu shrunk cases written to %s\n", lines.size(), path.c_str());
+}
+
+/// Appends to the regression file `path` (--regress) the shrunk cases it does not hold yet
+/// (compared as cases, without the extra keys).
+void appendRegressions(const std::vector<std::string>& lines, const std::string& path) {
+  std::set<std::string> present;
+  {
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      try {
+        present.insert(fw::cases::formatCase(fw::cases::parseCase(line)));
+      } catch (const std::exception&) {
       }
     }
-    std::ofstream out(*options.regress, std::ios::app);
-    if (!out) throw UsageError("--regress: cannot write " + *options.regress);
-    std::size_t added = 0;
-    for (const auto& l : lines) {
-      if (present.insert(fw::cases::formatCase(fw::cases::parseCase(l))).second) {
-        out << l << '\n';
-        ++added;
-      }
-    }
-    std::fprintf(stderr, "collide: %zu new regression cases appended to %s\n", added, options.regress->c_str());
   }
+  std::ofstream out(path, std::ios::app);
+  if (!out) throw UsageError("--regress: cannot write " + path);
+  std::size_t added = 0;
+  for (const auto& l : lines) {
+    if (present.insert(fw::cases::formatCase(fw::cases::parseCase(l))).second) {
+      out << l << '\n';
+      ++added;
+    }
+  }
+  std::fprintf(stderr, "collide: %zu new regression cases appended to %s\n", added, path.c_str());
+}
+
+/// The per-implementation lines ("NAME: W wrong, F failed, U unsupported"; with one implementation
+/// only when it failed on or did not support a case) and "N cases, M wrong, K in band".
+void printSummary(const Impls& impls, const Results& results, std::size_t cases) {
+  const std::vector<Tally>& tallies = results.tallies;
+  if (impls.size() > 1) {
+    for (std::size_t k = 0; k < impls.size(); ++k) {
+      std::printf("%s: %zu wrong, %zu failed, %zu unsupported\n", impls[k]->name().c_str(), tallies[k].wrong, tallies[k].failed,
+                  tallies[k].unsupported);
+    }
+  } else if (tallies[0].failed || tallies[0].unsupported) {
+    std::printf("%s: %zu failed, %zu unsupported\n", impls[0]->name().c_str(), tallies[0].failed, tallies[0].unsupported);
+  }
+  std::printf("%zu cases, %zu wrong, %zu in band\n", cases, results.wrongCases, results.inBand);
 }
 
 }  // namespace
@@ -197,128 +397,16 @@ void shrinkWrong(const std::vector<Case>& cases, const Impls& impls, const std::
 int runDifferential(const std::vector<Case>& cases, const DifferentialOptions& options) {
   if ((options.shrink || options.regress) && !options.oracle) throw UsageError("--shrink and --regress need --oracle cgal (the judge)");
   const Impls impls = makeImpls(options.impls, options.pluginTimeout);
-  const std::size_t n = cases.size(), m = impls.size();
-  const bool single = m == 1;
-
-  std::vector<std::vector<Outcome>> outcomes(m, std::vector<Outcome>(n));
-  std::vector<std::vector<char>> wrongFlags(m, std::vector<char>(n, 0));
-  std::vector<Tally> tallies(m);
-  std::map<std::string, std::size_t> totalByPair, totalByFamily;
-  std::size_t wrongCases = 0, inBand = 0, failedCases = 0;
-  auto last = std::chrono::steady_clock::now();
-  constexpr std::size_t kBlock = 512;  // cases answered per implementation at a time (plug-ins batch them)
-  std::string line;
-  for (std::size_t begin = 0; begin < n; begin += kBlock) {
-    const std::size_t end = std::min(n, begin + kBlock);
-    const std::span<const Case> block(cases.data() + begin, end - begin);
-    std::vector<std::vector<Answer>> answers(m);
-    for (std::size_t k = 0; k < m; ++k) answers[k] = impls[k]->answerAll(block);
-    for (std::size_t i = begin; i < end; ++i) {
-      const Case& c = cases[i];
-      oracle::cgal::Verdict v;
-      if (options.oracle) {
-        v = oracle::cgal::judge(c.a, c.b);
-        inBand += v.inBand;
-        ++totalByPair[fw::cases::pairName(c)];
-        ++totalByFamily[c.family.empty() ? "(none)" : c.family];
-      }
-      bool anyWrong = false, anyFailed = false;
-      std::string wrongNames;
-      for (std::size_t k = 0; k < m; ++k) {
-        const Answer& a = answers[k][i - begin];
-        outcomes[k][i] = a.outcome;
-        Tally& t = tallies[k];
-        if (a.outcome == Outcome::Unsupported) ++t.unsupported;
-        if (fw::differential::isFailure(a.outcome)) {
-          ++t.failed;
-          anyFailed = true;
-          std::fprintf(stderr, "testbed collide: %s failed on case %zu: %s (%s); a fresh worker takes the next case. The case:\n%s\n",
-                       impls[k]->name().c_str(), i, fw::differential::outcomeName(a.outcome), a.detail.c_str(),
-                       fw::cases::formatCase(c).c_str());
-        }
-        if (options.oracle && isWrong(a, v)) {
-          wrongFlags[k][i] = 1;
-          anyWrong = true;
-          ++t.wrong;
-          ++t.wrongByPair[fw::cases::pairName(c)];
-          ++t.wrongByFamily[c.family.empty() ? "(none)" : c.family];
-          wrongNames += (wrongNames.empty() ? "" : " ") + impls[k]->name();
-        }
-      }
-      wrongCases += anyWrong;
-      failedCases += anyFailed;
-
-      // The result line.
-      line = options.json ? "{\"index\": " + std::to_string(i) : std::to_string(i);
-      const auto value = [&](const Answer& a) -> std::string {
-        if (options.json) return isVerdict(a.outcome) ? (a.outcome == Outcome::Collides ? "true" : "false") : "null";
-        if (fw::differential::isFailure(a.outcome)) return std::string("FAILED(") + fw::differential::outcomeName(a.outcome) + ")";
-        return fw::differential::outcomeName(a.outcome);
-      };
-      if (single) {
-        const Answer& a = answers[0][i - begin];
-        line += options.json ? ", \"collides\": " + value(a) : " " + value(a);
-        if (options.json && !isVerdict(a.outcome)) line += ", \"outcome\": \"" + std::string(fw::differential::outcomeName(a.outcome)) + "\"";
-        if (options.json && fw::differential::isFailure(a.outcome)) line += ", \"detail\": " + jsonString(a.detail);
-      } else {
-        if (options.json) line += ", \"collides\": {";
-        for (std::size_t k = 0; k < m; ++k) {
-          const Answer& a = answers[k][i - begin];
-          line += options.json ? (k ? ", " : "") + jsonString(impls[k]->name()) + ": " + value(a) : " " + impls[k]->name() + "=" + value(a);
-        }
-        if (options.json) line += "}";
-      }
-      if (options.oracle) {
-        if (options.json) {
-          line += std::string(", \"oracle\": ") + (v.collides ? "true" : "false") + ", \"in_band\": " + (v.inBand ? "true" : "false");
-          if (single) {
-            line += std::string(", \"wrong\": ") + (anyWrong ? "true" : "false");
-          } else {
-            line += ", \"wrong\": {";
-            for (std::size_t k = 0; k < m; ++k) line += (k ? ", " : "") + jsonString(impls[k]->name()) + ": " + (wrongFlags[k][i] ? "true" : "false");
-            line += "}";
-          }
-        } else {
-          line += std::string(" oracle=") + (v.collides ? "collides" : "separate") + (v.inBand ? " in-band" : "");
-          if (anyWrong) line += single ? " WRONG" : " WRONG: " + wrongNames;
-        }
-      }
-      if (options.json) line += "}";
-      std::fputs(line.c_str(), stdout);
-      std::fputc('\n', stdout);
-    }
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last > std::chrono::seconds(3)) {
-      std::fprintf(stderr, "collide: %zu / %zu cases, %zu wrong so far\n", end, n, wrongCases);
-      last = now;
-    }
+  Results results(impls.size(), cases.size());
+  runCases(cases, impls, options, results);
+  if (options.stats && options.oracle) printStats(impls, results);
+  if (options.shrink || options.regress) {
+    const std::vector<std::string> lines = shrinkWrong(cases, impls, results);
+    if (options.shrink) writeShrunk(lines, *options.shrink);
+    if (options.regress) appendRegressions(lines, *options.regress);
   }
-
-  if (options.stats && options.oracle) {
-    std::vector<std::vector<std::size_t>> onlyWrong(m);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::size_t count = 0, who = 0;
-      for (std::size_t k = 0; k < m; ++k) {
-        if (wrongFlags[k][i]) {
-          ++count;
-          who = k;
-        }
-      }
-      if (count == 1) onlyWrong[who].push_back(i);
-    }
-    printStats(impls, tallies, totalByPair, totalByFamily, onlyWrong);
-  }
-  if (options.shrink || options.regress) shrinkWrong(cases, impls, outcomes, wrongFlags, options);
-  if (!single) {
-    for (std::size_t k = 0; k < m; ++k) {
-      std::printf("%s: %zu wrong, %zu failed, %zu unsupported\n", impls[k]->name().c_str(), tallies[k].wrong, tallies[k].failed,
-                  tallies[k].unsupported);
-    }
-  } else if (tallies[0].failed || tallies[0].unsupported) {
-    std::printf("%s: %zu failed, %zu unsupported\n", impls[0]->name().c_str(), tallies[0].failed, tallies[0].unsupported);
-  }
-  std::printf("%zu cases, %zu wrong, %zu in band\n", n, wrongCases, inBand);
-  return wrongCases > 0 || failedCases > 0 ? kExitCheckFailed : kExitOk;
+  printSummary(impls, results, cases.size());
+  return results.wrongCases > 0 || results.failedCases > 0 ? kExitCheckFailed : kExitOk;
 }
 
 int pluginPairs(const std::vector<fw::collision::Collider>& shapes, const std::string& impl, bool json,

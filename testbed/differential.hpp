@@ -1,10 +1,11 @@
-// Judging implementations (`testbed collide --impl ... [--oracle cgal] [--stats] [--shrink] [--regress]`)
-// and the plug-in narrow phase of `testbed pairs`: the parts of those commands that know about
-// several implementations, plug-ins, failures and shrinking (collide.cpp and pairs.cpp only parse
-// their command lines and read their files).
+// The differential run (`testbed collide --impl ... [--oracle cgal] [--stats] [--shrink] [--regress]`:
+// every implementation on every case, against the exact oracle) and the plug-in narrow phase of
+// `testbed pairs`: the parts of those commands that know about several implementations, plug-ins,
+// failures and shrinking (collide.cpp and pairs.cpp only parse their command lines and read their
+// files).
 //
-// Output of collide (DESIGN.md): one line per case, then the summary line "N cases, M wrong, K in
-// band", last. With one --impl the lines are as they always were: "i collides|separate
+// Output of collide (docs/commands.md): one line per case, then the summary line "N cases, M wrong,
+// K in band", last. With one --impl the lines are as they always were: "i collides|separate
 // [oracle=... [in-band] [WRONG]]", or {"index": i, "collides": b, ...} with --json. With several,
 // "i NAME=collides NAME=separate ... [oracle=...] [WRONG: NAME ...]", or with --json "collides" and
 // "wrong" become objects keyed by implementation name. A case an implementation failed on (a
@@ -15,9 +16,9 @@
 // summary. Exit 0; 1 when M > 0 or any case failed; 2 on bad input (a plug-in that does not load or
 // has another ABI version is bad input, reported before any case runs).
 // --shrink / --regress (with --oracle) shrink every wrong case of every implementation with
-// fw::plugin::shrinkCase: a wrong verdict to a smaller case with the same wrong verdict outside the
-// band, a crash or garbage answer to a smaller case with the same failure (hangs are not shrunk).
-// Each shrunk case is written once, with "impl", "answer" and "source_index" keys added.
+// fw::differential::shrinkCase: a wrong verdict to a smaller case with the same wrong verdict
+// outside the band, a crash or garbage answer to a smaller case with the same failure (hangs are not
+// shrunk). Each shrunk case is written once, with "impl", "answer" and "source_index" keys added.
 #pragma once
 
 #include "fw/cases/cases.hpp"

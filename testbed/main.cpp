@@ -1,5 +1,5 @@
 // `testbed`: every user-facing job of the project is a subcommand of this one program.
-// See ../shared/DESIGN.md for the contracts; `testbed --help` lists what is built in.
+// docs/commands.md has the command table and exit codes; `testbed --help` lists what is built in.
 //
 // The command line is parsed by CLI11. main maps its outcomes onto the exit codes of command.hpp:
 // --help is exit 0, every parse error (unknown option, missing or out-of-range value, ...) is exit 2

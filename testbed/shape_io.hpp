@@ -1,4 +1,4 @@
-// Shapes and rays files for `testbed pairs` and `testbed raycast` (DESIGN.md): one SHAPE per line
+// Shapes and rays files for `testbed pairs` and `testbed raycast` (docs/formats.md): one SHAPE per line
 // (numbered from 0 in file order; blank lines are skipped and not numbered), one
 // {"origin": [x,y,z], "dir": [x,y,z], "tmax": t} per line (tmax optional: the largest float).
 // Only the file reading is here: each line is decoded by the one shape codec

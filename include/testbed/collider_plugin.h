@@ -14,7 +14,7 @@
  * Build it, for example:   cc -std=c89 -O2 -fPIC -shared -I<testbed>/include mine.c -o libmine.so
  * The header is C89 (no // comments, no stdint.h, no bool); it declares nothing you have to link.
  *
- * ---- The shapes (the SHAPE model of the testbed's DESIGN.md) ---------------------------------------
+ * ---- The shapes (the SHAPE model of the testbed's docs/formats.md) ---------------------------------
  * A shape is a type, up to 7 float parameters in its local frame, and a 4x4 affine world matrix:
  *     point    params = x, y, z
  *     sphere   params = x, y, z, r                 centre, radius
