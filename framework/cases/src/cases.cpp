@@ -199,150 +199,163 @@ const std::vector<std::string>& extremeFamilyNames() {
 
 namespace {
 
+/// random: two random leaves under random (sheared) matrices, placed near each other.
+void randomPair(RandomSource& d, Case& out) {
+  out.a = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), randomLinear(d, true));
+  out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.3, 2.0))), randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.9);
+}
+
+/// parallel_faces: two boxes with the same orientation (obb, or an aabb under a plain scale), face
+/// to face along one local axis with a gap of a tiny fraction of their size (either sign or zero).
+void parallelFaces(RandomSource& d, Case& out) {
+  const bool aligned = d.chance(0.3);
+  const glm::mat4 lin = aligned ? glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)))
+                                : randomLinear(d, true);
+  const ShapeType ta = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
+  const ShapeType tb = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
+  const glm::vec3 ha(d.uniform(0.3, 1), d.uniform(0.3, 1), d.uniform(0.3, 1));
+  const glm::vec3 hb(d.uniform(0.3, 1), d.uniform(0.3, 1), d.uniform(0.3, 1));
+  const int axis = d.index(3);
+  const double gaps[] = {-1e-2, -1e-3, 0.0, 1e-3, 1e-2, 3e-2};
+  glm::vec3 offset(d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5));
+  offset[axis] = static_cast<float>((ha[axis] + hb[axis]) * (1.0 + gaps[d.index(6)])) * (d.chance(0.5) ? 1.0f : -1.0f);
+  out.a = box(ta, -ha, ha, lin);
+  out.b = box(tb, offset - hb, offset + hb, lin);
+  const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(d.uniform(-10, 10), d.uniform(-10, 10), d.uniform(-10, 10)));
+  out.a.world = shift * out.a.world;
+  out.b.world = shift * out.b.world;
+}
+
+/// near_parallel_edges: boxes far from the origin, the second turned by a tiny angle from the
+/// first, edge to edge.
+void nearParallelEdges(RandomSource& d, Case& out) {
+  const glm::vec3 far = randomUnit(d) * static_cast<float>(d.uniform(1e3, 1e4));
+  const glm::mat4 r = randomRotation(d);
+  const double angle = std::pow(10.0, d.uniform(-5, -1));
+  const glm::mat4 r2 = glm::rotate(glm::mat4(1.0f), static_cast<float>(angle), randomUnit(d)) * r;
+  const ShapeType tb = d.chance(0.7) ? ShapeType::Obb : static_cast<ShapeType>(d.index(5));
+  out.a = withWorld(randomLeaf(d, ShapeType::Obb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r);
+  out.b = withWorld(randomLeaf(d, tb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r2);
+  // Edge to edge: offset along a diagonal of the first box's frame.
+  const glm::vec3 dir = glm::normalize(glm::vec3(r * glm::vec4(d.chance(0.5) ? 1 : -1, d.chance(0.5) ? 1 : -1, d.index(3) - 1, 0)));
+  const float ra = boundRadius(out.a), rb = boundRadius(out.b);
+  out.b.world[3] += glm::vec4(dir * static_cast<float>(d.uniform(0.35, 0.85) * (ra + rb)), 0.0f);
+}
+
+/// touching: axis-aligned contact at exactly representable coordinates: a shared face plane, a
+/// point on a face, a sphere or capsule tangent to a face, or a gap of +-1/4.
+void touchingContacts(RandomSource& d, Case& out) {
+  const float q[] = {-0.25f, 0.0f, 0.0f, 0.25f, 0.25f};
+  const float gap = q[d.index(5)];
+  const float h = static_cast<float>(1 + d.index(4));
+  out.a = Collider::aabb(glm::vec3(-h), glm::vec3(h));
+  if (d.chance(0.5)) out.a.type = ShapeType::Obb;
+  const int axis = d.index(3);
+  glm::vec3 c(static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f);
+  switch (d.index(4)) {
+    case 0: {
+      const float hb = static_cast<float>(1 + d.index(3));
+      c[axis] = h + hb + gap;
+      out.b = box(d.chance(0.5) ? ShapeType::Obb : ShapeType::Aabb, c - hb, c + hb, glm::mat4(1.0f));
+      break;
+    }
+    case 1: c[axis] = h + gap; out.b = Collider::point(c); break;
+    case 2: {
+      const float r = static_cast<float>(1 + d.index(3));
+      c[axis] = h + r + gap;
+      out.b = Collider::sphere(c, r);
+      break;
+    }
+    default: {
+      const float r = 0.5f * static_cast<float>(1 + d.index(3));
+      c[axis] = h + r + gap;
+      glm::vec3 c2 = c;
+      c2[(axis + 1) % 3] += 2.0f;
+      out.b = Collider::capsule(c, c2, r);
+      break;
+    }
+  }
+  const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(static_cast<float>(d.index(64)) - 32.0f));
+  out.a.world = shift * out.a.world;
+  out.b.world = shift * out.b.world;
+  if (d.chance(0.5)) std::swap(out.a, out.b);
+}
+
+/// nested: a small shape deep inside a large one, or just outside it.
+void nestedShapes(RandomSource& d, Case& out) {
+  out.a = withWorld(randomLeaf(d, static_cast<ShapeType>(1 + d.index(4)), 4.0f), randomLinear(d, true));
+  out.b = withWorld(randomLeaf(d, randomLeafType(d), 0.1f), randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.75);
+}
+
+/// flat: boxes with a zero extent, capsules of zero length / radius, spheres of radius zero.
+void flatShapes(RandomSource& d, Case& out) {
+  auto flatten = [&](Collider c) {
+    using namespace fw::collision::param;
+    auto& p = c.params;
+    if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
+      const int axis = d.index(3);
+      p[kBoxMax + axis] = p[kBoxMin + axis];
+      if (d.chance(0.3)) p[kBoxMax + (axis + 1) % 3] = p[kBoxMin + (axis + 1) % 3];
+    } else if (c.type == ShapeType::Capsule) {
+      if (d.chance(0.5)) p[kCapsuleRadius] = 0.0f;
+      else std::copy_n(p.begin() + kCapsuleP1, 3, p.begin() + kCapsuleP2);  // zero length
+    } else if (c.type == ShapeType::Sphere && d.chance(0.5)) {
+      p[kSphereRadius] = 0.0f;
+    }
+    return c;
+  };
+  const ShapeType boxes[] = {ShapeType::Aabb, ShapeType::Obb, ShapeType::Obb, ShapeType::Capsule, ShapeType::Sphere};
+  out.a = withWorld(flatten(randomLeaf(d, boxes[d.index(5)], 1.0f)), randomLinear(d, true));
+  out.b = withWorld(flatten(randomLeaf(d, d.chance(0.6) ? boxes[d.index(3)] : randomLeafType(d), 1.0f)), randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.6);
+}
+
+/// singular: world matrices of rank 2 or 1: shapes squashed to a plane or a line.
+void singularMatrices(RandomSource& d, Case& out) {
+  auto singular = [&]() {
+    glm::mat4 s = glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)));
+    s[2] = glm::vec4(0.0f);
+    if (d.chance(0.3)) s[1] = glm::vec4(0.0f);
+    s[3] = glm::vec4(0, 0, 0, 1);
+    return randomRotation(d) * s * randomRotation(d);
+  };
+  out.a = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), d.chance(0.8) ? singular() : randomLinear(d, true));
+  out.b = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), d.chance(0.5) ? singular() : randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.6);
+}
+
+/// large_coordinates: two random leaves thousands of units from the origin.
+void largeCoordinates(RandomSource& d, Case& out) {
+  const glm::vec3 far = randomUnit(d) * static_cast<float>(d.uniform(5e3, 1.2e4));
+  out.a = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))), glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
+  out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))), glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.9);
+}
+
+/// bvh: a random bvh tree against a bvh or a leaf.
+void bvhPair(RandomSource& d, Case& out) {
+  out.a = withWorld(randomBvh(d, 2.0f, 0), glm::translate(glm::mat4(1.0f), randomUnit(d) * 3.0f) * randomLinear(d, true));
+  out.b = d.chance(0.4) ? withWorld(randomBvh(d, 1.5f, 0), randomLinear(d, true))
+                        : withWorld(randomLeaf(d, randomLeafType(d), 1.0f), randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.8);
+}
+
 Case generateStandard(RandomSource& d, int family) {
   Case out;
   out.family = familyNames().at(static_cast<std::size_t>(family));
   switch (family) {
+    case kParallel: parallelFaces(d, out); break;
+    case kNearParallel: nearParallelEdges(d, out); break;
+    case kTouching: touchingContacts(d, out); break;
+    case kNested: nestedShapes(d, out); break;
+    case kFlat: flatShapes(d, out); break;
+    case kSingular: singularMatrices(d, out); break;
+    case kLarge: largeCoordinates(d, out); break;
+    case kBvh: bvhPair(d, out); break;
     case kRandom:
-    default: {
-      out.a = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), randomLinear(d, true));
-      out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.3, 2.0))), randomLinear(d, true));
-      place(d, out.a, out.b, 0.0, 0.9);
-      break;
-    }
-    case kParallel: {
-      // Two boxes with the same orientation (obb, or an aabb under a plain scale), face to face
-      // along one local axis with a gap of a tiny fraction of their size (either sign or zero).
-      const bool aligned = d.chance(0.3);
-      const glm::mat4 lin = aligned ? glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)))
-                                    : randomLinear(d, true);
-      const ShapeType ta = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
-      const ShapeType tb = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
-      const glm::vec3 ha(d.uniform(0.3, 1), d.uniform(0.3, 1), d.uniform(0.3, 1));
-      const glm::vec3 hb(d.uniform(0.3, 1), d.uniform(0.3, 1), d.uniform(0.3, 1));
-      const int axis = d.index(3);
-      const double gaps[] = {-1e-2, -1e-3, 0.0, 1e-3, 1e-2, 3e-2};
-      glm::vec3 offset(d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5));
-      offset[axis] = static_cast<float>((ha[axis] + hb[axis]) * (1.0 + gaps[d.index(6)])) * (d.chance(0.5) ? 1.0f : -1.0f);
-      out.a = box(ta, -ha, ha, lin);
-      out.b = box(tb, offset - hb, offset + hb, lin);
-      const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(d.uniform(-10, 10), d.uniform(-10, 10), d.uniform(-10, 10)));
-      out.a.world = shift * out.a.world;
-      out.b.world = shift * out.b.world;
-      break;
-    }
-    case kNearParallel: {
-      // Boxes far from the origin, the second turned by a tiny angle from the first, edge to edge.
-      const glm::vec3 far = randomUnit(d) * static_cast<float>(d.uniform(1e3, 1e4));
-      const glm::mat4 r = randomRotation(d);
-      const double angle = std::pow(10.0, d.uniform(-5, -1));
-      const glm::mat4 r2 = glm::rotate(glm::mat4(1.0f), static_cast<float>(angle), randomUnit(d)) * r;
-      const ShapeType tb = d.chance(0.7) ? ShapeType::Obb : static_cast<ShapeType>(d.index(5));
-      out.a = withWorld(randomLeaf(d, ShapeType::Obb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r);
-      out.b = withWorld(randomLeaf(d, tb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r2);
-      // Edge to edge: offset along a diagonal of the first box's frame.
-      const glm::vec3 dir = glm::normalize(glm::vec3(r * glm::vec4(d.chance(0.5) ? 1 : -1, d.chance(0.5) ? 1 : -1, d.index(3) - 1, 0)));
-      const float ra = boundRadius(out.a), rb = boundRadius(out.b);
-      out.b.world[3] += glm::vec4(dir * static_cast<float>(d.uniform(0.35, 0.85) * (ra + rb)), 0.0f);
-      break;
-    }
-    case kTouching: {
-      // Axis-aligned contact at exactly representable coordinates: a shared face plane, a point on
-      // a face, a sphere or capsule tangent to a face, or a gap of +-1/4.
-      const float q[] = {-0.25f, 0.0f, 0.0f, 0.25f, 0.25f};
-      const float gap = q[d.index(5)];
-      const float h = static_cast<float>(1 + d.index(4));
-      out.a = Collider::aabb(glm::vec3(-h), glm::vec3(h));
-      if (d.chance(0.5)) out.a.type = ShapeType::Obb;
-      const int axis = d.index(3);
-      glm::vec3 c(static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f);
-      switch (d.index(4)) {
-        case 0: {
-          const float hb = static_cast<float>(1 + d.index(3));
-          c[axis] = h + hb + gap;
-          out.b = box(d.chance(0.5) ? ShapeType::Obb : ShapeType::Aabb, c - hb, c + hb, glm::mat4(1.0f));
-          break;
-        }
-        case 1: c[axis] = h + gap; out.b = Collider::point(c); break;
-        case 2: {
-          const float r = static_cast<float>(1 + d.index(3));
-          c[axis] = h + r + gap;
-          out.b = Collider::sphere(c, r);
-          break;
-        }
-        default: {
-          const float r = 0.5f * static_cast<float>(1 + d.index(3));
-          c[axis] = h + r + gap;
-          glm::vec3 c2 = c;
-          c2[(axis + 1) % 3] += 2.0f;
-          out.b = Collider::capsule(c, c2, r);
-          break;
-        }
-      }
-      const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(static_cast<float>(d.index(64)) - 32.0f));
-      out.a.world = shift * out.a.world;
-      out.b.world = shift * out.b.world;
-      if (d.chance(0.5)) std::swap(out.a, out.b);
-      break;
-    }
-    case kNested: {
-      // A small shape deep inside a large one, or just outside it.
-      out.a = withWorld(randomLeaf(d, static_cast<ShapeType>(1 + d.index(4)), 4.0f), randomLinear(d, true));
-      out.b = withWorld(randomLeaf(d, randomLeafType(d), 0.1f), randomLinear(d, true));
-      place(d, out.a, out.b, 0.0, 0.75);
-      break;
-    }
-    case kFlat: {
-      // Boxes with a zero extent, capsules of zero length / radius, spheres of radius zero.
-      auto flatten = [&](Collider c) {
-        using namespace fw::collision::param;
-        auto& p = c.params;
-        if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
-          const int axis = d.index(3);
-          p[kBoxMax + axis] = p[kBoxMin + axis];
-          if (d.chance(0.3)) p[kBoxMax + (axis + 1) % 3] = p[kBoxMin + (axis + 1) % 3];
-        } else if (c.type == ShapeType::Capsule) {
-          if (d.chance(0.5)) p[kCapsuleRadius] = 0.0f;
-          else std::copy_n(p.begin() + kCapsuleP1, 3, p.begin() + kCapsuleP2);  // zero length
-        } else if (c.type == ShapeType::Sphere && d.chance(0.5)) {
-          p[kSphereRadius] = 0.0f;
-        }
-        return c;
-      };
-      const ShapeType boxes[] = {ShapeType::Aabb, ShapeType::Obb, ShapeType::Obb, ShapeType::Capsule, ShapeType::Sphere};
-      out.a = withWorld(flatten(randomLeaf(d, boxes[d.index(5)], 1.0f)), randomLinear(d, true));
-      out.b = withWorld(flatten(randomLeaf(d, d.chance(0.6) ? boxes[d.index(3)] : randomLeafType(d), 1.0f)), randomLinear(d, true));
-      place(d, out.a, out.b, 0.0, 0.6);
-      break;
-    }
-    case kSingular: {
-      // World matrices of rank 2 or 1: shapes squashed to a plane or a line.
-      auto singular = [&]() {
-        glm::mat4 s = glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)));
-        s[2] = glm::vec4(0.0f);
-        if (d.chance(0.3)) s[1] = glm::vec4(0.0f);
-        s[3] = glm::vec4(0, 0, 0, 1);
-        return randomRotation(d) * s * randomRotation(d);
-      };
-      out.a = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), d.chance(0.8) ? singular() : randomLinear(d, true));
-      out.b = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), d.chance(0.5) ? singular() : randomLinear(d, true));
-      place(d, out.a, out.b, 0.0, 0.6);
-      break;
-    }
-    case kLarge: {
-      const glm::vec3 far = randomUnit(d) * static_cast<float>(d.uniform(5e3, 1.2e4));
-      out.a = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))), glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
-      out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))), glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
-      place(d, out.a, out.b, 0.0, 0.9);
-      break;
-    }
-    case kBvh: {
-      out.a = withWorld(randomBvh(d, 2.0f, 0), glm::translate(glm::mat4(1.0f), randomUnit(d) * 3.0f) * randomLinear(d, true));
-      out.b = d.chance(0.4) ? withWorld(randomBvh(d, 1.5f, 0), randomLinear(d, true))
-                            : withWorld(randomLeaf(d, randomLeafType(d), 1.0f), randomLinear(d, true));
-      place(d, out.a, out.b, 0.0, 0.8);
-      break;
-    }
+    default: randomPair(d, out); break;
   }
   return out;
 }
