@@ -55,8 +55,8 @@ std::string pairName(const Case& c) {
   return std::string(fw::collision::shapeTypeName(x)) + "-" + std::string(fw::collision::shapeTypeName(y));
 }
 
-// ---- Draw ----
-std::uint64_t Draw::engineBits() {
+// ---- RandomSource ----
+std::uint64_t RandomSource::engineBits() {
   if (fromBytes_ && pos_ != SIZE_MAX) {
     // Bytes used up: continue with an engine seeded by them (rejection loops must terminate).
     std::uint64_t h = 1469598103934665603ull;
@@ -67,28 +67,28 @@ std::uint64_t Draw::engineBits() {
   return engine_();
 }
 
-std::uint32_t Draw::bits() {
+std::uint32_t RandomSource::bits() {
   if (!fromBytes_ || pos_ == SIZE_MAX || pos_ + 4 > bytes_.size()) return static_cast<std::uint32_t>(engineBits() >> 32);
   std::uint32_t v = 0;
   for (int i = 0; i < 4; ++i) v = (v << 8) | bytes_[pos_++];
   return v;
 }
 
-std::uint8_t Draw::byte() {
+std::uint8_t RandomSource::byte() {
   if (!fromBytes_ || pos_ == SIZE_MAX || pos_ >= bytes_.size()) return static_cast<std::uint8_t>(engineBits() >> 56);
   return bytes_[pos_++];
 }
 
-double Draw::unit() {
+double RandomSource::unit() {
   if (resolution_ == Resolution::Bits32) return bits() / 4294967296.0;
   if (!fromBytes_ || pos_ == SIZE_MAX) return static_cast<double>(engineBits() >> 11) * 0x1.0p-53;
   const std::uint64_t hi = bits(), lo = bits();
   return static_cast<double>(((hi << 32) | lo) >> 11) * 0x1.0p-53;
 }
-double Draw::uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
-int Draw::index(int n) { return static_cast<int>(bits() % static_cast<std::uint32_t>(n)); }
-bool Draw::chance(double p) { return unit() < p; }
-double Draw::normal() {
+double RandomSource::uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
+int RandomSource::index(int n) { return static_cast<int>(bits() % static_cast<std::uint32_t>(n)); }
+bool RandomSource::chance(double p) { return unit() < p; }
+double RandomSource::normal() {
   const double u1 = std::max(unit(), 1e-300), u2 = unit();
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
@@ -99,7 +99,7 @@ namespace {
 enum Family { kRandom, kParallel, kNearParallel, kTouching, kNested, kFlat, kSingular, kLarge, kBvh, kFamilyCount };
 enum ExtremeFamily { kHuge = kFamilyCount, kDeep, kAllFamilies };
 
-glm::vec3 randomUnit(Draw& d) {
+glm::vec3 randomUnit(RandomSource& d) {
   for (;;) {
     const glm::vec3 v(d.uniform(-1, 1), d.uniform(-1, 1), d.uniform(-1, 1));
     const float l = glm::length(v);
@@ -107,10 +107,10 @@ glm::vec3 randomUnit(Draw& d) {
   }
 }
 
-glm::mat4 randomRotation(Draw& d) { return glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(0, 6.2831853)), randomUnit(d)); }
+glm::mat4 randomRotation(RandomSource& d) { return glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(0, 6.2831853)), randomUnit(d)); }
 
 /// A linear part: rotation, or rotation * non-uniform scale * rotation (shear), or plain scale.
-glm::mat4 randomLinear(Draw& d, bool allowShear) {
+glm::mat4 randomLinear(RandomSource& d, bool allowShear) {
   const int kind = d.index(allowShear ? 4 : 3);
   const glm::vec3 s(d.uniform(0.3, 2.0), d.uniform(0.3, 2.0), d.uniform(0.3, 2.0));
   switch (kind) {
@@ -122,7 +122,7 @@ glm::mat4 randomLinear(Draw& d, bool allowShear) {
 }
 
 /// A leaf shape of `type` centred near the local origin with size ~ `size`.
-Collider randomLeaf(Draw& d, ShapeType type, float size) {
+Collider randomLeaf(RandomSource& d, ShapeType type, float size) {
   const glm::vec3 c(d.uniform(-0.2, 0.2) * size, d.uniform(-0.2, 0.2) * size, d.uniform(-0.2, 0.2) * size);
   const glm::vec3 h(d.uniform(0.2, 1.0) * size, d.uniform(0.2, 1.0) * size, d.uniform(0.2, 1.0) * size);
   switch (type) {
@@ -139,9 +139,9 @@ Collider randomLeaf(Draw& d, ShapeType type, float size) {
   return Collider::point(c);
 }
 
-ShapeType randomLeafType(Draw& d) { return static_cast<ShapeType>(d.index(5)); }
+ShapeType randomLeafType(RandomSource& d) { return static_cast<ShapeType>(d.index(5)); }
 
-Collider randomBvh(Draw& d, float size, int depth) {
+Collider randomBvh(RandomSource& d, float size, int depth) {
   std::vector<Collider> children;
   const int n = d.index(depth == 0 ? 5 : 3);  // 0 children sometimes: an empty node
   for (int i = 0; i < n; ++i) {
@@ -167,7 +167,7 @@ glm::vec3 boundCentre(const Collider& c) {
 }
 
 /// Moves b so that its bound centre sits at distance t * (rA + rB) from a's, in a random direction.
-void place(Draw& d, const Collider& a, Collider& b, double tLo, double tHi) {
+void place(RandomSource& d, const Collider& a, Collider& b, double tLo, double tHi) {
   const float ra = boundRadius(a), rb = boundRadius(b);
   const glm::vec3 target = boundCentre(a) + randomUnit(d) * static_cast<float>(d.uniform(tLo, tHi) * (ra + rb));
   const glm::vec3 shift = target - boundCentre(b);
@@ -199,150 +199,163 @@ const std::vector<std::string>& extremeFamilyNames() {
 
 namespace {
 
-Case generateStandard(Draw& d, int family) {
+/// random: two random leaves under random (sheared) matrices, placed near each other.
+void randomPair(RandomSource& d, Case& out) {
+  out.a = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), randomLinear(d, true));
+  out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.3, 2.0))), randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.9);
+}
+
+/// parallel_faces: two boxes with the same orientation (obb, or an aabb under a plain scale), face
+/// to face along one local axis with a gap of a tiny fraction of their size (either sign or zero).
+void parallelFaces(RandomSource& d, Case& out) {
+  const bool aligned = d.chance(0.3);
+  const glm::mat4 lin = aligned ? glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)))
+                                : randomLinear(d, true);
+  const ShapeType ta = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
+  const ShapeType tb = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
+  const glm::vec3 ha(d.uniform(0.3, 1), d.uniform(0.3, 1), d.uniform(0.3, 1));
+  const glm::vec3 hb(d.uniform(0.3, 1), d.uniform(0.3, 1), d.uniform(0.3, 1));
+  const int axis = d.index(3);
+  const double gaps[] = {-1e-2, -1e-3, 0.0, 1e-3, 1e-2, 3e-2};
+  glm::vec3 offset(d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5));
+  offset[axis] = static_cast<float>((ha[axis] + hb[axis]) * (1.0 + gaps[d.index(6)])) * (d.chance(0.5) ? 1.0f : -1.0f);
+  out.a = box(ta, -ha, ha, lin);
+  out.b = box(tb, offset - hb, offset + hb, lin);
+  const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(d.uniform(-10, 10), d.uniform(-10, 10), d.uniform(-10, 10)));
+  out.a.world = shift * out.a.world;
+  out.b.world = shift * out.b.world;
+}
+
+/// near_parallel_edges: boxes far from the origin, the second turned by a tiny angle from the
+/// first, edge to edge.
+void nearParallelEdges(RandomSource& d, Case& out) {
+  const glm::vec3 far = randomUnit(d) * static_cast<float>(d.uniform(1e3, 1e4));
+  const glm::mat4 r = randomRotation(d);
+  const double angle = std::pow(10.0, d.uniform(-5, -1));
+  const glm::mat4 r2 = glm::rotate(glm::mat4(1.0f), static_cast<float>(angle), randomUnit(d)) * r;
+  const ShapeType tb = d.chance(0.7) ? ShapeType::Obb : static_cast<ShapeType>(d.index(5));
+  out.a = withWorld(randomLeaf(d, ShapeType::Obb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r);
+  out.b = withWorld(randomLeaf(d, tb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r2);
+  // Edge to edge: offset along a diagonal of the first box's frame.
+  const glm::vec3 dir = glm::normalize(glm::vec3(r * glm::vec4(d.chance(0.5) ? 1 : -1, d.chance(0.5) ? 1 : -1, d.index(3) - 1, 0)));
+  const float ra = boundRadius(out.a), rb = boundRadius(out.b);
+  out.b.world[3] += glm::vec4(dir * static_cast<float>(d.uniform(0.35, 0.85) * (ra + rb)), 0.0f);
+}
+
+/// touching: axis-aligned contact at exactly representable coordinates: a shared face plane, a
+/// point on a face, a sphere or capsule tangent to a face, or a gap of +-1/4.
+void touchingContacts(RandomSource& d, Case& out) {
+  const float q[] = {-0.25f, 0.0f, 0.0f, 0.25f, 0.25f};
+  const float gap = q[d.index(5)];
+  const float h = static_cast<float>(1 + d.index(4));
+  out.a = Collider::aabb(glm::vec3(-h), glm::vec3(h));
+  if (d.chance(0.5)) out.a.type = ShapeType::Obb;
+  const int axis = d.index(3);
+  glm::vec3 c(static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f);
+  switch (d.index(4)) {
+    case 0: {
+      const float hb = static_cast<float>(1 + d.index(3));
+      c[axis] = h + hb + gap;
+      out.b = box(d.chance(0.5) ? ShapeType::Obb : ShapeType::Aabb, c - hb, c + hb, glm::mat4(1.0f));
+      break;
+    }
+    case 1: c[axis] = h + gap; out.b = Collider::point(c); break;
+    case 2: {
+      const float r = static_cast<float>(1 + d.index(3));
+      c[axis] = h + r + gap;
+      out.b = Collider::sphere(c, r);
+      break;
+    }
+    default: {
+      const float r = 0.5f * static_cast<float>(1 + d.index(3));
+      c[axis] = h + r + gap;
+      glm::vec3 c2 = c;
+      c2[(axis + 1) % 3] += 2.0f;
+      out.b = Collider::capsule(c, c2, r);
+      break;
+    }
+  }
+  const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(static_cast<float>(d.index(64)) - 32.0f));
+  out.a.world = shift * out.a.world;
+  out.b.world = shift * out.b.world;
+  if (d.chance(0.5)) std::swap(out.a, out.b);
+}
+
+/// nested: a small shape deep inside a large one, or just outside it.
+void nestedShapes(RandomSource& d, Case& out) {
+  out.a = withWorld(randomLeaf(d, static_cast<ShapeType>(1 + d.index(4)), 4.0f), randomLinear(d, true));
+  out.b = withWorld(randomLeaf(d, randomLeafType(d), 0.1f), randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.75);
+}
+
+/// flat: boxes with a zero extent, capsules of zero length / radius, spheres of radius zero.
+void flatShapes(RandomSource& d, Case& out) {
+  auto flatten = [&](Collider c) {
+    using namespace fw::collision::param;
+    auto& p = c.params;
+    if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
+      const int axis = d.index(3);
+      p[kBoxMax + axis] = p[kBoxMin + axis];
+      if (d.chance(0.3)) p[kBoxMax + (axis + 1) % 3] = p[kBoxMin + (axis + 1) % 3];
+    } else if (c.type == ShapeType::Capsule) {
+      if (d.chance(0.5)) p[kCapsuleRadius] = 0.0f;
+      else std::copy_n(p.begin() + kCapsuleP1, 3, p.begin() + kCapsuleP2);  // zero length
+    } else if (c.type == ShapeType::Sphere && d.chance(0.5)) {
+      p[kSphereRadius] = 0.0f;
+    }
+    return c;
+  };
+  const ShapeType boxes[] = {ShapeType::Aabb, ShapeType::Obb, ShapeType::Obb, ShapeType::Capsule, ShapeType::Sphere};
+  out.a = withWorld(flatten(randomLeaf(d, boxes[d.index(5)], 1.0f)), randomLinear(d, true));
+  out.b = withWorld(flatten(randomLeaf(d, d.chance(0.6) ? boxes[d.index(3)] : randomLeafType(d), 1.0f)), randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.6);
+}
+
+/// singular: world matrices of rank 2 or 1: shapes squashed to a plane or a line.
+void singularMatrices(RandomSource& d, Case& out) {
+  auto singular = [&]() {
+    glm::mat4 s = glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)));
+    s[2] = glm::vec4(0.0f);
+    if (d.chance(0.3)) s[1] = glm::vec4(0.0f);
+    s[3] = glm::vec4(0, 0, 0, 1);
+    return randomRotation(d) * s * randomRotation(d);
+  };
+  out.a = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), d.chance(0.8) ? singular() : randomLinear(d, true));
+  out.b = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), d.chance(0.5) ? singular() : randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.6);
+}
+
+/// large_coordinates: two random leaves thousands of units from the origin.
+void largeCoordinates(RandomSource& d, Case& out) {
+  const glm::vec3 far = randomUnit(d) * static_cast<float>(d.uniform(5e3, 1.2e4));
+  out.a = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))), glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
+  out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))), glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.9);
+}
+
+/// bvh: a random bvh tree against a bvh or a leaf.
+void bvhPair(RandomSource& d, Case& out) {
+  out.a = withWorld(randomBvh(d, 2.0f, 0), glm::translate(glm::mat4(1.0f), randomUnit(d) * 3.0f) * randomLinear(d, true));
+  out.b = d.chance(0.4) ? withWorld(randomBvh(d, 1.5f, 0), randomLinear(d, true))
+                        : withWorld(randomLeaf(d, randomLeafType(d), 1.0f), randomLinear(d, true));
+  place(d, out.a, out.b, 0.0, 0.8);
+}
+
+Case generateStandard(RandomSource& d, int family) {
   Case out;
   out.family = familyNames().at(static_cast<std::size_t>(family));
   switch (family) {
+    case kParallel: parallelFaces(d, out); break;
+    case kNearParallel: nearParallelEdges(d, out); break;
+    case kTouching: touchingContacts(d, out); break;
+    case kNested: nestedShapes(d, out); break;
+    case kFlat: flatShapes(d, out); break;
+    case kSingular: singularMatrices(d, out); break;
+    case kLarge: largeCoordinates(d, out); break;
+    case kBvh: bvhPair(d, out); break;
     case kRandom:
-    default: {
-      out.a = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), randomLinear(d, true));
-      out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.3, 2.0))), randomLinear(d, true));
-      place(d, out.a, out.b, 0.0, 0.9);
-      break;
-    }
-    case kParallel: {
-      // Two boxes with the same orientation (obb, or an aabb under a plain scale), face to face
-      // along one local axis with a gap of a tiny fraction of their size (either sign or zero).
-      const bool aligned = d.chance(0.3);
-      const glm::mat4 lin = aligned ? glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)))
-                                    : randomLinear(d, true);
-      const ShapeType ta = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
-      const ShapeType tb = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
-      const glm::vec3 ha(d.uniform(0.3, 1), d.uniform(0.3, 1), d.uniform(0.3, 1));
-      const glm::vec3 hb(d.uniform(0.3, 1), d.uniform(0.3, 1), d.uniform(0.3, 1));
-      const int axis = d.index(3);
-      const double gaps[] = {-1e-2, -1e-3, 0.0, 1e-3, 1e-2, 3e-2};
-      glm::vec3 offset(d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5));
-      offset[axis] = static_cast<float>((ha[axis] + hb[axis]) * (1.0 + gaps[d.index(6)])) * (d.chance(0.5) ? 1.0f : -1.0f);
-      out.a = box(ta, -ha, ha, lin);
-      out.b = box(tb, offset - hb, offset + hb, lin);
-      const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(d.uniform(-10, 10), d.uniform(-10, 10), d.uniform(-10, 10)));
-      out.a.world = shift * out.a.world;
-      out.b.world = shift * out.b.world;
-      break;
-    }
-    case kNearParallel: {
-      // Boxes far from the origin, the second turned by a tiny angle from the first, edge to edge.
-      const glm::vec3 far = randomUnit(d) * static_cast<float>(d.uniform(1e3, 1e4));
-      const glm::mat4 r = randomRotation(d);
-      const double angle = std::pow(10.0, d.uniform(-5, -1));
-      const glm::mat4 r2 = glm::rotate(glm::mat4(1.0f), static_cast<float>(angle), randomUnit(d)) * r;
-      const ShapeType tb = d.chance(0.7) ? ShapeType::Obb : static_cast<ShapeType>(d.index(5));
-      out.a = withWorld(randomLeaf(d, ShapeType::Obb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r);
-      out.b = withWorld(randomLeaf(d, tb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r2);
-      // Edge to edge: offset along a diagonal of the first box's frame.
-      const glm::vec3 dir = glm::normalize(glm::vec3(r * glm::vec4(d.chance(0.5) ? 1 : -1, d.chance(0.5) ? 1 : -1, d.index(3) - 1, 0)));
-      const float ra = boundRadius(out.a), rb = boundRadius(out.b);
-      out.b.world[3] += glm::vec4(dir * static_cast<float>(d.uniform(0.35, 0.85) * (ra + rb)), 0.0f);
-      break;
-    }
-    case kTouching: {
-      // Axis-aligned contact at exactly representable coordinates: a shared face plane, a point on
-      // a face, a sphere or capsule tangent to a face, or a gap of +-1/4.
-      const float q[] = {-0.25f, 0.0f, 0.0f, 0.25f, 0.25f};
-      const float gap = q[d.index(5)];
-      const float h = static_cast<float>(1 + d.index(4));
-      out.a = Collider::aabb(glm::vec3(-h), glm::vec3(h));
-      if (d.chance(0.5)) out.a.type = ShapeType::Obb;
-      const int axis = d.index(3);
-      glm::vec3 c(static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f);
-      switch (d.index(4)) {
-        case 0: {
-          const float hb = static_cast<float>(1 + d.index(3));
-          c[axis] = h + hb + gap;
-          out.b = box(d.chance(0.5) ? ShapeType::Obb : ShapeType::Aabb, c - hb, c + hb, glm::mat4(1.0f));
-          break;
-        }
-        case 1: c[axis] = h + gap; out.b = Collider::point(c); break;
-        case 2: {
-          const float r = static_cast<float>(1 + d.index(3));
-          c[axis] = h + r + gap;
-          out.b = Collider::sphere(c, r);
-          break;
-        }
-        default: {
-          const float r = 0.5f * static_cast<float>(1 + d.index(3));
-          c[axis] = h + r + gap;
-          glm::vec3 c2 = c;
-          c2[(axis + 1) % 3] += 2.0f;
-          out.b = Collider::capsule(c, c2, r);
-          break;
-        }
-      }
-      const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(static_cast<float>(d.index(64)) - 32.0f));
-      out.a.world = shift * out.a.world;
-      out.b.world = shift * out.b.world;
-      if (d.chance(0.5)) std::swap(out.a, out.b);
-      break;
-    }
-    case kNested: {
-      // A small shape deep inside a large one, or just outside it.
-      out.a = withWorld(randomLeaf(d, static_cast<ShapeType>(1 + d.index(4)), 4.0f), randomLinear(d, true));
-      out.b = withWorld(randomLeaf(d, randomLeafType(d), 0.1f), randomLinear(d, true));
-      place(d, out.a, out.b, 0.0, 0.75);
-      break;
-    }
-    case kFlat: {
-      // Boxes with a zero extent, capsules of zero length / radius, spheres of radius zero.
-      auto flatten = [&](Collider c) {
-        using namespace fw::collision::param;
-        auto& p = c.params;
-        if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
-          const int axis = d.index(3);
-          p[kBoxMax + axis] = p[kBoxMin + axis];
-          if (d.chance(0.3)) p[kBoxMax + (axis + 1) % 3] = p[kBoxMin + (axis + 1) % 3];
-        } else if (c.type == ShapeType::Capsule) {
-          if (d.chance(0.5)) p[kCapsuleRadius] = 0.0f;
-          else std::copy_n(p.begin() + kCapsuleP1, 3, p.begin() + kCapsuleP2);  // zero length
-        } else if (c.type == ShapeType::Sphere && d.chance(0.5)) {
-          p[kSphereRadius] = 0.0f;
-        }
-        return c;
-      };
-      const ShapeType boxes[] = {ShapeType::Aabb, ShapeType::Obb, ShapeType::Obb, ShapeType::Capsule, ShapeType::Sphere};
-      out.a = withWorld(flatten(randomLeaf(d, boxes[d.index(5)], 1.0f)), randomLinear(d, true));
-      out.b = withWorld(flatten(randomLeaf(d, d.chance(0.6) ? boxes[d.index(3)] : randomLeafType(d), 1.0f)), randomLinear(d, true));
-      place(d, out.a, out.b, 0.0, 0.6);
-      break;
-    }
-    case kSingular: {
-      // World matrices of rank 2 or 1: shapes squashed to a plane or a line.
-      auto singular = [&]() {
-        glm::mat4 s = glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)));
-        s[2] = glm::vec4(0.0f);
-        if (d.chance(0.3)) s[1] = glm::vec4(0.0f);
-        s[3] = glm::vec4(0, 0, 0, 1);
-        return randomRotation(d) * s * randomRotation(d);
-      };
-      out.a = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), d.chance(0.8) ? singular() : randomLinear(d, true));
-      out.b = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), d.chance(0.5) ? singular() : randomLinear(d, true));
-      place(d, out.a, out.b, 0.0, 0.6);
-      break;
-    }
-    case kLarge: {
-      const glm::vec3 far = randomUnit(d) * static_cast<float>(d.uniform(5e3, 1.2e4));
-      out.a = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))), glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
-      out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))), glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
-      place(d, out.a, out.b, 0.0, 0.9);
-      break;
-    }
-    case kBvh: {
-      out.a = withWorld(randomBvh(d, 2.0f, 0), glm::translate(glm::mat4(1.0f), randomUnit(d) * 3.0f) * randomLinear(d, true));
-      out.b = d.chance(0.4) ? withWorld(randomBvh(d, 1.5f, 0), randomLinear(d, true))
-                            : withWorld(randomLeaf(d, randomLeafType(d), 1.0f), randomLinear(d, true));
-      place(d, out.a, out.b, 0.0, 0.8);
-      break;
-    }
+    default: randomPair(d, out); break;
   }
   return out;
 }
@@ -362,7 +375,7 @@ std::vector<Collider*> nodesOf(Collider& root) {
 /// whole configuration by s1 * s2 (so the exact verdict is that of the base case, up to the
 /// rounding of the scaled floats): params and every translation times s1 (params up to +-3e38),
 /// then the roots' world matrices times a uniform scale s2 (world scales up to 3e38).
-Case generateHuge(Draw& d) {
+Case generateHuge(RandomSource& d) {
   Case out = generateStandard(d, d.index(kFamilyCount));
   out.family = extremeFamilyNames()[0];
   const int mode = d.index(3);  // 0: params only, 1: world only, 2: both (world coordinates to ~1e77)
@@ -400,7 +413,7 @@ Case generateHuge(Draw& d) {
 
 /// deep_nesting: a chain of bvhs hundreds to thousands of levels deep (each level a small rigid
 /// step, now and then with an empty sibling) around one leaf, against a leaf placed near it.
-Case generateDeep(Draw& d) {
+Case generateDeep(RandomSource& d) {
   Case out;
   out.family = extremeFamilyNames()[1];
   const int depth = static_cast<int>(std::pow(10.0, d.uniform(2.0, 3.7)));  // 100 .. 5000 levels
@@ -424,7 +437,7 @@ Case generateDeep(Draw& d) {
 
 }  // namespace
 
-Case generateCase(Draw& d, int family) {
+Case generateCase(RandomSource& d, int family) {
   if (family == kHuge) return generateHuge(d);
   if (family == kDeep) return generateDeep(d);
   return generateStandard(d, family);

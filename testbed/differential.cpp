@@ -1,0 +1,481 @@
+// The differential run: implementations against the oracle, compared, their failures shrunk (see differential.hpp).
+#include "differential.hpp"
+
+#include "command.hpp"
+#include "fw/base/error.hpp"
+#include "fw/collision/broad_phase.hpp"
+#include "fw/differential/implementation.hpp"
+#include "fw/differential/shrink.hpp"
+#include "fw/plugin/plugin_implementation.hpp"
+#include "oracle/cgal/oracle.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace testbed {
+
+using fw::cases::Case;
+using fw::differential::Answer;
+using fw::differential::Implementation;
+using fw::differential::Outcome;
+
+CLI::Validator implValidator() {
+  return CLI::Validator(
+      [](const std::string& value) -> std::string {
+        if (value == "robust" || value == "legacy" || (value.starts_with("plugin:") && value.size() > 7)) return {};
+        return "expected robust, legacy or plugin:PATH.so, got '" + value + "'";
+      },
+      "robust|legacy|plugin:PATH.so");
+}
+
+namespace {
+
+using Impls = std::vector<std::unique_ptr<Implementation>>;
+
+Impls makeImpls(const std::vector<std::string>& specs, std::chrono::milliseconds timeout) {
+  Impls out;
+  std::set<std::string> names;
+  for (const std::string& spec : specs) {
+    try {
+      out.push_back(fw::plugin::makeImplementation(spec, {timeout, 64}));
+    } catch (const fw::Error& e) {
+      throw UsageError(e.what());  // exit 2 before any case: the plug-in cannot be used
+    }
+    if (!names.insert(out.back()->name()).second) throw UsageError("--impl " + spec + ": " + out.back()->name() + " is given twice");
+  }
+  return out;
+}
+
+bool isVerdict(Outcome o) { return o == Outcome::Collides || o == Outcome::Separate; }
+
+/// Wrong by the oracle: a failure, or a verdict that differs outside the band.
+bool isWrong(const Answer& a, const oracle::cgal::Verdict& v) {
+  if (fw::differential::isFailure(a.outcome)) return true;
+  return isVerdict(a.outcome) && (a.outcome == Outcome::Collides) != v.collides && !v.inBand;
+}
+
+/// The family's name in the stats ("(none)" for cases whose file does not say).
+std::string familyOf(const Case& c) { return c.family.empty() ? "(none)" : c.family; }
+
+// ---- JSON ----
+using JsonValue = nlohmann::ordered_json;
+
+/// Appends `value` as the result lines write JSON: ", " between members and ": " after keys (which
+/// nlohmann's dump() does not do), members in insertion order; every string and scalar dumped by
+/// nlohmann (escaped, invalid UTF-8 replaced).
+void appendJson(std::string& out, const JsonValue& value) {
+  const auto dump = [](const JsonValue& v) { return v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); };
+  if (!value.is_object()) {
+    out += dump(value);
+    return;
+  }
+  out += '{';
+  bool first = true;
+  for (const auto& member : value.items()) {
+    if (!first) out += ", ";
+    first = false;
+    out += dump(JsonValue(member.key()));
+    out += ": ";
+    appendJson(out, member.value());
+  }
+  out += '}';
+}
+
+/// The case as a line of the case format, with `extra`'s members (ignored by readers) before the
+/// last '}'.
+std::string caseLine(const Case& c, const JsonValue& extra) {
+  std::string line = fw::cases::formatCase(c), members;
+  appendJson(members, extra);
+  if (members.size() > 2) line.insert(line.size() - 1, ", " + members.substr(1, members.size() - 2));
+  return line;
+}
+
+/// The per-implementation counters.
+struct Tally {
+  std::size_t wrong = 0, failed = 0, unsupported = 0;
+  std::map<std::string, std::size_t> wrongByPair, wrongByFamily;
+};
+
+/// What the run learns, case by case: the inputs of the stats, the shrinker and the summary.
+struct Results {
+  Results(std::size_t impls, std::size_t cases)
+      : outcomes(impls, std::vector<Outcome>(cases)), wrong(impls, std::vector<char>(cases, 0)), tallies(impls) {}
+  std::vector<std::vector<Outcome>> outcomes;  ///< [implementation][case]
+  std::vector<std::vector<char>> wrong;        ///< [implementation][case]: wrong by the oracle
+  std::vector<Tally> tallies;                  ///< per implementation
+  std::map<std::string, std::size_t> totalByPair, totalByFamily;  ///< cases per pair type / family (with the oracle)
+  std::size_t wrongCases = 0, inBand = 0, failedCases = 0;
+};
+
+/// The answers of every implementation to one case, and what they mean.
+struct CaseAnswers {
+  std::size_t index = 0;             ///< the case's number in the file
+  std::vector<const Answer*> byImpl;  ///< one per implementation, in --impl order
+  oracle::cgal::Verdict verdict;     ///< the oracle's (only with --oracle)
+  bool anyWrong = false;
+  std::string wrongNames;            ///< the implementations wrong on it, space-separated
+};
+
+/// The oracle's verdict on the case, counted into the totals.
+oracle::cgal::Verdict askOracle(const Case& c, Results& results) {
+  const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
+  results.inBand += v.inBand;
+  ++results.totalByPair[fw::cases::pairName(c)];
+  ++results.totalByFamily[familyOf(c)];
+  return v;
+}
+
+/// Counts each implementation's answer to the case (reporting failures on stderr with the case)
+/// and marks the wrong ones.
+void scoreCase(const Case& c, CaseAnswers& ca, const Impls& impls, bool withOracle, Results& results) {
+  bool anyFailed = false;
+  for (std::size_t k = 0; k < impls.size(); ++k) {
+    const Answer& a = *ca.byImpl[k];
+    results.outcomes[k][ca.index] = a.outcome;
+    Tally& t = results.tallies[k];
+    if (a.outcome == Outcome::Unsupported) ++t.unsupported;
+    if (fw::differential::isFailure(a.outcome)) {
+      ++t.failed;
+      anyFailed = true;
+      std::fprintf(stderr, "testbed collide: %s failed on case %zu: %s (%s); a fresh worker takes the next case. The case:\n%s\n",
+                   impls[k]->name().c_str(), ca.index, fw::differential::outcomeName(a.outcome), a.detail.c_str(),
+                   fw::cases::formatCase(c).c_str());
+    }
+    if (withOracle && isWrong(a, ca.verdict)) {
+      results.wrong[k][ca.index] = 1;
+      ca.anyWrong = true;
+      ++t.wrong;
+      ++t.wrongByPair[fw::cases::pairName(c)];
+      ++t.wrongByFamily[familyOf(c)];
+      ca.wrongNames += (ca.wrongNames.empty() ? "" : " ") + impls[k]->name();
+    }
+  }
+  results.wrongCases += ca.anyWrong;
+  results.failedCases += anyFailed;
+}
+
+/// The result line of a case as text: "i collides [oracle=separate [in-band] [WRONG]]" with one
+/// implementation, "i NAME=collides NAME=FAILED(crash) ... [oracle=...] [WRONG: NAME ...]" with several.
+std::string textLine(const CaseAnswers& ca, const Impls& impls, bool withOracle) {
+  const auto value = [](const Answer& a) -> std::string {
+    if (fw::differential::isFailure(a.outcome)) return std::string("FAILED(") + fw::differential::outcomeName(a.outcome) + ")";
+    return fw::differential::outcomeName(a.outcome);
+  };
+  const bool single = impls.size() == 1;
+  std::string line = std::to_string(ca.index);
+  for (std::size_t k = 0; k < impls.size(); ++k) line += " " + (single ? "" : impls[k]->name() + "=") + value(*ca.byImpl[k]);
+  if (withOracle) {
+    line += std::string(" oracle=") + (ca.verdict.collides ? "collides" : "separate") + (ca.verdict.inBand ? " in-band" : "");
+    if (ca.anyWrong) line += single ? " WRONG" : " WRONG: " + ca.wrongNames;
+  }
+  return line;
+}
+
+/// The result line of a case as JSON: {"index": i, "collides": b|null, ...}; with several
+/// implementations "collides" and "wrong" are objects keyed by implementation name.
+std::string jsonLine(const CaseAnswers& ca, const Impls& impls, const Results& results, bool withOracle) {
+  const auto verdict = [](const Answer& a) -> JsonValue {
+    if (!isVerdict(a.outcome)) return nullptr;
+    return a.outcome == Outcome::Collides;
+  };
+  JsonValue line = {{"index", ca.index}};
+  if (impls.size() == 1) {
+    const Answer& a = *ca.byImpl[0];
+    line["collides"] = verdict(a);
+    if (!isVerdict(a.outcome)) line["outcome"] = fw::differential::outcomeName(a.outcome);
+    if (fw::differential::isFailure(a.outcome)) line["detail"] = a.detail;
+  } else {
+    JsonValue& collides = line["collides"] = JsonValue::object();
+    for (std::size_t k = 0; k < impls.size(); ++k) collides[impls[k]->name()] = verdict(*ca.byImpl[k]);
+  }
+  if (withOracle) {
+    line["oracle"] = ca.verdict.collides;
+    line["in_band"] = ca.verdict.inBand;
+    if (impls.size() == 1) {
+      line["wrong"] = ca.anyWrong;
+    } else {
+      JsonValue& wrong = line["wrong"] = JsonValue::object();
+      for (std::size_t k = 0; k < impls.size(); ++k) wrong[impls[k]->name()] = results.wrong[k][ca.index] != 0;
+    }
+  }
+  std::string out;
+  appendJson(out, line);
+  return out;
+}
+
+/// Answers every case with every implementation (in blocks: plug-ins batch them), asks the oracle,
+/// scores and prints one result line per case, with progress on stderr.
+void runCases(const std::vector<Case>& cases, const Impls& impls, const DifferentialOptions& options, Results& results) {
+  const std::size_t n = cases.size(), m = impls.size();
+  auto last = std::chrono::steady_clock::now();
+  constexpr std::size_t kBlock = 512;  // cases answered per implementation at a time (plug-ins batch them)
+  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+    const std::size_t end = std::min(n, begin + kBlock);
+    const std::span<const Case> block(cases.data() + begin, end - begin);
+    std::vector<std::vector<Answer>> answers(m);
+    for (std::size_t k = 0; k < m; ++k) answers[k] = impls[k]->answerAll(block);
+    for (std::size_t i = begin; i < end; ++i) {
+      CaseAnswers ca;
+      ca.index = i;
+      for (std::size_t k = 0; k < m; ++k) ca.byImpl.push_back(&answers[k][i - begin]);
+      if (options.oracle) ca.verdict = askOracle(cases[i], results);
+      scoreCase(cases[i], ca, impls, options.oracle, results);
+      const std::string line = options.json ? jsonLine(ca, impls, results, options.oracle) : textLine(ca, impls, options.oracle);
+      std::fputs(line.c_str(), stdout);
+      std::fputc('\n', stdout);
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last > std::chrono::seconds(3)) {
+      std::fprintf(stderr, "collide: %zu / %zu cases, %zu wrong so far\n", end, n, results.wrongCases);
+      last = now;
+    }
+  }
+}
+
+/// Per implementation, the cases where it alone is wrong.
+std::vector<std::vector<std::size_t>> onlyWrongCases(const Results& results) {
+  const std::size_t m = results.wrong.size(), n = m ? results.wrong[0].size() : 0;
+  std::vector<std::vector<std::size_t>> onlyWrong(m);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t count = 0, who = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      if (results.wrong[k][i]) {
+        ++count;
+        who = k;
+      }
+    }
+    if (count == 1) onlyWrong[who].push_back(i);
+  }
+  return onlyWrong;
+}
+
+/// The --stats tables: wrong answers by pair type and by family, the totals, and the cases where
+/// exactly one implementation is wrong.
+void printStats(const Impls& impls, const Results& results) {
+  const std::vector<Tally>& tallies = results.tallies;
+  const std::vector<std::vector<std::size_t>> onlyWrong = onlyWrongCases(results);
+  std::size_t width = 8;
+  for (const auto& impl : impls) width = std::max(width, impl->name().size());
+  const auto header = [&](const char* title) {
+    std::printf("%-34s", title);
+    for (const auto& impl : impls) std::printf("  %*s", static_cast<int>(width), impl->name().c_str());
+    std::printf("\n");
+  };
+  const auto rows = [&](const std::map<std::string, std::size_t>& totals, auto member) {
+    for (const auto& [name, total] : totals) {
+      const std::string label = name + " (" + std::to_string(total) + ")";
+      std::printf("  %-32s", label.c_str());
+      for (const Tally& t : tallies) {
+        const auto& m = t.*member;
+        const auto it = m.find(name);
+        std::printf("  %*zu", static_cast<int>(width), it == m.end() ? std::size_t{0} : it->second);
+      }
+      std::printf("\n");
+    }
+  };
+  header("wrong by pair type (cases)");
+  rows(results.totalByPair, &Tally::wrongByPair);
+  header("wrong by family (cases)");
+  rows(results.totalByFamily, &Tally::wrongByFamily);
+  header("totals");
+  const auto total = [&](const char* label, auto member) {
+    std::printf("  %-32s", label);
+    for (const Tally& t : tallies) std::printf("  %*zu", static_cast<int>(width), t.*member);
+    std::printf("\n");
+  };
+  total("wrong (failures included)", &Tally::wrong);
+  total("failed (crash, hang, garbage)", &Tally::failed);
+  total("unsupported", &Tally::unsupported);
+  if (impls.size() > 1) {
+    std::printf("cases where exactly one is wrong:\n");
+    for (std::size_t k = 0; k < impls.size(); ++k) {
+      std::printf("  only %s: %zu", impls[k]->name().c_str(), onlyWrong[k].size());
+      for (std::size_t j = 0; j < onlyWrong[k].size() && j < 20; ++j) std::printf("%s%zu", j ? ", " : " (cases ", onlyWrong[k][j]);
+      if (!onlyWrong[k].empty()) std::printf(onlyWrong[k].size() > 20 ? ", ...)" : ")");
+      std::printf("\n");
+    }
+  }
+}
+
+/// The shrunk case of every wrong answer (a hang excepted) of every implementation, each a case
+/// line with "impl", "answer" and "source_index" added; identical shrunk cases once.
+std::vector<std::string> shrinkWrong(const std::vector<Case>& cases, const Impls& impls, const Results& results) {
+  std::vector<std::string> lines;
+  std::set<std::string> seen;
+  for (std::size_t k = 0; k < impls.size(); ++k) {
+    Implementation& impl = *impls[k];
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const Outcome original = results.outcomes[k][i];
+      // Hangs are reported, not shrunk (every check would wait for the watchdog).
+      if (!results.wrong[k][i] || original == Outcome::Hung) continue;
+      // "Fails the same way": the same wrong verdict, still outside the band, by the exact oracle;
+      // or the same failure (a crash or a garbage answer) again.
+      const fw::differential::StillFails stillFails = [&](const Case& c) {
+        if (impl.answer(c).outcome != original) return false;
+        if (!isVerdict(original)) return true;
+        const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
+        return !v.inBand && v.collides != (original == Outcome::Collides);
+      };
+      const fw::differential::ShrinkResult r = fw::differential::shrinkCase(cases[i], stillFails);
+      const fw::differential::CaseSize before = fw::differential::measure(cases[i]), after = fw::differential::measure(r.shrunk);
+      std::fprintf(stderr,
+                   "collide: case %zu (%s answers %s): shrunk from %zu shapes, %zu numbers, %zu digits to %zu shapes, %zu "
+                   "numbers, %zu digits in %zu checks%s\n",
+                   i, impl.name().c_str(), fw::differential::outcomeName(original), before.shapes, before.nontrivialNumbers,
+                   before.digits, after.shapes, after.nontrivialNumbers, after.digits, r.checks,
+                   r.budgetExhausted ? " (check budget used up)" : "");
+      const JsonValue extra = {{"impl", impl.name()}, {"answer", fw::differential::outcomeName(original)}, {"source_index", i}};
+      // Identical shrunk cases (the same bug reached from several cases) are written once.
+      if (seen.insert(fw::cases::formatCase(r.shrunk)).second) lines.push_back(caseLine(r.shrunk, extra));
+    }
+  }
+  return lines;
+}
+
+/// Writes the shrunk cases to `path` (--shrink).
+void writeShrunk(const std::vector<std::string>& lines, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw UsageError("--shrink: cannot write " + path);
+  for (const auto& l : lines) out << l << '\n';
+  std::fprintf(stderr, "collide: %zu shrunk cases written to %s\n", lines.size(), path.c_str());
+}
+
+/// Appends to the regression file `path` (--regress) the shrunk cases it does not hold yet
+/// (compared as cases, without the extra keys).
+void appendRegressions(const std::vector<std::string>& lines, const std::string& path) {
+  std::set<std::string> present;
+  {
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      try {
+        present.insert(fw::cases::formatCase(fw::cases::parseCase(line)));
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  std::ofstream out(path, std::ios::app);
+  if (!out) throw UsageError("--regress: cannot write " + path);
+  std::size_t added = 0;
+  for (const auto& l : lines) {
+    if (present.insert(fw::cases::formatCase(fw::cases::parseCase(l))).second) {
+      out << l << '\n';
+      ++added;
+    }
+  }
+  std::fprintf(stderr, "collide: %zu new regression cases appended to %s\n", added, path.c_str());
+}
+
+/// The per-implementation lines ("NAME: W wrong, F failed, U unsupported"; with one implementation
+/// only when it failed on or did not support a case) and "N cases, M wrong, K in band".
+void printSummary(const Impls& impls, const Results& results, std::size_t cases) {
+  const std::vector<Tally>& tallies = results.tallies;
+  if (impls.size() > 1) {
+    for (std::size_t k = 0; k < impls.size(); ++k) {
+      std::printf("%s: %zu wrong, %zu failed, %zu unsupported\n", impls[k]->name().c_str(), tallies[k].wrong, tallies[k].failed,
+                  tallies[k].unsupported);
+    }
+  } else if (tallies[0].failed || tallies[0].unsupported) {
+    std::printf("%s: %zu failed, %zu unsupported\n", impls[0]->name().c_str(), tallies[0].failed, tallies[0].unsupported);
+  }
+  std::printf("%zu cases, %zu wrong, %zu in band\n", cases, results.wrongCases, results.inBand);
+}
+
+}  // namespace
+
+int runDifferential(const std::vector<Case>& cases, const DifferentialOptions& options) {
+  if ((options.shrink || options.regress) && !options.oracle) throw UsageError("--shrink and --regress need --oracle cgal (the judge)");
+  const Impls impls = makeImpls(options.impls, options.pluginTimeout);
+  Results results(impls.size(), cases.size());
+  runCases(cases, impls, options, results);
+  if (options.stats && options.oracle) printStats(impls, results);
+  if (options.shrink || options.regress) {
+    const std::vector<std::string> lines = shrinkWrong(cases, impls, results);
+    if (options.shrink) writeShrunk(lines, *options.shrink);
+    if (options.regress) appendRegressions(lines, *options.regress);
+  }
+  printSummary(impls, results, cases.size());
+  return results.wrongCases > 0 || results.failedCases > 0 ? kExitCheckFailed : kExitOk;
+}
+
+int pluginPairs(const std::vector<fw::collision::Collider>& shapes, const std::string& impl, bool json,
+                std::chrono::milliseconds timeout) {
+  const Impls impls = makeImpls({impl}, timeout);
+  const auto tree = fw::collision::BroadPhase::build(shapes);
+  // Candidate pairs: a walk over pairs of nodes whose bounds overlap (explicit stack), then the
+  // leaves' own bounds - the pruning of BroadPhase::selfPairs, with the narrow phase left out.
+  const auto nodes = tree.nodes();
+  const auto order = tree.leafOrder();
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;
+  if (!nodes.empty()) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0, 0}};
+    const auto leavesOf = [&](const fw::collision::BvhNode& node) { return order.subspan(node.first, node.count); };
+    while (!stack.empty()) {
+      const auto [i, j] = stack.back();
+      stack.pop_back();
+      const auto& x = nodes[i];
+      const auto& y = nodes[j];
+      if (i != j && !x.bounds.overlaps(y.bounds)) continue;
+      if (x.isLeaf && y.isLeaf) {
+        const auto lx = leavesOf(x), ly = leavesOf(y);
+        for (std::size_t p = 0; p < lx.size(); ++p) {
+          for (std::size_t q = i == j ? p + 1 : 0; q < ly.size(); ++q) {
+            const std::uint32_t a = std::min(lx[p], ly[q]), b = std::max(lx[p], ly[q]);
+            if (tree.leafBounds(a).overlaps(tree.leafBounds(b))) candidates.emplace_back(a, b);
+          }
+        }
+      } else if (i == j) {
+        for (std::uint32_t p = 0; p < x.count; ++p) {
+          for (std::uint32_t q = p; q < x.count; ++q) stack.emplace_back(x.first + p, x.first + q);
+        }
+      } else if (!x.isLeaf && (y.isLeaf || x.count >= y.count)) {
+        for (std::uint32_t p = 0; p < x.count; ++p) stack.emplace_back(x.first + p, j);
+      } else {
+        for (std::uint32_t q = 0; q < y.count; ++q) stack.emplace_back(i, y.first + q);
+      }
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<fw::differential::ColliderPair> pairs;
+  pairs.reserve(candidates.size());
+  for (const auto& [a, b] : candidates) pairs.emplace_back(&shapes[a], &shapes[b]);
+  const std::vector<Answer> answers = impls[0]->answer(pairs);
+  std::size_t count = 0, failed = 0, unsupported = 0;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const auto [a, b] = candidates[k];
+    const Answer& ans = answers[k];
+    if (ans.outcome == Outcome::Collides) {
+      ++count;
+      if (json) std::printf("{\"a\": %u, \"b\": %u}\n", a, b);
+      else std::printf("%u %u\n", a, b);
+    } else if (ans.outcome == Outcome::Unsupported) {
+      ++unsupported;
+      std::fprintf(stderr, "testbed pairs: %s does not support shapes %u and %u (%s-%s)\n", impls[0]->name().c_str(), a, b,
+                   std::string(fw::collision::shapeTypeName(shapes[a].type)).c_str(),
+                   std::string(fw::collision::shapeTypeName(shapes[b].type)).c_str());
+    } else if (fw::differential::isFailure(ans.outcome)) {
+      ++failed;
+      std::fprintf(stderr, "testbed pairs: %s failed on shapes %u and %u: %s (%s)\n", impls[0]->name().c_str(), a, b,
+                   fw::differential::outcomeName(ans.outcome), ans.detail.c_str());
+    }
+  }
+  std::printf("%zu pairs\n", count);
+  if (failed || unsupported) {
+    std::fprintf(stderr, "testbed pairs: %zu candidate pairs failed, %zu unsupported: the list may be incomplete\n", failed, unsupported);
+    return kExitCheckFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace testbed
