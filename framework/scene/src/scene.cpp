@@ -38,6 +38,14 @@ SceneError::SceneError(std::string message, std::vector<std::string> problemList
 
 glm::mat4 Camera::view() const { return glm::lookAtRH(position, target, up); }
 
+CameraBasis Camera::basis() const {
+  CameraBasis b;
+  b.forward = glm::normalize(glm::dvec3(target) - glm::dvec3(position));
+  b.right = glm::normalize(glm::cross(b.forward, glm::dvec3(up)));
+  b.up = glm::cross(b.right, b.forward);
+  return b;
+}
+
 glm::mat4 Camera::projection(float aspect) const {
   // glm's right-handed, depth 0..1 projection; Vulkan's clip space has Y pointing down.
   glm::mat4 p = glm::perspectiveRH_ZO(glm::radians(fovYDegrees), aspect, nearPlane, farPlane);

@@ -78,6 +78,13 @@ struct Technique {
   std::vector<Instance> instances;
 };
 
+/// A camera's orthonormal basis, in double (the rows of its right-handed look-at view).
+struct CameraBasis {
+  glm::dvec3 forward{0.0, 0.0, -1.0};  ///< normalize(target - position)
+  glm::dvec3 right{1.0, 0.0, 0.0};     ///< normalize(forward x up)
+  glm::dvec3 up{0.0, 1.0, 0.0};        ///< right x forward
+};
+
 struct Camera {
   glm::vec3 position{0.0f, 2.0f, 6.0f};
   glm::vec3 target{0.0f};
@@ -87,6 +94,8 @@ struct Camera {
   float farPlane = 100.0f;
   /// Right-handed look-at view matrix.
   [[nodiscard]] glm::mat4 view() const;
+  /// Forward, right and up from position, target and up, computed in double.
+  [[nodiscard]] CameraBasis basis() const;
   /// Vulkan clip space: Y down, depth 0..1.
   [[nodiscard]] glm::mat4 projection(float aspect) const;
 };
