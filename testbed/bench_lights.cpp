@@ -822,7 +822,7 @@ int runBenchLights(BenchLightsArgs args) {
     refOptions.height = size.height;
     refOptions.fromGBuffer = true;
     refOptions.lighting = false;
-    const ref::Frame frame = ref::renderReference(scene, refOptions);
+    const ref::ReferenceImage frame = ref::renderReference(scene, refOptions);
     Coverage coverage;
     for (std::uint32_t i = 0; i < frame.gbuffer.position.size(); ++i) {
       if (frame.gbuffer.position[i].w != 0.0f) coverage.covered.push_back(i);
@@ -856,7 +856,7 @@ int runBenchLights(BenchLightsArgs args) {
               // The kernel's sums against the CPU reference lighting the same G-buffer in double.
               ref::Options lit = refOptions;
               lit.lighting = true;
-              const ref::Frame expected = ref::renderReference(scene, lit);
+              const ref::ReferenceImage expected = ref::renderReference(scene, lit);
               const std::vector<glm::vec4> sums = kernel->sums();
               double worst = 0.0;
               for (const std::uint32_t i : coverage.covered) {

@@ -48,14 +48,14 @@ int runCheckRender(const CheckRenderArgs& args) {
   options.lighting = view == ref::View::Composite;
   const ref::Tolerance tolerance{args.steps, args.minWithin / 100.0, args.maxMismatch / 100.0};
 
-  fw::render::Image8 gpu = fw::render::renderOffscreen(scene, options.width, options.height,
+  fw::render::RenderedImage gpu = fw::render::renderOffscreen(scene, options.width, options.height,
                                                        fw::render::parseDebugView(viewName), args.device.device,
                                                        args.device.validation, mode);
-  const ref::Frame frame = ref::renderReference(scene, options);
-  const ref::Image8 reference = ref::viewImage(frame, view);
+  const ref::ReferenceImage frame = ref::renderReference(scene, options);
+  const fw::scene::Image8 reference = ref::viewImage(frame, view);
   // Where a G-buffer byte may round either way (reference.hpp, step 10), either image is right.
-  const ref::Image8 alternative = ref::viewImage(frame, view, true);
-  const ref::Image8 result{gpu.width, gpu.height, std::move(gpu.rgba)};
+  const fw::scene::Image8 alternative = ref::viewImage(frame, view, true);
+  const fw::scene::Image8 result{gpu.width, gpu.height, std::move(gpu.rgba)};
   const ref::Comparison comparison = ref::compareImages(result, reference, frame.coverage,
                                                         ref::clearColor8(scene.render.clearColor), tolerance, &alternative);
   std::printf("device: %s\n", gpu.device.c_str());

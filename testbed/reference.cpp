@@ -33,8 +33,8 @@ int runReference(const ReferenceArgs& args) {
   options.lighting = view == ref::View::Composite;
 
   const auto start = std::chrono::steady_clock::now();
-  const ref::Frame rendered = ref::renderReference(scene, options);
-  const ref::Image8 image = ref::viewImage(rendered, view);
+  const ref::ReferenceImage rendered = ref::renderReference(scene, options);
+  const fw::scene::Image8 image = ref::viewImage(rendered, view);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fw::scene::writePng(args.out, static_cast<int>(image.width), static_cast<int>(image.height), image.rgba);
   std::printf("wrote %s (%ux%u, view %s, mode %s, %llu triangles, %zu lights, %.2f s)\n", args.out.c_str(),

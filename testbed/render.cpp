@@ -24,7 +24,7 @@ struct RenderArgs {
 int runRender(const RenderArgs& args) {
   const fw::scene::Scene scene = fw::scene::loadScene(args.frame.scene);
   const testbed::Frame frame = testbed::resolveFrame(args.frame, scene.render);
-  const fw::render::Image8 image =
+  const fw::render::RenderedImage image =
       fw::render::renderOffscreen(scene, frame.width, frame.height, fw::render::parseDebugView(frame.view),
                                   args.device.device, args.device.validation, frame.mode);
   const std::string& out = args.out;

@@ -12,8 +12,8 @@ std::filesystem::path failedImageDir() {
   return std::filesystem::current_path() / "failed-images";
 }
 
-cs::Image8 image(std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> rgba) {
-  return cs::Image8{width, height, std::vector<std::uint8_t>(rgba.begin(), rgba.end())};
+fw::scene::Image8 image(std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> rgba) {
+  return fw::scene::Image8{width, height, std::vector<std::uint8_t>(rgba.begin(), rgba.end())};
 }
 
 namespace {
@@ -31,7 +31,7 @@ std::string stemFor(const std::string& label) {
 }
 }  // namespace
 
-std::string keepImages(const cs::Image8& result, const cs::Image8& reference, const cs::Comparison& comparison,
+std::string keepImages(const fw::scene::Image8& result, const fw::scene::Image8& reference, const cs::Comparison& comparison,
                        const std::string& label) {
   try {
     const cs::ComparisonFiles files = cs::writeComparisonImages(failedImageDir(), stemFor(label), result, reference, comparison);
@@ -41,23 +41,23 @@ std::string keepImages(const cs::Image8& result, const cs::Image8& reference, co
   }
 }
 
-::testing::AssertionResult imagesMatch(const cs::Image8& result, const cs::Image8& reference,
+::testing::AssertionResult imagesMatch(const fw::scene::Image8& result, const fw::scene::Image8& reference,
                                        std::span<const std::uint8_t> coverage, glm::u8vec3 clear,
                                        const cs::Tolerance& tolerance, const std::string& label,
-                                       const cs::Image8* alternative) {
+                                       const fw::scene::Image8* alternative) {
   const cs::Comparison c = cs::compareImages(result, reference, coverage, clear, tolerance, alternative);
   if (c.passes()) return ::testing::AssertionSuccess() << c.summary();
   return ::testing::AssertionFailure() << (label.empty() ? "" : label + ": ") << c.summary() << "\n"
                                        << keepImages(result, reference, c, label);
 }
 
-::testing::AssertionResult matchesFrame(const cs::Image8& result, const cs::Frame& frame, cs::View view,
+::testing::AssertionResult matchesFrame(const fw::scene::Image8& result, const cs::ReferenceImage& frame, cs::View view,
                                         glm::u8vec3 clear, const cs::Tolerance& tolerance, const std::string& label) {
-  const cs::Image8 alternative = cs::viewImage(frame, view, true);
+  const fw::scene::Image8 alternative = cs::viewImage(frame, view, true);
   return imagesMatch(result, cs::viewImage(frame, view), frame.coverage, clear, tolerance, label, &alternative);
 }
 
-::testing::AssertionResult imagesEqual(const cs::Image8& result, const cs::Image8& expected, const std::string& label) {
+::testing::AssertionResult imagesEqual(const fw::scene::Image8& result, const fw::scene::Image8& expected, const std::string& label) {
   // Every pixel counts as covered: a mask of ones, and a tolerance of zero steps for all of them.
   const std::vector<std::uint8_t> all(std::size_t{expected.width} * expected.height, 1);
   const cs::Tolerance exact{0, 1.0, 0.0};

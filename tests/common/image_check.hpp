@@ -5,7 +5,7 @@
 //
 // On failure both write <test suite>.<test name>[-label]-result.png, -reference.png and -diff.png
 // (the heat-map of oracle/cpu_shading/compare.hpp) into failedImageDir() and name the files and the
-// metrics in the failure message. Images are 8-bit RGBA, rows top first (fw::render::Image8's layout:
+// metrics in the failure message. Images are 8-bit RGBA, rows top first (fw::render::RenderedImage's layout:
 // pass its width, height and rgba).
 #pragma once
 
@@ -27,38 +27,38 @@ namespace test_images {
 /// (CTest runs each test binary in its build folder, build/<preset>/tests/<area>/).
 [[nodiscard]] std::filesystem::path failedImageDir();
 
-/// An oracle::cpu_shading::Image8 holding a copy of `rgba` (width * height * 4 bytes).
-[[nodiscard]] oracle::cpu_shading::Image8 image(std::uint32_t width, std::uint32_t height,
+/// An fw::scene::Image8 holding a copy of `rgba` (width * height * 4 bytes).
+[[nodiscard]] fw::scene::Image8 image(std::uint32_t width, std::uint32_t height,
                                                 std::span<const std::uint8_t> rgba);
 
 /// `result` is within `tolerance` of `reference` (whose coverage mask is `coverage`; `clear` the clear
 /// colour in 8-bit steps), or of `alternative` channel by channel where given (compareImages). The
 /// message carries Comparison::summary(); on failure the PNGs are written.
-[[nodiscard]] ::testing::AssertionResult imagesMatch(const oracle::cpu_shading::Image8& result,
-                                                     const oracle::cpu_shading::Image8& reference,
+[[nodiscard]] ::testing::AssertionResult imagesMatch(const fw::scene::Image8& result,
+                                                     const fw::scene::Image8& reference,
                                                      std::span<const std::uint8_t> coverage, glm::u8vec3 clear,
                                                      const oracle::cpu_shading::Tolerance& tolerance = {},
                                                      const std::string& label = {},
-                                                     const oracle::cpu_shading::Image8* alternative = nullptr);
+                                                     const fw::scene::Image8* alternative = nullptr);
 
 /// `result` (a GPU image of `view`) against `frame`'s image of it, with imagesMatch: coverage from
 /// the frame, and its alternative image accepted too, where a G-buffer byte may round either way
 /// (cpu_shading step 10). Every GPU-against-reference check goes through here.
-[[nodiscard]] ::testing::AssertionResult matchesFrame(const oracle::cpu_shading::Image8& result,
-                                                      const oracle::cpu_shading::Frame& frame,
+[[nodiscard]] ::testing::AssertionResult matchesFrame(const fw::scene::Image8& result,
+                                                      const oracle::cpu_shading::ReferenceImage& frame,
                                                       oracle::cpu_shading::View view, glm::u8vec3 clear,
                                                       const oracle::cpu_shading::Tolerance& tolerance = {},
                                                       const std::string& label = {});
 
 /// The two images are equal byte for byte (RGB); on failure the PNGs are written (coverage from
 /// `expected`'s non-`clear` pixels is not used: every pixel counts).
-[[nodiscard]] ::testing::AssertionResult imagesEqual(const oracle::cpu_shading::Image8& result,
-                                                     const oracle::cpu_shading::Image8& expected,
+[[nodiscard]] ::testing::AssertionResult imagesEqual(const fw::scene::Image8& result,
+                                                     const fw::scene::Image8& expected,
                                                      const std::string& label = {});
 
 /// Writes result / reference / diff PNGs for the current test now (for checks that fail by a rule
 /// of their own); returns a sentence naming the files, for the failure message.
-std::string keepImages(const oracle::cpu_shading::Image8& result, const oracle::cpu_shading::Image8& reference,
+std::string keepImages(const fw::scene::Image8& result, const fw::scene::Image8& reference,
                        const oracle::cpu_shading::Comparison& comparison, const std::string& label = {});
 
 }  // namespace test_images

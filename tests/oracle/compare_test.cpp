@@ -14,14 +14,14 @@ constexpr glm::u8vec3 kClear{51, 102, 153};
 
 // A 40x25 image (1000 pixels) of one colour, every pixel covered by the reference.
 struct Pair {
-  cs::Image8 result{40, 25, {}}, reference{40, 25, {}};
+  fw::scene::Image8 result{40, 25, {}}, reference{40, 25, {}};
   std::vector<std::uint8_t> coverage = std::vector<std::uint8_t>(1000, 1);
   Pair() {
     reference.rgba.resize(4000);
     for (int i = 0; i < 1000; ++i) set(reference, i, {100, 150, 200}), reference.rgba[4 * i + 3] = 255;
     result.rgba = reference.rgba;
   }
-  void set(cs::Image8& img, int pixel, glm::u8vec3 c) {
+  void set(fw::scene::Image8& img, int pixel, glm::u8vec3 c) {
     img.rgba[4 * pixel] = c.r, img.rgba[4 * pixel + 1] = c.g, img.rgba[4 * pixel + 2] = c.b;
   }
 };
@@ -68,7 +68,7 @@ TEST(Compare, CoverageMismatchThresholdIsZeroPointTwoPercent) {
   c = cs::compareImages(p.result, p.reference, p.coverage, kClear, {2, 0.99, 0.002});
   EXPECT_EQ(c.coverageMismatches, 3u);
   EXPECT_FALSE(c.passes()) << c.summary();
-  const cs::Image8 heat = cs::heatMap(c);
+  const fw::scene::Image8 heat = cs::heatMap(c);
   EXPECT_EQ(heat.rgba[4 * 30], 255);  // magenta
   EXPECT_EQ(heat.rgba[4 * 30 + 1], 0);
   EXPECT_EQ(heat.rgba[4 * 30 + 2], 255);
@@ -105,7 +105,7 @@ TEST(Compare, PsnrIsOverAllRgbChannels) {
 // still counts, and so does a pixel whose channels match different ones.
 TEST(Compare, AnAlternativeReferenceIsAcceptedChannelByChannel) {
   Pair p;
-  cs::Image8 alternative = p.reference;
+  fw::scene::Image8 alternative = p.reference;
   p.set(alternative, 0, {109, 150, 200});
   p.set(alternative, 1, {100, 141, 200});
   p.set(p.result, 0, {109, 150, 200});  // the alternative exactly
@@ -122,7 +122,7 @@ TEST(Compare, AnAlternativeReferenceIsAcceptedChannelByChannel) {
   // Without it, the same images differ where the result took the alternative.
   c = cs::compareImages(p.result, p.reference, p.coverage, kClear);
   EXPECT_EQ(c.difference[1], 9);
-  cs::Image8 small{2, 2, std::vector<std::uint8_t>(16, 0)};
+  fw::scene::Image8 small{2, 2, std::vector<std::uint8_t>(16, 0)};
   EXPECT_THROW((void)cs::compareImages(p.result, p.reference, p.coverage, kClear, {}, &small), std::exception);
 }
 

@@ -71,7 +71,7 @@ const fw::scene::Camera kCameras[] = {
 TEST(Projection, ReferenceMapsFrustumEdgesToImageEdgesAtAspectTwo) {
   for (const fw::scene::Camera& c : kCameras) {
     const Pinhole pin(c, 200.0, 100.0);  // aspect 2
-    const cs::CameraFrame frame = cs::CameraFrame::make(c, 200, 100);
+    const cs::ReferenceCamera frame = cs::ReferenceCamera::make(c, 200, 100);
     for (const Probe& p : kProbes) {
       const glm::dvec3 got = frame.framebufferPosition(pin.point(p.x, p.y, p.d));
       EXPECT_NEAR(got.x, p.x, 1e-9) << "probe (" << p.x << ", " << p.y << ", d " << p.d << ")";
@@ -117,7 +117,7 @@ fw::scene::Scene screenQuad(double x0, double y0, double x1, double y1, double w
 // too) covers each of its pixels once: exactly columns 10..19 by rows 5..14.
 TEST(Rasterisation, TopLeftRuleOnEdgesThroughPixelCentres) {
   const fw::scene::Scene s = screenQuad(10.5, 5.5, 20.5, 15.5, 40, 20);
-  const cs::Frame frame = cs::renderReference(s, {.width = 40, .height = 20, .lighting = false});
+  const cs::ReferenceImage frame = cs::renderReference(s, {.width = 40, .height = 20, .lighting = false});
   for (int y = 0; y < 20; ++y) {
     for (int x = 0; x < 40; ++x) {
       const bool expected = x >= 10 && x <= 19 && y >= 5 && y <= 14;
@@ -129,7 +129,7 @@ TEST(Rasterisation, TopLeftRuleOnEdgesThroughPixelCentres) {
 // A quad from the frustum's top edge (row 0.0) down to y = 10 covers rows 0..9, whole width.
 TEST(Rasterisation, QuadFromTheFrustumTopEdgeCoversRowsFromZero) {
   const fw::scene::Scene s = screenQuad(0.0, 0.0, 30.0, 10.0, 30, 24);
-  const cs::Frame frame = cs::renderReference(s, {.width = 30, .height = 24, .lighting = false});
+  const cs::ReferenceImage frame = cs::renderReference(s, {.width = 30, .height = 24, .lighting = false});
   for (int y = 0; y < 24; ++y) {
     for (int x = 0; x < 30; ++x) {
       EXPECT_EQ(frame.coverage[std::size_t(y) * 30 + x] != 0, y < 10) << "pixel (" << x << ", " << y << ")";
@@ -166,8 +166,8 @@ TEST(Texture, LinearFilterRepeatAndSrgbDecodeBeforeBlending) {
     fw::scene::Instance inst = test_scenes::instance("quad");
     inst.textures = {"tex"};
     s.techniques[0].instances.push_back(inst);
-    const cs::Frame frame = cs::renderReference(s, {.width = 4, .height = 4, .lighting = false});
-    const cs::Image8 img = cs::viewImage(frame, cs::View::Albedo);
+    const cs::ReferenceImage frame = cs::renderReference(s, {.width = 4, .height = 4, .lighting = false});
+    const fw::scene::Image8 img = cs::viewImage(frame, cs::View::Albedo);
     for (int y = 0; y < 4; ++y) {
       for (int x = 0; x < 4; ++x) {
         for (int ch = 0; ch < 3; ++ch) {
@@ -209,7 +209,7 @@ TEST(GBuffer, RoundToHalfMatchesHandComputedValues) {
 // Every G-buffer value is exactly what its format can hold, and the nearest such value to the exact one.
 TEST(GBuffer, AttachmentsHoldTheNearestValueOfTheirFormat) {
   const fw::scene::Scene s = test_scenes::colouredLightsScene();
-  const cs::Frame frame = cs::renderReference(s, {.width = 96, .height = 64, .lighting = false});
+  const cs::ReferenceImage frame = cs::renderReference(s, {.width = 96, .height = 64, .lighting = false});
   std::size_t covered = 0;
   for (std::size_t p = 0; p < frame.coverage.size(); ++p) {
     if (!frame.coverage[p]) {
@@ -254,9 +254,9 @@ TEST(GBuffer, AlternativeUnormByteOnlyNearAHalfStep) {
 // differs from the composite only at such pixels, and the alternative image only there.
 TEST(GBuffer, AlternativeBytesAndColoursOnlyWhereAByteIsAmbiguous) {
   const fw::scene::Scene s = test_scenes::colouredLightsScene();
-  const cs::Frame frame = cs::renderReference(s, {.width = 96, .height = 64, .fromGBuffer = true});
+  const cs::ReferenceImage frame = cs::renderReference(s, {.width = 96, .height = 64, .fromGBuffer = true});
   ASSERT_EQ(frame.linearAlternative.size(), frame.linear.size());
-  const cs::Image8 base = cs::viewImage(frame, cs::View::Albedo), other = cs::viewImage(frame, cs::View::Albedo, true);
+  const fw::scene::Image8 base = cs::viewImage(frame, cs::View::Albedo), other = cs::viewImage(frame, cs::View::Albedo, true);
   std::size_t ambiguous = 0;
   for (std::size_t p = 0; p < frame.coverage.size(); ++p) {
     const auto& stored = frame.gbuffer.albedo[p];
@@ -278,7 +278,7 @@ TEST(GBuffer, AlternativeBytesAndColoursOnlyWhereAByteIsAmbiguous) {
     }
   }
   // A forward frame has no alternative composite, and its alternative image is its image.
-  const cs::Frame forward = cs::renderReference(s, {.width = 96, .height = 64});
+  const cs::ReferenceImage forward = cs::renderReference(s, {.width = 96, .height = 64});
   EXPECT_TRUE(forward.linearAlternative.empty());
   EXPECT_EQ(cs::viewImage(forward, cs::View::Composite, true).rgba, cs::viewImage(forward, cs::View::Composite).rgba);
   std::printf("ambiguous pixels: %zu of %zu\n", ambiguous, frame.coverage.size());
@@ -289,9 +289,9 @@ TEST(GBuffer, AlternativeBytesAndColoursOnlyWhereAByteIsAmbiguous) {
 // the exact (forward) one, so one GPU image can be held to either.
 TEST(GBuffer, ShadingFromTheGBufferMatchesExactShadingWithinTolerance) {
   const fw::scene::Scene s = test_scenes::colouredLightsScene();
-  const cs::Frame exact = cs::renderReference(s, {.width = 160, .height = 120});
-  const cs::Frame deferred = cs::renderReference(s, {.width = 160, .height = 120, .fromGBuffer = true});
-  const cs::Image8 albedo = cs::viewImage(deferred, cs::View::Albedo);
+  const cs::ReferenceImage exact = cs::renderReference(s, {.width = 160, .height = 120});
+  const cs::ReferenceImage deferred = cs::renderReference(s, {.width = 160, .height = 120, .fromGBuffer = true});
+  const fw::scene::Image8 albedo = cs::viewImage(deferred, cs::View::Albedo);
   for (std::size_t p = 0; p < deferred.coverage.size(); ++p) {
     if (!deferred.coverage[p]) continue;
     for (int k = 0; k < 3; ++k) {
@@ -312,14 +312,14 @@ TEST(GBuffer, ShadingFromTheGBufferMatchesExactShadingWithinTolerance) {
 TEST(Mirror, MirroredInstanceShowsItsOutsideFaces) {
   const glm::mat4 rotation = glm::rotate(glm::mat4(1.0f), glm::radians(25.0f), glm::vec3(0.3f, 1.0f, 0.2f));
   const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f));
-  cs::Frame frames[2];
+  cs::ReferenceImage frames[2];
   for (int i = 0; i < 2; ++i) {
     fw::scene::Scene s = test_scenes::scene({{"cube", test_scenes::unitCube()}},
                                             {test_scenes::instance("cube", i == 0 ? rotation : rotation * mirror)});
     s.camera = camera({1.6f, 1.2f, 2.4f}, {0.0f, 0.0f, 0.0f}, 45.0f);
     frames[i] = cs::renderReference(s, {.width = 120, .height = 90, .lighting = false});
   }
-  const cs::Frame& mirrored = frames[1];
+  const cs::ReferenceImage& mirrored = frames[1];
   std::size_t covered = 0;
   for (std::size_t p = 0; p < mirrored.coverage.size(); ++p) {
     ASSERT_EQ(mirrored.coverage[p], frames[0].coverage[p]) << "pixel " << p;
@@ -354,7 +354,7 @@ TEST(Mirror, MirroredSceneFileLooksLikeItsUnmirroredTwin) {
   }
   ASSERT_EQ(undone, 3);
   const cs::Options options{.width = 160, .height = 120, .lighting = false};
-  const cs::Frame a = cs::renderReference(mirrored, options), b = cs::renderReference(twin, options);
+  const cs::ReferenceImage a = cs::renderReference(mirrored, options), b = cs::renderReference(twin, options);
   const glm::u8vec3 clear = cs::clearColor8(mirrored.render.clearColor);
   EXPECT_TRUE(test_images::imagesMatch(cs::viewImage(a, cs::View::Depth), cs::viewImage(b, cs::View::Depth), b.coverage,
                                        clear, {}, "depth"));
@@ -376,9 +376,9 @@ TEST(Lighting, TwoLightsImageIsTheSumOfEachLightsImage) {
   onlyA.lights.points = {both.lights.points[0]};
   onlyB.lights.points = {both.lights.points[1]};
   const cs::Options options{.width = 96, .height = 64};
-  const cs::Frame ab = cs::renderReference(both, options);
-  const cs::Frame a = cs::renderReference(onlyA, options);
-  const cs::Frame b = cs::renderReference(onlyB, options);
+  const cs::ReferenceImage ab = cs::renderReference(both, options);
+  const cs::ReferenceImage a = cs::renderReference(onlyA, options);
+  const cs::ReferenceImage b = cs::renderReference(onlyB, options);
   std::size_t litByA = 0, litByB = 0, covered = 0;
   for (std::size_t p = 0; p < ab.coverage.size(); ++p) {
     if (!ab.coverage[p]) continue;
@@ -405,9 +405,9 @@ TEST(Lighting, TileCullingChangesNoBit) {
         test_scenes::light({pos(rng), height(rng), pos(rng)}, {colour(rng), colour(rng), colour(rng)}, 1.0f, radius(rng)));
   }
   cs::Options options{.width = 100, .height = 70};
-  const cs::Frame culled = cs::renderReference(s, options);
+  const cs::ReferenceImage culled = cs::renderReference(s, options);
   options.cullLights = false;
-  const cs::Frame brute = cs::renderReference(s, options);
+  const cs::ReferenceImage brute = cs::renderReference(s, options);
   for (std::size_t p = 0; p < culled.linear.size(); ++p) {
     ASSERT_EQ(culled.linear[p], brute.linear[p]) << "pixel " << p;
   }
@@ -417,9 +417,9 @@ TEST(Lighting, TileCullingChangesNoBit) {
 TEST(Threads, OneAndFourThreadsGiveTheSameFrame) {
   const fw::scene::Scene s = test_scenes::colouredLightsScene();
   cs::Options options{.width = 77, .height = 51, .threads = 1};
-  const cs::Frame one = cs::renderReference(s, options);
+  const cs::ReferenceImage one = cs::renderReference(s, options);
   options.threads = 4;
-  const cs::Frame four = cs::renderReference(s, options);
+  const cs::ReferenceImage four = cs::renderReference(s, options);
   EXPECT_TRUE(test_images::imagesEqual(cs::viewImage(four, cs::View::Composite), cs::viewImage(one, cs::View::Composite)));
   for (std::size_t p = 0; p < one.linear.size(); ++p) ASSERT_EQ(one.linear[p], four.linear[p]) << "pixel " << p;
 }

@@ -84,7 +84,7 @@ TEST_P(DeferredGBuffer, EveryAttachmentMatchesTheReferenceWithinItsFormatsRoundi
   const scene::Scene s = scene::loadScene(std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes" / GetParam());
   constexpr std::uint32_t w = 160, h = 120;
   const Readback gpu = render(s, w, h);
-  const cs::Frame ref = cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
+  const cs::ReferenceImage ref = cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
   const cs::GBuffer& g = ref.gbuffer;
   ASSERT_EQ(gpu.position.size(), g.position.size());
   std::size_t covered = 0, coverageMismatch = 0, offPixels = 0, exactPixels = 0;

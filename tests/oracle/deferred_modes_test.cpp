@@ -35,13 +35,13 @@ const char* const kModes[] = {"deferred-tiled", "deferred-volumes"};
 // A validated Context per test (test_vulkan::ValidatedContextTest: any validation message fails it).
 class DeferredModes : public test_vulkan::ValidatedContextTest {
  protected:
-  [[nodiscard]] cs::Image8 render(const scene::Scene& s, const std::string& mode) const {
-    render::Image8 img = render::renderOffscreen(*context, s, kWidth, kHeight, render::DebugView::Composite, mode);
-    return cs::Image8{img.width, img.height, std::move(img.rgba)};
+  [[nodiscard]] fw::scene::Image8 render(const scene::Scene& s, const std::string& mode) const {
+    render::RenderedImage img = render::renderOffscreen(*context, s, kWidth, kHeight, render::DebugView::Composite, mode);
+    return fw::scene::Image8{img.width, img.height, std::move(img.rgba)};
   }
 
   // Pixels whose largest channel differs by more than 4 steps between `a` and `b`.
-  [[nodiscard]] static std::size_t changedPixels(const cs::Image8& a, const cs::Image8& b) {
+  [[nodiscard]] static std::size_t changedPixels(const fw::scene::Image8& a, const fw::scene::Image8& b) {
     std::size_t changed = 0;
     for (std::size_t p = 0; p < a.rgba.size(); p += 4) {
       int d = 0;
@@ -55,14 +55,14 @@ class DeferredModes : public test_vulkan::ValidatedContextTest {
   // the `deferred` image (else the comparison could not fail).
   void expectLightsMatchDeferred(scene::Scene s, const std::vector<scene::PointLight>& lights, double minShare,
                                  const std::string& label) const {
-    const cs::Image8 unlit = render(s, "deferred");
+    const fw::scene::Image8 unlit = render(s, "deferred");
     s.lights.points.insert(s.lights.points.end(), lights.begin(), lights.end());
-    const cs::Image8 full = render(s, "deferred");
+    const fw::scene::Image8 full = render(s, "deferred");
     ASSERT_GT(double(changedPixels(full, unlit)), minShare * kWidth * kHeight)
         << "set-up: the lights of " << label << " should change many pixels";
     const std::vector<std::uint8_t> everyPixel(std::size_t{kWidth} * kHeight, 1);
     for (const char* mode : kModes) {
-      const cs::Image8 image = render(s, mode);
+      const fw::scene::Image8 image = render(s, mode);
       const cs::Comparison c = cs::compareImages(image, full, everyPixel, glm::u8vec3(0), {1, 1.0, 1.0});
       EXPECT_LE(c.largestDifference, 1) << label << ", " << mode << " vs deferred: " << c.summary() << "; "
                                         << test_images::keepImages(image, full, c, label + "_" + mode);

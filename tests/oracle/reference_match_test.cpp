@@ -33,17 +33,17 @@ using namespace fw;
 
 class ReferenceMatch : public test_vulkan::ValidatedContextTest {
  protected:
-  [[nodiscard]] cs::Image8 gpu(const scene::Scene& s, std::uint32_t w, std::uint32_t h, const std::string& view,
+  [[nodiscard]] fw::scene::Image8 gpu(const scene::Scene& s, std::uint32_t w, std::uint32_t h, const std::string& view,
                                const std::string& mode = "forward") const {
-    render::Image8 img = render::renderOffscreen(*context, s, w, h, render::parseDebugView(view), mode);
-    return cs::Image8{img.width, img.height, std::move(img.rgba)};
+    render::RenderedImage img = render::renderOffscreen(*context, s, w, h, render::parseDebugView(view), mode);
+    return fw::scene::Image8{img.width, img.height, std::move(img.rgba)};
   }
   // The GPU image of `view` against the reference's.
   [[nodiscard]] ::testing::AssertionResult matches(const scene::Scene& s, std::uint32_t w, std::uint32_t h,
                                                    const std::string& view, const cs::Tolerance& tolerance = {},
                                                    const std::string& mode = "forward") const {
     const cs::View v = cs::parseView(view);
-    const cs::Frame frame = cs::renderReference(
+    const cs::ReferenceImage frame = cs::renderReference(
         s, {.width = w, .height = h, .fromGBuffer = mode != "forward", .lighting = v == cs::View::Composite});
     return test_images::matchesFrame(gpu(s, w, h, view, mode), frame, v, cs::clearColor8(s.render.clearColor),
                                      tolerance, view + "_" + mode);
@@ -153,12 +153,12 @@ TEST_F(ReferenceMatch, DeferredAt333x217MatchesReferenceInEveryView) {
 TEST_F(ReferenceMatch, SeveralColouredLightsInRangeMatchReference) {
   const scene::Scene s = test_scenes::colouredLightsScene();
   constexpr std::uint32_t w = 160, h = 120;
-  const cs::Frame all = cs::renderReference(s, {.width = w, .height = h});
-  const cs::Image8 allImage = cs::viewImage(all, cs::View::Composite);
+  const cs::ReferenceImage all = cs::renderReference(s, {.width = w, .height = h});
+  const fw::scene::Image8 allImage = cs::viewImage(all, cs::View::Composite);
   for (std::size_t drop = 0; drop < s.lights.points.size(); ++drop) {
     scene::Scene fewer = s;
     fewer.lights.points.erase(fewer.lights.points.begin() + static_cast<std::ptrdiff_t>(drop));
-    const cs::Frame f = cs::renderReference(fewer, {.width = w, .height = h});
+    const cs::ReferenceImage f = cs::renderReference(fewer, {.width = w, .height = h});
     const cs::Comparison c = cs::compareImages(cs::viewImage(f, cs::View::Composite), allImage, all.coverage,
                                                cs::clearColor8(s.render.clearColor));
     ASSERT_LT(c.withinShare(), 0.95) << "set-up: light " << drop << " should matter on many pixels: " << c.summary();
@@ -181,9 +181,9 @@ TEST_F(ReferenceMatch, GpuImageOfTwoLightsIsTheSumOfEachLightsImageInEveryMode) 
   onlyA.lights.points = {both.lights.points[0]};
   onlyB.lights.points = {both.lights.points[1]};
   constexpr std::uint32_t w = 160, h = 120;
-  const cs::Image8 ab = gpu(both, w, h, "composite", mode), a = gpu(onlyA, w, h, "composite", mode),
+  const fw::scene::Image8 ab = gpu(both, w, h, "composite", mode), a = gpu(onlyA, w, h, "composite", mode),
                      b = gpu(onlyB, w, h, "composite", mode);
-  const cs::Frame ref = cs::renderReference(both, {.width = w, .height = h, .lighting = false});
+  const cs::ReferenceImage ref = cs::renderReference(both, {.width = w, .height = h, .lighting = false});
   auto decode = [](double byte) { return cs::srgbDecode(std::clamp(byte, 0.0, 255.0) / 255.0); };
   auto width = [&](int byte) { return 0.5 * (decode(byte + 1.5) - decode(byte - 1.5)); };
   std::size_t checked = 0, bad = 0, litByBoth = 0;
@@ -228,10 +228,10 @@ TEST_F(ReferenceMatch, GpuFollowsTheTopLeftRuleOnEdgesThroughPixelCentres) {
                              glm::vec3(0.0, wy(5.5) - wy(15.5), 0.0));
   s.models.push_back(m);
   s.techniques[0].instances.push_back(test_scenes::instance("quad"));
-  const cs::Image8 img = gpu(s, w, h, "albedo");
+  const fw::scene::Image8 img = gpu(s, w, h, "albedo");
   const glm::u8vec3 clear = cs::clearColor8(s.render.clearColor);
   std::vector<std::uint8_t> expected(std::size_t{w} * h, 0);
-  cs::Image8 expectedImage{w, h, std::vector<std::uint8_t>(std::size_t{w} * h * 4, 255)};
+  fw::scene::Image8 expectedImage{w, h, std::vector<std::uint8_t>(std::size_t{w} * h * 4, 255)};
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const bool in = x >= 10 && x <= 19 && y >= 5 && y <= 14;

@@ -64,11 +64,11 @@ class ModesFixture : public test_vulkan::ValidatedContextTest {
  protected:
   // The GPU image of `view` in `mode` against `reference`'s (a deferred mode shades the G-buffer's
   // stored values, so its reference frame must be rendered with fromGBuffer).
-  [[nodiscard]] ::testing::AssertionResult sameAsReference(const scene::Scene& s, const cs::Frame& reference,
+  [[nodiscard]] ::testing::AssertionResult sameAsReference(const scene::Scene& s, const cs::ReferenceImage& reference,
                                                            const std::string& mode, const std::string& view) const {
-    render::Image8 gpu = render::renderOffscreen(*context, s, reference.width, reference.height,
+    render::RenderedImage gpu = render::renderOffscreen(*context, s, reference.width, reference.height,
                                                  render::parseDebugView(view), mode);
-    return test_images::matchesFrame(cs::Image8{gpu.width, gpu.height, std::move(gpu.rgba)}, reference,
+    return test_images::matchesFrame(fw::scene::Image8{gpu.width, gpu.height, std::move(gpu.rgba)}, reference,
                                      cs::parseView(view), cs::clearColor8(s.render.clearColor), {}, mode + "_" + view);
   }
 };
@@ -81,7 +81,7 @@ std::vector<std::string> deferredModes() {
   return modes;
 }
 
-cs::Frame referenceFrame(const scene::Scene& s, const std::string& mode, std::uint32_t w, std::uint32_t h) {
+cs::ReferenceImage referenceFrame(const scene::Scene& s, const std::string& mode, std::uint32_t w, std::uint32_t h) {
   return cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = mode != "forward"});
 }
 
@@ -119,7 +119,7 @@ class UnseenSceneInMode : public ModesFixture, public ::testing::WithParamInterf
 TEST_P(UnseenSceneInMode, EveryViewWithinTolerance) {
   const auto& [name, mode] = GetParam();
   const scene::Scene s = scene::loadScene(scenePath("checks/" + name));
-  const cs::Frame reference = referenceFrame(s, mode, 97, 61);  // one frame serves every view
+  const cs::ReferenceImage reference = referenceFrame(s, mode, 97, 61);  // one frame serves every view
   for (const std::string& view : render::debugViewNames()) EXPECT_TRUE(sameAsReference(s, reference, mode, view));
 }
 
@@ -139,7 +139,7 @@ TEST_F(ModesFixture, PositionViewMapsTheSceneBoundsToZeroToOnePerAxisAndAFlatAxi
   s.camera = test_scenes::camera({0, 0, 2}, {0, 0, 0}, 90.0f, 0.1f, 10.0f);
   constexpr std::uint32_t w = 64, h = 48;
   const double aspect = double(w) / h, distance = 2.0;  // tan(45 deg) = 1
-  const cs::Frame ref = cs::renderReference(s, {.width = w, .height = h, .lighting = false});
+  const cs::ReferenceImage ref = cs::renderReference(s, {.width = w, .height = h, .lighting = false});
   std::vector<std::pair<std::string, std::vector<std::uint8_t>>> images = {
       {"reference", cs::viewImage(ref, cs::View::Position).rgba}};
   for (const std::string& mode : render::builtRenderModes()) {
@@ -233,7 +233,7 @@ TEST_P(SubpassGBuffer, AttachmentsAndDepthEqualTheReferencesStoredValues) {
   const scene::Scene s = scene::loadScene(scenePath(GetParam()));
   constexpr std::uint32_t w = 160, h = 120;
   const SubpassReadback gpu = renderSubpass(*context, s, w, h);
-  const cs::Frame ref = cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
+  const cs::ReferenceImage ref = cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
   const cs::GBuffer& g = ref.gbuffer;
   // One step of the half floats around v: 2^(e - 10), e = the exponent of |v| (at least -14).
   auto halfStep = [](float v) { return std::ldexp(1.0, std::max(std::ilogb(std::max(std::abs(v), 0x1p-14f)), -14) - 10); };
@@ -282,7 +282,7 @@ TEST_F(ModesFixture, SubpassRendererFollowsAResizedTarget) {
   const std::vector<std::uint8_t> after = frame();
   EXPECT_EQ(renderer.renderPass().extent().width, 97u);
   EXPECT_EQ(renderer.renderPass().attachment(render::SubpassRenderer::kPosition).extent().height, 61u);
-  const cs::Frame ref = referenceFrame(s, "deferred-subpass", 97, 61);
+  const cs::ReferenceImage ref = referenceFrame(s, "deferred-subpass", 97, 61);
   EXPECT_TRUE(test_images::matchesFrame(test_images::image(97, 61, after), ref, cs::View::Composite,
                                         cs::clearColor8(s.render.clearColor)));
 }

@@ -79,7 +79,7 @@ class Render : public test_vulkan::ValidatedContextTest {};
 struct Pixel {
   int r, g, b, a;
 };
-Pixel at(const render::Image8& img, int x, int y) {
+Pixel at(const render::RenderedImage& img, int x, int y) {
   const std::size_t i = (static_cast<std::size_t>(y) * img.width + static_cast<std::size_t>(x)) * 4;
   return {img.rgba[i], img.rgba[i + 1], img.rgba[i + 2], img.rgba[i + 3]};
 }
@@ -197,7 +197,7 @@ CubeSetup rotatedCube() {
 
 TEST_F(Render, CubeCoverageEqualsProjectedHullAndBackgroundIsClearColour) {
   const CubeSetup setup = rotatedCube();
-  const render::Image8 img = render::renderOffscreen(*context, setup.scene, kWidth, kHeight, render::DebugView::Composite);
+  const render::RenderedImage img = render::renderOffscreen(*context, setup.scene, kWidth, kHeight, render::DebugView::Composite);
   ASSERT_EQ(img.rgba.size(), std::size_t{kWidth} * kHeight * 4);
 
   const glm::dmat4 clipFromWorld = glm::dmat4(setup.scene.camera.projection(float(kWidth) / float(kHeight))) *
@@ -334,7 +334,7 @@ TEST_F(Render, FactoryBuildsEveryModeAndNamesThemForAnUnknownOne) {
 
 TEST_F(Render, FaceTowardTheLightIsBrighterThanFaceAwayFromIt) {
   const CubeSetup setup = rotatedCube();
-  const render::Image8 img = render::renderOffscreen(*context, setup.scene, kWidth, kHeight, render::DebugView::Composite);
+  const render::RenderedImage img = render::renderOffscreen(*context, setup.scene, kWidth, kHeight, render::DebugView::Composite);
   const glm::dmat4 clipFromWorld = glm::dmat4(setup.scene.camera.projection(float(kWidth) / float(kHeight))) *
                                    glm::dmat4(setup.scene.camera.view());
   const glm::dvec3 light(setup.scene.lights.points[0].position);
@@ -374,7 +374,7 @@ TEST_F(Render, NormalViewOfAxisAlignedFacesIsTheNormalColour) {
   scene::Scene s = cubeScene(glm::mat4(1.0f));
   s.camera.position = {2.0f, 2.5f, 3.0f};  // sees +X, +Y, +Z
   s.camera.target = {0.0f, 0.0f, 0.0f};
-  const render::Image8 img = render::renderOffscreen(*context, s, kWidth, kHeight, render::DebugView::Normal);
+  const render::RenderedImage img = render::renderOffscreen(*context, s, kWidth, kHeight, render::DebugView::Normal);
   const glm::dmat4 clipFromWorld =
       glm::dmat4(s.camera.projection(float(kWidth) / float(kHeight))) * glm::dmat4(s.camera.view());
   for (int axis = 0; axis < 3; ++axis) {
@@ -401,7 +401,7 @@ TEST_F(Render, DepthViewIsLinearViewDepth) {
   s.camera.target = {0.0f, 0.0f, 0.0f};
   s.camera.nearPlane = 0.5f;
   s.camera.farPlane = 8.5f;
-  const render::Image8 img = render::renderOffscreen(*context, s, kWidth, kHeight, render::DebugView::Depth);
+  const render::RenderedImage img = render::renderOffscreen(*context, s, kWidth, kHeight, render::DebugView::Depth);
   const Pixel q = at(img, kWidth / 2, kHeight / 2);
   const int expected = to8((2.5 - 0.5) / (8.5 - 0.5));  // 0.25 -> 63.75 -> 64
   EXPECT_NEAR(q.r, expected, 1);
@@ -428,7 +428,7 @@ TEST_F(Render, AlbedoViewIsTheSrgbEncodedInstanceColour) {
     scene::Scene s = frontFaceScene();
     const glm::dvec3 c(values[first], values[first + 1], values[first + 2]);
     s.techniques[0].instances[0].color = glm::vec3(c);  // untextured: the white fallback texture
-    const render::Image8 img = render::renderOffscreen(*context, s, kOddWidth, kOddHeight, render::DebugView::Albedo);
+    const render::RenderedImage img = render::renderOffscreen(*context, s, kOddWidth, kOddHeight, render::DebugView::Albedo);
     const Pixel q = at(img, kOddWidth / 2, kOddHeight / 2);
     const int got[3] = {q.r, q.g, q.b};
     for (int ch = 0; ch < 3; ++ch) {
@@ -479,7 +479,7 @@ TEST_F(Render, CompositePixelEqualsTheDocumentedFormula) {
   ASSERT_LT(std::max({colour.r, colour.g, colour.b}), 0.95) << "set-up: keep the pixel away from clipping";
   ASSERT_GT(std::min({colour.r, colour.g, colour.b}), 0.1) << "set-up: the light should matter";
 
-  const render::Image8 img = render::renderOffscreen(*context, s, kOddWidth, kOddHeight, render::DebugView::Composite);
+  const render::RenderedImage img = render::renderOffscreen(*context, s, kOddWidth, kOddHeight, render::DebugView::Composite);
   const Pixel p = at(img, kOddWidth / 2, kOddHeight / 2);
   const int got[3] = {p.r, p.g, p.b};
   for (int ch = 0; ch < 3; ++ch) {
@@ -633,7 +633,7 @@ TEST_P(ShippedSceneRender, RendersCleanlyFramedAndWellExposed) {
   const std::filesystem::path file = std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes" / (GetParam() + ".json");
   const scene::Scene s = scene::loadScene(file);
   constexpr int w = 320, h = 240;
-  const render::Image8 img = render::renderOffscreen(*context, s, w, h, render::DebugView::Composite);
+  const render::RenderedImage img = render::renderOffscreen(*context, s, w, h, render::DebugView::Composite);
   const Pixel clear{to8(s.render.clearColor.r), to8(s.render.clearColor.g), to8(s.render.clearColor.b), 255};
   std::vector<int> brightest;  // max(r, g, b) of each covered pixel
   for (int y = 0; y < h; ++y) {

@@ -8,7 +8,7 @@
 
 namespace fw::render {
 
-Image8 renderOffscreen(const core::Context& context, const scene::Scene& scene, std::uint32_t width,
+RenderedImage renderOffscreen(const core::Context& context, const scene::Scene& scene, std::uint32_t width,
                        std::uint32_t height, DebugView view, std::string_view mode) {
   if (width == 0 || height == 0 || width > 16384 || height > 16384) {
     throw Error("renderOffscreen: image size " + std::to_string(width) + "x" + std::to_string(height) +
@@ -20,17 +20,17 @@ Image8 renderOffscreen(const core::Context& context, const scene::Scene& scene, 
       makeRenderer(mode.empty() ? std::string_view(scene.render.mode) : mode, context, gpuScene, target, {1, view});
   renderer->update(0, scene.camera);
   context.submitImmediate([&](VkCommandBuffer cmd) { renderer->record(cmd, 0, 0); });
-  return Image8{{width, height, target.readback(0)}, context.deviceName()};
+  return RenderedImage{{width, height, target.readback(0)}, context.deviceName()};
 }
 
-Image8 renderOffscreen(const scene::Scene& scene, std::uint32_t width, std::uint32_t height, DebugView view,
+RenderedImage renderOffscreen(const scene::Scene& scene, std::uint32_t width, std::uint32_t height, DebugView view,
                        const std::string& deviceName, bool validation, std::string_view mode) {
   core::ContextOptions options;
   options.applicationName = "testbed render";
   options.deviceName = deviceName;
   options.validation = validation;
   core::Context context(options);
-  Image8 image = renderOffscreen(context, scene, width, height, view, mode);
+  RenderedImage image = renderOffscreen(context, scene, width, height, view, mode);
   context.waitIdle();
   if (context.validationMessageCount() > 0) {
     throw Error("the validation layer reported " + std::to_string(context.validationMessageCount()) +

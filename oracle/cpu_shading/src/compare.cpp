@@ -11,6 +11,9 @@
 
 namespace oracle::cpu_shading {
 
+using fw::scene::Image8;
+
+
 double Comparison::withinShare() const { return covered == 0 ? 1.0 : double(within) / double(covered); }
 
 double Comparison::mismatchShare() const { return covered == 0 ? 0.0 : double(coverageMismatches) / double(covered); }

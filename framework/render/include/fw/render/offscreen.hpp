@@ -14,8 +14,8 @@
 
 namespace fw::render {
 
-/// A read-back frame: the scene's plain 8-bit RGBA image (rows top first) and the device that drew it.
-struct Image8 : scene::Image8 {
+/// A read-back image: the scene's plain 8-bit RGBA image (rows top first) and the device that drew it.
+struct RenderedImage : scene::Image8 {
   std::string device;  ///< the Vulkan device that rendered it (VkPhysicalDeviceProperties::deviceName)
 };
 
@@ -23,12 +23,12 @@ struct Image8 : scene::Image8 {
 /// (composite and albedo sRGB-encoded by the shader, data views linear: shaders/include/lighting.glsl).
 /// `mode` names the renderer (DESIGN.md's modes; empty: the scene's render.mode); makeRenderer's
 /// errors for unknown or unbuilt modes pass through.
-[[nodiscard]] Image8 renderOffscreen(const core::Context& context, const scene::Scene& scene, std::uint32_t width,
+[[nodiscard]] RenderedImage renderOffscreen(const core::Context& context, const scene::Scene& scene, std::uint32_t width,
                                      std::uint32_t height, DebugView view, std::string_view mode = {});
 /// The same on a fresh Context: `deviceName` picks the device (empty: automatic, lavapipe on CI);
 /// validation follows ContextOptions' rules (TESTBED_VALIDATION=1 or `validation`). With validation
 /// on, any validation message makes it throw fw::Error after the frame.
-[[nodiscard]] Image8 renderOffscreen(const scene::Scene& scene, std::uint32_t width, std::uint32_t height,
+[[nodiscard]] RenderedImage renderOffscreen(const scene::Scene& scene, std::uint32_t width, std::uint32_t height,
                                      DebugView view, const std::string& deviceName, bool validation = false,
                                      std::string_view mode = {});
 

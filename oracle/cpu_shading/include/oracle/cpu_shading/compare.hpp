@@ -1,5 +1,5 @@
 // oracle::cpu_shading image comparison: a rendered image (the GPU's) against the CPU reference's,
-// with the metrics and the tolerance of DESIGN.md ("Image comparison"), and the pictures a person
+// with the metrics and the tolerance of docs/rendering.md ("Image comparison"), and the pictures a person
 // looks at when it fails (result, reference, difference heat-map).
 //
 // Definitions (all counts are pixels):
@@ -16,7 +16,7 @@
 //   within         covered pixels whose difference is at most Tolerance::steps (2).
 //   PSNR           10 log10(255^2 / MSE) over the R, G, B channels of every pixel of the image
 //                  (infinity when the images are equal).
-// Tolerance (DESIGN.md): within >= 99.5% of covered, coverage mismatches <= 0.2% of covered; an image
+// Tolerance (docs/rendering.md): within >= 99.5% of covered, coverage mismatches <= 0.2% of covered; an image
 // where nothing is covered in either passes when both are pure background.
 #pragma once
 
@@ -32,10 +32,7 @@
 
 namespace oracle::cpu_shading {
 
-/// An 8-bit RGBA image, rows top first: the scene's plain image type (fw::render::Image8 is one too).
-using Image8 = fw::scene::Image8;
-
-/// DESIGN.md's tolerance; a test may state a tighter one.
+/// The tolerance of docs/rendering.md; a test may state a tighter one.
 struct Tolerance {
   int steps = 2;                  ///< a covered pixel is "within" when its difference is at most this
   double minWithinShare = 0.995;  ///< required share of covered pixels within `steps`
@@ -72,13 +69,13 @@ struct Comparison {
 /// With `alternative` (viewImage(frame, view, true): the reference where the GPU stored the other
 /// neighbour of an ambiguous G-buffer byte), a channel's difference is the smaller of those to the
 /// two images; coverage still follows `reference`. Throws fw::Error when the sizes differ.
-[[nodiscard]] Comparison compareImages(const Image8& result, const Image8& reference,
+[[nodiscard]] Comparison compareImages(const fw::scene::Image8& result, const fw::scene::Image8& reference,
                                        std::span<const std::uint8_t> referenceCoverage, glm::u8vec3 clear,
-                                       const Tolerance& tolerance = {}, const Image8* alternative = nullptr);
+                                       const Tolerance& tolerance = {}, const fw::scene::Image8* alternative = nullptr);
 
 /// The difference heat-map: black where equal, dark blue for 1..steps, then yellow -> red as the
 /// difference grows to 32 steps and beyond, magenta where coverage differs.
-[[nodiscard]] Image8 heatMap(const Comparison& comparison);
+[[nodiscard]] fw::scene::Image8 heatMap(const Comparison& comparison);
 
 /// The three PNG paths writeComparisonImages produces.
 struct ComparisonFiles {
@@ -88,7 +85,7 @@ struct ComparisonFiles {
 /// Writes result, reference and the heat-map as PNGs into `dir` (created if missing), named
 /// <stem>-result.png, <stem>-reference.png, <stem>-diff.png. Throws fw::Error if it cannot.
 ComparisonFiles writeComparisonImages(const std::filesystem::path& dir, const std::string& stem,
-                                      const Image8& result, const Image8& reference, const Comparison& comparison);
+                                      const fw::scene::Image8& result, const fw::scene::Image8& reference, const Comparison& comparison);
 
 /// round(255 * clamp(c, 0, 1)) per channel: the stored bytes of a clear colour.
 [[nodiscard]] glm::u8vec3 clearColor8(glm::vec3 clearColor);

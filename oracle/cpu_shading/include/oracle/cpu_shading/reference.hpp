@@ -3,13 +3,14 @@
 // wrong projection, a wrong fill rule, a wrong sampler or a wrong lighting loop on the GPU side shows
 // up as a difference (`testbed reference`, `testbed check-render`, tests/render, tests/oracle).
 //
-//   const Frame frame = renderReference(scene, {.width = 640, .height = 480});
-//   const Image8 png = viewImage(frame, View::Composite);
+//   const ReferenceImage image = renderReference(scene, {.width = 640, .height = 480});
+//   const fw::scene::Image8 png = viewImage(image, View::Composite);
 //
 // What it does, step by step (each step names the Vulkan rule it reproduces):
 // 1. Camera: its own right-handed look-at view and a perspective projection into Vulkan clip space
-//    (Y down, depth 0..1), built from Camera's fields by the formulas in CameraFrame below (never
-//    through scene::Camera::view()/projection(), so that a wrong library matrix is caught).
+//    (Y down, depth 0..1), built from the camera's basis (scene::Camera::basis()) by the formulas in
+//    ReferenceCamera below (never through scene::Camera::view()/projection(), glm's matrices, so
+//    that a wrong library matrix is caught).
 // 2. Vertices: world = instance.world, normals by the inverse transpose of its 3x3 part (not
 //    normalised per vertex: the fragment normalises after interpolation, as forward.frag does).
 // 3. Clipping in homogeneous space: 0 <= z <= w (near and far) and a guard band |x|, |y| <= 4w
@@ -18,7 +19,7 @@
 //    (VkPhysicalDeviceLimits::subPixelPrecisionBits = 8 on lavapipe and NVIDIA).
 // 5. Culling: Vulkan's signed area a = -1/2 sum(x_i y_{i+1} - x_{i+1} y_i) in framebuffer coordinates;
 //    a > 0 is front-facing (VK_FRONT_FACE_COUNTER_CLOCKWISE), back faces and zero-area triangles are
-//    culled (VK_CULL_MODE_BACK_BIT). DESIGN.md's mirror rule: an instance whose world matrix has a
+//    culled (VK_CULL_MODE_BACK_BIT). The mirror rule (docs/rendering.md): an instance whose world matrix has a
 //    negative determinant flips its winding, so for it a < 0 is front-facing.
 // 6. Coverage: a pixel (x, y) is covered when its centre (x + 0.5, y + 0.5) is inside the triangle, in
 //    exact integer arithmetic on the snapped coordinates; a centre exactly on an edge counts only for
@@ -33,14 +34,14 @@
 //    it: linear min/mag filter, repeat addressing, maxLod 0 (always level 0), sRGB textures ("C")
 //    decoded per texel by the exact IEC 61966-2-1 curve before filtering, data textures ("D") as
 //    byte/255. albedo = sample.rgb * instance colour.
-// 10. G-buffer (DESIGN.md): position RGBA16F (xyz, w = 1), normal RGBA16F (unit normal, w = shininess,
+// 10. G-buffer (docs/rendering.md): position RGBA16F (xyz, w = 1), normal RGBA16F (unit normal, w = shininess,
 //    as shaders/deferred/gbuffer.frag stores it), albedo RGBA8 UNORM (linear albedo, a = specular),
 //    depth D32; every value rounded as that format stores it (half: round to nearest even; UNORM:
 //    round(255 v)). Pixels nothing covers keep the clear values: all zero, depth 1. Where 255 v lies
 //    within kUnormAmbiguity of a half step, the GPU may store the other neighbour: Vulkan lets a
 //    float -> UNORM conversion return either nearest integer, and the GPU's float albedo (a decoded,
 //    filtered texel times the colour) is a little off the exact one. GBuffer::albedoAlternative holds
-//    those other bytes, Frame::linearAlternative the colour lit from them, and viewImage(.., true)
+//    those other bytes, ReferenceImage::linearAlternative the colour lit from them, and viewImage(.., true)
 //    their image, which compareImages accepts as well, channel by channel. In a dark albedo one step
 //    of a linear byte is up to 3 steps of the sRGB-encoded view, more once lit: a uniformly coloured
 //    region whose value sits on a boundary would otherwise fail as a whole.
@@ -69,7 +70,7 @@
 
 namespace oracle::cpu_shading {
 
-/// The views of DESIGN.md. The mappings (the GPU's shaders/include/forward_interface.glsl):
+/// The views (docs/rendering.md). The mappings (the GPU's shaders/include/forward_interface.glsl):
 enum class View {
   Composite,  ///< the lit frame, sRGB-encoded
   Albedo,     ///< texture * instance colour, unlit, sRGB-encoded
@@ -92,7 +93,7 @@ enum class View {
 ///   proj:  with t = tan(fovY / 2), a = width / height, n = near, F = far:
 ///          x_c = x_v / (a t),  y_c = -y_v / t (Vulkan's Y points down),
 ///          z_c = (F z_v + F n) / (n - F),  w_c = -z_v   (so z_c / w_c is 0 at the near plane, 1 at far).
-struct CameraFrame {
+struct ReferenceCamera {
   glm::dmat4 view{1.0};            ///< world -> view
   glm::dmat4 projection{1.0};      ///< view -> Vulkan clip space
   glm::dvec3 position{0.0};        ///< the camera position (for V and the depth view)
@@ -102,7 +103,7 @@ struct CameraFrame {
   std::uint32_t height = 1;        ///< framebuffer height
 
   /// Builds it from `camera` for a width x height framebuffer (aspect = width / height).
-  [[nodiscard]] static CameraFrame make(const fw::scene::Camera& camera, std::uint32_t width, std::uint32_t height);
+  [[nodiscard]] static ReferenceCamera make(const fw::scene::Camera& camera, std::uint32_t width, std::uint32_t height);
   /// projection * view.
   [[nodiscard]] glm::dmat4 clipFromWorld() const { return projection * view; }
   /// Framebuffer coordinates (pixels, y down, (0, 0) the top-left corner of the top-left pixel) and
@@ -117,7 +118,7 @@ struct Options {
   /// Shade (and derive every view) from the G-buffer's stored, rounded values, as a deferred
   /// renderer does; false: from the exact interpolated values, as the forward renderer does.
   bool fromGBuffer = false;
-  /// Compute the lit composite (the costly part); false leaves Frame::linear empty.
+  /// Compute the lit composite (the costly part); false leaves ReferenceImage::linear empty.
   bool lighting = true;
   /// Skip, per 16x16 tile, the lights that cannot reach its points (where the formula is exactly 0);
   /// false evaluates every light at every pixel (the test that the culling loses nothing).
@@ -126,7 +127,7 @@ struct Options {
   unsigned threads = 0;
 };
 
-/// The G-buffer as DESIGN.md's formats store it, per pixel, rows top first.
+/// The G-buffer as its formats (docs/rendering.md) store it, per pixel, rows top first.
 struct GBuffer {
   std::uint32_t width = 0;                          ///< its width
   std::uint32_t height = 0;                         ///< its height
@@ -139,12 +140,12 @@ struct GBuffer {
   std::vector<float> depth;                         ///< D32_SFLOAT: z_f (1 where nothing was drawn)
 };
 
-/// A rendered frame: the G-buffer, the exact per-pixel values and the linear composite.
-struct Frame {
+/// What the reference renders: the G-buffer, the exact per-pixel values and the linear composite.
+struct ReferenceImage {
   std::uint32_t width = 0;               ///< framebuffer width
   std::uint32_t height = 0;              ///< framebuffer height
   Options options;                       ///< how it was rendered
-  CameraFrame camera;                    ///< the camera it used
+  ReferenceCamera camera;                ///< the camera it used
   glm::dvec3 clearColor{0.0};            ///< the scene's clear colour
   fw::scene::Bounds bounds;              ///< fw::scene::sceneBounds (the position view's range)
   std::vector<std::uint8_t> coverage;    ///< 1 where a triangle wrote the pixel
@@ -164,13 +165,13 @@ struct Frame {
 };
 
 /// Renders `scene` (throws fw::Error on a bad size, a missing model/texture or an unreadable texture).
-[[nodiscard]] Frame renderReference(const fw::scene::Scene& scene, const Options& options);
+[[nodiscard]] ReferenceImage renderReference(const fw::scene::Scene& scene, const Options& options);
 
-/// The 8-bit image of one view of `frame` (Composite needs Options::lighting); with `alternative`,
+/// The 8-bit image of one view of `reference` (Composite needs Options::lighting); with `alternative`,
 /// the composite, albedo and specular views from GBuffer::albedoAlternative (step 10): the image a
 /// GPU that stored the other neighbour of the ambiguous bytes would show (the same image as without
-/// it for the other views, for a forward frame and where no byte is ambiguous).
-[[nodiscard]] Image8 viewImage(const Frame& frame, View view, bool alternative = false);
+/// it for the other views, for a forward image and where no byte is ambiguous).
+[[nodiscard]] fw::scene::Image8 viewImage(const ReferenceImage& reference, View view, bool alternative = false);
 
 /// The sRGB transfer function (IEC 61966-2-1) of one channel, linear -> encoded; `c` in [0, 1].
 [[nodiscard]] double srgbEncode(double c);

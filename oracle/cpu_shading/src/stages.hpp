@@ -1,0 +1,51 @@
+// The CPU shading reference's internal stages shared by its files: the screen triangles that
+// geometry.cpp makes (steps 1-5 of reference.hpp) and reference.cpp rasterises and shades (steps
+// 6-11), and the stored-albedo decoding that the shading and the views (view_image.cpp) share.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "fw/base/mesh_data.hpp"
+#include "oracle/cpu_shading/reference.hpp"
+
+namespace oracle::cpu_shading {
+
+/// What is interpolated across a triangle: world position, world normal (not normalised), uv.
+struct Attributes {
+  glm::dvec3 position{0.0};
+  glm::dvec3 normal{0.0};
+  glm::dvec2 uv{0.0};
+};
+
+/// A triangle after clipping, snapping and culling, oriented so that its doubled area is positive.
+struct ScreenTriangle {
+  std::int64_t x[3], y[3];  ///< framebuffer coordinates in 1/256 pixel (coverage)
+  double fx[3], fy[3];      ///< the same, unsnapped (attribute interpolation)
+  double z[3];              ///< z_f
+  double invW[3];           ///< 1 / w_c
+  Attributes attributes[3];
+  std::int64_t area2;          ///< edge function of the third vertex against the first edge, > 0
+  std::uint32_t material;      ///< index into the material table
+  int minX, minY, maxX, maxY;  ///< covered pixel range (inclusive), inside the framebuffer
+};
+
+/// The edge function of p against the edge a -> b (twice the signed area of a, b, p).
+inline std::int64_t edge(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by, std::int64_t px,
+                         std::int64_t py) {
+  return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
+}
+
+/// Transforms, clips, snaps and culls one instance's triangles (appended to `out` in index order).
+void instanceTriangles(const fw::MeshData& mesh, const glm::dmat4& world, const ReferenceCamera& cam,
+                       std::uint32_t material, std::vector<ScreenTriangle>& out);
+
+/// The linear albedo a G-buffer albedo texel holds: its RGBA8 UNORM bytes / 255 (step 10).
+inline glm::dvec3 storedAlbedo(const std::array<std::uint8_t, 4>& texel) {
+  return glm::dvec3(texel[0], texel[1], texel[2]) / 255.0;
+}
+
+}  // namespace oracle::cpu_shading
