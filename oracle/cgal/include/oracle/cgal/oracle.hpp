@@ -12,7 +12,7 @@
 //   t <= 0  or  t^2 <= 4 a b den^2          (all exact dyadic arithmetic).
 // A bvh is the OR over its leaves (empty: false).
 //
-// Band (DESIGN.md): delta = 1e-5 * (M + 1), M = the largest |coordinate| of any world core point
+// Band (docs/collision.md): delta = 1e-5 * (M + 1), M = the largest |coordinate| of any world core point
 // plus the largest world radius of the pair. Growing both shapes by delta grows their Minkowski
 // difference D = A - B by 2 delta; shrinking both shrinks D by 2 delta (taken on D, so that thin
 // shapes - points, flat boxes - are still judged: a point deep inside a box is not in band). So a
