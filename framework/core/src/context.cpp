@@ -12,6 +12,8 @@
 #include <optional>
 #include <sstream>
 
+#include "enumerate.hpp"
+
 namespace fw::core {
 
 namespace {
@@ -40,6 +42,23 @@ int typeRank(VkPhysicalDeviceType type) {
     default:
       return 4;
   }
+}
+
+std::vector<VkExtensionProperties> instanceExtensions(const char* layer) {
+  return enumerate<VkExtensionProperties>("vkEnumerateInstanceExtensionProperties", [&](std::uint32_t* n, VkExtensionProperties* p) {
+    return vkEnumerateInstanceExtensionProperties(layer, n, p);
+  });
+}
+
+std::vector<VkExtensionProperties> deviceExtensions(VkPhysicalDevice device) {
+  return enumerate<VkExtensionProperties>("vkEnumerateDeviceExtensionProperties", [&](std::uint32_t* n, VkExtensionProperties* p) {
+    return vkEnumerateDeviceExtensionProperties(device, nullptr, n, p);
+  });
+}
+
+bool hasExtension(const std::vector<VkExtensionProperties>& available, const char* name) {
+  return std::any_of(available.begin(), available.end(),
+                     [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
 }
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
@@ -129,61 +148,67 @@ struct Context::Impl {
   }
 
   void createInstance(const ContextOptions& options);
+  bool chooseValidation(const ContextOptions& options);
+  std::vector<VkExtensionProperties> availableInstanceExtensions();
+  void createMessenger();
   void pickDevice(const ContextOptions& options);
   void createDevice(const ContextOptions& options);
 };
 
-void Context::Impl::createInstance(const ContextOptions& options) {
+// The loader's Vulkan version, up to 1.3; devices below 1.1 are rejected in pickDevice.
+std::uint32_t requestedApiVersion() {
   std::uint32_t loaderVersion = VK_API_VERSION_1_0;
   check(vkEnumerateInstanceVersion(&loaderVersion), "vkEnumerateInstanceVersion");
   if (loaderVersion < VK_API_VERSION_1_1)
     throw Error("the Vulkan loader supports only Vulkan 1.0; Vulkan 1.1 or newer is needed (update libvulkan1)");
-  // Ask for what the loader offers, up to 1.3; devices below 1.1 are rejected in pickDevice.
-  const std::uint32_t requested = std::min<std::uint32_t>(loaderVersion, VK_API_VERSION_1_3);
+  return std::min<std::uint32_t>(loaderVersion, VK_API_VERSION_1_3);
+}
 
-  // Asked for explicitly: a missing layer is an error. On by default in Debug builds (unless
-  // TESTBED_VALIDATION=0): a missing layer is only a warning there.
+// Sets `validation`; returns whether it was asked for explicitly. Asked for explicitly: a missing
+// layer is an error. On by default in Debug builds (unless TESTBED_VALIDATION=0): a missing layer
+// is only a warning there (and validation goes off).
+bool Context::Impl::chooseValidation(const ContextOptions& options) {
   const bool askedFor = options.validation || envIs("TESTBED_VALIDATION", "1");
   validation = askedFor;
 #ifndef NDEBUG
   validation = validation || !envIs("TESTBED_VALIDATION", "0");
 #endif
-
-  std::vector<const char*> layers;
-  std::vector<const char*> extensions = options.instanceExtensions;
-  std::uint32_t count = 0;
-  check(vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr), "vkEnumerateInstanceExtensionProperties");
-  std::vector<VkExtensionProperties> available(count);
-  check(vkEnumerateInstanceExtensionProperties(nullptr, &count, available.data()), "vkEnumerateInstanceExtensionProperties");
-  auto hasExtension = [&](const char* name) {
-    return std::any_of(available.begin(), available.end(), [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
-  };
-
-  if (validation) {
-    check(vkEnumerateInstanceLayerProperties(&count, nullptr), "vkEnumerateInstanceLayerProperties");
-    std::vector<VkLayerProperties> layerProps(count);
-    check(vkEnumerateInstanceLayerProperties(&count, layerProps.data()), "vkEnumerateInstanceLayerProperties");
-    const bool found = std::any_of(layerProps.begin(), layerProps.end(),
-                                   [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayer) == 0; });
-    if (!found && !askedFor) {
-      std::fprintf(stderr, "warning: %s is not installed (apt install vulkan-validationlayers); running this Debug "
-                           "build without validation\n", kValidationLayer);
-      validation = false;
-    } else if (!found) {
-      throw Error(std::string("validation was requested but ") + kValidationLayer +
-                  " is not installed: install it with `apt install vulkan-validationlayers`, or run without "
-                  "--validation / TESTBED_VALIDATION=1");
-    }
+  if (!validation) return askedFor;
+  const std::vector<VkLayerProperties> layerProps = enumerate<VkLayerProperties>(
+      "vkEnumerateInstanceLayerProperties", [](std::uint32_t* n, VkLayerProperties* p) { return vkEnumerateInstanceLayerProperties(n, p); });
+  const bool found = std::any_of(layerProps.begin(), layerProps.end(),
+                                 [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayer) == 0; });
+  if (!found && !askedFor) {
+    std::fprintf(stderr, "warning: %s is not installed (apt install vulkan-validationlayers); running this Debug "
+                         "build without validation\n", kValidationLayer);
+    validation = false;
+  } else if (!found) {
+    throw Error(std::string("validation was requested but ") + kValidationLayer +
+                " is not installed: install it with `apt install vulkan-validationlayers`, or run without "
+                "--validation / TESTBED_VALIDATION=1");
   }
+  return askedFor;
+}
+
+// The loader's instance extensions, and the validation layer's when validation is on (the layer
+// itself provides VK_EXT_debug_utils).
+std::vector<VkExtensionProperties> Context::Impl::availableInstanceExtensions() {
+  std::vector<VkExtensionProperties> available = instanceExtensions(nullptr);
   if (validation) {
-    layers.push_back(kValidationLayer);
-    // The layer itself provides VK_EXT_debug_utils.
-    check(vkEnumerateInstanceExtensionProperties(kValidationLayer, &count, nullptr), "vkEnumerateInstanceExtensionProperties");
-    std::vector<VkExtensionProperties> layerExt(count);
-    check(vkEnumerateInstanceExtensionProperties(kValidationLayer, &count, layerExt.data()), "vkEnumerateInstanceExtensionProperties");
+    const std::vector<VkExtensionProperties> layerExt = instanceExtensions(kValidationLayer);
     available.insert(available.end(), layerExt.begin(), layerExt.end());
   }
-  debugUtils = validation && hasExtension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  return available;
+}
+
+void Context::Impl::createInstance(const ContextOptions& options) {
+  const std::uint32_t requested = requestedApiVersion();
+  chooseValidation(options);
+  std::vector<const char*> layers;
+  std::vector<const char*> extensions = options.instanceExtensions;
+  const std::vector<VkExtensionProperties> available = availableInstanceExtensions();
+  if (validation) layers.push_back(kValidationLayer);
+  debugUtils = validation && hasExtension(available, VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   if (validation && !debugUtils)
     throw Error("validation was requested but VK_EXT_debug_utils is missing; reinstall vulkan-validationlayers");
   if (debugUtils) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
@@ -191,13 +216,13 @@ void Context::Impl::createInstance(const ContextOptions& options) {
   VkInstanceCreateFlags flags = 0;
 #ifdef VK_KHR_portability_enumeration
   // MoltenVK (macOS) only shows up with the portability enumeration bit.
-  if (hasExtension(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME)) {
+  if (hasExtension(available, VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME)) {
     extensions.push_back(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME);
     flags |= VK_INSTANCE_CREATE_ENUMERATE_PORTABILITY_BIT_KHR;
   }
 #endif
   for (const char* ext : options.instanceExtensions)
-    if (!hasExtension(ext))
+    if (!hasExtension(available, ext))
       throw Error(std::string("the Vulkan instance extension ") + ext +
                   " is not available (for a window: is a display server running? try `xvfb-run -a`)");
 
@@ -222,28 +247,29 @@ void Context::Impl::createInstance(const ContextOptions& options) {
   check(r, "vkCreateInstance");
   instanceOwner.reset(instance);
   apiVersion = requested;
+  if (debugUtils) createMessenger();
+}
 
-  if (debugUtils) {
-    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
-    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
-    setObjectName = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(vkGetInstanceProcAddr(instance, "vkSetDebugUtilsObjectNameEXT"));
-    if (create == nullptr || destroy == nullptr)
-      throw Error("vkCreate/DestroyDebugUtilsMessengerEXT missing although VK_EXT_debug_utils is enabled");
-    VkDebugUtilsMessengerCreateInfoEXT mi = messengerInfo();
-    VkDebugUtilsMessengerEXT created = VK_NULL_HANDLE;
-    check(create(instance, &mi, nullptr, &created), "vkCreateDebugUtilsMessengerEXT");
-    messenger = {instance, created, destroy};
-  }
+void Context::Impl::createMessenger() {
+  auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+  auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+  setObjectName = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(vkGetInstanceProcAddr(instance, "vkSetDebugUtilsObjectNameEXT"));
+  if (create == nullptr || destroy == nullptr)
+    throw Error("vkCreate/DestroyDebugUtilsMessengerEXT missing although VK_EXT_debug_utils is enabled");
+  VkDebugUtilsMessengerCreateInfoEXT mi = messengerInfo();
+  VkDebugUtilsMessengerEXT created = VK_NULL_HANDLE;
+  check(create(instance, &mi, nullptr, &created), "vkCreateDebugUtilsMessengerEXT");
+  messenger = {instance, created, destroy};
 }
 
 void Context::Impl::pickDevice(const ContextOptions& options) {
-  std::uint32_t count = 0;
-  VkResult r = vkEnumeratePhysicalDevices(instance, &count, nullptr);
-  if (r == VK_ERROR_INITIALIZATION_FAILED || (r == VK_SUCCESS && count == 0)) throw Error(kNoDeviceHint);
-  check(r, "vkEnumeratePhysicalDevices");
-  std::vector<VkPhysicalDevice> devices(count);
-  check(vkEnumeratePhysicalDevices(instance, &count, devices.data()), "vkEnumeratePhysicalDevices");
-  devices.resize(count);
+  const std::vector<VkPhysicalDevice> devices = enumerate<VkPhysicalDevice>(
+      "vkEnumeratePhysicalDevices", [&](std::uint32_t* n, VkPhysicalDevice* d) {
+        const VkResult r = vkEnumeratePhysicalDevices(instance, n, d);
+        if (r == VK_ERROR_INITIALIZATION_FAILED) throw Error(kNoDeviceHint);
+        return r;
+      });
+  if (devices.empty()) throw Error(kNoDeviceHint);
 
   struct Candidate {
     VkPhysicalDevice device;
@@ -256,11 +282,10 @@ void Context::Impl::pickDevice(const ContextOptions& options) {
     Candidate c{d, {}, std::nullopt, {}};
     vkGetPhysicalDeviceProperties(d, &c.props);
     deviceNames.emplace_back(c.props.deviceName);
-    std::uint32_t nf = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(d, &nf, nullptr);
-    std::vector<VkQueueFamilyProperties> families(nf);
-    vkGetPhysicalDeviceQueueFamilyProperties(d, &nf, families.data());
-    for (std::uint32_t i = 0; i < nf; ++i) {
+    const std::vector<VkQueueFamilyProperties> families = enumerate<VkQueueFamilyProperties>(
+        "vkGetPhysicalDeviceQueueFamilyProperties",
+        [&](std::uint32_t* n, VkQueueFamilyProperties* f) { vkGetPhysicalDeviceQueueFamilyProperties(d, n, f); });
+    for (std::uint32_t i = 0; i < families.size(); ++i) {
       if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) == 0 || families[i].queueCount == 0) continue;
       if (options.presentationSupport && !options.presentationSupport(instance, d, i)) continue;
       c.family = i;
@@ -269,14 +294,7 @@ void Context::Impl::pickDevice(const ContextOptions& options) {
     if (!c.family) c.whyNot = options.presentationSupport ? "no graphics queue that can present to the window" : "no graphics queue";
     if (c.props.apiVersion < VK_API_VERSION_1_1) c.whyNot = "supports only Vulkan 1.0";
     if (options.presentation && c.whyNot.empty()) {
-      std::uint32_t ne = 0;
-      check(vkEnumerateDeviceExtensionProperties(d, nullptr, &ne, nullptr), "vkEnumerateDeviceExtensionProperties");
-      std::vector<VkExtensionProperties> exts(ne);
-      check(vkEnumerateDeviceExtensionProperties(d, nullptr, &ne, exts.data()), "vkEnumerateDeviceExtensionProperties");
-      const bool swapchain = std::any_of(exts.begin(), exts.end(), [](const VkExtensionProperties& e) {
-        return std::strcmp(e.extensionName, VK_KHR_SWAPCHAIN_EXTENSION_NAME) == 0;
-      });
-      if (!swapchain) c.whyNot = "no VK_KHR_swapchain";
+      if (!hasExtension(deviceExtensions(d), VK_KHR_SWAPCHAIN_EXTENSION_NAME)) c.whyNot = "no VK_KHR_swapchain";
     }
     candidates.push_back(c);
   }
@@ -309,11 +327,7 @@ void Context::Impl::createDevice(const ContextOptions& options) {
 
   std::vector<const char*> extensions;
   if (options.presentation) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-  std::uint32_t ne = 0;
-  check(vkEnumerateDeviceExtensionProperties(physicalDevice, nullptr, &ne, nullptr), "vkEnumerateDeviceExtensionProperties");
-  std::vector<VkExtensionProperties> exts(ne);
-  check(vkEnumerateDeviceExtensionProperties(physicalDevice, nullptr, &ne, exts.data()), "vkEnumerateDeviceExtensionProperties");
-  for (const VkExtensionProperties& e : exts)
+  for (const VkExtensionProperties& e : deviceExtensions(physicalDevice))
     if (std::strcmp(e.extensionName, "VK_KHR_portability_subset") == 0) extensions.push_back("VK_KHR_portability_subset");
 
   const float priority = 1.0f;

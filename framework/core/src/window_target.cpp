@@ -2,6 +2,7 @@
 #include "fw/core/window_target.hpp"
 
 #include "fw/core/image.hpp"
+#include "enumerate.hpp"
 
 #include <algorithm>
 #include <mutex>
@@ -200,10 +201,9 @@ void WindowTarget::createSwapchain() {
     return;
   }
 
-  std::uint32_t n = 0;
-  check(vkGetPhysicalDeviceSurfaceFormatsKHR(pd, surface_.get(), &n, nullptr), "vkGetPhysicalDeviceSurfaceFormatsKHR");
-  std::vector<VkSurfaceFormatKHR> formats(n);
-  check(vkGetPhysicalDeviceSurfaceFormatsKHR(pd, surface_.get(), &n, formats.data()), "vkGetPhysicalDeviceSurfaceFormatsKHR");
+  const std::vector<VkSurfaceFormatKHR> formats = enumerate<VkSurfaceFormatKHR>(
+      "vkGetPhysicalDeviceSurfaceFormatsKHR",
+      [&](std::uint32_t* n, VkSurfaceFormatKHR* f) { return vkGetPhysicalDeviceSurfaceFormatsKHR(pd, surface_.get(), n, f); });
   if (formats.empty()) throw Error("the window surface offers no formats");
   // UNORM first so that window output matches the 8-bit UNORM offscreen images byte for byte.
   const VkFormat preferred[] = {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_B8G8R8A8_SRGB,
@@ -260,9 +260,9 @@ void WindowTarget::createSwapchain() {
   format_ = chosen.format;
   extent_ = extent;
 
-  check(vkGetSwapchainImagesKHR(context_.device(), created, &n, nullptr), "vkGetSwapchainImagesKHR");
-  images_.resize(n);
-  check(vkGetSwapchainImagesKHR(context_.device(), created, &n, images_.data()), "vkGetSwapchainImagesKHR");
+  images_ = enumerate<VkImage>("vkGetSwapchainImagesKHR", [&](std::uint32_t* n, VkImage* images) {
+    return vkGetSwapchainImagesKHR(context_.device(), created, n, images);
+  });
   for (VkImage image : images_) views_.push_back(createImageView(context_, image, format_, VK_IMAGE_ASPECT_COLOR_BIT));
   needsRecreate_ = false;
   ++generation_;
