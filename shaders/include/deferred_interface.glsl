@@ -12,7 +12,7 @@
 //   specular           the stored specular intensity (albedo alpha), grey
 // Data views (all but composite and albedo) are written linear, round(255 * clamp(v, 0, 1)).
 //
-// G-buffer layout (DESIGN.md, "Rendering conventions"):
+// G-buffer layout (docs/rendering.md, "G-buffer"):
 //   position RGBA16F  xyz = world position,   w = 1 where a triangle wrote the pixel, 0 = background
 //   normal   RGBA16F  xyz = unit world normal, w = shininess (the Blinn-Phong exponent; half floats hold
 //                     every integer up to 2048 exactly)

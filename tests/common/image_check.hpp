@@ -5,8 +5,8 @@
 //
 // On failure both write <test suite>.<test name>[-label]-result.png, -reference.png and -diff.png
 // (the heat-map of oracle/cpu_shading/compare.hpp) into failedImageDir() and name the files and the
-// metrics in the failure message. Images are 8-bit RGBA, rows top first (fw::render::RenderedImage's layout:
-// pass its width, height and rgba).
+// metrics in the failure message. Images are 8-bit RGBA, rows top first (fw::scene::Image8, which
+// fw::render::RenderedImage is too).
 #pragma once
 
 #include <gtest/gtest.h>

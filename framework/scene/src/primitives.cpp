@@ -180,7 +180,8 @@ MeshData makePointMarker() {
 }
 
 std::vector<std::pair<glm::vec3, glm::vec3>> compositeBoxes() {
-  // The OBB params of the thesis's BVH model (Listing 3.3); the second is the large central block.
+  // The OBB params of the course framework's BVH model (its Scene Integration example); the second
+  // is the large central block.
   return {{{-0.425f, 0.25f, -0.53f}, {0.275f, 0.68f, 0.53f}},
           {{-0.75f, -1.0f, -1.0f}, {0.6f, 0.25f, 1.0f}},
           {{0.6f, -0.725f, -0.725f}, {1.0f, -0.03f, 0.725f}},

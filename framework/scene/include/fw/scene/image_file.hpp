@@ -1,8 +1,8 @@
-// fw::scene::Image8, the plain 8-bit RGBA image that image files, the Vulkan read-backs and the CPU
-// shading reference's frames all are; and decodeImage, the project's one image decoder (stb_image,
-// compiled only in fw::scene, with static linkage), for the scene's textures: the GPU upload
-// (fw::render::GpuScene) and the CPU reference read the same decoded bytes, as they read the same
-// fw::MeshData.
+// fw::scene::Image8, the plain 8-bit RGBA image that image files, the Vulkan read-backs
+// (fw::render::RenderedImage) and the CPU shading reference's views all are; and decodeImage, the
+// project's one image decoder (stb_image, compiled only in fw::scene, with static linkage), for the
+// scene's textures: the GPU upload (fw::render::GpuScene) and the CPU reference read the same
+// decoded bytes, as they read the same fw::MeshData.
 #pragma once
 
 #include <cstdint>

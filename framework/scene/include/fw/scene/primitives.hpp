@@ -1,6 +1,7 @@
-// Our own primitive meshes (cube, UV sphere, torus, cylinder, cone, capsule, plane, the thesis's
-// composite BVH model, a point marker) and writers for OBJ and glTF 2.0. `testbed make-assets`
-// writes them to scenes/assets/; tests use them as the independent source of the shipped files.
+// Our own primitive meshes (cube, UV sphere, torus, cylinder, cone, capsule, plane, the course
+// framework's composite BVH model, a point marker) and writers for OBJ and glTF 2.0.
+// `testbed make-assets` writes them to scenes/assets/; tests use them as the independent source of
+// the shipped files.
 //
 // Conventions: +Y up, counter-clockwise front faces seen from outside, uv origin at the top-left
 // (glTF's convention; the OBJ writer/loader flip v, since OBJ's v points up).
@@ -38,7 +39,8 @@ struct NamedMesh {
 [[nodiscard]] MeshData makePlane();
 /// Small octahedron (radius 0.1) marking a point collider.
 [[nodiscard]] MeshData makePointMarker();
-/// The four boxes of the thesis's BVH model (Listing 3.3): a large central block and three smaller ones.
+/// The four boxes of the course framework's BVH model (its Scene Integration example): a large
+/// central block and three smaller ones.
 [[nodiscard]] std::vector<std::pair<glm::vec3, glm::vec3>> compositeBoxes();
 /// The composite BVH model: compositeBoxes() merged into one mesh.
 [[nodiscard]] MeshData makeComposite();

@@ -31,8 +31,8 @@ struct SceneError : fw::Error {
   std::vector<std::string> problems;
 };
 
-/// A model's collider: a real fw::collision value in the model's local space (the SHAPE of
-/// DESIGN.md, decoded by the shape codec; a fitted OBB's frame is its world matrix), ready to be
+/// A model's collider: a real fw::collision value in the model's local space (the shape of
+/// docs/formats.md, decoded by the shape codec; a fitted OBB's frame is its world matrix), ready to be
 /// placed per instance with placed().
 struct ModelCollider {
   collision::Collider shape;  ///< local space; shape.world places it inside the model
@@ -121,10 +121,12 @@ struct RenderSettings {
   std::uint32_t height = 600;
 };
 
-// The names of DESIGN.md's render modes and frame views, read by the Vulkan renderer, the CPU
-// shading reference and the commands alike (neither of the two renderers owns them).
+// The names of the render modes (docs/render-modes.md) and frame views (docs/rendering.md), read
+// by the Vulkan renderer, the CPU shading reference and the commands alike (neither of the two
+// renderers owns them).
 
-/// Every render mode, in DESIGN.md's order: forward, deferred, deferred-subpass, deferred-volumes, deferred-tiled.
+/// Every render mode, in the order of docs/render-modes.md: forward, deferred, deferred-subpass,
+/// deferred-volumes, deferred-tiled.
 [[nodiscard]] const std::vector<std::string>& renderModeNames();
 /// Every frame view, in the order of the shaders' kView* constants (forward_interface.glsl):
 /// composite, albedo, normal, position, depth, specular.

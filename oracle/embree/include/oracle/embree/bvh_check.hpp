@@ -2,12 +2,12 @@
 //
 // Pairs: ours = BroadPhase::build(objects).selfPairs(); truth = Embree's rtcCollide candidates kept
 // where oracle::cgal::judge says they collide. Every pair in either set is judged; a disagreement
-// with the exact verdict is "in band" when the verdict's band flag is set (DESIGN.md), else a
+// with the exact verdict is "in band" when the verdict's band flag is set (docs/collision.md), else a
 // mismatch. A pair we report that Embree never proposed but CGAL confirms is counted separately
 // (Embree's bounds missed it) and is not our mismatch.
 //
 // Rays: ours = closestHit, truth = EmbreeScene::firstHit. They agree when both miss, or both hit
-// with |t1 - t2| <= 1e-4 max(t1, t2) + delta / |dir| (delta of DESIGN.md). Otherwise the earlier
+// with |t1 - t2| <= 1e-4 max(t1, t2) + delta / |dir| (delta of docs/collision.md). Otherwise the earlier
 // answer claims "the segment [0, t_early + tol] touches shape k": CGAL judges that segment against
 // shape k; in band when the verdict's band flag is set, else a mismatch (the verdict says who erred).
 #pragma once
@@ -56,7 +56,7 @@ using Progress = std::function<void(const char* phase, std::size_t done, std::si
                                       std::span<const fw::collision::Ray> rays, const Progress& progress = {},
                                       unsigned threads = 0);
 
-/// The band half-width delta = 1e-5 (M + 1) of DESIGN.md for a ray segment [0, t] and a box.
+/// The band half-width delta = 1e-5 (M + 1) of docs/collision.md for a ray segment [0, t] and a box.
 [[nodiscard]] double rayDelta(const fw::collision::Ray& ray, double t, const fw::collision::Aabb& bounds);
 
 }  // namespace oracle::embree
