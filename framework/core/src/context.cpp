@@ -44,18 +44,21 @@ int typeRank(VkPhysicalDeviceType type) {
   }
 }
 
+// The instance extensions of the loader (layer == nullptr) or of `layer`.
 std::vector<VkExtensionProperties> instanceExtensions(const char* layer) {
   return enumerate<VkExtensionProperties>("vkEnumerateInstanceExtensionProperties", [&](std::uint32_t* n, VkExtensionProperties* p) {
     return vkEnumerateInstanceExtensionProperties(layer, n, p);
   });
 }
 
+// The extensions `device` offers.
 std::vector<VkExtensionProperties> deviceExtensions(VkPhysicalDevice device) {
   return enumerate<VkExtensionProperties>("vkEnumerateDeviceExtensionProperties", [&](std::uint32_t* n, VkExtensionProperties* p) {
     return vkEnumerateDeviceExtensionProperties(device, nullptr, n, p);
   });
 }
 
+// Whether `available` lists the extension `name`.
 bool hasExtension(const std::vector<VkExtensionProperties>& available, const char* name) {
   return std::any_of(available.begin(), available.end(),
                      [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
@@ -148,12 +151,14 @@ struct Context::Impl {
   }
 
   void createInstance(const ContextOptions& options);
-  bool chooseValidation(const ContextOptions& options);
+  void chooseValidation(const ContextOptions& options);
   std::vector<VkExtensionProperties> availableInstanceExtensions();
   void createMessenger();
   void pickDevice(const ContextOptions& options);
   void createDevice(const ContextOptions& options);
 };
+
+namespace {
 
 // The loader's Vulkan version, up to 1.3; devices below 1.1 are rejected in pickDevice.
 std::uint32_t requestedApiVersion() {
@@ -164,16 +169,18 @@ std::uint32_t requestedApiVersion() {
   return std::min<std::uint32_t>(loaderVersion, VK_API_VERSION_1_3);
 }
 
-// Sets `validation`; returns whether it was asked for explicitly. Asked for explicitly: a missing
-// layer is an error. On by default in Debug builds (unless TESTBED_VALIDATION=0): a missing layer
-// is only a warning there (and validation goes off).
-bool Context::Impl::chooseValidation(const ContextOptions& options) {
+}  // namespace
+
+// Sets `validation`. Asked for explicitly: a missing layer is an error. On by default in Debug
+// builds (unless TESTBED_VALIDATION=0): a missing layer is only a warning there (and validation
+// goes off).
+void Context::Impl::chooseValidation(const ContextOptions& options) {
   const bool askedFor = options.validation || envIs("TESTBED_VALIDATION", "1");
   validation = askedFor;
 #ifndef NDEBUG
   validation = validation || !envIs("TESTBED_VALIDATION", "0");
 #endif
-  if (!validation) return askedFor;
+  if (!validation) return;
   const std::vector<VkLayerProperties> layerProps = enumerate<VkLayerProperties>(
       "vkEnumerateInstanceLayerProperties", [](std::uint32_t* n, VkLayerProperties* p) { return vkEnumerateInstanceLayerProperties(n, p); });
   const bool found = std::any_of(layerProps.begin(), layerProps.end(),
@@ -187,7 +194,6 @@ bool Context::Impl::chooseValidation(const ContextOptions& options) {
                 " is not installed: install it with `apt install vulkan-validationlayers`, or run without "
                 "--validation / TESTBED_VALIDATION=1");
   }
-  return askedFor;
 }
 
 // The loader's instance extensions, and the validation layer's when validation is on (the layer

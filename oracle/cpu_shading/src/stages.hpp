@@ -14,11 +14,11 @@
 
 namespace oracle::cpu_shading {
 
-/// What is interpolated across a triangle: world position, world normal (not normalised), uv.
+/// What is interpolated across a triangle.
 struct Attributes {
-  glm::dvec3 position{0.0};
-  glm::dvec3 normal{0.0};
-  glm::dvec2 uv{0.0};
+  glm::dvec3 position{0.0};  ///< world position
+  glm::dvec3 normal{0.0};    ///< world normal, not normalised
+  glm::dvec2 uv{0.0};        ///< texture coordinates
 };
 
 /// A triangle after clipping, snapping and culling, oriented so that its doubled area is positive.
