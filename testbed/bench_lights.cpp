@@ -185,9 +185,8 @@ struct LightBox {
 /// four corner rays of the view frustum meet the plane y = 0.
 LightBox visibleFloor(const fw::scene::Camera& camera, double aspect) {
   const glm::dvec3 eye(camera.position);
-  const glm::dvec3 f = glm::normalize(glm::dvec3(camera.target) - eye);
-  const glm::dvec3 s = glm::normalize(glm::cross(f, glm::dvec3(camera.up)));
-  const glm::dvec3 u = glm::cross(s, f);
+  const fw::scene::CameraBasis basis = camera.basis();
+  const glm::dvec3 &f = basis.forward, &s = basis.right, &u = basis.up;
   const double ty = std::tan(glm::radians(double(camera.fovYDegrees)) / 2.0), tx = ty * aspect;
   LightBox box{glm::vec3(1e30f), glm::vec3(-1e30f)};
   for (const double sx : {-1.0, 1.0}) {

@@ -66,7 +66,7 @@ struct Comparison {
 
 /// Compares `result` (the GPU image) with `reference`, whose coverage mask is `referenceCoverage`
 /// (one byte per pixel, non-zero = covered); `clear` is the scene's clear colour in 8-bit steps.
-/// With `alternative` (viewImage(frame, view, true): the reference where the GPU stored the other
+/// With `alternative` (viewImage(image, view, true): the reference where the GPU stored the other
 /// neighbour of an ambiguous G-buffer byte), a channel's difference is the smaller of those to the
 /// two images; coverage still follows `reference`. Throws fw::Error when the sizes differ.
 [[nodiscard]] Comparison compareImages(const fw::scene::Image8& result, const fw::scene::Image8& reference,
