@@ -32,7 +32,7 @@ endforeach()
 run(2 reference ${scene} --out bad.png --view shiny)
 run(2 reference ${WORK}/missing.json --out bad.png)
 
-# check-render within DESIGN.md's tolerance, with --keep: the metrics and the three PNGs.
+# check-render within the tolerance of docs/rendering.md, with --keep: the metrics and the three PNGs.
 run(0 check-render ${scene} --width 96 --height 64 --keep kept)
 foreach(word "pixels compared" "coverage mismatches" "within 2 steps" "largest difference" "PSNR")
   if(NOT last_output MATCHES "${word}")
@@ -53,7 +53,7 @@ run(0 check-render ${scene} --mode deferred --view specular --width 64 --height 
 if(NOT last_output MATCHES "device: ")
   message(FATAL_ERROR "check-render did not print the device name:\n${last_output}")
 endif()
-run(0 check-render ${scene} --mode deferred-subpass --width 32 --height 32)  # every mode of DESIGN.md is built
+run(0 check-render ${scene} --mode deferred-subpass --width 32 --height 32)  # every mode of docs/render-modes.md is built
 run(2 check-render ${scene} --mode deferred-sideways)
 run(2 check-render ${scene} --width 0)
 message(STATUS "reference / check-render: every exit code and file as expected")

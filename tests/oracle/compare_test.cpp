@@ -1,4 +1,4 @@
-// The image comparison of DESIGN.md on small images made by hand, whose metrics are counted here.
+// The image comparison of docs/rendering.md on small images made by hand, whose metrics are counted here.
 #include <gtest/gtest.h>
 
 #include <cmath>

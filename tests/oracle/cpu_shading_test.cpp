@@ -285,8 +285,8 @@ TEST(GBuffer, AlternativeBytesAndColoursOnlyWhereAByteIsAmbiguous) {
 }
 
 // Deferred shading lights the G-buffer's rounded values: its views are the stored values (the
-// albedo view is the stored byte, encoded), and its composite stays within DESIGN.md's tolerance of
-// the exact (forward) one, so one GPU image can be held to either.
+// albedo view is the stored byte, encoded), and its composite stays within the image tolerance
+// (docs/rendering.md) of the exact (forward) one, so one GPU image can be held to either.
 TEST(GBuffer, ShadingFromTheGBufferMatchesExactShadingWithinTolerance) {
   const fw::scene::Scene s = test_scenes::colouredLightsScene();
   const cs::ReferenceImage exact = cs::renderReference(s, {.width = 160, .height = 120});
@@ -306,7 +306,7 @@ TEST(GBuffer, ShadingFromTheGBufferMatchesExactShadingWithinTolerance) {
   }
 }
 
-// DESIGN.md's mirror rule: scale (-1, 1, 1) flips the winding, and the reference flips the front-face
+// The mirror rule (docs/rendering.md): scale (-1, 1, 1) flips the winding, and the reference flips the front-face
 // rule with it, so the cube still shows its outside: every visible normal faces the camera, and it
 // covers exactly the pixels of the same cube without the mirror (the same set in space).
 TEST(Mirror, MirroredInstanceShowsItsOutsideFaces) {
@@ -336,9 +336,9 @@ TEST(Mirror, MirroredInstanceShowsItsOutsideFaces) {
 
 // The same through the scene file: scenes/checks/mirrored.json mirrors a cube and a cone by
 // "scale": [-1, 1, 1] and a torus by [1, -1, 1]; each is symmetric under its mirror, so undoing the
-// mirrors (world * S, S * S = I) gives the same surfaces: the depth views must agree within
-// DESIGN.md's tolerance (inside faces lie behind the outside ones) and the normals nearly (only the
-// tessellation differs, which moves interpolated normals by up to ~20 steps; an inside face's
+// mirrors (world * S, S * S = I) gives the same surfaces: the depth views must agree within the
+// image tolerance (docs/rendering.md; inside faces lie behind the outside ones) and the normals
+// nearly (only the tessellation differs, which moves interpolated normals by up to ~20 steps; an inside face's
 // normal would point the other way).
 TEST(Mirror, MirroredSceneFileLooksLikeItsUnmirroredTwin) {
   const fw::scene::Scene mirrored =

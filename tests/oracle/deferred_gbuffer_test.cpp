@@ -113,7 +113,7 @@ TEST_P(DeferredGBuffer, EveryAttachmentMatchesTheReferenceWithinItsFormatsRoundi
     exactPixels += exact;
   }
   ASSERT_GT(covered, std::size_t{w} * h / 10) << "set-up: the scene should cover the image";
-  // Allowed: 0.2% of the covered pixels (DESIGN.md's coverage share), where a pixel centre within
+  // Allowed: 0.2% of the covered pixels (docs/rendering.md's coverage share), where a pixel centre within
   // float error of an edge or a depth tie lets another triangle or surface win on one side.
   const std::string counts = "of " + std::to_string(covered) + " covered pixels: position off at " +
                              std::to_string(positionOff) + ", normal " + std::to_string(normalOff) + ", albedo " +

@@ -1,5 +1,5 @@
 // The Vulkan renderer (fw::render::renderOffscreen, lavapipe on CI, validation layer on) against the
-// CPU shading reference, pixel by pixel, with DESIGN.md's tolerance unless a test states a tighter
+// CPU shading reference, pixel by pixel, with the tolerance of docs/rendering.md unless a test states a tighter
 // one: every shipped scene in every view at a small and an odd size, several in-range lights of
 // different colours, a camera of aspect 2.67, a stretched texture; plus two properties of the GPU
 // image itself: the top-left rule on edges through pixel centres, and light additivity in linear

@@ -2,7 +2,7 @@
 // deferred G-buffer and on scenes written to be unseen by the renderers (lavapipe on CI, validation
 // layer on: any message fails), plus properties checked against values computed here:
 //   - every built deferred mode on the textured scenes many_lights and checks/hard_cases, composite,
-//     at 333x217 and 160x120 (DESIGN.md's tolerance; 99.20% and 99.29% within 2 steps before colour
+//     at 333x217 and 160x120 (the tolerance of docs/rendering.md; 99.20% and 99.29% within 2 steps before colour
 //     textures were decoded exactly, fw::gpu::Texture);
 //   - scenes/checks/{inside_volumes, small_lights, transforms, grazing} in every built mode and view
 //     at the odd size 97x61 (issue 8's unseen cases: the camera inside light volumes, lights on and
@@ -227,7 +227,7 @@ class SubpassGBuffer : public ModesFixture, public ::testing::WithParamInterface
 // textures are decoded exactly; before that, 39% of many_lights' covered pixels had a byte one step
 // off); position and normal are bit-exact nearly everywhere (the shader rounds to half itself) and
 // within one half-float step elsewhere (a value within float error of a rounding tie); depth within
-// float error. Allowed exceptions: 0.2% of the covered pixels (DESIGN.md's coverage share), where a
+// float error. Allowed exceptions: 0.2% of the covered pixels (docs/rendering.md's coverage share), where a
 // pixel centre within float error of an edge or a depth tie lets another surface win.
 TEST_P(SubpassGBuffer, AttachmentsAndDepthEqualTheReferencesStoredValues) {
   const scene::Scene s = scene::loadScene(scenePath(GetParam()));
