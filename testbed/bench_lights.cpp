@@ -185,9 +185,8 @@ struct LightBox {
 /// four corner rays of the view frustum meet the plane y = 0.
 LightBox visibleFloor(const fw::scene::Camera& camera, double aspect) {
   const glm::dvec3 eye(camera.position);
-  const glm::dvec3 f = glm::normalize(glm::dvec3(camera.target) - eye);
-  const glm::dvec3 s = glm::normalize(glm::cross(f, glm::dvec3(camera.up)));
-  const glm::dvec3 u = glm::cross(s, f);
+  const fw::scene::CameraBasis basis = camera.basis();
+  const glm::dvec3 &f = basis.forward, &s = basis.right, &u = basis.up;
   const double ty = std::tan(glm::radians(double(camera.fovYDegrees)) / 2.0), tx = ty * aspect;
   LightBox box{glm::vec3(1e30f), glm::vec3(-1e30f)};
   for (const double sx : {-1.0, 1.0}) {
@@ -822,7 +821,7 @@ int runBenchLights(BenchLightsArgs args) {
     refOptions.height = size.height;
     refOptions.fromGBuffer = true;
     refOptions.lighting = false;
-    const ref::Frame frame = ref::renderReference(scene, refOptions);
+    const ref::ReferenceImage frame = ref::renderReference(scene, refOptions);
     Coverage coverage;
     for (std::uint32_t i = 0; i < frame.gbuffer.position.size(); ++i) {
       if (frame.gbuffer.position[i].w != 0.0f) coverage.covered.push_back(i);
@@ -856,7 +855,7 @@ int runBenchLights(BenchLightsArgs args) {
               // The kernel's sums against the CPU reference lighting the same G-buffer in double.
               ref::Options lit = refOptions;
               lit.lighting = true;
-              const ref::Frame expected = ref::renderReference(scene, lit);
+              const ref::ReferenceImage expected = ref::renderReference(scene, lit);
               const std::vector<glm::vec4> sums = kernel->sums();
               double worst = 0.0;
               for (const std::uint32_t i : coverage.covered) {

@@ -84,7 +84,7 @@ TEST_P(DeferredGBuffer, EveryAttachmentMatchesTheReferenceWithinItsFormatsRoundi
   const scene::Scene s = scene::loadScene(std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes" / GetParam());
   constexpr std::uint32_t w = 160, h = 120;
   const Readback gpu = render(s, w, h);
-  const cs::Frame ref = cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
+  const cs::ReferenceImage ref = cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
   const cs::GBuffer& g = ref.gbuffer;
   ASSERT_EQ(gpu.position.size(), g.position.size());
   std::size_t covered = 0, coverageMismatch = 0, offPixels = 0, exactPixels = 0;
@@ -113,7 +113,7 @@ TEST_P(DeferredGBuffer, EveryAttachmentMatchesTheReferenceWithinItsFormatsRoundi
     exactPixels += exact;
   }
   ASSERT_GT(covered, std::size_t{w} * h / 10) << "set-up: the scene should cover the image";
-  // Allowed: 0.2% of the covered pixels (the coverage share of docs/rendering.md), where a pixel centre within
+  // Allowed: 0.2% of the covered pixels (docs/rendering.md's coverage share), where a pixel centre within
   // float error of an edge or a depth tie lets another triangle or surface win on one side.
   const std::string counts = "of " + std::to_string(covered) + " covered pixels: position off at " +
                              std::to_string(positionOff) + ", normal " + std::to_string(normalOff) + ", albedo " +

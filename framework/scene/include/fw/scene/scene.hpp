@@ -31,8 +31,8 @@ struct SceneError : fw::Error {
   std::vector<std::string> problems;
 };
 
-/// A model's collider: a real fw::collision value in the model's local space (the SHAPE of
-/// DESIGN.md, decoded by the shape codec; a fitted OBB's frame is its world matrix), ready to be
+/// A model's collider: a real fw::collision value in the model's local space (the shape of
+/// docs/formats.md, decoded by the shape codec; a fitted OBB's frame is its world matrix), ready to be
 /// placed per instance with placed().
 struct ModelCollider {
   collision::Collider shape;  ///< local space; shape.world places it inside the model
@@ -78,6 +78,13 @@ struct Technique {
   std::vector<Instance> instances;
 };
 
+/// A camera's orthonormal basis, in double (the rows of its right-handed look-at view).
+struct CameraBasis {
+  glm::dvec3 forward{0.0, 0.0, -1.0};  ///< normalize(target - position)
+  glm::dvec3 right{1.0, 0.0, 0.0};     ///< normalize(forward x up)
+  glm::dvec3 up{0.0, 1.0, 0.0};        ///< right x forward
+};
+
 struct Camera {
   glm::vec3 position{0.0f, 2.0f, 6.0f};
   glm::vec3 target{0.0f};
@@ -87,6 +94,8 @@ struct Camera {
   float farPlane = 100.0f;
   /// Right-handed look-at view matrix.
   [[nodiscard]] glm::mat4 view() const;
+  /// Forward, right and up from position, target and up, computed in double.
+  [[nodiscard]] CameraBasis basis() const;
   /// Vulkan clip space: Y down, depth 0..1.
   [[nodiscard]] glm::mat4 projection(float aspect) const;
 };
@@ -112,10 +121,12 @@ struct RenderSettings {
   std::uint32_t height = 600;
 };
 
-// The names of DESIGN.md's render modes and frame views, read by the Vulkan renderer, the CPU
-// shading reference and the commands alike (neither of the two renderers owns them).
+// The names of the render modes (docs/render-modes.md) and frame views (docs/rendering.md), read
+// by the Vulkan renderer, the CPU shading reference and the commands alike (neither of the two
+// renderers owns them).
 
-/// Every render mode, in DESIGN.md's order: forward, deferred, deferred-subpass, deferred-volumes, deferred-tiled.
+/// Every render mode, in the order of docs/render-modes.md: forward, deferred, deferred-subpass,
+/// deferred-volumes, deferred-tiled.
 [[nodiscard]] const std::vector<std::string>& renderModeNames();
 /// Every frame view, in the order of the shaders' kView* constants (forward_interface.glsl):
 /// composite, albedo, normal, position, depth, specular.
