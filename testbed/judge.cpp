@@ -324,40 +324,8 @@ int pluginPairs(const std::vector<fw::collision::Collider>& shapes, const std::s
                 std::chrono::milliseconds timeout) {
   const Impls impls = makeImpls({impl}, timeout);
   const auto tree = fw::collision::BroadPhase::build(shapes);
-  // Candidate pairs: a walk over pairs of nodes whose bounds overlap (explicit stack), then the
-  // leaves' own bounds - the pruning of BroadPhase::selfPairs, with the narrow phase left out.
-  const auto nodes = tree.nodes();
-  const auto order = tree.leafOrder();
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;
-  if (!nodes.empty()) {
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0, 0}};
-    const auto leavesOf = [&](const fw::collision::BvhNode& node) { return order.subspan(node.first, node.count); };
-    while (!stack.empty()) {
-      const auto [i, j] = stack.back();
-      stack.pop_back();
-      const auto& x = nodes[i];
-      const auto& y = nodes[j];
-      if (i != j && !x.bounds.overlaps(y.bounds)) continue;
-      if (x.isLeaf && y.isLeaf) {
-        const auto lx = leavesOf(x), ly = leavesOf(y);
-        for (std::size_t p = 0; p < lx.size(); ++p) {
-          for (std::size_t q = i == j ? p + 1 : 0; q < ly.size(); ++q) {
-            const std::uint32_t a = std::min(lx[p], ly[q]), b = std::max(lx[p], ly[q]);
-            if (tree.leafBounds(a).overlaps(tree.leafBounds(b))) candidates.emplace_back(a, b);
-          }
-        }
-      } else if (i == j) {
-        for (std::uint32_t p = 0; p < x.count; ++p) {
-          for (std::uint32_t q = p; q < x.count; ++q) stack.emplace_back(x.first + p, x.first + q);
-        }
-      } else if (!x.isLeaf && (y.isLeaf || x.count >= y.count)) {
-        for (std::uint32_t p = 0; p < x.count; ++p) stack.emplace_back(x.first + p, j);
-      } else {
-        for (std::uint32_t q = 0; q < y.count; ++q) stack.emplace_back(i, y.first + q);
-      }
-    }
-  }
-  std::sort(candidates.begin(), candidates.end());
+  // Candidate pairs (bounds only), sorted: what selfPairs would give the narrow phase.
+  const std::vector<fw::collision::LeafPair> candidates = tree.candidatePairs();
   std::vector<fw::plugin::ColliderPair> pairs;
   pairs.reserve(candidates.size());
   for (const auto& [a, b] : candidates) pairs.emplace_back(&shapes[a], &shapes[b]);

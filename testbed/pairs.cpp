@@ -29,7 +29,7 @@ int runPairs(const PairsArgs& args) {
     return testbed::pluginPairs(testbed::shape_io::readShapes(args.shapes), args.impl, args.json,
                                 std::chrono::milliseconds(args.pluginTimeoutMs));
   }
-  const auto impl = args.impl == "legacy" ? fw::collision::Impl::Legacy : fw::collision::Impl::Robust;
+  const auto impl = args.impl == "legacy" ? fw::collision::Algorithm::Legacy : fw::collision::Algorithm::Robust;
   const std::vector<fw::collision::Collider> shapes = testbed::shape_io::readShapes(args.shapes);
   const auto tree = fw::collision::BroadPhase::build(shapes);
   const auto pairs = tree.selfPairs(impl);

@@ -24,8 +24,7 @@ void Placement::update(std::span<const Collider> objects) {
   placed.resize(objects.size());
   for (std::size_t i = 0; i < objects.size(); ++i) {
     world[i] = glm::dmat4(objects[i].world);
-    placed[i] = fw::collision::PlacedCollider::place(objects[i], world[i]);
-    bounds[i] = fw::collision::worldBounds(objects[i], world[i]);
+    placed[i] = fw::collision::PlacedCollider::place(objects[i], world[i], bounds[i]);
   }
 }
 

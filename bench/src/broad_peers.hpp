@@ -40,10 +40,10 @@ struct Placement {
   /// The timed exact filter: the candidates that collide, in order (collideBatch, robust: the
   /// same test and the same batch as BroadPhase's).
   [[nodiscard]] const std::vector<fw::collision::LeafPair>& filter(std::span<const fw::collision::LeafPair> candidates);
-  /// The reference verdict for the untimed checks, one pair at a time through the dispatcher
-  /// (collidesWithPlaced, robust), independent of the batch.
+  /// The reference verdict for the untimed checks, one pair at a time through the checked door
+  /// (collidesWith, robust; each object placed by its own world matrix), independent of the batch.
   [[nodiscard]] bool collide(std::span<const fw::collision::Collider> objects, std::uint32_t a, std::uint32_t b) const {
-    return fw::collision::collidesWithPlaced(objects[a], world[a], objects[b], world[b], fw::collision::Impl::Robust);
+    return fw::collision::collidesWith(objects[a], objects[b], fw::collision::Algorithm::Robust);
   }
 
  private:

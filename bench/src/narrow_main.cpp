@@ -39,7 +39,7 @@ namespace {
 using bench::ColliderPair;
 using bench::PairSet;
 using bench::PairType;
-using fw::collision::Impl;
+using fw::collision::Algorithm;
 
 /// Pairs per collideBatch call in the batch row.
 constexpr std::size_t kBatchChunk = 1024;
@@ -112,13 +112,13 @@ struct SetData {
 void addRows(SetData& s) {
   const auto placed = std::make_shared<const bench::OursRobustPeer>(s.pairs);
   s.rows.push_back(streamRow("robust", placed));
-  s.rows.push_back(streamRow("collidesWith", std::make_shared<const bench::OursPeer>(s.pairs, Impl::Robust)));
+  s.rows.push_back(streamRow("collidesWith", std::make_shared<const bench::OursPeer>(s.pairs, Algorithm::Robust)));
   for (const bool compact : {false, true}) {
     const auto batch = std::make_shared<const bench::OursBatchPeer>(*placed, kBatchChunk, compact);
     s.rows.push_back({compact ? "batch_compact" : "batch", [b = batch.get()](std::size_t i) { return b->fullVerdict(i); },
                       [b = batch.get()](benchmark::State& st) { streamBatches(st, *b); }, batch});
   }
-  s.rows.push_back(streamRow("legacy", std::make_shared<const bench::OursPeer>(s.pairs, Impl::Legacy)));
+  s.rows.push_back(streamRow("legacy", std::make_shared<const bench::OursPeer>(s.pairs, Algorithm::Legacy)));
   if (!bench::peersCanTake(s.set)) return;
   switch (s.type) {
     case PairType::ObbObb:

@@ -51,14 +51,14 @@ namespace bench {
 /// Our dispatcher, robust or legacy, on the pair set as it is (validation included, as users call it).
 class OursPeer {
  public:
-  OursPeer(std::span<const ColliderPair> pairs, fw::collision::Impl impl) : pairs_(pairs), impl_(impl) {}
+  OursPeer(std::span<const ColliderPair> pairs, fw::collision::Algorithm impl) : pairs_(pairs), impl_(impl) {}
   [[nodiscard]] std::size_t size() const { return pairs_.size(); }
   /// Verdict of pair i.
   [[nodiscard]] bool test(std::size_t i) const { return fw::collision::collidesWith(pairs_[i].a, pairs_[i].b, impl_); }
 
  private:
   std::span<const ColliderPair> pairs_;
-  fw::collision::Impl impl_;
+  fw::collision::Algorithm impl_;
 };
 
 /// Our robust test on colliders placed once outside the timed loop (PlacedCollider: validated,

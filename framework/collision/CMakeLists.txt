@@ -1,14 +1,16 @@
 # fw::collision: shapes (point, sphere, aabb, obb, capsule, bvh), pairwise tests in two
-# implementations (robust, legacy), the Collider value and its dispatcher, and box fitting.
+# algorithms (robust, legacy), the Collider value and its dispatcher, the broad phase (BVH,
+# src/bvh/) and box fitting.
 # The params layout table and the one SHAPE/ray JSON codec (shape_layout.hpp, shape_codec.hpp;
 # shape_json.hpp for users of fw::json). No Vulkan: it builds and tests on any machine.
 # The batched box filter (src/batch_kernel.cpp) is compiled for every x86-64 SIMD target by Google
 # Highway (libhwy-dev) and picked at run time.
 find_package(hwy REQUIRED)
 fw_add_module(collision
-  SOURCES src/collider.cpp src/robust.cpp src/gjk.cpp src/legacy.cpp src/fit.cpp src/broad_phase.cpp
+  SOURCES src/collider.cpp src/dispatch.cpp src/robust.cpp src/gjk.cpp src/legacy.cpp src/fit.cpp
           src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp
           src/placed.cpp src/batch.cpp src/batch_kernel.cpp
+          src/broad_phase.cpp src/bvh/build.cpp src/bvh/sah_builder.cpp src/bvh/pair_cache.cpp src/bvh/ray_walk.cpp
   PUBLIC_DEPS fw_base glm::glm
   PRIVATE_DEPS fw_json Eigen3::Eigen hwy::hwy)
 # batch_kernel.cpp re-includes itself once per SIMD target (HWY_TARGET_INCLUDE names it from src/).

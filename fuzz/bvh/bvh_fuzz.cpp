@@ -232,11 +232,12 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
       fail("manual hierarchy query differs from collidesWith");
     }
     std::vector<LeafPair> expected;
+    std::vector<fw::collision::PlacedCollider> leaves;
+    for (std::uint32_t i = 0; i < manual.leafCount(); ++i)
+      leaves.push_back(fw::collision::PlacedCollider::place(manual.leafCollider(i), manual.leafWorld(i)));
     for (std::uint32_t i = 0; i < manual.leafCount(); ++i)
       for (std::uint32_t j = i + 1; j < manual.leafCount(); ++j)
-        if (fw::collision::collidesWithPlaced(manual.leafCollider(i), manual.leafWorld(i), manual.leafCollider(j),
-                                              manual.leafWorld(j), fw::collision::Impl::Robust))
-          expected.push_back({i, j});
+        if (fw::collision::collides(leaves[i], leaves[j])) expected.push_back({i, j});
     if (manual.selfPairs() != expected) fail("manual hierarchy selfPairs differ from brute force over its leaves");
     for (std::size_t r = 0; r < rays.size(); ++r) {
       const auto a = manual.closestHit(rays[r]);

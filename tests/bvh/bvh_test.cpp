@@ -537,7 +537,7 @@ TEST(BvhPairCache, RebuildOtherTreeAndLegacyAnswerAsWithoutCache) {
   const auto others = fw::cases::randomScene(800, 65);
   const auto otherTree = BroadPhase::build(others);
   EXPECT_EQ(otherTree.selfPairs(cache), bruteForcePairs(others, true));
-  EXPECT_EQ(tree.selfPairs(cache, Impl::Legacy), tree.selfPairs(Impl::Legacy));
+  EXPECT_EQ(tree.selfPairs(cache, Algorithm::Legacy), tree.selfPairs(Algorithm::Legacy));
   EXPECT_EQ(cache.fills(), 4u);
   // A copy of a tree refitted to other positions: same topology, the containment test decides.
   auto copy = tree;

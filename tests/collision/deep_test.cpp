@@ -23,7 +23,7 @@ namespace {
 
 using fw::collision::Collider;
 using fw::collision::collidesWith;
-using fw::collision::Impl;
+using fw::collision::Algorithm;
 
 /// Peak resident memory of this process so far, in MiB.
 double peakRssMiB() {
@@ -82,8 +82,8 @@ void checkChain(int depth, bool withOracle) {
   const Collider inside = Collider::point(glm::vec3(p));
   const Collider touching = Collider::sphere(glm::vec3(p) + glm::vec3(hx + 1.0f, 0, 0), 1.0f);
   const Collider apart = Collider::sphere(glm::vec3(p) + glm::vec3(hx + 1.25f, 0, 0), 1.0f);
-  for (Impl impl : {Impl::Robust, Impl::Legacy}) {
-    SCOPED_TRACE(impl == Impl::Robust ? "robust" : "legacy");
+  for (Algorithm impl : {Algorithm::Robust, Algorithm::Legacy}) {
+    SCOPED_TRACE(impl == Algorithm::Robust ? "robust" : "legacy");
     EXPECT_TRUE(collidesWith(chain.root, inside, impl));
     EXPECT_TRUE(collidesWith(inside, chain.root, impl));
     EXPECT_EQ(collidesWith(chain.root, touching, impl), collidesWith(chain.flatLeaf, touching, impl));
@@ -169,7 +169,7 @@ TEST(DeepNesting, WideLevelsPruneAndAnswerRight) {
   const Collider sideHit = Collider::sphere({0, 52.0f, 700.0f}, 1.0f);   // touches the sphere of level 699
   const Collider sideMiss = Collider::sphere({0, 52.5f, 700.0f}, 1.0f);
   const Collider bottom = Collider::point({0, 0, static_cast<float>(depth)});
-  for (Impl impl : {Impl::Robust, Impl::Legacy}) {
+  for (Algorithm impl : {Algorithm::Robust, Algorithm::Legacy}) {
     EXPECT_TRUE(collidesWith(node, bottom, impl));
     EXPECT_FALSE(collidesWith(node, Collider::point({0, 0, depth + 0.5f}), impl));
     EXPECT_FALSE(collidesWith(node, sideMiss, impl));

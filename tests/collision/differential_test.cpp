@@ -38,7 +38,7 @@ TEST_P(Differential, RobustAgreesWithOracleOutsideBand) {
   for (int i = 0; i < kPairsPerFamily; ++i) {
     const Case c = fw::cases::generateCase(draw, family);
     const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
-    const bool robust = collidesWith(c.a, c.b, Impl::Robust);
+    const bool robust = collidesWith(c.a, c.b, Algorithm::Robust);
     hits += v.collides;
     band += v.inBand;
     if (robust != v.collides && !v.inBand) {

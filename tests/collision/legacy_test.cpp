@@ -13,13 +13,13 @@ namespace {
 
 using fw::collision::Collider;
 using fw::collision::collidesWith;
-using fw::collision::Impl;
+using fw::collision::Algorithm;
 
 const glm::mat4 kId(1.0f);
 
 bool legacyWrong(const Collider& a, const Collider& b) {
   const oracle::cgal::Verdict v = oracle::cgal::judge(a, b);
-  return !v.inBand && collidesWith(a, b, Impl::Legacy) != v.collides;
+  return !v.inBand && collidesWith(a, b, Algorithm::Legacy) != v.collides;
 }
 
 glm::mat4 shearXY() {
@@ -32,7 +32,7 @@ glm::mat4 shearXY() {
 void expectContactOnlyLegacyMisses(const Collider& a, const Collider& b) {
   EXPECT_TRUE(oracle::cgal::judge(a, b).collides);
   EXPECT_TRUE(legacyWrong(a, b));
-  EXPECT_TRUE(collidesWith(a, b, Impl::Robust));
+  EXPECT_TRUE(collidesWith(a, b, Algorithm::Robust));
 }
 
 TEST(Legacy, SphereObbClampingFailsUnderShear) {
@@ -94,8 +94,8 @@ TEST(Legacy, WrongCountsOnTheGeneratorFamilies) {
       const fw::cases::Case c = fw::cases::generateCase(draw, family);
       const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
       if (v.inBand) continue;
-      wrong += collidesWith(c.a, c.b, Impl::Legacy) != v.collides;
-      const bool robustWrong = collidesWith(c.a, c.b, Impl::Robust) != v.collides;
+      wrong += collidesWith(c.a, c.b, Algorithm::Legacy) != v.collides;
+      const bool robustWrong = collidesWith(c.a, c.b, Algorithm::Robust) != v.collides;
       EXPECT_FALSE(robustWrong) << "robust is wrong: " << fw::cases::formatCase(c);
       robustTotal += robustWrong;
     }

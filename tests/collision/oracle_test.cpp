@@ -13,7 +13,7 @@
 namespace {
 
 using fw::collision::collidesWith;
-using fw::collision::Impl;
+using fw::collision::Algorithm;
 using oracle::cgal::Method;
 using fw::cases::Case;
 
@@ -35,7 +35,7 @@ TEST(OracleCertificates, FarNearParallelObbSphereIsSettledWithoutTheQp) {
   EXPECT_GT(after.certified, before.certified);
   // The reference: the robust collider, whose answer is right outside the band.
   ASSERT_FALSE(v.inBand);
-  EXPECT_EQ(v.collides, collidesWith(c.a, c.b, Impl::Robust));
+  EXPECT_EQ(v.collides, collidesWith(c.a, c.b, Algorithm::Robust));
   EXPECT_EQ(v.collides, oracle::cgal::judge(c.b, c.a).collides);
 }
 
@@ -49,7 +49,7 @@ TEST(OracleCertificates, FarNearParallelCasesRarelyReachTheQp) {
   for (int i = 0; i < 3000; ++i) {
     const Case c = fw::cases::generateCase(draw, 2);
     const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
-    if (v.collides != collidesWith(c.a, c.b, Impl::Robust) && !v.inBand && ++wrong == 1) {
+    if (v.collides != collidesWith(c.a, c.b, Algorithm::Robust) && !v.inBand && ++wrong == 1) {
       firstWrong = fw::cases::formatCase(c);
     }
   }

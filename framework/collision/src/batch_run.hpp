@@ -1,5 +1,5 @@
-// Internal: the batch loop of collideBatch (batch.cpp) and of the broad phase's leaf stage
-// (broad_phase.cpp, which keeps its leaves' compact boxes in its own node order). Box pairs are
+// Internal: the batch loop of collideBatch (batch.cpp; the broad phase's narrow stage calls
+// collideBatch over its leaves' BoxBatch, kept in node order). Box pairs are
 // gathered, 16 at a time, into a structure-of-arrays block for the float filter (batch_kernel.cpp);
 // the lanes it cannot decide and every other pair type take the scalar collides(), so every
 // verdict is the scalar one.

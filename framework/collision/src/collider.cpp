@@ -1,17 +1,9 @@
-// Collider construction, validation, world bounds and the dispatcher.
-//
-// Dispatch: one 6x6 table per implementation, generated from one template (no per-pair switch
-// cases). Each leaf pair is first put in a canonical order (by type, then by parameters and world
-// matrix), so collidesWith(a, b) and collidesWith(b, a) run the very same computation and are
-// exactly symmetric. BVHs are walked with explicit stacks (tree_walk.hpp; no recursion on depth):
-// robust ORs over all leaf pairs, matrices composed in double; legacy prunes each BVH node with its
-// aggregate world bounds first, as the course did (bounds computed once per tree, linear time).
+// The children of a Collider (copied and freed without recursion), validation, world bounds and
+// the flattened trees of the legacy walk. The dispatcher (collidesWith) is in dispatch.cpp.
 #include "fw/collision/collider.hpp"
 
 #include "fw/collision/pair_tests.hpp"
-#include "fw/collision/placed.hpp"
 #include "fw/base/error.hpp"
-#include "legacy.hpp"
 #include "tree_walk.hpp"
 
 #include <algorithm>
@@ -97,6 +89,37 @@ ColliderChildren& ColliderChildren::operator=(ColliderChildren&& other) noexcept
 
 ColliderChildren::~ColliderChildren() { freeIteratively(*this); }
 
+void detail::checkNode(const Collider& c) {
+  auto fail = [&](const std::string& problem) {
+    throw fw::Error(std::string(shapeTypeName(c.type)) + " collider: " + problem);
+  };
+  for (int i = 0; i < paramCount(c.type); ++i) {
+    if (!std::isfinite(c.params[i])) fail("params[" + std::to_string(i) + "] is NaN or infinite");
+  }
+  if (std::string problem = detail::worldMatrixProblem(c.world); !problem.empty()) fail(problem);
+  if ((c.type == ShapeType::Sphere && c.params[3] < 0.0f) || (c.type == ShapeType::Capsule && c.params[6] < 0.0f)) {
+    fail("negative radius");
+  }
+  if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
+    for (int i = 0; i < 3; ++i) {
+      if (c.params[i] > c.params[i + 3]) {
+        fail("min > max on axis " + std::to_string(i) + " (params are [xmin, ymin, zmin, xmax, ymax, zmax])");
+      }
+    }
+  }
+  if (c.type != ShapeType::Bvh && !c.children.empty()) fail("only a bvh has children");
+}
+
+void detail::checkFloatRange(const Collider& c, const Aabb& bounds) {
+  for (int i = 0; i < 3 && !bounds.isEmpty(); ++i) {
+    if (!std::isfinite(bounds.min[i]) || !std::isfinite(bounds.max[i])) {
+      throw fw::Error(std::string(shapeTypeName(c.type)) +
+                      " collider: its world bounds leave the float range (|coordinate| > 3.4e38 on axis " +
+                      std::to_string(i) + "); float bounds (the broad phase, ray pruning) cannot hold them");
+    }
+  }
+}
+
 void validate(const Collider& root) {
   // Explicit stack (a tree may nest 100,000 levels), inline for shallow trees: this runs on every
   // collidesWith call.
@@ -104,145 +127,12 @@ void validate(const Collider& root) {
   stack.push(&root);
   while (!stack.empty()) {
     const Collider& c = *stack.pop();
-    auto fail = [&](const std::string& problem) {
-      throw fw::Error(std::string(shapeTypeName(c.type)) + " collider: " + problem);
-    };
-    for (int i = 0; i < paramCount(c.type); ++i) {
-      if (!std::isfinite(c.params[i])) fail("params[" + std::to_string(i) + "] is NaN or infinite");
-    }
-    if (std::string problem = detail::worldMatrixProblem(c.world); !problem.empty()) fail(problem);
-    if ((c.type == ShapeType::Sphere && c.params[3] < 0.0f) || (c.type == ShapeType::Capsule && c.params[6] < 0.0f)) {
-      fail("negative radius");
-    }
-    if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
-      for (int i = 0; i < 3; ++i) {
-        if (c.params[i] > c.params[i + 3]) {
-          fail("min > max on axis " + std::to_string(i) + " (params are [xmin, ymin, zmin, xmax, ymax, zmax])");
-        }
-      }
-    }
-    if (c.type != ShapeType::Bvh && !c.children.empty()) fail("only a bvh has children");
+    detail::checkNode(c);
     for (auto it = c.children.rbegin(); it != c.children.rend(); ++it) stack.push(&*it);
   }
 }
 
 namespace {
-
-/// A test between two placed non-bvh leaves.
-using PairFn = bool (*)(const Collider&, const glm::dmat4&, const Collider&, const glm::dmat4&);
-constexpr int kLeafTypeCount = kShapeTypeCount - 1;  // every type but bvh
-
-template <ShapeType T>
-auto placedLegacy(const Collider& c, const glm::dmat4& w) {
-  const glm::mat4 wf(w);
-  if constexpr (T == ShapeType::Point) return legacy::place(c.asPoint(), wf);
-  else if constexpr (T == ShapeType::Sphere) return legacy::place(c.asSphere(), wf);
-  else if constexpr (T == ShapeType::Aabb) return legacy::place(c.asAabb(), wf);
-  else return legacy::place(c.asObb(), wf);
-}
-
-/// The placed forms' test (placed.cpp): the very computation collides() runs on PlacedColliders.
-template <ShapeType A, ShapeType B>
-bool robustPair(const Collider& a, const glm::dmat4& wa, const Collider& b, const glm::dmat4& wb) {
-  return collides(PlacedCollider::placeForm(a, wa), PlacedCollider::placeForm(b, wb));
-}
-
-template <ShapeType A, ShapeType B>
-bool legacyPair(const Collider& a, const glm::dmat4& wa, const Collider& b, const glm::dmat4& wb) {
-  if constexpr (A == ShapeType::Capsule || B == ShapeType::Capsule) return robustPair<A, B>(a, wa, b, wb);
-  else if constexpr (A <= B) return legacy::test(placedLegacy<A>(a, wa), placedLegacy<B>(b, wb));
-  else return legacy::test(placedLegacy<B>(b, wb), placedLegacy<A>(a, wa));
-}
-
-template <int... Is>
-constexpr std::array<PairFn, kLeafTypeCount * kLeafTypeCount> robustTable(std::integer_sequence<int, Is...>) {
-  return {&robustPair<static_cast<ShapeType>(Is / kLeafTypeCount), static_cast<ShapeType>(Is % kLeafTypeCount)>...};
-}
-template <int... Is>
-constexpr std::array<PairFn, kLeafTypeCount * kLeafTypeCount> legacyTable(std::integer_sequence<int, Is...>) {
-  return {&legacyPair<static_cast<ShapeType>(Is / kLeafTypeCount), static_cast<ShapeType>(Is % kLeafTypeCount)>...};
-}
-
-constexpr auto kRobust = robustTable(std::make_integer_sequence<int, kLeafTypeCount * kLeafTypeCount>{});
-constexpr auto kLegacy = legacyTable(std::make_integer_sequence<int, kLeafTypeCount * kLeafTypeCount>{});
-
-/// Strict order on placed colliders: type, then the bytes of the params and of the matrix.
-bool before(const Collider& a, const glm::dmat4& wa, const Collider& b, const glm::dmat4& wb) {
-  if (a.type != b.type) return a.type < b.type;
-  const int p = std::memcmp(a.params.data(), b.params.data(), sizeof(float) * a.params.size());
-  if (p != 0) return p < 0;
-  return std::memcmp(&wa, &wb, sizeof(glm::dmat4)) < 0;
-}
-
-/// Two placed non-bvh leaves, put in the canonical order first, so that (a, b) and (b, a) run the
-/// very same computation.
-bool leafPair(const Collider& a, const glm::dmat4& wa, const Collider& b, const glm::dmat4& wb, Impl impl) {
-  const bool swap = before(b, wb, a, wa);
-  const Collider& x = swap ? b : a;
-  const Collider& y = swap ? a : b;
-  const glm::dmat4& wx = swap ? wb : wa;
-  const glm::dmat4& wy = swap ? wa : wb;
-  const auto& table = impl == Impl::Robust ? kRobust : kLegacy;
-  return table[static_cast<int>(x.type) * kLeafTypeCount + static_cast<int>(y.type)](x, wx, y, wy);
-}
-
-/// The course's walk of a flattened tree: every bvh node is first tested as its aggregate AABB (an
-/// aabb collider, identity world) with `keepNode` and its subtree skipped on a miss (an empty node
-/// is skipped too); true at the first leaf for which `leafHits(node)` is true.
-template <class KeepNode, class LeafHits>
-bool anyLeafOfPrunedTree(const std::vector<detail::FlatNode>& tree, KeepNode keepNode, LeafHits leafHits) {
-  std::size_t i = 0;
-  while (i < tree.size()) {
-    const detail::FlatNode& node = tree[i];
-    if (node.collider->type == ShapeType::Bvh) {
-      i = !node.bounds.isEmpty() && keepNode(Collider::aabb(node.bounds.min, node.bounds.max)) ? i + 1 : node.end;
-      continue;
-    }
-    if (leafHits(node)) return true;
-    ++i;
-  }
-  return false;
-}
-
-/// The course's BVH test of one placed leaf against a flattened tree: bvh nodes pruned by their
-/// aggregate box against the leaf, the remaining leaves tested directly.
-bool legacyLeafVsTree(const Collider& leaf, const glm::dmat4& wl, const std::vector<detail::FlatNode>& tree) {
-  return anyLeafOfPrunedTree(
-      tree, [&](const Collider& box) { return leafPair(box, glm::dmat4(1.0), leaf, wl, Impl::Legacy); },
-      [&](const detail::FlatNode& node) { return leafPair(*node.collider, node.world, leaf, wl, Impl::Legacy); });
-}
-
-/// legacy with at least one bvh. Against a leaf: legacyLeafVsTree. Two bvhs: the first (in the
-/// canonical order, so the answer is symmetric) is walked node by node; each of its bvh nodes is
-/// pruned by its aggregate box against the second tree's aggregate box, each of its leaves tested
-/// against the second tree as above (linear in the first tree's nodes plus its leaves times the
-/// second's nodes: a deep chain against a deep chain stays linear).
-bool legacyTree(const Collider& a, const glm::dmat4& wa, const Collider& b, const glm::dmat4& wb) {
-  const bool swap = before(b, wb, a, wa);
-  const Collider& x = swap ? b : a;
-  const Collider& y = swap ? a : b;
-  const glm::dmat4& wx = swap ? wb : wa;
-  const glm::dmat4& wy = swap ? wa : wb;
-  if (x.type != ShapeType::Bvh) return legacyLeafVsTree(x, wx, detail::flatten(y, wy));
-  if (y.type != ShapeType::Bvh) return legacyLeafVsTree(y, wy, detail::flatten(x, wx));
-  const std::vector<detail::FlatNode> tx = detail::flatten(x, wx), ty = detail::flatten(y, wy);
-  if (ty[0].bounds.isEmpty()) return false;
-  const Collider boxY = Collider::aabb(ty[0].bounds.min, ty[0].bounds.max);
-  return anyLeafOfPrunedTree(
-      tx, [&](const Collider& box) { return leafPair(box, glm::dmat4(1.0), boxY, glm::dmat4(1.0), Impl::Legacy); },
-      [&](const detail::FlatNode& node) { return legacyLeafVsTree(*node.collider, node.world, ty); });
-}
-
-bool dispatch(const Collider& a, const glm::dmat4& wa, const Collider& b, const glm::dmat4& wb, Impl impl) {
-  if (a.type != ShapeType::Bvh && b.type != ShapeType::Bvh) return leafPair(a, wa, b, wb, impl);
-  if (impl == Impl::Legacy) return legacyTree(a, wa, b, wb);
-  // robust: a bvh collides iff one of its leaves does; OR over all leaf pairs, each pair ordered.
-  return detail::anyLeaf(a, wa, [&](const Collider& la, const glm::dmat4& wla) {
-    return detail::anyLeaf(b, wb, [&](const Collider& lb, const glm::dmat4& wlb) {
-      return leafPair(la, wla, lb, wlb, Impl::Robust);
-    });
-  });
-}
 
 /// Outward rounding of double bounds to float (infinite where the bounds leave the float range).
 Aabb toFloatOutward(const glm::dvec3& lo, const glm::dvec3& hi) {
@@ -292,15 +182,15 @@ std::vector<FlatNode> flatten(const Collider& root, const glm::dmat4& world) {
   std::vector<FlatNode> out;
   // Pre-order with an explicit stack of (flat index, next child); `end` is set when a node's last
   // child is done.
-  struct Frame {
+  struct StackEntry {
     std::uint32_t index;
     std::size_t next;
   };
-  std::vector<Frame> stack;
+  std::vector<StackEntry> stack;
   out.push_back({&root, world, 0, Aabb::empty()});
   if (root.type == ShapeType::Bvh) stack.push_back({0, 0});
   while (!stack.empty()) {
-    Frame& top = stack.back();
+    StackEntry& top = stack.back();
     const Collider& node = *out[top.index].collider;
     if (top.next == node.children.size()) {
       out[top.index].end = static_cast<std::uint32_t>(out.size());
@@ -327,31 +217,12 @@ std::vector<FlatNode> flatten(const Collider& root, const glm::dmat4& world) {
 
 }  // namespace detail
 
-bool collidesWithPlaced(const Collider& a, const glm::dmat4& worldA, const Collider& b, const glm::dmat4& worldB,
-                        Impl impl) {
-  return dispatch(a, worldA, b, worldB, impl);
-}
-
-bool collidesWith(const Collider& a, const Collider& b, Impl impl) {
-  validate(a);
-  validate(b);
-  return dispatch(a, glm::dmat4(a.world), b, glm::dmat4(b.world), impl);
-}
-
 Aabb worldBounds(const Collider& c, const glm::dmat4& w) {
   Aabb out = Aabb::empty();
   detail::forEachLeaf(c, w, [&](const Collider& leaf, const glm::dmat4& wl) {
     out = out.unite(detail::leafBoundsUnchecked(leaf, wl));
   });
-  // Float bounds cannot hold world coordinates beyond the float range (finite inputs can reach
-  // ~1e77): refused rather than returned as +-inf.
-  for (int i = 0; i < 3 && !out.isEmpty(); ++i) {
-    if (!std::isfinite(out.min[i]) || !std::isfinite(out.max[i])) {
-      throw fw::Error(std::string(shapeTypeName(c.type)) +
-                      " collider: its world bounds leave the float range (|coordinate| > 3.4e38 on axis " +
-                      std::to_string(i) + "); float bounds (the broad phase, ray pruning) cannot hold them");
-    }
-  }
+  detail::checkFloatRange(c, out);
   return out;
 }
 

@@ -7,7 +7,7 @@
 //   lower bound: dist(A, B) >= v.w / |v|,  w = s_D(-v)   (the plane through w normal to v bounds D)
 // so the decision "dist <= R" is made as soon as one bound settles it. When the bounds meet to within
 // kGapTolerance * scale (scale = largest |coordinate| + 1) the upper bound decides: the answer can
-// then only be wrong in that sliver, ~1e-10 of the band of DESIGN.md. Everything is in double
+// then only be wrong in that sliver, ~1e-10 of the band (docs/collision.md). Everything is in double
 // precision from float inputs (products of floats are exact in double).
 #include "fw/collision/pair_tests.hpp"
 

@@ -1,4 +1,5 @@
-// The course module's published algorithms (thesis section 3.3.2 and appendix A), reproduced from
+// The course module's published algorithms (the course framework's write-up: its OBB tests and
+// their appendix; docs/collision.md, "Legacy and robust"), reproduced from
 // their description in float, so that their errors can be shown against the oracle:
 //  - SAT: the 8 corners of each box projected on 15 normalised axes, near-zero axes skipped;
 //  - OBB-OBB: the second box moved into the first box's local space (inverse world matrix), where

@@ -1,4 +1,5 @@
-// Placing colliders once, and the pair test of placed forms (the robust dispatcher's leaf stage).
+// Placing colliders once (validation, placement and world bounds in one walk), and the pair test
+// of placed forms (the robust dispatcher's leaf stage).
 #include "fw/collision/placed.hpp"
 
 #include "fw/base/error.hpp"
@@ -65,25 +66,35 @@ PlacedCollider::Form PlacedCollider::placeForm(const Collider& c, const glm::dma
 }
 
 PlacedCollider PlacedCollider::place(const Collider& collider) {
-  validate(collider);  // checks collider.world too: no second check of the same matrix
-  return placeValidated(collider, glm::dmat4(collider.world));
+  // validation checks collider.world: no second check of the same matrix
+  return placeWalk(collider, glm::dmat4(collider.world), nullptr);
 }
 
 PlacedCollider PlacedCollider::place(const Collider& collider, const glm::dmat4& world) {
-  validate(collider);
   checkWorld(collider, world);
-  return placeValidated(collider, world);
+  return placeWalk(collider, world, nullptr);
 }
 
-PlacedCollider PlacedCollider::placeValidated(const Collider& collider, const glm::dmat4& world) {
+PlacedCollider PlacedCollider::place(const Collider& collider, const glm::dmat4& world, Aabb& bounds) {
+  checkWorld(collider, world);
+  Aabb b = Aabb::empty();
+  PlacedCollider out = placeWalk(collider, world, &b);
+  detail::checkFloatRange(collider, b);
+  bounds = b;
+  return out;
+}
+
+PlacedCollider PlacedCollider::placeWalk(const Collider& collider, const glm::dmat4& world, Aabb* bounds) {
+  // The same walk (and so the same composed matrices) as collidesWith's; every node is checked as
+  // validate() checks it, in the same order, before any verdict can use it.
   PlacedCollider out;
-  if (collider.type != ShapeType::Bvh) {
-    out.form_ = placeForm(collider, world);
-    return out;
-  }
-  // The same walk (and so the same composed matrices) as collidesWith's.
-  auto leaves = std::make_shared<std::vector<PlacedCollider>>();
-  detail::forEachLeaf(collider, world, [&](const Collider& leaf, const glm::dmat4& w) {
+  auto leaves = collider.type == ShapeType::Bvh ? std::make_shared<std::vector<PlacedCollider>>() : nullptr;
+  detail::forEachLeafEntering(collider, world, detail::checkNode, [&](const Collider& leaf, const glm::dmat4& w) {
+    if (bounds != nullptr) *bounds = bounds->unite(detail::leafBoundsUnchecked(leaf, w));
+    if (!leaves) {
+      out.form_ = placeForm(leaf, w);
+      return;
+    }
     PlacedCollider placed;
     placed.form_ = placeForm(leaf, w);
     leaves->push_back(std::move(placed));

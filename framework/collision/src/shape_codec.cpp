@@ -1,8 +1,8 @@
 // The shape and ray codec (shape_codec.hpp, shape_json.hpp).
 //
-// Decoding walks the SHAPE tree with an explicit stack of frames, one per node, kept in a deque so
-// that each frame's JSON path can point at its parent's (the path is printed only when a problem is
-// reported). A bvh's children vector is sized once before its children are decoded, so the frames
+// Decoding walks the SHAPE tree with an explicit stack of entries, one per node, kept in a deque so
+// that each entry's JSON path can point at its parent's (the path is printed only when a problem is
+// reported). A bvh's children vector is sized once before its children are decoded, so the entries
 // can hold pointers to their output Collider.
 #include "fw/collision/shape_json.hpp"
 
@@ -60,7 +60,7 @@ std::string article(std::string_view name) {
   return (name == "aabb" || name == "obb") ? "an " + std::string(name) : "a " + std::string(name);
 }
 
-struct Frame {
+struct DecodeEntry {
   const Json* node;
   Collider* out;
   Path path;
@@ -69,7 +69,7 @@ struct Frame {
 };
 
 /// Decodes one node into *f.out (not its children); returns the children array to descend into.
-const Json* decodeNode(Reader& r, Frame& f, const NumberRule& rule, const ShapeOptions& options,
+const Json* decodeNode(Reader& r, DecodeEntry& f, const NumberRule& rule, const ShapeOptions& options,
                        const ShapeNodeHook& onNode) {
   const Json& v = *f.node;
   Collider& c = *f.out;
@@ -237,22 +237,22 @@ std::optional<Collider> readShape(Reader& reader, const Json& value, const Path&
   const std::size_t before = reader.count();
   const NumberRule rule(options.maxMagnitude);
   Collider root;
-  std::deque<Frame> frames;
+  std::deque<DecodeEntry> entries;
   std::vector<std::size_t> todo;
-  frames.push_back(Frame{&value, &root, path, {}, 0});
-  frames.back().children = Path(frames.back().path, "children");
+  entries.push_back(DecodeEntry{&value, &root, path, {}, 0});
+  entries.back().children = Path(entries.back().path, "children");
   todo.push_back(0);
   while (!todo.empty()) {
-    Frame& f = frames[todo.back()];
+    DecodeEntry& f = entries[todo.back()];
     todo.pop_back();
     const Json* kids = decodeNode(reader, f, rule, options, onNode);
     if (kids == nullptr) continue;
     f.out->children.resize(kids->size());
     // Pushed last to first, so the first child is decoded next: problems come in document order.
     for (std::size_t i = kids->size(); i-- > 0;) {
-      frames.push_back(Frame{&(*kids)[i], &f.out->children[i], Path(f.children, i), {}, f.depth + 1});
-      frames.back().children = Path(frames.back().path, "children");
-      todo.push_back(frames.size() - 1);
+      entries.push_back(DecodeEntry{&(*kids)[i], &f.out->children[i], Path(f.children, i), {}, f.depth + 1});
+      entries.back().children = Path(entries.back().path, "children");
+      todo.push_back(entries.size() - 1);
     }
   }
   if (reader.count() != before) return std::nullopt;

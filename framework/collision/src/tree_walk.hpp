@@ -2,7 +2,7 @@
 // levels deep, so nothing here recurses on the input's depth), and the inline-storage stack they use.
 //
 // Placement: a child is placed by parent world * child.world, composed in double, the same product
-// everywhere (dispatcher, world bounds, ray casts, the broad phase's manual hierarchies).
+// everywhere (dispatcher, placement, world bounds, ray casts, the broad phase's manual hierarchies).
 #pragma once
 
 #include "fw/collision/aabb.hpp"
@@ -37,6 +37,14 @@ template <class Matrix>
   }
   return {};
 }
+
+/// Throws fw::Error naming the problem unless this one node (not its children) is valid: finite
+/// params, a finite affine world matrix, radii >= 0, min <= max, children only on a bvh.
+void checkNode(const Collider& node);
+
+/// Throws fw::Error unless `bounds` (the float world bounds of `collider`) are finite: float bounds
+/// cannot hold world coordinates beyond the float range (finite inputs can reach ~1e77).
+void checkFloatRange(const Collider& collider, const Aabb& bounds);
 
 /// A LIFO stack with inline storage for the common depth; spills to the heap only beyond it. The
 /// inline slots are raw storage (nothing is initialised until pushed), so a stack that stays
@@ -75,27 +83,30 @@ class SmallStack {
   std::size_t size_ = 0;
 };
 
-/// Calls visit(leaf, world) for every non-bvh leaf under `root` placed by `world`, depth first,
-/// children in order; stops and returns true as soon as visit does. A non-bvh root is its own leaf.
-/// Memory: one frame per level of the current path (inline up to 16 levels).
-template <class Visit>
-bool anyLeaf(const Collider& root, const glm::dmat4& world, Visit&& visit) {
+/// Calls enter(node) for every node under `root` (bvh nodes included, root first) and
+/// visit(leaf, world) for every non-bvh leaf placed by `world`, depth first, children in order
+/// (pre-order); stops and returns true as soon as visit does. A non-bvh root is its own leaf.
+/// Memory: one stack entry per level of the current path (inline up to 16 levels).
+template <class Enter, class Visit>
+bool anyLeafEntering(const Collider& root, const glm::dmat4& world, Enter&& enter, Visit&& visit) {
+  enter(root);
   if (root.type != ShapeType::Bvh) return visit(root, world);
-  struct Frame {
+  struct StackEntry {
     const Collider* node;
     glm::dmat4 world;
     std::size_t next;  // the next child to visit
   };
-  SmallStack<Frame, 16> stack;
+  SmallStack<StackEntry, 16> stack;
   stack.push({&root, world, 0});
   while (!stack.empty()) {
-    Frame& top = stack.top();
+    StackEntry& top = stack.top();
     if (top.next == top.node->children.size()) {
       (void)stack.pop();
       continue;
     }
     const Collider& child = top.node->children[top.next++];
     const glm::dmat4 w = top.world * glm::dmat4(child.world);
+    enter(child);
     if (child.type == ShapeType::Bvh) {
       stack.push({&child, w, 0});  // `top` is not used after this (push may move it)
     } else if (visit(child, w)) {
@@ -105,13 +116,25 @@ bool anyLeaf(const Collider& root, const glm::dmat4& world, Visit&& visit) {
   return false;
 }
 
-/// Calls visit(leaf, world) for every non-bvh leaf, depth first.
+/// anyLeafEntering without a call per node.
 template <class Visit>
-void forEachLeaf(const Collider& root, const glm::dmat4& world, Visit&& visit) {
-  (void)anyLeaf(root, world, [&](const Collider& c, const glm::dmat4& w) {
+bool anyLeaf(const Collider& root, const glm::dmat4& world, Visit&& visit) {
+  return anyLeafEntering(root, world, [](const Collider&) {}, visit);
+}
+
+/// Calls enter(node) for every node and visit(leaf, world) for every non-bvh leaf, depth first.
+template <class Enter, class Visit>
+void forEachLeafEntering(const Collider& root, const glm::dmat4& world, Enter&& enter, Visit&& visit) {
+  (void)anyLeafEntering(root, world, enter, [&](const Collider& c, const glm::dmat4& w) {
     visit(c, w);
     return false;
   });
+}
+
+/// Calls visit(leaf, world) for every non-bvh leaf, depth first.
+template <class Visit>
+void forEachLeaf(const Collider& root, const glm::dmat4& world, Visit&& visit) {
+  forEachLeafEntering(root, world, [](const Collider&) {}, visit);
 }
 
 /// One node of a flattened tree: the collider, its composed world matrix, the index one past its

@@ -9,7 +9,7 @@ namespace {
 /// fw::collision's own pair tests.
 class Builtin final : public Implementation {
  public:
-  Builtin(std::string name, fw::collision::Impl impl) : name_(std::move(name)), impl_(impl) {}
+  Builtin(std::string name, fw::collision::Algorithm impl) : name_(std::move(name)), impl_(impl) {}
   const std::string& name() const override { return name_; }
   std::vector<Answer> answer(std::span<const ColliderPair> pairs) override {
     std::vector<Answer> out;
@@ -22,7 +22,7 @@ class Builtin final : public Implementation {
 
  private:
   std::string name_;
-  fw::collision::Impl impl_;
+  fw::collision::Algorithm impl_;
 };
 
 /// A plug-in in its worker process.
@@ -52,8 +52,8 @@ std::vector<Answer> Implementation::answerAll(std::span<const fw::cases::Case> c
 }
 
 std::unique_ptr<Implementation> makeImplementation(const std::string& spec, const WorkerOptions& options) {
-  if (spec == "robust") return std::make_unique<Builtin>(spec, fw::collision::Impl::Robust);
-  if (spec == "legacy") return std::make_unique<Builtin>(spec, fw::collision::Impl::Legacy);
+  if (spec == "robust") return std::make_unique<Builtin>(spec, fw::collision::Algorithm::Robust);
+  if (spec == "legacy") return std::make_unique<Builtin>(spec, fw::collision::Algorithm::Legacy);
   constexpr std::string_view kPrefix = "plugin:";
   if (spec.starts_with(kPrefix) && spec.size() > kPrefix.size()) {
     return std::make_unique<Plugin>(spec.substr(kPrefix.size()), options);

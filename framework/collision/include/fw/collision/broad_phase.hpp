@@ -1,44 +1,10 @@
 // The broad phase: a bounding volume hierarchy over colliders, its queries (one collider against
-// the tree, tree against tree, self-collision of one tree) and ray casts.
+// the tree, tree against tree, self-collision of one tree), the candidate pairs alone (bounds only,
+// no narrow phase) and ray casts. How it builds, refits, walks and caches: docs/broad-phase.md.
 //
-// Layout: a flat node array. Node 0 is the root; an inner node's children are `count` consecutive
-// nodes starting at `first` (always after their parent, so a reverse sweep refits bottom-up); a leaf
-// holds `count` leaf ids starting at leafOrder()[first]. Every node bound is the union of what it
-// holds (float world bounds, rounded outward by worldBounds(), so pruning never drops a pair or hit).
-//
-// Two ways to build:
-//  - BroadPhase::build(objects): binned SAH (16 bins, 3 axes) over the objects' world bounds; leaf id
-//    i is objects[i] (a bvh collider is one object, its own hierarchy is the narrow phase's business).
-//    rebuild(objects) / rebuild() make the same tree in place, reusing every array of the previous
-//    frame (no allocation once the arrays have grown). The split search is in float, four lanes
-//    at a time: one bin scale per node and axis (no division per item), as many bins as the node
-//    has items up to binCount, a branch-free partition into a second item buffer that gathers the
-//    children's bounds on the way (no separate pass per node). The top levels are split on the
-//    calling thread; every subtree of at most 4096 items is an independent task (on TBB when the
-//    library has it and BuildOptions::threads != 1), stitched in task order: the tree (nodes(),
-//    leafOrder()) is the same on any thread count.
-//  - BroadPhase::fromHierarchy(root): the course's manual nodes (a bvh Collider tree from the scene
-//    JSON) kept as they are; leaf ids number the non-bvh leaves in depth-first order.
-// Ownership: the tree refers to its colliders by stable id only. It owns a copy of each leaf's
-// collider (leaf id i is leafCollider(i)), so no pointer into the caller's vector is kept and a
-// vector that grows, moves or dies cannot leave it dangling. Motion goes in by id (setWorld) or as a
-// whole new span of the same objects (refit(objects)), or for manual trees as the moved hierarchy
-// (refit(root)); then every bound is recomputed bottom-up.
-//
-// Every walk uses an explicit stack (never recursion), so a manual hierarchy nested 100,000 levels
-// is walked too. The pair walks collect the leaf pairs whose bounds overlap into a reusable
-// per-thread buffer, without a branch per tested pair (leaf bounds are kept in node order, so the
-// walk reads them contiguously), then run the chosen narrow phase over that buffer in one pass:
-// robust (the default) through the batch filter over the leaves' compact boxes, also kept in node
-// order, with the leaves' PlacedColliders (each leaf placed once per build / refit, not per pair)
-// for what the filter leaves undecided; legacy through collidesWithPlaced. Results are sorted, so
-// they compare with brute force.
-// Small motion: selfPairs(cache) keeps, in a PairCache, the leaf pairs whose bounds grown by a
-// margin overlap; while every leaf stays inside its grown bounds, a frame re-tests only those
-// pairs (their current bounds, then the narrow phase) instead of walking the tree. Any pair whose
-// current bounds touch has touching grown bounds, so it is among them: the answer is selfPairs()'s.
-// Bounds are float: colliders whose world coordinates leave the float range are refused with
-// fw::Error (see worldBounds()).
+// Note: the tree refers to its colliders by leaf id only and owns a copy of each (leafCollider(i)),
+// so a caller's vector that grows, moves or dies cannot leave it dangling. Bounds are float:
+// colliders whose world coordinates leave the float range are refused with fw::Error.
 #pragma once
 
 #include "fw/collision/aabb.hpp"
@@ -57,7 +23,14 @@
 
 namespace fw::collision {
 
-/// One node of the flat array.
+namespace detail {
+struct BvhLeaf;    // a leaf's world matrix, bounds and placed collider (src/bvh/leaf.hpp)
+struct BuildItem;  // what the SAH build sorts (src/bvh/build_item.hpp)
+struct BuildTask;  // a subtree built as one task (src/bvh/build_item.hpp)
+}  // namespace detail
+
+/// One node of the flat array (node 0 is the root; an inner node's children are `count`
+/// consecutive nodes from `first`, always after their parent).
 struct BvhNode {
   Aabb bounds = Aabb::empty();  ///< union of the world bounds below (empty if nothing)
   std::uint32_t first = 0;      ///< inner: first child node; leaf: first slot of leafOrder()
@@ -65,7 +38,8 @@ struct BvhNode {
   bool isLeaf = true;           ///< leaf or inner node
 };
 
-/// Two colliding leaves: for selfPairs() a < b; for pairs(other) a is ours and b is other's.
+/// Two leaves, by leaf id: for selfPairs() and candidatePairs() a < b, both of this tree; for
+/// pairs(other) a is ours and b is other's.
 struct LeafPair {
   std::uint32_t a = 0;  ///< first leaf id
   std::uint32_t b = 0;  ///< second leaf id
@@ -80,8 +54,8 @@ struct RayHit {
 
 class BroadPhase;
 
-/// The candidate pairs selfPairs(cache) keeps between frames of small motion (see the file
-/// comment). It belongs to whichever tree last used it: a rebuilt tree, another tree, or a leaf
+/// The candidate pairs selfPairs(cache) keeps between frames of small motion (docs/broad-phase.md,
+/// "Pair cache"). It belongs to whichever tree last used it: a rebuilt tree, another tree, or a leaf
 /// that left its grown bounds makes the next selfPairs(cache) walk the tree again and refill it.
 class PairCache {
  public:
@@ -103,7 +77,7 @@ class PairCache {
   std::uint64_t tree_ = 0;                 // generation of the tree it was filled for (0: none)
   std::vector<Aabb> grown_;                // by leaf slot (position in leafOrder())
   std::vector<BvhNode> nodes_;             // the tree's nodes over the grown bounds (the walks' input)
-  std::vector<LeafPair> candidates_;       // slot pairs whose grown bounds touch
+  std::vector<IndexPair> candidates_;      // slot pairs whose grown bounds touch
   std::vector<std::uint32_t> escaped_;     // this frame's leaves outside their grown bounds
   std::vector<std::uint8_t> escapedMark_;  // by slot: 1 while escaped (all 0 between frames)
   std::size_t fills_ = 0, regrown_ = 0;
@@ -122,30 +96,17 @@ struct BuildOptions {
 /// True when the library was built with TBB (BuildOptions::threads other than 1 runs in parallel).
 [[nodiscard]] bool parallelBuildAvailable();
 
-namespace detail {
-/// What the SAH build sorts: a leaf's world bounds as two 16-byte rows (lo = min.xyz, hi =
-/// max.xyz; the 4th float of lo holds the leaf id's bits, hi[3] is 0), so that the build works on
-/// four lanes at a time.
-struct alignas(16) BuildItem {
-  float lo[4];  ///< min x, y, z; the leaf id (std::bit_cast)
-  float hi[4];  ///< max x, y, z; 0
-};
-/// A subtree built as one task: its root node in the tree's node array, its items, its depth.
-struct BuildTask {
-  std::uint32_t node = 0;   ///< root slot in nodes_
-  std::uint32_t begin = 0;  ///< first item
-  std::uint32_t end = 0;    ///< one past the last item
-  int depth = 0;            ///< depth of the root
-  Aabb bounds;              ///< union of its items' bounds
-  Aabb centroids;           ///< bounds of its items' centroids
-  int buffer = 0;           ///< which of the two item buffers holds its items
-};
-}  // namespace detail
-
 class BroadPhase {
  public:
   /// The empty tree: no leaves, every query answers nothing.
-  BroadPhase() = default;
+  BroadPhase();
+  /// Copies the tree (not its build scratch).
+  BroadPhase(const BroadPhase& other);
+  BroadPhase(BroadPhase&& other) noexcept;
+  /// Copies the tree (not its build scratch).
+  BroadPhase& operator=(const BroadPhase& other);
+  BroadPhase& operator=(BroadPhase&& other) noexcept;
+  ~BroadPhase();
 
   /// Binned-SAH tree over `objects` (validated; fw::Error on NaN/Inf etc.). Leaf id = index.
   [[nodiscard]] static BroadPhase build(std::span<const Collider> objects, const BuildOptions& options = {});
@@ -156,7 +117,8 @@ class BroadPhase {
   /// Rebuilds a build() tree over its own colliders at their current world matrices (after
   /// setWorld): the same tree as build() of those colliders.
   void rebuild(const BuildOptions& options = {});
-  /// The manual hierarchy of a bvh collider, node for node (a non-bvh root is a single leaf).
+  /// The manual hierarchy of a bvh collider, node for node (a non-bvh root is a single leaf); leaf
+  /// ids number the non-bvh leaves in depth-first order.
   [[nodiscard]] static BroadPhase fromHierarchy(const Collider& root);
 
   /// Moves leaf `id` of a build() tree: its collider's world matrix becomes `world` (validated);
@@ -172,15 +134,27 @@ class BroadPhase {
   /// For fromHierarchy trees: re-reads the moved hierarchy `root` (same tree shape), then refit().
   void refit(const Collider& root);
 
-  /// Ids of the leaves colliding with `collider` (its own world matrix), sorted.
-  [[nodiscard]] std::vector<std::uint32_t> query(const Collider& collider, Impl impl = Impl::Robust) const;
-  /// Every colliding pair of leaves of this tree, each once, a < b, sorted.
-  [[nodiscard]] std::vector<LeafPair> selfPairs(Impl impl = Impl::Robust) const;
-  /// selfPairs(impl), re-testing the pairs `cache` kept while every leaf stays inside its grown
-  /// bounds (small motion), else walking the tree and refilling `cache` first. Same answer.
-  [[nodiscard]] std::vector<LeafPair> selfPairs(PairCache& cache, Impl impl = Impl::Robust) const;
+  /// Ids of the leaves colliding with `collider` (placed by its own world matrix), sorted.
+  /// @param collider   the query (validated)
+  /// @param algorithm  whose pair tests answer
+  [[nodiscard]] std::vector<std::uint32_t> query(const Collider& collider,
+                                                 Algorithm algorithm = Algorithm::Robust) const;
+  /// Every pair of leaves whose world bounds (leafBounds()) overlap, each once, a < b, sorted: the
+  /// pairs selfPairs() gives to the narrow phase, without running it (only the bounding boxes).
+  [[nodiscard]] std::vector<LeafPair> candidatePairs() const;
+  /// Every colliding pair of leaves of this tree, each once, a < b, sorted: the candidate pairs
+  /// through the batched narrow phase (collideBatch) for Algorithm::Robust.
+  /// @param algorithm  whose pair tests answer
+  [[nodiscard]] std::vector<LeafPair> selfPairs(Algorithm algorithm = Algorithm::Robust) const;
+  /// selfPairs(algorithm), re-testing the pairs `cache` kept while every leaf stays inside its
+  /// grown bounds (small motion), else walking the tree and refilling `cache` first. Same answer.
+  /// @param cache      the kept pairs (refilled when it belongs to another tree or topology)
+  /// @param algorithm  whose pair tests answer
+  [[nodiscard]] std::vector<LeafPair> selfPairs(PairCache& cache, Algorithm algorithm = Algorithm::Robust) const;
   /// Every colliding pair (leaf of this tree, leaf of `other`), sorted.
-  [[nodiscard]] std::vector<LeafPair> pairs(const BroadPhase& other, Impl impl = Impl::Robust) const;
+  /// @param other      the second tree
+  /// @param algorithm  whose pair tests answer
+  [[nodiscard]] std::vector<LeafPair> pairs(const BroadPhase& other, Algorithm algorithm = Algorithm::Robust) const;
 
   /// The closest hit along the ray (ties: smallest id); nullopt on a miss. Validates the ray.
   [[nodiscard]] std::optional<RayHit> closestHit(const Ray& ray) const;
@@ -188,14 +162,14 @@ class BroadPhase {
   [[nodiscard]] bool anyHit(const Ray& ray) const;
 
   /// Number of leaves (ids are 0 .. leafCount() - 1).
-  [[nodiscard]] std::size_t leafCount() const { return leaves_.size(); }
+  [[nodiscard]] std::size_t leafCount() const { return colliders_.size(); }
   /// The collider of a leaf (the tree's own copy; for manual trees a leaf without its parents'
   /// matrices: leafWorld() places it).
   [[nodiscard]] const Collider& leafCollider(std::uint32_t id) const { return colliders_[id]; }
   /// The world matrix a leaf is placed by (composed in double for manual hierarchies).
-  [[nodiscard]] const glm::dmat4& leafWorld(std::uint32_t id) const { return leaves_[id].world; }
+  [[nodiscard]] const glm::dmat4& leafWorld(std::uint32_t id) const;
   /// The world bounds of a leaf, as used for pruning.
-  [[nodiscard]] const Aabb& leafBounds(std::uint32_t id) const { return leaves_[id].bounds; }
+  [[nodiscard]] const Aabb& leafBounds(std::uint32_t id) const;
   /// The node array (node 0 is the root when not empty).
   [[nodiscard]] std::span<const BvhNode> nodes() const { return nodes_; }
   /// Leaf ids in node order (BvhNode::first of a leaf indexes it).
@@ -204,23 +178,16 @@ class BroadPhase {
   [[nodiscard]] int depth() const;
 
  private:
-  struct Leaf {
-    glm::dmat4 world{1.0};  // build trees: colliders_[id].world; manual trees: composed in double
-    Aabb bounds = Aabb::empty();
-    BoxBatch::Box box;      // the compact form of `placed` (the leaf stage's filter reads it, in node order)
-    PlacedCollider placed;  // the collider placed by `world`, once per build / refit (robust pair tests)
-
-    /// Places `collider` by `world` (validates it; fw::Error otherwise): placed, bounds and box.
-    void place(const Collider& collider);
-  };
   std::vector<BvhNode> nodes_;
   std::vector<std::uint32_t> leafOrder_;
-  std::vector<Aabb> orderedBounds_;  // leafBounds(leafOrder_[k]) at k: what the pair walks read, in node order
-  std::vector<BoxBatch::Box> orderedBoxes_;  // the compact box of leaf leafOrder_[k] at k: the leaf stage's filter input
-  std::vector<Leaf> leaves_;         // by leaf id
-  std::vector<Collider> colliders_;  // by leaf id: owned copies
-  bool manual_ = false;              // built by fromHierarchy
-  std::uint64_t generation_ = 0;     // a number no other topology has had (new at every build)
+  // By slot (position in leafOrder_, node order): what the walks and the narrow phase read.
+  std::vector<Aabb> orderedBounds_;            // leafBounds(leafOrder_[k]) at k
+  std::vector<PlacedCollider> orderedPlaced_;  // leaf leafOrder_[k] placed, at k
+  BoxBatch batch_;                             // the compact boxes of orderedPlaced_ (slot pairs index it)
+  std::vector<detail::BvhLeaf> leaves_;        // by leaf id
+  std::vector<Collider> colliders_;            // by leaf id: owned copies
+  bool manual_ = false;                        // built by fromHierarchy
+  std::uint64_t generation_ = 0;               // a number no other topology has had (new at every build)
   // Build scratch, kept between rebuilds so that a frame allocates nothing.
   std::vector<detail::BuildItem> items_, spare_;  // a split moves items from one to the other
   std::vector<detail::BuildTask> tasks_;
@@ -231,20 +198,23 @@ class BroadPhase {
   void placeLeaves(const char* who, std::span<const Collider> from = {});
   /// The SAH tree over the placed leaves (items_ .. taskNodes_ reused).
   void buildNodes(const BuildOptions& options);
-  /// Every node bound bottom-up from the leaves' (orderLeafBounds first).
+  /// Every node bound bottom-up from the leaves' (orderLeaves first).
   void refitNodes();
-  /// orderedBounds_ and orderedBoxes_ from leaves_ and leafOrder_.
-  void orderLeafBounds();
+  /// orderedBounds_, orderedPlaced_ and batch_ from leaves_ and leafOrder_.
+  void orderLeaves();
   /// Walks the tree over `cache`'s grown leaf bounds and keeps the slot pairs whose grown bounds touch.
   void fill(PairCache& cache) const;
   /// Gives the leaves that left their grown bounds new ones and their pairs again (or fills).
   void update(PairCache& cache) const;
-  /// The narrow phase over candidate pairs of leaf slots (positions in leafOrder(): a ours, b
-  /// other's; their bounds overlap): the colliding ones as leaf ids, sorted (a < b when `self`).
-  [[nodiscard]] std::vector<LeafPair> collidingSlots(std::span<const LeafPair> candidates, const BroadPhase& other,
-                                                     Impl impl, bool self) const;
+  /// The slot pairs of this tree whose leaf bounds overlap (in walk order), in a per-thread buffer.
+  [[nodiscard]] std::span<const IndexPair> candidateSlots() const;
+  /// The narrow phase over candidate slot pairs (a ours, b other's; their bounds overlap): the
+  /// colliding ones as leaf ids, sorted (a < b when `self`).
+  [[nodiscard]] std::vector<LeafPair> collidingSlots(std::span<const IndexPair> candidates, const BroadPhase& other,
+                                                     Algorithm algorithm, bool self) const;
   /// The non-bvh leaves of `root` in depth-first order, as shallow copies and composed matrices.
-  static void placeHierarchy(const Collider& root, std::vector<Collider>& colliders, std::vector<Leaf>& leaves);
+  static void placeHierarchy(const Collider& root, std::vector<Collider>& colliders,
+                             std::vector<detail::BvhLeaf>& leaves);
 };
 
 }  // namespace fw::collision

@@ -1,8 +1,8 @@
-// The Collider value (type, local parameters, world matrix, BVH children) and the dispatcher
+// The Collider value (type, local parameters, world matrix, BVH children) and the checked door
 // `collidesWith`, which routes every ordered pair of shape types through one table to the pair
-// tests of the chosen implementation.
+// tests of the chosen algorithm (src/dispatch.cpp).
 //
-// Semantics (../shared/DESIGN.md, "Collider semantics"): closed sets, touching collides; an obb is
+// Semantics (docs/collision.md, "Collider semantics"): closed sets, touching collides; an obb is
 // exactly Wm * box (a parallelepiped under shear); an aabb is the world bounds of Wm * box; radii
 // scale by the largest column length of Wm; a bvh collides iff one of its leaves does (empty: never);
 // NaN / Inf / non-affine matrices / negative radii / min > max are rejected with fw::Error.
@@ -29,8 +29,9 @@ namespace fw::collision {
 enum class ShapeType : std::uint8_t { Point, Sphere, Aabb, Obb, Capsule, Bvh };
 inline constexpr int kShapeTypeCount = 6;
 
-/// Which pair tests answer: ours (exact up to the band for every shape), or the course's.
-enum class Impl : std::uint8_t { Robust, Legacy };
+/// Which pair tests answer: ours (exact up to the band for every shape), or the course's
+/// (docs/collision.md, "Legacy and robust").
+enum class Algorithm : std::uint8_t { Robust, Legacy };
 
 /// The lower-case name used in case files and scenes ("point", ..., "bvh").
 [[nodiscard]] std::string_view shapeTypeName(ShapeType type);
@@ -88,15 +89,14 @@ struct Collider {
 /// radii >= 0 and boxes have min <= max, in the whole tree.
 void validate(const Collider& collider);
 
-/// True iff the two colliders (closed sets) share a point. Symmetric. Validates both first. Any
-/// finite input (world coordinates up to ~1e77 and down to subnormal sizes) gets the right verdict
-/// outside the band; bvh trees of any depth are walked with explicit stacks.
-[[nodiscard]] bool collidesWith(const Collider& a, const Collider& b, Impl impl = Impl::Robust);
-
-/// The same with explicit world matrices (in double), which replace a.world / b.world: used for
-/// BVH traversal, where the matrices compose. No validation.
-[[nodiscard]] bool collidesWithPlaced(const Collider& a, const glm::dmat4& worldA, const Collider& b,
-                                      const glm::dmat4& worldB, Impl impl);
+/// The checked door: true iff the two colliders (closed sets, each placed by its own world matrix)
+/// share a point. Symmetric. Validates both first (fw::Error as validate()). Any finite input
+/// (world coordinates up to ~1e77 and down to subnormal sizes) gets the right verdict outside the
+/// band; bvh trees of any depth are walked with explicit stacks. For many tests of the same
+/// colliders, place them once (PlacedCollider::place) and use collides() or collideBatch().
+/// @param a, b       the colliders
+/// @param algorithm  whose pair tests answer (Algorithm::Robust: ours; Algorithm::Legacy: the course's)
+[[nodiscard]] bool collidesWith(const Collider& a, const Collider& b, Algorithm algorithm = Algorithm::Robust);
 
 /// The float world bounds of a collider (rounded outward so they contain the exact set); a bvh's is
 /// the union of its children's; an empty bvh's is Aabb::empty(). Never infinite: finite inputs whose

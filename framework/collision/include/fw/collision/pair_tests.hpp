@@ -1,7 +1,7 @@
 // The pair tests, one free function per pair of world shapes, for both implementations.
 //
 // robust (namespace fw::collision): double precision from the floats, exact for parallelepipeds,
-// correct outside the band of DESIGN.md, no heap allocation. Range: any finite float input (world
+// correct outside the band (docs/collision.md, "The band"), no heap allocation. Range: any finite float input (world
 // coordinates from ~1e-76 to ~1e77): the SAT and GJK, whose intermediates reach the sixth power of
 // a length, first scale the pair by an exact power of two when its magnitude leaves their safe
 // range ([2^-100, 2^100] for the SAT, [1, 2^100] for GJK, whose tolerance is then relative); the

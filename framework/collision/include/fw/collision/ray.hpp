@@ -2,7 +2,7 @@
 // capsule, bvh): the first point of the closed shape along the ray.
 //
 // A ray is origin + t * dir for t in [0, tmax]; dir need not be unit length and t is in units of dir
-// (DESIGN.md, rays file). A ray that starts inside (or on) a shape hits it at t = 0. All arithmetic
+// (docs/formats.md, "Rays file"). A ray that starts inside (or on) a shape hits it at t = 0. All arithmetic
 // is double precision from the float inputs.
 //
 // Per shape (the math is in ray.cpp):

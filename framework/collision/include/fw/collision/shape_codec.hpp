@@ -1,5 +1,5 @@
 // The one JSON codec of fw::collision: SHAPE JSON <-> Collider and ray JSON <-> Ray, as
-// DESIGN.md's "Collision case format" and rays files define them:
+// docs/formats.md ("Collision case format", "Rays file") defines them:
 //   SHAPE = {"type": "point"|"sphere"|"aabb"|"obb"|"capsule"|"bvh", "params": [...],
 //            "world": [16 numbers, column-major], "children": [SHAPE, ...]}
 //   RAY   = {"origin": [x,y,z], "dir": [x,y,z], "tmax": t}        (tmax optional: the largest float)
@@ -28,7 +28,7 @@
 
 namespace fw::collision {
 
-/// What a decoder accepts beyond DESIGN.md's SHAPE (the defaults are exactly the case format).
+/// What a decoder accepts beyond the SHAPE of docs/formats.md (the defaults are exactly the case format).
 struct ShapeOptions {
   /// |x| limit on params and world entries; 0: any number that is finite as a float.
   double maxMagnitude = 0.0;

@@ -1,4 +1,4 @@
-// The SHAPE params layout of DESIGN.md ("Collision case format"), in one place: where each quantity
+// The SHAPE params layout of docs/formats.md ("Collision case format"), in one place: where each quantity
 // sits in Collider::params, and one table row per shape type (name, count, field list, which
 // entry is a radius, whether the params are a box). Collider's factories (Collider::sphere, ...)
 // and typed views (asSphere, ...) are implemented over these constants (src/shape_layout.cpp),

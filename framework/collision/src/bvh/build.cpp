@@ -1,0 +1,305 @@
+// BroadPhase build and refit: the leaves placed (copy, validate, place, bounds in one pass), the
+// SAH tree over them (top levels here, subtrees as tasks, stitched in task order), the manual
+// hierarchies node for node, and the bottom-up refit. docs/broad-phase.md, "Build" and "Refit".
+#include "fw/collision/broad_phase.hpp"
+
+#include "build_item.hpp"
+#include "fw/base/error.hpp"
+#include "leaf.hpp"
+#include "node_walk.hpp"
+#include "sah_builder.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <limits>
+#include <string>
+#include <utility>
+
+#if FW_HAVE_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#endif
+
+namespace fw::collision {
+namespace {
+
+using detail::BuildTask;
+using detail::SahBuilder;
+
+/// A number no tree has had: every build takes one, so a PairCache knows its tree's topology.
+std::uint64_t newGeneration() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+
+glm::dmat4 worldOf(const Collider& c) { return glm::dmat4(c.world); }
+
+/// `to = from`, without the copy-and-swap of the children when neither has any (every non-bvh
+/// collider): the per-frame copy of a rebuild or refit(objects).
+void assignCollider(Collider& to, const Collider& from) {
+  if (to.children.empty() && from.children.empty()) {
+    to.type = from.type;
+    to.params = from.params;
+    to.world = from.world;
+  } else {
+    to = from;
+  }
+}
+
+/// Runs body(i) for i in [0, count): on TBB with up to `threads` threads (0: its default) when
+/// available and threads != 1, else in order on the caller.
+template <class Body>
+void forEachTask(std::size_t count, int threads, Body&& body) {
+#if FW_HAVE_TBB
+  if (threads != 1 && count > 1) {
+    tbb::task_arena arena(threads <= 0 ? tbb::task_arena::automatic : threads);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
+      });
+    });
+    return;
+  }
+#else
+  (void)threads;
+#endif
+  for (std::size_t i = 0; i < count; ++i) body(i);
+}
+
+}  // namespace
+
+bool parallelBuildAvailable() {
+#if FW_HAVE_TBB
+  return true;
+#else
+  return false;
+#endif
+}
+
+BroadPhase BroadPhase::build(std::span<const Collider> objects, const BuildOptions& options) {
+  BroadPhase tree;
+  tree.rebuild(objects, options);
+  return tree;
+}
+
+void BroadPhase::rebuild(std::span<const Collider> objects, const BuildOptions& options) {
+  if (objects.size() >= std::numeric_limits<std::uint32_t>::max()) throw fw::Error("BroadPhase: too many objects");
+  manual_ = false;
+  colliders_.resize(objects.size());
+  leaves_.resize(objects.size());
+  // One pass per object (copy, validate and place, bounds): the arrays are streamed once.
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    try {
+      assignCollider(colliders_[i], objects[i]);
+      leaves_[i].world = worldOf(colliders_[i]);
+      leaves_[i].place(colliders_[i]);  // validates
+    } catch (const fw::Error& e) {
+      *this = BroadPhase();  // documented: a failed rebuild leaves the empty tree
+      throw fw::Error("BroadPhase: object " + std::to_string(i) + ": " + e.what());
+    }
+  }
+  buildNodes(options);
+}
+
+void BroadPhase::rebuild(const BuildOptions& options) {
+  if (manual_) throw fw::Error("BroadPhase::rebuild: this tree mirrors a hierarchy; use fromHierarchy or refit(root)");
+  placeLeaves("BroadPhase::rebuild: leaf ");  // colliders were validated by build / setWorld
+  buildNodes(options);
+}
+
+void BroadPhase::placeLeaves(const char* who, std::span<const Collider> from) {
+  for (std::size_t i = 0; i < leaves_.size(); ++i) {
+    if (!from.empty()) assignCollider(colliders_[i], from[i]);
+    // Manual trees keep their composed matrices (refit(root) replaces them).
+    if (!manual_) leaves_[i].world = worldOf(colliders_[i]);
+    try {
+      leaves_[i].place(colliders_[i]);
+    } catch (const fw::Error& e) {
+      throw fw::Error(who + std::to_string(i) + ": " + e.what());
+    }
+  }
+}
+
+void BroadPhase::buildNodes(const BuildOptions& options) {
+  generation_ = newGeneration();
+  nodes_.clear();
+  leafOrder_.clear();
+  items_.clear();
+  tasks_.clear();
+  detail::NodeStats root;
+  for (std::size_t i = 0; i < leaves_.size(); ++i) {
+    // Leaves with empty bounds (empty bvh colliders) collide with nothing: they stay out of the tree.
+    const Aabb& b = leaves_[i].bounds;
+    if (b.isEmpty()) continue;
+    items_.push_back(detail::makeItem(b, static_cast<std::uint32_t>(i)));
+    root.add(items_.back());
+  }
+  if (items_.empty()) {
+    orderLeaves();
+    return;
+  }
+  spare_.resize(items_.size());
+  leafOrder_.resize(items_.size());
+  const SahBuilder builder(items_, spare_, leafOrder_, options);
+  // The top levels on this thread; every subtree of at most kTaskItems items becomes a task.
+  nodes_.emplace_back();
+  builder.grow(nodes_, {0, 0, static_cast<std::uint32_t>(items_.size()), 0, root}, &tasks_);
+  if (taskNodes_.size() < tasks_.size()) taskNodes_.resize(tasks_.size());
+  forEachTask(tasks_.size(), options.threads, [&](std::size_t t) {
+    std::vector<BvhNode>& local = taskNodes_[t];
+    local.clear();
+    local.emplace_back();
+    builder.grow(local, SahBuilder::taskRoot(tasks_[t]), nullptr);
+  });
+  // Stitch in task order (independent of the thread count): the task's root goes to its slot, the
+  // rest is appended; local node j >= 1 becomes base + j - 1.
+  for (std::size_t t = 0; t < tasks_.size(); ++t) {
+    const std::vector<BvhNode>& local = taskNodes_[t];
+    const auto base = static_cast<std::uint32_t>(nodes_.size());
+    const auto place = [base](BvhNode node) {
+      if (!node.isLeaf) node.first = base + node.first - 1;
+      return node;
+    };
+    nodes_[tasks_[t].node] = place(local[0]);
+    for (std::size_t j = 1; j < local.size(); ++j) nodes_.push_back(place(local[j]));
+  }
+  orderLeaves();
+}
+
+void BroadPhase::placeHierarchy(const Collider& root, std::vector<Collider>& colliders,
+                                std::vector<detail::BvhLeaf>& leaves) {
+  colliders.clear();
+  leaves.clear();
+  detail::forEachLeaf(root, worldOf(root), [&](const Collider& c, const glm::dmat4& w) {
+    detail::BvhLeaf leaf;
+    leaf.world = w;
+    try {
+      leaf.place(c);
+    } catch (const fw::Error& e) {
+      throw fw::Error("BroadPhase: leaf " + std::to_string(leaves.size()) + " of the hierarchy: " + e.what());
+    }
+    leaves.push_back(std::move(leaf));
+    colliders.push_back(c);  // a leaf: no children, a shallow copy
+  });
+}
+
+BroadPhase BroadPhase::fromHierarchy(const Collider& root) {
+  validate(root);
+  BroadPhase tree;
+  tree.manual_ = true;
+  tree.generation_ = newGeneration();
+  placeHierarchy(root, tree.colliders_, tree.leaves_);
+  // Nodes, breadth by breadth of each bvh: the children of a bvh are allocated together wherever the
+  // array ends, which is always after their parent; a non-bvh child becomes a one-leaf leaf node.
+  // Leaf ids must be the depth-first order of placeHierarchy, so the walk is depth first with an
+  // explicit stack of (collider, node) whose children are pushed in reverse.
+  std::uint32_t nextLeaf = 0;
+  std::vector<std::pair<const Collider*, std::size_t>> stack{{&root, 0}};
+  tree.nodes_.emplace_back();
+  while (!stack.empty()) {
+    const auto [c, node] = stack.back();
+    stack.pop_back();
+    if (c->type != ShapeType::Bvh) {
+      tree.nodes_[node].isLeaf = true;
+      tree.nodes_[node].first = static_cast<std::uint32_t>(tree.leafOrder_.size());
+      tree.nodes_[node].count = 1;
+      tree.leafOrder_.push_back(nextLeaf++);
+      continue;
+    }
+    const std::size_t first = tree.nodes_.size();
+    if (first + c->children.size() >= std::numeric_limits<std::uint32_t>::max()) {
+      throw fw::Error("BroadPhase: the hierarchy has too many nodes");
+    }
+    tree.nodes_.resize(first + c->children.size());
+    tree.nodes_[node].isLeaf = false;
+    tree.nodes_[node].first = static_cast<std::uint32_t>(first);
+    tree.nodes_[node].count = static_cast<std::uint32_t>(c->children.size());
+    for (std::size_t i = c->children.size(); i-- > 0;) stack.emplace_back(&c->children[i], first + i);
+  }
+  tree.refitNodes();
+  return tree;
+}
+
+void BroadPhase::orderLeaves() {
+  orderedBounds_.resize(leafOrder_.size());
+  orderedPlaced_.resize(leafOrder_.size());
+  for (std::size_t k = 0; k < leafOrder_.size(); ++k) {
+    detail::BvhLeaf& leaf = leaves_[leafOrder_[k]];
+    orderedBounds_[k] = leaf.bounds;
+    orderedPlaced_[k] = std::move(leaf.placed);  // placed again at every refit
+  }
+  batch_.assign(orderedPlaced_);
+}
+
+void BroadPhase::refitNodes() {
+  orderLeaves();
+  detail::refitBounds(nodes_, orderedBounds_);
+}
+
+void BroadPhase::setWorld(std::uint32_t id, const glm::mat4& world) {
+  if (manual_) throw fw::Error("BroadPhase::setWorld: this tree mirrors a hierarchy; use refit(root)");
+  if (id >= colliders_.size()) {
+    throw fw::Error("BroadPhase::setWorld: leaf id " + std::to_string(id) + " out of range (" +
+                    std::to_string(colliders_.size()) + " leaves)");
+  }
+  Collider moved = colliders_[id];
+  moved.world = world;
+  validate(moved);
+  colliders_[id].world = world;
+}
+
+void BroadPhase::refit() {
+  // A leaf left out of the tree at build (empty bounds) stays out; it still collides with nothing.
+  placeLeaves("BroadPhase::refit: leaf ");
+  refitNodes();
+}
+
+void BroadPhase::refit(std::span<const Collider> objects) {
+  if (manual_) throw fw::Error("BroadPhase::refit(objects): this tree mirrors a hierarchy; use refit(root)");
+  if (objects.size() != leaves_.size()) {
+    throw fw::Error("BroadPhase::refit: " + std::to_string(objects.size()) + " objects given, the tree was built over " +
+                    std::to_string(leaves_.size()) + "; build a new tree");
+  }
+  // Copied, validated and placed in one pass (PlacedCollider::place validates), then the nodes
+  // bottom-up.
+  try {
+    placeLeaves("BroadPhase::refit: object ", objects);
+  } catch (...) {
+    *this = BroadPhase();  // documented: a refused object leaves the empty tree
+    throw;
+  }
+  refitNodes();
+}
+
+void BroadPhase::refit(const Collider& root) {
+  if (!manual_) throw fw::Error("BroadPhase::refit(root): this tree was built over objects; use refit(objects)");
+  validate(root);
+  std::vector<Collider> colliders;
+  std::vector<detail::BvhLeaf> leaves;
+  colliders.reserve(colliders_.size());
+  leaves.reserve(leaves_.size());
+  placeHierarchy(root, colliders, leaves);
+  if (leaves.size() != leaves_.size()) {
+    throw fw::Error("BroadPhase::refit: the hierarchy changed shape (" + std::to_string(leaves.size()) +
+                    " leaves, the tree has " + std::to_string(leaves_.size()) + "); build a new tree");
+  }
+  colliders_ = std::move(colliders);
+  leaves_ = std::move(leaves);
+  refitNodes();
+}
+
+int BroadPhase::depth() const {
+  if (nodes_.empty()) return 0;
+  std::vector<int> d(nodes_.size(), 1);
+  int best = 1;
+  for (std::size_t k = 0; k < nodes_.size(); ++k) {
+    best = std::max(best, d[k]);
+    if (!nodes_[k].isLeaf) {
+      for (std::uint32_t i = 0; i < nodes_[k].count; ++i) d[nodes_[k].first + i] = d[k] + 1;
+    }
+  }
+  return best;
+}
+
+}  // namespace fw::collision
