@@ -54,10 +54,16 @@ BoxBatch::Box detail::compactBox(const PlacedCollider& collider) {
   return box;
 }
 
-void BoxBatch::assign(std::span<const PlacedCollider> colliders) {
+void BoxBatch::assign(std::span<const PlacedCollider> colliders, std::span<const std::uint32_t> order) {
   colliders_ = colliders;
-  boxes_.resize(colliders.size());
-  std::transform(colliders.begin(), colliders.end(), boxes_.begin(), detail::compactBox);
+  order_ = order;
+  if (order.empty()) {
+    boxes_.resize(colliders.size());
+    std::transform(colliders.begin(), colliders.end(), boxes_.begin(), detail::compactBox);
+    return;
+  }
+  boxes_.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) boxes_[k] = detail::compactBox(colliders[order[k]]);
 }
 
 void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out, BatchStats* stats) {
@@ -79,7 +85,6 @@ void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out) { coll
 void collideBatch(const BoxBatch& batch, std::span<const IndexPair> pairs, std::span<bool> out, BatchStats* stats) {
   checkSizes(pairs.size(), out.size());
   const std::span<const BoxBatch::Box> boxes = batch.boxes();
-  const std::span<const PlacedCollider> colliders = batch.colliders();
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     if (pairs[i].a >= boxes.size() || pairs[i].b >= boxes.size()) {
       throw fw::Error("collideBatch: pair " + std::to_string(i) + " names collider " +
@@ -93,7 +98,7 @@ void collideBatch(const BoxBatch& batch, std::span<const IndexPair> pairs, std::
       [&](std::size_t i, BoxLaneBlock& block, std::size_t lane) {
         fillLane(block, lane, boxes[pairs[i].a], boxes[pairs[i].b]);
       },
-      [&](std::size_t i) { return collides(colliders[pairs[i].a], colliders[pairs[i].b]); }, out, stats);
+      [&](std::size_t i) { return collides(batch.collider(pairs[i].a), batch.collider(pairs[i].b)); }, out, stats);
 }
 
 }  // namespace fw::collision

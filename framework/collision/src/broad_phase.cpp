@@ -52,12 +52,12 @@ BroadPhase::BroadPhase(const BroadPhase& other)
     : nodes_(other.nodes_),
       leafOrder_(other.leafOrder_),
       orderedBounds_(other.orderedBounds_),
-      orderedPlaced_(other.orderedPlaced_),
+      placed_(other.placed_),
       leaves_(other.leaves_),
       colliders_(other.colliders_),
       manual_(other.manual_),
       generation_(other.generation_) {
-  batch_.assign(orderedPlaced_);  // over this tree's own placed leaves
+  orderLeaves();  // the batch over this tree's own placed leaves
 }
 
 BroadPhase& BroadPhase::operator=(const BroadPhase& other) {
@@ -86,7 +86,7 @@ std::vector<std::uint32_t> BroadPhase::query(const Collider& collider, Algorithm
   NarrowScratch& scratch = NarrowScratch::get();
   const std::span<bool> verdicts = scratch.verdictsFor(candidates.size);
   if (algorithm == Algorithm::Robust) {
-    for (const std::uint32_t slot : candidates.view()) scratch.pairs.push_back({&orderedPlaced_[slot], &placed});
+    for (const std::uint32_t slot : candidates.view()) scratch.pairs.push_back({&batch_.collider(slot), &placed});
     collideBatch(scratch.pairs, verdicts);
   } else {
     for (std::size_t k = 0; k < candidates.size; ++k) {
@@ -142,7 +142,7 @@ std::vector<LeafPair> BroadPhase::collidingSlots(std::span<const IndexPair> cand
     // candidates read close memory.
     collideBatch(batch_, candidates, verdicts);
   } else {
-    for (const IndexPair& p : candidates) scratch.pairs.push_back({&orderedPlaced_[p.a], &other.orderedPlaced_[p.b]});
+    for (const IndexPair& p : candidates) scratch.pairs.push_back({&batch_.collider(p.a), &other.batch_.collider(p.b)});
     collideBatch(scratch.pairs, verdicts);
   }
   return sortedLeafPairs(candidates, verdicts, leafOrder_, other.leafOrder_, self);

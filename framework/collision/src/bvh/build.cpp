@@ -88,12 +88,13 @@ void BroadPhase::rebuild(std::span<const Collider> objects, const BuildOptions& 
   manual_ = false;
   colliders_.resize(objects.size());
   leaves_.resize(objects.size());
+  placed_.resize(objects.size());
   // One pass per object (copy, validate and place, bounds): the arrays are streamed once.
   for (std::size_t i = 0; i < objects.size(); ++i) {
     try {
       assignCollider(colliders_[i], objects[i]);
       leaves_[i].world = worldOf(colliders_[i]);
-      leaves_[i].place(colliders_[i]);  // validates
+      placed_[i] = leaves_[i].place(colliders_[i]);  // validates
     } catch (const fw::Error& e) {
       *this = BroadPhase();  // documented: a failed rebuild leaves the empty tree
       throw fw::Error("BroadPhase: object " + std::to_string(i) + ": " + e.what());
@@ -114,7 +115,7 @@ void BroadPhase::placeLeaves(const char* who, std::span<const Collider> from) {
     // Manual trees keep their composed matrices (refit(root) replaces them).
     if (!manual_) leaves_[i].world = worldOf(colliders_[i]);
     try {
-      leaves_[i].place(colliders_[i]);
+      placed_[i] = leaves_[i].place(colliders_[i]);
     } catch (const fw::Error& e) {
       throw fw::Error(who + std::to_string(i) + ": " + e.what());
     }
@@ -168,18 +169,19 @@ void BroadPhase::buildNodes(const BuildOptions& options) {
 }
 
 void BroadPhase::placeHierarchy(const Collider& root, std::vector<Collider>& colliders,
-                                std::vector<detail::BvhLeaf>& leaves) {
+                                std::vector<detail::BvhLeaf>& leaves, std::vector<PlacedCollider>& placed) {
   colliders.clear();
   leaves.clear();
+  placed.clear();
   detail::forEachLeaf(root, worldOf(root), [&](const Collider& c, const glm::dmat4& w) {
     detail::BvhLeaf leaf;
     leaf.world = w;
     try {
-      leaf.place(c);
+      placed.push_back(leaf.place(c));
     } catch (const fw::Error& e) {
       throw fw::Error("BroadPhase: leaf " + std::to_string(leaves.size()) + " of the hierarchy: " + e.what());
     }
-    leaves.push_back(std::move(leaf));
+    leaves.push_back(leaf);
     colliders.push_back(c);  // a leaf: no children, a shallow copy
   });
 }
@@ -189,7 +191,7 @@ BroadPhase BroadPhase::fromHierarchy(const Collider& root) {
   BroadPhase tree;
   tree.manual_ = true;
   tree.generation_ = newGeneration();
-  placeHierarchy(root, tree.colliders_, tree.leaves_);
+  placeHierarchy(root, tree.colliders_, tree.leaves_, tree.placed_);
   // Nodes, breadth by breadth of each bvh: the children of a bvh are allocated together wherever the
   // array ends, which is always after their parent; a non-bvh child becomes a one-leaf leaf node.
   // Leaf ids must be the depth-first order of placeHierarchy, so the walk is depth first with an
@@ -223,13 +225,9 @@ BroadPhase BroadPhase::fromHierarchy(const Collider& root) {
 
 void BroadPhase::orderLeaves() {
   orderedBounds_.resize(leafOrder_.size());
-  orderedPlaced_.resize(leafOrder_.size());
-  for (std::size_t k = 0; k < leafOrder_.size(); ++k) {
-    detail::BvhLeaf& leaf = leaves_[leafOrder_[k]];
-    orderedBounds_[k] = leaf.bounds;
-    orderedPlaced_[k] = std::move(leaf.placed);  // placed again at every refit
-  }
-  batch_.assign(orderedPlaced_);
+  for (std::size_t k = 0; k < leafOrder_.size(); ++k) orderedBounds_[k] = leaves_[leafOrder_[k]].bounds;
+  // An empty order would mean every collider: no leaf in the tree, no collider in the batch.
+  batch_.assign(leafOrder_.empty() ? std::span<const PlacedCollider>() : placed_, leafOrder_);
 }
 
 void BroadPhase::refitNodes() {
@@ -277,15 +275,18 @@ void BroadPhase::refit(const Collider& root) {
   validate(root);
   std::vector<Collider> colliders;
   std::vector<detail::BvhLeaf> leaves;
+  std::vector<PlacedCollider> placed;
   colliders.reserve(colliders_.size());
   leaves.reserve(leaves_.size());
-  placeHierarchy(root, colliders, leaves);
+  placed.reserve(placed_.size());
+  placeHierarchy(root, colliders, leaves, placed);
   if (leaves.size() != leaves_.size()) {
     throw fw::Error("BroadPhase::refit: the hierarchy changed shape (" + std::to_string(leaves.size()) +
                     " leaves, the tree has " + std::to_string(leaves_.size()) + "); build a new tree");
   }
   colliders_ = std::move(colliders);
   leaves_ = std::move(leaves);
+  placed_ = std::move(placed);
   refitNodes();
 }
 

@@ -8,16 +8,14 @@
 
 namespace fw::collision::detail {
 
-/// A leaf's world matrix and float world bounds, and the collider placed by that matrix (moved to
-/// the tree's node-order array when the leaves are ordered).
+/// A leaf's world matrix and float world bounds.
 struct BvhLeaf {
   glm::dmat4 world{1.0};  ///< build trees: the collider's world; manual trees: composed in double
   Aabb bounds = Aabb::empty();
-  PlacedCollider placed;
 
-  /// Places `collider` by `world`: validates it (fw::Error otherwise), placed and bounds, in one
-  /// walk of its tree.
-  void place(const Collider& collider) { placed = PlacedCollider::place(collider, world, bounds); }
+  /// `collider` placed by `world` (validated: fw::Error otherwise), its bounds set, in one walk of
+  /// its tree.
+  [[nodiscard]] PlacedCollider place(const Collider& collider) { return PlacedCollider::place(collider, world, bounds); }
 };
 
 }  // namespace fw::collision::detail

@@ -17,7 +17,7 @@
 
 namespace fw::collision {
 
-/// Two colliders of a BoxBatch, by index.
+/// Two colliders of a BoxBatch (or two slots of a BroadPhase's node order), by index.
 struct IndexPair {
   std::uint32_t a = 0;  ///< index of the first collider
   std::uint32_t b = 0;  ///< index of the second collider
@@ -47,27 +47,43 @@ class BoxBatch {
   /// The batch of `colliders`, which must outlive it (the scalar fallback reads them).
   explicit BoxBatch(std::span<const PlacedCollider> colliders) { assign(colliders); }
   /// Rebuilds the batch from `colliders` (reusing its storage: call it every frame).
-  void assign(std::span<const PlacedCollider> colliders);
+  void assign(std::span<const PlacedCollider> colliders) { assign(colliders, {}); }
+  /// Rebuilds the batch with colliders[order[k]] at index k (a gather, so that pairs found in that
+  /// order read close boxes: the broad phase's node order); an empty `order` is the identity. Both
+  /// spans must outlive the batch.
+  void assign(std::span<const PlacedCollider> colliders, std::span<const std::uint32_t> order);
 
-  /// Number of colliders.
+  /// Number of colliders in the batch.
   [[nodiscard]] std::size_t size() const { return boxes_.size(); }
   /// The colliders the batch was built from.
   [[nodiscard]] std::span<const PlacedCollider> colliders() const { return colliders_; }
-  /// The compact boxes, one per collider.
+  /// The collider at index k of the batch.
+  [[nodiscard]] const PlacedCollider& collider(std::size_t k) const {
+    return order_.empty() ? colliders_[k] : colliders_[order_[k]];
+  }
+  /// The compact boxes, one per index.
   [[nodiscard]] std::span<const Box> boxes() const { return boxes_; }
 
  private:
   std::vector<Box> boxes_;
   std::span<const PlacedCollider> colliders_;
+  std::span<const std::uint32_t> order_;
 };
 
-/// out[i] = collides(colliders[pairs[i].a], colliders[pairs[i].b]) with the colliders of `batch`:
-/// the fastest path for many pairs. fw::Error if the spans differ in size or an index is out of
-/// range. `stats` (optional) receives the filter's counts.
+/// The batched door over a BoxBatch: out[i] = collides(colliders[pairs[i].a],
+/// colliders[pairs[i].b]) with the colliders of `batch`: the fastest path for many pairs. fw::Error
+/// if the spans differ in size or an index is out of range.
+/// @param batch  the colliders, placed and compacted once per frame
+/// @param pairs  the pairs to test, as indices into `batch`
+/// @param out    one verdict slot per pair
+/// @param stats  optional: receives the filter's counts
 void collideBatch(const BoxBatch& batch, std::span<const IndexPair> pairs, std::span<bool> out,
                   BatchStats* stats = nullptr);
 
 /// collideBatch(pairs, out) of placed.hpp, also reporting the filter's counts into `stats`.
+/// @param pairs  the pairs to test (their colliders outlive the call)
+/// @param out    one verdict slot per pair
+/// @param stats  receives the filter's counts (may be null)
 void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out, BatchStats* stats);
 
 }  // namespace fw::collision

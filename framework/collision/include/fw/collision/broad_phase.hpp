@@ -180,11 +180,10 @@ class BroadPhase {
  private:
   std::vector<BvhNode> nodes_;
   std::vector<std::uint32_t> leafOrder_;
-  // By slot (position in leafOrder_, node order): what the walks and the narrow phase read.
-  std::vector<Aabb> orderedBounds_;            // leafBounds(leafOrder_[k]) at k
-  std::vector<PlacedCollider> orderedPlaced_;  // leaf leafOrder_[k] placed, at k
-  BoxBatch batch_;                             // the compact boxes of orderedPlaced_ (slot pairs index it)
-  std::vector<detail::BvhLeaf> leaves_;        // by leaf id
+  std::vector<Aabb> orderedBounds_;      // by slot: leafBounds(leafOrder_[k]) at k (what the walks read)
+  BoxBatch batch_;                       // by slot: placed_ in node order (slot pairs index it)
+  std::vector<PlacedCollider> placed_;   // by leaf id: the leaf placed by leafWorld()
+  std::vector<detail::BvhLeaf> leaves_;  // by leaf id
   std::vector<Collider> colliders_;            // by leaf id: owned copies
   bool manual_ = false;                        // built by fromHierarchy
   std::uint64_t generation_ = 0;               // a number no other topology has had (new at every build)
@@ -200,7 +199,7 @@ class BroadPhase {
   void buildNodes(const BuildOptions& options);
   /// Every node bound bottom-up from the leaves' (orderLeaves first).
   void refitNodes();
-  /// orderedBounds_, orderedPlaced_ and batch_ from leaves_ and leafOrder_.
+  /// orderedBounds_ and batch_ from leaves_, placed_ and leafOrder_.
   void orderLeaves();
   /// Walks the tree over `cache`'s grown leaf bounds and keeps the slot pairs whose grown bounds touch.
   void fill(PairCache& cache) const;
@@ -212,9 +211,10 @@ class BroadPhase {
   /// colliding ones as leaf ids, sorted (a < b when `self`).
   [[nodiscard]] std::vector<LeafPair> collidingSlots(std::span<const IndexPair> candidates, const BroadPhase& other,
                                                      Algorithm algorithm, bool self) const;
-  /// The non-bvh leaves of `root` in depth-first order, as shallow copies and composed matrices.
+  /// The non-bvh leaves of `root` in depth-first order, as shallow copies, composed matrices with
+  /// bounds, and placed.
   static void placeHierarchy(const Collider& root, std::vector<Collider>& colliders,
-                             std::vector<detail::BvhLeaf>& leaves);
+                             std::vector<detail::BvhLeaf>& leaves, std::vector<PlacedCollider>& placed);
 };
 
 }  // namespace fw::collision
