@@ -43,31 +43,6 @@ struct NarrowScratch {
 
 }  // namespace
 
-BroadPhase::BroadPhase() = default;
-BroadPhase::BroadPhase(BroadPhase&&) noexcept = default;
-BroadPhase& BroadPhase::operator=(BroadPhase&&) noexcept = default;
-BroadPhase::~BroadPhase() = default;
-
-BroadPhase::BroadPhase(const BroadPhase& other)
-    : nodes_(other.nodes_),
-      leafOrder_(other.leafOrder_),
-      orderedBounds_(other.orderedBounds_),
-      placed_(other.placed_),
-      leaves_(other.leaves_),
-      colliders_(other.colliders_),
-      manual_(other.manual_),
-      generation_(other.generation_) {
-  orderLeaves();  // the batch over this tree's own placed leaves
-}
-
-BroadPhase& BroadPhase::operator=(const BroadPhase& other) {
-  if (this != &other) *this = BroadPhase(other);
-  return *this;
-}
-
-const glm::dmat4& BroadPhase::leafWorld(std::uint32_t id) const { return leaves_[id].world; }
-const Aabb& BroadPhase::leafBounds(std::uint32_t id) const { return leaves_[id].bounds; }
-
 std::vector<std::uint32_t> BroadPhase::query(const Collider& collider, Algorithm algorithm) const {
   const glm::dmat4 w(collider.world);
   Aabb box;

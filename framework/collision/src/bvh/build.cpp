@@ -1,4 +1,4 @@
-// BroadPhase build and refit: the leaves placed (copy, validate, place, bounds in one pass), the
+// BroadPhase life cycle, build and refit: construction and copy, the leaves placed (copy, validate, place, bounds in one pass), the
 // SAH tree over them (top levels here, subtrees as tasks, stitched in task order), the manual
 // hierarchies node for node, and the bottom-up refit. docs/broad-phase.md, "Build" and "Refit".
 #include "fw/collision/broad_phase.hpp"
@@ -76,6 +76,31 @@ bool parallelBuildAvailable() {
   return false;
 #endif
 }
+
+BroadPhase::BroadPhase() = default;
+BroadPhase::BroadPhase(BroadPhase&&) noexcept = default;
+BroadPhase& BroadPhase::operator=(BroadPhase&&) noexcept = default;
+BroadPhase::~BroadPhase() = default;
+
+BroadPhase::BroadPhase(const BroadPhase& other)
+    : nodes_(other.nodes_),
+      leafOrder_(other.leafOrder_),
+      orderedBounds_(other.orderedBounds_),
+      placed_(other.placed_),
+      leaves_(other.leaves_),
+      colliders_(other.colliders_),
+      manual_(other.manual_),
+      generation_(other.generation_) {
+  orderLeaves();  // the batch over this tree's own placed leaves
+}
+
+BroadPhase& BroadPhase::operator=(const BroadPhase& other) {
+  if (this != &other) *this = BroadPhase(other);
+  return *this;
+}
+
+const glm::dmat4& BroadPhase::leafWorld(std::uint32_t id) const { return leaves_[id].world; }
+const Aabb& BroadPhase::leafBounds(std::uint32_t id) const { return leaves_[id].bounds; }
 
 BroadPhase BroadPhase::build(std::span<const Collider> objects, const BuildOptions& options) {
   BroadPhase tree;

@@ -24,7 +24,7 @@
 namespace fw::collision {
 
 namespace detail {
-struct BvhLeaf;    // a leaf's world matrix, bounds and placed collider (src/bvh/leaf.hpp)
+struct BvhLeaf;    // a leaf's world matrix and bounds (src/bvh/leaf.hpp)
 struct BuildItem;  // what the SAH build sorts (src/bvh/build_item.hpp)
 struct BuildTask;  // a subtree built as one task (src/bvh/build_item.hpp)
 }  // namespace detail
