@@ -1,6 +1,6 @@
-// The course module's published algorithms (the course framework's write-up: its OBB tests and
-// their appendix; docs/collision.md, "Legacy and robust"), reproduced from
-// their description in float, so that their errors can be shown against the oracle:
+// The course module's published algorithms (as the course framework's write-up describes them;
+// docs/collision.md, "Legacy and robust"), reproduced from their description in float, so that
+// their errors can be shown against the oracle:
 //  - SAT: the 8 corners of each box projected on 15 normalised axes, near-zero axes skipped;
 //  - OBB-OBB: the second box moved into the first box's local space (inverse world matrix), where
 //    the first is axis-aligned, then the SAT with the second box's transformed axes as its normals
