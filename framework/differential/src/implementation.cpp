@@ -7,7 +7,7 @@ namespace {
 /// fw::collision's own pair tests.
 class Builtin final : public Implementation {
  public:
-  Builtin(std::string name, fw::collision::Impl impl) : name_(std::move(name)), impl_(impl) {}
+  Builtin(std::string name, fw::collision::Algorithm impl) : name_(std::move(name)), impl_(impl) {}
   const std::string& name() const override { return name_; }
   std::vector<Answer> answer(std::span<const ColliderPair> pairs) override {
     std::vector<Answer> out;
@@ -20,7 +20,7 @@ class Builtin final : public Implementation {
 
  private:
   std::string name_;
-  fw::collision::Impl impl_;
+  fw::collision::Algorithm impl_;
 };
 
 }  // namespace
@@ -50,8 +50,8 @@ std::vector<Answer> Implementation::answerAll(std::span<const fw::cases::Case> c
 }
 
 std::unique_ptr<Implementation> makeBuiltin(std::string_view name) {
-  if (name == "robust") return std::make_unique<Builtin>(std::string(name), fw::collision::Impl::Robust);
-  if (name == "legacy") return std::make_unique<Builtin>(std::string(name), fw::collision::Impl::Legacy);
+  if (name == "robust") return std::make_unique<Builtin>(std::string(name), fw::collision::Algorithm::Robust);
+  if (name == "legacy") return std::make_unique<Builtin>(std::string(name), fw::collision::Algorithm::Legacy);
   return nullptr;
 }
 
