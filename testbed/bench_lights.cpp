@@ -927,18 +927,17 @@ int runBenchLights(BenchLightsArgs args) {
 
 void testbed::addBenchLightsCommand(CLI::App& program, int& exitStatus) {
   auto args = std::make_shared<BenchLightsArgs>();
-  CLI::App* cmd = addCommand(
-      program, "bench-lights", "lighting cost against light count per render mode (CSV, JSON, PNG plots)",
+  CLI::App* cmd = addCommand(program, CommandText{"bench-lights", "lighting cost against light count per render mode (CSV, JSON, PNG plots)",
       "[--modes M,...] [--counts 1,4,...] [--sizes WxH,...] [--sweeps ...] [--out DIR] [options]",
-      "Times every built render mode (and a bare compute kernel running lighting.glsl's formula over\n"
-      "the same frame's G-buffer) on a seeded scene with N random point lights, with Vulkan timestamp\n"
-      "queries: the median of --min-frames frames, or of --slow-frames when a frame takes over\n"
-      "--slow-frame-ms. Sweeps: fixed-radius (--radius), fixed-coverage (the radius shrinks with N\n"
-      "so that about --coverage lights reach a pixel) and surface-coverage (the same, with the lights'\n"
-      "heights shrinking with the radius). Every row reports the measured average lights\n"
-      "per covered pixel. Writes lights.csv, lights.json and one gnuplot PNG per sweep x size into\n"
-      "--out; progress on stderr. Exit 0, 1 if the kernel's sums differ from the CPU reference, 2 on\n"
-      "bad input.");
+      R"(Times every built render mode (and a bare compute kernel running lighting.glsl's formula over
+the same frame's G-buffer) on a seeded scene with N random point lights, with Vulkan timestamp
+queries: the median of --min-frames frames, or of --slow-frames when a frame takes over
+--slow-frame-ms. Sweeps: fixed-radius (--radius), fixed-coverage (the radius shrinks with N
+so that about --coverage lights reach a pixel) and surface-coverage (the same, with the lights'
+heights shrinking with the radius). Every row reports the measured average lights
+per covered pixel. Writes lights.csv, lights.json and one gnuplot PNG per sweep x size into
+--out; progress on stderr. Exit 0, 1 if the kernel's sums differ from the CPU reference, 2 on
+bad input.)"});
   const std::string modes = [] {
     std::string list;
     for (const std::string& m : fw::render::builtRenderModes()) list += m + ",";

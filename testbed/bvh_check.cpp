@@ -84,11 +84,10 @@ int runBvhCheck(const BvhCheckArgs& args) {
 }  // namespace
 
 void testbed::addBvhCheckCommand(CLI::App& program, int& exitStatus) {
-  auto args = std::make_shared<BvhCheckArgs>();
-  CLI::App* cmd = addCommand(program, "bvh-check", "BVH pairs and ray hits against Embree + the exact oracle",
-                             "--objects N --rays R --seed S [--threads T] [--skip-oracle]",
-                             "Compares the BVH's pairs and ray hits on a random scene with Embree + the exact CGAL oracle.\n"
-                             "Prints agreement; exit 1 on a mismatch outside the band of docs/collision.md.");
+  const auto [cmd, args] = addCommand(program, CommandText{"bvh-check", "BVH pairs and ray hits against Embree + the exact oracle",
+      "--objects N --rays R --seed S [--threads T] [--skip-oracle]",
+      R"(Compares the BVH's pairs and ray hits on a random scene with Embree + the exact CGAL oracle.
+Prints agreement; exit 1 on a mismatch outside the band of docs/collision.md.)"}, exitStatus, &runBvhCheck);
   cmd->add_option("--objects", args->objects, "objects in the random scene")
       ->type_name("N")
       ->capture_default_str()
@@ -103,5 +102,4 @@ void testbed::addBvhCheckCommand(CLI::App& program, int& exitStatus) {
       ->capture_default_str()
       ->check(CLI::Range(0u, 1024u));
   cmd->add_flag("--skip-oracle", args->skipOracle, "only time our BVH (build, refit, self pairs, rays)");
-  cmd->callback([args, &exitStatus] { exitStatus = runBvhCheck(*args); });
 }

@@ -74,18 +74,16 @@ int runCheckRender(const CheckRenderArgs& args) {
 }  // namespace
 
 void testbed::addCheckRenderCommand(CLI::App& program, int& exitStatus) {
-  auto args = std::make_shared<CheckRenderArgs>();
-  CLI::App* cmd = addCommand(
-      program, "check-render", "renders on the GPU and with the CPU reference and compares them pixel by pixel",
+  const auto [cmd, args] = addCommand(program, CommandText{"check-render", "renders on the GPU and with the CPU reference and compares them pixel by pixel",
       "SCENE.json [options]",
-      "Renders SCENE.json on the Vulkan device (lavapipe by default) and with the CPU shading reference,\n"
-      "then compares them: per pixel the largest channel difference in 8-bit steps. Passes when at\n"
-      "least 99.5% of covered pixels are within 2 steps and coverage mismatches (background in one\n"
-      "image only) are at most 0.2% of covered pixels. Where a deferred mode's 8-bit G-buffer albedo\n"
-      "or specular value lies within 0.02 steps of a rounding boundary, the GPU may store either\n"
-      "neighbour, and a channel matching the reference lit from either counts. On failure, or always\n"
-      "with --keep, writes the result, the reference and a difference heat-map as PNGs. Exit 0 within\n"
-      "tolerance, 1 over it.");
+      R"(Renders SCENE.json on the Vulkan device (lavapipe by default) and with the CPU shading reference,
+then compares them: per pixel the largest channel difference in 8-bit steps. Passes when at
+least 99.5% of covered pixels are within 2 steps and coverage mismatches (background in one
+image only) are at most 0.2% of covered pixels. Where a deferred mode's 8-bit G-buffer albedo
+or specular value lies within 0.02 steps of a rounding boundary, the GPU may store either
+neighbour, and a channel matching the reference lit from either counts. On failure, or always
+with --keep, writes the result, the reference and a difference heat-map as PNGs. Exit 0 within
+tolerance, 1 over it.)"}, exitStatus, &runCheckRender);
   addFrameOptions(*cmd, args->frame, "the scene to check");
   cmd->add_option("--keep", args->keep,
                   "always write the three PNGs into DIR (default: only on failure, into ./check-render)")
@@ -103,5 +101,4 @@ void testbed::addCheckRenderCommand(CLI::App& program, int& exitStatus) {
                   "a tighter tolerance: allowed percentage of coverage mismatches (default 0.2)")
       ->type_name("PERCENT")
       ->check(CLI::Range(0.0, 0.2));
-  cmd->callback([args, &exitStatus] { exitStatus = runCheckRender(*args); });
 }

@@ -84,11 +84,9 @@ int run(const CollideArgs& args) {
 
 void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
   auto args = std::make_shared<CollideArgs>();
-  CLI::App* cmd = addCommand(
-      program, "collide", "run collision cases against the exact oracle, or generate cases",
-      "--cases FILE.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--shrink OUT.jsonl] "
-      "[--regress FILE.jsonl] [--plugin-timeout-ms MS] | --generate N --seed S [--out FILE.jsonl]",
-      "Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.");
+  CLI::App* cmd = addCommand(program, CommandText{"collide", "run collision cases against the exact oracle, or generate cases",
+      "--cases FILE.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] | --generate N --seed S [--out FILE.jsonl]",
+      R"(Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.)"});
   cmd->add_option("--cases", args->cases, "the cases, one {\"a\": SHAPE, \"b\": SHAPE} per line")->type_name("FILE.jsonl");
   cmd->add_option("--impl", args->differential.impls,
                   "which implementation answers: robust, legacy or plugin:PATH.so (include/testbed/collider_plugin.h); "

@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -25,10 +26,34 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Adds subcommand `name` to `program`. `summary` is its line in `testbed --help`; its own --help
-/// starts "usage: testbed NAME SYNOPSIS", then `details`, then the options CLI11 lists.
-[[nodiscard]] CLI::App* addCommand(CLI::App& program, const std::string& name, const std::string& summary,
-                                   const std::string& synopsis, const std::string& details);
+/// What a subcommand says about itself.
+struct CommandText {
+  std::string name;      ///< the subcommand's name
+  std::string summary;   ///< its line in `testbed --help`
+  std::string synopsis;  ///< its own --help starts "usage: testbed NAME SYNOPSIS"
+  std::string details;   ///< then this paragraph, then the options CLI11 lists
+};
+
+/// Adds the subcommand `text` describes to `program`.
+[[nodiscard]] CLI::App* addCommand(CLI::App& program, const CommandText& text);
+
+/// A subcommand and the options struct its options bind to.
+template <class Args>
+struct Command {
+  CLI::App* app;               ///< the subcommand (add its options here)
+  std::shared_ptr<Args> args;  ///< the values the parse fills in
+};
+
+/// Adds the subcommand `text` describes, with a fresh Args for its options and `run(args)` as the
+/// callback CLI11 calls after a good parse; run's result, the exit status, goes to `exitStatus`.
+template <class Args>
+[[nodiscard]] Command<Args> addCommand(CLI::App& program, const CommandText& text, int& exitStatus,
+                                       int (*run)(const Args&)) {
+  auto args = std::make_shared<Args>();
+  CLI::App* app = addCommand(program, text);
+  app->callback([args, &exitStatus, run] { exitStatus = run(*args); });
+  return {app, args};
+}
 
 // One add function per subcommand file (main.cpp calls them in order). Each stores its run
 // function's result, the exit status, in `exitStatus`.

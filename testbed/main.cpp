@@ -40,10 +40,9 @@ std::string commandPath(const CLI::App& program) {
 
 }  // namespace
 
-CLI::App* testbed::addCommand(CLI::App& program, const std::string& name, const std::string& summary,
-                              const std::string& synopsis, const std::string& details) {
-  CLI::App* command = program.add_subcommand(name, summary);
-  command->formatter(std::make_shared<CommandHelp>(synopsis, details));
+CLI::App* testbed::addCommand(CLI::App& program, const CommandText& text) {
+  CLI::App* command = program.add_subcommand(text.name, text.summary);
+  command->formatter(std::make_shared<CommandHelp>(text.synopsis, text.details));
   return command;
 }
 

@@ -62,12 +62,10 @@ int runMakeAssets(const MakeAssetsArgs& args) {
 }  // namespace
 
 void testbed::addMakeAssetsCommand(CLI::App& program, int& exitStatus) {
-  auto args = std::make_shared<MakeAssetsArgs>();
-  CLI::App* cmd =
-      addCommand(program, "make-assets", "write the generated primitive meshes and texture (scenes/assets)", "--out DIR",
-                 "Writes the generated primitive meshes (cube, sphere, torus, cylinder, cone, capsule, plane,\n"
-                 "composite, point) as DIR/<name>.obj and DIR/<name>.gltf, all of them in DIR/primitives.gltf,\n"
-                 "the torus as DIR/torus.glb, and the texture DIR/palette.png.");
+  const auto [cmd, args] = addCommand(program, CommandText{"make-assets", "write the generated primitive meshes and texture (scenes/assets)",
+      "--out DIR",
+      R"(Writes the generated primitive meshes (cube, sphere, torus, cylinder, cone, capsule, plane,
+composite, point) as DIR/<name>.obj and DIR/<name>.gltf, all of them in DIR/primitives.gltf,
+the torus as DIR/torus.glb, and the texture DIR/palette.png.)"}, exitStatus, &runMakeAssets);
   cmd->add_option("--out", args->out, "output folder (created if missing)")->type_name("DIR")->required();
-  cmd->callback([args, &exitStatus] { exitStatus = runMakeAssets(*args); });
 }

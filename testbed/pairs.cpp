@@ -45,11 +45,10 @@ int runPairs(const PairsArgs& args) {
 }  // namespace
 
 void testbed::addPairsCommand(CLI::App& program, int& exitStatus) {
-  auto args = std::make_shared<PairsArgs>();
-  CLI::App* cmd = addCommand(program, "pairs", "every colliding pair among the shapes of a file, through the BVH",
-                             "--shapes FILE.jsonl [--json] [--impl robust|legacy|plugin:PATH.so] [--plugin-timeout-ms MS]",
-                             "Prints every colliding pair of shapes (one SHAPE per line, numbered from 0) as \"i j\",\n"
-                             "or {\"a\": i, \"b\": j} with --json, i < j, then \"N pairs\". Found through the BVH.");
+  const auto [cmd, args] = addCommand(program, CommandText{"pairs", "every colliding pair among the shapes of a file, through the BVH",
+      "--shapes FILE.jsonl [--json] [--impl robust|legacy|plugin:PATH.so] [--plugin-timeout-ms MS]",
+      R"(Prints every colliding pair of shapes (one SHAPE per line, numbered from 0) as "i j",
+or {"a": i, "b": j} with --json, i < j, then "N pairs". Found through the BVH.)"}, exitStatus, &runPairs);
   addShapesOption(*cmd, args->shapes);
   cmd->add_option("--impl", args->impl, "narrow phase implementation")
       ->type_name("IMPL")
@@ -57,5 +56,4 @@ void testbed::addPairsCommand(CLI::App& program, int& exitStatus) {
       ->check(testbed::implValidator());
   addPluginTimeoutOption(*cmd, args->pluginTimeoutMs, "pair");
   cmd->add_flag("--json", args->json, "one JSON object per pair line");
-  cmd->callback([args, &exitStatus] { exitStatus = runPairs(*args); });
 }

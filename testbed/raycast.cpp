@@ -53,15 +53,12 @@ int runRaycast(const RaycastArgs& args) {
 }  // namespace
 
 void testbed::addRaycastCommand(CLI::App& program, int& exitStatus) {
-  auto args = std::make_shared<RaycastArgs>();
-  CLI::App* cmd =
-      addCommand(program, "raycast", "closest hit of each ray among the shapes of a file, through the BVH",
-                 "--shapes FILE.jsonl --rays FILE.jsonl [--json] [--any]",
-                 "Casts each ray (one {\"origin\": [x,y,z], \"dir\": [x,y,z], \"tmax\": t} per line) against the\n"
-                 "shapes (one SHAPE per line, numbered from 0) and prints the closest hit per ray.");
+  const auto [cmd, args] = addCommand(program, CommandText{"raycast", "closest hit of each ray among the shapes of a file, through the BVH",
+      "--shapes FILE.jsonl --rays FILE.jsonl [--json] [--any]",
+      R"(Casts each ray (one {"origin": [x,y,z], "dir": [x,y,z], "tmax": t} per line) against the
+shapes (one SHAPE per line, numbered from 0) and prints the closest hit per ray.)"}, exitStatus, &runRaycast);
   addShapesOption(*cmd, args->shapes);
   cmd->add_option("--rays", args->rays, "the rays, one JSON object per line")->type_name("FILE.jsonl")->required();
   cmd->add_flag("--json", args->json, "one JSON object per ray line");
   cmd->add_flag("--any", args->any, "any-hit queries (hit or not) instead of closest hits");
-  cmd->callback([args, &exitStatus] { exitStatus = runRaycast(*args); });
 }

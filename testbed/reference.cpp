@@ -46,13 +46,11 @@ int runReference(const ReferenceArgs& args) {
 }  // namespace
 
 void testbed::addReferenceCommand(CLI::App& program, int& exitStatus) {
-  auto args = std::make_shared<ReferenceArgs>();
-  CLI::App* cmd = addCommand(
-      program, "reference", "the same frame from the CPU shading reference, as a PNG", "SCENE.json --out FILE.png [options]",
-      "Renders one frame of SCENE.json with the CPU shading reference (double precision, every core)\n"
-      "and writes it as an 8-bit RGBA PNG, with the same conventions as `testbed render`: composite\n"
-      "and albedo sRGB-encoded, the data views linear. The deferred modes light the G-buffer's\n"
-      "stored (half-float / 8-bit) values, forward the exact interpolated ones.");
+  const auto [cmd, args] = addCommand(program, CommandText{"reference", "the same frame from the CPU shading reference, as a PNG",
+      "SCENE.json --out FILE.png [options]",
+      R"(Renders one frame of SCENE.json with the CPU shading reference (double precision, every core)
+and writes it as an 8-bit RGBA PNG, with the same conventions as `testbed render`: composite
+and albedo sRGB-encoded, the data views linear. The deferred modes light the G-buffer's
+stored (half-float / 8-bit) values, forward the exact interpolated ones.)"}, exitStatus, &runReference);
   addImageOptions(*cmd, args->frame, args->out, "the scene to render");
-  cmd->callback([args, &exitStatus] { exitStatus = runReference(*args); });
 }

@@ -37,15 +37,12 @@ int runRender(const RenderArgs& args) {
 }  // namespace
 
 void testbed::addRenderCommand(CLI::App& program, int& exitStatus) {
-  auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = addCommand(
-      program, "render", "headless render of one frame of a scene to a PNG",
+  const auto [cmd, args] = addCommand(program, CommandText{"render", "headless render of one frame of a scene to a PNG",
       "SCENE.json --out FILE.png [options]",
-      "Renders one frame of SCENE.json headless on the Vulkan device (lavapipe by default) with the\n"
-      "renderer of --mode (default: the scene's render.mode) and writes it as an 8-bit RGBA PNG:\n"
-      "composite and albedo sRGB-encoded for display, the data views (normal, position, depth,\n"
-      "specular) as their linear values.");
+      R"(Renders one frame of SCENE.json headless on the Vulkan device (lavapipe by default) with the
+renderer of --mode (default: the scene's render.mode) and writes it as an 8-bit RGBA PNG:
+composite and albedo sRGB-encoded for display, the data views (normal, position, depth,
+specular) as their linear values.)"}, exitStatus, &runRender);
   addImageOptions(*cmd, args->frame, args->out, "the scene to render");
   addDeviceOptions(*cmd, args->device, "fails the command");
-  cmd->callback([args, &exitStatus] { exitStatus = runRender(*args); });
 }

@@ -33,11 +33,9 @@ int runSceneCheck(const SceneCheckArgs& args) {
 }  // namespace
 
 void testbed::addSceneCheckCommand(CLI::App& program, int& exitStatus) {
-  auto args = std::make_shared<SceneCheckArgs>();
-  CLI::App* cmd = addCommand(program, "scene-check", "load and validate a scene JSON, listing every problem",
-                             "SCENE.json",
-                             "Loads and validates a scene (models, textures, instances, colliders, camera, lights,\n"
-                             "render settings); prints every problem as FILE: /json/path: what was expected.");
+  const auto [cmd, args] = addCommand(program, CommandText{"scene-check", "load and validate a scene JSON, listing every problem",
+      "SCENE.json",
+      R"(Loads and validates a scene (models, textures, instances, colliders, camera, lights,
+render settings); prints every problem as FILE: /json/path: what was expected.)"}, exitStatus, &runSceneCheck);
   cmd->add_option("SCENE.json", args->scene, "the scene file")->required();
-  cmd->callback([args, &exitStatus] { exitStatus = runSceneCheck(*args); });
 }

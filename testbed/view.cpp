@@ -218,8 +218,7 @@ int runView(const ViewArgs& args) {
 }  // namespace
 
 void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
-  auto args = std::make_shared<ViewArgs>();
-  CLI::App* cmd = addCommand(program, "view",
+  const auto [cmd, args] = addCommand(program, CommandText{"view",
                              "the scene in a window (any render mode, orbit camera); --frames N for tests",
                              "SCENE.json [options]",
                              "Opens a window and draws SCENE.json every frame with the renderer of --mode through the\n"
@@ -228,7 +227,7 @@ void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
                              "`xvfb-run -a testbed view ...`.\n\n" +
                                  std::string(kKeysHelp) +
                                  "\nexit: 0; 1 if the validation layer reported any message (--validation or\n"
-                                 "TESTBED_VALIDATION=1); 2 on bad input or when no display is available.");
+                                 "TESTBED_VALIDATION=1); 2 on bad input or when no display is available."}, exitStatus, &runView);
   addFrameOptions(*cmd, args->frame, "the scene to show", "window", /*withView=*/false);
   cmd->add_option("--mode-every", args->modeEvery,
                   "switch to the next built mode every K frames, as the M key does (tests every mode in a window)")
@@ -245,5 +244,4 @@ void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1000000000));
   addDeviceOptions(*cmd, args->device, "makes the exit status 1");
-  cmd->callback([args, &exitStatus] { exitStatus = runView(*args); });
 }

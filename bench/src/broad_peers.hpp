@@ -59,12 +59,11 @@ struct Placement {
                                                                    Placement& placement);
 
 /// Bullet's dynamic AABB tree broadphase over the objects (proxies made at their current bounds).
+/// Not copyable (it owns Bullet's state).
 class BulletDbvt {
  public:
   explicit BulletDbvt(std::span<const fw::collision::Collider> objects);
   ~BulletDbvt();
-  BulletDbvt(const BulletDbvt&) = delete;
-  BulletDbvt& operator=(const BulletDbvt&) = delete;
   /// One frame: bounds from the current matrices, setAabb, calculateOverlappingPairs, filters.
   /// Returns the colliding pairs (a < b, unsorted).
   [[nodiscard]] const std::vector<fw::collision::LeafPair>& frame();
@@ -74,14 +73,12 @@ class BulletDbvt {
   std::unique_ptr<State> state_;
 };
 
-/// Embree's BVH over the objects, recommitted per frame.
+/// Embree's BVH over the objects, recommitted per frame. Not copyable (it owns Embree's state).
 class EmbreeBroad {
  public:
   /// refit: RTC_BUILD_QUALITY_REFIT (topology kept) instead of a rebuild per commit.
   EmbreeBroad(std::span<const fw::collision::Collider> objects, bool refit);
   ~EmbreeBroad();
-  EmbreeBroad(const EmbreeBroad&) = delete;
-  EmbreeBroad& operator=(const EmbreeBroad&) = delete;
   /// One frame: bounds from the current matrices, commit, rtcCollide, the exact filter.
   /// Returns the colliding pairs (a < b, unsorted).
   [[nodiscard]] const std::vector<fw::collision::LeafPair>& frame();
