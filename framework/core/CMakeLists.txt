@@ -6,6 +6,6 @@ find_package(CLI11 CONFIG REQUIRED)
 fw_add_module(core
   SOURCES src/handle.cpp src/format.cpp src/context.cpp src/buffer.cpp src/image.cpp
           src/offscreen_target.cpp src/window_target.cpp src/frame_loop.cpp src/base_project.cpp
-          src/pass_timer.cpp
+          src/pass_timer.cpp src/frame_timer.cpp
   PUBLIC_DEPS fw_base Vulkan::Vulkan glfw glm::glm
   PRIVATE_DEPS CLI11::CLI11)

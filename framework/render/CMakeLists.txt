@@ -7,6 +7,7 @@ add_library(fw_render
   src/gpu_scene.cpp
   src/renderer.cpp
   src/camera_control.cpp
+  src/light_buffer.cpp
   src/forward_renderer.cpp
   src/deferred_frame.cpp
   src/deferred_renderer.cpp

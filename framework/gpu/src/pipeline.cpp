@@ -127,8 +127,9 @@ void Pipeline::push(VkCommandBuffer cmd, const void* data, std::uint32_t size) c
 }
 
 ComputePipeline::ComputePipeline(const core::Context& context, const std::filesystem::path& shader,
-                                 const std::vector<VkDescriptorSetLayout>& setLayouts)
-    : layout_(createLayout(context, setLayouts, nullptr)) {
+                                 const std::vector<VkDescriptorSetLayout>& setLayouts, std::uint32_t pushConstantSize) {
+  const VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantSize};
+  layout_ = createLayout(context, setLayouts, pushConstantSize > 0 ? &range : nullptr);
   const core::DeviceHandle<VkShaderModule> module = loadShader(context, shader);
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
@@ -138,6 +139,10 @@ ComputePipeline::ComputePipeline(const core::Context& context, const std::filesy
   core::check(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
               "vkCreateComputePipelines");
   pipeline_ = {context.device(), pipeline, vkDestroyPipeline};
+}
+
+void ComputePipeline::push(VkCommandBuffer cmd, const void* data, std::uint32_t size) const {
+  vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, size, data);
 }
 
 }  // namespace fw::gpu

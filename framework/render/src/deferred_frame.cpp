@@ -4,8 +4,8 @@
 #include <utility>
 
 #include "fw/base/error.hpp"
-#include "fw/core/format.hpp"
-#include "fw/render/forward_renderer.hpp"
+#include "fw/render/frame_uniforms.hpp"
+#include "fw/render/light_buffer.hpp"
 
 namespace fw::render {
 
@@ -16,23 +16,12 @@ constexpr VkShaderStageFlags kAllStages =
 
 DeferredUniforms deferredUniforms(const GpuScene& scene, const core::RenderTarget& target, const scene::Camera& cam,
                                   const scene::Lights& lights, DebugView view) {
+  DeferredUniforms u = frameUniforms<DeferredUniforms>(scene, target, cam, lights);
   const VkExtent2D extent = target.extent();
-  const float aspect = extent.height == 0 ? 1.0f : static_cast<float>(extent.width) / static_cast<float>(extent.height);
-  DeferredUniforms u;
-  u.viewMatrix = cam.view();
-  u.proj = cam.projection(aspect);
-  u.cameraPosition = glm::vec4(cam.position, 1.0f);
-  u.ambient = glm::vec4(lights.ambient, 0.0f);
   u.clearColor = storedClearColor(scene.scene(), target);
-  u.nearPlane = cam.nearPlane;
-  u.farPlane = cam.farPlane;
-  u.lightCount = static_cast<std::uint32_t>(lights.points.size());
-  u.encodeSrgb = core::isSrgbFormat(target.colorFormat()) ? 0u : 1u;
   u.view = static_cast<std::uint32_t>(view);
   u.width = extent.width;
   u.height = extent.height;
-  u.boundsMin = glm::vec4(scene.bounds().min, 0.0f);
-  u.boundsMax = glm::vec4(scene.bounds().max, 0.0f);
   return u;
 }
 

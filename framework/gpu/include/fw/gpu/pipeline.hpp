@@ -2,7 +2,7 @@
 // VertexDescriptor, descriptor set layouts and one push-constant range. Viewport and scissor are
 // dynamic (set by RenderPass::begin), so a resize never rebuilds pipelines.
 //
-// Note (the thesis' MRT fix): the colour blend state gets one attachment state per colour attachment
+// Note (the multiple-render-target fix of the course framework): the colour blend state gets one attachment state per colour attachment
 // of the render pass's subpass, so a G-buffer pipeline writes all its targets.
 #pragma once
 
@@ -30,7 +30,7 @@ struct PipelineDesc {
   VkShaderStageFlags pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   Topology topology = Topology::Triangles;
   VkCullModeFlags cullMode = VK_CULL_MODE_BACK_BIT;  ///< which faces to drop
-  /// Counter-clockwise (DESIGN.md); CLOCKWISE for mirrored instances (negative determinant).
+  /// Counter-clockwise (docs/rendering.md); CLOCKWISE for mirrored instances (negative determinant).
   VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   bool depthTest = true;
   bool depthWrite = true;
@@ -66,13 +66,15 @@ class Pipeline {
 /// A compute VkPipeline and its VkPipelineLayout from one SPIR-V file (e.g. "deferred/tiled.comp").
 class ComputePipeline {
  public:
-  /// Builds the pipeline over `setLayouts` (set 0, 1, ...), no push constants; throws fw::Error
-  /// naming a missing shader.
+  /// Builds the pipeline over `setLayouts` (set 0, 1, ...) and `pushConstantSize` bytes of push
+  /// constants at offset 0 (0: none); throws fw::Error naming a missing shader.
   ComputePipeline(const core::Context& context, const std::filesystem::path& shader,
-                  const std::vector<VkDescriptorSetLayout>& setLayouts);
+                  const std::vector<VkDescriptorSetLayout>& setLayouts, std::uint32_t pushConstantSize = 0);
 
   /// Binds the pipeline at the compute bind point.
   void bind(VkCommandBuffer cmd) const { vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get()); }
+  /// Pushes `size` bytes of constants at offset 0 for the compute stage.
+  void push(VkCommandBuffer cmd, const void* data, std::uint32_t size) const;
 
   [[nodiscard]] VkPipeline handle() const { return pipeline_.get(); }      ///< the VkPipeline
   [[nodiscard]] VkPipelineLayout layout() const { return layout_.get(); }  ///< its layout

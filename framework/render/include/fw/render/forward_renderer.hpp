@@ -28,6 +28,7 @@
 #include "fw/gpu/render_pass.hpp"
 #include "fw/render/debug_view.hpp"
 #include "fw/render/gpu_scene.hpp"
+#include "fw/render/light_buffer.hpp"
 #include "fw/render/renderer.hpp"
 #include "fw/scene/scene.hpp"
 
@@ -35,7 +36,7 @@ namespace fw::render {
 
 /// Set 0, binding 0 (std140; mirrors FrameUniforms in shaders/include/forward_interface.glsl).
 struct FrameUniforms {
-  glm::mat4 view{1.0f};
+  glm::mat4 viewMatrix{1.0f};
   glm::mat4 proj{1.0f};
   glm::vec4 cameraPosition{0.0f, 0.0f, 0.0f, 1.0f};
   glm::vec4 ambient{0.0f};
@@ -47,29 +48,6 @@ struct FrameUniforms {
   glm::vec4 boundsMax{0.0f};     ///< xyz GpuScene::bounds().max
 };
 static_assert(sizeof(FrameUniforms) == 208, "must match the std140 block");
-
-/// One light in the storage buffer (std430; mirrors PointLight in lighting.glsl).
-struct GpuPointLight {
-  glm::vec4 positionRadius{0.0f};   ///< xyz position, w radius
-  glm::vec4 colorIntensity{0.0f};   ///< rgb colour, a intensity
-};
-static_assert(sizeof(GpuPointLight) == 32);
-
-/// The storage buffer's header: the count, padded to 16 bytes; GpuPointLight[count] follows.
-struct GpuLightsHeader {
-  std::uint32_t count = 0;
-  std::uint32_t pad[3] = {0, 0, 0};
-};
-static_assert(sizeof(GpuLightsHeader) == 16);
-
-
-/// The light buffer content for `lights` (header + one entry per light; at least one entry so the
-/// buffer is never empty).
-[[nodiscard]] std::vector<std::byte> packLights(const scene::Lights& lights);
-
-/// The clear value that makes `target` store round(255 * the scene's clearColor) (lighting.glsl,
-/// "Output"): the colour itself on a UNORM target, its sRGB decode on an *_SRGB one; alpha 1.
-[[nodiscard]] glm::vec4 storedClearColor(const scene::Scene& scene, const core::RenderTarget& target);
 
 class ForwardRenderer final : public Renderer {
  public:
