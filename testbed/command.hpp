@@ -38,6 +38,7 @@ void addCheckRenderCommand(CLI::App& program, int& exitStatus);  ///< check_rend
 void addCollideCommand(CLI::App& program, int& exitStatus);     ///< collide.cpp
 void addMakeAssetsCommand(CLI::App& program, int& exitStatus);  ///< make_assets.cpp
 void addPairsCommand(CLI::App& program, int& exitStatus);       ///< pairs.cpp
+void addRandomScenesCommand(CLI::App& program, int& exitStatus);  ///< random_scenes.cpp
 void addRaycastCommand(CLI::App& program, int& exitStatus);     ///< raycast.cpp
 void addReferenceCommand(CLI::App& program, int& exitStatus);   ///< reference.cpp
 void addRenderCommand(CLI::App& program, int& exitStatus);      ///< render.cpp

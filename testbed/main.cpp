@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
 
   int exitStatus = testbed::kExitOk;
   for (const auto add : {&testbed::addBenchLightsCommand, &testbed::addBvhCheckCommand, &testbed::addCheckRenderCommand, &testbed::addCollideCommand,
-                         &testbed::addMakeAssetsCommand, &testbed::addPairsCommand, &testbed::addRaycastCommand,
+                         &testbed::addMakeAssetsCommand, &testbed::addPairsCommand, &testbed::addRandomScenesCommand, &testbed::addRaycastCommand,
                          &testbed::addReferenceCommand, &testbed::addRenderCommand, &testbed::addSceneCheckCommand,
                          &testbed::addViewCommand}) {
     add(program, exitStatus);

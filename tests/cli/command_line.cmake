@@ -56,7 +56,7 @@ function(help cmd synopsis)
 endfunction()
 
 # ---- the program ----
-set(commands bench-lights bvh-check collide make-assets pairs raycast render scene-check view)
+set(commands bench-lights bvh-check collide make-assets pairs random-scenes raycast render scene-check view)
 foreach(form --help -h help)
   run(0 "usage: testbed <command>" ${form})
   foreach(cmd IN LISTS commands)
@@ -141,6 +141,13 @@ endforeach()
 if(EXISTS ${WORK}/bl)
   fail("testbed bench-lights created ${WORK}/bl although its command line was rejected")
 endif()
+
+# ---- random-scenes ----
+help(random-scenes "[--count N] [--seed S] [--out DIR] [--width W] [--height H]" --count --seed --out --width --height)
+foreach(bad "--count;0" "--width;16385" "--seed;-1")
+  list(GET bad 0 flag)
+  run(2 "${flag}" random-scenes --out ${WORK}/rs ${bad})
+endforeach()
 
 # ---- pairs ----
 help(pairs "--shapes FILE.jsonl [--json] [--impl robust|legacy|plugin:PATH.so] [--plugin-timeout-ms MS]" --shapes --json --impl --plugin-timeout-ms)
