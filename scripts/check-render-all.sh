@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs `testbed check-render` for every shipped scene (scenes/*.json, scenes/checks/*.json) x every
 # render mode the build offers x every view, and prints one line per check plus a summary. Exit 0
-# when every check is within DESIGN.md's tolerance, 1 when any is over it, 2 on a usage error.
+# when every check is within the image tolerance of docs/rendering.md, 1 when any is over it, 2 on a usage error.
 #
 # Usage: scripts/check-render-all.sh [--testbed PATH] [--width W] [--height H] [--device NAME]
 #                                    [--modes M,...] [--views V,...] [--keep DIR] [SCENE.json ...]

@@ -9,7 +9,7 @@
 //  - Overlay:             target colour and a borrowed depth (another pass's stored depth), both
 //                         LOADed: draws over a finished frame, depth-tested against what it holds
 //                         (the collider wireframes over any renderer's output).
-//  - GBuffer (DESIGN.md): owned position RGBA16F, normal RGBA16F, albedo RGBA8 UNORM (alpha = specular
+//  - GBuffer (docs/rendering.md): owned position RGBA16F, normal RGBA16F, albedo RGBA8 UNORM (alpha = specular
 //    intensity), depth D32; all end in SHADER_READ_ONLY_OPTIMAL and are created SAMPLED | INPUT_ATTACHMENT,
 //    so a later lighting pass can read them as sampler2D (attachment(i)).
 #pragma once

@@ -1,6 +1,6 @@
 // fw::render::OrbitCamera and FlyCamera: the two interactive cameras a sample drives from input.
 // Plain math over scene::Camera (no Vulkan, no window): each produces the scene::Camera to render
-// with. Angles are in degrees, +Y is up, right-handed (DESIGN.md).
+// with. Angles are in degrees, +Y is up, right-handed (docs/rendering.md).
 //
 //   OrbitCamera orbit = OrbitCamera::around(scene.camera);
 //   orbit.rotate(-0.3 * input.cursorDelta().x, 0.3 * input.cursorDelta().y);   // drag

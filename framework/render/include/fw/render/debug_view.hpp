@@ -1,5 +1,5 @@
 // fw::render::DebugView: what a renderer writes — the lit frame or one of the G-buffer-style debug
-// views (the thesis' keys 1-4, plus depth). The same names are used by `testbed render --view`.
+// views (the course framework's keys 1-4, plus depth). The same names are used by `testbed render --view`.
 #pragma once
 
 #include <cstdint>

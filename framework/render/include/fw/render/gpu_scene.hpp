@@ -41,7 +41,7 @@ struct GpuInstance {
   float specular = 0.5f;     ///< specular intensity
   float shininess = 32.0f;   ///< Blinn-Phong exponent
   /// det(world) < 0: a mirror, whose triangles wind the other way on screen; a renderer flips its
-  /// front-face rule for it (DESIGN.md, "Rendering conventions").
+  /// front-face rule for it (docs/rendering.md).
   bool mirrored = false;
 };
 

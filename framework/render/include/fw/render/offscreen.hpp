@@ -21,7 +21,7 @@ struct Image8 : scene::Image8 {
 
 /// Renders one frame on `context`'s device into an R8G8B8A8_UNORM offscreen target and reads it back
 /// (composite and albedo sRGB-encoded by the shader, data views linear: shaders/include/lighting.glsl).
-/// `mode` names the renderer (DESIGN.md's modes; empty: the scene's render.mode); makeRenderer's
+/// `mode` names the renderer (docs/render-modes.md; empty: the scene's render.mode); makeRenderer's
 /// errors for unknown or unbuilt modes pass through.
 [[nodiscard]] Image8 renderOffscreen(const core::Context& context, const scene::Scene& scene, std::uint32_t width,
                                      std::uint32_t height, DebugView view, std::string_view mode = {});

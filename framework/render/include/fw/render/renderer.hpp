@@ -1,4 +1,4 @@
-// fw::render::Renderer: what every render mode offers (DESIGN.md, "Render modes"), and the one
+// fw::render::Renderer: what every render mode offers (docs/render-modes.md), and the one
 // factory that picks a mode by name. A renderer draws a borrowed GpuScene into a borrowed
 // core::RenderTarget; per frame:
 //
@@ -46,7 +46,7 @@ class Renderer {
   virtual void setView(DebugView view) = 0;
   /// The current view.
   [[nodiscard]] virtual DebugView view() const = 0;
-  /// The mode's name (DESIGN.md): "forward", "deferred", ...
+  /// The mode's name (docs/render-modes.md): "forward", "deferred", ...
   [[nodiscard]] virtual std::string_view mode() const = 0;
   /// The depth of the last recorded frame, D32 in DEPTH_STENCIL_ATTACHMENT_OPTIMAL (valid after
   /// prepareTarget() until the target's generation changes).
@@ -67,7 +67,7 @@ class Renderer {
   core::PassTimer* timer_ = nullptr;
 };
 
-/// Every mode name of DESIGN.md, in its order ("forward" first): fw::scene::renderModeNames().
+/// Every mode name of docs/render-modes.md, in its order ("forward" first): fw::scene::renderModeNames().
 [[nodiscard]] const std::vector<std::string>& renderModeNames();
 /// The modes built so far (a subset of renderModeNames()).
 [[nodiscard]] const std::vector<std::string>& builtRenderModes();
@@ -78,7 +78,7 @@ struct RendererOptions {
   DebugView view = DebugView::Composite;   ///< the first view
 };
 
-/// The renderer of `mode` (a DESIGN.md name, e.g. scene.render.mode) over `scene` into `target`
+/// The renderer of `mode` (a docs/render-modes.md name, e.g. scene.render.mode) over `scene` into `target`
 /// (both must outlive it). Throws fw::Error for an unknown name (listing them) and for a mode that
 /// is not built yet ("render mode 'X' is not built yet; available: forward").
 [[nodiscard]] std::unique_ptr<Renderer> makeRenderer(std::string_view mode, const core::Context& context,

@@ -1,22 +1,12 @@
-// fw::render::SubpassRenderer: DESIGN.md's mode "deferred-subpass" over a borrowed GpuScene.
-//
-// One render pass, two subpasses, so a tiler can keep the G-buffer on chip between them:
-//   subpass 0  the G-buffer (shaders/deferred/gbuffer.*, the same pipelines and formats as
-//              "deferred"): position RGBA16F, normal RGBA16F, albedo, depth D32;
-//   subpass 1  a full-screen triangle (shaders/deferred/subpass_lighting.frag) that reads its own
-//              pixel of each G-buffer colour as an input attachment (subpassLoad) and writes the
-//              target with exactly the lighting and view rules of "deferred" (shadeAll and
-//              viewOutput of shaders/include/deferred_interface.glsl).
-// The dependency between them (gpu::RenderPass chains subpasses so) makes subpass 0's colour
-// attachment writes (COLOR_ATTACHMENT_OUTPUT) visible to subpass 1's input attachment reads
-// (FRAGMENT_SHADER, INPUT_ATTACHMENT_READ) BY_REGION: a fragment only ever reads its own pixel,
-// which is what allows per-tile execution.
+// fw::render::SubpassRenderer: mode "deferred-subpass" over a borrowed GpuScene: one render pass,
+// subpass 0 the G-buffer (as "deferred"), subpass 1 a full-screen triangle reading its own pixel of
+// each G-buffer colour as an input attachment (shaders/deferred/subpass_lighting.frag), so a tiler
+// can keep the G-buffer on chip (docs/render-modes.md).
 //
 // Attachments (render pass indices): 0..3 the G-buffer as in DeferredRenderer (kPosition, kNormal,
-// kAlbedo, kDepth), 4 the target's colour image. Depth ends in DEPTH_STENCIL_ATTACHMENT_OPTIMAL
-// (depth(), for the overlay pass). When the target's generation changes (a window resize), the
-// pass re-creates its framebuffers and G-buffer images and the input attachment descriptors are
-// pointed at the new images.
+// kAlbedo, kDepth), 4 the target's colour image. Note: depth ends in
+// DEPTH_STENCIL_ATTACHMENT_OPTIMAL (depth(), for the overlay pass); a target resize re-creates the
+// framebuffers and G-buffer images and re-points the input attachment descriptors.
 #pragma once
 
 #include <vulkan/vulkan.h>

@@ -1,9 +1,8 @@
-// fw::render::TiledLighting: the lighting stage of mode `deferred-tiled` (see deferred_renderer.hpp
-// for the whole mode): two compute passes. The first (shaders/deferred/tiled_coarse.comp) culls all
-// lights per 128x128-pixel coarse tile into per-coarse-tile index lists in a storage buffer; the
-// second (shaders/deferred/tiled.comp) culls its coarse tile's list per 16x16 tile against the tile's
-// frustum, depth range and world box (shaders/include/tile_cull.glsl) and writes each pixel's linear lit value into an RGBA32F storage image,
-// the lit image that DeferredRenderer's resolve pass encodes into the target.
+// fw::render::TiledLighting: the lighting stage of mode "deferred-tiled": lights culled per
+// 128x128-pixel coarse tile (shaders/deferred/tiled_coarse.comp), then per 16x16 tile against its
+// frustum, depth range and world box (tiled.comp, tile_cull.glsl), each pixel's linear lit value
+// written into an RGBA32F storage image that DeferredRenderer's resolve pass encodes. The culling
+// test and why it drops no light: docs/render-modes.md.
 #pragma once
 
 #include <vulkan/vulkan.h>

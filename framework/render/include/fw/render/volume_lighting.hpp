@@ -1,11 +1,8 @@
-// fw::render::VolumeLighting: the lighting stage of mode `deferred-volumes` (see
-// deferred_renderer.hpp for the whole mode): two compute passes, one that reduces the world box of
-// the stored points of every 16x16-pixel G-buffer tile (shaders/deferred/volume_tiles.comp), one that
-// tests every light against the boxes its projection touches (volume_cull.comp), then a render pass
-// into a linear floating-point accumulation image, first ambient * albedo per covered pixel (a
-// full-screen triangle), then one instanced sphere proxy per light whose back faces add that light's
-// contribution (blend ONE, ONE); a light whose sphere reaches none of the tile boxes its projection
-// touches draws nothing. DeferredRenderer's resolve pass encodes the result into the target.
+// fw::render::VolumeLighting: the lighting stage of mode "deferred-volumes": a light cull against
+// the world boxes of 16x16-pixel G-buffer tiles (shaders/deferred/volume_tiles.comp,
+// volume_cull.comp), then ambient * albedo and one back-facing sphere proxy per light added into a
+// linear accumulation image (blend ONE, ONE) that DeferredRenderer's resolve pass encodes. Why each
+// lit pixel gets each light exactly once: docs/render-modes.md.
 #pragma once
 
 #include <vulkan/vulkan.h>
