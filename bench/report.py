@@ -5,6 +5,9 @@ only; scripts/bench.sh runs gnuplot on the scripts).
 
 Usage: report.py OUT_DIR     (reads OUT_DIR/narrow.json, broad.json, narrow_agreement.csv;
                               writes OUT_DIR/narrow.csv, broad.csv, rays.csv, tables.md, plots/*.gp|*.dat)
+       report.py --lights DIR  (reads DIR/lights.json of `testbed bench-lights`, which runs it; writes
+                              DIR/lights.md and per sweep x size lights-SWEEP-WxH.dat|.gp, and the .png
+                              when gnuplot is on the PATH; prints the number of PNGs written)
 
 Every figure is the median over the repetitions of CPU time (the process's, all threads), which
 the other processes of a shared machine disturb less than wall time; with one repetition (--quick)
@@ -14,6 +17,8 @@ import csv
 import json
 import os
 import re
+import shutil
+import subprocess
 import sys
 
 NARROW_IMPLS = ["robust", "collidesWith", "batch", "batch_compact", "legacy", "fcl", "bullet"]
@@ -283,7 +288,120 @@ plot for [c=2:3] '{dat}' using 1:c with linespoints lw 2 title columnhead
 """)
 
 
+# ---- the lighting benchmark (testbed bench-lights, bench/lights/) ----
+
+def g(v, digits=6):
+    """printf's %.<digits>g, as bench/lights/rows.cpp writes CSV numbers."""
+    return "%.*g" % (digits, v)
+
+
+def lights_kernel_row(rows, row):
+    for k in rows:
+        if k["mode"] == "kernel" and k["sweep"] == row["sweep"] and k["size"] == row["size"] and k["lights"] == row["lights"]:
+            return k
+    return None
+
+
+def first_seen(values):
+    out = []
+    for v in values:
+        if v not in out:
+            out.append(v)
+    return out
+
+
+def lights_markdown(path, rows, modes, sweeps, sizes):
+    """lights.md: per sweep x size, the shading ms of every mode against the light count (with the
+    measured coverage and each mode's ratio to the kernel), then ns per light-pixel."""
+    out = []
+    for sweep in sweeps:
+        for size in sizes:
+            at = [r for r in rows if r["sweep"] == sweep and r["size"] == size]
+            if not at:
+                continue
+            counts = sorted(first_seen(r["lights"] for r in at))
+            out.append(f"#### {sweep}, {size}, {at[-1]['device']}\n")
+            for nanoseconds in (False, True):
+                out.append("\nns per light-pixel: per light reaching a pixel (lighting ms / (covered pixels × "
+                           "lights/px)) / per pixel × light (lighting ms / (W × H × lights), = ms per light per megapixel):"
+                           if nanoseconds else
+                           "\nLighting ms (frame minus G-buffer pass; median), in parentheses ÷ kernel at the same point:")
+                out.append("\n\n| lights | radius (m) | lights/px |" + "".join(f" {m} |" for m in modes))
+                out.append("\n| ---: | ---: | ---: |" + " ---: |" * len(modes) + "\n")
+                for n in counts:
+                    any_row, cells = None, ""
+                    for mode in modes:
+                        r = next((x for x in at if x["mode"] == mode and x["lights"] == n), None)
+                        if r is None:
+                            cells += " |"
+                            continue
+                        any_row, k = r, lights_kernel_row(rows, r)
+                        if nanoseconds:
+                            per_light = g(r["ns_per_light_pixel"], 3) if r["avg_lights_per_pixel"] > 0 else "–"
+                            cells += f" {per_light} / {g(r['ns_per_pixel_light'], 3)}"
+                        else:
+                            cells += " " + g(r["shading_ms"], 4)
+                            if k is not None and k is not r and k["shading_ms"] > 0:
+                                cells += " (" + g(r["shading_ms"] / k["shading_ms"], 3) + ")"
+                        cells += " |"
+                    out.append(f"| {n} | {g(any_row['radius'], 3)} | {g(any_row['avg_lights_per_pixel'], 3)} |{cells}\n")
+            out.append("\n")
+    with open(path, "w") as f:
+        f.write("".join(out))
+
+
+def lights_plots(out_dir, rows, modes, sweeps, sizes):
+    """One gnuplot data file and script per sweep x size; runs gnuplot when it is on the PATH.
+    Returns the number of PNGs written."""
+    have_gnuplot = shutil.which("gnuplot") is not None
+    pngs = 0
+    for sweep in sweeps:
+        for size in sizes:
+            stem = f"lights-{sweep}-{size}"
+            data, plot, device = [], "", ""
+            for block, mode in enumerate(modes):
+                data.append(f"# {mode}\n")
+                for r in rows:
+                    if r["mode"] == mode and r["sweep"] == sweep and r["size"] == size:
+                        data.append(f"{r['lights']} {g(r['shading_ms'])} {g(r['avg_lights_per_pixel'])}\n")
+                        device = r["device"]
+                data.append("\n\n")
+                plot += ("plot " if not plot else ", \\\n     ") + \
+                    f"'{stem}.dat' index {block} using 1:2 with linespoints title '{mode}'"
+            with open(os.path.join(out_dir, stem + ".dat"), "w") as f:
+                f.write("".join(data))
+            with open(os.path.join(out_dir, stem + ".gp"), "w") as f:
+                f.write(f"set terminal pngcairo size 900,600 noenhanced\nset output '{stem}.png'\n"
+                        f"set title 'lighting cost, {sweep}, {size}, {device}'\n"
+                        "set logscale xy\nset xlabel 'lights'\nset ylabel 'lighting ms (frame minus G-buffer pass), median'\n"
+                        "set key top left\nset grid\n" + plot + "\n")
+            if have_gnuplot:
+                if subprocess.run(["gnuplot", stem + ".gp"], cwd=out_dir, stdout=sys.stderr).returncode != 0:
+                    raise SystemExit(f"bench-lights: gnuplot failed on {os.path.join(out_dir, stem + '.gp')}")
+                pngs += 1
+    if not have_gnuplot:
+        print("bench-lights: gnuplot not found: wrote the .gp scripts, no PNGs", file=sys.stderr)
+    return pngs
+
+
+def lights(out_dir):
+    """The tables and plots of DIR/lights.json (every row, in its order)."""
+    with open(os.path.join(out_dir, "lights.json")) as f:
+        rows = json.load(f)["rows"]
+    for r in rows:
+        r["size"] = f"{r['width']}x{r['height']}"
+    modes = first_seen(r["mode"] for r in rows)
+    sweeps = first_seen(r["sweep"] for r in rows)
+    sizes = first_seen(r["size"] for r in rows)
+    pngs = lights_plots(out_dir, rows, modes, sweeps, sizes)
+    lights_markdown(os.path.join(out_dir, "lights.md"), rows, modes, sweeps, sizes)
+    print(pngs)
+    return 0
+
+
 def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "--lights":
+        return lights(sys.argv[2])
     if len(sys.argv) != 2 or sys.argv[1] in ("-h", "--help"):
         print(__doc__)
         return 0 if len(sys.argv) == 2 else 2

@@ -23,9 +23,9 @@
 // light-pixel divides it by covered pixels x measured lights per pixel, ns per pixel-light by
 // W x H x N, vs_kernel by the kernel's shading time at the same point.
 //
-// Output in `out`: lights.csv, lights.json, lights.md (tables), one gnuplot script and PNG per
-// sweep x size when gnuplot is on the PATH (report.hpp). `append` keeps an earlier run's rows of
-// points this run does not measure.
+// Output in `out`: lights.csv (after every point) and lights.json (rows.hpp); then bench/report.py
+// --lights writes lights.md (tables) and one gnuplot script and PNG per sweep x size (when gnuplot is
+// on the PATH). `append` keeps an earlier run's rows of points this run does not measure.
 #pragma once
 
 #include <cstdint>

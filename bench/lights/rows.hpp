@@ -4,7 +4,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -45,12 +44,6 @@ struct Row {
 
 /// The same point (mode, sweep, size, light count).
 [[nodiscard]] bool samePoint(const Row& a, const Row& b);
-
-/// Adds `value` to `list` unless it is there (first-seen order).
-template <typename T>
-void addOnce(std::vector<T>& list, const T& value) {
-  if (std::find(list.begin(), list.end(), value) == list.end()) list.push_back(value);
-}
 
 /// lights.csv: the documented header, one line per row.
 void writeCsv(const std::filesystem::path& file, const std::vector<Row>& rows);

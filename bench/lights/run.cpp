@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "bench_scene.hpp"
@@ -18,7 +19,6 @@
 #include "fw/render/gpu_scene.hpp"
 #include "fw/render/renderer.hpp"
 #include "lights_bench.hpp"
-#include "report.hpp"
 #include "rows.hpp"
 #include "shade_kernel.hpp"
 
@@ -157,7 +157,24 @@ void runPoint(Bench& bench, View& view, Size size, const std::string& sweep, std
   writeCsv(fs::path(options.out) / "lights.csv", bench.allRows());
 }
 
-/// lights.json, the plots and lights.md over every row; the summary on stdout.
+/// The tables and plots of `outDir`'s lights.json by bench/report.py (`--lights`); the number of
+/// PNGs it wrote. Without python3, none: the CSV and JSON hold every figure.
+std::size_t writeTablesAndPlots(const fs::path& outDir) {
+  if (std::system("command -v python3 >/dev/null 2>&1") != 0) {
+    std::fprintf(stderr, "bench-lights: python3 not found: wrote lights.csv and lights.json; bench/report.py --lights %s "
+                 "writes the tables and plots\n", outDir.string().c_str());
+    return 0;
+  }
+  const std::string command = "python3 '" + std::string(TESTBED_SOURCE_DIR) + "/bench/report.py' --lights '" + outDir.string() + "'";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) throw fw::Error("bench-lights: could not run " + command);
+  unsigned long pngs = 0;
+  const bool counted = std::fscanf(pipe, "%lu", &pngs) == 1;
+  if (pclose(pipe) != 0 || !counted) throw fw::Error("bench-lights: bench/report.py --lights failed on " + outDir.string());
+  return pngs;
+}
+
+/// lights.json over every row, then its tables and plots; the summary on stdout.
 void writeResults(const Bench& bench) {
   const Options& o = bench.options;
   const fw::core::FramePolicy& f = o.frames;
@@ -167,19 +184,10 @@ void writeResults(const Bench& bench) {
                                    {"slow_frames", f.slowFrames}, {"slow_frame_ms", f.slowFrameMs},
                                    {"max_seconds", f.maxSeconds}};
   const fs::path outDir = o.out;
-  const std::vector<Row> all = bench.allRows();
-  writeJson(outDir / "lights.json", all, settings);
-  std::vector<std::string> plotModes, plotSweeps;
-  std::vector<Size> plotSizes;
-  for (const Row& r : all) {
-    addOnce(plotModes, r.mode);
-    addOnce(plotSweeps, r.sweep);
-    addOnce(plotSizes, r.size);
-  }
-  const std::vector<fs::path> pngs = writePlots(outDir, all, plotModes, plotSweeps, plotSizes);
-  writeMarkdown(outDir / "lights.md", all, plotModes, plotSweeps, plotSizes);
+  writeJson(outDir / "lights.json", bench.allRows(), settings);
+  const std::size_t pngs = writeTablesAndPlots(outDir);
   std::printf("device: %s\nwrote lights.csv, lights.json, lights.md and %zu plot(s) in %s\n", bench.device.c_str(),
-              pngs.size(), outDir.string().c_str());
+              pngs, outDir.string().c_str());
 }
 
 }  // namespace
