@@ -1,5 +1,6 @@
 // Resources of the forward shaders (shared by forward.vert and forward.frag; the C++ mirror is
-// fw::render::FrameUniforms / GpuLights / InstancePush in framework/render/include/fw/render/forward_renderer.hpp).
+// fw::render::FrameUniforms / InstancePush in framework/render/include/fw/render/forward_renderer.hpp and
+// gpu_scene.hpp, the light buffer in light_buffer.hpp).
 #ifndef TESTBED_FORWARD_INTERFACE_GLSL
 #define TESTBED_FORWARD_INTERFACE_GLSL
 

@@ -1,5 +1,5 @@
-// Random render scenes (random_render_scene.hpp), drawn in the order scripts/random-scenes.py drew
-// them, with Python's random.Random.
+// Random render scenes (random_render_scene.hpp), drawn with Python's random.Random in the order the
+// Python generator this replaced drew them.
 #include "fw/cases/random_render_scene.hpp"
 
 #include <nlohmann/json.hpp>

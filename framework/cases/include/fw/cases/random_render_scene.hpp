@@ -8,7 +8,7 @@
 // or 13-211 high unless fixed.
 //
 // Note: drawn with Python's random.Random (MT19937, init_by_array seeding, 53-bit doubles), so a
-// seed gives the same scenes, byte for byte, as the scripts/random-scenes.py this command replaced.
+// seed gives the same scenes, byte for byte, as the Python script this generator replaced.
 #pragma once
 
 #include <cstdint>
