@@ -1,5 +1,6 @@
 // `testbed bench-lights`: the command line of the lighting benchmark (bench/lights/lights_bench.hpp,
 // bench/README.md): lists through CLI11, then bench::lights::run.
+#include <exception>
 #include <memory>
 #include <optional>
 #include <string>
@@ -46,15 +47,18 @@ CLI::Validator listOf(CLI::Validator item) {
       "");
 }
 
-/// `text` as a whole number in [lo, hi] (decimal digits, optionally after blanks and a '+', as
-/// std::stoul reads them), or nothing.
+/// `text` as a whole number in [lo, hi] (base 10, all of it, as std::stoul reads it, no sign), or
+/// nothing.
 std::optional<std::uint32_t> wholeNumber(const std::string& text, std::uint32_t lo, std::uint32_t hi) {
-  std::uint32_t n = 0;
-  if (text.find_first_not_of(" \t\n\v\f\r+0123456789") != std::string::npos || !CLI::detail::lexical_cast(text, n)) {
+  std::size_t used = 0;
+  unsigned long value = 0;
+  try {
+    value = std::stoul(text, &used);
+  } catch (const std::exception&) {
     return std::nullopt;
   }
-  if (n < lo || n > hi) return std::nullopt;
-  return n;
+  if (used != text.size() || text.empty() || text[0] == '-' || value < lo || value > hi) return std::nullopt;
+  return static_cast<std::uint32_t>(value);
 }
 
 /// "WxH" as a size (its parts whole numbers 1..16384), or nothing.
@@ -86,15 +90,10 @@ CLI::Validator countValidator() {
       "");
 }
 
-/// The items of a validated list converted to T.
-template <class T>
-std::vector<T> listOf(const std::string& text) {
-  std::vector<T> out;
-  for (const std::string& item : listItems(text)) {
-    T value{};
-    (void)CLI::detail::lexical_cast(item, value);
-    out.push_back(value);
-  }
+/// The items of a validated --counts list.
+std::vector<std::uint32_t> countsOf(const std::string& text) {
+  std::vector<std::uint32_t> out;
+  for (const std::string& item : listItems(text)) out.push_back(*wholeNumber(item, 1, lights::kMaxLights));
   return out;
 }
 
@@ -107,16 +106,16 @@ lights::Options resolve(BenchLightsArgs args) {
     args.sweeps = "fixed-radius,fixed-coverage,surface-coverage";
     o.frames.minFrames = o.frames.slowFrames = 3;
   }
-  o.counts = listOf<std::uint32_t>(args.counts);
+  o.counts = countsOf(args.counts);
   o.countsText = args.counts;
   for (const std::string& item : listItems(args.sizes)) o.sizes.push_back(*parseSize(item));
   if (args.width || args.height) {
     if (!args.width || !args.height) throw testbed::UsageError("--width and --height go together (or use --sizes)");
     o.sizes = {{*args.width, *args.height}};
   }
-  o.sweeps = listOf<std::string>(args.sweeps);
+  o.sweeps = listItems(args.sweeps);
   o.sweepsText = args.sweeps;
-  o.modes = args.modes.empty() ? lights::benchModes() : listOf<std::string>(args.modes);
+  o.modes = args.modes.empty() ? lights::benchModes() : listItems(args.modes);
   if (o.frames.slowFrames == 0 || o.frames.minFrames < o.frames.slowFrames) {
     throw testbed::UsageError("--slow-frames must be at least 1 and at most --min-frames");
   }
