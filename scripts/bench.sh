@@ -101,7 +101,8 @@ if run broad; then
     "${extra[@]}" | tee "$out/broad.txt" || status=1
 fi
 if run lights; then
-  # The lighting sweep (testbed bench-lights): its own CSV, JSON and gnuplot PNGs in lights/, progress on stderr.
+  # The lighting sweep (testbed bench-lights): CSV, JSON, and through bench/report.py --lights the tables and
+  # gnuplot PNGs, in lights/; progress on stderr.
   step "testbed bench-lights ${qflag[*]} $lights_args -> $out/lights"
   read -r -a largs <<< "$lights_args"
   if [[ $quick -eq 1 ]]; then largs=(--quick); fi
