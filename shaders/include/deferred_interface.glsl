@@ -21,8 +21,10 @@
 #ifndef TESTBED_DEFERRED_INTERFACE_GLSL
 #define TESTBED_DEFERRED_INTERFACE_GLSL
 
+#include "light_buffer.glsl"
 #include "lighting.glsl"
 #include "position_view.glsl"
+#include "views.glsl"
 
 /// Per frame (set 0, binding 0), shared by every deferred pass.
 layout(std140, set = 0, binding = 0) uniform FrameUniforms {
@@ -42,21 +44,6 @@ layout(std140, set = 0, binding = 0) uniform FrameUniforms {
   vec4 boundsMin;       // xyz: the scene's bounds (fw::scene::sceneBounds), for the position view
   vec4 boundsMax;
 } frame;
-
-/// Every point light (set 0, binding 1): any count, sized for the scene.
-layout(std430, set = 0, binding = 1) readonly buffer Lights {
-  uint count;
-  uint pad1, pad2, pad3;
-  PointLight items[];
-} lights;
-
-// Views (fw::render::DebugView).
-const uint kViewComposite = 0u;  // the lit frame, sRGB-encoded
-const uint kViewAlbedo = 1u;     // G-buffer albedo, sRGB-encoded like the composite
-const uint kViewNormal = 2u;     // stored normal * 0.5 + 0.5 (data)
-const uint kViewPosition = 3u;   // stored world position over the scene's bounds (position_view.glsl) (data)
-const uint kViewDepth = 4u;      // (z_view - near) / (far - near) of the stored position, grey (data)
-const uint kViewSpecular = 5u;   // the stored specular intensity (albedo alpha), grey (data)
 
 /// `x` rounded to the nearest half float (ties to even), returned as the float of that value, so
 /// that the RGBA16F store is exact whatever rounding the device's float -> half conversion uses
