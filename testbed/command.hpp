@@ -55,19 +55,11 @@ template <class Args>
   return {app, args};
 }
 
-// One add function per subcommand file (main.cpp calls them in order). Each stores its run
-// function's result, the exit status, in `exitStatus`.
-void addBenchLightsCommand(CLI::App& program, int& exitStatus);  ///< bench_lights.cpp
-void addBvhCheckCommand(CLI::App& program, int& exitStatus);    ///< bvh_check.cpp
-void addCheckRenderCommand(CLI::App& program, int& exitStatus);  ///< check_render.cpp
-void addCollideCommand(CLI::App& program, int& exitStatus);     ///< collide.cpp
-void addMakeAssetsCommand(CLI::App& program, int& exitStatus);  ///< make_assets.cpp
-void addPairsCommand(CLI::App& program, int& exitStatus);       ///< pairs.cpp
-void addRandomScenesCommand(CLI::App& program, int& exitStatus);  ///< random_scenes.cpp
-void addRaycastCommand(CLI::App& program, int& exitStatus);     ///< raycast.cpp
-void addReferenceCommand(CLI::App& program, int& exitStatus);   ///< reference.cpp
-void addRenderCommand(CLI::App& program, int& exitStatus);      ///< render.cpp
-void addSceneCheckCommand(CLI::App& program, int& exitStatus);  ///< scene_check.cpp
-void addViewCommand(CLI::App& program, int& exitStatus);        ///< view.cpp
+/// What each subcommand file defines: declare the subcommand on `program` and store its run
+/// function's result, the exit status, in `exitStatus`. main.cpp calls them in order.
+using AddCommand = void(CLI::App& program, int& exitStatus);
+
+/// One per subcommand, in the file named after it (addRandomScenesCommand: random_scenes.cpp).
+AddCommand addBenchLightsCommand, addBvhCheckCommand, addCheckRenderCommand, addCollideCommand, addMakeAssetsCommand, addPairsCommand, addRandomScenesCommand, addRaycastCommand, addReferenceCommand, addRenderCommand, addSceneCheckCommand, addViewCommand;
 
 }  // namespace testbed
