@@ -68,26 +68,136 @@ struct DecodeEntry {
   std::size_t depth;
 };
 
+/// A fitted box for `type` (AABB or OBB) from options.fitBox, composed with c.world; none: c keeps its params.
+void fitBox(Collider& c, ShapeType type, const ShapeOptions& options) {
+  c.type = type;
+  if (auto box = options.fitBox(type)) {
+    c.params = box->params;
+    c.world = c.world * box->world;
+  }
+}
+
+/// The "AABB" / "OBB" shorthand (a string instead of a collider object): fits the box.
+void decodeShorthand(Reader& r, const DecodeEntry& f, const ShapeOptions& options) {
+  const Json& v = *f.node;
+  const auto type = parseShapeType(v.get<std::string>());
+  if (type == ShapeType::Aabb || type == ShapeType::Obb) {
+    fitBox(*f.out, *type, options);
+  } else {
+    r.problem(f.path, "expected \"AABB\", \"OBB\" (fitted to the mesh) or a collider object, got the string \"" +
+                          v.get<std::string>() + "\"");
+  }
+}
+
+/// The node's "world" (optional) into c.world; false on a problem (reported).
+bool decodeWorld(Reader& r, const DecodeEntry& f, const NumberRule& rule) {
+  const Json& v = *f.node;
+  Collider& c = *f.out;
+  const auto it = v.find("world");
+  if (it == v.end()) return true;
+  const Path worldPath = f.path / "world";
+  const auto w = readFloats(r, *it, worldPath, 16, rule);
+  if (!w) return false;
+  for (int i = 0; i < 16; ++i) c.world[i / 4][i % 4] = (*w)[static_cast<std::size_t>(i)];
+  if (c.world[0][3] != 0.0f || c.world[1][3] != 0.0f || c.world[2][3] != 0.0f || c.world[3][3] != 1.0f) {
+    r.problem(worldPath, "expected an affine matrix (column-major: elements 3, 7, 11 = 0 and 15 = 1), got " +
+                             json::numberText(c.world[0][3]) + ", " + json::numberText(c.world[1][3]) + ", " +
+                             json::numberText(c.world[2][3]) + ", " + json::numberText(c.world[3][3]));
+    return false;
+  }
+  return true;
+}
+
+/// What decodeParams found.
+struct ParamsRead {
+  bool ok = true;        ///< no problem reported
+  bool needFit = false;  ///< no params on a box that may be fitted to the mesh
+};
+
+/// The node's "params" into c.params, their count checked against the shape's layout.
+ParamsRead decodeParams(Reader& r, const DecodeEntry& f, const NumberRule& rule, const ShapeOptions& options) {
+  const Json& v = *f.node;
+  Collider& c = *f.out;
+  const ShapeLayout& layout = shapeLayout(c.type);
+  const std::string kind = article(layout.name) + " collider";
+  const Path paramsPath = f.path / "params";
+  const bool canFit = layout.box && options.fitBox;
+  std::string expectation = layout.count == 0 ? "no params (a BVH's bound is the union of its children)"
+                                              : std::to_string(layout.count) + " numbers " + std::string(layout.fields);
+  if (canFit) expectation += " (or none, to fit the mesh)";
+  const auto it = v.find("params");
+  if (it == v.end()) {
+    if (canFit) return {true, true};
+    if (layout.count > 0) {
+      r.problem(paramsPath, "expected " + expectation + " for " + kind + ", got nothing (the key is missing)");
+      return {false, false};
+    }
+    return {};
+  }
+  const auto xs = readFloats(r, *it, paramsPath, 0, rule);
+  if (!xs) return {false, false};
+  const std::size_t n = xs->size();
+  if (n == 0 && canFit) return {true, true};
+  if (n != static_cast<std::size_t>(layout.count)) {
+    r.problem(paramsPath, "expected " + expectation + " for " + kind + ", got " + std::to_string(n) + " numbers");
+    return {false, false};
+  }
+  std::copy(xs->begin(), xs->end(), c.params.begin());
+  return {};
+}
+
+/// The params' values: a radius >= 0, a box's min <= max per axis (problems reported).
+void checkParamValues(Reader& r, const DecodeEntry& f) {
+  const Collider& c = *f.out;
+  const ShapeLayout& layout = shapeLayout(c.type);
+  const Path paramsPath = f.path / "params";
+  if (layout.radius >= 0 && c.params[static_cast<std::size_t>(layout.radius)] < 0.0f) {
+    r.problem(paramsPath / static_cast<std::size_t>(layout.radius),
+              "expected a radius >= 0, got " + json::numberText(c.params[static_cast<std::size_t>(layout.radius)]));
+  }
+  if (!layout.box) return;
+  for (int a = 0; a < 3; ++a) {
+    const float lo = c.params[static_cast<std::size_t>(param::kBoxMin + a)];
+    const float hi = c.params[static_cast<std::size_t>(param::kBoxMax + a)];
+    if (lo > hi) {
+      r.problem(paramsPath, "expected min <= max on axis " + std::string(1, "xyz"[a]) + ", got min " +
+                                json::numberText(lo) + " > max " + json::numberText(hi));
+    }
+  }
+}
+
+/// The children array of a decoded BVH node to descend into (null: none, or a problem reported).
+const Json* childrenToDescend(Reader& r, const DecodeEntry& f, const ShapeOptions& options) {
+  const Json& v = *f.node;
+  const auto kids = v.find("children");
+  if (f.out->type != ShapeType::Bvh) {
+    if (kids != v.end()) {
+      r.problem(f.path / "children",
+                "expected children only on a BVH collider, got them on " + article(shapeLayout(f.out->type).name));
+    }
+    return nullptr;
+  }
+  if (kids == v.end()) {
+    if (options.bvhNeedsChildren) r.expected(f.path / "children", "an array of child colliders", nullptr);
+    return nullptr;
+  }
+  if (!kids->is_array()) {
+    r.expected(f.path / "children", "an array of child colliders", &*kids);
+    return nullptr;
+  }
+  if (options.maxDepth > 0 && f.depth >= options.maxDepth) {
+    r.problem(f.path / "children", "expected a BVH at most " + std::to_string(options.maxDepth) + " levels deep");
+    return nullptr;
+  }
+  return &*kids;
+}
+
 /// Decodes one node into *f.out (not its children); returns the children array to descend into.
 const Json* decodeNode(Reader& r, DecodeEntry& f, const NumberRule& rule, const ShapeOptions& options,
                        const ShapeNodeHook& onNode) {
   const Json& v = *f.node;
-  Collider& c = *f.out;
-  auto fit = [&](ShapeType type) {
-    c.type = type;
-    if (auto box = options.fitBox(type)) {
-      c.params = box->params;
-      c.world = c.world * box->world;
-    }
-  };
   if (v.is_string() && options.fitBox) {
-    const auto type = parseShapeType(v.get<std::string>());
-    if (type == ShapeType::Aabb || type == ShapeType::Obb) {
-      fit(*type);
-    } else {
-      r.problem(f.path, "expected \"AABB\", \"OBB\" (fitted to the mesh) or a collider object, got the string \"" +
-                            v.get<std::string>() + "\"");
-    }
+    decodeShorthand(r, f, options);
     return nullptr;
   }
   if (!v.is_object()) {
@@ -105,91 +215,14 @@ const Json* decodeNode(Reader& r, DecodeEntry& f, const NumberRule& rule, const 
     r.problem(f.path / "type", "expected one of Point, Sphere, AABB, OBB, Capsule, BVH, got \"" + *typeName + "\"");
     return nullptr;
   }
-  c.type = *type;
-  const ShapeLayout& layout = shapeLayout(c.type);
-  const std::string kind = article(layout.name) + " collider";
-  const Path paramsPath = f.path / "params";
-
+  f.out->type = *type;
   // world first: a fitted box's frame composes with it.
-  bool ok = true;
-  if (auto it = v.find("world"); it != v.end()) {
-    const Path worldPath = f.path / "world";
-    if (auto w = readFloats(r, *it, worldPath, 16, rule)) {
-      for (int i = 0; i < 16; ++i) c.world[i / 4][i % 4] = (*w)[static_cast<std::size_t>(i)];
-      if (c.world[0][3] != 0.0f || c.world[1][3] != 0.0f || c.world[2][3] != 0.0f || c.world[3][3] != 1.0f) {
-        r.problem(worldPath, "expected an affine matrix (column-major: elements 3, 7, 11 = 0 and 15 = 1), got " +
-                                 json::numberText(c.world[0][3]) + ", " + json::numberText(c.world[1][3]) + ", " +
-                                 json::numberText(c.world[2][3]) + ", " + json::numberText(c.world[3][3]));
-        ok = false;
-      }
-    } else {
-      ok = false;
-    }
-  }
-
-  const bool canFit = layout.box && options.fitBox;
-  std::string expectation = layout.count == 0 ? "no params (a BVH's bound is the union of its children)"
-                                              : std::to_string(layout.count) + " numbers " + std::string(layout.fields);
-  if (canFit) expectation += " (or none, to fit the mesh)";
-  bool needFit = false;
-  if (auto it = v.find("params"); it != v.end()) {
-    if (auto xs = readFloats(r, *it, paramsPath, 0, rule)) {
-      const std::size_t n = xs->size();
-      if (n == 0 && canFit) {
-        needFit = true;
-      } else if (n != static_cast<std::size_t>(layout.count)) {
-        r.problem(paramsPath, "expected " + expectation + " for " + kind + ", got " + std::to_string(n) + " numbers");
-        ok = false;
-      } else {
-        std::copy(xs->begin(), xs->end(), c.params.begin());
-      }
-    } else {
-      ok = false;
-    }
-  } else if (canFit) {
-    needFit = true;
-  } else if (layout.count > 0) {
-    r.problem(paramsPath, "expected " + expectation + " for " + kind + ", got nothing (the key is missing)");
-    ok = false;
-  }
-  if (ok && !needFit) {
-    if (layout.radius >= 0 && c.params[static_cast<std::size_t>(layout.radius)] < 0.0f) {
-      r.problem(paramsPath / static_cast<std::size_t>(layout.radius),
-                "expected a radius >= 0, got " + json::numberText(c.params[static_cast<std::size_t>(layout.radius)]));
-    }
-    if (layout.box) {
-      for (int a = 0; a < 3; ++a) {
-        const float lo = c.params[static_cast<std::size_t>(param::kBoxMin + a)];
-        const float hi = c.params[static_cast<std::size_t>(param::kBoxMax + a)];
-        if (lo > hi) {
-          r.problem(paramsPath, "expected min <= max on axis " + std::string(1, "xyz"[a]) + ", got min " +
-                                    json::numberText(lo) + " > max " + json::numberText(hi));
-        }
-      }
-    }
-  }
-  if (ok && needFit) fit(c.type);
-
-  const auto kids = v.find("children");
-  if (c.type != ShapeType::Bvh) {
-    if (kids != v.end()) {
-      r.problem(f.path / "children", "expected children only on a BVH collider, got them on " + article(layout.name));
-    }
-    return nullptr;
-  }
-  if (kids == v.end()) {
-    if (options.bvhNeedsChildren) r.expected(f.path / "children", "an array of child colliders", nullptr);
-    return nullptr;
-  }
-  if (!kids->is_array()) {
-    r.expected(f.path / "children", "an array of child colliders", &*kids);
-    return nullptr;
-  }
-  if (options.maxDepth > 0 && f.depth >= options.maxDepth) {
-    r.problem(f.path / "children", "expected a BVH at most " + std::to_string(options.maxDepth) + " levels deep");
-    return nullptr;
-  }
-  return &*kids;
+  const bool worldOk = decodeWorld(r, f, rule);
+  const ParamsRead params = decodeParams(r, f, rule, options);
+  const bool ok = worldOk && params.ok;
+  if (ok && !params.needFit) checkParamValues(r, f);
+  if (ok && params.needFit) fitBox(*f.out, f.out->type, options);
+  return childrenToDescend(r, f, options);
 }
 
 void appendFloat(std::string& out, float f) {
