@@ -27,6 +27,29 @@ core::DeviceHandle<VkPipelineLayout> createLayout(const core::Context& context,
   core::check(vkCreatePipelineLayout(context.device(), &layoutInfo, nullptr, &layout), "vkCreatePipelineLayout");
   return {context.device(), layout, vkDestroyPipelineLayout};
 }
+
+/// The stage `stage` running `module`'s "main".
+VkPipelineShaderStageCreateInfo shaderStage(VkShaderStageFlagBits stage, VkShaderModule module) {
+  return {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, stage, module, "main", nullptr};
+}
+
+/// The blend state of every colour attachment: every channel written, replacing the target, or
+/// blended as rgb = srcColor * src + dstColor * dst and alpha = srcAlpha * src + dstAlpha * dst:
+/// straight alpha blending (desc.alphaBlend) or a sum (desc.additiveBlend).
+VkPipelineColorBlendAttachmentState blendState(const PipelineDesc& desc) {
+  constexpr VkColorComponentFlags kRgba =
+      VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  constexpr auto blending = [](VkBlendFactor srcColor, VkBlendFactor dstColor, VkBlendFactor srcAlpha,
+                               VkBlendFactor dstAlpha) {
+    return VkPipelineColorBlendAttachmentState{VK_TRUE,  srcColor, dstColor,        VK_BLEND_OP_ADD,
+                                               srcAlpha, dstAlpha, VK_BLEND_OP_ADD, kRgba};
+  };
+  return desc.alphaBlend ? blending(VK_BLEND_FACTOR_SRC_ALPHA, VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA, VK_BLEND_FACTOR_ONE,
+                                    VK_BLEND_FACTOR_ZERO)
+         : desc.additiveBlend
+             ? blending(VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE)
+             : VkPipelineColorBlendAttachmentState{.colorWriteMask = kRgba};
+}
 }  // namespace
 
 Pipeline::Pipeline(const core::Context& context, const RenderPass& renderPass, const PipelineDesc& desc)
@@ -36,11 +59,8 @@ Pipeline::Pipeline(const core::Context& context, const RenderPass& renderPass, c
 
   const core::DeviceHandle<VkShaderModule> vert = loadShader(context, desc.vertexShader);
   const core::DeviceHandle<VkShaderModule> frag = loadShader(context, desc.fragmentShader);
-  VkPipelineShaderStageCreateInfo stages[2]{};
-  stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert.get(),
-               "main", nullptr};
-  stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT,
-               frag.get(), "main", nullptr};
+  const VkPipelineShaderStageCreateInfo stages[2] = {shaderStage(VK_SHADER_STAGE_VERTEX_BIT, vert.get()),
+                                                     shaderStage(VK_SHADER_STAGE_FRAGMENT_BIT, frag.get())};
 
   const VkVertexInputBindingDescription binding = desc.vertex.binding();
   const std::vector<VkVertexInputAttributeDescription> attributes = desc.vertex.attributes();
@@ -75,23 +95,8 @@ Pipeline::Pipeline(const core::Context& context, const RenderPass& renderPass, c
   depth.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
   depth.depthCompareOp = desc.depthCompare;
 
-  // One blend state per colour attachment of the subpass (MRT), all the same: every channel
-  // written, replacing the target, or blended as rgb = srcColor * src + dstColor * dst and
-  // alpha = srcAlpha * src + dstAlpha * dst: straight alpha blending (alphaBlend) or a sum (additiveBlend).
-  constexpr VkColorComponentFlags kRgba =
-      VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  constexpr auto blending = [](VkBlendFactor srcColor, VkBlendFactor dstColor, VkBlendFactor srcAlpha,
-                               VkBlendFactor dstAlpha) {
-    return VkPipelineColorBlendAttachmentState{VK_TRUE,  srcColor, dstColor,       VK_BLEND_OP_ADD,
-                                               srcAlpha, dstAlpha, VK_BLEND_OP_ADD, kRgba};
-  };
-  const VkPipelineColorBlendAttachmentState blendState =
-      desc.alphaBlend ? blending(VK_BLEND_FACTOR_SRC_ALPHA, VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA, VK_BLEND_FACTOR_ONE,
-                                 VK_BLEND_FACTOR_ZERO)
-      : desc.additiveBlend
-          ? blending(VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE)
-          : VkPipelineColorBlendAttachmentState{.colorWriteMask = kRgba};
-  const std::vector<VkPipelineColorBlendAttachmentState> blends(colorAttachments_, blendState);
+  // One blend state per colour attachment of the subpass (MRT), all the same.
+  const std::vector<VkPipelineColorBlendAttachmentState> blends(colorAttachments_, blendState(desc));
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = colorAttachments_;
   blend.pAttachments = blends.data();
@@ -132,8 +137,13 @@ ComputePipeline::ComputePipeline(const core::Context& context, const std::filesy
   layout_ = createLayout(context, setLayouts, pushConstantSize > 0 ? &range : nullptr);
   const core::DeviceHandle<VkShaderModule> module = loadShader(context, shader);
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
-                module.get(), "main", nullptr};
+  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                nullptr,
+                0,
+                VK_SHADER_STAGE_COMPUTE_BIT,
+                module.get(),
+                "main",
+                nullptr};
   info.layout = layout_.get();
   VkPipeline pipeline = VK_NULL_HANDLE;
   core::check(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
