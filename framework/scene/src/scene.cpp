@@ -33,6 +33,22 @@ std::size_t viewIndex(std::string_view name) {
   throw Error("unknown view '" + std::string(name) + "': expected composite|albedo|normal|position|depth|specular");
 }
 
+std::string_view instanceRoleName(InstanceRole role) {
+  switch (role) {
+    case InstanceRole::Static: return "static";
+    case InstanceRole::Mover: return "mover";
+    case InstanceRole::Trigger: return "trigger";
+  }
+  return "static";
+}
+
+std::optional<InstanceRole> parseInstanceRole(std::string_view name) {
+  for (InstanceRole r : {InstanceRole::Static, InstanceRole::Mover, InstanceRole::Trigger}) {
+    if (instanceRoleName(r) == name) return r;
+  }
+  return std::nullopt;
+}
+
 SceneError::SceneError(std::string message, std::vector<std::string> problemList)
     : fw::Error(joinProblems(message, problemList)), problems(std::move(problemList)) {}
 

@@ -77,7 +77,7 @@ void parseInstances(SceneReader& p, const Json& root, Scene& scene) {
     const Json* elements = p.array(group, "elements", gpath, true);
     if (elements == nullptr) return;
     forEachObject(p, elements, child(gpath, "elements"), "an instance object {\"id\", \"model\", \"texture\", transform}",
-                  {"id", "model", "texture", "matrix", "translate", "eulerAngles", "scale", "color", "specular", "shininess"},
+                  {"id", "model", "texture", "matrix", "translate", "eulerAngles", "scale", "color", "specular", "shininess", "role"},
                   [&](const Json& e, const std::string& path) {
       Instance inst;
       bool ok = true;
@@ -137,6 +137,16 @@ void parseInstances(SceneReader& p, const Json& root, Scene& scene) {
         auto s = p.number(e, "shininess", path, kPositive);
         if (s) inst.shininess = *s;
         else ok = false;
+      }
+      if (auto role = p.string(e, "role", path, false)) {
+        if (auto r = parseInstanceRole(*role)) {
+          inst.role = *r;
+        } else {
+          p.problem(child(path, "role"), "expected \"static\", \"mover\" or \"trigger\", got \"" + *role + "\"");
+          ok = false;
+        }
+      } else if (e.contains("role")) {
+        ok = false;  // not a string: reported by p.string
       }
       if (ok) technique.instances.push_back(std::move(inst));
     });

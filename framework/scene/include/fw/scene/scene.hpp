@@ -63,6 +63,16 @@ struct Texture {
   bool srgb = true;                 ///< course "format": "C" (colour, sRGB) or "D" (linear data)
 };
 
+/// What an instance's collider does in the collision step (the instance's "role", docs/formats.md):
+/// a static never moves by itself and is tested only against movers; a mover (the player) is tested
+/// against every other collider; a trigger reports contacts with movers but never blocks them.
+enum class InstanceRole : std::uint8_t { Static, Mover, Trigger };
+
+/// The JSON name of a role: "static", "mover" or "trigger".
+[[nodiscard]] std::string_view instanceRoleName(InstanceRole role);
+/// The role of a JSON name (exact, lower case); nullopt if unknown.
+[[nodiscard]] std::optional<InstanceRole> parseInstanceRole(std::string_view name);
+
 struct Instance {
   std::string id;
   std::string model;                ///< Model::id
@@ -71,6 +81,7 @@ struct Instance {
   glm::vec3 color{1.0f};            ///< albedo multiplier ("color", default white)
   float specular = 0.5f;            ///< specular intensity, the G-buffer albedo alpha ("specular")
   float shininess = 32.0f;          ///< Blinn-Phong exponent ("shininess")
+  InstanceRole role = InstanceRole::Static;  ///< its collider's role in the collision step ("role")
 };
 
 struct Technique {
