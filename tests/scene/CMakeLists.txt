@@ -4,7 +4,8 @@ add_executable(scene_tests
   scene_load_test.cpp
   scene_errors_test.cpp
   mesh_test.cpp
-  scene_mutation_test.cpp)
+  scene_mutation_test.cpp
+  collider_errors_test.cpp)
 target_link_libraries(scene_tests PRIVATE fw_scene nlohmann_json::nlohmann_json GTest::gtest_main testbed_warnings)
 target_compile_definitions(scene_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(scene_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 600)

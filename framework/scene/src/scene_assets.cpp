@@ -11,10 +11,15 @@ namespace fw::scene::detail {
 
 namespace {
 
+/// The most children one bvh node of a scene may have (a scene's hierarchy is hand-made; a larger
+/// one is a generated file that has lost its structure).
+constexpr std::size_t kMaxChildren = 65536;
+
 /// A model's "collider": a SHAPE decoded by the shape codec (fw/collision/shape_json.hpp) with the
-/// scene's rules (coordinates |x| <= 1e6, a bvh at most 16 levels deep and with "children", boxes
-/// without params or given as "AABB"/"OBB" fitted to the mesh), plus the scene's own key "visible"
-/// (on the collider object; children may repeat it, it must then be a boolean).
+/// scene's rules (coordinates |x| <= 1e6, a bvh at most 16 levels deep and with "children", at most
+/// kMaxChildren per node, boxes without params or given as "AABB"/"OBB" fitted to the mesh, which must
+/// have vertices), plus the scene's own key "visible" (on the collider object; children may repeat it,
+/// it must then be a boolean).
 std::optional<ModelCollider> parseCollider(SceneReader& p, const Json& v, const std::string& path, const MeshData* mesh) {
   ModelCollider out;
   collision::ShapeOptions options;
@@ -22,7 +27,11 @@ std::optional<ModelCollider> parseCollider(SceneReader& p, const Json& v, const 
   options.maxDepth = 16;
   options.bvhNeedsChildren = true;
   options.fitBox = [&](collision::ShapeType type) -> std::optional<collision::Collider> {
-    if (mesh == nullptr || mesh->positions.empty()) return std::nullopt;  // the mesh's problem is reported already
+    if (mesh == nullptr || mesh->positions.empty()) {  // the mesh's own problem is reported at /models/N/model
+      p.problem(path, std::string("expected a mesh to fit the ") + (type == collision::ShapeType::Aabb ? "AABB" : "OBB") +
+                          " to, got a model without vertices");
+      return std::nullopt;
+    }
     out.fitted = true;
     const collision::FittedBox box =
         type == collision::ShapeType::Aabb ? collision::fitAABB(mesh->positions) : collision::fitOBB(mesh->positions);
@@ -32,6 +41,10 @@ std::optional<ModelCollider> parseCollider(SceneReader& p, const Json& v, const 
   const auto checkNode = [&](const Json& node, const fw::json::Path& at) {
     p.warnTypos(node, at, {"type", "visible", "params", "children", "world"});
     if (auto it = node.find("visible"); it != node.end()) (void)p.boolean(*it, at / "visible");
+    if (auto it = node.find("children"); it != node.end() && it->is_array() && it->size() > kMaxChildren) {
+      p.problem(at / "children", "expected at most " + std::to_string(kMaxChildren) + " children in one BVH node, got " +
+                                     std::to_string(it->size()));
+    }
   };
   auto shape = collision::readShape(p, v, path, options, checkNode);
   if (!shape) return std::nullopt;
