@@ -9,7 +9,8 @@
 //
 // Output: the median, 10th and 90th percentile frame time of each peer over --frames frames
 // (after --warmup untimed ones). --rss-only N builds a world of N colliders (a hundredth movers),
-// steps it --frames times and exits: run it under /usr/bin/time -v for the peak RSS per collider.
+// steps it --frames times, prints how much the world grew the resident set and exits (run it under
+// /usr/bin/time -v for the peak RSS, which also holds the bench's own scene copies).
 #include "bench_common.hpp"
 
 #include "fw/cases/cases.hpp"
@@ -150,23 +151,6 @@ class Bullet {
     }
   }
 
-  void debug(std::uint32_t a, std::uint32_t b) {
-    for (std::uint32_t i : {a, b}) {
-      const auto* p = objects_[i]->getBroadphaseHandle();
-      std::fprintf(stderr, "  %u: bt [%g %g %g]-[%g %g %g] collides-placed %d active %d\n", i, p->m_aabbMin.x(), p->m_aabbMin.y(),
-                   p->m_aabbMin.z(), p->m_aabbMax.x(), p->m_aabbMax.y(), p->m_aabbMax.z(),
-                   int(fw::collision::collides(placed_[a], placed_[b])), int(objects_[i]->isActive()));
-    }
-    auto* pa = objects_[a]->getBroadphaseHandle();
-    auto* pb = objects_[b]->getBroadphaseHandle();
-    std::fprintf(stderr, "  in cache: %d, stage %d %d\n", broadphase_.getOverlappingPairCache()->findPair(pa, pb) != nullptr,
-                 static_cast<btDbvtProxy*>(pa)->stage, static_cast<btDbvtProxy*>(pb)->stage);
-    const auto& va = static_cast<btDbvtProxy*>(pa)->leaf->volume;
-    const auto& vb = static_cast<btDbvtProxy*>(pb)->leaf->volume;
-    std::fprintf(stderr, "  leaf a [%g %g %g]-[%g %g %g]\n  leaf b [%g %g %g]-[%g %g %g]\n", va.Mins().x(), va.Mins().y(), va.Mins().z(),
-                 va.Maxs().x(), va.Maxs().y(), va.Maxs().z(), vb.Mins().x(), vb.Mins().y(), vb.Mins().z(), vb.Maxs().x(),
-                 vb.Maxs().y(), vb.Maxs().z());
-  }
   Pairs frame(std::size_t f) {
     for (std::size_t k = 0; k < scene_->base.size(); ++k) {
       const std::size_t i = scene_->statics + k;
@@ -207,6 +191,19 @@ class Bullet {
   Pairs found_;
 };
 
+/// The process's resident set now (VmRSS of /proc/self/status), in KiB; 0 if unreadable.
+std::size_t residentKiB() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (f == nullptr) return 0;
+  char line[256];
+  std::size_t kib = 0;
+  while (std::fgets(line, sizeof line, f) != nullptr) {
+    if (std::sscanf(line, "VmRSS: %zu kB", &kib) == 1) break;
+  }
+  std::fclose(f);
+  return kib;
+}
+
 /// Median, 10th and 90th percentile of the frame times in ms.
 void report(const std::string& name, std::vector<double> ms, std::size_t pairs) {
   std::sort(ms.begin(), ms.end());
@@ -243,7 +240,6 @@ void run(std::size_t statics, std::size_t movers, std::size_t frames, std::size_
       for (const auto& [x, y] : diff) which += " (" + std::to_string(x) + ", " + std::to_string(y) + ")";
       bench::fail("frame " + std::to_string(f) + ": ours " + std::to_string(a.size()) + " pairs, Bullet " +
                   std::to_string(b.size()) + "; differing:" + which);
-      bullet.debug(diff[0].first, diff[0].second);
     }
   }
   bench::progress("checked " + std::to_string(warmup) + " frames, " + std::to_string(total) + " pairs in all");
@@ -265,10 +261,19 @@ int main(int argc, char** argv) {
     const std::uint64_t seed = flags.number("seed", 21);
     if (const std::uint64_t n = flags.number("rss-only", 0); n != 0) {
       const StepScene s = makeStepScene(n - n / 100, n / 100, seed);
-      Ours ours(s);
+      const fw::scene::Scene scene = asScene(s);
+      const std::size_t before = residentKiB();
+      fw::world::World world(scene);
       std::size_t pairs = 0;
-      for (std::size_t f = 0; f < flags.number("frames", 10); ++f) pairs += ours.frame(f).size();
-      std::printf("%llu colliders stepped, %zu pairs\n", static_cast<unsigned long long>(n), pairs);
+      for (std::size_t f = 0; f < flags.number("frames", 10); ++f) {
+        for (std::size_t k = 0; k < s.base.size(); ++k) {
+          world.setWorld(static_cast<InstanceId>(s.statics + k), s.moverWorld(k, f));
+        }
+        pairs += world.step().begin.size();
+      }
+      const std::size_t grown = residentKiB() - before;
+      std::printf("%llu colliders stepped (%zu contacts begun); the world grew the resident set by %zu KiB = %.0f bytes per collider\n",
+                  static_cast<unsigned long long>(n), pairs, grown, 1024.0 * static_cast<double>(grown) / static_cast<double>(n));
       return;
     }
     run(flags.number("statics", 10000), flags.number("movers", 100), flags.number("frames", 2000),

@@ -141,7 +141,8 @@ TEST(WorldColliders, EqualHandBuiltPlacementsUnderEveryTransform) {
       ASSERT_EQ(got.children.size(), local.children.size()) << what;
       const glm::dmat4 m = glm::dmat4(world * local.world);
       if (local.type == fw::collision::ShapeType::Bvh) {
-        const auto leaves = w.placed(id).leaves();
+        const PlacedCollider placed = w.placed(id);  // placed() makes a value: keep it while its leaves are read
+        const auto leaves = placed.leaves();
         ASSERT_EQ(leaves.size(), local.children.size()) << what;
         for (std::size_t c = 0; c < leaves.size(); ++c) {
           expectPlaced(leaves[c], local.children[c], m * glm::dmat4(local.children[c].world),
@@ -195,15 +196,16 @@ TEST(WorldColliders, FittedBoxesHoldEveryMeshVertex) {
       EXPECT_EQ(w.collider(at).world, instance.world * box.frame) << instance.id;
       // Every vertex, placed by the instance in double, lies in the placed box (box coordinates in [-1, 1]).
       const glm::dmat4 m(instance.world);
+      const PlacedCollider placed = w.placed(at);
       for (const glm::vec3& v : model.mesh.positions) {
         const glm::dvec3 p = apply(m, glm::dvec3(v));
         if (local.type == fw::collision::ShapeType::Obb) {
-          const auto& obb = std::get<fw::collision::PlacedObb>(w.placed(at).form()).box;
+          const auto& obb = std::get<fw::collision::PlacedObb>(placed.form()).box;
           const glm::dmat3 edges(obb.halfEdges[0], obb.halfEdges[1], obb.halfEdges[2]);
           const glm::dvec3 q = glm::inverse(edges) * (p - obb.centre);
           for (int i = 0; i < 3; ++i) EXPECT_LE(std::abs(q[i]), 1.0 + 1e-6) << instance.id;
         } else {
-          const auto& aabb = std::get<fw::collision::WorldAabb>(w.placed(at).form());
+          const auto& aabb = std::get<fw::collision::WorldAabb>(placed.form());
           for (int i = 0; i < 3; ++i) {
             EXPECT_GE(p[i], aabb.min[i] - 1e-6) << instance.id;
             EXPECT_LE(p[i], aabb.max[i] + 1e-6) << instance.id;

@@ -129,10 +129,11 @@ std::uint64_t World::stateHash() const {
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     const Entry& e = entries_[i];
     if (!e.alive) continue;
+    const collision::Aabb& b = groupOf(e).tree.leafBounds(e.leaf);  // as the last step's refit left them
     h = combine(h, i);
     for (int k = 0; k < 3; ++k) {
-      h = combine(h, (static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(e.bounds.min[k])) << 32) |
-                         std::bit_cast<std::uint32_t>(e.bounds.max[k]));
+      h = combine(h, (static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(b.min[k])) << 32) |
+                         std::bit_cast<std::uint32_t>(b.max[k]));
     }
   }
   return h;

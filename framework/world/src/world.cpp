@@ -9,30 +9,13 @@
 
 namespace fw::world {
 
-namespace {
-
-/// The collider of `local` placed by `instanceWorld`, with its placed form and bounds (one walk).
-struct Placement {
-  collision::Collider collider;
-  collision::PlacedCollider placed;
-  collision::Aabb bounds = collision::Aabb::empty();
-};
-
-Placement placeAt(const scene::ModelCollider& local, const glm::mat4& instanceWorld) {
-  Placement p;
-  p.collider = local.placed(instanceWorld);
-  p.placed = collision::PlacedCollider::place(p.collider, glm::dmat4(p.collider.world), p.bounds);
-  return p;
-}
-
-}  // namespace
 
 World::World(const scene::Scene& scene) {
-  std::unordered_map<std::string, std::uint32_t> localOf;  // model id -> index into locals_
+  std::unordered_map<std::string, std::uint32_t> localOf;  // model id -> index into localWorld_
   for (const scene::Model& m : scene.models) {
     if (!m.collider) continue;
-    localOf.emplace(m.id, static_cast<std::uint32_t>(locals_.size()));
-    locals_.push_back(*m.collider);
+    localOf.emplace(m.id, static_cast<std::uint32_t>(localWorld_.size()));
+    localWorld_.push_back(m.collider->shape.world);
   }
   entries_.reserve(scene.instanceCount());
   std::vector<collision::Collider> moverColliders, otherColliders;
@@ -44,21 +27,20 @@ World::World(const scene::Scene& scene) {
       e.role = instance.role;
       const auto it = localOf.find(instance.model);
       if (it == localOf.end()) continue;
-      Placement p;
+      collision::Collider c = scene.model(instance.model).collider->placed(instance.world);
       try {
-        p = placeAt(locals_[it->second], instance.world);
+        collision::validate(c);
+        (void)collision::worldBounds(c);  // refuses bounds beyond the float range
       } catch (const std::exception& error) {
         throw Error("instance \"" + instance.id + "\": cannot place its collider: " + error.what());
       }
       e.model = it->second;
-      e.placed = std::move(p.placed);
-      e.bounds = p.bounds;
       e.alive = true;
       ++alive_;
       Group& group = groupOf(e);
       e.leaf = static_cast<std::uint32_t>(group.members.size());
       group.members.push_back(id);
-      (e.role == Role::Mover ? moverColliders : otherColliders).push_back(std::move(p.collider));
+      (e.role == Role::Mover ? moverColliders : otherColliders).push_back(std::move(c));
     }
   }
   buildGroup(movers_, std::move(moverColliders));
@@ -90,17 +72,9 @@ const collision::Collider& World::collider(InstanceId id) const {
   return groupOf(e).tree.leafCollider(e.leaf);
 }
 
-const collision::PlacedCollider& World::placed(InstanceId id) const {
-  const Entry& e = entry(id);
-  if (!e.alive) throw Error("instance \"" + e.name + "\" has no collider in the world");
-  return e.placed;
-}
+collision::PlacedCollider World::placed(InstanceId id) const { return collision::PlacedCollider::place(collider(id)); }
 
-const collision::Aabb& World::bounds(InstanceId id) const {
-  const Entry& e = entry(id);
-  if (!e.alive) throw Error("instance \"" + e.name + "\" has no collider in the world");
-  return e.bounds;
-}
+collision::Aabb World::bounds(InstanceId id) const { return collision::worldBounds(collider(id)); }
 
 std::vector<InstanceId> World::colliders() const {
   std::vector<InstanceId> out;
@@ -112,15 +86,16 @@ std::vector<InstanceId> World::colliders() const {
 }
 
 void World::setWorld(InstanceId id, const glm::mat4& world) {
-  const Entry& found = entry(id);
-  if (!found.alive) throw Error("instance \"" + found.name + "\" has no collider in the world");
-  Entry& e = entries_[id];
-  Placement p = placeAt(locals_[e.model], world);  // throws before anything changes
+  const Entry& e = entry(id);
+  if (!e.alive) throw Error("instance \"" + e.name + "\" has no collider in the world");
   Group& group = groupOf(e);
-  group.tree.setWorld(e.leaf, p.collider.world);
+  // The world collider of fw::scene::ModelCollider::placed: world = instance world * local world.
+  collision::Collider moved = group.tree.leafCollider(e.leaf);
+  moved.world = world * localWorld_[e.model];
+  collision::validate(moved);  // throws before anything changes
+  (void)collision::worldBounds(moved);  // and so do bounds beyond the float range
+  group.tree.setWorld(e.leaf, moved.world);
   group.refit = true;
-  e.placed = std::move(p.placed);
-  e.bounds = p.bounds;
 }
 
 void World::teleport(InstanceId id, const glm::mat4& world) {
@@ -136,8 +111,6 @@ void World::remove(InstanceId id) {
   if (!found.alive) throw Error("instance \"" + found.name + "\" has no collider in the world");
   Entry& e = entries_[id];
   e.alive = false;
-  e.placed = {};
-  e.bounds = collision::Aabb::empty();
   --alive_;
   groupOf(e).rebuild = true;
 }

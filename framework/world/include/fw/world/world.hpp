@@ -76,10 +76,12 @@ class World {
   /// Its world collider: the model's local collider with world = instance world * local world.
   /// fw::Error unless hasCollider(id).
   [[nodiscard]] const collision::Collider& collider(InstanceId id) const;
-  /// Its world collider placed (the exact world form in double). fw::Error unless hasCollider(id).
-  [[nodiscard]] const collision::PlacedCollider& placed(InstanceId id) const;
-  /// Its float world bounds (rounded outward). fw::Error unless hasCollider(id).
-  [[nodiscard]] const collision::Aabb& bounds(InstanceId id) const;
+  /// Its world collider placed (the exact world form in double, made on each call: the trees keep
+  /// their own). fw::Error unless hasCollider(id).
+  [[nodiscard]] collision::PlacedCollider placed(InstanceId id) const;
+  /// Its float world bounds (rounded outward; collision::worldBounds of collider(id)). fw::Error
+  /// unless hasCollider(id).
+  [[nodiscard]] collision::Aabb bounds(InstanceId id) const;
   /// The instances with a collider now, in increasing order.
   [[nodiscard]] std::vector<InstanceId> colliders() const;
 
@@ -99,8 +101,8 @@ class World {
   [[nodiscard]] std::span<const Contact> contacts() const { return contacts_; }
   /// Steps taken so far.
   [[nodiscard]] std::uint64_t frame() const { return frame_; }
-  /// A 64-bit hash of the frame number, the current contact set and every collider's bounds: two
-  /// runs that agree on it agree on the state.
+  /// A 64-bit hash of the last step: its frame number, its contact set and every collider's bounds
+  /// as that step saw them. Two runs that agree on it agree on the state.
   [[nodiscard]] std::uint64_t stateHash() const;
 
  private:
@@ -110,10 +112,8 @@ class World {
     Role role = Role::Static;
     bool alive = false;       // has a collider in the world now
     bool teleported = false;  // teleported since the last step
-    std::uint32_t model = 0;  // index into locals_
-    std::uint32_t leaf = 0;   // leaf id in its group's tree
-    collision::PlacedCollider placed;
-    collision::Aabb bounds = collision::Aabb::empty();
+    std::uint32_t model = 0;  // index into localWorld_
+    std::uint32_t leaf = 0;   // leaf id in its group's tree (which owns the world collider)
   };
   /// The colliders of one tree: the movers, or the others (statics and triggers).
   struct Group {
@@ -138,7 +138,7 @@ class World {
   [[nodiscard]] StepResult compare(std::vector<Contact> now);
 
   std::vector<Entry> entries_;                      // by instance id
-  std::vector<scene::ModelCollider> locals_;        // by model with a collider: its local collider
+  std::vector<glm::mat4> localWorld_;               // by model with a collider: its collider's local world
   Group movers_, others_;
   std::vector<Contact> contacts_;                   // the last step's, sorted
   std::vector<InstanceId> teleported_;              // teleported since the last step
