@@ -37,4 +37,8 @@ if(TESTBED_BUILD_TESTS)
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/bench.sh --quick --no-build --build-dir ${PROJECT_BINARY_DIR}
                    --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
   set_tests_properties(bench_quick PROPERTIES TIMEOUT 600 LABELS bench)
+  # bench_world at a small size: its check pass fails the run when ours and Bullet's pairs differ.
+  add_test(NAME BenchWorld.PairsEqualBulletOnASmallScene
+           COMMAND bench_world --statics=2000 --movers=50 --warmup=100 --frames=20)
+  set_tests_properties(BenchWorld.PairsEqualBulletOnASmallScene PROPERTIES TIMEOUT 120 LABELS bench)
 endif()
