@@ -25,6 +25,10 @@ target_link_libraries(bench_narrow PRIVATE bench_common oracle_cgal fcl bench_bu
 add_executable(bench_broad src/broad_main.cpp src/broad_scene.cpp src/broad_peers.cpp)
 target_link_libraries(bench_broad PRIVATE bench_common oracle_embree embree bench_bullet Threads::Threads testbed_warnings)
 
+# The collision step of fw::world against btCollisionWorld (src/world_main.cpp).
+add_executable(bench_world src/world_main.cpp)
+target_link_libraries(bench_world PRIVATE bench_common fw_world bench_bullet testbed_warnings)
+
 if(TESTBED_BUILD_TESTS)
   # The smoke test: both programs at tiny sizes through scripts/bench.sh (no build, no timing
   # assertions); it fails when a pair count disagrees or an output (JSON, CSV, PNG) is missing.
@@ -33,4 +37,8 @@ if(TESTBED_BUILD_TESTS)
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/bench.sh --quick --no-build --build-dir ${PROJECT_BINARY_DIR}
                    --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
   set_tests_properties(bench_quick PROPERTIES TIMEOUT 600 LABELS bench)
+  # bench_world at a small size: its check pass fails the run when ours and Bullet's pairs differ.
+  add_test(NAME BenchWorld.PairsEqualBulletOnASmallScene
+           COMMAND bench_world --statics=2000 --movers=50 --warmup=100 --frames=20)
+  set_tests_properties(BenchWorld.PairsEqualBulletOnASmallScene PROPERTIES TIMEOUT 120 LABELS bench)
 endif()

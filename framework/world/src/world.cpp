@@ -1,0 +1,125 @@
+// fw::world::World: building the world from a scene, moving and removing colliders, the look-ups.
+// The step and its events are in step.cpp.
+#include "fw/world/world.hpp"
+
+#include "fw/base/error.hpp"
+
+#include <unordered_map>
+#include <utility>
+
+namespace fw::world {
+
+
+World::World(const scene::Scene& scene) {
+  std::unordered_map<std::string, std::uint32_t> localOf;  // model id -> index into localWorld_
+  for (const scene::Model& m : scene.models) {
+    if (!m.collider) continue;
+    localOf.emplace(m.id, static_cast<std::uint32_t>(localWorld_.size()));
+    localWorld_.push_back(m.collider->shape.world);
+  }
+  entries_.reserve(scene.instanceCount());
+  std::vector<collision::Collider> moverColliders, otherColliders;
+  for (const scene::Technique& technique : scene.techniques) {
+    for (const scene::Instance& instance : technique.instances) {
+      const auto id = static_cast<InstanceId>(entries_.size());
+      Entry& e = entries_.emplace_back();
+      e.name = instance.id;
+      e.role = instance.role;
+      const auto it = localOf.find(instance.model);
+      if (it == localOf.end()) continue;
+      collision::Collider c = scene.model(instance.model).collider->placed(instance.world);
+      try {
+        collision::validate(c);
+        (void)collision::worldBounds(c);  // refuses bounds beyond the float range
+      } catch (const std::exception& error) {
+        throw Error("instance \"" + instance.id + "\": cannot place its collider: " + error.what());
+      }
+      e.model = it->second;
+      e.alive = true;
+      ++alive_;
+      Group& group = groupOf(e);
+      e.leaf = static_cast<std::uint32_t>(group.members.size());
+      group.members.push_back(id);
+      (e.role == Role::Mover ? moverColliders : otherColliders).push_back(std::move(c));
+    }
+  }
+  buildGroup(movers_, std::move(moverColliders));
+  buildGroup(others_, std::move(otherColliders));
+}
+
+const World::Entry& World::entry(InstanceId id) const {
+  if (id >= entries_.size()) {
+    throw Error("instance id " + std::to_string(id) + " out of range (the scene has " +
+                std::to_string(entries_.size()) + " instances)");
+  }
+  return entries_[id];
+}
+
+std::optional<InstanceId> World::find(std::string_view name) const {
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    if (entries_[i].name == name) return static_cast<InstanceId>(i);
+  }
+  return std::nullopt;
+}
+
+const std::string& World::name(InstanceId id) const { return entry(id).name; }
+bool World::hasCollider(InstanceId id) const { return id < entries_.size() && entries_[id].alive; }
+Role World::role(InstanceId id) const { return entry(id).role; }
+
+const collision::Collider& World::collider(InstanceId id) const {
+  const Entry& e = entry(id);
+  if (!e.alive) throw Error("instance \"" + e.name + "\" has no collider in the world");
+  return groupOf(e).tree.leafCollider(e.leaf);
+}
+
+collision::PlacedCollider World::placed(InstanceId id) const { return collision::PlacedCollider::place(collider(id)); }
+
+collision::Aabb World::bounds(InstanceId id) const { return collision::worldBounds(collider(id)); }
+
+std::vector<InstanceId> World::colliders() const {
+  std::vector<InstanceId> out;
+  out.reserve(alive_);
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    if (entries_[i].alive) out.push_back(static_cast<InstanceId>(i));
+  }
+  return out;
+}
+
+void World::setWorld(InstanceId id, const glm::mat4& world) {
+  const Entry& e = entry(id);
+  if (!e.alive) throw Error("instance \"" + e.name + "\" has no collider in the world");
+  Group& group = groupOf(e);
+  // The world collider of fw::scene::ModelCollider::placed: world = instance world * local world.
+  collision::Collider moved = group.tree.leafCollider(e.leaf);
+  moved.world = world * localWorld_[e.model];
+  collision::validate(moved);  // throws before anything changes
+  (void)collision::worldBounds(moved);  // and so do bounds beyond the float range
+  group.tree.setWorld(e.leaf, moved.world);
+  group.refit = true;
+}
+
+void World::teleport(InstanceId id, const glm::mat4& world) {
+  setWorld(id, world);
+  if (!entries_[id].teleported) {
+    entries_[id].teleported = true;
+    teleported_.push_back(id);
+  }
+}
+
+void World::remove(InstanceId id) {
+  const Entry& found = entry(id);
+  if (!found.alive) throw Error("instance \"" + found.name + "\" has no collider in the world");
+  Entry& e = entries_[id];
+  e.alive = false;
+  --alive_;
+  groupOf(e).rebuild = true;
+}
+
+void World::buildGroup(Group& group, std::vector<collision::Collider> colliders) {
+  group.tree.rebuild(colliders);
+  group.rebuild = false;
+  group.refit = false;
+  group.refits = 0;
+}
+
+}  // namespace fw::world
