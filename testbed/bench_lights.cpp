@@ -124,11 +124,8 @@ lights::Options resolve(BenchLightsArgs args) {
   return o;
 }
 
-}  // namespace
-
-void testbed::addBenchLightsCommand(CLI::App& program, int& exitStatus) {
-  auto args = std::make_shared<BenchLightsArgs>();
-  CLI::App* cmd = addCommand(program, CommandText{"bench-lights", "lighting cost against light count per render mode (CSV, JSON, PNG plots)",
+/// `testbed bench-lights`: its line in `testbed --help` and its own --help.
+const testbed::CommandText kHelp{"bench-lights", "lighting cost against light count per render mode (CSV, JSON, PNG plots)",
       "[--modes M,...] [--counts 1,4,...] [--sizes WxH,...] [--sweeps ...] [--out DIR] [options]",
       R"(Times every built render mode (and a bare compute kernel running lighting.glsl's formula over
 the same frame's G-buffer) on a seeded scene with N random point lights, with Vulkan timestamp
@@ -138,7 +135,13 @@ so that about --coverage lights reach a pixel) and surface-coverage (the same, w
 heights shrinking with the radius). Every row reports the measured average lights
 per covered pixel. Writes lights.csv, lights.json and one gnuplot PNG per sweep x size into
 --out; progress on stderr. Exit 0, 1 if the kernel's sums differ from the CPU reference, 2 on
-bad input.)"});
+bad input.)"};
+
+}  // namespace
+
+void testbed::addBenchLightsCommand(CLI::App& program, int& exitStatus) {
+  auto args = std::make_shared<BenchLightsArgs>();
+  CLI::App* cmd = addCommand(program, kHelp);
   const std::vector<std::string> modes = lights::benchModes();
   std::string modeList;
   for (const std::string& m : modes) modeList += (modeList.empty() ? "" : ",") + m;

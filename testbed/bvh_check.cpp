@@ -81,13 +81,16 @@ int runBvhCheck(const BvhCheckArgs& args) {
   return rep.mismatches() == 0 ? testbed::kExitOk : testbed::kExitCheckFailed;
 }
 
+/// `testbed bvh-check`: its line in `testbed --help` and its own --help.
+const testbed::CommandText kHelp{"bvh-check", "BVH pairs and ray hits against Embree + the exact oracle",
+      "--objects N --rays R --seed S [--threads T] [--skip-oracle]",
+      R"(Compares the BVH's pairs and ray hits on a random scene with Embree + the exact CGAL oracle.
+Prints agreement; exit 1 on a mismatch outside the band of docs/collision.md.)"};
+
 }  // namespace
 
 void testbed::addBvhCheckCommand(CLI::App& program, int& exitStatus) {
-  const auto [cmd, args] = addCommand(program, CommandText{"bvh-check", "BVH pairs and ray hits against Embree + the exact oracle",
-      "--objects N --rays R --seed S [--threads T] [--skip-oracle]",
-      R"(Compares the BVH's pairs and ray hits on a random scene with Embree + the exact CGAL oracle.
-Prints agreement; exit 1 on a mismatch outside the band of docs/collision.md.)"}, exitStatus, &runBvhCheck);
+  const auto [cmd, args] = addCommand(program, kHelp, exitStatus, &runBvhCheck);
   cmd->add_option("--objects", args->objects, "objects in the random scene")
       ->type_name("N")
       ->capture_default_str()

@@ -71,10 +71,8 @@ int runCheckRender(const CheckRenderArgs& args) {
   return comparison.passes() ? testbed::kExitOk : testbed::kExitCheckFailed;
 }
 
-}  // namespace
-
-void testbed::addCheckRenderCommand(CLI::App& program, int& exitStatus) {
-  const auto [cmd, args] = addCommand(program, CommandText{"check-render", "renders on the GPU and with the CPU reference and compares them pixel by pixel",
+/// `testbed check-render`: its line in `testbed --help` and its own --help.
+const testbed::CommandText kHelp{"check-render", "renders on the GPU and with the CPU reference and compares them pixel by pixel",
       "SCENE.json [options]",
       R"(Renders SCENE.json on the Vulkan device (lavapipe by default) and with the CPU shading reference,
 then compares them: per pixel the largest channel difference in 8-bit steps. Passes when at
@@ -83,7 +81,12 @@ image only) are at most 0.2% of covered pixels. Where a deferred mode's 8-bit G-
 or specular value lies within 0.02 steps of a rounding boundary, the GPU may store either
 neighbour, and a channel matching the reference lit from either counts. On failure, or always
 with --keep, writes the result, the reference and a difference heat-map as PNGs. Exit 0 within
-tolerance, 1 over it.)"}, exitStatus, &runCheckRender);
+tolerance, 1 over it.)"};
+
+}  // namespace
+
+void testbed::addCheckRenderCommand(CLI::App& program, int& exitStatus) {
+  const auto [cmd, args] = addCommand(program, kHelp, exitStatus, &runCheckRender);
   addFrameOptions(*cmd, args->frame, "the scene to check");
   cmd->add_option("--keep", args->keep,
                   "always write the three PNGs into DIR (default: only on failure, into ./check-render)")

@@ -80,13 +80,16 @@ int run(const CollideArgs& args) {
   return testbed::runDifferential(cases, args.differential);
 }
 
+/// `testbed collide`: its line in `testbed --help` and its own --help.
+const testbed::CommandText kHelp{"collide", "run collision cases against the exact oracle, or generate cases",
+      "--cases FILE.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] | --generate N --seed S [--out FILE.jsonl]",
+      R"(Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.)"};
+
 }  // namespace
 
 void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
   auto args = std::make_shared<CollideArgs>();
-  CLI::App* cmd = addCommand(program, CommandText{"collide", "run collision cases against the exact oracle, or generate cases",
-      "--cases FILE.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] | --generate N --seed S [--out FILE.jsonl]",
-      R"(Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.)"});
+  CLI::App* cmd = addCommand(program, kHelp);
   cmd->add_option("--cases", args->cases, "the cases, one {\"a\": SHAPE, \"b\": SHAPE} per line")->type_name("FILE.jsonl");
   cmd->add_option("--impl", args->differential.impls,
                   "which implementation answers: robust, legacy or plugin:PATH.so (include/testbed/collider_plugin.h); "

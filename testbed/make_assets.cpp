@@ -59,13 +59,16 @@ int runMakeAssets(const MakeAssetsArgs& args) {
   return testbed::kExitOk;
 }
 
-}  // namespace
-
-void testbed::addMakeAssetsCommand(CLI::App& program, int& exitStatus) {
-  const auto [cmd, args] = addCommand(program, CommandText{"make-assets", "write the generated primitive meshes and texture (scenes/assets)",
+/// `testbed make-assets`: its line in `testbed --help` and its own --help.
+const testbed::CommandText kHelp{"make-assets", "write the generated primitive meshes and texture (scenes/assets)",
       "--out DIR",
       R"(Writes the generated primitive meshes (cube, sphere, torus, cylinder, cone, capsule, plane,
 composite, point) as DIR/<name>.obj and DIR/<name>.gltf, all of them in DIR/primitives.gltf,
-the torus as DIR/torus.glb, and the texture DIR/palette.png.)"}, exitStatus, &runMakeAssets);
+the torus as DIR/torus.glb, and the texture DIR/palette.png.)"};
+
+}  // namespace
+
+void testbed::addMakeAssetsCommand(CLI::App& program, int& exitStatus) {
+  const auto [cmd, args] = addCommand(program, kHelp, exitStatus, &runMakeAssets);
   cmd->add_option("--out", args->out, "output folder (created if missing)")->type_name("DIR")->required();
 }

@@ -42,13 +42,16 @@ int runPairs(const PairsArgs& args) {
   return testbed::kExitOk;
 }
 
+/// `testbed pairs`: its line in `testbed --help` and its own --help.
+const testbed::CommandText kHelp{"pairs", "every colliding pair among the shapes of a file, through the BVH",
+      "--shapes FILE.jsonl [--json] [--impl robust|legacy|plugin:PATH.so] [--plugin-timeout-ms MS]",
+      R"(Prints every colliding pair of shapes (one SHAPE per line, numbered from 0) as "i j",
+or {"a": i, "b": j} with --json, i < j, then "N pairs". Found through the BVH.)"};
+
 }  // namespace
 
 void testbed::addPairsCommand(CLI::App& program, int& exitStatus) {
-  const auto [cmd, args] = addCommand(program, CommandText{"pairs", "every colliding pair among the shapes of a file, through the BVH",
-      "--shapes FILE.jsonl [--json] [--impl robust|legacy|plugin:PATH.so] [--plugin-timeout-ms MS]",
-      R"(Prints every colliding pair of shapes (one SHAPE per line, numbered from 0) as "i j",
-or {"a": i, "b": j} with --json, i < j, then "N pairs". Found through the BVH.)"}, exitStatus, &runPairs);
+  const auto [cmd, args] = addCommand(program, kHelp, exitStatus, &runPairs);
   addShapesOption(*cmd, args->shapes);
   cmd->add_option("--impl", args->impl, "narrow phase implementation")
       ->type_name("IMPL")

@@ -37,11 +37,8 @@ int runRandomScenes(const RandomScenesArgs& args) {
   return testbed::kExitOk;
 }
 
-}  // namespace
-
-void testbed::addRandomScenesCommand(CLI::App& program, int& exitStatus) {
-  auto args = std::make_shared<RandomScenesArgs>();
-  CLI::App* cmd = addCommand(program, CommandText{"random-scenes", "seeded random scenes for check-render (JSON)",
+/// `testbed random-scenes`: its line in `testbed --help` and its own --help.
+const testbed::CommandText kHelp{"random-scenes", "seeded random scenes for check-render (JSON)",
       "[--count N] [--seed S] [--out DIR] [--width W] [--height H]",
       R"(Writes seeded random scenes, scenes nobody wrote by hand, to look for cases the shipped ones
 miss: a textured floor and 2-9 shapes (a third with a random 3x4 matrix: shear, mirrors), a
@@ -49,7 +46,13 @@ random camera (a fifth grazing the floor, a third among the shapes), 1 to 300 li
 around the camera, a fifth on the floor; radius 0.1-12 m, intensity up to 400), 1-301 x 1-211
 pixels. Scene k is DIR/random-<S+k>.json; the same seed always gives the same scenes. The
 meshes and texture are those of scenes/assets, named relative to DIR. Then, for example:
-  scripts/check-render-all.sh DIR/*.json     # every mode and view, 333x217)"});
+  scripts/check-render-all.sh DIR/*.json     # every mode and view, 333x217)"};
+
+}  // namespace
+
+void testbed::addRandomScenesCommand(CLI::App& program, int& exitStatus) {
+  auto args = std::make_shared<RandomScenesArgs>();
+  CLI::App* cmd = addCommand(program, kHelp);
   cmd->add_option("--count", args->count, "scenes to write")->check(CLI::Range(1u, 1000000u))->capture_default_str();
   addSeedOption(*cmd, args->seed, "the first scene's seed; scene k uses seed + k");
   cmd->add_option("--out", args->out, "folder for random-<seed>.json")->type_name("DIR")->capture_default_str();

@@ -50,13 +50,16 @@ int runRaycast(const RaycastArgs& args) {
   return testbed::kExitOk;
 }
 
+/// `testbed raycast`: its line in `testbed --help` and its own --help.
+const testbed::CommandText kHelp{"raycast", "closest hit of each ray among the shapes of a file, through the BVH",
+      "--shapes FILE.jsonl --rays FILE.jsonl [--json] [--any]",
+      R"(Casts each ray (one {"origin": [x,y,z], "dir": [x,y,z], "tmax": t} per line) against the
+shapes (one SHAPE per line, numbered from 0) and prints the closest hit per ray.)"};
+
 }  // namespace
 
 void testbed::addRaycastCommand(CLI::App& program, int& exitStatus) {
-  const auto [cmd, args] = addCommand(program, CommandText{"raycast", "closest hit of each ray among the shapes of a file, through the BVH",
-      "--shapes FILE.jsonl --rays FILE.jsonl [--json] [--any]",
-      R"(Casts each ray (one {"origin": [x,y,z], "dir": [x,y,z], "tmax": t} per line) against the
-shapes (one SHAPE per line, numbered from 0) and prints the closest hit per ray.)"}, exitStatus, &runRaycast);
+  const auto [cmd, args] = addCommand(program, kHelp, exitStatus, &runRaycast);
   addShapesOption(*cmd, args->shapes);
   cmd->add_option("--rays", args->rays, "the rays, one JSON object per line")->type_name("FILE.jsonl")->required();
   cmd->add_flag("--json", args->json, "one JSON object per ray line");

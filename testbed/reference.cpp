@@ -43,14 +43,17 @@ int runReference(const ReferenceArgs& args) {
   return testbed::kExitOk;
 }
 
-}  // namespace
-
-void testbed::addReferenceCommand(CLI::App& program, int& exitStatus) {
-  const auto [cmd, args] = addCommand(program, CommandText{"reference", "the same frame from the CPU shading reference, as a PNG",
+/// `testbed reference`: its line in `testbed --help` and its own --help.
+const testbed::CommandText kHelp{"reference", "the same frame from the CPU shading reference, as a PNG",
       "SCENE.json --out FILE.png [options]",
       R"(Renders one frame of SCENE.json with the CPU shading reference (double precision, every core)
 and writes it as an 8-bit RGBA PNG, with the same conventions as `testbed render`: composite
 and albedo sRGB-encoded, the data views linear. The deferred modes light the G-buffer's
-stored (half-float / 8-bit) values, forward the exact interpolated ones.)"}, exitStatus, &runReference);
+stored (half-float / 8-bit) values, forward the exact interpolated ones.)"};
+
+}  // namespace
+
+void testbed::addReferenceCommand(CLI::App& program, int& exitStatus) {
+  const auto [cmd, args] = addCommand(program, kHelp, exitStatus, &runReference);
   addImageOptions(*cmd, args->frame, args->out, "the scene to render");
 }

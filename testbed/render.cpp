@@ -34,15 +34,18 @@ int runRender(const RenderArgs& args) {
   return testbed::kExitOk;
 }
 
-}  // namespace
-
-void testbed::addRenderCommand(CLI::App& program, int& exitStatus) {
-  const auto [cmd, args] = addCommand(program, CommandText{"render", "headless render of one frame of a scene to a PNG",
+/// `testbed render`: its line in `testbed --help` and its own --help.
+const testbed::CommandText kHelp{"render", "headless render of one frame of a scene to a PNG",
       "SCENE.json --out FILE.png [options]",
       R"(Renders one frame of SCENE.json headless on the Vulkan device (lavapipe by default) with the
 renderer of --mode (default: the scene's render.mode) and writes it as an 8-bit RGBA PNG:
 composite and albedo sRGB-encoded for display, the data views (normal, position, depth,
-specular) as their linear values.)"}, exitStatus, &runRender);
+specular) as their linear values.)"};
+
+}  // namespace
+
+void testbed::addRenderCommand(CLI::App& program, int& exitStatus) {
+  const auto [cmd, args] = addCommand(program, kHelp, exitStatus, &runRender);
   addImageOptions(*cmd, args->frame, args->out, "the scene to render");
   addDeviceOptions(*cmd, args->device, "fails the command");
 }

@@ -30,12 +30,15 @@ int runSceneCheck(const SceneCheckArgs& args) {
   }
 }
 
+/// `testbed scene-check`: its line in `testbed --help` and its own --help.
+const testbed::CommandText kHelp{"scene-check", "load and validate a scene JSON, listing every problem",
+      "SCENE.json",
+      R"(Loads and validates a scene (models, textures, instances, colliders, camera, lights,
+render settings); prints every problem as FILE: /json/path: what was expected.)"};
+
 }  // namespace
 
 void testbed::addSceneCheckCommand(CLI::App& program, int& exitStatus) {
-  const auto [cmd, args] = addCommand(program, CommandText{"scene-check", "load and validate a scene JSON, listing every problem",
-      "SCENE.json",
-      R"(Loads and validates a scene (models, textures, instances, colliders, camera, lights,
-render settings); prints every problem as FILE: /json/path: what was expected.)"}, exitStatus, &runSceneCheck);
+  const auto [cmd, args] = addCommand(program, kHelp, exitStatus, &runSceneCheck);
   cmd->add_option("SCENE.json", args->scene, "the scene file")->required();
 }

@@ -215,10 +215,8 @@ int runView(const ViewArgs& args) {
   return messages > 0 ? testbed::kExitCheckFailed : testbed::kExitOk;
 }
 
-}  // namespace
-
-void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
-  const auto [cmd, args] = addCommand(program, CommandText{"view",
+/// `testbed view`: its line in `testbed --help` and its own --help.
+const testbed::CommandText kHelp{"view",
                              "the scene in a window (any render mode, orbit camera); --frames N for tests",
                              "SCENE.json [options]",
                              "Opens a window and draws SCENE.json every frame with the renderer of --mode through the\n"
@@ -227,7 +225,12 @@ void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
                              "`xvfb-run -a testbed view ...`.\n\n" +
                                  std::string(kKeysHelp) +
                                  "\nexit: 0; 1 if the validation layer reported any message (--validation or\n"
-                                 "TESTBED_VALIDATION=1); 2 on bad input or when no display is available."}, exitStatus, &runView);
+                                 "TESTBED_VALIDATION=1); 2 on bad input or when no display is available."};
+
+}  // namespace
+
+void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
+  const auto [cmd, args] = addCommand(program, kHelp, exitStatus, &runView);
   addFrameOptions(*cmd, args->frame, "the scene to show", "window", /*withView=*/false);
   cmd->add_option("--mode-every", args->modeEvery,
                   "switch to the next built mode every K frames, as the M key does (tests every mode in a window)")
