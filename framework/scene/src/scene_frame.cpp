@@ -63,13 +63,100 @@ std::optional<glm::mat4> parseTransform(SceneReader& p, const Json& e, const std
 
 }  // namespace
 
+namespace {
+
+/// What an instance element is checked against: the ids declared before the instances.
+struct InstanceContext {
+  std::vector<std::string> modelIds;      ///< every model id
+  std::vector<std::string> textureIds;    ///< every texture id
+  std::map<std::string, std::string> seen;  ///< instance ids claimed so far, with their paths
+};
+
+/// The element's "model" (required, a known id) and "id" (default: model#index); false on a problem.
+bool parseInstanceNames(SceneReader& p, const Json& e, const std::string& path, InstanceContext& ctx,
+                        std::size_t index, Instance& inst) {
+  bool ok = true;
+  auto model = p.string(e, "model", path, true);
+  if (model) {
+    inst.model = *model;
+    if (std::find(ctx.modelIds.begin(), ctx.modelIds.end(), *model) == ctx.modelIds.end()) {
+      p.problem(child(path, "model"), "unknown model id \"" + *model + "\" (known models: " + listIds(ctx.modelIds) + ")");
+      ok = false;
+    }
+  } else {
+    ok = false;
+  }
+  if (e.contains("id")) {
+    auto id = p.string(e, "id", path, false);
+    if (id) {
+      inst.id = *id;
+      claimId(p, ctx.seen, *id, child(path, "id"), "instance");
+    }
+    ok = ok && id.has_value();
+  } else if (model) {
+    inst.id = *model + "#" + std::to_string(index);
+  }
+  return ok;
+}
+
+/// The element's "texture": one id or an array of known texture ids; false on a problem.
+bool parseInstanceTextures(SceneReader& p, const Json& e, const std::string& path, const InstanceContext& ctx,
+                           Instance& inst) {
+  const Json* tex = p.member(e, "texture", path, false, "");
+  if (tex == nullptr) return true;
+  bool ok = true;
+  std::vector<const Json*> names;
+  if (tex->is_string()) names.push_back(tex);
+  else if (tex->is_array()) for (const auto& t : *tex) names.push_back(&t);
+  else p.expected(child(path, "texture"), "an array of texture ids", tex), ok = false;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::string tpath = tex->is_string() ? child(path, "texture") : child(child(path, "texture"), k);
+    if (!names[k]->is_string()) {
+      p.expected(tpath, "a texture id (string)", names[k]);
+      ok = false;
+      continue;
+    }
+    const std::string name = names[k]->get<std::string>();
+    if (std::find(ctx.textureIds.begin(), ctx.textureIds.end(), name) == ctx.textureIds.end()) {
+      p.problem(tpath, "unknown texture id \"" + name + "\" (known textures: " + listIds(ctx.textureIds) + ")");
+      ok = false;
+    }
+    inst.textures.push_back(name);
+  }
+  return ok;
+}
+
+/// The element's optional "color", "specular", "shininess" and "role"; false on a problem.
+bool parseInstanceLook(SceneReader& p, const Json& e, const std::string& path, Instance& inst) {
+  bool ok = true;
+  auto take = [&](auto value, auto& into) {
+    if (value) into = *value;
+    else ok = false;
+  };
+  if (e.contains("color")) take(p.vec3(e, "color", path, kNonNegative), inst.color);
+  if (e.contains("specular")) take(p.number(e, "specular", path, kNonNegative), inst.specular);
+  if (e.contains("shininess")) take(p.number(e, "shininess", path, kPositive), inst.shininess);
+  if (auto role = p.string(e, "role", path, false)) {
+    if (auto r = parseInstanceRole(*role)) {
+      inst.role = *r;
+    } else {
+      p.problem(child(path, "role"), "expected \"static\", \"mover\" or \"trigger\", got \"" + *role + "\"");
+      ok = false;
+    }
+  } else if (e.contains("role")) {
+    ok = false;  // not a string: reported by p.string
+  }
+  return ok;
+}
+
+}  // namespace
+
 void parseInstances(SceneReader& p, const Json& root, Scene& scene) {
   const Json* groups = p.array(root, "instances", "", true);
   if (groups == nullptr) return;
-  std::vector<std::string> modelIds, textureIds;
-  for (const auto& m : scene.models) modelIds.push_back(m.id);
-  for (const auto& t : scene.textures) textureIds.push_back(t.id);
-  std::map<std::string, std::string> seen;
+  InstanceContext ctx;
+  for (const auto& m : scene.models) ctx.modelIds.push_back(m.id);
+  for (const auto& t : scene.textures) ctx.textureIds.push_back(t.id);
   forEachObject(p, groups, "/instances", "an object {\"technique\", \"elements\"}", {"technique", "elements"},
                 [&](const Json& group, const std::string& gpath) {
     Technique technique;
@@ -80,74 +167,12 @@ void parseInstances(SceneReader& p, const Json& root, Scene& scene) {
                   {"id", "model", "texture", "matrix", "translate", "eulerAngles", "scale", "color", "specular", "shininess", "role"},
                   [&](const Json& e, const std::string& path) {
       Instance inst;
-      bool ok = true;
-      auto model = p.string(e, "model", path, true);
-      if (model) {
-        inst.model = *model;
-        if (std::find(modelIds.begin(), modelIds.end(), *model) == modelIds.end()) {
-          p.problem(child(path, "model"), "unknown model id \"" + *model + "\" (known models: " + listIds(modelIds) + ")");
-          ok = false;
-        }
-      } else {
-        ok = false;
-      }
-      if (e.contains("id")) {
-        auto id = p.string(e, "id", path, false);
-        if (id) {
-          inst.id = *id;
-          claimId(p, seen, *id, child(path, "id"), "instance");
-        }
-        ok = ok && id.has_value();
-      } else if (model) {
-        inst.id = *model + "#" + std::to_string(scene.instanceCount() + technique.instances.size());
-      }
-      if (const Json* tex = p.member(e, "texture", path, false, "")) {
-        std::vector<const Json*> names;
-        if (tex->is_string()) names.push_back(tex);
-        else if (tex->is_array()) for (const auto& t : *tex) names.push_back(&t);
-        else p.expected(child(path, "texture"), "an array of texture ids", tex), ok = false;
-        for (std::size_t k = 0; k < names.size(); ++k) {
-          const std::string tpath = tex->is_string() ? child(path, "texture") : child(child(path, "texture"), k);
-          if (!names[k]->is_string()) {
-            p.expected(tpath, "a texture id (string)", names[k]);
-            ok = false;
-            continue;
-          }
-          const std::string name = names[k]->get<std::string>();
-          if (std::find(textureIds.begin(), textureIds.end(), name) == textureIds.end()) {
-            p.problem(tpath, "unknown texture id \"" + name + "\" (known textures: " + listIds(textureIds) + ")");
-            ok = false;
-          }
-          inst.textures.push_back(name);
-        }
-      }
+      // Every part is parsed (and its problems reported) even after an earlier one failed.
+      bool ok = parseInstanceNames(p, e, path, ctx, scene.instanceCount() + technique.instances.size(), inst);
+      ok = parseInstanceTextures(p, e, path, ctx, inst) && ok;
       if (auto w = parseTransform(p, e, path)) inst.world = *w;
       else ok = false;
-      if (e.contains("color")) {
-        auto c = p.vec3(e, "color", path, kNonNegative);
-        if (c) inst.color = *c;
-        else ok = false;
-      }
-      if (e.contains("specular")) {
-        auto s = p.number(e, "specular", path, kNonNegative);
-        if (s) inst.specular = *s;
-        else ok = false;
-      }
-      if (e.contains("shininess")) {
-        auto s = p.number(e, "shininess", path, kPositive);
-        if (s) inst.shininess = *s;
-        else ok = false;
-      }
-      if (auto role = p.string(e, "role", path, false)) {
-        if (auto r = parseInstanceRole(*role)) {
-          inst.role = *r;
-        } else {
-          p.problem(child(path, "role"), "expected \"static\", \"mover\" or \"trigger\", got \"" + *role + "\"");
-          ok = false;
-        }
-      } else if (e.contains("role")) {
-        ok = false;  // not a string: reported by p.string
-      }
+      ok = parseInstanceLook(p, e, path, inst) && ok;
       if (ok) technique.instances.push_back(std::move(inst));
     });
     scene.techniques.push_back(std::move(technique));
