@@ -123,16 +123,17 @@ std::vector<std::size_t> parseSizes(const std::string& text) {
   return out;
 }
 
+/// What `bench_broad --help` says first.
+constexpr const char* kAbout = R"(bench_broad: ms per broad-phase frame (1k, 10k, 100k boxes; motions `replace` = all re-placed each frame,
+`small` = each moves a little), ours against brute force, Bullet's btDbvtBroadphase and Embree rtcCollide,
+all ending in the same exact filter; pair counts checked every frame (exit 1 on a difference).
+Rays per second: ours (closestHit) against Embree rtcIntersect1 on the same scene.
+Benchmark names: broad/<motion>/<objects>/<implementation>, rays/<objects>/<implementation>.)";
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bench::Flags flags(
-      argc, argv,
-      "bench_broad: ms per broad-phase frame (1k, 10k, 100k boxes; motions `replace` = all re-placed each frame,\n"
-      "`small` = each moves a little), ours against brute force, Bullet's btDbvtBroadphase and Embree rtcCollide,\n"
-      "all ending in the same exact filter; pair counts checked every frame (exit 1 on a difference).\n"
-      "Rays per second: ours (closestHit) against Embree rtcIntersect1 on the same scene.\n"
-      "Benchmark names: broad/<motion>/<objects>/<implementation>, rays/<objects>/<implementation>.",
+  const bench::Flags flags(argc, argv, kAbout,
       {{"sizes", "object counts, comma-separated (default 1000,10000,100000)"},
        {"brute_max", "largest count brute force runs at (default 10000)"},
        {"frames", "precomputed frames per motion (default 8; small motion walks them forward and back)"},

@@ -184,16 +184,18 @@ void writeAgreementRow(std::ostream& out, const SetData& s, const std::string& p
       << a.inBand << ',' << a.robustWrongOutsideBand << ',' << a.peerWrongOutsideBand << '\n';
 }
 
+/// What `bench_narrow --help` says first.
+constexpr const char* kAbout = R"(bench_narrow: ns per pair test, ours (robust = collides on placed colliders, collidesWith =
+the checked entry, batch = collideBatch, legacy) against FCL and Bullet, on streamed shuffled
+pair sets (obb-obb, sphere-obb, aabb-obb, capsule-obb x random, separated, overlapping,
+near_parallel, sheared = ours only), plus verdict agreement judged by the exact oracle
+(untimed); robust, collidesWith and batch must agree on every pair (else exit 1).
+Benchmark names: narrow/<pair type>/<set>/<implementation>.)";
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bench::Flags flags(argc, argv,
-                           "bench_narrow: ns per pair test, ours (robust = collides on placed colliders, collidesWith =\n"
-                           "the checked entry, batch = collideBatch, legacy) against FCL and Bullet, on streamed shuffled\n"
-                           "pair sets (obb-obb, sphere-obb, aabb-obb, capsule-obb x random, separated, overlapping,\n"
-                           "near_parallel, sheared = ours only), plus verdict agreement judged by the exact oracle\n"
-                           "(untimed); robust, collidesWith and batch must agree on every pair (else exit 1).\n"
-                           "Benchmark names: narrow/<pair type>/<set>/<implementation>.",
+  const bench::Flags flags(argc, argv, kAbout,
                            {{"pairs", "pairs per set (default 262144 = 2^18, ~64 MB of colliders per set)"},
                             {"quick", "tiny sets (4096 pairs) and short runs: the smoke test", true},
                             {"seed", "seed of the pair sets (default 1)"},
