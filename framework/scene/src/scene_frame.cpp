@@ -65,6 +65,13 @@ std::optional<glm::mat4> parseTransform(SceneReader& p, const Json& e, const std
 
 namespace {
 
+/// `into` = the parsed value; a missing one (its problem already reported) clears `ok`.
+template <class T, class U>
+void take(const std::optional<T>& value, U& into, bool& ok) {
+  if (value) into = *value;
+  else ok = false;
+}
+
 /// What an instance element is checked against: the ids declared before the instances.
 struct InstanceContext {
   std::vector<std::string> modelIds;      ///< every model id
@@ -129,13 +136,9 @@ bool parseInstanceTextures(SceneReader& p, const Json& e, const std::string& pat
 /// The element's optional "color", "specular", "shininess" and "role"; false on a problem.
 bool parseInstanceLook(SceneReader& p, const Json& e, const std::string& path, Instance& inst) {
   bool ok = true;
-  auto take = [&](auto value, auto& into) {
-    if (value) into = *value;
-    else ok = false;
-  };
-  if (e.contains("color")) take(p.vec3(e, "color", path, kNonNegative), inst.color);
-  if (e.contains("specular")) take(p.number(e, "specular", path, kNonNegative), inst.specular);
-  if (e.contains("shininess")) take(p.number(e, "shininess", path, kPositive), inst.shininess);
+  if (e.contains("color")) take(p.vec3(e, "color", path, kNonNegative), inst.color, ok);
+  if (e.contains("specular")) take(p.number(e, "specular", path, kNonNegative), inst.specular, ok);
+  if (e.contains("shininess")) take(p.number(e, "shininess", path, kPositive), inst.shininess, ok);
   if (auto role = p.string(e, "role", path, false)) {
     if (auto r = parseInstanceRole(*role)) {
       inst.role = *r;
@@ -186,16 +189,12 @@ void parseCamera(SceneReader& p, const Json& root, Scene& scene) {
   p.warnTypos(*cam, path, {"position", "target", "up", "fovY", "near", "far"});
   Camera& c = scene.camera;
   bool ok = true;
-  auto take = [&](auto value, auto& into) {
-    if (value) into = *value;
-    else ok = false;
-  };
-  if (cam->contains("position")) take(p.vec3(*cam, "position", path, kCoordinate), c.position);
-  if (cam->contains("target")) take(p.vec3(*cam, "target", path, kCoordinate), c.target);
-  if (cam->contains("up")) take(p.vec3(*cam, "up", path, kCoordinate), c.up);
-  if (cam->contains("fovY")) take(p.number(*cam, "fovY", path, Range{0.0, 180.0, true, true}), c.fovYDegrees);
-  if (cam->contains("near")) take(p.number(*cam, "near", path, kPositive), c.nearPlane);
-  if (cam->contains("far")) take(p.number(*cam, "far", path, kPositive), c.farPlane);
+  if (cam->contains("position")) take(p.vec3(*cam, "position", path, kCoordinate), c.position, ok);
+  if (cam->contains("target")) take(p.vec3(*cam, "target", path, kCoordinate), c.target, ok);
+  if (cam->contains("up")) take(p.vec3(*cam, "up", path, kCoordinate), c.up, ok);
+  if (cam->contains("fovY")) take(p.number(*cam, "fovY", path, Range{0.0, 180.0, true, true}), c.fovYDegrees, ok);
+  if (cam->contains("near")) take(p.number(*cam, "near", path, kPositive), c.nearPlane, ok);
+  if (cam->contains("far")) take(p.number(*cam, "far", path, kPositive), c.farPlane, ok);
   if (!ok) return;
   const glm::vec3 d = c.target - c.position;
   if (glm::length(d) == 0.0f) {
@@ -221,20 +220,10 @@ void parseLights(SceneReader& p, const Json& root, Scene& scene) {
                 {"position", "color", "intensity", "radius"}, [&](const Json& l, const std::string& lpath) {
     PointLight light;
     bool ok = true;
-    if (auto v = p.vec3(l, "position", lpath, kCoordinate, true)) light.position = *v;
-    else ok = false;
-    if (l.contains("color")) {
-      if (auto v = p.vec3(l, "color", lpath, kNonNegative)) light.color = *v;
-      else ok = false;
-    }
-    if (l.contains("intensity")) {
-      if (auto v = p.number(l, "intensity", lpath, kNonNegative)) light.intensity = *v;
-      else ok = false;
-    }
-    if (l.contains("radius")) {
-      if (auto v = p.number(l, "radius", lpath, kPositive)) light.radius = *v;
-      else ok = false;
-    }
+    take(p.vec3(l, "position", lpath, kCoordinate, true), light.position, ok);
+    if (l.contains("color")) take(p.vec3(l, "color", lpath, kNonNegative), light.color, ok);
+    if (l.contains("intensity")) take(p.number(l, "intensity", lpath, kNonNegative), light.intensity, ok);
+    if (l.contains("radius")) take(p.number(l, "radius", lpath, kPositive), light.radius, ok);
     if (ok) scene.lights.points.push_back(light);
   });
 }
