@@ -121,6 +121,16 @@ TEST_P(BatchFamilies, BatchGivesTheScalarVerdictInBothOrders) {
 
 INSTANTIATE_TEST_SUITE_P(EveryFamily, BatchFamilies, ::testing::Range(0, familyCount()));
 
+/// A box's half extents, each uniform in [0.2, 1].
+glm::dvec3 randomHalfExtents(fw::cases::RandomSource& draw) {
+  return glm::dvec3(draw.uniform(0.2, 1.0), draw.uniform(0.2, 1.0), draw.uniform(0.2, 1.0));
+}
+
+/// A point uniform in the cube [-r, r]^3.
+glm::dvec3 randomPoint(fw::cases::RandomSource& draw, double r) {
+  return glm::dvec3(draw.uniform(-r, r), draw.uniform(-r, r), draw.uniform(-r, r));
+}
+
 /// A random rotation (a normalised Gaussian quaternion).
 glm::dmat3 randomRotation(fw::cases::RandomSource& draw) {
   const glm::dquat q = glm::normalize(glm::dquat(draw.normal(), draw.normal(), draw.normal(), draw.normal()));
@@ -203,8 +213,8 @@ std::vector<PlacedCollider> clearBoxPairs() {
   fw::cases::RandomSource draw(31337);
   std::vector<PlacedCollider> pool;
   for (int i = 0; i < 4000; ++i) {
-    const glm::dvec3 half(draw.uniform(0.2, 1.0), draw.uniform(0.2, 1.0), draw.uniform(0.2, 1.0));
-    const glm::dvec3 ca(draw.uniform(-5, 5), draw.uniform(-5, 5), draw.uniform(-5, 5));
+    const glm::dvec3 half = randomHalfExtents(draw);
+    const glm::dvec3 ca = randomPoint(draw, 5);
     const double distance = draw.chance(0.5) ? draw.uniform(0.0, 0.3) : draw.uniform(4.0, 8.0);
     const glm::dvec3 cb = ca + randomUnit(draw) * distance;
     pool.push_back(PlacedCollider::place(box(half, randomRotation(draw), ca)));
@@ -231,9 +241,9 @@ TEST(Batch, MostlyUndecidedStretchesBypassTheFilterAndItComesBack) {
   fw::cases::RandomSource draw(5150);
   std::vector<PlacedCollider> pool;
   for (int i = 0; i < 2000; ++i) {
-    const glm::dvec3 half(draw.uniform(0.2, 1.0), draw.uniform(0.2, 1.0), draw.uniform(0.2, 1.0));
+    const glm::dvec3 half = randomHalfExtents(draw);
     const glm::dmat3 rotation = randomRotation(draw);
-    const glm::dvec3 centre(draw.uniform(-5, 5), draw.uniform(-5, 5), draw.uniform(-5, 5));
+    const glm::dvec3 centre = randomPoint(draw, 5);
     pool.push_back(PlacedCollider::place(box(half, rotation, centre)));
     pool.push_back(PlacedCollider::place(box(half, rotation, centre + rotation[0] * (2.0 * half.x * 0.999))));
   }
@@ -274,8 +284,8 @@ TEST(Batch, SizesThatAreNotMultiplesOfTheLanes) {
   fw::cases::RandomSource draw(99);
   std::vector<PlacedCollider> pool;
   for (int i = 0; i < 64; ++i) {
-    const glm::dvec3 centre(draw.uniform(-2, 2), draw.uniform(-2, 2), draw.uniform(-2, 2));
-    const glm::dvec3 half(draw.uniform(0.2, 1.0), draw.uniform(0.2, 1.0), draw.uniform(0.2, 1.0));
+    const glm::dvec3 centre = randomPoint(draw, 2);
+    const glm::dvec3 half = randomHalfExtents(draw);
     pool.push_back(i % 8 == 7 ? PlacedCollider::place(Collider::sphere(glm::vec3(centre), 0.5f))
                               : PlacedCollider::place(box(half, randomRotation(draw), centre)));
   }

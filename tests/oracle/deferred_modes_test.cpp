@@ -139,8 +139,8 @@ TEST_F(DeferredModes, CameraInsideALightVolumeMatchesTheFullScreenLoop) {
 TEST_F(DeferredModes, LightVolumeCutByTheNearPlaneMatchesTheFullScreenLoop) {
   scene::Scene s = randomLights(1, 11);
   s.camera = test_scenes::camera({0.0f, 0.6f, 1.5f}, {0.0f, 0.0f, -1.0f}, 60.0f, 0.5f, 20.0f);
-  const glm::vec3 forward = glm::normalize(s.camera.target - s.camera.position);
-  const glm::vec3 right = glm::normalize(glm::cross(forward, s.camera.up));
+  const scene::CameraBasis basis = s.camera.basis();
+  const glm::vec3 forward(basis.forward), right(basis.right);
   const scene::PointLight cut =
       test_scenes::light(s.camera.position + 0.3f * forward + 1.7f * right, {1.0f, 0.6f, 0.3f}, 3.0f, 1.6f);
   expectLightsMatchDeferred(s, {cut}, 0.1, "near_cut");
@@ -153,9 +153,8 @@ TEST_F(DeferredModes, LightVolumeCutByTheNearPlaneMatchesTheFullScreenLoop) {
 TEST_F(DeferredModes, LightsBehindTheCameraPlaneThatReachTheViewAreKept) {
   scene::Scene s = randomLights(1, 19);
   s.camera = test_scenes::camera({0.0f, 0.6f, 1.5f}, {0.0f, 0.0f, -1.0f}, 60.0f, 0.5f, 20.0f);
-  const glm::vec3 forward = glm::normalize(s.camera.target - s.camera.position);
-  const glm::vec3 right = glm::normalize(glm::cross(forward, s.camera.up));
-  const glm::vec3 up = glm::cross(right, forward);
+  const scene::CameraBasis basis = s.camera.basis();
+  const glm::vec3 forward(basis.forward), right(basis.right), up(basis.up);
   std::vector<scene::PointLight> lights;
   for (int k = 0; k < 8; ++k) {
     const float angle = 0.785398f * static_cast<float>(k);
