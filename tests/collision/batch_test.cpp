@@ -281,8 +281,8 @@ TEST(Batch, MixedPairTypesInOneBatch) {
 
 TEST(Batch, SizesThatAreNotMultiplesOfTheLanes) {
   // Random pairs over a small pool of boxes and spheres, each size run through both entries.
-  fw::cases::RandomSource draw(99);
   std::vector<PlacedCollider> pool;
+  fw::cases::RandomSource draw(99);
   for (int i = 0; i < 64; ++i) {
     const glm::dvec3 centre = randomPoint(draw, 2);
     const glm::dvec3 half = randomHalfExtents(draw);

@@ -137,13 +137,7 @@ ComputePipeline::ComputePipeline(const core::Context& context, const std::filesy
   layout_ = createLayout(context, setLayouts, pushConstantSize > 0 ? &range : nullptr);
   const core::DeviceHandle<VkShaderModule> module = loadShader(context, shader);
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-                nullptr,
-                0,
-                VK_SHADER_STAGE_COMPUTE_BIT,
-                module.get(),
-                "main",
-                nullptr};
+  info.stage = shaderStage(VK_SHADER_STAGE_COMPUTE_BIT, module.get());
   info.layout = layout_.get();
   VkPipeline pipeline = VK_NULL_HANDLE;
   core::check(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
