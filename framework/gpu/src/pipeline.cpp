@@ -28,6 +28,16 @@ core::DeviceHandle<VkPipelineLayout> createLayout(const core::Context& context,
   return {context.device(), layout, vkDestroyPipelineLayout};
 }
 
+/// The one pipeline `create` (vkCreateGraphicsPipelines or vkCreateComputePipelines) makes from
+/// `info`, owned; `what` names the call in the error.
+template <class Create, class Info>
+core::DeviceHandle<VkPipeline> createPipeline(const core::Context& context, Create create, const Info& info,
+                                              const char* what) {
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  core::check(create(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline), what);
+  return {context.device(), pipeline, vkDestroyPipeline};
+}
+
 /// The stage `stage` running `module`'s "main".
 VkPipelineShaderStageCreateInfo shaderStage(VkShaderStageFlagBits stage, VkShaderModule module) {
   return {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, stage, module, "main", nullptr};
@@ -121,10 +131,7 @@ Pipeline::Pipeline(const core::Context& context, const RenderPass& renderPass, c
   info.layout = layout_.get();
   info.renderPass = renderPass.handle();
   info.subpass = desc.subpass;
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  core::check(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
-              "vkCreateGraphicsPipelines");
-  pipeline_ = {context.device(), pipeline, vkDestroyPipeline};
+  pipeline_ = createPipeline(context, vkCreateGraphicsPipelines, info, "vkCreateGraphicsPipelines");
 }
 
 void Pipeline::push(VkCommandBuffer cmd, const void* data, std::uint32_t size) const {
@@ -139,10 +146,7 @@ ComputePipeline::ComputePipeline(const core::Context& context, const std::filesy
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = shaderStage(VK_SHADER_STAGE_COMPUTE_BIT, module.get());
   info.layout = layout_.get();
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  core::check(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
-              "vkCreateComputePipelines");
-  pipeline_ = {context.device(), pipeline, vkDestroyPipeline};
+  pipeline_ = createPipeline(context, vkCreateComputePipelines, info, "vkCreateComputePipelines");
 }
 
 void ComputePipeline::push(VkCommandBuffer cmd, const void* data, std::uint32_t size) const {
