@@ -23,7 +23,7 @@ struct BenchLightsArgs {
   std::string sweeps = "fixed-radius,fixed-coverage";
   testbed::DeviceArgs device;  // --device, --validation
   bool quick = false;
-  lights::Options options;     // the rest
+  lights::Options options;  // the rest
 };
 
 /// The items of a comma-separated list (CLI11's split); an empty item (",," or a comma at either
@@ -125,9 +125,10 @@ lights::Options resolve(BenchLightsArgs args) {
 }
 
 /// `testbed bench-lights`: its line in `testbed --help` and its own --help.
-const testbed::CommandText kHelp{"bench-lights", "lighting cost against light count per render mode (CSV, JSON, PNG plots)",
-      "[--modes M,...] [--counts 1,4,...] [--sizes WxH,...] [--sweeps ...] [--out DIR] [options]",
-      R"(Times every built render mode (and a bare compute kernel running lighting.glsl's formula over
+const testbed::CommandText kHelp{
+    "bench-lights", "lighting cost against light count per render mode (CSV, JSON, PNG plots)",
+    "[--modes M,...] [--counts 1,4,...] [--sizes WxH,...] [--sweeps ...] [--out DIR] [options]",
+    R"(Times every built render mode (and a bare compute kernel running lighting.glsl's formula over
 the same frame's G-buffer) on a seeded scene with N random point lights, with Vulkan timestamp
 queries: the median of --min-frames frames, or of --slow-frames when a frame takes over
 --slow-frame-ms. Sweeps: fixed-radius (--radius), fixed-coverage (the radius shrinks with N
@@ -178,8 +179,12 @@ void testbed::addBenchLightsCommand(CLI::App& program, int& exitStatus) {
       ->type_name("K")
       ->check(CLI::Range(0.01, 100000.0))
       ->capture_default_str();
-  cmd->add_option("--warmup", o.frames.warmup, "untimed frames before each point")->check(CLI::Range(0, 100))->capture_default_str();
-  cmd->add_option("--min-frames", o.frames.minFrames, "frames per point")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--warmup", o.frames.warmup, "untimed frames before each point")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  cmd->add_option("--min-frames", o.frames.minFrames, "frames per point")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   cmd->add_option("--slow-frames", o.frames.slowFrames, "frames per point when a warm-up frame is slow")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -193,13 +198,16 @@ void testbed::addBenchLightsCommand(CLI::App& program, int& exitStatus) {
                   "check the kernel's sums against the CPU reference up to this many light-pixels per point")
       ->check(CLI::Range(0.0, 1e12))
       ->capture_default_str();
-  cmd->add_option("--assets", o.assets, "the folder of the scene's meshes and texture (plane.obj, cube.obj, ..., palette.png)")
+  cmd->add_option("--assets", o.assets,
+                  "the folder of the scene's meshes and texture (plane.obj, cube.obj, ..., palette.png)")
       ->type_name("DIR")
       ->capture_default_str();
   addSeedOption(*cmd, o.seed, "seeds the scene's shapes and the lights");
-  cmd->add_flag("--append", o.append,
-                "keep the rows of DIR/lights.csv that this run does not measure (e.g. modes built later) and plot them all");
-  cmd->add_flag("--quick", args->quick, "the smoke test: 64x48, counts 1,16, every sweep, 3 frames (numbers mean nothing)");
+  cmd->add_flag(
+      "--append", o.append,
+      "keep the rows of DIR/lights.csv that this run does not measure (e.g. modes built later) and plot them all");
+  cmd->add_flag("--quick", args->quick,
+                "the smoke test: 64x48, counts 1,16, every sweep, 3 frames (numbers mean nothing)");
   addDeviceOptions(*cmd, args->device, "fails the command");
   cmd->callback([args, &exitStatus] { exitStatus = lights::run(resolve(*args)); });
 }

@@ -4,11 +4,11 @@
 // CGAL oracle (oracle/embree/bvh_check.hpp): pairs missing, pairs extra, ray hits differing, each
 // outside and inside the band of docs/collision.md. Exit 1 on any mismatch outside the band.
 // --skip-oracle only times our BVH (build, refit, self pairs, rays) for large scenes.
-#include "command.hpp"
-#include "options.hpp"
-#include "fw/collision/broad_phase.hpp"
 #include "oracle/embree/bvh_check.hpp"
+#include "command.hpp"
 #include "fw/cases/random_scene.hpp"
+#include "fw/collision/broad_phase.hpp"
+#include "options.hpp"
 
 #include <chrono>
 #include <cstdint>
@@ -68,12 +68,14 @@ int runBvhCheck(const BvhCheckArgs& args) {
     std::fprintf(stderr, "bvh-check: %s %zu/%zu\n", phase, done, total);
   };
   const auto rep = oracle::embree::checkBvh(objects, rays, progress, threads);
-  std::printf("scene: %zu objects, %zu rays, seed %llu\n", rep.objects, rep.rays, static_cast<unsigned long long>(seed));
-  std::printf("ours: build %.3f s, self pairs %.3f s, rays %.3f s\n", rep.buildSeconds, rep.pairSeconds, rep.raySeconds);
-  std::printf("pairs: %zu ours, %zu true (exact), %zu Embree candidates; %zu missing, %zu extra outside the band, "
-              "%zu in band; %zu true pairs Embree did not propose\n",
-              rep.ourPairs, rep.truePairs, rep.candidates, rep.pairsMissing, rep.pairsExtra, rep.pairsInBand,
-              rep.embreeMissed);
+  std::printf("scene: %zu objects, %zu rays, seed %llu\n", rep.objects, rep.rays,
+              static_cast<unsigned long long>(seed));
+  std::printf("ours: build %.3f s, self pairs %.3f s, rays %.3f s\n", rep.buildSeconds, rep.pairSeconds,
+              rep.raySeconds);
+  std::printf(
+      "pairs: %zu ours, %zu true (exact), %zu Embree candidates; %zu missing, %zu extra outside the band, "
+      "%zu in band; %zu true pairs Embree did not propose\n",
+      rep.ourPairs, rep.truePairs, rep.candidates, rep.pairsMissing, rep.pairsExtra, rep.pairsInBand, rep.embreeMissed);
   std::printf("rays: %zu hit; %zu differing outside the band (%zu ours wrong), %zu in band\n", rep.raysHit,
               rep.rayMismatches, rep.rayMismatchesOurs, rep.raysInBand);
   for (const auto& e : rep.examples) std::printf("  %s\n", e.c_str());
@@ -82,9 +84,10 @@ int runBvhCheck(const BvhCheckArgs& args) {
 }
 
 /// `testbed bvh-check`: its line in `testbed --help` and its own --help.
-const testbed::CommandText kHelp{"bvh-check", "BVH pairs and ray hits against Embree + the exact oracle",
-      "--objects N --rays R --seed S [--threads T] [--skip-oracle]",
-      R"(Compares the BVH's pairs and ray hits on a random scene with Embree + the exact CGAL oracle.
+const testbed::CommandText kHelp{
+    "bvh-check", "BVH pairs and ray hits against Embree + the exact oracle",
+    "--objects N --rays R --seed S [--threads T] [--skip-oracle]",
+    R"(Compares the BVH's pairs and ray hits on a random scene with Embree + the exact CGAL oracle.
 Prints agreement; exit 1 on a mismatch outside the band of docs/collision.md.)"};
 
 }  // namespace

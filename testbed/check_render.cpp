@@ -12,11 +12,11 @@
 #include <utility>
 
 #include "command.hpp"
-#include "options.hpp"
 #include "fw/render/debug_view.hpp"
 #include "fw/render/offscreen.hpp"
 #include "fw/render/renderer.hpp"
 #include "fw/scene/scene.hpp"
+#include "options.hpp"
 #include "oracle/cpu_shading/compare.hpp"
 #include "oracle/cpu_shading/reference.hpp"
 
@@ -48,16 +48,16 @@ int runCheckRender(const CheckRenderArgs& args) {
   options.lighting = view == ref::View::Composite;
   const ref::Tolerance tolerance{args.steps, args.minWithin / 100.0, args.maxMismatch / 100.0};
 
-  fw::render::RenderedImage gpu = fw::render::renderOffscreen(scene, options.width, options.height,
-                                                       fw::render::parseDebugView(viewName), args.device.device,
-                                                       args.device.validation, mode);
+  fw::render::RenderedImage gpu =
+      fw::render::renderOffscreen(scene, options.width, options.height, fw::render::parseDebugView(viewName),
+                                  args.device.device, args.device.validation, mode);
   const ref::ReferenceImage frame = ref::renderReference(scene, options);
   const fw::scene::Image8 reference = ref::viewImage(frame, view);
   // Where a G-buffer byte may round either way (reference.hpp, step 10), either image is right.
   const fw::scene::Image8 alternative = ref::viewImage(frame, view, true);
   const fw::scene::Image8 result{gpu.width, gpu.height, std::move(gpu.rgba)};
-  const ref::Comparison comparison = ref::compareImages(result, reference, frame.coverage,
-                                                        ref::clearColor8(scene.render.clearColor), tolerance, &alternative);
+  const ref::Comparison comparison = ref::compareImages(
+      result, reference, frame.coverage, ref::clearColor8(scene.render.clearColor), tolerance, &alternative);
   std::printf("device: %s\n", gpu.device.c_str());
   std::printf("%s %s %s %ux%u: %s\n", file.filename().string().c_str(), mode.c_str(), viewName.c_str(), options.width,
               options.height, comparison.summary().c_str());
@@ -72,9 +72,10 @@ int runCheckRender(const CheckRenderArgs& args) {
 }
 
 /// `testbed check-render`: its line in `testbed --help` and its own --help.
-const testbed::CommandText kHelp{"check-render", "renders on the GPU and with the CPU reference and compares them pixel by pixel",
-      "SCENE.json [options]",
-      R"(Renders SCENE.json on the Vulkan device (lavapipe by default) and with the CPU shading reference,
+const testbed::CommandText kHelp{
+    "check-render", "renders on the GPU and with the CPU reference and compares them pixel by pixel",
+    "SCENE.json [options]",
+    R"(Renders SCENE.json on the Vulkan device (lavapipe by default) and with the CPU shading reference,
 then compares them: per pixel the largest channel difference in 8-bit steps. Passes when at
 least 99.5% of covered pixels are within 2 steps and coverage mismatches (background in one
 image only) are at most 0.2% of covered pixels. Where a deferred mode's 8-bit G-buffer albedo

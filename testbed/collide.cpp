@@ -9,13 +9,13 @@
 // outside the band). Exit 0, 1 when M > 0, 2 on bad input (a malformed line is named by number).
 // This file parses the command line and reads or writes case files; running the implementations
 // (built-in or plug-ins), comparing them and shrinking is differential.cpp's.
-#include "fw/cases/cases.hpp"
 #include "command.hpp"
 #include "differential.hpp"
+#include "fw/cases/cases.hpp"
 #include "options.hpp"
 
-#include "fw/collision/collider.hpp"
 #include "fw/base/error.hpp"
+#include "fw/collision/collider.hpp"
 #include "oracle/cgal/oracle.hpp"
 
 #include <chrono>
@@ -54,7 +54,8 @@ int generate(const CollideArgs& args) {
   }
   fw::cases::RandomSource draw(static_cast<std::uint64_t>(seed));
   const int families = static_cast<int>(fw::cases::familyNames().size());
-  for (std::int64_t i = 0; i < n; ++i) *out << fw::cases::formatCase(fw::cases::generateCase(draw, static_cast<int>(i % families))) << '\n';
+  for (std::int64_t i = 0; i < n; ++i)
+    *out << fw::cases::formatCase(fw::cases::generateCase(draw, static_cast<int>(i % families))) << '\n';
   return testbed::kExitOk;
 }
 
@@ -81,16 +82,19 @@ int run(const CollideArgs& args) {
 }
 
 /// `testbed collide`: its line in `testbed --help` and its own --help.
-const testbed::CommandText kHelp{"collide", "run collision cases against the exact oracle, or generate cases",
-      "--cases FILE.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] | --generate N --seed S [--out FILE.jsonl]",
-      R"(Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.)"};
+const testbed::CommandText kHelp{
+    "collide", "run collision cases against the exact oracle, or generate cases",
+    "--cases FILE.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--shrink "
+    "OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] | --generate N --seed S [--out FILE.jsonl]",
+    R"(Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.)"};
 
 }  // namespace
 
 void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
   auto args = std::make_shared<CollideArgs>();
   CLI::App* cmd = addCommand(program, kHelp);
-  cmd->add_option("--cases", args->cases, "the cases, one {\"a\": SHAPE, \"b\": SHAPE} per line")->type_name("FILE.jsonl");
+  cmd->add_option("--cases", args->cases, "the cases, one {\"a\": SHAPE, \"b\": SHAPE} per line")
+      ->type_name("FILE.jsonl");
   cmd->add_option("--impl", args->differential.impls,
                   "which implementation answers: robust, legacy or plugin:PATH.so (include/testbed/collider_plugin.h); "
                   "repeat it to compare several side by side")
@@ -103,12 +107,14 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
       ->type_name("ORACLE")
       ->check(CLI::IsMember({"cgal"}));
   cmd->add_flag("--json", args->differential.json, "one JSON object per result line");
-  cmd->add_flag("--stats", args->differential.stats, "with --oracle: wrong answers by pair type and family, per implementation");
+  cmd->add_flag("--stats", args->differential.stats,
+                "with --oracle: wrong answers by pair type and family, per implementation");
   cmd->add_option("--shrink", args->differential.shrink,
                   "with --oracle: shrink every wrong case (outside the band) to a minimal one that fails the same way, "
                   "written here in the case format")
       ->type_name("OUT.jsonl");
-  cmd->add_option("--regress", args->differential.regress, "with --oracle: append the shrunk cases (new ones only) to this regression file")
+  cmd->add_option("--regress", args->differential.regress,
+                  "with --oracle: append the shrunk cases (new ones only) to this regression file")
       ->type_name("FILE.jsonl");
   addPluginTimeoutOption(*cmd, args->pluginTimeoutMs, "case");
   cmd->add_option("--generate", args->generate, "write N generated cases instead (families in turn)")

@@ -60,6 +60,8 @@ template <class Args>
 using AddCommand = void(CLI::App& program, int& exitStatus);
 
 /// One per subcommand, in the file named after it (addRandomScenesCommand: random_scenes.cpp).
-AddCommand addBenchLightsCommand, addBvhCheckCommand, addCheckRenderCommand, addCollideCommand, addMakeAssetsCommand, addPairsCommand, addRandomScenesCommand, addRaycastCommand, addReferenceCommand, addRenderCommand, addSceneCheckCommand, addViewCommand;
+AddCommand addBenchLightsCommand, addBvhCheckCommand, addCheckRenderCommand, addCollideCommand, addMakeAssetsCommand,
+    addPairsCommand, addRandomScenesCommand, addRaycastCommand, addReferenceCommand, addRenderCommand,
+    addSceneCheckCommand, addViewCommand;
 
 }  // namespace testbed

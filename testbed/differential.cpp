@@ -51,7 +51,8 @@ Impls makeImpls(const std::vector<std::string>& specs, std::chrono::milliseconds
     } catch (const fw::Error& e) {
       throw UsageError(e.what());  // exit 2 before any case: the plug-in cannot be used
     }
-    if (!names.insert(out.back()->name()).second) throw UsageError("--impl " + spec + ": " + out.back()->name() + " is given twice");
+    if (!names.insert(out.back()->name()).second)
+      throw UsageError("--impl " + spec + ": " + out.back()->name() + " is given twice");
   }
   return out;
 }
@@ -110,20 +111,20 @@ struct Tally {
 struct Results {
   Results(std::size_t impls, std::size_t cases)
       : outcomes(impls, std::vector<Outcome>(cases)), wrong(impls, std::vector<char>(cases, 0)), tallies(impls) {}
-  std::vector<std::vector<Outcome>> outcomes;  ///< [implementation][case]
-  std::vector<std::vector<char>> wrong;        ///< [implementation][case]: wrong by the oracle
-  std::vector<Tally> tallies;                  ///< per implementation
+  std::vector<std::vector<Outcome>> outcomes;                     ///< [implementation][case]
+  std::vector<std::vector<char>> wrong;                           ///< [implementation][case]: wrong by the oracle
+  std::vector<Tally> tallies;                                     ///< per implementation
   std::map<std::string, std::size_t> totalByPair, totalByFamily;  ///< cases per pair type / family (with the oracle)
   std::size_t wrongCases = 0, inBand = 0, failedCases = 0;
 };
 
 /// The answers of every implementation to one case, and what they mean.
 struct CaseAnswers {
-  std::size_t index = 0;             ///< the case's number in the file
+  std::size_t index = 0;              ///< the case's number in the file
   std::vector<const Answer*> byImpl;  ///< one per implementation, in --impl order
-  oracle::cgal::Verdict verdict;     ///< the oracle's (only with --oracle)
+  oracle::cgal::Verdict verdict;      ///< the oracle's (only with --oracle)
   bool anyWrong = false;
-  std::string wrongNames;            ///< the implementations wrong on it, space-separated
+  std::string wrongNames;  ///< the implementations wrong on it, space-separated
 };
 
 /// The oracle's verdict on the case, counted into the totals.
@@ -147,9 +148,11 @@ void scoreCase(const Case& c, CaseAnswers& ca, const Impls& impls, bool withOrac
     if (fw::differential::isFailure(a.outcome)) {
       ++t.failed;
       anyFailed = true;
-      std::fprintf(stderr, "testbed collide: %s failed on case %zu: %s (%s); a fresh worker takes the next case. The case:\n%s\n",
-                   impls[k]->name().c_str(), ca.index, fw::differential::outcomeName(a.outcome), a.detail.c_str(),
-                   fw::cases::formatCase(c).c_str());
+      std::fprintf(
+          stderr,
+          "testbed collide: %s failed on case %zu: %s (%s); a fresh worker takes the next case. The case:\n%s\n",
+          impls[k]->name().c_str(), ca.index, fw::differential::outcomeName(a.outcome), a.detail.c_str(),
+          fw::cases::formatCase(c).c_str());
     }
     if (withOracle && isWrong(a, ca.verdict)) {
       results.wrong[k][ca.index] = 1;
@@ -168,14 +171,17 @@ void scoreCase(const Case& c, CaseAnswers& ca, const Impls& impls, bool withOrac
 /// implementation, "i NAME=collides NAME=FAILED(crash) ... [oracle=...] [WRONG: NAME ...]" with several.
 std::string textLine(const CaseAnswers& ca, const Impls& impls, bool withOracle) {
   const auto value = [](const Answer& a) -> std::string {
-    if (fw::differential::isFailure(a.outcome)) return std::string("FAILED(") + fw::differential::outcomeName(a.outcome) + ")";
+    if (fw::differential::isFailure(a.outcome))
+      return std::string("FAILED(") + fw::differential::outcomeName(a.outcome) + ")";
     return fw::differential::outcomeName(a.outcome);
   };
   const bool single = impls.size() == 1;
   std::string line = std::to_string(ca.index);
-  for (std::size_t k = 0; k < impls.size(); ++k) line += " " + (single ? "" : impls[k]->name() + "=") + value(*ca.byImpl[k]);
+  for (std::size_t k = 0; k < impls.size(); ++k)
+    line += " " + (single ? "" : impls[k]->name() + "=") + value(*ca.byImpl[k]);
   if (withOracle) {
-    line += std::string(" oracle=") + (ca.verdict.collides ? "collides" : "separate") + (ca.verdict.inBand ? " in-band" : "");
+    line += std::string(" oracle=") + (ca.verdict.collides ? "collides" : "separate") +
+            (ca.verdict.inBand ? " in-band" : "");
     if (ca.anyWrong) line += single ? " WRONG" : " WRONG: " + ca.wrongNames;
   }
   return line;
@@ -215,7 +221,8 @@ std::string jsonLine(const CaseAnswers& ca, const Impls& impls, const Results& r
 
 /// Answers every case with every implementation (in blocks: plug-ins batch them), asks the oracle,
 /// scores and prints one result line per case, with progress on stderr.
-void runCases(const std::vector<Case>& cases, const Impls& impls, const DifferentialOptions& options, Results& results) {
+void runCases(const std::vector<Case>& cases, const Impls& impls, const DifferentialOptions& options,
+              Results& results) {
   const std::size_t n = cases.size(), m = impls.size();
   auto last = std::chrono::steady_clock::now();
   constexpr std::size_t kBlock = 512;  // cases answered per implementation at a time (plug-ins batch them)
@@ -230,7 +237,8 @@ void runCases(const std::vector<Case>& cases, const Impls& impls, const Differen
       for (std::size_t k = 0; k < m; ++k) ca.byImpl.push_back(&answers[k][i - begin]);
       if (options.oracle) ca.verdict = askOracle(cases[i], results);
       scoreCase(cases[i], ca, impls, options.oracle, results);
-      const std::string line = options.json ? jsonLine(ca, impls, results, options.oracle) : textLine(ca, impls, options.oracle);
+      const std::string line =
+          options.json ? jsonLine(ca, impls, results, options.oracle) : textLine(ca, impls, options.oracle);
       std::fputs(line.c_str(), stdout);
       std::fputc('\n', stdout);
     }
@@ -300,7 +308,8 @@ void printStats(const Impls& impls, const Results& results) {
     std::printf("cases where exactly one is wrong:\n");
     for (std::size_t k = 0; k < impls.size(); ++k) {
       std::printf("  only %s: %zu", impls[k]->name().c_str(), onlyWrong[k].size());
-      for (std::size_t j = 0; j < onlyWrong[k].size() && j < 20; ++j) std::printf("%s%zu", j ? ", " : " (cases ", onlyWrong[k][j]);
+      for (std::size_t j = 0; j < onlyWrong[k].size() && j < 20; ++j)
+        std::printf("%s%zu", j ? ", " : " (cases ", onlyWrong[k][j]);
       if (!onlyWrong[k].empty()) std::printf(onlyWrong[k].size() > 20 ? ", ...)" : ")");
       std::printf("\n");
     }
@@ -327,14 +336,17 @@ std::vector<std::string> shrinkWrong(const std::vector<Case>& cases, const Impls
         return !v.inBand && v.collides != (original == Outcome::Collides);
       };
       const fw::differential::ShrinkResult r = fw::differential::shrinkCase(cases[i], stillFails);
-      const fw::differential::CaseSize before = fw::differential::measure(cases[i]), after = fw::differential::measure(r.shrunk);
-      std::fprintf(stderr,
-                   "collide: case %zu (%s answers %s): shrunk from %zu shapes, %zu numbers, %zu digits to %zu shapes, %zu "
-                   "numbers, %zu digits in %zu checks%s\n",
-                   i, impl.name().c_str(), fw::differential::outcomeName(original), before.shapes, before.nontrivialNumbers,
-                   before.digits, after.shapes, after.nontrivialNumbers, after.digits, r.checks,
-                   r.budgetExhausted ? " (check budget used up)" : "");
-      const JsonValue extra = {{"impl", impl.name()}, {"answer", fw::differential::outcomeName(original)}, {"source_index", i}};
+      const fw::differential::CaseSize before = fw::differential::measure(cases[i]),
+                                       after = fw::differential::measure(r.shrunk);
+      std::fprintf(
+          stderr,
+          "collide: case %zu (%s answers %s): shrunk from %zu shapes, %zu numbers, %zu digits to %zu shapes, %zu "
+          "numbers, %zu digits in %zu checks%s\n",
+          i, impl.name().c_str(), fw::differential::outcomeName(original), before.shapes, before.nontrivialNumbers,
+          before.digits, after.shapes, after.nontrivialNumbers, after.digits, r.checks,
+          r.budgetExhausted ? " (check budget used up)" : "");
+      const JsonValue extra = {
+          {"impl", impl.name()}, {"answer", fw::differential::outcomeName(original)}, {"source_index", i}};
       // Identical shrunk cases (the same bug reached from several cases) are written once.
       if (seen.insert(fw::cases::formatCase(r.shrunk)).second) lines.push_back(caseLine(r.shrunk, extra));
     }
@@ -383,11 +395,12 @@ void printSummary(const Impls& impls, const Results& results, std::size_t cases)
   const std::vector<Tally>& tallies = results.tallies;
   if (impls.size() > 1) {
     for (std::size_t k = 0; k < impls.size(); ++k) {
-      std::printf("%s: %zu wrong, %zu failed, %zu unsupported\n", impls[k]->name().c_str(), tallies[k].wrong, tallies[k].failed,
-                  tallies[k].unsupported);
+      std::printf("%s: %zu wrong, %zu failed, %zu unsupported\n", impls[k]->name().c_str(), tallies[k].wrong,
+                  tallies[k].failed, tallies[k].unsupported);
     }
   } else if (tallies[0].failed || tallies[0].unsupported) {
-    std::printf("%s: %zu failed, %zu unsupported\n", impls[0]->name().c_str(), tallies[0].failed, tallies[0].unsupported);
+    std::printf("%s: %zu failed, %zu unsupported\n", impls[0]->name().c_str(), tallies[0].failed,
+                tallies[0].unsupported);
   }
   std::printf("%zu cases, %zu wrong, %zu in band\n", cases, results.wrongCases, results.inBand);
 }
@@ -395,7 +408,8 @@ void printSummary(const Impls& impls, const Results& results, std::size_t cases)
 }  // namespace
 
 int runDifferential(const std::vector<Case>& cases, const DifferentialOptions& options) {
-  if ((options.shrink || options.regress) && !options.oracle) throw UsageError("--shrink and --regress need --oracle cgal (the judge)");
+  if ((options.shrink || options.regress) && !options.oracle)
+    throw UsageError("--shrink and --regress need --oracle cgal (the judge)");
   const Impls impls = makeImpls(options.impls, options.pluginTimeout);
   Results results(impls.size(), cases.size());
   runCases(cases, impls, options, results);
@@ -425,12 +439,14 @@ int pluginPairs(const std::vector<fw::collision::Collider>& shapes, const std::s
     const Answer& ans = answers[k];
     if (ans.outcome == Outcome::Collides) {
       ++count;
-      if (json) std::printf("{\"a\": %u, \"b\": %u}\n", a, b);
-      else std::printf("%u %u\n", a, b);
+      if (json)
+        std::printf("{\"a\": %u, \"b\": %u}\n", a, b);
+      else
+        std::printf("%u %u\n", a, b);
     } else if (ans.outcome == Outcome::Unsupported) {
       ++unsupported;
-      std::fprintf(stderr, "testbed pairs: %s does not support shapes %u and %u (%s-%s)\n", impls[0]->name().c_str(), a, b,
-                   std::string(fw::collision::shapeTypeName(shapes[a].type)).c_str(),
+      std::fprintf(stderr, "testbed pairs: %s does not support shapes %u and %u (%s-%s)\n", impls[0]->name().c_str(), a,
+                   b, std::string(fw::collision::shapeTypeName(shapes[a].type)).c_str(),
                    std::string(fw::collision::shapeTypeName(shapes[b].type)).c_str());
     } else if (fw::differential::isFailure(ans.outcome)) {
       ++failed;
@@ -440,7 +456,8 @@ int pluginPairs(const std::vector<fw::collision::Collider>& shapes, const std::s
   }
   std::printf("%zu pairs\n", count);
   if (failed || unsupported) {
-    std::fprintf(stderr, "testbed pairs: %zu candidate pairs failed, %zu unsupported: the list may be incomplete\n", failed, unsupported);
+    std::fprintf(stderr, "testbed pairs: %zu candidate pairs failed, %zu unsupported: the list may be incomplete\n",
+                 failed, unsupported);
     return kExitCheckFailed;
   }
   return kExitOk;

@@ -35,13 +35,13 @@ namespace testbed {
 
 /// What `collide` asks of the differential run.
 struct DifferentialOptions {
-  std::vector<std::string> impls{"robust"};        ///< --impl values, in order
-  bool oracle = false;                             ///< --oracle cgal
-  bool json = false;                               ///< --json
-  bool stats = false;                              ///< --stats
-  std::optional<std::string> shrink;               ///< --shrink OUT.jsonl
-  std::optional<std::string> regress;              ///< --regress FILE.jsonl
-  std::chrono::milliseconds pluginTimeout{2000};   ///< --plugin-timeout-ms
+  std::vector<std::string> impls{"robust"};       ///< --impl values, in order
+  bool oracle = false;                            ///< --oracle cgal
+  bool json = false;                              ///< --json
+  bool stats = false;                             ///< --stats
+  std::optional<std::string> shrink;              ///< --shrink OUT.jsonl
+  std::optional<std::string> regress;             ///< --regress FILE.jsonl
+  std::chrono::milliseconds pluginTimeout{2000};  ///< --plugin-timeout-ms
 };
 
 /// Runs every case through every implementation (and the oracle); prints, shrinks; the exit status.

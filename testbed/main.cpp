@@ -21,7 +21,8 @@ namespace {
 /// "[OPTIONS] SCENE.json"; the synopsis also says which options belong together.)
 class CommandHelp final : public CLI::Formatter {
  public:
-  CommandHelp(std::string synopsis, std::string details) : synopsis_(std::move(synopsis)), details_(std::move(details)) {}
+  CommandHelp(std::string synopsis, std::string details)
+      : synopsis_(std::move(synopsis)), details_(std::move(details)) {}
 
   std::string make_description(const CLI::App* /*app*/) const override { return {}; }
   std::string make_usage(const CLI::App* /*app*/, std::string name) const override {
@@ -55,10 +56,10 @@ int main(int argc, char** argv) {
   program.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 
   int exitStatus = testbed::kExitOk;
-  for (const auto add : {&testbed::addBenchLightsCommand, &testbed::addBvhCheckCommand, &testbed::addCheckRenderCommand, &testbed::addCollideCommand,
-                         &testbed::addMakeAssetsCommand, &testbed::addPairsCommand, &testbed::addRandomScenesCommand, &testbed::addRaycastCommand,
-                         &testbed::addReferenceCommand, &testbed::addRenderCommand, &testbed::addSceneCheckCommand,
-                         &testbed::addViewCommand}) {
+  for (const auto add : {&testbed::addBenchLightsCommand, &testbed::addBvhCheckCommand, &testbed::addCheckRenderCommand,
+                         &testbed::addCollideCommand, &testbed::addMakeAssetsCommand, &testbed::addPairsCommand,
+                         &testbed::addRandomScenesCommand, &testbed::addRaycastCommand, &testbed::addReferenceCommand,
+                         &testbed::addRenderCommand, &testbed::addSceneCheckCommand, &testbed::addViewCommand}) {
     add(program, exitStatus);
   }
 

@@ -25,7 +25,8 @@ std::vector<std::uint8_t> paletteChecker(int size) {
       const int cx = x / cell, cy = y / cell;
       const auto& c = kPalette[(cx + 3 * cy) % 8];
       const bool dark = (cx + cy) % 2 == 1;
-      std::uint8_t* p = &px[(static_cast<std::size_t>(y) * static_cast<std::size_t>(size) + static_cast<std::size_t>(x)) * 4u];
+      std::uint8_t* p =
+          &px[(static_cast<std::size_t>(y) * static_cast<std::size_t>(size) + static_cast<std::size_t>(x)) * 4u];
       for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(dark ? c[k] / 2 : c[k]);
       p[3] = 255;
     }
@@ -47,7 +48,8 @@ int runMakeAssets(const MakeAssetsArgs& args) {
   for (const auto& m : meshes) {
     fw::scene::writeObj(out / (m.name + ".obj"), m.mesh, m.name);
     fw::scene::writeGltf(out / (m.name + ".gltf"), {m});
-    std::printf("%s: %zu vertices, %zu triangles\n", m.name.c_str(), m.mesh.positions.size(), m.mesh.indices.size() / 3);
+    std::printf("%s: %zu vertices, %zu triangles\n", m.name.c_str(), m.mesh.positions.size(),
+                m.mesh.indices.size() / 3);
   }
   fw::scene::writeGltf(out / "primitives.gltf", meshes);
   for (const auto& m : meshes) {
@@ -55,14 +57,15 @@ int runMakeAssets(const MakeAssetsArgs& args) {
   }
   constexpr int kSize = 256;
   fw::scene::writePng(out / "palette.png", kSize, kSize, paletteChecker(kSize));
-  std::printf("wrote %zu meshes, primitives.gltf, torus.glb and palette.png to %s\n", meshes.size(), out.string().c_str());
+  std::printf("wrote %zu meshes, primitives.gltf, torus.glb and palette.png to %s\n", meshes.size(),
+              out.string().c_str());
   return testbed::kExitOk;
 }
 
 /// `testbed make-assets`: its line in `testbed --help` and its own --help.
-const testbed::CommandText kHelp{"make-assets", "write the generated primitive meshes and texture (scenes/assets)",
-      "--out DIR",
-      R"(Writes the generated primitive meshes (cube, sphere, torus, cylinder, cone, capsule, plane,
+const testbed::CommandText kHelp{
+    "make-assets", "write the generated primitive meshes and texture (scenes/assets)", "--out DIR",
+    R"(Writes the generated primitive meshes (cube, sphere, torus, cylinder, cone, capsule, plane,
 composite, point) as DIR/<name>.obj and DIR/<name>.gltf, all of them in DIR/primitives.gltf,
 the torus as DIR/torus.glb, and the texture DIR/palette.png.)"};
 

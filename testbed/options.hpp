@@ -55,7 +55,10 @@ void addShapesOption(CLI::App& cmd, std::string& shapes);
 /// Declares --seed S (0 to INT64_MAX, default shown) for an integer `seed`; `help` says what it seeds.
 template <class Int>
 void addSeedOption(CLI::App& cmd, Int& seed, const std::string& help) {
-  cmd.add_option("--seed", seed, help)->type_name("S")->capture_default_str()->check(CLI::Range(std::int64_t{0}, INT64_MAX));
+  cmd.add_option("--seed", seed, help)
+      ->type_name("S")
+      ->capture_default_str()
+      ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
 }
 
 /// Declares --plugin-timeout-ms MS (1 ms to 1 hour, default shown): a plug-in's watchdog for one

@@ -5,8 +5,8 @@
 // (differential.cpp); exit 1 when it failed on or did not support a candidate pair.
 #include "command.hpp"
 #include "differential.hpp"
-#include "options.hpp"
 #include "fw/collision/broad_phase.hpp"
+#include "options.hpp"
 #include "shape_io.hpp"
 
 #include <chrono>
@@ -35,17 +35,20 @@ int runPairs(const PairsArgs& args) {
   const auto pairs = tree.selfPairs(impl);
   const bool json = args.json;
   for (const auto& p : pairs) {
-    if (json) std::printf("{\"a\": %u, \"b\": %u}\n", p.a, p.b);
-    else std::printf("%u %u\n", p.a, p.b);
+    if (json)
+      std::printf("{\"a\": %u, \"b\": %u}\n", p.a, p.b);
+    else
+      std::printf("%u %u\n", p.a, p.b);
   }
   std::printf("%zu pairs\n", pairs.size());
   return testbed::kExitOk;
 }
 
 /// `testbed pairs`: its line in `testbed --help` and its own --help.
-const testbed::CommandText kHelp{"pairs", "every colliding pair among the shapes of a file, through the BVH",
-      "--shapes FILE.jsonl [--json] [--impl robust|legacy|plugin:PATH.so] [--plugin-timeout-ms MS]",
-      R"(Prints every colliding pair of shapes (one SHAPE per line, numbered from 0) as "i j",
+const testbed::CommandText kHelp{
+    "pairs", "every colliding pair among the shapes of a file, through the BVH",
+    "--shapes FILE.jsonl [--json] [--impl robust|legacy|plugin:PATH.so] [--plugin-timeout-ms MS]",
+    R"(Prints every colliding pair of shapes (one SHAPE per line, numbered from 0) as "i j",
 or {"a": i, "b": j} with --json, i < j, then "N pairs". Found through the BVH.)"};
 
 }  // namespace

@@ -4,8 +4,8 @@
 // then "R rays, H hits". t is in units of dir (origin + t dir), 0 when the ray starts inside; ties go
 // to the smaller shape index. --any answers any-hit instead (hit or miss, no shape or t).
 #include "command.hpp"
-#include "options.hpp"
 #include "fw/collision/broad_phase.hpp"
+#include "options.hpp"
 #include "shape_io.hpp"
 
 #include <cstdio>
@@ -32,18 +32,24 @@ int runRaycast(const RaycastArgs& args) {
     if (args.any) {
       const bool hit = tree.anyHit(rays[r]);
       hits += hit ? 1 : 0;
-      if (json) std::printf("{\"index\": %zu, \"hit\": %s}\n", r, hit ? "true" : "false");
-      else std::printf("%zu %s\n", r, hit ? "hit" : "miss");
+      if (json)
+        std::printf("{\"index\": %zu, \"hit\": %s}\n", r, hit ? "true" : "false");
+      else
+        std::printf("%zu %s\n", r, hit ? "hit" : "miss");
       continue;
     }
     const auto hit = tree.closestHit(rays[r]);
     if (hit) {
       ++hits;
-      if (json) std::printf("{\"index\": %zu, \"hit\": true, \"shape\": %u, \"t\": %.10g}\n", r, hit->id, hit->t);
-      else std::printf("%zu hit %u %.10g\n", r, hit->id, hit->t);
+      if (json)
+        std::printf("{\"index\": %zu, \"hit\": true, \"shape\": %u, \"t\": %.10g}\n", r, hit->id, hit->t);
+      else
+        std::printf("%zu hit %u %.10g\n", r, hit->id, hit->t);
     } else {
-      if (json) std::printf("{\"index\": %zu, \"hit\": false, \"shape\": null, \"t\": null}\n", r);
-      else std::printf("%zu miss\n", r);
+      if (json)
+        std::printf("{\"index\": %zu, \"hit\": false, \"shape\": null, \"t\": null}\n", r);
+      else
+        std::printf("%zu miss\n", r);
     }
   }
   std::printf("%zu rays, %zu hits\n", rays.size(), hits);
@@ -51,9 +57,10 @@ int runRaycast(const RaycastArgs& args) {
 }
 
 /// `testbed raycast`: its line in `testbed --help` and its own --help.
-const testbed::CommandText kHelp{"raycast", "closest hit of each ray among the shapes of a file, through the BVH",
-      "--shapes FILE.jsonl --rays FILE.jsonl [--json] [--any]",
-      R"(Casts each ray (one {"origin": [x,y,z], "dir": [x,y,z], "tmax": t} per line) against the
+const testbed::CommandText kHelp{
+    "raycast", "closest hit of each ray among the shapes of a file, through the BVH",
+    "--shapes FILE.jsonl --rays FILE.jsonl [--json] [--any]",
+    R"(Casts each ray (one {"origin": [x,y,z], "dir": [x,y,z], "tmax": t} per line) against the
 shapes (one SHAPE per line, numbered from 0) and prints the closest hit per ray.)"};
 
 }  // namespace

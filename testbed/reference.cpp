@@ -7,9 +7,9 @@
 #include <string>
 
 #include "command.hpp"
-#include "options.hpp"
 #include "fw/scene/png.hpp"
 #include "fw/scene/scene.hpp"
+#include "options.hpp"
 #include "oracle/cpu_shading/reference.hpp"
 
 namespace {
@@ -37,16 +37,16 @@ int runReference(const ReferenceArgs& args) {
   const fw::scene::Image8 image = ref::viewImage(rendered, view);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fw::scene::writePng(args.out, static_cast<int>(image.width), static_cast<int>(image.height), image.rgba);
-  std::printf("wrote %s (%ux%u, view %s, mode %s, %llu triangles, %zu lights, %.2f s)\n", args.out.c_str(),
-              image.width, image.height, frame.view.c_str(), frame.mode.c_str(),
+  std::printf("wrote %s (%ux%u, view %s, mode %s, %llu triangles, %zu lights, %.2f s)\n", args.out.c_str(), image.width,
+              image.height, frame.view.c_str(), frame.mode.c_str(),
               static_cast<unsigned long long>(rendered.trianglesDrawn), scene.lights.points.size(), seconds);
   return testbed::kExitOk;
 }
 
 /// `testbed reference`: its line in `testbed --help` and its own --help.
-const testbed::CommandText kHelp{"reference", "the same frame from the CPU shading reference, as a PNG",
-      "SCENE.json --out FILE.png [options]",
-      R"(Renders one frame of SCENE.json with the CPU shading reference (double precision, every core)
+const testbed::CommandText kHelp{
+    "reference", "the same frame from the CPU shading reference, as a PNG", "SCENE.json --out FILE.png [options]",
+    R"(Renders one frame of SCENE.json with the CPU shading reference (double precision, every core)
 and writes it as an 8-bit RGBA PNG, with the same conventions as `testbed render`: composite
 and albedo sRGB-encoded, the data views linear. The deferred modes light the G-buffer's
 stored (half-float / 8-bit) values, forward the exact interpolated ones.)"};

@@ -1,16 +1,17 @@
 // `testbed render SCENE.json --out FILE.png [--view ...] [--width W --height H] [--device NAME]`:
 // one headless frame of a scene with the renderer of the scene's render.mode (fw::render::makeRenderer),
-// written as a PNG. Defaults come from the scene's "render" block. Exit 0, or 2 on bad input (the scene's problems are printed).
+// written as a PNG. Defaults come from the scene's "render" block. Exit 0, or 2 on bad input (the scene's problems are
+// printed).
 #include <cstdio>
 #include <string>
 
 #include "command.hpp"
-#include "options.hpp"
 #include "fw/render/debug_view.hpp"
 #include "fw/render/offscreen.hpp"
 #include "fw/render/renderer.hpp"
 #include "fw/scene/png.hpp"
 #include "fw/scene/scene.hpp"
+#include "options.hpp"
 
 namespace {
 
@@ -35,9 +36,9 @@ int runRender(const RenderArgs& args) {
 }
 
 /// `testbed render`: its line in `testbed --help` and its own --help.
-const testbed::CommandText kHelp{"render", "headless render of one frame of a scene to a PNG",
-      "SCENE.json --out FILE.png [options]",
-      R"(Renders one frame of SCENE.json headless on the Vulkan device (lavapipe by default) with the
+const testbed::CommandText kHelp{
+    "render", "headless render of one frame of a scene to a PNG", "SCENE.json --out FILE.png [options]",
+    R"(Renders one frame of SCENE.json headless on the Vulkan device (lavapipe by default) with the
 renderer of --mode (default: the scene's render.mode) and writes it as an 8-bit RGBA PNG:
 composite and albedo sRGB-encoded for display, the data views (normal, position, depth,
 specular) as their linear values.)"};

@@ -31,9 +31,8 @@ int runSceneCheck(const SceneCheckArgs& args) {
 }
 
 /// `testbed scene-check`: its line in `testbed --help` and its own --help.
-const testbed::CommandText kHelp{"scene-check", "load and validate a scene JSON, listing every problem",
-      "SCENE.json",
-      R"(Loads and validates a scene (models, textures, instances, colliders, camera, lights,
+const testbed::CommandText kHelp{"scene-check", "load and validate a scene JSON, listing every problem", "SCENE.json",
+                                 R"(Loads and validates a scene (models, textures, instances, colliders, camera, lights,
 render settings); prints every problem as FILE: /json/path: what was expected.)"};
 
 }  // namespace

@@ -24,20 +24,20 @@
 #include <vector>
 
 #include "command.hpp"
-#include "options.hpp"
 #include "fw/core/base_project.hpp"
 #include "fw/render/camera_control.hpp"
 #include "fw/render/debug_view.hpp"
 #include "fw/render/gpu_scene.hpp"
 #include "fw/render/renderer.hpp"
 #include "fw/scene/scene.hpp"
+#include "options.hpp"
 
 namespace {
 
-constexpr float kKeyYawRate = 90.0f;     // degrees per second (left / right)
-constexpr float kKeyPitchRate = 60.0f;   // degrees per second (up / down)
-constexpr float kDragRate = 0.3f;        // degrees per pixel of mouse drag
-constexpr float kZoomStep = 0.9f;        // radius factor per scroll notch
+constexpr float kKeyYawRate = 90.0f;    // degrees per second (left / right)
+constexpr float kKeyPitchRate = 60.0f;  // degrees per second (up / down)
+constexpr float kDragRate = 0.3f;       // degrees per pixel of mouse drag
+constexpr float kZoomStep = 0.9f;       // radius factor per scroll notch
 
 const char* const kKeysHelp =
     "keys: arrows or left-drag rotate around the target, scroll zooms, R resets the camera,\n"
@@ -48,8 +48,14 @@ class SceneViewer final : public fw::core::BaseProject {
  public:
   SceneViewer(const fw::scene::Scene& scene, std::string mode, int width, int height, std::uint64_t resizeEvery,
               std::uint64_t modeEvery)
-      : scene_(scene), mode_(std::move(mode)), width_(width), height_(height), resizeEvery_(resizeEvery),
-        modeEvery_(modeEvery), home_(homeOrbit(scene)), orbit_(home_) {}
+      : scene_(scene),
+        mode_(std::move(mode)),
+        width_(width),
+        height_(height),
+        resizeEvery_(resizeEvery),
+        modeEvery_(modeEvery),
+        home_(homeOrbit(scene)),
+        orbit_(home_) {}
 
   /// The modes shown, in order (each one once per switch).
   [[nodiscard]] const std::vector<std::string>& modesShown() const { return modesShown_; }
@@ -85,7 +91,8 @@ class SceneViewer final : public fw::core::BaseProject {
   void onFrame() override {
     if (resizeEvery_ != 0 && frameCount() >= lastResize_ + resizeEvery_) {
       // Between frames, as a user's drag would: smaller, larger, back to the start.
-      const int sizes[3][2] = {{width_ * 3 / 4 + 1, height_ * 3 / 4 + 1}, {width_ + 64, height_ + 48}, {width_, height_}};
+      const int sizes[3][2] = {
+          {width_ * 3 / 4 + 1, height_ * 3 / 4 + 1}, {width_ + 64, height_ + 48}, {width_, height_}};
       windowObject()->setSize(sizes[nextSize_][0], sizes[nextSize_][1]);
       nextSize_ = (nextSize_ + 1) % 3;
       lastResize_ = frameCount();
@@ -216,16 +223,15 @@ int runView(const ViewArgs& args) {
 }
 
 /// `testbed view`: its line in `testbed --help` and its own --help.
-const testbed::CommandText kHelp{"view",
-                             "the scene in a window (any render mode, orbit camera); --frames N for tests",
-                             "SCENE.json [options]",
-                             "Opens a window and draws SCENE.json every frame with the renderer of --mode through the\n"
-                             "window's swapchain (resizable); the title names the mode and the view. Needs a display:\n"
-                             "on a machine without one, run it under\n"
-                             "`xvfb-run -a testbed view ...`.\n\n" +
-                                 std::string(kKeysHelp) +
-                                 "\nexit: 0; 1 if the validation layer reported any message (--validation or\n"
-                                 "TESTBED_VALIDATION=1); 2 on bad input or when no display is available."};
+const testbed::CommandText kHelp{
+    "view", "the scene in a window (any render mode, orbit camera); --frames N for tests", "SCENE.json [options]",
+    "Opens a window and draws SCENE.json every frame with the renderer of --mode through the\n"
+    "window's swapchain (resizable); the title names the mode and the view. Needs a display:\n"
+    "on a machine without one, run it under\n"
+    "`xvfb-run -a testbed view ...`.\n\n" +
+        std::string(kKeysHelp) +
+        "\nexit: 0; 1 if the validation layer reported any message (--validation or\n"
+        "TESTBED_VALIDATION=1); 2 on bad input or when no display is available."};
 
 }  // namespace
 

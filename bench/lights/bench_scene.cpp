@@ -65,7 +65,8 @@ scene::Model objModel(const std::string& id, const std::filesystem::path& assets
 
 /// An instance textured with "palette", placed as scene.hpp's translate / eulerAngles / scale
 /// (the course's order T * Ry * Rx * Rz * S).
-scene::Instance paletteInstance(std::string id, std::string model, glm::vec3 translate, float yawDegrees, glm::vec3 scale) {
+scene::Instance paletteInstance(std::string id, std::string model, glm::vec3 translate, float yawDegrees,
+                                glm::vec3 scale) {
   scene::Instance inst;
   inst.id = std::move(id);
   inst.model = std::move(model);
@@ -92,8 +93,8 @@ std::pair<scene::Scene, LightBox> benchScene(double aspect, std::uint64_t seed, 
 
   scene::Technique lit{"Lit", {}};
   const glm::vec3 centre = (box.lo + box.hi) * 0.5f, half = (box.hi - box.lo) * 0.5f;
-  scene::Instance floor = paletteInstance("floor", "floor", {centre.x, 0.0f, centre.z}, 0.0f,
-                                          {half.x + 1.0f, 1.0f, half.z + 1.0f});
+  scene::Instance floor =
+      paletteInstance("floor", "floor", {centre.x, 0.0f, centre.z}, 0.0f, {half.x + 1.0f, 1.0f, half.z + 1.0f});
   floor.color = glm::vec3(0.6f);
   floor.specular = 0.2f;
   floor.shininess = 16.0f;
@@ -104,8 +105,9 @@ std::pair<scene::Scene, LightBox> benchScene(double aspect, std::uint64_t seed, 
   for (float z = box.lo.z + 1.5f; z < box.hi.z - 1.0f; z += 3.0f) {
     for (float x = box.lo.x + 1.5f; x < box.hi.x - 1.0f; x += 3.0f, ++index) {
       const float yaw = static_cast<float>(random.uniform(0.0, 360.0));
-      scene::Instance inst = paletteInstance("shape" + std::to_string(index), shapes[static_cast<std::size_t>(index) % shapes.size()],
-                                             {x, 0.8f, z}, yaw, glm::vec3(0.8f));
+      scene::Instance inst =
+          paletteInstance("shape" + std::to_string(index), shapes[static_cast<std::size_t>(index) % shapes.size()],
+                          {x, 0.8f, z}, yaw, glm::vec3(0.8f));
       for (int c = 0; c < 3; ++c) inst.color[c] = static_cast<float>(random.uniform(0.4, 1.0));
       inst.specular = static_cast<float>(random.uniform(0.1, 0.8));
       inst.shininess = static_cast<float>(random.uniform(8.0, 64.0));
@@ -122,7 +124,8 @@ std::vector<scene::PointLight> drawLights(const LightBox& box, std::uint32_t cou
   fw::cases::RandomSource random(seed);
   std::vector<scene::PointLight> lights(count);
   for (scene::PointLight& light : lights) {
-    light.position = {random.uniform(box.lo.x, box.hi.x), random.uniform(box.lo.y, box.hi.y), random.uniform(box.lo.z, box.hi.z)};
+    light.position = {random.uniform(box.lo.x, box.hi.x), random.uniform(box.lo.y, box.hi.y),
+                      random.uniform(box.lo.z, box.hi.z)};
     light.color = {random.uniform(0.5, 1.0), random.uniform(0.5, 1.0), random.uniform(0.5, 1.0)};
     light.intensity = 1.0f;
   }

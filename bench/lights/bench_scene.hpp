@@ -37,7 +37,8 @@ struct LightBox {
 
 /// The mean number of `lights` (of radius `radius`) whose sphere holds a covered pixel's stored
 /// world position, over every covered pixel or an even subsample (at most 1e8 light tests).
-[[nodiscard]] double lightsPerPixel(const oracle::cpu_shading::GBuffer& gbuffer, const std::vector<std::uint32_t>& covered,
+[[nodiscard]] double lightsPerPixel(const oracle::cpu_shading::GBuffer& gbuffer,
+                                    const std::vector<std::uint32_t>& covered,
                                     const std::vector<fw::scene::PointLight>& lights, double radius);
 
 /// What a sweep's radius is chosen by.
@@ -51,6 +52,7 @@ struct SweepTarget {
 /// drawLights gave them, read as fractions of the box's height).
 [[nodiscard]] double sweepRadius(const SweepTarget& target, const std::string& sweep, const LightBox& box,
                                  std::vector<fw::scene::PointLight>& lights,
-                                 const oracle::cpu_shading::GBuffer& gbuffer, const std::vector<std::uint32_t>& covered);
+                                 const oracle::cpu_shading::GBuffer& gbuffer,
+                                 const std::vector<std::uint32_t>& covered);
 
 }  // namespace bench::lights

@@ -72,7 +72,9 @@ std::vector<Row> readCsv(const fs::path& file) {
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     if (number == 1) continue;  // the header
-    const auto bad = [&] { return fw::Error(file.string() + ":" + std::to_string(number) + ": not a bench-lights row"); };
+    const auto bad = [&] {
+      return fw::Error(file.string() + ":" + std::to_string(number) + ": not a bench-lights row");
+    };
     Row r;
     const std::size_t close = line.find("\",", 1);
     if (line.empty() || line[0] != '"' || close == std::string::npos) throw bad();
@@ -114,14 +116,24 @@ void writeJson(const fs::path& file, const std::vector<Row>& rows, const nlohman
   for (const Row& r : rows) {
     nlohmann::json passes = nlohmann::json::object();
     for (const auto& [name, ms] : r.timing.passes) passes[name] = ms;
-    nlohmann::json row = {{"device", r.device}, {"mode", r.mode}, {"sweep", r.sweep}, {"width", r.size.width},
-                          {"height", r.size.height}, {"lights", r.lights}, {"radius", r.radius},
-                          {"avg_lights_per_pixel", r.lightsPerPixel}, {"covered_pixels", r.covered},
-                          {"frames", r.timing.frames}, {"passes_ms", passes}, {"total_ms", r.timing.totalMs},
+    nlohmann::json row = {{"device", r.device},
+                          {"mode", r.mode},
+                          {"sweep", r.sweep},
+                          {"width", r.size.width},
+                          {"height", r.size.height},
+                          {"lights", r.lights},
+                          {"radius", r.radius},
+                          {"avg_lights_per_pixel", r.lightsPerPixel},
+                          {"covered_pixels", r.covered},
+                          {"frames", r.timing.frames},
+                          {"passes_ms", passes},
+                          {"total_ms", r.timing.totalMs},
                           {"wall_ms", r.timing.wallMs},
-                          {"shading_ms", r.shadingMs()}, {"ns_per_light_pixel", r.nsPerLightPixel()},
+                          {"shading_ms", r.shadingMs()},
+                          {"ns_per_light_pixel", r.nsPerLightPixel()},
                           {"ns_per_pixel_light", r.nsPerPixelLight()}};
-    if (const Row* k = kernelRow(rows, r); k != nullptr && k->shadingMs() > 0.0) row["vs_kernel"] = r.shadingMs() / k->shadingMs();
+    if (const Row* k = kernelRow(rows, r); k != nullptr && k->shadingMs() > 0.0)
+      row["vs_kernel"] = r.shadingMs() / k->shadingMs();
     if (r.kernelMaxError) row["kernel_max_error"] = *r.kernelMaxError;
     doc["rows"].push_back(row);
   }

@@ -116,7 +116,8 @@ void timeKernel(Bench& bench, View& view, Row& row) {
 /// Times render mode `mode` on `view`'s scene (with its current lights) into `row`.
 void timeRenderer(Bench& bench, const View& view, const std::string& mode, Row& row) {
   const fw::render::GpuScene gpuScene(bench.context, view.scene);
-  fw::core::OffscreenTarget target(bench.context, VkExtent2D{row.size.width, row.size.height}, 1, VK_FORMAT_R8G8B8A8_UNORM);
+  fw::core::OffscreenTarget target(bench.context, VkExtent2D{row.size.width, row.size.height}, 1,
+                                   VK_FORMAT_R8G8B8A8_UNORM);
   const std::unique_ptr<fw::render::Renderer> renderer =
       fw::render::makeRenderer(mode, bench.context, gpuScene, target, {1, fw::render::DebugView::Composite});
   renderer->setPassTimer(&bench.timer);
@@ -135,7 +136,8 @@ void timeRenderer(Bench& bench, const View& view, const std::string& mode, Row& 
 void runPoint(Bench& bench, View& view, Size size, const std::string& sweep, std::uint32_t count) {
   const Options& options = bench.options;
   std::vector<fw::scene::PointLight> lights = drawLights(view.box, count, options.seed + count);
-  const double radius = sweepRadius({options.radius, options.coverage}, sweep, view.box, lights, view.frame.gbuffer, view.covered);
+  const double radius =
+      sweepRadius({options.radius, options.coverage}, sweep, view.box, lights, view.frame.gbuffer, view.covered);
   for (fw::scene::PointLight& light : lights) light.radius = static_cast<float>(radius);
   const double perPixel = lightsPerPixel(view.frame.gbuffer, view.covered, lights, radius);
   view.scene.lights.points = lights;
@@ -161,16 +163,20 @@ void runPoint(Bench& bench, View& view, Size size, const std::string& sweep, std
 /// PNGs it wrote. Without python3, none: the CSV and JSON hold every figure.
 std::size_t writeTablesAndPlots(const fs::path& outDir) {
   if (std::system("command -v python3 >/dev/null 2>&1") != 0) {
-    std::fprintf(stderr, "bench-lights: python3 not found: wrote lights.csv and lights.json; bench/report.py --lights %s "
-                 "writes the tables and plots\n", outDir.string().c_str());
+    std::fprintf(stderr,
+                 "bench-lights: python3 not found: wrote lights.csv and lights.json; bench/report.py --lights %s "
+                 "writes the tables and plots\n",
+                 outDir.string().c_str());
     return 0;
   }
-  const std::string command = "python3 '" + std::string(TESTBED_SOURCE_DIR) + "/bench/report.py' --lights '" + outDir.string() + "'";
+  const std::string command =
+      "python3 '" + std::string(TESTBED_SOURCE_DIR) + "/bench/report.py' --lights '" + outDir.string() + "'";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) throw fw::Error("bench-lights: could not run " + command);
   unsigned long pngs = 0;
   const bool counted = std::fscanf(pipe, "%lu", &pngs) == 1;
-  if (pclose(pipe) != 0 || !counted) throw fw::Error("bench-lights: bench/report.py --lights failed on " + outDir.string());
+  if (pclose(pipe) != 0 || !counted)
+    throw fw::Error("bench-lights: bench/report.py --lights failed on " + outDir.string());
   return pngs;
 }
 
@@ -178,9 +184,10 @@ std::size_t writeTablesAndPlots(const fs::path& outDir) {
 void writeResults(const Bench& bench) {
   const Options& o = bench.options;
   const fw::core::FramePolicy& f = o.frames;
-  const nlohmann::json settings = {{"device", bench.device}, {"counts", o.countsText}, {"sweeps", o.sweepsText},
-                                   {"radius", o.radius}, {"coverage", o.coverage}, {"seed", o.seed},
-                                   {"warmup", f.warmup}, {"min_frames", f.minFrames},
+  const nlohmann::json settings = {{"device", bench.device},      {"counts", o.countsText},
+                                   {"sweeps", o.sweepsText},      {"radius", o.radius},
+                                   {"coverage", o.coverage},      {"seed", o.seed},
+                                   {"warmup", f.warmup},          {"min_frames", f.minFrames},
                                    {"slow_frames", f.slowFrames}, {"slow_frame_ms", f.slowFrameMs},
                                    {"max_seconds", f.maxSeconds}};
   const fs::path outDir = o.out;

@@ -29,8 +29,8 @@ ShadeKernel::ShadeKernel(const fw::core::Context& context, const oracle::cpu_sha
       height_(gbuffer.height),
       layout_(context, kernelBindings()),
       set_(context, layout_, 1),
-      sums_(context, VkDeviceSize(gbuffer.width) * gbuffer.height * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-            fw::core::MemoryKind::DeviceLocal),
+      sums_(context, VkDeviceSize(gbuffer.width) * gbuffer.height * sizeof(glm::vec4),
+            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, fw::core::MemoryKind::DeviceLocal),
       pipeline_(context, "bench/shade_kernel.comp", {layout_.handle()}, sizeof(Push)) {
   push_.cameraPosition = glm::vec4(eye, 1.0f);
   push_.ambient = glm::vec4(ambient, 0.0f);
@@ -41,9 +41,9 @@ ShadeKernel::ShadeKernel(const fw::core::Context& context, const oracle::cpu_sha
     const auto& a = gbuffer.albedo[i];
     albedo[i] = glm::vec4(a[0], a[1], a[2], a[3]) / 255.0f;  // what an RGBA8 UNORM texel reads as
   }
-  for (const std::span<const glm::vec4> data : {std::span<const glm::vec4>(gbuffer.position),
-                                                std::span<const glm::vec4>(gbuffer.normal),
-                                                std::span<const glm::vec4>(albedo)}) {
+  for (const std::span<const glm::vec4> data :
+       {std::span<const glm::vec4>(gbuffer.position), std::span<const glm::vec4>(gbuffer.normal),
+        std::span<const glm::vec4>(albedo)}) {
     inputs_.push_back(fw::core::Buffer::withData(context, std::as_bytes(data), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                                  fw::core::MemoryKind::DeviceLocal));
     set_.setBuffer(static_cast<std::uint32_t>(inputs_.size() - 1), inputs_.back().handle());
@@ -55,8 +55,8 @@ void ShadeKernel::setLights(const std::vector<fw::scene::PointLight>& lights) {
   fw::scene::Lights all;
   all.points = lights;
   const std::vector<std::byte> packed = fw::render::packLights(all);
-  lights_ = std::make_unique<fw::core::Buffer>(
-      fw::core::Buffer::withData(context_, packed, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, fw::core::MemoryKind::DeviceLocal));
+  lights_ = std::make_unique<fw::core::Buffer>(fw::core::Buffer::withData(
+      context_, packed, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, fw::core::MemoryKind::DeviceLocal));
   set_.setBuffer(kLights, lights_->handle());
 }
 

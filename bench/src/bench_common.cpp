@@ -79,7 +79,8 @@ std::uint64_t Flags::number(std::string_view name, std::uint64_t fallback) const
   if (v.empty()) return fallback;
   char* end = nullptr;
   const unsigned long long n = std::strtoull(v.c_str(), &end, 10);
-  if (end == v.c_str() || *end != '\0') throw fw::Error("--" + std::string(name) + "=" + v + ": expected a whole number");
+  if (end == v.c_str() || *end != '\0')
+    throw fw::Error("--" + std::string(name) + "=" + v + ": expected a whole number");
   return n;
 }
 

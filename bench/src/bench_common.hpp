@@ -18,8 +18,8 @@ namespace bench {
 
 /// One flag of a program: "--name=value" (or "--name" for a switch) and its help line.
 struct FlagSpec {
-  std::string name;  ///< without the leading "--"
-  std::string help;  ///< one line for --help
+  std::string name;       ///< without the leading "--"
+  std::string help;       ///< one line for --help
   bool isSwitch = false;  ///< takes no value
 };
 

@@ -60,8 +60,8 @@ void runFrames(benchmark::State& state, SceneData& d, const char* impl, Start&& 
   const auto verify = [&](std::size_t f, std::size_t got) {
     if (got == d.expected[f]) return true;
     std::ostringstream m;
-    m << d.label << " " << impl << ": frame " << f << " has " << got << " colliding pairs, ours (build + selfPairs) had "
-      << d.expected[f];
+    m << d.label << " " << impl << ": frame " << f << " has " << got
+      << " colliding pairs, ours (build + selfPairs) had " << d.expected[f];
     bench::fail(m.str());
     state.SkipWithError("pair count differs from the reference (see stderr)");
     return false;
@@ -94,7 +94,8 @@ void checkFrameZero(SceneData& d, std::size_t bruteMax) {
   const std::vector<LeafPair> ours = BroadPhase::build(d.scene.objects).selfPairs();
   if (d.count <= bruteMax) {
     bench::Placement placement;
-    if (bench::bruteForcePairs(d.scene.objects, placement) != ours) bench::fail(d.label + ": frame 0 pairs differ from brute force");
+    if (bench::bruteForcePairs(d.scene.objects, placement) != ours)
+      bench::fail(d.label + ": frame 0 pairs differ from brute force");
   }
   const oracle::embree::EmbreeScene reference(d.scene.objects);
   bench::Placement placement;
@@ -102,7 +103,8 @@ void checkFrameZero(SceneData& d, std::size_t bruteMax) {
   std::vector<LeafPair> truth;
   for (const LeafPair& p : reference.candidatePairs())
     if (placement.collide(d.scene.objects, p.a, p.b)) truth.push_back(p);
-  if (truth != ours) bench::fail(d.label + ": frame 0 pairs differ from oracle::embree's candidates through the exact filter");
+  if (truth != ours)
+    bench::fail(d.label + ": frame 0 pairs differ from oracle::embree's candidates through the exact filter");
 }
 
 /// Do two ray answers agree (both miss, or the same t up to rounding)?
@@ -117,14 +119,16 @@ std::vector<std::size_t> parseSizes(const std::string& text) {
   for (std::string item; std::getline(in, item, ',');) {
     char* end = nullptr;
     const unsigned long long n = std::strtoull(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0' || n < 2) throw fw::Error("--sizes=" + text + ": expected numbers >= 2 separated by commas");
+    if (item.empty() || *end != '\0' || n < 2)
+      throw fw::Error("--sizes=" + text + ": expected numbers >= 2 separated by commas");
     out.push_back(n);
   }
   return out;
 }
 
 /// What `bench_broad --help` says first.
-constexpr const char* kAbout = R"(bench_broad: ms per broad-phase frame (1k, 10k, 100k boxes; motions `replace` = all re-placed each frame,
+constexpr const char* kAbout =
+    R"(bench_broad: ms per broad-phase frame (1k, 10k, 100k boxes; motions `replace` = all re-placed each frame,
 `small` = each moves a little), ours against brute force, Bullet's btDbvtBroadphase and Embree rtcCollide,
 all ending in the same exact filter; pair counts checked every frame (exit 1 on a difference).
 Rays per second: ours (closestHit) against Embree rtcIntersect1 on the same scene.
@@ -133,7 +137,8 @@ Benchmark names: broad/<motion>/<objects>/<implementation>, rays/<objects>/<impl
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bench::Flags flags(argc, argv, kAbout,
+  const bench::Flags flags(
+      argc, argv, kAbout,
       {{"sizes", "object counts, comma-separated (default 1000,10000,100000)"},
        {"brute_max", "largest count brute force runs at (default 10000)"},
        {"frames", "precomputed frames per motion (default 8; small motion walks them forward and back)"},
@@ -155,7 +160,8 @@ int main(int argc, char** argv) {
         d->motion = motion;
         d->count = n;
         d->label = "broad/" + std::string(bench::motionName(motion)) + "/" + std::to_string(n);
-        bench::progress(d->label + ": making " + std::to_string(frames) + " frames, reference pair counts, frame-0 checks");
+        bench::progress(d->label + ": making " + std::to_string(frames) +
+                        " frames, reference pair counts, frame-0 checks");
         d->scene = bench::makeBroadScene(n, motion, frames, seed);
         d->expected.resize(frames);
         for (std::size_t f = 0; f < frames; ++f) {
@@ -200,8 +206,11 @@ int main(int argc, char** argv) {
       };
       const bool par = fw::collision::parallelBuildAvailable();
       if (!small) {
-        add("ours_build", [=, &d](benchmark::State& st) { runFrames(st, d, "ours_build", start, rebuildWith(serial)); });
-        if (par) add("ours_par_build", [=, &d](benchmark::State& st) { runFrames(st, d, "ours_par_build", start, rebuildWith(parallel)); });
+        add("ours_build",
+            [=, &d](benchmark::State& st) { runFrames(st, d, "ours_build", start, rebuildWith(serial)); });
+        if (par)
+          add("ours_par_build",
+              [=, &d](benchmark::State& st) { runFrames(st, d, "ours_par_build", start, rebuildWith(parallel)); });
       } else {
         add("ours_refit", [&d, start](benchmark::State& st) {
           runFrames(st, d, "ours_refit", start, [&d](BroadPhase& tree) {
@@ -216,20 +225,24 @@ int main(int argc, char** argv) {
         runFrames(
             st, d, "ours_selfpairs", start, [](BroadPhase& tree) { return tree.selfPairs().size(); },
             [&d, small](BroadPhase& tree) {
-              if (small) tree.refit(d.scene.objects);
-              else tree.rebuild(d.scene.objects);
+              if (small)
+                tree.refit(d.scene.objects);
+              else
+                tree.rebuild(d.scene.objects);
             });
       });
       add(small ? "ours_rebuild_frame" : "ours_frame",
           [=, &d](benchmark::State& st) { runFrames(st, d, "ours_rebuild_frame", start, rebuildFrameWith(serial)); });
       if (par) {
-        add(small ? "ours_par_rebuild_frame" : "ours_par_frame",
-            [=, &d](benchmark::State& st) { runFrames(st, d, "ours_par_rebuild_frame", start, rebuildFrameWith(parallel)); });
+        add(small ? "ours_par_rebuild_frame" : "ours_par_frame", [=, &d](benchmark::State& st) {
+          runFrames(st, d, "ours_par_rebuild_frame", start, rebuildFrameWith(parallel));
+        });
       }
       // A new tree every frame (build(objects): every array allocated again), as before rebuild().
       add("ours_fresh_frame", [&d](benchmark::State& st) {
-        runFrames(st, d, "ours_fresh_frame", [] { return None{}; },
-                  [&d](None&) { return BroadPhase::build(d.scene.objects).selfPairs().size(); });
+        runFrames(
+            st, d, "ours_fresh_frame", [] { return None{}; },
+            [&d](None&) { return BroadPhase::build(d.scene.objects).selfPairs().size(); });
       });
       if (small) {
         add("ours_frame", [&d, start](benchmark::State& st) {
@@ -249,7 +262,10 @@ int main(int argc, char** argv) {
           std::size_t frames = 0;
           Cached* last = nullptr;
           runFrames(
-              st, d, "ours_cached_frame", [&] { return std::make_unique<Cached>(Cached{start(), fw::collision::PairCache()}); },
+              st, d, "ours_cached_frame",
+              [&] {
+                return std::make_unique<Cached>(Cached{start(), fw::collision::PairCache()});
+              },
               [&](std::unique_ptr<Cached>& c) {
                 last = c.get();
                 ++frames;
@@ -264,22 +280,27 @@ int main(int argc, char** argv) {
       }
       if (d.count <= bruteMax) {
         add("brute_frame", [&d](benchmark::State& st) {
-          runFrames(st, d, "brute_frame", [] { return bench::Placement{}; },
-                    [&d](bench::Placement& p) { return bench::bruteForcePairs(d.scene.objects, p).size(); });
+          runFrames(
+              st, d, "brute_frame", [] { return bench::Placement{}; },
+              [&d](bench::Placement& p) { return bench::bruteForcePairs(d.scene.objects, p).size(); });
         });
       }
       add("bullet_frame", [&d](benchmark::State& st) {
-        runFrames(st, d, "bullet_frame", [&d] { return std::make_unique<bench::BulletDbvt>(d.scene.objects); },
-                  [](std::unique_ptr<bench::BulletDbvt>& b) { return b->frame().size(); });
+        runFrames(
+            st, d, "bullet_frame", [&d] { return std::make_unique<bench::BulletDbvt>(d.scene.objects); },
+            [](std::unique_ptr<bench::BulletDbvt>& b) { return b->frame().size(); });
       });
       add("embree_rebuild_frame", [&d](benchmark::State& st) {
-        runFrames(st, d, "embree_rebuild_frame", [&d] { return std::make_unique<bench::EmbreeBroad>(d.scene.objects, false); },
-                  [](std::unique_ptr<bench::EmbreeBroad>& e) { return e->frame().size(); });
+        runFrames(
+            st, d, "embree_rebuild_frame",
+            [&d] { return std::make_unique<bench::EmbreeBroad>(d.scene.objects, false); },
+            [](std::unique_ptr<bench::EmbreeBroad>& e) { return e->frame().size(); });
       });
       if (small) {
         add("embree_refit_frame", [&d](benchmark::State& st) {
-          runFrames(st, d, "embree_refit_frame", [&d] { return std::make_unique<bench::EmbreeBroad>(d.scene.objects, true); },
-                    [](std::unique_ptr<bench::EmbreeBroad>& e) { return e->frame().size(); });
+          runFrames(
+              st, d, "embree_refit_frame", [&d] { return std::make_unique<bench::EmbreeBroad>(d.scene.objects, true); },
+              [](std::unique_ptr<bench::EmbreeBroad>& e) { return e->frame().size(); });
         });
       }
     }
@@ -295,7 +316,8 @@ int main(int argc, char** argv) {
     std::vector<std::unique_ptr<RayData>> rayScenes;
     for (const std::size_t n : sizes) {
       auto r = std::make_unique<RayData>();
-      bench::progress("rays/" + std::to_string(n) + ": building both BVHs, comparing " + std::to_string(rayCount) + " ray answers");
+      bench::progress("rays/" + std::to_string(n) + ": building both BVHs, comparing " + std::to_string(rayCount) +
+                      " ray answers");
       r->scene = bench::makeBroadScene(n, Motion::Replace, 1, seed + 1000);
       r->rays = bench::makeRays(r->scene, rayCount, seed);
       r->ours = BroadPhase::build(r->scene.objects);
@@ -326,8 +348,12 @@ int main(int argc, char** argv) {
         st.counters["hit_fraction"] = static_cast<double>(rd.hits) / static_cast<double>(rd.rays.size());
         st.counters["disagree"] = static_cast<double>(rd.disagree);
       };
-      add("ours", [&rd, loop](benchmark::State& st) { loop(st, [&rd](const fw::collision::Ray& ray) { return rd.ours.closestHit(ray).has_value(); }); });
-      add("embree", [&rd, loop](benchmark::State& st) { loop(st, [&rd](const fw::collision::Ray& ray) { return rd.embree->closestHit(ray).has_value(); }); });
+      add("ours", [&rd, loop](benchmark::State& st) {
+        loop(st, [&rd](const fw::collision::Ray& ray) { return rd.ours.closestHit(ray).has_value(); });
+      });
+      add("embree", [&rd, loop](benchmark::State& st) {
+        loop(st, [&rd](const fw::collision::Ray& ray) { return rd.embree->closestHit(ray).has_value(); });
+      });
       rayScenes.push_back(std::move(r));
     }
 

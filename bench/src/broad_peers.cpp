@@ -77,10 +77,9 @@ BulletDbvt::BulletDbvt(std::span<const Collider> objects) : state_(std::make_uni
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const Aabb& b = s.placement.bounds[i];
     // The object index travels as the proxy's client pointer.
-    s.proxies.push_back(s.broadphase.createProxy(bt(b.min), bt(b.max), BOX_SHAPE_PROXYTYPE,
-                                                 reinterpret_cast<void*>(static_cast<std::uintptr_t>(i)),
-                                                 btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter,
-                                                 &s.dispatcher));
+    s.proxies.push_back(s.broadphase.createProxy(
+        bt(b.min), bt(b.max), BOX_SHAPE_PROXYTYPE, reinterpret_cast<void*>(static_cast<std::uintptr_t>(i)),
+        btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter, &s.dispatcher));
   }
 }
 

@@ -27,7 +27,9 @@ void BroadScene::place(std::size_t f) {
 
 namespace {
 
-double cubeHalf(std::size_t count) { return 0.5 * std::cbrt(static_cast<double>(std::max<std::size_t>(count, 1)) * 4.0); }
+double cubeHalf(std::size_t count) {
+  return 0.5 * std::cbrt(static_cast<double>(std::max<std::size_t>(count, 1)) * 4.0);
+}
 
 glm::vec3 inCube(RandomSource& d, double half) {
   return {d.uniform(-half, half), d.uniform(-half, half), d.uniform(-half, half)};
@@ -76,7 +78,9 @@ std::vector<fw::collision::Ray> makeRays(const BroadScene& scene, std::size_t co
     r.origin = inCube(d, half);
     r.dir = randomUnit(d);
     if (!scene.objects.empty() && d.chance(1.0 / 3.0)) {
-      const glm::vec3 to = glm::vec3(scene.objects[static_cast<std::size_t>(d.index(static_cast<int>(scene.objects.size())))].world[3]) - r.origin;
+      const glm::vec3 to =
+          glm::vec3(scene.objects[static_cast<std::size_t>(d.index(static_cast<int>(scene.objects.size())))].world[3]) -
+          r.origin;
       if (glm::length(to) > 0.0f) r.dir = glm::normalize(to);
     }
     r.tmax = static_cast<float>(2.0 * std::sqrt(3.0) * half);

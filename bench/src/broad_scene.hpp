@@ -28,10 +28,10 @@ enum class Motion : std::uint8_t { Replace, Small };
 
 /// The objects and their frames.
 struct BroadScene {
-  std::vector<fw::collision::Collider> objects;      ///< placed by the current frame
-  std::vector<std::vector<glm::mat4>> frames;        ///< frames[f][i]: world matrix of object i
-  std::size_t current = 0;                           ///< index into sequence
-  std::vector<std::size_t> sequence;                 ///< the frame order walked (ping-pong for small)
+  std::vector<fw::collision::Collider> objects;  ///< placed by the current frame
+  std::vector<std::vector<glm::mat4>> frames;    ///< frames[f][i]: world matrix of object i
+  std::size_t current = 0;                       ///< index into sequence
+  std::vector<std::size_t> sequence;             ///< the frame order walked (ping-pong for small)
 
   /// Moves every object to the next frame of the sequence; returns that frame's index.
   std::size_t advance();

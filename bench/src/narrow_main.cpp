@@ -71,7 +71,8 @@ void streamBatches(benchmark::State& state, const bench::OursBatchPeer& peer) {
   }
   benchmark::DoNotOptimize(peer.scratch());
   state.SetItemsProcessed(static_cast<std::int64_t>(pairs));
-  state.counters["pairs_per_iteration"] = static_cast<double>(pairs) / static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
+  state.counters["pairs_per_iteration"] =
+      static_cast<double>(pairs) / static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
 }
 
 /// One implementation on one set: its verdict on pair i (untimed pass) and its timed loop.
@@ -97,7 +98,9 @@ struct Agreement {
 };
 
 /// Rows that are the same test as robust (other entry points): any difference fails the run.
-bool mustBeIdentical(const std::string& row) { return row == "collidesWith" || row == "batch" || row == "batch_compact"; }
+bool mustBeIdentical(const std::string& row) {
+  return row == "collidesWith" || row == "batch" || row == "batch_compact";
+}
 
 /// Everything one set needs: the colliders, each implementation's row (robust first).
 struct SetData {
@@ -115,7 +118,8 @@ void addRows(SetData& s) {
   s.rows.push_back(streamRow("collidesWith", std::make_shared<const bench::OursPeer>(s.pairs, Algorithm::Robust)));
   for (const bool compact : {false, true}) {
     const auto batch = std::make_shared<const bench::OursBatchPeer>(*placed, kBatchChunk, compact);
-    s.rows.push_back({compact ? "batch_compact" : "batch", [b = batch.get()](std::size_t i) { return b->fullVerdict(i); },
+    s.rows.push_back({compact ? "batch_compact" : "batch",
+                      [b = batch.get()](std::size_t i) { return b->fullVerdict(i); },
                       [b = batch.get()](benchmark::State& st) { streamBatches(st, *b); }, batch});
   }
   s.rows.push_back(streamRow("legacy", std::make_shared<const bench::OursPeer>(s.pairs, Algorithm::Legacy)));
@@ -166,9 +170,11 @@ void checkAgreement(SetData& s, std::ostream* details) {
       if (details != nullptr) {
         *details << "{\"pair_type\":\"" << bench::pairTypeName(s.type) << "\",\"set\":\"" << bench::pairSetName(s.set)
                  << "\",\"index\":" << i << ",\"peer\":\"" << row.name << "\",\"robust\":" << (ours ? "true" : "false")
-                 << ",\"peer_verdict\":" << (theirs ? "true" : "false") << ",\"oracle\":" << (v.collides ? "true" : "false")
+                 << ",\"peer_verdict\":" << (theirs ? "true" : "false")
+                 << ",\"oracle\":" << (v.collides ? "true" : "false")
                  << ",\"oracle_in_band\":" << (v.inBand ? "true" : "false") << ",\"case\":"
-                 << fw::cases::formatCase({s.pairs[i].a, s.pairs[i].b, std::string(bench::pairSetName(s.set))}) << "}\n";
+                 << fw::cases::formatCase({s.pairs[i].a, s.pairs[i].b, std::string(bench::pairSetName(s.set))})
+                 << "}\n";
       }
     }
     if (mustBeIdentical(row.name) && a.disagree != 0)
@@ -180,12 +186,13 @@ void checkAgreement(SetData& s, std::ostream* details) {
 
 void writeAgreementRow(std::ostream& out, const SetData& s, const std::string& peer, const Agreement& a) {
   out << bench::pairTypeName(s.type) << ',' << bench::pairSetName(s.set) << ',' << peer << ',' << a.pairs << ','
-      << a.robustCollide << ',' << a.disagree << ',' << a.oracleWithRobust << ',' << a.oracleWithPeer << ','
-      << a.inBand << ',' << a.robustWrongOutsideBand << ',' << a.peerWrongOutsideBand << '\n';
+      << a.robustCollide << ',' << a.disagree << ',' << a.oracleWithRobust << ',' << a.oracleWithPeer << ',' << a.inBand
+      << ',' << a.robustWrongOutsideBand << ',' << a.peerWrongOutsideBand << '\n';
 }
 
 /// What `bench_narrow --help` says first.
-constexpr const char* kAbout = R"(bench_narrow: ns per pair test, ours (robust = collides on placed colliders, collidesWith =
+constexpr const char* kAbout =
+    R"(bench_narrow: ns per pair test, ours (robust = collides on placed colliders, collidesWith =
 the checked entry, batch = collideBatch, legacy) against FCL and Bullet, on streamed shuffled
 pair sets (obb-obb, sphere-obb, aabb-obb, capsule-obb x random, separated, overlapping,
 near_parallel, sheared = ours only), plus verdict agreement judged by the exact oracle
@@ -217,15 +224,17 @@ int main(int argc, char** argv) {
         auto s = std::make_unique<SetData>();
         s->type = static_cast<PairType>(t);
         s->set = static_cast<PairSet>(k);
-        const std::string label = std::string(bench::pairTypeName(s->type)) + "/" + std::string(bench::pairSetName(s->set));
-        bench::progress("generating " + label + " (" + std::to_string(count) + " pairs), converting, checking verdicts");
+        const std::string label =
+            std::string(bench::pairTypeName(s->type)) + "/" + std::string(bench::pairSetName(s->set));
+        bench::progress("generating " + label + " (" + std::to_string(count) +
+                        " pairs), converting, checking verdicts");
         s->pairs = bench::makePairSet(s->type, s->set, count, seed);
         addRows(*s);
         checkAgreement(*s, details.get());
         for (const auto& [peer, a] : s->agreement)
-          bench::progress("  " + label + " " + peer + ": " + std::to_string(a.disagree) + " of " + std::to_string(a.pairs) +
-                          " differ from robust (oracle sides with robust on " + std::to_string(a.oracleWithRobust) +
-                          ", in band " + std::to_string(a.inBand) + ")");
+          bench::progress("  " + label + " " + peer + ": " + std::to_string(a.disagree) + " of " +
+                          std::to_string(a.pairs) + " differ from robust (oracle sides with robust on " +
+                          std::to_string(a.oracleWithRobust) + ", in band " + std::to_string(a.inBand) + ")");
         sets.push_back(std::move(s));
       }
     }
@@ -241,12 +250,14 @@ int main(int argc, char** argv) {
     // (scripts/bench.sh) interleaves the repetitions so machine noise hits all alike.
     for (const auto& sp : sets) {
       SetData& s = *sp;
-      const std::string prefix = "narrow/" + std::string(bench::pairTypeName(s.type)) + "/" + std::string(bench::pairSetName(s.set)) + "/";
-      const double collideFraction = static_cast<double>(s.agreement["legacy"].robustCollide) / static_cast<double>(s.pairs.size());
+      const std::string prefix =
+          "narrow/" + std::string(bench::pairTypeName(s.type)) + "/" + std::string(bench::pairSetName(s.set)) + "/";
+      const double collideFraction =
+          static_cast<double>(s.agreement["legacy"].robustCollide) / static_cast<double>(s.pairs.size());
       for (const Row& row : s.rows) {
         const Agreement* a = row.name == "robust" ? nullptr : &s.agreement[row.name];
-        benchmark::internal::Benchmark* b = benchmark::RegisterBenchmark(
-            (prefix + row.name).c_str(), [&row, a, collideFraction](benchmark::State& st) {
+        benchmark::internal::Benchmark* b =
+            benchmark::RegisterBenchmark((prefix + row.name).c_str(), [&row, a, collideFraction](benchmark::State& st) {
               row.time(st);
               st.counters["collide_fraction"] = collideFraction;
               if (a != nullptr) {

@@ -52,7 +52,8 @@ struct WorldSphere {
 WorldSphere worldSphere(const Collider& c) {
   const fw::collision::Sphere s = c.asSphere();
   const glm::dmat4 w(c.world);
-  const double scale = std::max({glm::length(glm::dvec3(w[0])), glm::length(glm::dvec3(w[1])), glm::length(glm::dvec3(w[2]))});
+  const double scale =
+      std::max({glm::length(glm::dvec3(w[0])), glm::length(glm::dvec3(w[1])), glm::length(glm::dvec3(w[2]))});
   return {glm::dvec3(w * glm::dvec4(glm::dvec3(s.centre), 1.0)), static_cast<double>(s.radius) * scale};
 }
 
@@ -132,7 +133,10 @@ OursRobustPeer::OursRobustPeer(std::span<const ColliderPair> pairs) {
 }
 
 OursBatchPeer::OursBatchPeer(const OursRobustPeer& placed, std::size_t chunk, bool compact)
-    : pairs_(placed.batchPairs()), chunk_(chunk), compact_(compact), scratch_(new bool[chunk]),
+    : pairs_(placed.batchPairs()),
+      chunk_(chunk),
+      compact_(compact),
+      scratch_(new bool[chunk]),
       verdicts_(new bool[pairs_.size()]) {
   if (compact_) {
     boxes_.assign(placed.colliders());

@@ -100,7 +100,7 @@ class OursBatchPeer {
   std::span<const fw::collision::PlacedPair> pairs_;
   std::size_t chunk_;
   bool compact_;
-  fw::collision::BoxBatch boxes_;                // compact: the placed colliders' boxes
+  fw::collision::BoxBatch boxes_;                  // compact: the placed colliders' boxes
   std::vector<fw::collision::IndexPair> indices_;  // compact: pair i = (2i, 2i + 1)
   std::unique_ptr<bool[]> scratch_;
   std::unique_ptr<bool[]> verdicts_;

@@ -62,9 +62,18 @@ glm::vec3 boundsHalf(const glm::vec3& h, const glm::mat3& frame) {
 /// The placement range of t (centre distance / (rA + rB)) of a set.
 void distanceRange(PairSet set, double& lo, double& hi) {
   switch (set) {
-    case PairSet::Separated: lo = 0.75; hi = 1.3; break;
-    case PairSet::Overlapping: lo = 0.0; hi = 0.3; break;
-    default: lo = 0.0; hi = 1.2; break;
+    case PairSet::Separated:
+      lo = 0.75;
+      hi = 1.3;
+      break;
+    case PairSet::Overlapping:
+      lo = 0.0;
+      hi = 0.3;
+      break;
+    default:
+      lo = 0.0;
+      hi = 1.2;
+      break;
   }
 }
 
@@ -83,22 +92,24 @@ glm::mat3 smallTurn(RandomSource& d) {
 /// are the random pairs with sheared frames; its shears come from a second source.
 RandomSource setSource(PairType type, PairSet set, std::uint64_t seed) {
   const PairSet drawn = set == PairSet::Sheared ? PairSet::Random : set;
-  return RandomSource(seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(type) * 131 + static_cast<std::uint64_t>(drawn));
+  return RandomSource(seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(type) * 131 +
+                      static_cast<std::uint64_t>(drawn));
 }
 
 /// The first shape of a pair before placement: what it is and its size, centred at its origin.
 struct FirstShape {
-  glm::vec3 half{0.0f};     ///< box half extents (obb, aabb)
-  glm::mat3 frame{1.0f};    ///< box frame (obb, aabb: the aabb's world rotation)
-  glm::vec3 axis{0.0f};     ///< capsule: half segment (p2 = centre + axis, p1 = centre - axis)
-  float radius = 0.0f;      ///< sphere, capsule radius
-  float bounding = 0.0f;    ///< bounding-sphere radius (of the unsheared box in the sheared set)
+  glm::vec3 half{0.0f};   ///< box half extents (obb, aabb)
+  glm::mat3 frame{1.0f};  ///< box frame (obb, aabb: the aabb's world rotation)
+  glm::vec3 axis{0.0f};   ///< capsule: half segment (p2 = centre + axis, p1 = centre - axis)
+  float radius = 0.0f;    ///< sphere, capsule radius
+  float bounding = 0.0f;  ///< bounding-sphere radius (of the unsheared box in the sheared set)
 };
 
 /// The pair generator of one set: draws come from `d` (and the shears from `shear`).
 class Generator {
  public:
-  Generator(PairType type, PairSet set, RandomSource& d, RandomSource& shear) : type_(type), set_(set), d_(d), shear_(shear) {}
+  Generator(PairType type, PairSet set, RandomSource& d, RandomSource& shear)
+      : type_(type), set_(set), d_(d), shear_(shear) {}
 
   ColliderPair next() {
     const glm::vec3 origin(d_.uniform(-10, 10), d_.uniform(-10, 10), d_.uniform(-10, 10));
@@ -142,7 +153,8 @@ class Generator {
         s.half = halfExtents(d_, 1.0);
         const Frame f = frame();
         s.frame = f.frame;
-        s.bounding = type_ == PairType::ObbObb ? boxRadius(s.half, f.rotation) : glm::length(boundsHalf(s.half, f.rotation));
+        s.bounding =
+            type_ == PairType::ObbObb ? boxRadius(s.half, f.rotation) : glm::length(boundsHalf(s.half, f.rotation));
         break;
       }
       case PairType::SphereObb:
@@ -199,7 +211,8 @@ class Generator {
     };
     if (type_ == PairType::SphereObb) {
       const float r = static_cast<float>(d_.uniform(0.2, 1.0) * d_.uniform(0.5, 1.5));
-      return {Collider::sphere(origin + frame * overFace(static_cast<float>(r * (1.0 + gap(d_)))), r), box(h, frame, origin)};
+      return {Collider::sphere(origin + frame * overFace(static_cast<float>(r * (1.0 + gap(d_)))), r),
+              box(h, frame, origin)};
     }
     // Capsule: the lower end p1 at r (1 + gap) over the face, p2 over the face too and raised by
     // |p2 - p1| tan(angle), so the segment is tilted by the angle away from the face and p1 is its

@@ -45,10 +45,10 @@ using Pairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
 
 /// The benchmark's scene: statics first (ids 0 .. statics - 1), then the movers with their paths.
 struct StepScene {
-  std::vector<Collider> objects;     // every object at its place in frame 0 (movers: path start)
+  std::vector<Collider> objects;  // every object at its place in frame 0 (movers: path start)
   std::size_t statics = 0;
-  std::vector<glm::vec3> phase;      // by mover: the phases of its path
-  std::vector<glm::mat4> base;       // by mover: its world matrix before the path's offset
+  std::vector<glm::vec3> phase;  // by mover: the phases of its path
+  std::vector<glm::mat4> base;   // by mover: its world matrix before the path's offset
 
   /// Mover k's world matrix in frame f: a smooth closed path of amplitude 0.5 (small motion).
   [[nodiscard]] glm::mat4 moverWorld(std::size_t k, std::size_t f) const {
@@ -177,7 +177,8 @@ class Bullet {
     const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
     auto* self = static_cast<Bullet*>(a->getUserPointer());
     const auto ia = static_cast<std::uint32_t>(a->getUserIndex()), ib = static_cast<std::uint32_t>(b->getUserIndex());
-    if (fw::collision::collides(self->placed_[ia], self->placed_[ib])) self->found_.emplace_back(std::min(ia, ib), std::max(ia, ib));
+    if (fw::collision::collides(self->placed_[ia], self->placed_[ib]))
+      self->found_.emplace_back(std::min(ia, ib), std::max(ia, ib));
   }
 
   const StepScene* scene_;
@@ -208,8 +209,8 @@ std::size_t residentKiB() {
 void report(const std::string& name, std::vector<double> ms, std::size_t pairs) {
   std::sort(ms.begin(), ms.end());
   const auto at = [&](double q) { return ms[static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1))]; };
-  std::printf("%-8s median %.4f ms  p10 %.4f ms  p90 %.4f ms  (%zu frames, %zu pairs in the last)\n", name.c_str(), at(0.5),
-              at(0.1), at(0.9), ms.size(), pairs);
+  std::printf("%-8s median %.4f ms  p10 %.4f ms  p90 %.4f ms  (%zu frames, %zu pairs in the last)\n", name.c_str(),
+              at(0.5), at(0.1), at(0.9), ms.size(), pairs);
 }
 
 template <class Peer>
@@ -251,7 +252,8 @@ void run(std::size_t statics, std::size_t movers, std::size_t frames, std::size_
 
 int main(int argc, char** argv) {
   const int status = bench::guarded("bench_world", [&] {
-    bench::Flags flags(argc, argv, "bench_world [flags]: World::step() against btCollisionWorld::performDiscreteCollisionDetection",
+    bench::Flags flags(argc, argv,
+                       "bench_world [flags]: World::step() against btCollisionWorld::performDiscreteCollisionDetection",
                        {{"statics", "static colliders (default 10000)"},
                         {"movers", "movers (default 100)"},
                         {"frames", "timed frames per peer (default 2000)"},
@@ -272,8 +274,11 @@ int main(int argc, char** argv) {
         pairs += world.step().begin.size();
       }
       const std::size_t grown = residentKiB() - before;
-      std::printf("%llu colliders stepped (%zu contacts begun); the world grew the resident set by %zu KiB = %.0f bytes per collider\n",
-                  static_cast<unsigned long long>(n), pairs, grown, 1024.0 * static_cast<double>(grown) / static_cast<double>(n));
+      std::printf(
+          "%llu colliders stepped (%zu contacts begun); the world grew the resident set by %zu KiB = %.0f bytes per "
+          "collider\n",
+          static_cast<unsigned long long>(n), pairs, grown,
+          1024.0 * static_cast<double>(grown) / static_cast<double>(n));
       return;
     }
     run(flags.number("statics", 10000), flags.number("movers", 100), flags.number("frames", 2000),

@@ -26,12 +26,20 @@
 
 TESTBED_COLLIDER_PLUGIN_VERSION
 
-TESTBED_PLUGIN_EXPORT const char *testbed_collider_name(void) { return "corner_sat"; }
-TESTBED_PLUGIN_EXPORT const char *testbed_collider_version(void) { return "course-1"; }
+TESTBED_PLUGIN_EXPORT const char* testbed_collider_name(void) { return "corner_sat"; }
+TESTBED_PLUGIN_EXPORT const char* testbed_collider_version(void) { return "course-1"; }
 
-typedef struct { float x, y, z; } vec3;
+typedef struct {
+  float x, y, z;
+} vec3;
 
-static vec3 make3(float x, float y, float z) { vec3 v; v.x = x; v.y = y; v.z = z; return v; }
+static vec3 make3(float x, float y, float z) {
+  vec3 v;
+  v.x = x;
+  v.y = y;
+  v.z = z;
+  return v;
+}
 static vec3 sub(vec3 a, vec3 b) { return make3(a.x - b.x, a.y - b.y, a.z - b.z); }
 static vec3 add(vec3 a, vec3 b) { return make3(a.x + b.x, a.y + b.y, a.z + b.z); }
 static vec3 scale(vec3 a, float s) { return make3(a.x * s, a.y * s, a.z * s); }
@@ -41,14 +49,14 @@ static float length(vec3 a) { return (float)sqrt(dot(a, a)); }
 static float clampf(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
 /* world * (p, 1), column-major */
-static vec3 transform(const float *m, vec3 p) {
+static vec3 transform(const float* m, vec3 p) {
   return make3(m[0] * p.x + m[4] * p.y + m[8] * p.z + m[12], m[1] * p.x + m[5] * p.y + m[9] * p.z + m[13],
                m[2] * p.x + m[6] * p.y + m[10] * p.z + m[14]);
 }
-static vec3 column(const float *m, int c) { return make3(m[4 * c], m[4 * c + 1], m[4 * c + 2]); }
+static vec3 column(const float* m, int c) { return make3(m[4 * c], m[4 * c + 1], m[4 * c + 2]); }
 
 /* out = a * b (4x4, column-major) */
-static void multiply(const float *a, const float *b, float *out) {
+static void multiply(const float* a, const float* b, float* out) {
   int r, c, k;
   for (c = 0; c < 4; ++c) {
     for (r = 0; r < 4; ++r) {
@@ -59,30 +67,39 @@ static void multiply(const float *a, const float *b, float *out) {
   }
 }
 
-static float maxColumnLength(const float *m) {
+static float maxColumnLength(const float* m) {
   float a = length(column(m, 0)), b = length(column(m, 1)), c = length(column(m, 2));
   return a > b ? (a > c ? a : c) : (b > c ? b : c);
 }
 
 /* A leaf shape with its composed world matrix. */
-typedef struct { const testbed_shape *shape; float world[16]; } leaf;
+typedef struct {
+  const testbed_shape* shape;
+  float world[16];
+} leaf;
 
 /* The leaves of a tree: a list of (node, matrix) to visit instead of recursion. */
-static leaf *collectLeaves(const testbed_shape *root, unsigned long *count) {
+static leaf* collectLeaves(const testbed_shape* root, unsigned long* count) {
   unsigned long cap = 16, n = 0, todoCount = 1, todoCap = 16, i;
-  leaf *out = (leaf *)malloc(cap * sizeof(leaf));
-  leaf *todo = (leaf *)malloc(todoCap * sizeof(leaf));
+  leaf* out = (leaf*)malloc(cap * sizeof(leaf));
+  leaf* todo = (leaf*)malloc(todoCap * sizeof(leaf));
   todo[0].shape = root;
   memcpy(todo[0].world, root->world, sizeof todo[0].world);
   while (todoCount > 0) {
     leaf node = todo[--todoCount];
     if (node.shape->type != TESTBED_SHAPE_BVH) {
-      if (n == cap) { cap *= 2; out = (leaf *)realloc(out, cap * sizeof(leaf)); }
+      if (n == cap) {
+        cap *= 2;
+        out = (leaf*)realloc(out, cap * sizeof(leaf));
+      }
       out[n++] = node;
       continue;
     }
     for (i = 0; i < node.shape->child_count; ++i) {
-      if (todoCount == todoCap) { todoCap *= 2; todo = (leaf *)realloc(todo, todoCap * sizeof(leaf)); }
+      if (todoCount == todoCap) {
+        todoCap *= 2;
+        todo = (leaf*)realloc(todo, todoCap * sizeof(leaf));
+      }
       todo[todoCount].shape = &node.shape->children[i];
       multiply(node.world, node.shape->children[i].world, todo[todoCount].world);
       ++todoCount;
@@ -94,10 +111,14 @@ static leaf *collectLeaves(const testbed_shape *root, unsigned long *count) {
 }
 
 /* A box as the course saw it: 8 world corners and 3 face axes. */
-typedef struct { vec3 corner[8]; vec3 axis[3]; vec3 min, max; } box;
+typedef struct {
+  vec3 corner[8];
+  vec3 axis[3];
+  vec3 min, max;
+} box;
 
-static void makeBox(const leaf *l, box *b) {
-  const float *p = l->shape->params;
+static void makeBox(const leaf* l, box* b) {
+  const float* p = l->shape->params;
   int k;
   for (k = 0; k < 8; ++k) {
     vec3 q = make3((k & 1) ? p[3] : p[0], (k & 2) ? p[4] : p[1], (k & 4) ? p[5] : p[2]);
@@ -127,7 +148,7 @@ static void makeBox(const leaf *l, box *b) {
 }
 
 /* The SAT: project the corners on each normalised axis and look for a gap. */
-static int satCorners(const box *a, const box *b) {
+static int satCorners(const box* a, const box* b) {
   vec3 axes[15];
   int i, j, k;
   for (i = 0; i < 3; ++i) {
@@ -157,20 +178,20 @@ static int satCorners(const box *a, const box *b) {
 static int isBox(int type) { return type == TESTBED_SHAPE_AABB || type == TESTBED_SHAPE_OBB; }
 
 /* The point moved into the box's frame by the inverse of the 3x3 part (cofactors / determinant). */
-static int pointInObb(vec3 p, const leaf *l) {
-  const float *m = l->world;
+static int pointInObb(vec3 p, const leaf* l) {
+  const float* m = l->world;
   vec3 c0 = column(m, 0), c1 = column(m, 1), c2 = column(m, 2);
   vec3 r0 = cross(c1, c2), r1 = cross(c2, c0), r2 = cross(c0, c1);
   float det = dot(c0, r0);
   vec3 d = sub(p, column(m, 3)), q;
-  const float *b = l->shape->params;
+  const float* b = l->shape->params;
   q = make3(dot(r0, d) / det, dot(r1, d) / det, dot(r2, d) / det);
   return q.x >= b[0] && q.x <= b[3] && q.y >= b[1] && q.y <= b[4] && q.z >= b[2] && q.z <= b[5];
 }
 
 /* Clamp the sphere centre into the box along its normalised axes. */
-static int sphereObb(vec3 c, float r, const leaf *l) {
-  const float *b = l->shape->params;
+static int sphereObb(vec3 c, float r, const leaf* l) {
+  const float* b = l->shape->params;
   vec3 centre = transform(l->world, make3(0.5f * (b[0] + b[3]), 0.5f * (b[1] + b[4]), 0.5f * (b[2] + b[5])));
   vec3 d = sub(c, centre), closest = centre, e;
   int i;
@@ -187,7 +208,7 @@ static int sphereObb(vec3 c, float r, const leaf *l) {
 }
 
 /* One leaf pair; a's type <= b's type. */
-static int leafPair(const leaf *a, const leaf *b) {
+static int leafPair(const leaf* a, const leaf* b) {
   int ta = a->shape->type, tb = b->shape->type;
   const float *pa = a->shape->params, *pb = b->shape->params;
   if (ta == TESTBED_SHAPE_CAPSULE || tb == TESTBED_SHAPE_CAPSULE) return TESTBED_COLLIDE_UNSUPPORTED;
@@ -222,15 +243,17 @@ static int leafPair(const leaf *a, const leaf *b) {
   return TESTBED_COLLIDE_UNSUPPORTED;
 }
 
-TESTBED_PLUGIN_EXPORT int testbed_collide(const testbed_shape *a, const testbed_shape *b) {
+TESTBED_PLUGIN_EXPORT int testbed_collide(const testbed_shape* a, const testbed_shape* b) {
   unsigned long na, nb, i, j;
   leaf *la = collectLeaves(a, &na), *lb = collectLeaves(b, &nb);
   int answer = 0, unsupported = 0;
   for (i = 0; i < na && answer != 1; ++i) {
     for (j = 0; j < nb && answer != 1; ++j) {
       int r = la[i].shape->type <= lb[j].shape->type ? leafPair(&la[i], &lb[j]) : leafPair(&lb[j], &la[i]);
-      if (r == TESTBED_COLLIDE_UNSUPPORTED) unsupported = 1;
-      else if (r == 1) answer = 1;
+      if (r == TESTBED_COLLIDE_UNSUPPORTED)
+        unsupported = 1;
+      else if (r == 1)
+        answer = 1;
     }
   }
   free(la);

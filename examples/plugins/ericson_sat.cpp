@@ -224,8 +224,10 @@ int LeafPair(const Leaf& a, const Leaf& b) {
   const int ta = a.shape->type, tb = b.shape->type;
   if (ta == TESTBED_SHAPE_CAPSULE || tb == TESTBED_SHAPE_CAPSULE) return TESTBED_COLLIDE_UNSUPPORTED;
   if (IsBox(ta) && IsBox(tb)) return TestOBBOBB(MakeObb(*a.shape, a.world), MakeObb(*b.shape, b.world));
-  if (IsBox(ta) && tb == TESTBED_SHAPE_POINT) return TestPointOBB(MakeSphere(*b.shape, b.world).c, MakeObb(*a.shape, a.world));
-  if (IsBox(tb) && ta == TESTBED_SHAPE_POINT) return TestPointOBB(MakeSphere(*a.shape, a.world).c, MakeObb(*b.shape, b.world));
+  if (IsBox(ta) && tb == TESTBED_SHAPE_POINT)
+    return TestPointOBB(MakeSphere(*b.shape, b.world).c, MakeObb(*a.shape, a.world));
+  if (IsBox(tb) && ta == TESTBED_SHAPE_POINT)
+    return TestPointOBB(MakeSphere(*a.shape, a.world).c, MakeObb(*b.shape, b.world));
   if (IsBox(ta)) return TestSphereOBB(MakeSphere(*b.shape, b.world), MakeObb(*a.shape, a.world));
   if (IsBox(tb)) return TestSphereOBB(MakeSphere(*a.shape, a.world), MakeObb(*b.shape, b.world));
   return TestSphereSphere(MakeSphere(*a.shape, a.world), MakeSphere(*b.shape, b.world));

@@ -13,11 +13,11 @@
 //    more than 1e-4 relative, unless oracle::cgal puts the disputed segment in the band;
 //  - a pair verdict (up to 8 bounds-overlapping pairs per input) differs from oracle::cgal outside
 //    the band.
+#include "fw/base/error.hpp"
 #include "fw/cases/cases.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "fw/collision/ray.hpp"
 #include "fw/collision/shape_codec.hpp"
-#include "fw/base/error.hpp"
 #include "oracle/cgal/oracle.hpp"
 #include "oracle/embree/brute_force.hpp"
 #include "oracle/embree/bvh_check.hpp"
@@ -101,9 +101,11 @@ glm::mat4 matrix(Bytes& in, float scale) {
   switch (in.index(6)) {
     case 0: break;
     case 1:  // rotation + scale
-      m = glm::rotate(m, static_cast<float>(in.unit() * 6.3), glm::normalize(glm::vec3(in.value(1), in.value(1), in.value(1)) + glm::vec3(1e-3f, 0, 0)));
-      m = glm::scale(m, glm::vec3(0.2f + static_cast<float>(in.unit()) * 2.0f, 0.2f + static_cast<float>(in.unit()) * 2.0f,
-                                  0.2f + static_cast<float>(in.unit()) * 2.0f));
+      m = glm::rotate(m, static_cast<float>(in.unit() * 6.3),
+                      glm::normalize(glm::vec3(in.value(1), in.value(1), in.value(1)) + glm::vec3(1e-3f, 0, 0)));
+      m = glm::scale(m,
+                     glm::vec3(0.2f + static_cast<float>(in.unit()) * 2.0f, 0.2f + static_cast<float>(in.unit()) * 2.0f,
+                               0.2f + static_cast<float>(in.unit()) * 2.0f));
       break;
     case 2:  // any linear map (shear)
     case 3:
@@ -113,8 +115,10 @@ glm::mat4 matrix(Bytes& in, float scale) {
     case 4:  // singular: a zero column or a dependent one
       for (int c = 0; c < 3; ++c)
         for (int r = 0; r < 3; ++r) m[c][r] = in.value(1.5f);
-      if (in.index(2) == 0) m[in.index(3)] = glm::vec4(0, 0, 0, 0);
-      else m[2] = glm::vec4(glm::vec3(m[0]) * in.value(1) + glm::vec3(m[1]) * in.value(1), 0.0f);
+      if (in.index(2) == 0)
+        m[in.index(3)] = glm::vec4(0, 0, 0, 0);
+      else
+        m[2] = glm::vec4(glm::vec3(m[0]) * in.value(1) + glm::vec3(m[1]) * in.value(1), 0.0f);
       break;
     default:  // scale only, possibly zero on an axis
       m = glm::scale(m, glm::vec3(in.value(2), in.value(2), in.value(2)));
@@ -133,7 +137,8 @@ Collider shape(Bytes& in, float scale, int depth) {
     case 2:
     case 3: {
       const glm::vec3 a = p(), b = p();
-      return in.index(2) == 0 ? Collider::aabb(glm::min(a, b), glm::max(a, b), w) : Collider::obb(glm::min(a, b), glm::max(a, b), w);
+      return in.index(2) == 0 ? Collider::aabb(glm::min(a, b), glm::max(a, b), w)
+                              : Collider::obb(glm::min(a, b), glm::max(a, b), w);
     }
     case 4: return Collider::capsule(p(), p(), std::abs(in.value(scale)), w);
     default: {
@@ -145,8 +150,9 @@ Collider shape(Bytes& in, float scale, int depth) {
         for (int i = 0; i < levels; ++i) {
           std::vector<Collider> kids;
           kids.push_back(std::move(node));
-          const glm::mat4 m = in.index(2) == 0 ? glm::mat4(1.0f)
-                                               : glm::translate(glm::mat4(1.0f), glm::vec3(in.value(scale), 0.0f, 0.0f) * 1e-3f);
+          const glm::mat4 m = in.index(2) == 0
+                                  ? glm::mat4(1.0f)
+                                  : glm::translate(glm::mat4(1.0f), glm::vec3(in.value(scale), 0.0f, 0.0f) * 1e-3f);
           node = Collider::bvh(std::move(kids), m);
         }
         node.world = w;
@@ -160,7 +166,8 @@ Collider shape(Bytes& in, float scale, int depth) {
   }
 }
 
-void checkRays(const BroadPhase& tree, const std::vector<Collider>& objects, const std::vector<Ray>& rays, const char* when) {
+void checkRays(const BroadPhase& tree, const std::vector<Collider>& objects, const std::vector<Ray>& rays,
+               const char* when) {
   for (std::size_t r = 0; r < rays.size(); ++r) {
     const auto a = tree.closestHit(rays[r]);
     const auto b = oracle::embree::bruteForceHit(objects, rays[r]);
@@ -194,7 +201,10 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
     ray.origin = glm::vec3(in.value(5.0f * scale), in.value(5.0f * scale), in.value(5.0f * scale));
     if (in.index(3) == 0) {  // aim at a corner of some object's bounds: grazing rays
       const auto b = fw::collision::worldBounds(objects[in.index(static_cast<int>(objects.size()))]);
-      if (!b.isEmpty()) ray.dir = glm::vec3(in.index(2) ? b.min.x : b.max.x, in.index(2) ? b.min.y : b.max.y, in.index(2) ? b.min.z : b.max.z) - ray.origin;
+      if (!b.isEmpty())
+        ray.dir = glm::vec3(in.index(2) ? b.min.x : b.max.x, in.index(2) ? b.min.y : b.max.y,
+                            in.index(2) ? b.min.z : b.max.z) -
+                  ray.origin;
     } else {
       ray.dir = glm::vec3(in.value(1), in.value(1), in.value(1));
     }
@@ -209,7 +219,8 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
   const auto pairs = tree.selfPairs();
   if (pairs != oracle::embree::bruteForcePairs(objects, false)) fail("selfPairs differs from brute force");
   // A pair cache with margins from the input (zero included); checked again after the motion below.
-  fw::collision::PairCache cache(static_cast<float>(in.unit() * 0.5), static_cast<float>(in.unit() * in.unit() * scale));
+  fw::collision::PairCache cache(static_cast<float>(in.unit() * 0.5),
+                                 static_cast<float>(in.unit() * in.unit() * scale));
   if (tree.selfPairs(cache) != pairs) fail("selfPairs(cache) differs from selfPairs");
   {
     std::vector<std::uint32_t> expected;
@@ -258,11 +269,13 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
     const double dirLength = glm::length(glm::dvec3(ray.dir));
     for (std::uint32_t i = 0; i < objects.size(); ++i) {
       const auto a = fw::collision::raycast(objects[i], ray);
-      const auto b = oracle::embree::referenceRaycast(objects[i], glm::dvec3(ray.origin), glm::dvec3(ray.dir), ray.tmax);
+      const auto b =
+          oracle::embree::referenceRaycast(objects[i], glm::dvec3(ray.origin), glm::dvec3(ray.dir), ray.tmax);
       if (!a && !b) continue;
       const auto bounds = fw::collision::worldBounds(objects[i]);
       if (a && b) {
-        const double tol = 1e-4 * std::max(*a, *b) + oracle::embree::rayDelta(ray, std::max(*a, *b), bounds) / dirLength;
+        const double tol =
+            1e-4 * std::max(*a, *b) + oracle::embree::rayDelta(ray, std::max(*a, *b), bounds) / dirLength;
         if (std::abs(*a - *b) <= tol) continue;
       }
       const double early = std::min(a ? *a : INFINITY, b ? *b : INFINITY);
@@ -270,8 +283,9 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
       const double tol = 1e-4 * early + oracle::embree::rayDelta(ray, early, bounds) / dirLength;
       const auto v = oracle::cgal::judge(oracle::embree::segmentCollider(ray, std::min(early + tol, late)), objects[i]);
       if (!v.inBand) {
-        fail("ray " + std::to_string(r) + " object " + std::to_string(i) + ": ours " + (a ? std::to_string(*a) : "miss") +
-             ", reference " + (b ? std::to_string(*b) : "miss") + ", outside the band");
+        fail("ray " + std::to_string(r) + " object " + std::to_string(i) + ": ours " +
+             (a ? std::to_string(*a) : "miss") + ", reference " + (b ? std::to_string(*b) : "miss") +
+             ", outside the band");
       }
     }
   }
@@ -284,7 +298,8 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
       ++judged;
       const auto v = oracle::cgal::judge(objects[i], objects[j]);
       const bool ours = std::binary_search(pairs.begin(), pairs.end(), LeafPair{i, j});
-      if (ours != v.collides && !v.inBand) fail("pair (" + std::to_string(i) + ", " + std::to_string(j) + ") differs from the exact oracle");
+      if (ours != v.collides && !v.inBand)
+        fail("pair (" + std::to_string(i) + ", " + std::to_string(j) + ") differs from the exact oracle");
     }
   }
 

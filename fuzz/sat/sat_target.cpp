@@ -14,10 +14,10 @@
 #include "fw/cases/cases.hpp"
 #include "fw/cases/exact_scale.hpp"
 
+#include "fw/base/error.hpp"
 #include "fw/collision/collider.hpp"
 #include "fw/collision/placed.hpp"
 #include "fw/plugin/plugin.hpp"
-#include "fw/base/error.hpp"
 #include "oracle/cgal/oracle.hpp"
 
 #include <array>
@@ -105,8 +105,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // data[0] picks the family: below 252 one of the standard families (as always), 252 .. 255 the
   // extreme ones (huge magnitudes, deep nesting; fw/cases/cases.hpp).
   const int standard = static_cast<int>(fw::cases::familyNames().size());
-  const int family = data[0] < 252 ? data[0] % standard
-                                   : standard + (data[0] - 252) % static_cast<int>(fw::cases::extremeFamilyNames().size());
+  const int family = data[0] < 252
+                         ? data[0] % standard
+                         : standard + (data[0] - 252) % static_cast<int>(fw::cases::extremeFamilyNames().size());
   const int overwrites = data[1] % 4;
   fw::cases::RandomSource draw(std::span<const std::uint8_t>(data + 2, size - 2));
   fw::cases::Case c = fw::cases::generateCase(draw, family);
@@ -119,8 +120,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fw::collision::Collider& target = (data[tail + 4] & 1) ? c.b : c.a;
     if (target.type == fw::collision::ShapeType::Bvh) continue;
     const int slot = data[tail + 5] % 19;
-    if (slot < 7) target.params[static_cast<std::size_t>(slot)] = value;
-    else target.world[(slot - 7) / 3][(slot - 7) % 3] = value;
+    if (slot < 7)
+      target.params[static_cast<std::size_t>(slot)] = value;
+    else
+      target.world[(slot - 7) / 3][(slot - 7) % 3] = value;
   }
   const bool valid = validInput(c.a) && validInput(c.b);
   bool robust = false;  // the answer of the implementation under test (robust or the plug-in)
@@ -138,7 +141,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;  // rejected invalid input (NaN, Inf, min > max, negative radius): right
   }
   if (!valid) {
-    std::fprintf(stderr, "%s answered an invalid pair:\n%s\n", underTestName().c_str(), fw::cases::formatCase(c).c_str());
+    std::fprintf(stderr, "%s answered an invalid pair:\n%s\n", underTestName().c_str(),
+                 fw::cases::formatCase(c).c_str());
     std::abort();
   }
   // The placed path (PlacedCollider, collides, collideBatch) must give collidesWith's verdict on
@@ -151,7 +155,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fw::collision::collideBatch(pairs, batch);
     if (fw::collision::collides(pa, pb) != robust || fw::collision::collides(pb, pa) != robust || batch[0] != robust ||
         batch[1] != robust) {
-      std::fprintf(stderr, "placed path differs from collidesWith (%d):\n%s\n", robust, fw::cases::formatCase(c).c_str());
+      std::fprintf(stderr, "placed path differs from collidesWith (%d):\n%s\n", robust,
+                   fw::cases::formatCase(c).c_str());
       std::abort();
     }
   }
@@ -177,13 +182,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     v = oracle::cgal::judge(c.a, c.b);
   } catch (const fw::Error& e) {
-    std::fprintf(stderr, "the oracle rejected a pair robust answered (%s):\n%s\n", e.what(), fw::cases::formatCase(c).c_str());
+    std::fprintf(stderr, "the oracle rejected a pair robust answered (%s):\n%s\n", e.what(),
+                 fw::cases::formatCase(c).c_str());
     std::abort();
   }
   if (robust != v.collides && !v.inBand) {
-    std::fprintf(stderr, "%s %d, oracle %d outside the band (delta %g):\n%s\n",
-                 underTestName().c_str(), robust, v.collides, v.delta,
-                 fw::cases::formatCase(c).c_str());
+    std::fprintf(stderr, "%s %d, oracle %d outside the band (delta %g):\n%s\n", underTestName().c_str(), robust,
+                 v.collides, v.delta, fw::cases::formatCase(c).c_str());
     std::abort();
   }
   if (underTest(c.b, c.a) != static_cast<int>(robust)) {
@@ -208,8 +213,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (far != v.collides) {
       std::fprintf(stderr, "%s %d at scale 2^%d, oracle %d outside the band:\n%s\n", underTestName().c_str(), far,
-                   (code - 32) * 4, v.collides,
-                   fw::cases::formatCase(scaled).c_str());
+                   (code - 32) * 4, v.collides, fw::cases::formatCase(scaled).c_str());
       std::abort();
     }
   }

@@ -111,33 +111,31 @@ extern "C" {
 
 /* One shape. For a bvh, children points to child_count shapes stored one after another. */
 typedef struct testbed_shape {
-  int type;                               /* TESTBED_SHAPE_POINT ... TESTBED_SHAPE_BVH */
-  float params[7];                        /* the first 3/4/6/6/7/0 are used (see above); rest 0 */
-  float world[16];                        /* affine, column-major; a child's is relative to its parent */
-  const struct testbed_shape *children;   /* bvh: its children; otherwise a null pointer */
-  unsigned long child_count;              /* bvh: how many children (may be 0); otherwise 0 */
+  int type;                             /* TESTBED_SHAPE_POINT ... TESTBED_SHAPE_BVH */
+  float params[7];                      /* the first 3/4/6/6/7/0 are used (see above); rest 0 */
+  float world[16];                      /* affine, column-major; a child's is relative to its parent */
+  const struct testbed_shape* children; /* bvh: its children; otherwise a null pointer */
+  unsigned long child_count;            /* bvh: how many children (may be 0); otherwise 0 */
 } testbed_shape;
 
 /* One pair for the batch entry point. */
 typedef struct testbed_pair {
-  const testbed_shape *a;
-  const testbed_shape *b;
+  const testbed_shape* a;
+  const testbed_shape* b;
 } testbed_pair;
 
 /* The functions, as pointer types (the testbed looks them up by these names). */
 typedef unsigned long (*testbed_collider_abi_version_fn)(void);
-typedef int (*testbed_collide_fn)(const testbed_shape *a, const testbed_shape *b);
-typedef int (*testbed_collide_batch_fn)(const testbed_pair *pairs, unsigned long count, int *answers);
-typedef const char *(*testbed_collider_name_fn)(void);
+typedef int (*testbed_collide_fn)(const testbed_shape* a, const testbed_shape* b);
+typedef int (*testbed_collide_batch_fn)(const testbed_pair* pairs, unsigned long count, int* answers);
+typedef const char* (*testbed_collider_name_fn)(void);
 
 #ifdef __cplusplus
 }
 #endif
 
 /* Write this once in your plug-in's source: it defines testbed_collider_abi_version(). */
-#define TESTBED_COLLIDER_PLUGIN_VERSION                       \
-  TESTBED_PLUGIN_EXPORT unsigned long testbed_collider_abi_version(void) { \
-    return TESTBED_COLLIDER_ABI_VERSION;                      \
-  }
+#define TESTBED_COLLIDER_PLUGIN_VERSION \
+  TESTBED_PLUGIN_EXPORT unsigned long testbed_collider_abi_version(void) { return TESTBED_COLLIDER_ABI_VERSION; }
 
 #endif /* TESTBED_COLLIDER_PLUGIN_H */

@@ -1,17 +1,17 @@
 // tests/bvh: fw::collision::BroadPhase against brute force, Embree + the exact CGAL oracle, and an
 // independent reference ray cast; refit against rebuild; degenerate trees.
+#include "fw/base/error.hpp"
 #include "fw/cases/cases.hpp"
 #include "fw/cases/random_scene.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "fw/collision/ray.hpp"
-#include "fw/base/error.hpp"
+#include "oracle/embree/brute_force.hpp"
 #include "oracle/embree/bvh_check.hpp"
 #include "oracle/embree/embree_scene.hpp"
-#include "oracle/embree/brute_force.hpp"
 #include "oracle/embree/reference_ray.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <array>
@@ -144,7 +144,8 @@ TEST(BvhRays, ClosestHitMatchesEmbreeWithin1e4Relative) {
 }
 
 /// Per shape type: our ray test against the independent bisection reference.
-void checkShapeRays(const std::vector<Collider>& shapes, std::uint64_t seed, const char* what, double minHitRate = 0.2) {
+void checkShapeRays(const std::vector<Collider>& shapes, std::uint64_t seed, const char* what,
+                    double minHitRate = 0.2) {
   fw::cases::RandomSource rng(seed);
   const auto u = [](fw::cases::RandomSource& d) { return d.uniform(-1.0, 1.0); };
   std::size_t hits = 0, total = 0, inside = 0;
@@ -201,21 +202,24 @@ TEST(RayShapes, SphereMatchesReference) {
 TEST(RayShapes, AabbMatchesReference) {
   fw::cases::RandomSource rng(3);
   std::vector<Collider> s;
-  for (int i = 0; i < 30; ++i) s.push_back(Collider::aabb({-0.5f, -0.2f, -1.0f}, {0.5f, 0.3f, 0.1f}, randomPlacement(rng, true)));
+  for (int i = 0; i < 30; ++i)
+    s.push_back(Collider::aabb({-0.5f, -0.2f, -1.0f}, {0.5f, 0.3f, 0.1f}, randomPlacement(rng, true)));
   checkShapeRays(s, 4, "aabb");
 }
 
 TEST(RayShapes, ShearedObbMatchesReference) {
   fw::cases::RandomSource rng(5);
   std::vector<Collider> s;
-  for (int i = 0; i < 40; ++i) s.push_back(Collider::obb({-0.5f, -0.2f, -1.0f}, {0.5f, 0.3f, 0.1f}, randomPlacement(rng, true)));
+  for (int i = 0; i < 40; ++i)
+    s.push_back(Collider::obb({-0.5f, -0.2f, -1.0f}, {0.5f, 0.3f, 0.1f}, randomPlacement(rng, true)));
   checkShapeRays(s, 6, "sheared obb");
 }
 
 TEST(RayShapes, FlatObbMatchesReference) {
   fw::cases::RandomSource rng(7);
   std::vector<Collider> s;
-  for (int i = 0; i < 40; ++i) s.push_back(Collider::obb({-0.5f, -0.2f, 0.0f}, {0.5f, 0.3f, 0.0f}, randomPlacement(rng, true)));
+  for (int i = 0; i < 40; ++i)
+    s.push_back(Collider::obb({-0.5f, -0.2f, 0.0f}, {0.5f, 0.3f, 0.0f}, randomPlacement(rng, true)));
   checkShapeRays(s, 8, "flat obb", 0.1);
 }
 
@@ -234,7 +238,8 @@ TEST(RayShapes, SingularMatrixObbMatchesReference) {
 TEST(RayShapes, CapsuleMatchesReference) {
   fw::cases::RandomSource rng(11);
   std::vector<Collider> s;
-  for (int i = 0; i < 30; ++i) s.push_back(Collider::capsule({-0.5f, 0.1f, 0.0f}, {0.6f, -0.3f, 0.2f}, 0.3f, randomPlacement(rng, true)));
+  for (int i = 0; i < 30; ++i)
+    s.push_back(Collider::capsule({-0.5f, 0.1f, 0.0f}, {0.6f, -0.3f, 0.2f}, 0.3f, randomPlacement(rng, true)));
   checkShapeRays(s, 12, "capsule");
 }
 
@@ -253,12 +258,12 @@ TEST(RayShapes, BvhColliderMatchesReference) {
 
 TEST(RayShapes, RayStartingInsideHitsAtZero) {
   const Ray ray{{0.1f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, 10.0f};
-  const glm::mat4 shear = glm::rotate(glm::scale(glm::rotate(glm::mat4(1.0f), 0.7f, glm::vec3(0, 0, 1)), {3.0f, 0.5f, 1.0f}),
-                                      0.4f, glm::vec3(1, 0, 0));
-  for (const Collider& c : {Collider::sphere({}, 1.0f), Collider::aabb(glm::vec3(-1.0f), glm::vec3(1.0f)),
-                            Collider::obb(glm::vec3(-1.0f), glm::vec3(1.0f), shear),
-                            Collider::capsule({-1, 0, 0}, {1, 0, 0}, 0.5f),
-                            Collider::bvh({Collider::sphere({5, 0, 0}, 1.0f), Collider::sphere({}, 1.0f)})}) {
+  const glm::mat4 shear = glm::rotate(
+      glm::scale(glm::rotate(glm::mat4(1.0f), 0.7f, glm::vec3(0, 0, 1)), {3.0f, 0.5f, 1.0f}), 0.4f, glm::vec3(1, 0, 0));
+  for (const Collider& c :
+       {Collider::sphere({}, 1.0f), Collider::aabb(glm::vec3(-1.0f), glm::vec3(1.0f)),
+        Collider::obb(glm::vec3(-1.0f), glm::vec3(1.0f), shear), Collider::capsule({-1, 0, 0}, {1, 0, 0}, 0.5f),
+        Collider::bvh({Collider::sphere({5, 0, 0}, 1.0f), Collider::sphere({}, 1.0f)})}) {
     const auto t = fw::collision::raycast(c, ray);
     ASSERT_TRUE(t.has_value()) << fw::collision::shapeTypeName(c.type);
     EXPECT_EQ(*t, 0.0) << fw::collision::shapeTypeName(c.type);
@@ -280,9 +285,9 @@ TEST(RayShapes, InvalidRayIsRejected) {
   const auto tree = BroadPhase::build(std::vector<Collider>{Collider::sphere({}, 1.0f)});
   EXPECT_THROW((void)tree.closestHit(Ray{{NAN, 0, 0}, {1, 0, 0}, 1.0f}), fw::Error);
   EXPECT_THROW((void)tree.closestHit(Ray{{0, 0, 0}, {1, 0, 0}, -1.0f}), fw::Error);
-  EXPECT_THROW((void)tree.closestHit(Ray{{0, 0, 0}, {0, 0, 0}, 1.0f}), fw::Error);      // no direction
-  EXPECT_THROW((void)tree.anyHit(Ray{{0, 0, 0}, {1e-45f, 0, 0}, 1.0f}), fw::Error);     // |dir|^2 underflows
-  EXPECT_NO_THROW((void)tree.closestHit(Ray{{0, 0, 0}, {1e-19f, 0, 0}, 1.0f}));         // tiny but valid
+  EXPECT_THROW((void)tree.closestHit(Ray{{0, 0, 0}, {0, 0, 0}, 1.0f}), fw::Error);   // no direction
+  EXPECT_THROW((void)tree.anyHit(Ray{{0, 0, 0}, {1e-45f, 0, 0}, 1.0f}), fw::Error);  // |dir|^2 underflows
+  EXPECT_NO_THROW((void)tree.closestHit(Ray{{0, 0, 0}, {1e-19f, 0, 0}, 1.0f}));      // tiny but valid
 }
 
 // ---------------------------------------------------------------- analytic world-space hits
@@ -290,7 +295,8 @@ TEST(RayShapes, InvalidRayIsRejected) {
 // the box's own local space through the hand-inverted matrix), sharing no code with ray.cpp.
 
 /// First t >= 0 of |o + t d - c| = r (or 0 inside), by the plain quadratic formula.
-std::optional<double> quadraticHit(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& c, double r, double tmax) {
+std::optional<double> quadraticHit(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& c, double r,
+                                   double tmax) {
   const glm::dvec3 f = o - c;
   const double a = glm::dot(d, d), b = glm::dot(d, f), k = glm::dot(f, f) - r * r;
   if (k <= 0) return 0.0;
@@ -318,8 +324,9 @@ std::optional<double> localSlabs(const glm::dvec3& o, const glm::dvec3& d, doubl
 }
 
 void expectSameT(const std::optional<double>& got, const std::optional<double>& want, const Ray& ray) {
-  ASSERT_EQ(got.has_value(), want.has_value()) << "origin " << ray.origin.x << " " << ray.origin.y << " " << ray.origin.z
-                                               << " dir " << ray.dir.x << " " << ray.dir.y << " " << ray.dir.z;
+  ASSERT_EQ(got.has_value(), want.has_value())
+      << "origin " << ray.origin.x << " " << ray.origin.y << " " << ray.origin.z << " dir " << ray.dir.x << " "
+      << ray.dir.y << " " << ray.dir.z;
   if (want) {
     EXPECT_NEAR(*got, *want, 1e-9 * (1 + *want));
   }
@@ -352,7 +359,8 @@ int castRandomRays(const Collider& shape, std::uint64_t seed, MakeRay makeRay, W
 
 TEST(RayAnalytic, ScaledSphereHitsWhereTheQuadraticSays) {
   // centre (1, 2, 3) under translate(4, 0, 0) * scale(2, 3, 1): (6, 6, 3); radius 0.5 * 3 (largest column).
-  const glm::mat4 w = glm::translate(glm::mat4(1.0f), glm::vec3(4, 0, 0)) * glm::scale(glm::mat4(1.0f), glm::vec3(2, 3, 1));
+  const glm::mat4 w =
+      glm::translate(glm::mat4(1.0f), glm::vec3(4, 0, 0)) * glm::scale(glm::mat4(1.0f), glm::vec3(2, 3, 1));
   const Collider ball = Collider::sphere({1, 2, 3}, 0.5f, w);
   const glm::dvec3 c(6, 6, 3);
   const double r = 1.5;
@@ -376,7 +384,8 @@ TEST(RayAnalytic, ShearedBoxHitsWhereLocalSlabsSay) {
   // parallelepiped. Its inverse, by hand: x = x' - 2y', y = y', z = 2 z' (after the translation).
   glm::mat4 shear(1.0f);
   shear[1][0] = 2.0f;
-  const glm::mat4 w = glm::translate(glm::mat4(1.0f), glm::vec3(1, -2, 3)) * shear * glm::scale(glm::mat4(1.0f), glm::vec3(1, 1, 0.5f));
+  const glm::mat4 w =
+      glm::translate(glm::mat4(1.0f), glm::vec3(1, -2, 3)) * shear * glm::scale(glm::mat4(1.0f), glm::vec3(1, 1, 0.5f));
   const Collider box = Collider::obb(glm::vec3(-1), glm::vec3(1), w);
   auto toLocal = [](const glm::dvec3& p) {
     const glm::dvec3 q = p - glm::dvec3(1, -2, 3);
@@ -394,7 +403,9 @@ TEST(RayAnalytic, ShearedBoxHitsWhereLocalSlabsSay) {
         const glm::vec3 target(1 + 3 * u(rng), -2 + 1.5f * u(rng), 3 + 0.6f * u(rng));
         return Ray{origin, target - origin, 1.5f};
       },
-      [&](const Ray& ray) { return localSlabs(toLocal(glm::dvec3(ray.origin)), dirToLocal(glm::dvec3(ray.dir)), ray.tmax); });
+      [&](const Ray& ray) {
+        return localSlabs(toLocal(glm::dvec3(ray.origin)), dirToLocal(glm::dvec3(ray.dir)), ray.tmax);
+      });
   EXPECT_GT(hits, 400);
   EXPECT_LT(hits, 1800);
 }
@@ -420,7 +431,8 @@ TEST(RayAnalytic, SingularBoxHitsInsideItsPlaneHexagon) {
     const glm::dvec3 c = glm::dvec3(w * glm::dvec4((glm::dvec3(lo) + glm::dvec3(hi)) * 0.5, 1.0));
     std::array<glm::dvec3, 3> e{};
     for (int i = 0; i < 3; ++i) e[i] = glm::dvec3(w[i]) * ((static_cast<double>(hi[i]) - lo[i]) * 0.5);
-    const glm::dvec3 n = glm::normalize(glm::cross(glm::dvec3(glm::dmat4(parent)[0]), glm::dvec3(glm::dmat4(parent)[2])));
+    const glm::dvec3 n =
+        glm::normalize(glm::cross(glm::dvec3(glm::dmat4(parent)[0]), glm::dvec3(glm::dmat4(parent)[2])));
     for (int k = 0; k < 50; ++k) {
       const glm::dvec3 target = c + 0.8 * (u(rng) * e[0] + u(rng) * e[1] + u(rng) * e[2]);
       const glm::vec3 origin = glm::vec3(c + 4.0 * glm::dvec3(u(rng), u(rng), u(rng)));
@@ -477,7 +489,8 @@ void drift(std::vector<Collider>& objects, float step, std::uint64_t seed) {
   for (auto& c : objects) {
     const glm::vec3 d(static_cast<float>(rng.uniform(-1.0, 1.0)), static_cast<float>(rng.uniform(-1.0, 1.0)),
                       static_cast<float>(rng.uniform(-1.0, 1.0)));
-    c.world = glm::translate(glm::mat4(1.0f), step * d) * c.world * glm::rotate(glm::mat4(1.0f), step, glm::vec3(0, 0, 1));
+    c.world =
+        glm::translate(glm::mat4(1.0f), step * d) * c.world * glm::rotate(glm::mat4(1.0f), step, glm::vec3(0, 0, 1));
   }
 }
 
@@ -513,7 +526,8 @@ TEST(BvhPairCache, AFewEscapedLeavesAreRegrownOneByOne) {
     // Ten objects (some the same twice, so pairs of two escaped leaves occur) jump across the scene.
     for (int k = 0; k < 10; ++k) {
       Collider& c = objects[static_cast<std::size_t>(rng.uniform(0.0, 299.0)) * 10 % objects.size()];
-      c.world = glm::translate(glm::mat4(1.0f), glm::vec3(static_cast<float>(rng.uniform(-5.0, 5.0)), 0.0f, 0.0f)) * c.world;
+      c.world =
+          glm::translate(glm::mat4(1.0f), glm::vec3(static_cast<float>(rng.uniform(-5.0, 5.0)), 0.0f, 0.0f)) * c.world;
     }
     tree.refit(objects);
     ASSERT_EQ(tree.selfPairs(cache), bruteForcePairs(objects, true)) << "frame " << f;
@@ -546,7 +560,8 @@ TEST(BvhPairCache, RebuildOtherTreeAndLegacyAnswerAsWithoutCache) {
   EXPECT_EQ(copy.selfPairs(cache), bruteForcePairs(objects, true));
   // The empty tree and a manual hierarchy.
   EXPECT_TRUE(BroadPhase().selfPairs(cache).empty());
-  const auto manual = BroadPhase::fromHierarchy(Collider::bvh(std::vector<Collider>(objects.begin(), objects.begin() + 200)));
+  const auto manual =
+      BroadPhase::fromHierarchy(Collider::bvh(std::vector<Collider>(objects.begin(), objects.begin() + 200)));
   EXPECT_EQ(manual.selfPairs(cache), manual.selfPairs());
   EXPECT_THROW(PairCache(-1.0f), fw::Error);
   EXPECT_THROW(PairCache(0.1f, std::nanf("")), fw::Error);

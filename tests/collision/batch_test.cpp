@@ -12,10 +12,10 @@
 #include "fw/collision/collider.hpp"
 #include "fw/collision/placed.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
-#include <hwy/targets.h>
-#include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
+#include <hwy/targets.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include <array>
 #include <cmath>
@@ -80,17 +80,15 @@ BatchStats expectBatchEqualsScalar(const std::vector<PlacedCollider>& pool, cons
   BatchStats filter = checkBatchEqualsScalar(interleaved, what + " (between clear pairs)");
   EXPECT_EQ(filter.bypassed, 0u) << what;
   filter.filtered -= pool.size() / 2;  // the clear pairs: always filtered, all decided (see below)
-  std::printf("[ share    ] %-28s %7zu pairs, %7zu filtered, %6zu undecided (%6.2f%%); as given %6zu bypassed\n",
-              what.c_str(), pool.size() / 2, filter.filtered, filter.undecided,
-              filter.filtered > 0 ? 100.0 * static_cast<double>(filter.undecided) / static_cast<double>(filter.filtered)
-                                  : 0.0,
-              asGiven.bypassed);
+  std::printf(
+      "[ share    ] %-28s %7zu pairs, %7zu filtered, %6zu undecided (%6.2f%%); as given %6zu bypassed\n", what.c_str(),
+      pool.size() / 2, filter.filtered, filter.undecided,
+      filter.filtered > 0 ? 100.0 * static_cast<double>(filter.undecided) / static_cast<double>(filter.filtered) : 0.0,
+      asGiven.bypassed);
   return asGiven;
 }
 
-int familyCount() {
-  return static_cast<int>(fw::cases::familyNames().size() + fw::cases::extremeFamilyNames().size());
-}
+int familyCount() { return static_cast<int>(fw::cases::familyNames().size() + fw::cases::extremeFamilyNames().size()); }
 
 std::string familyName(int family) {
   const auto& names = fw::cases::familyNames();
@@ -251,7 +249,7 @@ TEST(Batch, MostlyUndecidedStretchesBypassTheFilterAndItComesBack) {
   pool.insert(pool.end(), clear.begin(), clear.end());
   const BatchStats stats = expectBatchEqualsScalar(pool, "resting contact, then clear");
   EXPECT_EQ(stats.filtered + stats.bypassed, 6000u);
-  EXPECT_GT(stats.bypassed, 1500u);                                 // the resting stretch skips it
+  EXPECT_GT(stats.bypassed, 1500u);                                        // the resting stretch skips it
   EXPECT_GT(stats.filtered - stats.undecided, 4000u - kMaxBypassForTest);  // the clear pairs do not
 }
 
@@ -290,8 +288,8 @@ TEST(Batch, SizesThatAreNotMultiplesOfTheLanes) {
                               : PlacedCollider::place(box(half, randomRotation(draw), centre)));
   }
   const BoxBatch batch(pool);
-  for (const std::size_t size : {std::size_t{0}, std::size_t{1}, std::size_t{15}, std::size_t{16}, std::size_t{17},
-                                 std::size_t{1000003}}) {
+  for (const std::size_t size :
+       {std::size_t{0}, std::size_t{1}, std::size_t{15}, std::size_t{16}, std::size_t{17}, std::size_t{1000003}}) {
     std::vector<IndexPair> indexPairs(size);
     std::vector<PlacedPair> placedPairs(size);
     for (std::size_t i = 0; i < size; ++i) {

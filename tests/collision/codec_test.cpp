@@ -1,10 +1,10 @@
 // The shape codec (fw/collision/shape_codec.hpp): SHAPE and ray JSON round-trip to the same floats,
 // every kind of bad input is rejected with the JSON pointer of the offending value and what was
 // expected, and trees nested 10,000 and 100,000 levels deep decode and encode without recursion.
+#include "fw/base/error.hpp"
 #include "fw/cases/cases.hpp"
 #include "fw/collision/shape_codec.hpp"
 #include "fw/collision/shape_layout.hpp"
-#include "fw/base/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -110,29 +110,43 @@ TEST_P(ShapeCodecErrors, NameThePointerAndTheExpectation) {
 INSTANTIATE_TEST_SUITE_P(
     EveryClass, ShapeCodecErrors,
     ::testing::Values(
-        BadShape{"NotAnObject", "[1, 2]", "/: expected a SHAPE object {\"type\", \"params\", \"world\", \"children\"}, got an array of 2 elements"},
-        BadShape{"MissingType", R"({"params": [0, 0, 0]})", "/type: expected a string, got nothing (the key is missing)"},
-        BadShape{"UnknownType", R"({"type": "cube"})", "/type: expected one of Point, Sphere, AABB, OBB, Capsule, BVH, got \"cube\""},
-        BadShape{"ParamNotNumber", R"({"type": "sphere", "params": [0, 0, "x", 1]})", "/params/2: expected a finite number, got a string"},
+        BadShape{
+            "NotAnObject", "[1, 2]",
+            "/: expected a SHAPE object {\"type\", \"params\", \"world\", \"children\"}, got an array of 2 elements"},
+        BadShape{"MissingType", R"({"params": [0, 0, 0]})",
+                 "/type: expected a string, got nothing (the key is missing)"},
+        BadShape{"UnknownType", R"({"type": "cube"})",
+                 "/type: expected one of Point, Sphere, AABB, OBB, Capsule, BVH, got \"cube\""},
+        BadShape{"ParamNotNumber", R"({"type": "sphere", "params": [0, 0, "x", 1]})",
+                 "/params/2: expected a finite number, got a string"},
         BadShape{"ParamCount", R"({"type": "capsule", "params": [0, 0, 0]})",
                  "/params: expected 7 numbers [x1,y1,z1,x2,y2,z2,r] for a capsule collider, got 3 numbers"},
         BadShape{"ParamsMissing", R"({"type": "aabb"})",
-                 "/params: expected 6 numbers [xmin,ymin,zmin,xmax,ymax,zmax] for an aabb collider, got nothing (the key is missing)"},
+                 "/params: expected 6 numbers [xmin,ymin,zmin,xmax,ymax,zmax] for an aabb collider, got nothing (the "
+                 "key is missing)"},
         BadShape{"ParamOverflowsFloat", R"({"type": "sphere", "params": [0, 0, 0, 1e39]})",
                  "/params/3: expected a number within the float range (|x| <= 3.40282347e+38), got the number 1e+39"},
-        BadShape{"NegativeRadius", R"({"type": "sphere", "params": [0, 0, 0, -1]})", "/params/3: expected a radius >= 0, got -1"},
-        BadShape{"MinAboveMax", R"({"type": "obb", "params": [0, 2, 0, 1, 1, 1]})", "/params: expected min <= max on axis y, got min 2 > max 1"},
+        BadShape{"NegativeRadius", R"({"type": "sphere", "params": [0, 0, 0, -1]})",
+                 "/params/3: expected a radius >= 0, got -1"},
+        BadShape{"MinAboveMax", R"({"type": "obb", "params": [0, 2, 0, 1, 1, 1]})",
+                 "/params: expected min <= max on axis y, got min 2 > max 1"},
         BadShape{"WorldCount", R"({"type": "point", "params": [0, 0, 0], "world": [1, 0]})",
                  "/world: expected an array of 16 finite numbers, got an array of 2 elements"},
-        BadShape{"WorldNotAffine", R"({"type": "point", "params": [0, 0, 0], "world": [1,0,0,0.5, 0,1,0,0, 0,0,1,0, 0,0,0,1]})",
-                 "/world: expected an affine matrix (column-major: elements 3, 7, 11 = 0 and 15 = 1), got 0.5, 0, 0, 1"},
+        BadShape{
+            "WorldNotAffine",
+            R"({"type": "point", "params": [0, 0, 0], "world": [1,0,0,0.5, 0,1,0,0, 0,0,1,0, 0,0,0,1]})",
+            "/world: expected an affine matrix (column-major: elements 3, 7, 11 = 0 and 15 = 1), got 0.5, 0, 0, 1"},
         BadShape{"ChildrenOnALeaf", R"({"type": "point", "params": [0, 0, 0], "children": []})",
                  "/children: expected children only on a BVH collider, got them on a point"},
-        BadShape{"ChildrenNotArray", R"({"type": "bvh", "children": {}})", "/children: expected an array of child colliders, got an object"},
-        BadShape{"DeepChild", R"({"type": "bvh", "children": [{"type": "bvh", "children": [{"type": "point", "params": [0, 0, 0]}, {"type": "point", "params": [0, "y", 0]}]}]})",
-                 "/children/0/children/1/params/1: expected a finite number, got a string"},
-        BadShape{"ChildNotAnObject", R"({"type": "bvh", "children": [3]})",
-                 "/children/0: expected a SHAPE object {\"type\", \"params\", \"world\", \"children\"}, got the number 3"}),
+        BadShape{"ChildrenNotArray", R"({"type": "bvh", "children": {}})",
+                 "/children: expected an array of child colliders, got an object"},
+        BadShape{
+            "DeepChild",
+            R"({"type": "bvh", "children": [{"type": "bvh", "children": [{"type": "point", "params": [0, 0, 0]}, {"type": "point", "params": [0, "y", 0]}]}]})",
+            "/children/0/children/1/params/1: expected a finite number, got a string"},
+        BadShape{
+            "ChildNotAnObject", R"({"type": "bvh", "children": [3]})",
+            "/children/0: expected a SHAPE object {\"type\", \"params\", \"world\", \"children\"}, got the number 3"}),
     [](const ::testing::TestParamInfo<BadShape>& info) { return info.param.name; });
 
 TEST(ShapeCodec, MalformedJsonSaysNotJson) {
@@ -141,9 +155,13 @@ TEST(ShapeCodec, MalformedJsonSaysNotJson) {
 
 TEST(ShapeCodec, CaseErrorsNameTheSide) {
   const auto parse = [](const std::string& t) { return fw::cases::parseCase(t); };
-  EXPECT_EQ(errorOf(parse, R"({"a": {"type": "point", "params": [0, 0, 0]}, "b": {"type": "bvh", "children": [{"type": "sphere", "params": [0, 0, 0]}]}})"),
-            "/b/children/0/params: expected 4 numbers [x,y,z,r] for a sphere collider, got 3 numbers");
-  EXPECT_EQ(errorOf(parse, R"({"a": {"type": "point", "params": [0, 0, 0]}})"), "/b: expected a SHAPE object, got nothing (the key is missing)");
+  EXPECT_EQ(
+      errorOf(
+          parse,
+          R"({"a": {"type": "point", "params": [0, 0, 0]}, "b": {"type": "bvh", "children": [{"type": "sphere", "params": [0, 0, 0]}]}})"),
+      "/b/children/0/params: expected 4 numbers [x,y,z,r] for a sphere collider, got 3 numbers");
+  EXPECT_EQ(errorOf(parse, R"({"a": {"type": "point", "params": [0, 0, 0]}})"),
+            "/b: expected a SHAPE object, got nothing (the key is missing)");
   EXPECT_EQ(errorOf(parse, "7"), "/: expected a case object {\"a\": SHAPE, \"b\": SHAPE}, got the number 7");
 }
 
@@ -161,16 +179,20 @@ TEST(RayCodec, ReadsOriginDirAndOptionalTmax) {
 
 TEST(RayCodec, ZeroOrUnderflowingDirectionIsBadInputNamingDir) {
   const auto ray = [](const std::string& t) { return decodeRay(t); };
-  EXPECT_EQ(errorOf(ray, R"({"origin": [0, 0, 0], "dir": [0, 0, 0]})"), "/dir: expected a nonzero direction, got [0, 0, 0]");
+  EXPECT_EQ(errorOf(ray, R"({"origin": [0, 0, 0], "dir": [0, 0, 0]})"),
+            "/dir: expected a nonzero direction, got [0, 0, 0]");
   for (const char* dir : {"[1e-45, 0, 0]", "[0, -1e-20, 1e-20]", "[1e-19, 0, 0]"}) {
     const std::string e = errorOf(ray, std::string(R"({"origin": [0, 0, 0], "dir": )") + dir + "}");
-    EXPECT_EQ(e.rfind("/dir: expected a direction whose squared length is a normal float (>= 1.17549435e-38), got [", 0), 0u) << e;
+    EXPECT_EQ(
+        e.rfind("/dir: expected a direction whose squared length is a normal float (>= 1.17549435e-38), got [", 0), 0u)
+        << e;
   }
   // The smallest accepted lengths: |dir|^2 just above FLT_MIN.
   EXPECT_EQ(errorOf(ray, R"({"origin": [0, 0, 0], "dir": [1.1e-19, 0, 0]})"), "");
   EXPECT_EQ(errorOf(ray, R"({"origin": [0, 0, 0], "dir": [1, 0, 0], "tmax": -1})"),
             "/tmax: expected a number in [0, 3.40282347e+38], got the number -1");
-  EXPECT_EQ(errorOf(ray, R"({"origin": [0, 0], "dir": [1, 0, 0]})"), "/origin: expected an array of 3 finite numbers, got an array of 2 elements");
+  EXPECT_EQ(errorOf(ray, R"({"origin": [0, 0], "dir": [1, 0, 0]})"),
+            "/origin: expected an array of 3 finite numbers, got an array of 2 elements");
 }
 
 /// A bvh chain `depth` levels deep around one sphere, as JSON text (built iteratively).
@@ -199,8 +221,14 @@ TEST_P(DeepShape, DecodesAndEncodesWithoutRecursion) {
   EXPECT_EQ(node->asSphere().radius, 4.0f);
   // Encoding is iterative too, and decodes back to the same tree.
   const std::string text = encodeShape(c);
-  EXPECT_EQ(text.size(), depth * std::string(R"({"type": "bvh", "params": [], "world": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], "children": []})").size() +
-                             std::string(R"({"type": "sphere", "params": [1, 2, 3, 4], "world": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]})").size());
+  EXPECT_EQ(
+      text.size(),
+      depth * std::string(
+                  R"({"type": "bvh", "params": [], "world": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], "children": []})")
+                  .size() +
+          std::string(
+              R"({"type": "sphere", "params": [1, 2, 3, 4], "world": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]})")
+              .size());
   Collider back = decodeShape(text);
   EXPECT_TRUE(sameFloats(c, back));
   dismantle(std::move(back));
@@ -221,10 +249,12 @@ TEST_P(DeepShape, CaseParserTakesTheSameDepth) {
   fw::cases::Case c = fw::cases::parseCase(R"({"a": )" + nested(depth, R"({"type": "point", "params": [0, 0, 0]})") +
                                            R"(, "b": {"type": "point", "params": [0, 0, 0]}})");
   EXPECT_EQ(c.b.type, ShapeType::Point);
-  const std::string e = errorOf([](const std::string& t) { return fw::cases::parseCase(t); },
-                                R"({"a": {"type": "point", "params": [0, 0, 0]}, "b": )" + nested(depth, R"({"type": "cube"})") + "}");
-  EXPECT_EQ(e.size(), std::string("/b").size() + depth * std::string("/children/0").size() +
-                          std::string("/type: expected one of Point, Sphere, AABB, OBB, Capsule, BVH, got \"cube\"").size());
+  const std::string e =
+      errorOf([](const std::string& t) { return fw::cases::parseCase(t); },
+              R"({"a": {"type": "point", "params": [0, 0, 0]}, "b": )" + nested(depth, R"({"type": "cube"})") + "}");
+  EXPECT_EQ(e.size(),
+            std::string("/b").size() + depth * std::string("/children/0").size() +
+                std::string("/type: expected one of Point, Sphere, AABB, OBB, Capsule, BVH, got \"cube\"").size());
   dismantle(std::move(c.a));
 }
 
@@ -243,7 +273,8 @@ std::pair<double, std::size_t> extent(const Collider& root) {
     const auto [c, depth] = todo.back();
     todo.pop_back();
     deepest = std::max(deepest, depth);
-    for (int i = 0; i < fw::collision::paramCount(c->type); ++i) largest = std::max(largest, std::abs(double(c->params[static_cast<std::size_t>(i)])));
+    for (int i = 0; i < fw::collision::paramCount(c->type); ++i)
+      largest = std::max(largest, std::abs(double(c->params[static_cast<std::size_t>(i)])));
     for (int i = 0; i < 16; ++i) largest = std::max(largest, std::abs(double(c->world[i / 4][i % 4])));
     for (const Collider& child : c->children) todo.push_back({&child, depth + 1});
   }

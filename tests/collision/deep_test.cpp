@@ -10,8 +10,8 @@
 #include "fw/collision/ray.hpp"
 #include "oracle/cgal/oracle.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <sys/resource.h>
 
@@ -21,9 +21,9 @@
 
 namespace {
 
+using fw::collision::Algorithm;
 using fw::collision::Collider;
 using fw::collision::collidesWith;
-using fw::collision::Algorithm;
 
 /// Peak resident memory of this process so far, in MiB.
 double peakRssMiB() {
@@ -37,16 +37,17 @@ double peakRssMiB() {
 /// sum; every entry and every product stays exact in float and double (dyadic, small).
 glm::mat4 levelMatrix(int d) {
   glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(0.25f, 0.0f, 0.0f));
-  if (d % 7 == 3) m = m * glm::mat4(glm::vec4(0, 1, 0, 0), glm::vec4(-1, 0, 0, 0), glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1));
+  if (d % 7 == 3)
+    m = m * glm::mat4(glm::vec4(0, 1, 0, 0), glm::vec4(-1, 0, 0, 0), glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1));
   if (d % 11 == 5) m = m * glm::scale(glm::mat4(1.0f), glm::vec3(2.0f));
   if (d % 11 == 6) m = m * glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
   return m;
 }
 
 struct Chain {
-  Collider root;         // depth levels of bvh, one leaf at the bottom
-  Collider flatLeaf;     // that leaf placed by the composed matrix
-  glm::dmat4 composed;   // product of every level's matrix and the leaf's own, computed here
+  Collider root;        // depth levels of bvh, one leaf at the bottom
+  Collider flatLeaf;    // that leaf placed by the composed matrix
+  glm::dmat4 composed;  // product of every level's matrix and the leaf's own, computed here
 };
 
 /// A chain of `depth` nested bvh nodes (each with the level matrix) around a single leaf.
@@ -145,7 +146,8 @@ void checkChain(int depth, bool withOracle) {
     const oracle::cgal::Verdict va = oracle::cgal::judge(apart, chain.root);
     EXPECT_FALSE(va.collides);
     EXPECT_FALSE(va.inBand);
-    EXPECT_EQ(oracle::cgal::judge(chain.root, touching).collides, oracle::cgal::judge(chain.flatLeaf, touching).collides);
+    EXPECT_EQ(oracle::cgal::judge(chain.root, touching).collides,
+              oracle::cgal::judge(chain.flatLeaf, touching).collides);
   }
   // Linear memory: a level costs a few hundred bytes (a Collider, a stack frame, a node).
   EXPECT_LT(peakRssMiB() - before, 64.0 + depth * 4e-3) << "peak memory grew by more than ~4 KiB per level";
@@ -166,7 +168,7 @@ TEST(DeepNesting, WideLevelsPruneAndAnswerRight) {
     node = Collider::bvh(std::move(kids), glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 1.0f)));
   }
   // Leaves: the spheres at (0, 50, d + 1) for d = 0 .. depth - 1, the point at (0, 0, depth).
-  const Collider sideHit = Collider::sphere({0, 52.0f, 700.0f}, 1.0f);   // touches the sphere of level 699
+  const Collider sideHit = Collider::sphere({0, 52.0f, 700.0f}, 1.0f);  // touches the sphere of level 699
   const Collider sideMiss = Collider::sphere({0, 52.5f, 700.0f}, 1.0f);
   const Collider bottom = Collider::point({0, 0, static_cast<float>(depth)});
   for (Algorithm impl : {Algorithm::Robust, Algorithm::Legacy}) {

@@ -8,8 +8,8 @@
 #include "fw/collision/pair_tests.hpp"
 #include "oracle/cgal/oracle.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <array>
 #include <cmath>
@@ -55,15 +55,14 @@ TEST_P(Differential, RobustAgreesWithOracleOutsideBand) {
   // family that drifted onto contacts) cannot hide wrong answers. "touching" makes zero-gap
   // contacts, in band by definition; its near-band cases are checked by BandEdge below.
   const double bandShare = static_cast<double>(band) / kPairsPerFamily;
-  std::printf("family %s: hit rate %.3f, in band %.4f\n", fw::cases::familyNames()[static_cast<std::size_t>(family)].c_str(),
-              rate, bandShare);
+  std::printf("family %s: hit rate %.3f, in band %.4f\n",
+              fw::cases::familyNames()[static_cast<std::size_t>(family)].c_str(), rate, bandShare);
   EXPECT_LE(bandShare, kMaxBandShare[static_cast<std::size_t>(family)]) << "too many unchecked (in-band) pairs";
 }
 
-INSTANTIATE_TEST_SUITE_P(Families, Differential, ::testing::Range(0, 9),
-                         [](const ::testing::TestParamInfo<int>& info) {
-                           return fw::cases::familyNames()[static_cast<std::size_t>(info.param)];
-                         });
+INSTANTIATE_TEST_SUITE_P(Families, Differential, ::testing::Range(0, 9), [](const ::testing::TestParamInfo<int>& info) {
+  return fw::cases::familyNames()[static_cast<std::size_t>(info.param)];
+});
 
 /// Calls f with the world form of a non-bvh collider (placed by its own matrix).
 template <class F>
@@ -98,13 +97,15 @@ Collider randomLeaf(fw::cases::RandomSource& draw, ShapeType type) {
                      static_cast<float>(draw.uniform(-r, r)));
   };
   glm::mat4 w = glm::translate(glm::mat4(1.0f), v(1.5)) *
-                glm::rotate(glm::mat4(1.0f), static_cast<float>(draw.uniform(0, 6.28)), glm::normalize(v(1) + glm::vec3(0, 0, 1.5f))) *
+                glm::rotate(glm::mat4(1.0f), static_cast<float>(draw.uniform(0, 6.28)),
+                            glm::normalize(v(1) + glm::vec3(0, 0, 1.5f))) *
                 glm::scale(glm::mat4(1.0f), glm::vec3(0.5f) + glm::abs(v(1)));
   if (draw.chance(0.3)) w[1][0] += static_cast<float>(draw.uniform(-1, 1));
   const glm::vec3 c = v(0.5), h = glm::abs(v(1)) + glm::vec3(0.05f);
   const float r = static_cast<float>(draw.uniform(0.05, 1.0));
   switch (type) {
-    case ShapeType::Point: return Collider::point(draw.chance(0.1) ? glm::vec3(0) : c, draw.chance(0.1) ? glm::mat4(1.0f) : w);
+    case ShapeType::Point:
+      return Collider::point(draw.chance(0.1) ? glm::vec3(0) : c, draw.chance(0.1) ? glm::mat4(1.0f) : w);
     case ShapeType::Sphere: return Collider::sphere(c, r, w);
     case ShapeType::Aabb: return Collider::aabb(c - h, c + h, w);
     case ShapeType::Obb: return Collider::obb(c - h, c + h, w);
@@ -154,7 +155,8 @@ TEST(BandEdge, ContactsFourDeltaOutsideTheBandAreRight) {
   fw::cases::RandomSource draw(4321);
   int checked = 0;
   for (int i = 0; i < 400; ++i) {
-    const glm::mat4 w = glm::translate(glm::mat4(1.0f), glm::vec3(draw.uniform(-50, 50), draw.uniform(-50, 50), draw.uniform(-50, 50))) *
+    const glm::mat4 w = glm::translate(glm::mat4(1.0f),
+                                       glm::vec3(draw.uniform(-50, 50), draw.uniform(-50, 50), draw.uniform(-50, 50))) *
                         glm::rotate(glm::mat4(1.0f), static_cast<float>(draw.uniform(0, 6.28)),
                                     glm::normalize(glm::vec3(draw.uniform(-1, 1), draw.uniform(-1, 1), 1)));
     const Collider box = Collider::obb(glm::vec3(-1), glm::vec3(1), w);
@@ -195,8 +197,9 @@ TEST(RigidMotion, SharedRotationAndTranslationKeepTheVerdictOutsideBand) {
   for (int i = 0; i < 4000; ++i) {
     Case c = fw::cases::generateCase(draw, i % 9);
     const oracle::cgal::Verdict before = oracle::cgal::judge(c.a, c.b);
-    const glm::mat4 motion = glm::translate(glm::mat4(1.0f), glm::vec3(draw.uniform(-5, 5), draw.uniform(-5, 5), draw.uniform(-5, 5))) *
-                             glm::rotate(glm::mat4(1.0f), static_cast<float>(draw.uniform(0, 6.28)), glm::normalize(glm::vec3(1, 2, 3)));
+    const glm::mat4 motion =
+        glm::translate(glm::mat4(1.0f), glm::vec3(draw.uniform(-5, 5), draw.uniform(-5, 5), draw.uniform(-5, 5))) *
+        glm::rotate(glm::mat4(1.0f), static_cast<float>(draw.uniform(0, 6.28)), glm::normalize(glm::vec3(1, 2, 3)));
     c.a.world = motion * c.a.world;
     c.b.world = motion * c.b.world;
     const oracle::cgal::Verdict after = oracle::cgal::judge(c.a, c.b);

@@ -10,14 +10,14 @@
 #include "fw/cases/cases.hpp"
 #include "fw/cases/exact_scale.hpp"
 
+#include "fw/base/error.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "fw/collision/collider.hpp"
 #include "fw/collision/ray.hpp"
-#include "fw/base/error.hpp"
 #include "oracle/cgal/oracle.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -56,10 +56,11 @@ void expectClear(const Collider& a, const Collider& b, bool expected, bool bandM
 TEST(FloatRange, ObbAgainstSphereAndCapsuleAt1e77) {
   const float u = 1e38f;
   const glm::mat4 w = scaledTurnAboutX(3e38f, 0.3f);
-  const Collider box = Collider::obb({-2 * u, -u, -u}, {0, u, u}, w);   // x in [-2u, 0]
+  const Collider box = Collider::obb({-2 * u, -u, -u}, {0, u, u}, w);  // x in [-2u, 0]
   for (float gap : {0.34f, -0.34f}) {                                  // 17% of the size 2u
     const bool expected = gap < 0;
-    expectClear(box, Collider::sphere({(1 + gap) * u, 0, 0}, u, w), expected, true, "sphere gap " + std::to_string(gap));
+    expectClear(box, Collider::sphere({(1 + gap) * u, 0, 0}, u, w), expected, true,
+                "sphere gap " + std::to_string(gap));
     expectClear(box, Collider::capsule({(1 + gap) * u, -u, 0}, {(1 + gap) * u, u, 0}, u, w), expected, true,
                 "capsule gap " + std::to_string(gap));
     expectClear(box, Collider::obb({gap * u, -u, -u}, {(gap + 2) * u, u, u}, scaledTurnAboutX(3e38f, 1.1f)), expected,
@@ -100,13 +101,15 @@ ClearPair clearPair(fw::cases::RandomSource& rng, ShapeType typeB, float m, floa
   const glm::mat4 wa = scaledTurnAboutX(s, 6.28f * unit(rng)), wb = scaledTurnAboutX(s, 6.28f * unit(rng));
   ClearPair out;
   out.collides = !separated;
-  out.a = unit(rng) < 0.5f ? Collider::obb({-2 * m, -m, -m}, {0, m, m}, wa) : Collider::aabb({-2 * m, -m, -m}, {0, m, m}, wa);
+  out.a = unit(rng) < 0.5f ? Collider::obb({-2 * m, -m, -m}, {0, m, m}, wa)
+                           : Collider::aabb({-2 * m, -m, -m}, {0, m, m}, wa);
   switch (typeB) {
     case ShapeType::Obb: out.b = Collider::obb({gap * m, -m, -m}, {(gap + 2) * m, m, m}, wb); break;
     case ShapeType::Aabb: out.b = Collider::aabb({gap * m, -m, -m}, {(gap + 2) * m, m, m}, wb); break;
     case ShapeType::Sphere: out.b = Collider::sphere({(gap + 1) * m, y0 * m, z0 * m}, m, wb); break;
     case ShapeType::Capsule:
-      out.b = Collider::capsule({(gap + 1) * m, (y0 - 0.5f) * m, z0 * m}, {(gap + 1) * m, (y0 + 0.5f) * m, z0 * m}, m, wb);
+      out.b =
+          Collider::capsule({(gap + 1) * m, (y0 - 0.5f) * m, z0 * m}, {(gap + 1) * m, (y0 + 0.5f) * m, z0 * m}, m, wb);
       break;
     default: out.b = Collider::point({gap * m, y0 * m, z0 * m}, wb); break;
   }
@@ -116,9 +119,11 @@ ClearPair clearPair(fw::cases::RandomSource& rng, ShapeType typeB, float m, floa
 TEST(FloatRange, ClearCasesAreRightAndOutOfBandAtEveryMagnitude) {
   // (params magnitude, world scale): world coordinates from 1e-68 to 3e76.
   const std::vector<std::pair<float, float>> magnitudes = {
-      {1.0f, 1.0f},   {1e30f, 1.0f}, {1.0f, 1e35f}, {1e35f, 1.0f}, {1e36f, 10.0f}, {1e37f, 10.0f}, {1e38f, 1.0f},
-      {1e19f, 1e19f}, {1e38f, 3e38f}, {5e37f, 3.4e38f}, {1e-38f, 1.0f}, {1e-30f, 1e-30f}, {1e-38f, 1e-30f}, {1e-20f, 1e-25f}};
-  const std::vector<ShapeType> types = {ShapeType::Obb, ShapeType::Aabb, ShapeType::Sphere, ShapeType::Capsule, ShapeType::Point};
+      {1.0f, 1.0f},   {1e30f, 1.0f},    {1.0f, 1e35f},    {1e35f, 1.0f},   {1e36f, 10.0f},
+      {1e37f, 10.0f}, {1e38f, 1.0f},    {1e19f, 1e19f},   {1e38f, 3e38f},  {5e37f, 3.4e38f},
+      {1e-38f, 1.0f}, {1e-30f, 1e-30f}, {1e-38f, 1e-30f}, {1e-20f, 1e-25f}};
+  const std::vector<ShapeType> types = {ShapeType::Obb, ShapeType::Aabb, ShapeType::Sphere, ShapeType::Capsule,
+                                        ShapeType::Point};
   fw::cases::RandomSource rng(2024);
   int cases = 0;
   for (const auto& [m, s] : magnitudes) {
@@ -128,8 +133,9 @@ TEST(FloatRange, ClearCasesAreRightAndOutOfBandAtEveryMagnitude) {
         // The band's half-width has an absolute floor (1e-5 at world coordinates below 1): only
         // from there is "not in band" a property of the relative gap.
         const bool bandMeaningful = static_cast<double>(m) * s >= 1e-3;
-        expectClear(p.a, p.b, p.collides, bandMeaningful,
-                    "m " + std::to_string(m) + " s " + std::to_string(s) + " " + std::string(fw::collision::shapeTypeName(t)));
+        expectClear(
+            p.a, p.b, p.collides, bandMeaningful,
+            "m " + std::to_string(m) + " s " + std::to_string(s) + " " + std::string(fw::collision::shapeTypeName(t)));
         ++cases;
       }
     }
@@ -150,8 +156,8 @@ TEST(FloatRange, GeneratorFamiliesScaledByPowersOfTwoKeepTheirVerdicts) {
       for (int e : {-110, -90, 90, 115}) {
         fw::cases::Case scaled = unit;
         if (!fw::cases::scaleWorldExactly(scaled.a, e) || !fw::cases::scaleWorldExactly(scaled.b, e)) continue;
-        SCOPED_TRACE("family " + fw::cases::familyNames()[static_cast<std::size_t>(family)] + ", 2^" + std::to_string(e) +
-                     ": " + fw::cases::formatCase(unit));
+        SCOPED_TRACE("family " + fw::cases::familyNames()[static_cast<std::size_t>(family)] + ", 2^" +
+                     std::to_string(e) + ": " + fw::cases::formatCase(unit));
         EXPECT_EQ(oracle::cgal::judge(scaled.a, scaled.b).collides, v.collides);
         if (!v.inBand) {
           EXPECT_EQ(collidesWith(scaled.a, scaled.b), v.collides);
@@ -165,7 +171,8 @@ TEST(FloatRange, GeneratorFamiliesScaledByPowersOfTwoKeepTheirVerdicts) {
 
 TEST(FloatRange, WorldBoundsAreExactNearTheLimitAndRefusedBeyondIt) {
   // 1e38 * 3 = 3e38 < FLT_MAX: finite bounds, rounded outward by at most two float steps, all axes.
-  const Collider near = Collider::obb(glm::vec3(-1e38f), glm::vec3(1e38f), glm::scale(glm::mat4(1.0f), glm::vec3(3.0f, 2.0f, 1.0f)));
+  const Collider near =
+      Collider::obb(glm::vec3(-1e38f), glm::vec3(1e38f), glm::scale(glm::mat4(1.0f), glm::vec3(3.0f, 2.0f, 1.0f)));
   const fw::collision::Aabb b = fw::collision::worldBounds(near);
   const double scale[3] = {3.0, 2.0, 1.0};
   for (int i = 0; i < 3; ++i) {
@@ -173,7 +180,8 @@ TEST(FloatRange, WorldBoundsAreExactNearTheLimitAndRefusedBeyondIt) {
     ASSERT_TRUE(std::isfinite(b.min[i]) && std::isfinite(b.max[i])) << "axis " << i;
     EXPECT_LE(b.min[i], -exact) << "axis " << i;
     EXPECT_GE(b.max[i], exact) << "axis " << i;
-    EXPECT_GE(b.min[i], std::nextafter(std::nextafter(static_cast<float>(-exact), -INFINITY), -INFINITY)) << "axis " << i;
+    EXPECT_GE(b.min[i], std::nextafter(std::nextafter(static_cast<float>(-exact), -INFINITY), -INFINITY))
+        << "axis " << i;
     EXPECT_LE(b.max[i], std::nextafter(std::nextafter(static_cast<float>(exact), INFINITY), INFINITY)) << "axis " << i;
   }
   // 2e38 under 3e38: world coordinates ~6e76 cannot be float bounds: an error, never +-inf.

@@ -1,12 +1,12 @@
 // Box fitting: both fits contain every point; fitOBB's volume is never above fitAABB's, and is
 // compared with CGAL's optimal oriented bounding box (the ratio is recorded and bounded).
-#include "fw/cases/cases.hpp"
 #include "fw/collision/fit.hpp"
 #include "fw/base/error.hpp"
+#include "fw/cases/cases.hpp"
 #include "oracle/cgal/oracle.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <vector>
 
@@ -30,8 +30,9 @@ bool contains(const FittedBox& b, const glm::vec3& p) {
 std::vector<glm::vec3> cloud(unsigned seed, int n) {
   fw::cases::RandomSource rng(seed);
   const auto u = [](fw::cases::RandomSource& d) { return static_cast<float>(d.uniform(-1.0, 1.0)); };
-  const glm::mat4 m = glm::rotate(glm::mat4(1.0f), 0.3f + static_cast<float>(seed), glm::normalize(glm::vec3(1, 2, 3 + seed))) *
-                      glm::scale(glm::mat4(1.0f), glm::vec3(3, 1, 0.5f));
+  const glm::mat4 m =
+      glm::rotate(glm::mat4(1.0f), 0.3f + static_cast<float>(seed), glm::normalize(glm::vec3(1, 2, 3 + seed))) *
+      glm::scale(glm::mat4(1.0f), glm::vec3(3, 1, 0.5f));
   std::vector<glm::vec3> out;
   for (int i = 0; i < n; ++i) out.push_back(glm::vec3(m * glm::vec4(u(rng), u(rng), u(rng), 1)) + glm::vec3(5, -2, 1));
   return out;
@@ -56,7 +57,8 @@ TEST(Fit, ObbContainsEveryPointAndIsNoLargerThanAabb) {
     const glm::dmat3 r = glm::dmat3(glm::dmat4(obb.frame));
     const glm::dmat3 rtr = glm::transpose(r) * r;
     for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) EXPECT_NEAR(rtr[i][j], i == j ? 1.0 : 0.0, 1e-5) << "R^T R (" << i << ", " << j << ")";
+      for (int j = 0; j < 3; ++j)
+        EXPECT_NEAR(rtr[i][j], i == j ? 1.0 : 0.0, 1e-5) << "R^T R (" << i << ", " << j << ")";
     }
     EXPECT_NEAR(glm::determinant(r), 1.0, 1e-5);
     // The last row of the frame is affine.

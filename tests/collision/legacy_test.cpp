@@ -6,14 +6,14 @@
 #include "fw/collision/collider.hpp"
 #include "oracle/cgal/oracle.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace {
 
+using fw::collision::Algorithm;
 using fw::collision::Collider;
 using fw::collision::collidesWith;
-using fw::collision::Algorithm;
 
 const glm::mat4 kId(1.0f);
 
@@ -48,8 +48,10 @@ TEST(Legacy, ObbObbSatFailsUnderShear) {
   int wrong = 0, robustWrong = 0;
   for (int i = 0; i < 3000; ++i) {
     const Collider a = Collider::obb(glm::vec3(-1), glm::vec3(1), shearXY());
-    const glm::mat4 w = glm::translate(kId, glm::vec3(draw.uniform(-4, 4), draw.uniform(-3, 3), draw.uniform(-2.5, 2.5))) *
-                        glm::rotate(kId, static_cast<float>(draw.uniform(0, 6.28)), glm::normalize(glm::vec3(draw.uniform(-1, 1), draw.uniform(-1, 1), 1)));
+    const glm::mat4 w =
+        glm::translate(kId, glm::vec3(draw.uniform(-4, 4), draw.uniform(-3, 3), draw.uniform(-2.5, 2.5))) *
+        glm::rotate(kId, static_cast<float>(draw.uniform(0, 6.28)),
+                    glm::normalize(glm::vec3(draw.uniform(-1, 1), draw.uniform(-1, 1), 1)));
     const Collider b = Collider::obb(glm::vec3(-0.5f), glm::vec3(0.5f), w);
     wrong += legacyWrong(a, b);
     const oracle::cgal::Verdict v = oracle::cgal::judge(a, b);
@@ -72,11 +74,15 @@ TEST(Legacy, RightOnAxisAlignedAndRigidCases) {
   fw::cases::RandomSource draw(11);
   int wrong = 0, total = 0;
   for (int i = 0; i < 3000; ++i) {
-    const glm::mat4 ra = glm::rotate(kId, static_cast<float>(draw.uniform(0, 6.28)), glm::normalize(glm::vec3(1, draw.uniform(-1, 1), 0.5)));
-    const glm::mat4 rb = glm::translate(kId, glm::vec3(draw.uniform(-2.5, 2.5), draw.uniform(-2.5, 2.5), draw.uniform(-2.5, 2.5))) *
-                         glm::rotate(kId, static_cast<float>(draw.uniform(0, 6.28)), glm::normalize(glm::vec3(0.3, 1, draw.uniform(-1, 1))));
+    const glm::mat4 ra = glm::rotate(kId, static_cast<float>(draw.uniform(0, 6.28)),
+                                     glm::normalize(glm::vec3(1, draw.uniform(-1, 1), 0.5)));
+    const glm::mat4 rb =
+        glm::translate(kId, glm::vec3(draw.uniform(-2.5, 2.5), draw.uniform(-2.5, 2.5), draw.uniform(-2.5, 2.5))) *
+        glm::rotate(kId, static_cast<float>(draw.uniform(0, 6.28)),
+                    glm::normalize(glm::vec3(0.3, 1, draw.uniform(-1, 1))));
     const Collider a = Collider::obb(glm::vec3(-1), glm::vec3(1), ra);
-    const Collider b = i % 2 ? Collider::obb(glm::vec3(-0.7f), glm::vec3(0.7f), rb) : Collider::sphere({0, 0, 0}, 0.8f, rb);
+    const Collider b =
+        i % 2 ? Collider::obb(glm::vec3(-0.7f), glm::vec3(0.7f), rb) : Collider::sphere({0, 0, 0}, 0.8f, rb);
     wrong += legacyWrong(a, b);
     ++total;
   }

@@ -12,10 +12,10 @@
 
 namespace {
 
-using fw::collision::collidesWith;
-using fw::collision::Algorithm;
-using oracle::cgal::Method;
 using fw::cases::Case;
+using fw::collision::Algorithm;
+using fw::collision::collidesWith;
+using oracle::cgal::Method;
 
 // The case that hung CGAL::Polytope_distance_d (family near_parallel_edges, coordinates ~4e3).
 constexpr const char* kHangCase =

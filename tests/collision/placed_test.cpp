@@ -8,8 +8,8 @@
 #include "fw/collision/collider.hpp"
 #include "fw/collision/placed.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <limits>
@@ -22,9 +22,7 @@ namespace {
 using namespace fw::collision;
 
 /// Every family (the extreme ones too: magnitudes near the float limit, deep bvh chains).
-int familyCount() {
-  return static_cast<int>(fw::cases::familyNames().size() + fw::cases::extremeFamilyNames().size());
-}
+int familyCount() { return static_cast<int>(fw::cases::familyNames().size() + fw::cases::extremeFamilyNames().size()); }
 
 class PlacedFamilies : public ::testing::TestWithParam<int> {};
 

@@ -1,12 +1,12 @@
 // Hand-made cases per pair type: face, edge and vertex contact, parallel faces, coincident, nested,
 // flat, singular matrix, coordinates near 1e4, NaN/Inf rejection. Each expectation is checked both
 // against the exact oracle (so the hand-made expectation is itself verified) and against robust.
-#include "fw/collision/collider.hpp"
 #include "fw/base/error.hpp"
+#include "fw/collision/collider.hpp"
 #include "oracle/cgal/oracle.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <limits>
@@ -18,7 +18,9 @@ using fw::collision::collidesWith;
 
 const glm::mat4 kId(1.0f);
 glm::mat4 translate(float x, float y, float z) { return glm::translate(kId, {x, y, z}); }
-glm::mat4 rotate(float degrees, glm::vec3 axis) { return glm::rotate(kId, glm::radians(degrees), glm::normalize(axis)); }
+glm::mat4 rotate(float degrees, glm::vec3 axis) {
+  return glm::rotate(kId, glm::radians(degrees), glm::normalize(axis));
+}
 
 /// Checks the expected verdict against the oracle and robust, both orders.
 void expectVerdictAt(int line, const Collider& a, const Collider& b, bool expected) {
@@ -44,9 +46,11 @@ TEST(ObbObb, EdgeContact) {
 TEST(ObbObb, EdgeEdgeCrossedSeparatedOnlyByCrossAxis) {
   // Two long bars crossing at right angles, one above the other: only e_i x f_j separates them.
   const Collider a = Collider::obb({-5, -0.1f, -0.1f}, {5, 0.1f, 0.1f}, rotate(45, {0, 0, 1}));
-  const Collider b = Collider::obb({-5, -0.1f, -0.1f}, {5, 0.1f, 0.1f}, translate(0, 0, 0.25f) * rotate(-45, {0, 0, 1}));
+  const Collider b =
+      Collider::obb({-5, -0.1f, -0.1f}, {5, 0.1f, 0.1f}, translate(0, 0, 0.25f) * rotate(-45, {0, 0, 1}));
   expectVerdict(a, b, false);
-  const Collider c = Collider::obb({-5, -0.1f, -0.1f}, {5, 0.1f, 0.1f}, translate(0, 0, 0.15f) * rotate(-45, {0, 0, 1}));
+  const Collider c =
+      Collider::obb({-5, -0.1f, -0.1f}, {5, 0.1f, 0.1f}, translate(0, 0, 0.15f) * rotate(-45, {0, 0, 1}));
   expectVerdict(a, c, true);
 }
 TEST(ObbObb, VertexContact) {
@@ -81,8 +85,10 @@ TEST(ObbObb, SingularMatrixSquashesToAPlane) {
   expectVerdict(unitObb(squash), Collider::sphere({0.5f, 0.5f, 0.5f}, 0.51f), true);
 }
 TEST(ObbObb, CoordinatesNear1e4) {
-  expectVerdict(unitObb(translate(1e4f, 1e4f, -1e4f)), unitObb(translate(1e4f + 2.01f, 1e4f, -1e4f) * rotate(1e-3f, {0, 0, 1})), false);
-  expectVerdict(unitObb(translate(1e4f, 1e4f, -1e4f)), unitObb(translate(1e4f + 1.99f, 1e4f, -1e4f) * rotate(1e-3f, {0, 0, 1})), true);
+  expectVerdict(unitObb(translate(1e4f, 1e4f, -1e4f)),
+                unitObb(translate(1e4f + 2.01f, 1e4f, -1e4f) * rotate(1e-3f, {0, 0, 1})), false);
+  expectVerdict(unitObb(translate(1e4f, 1e4f, -1e4f)),
+                unitObb(translate(1e4f + 1.99f, 1e4f, -1e4f) * rotate(1e-3f, {0, 0, 1})), true);
 }
 TEST(AabbAabb, GrowsAsItRotates) {
   // A unit box turned 45 degrees about z has world bounds +-sqrt(2) in x.
@@ -93,7 +99,8 @@ TEST(AabbAabb, GrowsAsItRotates) {
 }
 TEST(AabbObb, FaceContact) {
   expectVerdict(Collider::aabb(glm::vec3(-1), glm::vec3(1)), unitObb(translate(0, 2, 0)), true);
-  expectVerdict(Collider::aabb(glm::vec3(-1), glm::vec3(1)), unitObb(translate(0, 2.01f, 0) * rotate(5, {0, 1, 0})), false);
+  expectVerdict(Collider::aabb(glm::vec3(-1), glm::vec3(1)), unitObb(translate(0, 2.01f, 0) * rotate(5, {0, 1, 0})),
+                false);
 }
 TEST(SphereSphere, RadiusScalesByLargestColumn) {
   const Collider a = Collider::sphere({0, 0, 0}, 1, glm::scale(kId, glm::vec3(1, 3, 1)));
@@ -104,7 +111,7 @@ TEST(SphereSphere, RadiusScalesByLargestColumn) {
 }
 TEST(SphereObb, ClosestPointOnShearedBox) {
   glm::mat4 shear = kId;
-  shear[1][0] = 2.0f;  // corner (3, 1, z)
+  shear[1][0] = 2.0f;                                                             // corner (3, 1, z)
   expectVerdict(unitObb(shear), Collider::sphere({3.5f, 1.5f, 0}, 0.71f), true);  // distance 0.7071 to corner (3, 1)
   expectVerdict(unitObb(shear), Collider::sphere({3.5f, 1.5f, 0}, 0.70f), false);
 }
@@ -138,7 +145,8 @@ TEST(PointObb, SingularMatrixLine) {
   expectVerdict(unitObb(line), Collider::point({0.5f, 1e-4f, 0}), false);
 }
 TEST(Bvh, CollidesIffALeafDoes) {
-  const Collider tree = Collider::bvh({unitObb(translate(-3, 0, 0)), Collider::sphere({3, 0, 0}, 1)}, translate(0, 1, 0));
+  const Collider tree =
+      Collider::bvh({unitObb(translate(-3, 0, 0)), Collider::sphere({3, 0, 0}, 1)}, translate(0, 1, 0));
   expectVerdict(tree, Collider::point({0, 1, 0}), false);  // inside the node bounds, between leaves
   expectVerdict(tree, Collider::point({3.5f, 1, 0}), true);
   expectVerdict(tree, Collider::point({-3.5f, 1.5f, 0.5f}), true);
@@ -152,7 +160,8 @@ TEST(Validation, NanAndInfAreRejected) {
   glm::mat4 w = kId;
   w[3][1] = nan;
   EXPECT_THROW((void)collidesWith(unitObb(w), Collider::point({0, 0, 0})), fw::Error);
-  EXPECT_THROW((void)collidesWith(Collider::bvh({Collider::point({inf, 0, 0})}), Collider::point({0, 0, 0})), fw::Error);
+  EXPECT_THROW((void)collidesWith(Collider::bvh({Collider::point({inf, 0, 0})}), Collider::point({0, 0, 0})),
+               fw::Error);
   EXPECT_THROW((void)oracle::cgal::judge(Collider::point({nan, 0, 0}), Collider::point({0, 0, 0})), fw::Error);
 }
 /// Float bounds of a set whose exact double bounds are [lo, hi] on every axis: they must contain it
@@ -195,7 +204,8 @@ TEST(WorldBounds, ExactOnEveryAxisAndUniteChildren) {
   expectTightBounds(__LINE__, worldBounds(Collider::capsule({0, -1, 0}, {0, 1, 0}, 1, glm::scale(kId, {1, 3, 1}))),
                     {-3, -6, -3}, {3, 6, 3});
   // A point: a degenerate box; an empty bvh: the empty box.
-  expectTightBounds(__LINE__, worldBounds(Collider::point({0.1f, -0.2f, 0.3f})), {0.1f, -0.2f, 0.3f}, {0.1f, -0.2f, 0.3f});
+  expectTightBounds(__LINE__, worldBounds(Collider::point({0.1f, -0.2f, 0.3f})), {0.1f, -0.2f, 0.3f},
+                    {0.1f, -0.2f, 0.3f});
   EXPECT_TRUE(worldBounds(Collider::bvh({})).isEmpty());
 }
 

@@ -23,18 +23,19 @@ std::string stemFor(const std::string& label) {
   std::string stem = info != nullptr ? std::string(info->test_suite_name()) + "." + info->name() : "image";
   if (!label.empty()) stem += "-" + label;
   for (char& c : stem) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-                    c == '-' || c == '_';
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_';
     if (!ok) c = '_';
   }
   return stem;
 }
 }  // namespace
 
-std::string keepImages(const fw::scene::Image8& result, const fw::scene::Image8& reference, const cs::Comparison& comparison,
-                       const std::string& label) {
+std::string keepImages(const fw::scene::Image8& result, const fw::scene::Image8& reference,
+                       const cs::Comparison& comparison, const std::string& label) {
   try {
-    const cs::ComparisonFiles files = cs::writeComparisonImages(failedImageDir(), stemFor(label), result, reference, comparison);
+    const cs::ComparisonFiles files =
+        cs::writeComparisonImages(failedImageDir(), stemFor(label), result, reference, comparison);
     return "images: " + files.result.string() + ", " + files.reference.string() + ", " + files.diff.string();
   } catch (const std::exception& e) {
     return std::string("(could not write the images: ") + e.what() + ")";
@@ -57,14 +58,16 @@ std::string keepImages(const fw::scene::Image8& result, const fw::scene::Image8&
   return imagesMatch(result, cs::viewImage(frame, view), frame.coverage, clear, tolerance, label, &alternative);
 }
 
-::testing::AssertionResult imagesEqual(const fw::scene::Image8& result, const fw::scene::Image8& expected, const std::string& label) {
+::testing::AssertionResult imagesEqual(const fw::scene::Image8& result, const fw::scene::Image8& expected,
+                                       const std::string& label) {
   // Every pixel counts as covered: a mask of ones, and a tolerance of zero steps for all of them.
   const std::vector<std::uint8_t> all(std::size_t{expected.width} * expected.height, 1);
   const cs::Tolerance exact{0, 1.0, 0.0};
   const cs::Comparison c = cs::compareImages(result, expected, all, glm::u8vec3(0), exact);
   if (c.largestDifference == 0) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << (label.empty() ? "" : label + ": ") << "images differ: " << c.summary()
-                                       << "\n" << keepImages(result, expected, c, label);
+                                       << "\n"
+                                       << keepImages(result, expected, c, label);
 }
 
 }  // namespace test_images

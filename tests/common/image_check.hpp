@@ -28,8 +28,7 @@ namespace test_images {
 [[nodiscard]] std::filesystem::path failedImageDir();
 
 /// An fw::scene::Image8 holding a copy of `rgba` (width * height * 4 bytes).
-[[nodiscard]] fw::scene::Image8 image(std::uint32_t width, std::uint32_t height,
-                                                std::span<const std::uint8_t> rgba);
+[[nodiscard]] fw::scene::Image8 image(std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> rgba);
 
 /// `result` is within `tolerance` of `reference` (whose coverage mask is `coverage`; `clear` the clear
 /// colour in 8-bit steps), or of `alternative` channel by channel where given (compareImages). The
@@ -52,8 +51,7 @@ namespace test_images {
 
 /// The two images are equal byte for byte (RGB); on failure the PNGs are written (coverage from
 /// `expected`'s non-`clear` pixels is not used: every pixel counts).
-[[nodiscard]] ::testing::AssertionResult imagesEqual(const fw::scene::Image8& result,
-                                                     const fw::scene::Image8& expected,
+[[nodiscard]] ::testing::AssertionResult imagesEqual(const fw::scene::Image8& result, const fw::scene::Image8& expected,
                                                      const std::string& label = {});
 
 /// Writes result / reference / diff PNGs for the current test now (for checks that fail by a rule

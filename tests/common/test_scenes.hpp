@@ -111,9 +111,9 @@ inline fw::scene::Scene colouredLightsScene() {
   cube.color = {0.9f, 0.85f, 0.7f};
   cube.specular = 0.6f;
   cube.shininess = 40.0f;
-  fw::scene::Scene s = scene({{"floor", quad({-3.0f, 0.0f, 3.0f}, {6.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -6.0f})},
-                              {"cube", unitCube()}},
-                             {floor, cube});
+  fw::scene::Scene s =
+      scene({{"floor", quad({-3.0f, 0.0f, 3.0f}, {6.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -6.0f})}, {"cube", unitCube()}},
+            {floor, cube});
   s.lights.ambient = glm::vec3(0.0f);
   s.lights.points = {light({-1.5f, 1.2f, 1.0f}, {1.0f, 0.15f, 0.1f}, 2.0f, 4.0f),
                      light({1.8f, 1.0f, 1.2f}, {0.1f, 1.0f, 0.2f}, 3.0f, 4.5f),

@@ -50,9 +50,15 @@ class ClearPass {
  private:
   void create(const RenderTarget& target) {
     // flags, format, samples, load/store, stencil load/store, initial and final layout.
-    const VkAttachmentDescription color{0, target.colorFormat(), VK_SAMPLE_COUNT_1_BIT, VK_ATTACHMENT_LOAD_OP_CLEAR,
-                                        VK_ATTACHMENT_STORE_OP_STORE, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
-                                        VK_ATTACHMENT_STORE_OP_DONT_CARE, VK_IMAGE_LAYOUT_UNDEFINED, target.finalLayout()};
+    const VkAttachmentDescription color{0,
+                                        target.colorFormat(),
+                                        VK_SAMPLE_COUNT_1_BIT,
+                                        VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                        VK_ATTACHMENT_STORE_OP_STORE,
+                                        VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+                                        VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                                        VK_IMAGE_LAYOUT_UNDEFINED,
+                                        target.finalLayout()};
     VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
     VkSubpassDescription subpass{};
     subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;

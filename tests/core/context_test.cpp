@@ -133,7 +133,8 @@ TEST(Context, SubmitImmediateRunsTheRecordedCommands) {
       VkMemoryBarrier toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
       toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
       toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-      vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &toHost, 0, nullptr, 0, nullptr);
+      vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &toHost, 0, nullptr,
+                           0, nullptr);
     });
     void* mapped = nullptr;
     ASSERT_EQ(vkMapMemory(dev, raw.memory, 0, kSize, 0, &mapped), VK_SUCCESS);
@@ -171,7 +172,8 @@ TEST(Context, ValidationMessagesAreCounted) {
 TEST(Context, SelectsLlvmpipeByCaseInsensitiveName) {
   Context probe(test_vulkan::validatedOptions());
   const auto names = probe.availableDeviceNames();
-  const bool hasLavapipe = std::any_of(names.begin(), names.end(), [](const std::string& n) { return lower(n).find("llvmpipe") != std::string::npos; });
+  const bool hasLavapipe = std::any_of(
+      names.begin(), names.end(), [](const std::string& n) { return lower(n).find("llvmpipe") != std::string::npos; });
   if (!hasLavapipe) GTEST_SKIP() << "lavapipe (mesa-vulkan-drivers) is not installed";
   Context context(test_vulkan::validatedOptions("LLVMpipe"));
   EXPECT_NE(lower(context.deviceName()).find("llvmpipe"), std::string::npos);
@@ -213,8 +215,10 @@ class ScopedEnv {
     ::setenv(name, value, 1);
   }
   ~ScopedEnv() {
-    if (old_) ::setenv(name_, old_->c_str(), 1);
-    else ::unsetenv(name_);
+    if (old_)
+      ::setenv(name_, old_->c_str(), 1);
+    else
+      ::unsetenv(name_);
   }
   ScopedEnv(const ScopedEnv&) = delete;
   ScopedEnv& operator=(const ScopedEnv&) = delete;
@@ -294,7 +298,8 @@ TEST(DeviceChoice, UnusableDevicesAreSkippedAndTiesGoToTheFirst) {
     (void)chooseDevice(none, "");
     ADD_FAILURE() << "no usable device must throw";
   } catch (const fw::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("old GPU (unusable: supports only Vulkan 1.0)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("old GPU (unusable: supports only Vulkan 1.0)"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW((void)chooseDevice({}, ""), fw::Error);
 }

@@ -46,7 +46,6 @@ std::size_t countMismatches(const std::vector<std::uint8_t>& pixels, std::array<
   return wrong;
 }
 
-
 TEST(Offscreen, ClearColourReadsBackExactly) {
   Context context(test_vulkan::validatedOptions());
   OffscreenTarget target(context, {64, 48}, 1);
@@ -68,7 +67,8 @@ TEST(Offscreen, EachImageKeepsItsOwnFrame) {
   OffscreenTarget target(context, {32, 32}, 3);
   test::ClearPass pass(context, target);
   FrameLoop loop(context, target, 2);
-  const std::array<std::array<float, 4>, 3> colors{{{0.8f, 0.0f, 0.0f, 1.0f}, {0.0f, 0.61f, 0.0f, 1.0f}, {0.0f, 0.0f, 0.33f, 0.2f}}};
+  const std::array<std::array<float, 4>, 3> colors{
+      {{0.8f, 0.0f, 0.0f, 1.0f}, {0.0f, 0.61f, 0.0f, 1.0f}, {0.0f, 0.0f, 0.33f, 0.2f}}};
   std::array<std::uint32_t, 3> imageOf{};
   for (std::size_t f = 0; f < colors.size(); ++f) {
     std::optional<Frame> frame = loop.beginFrame();

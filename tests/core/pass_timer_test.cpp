@@ -48,10 +48,10 @@ TEST(PassTimer, MoreMarksThanRoomIsAnError) {
   Context context(test_vulkan::validatedOptions());
   PassTimer timer(context, 1);
   EXPECT_THROW(context.submitImmediate([&](VkCommandBuffer cmd) {
-                 timer.begin(cmd);
-                 timer.mark(cmd, "one");
-                 timer.mark(cmd, "two");
-               }),
+    timer.begin(cmd);
+    timer.mark(cmd, "one");
+    timer.mark(cmd, "two");
+  }),
                fw::Error);
   EXPECT_EQ(context.validationMessageCount(), 0u);
 }

@@ -10,9 +10,9 @@
 #include <random>
 #include <vector>
 
+#include "fw/core/buffer.hpp"
 #include "fw/core/context.hpp"
 #include "fw/core/offscreen_target.hpp"
-#include "fw/core/buffer.hpp"
 #include "fw/gpu/descriptor.hpp"
 #include "fw/gpu/pipeline.hpp"
 #include "fw/gpu/render_pass.hpp"
@@ -68,10 +68,23 @@ TEST_F(Gpu, TextureFromMemoryReadsBackSamePixels) {
 
 // The documented layout, recomputed by the compiler: structs with exactly the present components in
 // the documented order, no padding (all float members).
-struct Pnu { glm::vec3 p; glm::vec3 n; glm::vec2 uv; };
-struct Pn { glm::vec3 p; glm::vec3 n; };
-struct Pu { glm::vec3 p; glm::vec2 uv; };
-struct Nu { glm::vec3 n; glm::vec2 uv; };
+struct Pnu {
+  glm::vec3 p;
+  glm::vec3 n;
+  glm::vec2 uv;
+};
+struct Pn {
+  glm::vec3 p;
+  glm::vec3 n;
+};
+struct Pu {
+  glm::vec3 p;
+  glm::vec2 uv;
+};
+struct Nu {
+  glm::vec3 n;
+  glm::vec2 uv;
+};
 
 TEST(VertexDescriptor, OffsetsAndStrideMatchDocumentedLayout) {
   using C = gpu::VertexComponent;
@@ -306,8 +319,14 @@ TEST_F(Gpu, OverlayPassLoadsTheFrameAndTestsAgainstItsDepth) {
 
 TEST_F(Gpu, LoadWithUndefinedInitialLayoutIsRejected) {
   gpu::RenderPassDesc desc;
-  desc.attachments.push_back({gpu::AttachmentSource::Owned, VK_FORMAT_R8G8B8A8_UNORM, false,
-                              VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, 0, true, {}, VK_ATTACHMENT_LOAD_OP_LOAD,
+  desc.attachments.push_back({gpu::AttachmentSource::Owned,
+                              VK_FORMAT_R8G8B8A8_UNORM,
+                              false,
+                              VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                              0,
+                              true,
+                              {},
+                              VK_ATTACHMENT_LOAD_OP_LOAD,
                               VK_IMAGE_LAYOUT_UNDEFINED});
   desc.subpasses.push_back({{0}, std::nullopt, {}});
   EXPECT_THROW(gpu::RenderPass(*context, desc), fw::Error);

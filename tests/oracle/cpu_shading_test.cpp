@@ -53,13 +53,13 @@ struct Probe {
   double x, y, d;
 };
 const Probe kProbes[] = {
-    {100.0, 0.0, 1.0},   // the top edge of the frustum, in the middle: row 0.0
-    {100.0, 100.0, 3.0}, // the bottom edge
-    {200.0, 50.0, 2.0},  // the right edge: needs the aspect ratio
-    {0.0, 50.0, 7.5},    // the left edge
-    {200.0, 0.0, 4.0},   // the top-right corner
-    {37.25, 81.5, 0.1},  // on the near plane: depth 0
-    {150.0, 20.0, 40.0}, // on the far plane: depth 1
+    {100.0, 0.0, 1.0},    // the top edge of the frustum, in the middle: row 0.0
+    {100.0, 100.0, 3.0},  // the bottom edge
+    {200.0, 50.0, 2.0},   // the right edge: needs the aspect ratio
+    {0.0, 50.0, 7.5},     // the left edge
+    {200.0, 0.0, 4.0},    // the top-right corner
+    {37.25, 81.5, 0.1},   // on the near plane: depth 0
+    {150.0, 20.0, 40.0},  // on the far plane: depth 1
     {12.0, 66.0, 5.0},
 };
 
@@ -142,7 +142,8 @@ TEST(Rasterisation, QuadFromTheFrustumTopEdgeCoversRowsFromZero) {
 // (0.25, 0.75) in columns 2, 3 (column 0 wraps to texel 1 by repeat addressing), the same for rows.
 // An sRGB ("C") texture is decoded before blending, a data ("D") texture is not.
 TEST(Texture, LinearFilterRepeatAndSrgbDecodeBeforeBlending) {
-  const std::uint8_t texels[2][2][3] = {{{200, 40, 10}, {30, 180, 90}}, {{120, 60, 250}, {10, 220, 140}}};  // [row][col]
+  const std::uint8_t texels[2][2][3] = {{{200, 40, 10}, {30, 180, 90}},
+                                        {{120, 60, 250}, {10, 220, 140}}};  // [row][col]
   std::vector<std::uint8_t> rgba(16, 255);
   for (int i = 0; i < 4; ++i) {
     for (int ch = 0; ch < 3; ++ch) rgba[4 * i + ch] = texels[i / 2][i % 2][ch];
@@ -176,8 +177,8 @@ TEST(Texture, LinearFilterRepeatAndSrgbDecodeBeforeBlending) {
             return srgb ? (v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4)) : v;
           };
           const double a = w1[x], b = w1[y];
-          const double expected = (1 - a) * (1 - b) * lin(0, 0) + a * (1 - b) * lin(0, 1) + (1 - a) * b * lin(1, 0) +
-                                  a * b * lin(1, 1);
+          const double expected =
+              (1 - a) * (1 - b) * lin(0, 0) + a * (1 - b) * lin(0, 1) + (1 - a) * b * lin(1, 0) + a * b * lin(1, 1);
           const double encoded = expected <= 0.0031308 ? 12.92 * expected : 1.055 * std::pow(expected, 1 / 2.4) - 0.055;
           EXPECT_EQ(int(img.rgba[(std::size_t(y) * 4 + x) * 4 + ch]), int(std::lround(encoded * 255.0)))
               << (srgb ? "sRGB" : "data") << " texture, pixel (" << x << ", " << y << ") channel " << ch;
@@ -190,10 +191,10 @@ TEST(Texture, LinearFilterRepeatAndSrgbDecodeBeforeBlending) {
 
 TEST(GBuffer, RoundToHalfMatchesHandComputedValues) {
   EXPECT_EQ(cs::roundToHalf(1.0), 1.0);
-  EXPECT_EQ(cs::roundToHalf(1.0 + std::ldexp(1.0, -11)), 1.0);                           // tie: to even
+  EXPECT_EQ(cs::roundToHalf(1.0 + std::ldexp(1.0, -11)), 1.0);                            // tie: to even
   EXPECT_EQ(cs::roundToHalf(1.0 + 3 * std::ldexp(1.0, -11)), 1.0 + std::ldexp(1.0, -9));  // tie: to even (up)
   EXPECT_EQ(cs::roundToHalf(1.0 + 0.6 * std::ldexp(1.0, -10)), 1.0 + std::ldexp(1.0, -10));
-  EXPECT_EQ(cs::roundToHalf(-3.14159), -3.140625);                                       // 3 + 9/64... nearest
+  EXPECT_EQ(cs::roundToHalf(-3.14159), -3.140625);  // 3 + 9/64... nearest
   EXPECT_EQ(cs::roundToHalf(65504.0), 65504.0);
   EXPECT_EQ(cs::roundToHalf(65519.0), 65504.0);
   EXPECT_TRUE(std::isinf(cs::roundToHalf(65520.0)));
@@ -256,7 +257,8 @@ TEST(GBuffer, AlternativeBytesAndColoursOnlyWhereAByteIsAmbiguous) {
   const fw::scene::Scene s = test_scenes::colouredLightsScene();
   const cs::ReferenceImage frame = cs::renderReference(s, {.width = 96, .height = 64, .fromGBuffer = true});
   ASSERT_EQ(frame.linearAlternative.size(), frame.linear.size());
-  const fw::scene::Image8 base = cs::viewImage(frame, cs::View::Albedo), other = cs::viewImage(frame, cs::View::Albedo, true);
+  const fw::scene::Image8 base = cs::viewImage(frame, cs::View::Albedo),
+                          other = cs::viewImage(frame, cs::View::Albedo, true);
   std::size_t ambiguous = 0;
   for (std::size_t p = 0; p < frame.coverage.size(); ++p) {
     const auto& stored = frame.gbuffer.albedo[p];
@@ -264,7 +266,8 @@ TEST(GBuffer, AlternativeBytesAndColoursOnlyWhereAByteIsAmbiguous) {
     bool any = false;
     for (int k = 0; k < 4 && frame.coverage[p]; ++k) {
       const double exact = std::clamp(k < 3 ? frame.albedo[p][k] : frame.specular[p], 0.0, 1.0) * 255.0;
-      const bool nearHalf = exact > 0.0 && exact < 255.0 && std::abs(exact - std::floor(exact) - 0.5) < cs::kUnormAmbiguity;
+      const bool nearHalf =
+          exact > 0.0 && exact < 255.0 && std::abs(exact - std::floor(exact) - 0.5) < cs::kUnormAmbiguity;
       EXPECT_EQ(alt[k] != stored[k], nearHalf) << "pixel " << p << " byte " << k << " exact " << exact;
       if (alt[k] != stored[k]) {
         EXPECT_EQ(std::abs(int(alt[k]) - int(stored[k])), 1);
@@ -401,8 +404,8 @@ TEST(Lighting, TileCullingChangesNoBit) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> pos(-3.0f, 3.0f), height(0.05f, 1.5f), radius(0.2f, 1.5f), colour(0.2f, 1.0f);
   for (int i = 0; i < 200; ++i) {
-    s.lights.points.push_back(
-        test_scenes::light({pos(rng), height(rng), pos(rng)}, {colour(rng), colour(rng), colour(rng)}, 1.0f, radius(rng)));
+    s.lights.points.push_back(test_scenes::light({pos(rng), height(rng), pos(rng)},
+                                                 {colour(rng), colour(rng), colour(rng)}, 1.0f, radius(rng)));
   }
   cs::Options options{.width = 100, .height = 70};
   const cs::ReferenceImage culled = cs::renderReference(s, options);
@@ -420,7 +423,8 @@ TEST(Threads, OneAndFourThreadsGiveTheSameFrame) {
   const cs::ReferenceImage one = cs::renderReference(s, options);
   options.threads = 4;
   const cs::ReferenceImage four = cs::renderReference(s, options);
-  EXPECT_TRUE(test_images::imagesEqual(cs::viewImage(four, cs::View::Composite), cs::viewImage(one, cs::View::Composite)));
+  EXPECT_TRUE(
+      test_images::imagesEqual(cs::viewImage(four, cs::View::Composite), cs::viewImage(one, cs::View::Composite)));
   for (std::size_t p = 0; p < one.linear.size(); ++p) ASSERT_EQ(one.linear[p], four.linear[p]) << "pixel " << p;
 }
 

@@ -66,12 +66,16 @@ class DeferredGBufferFixture : public test_vulkan::ValidatedContextTest {
     context->submitImmediate([&](VkCommandBuffer cmd) { renderer.record(cmd, 0, 0); });
     const gpu::RenderPass& g = renderer.gbufferPass();
     Readback r;
-    r.position = halfTexels(g.attachment(render::DeferredRenderer::kPosition).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
-    r.normal = halfTexels(g.attachment(render::DeferredRenderer::kNormal).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
-    const auto albedo = g.attachment(render::DeferredRenderer::kAlbedo).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    r.position = halfTexels(
+        g.attachment(render::DeferredRenderer::kPosition).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+    r.normal =
+        halfTexels(g.attachment(render::DeferredRenderer::kNormal).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+    const auto albedo =
+        g.attachment(render::DeferredRenderer::kAlbedo).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     r.albedo.resize(albedo.size());
     std::memcpy(r.albedo.data(), albedo.data(), albedo.size());
-    const auto depth = g.attachment(render::DeferredRenderer::kDepth).download(VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
+    const auto depth =
+        g.attachment(render::DeferredRenderer::kDepth).download(VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
     r.depth.resize(depth.size() / 4);
     std::memcpy(r.depth.data(), depth.data(), depth.size());
     return r;
@@ -84,7 +88,8 @@ TEST_P(DeferredGBuffer, EveryAttachmentMatchesTheReferenceWithinItsFormatsRoundi
   const scene::Scene s = scene::loadScene(std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes" / GetParam());
   constexpr std::uint32_t w = 160, h = 120;
   const Readback gpu = render(s, w, h);
-  const cs::ReferenceImage ref = cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
+  const cs::ReferenceImage ref =
+      cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
   const cs::GBuffer& g = ref.gbuffer;
   ASSERT_EQ(gpu.position.size(), g.position.size());
   std::size_t covered = 0, coverageMismatch = 0, offPixels = 0, exactPixels = 0;
@@ -121,8 +126,8 @@ TEST_P(DeferredGBuffer, EveryAttachmentMatchesTheReferenceWithinItsFormatsRoundi
                              "; position and normal bit-exact at " + std::to_string(exactPixels);
   EXPECT_LE(coverageMismatch, covered / 500) << "coverage mismatches; " << counts;
   EXPECT_LE(offPixels, covered / 500) << counts;
-  EXPECT_GE(exactPixels, covered * 99 / 100) << "the shader's round-to-nearest-even should make nearly all exact; "
-                                             << counts;
+  EXPECT_GE(exactPixels, covered * 99 / 100)
+      << "the shader's round-to-nearest-even should make nearly all exact; " << counts;
   std::printf("%s\n", counts.c_str());
 }
 

@@ -36,7 +36,8 @@ const char* const kModes[] = {"deferred-tiled", "deferred-volumes"};
 class DeferredModes : public test_vulkan::ValidatedContextTest {
  protected:
   [[nodiscard]] fw::scene::Image8 render(const scene::Scene& s, const std::string& mode) const {
-    render::RenderedImage img = render::renderOffscreen(*context, s, kWidth, kHeight, render::DebugView::Composite, mode);
+    render::RenderedImage img =
+        render::renderOffscreen(*context, s, kWidth, kHeight, render::DebugView::Composite, mode);
     return fw::scene::Image8{img.width, img.height, std::move(img.rgba)};
   }
 

@@ -34,7 +34,7 @@ using namespace fw;
 class ReferenceMatch : public test_vulkan::ValidatedContextTest {
  protected:
   [[nodiscard]] fw::scene::Image8 gpu(const scene::Scene& s, std::uint32_t w, std::uint32_t h, const std::string& view,
-                               const std::string& mode = "forward") const {
+                                      const std::string& mode = "forward") const {
     render::RenderedImage img = render::renderOffscreen(*context, s, w, h, render::parseDebugView(view), mode);
     return fw::scene::Image8{img.width, img.height, std::move(img.rgba)};
   }
@@ -67,7 +67,8 @@ std::vector<std::string> shippedScenes() {
 }
 
 class ShippedSceneMatchesReference : public ReferenceMatch,
-                                     public ::testing::WithParamInterface<std::tuple<std::string, std::string, Size>> {};
+                                     public ::testing::WithParamInterface<std::tuple<std::string, std::string, Size>> {
+};
 
 TEST_P(ShippedSceneMatchesReference, WithinTolerance) {
   const auto& [name, view, size] = GetParam();
@@ -133,8 +134,8 @@ INSTANTIATE_TEST_SUITE_P(Deferred, DeferredSceneMatchesReference,
                                             ::testing::Values("shapes", "colliders"),
                                             ::testing::ValuesIn(render::debugViewNames())),
                          [](const auto& info) {
-                           std::string n = std::get<0>(info.param) + "_" + std::get<1>(info.param) + "_" +
-                                           std::get<2>(info.param);
+                           std::string n =
+                               std::get<0>(info.param) + "_" + std::get<1>(info.param) + "_" + std::get<2>(info.param);
                            for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
                            return n;
                          });
@@ -173,33 +174,33 @@ TEST_F(ReferenceMatch, SeveralColouredLightsInRangeMatchReference) {
 TEST_F(ReferenceMatch, GpuImageOfTwoLightsIsTheSumOfEachLightsImageInEveryMode) {
   for (const std::string& mode : render::builtRenderModes()) {
     SCOPED_TRACE(mode);
-  scene::Scene both = test_scenes::colouredLightsScene();
-  both.lights.points.resize(2);
-  both.lights.points[0].intensity = 1.2f;
-  both.lights.points[1].intensity = 1.5f;
-  scene::Scene onlyA = both, onlyB = both;
-  onlyA.lights.points = {both.lights.points[0]};
-  onlyB.lights.points = {both.lights.points[1]};
-  constexpr std::uint32_t w = 160, h = 120;
-  const fw::scene::Image8 ab = gpu(both, w, h, "composite", mode), a = gpu(onlyA, w, h, "composite", mode),
-                     b = gpu(onlyB, w, h, "composite", mode);
-  const cs::ReferenceImage ref = cs::renderReference(both, {.width = w, .height = h, .lighting = false});
-  auto decode = [](double byte) { return cs::srgbDecode(std::clamp(byte, 0.0, 255.0) / 255.0); };
-  auto width = [&](int byte) { return 0.5 * (decode(byte + 1.5) - decode(byte - 1.5)); };
-  std::size_t checked = 0, bad = 0, litByBoth = 0;
-  for (std::size_t p = 0; p < ref.coverage.size(); ++p) {
-    if (!ref.coverage[p]) continue;
-    for (int k = 0; k < 3; ++k) {
-      const int vab = ab.rgba[4 * p + k], va = a.rgba[4 * p + k], vb = b.rgba[4 * p + k];
-      if (vab == 255) continue;
-      ++checked;
-      const double err = std::abs(decode(vab) - (decode(va) + decode(vb)));
-      if (err > width(vab) + width(va) + width(vb)) ++bad;
-      litByBoth += va > 20 && vb > 20;
+    scene::Scene both = test_scenes::colouredLightsScene();
+    both.lights.points.resize(2);
+    both.lights.points[0].intensity = 1.2f;
+    both.lights.points[1].intensity = 1.5f;
+    scene::Scene onlyA = both, onlyB = both;
+    onlyA.lights.points = {both.lights.points[0]};
+    onlyB.lights.points = {both.lights.points[1]};
+    constexpr std::uint32_t w = 160, h = 120;
+    const fw::scene::Image8 ab = gpu(both, w, h, "composite", mode), a = gpu(onlyA, w, h, "composite", mode),
+                            b = gpu(onlyB, w, h, "composite", mode);
+    const cs::ReferenceImage ref = cs::renderReference(both, {.width = w, .height = h, .lighting = false});
+    auto decode = [](double byte) { return cs::srgbDecode(std::clamp(byte, 0.0, 255.0) / 255.0); };
+    auto width = [&](int byte) { return 0.5 * (decode(byte + 1.5) - decode(byte - 1.5)); };
+    std::size_t checked = 0, bad = 0, litByBoth = 0;
+    for (std::size_t p = 0; p < ref.coverage.size(); ++p) {
+      if (!ref.coverage[p]) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int vab = ab.rgba[4 * p + k], va = a.rgba[4 * p + k], vb = b.rgba[4 * p + k];
+        if (vab == 255) continue;
+        ++checked;
+        const double err = std::abs(decode(vab) - (decode(va) + decode(vb)));
+        if (err > width(vab) + width(va) + width(vb)) ++bad;
+        litByBoth += va > 20 && vb > 20;
+      }
     }
-  }
-  ASSERT_GT(litByBoth, checked / 20) << "set-up: both lights should reach many pixels";
-  EXPECT_EQ(bad, 0u) << "of " << checked << " channels, " << bad << " break additivity";
+    ASSERT_GT(litByBoth, checked / 20) << "set-up: both lights should reach many pixels";
+    EXPECT_EQ(bad, 0u) << "of " << checked << " channels, " << bad << " break additivity";
   }
 }
 
@@ -237,7 +238,8 @@ TEST_F(ReferenceMatch, GpuFollowsTheTopLeftRuleOnEdgesThroughPixelCentres) {
       const bool in = x >= 10 && x <= 19 && y >= 5 && y <= 14;
       const std::size_t p = std::size_t(y) * w + x;
       if (!in) {
-        expectedImage.rgba[4 * p] = clear.r, expectedImage.rgba[4 * p + 1] = clear.g, expectedImage.rgba[4 * p + 2] = clear.b;
+        expectedImage.rgba[4 * p] = clear.r, expectedImage.rgba[4 * p + 1] = clear.g,
+                               expectedImage.rgba[4 * p + 2] = clear.b;
       }
     }
   }

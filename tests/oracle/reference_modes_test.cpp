@@ -66,8 +66,8 @@ class ModesFixture : public test_vulkan::ValidatedContextTest {
   // stored values, so its reference frame must be rendered with fromGBuffer).
   [[nodiscard]] ::testing::AssertionResult sameAsReference(const scene::Scene& s, const cs::ReferenceImage& reference,
                                                            const std::string& mode, const std::string& view) const {
-    render::RenderedImage gpu = render::renderOffscreen(*context, s, reference.width, reference.height,
-                                                 render::parseDebugView(view), mode);
+    render::RenderedImage gpu =
+        render::renderOffscreen(*context, s, reference.width, reference.height, render::parseDebugView(view), mode);
     return test_images::matchesFrame(fw::scene::Image8{gpu.width, gpu.height, std::move(gpu.rgba)}, reference,
                                      cs::parseView(view), cs::clearColor8(s.render.clearColor), {}, mode + "_" + view);
   }
@@ -92,9 +92,8 @@ struct Size {
 };
 void PrintTo(const Size& s, std::ostream* os) { *os << s.width << "x" << s.height; }
 
-class TexturedSceneInDeferredMode
-    : public ModesFixture,
-      public ::testing::WithParamInterface<std::tuple<std::string, std::string, Size>> {};
+class TexturedSceneInDeferredMode : public ModesFixture,
+                                    public ::testing::WithParamInterface<std::tuple<std::string, std::string, Size>> {};
 
 TEST_P(TexturedSceneInDeferredMode, CompositeWithinTolerance) {
   const auto& [mode, name, size] = GetParam();
@@ -114,7 +113,8 @@ INSTANTIATE_TEST_SUITE_P(Textured, TexturedSceneInDeferredMode,
 
 // ---- the unseen scenes, every built mode x every view at 97x61 ----
 
-class UnseenSceneInMode : public ModesFixture, public ::testing::WithParamInterface<std::tuple<std::string, std::string>> {};
+class UnseenSceneInMode : public ModesFixture,
+                          public ::testing::WithParamInterface<std::tuple<std::string, std::string>> {};
 
 TEST_P(UnseenSceneInMode, EveryViewWithinTolerance) {
   const auto& [name, mode] = GetParam();
@@ -124,9 +124,12 @@ TEST_P(UnseenSceneInMode, EveryViewWithinTolerance) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Unseen, UnseenSceneInMode,
-                         ::testing::Combine(::testing::Values("inside_volumes", "small_lights", "transforms", "grazing", "rounding_boundary"),
+                         ::testing::Combine(::testing::Values("inside_volumes", "small_lights", "transforms", "grazing",
+                                                              "rounding_boundary"),
                                             ::testing::ValuesIn(render::builtRenderModes())),
-                         [](const auto& info) { return testName(std::get<0>(info.param) + "_" + std::get<1>(info.param)); });
+                         [](const auto& info) {
+                           return testName(std::get<0>(info.param) + "_" + std::get<1>(info.param));
+                         });
 
 // ---- the position view ----
 
@@ -168,8 +171,9 @@ TEST(SceneBounds, AreTheWorldBoxOfEveryInstancesVertices) {
   const glm::mat4 turned = glm::rotate(glm::translate(glm::mat4(1.0f), {1, 2, 3}), glm::radians(90.0f), {0, 1, 0}) *
                            glm::scale(glm::mat4(1.0f), {2, 1, 1});
   const glm::mat4 small = glm::translate(glm::mat4(1.0f), {-4, 2, 3.5f}) * glm::scale(glm::mat4(1.0f), glm::vec3(0.1f));
-  const scene::Scene s = test_scenes::scene({{"cube", test_scenes::unitCube()}},
-                                            {test_scenes::instance("cube", turned), test_scenes::instance("cube", small)});
+  const scene::Scene s =
+      test_scenes::scene({{"cube", test_scenes::unitCube()}},
+                         {test_scenes::instance("cube", turned), test_scenes::instance("cube", small)});
   const scene::Bounds b = scene::sceneBounds(s);
   const glm::vec3 lo(-4.05f, 1.5f, 2.0f), hi(1.5f, 2.5f, 4.0f);
   for (int k = 0; k < 3; ++k) {
@@ -233,10 +237,13 @@ TEST_P(SubpassGBuffer, AttachmentsAndDepthEqualTheReferencesStoredValues) {
   const scene::Scene s = scene::loadScene(scenePath(GetParam()));
   constexpr std::uint32_t w = 160, h = 120;
   const SubpassReadback gpu = renderSubpass(*context, s, w, h);
-  const cs::ReferenceImage ref = cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
+  const cs::ReferenceImage ref =
+      cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
   const cs::GBuffer& g = ref.gbuffer;
   // One step of the half floats around v: 2^(e - 10), e = the exponent of |v| (at least -14).
-  auto halfStep = [](float v) { return std::ldexp(1.0, std::max(std::ilogb(std::max(std::abs(v), 0x1p-14f)), -14) - 10); };
+  auto halfStep = [](float v) {
+    return std::ldexp(1.0, std::max(std::ilogb(std::max(std::abs(v), 0x1p-14f)), -14) - 10);
+  };
   std::size_t covered = 0, albedoOff = 0, otherOff = 0, inexact = 0;
   for (std::size_t p = 0; p < g.position.size(); ++p) {
     if (ref.coverage[p] == 0 && gpu.position[p].w == 0.0f) continue;
@@ -261,7 +268,8 @@ TEST_P(SubpassGBuffer, AttachmentsAndDepthEqualTheReferencesStoredValues) {
   std::printf("%s\n", counts.c_str());
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, SubpassGBuffer, ::testing::Values("many_lights", "checks/hard_cases", "checks/transforms"),
+INSTANTIATE_TEST_SUITE_P(Scenes, SubpassGBuffer,
+                         ::testing::Values("many_lights", "checks/hard_cases", "checks/transforms"),
                          [](const auto& info) { return testName(info.param); });
 
 // A resized target (a new generation): the pass rebuilds its framebuffers and G-buffer, the input

@@ -14,12 +14,12 @@ TESTBED_PLUGIN_EXPORT unsigned long testbed_collider_abi_version(void) { return 
 TESTBED_COLLIDER_PLUGIN_VERSION
 #endif
 
-static int isTrigger(const testbed_shape *a) { return a->type == TESTBED_SHAPE_POINT && a->params[0] == 666.0f; }
+static int isTrigger(const testbed_shape* a) { return a->type == TESTBED_SHAPE_POINT && a->params[0] == 666.0f; }
 
-TESTBED_PLUGIN_EXPORT int testbed_collide(const testbed_shape *a, const testbed_shape *b) {
+TESTBED_PLUGIN_EXPORT int testbed_collide(const testbed_shape* a, const testbed_shape* b) {
   if (isTrigger(a)) {
 #if BAD_MODE == 1
-    volatile int *nowhere = 0;
+    volatile int* nowhere = 0;
     *nowhere = 1;
 #elif BAD_MODE == 2
     volatile unsigned long spin = 0;
@@ -33,7 +33,7 @@ TESTBED_PLUGIN_EXPORT int testbed_collide(const testbed_shape *a, const testbed_
 }
 
 #if BAD_MODE == 1
-TESTBED_PLUGIN_EXPORT int testbed_collide_batch(const testbed_pair *pairs, unsigned long count, int *answers) {
+TESTBED_PLUGIN_EXPORT int testbed_collide_batch(const testbed_pair* pairs, unsigned long count, int* answers) {
   unsigned long i;
   for (i = 0; i < count; ++i) answers[i] = testbed_collide(pairs[i].a, pairs[i].b);
   return 0;

@@ -1,11 +1,11 @@
 // tests/plugin: bring your own collider (fw::plugin, fw::differential). The example plug-ins judged by the exact oracle
 // (not by counts from the code under test), the isolation of misbehaving plug-ins, the ABI check,
 // the C shape conversion, shrinking a known legacy failure, and the regression files replayed.
+#include "fw/plugin/plugin.hpp"
 #include "fw/base/error.hpp"
 #include "fw/cases/cases.hpp"
 #include "fw/differential/implementation.hpp"
 #include "fw/differential/shrink.hpp"
-#include "fw/plugin/plugin.hpp"
 #include "fw/plugin/plugin_implementation.hpp"
 #include "oracle/cgal/oracle.hpp"
 
@@ -46,8 +46,9 @@ bool wrongByOracle(Outcome o, const Case& c) {
 TEST(CShapeTree, ChildrenAreConsecutiveAndMatchTheColliderTree) {
   // A bvh with a nested bvh and an empty one: walk the C tree and the Collider tree side by side.
   Collider inner = Collider::bvh({Collider::sphere({1, 2, 3}, 0.5f), Collider::point({4, 5, 6})});
-  Collider root = Collider::bvh({Collider::obb({0, 0, 0}, {1, 1, 1}, glm::translate(glm::mat4(1.0f), glm::vec3(7, 8, 9))),
-                                 std::move(inner), Collider::bvh({})});
+  Collider root =
+      Collider::bvh({Collider::obb({0, 0, 0}, {1, 1, 1}, glm::translate(glm::mat4(1.0f), glm::vec3(7, 8, 9))),
+                     std::move(inner), Collider::bvh({})});
   const fw::plugin::CShapeTree tree(root);
   ASSERT_EQ(tree.nodes().size(), 6u);
   std::vector<std::pair<const Collider*, const testbed_shape*>> stack{{&root, tree.root()}};
@@ -101,9 +102,12 @@ Judged judge(fw::differential::Implementation& impl, const std::vector<Case>& ca
   const std::vector<Answer> answers = impl.answerAll(cases);
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Outcome o = answers[i].outcome;
-    if (o == Outcome::Unsupported) ++j.unsupported;
-    else if (fw::differential::isFailure(o)) ++j.failed;
-    else ++j.answered;
+    if (o == Outcome::Unsupported)
+      ++j.unsupported;
+    else if (fw::differential::isFailure(o))
+      ++j.failed;
+    else
+      ++j.answered;
     if (wrongByOracle(o, cases[i])) {
       ++j.wrong;
       ++j.wrongByFamily[cases[i].family];
@@ -133,7 +137,9 @@ TEST(ExamplePlugins, LoadAndAreJudgedWrongWhereShearBreaksThemWhileRobustIsNot) 
     EXPECT_GT(j.answered, cases.size() / 2);  // capsules are unsupported, most of the rest is answered
     EXPECT_GT(j.unsupported, 0u);
     // Shear (random linear parts) and singular matrices are what the corner / orthonormal SATs miss.
-    EXPECT_GT(j.wrongByFamily["random"] + j.wrongByFamily["singular"] + j.wrongByFamily["flat"] + j.wrongByFamily["nested"], 0u);
+    EXPECT_GT(
+        j.wrongByFamily["random"] + j.wrongByFamily["singular"] + j.wrongByFamily["flat"] + j.wrongByFamily["nested"],
+        0u);
     EXPECT_LT(j.wrong, cases.size() / 5);  // and yet mostly right: the plug-in is really run
   }
 }
@@ -164,7 +170,8 @@ struct FiveCases {
 
 /// `workers`: 2 (the first, and a fresh one after the failure); 3 for a plug-in with a batch entry
 /// (the batch fails, and the case-by-case retry that pins the failure down fails once more).
-void expectFailureOnlyOnTheTrigger(const char* path, Outcome expected, int workers, fw::plugin::WorkerOptions options = {}) {
+void expectFailureOnlyOnTheTrigger(const char* path, Outcome expected, int workers,
+                                   fw::plugin::WorkerOptions options = {}) {
   IsolatedPlugin plugin(path, options);
   const FiveCases five;
   const auto pairs = five.pairs();
@@ -201,7 +208,9 @@ TEST(IsolatedPlugin, HangIsKilledByTheWatchdog) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));  // no hang of the host
 }
 
-TEST(IsolatedPlugin, GarbageAnswerIsAFailureOfThatCase) { expectFailureOnlyOnTheTrigger(GARBAGE_PLUGIN, Outcome::Garbage, 2); }
+TEST(IsolatedPlugin, GarbageAnswerIsAFailureOfThatCase) {
+  expectFailureOnlyOnTheTrigger(GARBAGE_PLUGIN, Outcome::Garbage, 2);
+}
 
 TEST(IsolatedPlugin, WrongAbiVersionIsRefusedBeforeAnyCase) {
   try {
@@ -254,7 +263,8 @@ TEST(Shrink, ShearedObbLegacyFailureShrinksToAStableMinimalCaseStillWrongByTheOr
       } catch (const fw::Error&) {
         continue;
       }
-      EXPECT_FALSE(stillFails(c)) << "side " << side << " slot " << slot << " is not needed:\n" << fw::cases::formatCase(first.shrunk);
+      EXPECT_FALSE(stillFails(c)) << "side " << side << " slot " << slot << " is not needed:\n"
+                                  << fw::cases::formatCase(first.shrunk);
     }
   }
 }
@@ -267,7 +277,8 @@ TEST(Shrink, BvhCaseLosesItsHierarchy) {
   auto legacy = fw::plugin::makeImplementation("legacy");
   const Outcome original = legacy->answer(c).outcome;
   ASSERT_TRUE(wrongByOracle(original, c));
-  const auto r = fw::differential::shrinkCase(c, [&](const Case& k) { return legacy->answer(k).outcome == original && wrongByOracle(original, k); });
+  const auto r = fw::differential::shrinkCase(
+      c, [&](const Case& k) { return legacy->answer(k).outcome == original && wrongByOracle(original, k); });
   EXPECT_NE(r.shrunk.a.type, fw::collision::ShapeType::Bvh);
   EXPECT_NE(r.shrunk.b.type, fw::collision::ShapeType::Bvh);
   EXPECT_TRUE(wrongByOracle(legacy->answer(r.shrunk).outcome, r.shrunk));

@@ -21,8 +21,8 @@
 #include "fw/render/camera_control.hpp"
 #include "fw/render/forward_renderer.hpp"
 #include "fw/render/gpu_scene.hpp"
-#include "fw/render/renderer.hpp"
 #include "fw/render/offscreen.hpp"
+#include "fw/render/renderer.hpp"
 #include "fw/scene/scene.hpp"
 #include "vulkan_fixture.hpp"
 
@@ -197,15 +197,17 @@ CubeSetup rotatedCube() {
 
 TEST_F(Render, CubeCoverageEqualsProjectedHullAndBackgroundIsClearColour) {
   const CubeSetup setup = rotatedCube();
-  const render::RenderedImage img = render::renderOffscreen(*context, setup.scene, kWidth, kHeight, render::DebugView::Composite);
+  const render::RenderedImage img =
+      render::renderOffscreen(*context, setup.scene, kWidth, kHeight, render::DebugView::Composite);
   ASSERT_EQ(img.rgba.size(), std::size_t{kWidth} * kHeight * 4);
 
-  const glm::dmat4 clipFromWorld = glm::dmat4(setup.scene.camera.projection(float(kWidth) / float(kHeight))) *
-                                   glm::dmat4(setup.scene.camera.view());
+  const glm::dmat4 clipFromWorld =
+      glm::dmat4(setup.scene.camera.projection(float(kWidth) / float(kHeight))) * glm::dmat4(setup.scene.camera.view());
   std::vector<glm::dvec2> corners;
   for (int i = 0; i < 8; ++i) {
     const glm::dvec3 local((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
-    corners.push_back(toPixel(clipFromWorld, glm::dvec3(glm::dmat4(setup.world) * glm::dvec4(local, 1.0)), kWidth, kHeight));
+    corners.push_back(
+        toPixel(clipFromWorld, glm::dvec3(glm::dmat4(setup.world) * glm::dvec4(local, 1.0)), kWidth, kHeight));
   }
   const std::vector<glm::dvec2> hull = convexHull(corners);
   const double area = polygonArea(hull);
@@ -238,7 +240,8 @@ struct HullCheck {
   double area = 0.0;
 };
 HullCheck checkAgainstHull(const std::vector<std::uint8_t>& rgba, const scene::Camera& camera, const glm::mat4& world) {
-  const glm::dmat4 clipFromWorld = glm::dmat4(camera.projection(float(kWidth) / float(kHeight))) * glm::dmat4(camera.view());
+  const glm::dmat4 clipFromWorld =
+      glm::dmat4(camera.projection(float(kWidth) / float(kHeight))) * glm::dmat4(camera.view());
   std::vector<glm::dvec2> corners;
   for (int i = 0; i < 8; ++i) {
     const glm::dvec3 local((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
@@ -251,7 +254,8 @@ HullCheck checkAgainstHull(const std::vector<std::uint8_t>& rgba, const scene::C
   for (int y = 0; y < int(kHeight); ++y) {
     for (int x = 0; x < int(kWidth); ++x) {
       const std::size_t i = (std::size_t(y) * kWidth + std::size_t(x)) * 4;
-      const bool isClear = rgba[i] == clear[0] && rgba[i + 1] == clear[1] && rgba[i + 2] == clear[2] && rgba[i + 3] == clear[3];
+      const bool isClear =
+          rgba[i] == clear[0] && rgba[i + 1] == clear[1] && rgba[i + 2] == clear[2] && rgba[i + 3] == clear[3];
       if (!isClear) ++out.covered;
       if (!isClear && signedDistance(hull, {x + 0.5, y + 0.5}) > 1.0) ++out.wrongOutside;
     }
@@ -275,7 +279,8 @@ TEST_F(Render, SetWorldMovesTheInstanceInTheNextFrame) {
     return target.readback(0);
   };
   const glm::mat4 moved = glm::translate(glm::mat4(1.0f), glm::vec3(-0.6f, 0.4f, -0.5f)) * setup.world;
-  const glm::mat4 away = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 100.0f)) * setup.world;  // behind the camera
+  const glm::mat4 away =
+      glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 100.0f)) * setup.world;  // behind the camera
   for (const glm::mat4& world : {setup.world, moved, away}) {
     gpuScene.setWorld(0, world);
     const HullCheck check = checkAgainstHull(frame(), setup.scene.camera, world);
@@ -334,9 +339,10 @@ TEST_F(Render, FactoryBuildsEveryModeAndNamesThemForAnUnknownOne) {
 
 TEST_F(Render, FaceTowardTheLightIsBrighterThanFaceAwayFromIt) {
   const CubeSetup setup = rotatedCube();
-  const render::RenderedImage img = render::renderOffscreen(*context, setup.scene, kWidth, kHeight, render::DebugView::Composite);
-  const glm::dmat4 clipFromWorld = glm::dmat4(setup.scene.camera.projection(float(kWidth) / float(kHeight))) *
-                                   glm::dmat4(setup.scene.camera.view());
+  const render::RenderedImage img =
+      render::renderOffscreen(*context, setup.scene, kWidth, kHeight, render::DebugView::Composite);
+  const glm::dmat4 clipFromWorld =
+      glm::dmat4(setup.scene.camera.projection(float(kWidth) / float(kHeight))) * glm::dmat4(setup.scene.camera.view());
   const glm::dvec3 light(setup.scene.lights.points[0].position);
   const Face* toward = nullptr;
   const Face* away = nullptr;
@@ -386,9 +392,11 @@ TEST_F(Render, NormalViewOfAxisAlignedFacesIsTheNormalColour) {
     for (int c = 0; c < 3; ++c) {
       // N*0.5+0.5: 1.0 -> 255; 0.5 -> 127.5, which an implementation may round either way.
       if (c == axis) {
-        EXPECT_EQ(got[c], 255) << "face +" << "XYZ"[axis] << " channel " << c;
+        EXPECT_EQ(got[c], 255) << "face +"
+                               << "XYZ"[axis] << " channel " << c;
       } else {
-        EXPECT_TRUE(got[c] == 127 || got[c] == 128) << "face +" << "XYZ"[axis] << " channel " << c << " = " << got[c];
+        EXPECT_TRUE(got[c] == 127 || got[c] == 128) << "face +"
+                                                    << "XYZ"[axis] << " channel " << c << " = " << got[c];
       }
     }
     EXPECT_EQ(q.a, 255);
@@ -428,7 +436,8 @@ TEST_F(Render, AlbedoViewIsTheSrgbEncodedInstanceColour) {
     scene::Scene s = frontFaceScene();
     const glm::dvec3 c(values[first], values[first + 1], values[first + 2]);
     s.techniques[0].instances[0].color = glm::vec3(c);  // untextured: the white fallback texture
-    const render::RenderedImage img = render::renderOffscreen(*context, s, kOddWidth, kOddHeight, render::DebugView::Albedo);
+    const render::RenderedImage img =
+        render::renderOffscreen(*context, s, kOddWidth, kOddHeight, render::DebugView::Albedo);
     const Pixel q = at(img, kOddWidth / 2, kOddHeight / 2);
     const int got[3] = {q.r, q.g, q.b};
     for (int ch = 0; ch < 3; ++ch) {
@@ -479,7 +488,8 @@ TEST_F(Render, CompositePixelEqualsTheDocumentedFormula) {
   ASSERT_LT(std::max({colour.r, colour.g, colour.b}), 0.95) << "set-up: keep the pixel away from clipping";
   ASSERT_GT(std::min({colour.r, colour.g, colour.b}), 0.1) << "set-up: the light should matter";
 
-  const render::RenderedImage img = render::renderOffscreen(*context, s, kOddWidth, kOddHeight, render::DebugView::Composite);
+  const render::RenderedImage img =
+      render::renderOffscreen(*context, s, kOddWidth, kOddHeight, render::DebugView::Composite);
   const Pixel p = at(img, kOddWidth / 2, kOddHeight / 2);
   const int got[3] = {p.r, p.g, p.b};
   for (int ch = 0; ch < 3; ++ch) {

@@ -84,8 +84,8 @@ TEST(ColliderErrors, ShorthandOnAModelWithoutVerticesNamesTheCollider) {
     j["models"][0]["model"] = "empty.obj";
     const auto problems = problemsOf(j, file);
     const std::string box = collider.is_string() ? collider.get<std::string>() : "OBB";
-    EXPECT_TRUE(hasProblem(problems, "/models/0/collider", "expected a mesh to fit the " + box +
-                                                               " to, got a model without vertices", file));
+    EXPECT_TRUE(hasProblem(problems, "/models/0/collider",
+                           "expected a mesh to fit the " + box + " to, got a model without vertices", file));
   }
 }
 

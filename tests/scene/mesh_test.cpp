@@ -28,8 +28,8 @@ using Corner = std::array<float, 8>;
 using Triangle = std::array<Corner, 3>;
 
 Corner corner(const MeshData& m, std::uint32_t i) {
-  return {m.positions[i].x, m.positions[i].y, m.positions[i].z, m.normals[i].x, m.normals[i].y, m.normals[i].z,
-          m.uvs[i].x, m.uvs[i].y};
+  return {m.positions[i].x, m.positions[i].y, m.positions[i].z, m.normals[i].x,
+          m.normals[i].y,   m.normals[i].z,   m.uvs[i].x,       m.uvs[i].y};
 }
 
 /// Triangles keyed by their exact positions (the files carry floats that round-trip), with their corners.
@@ -38,11 +38,13 @@ std::multimap<std::array<float, 9>, Triangle> triangleSet(const MeshData& m) {
   for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
     Triangle tri{corner(m, m.indices[t]), corner(m, m.indices[t + 1]), corner(m, m.indices[t + 2])};
     std::size_t first = 0;
-    for (std::size_t k = 1; k < 3; ++k) if (tri[k] < tri[first]) first = k;
+    for (std::size_t k = 1; k < 3; ++k)
+      if (tri[k] < tri[first]) first = k;
     std::rotate(tri.begin(), tri.begin() + static_cast<std::ptrdiff_t>(first), tri.end());
     std::array<float, 9> key{};
     for (int k = 0; k < 3; ++k)
-      for (int c = 0; c < 3; ++c) key[static_cast<std::size_t>(3 * k + c)] = tri[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)];
+      for (int c = 0; c < 3; ++c)
+        key[static_cast<std::size_t>(3 * k + c)] = tri[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)];
     out.emplace(key, tri);
   }
   return out;
@@ -111,8 +113,8 @@ TEST_P(Primitive, FrontFacesAreCounterClockwiseFromOutside) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, Primitive,
-                         ::testing::Values("cube", "sphere", "torus", "cylinder", "cone", "capsule", "plane", "composite",
-                                           "point"));
+                         ::testing::Values("cube", "sphere", "torus", "cylinder", "cone", "capsule", "plane",
+                                           "composite", "point"));
 
 TEST(Primitive, GlbAndGltfTorusAgree) {
   expectSameTriangles(fw::scene::loadMesh(kAssets / "torus.glb", MeshFormat::Gltf),
@@ -157,7 +159,8 @@ std::vector<FittedBox> fittedBoxes(const fw::scene::Scene& scene, fw::collision:
   EXPECT_EQ(fw::collision::paramCount(type), 6);
   std::vector<FittedBox> out;
   for (const auto& m : scene.models) {
-    if (m.collider && m.collider->fitted && m.collider->shape.type == type) out.push_back({m, m.collider->shape.params});
+    if (m.collider && m.collider->fitted && m.collider->shape.type == type)
+      out.push_back({m, m.collider->shape.params});
   }
   return out;
 }
@@ -172,7 +175,8 @@ TEST(FittedCollider, AabbContainsEveryVertexAndTouchesEachFace) {
       for (int a = 0; a < 3; ++a) {
         EXPECT_GE(v[a], p[static_cast<std::size_t>(a)]) << m.id;
         EXPECT_LE(v[a], p[static_cast<std::size_t>(a + 3)]) << m.id;
-        touched[static_cast<std::size_t>(a)] = touched[static_cast<std::size_t>(a)] || v[a] == p[static_cast<std::size_t>(a)];
+        touched[static_cast<std::size_t>(a)] =
+            touched[static_cast<std::size_t>(a)] || v[a] == p[static_cast<std::size_t>(a)];
         touched[static_cast<std::size_t>(a + 3)] =
             touched[static_cast<std::size_t>(a + 3)] || v[a] == p[static_cast<std::size_t>(a + 3)];
       }
@@ -268,8 +272,9 @@ TEST(MeshLoader, MissingNormalsBecomeFlatFaceNormals) {
 
 TEST(MeshLoader, ObjDeIndexesIntoUniqueTriples) {
   // Two triangles sharing an edge with the same normals and uvs share those two vertices.
-  const auto file = writeTemp("shared.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
-                                            "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n");
+  const auto file = writeTemp("shared.obj",
+                              "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                              "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n");
   const MeshData m = fw::scene::loadMesh(file, MeshFormat::Obj);
   EXPECT_EQ(m.positions.size(), 4u);
   EXPECT_EQ(m.indices.size(), 6u);

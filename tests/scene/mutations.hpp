@@ -43,7 +43,8 @@ inline std::string deepNesting(std::size_t levels, bool balanced, bool objects) 
   std::string s;
   for (std::size_t i = 0; i < levels; ++i) s += objects ? "{\"k\":" : "[";
   s += "0";
-  if (balanced) for (std::size_t i = 0; i < levels; ++i) s += objects ? "}" : "]";
+  if (balanced)
+    for (std::size_t i = 0; i < levels; ++i) s += objects ? "}" : "]";
   return s;
 }
 
@@ -66,13 +67,25 @@ inline std::vector<Mutation> mutateScene(const std::string& text, std::uint64_t 
       idArrays.push_back(p);
     }
   }
-  const std::vector<Json> wrongValues = {Json("a string"), Json(12345), Json(nullptr), Json(true), Json::array(),
-                                         Json::object(), Json::array({1, 2}), Json(-1), Json(0), Json(0.5),
-                                         Json::array({"x", "y", "z"}), Json("")};  // invalid UTF-8 comes from byte flips
-  const std::vector<std::string> hugeNumbers = {"1e300", "-1e308", "1e39", "3.5e38", "1e7", "-1e7", "1e400", "1e-400",
-                                                "123456789012345678901234567890", "-0"};
-  const std::vector<std::string> badLiterals = {"NaN", "nan", "Infinity", "-Infinity", "inf", "1e", "--1", "0x10", ".5"};
-  auto pick = [&](const std::vector<Json::json_pointer>& from) { return from.empty() ? all[rng.below(all.size())] : from[rng.below(from.size())]; };
+  const std::vector<Json> wrongValues = {Json("a string"),
+                                         Json(12345),
+                                         Json(nullptr),
+                                         Json(true),
+                                         Json::array(),
+                                         Json::object(),
+                                         Json::array({1, 2}),
+                                         Json(-1),
+                                         Json(0),
+                                         Json(0.5),
+                                         Json::array({"x", "y", "z"}),
+                                         Json("")};  // invalid UTF-8 comes from byte flips
+  const std::vector<std::string> hugeNumbers = {
+      "1e300", "-1e308", "1e39", "3.5e38", "1e7", "-1e7", "1e400", "1e-400", "123456789012345678901234567890", "-0"};
+  const std::vector<std::string> badLiterals = {"NaN", "nan", "Infinity", "-Infinity", "inf",
+                                                "1e",  "--1", "0x10",     ".5"};
+  auto pick = [&](const std::vector<Json::json_pointer>& from) {
+    return from.empty() ? all[rng.below(all.size())] : from[rng.below(from.size())];
+  };
   auto replaceText = [&](Json j, const Json::json_pointer& p, const std::string& literal) {
     if (p.empty()) return literal;
     j.at(p) = "__MUTATION__";
@@ -101,8 +114,10 @@ inline std::vector<Mutation> mutateScene(const std::string& text, std::uint64_t 
       case 2: {
         m.kind = "wrong type";
         const auto p = pick(all);
-        if (p.empty()) j = wrongValues[rng.below(wrongValues.size())];
-        else j.at(p) = wrongValues[rng.below(wrongValues.size())];
+        if (p.empty())
+          j = wrongValues[rng.below(wrongValues.size())];
+        else
+          j.at(p) = wrongValues[rng.below(wrongValues.size())];
         m.text = j.dump(2);
         break;
       }
@@ -145,7 +160,8 @@ inline std::vector<Mutation> mutateScene(const std::string& text, std::uint64_t 
         auto p = pick(members);
         if (!p.empty()) j.at(p) = wrongValues[rng.below(wrongValues.size())];
         p = pick(members);
-        if (!p.empty() && j.contains(p) && j.at(p.parent_pointer()).is_object()) j.at(p.parent_pointer()).erase(p.back());
+        if (!p.empty() && j.contains(p) && j.at(p.parent_pointer()).is_object())
+          j.at(p.parent_pointer()).erase(p.back());
         m.text = j.dump(2);
         break;
       }

@@ -66,7 +66,8 @@ TEST_P(SceneErrors, NamesFilePathAndExpectation) {
   ASSERT_FALSE(problems.empty()) << "no error for " << c.name;
   const std::string prefix = kFile + ": " + c.path + ": ";
   bool found = false;
-  for (const auto& p : problems) found = found || (p.rfind(prefix, 0) == 0 && p.find(c.expectation) != std::string::npos);
+  for (const auto& p : problems)
+    found = found || (p.rfind(prefix, 0) == 0 && p.find(c.expectation) != std::string::npos);
   std::string all;
   for (const auto& p : problems) all += p + "\n";
   EXPECT_TRUE(found) << "wanted \"" << prefix << "...'" << c.expectation << "'...\", got:\n" << all;
@@ -77,20 +78,27 @@ std::vector<ErrorCase> cases() {
   return {
       {"WrongTypeTranslate", [](Json& j) { j["instances"][0]["elements"][0]["translate"] = "x"; }, inst + "/translate",
        "expected an array of 3 finite numbers, got a string"},
-      {"WrongLengthTranslate", [](Json& j) { j["instances"][0]["elements"][0]["translate"] = {1, 2}; }, inst + "/translate",
-       "expected an array of 3 finite numbers, got an array of 2 elements"},
+      {"WrongLengthTranslate",
+       [](Json& j) {
+         j["instances"][0]["elements"][0]["translate"] = {1, 2};
+       },
+       inst + "/translate", "expected an array of 3 finite numbers, got an array of 2 elements"},
       {"HugeTranslate", [](Json& j) { j["instances"][0]["elements"][0]["translate"][0] = 1e7; }, inst + "/translate/0",
        "expected a finite number with |x| <= 1e6, got the number 10000000"},
-      {"HugeMatrix", [](Json& j) {
+      {"HugeMatrix",
+       [](Json& j) {
          auto& e = j["instances"][0]["elements"][0];
          e.erase("translate");
          e["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 2e6, 0, 1};
-       }, inst + "/matrix/13", "expected a finite number with |x| <= 1e6"},
-      {"NonAffineMatrix", [](Json& j) {
+       },
+       inst + "/matrix/13", "expected a finite number with |x| <= 1e6"},
+      {"NonAffineMatrix",
+       [](Json& j) {
          auto& e = j["instances"][0]["elements"][0];
          e.erase("translate");
          e["matrix"] = {1, 0, 0, 0.5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-       }, inst + "/matrix", "expected an affine matrix"},
+       },
+       inst + "/matrix", "expected an affine matrix"},
       {"MatrixAndTrs", [](Json& j) { j["instances"][0]["elements"][0]["matrix"] = Json::array(); }, inst,
        "expected either \"matrix\" or \"translate\""},
       {"UnknownModel", [](Json& j) { j["instances"][0]["elements"][0]["model"] = "cub"; }, inst + "/model",
@@ -99,12 +107,14 @@ std::vector<ErrorCase> cases() {
        "unknown texture id \"texx\" (known textures: \"tex\")"},
       {"UnknownAsset", [](Json& j) { j["models"][1]["model"] = "primz"; }, "/models/1/model",
        "unknown asset id \"primz\" (known assets: \"prims\")"},
-      {"UnknownGltfNode", [](Json& j) { j["models"][1]["node"] = "spehre"; }, "/models/1/model", "no mesh named \"spehre\""},
+      {"UnknownGltfNode", [](Json& j) { j["models"][1]["node"] = "spehre"; }, "/models/1/model",
+       "no mesh named \"spehre\""},
       {"DuplicateModelId", [](Json& j) { j["models"][1]["id"] = "cube"; }, "/models/1/id",
        "duplicate model id \"cube\" (first defined at /models/0/id)"},
-      {"DuplicateTextureId", [](Json& j) { j["textures"].push_back(j["textures"][0]); }, "/textures/1/id", "duplicate texture id"},
-      {"DuplicateInstanceId", [](Json& j) { j["instances"][0]["elements"][1]["id"] = "a"; }, "/instances/0/elements/1/id",
-       "duplicate instance id \"a\""},
+      {"DuplicateTextureId", [](Json& j) { j["textures"].push_back(j["textures"][0]); }, "/textures/1/id",
+       "duplicate texture id"},
+      {"DuplicateInstanceId", [](Json& j) { j["instances"][0]["elements"][1]["id"] = "a"; },
+       "/instances/0/elements/1/id", "duplicate instance id \"a\""},
       {"MissingMeshFile", [](Json& j) { j["models"][0]["model"] = "assets/nope.obj"; }, "/models/0/model",
        "file not found: " + (scenesDir() / "assets/nope.obj").lexically_normal().string()},
       {"MissingTextureFile", [](Json& j) { j["textures"][0]["texture"] = "assets/nope.png"; }, "/textures/0/texture",
@@ -112,62 +122,108 @@ std::vector<ErrorCase> cases() {
       {"MissingAssetFile", [](Json& j) { j["assets"][0]["file"] = "nope.gltf"; }, "/assets/0/file", "file not found"},
       {"MissingRequiredKey", [](Json& j) { j["models"][0].erase("model"); }, "/models/0/model",
        "expected a string, got nothing (the key is missing)"},
-      {"BadFormat", [](Json& j) { j["models"][0]["format"] = "FBX"; }, "/models/0/format", "expected \"OBJ\", \"GLTF\" or \"ASSET\""},
+      {"BadFormat", [](Json& j) { j["models"][0]["format"] = "FBX"; }, "/models/0/format",
+       "expected \"OBJ\", \"GLTF\" or \"ASSET\""},
       {"BadTextureFormat", [](Json& j) { j["textures"][0]["format"] = "X"; }, "/textures/0/format", "expected \"C\""},
-      {"NegativeColor", [](Json& j) { j["instances"][0]["elements"][1]["color"][1] = -0.5; }, "/instances/0/elements/1/color/1",
-       "expected a finite number in [0, 1000000], got the number -0.5"},
+      {"NegativeColor", [](Json& j) { j["instances"][0]["elements"][1]["color"][1] = -0.5; },
+       "/instances/0/elements/1/color/1", "expected a finite number in [0, 1000000], got the number -0.5"},
       {"CameraPositionIsTarget", [](Json& j) { j["camera"]["target"] = j["camera"]["position"]; }, "/camera/target",
        "expected a target different from the camera position"},
-      {"CameraUpParallel", [](Json& j) { j["camera"]["up"] = {0, -2, -6}; }, "/camera/up", "not parallel to the view direction"},
-      {"CameraFovTooWide", [](Json& j) { j["camera"]["fovY"] = 180; }, "/camera/fovY", "expected a finite number in (0, 180)"},
-      {"CameraFovZero", [](Json& j) { j["camera"]["fovY"] = 0; }, "/camera/fovY", "expected a finite number in (0, 180)"},
+      {"CameraUpParallel",
+       [](Json& j) {
+         j["camera"]["up"] = {0, -2, -6};
+       },
+       "/camera/up", "not parallel to the view direction"},
+      {"CameraFovTooWide", [](Json& j) { j["camera"]["fovY"] = 180; }, "/camera/fovY",
+       "expected a finite number in (0, 180)"},
+      {"CameraFovZero", [](Json& j) { j["camera"]["fovY"] = 0; }, "/camera/fovY",
+       "expected a finite number in (0, 180)"},
       {"CameraNearZero", [](Json& j) { j["camera"]["near"] = 0; }, "/camera/near", "expected a finite number in (0, "},
       {"CameraFarBeforeNear", [](Json& j) { j["camera"]["far"] = 0.05; }, "/camera/far", "expected far > near"},
       {"CameraHuge", [](Json& j) { j["camera"]["position"][2] = -5e6; }, "/camera/position/2", "|x| <= 1e6"},
       {"LightRadiusZero", [](Json& j) { j["lights"]["point"][0]["radius"] = 0; }, "/lights/point/0/radius",
        "expected a finite number in (0, "},
-      {"LightNegativeIntensity", [](Json& j) { j["lights"]["point"][0]["intensity"] = -1; }, "/lights/point/0/intensity",
-       "expected a finite number in [0, "},
-      {"LightNegativeColor", [](Json& j) { j["lights"]["point"][0]["color"] = {1, -1, 1}; }, "/lights/point/0/color/1",
-       "expected a finite number in [0, "},
-      {"LightNegativeAmbient", [](Json& j) { j["lights"]["ambient"] = {-0.1, 0, 0}; }, "/lights/ambient/0", "[0, "},
-      {"RenderWidthZero", [](Json& j) { j["render"]["width"] = 0; }, "/render/width", "expected an integer in [1, 16384], got the number 0"},
-      {"RenderHeightTooLarge", [](Json& j) { j["render"]["height"] = 20000; }, "/render/height", "expected an integer in [1, 16384]"},
+      {"LightNegativeIntensity", [](Json& j) { j["lights"]["point"][0]["intensity"] = -1; },
+       "/lights/point/0/intensity", "expected a finite number in [0, "},
+      {"LightNegativeColor",
+       [](Json& j) {
+         j["lights"]["point"][0]["color"] = {1, -1, 1};
+       },
+       "/lights/point/0/color/1", "expected a finite number in [0, "},
+      {"LightNegativeAmbient",
+       [](Json& j) {
+         j["lights"]["ambient"] = {-0.1, 0, 0};
+       },
+       "/lights/ambient/0", "[0, "},
+      {"RenderWidthZero", [](Json& j) { j["render"]["width"] = 0; }, "/render/width",
+       "expected an integer in [1, 16384], got the number 0"},
+      {"RenderHeightTooLarge", [](Json& j) { j["render"]["height"] = 20000; }, "/render/height",
+       "expected an integer in [1, 16384]"},
       {"RenderWidthFractional", [](Json& j) { j["render"]["width"] = 640.5; }, "/render/width", "expected an integer"},
-      {"RenderBadMode", [](Json& j) { j["render"]["mode"] = "raytraced"; }, "/render/mode", "expected one of forward|deferred"},
-      {"RenderBadView", [](Json& j) { j["render"]["view"] = "uv"; }, "/render/view", "expected one of composite|albedo|normal|position|depth"},
-      {"ColliderUnknownType", [](Json& j) { j["models"][0]["collider"]["type"] = "cylinder"; }, "/models/0/collider/type",
-       "expected one of Point, Sphere, AABB, OBB, Capsule, BVH"},
+      {"RenderBadMode", [](Json& j) { j["render"]["mode"] = "raytraced"; }, "/render/mode",
+       "expected one of forward|deferred"},
+      {"RenderBadView", [](Json& j) { j["render"]["view"] = "uv"; }, "/render/view",
+       "expected one of composite|albedo|normal|position|depth"},
+      {"ColliderUnknownType", [](Json& j) { j["models"][0]["collider"]["type"] = "cylinder"; },
+       "/models/0/collider/type", "expected one of Point, Sphere, AABB, OBB, Capsule, BVH"},
       {"ColliderBadShorthand", [](Json& j) { j["models"][0]["collider"] = "Sphere"; }, "/models/0/collider",
        "expected \"AABB\", \"OBB\""},
-      {"ColliderPointCount", [](Json& j) { j["models"][0]["collider"] = {{"type", "Point"}, {"params", {1, 2}}}; },
+      {"ColliderPointCount",
+       [](Json& j) {
+         j["models"][0]["collider"] = {{"type", "Point"}, {"params", {1, 2}}};
+       },
        "/models/0/collider/params", "expected 3 numbers"},
-      {"ColliderSphereNegativeRadius", [](Json& j) { j["models"][0]["collider"] = {{"type", "sphere"}, {"params", {0, 0, 0, -1}}}; },
+      {"ColliderSphereNegativeRadius",
+       [](Json& j) {
+         j["models"][0]["collider"] = {{"type", "sphere"}, {"params", {0, 0, 0, -1}}};
+       },
        "/models/0/collider/params/3", "expected a radius >= 0"},
       {"ColliderBoxMinAboveMax", [](Json& j) { j["models"][0]["collider"]["params"] = {1, -1, -1, -1, 1, 1}; },
        "/models/0/collider/params", "expected min <= max on axis x"},
-      {"ColliderBoxCount", [](Json& j) { j["models"][0]["collider"]["params"] = {1, 2, 3}; }, "/models/0/collider/params",
-       "expected 6 numbers"},
-      {"ColliderCapsuleNegativeRadius", [](Json& j) {
+      {"ColliderBoxCount",
+       [](Json& j) {
+         j["models"][0]["collider"]["params"] = {1, 2, 3};
+       },
+       "/models/0/collider/params", "expected 6 numbers"},
+      {"ColliderCapsuleNegativeRadius",
+       [](Json& j) {
          j["models"][0]["collider"] = {{"type", "Capsule"}, {"params", {0, 0, 0, 0, 1, 0, -0.5}}};
-       }, "/models/0/collider/params/6", "expected a radius >= 0"},
-      {"ColliderCapsuleCount", [](Json& j) { j["models"][0]["collider"] = {{"type", "Capsule"}, {"params", {0, 0, 0}}}; },
+       },
+       "/models/0/collider/params/6", "expected a radius >= 0"},
+      {"ColliderCapsuleCount",
+       [](Json& j) {
+         j["models"][0]["collider"] = {{"type", "Capsule"}, {"params", {0, 0, 0}}};
+       },
        "/models/0/collider/params", "expected 7 numbers"},
-      {"ColliderBvhWithoutChildren", [](Json& j) { j["models"][0]["collider"] = {{"type", "BVH"}}; },
+      {"ColliderBvhWithoutChildren",
+       [](Json& j) {
+         j["models"][0]["collider"] = {{"type", "BVH"}};
+       },
        "/models/0/collider/children", "expected an array of child colliders"},
-      {"ColliderBvhWithParams", [](Json& j) {
+      {"ColliderBvhWithParams",
+       [](Json& j) {
          j["models"][0]["collider"] = {{"type", "BVH"}, {"params", {1}}, {"children", Json::array()}};
-       }, "/models/0/collider/params", "expected no params"},
-      {"ColliderBadChild", [](Json& j) {
-         j["models"][0]["collider"] = {{"type", "BVH"}, {"children", {{{"type", "OBB"}, {"params", {0, 0, 0, 1, 1, 1}}},
-                                                                      {{"type", "Sphere"}, {"params", {0, 0}}}}}};
-       }, "/models/0/collider/children/1/params", "expected 4 numbers"},
+       },
+       "/models/0/collider/params", "expected no params"},
+      {"ColliderBadChild",
+       [](Json& j) {
+         j["models"][0]["collider"] = {
+             {"type", "BVH"},
+             {"children",
+              {{{"type", "OBB"}, {"params", {0, 0, 0, 1, 1, 1}}}, {{"type", "Sphere"}, {"params", {0, 0}}}}}};
+       },
+       "/models/0/collider/children/1/params", "expected 4 numbers"},
       {"ColliderChildrenOnBox", [](Json& j) { j["models"][0]["collider"]["children"] = Json::array(); },
        "/models/0/collider/children", "expected children only on a BVH"},
-      {"ColliderVisibleNotBool", [](Json& j) { j["models"][0]["collider"]["visible"] = "yes"; }, "/models/0/collider/visible",
-       "expected true or false, got a string"},
-      {"TopLevelNotObject", [](Json& j) { j = Json::array({1, 2}); }, "/", "expected a JSON object"},
-      {"InstancesNotArray", [](Json& j) { j["instances"] = Json::object(); }, "/instances", "expected an array, got an object"},
+      {"ColliderVisibleNotBool", [](Json& j) { j["models"][0]["collider"]["visible"] = "yes"; },
+       "/models/0/collider/visible", "expected true or false, got a string"},
+      {"TopLevelNotObject",
+       [](Json& j) {
+         j = Json::array({1, 2});
+       },
+       "/", "expected a JSON object"},
+      {"InstancesNotArray", [](Json& j) { j["instances"] = Json::object(); }, "/instances",
+       "expected an array, got an object"},
       {"ModelsMissing", [](Json& j) { j.erase("models"); }, "/models", "expected an array, got nothing"},
   };
 }
@@ -196,7 +252,8 @@ TEST(SceneErrors, TopLevelTypoWarnsButLoads) {
   j["unrelatedCourseKey"] = 1;  // unknown keys are allowed silently
   const auto scene = fw::scene::loadSceneFromText(j.dump(), kFile);
   ASSERT_EQ(scene.warnings.size(), 1u);
-  EXPECT_NE(scene.warnings[0].find(kFile + ": /camrea: unknown key (ignored); did you mean \"camera\"?"), std::string::npos)
+  EXPECT_NE(scene.warnings[0].find(kFile + ": /camrea: unknown key (ignored); did you mean \"camera\"?"),
+            std::string::npos)
       << scene.warnings[0];
 }
 
@@ -222,7 +279,8 @@ TEST(SceneErrors, CorruptTextureIsASceneErrorNamingTheFileAndPath) {
     j["textures"][0]["texture"] = file.string();  // absolute: resolves to itself
     const auto problems = problemsOf(j);
     ASSERT_EQ(problems.size(), 1u) << file;
-    EXPECT_EQ(problems[0].rfind(kFile + ": /textures/0/texture: expected an image stb_image can read", 0), 0u) << problems[0];
+    EXPECT_EQ(problems[0].rfind(kFile + ": /textures/0/texture: expected an image stb_image can read", 0), 0u)
+        << problems[0];
     EXPECT_NE(problems[0].find(file.string()), std::string::npos) << problems[0];
   }
   // The shipped palette (a real PNG) passes the same check: BaseSceneIsValid.
@@ -274,8 +332,10 @@ TEST_P(SceneFileErrors, AreSceneErrorsNamingTheFile) {
   std::filesystem::create_directories(dir);
   const auto file = dir / (c.name + ".json");
   std::filesystem::remove_all(file);
-  if (c.name == "Directory") std::filesystem::create_directories(file);
-  else if (c.name != "Missing") std::ofstream(file, std::ios::binary) << c.content;
+  if (c.name == "Directory")
+    std::filesystem::create_directories(file);
+  else if (c.name != "Missing")
+    std::ofstream(file, std::ios::binary) << c.content;
   try {
     (void)fw::scene::loadScene(file);
     FAIL() << "loaded";
@@ -289,12 +349,14 @@ TEST_P(SceneFileErrors, AreSceneErrorsNamingTheFile) {
 INSTANTIATE_TEST_SUITE_P(
     Files, SceneFileErrors,
     ::testing::Values(FileCase{"Missing", "", "file not found"}, FileCase{"Directory", "", "is a directory"},
-                      FileCase{"Empty", "", "not valid JSON"}, FileCase{"Truncated", "{\"models\": [", "not valid JSON"},
+                      FileCase{"Empty", "", "not valid JSON"},
+                      FileCase{"Truncated", "{\"models\": [", "not valid JSON"},
                       FileCase{"Binary", std::string("\x00\xff\x10{", 4), "not valid JSON"},
                       FileCase{"InvalidUtf8", "{\"models\": \"\xff\xfe\"}", "not valid JSON"},
                       FileCase{"NanLiteral", "{\"camera\": {\"fovY\": NaN}}", "not valid JSON"},
                       FileCase{"NumberOverflow", "{\"camera\": {\"fovY\": 1e400}}", "not valid JSON"},
-                      FileCase{"DeepNesting", std::string(10000, '[') + std::string(10000, ']'), "nested at most 64 levels"}),
+                      FileCase{"DeepNesting", std::string(10000, '[') + std::string(10000, ']'),
+                               "nested at most 64 levels"}),
     [](const ::testing::TestParamInfo<FileCase>& info) { return info.param.name; });
 
 }  // namespace

@@ -23,7 +23,8 @@ TEST_P(ShippedScene, LoadsWithTheCountsItsJsonHolds) {
   const auto json = nlohmann::json::parse(scene_test::readText(file));
   std::size_t instances = 0;
   for (const auto& group : json["instances"]) instances += group["elements"].size();
-  const std::size_t lights = json.contains("lights") && json["lights"].contains("point") ? json["lights"]["point"].size() : 0;
+  const std::size_t lights =
+      json.contains("lights") && json["lights"].contains("point") ? json["lights"]["point"].size() : 0;
 
   const fw::scene::Scene scene = fw::scene::loadScene(file);
   EXPECT_EQ(scene.models.size(), json["models"].size());
@@ -83,7 +84,8 @@ TEST(Transform, TrsAndMatrixMatchAnIndependentComposition) {
   std::array<std::array<double, 4>, 4> T{}, S{};
   for (int i = 0; i < 4; ++i) T[i][i] = S[i][i] = 1.0;
   for (int i = 0; i < 3; ++i) T[i][3] = t[i], S[i][i] = s[i];
-  const auto expected = multiply(multiply(multiply(multiply(T, rotation(1, e[1])), rotation(0, e[0])), rotation(2, e[2])), S);
+  const auto expected =
+      multiply(multiply(multiply(multiply(T, rotation(1, e[1])), rotation(0, e[0])), rotation(2, e[2])), S);
   nlohmann::json matrix = nlohmann::json::array();
   for (int col = 0; col < 4; ++col)
     for (int row = 0; row < 4; ++row) matrix.push_back(expected[row][col]);  // column-major

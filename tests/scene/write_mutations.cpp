@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
     ss << in.rdbuf();
     std::string text = ss.str();
     const std::string from = "\"assets/", to = "\"" + (scenes / "assets").string() + "/";
-    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
     write(out / (std::string(name) + "_original.json"), text);
     const auto mutations = scene_test::mutateScene(text, 0x5eed0000u + written, 30);
     for (std::size_t i = 0; i < mutations.size(); ++i) {

@@ -9,8 +9,8 @@
 #include "fw/scene/scene.hpp"
 #include "fw/world/world.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <array>
 #include <cmath>
@@ -26,7 +26,7 @@ using world_test::Item;
 std::vector<std::pair<std::string, glm::mat4>> transforms() {
   const glm::mat4 id(1.0f);
   glm::mat4 shear(1.0f);
-  shear[1][0] = 0.7f;  // x += 0.7 y
+  shear[1][0] = 0.7f;   // x += 0.7 y
   shear[2][1] = -0.4f;  // y -= 0.4 z
   return {
       {"translated", glm::translate(id, glm::vec3(3.0f, -2.0f, 5.5f))},
@@ -102,8 +102,7 @@ void expectPlaced(const PlacedCollider& placed, const Collider& local, const glm
     case ShapeType::Point:
       expectNear(std::get<WorldPoint>(form).position, apply(m, glm::dvec3(local.asPoint().position)), what);
       break;
-    case ShapeType::Bvh:
-      FAIL() << what << ": a bvh leaf";
+    case ShapeType::Bvh: FAIL() << what << ": a bvh leaf";
   }
 }
 
@@ -152,7 +151,8 @@ TEST(WorldColliders, EqualHandBuiltPlacementsUnderEveryTransform) {
         expectPlaced(w.placed(id), local, m, what);
       }
       // Its bounds are the collision module's world bounds of the hand-built collider.
-      const auto want = fw::collision::worldBounds(Collider{local.type, local.params, world * local.world, local.children});
+      const auto want =
+          fw::collision::worldBounds(Collider{local.type, local.params, world * local.world, local.children});
       EXPECT_EQ(w.bounds(id).min, want.min) << what;
       EXPECT_EQ(w.bounds(id).max, want.max) << what;
     }
@@ -176,7 +176,8 @@ TEST(WorldColliders, SetWorldPlacesAgainLikeConstruction) {
 }
 
 TEST(WorldColliders, FittedBoxesHoldEveryMeshVertex) {
-  const fw::scene::Scene scene = fw::scene::loadScene(std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes/colliders.json");
+  const fw::scene::Scene scene =
+      fw::scene::loadScene(std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes/colliders.json");
   const fw::world::World w(scene);
   int fitted = 0;
   fw::world::InstanceId id = 0;
@@ -189,10 +190,11 @@ TEST(WorldColliders, FittedBoxesHoldEveryMeshVertex) {
       const Collider& local = model.collider->shape;
       // The hand-built box: the collision module's fit of the mesh, placed by the instance.
       const auto box = local.type == fw::collision::ShapeType::Aabb ? fw::collision::fitAABB(model.mesh.positions)
-                                                                   : fw::collision::fitOBB(model.mesh.positions);
-      EXPECT_EQ(local.params, (local.type == fw::collision::ShapeType::Aabb ? Collider::aabb(box.min, box.max, box.frame)
-                                                                           : Collider::obb(box.min, box.max, box.frame))
-                                  .params);
+                                                                    : fw::collision::fitOBB(model.mesh.positions);
+      EXPECT_EQ(local.params,
+                (local.type == fw::collision::ShapeType::Aabb ? Collider::aabb(box.min, box.max, box.frame)
+                                                              : Collider::obb(box.min, box.max, box.frame))
+                    .params);
       EXPECT_EQ(w.collider(at).world, instance.world * box.frame) << instance.id;
       // Every vertex, placed by the instance in double, lies in the placed box (box coordinates in [-1, 1]).
       const glm::dmat4 m(instance.world);

@@ -8,8 +8,8 @@
 #include "fw/cases/random_scene.hpp"
 #include "fw/world/world.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <limits>
@@ -142,9 +142,12 @@ std::vector<std::uint64_t> randomRun(std::uint64_t seed, std::vector<StepResult>
       if (w.role(id) != Role::Mover) continue;
       const glm::vec3 d(draw.uniform(-0.1, 0.1), draw.uniform(-0.1, 0.1), draw.uniform(-0.1, 0.1));
       const glm::mat4 m = glm::translate(glm::mat4(1.0f), d) * glm::mat4(1.0f);
-      if (draw.chance(0.02)) w.teleport(id, glm::translate(m, glm::vec3(float(f % 3))));
-      else if (draw.chance(0.01)) w.remove(id);
-      else w.setWorld(id, glm::translate(glm::mat4(1.0f), d * float(f)));
+      if (draw.chance(0.02))
+        w.teleport(id, glm::translate(m, glm::vec3(float(f % 3))));
+      else if (draw.chance(0.01))
+        w.remove(id);
+      else
+        w.setWorld(id, glm::translate(glm::mat4(1.0f), d * float(f)));
     }
   }
   return hashes;

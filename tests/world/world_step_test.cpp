@@ -10,8 +10,8 @@
 #include "fw/world/world.hpp"
 #include "oracle/cgal/oracle.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <set>
@@ -60,8 +60,10 @@ PairSet bruteForce(const fw::world::World& w, PairSet& band) {
       ba.min -= pad, ba.max += pad;
       if (!ba.overlaps(bb)) continue;
       const oracle::cgal::Verdict v = oracle::cgal::judge(w.collider(a), w.collider(b));
-      if (v.inBand) band.insert({a, b});
-      else if (v.collides) out.insert({a, b});
+      if (v.inBand)
+        band.insert({a, b});
+      else if (v.collides)
+        out.insert({a, b});
     }
   }
   return out;
@@ -122,7 +124,8 @@ void runScene(std::size_t count, int frames, std::uint64_t seed) {
 }
 
 TEST(WorldStep, ContactsEqualOracleBruteForceOnRandomMovingScenes) {
-  const std::vector<std::pair<std::size_t, int>> runs = {{1, 100}, {2, 100}, {10, 100}, {100, 100}, {500, 100}, {2000, 20}};
+  const std::vector<std::pair<std::size_t, int>> runs = {{1, 100},   {2, 100},   {10, 100},
+                                                         {100, 100}, {500, 100}, {2000, 20}};
   std::uint64_t seed = 2100;
   for (const auto& [count, frames] : runs) runScene(count, frames, ++seed);
 }

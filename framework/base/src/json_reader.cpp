@@ -24,9 +24,12 @@ std::string Path::str() const {
 std::string escapeToken(std::string_view key) {
   std::string out;
   for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }
@@ -44,7 +47,8 @@ std::string describe(const Json* v) {
     case Json::value_t::null: return "null";
     case Json::value_t::boolean: return v->get<bool>() ? "true" : "false";
     case Json::value_t::string: return "a string";
-    case Json::value_t::array: return "an array of " + std::to_string(v->size()) + (v->size() == 1 ? " element" : " elements");
+    case Json::value_t::array:
+      return "an array of " + std::to_string(v->size()) + (v->size() == 1 ? " element" : " elements");
     case Json::value_t::object: return "an object";
     case Json::value_t::number_integer:
     case Json::value_t::number_unsigned:
@@ -171,7 +175,8 @@ std::optional<float> Reader::number(const Json& obj, std::string_view key, const
 
 std::optional<std::vector<double>> Reader::numbers(const Json& v, const Path& path, std::size_t n, const Range& range,
                                                    std::size_t maxCount) {
-  const std::string what = n == 0 ? "an array of finite numbers" : "an array of " + std::to_string(n) + " finite numbers";
+  const std::string what =
+      n == 0 ? "an array of finite numbers" : "an array of " + std::to_string(n) + " finite numbers";
   if (!v.is_array() || (n != 0 && v.size() != n) || v.size() > maxCount) {
     expected(path, what, &v);
     return std::nullopt;
@@ -201,8 +206,8 @@ std::optional<glm::vec3> Reader::vec3(const Json& obj, std::string_view key, con
   return xs ? std::optional(glm::vec3{(*xs)[0], (*xs)[1], (*xs)[2]}) : std::nullopt;
 }
 
-const Json* Reader::typed(const Json& obj, std::string_view key, const Path& path, bool required, const char* expectation,
-                          bool (Json::*is)() const noexcept) {
+const Json* Reader::typed(const Json& obj, std::string_view key, const Path& path, bool required,
+                          const char* expectation, bool (Json::*is)() const noexcept) {
   const Json* v = member(obj, key, path, required, expectation);
   if (v != nullptr && !(v->*is)()) {
     expected(path / key, expectation, v);

@@ -68,7 +68,8 @@ std::uint64_t RandomSource::engineBits() {
 }
 
 std::uint32_t RandomSource::bits() {
-  if (!fromBytes_ || pos_ == SIZE_MAX || pos_ + 4 > bytes_.size()) return static_cast<std::uint32_t>(engineBits() >> 32);
+  if (!fromBytes_ || pos_ == SIZE_MAX || pos_ + 4 > bytes_.size())
+    return static_cast<std::uint32_t>(engineBits() >> 32);
   std::uint32_t v = 0;
   for (int i = 0; i < 4; ++i) v = (v << 8) | bytes_[pos_++];
   return v;
@@ -107,7 +108,9 @@ glm::vec3 randomUnit(RandomSource& d) {
   }
 }
 
-glm::mat4 randomRotation(RandomSource& d) { return glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(0, 6.2831853)), randomUnit(d)); }
+glm::mat4 randomRotation(RandomSource& d) {
+  return glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(0, 6.2831853)), randomUnit(d));
+}
 
 /// A linear part: rotation, or rotation * non-uniform scale * rotation (shear), or plain scale.
 glm::mat4 randomLinear(RandomSource& d, bool allowShear) {
@@ -187,8 +190,9 @@ Collider withWorld(Collider c, const glm::mat4& w) {
 }  // namespace
 
 const std::vector<std::string>& familyNames() {
-  static const std::vector<std::string> kNames = {"random", "parallel_faces", "near_parallel_edges", "touching",
-                                                  "nested", "flat", "singular", "large_coordinates", "bvh"};
+  static const std::vector<std::string> kNames = {
+      "random", "parallel_faces", "near_parallel_edges", "touching", "nested",
+      "flat",   "singular",       "large_coordinates",   "bvh"};
   return kNames;
 }
 
@@ -210,8 +214,9 @@ void randomPair(RandomSource& d, Case& out) {
 /// to face along one local axis with a gap of a tiny fraction of their size (either sign or zero).
 void parallelFaces(RandomSource& d, Case& out) {
   const bool aligned = d.chance(0.3);
-  const glm::mat4 lin = aligned ? glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)))
-                                : randomLinear(d, true);
+  const glm::mat4 lin =
+      aligned ? glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)))
+              : randomLinear(d, true);
   const ShapeType ta = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
   const ShapeType tb = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
   const glm::vec3 ha(d.uniform(0.3, 1), d.uniform(0.3, 1), d.uniform(0.3, 1));
@@ -222,7 +227,8 @@ void parallelFaces(RandomSource& d, Case& out) {
   offset[axis] = static_cast<float>((ha[axis] + hb[axis]) * (1.0 + gaps[d.index(6)])) * (d.chance(0.5) ? 1.0f : -1.0f);
   out.a = box(ta, -ha, ha, lin);
   out.b = box(tb, offset - hb, offset + hb, lin);
-  const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(d.uniform(-10, 10), d.uniform(-10, 10), d.uniform(-10, 10)));
+  const glm::mat4 shift =
+      glm::translate(glm::mat4(1.0f), glm::vec3(d.uniform(-10, 10), d.uniform(-10, 10), d.uniform(-10, 10)));
   out.a.world = shift * out.a.world;
   out.b.world = shift * out.b.world;
 }
@@ -235,10 +241,13 @@ void nearParallelEdges(RandomSource& d, Case& out) {
   const double angle = std::pow(10.0, d.uniform(-5, -1));
   const glm::mat4 r2 = glm::rotate(glm::mat4(1.0f), static_cast<float>(angle), randomUnit(d)) * r;
   const ShapeType tb = d.chance(0.7) ? ShapeType::Obb : static_cast<ShapeType>(d.index(5));
-  out.a = withWorld(randomLeaf(d, ShapeType::Obb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r);
-  out.b = withWorld(randomLeaf(d, tb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r2);
+  out.a = withWorld(randomLeaf(d, ShapeType::Obb, static_cast<float>(d.uniform(0.5, 5))),
+                    glm::translate(glm::mat4(1.0f), far) * r);
+  out.b =
+      withWorld(randomLeaf(d, tb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r2);
   // Edge to edge: offset along a diagonal of the first box's frame.
-  const glm::vec3 dir = glm::normalize(glm::vec3(r * glm::vec4(d.chance(0.5) ? 1 : -1, d.chance(0.5) ? 1 : -1, d.index(3) - 1, 0)));
+  const glm::vec3 dir =
+      glm::normalize(glm::vec3(r * glm::vec4(d.chance(0.5) ? 1 : -1, d.chance(0.5) ? 1 : -1, d.index(3) - 1, 0)));
   const float ra = boundRadius(out.a), rb = boundRadius(out.b);
   out.b.world[3] += glm::vec4(dir * static_cast<float>(d.uniform(0.35, 0.85) * (ra + rb)), 0.0f);
 }
@@ -252,7 +261,8 @@ void touchingContacts(RandomSource& d, Case& out) {
   out.a = Collider::aabb(glm::vec3(-h), glm::vec3(h));
   if (d.chance(0.5)) out.a.type = ShapeType::Obb;
   const int axis = d.index(3);
-  glm::vec3 c(static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f);
+  glm::vec3 c(static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f,
+              static_cast<float>(d.index(3)) - 1.0f);
   switch (d.index(4)) {
     case 0: {
       const float hb = static_cast<float>(1 + d.index(3));
@@ -260,7 +270,10 @@ void touchingContacts(RandomSource& d, Case& out) {
       out.b = box(d.chance(0.5) ? ShapeType::Obb : ShapeType::Aabb, c - hb, c + hb, glm::mat4(1.0f));
       break;
     }
-    case 1: c[axis] = h + gap; out.b = Collider::point(c); break;
+    case 1:
+      c[axis] = h + gap;
+      out.b = Collider::point(c);
+      break;
     case 2: {
       const float r = static_cast<float>(1 + d.index(3));
       c[axis] = h + r + gap;
@@ -299,8 +312,10 @@ void flatShapes(RandomSource& d, Case& out) {
       p[kBoxMax + axis] = p[kBoxMin + axis];
       if (d.chance(0.3)) p[kBoxMax + (axis + 1) % 3] = p[kBoxMin + (axis + 1) % 3];
     } else if (c.type == ShapeType::Capsule) {
-      if (d.chance(0.5)) p[kCapsuleRadius] = 0.0f;
-      else std::copy_n(p.begin() + kCapsuleP1, 3, p.begin() + kCapsuleP2);  // zero length
+      if (d.chance(0.5))
+        p[kCapsuleRadius] = 0.0f;
+      else
+        std::copy_n(p.begin() + kCapsuleP1, 3, p.begin() + kCapsuleP2);  // zero length
     } else if (c.type == ShapeType::Sphere && d.chance(0.5)) {
       p[kSphereRadius] = 0.0f;
     }
@@ -308,7 +323,8 @@ void flatShapes(RandomSource& d, Case& out) {
   };
   const ShapeType boxes[] = {ShapeType::Aabb, ShapeType::Obb, ShapeType::Obb, ShapeType::Capsule, ShapeType::Sphere};
   out.a = withWorld(flatten(randomLeaf(d, boxes[d.index(5)], 1.0f)), randomLinear(d, true));
-  out.b = withWorld(flatten(randomLeaf(d, d.chance(0.6) ? boxes[d.index(3)] : randomLeafType(d), 1.0f)), randomLinear(d, true));
+  out.b = withWorld(flatten(randomLeaf(d, d.chance(0.6) ? boxes[d.index(3)] : randomLeafType(d), 1.0f)),
+                    randomLinear(d, true));
   place(d, out.a, out.b, 0.0, 0.6);
 }
 
@@ -329,14 +345,17 @@ void singularMatrices(RandomSource& d, Case& out) {
 /// large_coordinates: two random leaves thousands of units from the origin.
 void largeCoordinates(RandomSource& d, Case& out) {
   const glm::vec3 far = randomUnit(d) * static_cast<float>(d.uniform(5e3, 1.2e4));
-  out.a = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))), glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
-  out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))), glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
+  out.a = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))),
+                    glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
+  out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))),
+                    glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
   place(d, out.a, out.b, 0.0, 0.9);
 }
 
 /// bvh: a random bvh tree against a bvh or a leaf.
 void bvhPair(RandomSource& d, Case& out) {
-  out.a = withWorld(randomBvh(d, 2.0f, 0), glm::translate(glm::mat4(1.0f), randomUnit(d) * 3.0f) * randomLinear(d, true));
+  out.a =
+      withWorld(randomBvh(d, 2.0f, 0), glm::translate(glm::mat4(1.0f), randomUnit(d) * 3.0f) * randomLinear(d, true));
   out.b = d.chance(0.4) ? withWorld(randomBvh(d, 1.5f, 0), randomLinear(d, true))
                         : withWorld(randomLeaf(d, randomLeafType(d), 1.0f), randomLinear(d, true));
   place(d, out.a, out.b, 0.0, 0.8);
@@ -383,7 +402,8 @@ Case generateHuge(RandomSource& d) {
   std::vector<Collider*> nodes = nodesOf(out.a), nodesB = nodesOf(out.b);
   nodes.insert(nodes.end(), nodesB.begin(), nodesB.end());
   for (const Collider* c : nodes) {
-    for (int i = 0; i < fw::collision::paramCount(c->type); ++i) paramMax = std::max(paramMax, std::abs(double(c->params[i])));
+    for (int i = 0; i < fw::collision::paramCount(c->type); ++i)
+      paramMax = std::max(paramMax, std::abs(double(c->params[i])));
     for (int i = 0; i < 3; ++i) translationMax = std::max(translationMax, std::abs(double(c->world[3][i])));
   }
   for (const Collider* root : {&out.a, &out.b}) {
@@ -423,9 +443,10 @@ Case generateDeep(RandomSource& d) {
     std::vector<Collider> kids;
     kids.push_back(std::move(node));
     if (d.chance(0.05)) kids.push_back(Collider::bvh({}));
-    const glm::mat4 m = d.chance(0.5) ? glm::mat4(1.0f)
-                                      : glm::translate(glm::mat4(1.0f), randomUnit(d) * step) *
-                                            glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(-0.01, 0.01)), randomUnit(d));
+    const glm::mat4 m =
+        d.chance(0.5) ? glm::mat4(1.0f)
+                      : glm::translate(glm::mat4(1.0f), randomUnit(d) * step) *
+                            glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(-0.01, 0.01)), randomUnit(d));
     node = Collider::bvh(std::move(kids), m);
   }
   out.a = std::move(node);

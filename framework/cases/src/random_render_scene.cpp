@@ -8,9 +8,9 @@
 #include <array>
 #include <bit>
 #include <charconv>
-#include <cstdlib>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <initializer_list>
 #include <random>
 #include <string>
@@ -88,13 +88,13 @@ class PythonRandom {
 };
 
 constexpr std::array<std::array<const char*, 3>, 8> kModels{{{"floor", "plane.obj", "OBJ"},
-                                                              {"cube", "cube.obj", "OBJ"},
-                                                              {"sphere", "sphere.gltf", "GLTF"},
-                                                              {"torus", "torus.gltf", "GLTF"},
-                                                              {"cone", "cone.gltf", "GLTF"},
-                                                              {"cylinder", "cylinder.obj", "OBJ"},
-                                                              {"capsule", "capsule.gltf", "GLTF"},
-                                                              {"torus-glb", "torus.glb", "GLB"}}};
+                                                             {"cube", "cube.obj", "OBJ"},
+                                                             {"sphere", "sphere.gltf", "GLTF"},
+                                                             {"torus", "torus.gltf", "GLTF"},
+                                                             {"cone", "cone.gltf", "GLTF"},
+                                                             {"cylinder", "cylinder.obj", "OBJ"},
+                                                             {"capsule", "capsule.gltf", "GLTF"},
+                                                             {"torus-glb", "torus.glb", "GLB"}}};
 
 Json uniforms(PythonRandom& rng, int n, double lo, double hi) {
   Json out = Json::array();
@@ -111,8 +111,8 @@ Json shapeMatrix(PythonRandom& rng) {
   m[12] = rng.uniform(-3, 3);
   m[13] = rng.uniform(-0.8, 1.5);
   m[14] = rng.uniform(-3, 3);
-  const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[4] * (m[1] * m[10] - m[2] * m[9]) +
-                     m[8] * (m[1] * m[6] - m[2] * m[5]);
+  const double det =
+      m[0] * (m[5] * m[10] - m[6] * m[9]) - m[4] * (m[1] * m[10] - m[2] * m[9]) + m[8] * (m[1] * m[6] - m[2] * m[5]);
   if (std::abs(det) < 0.05) m[0] += 1, m[5] += 1, m[10] += 1;
   return Json(m);
 }
@@ -243,7 +243,8 @@ void pythonDump(const Json& j, std::string& out) {
 
 }  // namespace
 
-std::string randomRenderScene(std::uint64_t seed, const std::string& assets, std::uint32_t width, std::uint32_t height) {
+std::string randomRenderScene(std::uint64_t seed, const std::string& assets, std::uint32_t width,
+                              std::uint32_t height) {
   PythonRandom rng(seed);
   Json floor;
   floor["id"] = "floor";
@@ -278,8 +279,8 @@ std::string randomRenderScene(std::uint64_t seed, const std::string& assets, std
   scene["camera"] = view;
   const double ambient = rng.uniform(0, 0.1);
   scene["lights"] = {{"ambient", {ambient, ambient, ambient}}, {"point", points}};
-  scene["render"] = {{"mode", "forward"}, {"view", "composite"}, {"clearColor", {0.05, 0.05, 0.08}},
-                     {"width", w}, {"height", h}};
+  scene["render"] = {
+      {"mode", "forward"}, {"view", "composite"}, {"clearColor", {0.05, 0.05, 0.08}}, {"width", w}, {"height", h}};
   std::string text;
   pythonDump(scene, text);
   return text;

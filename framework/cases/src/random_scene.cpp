@@ -17,7 +17,9 @@ namespace {
 
 // The scene draws: uniform doubles with 53 random bits (RandomSource::Resolution::Bits53), so that the
 // scenes are the same as when this generator had its own engine.
-glm::vec3 inCube(RandomSource& d, double half) { return glm::vec3(d.uniform(-half, half), d.uniform(-half, half), d.uniform(-half, half)); }
+glm::vec3 inCube(RandomSource& d, double half) {
+  return glm::vec3(d.uniform(-half, half), d.uniform(-half, half), d.uniform(-half, half));
+}
 
 glm::vec3 unitVector(RandomSource& d) {
   glm::dvec3 v(d.normal(), d.normal(), d.normal());
@@ -51,7 +53,8 @@ Collider leafShape(RandomSource& rng, double size, const glm::mat4& world, bool 
     glm::vec3 half(s * static_cast<float>(rng.uniform(0.2, 1.0)), s * static_cast<float>(rng.uniform(0.2, 1.0)),
                    s * static_cast<float>(rng.uniform(0.2, 1.0)));
     if (rng.chance(0.08)) half[static_cast<int>(rng.uniform(0, 2.999))] = 0.0f;  // flat box
-    return pick < 0.38 ? Collider::aabb(offset - half, offset + half, world) : Collider::obb(offset - half, offset + half, world);
+    return pick < 0.38 ? Collider::aabb(offset - half, offset + half, world)
+                       : Collider::obb(offset - half, offset + half, world);
   }
   if (pick < 0.85 || !allowBvh || depth > 1) {
     const glm::vec3 axis = unitVector(rng) * (s * static_cast<float>(rng.uniform(0.1, 1.0)));
@@ -76,8 +79,10 @@ std::vector<Collider> randomScene(std::size_t count, std::uint64_t seed) {
   out.reserve(count);
   for (std::size_t i = 0; i < count; ++i) {
     double size = 0.5 * std::exp(0.4 * rng.normal());
-    if (rng.chance(0.002)) size *= 10.0;
-    else if (rng.chance(0.02)) size *= 1e-3;
+    if (rng.chance(0.002))
+      size *= 10.0;
+    else if (rng.chance(0.02))
+      size *= 1e-3;
     if (!out.empty() && rng.chance(0.03)) {
       // A face-touching twin: an axis-aligned box and the same box shifted by its own width.
       const glm::vec3 at = inCube(rng, half);
@@ -107,18 +112,22 @@ std::vector<Ray> randomRays(std::size_t count, std::uint64_t seed, std::span<con
     Ray ray;
     const double kind = rng.unit();
     const auto objectCentre = [&] {
-      const Collider& c = objects[static_cast<std::size_t>(rng.unit() * static_cast<double>(objects.size())) % objects.size()];
+      const Collider& c =
+          objects[static_cast<std::size_t>(rng.unit() * static_cast<double>(objects.size())) % objects.size()];
       const fw::collision::Aabb b = fw::collision::worldBounds(c);
       return b.isEmpty() ? centre : (b.min + b.max) * 0.5f;
     };
-    ray.origin = centre + glm::vec3(rng.uniform(-1, 1) * half.x, rng.uniform(-1, 1) * half.y, rng.uniform(-1, 1) * half.z);
+    ray.origin =
+        centre + glm::vec3(rng.uniform(-1, 1) * half.x, rng.uniform(-1, 1) * half.y, rng.uniform(-1, 1) * half.z);
     if (!objects.empty() && kind < 0.2) ray.origin = objectCentre();
     glm::vec3 dir = unitVector(rng);
     if (!objects.empty() && kind >= 0.5 && kind < 0.55) {
       // Grazing: aimed exactly at a corner of an object's world bounds.
-      const fw::collision::Aabb b = fw::collision::worldBounds(objects[static_cast<std::size_t>(rng.unit() * static_cast<double>(objects.size())) % objects.size()]);
+      const fw::collision::Aabb b = fw::collision::worldBounds(
+          objects[static_cast<std::size_t>(rng.unit() * static_cast<double>(objects.size())) % objects.size()]);
       if (!b.isEmpty()) {
-        const glm::vec3 corner(rng.chance(0.5) ? b.min.x : b.max.x, rng.chance(0.5) ? b.min.y : b.max.y, rng.chance(0.5) ? b.min.z : b.max.z);
+        const glm::vec3 corner(rng.chance(0.5) ? b.min.x : b.max.x, rng.chance(0.5) ? b.min.y : b.max.y,
+                               rng.chance(0.5) ? b.min.z : b.max.z);
         if (glm::length(corner - ray.origin) > 0.0f) dir = glm::normalize(corner - ray.origin);
       }
     }

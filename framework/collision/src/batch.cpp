@@ -93,8 +93,7 @@ void collideBatch(const BoxBatch& batch, std::span<const IndexPair> pairs, std::
     }
   }
   runBatch(
-      pairs.size(),
-      [&](std::size_t i) { return filterTakes(boxes[pairs[i].a].kind, boxes[pairs[i].b].kind); },
+      pairs.size(), [&](std::size_t i) { return filterTakes(boxes[pairs[i].a].kind, boxes[pairs[i].b].kind); },
       [&](std::size_t i, BoxLaneBlock& block, std::size_t lane) {
         fillLane(block, lane, boxes[pairs[i].a], boxes[pairs[i].b]);
       },

@@ -105,10 +105,13 @@ HWY_INLINE void filterVector(const BoxLaneBlock& block, std::size_t lane0, std::
 
   const V u = hn::Set(d, 0x1p-24f);
   const V three = hn::Set(d, 3.0f);
-  const V boundA = hn::Mul(hn::Mul(hn::Set(d, 64.0f * 0x1p-24f), hn::Mul(a, a)), hn::Add(dist, hn::MulAdd(three, b, a)));
-  const V boundB = hn::Mul(hn::Mul(hn::Set(d, 64.0f * 0x1p-24f), hn::Mul(b, b)), hn::Add(dist, hn::MulAdd(three, a, b)));
+  const V boundA =
+      hn::Mul(hn::Mul(hn::Set(d, 64.0f * 0x1p-24f), hn::Mul(a, a)), hn::Add(dist, hn::MulAdd(three, b, a)));
+  const V boundB =
+      hn::Mul(hn::Mul(hn::Set(d, 64.0f * 0x1p-24f), hn::Mul(b, b)), hn::Add(dist, hn::MulAdd(three, a, b)));
   const V a2 = hn::Mul(a, a);
-  const V boundX = hn::Mul(hn::Mul(hn::Mul(hn::Set(d, 128.0f), u), hn::Mul(hn::Mul(a2, a2), b)), hn::Add(dist, hn::Add(a, b)));
+  const V boundX =
+      hn::Mul(hn::Mul(hn::Mul(hn::Set(d, 128.0f), u), hn::Mul(hn::Mul(a2, a2), b)), hn::Add(dist, hn::Add(a, b)));
 
   hn::Mask<D> separated = hn::Lt(boundA, hn::Zero(d));  // all false
   hn::Mask<D> overlap = hn::Not(separated);
@@ -145,8 +148,9 @@ HWY_INLINE void filterVector(const BoxLaneBlock& block, std::size_t lane0, std::
   const V flat = hn::Set(d, 0x1p-18f);
   const hn::Mask<D> conditioned =
       hn::And(hn::Ge(absDet, hn::Mul(flat, hn::Mul(a2, a))), hn::Ge(absDetB, hn::Mul(flat, hn::Mul(hn::Mul(b, b), b))));
-  const hn::Mask<D> inRange = hn::And(
-      hn::And(hn::And(hn::Ge(a, lo), hn::Le(a, hi)), hn::And(hn::Ge(b, lo), hn::Le(b, hi))), hn::And(hn::Le(dist, hi), conditioned));
+  const hn::Mask<D> inRange =
+      hn::And(hn::And(hn::And(hn::Ge(a, lo), hn::Le(a, hi)), hn::And(hn::Ge(b, lo), hn::Le(b, hi))),
+              hn::And(hn::Le(dist, hi), conditioned));
   const hn::Mask<D> overlapping = hn::AndNot(separated, hn::And(overlap, inRange));
   decided |= maskBits(hn::Or(hn::And(separated, inRange), overlapping), lane0);
   overlapBits |= maskBits(overlapping, lane0);
@@ -157,7 +161,8 @@ void FilterBoxLanes(const BoxLaneBlock* block, std::uint32_t* decided, std::uint
   const D d;
   const std::size_t lanes = hn::Lanes(d);
   std::uint32_t decidedBits = 0, overlapBits = 0;
-  for (std::size_t lane0 = 0; lane0 < kBlockLanes; lane0 += lanes) filterVector(*block, lane0, decidedBits, overlapBits);
+  for (std::size_t lane0 = 0; lane0 < kBlockLanes; lane0 += lanes)
+    filterVector(*block, lane0, decidedBits, overlapBits);
   *decided = decidedBits;
   *overlap = overlapBits;
 }

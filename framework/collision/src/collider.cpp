@@ -2,8 +2,8 @@
 // destruction are in collider_children.cpp, the dispatcher (collidesWith) in dispatch.cpp.
 #include "fw/collision/collider.hpp"
 
-#include "fw/collision/pair_tests.hpp"
 #include "fw/base/error.hpp"
+#include "fw/collision/pair_tests.hpp"
 #include "tree_walk.hpp"
 
 #include <algorithm>

@@ -30,10 +30,14 @@ constexpr int kLeafTypeCount = kShapeTypeCount - 1;  // every type but bvh
 template <ShapeType T>
 auto placedLegacy(const Collider& c, const glm::dmat4& w) {
   const glm::mat4 wf(w);
-  if constexpr (T == ShapeType::Point) return legacy::place(c.asPoint(), wf);
-  else if constexpr (T == ShapeType::Sphere) return legacy::place(c.asSphere(), wf);
-  else if constexpr (T == ShapeType::Aabb) return legacy::place(c.asAabb(), wf);
-  else return legacy::place(c.asObb(), wf);
+  if constexpr (T == ShapeType::Point)
+    return legacy::place(c.asPoint(), wf);
+  else if constexpr (T == ShapeType::Sphere)
+    return legacy::place(c.asSphere(), wf);
+  else if constexpr (T == ShapeType::Aabb)
+    return legacy::place(c.asAabb(), wf);
+  else
+    return legacy::place(c.asObb(), wf);
 }
 
 /// The placed forms' test (placed.cpp): the very computation collides() runs on PlacedColliders.
@@ -44,9 +48,12 @@ bool robustPair(const Collider& a, const glm::dmat4& wa, const Collider& b, cons
 
 template <ShapeType A, ShapeType B>
 bool legacyPair(const Collider& a, const glm::dmat4& wa, const Collider& b, const glm::dmat4& wb) {
-  if constexpr (A == ShapeType::Capsule || B == ShapeType::Capsule) return robustPair<A, B>(a, wa, b, wb);
-  else if constexpr (A <= B) return legacy::test(placedLegacy<A>(a, wa), placedLegacy<B>(b, wb));
-  else return legacy::test(placedLegacy<B>(b, wb), placedLegacy<A>(a, wa));
+  if constexpr (A == ShapeType::Capsule || B == ShapeType::Capsule)
+    return robustPair<A, B>(a, wa, b, wb);
+  else if constexpr (A <= B)
+    return legacy::test(placedLegacy<A>(a, wa), placedLegacy<B>(b, wb));
+  else
+    return legacy::test(placedLegacy<B>(b, wb), placedLegacy<A>(a, wa));
 }
 
 template <int... Is>

@@ -28,9 +28,7 @@ std::array<glm::vec3, 8> boxCorners(const glm::vec3& lo, const glm::vec3& hi, co
 
 const std::array<glm::vec3, 3> kIdentityAxes = {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)};
 
-std::array<glm::vec3, 3> columns(const glm::mat4& m) {
-  return {glm::vec3(m[0]), glm::vec3(m[1]), glm::vec3(m[2])};
-}
+std::array<glm::vec3, 3> columns(const glm::mat4& m) { return {glm::vec3(m[0]), glm::vec3(m[1]), glm::vec3(m[2])}; }
 
 }  // namespace
 
@@ -66,8 +64,8 @@ bool satCorners(const std::array<glm::vec3, 8>& a, const std::array<glm::vec3, 3
 LPoint place(const Point& s, const glm::mat4& w) { return {glm::vec3(w * glm::vec4(s.position, 1.0f))}; }
 
 LSphere place(const Sphere& s, const glm::mat4& w) {
-  const float scale = std::max({glm::length(glm::vec3(w[0])), glm::length(glm::vec3(w[1])),
-                                glm::length(glm::vec3(w[2]))});
+  const float scale =
+      std::max({glm::length(glm::vec3(w[0])), glm::length(glm::vec3(w[1])), glm::length(glm::vec3(w[2]))});
   return {glm::vec3(w * glm::vec4(s.centre, 1.0f)), s.radius * scale};
 }
 

@@ -9,10 +9,20 @@
 namespace fw::collision::legacy {
 
 /// Float world forms, computed in float as the course did.
-struct LPoint { glm::vec3 p; };
-struct LSphere { glm::vec3 c; float r; };
-struct LAabb { glm::vec3 min, max; };
-struct LObb { glm::vec3 min, max; glm::mat4 world; };
+struct LPoint {
+  glm::vec3 p;
+};
+struct LSphere {
+  glm::vec3 c;
+  float r;
+};
+struct LAabb {
+  glm::vec3 min, max;
+};
+struct LObb {
+  glm::vec3 min, max;
+  glm::mat4 world;
+};
 
 [[nodiscard]] LPoint place(const Point& s, const glm::mat4& w);
 [[nodiscard]] LSphere place(const Sphere& s, const glm::mat4& w);

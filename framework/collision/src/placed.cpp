@@ -20,11 +20,16 @@ template <class F>
 constexpr std::size_t variantIndex() {
   using Form = PlacedCollider::Form;
   static_assert(std::variant_size_v<Form> == 5);
-  if constexpr (std::is_same_v<F, std::variant_alternative_t<0, Form>>) return 0;
-  else if constexpr (std::is_same_v<F, std::variant_alternative_t<1, Form>>) return 1;
-  else if constexpr (std::is_same_v<F, std::variant_alternative_t<2, Form>>) return 2;
-  else if constexpr (std::is_same_v<F, std::variant_alternative_t<3, Form>>) return 3;
-  else return 4;
+  if constexpr (std::is_same_v<F, std::variant_alternative_t<0, Form>>)
+    return 0;
+  else if constexpr (std::is_same_v<F, std::variant_alternative_t<1, Form>>)
+    return 1;
+  else if constexpr (std::is_same_v<F, std::variant_alternative_t<2, Form>>)
+    return 2;
+  else if constexpr (std::is_same_v<F, std::variant_alternative_t<3, Form>>)
+    return 3;
+  else
+    return 4;
 }
 
 /// True when form y comes before form x of the same type: a strict order on their bytes (plain
@@ -109,8 +114,10 @@ bool collides(const PlacedCollider::Form& a, const PlacedCollider::Form& b) {
       [](const auto& x, const auto& y) {
         constexpr std::size_t ix = variantIndex<std::decay_t<decltype(x)>>();
         constexpr std::size_t iy = variantIndex<std::decay_t<decltype(y)>>();
-        if constexpr (ix < iy) return intersects(x, y);
-        else if constexpr (ix > iy) return intersects(y, x);
+        if constexpr (ix < iy)
+          return intersects(x, y);
+        else if constexpr (ix > iy)
+          return intersects(y, x);
         else {
           // Pointers swapped rather than two calls: the order is a coin flip per pair, which a
           // branch would mispredict half the time.

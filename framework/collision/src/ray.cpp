@@ -1,8 +1,8 @@
 // Ray casts per shape type; see ray.hpp for the formulation of each.
 #include "fw/collision/ray.hpp"
 
-#include "fw/collision/pair_tests.hpp"
 #include "fw/base/error.hpp"
+#include "fw/collision/pair_tests.hpp"
 #include "tree_walk.hpp"
 
 #include <algorithm>
@@ -198,14 +198,12 @@ std::optional<double> rayAabb(const DRay& ray, const WorldAabb& box) {
 
 std::optional<double> castPlaced(const Collider& c, const glm::dmat4& w, const DRay& ray) {
   switch (c.type) {
-    case ShapeType::Point:
-      return rayBall(ray, toWorld(c.asPoint(), w).position, 0.0);
+    case ShapeType::Point: return rayBall(ray, toWorld(c.asPoint(), w).position, 0.0);
     case ShapeType::Sphere: {
       const WorldSphere s = toWorld(c.asSphere(), w);
       return rayBall(ray, s.centre, s.radius);
     }
-    case ShapeType::Aabb:
-      return rayAabb(ray, toWorld(c.asAabb(), w));
+    case ShapeType::Aabb: return rayAabb(ray, toWorld(c.asAabb(), w));
     case ShapeType::Obb: {
       const WorldObb b = toWorld(c.asObb(), w);
       return rayParallelepiped(ray, b.centre, b.halfEdges);

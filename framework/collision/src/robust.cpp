@@ -50,8 +50,8 @@ ConvexHull toHull(const WorldCapsule& s) {
 
 // Closed intervals overlap on x, y and z.
 bool intersects(const WorldAabb& a, const WorldAabb& b) {
-  return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y &&
-         a.min.z <= b.max.z && b.min.z <= a.max.z;
+  return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y && a.min.z <= b.max.z &&
+         b.min.z <= a.max.z;
 }
 
 // min <= p <= max on each axis.
@@ -94,8 +94,8 @@ int satParallelepipeds(const WorldObb& a, const WorldObb& b) {
   const std::array<glm::dvec3, 3>& e = a.halfEdges;
   const std::array<glm::dvec3, 3>& f = b.halfEdges;
   // Magnitude of every projected quantity, for the rounding bound of a separation.
-  const double size = norm1(t) + norm1(e[0]) + norm1(e[1]) + norm1(e[2]) + norm1(f[0]) + norm1(f[1]) +
-                      norm1(f[2]) + norm1(a.centre) + norm1(b.centre);
+  const double size = norm1(t) + norm1(e[0]) + norm1(e[1]) + norm1(e[2]) + norm1(f[0]) + norm1(f[1]) + norm1(f[2]) +
+                      norm1(a.centre) + norm1(b.centre);
   // Products below reach six lengths (sqrt(|n|^2 |e|^2)): safe for sizes in [2^-100, 2^100] only.
   if (!(size <= kSafeMax) || (size < kSafeMin && size > 0.0)) return kRescale;
   bool decisive = true;
@@ -267,9 +267,12 @@ Sat nearParallel(const WorldObb& A, const WorldObb& B, const AxisMargins& m) {
   for (int k = 0; k < 15; ++k) {
     if (!m.overlaps(k)) continue;  // merged away
     double axisLength = 0.0;
-    if (k < 3) axisLength = upper(glm::length(n[k]) * (1.0 + 4.0 * kU), 3.0 * kU * a * a);
-    else if (k < 6) axisLength = upper(glm::length(mB[k - 3]) * (1.0 + 4.0 * kU), 3.0 * kU * b * b);
-    else axisLength = absDet * crossLength[k - 6];
+    if (k < 3)
+      axisLength = upper(glm::length(n[k]) * (1.0 + 4.0 * kU), 3.0 * kU * a * a);
+    else if (k < 6)
+      axisLength = upper(glm::length(mB[k - 3]) * (1.0 + 4.0 * kU), 3.0 * kU * b * b);
+    else
+      axisLength = absDet * crossLength[k - 6];
     if (-m.value[k] - m.bound[k] < need * axisLength) return Sat::Undecided;
   }
   return Sat::Overlap;
@@ -410,7 +413,7 @@ bool intersects(const WorldSphere& s, const PlacedObb& placed) {
   const double r = s.radius;
   if (a >= kFastMin && a <= kFastMax && P <= kFastMax && r <= kFastMax && (P >= kFastMin || P == 0.0)) {
     if (fartherThan(p, placed.radius + r)) return false;  // bounding spheres first
-    const double boundT = 10.0 * kU * a * a * (P + a);  // |T_i| - |det_i|, both rounded
+    const double boundT = 10.0 * kU * a * a * (P + a);    // |T_i| - |det_i|, both rounded
     bool inside = true;
     bool clampSafe = true;
     std::array<double, 3> coefficient{};
@@ -491,7 +494,8 @@ bool intersects(const PlacedObb& box, const WorldCapsule& s) {
                               std::abs(glm::dot(v, box.box.halfEdges[1])) + std::abs(glm::dot(v, box.box.halfEdges[2]));
     const double segmentLow = std::min(glm::dot(v, s.p1), glm::dot(v, s.p2));
     const double gap = segmentLow - boxSupport - 16.0 * kU * norm1(v) * M;
-    if (gap > 0.0 && gap * gap * (1.0 - 8.0 * kU) > s.radius * s.radius * glm::dot(v, v) * (1.0 + 8.0 * kU)) return false;
+    if (gap > 0.0 && gap * gap * (1.0 - 8.0 * kU) > s.radius * s.radius * glm::dot(v, v) * (1.0 + 8.0 * kU))
+      return false;
   }
   return hullsWithin(toHull(box), toHull(s));
 }

@@ -325,8 +325,10 @@ std::optional<Ray> readRay(Reader& r, const Json& v, const Path& path) {
   if (const Json* t = r.member(v, "tmax", path, false, "")) {
     if (auto x = r.number(*t, path / "tmax", json::kFinite)) {
       const float f = static_cast<float>(*x);
-      if (!std::isfinite(f) || f < 0.0f) r.expected(path / "tmax", "a number in [0, 3.40282347e+38]", t);
-      else ray.tmax = f;
+      if (!std::isfinite(f) || f < 0.0f)
+        r.expected(path / "tmax", "a number in [0, 3.40282347e+38]", t);
+      else
+        ray.tmax = f;
     }
   }
   if (r.count() != before) return std::nullopt;

@@ -59,8 +59,10 @@ class SmallStack {
   SmallStack& operator=(const SmallStack&) = delete;
 
   void push(const T& v) {
-    if (size_ < N) new (slot(size_)) T(v);
-    else spill_.push_back(v);
+    if (size_ < N)
+      new (slot(size_)) T(v);
+    else
+      spill_.push_back(v);
     ++size_;
   }
   [[nodiscard]] T pop() {
@@ -119,7 +121,8 @@ bool anyLeafEntering(const Collider& root, const glm::dmat4& world, Enter&& ente
 /// anyLeafEntering without a call per node.
 template <class Visit>
 bool anyLeaf(const Collider& root, const glm::dmat4& world, Visit&& visit) {
-  return anyLeafEntering(root, world, [](const Collider&) {}, visit);
+  return anyLeafEntering(
+      root, world, [](const Collider&) {}, visit);
 }
 
 /// Calls enter(node) for every node and visit(leaf, world) for every non-bvh leaf, depth first.
@@ -134,7 +137,8 @@ void forEachLeafEntering(const Collider& root, const glm::dmat4& world, Enter&& 
 /// Calls visit(leaf, world) for every non-bvh leaf, depth first.
 template <class Visit>
 void forEachLeaf(const Collider& root, const glm::dmat4& world, Visit&& visit) {
-  forEachLeafEntering(root, world, [](const Collider&) {}, visit);
+  forEachLeafEntering(
+      root, world, [](const Collider&) {}, visit);
 }
 
 /// One node of a flattened tree: the collider, its composed world matrix, the index one past its

@@ -18,8 +18,9 @@ std::optional<RunOptions> parseRunOptions(int argc, const char* const* argv) {
       ->type_name("FILE");
   app.add_option("--device", options.deviceName, "use the Vulkan device whose name contains NAME (e.g. llvmpipe)")
       ->type_name("NAME")
-      ->check(CLI::Validator([](const std::string& v) { return v.empty() ? std::string("expects a device name") : std::string(); },
-                             "NAME"));
+      ->check(CLI::Validator(
+          [](const std::string& v) { return v.empty() ? std::string("expects a device name") : std::string(); },
+          "NAME"));
   app.add_flag("--validation", options.validation, "turn on the Khronos validation layer (also TESTBED_VALIDATION=1)");
   try {
     app.parse(argc, argv);
@@ -45,7 +46,8 @@ void BaseProject::run(const RunOptions& options) {
   try {
     // Until N frames are drawn or the window is closed (Esc, the close button), whichever comes first.
     while (!shouldClose() && (frames == 0 || framesDrawn_ < frames)) drawFrame();
-    if (offscreen_ != nullptr && !options.out.empty() && framesDrawn_ > 0) lastPixels_ = offscreen_->readback(lastImage_);
+    if (offscreen_ != nullptr && !options.out.empty() && framesDrawn_ > 0)
+      lastPixels_ = offscreen_->readback(lastImage_);
   } catch (...) {
     try {
       cleanup();  // release the sample's objects before the Context goes
@@ -60,7 +62,8 @@ void BaseProject::init(const RunOptions& options) {
   if (initialised_) throw Error("BaseProject::init called twice");
   options_ = options;
   setWindowParameters();
-  if (windowWidth <= 0 || windowHeight <= 0) throw Error("setWindowParameters: windowWidth and windowHeight must be positive");
+  if (windowWidth <= 0 || windowHeight <= 0)
+    throw Error("setWindowParameters: windowWidth and windowHeight must be positive");
 
   ContextOptions contextOptions;
   contextOptions.applicationName = windowTitle;

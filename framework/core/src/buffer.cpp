@@ -19,7 +19,8 @@ DeviceHandle<VkDeviceMemory> allocateMemory(const Context& context, const VkMemo
 }
 
 template <typename Resource>
-DeviceHandle<VkDeviceMemory> bindNewMemory(const Context& context, Resource resource, VkMemoryPropertyFlags properties) {
+DeviceHandle<VkDeviceMemory> bindNewMemory(const Context& context, Resource resource,
+                                           VkMemoryPropertyFlags properties) {
   static_assert(std::is_same_v<Resource, VkBuffer> || std::is_same_v<Resource, VkImage>);
   VkMemoryRequirements requirements{};
   if constexpr (std::is_same_v<Resource, VkBuffer>) {
@@ -44,7 +45,8 @@ Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usa
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = size;
   info.usage = usage;
-  if (memory == MemoryKind::DeviceLocal) info.usage |= VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+  if (memory == MemoryKind::DeviceLocal)
+    info.usage |= VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   VkBuffer buffer = VK_NULL_HANDLE;
   check(vkCreateBuffer(context.device(), &info, nullptr, &buffer), "vkCreateBuffer");
@@ -67,8 +69,8 @@ Buffer Buffer::withData(const Context& context, std::span<const std::byte> data,
 
 void Buffer::write(std::span<const std::byte> data, VkDeviceSize offset) {
   if (offset + data.size() > size_) {
-    throw Error("fw::core::Buffer::write: " + std::to_string(data.size()) + " bytes at offset " + std::to_string(offset) +
-                " do not fit in a buffer of " + std::to_string(size_) + " bytes");
+    throw Error("fw::core::Buffer::write: " + std::to_string(data.size()) + " bytes at offset " +
+                std::to_string(offset) + " do not fit in a buffer of " + std::to_string(size_) + " bytes");
   }
   if (data.empty()) return;
   if (memory_ == MemoryKind::HostVisible) {
@@ -82,8 +84,8 @@ void Buffer::write(std::span<const std::byte> data, VkDeviceSize offset) {
     VkBufferCopy region{0, offset, data.size()};
     vkCmdCopyBuffer(cmd, staging.handle(), buffer_.get(), 1, &region);
     // Make the copy visible to whatever reads the buffer next (vertex input, shaders, transfers).
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_ACCESS_MEMORY_READ_BIT);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
+                  VK_ACCESS_MEMORY_READ_BIT);
   });
 }
 
@@ -98,8 +100,8 @@ std::vector<std::byte> Buffer::download() const {
     VkBufferCopy region{0, 0, size_};
     vkCmdCopyBuffer(cmd, buffer_.get(), staging.handle(), 1, &region);
     // Note: a fence wait alone does not make device writes visible to the host; this barrier does.
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_HOST_BIT,
+                  VK_ACCESS_HOST_READ_BIT);
   });
   std::memcpy(out.data(), staging.mapped_, size_);
   return out;

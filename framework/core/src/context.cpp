@@ -31,31 +31,27 @@ bool envIs(const char* name, const char* value) {
 // Rank of a device type in the automatic choice: lower is better.
 int typeRank(VkPhysicalDeviceType type) {
   switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
-      return 0;
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
-      return 1;
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
-      return 2;
-    case VK_PHYSICAL_DEVICE_TYPE_CPU:
-      return 3;
-    default:
-      return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
+    default: return 4;
   }
 }
 
 // The instance extensions of the loader (layer == nullptr) or of `layer`.
 std::vector<VkExtensionProperties> instanceExtensions(const char* layer) {
-  return enumerate<VkExtensionProperties>("vkEnumerateInstanceExtensionProperties", [&](std::uint32_t* n, VkExtensionProperties* p) {
-    return vkEnumerateInstanceExtensionProperties(layer, n, p);
-  });
+  return enumerate<VkExtensionProperties>(
+      "vkEnumerateInstanceExtensionProperties",
+      [&](std::uint32_t* n, VkExtensionProperties* p) { return vkEnumerateInstanceExtensionProperties(layer, n, p); });
 }
 
 // The extensions `device` offers.
 std::vector<VkExtensionProperties> deviceExtensions(VkPhysicalDevice device) {
-  return enumerate<VkExtensionProperties>("vkEnumerateDeviceExtensionProperties", [&](std::uint32_t* n, VkExtensionProperties* p) {
-    return vkEnumerateDeviceExtensionProperties(device, nullptr, n, p);
-  });
+  return enumerate<VkExtensionProperties>("vkEnumerateDeviceExtensionProperties",
+                                          [&](std::uint32_t* n, VkExtensionProperties* p) {
+                                            return vkEnumerateDeviceExtensionProperties(device, nullptr, n, p);
+                                          });
 }
 
 // Whether `available` lists the extension `name`.
@@ -89,8 +85,8 @@ std::size_t chooseDevice(const std::vector<DeviceCandidate>& candidates, const s
         throw Error("Vulkan device '" + c.name + "' matches '" + wanted + "' but cannot be used: " + c.whyNot);
       return i;
     }
-    throw Error("no Vulkan device name contains '" + wanted + "' (--device / TESTBED_DEVICE); available devices:" +
-                listNames());
+    throw Error("no Vulkan device name contains '" + wanted +
+                "' (--device / TESTBED_DEVICE); available devices:" + listNames());
   }
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -126,10 +122,10 @@ struct Context::Impl {
 
   static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                   VkDebugUtilsMessageTypeFlagsEXT types,
-                                                  const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                  void* user) {
+                                                  const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
     auto* self = static_cast<Impl*>(user);
-    if ((severity & (VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT)) == 0)
+    if ((severity &
+         (VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT)) == 0)
       return VK_FALSE;
     self->messageCount.fetch_add(1);
     const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "ERROR" : "WARNING";
@@ -142,7 +138,8 @@ struct Context::Impl {
 
   VkDebugUtilsMessengerCreateInfoEXT messengerInfo() {
     VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-    info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    info.messageSeverity =
+        VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
     info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                        VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
     info.pfnUserCallback = &Impl::onMessage;
@@ -182,12 +179,16 @@ void Context::Impl::chooseValidation(const ContextOptions& options) {
 #endif
   if (!validation) return;
   const std::vector<VkLayerProperties> layerProps = enumerate<VkLayerProperties>(
-      "vkEnumerateInstanceLayerProperties", [](std::uint32_t* n, VkLayerProperties* p) { return vkEnumerateInstanceLayerProperties(n, p); });
-  const bool found = std::any_of(layerProps.begin(), layerProps.end(),
-                                 [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayer) == 0; });
+      "vkEnumerateInstanceLayerProperties",
+      [](std::uint32_t* n, VkLayerProperties* p) { return vkEnumerateInstanceLayerProperties(n, p); });
+  const bool found = std::any_of(layerProps.begin(), layerProps.end(), [](const VkLayerProperties& l) {
+    return std::strcmp(l.layerName, kValidationLayer) == 0;
+  });
   if (!found && !askedFor) {
-    std::fprintf(stderr, "warning: %s is not installed (apt install vulkan-validationlayers); running this Debug "
-                         "build without validation\n", kValidationLayer);
+    std::fprintf(stderr,
+                 "warning: %s is not installed (apt install vulkan-validationlayers); running this Debug "
+                 "build without validation\n",
+                 kValidationLayer);
     validation = false;
   } else if (!found) {
     throw Error(std::string("validation was requested but ") + kValidationLayer +
@@ -257,9 +258,12 @@ void Context::Impl::createInstance(const ContextOptions& options) {
 }
 
 void Context::Impl::createMessenger() {
-  auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
-  auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
-  setObjectName = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(vkGetInstanceProcAddr(instance, "vkSetDebugUtilsObjectNameEXT"));
+  auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+      vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+  auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+      vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+  setObjectName = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+      vkGetInstanceProcAddr(instance, "vkSetDebugUtilsObjectNameEXT"));
   if (create == nullptr || destroy == nullptr)
     throw Error("vkCreate/DestroyDebugUtilsMessengerEXT missing although VK_EXT_debug_utils is enabled");
   VkDebugUtilsMessengerCreateInfoEXT mi = messengerInfo();
@@ -269,8 +273,8 @@ void Context::Impl::createMessenger() {
 }
 
 void Context::Impl::pickDevice(const ContextOptions& options) {
-  const std::vector<VkPhysicalDevice> devices = enumerate<VkPhysicalDevice>(
-      "vkEnumeratePhysicalDevices", [&](std::uint32_t* n, VkPhysicalDevice* d) {
+  const std::vector<VkPhysicalDevice> devices =
+      enumerate<VkPhysicalDevice>("vkEnumeratePhysicalDevices", [&](std::uint32_t* n, VkPhysicalDevice* d) {
         const VkResult r = vkEnumeratePhysicalDevices(instance, n, d);
         if (r == VK_ERROR_INITIALIZATION_FAILED) throw Error(kNoDeviceHint);
         return r;
@@ -297,7 +301,8 @@ void Context::Impl::pickDevice(const ContextOptions& options) {
       c.family = i;
       break;
     }
-    if (!c.family) c.whyNot = options.presentationSupport ? "no graphics queue that can present to the window" : "no graphics queue";
+    if (!c.family)
+      c.whyNot = options.presentationSupport ? "no graphics queue that can present to the window" : "no graphics queue";
     if (c.props.apiVersion < VK_API_VERSION_1_1) c.whyNot = "supports only Vulkan 1.0";
     if (options.presentation && c.whyNot.empty()) {
       if (!hasExtension(deviceExtensions(d), VK_KHR_SWAPCHAIN_EXTENSION_NAME)) c.whyNot = "no VK_KHR_swapchain";
@@ -334,7 +339,8 @@ void Context::Impl::createDevice(const ContextOptions& options) {
   std::vector<const char*> extensions;
   if (options.presentation) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   for (const VkExtensionProperties& e : deviceExtensions(physicalDevice))
-    if (std::strcmp(e.extensionName, "VK_KHR_portability_subset") == 0) extensions.push_back("VK_KHR_portability_subset");
+    if (std::strcmp(e.extensionName, "VK_KHR_portability_subset") == 0)
+      extensions.push_back("VK_KHR_portability_subset");
 
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -22,7 +22,8 @@ std::string formatName(VkFormat format) { return vk::to_string(cpp(format)); }
 std::uint32_t texelSize(VkFormat format) {
   const vk::Format f = cpp(format);
   if (format == VK_FORMAT_UNDEFINED || vk::isCompressed(f) || vk::planeCount(f) > 1 || vk::texelsPerBlock(f) != 1)
-    throw Error("fw::core::texelSize: " + formatName(format) + " has no single texel size (compressed, planar or undefined)");
+    throw Error("fw::core::texelSize: " + formatName(format) +
+                " has no single texel size (compressed, planar or undefined)");
   return vk::blockSize(f);
 }
 

@@ -92,8 +92,9 @@ void FrameLoop::endFrame(const Frame& frame) {
 void FrameLoop::waitIdle() const {
   std::vector<VkFence> fences;
   for (const Slot& slot : slots_) fences.push_back(slot.inFlight.get());
-  check(vkWaitForFences(context_.device(), static_cast<std::uint32_t>(fences.size()), fences.data(), VK_TRUE, UINT64_MAX),
-        "vkWaitForFences (all frames)");
+  check(
+      vkWaitForFences(context_.device(), static_cast<std::uint32_t>(fences.size()), fences.data(), VK_TRUE, UINT64_MAX),
+      "vkWaitForFences (all frames)");
 }
 
 }  // namespace fw::core

@@ -17,12 +17,9 @@ struct AccessStage {
 // What a layout implies about who touched the image before (as source) or touches it next (as destination).
 AccessStage accessFor(VkImageLayout layout) {
   switch (layout) {
-    case VK_IMAGE_LAYOUT_UNDEFINED:
-      return {0, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT};
-    case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL:
-      return {VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT};
-    case VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL:
-      return {VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT};
+    case VK_IMAGE_LAYOUT_UNDEFINED: return {0, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT};
+    case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL: return {VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT};
+    case VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL: return {VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT};
     case VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL:
       return {VK_ACCESS_SHADER_READ_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT};
     case VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL:
@@ -33,8 +30,7 @@ AccessStage accessFor(VkImageLayout layout) {
               VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT};
     case VK_IMAGE_LAYOUT_PRESENT_SRC_KHR:
       return {0, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT};  // presentation synchronises through semaphores
-    default:
-      return {VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT};
+    default: return {VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT};
   }
 }
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
@@ -56,7 +52,6 @@ void transitionImageLayout(VkCommandBuffer cmd, VkImage image, VkImageAspectFlag
                            VkImageLayout newLayout) {
   imageBarrier(cmd, image, aspect, oldLayout, newLayout, accessFor(oldLayout), accessFor(newLayout));
 }
-
 
 DeviceHandle<VkImageView> createImageView(const Context& context, VkImage image, VkFormat format,
                                           VkImageAspectFlags aspect) {
@@ -128,8 +123,8 @@ std::vector<std::byte> Image::download(VkImageLayout currentLayout) const {
     region.imageExtent = {desc_.width, desc_.height, 1};
     vkCmdCopyImageToBuffer(cmd, image_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.handle(), 1, &region);
     // Note: a fence wait alone does not make device writes visible to the host; this barrier does.
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_HOST_BIT,
+                  VK_ACCESS_HOST_READ_BIT);
     if (currentLayout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL && currentLayout != VK_IMAGE_LAYOUT_UNDEFINED) {
       transition(cmd, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, currentLayout);
     }

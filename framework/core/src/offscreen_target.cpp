@@ -98,7 +98,8 @@ bool OffscreenTarget::present(std::uint32_t /*image*/, VkSemaphore waitRenderFin
 
 std::vector<std::uint8_t> OffscreenTarget::readback(std::uint32_t i) const {
   if (!isRgba8Like(format_))
-    throw Error("OffscreenTarget::readback supports only R8G8B8A8 and B8G8R8A8 formats (got " + formatName(format_) + ")");
+    throw Error("OffscreenTarget::readback supports only R8G8B8A8 and B8G8R8A8 formats (got " + formatName(format_) +
+                ")");
   const std::vector<std::byte> bytes = colorImage(i).download(finalLayout());
   std::vector<std::uint8_t> pixels(bytes.size());
   for (std::size_t p = 0; p < bytes.size(); ++p) pixels[p] = static_cast<std::uint8_t>(bytes[p]);

@@ -1,8 +1,8 @@
 // fw::core::Window (GLFW) and fw::core::WindowTarget (surface + swapchain).
 #include "fw/core/window_target.hpp"
 
-#include "fw/core/image.hpp"
 #include "enumerate.hpp"
+#include "fw/core/image.hpp"
 
 #include <algorithm>
 #include <mutex>
@@ -50,7 +50,8 @@ Window::Window(const WindowOptions& options) {
   acquireGlfw();
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
   glfwWindowHint(GLFW_RESIZABLE, options.resizable ? GLFW_TRUE : GLFW_FALSE);
-  window_ = glfwCreateWindow(std::max(1, options.width), std::max(1, options.height), options.title.c_str(), nullptr, nullptr);
+  window_ = glfwCreateWindow(std::max(1, options.width), std::max(1, options.height), options.title.c_str(), nullptr,
+                             nullptr);
   if (window_ == nullptr) {
     releaseGlfw();
     throw Error("glfwCreateWindow failed: " + lastGlfwError);
@@ -75,7 +76,8 @@ std::vector<const char*> Window::requiredInstanceExtensions() {
   std::uint32_t count = 0;
   const char** names = glfwGetRequiredInstanceExtensions(&count);
   if (names == nullptr)
-    throw Error("GLFW cannot create Vulkan surfaces here (" + lastGlfwError + "); create a Window first, or use --offscreen");
+    throw Error("GLFW cannot create Vulkan surfaces here (" + lastGlfwError +
+                "); create a Window first, or use --offscreen");
   return {names, names + count};
 }
 
@@ -161,7 +163,8 @@ WindowTarget::WindowTarget(const Context& context, Window& window) : context_(co
   check(glfwCreateWindowSurface(context.instance(), window.handle(), nullptr, &surface), "glfwCreateWindowSurface");
   surface_ = {context.instance(), surface, vkDestroySurfaceKHR};
   VkBool32 supported = VK_FALSE;
-  check(vkGetPhysicalDeviceSurfaceSupportKHR(context.physicalDevice(), context.graphicsQueueFamily(), surface, &supported),
+  check(vkGetPhysicalDeviceSurfaceSupportKHR(context.physicalDevice(), context.graphicsQueueFamily(), surface,
+                                             &supported),
         "vkGetPhysicalDeviceSurfaceSupportKHR");
   if (supported != VK_TRUE) {
     throw Error("the graphics queue of '" + context.deviceName() +
@@ -188,7 +191,8 @@ VkImage WindowTarget::image(std::uint32_t i) const {
 void WindowTarget::createSwapchain() {
   VkPhysicalDevice pd = context_.physicalDevice();
   VkSurfaceCapabilitiesKHR caps{};
-  check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(pd, surface_.get(), &caps), "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
+  check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(pd, surface_.get(), &caps),
+        "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
 
   VkExtent2D extent = caps.currentExtent;
   if (extent.width == 0xFFFFFFFFu) {  // the surface lets the swapchain decide: use the framebuffer size
@@ -202,8 +206,9 @@ void WindowTarget::createSwapchain() {
   }
 
   const std::vector<VkSurfaceFormatKHR> formats = enumerate<VkSurfaceFormatKHR>(
-      "vkGetPhysicalDeviceSurfaceFormatsKHR",
-      [&](std::uint32_t* n, VkSurfaceFormatKHR* f) { return vkGetPhysicalDeviceSurfaceFormatsKHR(pd, surface_.get(), n, f); });
+      "vkGetPhysicalDeviceSurfaceFormatsKHR", [&](std::uint32_t* n, VkSurfaceFormatKHR* f) {
+        return vkGetPhysicalDeviceSurfaceFormatsKHR(pd, surface_.get(), n, f);
+      });
   if (formats.empty()) throw Error("the window surface offers no formats");
   // UNORM first so that window output matches the 8-bit UNORM offscreen images byte for byte.
   const VkFormat preferred[] = {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_B8G8R8A8_SRGB,
@@ -299,7 +304,8 @@ std::optional<std::uint32_t> WindowTarget::acquire(VkSemaphore signalWhenReady) 
     if (needsRecreate_ || !swapchain_) return std::nullopt;
   }
   std::uint32_t index = 0;
-  const VkResult r = vkAcquireNextImageKHR(context_.device(), swapchain_.get(), UINT64_MAX, signalWhenReady, VK_NULL_HANDLE, &index);
+  const VkResult r =
+      vkAcquireNextImageKHR(context_.device(), swapchain_.get(), UINT64_MAX, signalWhenReady, VK_NULL_HANDLE, &index);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) {
     recreate();
     return std::nullopt;

@@ -4,8 +4,8 @@
 #include "fw/base/error.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <compare>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <vector>
@@ -114,7 +114,8 @@ Rank rankOf(const Case& c) {
       const Collider* n = stack.back();
       stack.pop_back();
       r.matrixClasses += static_cast<std::size_t>(matrixClass(n->world));
-      for (int i = 0; i < fw::collision::paramCount(n->type); ++i) r.magnitude += std::abs(n->params[static_cast<std::size_t>(i)]);
+      for (int i = 0; i < fw::collision::paramCount(n->type); ++i)
+        r.magnitude += std::abs(n->params[static_cast<std::size_t>(i)]);
       for (int col = 0; col < 4; ++col) {
         for (int row = 0; row < 3; ++row) r.magnitude += std::abs(n->world[col][row]);
       }
@@ -280,7 +281,8 @@ class Shrinker {
       for (int slot = 0; slot < nParams + 12; ++slot) {
         const auto ref = [&](Case& c) -> float& {
           Collider& n = at(side(c, s), p);
-          return slot < nParams ? n.params[static_cast<std::size_t>(slot)] : n.world[(slot - nParams) / 3][(slot - nParams) % 3];
+          return slot < nParams ? n.params[static_cast<std::size_t>(slot)]
+                                : n.world[(slot - nParams) / 3][(slot - nParams) % 3];
         };
         const float v = ref(current_);
         const int digits = significantDigits(v);

@@ -142,7 +142,8 @@ void DescriptorSet::setImage(std::uint32_t binding, VkImageView view, VkSampler 
       b.kind != DescriptorKind::StorageImage) {
     throw Error("DescriptorSet::setImage: binding " + std::to_string(binding) + " is not an image binding");
   }
-  const VkDescriptorImageInfo info{b.kind == DescriptorKind::CombinedImageSampler ? sampler : VK_NULL_HANDLE, view, layout};
+  const VkDescriptorImageInfo info{b.kind == DescriptorKind::CombinedImageSampler ? sampler : VK_NULL_HANDLE, view,
+                                   layout};
   VkWriteDescriptorSet write = singleWrite(binding, descriptorType(b.kind));
   write.pImageInfo = &info;
   writeEverySet(context_->device(), sets_, write);
@@ -150,7 +151,8 @@ void DescriptorSet::setImage(std::uint32_t binding, VkImageView view, VkSampler 
 
 void DescriptorSet::setBuffer(std::uint32_t binding, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range) {
   const DescriptorBinding& b = layout_->binding(binding);
-  if (!isBuffer(b.kind)) throw Error("DescriptorSet::setBuffer: binding " + std::to_string(binding) + " is not a buffer");
+  if (!isBuffer(b.kind))
+    throw Error("DescriptorSet::setBuffer: binding " + std::to_string(binding) + " is not a buffer");
   const VkDescriptorBufferInfo info{buffer, offset, range};
   VkWriteDescriptorSet write = singleWrite(binding, descriptorType(b.kind));
   write.pBufferInfo = &info;

@@ -22,9 +22,9 @@ const MeshData& validated(const MeshData& mesh) {
 
 Model::Model(const core::Context& context, const MeshData& mesh, const VertexDescriptor& vertex)
     : vertices_(core::Buffer::withData(context, vertex.interleave(validated(mesh)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                 core::MemoryKind::DeviceLocal)),
+                                       core::MemoryKind::DeviceLocal)),
       indices_(core::Buffer::withData(context, std::as_bytes(std::span(mesh.indices)), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                                core::MemoryKind::DeviceLocal)),
+                                      core::MemoryKind::DeviceLocal)),
       indexCount_(static_cast<std::uint32_t>(mesh.indices.size())),
       vertexCount_(static_cast<std::uint32_t>(mesh.positions.size())) {}
 

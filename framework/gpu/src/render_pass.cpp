@@ -32,10 +32,11 @@ const char* presetName(RenderPassPreset preset) {
 RenderPassDesc presetDesc(const core::Context& context, RenderPassPreset preset, VkFormat targetFormat,
                           glm::vec4 clearColor, VkImageLayout targetFinalLayout) {
   RenderPassDesc d;
-  const VkImageUsageFlags readable = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT |
-                                     VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  const VkImageUsageFlags readable =
+      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   if (preset == RenderPassPreset::GBuffer) {
-    const VkFormat formats[3] = {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R8G8B8A8_UNORM};
+    const VkFormat formats[3] = {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R16G16B16A16_SFLOAT,
+                                 VK_FORMAT_R8G8B8A8_UNORM};
     for (VkFormat f : formats) {
       d.attachments.push_back({AttachmentSource::Owned, f, false, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, readable,
                                true, colorClear(clearColor)});
@@ -49,10 +50,24 @@ RenderPassDesc presetDesc(const core::Context& context, RenderPassPreset preset,
   constexpr VkImageLayout kDepthLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
   if (preset == RenderPassPreset::Overlay) {
     // Note: LOAD keeps the finished frame; the initial layouts are what the first pass left.
-    d.attachments.push_back({AttachmentSource::Target, targetFormat, false, targetFinalLayout, 0, true, {},
-                             VK_ATTACHMENT_LOAD_OP_LOAD, targetFinalLayout});
-    d.attachments.push_back({AttachmentSource::Borrowed, context.depthFormat(), true, kDepthLayout, 0, true, {},
-                             VK_ATTACHMENT_LOAD_OP_LOAD, kDepthLayout});
+    d.attachments.push_back({AttachmentSource::Target,
+                             targetFormat,
+                             false,
+                             targetFinalLayout,
+                             0,
+                             true,
+                             {},
+                             VK_ATTACHMENT_LOAD_OP_LOAD,
+                             targetFinalLayout});
+    d.attachments.push_back({AttachmentSource::Borrowed,
+                             context.depthFormat(),
+                             true,
+                             kDepthLayout,
+                             0,
+                             true,
+                             {},
+                             VK_ATTACHMENT_LOAD_OP_LOAD,
+                             kDepthLayout});
     d.subpasses.push_back({{0}, 1, {}});
     return d;
   }
@@ -128,8 +143,8 @@ RenderPass::RenderPass(const core::Context& context, RenderPassDesc desc) : cont
                                                 VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
   const VkAccessFlags attachmentWrites =
       VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  const VkAccessFlags attachmentAccess = attachmentWrites | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT |
-                                         VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
+  const VkAccessFlags attachmentAccess =
+      attachmentWrites | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
   std::vector<VkSubpassDependency> deps;
   deps.push_back({VK_SUBPASS_EXTERNAL, 0,
                   attachmentStages | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
@@ -137,7 +152,8 @@ RenderPass::RenderPass(const core::Context& context, RenderPassDesc desc) : cont
                   attachmentAccess, 0});
   for (std::uint32_t s = 0; s + 1 < desc_.subpasses.size(); ++s) {
     deps.push_back({s, s + 1, attachmentStages, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | attachmentStages,
-                    attachmentWrites, VK_ACCESS_INPUT_ATTACHMENT_READ_BIT | VK_ACCESS_SHADER_READ_BIT | attachmentAccess,
+                    attachmentWrites,
+                    VK_ACCESS_INPUT_ATTACHMENT_READ_BIT | VK_ACCESS_SHADER_READ_BIT | attachmentAccess,
                     VK_DEPENDENCY_BY_REGION_BIT});
   }
   deps.push_back({static_cast<std::uint32_t>(desc_.subpasses.size() - 1), VK_SUBPASS_EXTERNAL, attachmentStages,
@@ -168,9 +184,9 @@ bool RenderPass::prepare(const core::RenderTarget& target, const std::vector<con
     }
     borrowedViews.push_back(image->view());
   }
-  const auto borrowedCount = static_cast<std::size_t>(std::count_if(
-      desc_.attachments.begin(), desc_.attachments.end(),
-      [](const AttachmentDesc& a) { return a.source == AttachmentSource::Borrowed; }));
+  const auto borrowedCount = static_cast<std::size_t>(
+      std::count_if(desc_.attachments.begin(), desc_.attachments.end(),
+                    [](const AttachmentDesc& a) { return a.source == AttachmentSource::Borrowed; }));
   if (borrowedViews.size() != borrowedCount) {
     throw Error("RenderPass::prepare: the pass has " + std::to_string(borrowedCount) + " borrowed attachment(s), " +
                 std::to_string(borrowedViews.size()) + " image(s) were given");
@@ -195,8 +211,9 @@ bool RenderPass::prepare(const core::RenderTarget& target, const std::vector<con
     }
     const VkImageUsageFlags usage =
         (a.depth ? VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT : VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT) | a.extraUsage;
-    owned_.emplace_back(core::Image(*context_, core::ImageDesc{extent.width, extent.height, a.format, usage,
-                                                               a.depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT}));
+    owned_.emplace_back(
+        core::Image(*context_, core::ImageDesc{extent.width, extent.height, a.format, usage,
+                                               a.depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT}));
   }
   const std::uint32_t count = usesTarget ? target.imageCount() : 1;
   for (std::uint32_t i = 0; i < count; ++i) {
@@ -248,7 +265,8 @@ void RenderPass::begin(VkCommandBuffer cmd, std::uint32_t imageIndex) const {
   info.clearValueCount = static_cast<std::uint32_t>(clears_.size());
   info.pClearValues = clears_.data();
   vkCmdBeginRenderPass(cmd, &info, VK_SUBPASS_CONTENTS_INLINE);
-  const VkViewport viewport{0.0f, 0.0f, static_cast<float>(extent_.width), static_cast<float>(extent_.height), 0.0f, 1.0f};
+  const VkViewport viewport{0.0f, 0.0f, static_cast<float>(extent_.width), static_cast<float>(extent_.height),
+                            0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, extent_};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);

@@ -30,7 +30,8 @@ std::vector<std::uint32_t> readSpirv(const std::filesystem::path& file) {
                 "': build the testbed_shaders target, or point TESTBED_SHADER_DIR at the folder with the .spv files");
   }
   const auto size = static_cast<std::size_t>(in.tellg());
-  if (size == 0 || size % 4 != 0) throw Error("shader '" + file.string() + "' is not SPIR-V (size not a multiple of 4)");
+  if (size == 0 || size % 4 != 0)
+    throw Error("shader '" + file.string() + "' is not SPIR-V (size not a multiple of 4)");
   std::vector<std::uint32_t> words(size / 4);
   in.seekg(0);
   in.read(reinterpret_cast<char*>(words.data()), static_cast<std::streamsize>(size));

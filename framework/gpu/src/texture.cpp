@@ -16,8 +16,9 @@ namespace {
 // (every desktop driver and lavapipe can; Vulkan does not require it of R16G16B16A16_UNORM).
 VkFormat formatFor(const core::Context& context, TextureKind kind) {
   if (kind == TextureKind::Data) return VK_FORMAT_R8G8B8A8_UNORM;
-  return context.findSupportedFormat({VK_FORMAT_R16G16B16A16_UNORM},
-                                     VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
+  return context.findSupportedFormat(
+      {VK_FORMAT_R16G16B16A16_UNORM},
+      VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
 }
 
 // The 16-bit linear value a colour texture stores for sRGB byte b: round(65535 * decode(b / 255))
@@ -54,12 +55,16 @@ std::vector<std::byte> storedTexels(std::span<const std::uint8_t> rgba, TextureK
 }
 }  // namespace
 
-core::DeviceHandle<VkSampler> createSampler(const core::Context& context, VkSamplerAddressMode address, VkFilter filter) {
+core::DeviceHandle<VkSampler> createSampler(const core::Context& context, VkSamplerAddressMode address,
+                                            VkFilter filter) {
   // One level (maxLod 0), the same filter both ways and the same address mode on every axis.
   const VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
-                                 .magFilter = filter, .minFilter = filter,
+                                 .magFilter = filter,
+                                 .minFilter = filter,
                                  .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
-                                 .addressModeU = address, .addressModeV = address, .addressModeW = address,
+                                 .addressModeU = address,
+                                 .addressModeV = address,
+                                 .addressModeW = address,
                                  .maxLod = 0.0f,
                                  .borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK};
   VkSampler sampler = VK_NULL_HANDLE;
@@ -70,9 +75,9 @@ core::DeviceHandle<VkSampler> createSampler(const core::Context& context, VkSamp
 Texture::Texture(const core::Context& context, std::uint32_t width, std::uint32_t height,
                  std::span<const std::uint8_t> rgba, TextureKind kind)
     : image_(context, core::ImageDesc{width, height, formatFor(context, kind),
-                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                                    VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                VK_IMAGE_ASPECT_COLOR_BIT}),
+                                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                          VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                      VK_IMAGE_ASPECT_COLOR_BIT}),
       sampler_(createSampler(context)),
       kind_(kind) {
   image_.upload(storedTexels(rgba, kind), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
@@ -106,8 +111,9 @@ std::vector<std::uint8_t> Texture::download() const {
   const auto& table = linearFromSrgb();
   std::vector<std::uint8_t> out(wide.size());
   for (std::size_t i = 0; i < wide.size(); ++i) {
-    out[i] = i % 4 == 3 ? static_cast<std::uint8_t>(wide[i] / 257u)
-                        : static_cast<std::uint8_t>(std::lower_bound(table.begin(), table.end(), wide[i]) - table.begin());
+    out[i] = i % 4 == 3
+                 ? static_cast<std::uint8_t>(wide[i] / 257u)
+                 : static_cast<std::uint8_t>(std::lower_bound(table.begin(), table.end(), wide[i]) - table.begin());
   }
   return out;
 }

@@ -52,7 +52,8 @@ CShapeTree CShapeTree::fromWire(std::vector<testbed_shape> nodes, std::vector<st
   t.first_ = std::move(first);
   for (std::size_t i = 0; i < t.nodes_.size(); ++i) {
     // A corrupt message must not make the worker read out of bounds.
-    if (t.nodes_[i].child_count && (t.first_[i] > t.nodes_.size() || t.nodes_[i].child_count > t.nodes_.size() - t.first_[i])) {
+    if (t.nodes_[i].child_count &&
+        (t.first_[i] > t.nodes_.size() || t.nodes_[i].child_count > t.nodes_.size() - t.first_[i])) {
       t.nodes_[i].child_count = 0;
     }
   }
@@ -71,7 +72,8 @@ Answer fromReturnValue(int value) {
     case 0: return {Outcome::Separate, {}};
     case 1: return {Outcome::Collides, {}};
     case TESTBED_COLLIDE_UNSUPPORTED: return {Outcome::Unsupported, {}};
-    default: return {Outcome::Garbage, "returned " + std::to_string(value) + " (not 0, 1 or TESTBED_COLLIDE_UNSUPPORTED)"};
+    default:
+      return {Outcome::Garbage, "returned " + std::to_string(value) + " (not 0, 1 or TESTBED_COLLIDE_UNSUPPORTED)"};
   }
 }
 

@@ -20,17 +20,22 @@ Library Library::open(const std::string& path) {
   }
   Library lib;
   lib.handle_ = handle;  // from here the destructor closes it, also when a check below throws
-  const auto versionFn = reinterpret_cast<testbed_collider_abi_version_fn>(dlsym(handle, "testbed_collider_abi_version"));
+  const auto versionFn =
+      reinterpret_cast<testbed_collider_abi_version_fn>(dlsym(handle, "testbed_collider_abi_version"));
   if (!versionFn) {
-    throw fw::Error("plug-in " + path + ": no testbed_collider_abi_version() (write TESTBED_COLLIDER_PLUGIN_VERSION once in its source)");
+    throw fw::Error("plug-in " + path +
+                    ": no testbed_collider_abi_version() (write TESTBED_COLLIDER_PLUGIN_VERSION once in its source)");
   }
   const unsigned long version = versionFn();
   if (version != TESTBED_COLLIDER_ABI_VERSION) {
     throw fw::Error("plug-in " + path + ": ABI version " + std::to_string(version) + ", the testbed needs " +
-                    std::to_string(TESTBED_COLLIDER_ABI_VERSION) + " (rebuild it against this testbed's include/testbed/collider_plugin.h)");
+                    std::to_string(TESTBED_COLLIDER_ABI_VERSION) +
+                    " (rebuild it against this testbed's include/testbed/collider_plugin.h)");
   }
   lib.collide_ = reinterpret_cast<testbed_collide_fn>(dlsym(handle, "testbed_collide"));
-  if (!lib.collide_) throw fw::Error("plug-in " + path + ": no testbed_collide() exported (it must be extern \"C\" with default visibility)");
+  if (!lib.collide_)
+    throw fw::Error("plug-in " + path +
+                    ": no testbed_collide() exported (it must be extern \"C\" with default visibility)");
   lib.batch_ = reinterpret_cast<testbed_collide_batch_fn>(dlsym(handle, "testbed_collide_batch"));
   if (const auto nameFn = reinterpret_cast<testbed_collider_name_fn>(dlsym(handle, "testbed_collider_name"))) {
     if (const char* n = nameFn()) lib.name_ = n;

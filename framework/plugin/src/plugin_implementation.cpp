@@ -14,7 +14,8 @@ using fw::differential::ColliderPair;
 /// A plug-in in its worker process.
 class Plugin final : public fw::differential::Implementation {
  public:
-  Plugin(const std::string& path, const WorkerOptions& options) : plugin_(path, options), name_("plugin:" + plugin_.name()) {}
+  Plugin(const std::string& path, const WorkerOptions& options)
+      : plugin_(path, options), name_("plugin:" + plugin_.name()) {}
   const std::string& name() const override { return name_; }
   std::vector<Answer> answer(std::span<const ColliderPair> pairs) override { return plugin_.answer(pairs); }
 
@@ -25,10 +26,12 @@ class Plugin final : public fw::differential::Implementation {
 
 }  // namespace
 
-std::unique_ptr<fw::differential::Implementation> makeImplementation(const std::string& spec, const WorkerOptions& options) {
+std::unique_ptr<fw::differential::Implementation> makeImplementation(const std::string& spec,
+                                                                     const WorkerOptions& options) {
   if (auto builtin = fw::differential::makeBuiltin(spec)) return builtin;
   constexpr std::string_view kPrefix = "plugin:";
-  if (spec.starts_with(kPrefix) && spec.size() > kPrefix.size()) return std::make_unique<Plugin>(spec.substr(kPrefix.size()), options);
+  if (spec.starts_with(kPrefix) && spec.size() > kPrefix.size())
+    return std::make_unique<Plugin>(spec.substr(kPrefix.size()), options);
   throw fw::Error("--impl " + spec + ": expected robust, legacy or plugin:PATH.so");
 }
 

@@ -114,7 +114,8 @@ bool readTree(int fd, std::vector<CShapeTree>& out) {
   if (!readBlocking(fd, &n, sizeof n) || n == 0) return false;
   std::vector<testbed_shape> nodes(n);
   std::vector<std::uint32_t> first(n);
-  if (!readBlocking(fd, nodes.data(), n * sizeof(testbed_shape)) || !readBlocking(fd, first.data(), n * sizeof(std::uint32_t))) {
+  if (!readBlocking(fd, nodes.data(), n * sizeof(testbed_shape)) ||
+      !readBlocking(fd, first.data(), n * sizeof(std::uint32_t))) {
     return false;
   }
   out.push_back(CShapeTree::fromWire(std::move(nodes), std::move(first)));
@@ -173,7 +174,8 @@ std::string describeStatus(int status) {
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
     const char* abbrev = sigabbrev_np(sig);
-    return std::string("killed by signal ") + std::to_string(sig) + " (SIG" + (abbrev ? abbrev : "?") + ": " + strsignal(sig) + ")";
+    return std::string("killed by signal ") + std::to_string(sig) + " (SIG" + (abbrev ? abbrev : "?") + ": " +
+           strsignal(sig) + ")";
   }
   if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
   return "ended (status " + std::to_string(status) + ")";
@@ -302,7 +304,9 @@ std::size_t IsolatedPlugin::runRequest(Pairs pairs, bool asBatch, std::vector<An
   const auto fail = [&](Read r) {
     Answer a;
     if (r == Read::Timeout) {
-      a = {Outcome::Hung, "no answer within " + std::to_string(options_.timeout.count() * (asBatch ? pairs.size() : 1)) + " ms (worker killed)"};
+      a = {Outcome::Hung, "no answer within " +
+                              std::to_string(options_.timeout.count() * (asBatch ? pairs.size() : 1)) +
+                              " ms (worker killed)"};
       (void)endWorker(worker_->pid, fd, true);
     } else {
       a = {Outcome::Crashed, "the worker " + endWorker(worker_->pid, fd, false)};

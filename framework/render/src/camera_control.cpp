@@ -12,7 +12,8 @@ OrbitCamera OrbitCamera::around(const scene::Camera& camera) {
   o.radius = std::max(glm::length(offset), 1e-3f);
   // Inverse of position(): yaw from the horizontal components, pitch from the height.
   o.yawDegrees = glm::degrees(std::atan2(offset.x, offset.z));
-  o.pitchDegrees = std::clamp(glm::degrees(std::asin(std::clamp(offset.y / o.radius, -1.0f, 1.0f))), -kMaxPitch, kMaxPitch);
+  o.pitchDegrees =
+      std::clamp(glm::degrees(std::asin(std::clamp(offset.y / o.radius, -1.0f, 1.0f))), -kMaxPitch, kMaxPitch);
   return o;
 }
 
@@ -26,7 +27,9 @@ void OrbitCamera::rotate(float yawDelta, float pitchDelta) {
   pitchDegrees = std::clamp(pitchDegrees + pitchDelta, -kMaxPitch, kMaxPitch);
 }
 
-void OrbitCamera::zoom(float factor) { radius = std::clamp(radius * factor, minRadius, std::max(minRadius, maxRadius)); }
+void OrbitCamera::zoom(float factor) {
+  radius = std::clamp(radius * factor, minRadius, std::max(minRadius, maxRadius));
+}
 
 scene::Camera OrbitCamera::camera(const scene::Camera& base) const {
   scene::Camera c = base;

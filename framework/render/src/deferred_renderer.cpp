@@ -15,7 +15,8 @@ constexpr VkShaderStageFlags kGBufferReaders = VK_SHADER_STAGE_FRAGMENT_BIT | VK
 // The G-buffer preset with every colour target cleared to 0 (position.w = 0 marks the background)
 // and depth left as an attachment, so that the overlay pass can depth-test against it.
 gpu::RenderPassDesc gbufferDesc(const core::Context& context) {
-  gpu::RenderPassDesc d = gpu::presetDesc(context, gpu::RenderPassPreset::GBuffer, VK_FORMAT_UNDEFINED, glm::vec4(0.0f));
+  gpu::RenderPassDesc d =
+      gpu::presetDesc(context, gpu::RenderPassPreset::GBuffer, VK_FORMAT_UNDEFINED, glm::vec4(0.0f));
   d.attachments.at(DeferredRenderer::kDepth).finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
   return d;
 }
@@ -113,7 +114,9 @@ void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std
 
   // Tiled and volumes: the lighting stage sums the linear lit value into its lit image.
   if (tiled_) tiled_->record(cmd, frameSet, gbufferSet_);
-  if (volumes_) volumes_->record(cmd, frameIndex, frameSet, gbufferSet_, lightCounts_.at(frameIndex), view_ == DebugView::Composite);
+  if (volumes_)
+    volumes_->record(cmd, frameIndex, frameSet, gbufferSet_, lightCounts_.at(frameIndex),
+                     view_ == DebugView::Composite);
   if (tiled_ || volumes_) markPass(cmd, "lighting");
 
   // Last pass, per pixel from the G-buffer: `deferred` lights (or writes a view) here; the other

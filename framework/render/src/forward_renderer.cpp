@@ -22,13 +22,16 @@ ForwardRenderer::ForwardRenderer(const core::Context& context, const GpuScene& s
       target_(target),
       view_(view),
       pass_(context, presetFor(target), target, storedClearColor(scene.scene(), target)),
-      frameLayout_(context,
-                   {{0, gpu::DescriptorKind::UniformBuffer, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-                     sizeof(FrameUniforms)},
-                    {kLightsBinding, gpu::DescriptorKind::StorageBuffer, VK_SHADER_STAGE_FRAGMENT_BIT,
-                     lightBufferSize(scene.scene().lights.points.size())}}),
-      pipeline_(context, pass_, scene.pipelineDesc("forward/forward.vert", "forward/forward.frag", frameLayout_, VK_FRONT_FACE_COUNTER_CLOCKWISE)),
-      mirroredPipeline_(context, pass_, scene.pipelineDesc("forward/forward.vert", "forward/forward.frag", frameLayout_, VK_FRONT_FACE_CLOCKWISE)),
+      frameLayout_(context, {{0, gpu::DescriptorKind::UniformBuffer,
+                              VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, sizeof(FrameUniforms)},
+                             {kLightsBinding, gpu::DescriptorKind::StorageBuffer, VK_SHADER_STAGE_FRAGMENT_BIT,
+                              lightBufferSize(scene.scene().lights.points.size())}}),
+      pipeline_(context, pass_,
+                scene.pipelineDesc("forward/forward.vert", "forward/forward.frag", frameLayout_,
+                                   VK_FRONT_FACE_COUNTER_CLOCKWISE)),
+      mirroredPipeline_(
+          context, pass_,
+          scene.pipelineDesc("forward/forward.vert", "forward/forward.frag", frameLayout_, VK_FRONT_FACE_CLOCKWISE)),
       frameSets_(context, frameLayout_, framesInFlight),
       lightBytes_(packLights(scene.scene().lights)) {
   pass_.prepare(target_);

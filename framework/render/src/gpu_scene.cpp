@@ -13,7 +13,8 @@ bool isMirror(const glm::mat4& world) { return glm::determinant(glm::mat3(world)
 GpuScene::GpuScene(const core::Context& context, const scene::Scene& scene)
     : context_(context),
       scene_(scene),
-      materialLayout_(context, {{kAlbedoBinding, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0}}) {
+      materialLayout_(context,
+                      {{kAlbedoBinding, gpu::DescriptorKind::CombinedImageSampler, VK_SHADER_STAGE_FRAGMENT_BIT, 0}}) {
   models_.reserve(scene.models.size());
   for (const scene::Model& m : scene.models) models_.emplace_back(context, m.mesh, vertexLayout());
   textures_.reserve(scene.textures.size() + 1);

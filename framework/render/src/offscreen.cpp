@@ -9,7 +9,7 @@
 namespace fw::render {
 
 RenderedImage renderOffscreen(const core::Context& context, const scene::Scene& scene, std::uint32_t width,
-                       std::uint32_t height, DebugView view, std::string_view mode) {
+                              std::uint32_t height, DebugView view, std::string_view mode) {
   if (width == 0 || height == 0 || width > 16384 || height > 16384) {
     throw Error("renderOffscreen: image size " + std::to_string(width) + "x" + std::to_string(height) +
                 " is out of range (1..16384)");
@@ -24,7 +24,7 @@ RenderedImage renderOffscreen(const core::Context& context, const scene::Scene& 
 }
 
 RenderedImage renderOffscreen(const scene::Scene& scene, std::uint32_t width, std::uint32_t height, DebugView view,
-                       const std::string& deviceName, bool validation, std::string_view mode) {
+                              const std::string& deviceName, bool validation, std::string_view mode) {
   core::ContextOptions options;
   options.applicationName = "testbed render";
   options.deviceName = deviceName;

@@ -30,7 +30,8 @@ std::unique_ptr<Renderer> makeRenderer(std::string_view mode, const core::Contex
   const auto& all = renderModeNames();
   if (std::find(all.begin(), all.end(), mode) == all.end())
     throw Error("unknown render mode '" + std::string(mode) + "': expected " + joined(all, "|"));
-  if (mode == "forward") return std::make_unique<ForwardRenderer>(context, scene, target, options.framesInFlight, options.view);
+  if (mode == "forward")
+    return std::make_unique<ForwardRenderer>(context, scene, target, options.framesInFlight, options.view);
   if (mode == "deferred" || mode == "deferred-tiled" || mode == "deferred-volumes") {
     return std::make_unique<DeferredRenderer>(context, scene, target, std::string(mode), options.framesInFlight,
                                               options.view);
@@ -38,7 +39,8 @@ std::unique_ptr<Renderer> makeRenderer(std::string_view mode, const core::Contex
   if (mode == "deferred-subpass") {
     return std::make_unique<SubpassRenderer>(context, scene, target, options.framesInFlight, options.view);
   }
-  throw Error("render mode '" + std::string(mode) + "' is not built yet; available: " + joined(builtRenderModes(), ", "));
+  throw Error("render mode '" + std::string(mode) +
+              "' is not built yet; available: " + joined(builtRenderModes(), ", "));
 }
 
 }  // namespace fw::render

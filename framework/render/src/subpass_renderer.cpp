@@ -8,7 +8,8 @@ namespace {
 // attachments and writes the target. gpu::RenderPass adds the BY_REGION dependency 0 -> 1 (colour
 // attachment writes -> fragment shader input attachment reads).
 gpu::RenderPassDesc subpassDesc(const core::Context& context, const core::RenderTarget& target) {
-  gpu::RenderPassDesc d = gpu::presetDesc(context, gpu::RenderPassPreset::GBuffer, VK_FORMAT_UNDEFINED, glm::vec4(0.0f));
+  gpu::RenderPassDesc d =
+      gpu::presetDesc(context, gpu::RenderPassPreset::GBuffer, VK_FORMAT_UNDEFINED, glm::vec4(0.0f));
   // Depth stays an attachment after the pass: the overlay pass depth-tests against it.
   d.attachments.at(SubpassRenderer::kDepth).finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
   gpu::AttachmentDesc color;
@@ -18,9 +19,8 @@ gpu::RenderPassDesc subpassDesc(const core::Context& context, const core::Render
   color.load = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the full-screen triangle writes every pixel
   d.attachments.push_back(color);
   d.subpasses.clear();
-  d.subpasses.push_back({{SubpassRenderer::kPosition, SubpassRenderer::kNormal, SubpassRenderer::kAlbedo},
-                         SubpassRenderer::kDepth,
-                         {}});
+  d.subpasses.push_back(
+      {{SubpassRenderer::kPosition, SubpassRenderer::kNormal, SubpassRenderer::kAlbedo}, SubpassRenderer::kDepth, {}});
   d.subpasses.push_back({{SubpassRenderer::kTarget},
                          std::nullopt,
                          {SubpassRenderer::kPosition, SubpassRenderer::kNormal, SubpassRenderer::kAlbedo}});
@@ -57,7 +57,8 @@ void SubpassRenderer::prepareTarget() {
 
 void SubpassRenderer::bindInputs() {
   // Input attachments take no sampler; they are read in the subpass's SHADER_READ_ONLY_OPTIMAL layout.
-  for (const std::uint32_t a : {kPosition, kNormal, kAlbedo}) inputSet_.setImage(a, pass_.attachment(a).view(), VK_NULL_HANDLE);
+  for (const std::uint32_t a : {kPosition, kNormal, kAlbedo})
+    inputSet_.setImage(a, pass_.attachment(a).view(), VK_NULL_HANDLE);
   boundPosition_ = pass_.attachment(kPosition).view();
 }
 

@@ -21,8 +21,8 @@ bool TiledLighting::prepare(VkExtent2D extent) {
                                          VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT});
   outputSet_.setImage(0, lit_->view(), VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
   // One count per coarse tile, then kCoarseCapacity indices per coarse tile (tile_cull.glsl's layout).
-  const VkDeviceSize coarseTiles = VkDeviceSize{(extent.width + kCoarseSize - 1) / kCoarseSize} *
-                                   ((extent.height + kCoarseSize - 1) / kCoarseSize);
+  const VkDeviceSize coarseTiles =
+      VkDeviceSize{(extent.width + kCoarseSize - 1) / kCoarseSize} * ((extent.height + kCoarseSize - 1) / kCoarseSize);
   coarseLists_.reset();
   coarseLists_.emplace(context_, coarseTiles * (1 + kCoarseCapacity) * sizeof(std::uint32_t),
                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryKind::DeviceLocal);
@@ -56,7 +56,8 @@ void TiledLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameS
   const VkExtent2D extent = lit_->extent();
   coarsePipeline_.bind(cmd);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, coarsePipeline_.layout(), 0, 3, sets, 0, nullptr);
-  vkCmdDispatch(cmd, (extent.width + kCoarseSize - 1) / kCoarseSize, (extent.height + kCoarseSize - 1) / kCoarseSize, 1);
+  vkCmdDispatch(cmd, (extent.width + kCoarseSize - 1) / kCoarseSize, (extent.height + kCoarseSize - 1) / kCoarseSize,
+                1);
 
   // The coarse lists before the fine pass reads them.
   core::memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,

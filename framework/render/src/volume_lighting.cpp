@@ -18,9 +18,10 @@ namespace {
 VkFormat accumulationFormat(const core::Context& context) {
   VkFormatProperties properties{};
   vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), VK_FORMAT_R32G32B32A32_SFLOAT, &properties);
-  constexpr VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
+  constexpr VkFormatFeatureFlags needed =
+      VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
   return (properties.optimalTilingFeatures & needed) == needed ? VK_FORMAT_R32G32B32A32_SFLOAT
-                                                                 : VK_FORMAT_R16G16B16A16_SFLOAT;
+                                                               : VK_FORMAT_R16G16B16A16_SFLOAT;
 }
 
 // One colour attachment, cleared to 0 (the sum starts empty), sampled afterwards by the resolve; with
@@ -82,12 +83,13 @@ LightProxy lightProxy() {
   // The icosahedron: 12 vertices (0, +-1, +-t) cyclically, t the golden ratio; 20 faces.
   const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
   LightProxy proxy;
-  proxy.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  proxy.vertices = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
   for (glm::vec3& p : proxy.vertices) p = glm::normalize(p);
-  const std::array<std::array<std::uint32_t, 3>, 20> faces = {{
-      {0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-      {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}}};
+  const std::array<std::array<std::uint32_t, 3>, 20> faces = {
+      {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+       {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+       {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}}};
   // The faces as they are, not subdivided: 20 triangles per light, indexed (12 vertices to shade, not
   // 60). Its inscribed sphere is 0.79 of its circumscribed one, so the proxy covers ~21% more volume
   // than the light sphere (one subdivision: 80 triangles, ~5%); on a CPU rasteriser, per-triangle
@@ -118,11 +120,15 @@ VolumeLighting::VolumeLighting(const core::Context& context, const gpu::Descript
     : context_(context),
       depthTested_(context.enabledFeatures().depthClamp == VK_TRUE),
       pass_(context, accumulationDesc(context, depthTested_)),
-      ambientPipeline_(context, pass_,
-                       fullscreenPipelineDesc("deferred/volume_ambient.frag", {frameLayout.handle(), gbufferLayout.handle()})),
-      cullLayout_(context, {{0, gpu::DescriptorKind::StorageBuffer, kCullStages, 0}, {1, gpu::DescriptorKind::StorageBuffer, kCullStages, 0}}),
-      tilesPipeline_(context, "deferred/volume_tiles.comp", {frameLayout.handle(), gbufferLayout.handle(), cullLayout_.handle()}),
-      cullPipeline_(context, "deferred/volume_cull.comp", {frameLayout.handle(), gbufferLayout.handle(), cullLayout_.handle()}),
+      ambientPipeline_(
+          context, pass_,
+          fullscreenPipelineDesc("deferred/volume_ambient.frag", {frameLayout.handle(), gbufferLayout.handle()})),
+      cullLayout_(context, {{0, gpu::DescriptorKind::StorageBuffer, kCullStages, 0},
+                            {1, gpu::DescriptorKind::StorageBuffer, kCullStages, 0}}),
+      tilesPipeline_(context, "deferred/volume_tiles.comp",
+                     {frameLayout.handle(), gbufferLayout.handle(), cullLayout_.handle()}),
+      cullPipeline_(context, "deferred/volume_cull.comp",
+                    {frameLayout.handle(), gbufferLayout.handle(), cullLayout_.handle()}),
       volumePipeline_(context, pass_,
                       volumeDesc({frameLayout.handle(), gbufferLayout.handle(), cullLayout_.handle()}, depthTested_)),
       proxy_(lightProxy()),
@@ -132,7 +138,8 @@ VolumeLighting::VolumeLighting(const core::Context& context, const gpu::Descript
                                            core::MemoryKind::DeviceLocal)) {
   if (framesInFlight == 0) throw Error("VolumeLighting: framesInFlight must be at least 1");
   slots_.reserve(framesInFlight);
-  for (std::uint32_t i = 0; i < framesInFlight; ++i) slots_.push_back({gpu::DescriptorSet(context, cullLayout_, 1), std::nullopt});
+  for (std::uint32_t i = 0; i < framesInFlight; ++i)
+    slots_.push_back({gpu::DescriptorSet(context, cullLayout_, 1), std::nullopt});
 }
 
 bool VolumeLighting::prepare(const core::RenderTarget& target, const core::Image& depth) {
@@ -140,9 +147,11 @@ bool VolumeLighting::prepare(const core::RenderTarget& target, const core::Image
   if (rebuilt || !tiles_) {
     // The old buffer goes first: the previous frames using it have finished (a resize waits).
     const VkExtent2D extent = pass_.attachment(0).extent();
-    const VkDeviceSize tiles = VkDeviceSize{(extent.width + kTileSize - 1) / kTileSize} * ((extent.height + kTileSize - 1) / kTileSize);
+    const VkDeviceSize tiles =
+        VkDeviceSize{(extent.width + kTileSize - 1) / kTileSize} * ((extent.height + kTileSize - 1) / kTileSize);
     tiles_.reset();
-    tiles_.emplace(context_, tiles * 2 * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryKind::DeviceLocal);
+    tiles_.emplace(context_, tiles * 2 * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                   core::MemoryKind::DeviceLocal);
     for (Slot& slot : slots_) slot.set.setBuffer(0, tiles_->handle());
   }
   return rebuilt;
@@ -172,7 +181,8 @@ void VolumeLighting::recordCull(VkCommandBuffer cmd, Slot& slot, const gpu::Desc
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tilesPipeline_.layout(), 0, 3, sets, 0, nullptr);
   const VkExtent2D extent = pass_.attachment(0).extent();
   constexpr std::uint32_t kGroupPixels = 8 * kTileSize;
-  vkCmdDispatch(cmd, (extent.width + kGroupPixels - 1) / kGroupPixels, (extent.height + kGroupPixels - 1) / kGroupPixels, 1);
+  vkCmdDispatch(cmd, (extent.width + kGroupPixels - 1) / kGroupPixels,
+                (extent.height + kGroupPixels - 1) / kGroupPixels, 1);
 
   // The boxes before the light pass reads them.
   core::memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,

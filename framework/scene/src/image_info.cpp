@@ -35,8 +35,8 @@ namespace fw::scene {
 DecodedImage decodeImage(const std::filesystem::path& file) {
   DecodedImage image;
   int width = 0, height = 0, channels = 0;
-  const std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load(file.string().c_str(), &width, &height, &channels, 4),
-                                                          stbi_image_free);
+  const std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
+      stbi_load(file.string().c_str(), &width, &height, &channels, 4), stbi_image_free);
   if (!pixels) {
     const char* reason = stbi_failure_reason();
     image.failure = reason != nullptr ? reason : "unknown error";

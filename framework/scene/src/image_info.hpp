@@ -8,11 +8,11 @@ namespace fw::scene::detail {
 
 /// What stbi_info says about a file.
 struct ImageInfo {
-  bool ok = false;      ///< stb_image recognises the format and its header is readable
-  int width = 0;        ///< pixels
-  int height = 0;       ///< pixels
-  int channels = 0;     ///< as stored in the file
-  std::string reason;   ///< stb_image's failure reason when !ok
+  bool ok = false;     ///< stb_image recognises the format and its header is readable
+  int width = 0;       ///< pixels
+  int height = 0;      ///< pixels
+  int channels = 0;    ///< as stored in the file
+  std::string reason;  ///< stb_image's failure reason when !ok
 };
 
 /// Reads the header of `file` (PNG, JPEG, BMP, TGA, ...).

@@ -152,7 +152,8 @@ struct AccessorView {
   bool normalized = false;
 };
 
-AccessorView viewAccessor(const std::filesystem::path& file, const tinygltf::Model& model, int index, const std::string& what) {
+AccessorView viewAccessor(const std::filesystem::path& file, const tinygltf::Model& model, int index,
+                          const std::string& what) {
   if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
     fail(file, what + ": accessor " + std::to_string(index) + " does not exist (the file has " +
                    std::to_string(model.accessors.size()) + ")");
@@ -169,7 +170,8 @@ AccessorView viewAccessor(const std::filesystem::path& file, const tinygltf::Mod
   const tinygltf::Buffer& buf = model.buffers[static_cast<std::size_t>(bv.buffer)];
   const int componentSize = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
   const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
-  if (componentSize <= 0 || components <= 0) fail(file, what + ": accessor " + std::to_string(index) + " has an unknown type");
+  if (componentSize <= 0 || components <= 0)
+    fail(file, what + ": accessor " + std::to_string(index) + " has an unknown type");
   const std::size_t elementSize = static_cast<std::size_t>(componentSize) * static_cast<std::size_t>(components);
   AccessorView v;
   v.count = a.count;
@@ -178,13 +180,15 @@ AccessorView viewAccessor(const std::filesystem::path& file, const tinygltf::Mod
   v.type = a.type;
   v.normalized = a.normalized;
   if (v.stride < elementSize || v.stride > 4096) fail(file, what + ": bufferView stride is out of range");
-  if (v.count > (std::size_t{1} << 32)) fail(file, what + ": accessor " + std::to_string(index) + " count is too large");
+  if (v.count > (std::size_t{1} << 32))
+    fail(file, what + ": accessor " + std::to_string(index) + " count is too large");
   // Every byte the accessor reads must lie inside its view, and the view inside its buffer.
   if (bv.byteOffset > buf.data.size() || bv.byteLength > buf.data.size() - bv.byteOffset) {
     fail(file, what + ": bufferView " + std::to_string(a.bufferView) + " runs past the end of its buffer");
   }
   if (v.count > 0) {
-    if (a.byteOffset > bv.byteLength) fail(file, what + ": accessor " + std::to_string(index) + " starts past its bufferView");
+    if (a.byteOffset > bv.byteLength)
+      fail(file, what + ": accessor " + std::to_string(index) + " starts past its bufferView");
     const std::size_t lastByte = a.byteOffset + v.stride * (v.count - 1) + elementSize;
     if (lastByte > bv.byteLength) {
       fail(file, what + ": accessor " + std::to_string(index) + " runs past the end of its bufferView");
@@ -201,7 +205,8 @@ T readScalar(const std::uint8_t* p) {
   return value;
 }
 
-std::vector<float> readFloats(const std::filesystem::path& file, const AccessorView& v, int components, const std::string& what) {
+std::vector<float> readFloats(const std::filesystem::path& file, const AccessorView& v, int components,
+                              const std::string& what) {
   if (v.type != (components == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC2)) {
     fail(file, what + " must be a VEC" + std::to_string(components) + " accessor");
   }
@@ -267,7 +272,8 @@ void appendPrimitive(const std::filesystem::path& file, const tinygltf::Model& m
   } else {
     for (std::size_t i = 0; i < pv.count; ++i) indices.push_back(static_cast<std::uint32_t>(i));
   }
-  if (indices.size() % 3 != 0) fail(file, where + " has " + std::to_string(indices.size()) + " indices, not a multiple of 3");
+  if (indices.size() % 3 != 0)
+    fail(file, where + " has " + std::to_string(indices.size()) + " indices, not a multiple of 3");
   for (std::size_t i = 0; i < indices.size(); ++i) {
     if (indices[i] >= pv.count) {
       fail(file, where + " index " + std::to_string(i) + " is " + std::to_string(indices[i]) + ", out of range (" +
@@ -324,7 +330,8 @@ MeshData loadGltf(const std::filesystem::path& file, const std::string& node) {
     if (selected.empty()) {
       std::string names;
       for (std::size_t i = 0; i < model.meshes.size(); ++i) {
-        names += (i ? ", " : "") + (model.meshes[i].name.empty() ? std::to_string(i) : "\"" + model.meshes[i].name + "\"");
+        names +=
+            (i ? ", " : "") + (model.meshes[i].name.empty() ? std::to_string(i) : "\"" + model.meshes[i].name + "\"");
       }
       fail(file, "no mesh named \"" + node + "\" (meshes: " + (names.empty() ? std::string("none") : names) + ")");
     }

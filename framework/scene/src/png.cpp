@@ -22,7 +22,8 @@ namespace fw::scene {
 
 void writePng(const std::filesystem::path& file, int width, int height, std::span<const std::uint8_t> rgba) {
   if (width <= 0 || height <= 0 || width > 65536 || height > 65536) {
-    throw fw::Error(file.string() + ": cannot write a PNG of " + std::to_string(width) + "x" + std::to_string(height) + " pixels");
+    throw fw::Error(file.string() + ": cannot write a PNG of " + std::to_string(width) + "x" + std::to_string(height) +
+                    " pixels");
   }
   const auto needed = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4u;
   if (rgba.size() != needed) {

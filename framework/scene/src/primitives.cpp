@@ -117,7 +117,8 @@ MeshData makeSphere(int segments, int rings) {
   std::vector<ProfilePoint> line;
   for (int i = 0; i <= rings; ++i) {
     const float t = kPi * static_cast<float>(i) / static_cast<float>(rings);
-    line.push_back({std::sin(t), std::cos(t), std::sin(t), std::cos(t), static_cast<float>(i) / static_cast<float>(rings)});
+    line.push_back(
+        {std::sin(t), std::cos(t), std::sin(t), std::cos(t), static_cast<float>(i) / static_cast<float>(rings)});
   }
   line.front().r = line.back().r = 0.0f;  // exact poles
   return revolve({line}, segments);
@@ -154,7 +155,8 @@ MeshData makeCapsule(float radius, float halfLength, int segments, int rings) {
     line.push_back({radius * std::sin(t), y, std::sin(t), std::cos(t), (radius + halfLength - y) / height});
   };
   for (int i = 0; i <= rings; ++i) push(0.5f * kPi * static_cast<float>(i) / static_cast<float>(rings), halfLength);
-  for (int i = 0; i <= rings; ++i) push(0.5f * kPi * (1.0f + static_cast<float>(i) / static_cast<float>(rings)), -halfLength);
+  for (int i = 0; i <= rings; ++i)
+    push(0.5f * kPi * (1.0f + static_cast<float>(i) / static_cast<float>(rings)), -halfLength);
   line.front().r = line.back().r = 0.0f;
   return revolve({line}, segments);
 }
@@ -264,13 +266,15 @@ void writeGltf(const std::filesystem::path& file, const std::vector<NamedMesh>& 
     model.accessors[static_cast<std::size_t>(pos)].minValues = {lo.x, lo.y, lo.z};
     model.accessors[static_cast<std::size_t>(pos)].maxValues = {hi.x, hi.y, hi.z};
     prim.attributes["POSITION"] = pos;
-    prim.attributes["NORMAL"] = addAccessor(addView(mesh.normals.data(), n * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER),
-                                            TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
-    prim.attributes["TEXCOORD_0"] = addAccessor(addView(mesh.uvs.data(), n * sizeof(glm::vec2), TINYGLTF_TARGET_ARRAY_BUFFER),
-                                                TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, n);
-    prim.indices = addAccessor(addView(mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t),
-                                       TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
-                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, mesh.indices.size());
+    prim.attributes["NORMAL"] =
+        addAccessor(addView(mesh.normals.data(), n * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER),
+                    TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+    prim.attributes["TEXCOORD_0"] =
+        addAccessor(addView(mesh.uvs.data(), n * sizeof(glm::vec2), TINYGLTF_TARGET_ARRAY_BUFFER),
+                    TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, n);
+    prim.indices = addAccessor(
+        addView(mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+        TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, mesh.indices.size());
     tinygltf::Mesh gm;
     gm.name = name;
     gm.primitives.push_back(prim);

@@ -23,9 +23,10 @@ std::optional<glm::mat4> parseTransform(SceneReader& p, const Json& e, const std
     if (!xs) return std::nullopt;
     const glm::mat4 m = glm::make_mat4(xs->data());
     if (m[0][3] != 0.0f || m[1][3] != 0.0f || m[2][3] != 0.0f || m[3][3] != 1.0f) {
-      p.problem(child(path, "matrix"), "expected an affine matrix (column-major: elements 3, 7, 11 = 0 and 15 = 1), got " +
-                                           fw::json::numberText(m[0][3]) + ", " + fw::json::numberText(m[1][3]) + ", " + fw::json::numberText(m[2][3]) +
-                                           ", " + fw::json::numberText(m[3][3]));
+      p.problem(child(path, "matrix"),
+                "expected an affine matrix (column-major: elements 3, 7, 11 = 0 and 15 = 1), got " +
+                    fw::json::numberText(m[0][3]) + ", " + fw::json::numberText(m[1][3]) + ", " +
+                    fw::json::numberText(m[2][3]) + ", " + fw::json::numberText(m[3][3]));
       return std::nullopt;
     }
     return m;
@@ -68,26 +69,29 @@ namespace {
 /// `into` = the parsed value; a missing one (its problem already reported) clears `ok`.
 template <class T, class U>
 void take(const std::optional<T>& value, U& into, bool& ok) {
-  if (value) into = *value;
-  else ok = false;
+  if (value)
+    into = *value;
+  else
+    ok = false;
 }
 
 /// What an instance element is checked against: the ids declared before the instances.
 struct InstanceContext {
-  std::vector<std::string> modelIds;      ///< every model id
-  std::vector<std::string> textureIds;    ///< every texture id
+  std::vector<std::string> modelIds;        ///< every model id
+  std::vector<std::string> textureIds;      ///< every texture id
   std::map<std::string, std::string> seen;  ///< instance ids claimed so far, with their paths
 };
 
 /// The element's "model" (required, a known id) and "id" (default: model#index); false on a problem.
-bool parseInstanceNames(SceneReader& p, const Json& e, const std::string& path, InstanceContext& ctx,
-                        std::size_t index, Instance& inst) {
+bool parseInstanceNames(SceneReader& p, const Json& e, const std::string& path, InstanceContext& ctx, std::size_t index,
+                        Instance& inst) {
   bool ok = true;
   auto model = p.string(e, "model", path, true);
   if (model) {
     inst.model = *model;
     if (std::find(ctx.modelIds.begin(), ctx.modelIds.end(), *model) == ctx.modelIds.end()) {
-      p.problem(child(path, "model"), "unknown model id \"" + *model + "\" (known models: " + listIds(ctx.modelIds) + ")");
+      p.problem(child(path, "model"),
+                "unknown model id \"" + *model + "\" (known models: " + listIds(ctx.modelIds) + ")");
       ok = false;
     }
   } else {
@@ -113,9 +117,12 @@ bool parseInstanceTextures(SceneReader& p, const Json& e, const std::string& pat
   if (tex == nullptr) return true;
   bool ok = true;
   std::vector<const Json*> names;
-  if (tex->is_string()) names.push_back(tex);
-  else if (tex->is_array()) for (const auto& t : *tex) names.push_back(&t);
-  else p.expected(child(path, "texture"), "an array of texture ids", tex), ok = false;
+  if (tex->is_string())
+    names.push_back(tex);
+  else if (tex->is_array())
+    for (const auto& t : *tex) names.push_back(&t);
+  else
+    p.expected(child(path, "texture"), "an array of texture ids", tex), ok = false;
   for (std::size_t k = 0; k < names.size(); ++k) {
     const std::string tpath = tex->is_string() ? child(path, "texture") : child(child(path, "texture"), k);
     if (!names[k]->is_string()) {
@@ -162,24 +169,29 @@ void parseInstances(SceneReader& p, const Json& root, Scene& scene) {
   for (const auto& t : scene.textures) ctx.textureIds.push_back(t.id);
   forEachObject(p, groups, "/instances", "an object {\"technique\", \"elements\"}", {"technique", "elements"},
                 [&](const Json& group, const std::string& gpath) {
-    Technique technique;
-    if (auto name = p.string(group, "technique", gpath, true)) technique.name = *name;
-    const Json* elements = p.array(group, "elements", gpath, true);
-    if (elements == nullptr) return;
-    forEachObject(p, elements, child(gpath, "elements"), "an instance object {\"id\", \"model\", \"texture\", transform}",
-                  {"id", "model", "texture", "matrix", "translate", "eulerAngles", "scale", "color", "specular", "shininess", "role"},
-                  [&](const Json& e, const std::string& path) {
-      Instance inst;
-      // Every part is parsed (and its problems reported) even after an earlier one failed.
-      bool ok = parseInstanceNames(p, e, path, ctx, scene.instanceCount() + technique.instances.size(), inst);
-      ok = parseInstanceTextures(p, e, path, ctx, inst) && ok;
-      if (auto w = parseTransform(p, e, path)) inst.world = *w;
-      else ok = false;
-      ok = parseInstanceLook(p, e, path, inst) && ok;
-      if (ok) technique.instances.push_back(std::move(inst));
-    });
-    scene.techniques.push_back(std::move(technique));
-  });
+                  Technique technique;
+                  if (auto name = p.string(group, "technique", gpath, true)) technique.name = *name;
+                  const Json* elements = p.array(group, "elements", gpath, true);
+                  if (elements == nullptr) return;
+                  forEachObject(p, elements, child(gpath, "elements"),
+                                "an instance object {\"id\", \"model\", \"texture\", transform}",
+                                {"id", "model", "texture", "matrix", "translate", "eulerAngles", "scale", "color",
+                                 "specular", "shininess", "role"},
+                                [&](const Json& e, const std::string& path) {
+                                  Instance inst;
+                                  // Every part is parsed (and its problems reported) even after an earlier one failed.
+                                  bool ok = parseInstanceNames(
+                                      p, e, path, ctx, scene.instanceCount() + technique.instances.size(), inst);
+                                  ok = parseInstanceTextures(p, e, path, ctx, inst) && ok;
+                                  if (auto w = parseTransform(p, e, path))
+                                    inst.world = *w;
+                                  else
+                                    ok = false;
+                                  ok = parseInstanceLook(p, e, path, inst) && ok;
+                                  if (ok) technique.instances.push_back(std::move(inst));
+                                });
+                  scene.techniques.push_back(std::move(technique));
+                });
 }
 
 void parseCamera(SceneReader& p, const Json& root, Scene& scene) {
@@ -200,10 +212,13 @@ void parseCamera(SceneReader& p, const Json& root, Scene& scene) {
   if (glm::length(d) == 0.0f) {
     p.problem(child(path, "target"), "expected a target different from the camera position, got the same point");
   } else if (glm::length(c.up) == 0.0f || glm::length(glm::cross(glm::normalize(d), glm::normalize(c.up))) < 1e-6f) {
-    p.problem(child(path, "up"), "expected an up vector not parallel to the view direction (target - position), got a parallel or zero one");
+    p.problem(
+        child(path, "up"),
+        "expected an up vector not parallel to the view direction (target - position), got a parallel or zero one");
   }
   if (c.farPlane <= c.nearPlane) {
-    p.problem(child(path, "far"), "expected far > near (" + fw::json::numberText(c.nearPlane) + "), got " + fw::json::numberText(c.farPlane));
+    p.problem(child(path, "far"), "expected far > near (" + fw::json::numberText(c.nearPlane) + "), got " +
+                                      fw::json::numberText(c.farPlane));
   }
 }
 
@@ -218,14 +233,14 @@ void parseLights(SceneReader& p, const Json& root, Scene& scene) {
   forEachObject(p, p.array(*lights, "point", path, false), child(path, "point"),
                 "a point light {\"position\", \"color\", \"intensity\", \"radius\"}",
                 {"position", "color", "intensity", "radius"}, [&](const Json& l, const std::string& lpath) {
-    PointLight light;
-    bool ok = true;
-    take(p.vec3(l, "position", lpath, kCoordinate, true), light.position, ok);
-    if (l.contains("color")) take(p.vec3(l, "color", lpath, kNonNegative), light.color, ok);
-    if (l.contains("intensity")) take(p.number(l, "intensity", lpath, kNonNegative), light.intensity, ok);
-    if (l.contains("radius")) take(p.number(l, "radius", lpath, kPositive), light.radius, ok);
-    if (ok) scene.lights.points.push_back(light);
-  });
+                  PointLight light;
+                  bool ok = true;
+                  take(p.vec3(l, "position", lpath, kCoordinate, true), light.position, ok);
+                  if (l.contains("color")) take(p.vec3(l, "color", lpath, kNonNegative), light.color, ok);
+                  if (l.contains("intensity")) take(p.number(l, "intensity", lpath, kNonNegative), light.intensity, ok);
+                  if (l.contains("radius")) take(p.number(l, "radius", lpath, kPositive), light.radius, ok);
+                  if (ok) scene.lights.points.push_back(light);
+                });
 }
 
 void parseRender(SceneReader& p, const Json& root, Scene& scene) {

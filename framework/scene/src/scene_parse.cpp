@@ -14,7 +14,8 @@ namespace fw::scene {
 
 namespace detail {
 
-SceneReader::SceneReader(const std::filesystem::path& file) : fw::json::Reader(file.string()), baseDir_(file.parent_path()) {}
+SceneReader::SceneReader(const std::filesystem::path& file)
+    : fw::json::Reader(file.string()), baseDir_(file.parent_path()) {}
 
 std::filesystem::path SceneReader::resolve(const std::string& file) const {
   return (baseDir_ / std::filesystem::path(file)).lexically_normal();
@@ -72,12 +73,16 @@ std::pair<int, std::size_t> nestingDepth(const std::string& text, int limit) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (inString) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') inString = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
       continue;
     }
-    if (c == '"') inString = true;
+    if (c == '"')
+      inString = true;
     else if (c == '[' || c == '{') {
       if (++depth > limit) return {depth, i};
     } else if (c == ']' || c == '}') {
@@ -95,12 +100,13 @@ Scene parseText(const std::string& text, const std::filesystem::path& file) {
   auto fail = [&]() -> Scene {
     // Likely typos explain many errors (a misspelt "models" is also a missing one), so they come along.
     for (const auto& w : p.warnings) p.problems.push_back("warning: " + w);
-    throw SceneError(label + ": " + std::to_string(p.problems.size()) + (p.problems.size() == 1 ? " problem" : " problems"),
-                     p.problems);
+    throw SceneError(
+        label + ": " + std::to_string(p.problems.size()) + (p.problems.size() == 1 ? " problem" : " problems"),
+        p.problems);
   };
   if (auto [depth, at] = nestingDepth(text, kMaxDepth); depth > kMaxDepth) {
-    p.problem("", "expected JSON nested at most " + std::to_string(kMaxDepth) + " levels deep, got deeper nesting at byte " +
-                      std::to_string(at));
+    p.problem("", "expected JSON nested at most " + std::to_string(kMaxDepth) +
+                      " levels deep, got deeper nesting at byte " + std::to_string(at));
     return fail();
   }
   Json root;
@@ -143,9 +149,7 @@ Scene loadSceneFromText(const std::string& text, const std::filesystem::path& fi
 
 Scene loadScene(const std::filesystem::path& file) {
   const std::string label = file.string();
-  auto single = [&](const std::string& what) {
-    return SceneError(label + ": 1 problem", {label + ": " + what});
-  };
+  auto single = [&](const std::string& what) { return SceneError(label + ": 1 problem", {label + ": " + what}); };
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
   if (ec || !std::filesystem::exists(status)) {

@@ -9,7 +9,6 @@
 
 namespace fw::world {
 
-
 World::World(const scene::Scene& scene) {
   std::unordered_map<std::string, std::uint32_t> localOf;  // model id -> index into localWorld_
   for (const scene::Model& m : scene.models) {
@@ -92,7 +91,7 @@ void World::setWorld(InstanceId id, const glm::mat4& world) {
   // The world collider of fw::scene::ModelCollider::placed: world = instance world * local world.
   collision::Collider moved = group.tree.leafCollider(e.leaf);
   moved.world = world * localWorld_[e.model];
-  collision::validate(moved);  // throws before anything changes
+  collision::validate(moved);           // throws before anything changes
   (void)collision::worldBounds(moved);  // and so do bounds beyond the float range
   group.tree.setWorld(e.leaf, moved.world);
   group.refit = true;

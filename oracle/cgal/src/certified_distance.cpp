@@ -29,9 +29,11 @@ bool fullDimensional(const std::vector<E::Point_3>& p) {
   std::size_t i1 = 1, i2 = 0, i3 = 0;
   while (i1 < n && p[i1] == p[0]) ++i1;
   if (i1 >= n) return false;
-  for (i2 = i1 + 1; i2 < n && CGAL::collinear(p[0], p[i1], p[i2]); ++i2) {}
+  for (i2 = i1 + 1; i2 < n && CGAL::collinear(p[0], p[i1], p[i2]); ++i2) {
+  }
   if (i2 >= n) return false;
-  for (i3 = i2 + 1; i3 < n && CGAL::coplanar(p[0], p[i1], p[i2], p[i3]); ++i3) {}
+  for (i3 = i2 + 1; i3 < n && CGAL::coplanar(p[0], p[i1], p[i2], p[i3]); ++i3) {
+  }
   return i3 < n;
 }
 

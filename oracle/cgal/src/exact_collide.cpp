@@ -19,12 +19,12 @@
 #include <CGAL/Polytope_distance_d_traits_3.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <array>
-#include <cmath>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -146,7 +146,8 @@ Leaf makeLeaf(const Collider& c, const Affine& w) {
             if (hi[i] < q[i]) hi[i] = q[i];
           }
         }
-        for (int k = 0; k < 8; ++k) leaf.points.push_back({(k & 1) ? hi[0] : lo[0], (k & 2) ? hi[1] : lo[1], (k & 4) ? hi[2] : lo[2]});
+        for (int k = 0; k < 8; ++k)
+          leaf.points.push_back({(k & 1) ? hi[0] : lo[0], (k & 2) ? hi[1] : lo[1], (k & 4) ? hi[2] : lo[2]});
       }
       finish(leaf);
       const glm::dvec3 c0 = leaf.approx[0];
@@ -369,7 +370,8 @@ Verdict judge(const Collider& a, const Collider& b, Method method) {
   double largest = 0.0, largestRadius = 0.0;
   for (const auto* leaves : {&leavesA, &leavesB}) {
     for (const Leaf& leaf : *leaves) {
-      for (const glm::dvec3& p : leaf.approx) largest = std::max({largest, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+      for (const glm::dvec3& p : leaf.approx)
+        largest = std::max({largest, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
       largestRadius = std::max(largestRadius, leaf.radius);
     }
   }

@@ -26,7 +26,9 @@ inline Vec cross(const Vec& p, const Vec& q) {
 }
 inline bool isZero(const Vec& p) { return CGAL::is_zero(p[0]) && CGAL::is_zero(p[1]) && CGAL::is_zero(p[2]); }
 /// `p` rounded to double.
-inline glm::dvec3 toDouble(const Vec& p) { return {CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2])}; }
+inline glm::dvec3 toDouble(const Vec& p) {
+  return {CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2])};
+}
 
 /// The exact squared distance num / den between two cores, when a certificate settles it.
 struct ExactDistance {

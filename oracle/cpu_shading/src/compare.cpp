@@ -13,7 +13,6 @@ namespace oracle::cpu_shading {
 
 using fw::scene::Image8;
 
-
 double Comparison::withinShare() const { return covered == 0 ? 1.0 : double(within) / double(covered); }
 
 double Comparison::mismatchShare() const { return covered == 0 ? 0.0 : double(coverageMismatches) / double(covered); }
@@ -36,10 +35,8 @@ std::string Comparison::summary() const {
                 "largest difference %d, PSNR %s dB: %s (tolerance: >= %.1f%% within %d steps, <= %.1f%% mismatches)",
                 static_cast<unsigned long long>(pixels), static_cast<unsigned long long>(covered),
                 static_cast<unsigned long long>(coverageMismatches), 100.0 * mismatchShare(), tolerance.steps,
-                100.0 * withinShare(), largestDifference,
-                psnrText,
-                passes() ? "PASS" : "FAIL", 100.0 * tolerance.minWithinShare, tolerance.steps,
-                100.0 * tolerance.maxMismatchShare);
+                100.0 * withinShare(), largestDifference, psnrText, passes() ? "PASS" : "FAIL",
+                100.0 * tolerance.minWithinShare, tolerance.steps, 100.0 * tolerance.maxMismatchShare);
   return buf;
 }
 

@@ -46,8 +46,9 @@ ReferenceCamera ReferenceCamera::make(const fw::scene::Camera& camera, std::uint
   for (int col = 0; col < 4; ++col) {
     for (int row = 0; row < 4; ++row) {
       if (!std::isfinite(c.view[col][row]) || !std::isfinite(c.projection[col][row])) {
-        throw fw::Error("cpu_shading: the camera gives no finite view/projection (position equal to target, up "
-                        "parallel to the view direction, or a degenerate fovY/near/far)");
+        throw fw::Error(
+            "cpu_shading: the camera gives no finite view/projection (position equal to target, up "
+            "parallel to the view direction, or a degenerate fovY/near/far)");
       }
     }
   }
@@ -103,8 +104,8 @@ int clipTriangle(ClipVertex (&poly)[16], int count) {
   ClipVertex* a = poly;
   ClipVertex* b = scratch;
   const auto planes = {
-      +[](const glm::dvec4& c) { return c.z; },                    // near: z_f >= 0
-      +[](const glm::dvec4& c) { return c.w - c.z; },              // far:  z_f <= 1
+      +[](const glm::dvec4& c) { return c.z; },        // near: z_f >= 0
+      +[](const glm::dvec4& c) { return c.w - c.z; },  // far:  z_f <= 1
       +[](const glm::dvec4& c) { return kGuardBand * c.w - c.x; },
       +[](const glm::dvec4& c) { return kGuardBand * c.w + c.x; },
       +[](const glm::dvec4& c) { return kGuardBand * c.w - c.y; },

@@ -248,8 +248,7 @@ void rasteriseTriangle(const ScreenTriangle& s, std::uint32_t t, Tile& tile) {
   const bool tl2 = topLeft(s.x[1] - s.x[0], s.y[1] - s.y[0]);  // edge 0 -> 1
   // Barycentrics for interpolation from the unsnapped positions (as lavapipe's setup does);
   // coverage above uses the snapped ones.
-  const double invArea =
-      1.0 / ((s.fx[1] - s.fx[0]) * (s.fy[2] - s.fy[0]) - (s.fy[1] - s.fy[0]) * (s.fx[2] - s.fx[0]));
+  const double invArea = 1.0 / ((s.fx[1] - s.fx[0]) * (s.fy[2] - s.fy[0]) - (s.fy[1] - s.fy[0]) * (s.fx[2] - s.fx[0]));
   auto bary0 = [&](double px, double py, int a, int b) {
     return (s.fx[b] - s.fx[a]) * (py - s.fy[a]) - (s.fy[b] - s.fy[a]) * (px - s.fx[a]);
   };

@@ -11,7 +11,6 @@ namespace oracle::cpu_shading {
 
 using fw::scene::Image8;
 
-
 // ---- small conversions ----
 
 double srgbEncode(double c) {
@@ -69,7 +68,8 @@ Image8 viewImage(const ReferenceImage& reference, View view, bool alternative) {
   const GBuffer& g = reference.gbuffer;
   const bool other = alternative && fromG;
   const std::vector<std::array<std::uint8_t, 4>>& bytes = other ? g.albedoAlternative : g.albedo;
-  const std::vector<glm::dvec3>& lit = other && !reference.linearAlternative.empty() ? reference.linearAlternative : reference.linear;
+  const std::vector<glm::dvec3>& lit =
+      other && !reference.linearAlternative.empty() ? reference.linearAlternative : reference.linear;
   const ReferenceCamera& cam = reference.camera;
   for (std::size_t p = 0; p < pixels; ++p) {
     std::uint8_t* out = &img.rgba[4 * p];
@@ -89,9 +89,7 @@ Image8 viewImage(const ReferenceImage& reference, View view, bool alternative) {
         c = fromG ? storedAlbedo(bytes[p]) : reference.albedo[p];
         encode = true;
         break;
-      case View::Normal:
-        c = (fromG ? glm::dvec3(g.normal[p]) : reference.normal[p]) * 0.5 + 0.5;
-        break;
+      case View::Normal: c = (fromG ? glm::dvec3(g.normal[p]) : reference.normal[p]) * 0.5 + 0.5; break;
       case View::Position: {
         const glm::dvec3 x = fromG ? glm::dvec3(g.position[p]) : reference.worldPosition[p];
         const glm::dvec3 lo(reference.bounds.min), extent = glm::dvec3(reference.bounds.max) - lo;
@@ -104,9 +102,7 @@ Image8 viewImage(const ReferenceImage& reference, View view, bool alternative) {
         c = glm::dvec3((zView - cam.nearPlane) / (cam.farPlane - cam.nearPlane));
         break;
       }
-      case View::Specular:
-        c = glm::dvec3(bytes[p][3] / 255.0);
-        break;
+      case View::Specular: c = glm::dvec3(bytes[p][3] / 255.0); break;
     }
     for (int k = 0; k < 3; ++k) out[k] = unorm8(encode ? srgbEncode(c[k]) : c[k]);
   }

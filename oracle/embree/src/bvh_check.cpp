@@ -176,8 +176,9 @@ void tallyRays(const std::vector<RayCase>& disputed, const std::vector<std::opti
       const auto& b = truthHits[c.ray];
       std::ostringstream s;
       s.precision(9);
-      s << "ray " << c.ray << ": ours " << (a ? "shape " + std::to_string(a->id) + " t " + std::to_string(a->t) : "miss")
-        << ", embree " << (b ? "shape " + std::to_string(b->id) + " t " + std::to_string(b->t) : "miss") << "; CGAL says "
+      s << "ray " << c.ray << ": ours "
+        << (a ? "shape " + std::to_string(a->id) + " t " + std::to_string(a->t) : "miss") << ", embree "
+        << (b ? "shape " + std::to_string(b->id) + " t " + std::to_string(b->t) : "miss") << "; CGAL says "
         << (oursWrong ? "ours" : "the reference") << " is wrong (segment [0, " << c.tSegment << "] vs shape " << c.shape
         << " " << (c.verdict.collides ? "touches" : "misses") << ")";
       report.examples.push_back(s.str());
@@ -218,9 +219,8 @@ BvhCheckReport checkBvh(std::span<const Collider> objects, std::span<const Ray> 
   const std::vector<LeafPair> candidates = embree.candidatePairs();
   report.candidates = candidates.size();
   std::vector<PairEntry> all = mergePairs(ours, candidates);
-  parallelFor(all.size(), threads, "judging pairs (CGAL)", progress, [&](std::size_t k) {
-    all[k].verdict = cgal::judge(objects[all[k].pair.a], objects[all[k].pair.b]);
-  });
+  parallelFor(all.size(), threads, "judging pairs (CGAL)", progress,
+              [&](std::size_t k) { all[k].verdict = cgal::judge(objects[all[k].pair.a], objects[all[k].pair.b]); });
   tallyPairs(all, report);
 
   // ---- rays

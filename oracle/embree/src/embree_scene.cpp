@@ -106,8 +106,8 @@ EmbreeScene::EmbreeScene(std::span<const Collider> objects) : impl_(std::make_un
     const fw::collision::Aabb b = fw::collision::worldBounds(objects[i]);
     if (b.isEmpty()) continue;
     impl_->primToObject.push_back(static_cast<std::uint32_t>(i));
-    impl_->bounds.push_back({{padDown(b.min.x), padDown(b.min.y), padDown(b.min.z)},
-                             {padUp(b.max.x), padUp(b.max.y), padUp(b.max.z)}});
+    impl_->bounds.push_back(
+        {{padDown(b.min.x), padDown(b.min.y), padDown(b.min.z)}, {padUp(b.max.x), padUp(b.max.y), padUp(b.max.z)}});
   }
   impl_->device = rtcNewDevice(nullptr);
   if (impl_->device == nullptr) throw fw::Error("Embree: rtcNewDevice failed");

@@ -1,5 +1,5 @@
-// BroadPhase life cycle, build and refit: construction and copy, the leaves placed (copy, validate, place, bounds in one pass), the
-// SAH tree over them (top levels here, subtrees as tasks, stitched in task order), the manual
+// BroadPhase life cycle, build and refit: construction and copy, the leaves placed (copy, validate, place, bounds in
+// one pass), the SAH tree over them (top levels here, subtrees as tasks, stitched in task order), the manual
 // hierarchies node for node, and the bottom-up refit. docs/broad-phase.md, "Build" and "Refit".
 #include "fw/collision/broad_phase.hpp"
 
@@ -281,8 +281,8 @@ void BroadPhase::refit() {
 void BroadPhase::refit(std::span<const Collider> objects) {
   if (manual_) throw fw::Error("BroadPhase::refit(objects): this tree mirrors a hierarchy; use refit(root)");
   if (objects.size() != leaves_.size()) {
-    throw fw::Error("BroadPhase::refit: " + std::to_string(objects.size()) + " objects given, the tree was built over " +
-                    std::to_string(leaves_.size()) + "; build a new tree");
+    throw fw::Error("BroadPhase::refit: " + std::to_string(objects.size()) +
+                    " objects given, the tree was built over " + std::to_string(leaves_.size()) + "; build a new tree");
   }
   // Copied, validated and placed in one pass (PlacedCollider::place validates), then the nodes
   // bottom-up.

@@ -48,7 +48,7 @@ inline F4 centroidOf(const BuildItem& it) { return load(it.lo) * 0.5f + load(it.
 /// The bounds of a run of items and of their centroids.
 struct NodeStats {
   F4 lo = splat(std::numeric_limits<float>::infinity()), hi = -lo;  ///< bounds
-  F4 clo = lo, chi = hi;                                           ///< centroids
+  F4 clo = lo, chi = hi;                                            ///< centroids
   void add(const BuildItem& it) {
     lo = vmin(lo, load(it.lo));
     hi = vmax(hi, load(it.hi));

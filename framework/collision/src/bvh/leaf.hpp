@@ -15,7 +15,9 @@ struct BvhLeaf {
 
   /// `collider` placed by `world` (validated: fw::Error otherwise), its bounds set, in one walk of
   /// its tree.
-  [[nodiscard]] PlacedCollider place(const Collider& collider) { return PlacedCollider::place(collider, world, bounds); }
+  [[nodiscard]] PlacedCollider place(const Collider& collider) {
+    return PlacedCollider::place(collider, world, bounds);
+  }
 };
 
 }  // namespace fw::collision::detail

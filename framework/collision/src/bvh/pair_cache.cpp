@@ -83,8 +83,10 @@ void BroadPhase::update(PairCache& cache) const {
 
 std::vector<LeafPair> BroadPhase::selfPairs(PairCache& cache, Algorithm algorithm) const {
   // The cache holds every pair whose bounds can touch while each leaf is inside its grown bounds.
-  if (cache.tree_ != generation_ || cache.grown_.size() != orderedBounds_.size()) fill(cache);
-  else update(cache);
+  if (cache.tree_ != generation_ || cache.grown_.size() != orderedBounds_.size())
+    fill(cache);
+  else
+    update(cache);
   GrowBuffer<IndexPair>& candidates = GrowBuffer<IndexPair>::get();
   candidates.reserve(cache.candidates_.size());
   for (const IndexPair& p : cache.candidates_) candidates.pushIf(p, touch(orderedBounds_[p.a], orderedBounds_[p.b]));

@@ -39,7 +39,8 @@ void descend(std::span<const BvhNode> na, std::span<const BvhNode> nb, bool self
       for (std::uint32_t i = 0; i < A.count; ++i) {
         stack.pushIf({A.first + i, A.first + i}, true);
         const Aabb& ai = na[A.first + i].bounds;
-        for (std::uint32_t j = i + 1; j < A.count; ++j) stack.pushIf({A.first + i, A.first + j}, touch(ai, na[A.first + j].bounds));
+        for (std::uint32_t j = i + 1; j < A.count; ++j)
+          stack.pushIf({A.first + i, A.first + j}, touch(ai, na[A.first + j].bounds));
       }
       continue;
     }
@@ -50,15 +51,18 @@ void descend(std::span<const BvhNode> na, std::span<const BvhNode> nb, bool self
     // Open the inner side(s): both at once when both are inner (every child pair tested here).
     if (A.isLeaf) {
       stack.reserve(B.count);
-      for (std::uint32_t j = 0; j < B.count; ++j) stack.pushIf({p.a, B.first + j}, touch(A.bounds, nb[B.first + j].bounds));
+      for (std::uint32_t j = 0; j < B.count; ++j)
+        stack.pushIf({p.a, B.first + j}, touch(A.bounds, nb[B.first + j].bounds));
     } else if (B.isLeaf) {
       stack.reserve(A.count);
-      for (std::uint32_t i = 0; i < A.count; ++i) stack.pushIf({A.first + i, p.b}, touch(na[A.first + i].bounds, B.bounds));
+      for (std::uint32_t i = 0; i < A.count; ++i)
+        stack.pushIf({A.first + i, p.b}, touch(na[A.first + i].bounds, B.bounds));
     } else {
       stack.reserve(std::size_t{A.count} * B.count);
       for (std::uint32_t i = 0; i < A.count; ++i) {
         const Aabb& ai = na[A.first + i].bounds;
-        for (std::uint32_t j = 0; j < B.count; ++j) stack.pushIf({A.first + i, B.first + j}, touch(ai, nb[B.first + j].bounds));
+        for (std::uint32_t j = 0; j < B.count; ++j)
+          stack.pushIf({A.first + i, B.first + j}, touch(ai, nb[B.first + j].bounds));
       }
     }
   }
@@ -81,9 +85,8 @@ inline void appendTouching(const BvhNode& A, std::span<const Aabb> boundsA, cons
 /// touch, in walk order, into the calling thread's buffer.
 inline std::span<const IndexPair> touchingSelfPairs(std::span<const BvhNode> nodes, std::span<const Aabb> bounds) {
   GrowBuffer<IndexPair>& found = GrowBuffer<IndexPair>::get();
-  descend(nodes, nodes, true, [&](const BvhNode& A, const BvhNode& B, bool same) {
-    appendTouching(A, bounds, B, bounds, same, found);
-  });
+  descend(nodes, nodes, true,
+          [&](const BvhNode& A, const BvhNode& B, bool same) { appendTouching(A, bounds, B, bounds, same, found); });
   return found.view();
 }
 

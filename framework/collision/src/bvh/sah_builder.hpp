@@ -68,8 +68,7 @@ class SahBuilder {
   /// returns false when p stays a leaf.
   bool split(const Pending& p, Pending& left, Pending& right) const;
   /// The cheapest SAH split of p's items binned by `binning` into `binCount` bins per axis.
-  [[nodiscard]] Best bestSplit(const Pending& p, const Binning& binning, int binCount,
-                               const glm::dvec3& extent) const;
+  [[nodiscard]] Best bestSplit(const Pending& p, const Binning& binning, int binCount, const glm::dvec3& extent) const;
   /// Moves p's items to the other buffer, left of the split first (stats gathered on the way).
   bool partition(const Pending& p, const Binning& binning, const Best& best, Pending& left, Pending& right) const;
   /// Split by count at the median centroid along `axis`.

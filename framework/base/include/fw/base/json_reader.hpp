@@ -50,7 +50,7 @@ class Path {
 
  private:
   const Path* parent_ = nullptr;
-  std::string prefix_;        ///< root only
+  std::string prefix_;  ///< root only
   std::string_view key_;
   std::size_t index_ = 0;
   bool isIndex_ = false;
@@ -114,7 +114,8 @@ class Reader {
   [[nodiscard]] const Json* member(const Json& obj, std::string_view key, const Path& path, bool required,
                                    const std::string& expectation);
   /// obj[key] as a string.
-  [[nodiscard]] std::optional<std::string> string(const Json& obj, std::string_view key, const Path& path, bool required);
+  [[nodiscard]] std::optional<std::string> string(const Json& obj, std::string_view key, const Path& path,
+                                                  bool required);
   /// v as true / false.
   [[nodiscard]] std::optional<bool> boolean(const Json& v, const Path& path);
   /// v as a number within `range`.
@@ -129,8 +130,8 @@ class Reader {
   [[nodiscard]] std::optional<std::vector<float>> floats(const Json& v, const Path& path, std::size_t n,
                                                          const Range& range, std::size_t maxCount = 64);
   /// obj[key] as an array of 3 numbers within `range`.
-  [[nodiscard]] std::optional<glm::vec3> vec3(const Json& obj, std::string_view key, const Path& path, const Range& range,
-                                              bool required = false);
+  [[nodiscard]] std::optional<glm::vec3> vec3(const Json& obj, std::string_view key, const Path& path,
+                                              const Range& range, bool required = false);
   /// The object at obj[key] (nullptr if absent or not an object; the latter is a problem).
   [[nodiscard]] const Json* object(const Json& obj, std::string_view key, const Path& path, bool required);
   /// The array at obj[key] (nullptr if absent or not an array; the latter is a problem).

@@ -44,16 +44,16 @@ class RandomSource {
   /// Draws from `bytes` (which must outlive this source), then from an engine seeded by their hash.
   explicit RandomSource(std::span<const std::uint8_t> bytes, Resolution resolution = Resolution::Bits32)
       : bytes_(bytes), fromBytes_(true), resolution_(resolution) {}
-  [[nodiscard]] std::uint32_t bits();                   ///< 32 random bits
-  [[nodiscard]] std::uint8_t byte();                    ///< 8 random bits (one input byte while they last)
-  [[nodiscard]] double unit();                          ///< in [0, 1), with the draw's resolution
-  [[nodiscard]] double uniform(double lo, double hi);   ///< in [lo, hi)
-  [[nodiscard]] int index(int n);                       ///< in [0, n)
-  [[nodiscard]] bool chance(double p);                  ///< true with probability p
-  [[nodiscard]] double normal();                        ///< standard normal (Box-Muller on two unit() draws)
+  [[nodiscard]] std::uint32_t bits();                  ///< 32 random bits
+  [[nodiscard]] std::uint8_t byte();                   ///< 8 random bits (one input byte while they last)
+  [[nodiscard]] double unit();                         ///< in [0, 1), with the draw's resolution
+  [[nodiscard]] double uniform(double lo, double hi);  ///< in [lo, hi)
+  [[nodiscard]] int index(int n);                      ///< in [0, n)
+  [[nodiscard]] bool chance(double p);                 ///< true with probability p
+  [[nodiscard]] double normal();                       ///< standard normal (Box-Muller on two unit() draws)
 
  private:
-  [[nodiscard]] std::uint64_t engineBits();             ///< 64 bits from the engine (reseeded from the bytes when they run out)
+  [[nodiscard]] std::uint64_t engineBits();  ///< 64 bits from the engine (reseeded from the bytes when they run out)
   std::mt19937_64 engine_{0};
   std::span<const std::uint8_t> bytes_;
   std::size_t pos_ = 0;

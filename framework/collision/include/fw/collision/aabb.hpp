@@ -22,9 +22,7 @@ struct Aabb {
   /// True when the box holds no point.
   [[nodiscard]] bool isEmpty() const { return min.x > max.x || min.y > max.y || min.z > max.z; }
   /// The smallest box holding both.
-  [[nodiscard]] Aabb unite(const Aabb& other) const {
-    return {glm::min(min, other.min), glm::max(max, other.max)};
-  }
+  [[nodiscard]] Aabb unite(const Aabb& other) const { return {glm::min(min, other.min), glm::max(max, other.max)}; }
   /// True when the closed boxes share a point.
   [[nodiscard]] bool overlaps(const Aabb& other) const {
     return glm::all(glm::lessThanEqual(min, other.max)) && glm::all(glm::lessThanEqual(other.min, max));

@@ -184,9 +184,9 @@ class BroadPhase {
   BoxBatch batch_;                       // by slot: placed_ in node order (slot pairs index it)
   std::vector<PlacedCollider> placed_;   // by leaf id: the leaf placed by leafWorld()
   std::vector<detail::BvhLeaf> leaves_;  // by leaf id
-  std::vector<Collider> colliders_;            // by leaf id: owned copies
-  bool manual_ = false;                        // built by fromHierarchy
-  std::uint64_t generation_ = 0;               // a number no other topology has had (new at every build)
+  std::vector<Collider> colliders_;      // by leaf id: owned copies
+  bool manual_ = false;                  // built by fromHierarchy
+  std::uint64_t generation_ = 0;         // a number no other topology has had (new at every build)
   // Build scratch, kept between rebuilds so that a frame allocates nothing.
   std::vector<detail::BuildItem> items_, spare_;  // a split moves items from one to the other
   std::vector<detail::BuildTask> tasks_;

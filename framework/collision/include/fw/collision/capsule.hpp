@@ -9,9 +9,9 @@ namespace fw::collision {
 
 /// A segment p1-p2 swept by a ball of `radius` (params [x1, y1, z1, x2, y2, z2, r]).
 struct Capsule {
-  glm::vec3 p1{0.0f};    ///< first segment end (local)
-  glm::vec3 p2{0.0f};    ///< second segment end (local)
-  float radius = 0.0f;   ///< local radius (>= 0)
+  glm::vec3 p1{0.0f};   ///< first segment end (local)
+  glm::vec3 p2{0.0f};   ///< second segment end (local)
+  float radius = 0.0f;  ///< local radius (>= 0)
 };
 
 /// The world form: the segment Wm*p1 - Wm*p2 and the radius r * (largest column length of Wm).

@@ -64,9 +64,9 @@ class ColliderChildren : public std::vector<Collider> {
 
 /// One collider: what it is, where it is, and (for a bvh) what it holds.
 struct Collider {
-  ShapeType type = ShapeType::Point;   ///< shape
-  std::array<float, 7> params{};       ///< local parameters, the first paramCount(type) are used
-  glm::mat4 world{1.0f};               ///< affine, column-major; a child's composes with its parent's
+  ShapeType type = ShapeType::Point;  ///< shape
+  std::array<float, 7> params{};      ///< local parameters, the first paramCount(type) are used
+  glm::mat4 world{1.0f};              ///< affine, column-major; a child's composes with its parent's
   ColliderChildren children;          ///< bvh only: the subtrees, owned by value
 
   [[nodiscard]] static Collider point(glm::vec3 p, const glm::mat4& world = glm::mat4(1.0f));

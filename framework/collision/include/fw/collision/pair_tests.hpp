@@ -1,4 +1,5 @@
-// The pair tests, one free function per pair of world shapes, for both algorithms (Algorithm::Robust, Algorithm::Legacy).
+// The pair tests, one free function per pair of world shapes, for both algorithms (Algorithm::Robust,
+// Algorithm::Legacy).
 //
 // robust (namespace fw::collision): double precision from the floats, exact for parallelepipeds,
 // correct outside the band (docs/collision.md, "The band"), no heap allocation. Range: any finite float input (world

@@ -49,10 +49,10 @@ namespace fw::core {
 
 /// How a sample runs; parseRunOptions fills it from the command line.
 struct RunOptions {
-  bool offscreen = false;   ///< render into offscreen images, no window (CI, lavapipe)
-  std::uint32_t frames = 0; ///< frames to render; 0 = until the window is closed (offscreen: 1)
-  std::string deviceName;   ///< substring of the Vulkan device name; empty = automatic choice
-  bool validation = false;  ///< turn on the Khronos validation layer (also TESTBED_VALIDATION=1)
+  bool offscreen = false;    ///< render into offscreen images, no window (CI, lavapipe)
+  std::uint32_t frames = 0;  ///< frames to render; 0 = until the window is closed (offscreen: 1)
+  std::string deviceName;    ///< substring of the Vulkan device name; empty = automatic choice
+  bool validation = false;   ///< turn on the Khronos validation layer (also TESTBED_VALIDATION=1)
   /// Offscreen: keep the last frame for the sample to write there (lastFrame()); empty = none.
   std::filesystem::path out;
 };
@@ -115,10 +115,10 @@ class BaseProject {
 
  protected:
   // ---- set in setWindowParameters() ----
-  int windowWidth = 800;                        ///< window / offscreen width in pixels
-  int windowHeight = 600;                       ///< window / offscreen height in pixels
-  std::string windowTitle = "testbed";          ///< window title
-  glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f}; ///< background colour for the sample's render pass
+  int windowWidth = 800;                         ///< window / offscreen width in pixels
+  int windowHeight = 600;                        ///< window / offscreen height in pixels
+  std::string windowTitle = "testbed";           ///< window title
+  glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};  ///< background colour for the sample's render pass
 
   /// Sets windowWidth, windowHeight, windowTitle and clearColor. Called first.
   virtual void setWindowParameters() {}

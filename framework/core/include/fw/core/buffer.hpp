@@ -49,9 +49,9 @@ class Buffer {
   [[nodiscard]] std::vector<std::byte> download() const;
 
   [[nodiscard]] VkBuffer handle() const { return buffer_.get(); }  ///< the VkBuffer
-  [[nodiscard]] VkDeviceSize size() const { return size_; }         ///< size in bytes
-  [[nodiscard]] MemoryKind memoryKind() const { return memory_; }   ///< where the memory lives
-  [[nodiscard]] void* mapped() const { return mapped_; }            ///< host pointer, null if device-local
+  [[nodiscard]] VkDeviceSize size() const { return size_; }        ///< size in bytes
+  [[nodiscard]] MemoryKind memoryKind() const { return memory_; }  ///< where the memory lives
+  [[nodiscard]] void* mapped() const { return mapped_; }           ///< host pointer, null if device-local
   /// Descriptor info covering the whole buffer.
   [[nodiscard]] VkDescriptorBufferInfo descriptorInfo() const { return {buffer_.get(), 0, size_}; }
 

@@ -27,10 +27,10 @@ namespace fw::core {
 
 struct ContextOptions {
   std::string applicationName = "testbed";
-  bool validation = false;            ///< see header comment; also forced on by TESTBED_VALIDATION=1
-  std::string deviceName;             ///< substring match; empty = automatic choice (or TESTBED_DEVICE)
+  bool validation = false;                      ///< see header comment; also forced on by TESTBED_VALIDATION=1
+  std::string deviceName;                       ///< substring match; empty = automatic choice (or TESTBED_DEVICE)
   std::vector<const char*> instanceExtensions;  ///< e.g. GLFW's surface extensions
-  bool presentation = false;          ///< enable VK_KHR_swapchain on the device
+  bool presentation = false;                    ///< enable VK_KHR_swapchain on the device
   /// When set (WindowTarget::presentationSupport does it), the graphics queue family must also
   /// pass this test: (instance, physical device, queue family) -> can present to the window.
   std::function<bool(VkInstance, VkPhysicalDevice, std::uint32_t)> presentationSupport;
@@ -38,9 +38,9 @@ struct ContextOptions {
 
 /// What the device choice knows about one enumerated device.
 struct DeviceCandidate {
-  std::string name;                                       ///< VkPhysicalDeviceProperties::deviceName
+  std::string name;                                           ///< VkPhysicalDeviceProperties::deviceName
   VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;  ///< discrete, integrated, virtual, CPU, other
-  std::string whyNot;                                     ///< non-empty: why it cannot be used
+  std::string whyNot;                                         ///< non-empty: why it cannot be used
 };
 
 /// The device choice of the header comment, as a pure function over the enumerated devices (in the
@@ -62,14 +62,15 @@ class Context {
   [[nodiscard]] VkDevice device() const;
   [[nodiscard]] VkQueue graphicsQueue() const;
   [[nodiscard]] std::uint32_t graphicsQueueFamily() const;
-  [[nodiscard]] VkCommandPool commandPool() const;   ///< resettable command buffers
+  [[nodiscard]] VkCommandPool commandPool() const;  ///< resettable command buffers
   [[nodiscard]] const VkPhysicalDeviceProperties& properties() const;
   [[nodiscard]] std::string deviceName() const;
 
   /// Memory type index with the given bits and properties; throws fw::Error if none.
   [[nodiscard]] std::uint32_t findMemoryType(std::uint32_t typeBits, VkMemoryPropertyFlags properties) const;
   /// First of `candidates` that supports `features` with optimal tiling; throws if none.
-  [[nodiscard]] VkFormat findSupportedFormat(const std::vector<VkFormat>& candidates, VkFormatFeatureFlags features) const;
+  [[nodiscard]] VkFormat findSupportedFormat(const std::vector<VkFormat>& candidates,
+                                             VkFormatFeatureFlags features) const;
   /// Depth format for attachments (D32_SFLOAT where supported).
   [[nodiscard]] VkFormat depthFormat() const;
 

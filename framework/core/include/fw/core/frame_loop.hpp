@@ -62,7 +62,7 @@ class FrameLoop {
   RenderTarget& target_;
   std::vector<Slot> slots_;
   std::vector<DeviceHandle<VkSemaphore>> renderFinished_;  // per target image
-  std::vector<VkFence> imageFence_;          // fence of the frame that last used each image
+  std::vector<VkFence> imageFence_;                        // fence of the frame that last used each image
   std::uint64_t targetGeneration_ = 0;
   std::uint32_t current_ = 0;
   std::uint64_t submitted_ = 0;

@@ -26,9 +26,9 @@ struct FramePolicy {
 /// The medians of one point.
 struct FrameTiming {
   std::vector<std::pair<std::string, double>> passes;  ///< per-pass medians (ms), in mark order
-  double totalMs = 0.0;                                 ///< median of the per-frame sums
-  double wallMs = 0.0;                                  ///< median wall-clock time of submit-to-finish (a sanity check)
-  std::uint32_t frames = 0;                             ///< frames the medians are over
+  double totalMs = 0.0;                                ///< median of the per-frame sums
+  double wallMs = 0.0;                                 ///< median wall-clock time of submit-to-finish (a sanity check)
+  std::uint32_t frames = 0;                            ///< frames the medians are over
 };
 
 /// The median of `values` (the mean of the middle two for an even count); `values` not empty.

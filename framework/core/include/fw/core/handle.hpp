@@ -86,7 +86,7 @@ using UniqueDevice = std::unique_ptr<std::remove_pointer_t<VkDevice>, DeviceDele
 
 /// Frees one command buffer back to its pool (CommandBuffer's deleter).
 struct CommandBufferFree {
-  VkDevice device = VK_NULL_HANDLE;  ///< the pool's device
+  VkDevice device = VK_NULL_HANDLE;     ///< the pool's device
   VkCommandPool pool = VK_NULL_HANDLE;  ///< the pool it came from
   void operator()(VkCommandBuffer cmd) const { vkFreeCommandBuffers(device, pool, 1, &cmd); }
 };

@@ -44,11 +44,11 @@ class Image {
   /// tools and read-backs of finished frames, not per frame.
   [[nodiscard]] std::vector<std::byte> download(VkImageLayout currentLayout) const;
 
-  [[nodiscard]] VkImage handle() const { return image_.get(); }      ///< the VkImage
-  [[nodiscard]] VkImageView view() const { return view_.get(); }     ///< the 2-D view over all of it
-  [[nodiscard]] VkFormat format() const { return desc_.format; }     ///< its format
+  [[nodiscard]] VkImage handle() const { return image_.get(); }                    ///< the VkImage
+  [[nodiscard]] VkImageView view() const { return view_.get(); }                   ///< the 2-D view over all of it
+  [[nodiscard]] VkFormat format() const { return desc_.format; }                   ///< its format
   [[nodiscard]] VkExtent2D extent() const { return {desc_.width, desc_.height}; }  ///< its size in pixels
-  [[nodiscard]] const ImageDesc& desc() const { return desc_; }      ///< how it was created
+  [[nodiscard]] const ImageDesc& desc() const { return desc_; }                    ///< how it was created
 
  private:
   const Context* context_;

@@ -26,7 +26,9 @@ enum class Outcome : std::uint8_t {
 /// "separate", "collides", "unsupported", "crash", "hang", "garbage".
 [[nodiscard]] const char* outcomeName(Outcome outcome);
 /// True for Crashed, Hung, Garbage: the implementation failed on the case.
-[[nodiscard]] inline bool isFailure(Outcome o) { return o == Outcome::Crashed || o == Outcome::Hung || o == Outcome::Garbage; }
+[[nodiscard]] inline bool isFailure(Outcome o) {
+  return o == Outcome::Crashed || o == Outcome::Hung || o == Outcome::Garbage;
+}
 
 /// One answer, with what happened when it is a failure ("SIGSEGV (Segmentation fault)", ...).
 struct Answer {

@@ -31,8 +31,8 @@ struct ShrinkOptions {
 
 /// The outcome of one shrink.
 struct ShrinkResult {
-  fw::cases::Case shrunk;      ///< the smallest failing case found (the input if nothing was smaller)
-  std::size_t checks = 0;      ///< stillFails calls made
+  fw::cases::Case shrunk;        ///< the smallest failing case found (the input if nothing was smaller)
+  std::size_t checks = 0;        ///< stillFails calls made
   bool budgetExhausted = false;  ///< maxChecks was reached before a fixed point
 };
 
@@ -44,7 +44,8 @@ struct CaseSize {
 };
 
 /// Shrinks `failing` (which must satisfy stillFails) by the passes above.
-[[nodiscard]] ShrinkResult shrinkCase(const fw::cases::Case& failing, const StillFails& stillFails, const ShrinkOptions& options = {});
+[[nodiscard]] ShrinkResult shrinkCase(const fw::cases::Case& failing, const StillFails& stillFails,
+                                      const ShrinkOptions& options = {});
 
 /// The size of a case.
 [[nodiscard]] CaseSize measure(const fw::cases::Case& c);

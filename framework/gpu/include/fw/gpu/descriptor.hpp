@@ -11,8 +11,8 @@
 #include <span>
 #include <vector>
 
-#include "fw/core/context.hpp"
 #include "fw/core/buffer.hpp"
+#include "fw/core/context.hpp"
 #include "fw/core/handle.hpp"
 
 namespace fw::gpu {
@@ -38,7 +38,7 @@ class DescriptorSetLayout {
   /// Creates the layout; binding numbers must be unique.
   DescriptorSetLayout(const core::Context& context, std::vector<DescriptorBinding> bindings);
 
-  [[nodiscard]] VkDescriptorSetLayout handle() const { return layout_.get(); }        ///< the layout
+  [[nodiscard]] VkDescriptorSetLayout handle() const { return layout_.get(); }                ///< the layout
   [[nodiscard]] const std::vector<DescriptorBinding>& bindings() const { return bindings_; }  ///< as declared
   /// The binding with this number; throws fw::Error if it is not declared.
   [[nodiscard]] const DescriptorBinding& binding(std::uint32_t number) const;
@@ -69,7 +69,7 @@ class DescriptorSet {
   /// Binds frame `frame`'s set as set number `setIndex` of `layout`.
   void bind(VkCommandBuffer cmd, VkPipelineLayout layout, std::uint32_t setIndex, std::uint32_t frame) const;
 
-  [[nodiscard]] VkDescriptorSet handle(std::uint32_t frame) const { return sets_.at(frame); }  ///< frame's set
+  [[nodiscard]] VkDescriptorSet handle(std::uint32_t frame) const { return sets_.at(frame); }          ///< frame's set
   [[nodiscard]] std::uint32_t frameCount() const { return static_cast<std::uint32_t>(sets_.size()); }  ///< frames
   /// The buffer the set owns for `binding` in `frame` (throws if it owns none).
   [[nodiscard]] const core::Buffer& buffer(std::uint32_t frame, std::uint32_t binding) const;

@@ -6,10 +6,10 @@
 
 #include <cstdint>
 
-#include "fw/core/context.hpp"
-#include "fw/core/buffer.hpp"
-#include "fw/gpu/vertex_descriptor.hpp"
 #include "fw/base/mesh_data.hpp"
+#include "fw/core/buffer.hpp"
+#include "fw/core/context.hpp"
+#include "fw/gpu/vertex_descriptor.hpp"
 
 namespace fw::gpu {
 
@@ -22,10 +22,10 @@ class Model {
   /// Binds the buffers and records one indexed draw (instanceCount instances).
   void draw(VkCommandBuffer cmd, std::uint32_t instanceCount = 1) const;
 
-  [[nodiscard]] std::uint32_t indexCount() const { return indexCount_; }    ///< indices (3 per triangle)
-  [[nodiscard]] std::uint32_t vertexCount() const { return vertexCount_; }  ///< vertices
-  [[nodiscard]] const core::Buffer& vertexBuffer() const { return vertices_; }    ///< interleaved vertices
-  [[nodiscard]] const core::Buffer& indexBuffer() const { return indices_; }      ///< uint32 indices
+  [[nodiscard]] std::uint32_t indexCount() const { return indexCount_; }        ///< indices (3 per triangle)
+  [[nodiscard]] std::uint32_t vertexCount() const { return vertexCount_; }      ///< vertices
+  [[nodiscard]] const core::Buffer& vertexBuffer() const { return vertices_; }  ///< interleaved vertices
+  [[nodiscard]] const core::Buffer& indexBuffer() const { return indices_; }    ///< uint32 indices
 
  private:
   core::Buffer vertices_;

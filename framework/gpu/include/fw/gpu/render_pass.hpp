@@ -23,9 +23,9 @@
 #include <vector>
 
 #include "fw/core/context.hpp"
-#include "fw/core/render_target.hpp"
 #include "fw/core/handle.hpp"
 #include "fw/core/image.hpp"
+#include "fw/core/render_target.hpp"
 
 namespace fw::gpu {
 
@@ -39,12 +39,12 @@ enum class AttachmentSource {
 /// One attachment of a render pass.
 struct AttachmentDesc {
   AttachmentSource source = AttachmentSource::Owned;  ///< who owns the image
-  VkFormat format = VK_FORMAT_UNDEFINED;  ///< its format (for Target: the expected target format)
-  bool depth = false;                     ///< a depth attachment
+  VkFormat format = VK_FORMAT_UNDEFINED;              ///< its format (for Target: the expected target format)
+  bool depth = false;                                 ///< a depth attachment
   VkImageLayout finalLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;  ///< layout after the pass
-  VkImageUsageFlags extraUsage = 0;       ///< owned images: usage besides the attachment bit
-  bool store = true;                      ///< keep the contents after the pass
-  VkClearValue clear{};                   ///< with load = CLEAR: the value the pass starts from
+  VkImageUsageFlags extraUsage = 0;                       ///< owned images: usage besides the attachment bit
+  bool store = true;                                      ///< keep the contents after the pass
+  VkClearValue clear{};                                   ///< with load = CLEAR: the value the pass starts from
   VkAttachmentLoadOp load = VK_ATTACHMENT_LOAD_OP_CLEAR;  ///< CLEAR, LOAD (keep what is there) or DONT_CARE
   /// Layout the image is in when the pass begins; UNDEFINED (contents discarded) only with CLEAR or
   /// DONT_CARE. With LOAD, the layout the previous pass left it in (its finalLayout).
@@ -103,8 +103,10 @@ class RenderPass {
   [[nodiscard]] std::uint32_t colorAttachmentCount(std::uint32_t subpass = 0) const {
     return static_cast<std::uint32_t>(desc_.subpasses.at(subpass).colors.size());
   }  ///< colour attachments of a subpass (one blend state each)
-  [[nodiscard]] std::uint32_t subpassCount() const { return static_cast<std::uint32_t>(desc_.subpasses.size()); }  ///< subpasses
-  [[nodiscard]] VkExtent2D extent() const { return extent_; }  ///< framebuffer size (after prepare)
+  [[nodiscard]] std::uint32_t subpassCount() const {
+    return static_cast<std::uint32_t>(desc_.subpasses.size());
+  }                                                                   ///< subpasses
+  [[nodiscard]] VkExtent2D extent() const { return extent_; }         ///< framebuffer size (after prepare)
   [[nodiscard]] const RenderPassDesc& desc() const { return desc_; }  ///< the attachments and subpasses
   /// The owned image of attachment `index` (G-buffer targets, depth); throws for a target attachment.
   [[nodiscard]] const core::Image& attachment(std::uint32_t index) const;
@@ -117,7 +119,7 @@ class RenderPass {
   const core::Context* context_;
   RenderPassDesc desc_;
   core::DeviceHandle<VkRenderPass> pass_;
-  std::vector<VkClearValue> clears_;  // one per attachment, kept so begin() allocates nothing
+  std::vector<VkClearValue> clears_;               // one per attachment, kept so begin() allocates nothing
   std::vector<std::optional<core::Image>> owned_;  // per attachment; nullopt for target attachments
   std::vector<core::DeviceHandle<VkFramebuffer>> framebuffers_;
   VkExtent2D extent_{0, 0};

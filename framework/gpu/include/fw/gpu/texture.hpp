@@ -36,7 +36,7 @@ class Texture {
   /// values map back exactly; for tests).
   [[nodiscard]] std::vector<std::uint8_t> download() const;
 
-  [[nodiscard]] const core::Image& image() const { return image_; }        ///< the image (SHADER_READ_ONLY layout)
+  [[nodiscard]] const core::Image& image() const { return image_; }   ///< the image (SHADER_READ_ONLY layout)
   [[nodiscard]] VkSampler sampler() const { return sampler_.get(); }  ///< linear filter, repeat
   [[nodiscard]] TextureKind kind() const { return kind_; }            ///< colour or data
   /// Descriptor info for a combined image sampler binding.
@@ -54,7 +54,7 @@ class Texture {
 
 /// Creates the framework's default sampler: linear min/mag filter, repeat addressing, no anisotropy.
 [[nodiscard]] core::DeviceHandle<VkSampler> createSampler(const core::Context& context,
-                                                    VkSamplerAddressMode address = VK_SAMPLER_ADDRESS_MODE_REPEAT,
-                                                    VkFilter filter = VK_FILTER_LINEAR);
+                                                          VkSamplerAddressMode address = VK_SAMPLER_ADDRESS_MODE_REPEAT,
+                                                          VkFilter filter = VK_FILTER_LINEAR);
 
 }  // namespace fw::gpu

@@ -35,14 +35,16 @@ class VertexDescriptor {
     return {VertexComponent::Position, VertexComponent::Normal, VertexComponent::Uv};
   }
 
-  [[nodiscard]] bool has(VertexComponent component) const;           ///< is it present?
+  [[nodiscard]] bool has(VertexComponent component) const;              ///< is it present?
   [[nodiscard]] std::uint32_t offset(VertexComponent component) const;  ///< byte offset; throws if absent
-  [[nodiscard]] std::uint32_t stride() const { return stride_; }     ///< bytes per vertex (0 if empty)
-  [[nodiscard]] bool empty() const { return stride_ == 0; }          ///< no components at all
+  [[nodiscard]] std::uint32_t stride() const { return stride_; }        ///< bytes per vertex (0 if empty)
+  [[nodiscard]] bool empty() const { return stride_ == 0; }             ///< no components at all
   /// Byte size of one component (12, 12, 8).
   [[nodiscard]] static std::uint32_t componentSize(VertexComponent component);
   /// Shader location of one component (0, 1, 2).
-  [[nodiscard]] static std::uint32_t location(VertexComponent component) { return static_cast<std::uint32_t>(component); }
+  [[nodiscard]] static std::uint32_t location(VertexComponent component) {
+    return static_cast<std::uint32_t>(component);
+  }
 
   /// Binding 0, per-vertex rate, this stride.
   [[nodiscard]] VkVertexInputBindingDescription binding() const;

@@ -20,12 +20,12 @@ namespace fw::render {
 struct OrbitCamera {
   static constexpr float kMaxPitch = 89.0f;  ///< |pitch| limit: keeps the view away from the up vector
 
-  glm::vec3 target{0.0f};   ///< the point looked at and orbited
-  float radius = 1.0f;      ///< distance to the target (> 0)
-  float yawDegrees = 0.0f;  ///< about +Y
+  glm::vec3 target{0.0f};     ///< the point looked at and orbited
+  float radius = 1.0f;        ///< distance to the target (> 0)
+  float yawDegrees = 0.0f;    ///< about +Y
   float pitchDegrees = 0.0f;  ///< above the target's horizontal plane, within +-kMaxPitch
-  float minRadius = 1e-3f;  ///< zoom() clamps the radius to [minRadius, maxRadius]
-  float maxRadius = 1e6f;   ///< see minRadius
+  float minRadius = 1e-3f;    ///< zoom() clamps the radius to [minRadius, maxRadius]
+  float maxRadius = 1e6f;     ///< see minRadius
 
   /// The orbit through `camera`'s position around its target (radius at least 1e-3).
   [[nodiscard]] static OrbitCamera around(const scene::Camera& camera);
@@ -45,8 +45,8 @@ struct OrbitCamera {
 struct FlyCamera {
   static constexpr float kMaxPitch = 89.0f;  ///< |pitch| limit
 
-  glm::vec3 position{0.0f};  ///< where the eye is
-  float yawDegrees = 0.0f;   ///< heading about +Y
+  glm::vec3 position{0.0f};   ///< where the eye is
+  float yawDegrees = 0.0f;    ///< heading about +Y
   float pitchDegrees = 0.0f;  ///< up/down, within +-kMaxPitch
 
   /// The fly camera at `camera`'s position looking at its target.

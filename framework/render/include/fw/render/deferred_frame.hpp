@@ -29,21 +29,21 @@ namespace fw::render {
 
 /// Set 0, binding 0 of every deferred pass (std140; mirrors FrameUniforms in deferred_interface.glsl).
 struct DeferredUniforms {
-  glm::mat4 viewMatrix{1.0f};                    ///< world -> view
-  glm::mat4 proj{1.0f};                          ///< view -> clip
+  glm::mat4 viewMatrix{1.0f};                        ///< world -> view
+  glm::mat4 proj{1.0f};                              ///< view -> clip
   glm::vec4 cameraPosition{0.0f, 0.0f, 0.0f, 1.0f};  ///< xyz camera position
-  glm::vec4 ambient{0.0f};                       ///< rgb ambient colour
-  glm::vec4 clearColor{0.0f};                    ///< rgb background as the target stores it
-  float nearPlane = 0.1f;                        ///< camera near distance
-  float farPlane = 100.0f;                       ///< camera far distance
-  std::uint32_t lightCount = 0;                  ///< number of lights
-  std::uint32_t encodeSrgb = 1;                  ///< 1: the shader sRGB-encodes colours (UNORM target)
-  std::uint32_t view = 0;                        ///< DebugView
-  std::uint32_t width = 0;                       ///< target width
-  std::uint32_t height = 0;                      ///< target height
-  std::uint32_t pad = 0;                         ///< std140 padding
-  glm::vec4 boundsMin{0.0f};                     ///< xyz GpuScene::bounds().min (the position view)
-  glm::vec4 boundsMax{0.0f};                     ///< xyz GpuScene::bounds().max
+  glm::vec4 ambient{0.0f};                           ///< rgb ambient colour
+  glm::vec4 clearColor{0.0f};                        ///< rgb background as the target stores it
+  float nearPlane = 0.1f;                            ///< camera near distance
+  float farPlane = 100.0f;                           ///< camera far distance
+  std::uint32_t lightCount = 0;                      ///< number of lights
+  std::uint32_t encodeSrgb = 1;                      ///< 1: the shader sRGB-encodes colours (UNORM target)
+  std::uint32_t view = 0;                            ///< DebugView
+  std::uint32_t width = 0;                           ///< target width
+  std::uint32_t height = 0;                          ///< target height
+  std::uint32_t pad = 0;                             ///< std140 padding
+  glm::vec4 boundsMin{0.0f};                         ///< xyz GpuScene::bounds().min (the position view)
+  glm::vec4 boundsMax{0.0f};                         ///< xyz GpuScene::bounds().max
 };
 static_assert(sizeof(DeferredUniforms) == 240, "must match the std140 block");
 
@@ -75,7 +75,9 @@ class DeferredFrame {
   /// Slot `frameIndex`'s set (bind it with frame index 0: each slot is a one-frame set).
   [[nodiscard]] const gpu::DescriptorSet& set(std::uint32_t frameIndex) const { return sets_.at(frameIndex); }
   /// Bytes of slot `frameIndex`'s light buffer (header + lights).
-  [[nodiscard]] VkDeviceSize lightBufferSize(std::uint32_t frameIndex) const { return lightBuffers_.at(frameIndex)->size(); }
+  [[nodiscard]] VkDeviceSize lightBufferSize(std::uint32_t frameIndex) const {
+    return lightBuffers_.at(frameIndex)->size();
+  }
 
  private:
   const core::Context& context_;

@@ -44,8 +44,8 @@ class DeferredRenderer final : public Renderer {
   /// The G-buffer attachments (render pass attachment indices).
   static constexpr std::uint32_t kPosition = 0, kNormal = 1, kAlbedo = 2, kDepth = 3;
 
-  /// Builds the passes and pipelines of `mode` ("deferred", "deferred-tiled", "deferred-volumes") for `target` over `scene` (both must
-  /// outlive the renderer); throws fw::Error for a mode it does not implement.
+  /// Builds the passes and pipelines of `mode` ("deferred", "deferred-tiled", "deferred-volumes") for `target` over
+  /// `scene` (both must outlive the renderer); throws fw::Error for a mode it does not implement.
   DeferredRenderer(const core::Context& context, const GpuScene& scene, core::RenderTarget& target,
                    std::string mode = "deferred", std::uint32_t framesInFlight = 2,
                    DebugView view = DebugView::Composite);
@@ -63,7 +63,9 @@ class DeferredRenderer final : public Renderer {
   /// The G-buffer pass (attachment(kPosition) ... attachment(kDepth) after a record()).
   [[nodiscard]] const gpu::RenderPass& gbufferPass() const { return gbuffer_; }
   /// Bytes of frame slot `frameIndex`'s light buffer (header + lights).
-  [[nodiscard]] VkDeviceSize lightBufferSize(std::uint32_t frameIndex) const { return frame_.lightBufferSize(frameIndex); }
+  [[nodiscard]] VkDeviceSize lightBufferSize(std::uint32_t frameIndex) const {
+    return frame_.lightBufferSize(frameIndex);
+  }
 
  private:
   void bindGBuffer();  // points the lighting set at the current G-buffer images
@@ -77,8 +79,8 @@ class DeferredRenderer final : public Renderer {
 
   gpu::RenderPass gbuffer_;
   gpu::RenderPass lighting_;
-  gpu::DescriptorSetLayout gbufferLayout_; // set 1 of the lighting pass: the three G-buffer textures
-  gpu::DescriptorSetLayout litLayout_;     // set 2 of the resolve (tiled, volumes): the lit image
+  gpu::DescriptorSetLayout gbufferLayout_;  // set 1 of the lighting pass: the three G-buffer textures
+  gpu::DescriptorSetLayout litLayout_;      // set 2 of the resolve (tiled, volumes): the lit image
   gpu::Pipeline gbufferPipeline_;
   gpu::Pipeline gbufferMirroredPipeline_;
   gpu::Pipeline lightingPipeline_;

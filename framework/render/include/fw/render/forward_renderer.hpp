@@ -63,7 +63,7 @@ class ForwardRenderer final : public Renderer {
   [[nodiscard]] std::string_view mode() const override { return "forward"; }
   [[nodiscard]] const core::Image& depth() const override { return pass_.attachment(kDepthAttachment); }
 
-  [[nodiscard]] const gpu::RenderPass& renderPass() const { return pass_; }  ///< its pass
+  [[nodiscard]] const gpu::RenderPass& renderPass() const { return pass_; }      ///< its pass
   [[nodiscard]] const FrameUniforms& lastUniforms() const { return uniforms_; }  ///< last written
   /// Draws recorded per record() call (one per instance).
   [[nodiscard]] std::size_t drawCount() const { return scene_.instanceCount(); }

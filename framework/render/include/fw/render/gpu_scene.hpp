@@ -51,7 +51,7 @@ struct InstancePush {
   glm::mat4 model{1.0f};
   glm::vec4 colorSpecular{1.0f, 1.0f, 1.0f, 0.5f};  ///< rgb colour, a specular intensity
   float shininess = 32.0f;
-  std::uint32_t view = 0;                            ///< DebugView
+  std::uint32_t view = 0;  ///< DebugView
 };
 static_assert(sizeof(InstancePush) == 88);
 

@@ -24,8 +24,8 @@ static_assert(sizeof(GpuPointLight) == 32);
 
 /// The storage buffer's header: the count, padded to 16 bytes; GpuPointLight[count] follows.
 struct GpuLightsHeader {
-  std::uint32_t count = 0;            ///< bytes 0-3: the number of lights
-  std::uint32_t pad[3] = {0, 0, 0};   ///< bytes 4-15: std430 padding before the array (zero)
+  std::uint32_t count = 0;           ///< bytes 0-3: the number of lights
+  std::uint32_t pad[3] = {0, 0, 0};  ///< bytes 4-15: std430 padding before the array (zero)
 };
 static_assert(sizeof(GpuLightsHeader) == 16);
 

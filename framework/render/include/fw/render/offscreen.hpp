@@ -23,13 +23,14 @@ struct RenderedImage : scene::Image8 {
 /// (composite and albedo sRGB-encoded by the shader, data views linear: shaders/include/lighting.glsl).
 /// `mode` names the renderer (docs/render-modes.md; empty: the scene's render.mode); makeRenderer's
 /// errors for unknown or unbuilt modes pass through.
-[[nodiscard]] RenderedImage renderOffscreen(const core::Context& context, const scene::Scene& scene, std::uint32_t width,
-                                     std::uint32_t height, DebugView view, std::string_view mode = {});
+[[nodiscard]] RenderedImage renderOffscreen(const core::Context& context, const scene::Scene& scene,
+                                            std::uint32_t width, std::uint32_t height, DebugView view,
+                                            std::string_view mode = {});
 /// The same on a fresh Context: `deviceName` picks the device (empty: automatic, lavapipe on CI);
 /// validation follows ContextOptions' rules (TESTBED_VALIDATION=1 or `validation`). With validation
 /// on, any validation message makes it throw fw::Error after the frame.
 [[nodiscard]] RenderedImage renderOffscreen(const scene::Scene& scene, std::uint32_t width, std::uint32_t height,
-                                     DebugView view, const std::string& deviceName, bool validation = false,
-                                     std::string_view mode = {});
+                                            DebugView view, const std::string& deviceName, bool validation = false,
+                                            std::string_view mode = {});
 
 }  // namespace fw::render

@@ -74,8 +74,8 @@ class Renderer {
 
 /// What makeRenderer needs besides the mode.
 struct RendererOptions {
-  std::uint32_t framesInFlight = 2;        ///< per-frame resource copies (FrameLoop's count)
-  DebugView view = DebugView::Composite;   ///< the first view
+  std::uint32_t framesInFlight = 2;       ///< per-frame resource copies (FrameLoop's count)
+  DebugView view = DebugView::Composite;  ///< the first view
 };
 
 /// The renderer of `mode` (a docs/render-modes.md name, e.g. scene.render.mode) over `scene` into `target`

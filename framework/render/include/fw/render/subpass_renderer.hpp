@@ -55,7 +55,7 @@ class SubpassRenderer final : public Renderer {
   core::RenderTarget& target_;
   const GpuScene& scene_;
   DebugView view_;
-  DeferredFrame frame_;                  // set 0: uniforms + lights, per frame slot
+  DeferredFrame frame_;  // set 0: uniforms + lights, per frame slot
   gpu::RenderPass pass_;
   gpu::DescriptorSetLayout inputLayout_;  // set 1 of subpass 1: the three input attachments
   gpu::Pipeline gbufferPipeline_;

@@ -49,18 +49,18 @@ struct ModelCollider {
 
 struct Model {
   std::string id;
-  std::string vertexDescriptor;     ///< the course's "VD" name (informational)
-  std::filesystem::path file;       ///< resolved path of the OBJ/glTF file
+  std::string vertexDescriptor;  ///< the course's "VD" name (informational)
+  std::filesystem::path file;    ///< resolved path of the OBJ/glTF file
   MeshFormat format = MeshFormat::Obj;
-  std::string node;                 ///< glTF mesh name or index, for models taken from an asset
-  MeshData mesh;                    ///< loaded at scene-load time
+  std::string node;                       ///< glTF mesh name or index, for models taken from an asset
+  MeshData mesh;                          ///< loaded at scene-load time
   std::optional<ModelCollider> collider;  ///< "collider", if any
 };
 
 struct Texture {
   std::string id;
   std::filesystem::path file;
-  bool srgb = true;                 ///< course "format": "C" (colour, sRGB) or "D" (linear data)
+  bool srgb = true;  ///< course "format": "C" (colour, sRGB) or "D" (linear data)
 };
 
 /// What an instance's collider does in the collision step (the instance's "role", docs/formats.md):
@@ -75,17 +75,17 @@ enum class InstanceRole : std::uint8_t { Static, Mover, Trigger };
 
 struct Instance {
   std::string id;
-  std::string model;                ///< Model::id
+  std::string model;                  ///< Model::id
   std::vector<std::string> textures;  ///< Texture::id, first = albedo
   glm::mat4 world{1.0f};
-  glm::vec3 color{1.0f};            ///< albedo multiplier ("color", default white)
-  float specular = 0.5f;            ///< specular intensity, the G-buffer albedo alpha ("specular")
-  float shininess = 32.0f;          ///< Blinn-Phong exponent ("shininess")
+  glm::vec3 color{1.0f};                     ///< albedo multiplier ("color", default white)
+  float specular = 0.5f;                     ///< specular intensity, the G-buffer albedo alpha ("specular")
+  float shininess = 32.0f;                   ///< Blinn-Phong exponent ("shininess")
   InstanceRole role = InstanceRole::Static;  ///< its collider's role in the collision step ("role")
 };
 
 struct Technique {
-  std::string name;                 ///< the course's "technique" (pipeline) name
+  std::string name;  ///< the course's "technique" (pipeline) name
   std::vector<Instance> instances;
 };
 
@@ -125,8 +125,8 @@ struct Lights {
 };
 
 struct RenderSettings {
-  std::string mode = "forward";     ///< "forward" | "deferred"
-  std::string view = "composite";   ///< "composite" | "albedo" | "normal" | "position" | "depth"
+  std::string mode = "forward";    ///< "forward" | "deferred"
+  std::string view = "composite";  ///< "composite" | "albedo" | "normal" | "position" | "depth"
   glm::vec3 clearColor{0.1f, 0.1f, 0.12f};
   std::uint32_t width = 800;
   std::uint32_t height = 600;
@@ -157,9 +157,9 @@ struct Scene {
   /// Non-fatal remarks (e.g. a top-level key that looks like a typo of a known one: "modles").
   std::vector<std::string> warnings;
 
-  [[nodiscard]] const Model& model(const std::string& id) const;  ///< throws fw::Error if unknown
+  [[nodiscard]] const Model& model(const std::string& id) const;      ///< throws fw::Error if unknown
   [[nodiscard]] const Texture& texture(const std::string& id) const;  ///< throws fw::Error if unknown
-  [[nodiscard]] std::size_t instanceCount() const;  ///< instances over all techniques
+  [[nodiscard]] std::size_t instanceCount() const;                    ///< instances over all techniques
 };
 
 /// An axis-aligned box in world space.

@@ -137,11 +137,11 @@ class World {
   /// Splits the new contacts into begin / stay / end against the last step's, giving ids.
   [[nodiscard]] StepResult compare(std::vector<Contact> now);
 
-  std::vector<Entry> entries_;                      // by instance id
-  std::vector<glm::mat4> localWorld_;               // by model with a collider: its collider's local world
+  std::vector<Entry> entries_;         // by instance id
+  std::vector<glm::mat4> localWorld_;  // by model with a collider: its collider's local world
   Group movers_, others_;
-  std::vector<Contact> contacts_;                   // the last step's, sorted
-  std::vector<InstanceId> teleported_;              // teleported since the last step
+  std::vector<Contact> contacts_;       // the last step's, sorted
+  std::vector<InstanceId> teleported_;  // teleported since the last step
   std::size_t alive_ = 0;
   std::uint64_t frame_ = 0;
 };

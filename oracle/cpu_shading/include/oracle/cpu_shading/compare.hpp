@@ -34,24 +34,24 @@ namespace oracle::cpu_shading {
 
 /// The tolerance of docs/rendering.md; a test may state a tighter one.
 struct Tolerance {
-  int steps = 2;                  ///< a covered pixel is "within" when its difference is at most this
-  double minWithinShare = 0.995;  ///< required share of covered pixels within `steps`
+  int steps = 2;                    ///< a covered pixel is "within" when its difference is at most this
+  double minWithinShare = 0.995;    ///< required share of covered pixels within `steps`
   double maxMismatchShare = 0.002;  ///< allowed coverage mismatches, as a share of covered pixels
 };
 
 /// The metrics of one comparison (see the definitions above) and the per-pixel data for the heat-map.
 struct Comparison {
-  std::uint32_t width = 0;                 ///< image width
-  std::uint32_t height = 0;                ///< image height
-  std::uint64_t pixels = 0;                ///< width * height
-  std::uint64_t covered = 0;               ///< covered in either image
-  std::uint64_t coverageMismatches = 0;    ///< covered in exactly one image
-  std::uint64_t within = 0;                ///< covered pixels with difference <= tolerance.steps
-  int largestDifference = 0;               ///< over every pixel, in 8-bit steps
-  double psnr = 0.0;                       ///< dB over all pixels' RGB; +infinity when equal
-  Tolerance tolerance;                     ///< what passes() checks
-  std::vector<std::uint8_t> difference;    ///< per pixel, in steps (0..255)
-  std::vector<std::uint8_t> mismatch;      ///< per pixel, 1 where coverage differs
+  std::uint32_t width = 0;               ///< image width
+  std::uint32_t height = 0;              ///< image height
+  std::uint64_t pixels = 0;              ///< width * height
+  std::uint64_t covered = 0;             ///< covered in either image
+  std::uint64_t coverageMismatches = 0;  ///< covered in exactly one image
+  std::uint64_t within = 0;              ///< covered pixels with difference <= tolerance.steps
+  int largestDifference = 0;             ///< over every pixel, in 8-bit steps
+  double psnr = 0.0;                     ///< dB over all pixels' RGB; +infinity when equal
+  Tolerance tolerance;                   ///< what passes() checks
+  std::vector<std::uint8_t> difference;  ///< per pixel, in steps (0..255)
+  std::vector<std::uint8_t> mismatch;    ///< per pixel, 1 where coverage differs
 
   /// within / covered (1 when nothing is covered).
   [[nodiscard]] double withinShare() const;
@@ -85,7 +85,8 @@ struct ComparisonFiles {
 /// Writes result, reference and the heat-map as PNGs into `dir` (created if missing), named
 /// <stem>-result.png, <stem>-reference.png, <stem>-diff.png. Throws fw::Error if it cannot.
 ComparisonFiles writeComparisonImages(const std::filesystem::path& dir, const std::string& stem,
-                                      const fw::scene::Image8& result, const fw::scene::Image8& reference, const Comparison& comparison);
+                                      const fw::scene::Image8& result, const fw::scene::Image8& reference,
+                                      const Comparison& comparison);
 
 /// round(255 * clamp(c, 0, 1)) per channel: the stored bytes of a clear colour.
 [[nodiscard]] glm::u8vec3 clearColor8(glm::vec3 clearColor);

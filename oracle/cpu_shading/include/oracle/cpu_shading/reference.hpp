@@ -94,13 +94,13 @@ enum class View {
 ///          x_c = x_v / (a t),  y_c = -y_v / t (Vulkan's Y points down),
 ///          z_c = (F z_v + F n) / (n - F),  w_c = -z_v   (so z_c / w_c is 0 at the near plane, 1 at far).
 struct ReferenceCamera {
-  glm::dmat4 view{1.0};            ///< world -> view
-  glm::dmat4 projection{1.0};      ///< view -> Vulkan clip space
-  glm::dvec3 position{0.0};        ///< the camera position (for V and the depth view)
-  double nearPlane = 0.1;          ///< near distance
-  double farPlane = 100.0;         ///< far distance
-  std::uint32_t width = 1;         ///< framebuffer width
-  std::uint32_t height = 1;        ///< framebuffer height
+  glm::dmat4 view{1.0};        ///< world -> view
+  glm::dmat4 projection{1.0};  ///< view -> Vulkan clip space
+  glm::dvec3 position{0.0};    ///< the camera position (for V and the depth view)
+  double nearPlane = 0.1;      ///< near distance
+  double farPlane = 100.0;     ///< far distance
+  std::uint32_t width = 1;     ///< framebuffer width
+  std::uint32_t height = 1;    ///< framebuffer height
 
   /// Builds it from `camera` for a width x height framebuffer (aspect = width / height).
   [[nodiscard]] static ReferenceCamera make(const fw::scene::Camera& camera, std::uint32_t width, std::uint32_t height);
@@ -137,31 +137,31 @@ struct GBuffer {
   /// The same bytes but where a value lies within kUnormAmbiguity of a half step: there the other
   /// neighbour, which a GPU may store as well (step 10).
   std::vector<std::array<std::uint8_t, 4>> albedoAlternative;
-  std::vector<float> depth;                         ///< D32_SFLOAT: z_f (1 where nothing was drawn)
+  std::vector<float> depth;  ///< D32_SFLOAT: z_f (1 where nothing was drawn)
 };
 
 /// What the reference renders: the G-buffer, the exact per-pixel values and the linear composite.
 struct ReferenceImage {
-  std::uint32_t width = 0;               ///< framebuffer width
-  std::uint32_t height = 0;              ///< framebuffer height
-  Options options;                       ///< how it was rendered
-  ReferenceCamera camera;                ///< the camera it used
-  glm::dvec3 clearColor{0.0};            ///< the scene's clear colour
-  fw::scene::Bounds bounds;              ///< fw::scene::sceneBounds (the position view's range)
-  std::vector<std::uint8_t> coverage;    ///< 1 where a triangle wrote the pixel
-  GBuffer gbuffer;                       ///< the G-buffer (always filled)
-  std::vector<glm::dvec3> worldPosition; ///< exact interpolated world position (covered pixels)
-  std::vector<glm::dvec3> normal;        ///< exact re-normalised world normal
-  std::vector<glm::dvec3> albedo;        ///< exact linear albedo (sample * colour)
-  std::vector<double> specular;          ///< the instance's specular intensity
-  std::vector<double> shininess;         ///< the instance's shininess
+  std::uint32_t width = 0;                ///< framebuffer width
+  std::uint32_t height = 0;               ///< framebuffer height
+  Options options;                        ///< how it was rendered
+  ReferenceCamera camera;                 ///< the camera it used
+  glm::dvec3 clearColor{0.0};             ///< the scene's clear colour
+  fw::scene::Bounds bounds;               ///< fw::scene::sceneBounds (the position view's range)
+  std::vector<std::uint8_t> coverage;     ///< 1 where a triangle wrote the pixel
+  GBuffer gbuffer;                        ///< the G-buffer (always filled)
+  std::vector<glm::dvec3> worldPosition;  ///< exact interpolated world position (covered pixels)
+  std::vector<glm::dvec3> normal;         ///< exact re-normalised world normal
+  std::vector<glm::dvec3> albedo;         ///< exact linear albedo (sample * colour)
+  std::vector<double> specular;           ///< the instance's specular intensity
+  std::vector<double> shininess;          ///< the instance's shininess
   /// The lit colour before clamping and encoding (ambient * albedo + sum over lights), covered
   /// pixels only (background: the clear colour); empty unless Options::lighting.
   std::vector<glm::dvec3> linear;
   /// `linear` lit from GBuffer::albedoAlternative (Options::fromGBuffer and lighting; else empty):
   /// different only where an albedo or specular byte has an alternative.
   std::vector<glm::dvec3> linearAlternative;
-  std::uint64_t trianglesDrawn = 0;      ///< fan triangles that survived clipping and culling
+  std::uint64_t trianglesDrawn = 0;  ///< fan triangles that survived clipping and culling
 };
 
 /// Renders `scene` (throws fw::Error on a bad size, a missing model/texture or an unreadable texture).

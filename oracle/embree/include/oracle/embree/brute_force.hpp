@@ -15,8 +15,8 @@ namespace oracle::embree {
 
 /// All pairs i < j that collide by the narrow phase alone, sorted. With prefilterByBounds, only
 /// pairs whose world bounds overlap are tried (the world bounds are then computed for every object).
-[[nodiscard]] inline std::vector<fw::collision::LeafPair> bruteForcePairs(std::span<const fw::collision::Collider> objects,
-                                                                          bool prefilterByBounds) {
+[[nodiscard]] inline std::vector<fw::collision::LeafPair> bruteForcePairs(
+    std::span<const fw::collision::Collider> objects, bool prefilterByBounds) {
   std::vector<fw::collision::Aabb> bounds;
   if (prefilterByBounds)
     for (const auto& c : objects) bounds.push_back(fw::collision::worldBounds(c));
@@ -31,8 +31,8 @@ namespace oracle::embree {
 }
 
 /// The closest hit by casting against every object (ties: the smallest id); nullopt on a miss.
-[[nodiscard]] inline std::optional<fw::collision::RayHit> bruteForceHit(std::span<const fw::collision::Collider> objects,
-                                                                        const fw::collision::Ray& ray) {
+[[nodiscard]] inline std::optional<fw::collision::RayHit> bruteForceHit(
+    std::span<const fw::collision::Collider> objects, const fw::collision::Ray& ray) {
   std::optional<fw::collision::RayHit> best;
   for (std::uint32_t i = 0; i < objects.size(); ++i) {
     const auto t = fw::collision::raycast(objects[i], ray);

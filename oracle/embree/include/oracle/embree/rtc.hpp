@@ -15,7 +15,8 @@ namespace oracle::embree {
 /// Throws fw::Error naming `what` when the device holds an error.
 inline void checkDevice(RTCDevice device, const char* what) {
   const RTCError e = rtcGetDeviceError(device);
-  if (e != RTC_ERROR_NONE) throw fw::Error(std::string("Embree: ") + what + " failed (RTCError " + std::to_string(e) + ")");
+  if (e != RTC_ERROR_NONE)
+    throw fw::Error(std::string("Embree: ") + what + " failed (RTCError " + std::to_string(e) + ")");
 }
 
 /// The ray for rtcOccluded1: origin, direction, [0, tmax], all masks.
