@@ -1,0 +1,132 @@
+// ColliderShow: the wireframe collider debugger's CPU half. It keeps every collider's shape, world
+// matrix, contact state and switches, and one line buffer (LINE_LIST, two vertices per line) in
+// which each collider owns one contiguous range; update() rewrites only the ranges of colliders
+// that changed and says which vertices it rewrote, so that a GPU copy uploads only those.
+// What each shape looks like: docs/debugger.md.
+#pragma once
+
+#include "fw/collision/broad_phase.hpp"
+#include "fw/collision/collider.hpp"
+#include "fw/debug/line_vertex.hpp"
+#include "fw/debug/palette.hpp"
+#include "fw/debug/tree_lines.hpp"
+#include "fw/debug/wireframes.hpp"
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace fw::debug {
+
+/// The line buffer of a set of colliders, rewritten where they change.
+///
+/// Layout: the tree's boxes first (setTree), then collider 0, 1, 2 ... in id order, each a
+/// contiguous range (range(id)). When a collider's vertex count changes (shown, hidden, added,
+/// removed, a silhouette appearing), everything after it moves and the changed range runs to the end.
+/// Note: ids are indices (one slot per id up to the largest): use small dense ids.
+class ColliderShow {
+ public:
+  /// An empty show drawing with `palette`.
+  explicit ColliderShow(Palette palette = {});
+
+  /// Adds collider `id` or replaces it (validated as collision::validate, fw::Error; copied).
+  void set(std::uint32_t id, const collision::Collider& collider);
+  /// Removes collider `id` (nothing when it is absent).
+  void remove(std::uint32_t id);
+  /// Moves collider `id` (fw::Error unless present): `world` replaces its world matrix (finite and
+  /// affine, else fw::Error). An aabb's box is recomputed from the rotated local box.
+  void setWorld(std::uint32_t id, const glm::mat4& world);
+  /// Colours collider `id` palette.contact (in contact) or palette.free.
+  void setContact(std::uint32_t id, bool inContact);
+  /// Shows or hides collider `id`.
+  void setVisible(std::uint32_t id, bool visible);
+  /// Shows or hides every collider of one shape type.
+  void setKindVisible(collision::ShapeType kind, bool visible);
+  /// The camera position and pixels per radian (viewport height / vertical field of view):
+  /// silhouettes and point crosses follow at the next update() when either changed.
+  void setView(const glm::vec3& eye, double pixelsPerRadian);
+  /// Lines per full circle of spheres and capsules (at least 4, made even).
+  void setSegments(int segments);
+  /// Half arm of a point's cross, in pixels.
+  void setPointPixels(double pixels);
+  /// Replaces the palette (everything is redrawn).
+  void setPalette(const Palette& palette);
+  /// Draws the boxes of a tree (BroadPhase::nodes(), or fromHierarchy's for a bvh collider) whose
+  /// depth is in `depths`, the `visited` node indices highlighted (fw::Error as appendTree);
+  /// an empty node span removes them.
+  void setTree(std::span<const collision::BvhNode> nodes, const DepthRange& depths,
+               std::span<const std::uint32_t> visited = {});
+
+  /// Rewrites the lines of what changed since the last update(); returns changed().
+  LineRange update();
+  /// The vertices the last update() wrote (empty when nothing changed). A buffer that shrank has
+  /// no vertex past vertices().size(): the range then ends at the new end.
+  [[nodiscard]] LineRange changed() const { return changed_; }
+  /// The line buffer as of the last update().
+  [[nodiscard]] std::span<const LineVertex> vertices() const { return vertices_; }
+  /// Collider `id`'s vertices (empty when absent, hidden or not yet drawn).
+  [[nodiscard]] LineRange range(std::uint32_t id) const;
+  /// The tree's vertices.
+  [[nodiscard]] LineRange treeRange() const { return ranges_[0]; }
+
+  /// Number of id slots (largest id set + 1).
+  [[nodiscard]] std::size_t slots() const { return entries_.size(); }
+  /// True when collider `id` is present.
+  [[nodiscard]] bool present(std::uint32_t id) const { return id < entries_.size() && entries_[id].present; }
+  /// True when collider `id` is shown (its kind may still be hidden).
+  [[nodiscard]] bool visible(std::uint32_t id) const { return id < entries_.size() && entries_[id].visible; }
+  /// True when collider `id` is marked in contact.
+  [[nodiscard]] bool inContact(std::uint32_t id) const { return id < entries_.size() && entries_[id].contact; }
+  /// True when colliders of `kind` are shown.
+  [[nodiscard]] bool kindVisible(collision::ShapeType kind) const { return kindVisible_[static_cast<int>(kind)]; }
+  /// Collider `id` (fw::Error unless present).
+  [[nodiscard]] const collision::Collider& collider(std::uint32_t id) const;
+
+ private:
+  struct Entry {
+    collision::Collider collider;  // local shape and current world matrix
+    bool present = false;
+    bool contact = false;
+    bool visible = true;
+    bool dirty = false;  // listed in dirty_
+  };
+  /// Lines for one segment whose vertex count changed, kept in pending_ until the relayout.
+  struct Pending {
+    std::size_t segment = 0, first = 0, count = 0;
+  };
+
+  /// The entry of `id`, made (with its segment) when absent.
+  Entry& slot(std::uint32_t id);
+  /// The entry of a present collider, else fw::Error naming `who`.
+  Entry& existing(std::uint32_t id, const char* who);
+  /// Lists `id` for the next update().
+  void markDirty(std::uint32_t id);
+  /// Lists every present collider (whose kind `viewOnly` says, if set) for the next update().
+  void markAll(bool viewOnly);
+  /// Collider `id`'s lines as they should be now, appended to `out`.
+  void draw(std::uint32_t id, std::vector<LineVertex>& out) const;
+  /// Puts `lines` in place of segment `segment`'s: in place when the count is the same, else kept
+  /// for the relayout.
+  void stage(std::size_t segment, std::span<const LineVertex> lines);
+  /// Rebuilds the buffer from segment `from` on, with the pending lines.
+  void relayout(std::size_t from);
+
+  Palette palette_;
+  LineStyle style_;  // eye, segments, point size (colour and tag set per collider)
+  std::vector<Entry> entries_;
+  std::vector<LineRange> ranges_{LineRange{}};  // by segment: 0 the tree, 1 + id collider id
+  std::array<bool, collision::kShapeTypeCount> kindVisible_{true, true, true, true, true, true};
+  std::vector<std::uint32_t> dirty_;
+  bool viewChanged_ = false;
+  bool treeDirty_ = false;
+  std::vector<LineVertex> treeLines_;
+  std::vector<LineVertex> vertices_, scratch_, pending_;
+  std::vector<Pending> pendingList_;
+  std::size_t relayoutFrom_ = 0;
+  LineRange changed_;
+};
+
+}  // namespace fw::debug

@@ -1,0 +1,225 @@
+// ColliderShow: per-collider state, dirty lists and the in-place / relayout rewrite of the line
+// buffer (docs/debugger.md, "Updates").
+#include "fw/debug/collider_show.hpp"
+
+#include "fw/base/error.hpp"
+#include "fw/collision/placed.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <string>
+
+namespace fw::debug {
+
+namespace {
+
+constexpr std::size_t kNoRelayout = std::numeric_limits<std::size_t>::max();
+
+/// True for shapes whose lines depend on the eye (silhouettes, constant-size crosses).
+bool viewDependent(collision::ShapeType type) {
+  return type == collision::ShapeType::Point || type == collision::ShapeType::Sphere ||
+         type == collision::ShapeType::Capsule || type == collision::ShapeType::Bvh;
+}
+
+}  // namespace
+
+ColliderShow::ColliderShow(Palette palette) : palette_(std::move(palette)) {}
+
+ColliderShow::Entry& ColliderShow::slot(std::uint32_t id) {
+  if (id >= entries_.size()) {
+    entries_.resize(static_cast<std::size_t>(id) + 1);
+    ranges_.resize(entries_.size() + 1, LineRange{static_cast<std::uint32_t>(vertices_.size()), 0});
+  }
+  return entries_[id];
+}
+
+ColliderShow::Entry& ColliderShow::existing(std::uint32_t id, const char* who) {
+  if (!present(id)) throw fw::Error(std::string("ColliderShow::") + who + ": no collider " + std::to_string(id));
+  return entries_[id];
+}
+
+void ColliderShow::markDirty(std::uint32_t id) {
+  Entry& e = entries_[id];
+  if (e.dirty) return;
+  e.dirty = true;
+  dirty_.push_back(id);
+}
+
+void ColliderShow::markAll(bool viewOnly) {
+  for (std::uint32_t id = 0; id < entries_.size(); ++id) {
+    const Entry& e = entries_[id];
+    if (e.present && (!viewOnly || viewDependent(e.collider.type))) markDirty(id);
+  }
+}
+
+void ColliderShow::set(std::uint32_t id, const collision::Collider& collider) {
+  collision::validate(collider);
+  Entry& e = slot(id);
+  e.collider = collider;
+  e.present = true;
+  markDirty(id);
+}
+
+void ColliderShow::remove(std::uint32_t id) {
+  if (!present(id)) return;
+  Entry& e = entries_[id];
+  e.present = false;
+  e.contact = false;
+  e.collider = collision::Collider{};
+  markDirty(id);
+}
+
+void ColliderShow::setWorld(std::uint32_t id, const glm::mat4& world) {
+  Entry& e = existing(id, "setWorld");
+  collision::validate(collision::Collider::point(glm::vec3(0.0f), world));  // the module's matrix check
+  e.collider.world = world;
+  markDirty(id);
+}
+
+void ColliderShow::setContact(std::uint32_t id, bool inContact) {
+  Entry& e = existing(id, "setContact");
+  if (e.contact == inContact) return;
+  e.contact = inContact;
+  markDirty(id);
+}
+
+void ColliderShow::setVisible(std::uint32_t id, bool visible) {
+  Entry& e = existing(id, "setVisible");
+  if (e.visible == visible) return;
+  e.visible = visible;
+  markDirty(id);
+}
+
+void ColliderShow::setKindVisible(collision::ShapeType kind, bool visible) {
+  bool& shown = kindVisible_[static_cast<int>(kind)];
+  if (shown == visible) return;
+  shown = visible;
+  for (std::uint32_t id = 0; id < entries_.size(); ++id) {
+    if (entries_[id].present && entries_[id].collider.type == kind) markDirty(id);
+  }
+}
+
+void ColliderShow::setView(const glm::vec3& eye, double pixelsPerRadian) {
+  const glm::dvec3 e(eye);
+  if (e == style_.eye && pixelsPerRadian == style_.pixelsPerRadian) return;
+  style_.eye = e;
+  style_.pixelsPerRadian = pixelsPerRadian;
+  viewChanged_ = true;
+}
+
+void ColliderShow::setSegments(int segments) {
+  if (segments == style_.segments) return;
+  style_.segments = segments;
+  viewChanged_ = true;  // the circles are among the view-dependent shapes
+}
+
+void ColliderShow::setPointPixels(double pixels) {
+  if (pixels == style_.pointPixels) return;
+  style_.pointPixels = pixels;
+  viewChanged_ = true;
+}
+
+void ColliderShow::setPalette(const Palette& palette) {
+  palette_ = palette;
+  markAll(false);
+}
+
+void ColliderShow::setTree(std::span<const collision::BvhNode> nodes, const DepthRange& depths,
+                           std::span<const std::uint32_t> visited) {
+  std::vector<LineVertex> lines;
+  appendTree(lines, nodes, palette_, depths, visited);  // throws before anything changes
+  treeLines_ = std::move(lines);
+  treeDirty_ = true;
+}
+
+LineRange ColliderShow::range(std::uint32_t id) const {
+  return id < entries_.size() ? ranges_[static_cast<std::size_t>(id) + 1] : LineRange{};
+}
+
+const collision::Collider& ColliderShow::collider(std::uint32_t id) const {
+  if (!present(id)) throw fw::Error("ColliderShow::collider: no collider " + std::to_string(id));
+  return entries_[id].collider;
+}
+
+void ColliderShow::draw(std::uint32_t id, std::vector<LineVertex>& out) const {
+  const Entry& e = entries_[id];
+  if (!e.present || !e.visible || !kindVisible(e.collider.type)) return;
+  LineStyle style = style_;
+  style.rgba8 = e.contact ? palette_.contact : palette_.free;
+  style.tag = id;
+  const glm::dmat4 world(e.collider.world);
+  if (e.collider.type == collision::ShapeType::Bvh) {
+    appendPlaced(out, collision::PlacedCollider::place(e.collider, world), style);
+  } else {
+    appendForm(out, collision::PlacedCollider::placeForm(e.collider, world), style);
+  }
+}
+
+void ColliderShow::stage(std::size_t segment, std::span<const LineVertex> lines) {
+  LineRange& r = ranges_[segment];
+  if (lines.size() == r.count) {
+    if (!lines.empty()) std::memcpy(vertices_.data() + r.first, lines.data(), lines.size_bytes());
+    changed_ = changed_.unite(r);
+    return;
+  }
+  pendingList_.push_back({segment, pending_.size(), lines.size()});
+  pending_.insert(pending_.end(), lines.begin(), lines.end());
+  relayoutFrom_ = std::min(relayoutFrom_, segment);
+}
+
+void ColliderShow::relayout(std::size_t from) {
+  const std::uint32_t start = ranges_[from].first;
+  scratch_.clear();
+  std::size_t next = 0;  // pendingList_ is in segment order
+  for (std::size_t s = from; s < ranges_.size(); ++s) {
+    LineRange& r = ranges_[s];
+    const LineVertex* src = vertices_.data() + r.first;
+    std::size_t count = r.count;
+    if (next < pendingList_.size() && pendingList_[next].segment == s) {
+      src = pending_.data() + pendingList_[next].first;
+      count = pendingList_[next].count;
+      ++next;
+    }
+    r = {static_cast<std::uint32_t>(start + scratch_.size()), static_cast<std::uint32_t>(count)};
+    scratch_.insert(scratch_.end(), src, src + count);
+  }
+  vertices_.resize(start);
+  vertices_.insert(vertices_.end(), scratch_.begin(), scratch_.end());
+  // Everything from the first moved vertex to the new end is new (in-place writes before the
+  // relayout past `start` moved with it; a shrunk buffer has nothing past its end).
+  const std::uint32_t lo = changed_.empty() ? start : std::min(changed_.first, start);
+  changed_ = {lo, static_cast<std::uint32_t>(vertices_.size() - lo)};
+}
+
+LineRange ColliderShow::update() {
+  if (viewChanged_) markAll(true);
+  viewChanged_ = false;
+  changed_ = {};
+  pending_.clear();
+  pendingList_.clear();
+  relayoutFrom_ = kNoRelayout;
+  if (treeDirty_) stage(0, treeLines_);
+  treeDirty_ = false;
+  // Segments in order (the relayout reads pendingList_ in order): many dirty colliders are
+  // walked in id order, a few are sorted.
+  const auto redraw = [&](std::uint32_t id) {
+    entries_[id].dirty = false;
+    scratch_.clear();
+    draw(id, scratch_);
+    stage(static_cast<std::size_t>(id) + 1, scratch_);
+  };
+  if (dirty_.size() * 8 > entries_.size()) {
+    for (std::uint32_t id = 0; id < entries_.size(); ++id) {
+      if (entries_[id].dirty) redraw(id);
+    }
+  } else {
+    std::sort(dirty_.begin(), dirty_.end());
+    for (const std::uint32_t id : dirty_) redraw(id);
+  }
+  dirty_.clear();
+  if (relayoutFrom_ != kNoRelayout) relayout(relayoutFrom_);
+  return changed_;
+}
+
+}  // namespace fw::debug
