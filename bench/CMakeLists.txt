@@ -25,6 +25,9 @@ target_link_libraries(bench_narrow PRIVATE bench_common oracle_cgal fcl bench_bu
 add_executable(bench_broad src/broad_main.cpp src/broad_scene.cpp src/broad_peers.cpp)
 target_link_libraries(bench_broad PRIVATE bench_common oracle_embree embree bench_bullet Threads::Threads testbed_warnings)
 
+# The debugger's line buffer (bench/debug/).
+add_subdirectory(debug)
+
 if(TESTBED_BUILD_TESTS)
   # The smoke test: both programs at tiny sizes through scripts/bench.sh (no build, no timing
   # assertions); it fails when a pair count disagrees or an output (JSON, CSV, PNG) is missing.

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <span>
@@ -51,9 +52,11 @@ struct LineWriter {
     return {out.data() + old, style.rgba8, style.tag};
   }
   /// One line a-b.
-  void line(const glm::dvec3& a, const glm::dvec3& b) {
-    *at++ = {glm::vec3(a), rgba8, tag};
-    *at++ = {glm::vec3(b), rgba8, tag};
+  void line(const glm::dvec3& a, const glm::dvec3& b) { line(glm::vec3(a), glm::vec3(b)); }
+  /// One line a-b of stored points.
+  void line(const glm::vec3& a, const glm::vec3& b) {
+    *at++ = {a, rgba8, tag};
+    *at++ = {b, rgba8, tag};
   }
   /// n lines: the circle c + r (cos t u + sin t v).
   void circle(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r, int n) {
@@ -63,16 +66,19 @@ struct LineWriter {
   void halfCircle(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r, int n) {
     points(c, u, v, r, unitCircle(n).first(static_cast<std::size_t>(n / 2) + 1));
   }
-  /// n lines: the arc t in [t0, t1], its (cos, sin) stepped by rotation.
-  void arc(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r, double t0, double t1, int n) {
-    const double step = (t1 - t0) / n;
+  /// n lines: the arc t in [-h, h] where cos h = cosHalf (in [-1, 1]), its (cos, sin) stepped by
+  /// rotation from (cosHalf, -sin h) and the last point set exactly to (cosHalf, sin h).
+  void symmetricArc(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r, double cosHalf, int n) {
+    const double sinHalf = std::sqrt(std::max(0.0, 1.0 - cosHalf * cosHalf));
+    const double step = 2.0 * std::atan2(sinHalf, cosHalf) / n;
     const glm::dvec2 turn(std::cos(step), std::sin(step));
-    glm::dvec2 cs(std::cos(t0), std::sin(t0));
-    glm::dvec3 last = c + (u * cs.x + v * cs.y) * r;
+    const glm::dvec3 ur = u * r, vr = v * r;
+    glm::dvec2 cs(cosHalf, -sinHalf);
+    glm::vec3 last(c + ur * cs.x + vr * cs.y);
     for (int k = 1; k <= n; ++k) {
-      cs = k == n ? glm::dvec2(std::cos(t1), std::sin(t1))
+      cs = k == n ? glm::dvec2(cosHalf, sinHalf)
                   : glm::dvec2(cs.x * turn.x - cs.y * turn.y, cs.x * turn.y + cs.y * turn.x);
-      const glm::dvec3 next = c + (u * cs.x + v * cs.y) * r;
+      const glm::vec3 next(c + ur * cs.x + vr * cs.y);
       line(last, next);
       last = next;
     }
@@ -83,9 +89,9 @@ struct LineWriter {
   void points(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r,
               std::span<const glm::dvec2> table) {
     const glm::dvec3 ur = u * r, vr = v * r;
-    glm::dvec3 last = c + ur * table[0].x + vr * table[0].y;
+    glm::vec3 last(c + ur * table[0].x + vr * table[0].y);
     for (std::size_t k = 1; k < table.size(); ++k) {
-      const glm::dvec3 next = c + ur * table[k].x + vr * table[k].y;
+      const glm::vec3 next(c + ur * table[k].x + vr * table[k].y);
       line(last, next);
       last = next;
     }

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace fw::debug {
 
@@ -20,6 +21,13 @@ constexpr std::size_t kNoRelayout = std::numeric_limits<std::size_t>::max();
 bool viewDependent(collision::ShapeType type) {
   return type == collision::ShapeType::Point || type == collision::ShapeType::Sphere ||
          type == collision::ShapeType::Capsule || type == collision::ShapeType::Bvh;
+}
+
+/// The world form of a non-bvh collider placed by `world`: PlacedCollider::placeForm's, a box
+/// without the pair tests' preparation (only its corners are drawn).
+collision::PlacedCollider::Form formOf(const collision::Collider& c, const glm::dmat4& world) {
+  if (c.type == collision::ShapeType::Obb) return collision::PlacedObb{collision::toWorld(c.asObb(), world)};
+  return collision::PlacedCollider::placeForm(c, world);
 }
 
 }  // namespace
@@ -58,6 +66,27 @@ void ColliderShow::set(std::uint32_t id, const collision::Collider& collider) {
   Entry& e = slot(id);
   e.collider = collider;
   e.present = true;
+  e.leaves.clear();
+  if (collider.type == collision::ShapeType::Bvh) {
+    // The leaves depth first, each child placed by parent * child.world in double as the
+    // collision module composes them (an explicit stack: any depth).
+    std::vector<std::pair<const collision::Collider*, glm::dmat4>> stack;
+    for (auto it = collider.children.rbegin(); it != collider.children.rend(); ++it) {
+      stack.emplace_back(&*it, glm::dmat4(it->world));
+    }
+    while (!stack.empty()) {
+      const auto [node, local] = stack.back();
+      stack.pop_back();
+      if (node->type != collision::ShapeType::Bvh) {
+        Leaf leaf{collision::Collider{node->type, node->params, glm::mat4(1.0f), {}}, local};
+        e.leaves.push_back(std::move(leaf));
+        continue;
+      }
+      for (auto it = node->children.rbegin(); it != node->children.rend(); ++it) {
+        stack.emplace_back(&*it, local * glm::dmat4(it->world));
+      }
+    }
+  }
   markDirty(id);
 }
 
@@ -67,6 +96,7 @@ void ColliderShow::remove(std::uint32_t id) {
   e.present = false;
   e.contact = false;
   e.collider = collision::Collider{};
+  e.leaves.clear();
   markDirty(id);
 }
 
@@ -149,11 +179,11 @@ void ColliderShow::draw(std::uint32_t id, std::vector<LineVertex>& out) const {
   style.rgba8 = e.contact ? palette_.contact : palette_.free;
   style.tag = id;
   const glm::dmat4 world(e.collider.world);
-  if (e.collider.type == collision::ShapeType::Bvh) {
-    appendPlaced(out, collision::PlacedCollider::place(e.collider, world), style);
-  } else {
-    appendForm(out, collision::PlacedCollider::placeForm(e.collider, world), style);
+  if (e.collider.type != collision::ShapeType::Bvh) {
+    appendForm(out, formOf(e.collider, world), style);
+    return;
   }
+  for (const Leaf& leaf : e.leaves) appendForm(out, formOf(leaf.shape, world * leaf.local), style);
 }
 
 void ColliderShow::stage(std::size_t segment, std::span<const LineVertex> lines) {

@@ -133,9 +133,8 @@ void appendCapArc(std::vector<LineVertex>& out, const dvec3& end, const dvec3& o
     w.circle(s.centre, b.u, b.v, s.radius, n);
     return;
   }
-  const double half = std::acos(-offset / reach);
   LineWriter w = LineWriter::reserve(out, static_cast<std::size_t>(n / 2), style);
-  w.arc(s.centre, b.u, b.v, s.radius, -half, half, n / 2);
+  w.symmetricArc(s.centre, b.u, b.v, s.radius, -offset / reach, n / 2);
 }
 
 }  // namespace

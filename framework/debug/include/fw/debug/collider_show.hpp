@@ -86,8 +86,14 @@ class ColliderShow {
   [[nodiscard]] const collision::Collider& collider(std::uint32_t id) const;
 
  private:
+  /// A leaf of a bvh collider: its shape (no children) and its matrix relative to the root.
+  struct Leaf {
+    collision::Collider shape;
+    glm::dmat4 local{1.0};
+  };
   struct Entry {
     collision::Collider collider;  // local shape and current world matrix
+    std::vector<Leaf> leaves;      // a bvh's leaves, depth first (placed by world * local)
     bool present = false;
     bool contact = false;
     bool visible = true;
