@@ -7,3 +7,13 @@ fw_add_module(debug_lines
   PUBLIC_DEPS fw_collision glm::glm
   PRIVATE_DEPS fw_base)
 target_include_directories(fw_debug_lines PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+# fw::debug: the GPU half (ColliderLines): one LINE_LIST pipeline (shaders/debug/lines.*), one
+# host-visible buffer per frame in flight, one draw. Built where the Vulkan modules are.
+if(TARGET fw_gpu)
+  fw_add_module(debug
+    SOURCES src/collider_lines.cpp
+    PUBLIC_DEPS fw_debug_lines fw_gpu fw_core glm::glm
+    PRIVATE_DEPS fw_base)
+  add_dependencies(fw_debug testbed_shaders)
+endif()

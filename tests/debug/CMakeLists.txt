@@ -5,3 +5,14 @@
 add_executable(debug_tests wireframes_test.cpp tree_lines_test.cpp collider_show_test.cpp)
 target_link_libraries(debug_tests PRIVATE fw_debug_lines fw_cases GTest::gtest_main testbed_warnings)
 gtest_discover_tests(debug_tests PROPERTIES TIMEOUT 120)
+
+# The GPU half on the Vulkan device (lavapipe on CI), validation layer on: a known box drawn
+# offscreen lies on its projected edges; uploads follow what changed per frame in flight.
+if(TARGET fw_debug)
+  add_executable(debug_gpu_tests collider_lines_test.cpp)
+  target_link_libraries(debug_gpu_tests PRIVATE fw_debug test_vulkan GTest::gtest_main testbed_warnings)
+  add_dependencies(debug_gpu_tests testbed_shaders)
+  gtest_discover_tests(debug_gpu_tests
+    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 120
+    DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,63 @@
+// ColliderLines: the collider debugger's GPU half. It draws a ColliderShow's line buffer with one
+// LINE_LIST pipeline and one draw call, from one host-visible buffer per frame in flight that grows
+// as needed and receives only what changed (docs/debugger.md, "Drawing").
+#pragma once
+
+#include "fw/core/buffer.hpp"
+#include "fw/core/context.hpp"
+#include "fw/debug/collider_show.hpp"
+#include "fw/debug/line_vertex.hpp"
+#include "fw/gpu/descriptor.hpp"
+#include "fw/gpu/pipeline.hpp"
+#include "fw/gpu/render_pass.hpp"
+
+#include <vulkan/vulkan.h>
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace fw::debug {
+
+/// Draws the lines of a ColliderShow inside a render pass (the Overlay preset: over a finished
+/// frame, depth-tested against its depth without writing it).
+class ColliderLines {
+ public:
+  /// The pipeline for `renderPass`'s subpass 0 and `framesInFlight` (>= 1) empty buffers.
+  ColliderLines(const core::Context& context, const gpu::RenderPass& renderPass, std::uint32_t framesInFlight);
+
+  /// Brings frame `frame`'s buffer up to `show`'s current lines: grows it (a new buffer, filled
+  /// whole) when they no longer fit, else copies only what changed since that buffer was last
+  /// written. Call once after every show.update() (each update's changed() is remembered for the
+  /// other frames), when frame `frame`'s previous draw has finished; record() then draws this frame.
+  void upload(const ColliderShow& show, std::uint32_t frame);
+  /// Records the draw of the last uploaded frame's lines (one vkCmdDraw; nothing when there are none)
+  /// inside a begun render pass: binds the pipeline and the frame's buffer, pushes `viewProj`.
+  void record(VkCommandBuffer cmd, const glm::mat4& viewProj) const;
+
+  /// Frames in flight.
+  [[nodiscard]] std::uint32_t frameCount() const { return static_cast<std::uint32_t>(frames_.size()); }
+  /// Frame `frame`'s buffer (null before its first upload with lines); for tests and tools.
+  [[nodiscard]] const core::Buffer* buffer(std::uint32_t frame) const;
+  /// Vertices frame `frame` holds (drawn by record() after its upload).
+  [[nodiscard]] std::uint32_t vertexCount(std::uint32_t frame) const { return frames_.at(frame).count; }
+
+ private:
+  struct Frame {
+    std::optional<core::Buffer> buffer;  // host-visible storage buffer, capacity >= count
+    std::unique_ptr<gpu::DescriptorSet> set;  // binding 0 -> buffer
+    std::uint32_t count = 0;                  // vertices uploaded
+    LineRange stale;                          // vertices changed since this buffer was written
+  };
+
+  const core::Context* context_;
+  gpu::DescriptorSetLayout layout_;
+  gpu::Pipeline pipeline_;
+  std::vector<Frame> frames_;
+  std::uint32_t current_ = 0;  // the frame record() draws
+};
+
+}  // namespace fw::debug

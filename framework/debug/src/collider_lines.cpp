@@ -1,0 +1,84 @@
+// ColliderLines: the LINE_LIST pipeline over a storage buffer of LineVertex (vertex pulling:
+// shaders/debug/lines.vert) and the per-frame buffers that receive only what changed.
+#include "fw/debug/collider_lines.hpp"
+
+#include "fw/base/error.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <span>
+#include <string>
+
+namespace fw::debug {
+
+namespace {
+
+/// The pipeline: lines, no vertex input (the shader reads the storage buffer by gl_VertexIndex),
+/// depth-tested (LESS_OR_EQUAL, so a line on a surface shows) without depth writes.
+gpu::PipelineDesc linesDesc(VkDescriptorSetLayout layout) {
+  gpu::PipelineDesc desc;
+  desc.vertexShader = "debug/lines.vert";
+  desc.fragmentShader = "debug/lines.frag";
+  desc.setLayouts = {layout};
+  desc.pushConstantSize = sizeof(glm::mat4);
+  desc.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT;
+  desc.topology = gpu::Topology::Lines;
+  desc.cullMode = VK_CULL_MODE_NONE;
+  desc.depthTest = true;
+  desc.depthWrite = false;
+  desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+  return desc;
+}
+
+}  // namespace
+
+ColliderLines::ColliderLines(const core::Context& context, const gpu::RenderPass& renderPass,
+                             std::uint32_t framesInFlight)
+    : context_(&context),
+      layout_(context, {gpu::DescriptorBinding{0, gpu::DescriptorKind::StorageBuffer, VK_SHADER_STAGE_VERTEX_BIT, 0}}),
+      pipeline_(context, renderPass, linesDesc(layout_.handle())),
+      frames_(std::max<std::uint32_t>(framesInFlight, 1)) {}
+
+const core::Buffer* ColliderLines::buffer(std::uint32_t frame) const {
+  const Frame& f = frames_.at(frame);
+  return f.buffer ? &*f.buffer : nullptr;
+}
+
+void ColliderLines::upload(const ColliderShow& show, std::uint32_t frame) {
+  if (frame >= frames_.size()) {
+    throw fw::Error("ColliderLines::upload: frame " + std::to_string(frame) + " of " +
+                    std::to_string(frames_.size()) + " frames in flight");
+  }
+  for (Frame& f : frames_) f.stale = f.stale.unite(show.changed());
+  Frame& f = frames_[frame];
+  const std::span<const LineVertex> lines = show.vertices();
+  const VkDeviceSize bytes = lines.size_bytes();
+  if (bytes > 0 && (!f.buffer || f.buffer->size() < bytes)) {
+    // Grow by half again, so that a slowly growing scene does not reallocate every frame.
+    const VkDeviceSize capacity = std::max<VkDeviceSize>(bytes + bytes / 2, 64 * sizeof(LineVertex));
+    f.buffer.emplace(*context_, capacity, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryKind::HostVisible);
+    if (!f.set) f.set = std::make_unique<gpu::DescriptorSet>(*context_, layout_, 1);
+    f.set->setBuffer(0, f.buffer->handle());
+    f.stale = {0, static_cast<std::uint32_t>(lines.size())};
+  }
+  // Only what changed and still exists (a shrunk buffer draws fewer vertices).
+  const std::uint32_t end = std::min<std::uint32_t>(f.stale.end(), static_cast<std::uint32_t>(lines.size()));
+  if (f.buffer && f.stale.first < end) {
+    const auto changed = lines.subspan(f.stale.first, end - f.stale.first);
+    f.buffer->write(std::as_bytes(changed), VkDeviceSize{f.stale.first} * sizeof(LineVertex));
+  }
+  f.stale = {};
+  f.count = static_cast<std::uint32_t>(lines.size());
+  current_ = frame;
+}
+
+void ColliderLines::record(VkCommandBuffer cmd, const glm::mat4& viewProj) const {
+  const Frame& f = frames_[current_];
+  if (f.count == 0 || !f.buffer) return;
+  pipeline_.bind(cmd);
+  f.set->bind(cmd, pipeline_.layout(), 0, 0);
+  pipeline_.push(cmd, &viewProj, sizeof viewProj);
+  vkCmdDraw(cmd, f.count, 1, 0, 0);
+}
+
+}  // namespace fw::debug

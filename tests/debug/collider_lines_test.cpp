@@ -1,0 +1,201 @@
+// ColliderLines on the device: a known box drawn offscreen through the Overlay pass lies on its
+// projected edges (every edge's ends and middle have a lit pixel within 1 px, no lit pixel is
+// farther than 2 px from every projected edge), green when free and red in contact; each frame in
+// flight receives exactly what changed since it was last written. The fixture fails on any
+// validation message.
+#include "vulkan_fixture.hpp"
+
+#include "fw/collision/collider.hpp"
+#include "fw/core/offscreen_target.hpp"
+#include "fw/debug/collider_lines.hpp"
+#include "fw/debug/collider_show.hpp"
+#include "fw/gpu/render_pass.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <vector>
+
+namespace {
+
+using namespace fw;
+using fw::collision::Collider;
+
+constexpr std::uint32_t kW = 160, kH = 120;
+
+class ColliderLinesTest : public test_vulkan::ValidatedContextTest {};
+
+/// A camera looking at the origin: Vulkan clip space (y down, depth 0..1).
+glm::mat4 viewProj(const glm::vec3& eye) {
+  glm::mat4 proj = glm::perspectiveRH_ZO(glm::radians(50.0f), float(kW) / float(kH), 0.1f, 100.0f);
+  proj[1][1] *= -1.0f;
+  return proj * glm::lookAtRH(eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
+}
+
+/// A box, rotated and sheared, well inside the view.
+Collider knownBox() {
+  glm::mat4 shear(1.0f);
+  shear[1][0] = 0.3f;
+  return Collider::obb({-1.0f, -0.6f, -0.8f}, {1.0f, 0.6f, 0.8f},
+                       glm::rotate(glm::mat4(1.0f), 0.6f, glm::normalize(glm::vec3(1, 2, 0.5f))) * shear);
+}
+
+/// The frame after a cleared first pass and the overlay pass drawing `lines`.
+std::vector<std::uint8_t> drawOverlay(const core::Context& context, core::OffscreenTarget& target,
+                                      gpu::RenderPass& first, gpu::RenderPass& overlay,
+                                      const debug::ColliderLines& lines, const glm::mat4& clip) {
+  context.submitImmediate([&](VkCommandBuffer cmd) {
+    first.begin(cmd, 0);
+    gpu::RenderPass::end(cmd);
+    overlay.begin(cmd, 0);
+    lines.record(cmd, clip);
+    gpu::RenderPass::end(cmd);
+  });
+  return target.readback(0);
+}
+
+/// A projected line in pixels (x right, y down, pixel (i, j) covering [i, i+1] x [j, j+1]).
+struct Segment2 {
+  glm::dvec2 a, b;
+};
+
+/// Pixel position of a world point.
+glm::dvec2 project(const glm::mat4& clip, const glm::vec3& p) {
+  const glm::dvec4 c = glm::dmat4(clip) * glm::dvec4(glm::dvec3(p), 1.0);
+  EXPECT_GT(c.w, 0.0) << "a test point behind the camera";
+  return {(c.x / c.w + 1.0) * 0.5 * kW, (c.y / c.w + 1.0) * 0.5 * kH};
+}
+
+double distanceToSegment(const glm::dvec2& p, const Segment2& s) {
+  const glm::dvec2 ab = s.b - s.a;
+  const double len2 = glm::dot(ab, ab);
+  const double t = len2 > 0.0 ? std::clamp(glm::dot(p - s.a, ab) / len2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (s.a + ab * t));
+}
+
+bool lit(const std::vector<std::uint8_t>& px, int x, int y) {
+  if (x < 0 || y < 0 || x >= int(kW) || y >= int(kH)) return false;
+  const std::size_t i = (std::size_t(y) * kW + std::size_t(x)) * 4;
+  return px[i] != 0 || px[i + 1] != 0 || px[i + 2] != 0;
+}
+
+/// Expects every edge's ends and middle within 1 px of a lit pixel (its square), every lit pixel's
+/// centre within 2 px of some edge, and every lit pixel of colour `rgb`.
+void expectLinesOnEdges(const std::vector<std::uint8_t>& px, const std::vector<Segment2>& edges,
+                        const std::array<std::uint8_t, 3>& rgb) {
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    for (const double t : {0.0, 0.5, 1.0}) {
+      const glm::dvec2 p = edges[e].a + (edges[e].b - edges[e].a) * t;
+      bool found = false;
+      for (int dy = -1; dy <= 1 && !found; ++dy) {
+        for (int dx = -1; dx <= 1 && !found; ++dx) found = lit(px, int(p.x) + dx, int(p.y) + dy);
+      }
+      EXPECT_TRUE(found) << "edge " << e << " at t = " << t << " (" << p.x << ", " << p.y << ") has no lit pixel near";
+    }
+  }
+  int litCount = 0, far = 0, wrongColour = 0;
+  for (int y = 0; y < int(kH); ++y) {
+    for (int x = 0; x < int(kW); ++x) {
+      if (!lit(px, x, y)) continue;
+      ++litCount;
+      double best = 1e9;
+      for (const Segment2& s : edges) best = std::min(best, distanceToSegment({x + 0.5, y + 0.5}, s));
+      if (best > 2.0) ++far;
+      const std::size_t i = (std::size_t(y) * kW + std::size_t(x)) * 4;
+      if (px[i] != rgb[0] || px[i + 1] != rgb[1] || px[i + 2] != rgb[2]) ++wrongColour;
+    }
+  }
+  EXPECT_GT(litCount, 100);
+  EXPECT_EQ(far, 0) << "lit pixels farther than 2 px from every projected edge";
+  EXPECT_EQ(wrongColour, 0);
+}
+
+TEST_F(ColliderLinesTest, ABoxsPixelsLieOnItsProjectedEdgesGreenFreeRedInContact) {
+  core::OffscreenTarget target(*context, VkExtent2D{kW, kH}, 1);
+  gpu::RenderPass first(*context, gpu::RenderPassPreset::OffscreenColorDepth, target);
+  gpu::RenderPass overlay(*context, gpu::RenderPassPreset::Overlay, target);
+  first.prepare(target);
+  overlay.prepare(target, {&first.attachment(*first.depthAttachment())});
+  const glm::vec3 eye(3.0f, 2.5f, 5.0f);
+  const glm::mat4 clip = viewProj(eye);
+
+  debug::ColliderShow show;
+  show.set(0, knownBox());
+  show.setView(eye, kH / glm::radians(50.0));
+  show.update();
+  debug::ColliderLines lines(*context, overlay, 1);
+  lines.upload(show, 0);
+  // The expected edges, from the box's own world corners (collision module), projected in double.
+  const auto box = collision::toWorld(knownBox().asObb(), glm::dmat4(knownBox().world));
+  const auto corners = box.corners();
+  std::vector<Segment2> edges;
+  for (int k = 0; k < 8; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      if ((k >> i) & 1) continue;
+      edges.push_back({project(clip, glm::vec3(corners[k])), project(clip, glm::vec3(corners[k | (1 << i)]))});
+    }
+  }
+  ASSERT_EQ(edges.size(), 12u);
+  expectLinesOnEdges(drawOverlay(*context, target, first, overlay, lines, clip), edges, {0, 255, 0});
+
+  show.setContact(0, true);
+  show.update();
+  lines.upload(show, 0);
+  expectLinesOnEdges(drawOverlay(*context, target, first, overlay, lines, clip), edges, {255, 0, 0});
+}
+
+/// Frame `frame`'s buffer bytes of the first `count` vertices.
+std::vector<debug::LineVertex> held(const debug::ColliderLines& lines, std::uint32_t frame) {
+  const core::Buffer* b = lines.buffer(frame);
+  std::vector<debug::LineVertex> out(lines.vertexCount(frame));
+  std::memcpy(out.data(), b->mapped(), out.size() * sizeof(debug::LineVertex));
+  return out;
+}
+
+bool sameAsShow(const std::vector<debug::LineVertex>& held, const debug::ColliderShow& show) {
+  return held.size() == show.vertices().size() &&
+         std::memcmp(held.data(), show.vertices().data(), show.vertices().size_bytes()) == 0;
+}
+
+TEST_F(ColliderLinesTest, EachFrameInFlightReceivesExactlyWhatChangedSinceItWasWritten) {
+  core::OffscreenTarget target(*context, VkExtent2D{kW, kH}, 1);
+  gpu::RenderPass first(*context, gpu::RenderPassPreset::OffscreenColorDepth, target);
+  gpu::RenderPass overlay(*context, gpu::RenderPassPreset::Overlay, target);
+  debug::ColliderShow show;
+  for (std::uint32_t id = 0; id < 4; ++id) {
+    show.set(id, Collider::obb(glm::vec3(float(id)), glm::vec3(float(id) + 0.5f)));
+  }
+  show.update();
+  debug::ColliderLines lines(*context, overlay, 2);
+  lines.upload(show, 0);
+  ASSERT_TRUE(sameAsShow(held(lines, 0), show));
+
+  show.setWorld(1, glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)));
+  show.update();
+  lines.upload(show, 1);  // frame 1's first upload: all of it
+  ASSERT_TRUE(sameAsShow(held(lines, 1), show));
+
+  show.setWorld(3, glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 2)));
+  show.update();
+  // Frame 0 missed colliders 1 and 3: a marker written over collider 0's range (which changed in
+  // neither) must survive, so nothing but the changes is copied.
+  auto* mapped = static_cast<debug::LineVertex*>(lines.buffer(0)->mapped());
+  const debug::LineRange untouched = show.range(0);
+  mapped[untouched.first].tag = 0xABCDu;
+  lines.upload(show, 0);
+  std::vector<debug::LineVertex> now = held(lines, 0);
+  EXPECT_EQ(now[untouched.first].tag, 0xABCDu) << "an unchanged range was rewritten";
+  now[untouched.first].tag = show.vertices()[untouched.first].tag;
+  EXPECT_TRUE(sameAsShow(now, show)) << "frame 0 lacks a change it missed";
+
+  show.setVisible(2, false);  // the buffer shrinks
+  show.update();
+  lines.upload(show, 1);
+  EXPECT_TRUE(sameAsShow(held(lines, 1), show));
+  EXPECT_EQ(lines.vertexCount(1), 3u * 24u);
+}
+
+}  // namespace
