@@ -5,6 +5,7 @@
 #include "circle.hpp"
 
 #include <cmath>
+#include <optional>
 #include <type_traits>
 #include <variant>
 
@@ -87,14 +88,25 @@ void appendSphereSilhouette(std::vector<LineVertex>& out, const collision::World
   w.circle(s.centre, b.u, b.v, s.radius, n);
 }
 
-void appendCapsule(std::vector<LineVertex>& out, const collision::WorldCapsule& capsule, const LineStyle& style) {
+namespace {
+
+/// The unit axis p1 -> p2 of a capsule, or nullopt when it has no length (it is then a sphere).
+std::optional<dvec3> unitAxis(const collision::WorldCapsule& capsule) {
   const dvec3 axis = capsule.p2 - capsule.p1;
   const double length = std::sqrt(glm::dot(axis, axis));
-  if (!(length > 0.0)) {
+  if (!(length > 0.0)) return std::nullopt;
+  return axis / length;
+}
+
+}  // namespace
+
+void appendCapsule(std::vector<LineVertex>& out, const collision::WorldCapsule& capsule, const LineStyle& style) {
+  const std::optional<dvec3> axis = unitAxis(capsule);
+  if (!axis) {
     appendSphere(out, {capsule.p1, capsule.radius}, style);
     return;
   }
-  const dvec3 a = axis / length;
+  const dvec3 a = *axis;
   const Basis b = basisAround(a);
   const double r = capsule.radius;
   const int n = circleSegments(style.segments);
@@ -141,13 +153,12 @@ void appendCapArc(std::vector<LineVertex>& out, const dvec3& end, const dvec3& o
 
 void appendCapsuleSilhouette(std::vector<LineVertex>& out, const collision::WorldCapsule& capsule,
                              const LineStyle& style) {
-  const dvec3 axis = capsule.p2 - capsule.p1;
-  const double length = std::sqrt(glm::dot(axis, axis));
-  if (!(length > 0.0)) {
+  const std::optional<dvec3> axis = unitAxis(capsule);
+  if (!axis) {
     appendSphereSilhouette(out, {capsule.p1, capsule.radius}, style);
     return;
   }
-  const dvec3 a = axis / length;
+  const dvec3 a = *axis;
   const double r = capsule.radius;
   // The side lines: in the plane across the axis the eye is at e' (distance d); the grazing
   // offsets o satisfy (o - e').o = 0 and |o| = r: o = r (cos t e'/d +- sin t w), cos t = r / d.
