@@ -1,14 +1,17 @@
 // ColliderLines on the device: a known box drawn offscreen through the Overlay pass lies on its
 // projected edges (every edge's ends and middle have a lit pixel within 1 px, no lit pixel is
-// farther than 2 px from every projected edge), green when free and red in contact; each frame in
-// flight receives exactly what changed since it was last written. The fixture fails on any
+// farther than 2 px from every projected edge), green when free and red in contact; behind a wall
+// the depth modes hide (tested), show (x-ray) or dim exactly the occluded pixels (hidden-line),
+// with one line mask; each frame in flight receives exactly what changed since it was last written. The fixture fails on any
 // validation message.
 #include "vulkan_fixture.hpp"
 
 #include "fw/collision/collider.hpp"
+#include "fw/core/buffer.hpp"
 #include "fw/core/offscreen_target.hpp"
 #include "fw/debug/collider_lines.hpp"
 #include "fw/debug/collider_show.hpp"
+#include "fw/gpu/pipeline.hpp"
 #include "fw/gpu/render_pass.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -16,7 +19,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
+#include <span>
 #include <vector>
 
 namespace {
@@ -145,6 +150,83 @@ TEST_F(ColliderLinesTest, ABoxsPixelsLieOnItsProjectedEdgesGreenFreeRedInContact
   show.update();
   lines.upload(show, 0);
   expectLinesOnEdges(drawOverlay(*context, target, first, overlay, lines, clip), edges, {255, 0, 0});
+}
+
+// Push constants of shaders/tests/lines.vert|frag (the wall): clip-from-object matrix and a colour.
+struct FlatPush {
+  glm::mat4 clipFromObject{1.0f};
+  glm::vec4 color{1.0f};
+};
+
+// A blue wall in front of everything (NDC depth 0.5; the box's depths are above 0.98) over the
+// NDC columns x >= -0.2: pixel columns 64 and up (centres at +0.5, the edge at 64.0 on none). The
+// box straddles it. Tested mode draws the line pixels left of it only, x-ray all of them over the
+// wall, hidden-line all of them, those right of the edge dimmed to round(0.35 * 255) = 89; the
+// three share one rasterisation, so hidden-line's and x-ray's line masks are equal.
+TEST_F(ColliderLinesTest, BehindAWallTestedHidesXRayShowsAndHiddenLineDimsExactlyTheOccludedPixels) {
+  core::OffscreenTarget target(*context, VkExtent2D{kW, kH}, 1);
+  gpu::RenderPass first(*context, gpu::RenderPassPreset::OffscreenColorDepth, target);
+  gpu::RenderPass overlay(*context, gpu::RenderPassPreset::Overlay, target);
+  first.prepare(target);
+  overlay.prepare(target, {&first.attachment(*first.depthAttachment())});
+  constexpr int kWallColumn = 64;
+  const std::vector<glm::vec3> wall{{-0.2f, -1, 0.5f}, {1, -1, 0.5f}, {1, 1, 0.5f},
+                                    {-0.2f, -1, 0.5f}, {1, 1, 0.5f}, {-0.2f, 1, 0.5f}};
+  const core::Buffer wallBuffer = core::Buffer::withData(*context, std::as_bytes(std::span(wall)),
+                                                         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, core::MemoryKind::HostVisible);
+  gpu::PipelineDesc wallDesc;
+  wallDesc.vertexShader = "tests/lines.vert";
+  wallDesc.fragmentShader = "tests/lines.frag";
+  wallDesc.vertex = gpu::VertexDescriptor{gpu::VertexComponent::Position};
+  wallDesc.pushConstantSize = sizeof(FlatPush);
+  wallDesc.cullMode = VK_CULL_MODE_NONE;
+  const gpu::Pipeline wallPipeline(*context, first, wallDesc);
+
+  const glm::vec3 eye(3.0f, 2.5f, 5.0f);
+  const glm::mat4 clip = viewProj(eye);
+  debug::ColliderShow show;
+  show.set(0, knownBox());
+  show.update();
+  debug::ColliderLines lines(*context, overlay, 1);
+  lines.upload(show, 0);
+  const auto frameIn = [&](debug::DepthMode mode) {
+    lines.setDepthMode(mode);
+    context->submitImmediate([&](VkCommandBuffer cmd) {
+      first.begin(cmd, 0);
+      wallPipeline.bind(cmd);
+      const VkBuffer vb = wallBuffer.handle();
+      const VkDeviceSize offset = 0;
+      vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+      const FlatPush push{glm::mat4(1.0f), {0.0f, 0.0f, 1.0f, 1.0f}};
+      wallPipeline.push(cmd, &push, sizeof push);
+      vkCmdDraw(cmd, 6, 1, 0, 0);
+      gpu::RenderPass::end(cmd);
+      overlay.begin(cmd, 0);
+      lines.record(cmd, clip);
+      gpu::RenderPass::end(cmd);
+    });
+    return target.readback(0);
+  };
+  const std::vector<std::uint8_t> tested = frameIn(debug::DepthMode::Tested);
+  const std::vector<std::uint8_t> xray = frameIn(debug::DepthMode::XRay);
+  const std::vector<std::uint8_t> hidden = frameIn(debug::DepthMode::HiddenLine);
+  const std::uint8_t dim = static_cast<std::uint8_t>(std::lround(0.35 * 255));
+  int left = 0, right = 0, wrong = 0;
+  for (int y = 0; y < int(kH); ++y) {
+    for (int x = 0; x < int(kW); ++x) {
+      const std::size_t i = (std::size_t(y) * kW + std::size_t(x)) * 4;
+      const bool line = xray[i + 1] != 0;  // only lines have green
+      const bool behind = x >= kWallColumn;
+      if (line) ++(behind ? right : left);
+      if ((hidden[i + 1] != 0) != line) ++wrong;  // the same line mask
+      if (line && std::abs(int(hidden[i + 1]) - (behind ? dim : 255)) > 1) ++wrong;
+      if ((tested[i + 1] != 0) != (line && !behind)) ++wrong;
+      if (behind && !line && (tested[i] != 0 || tested[i + 2] != 255)) ++wrong;  // the wall stays
+    }
+  }
+  EXPECT_GT(left, 20) << "the box does not reach the visible side";
+  EXPECT_GT(right, 20) << "the box does not reach behind the wall";
+  EXPECT_EQ(wrong, 0) << "pixels off the depth modes' expectation";
 }
 
 /// Frame `frame`'s buffer bytes of the first `count` vertices.

@@ -13,20 +13,29 @@ namespace fw::debug {
 
 namespace {
 
-/// The pipeline: lines, no vertex input (the shader reads the storage buffer by gl_VertexIndex),
-/// depth-tested (LESS_OR_EQUAL, so a line on a surface shows) without depth writes.
-gpu::PipelineDesc linesDesc(VkDescriptorSetLayout layout) {
+/// The three pipelines' depth tests: visible lines (LESS_OR_EQUAL, so a line on a surface shows),
+/// every line (no test), hidden lines (GREATER). None writes depth.
+enum Depth : std::size_t { kVisible = 0, kAlways = 1, kHidden = 2 };
+
+/// Push constants of shaders/debug/lines.vert.
+struct LinesPush {
+  glm::mat4 clipFromWorld{1.0f};
+  glm::vec4 colourScale{1.0f};
+};
+
+/// A lines pipeline: no vertex input (the shader reads the storage buffer by gl_VertexIndex).
+gpu::PipelineDesc linesDesc(VkDescriptorSetLayout layout, Depth depth) {
   gpu::PipelineDesc desc;
   desc.vertexShader = "debug/lines.vert";
   desc.fragmentShader = "debug/lines.frag";
   desc.setLayouts = {layout};
-  desc.pushConstantSize = sizeof(glm::mat4);
+  desc.pushConstantSize = sizeof(LinesPush);
   desc.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT;
   desc.topology = gpu::Topology::Lines;
   desc.cullMode = VK_CULL_MODE_NONE;
-  desc.depthTest = true;
+  desc.depthTest = depth != kAlways;
   desc.depthWrite = false;
-  desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+  desc.depthCompare = depth == kHidden ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS_OR_EQUAL;
   return desc;
 }
 
@@ -36,8 +45,11 @@ ColliderLines::ColliderLines(const core::Context& context, const gpu::RenderPass
                              std::uint32_t framesInFlight)
     : context_(&context),
       layout_(context, {gpu::DescriptorBinding{0, gpu::DescriptorKind::StorageBuffer, VK_SHADER_STAGE_VERTEX_BIT, 0}}),
-      pipeline_(context, renderPass, linesDesc(layout_.handle())),
-      frames_(std::max<std::uint32_t>(framesInFlight, 1)) {}
+      frames_(std::max<std::uint32_t>(framesInFlight, 1)) {
+  for (const Depth depth : {kVisible, kAlways, kHidden}) {
+    pipelines_.emplace_back(context, renderPass, linesDesc(layout_.handle(), depth));
+  }
+}
 
 const core::Buffer* ColliderLines::buffer(std::uint32_t frame) const {
   const Frame& f = frames_.at(frame);
@@ -73,11 +85,24 @@ void ColliderLines::upload(const ColliderShow& show, std::uint32_t frame) {
 }
 
 void ColliderLines::record(VkCommandBuffer cmd, const glm::mat4& viewProj) const {
+  switch (mode_) {
+    case DepthMode::Tested: draw(cmd, kVisible, viewProj, 1.0f); break;
+    case DepthMode::XRay: draw(cmd, kAlways, viewProj, 1.0f); break;
+    case DepthMode::HiddenLine:
+      draw(cmd, kHidden, viewProj, hiddenScale_);
+      draw(cmd, kVisible, viewProj, 1.0f);
+      break;
+  }
+}
+
+void ColliderLines::draw(VkCommandBuffer cmd, std::size_t which, const glm::mat4& viewProj, float scale) const {
   const Frame& f = frames_[current_];
   if (f.count == 0 || !f.buffer) return;
-  pipeline_.bind(cmd);
-  f.set->bind(cmd, pipeline_.layout(), 0, 0);
-  pipeline_.push(cmd, &viewProj, sizeof viewProj);
+  const gpu::Pipeline& pipeline = pipelines_[which];
+  pipeline.bind(cmd);
+  f.set->bind(cmd, pipeline.layout(), 0, 0);
+  const LinesPush push{viewProj, glm::vec4(scale, scale, scale, 1.0f)};
+  pipeline.push(cmd, &push, sizeof push);
   vkCmdDraw(cmd, f.count, 1, 0, 0);
 }
 

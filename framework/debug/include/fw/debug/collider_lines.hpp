@@ -22,6 +22,13 @@
 
 namespace fw::debug {
 
+/// How lines meet the frame's depth.
+enum class DepthMode : std::uint8_t {
+  Tested,      ///< only where a line is in front of (or on) the frame's surfaces: one draw
+  XRay,        ///< everywhere, on top of everything: one draw
+  HiddenLine,  ///< visible lines in full colour, hidden ones dimmed (hiddenScale): two draws
+};
+
 /// Draws the lines of a ColliderShow inside a render pass (the Overlay preset: over a finished
 /// frame, depth-tested against its depth without writing it).
 class ColliderLines {
@@ -37,6 +44,13 @@ class ColliderLines {
   /// Records the draw of the last uploaded frame's lines (one vkCmdDraw; nothing when there are none)
   /// inside a begun render pass: binds the pipeline and the frame's buffer, pushes `viewProj`.
   void record(VkCommandBuffer cmd, const glm::mat4& viewProj) const;
+
+  /// How the next record() meets the depth (Tested at first).
+  void setDepthMode(DepthMode mode) { mode_ = mode; }
+  /// The colour factor of hidden lines in DepthMode::HiddenLine (0.35 at first; alpha stays 1).
+  void setHiddenScale(float scale) { hiddenScale_ = scale; }
+  /// The current depth mode.
+  [[nodiscard]] DepthMode depthMode() const { return mode_; }
 
   /// Frames in flight.
   [[nodiscard]] std::uint32_t frameCount() const { return static_cast<std::uint32_t>(frames_.size()); }
@@ -55,9 +69,14 @@ class ColliderLines {
 
   const core::Context* context_;
   gpu::DescriptorSetLayout layout_;
-  gpu::Pipeline pipeline_;
+  std::vector<gpu::Pipeline> pipelines_;  // by Depth: LESS_OR_EQUAL, always, GREATER
   std::vector<Frame> frames_;
   std::uint32_t current_ = 0;  // the frame record() draws
+  DepthMode mode_ = DepthMode::Tested;
+  float hiddenScale_ = 0.35f;
+
+  /// One draw of the current frame's lines with pipeline `which`, colours scaled by `scale`.
+  void draw(VkCommandBuffer cmd, std::size_t which, const glm::mat4& viewProj, float scale) const;
 };
 
 }  // namespace fw::debug
