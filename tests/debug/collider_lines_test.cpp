@@ -2,8 +2,8 @@
 // projected edges (every edge's ends and middle have a lit pixel within 1 px, no lit pixel is
 // farther than 2 px from every projected edge), green when free and red in contact; behind a wall
 // the depth modes hide (tested), show (x-ray) or dim exactly the occluded pixels (hidden-line),
-// with one line mask; each frame in flight receives exactly what changed since it was last written. The fixture fails on any
-// validation message.
+// with one line mask; each frame in flight receives exactly what changed since it was last
+// written. The fixture fails on any validation message.
 #include "vulkan_fixture.hpp"
 
 #include "fw/collision/collider.hpp"
@@ -172,8 +172,9 @@ TEST_F(ColliderLinesTest, BehindAWallTestedHidesXRayShowsAndHiddenLineDimsExactl
   constexpr int kWallColumn = 64;
   const std::vector<glm::vec3> wall{{-0.2f, -1, 0.5f}, {1, -1, 0.5f}, {1, 1, 0.5f},
                                     {-0.2f, -1, 0.5f}, {1, 1, 0.5f}, {-0.2f, 1, 0.5f}};
-  const core::Buffer wallBuffer = core::Buffer::withData(*context, std::as_bytes(std::span(wall)),
-                                                         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, core::MemoryKind::HostVisible);
+  const core::Buffer wallBuffer =
+      core::Buffer::withData(*context, std::as_bytes(std::span(wall)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                             core::MemoryKind::HostVisible);
   gpu::PipelineDesc wallDesc;
   wallDesc.vertexShader = "tests/lines.vert";
   wallDesc.fragmentShader = "tests/lines.frag";

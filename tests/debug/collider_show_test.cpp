@@ -102,7 +102,8 @@ TEST(ColliderShow, ABvhCollidersLeavesArePlacedByTheComposedMatrices) {
   show.update();
   const LineRange r = show.range(3);
   ASSERT_EQ(r.count, 48u);
-  const auto boxA = std::get<PlacedObb>(PlacedCollider::place(Collider::obb({0, 0, 0}, {1, 2, 1}, parent * child)).form());
+  const auto boxA =
+      std::get<PlacedObb>(PlacedCollider::place(Collider::obb({0, 0, 0}, {1, 2, 1}, parent * child)).form());
   debug_test::expectBoxEdges(show.vertices().subspan(r.first, 24), boxA.box.corners());
   const auto boxB = std::get<WorldAabb>(PlacedCollider::place(Collider::aabb({-1, -1, -1}, {0, 0, 0}, parent)).form());
   debug_test::expectBoxEdges(show.vertices().subspan(r.first + 24, 24), debug_test::boxCorners(boxB.min, boxB.max));
@@ -227,8 +228,8 @@ void randomEdit(fw::cases::RandomSource& random, Fixture& f, std::uint32_t id, s
   switch (random.index(6)) {
     case 0: {  // move
       if (!m.colliders[id]) break;
-      const glm::mat4 world = glm::translate(glm::mat4(1.0f), glm::vec3(random.uniform(-1, 1), random.uniform(-1, 1), 0)) *
-                              m.colliders[id]->world;
+      const glm::vec3 step(static_cast<float>(random.uniform(-1, 1)), static_cast<float>(random.uniform(-1, 1)), 0.0f);
+      const glm::mat4 world = glm::translate(glm::mat4(1.0f), step) * m.colliders[id]->world;
       f.show.setWorld(id, world);
       m.colliders[id]->world = world;
       break;

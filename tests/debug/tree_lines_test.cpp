@@ -129,7 +129,8 @@ TEST(TreeLines, MalformedArraysAndVisitedIndicesThrow) {
 
 TEST(TreeLines, ABvhCollidersHierarchyIsDrawnNodeForNode) {
   const Collider root = Collider::bvh(
-      {Collider::obb({0, 0, 0}, {1, 1, 1}), Collider::bvh({Collider::sphere({3, 0, 0}, 0.5f), Collider::point({0, 4, 0})})},
+      {Collider::obb({0, 0, 0}, {1, 1, 1}),
+       Collider::bvh({Collider::sphere({3, 0, 0}, 0.5f), Collider::point({0, 4, 0})})},
       glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3)));
   const BroadPhase tree = BroadPhase::fromHierarchy(root);
   std::vector<fw::debug::LineVertex> lines;

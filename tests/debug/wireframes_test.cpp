@@ -137,7 +137,9 @@ TEST(CapsuleLines, EveryVertexIsAtTheRadiusFromTheSegment) {
       // Rings and half meridians (2 * 2n), four sides, and the silhouette.
       ASSERT_GE(lines.size(), 2u * (4 * 16 + 4));
       const double tol = floatTolerance(glm::length(cap.p1) + glm::length(cap.p2) + cap.radius);
-      for (const LineVertex& v : lines) EXPECT_NEAR(segmentDistance(glm::dvec3(v.position), cap.p1, cap.p2), cap.radius, tol);
+      for (const LineVertex& v : lines) {
+        EXPECT_NEAR(segmentDistance(glm::dvec3(v.position), cap.p1, cap.p2), cap.radius, tol);
+      }
     }
   }
 }
@@ -225,8 +227,9 @@ TEST(Lines, EveryVertexCarriesTheStylesColourAndTag) {
   style.rgba8 = fw::debug::packRgba8(1, 2, 3, 4);
   style.tag = 77;
   style.eye = {5.0, 5.0, 5.0};
-  for (const Collider& c : {Collider::point({1, 1, 1}), Collider::sphere({0, 0, 0}, 1), Collider::aabb({0, 0, 0}, {1, 1, 1}),
-                            Collider::obb({0, 0, 0}, {1, 2, 3}), Collider::capsule({0, 0, 0}, {1, 0, 0}, 0.5f)}) {
+  for (const Collider& c : {Collider::point({1, 1, 1}), Collider::sphere({0, 0, 0}, 1),
+                            Collider::aabb({0, 0, 0}, {1, 1, 1}), Collider::obb({0, 0, 0}, {1, 2, 3}),
+                            Collider::capsule({0, 0, 0}, {1, 0, 0}, 0.5f)}) {
     for (const LineVertex& v : linesOf(c, style)) {
       EXPECT_EQ(v.rgba8, 0x04030201u);
       EXPECT_EQ(v.tag, 77u);
