@@ -88,9 +88,9 @@ bool lit(const std::vector<std::uint8_t>& px, int x, int y) {
 }
 
 /// Expects every edge's ends and middle within 1 px of a lit pixel (its square), every lit pixel's
-/// centre within 2 px of some edge, and every lit pixel of colour `rgb`.
+/// centre within `reach` px of some edge (2 for 1-pixel lines), and every lit pixel of colour `rgb`.
 void expectLinesOnEdges(const std::vector<std::uint8_t>& px, const std::vector<Segment2>& edges,
-                        const std::array<std::uint8_t, 3>& rgb) {
+                        const std::array<std::uint8_t, 3>& rgb, double reach = 2.0) {
   for (std::size_t e = 0; e < edges.size(); ++e) {
     for (const double t : {0.0, 0.5, 1.0}) {
       const glm::dvec2 p = edges[e].a + (edges[e].b - edges[e].a) * t;
@@ -108,14 +108,27 @@ void expectLinesOnEdges(const std::vector<std::uint8_t>& px, const std::vector<S
       ++litCount;
       double best = 1e9;
       for (const Segment2& s : edges) best = std::min(best, distanceToSegment({x + 0.5, y + 0.5}, s));
-      if (best > 2.0) ++far;
+      if (best > reach) ++far;
       const std::size_t i = (std::size_t(y) * kW + std::size_t(x)) * 4;
       if (px[i] != rgb[0] || px[i + 1] != rgb[1] || px[i + 2] != rgb[2]) ++wrongColour;
     }
   }
   EXPECT_GT(litCount, 100);
-  EXPECT_EQ(far, 0) << "lit pixels farther than 2 px from every projected edge";
+  EXPECT_EQ(far, 0) << "lit pixels farther than " << reach << " px from every projected edge";
   EXPECT_EQ(wrongColour, 0);
+}
+
+/// The box's 12 edges, from its own world corners (collision module), projected in double.
+std::vector<Segment2> projectedEdges(const glm::mat4& clip) {
+  const auto corners = collision::toWorld(knownBox().asObb(), glm::dmat4(knownBox().world)).corners();
+  std::vector<Segment2> edges;
+  for (int k = 0; k < 8; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      if ((k >> i) & 1) continue;
+      edges.push_back({project(clip, glm::vec3(corners[k])), project(clip, glm::vec3(corners[k | (1 << i)]))});
+    }
+  }
+  return edges;
 }
 
 TEST_F(ColliderLinesTest, ABoxsPixelsLieOnItsProjectedEdgesGreenFreeRedInContact) {
@@ -133,16 +146,7 @@ TEST_F(ColliderLinesTest, ABoxsPixelsLieOnItsProjectedEdgesGreenFreeRedInContact
   show.update();
   debug::ColliderLines lines(*context, overlay, 1);
   lines.upload(show, 0);
-  // The expected edges, from the box's own world corners (collision module), projected in double.
-  const auto box = collision::toWorld(knownBox().asObb(), glm::dmat4(knownBox().world));
-  const auto corners = box.corners();
-  std::vector<Segment2> edges;
-  for (int k = 0; k < 8; ++k) {
-    for (int i = 0; i < 3; ++i) {
-      if ((k >> i) & 1) continue;
-      edges.push_back({project(clip, glm::vec3(corners[k])), project(clip, glm::vec3(corners[k | (1 << i)]))});
-    }
-  }
+  const std::vector<Segment2> edges = projectedEdges(clip);
   ASSERT_EQ(edges.size(), 12u);
   expectLinesOnEdges(drawOverlay(*context, target, first, overlay, lines, clip), edges, {0, 255, 0});
 
@@ -150,6 +154,35 @@ TEST_F(ColliderLinesTest, ABoxsPixelsLieOnItsProjectedEdgesGreenFreeRedInContact
   show.update();
   lines.upload(show, 0);
   expectLinesOnEdges(drawOverlay(*context, target, first, overlay, lines, clip), edges, {255, 0, 0});
+}
+
+// Thick lines 5 px wide: every edge's ends and middle lit, the pixels 1.5 px to either side of each
+// middle lit too, and nothing lit farther than the quad's reach from its edge (a cap corner is
+// 2.5 sqrt 2 = 3.54 px from the segment's end; plus 1 px for the pixel grid).
+TEST_F(ColliderLinesTest, ThickLinesCoverTheirWidthAroundTheProjectedEdges) {
+  core::OffscreenTarget target(*context, VkExtent2D{kW, kH}, 1);
+  gpu::RenderPass first(*context, gpu::RenderPassPreset::OffscreenColorDepth, target);
+  gpu::RenderPass overlay(*context, gpu::RenderPassPreset::Overlay, target);
+  first.prepare(target);
+  overlay.prepare(target, {&first.attachment(*first.depthAttachment())});
+  const glm::mat4 clip = viewProj({3.0f, 2.5f, 5.0f});
+  debug::ColliderShow show;
+  show.set(0, knownBox());
+  show.update();
+  debug::ColliderLines lines(*context, overlay, 1);
+  lines.upload(show, 0);
+  lines.setLineWidth(5.0f);
+  const std::vector<std::uint8_t> px = drawOverlay(*context, target, first, overlay, lines, clip);
+  const std::vector<Segment2> edges = projectedEdges(clip);
+  expectLinesOnEdges(px, edges, {0, 255, 0}, 2.5 * std::sqrt(2.0) + 1.0);
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const glm::dvec2 mid = (edges[e].a + edges[e].b) * 0.5, along = glm::normalize(edges[e].b - edges[e].a);
+    const glm::dvec2 across(-along.y, along.x);
+    for (const double side : {-1.5, 1.5}) {
+      const glm::dvec2 p = mid + across * side;
+      EXPECT_TRUE(lit(px, int(p.x), int(p.y))) << "edge " << e << " is not 5 px wide at its middle";
+    }
+  }
 }
 
 // Push constants of shaders/tests/lines.vert|frag (the wall): clip-from-object matrix and a colour.

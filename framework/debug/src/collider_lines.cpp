@@ -17,21 +17,25 @@ namespace {
 /// every line (no test), hidden lines (GREATER). None writes depth.
 enum Depth : std::size_t { kVisible = 0, kAlways = 1, kHidden = 2 };
 
-/// Push constants of shaders/debug/lines.vert.
+/// Push constants of shaders/debug/lines.vert (the first two members) and thick_lines.vert (all).
 struct LinesPush {
   glm::mat4 clipFromWorld{1.0f};
   glm::vec4 colourScale{1.0f};
+  glm::vec2 viewport{1.0f};
+  float widthPixels = 1.0f;
+  float unused = 0.0f;
 };
 
-/// A lines pipeline: no vertex input (the shader reads the storage buffer by gl_VertexIndex).
-gpu::PipelineDesc linesDesc(VkDescriptorSetLayout layout, Depth depth) {
+/// A pipeline of the lines (thin: LINE_LIST; thick: six vertices of two triangles per line). No
+/// vertex input: the shaders read the storage buffer by gl_VertexIndex.
+gpu::PipelineDesc linesDesc(VkDescriptorSetLayout layout, Depth depth, bool thick) {
   gpu::PipelineDesc desc;
-  desc.vertexShader = "debug/lines.vert";
+  desc.vertexShader = thick ? "debug/thick_lines.vert" : "debug/lines.vert";
   desc.fragmentShader = "debug/lines.frag";
   desc.setLayouts = {layout};
   desc.pushConstantSize = sizeof(LinesPush);
   desc.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT;
-  desc.topology = gpu::Topology::Lines;
+  desc.topology = thick ? gpu::Topology::Triangles : gpu::Topology::Lines;
   desc.cullMode = VK_CULL_MODE_NONE;
   desc.depthTest = depth != kAlways;
   desc.depthWrite = false;
@@ -44,10 +48,13 @@ gpu::PipelineDesc linesDesc(VkDescriptorSetLayout layout, Depth depth) {
 ColliderLines::ColliderLines(const core::Context& context, const gpu::RenderPass& renderPass,
                              std::uint32_t framesInFlight)
     : context_(&context),
+      renderPass_(&renderPass),
       layout_(context, {gpu::DescriptorBinding{0, gpu::DescriptorKind::StorageBuffer, VK_SHADER_STAGE_VERTEX_BIT, 0}}),
       frames_(std::max<std::uint32_t>(framesInFlight, 1)) {
-  for (const Depth depth : {kVisible, kAlways, kHidden}) {
-    pipelines_.emplace_back(context, renderPass, linesDesc(layout_.handle(), depth));
+  for (const bool thick : {false, true}) {
+    for (const Depth depth : {kVisible, kAlways, kHidden}) {
+      pipelines_.emplace_back(context, renderPass, linesDesc(layout_.handle(), depth, thick));
+    }
   }
 }
 
@@ -98,12 +105,15 @@ void ColliderLines::record(VkCommandBuffer cmd, const glm::mat4& viewProj) const
 void ColliderLines::draw(VkCommandBuffer cmd, std::size_t which, const glm::mat4& viewProj, float scale) const {
   const Frame& f = frames_[current_];
   if (f.count == 0 || !f.buffer) return;
-  const gpu::Pipeline& pipeline = pipelines_[which];
+  const bool thick = widthPixels_ > 1.0f;
+  const gpu::Pipeline& pipeline = pipelines_[which + (thick ? 3 : 0)];
   pipeline.bind(cmd);
   f.set->bind(cmd, pipeline.layout(), 0, 0);
-  const LinesPush push{viewProj, glm::vec4(scale, scale, scale, 1.0f)};
+  const VkExtent2D extent = renderPass_->extent();
+  const LinesPush push{viewProj, glm::vec4(scale, scale, scale, 1.0f),
+                       glm::vec2(static_cast<float>(extent.width), static_cast<float>(extent.height)), widthPixels_};
   pipeline.push(cmd, &push, sizeof push);
-  vkCmdDraw(cmd, f.count, 1, 0, 0);
+  vkCmdDraw(cmd, thick ? f.count / 2 * 6 : f.count, 1, 0, 0);  // six vertices per thick line
 }
 
 }  // namespace fw::debug

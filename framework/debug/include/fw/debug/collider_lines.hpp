@@ -33,7 +33,8 @@ enum class DepthMode : std::uint8_t {
 /// frame, depth-tested against its depth without writing it).
 class ColliderLines {
  public:
-  /// The pipeline for `renderPass`'s subpass 0 and `framesInFlight` (>= 1) empty buffers.
+  /// The pipelines for `renderPass`'s subpass 0 (which must outlive this: record() reads its
+  /// extent) and `framesInFlight` (>= 1) empty buffers.
   ColliderLines(const core::Context& context, const gpu::RenderPass& renderPass, std::uint32_t framesInFlight);
 
   /// Brings frame `frame`'s buffer up to `show`'s current lines: grows it (a new buffer, filled
@@ -49,6 +50,9 @@ class ColliderLines {
   void setDepthMode(DepthMode mode) { mode_ = mode; }
   /// The colour factor of hidden lines in DepthMode::HiddenLine (0.35 at first; alpha stays 1).
   void setHiddenScale(float scale) { hiddenScale_ = scale; }
+  /// Line width in pixels: 1 (at first) draws 1-pixel LINE_LIST lines; more draws each line as a
+  /// screen-space quad that wide (thick_lines.vert), as wide lines are optional in Vulkan.
+  void setLineWidth(float pixels) { widthPixels_ = pixels; }
   /// The current depth mode.
   [[nodiscard]] DepthMode depthMode() const { return mode_; }
 
@@ -68,12 +72,14 @@ class ColliderLines {
   };
 
   const core::Context* context_;
+  const gpu::RenderPass* renderPass_;
   gpu::DescriptorSetLayout layout_;
-  std::vector<gpu::Pipeline> pipelines_;  // by Depth: LESS_OR_EQUAL, always, GREATER
+  std::vector<gpu::Pipeline> pipelines_;  // thin then thick, each LESS_OR_EQUAL, always, GREATER
   std::vector<Frame> frames_;
   std::uint32_t current_ = 0;  // the frame record() draws
   DepthMode mode_ = DepthMode::Tested;
   float hiddenScale_ = 0.35f;
+  float widthPixels_ = 1.0f;
 
   /// One draw of the current frame's lines with pipeline `which`, colours scaled by `scale`.
   void draw(VkCommandBuffer cmd, std::size_t which, const glm::mat4& viewProj, float scale) const;
