@@ -295,6 +295,11 @@ TEST(ColliderShow, TheTreeSitsInFrontAndIsReplacedInPlace) {
   const LineRange changed = f.show.update();
   EXPECT_EQ(changed.first, 0u);
   EXPECT_EQ(changed.count, t.count);
+  fw::debug::Palette palette;
+  palette.visited = fw::debug::packRgba8(9, 9, 9);
+  f.show.setPalette(palette);
+  f.show.update();
+  EXPECT_EQ(f.show.vertices()[0].rgba8, palette.visited) << "the tree was not recoloured";
   f.show.setTree({}, fw::debug::DepthRange{});
   f.show.update();
   EXPECT_TRUE(sameLines(f.show.vertices(), colliders));

@@ -30,10 +30,9 @@ struct Basis {
   return {{1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x}, {b, sign + n.y * n.y * a, -n.y}};
 }
 
-/// The segments per full circle: style.segments made even and at least 4.
+/// The segments per full circle: style.segments made even, at least 4 and at most 1024.
 [[nodiscard]] inline int circleSegments(int segments) {
-  if (segments < 4) return 4;
-  return segments + (segments & 1);
+  return std::clamp(segments + (segments & 1), 4, 1024);
 }
 
 /// (cos, sin) of 2 pi k / n for k = 0 .. n, computed once per thread for the last n asked.

@@ -153,6 +153,9 @@ void ColliderShow::setPointPixels(double pixels) {
 void ColliderShow::setPalette(const Palette& palette) {
   palette_ = palette;
   markAll(false);
+  treeLines_.clear();
+  appendTree(treeLines_, treeNodes_, palette_, treeDepths_, treeVisited_);  // checked when set
+  treeDirty_ = true;
 }
 
 void ColliderShow::setTree(std::span<const collision::BvhNode> nodes, const DepthRange& depths,
@@ -160,6 +163,9 @@ void ColliderShow::setTree(std::span<const collision::BvhNode> nodes, const Dept
   std::vector<LineVertex> lines;
   appendTree(lines, nodes, palette_, depths, visited);  // throws before anything changes
   treeLines_ = std::move(lines);
+  treeNodes_.assign(nodes.begin(), nodes.end());
+  treeDepths_ = depths;
+  treeVisited_.assign(visited.begin(), visited.end());
   treeDirty_ = true;
 }
 

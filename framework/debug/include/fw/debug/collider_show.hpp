@@ -48,11 +48,11 @@ class ColliderShow {
   /// The camera position and pixels per radian (viewport height / vertical field of view):
   /// silhouettes and point crosses follow at the next update() when either changed.
   void setView(const glm::vec3& eye, double pixelsPerRadian);
-  /// Lines per full circle of spheres and capsules (at least 4, made even).
+  /// Lines per full circle of spheres and capsules (made even, 4 .. 1024).
   void setSegments(int segments);
   /// Half arm of a point's cross, in pixels.
   void setPointPixels(double pixels);
-  /// Replaces the palette (everything is redrawn).
+  /// Replaces the palette (everything is redrawn, the tree too).
   void setPalette(const Palette& palette);
   /// Draws the boxes of a tree (BroadPhase::nodes(), or fromHierarchy's for a bvh collider) whose
   /// depth is in `depths`, the `visited` node indices highlighted (fw::Error as appendTree);
@@ -128,6 +128,9 @@ class ColliderShow {
   std::vector<std::uint32_t> dirty_;
   bool viewChanged_ = false;
   bool treeDirty_ = false;
+  std::vector<collision::BvhNode> treeNodes_;  // what setTree drew, kept to recolour it
+  DepthRange treeDepths_;
+  std::vector<std::uint32_t> treeVisited_;
   std::vector<LineVertex> treeLines_;
   std::vector<LineVertex> vertices_, scratch_, pending_;
   std::vector<Pending> pendingList_;
