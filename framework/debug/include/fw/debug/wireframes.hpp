@@ -26,7 +26,7 @@ struct LineStyle {
   std::uint32_t rgba8 = packRgba8(0, 255, 0);  ///< colour of every line
   std::uint32_t tag = 0;                       ///< tag of every vertex
   glm::dvec3 eye{0.0};                         ///< camera position (silhouettes, point size)
-  int segments = 16;                           ///< lines per full circle (made even, 4 .. 1024; a half circle gets half)
+  int segments = 16;                           ///< lines per full circle (made even, 4 .. 1024; half circles: half)
   double pointPixels = 6.0;                    ///< half arm of a point's cross, in pixels
   double pixelsPerRadian = 1000.0;             ///< viewport height / vertical field of view
 };
