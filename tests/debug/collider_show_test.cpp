@@ -32,7 +32,7 @@ std::vector<LineVertex> copyOf(std::span<const LineVertex> v) { return {v.begin(
 
 /// Vertex sequences equal byte for byte.
 bool sameLines(std::span<const LineVertex> a, std::span<const LineVertex> b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size_bytes()) == 0;
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size_bytes()) == 0);
 }
 
 /// What a show should hold, kept by the test: it rebuilds the show from scratch.
