@@ -48,19 +48,40 @@ Collider knownBox() {
                        glm::rotate(glm::mat4(1.0f), 0.6f, glm::normalize(glm::vec3(1, 2, 0.5f))) * shear);
 }
 
-/// The frame after a cleared first pass and the overlay pass drawing `lines`.
-std::vector<std::uint8_t> drawOverlay(const core::Context& context, core::OffscreenTarget& target,
-                                      gpu::RenderPass& first, gpu::RenderPass& overlay,
-                                      const debug::ColliderLines& lines, const glm::mat4& clip) {
-  context.submitImmediate([&](VkCommandBuffer cmd) {
-    first.begin(cmd, 0);
-    gpu::RenderPass::end(cmd);
-    overlay.begin(cmd, 0);
-    lines.record(cmd, clip);
-    gpu::RenderPass::end(cmd);
-  });
-  return target.readback(0);
-}
+/// An offscreen kW x kH frame: a first pass (colour cleared to black, depth to 1) and the Overlay
+/// pass over its colour and depth.
+struct OverlayFrame {
+  core::OffscreenTarget target;
+  gpu::RenderPass first, overlay;
+
+  explicit OverlayFrame(const core::Context& context)
+      : target(context, VkExtent2D{kW, kH}, 1),
+        first(context, gpu::RenderPassPreset::OffscreenColorDepth, target),
+        overlay(context, gpu::RenderPassPreset::Overlay, target) {
+    first.prepare(target);
+    overlay.prepare(target, {&first.attachment(*first.depthAttachment())});
+  }
+
+  /// The pixels after the first pass (what `scene` records in it) and the overlay drawing `lines`.
+  template <class Scene>
+  std::vector<std::uint8_t> draw(const core::Context& context, const debug::ColliderLines& lines,
+                                 const glm::mat4& clip, Scene&& scene) {
+    context.submitImmediate([&](VkCommandBuffer cmd) {
+      first.begin(cmd, 0);
+      scene(cmd);
+      gpu::RenderPass::end(cmd);
+      overlay.begin(cmd, 0);
+      lines.record(cmd, clip);
+      gpu::RenderPass::end(cmd);
+    });
+    return target.readback(0);
+  }
+  /// The same over an empty first pass.
+  std::vector<std::uint8_t> draw(const core::Context& context, const debug::ColliderLines& lines,
+                                 const glm::mat4& clip) {
+    return draw(context, lines, clip, [](VkCommandBuffer) {});
+  }
+};
 
 /// A projected line in pixels (x right, y down, pixel (i, j) covering [i, i+1] x [j, j+1]).
 struct Segment2 {
@@ -132,11 +153,7 @@ std::vector<Segment2> projectedEdges(const glm::mat4& clip) {
 }
 
 TEST_F(ColliderLinesTest, ABoxsPixelsLieOnItsProjectedEdgesGreenFreeRedInContact) {
-  core::OffscreenTarget target(*context, VkExtent2D{kW, kH}, 1);
-  gpu::RenderPass first(*context, gpu::RenderPassPreset::OffscreenColorDepth, target);
-  gpu::RenderPass overlay(*context, gpu::RenderPassPreset::Overlay, target);
-  first.prepare(target);
-  overlay.prepare(target, {&first.attachment(*first.depthAttachment())});
+  OverlayFrame frame(*context);
   const glm::vec3 eye(3.0f, 2.5f, 5.0f);
   const glm::mat4 clip = viewProj(eye);
 
@@ -144,35 +161,31 @@ TEST_F(ColliderLinesTest, ABoxsPixelsLieOnItsProjectedEdgesGreenFreeRedInContact
   show.set(0, knownBox());
   show.setView(eye, kH / glm::radians(50.0));
   show.update();
-  debug::ColliderLines lines(*context, overlay, 1);
+  debug::ColliderLines lines(*context, frame.overlay, 1);
   lines.upload(show, 0);
   const std::vector<Segment2> edges = projectedEdges(clip);
   ASSERT_EQ(edges.size(), 12u);
-  expectLinesOnEdges(drawOverlay(*context, target, first, overlay, lines, clip), edges, {0, 255, 0});
+  expectLinesOnEdges(frame.draw(*context, lines, clip), edges, {0, 255, 0});
 
   show.setContact(0, true);
   show.update();
   lines.upload(show, 0);
-  expectLinesOnEdges(drawOverlay(*context, target, first, overlay, lines, clip), edges, {255, 0, 0});
+  expectLinesOnEdges(frame.draw(*context, lines, clip), edges, {255, 0, 0});
 }
 
 // Thick lines 5 px wide: every edge's ends and middle lit, the pixels 1.5 px to either side of each
 // middle lit too, and nothing lit farther than the quad's reach from its edge (a cap corner is
 // 2.5 sqrt 2 = 3.54 px from the segment's end; plus 1 px for the pixel grid).
 TEST_F(ColliderLinesTest, ThickLinesCoverTheirWidthAroundTheProjectedEdges) {
-  core::OffscreenTarget target(*context, VkExtent2D{kW, kH}, 1);
-  gpu::RenderPass first(*context, gpu::RenderPassPreset::OffscreenColorDepth, target);
-  gpu::RenderPass overlay(*context, gpu::RenderPassPreset::Overlay, target);
-  first.prepare(target);
-  overlay.prepare(target, {&first.attachment(*first.depthAttachment())});
+  OverlayFrame frame(*context);
   const glm::mat4 clip = viewProj({3.0f, 2.5f, 5.0f});
   debug::ColliderShow show;
   show.set(0, knownBox());
   show.update();
-  debug::ColliderLines lines(*context, overlay, 1);
+  debug::ColliderLines lines(*context, frame.overlay, 1);
   lines.upload(show, 0);
   lines.setLineWidth(5.0f);
-  const std::vector<std::uint8_t> px = drawOverlay(*context, target, first, overlay, lines, clip);
+  const std::vector<std::uint8_t> px = frame.draw(*context, lines, clip);
   const std::vector<Segment2> edges = projectedEdges(clip);
   expectLinesOnEdges(px, edges, {0, 255, 0}, 2.5 * std::sqrt(2.0) + 1.0);
   for (std::size_t e = 0; e < edges.size(); ++e) {
@@ -197,11 +210,7 @@ struct FlatPush {
 // wall, hidden-line all of them, those right of the edge dimmed to round(0.35 * 255) = 89; the
 // three share one rasterisation, so hidden-line's and x-ray's line masks are equal.
 TEST_F(ColliderLinesTest, BehindAWallTestedHidesXRayShowsAndHiddenLineDimsExactlyTheOccludedPixels) {
-  core::OffscreenTarget target(*context, VkExtent2D{kW, kH}, 1);
-  gpu::RenderPass first(*context, gpu::RenderPassPreset::OffscreenColorDepth, target);
-  gpu::RenderPass overlay(*context, gpu::RenderPassPreset::Overlay, target);
-  first.prepare(target);
-  overlay.prepare(target, {&first.attachment(*first.depthAttachment())});
+  OverlayFrame frame(*context);
   constexpr int kWallColumn = 64;
   const std::vector<glm::vec3> wall{{-0.2f, -1, 0.5f}, {1, -1, 0.5f}, {1, 1, 0.5f},
                                     {-0.2f, -1, 0.5f}, {1, 1, 0.5f}, {-0.2f, 1, 0.5f}};
@@ -214,19 +223,18 @@ TEST_F(ColliderLinesTest, BehindAWallTestedHidesXRayShowsAndHiddenLineDimsExactl
   wallDesc.vertex = gpu::VertexDescriptor{gpu::VertexComponent::Position};
   wallDesc.pushConstantSize = sizeof(FlatPush);
   wallDesc.cullMode = VK_CULL_MODE_NONE;
-  const gpu::Pipeline wallPipeline(*context, first, wallDesc);
+  const gpu::Pipeline wallPipeline(*context, frame.first, wallDesc);
 
   const glm::vec3 eye(3.0f, 2.5f, 5.0f);
   const glm::mat4 clip = viewProj(eye);
   debug::ColliderShow show;
   show.set(0, knownBox());
   show.update();
-  debug::ColliderLines lines(*context, overlay, 1);
+  debug::ColliderLines lines(*context, frame.overlay, 1);
   lines.upload(show, 0);
   const auto frameIn = [&](debug::DepthMode mode) {
     lines.setDepthMode(mode);
-    context->submitImmediate([&](VkCommandBuffer cmd) {
-      first.begin(cmd, 0);
+    return frame.draw(*context, lines, clip, [&](VkCommandBuffer cmd) {
       wallPipeline.bind(cmd);
       const VkBuffer vb = wallBuffer.handle();
       const VkDeviceSize offset = 0;
@@ -234,12 +242,7 @@ TEST_F(ColliderLinesTest, BehindAWallTestedHidesXRayShowsAndHiddenLineDimsExactl
       const FlatPush push{glm::mat4(1.0f), {0.0f, 0.0f, 1.0f, 1.0f}};
       wallPipeline.push(cmd, &push, sizeof push);
       vkCmdDraw(cmd, 6, 1, 0, 0);
-      gpu::RenderPass::end(cmd);
-      overlay.begin(cmd, 0);
-      lines.record(cmd, clip);
-      gpu::RenderPass::end(cmd);
     });
-    return target.readback(0);
   };
   const std::vector<std::uint8_t> tested = frameIn(debug::DepthMode::Tested);
   const std::vector<std::uint8_t> xray = frameIn(debug::DepthMode::XRay);
@@ -277,15 +280,13 @@ bool sameAsShow(const std::vector<debug::LineVertex>& held, const debug::Collide
 }
 
 TEST_F(ColliderLinesTest, EachFrameInFlightReceivesExactlyWhatChangedSinceItWasWritten) {
-  core::OffscreenTarget target(*context, VkExtent2D{kW, kH}, 1);
-  gpu::RenderPass first(*context, gpu::RenderPassPreset::OffscreenColorDepth, target);
-  gpu::RenderPass overlay(*context, gpu::RenderPassPreset::Overlay, target);
+  OverlayFrame frame(*context);
   debug::ColliderShow show;
   for (std::uint32_t id = 0; id < 4; ++id) {
     show.set(id, Collider::obb(glm::vec3(float(id)), glm::vec3(float(id) + 0.5f)));
   }
   show.update();
-  debug::ColliderLines lines(*context, overlay, 2);
+  debug::ColliderLines lines(*context, frame.overlay, 2);
   lines.upload(show, 0);
   ASSERT_TRUE(sameAsShow(held(lines, 0), show));
 
