@@ -28,6 +28,8 @@ target_link_libraries(bench_broad PRIVATE bench_common oracle_embree embree benc
 # The collision step of fw::world against btCollisionWorld (src/world_main.cpp).
 add_executable(bench_world src/world_main.cpp)
 target_link_libraries(bench_world PRIVATE bench_common fw_world bench_bullet testbed_warnings)
+# The debugger's line buffer (bench/debug/).
+add_subdirectory(debug)
 
 if(TESTBED_BUILD_TESTS)
   # The smoke test: both programs at tiny sizes through scripts/bench.sh (no build, no timing
