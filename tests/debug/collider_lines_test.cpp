@@ -4,6 +4,7 @@
 // the depth modes hide (tested), show (x-ray) or dim exactly the occluded pixels (hidden-line),
 // with one line mask; each frame in flight receives exactly what changed since it was last
 // written. The fixture fails on any validation message.
+#include "flat_pipeline.hpp"
 #include "vulkan_fixture.hpp"
 
 #include "fw/collision/collider.hpp"
@@ -14,8 +15,8 @@
 #include "fw/gpu/pipeline.hpp"
 #include "fw/gpu/render_pass.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <array>
@@ -64,8 +65,8 @@ struct OverlayFrame {
 
   /// The pixels after the first pass (what `scene` records in it) and the overlay drawing `lines`.
   template <class Scene>
-  std::vector<std::uint8_t> draw(const core::Context& context, const debug::ColliderLines& lines,
-                                 const glm::mat4& clip, Scene&& scene) {
+  std::vector<std::uint8_t> draw(const core::Context& context, const debug::ColliderLines& lines, const glm::mat4& clip,
+                                 Scene&& scene) {
     context.submitImmediate([&](VkCommandBuffer cmd) {
       first.begin(cmd, 0);
       scene(cmd);
@@ -198,11 +199,7 @@ TEST_F(ColliderLinesTest, ThickLinesCoverTheirWidthAroundTheProjectedEdges) {
   }
 }
 
-// Push constants of shaders/tests/lines.vert|frag (the wall): clip-from-object matrix and a colour.
-struct FlatPush {
-  glm::mat4 clipFromObject{1.0f};
-  glm::vec4 color{1.0f};
-};
+using test_flat::FlatPush;
 
 // A blue wall in front of everything (NDC depth 0.5; the box's depths are above 0.98) over the
 // NDC columns x >= -0.2: pixel columns 64 and up (centres at +0.5, the edge at 64.0 on none). The
@@ -213,16 +210,10 @@ TEST_F(ColliderLinesTest, BehindAWallTestedHidesXRayShowsAndHiddenLineDimsExactl
   OverlayFrame frame(*context);
   constexpr int kWallColumn = 64;
   const std::vector<glm::vec3> wall{{-0.2f, -1, 0.5f}, {1, -1, 0.5f}, {1, 1, 0.5f},
-                                    {-0.2f, -1, 0.5f}, {1, 1, 0.5f}, {-0.2f, 1, 0.5f}};
-  const core::Buffer wallBuffer =
-      core::Buffer::withData(*context, std::as_bytes(std::span(wall)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                             core::MemoryKind::HostVisible);
-  gpu::PipelineDesc wallDesc;
-  wallDesc.vertexShader = "tests/lines.vert";
-  wallDesc.fragmentShader = "tests/lines.frag";
-  wallDesc.vertex = gpu::VertexDescriptor{gpu::VertexComponent::Position};
-  wallDesc.pushConstantSize = sizeof(FlatPush);
-  wallDesc.cullMode = VK_CULL_MODE_NONE;
+                                    {-0.2f, -1, 0.5f}, {1, 1, 0.5f},  {-0.2f, 1, 0.5f}};
+  const core::Buffer wallBuffer = core::Buffer::withData(
+      *context, std::as_bytes(std::span(wall)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, core::MemoryKind::HostVisible);
+  gpu::PipelineDesc wallDesc = test_flat::flatPipelineDesc();
   const gpu::Pipeline wallPipeline(*context, frame.first, wallDesc);
 
   const glm::vec3 eye(3.0f, 2.5f, 5.0f);

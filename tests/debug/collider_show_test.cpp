@@ -94,8 +94,8 @@ TEST(ColliderShow, BoxesAreTheModulesWorldCornersAfterEveryMove) {
 
 TEST(ColliderShow, ABvhCollidersLeavesArePlacedByTheComposedMatrices) {
   const glm::mat4 parent = debug_test::placings()[4].world;  // sheared
-  const glm::mat4 child = glm::translate(glm::mat4(1.0f), glm::vec3(0, 2, 0)) *
-                          glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(0, 0, 1));
+  const glm::mat4 child =
+      glm::translate(glm::mat4(1.0f), glm::vec3(0, 2, 0)) * glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(0, 0, 1));
   const Collider a = Collider::obb({0, 0, 0}, {1, 2, 1}, child), b = Collider::aabb({-1, -1, -1}, {0, 0, 0});
   ColliderShow show;
   show.set(3, Collider::bvh({a, Collider::bvh({b})}, parent));

@@ -5,9 +5,9 @@
 
 #include "fw/debug/line_vertex.hpp"
 
+#include <gtest/gtest.h>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
-#include <gtest/gtest.h>
 
 #include <array>
 #include <span>
@@ -26,7 +26,7 @@ struct Placing {
 inline std::vector<Placing> placings() {
   const glm::mat4 rotate = glm::rotate(glm::mat4(1.0f), 0.7f, glm::normalize(glm::vec3(1, 2, 3)));
   glm::mat4 shear(1.0f);
-  shear[1][0] = 0.8f;  // x += 0.8 y
+  shear[1][0] = 0.8f;   // x += 0.8 y
   shear[2][1] = -0.5f;  // y -= 0.5 z
   const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f));
   const glm::mat4 move = glm::translate(glm::mat4(1.0f), glm::vec3(3.0f, -2.0f, 5.0f));

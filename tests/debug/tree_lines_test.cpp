@@ -60,8 +60,9 @@ TEST(TreeLines, BoxesAreNodeBoundsColouredAlongTheRampByDepth) {
   }
   EXPECT_EQ(colourOfDepth.at(0), palette.depthRamp.front());
   EXPECT_EQ(colourOfDepth.at(deepest), palette.depthRamp.back());
-  EXPECT_EQ(colourOfDepth.size(), std::set<std::uint32_t>(std::views::values(colourOfDepth).begin(),
-                                                          std::views::values(colourOfDepth).end()).size())
+  EXPECT_EQ(colourOfDepth.size(),
+            std::set<std::uint32_t>(std::views::values(colourOfDepth).begin(), std::views::values(colourOfDepth).end())
+                .size())
       << "two depths share a colour";
 }
 
@@ -128,10 +129,9 @@ TEST(TreeLines, MalformedArraysAndVisitedIndicesThrow) {
 }
 
 TEST(TreeLines, ABvhCollidersHierarchyIsDrawnNodeForNode) {
-  const Collider root = Collider::bvh(
-      {Collider::obb({0, 0, 0}, {1, 1, 1}),
-       Collider::bvh({Collider::sphere({3, 0, 0}, 0.5f), Collider::point({0, 4, 0})})},
-      glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3)));
+  const Collider root = Collider::bvh({Collider::obb({0, 0, 0}, {1, 1, 1}),
+                                       Collider::bvh({Collider::sphere({3, 0, 0}, 0.5f), Collider::point({0, 4, 0})})},
+                                      glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3)));
   const BroadPhase tree = BroadPhase::fromHierarchy(root);
   std::vector<fw::debug::LineVertex> lines;
   fw::debug::appendTree(lines, tree.nodes(), Palette{}, DepthRange{});

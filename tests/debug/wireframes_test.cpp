@@ -17,9 +17,9 @@
 namespace {
 
 using namespace fw::collision;
+using debug_test::floatTolerance;
 using fw::debug::LineStyle;
 using fw::debug::LineVertex;
-using debug_test::floatTolerance;
 
 /// The lines of `c` drawn from the module's placed form.
 std::vector<LineVertex> linesOf(const Collider& c, const LineStyle& style = {}) {
@@ -227,9 +227,9 @@ TEST(Lines, EveryVertexCarriesTheStylesColourAndTag) {
   style.rgba8 = fw::debug::packRgba8(1, 2, 3, 4);
   style.tag = 77;
   style.eye = {5.0, 5.0, 5.0};
-  for (const Collider& c : {Collider::point({1, 1, 1}), Collider::sphere({0, 0, 0}, 1),
-                            Collider::aabb({0, 0, 0}, {1, 1, 1}), Collider::obb({0, 0, 0}, {1, 2, 3}),
-                            Collider::capsule({0, 0, 0}, {1, 0, 0}, 0.5f)}) {
+  for (const Collider& c :
+       {Collider::point({1, 1, 1}), Collider::sphere({0, 0, 0}, 1), Collider::aabb({0, 0, 0}, {1, 1, 1}),
+        Collider::obb({0, 0, 0}, {1, 2, 3}), Collider::capsule({0, 0, 0}, {1, 0, 0}, 0.5f)}) {
     for (const LineVertex& v : linesOf(c, style)) {
       EXPECT_EQ(v.rgba8, 0x04030201u);
       EXPECT_EQ(v.tag, 77u);

@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "flat_pipeline.hpp"
 #include "fw/core/buffer.hpp"
 #include "fw/core/context.hpp"
 #include "fw/core/offscreen_target.hpp"
@@ -218,11 +219,7 @@ TEST_F(Gpu, FramebuffersRebuiltWhenTargetGenerationChanges) {
 
 // ---- a second pass over a finished frame (RenderPassPreset::Overlay) ----
 
-// Push constants of shaders/tests/lines.vert|frag: clip-from-object matrix and a colour.
-struct FlatPush {
-  glm::mat4 clipFromObject{1.0f};
-  glm::vec4 color{1.0f};
-};
+using test_flat::FlatPush;
 
 // Two triangles covering the NDC rectangle [x0, x1] x [y0, y1] at depth z.
 void appendQuad(std::vector<glm::vec3>& out, float x0, float x1, float y0, float y1, float z) {
@@ -253,12 +250,7 @@ TEST_F(Gpu, OverlayPassLoadsTheFrameAndTestsAgainstItsDepth) {
   const core::Buffer buffer = core::Buffer::withData(*context, std::as_bytes(std::span(vertices)),
                                                      VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, core::MemoryKind::HostVisible);
   auto pipelineFor = [&](const gpu::RenderPass& pass, bool depthWrite) {
-    gpu::PipelineDesc desc;
-    desc.vertexShader = "tests/lines.vert";
-    desc.fragmentShader = "tests/lines.frag";
-    desc.vertex = gpu::VertexDescriptor{gpu::VertexComponent::Position};
-    desc.pushConstantSize = sizeof(FlatPush);
-    desc.cullMode = VK_CULL_MODE_NONE;
+    gpu::PipelineDesc desc = test_flat::flatPipelineDesc();
     desc.depthWrite = depthWrite;
     return gpu::Pipeline(*context, pass, desc);
   };

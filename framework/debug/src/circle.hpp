@@ -31,9 +31,7 @@ struct Basis {
 }
 
 /// The segments per full circle: style.segments made even, at least 4 and at most 1024.
-[[nodiscard]] inline int circleSegments(int segments) {
-  return std::clamp(segments + (segments & 1), 4, 1024);
-}
+[[nodiscard]] inline int circleSegments(int segments) { return std::clamp(segments + (segments & 1), 4, 1024); }
 
 /// (cos, sin) of 2 pi k / n for k = 0 .. n, computed once per thread for the last n asked.
 [[nodiscard]] std::span<const glm::dvec2> unitCircle(int n);

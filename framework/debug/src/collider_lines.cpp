@@ -65,8 +65,8 @@ const core::Buffer* ColliderLines::buffer(std::uint32_t frame) const {
 
 void ColliderLines::upload(const ColliderShow& show, std::uint32_t frame) {
   if (frame >= frames_.size()) {
-    throw fw::Error("ColliderLines::upload: frame " + std::to_string(frame) + " of " +
-                    std::to_string(frames_.size()) + " frames in flight");
+    throw fw::Error("ColliderLines::upload: frame " + std::to_string(frame) + " of " + std::to_string(frames_.size()) +
+                    " frames in flight");
   }
   for (Frame& f : frames_) f.stale = f.stale.unite(show.changed());
   Frame& f = frames_[frame];

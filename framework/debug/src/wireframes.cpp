@@ -206,11 +206,16 @@ void appendForm(std::vector<LineVertex>& out, const collision::PlacedCollider::F
   std::visit(
       [&](const auto& shape) {
         using T = std::decay_t<decltype(shape)>;
-        if constexpr (std::is_same_v<T, collision::WorldPoint>) appendPoint(out, shape, style);
-        else if constexpr (std::is_same_v<T, collision::WorldSphere>) appendSphere(out, shape, style);
-        else if constexpr (std::is_same_v<T, collision::WorldAabb>) appendAabb(out, shape, style);
-        else if constexpr (std::is_same_v<T, collision::PlacedObb>) appendBox(out, shape.box, style);
-        else appendCapsule(out, shape, style);
+        if constexpr (std::is_same_v<T, collision::WorldPoint>)
+          appendPoint(out, shape, style);
+        else if constexpr (std::is_same_v<T, collision::WorldSphere>)
+          appendSphere(out, shape, style);
+        else if constexpr (std::is_same_v<T, collision::WorldAabb>)
+          appendAabb(out, shape, style);
+        else if constexpr (std::is_same_v<T, collision::PlacedObb>)
+          appendBox(out, shape.box, style);
+        else
+          appendCapsule(out, shape, style);
       },
       form);
 }

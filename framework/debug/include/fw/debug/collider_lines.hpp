@@ -65,7 +65,7 @@ class ColliderLines {
 
  private:
   struct Frame {
-    std::optional<core::Buffer> buffer;  // host-visible storage buffer, capacity >= count
+    std::optional<core::Buffer> buffer;       // host-visible storage buffer, capacity >= count
     std::unique_ptr<gpu::DescriptorSet> set;  // binding 0 -> buffer
     std::uint32_t count = 0;                  // vertices uploaded
     LineRange stale;                          // vertices changed since this buffer was written

@@ -40,8 +40,7 @@ void appendAabb(std::vector<LineVertex>& out, const collision::WorldAabb& box, c
 /// Three great circles (in the world XY, YZ and ZX planes) and the silhouette.
 void appendSphere(std::vector<LineVertex>& out, const collision::WorldSphere& sphere, const LineStyle& style);
 /// The circle where view rays from style.eye graze the sphere (nothing when the eye is inside).
-void appendSphereSilhouette(std::vector<LineVertex>& out, const collision::WorldSphere& sphere,
-                            const LineStyle& style);
+void appendSphereSilhouette(std::vector<LineVertex>& out, const collision::WorldSphere& sphere, const LineStyle& style);
 
 /// Two hemispheres (the end rings and two half meridians each), four side lines and the
 /// silhouette; a capsule of zero length is drawn as its sphere.
