@@ -1,5 +1,5 @@
 // fw::core's one helper for Vulkan's two-call enumerations (vkEnumerate*, vkGet*...: the count,
-// then the data), used by context.cpp and window_target.cpp.
+// then the data), used by context.cpp, window_target.cpp and pass_timer.cpp.
 #pragma once
 
 #include <cstdint>

@@ -2,16 +2,17 @@
 
 #include <vector>
 
+#include "enumerate.hpp"
 #include "fw/base/error.hpp"
 
 namespace fw::core {
 
 PassTimer::PassTimer(const Context& context, std::uint32_t maxMarks)
     : context_(context), capacity_(maxMarks + 1), nanosecondsPerTick_(context.properties().limits.timestampPeriod) {
-  std::uint32_t familyCount = 0;
-  vkGetPhysicalDeviceQueueFamilyProperties(context.physicalDevice(), &familyCount, nullptr);
-  std::vector<VkQueueFamilyProperties> families(familyCount);
-  vkGetPhysicalDeviceQueueFamilyProperties(context.physicalDevice(), &familyCount, families.data());
+  const std::vector<VkQueueFamilyProperties> families = enumerate<VkQueueFamilyProperties>(
+      "vkGetPhysicalDeviceQueueFamilyProperties", [&](std::uint32_t* n, VkQueueFamilyProperties* p) {
+        vkGetPhysicalDeviceQueueFamilyProperties(context.physicalDevice(), n, p);
+      });
   const std::uint32_t bits = families.at(context.graphicsQueueFamily()).timestampValidBits;
   if (bits == 0) throw Error("PassTimer: the graphics queue of " + context.deviceName() + " has no timestamps");
   validMask_ = bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;

@@ -1,4 +1,4 @@
-// fw::core::BaseProject: the course's application lifecycle (Starter.hpp), so a sample is one
+// fw::core::BaseProject: the application lifecycle of the course framework (its starter base class), so a sample is one
 // readable file. It owns the window, the Context, the render target and the frame loop; the
 // sample owns its pipelines, render passes, descriptors and draws.
 //
