@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
+  build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev clang-format
   # Vulkan: loader, Mesa's lavapipe (CPU device), validation layer, GLSL compiler, vulkaninfo
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools vulkan-tools
   # window system, headless display and a small window manager (minimise) for the window tests
