@@ -171,33 +171,20 @@ void testbed::addBenchLightsCommand(CLI::App& program, int& exitStatus) {
   o.out = "out/bench-lights";
   o.assets = std::string(TESTBED_SOURCE_DIR) + "/scenes/assets";
   cmd->add_option("--out", o.out, "results folder")->type_name("DIR")->capture_default_str();
-  cmd->add_option("--radius", o.radius, "the light radius of the fixed-radius sweep (m)")
-      ->type_name("R")
-      ->check(CLI::Range(0.01, 1000.0))
-      ->capture_default_str();
-  cmd->add_option("--coverage", o.coverage, "lights per covered pixel aimed at by the coverage sweeps")
-      ->type_name("K")
-      ->check(CLI::Range(0.01, 100000.0))
-      ->capture_default_str();
-  cmd->add_option("--warmup", o.frames.warmup, "untimed frames before each point")
-      ->check(CLI::Range(0, 100))
-      ->capture_default_str();
-  cmd->add_option("--min-frames", o.frames.minFrames, "frames per point")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  cmd->add_option("--slow-frames", o.frames.slowFrames, "frames per point when a warm-up frame is slow")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  cmd->add_option("--slow-frame-ms", o.frames.slowFrameMs, "a warm-up frame over this is slow")
-      ->check(CLI::Range(0.0, 1e7))
-      ->capture_default_str();
-  cmd->add_option("--max-seconds", o.frames.maxSeconds, "stop a point after this once it has --slow-frames frames")
-      ->check(CLI::Range(0.0, 1e6))
-      ->capture_default_str();
-  cmd->add_option("--check-budget", o.checkBudget,
-                  "check the kernel's sums against the CPU reference up to this many light-pixels per point")
-      ->check(CLI::Range(0.0, 1e12))
-      ->capture_default_str();
+  // A number checked against its range, its default shown in --help.
+  const auto ranged = [&](const std::string& name, auto& value, const std::string& help, auto lo, auto hi) {
+    return cmd->add_option(name, value, help)->check(CLI::Range(lo, hi))->capture_default_str();
+  };
+  ranged("--radius", o.radius, "the light radius of the fixed-radius sweep (m)", 0.01, 1000.0)->type_name("R");
+  ranged("--coverage", o.coverage, "lights per covered pixel aimed at by the coverage sweeps", 0.01, 100000.0)
+      ->type_name("K");
+  ranged("--warmup", o.frames.warmup, "untimed frames before each point", 0, 100);
+  ranged("--min-frames", o.frames.minFrames, "frames per point", 1, 100000);
+  ranged("--slow-frames", o.frames.slowFrames, "frames per point when a warm-up frame is slow", 1, 100000);
+  ranged("--slow-frame-ms", o.frames.slowFrameMs, "a warm-up frame over this is slow", 0.0, 1e7);
+  ranged("--max-seconds", o.frames.maxSeconds, "stop a point after this once it has --slow-frames frames", 0.0, 1e6);
+  ranged("--check-budget", o.checkBudget,
+         "check the kernel's sums against the CPU reference up to this many light-pixels per point", 0.0, 1e12);
   cmd->add_option("--assets", o.assets,
                   "the folder of the scene's meshes and texture (plane.obj, cube.obj, ..., palette.png)")
       ->type_name("DIR")
