@@ -158,4 +158,9 @@ Aabb worldBounds(const Collider& c, const glm::dmat4& w) {
 
 Aabb worldBounds(const Collider& c) { return worldBounds(c, glm::dmat4(c.world)); }
 
+void forEachLeaf(const Collider& collider, const glm::dmat4& world,
+                 const std::function<void(const Collider& leaf, const glm::dmat4& leafWorld)>& visit) {
+  detail::forEachLeaf(collider, world, visit);
+}
+
 }  // namespace fw::collision

@@ -68,24 +68,11 @@ void ColliderShow::set(std::uint32_t id, const collision::Collider& collider) {
   e.present = true;
   e.leaves.clear();
   if (collider.type == collision::ShapeType::Bvh) {
-    // The leaves depth first, each child placed by parent * child.world in double as the
-    // collision module composes them (an explicit stack: any depth).
-    std::vector<std::pair<const collision::Collider*, glm::dmat4>> stack;
-    for (auto it = collider.children.rbegin(); it != collider.children.rend(); ++it) {
-      stack.emplace_back(&*it, glm::dmat4(it->world));
-    }
-    while (!stack.empty()) {
-      const auto [node, local] = stack.back();
-      stack.pop_back();
-      if (node->type != collision::ShapeType::Bvh) {
-        Leaf leaf{collision::Collider{node->type, node->params, glm::mat4(1.0f), {}}, local};
-        e.leaves.push_back(std::move(leaf));
-        continue;
-      }
-      for (auto it = node->children.rbegin(); it != node->children.rend(); ++it) {
-        stack.emplace_back(&*it, local * glm::dmat4(it->world));
-      }
-    }
+    // The leaves depth first, each placed relative to the bvh's own world as the collision module
+    // composes them, so that setWorld() moves them all.
+    collision::forEachLeaf(collider, glm::dmat4(1.0), [&](const collision::Collider& leaf, const glm::dmat4& local) {
+      e.leaves.push_back(Leaf{collision::Collider{leaf.type, leaf.params, glm::mat4(1.0f), {}}, local});
+    });
   }
   markDirty(id);
 }

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -106,5 +107,11 @@ void validate(const Collider& collider);
 [[nodiscard]] Aabb worldBounds(const Collider& collider);
 /// The same under an explicit world matrix (replacing collider.world).
 [[nodiscard]] Aabb worldBounds(const Collider& collider, const glm::dmat4& world);
+
+/// Calls visit(leaf, leafWorld) for every non-bvh leaf of `collider` placed by `world` (replacing
+/// collider.world; a child's world composes with its parent's, in double), depth first, children
+/// in order. A non-bvh collider is its own one leaf. Unchecked (validate first); any depth.
+void forEachLeaf(const Collider& collider, const glm::dmat4& world,
+                 const std::function<void(const Collider& leaf, const glm::dmat4& leafWorld)>& visit);
 
 }  // namespace fw::collision
