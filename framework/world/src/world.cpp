@@ -89,11 +89,8 @@ void World::setWorld(InstanceId id, const glm::mat4& world) {
   if (!e.alive) throw Error("instance \"" + e.name + "\" has no collider in the world");
   Group& group = groupOf(e);
   // The world collider of fw::scene::ModelCollider::placed: world = instance world * local world.
-  collision::Collider moved = group.tree.leafCollider(e.leaf);
-  moved.world = world * localWorld_[e.model];
-  collision::validate(moved);           // throws before anything changes
-  (void)collision::worldBounds(moved);  // and so do bounds beyond the float range
-  group.tree.setWorld(e.leaf, moved.world);
+  // The tree refuses an invalid one, or one with bounds beyond the float range, before it changes.
+  group.tree.setWorld(e.leaf, world * localWorld_[e.model]);
   group.refit = true;
 }
 

@@ -269,6 +269,7 @@ void BroadPhase::setWorld(std::uint32_t id, const glm::mat4& world) {
   Collider moved = colliders_[id];
   moved.world = world;
   validate(moved);
+  (void)worldBounds(moved);  // refuses bounds beyond the float range, as refit() would
   colliders_[id].world = world;
 }
 

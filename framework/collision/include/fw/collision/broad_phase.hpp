@@ -121,8 +121,9 @@ class BroadPhase {
   /// ids number the non-bvh leaves in depth-first order.
   [[nodiscard]] static BroadPhase fromHierarchy(const Collider& root);
 
-  /// Moves leaf `id` of a build() tree: its collider's world matrix becomes `world` (validated);
-  /// the bounds follow at the next refit().
+  /// Moves leaf `id` of a build() tree: its collider's world matrix becomes `world`; the bounds
+  /// follow at the next refit(). fw::Error, and nothing changes, when the moved collider is invalid
+  /// or its bounds leave the float range (which refit() could not hold).
   void setWorld(std::uint32_t id, const glm::mat4& world);
   /// Recomputes every leaf's world bounds from the owned colliders' current world matrices, and every
   /// node bound bottom-up; the topology stays.
