@@ -11,6 +11,8 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools vulkan-tools
   # window system, headless display and a small window manager (minimise) for the window tests
   libglfw3-dev xvfb xauth jwm
+  # Dear ImGui (libimgui.a, headers, and the GLFW and Vulkan backend sources framework/ui compiles)
+  libimgui-dev
   # header-only and asset libraries (CLI11: the command-line parser)
   libglm-dev libtinygltf-dev libtinyobjloader-dev libstb-dev nlohmann-json3-dev libcli11-dev
   # exact oracle and ray ground truth
