@@ -1,10 +1,13 @@
 # tests/ui: the ImGui layer and the debugger panel (fw::ui). Offscreen, validation layer on (any
 # message fails): the panel changes pixels only inside its window's rectangle, scripted clicks and
-# key presses give their requests, the table rows copy the world; in an Xvfb window, a few frames
+# key presses give their requests, the table rows copy the world, the panel over a forward frame
+# with wireframes (TESTBED_PANEL_SHOT=FILE.png writes it); in an Xvfb window, a few frames
 # with the GLFW backend and a resize.
-add_executable(ui_tests panel_offscreen_test.cpp panel_rows_test.cpp)
+add_executable(ui_tests panel_offscreen_test.cpp panel_rows_test.cpp panel_scene_test.cpp)
 target_include_directories(ui_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/world)
-target_link_libraries(ui_tests PRIVATE fw_ui fw_world fw_scene test_vulkan GTest::gtest_main testbed_warnings)
+target_link_libraries(ui_tests PRIVATE fw_ui fw_world fw_scene fw_render test_vulkan GTest::gtest_main
+                      testbed_warnings)
+add_dependencies(ui_tests testbed_shaders)
 gtest_discover_tests(ui_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}"
                      LABELS "ui;vulkan" TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 

@@ -137,7 +137,8 @@ TEST_F(PanelTest, AClickOnAControlFlipsItsRequest) {
   const std::optional<ui::PanelRequests> step = theOneRequest(click(*context, "Step [N]", data));
   ASSERT_TRUE(step);
   EXPECT_TRUE(step->step);
-  const std::optional<ui::PanelRequests> shown = theOneRequest(click(*context, "wireframe 2", data));  // hidden: show it
+  const std::optional<ui::PanelRequests> shown =
+      theOneRequest(click(*context, "wireframe 2", data));  // hidden: show it
   ASSERT_TRUE(shown);
   EXPECT_EQ(shown->wireframes, (std::vector<ui::WireframeRequest>{{2, true}}));
   const std::optional<ui::PanelRequests> hidden = theOneRequest(click(*context, "wireframe 1", data));
@@ -162,12 +163,14 @@ TEST_F(PanelTest, AKeyPressAsksForWhatItsControlDoesOnceAPress) {
       {ui::keys::kStep, [](const ui::PanelRequests& r) { return r.step; }, "step"},
       {ui::keys::kMode, [](const ui::PanelRequests& r) { return r.mode == std::optional<std::size_t>(1); }, "mode"},
       {ui::keys::kView, [](const ui::PanelRequests& r) { return r.view == std::optional<std::size_t>(1); }, "view"},
-      {ui::keys::kMoreLights, [](const ui::PanelRequests& r) { return r.lightCount == std::optional<std::uint32_t>(8); },
-       "more lights"},
+      {ui::keys::kMoreLights,
+       [](const ui::PanelRequests& r) { return r.lightCount == std::optional<std::uint32_t>(8); }, "more lights"},
       {ui::keys::kFewerLights,
        [](const ui::PanelRequests& r) { return r.lightCount == std::optional<std::uint32_t>(2); }, "fewer lights"},
       {ui::keys::kDepthMode,
-       [](const ui::PanelRequests& r) { return r.depthMode == std::optional<debug::DepthMode>(debug::DepthMode::XRay); },
+       [](const ui::PanelRequests& r) {
+         return r.depthMode == std::optional<debug::DepthMode>(debug::DepthMode::XRay);
+       },
        "depth mode"},
       {ui::keys::kTree, [](const ui::PanelRequests& r) { return r.treeShown == std::optional<bool>(true); }, "tree"},
       {ui::keys::kDeeper,

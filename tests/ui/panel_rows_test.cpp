@@ -36,6 +36,7 @@ TEST(PanelRows, RowsCopyTheWorldAndItsStep) {
   const debug::Palette palette;
   ui::fillWorldRows(data, world, first, palette);
 
+  EXPECT_EQ(data.frame, world.frame());
   const std::vector<world::InstanceId> ids = world.colliders();
   ASSERT_EQ(data.colliders.size(), ids.size());
   std::map<world::InstanceId, std::uint32_t> count;  // brute force over the step's events

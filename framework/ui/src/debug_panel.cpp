@@ -95,8 +95,8 @@ void drawWireframeControls(const PanelData& data, PanelRequests& requests, Rects
 
   const int deepest = std::max(0, data.treeDeepest);
   int low = std::clamp(data.treeDepths.min, 0, deepest), high = std::clamp(data.treeDepths.max, low, deepest);
-  const std::string range = std::string("BVH depths [") + static_cast<char>(keys::kShallower) + " " +
-                            static_cast<char>(keys::kDeeper) + "]";
+  const std::string range =
+      std::string("BVH depths [") + static_cast<char>(keys::kShallower) + " " + static_cast<char>(keys::kDeeper) + "]";
   if (ImGui::DragIntRange2(range.c_str(), &low, &high, 0.1f, 0, deepest, "from %d", "to %d",
                            ImGuiSliderFlags_AlwaysClamp)) {
     requests.treeDepths = debug::DepthRange{low, std::max(low, high)};
@@ -144,7 +144,7 @@ PanelRequests DebugPanel::draw(const PanelData& data) {
   readShortcutKeys(data, requests);
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(std::min(460.0f, display.x * 0.6f), std::max(120.0f, display.y - 16.0f)),
+  ImGui::SetNextWindowSize(ImVec2(std::min(500.0f, display.x * 0.6f), std::clamp(display.y - 16.0f, 120.0f, 720.0f)),
                            ImGuiCond_FirstUseEver);
   if (ImGui::Begin(kWindowName)) {
     drawRunControls(data, requests, rects_);

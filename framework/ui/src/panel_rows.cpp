@@ -23,6 +23,7 @@ void fillWorldRows(PanelData& data, const world::World& world, const world::Step
   std::sort(data.contacts.begin(), data.contacts.end(),
             [](const ContactRow& l, const ContactRow& r) { return std::tie(l.a, l.b) < std::tie(r.a, r.b); });
 
+  data.frame = world.frame();
   data.colliders.clear();
   for (const world::InstanceId id : world.colliders()) {
     ColliderRow row;

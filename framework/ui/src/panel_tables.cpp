@@ -9,8 +9,8 @@
 namespace fw::ui::detail {
 namespace {
 
-constexpr ImGuiTableFlags kTableFlags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
-                                        ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit;
+constexpr ImGuiTableFlags kTableFlags =
+    ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit;
 constexpr float kTableHeight = 180.0f;  // pixels; longer tables scroll (only visible rows are drawn)
 
 /// The colour as ImGui's float RGBA (red in the lowest byte, as debug::packRgba8 packs it).
@@ -19,7 +19,10 @@ ImVec4 unpack(std::uint32_t rgba8) {
   return {channel(0), channel(1), channel(2), channel(3)};
 }
 
-/// One collider row: switch, id, name, type, role, bounds, contacts, colour swatch.
+/// A world point as table text.
+void point(const glm::vec3& p) { ImGui::Text("%.3g %.3g %.3g", p.x, p.y, p.z); }
+
+/// One collider row: switch, id, name, type, role, bounds (min, max), contacts, colour swatch.
 void drawColliderRow(const ColliderRow& row, PanelRequests& requests, Rects& rects) {
   ImGui::TableNextRow();
   ImGui::TableNextColumn();
@@ -38,8 +41,9 @@ void drawColliderRow(const ColliderRow& row, PanelRequests& requests, Rects& rec
   const std::string_view role = scene::instanceRoleName(row.role);
   ImGui::TextUnformatted(role.data(), role.data() + role.size());
   ImGui::TableNextColumn();
-  ImGui::Text("(%.3g, %.3g, %.3g) - (%.3g, %.3g, %.3g)", row.bounds.min.x, row.bounds.min.y, row.bounds.min.z,
-              row.bounds.max.x, row.bounds.max.y, row.bounds.max.z);
+  point(row.bounds.min);
+  ImGui::TableNextColumn();
+  point(row.bounds.max);
   ImGui::TableNextColumn();
   ImGui::Text("%u", row.contacts);
   ImGui::TableNextColumn();
@@ -51,9 +55,9 @@ void drawColliderRow(const ColliderRow& row, PanelRequests& requests, Rects& rec
 
 void drawColliderTable(const PanelData& data, PanelRequests& requests, Rects& rects) {
   ImGui::Text("Colliders: %zu", data.colliders.size());
-  if (!ImGui::BeginTable("colliders", 8, kTableFlags, ImVec2(0.0f, kTableHeight))) return;
+  if (!ImGui::BeginTable("colliders", 9, kTableFlags, ImVec2(0.0f, kTableHeight))) return;
   ImGui::TableSetupScrollFreeze(0, 1);
-  for (const char* name : {"show", "id", "name", "type", "role", "world bounds", "contacts", "colour"}) {
+  for (const char* name : {"show", "id", "name", "type", "role", "bounds min", "bounds max", "contacts", "colour"}) {
     ImGui::TableSetupColumn(name);
   }
   ImGui::TableHeadersRow();

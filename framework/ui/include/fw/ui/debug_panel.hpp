@@ -47,14 +47,14 @@ struct ContactRow {
 
 /// Everything the panel shows, filled by the caller each frame.
 struct PanelData {
-  std::vector<ColliderRow> colliders;     ///< the collider table, in order
-  std::vector<ContactRow> contacts;       ///< the current contacts, in order
-  std::vector<std::string> modes;         ///< render mode names to choose from
-  std::size_t mode = 0;                   ///< the current one (index into modes)
-  std::vector<std::string> views;         ///< view names to choose from
-  std::size_t view = 0;                   ///< the current one (index into views)
-  std::uint32_t lightCount = 1;           ///< lights in the scene now
-  std::vector<core::PassTime> passTimes;  ///< the last timed frame's passes (core::PassTimer::read)
+  std::vector<ColliderRow> colliders;                     ///< the collider table, in order
+  std::vector<ContactRow> contacts;                       ///< the current contacts, in order
+  std::vector<std::string> modes;                         ///< render mode names to choose from
+  std::size_t mode = 0;                                   ///< the current one (index into modes)
+  std::vector<std::string> views;                         ///< view names to choose from
+  std::size_t view = 0;                                   ///< the current one (index into views)
+  std::uint32_t lightCount = 1;                           ///< lights in the scene now
+  std::vector<core::PassTime> passTimes;                  ///< the last timed frame's passes (core::PassTimer::read)
   debug::DepthMode depthMode = debug::DepthMode::Tested;  ///< how the wireframes meet the frame's depth
   bool treeShown = false;                                 ///< the BVH node boxes are drawn
   debug::DepthRange treeDepths{0, 0};                     ///< the BVH depths drawn
@@ -88,16 +88,16 @@ struct PanelRequests {
 
 /// The shortcut keys, GLFW key codes (printable ones: the code is the character).
 namespace keys {
-inline constexpr int kPause = 'P';           ///< pause / run
-inline constexpr int kStep = 'N';            ///< one step
-inline constexpr int kDepthMode = 'D';       ///< next depth mode
-inline constexpr int kTree = 'B';            ///< BVH boxes on / off
-inline constexpr int kShallower = '[';       ///< deepest BVH depth drawn one less
-inline constexpr int kDeeper = ']';          ///< deepest BVH depth drawn one more
-inline constexpr int kFewerLights = 'K';     ///< half the lights
-inline constexpr int kMoreLights = 'L';      ///< twice the lights
-inline constexpr int kMode = 'M';            ///< next render mode
-inline constexpr int kView = 'V';            ///< next view
+inline constexpr int kPause = 'P';        ///< pause / run
+inline constexpr int kStep = 'N';         ///< one step
+inline constexpr int kDepthMode = 'D';    ///< next depth mode
+inline constexpr int kTree = 'B';         ///< BVH boxes on / off
+inline constexpr int kShallower = '[';    ///< deepest BVH depth drawn one less
+inline constexpr int kDeeper = ']';       ///< deepest BVH depth drawn one more
+inline constexpr int kFewerLights = 'K';  ///< half the lights
+inline constexpr int kMoreLights = 'L';   ///< twice the lights
+inline constexpr int kMode = 'M';         ///< next render mode
+inline constexpr int kView = 'V';         ///< next view
 }  // namespace keys
 
 /// The most lights the panel asks for.

@@ -43,11 +43,11 @@ struct ImGuiLayerOptions {
 
 /// One offscreen frame's input, as a window would give it (positions in pixels, origin top left).
 struct ScriptedInput {
-  glm::vec2 displaySize{0.0f};              ///< the frame's size in pixels (the render pass's extent)
-  float deltaSeconds = 1.0f / 60.0f;        ///< time since the previous frame, > 0
-  glm::vec2 mouse{-1.0f, -1.0f};            ///< the cursor; negative: no cursor over the frame
+  glm::vec2 displaySize{0.0f};                   ///< the frame's size in pixels (the render pass's extent)
+  float deltaSeconds = 1.0f / 60.0f;             ///< time since the previous frame, > 0
+  glm::vec2 mouse{-1.0f, -1.0f};                 ///< the cursor; negative: no cursor over the frame
   bool mouseButtons[3] = {false, false, false};  ///< left, right, middle held
-  std::vector<int> keysDown;                ///< GLFW key codes held this frame (GLFW_KEY_P, ...)
+  std::vector<int> keysDown;                     ///< GLFW key codes held this frame (GLFW_KEY_P, ...)
 };
 
 class ImGuiLayer {
