@@ -191,6 +191,21 @@ TEST_F(PanelTest, AKeyPressAsksForWhatItsControlDoesOnceAPress) {
         << c.what << ": a held key asks once";
     EXPECT_TRUE(frame(*context, f, layer, panel, data, input(kSize)).empty()) << c.what << ": released";
   }
+  // At their limits the keys ask for nothing: one light, the deepest depth, one mode.
+  ui::PanelData limits = data;
+  limits.lightCount = 1;
+  limits.treeDepths = {2, 5};
+  limits.modes = {"forward"};
+  for (const int key : {ui::keys::kFewerLights, ui::keys::kDeeper, ui::keys::kMode}) {
+    EXPECT_TRUE(frame(*context, f, layer, panel, limits, input(kSize, {-1, -1}, false, {key})).empty()) << key;
+    EXPECT_TRUE(frame(*context, f, layer, panel, limits, input(kSize)).empty());
+  }
+  limits.lightCount = ui::kMaxLights;
+  limits.treeDepths = {2, 2};
+  for (const int key : {ui::keys::kMoreLights, ui::keys::kShallower}) {
+    EXPECT_TRUE(frame(*context, f, layer, panel, limits, input(kSize, {-1, -1}, false, {key})).empty()) << key;
+    EXPECT_TRUE(frame(*context, f, layer, panel, limits, input(kSize)).empty());
+  }
 }
 
 TEST_F(PanelTest, OffscreenInputIsCheckedAndRequired) {

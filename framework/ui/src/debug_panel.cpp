@@ -99,14 +99,15 @@ void drawWireframeControls(const PanelData& data, PanelRequests& requests, Rects
       std::string("BVH depths [") + static_cast<char>(keys::kShallower) + " " + static_cast<char>(keys::kDeeper) + "]";
   if (ImGui::DragIntRange2(range.c_str(), &low, &high, 0.1f, 0, deepest, "from %d", "to %d",
                            ImGuiSliderFlags_AlwaysClamp)) {
-    requests.treeDepths = debug::DepthRange{low, std::max(low, high)};
+    low = std::clamp(low, 0, deepest);  // ImGui leaves a range without limits when deepest is 0
+    requests.treeDepths = debug::DepthRange{low, std::clamp(high, low, deepest)};
   }
   remember(rects, range);
 }
 
-/// The next index of a list of `count`, wrapping (nullopt for an empty list).
+/// The next index of a list of `count`, wrapping (nullopt when there is no other).
 std::optional<std::size_t> next(std::size_t current, std::size_t count) {
-  if (count == 0) return std::nullopt;
+  if (count < 2) return std::nullopt;
   return current + 1 < count ? current + 1 : 0;
 }
 
@@ -117,12 +118,12 @@ void readShortcutKeys(const PanelData& data, PanelRequests& requests) {
   if (keyPressed(keys::kStep)) requests.step = true;
   if (keyPressed(keys::kMode)) requests.mode = next(data.mode, data.modes.size());
   if (keyPressed(keys::kView)) requests.view = next(data.view, data.views.size());
-  if (keyPressed(keys::kFewerLights)) requests.lightCount = std::max<std::uint32_t>(1, data.lightCount / 2);
-  if (keyPressed(keys::kMoreLights)) {
-    requests.lightCount = std::clamp<std::uint32_t>(data.lightCount * 2, 1, kMaxLights);
-  }
+  const std::uint32_t lights = std::clamp<std::uint32_t>(data.lightCount, 1, kMaxLights);
+  if (keyPressed(keys::kFewerLights) && lights > 1) requests.lightCount = lights / 2;
+  if (keyPressed(keys::kMoreLights) && lights < kMaxLights) requests.lightCount = std::min(kMaxLights, lights * 2);
   if (keyPressed(keys::kDepthMode)) {
-    requests.depthMode = static_cast<debug::DepthMode>((static_cast<std::size_t>(data.depthMode) + 1) % 3);
+    const std::size_t mode = static_cast<std::size_t>(data.depthMode);
+    requests.depthMode = static_cast<debug::DepthMode>((mode + 1) % kDepthModeNames.size());
   }
   if (keyPressed(keys::kTree)) requests.treeShown = !data.treeShown;
   const int deepest = std::max(0, data.treeDeepest);

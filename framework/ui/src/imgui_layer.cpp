@@ -130,7 +130,7 @@ void ImGuiLayer::applyScriptedInput() {
   io.DeltaTime = input_.deltaSeconds;
   io.MousePos = input_.mouse.x < 0.0f || input_.mouse.y < 0.0f ? ImVec2(-FLT_MAX, -FLT_MAX)
                                                                : ImVec2(input_.mouse.x, input_.mouse.y);
-  for (int b = 0; b < 3; ++b) io.MouseDown[b] = input_.mouseButtons[b];
+  for (std::size_t b = 0; b < input_.mouseButtons.size(); ++b) io.MouseDown[b] = input_.mouseButtons[b];
   std::fill(std::begin(io.KeysDown), std::end(io.KeysDown), false);
   for (const int key : input_.keysDown) {
     if (key < 0 || key >= IM_ARRAYSIZE(io.KeysDown)) {

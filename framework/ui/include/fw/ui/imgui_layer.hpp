@@ -21,6 +21,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -43,19 +44,20 @@ struct ImGuiLayerOptions {
 
 /// One offscreen frame's input, as a window would give it (positions in pixels, origin top left).
 struct ScriptedInput {
-  glm::vec2 displaySize{0.0f};                   ///< the frame's size in pixels (the render pass's extent)
-  float deltaSeconds = 1.0f / 60.0f;             ///< time since the previous frame, > 0
-  glm::vec2 mouse{-1.0f, -1.0f};                 ///< the cursor; negative: no cursor over the frame
-  bool mouseButtons[3] = {false, false, false};  ///< left, right, middle held
-  std::vector<int> keysDown;                     ///< GLFW key codes held this frame (GLFW_KEY_P, ...)
+  glm::vec2 displaySize{0.0f};         ///< the frame's size in pixels (the render pass's extent)
+  float deltaSeconds = 1.0f / 60.0f;   ///< time since the previous frame, > 0
+  glm::vec2 mouse{-1.0f, -1.0f};       ///< the cursor; negative: no cursor over the frame
+  std::array<bool, 3> mouseButtons{};  ///< left, right, middle held
+  std::vector<int> keysDown;           ///< GLFW key codes held this frame (GLFW_KEY_P, ...)
 };
 
 class ImGuiLayer {
  public:
   /// Creates the ImGui context (no imgui.ini written), the backends for `pass`'s subpass
   /// `options.subpass` and uploads the font. fw::Error for a subpass the pass lacks, zero frames in
-  /// flight, or a failing Vulkan call. The pass (its VkRenderPass) and the window must outlive the
-  /// layer; framebuffers may be rebuilt (RenderPass::prepare after a resize) at will.
+  /// flight, or a failing Vulkan call. The window must outlive the layer; render() may run inside
+  /// `pass` or any render pass compatible with it (same formats and subpasses: another mode's
+  /// Overlay), and framebuffers may be rebuilt (RenderPass::prepare after a resize) at will.
   ImGuiLayer(const core::Context& context, const gpu::RenderPass& pass, const ImGuiLayerOptions& options = {});
   /// Waits for the device, shuts the backends down (the window gets its callbacks back).
   ~ImGuiLayer();
