@@ -149,6 +149,48 @@ TEST_F(PanelTest, AClickOnAControlFlipsItsRequest) {
   EXPECT_EQ(xray->depthMode, std::optional<debug::DepthMode>(debug::DepthMode::XRay));
 }
 
+TEST_F(PanelTest, ASelectorOpensOnAClickAndAsksForTheEntryClickedNext) {
+  const ui::PanelData data = sampleData();
+  PanelFrame f(*context, kSize);
+  ui::ImGuiLayer layer(*context, f.overlay, {.framesInFlight = 2});
+  ui::DebugPanel panel;
+  const auto clickAt = [&](glm::vec2 at) {
+    std::vector<ui::PanelRequests> after;
+    after.push_back(frame(*context, f, layer, panel, data, input(kSize, at)));
+    after.push_back(frame(*context, f, layer, panel, data, input(kSize, at, true)));
+    after.push_back(frame(*context, f, layer, panel, data, input(kSize, at, false)));
+    after.push_back(frame(*context, f, layer, panel, data, input(kSize, at, false)));
+    return after;
+  };
+  for (int i = 0; i < 2; ++i) (void)frame(*context, f, layer, panel, data, input(kSize));
+  EXPECT_FALSE(panel.controlRect("View albedo")) << "a closed selector draws no entries";
+  const std::optional<ui::ControlRect> combo = panel.controlRect("View [V]");
+  ASSERT_TRUE(combo);
+  // Opening it asks for nothing; its entries are drawn then.
+  for (const ui::PanelRequests& r : clickAt(combo->centre())) EXPECT_TRUE(r.empty());
+  const std::optional<ui::ControlRect> entry = panel.controlRect("View normal");
+  ASSERT_TRUE(entry) << "the open selector shows its entries";
+  const std::optional<ui::PanelRequests> r = theOneRequest(clickAt(entry->centre()));
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->view, std::optional<std::size_t>(2));
+  EXPECT_FALSE(panel.controlRect("View normal")) << "choosing closes it";
+}
+
+TEST_F(PanelTest, ALongTableDrawsOnlyItsVisibleRowsAndStaysValid) {
+  ui::PanelData data = sampleData();
+  data.colliders.resize(10000, data.colliders[0]);
+  for (std::uint32_t id = 0; id < data.colliders.size(); ++id) data.colliders[id].id = id;
+  PanelFrame f(*context, kSize);
+  ui::ImGuiLayer layer(*context, f.overlay, {.framesInFlight = 2});
+  ui::DebugPanel panel;
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(frame(*context, f, layer, panel, data, input(kSize)).empty());
+  EXPECT_TRUE(panel.controlRect("wireframe 0"));
+  EXPECT_FALSE(panel.controlRect("wireframe 9999")) << "rows scrolled away are not drawn";
+  std::size_t drawnRows = 0;
+  for (std::uint32_t id = 0; id < 100; ++id) drawnRows += panel.controlRect("wireframe " + std::to_string(id)) ? 1 : 0;
+  EXPECT_LT(drawnRows, 20u);
+}
+
 /// A shortcut key and what its press must ask for, given sampleData().
 struct KeyCase {
   int key;

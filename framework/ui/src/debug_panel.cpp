@@ -57,13 +57,17 @@ void drawSelector(const char* name, int key, const std::vector<std::string>& nam
   if (names.empty()) return;
   const std::string label = keyed(name, key);
   const char* shown = current < names.size() ? names[current].c_str() : "?";
+  // The combo's box, as BeginCombo lays it out (once open, ImGui's last item is in its popup).
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  const ControlRect box{{at.x, at.y}, {at.x + ImGui::CalcItemWidth(), at.y + ImGui::GetFrameHeight()}};
+  rects.emplace_back(label, box);
   if (ImGui::BeginCombo(label.c_str(), shown)) {
     for (std::size_t i = 0; i < names.size(); ++i) {
       if (ImGui::Selectable(names[i].c_str(), i == current)) request = i;
+      remember(rects, std::string(name) + " " + names[i]);
     }
     ImGui::EndCombo();
   }
-  remember(rects, label);
 }
 
 /// The light count: a logarithmic slider over 1 .. kMaxLights.

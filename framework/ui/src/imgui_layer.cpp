@@ -105,7 +105,7 @@ ImGuiLayer::~ImGuiLayer() { shutdown(); }
 
 void ImGuiLayer::shutdown() {
   makeCurrent();
-  context_.waitIdle();  // the last frames' vertex buffers may still be read
+  (void)vkDeviceWaitIdle(context_.device());  // the last frames' vertex buffers may still be read
   if (vulkanBackend_) ImGui_ImplVulkan_Shutdown();
   if (glfwBackend_) ImGui_ImplGlfw_Shutdown();
   vulkanBackend_ = glfwBackend_ = false;

@@ -122,7 +122,8 @@ class DebugPanel {
   [[nodiscard]] PanelRequests draw(const PanelData& data);
 
   /// Where the control labelled `label` was drawn in the last draw() ("Pause [P]"; a table row's
-  /// switch is "wireframe <id>"); nullopt if it was not drawn (scrolled away, or no such label).
+  /// switch is "wireframe <id>", an open selector's entry "Mode <name>"); nullopt if it was not
+  /// drawn (scrolled away, a closed selector, or no such label).
   [[nodiscard]] std::optional<ControlRect> controlRect(std::string_view label) const;
 
  private:
