@@ -254,12 +254,17 @@ TEST_F(PanelTest, OffscreenInputIsCheckedAndRequired) {
   PanelFrame f(*context, kSize);
   ui::ImGuiLayer layer(*context, f.overlay);
   EXPECT_THROW(layer.newFrame(), Error) << "offscreen, the first frame needs setInput";
+  EXPECT_THROW((void)f.draw(*context, &layer), Error) << "render() needs a frame";
   ui::ScriptedInput bad = input(kSize);
   bad.displaySize = {0.0f, 10.0f};
   EXPECT_THROW(layer.setInput(bad), Error);
   bad = input(kSize);
   bad.deltaSeconds = 0.0f;
   EXPECT_THROW(layer.setInput(bad), Error);
+  layer.setInput(input(kSize));
+  layer.newFrame();
+  layer.newFrame();  // the first frame was never rendered: dropped
+  (void)f.draw(*context, &layer);
   EXPECT_THROW(ui::ImGuiLayer(*context, f.overlay, {.subpass = 1}), Error);
   EXPECT_THROW(ui::ImGuiLayer(*context, f.overlay, {.framesInFlight = 0}), Error);
 }

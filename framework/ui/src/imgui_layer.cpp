@@ -147,6 +147,7 @@ void ImGuiLayer::applyScriptedInput() {
 
 void ImGuiLayer::newFrame() {
   makeCurrent();
+  if (frameOpen_) ImGui::EndFrame();  // the last frame was never rendered (e.g. skipped): drop it
   ImGui_ImplVulkan_NewFrame();
   if (window_ != nullptr) {
     ImGui_ImplGlfw_NewFrame();
@@ -155,10 +156,13 @@ void ImGuiLayer::newFrame() {
     applyScriptedInput();
   }
   ImGui::NewFrame();
+  frameOpen_ = true;
 }
 
 void ImGuiLayer::render(VkCommandBuffer cmd) {
   makeCurrent();
+  if (!frameOpen_) throw Error("ImGuiLayer::render: no frame to render (call newFrame() first)");
+  frameOpen_ = false;
   ImGui::Render();
   ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
 }

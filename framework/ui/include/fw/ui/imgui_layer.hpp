@@ -68,10 +68,12 @@ class ImGuiLayer {
   /// fw::Error with a window, or for a non-positive display size or time step.
   void setInput(const ScriptedInput& input);
   /// Starts an ImGui frame (window: GLFW's size, time and input; offscreen: setInput's). Widgets
-  /// may be issued until render(). fw::Error offscreen before any setInput().
+  /// may be issued until render(); a frame never rendered is dropped here. fw::Error offscreen
+  /// before any setInput().
   void newFrame();
   /// Ends the frame and records its draws into `cmd`, inside the begun render pass, at the
-  /// subpass given at construction. Call once per frame, with the frame in flight's command buffer.
+  /// subpass given at construction. Call once per frame, with the frame in flight's command buffer;
+  /// fw::Error without a newFrame() since the last render().
   void render(VkCommandBuffer cmd);
 
   /// The layer's ImGui context (for ImGui::SetCurrentContext, e.g. to query ImGui's own state).
@@ -100,6 +102,7 @@ class ImGuiLayer {
   core::DeviceHandle<VkDescriptorPool> pool_;
   ScriptedInput input_;
   bool haveInput_ = false;
+  bool frameOpen_ = false;  // newFrame() ran, render() not yet
   bool glfwBackend_ = false;
   bool vulkanBackend_ = false;
 };
