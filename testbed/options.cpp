@@ -3,6 +3,8 @@
 
 #include <vector>
 
+#include "fw/debug/debugger.hpp"
+
 namespace testbed {
 
 namespace {
@@ -48,6 +50,19 @@ void addDeviceOptions(CLI::App& cmd, DeviceArgs& args, const std::string& onMess
   cmd.add_option("--device", args.device, "use the first Vulkan device whose name contains NAME (default: automatic)")
       ->type_name("NAME");
   cmd.add_flag("--validation", args.validation, "turn on the Khronos validation layer; any message " + onMessage);
+}
+
+void addColliderOptions(CLI::App& cmd, ColliderArgs& args, const std::string& collidersHelp) {
+  cmd.add_flag("--colliders", args.colliders, collidersHelp);
+  cmd.add_option("--depth-mode", args.depthMode,
+                 joined(fw::debug::depthModeNames()) +
+                     ": how the wireframes meet the frame's depth (default: tested; docs/debugger.md)")
+      ->type_name("M")
+      ->check(CLI::IsMember(fw::debug::depthModeNames()));
+  cmd.add_option("--dump-contacts", args.dumpContacts,
+                 "write each collision step's begin / stay / end contacts, one JSON object per line "
+                 "(docs/formats.md)")
+      ->type_name("FILE.jsonl");
 }
 
 void addShapesOption(CLI::App& cmd, std::string& shapes) {

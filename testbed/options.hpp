@@ -49,6 +49,17 @@ struct DeviceArgs {
 /// message does to the command ("fails the command").
 void addDeviceOptions(CLI::App& cmd, DeviceArgs& args, const std::string& onMessage);
 
+/// The collider debugger's options of render and view.
+struct ColliderArgs {
+  bool colliders = false;    ///< --colliders: draw the wireframes (in view: start with them on)
+  std::string depthMode;     ///< --depth-mode: tested|xray|hidden-line (empty: tested)
+  std::string dumpContacts;  ///< --dump-contacts FILE.jsonl: each step's events (empty: none)
+};
+
+/// Declares --colliders (`collidersHelp` says what it does in this command), --depth-mode and
+/// --dump-contacts, bound to `args`.
+void addColliderOptions(CLI::App& cmd, ColliderArgs& args, const std::string& collidersHelp);
+
 /// Declares --shapes FILE.jsonl (required), one SHAPE per line.
 void addShapesOption(CLI::App& cmd, std::string& shapes);
 

@@ -1,7 +1,9 @@
 // `testbed view SCENE.json [--mode MODE] [--frames N] [--width W --height H] [--device NAME] [--validation]`:
 // the scene in a real GLFW window, drawn every frame through the window's swapchain by the renderer
 // of --mode (default: the scene's render.mode), with an orbit camera around the scene camera's
-// target. M cycles through the built modes, 1-6 pick the view; the title names both.
+// target. M cycles through the built modes, 1-6 pick the view; the title names both. The scene's
+// world steps every frame; C toggles its collider wireframes, X cycles their depth mode
+// (colliders.hpp; --colliders starts with them on, --dump-contacts logs every step).
 //
 // It is the smallest complete BaseProject sample: localInit uploads the scene once (GpuScene) and
 // makes its renderer (makeRenderer), pipelinesAndDescriptorSetsInit rebuilds what depends on the
@@ -23,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "colliders.hpp"
 #include "command.hpp"
 #include "fw/core/base_project.hpp"
 #include "fw/render/camera_control.hpp"
@@ -42,12 +45,13 @@ constexpr float kZoomStep = 0.9f;       // radius factor per scroll notch
 const char* const kKeysHelp =
     "keys: arrows or left-drag rotate around the target, scroll zooms, R resets the camera,\n"
     "      1-6 pick the view (composite, albedo, normal, position, depth, specular),\n"
-    "      M cycles the render mode (forward, deferred, ...: the built ones), ESC closes\n";
+    "      M cycles the render mode (forward, deferred, ...: the built ones), ESC closes,\n"
+    "      C toggles the collider wireframes, X cycles their depth mode (tested, xray, hidden-line)\n";
 
 class SceneViewer final : public fw::core::BaseProject {
  public:
   SceneViewer(const fw::scene::Scene& scene, std::string mode, int width, int height, std::uint64_t resizeEvery,
-              std::uint64_t modeEvery)
+              std::uint64_t modeEvery, const testbed::ColliderArgs& colliders)
       : scene_(scene),
         mode_(std::move(mode)),
         width_(width),
@@ -55,7 +59,8 @@ class SceneViewer final : public fw::core::BaseProject {
         resizeEvery_(resizeEvery),
         modeEvery_(modeEvery),
         home_(homeOrbit(scene)),
-        orbit_(home_) {}
+        orbit_(home_),
+        colliders_(scene, colliders) {}
 
   /// The modes shown, in order (each one once per switch).
   [[nodiscard]] const std::vector<std::string>& modesShown() const { return modesShown_; }
@@ -73,6 +78,7 @@ class SceneViewer final : public fw::core::BaseProject {
 
   void localInit() override {
     gpuScene_.emplace(context(), scene_);
+    colliders_.init(context(), target(), framesInFlight());
     makeRendererFor(mode_, fw::render::parseDebugView(scene_.render.view));
     std::printf("testbed view: %s on %s\n%s", scene_.file.string().c_str(), context().deviceName().c_str(), kKeysHelp);
     std::fflush(stdout);
@@ -84,6 +90,7 @@ class SceneViewer final : public fw::core::BaseProject {
     ++targetBuilds_;
   }
   void localCleanup() override {
+    colliders_.cleanup();
     renderer_.reset();
     gpuScene_.reset();
   }
@@ -102,15 +109,18 @@ class SceneViewer final : public fw::core::BaseProject {
       lastModeSwitch_ = frameCount();
     }
     handleInput(static_cast<float>(deltaTime()));
+    colliders_.step();
   }
 
   void updateUniformBuffer(std::uint32_t frameIndex) override {
     frameIndex_ = frameIndex;  // populateCommandBuffer, called next, records with this slot's uniforms
-    renderer_->update(frameIndex, orbit_.camera(scene_.camera));
+    camera_ = orbit_.camera(scene_.camera);
+    renderer_->update(frameIndex, camera_);
   }
 
   void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
     renderer_->record(cmd, imageIndex, frameIndex_);
+    colliders_.record(cmd, imageIndex, frameIndex_, *renderer_, camera_, target());
   }
 
  private:
@@ -126,7 +136,7 @@ class SceneViewer final : public fw::core::BaseProject {
   [[nodiscard]] std::string title() const {
     std::string t = "testbed view: " + scene_.file.filename().string() + " - " + mode_;
     if (renderer_) t += " - " + std::string(fw::render::debugViewName(renderer_->view()));
-    return t + "  [M: mode, 1-6: view]";
+    return t + colliders_.titlePart() + "  [M: mode, 1-6: view, C: colliders, X: depth mode]";
   }
 
   void makeRendererFor(const std::string& mode, fw::render::DebugView view) {
@@ -161,6 +171,7 @@ class SceneViewer final : public fw::core::BaseProject {
       }
     }
     if (in.keyPressed(GLFW_KEY_M)) nextMode();
+    if (colliders_.handleInput(in)) glfwSetWindowTitle(windowObject()->handle(), title().c_str());
     if (in.mouseDown(GLFW_MOUSE_BUTTON_LEFT)) {
       const glm::dvec2 d = in.cursorDelta();
       orbit_.rotate(-kDragRate * static_cast<float>(d.x), kDragRate * static_cast<float>(d.y));
@@ -177,6 +188,8 @@ class SceneViewer final : public fw::core::BaseProject {
   fw::render::OrbitCamera home_, orbit_;
   std::optional<fw::render::GpuScene> gpuScene_;
   std::unique_ptr<fw::render::Renderer> renderer_;
+  testbed::ViewColliders colliders_;
+  fw::scene::Camera camera_;
   std::uint32_t frameIndex_ = 0;
   int targetBuilds_ = 0;
   std::uint64_t lastResize_ = 0;
@@ -189,6 +202,7 @@ struct ViewArgs {
   std::uint32_t frames = 0;
   std::uint64_t resizeEvery = 0, modeEvery = 0;
   testbed::DeviceArgs device;
+  testbed::ColliderArgs colliders;
 };
 
 int runView(const ViewArgs& args) {
@@ -211,7 +225,7 @@ int runView(const ViewArgs& args) {
   options.deviceName = args.device.device;
   options.validation = args.device.validation;
 
-  SceneViewer viewer(scene, frame.mode, width, height, resizeEvery, args.modeEvery);
+  SceneViewer viewer(scene, frame.mode, width, height, resizeEvery, args.modeEvery, args.colliders);
   viewer.run(options);
   std::string shown;
   for (const std::string& m : viewer.modesShown()) shown += (shown.empty() ? "" : " ") + m;
@@ -226,8 +240,9 @@ int runView(const ViewArgs& args) {
 const testbed::CommandText kHelp{
     "view", "the scene in a window (any render mode, orbit camera); --frames N for tests", "SCENE.json [options]",
     "Opens a window and draws SCENE.json every frame with the renderer of --mode through the\n"
-    "window's swapchain (resizable); the title names the mode and the view. Needs a display:\n"
-    "on a machine without one, run it under\n"
+    "window's swapchain (resizable); the title names the mode, the view and the collider\n"
+    "wireframes' state (C: on or off, X: depth mode). The scene's world steps every frame.\n"
+    "Needs a display: on a machine without one, run it under\n"
     "`xvfb-run -a testbed view ...`.\n\n" +
         std::string(kKeysHelp) +
         "\nexit: 0; 1 if the validation layer reported any message (--validation or\n"
@@ -253,4 +268,5 @@ void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1000000000));
   addDeviceOptions(*cmd, args->device, "makes the exit status 1");
+  addColliderOptions(*cmd, args->colliders, "start with the collider wireframes on (the C key toggles them)");
 }

@@ -9,11 +9,12 @@ fw_add_module(debug_lines
 target_include_directories(fw_debug_lines PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 # fw::debug: the GPU half (ColliderLines): one LINE_LIST pipeline (shaders/debug/lines.*), one
-# host-visible buffer per frame in flight, one draw. Built where the Vulkan modules are.
+# host-visible buffer per frame in flight, one draw; and the Debugger, which feeds a ColliderShow
+# from a fw::world::World and draws it with the Overlay pass. Built where the Vulkan modules are.
 if(TARGET fw_gpu)
   fw_add_module(debug
-    SOURCES src/collider_lines.cpp
-    PUBLIC_DEPS fw_debug_lines fw_gpu fw_core glm::glm
+    SOURCES src/collider_lines.cpp src/debugger.cpp
+    PUBLIC_DEPS fw_debug_lines fw_world fw_scene fw_gpu fw_core glm::glm
     PRIVATE_DEPS fw_base)
   add_dependencies(fw_debug testbed_shaders)
 endif()

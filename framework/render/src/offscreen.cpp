@@ -9,7 +9,8 @@
 namespace fw::render {
 
 RenderedImage renderOffscreen(const core::Context& context, const scene::Scene& scene, std::uint32_t width,
-                              std::uint32_t height, DebugView view, std::string_view mode) {
+                              std::uint32_t height, DebugView view, std::string_view mode,
+                              const AfterFrame& afterFrame) {
   if (width == 0 || height == 0 || width > 16384 || height > 16384) {
     throw Error("renderOffscreen: image size " + std::to_string(width) + "x" + std::to_string(height) +
                 " is out of range (1..16384)");
@@ -19,18 +20,22 @@ RenderedImage renderOffscreen(const core::Context& context, const scene::Scene& 
   const std::unique_ptr<Renderer> renderer =
       makeRenderer(mode.empty() ? std::string_view(scene.render.mode) : mode, context, gpuScene, target, {1, view});
   renderer->update(0, scene.camera);
-  context.submitImmediate([&](VkCommandBuffer cmd) { renderer->record(cmd, 0, 0); });
+  context.submitImmediate([&](VkCommandBuffer cmd) {
+    renderer->record(cmd, 0, 0);
+    if (afterFrame) afterFrame(cmd, *renderer, target);
+  });
   return RenderedImage{{width, height, target.readback(0)}, context.deviceName()};
 }
 
 RenderedImage renderOffscreen(const scene::Scene& scene, std::uint32_t width, std::uint32_t height, DebugView view,
-                              const std::string& deviceName, bool validation, std::string_view mode) {
+                              const std::string& deviceName, bool validation, std::string_view mode,
+                              const AfterFrame& afterFrame) {
   core::ContextOptions options;
   options.applicationName = "testbed render";
   options.deviceName = deviceName;
   options.validation = validation;
   core::Context context(options);
-  RenderedImage image = renderOffscreen(context, scene, width, height, view, mode);
+  RenderedImage image = renderOffscreen(context, scene, width, height, view, mode, afterFrame);
   context.waitIdle();
   if (context.validationMessageCount() > 0) {
     throw Error("the validation layer reported " + std::to_string(context.validationMessageCount()) +

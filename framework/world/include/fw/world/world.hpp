@@ -104,6 +104,11 @@ class World {
   /// A 64-bit hash of the last step: its frame number, its contact set and every collider's bounds
   /// as that step saw them. Two runs that agree on it agree on the state.
   [[nodiscard]] std::uint64_t stateHash() const;
+  /// The nodes of the movers' broad-phase tree (`movers`) or of the others' (statics and
+  /// triggers), as the last step left them (for the debugger's tree boxes).
+  [[nodiscard]] std::span<const collision::BvhNode> treeNodes(bool movers) const {
+    return (movers ? movers_ : others_).tree.nodes();
+  }
 
  private:
   /// One instance's slot.
