@@ -1,0 +1,15 @@
+# The collider debugger over real frames: `testbed render --colliders` in every built render mode
+# and depth mode on scenes/checks/colliders_overlay.json, judged against the collision module's
+# world forms, the analytic shapes, ray tests against the scene's triangles and oracle::cgal; and
+# `testbed view --colliders --dump-contacts` in an Xvfb window, its JSONL against the World's steps.
+if(TARGET testbed AND TARGET oracle_cgal)
+  add_executable(overlay_render_tests overlay_render_test.cpp)
+  target_link_libraries(overlay_render_tests PRIVATE fw_world fw_scene fw_render oracle_cgal GTest::gtest_main
+                        testbed_warnings)
+  target_compile_definitions(overlay_render_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             TESTBED_EXE="$<TARGET_FILE:testbed>")
+  add_dependencies(overlay_render_tests testbed)
+  gtest_discover_tests(overlay_render_tests
+    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 300
+    LABELS "render;vulkan" DISCOVERY_TIMEOUT 60)
+endif()
