@@ -13,3 +13,17 @@ if(TARGET testbed AND TARGET oracle_cgal)
     PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 300
     LABELS "render;vulkan" DISCOVERY_TIMEOUT 60)
 endif()
+
+# The window: xvfb-run -a races for a display number, so these hold the xvfb lock.
+find_program(XVFB_RUN xvfb-run)
+if(TARGET testbed AND TARGET oracle_cgal AND XVFB_RUN)
+  add_executable(overlay_view_tests overlay_view_test.cpp)
+  target_link_libraries(overlay_view_tests PRIVATE fw_world fw_scene oracle_cgal nlohmann_json::nlohmann_json
+                        GTest::gtest_main testbed_warnings)
+  target_compile_definitions(overlay_view_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             TESTBED_EXE="$<TARGET_FILE:testbed>" XVFB_RUN="${XVFB_RUN}")
+  add_dependencies(overlay_view_tests testbed)
+  gtest_discover_tests(overlay_view_tests
+    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 180
+    LABELS "render;vulkan;window" RESOURCE_LOCK xvfb DISCOVERY_TIMEOUT 60)
+endif()

@@ -10,7 +10,6 @@
 #include "fw/render/renderer.hpp"
 #include "fw/scene/image_file.hpp"
 #include "fw/scene/png.hpp"
-#include "oracle/cgal/oracle.hpp"
 
 #include <gtest/gtest.h>
 
@@ -130,19 +129,12 @@ const std::uint8_t* pixel(const fw::scene::Image8& image, int x, int y) {
 
 TEST(OverlayRender, TheStepsContactsAreTheExactOraclesPairs) {
   const Reference& r = reference();
-  std::set<std::pair<std::uint32_t, std::uint32_t>> oracle, step;
-  const std::vector<fw::world::InstanceId> ids = r.world.colliders();
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    for (std::size_t j = i + 1; j < ids.size(); ++j) {
-      const auto a = ids[i], b = ids[j];
-      if (r.world.role(a) != fw::world::Role::Mover && r.world.role(b) != fw::world::Role::Mover) continue;
-      const oracle::cgal::Verdict v = oracle::cgal::judge(r.world.collider(a), r.world.collider(b));
-      EXPECT_FALSE(v.inBand) << r.world.name(a) << " / " << r.world.name(b) << " is in the oracle's band";
-      if (v.collides) oracle.insert({a, b});
-    }
-  }
+  int inBand = 0;
+  const std::set<std::pair<std::uint32_t, std::uint32_t>> oracle = overlay_test::oraclePairs(r.world, inBand);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> step;
   for (const fw::world::Contact& c : r.world.contacts()) step.insert({c.a, c.b});
   EXPECT_EQ(step, oracle);
+  EXPECT_EQ(inBand, 0) << "pairs in the oracle's band";
   EXPECT_EQ(oracle.size(), 2u) << "the scene has a plain contact and a trigger's";
 }
 
