@@ -1,7 +1,19 @@
 # The collider debugger over real frames: `testbed render --colliders` in every built render mode
 # and depth mode on scenes/checks/colliders_overlay.json, judged against the collision module's
 # world forms, the analytic shapes, ray tests against the scene's triangles and oracle::cgal; and
-# `testbed view --colliders --dump-contacts` in an Xvfb window, its JSONL against the World's steps.
+# `testbed view --colliders --dump-contacts` in an Xvfb window, its JSONL against the World's steps;
+# and fw::debug::Debugger itself: sync against the World, frames in flight, the toggle.
+if(TARGET fw_debug AND TARGET fw_render)
+  add_executable(debugger_tests debugger_test.cpp)
+  target_link_libraries(debugger_tests PRIVATE fw_debug fw_render fw_world test_vulkan GTest::gtest_main
+                        testbed_warnings)
+  target_compile_definitions(debugger_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(debugger_tests testbed_shaders)
+  gtest_discover_tests(debugger_tests
+    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 120
+    LABELS "render;vulkan" DISCOVERY_TIMEOUT 60)
+endif()
+
 if(TARGET testbed AND TARGET oracle_cgal)
   add_executable(overlay_render_tests overlay_render_test.cpp)
   target_link_libraries(overlay_render_tests PRIVATE fw_world fw_scene fw_render oracle_cgal GTest::gtest_main
