@@ -68,23 +68,27 @@ run(2 "unknown command 'no-such-command'" no-such-command)
 run(2 "--no-such-flag" --no-such-flag)
 
 # ---- render ----
-help(render "SCENE.json --out FILE.png [options]" --out --view --width --height --device --validation)
+help(render "SCENE.json --out FILE.png [options]" --out --view --width --height --device --validation --colliders
+     --depth-mode --dump-contacts)
 run(2 "--no-such-flag" render ${scene} --out ${WORK}/r.png --no-such-flag)
 run(2 "--out" render ${scene})
 run(2 "SCENE.json" render --out ${WORK}/r.png)
-foreach(bad "--width;0" "--width;16385" "--height;0" "--width;wide" "--view;sideways")
+foreach(bad "--width;0" "--width;16385" "--height;0" "--width;wide" "--view;sideways" "--depth-mode;wire")
   list(GET bad 0 flag)
   run(2 "${flag}" render ${scene} --out ${WORK}/r.png ${bad})
 endforeach()
+run(2 "--dump-contacts ${WORK}/no-such-dir/c.jsonl" render ${scene} --out ${WORK}/r.png --dump-contacts
+    ${WORK}/no-such-dir/c.jsonl)
 if(EXISTS ${WORK}/r.png)
   fail("testbed render wrote ${WORK}/r.png although its command line was rejected")
 endif()
 
 # ---- view (every error here is found before a window or a display is needed) ----
-help(view "SCENE.json [options]" --frames --width --height --device --resize-every --validation)
+help(view "SCENE.json [options]" --frames --width --height --device --resize-every --validation --colliders
+     --depth-mode --dump-contacts)
 run(2 "--no-such-flag" view ${scene} --no-such-flag)
 run(2 "SCENE.json" view --frames 1)
-foreach(bad "--width;0" "--height;16385" "--frames;-1" "--frames;1000000001" "--resize-every;-2")
+foreach(bad "--width;0" "--height;16385" "--frames;-1" "--frames;1000000001" "--resize-every;-2" "--depth-mode;xrays")
   list(GET bad 0 flag)
   run(2 "${flag}" view ${scene} ${bad})
 endforeach()

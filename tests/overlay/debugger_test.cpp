@@ -71,8 +71,7 @@ TEST_F(DebuggerTest, SyncFollowsTheWorldThroughMovesTeleportsAndRemovals) {
   sync();
   expectShowIsWorld(debugger, world);
   EXPECT_FALSE(debugger.show().present(pill));
-  EXPECT_FALSE(debugger.show().inContact(ball) || debugger.show().inContact(box) ||
-               debugger.show().inContact(trigger));
+  EXPECT_FALSE(debugger.show().inContact(ball) || debugger.show().inContact(box) || debugger.show().inContact(trigger));
 
   world.teleport(ball, glm::translate(glm::mat4(1.0f), glm::vec3(-3.3f, 0.0f, 3.0f)));  // back onto it
   (void)world.step();
