@@ -10,8 +10,7 @@ if(TARGET fw_debug AND TARGET fw_render)
   target_compile_definitions(debugger_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(debugger_tests testbed_shaders)
   gtest_discover_tests(debugger_tests
-    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 120
-    LABELS "render;vulkan" DISCOVERY_TIMEOUT 60)
+    PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 TIMEOUT 120 LABELS vulkan DISCOVERY_TIMEOUT 60)
 endif()
 
 if(TARGET testbed AND TARGET oracle_cgal)
@@ -22,11 +21,12 @@ if(TARGET testbed AND TARGET oracle_cgal)
                              TESTBED_EXE="$<TARGET_FILE:testbed>")
   add_dependencies(overlay_render_tests testbed)
   gtest_discover_tests(overlay_render_tests
-    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 300
-    LABELS "render;vulkan" DISCOVERY_TIMEOUT 60)
+    PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 TIMEOUT 300 LABELS vulkan DISCOVERY_TIMEOUT 60)
 endif()
 
 # The window: xvfb-run -a races for a display number, so these hold the xvfb lock.
+# Note: each PROPERTIES value is one word; gtest_discover_tests splits a "a;b" value into words, so
+# the shaders come from the build's default folder (TESTBED_SHADER_DIR is not passed).
 find_program(XVFB_RUN xvfb-run)
 if(TARGET testbed AND TARGET oracle_cgal AND XVFB_RUN)
   add_executable(overlay_view_tests overlay_view_test.cpp)
@@ -36,6 +36,5 @@ if(TARGET testbed AND TARGET oracle_cgal AND XVFB_RUN)
                              TESTBED_EXE="$<TARGET_FILE:testbed>" XVFB_RUN="${XVFB_RUN}")
   add_dependencies(overlay_view_tests testbed)
   gtest_discover_tests(overlay_view_tests
-    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 180
-    LABELS "render;vulkan;window" RESOURCE_LOCK xvfb DISCOVERY_TIMEOUT 60)
+    PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 TIMEOUT 180 LABELS window RESOURCE_LOCK xvfb DISCOVERY_TIMEOUT 60)
 endif()
