@@ -3,5 +3,5 @@
 # every other collider through the BVH broad phase, then the exact narrow phase) with begin / stay /
 # end contact events and a state hash. No Vulkan: it builds and tests on any machine.
 fw_add_module(world
-  SOURCES src/world.cpp src/step.cpp
+  SOURCES src/world.cpp src/step.cpp src/motion.cpp
   PUBLIC_DEPS fw_scene fw_collision glm::glm)
