@@ -6,3 +6,7 @@ add_library(oracle_cgal src/exact_collide.cpp src/certified_distance.cpp src/opt
 add_library(oracle::cgal ALIAS oracle_cgal)
 target_include_directories(oracle_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(oracle_cgal PUBLIC fw_collision PRIVATE CGAL::CGAL Eigen3::Eigen testbed_warnings)
+# The live check of a world's collision step (no CGAL of its own: it calls the verdict above).
+add_library(oracle_live src/live_check.cpp)
+add_library(oracle::live ALIAS oracle_live)
+target_link_libraries(oracle_live PUBLIC oracle_cgal fw_world PRIVATE testbed_warnings)
