@@ -1,5 +1,6 @@
-// `testbed make-assets --out DIR`: writes our own primitive meshes (OBJ and glTF), one glTF file
-// holding all of them (for "ASSET" models with a "node"), a .glb, and a procedural palette texture.
+// `testbed make-assets --out DIR`: writes our own primitive meshes (OBJ and glTF; the standard ones
+// and the colliders test's), one glTF file holding the standard ones (for "ASSET" models with a
+// "node"), a .glb, and a procedural palette texture.
 // The files under scenes/assets/ were made with this command.
 #include <cstdio>
 #include <filesystem>
@@ -45,7 +46,9 @@ int runMakeAssets(const MakeAssetsArgs& args) {
   std::filesystem::create_directories(out, ec);
   if (ec) throw testbed::UsageError("cannot create " + out.string() + ": " + ec.message());
   const auto meshes = fw::scene::standardPrimitives();
-  for (const auto& m : meshes) {
+  auto every = meshes;
+  for (auto& m : fw::scene::colliderTestPrimitives()) every.push_back(std::move(m));
+  for (const auto& m : every) {
     fw::scene::writeObj(out / (m.name + ".obj"), m.mesh, m.name);
     fw::scene::writeGltf(out / (m.name + ".gltf"), {m});
     std::printf("%s: %zu vertices, %zu triangles\n", m.name.c_str(), m.mesh.positions.size(),
@@ -57,7 +60,7 @@ int runMakeAssets(const MakeAssetsArgs& args) {
   }
   constexpr int kSize = 256;
   fw::scene::writePng(out / "palette.png", kSize, kSize, paletteChecker(kSize));
-  std::printf("wrote %zu meshes, primitives.gltf, torus.glb and palette.png to %s\n", meshes.size(),
+  std::printf("wrote %zu meshes, primitives.gltf, torus.glb and palette.png to %s\n", every.size(),
               out.string().c_str());
   return testbed::kExitOk;
 }
@@ -66,8 +69,9 @@ int runMakeAssets(const MakeAssetsArgs& args) {
 const testbed::CommandText kHelp{
     "make-assets", "write the generated primitive meshes and texture (scenes/assets)", "--out DIR",
     R"(Writes the generated primitive meshes (cube, sphere, torus, cylinder, cone, capsule, plane,
-composite, point) as DIR/<name>.obj and DIR/<name>.gltf, all of them in DIR/primitives.gltf,
-the torus as DIR/torus.glb, and the texture DIR/palette.png.)"};
+composite, point) and the colliders test's (monkey, pyramid, knot) as DIR/<name>.obj and
+DIR/<name>.gltf, the standard ones also all in DIR/primitives.gltf, the torus as DIR/torus.glb,
+and the texture DIR/palette.png.)"};
 
 }  // namespace
 

@@ -1,7 +1,8 @@
 // Primitive meshes built from two pieces: axis-aligned quads (boxes, plane) and surfaces of
 // revolution around +Y (sphere, torus, cylinder, cone, capsule), each given as a profile polyline
 // of (radius, height) points with their 2D outward normals. Winding is chosen per triangle so that
-// the geometric normal agrees with the analytic outward normal: CCW seen from outside.
+// the geometric normal agrees with the analytic outward normal: CCW seen from outside. The monkey
+// head is a radial graph over a sphere's grid, the torus knot a tube swept along the knot.
 #include "fw/scene/primitives.hpp"
 
 #include <tiny_gltf.h>
@@ -11,6 +12,8 @@
 #include <cstring>
 #include <fstream>
 #include <numbers>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "fw/base/error.hpp"
 
@@ -194,6 +197,154 @@ MeshData makeComposite() {
   MeshData m;
   for (const auto& [lo, hi] : compositeBoxes()) appendMesh(m, makeBox(lo, hi));
   return m;
+}
+
+namespace {
+
+/// One bump of the monkey head's radius: r(d) += amplitude * exp(-|d - centre|^2 / width^2) for a
+/// unit direction d (a negative amplitude is a dent).
+struct Bump {
+  glm::vec3 centre;
+  float amplitude, width;
+};
+
+/// The monkey head's bumps: a muzzle, a brow, two eye sockets of different sizes (so that the head
+/// is not mirror-symmetric), a lump on the crown and a chin. Fixed numbers: the mesh is the same
+/// on every run.
+constexpr Bump kMonkeyBumps[] = {
+    {{0.0f, -0.29f, 0.96f}, 0.34f, 0.45f},  {{0.0f, 0.36f, 0.93f}, 0.14f, 0.5f}, {{-0.36f, 0.16f, 0.92f}, -0.2f, 0.22f},
+    {{0.39f, 0.12f, 0.91f}, -0.15f, 0.26f}, {{0.2f, 0.96f, -0.2f}, 0.1f, 0.6f},  {{0.05f, -0.8f, 0.6f}, 0.12f, 0.3f},
+};
+
+/// The head's surface point in unit direction d: a radial graph (star-shaped around the origin,
+/// so the surface never folds over itself), stretched a little per axis.
+glm::vec3 monkeySurface(glm::vec3 d) {
+  float r = 1.0f;
+  for (const Bump& b : kMonkeyBumps) {
+    const glm::vec3 c = glm::normalize(b.centre);
+    r += b.amplitude * std::exp(-glm::dot(d - c, d - c) / (b.width * b.width));
+  }
+  return d * r * glm::vec3(1.0f, 0.92f, 0.96f);
+}
+
+/// `m` placed by the affine `world` (normals by its inverse transpose).
+MeshData transformed(MeshData m, const glm::mat4& world) {
+  const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(world)));
+  for (auto& p : m.positions) p = glm::vec3(world * glm::vec4(p, 1.0f));
+  for (auto& n : m.normals) n = glm::normalize(normalMatrix * n);
+  return m;
+}
+
+}  // namespace
+
+MeshData makeMonkeyHead(int segments, int rings) {
+  if (segments < 3 || rings < 2) throw fw::Error("makeMonkeyHead: needs segments >= 3 and rings >= 2");
+  MeshData m;
+  const auto columns = static_cast<std::uint32_t>(segments + 1);
+  for (int i = 0; i <= rings; ++i) {
+    const float t = kPi * static_cast<float>(i) / static_cast<float>(rings);
+    const bool pole = i == 0 || i == rings;
+    for (int s = 0; s <= segments; ++s) {
+      const float phi = 2.0f * kPi * static_cast<float>(s % segments) / static_cast<float>(segments);
+      const glm::vec3 d = pole ? glm::vec3(0.0f, i == 0 ? 1.0f : -1.0f, 0.0f)
+                               : glm::vec3(std::sin(t) * std::cos(phi), std::cos(t), -std::sin(t) * std::sin(phi));
+      addVertex(
+          m, monkeySurface(d), glm::vec3(0.0f),
+          {static_cast<float>(s) / static_cast<float>(segments), static_cast<float>(i) / static_cast<float>(rings)});
+    }
+  }
+  for (std::uint32_t k = 0; k < static_cast<std::uint32_t>(rings); ++k) {
+    for (std::uint32_t s = 0; s < static_cast<std::uint32_t>(segments); ++s) {
+      const std::uint32_t a = k * columns + s, b = (k + 1) * columns + s, c = b + 1, d = a + 1;
+      // A radial graph: every face's outward normal has a positive part along the radius.
+      addTriangle(m, a, b, c, m.positions[a] + m.positions[b] + m.positions[c]);
+      addTriangle(m, a, c, d, m.positions[a] + m.positions[c] + m.positions[d]);
+    }
+  }
+  // Smooth normals: area-weighted face normals summed per surface point (the seam column and the
+  // poles' vertices share one point each).
+  const auto point = [&](std::uint32_t v) {
+    const std::uint32_t ring = v / columns, s = v % columns;
+    if (ring == 0) return 0u;
+    if (ring == static_cast<std::uint32_t>(rings)) return 1u;
+    return 2u + (ring - 1) * static_cast<std::uint32_t>(segments) + s % static_cast<std::uint32_t>(segments);
+  };
+  std::vector<glm::vec3> sum(2u + static_cast<std::size_t>(rings - 1) * static_cast<std::size_t>(segments),
+                             glm::vec3(0.0f));
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const std::uint32_t a = m.indices[t], b = m.indices[t + 1], c = m.indices[t + 2];
+    const glm::vec3 n = glm::cross(m.positions[b] - m.positions[a], m.positions[c] - m.positions[a]);
+    for (std::uint32_t v : {a, b, c}) sum[point(v)] += n;
+  }
+  for (std::size_t v = 0; v < m.positions.size(); ++v)
+    m.normals[v] = glm::normalize(sum[point(static_cast<std::uint32_t>(v))]);
+  // Two ears: flattened spheres on either side, each a closed mesh of its own.
+  for (const float side : {-1.0f, 1.0f}) {
+    glm::mat4 ear = glm::translate(glm::mat4(1.0f), {1.02f * side, 0.2f, -0.1f});
+    ear = glm::rotate(ear, side * 0.35f, glm::vec3(0.0f, 1.0f, 0.0f));
+    ear = glm::scale(ear, {0.14f, 0.34f, 0.3f});
+    appendMesh(m, transformed(makeSphere(16, 8), ear));
+  }
+  return m;
+}
+
+MeshData makePyramid() {
+  MeshData m;
+  const glm::vec3 apex{0.0f, 1.0f, 0.0f};
+  const glm::vec3 base[4] = {{-1, -1, -1}, {1, -1, -1}, {1, -1, 1}, {-1, -1, 1}};
+  addQuad(m, {base[0], base[1], base[2], base[3]}, {0.0f, -1.0f, 0.0f});
+  for (int k = 0; k < 4; ++k) {
+    const glm::vec3 p = base[k], q = base[(k + 1) % 4];
+    glm::vec3 n = glm::normalize(glm::cross(q - p, apex - p));
+    if (glm::dot(n, (p + q + apex) / 3.0f) < 0.0f) n = -n;
+    const auto a = addVertex(m, p, n, {0, 1});
+    const auto b = addVertex(m, q, n, {1, 1});
+    const auto c = addVertex(m, apex, n, {0.5f, 0});
+    addTriangle(m, a, b, c, n);
+  }
+  return m;
+}
+
+MeshData makeTorusKnot(int p, int q, int segments, int sides, float tube) {
+  if (segments < 3 || sides < 3 || tube <= 0.0f) throw fw::Error("makeTorusKnot: needs segments, sides >= 3, tube > 0");
+  // The (p, q) knot on a torus of radii 0.75 and 0.25 (around Y): c(t) for t in [0, 2 pi].
+  const auto curve = [&](float t) {
+    const float r = 0.75f + 0.25f * std::cos(static_cast<float>(q) * t);
+    return glm::vec3(r * std::cos(static_cast<float>(p) * t), 0.25f * std::sin(static_cast<float>(q) * t),
+                     -r * std::sin(static_cast<float>(p) * t));
+  };
+  MeshData m;
+  const auto columns = static_cast<std::uint32_t>(sides + 1);
+  const float h = 1e-3f;
+  for (int i = 0; i <= segments; ++i) {
+    // Index i % segments: the last ring repeats the first exactly, so the tube closes.
+    const float t = 2.0f * kPi * static_cast<float>(i % segments) / static_cast<float>(segments);
+    const glm::vec3 c = curve(t), ahead = curve(t + h), behind = curve(t - h);
+    const glm::vec3 tangent = glm::normalize(ahead - behind);
+    // Frenet frame from the curve's second difference (its curvature never vanishes).
+    const glm::vec3 bend = ahead - 2.0f * c + behind;
+    const glm::vec3 normal = glm::normalize(bend - glm::dot(bend, tangent) * tangent);
+    const glm::vec3 binormal = glm::cross(tangent, normal);
+    for (int k = 0; k <= sides; ++k) {
+      const float a = 2.0f * kPi * static_cast<float>(k % sides) / static_cast<float>(sides);
+      const glm::vec3 n = std::cos(a) * normal + std::sin(a) * binormal;
+      addVertex(
+          m, c + tube * n, n,
+          {static_cast<float>(i) / static_cast<float>(segments), static_cast<float>(k) / static_cast<float>(sides)});
+    }
+  }
+  for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(segments); ++i) {
+    for (std::uint32_t k = 0; k < static_cast<std::uint32_t>(sides); ++k) {
+      const std::uint32_t a = i * columns + k, b = (i + 1) * columns + k, c = b + 1, d = a + 1;
+      addTriangle(m, a, b, c, m.normals[a] + m.normals[b] + m.normals[c]);
+      addTriangle(m, a, c, d, m.normals[a] + m.normals[c] + m.normals[d]);
+    }
+  }
+  return m;
+}
+
+std::vector<NamedMesh> colliderTestPrimitives() {
+  return {{"monkey", makeMonkeyHead()}, {"pyramid", makePyramid()}, {"knot", makeTorusKnot()}};
 }
 
 std::vector<NamedMesh> standardPrimitives() {

@@ -1,5 +1,6 @@
 // Our own primitive meshes (cube, UV sphere, torus, cylinder, cone, capsule, plane, the course
-// framework's composite BVH model, a point marker) and writers for OBJ and glTF 2.0.
+// framework's composite BVH model, a point marker), the colliders test's irregular ones (a monkey
+// head, a pyramid, a torus knot) and writers for OBJ and glTF 2.0.
 // `testbed make-assets` writes them to scenes/assets/; tests use them as the independent source of
 // the shipped files.
 //
@@ -44,8 +45,21 @@ struct NamedMesh {
 [[nodiscard]] std::vector<std::pair<glm::vec3, glm::vec3>> compositeBoxes();
 /// The composite BVH model: compositeBoxes() merged into one mesh.
 [[nodiscard]] MeshData makeComposite();
-/// Every primitive above with its file name stem: cube, sphere, torus, cylinder, cone, capsule, plane,
-/// composite, point.
+/// A monkey-head-like irregular closed mesh: a sphere around the origin whose radius is raised by
+/// a muzzle, a brow, a crown and a chin and lowered by two eye sockets of different sizes
+/// (non-convex, not mirror-symmetric), plus two flattened-sphere ears on its sides; fixed numbers,
+/// the same mesh on every run. About [-1.2, 1.2] x [-1, 1] x [-1, 1.3].
+[[nodiscard]] MeshData makeMonkeyHead(int segments = 48, int rings = 24);
+/// Square pyramid: base [-1, 1]^2 at y = -1, apex (0, 1, 0), flat normals.
+[[nodiscard]] MeshData makePyramid();
+/// A (p, q) torus knot: a tube of radius `tube` around the knot drawn on a torus of radii 0.75 and
+/// 0.25 around Y (a closed, non-convex tube).
+[[nodiscard]] MeshData makeTorusKnot(int p = 2, int q = 3, int segments = 160, int sides = 12, float tube = 0.12f);
+/// The meshes the colliders test adds to the standard ones, with their file name stems: monkey,
+/// pyramid, knot.
+[[nodiscard]] std::vector<NamedMesh> colliderTestPrimitives();
+/// The standard primitives with their file name stems: cube, sphere, torus, cylinder, cone, capsule,
+/// plane, composite, point.
 [[nodiscard]] std::vector<NamedMesh> standardPrimitives();
 
 /// Appends `b` to `a` (indices offset).
