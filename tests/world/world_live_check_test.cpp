@@ -39,6 +39,19 @@ fw::world::World plantedScene() {
   return w;
 }
 
+/// The check found exactly one disagreement: pair (a, b), the step saying `inContact`, the oracle
+/// the opposite outside its band.
+void expectOnly(const oracle::cgal::LiveCheck& check, fw::world::InstanceId a, fw::world::InstanceId b,
+                bool inContact) {
+  ASSERT_EQ(check.disagreements.size(), 1u);
+  const oracle::cgal::Disagreement& d = check.disagreements[0];
+  EXPECT_EQ(d.a, a);
+  EXPECT_EQ(d.b, b);
+  EXPECT_EQ(d.world, inContact);
+  EXPECT_EQ(d.oracle.collides, !inContact);
+  EXPECT_FALSE(d.oracle.inBand);
+}
+
 TEST(LiveCheck, TheStepsOwnVerdictsAgreeWithTheOracle) {
   const fw::world::World w = plantedScene();
   const oracle::cgal::LiveCheck check = oracle::cgal::checkStep(w);
@@ -54,14 +67,7 @@ TEST(LiveCheck, AContactTakenOutIsReportedAsThatPair) {
   const auto missing = std::find_if(planted.begin(), planted.end(), [](const Contact& c) { return c.a == 0; });
   ASSERT_NE(missing, planted.end());
   planted.erase(missing);
-  const oracle::cgal::LiveCheck check = oracle::cgal::checkStep(w, planted);
-  ASSERT_EQ(check.disagreements.size(), 1u);
-  const oracle::cgal::Disagreement& d = check.disagreements[0];
-  EXPECT_EQ(d.a, 0u);
-  EXPECT_EQ(d.b, 4u);
-  EXPECT_FALSE(d.world);
-  EXPECT_TRUE(d.oracle.collides);
-  EXPECT_FALSE(d.oracle.inBand);
+  expectOnly(oracle::cgal::checkStep(w, planted), 0, 4, false);
 }
 
 TEST(LiveCheck, AContactPutInIsReportedAsThatPair) {
@@ -73,14 +79,7 @@ TEST(LiveCheck, AContactPutInIsReportedAsThatPair) {
   planted.push_back(wrong);
   std::sort(planted.begin(), planted.end(),
             [](const Contact& x, const Contact& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
-  const oracle::cgal::LiveCheck check = oracle::cgal::checkStep(w, planted);
-  ASSERT_EQ(check.disagreements.size(), 1u);
-  const oracle::cgal::Disagreement& d = check.disagreements[0];
-  EXPECT_EQ(d.a, 1u);
-  EXPECT_EQ(d.b, 4u);
-  EXPECT_TRUE(d.world);
-  EXPECT_FALSE(d.oracle.collides);
-  EXPECT_FALSE(d.oracle.inBand);
+  expectOnly(oracle::cgal::checkStep(w, planted), 1, 4, true);
 }
 
 TEST(LiveCheck, RandomMovingScenesGiveNoDisagreement) {

@@ -227,6 +227,19 @@ glm::vec3 monkeySurface(glm::vec3 d) {
   return d * r * glm::vec3(1.0f, 0.92f, 0.96f);
 }
 
+/// Two triangles per cell of a grid of (rows + 1) x (columns + 1) vertices stored row by row from
+/// `base`, each wound to face outward(a, b, c) (a direction the triangle must agree with).
+template <class Outward>
+void addGrid(MeshData& m, std::uint32_t base, std::uint32_t rows, std::uint32_t columns, Outward outward) {
+  for (std::uint32_t k = 0; k < rows; ++k) {
+    for (std::uint32_t s = 0; s < columns; ++s) {
+      const std::uint32_t a = base + k * (columns + 1) + s, b = a + columns + 1, c = b + 1, d = a + 1;
+      addTriangle(m, a, b, c, outward(a, b, c));
+      addTriangle(m, a, c, d, outward(a, c, d));
+    }
+  }
+}
+
 /// `m` placed by the affine `world` (normals by its inverse transpose).
 MeshData transformed(MeshData m, const glm::mat4& world) {
   const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(world)));
@@ -253,14 +266,11 @@ MeshData makeMonkeyHead(int segments, int rings) {
           {static_cast<float>(s) / static_cast<float>(segments), static_cast<float>(i) / static_cast<float>(rings)});
     }
   }
-  for (std::uint32_t k = 0; k < static_cast<std::uint32_t>(rings); ++k) {
-    for (std::uint32_t s = 0; s < static_cast<std::uint32_t>(segments); ++s) {
-      const std::uint32_t a = k * columns + s, b = (k + 1) * columns + s, c = b + 1, d = a + 1;
-      // A radial graph: every face's outward normal has a positive part along the radius.
-      addTriangle(m, a, b, c, m.positions[a] + m.positions[b] + m.positions[c]);
-      addTriangle(m, a, c, d, m.positions[a] + m.positions[c] + m.positions[d]);
-    }
-  }
+  // A radial graph: every face's outward normal has a positive part along the radius.
+  addGrid(m, 0, static_cast<std::uint32_t>(rings), static_cast<std::uint32_t>(segments),
+          [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+            return m.positions[a] + m.positions[b] + m.positions[c];
+          });
   // Smooth normals: area-weighted face normals summed per surface point (the seam column and the
   // poles' vertices share one point each).
   const auto point = [&](std::uint32_t v) {
@@ -314,7 +324,6 @@ MeshData makeTorusKnot(int p, int q, int segments, int sides, float tube) {
                      -r * std::sin(static_cast<float>(p) * t));
   };
   MeshData m;
-  const auto columns = static_cast<std::uint32_t>(sides + 1);
   const float h = 1e-3f;
   for (int i = 0; i <= segments; ++i) {
     // Index i % segments: the last ring repeats the first exactly, so the tube closes.
@@ -333,13 +342,9 @@ MeshData makeTorusKnot(int p, int q, int segments, int sides, float tube) {
           {static_cast<float>(i) / static_cast<float>(segments), static_cast<float>(k) / static_cast<float>(sides)});
     }
   }
-  for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(segments); ++i) {
-    for (std::uint32_t k = 0; k < static_cast<std::uint32_t>(sides); ++k) {
-      const std::uint32_t a = i * columns + k, b = (i + 1) * columns + k, c = b + 1, d = a + 1;
-      addTriangle(m, a, b, c, m.normals[a] + m.normals[b] + m.normals[c]);
-      addTriangle(m, a, c, d, m.normals[a] + m.normals[c] + m.normals[d]);
-    }
-  }
+  addGrid(
+      m, 0, static_cast<std::uint32_t>(segments), static_cast<std::uint32_t>(sides),
+      [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) { return m.normals[a] + m.normals[b] + m.normals[c]; });
   return m;
 }
 
