@@ -162,6 +162,14 @@ TEST(MoveAndSlide, BadArgumentsAreRefused) {
   EXPECT_THROW((void)fw::world::moveAndSlide(w.world, 99, w.moverWorld, {1, 0, 0}), std::exception);
 }
 
+TEST(MoveAndSlide, ARefusedTrialLeavesTheMoverAtItsStart) {
+  // The end of the step leaves the float range (2e38 + 3e38): World::setWorld refuses that trial.
+  Walk w({wallX(2.0f)}, Collider::sphere({0, 0, 0}, 0.5f), {2e38f, 0, 0});
+  const glm::mat4 before = w.world.collider(w.mover).world;
+  EXPECT_THROW((void)fw::world::moveAndSlide(w.world, w.mover, w.moverWorld, {3e38f, 0, 0}), std::exception);
+  EXPECT_EQ(w.world.collider(w.mover).world, before);
+}
+
 /// Random walks of `moverShape` among 200 random obstacles (a tenth of them triggers; the huge ones left out): after
 /// every move the oracle finds it inside none, and a second run gives the same matrices.
 void randomWalk(const Collider& moverShape, int moves, std::uint64_t seed) {

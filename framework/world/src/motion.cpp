@@ -230,11 +230,10 @@ void checkArguments(const World& world, InstanceId mover, const glm::vec3& trans
   }
 }
 
-}  // namespace
-
-MoveResult moveAndSlide(World& world, InstanceId mover, const glm::mat4& moverWorld, const glm::vec3& translation,
-                        const MoveOptions& options) {
-  checkArguments(world, mover, translation, options);
+/// The move itself (moveAndSlide's steps 1 to 4 of docs/motion.md); trials leave the mover placed
+/// anywhere on the way when they throw.
+MoveResult move(World& world, InstanceId mover, const glm::mat4& moverWorld, const glm::vec3& translation,
+                const MoveOptions& options) {
   MoveResult result;
   Trial trial(world, mover, moverWorld);
   collision::Aabb bounds;
@@ -271,6 +270,23 @@ MoveResult moveAndSlide(World& world, InstanceId mover, const glm::mat4& moverWo
   result.moved = position;
   world.setWorld(mover, result.world);
   return result;
+}
+
+}  // namespace
+
+MoveResult moveAndSlide(World& world, InstanceId mover, const glm::mat4& moverWorld, const glm::vec3& translation,
+                        const MoveOptions& options) {
+  checkArguments(world, mover, translation, options);
+  try {
+    return move(world, mover, moverWorld, translation, options);
+  } catch (...) {
+    // A refused trial (say, bounds beyond the float range far out): the mover goes back to its start.
+    try {
+      world.setWorld(mover, moverWorld);
+    } catch (...) {  // moverWorld itself was refused: then the world never changed
+    }
+    throw;
+  }
 }
 
 }  // namespace fw::world
