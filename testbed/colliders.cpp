@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <span>
@@ -39,6 +40,21 @@ fw::debug::DepthMode depthModeOf(const ColliderArgs& args) {
   return args.depthMode.empty() ? fw::debug::DepthMode::Tested : fw::debug::parseDepthMode(args.depthMode);
 }
 
+/// Frames Dear ImGui lays a new panel out over before the one drawn offscreen.
+constexpr int kPanelLayoutFrames = 3;
+
+/// The program's part of the panel: the built modes and the views (the current ones selected) and
+/// the scene's light count.
+void fillPanelApp(fw::ui::PanelData& app, std::string_view mode, fw::render::DebugView view,
+                  const fw::scene::Scene& scene) {
+  app.modes = fw::render::builtRenderModes();
+  const auto current = std::find(app.modes.begin(), app.modes.end(), mode);
+  app.mode = current == app.modes.end() ? 0 : static_cast<std::size_t>(current - app.modes.begin());
+  app.views = fw::render::debugViewNames();
+  app.view = static_cast<std::size_t>(view);
+  app.lightCount = static_cast<std::uint32_t>(scene.lights.points.size());
+}
+
 }  // namespace
 
 ContactLog::ContactLog(const std::string& path) : path_(path), out_(path, std::ios::binary | std::ios::trunc) {
@@ -67,20 +83,37 @@ fw::render::RenderedImage renderWithColliders(const fw::scene::Scene& scene, con
   options.deviceName = device.device;
   options.validation = device.validation;
   const fw::core::Context context(options);
-  std::optional<fw::debug::Debugger> debugger;  // made for the target, destroyed before the context
-  const fw::render::AfterFrame drawColliders = [&](VkCommandBuffer cmd, const fw::render::Renderer& renderer,
-                                                   const fw::core::RenderTarget& target) {
+  // Made for the target, destroyed before the context (the panel before the debugger it draws over).
+  std::optional<fw::debug::Debugger> debugger;
+  std::optional<fw::ui::DebuggerPanel> panel;
+  fw::render::OverFrame over;
+  over.prepare = [&](const fw::render::Renderer& renderer, const fw::core::RenderTarget& target) {
     debugger.emplace(context, target, 1);
     debugger->setDepthMode(depthModeOf(args));
+    debugger->setEnabled(args.colliders);
     debugger->sync(world);
     debugger->setCamera(scene.camera, target.extent());
+    if (!args.panel) return;
+    panel.emplace(context, *debugger, fw::ui::ImGuiLayerOptions{.framesInFlight = 1});
+    fillPanelApp(panel->app(), renderer.mode(), renderer.view(), scene);
+    // Dear ImGui sizes a new window over its first frames: the last of them is the one drawn.
+    for (int i = 0; i < kPanelLayoutFrames; ++i) {
+      panel->setInput({.displaySize = {float(target.extent().width), float(target.extent().height)}});
+      (void)panel->update(world, events, *debugger);
+    }
+  };
+  over.record = [&](VkCommandBuffer cmd, const fw::render::Renderer& renderer, const fw::core::RenderTarget&) {
     debugger->upload(0);
-    debugger->record(cmd, 0, renderer.depth());
+    debugger->beginOverlay(cmd, 0, renderer.depth());
+    debugger->recordLines(cmd);
+    if (panel) panel->record(cmd);
+    fw::debug::Debugger::endOverlay(cmd);
   };
   fw::render::RenderedImage image =
       fw::render::renderOffscreen(context, scene, frame.width, frame.height, fw::render::parseDebugView(frame.view),
-                                  frame.mode, args.colliders ? drawColliders : fw::render::AfterFrame{});
+                                  frame.mode, args.colliders || args.panel ? over : fw::render::OverFrame{});
   context.waitIdle();
+  panel.reset();
   debugger.reset();
   if (context.validationMessageCount() > 0) {
     throw fw::Error("the validation layer reported " + std::to_string(context.validationMessageCount()) +
@@ -90,21 +123,46 @@ fw::render::RenderedImage renderWithColliders(const fw::scene::Scene& scene, con
 }
 
 ViewColliders::ViewColliders(const fw::scene::Scene& scene, const ColliderArgs& args)
-    : world_(scene), mode_(depthModeOf(args)), on_(args.colliders) {
+    : scene_(scene), world_(scene), mode_(depthModeOf(args)), on_(args.colliders), panelOn_(args.panel) {
   if (!args.dumpContacts.empty()) log_.emplace(args.dumpContacts);
 }
 
 void ViewColliders::init(const fw::core::Context& context, const fw::core::RenderTarget& target,
-                         std::uint32_t framesInFlight) {
+                         std::uint32_t framesInFlight, fw::core::Window* window) {
   debugger_.emplace(context, target, framesInFlight);
   debugger_->setDepthMode(mode_);
   debugger_->setEnabled(on_);
+  panel_.emplace(context, *debugger_, fw::ui::ImGuiLayerOptions{.framesInFlight = framesInFlight, .window = window});
+  for (std::uint32_t i = 0; i < framesInFlight; ++i) timers_.push_back(std::make_unique<fw::core::PassTimer>(context));
+  timed_.assign(framesInFlight, false);
 }
 
-void ViewColliders::step() {
-  const fw::world::StepResult events = world_.step();
-  if (log_) log_->write(world_, events);
-  if (debugger_) debugger_->sync(world_);
+void ViewColliders::cleanup() {
+  timers_.clear();
+  panel_.reset();
+  debugger_.reset();
+}
+
+ViewRequests ViewColliders::step(std::string_view mode, fw::render::DebugView view) {
+  if (!paused_ || stepOnce_) {
+    last_ = world_.step();
+    if (log_) log_->write(world_, last_);
+    stepOnce_ = false;
+  }
+  ViewRequests out;
+  if (!debugger_) return out;
+  debugger_->sync(world_);
+  if (!panel_ || !panelOn_) return out;
+  fw::ui::PanelData& app = panel_->app();
+  fillPanelApp(app, mode, view, scene_);
+  app.paused = paused_;
+  const fw::ui::PanelRequests asked = panel_->update(world_, last_, *debugger_);
+  mode_ = debugger_->depthMode();
+  if (asked.paused) paused_ = *asked.paused;
+  if (asked.step) stepOnce_ = true;
+  if (asked.mode) out.mode = app.modes.at(*asked.mode);
+  if (asked.view) out.view = static_cast<fw::render::DebugView>(*asked.view);
+  return out;
 }
 
 bool ViewColliders::handleInput(const fw::core::InputState& input) {
@@ -117,6 +175,10 @@ bool ViewColliders::handleInput(const fw::core::InputState& input) {
     mode_ = fw::debug::nextDepthMode(mode_);
     changed = true;
   }
+  if (input.keyPressed(kPanelKey)) {
+    panelOn_ = !panelOn_;
+    changed = true;
+  }
   if (changed && debugger_) {
     debugger_->setEnabled(on_);
     debugger_->setDepthMode(mode_);
@@ -124,17 +186,39 @@ bool ViewColliders::handleInput(const fw::core::InputState& input) {
   return changed;
 }
 
+bool ViewColliders::panelWantsMouse() const { return panel_ && panelOn_ && panel_->layer().wantsMouse(); }
+
+void ViewColliders::beginFrame(VkCommandBuffer cmd, std::uint32_t frameIndex, fw::render::Renderer& renderer) {
+  if (!panelOn_ || timers_.empty()) {
+    renderer.setPassTimer(nullptr);
+    return;
+  }
+  fw::core::PassTimer& timer = *timers_.at(frameIndex);
+  // The frame loop waited for this slot's previous frame: its queries are ready.
+  if (timed_[frameIndex] && panel_) panel_->app().passTimes = timer.read();
+  timer.begin(cmd);
+  timed_[frameIndex] = true;
+  renderer.setPassTimer(&timer);
+}
+
 void ViewColliders::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std::uint32_t frameIndex,
                            const fw::render::Renderer& renderer, const fw::scene::Camera& camera,
                            const fw::core::RenderTarget& target) {
-  if (!debugger_ || !on_) return;  // the show keeps its changes for the next upload
+  const bool panel = panel_ && panelOn_;
+  if (!debugger_ || (!on_ && !panel)) return;  // the show keeps its changes for the next upload
   debugger_->setCamera(camera, target.extent());
   debugger_->upload(frameIndex);
-  debugger_->record(cmd, imageIndex, renderer.depth());
+  debugger_->beginOverlay(cmd, imageIndex, renderer.depth());
+  debugger_->recordLines(cmd);
+  if (panel) panel_->record(cmd);
+  fw::debug::Debugger::endOverlay(cmd);
+  if (panel) timers_.at(frameIndex)->mark(cmd, "overlay");
 }
 
 std::string ViewColliders::titlePart() const {
-  return on_ ? " - colliders " + std::string(fw::debug::depthModeName(mode_)) : std::string(" - colliders off");
+  std::string part =
+      on_ ? " - colliders " + std::string(fw::debug::depthModeName(mode_)) : std::string(" - colliders off");
+  return panelOn_ ? part + " - panel" : part;
 }
 
 }  // namespace testbed

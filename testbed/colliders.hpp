@@ -7,16 +7,21 @@
 
 #include <cstdint>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "fw/core/context.hpp"
+#include "fw/core/pass_timer.hpp"
 #include "fw/core/render_target.hpp"
 #include "fw/core/window_target.hpp"
 #include "fw/debug/debugger.hpp"
 #include "fw/render/offscreen.hpp"
 #include "fw/render/renderer.hpp"
 #include "fw/scene/scene.hpp"
+#include "fw/ui/debugger_panel.hpp"
 #include "fw/world/world.hpp"
 #include "options.hpp"
 
@@ -43,37 +48,63 @@ class ContactLog {
 [[nodiscard]] fw::render::RenderedImage renderWithColliders(const fw::scene::Scene& scene, const FrameSettings& frame,
                                                             const DeviceArgs& device, const ColliderArgs& args);
 
-/// `testbed view`'s debugger: the world stepped every frame, the wireframes (toggled by a key,
-/// the depth mode cycled by another) over every frame of the window.
+/// What the panel asked `testbed view` for this frame (the viewer owns the mode and the view).
+struct ViewRequests {
+  std::optional<std::string> mode;            ///< switch to this render mode
+  std::optional<fw::render::DebugView> view;  ///< show this view
+};
+
+/// `testbed view`'s debugger: the world stepped every frame (unless paused from the panel), the
+/// wireframes (toggled by a key, the depth mode cycled by another) and the panel (toggled by a
+/// third) over every frame of the window.
 class ViewColliders {
  public:
-  /// The key that turns the wireframes on and off, and the one that cycles the depth mode.
-  static constexpr int kToggleKey = 'C', kDepthModeKey = 'X';
+  /// The keys that turn the wireframes on and off, cycle the depth mode, and show or hide the panel.
+  static constexpr int kToggleKey = 'C', kDepthModeKey = 'X', kPanelKey = 290;  // 290: GLFW_KEY_F1
 
   /// The world of `scene` (which must outlive this), the log if args.dumpContacts is set.
   ViewColliders(const fw::scene::Scene& scene, const ColliderArgs& args);
 
-  /// Makes the debugger for `target` (after the Context exists: BaseProject::localInit).
-  void init(const fw::core::Context& context, const fw::core::RenderTarget& target, std::uint32_t framesInFlight);
-  /// Frees the debugger's Vulkan objects (BaseProject::localCleanup).
-  void cleanup() { debugger_.reset(); }
-  /// One collision step, its line in the log, and the debugger synced (once per frame).
-  void step();
-  /// The toggle and depth-mode keys of this frame; true when the title should change.
+  /// Makes the debugger and the panel for `target` in `window` (after the Context exists:
+  /// BaseProject::localInit).
+  void init(const fw::core::Context& context, const fw::core::RenderTarget& target, std::uint32_t framesInFlight,
+            fw::core::Window* window);
+  /// Frees the debugger's and the panel's Vulkan objects (BaseProject::localCleanup).
+  void cleanup();
+  /// One collision step (none while paused, unless the panel asked for a single step), its line in
+  /// the log, the debugger synced, and the panel drawn for the renderer's `mode` and `view`. Returns
+  /// the panel's requests for the viewer.
+  ViewRequests step(std::string_view mode, fw::render::DebugView view);
+  /// The toggle, depth-mode and panel keys of this frame; true when the title should change.
   bool handleInput(const fw::core::InputState& input);
-  /// Draws the wireframes over the frame the renderer just recorded into `cmd`.
+  /// True when the panel is shown (its keys, e.g. M, are then the panel's).
+  [[nodiscard]] bool panelShown() const { return panelOn_; }
+  /// True when the panel is shown and the cursor is over it (the viewer's drag should wait).
+  [[nodiscard]] bool panelWantsMouse() const;
+  /// Before the renderer records frame slot `frameIndex`: with the panel shown, reads the pass
+  /// times that slot measured last time and times this frame's passes (renderer.setPassTimer).
+  void beginFrame(VkCommandBuffer cmd, std::uint32_t frameIndex, fw::render::Renderer& renderer);
+  /// Draws the wireframes and the panel over the frame the renderer just recorded into `cmd`.
   void record(VkCommandBuffer cmd, std::uint32_t imageIndex, std::uint32_t frameIndex,
               const fw::render::Renderer& renderer, const fw::scene::Camera& camera,
               const fw::core::RenderTarget& target);
-  /// " - colliders <depth mode>" or " - colliders off", for the window title.
+  /// " - colliders <depth mode>" or " - colliders off", and " - panel" when shown, for the title.
   [[nodiscard]] std::string titlePart() const;
 
  private:
+  const fw::scene::Scene& scene_;
   fw::world::World world_;
+  fw::world::StepResult last_;
   std::optional<ContactLog> log_;
   std::optional<fw::debug::Debugger> debugger_;
+  std::optional<fw::ui::DebuggerPanel> panel_;
+  std::vector<std::unique_ptr<fw::core::PassTimer>> timers_;  // one per frame slot (panel shown)
+  std::vector<bool> timed_;                                   // the slot's timer holds a frame
   fw::debug::DepthMode mode_;
   bool on_;
+  bool panelOn_;
+  bool paused_ = false;
+  bool stepOnce_ = false;
 };
 
 }  // namespace testbed

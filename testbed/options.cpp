@@ -52,7 +52,8 @@ void addDeviceOptions(CLI::App& cmd, DeviceArgs& args, const std::string& onMess
   cmd.add_flag("--validation", args.validation, "turn on the Khronos validation layer; any message " + onMessage);
 }
 
-void addColliderOptions(CLI::App& cmd, ColliderArgs& args, const std::string& collidersHelp) {
+void addColliderOptions(CLI::App& cmd, ColliderArgs& args, const std::string& collidersHelp,
+                        const std::string& panelHelp) {
   cmd.add_flag("--colliders", args.colliders, collidersHelp);
   cmd.add_option("--depth-mode", args.depthMode,
                  joined(fw::debug::depthModeNames()) +
@@ -63,6 +64,7 @@ void addColliderOptions(CLI::App& cmd, ColliderArgs& args, const std::string& co
                  "write each collision step's begin / stay / end contacts, one JSON object per line "
                  "(docs/formats.md)")
       ->type_name("FILE.jsonl");
+  cmd.add_flag("--panel", args.panel, panelHelp);
 }
 
 void addShapesOption(CLI::App& cmd, std::string& shapes) {

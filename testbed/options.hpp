@@ -54,11 +54,13 @@ struct ColliderArgs {
   bool colliders = false;    ///< --colliders: draw the wireframes (in view: start with them on)
   std::string depthMode;     ///< --depth-mode: tested|xray|hidden-line (empty: tested)
   std::string dumpContacts;  ///< --dump-contacts FILE.jsonl: each step's events (empty: none)
+  bool panel = false;        ///< --panel: the debugger's Dear ImGui panel over the frame (view: start with it on)
 };
 
-/// Declares --colliders (`collidersHelp` says what it does in this command), --depth-mode and
-/// --dump-contacts, bound to `args`.
-void addColliderOptions(CLI::App& cmd, ColliderArgs& args, const std::string& collidersHelp);
+/// Declares --colliders (`collidersHelp` says what it does in this command), --depth-mode,
+/// --dump-contacts and --panel (`panelHelp`), bound to `args`.
+void addColliderOptions(CLI::App& cmd, ColliderArgs& args, const std::string& collidersHelp,
+                        const std::string& panelHelp);
 
 /// Declares --shapes FILE.jsonl (required), one SHAPE per line.
 void addShapesOption(CLI::App& cmd, std::string& shapes);

@@ -1,5 +1,5 @@
 // `testbed render SCENE.json --out FILE.png [--view ...] [--width W --height H] [--device NAME]
-// [--colliders [--depth-mode M]] [--dump-contacts FILE.jsonl]`:
+// [--colliders [--depth-mode M]] [--panel] [--dump-contacts FILE.jsonl]`:
 // one headless frame of a scene with the renderer of the scene's render.mode (fw::render::makeRenderer),
 // written as a PNG; with --colliders the collider wireframes over it (colliders.hpp). Defaults come from the scene's
 // "render" block. Exit 0, or 2 on bad input (the scene's problems are printed).
@@ -28,7 +28,7 @@ struct RenderArgs {
 /// The frame: the renderer's alone, or with the world and its wireframes when asked for.
 fw::render::RenderedImage renderFrame(const RenderArgs& args, const fw::scene::Scene& scene,
                                       const testbed::FrameSettings& frame) {
-  if (args.colliders.colliders || !args.colliders.dumpContacts.empty()) {
+  if (args.colliders.colliders || args.colliders.panel || !args.colliders.dumpContacts.empty()) {
     return testbed::renderWithColliders(scene, frame, args.device, args.colliders);
   }
   return fw::render::renderOffscreen(scene, frame.width, frame.height, fw::render::parseDebugView(frame.view),
@@ -54,7 +54,8 @@ renderer of --mode (default: the scene's render.mode) and writes it as an 8-bit 
 composite and albedo sRGB-encoded for display, the data views (normal, position, depth,
 specular) as their linear values. With --colliders, the scene's colliders (fw::world, stepped
 once) are drawn over it as wireframes, red on the colliders in contact, green elsewhere, against
-the frame's depth as --depth-mode says (docs/debugger.md).)"};
+the frame's depth as --depth-mode says (docs/debugger.md). With --panel, the debugger's panel
+(the collider table, the contacts, the mode, view and light count) is drawn over it too.)"};
 
 }  // namespace
 
@@ -62,5 +63,6 @@ void testbed::addRenderCommand(CLI::App& program, int& exitStatus) {
   const auto [cmd, args] = addCommand(program, kHelp, exitStatus, &runRender);
   addImageOptions(*cmd, args->frame, args->out, "the scene to render");
   addDeviceOptions(*cmd, args->device, "fails the command");
-  addColliderOptions(*cmd, args->colliders, "draw the colliders' wireframes over the frame");
+  addColliderOptions(*cmd, args->colliders, "draw the colliders' wireframes over the frame",
+                     "draw the collider debugger's panel (Dear ImGui) over the frame (docs/debugger.md)");
 }

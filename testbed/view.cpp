@@ -2,8 +2,9 @@
 // the scene in a real GLFW window, drawn every frame through the window's swapchain by the renderer
 // of --mode (default: the scene's render.mode), with an orbit camera around the scene camera's
 // target. M cycles through the built modes, 1-6 pick the view; the title names both. The scene's
-// world steps every frame; C toggles its collider wireframes, X cycles their depth mode
-// (colliders.hpp; --colliders starts with them on, --dump-contacts logs every step).
+// world steps every frame; C toggles its collider wireframes, X cycles their depth mode, F1 shows
+// the debugger's panel (colliders.hpp; --colliders and --panel start with them on, --dump-contacts
+// logs every step).
 //
 // It is the smallest complete BaseProject sample: localInit uploads the scene once (GpuScene) and
 // makes its renderer (makeRenderer), pipelinesAndDescriptorSetsInit rebuilds what depends on the
@@ -46,7 +47,9 @@ const char* const kKeysHelp =
     "keys: arrows or left-drag rotate around the target, scroll zooms, R resets the camera,\n"
     "      1-6 pick the view (composite, albedo, normal, position, depth, specular),\n"
     "      M cycles the render mode (forward, deferred, ...: the built ones), ESC closes,\n"
-    "      C toggles the collider wireframes, X cycles their depth mode (tested, xray, hidden-line)\n";
+    "      C toggles the collider wireframes, X cycles their depth mode (tested, xray, hidden-line),\n"
+    "      F1 shows or hides the debugger's panel (its own keys: P pause, N step, D depth mode,\n"
+    "      B BVH boxes, [ ] BVH depths, M mode, V view; each shown in its label)\n";
 
 class SceneViewer final : public fw::core::BaseProject {
  public:
@@ -78,7 +81,7 @@ class SceneViewer final : public fw::core::BaseProject {
 
   void localInit() override {
     gpuScene_.emplace(context(), scene_);
-    colliders_.init(context(), target(), framesInFlight());
+    colliders_.init(context(), target(), framesInFlight(), windowObject());
     makeRendererFor(mode_, fw::render::parseDebugView(scene_.render.view));
     std::printf("testbed view: %s on %s\n%s", scene_.file.string().c_str(), context().deviceName().c_str(), kKeysHelp);
     std::fflush(stdout);
@@ -109,7 +112,12 @@ class SceneViewer final : public fw::core::BaseProject {
       lastModeSwitch_ = frameCount();
     }
     handleInput(static_cast<float>(deltaTime()));
-    colliders_.step();
+    const testbed::ViewRequests asked = colliders_.step(mode_, renderer_->view());
+    if (asked.mode) makeRendererFor(*asked.mode, renderer_->view());
+    if (asked.view) {
+      renderer_->setView(*asked.view);
+      glfwSetWindowTitle(windowObject()->handle(), title().c_str());
+    }
   }
 
   void updateUniformBuffer(std::uint32_t frameIndex) override {
@@ -119,6 +127,7 @@ class SceneViewer final : public fw::core::BaseProject {
   }
 
   void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
+    colliders_.beginFrame(cmd, frameIndex_, *renderer_);
     renderer_->record(cmd, imageIndex, frameIndex_);
     colliders_.record(cmd, imageIndex, frameIndex_, *renderer_, camera_, target());
   }
@@ -136,7 +145,7 @@ class SceneViewer final : public fw::core::BaseProject {
   [[nodiscard]] std::string title() const {
     std::string t = "testbed view: " + scene_.file.filename().string() + " - " + mode_;
     if (renderer_) t += " - " + std::string(fw::render::debugViewName(renderer_->view()));
-    return t + colliders_.titlePart() + "  [M: mode, 1-6: view, C: colliders, X: depth mode]";
+    return t + colliders_.titlePart() + "  [M: mode, 1-6: view, C: colliders, X: depth mode, F1: panel]";
   }
 
   void makeRendererFor(const std::string& mode, fw::render::DebugView view) {
@@ -170,9 +179,9 @@ class SceneViewer final : public fw::core::BaseProject {
         glfwSetWindowTitle(windowObject()->handle(), title().c_str());
       }
     }
-    if (in.keyPressed(GLFW_KEY_M)) nextMode();
+    if (in.keyPressed(GLFW_KEY_M) && !colliders_.panelShown()) nextMode();  // the panel's own M key otherwise
     if (colliders_.handleInput(in)) glfwSetWindowTitle(windowObject()->handle(), title().c_str());
-    if (in.mouseDown(GLFW_MOUSE_BUTTON_LEFT)) {
+    if (in.mouseDown(GLFW_MOUSE_BUTTON_LEFT) && !colliders_.panelWantsMouse()) {
       const glm::dvec2 d = in.cursorDelta();
       orbit_.rotate(-kDragRate * static_cast<float>(d.x), kDragRate * static_cast<float>(d.y));
     }
@@ -268,5 +277,6 @@ void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1000000000));
   addDeviceOptions(*cmd, args->device, "makes the exit status 1");
-  addColliderOptions(*cmd, args->colliders, "start with the collider wireframes on (the C key toggles them)");
+  addColliderOptions(*cmd, args->colliders, "start with the collider wireframes on (the C key toggles them)",
+                     "start with the debugger's panel shown (the F1 key toggles it)");
 }

@@ -21,7 +21,7 @@ target_include_directories(fw_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDEDIR}/b
 target_link_libraries(fw_imgui_backends PUBLIC PkgConfig::IMGUI Vulkan::Vulkan glfw)
 
 fw_add_module(ui
-  SOURCES src/imgui_layer.cpp src/debug_panel.cpp src/panel_tables.cpp src/panel_rows.cpp
+  SOURCES src/imgui_layer.cpp src/debug_panel.cpp src/panel_tables.cpp src/panel_rows.cpp src/debugger_panel.cpp
   PUBLIC_DEPS fw_core fw_gpu fw_debug fw_world glm::glm
   PRIVATE_DEPS fw_imgui_backends fw_base)
 # ImGui itself is public: a caller may draw its own widgets in the layer's frames, and the tests

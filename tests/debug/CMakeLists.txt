@@ -13,6 +13,6 @@ if(TARGET fw_debug)
   target_link_libraries(debug_gpu_tests PRIVATE fw_debug test_vulkan GTest::gtest_main testbed_warnings)
   add_dependencies(debug_gpu_tests testbed_shaders)
   gtest_discover_tests(debug_gpu_tests
-    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 120
+    PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 TIMEOUT 120
     DISCOVERY_TIMEOUT 60)
 endif()

@@ -4,6 +4,6 @@ if(TARGET fw_gpu AND TARGET fw_core)
   target_link_libraries(gpu_tests PRIVATE fw_gpu fw_core test_vulkan GTest::gtest_main testbed_warnings)
   add_dependencies(gpu_tests testbed_shaders)
   gtest_discover_tests(gpu_tests
-    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}"
+    PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1
     DISCOVERY_TIMEOUT 60)
 endif()

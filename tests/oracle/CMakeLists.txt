@@ -21,7 +21,7 @@ function(oracle_render_tests target)
   target_compile_definitions(${target} PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(${target} testbed_shaders)
   gtest_discover_tests(${target}
-    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 300
+    PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 TIMEOUT 300
                LABELS "render;vulkan;oracle"
     DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -288,3 +289,67 @@ TEST(OverlayRender, HiddenLineDimsExactlyTheOccludedPartsOfTheBoxBehindTheWall) 
 }
 
 }  // namespace
+
+namespace {
+
+/// `testbed render` of the test scene at 800x600 in x-ray, with the panel when `panel`.
+fw::scene::DecodedImage panelFrame(bool panel) {
+  const std::filesystem::path out =
+      std::filesystem::path(testing::TempDir()) / (panel ? "overlay-panel.png" : "overlay-nopanel.png");
+  std::string command = std::string(TESTBED_EXE) + " render " + kScene + " --out " + out.string() +
+                        " --mode deferred --width 800 --height 600 --validation --colliders --depth-mode xray";
+  if (panel) command += " --panel";
+  EXPECT_EQ(std::system((command + " > /dev/null").c_str()), 0) << command;
+  fw::scene::DecodedImage image = fw::scene::decodeImage(out);
+  EXPECT_TRUE(image.failure.empty()) << out << ": " << image.failure;
+  return image;
+}
+
+}  // namespace
+
+// --panel draws Dear ImGui's window over the frame with the wireframes (no validation message):
+// what it changes is one filled rectangle from the top-left corner (ImGui's window, its background
+// nearly opaque), and the wireframes outside it are the frame without the panel, pixel for pixel.
+TEST(OverlayRender, ThePanelIsOneWindowAtTheTopLeftAndLeavesTheRestOfTheFrame) {
+  const fw::scene::DecodedImage without = panelFrame(false), with = panelFrame(true);
+  ASSERT_EQ(with.rgba.size(), without.rgba.size());
+  ASSERT_EQ(with.width, 800u);
+  int x0 = 800, y0 = 600, x1 = -1, y1 = -1;
+  const auto differs = [&](int x, int y) {
+    const std::size_t i = (std::size_t(y) * 800 + std::size_t(x)) * 4;
+    return with.rgba[i] != without.rgba[i] || with.rgba[i + 1] != without.rgba[i + 1] ||
+           with.rgba[i + 2] != without.rgba[i + 2];
+  };
+  for (int y = 0; y < 600; ++y) {
+    for (int x = 0; x < 800; ++x) {
+      if (!differs(x, y)) continue;
+      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    }
+  }
+  ASSERT_GE(x1, 0) << "the panel changed nothing";
+  EXPECT_LT(x0, 80);
+  EXPECT_LT(y0, 80);
+  EXPECT_LT(x1, 799) << "the panel covers the whole width";
+  int inside = 0, changed = 0;
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x, ++inside) changed += differs(x, y) ? 1 : 0;
+  }
+  EXPECT_GT(changed, inside * 95 / 100) << "not one filled window: " << changed << " of " << inside;
+  // The scene's wireframes still show beside it.
+  const fw::scene::DecodedImage bare = [] {
+    const std::filesystem::path out = std::filesystem::path(testing::TempDir()) / "overlay-panel-bare.png";
+    const std::string command = std::string(TESTBED_EXE) + " render " + kScene + " --out " + out.string() +
+                                " --mode deferred --width 800 --height 600 --validation";
+    EXPECT_EQ(std::system((command + " > /dev/null").c_str()), 0) << command;
+    return fw::scene::decodeImage(out);
+  }();
+  int linesOutside = 0;
+  for (int y = 0; y < 600; ++y) {
+    for (int x = 0; x < 800; ++x) {
+      if (x >= x0 && x <= x1 && y >= y0 && y <= y1) continue;
+      const std::size_t i = (std::size_t(y) * 800 + std::size_t(x)) * 4;
+      linesOutside += bare.rgba[i] != with.rgba[i] || bare.rgba[i + 1] != with.rgba[i + 1] ? 1 : 0;
+    }
+  }
+  EXPECT_GT(linesOutside, 200) << "no wireframe left outside the panel";
+}

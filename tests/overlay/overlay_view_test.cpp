@@ -103,4 +103,10 @@ TEST(OverlayView, XvfbEveryModeHiddenLineResizedWithoutValidationMessagesAndTheC
   viewAndReplay("hidden-line", " --resize-every 3");
 }
 
+// The debugger's panel shown too (Dear ImGui's GLFW and Vulkan backends in the window, its pass
+// timers per frame slot), every mode in turn and resized: still no validation message.
+TEST(OverlayView, XvfbEveryModeWithThePanelResizedWithoutValidationMessagesAndTheContactsOfEveryStep) {
+  viewAndReplay("xray", " --panel --resize-every 4");
+}
+
 }  // namespace

@@ -5,7 +5,7 @@ if(TARGET fw_render)
   target_compile_definitions(render_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(render_tests testbed_shaders)
   gtest_discover_tests(render_tests
-    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}"
+    PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1
     DISCOVERY_TIMEOUT 60)
 endif()
 

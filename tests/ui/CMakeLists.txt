@@ -8,7 +8,7 @@ target_include_directories(ui_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/world)
 target_link_libraries(ui_tests PRIVATE fw_ui fw_world fw_scene fw_render test_vulkan GTest::gtest_main
                       testbed_warnings)
 add_dependencies(ui_tests testbed_shaders)
-gtest_discover_tests(ui_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}"
+gtest_discover_tests(ui_tests PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1
                      LABELS "ui;vulkan" TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
 # The window test needs an X server: xvfb-run starts a private one (tests/core/CMakeLists.txt does

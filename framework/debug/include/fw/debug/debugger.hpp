@@ -106,6 +106,10 @@ class Debugger {
   /// Line width in pixels (ColliderLines::setLineWidth; 1 at first).
   void setLineWidth(float pixels) { lines_.setLineWidth(pixels); }
 
+  /// The tree drawn as node boxes (setTree()).
+  [[nodiscard]] TreeShown tree() const { return tree_; }
+  /// The node depths drawn of that tree (setTree()).
+  [[nodiscard]] const DepthRange& treeDepths() const { return treeDepths_; }
   /// The line buffer and its per-collider state (for panels and tests).
   [[nodiscard]] const ColliderShow& show() const { return show_; }
   /// The Overlay render pass (a panel drawn inside it builds its pipelines for it).

@@ -25,6 +25,15 @@ class Renderer;
 /// target image 0 and renderer.depth()). Host writes it makes while recording precede the submit.
 using AfterFrame = std::function<void(VkCommandBuffer cmd, const Renderer& renderer, const core::RenderTarget& target)>;
 
+/// A second pass over renderOffscreen's frame, in two steps.
+struct OverFrame {
+  /// Once the target and the renderer exist, before the frame is recorded: makes what `record`
+  /// needs (it may submit work of its own, e.g. a font upload, which `record` may not).
+  std::function<void(const Renderer& renderer, const core::RenderTarget& target)> prepare;
+  /// Records into the frame's command buffer after the renderer (see AfterFrame).
+  AfterFrame record;
+};
+
 /// A read-back image: the scene's plain 8-bit RGBA image (rows top first) and the device that drew it.
 struct RenderedImage : scene::Image8 {
   std::string device;  ///< the Vulkan device that rendered it (VkPhysicalDeviceProperties::deviceName)
@@ -33,15 +42,15 @@ struct RenderedImage : scene::Image8 {
 /// Renders one frame on `context`'s device into an R8G8B8A8_UNORM offscreen target and reads it back
 /// (composite and albedo sRGB-encoded by the shader, data views linear: shaders/include/lighting.glsl).
 /// `mode` names the renderer (docs/render-modes.md; empty: the scene's render.mode); makeRenderer's
-/// errors for unknown or unbuilt modes pass through. `afterFrame`, if set, records more after the frame.
+/// errors for unknown or unbuilt modes pass through. `over`, if set, prepares and records a pass over the frame.
 [[nodiscard]] RenderedImage renderOffscreen(const core::Context& context, const scene::Scene& scene,
                                             std::uint32_t width, std::uint32_t height, DebugView view,
-                                            std::string_view mode = {}, const AfterFrame& afterFrame = {});
+                                            std::string_view mode = {}, const OverFrame& over = {});
 /// The same on a fresh Context: `deviceName` picks the device (empty: automatic, lavapipe on CI);
 /// validation follows ContextOptions' rules (TESTBED_VALIDATION=1 or `validation`). With validation
 /// on, any validation message makes it throw fw::Error after the frame.
 [[nodiscard]] RenderedImage renderOffscreen(const scene::Scene& scene, std::uint32_t width, std::uint32_t height,
                                             DebugView view, const std::string& deviceName, bool validation = false,
-                                            std::string_view mode = {}, const AfterFrame& afterFrame = {});
+                                            std::string_view mode = {}, const OverFrame& over = {});
 
 }  // namespace fw::render
