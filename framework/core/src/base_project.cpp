@@ -4,24 +4,65 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <utility>
 
 namespace fw::core {
 
-std::optional<RunOptions> parseRunOptions(int argc, const char* const* argv) {
+namespace {
+constexpr std::uint32_t kBenchmarkFrames = 100;  // --benchmark without --frames
+constexpr std::uint32_t kMaxPassMarks = 32;      // PassTimer marks per frame
+}  // namespace
+
+namespace {
+/// CLI11's check that a text option is not empty ("--device ''" is a mistake, not "automatic").
+CLI::Validator nonEmpty(const char* what) {
+  return CLI::Validator([what](const std::string& v) { return v.empty() ? std::string("expects ") + what : ""; }, "");
+}
+}  // namespace
+
+std::optional<RunOptions> parseRunOptions(int argc, const char* const* argv, const RunOptionsHelp& help) {
   RunOptions options;
-  CLI::App app("A sample of the testbed framework: opens a window, or renders offscreen with --offscreen.",
+  CLI::App app(help.description.empty()
+                   ? "A sample of the testbed framework: opens a window, or renders offscreen with --offscreen."
+                   : help.description,
                argc > 0 && argv[0] != nullptr ? argv[0] : "sample");
-  app.add_flag("--offscreen", options.offscreen, "render without a window (offscreen images; CI, lavapipe)");
-  app.add_option("--frames", options.frames, "stop after N frames (default: until the window is closed; offscreen: 1)")
-      ->type_name("N");
-  app.add_option("--out", options.out, "offscreen: keep the last frame for the sample to write as FILE (PNG)")
-      ->type_name("FILE");
+  if (!help.keys.empty()) app.footer("keys:\n" + help.keys);
+  CLI::Option* offscreen =
+      app.add_flag("--offscreen", options.offscreen, "render without a window (offscreen images; CI, lavapipe)");
+  app.add_option("--frames", options.frames,
+                 "stop after N frames (default: until the window is closed; offscreen: 1; --benchmark: 100)")
+      ->type_name("N")
+      ->check(CLI::Range(1u, 1000000000u));
+  app.add_option("--out", options.out, "offscreen: write the last frame to FILE (PNG)")
+      ->type_name("FILE")
+      ->needs(offscreen)
+      ->check(nonEmpty("a file name"));
+  app.add_option("--input", options.input,
+                 "replay the input script FILE (JSON lines, docs/formats.md) instead of the keyboard and mouse")
+      ->type_name("FILE")
+      ->check(CLI::ExistingFile);
+  CLI::Option* mode = app.add_option("--mode", options.mode, "the render mode to start in")->type_name("MODE");
+  if (!help.modes.empty()) mode->check(CLI::IsMember(help.modes));
+  app.add_option("--scene", options.scene, "the scene JSON (default: the sample's own)")
+      ->type_name("FILE")
+      ->check(CLI::ExistingFile);
+  app.add_option("--width", options.width, "frame width in pixels (default: the sample's)")
+      ->type_name("W")
+      ->check(CLI::Range(1u, 16384u));
+  app.add_option("--height", options.height, "frame height in pixels (default: the sample's)")
+      ->type_name("H")
+      ->check(CLI::Range(1u, 16384u));
   app.add_option("--device", options.deviceName, "use the Vulkan device whose name contains NAME (e.g. llvmpipe)")
       ->type_name("NAME")
-      ->check(CLI::Validator(
-          [](const std::string& v) { return v.empty() ? std::string("expects a device name") : std::string(); },
-          "NAME"));
+      ->check(nonEmpty("a device name"));
   app.add_flag("--validation", options.validation, "turn on the Khronos validation layer (also TESTBED_VALIDATION=1)");
+  CLI::Option* benchmark = app.add_flag(
+      "--benchmark", options.benchmark,
+      "time every frame: per-pass GPU times and the CPU frame time as median, p95, p99 (frames wait for the GPU)");
+  app.add_option("--json", options.benchmarkJson, "with --benchmark: also write the report to FILE as JSON")
+      ->type_name("FILE")
+      ->needs(benchmark)
+      ->check(nonEmpty("a file name"));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -30,6 +71,7 @@ std::optional<RunOptions> parseRunOptions(int argc, const char* const* argv) {
   } catch (const CLI::ParseError& e) {
     throw Error(std::string(e.what()) + " (see --help)");
   }
+  if (options.benchmark && options.frames == 0) options.frames = kBenchmarkFrames;
   return options;
 }
 
@@ -62,6 +104,9 @@ void BaseProject::init(const RunOptions& options) {
   if (initialised_) throw Error("BaseProject::init called twice");
   options_ = options;
   setWindowParameters();
+  if (options.width != 0) windowWidth = static_cast<int>(options.width);
+  if (options.height != 0) windowHeight = static_cast<int>(options.height);
+  if (!options.input.empty()) script_ = InputScript::load(options.input);
   if (windowWidth <= 0 || windowHeight <= 0)
     throw Error("setWindowParameters: windowWidth and windowHeight must be positive");
 
@@ -85,6 +130,7 @@ void BaseProject::init(const RunOptions& options) {
     target_ = std::make_unique<WindowTarget>(*context_, *window_);
   }
   frameLoop_ = std::make_unique<FrameLoop>(*context_, *target_);
+  if (options.benchmark) passTimer_ = std::make_unique<PassTimer>(*context_, kMaxPassMarks);
   generation_ = target_->generation();
   start_ = lastFrame_ = std::chrono::steady_clock::now();
   initialised_ = true;
@@ -96,9 +142,11 @@ void BaseProject::init(const RunOptions& options) {
 
 bool BaseProject::drawFrame() {
   if (!initialised_) throw Error("BaseProject::drawFrame before init");
-  if (window_) window_->pollInput();
   const auto now = std::chrono::steady_clock::now();
-  deltaTime_ = framesDrawn_ == 0 ? 0.0 : std::chrono::duration<double>(now - lastFrame_).count();
+  if (window_) window_->pollInput();  // also with a script: the window still closes and resizes
+  if (script_) script_->apply(framesDrawn_, scriptedInput_);
+  const double wall = std::chrono::duration<double>(now - lastFrame_).count();
+  deltaTime_ = framesDrawn_ == 0 ? 0.0 : (fixedTimeStep() ? kFixedFrameSeconds : wall);
   lastFrame_ = now;
   onFrame();
   std::optional<Frame> frame = frameLoop_->beginFrame();
@@ -116,9 +164,20 @@ bool BaseProject::drawFrame() {
   if (!frame) return false;
 
   updateUniformBuffer(frame->frameIndex);
+  if (passTimer_) passTimer_->begin(frame->cmd);
   populateCommandBuffer(frame->cmd, frame->imageIndex);
   frameLoop_->endFrame(*frame);
   lastImage_ = frame->imageIndex;
+  if (passTimer_) {
+    // Note: the timestamps are read once the frame has finished, so benchmark frames do not overlap.
+    frameLoop_->waitIdle();
+    std::vector<PassTime> passes = passTimer_->read();
+    if (framesDrawn_ > 0) {  // frame 0 is a warm-up (first use of every pipeline)
+      benchmarkCpuMs_.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count());
+      benchmarkPasses_.push_back(std::move(passes));
+    }
+  }
   ++framesDrawn_;
   return true;
 }
@@ -134,7 +193,17 @@ void BaseProject::cleanup() {
 
 const InputState& BaseProject::input() const {
   static const InputState idle;  // offscreen: nothing is ever pressed
+  if (script_) return scriptedInput_;
   return window_ ? window_->input() : idle;
+}
+
+BenchmarkReport BaseProject::benchmarkReport() const {
+  if (!context_) throw Error("BaseProject::benchmarkReport before init");
+  BenchmarkReport report =
+      makeBenchmarkReport(context_->deviceName(), static_cast<std::uint32_t>(windowWidth),
+                          static_cast<std::uint32_t>(windowHeight), benchmarkCpuMs_, benchmarkPasses_);
+  report.settings = reportSettings();
+  return report;
 }
 
 bool BaseProject::shouldClose() const { return window_ != nullptr && window_->shouldClose(); }
@@ -145,6 +214,7 @@ float BaseProject::aspectRatio() const {
 }
 
 double BaseProject::time() const {
+  if (fixedTimeStep()) return static_cast<double>(framesDrawn_) * kFixedFrameSeconds;
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 

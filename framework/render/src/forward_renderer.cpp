@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 
 #include "fw/render/frame_uniforms.hpp"
 
@@ -33,14 +34,26 @@ ForwardRenderer::ForwardRenderer(const core::Context& context, const GpuScene& s
           context, pass_,
           scene.pipelineDesc("forward/forward.vert", "forward/forward.frag", frameLayout_, VK_FRONT_FACE_CLOCKWISE)),
       frameSets_(context, frameLayout_, framesInFlight),
-      lightBytes_(packLights(scene.scene().lights)) {
+      lights_(scene.scene().lights),
+      lightCapacity_(lights_.points.size()),
+      lightBytes_(packLights(lights_)) {
   pass_.prepare(target_);
 }
 
 void ForwardRenderer::update(std::uint32_t frameIndex, const scene::Camera& cam) {
-  uniforms_ = frameUniforms<FrameUniforms>(scene_, target_, cam, scene_.scene().lights);
+  uniforms_ = frameUniforms<FrameUniforms>(scene_, target_, cam, lights_);
   frameSets_.update(frameIndex, 0, std::as_bytes(std::span(&uniforms_, 1)));
   frameSets_.update(frameIndex, kLightsBinding, lightBytes_);
+}
+
+void ForwardRenderer::setLights(const scene::Lights& lights) {
+  if (lights.points.size() > lightCapacity_) {
+    throw Error("ForwardRenderer::setLights: " + std::to_string(lights.points.size()) +
+                " lights, but its light buffers hold " + std::to_string(lightCapacity_) +
+                " (the scene's count when it was built): make a new renderer for more");
+  }
+  lights_ = lights;
+  lightBytes_ = packLights(lights_);
 }
 
 void ForwardRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std::uint32_t frameIndex) {

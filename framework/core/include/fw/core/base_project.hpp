@@ -13,7 +13,7 @@
 //     void updateUniformBuffer(std::uint32_t frameIndex) override { ... }
 //   };
 //   int main(int argc, char** argv) {
-//     auto options = fw::core::parseRunOptions(argc, argv);   // --offscreen --frames N --out --device --validation
+//     auto options = fw::core::parseRunOptions(argc, argv);   // the flags of docs/samples.md
 //     if (!options) return 0;                                 // --help was printed
 //     MySample app; app.run(*options);                        // never copy run(): use onFrame()
 //   }
@@ -35,32 +35,53 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec4.hpp>
 
+#include "fw/core/benchmark_report.hpp"
 #include "fw/core/context.hpp"
 #include "fw/core/frame_loop.hpp"
+#include "fw/core/input_script.hpp"
 #include "fw/core/offscreen_target.hpp"
 #include "fw/core/render_target.hpp"
 #include "fw/core/window_target.hpp"
 
 namespace fw::core {
 
-/// How a sample runs; parseRunOptions fills it from the command line.
+/// How a sample runs; parseRunOptions fills it from the command line (docs/samples.md "Flags").
 struct RunOptions {
   bool offscreen = false;    ///< render into offscreen images, no window (CI, lavapipe)
-  std::uint32_t frames = 0;  ///< frames to render; 0 = until the window is closed (offscreen: 1)
+  std::uint32_t frames = 0;  ///< frames to render; 0 = until the window is closed (offscreen: 1, benchmark: 100)
   std::string deviceName;    ///< substring of the Vulkan device name; empty = automatic choice
   bool validation = false;   ///< turn on the Khronos validation layer (also TESTBED_VALIDATION=1)
   /// Offscreen: keep the last frame for the sample to write there (lastFrame()); empty = none.
   std::filesystem::path out;
+  /// Replay this input script (InputScript, docs/formats.md) instead of the window's input; empty = none.
+  std::filesystem::path input;
+  std::string mode;             ///< the render mode to start in (docs/render-modes.md); empty = the sample's
+  std::filesystem::path scene;  ///< the scene JSON; empty = the sample's own
+  std::uint32_t width = 0;      ///< frame width in pixels; 0 = the sample's windowWidth
+  std::uint32_t height = 0;     ///< frame height in pixels; 0 = the sample's windowHeight
+  /// Time every frame (PassTimer per pass, CPU frame time) for benchmarkReport(); frames wait for the GPU.
+  bool benchmark = false;
+  std::filesystem::path benchmarkJson;  ///< with benchmark: also write the report there as JSON; empty = none
 };
 
-/// Parses `--offscreen`, `--frames N`, `--out FILE`, `--device NAME`, `--validation`, `--help`
+/// What a sample's --help says besides the flags.
+struct RunOptionsHelp {
+  std::string description;         ///< what the sample teaches (first paragraph of --help)
+  std::string keys;                ///< its keys, one per line (printed after the flags)
+  std::vector<std::string> modes;  ///< the values --mode accepts; empty = any
+};
+
+/// Parses `--offscreen`, `--frames N`, `--out FILE`, `--input FILE`, `--mode M`, `--scene FILE`,
+/// `--width W`, `--height H`, `--device NAME`, `--validation`, `--benchmark`, `--json FILE`, `--help`
 /// with CLI11. Returns nullopt after printing the help for --help; throws fw::Error naming the flag
-/// on an unknown option or a bad value.
-[[nodiscard]] std::optional<RunOptions> parseRunOptions(int argc, const char* const* argv);
+/// on an unknown option or a bad value (--out without --offscreen, --json without --benchmark).
+[[nodiscard]] std::optional<RunOptions> parseRunOptions(int argc, const char* const* argv,
+                                                        const RunOptionsHelp& help = {});
 
 class BaseProject {
  public:
@@ -97,18 +118,32 @@ class BaseProject {
   [[nodiscard]] VkExtent2D extent() const { return target_->extent(); }
   /// width / height of the target (for projection matrices).
   [[nodiscard]] float aspectRatio() const;
-  /// Seconds since init().
+  /// Seconds since init(); with a fixed time step, frameCount() * kFixedFrameSeconds instead.
   [[nodiscard]] double time() const;
-  /// Seconds between the last two frames (0 on the first).
+  /// Seconds between the last two frames (0 on the first); kFixedFrameSeconds with a fixed time step.
   [[nodiscard]] double deltaTime() const { return deltaTime_; }
+  /// The frame length of a fixed time step (offscreen or scripted runs).
+  static constexpr double kFixedFrameSeconds = 1.0 / 60.0;
+  /// True when time comes from the frame index, not the wall clock: offscreen or with an input
+  /// script, so that two runs of the same script draw the same frames.
+  [[nodiscard]] bool fixedTimeStep() const { return options_.offscreen || script_.has_value(); }
   /// Frames rendered so far.
   [[nodiscard]] std::uint64_t frameCount() const { return framesDrawn_; }
   /// Frames in flight (size of per-frame resources such as uniform buffers).
   [[nodiscard]] std::uint32_t framesInFlight() const { return frameLoop_->framesInFlight(); }
   /// The options init() was given.
   [[nodiscard]] const RunOptions& runOptions() const { return options_; }
-  /// Keyboard, mouse and scroll of this frame (all idle offscreen).
+  /// Keyboard, mouse and scroll of this frame: the input script's with --input, else the window's
+  /// (all idle offscreen).
   [[nodiscard]] const InputState& input() const;
+  /// With RunOptions::benchmark: the timer to hand to the renderers (Renderer::setPassTimer); BaseProject
+  /// begins it before populateCommandBuffer and reads it after each frame. nullptr otherwise.
+  [[nodiscard]] PassTimer* passTimer() const { return passTimer_.get(); }
+  /// With RunOptions::benchmark, after run(): the timed frames' report (the first frame is a warm-up),
+  /// with reportSettings() as its settings.
+  [[nodiscard]] BenchmarkReport benchmarkReport() const;
+  /// What the sample adds to its benchmark report (e.g. {"mode", "deferred-tiled"}, {"lights", "64"}).
+  [[nodiscard]] virtual std::vector<std::pair<std::string, std::string>> reportSettings() const { return {}; }
   /// After run() offscreen with RunOptions::out set: the last frame as RGBA8 rows, top row first
   /// (empty otherwise). The sample writes it (e.g. fw::scene::writePng(options.out, ...)).
   [[nodiscard]] const std::vector<std::uint8_t>& lastFrame() const { return lastPixels_; }
@@ -158,6 +193,11 @@ class BaseProject {
   std::chrono::steady_clock::time_point start_{};
   std::chrono::steady_clock::time_point lastFrame_{};
   double deltaTime_ = 0.0;
+  std::optional<InputScript> script_;  // --input
+  InputState scriptedInput_;           // what the script says this frame
+  std::unique_ptr<PassTimer> passTimer_;
+  std::vector<double> benchmarkCpuMs_;                  // per timed frame
+  std::vector<std::vector<PassTime>> benchmarkPasses_;  // per timed frame
 };
 
 }  // namespace fw::core

@@ -57,6 +57,7 @@ class InputState {
 
  private:
   friend class Window;
+  friend class InputScript;  // replays a script's frames in place of the window's events
   static constexpr int kKeys = GLFW_KEY_LAST + 1;
   static constexpr int kButtons = GLFW_MOUSE_BUTTON_LAST + 1;
   [[nodiscard]] static bool valid(int key) { return key >= 0 && key < kKeys; }

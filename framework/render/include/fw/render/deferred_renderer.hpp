@@ -59,7 +59,7 @@ class DeferredRenderer final : public Renderer {
   [[nodiscard]] const core::Image& depth() const override { return gbuffer_.attachment(kDepth); }
 
   /// Replaces the lights (any count); a frame slot's buffer grows at its next update() if needed.
-  void setLights(const scene::Lights& lights) { frame_.setLights(lights); }
+  void setLights(const scene::Lights& lights) override { frame_.setLights(lights); }
   /// The G-buffer pass (attachment(kPosition) ... attachment(kDepth) after a record()).
   [[nodiscard]] const gpu::RenderPass& gbufferPass() const { return gbuffer_; }
   /// Bytes of frame slot `frameIndex`'s light buffer (header + lights).

@@ -61,6 +61,8 @@ class ForwardRenderer final : public Renderer {
   void setView(DebugView view) override { view_ = view; }
   [[nodiscard]] DebugView view() const override { return view_; }
   [[nodiscard]] std::string_view mode() const override { return "forward"; }
+  /// Replaces the lights; at most as many as the scene had when the renderer was built (fw::Error otherwise).
+  void setLights(const scene::Lights& lights) override;
   [[nodiscard]] const core::Image& depth() const override { return pass_.attachment(kDepthAttachment); }
 
   [[nodiscard]] const gpu::RenderPass& renderPass() const { return pass_; }      ///< its pass
@@ -79,7 +81,9 @@ class ForwardRenderer final : public Renderer {
   gpu::Pipeline pipeline_;
   gpu::Pipeline mirroredPipeline_;  // the same with VK_FRONT_FACE_CLOCKWISE
   gpu::DescriptorSet frameSets_;
-  std::vector<std::byte> lightBytes_;  // packed once; rewritten per frame without allocating
+  scene::Lights lights_;               // the scene's, until setLights()
+  std::size_t lightCapacity_;          // lights the frame sets' buffers hold
+  std::vector<std::byte> lightBytes_;  // packed at construction and by setLights(); written per frame
   FrameUniforms uniforms_;
 };
 

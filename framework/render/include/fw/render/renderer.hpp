@@ -46,6 +46,10 @@ class Renderer {
   virtual void setView(DebugView view) = 0;
   /// The current view.
   [[nodiscard]] virtual DebugView view() const = 0;
+  /// Replaces the lights that later update() calls write (moving lights: every frame, no pipeline is
+  /// rebuilt). The deferred modes take any count; forward at most the scene's count it was built for
+  /// (more: fw::Error; make a new renderer over a scene with that many).
+  virtual void setLights(const scene::Lights& lights) = 0;
   /// The mode's name (docs/render-modes.md): "forward", "deferred", ...
   [[nodiscard]] virtual std::string_view mode() const = 0;
   /// The depth of the last recorded frame, D32 in DEPTH_STENCIL_ATTACHMENT_OPTIMAL (valid after

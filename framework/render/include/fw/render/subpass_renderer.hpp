@@ -45,7 +45,7 @@ class SubpassRenderer final : public Renderer {
   [[nodiscard]] DebugView view() const override { return view_; }
 
   /// Replaces the lights (any count); a frame slot's buffer grows at its next update() if needed.
-  void setLights(const scene::Lights& lights) { frame_.setLights(lights); }
+  void setLights(const scene::Lights& lights) override { frame_.setLights(lights); }
   /// The render pass (attachment(kPosition) ... attachment(kDepth) hold the G-buffer after a record()).
   [[nodiscard]] const gpu::RenderPass& renderPass() const { return pass_; }
 
