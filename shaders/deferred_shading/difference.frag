@@ -1,7 +1,8 @@
 #version 450
 // The "difference from forward" view of examples/deferred_shading (difference_heat_map.hpp): per
 // pixel the largest R, G, B difference of two 8-bit frames, in steps, as check-render's heat map
-// (black 0, dark blue within 2 steps, yellow to red from 3 to 32 steps and more), with a legend
+// (black 0, dark blue within 2 steps, yellow to red from 3 to 32 steps and more: green
+// 255 (32 - d) / 30 rounded half up), with a legend
 // strip of the scale along the bottom.
 #extension GL_GOOGLE_include_directive : require
 #include "lighting.glsl"
@@ -22,8 +23,9 @@ const float kLegendSteps = 40.0;  // DifferenceHeatMap::kLegendSteps
 vec3 heat(float steps) {
   if (steps <= 0.0) return vec3(0.0);
   if (steps <= kTolerance) return vec3(0.0, 0.0, 110.0 / 255.0);
-  float t = clamp((steps - kTolerance) / (kRed - kTolerance), 0.0, 1.0);
-  return vec3(1.0, round(255.0 * (1.0 - t)) / 255.0, 0.0);
+  // 255 (32 - d) / 30 = 8.5 (32 - d): exact in float, so rounding half up is exact too.
+  float green = floor(8.5 * max(kRed - steps, 0.0) + 0.5);
+  return vec3(1.0, green / 255.0, 0.0);
 }
 
 void main() {

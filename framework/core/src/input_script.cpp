@@ -80,7 +80,7 @@ std::optional<InputEvent::Action> readAction(fw::json::Reader& reader, const Jso
   const std::optional<std::string> name = reader.string(obj, "action", root, true);
   if (!name) return std::nullopt;
   const auto action = lookup(kActions, *name);
-  if (!action) reader.expected(root / "action", namesOf(kActions), &obj["action"]);
+  if (!action) reader.problem(root / "action", "expected " + namesOf(kActions) + ", got \"" + *name + "\"");
   return action;
 }
 
@@ -110,7 +110,7 @@ std::optional<InputEvent> readEvent(fw::json::Reader& reader, const Json& obj) {
       if (code)
         event.code = *code;
       else
-        reader.expected(root / "key", "a key name (" + keyNames() + ")", &obj["key"]);
+        reader.problem(root / "key", "expected a key name (" + keyNames() + "), got \"" + *name + "\"");
     }
     if (const auto action = readAction(reader, obj, root)) event.action = *action;
   } else if (obj.contains("button")) {
@@ -120,11 +120,12 @@ std::optional<InputEvent> readEvent(fw::json::Reader& reader, const Json& obj) {
       if (code)
         event.code = *code;
       else
-        reader.expected(root / "button", namesOf(kButtons), &obj["button"]);
+        reader.problem(root / "button", "expected " + namesOf(kButtons) + ", got \"" + *name + "\"");
     }
     if (const auto action = readAction(reader, obj, root)) {
       event.action = *action;
-      if (*action == InputEvent::Action::Tap) reader.expected(root / "action", "press|release", &obj["action"]);
+      if (*action == InputEvent::Action::Tap)
+        reader.problem(root / "action", "expected press|release (a button is held or not), got \"tap\"");
     }
   } else if (obj.contains("mouse")) {
     event.kind = InputEvent::Kind::Mouse;

@@ -1,0 +1,41 @@
+# tests/samples: the samples of examples/ offscreen with the validation layer (their main.cpp built
+# into the test program without its main(), so a test drives frames and edits files between them),
+# the input script and the benchmark report, and each sample's program for 60 frames in a window
+# under a private X server (xvfb-run).
+if(TARGET fw_sample AND TARGET test_image_check)
+  add_executable(samples_tests input_script_test.cpp benchmark_report_test.cpp deferred_shading_test.cpp
+                               difference_heat_map_test.cpp scene_integration_test.cpp)
+  target_include_directories(samples_tests PRIVATE ${CMAKE_SOURCE_DIR}/examples)
+  target_link_libraries(samples_tests PRIVATE deferred_shading_parts fw_sample fw_render fw_scene fw_core
+                        test_image_check test_vulkan GTest::gtest_main testbed_warnings)
+  target_compile_definitions(samples_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  set_source_files_properties(deferred_shading_test.cpp PROPERTIES
+                              COMPILE_DEFINITIONS SAMPLE_DIR="${CMAKE_SOURCE_DIR}/examples/deferred_shading")
+  set_source_files_properties(scene_integration_test.cpp PROPERTIES
+                              COMPILE_DEFINITIONS SAMPLE_DIR="${CMAKE_SOURCE_DIR}/examples/scene_integration")
+  add_dependencies(samples_tests testbed_shaders)
+  gtest_discover_tests(samples_tests
+    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" LABELS "samples;vulkan"
+    TIMEOUT 180 DISCOVERY_TIMEOUT 60)
+endif()
+
+# Each sample's own program: 60 frames offscreen, and 60 in a small window under Xvfb, validation on
+# (the program exits 1 on any validation message, 2 on any other failure).
+foreach(sample deferred_shading scene_integration)
+  if(TARGET ${sample})
+    add_test(NAME Samples.${sample}.SixtyFramesOffscreenWithoutValidationMessages
+             COMMAND $<TARGET_FILE:${sample}> --offscreen --frames 60 --validation --width 160 --height 90)
+    set_tests_properties(Samples.${sample}.SixtyFramesOffscreenWithoutValidationMessages PROPERTIES
+      ENVIRONMENT "TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 120 LABELS "samples;vulkan")
+    find_program(XVFB_RUN xvfb-run)
+    if(XVFB_RUN)
+      add_test(NAME Samples.${sample}.XvfbSixtyFramesInAWindowWithoutValidationMessages
+               COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
+                       $<TARGET_FILE:${sample}> --frames 60 --validation --width 160 --height 90)
+      # RESOURCE_LOCK: two xvfb-run -a started at once can pick the same display number.
+      set_tests_properties(Samples.${sample}.XvfbSixtyFramesInAWindowWithoutValidationMessages PROPERTIES
+        ENVIRONMENT "TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 120 LABELS "samples;vulkan;window"
+        RESOURCE_LOCK xvfb)
+    endif()
+  endif()
+endforeach()

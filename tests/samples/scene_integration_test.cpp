@@ -1,0 +1,103 @@
+// examples/scene_integration driven in this program (its main.cpp compiled without main()): the
+// test edits the scene file between frames, breaking it and then repairing it. The sample must keep
+// drawing, report scene-check's message while the file is broken, and end on the repaired scene,
+// as fw::render::renderOffscreen draws that scene.
+#define FW_SAMPLE_NO_MAIN
+#include "scene_integration/main.cpp"  // the sample's class, without its main()
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "fw/render/offscreen.hpp"
+#include "image_check.hpp"
+
+namespace {
+
+constexpr std::uint32_t kWidth = 128, kHeight = 72;
+constexpr std::uint64_t kBreakAt = 4, kRepairAt = 9, kFrames = 13;
+
+std::string readText(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+/// The sample's scene with its asset paths made absolute, so that a copy anywhere loads.
+std::string sampleScene() {
+  const std::string assets = std::string(TESTBED_SOURCE_DIR) + "/scenes/assets/";
+  std::string text = readText(std::filesystem::path(SAMPLE_DIR) / "scene.json");
+  for (std::size_t at = text.find("../../scenes/assets/"); at != std::string::npos;
+       at = text.find("../../scenes/assets/", at))
+    text.replace(at, 20, assets);
+  return text;
+}
+
+const std::string kSphere = "\"translate\": [0, 0, 0]";
+
+/// The sample with the test's edits: the file broken before frame kBreakAt, repaired before kRepairAt.
+class EditedSceneIntegration final : public scene_integration::SceneIntegration {
+ public:
+  std::vector<std::string> messagesWhileBroken;  ///< messages() just before the repair
+  std::uint64_t framesWhileBroken = 0;           ///< frames drawn while the file was broken
+
+ protected:
+  void onFrame() override {
+    if (frameCount() == kBreakAt)
+      std::ofstream(sceneFile()) << replaced(sampleScene(), kSphere, "\"translate\": [0, \"up\", 0]");
+    if (frameCount() == kRepairAt) {
+      messagesWhileBroken = messages();
+      std::ofstream(sceneFile()) << replaced(sampleScene(), kSphere, "\"translate\": [0.8, 0.6, 0]");
+    }
+    SceneIntegration::onFrame();
+    if (frameCount() >= kBreakAt && frameCount() < kRepairAt) ++framesWhileBroken;
+  }
+};
+
+TEST(SceneIntegrationSample, ABrokenEditKeepsTheSampleRunningAndTheRepairIsDrawn) {
+  const std::filesystem::path file = std::filesystem::current_path() / "scene_integration_edit.json";
+  std::ofstream(file) << sampleScene();
+  fw::core::RunOptions options;
+  options.offscreen = true;
+  options.validation = true;
+  options.frames = kFrames;
+  options.width = kWidth;
+  options.height = kHeight;
+  options.scene = file;
+  options.out = "unused.png";  // keep the last frame
+  EditedSceneIntegration app;
+  app.run(options);
+
+  EXPECT_EQ(app.frameCount(), kFrames) << "the sample kept drawing";
+  EXPECT_EQ(app.framesWhileBroken, kRepairAt - kBreakAt);
+  ASSERT_EQ(app.messagesWhileBroken.size(), 1u);
+  EXPECT_EQ(
+      app.messagesWhileBroken[0],
+      file.string() + ": /instances/0/elements/2/translate/1: expected a finite number with |x| <= 1e6, got a string");
+  EXPECT_TRUE(app.messages().empty()) << "the repaired file loads";
+  EXPECT_EQ(app.reloads(), 1u) << "the broken edit replaced nothing";
+  EXPECT_EQ(app.context().validationMessageCount(), 0u);
+
+  const fw::scene::Scene repaired =
+      fw::scene::loadSceneFromText(replaced(sampleScene(), kSphere, "\"translate\": [0.8, 0.6, 0]"), file);
+  const fw::scene::Scene original = fw::scene::loadSceneFromText(sampleScene(), file);
+  const auto draw = [&](const fw::scene::Scene& s) {
+    const fw::render::RenderedImage image =
+        fw::render::renderOffscreen(app.context(), s, kWidth, kHeight, fw::render::DebugView::Composite);
+    return test_images::image(image.width, image.height, image.rgba);
+  };
+  const fw::scene::Image8 last = test_images::image(kWidth, kHeight, app.lastFrame());
+  EXPECT_TRUE(test_images::imagesEqual(last, draw(repaired), "repaired"));
+  EXPECT_NE(last.rgba, draw(original).rgba) << "the repair moved the sphere";
+}
+
+}  // namespace
