@@ -62,6 +62,6 @@ using AddCommand = void(CLI::App& program, int& exitStatus);
 /// One per subcommand, in the file named after it (addRandomScenesCommand: random_scenes.cpp).
 AddCommand addBenchLightsCommand, addBvhCheckCommand, addCheckRenderCommand, addCollideCommand, addMakeAssetsCommand,
     addPairsCommand, addRandomScenesCommand, addRaycastCommand, addReferenceCommand, addRenderCommand,
-    addSceneCheckCommand, addViewCommand;
+    addSamplesCommand, addSceneCheckCommand, addViewCommand;
 
 }  // namespace testbed

@@ -39,3 +39,14 @@ foreach(sample deferred_shading scene_integration)
     endif()
   endif()
 endforeach()
+
+# The flags every sample shares and `testbed samples` (command_line.cmake says what is checked).
+foreach(sample deferred_shading scene_integration)
+  if(TARGET ${sample} AND TARGET testbed)
+    add_test(NAME Samples.${sample}.CommandLineContract
+             COMMAND ${CMAKE_COMMAND} -DSAMPLE=$<TARGET_FILE:${sample}> -DTESTBED=$<TARGET_FILE:testbed>
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/command_line_${sample} -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line.cmake)
+    set_tests_properties(Samples.${sample}.CommandLineContract PROPERTIES
+      ENVIRONMENT "TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 120 LABELS "samples")
+  endif()
+endforeach()
