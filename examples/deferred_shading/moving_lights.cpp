@@ -34,7 +34,7 @@ std::vector<fw::scene::PointLight> movingLights(std::uint32_t count, std::uint64
   const glm::dvec3 centre = 0.5 * (lo + hi);
   const double rx = std::max(0.5 * (hi.x - lo.x), 0.5), rz = std::max(0.5 * (hi.z - lo.z), 0.5);
   const double spacing = std::sqrt(kPi * rx * rz / std::max<double>(count, 1.0));
-  const double radius = std::clamp(2.0 * spacing, 0.35, 6.0);
+  const double radius = std::clamp(1.5 * spacing, 0.35, 6.0);
   const double seconds = static_cast<double>(frame) / kFramesPerSecond;
   std::vector<fw::scene::PointLight> lights(count);
   for (std::uint32_t i = 0; i < count; ++i) {

@@ -16,8 +16,8 @@ inline constexpr double kFramesPerSecond = 60.0;     ///< frame index -> seconds
 
 /// The `count` point lights of frame `frame`: spread over the XZ extent of `area` (a golden-angle
 /// spiral: even cover for any count), each circling the area's centre at its own speed and height.
-/// Their radius shrinks with the count (about two light spacings), so the lit picture stays similar
-/// from 64 to 65,536 lights while each light reaches fewer pixels.
+/// Their radius shrinks with the count (one and a half light spacings, about 7 lights per lit pixel), so the lit
+/// picture stays similar from 64 to 65,536 lights while each light reaches fewer pixels.
 [[nodiscard]] std::vector<fw::scene::PointLight> movingLights(std::uint32_t count, std::uint64_t frame,
                                                               const fw::scene::Bounds& area);
 
