@@ -13,6 +13,7 @@
 #include <string>
 
 #include "image_check.hpp"
+#include "offscreen_run.hpp"
 #include "oracle/cpu_shading/compare.hpp"
 #include "oracle/cpu_shading/reference.hpp"
 
@@ -24,13 +25,7 @@ using deferred_shading::DeferredShading;
 constexpr std::uint32_t kWidth = 160, kHeight = 90;
 
 fw::core::RunOptions offscreen(std::uint32_t frames, std::string mode = {}, std::filesystem::path input = {}) {
-  fw::core::RunOptions o;
-  o.offscreen = true;
-  o.validation = true;
-  o.frames = frames;
-  o.width = kWidth;
-  o.height = kHeight;
-  o.out = "unused.png";  // keep the last frame (lastFrame()); the test writes nothing there
+  fw::core::RunOptions o = sample_tests::offscreenRun(frames, kWidth, kHeight);
   o.mode = std::move(mode);
   o.input = std::move(input);
   return o;

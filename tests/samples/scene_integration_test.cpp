@@ -13,6 +13,7 @@
 
 #include "fw/render/offscreen.hpp"
 #include "image_check.hpp"
+#include "offscreen_run.hpp"
 
 namespace {
 
@@ -66,14 +67,8 @@ class EditedSceneIntegration final : public scene_integration::SceneIntegration 
 TEST(SceneIntegrationSample, ABrokenEditKeepsTheSampleRunningAndTheRepairIsDrawn) {
   const std::filesystem::path file = std::filesystem::current_path() / "scene_integration_edit.json";
   std::ofstream(file) << sampleScene();
-  fw::core::RunOptions options;
-  options.offscreen = true;
-  options.validation = true;
-  options.frames = kFrames;
-  options.width = kWidth;
-  options.height = kHeight;
+  fw::core::RunOptions options = sample_tests::offscreenRun(kFrames, kWidth, kHeight);
   options.scene = file;
-  options.out = "unused.png";  // keep the last frame
   EditedSceneIntegration app;
   app.run(options);
 
