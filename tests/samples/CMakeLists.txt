@@ -3,7 +3,8 @@
 # the input script and the benchmark report, and each sample's program for 60 frames in a window
 # under a private X server (xvfb-run).
 if(TARGET fw_sample AND TARGET test_image_check)
-  add_executable(samples_tests input_script_test.cpp benchmark_report_test.cpp deferred_shading_test.cpp
+  add_executable(samples_tests input_script_test.cpp benchmark_report_test.cpp base_project_replay_test.cpp
+                               deferred_shading_test.cpp
                                difference_heat_map_test.cpp scene_integration_test.cpp)
   target_include_directories(samples_tests PRIVATE ${CMAKE_SOURCE_DIR}/examples)
   target_link_libraries(samples_tests PRIVATE deferred_shading_parts fw_sample fw_render fw_scene fw_core
