@@ -22,6 +22,10 @@ endif()
 
 # Each sample's own program: 60 frames offscreen, and 60 in a small window under Xvfb, validation on
 # (the program exits 1 on any validation message, 2 on any other failure).
+# deferred_shading in the window also goes through every view, the difference view, every mode and
+# a light-count change (every_view.jsonl), so the heat map is drawn into swapchain images too.
+set(window_script_deferred_shading --input ${CMAKE_CURRENT_SOURCE_DIR}/every_view.jsonl)
+set(window_script_scene_integration)
 foreach(sample deferred_shading scene_integration)
   if(TARGET ${sample})
     add_test(NAME Samples.${sample}.SixtyFramesOffscreenWithoutValidationMessages
@@ -32,7 +36,8 @@ foreach(sample deferred_shading scene_integration)
     if(XVFB_RUN)
       add_test(NAME Samples.${sample}.XvfbSixtyFramesInAWindowWithoutValidationMessages
                COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
-                       $<TARGET_FILE:${sample}> --frames 60 --validation --width 160 --height 90)
+                       $<TARGET_FILE:${sample}> --frames 60 --validation --width 160 --height 90
+                       ${window_script_${sample}})
       # RESOURCE_LOCK: two xvfb-run -a started at once can pick the same display number.
       set_tests_properties(Samples.${sample}.XvfbSixtyFramesInAWindowWithoutValidationMessages PROPERTIES
         ENVIRONMENT "TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 120 LABELS "samples;vulkan;window"

@@ -41,14 +41,12 @@ fw::scene::Image8 lastImage(const DeferredShading& app) {
   return test_images::image(app.extent().width, app.extent().height, app.lastFrame());
 }
 
-// Every view, the difference view and every mode in turn, and the light count up and down.
+// Every view, the difference view and every mode in turn, and the light count up and down (the
+// script the window test replays too).
 TEST(DeferredShadingSample, SixtyFramesThroughEveryViewAndModeWithoutValidationMessages) {
-  std::string script;
-  const char* keys[] = {"2", "3", "4", "5", "6", "7", "1", "M", "7", "M", "EQUAL", "M", "MINUS", "M", "1"};
-  for (std::size_t i = 0; i < std::size(keys); ++i)
-    script += "{\"frame\": " + std::to_string(3 + 4 * i) + ", \"key\": \"" + keys[i] + "\", \"action\": \"tap\"}\n";
+  const std::filesystem::path script = std::filesystem::path(TESTBED_SOURCE_DIR) / "tests/samples/every_view.jsonl";
   DeferredShading app;
-  app.run(offscreen(60, "forward", writeScript("every_view.jsonl", script)));
+  app.run(offscreen(60, "forward", script));
   EXPECT_EQ(app.frameCount(), 60u);
   EXPECT_EQ(app.mode(), "deferred-tiled") << "M four times from forward";
   EXPECT_EQ(app.lightCount(), deferred_shading::kDefaultLights);
