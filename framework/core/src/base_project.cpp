@@ -40,12 +40,12 @@ std::optional<RunOptions> parseRunOptions(int argc, const char* const* argv, con
   app.add_option("--input", options.input,
                  "replay the input script FILE (JSON lines, docs/formats.md) instead of the keyboard and mouse")
       ->type_name("FILE")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile.description(""));
   CLI::Option* mode = app.add_option("--mode", options.mode, "the render mode to start in")->type_name("MODE");
   if (!help.modes.empty()) mode->check(CLI::IsMember(help.modes));
   app.add_option("--scene", options.scene, "the scene JSON (default: the sample's own)")
       ->type_name("FILE")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile.description(""));
   app.add_option("--width", options.width, "frame width in pixels (default: the sample's)")
       ->type_name("W")
       ->check(CLI::Range(1u, 16384u));
