@@ -86,7 +86,8 @@ class DeferredShading final : public fw::core::BaseProject {
 
   // Once: the scene on the GPU (models, textures, instances) and the renderers that draw it.
   void localInit() override {
-    scene_.lights.points = movingLights(lights_, 0, fw::scene::sceneBounds(scene_));
+    area_ = lightArea(scene_);
+    scene_.lights.points = movingLights(lights_, 0, area_);
     gpuScene_.emplace(context(), scene_);
     makeRenderers();
   }
@@ -117,7 +118,7 @@ class DeferredShading final : public fw::core::BaseProject {
       scene_.lights.points.resize(lights_);  // forward sizes its light buffers by the scene's count
       makeRenderers();
     }
-    scene_.lights.points = movingLights(lights_, frameCount(), gpuScene_->bounds());
+    scene_.lights.points = movingLights(lights_, frameCount(), area_);
     renderer_->setLights(scene_.lights);
     if (show_ == Show::DifferenceFromForward) {
       if (!difference_) makeDifferenceRenderers();
@@ -211,6 +212,7 @@ class DeferredShading final : public fw::core::BaseProject {
   }
 
   fw::scene::Scene scene_;
+  fw::scene::Bounds area_;                        // where the lights move (lightArea)
   std::optional<fw::render::GpuScene> gpuScene_;  // borrows scene_: its lights change per frame
   std::unique_ptr<fw::render::Renderer> renderer_;
   std::unique_ptr<DifferenceRenderers> difference_;

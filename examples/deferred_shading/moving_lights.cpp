@@ -28,13 +28,26 @@ glm::vec3 hueColour(double h) {
 }
 }  // namespace
 
+fw::scene::Bounds lightArea(const fw::scene::Scene& scene) {
+  fw::scene::Bounds area = fw::scene::sceneBounds(scene);
+  for (const fw::scene::Technique& technique : scene.techniques) {
+    for (const fw::scene::Instance& instance : technique.instances)
+      if (instance.id == "floor") area.min.y = instance.world[3].y;
+  }
+  return area;
+}
+
 std::vector<fw::scene::PointLight> movingLights(std::uint32_t count, std::uint64_t frame,
                                                 const fw::scene::Bounds& area) {
   const glm::dvec3 lo(area.min), hi(area.max);
   const glm::dvec3 centre = 0.5 * (lo + hi);
   const double rx = std::max(0.5 * (hi.x - lo.x), 0.5), rz = std::max(0.5 * (hi.z - lo.z), 0.5);
   const double spacing = std::sqrt(kPi * rx * rz / std::max<double>(count, 1.0));
-  const double radius = std::clamp(1.5 * spacing, 0.35, 6.0);
+  const double radius = std::clamp(1.5 * spacing, 0.02, 6.0);
+  // Note: a floor point is reached by about (1.5 spacing)^2 pi / spacing^2 = 7 lights at any count,
+  // so a constant intensity would keep its brightness, but for d << 1 m the 1 / (1 + d^2) of the
+  // attenuation no longer dims; the factor (1 + R^2 / 3) makes up for that roughly.
+  const double intensity = 0.2 * (1.0 + radius * radius / 3.0);
   const double seconds = static_cast<double>(frame) / kFramesPerSecond;
   std::vector<fw::scene::PointLight> lights(count);
   for (std::uint32_t i = 0; i < count; ++i) {
@@ -47,7 +60,7 @@ std::vector<fw::scene::PointLight> movingLights(std::uint32_t count, std::uint64
                   centre.z + rz * r * std::sin(angle));
     light.color = hueColour(spread(i, 0.3819660113));
     light.radius = static_cast<float>(radius);
-    light.intensity = static_cast<float>(2.4 / radius);
+    light.intensity = static_cast<float>(intensity);
   }
   return lights;
 }

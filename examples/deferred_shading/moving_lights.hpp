@@ -14,8 +14,14 @@ inline constexpr std::uint32_t kMaxLights = 65536;   ///< the most lights the sa
 inline constexpr std::uint32_t kDefaultLights = 64;  ///< lights at start
 inline constexpr double kFramesPerSecond = 60.0;     ///< frame index -> seconds of light motion
 
+/// Where the lights move: the XZ extent of sceneBounds(scene), and as its min.y the height of the
+/// instance "floor" (its world translation; the bounds' own min.y if there is none), since objects
+/// may reach below the floor, and lights there would light nothing at high counts.
+[[nodiscard]] fw::scene::Bounds lightArea(const fw::scene::Scene& scene);
+
 /// The `count` point lights of frame `frame`: spread over the XZ extent of `area` (a golden-angle
-/// spiral: even cover for any count), each circling the area's centre at its own speed and height.
+/// spiral: even cover for any count), each circling the area's centre at its own speed, just above
+/// area.min.y (the floor) at a height proportional to its radius.
 /// Their radius shrinks with the count (one and a half light spacings, about 7 lights per lit pixel), so the lit
 /// picture stays similar from 64 to 65,536 lights while each light reaches fewer pixels.
 [[nodiscard]] std::vector<fw::scene::PointLight> movingLights(std::uint32_t count, std::uint64_t frame,

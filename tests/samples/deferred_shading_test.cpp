@@ -61,8 +61,8 @@ TEST(DeferredShadingSample, LastFrameMatchesTheReferenceInEveryMode) {
     app.run(offscreen(kFrames, mode));
     ASSERT_EQ(app.context().validationMessageCount(), 0u) << mode;
     fw::scene::Scene scene = fw::scene::loadScene(std::filesystem::path(SAMPLE_DIR) / "scene.json");
-    scene.lights.points =
-        deferred_shading::movingLights(deferred_shading::kDefaultLights, kFrames - 1, fw::scene::sceneBounds(scene));
+    scene.lights.points = deferred_shading::movingLights(deferred_shading::kDefaultLights, kFrames - 1,
+                                                         deferred_shading::lightArea(scene));
     ref::Options options;
     options.width = kWidth;
     options.height = kHeight;
@@ -70,6 +70,27 @@ TEST(DeferredShadingSample, LastFrameMatchesTheReferenceInEveryMode) {
     const ref::ReferenceImage frame = ref::renderReference(scene, options);
     EXPECT_TRUE(test_images::matchesFrame(lastImage(app), frame, ref::View::Composite,
                                           ref::clearColor8(scene.render.clearColor), {}, mode));
+  }
+}
+
+// 4096 lights, each reaching a few pixels: the culling modes against the reference.
+TEST(DeferredShadingSample, FourThousandLightsMatchTheReferenceInTheCullingModes) {
+  constexpr std::uint32_t kFrames = 4, kLights = 4096;
+  for (const std::string mode : {"deferred-tiled", "deferred-volumes"}) {
+    DeferredShading app;
+    app.setLightCount(kLights);  // as a panel would, before the first frame
+    app.run(offscreen(kFrames, mode));
+    ASSERT_EQ(app.lightCount(), kLights);
+    fw::scene::Scene scene = fw::scene::loadScene(std::filesystem::path(SAMPLE_DIR) / "scene.json");
+    scene.lights.points = deferred_shading::movingLights(kLights, kFrames - 1, deferred_shading::lightArea(scene));
+    ref::Options options;
+    options.width = kWidth;
+    options.height = kHeight;
+    options.fromGBuffer = true;
+    const ref::ReferenceImage frame = ref::renderReference(scene, options);
+    EXPECT_TRUE(test_images::matchesFrame(lastImage(app), frame, ref::View::Composite,
+                                          ref::clearColor8(scene.render.clearColor), {}, mode));
+    EXPECT_EQ(app.context().validationMessageCount(), 0u);
   }
 }
 
