@@ -15,9 +15,10 @@ if(TARGET fw_sample AND TARGET test_image_check)
   set_source_files_properties(scene_integration_test.cpp PROPERTIES
                               COMPILE_DEFINITIONS SAMPLE_DIR="${CMAKE_SOURCE_DIR}/examples/scene_integration")
   add_dependencies(samples_tests testbed_shaders)
-  gtest_discover_tests(samples_tests
-    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" LABELS "samples;vulkan"
-    TIMEOUT 180 DISCOVERY_TIMEOUT 60)
+  # Note: one word per property value here: gtest_discover_tests splits "A=1;B=2" into more arguments
+  # and the properties after it are lost (the shader folder is compiled into fw_gpu anyway).
+  gtest_discover_tests(samples_tests PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 LABELS samples TIMEOUT 180
+                       DISCOVERY_TIMEOUT 60)
 endif()
 
 # Each sample's own program: 60 frames offscreen, and 60 in a small window under Xvfb, validation on
