@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "difference_heat_map.hpp"
+#include "fw/base/error.hpp"
 #include "fw/core/base_project.hpp"
 #include "fw/core/offscreen_target.hpp"
 #include "fw/render/debug_view.hpp"
@@ -54,8 +55,13 @@ class DeferredShading final : public fw::core::BaseProject {
   void setLightCount(std::uint32_t count) { wantedLights_ = std::clamp(count, kMinLights, kMaxLights); }
   /// The number of moving lights drawn.
   [[nodiscard]] std::uint32_t lightCount() const { return lights_; }
-  /// Switches to render mode `mode` (a fw::render::builtRenderModes() name).
-  void setMode(std::string mode) { wantedMode_ = std::move(mode); }
+  /// Switches to render mode `mode`; throws fw::Error unless it is a fw::render::builtRenderModes() name.
+  void setMode(std::string mode) {
+    const std::vector<std::string>& modes = fw::render::builtRenderModes();
+    if (std::find(modes.begin(), modes.end(), mode) == modes.end())
+      throw fw::Error("deferred_shading: render mode '" + mode + "' is not built");
+    wantedMode_ = std::move(mode);
+  }
   /// The current render mode.
   [[nodiscard]] const std::string& mode() const { return mode_; }
   /// Shows renderer view `view`.
@@ -81,7 +87,7 @@ class DeferredShading final : public fw::core::BaseProject {
     windowTitle = "deferred_shading";
     mode_ = runOptions().mode.empty() ? scene_.render.mode : runOptions().mode;
     view_ = fw::render::parseDebugView(scene_.render.view);
-    wantedMode_ = mode_;
+    if (wantedMode_.empty()) wantedMode_ = mode_;  // setMode() before run() wins
   }
 
   // Once: the scene on the GPU (models, textures, instances) and the renderers that draw it.

@@ -73,6 +73,16 @@ TEST(DeferredShadingSample, LastFrameMatchesTheReferenceInEveryMode) {
   }
 }
 
+TEST(DeferredShadingSample, SettersClampTheLightCountAndRefuseUnbuiltModes) {
+  DeferredShading app;
+  app.setLightCount(0);
+  EXPECT_THROW(app.setMode("deferred-raytraced"), fw::Error);
+  app.setMode("deferred-volumes");
+  app.run(offscreen(2, "forward"));
+  EXPECT_EQ(app.lightCount(), deferred_shading::kMinLights) << "0 is clamped to 1";
+  EXPECT_EQ(app.mode(), "deferred-volumes");
+}
+
 // 4096 lights, each reaching a few pixels: the culling modes against the reference.
 TEST(DeferredShadingSample, FourThousandLightsMatchTheReferenceInTheCullingModes) {
   constexpr std::uint32_t kFrames = 4, kLights = 4096;
