@@ -1,7 +1,8 @@
-// Shared by the generators: the line writer, circles from a cached table, and a basis around a
-// direction.
+// Shared by the generators: the line sink and writer, circles from a cached table, and a basis
+// around a direction.
 #pragma once
 
+#include "fw/collision/collider.hpp"
 #include "fw/debug/line_vertex.hpp"
 #include "fw/debug/wireframes.hpp"
 
@@ -36,24 +37,82 @@ struct Basis {
 /// (cos, sin) of 2 pi k / n for k = 0 .. n, computed once per thread for the last n asked.
 [[nodiscard]] std::span<const glm::dvec2> unitCircle(int n);
 
-/// Writes lines into space reserved at the end of a vertex vector.
+/// A vertex vector written through a cursor: vertices [0, size()) are the lines written, the
+/// vector's elements past them are spare room. Past its capacity it doubles, so that a vector
+/// reused across frames is value-initialised only when it grows (a resize per shape zeroed every
+/// vertex before writing it).
+class LineSink {
+ public:
+  /// Writes after the first `from` vertices of `buffer` (from <= buffer.size()).
+  LineSink(std::vector<LineVertex>& buffer, std::size_t from) : buffer_(&buffer), used_(from) {}
+  /// Room for `vertices` more vertices, which the caller must all write.
+  [[nodiscard]] LineVertex* take(std::size_t vertices) {
+    const std::size_t need = used_ + vertices;
+    if (need > buffer_->size()) {
+      buffer_->resize(need <= buffer_->capacity() ? need : std::max(need, 2 * buffer_->size()));
+    }
+    LineVertex* at = buffer_->data() + used_;
+    used_ += vertices;
+    return at;
+  }
+  /// Vertices written (the first `from` included).
+  [[nodiscard]] std::size_t size() const { return used_; }
+  /// The vertices written.
+  [[nodiscard]] std::span<const LineVertex> written() const { return {buffer_->data(), used_}; }
+
+ private:
+  std::vector<LineVertex>* buffer_;
+  std::size_t used_;
+};
+
+/// Runs `fill(sink)` over a sink appending to `out`, then cuts `out` to what it wrote: the public
+/// generators over a std::vector.
+template <class Fill>
+void appendThrough(std::vector<LineVertex>& out, Fill&& fill) {
+  LineSink sink(out, out.size());
+  fill(sink);
+  out.resize(sink.size());
+}
+
+/// The generators of wireframes.hpp over a sink (the public ones run these through appendThrough).
+void appendBox(LineSink& out, const collision::WorldObb& box, const LineStyle& style);
+/// appendSphere over a sink.
+void appendSphere(LineSink& out, const collision::WorldSphere& sphere, const LineStyle& style);
+/// appendCapsule over a sink.
+void appendCapsule(LineSink& out, const collision::WorldCapsule& capsule, const LineStyle& style);
+/// appendPoint over a sink.
+void appendPoint(LineSink& out, const collision::WorldPoint& point, const LineStyle& style);
+/// appendForm over a sink.
+void appendForm(LineSink& out, const collision::PlacedCollider::Form& form, const LineStyle& style);
+/// A non-bvh collider's shape placed by `world` (the world forms PlacedCollider::placeForm makes,
+/// a box without the pair tests' preparation), straight to its generator.
+void appendShape(LineSink& out, const collision::Collider& shape, const glm::dmat4& world, const LineStyle& style);
+
+/// Writes lines into space taken from a sink.
 struct LineWriter {
   LineVertex* at = nullptr;  ///< next vertex to write
   std::uint32_t rgba8 = 0;   ///< colour
   std::uint32_t tag = 0;     ///< tag
 
-  /// Grows `out` by 2 * lines vertices and writes from the first new one.
-  [[nodiscard]] static LineWriter reserve(std::vector<LineVertex>& out, std::size_t lines, const LineStyle& style) {
-    const std::size_t old = out.size();
-    out.resize(old + 2 * lines);
-    return {out.data() + old, style.rgba8, style.tag};
+  /// Takes 2 * lines vertices from `out` and writes from the first.
+  [[nodiscard]] static LineWriter reserve(LineSink& out, std::size_t lines, const LineStyle& style) {
+    return {out.take(2 * lines), style.rgba8, style.tag};
   }
   /// One line a-b.
   void line(const glm::dvec3& a, const glm::dvec3& b) { line(glm::vec3(a), glm::vec3(b)); }
   /// One line a-b of stored points.
   void line(const glm::vec3& a, const glm::vec3& b) {
-    *at++ = {a, rgba8, tag};
-    *at++ = {b, rgba8, tag};
+    vertex(a.x, a.y, a.z);
+    vertex(b.x, b.y, b.z);
+  }
+  /// One vertex, field by field (a vertex built whole goes through the stack).
+  void vertex(float x, float y, float z) {
+    at->position.x = x;
+    at->position.y = y;
+    at->position.z = z;
+    at->rgba8 = rgba8;
+    at->tag = tag;
+    ++at;
   }
   /// n lines: the circle c + r (cos t u + sin t v).
   void circle(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r, int n) {
@@ -82,15 +141,21 @@ struct LineWriter {
   }
 
  private:
-  /// Lines joining c + r (cos u + sin v) for consecutive table entries.
+  /// Lines joining c + r (cos u + sin v) for consecutive table entries, each point computed once
+  /// per coordinate as (c + ur cos) + vr sin (the order of the dvec3 expression) and rounded once.
   void points(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r,
               std::span<const glm::dvec2> table) {
     const glm::dvec3 ur = u * r, vr = v * r;
-    glm::vec3 last(c + ur * table[0].x + vr * table[0].y);
+    const auto at = [&](std::size_t k, int i) {
+      return static_cast<float>(c[i] + ur[i] * table[k].x + vr[i] * table[k].y);
+    };
+    float x = at(0, 0), y = at(0, 1), z = at(0, 2);
     for (std::size_t k = 1; k < table.size(); ++k) {
-      const glm::vec3 next(c + ur * table[k].x + vr * table[k].y);
-      line(last, next);
-      last = next;
+      vertex(x, y, z);
+      x = at(k, 0);
+      y = at(k, 1);
+      z = at(k, 2);
+      vertex(x, y, z);
     }
   }
 };

@@ -5,6 +5,8 @@
 #include "fw/base/error.hpp"
 #include "fw/collision/placed.hpp"
 
+#include "circle.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <limits>
@@ -21,13 +23,6 @@ constexpr std::size_t kNoRelayout = std::numeric_limits<std::size_t>::max();
 bool viewDependent(collision::ShapeType type) {
   return type == collision::ShapeType::Point || type == collision::ShapeType::Sphere ||
          type == collision::ShapeType::Capsule || type == collision::ShapeType::Bvh;
-}
-
-/// The world form of a non-bvh collider placed by `world`: PlacedCollider::placeForm's, a box
-/// without the pair tests' preparation (only its corners are drawn).
-collision::PlacedCollider::Form formOf(const collision::Collider& c, const glm::dmat4& world) {
-  if (c.type == collision::ShapeType::Obb) return collision::PlacedObb{collision::toWorld(c.asObb(), world)};
-  return collision::PlacedCollider::placeForm(c, world);
 }
 
 }  // namespace
@@ -165,7 +160,7 @@ const collision::Collider& ColliderShow::collider(std::uint32_t id) const {
   return entries_[id].collider;
 }
 
-void ColliderShow::draw(std::uint32_t id, std::vector<LineVertex>& out) const {
+void ColliderShow::draw(std::uint32_t id, LineSink& out) const {
   const Entry& e = entries_[id];
   if (!e.present || !e.visible || !kindVisible(e.collider.type)) return;
   LineStyle style = style_;
@@ -173,10 +168,10 @@ void ColliderShow::draw(std::uint32_t id, std::vector<LineVertex>& out) const {
   style.tag = id;
   const glm::dmat4 world(e.collider.world);
   if (e.collider.type != collision::ShapeType::Bvh) {
-    appendForm(out, formOf(e.collider, world), style);
+    appendShape(out, e.collider, world, style);
     return;
   }
-  for (const Leaf& leaf : e.leaves) appendForm(out, formOf(leaf.shape, world * leaf.local), style);
+  for (const Leaf& leaf : e.leaves) appendShape(out, leaf.shape, world * leaf.local, style);
 }
 
 void ColliderShow::stage(std::size_t segment, std::span<const LineVertex> lines) {
@@ -228,9 +223,9 @@ LineRange ColliderShow::update() {
   // walked in id order, a few are sorted.
   const auto redraw = [&](std::uint32_t id) {
     entries_[id].dirty = false;
-    scratch_.clear();
-    draw(id, scratch_);
-    stage(static_cast<std::size_t>(id) + 1, scratch_);
+    LineSink sink(drawn_, 0);
+    draw(id, sink);
+    stage(static_cast<std::size_t>(id) + 1, sink.written());
   };
   if (dirty_.size() * 8 > entries_.size()) {
     for (std::uint32_t id = 0; id < entries_.size(); ++id) {

@@ -4,6 +4,8 @@
 #include "fw/base/error.hpp"
 #include "fw/debug/wireframes.hpp"
 
+#include "circle.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -58,12 +60,14 @@ void appendTree(std::vector<LineVertex>& out, std::span<const collision::BvhNode
   const double span = deepest > depths.min ? deepest - depths.min : 1.0;
   LineStyle style;
   style.tag = kTreeTag;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const collision::Aabb& b = nodes[i].bounds;
-    if (depth[i] < depths.min || depth[i] > depths.max || b.isEmpty()) continue;
-    style.rgba8 = isVisited[i] ? palette.visited : rampColour(palette.depthRamp, (depth[i] - depths.min) / span);
-    appendAabb(out, {glm::dvec3(b.min), glm::dvec3(b.max)}, style);
-  }
+  appendThrough(out, [&](LineSink& sink) {
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const collision::Aabb& b = nodes[i].bounds;
+      if (depth[i] < depths.min || depth[i] > depths.max || b.isEmpty()) continue;
+      style.rgba8 = isVisited[i] ? palette.visited : rampColour(palette.depthRamp, (depth[i] - depths.min) / span);
+      appendBox(sink, collision::asBox(collision::WorldAabb{glm::dvec3(b.min), glm::dvec3(b.max)}), style);
+    }
+  });
 }
 
 }  // namespace fw::debug

@@ -4,6 +4,8 @@
 
 #include "circle.hpp"
 
+#include "fw/base/error.hpp"
+
 #include <cmath>
 #include <optional>
 #include <type_traits>
@@ -53,7 +55,7 @@ std::span<const glm::dvec2> unitCircle(int n) {
   return table;
 }
 
-void appendBox(std::vector<LineVertex>& out, const collision::WorldObb& box, const LineStyle& style) {
+void appendBox(LineSink& out, const collision::WorldObb& box, const LineStyle& style) {
   const std::array<dvec3, 8> corners = box.corners();
   LineWriter w = LineWriter::reserve(out, 12, style);
   for (int k = 0; k < 8; ++k) {
@@ -64,28 +66,28 @@ void appendBox(std::vector<LineVertex>& out, const collision::WorldObb& box, con
   }
 }
 
-void appendAabb(std::vector<LineVertex>& out, const collision::WorldAabb& box, const LineStyle& style) {
-  appendBox(out, collision::asBox(box), style);
-}
+namespace {
 
-void appendSphere(std::vector<LineVertex>& out, const collision::WorldSphere& sphere, const LineStyle& style) {
-  const int n = circleSegments(style.segments);
-  LineWriter w = LineWriter::reserve(out, 3 * static_cast<std::size_t>(n), style);
-  const dvec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
-  w.circle(sphere.centre, x, y, sphere.radius, n);
-  w.circle(sphere.centre, y, z, sphere.radius, n);
-  w.circle(sphere.centre, z, x, sphere.radius, n);
-  appendSphereSilhouette(out, sphere, style);
-}
-
-void appendSphereSilhouette(std::vector<LineVertex>& out, const collision::WorldSphere& sphere,
-                            const LineStyle& style) {
+/// appendSphereSilhouette over a sink.
+void sphereSilhouette(LineSink& out, const collision::WorldSphere& sphere, const LineStyle& style) {
   Silhouette s;
   if (!silhouetteOf(sphere.centre, sphere.radius, style.eye, s)) return;
   const int n = circleSegments(style.segments);
   const Basis b = basisAround(s.normal);
   LineWriter w = LineWriter::reserve(out, static_cast<std::size_t>(n), style);
   w.circle(s.centre, b.u, b.v, s.radius, n);
+}
+
+}  // namespace
+
+void appendSphere(LineSink& out, const collision::WorldSphere& sphere, const LineStyle& style) {
+  const int n = circleSegments(style.segments);
+  LineWriter w = LineWriter::reserve(out, 3 * static_cast<std::size_t>(n), style);
+  const dvec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  w.circle(sphere.centre, x, y, sphere.radius, n);
+  w.circle(sphere.centre, y, z, sphere.radius, n);
+  w.circle(sphere.centre, z, x, sphere.radius, n);
+  sphereSilhouette(out, sphere, style);
 }
 
 namespace {
@@ -98,9 +100,11 @@ std::optional<dvec3> unitAxis(const collision::WorldCapsule& capsule) {
   return axis / length;
 }
 
+void capsuleSilhouette(LineSink& out, const collision::WorldCapsule& capsule, const LineStyle& style);
+
 }  // namespace
 
-void appendCapsule(std::vector<LineVertex>& out, const collision::WorldCapsule& capsule, const LineStyle& style) {
+void appendCapsule(LineSink& out, const collision::WorldCapsule& capsule, const LineStyle& style) {
   const std::optional<dvec3> axis = unitAxis(capsule);
   if (!axis) {
     appendSphere(out, {capsule.p1, capsule.radius}, style);
@@ -119,15 +123,14 @@ void appendCapsule(std::vector<LineVertex>& out, const collision::WorldCapsule& 
   w.halfCircle(capsule.p2, b.u, a, r, n);
   w.halfCircle(capsule.p2, b.v, a, r, n);
   for (const dvec3& side : {b.u, -b.u, b.v, -b.v}) w.line(capsule.p1 + side * r, capsule.p2 + side * r);
-  appendCapsuleSilhouette(out, capsule, style);
+  capsuleSilhouette(out, capsule, style);
 }
 
 namespace {
 
 /// The part of the end sphere's silhouette that lies on the cap {q : (q - end).outward >= 0}: an
 /// arc of the circle symmetric about the projection of `outward` onto its plane.
-void appendCapArc(std::vector<LineVertex>& out, const dvec3& end, const dvec3& outward, double r,
-                  const LineStyle& style) {
+void appendCapArc(LineSink& out, const dvec3& end, const dvec3& outward, double r, const LineStyle& style) {
   Silhouette s;
   if (!silhouetteOf(end, r, style.eye, s)) return;
   const int n = circleSegments(style.segments);
@@ -137,8 +140,8 @@ void appendCapArc(std::vector<LineVertex>& out, const dvec3& end, const dvec3& o
   const double along = std::sqrt(glm::dot(projected, projected));
   const double offset = glm::dot(s.centre - end, outward);
   const double reach = s.radius * along;
-  Basis b = basisAround(s.normal);
-  if (along > 1e-12) b = {projected / along, glm::cross(s.normal, projected / along)};
+  const Basis b =
+      along > 1e-12 ? Basis{projected / along, glm::cross(s.normal, projected / along)} : basisAround(s.normal);
   if (reach <= std::abs(offset)) {  // the circle lies on one side of the cap's plane
     if (offset < 0.0) return;
     LineWriter w = LineWriter::reserve(out, static_cast<std::size_t>(n), style);
@@ -149,13 +152,11 @@ void appendCapArc(std::vector<LineVertex>& out, const dvec3& end, const dvec3& o
   w.symmetricArc(s.centre, b.u, b.v, s.radius, -offset / reach, n / 2);
 }
 
-}  // namespace
-
-void appendCapsuleSilhouette(std::vector<LineVertex>& out, const collision::WorldCapsule& capsule,
-                             const LineStyle& style) {
+/// appendCapsuleSilhouette over a sink.
+void capsuleSilhouette(LineSink& out, const collision::WorldCapsule& capsule, const LineStyle& style) {
   const std::optional<dvec3> axis = unitAxis(capsule);
   if (!axis) {
-    appendSphereSilhouette(out, {capsule.p1, capsule.radius}, style);
+    sphereSilhouette(out, {capsule.p1, capsule.radius}, style);
     return;
   }
   const dvec3 a = *axis;
@@ -179,11 +180,13 @@ void appendCapsuleSilhouette(std::vector<LineVertex>& out, const collision::Worl
   appendCapArc(out, capsule.p2, a, r, style);
 }
 
+}  // namespace
+
 double pointHalfArm(double distance, const LineStyle& style) {
   return distance * std::tan(style.pointPixels / style.pixelsPerRadian);
 }
 
-void appendPoint(std::vector<LineVertex>& out, const collision::WorldPoint& point, const LineStyle& style) {
+void appendPoint(LineSink& out, const collision::WorldPoint& point, const LineStyle& style) {
   const dvec3 toEye = style.eye - point.position;
   const double h = pointHalfArm(std::sqrt(glm::dot(toEye, toEye)), style);
   LineWriter w = LineWriter::reserve(out, 3, style);
@@ -194,15 +197,7 @@ void appendPoint(std::vector<LineVertex>& out, const collision::WorldPoint& poin
   }
 }
 
-void appendPlaced(std::vector<LineVertex>& out, const collision::PlacedCollider& placed, const LineStyle& style) {
-  if (placed.type() != collision::ShapeType::Bvh) {
-    appendForm(out, placed.form(), style);
-    return;
-  }
-  for (const collision::PlacedCollider& leaf : placed.leaves()) appendForm(out, leaf.form(), style);
-}
-
-void appendForm(std::vector<LineVertex>& out, const collision::PlacedCollider::Form& form, const LineStyle& style) {
+void appendForm(LineSink& out, const collision::PlacedCollider::Form& form, const LineStyle& style) {
   std::visit(
       [&](const auto& shape) {
         using T = std::decay_t<decltype(shape)>;
@@ -211,13 +206,72 @@ void appendForm(std::vector<LineVertex>& out, const collision::PlacedCollider::F
         else if constexpr (std::is_same_v<T, collision::WorldSphere>)
           appendSphere(out, shape, style);
         else if constexpr (std::is_same_v<T, collision::WorldAabb>)
-          appendAabb(out, shape, style);
+          appendBox(out, collision::asBox(shape), style);
         else if constexpr (std::is_same_v<T, collision::PlacedObb>)
           appendBox(out, shape.box, style);
         else
           appendCapsule(out, shape, style);
       },
       form);
+}
+
+void appendShape(LineSink& out, const collision::Collider& shape, const glm::dmat4& world, const LineStyle& style) {
+  switch (shape.type) {
+    case collision::ShapeType::Point: return appendPoint(out, collision::toWorld(shape.asPoint(), world), style);
+    case collision::ShapeType::Sphere: return appendSphere(out, collision::toWorld(shape.asSphere(), world), style);
+    case collision::ShapeType::Aabb:
+      return appendBox(out, collision::asBox(collision::toWorld(shape.asAabb(), world)), style);
+    case collision::ShapeType::Obb: return appendBox(out, collision::toWorld(shape.asObb(), world), style);
+    case collision::ShapeType::Capsule: return appendCapsule(out, collision::toWorld(shape.asCapsule(), world), style);
+    case collision::ShapeType::Bvh: break;
+  }
+  throw fw::Error("appendShape: a bvh collider has no single shape (draw its leaves)");
+}
+
+// The public generators: the sink versions over a std::vector.
+
+void appendBox(std::vector<LineVertex>& out, const collision::WorldObb& box, const LineStyle& style) {
+  appendThrough(out, [&](LineSink& sink) { appendBox(sink, box, style); });
+}
+
+void appendAabb(std::vector<LineVertex>& out, const collision::WorldAabb& box, const LineStyle& style) {
+  appendThrough(out, [&](LineSink& sink) { appendBox(sink, collision::asBox(box), style); });
+}
+
+void appendSphere(std::vector<LineVertex>& out, const collision::WorldSphere& sphere, const LineStyle& style) {
+  appendThrough(out, [&](LineSink& sink) { appendSphere(sink, sphere, style); });
+}
+
+void appendSphereSilhouette(std::vector<LineVertex>& out, const collision::WorldSphere& sphere,
+                            const LineStyle& style) {
+  appendThrough(out, [&](LineSink& sink) { sphereSilhouette(sink, sphere, style); });
+}
+
+void appendCapsule(std::vector<LineVertex>& out, const collision::WorldCapsule& capsule, const LineStyle& style) {
+  appendThrough(out, [&](LineSink& sink) { appendCapsule(sink, capsule, style); });
+}
+
+void appendCapsuleSilhouette(std::vector<LineVertex>& out, const collision::WorldCapsule& capsule,
+                             const LineStyle& style) {
+  appendThrough(out, [&](LineSink& sink) { capsuleSilhouette(sink, capsule, style); });
+}
+
+void appendPoint(std::vector<LineVertex>& out, const collision::WorldPoint& point, const LineStyle& style) {
+  appendThrough(out, [&](LineSink& sink) { appendPoint(sink, point, style); });
+}
+
+void appendForm(std::vector<LineVertex>& out, const collision::PlacedCollider::Form& form, const LineStyle& style) {
+  appendThrough(out, [&](LineSink& sink) { appendForm(sink, form, style); });
+}
+
+void appendPlaced(std::vector<LineVertex>& out, const collision::PlacedCollider& placed, const LineStyle& style) {
+  appendThrough(out, [&](LineSink& sink) {
+    if (placed.type() != collision::ShapeType::Bvh) {
+      appendForm(sink, placed.form(), style);
+      return;
+    }
+    for (const collision::PlacedCollider& leaf : placed.leaves()) appendForm(sink, leaf.form(), style);
+  });
 }
 
 }  // namespace fw::debug

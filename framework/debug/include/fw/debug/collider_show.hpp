@@ -21,6 +21,8 @@
 
 namespace fw::debug {
 
+class LineSink;
+
 /// The line buffer of a set of colliders, rewritten where they change.
 ///
 /// Layout: the tree's boxes first (setTree), then collider 0, 1, 2 ... in id order, each a
@@ -113,7 +115,7 @@ class ColliderShow {
   /// Lists every present collider (whose kind `viewOnly` says, if set) for the next update().
   void markAll(bool viewOnly);
   /// Collider `id`'s lines as they should be now, appended to `out`.
-  void draw(std::uint32_t id, std::vector<LineVertex>& out) const;
+  void draw(std::uint32_t id, LineSink& out) const;
   /// Puts `lines` in place of segment `segment`'s: in place when the count is the same, else kept
   /// for the relayout.
   void stage(std::size_t segment, std::span<const LineVertex> lines);
@@ -133,6 +135,7 @@ class ColliderShow {
   std::vector<std::uint32_t> treeVisited_;
   std::vector<LineVertex> treeLines_;
   std::vector<LineVertex> vertices_, scratch_, pending_;
+  std::vector<LineVertex> drawn_;  // one collider's lines (a LineSink's room: never cut)
   std::vector<Pending> pendingList_;
   std::size_t relayoutFrom_ = 0;
   LineRange changed_;
