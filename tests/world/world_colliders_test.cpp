@@ -175,6 +175,24 @@ TEST(WorldColliders, SetWorldPlacesAgainLikeConstruction) {
   }
 }
 
+TEST(WorldColliders, SetWorldComposesEachModelsOwnLocalWorld) {
+  // Models whose colliders share a local world and models with local worlds of their own, mixed:
+  // every move composes the instance's new world with its own model's local world.
+  const auto all = transforms();
+  const glm::mat4 other = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(-2, 1, 3)), glm::vec3(1, 2, 0.5f));
+  std::vector<Item> items;
+  for (const glm::mat4& local : {localWorld(), glm::mat4(1.0f), other, localWorld(), glm::mat4(1.0f), other}) {
+    items.push_back({Collider::obb({-1.0f, -0.5f, -0.25f}, {1.0f, 0.75f, 0.5f}, local), all[0].second});
+  }
+  fw::world::World w(world_test::makeScene(items));
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const auto id = static_cast<fw::world::InstanceId>(k);
+    const glm::mat4& to = all[(k % (all.size() - 1)) + 1].second;
+    w.setWorld(id, to);
+    EXPECT_EQ(w.collider(id).world, to * items[k].local.world) << "instance " << k;
+  }
+}
+
 TEST(WorldColliders, FittedBoxesHoldEveryMeshVertex) {
   const fw::scene::Scene scene =
       fw::scene::loadScene(std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes/colliders.json");

@@ -4,20 +4,60 @@
 
 #include "fw/base/error.hpp"
 
+#include <array>
+#include <bit>
+#include <map>
+#include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 namespace fw::world {
 
+namespace {
+
+/// A matrix's bytes: the key under which equal local worlds share one slot.
+using MatrixBytes = std::array<std::uint32_t, 16>;
+
+/// How many instances of `scene` have a collider in each group (movers, the others): the
+/// constructor reserves exactly that, so that no vector of colliders is reallocated (and held twice)
+/// while the world is made.
+std::pair<std::size_t, std::size_t> groupSizes(const scene::Scene& scene) {
+  std::unordered_set<std::string_view> withCollider;
+  for (const scene::Model& m : scene.models) {
+    if (m.collider) withCollider.insert(m.id);
+  }
+  std::size_t movers = 0, others = 0;
+  for (const scene::Technique& technique : scene.techniques) {
+    for (const scene::Instance& instance : technique.instances) {
+      if (!withCollider.contains(instance.model)) continue;
+      ++(instance.role == Role::Mover ? movers : others);
+    }
+  }
+  return {movers, others};
+}
+
+}  // namespace
+
 World::World(const scene::Scene& scene) {
-  std::unordered_map<std::string, std::uint32_t> localOf;  // model id -> index into localWorld_
+  // Model id -> index into localWorld_, which holds each distinct local world once (most models'
+  // colliders sit at identity: one matrix for all of them rather than one per model).
+  std::unordered_map<std::string, std::uint32_t> localOf;
+  std::map<MatrixBytes, std::uint32_t> slotOf;
   for (const scene::Model& m : scene.models) {
     if (!m.collider) continue;
-    localOf.emplace(m.id, static_cast<std::uint32_t>(localWorld_.size()));
-    localWorld_.push_back(m.collider->shape.world);
+    const glm::mat4& local = m.collider->shape.world;
+    const auto [it, added] =
+        slotOf.emplace(std::bit_cast<MatrixBytes>(local), static_cast<std::uint32_t>(localWorld_.size()));
+    if (added) localWorld_.push_back(local);
+    localOf.emplace(m.id, it->second);
   }
+  localWorld_.shrink_to_fit();
   entries_.reserve(scene.instanceCount());
   std::vector<collision::Collider> moverColliders, otherColliders;
+  const auto [moverCount, otherCount] = groupSizes(scene);
+  moverColliders.reserve(moverCount);
+  otherColliders.reserve(otherCount);
   for (const scene::Technique& technique : scene.techniques) {
     for (const scene::Instance& instance : technique.instances) {
       const auto id = static_cast<InstanceId>(entries_.size());

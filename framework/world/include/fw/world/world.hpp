@@ -112,7 +112,7 @@ class World {
     Role role = Role::Static;
     bool alive = false;       // has a collider in the world now
     bool teleported = false;  // teleported since the last step
-    std::uint32_t model = 0;  // index into localWorld_
+    std::uint32_t model = 0;  // index into localWorld_ (its model's collider's local world)
     std::uint32_t leaf = 0;   // leaf id in its group's tree (which owns the world collider)
   };
   /// The colliders of one tree: the movers, or the others (statics and triggers).
@@ -138,7 +138,7 @@ class World {
   [[nodiscard]] StepResult compare(std::vector<Contact> now);
 
   std::vector<Entry> entries_;         // by instance id
-  std::vector<glm::mat4> localWorld_;  // by model with a collider: its collider's local world
+  std::vector<glm::mat4> localWorld_;  // each distinct local world of a model's collider once
   Group movers_, others_;
   std::vector<Contact> contacts_;       // the last step's, sorted
   std::vector<InstanceId> teleported_;  // teleported since the last step
