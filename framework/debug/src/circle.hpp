@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -88,6 +89,36 @@ void appendForm(LineSink& out, const collision::PlacedCollider::Form& form, cons
 /// a box without the pair tests' preparation), straight to its generator.
 void appendShape(LineSink& out, const collision::Collider& shape, const glm::dmat4& world, const LineStyle& style);
 
+/// Two doubles, two floats in one register (the GCC / Clang vector extension: SSE2 on x86-64, NEON
+/// on ARM). Arithmetic is lane by lane IEEE, so a pair's results equal the scalar ones bit for bit.
+using Double2 = double __attribute__((vector_size(16)));
+/// Two floats (a vertex's x and y).
+using Float2 = float __attribute__((vector_size(8)));
+
+/// A point as the writer stores it: x and y rounded as a pair, z alone.
+struct StoredPoint {
+  Float2 xy;  ///< x, y
+  float z;    ///< z
+};
+
+/// The points c + ur cos + vr sin of a circle's plane, each coordinate (c + ur cos) + vr sin in
+/// double (the order of the dvec3 expression) and rounded once.
+class CircleMap {
+ public:
+  /// The map of the circle c + r (cos t u + sin t v).
+  CircleMap(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r)
+      : cxy_{c.x, c.y}, uxy_{u.x * r, u.y * r}, vxy_{v.x * r, v.y * r}, cz_(c.z), uz_(u.z * r), vz_(v.z * r) {}
+  /// The point at (cos t, sin t) = (cs, sn).
+  [[nodiscard]] StoredPoint at(double cs, double sn) const {
+    const Double2 xy = cxy_ + uxy_ * cs + vxy_ * sn;
+    return {__builtin_convertvector(xy, Float2), static_cast<float>(cz_ + uz_ * cs + vz_ * sn)};
+  }
+
+ private:
+  Double2 cxy_, uxy_, vxy_;
+  double cz_, uz_, vz_;
+};
+
 /// Writes lines into space taken from a sink.
 struct LineWriter {
   LineVertex* at = nullptr;  ///< next vertex to write
@@ -99,28 +130,25 @@ struct LineWriter {
     return {out.take(2 * lines), style.rgba8, style.tag};
   }
   /// One line a-b.
-  void line(const glm::dvec3& a, const glm::dvec3& b) { line(glm::vec3(a), glm::vec3(b)); }
-  /// One line a-b of stored points.
-  void line(const glm::vec3& a, const glm::vec3& b) {
-    vertex(a.x, a.y, a.z);
-    vertex(b.x, b.y, b.z);
+  void line(const glm::dvec3& a, const glm::dvec3& b) {
+    vertex(stored(a));
+    vertex(stored(b));
   }
   /// One vertex, field by field (a vertex built whole goes through the stack).
-  void vertex(float x, float y, float z) {
-    at->position.x = x;
-    at->position.y = y;
-    at->position.z = z;
+  void vertex(const StoredPoint& p) {
+    std::memcpy(&at->position.x, &p.xy, sizeof p.xy);
+    at->position.z = p.z;
     at->rgba8 = rgba8;
     at->tag = tag;
     ++at;
   }
   /// n lines: the circle c + r (cos t u + sin t v).
   void circle(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r, int n) {
-    points(c, u, v, r, unitCircle(n).first(static_cast<std::size_t>(n) + 1));
+    points(CircleMap(c, u, v, r), unitCircle(n).first(static_cast<std::size_t>(n) + 1));
   }
   /// n / 2 lines: the half circle t in [0, pi].
   void halfCircle(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r, int n) {
-    points(c, u, v, r, unitCircle(n).first(static_cast<std::size_t>(n / 2) + 1));
+    points(CircleMap(c, u, v, r), unitCircle(n).first(static_cast<std::size_t>(n / 2) + 1));
   }
   /// n lines: the arc t in [-h, h] where cos h = cosHalf (in [-1, 1]), its (cos, sin) stepped by
   /// rotation from (cosHalf, -sin h) and the last point set exactly to (cosHalf, sin h).
@@ -128,34 +156,30 @@ struct LineWriter {
     const double sinHalf = std::sqrt(std::max(0.0, 1.0 - cosHalf * cosHalf));
     const double step = 2.0 * std::atan2(sinHalf, cosHalf) / n;
     const glm::dvec2 turn(std::cos(step), std::sin(step));
-    const glm::dvec3 ur = u * r, vr = v * r;
+    const CircleMap map(c, u, v, r);
     glm::dvec2 cs(cosHalf, -sinHalf);
-    glm::vec3 last(c + ur * cs.x + vr * cs.y);
+    StoredPoint last = map.at(cs.x, cs.y);
     for (int k = 1; k <= n; ++k) {
       cs = k == n ? glm::dvec2(cosHalf, sinHalf)
                   : glm::dvec2(cs.x * turn.x - cs.y * turn.y, cs.x * turn.y + cs.y * turn.x);
-      const glm::vec3 next(c + ur * cs.x + vr * cs.y);
-      line(last, next);
-      last = next;
+      vertex(last);
+      last = map.at(cs.x, cs.y);
+      vertex(last);
     }
+  }
+  /// A double point rounded to float, as glm::vec3(p) rounds it.
+  [[nodiscard]] static StoredPoint stored(const glm::dvec3& p) {
+    return {__builtin_convertvector((Double2{p.x, p.y}), Float2), static_cast<float>(p.z)};
   }
 
  private:
-  /// Lines joining c + r (cos u + sin v) for consecutive table entries, each point computed once
-  /// per coordinate as (c + ur cos) + vr sin (the order of the dvec3 expression) and rounded once.
-  void points(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r,
-              std::span<const glm::dvec2> table) {
-    const glm::dvec3 ur = u * r, vr = v * r;
-    const auto at = [&](std::size_t k, int i) {
-      return static_cast<float>(c[i] + ur[i] * table[k].x + vr[i] * table[k].y);
-    };
-    float x = at(0, 0), y = at(0, 1), z = at(0, 2);
+  /// Lines joining the map's points at consecutive table entries, each point computed once.
+  void points(const CircleMap& map, std::span<const glm::dvec2> table) {
+    StoredPoint last = map.at(table[0].x, table[0].y);
     for (std::size_t k = 1; k < table.size(); ++k) {
-      vertex(x, y, z);
-      x = at(k, 0);
-      y = at(k, 1);
-      z = at(k, 2);
-      vertex(x, y, z);
+      vertex(last);
+      last = map.at(table[k].x, table[k].y);
+      vertex(last);
     }
   }
 };

@@ -8,12 +8,15 @@
 #include "circle.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <string>
 #include <utility>
 
 namespace fw::debug {
+
+static_assert(offsetof(LineStyle, tag) == offsetof(LineStyle, rgba8) + 4, "draw() stores colour and tag as one word");
 
 namespace {
 
@@ -60,6 +63,7 @@ void ColliderShow::set(std::uint32_t id, const collision::Collider& collider) {
   collision::validate(collider);
   Entry& e = slot(id);
   e.collider = collider;
+  e.world = glm::dmat4(collider.world);
   e.present = true;
   e.leaves.clear();
   if (collider.type == collision::ShapeType::Bvh) {
@@ -86,6 +90,7 @@ void ColliderShow::setWorld(std::uint32_t id, const glm::mat4& world) {
   Entry& e = existing(id, "setWorld");
   collision::validate(collision::Collider::point(glm::vec3(0.0f), world));  // the module's matrix check
   e.collider.world = world;
+  e.world = glm::dmat4(world);
   markDirty(id);
 }
 
@@ -164,14 +169,16 @@ void ColliderShow::draw(std::uint32_t id, LineSink& out) const {
   const Entry& e = entries_[id];
   if (!e.present || !e.visible || !kindVisible(e.collider.type)) return;
   LineStyle style = style_;
-  style.rgba8 = e.contact ? palette_.contact : palette_.free;
-  style.tag = id;
-  const glm::dmat4 world(e.collider.world);
+  // Note: colour and tag in one 8-byte store, as the writers read them in one 8-byte load (two
+  // 4-byte stores would not forward to it: the load would wait for both to reach the cache).
+  const std::uint64_t colourTag =
+      (static_cast<std::uint64_t>(id) << 32) | (e.contact ? palette_.contact : palette_.free);
+  std::memcpy(&style.rgba8, &colourTag, sizeof colourTag);
   if (e.collider.type != collision::ShapeType::Bvh) {
-    appendShape(out, e.collider, world, style);
+    appendShape(out, e.collider, e.world, style);
     return;
   }
-  for (const Leaf& leaf : e.leaves) appendShape(out, leaf.shape, world * leaf.local, style);
+  for (const Leaf& leaf : e.leaves) appendShape(out, leaf.shape, e.world * leaf.local, style);
 }
 
 void ColliderShow::stage(std::size_t segment, std::span<const LineVertex> lines) {

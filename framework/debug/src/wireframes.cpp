@@ -57,11 +57,14 @@ std::span<const glm::dvec2> unitCircle(int n) {
 
 void appendBox(LineSink& out, const collision::WorldObb& box, const LineStyle& style) {
   const std::array<dvec3, 8> corners = box.corners();
+  std::array<StoredPoint, 8> stored;  // each corner rounded once, written three times
+  for (int k = 0; k < 8; ++k) stored[k] = LineWriter::stored(corners[k]);
   LineWriter w = LineWriter::reserve(out, 12, style);
   for (int k = 0; k < 8; ++k) {
     for (int i = 0; i < 3; ++i) {
       if ((k >> i) & 1) continue;
-      w.line(corners[k], corners[k | (1 << i)]);
+      w.vertex(stored[k]);
+      w.vertex(stored[k | (1 << i)]);
     }
   }
 }

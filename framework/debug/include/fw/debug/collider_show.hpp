@@ -95,6 +95,7 @@ class ColliderShow {
   };
   struct Entry {
     collision::Collider collider;  // local shape and current world matrix
+    glm::dmat4 world{1.0};         // collider.world in double, converted when it is set
     std::vector<Leaf> leaves;      // a bvh's leaves, depth first (placed by world * local)
     bool present = false;
     bool contact = false;
