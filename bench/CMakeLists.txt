@@ -22,12 +22,17 @@ target_link_libraries(bench_common PUBLIC benchmark::benchmark fw_cases fw_colli
 add_executable(bench_narrow src/narrow_main.cpp src/pair_sets.cpp src/narrow_peers.cpp)
 target_link_libraries(bench_narrow PRIVATE bench_common oracle_cgal fcl bench_bullet testbed_warnings)
 
-add_executable(bench_broad src/broad_main.cpp src/broad_scene.cpp src/broad_peers.cpp)
-target_link_libraries(bench_broad PRIVATE bench_common oracle_embree embree bench_bullet Threads::Threads testbed_warnings)
+# The collision step of fw::world and its Bullet peer (src/step_peers.*): bench_broad's step rows
+# time them, bench_world checks them pair for pair and measures the world's resident set.
+add_library(bench_step STATIC src/step_peers.cpp)
+target_link_libraries(bench_step PUBLIC bench_common fw_world bench_bullet PRIVATE testbed_warnings)
 
-# The collision step of fw::world against btCollisionWorld (src/world_main.cpp).
+add_executable(bench_broad src/broad_main.cpp src/broad_scene.cpp src/broad_peers.cpp)
+target_link_libraries(bench_broad PRIVATE bench_common bench_step oracle_embree embree bench_bullet Threads::Threads
+                                          testbed_warnings)
+
 add_executable(bench_world src/world_main.cpp)
-target_link_libraries(bench_world PRIVATE bench_common fw_world bench_bullet testbed_warnings)
+target_link_libraries(bench_world PRIVATE bench_step testbed_warnings)
 # The debugger's line buffer (bench/debug/).
 add_subdirectory(debug)
 
@@ -40,7 +45,6 @@ if(TESTBED_BUILD_TESTS)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
   set_tests_properties(bench_quick PROPERTIES TIMEOUT 600 LABELS bench)
   # bench_world at a small size: its check pass fails the run when ours and Bullet's pairs differ.
-  add_test(NAME BenchWorld.PairsEqualBulletOnASmallScene
-           COMMAND bench_world --statics=2000 --movers=50 --warmup=100 --frames=20)
+  add_test(NAME BenchWorld.PairsEqualBulletOnASmallScene COMMAND bench_world --statics=2000 --movers=50 --frames=100)
   set_tests_properties(BenchWorld.PairsEqualBulletOnASmallScene PROPERTIES TIMEOUT 120 LABELS bench)
 endif()

@@ -179,12 +179,16 @@ FRAME_IMPLS = ["ours_frame", "ours_cached_frame", "ours_rebuild_frame", "ours_pa
 
 def broad(out_dir, md, plots):
     runs, _ = load(os.path.join(out_dir, "broad.json"))
-    rows, ray_rows = [], []
+    rows, ray_rows, step_rows = [], [], []
     for key, b in runs.items():
         parts = key.split("/")
         if parts[0] == "broad":
             rows.append({"motion": parts[1], "objects": int(parts[2]), "impl": parts[3], "ms_per_frame": b["cpu_time"],
                          "ms_per_frame_wall": b["real_time"], "repetitions": b["repetitions"], "pairs": b.get("pairs")})
+        elif parts[0] == "step":
+            step_rows.append({"statics": int(parts[1]), "movers": int(b.get("movers", 0)), "impl": parts[2],
+                              "ms_per_frame": b["cpu_time"], "ms_per_frame_wall": b["real_time"],
+                              "repetitions": b["repetitions"], "pairs": b.get("pairs")})
         else:
             ray_rows.append({"objects": int(parts[1]), "impl": parts[2], "ns_per_ray": b["cpu_time"],
                              "rays_per_second": 1e9 / b["cpu_time"], "repetitions": b["repetitions"],
@@ -258,6 +262,8 @@ set grid
 set key top left
 plot for [c=2:{len(impls) + 1}] '{dat}' using 1:c with linespoints lw 2 title columnhead
 """)
+    if step_rows:
+        step(out_dir, md, step_rows)
     md.append("## Rays: ns per ray and rays per second (median CPU time); ratio ours/Embree (< 1: ours faster)\n")
     md.append("| objects | hit fraction | ours ns/ray | Embree ns/ray | ours Mrays/s | Embree Mrays/s | ours/Embree | answers differ |")
     md.append("|---|---|---|---|---|---|---|---|")
@@ -286,6 +292,25 @@ set grid
 set key top right
 plot for [c=2:3] '{dat}' using 1:c with linespoints lw 2 title columnhead
 """)
+
+
+def step(out_dir, md, rows):
+    """The collision step rows of bench_broad (step/<statics>/<impl>): step.csv and one table."""
+    rows.sort(key=lambda r: (r["statics"], r["impl"] != "ours"))
+    with open(os.path.join(out_dir, "step.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    ms = {(r["statics"], r["impl"]): r for r in rows}
+    md.append("## Collision step: ms per frame (median CPU time), World::step() against btCollisionWorld, same exact filter\n")
+    md.append("| statics | movers | pairs | ours | Bullet | ours/Bullet |")
+    md.append("|---|---|---|---|---|---|")
+    for n in sorted({r["statics"] for r in rows}):
+        o, b = ms.get((n, "ours")), ms.get((n, "bullet"))
+        q = o["ms_per_frame"] / b["ms_per_frame"] if o and b else None
+        md.append(f"| {n} | {(o or b)['movers']} | {fmt((o or b)['pairs'])} | {fmt(o and o['ms_per_frame'])} | "
+                  f"{fmt(b and b['ms_per_frame'])} | {fmt(q, 2)} |")
+    md.append("")
 
 
 # ---- the lighting benchmark (testbed bench-lights, bench/lights/) ----

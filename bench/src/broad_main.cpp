@@ -1,15 +1,20 @@
 // bench_broad: the broad phase per frame (ms) for 1k, 10k and 100k boxes under two motions, ours
 // (fw::collision::BroadPhase) against brute force (up to 10k), Bullet's btDbvtBroadphase and Embree
 // (rtcCollide), every one ending with the same exact filter; and rays per second, ours (closestHit)
-// against Embree (rtcIntersect1) on the same scene. See broad_scene.hpp and broad_peers.hpp.
+// against Embree (rtcIntersect1) on the same scene; and the collision step of fw::world (10,000
+// statics, 100 movers) against Bullet's btCollisionWorld with the same exact filter. See
+// broad_scene.hpp, broad_peers.hpp and step_peers.hpp.
 //
 // Every timed frame's pair count is compared with the count our build + selfPairs gave for that
 // frame in the untimed setup; a difference fails the benchmark (SkipWithError) and the run (exit 1).
 // Before timing, frame 0's pair set is also compared pair for pair with brute force (up to 10k) and
 // with oracle::embree's independent Embree scene (its candidates through the same exact filter).
+// The step rows: an untimed pass compares ours and Bullet's pairs frame by frame; every timed frame's
+// pair count is checked against that pass's.
 #include "bench_common.hpp"
 #include "broad_peers.hpp"
 #include "broad_scene.hpp"
+#include "step_peers.hpp"
 
 #include "fw/base/error.hpp"
 #include "fw/collision/broad_phase.hpp"
@@ -19,10 +24,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <sstream>
+#include <string>
 
 namespace {
 
@@ -132,7 +139,319 @@ constexpr const char* kAbout =
 `small` = each moves a little), ours against brute force, Bullet's btDbvtBroadphase and Embree rtcCollide,
 all ending in the same exact filter; pair counts checked every frame (exit 1 on a difference).
 Rays per second: ours (closestHit) against Embree rtcIntersect1 on the same scene.
-Benchmark names: broad/<motion>/<objects>/<implementation>, rays/<objects>/<implementation>.)";
+The collision step: fw::world::World::step() against btCollisionWorld::performDiscreteCollisionDetection,
+the same exact filter, the same pairs every frame.
+Benchmark names: broad/<motion>/<objects>/<implementation>, rays/<objects>/<implementation>,
+step/<statics>/<implementation>.)";
+
+/// The program's settings, from its flags.
+struct Options {
+  bool quick = false;
+  std::vector<std::size_t> sizes;
+  std::size_t bruteMax = 0, frames = 0, rayCount = 0;
+  std::uint64_t seed = 0;
+  std::size_t stepStatics = 0, stepMovers = 0, stepFrames = 0;
+  std::uint64_t stepSeed = 0;
+};
+
+Options readOptions(const bench::Flags& flags) {
+  Options o;
+  o.quick = flags.has("quick");
+  o.sizes = parseSizes(flags.value("sizes", o.quick ? "300,2000" : "1000,10000,100000"));
+  o.bruteMax = flags.number("brute_max", 10000);
+  o.frames = std::max<std::uint64_t>(2, flags.number("frames", o.quick ? 3 : 8));
+  o.rayCount = flags.number("rays", o.quick ? 512 : 65536);
+  o.seed = flags.number("seed", 1);
+  o.stepStatics = flags.number("step_statics", o.quick ? 2000 : 10000);
+  o.stepMovers = flags.number("step_movers", o.quick ? 20 : 100);
+  o.stepFrames = std::max<std::uint64_t>(1, flags.number("step_frames", o.quick ? 20 : 2000));
+  o.stepSeed = flags.number("step_seed", 21);
+  return o;
+}
+
+/// The broad-phase scenes: every size under both motions, with their reference counts and frame-0 checks.
+std::vector<std::unique_ptr<SceneData>> makeScenes(const Options& o) {
+  std::vector<std::unique_ptr<SceneData>> scenes;
+  for (const Motion motion : {Motion::Replace, Motion::Small}) {
+    for (const std::size_t n : o.sizes) {
+      auto d = std::make_unique<SceneData>();
+      d->motion = motion;
+      d->count = n;
+      d->label = "broad/" + std::string(bench::motionName(motion)) + "/" + std::to_string(n);
+      bench::progress(d->label + ": making " + std::to_string(o.frames) +
+                      " frames, reference pair counts, frame-0 checks");
+      d->scene = bench::makeBroadScene(n, motion, o.frames, o.seed);
+      d->expected.resize(o.frames);
+      for (std::size_t f = 0; f < o.frames; ++f) {
+        d->scene.place(f);
+        d->expected[f] = BroadPhase::build(d->scene.objects).selfPairs().size();
+      }
+      checkFrameZero(*d, o.bruteMax);
+      scenes.push_back(std::move(d));
+    }
+  }
+  return scenes;
+}
+
+/// Registers one broad-phase row: a fixed number of frames per repetition (about 0.1 .. 1 s each
+/// here), so that a repetition is one call: Google Benchmark's iteration search would re-run the
+/// slow setups (Bullet's proxies).
+template <class Fn>
+void addBroadRow(const SceneData& d, bool quick, const std::string& impl, Fn fn) {
+  const bool brute = impl.rfind("brute", 0) == 0;
+  const std::size_t frameCount = quick ? 2 : std::max<std::size_t>(3, (brute ? 10000 : 100000) / d.count);
+  benchmark::RegisterBenchmark((d.label + "/" + impl).c_str(), fn)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(static_cast<benchmark::IterationCount>(frameCount))
+      ->MeasureProcessCPUTime();
+}
+
+/// A fresh tree over the scene's current objects (the state of ours' rows).
+BroadPhase startTree(const SceneData& d) { return BroadPhase::build(d.scene.objects); }
+
+/// The tree rebuilt in place with `options` (rebuild(objects): the previous frame's arrays reused),
+/// then its self pairs: the replace motion's frame, the small motion's rebuild row.
+std::function<std::size_t(BroadPhase&)> rebuildFrame(SceneData& d, const fw::collision::BuildOptions& options) {
+  return [&d, options](BroadPhase& tree) {
+    tree.rebuild(d.scene.objects, options);
+    return tree.selfPairs().size();
+  };
+}
+
+/// Ours' build rows under the replace motion (serial; parallel: the build's subtree tasks on TBB,
+/// all cores, where the library has it).
+void addOursBuild(SceneData& d, bool quick) {
+  const auto start = [&d] { return startTree(d); };
+  const auto rebuildWith = [&d](const fw::collision::BuildOptions& o) {
+    return [&d, o](BroadPhase& tree) {
+      tree.rebuild(d.scene.objects, o);
+      benchmark::DoNotOptimize(tree.nodes().data());
+      return d.expected[d.scene.sequence[d.scene.current]];  // a build alone finds no pairs
+    };
+  };
+  addBroadRow(d, quick, "ours_build",
+              [=, &d](benchmark::State& st) { runFrames(st, d, "ours_build", start, rebuildWith({})); });
+  if (fw::collision::parallelBuildAvailable()) {
+    addBroadRow(d, quick, "ours_par_build", [=, &d](benchmark::State& st) {
+      runFrames(st, d, "ours_par_build", start, rebuildWith({.threads = 0}));
+    });
+  }
+}
+
+/// Ours' rows under the small motion: refit alone, refit + selfPairs, and with the pair cache.
+void addOursSmall(SceneData& d, bool quick) {
+  const auto start = [&d] { return startTree(d); };
+  addBroadRow(d, quick, "ours_refit", [&d, start](benchmark::State& st) {
+    runFrames(st, d, "ours_refit", start, [&d](BroadPhase& tree) {
+      tree.refit(d.scene.objects);
+      benchmark::DoNotOptimize(tree.nodes().data());
+      return d.expected[d.scene.sequence[d.scene.current]];  // refit alone finds no pairs
+    });
+  });
+  addBroadRow(d, quick, "ours_frame", [&d, start](benchmark::State& st) {
+    runFrames(st, d, "ours_frame", start, [&d](BroadPhase& tree) {
+      tree.refit(d.scene.objects);
+      return tree.selfPairs().size();
+    });
+  });
+  // refit + selfPairs(cache): the pairs of the leaves' bounds grown by PairCache's default margin
+  // (a tenth of each leaf's largest side) kept between frames; per frame, how often the whole tree
+  // was walked again (fills) and how many leaves were regrown one by one.
+  addBroadRow(d, quick, "ours_cached_frame", [&d, start](benchmark::State& st) {
+    struct Cached {
+      BroadPhase tree;
+      fw::collision::PairCache cache;
+    };
+    std::size_t frames = 0;
+    Cached* last = nullptr;
+    runFrames(
+        st, d, "ours_cached_frame",
+        [&] {
+          return std::make_unique<Cached>(Cached{start(), fw::collision::PairCache()});
+        },
+        [&](std::unique_ptr<Cached>& c) {
+          last = c.get();
+          ++frames;
+          c->tree.refit(d.scene.objects);
+          return c->tree.selfPairs(c->cache).size();
+        });
+    if (last != nullptr && frames > 0) {
+      st.counters["fills"] = static_cast<double>(last->cache.fills()) / static_cast<double>(frames);
+      st.counters["regrown"] = static_cast<double>(last->cache.regrown()) / static_cast<double>(frames);
+    }
+  });
+}
+
+/// Every row of one scene: ours (both motions: selfPairs alone, a new tree every frame), brute
+/// force, Bullet and Embree.
+void addBroadRows(SceneData& d, const Options& o) {
+  const bool small = d.motion == Motion::Small;
+  struct None {};
+  if (small)
+    addOursSmall(d, o.quick);
+  else
+    addOursBuild(d, o.quick);
+  // The tree rebuilt every frame: the replace motion's frame, the small motion's rebuild row.
+  const auto start = [&d] { return startTree(d); };
+  const std::string rebuilt = small ? "ours_rebuild_frame" : "ours_frame";
+  addBroadRow(d, o.quick, rebuilt,
+              [=, &d](benchmark::State& st) { runFrames(st, d, rebuilt.c_str(), start, rebuildFrame(d, {})); });
+  if (fw::collision::parallelBuildAvailable()) {
+    const std::string par = small ? "ours_par_rebuild_frame" : "ours_par_frame";
+    addBroadRow(d, o.quick, par, [=, &d](benchmark::State& st) {
+      runFrames(st, d, par.c_str(), start, rebuildFrame(d, {.threads = 0}));
+    });
+  }
+  // selfPairs alone, on the tree as a frame leaves it (rebuilt for replace, refit for small).
+  addBroadRow(d, o.quick, "ours_selfpairs", [&d, small](benchmark::State& st) {
+    runFrames(
+        st, d, "ours_selfpairs", [&d] { return startTree(d); },
+        [](BroadPhase& tree) { return tree.selfPairs().size(); },
+        [&d, small](BroadPhase& tree) {
+          if (small)
+            tree.refit(d.scene.objects);
+          else
+            tree.rebuild(d.scene.objects);
+        });
+  });
+  // A new tree every frame (build(objects): every array allocated again), as before rebuild().
+  addBroadRow(d, o.quick, "ours_fresh_frame", [&d](benchmark::State& st) {
+    runFrames(
+        st, d, "ours_fresh_frame", [] { return None{}; },
+        [&d](None&) { return BroadPhase::build(d.scene.objects).selfPairs().size(); });
+  });
+  if (d.count <= o.bruteMax) {
+    addBroadRow(d, o.quick, "brute_frame", [&d](benchmark::State& st) {
+      runFrames(
+          st, d, "brute_frame", [] { return bench::Placement{}; },
+          [&d](bench::Placement& p) { return bench::bruteForcePairs(d.scene.objects, p).size(); });
+    });
+  }
+  addBroadRow(d, o.quick, "bullet_frame", [&d](benchmark::State& st) {
+    runFrames(
+        st, d, "bullet_frame", [&d] { return std::make_unique<bench::BulletDbvt>(d.scene.objects); },
+        [](std::unique_ptr<bench::BulletDbvt>& b) { return b->frame().size(); });
+  });
+  const auto embree = [&d, &o](const char* impl, bool refit) {
+    addBroadRow(d, o.quick, impl, [&d, impl, refit](benchmark::State& st) {
+      runFrames(
+          st, d, impl, [&d, refit] { return std::make_unique<bench::EmbreeBroad>(d.scene.objects, refit); },
+          [](std::unique_ptr<bench::EmbreeBroad>& e) { return e->frame().size(); });
+    });
+  };
+  embree("embree_rebuild_frame", false);
+  if (small) embree("embree_refit_frame", true);
+}
+
+/// One ray scene (replace-motion frame 0), both BVHs built once, untimed.
+struct RayData {
+  BroadScene scene;
+  std::vector<fw::collision::Ray> rays;
+  BroadPhase ours;
+  std::unique_ptr<bench::EmbreeBroad> embree;
+  std::size_t disagree = 0, hits = 0;
+};
+
+/// The ray scene of `n` objects, every answer of ours compared with Embree's, and its two rows.
+std::unique_ptr<RayData> addRayRows(std::size_t n, const Options& o) {
+  auto r = std::make_unique<RayData>();
+  bench::progress("rays/" + std::to_string(n) + ": building both BVHs, comparing " + std::to_string(o.rayCount) +
+                  " ray answers");
+  r->scene = bench::makeBroadScene(n, Motion::Replace, 1, o.seed + 1000);
+  r->rays = bench::makeRays(r->scene, o.rayCount, o.seed);
+  r->ours = BroadPhase::build(r->scene.objects);
+  r->embree = std::make_unique<bench::EmbreeBroad>(r->scene.objects, false);
+  (void)r->embree->frame();
+  for (const fw::collision::Ray& ray : r->rays) {
+    const auto a = r->ours.closestHit(ray);
+    r->hits += a ? 1 : 0;
+    if (!sameHit(a, r->embree->closestHit(ray))) ++r->disagree;
+  }
+  bench::progress("  " + std::to_string(r->hits) + " hits, " + std::to_string(r->disagree) + " answers differ");
+  RayData& rd = *r;
+  const auto add = [&](const std::string& impl, auto fn) {
+    benchmark::RegisterBenchmark(("rays/" + std::to_string(n) + "/" + impl).c_str(), fn)
+        ->Unit(benchmark::kNanosecond)
+        ->MinTime(o.quick ? 0.001 : 0.5)
+        ->MeasureProcessCPUTime();
+  };
+  const auto loop = [&rd](benchmark::State& st, auto&& cast) {
+    std::size_t i = 0, hits = 0;
+    for (auto _ : st) {
+      hits += cast(rd.rays[i]) ? 1 : 0;
+      if (++i == rd.rays.size()) i = 0;
+    }
+    benchmark::DoNotOptimize(hits);
+    st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()));
+    st.counters["objects"] = static_cast<double>(rd.scene.objects.size());
+    st.counters["hit_fraction"] = static_cast<double>(rd.hits) / static_cast<double>(rd.rays.size());
+    st.counters["disagree"] = static_cast<double>(rd.disagree);
+  };
+  add("ours", [&rd, loop](benchmark::State& st) {
+    loop(st, [&rd](const fw::collision::Ray& ray) { return rd.ours.closestHit(ray).has_value(); });
+  });
+  add("embree", [&rd, loop](benchmark::State& st) {
+    loop(st, [&rd](const fw::collision::Ray& ray) { return rd.embree->closestHit(ray).has_value(); });
+  });
+  return r;
+}
+
+/// The step's scene and each frame's pair count from the untimed pass in which ours and Bullet
+/// agreed pair for pair.
+struct StepData {
+  bench::StepScene scene;
+  std::vector<std::size_t> expected;  // by frame
+  std::string label;
+};
+
+/// Times one step peer over the frames 2 .. 2 + iterations of its own world (frames 0 and 1 untimed,
+/// as the broad rows' warm-up): the movers' moves and the step, each frame's pair count checked.
+template <class Peer>
+void runStep(benchmark::State& state, const StepData& d, const char* impl) {
+  Peer peer(d.scene);
+  std::size_t f = 0;
+  const auto verify = [&](std::size_t got) {
+    if (f < d.expected.size() && got == d.expected[f]) return true;
+    bench::fail(d.label + " " + impl + ": frame " + std::to_string(f) + " has " + std::to_string(got) +
+                " pairs, the checked pass had " + (f < d.expected.size() ? std::to_string(d.expected[f]) : "none"));
+    state.SkipWithError("pair count differs from the checked pass (see stderr)");
+    return false;
+  };
+  for (; f < 2; ++f) {
+    if (!verify(peer.frame(f).size())) return;
+  }
+  double pairs = 0;
+  for (auto _ : state) {
+    const std::size_t got = peer.frame(f).size();
+    if (!verify(got)) break;
+    pairs += static_cast<double>(got);
+    ++f;
+  }
+  state.counters["statics"] = static_cast<double>(d.scene.statics);
+  state.counters["movers"] = static_cast<double>(d.scene.base.size());
+  state.counters["pairs"] = benchmark::Counter(pairs, benchmark::Counter::kAvgIterations);
+}
+
+/// The step's scene, the pair-for-pair pass over every frame a repetition runs, and its two rows.
+std::unique_ptr<StepData> addStepRows(const Options& o) {
+  auto d = std::make_unique<StepData>();
+  d->label = "step/" + std::to_string(o.stepStatics);
+  bench::progress(d->label + ": " + std::to_string(o.stepStatics) + " statics, " + std::to_string(o.stepMovers) +
+                  " movers; ours and Bullet compared pair for pair over " + std::to_string(o.stepFrames + 2) +
+                  " frames");
+  d->scene = bench::makeStepScene(o.stepStatics, o.stepMovers, o.stepSeed);
+  d->expected = bench::checkStepPeers(d->scene, o.stepFrames + 2);
+  const StepData& data = *d;
+  const auto add = [&](const std::string& impl, auto fn) {
+    benchmark::RegisterBenchmark((d->label + "/" + impl).c_str(), fn)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(static_cast<benchmark::IterationCount>(o.stepFrames))
+        ->MeasureProcessCPUTime();
+  };
+  add("ours", [&data](benchmark::State& st) { runStep<bench::OursStep>(st, data, "ours"); });
+  add("bullet", [&data](benchmark::State& st) { runStep<bench::BulletStep>(st, data, "bullet"); });
+  return d;
+}
 
 }  // namespace
 
@@ -144,219 +463,20 @@ int main(int argc, char** argv) {
        {"frames", "precomputed frames per motion (default 8; small motion walks them forward and back)"},
        {"rays", "rays per scene (default 65536)"},
        {"seed", "seed of the scenes (default 1)"},
-       {"quick", "tiny scenes (300, 2000 objects), few frames and rays, short runs: the smoke test", true}});
+       {"step_statics", "statics of the step rows (default 10000)"},
+       {"step_movers", "movers of the step rows (default 100)"},
+       {"step_frames", "timed frames per repetition of a step row (default 2000)"},
+       {"step_seed", "seed of the step's scene (default 21, bench_world's)"},
+       {"quick",
+        "tiny scenes (300, 2000 objects; a step of 2000 + 20), few frames and rays, short runs: the smoke test",
+        true}});
   const int status = bench::guarded("bench_broad", [&] {
-    const bool quick = flags.has("quick");
-    const std::vector<std::size_t> sizes = parseSizes(flags.value("sizes", quick ? "300,2000" : "1000,10000,100000"));
-    const std::size_t bruteMax = flags.number("brute_max", 10000);
-    const std::size_t frames = std::max<std::uint64_t>(2, flags.number("frames", quick ? 3 : 8));
-    const std::size_t rayCount = flags.number("rays", quick ? 512 : 65536);
-    const std::uint64_t seed = flags.number("seed", 1);
-
-    std::vector<std::unique_ptr<SceneData>> scenes;
-    for (const Motion motion : {Motion::Replace, Motion::Small}) {
-      for (const std::size_t n : sizes) {
-        auto d = std::make_unique<SceneData>();
-        d->motion = motion;
-        d->count = n;
-        d->label = "broad/" + std::string(bench::motionName(motion)) + "/" + std::to_string(n);
-        bench::progress(d->label + ": making " + std::to_string(frames) +
-                        " frames, reference pair counts, frame-0 checks");
-        d->scene = bench::makeBroadScene(n, motion, frames, seed);
-        d->expected.resize(frames);
-        for (std::size_t f = 0; f < frames; ++f) {
-          d->scene.place(f);
-          d->expected[f] = BroadPhase::build(d->scene.objects).selfPairs().size();
-        }
-        checkFrameZero(*d, bruteMax);
-        scenes.push_back(std::move(d));
-      }
-    }
-
-    for (const auto& dp : scenes) {
-      SceneData& d = *dp;
-      // A fixed number of frames per repetition (about 0.1 .. 1 s each here), so that a repetition is
-      // one call: Google Benchmark's iteration search would re-run the slow setups (Bullet's proxies).
-      const auto add = [&](const std::string& impl, auto fn) {
-        const bool brute = impl.rfind("brute", 0) == 0;
-        const std::size_t frameCount = quick ? 2 : std::max<std::size_t>(3, (brute ? 10000 : 100000) / d.count);
-        benchmark::RegisterBenchmark((d.label + "/" + impl).c_str(), fn)
-            ->Unit(benchmark::kMillisecond)
-            ->Iterations(static_cast<benchmark::IterationCount>(frameCount))
-            ->MeasureProcessCPUTime();
-      };
-      const bool small = d.motion == Motion::Small;
-      struct None {};
-      // Ours rebuilds in place (rebuild(objects): the previous frame's arrays reused); `par` rows
-      // run the build's subtree tasks on TBB (all cores: this machine has 2), the others on one thread.
-      const fw::collision::BuildOptions serial{}, parallel{.threads = 0};
-      const auto start = [&d] { return BroadPhase::build(d.scene.objects); };
-      const auto rebuildWith = [&d](const fw::collision::BuildOptions& o) {
-        return [&d, o](BroadPhase& tree) {
-          tree.rebuild(d.scene.objects, o);
-          benchmark::DoNotOptimize(tree.nodes().data());
-          return d.expected[d.scene.sequence[d.scene.current]];  // a build alone finds no pairs
-        };
-      };
-      const auto rebuildFrameWith = [&d](const fw::collision::BuildOptions& o) {
-        return [&d, o](BroadPhase& tree) {
-          tree.rebuild(d.scene.objects, o);
-          return tree.selfPairs().size();
-        };
-      };
-      const bool par = fw::collision::parallelBuildAvailable();
-      if (!small) {
-        add("ours_build",
-            [=, &d](benchmark::State& st) { runFrames(st, d, "ours_build", start, rebuildWith(serial)); });
-        if (par)
-          add("ours_par_build",
-              [=, &d](benchmark::State& st) { runFrames(st, d, "ours_par_build", start, rebuildWith(parallel)); });
-      } else {
-        add("ours_refit", [&d, start](benchmark::State& st) {
-          runFrames(st, d, "ours_refit", start, [&d](BroadPhase& tree) {
-            tree.refit(d.scene.objects);
-            benchmark::DoNotOptimize(tree.nodes().data());
-            return d.expected[d.scene.sequence[d.scene.current]];  // refit alone finds no pairs
-          });
-        });
-      }
-      // selfPairs alone, on the tree as a frame leaves it (rebuilt for replace, refit for small).
-      add("ours_selfpairs", [&d, small, start](benchmark::State& st) {
-        runFrames(
-            st, d, "ours_selfpairs", start, [](BroadPhase& tree) { return tree.selfPairs().size(); },
-            [&d, small](BroadPhase& tree) {
-              if (small)
-                tree.refit(d.scene.objects);
-              else
-                tree.rebuild(d.scene.objects);
-            });
-      });
-      add(small ? "ours_rebuild_frame" : "ours_frame",
-          [=, &d](benchmark::State& st) { runFrames(st, d, "ours_rebuild_frame", start, rebuildFrameWith(serial)); });
-      if (par) {
-        add(small ? "ours_par_rebuild_frame" : "ours_par_frame", [=, &d](benchmark::State& st) {
-          runFrames(st, d, "ours_par_rebuild_frame", start, rebuildFrameWith(parallel));
-        });
-      }
-      // A new tree every frame (build(objects): every array allocated again), as before rebuild().
-      add("ours_fresh_frame", [&d](benchmark::State& st) {
-        runFrames(
-            st, d, "ours_fresh_frame", [] { return None{}; },
-            [&d](None&) { return BroadPhase::build(d.scene.objects).selfPairs().size(); });
-      });
-      if (small) {
-        add("ours_frame", [&d, start](benchmark::State& st) {
-          runFrames(st, d, "ours_frame", start, [&d](BroadPhase& tree) {
-            tree.refit(d.scene.objects);
-            return tree.selfPairs().size();
-          });
-        });
-        // refit + selfPairs(cache): the pairs of the leaves' bounds grown by PairCache's default
-        // margin (a tenth of each leaf's largest side) kept between frames; per frame, how often
-        // the whole tree was walked again (fills) and how many leaves were regrown one by one.
-        add("ours_cached_frame", [&d, start](benchmark::State& st) {
-          struct Cached {
-            BroadPhase tree;
-            fw::collision::PairCache cache;
-          };
-          std::size_t frames = 0;
-          Cached* last = nullptr;
-          runFrames(
-              st, d, "ours_cached_frame",
-              [&] {
-                return std::make_unique<Cached>(Cached{start(), fw::collision::PairCache()});
-              },
-              [&](std::unique_ptr<Cached>& c) {
-                last = c.get();
-                ++frames;
-                c->tree.refit(d.scene.objects);
-                return c->tree.selfPairs(c->cache).size();
-              });
-          if (last != nullptr && frames > 0) {
-            st.counters["fills"] = static_cast<double>(last->cache.fills()) / static_cast<double>(frames);
-            st.counters["regrown"] = static_cast<double>(last->cache.regrown()) / static_cast<double>(frames);
-          }
-        });
-      }
-      if (d.count <= bruteMax) {
-        add("brute_frame", [&d](benchmark::State& st) {
-          runFrames(
-              st, d, "brute_frame", [] { return bench::Placement{}; },
-              [&d](bench::Placement& p) { return bench::bruteForcePairs(d.scene.objects, p).size(); });
-        });
-      }
-      add("bullet_frame", [&d](benchmark::State& st) {
-        runFrames(
-            st, d, "bullet_frame", [&d] { return std::make_unique<bench::BulletDbvt>(d.scene.objects); },
-            [](std::unique_ptr<bench::BulletDbvt>& b) { return b->frame().size(); });
-      });
-      add("embree_rebuild_frame", [&d](benchmark::State& st) {
-        runFrames(
-            st, d, "embree_rebuild_frame",
-            [&d] { return std::make_unique<bench::EmbreeBroad>(d.scene.objects, false); },
-            [](std::unique_ptr<bench::EmbreeBroad>& e) { return e->frame().size(); });
-      });
-      if (small) {
-        add("embree_refit_frame", [&d](benchmark::State& st) {
-          runFrames(
-              st, d, "embree_refit_frame", [&d] { return std::make_unique<bench::EmbreeBroad>(d.scene.objects, true); },
-              [](std::unique_ptr<bench::EmbreeBroad>& e) { return e->frame().size(); });
-        });
-      }
-    }
-
-    // Rays: a scene of its own (replace-motion frame 0), both BVHs built once, untimed.
-    struct RayData {
-      BroadScene scene;
-      std::vector<fw::collision::Ray> rays;
-      BroadPhase ours;
-      std::unique_ptr<bench::EmbreeBroad> embree;
-      std::size_t disagree = 0, hits = 0;
-    };
+    const Options o = readOptions(flags);
+    const std::vector<std::unique_ptr<SceneData>> scenes = makeScenes(o);
+    for (const auto& d : scenes) addBroadRows(*d, o);
     std::vector<std::unique_ptr<RayData>> rayScenes;
-    for (const std::size_t n : sizes) {
-      auto r = std::make_unique<RayData>();
-      bench::progress("rays/" + std::to_string(n) + ": building both BVHs, comparing " + std::to_string(rayCount) +
-                      " ray answers");
-      r->scene = bench::makeBroadScene(n, Motion::Replace, 1, seed + 1000);
-      r->rays = bench::makeRays(r->scene, rayCount, seed);
-      r->ours = BroadPhase::build(r->scene.objects);
-      r->embree = std::make_unique<bench::EmbreeBroad>(r->scene.objects, false);
-      (void)r->embree->frame();
-      for (const fw::collision::Ray& ray : r->rays) {
-        const auto a = r->ours.closestHit(ray);
-        r->hits += a ? 1 : 0;
-        if (!sameHit(a, r->embree->closestHit(ray))) ++r->disagree;
-      }
-      bench::progress("  " + std::to_string(r->hits) + " hits, " + std::to_string(r->disagree) + " answers differ");
-      RayData& rd = *r;
-      const auto add = [&](const std::string& impl, auto fn) {
-        benchmark::RegisterBenchmark(("rays/" + std::to_string(n) + "/" + impl).c_str(), fn)
-            ->Unit(benchmark::kNanosecond)
-            ->MinTime(quick ? 0.001 : 0.5)
-            ->MeasureProcessCPUTime();
-      };
-      const auto loop = [&rd](benchmark::State& st, auto&& cast) {
-        std::size_t i = 0, hits = 0;
-        for (auto _ : st) {
-          hits += cast(rd.rays[i]) ? 1 : 0;
-          if (++i == rd.rays.size()) i = 0;
-        }
-        benchmark::DoNotOptimize(hits);
-        st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()));
-        st.counters["objects"] = static_cast<double>(rd.scene.objects.size());
-        st.counters["hit_fraction"] = static_cast<double>(rd.hits) / static_cast<double>(rd.rays.size());
-        st.counters["disagree"] = static_cast<double>(rd.disagree);
-      };
-      add("ours", [&rd, loop](benchmark::State& st) {
-        loop(st, [&rd](const fw::collision::Ray& ray) { return rd.ours.closestHit(ray).has_value(); });
-      });
-      add("embree", [&rd, loop](benchmark::State& st) {
-        loop(st, [&rd](const fw::collision::Ray& ray) { return rd.embree->closestHit(ray).has_value(); });
-      });
-      rayScenes.push_back(std::move(r));
-    }
-
+    for (const std::size_t n : o.sizes) rayScenes.push_back(addRayRows(n, o));
+    const std::unique_ptr<StepData> step = addStepRows(o);
     bench::runBenchmarks();
   });
   if (status != 0) return status;
