@@ -1,7 +1,8 @@
-// Shared by the generators: the line writer, circles from a cached table, and a basis around a
-// direction.
+// Shared by the generators: the line sink and writer, circles from a cached table, and a basis
+// around a direction.
 #pragma once
 
+#include "fw/collision/collider.hpp"
 #include "fw/debug/line_vertex.hpp"
 #include "fw/debug/wireframes.hpp"
 
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -36,32 +38,117 @@ struct Basis {
 /// (cos, sin) of 2 pi k / n for k = 0 .. n, computed once per thread for the last n asked.
 [[nodiscard]] std::span<const glm::dvec2> unitCircle(int n);
 
-/// Writes lines into space reserved at the end of a vertex vector.
+/// A vertex vector written through a cursor: vertices [0, size()) are the lines written, the
+/// vector's elements past them are spare room. Past its capacity it doubles, so that a vector
+/// reused across frames is value-initialised only when it grows (a resize per shape zeroed every
+/// vertex before writing it).
+class LineSink {
+ public:
+  /// Writes after the first `from` vertices of `buffer` (from <= buffer.size()).
+  LineSink(std::vector<LineVertex>& buffer, std::size_t from) : buffer_(&buffer), used_(from) {}
+  /// Room for `vertices` more vertices, which the caller must all write.
+  [[nodiscard]] LineVertex* take(std::size_t vertices) {
+    const std::size_t need = used_ + vertices;
+    if (need > buffer_->size()) {
+      buffer_->resize(need <= buffer_->capacity() ? need : std::max(need, 2 * buffer_->size()));
+    }
+    LineVertex* at = buffer_->data() + used_;
+    used_ += vertices;
+    return at;
+  }
+  /// Vertices written (the first `from` included).
+  [[nodiscard]] std::size_t size() const { return used_; }
+  /// The vertices written.
+  [[nodiscard]] std::span<const LineVertex> written() const { return {buffer_->data(), used_}; }
+
+ private:
+  std::vector<LineVertex>* buffer_;
+  std::size_t used_;
+};
+
+/// Runs `fill(sink)` over a sink appending to `out`, then cuts `out` to what it wrote: the public
+/// generators over a std::vector.
+template <class Fill>
+void appendThrough(std::vector<LineVertex>& out, Fill&& fill) {
+  LineSink sink(out, out.size());
+  fill(sink);
+  out.resize(sink.size());
+}
+
+/// The generators of wireframes.hpp over a sink (the public ones run these through appendThrough).
+void appendBox(LineSink& out, const collision::WorldObb& box, const LineStyle& style);
+/// appendSphere over a sink.
+void appendSphere(LineSink& out, const collision::WorldSphere& sphere, const LineStyle& style);
+/// appendCapsule over a sink.
+void appendCapsule(LineSink& out, const collision::WorldCapsule& capsule, const LineStyle& style);
+/// appendPoint over a sink.
+void appendPoint(LineSink& out, const collision::WorldPoint& point, const LineStyle& style);
+/// appendForm over a sink.
+void appendForm(LineSink& out, const collision::PlacedCollider::Form& form, const LineStyle& style);
+/// A non-bvh collider's shape placed by `world` (the world forms PlacedCollider::placeForm makes,
+/// a box without the pair tests' preparation), straight to its generator.
+void appendShape(LineSink& out, const collision::Collider& shape, const glm::dmat4& world, const LineStyle& style);
+
+/// Two doubles, two floats in one register (the GCC / Clang vector extension: SSE2 on x86-64, NEON
+/// on ARM). Arithmetic is lane by lane IEEE, so a pair's results equal the scalar ones bit for bit.
+using Double2 = double __attribute__((vector_size(16)));
+/// Two floats (a vertex's x and y).
+using Float2 = float __attribute__((vector_size(8)));
+
+/// A point as the writer stores it: x and y rounded as a pair, z alone.
+struct StoredPoint {
+  Float2 xy;  ///< x, y
+  float z;    ///< z
+};
+
+/// The points c + ur cos + vr sin of a circle's plane, each coordinate (c + ur cos) + vr sin in
+/// double (the order of the dvec3 expression) and rounded once.
+class CircleMap {
+ public:
+  /// The map of the circle c + r (cos t u + sin t v).
+  CircleMap(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r)
+      : cxy_{c.x, c.y}, uxy_{u.x * r, u.y * r}, vxy_{v.x * r, v.y * r}, cz_(c.z), uz_(u.z * r), vz_(v.z * r) {}
+  /// The point at (cos t, sin t) = (cs, sn).
+  [[nodiscard]] StoredPoint at(double cs, double sn) const {
+    const Double2 xy = cxy_ + uxy_ * cs + vxy_ * sn;
+    return {__builtin_convertvector(xy, Float2), static_cast<float>(cz_ + uz_ * cs + vz_ * sn)};
+  }
+
+ private:
+  Double2 cxy_, uxy_, vxy_;
+  double cz_, uz_, vz_;
+};
+
+/// Writes lines into space taken from a sink.
 struct LineWriter {
   LineVertex* at = nullptr;  ///< next vertex to write
   std::uint32_t rgba8 = 0;   ///< colour
   std::uint32_t tag = 0;     ///< tag
 
-  /// Grows `out` by 2 * lines vertices and writes from the first new one.
-  [[nodiscard]] static LineWriter reserve(std::vector<LineVertex>& out, std::size_t lines, const LineStyle& style) {
-    const std::size_t old = out.size();
-    out.resize(old + 2 * lines);
-    return {out.data() + old, style.rgba8, style.tag};
+  /// Takes 2 * lines vertices from `out` and writes from the first.
+  [[nodiscard]] static LineWriter reserve(LineSink& out, std::size_t lines, const LineStyle& style) {
+    return {out.take(2 * lines), style.rgba8, style.tag};
   }
   /// One line a-b.
-  void line(const glm::dvec3& a, const glm::dvec3& b) { line(glm::vec3(a), glm::vec3(b)); }
-  /// One line a-b of stored points.
-  void line(const glm::vec3& a, const glm::vec3& b) {
-    *at++ = {a, rgba8, tag};
-    *at++ = {b, rgba8, tag};
+  void line(const glm::dvec3& a, const glm::dvec3& b) {
+    vertex(stored(a));
+    vertex(stored(b));
+  }
+  /// One vertex, field by field (a vertex built whole goes through the stack).
+  void vertex(const StoredPoint& p) {
+    std::memcpy(&at->position.x, &p.xy, sizeof p.xy);
+    at->position.z = p.z;
+    at->rgba8 = rgba8;
+    at->tag = tag;
+    ++at;
   }
   /// n lines: the circle c + r (cos t u + sin t v).
   void circle(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r, int n) {
-    points(c, u, v, r, unitCircle(n).first(static_cast<std::size_t>(n) + 1));
+    points(CircleMap(c, u, v, r), unitCircle(n).first(static_cast<std::size_t>(n) + 1));
   }
   /// n / 2 lines: the half circle t in [0, pi].
   void halfCircle(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r, int n) {
-    points(c, u, v, r, unitCircle(n).first(static_cast<std::size_t>(n / 2) + 1));
+    points(CircleMap(c, u, v, r), unitCircle(n).first(static_cast<std::size_t>(n / 2) + 1));
   }
   /// n lines: the arc t in [-h, h] where cos h = cosHalf (in [-1, 1]), its (cos, sin) stepped by
   /// rotation from (cosHalf, -sin h) and the last point set exactly to (cosHalf, sin h).
@@ -69,28 +156,30 @@ struct LineWriter {
     const double sinHalf = std::sqrt(std::max(0.0, 1.0 - cosHalf * cosHalf));
     const double step = 2.0 * std::atan2(sinHalf, cosHalf) / n;
     const glm::dvec2 turn(std::cos(step), std::sin(step));
-    const glm::dvec3 ur = u * r, vr = v * r;
+    const CircleMap map(c, u, v, r);
     glm::dvec2 cs(cosHalf, -sinHalf);
-    glm::vec3 last(c + ur * cs.x + vr * cs.y);
+    StoredPoint last = map.at(cs.x, cs.y);
     for (int k = 1; k <= n; ++k) {
       cs = k == n ? glm::dvec2(cosHalf, sinHalf)
                   : glm::dvec2(cs.x * turn.x - cs.y * turn.y, cs.x * turn.y + cs.y * turn.x);
-      const glm::vec3 next(c + ur * cs.x + vr * cs.y);
-      line(last, next);
-      last = next;
+      vertex(last);
+      last = map.at(cs.x, cs.y);
+      vertex(last);
     }
+  }
+  /// A double point rounded to float, as glm::vec3(p) rounds it.
+  [[nodiscard]] static StoredPoint stored(const glm::dvec3& p) {
+    return {__builtin_convertvector((Double2{p.x, p.y}), Float2), static_cast<float>(p.z)};
   }
 
  private:
-  /// Lines joining c + r (cos u + sin v) for consecutive table entries.
-  void points(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r,
-              std::span<const glm::dvec2> table) {
-    const glm::dvec3 ur = u * r, vr = v * r;
-    glm::vec3 last(c + ur * table[0].x + vr * table[0].y);
+  /// Lines joining the map's points at consecutive table entries, each point computed once.
+  void points(const CircleMap& map, std::span<const glm::dvec2> table) {
+    StoredPoint last = map.at(table[0].x, table[0].y);
     for (std::size_t k = 1; k < table.size(); ++k) {
-      const glm::vec3 next(c + ur * table[k].x + vr * table[k].y);
-      line(last, next);
-      last = next;
+      vertex(last);
+      last = map.at(table[k].x, table[k].y);
+      vertex(last);
     }
   }
 };

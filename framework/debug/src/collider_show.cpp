@@ -5,13 +5,18 @@
 #include "fw/base/error.hpp"
 #include "fw/collision/placed.hpp"
 
+#include "circle.hpp"
+
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <string>
 #include <utility>
 
 namespace fw::debug {
+
+static_assert(offsetof(LineStyle, tag) == offsetof(LineStyle, rgba8) + 4, "draw() stores colour and tag as one word");
 
 namespace {
 
@@ -21,13 +26,6 @@ constexpr std::size_t kNoRelayout = std::numeric_limits<std::size_t>::max();
 bool viewDependent(collision::ShapeType type) {
   return type == collision::ShapeType::Point || type == collision::ShapeType::Sphere ||
          type == collision::ShapeType::Capsule || type == collision::ShapeType::Bvh;
-}
-
-/// The world form of a non-bvh collider placed by `world`: PlacedCollider::placeForm's, a box
-/// without the pair tests' preparation (only its corners are drawn).
-collision::PlacedCollider::Form formOf(const collision::Collider& c, const glm::dmat4& world) {
-  if (c.type == collision::ShapeType::Obb) return collision::PlacedObb{collision::toWorld(c.asObb(), world)};
-  return collision::PlacedCollider::placeForm(c, world);
 }
 
 }  // namespace
@@ -65,6 +63,7 @@ void ColliderShow::set(std::uint32_t id, const collision::Collider& collider) {
   collision::validate(collider);
   Entry& e = slot(id);
   e.collider = collider;
+  e.world = glm::dmat4(collider.world);
   e.present = true;
   e.leaves.clear();
   if (collider.type == collision::ShapeType::Bvh) {
@@ -91,6 +90,7 @@ void ColliderShow::setWorld(std::uint32_t id, const glm::mat4& world) {
   Entry& e = existing(id, "setWorld");
   collision::validate(collision::Collider::point(glm::vec3(0.0f), world));  // the module's matrix check
   e.collider.world = world;
+  e.world = glm::dmat4(world);
   markDirty(id);
 }
 
@@ -165,18 +165,20 @@ const collision::Collider& ColliderShow::collider(std::uint32_t id) const {
   return entries_[id].collider;
 }
 
-void ColliderShow::draw(std::uint32_t id, std::vector<LineVertex>& out) const {
+void ColliderShow::draw(std::uint32_t id, LineSink& out) const {
   const Entry& e = entries_[id];
   if (!e.present || !e.visible || !kindVisible(e.collider.type)) return;
   LineStyle style = style_;
-  style.rgba8 = e.contact ? palette_.contact : palette_.free;
-  style.tag = id;
-  const glm::dmat4 world(e.collider.world);
+  // Note: colour and tag in one 8-byte store, as the writers read them in one 8-byte load (two
+  // 4-byte stores would not forward to it: the load would wait for both to reach the cache).
+  const std::uint64_t colourTag =
+      (static_cast<std::uint64_t>(id) << 32) | (e.contact ? palette_.contact : palette_.free);
+  std::memcpy(&style.rgba8, &colourTag, sizeof colourTag);
   if (e.collider.type != collision::ShapeType::Bvh) {
-    appendForm(out, formOf(e.collider, world), style);
+    appendShape(out, e.collider, e.world, style);
     return;
   }
-  for (const Leaf& leaf : e.leaves) appendForm(out, formOf(leaf.shape, world * leaf.local), style);
+  for (const Leaf& leaf : e.leaves) appendShape(out, leaf.shape, e.world * leaf.local, style);
 }
 
 void ColliderShow::stage(std::size_t segment, std::span<const LineVertex> lines) {
@@ -228,9 +230,9 @@ LineRange ColliderShow::update() {
   // walked in id order, a few are sorted.
   const auto redraw = [&](std::uint32_t id) {
     entries_[id].dirty = false;
-    scratch_.clear();
-    draw(id, scratch_);
-    stage(static_cast<std::size_t>(id) + 1, scratch_);
+    LineSink sink(drawn_, 0);
+    draw(id, sink);
+    stage(static_cast<std::size_t>(id) + 1, sink.written());
   };
   if (dirty_.size() * 8 > entries_.size()) {
     for (std::uint32_t id = 0; id < entries_.size(); ++id) {
