@@ -53,9 +53,12 @@ int generate(const CollideArgs& args) {
     out = &file;
   }
   fw::cases::RandomSource draw(static_cast<std::uint64_t>(seed));
-  const int families = static_cast<int>(fw::cases::familyNames().size());
-  for (std::int64_t i = 0; i < n; ++i)
-    *out << fw::cases::formatCase(fw::cases::generateCase(draw, static_cast<int>(i % families))) << '\n';
+  const auto& families = fw::cases::generatedFamilies();  // the standard ones, then tiny_scale and huge_scale
+  const auto count = static_cast<std::int64_t>(families.size());
+  for (std::int64_t i = 0; i < n; ++i) {
+    const int family = families[static_cast<std::size_t>(i % count)].second;
+    *out << fw::cases::formatCase(fw::cases::generateCase(draw, family)) << '\n';
+  }
   return testbed::kExitOk;
 }
 
@@ -70,11 +73,14 @@ int run(const CollideArgs& args) {
   std::string line;
   for (std::size_t lineNo = 1; std::getline(in, line); ++lineNo) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::vector<std::string> warnings;  // unknown keys (a typo changes nothing silently)
     try {
-      cases.push_back(fw::cases::parseCase(line));  // decoded and validated by the shape codec
+      cases.push_back(fw::cases::parseCase(line, &warnings));  // decoded and validated by the shape codec
     } catch (const std::exception& e) {
       throw testbed::UsageError(*casesPath + ":" + std::to_string(lineNo) + ": " + e.what());
     }
+    for (const std::string& w : warnings)
+      std::fprintf(stderr, "testbed collide: warning: %s:%zu: %s\n", casesPath->c_str(), lineNo, w.c_str());
   }
 
   // Every implementation, the oracle, the result lines, stats and shrinking: differential.cpp.

@@ -3,7 +3,7 @@
 // bvh colliders and now and then a bvh chain thousands of levels deep; coordinates from 1e-3 to 1e4
 // and, rarely, towards the float limit (1e20 .. 1e37); repeated values so that shapes touch and
 // coincide), drawn through fw::cases::RandomSource,
-// and rays (some aimed at box corners, i.e. grazing). It aborts when
+// and rays (some aimed at box corners, i.e. grazing). It reports a finding when
 //  - selfPairs, query or tree-vs-tree pairs differ from brute force over the same narrow phase
 //    (exact: the tree may only prune what cannot collide);
 //  - closestHit / anyHit differ from casting against every object (exact, ties to the smaller id);
@@ -12,7 +12,9 @@
 //  - a per-object ray hit differs from the independent bisection reference (reference_ray.hpp) by
 //    more than 1e-4 relative, unless oracle::cgal puts the disputed segment in the band;
 //  - a pair verdict (up to 8 bounds-overlapping pairs per input) differs from oracle::cgal outside
-//    the band.
+//    the band (reported with the pair's case line).
+// Findings are reported through fuzz/finding.hpp (abort under libFuzzer, counted by the replay driver).
+#include "../finding.hpp"
 #include "fw/base/error.hpp"
 #include "fw/cases/cases.hpp"
 #include "fw/collision/broad_phase.hpp"
@@ -86,14 +88,19 @@ bool extremeChecks() {
   return on;
 }
 
-[[noreturn]] void fail(const std::string& what) {
+/// Reports a mismatch (fuzz/finding.hpp) with the input's objects as a shapes file and, for a pair
+/// verdict, the pair's case line.
+[[noreturn]] void fail(const std::string& what, const std::string& caseLine = {}) {
   if (gExtremeScale && !extremeChecks()) throw NotAFinding{};
-  std::fprintf(stderr, "fuzz_bvh mismatch: %s\n", what.c_str());
+  std::string details;
   if (gObjects != nullptr) {
-    std::fprintf(stderr, "the objects (a shapes file for `testbed pairs` / `testbed raycast`):\n");
-    for (const Collider& c : *gObjects) std::fprintf(stderr, "%s\n", fw::collision::encodeShape(c).c_str());
+    details = "the objects (a shapes file for `testbed pairs` / `testbed raycast`):";
+    for (const Collider& c : *gObjects) {
+      details += '\n';  // (not "\n" + ...: operator+ on a literal trips GCC 12's -Wrestrict)
+      details += fw::collision::encodeShape(c);
+    }
   }
-  std::abort();
+  fuzz::report({"mismatch: " + what, caseLine, details});
 }
 
 glm::mat4 matrix(Bytes& in, float scale) {
@@ -299,7 +306,8 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
       const auto v = oracle::cgal::judge(objects[i], objects[j]);
       const bool ours = std::binary_search(pairs.begin(), pairs.end(), LeafPair{i, j});
       if (ours != v.collides && !v.inBand)
-        fail("pair (" + std::to_string(i) + ", " + std::to_string(j) + ") differs from the exact oracle");
+        fail("pair (" + std::to_string(i) + ", " + std::to_string(j) + ") differs from the exact oracle",
+             fw::cases::formatCase({objects[i], objects[j], {}, 0}));
     }
   }
 
@@ -322,6 +330,14 @@ int testOneInput(const std::uint8_t* data, std::size_t size) {
 }
 
 }  // namespace
+
+const fuzz::TargetInfo& fuzz::targetInfo() {
+  static const TargetInfo kInfo{"fuzz_bvh",
+                                "the broad-phase target: bytes -> a scene of shapes and rays, the BVH checked against "
+                                "brute force, Embree and the exact oracle",
+                                nullptr};
+  return kInfo;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

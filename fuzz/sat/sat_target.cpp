@@ -8,9 +8,15 @@
 // (by an independent check of the input contract) must never be rejected. The upper bits of the
 // second byte scale the pair by an exact power of two (world coordinates ~1e-37 .. ~1e37 and
 // beyond): the scaled pair must get the unit-scale oracle's verdict.
+// An input that is a case line (JSON starting with '{', as `testbed collide` reads them, "scale"
+// included) is judged as that case instead, so case files and the corpus feed each other.
+// Every finding is reported with its case line (fuzz/finding.hpp): the unit-scale case plus the
+// "scale": k it failed at, which `testbed collide --cases` judges by the same rule
+// (docs/collision.md, "Scale invariance").
 // TESTBED_FUZZ_PLUGIN=PATH.so puts a collider plug-in (include/testbed/collider_plugin.h) under test
 // instead of robust: loaded in this process (fw::plugin::Library), so its crash or hang is the
-// fuzzer's finding (libFuzzer's -timeout); its wrong answers and asymmetries abort as robust's do.
+// fuzzer's finding (libFuzzer's -timeout); its wrong answers and asymmetries are findings as robust's are.
+#include "../finding.hpp"
 #include "fw/cases/cases.hpp"
 #include "fw/cases/exact_scale.hpp"
 
@@ -92,16 +98,31 @@ int underTest(const fw::collision::Collider& a, const fw::collision::Collider& b
   fw::collision::validate(b);
   const int r = lib->collide(a, b);
   if (r != 0 && r != 1 && r != TESTBED_COLLIDE_UNSUPPORTED) {
-    std::fprintf(stderr, "plug-in %s returned %d (not 0, 1 or TESTBED_COLLIDE_UNSUPPORTED)\n", lib->name().c_str(), r);
-    std::abort();
+    fuzz::report(
+        {"plug-in " + lib->name() + " returned " + std::to_string(r) + " (not 0, 1 or TESTBED_COLLIDE_UNSUPPORTED)",
+         fw::cases::formatCase({a, b, {}, 0}),
+         {}});
   }
   return r;
 }
 
-}  // namespace
+/// An input as the case it is judged as: `c` at unit scale with c.scale the exponent of the scaled
+/// check (0: none); `valid` by the independent input contract.
+struct Decoded {
+  fw::cases::Case c;
+  bool valid = false;
+};
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size < 2) return 0;
+/// The input's case: a case line (JSON) if it is one, else the generator driven by the bytes.
+std::optional<Decoded> decode(const std::uint8_t* data, std::size_t size) {
+  if (size < 2) return std::nullopt;
+  if (data[0] == '{') {
+    try {
+      return Decoded{fw::cases::parseCase(std::string_view(reinterpret_cast<const char*>(data), size)), true};
+    } catch (const fw::Error&) {
+      // not a case line: generator bytes like any other input
+    }
+  }
   // data[0] picks the family: below 252 one of the standard families (as always), 252 .. 255 the
   // extreme ones (huge magnitudes, deep nesting; fw/cases/cases.hpp).
   const int standard = static_cast<int>(fw::cases::familyNames().size());
@@ -110,14 +131,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                          : standard + (data[0] - 252) % static_cast<int>(fw::cases::extremeFamilyNames().size());
   const int overwrites = data[1] % 4;
   fw::cases::RandomSource draw(std::span<const std::uint8_t>(data + 2, size - 2));
-  fw::cases::Case c = fw::cases::generateCase(draw, family);
+  Decoded d{fw::cases::generateCase(draw, family), false};
   // Raw overwrites from the tail of the input: any float, in a param or a world entry of a leaf.
   std::size_t tail = size;
   for (int k = 0; k < overwrites && tail >= 2 + 6; ++k) {
     tail -= 6;
     float value;
     std::memcpy(&value, data + tail, 4);
-    fw::collision::Collider& target = (data[tail + 4] & 1) ? c.b : c.a;
+    fw::collision::Collider& target = (data[tail + 4] & 1) ? d.c.b : d.c.a;
     if (target.type == fw::collision::ShapeType::Bvh) continue;
     const int slot = data[tail + 5] % 19;
     if (slot < 7)
@@ -125,97 +146,131 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     else
       target.world[(slot - 7) / 3][(slot - 7) % 3] = value;
   }
-  const bool valid = validInput(c.a) && validInput(c.b);
+  d.valid = validInput(d.c.a) && validInput(d.c.b);
+  // The upper bits of data[1] ask for the scaled check: every world coordinate times 2^e, e in
+  // [-124, 124] in steps of 4 (0: none); kept only where that scaling is exact.
+  const int code = (data[1] >> 2) & 63;
+  d.c.scale = code == 0 ? 0 : (code - 32) * 4;
+  if (!d.valid || !fw::cases::tryApplyScale(d.c)) d.c.scale = 0;
+  return d;
+}
+
+/// The case line of a finding at unit scale (the scaled check's findings carry the scale).
+std::string unitLine(const fw::cases::Case& c) {
+  fw::cases::Case unit = c;
+  unit.scale = 0;
+  return fw::cases::formatCase(unit);
+}
+
+/// The placed path (PlacedCollider, collides, collideBatch) must give collidesWith's verdict on
+/// every valid pair, extreme magnitudes included, in both orders.
+void checkPlacedPath(const fw::cases::Case& c, bool verdict) {
+  const fw::collision::PlacedCollider pa = fw::collision::PlacedCollider::place(c.a);
+  const fw::collision::PlacedCollider pb = fw::collision::PlacedCollider::place(c.b);
+  const std::array<fw::collision::PlacedPair, 2> pairs = {{{&pa, &pb}, {&pb, &pa}}};
+  std::array<bool, 2> batch{};
+  fw::collision::collideBatch(pairs, batch);
+  if (fw::collision::collides(pa, pb) != verdict || fw::collision::collides(pb, pa) != verdict || batch[0] != verdict ||
+      batch[1] != verdict) {
+    fuzz::report({"placed path differs from collidesWith (" + std::to_string(verdict) + ")", unitLine(c), {}});
+  }
+}
+
+/// Keep the exact oracle on sane magnitudes (it is exact for any float, but slow for huge spans);
+/// beyond them (the huge_magnitudes family) only crashes, hangs, UB and asymmetry are caught by
+/// default; FUZZ_EXTREME_CHECKS=1 judges those too. World bounds beyond the float range are refused
+/// by worldBounds (fw::Error): such pairs are skipped as well.
+bool oracleGateOpen(const fw::cases::Case& c) {
+  static const bool extremeChecks = std::getenv("FUZZ_EXTREME_CHECKS") != nullptr;
+  if (extremeChecks) return true;
+  try {
+    const fw::collision::Aabb ba = fw::collision::worldBounds(c.a), bb = fw::collision::worldBounds(c.b);
+    for (const fw::collision::Aabb* b : {&ba, &bb}) {
+      if (!b->isEmpty() && (glm::any(glm::greaterThan(glm::abs(b->min), glm::vec3(1e6f))) ||
+                            glm::any(glm::greaterThan(glm::abs(b->max), glm::vec3(1e6f))))) {
+        return false;
+      }
+    }
+  } catch (const fw::Error&) {
+    return false;
+  }
+  return true;
+}
+
+/// The scaled check: the pair times 2^d.c.scale must get the unit-scale oracle verdict `v`
+/// (docs/collision.md, "Scale invariance"); its finding's case line carries the scale.
+void checkScaled(const fw::cases::Case& c, const oracle::cgal::Verdict& v) {
+  if (c.scale == 0 || v.inBand) return;
+  const fw::cases::Case scaled = fw::cases::applyScale(c);
+  bool far = false;
+  try {
+    const int r = underTest(scaled.a, scaled.b);
+    if (r == TESTBED_COLLIDE_UNSUPPORTED) return;
+    far = r == 1;
+  } catch (const fw::Error& e) {
+    fuzz::report({underTestName() + " rejected a valid scaled pair (" + e.what() + ")", fw::cases::formatCase(c), {}});
+  }
+  if (far != v.collides) {
+    fuzz::report({underTestName() + " " + std::to_string(far) + " at scale 2^" + std::to_string(c.scale) + ", oracle " +
+                      std::to_string(v.collides) + " outside the band",
+                  fw::cases::formatCase(c),
+                  {}});
+  }
+}
+
+/// Every check of one decoded input (each failure is a fuzz::report).
+void checkCase(const Decoded& d) {
+  const fw::cases::Case& c = d.c;
   bool robust = false;  // the answer of the implementation under test (robust or the plug-in)
   try {
     const int r = underTest(c.a, c.b);
-    if (r == TESTBED_COLLIDE_UNSUPPORTED) return 0;
+    if (r == TESTBED_COLLIDE_UNSUPPORTED) return;
     robust = r == 1;
   } catch (const fw::Error& e) {
-    if (valid) {
-      // A valid pair must be answered: rejecting what the contract (and the oracle) accepts is a bug.
-      std::fprintf(stderr, "%s rejected a valid pair (%s):\n%s\n", underTestName().c_str(), e.what(),
-                   fw::cases::formatCase(c).c_str());
-      std::abort();
-    }
-    return 0;  // rejected invalid input (NaN, Inf, min > max, negative radius): right
+    // A valid pair must be answered: rejecting what the contract (and the oracle) accepts is a bug.
+    if (d.valid) fuzz::report({underTestName() + " rejected a valid pair (" + e.what() + ")", unitLine(c), {}});
+    return;  // rejected invalid input (NaN, Inf, min > max, negative radius): right
   }
-  if (!valid) {
-    std::fprintf(stderr, "%s answered an invalid pair:\n%s\n", underTestName().c_str(),
-                 fw::cases::formatCase(c).c_str());
-    std::abort();
-  }
-  // The placed path (PlacedCollider, collides, collideBatch) must give collidesWith's verdict on
-  // every valid pair, extreme magnitudes included, in both orders.
-  if (pluginUnderTest() == nullptr) {
-    const fw::collision::PlacedCollider pa = fw::collision::PlacedCollider::place(c.a);
-    const fw::collision::PlacedCollider pb = fw::collision::PlacedCollider::place(c.b);
-    const std::array<fw::collision::PlacedPair, 2> pairs = {{{&pa, &pb}, {&pb, &pa}}};
-    std::array<bool, 2> batch{};
-    fw::collision::collideBatch(pairs, batch);
-    if (fw::collision::collides(pa, pb) != robust || fw::collision::collides(pb, pa) != robust || batch[0] != robust ||
-        batch[1] != robust) {
-      std::fprintf(stderr, "placed path differs from collidesWith (%d):\n%s\n", robust,
-                   fw::cases::formatCase(c).c_str());
-      std::abort();
-    }
-  }
-  // Keep the exact oracle on sane magnitudes (it is exact for any float, but slow for huge spans);
-  // beyond them (the huge_magnitudes family) only crashes, hangs, UB and asymmetry are caught by
-  // default; FUZZ_EXTREME_CHECKS=1 judges those too. World bounds beyond the float range are refused
-  // by worldBounds (fw::Error): such pairs are skipped by the gate as well.
-  static const bool extremeChecks = std::getenv("FUZZ_EXTREME_CHECKS") != nullptr;
-  if (!extremeChecks) {
-    try {
-      const fw::collision::Aabb ba = fw::collision::worldBounds(c.a), bb = fw::collision::worldBounds(c.b);
-      for (const fw::collision::Aabb* b : {&ba, &bb}) {
-        if (!b->isEmpty() && (glm::any(glm::greaterThan(glm::abs(b->min), glm::vec3(1e6f))) ||
-                              glm::any(glm::greaterThan(glm::abs(b->max), glm::vec3(1e6f))))) {
-          return 0;
-        }
-      }
-    } catch (const fw::Error&) {
-      return 0;
-    }
-  }
+  if (!d.valid) fuzz::report({underTestName() + " answered an invalid pair", {}, fw::cases::formatCase(c)});
+  if (pluginUnderTest() == nullptr) checkPlacedPath(c, robust);
+  if (!oracleGateOpen(c)) return;
   oracle::cgal::Verdict v;
   try {
     v = oracle::cgal::judge(c.a, c.b);
   } catch (const fw::Error& e) {
-    std::fprintf(stderr, "the oracle rejected a pair robust answered (%s):\n%s\n", e.what(),
-                 fw::cases::formatCase(c).c_str());
-    std::abort();
+    fuzz::report({std::string("the oracle rejected a pair robust answered (") + e.what() + ")", unitLine(c), {}});
   }
   if (robust != v.collides && !v.inBand) {
-    std::fprintf(stderr, "%s %d, oracle %d outside the band (delta %g):\n%s\n", underTestName().c_str(), robust,
-                 v.collides, v.delta, fw::cases::formatCase(c).c_str());
-    std::abort();
+    char delta[32];
+    std::snprintf(delta, sizeof delta, "%g", v.delta);
+    fuzz::report({underTestName() + " " + std::to_string(robust) + ", oracle " + std::to_string(v.collides) +
+                      " outside the band (delta " + delta + ")",
+                  unitLine(c),
+                  {}});
   }
-  if (underTest(c.b, c.a) != static_cast<int>(robust)) {
-    std::fprintf(stderr, "asymmetric answer:\n%s\n", fw::cases::formatCase(c).c_str());
-    std::abort();
-  }
-  // Extreme magnitudes: the same pair with every world coordinate times 2^e, e in [-124, 124] by
-  // the upper bits of data[1] (0: none), judged by the unit-scale oracle verdict (exact scaling).
-  const int code = (data[1] >> 2) & 63;
-  fw::cases::Case scaled = c;
-  if (code != 0 && fw::cases::scaleWorldExactly(scaled.a, (code - 32) * 4) &&
-      fw::cases::scaleWorldExactly(scaled.b, (code - 32) * 4) && !v.inBand) {
-    bool far = false;
-    try {
-      const int r = underTest(scaled.a, scaled.b);
-      if (r == TESTBED_COLLIDE_UNSUPPORTED) return 0;
-      far = r == 1;
-    } catch (const fw::Error& e) {
-      std::fprintf(stderr, "%s rejected a valid scaled pair (%s):\n%s\n", underTestName().c_str(), e.what(),
-                   fw::cases::formatCase(scaled).c_str());
-      std::abort();
-    }
-    if (far != v.collides) {
-      std::fprintf(stderr, "%s %d at scale 2^%d, oracle %d outside the band:\n%s\n", underTestName().c_str(), far,
-                   (code - 32) * 4, v.collides, fw::cases::formatCase(scaled).c_str());
-      std::abort();
-    }
-  }
+  if (underTest(c.b, c.a) != static_cast<int>(robust)) fuzz::report({"asymmetric answer", unitLine(c), {}});
+  checkScaled(c, v);
+}
+
+/// The case line an input decodes to (for `fuzz_sat_replay --print-cases`).
+std::optional<std::string> caseOf(std::span<const std::uint8_t> input) {
+  const std::optional<Decoded> d = decode(input.data(), input.size());
+  if (!d || !d->valid) return std::nullopt;
+  return fw::cases::formatCase(d->c);
+}
+
+}  // namespace
+
+const fuzz::TargetInfo& fuzz::targetInfo() {
+  static const TargetInfo kInfo{"fuzz_sat",
+                                "the SAT target: bytes (or a case line) -> a pair of shapes, judged against the exact "
+                                "oracle outside the band, at unit scale and scaled by 2^k",
+                                &caseOf};
+  return kInfo;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::optional<Decoded> d = decode(data, size);
+  if (d) checkCase(*d);
   return 0;
 }

@@ -42,6 +42,11 @@
  * How you are judged: the testbed's exact oracle decides every pair exactly. A pair is "in band" when
  * its answer flips if both shapes grow or shrink by delta = 1e-5 * (largest |coordinate| + 1); any
  * answer is accepted in band. Outside the band, a different answer is WRONG.
+ * The scale rule: a pair scaled by an exact power of two keeps its verdict, and the band is taken at
+ * unit scale. The fuzzer (and a case line with "scale": k) sends you the pair with every world
+ * coordinate times 2^k, k from -124 to 124, and expects the unit-scale answer wherever the unscaled
+ * pair is outside the band: an absolute epsilon (say, skipping axes shorter than 1e-12) is wrong at
+ * tiny scales. `testbed collide`, --shrink and --regress judge such a case line the same way.
  *
  * ---- What the plug-in exports --------------------------------------------------------------------
  * Required:

@@ -5,8 +5,8 @@ target_link_libraries(bvh_tests PRIVATE oracle_embree fw_collision fw_cases GTes
 gtest_discover_tests(bvh_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 600)
 
 # Replays every input of fuzz/corpus/bvh through the fuzz target's check (no libFuzzer needed).
-add_executable(bvh_fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/bvh/bvh_fuzz.cpp ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
-target_link_libraries(bvh_fuzz_replay PRIVATE oracle_embree fw_collision fw_cases testbed_warnings)
+add_executable(bvh_fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/bvh/bvh_fuzz.cpp)
+target_link_libraries(bvh_fuzz_replay PRIVATE fuzz_replay_driver oracle_embree fw_collision fw_cases testbed_warnings)
 add_test(NAME BvhFuzz.CorpusReplaysWithoutMismatch COMMAND bvh_fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/bvh)
 set_tests_properties(BvhFuzz.CorpusReplaysWithoutMismatch PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 600)
 

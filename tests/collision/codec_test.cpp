@@ -165,6 +165,32 @@ TEST(ShapeCodec, CaseErrorsNameTheSide) {
   EXPECT_EQ(errorOf(parse, "7"), "/: expected a case object {\"a\": SHAPE, \"b\": SHAPE}, got the number 7");
 }
 
+TEST(CaseFormat, ScaleRoundTripsAndMustBeAnExactIntegerExponent) {
+  const auto parse = [](const std::string& t) { return fw::cases::parseCase(t); };
+  const std::string pair =
+      R"({"a": {"type": "point", "params": [0, 0, 0], "world": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 3, 0, 0, 1]}, "b": {"type": "sphere", "params": [0, 0, 0, 1]})";
+  const fw::cases::Case c = fw::cases::parseCase(pair + R"(, "scale": -40})");
+  EXPECT_EQ(c.scale, -40);
+  EXPECT_EQ(fw::cases::parseCase(fw::cases::formatCase(c)).scale, -40);
+  EXPECT_EQ(fw::cases::parseCase(pair + "}").scale, 0);
+  EXPECT_EQ(errorOf(parse, pair + R"(, "scale": 1.5})").rfind("/scale: expected an integer exponent", 0), 0u);
+  EXPECT_EQ(errorOf(parse, pair + R"(, "scale": "tiny"})").rfind("/scale: expected an integer exponent", 0), 0u);
+  // 2^200 takes the translation 3 past the float range: not exact, refused.
+  EXPECT_EQ(errorOf(parse, pair + R"(, "scale": 200})").rfind("/scale: expected an exponent k for which 2^k", 0), 0u);
+}
+
+TEST(CaseFormat, UnknownKeysOfTheCaseAndItsShapesAreWarnedAboutWithTheirPath) {
+  std::vector<std::string> warnings;
+  const fw::cases::Case c = fw::cases::parseCase(
+      R"({"a": {"type": "bvh", "children": [{"type": "point", "params": [0, 0, 0], "eulerAngle": [0, 0, 0]}]},)"
+      R"( "b": {"type": "point", "params": [0, 0, 0]}, "famliy": "x", "impl": "legacy", "source_index": 3})",
+      &warnings);
+  EXPECT_EQ(c.family, "");
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_NE(warnings[0].find("/a/children/0/eulerAngle: unknown key (ignored)"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find("/famliy: unknown key (ignored)"), std::string::npos) << warnings[1];
+}
+
 TEST(RayCodec, ReadsOriginDirAndOptionalTmax) {
   const fw::collision::Ray r = decodeRay(R"({"origin": [1, 2, 3], "dir": [0, 0, -2], "tmax": 4.5})");
   EXPECT_EQ(r.origin, glm::vec3(1, 2, 3));

@@ -23,3 +23,15 @@ execute_process(COMMAND ${TOOL} collide --cases ${WORK}/nan.jsonl RESULT_VARIABL
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "infinite radius: rc ${rc} (want 2), stderr ${err}")
 endif()
+# Unknown keys are warned about (with the line and JSON path) and change nothing; a scale that does
+# not scale the pair exactly is exit 2 naming /scale.
+file(WRITE ${WORK}/typo.jsonl "{\"a\": {\"type\": \"point\", \"params\": [0,0,0], \"eulerAngle\": [0,0,1]}, \"b\": {\"type\": \"point\", \"params\": [0,0,0]}}\n")
+execute_process(COMMAND ${TOOL} collide --cases ${WORK}/typo.jsonl --oracle cgal RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err MATCHES "warning: [^\n]*typo.jsonl:1: /a/eulerAngle: unknown key \\(ignored\\)")
+  message(FATAL_ERROR "unknown key: rc ${rc}, stderr ${err}")
+endif()
+file(WRITE ${WORK}/badscale.jsonl "{\"a\": {\"type\": \"point\", \"params\": [1,0,0]}, \"b\": {\"type\": \"point\", \"params\": [0,0,0]}, \"scale\": 299}\n")
+execute_process(COMMAND ${TOOL} collide --cases ${WORK}/badscale.jsonl RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "badscale.jsonl:1: /scale: ")
+  message(FATAL_ERROR "inexact scale: rc ${rc} (want 2), stderr ${err}")
+endif()

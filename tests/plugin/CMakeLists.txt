@@ -13,17 +13,26 @@ foreach(name IN LISTS bad_names)
   math(EXPR mode "${mode} + 1")
 endforeach()
 
+# cutoff_sat: a box SAT with a bug that shows only at tiny scales (an absolute cut-off on axis
+# length), built like a user's plug-in; the fuzz-finding-to-regression test hunts it.
+add_library(cutoff_sat MODULE cutoff_sat.c)
+set_target_properties(cutoff_sat PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} C_STANDARD 90 C_VISIBILITY_PRESET hidden
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(cutoff_sat PRIVATE m)
+
 add_executable(plugin_tests plugin_test.cpp)
 target_link_libraries(plugin_tests PRIVATE fw_plugin fw_differential fw_cases oracle_cgal GTest::gtest_main testbed_warnings)
 target_compile_definitions(plugin_tests PRIVATE
   CORNER_SAT_PLUGIN="$<TARGET_FILE:corner_sat>" ERICSON_SAT_PLUGIN="$<TARGET_FILE:ericson_sat>"
+  CUTOFF_SAT_PLUGIN="$<TARGET_FILE:cutoff_sat>"
   SEGFAULT_PLUGIN="$<TARGET_FILE:bad_plugin_segfault>" HANG_PLUGIN="$<TARGET_FILE:bad_plugin_hang>"
   GARBAGE_PLUGIN="$<TARGET_FILE:bad_plugin_garbage>" WRONG_ABI_PLUGIN="$<TARGET_FILE:bad_plugin_wrong_abi>"
   PLUGIN_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 if(TESTBED_SANITIZE)
   target_compile_definitions(plugin_tests PRIVATE TESTBED_SANITIZED)
 endif()
-add_dependencies(plugin_tests corner_sat ericson_sat bad_plugin_segfault bad_plugin_hang bad_plugin_garbage bad_plugin_wrong_abi)
+add_dependencies(plugin_tests corner_sat ericson_sat cutoff_sat bad_plugin_segfault bad_plugin_hang bad_plugin_garbage bad_plugin_wrong_abi)
 gtest_discover_tests(plugin_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 300)
 
 if(TARGET testbed)
@@ -43,4 +52,18 @@ if(TARGET fuzz_sat_replay)
                    -DCORNER=$<TARGET_FILE:corner_sat> -DWRONG_ABI=$<TARGET_FILE:bad_plugin_wrong_abi>
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_fuzz.cmake)
   set_tests_properties(PluginFuzz.CornerSatUnderTestIsCaughtByTheSatCorpus PROPERTIES TIMEOUT 300)
+endif()
+if(TARGET fuzz_sat_replay AND TARGET testbed)
+  # From a fuzz finding to a regression line with the tiny-scale bug of cutoff_sat (fuzz_to_regression.cmake).
+  add_test(NAME PluginFuzz.TinyScaleFindingReplaysShrinksAndRegressesInCollide
+           COMMAND ${CMAKE_COMMAND} -DREPLAY=$<TARGET_FILE:fuzz_sat_replay> -DTESTBED=$<TARGET_FILE:testbed>
+                   -DCUTOFF=$<TARGET_FILE:cutoff_sat> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_to_regression
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_to_regression.cmake)
+  set_tests_properties(PluginFuzz.TinyScaleFindingReplaysShrinksAndRegressesInCollide PROPERTIES TIMEOUT 300)
+  # The replay driver's command line, --keep-going and --print-cases (replay_driver.cmake).
+  add_test(NAME FuzzReplay.BadPathsExitTwoKeepGoingCountsAndCaseLinesAreInputs
+           COMMAND ${CMAKE_COMMAND} -DREPLAY=$<TARGET_FILE:fuzz_sat_replay> -DCUTOFF=$<TARGET_FILE:cutoff_sat>
+                   -DCORPUS=${PROJECT_SOURCE_DIR}/fuzz/corpus/sat -DWORK=${CMAKE_CURRENT_BINARY_DIR}/replay_driver
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_driver.cmake)
+  set_tests_properties(FuzzReplay.BadPathsExitTwoKeepGoingCountsAndCaseLinesAreInputs PROPERTIES TIMEOUT 300)
 endif()

@@ -315,6 +315,7 @@ TEST(Regression, ShrunkCasesReplayRightForRobustAndStillWrongForTheirImplementat
   impls["legacy"] = fw::plugin::makeImplementation("legacy");
   impls["plugin:corner_sat"] = fw::plugin::makeImplementation(std::string("plugin:") + CORNER_SAT_PLUGIN);
   impls["plugin:ericson_sat"] = fw::plugin::makeImplementation(std::string("plugin:") + ERICSON_SAT_PLUGIN);
+  impls["plugin:cutoff_sat"] = fw::plugin::makeImplementation(std::string("plugin:") + CUTOFF_SAT_PLUGIN);
   for (const auto& entry : std::filesystem::directory_iterator(PLUGIN_DATA_DIR)) {
     if (entry.path().extension() != ".jsonl" || !entry.path().filename().string().starts_with("regress")) continue;
     std::ifstream in(entry.path());
@@ -324,7 +325,8 @@ TEST(Regression, ShrunkCasesReplayRightForRobustAndStillWrongForTheirImplementat
       SCOPED_TRACE(entry.path().string() + ":" + std::to_string(lineNo));
       const Case c = fw::cases::parseCase(line);
       EXPECT_FALSE(wrongByOracle(impls["robust"]->answer(c).outcome, c));
-      // The "impl" key names who was wrong on it: an example plug-in or legacy must still be.
+      // The "impl" key names who was wrong on it: an example plug-in or legacy must still be. A case
+      // with a "scale" is answered at that scale and judged at unit scale (answer() applies it).
       const auto key = line.find("\"impl\": \"");
       if (key != std::string::npos) {
         const std::string name = line.substr(key + 9, line.find('"', key + 9) - key - 9);

@@ -1,5 +1,6 @@
 // Case files and the case generator (see fw/cases/cases.hpp).
 #include "fw/cases/cases.hpp"
+#include "fw/cases/exact_scale.hpp"
 
 #include "fw/base/error.hpp"
 #include "fw/collision/shape_json.hpp"
@@ -18,7 +19,40 @@ namespace fw::cases {
 using fw::collision::Collider;
 using fw::collision::ShapeType;
 
-Case parseCase(std::string_view line) {
+const std::vector<std::string>& caseKeys() {
+  static const std::vector<std::string> kKeys = {"a",    "b",      "family",       "scale",
+                                                 "impl", "answer", "source_index", "expect_wrong"};
+  return kKeys;
+}
+
+namespace {
+
+constexpr int kMaxScale = 300;  // |k| beyond this leaves the float range for any non-zero entry
+
+/// Warns about every key of `obj` not in `known` ("unknown key (ignored)").
+void warnUnknownKeys(fw::json::Reader& reader, const fw::json::Json& obj, const fw::json::Path& path,
+                     const std::vector<std::string>& known) {
+  for (const auto& member : obj.items()) {
+    if (std::find(known.begin(), known.end(), member.key()) == known.end())
+      reader.warn(path / std::string_view(member.key()), "unknown key (ignored)");
+  }
+}
+
+/// The case's "scale" (absent: 0): an integer in [-kMaxScale, kMaxScale]; problems go to `reader`.
+int readScale(fw::json::Reader& reader, const fw::json::Json& j, const fw::json::Path& root) {
+  const auto it = j.find("scale");
+  if (it == j.end()) return 0;
+  const fw::json::Path path = root / "scale";
+  if (!it->is_number_integer() || std::abs(it->get<std::int64_t>()) > kMaxScale) {
+    reader.expected(path, "an integer exponent k in [-300, 300] (the pair is judged at 2^k times its size)", &*it);
+    return 0;
+  }
+  return static_cast<int>(it->get<std::int64_t>());
+}
+
+}  // namespace
+
+Case parseCase(std::string_view line, std::vector<std::string>* warnings) {
   const fw::json::Json j = fw::collision::parseJson(line);
   fw::json::Reader reader;
   const fw::json::Path root;
@@ -26,16 +60,24 @@ Case parseCase(std::string_view line) {
     reader.expected(root, "a case object {\"a\": SHAPE, \"b\": SHAPE}", &j);
     throw fw::Error(reader.problems.front());
   }
+  static const std::vector<std::string> kShapeKeys = {"type", "params", "world", "children"};
+  const fw::collision::ShapeNodeHook onNode = [&](const fw::json::Json& node, const fw::json::Path& path) {
+    warnUnknownKeys(reader, node, path, kShapeKeys);
+  };
   Case c;
   for (const char* side : {"a", "b"}) {
     const fw::json::Json* shape = reader.member(j, side, root, true, "a SHAPE object");
     if (shape == nullptr) break;
-    auto collider = fw::collision::readShape(reader, *shape, root / side);
+    auto collider = fw::collision::readShape(reader, *shape, root / side, {}, onNode);
     if (!collider) break;
     (side[0] == 'a' ? c.a : c.b) = std::move(*collider);
   }
+  c.scale = readScale(reader, j, root);
   if (!reader.ok()) throw fw::Error(reader.problems.front());
   if (auto it = j.find("family"); it != j.end() && it->is_string()) c.family = it->get<std::string>();
+  (void)applyScale(c);  // throws "/scale: ..." when 2^k does not scale the pair exactly
+  warnUnknownKeys(reader, j, root, caseKeys());
+  if (warnings) warnings->insert(warnings->end(), reader.warnings.begin(), reader.warnings.end());
   return c;
 }
 
@@ -45,6 +87,7 @@ std::string formatCase(const Case& c) {
   out += ", \"b\": ";
   fw::collision::appendShape(out, c.b);
   if (!c.family.empty()) out += ", \"family\": \"" + c.family + "\"";
+  if (c.scale != 0) out += ", \"scale\": " + std::to_string(c.scale);
   out += "}";
   return out;
 }
@@ -98,7 +141,7 @@ double RandomSource::normal() {
 namespace {
 
 enum Family { kRandom, kParallel, kNearParallel, kTouching, kNested, kFlat, kSingular, kLarge, kBvh, kFamilyCount };
-enum ExtremeFamily { kHuge = kFamilyCount, kDeep, kAllFamilies };
+enum ExtremeFamily { kHuge = kFamilyCount, kDeep, kTinyScale, kHugeScale, kAllFamilies };
 
 glm::vec3 randomUnit(RandomSource& d) {
   for (;;) {
@@ -199,6 +242,24 @@ const std::vector<std::string>& familyNames() {
 const std::vector<std::string>& extremeFamilyNames() {
   static const std::vector<std::string> kNames = {"huge_magnitudes", "deep_nesting"};
   return kNames;
+}
+
+const std::vector<std::string>& scaledFamilyNames() {
+  static const std::vector<std::string> kNames = {"tiny_scale", "huge_scale"};
+  return kNames;
+}
+
+const std::vector<std::pair<std::string, int>>& generatedFamilies() {
+  static const std::vector<std::pair<std::string, int>> kFamilies = [] {
+    std::vector<std::pair<std::string, int>> out;
+    const int standard = static_cast<int>(familyNames().size());
+    const int firstScaled = standard + static_cast<int>(extremeFamilyNames().size());
+    for (int k = 0; k < standard; ++k) out.emplace_back(familyNames()[static_cast<std::size_t>(k)], k);
+    for (std::size_t k = 0; k < scaledFamilyNames().size(); ++k)
+      out.emplace_back(scaledFamilyNames()[k], firstScaled + static_cast<int>(k));
+    return out;
+  }();
+  return kFamilies;
 }
 
 namespace {
@@ -456,9 +517,21 @@ Case generateDeep(RandomSource& d) {
   return out;
 }
 
+/// tiny_scale / huge_scale: a standard case with "scale": k, k drawn in [lo, hi] and halved towards
+/// 0 until 2^k scales the pair exactly (k = 0 always does).
+Case generateScaled(RandomSource& d, int family, int lo, int hi) {
+  Case out = generateStandard(d, d.index(kFamilyCount));
+  out.family = scaledFamilyNames()[static_cast<std::size_t>(family - kTinyScale)];
+  out.scale = lo + d.index(hi - lo + 1);
+  while (out.scale != 0 && !tryApplyScale(out)) out.scale /= 2;
+  return out;
+}
+
 }  // namespace
 
 Case generateCase(RandomSource& d, int family) {
+  if (family == kTinyScale) return generateScaled(d, family, -124, -20);
+  if (family == kHugeScale) return generateScaled(d, family, 20, 124);
   if (family == kHuge) return generateHuge(d);
   if (family == kDeep) return generateDeep(d);
   return generateStandard(d, family);

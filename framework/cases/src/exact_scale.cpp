@@ -1,6 +1,9 @@
 #include "fw/cases/exact_scale.hpp"
 
+#include "fw/base/error.hpp"
+
 #include <cmath>
+#include <string>
 
 namespace fw::cases {
 
@@ -15,6 +18,23 @@ bool scaleWorldExactly(collision::Collider& c, int e) {
     }
   }
   return true;
+}
+
+std::optional<Case> tryApplyScale(const Case& c) {
+  Case out = c;
+  out.scale = 0;
+  if (c.scale == 0) return out;
+  if (!scaleWorldExactly(out.a, c.scale) || !scaleWorldExactly(out.b, c.scale)) return std::nullopt;
+  return out;
+}
+
+Case applyScale(const Case& c) {
+  std::optional<Case> out = tryApplyScale(c);
+  if (!out) {
+    throw fw::Error("/scale: expected an exponent k for which 2^k scales both world matrices exactly, got " +
+                    std::to_string(c.scale) + " (an entry would leave the normal float range)");
+  }
+  return std::move(*out);
 }
 
 }  // namespace fw::cases

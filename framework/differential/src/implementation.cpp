@@ -1,6 +1,8 @@
 // The built-in implementations behind fw::differential::Implementation.
 #include "fw/differential/implementation.hpp"
 
+#include "fw/cases/exact_scale.hpp"
+
 namespace fw::differential {
 namespace {
 
@@ -42,10 +44,26 @@ Answer Implementation::answer(const fw::collision::Collider& a, const fw::collis
   return answer(std::span<const ColliderPair>(&p, 1)).front();
 }
 
+Answer Implementation::answer(const fw::cases::Case& c) {
+  if (c.scale == 0) return answer(c.a, c.b);
+  const fw::cases::Case scaled = fw::cases::applyScale(c);
+  return answer(scaled.a, scaled.b);
+}
+
 std::vector<Answer> Implementation::answerAll(std::span<const fw::cases::Case> cases) {
+  // The scaled copies live as long as the call (only cases with a scale are copied).
+  std::vector<fw::cases::Case> scaled;
+  scaled.reserve(cases.size());
   std::vector<ColliderPair> pairs;
   pairs.reserve(cases.size());
-  for (const auto& c : cases) pairs.emplace_back(&c.a, &c.b);
+  for (const auto& c : cases) {
+    if (c.scale == 0) {
+      pairs.emplace_back(&c.a, &c.b);
+    } else {
+      scaled.push_back(fw::cases::applyScale(c));
+      pairs.emplace_back(&scaled.back().a, &scaled.back().b);
+    }
+  }
   return answer(pairs);
 }
 

@@ -2,6 +2,7 @@
 #include "fw/differential/shrink.hpp"
 
 #include "fw/base/error.hpp"
+#include "fw/cases/exact_scale.hpp"
 
 #include <cmath>
 #include <compare>
@@ -102,12 +103,13 @@ glm::mat4 rotationPart(const glm::mat4& m) {
 struct Rank {
   std::size_t shapes = 0, numbers = 0, matrixClasses = 0, digits = 0;
   double magnitude = 0.0;
+  int scaleMagnitude = 0;  ///< |scale|: a case judged nearer unit scale is simpler
   auto operator<=>(const Rank&) const = default;
 };
 
 Rank rankOf(const Case& c) {
   const CaseSize size = measure(c);
-  Rank r{size.shapes, size.nontrivialNumbers, 0, size.digits, 0.0};
+  Rank r{size.shapes, size.nontrivialNumbers, 0, size.digits, 0.0, std::abs(c.scale)};
   for (const Collider* root : {&c.a, &c.b}) {
     std::vector<const Collider*> stack{root};
     while (!stack.empty()) {
@@ -126,6 +128,7 @@ Rank rankOf(const Case& c) {
 }
 
 bool isValid(const Case& c) {
+  if (!fw::cases::tryApplyScale(c)) return false;  // the scaled pair must stay exact
   try {
     fw::collision::validate(c.a);
     fw::collision::validate(c.b);
@@ -147,6 +150,7 @@ class Shrinker {
       progress |= shift();
       progress |= matrices();
       progress |= numbers();
+      progress |= scale();
       if (!progress) break;
     }
     return {current_, checks_, exhausted()};
@@ -272,6 +276,18 @@ class Shrinker {
       }
       return false;
     });
+  }
+
+  /// The scale towards 1: none at all first, then the exponent halved (towards 0) while it still fails.
+  bool scale() {
+    if (current_.scale != 0 && tryEdit([](Case& cand) { cand.scale = 0; })) return true;
+    bool any = false;
+    while (current_.scale / 2 != 0 && !exhausted()) {
+      const int half = current_.scale / 2;
+      if (!tryEdit([&](Case& cand) { cand.scale = half; })) break;
+      any = true;
+    }
+    return any;
   }
 
   bool numbers() {

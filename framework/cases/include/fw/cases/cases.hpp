@@ -9,21 +9,31 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace fw::cases {
 
-/// One case: two colliders and (for generated cases) the family that made it.
+/// One case: two colliders, the exact scale it is judged at and (for generated cases) the family
+/// that made it. The scale rule (docs/collision.md, "Scale invariance"): a case with scale k is the
+/// pair with every world coordinate times 2^k (fw/cases/exact_scale.hpp, applyScale), judged by the
+/// oracle's verdict and band of the pair as written (k = 0).
 struct Case {
   fw::collision::Collider a;
   fw::collision::Collider b;
   std::string family;  ///< "" when the file does not say
+  int scale = 0;       ///< "scale": k: implementations answer the pair scaled by 2^k (0: as written)
 };
 
+/// The keys a case line may hold: a, b, family, scale, and those the testbed adds to the lines it
+/// writes (impl, answer, source_index, expect_wrong); any other key is warned about.
+[[nodiscard]] const std::vector<std::string>& caseKeys();
 /// Parses one JSON line (through the shape codec); throws fw::Error "/a/params/2: expected ..."
-/// naming the JSON pointer (the caller adds the file and line).
-[[nodiscard]] Case parseCase(std::string_view line);
-/// One JSON line (no newline) that parses back to the same floats (9 significant digits).
+/// naming the JSON pointer (the caller adds the file and line). A "scale" must be an integer k with
+/// which 2^k scales both shapes exactly. Unknown keys of the case and of its shapes are appended to
+/// `warnings` ("/a/eulerAngle: unknown key (ignored)") when it is given.
+[[nodiscard]] Case parseCase(std::string_view line, std::vector<std::string>* warnings = nullptr);
+/// One JSON line (no newline) that parses back to the same floats (9 significant digits) and scale.
 [[nodiscard]] std::string formatCase(const Case& c);
 /// "point-obb" style name of the unordered pair of types (lower type first).
 [[nodiscard]] std::string pairName(const Case& c);
@@ -72,7 +82,18 @@ class RandomSource {
 /// robust and the oracle are right over the whole float range and at any depth (docs/collision.md,
 /// "Extreme inputs"); the fuzz targets draw them.
 [[nodiscard]] const std::vector<std::string>& extremeFamilyNames();
-/// One case of family `family`: an index into familyNames(), or past it into extremeFamilyNames().
+/// The scaled families, numbered after the extreme ones (generateCase(random, familyNames().size() +
+/// extremeFamilyNames().size() + k)): a case of a random standard family with "scale": k,
+///   tiny_scale  k in [-124, -20] (world coordinates down to about 1e-37);
+///   huge_scale  k in [20, 124] (up to about 1e37),
+/// |k| halved until 2^k scales the pair exactly. `collide --generate` cycles through familyNames()
+/// and then these; a judge answers them scaled and judges them at unit scale (exact_scale.hpp).
+[[nodiscard]] const std::vector<std::string>& scaledFamilyNames();
+/// The families of `collide --generate`, in its cycle order: familyNames() then scaledFamilyNames(),
+/// each with its generateCase number.
+[[nodiscard]] const std::vector<std::pair<std::string, int>>& generatedFamilies();
+/// One case of family `family`: an index into familyNames(), or past it into extremeFamilyNames()
+/// and then scaledFamilyNames().
 [[nodiscard]] Case generateCase(RandomSource& random, int family);
 
 }  // namespace fw::cases

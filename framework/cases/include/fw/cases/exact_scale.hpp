@@ -1,8 +1,14 @@
-// fw::cases: an exact change of scale for metamorphic checks (the fuzz target and the float-range
-// tests): multiplying world coordinates by a power of two changes no collision verdict.
+// fw::cases: an exact change of scale, and the scale rule every judge applies (docs/collision.md,
+// "Scale invariance"): multiplying every world coordinate of a pair by 2^k changes no collision
+// verdict, so a case with "scale": k is answered at 2^k times its written size and judged by the
+// oracle's verdict and band of the pair as written. The fuzz targets, `testbed collide` (its
+// --shrink and --regress included) and the tests all judge a scaled case this way.
 #pragma once
 
+#include "fw/cases/cases.hpp"
 #include "fw/collision/collider.hpp"
+
+#include <optional>
 
 namespace fw::cases {
 
@@ -10,5 +16,12 @@ namespace fw::cases {
 /// coordinate scales by exactly 2^e. False (c is then unusable) when an entry would leave the
 /// normal float range, where the product is no longer exact.
 [[nodiscard]] bool scaleWorldExactly(collision::Collider& c, int e);
+
+/// The pair an implementation answers for `c`: both shapes scaled by 2^c.scale (scale 0 in the
+/// result, the family kept); nullopt when that scaling is not exact.
+[[nodiscard]] std::optional<Case> tryApplyScale(const Case& c);
+
+/// tryApplyScale, or fw::Error "/scale: ..." when the scaling is not exact.
+[[nodiscard]] Case applyScale(const Case& c);
 
 }  // namespace fw::cases

@@ -25,9 +25,10 @@ class Implementation {
   [[nodiscard]] virtual std::vector<Answer> answer(std::span<const ColliderPair> pairs) = 0;
   /// One pair.
   [[nodiscard]] Answer answer(const fw::collision::Collider& a, const fw::collision::Collider& b);
-  /// One case.
-  [[nodiscard]] Answer answer(const fw::cases::Case& c) { return answer(c.a, c.b); }
-  /// Every case of a list, in order (batched for plug-ins).
+  /// One case, answered at its scale (the pair times 2^c.scale: fw/cases/exact_scale.hpp); throws
+  /// fw::Error when that scaling is not exact.
+  [[nodiscard]] Answer answer(const fw::cases::Case& c);
+  /// Every case of a list, in order (batched for plug-ins), each at its scale.
   [[nodiscard]] std::vector<Answer> answerAll(std::span<const fw::cases::Case> cases);
 };
 

@@ -10,7 +10,8 @@
 //  2. shift: move both shapes by the same translation (towards the origin: smaller coordinates);
 //  3. matrices: identity, translation only, pure rotation (Gram-Schmidt of the linear part), no
 //     translation;
-//  4. numbers: each parameter and matrix entry to 0, else to fewer significant digits.
+//  4. numbers: each parameter and matrix entry to 0, else to fewer significant digits;
+//  5. scale: a case's "scale" to 0, else halved towards 0 (candidates must stay exactly scalable).
 // Every change strictly simplifies one measure, and the number of checks is capped, so it ends.
 #pragma once
 
