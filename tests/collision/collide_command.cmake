@@ -1,5 +1,6 @@
 # CTest script: `collide --generate` then `collide --cases --oracle cgal --json` must find 0 wrong
-# (exit 0) and end with the summary line; a malformed line must give exit 2 naming the line.
+# (exit 0) and end with the summary line; a malformed line must give exit 2 naming the line; unknown
+# keys are warned about; an inexact scale is refused; the generator's output is pinned (below).
 execute_process(COMMAND ${TOOL} collide --generate 900 --seed 7 --out ${WORK}/gen.jsonl RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "generate failed: ${rc}")
@@ -34,4 +35,16 @@ file(WRITE ${WORK}/badscale.jsonl "{\"a\": {\"type\": \"point\", \"params\": [1,
 execute_process(COMMAND ${TOOL} collide --cases ${WORK}/badscale.jsonl RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "badscale.jsonl:1: /scale: ")
   message(FATAL_ERROR "inexact scale: rc ${rc} (want 2), stderr ${err}")
+endif()
+# The generator's bytes, pinned: the SHA-256 of `collide --generate 2200 --seed 7` (200 cases of each
+# family). This is a regression pin, not an oracle: the hash was computed once from the generator
+# (every draw sequenced, framework/cases/src/cases.cpp) and found equal in a GCC and a clang build;
+# it says nothing about whether the cases are good (the 0-wrong check above does that), only that
+# the same seed still gives the same cases, on every compiler. A change of draw order, or any change
+# of the generator, shows here: then update the hash deliberately and say why in the commit.
+execute_process(COMMAND ${TOOL} collide --generate 2200 --seed 7 --out ${WORK}/pinned.jsonl RESULT_VARIABLE rc)
+file(SHA256 ${WORK}/pinned.jsonl pinned)
+set(expected a5746cf5a1889efe4c55234ddc67617ad06bdf8a11a50a187769e8c1ca8dcaf4)
+if(NOT rc EQUAL 0 OR NOT pinned STREQUAL expected)
+  message(FATAL_ERROR "collide --generate 2200 --seed 7 no longer gives the pinned cases: SHA-256 ${pinned}, pinned ${expected}")
 endif()

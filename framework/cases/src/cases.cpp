@@ -98,86 +98,68 @@ std::string pairName(const Case& c) {
   return std::string(fw::collision::shapeTypeName(x)) + "-" + std::string(fw::collision::shapeTypeName(y));
 }
 
-// ---- RandomSource ----
-std::uint64_t RandomSource::engineBits() {
-  if (fromBytes_ && pos_ != SIZE_MAX) {
-    // Bytes used up: continue with an engine seeded by them (rejection loops must terminate).
-    std::uint64_t h = 1469598103934665603ull;
-    for (std::uint8_t b : bytes_) h = (h ^ b) * 1099511628211ull;
-    engine_.seed(h);
-    pos_ = SIZE_MAX;
-  }
-  return engine_();
-}
-
-std::uint32_t RandomSource::bits() {
-  if (!fromBytes_ || pos_ == SIZE_MAX || pos_ + 4 > bytes_.size())
-    return static_cast<std::uint32_t>(engineBits() >> 32);
-  std::uint32_t v = 0;
-  for (int i = 0; i < 4; ++i) v = (v << 8) | bytes_[pos_++];
-  return v;
-}
-
-std::uint8_t RandomSource::byte() {
-  if (!fromBytes_ || pos_ == SIZE_MAX || pos_ >= bytes_.size()) return static_cast<std::uint8_t>(engineBits() >> 56);
-  return bytes_[pos_++];
-}
-
-double RandomSource::unit() {
-  if (resolution_ == Resolution::Bits32) return bits() / 4294967296.0;
-  if (!fromBytes_ || pos_ == SIZE_MAX) return static_cast<double>(engineBits() >> 11) * 0x1.0p-53;
-  const std::uint64_t hi = bits(), lo = bits();
-  return static_cast<double>(((hi << 32) | lo) >> 11) * 0x1.0p-53;
-}
-double RandomSource::uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
-int RandomSource::index(int n) { return static_cast<int>(bits() % static_cast<std::uint32_t>(n)); }
-bool RandomSource::chance(double p) { return unit() < p; }
-double RandomSource::normal() {
-  const double u1 = std::max(unit(), 1e-300), u2 = unit();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
-}
-
 // ---- generator ----
 namespace {
 
 enum Family { kRandom, kParallel, kNearParallel, kTouching, kNested, kFlat, kSingular, kLarge, kBvh, kFamilyCount };
 enum ExtremeFamily { kHuge = kFamilyCount, kDeep, kTinyScale, kHugeScale, kAllFamilies };
 
+// Note: every draw is its own statement (or sits in a braced list, which C++ evaluates left to
+// right). The arguments of one call and the operands of one operator are evaluated in an order C++
+// leaves open, and GCC and clang differ: two draws in one expression would give the release build
+// and the clang fuzz build different cases from the same seed. tests/collision/collide_command.cmake
+// pins the bytes of a generated file.
+
+/// x, y, z = uniform(lo, hi) * scale, drawn in that order.
+glm::vec3 uniform3(RandomSource& d, double lo, double hi, double scale = 1.0) {
+  const auto x = static_cast<float>(d.uniform(lo, hi) * scale);
+  const auto y = static_cast<float>(d.uniform(lo, hi) * scale);
+  const auto z = static_cast<float>(d.uniform(lo, hi) * scale);
+  return {x, y, z};
+}
+
 glm::vec3 randomUnit(RandomSource& d) {
   for (;;) {
-    const glm::vec3 v(d.uniform(-1, 1), d.uniform(-1, 1), d.uniform(-1, 1));
+    const glm::vec3 v = uniform3(d, -1, 1);
     const float l = glm::length(v);
     if (l > 0.1f && l <= 1.0f) return v / l;
   }
 }
 
 glm::mat4 randomRotation(RandomSource& d) {
-  return glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(0, 6.2831853)), randomUnit(d));
+  const auto angle = static_cast<float>(d.uniform(0, 6.2831853));
+  const glm::vec3 axis = randomUnit(d);
+  return glm::rotate(glm::mat4(1.0f), angle, axis);
 }
 
 /// A linear part: rotation, or rotation * non-uniform scale * rotation (shear), or plain scale.
 glm::mat4 randomLinear(RandomSource& d, bool allowShear) {
   const int kind = d.index(allowShear ? 4 : 3);
-  const glm::vec3 s(d.uniform(0.3, 2.0), d.uniform(0.3, 2.0), d.uniform(0.3, 2.0));
+  const glm::vec3 s = uniform3(d, 0.3, 2.0);
   switch (kind) {
     case 0: return randomRotation(d);
     case 1: return glm::scale(glm::mat4(1.0f), s);
     case 2: return randomRotation(d) * glm::scale(glm::mat4(1.0f), s);
-    default: return randomRotation(d) * glm::scale(glm::mat4(1.0f), s) * randomRotation(d);  // shear
+    default: {  // shear
+      const glm::mat4 first = randomRotation(d);
+      const glm::mat4 second = randomRotation(d);
+      return first * glm::scale(glm::mat4(1.0f), s) * second;
+    }
   }
 }
 
 /// A leaf shape of `type` centred near the local origin with size ~ `size`.
 Collider randomLeaf(RandomSource& d, ShapeType type, float size) {
-  const glm::vec3 c(d.uniform(-0.2, 0.2) * size, d.uniform(-0.2, 0.2) * size, d.uniform(-0.2, 0.2) * size);
-  const glm::vec3 h(d.uniform(0.2, 1.0) * size, d.uniform(0.2, 1.0) * size, d.uniform(0.2, 1.0) * size);
+  const glm::vec3 c = uniform3(d, -0.2, 0.2, size);
+  const glm::vec3 h = uniform3(d, 0.2, 1.0, size);
   switch (type) {
     case ShapeType::Point: return Collider::point(c);
     case ShapeType::Sphere: return Collider::sphere(c, static_cast<float>(d.uniform(0.2, 1.0) * size));
     case ShapeType::Aabb: return Collider::aabb(c - h, c + h);
     case ShapeType::Obb: return Collider::obb(c - h, c + h);
     case ShapeType::Capsule: {
-      const glm::vec3 e = randomUnit(d) * static_cast<float>(d.uniform(0.0, 1.0) * size);
+      const glm::vec3 dir = randomUnit(d);
+      const glm::vec3 e = dir * static_cast<float>(d.uniform(0.0, 1.0) * size);
       return Collider::capsule(c - e, c + e, static_cast<float>(d.uniform(0.1, 0.6) * size));
     }
     case ShapeType::Bvh: break;
@@ -193,8 +175,9 @@ Collider randomBvh(RandomSource& d, float size, int depth) {
   for (int i = 0; i < n; ++i) {
     Collider child = (depth < 1 && d.chance(0.3)) ? randomBvh(d, size * 0.6f, depth + 1)
                                                   : randomLeaf(d, randomLeafType(d), size * 0.5f);
-    child.world = glm::translate(glm::mat4(1.0f), randomUnit(d) * static_cast<float>(d.uniform(0, 0.8) * size)) *
-                  randomLinear(d, true);
+    const glm::vec3 dir = randomUnit(d);
+    const auto distance = static_cast<float>(d.uniform(0, 0.8) * size);
+    child.world = glm::translate(glm::mat4(1.0f), dir * distance) * randomLinear(d, true);
     children.push_back(std::move(child));
   }
   return Collider::bvh(std::move(children));
@@ -215,7 +198,8 @@ glm::vec3 boundCentre(const Collider& c) {
 /// Moves b so that its bound centre sits at distance t * (rA + rB) from a's, in a random direction.
 void place(RandomSource& d, const Collider& a, Collider& b, double tLo, double tHi) {
   const float ra = boundRadius(a), rb = boundRadius(b);
-  const glm::vec3 target = boundCentre(a) + randomUnit(d) * static_cast<float>(d.uniform(tLo, tHi) * (ra + rb));
+  const glm::vec3 dir = randomUnit(d);
+  const glm::vec3 target = boundCentre(a) + dir * static_cast<float>(d.uniform(tLo, tHi) * (ra + rb));
   const glm::vec3 shift = target - boundCentre(b);
   b.world[3] += glm::vec4(shift, 0.0f);
 }
@@ -264,10 +248,26 @@ const std::vector<std::pair<std::string, int>>& generatedFamilies() {
 
 namespace {
 
+/// A leaf of `type` and `size` under a random (sheared) linear part: the leaf drawn first.
+Collider leafUnderLinear(RandomSource& d, ShapeType type, float size) {
+  Collider leaf = randomLeaf(d, type, size);
+  return withWorld(std::move(leaf), randomLinear(d, true));
+}
+
+/// A leaf of a random type (drawn first) and `size` under a random (sheared) linear part.
+Collider anyLeafUnderLinear(RandomSource& d, float size) {
+  const ShapeType type = randomLeafType(d);
+  return leafUnderLinear(d, type, size);
+}
+
+/// A size drawn in [lo, hi) (a statement of its own: see the note on draws above).
+float drawSize(RandomSource& d, double lo, double hi) { return static_cast<float>(d.uniform(lo, hi)); }
+
 /// random: two random leaves under random (sheared) matrices, placed near each other.
 void randomPair(RandomSource& d, Case& out) {
-  out.a = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), randomLinear(d, true));
-  out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.3, 2.0))), randomLinear(d, true));
+  out.a = anyLeafUnderLinear(d, 1.0f);
+  const ShapeType tb = randomLeafType(d);
+  out.b = leafUnderLinear(d, tb, drawSize(d, 0.3, 2.0));
   place(d, out.a, out.b, 0.0, 0.9);
 }
 
@@ -275,21 +275,20 @@ void randomPair(RandomSource& d, Case& out) {
 /// to face along one local axis with a gap of a tiny fraction of their size (either sign or zero).
 void parallelFaces(RandomSource& d, Case& out) {
   const bool aligned = d.chance(0.3);
-  const glm::mat4 lin =
-      aligned ? glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)))
-              : randomLinear(d, true);
+  const glm::mat4 lin = aligned ? glm::scale(glm::mat4(1.0f), uniform3(d, 0.5, 2)) : randomLinear(d, true);
   const ShapeType ta = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
   const ShapeType tb = aligned && d.chance(0.5) ? ShapeType::Aabb : ShapeType::Obb;
-  const glm::vec3 ha(d.uniform(0.3, 1), d.uniform(0.3, 1), d.uniform(0.3, 1));
-  const glm::vec3 hb(d.uniform(0.3, 1), d.uniform(0.3, 1), d.uniform(0.3, 1));
+  const glm::vec3 ha = uniform3(d, 0.3, 1);
+  const glm::vec3 hb = uniform3(d, 0.3, 1);
   const int axis = d.index(3);
   const double gaps[] = {-1e-2, -1e-3, 0.0, 1e-3, 1e-2, 3e-2};
-  glm::vec3 offset(d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5), d.uniform(-0.5, 0.5));
-  offset[axis] = static_cast<float>((ha[axis] + hb[axis]) * (1.0 + gaps[d.index(6)])) * (d.chance(0.5) ? 1.0f : -1.0f);
+  glm::vec3 offset = uniform3(d, -0.5, 0.5);
+  const double gap = gaps[d.index(6)];
+  const float side = d.chance(0.5) ? 1.0f : -1.0f;
+  offset[axis] = static_cast<float>((ha[axis] + hb[axis]) * (1.0 + gap)) * side;
   out.a = box(ta, -ha, ha, lin);
   out.b = box(tb, offset - hb, offset + hb, lin);
-  const glm::mat4 shift =
-      glm::translate(glm::mat4(1.0f), glm::vec3(d.uniform(-10, 10), d.uniform(-10, 10), d.uniform(-10, 10)));
+  const glm::mat4 shift = glm::translate(glm::mat4(1.0f), uniform3(d, -10, 10));
   out.a.world = shift * out.a.world;
   out.b.world = shift * out.b.world;
 }
@@ -297,18 +296,21 @@ void parallelFaces(RandomSource& d, Case& out) {
 /// near_parallel_edges: boxes far from the origin, the second turned by a tiny angle from the
 /// first, edge to edge.
 void nearParallelEdges(RandomSource& d, Case& out) {
-  const glm::vec3 far = randomUnit(d) * static_cast<float>(d.uniform(1e3, 1e4));
+  const glm::vec3 farDir = randomUnit(d);
+  const glm::vec3 far = farDir * drawSize(d, 1e3, 1e4);
   const glm::mat4 r = randomRotation(d);
   const double angle = std::pow(10.0, d.uniform(-5, -1));
   const glm::mat4 r2 = glm::rotate(glm::mat4(1.0f), static_cast<float>(angle), randomUnit(d)) * r;
   const ShapeType tb = d.chance(0.7) ? ShapeType::Obb : static_cast<ShapeType>(d.index(5));
-  out.a = withWorld(randomLeaf(d, ShapeType::Obb, static_cast<float>(d.uniform(0.5, 5))),
-                    glm::translate(glm::mat4(1.0f), far) * r);
-  out.b =
-      withWorld(randomLeaf(d, tb, static_cast<float>(d.uniform(0.5, 5))), glm::translate(glm::mat4(1.0f), far) * r2);
+  const float sizeA = drawSize(d, 0.5, 5);
+  out.a = withWorld(randomLeaf(d, ShapeType::Obb, sizeA), glm::translate(glm::mat4(1.0f), far) * r);
+  const float sizeB = drawSize(d, 0.5, 5);
+  out.b = withWorld(randomLeaf(d, tb, sizeB), glm::translate(glm::mat4(1.0f), far) * r2);
   // Edge to edge: offset along a diagonal of the first box's frame.
-  const glm::vec3 dir =
-      glm::normalize(glm::vec3(r * glm::vec4(d.chance(0.5) ? 1 : -1, d.chance(0.5) ? 1 : -1, d.index(3) - 1, 0)));
+  const float dx = d.chance(0.5) ? 1.0f : -1.0f;
+  const float dy = d.chance(0.5) ? 1.0f : -1.0f;
+  const auto dz = static_cast<float>(d.index(3) - 1);
+  const glm::vec3 dir = glm::normalize(glm::vec3(r * glm::vec4(dx, dy, dz, 0)));
   const float ra = boundRadius(out.a), rb = boundRadius(out.b);
   out.b.world[3] += glm::vec4(dir * static_cast<float>(d.uniform(0.35, 0.85) * (ra + rb)), 0.0f);
 }
@@ -322,8 +324,8 @@ void touchingContacts(RandomSource& d, Case& out) {
   out.a = Collider::aabb(glm::vec3(-h), glm::vec3(h));
   if (d.chance(0.5)) out.a.type = ShapeType::Obb;
   const int axis = d.index(3);
-  glm::vec3 c(static_cast<float>(d.index(3)) - 1.0f, static_cast<float>(d.index(3)) - 1.0f,
-              static_cast<float>(d.index(3)) - 1.0f);
+  glm::vec3 c;
+  for (int k = 0; k < 3; ++k) c[k] = static_cast<float>(d.index(3)) - 1.0f;
   switch (d.index(4)) {
     case 0: {
       const float hb = static_cast<float>(1 + d.index(3));
@@ -358,8 +360,8 @@ void touchingContacts(RandomSource& d, Case& out) {
 
 /// nested: a small shape deep inside a large one, or just outside it.
 void nestedShapes(RandomSource& d, Case& out) {
-  out.a = withWorld(randomLeaf(d, static_cast<ShapeType>(1 + d.index(4)), 4.0f), randomLinear(d, true));
-  out.b = withWorld(randomLeaf(d, randomLeafType(d), 0.1f), randomLinear(d, true));
+  out.a = leafUnderLinear(d, static_cast<ShapeType>(1 + d.index(4)), 4.0f);
+  out.b = anyLeafUnderLinear(d, 0.1f);
   place(d, out.a, out.b, 0.0, 0.75);
 }
 
@@ -383,42 +385,61 @@ void flatShapes(RandomSource& d, Case& out) {
     return c;
   };
   const ShapeType boxes[] = {ShapeType::Aabb, ShapeType::Obb, ShapeType::Obb, ShapeType::Capsule, ShapeType::Sphere};
-  out.a = withWorld(flatten(randomLeaf(d, boxes[d.index(5)], 1.0f)), randomLinear(d, true));
-  out.b = withWorld(flatten(randomLeaf(d, d.chance(0.6) ? boxes[d.index(3)] : randomLeafType(d), 1.0f)),
-                    randomLinear(d, true));
+  Collider a = flatten(randomLeaf(d, boxes[d.index(5)], 1.0f));
+  out.a = withWorld(std::move(a), randomLinear(d, true));
+  const ShapeType tb = d.chance(0.6) ? boxes[d.index(3)] : randomLeafType(d);
+  Collider b = flatten(randomLeaf(d, tb, 1.0f));
+  out.b = withWorld(std::move(b), randomLinear(d, true));
   place(d, out.a, out.b, 0.0, 0.6);
 }
 
 /// singular: world matrices of rank 2 or 1: shapes squashed to a plane or a line.
 void singularMatrices(RandomSource& d, Case& out) {
   auto singular = [&]() {
-    glm::mat4 s = glm::scale(glm::mat4(1.0f), glm::vec3(d.uniform(0.5, 2), d.uniform(0.5, 2), d.uniform(0.5, 2)));
+    glm::mat4 s = glm::scale(glm::mat4(1.0f), uniform3(d, 0.5, 2));
     s[2] = glm::vec4(0.0f);
     if (d.chance(0.3)) s[1] = glm::vec4(0.0f);
     s[3] = glm::vec4(0, 0, 0, 1);
-    return randomRotation(d) * s * randomRotation(d);
+    const glm::mat4 first = randomRotation(d);
+    const glm::mat4 second = randomRotation(d);
+    return first * s * second;
   };
-  out.a = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), d.chance(0.8) ? singular() : randomLinear(d, true));
-  out.b = withWorld(randomLeaf(d, randomLeafType(d), 1.0f), d.chance(0.5) ? singular() : randomLinear(d, true));
+  const auto shape = [&](double pSingular) {
+    const ShapeType type = randomLeafType(d);
+    Collider leaf = randomLeaf(d, type, 1.0f);
+    const glm::mat4 m = d.chance(pSingular) ? singular() : randomLinear(d, true);
+    return withWorld(std::move(leaf), m);
+  };
+  out.a = shape(0.8);
+  out.b = shape(0.5);
   place(d, out.a, out.b, 0.0, 0.6);
 }
 
 /// large_coordinates: two random leaves thousands of units from the origin.
 void largeCoordinates(RandomSource& d, Case& out) {
-  const glm::vec3 far = randomUnit(d) * static_cast<float>(d.uniform(5e3, 1.2e4));
-  out.a = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))),
-                    glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
-  out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.1, 10))),
-                    glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
+  const glm::vec3 farDir = randomUnit(d);
+  const glm::vec3 far = farDir * drawSize(d, 5e3, 1.2e4);
+  const auto farLeaf = [&] {
+    const ShapeType type = randomLeafType(d);
+    Collider leaf = randomLeaf(d, type, drawSize(d, 0.1, 10));
+    return withWorld(std::move(leaf), glm::translate(glm::mat4(1.0f), far) * randomLinear(d, true));
+  };
+  out.a = farLeaf();
+  out.b = farLeaf();
   place(d, out.a, out.b, 0.0, 0.9);
 }
 
 /// bvh: a random bvh tree against a bvh or a leaf.
 void bvhPair(RandomSource& d, Case& out) {
-  out.a =
-      withWorld(randomBvh(d, 2.0f, 0), glm::translate(glm::mat4(1.0f), randomUnit(d) * 3.0f) * randomLinear(d, true));
-  out.b = d.chance(0.4) ? withWorld(randomBvh(d, 1.5f, 0), randomLinear(d, true))
-                        : withWorld(randomLeaf(d, randomLeafType(d), 1.0f), randomLinear(d, true));
+  Collider tree = randomBvh(d, 2.0f, 0);
+  const glm::mat4 move = glm::translate(glm::mat4(1.0f), randomUnit(d) * 3.0f);
+  out.a = withWorld(std::move(tree), move * randomLinear(d, true));
+  if (d.chance(0.4)) {
+    Collider other = randomBvh(d, 1.5f, 0);
+    out.b = withWorld(std::move(other), randomLinear(d, true));
+  } else {
+    out.b = anyLeafUnderLinear(d, 1.0f);
+  }
   place(d, out.a, out.b, 0.0, 0.8);
 }
 
@@ -504,14 +525,18 @@ Case generateDeep(RandomSource& d) {
     std::vector<Collider> kids;
     kids.push_back(std::move(node));
     if (d.chance(0.05)) kids.push_back(Collider::bvh({}));
-    const glm::mat4 m =
-        d.chance(0.5) ? glm::mat4(1.0f)
-                      : glm::translate(glm::mat4(1.0f), randomUnit(d) * step) *
-                            glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(-0.01, 0.01)), randomUnit(d));
+    glm::mat4 m(1.0f);
+    if (!d.chance(0.5)) {
+      const glm::vec3 stepDir = randomUnit(d);
+      const auto angle = static_cast<float>(d.uniform(-0.01, 0.01));
+      const glm::vec3 axis = randomUnit(d);
+      m = glm::translate(glm::mat4(1.0f), stepDir * step) * glm::rotate(glm::mat4(1.0f), angle, axis);
+    }
     node = Collider::bvh(std::move(kids), m);
   }
   out.a = std::move(node);
-  out.b = withWorld(randomLeaf(d, randomLeafType(d), static_cast<float>(d.uniform(0.3, 2.0))), randomLinear(d, true));
+  const ShapeType tb = randomLeafType(d);
+  out.b = leafUnderLinear(d, tb, drawSize(d, 0.3, 2.0));
   place(d, out.a, out.b, 0.0, 0.9);
   if (d.chance(0.5)) std::swap(out.a, out.b);
   return out;

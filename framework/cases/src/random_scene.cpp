@@ -17,27 +17,31 @@ namespace {
 
 // The scene draws: uniform doubles with 53 random bits (RandomSource::Resolution::Bits53), so that the
 // scenes are the same as when this generator had its own engine.
+// Note: several draws in one expression sit in a braced list (evaluated left to right) or in
+// statements of their own: the order of a call's arguments is left open by C++, and GCC and clang
+// differ, so plain (...) would give the release and the clang fuzz builds different scenes.
 glm::vec3 inCube(RandomSource& d, double half) {
-  return glm::vec3(d.uniform(-half, half), d.uniform(-half, half), d.uniform(-half, half));
+  return glm::vec3{static_cast<float>(d.uniform(-half, half)), static_cast<float>(d.uniform(-half, half)),
+                   static_cast<float>(d.uniform(-half, half))};
 }
 
 glm::vec3 unitVector(RandomSource& d) {
-  glm::dvec3 v(d.normal(), d.normal(), d.normal());
+  glm::dvec3 v{d.normal(), d.normal(), d.normal()};
   const double l = glm::length(v);
   return l > 0.0 ? glm::vec3(v / l) : glm::vec3(0, 0, 1);
 }
 
 glm::mat4 rotation(RandomSource& d) {
-  const glm::quat q = glm::normalize(glm::quat(static_cast<float>(d.normal()), static_cast<float>(d.normal()),
-                                               static_cast<float>(d.normal()), static_cast<float>(d.normal())));
+  const glm::quat q = glm::normalize(glm::quat{static_cast<float>(d.normal()), static_cast<float>(d.normal()),
+                                               static_cast<float>(d.normal()), static_cast<float>(d.normal())});
   return glm::mat4_cast(q);
 }
 
 /// A placement: translation, rotation and scale, sometimes sheared (R1 * S * R2), sometimes flat.
 glm::mat4 placement(RandomSource& rng, glm::vec3 at, bool allowShear) {
   glm::mat4 m = glm::translate(glm::mat4(1.0f), at) * rotation(rng);
-  const glm::vec3 scale(static_cast<float>(rng.uniform(0.5, 2.0)), static_cast<float>(rng.uniform(0.5, 2.0)),
-                        static_cast<float>(rng.uniform(0.5, 2.0)));
+  const glm::vec3 scale{static_cast<float>(rng.uniform(0.5, 2.0)), static_cast<float>(rng.uniform(0.5, 2.0)),
+                        static_cast<float>(rng.uniform(0.5, 2.0))};
   if (rng.chance(0.6)) m = m * glm::scale(glm::mat4(1.0f), scale);
   if (allowShear && rng.chance(0.3)) m = m * rotation(rng);  // S between two rotations: shear
   return m;
@@ -50,14 +54,15 @@ Collider leafShape(RandomSource& rng, double size, const glm::mat4& world, bool 
   if (pick < 0.05) return Collider::point(offset, world);
   if (pick < 0.25) return Collider::sphere(offset, s * static_cast<float>(rng.uniform(0.3, 1.0)), world);
   if (pick < 0.60) {
-    glm::vec3 half(s * static_cast<float>(rng.uniform(0.2, 1.0)), s * static_cast<float>(rng.uniform(0.2, 1.0)),
-                   s * static_cast<float>(rng.uniform(0.2, 1.0)));
+    glm::vec3 half{s * static_cast<float>(rng.uniform(0.2, 1.0)), s * static_cast<float>(rng.uniform(0.2, 1.0)),
+                   s * static_cast<float>(rng.uniform(0.2, 1.0))};
     if (rng.chance(0.08)) half[static_cast<int>(rng.uniform(0, 2.999))] = 0.0f;  // flat box
     return pick < 0.38 ? Collider::aabb(offset - half, offset + half, world)
                        : Collider::obb(offset - half, offset + half, world);
   }
   if (pick < 0.85 || !allowBvh || depth > 1) {
-    const glm::vec3 axis = unitVector(rng) * (s * static_cast<float>(rng.uniform(0.1, 1.0)));
+    const glm::vec3 dir = unitVector(rng);
+    const glm::vec3 axis = dir * (s * static_cast<float>(rng.uniform(0.1, 1.0)));
     return Collider::capsule(offset - axis, offset + axis, s * static_cast<float>(rng.uniform(0.1, 0.5)), world);
   }
   std::vector<Collider> children;
@@ -117,8 +122,9 @@ std::vector<Ray> randomRays(std::size_t count, std::uint64_t seed, std::span<con
       const fw::collision::Aabb b = fw::collision::worldBounds(c);
       return b.isEmpty() ? centre : (b.min + b.max) * 0.5f;
     };
-    ray.origin =
-        centre + glm::vec3(rng.uniform(-1, 1) * half.x, rng.uniform(-1, 1) * half.y, rng.uniform(-1, 1) * half.z);
+    ray.origin = centre + glm::vec3{static_cast<float>(rng.uniform(-1, 1) * half.x),
+                                    static_cast<float>(rng.uniform(-1, 1) * half.y),
+                                    static_cast<float>(rng.uniform(-1, 1) * half.z)};
     if (!objects.empty() && kind < 0.2) ray.origin = objectCentre();
     glm::vec3 dir = unitVector(rng);
     if (!objects.empty() && kind >= 0.5 && kind < 0.55) {
@@ -126,8 +132,8 @@ std::vector<Ray> randomRays(std::size_t count, std::uint64_t seed, std::span<con
       const fw::collision::Aabb b = fw::collision::worldBounds(
           objects[static_cast<std::size_t>(rng.unit() * static_cast<double>(objects.size())) % objects.size()]);
       if (!b.isEmpty()) {
-        const glm::vec3 corner(rng.chance(0.5) ? b.min.x : b.max.x, rng.chance(0.5) ? b.min.y : b.max.y,
-                               rng.chance(0.5) ? b.min.z : b.max.z);
+        const glm::vec3 corner{rng.chance(0.5) ? b.min.x : b.max.x, rng.chance(0.5) ? b.min.y : b.max.y,
+                               rng.chance(0.5) ? b.min.z : b.max.z};
         if (glm::length(corner - ray.origin) > 0.0f) dir = glm::normalize(corner - ray.origin);
       }
     }
