@@ -21,6 +21,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libfcl-dev libbullet-dev
   # benchmark plots (scripts/bench.sh)
   gnuplot-nox
+  # judging campaigns over cores and hosts (scripts/campaign.sh)
+  parallel
 )
 
 if [[ "${1:-}" == "--print" ]]; then printf '%s\n' "${packages[@]}"; exit 0; fi

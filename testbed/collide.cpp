@@ -2,8 +2,14 @@
 // the exact oracle, or generates case files.
 //
 //   testbed collide --cases F.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats]
-//                   [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS]
-//   testbed collide --generate N --seed S [--out F.jsonl]
+//                   [--stats-json F.json] [--only-wrong] [--shrink OUT.jsonl] [--regress FILE.jsonl]
+//                   [--plugin-timeout-ms MS] [--shard I/N]
+//   testbed collide --generate N --seed S [--families F,...] [--types T,...] [--shard I/N] [--out F.jsonl]
+//   testbed collide --generate N --seed S ... --oracle cgal [judging options]   (judged in memory)
+//
+// --shard I/N (I from 1) takes the I-th of N consecutive blocks of the run's cases (the generated
+// sequence, or the file's lines), numbered as in the whole run: the N shards together are exactly
+// the single run, and their --stats-json files add up to its stats (`testbed merge-stats`).
 //
 // Output: one line per case, then "N cases, M wrong, K in band" (wrong = disagrees with the oracle
 // outside the band). Exit 0, 1 when M > 0, 2 on bad input (a malformed line is named by number).
@@ -18,6 +24,7 @@
 #include "fw/collision/collider.hpp"
 #include "oracle/cgal/oracle.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -40,35 +47,96 @@ struct CollideArgs {
   std::optional<std::int64_t> generate;
   std::int64_t seed = 1;
   std::optional<std::string> out;
+  std::optional<std::string> shard;   // --shard I/N
+  std::vector<std::string> families;  // --families (generated names)
+  std::vector<std::string> types;     // --types (shape type names)
 };
 
-int generate(const CollideArgs& args) {
-  const auto n = *args.generate;
-  const auto seed = args.seed;
+/// A shard of a run: block `index` (1-based) of `count`.
+struct Shard {
+  std::int64_t index = 1, count = 1;
+  /// The block's case numbers [begin, end) of a run of n cases.
+  [[nodiscard]] std::pair<std::int64_t, std::int64_t> block(std::int64_t n) const {
+    return {(index - 1) * n / count, index * n / count};
+  }
+};
+
+Shard parseShard(const std::optional<std::string>& text) {
+  if (!text) return {};
+  Shard s;
+  char slash = 0, rest = 0;
+  const int got = std::sscanf(text->c_str(), "%ld%c%ld%c", &s.index, &slash, &s.count, &rest);
+  if (got != 3 || slash != '/' || s.count < 1 || s.index < 1 || s.index > s.count)
+    throw testbed::UsageError("--shard: expected I/N with 1 <= I <= N, got '" + *text + "'");
+  return s;
+}
+
+/// The generateCase numbers of --families (all of generatedFamilies() when empty), in cycle order.
+std::vector<std::pair<std::string, int>> chosenFamilies(const std::vector<std::string>& names) {
+  const auto& all = fw::cases::generatedFamilies();
+  if (names.empty()) return all;
+  std::vector<std::pair<std::string, int>> out;
+  for (const std::string& name : names) {
+    const auto it = std::find_if(all.begin(), all.end(), [&](const auto& f) { return f.first == name; });
+    if (it == all.end()) {
+      std::string known;
+      for (const auto& f : all) known += (known.empty() ? "" : ", ") + f.first;
+      throw testbed::UsageError("--families: no family '" + name + "' (one of " + known + ")");
+    }
+    out.push_back(*it);
+  }
+  return out;
+}
+
+/// True when every shape type of the case's two trees (bvh nodes included) is in `types`.
+bool onlyTypes(const Case& c, const std::vector<std::string>& types) {
+  std::vector<const fw::collision::Collider*> stack{&c.a, &c.b};
+  while (!stack.empty()) {
+    const fw::collision::Collider* n = stack.back();
+    stack.pop_back();
+    if (std::find(types.begin(), types.end(), fw::collision::shapeTypeName(n->type)) == types.end()) return false;
+    for (const auto& child : n->children) stack.push_back(&child);
+  }
+  return true;
+}
+
+/// Generated cases [begin, end) of the run (the families in turn; with --types, each family's
+/// cases redrawn until they hold only those types), the ones before `begin` drawn and dropped.
+std::vector<Case> generatedCases(const CollideArgs& args, std::int64_t begin, std::int64_t end) {
+  const auto families = chosenFamilies(args.families);
+  const auto count = static_cast<std::int64_t>(families.size());
+  fw::cases::RandomSource draw(static_cast<std::uint64_t>(args.seed));
+  std::vector<Case> out;
+  for (std::int64_t i = 0; i < end; ++i) {
+    const auto& [name, family] = families[static_cast<std::size_t>(i % count)];
+    Case c = fw::cases::generateCase(draw, family);
+    for (int tries = 1; !args.types.empty() && !onlyTypes(c, args.types); ++tries) {
+      if (tries == 100000)
+        throw testbed::UsageError("--types: family " + name + " drew no case of only those types in 100000 tries");
+      c = fw::cases::generateCase(draw, family);
+    }
+    if (i >= begin) out.push_back(std::move(c));
+  }
+  return out;
+}
+
+/// Writes the generated cases of the shard (--generate without --oracle).
+int writeGenerated(const std::vector<Case>& cases, const std::optional<std::string>& path) {
   std::ofstream file;
   std::ostream* out = &std::cout;
-  if (const auto& path = args.out) {
+  if (path) {
     file.open(*path);
     if (!file) throw testbed::UsageError("--out: cannot write " + *path);
     out = &file;
   }
-  fw::cases::RandomSource draw(static_cast<std::uint64_t>(seed));
-  const auto& families = fw::cases::generatedFamilies();  // the standard ones, then tiny_scale and huge_scale
-  const auto count = static_cast<std::int64_t>(families.size());
-  for (std::int64_t i = 0; i < n; ++i) {
-    const int family = families[static_cast<std::size_t>(i % count)].second;
-    *out << fw::cases::formatCase(fw::cases::generateCase(draw, family)) << '\n';
-  }
+  for (const Case& c : cases) *out << fw::cases::formatCase(c) << '\n';
   return testbed::kExitOk;
 }
 
-int run(const CollideArgs& args) {
-  if (args.generate) return generate(args);
-  const auto& casesPath = args.cases;
-  if (!casesPath) throw testbed::UsageError("give --cases FILE.jsonl (or --generate N)");
-  std::ifstream in(*casesPath);
-  if (!in) throw testbed::UsageError("--cases: cannot read " + *casesPath);
-  // Read and parse everything first: a malformed line anywhere is exit 2 before any output.
+/// Reads a case file, every line parsed first: a malformed line anywhere is exit 2 before any output.
+std::vector<Case> readCases(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw testbed::UsageError("--cases: cannot read " + path);
   std::vector<Case> cases;
   std::string line;
   for (std::size_t lineNo = 1; std::getline(in, line); ++lineNo) {
@@ -77,22 +145,51 @@ int run(const CollideArgs& args) {
     try {
       cases.push_back(fw::cases::parseCase(line, &warnings));  // decoded and validated by the shape codec
     } catch (const std::exception& e) {
-      throw testbed::UsageError(*casesPath + ":" + std::to_string(lineNo) + ": " + e.what());
+      throw testbed::UsageError(path + ":" + std::to_string(lineNo) + ": " + e.what());
     }
     for (const std::string& w : warnings)
-      std::fprintf(stderr, "testbed collide: warning: %s:%zu: %s\n", casesPath->c_str(), lineNo, w.c_str());
+      std::fprintf(stderr, "testbed collide: warning: %s:%zu: %s\n", path.c_str(), lineNo, w.c_str());
   }
+  return cases;
+}
 
+int run(const CollideArgs& args) {
+  const Shard shard = parseShard(args.shard);
+  testbed::DifferentialOptions options = args.differential;
+  if (!options.oracle && (options.stats || options.statsJson || options.onlyWrong || options.shrink || options.regress))
+    throw testbed::UsageError(
+        "--stats, --stats-json, --only-wrong, --shrink and --regress need --oracle cgal (the judge)");
+  if (args.generate) {
+    if (args.cases) throw testbed::UsageError("give --cases or --generate, not both");
+    const auto [begin, end] = shard.block(*args.generate);
+    std::vector<Case> cases = generatedCases(args, begin, end);
+    if (!args.oracle) return writeGenerated(cases, args.out);
+    if (args.out) throw testbed::UsageError("--out writes generated cases: leave out --oracle to write them");
+    options.firstIndex = static_cast<std::size_t>(begin);
+    return testbed::runDifferential(cases, options);  // judged in memory
+  }
+  if (!args.families.empty() || !args.types.empty())
+    throw testbed::UsageError("--families and --types aim --generate (give --generate N)");
+  if (!args.cases) throw testbed::UsageError("give --cases FILE.jsonl (or --generate N)");
+  std::vector<Case> cases = readCases(*args.cases);
+  const auto [begin, end] = shard.block(static_cast<std::int64_t>(cases.size()));
+  cases =
+      std::vector<Case>(std::make_move_iterator(cases.begin() + begin), std::make_move_iterator(cases.begin() + end));
+  options.firstIndex = static_cast<std::size_t>(begin);
   // Every implementation, the oracle, the result lines, stats and shrinking: differential.cpp.
-  return testbed::runDifferential(cases, args.differential);
+  return testbed::runDifferential(cases, options);
 }
 
 /// `testbed collide`: its line in `testbed --help` and its own --help.
 const testbed::CommandText kHelp{
     "collide", "run collision cases against the exact oracle, or generate cases",
-    "--cases FILE.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--shrink "
-    "OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] | --generate N --seed S [--out FILE.jsonl]",
-    R"(Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.)"};
+    "--cases FILE.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--stats-json "
+    "FILE.json] [--only-wrong] [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] [--shard I/N] | "
+    "--generate N --seed S [--families F,...] [--types T,...] [--shard I/N] [--out FILE.jsonl | --oracle cgal ...]",
+    R"(Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.
+A case with "scale": k is answered at 2^k times its size and judged at unit scale (docs/collision.md).
+--generate with --oracle judges the generated cases instead of writing them.
+--shard I/N runs the I-th of N consecutive blocks of the cases, numbered as in the whole run.)"};
 
 }  // namespace
 
@@ -114,7 +211,24 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
       ->check(CLI::IsMember({"cgal"}));
   cmd->add_flag("--json", args->differential.json, "one JSON object per result line");
   cmd->add_flag("--stats", args->differential.stats,
-                "with --oracle: wrong answers by pair type and family, per implementation");
+                "with --oracle: false positives and negatives by pair type and family, answered and unsupported "
+                "counts, in-band cases answered exactly, per implementation");
+  cmd->add_option("--stats-json", args->differential.statsJson,
+                  "with --oracle: write the stats as JSON (testbed merge-stats adds such files up)")
+      ->type_name("FILE.json");
+  cmd->add_flag("--only-wrong", args->differential.onlyWrong, "with --oracle: result lines of wrong cases only");
+  cmd->add_option("--shard", args->shard, "run the I-th (from 1) of N consecutive blocks of the cases")
+      ->type_name("I/N");
+  cmd->add_option("--families", args->families, "--generate only these families, in this order (comma-separated)")
+      ->type_name("F,...")
+      ->delimiter(',')
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd->add_option("--types", args->types,
+                  "--generate only cases whose shapes are all of these types (point, sphere, aabb, obb, capsule, bvh)")
+      ->type_name("T,...")
+      ->delimiter(',')
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->check(CLI::IsMember({"point", "sphere", "aabb", "obb", "capsule", "bvh"}));
   cmd->add_option("--shrink", args->differential.shrink,
                   "with --oracle: shrink every wrong case (outside the band) to a minimal one that fails the same way, "
                   "written here in the case format")

@@ -63,5 +63,6 @@ using AddCommand = void(CLI::App& program, int& exitStatus);
 AddCommand addBenchLightsCommand, addBvhCheckCommand, addCheckRenderCommand, addCollideCommand, addMakeAssetsCommand,
     addPairsCommand, addRandomScenesCommand, addRaycastCommand, addReferenceCommand, addRenderCommand,
     addSceneCheckCommand, addViewCommand;
+AddCommand addMergeStatsCommand;  // merge_stats.cpp
 
 }  // namespace testbed

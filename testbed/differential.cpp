@@ -8,6 +8,7 @@
 #include "fw/differential/shrink.hpp"
 #include "fw/plugin/plugin_implementation.hpp"
 #include "oracle/cgal/oracle.hpp"
+#include "stats.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -101,26 +102,22 @@ std::string caseLine(const Case& c, const JsonValue& extra) {
   return line;
 }
 
-/// The per-implementation counters.
-struct Tally {
-  std::size_t wrong = 0, failed = 0, unsupported = 0;
-  std::map<std::string, std::size_t> wrongByPair, wrongByFamily;
-};
-
 /// What the run learns, case by case: the inputs of the stats, the shrinker and the summary.
 struct Results {
-  Results(std::size_t impls, std::size_t cases)
-      : outcomes(impls, std::vector<Outcome>(cases)), wrong(impls, std::vector<char>(cases, 0)), tallies(impls) {}
-  std::vector<std::vector<Outcome>> outcomes;                     ///< [implementation][case]
-  std::vector<std::vector<char>> wrong;                           ///< [implementation][case]: wrong by the oracle
-  std::vector<Tally> tallies;                                     ///< per implementation
-  std::map<std::string, std::size_t> totalByPair, totalByFamily;  ///< cases per pair type / family (with the oracle)
-  std::size_t wrongCases = 0, inBand = 0, failedCases = 0;
+  Results(const Impls& impls, std::size_t cases)
+      : outcomes(impls.size(), std::vector<Outcome>(cases)), wrong(impls.size(), std::vector<char>(cases, 0)) {
+    for (const auto& impl : impls) stats.impls.push_back({impl->name(), {}, {}, {}, 0, {}});
+    stats.cases = cases;
+  }
+  std::vector<std::vector<Outcome>> outcomes;  ///< [implementation][case]
+  std::vector<std::vector<char>> wrong;        ///< [implementation][case]: wrong by the oracle
+  Stats stats;                                 ///< the counters (stats.hpp)
 };
 
 /// The answers of every implementation to one case, and what they mean.
 struct CaseAnswers {
-  std::size_t index = 0;              ///< the case's number in the file
+  std::size_t index = 0;              ///< the case's number in the file (or the whole run: --shard)
+  std::size_t slot = 0;               ///< its place in this run's list
   std::vector<const Answer*> byImpl;  ///< one per implementation, in --impl order
   oracle::cgal::Verdict verdict;      ///< the oracle's (only with --oracle)
   bool anyWrong = false;
@@ -130,23 +127,39 @@ struct CaseAnswers {
 /// The oracle's verdict on the case, counted into the totals.
 oracle::cgal::Verdict askOracle(const Case& c, Results& results) {
   const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
-  results.inBand += v.inBand;
-  ++results.totalByPair[fw::cases::pairName(c)];
-  ++results.totalByFamily[familyOf(c)];
+  results.stats.inBand += v.inBand;
   return v;
+}
+
+/// One answer counted into `counts` (verdicts against the oracle's only when `verdict` is given).
+void countAnswer(Counts& counts, const Answer& a, const oracle::cgal::Verdict* verdict) {
+  ++counts.cases;
+  if (a.outcome == Outcome::Unsupported) ++counts.unsupported;
+  if (fw::differential::isFailure(a.outcome)) ++counts.failed;
+  if (!isVerdict(a.outcome)) return;
+  ++counts.answered;
+  if (verdict == nullptr) return;
+  const bool collides = a.outcome == Outcome::Collides;
+  if (verdict->inBand) {
+    ++counts.inBand;
+    counts.inBandExact += collides == verdict->collides;
+  } else if (collides != verdict->collides) {
+    ++(collides ? counts.falsePositive : counts.falseNegative);
+  }
 }
 
 /// Counts each implementation's answer to the case (reporting failures on stderr with the case)
 /// and marks the wrong ones.
 void scoreCase(const Case& c, CaseAnswers& ca, const Impls& impls, bool withOracle, Results& results) {
   bool anyFailed = false;
+  const std::string pair = fw::cases::pairName(c), family = familyOf(c);
   for (std::size_t k = 0; k < impls.size(); ++k) {
     const Answer& a = *ca.byImpl[k];
-    results.outcomes[k][ca.index] = a.outcome;
-    Tally& t = results.tallies[k];
-    if (a.outcome == Outcome::Unsupported) ++t.unsupported;
+    results.outcomes[k][ca.slot] = a.outcome;
+    ImplStats& s = results.stats.impls[k];
+    const oracle::cgal::Verdict* verdict = withOracle ? &ca.verdict : nullptr;
+    for (Counts* counts : {&s.total, &s.byPair[pair], &s.byFamily[family]}) countAnswer(*counts, a, verdict);
     if (fw::differential::isFailure(a.outcome)) {
-      ++t.failed;
       anyFailed = true;
       std::fprintf(
           stderr,
@@ -155,16 +168,13 @@ void scoreCase(const Case& c, CaseAnswers& ca, const Impls& impls, bool withOrac
           fw::cases::formatCase(c).c_str());
     }
     if (withOracle && isWrong(a, ca.verdict)) {
-      results.wrong[k][ca.index] = 1;
+      results.wrong[k][ca.slot] = 1;
       ca.anyWrong = true;
-      ++t.wrong;
-      ++t.wrongByPair[fw::cases::pairName(c)];
-      ++t.wrongByFamily[familyOf(c)];
       ca.wrongNames += (ca.wrongNames.empty() ? "" : " ") + impls[k]->name();
     }
   }
-  results.wrongCases += ca.anyWrong;
-  results.failedCases += anyFailed;
+  results.stats.wrongCases += ca.anyWrong;
+  results.stats.failedCases += anyFailed;
 }
 
 /// The result line of a case as text: "i collides [oracle=separate [in-band] [WRONG]]" with one
@@ -203,6 +213,13 @@ std::string jsonLine(const CaseAnswers& ca, const Impls& impls, const Results& r
   } else {
     JsonValue& collides = line["collides"] = JsonValue::object();
     for (std::size_t k = 0; k < impls.size(); ++k) collides[impls[k]->name()] = verdict(*ca.byImpl[k]);
+    // What a null means: "unsupported", or a failure ("crash", "hang", "garbage").
+    JsonValue outcomes = JsonValue::object();
+    for (std::size_t k = 0; k < impls.size(); ++k) {
+      if (!isVerdict(ca.byImpl[k]->outcome))
+        outcomes[impls[k]->name()] = fw::differential::outcomeName(ca.byImpl[k]->outcome);
+    }
+    if (!outcomes.empty()) line["outcome"] = std::move(outcomes);
   }
   if (withOracle) {
     line["oracle"] = ca.verdict.collides;
@@ -211,7 +228,7 @@ std::string jsonLine(const CaseAnswers& ca, const Impls& impls, const Results& r
       line["wrong"] = ca.anyWrong;
     } else {
       JsonValue& wrong = line["wrong"] = JsonValue::object();
-      for (std::size_t k = 0; k < impls.size(); ++k) wrong[impls[k]->name()] = results.wrong[k][ca.index] != 0;
+      for (std::size_t k = 0; k < impls.size(); ++k) wrong[impls[k]->name()] = results.wrong[k][ca.slot] != 0;
     }
   }
   std::string out;
@@ -233,10 +250,12 @@ void runCases(const std::vector<Case>& cases, const Impls& impls, const Differen
     for (std::size_t k = 0; k < m; ++k) answers[k] = impls[k]->answerAll(block);
     for (std::size_t i = begin; i < end; ++i) {
       CaseAnswers ca;
-      ca.index = i;
+      ca.index = options.firstIndex + i;
+      ca.slot = i;
       for (std::size_t k = 0; k < m; ++k) ca.byImpl.push_back(&answers[k][i - begin]);
       if (options.oracle) ca.verdict = askOracle(cases[i], results);
       scoreCase(cases[i], ca, impls, options.oracle, results);
+      if (options.onlyWrong && !ca.anyWrong) continue;
       const std::string line =
           options.json ? jsonLine(ca, impls, results, options.oracle) : textLine(ca, impls, options.oracle);
       std::fputs(line.c_str(), stdout);
@@ -244,16 +263,16 @@ void runCases(const std::vector<Case>& cases, const Impls& impls, const Differen
     }
     const auto now = std::chrono::steady_clock::now();
     if (now - last > std::chrono::seconds(3)) {
-      std::fprintf(stderr, "collide: %zu / %zu cases, %zu wrong so far\n", end, n, results.wrongCases);
+      std::fprintf(stderr, "collide: %zu / %zu cases, %llu wrong so far\n", end, n,
+                   static_cast<unsigned long long>(results.stats.wrongCases));
       last = now;
     }
   }
 }
 
-/// Per implementation, the cases where it alone is wrong.
-std::vector<std::vector<std::size_t>> onlyWrongCases(const Results& results) {
+/// Per implementation, the cases where it alone is wrong, into the stats (counted, the first listed).
+void countOnlyWrong(Results& results, std::size_t firstIndex) {
   const std::size_t m = results.wrong.size(), n = m ? results.wrong[0].size() : 0;
-  std::vector<std::vector<std::size_t>> onlyWrong(m);
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t count = 0, who = 0;
     for (std::size_t k = 0; k < m; ++k) {
@@ -262,63 +281,17 @@ std::vector<std::vector<std::size_t>> onlyWrongCases(const Results& results) {
         who = k;
       }
     }
-    if (count == 1) onlyWrong[who].push_back(i);
-  }
-  return onlyWrong;
-}
-
-/// The --stats tables: wrong answers by pair type and by family, the totals, and the cases where
-/// exactly one implementation is wrong.
-void printStats(const Impls& impls, const Results& results) {
-  const std::vector<Tally>& tallies = results.tallies;
-  const std::vector<std::vector<std::size_t>> onlyWrong = onlyWrongCases(results);
-  std::size_t width = 8;
-  for (const auto& impl : impls) width = std::max(width, impl->name().size());
-  const auto header = [&](const char* title) {
-    std::printf("%-34s", title);
-    for (const auto& impl : impls) std::printf("  %*s", static_cast<int>(width), impl->name().c_str());
-    std::printf("\n");
-  };
-  const auto rows = [&](const std::map<std::string, std::size_t>& totals, auto member) {
-    for (const auto& [name, total] : totals) {
-      const std::string label = name + " (" + std::to_string(total) + ")";
-      std::printf("  %-32s", label.c_str());
-      for (const Tally& t : tallies) {
-        const auto& m = t.*member;
-        const auto it = m.find(name);
-        std::printf("  %*zu", static_cast<int>(width), it == m.end() ? std::size_t{0} : it->second);
-      }
-      std::printf("\n");
-    }
-  };
-  header("wrong by pair type (cases)");
-  rows(results.totalByPair, &Tally::wrongByPair);
-  header("wrong by family (cases)");
-  rows(results.totalByFamily, &Tally::wrongByFamily);
-  header("totals");
-  const auto total = [&](const char* label, auto member) {
-    std::printf("  %-32s", label);
-    for (const Tally& t : tallies) std::printf("  %*zu", static_cast<int>(width), t.*member);
-    std::printf("\n");
-  };
-  total("wrong (failures included)", &Tally::wrong);
-  total("failed (crash, hang, garbage)", &Tally::failed);
-  total("unsupported", &Tally::unsupported);
-  if (impls.size() > 1) {
-    std::printf("cases where exactly one is wrong:\n");
-    for (std::size_t k = 0; k < impls.size(); ++k) {
-      std::printf("  only %s: %zu", impls[k]->name().c_str(), onlyWrong[k].size());
-      for (std::size_t j = 0; j < onlyWrong[k].size() && j < 20; ++j)
-        std::printf("%s%zu", j ? ", " : " (cases ", onlyWrong[k][j]);
-      if (!onlyWrong[k].empty()) std::printf(onlyWrong[k].size() > 20 ? ", ...)" : ")");
-      std::printf("\n");
-    }
+    if (count != 1) continue;
+    ImplStats& s = results.stats.impls[who];
+    ++s.onlyWrong;
+    if (s.onlyWrongCases.size() < Stats::kListed) s.onlyWrongCases.push_back(firstIndex + i);
   }
 }
 
 /// The shrunk case of every wrong answer (a hang excepted) of every implementation, each a case
 /// line with "impl", "answer" and "source_index" added; identical shrunk cases once.
-std::vector<std::string> shrinkWrong(const std::vector<Case>& cases, const Impls& impls, const Results& results) {
+std::vector<std::string> shrinkWrong(const std::vector<Case>& cases, const Impls& impls, const Results& results,
+                                     std::size_t firstIndex) {
   std::vector<std::string> lines;
   std::set<std::string> seen;
   for (std::size_t k = 0; k < impls.size(); ++k) {
@@ -342,11 +315,11 @@ std::vector<std::string> shrinkWrong(const std::vector<Case>& cases, const Impls
           stderr,
           "collide: case %zu (%s answers %s): shrunk from %zu shapes, %zu numbers, %zu digits to %zu shapes, %zu "
           "numbers, %zu digits in %zu checks%s\n",
-          i, impl.name().c_str(), fw::differential::outcomeName(original), before.shapes, before.nontrivialNumbers,
-          before.digits, after.shapes, after.nontrivialNumbers, after.digits, r.checks,
+          firstIndex + i, impl.name().c_str(), fw::differential::outcomeName(original), before.shapes,
+          before.nontrivialNumbers, before.digits, after.shapes, after.nontrivialNumbers, after.digits, r.checks,
           r.budgetExhausted ? " (check budget used up)" : "");
       const JsonValue extra = {
-          {"impl", impl.name()}, {"answer", fw::differential::outcomeName(original)}, {"source_index", i}};
+          {"impl", impl.name()}, {"answer", fw::differential::outcomeName(original)}, {"source_index", firstIndex + i}};
       // Identical shrunk cases (the same bug reached from several cases) are written once.
       if (seen.insert(fw::cases::formatCase(r.shrunk)).second) lines.push_back(caseLine(r.shrunk, extra));
     }
@@ -391,36 +364,36 @@ void appendRegressions(const std::vector<std::string>& lines, const std::string&
 
 /// The per-implementation lines ("NAME: W wrong, F failed, U unsupported"; with one implementation
 /// only when it failed on or did not support a case) and "N cases, M wrong, K in band".
-void printSummary(const Impls& impls, const Results& results, std::size_t cases) {
-  const std::vector<Tally>& tallies = results.tallies;
-  if (impls.size() > 1) {
-    for (std::size_t k = 0; k < impls.size(); ++k) {
-      std::printf("%s: %zu wrong, %zu failed, %zu unsupported\n", impls[k]->name().c_str(), tallies[k].wrong,
-                  tallies[k].failed, tallies[k].unsupported);
+void printSummary(const Stats& stats) {
+  const auto n = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+  if (stats.impls.size() > 1) {
+    for (const ImplStats& s : stats.impls) {
+      std::printf("%s: %llu wrong, %llu failed, %llu unsupported\n", s.name.c_str(), n(s.total.wrong()),
+                  n(s.total.failed), n(s.total.unsupported));
     }
-  } else if (tallies[0].failed || tallies[0].unsupported) {
-    std::printf("%s: %zu failed, %zu unsupported\n", impls[0]->name().c_str(), tallies[0].failed,
-                tallies[0].unsupported);
+  } else if (stats.impls[0].total.failed || stats.impls[0].total.unsupported) {
+    std::printf("%s: %llu failed, %llu unsupported\n", stats.impls[0].name.c_str(), n(stats.impls[0].total.failed),
+                n(stats.impls[0].total.unsupported));
   }
-  std::printf("%zu cases, %zu wrong, %zu in band\n", cases, results.wrongCases, results.inBand);
+  std::printf("%llu cases, %llu wrong, %llu in band\n", n(stats.cases), n(stats.wrongCases), n(stats.inBand));
 }
 
 }  // namespace
 
 int runDifferential(const std::vector<Case>& cases, const DifferentialOptions& options) {
-  if ((options.shrink || options.regress) && !options.oracle)
-    throw UsageError("--shrink and --regress need --oracle cgal (the judge)");
   const Impls impls = makeImpls(options.impls, options.pluginTimeout);
-  Results results(impls.size(), cases.size());
+  Results results(impls, cases.size());
   runCases(cases, impls, options, results);
-  if (options.stats && options.oracle) printStats(impls, results);
+  countOnlyWrong(results, options.firstIndex);
+  if (options.stats) printStats(results.stats);
+  if (options.statsJson) writeStatsJson(results.stats, *options.statsJson);
   if (options.shrink || options.regress) {
-    const std::vector<std::string> lines = shrinkWrong(cases, impls, results);
+    const std::vector<std::string> lines = shrinkWrong(cases, impls, results, options.firstIndex);
     if (options.shrink) writeShrunk(lines, *options.shrink);
     if (options.regress) appendRegressions(lines, *options.regress);
   }
-  printSummary(impls, results, cases.size());
-  return results.wrongCases > 0 || results.failedCases > 0 ? kExitCheckFailed : kExitOk;
+  printSummary(results.stats);
+  return results.stats.wrongCases > 0 || results.stats.failedCases > 0 ? kExitCheckFailed : kExitOk;
 }
 
 int pluginPairs(const std::vector<fw::collision::Collider>& shapes, const std::string& impl, bool json,

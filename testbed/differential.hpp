@@ -39,12 +39,16 @@ struct DifferentialOptions {
   bool oracle = false;                            ///< --oracle cgal
   bool json = false;                              ///< --json
   bool stats = false;                             ///< --stats
+  std::optional<std::string> statsJson;           ///< --stats-json FILE
+  bool onlyWrong = false;                         ///< --only-wrong: result lines of wrong cases only
+  std::size_t firstIndex = 0;                     ///< the first case's index in the whole run (--shard)
   std::optional<std::string> shrink;              ///< --shrink OUT.jsonl
   std::optional<std::string> regress;             ///< --regress FILE.jsonl
   std::chrono::milliseconds pluginTimeout{2000};  ///< --plugin-timeout-ms
 };
 
 /// Runs every case through every implementation (and the oracle); prints, shrinks; the exit status.
+/// The caller has checked that --stats, --stats-json, --only-wrong, --shrink and --regress come with --oracle.
 [[nodiscard]] int runDifferential(const std::vector<fw::cases::Case>& cases, const DifferentialOptions& options);
 
 /// The colliding pairs among `shapes` with the narrow phase of a plug-in ("plugin:PATH"): candidate

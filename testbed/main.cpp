@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
                          &testbed::addRenderCommand, &testbed::addSceneCheckCommand, &testbed::addViewCommand}) {
     add(program, exitStatus);
   }
+  testbed::addMergeStatsCommand(program, exitStatus);
 
   if (argc < 2) {
     std::fputs(program.help().c_str(), stderr);

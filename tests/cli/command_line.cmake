@@ -56,7 +56,7 @@ function(help cmd synopsis)
 endfunction()
 
 # ---- the program ----
-set(commands bench-lights bvh-check collide make-assets pairs random-scenes raycast render scene-check view)
+set(commands bench-lights bvh-check collide make-assets merge-stats pairs random-scenes raycast render scene-check view)
 foreach(form --help -h help)
   run(0 "usage: testbed <command>" ${form})
   foreach(cmd IN LISTS commands)
@@ -104,17 +104,26 @@ if(EXISTS ${WORK}/assets)
 endif()
 
 # ---- collide ----
-help(collide "--cases FILE.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] | --generate N --seed S [--out FILE.jsonl]"
-     --cases --impl --oracle --json --stats --shrink --regress --plugin-timeout-ms --generate --seed --out)
+help(collide "--cases FILE.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--stats-json FILE.json] [--only-wrong] [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] [--shard I/N] | --generate N --seed S [--families F,...] [--types T,...] [--shard I/N] [--out FILE.jsonl | --oracle cgal ...]"
+     --cases --impl --oracle --json --stats --stats-json --only-wrong --shrink --regress --plugin-timeout-ms --shard
+     --generate --seed --families --types --out)
 run(2 "--no-such-flag" collide --generate 1 --no-such-flag)
 run(2 "--cases" collide)
-foreach(bad "--generate;-1" "--generate;1000000001" "--seed;-1" "--impl;fast" "--oracle;bullet")
+foreach(bad "--generate;-1" "--generate;1000000001" "--seed;-1" "--impl;fast" "--oracle;bullet" "--shard;0/4"
+            "--shard;5/4" "--shard;1-4" "--families;no_such_family" "--types;cube" "--stats")
   list(GET bad 0 flag)
   run(2 "${flag}" collide --generate 1 --out ${WORK}/cases.jsonl ${bad})
 endforeach()
 if(EXISTS ${WORK}/cases.jsonl)
   fail("testbed collide wrote ${WORK}/cases.jsonl although its command line was rejected")
 endif()
+
+# ---- merge-stats ----
+help(merge-stats "FILE.json... [--out MERGED.json]" --out)
+run(2 "FILE" merge-stats)
+run(2 "no_such.json: cannot read" merge-stats ${WORK}/no_such.json)
+file(WRITE ${WORK}/not_stats.json "{\"cases\": 3}")
+run(2 "not_stats.json: /wrong_cases: expected a count" merge-stats ${WORK}/not_stats.json)
 
 # ---- bvh-check (every option has a default, so none is required) ----
 help(bvh-check "--objects N --rays R --seed S [--threads T] [--skip-oracle]"

@@ -15,6 +15,12 @@ add_test(NAME CollideCommand.GeneratedCasesHaveNoWrongAnswer
          COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:testbed> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/collide_command.cmake)
 
+# Sharded judging and its merge are exact, through collide --shard, merge-stats and scripts/campaign.sh.
+add_test(NAME CollideShards.FourShardsAndTheParallelCampaignMergeToTheSingleRunExactly
+         COMMAND ${CMAKE_COMMAND} -DTESTBED=$<TARGET_FILE:testbed> -DCAMPAIGN=${PROJECT_SOURCE_DIR}/scripts/campaign.sh
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/shards -P ${CMAKE_CURRENT_SOURCE_DIR}/shards.cmake)
+set_tests_properties(CollideShards.FourShardsAndTheParallelCampaignMergeToTheSingleRunExactly PROPERTIES TIMEOUT 300)
+
 # The fuzz corpus, replayed through the plain driver (fuzz/CMakeLists.txt builds it).
 if(TARGET fuzz_sat_replay)
   add_test(NAME FuzzSat.CorpusReplaysClean COMMAND fuzz_sat_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/sat)

@@ -66,4 +66,9 @@ if(TARGET fuzz_sat_replay AND TARGET testbed)
                    -DCORPUS=${PROJECT_SOURCE_DIR}/fuzz/corpus/sat -DWORK=${CMAKE_CURRENT_BINARY_DIR}/replay_driver
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_driver.cmake)
   set_tests_properties(FuzzReplay.BadPathsExitTwoKeepGoingCountsAndCaseLinesAreInputs PROPERTIES TIMEOUT 300)
+  # --stats-json, --json and --only-wrong on a plug-in whose support and bug are known (stats_cli.cmake).
+  add_test(NAME CollideStats.UnsupportedFalsePositivesAndOnlyWrongForAKnownPlugin
+           COMMAND ${CMAKE_COMMAND} -DTESTBED=$<TARGET_FILE:testbed> -DCUTOFF=$<TARGET_FILE:cutoff_sat>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/stats_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/stats_cli.cmake)
+  set_tests_properties(CollideStats.UnsupportedFalsePositivesAndOnlyWrongForAKnownPlugin PROPERTIES TIMEOUT 300)
 endif()
