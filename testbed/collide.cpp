@@ -156,9 +156,11 @@ std::vector<Case> readCases(const std::string& path) {
 int run(const CollideArgs& args) {
   const Shard shard = parseShard(args.shard);
   testbed::DifferentialOptions options = args.differential;
-  if (!options.oracle && (options.stats || options.statsJson || options.onlyWrong || options.shrink || options.regress))
+  if (!options.oracle && (options.stats || options.statsJson || options.onlyWrong || options.shrink ||
+                          options.regress || options.checkRegressions))
     throw testbed::UsageError(
-        "--stats, --stats-json, --only-wrong, --shrink and --regress need --oracle cgal (the judge)");
+        "--stats, --stats-json, --only-wrong, --shrink, --regress and --check-regressions need --oracle cgal (the "
+        "judge)");
   if (args.generate) {
     if (args.cases) throw testbed::UsageError("give --cases or --generate, not both");
     const auto [begin, end] = shard.block(*args.generate);
@@ -183,8 +185,9 @@ int run(const CollideArgs& args) {
 /// `testbed collide`: its line in `testbed --help` and its own --help.
 const testbed::CommandText kHelp{
     "collide", "run collision cases against the exact oracle, or generate cases",
-    "--cases FILE.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--stats-json "
-    "FILE.json] [--only-wrong] [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] [--shard I/N] | "
+    "--cases FILE.jsonl [--impl [NAME=]robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] "
+    "[--stats-json FILE.json] [--only-wrong] [--check-regressions] [--shrink OUT.jsonl] [--regress FILE.jsonl] "
+    "[--plugin-timeout-ms MS] [--shard I/N] | "
     "--generate N --seed S [--families F,...] [--types T,...] [--shard I/N] [--out FILE.jsonl | --oracle cgal ...]",
     R"(Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.
 A case with "scale": k is answered at 2^k times its size and judged at unit scale (docs/collision.md).
@@ -199,8 +202,8 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
   cmd->add_option("--cases", args->cases, "the cases, one {\"a\": SHAPE, \"b\": SHAPE} per line")
       ->type_name("FILE.jsonl");
   cmd->add_option("--impl", args->differential.impls,
-                  "which implementation answers: robust, legacy or plugin:PATH.so (include/testbed/collider_plugin.h); "
-                  "repeat it to compare several side by side")
+                  "which implementation answers: robust, legacy or plugin:PATH.so (include/testbed/collider_plugin.h), "
+                  "NAME=... to name it (two builds of one plug-in side by side); repeat it to compare several")
       ->type_name("IMPL")
       ->capture_default_str()
       ->expected(1)
@@ -217,6 +220,9 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
                   "with --oracle: write the stats as JSON (testbed merge-stats adds such files up)")
       ->type_name("FILE.json");
   cmd->add_flag("--only-wrong", args->differential.onlyWrong, "with --oracle: result lines of wrong cases only");
+  cmd->add_flag("--check-regressions", args->differential.checkRegressions,
+                "with --oracle, on a regression file: exit 0 when every case is still wrong for the implementation "
+                "its \"impl\" names (where that one is given) and right for robust (where given), else 1");
   cmd->add_option("--shard", args->shard, "run the I-th (from 1) of N consecutive blocks of the cases")
       ->type_name("I/N");
   cmd->add_option("--families", args->families, "--generate only these families, in this order (comma-separated)")

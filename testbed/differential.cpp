@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -30,13 +31,48 @@ using fw::differential::Answer;
 using fw::differential::Implementation;
 using fw::differential::Outcome;
 
+namespace {
+
+/// An --impl value split: "NAME=IMPL" gives the alias NAME ("" without one) and IMPL.
+std::pair<std::string, std::string> splitAlias(const std::string& spec) {
+  const auto eq = spec.find('=');
+  const auto colon = spec.find(':');
+  if (eq == std::string::npos || (colon != std::string::npos && colon < eq)) return {"", spec};
+  return {spec.substr(0, eq), spec.substr(eq + 1)};
+}
+
+bool isAliasName(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
+  });
+}
+
+/// An implementation shown under the name the command line gave it (--impl NAME=IMPL).
+class Aliased final : public Implementation {
+ public:
+  Aliased(std::string name, std::unique_ptr<Implementation> inner) : name_(std::move(name)), inner_(std::move(inner)) {}
+  const std::string& name() const override { return name_; }
+  std::vector<Answer> answer(std::span<const fw::differential::ColliderPair> pairs) override {
+    return inner_->answer(pairs);
+  }
+
+ private:
+  std::string name_;
+  std::unique_ptr<Implementation> inner_;
+};
+
+}  // namespace
+
 CLI::Validator implValidator() {
   return CLI::Validator(
       [](const std::string& value) -> std::string {
-        if (value == "robust" || value == "legacy" || (value.starts_with("plugin:") && value.size() > 7)) return {};
-        return "expected robust, legacy or plugin:PATH.so, got '" + value + "'";
+        const auto [alias, impl] = splitAlias(value);
+        if (value.find('=') != std::string::npos && !isAliasName(alias))
+          return "expected NAME=IMPL with a NAME of letters, digits, '_', '-' or '.', got '" + value + "'";
+        if (impl == "robust" || impl == "legacy" || (impl.starts_with("plugin:") && impl.size() > 7)) return {};
+        return "expected [NAME=]robust, legacy or plugin:PATH.so, got '" + value + "'";
       },
-      "robust|legacy|plugin:PATH.so");
+      "[NAME=]robust|legacy|plugin:PATH.so");
 }
 
 namespace {
@@ -47,13 +83,17 @@ Impls makeImpls(const std::vector<std::string>& specs, std::chrono::milliseconds
   Impls out;
   std::set<std::string> names;
   for (const std::string& spec : specs) {
+    const auto [alias, impl] = splitAlias(spec);
     try {
-      out.push_back(fw::plugin::makeImplementation(spec, {timeout, 64}));
+      out.push_back(fw::plugin::makeImplementation(impl, {timeout, 64}));
     } catch (const fw::Error& e) {
       throw UsageError(e.what());  // exit 2 before any case: the plug-in cannot be used
     }
-    if (!names.insert(out.back()->name()).second)
-      throw UsageError("--impl " + spec + ": " + out.back()->name() + " is given twice");
+    if (!alias.empty()) out.back() = std::make_unique<Aliased>(alias, std::move(out.back()));
+    if (!names.insert(out.back()->name()).second) {
+      throw UsageError("--impl " + spec + ": " + out.back()->name() +
+                       " is given twice (tell them apart with --impl NAME=" + impl + ")");
+    }
   }
   return out;
 }
@@ -290,7 +330,8 @@ void countOnlyWrong(Results& results, std::size_t firstIndex) {
 
 /// The shrunk case of every wrong answer (a hang excepted) of every implementation, each a case
 /// line with "impl", "answer" and "source_index" added; identical shrunk cases once.
-std::vector<std::string> shrinkWrong(const std::vector<Case>& cases, const Impls& impls, const Results& results,
+std::vector<std::string> shrinkWrong(const std::vector<Case>& cases, const Impls& impls,
+                                     const std::vector<std::string>& specs, const Results& results,
                                      std::size_t firstIndex) {
   std::vector<std::string> lines;
   std::set<std::string> seen;
@@ -318,8 +359,10 @@ std::vector<std::string> shrinkWrong(const std::vector<Case>& cases, const Impls
           firstIndex + i, impl.name().c_str(), fw::differential::outcomeName(original), before.shapes,
           before.nontrivialNumbers, before.digits, after.shapes, after.nontrivialNumbers, after.digits, r.checks,
           r.budgetExhausted ? " (check budget used up)" : "");
-      const JsonValue extra = {
-          {"impl", impl.name()}, {"answer", fw::differential::outcomeName(original)}, {"source_index", firstIndex + i}};
+      const JsonValue extra = {{"impl", impl.name()},
+                               {"impl_spec", specs[k]},
+                               {"answer", fw::differential::outcomeName(original)},
+                               {"source_index", firstIndex + i}};
       // Identical shrunk cases (the same bug reached from several cases) are written once.
       if (seen.insert(fw::cases::formatCase(r.shrunk)).second) lines.push_back(caseLine(r.shrunk, extra));
     }
@@ -378,6 +421,27 @@ void printSummary(const Stats& stats) {
   std::printf("%llu cases, %llu wrong, %llu in band\n", n(stats.cases), n(stats.wrongCases), n(stats.inBand));
 }
 
+/// --check-regressions: every case whose "impl" names one of the implementations must still be wrong
+/// for it, and every case right for robust when it runs; false when one is not (each reported).
+bool regressionsHold(const std::vector<Case>& cases, const Impls& impls, const Results& results,
+                     std::size_t firstIndex) {
+  std::size_t checked = 0, broken = 0;
+  for (std::size_t k = 0; k < impls.size(); ++k) {
+    const bool robust = impls[k]->name() == "robust";
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const bool expectWrong = cases[i].impl == impls[k]->name();
+      if (!expectWrong && !robust) continue;
+      ++checked;
+      if ((results.wrong[k][i] != 0) == expectWrong) continue;
+      ++broken;
+      std::fprintf(stderr, "collide: case %zu: %s is %s\n", firstIndex + i, impls[k]->name().c_str(),
+                   expectWrong ? "no longer wrong on it (fixed? remove the line or move it)" : "wrong on it");
+    }
+  }
+  std::printf("regressions: %zu expectations, %zu hold, %zu do not\n", checked, checked - broken, broken);
+  return broken == 0;
+}
+
 }  // namespace
 
 int runDifferential(const std::vector<Case>& cases, const DifferentialOptions& options) {
@@ -388,11 +452,13 @@ int runDifferential(const std::vector<Case>& cases, const DifferentialOptions& o
   if (options.stats) printStats(results.stats);
   if (options.statsJson) writeStatsJson(results.stats, *options.statsJson);
   if (options.shrink || options.regress) {
-    const std::vector<std::string> lines = shrinkWrong(cases, impls, results, options.firstIndex);
+    const std::vector<std::string> lines = shrinkWrong(cases, impls, options.impls, results, options.firstIndex);
     if (options.shrink) writeShrunk(lines, *options.shrink);
     if (options.regress) appendRegressions(lines, *options.regress);
   }
   printSummary(results.stats);
+  if (options.checkRegressions)
+    return regressionsHold(cases, impls, results, options.firstIndex) ? kExitOk : kExitCheckFailed;
   return results.stats.wrongCases > 0 || results.stats.failedCases > 0 ? kExitCheckFailed : kExitOk;
 }
 

@@ -42,6 +42,7 @@ struct DifferentialOptions {
   std::optional<std::string> statsJson;           ///< --stats-json FILE
   bool onlyWrong = false;                         ///< --only-wrong: result lines of wrong cases only
   std::size_t firstIndex = 0;                     ///< the first case's index in the whole run (--shard)
+  bool checkRegressions = false;                  ///< --check-regressions: exit by the lines' "impl" expectations
   std::optional<std::string> shrink;              ///< --shrink OUT.jsonl
   std::optional<std::string> regress;             ///< --regress FILE.jsonl
   std::chrono::milliseconds pluginTimeout{2000};  ///< --plugin-timeout-ms
@@ -58,7 +59,7 @@ struct DifferentialOptions {
 [[nodiscard]] int pluginPairs(const std::vector<fw::collision::Collider>& shapes, const std::string& impl, bool json,
                               std::chrono::milliseconds timeout);
 
-/// The --impl check: "robust", "legacy" or "plugin:PATH".
+/// The --impl check: "robust", "legacy" or "plugin:PATH", each with an optional "NAME=" alias.
 [[nodiscard]] CLI::Validator implValidator();
 
 }  // namespace testbed

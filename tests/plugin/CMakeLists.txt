@@ -20,6 +20,12 @@ set_target_properties(cutoff_sat PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} C_STANDARD 90 C_VISIBILITY_PRESET hidden
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(cutoff_sat PRIVATE m)
+add_library(cutoff_sat_fixed MODULE cutoff_sat.c)  # the same with the bug fixed: the "after" build
+set_target_properties(cutoff_sat_fixed PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} C_STANDARD 90 C_VISIBILITY_PRESET hidden
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(cutoff_sat_fixed PRIVATE CUTOFF_SAT_FIXED)
+target_link_libraries(cutoff_sat_fixed PRIVATE m)
 
 add_executable(plugin_tests plugin_test.cpp)
 target_link_libraries(plugin_tests PRIVATE fw_plugin fw_differential fw_cases oracle_cgal GTest::gtest_main testbed_warnings)
@@ -57,7 +63,8 @@ if(TARGET fuzz_sat_replay AND TARGET testbed)
   # From a fuzz finding to a regression line with the tiny-scale bug of cutoff_sat (fuzz_to_regression.cmake).
   add_test(NAME PluginFuzz.TinyScaleFindingReplaysShrinksAndRegressesInCollide
            COMMAND ${CMAKE_COMMAND} -DREPLAY=$<TARGET_FILE:fuzz_sat_replay> -DTESTBED=$<TARGET_FILE:testbed>
-                   -DCUTOFF=$<TARGET_FILE:cutoff_sat> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_to_regression
+                   -DCUTOFF=$<TARGET_FILE:cutoff_sat> -DFIXED=$<TARGET_FILE:cutoff_sat_fixed>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_to_regression
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_to_regression.cmake)
   set_tests_properties(PluginFuzz.TinyScaleFindingReplaysShrinksAndRegressesInCollide PROPERTIES TIMEOUT 300)
   # The replay driver's command line, --keep-going and --print-cases (replay_driver.cmake).

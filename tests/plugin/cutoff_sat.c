@@ -8,7 +8,8 @@
  * edges were parallel. Axis lengths go as the square of the scale, so below about 2^-20 every axis
  * is skipped and separated boxes are answered "collides". At unit scale the guard only skips the
  * exactly parallel cross products, which is harmless. tests/plugin/fuzz_to_regression.cmake finds
- * the bug through the fuzz replay and follows it to a regression file.
+ * the bug through the fuzz replay and follows it to a regression file; built with CUTOFF_SAT_FIXED
+ * (cutoff_sat_fixed) it is the fixed "after" build that the regression check must tell apart.
  * Built like a user's plug-in: this file and include/testbed/collider_plugin.h alone. */
 #include "testbed/collider_plugin.h"
 
@@ -64,8 +65,13 @@ static void makeBox(const testbed_shape* s, Box* box) {
 static int separates(const Box* a, const Box* b, const double* axis) {
   double aLo = 1e300, aHi = -1e300, bLo = 1e300, bHi = -1e300;
   int k;
+#ifdef CUTOFF_SAT_FIXED
+  /* The fix (the "after" build of the before/after tests): only an exactly zero axis is skipped. */
+  if (dot(axis, axis) == 0.0) return 0;
+#else
   /* THE PLANTED BUG: an absolute cut-off, where the axis length scales with the shapes. */
   if (sqrt(dot(axis, axis)) < 1e-12) return 0;
+#endif
   for (k = 0; k < 8; ++k) {
     const double pa = dot(a->corner[k], axis), pb = dot(b->corner[k], axis);
     if (pa < aLo) aLo = pa;

@@ -5,8 +5,10 @@
 #  - that line is WRONG for the plug-in in `testbed collide` (judged by the fuzzer's rule: answered
 #    at 2^k, judged at unit scale), right for robust, and right for the plug-in without its scale;
 #  - --shrink gives a smaller case (fewer digits; a shrinker that returns its input fails here) that
-#    a separate collide run still finds wrong; --regress appends it, and that file stays wrong.
-# cmake -DREPLAY=... -DTESTBED=... -DCUTOFF=... -DWORK=... -P fuzz_to_regression.cmake
+#    a separate collide run still finds wrong; --regress appends it, and that file stays wrong;
+#  - before/after: --impl NAME= aliases put the buggy and the fixed build side by side, and
+#    --check-regressions holds for the buggy build and fails for the fixed one.
+# cmake -DREPLAY=... -DTESTBED=... -DCUTOFF=... -DFIXED=... -DWORK=... -P fuzz_to_regression.cmake
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 set(failures 0)
@@ -85,6 +87,33 @@ foreach(file shrunk regress)
     fail("${file}.jsonl is no longer wrong for the plug-in (exit ${rc}):\n${out}${err}")
   endif()
 endforeach()
+
+# Before/after: the buggy and the fixed build side by side under aliases (the same plug-in name
+# without them is exit 2), and --check-regressions replays the regression file through whichever
+# build is given: it holds for the buggy one and no longer for the fixed one.
+execute_process(COMMAND ${TESTBED} collide --cases ${WORK}/finding.jsonl --impl buggy=plugin:${CUTOFF}
+                        --impl fixed=plugin:${FIXED} --oracle cgal
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+if(NOT rc EQUAL 1 OR NOT out MATCHES "^0 buggy=collides fixed=separate oracle=separate WRONG: buggy\n")
+  fail("the two builds side by side under aliases (exit ${rc}):\n${out}${err}")
+endif()
+execute_process(COMMAND ${TESTBED} collide --cases ${WORK}/finding.jsonl --impl plugin:${CUTOFF} --impl plugin:${FIXED}
+                        --oracle cgal
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "given twice \\(tell them apart with --impl NAME=")
+  fail("two builds of one plug-in without aliases: exit ${rc} (want 2 and the hint)\n${err}")
+endif()
+foreach(build CUTOFF FIXED)
+  execute_process(COMMAND ${TESTBED} collide --cases ${WORK}/regress.jsonl --impl plugin:${${build}} --impl robust
+                          --oracle cgal --check-regressions
+                  RESULT_VARIABLE rc_${build} OUTPUT_VARIABLE out_${build} ERROR_VARIABLE err_${build} TIMEOUT 60)
+endforeach()
+if(NOT rc_CUTOFF EQUAL 0 OR NOT out_CUTOFF MATCHES "regressions: 2 expectations, 2 hold, 0 do not")
+  fail("--check-regressions with the buggy build: exit ${rc_CUTOFF}\n${out_CUTOFF}${err_CUTOFF}")
+endif()
+if(NOT rc_FIXED EQUAL 1 OR NOT err_FIXED MATCHES "plugin:cutoff_sat is no longer wrong on it")
+  fail("--check-regressions with the fixed build: exit ${rc_FIXED} (want 1)\n${out_FIXED}${err_FIXED}")
+endif()
 
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} fuzz-to-regression checks failed")

@@ -20,8 +20,8 @@ using fw::collision::Collider;
 using fw::collision::ShapeType;
 
 const std::vector<std::string>& caseKeys() {
-  static const std::vector<std::string> kKeys = {"a",    "b",      "family",       "scale",
-                                                 "impl", "answer", "source_index", "expect_wrong"};
+  static const std::vector<std::string> kKeys = {"a",    "b",         "family", "scale",
+                                                 "impl", "impl_spec", "answer", "source_index"};
   return kKeys;
 }
 
@@ -75,6 +75,7 @@ Case parseCase(std::string_view line, std::vector<std::string>* warnings) {
   c.scale = readScale(reader, j, root);
   if (!reader.ok()) throw fw::Error(reader.problems.front());
   if (auto it = j.find("family"); it != j.end() && it->is_string()) c.family = it->get<std::string>();
+  if (auto it = j.find("impl"); it != j.end() && it->is_string()) c.impl = it->get<std::string>();
   (void)applyScale(c);  // throws "/scale: ..." when 2^k does not scale the pair exactly
   warnUnknownKeys(reader, j, root, caseKeys());
   if (warnings) warnings->insert(warnings->end(), reader.warnings.begin(), reader.warnings.end());

@@ -23,10 +23,11 @@ struct Case {
   fw::collision::Collider b;
   std::string family;  ///< "" when the file does not say
   int scale = 0;       ///< "scale": k: implementations answer the pair scaled by 2^k (0: as written)
+  std::string impl;    ///< "impl": the implementation a regression line expects to be wrong ("" none)
 };
 
 /// The keys a case line may hold: a, b, family, scale, and those the testbed adds to the lines it
-/// writes (impl, answer, source_index, expect_wrong); any other key is warned about.
+/// writes (impl, impl_spec, answer, source_index); any other key is warned about.
 [[nodiscard]] const std::vector<std::string>& caseKeys();
 /// Parses one JSON line (through the shape codec); throws fw::Error "/a/params/2: expected ..."
 /// naming the JSON pointer (the caller adds the file and line). A "scale" must be an integer k with
