@@ -3,7 +3,6 @@
 
 #include "command.hpp"
 #include "fw/base/error.hpp"
-#include "fw/collision/broad_phase.hpp"
 #include "fw/differential/implementation.hpp"
 #include "fw/differential/shrink.hpp"
 #include "fw/plugin/plugin_implementation.hpp"
@@ -75,9 +74,7 @@ CLI::Validator implValidator() {
       "[NAME=]robust|legacy|plugin:PATH.so");
 }
 
-namespace {
-
-using Impls = std::vector<std::unique_ptr<Implementation>>;
+namespace {}  // namespace
 
 Impls makeImpls(const std::vector<std::string>& specs, std::chrono::milliseconds timeout) {
   Impls out;
@@ -97,6 +94,8 @@ Impls makeImpls(const std::vector<std::string>& specs, std::chrono::milliseconds
   }
   return out;
 }
+
+namespace {
 
 bool isVerdict(Outcome o) { return o == Outcome::Collides || o == Outcome::Separate; }
 
@@ -460,46 +459,6 @@ int runDifferential(const std::vector<Case>& cases, const DifferentialOptions& o
   if (options.checkRegressions)
     return regressionsHold(cases, impls, results, options.firstIndex) ? kExitOk : kExitCheckFailed;
   return results.stats.wrongCases > 0 || results.stats.failedCases > 0 ? kExitCheckFailed : kExitOk;
-}
-
-int pluginPairs(const std::vector<fw::collision::Collider>& shapes, const std::string& impl, bool json,
-                std::chrono::milliseconds timeout) {
-  const Impls impls = makeImpls({impl}, timeout);
-  const auto tree = fw::collision::BroadPhase::build(shapes);
-  // Candidate pairs (bounds only), sorted: what selfPairs would give the narrow phase.
-  const std::vector<fw::collision::LeafPair> candidates = tree.candidatePairs();
-  std::vector<fw::differential::ColliderPair> pairs;
-  pairs.reserve(candidates.size());
-  for (const auto& [a, b] : candidates) pairs.emplace_back(&shapes[a], &shapes[b]);
-  const std::vector<Answer> answers = impls[0]->answer(pairs);
-  std::size_t count = 0, failed = 0, unsupported = 0;
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
-    const auto [a, b] = candidates[k];
-    const Answer& ans = answers[k];
-    if (ans.outcome == Outcome::Collides) {
-      ++count;
-      if (json)
-        std::printf("{\"a\": %u, \"b\": %u}\n", a, b);
-      else
-        std::printf("%u %u\n", a, b);
-    } else if (ans.outcome == Outcome::Unsupported) {
-      ++unsupported;
-      std::fprintf(stderr, "testbed pairs: %s does not support shapes %u and %u (%s-%s)\n", impls[0]->name().c_str(), a,
-                   b, std::string(fw::collision::shapeTypeName(shapes[a].type)).c_str(),
-                   std::string(fw::collision::shapeTypeName(shapes[b].type)).c_str());
-    } else if (fw::differential::isFailure(ans.outcome)) {
-      ++failed;
-      std::fprintf(stderr, "testbed pairs: %s failed on shapes %u and %u: %s (%s)\n", impls[0]->name().c_str(), a, b,
-                   fw::differential::outcomeName(ans.outcome), ans.detail.c_str());
-    }
-  }
-  std::printf("%zu pairs\n", count);
-  if (failed || unsupported) {
-    std::fprintf(stderr, "testbed pairs: %zu candidate pairs failed, %zu unsupported: the list may be incomplete\n",
-                 failed, unsupported);
-    return kExitCheckFailed;
-  }
-  return kExitOk;
 }
 
 }  // namespace testbed

@@ -1,8 +1,8 @@
 // The differential run (`testbed collide --impl ... [--oracle cgal] [--stats] [--shrink] [--regress]`:
-// every implementation on every case, against the exact oracle) and the plug-in narrow phase of
-// `testbed pairs`: the parts of those commands that know about several implementations, plug-ins,
-// failures and shrinking (collide.cpp and pairs.cpp only parse their command lines and read their
-// files).
+// every implementation on every case, against the exact oracle) and the list of implementations
+// that `testbed pairs` uses too: the parts of collide that know about several implementations,
+// plug-ins, failures and shrinking (collide.cpp parses its command line and reads its files; the
+// counters are stats.hpp's).
 //
 // Output of collide (docs/commands.md): one line per case, then the summary line "N cases, M wrong,
 // K in band", last. With one --impl the lines are as they always were: "i collides|separate
@@ -18,15 +18,18 @@
 // --shrink / --regress (with --oracle) shrink every wrong case of every implementation with
 // fw::differential::shrinkCase: a wrong verdict to a smaller case with the same wrong verdict
 // outside the band, a crash or garbage answer to a smaller case with the same failure (hangs are not
-// shrunk). Each shrunk case is written once, with "impl", "answer" and "source_index" keys added.
+// shrunk). Each shrunk case is written once, with "impl", "impl_spec", "answer" and "source_index"
+// keys added; --check-regressions replays such a file against the implementations its "impl" names.
 #pragma once
 
 #include "fw/cases/cases.hpp"
 #include "fw/collision/collider.hpp"
+#include "fw/differential/implementation.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,12 +55,10 @@ struct DifferentialOptions {
 /// The caller has checked that --stats, --stats-json, --only-wrong, --shrink and --regress come with --oracle.
 [[nodiscard]] int runDifferential(const std::vector<fw::cases::Case>& cases, const DifferentialOptions& options);
 
-/// The colliding pairs among `shapes` with the narrow phase of a plug-in ("plugin:PATH"): candidate
-/// pairs from the same BVH as the built-in path (fw::collision::BroadPhase, pruned by its node and
-/// leaf bounds), each answered by the plug-in in its worker. Prints like `pairs`; exit 1 when the
-/// plug-in failed on or did not support a candidate pair (each is reported on stderr).
-[[nodiscard]] int pluginPairs(const std::vector<fw::collision::Collider>& shapes, const std::string& impl, bool json,
-                              std::chrono::milliseconds timeout);
+/// The implementations under test, in --impl order (UsageError when one cannot be used or a name
+/// is given twice); a plug-in is started in its worker at once.
+using Impls = std::vector<std::unique_ptr<fw::differential::Implementation>>;
+[[nodiscard]] Impls makeImpls(const std::vector<std::string>& specs, std::chrono::milliseconds timeout);
 
 /// The --impl check: "robust", "legacy" or "plugin:PATH", each with an optional "NAME=" alias.
 [[nodiscard]] CLI::Validator implValidator();

@@ -160,7 +160,9 @@ foreach(bad "--count;0" "--width;16385" "--seed;-1")
 endforeach()
 
 # ---- pairs ----
-help(pairs "--shapes FILE.jsonl [--json] [--impl robust|legacy|plugin:PATH.so] [--plugin-timeout-ms MS]" --shapes --json --impl --plugin-timeout-ms)
+help(pairs "--shapes FILE.jsonl [--json] [--impl [NAME=]robust|legacy|plugin:PATH.so]... [--oracle cgal] [--plugin-timeout-ms MS]"
+     --shapes --json --impl --oracle --plugin-timeout-ms)
+run(2 "--oracle" pairs --shapes ${shapes} --oracle bullet)
 run(2 "--no-such-flag" pairs --shapes ${shapes} --no-such-flag)
 run(2 "--shapes" pairs --json)
 run(2 "--impl" pairs --shapes ${shapes} --impl fast)

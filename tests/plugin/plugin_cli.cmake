@@ -124,6 +124,16 @@ execute_process(COMMAND ${TESTBED} pairs --shapes ${WORK}/shapes.jsonl --impl pl
 if(NOT rc1 EQUAL 0 OR NOT rc2 EQUAL 0 OR NOT robust_out STREQUAL plugin_out OR NOT robust_out MATCHES "\n5 pairs\n$")
   fail("pairs: robust (exit ${rc1}) and plug-in (exit ${rc2}) differ or miss the 5 pairs:\n${robust_out}---\n${plugin_out}${err}")
 endif()
+# Several implementations and the oracle, as in collide: every pair line names each answer and the
+# oracle's verdict; robust and the corner SAT agree with the oracle on these shapes (exit 0), and the
+# pair count is the oracle's.
+execute_process(COMMAND ${TESTBED} pairs --shapes ${WORK}/shapes.jsonl --impl robust --impl corner=plugin:${CORNER} --oracle cgal
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REGEX MATCHALL "\n?[0-9]+ [0-9]+ robust=collides corner=collides oracle=collides( in-band)?\n" agreeing "${out}")
+list(LENGTH agreeing n_agreeing)
+if(NOT rc EQUAL 0 OR NOT n_agreeing EQUAL 5 OR NOT out MATCHES "\ncorner: 5 pairs, 0 wrong, 0 failed, 0 unsupported\n5 pairs\n$")
+  fail("pairs with two --impl and --oracle: exit ${rc}, ${n_agreeing} agreeing lines:\n${out}${err}")
+endif()
 execute_process(COMMAND ${TESTBED} pairs --shapes ${WORK}/shapes.jsonl --impl plugin:${WRONG_ABI} RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "ABI version 999")
   fail("pairs with a wrong ABI: exit ${rc}, ${err}")
