@@ -14,28 +14,25 @@ string(FIND "${out}" "{\"index\": 0, \"collides\": " pos)
 if(pos LESS 0)
   message(FATAL_ERROR "collide --json: no JSON result lines")
 endif()
-file(WRITE ${WORK}/bad.jsonl "{\"a\": {\"type\": \"point\", \"params\": [0,0,0]}, \"b\": {\"type\": \"point\", \"params\": [0,0,0]}}\n{\"a\": {\"type\": \"cube\"}}\n")
-execute_process(COMMAND ${TOOL} collide --cases ${WORK}/bad.jsonl RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "bad.jsonl:2:")
-  message(FATAL_ERROR "malformed line: rc ${rc}, stderr ${err}")
-endif()
-file(WRITE ${WORK}/nan.jsonl "{\"a\": {\"type\": \"sphere\", \"params\": [0,0,0,1e39]}, \"b\": {\"type\": \"point\", \"params\": [0,0,0]}}\n")
-execute_process(COMMAND ${TOOL} collide --cases ${WORK}/nan.jsonl RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 2)
-  message(FATAL_ERROR "infinite radius: rc ${rc} (want 2), stderr ${err}")
-endif()
+# case_file(NAME LINE RC STDERR-REGEX WHAT): `collide --cases` on a one-file NAME.jsonl holding LINE
+# (lines joined by ";") must exit RC with stderr matching STDERR-REGEX.
+function(case_file name text want_rc pattern what)
+  string(REPLACE ";" "\n" text "${text}")
+  file(WRITE ${WORK}/${name}.jsonl "${text}\n")
+  execute_process(COMMAND ${TOOL} collide --cases ${WORK}/${name}.jsonl --oracle cgal RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL want_rc OR NOT err MATCHES "${pattern}")
+    message(FATAL_ERROR "${what}: rc ${rc} (want ${want_rc}), stderr ${err}")
+  endif()
+endfunction()
+set(point "{\"type\": \"point\", \"params\": [0,0,0]}")
+case_file(bad "{\"a\": ${point}, \"b\": ${point}};{\"a\": {\"type\": \"cube\"}}" 2 "bad.jsonl:2:" "malformed line")
+case_file(nan "{\"a\": {\"type\": \"sphere\", \"params\": [0,0,0,1e39]}, \"b\": ${point}}" 2 "" "infinite radius")
 # Unknown keys are warned about (with the line and JSON path) and change nothing; a scale that does
 # not scale the pair exactly is exit 2 naming /scale.
-file(WRITE ${WORK}/typo.jsonl "{\"a\": {\"type\": \"point\", \"params\": [0,0,0], \"eulerAngle\": [0,0,1]}, \"b\": {\"type\": \"point\", \"params\": [0,0,0]}}\n")
-execute_process(COMMAND ${TOOL} collide --cases ${WORK}/typo.jsonl --oracle cgal RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0 OR NOT err MATCHES "warning: [^\n]*typo.jsonl:1: /a/eulerAngle: unknown key \\(ignored\\)")
-  message(FATAL_ERROR "unknown key: rc ${rc}, stderr ${err}")
-endif()
-file(WRITE ${WORK}/badscale.jsonl "{\"a\": {\"type\": \"point\", \"params\": [1,0,0]}, \"b\": {\"type\": \"point\", \"params\": [0,0,0]}, \"scale\": 299}\n")
-execute_process(COMMAND ${TOOL} collide --cases ${WORK}/badscale.jsonl RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "badscale.jsonl:1: /scale: ")
-  message(FATAL_ERROR "inexact scale: rc ${rc} (want 2), stderr ${err}")
-endif()
+case_file(typo "{\"a\": {\"type\": \"point\", \"params\": [0,0,0], \"eulerAngle\": [0,0,1]}, \"b\": ${point}}" 0
+          "warning: [^\n]*typo.jsonl:1: /a/eulerAngle: unknown key \\(ignored\\)" "unknown key")
+case_file(badscale "{\"a\": {\"type\": \"point\", \"params\": [1,0,0]}, \"b\": ${point}, \"scale\": 299}" 2
+          "badscale.jsonl:1: /scale: " "inexact scale")
 # The generator's bytes, pinned: the SHA-256 of `collide --generate 2200 --seed 7` (200 cases of each
 # family). This is a regression pin, not an oracle: the hash was computed once from the generator
 # (every draw sequenced, framework/cases/src/cases.cpp) and found equal in a GCC and a clang build;

@@ -5,13 +5,7 @@
 # scripts/campaign.sh over GNU parallel on the local cores, with another shard count; a shard
 # judged from the file (--cases --shard) gives the same stats as the generated shard.
 # cmake -DTESTBED=... -DCAMPAIGN=... -DWORK=... -P shards.cmake
-file(REMOVE_RECURSE ${WORK})
-file(MAKE_DIRECTORY ${WORK})
-set(failures 0)
-macro(fail msg)
-  message(SEND_ERROR "${msg}")
-  math(EXPR failures "${failures} + 1")
-endmacro()
+include(${CMAKE_CURRENT_LIST_DIR}/../cli/script_checks.cmake)
 set(run --generate 1500 --seed 5)
 set(judge --impl robust --impl legacy --oracle cgal)
 
@@ -69,6 +63,4 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "--shards expects a whole number")
   fail("campaign.sh with a bad --shards: exit ${rc}\n${err}")
 endif()
 
-if(failures GREATER 0)
-  message(FATAL_ERROR "${failures} shard checks failed")
-endif()
+finish("shard")

@@ -9,13 +9,7 @@
 #  - before/after: --impl NAME= aliases put the buggy and the fixed build side by side, and
 #    --check-regressions holds for the buggy build and fails for the fixed one.
 # cmake -DREPLAY=... -DTESTBED=... -DCUTOFF=... -DFIXED=... -DWORK=... -P fuzz_to_regression.cmake
-file(REMOVE_RECURSE ${WORK})
-file(MAKE_DIRECTORY ${WORK})
-set(failures 0)
-macro(fail msg)
-  message(SEND_ERROR "${msg}")
-  math(EXPR failures "${failures} + 1")
-endmacro()
+include(${CMAKE_CURRENT_LIST_DIR}/../cli/script_checks.cmake)
 
 foreach(run a b)
   execute_process(COMMAND ${CMAKE_COMMAND} -E env TESTBED_FUZZ_PLUGIN=${CUTOFF} ${REPLAY} --random 1500 --seed 1
@@ -115,6 +109,4 @@ if(NOT rc_FIXED EQUAL 1 OR NOT err_FIXED MATCHES "plugin:cutoff_sat is no longer
   fail("--check-regressions with the fixed build: exit ${rc_FIXED} (want 1)\n${out_FIXED}${err_FIXED}")
 endif()
 
-if(failures GREATER 0)
-  message(FATAL_ERROR "${failures} fuzz-to-regression checks failed")
-endif()
+finish("fuzz-to-regression")

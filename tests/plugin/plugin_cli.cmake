@@ -9,13 +9,7 @@
 #  - pairs --impl plugin: equals pairs --impl robust on well-separated spheres and boxes.
 # cmake -DTESTBED=... -DWORK=... -DDATA=... -DCORNER=... -DERICSON=... -DSEGFAULT=... -DHANG=...
 #       -DGARBAGE=... -DWRONG_ABI=... -P plugin_cli.cmake
-file(REMOVE_RECURSE ${WORK})
-file(MAKE_DIRECTORY ${WORK})
-set(failures 0)
-macro(fail msg)
-  message(SEND_ERROR "${msg}")
-  math(EXPR failures "${failures} + 1")
-endmacro()
+include(${CMAKE_CURRENT_LIST_DIR}/../cli/script_checks.cmake)
 
 # Five point-point cases; case 2 is the bad plug-ins' trigger (a point at x = 666).
 set(p "{\"type\": \"point\", \"params\": ")
@@ -139,6 +133,4 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "ABI version 999")
   fail("pairs with a wrong ABI: exit ${rc}, ${err}")
 endif()
 
-if(failures GREATER 0)
-  message(FATAL_ERROR "${failures} plug-in command-line checks failed")
-endif()
+finish("plug-in command-line")

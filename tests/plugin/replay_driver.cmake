@@ -4,13 +4,7 @@
 # finding is counted (the count equals the case lines written); --print-cases turns inputs into case
 # lines that, replayed as inputs, find the same finding.
 # cmake -DREPLAY=... -DCUTOFF=... -DCORPUS=... -DWORK=... -P replay_driver.cmake
-file(REMOVE_RECURSE ${WORK})
-file(MAKE_DIRECTORY ${WORK})
-set(failures 0)
-macro(fail msg)
-  message(SEND_ERROR "${msg}")
-  math(EXPR failures "${failures} + 1")
-endmacro()
+include(${CMAKE_CURRENT_LIST_DIR}/../cli/script_checks.cmake)
 macro(replay)
   execute_process(COMMAND ${CMAKE_COMMAND} -E env TESTBED_FUZZ_PLUGIN=${CUTOFF} ${REPLAY} ${ARGN}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
@@ -76,6 +70,4 @@ if(NOT rc EQUAL 1 OR NOT err MATCHES "finding in [^\n]*as_input: plug-in cutoff_
   fail("the finding's case line as a fuzz input: exit ${rc}\n${out}${err}")
 endif()
 
-if(failures GREATER 0)
-  message(FATAL_ERROR "${failures} replay-driver checks failed")
-endif()
+finish("replay-driver")

@@ -3,13 +3,7 @@
 # type must count as unsupported, none as answered) and its bug can only say "collides" for
 # separated boxes at tiny scales (false positives, no false negatives, all in tiny_scale).
 # cmake -DTESTBED=... -DCUTOFF=... -DWORK=... -P stats_cli.cmake
-file(REMOVE_RECURSE ${WORK})
-file(MAKE_DIRECTORY ${WORK})
-set(failures 0)
-macro(fail msg)
-  message(SEND_ERROR "${msg}")
-  math(EXPR failures "${failures} + 1")
-endmacro()
+include(${CMAKE_CURRENT_LIST_DIR}/../cli/script_checks.cmake)
 
 execute_process(COMMAND ${TESTBED} collide --generate 2200 --seed 3 --impl plugin:${CUTOFF} --impl robust --oracle cgal
                         --json --stats-json ${WORK}/stats.json
@@ -62,6 +56,4 @@ if(NOT rc EQUAL 1 OR NOT n_wrong EQUAL fp OR NOT CMAKE_MATCH_1 EQUAL fp OR out M
   fail("--only-wrong: ${n_wrong} WRONG lines, summary '${summary}', ${fp} false positives:\n${out}")
 endif()
 
-if(failures GREATER 0)
-  message(FATAL_ERROR "${failures} stats checks failed")
-endif()
+finish("stats")

@@ -1,0 +1,15 @@
+# Shared by the command-line CTest scripts (cmake -P): a fresh ${WORK} folder, fail(MSG) that
+# reports a failed check and counts it, and finish(WHAT) that ends the script with an error when
+# any check failed. Include it first: include(${CMAKE_CURRENT_LIST_DIR}/../cli/script_checks.cmake)
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(failures 0)
+macro(fail msg)
+  message(SEND_ERROR "${msg}")
+  math(EXPR failures "${failures} + 1")
+endmacro()
+macro(finish what)
+  if(failures GREATER 0)
+    message(FATAL_ERROR "${failures} ${what} checks failed")
+  endif()
+endmacro()
