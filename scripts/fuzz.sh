@@ -17,9 +17,10 @@
 #   --work DIR      the private work folder (default build/fuzz-work/<target>): corpus/ (grows
 #                   from run to run), artifacts/ (crash-*, timeout-*, oom-* inputs), findings.jsonl
 #                   (the case line of every finding, appended)
-# The fuzz build (FUZZ_BUILD=DIR, default build/fuzz; preset "fuzz") needs clang and takes about
-# 11 minutes and 1.1 GB on 2 cores the first time (most of it the exact oracle's CGAL code), seconds
-# when only the target changed. To replay a finding, or the corpus, in the release build (no clang):
+# The fuzz build (FUZZ_BUILD=DIR, default build/fuzz; preset "fuzz") needs clang; measured for the
+# sat and bvh targets: 17 minutes and 160 MB the first time (2 cores shared with other builds, cold
+# ccache; most of it the exact oracle's CGAL code), seconds when only a target changed. The script
+# prints the build's time and size each run. To replay a finding, or the corpus, in the release build (no clang):
 #   build/release/fuzz/fuzz_sat_replay build/fuzz-work/sat/artifacts   (see --help)
 #   build/release/testbed/testbed collide --cases build/fuzz-work/sat/findings.jsonl --oracle cgal
 # A finding's case line is itself an input: copy one into the work corpus to fuzz around it.
@@ -67,7 +68,7 @@ if [[ -n "${FUZZ_BUILD:-}" ]]; then
 else
   cmake --preset fuzz -S "$root" >/dev/null
 fi
-cmake --build "$build" --target "$name" -j"$(nproc)"
+cmake --build "$build" --target "$name" -j"$(nproc)" >&2
 binary=$(find "$build" -name "$name" -type f -perm -u+x | head -n 1)
 [[ -n "$binary" ]] || { echo "fuzz.sh: the build made no $name" >&2; exit 2; }
 echo "fuzz.sh: fuzz build $(( $(date +%s) - start )) s, $(du -sh "$build" | cut -f1) in $build" >&2
@@ -75,13 +76,14 @@ echo "fuzz.sh: fuzz build $(( $(date +%s) - start )) s, $(du -sh "$build" | cut 
 # Seed the private corpus from the committed one (only new files: the work corpus keeps its growth).
 cp -n "$committed"/* "$work/corpus/" 2>/dev/null || true
 export FUZZ_FINDINGS=$work/findings.jsonl  # the targets append each finding's case line here
-before=$(cat "$FUZZ_FINDINGS" 2>/dev/null | wc -l)
+lines() { if [[ -f "$1" ]]; then wc -l < "$1"; else echo 0; fi; }
+before=$(lines "$FUZZ_FINDINGS")
 status=0
 fork=()
 [[ "$jobs" -gt 1 ]] && fork=(-fork="$jobs" -ignore_crashes=1)
 "$binary" -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$work/artifacts/" \
   -max_len=1024 "${fork[@]}" "$work/corpus" || status=$?
-after=$(cat "$FUZZ_FINDINGS" 2>/dev/null | wc -l)
+after=$(lines "$FUZZ_FINDINGS")
 artifacts=$(find "$work/artifacts" -type f -newermt "@$start" | wc -l)
 echo "fuzz.sh: $((after - before)) new case lines in $FUZZ_FINDINGS, $artifacts new inputs in $work/artifacts" >&2
 if [[ $((after - before)) -gt 0 ]]; then tail -n $((after - before)) "$FUZZ_FINDINGS"; fi

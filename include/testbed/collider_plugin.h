@@ -9,7 +9,8 @@
  *     testbed collide --cases cases.jsonl --impl robust --impl plugin:./libmine.so --oracle cgal --stats
  *     testbed collide --cases cases.jsonl --impl plugin:./libmine.so --oracle cgal --shrink small.jsonl
  *     testbed pairs --shapes shapes.jsonl --impl plugin:./libmine.so
- *     TESTBED_FUZZ_PLUGIN=./libmine.so fuzz_sat corpus/      (the libFuzzer target, or fuzz_sat_replay)
+ *     TESTBED_FUZZ_PLUGIN=./libmine.so fuzz_sat_replay fuzz/corpus/sat --random 20000 --keep-going
+ *     scripts/fuzz.sh --target sat --plugin ./libmine.so --seconds 600   (libFuzzer; needs clang)
  *
  * Build it, for example:   cc -std=c89 -O2 -fPIC -shared -I<testbed>/include mine.c -o libmine.so
  * The header is C89 (no // comments, no stdint.h, no bool); it declares nothing you have to link.
