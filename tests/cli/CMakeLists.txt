@@ -16,3 +16,7 @@ if(TARGET testbed)
   set_tests_properties(BenchLights.QuickRunWritesEveryRowWithSaneCoverage PROPERTIES
                        ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 600 LABELS bench)
 endif()
+# scripts/fuzz.sh and scripts/campaign.sh: --help before anything, bad arguments exit 2 (scripts.cmake).
+add_test(NAME Scripts.FuzzAndCampaignHelpFirstAndRefuseBadArgumentsWithExitTwo
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/scripts
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts.cmake)

@@ -1,0 +1,33 @@
+# CTest script: the user-facing scripts answer --help before doing anything (scripts/fuzz.sh builds
+# nothing, scripts/campaign.sh runs nothing) and refuse bad arguments with exit 2, naming them.
+# cmake -DSOURCE=... -DWORK=... -P scripts.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/script_checks.cmake)
+macro(script expected_rc needle name)
+  execute_process(COMMAND bash ${SOURCE}/scripts/${name} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err WORKING_DIRECTORY ${WORK} TIMEOUT 60)
+  string(FIND "${out}${err}" "${needle}" at)
+  if(NOT rc EQUAL ${expected_rc} OR at LESS 0)
+    fail("scripts/${name} ${ARGN}: exit ${rc} (want ${expected_rc}), output lacks '${needle}':\n${out}${err}")
+  endif()
+endmacro()
+# FUZZ_BUILD points at a folder that must stay absent: --help and bad arguments build nothing.
+set(ENV{FUZZ_BUILD} ${WORK}/fuzz-build)
+script(0 "--target sat|bvh|scene" fuzz.sh --help)
+script(0 "-fork" fuzz.sh --help)
+script(2 "--target expects sat, bvh or scene, got 'sta'" fuzz.sh --target sta)
+script(2 "--seconds expects a whole number" fuzz.sh --seconds soon)
+script(2 "--plugin works with --target sat only" fuzz.sh --target bvh --plugin x.so)
+script(2 "--plugin: cannot read" fuzz.sh --plugin ${WORK}/no_such.so)
+script(2 "unknown argument '--second'" fuzz.sh --second 5)
+if(EXISTS ${WORK}/fuzz-build)
+  fail("scripts/fuzz.sh configured or built although it only had to answer --help or refuse its arguments")
+endif()
+script(0 "--sshloginfile" campaign.sh --help)
+script(2 "give --cases N" campaign.sh)
+script(2 "--jobs expects a whole number" campaign.sh --cases 10 --jobs many)
+script(2 "--testbed: ${WORK}/no_testbed is not an executable" campaign.sh --cases 10 --testbed ${WORK}/no_testbed)
+file(GLOB made ${WORK}/campaign-*)
+if(made)
+  fail("scripts/campaign.sh made ${made} although its arguments were refused")
+endif()
+finish("script")
