@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
                          &testbed::addViewCommand}) {
     add(program, exitStatus);
   }
+  testbed::addMergeStatsCommand(program, exitStatus);
 
   if (argc < 2) {
     std::fputs(program.help().c_str(), stderr);

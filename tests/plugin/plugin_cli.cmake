@@ -9,13 +9,7 @@
 #  - pairs --impl plugin: equals pairs --impl robust on well-separated spheres and boxes.
 # cmake -DTESTBED=... -DWORK=... -DDATA=... -DCORNER=... -DERICSON=... -DSEGFAULT=... -DHANG=...
 #       -DGARBAGE=... -DWRONG_ABI=... -P plugin_cli.cmake
-file(REMOVE_RECURSE ${WORK})
-file(MAKE_DIRECTORY ${WORK})
-set(failures 0)
-macro(fail msg)
-  message(SEND_ERROR "${msg}")
-  math(EXPR failures "${failures} + 1")
-endmacro()
+include(${CMAKE_CURRENT_LIST_DIR}/../cli/script_checks.cmake)
 
 # Five point-point cases; case 2 is the bad plug-ins' trigger (a point at x = 666).
 set(p "{\"type\": \"point\", \"params\": ")
@@ -124,11 +118,19 @@ execute_process(COMMAND ${TESTBED} pairs --shapes ${WORK}/shapes.jsonl --impl pl
 if(NOT rc1 EQUAL 0 OR NOT rc2 EQUAL 0 OR NOT robust_out STREQUAL plugin_out OR NOT robust_out MATCHES "\n5 pairs\n$")
   fail("pairs: robust (exit ${rc1}) and plug-in (exit ${rc2}) differ or miss the 5 pairs:\n${robust_out}---\n${plugin_out}${err}")
 endif()
+# Several implementations and the oracle, as in collide: every pair line names each answer and the
+# oracle's verdict; robust and the corner SAT agree with the oracle on these shapes (exit 0), and the
+# pair count is the oracle's.
+execute_process(COMMAND ${TESTBED} pairs --shapes ${WORK}/shapes.jsonl --impl robust --impl corner=plugin:${CORNER} --oracle cgal
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REGEX MATCHALL "\n?[0-9]+ [0-9]+ robust=collides corner=collides oracle=collides( in-band)?\n" agreeing "${out}")
+list(LENGTH agreeing n_agreeing)
+if(NOT rc EQUAL 0 OR NOT n_agreeing EQUAL 5 OR NOT out MATCHES "\ncorner: 5 pairs, 0 wrong, 0 failed, 0 unsupported\n5 pairs\n$")
+  fail("pairs with two --impl and --oracle: exit ${rc}, ${n_agreeing} agreeing lines:\n${out}${err}")
+endif()
 execute_process(COMMAND ${TESTBED} pairs --shapes ${WORK}/shapes.jsonl --impl plugin:${WRONG_ABI} RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "ABI version 999")
   fail("pairs with a wrong ABI: exit ${rc}, ${err}")
 endif()
 
-if(failures GREATER 0)
-  message(FATAL_ERROR "${failures} plug-in command-line checks failed")
-endif()
+finish("plug-in command-line")
