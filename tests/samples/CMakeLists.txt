@@ -20,9 +20,21 @@ if(TARGET fw_sample AND TARGET test_image_check)
     TIMEOUT 180 DISCOVERY_TIMEOUT 60)
 endif()
 
+# colliders_test and complete_example in their own programs (the debugger, its panel and the oracle).
+if(TARGET colliders_test)
+  add_executable(colliders_test_sample_tests colliders_test_sample_test.cpp)
+  target_include_directories(colliders_test_sample_tests PRIVATE ${CMAKE_SOURCE_DIR}/examples ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(colliders_test_sample_tests PRIVATE fw_sample fw_ui fw_debug oracle_live fw_world fw_render
+                        fw_scene fw_core GTest::gtest_main testbed_warnings)
+  target_compile_definitions(colliders_test_sample_tests PRIVATE SAMPLE_DIR="${CMAKE_SOURCE_DIR}/examples/colliders_test")
+  add_dependencies(colliders_test_sample_tests testbed_shaders)
+  gtest_discover_tests(colliders_test_sample_tests
+    PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 LABELS vulkan TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+endif()
+
 # Each sample's own program: 60 frames offscreen, and 60 in a small window under Xvfb, validation on
 # (the program exits 1 on any validation message, 2 on any other failure).
-foreach(sample deferred_shading scene_integration)
+foreach(sample deferred_shading scene_integration colliders_test)
   if(TARGET ${sample})
     add_test(NAME Samples.${sample}.SixtyFramesOffscreenWithoutValidationMessages
              COMMAND $<TARGET_FILE:${sample}> --offscreen --frames 60 --validation --width 160 --height 90)

@@ -82,6 +82,7 @@ void ColliderShow::remove(std::uint32_t id) {
   Entry& e = entries_[id];
   e.present = false;
   e.contact = false;
+  e.colour.reset();
   e.collider = collision::Collider{};
   e.leaves.clear();
   markDirty(id);
@@ -98,6 +99,13 @@ void ColliderShow::setContact(std::uint32_t id, bool inContact) {
   Entry& e = existing(id, "setContact");
   if (e.contact == inContact) return;
   e.contact = inContact;
+  markDirty(id);
+}
+
+void ColliderShow::setColour(std::uint32_t id, std::optional<std::uint32_t> rgba8) {
+  Entry& e = existing(id, "setColour");
+  if (e.colour == rgba8) return;
+  e.colour = rgba8;
   markDirty(id);
 }
 
@@ -169,7 +177,7 @@ void ColliderShow::draw(std::uint32_t id, std::vector<LineVertex>& out) const {
   const Entry& e = entries_[id];
   if (!e.present || !e.visible || !kindVisible(e.collider.type)) return;
   LineStyle style = style_;
-  style.rgba8 = e.contact ? palette_.contact : palette_.free;
+  style.rgba8 = e.colour ? *e.colour : e.contact ? palette_.contact : palette_.free;
   style.tag = id;
   const glm::dmat4 world(e.collider.world);
   if (e.collider.type != collision::ShapeType::Bvh) {

@@ -69,6 +69,10 @@ void Debugger::sync(const world::World& world) {
   }
 }
 
+void Debugger::clear() {
+  for (world::InstanceId id = 0; id < show_.slots(); ++id) show_.remove(id);
+}
+
 void Debugger::setTree(TreeShown tree, const DepthRange& depths) {
   tree_ = tree;
   treeDepths_ = depths;

@@ -10,6 +10,10 @@ const std::vector<SampleEntry>& catalog() {
        "deferred shading step by step: the G-buffer, its views (keys 1-6), every render mode, 64 to 65,536 moving "
        "lights, and each frame's difference from the forward renderer as a heat map",
        "build/release/examples/deferred_shading/deferred_shading"},
+      {"colliders_test",
+       "the twelve models' colliders (AABB / OBB fits on keys 1 / 2), a player walking into them, red wireframes on "
+       "contact and every verdict checked live by the exact oracle",
+       "build/release/examples/colliders_test/colliders_test"},
       {"scene_integration",
        "a scene built entirely from JSON and reloaded while it runs: edit the file, see the change; a broken edit "
        "keeps the last good scene and shows scene-check's messages",

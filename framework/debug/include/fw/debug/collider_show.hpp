@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -41,6 +42,9 @@ class ColliderShow {
   void setWorld(std::uint32_t id, const glm::mat4& world);
   /// Colours collider `id` palette.contact (in contact) or palette.free.
   void setContact(std::uint32_t id, bool inContact);
+  /// Draws collider `id` in `rgba8` whatever its contact flag, or (nullopt) in the palette's
+  /// contact / free colour again (fw::Error unless present; removal forgets it).
+  void setColour(std::uint32_t id, std::optional<std::uint32_t> rgba8);
   /// Shows or hides collider `id`.
   void setVisible(std::uint32_t id, bool visible);
   /// Shows or hides every collider of one shape type.
@@ -96,6 +100,7 @@ class ColliderShow {
     std::vector<Leaf> leaves;      // a bvh's leaves, depth first (placed by world * local)
     bool present = false;
     bool contact = false;
+    std::optional<std::uint32_t> colour;  // setColour: drawn in this instead of the palette's
     bool visible = true;
     bool dirty = false;  // listed in dirty_
   };

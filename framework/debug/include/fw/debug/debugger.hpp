@@ -33,6 +33,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -97,6 +98,13 @@ class Debugger {
   [[nodiscard]] DepthMode depthMode() const { return lines_.depthMode(); }
   /// Shows or hides the collider of instance `id` (fw::Error unless sync() added it).
   void setColliderVisible(world::InstanceId id, bool visible) { show_.setVisible(id, visible); }
+  /// Draws the collider of instance `id` in `rgba8` over what sync() gives it (e.g. the live
+  /// check's disagreements), or (nullopt) in its contact / free colour again (fw::Error unless
+  /// sync() added it; kept through later syncs until the world removes it).
+  void setColour(world::InstanceId id, std::optional<std::uint32_t> rgba8) { show_.setColour(id, rgba8); }
+  /// Forgets every collider, so that the next sync() adds the world's anew (a world rebuilt with
+  /// other shapes under the same ids, where sync() alone would follow only the matrices).
+  void clear();
   /// Shows or hides every collider of one shape type.
   void setKindVisible(collision::ShapeType kind, bool visible) { show_.setKindVisible(kind, visible); }
   /// Draws the node boxes of one of the world's trees whose depth is in `depths` (at the next sync()).
