@@ -32,9 +32,21 @@ if(TARGET colliders_test)
     PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 LABELS vulkan TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 endif()
 
+if(TARGET complete_example AND TARGET oracle_cgal)
+  add_executable(complete_example_sample_tests complete_example_sample_test.cpp)
+  target_include_directories(complete_example_sample_tests PRIVATE ${CMAKE_SOURCE_DIR}/examples)
+  target_link_libraries(complete_example_sample_tests PRIVATE fw_sample fw_ui fw_debug oracle_cgal fw_world fw_render
+                        fw_scene fw_core GTest::gtest_main testbed_warnings)
+  target_compile_definitions(complete_example_sample_tests PRIVATE
+                             SAMPLE_DIR="${CMAKE_SOURCE_DIR}/examples/complete_example")
+  add_dependencies(complete_example_sample_tests testbed_shaders)
+  gtest_discover_tests(complete_example_sample_tests
+    PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 LABELS vulkan TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+endif()
+
 # Each sample's own program: 60 frames offscreen, and 60 in a small window under Xvfb, validation on
 # (the program exits 1 on any validation message, 2 on any other failure).
-foreach(sample deferred_shading scene_integration colliders_test)
+foreach(sample deferred_shading scene_integration colliders_test complete_example)
   if(TARGET ${sample})
     add_test(NAME Samples.${sample}.SixtyFramesOffscreenWithoutValidationMessages
              COMMAND $<TARGET_FILE:${sample}> --offscreen --frames 60 --validation --width 160 --height 90)
@@ -54,7 +66,7 @@ foreach(sample deferred_shading scene_integration colliders_test)
 endforeach()
 
 # The flags every sample shares and `testbed samples` (command_line.cmake says what is checked).
-foreach(sample deferred_shading scene_integration)
+foreach(sample deferred_shading scene_integration colliders_test complete_example)
   if(TARGET ${sample} AND TARGET testbed)
     add_test(NAME Samples.${sample}.CommandLineContract
              COMMAND ${CMAKE_COMMAND} -DSAMPLE=$<TARGET_FILE:${sample}> -DTESTBED=$<TARGET_FILE:testbed>

@@ -18,6 +18,10 @@ const std::vector<SampleEntry>& catalog() {
        "a scene built entirely from JSON and reloaded while it runs: edit the file, see the change; a broken edit "
        "keeps the last good scene and shows scene-check's messages",
        "build/release/examples/scene_integration/scene_integration"},
+      {"complete_example",
+       "everything together: a capsule player under WASD that slides along obstacles with fitted OBBs (never through "
+       "them), a follow camera, many moving lights in deferred shading, red wireframes on what it runs into",
+       "build/release/examples/complete_example/complete_example"},
   };
   return entries;
 }
