@@ -39,6 +39,7 @@
 #include "fw/sample/sample_main.hpp"
 #include "fw/scene/scene.hpp"
 #include "fw/ui/debugger_panel.hpp"
+#include "fw/ui/sample_overlay.hpp"
 #include "fw/world/world.hpp"
 #include "oracle/cgal/live_check.hpp"
 
@@ -48,6 +49,7 @@ const char* const kKeys =
     "  W A S D  move the player on the floor; Q / E down / up\n"
     "  1 / 2    every fitted collider an AABB / an OBB (fitted again to its mesh)\n"
     "  C        the wireframes on / off\n"
+    "  X        the wireframes' depth mode: tested, x-ray, hidden-line\n"
     "  F1       the debugger panel (P pause, N step, D depth mode, B BVH boxes, M render mode)\n"
     "  Esc      close\n";
 
@@ -162,8 +164,10 @@ class CollidersTest : public fw::core::BaseProject {
   // Before each frame: keys, the player's move, the step, the live check, the wireframes, the panel.
   void onFrame() override {
     handleKeys();
-    movePlayer();
-    last_ = world_->step();
+    if (!paused_ || std::exchange(stepOnce_, false)) {  // the panel's pause (P) and step (N)
+      movePlayer();
+      last_ = world_->step();
+    }
     const std::vector<fw::world::InstanceId> wasMagenta = std::exchange(magenta_, liveCheck());
     debugger_->sync(*world_);
     for (const fw::world::InstanceId id : wasMagenta)
@@ -180,12 +184,8 @@ class CollidersTest : public fw::core::BaseProject {
   // The frame: the render mode's passes, then one Overlay pass with the wireframes and the panel.
   void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
     renderer_->record(cmd, imageIndex, frameIndex_);
-    debugger_->setCamera(scene_.camera, extent());
-    debugger_->upload(frameIndex_);  // the frame loop has waited for this slot's last frame
-    debugger_->beginOverlay(cmd, imageIndex, renderer_->depth());
-    debugger_->recordLines(cmd);
-    if (panelShown_) panel_->record(cmd);
-    fw::debug::Debugger::endOverlay(cmd);
+    fw::ui::recordOverlay(cmd, imageIndex, frameIndex_, *debugger_, panelShown_ ? &*panel_ : nullptr,
+                          renderer_->depth(), scene_.camera, extent());
   }
 
  private:
@@ -200,6 +200,7 @@ class CollidersTest : public fw::core::BaseProject {
     if (in.keyDown(GLFW_KEY_ESCAPE) && windowObject() != nullptr) windowObject()->requestClose();
     if (in.keyPressed(GLFW_KEY_F1)) panelShown_ = !panelShown_;
     if (in.keyPressed(GLFW_KEY_C)) wireframes_ = !wireframes_;
+    if (in.keyPressed(GLFW_KEY_X)) debugger_->setDepthMode(fw::debug::nextDepthMode(debugger_->depthMode()));
     if (wantedDepthMode_) debugger_->setDepthMode(*std::exchange(wantedDepthMode_, std::nullopt));
     debugger_->setEnabled(wireframes_);
     if (in.keyPressed(GLFW_KEY_1)) setFit(Fit::Aabb);
@@ -254,16 +255,14 @@ class CollidersTest : public fw::core::BaseProject {
   // rest (pause, step, mode) here.
   void updatePanel() {
     fw::ui::PanelData& app = panel_->app();
-    app.modes = fw::render::builtRenderModes();
-    app.mode = 0;
-    for (std::size_t i = 0; i < app.modes.size(); ++i)
-      if (app.modes[i] == mode_) app.mode = i;
-    app.views = fw::render::debugViewNames();
-    app.lightCount = static_cast<std::uint32_t>(scene_.lights.points.size());
-    if (window() == nullptr)
-      panel_->setInput(
-          {.displaySize = {float(extent().width), float(extent().height)}, .deltaSeconds = float(kFixedFrameSeconds)});
+    fw::ui::setChoices(app, fw::render::builtRenderModes(), mode_, fw::render::debugViewNames(), 0,
+                       static_cast<std::uint32_t>(scene_.lights.points.size()));
+    if (window() == nullptr) fw::ui::feedOffscreen(*panel_, extent(), kFixedFrameSeconds, input());
+    app.paused = paused_;
+    app.frame = world_->frame();
     const fw::ui::PanelRequests asked = panel_->update(*world_, last_, *debugger_);
+    if (asked.paused) paused_ = *asked.paused;
+    stepOnce_ |= asked.step;
     if (asked.mode) {
       context().waitIdle();  // the old renderer's frames may still be in flight
       mode_ = app.modes.at(*asked.mode);
@@ -290,6 +289,7 @@ class CollidersTest : public fw::core::BaseProject {
   std::uint32_t frameIndex_ = 0;
   bool panelShown_ = false;
   bool wireframes_ = true;
+  bool paused_ = false, stepOnce_ = false;
   std::optional<fw::debug::DepthMode> wantedDepthMode_;
 };
 

@@ -38,6 +38,7 @@
 #include "fw/sample/sample_main.hpp"
 #include "fw/scene/scene.hpp"
 #include "fw/ui/debugger_panel.hpp"
+#include "fw/ui/sample_overlay.hpp"
 #include "fw/world/motion.hpp"
 #include "fw/world/world.hpp"
 
@@ -45,9 +46,10 @@ namespace complete_example {
 
 const char* const kKeys =
     "  W A S D  walk (the player slides along what it meets)\n"
-    "  F1       the debugger panel (M render mode, V view, K / L lights, D depth mode, B BVH boxes)\n"
+    "  F1       the debugger panel (P pause, N step, M mode, V view, K / L lights, D depth mode)\n"
     "  + / -    twice / half the lights (1 to 65,536)\n"
     "  C        the wireframes on / off\n"
+    "  X        the wireframes' depth mode: tested, x-ray, hidden-line\n"
     "  Esc      close\n";
 
 /// The player's speed, world units per second.
@@ -150,8 +152,10 @@ class CompleteExample : public fw::core::BaseProject {
 
   void onFrame() override {
     handleKeys();
-    walk();                    // 1 + 2
-    last_ = world_->step();    // 3
+    if (!paused_ || std::exchange(stepOnce_, false)) {  // the panel's pause (P) and step (N)
+      walk();                                           // 1 + 2
+      last_ = world_->step();                           // 3
+    }
     followAndLight();          // 4
     debugger_->sync(*world_);  // 5: green everywhere (the player is kept apart) ...
     showHits();                // ... red on this move's blockers and the player
@@ -166,12 +170,8 @@ class CompleteExample : public fw::core::BaseProject {
   // The frame: the render mode's passes, then one Overlay pass with the wireframes and the panel.
   void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
     renderer_->record(cmd, imageIndex, frameIndex_);
-    debugger_->setCamera(scene_.camera, extent());
-    debugger_->upload(frameIndex_);  // the frame loop has waited for this slot's last frame
-    debugger_->beginOverlay(cmd, imageIndex, renderer_->depth());
-    debugger_->recordLines(cmd);
-    if (panelShown_) panel_->record(cmd);
-    fw::debug::Debugger::endOverlay(cmd);
+    fw::ui::recordOverlay(cmd, imageIndex, frameIndex_, *debugger_, panelShown_ ? &*panel_ : nullptr,
+                          renderer_->depth(), scene_.camera, extent());
   }
 
  private:
@@ -187,6 +187,7 @@ class CompleteExample : public fw::core::BaseProject {
     if (in.keyDown(GLFW_KEY_ESCAPE) && windowObject() != nullptr) windowObject()->requestClose();
     if (in.keyPressed(GLFW_KEY_F1)) panelShown_ = !panelShown_;
     if (in.keyPressed(GLFW_KEY_C)) debugger_->setEnabled(!debugger_->enabled());
+    if (in.keyPressed(GLFW_KEY_X)) debugger_->setDepthMode(fw::debug::nextDepthMode(debugger_->depthMode()));
     if (in.keyPressed(GLFW_KEY_EQUAL) || in.keyPressed(GLFW_KEY_KP_ADD)) setLightCount(wantedLights_ * 2);
     if (in.keyPressed(GLFW_KEY_MINUS) || in.keyPressed(GLFW_KEY_KP_SUBTRACT)) setLightCount(wantedLights_ / 2);
     if (wantedMode_.empty() && wantedLights_ == lights_ && wantedView_ == view_) return;
@@ -234,17 +235,14 @@ class CompleteExample : public fw::core::BaseProject {
   // mode, view and light count here (at the next frame).
   void updatePanel() {
     fw::ui::PanelData& app = panel_->app();
-    app.modes = fw::render::builtRenderModes();
-    const auto current = std::find(app.modes.begin(), app.modes.end(), mode_);
-    app.mode = current == app.modes.end() ? 0 : static_cast<std::size_t>(current - app.modes.begin());
-    app.views = fw::render::debugViewNames();
-    app.view = static_cast<std::size_t>(view_);
-    app.lightCount = lights_;
+    fw::ui::setChoices(app, fw::render::builtRenderModes(), mode_, fw::render::debugViewNames(),
+                       static_cast<std::size_t>(view_), lights_);
     app.frame = world_->frame();
-    if (window() == nullptr)
-      panel_->setInput(
-          {.displaySize = {float(extent().width), float(extent().height)}, .deltaSeconds = float(kFixedFrameSeconds)});
+    app.paused = paused_;
+    if (window() == nullptr) fw::ui::feedOffscreen(*panel_, extent(), kFixedFrameSeconds, input());
     const fw::ui::PanelRequests asked = panel_->update(*world_, last_, *debugger_);
+    if (asked.paused) paused_ = *asked.paused;
+    stepOnce_ |= asked.step;
     if (asked.mode) wantedMode_ = app.modes.at(*asked.mode);
     if (asked.view) wantedView_ = static_cast<fw::render::DebugView>(*asked.view);
     if (asked.lightCount) setLightCount(*asked.lightCount);
@@ -268,6 +266,7 @@ class CompleteExample : public fw::core::BaseProject {
   std::uint32_t lights_ = 1, wantedLights_ = 1;
   std::uint32_t frameIndex_ = 0;
   bool panelShown_ = false;
+  bool paused_ = false, stepOnce_ = false;
 };
 
 }  // namespace complete_example

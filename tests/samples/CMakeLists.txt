@@ -44,6 +44,26 @@ if(TARGET complete_example AND TARGET oracle_cgal)
     PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 LABELS vulkan TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 endif()
 
+# colliders_test and complete_example with the panel open and the player walking (panel_walk.jsonl:
+# F1, W then D, X, keys 2 and 1, +), 60 frames offscreen and 60 in an Xvfb window, validation on.
+find_program(XVFB_RUN xvfb-run)
+foreach(sample colliders_test complete_example)
+  if(TARGET ${sample})
+    set(walk --frames 60 --validation --width 320 --height 180 --input ${CMAKE_CURRENT_SOURCE_DIR}/panel_walk.jsonl)
+    add_test(NAME Samples.${sample}.PanelAndWalkSixtyFramesOffscreenWithoutValidationMessages
+             COMMAND $<TARGET_FILE:${sample}> --offscreen ${walk})
+    set_tests_properties(Samples.${sample}.PanelAndWalkSixtyFramesOffscreenWithoutValidationMessages PROPERTIES
+      ENVIRONMENT "TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 180 LABELS "samples;vulkan")
+    if(XVFB_RUN)
+      add_test(NAME Samples.${sample}.XvfbPanelAndWalkSixtyFramesInAWindowWithoutValidationMessages
+               COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:${sample}> ${walk})
+      set_tests_properties(Samples.${sample}.XvfbPanelAndWalkSixtyFramesInAWindowWithoutValidationMessages PROPERTIES
+        ENVIRONMENT "TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 180 LABELS "samples;vulkan;window"
+        RESOURCE_LOCK xvfb)
+    endif()
+  endif()
+endforeach()
+
 # Each sample's own program: 60 frames offscreen, and 60 in a small window under Xvfb, validation on
 # (the program exits 1 on any validation message, 2 on any other failure).
 foreach(sample deferred_shading scene_integration colliders_test complete_example)

@@ -20,7 +20,8 @@
 namespace {
 
 constexpr std::uint32_t kWidth = 320, kHeight = 240;
-// 4 units/s at 60 frames/s: D for 53 frames (x = 3.53), then W for 83 (z = -5.53): the sphere's
+// 4 units/s at 60 frames/s (frame 0's time step is 0): D in frames 1-52 (x = 3.47), then W in 53-135
+// (z = -5.53): the sphere's
 // centre is (3.5, 0, -6.062), radius 1; the player's capsule radius 0.5, so they overlap by ~1.
 constexpr std::uint64_t kFrames = 140;
 
@@ -77,6 +78,8 @@ TEST(CollidersTestSample, TheWalkEndsInTheSphereAndTheStepsContactsAreTheExactOr
   EXPECT_TRUE(app.disagreements().empty()) << app.disagreements().size() << " live disagreement(s)";
   EXPECT_GE(app.judged(), 10u) << "the live check judged the player's candidate pairs (the sphere's, at least)";
   EXPECT_EQ(runs().without.world().stateHash(), world.stateHash()) << "the two runs walked the same";
+  EXPECT_EQ(app.context().validationMessageCount(), 0u);
+  EXPECT_EQ(runs().without.context().validationMessageCount(), 0u);
 }
 
 // Each line pixel that only one collider's curves reach (others > 3 px away) is pure red for the
@@ -196,6 +199,25 @@ TEST(CollidersTestSample, KeysOneAndTwoRefitEveryFittedColliderAndTheDebuggerFol
     }
     EXPECT_EQ(fitted, 8) << "Monkey, Torus, Cone, Cylinder, Cube, Pyramid, Knot, Panel";
   }
+}
+
+// The panel offscreen: F1 opens it at frame 0, a scripted tap of P (the panel's pause key, passed
+// on by fw::ui::feedOffscreen) at frame 2 pauses the step. W is held throughout, so the player moves
+// in frames 1 and 2 only (frame 0's time step is 0): 2 * 4 / 60 units north; three steps taken.
+TEST(CollidersTestSample, ThePanelsPauseKeyFromAScriptStopsThePlayer) {
+  const std::filesystem::path file = std::filesystem::current_path() / "colliders_test_pause.jsonl";
+  std::ofstream(file) << "{\"frame\": 0, \"key\": \"W\", \"action\": \"press\"}\n"
+                         "{\"frame\": 0, \"key\": \"F1\", \"action\": \"tap\"}\n"
+                         "{\"frame\": 2, \"key\": \"P\", \"action\": \"tap\"}\n";
+  fw::core::RunOptions options = sample_tests::offscreenRun(10, 160, 120);
+  options.input = file;
+  colliders_test::CollidersTest app;
+  app.run(options);
+  EXPECT_TRUE(app.panelShown());
+  EXPECT_EQ(app.world().frame(), 3u);
+  EXPECT_NEAR(app.offset().z, -2.0 * colliders_test::kSpeed / 60.0, 1e-6);
+  EXPECT_EQ(app.offset().x, 0.0f);
+  EXPECT_EQ(app.context().validationMessageCount(), 0u);
 }
 
 }  // namespace

@@ -20,9 +20,9 @@
 
 namespace {
 
-// 6 units/s at 60 frames/s = 0.1 per frame: 11.5 units to the north wall take 115 frames (130
-// given: pushing into it at the end); along it the west component is 0.1 / sqrt 2 per frame, 11.5
-// units in 163 frames (180 given: pushing into the corner at the end).
+// 6 units/s at 60 frames/s = 0.1 per frame (frame 0's time step is 0): 11.5 units to the north
+// wall take 115 frames (129 given: pushing into it at the end); along it the west component is 0.1 / sqrt 2 per
+// frame, 11.5 units in 163 frames (180 given: pushing into the corner at the end).
 constexpr std::uint64_t kNorthUntil = 130, kFrames = 310;
 constexpr double kWall = -12.0 + 0.5;   // the walls' inner faces, offset by the player's radius
 constexpr double kSlack = 1e-4 + 1e-4;  // moveAndSlide's tolerance, plus float rounding of the positions
