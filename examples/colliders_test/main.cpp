@@ -38,7 +38,6 @@
 #include "fw/render/renderer.hpp"
 #include "fw/sample/sample_main.hpp"
 #include "fw/scene/scene.hpp"
-#include "fw/ui/debugger_panel.hpp"
 #include "fw/ui/sample_overlay.hpp"
 #include "fw/world/world.hpp"
 #include "oracle/cgal/live_check.hpp"
@@ -79,15 +78,6 @@ inline void refit(fw::scene::Scene& scene, Fit fit) {
   }
 }
 
-/// The instance with world id `id` (instances counted over every technique in order).
-inline fw::scene::Instance& instanceAt(fw::scene::Scene& scene, fw::world::InstanceId id) {
-  for (fw::scene::Technique& t : scene.techniques) {
-    if (id < t.instances.size()) return t.instances[id];
-    id -= static_cast<fw::world::InstanceId>(t.instances.size());
-  }
-  throw fw::Error("colliders_test: no instance " + std::to_string(id));
-}
-
 class CollidersTest : public fw::core::BaseProject {
  public:
   // ---- what a panel or a test may set; each takes effect at the next frame ----
@@ -112,16 +102,16 @@ class CollidersTest : public fw::core::BaseProject {
   /// Pairs the live check judged so far, over every frame.
   [[nodiscard]] std::size_t judged() const { return judged_; }
   /// The debugger (its show holds the wireframes' colours); from init() to cleanup() only.
-  [[nodiscard]] const fw::debug::Debugger& debugger() const { return *debugger_; }
+  [[nodiscard]] const fw::debug::Debugger& debugger() const { return overlay_->debugger(); }
   /// True while the panel is drawn.
-  [[nodiscard]] bool panelShown() const { return panelShown_; }
+  [[nodiscard]] bool panelShown() const { return overlay_ && overlay_->panelShown(); }
 
   [[nodiscard]] std::vector<std::pair<std::string, std::string>> reportSettings() const override {
     return {{"mode", mode_},
             {"fit", !fit_                ? "scene"
                     : *fit_ == Fit::Aabb ? "aabb"
                                          : "obb"},
-            {"panel", panelShown_ ? "on" : "off"}};
+            {"panel", panelShown() ? "on" : "off"}};
   }
 
  protected:
@@ -139,24 +129,17 @@ class CollidersTest : public fw::core::BaseProject {
   // the render target and its panel.
   void localInit() override {
     world_.emplace(scene_);
-    const std::optional<fw::world::InstanceId> player = world_->find(kPlayerName);
-    if (!player || !world_->hasCollider(*player))
-      throw fw::Error("colliders_test: the scene needs an instance \"" + std::string(kPlayerName) +
-                      "\" with a collider (the player)");
-    player_ = *player;
-    playerStart_ = instanceAt(scene_, player_).world;
+    player_ = fw::ui::requirePlayer(*world_, kPlayerName, "colliders_test");
+    playerStart_ = fw::ui::instanceAt(scene_, player_).world;
     gpuScene_.emplace(context(), scene_);
     makeRenderer();
-    debugger_.emplace(context(), target(), framesInFlight());
-    panel_.emplace(context(), *debugger_,
-                   fw::ui::ImGuiLayerOptions{.framesInFlight = framesInFlight(), .window = windowObject()});
+    overlay_.emplace(context(), target(), framesInFlight(), windowObject());
   }
 
   void pipelinesAndDescriptorSetsInit() override { renderer_->prepareTarget(); }
 
   void localCleanup() override {
-    panel_.reset();
-    debugger_.reset();
+    overlay_.reset();
     renderer_.reset();
     gpuScene_.reset();
   }
@@ -169,11 +152,12 @@ class CollidersTest : public fw::core::BaseProject {
       last_ = world_->step();
     }
     const std::vector<fw::world::InstanceId> wasMagenta = std::exchange(magenta_, liveCheck());
-    debugger_->sync(*world_);
+    fw::debug::Debugger& debugger = overlay_->debugger();
+    debugger.sync(*world_);
     for (const fw::world::InstanceId id : wasMagenta)
-      if (debugger_->show().present(id)) debugger_->setColour(id, std::nullopt);
-    for (const fw::world::InstanceId id : magenta_) debugger_->setColour(id, kDisagreementColour);
-    if (panelShown_) updatePanel();
+      if (debugger.show().present(id)) debugger.setColour(id, std::nullopt);
+    for (const fw::world::InstanceId id : magenta_) debugger.setColour(id, kDisagreementColour);
+    updatePanel();
   }
 
   void updateUniformBuffer(std::uint32_t frameIndex) override {
@@ -184,8 +168,7 @@ class CollidersTest : public fw::core::BaseProject {
   // The frame: the render mode's passes, then one Overlay pass with the wireframes and the panel.
   void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
     renderer_->record(cmd, imageIndex, frameIndex_);
-    fw::ui::recordOverlay(cmd, imageIndex, frameIndex_, *debugger_, panelShown_ ? &*panel_ : nullptr,
-                          renderer_->depth(), scene_.camera, extent());
+    overlay_->record(cmd, imageIndex, frameIndex_, renderer_->depth(), scene_.camera, extent());
   }
 
  private:
@@ -198,11 +181,12 @@ class CollidersTest : public fw::core::BaseProject {
   void handleKeys() {
     const fw::core::InputState& in = input();
     if (in.keyDown(GLFW_KEY_ESCAPE) && windowObject() != nullptr) windowObject()->requestClose();
-    if (in.keyPressed(GLFW_KEY_F1)) panelShown_ = !panelShown_;
+    if (in.keyPressed(GLFW_KEY_F1)) overlay_->togglePanel();
     if (in.keyPressed(GLFW_KEY_C)) wireframes_ = !wireframes_;
-    if (in.keyPressed(GLFW_KEY_X)) debugger_->setDepthMode(fw::debug::nextDepthMode(debugger_->depthMode()));
-    if (wantedDepthMode_) debugger_->setDepthMode(*std::exchange(wantedDepthMode_, std::nullopt));
-    debugger_->setEnabled(wireframes_);
+    fw::debug::Debugger& debugger = overlay_->debugger();
+    if (in.keyPressed(GLFW_KEY_X)) debugger.setDepthMode(fw::debug::nextDepthMode(debugger.depthMode()));
+    if (wantedDepthMode_) debugger.setDepthMode(*std::exchange(wantedDepthMode_, std::nullopt));
+    debugger.setEnabled(wireframes_);
     if (in.keyPressed(GLFW_KEY_1)) setFit(Fit::Aabb);
     if (in.keyPressed(GLFW_KEY_2)) setFit(Fit::Obb);
   }
@@ -218,7 +202,7 @@ class CollidersTest : public fw::core::BaseProject {
     if (push == glm::vec3(0.0f)) return;
     offset_ += glm::normalize(push) * kSpeed * static_cast<float>(deltaTime());
     const glm::mat4 world = glm::translate(glm::mat4(1.0f), offset_) * playerStart_;
-    instanceAt(scene_, player_).world = world;  // kept for a world rebuilt by setFit
+    fw::ui::instanceAt(scene_, player_).world = world;  // kept for a world rebuilt by setFit
     world_->setWorld(player_, world);
     gpuScene_->setWorld(player_, world);
   }
@@ -230,7 +214,7 @@ class CollidersTest : public fw::core::BaseProject {
     fit_ = fit;
     refit(scene_, fit);
     world_.emplace(scene_);
-    debugger_->clear();
+    overlay_->debugger().clear();
     magenta_.clear();
   }
 
@@ -254,13 +238,12 @@ class CollidersTest : public fw::core::BaseProject {
   // 5. The panel: rows from the world, the debugger's toggles applied by the panel itself, the
   // rest (pause, step, mode) here.
   void updatePanel() {
-    fw::ui::PanelData& app = panel_->app();
+    fw::ui::PanelData& app = overlay_->app();
     fw::ui::setChoices(app, fw::render::builtRenderModes(), mode_, fw::render::debugViewNames(), 0,
                        static_cast<std::uint32_t>(scene_.lights.points.size()));
-    if (window() == nullptr) fw::ui::feedOffscreen(*panel_, extent(), kFixedFrameSeconds, input());
     app.paused = paused_;
     app.frame = world_->frame();
-    const fw::ui::PanelRequests asked = panel_->update(*world_, last_, *debugger_);
+    const fw::ui::PanelRequests asked = overlay_->update(*world_, last_, extent(), input());
     if (asked.paused) paused_ = *asked.paused;
     stepOnce_ |= asked.step;
     if (asked.mode) {
@@ -275,8 +258,7 @@ class CollidersTest : public fw::core::BaseProject {
   std::optional<fw::world::World> world_;
   std::optional<fw::render::GpuScene> gpuScene_;  // borrows scene_
   std::unique_ptr<fw::render::Renderer> renderer_;
-  std::optional<fw::debug::Debugger> debugger_;
-  std::optional<fw::ui::DebuggerPanel> panel_;  // draws over debugger_'s pass: destroyed first
+  std::optional<fw::ui::SampleOverlay> overlay_;  // the Debugger and its panel
   fw::world::StepResult last_;
   fw::world::InstanceId player_ = 0;
   glm::mat4 playerStart_{1.0f};
@@ -287,7 +269,6 @@ class CollidersTest : public fw::core::BaseProject {
   std::size_t judged_ = 0;
   std::string mode_;
   std::uint32_t frameIndex_ = 0;
-  bool panelShown_ = false;
   bool wireframes_ = true;
   bool paused_ = false, stepOnce_ = false;
   std::optional<fw::debug::DepthMode> wantedDepthMode_;

@@ -37,7 +37,6 @@
 #include "fw/render/renderer.hpp"
 #include "fw/sample/sample_main.hpp"
 #include "fw/scene/scene.hpp"
-#include "fw/ui/debugger_panel.hpp"
 #include "fw/ui/sample_overlay.hpp"
 #include "fw/world/motion.hpp"
 #include "fw/world/world.hpp"
@@ -125,27 +124,18 @@ class CompleteExample : public fw::core::BaseProject {
   // the renderer, the debugger and its panel.
   void localInit() override {
     world_.emplace(scene_);
-    const std::optional<fw::world::InstanceId> player = world_->find(kPlayerName);
-    if (!player || !world_->hasCollider(*player))
-      throw fw::Error("complete_example: the scene needs an instance \"" + std::string(kPlayerName) +
-                      "\" with a collider (the player)");
-    player_ = *player;
-    for (const fw::scene::Technique& t : scene_.techniques)
-      for (const fw::scene::Instance& i : t.instances)
-        if (i.id == kPlayerName) playerWorld_ = i.world;
+    player_ = fw::ui::requirePlayer(*world_, kPlayerName, "complete_example");
+    playerWorld_ = fw::ui::instanceAt(scene_, player_).world;
     scene_.lights.points = lightsAt(lights_, 0.0, looks_);
     gpuScene_.emplace(context(), scene_);
     makeRenderer();
-    debugger_.emplace(context(), target(), framesInFlight());
-    panel_.emplace(context(), *debugger_,
-                   fw::ui::ImGuiLayerOptions{.framesInFlight = framesInFlight(), .window = windowObject()});
+    overlay_.emplace(context(), target(), framesInFlight(), windowObject());
   }
 
   void pipelinesAndDescriptorSetsInit() override { renderer_->prepareTarget(); }
 
   void localCleanup() override {
-    panel_.reset();
-    debugger_.reset();
+    overlay_.reset();
     renderer_.reset();
     gpuScene_.reset();
   }
@@ -156,10 +146,10 @@ class CompleteExample : public fw::core::BaseProject {
       walk();                                           // 1 + 2
       last_ = world_->step();                           // 3
     }
-    followAndLight();          // 4
-    debugger_->sync(*world_);  // 5: green everywhere (the player is kept apart) ...
-    showHits();                // ... red on this move's blockers and the player
-    if (panelShown_) updatePanel();
+    followAndLight();                    // 4
+    overlay_->debugger().sync(*world_);  // 5: green everywhere (the player is kept apart) ...
+    showHits();                          // ... red on this move's blockers and the player
+    updatePanel();
   }
 
   void updateUniformBuffer(std::uint32_t frameIndex) override {
@@ -170,8 +160,7 @@ class CompleteExample : public fw::core::BaseProject {
   // The frame: the render mode's passes, then one Overlay pass with the wireframes and the panel.
   void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
     renderer_->record(cmd, imageIndex, frameIndex_);
-    fw::ui::recordOverlay(cmd, imageIndex, frameIndex_, *debugger_, panelShown_ ? &*panel_ : nullptr,
-                          renderer_->depth(), scene_.camera, extent());
+    overlay_->record(cmd, imageIndex, frameIndex_, renderer_->depth(), scene_.camera, extent());
   }
 
  private:
@@ -185,9 +174,10 @@ class CompleteExample : public fw::core::BaseProject {
   void handleKeys() {
     const fw::core::InputState& in = input();
     if (in.keyDown(GLFW_KEY_ESCAPE) && windowObject() != nullptr) windowObject()->requestClose();
-    if (in.keyPressed(GLFW_KEY_F1)) panelShown_ = !panelShown_;
-    if (in.keyPressed(GLFW_KEY_C)) debugger_->setEnabled(!debugger_->enabled());
-    if (in.keyPressed(GLFW_KEY_X)) debugger_->setDepthMode(fw::debug::nextDepthMode(debugger_->depthMode()));
+    fw::debug::Debugger& debugger = overlay_->debugger();
+    if (in.keyPressed(GLFW_KEY_F1)) overlay_->togglePanel();
+    if (in.keyPressed(GLFW_KEY_C)) debugger.setEnabled(!debugger.enabled());
+    if (in.keyPressed(GLFW_KEY_X)) debugger.setDepthMode(fw::debug::nextDepthMode(debugger.depthMode()));
     if (in.keyPressed(GLFW_KEY_EQUAL) || in.keyPressed(GLFW_KEY_KP_ADD)) setLightCount(wantedLights_ * 2);
     if (in.keyPressed(GLFW_KEY_MINUS) || in.keyPressed(GLFW_KEY_KP_SUBTRACT)) setLightCount(wantedLights_ / 2);
     if (wantedMode_.empty() && wantedLights_ == lights_ && wantedView_ == view_) return;
@@ -224,23 +214,23 @@ class CompleteExample : public fw::core::BaseProject {
 
   // 5. Red on what this move ran into and on the player; every other colour is sync()'s.
   void showHits() {
-    for (const fw::world::InstanceId id : red_) debugger_->setColour(id, std::nullopt);
+    fw::debug::Debugger& debugger = overlay_->debugger();
+    for (const fw::world::InstanceId id : red_) debugger.setColour(id, std::nullopt);
     red_.clear();
     for (const fw::world::MoveHit& hit : move_.hits) red_.push_back(hit.id);
     if (!red_.empty()) red_.push_back(player_);
-    for (const fw::world::InstanceId id : red_) debugger_->setColour(id, fw::debug::Palette{}.contact);
+    for (const fw::world::InstanceId id : red_) debugger.setColour(id, fw::debug::Palette{}.contact);
   }
 
   // The panel: rows from the world; the debugger's toggles are applied by the panel itself, the
   // mode, view and light count here (at the next frame).
   void updatePanel() {
-    fw::ui::PanelData& app = panel_->app();
+    fw::ui::PanelData& app = overlay_->app();
     fw::ui::setChoices(app, fw::render::builtRenderModes(), mode_, fw::render::debugViewNames(),
                        static_cast<std::size_t>(view_), lights_);
     app.frame = world_->frame();
     app.paused = paused_;
-    if (window() == nullptr) fw::ui::feedOffscreen(*panel_, extent(), kFixedFrameSeconds, input());
-    const fw::ui::PanelRequests asked = panel_->update(*world_, last_, *debugger_);
+    const fw::ui::PanelRequests asked = overlay_->update(*world_, last_, extent(), input());
     if (asked.paused) paused_ = *asked.paused;
     stepOnce_ |= asked.step;
     if (asked.mode) wantedMode_ = app.modes.at(*asked.mode);
@@ -253,8 +243,7 @@ class CompleteExample : public fw::core::BaseProject {
   std::optional<fw::world::World> world_;
   std::optional<fw::render::GpuScene> gpuScene_;  // borrows scene_
   std::unique_ptr<fw::render::Renderer> renderer_;
-  std::optional<fw::debug::Debugger> debugger_;
-  std::optional<fw::ui::DebuggerPanel> panel_;  // draws over debugger_'s pass: destroyed first
+  std::optional<fw::ui::SampleOverlay> overlay_;  // the Debugger and its panel
   fw::world::StepResult last_;
   fw::world::MoveResult move_;
   fw::world::InstanceId player_ = 0;
@@ -265,7 +254,6 @@ class CompleteExample : public fw::core::BaseProject {
   fw::render::DebugView view_ = fw::render::DebugView::Composite, wantedView_ = fw::render::DebugView::Composite;
   std::uint32_t lights_ = 1, wantedLights_ = 1;
   std::uint32_t frameIndex_ = 0;
-  bool panelShown_ = false;
   bool paused_ = false, stepOnce_ = false;
 };
 

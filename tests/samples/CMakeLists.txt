@@ -44,6 +44,13 @@ if(TARGET complete_example AND TARGET oracle_cgal)
     PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 LABELS vulkan TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 endif()
 
+# The debugger's colour hook the two samples use (no GPU).
+if(TARGET fw_debug_lines)
+  add_executable(collider_colour_tests collider_colour_test.cpp)
+  target_link_libraries(collider_colour_tests PRIVATE fw_debug_lines fw_base GTest::gtest_main testbed_warnings)
+  gtest_discover_tests(collider_colour_tests PROPERTIES LABELS samples DISCOVERY_TIMEOUT 60)
+endif()
+
 # colliders_test and complete_example with the panel open and the player walking (panel_walk.jsonl:
 # F1, W then D, X, keys 2 and 1, +), 60 frames offscreen and 60 in an Xvfb window, validation on.
 find_program(XVFB_RUN xvfb-run)

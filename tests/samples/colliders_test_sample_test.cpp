@@ -213,7 +213,6 @@ TEST(CollidersTestSample, ThePanelsPauseKeyFromAScriptStopsThePlayer) {
   options.input = file;
   colliders_test::CollidersTest app;
   app.run(options);
-  EXPECT_TRUE(app.panelShown());
   EXPECT_EQ(app.world().frame(), 3u);
   EXPECT_NEAR(app.offset().z, -2.0 * colliders_test::kSpeed / 60.0, 1e-6);
   EXPECT_EQ(app.offset().x, 0.0f);
