@@ -21,13 +21,66 @@ if(TARGET fw_sample AND TARGET test_image_check)
                        DISCOVERY_TIMEOUT 60)
 endif()
 
+# colliders_test and complete_example in their own programs (the debugger, its panel and the oracle).
+if(TARGET colliders_test)
+  add_executable(colliders_test_sample_tests colliders_test_sample_test.cpp)
+  target_include_directories(colliders_test_sample_tests PRIVATE ${CMAKE_SOURCE_DIR}/examples ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(colliders_test_sample_tests PRIVATE fw_sample fw_ui fw_debug oracle_live fw_world fw_render
+                        fw_scene fw_core GTest::gtest_main testbed_warnings)
+  target_compile_definitions(colliders_test_sample_tests PRIVATE SAMPLE_DIR="${CMAKE_SOURCE_DIR}/examples/colliders_test")
+  add_dependencies(colliders_test_sample_tests testbed_shaders)
+  gtest_discover_tests(colliders_test_sample_tests
+    PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 LABELS vulkan TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+endif()
+
+if(TARGET complete_example AND TARGET oracle_cgal)
+  add_executable(complete_example_sample_tests complete_example_sample_test.cpp)
+  target_include_directories(complete_example_sample_tests PRIVATE ${CMAKE_SOURCE_DIR}/examples)
+  target_link_libraries(complete_example_sample_tests PRIVATE fw_sample fw_ui fw_debug oracle_cgal fw_world fw_render
+                        fw_scene fw_core GTest::gtest_main testbed_warnings)
+  target_compile_definitions(complete_example_sample_tests PRIVATE
+                             SAMPLE_DIR="${CMAKE_SOURCE_DIR}/examples/complete_example")
+  add_dependencies(complete_example_sample_tests testbed_shaders)
+  gtest_discover_tests(complete_example_sample_tests
+    PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 LABELS vulkan TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+endif()
+
+# The debugger's colour hook the two samples use (no GPU).
+if(TARGET fw_debug_lines)
+  add_executable(collider_colour_tests collider_colour_test.cpp)
+  target_link_libraries(collider_colour_tests PRIVATE fw_debug_lines fw_base GTest::gtest_main testbed_warnings)
+  gtest_discover_tests(collider_colour_tests PROPERTIES LABELS samples DISCOVERY_TIMEOUT 60)
+endif()
+
+# colliders_test and complete_example with the panel open and the player walking (panel_walk.jsonl:
+# F1, W then D, X, keys 2 and 1, +), 60 frames offscreen and 60 in an Xvfb window, validation on.
+find_program(XVFB_RUN xvfb-run)
+foreach(sample colliders_test complete_example)
+  if(TARGET ${sample})
+    set(walk --frames 60 --validation --width 320 --height 180 --input ${CMAKE_CURRENT_SOURCE_DIR}/panel_walk.jsonl)
+    add_test(NAME Samples.${sample}.PanelAndWalkSixtyFramesOffscreenWithoutValidationMessages
+             COMMAND $<TARGET_FILE:${sample}> --offscreen ${walk})
+    set_tests_properties(Samples.${sample}.PanelAndWalkSixtyFramesOffscreenWithoutValidationMessages PROPERTIES
+      ENVIRONMENT "TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 180 LABELS "samples;vulkan")
+    if(XVFB_RUN)
+      add_test(NAME Samples.${sample}.XvfbPanelAndWalkSixtyFramesInAWindowWithoutValidationMessages
+               COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:${sample}> ${walk})
+      set_tests_properties(Samples.${sample}.XvfbPanelAndWalkSixtyFramesInAWindowWithoutValidationMessages PROPERTIES
+        ENVIRONMENT "TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 180 LABELS "samples;vulkan;window"
+        RESOURCE_LOCK xvfb)
+    endif()
+  endif()
+endforeach()
+
 # Each sample's own program: 60 frames offscreen, and 60 in a small window under Xvfb, validation on
 # (the program exits 1 on any validation message, 2 on any other failure).
 # deferred_shading in the window also goes through every view, the difference view, every mode and
 # a light-count change (every_view.jsonl), so the heat map is drawn into swapchain images too.
 set(window_script_deferred_shading --input ${CMAKE_CURRENT_SOURCE_DIR}/every_view.jsonl)
 set(window_script_scene_integration)
-foreach(sample deferred_shading scene_integration)
+set(window_script_colliders_test)
+set(window_script_complete_example)
+foreach(sample deferred_shading scene_integration colliders_test complete_example)
   if(TARGET ${sample})
     add_test(NAME Samples.${sample}.SixtyFramesOffscreenWithoutValidationMessages
              COMMAND $<TARGET_FILE:${sample}> --offscreen --frames 60 --validation --width 160 --height 90)
@@ -48,7 +101,7 @@ foreach(sample deferred_shading scene_integration)
 endforeach()
 
 # The flags every sample shares and `testbed samples` (command_line.cmake says what is checked).
-foreach(sample deferred_shading scene_integration)
+foreach(sample deferred_shading scene_integration colliders_test complete_example)
   if(TARGET ${sample} AND TARGET testbed)
     add_test(NAME Samples.${sample}.CommandLineContract
              COMMAND ${CMAKE_COMMAND} -DSAMPLE=$<TARGET_FILE:${sample}> -DTESTBED=$<TARGET_FILE:testbed>

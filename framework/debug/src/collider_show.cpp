@@ -81,6 +81,7 @@ void ColliderShow::remove(std::uint32_t id) {
   Entry& e = entries_[id];
   e.present = false;
   e.contact = false;
+  e.colour.reset();
   e.collider = collision::Collider{};
   e.leaves.clear();
   markDirty(id);
@@ -98,6 +99,13 @@ void ColliderShow::setContact(std::uint32_t id, bool inContact) {
   Entry& e = existing(id, "setContact");
   if (e.contact == inContact) return;
   e.contact = inContact;
+  markDirty(id);
+}
+
+void ColliderShow::setColour(std::uint32_t id, std::optional<std::uint32_t> rgba8) {
+  Entry& e = existing(id, "setColour");
+  if (e.colour == rgba8) return;
+  e.colour = rgba8;
   markDirty(id);
 }
 
@@ -171,8 +179,8 @@ void ColliderShow::draw(std::uint32_t id, LineSink& out) const {
   LineStyle style = style_;
   // Note: colour and tag in one 8-byte store, as the writers read them in one 8-byte load (two
   // 4-byte stores would not forward to it: the load would wait for both to reach the cache).
-  const std::uint64_t colourTag =
-      (static_cast<std::uint64_t>(id) << 32) | (e.contact ? palette_.contact : palette_.free);
+  const std::uint32_t colour = e.colour ? *e.colour : e.contact ? palette_.contact : palette_.free;
+  const std::uint64_t colourTag = (static_cast<std::uint64_t>(id) << 32) | colour;
   std::memcpy(&style.rgba8, &colourTag, sizeof colourTag);
   if (e.collider.type != collision::ShapeType::Bvh) {
     appendShape(out, e.collider, e.world, style);
