@@ -171,7 +171,7 @@ bool ViewColliders::handleInput(const fw::core::InputState& input) {
     on_ = !on_;
     changed = true;
   }
-  if (input.keyPressed(kDepthModeKey)) {
+  if (input.keyPressed(kDepthModeKey) && !panelOn_) {  // with the panel shown, X is the panel's
     mode_ = fw::debug::nextDepthMode(mode_);
     changed = true;
   }

@@ -48,7 +48,7 @@ const char* const kKeysHelp =
     "      1-6 pick the view (composite, albedo, normal, position, depth, specular),\n"
     "      M cycles the render mode (forward, deferred, ...: the built ones), ESC closes,\n"
     "      C toggles the collider wireframes, X cycles their depth mode (tested, xray, hidden-line),\n"
-    "      F1 shows or hides the debugger's panel (its own keys: P pause, N step, D depth mode,\n"
+    "      F1 shows or hides the debugger's panel (its own keys: P pause, N step, X depth mode,\n"
     "      B BVH boxes, [ ] BVH depths, M mode, V view; each shown in its label)\n";
 
 class SceneViewer final : public fw::core::BaseProject {

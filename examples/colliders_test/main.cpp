@@ -184,7 +184,9 @@ class CollidersTest : public fw::core::BaseProject {
     if (in.keyPressed(GLFW_KEY_F1)) overlay_->togglePanel();
     if (in.keyPressed(GLFW_KEY_C)) wireframes_ = !wireframes_;
     fw::debug::Debugger& debugger = overlay_->debugger();
-    if (in.keyPressed(GLFW_KEY_X)) debugger.setDepthMode(fw::debug::nextDepthMode(debugger.depthMode()));
+    // With the panel shown, X is the panel's (the same next depth mode).
+    if (in.keyPressed(GLFW_KEY_X) && !overlay_->panelShown())
+      debugger.setDepthMode(fw::debug::nextDepthMode(debugger.depthMode()));
     if (wantedDepthMode_) debugger.setDepthMode(*std::exchange(wantedDepthMode_, std::nullopt));
     debugger.setEnabled(wireframes_);
     if (in.keyPressed(GLFW_KEY_1)) setFit(Fit::Aabb);

@@ -177,7 +177,9 @@ class CompleteExample : public fw::core::BaseProject {
     fw::debug::Debugger& debugger = overlay_->debugger();
     if (in.keyPressed(GLFW_KEY_F1)) overlay_->togglePanel();
     if (in.keyPressed(GLFW_KEY_C)) debugger.setEnabled(!debugger.enabled());
-    if (in.keyPressed(GLFW_KEY_X)) debugger.setDepthMode(fw::debug::nextDepthMode(debugger.depthMode()));
+    // With the panel shown, X is the panel's (the same next depth mode).
+    if (in.keyPressed(GLFW_KEY_X) && !overlay_->panelShown())
+      debugger.setDepthMode(fw::debug::nextDepthMode(debugger.depthMode()));
     if (in.keyPressed(GLFW_KEY_EQUAL) || in.keyPressed(GLFW_KEY_KP_ADD)) setLightCount(wantedLights_ * 2);
     if (in.keyPressed(GLFW_KEY_MINUS) || in.keyPressed(GLFW_KEY_KP_SUBTRACT)) setLightCount(wantedLights_ / 2);
     if (wantedMode_.empty() && wantedLights_ == lights_ && wantedView_ == view_) return;

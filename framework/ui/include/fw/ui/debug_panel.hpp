@@ -90,7 +90,7 @@ struct PanelRequests {
 namespace keys {
 inline constexpr int kPause = 'P';        ///< pause / run
 inline constexpr int kStep = 'N';         ///< one step
-inline constexpr int kDepthMode = 'D';    ///< next depth mode
+inline constexpr int kDepthMode = 'X';    ///< next depth mode (X, as in testbed view: D walks in the samples)
 inline constexpr int kTree = 'B';         ///< BVH boxes on / off
 inline constexpr int kShallower = '[';    ///< deepest BVH depth drawn one less
 inline constexpr int kDeeper = ']';       ///< deepest BVH depth drawn one more
