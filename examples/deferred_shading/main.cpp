@@ -34,6 +34,8 @@
 #include "fw/render/renderer.hpp"
 #include "fw/sample/sample_main.hpp"
 #include "fw/scene/scene.hpp"
+#include "fw/ui/sample_overlay.hpp"
+#include "fw/world/world.hpp"
 #include "moving_lights.hpp"
 
 namespace deferred_shading {
@@ -46,6 +48,7 @@ const char* const kKeys =
     "  7    this frame's difference from the forward renderer's, as a heat map\n"
     "  M    the next render mode (every built one in turn)\n"
     "  + -  twice / half the lights (1 to 65,536)\n"
+    "  F1   the panel: light count (1 to 65,536), mode, view, GPU time per pass (with --benchmark)\n"
     "  Esc  close\n";
 
 class DeferredShading final : public fw::core::BaseProject {
@@ -96,6 +99,10 @@ class DeferredShading final : public fw::core::BaseProject {
     scene_.lights.points = movingLights(lights_, 0, area_);
     gpuScene_.emplace(context(), scene_);
     makeRenderers();
+    world_.emplace(scene_);  // the scene's colliders: the panel lists them (wireframes off)
+    overlay_.emplace(context(), target(), framesInFlight(), windowObject());
+    overlay_->debugger().setEnabled(false);
+    overlay_->debugger().sync(*world_);
   }
 
   // After every resize: the renderers rebuild their framebuffers, depth and G-buffer; the
@@ -109,6 +116,7 @@ class DeferredShading final : public fw::core::BaseProject {
   }
 
   void localCleanup() override {
+    overlay_.reset();
     difference_.reset();
     renderer_.reset();
     gpuScene_.reset();
@@ -117,6 +125,7 @@ class DeferredShading final : public fw::core::BaseProject {
   // Before each frame: keys, then this frame's lights (a function of the frame index).
   void onFrame() override {
     handleKeys();
+    showPanel();
     if (wantedMode_ != mode_ || wantedLights_ != lights_) {
       context().waitIdle();  // the old renderers' frames may still be in flight
       mode_ = wantedMode_;
@@ -152,6 +161,7 @@ class DeferredShading final : public fw::core::BaseProject {
   void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
     if (show_ == Show::View) {
       renderer_->record(cmd, imageIndex, frameIndex_);  // the mode's passes, straight into the window
+      recordPanel(cmd, imageIndex, renderer_->depth());
       return;
     }
     // The difference view: 1. the mode into an offscreen frame, 2. forward into another,
@@ -160,6 +170,7 @@ class DeferredShading final : public fw::core::BaseProject {
     difference_->forward->record(cmd, 0, frameIndex_);
     difference_->heatMap.record(cmd, imageIndex, difference_->modeFrame.colorImage(0),
                                 difference_->forwardFrame.colorImage(0));
+    recordPanel(cmd, imageIndex, difference_->mode->depth());
   }
 
  private:
@@ -193,13 +204,31 @@ class DeferredShading final : public fw::core::BaseProject {
     d->forward->setPassTimer(passTimer());
   }
 
+  /// The panel (F1): the light count, the mode and the view asked for there take effect next frame.
+  void showPanel() {
+    fw::ui::PanelData& app = overlay_->app();
+    fw::ui::setChoices(app, fw::render::builtRenderModes(), mode_, fw::render::debugViewNames(),
+                       static_cast<std::size_t>(view_), lights_);
+    app.passTimes = lastPassTimes();
+    const fw::ui::PanelRequests asked = overlay_->update(*world_, {}, extent(), input());
+    if (asked.lightCount) setLightCount(*asked.lightCount);
+    if (asked.mode) setMode(app.modes.at(*asked.mode));
+    if (asked.view) setView(static_cast<fw::render::DebugView>(*asked.view));
+  }
+
+  /// Step 4, when shown: the panel over the finished frame (the Overlay pass, against `depth`).
+  void recordPanel(VkCommandBuffer cmd, std::uint32_t imageIndex, const fw::core::Image& depth) {
+    if (overlay_->panelShown()) overlay_->record(cmd, imageIndex, frameIndex_, depth, scene_.camera, extent());
+  }
+
   void handleKeys() {
     const fw::core::InputState& in = input();
+    if (in.keyPressed(GLFW_KEY_F1)) overlay_->togglePanel();
     if (in.keyDown(GLFW_KEY_ESCAPE) && windowObject() != nullptr) windowObject()->requestClose();
     for (int i = 0; i < 6; ++i)
       if (in.keyPressed(GLFW_KEY_1 + i)) setView(static_cast<fw::render::DebugView>(i));
     if (in.keyPressed(GLFW_KEY_7)) showDifferenceFromForward();
-    if (in.keyPressed(GLFW_KEY_M)) {
+    if (in.keyPressed(GLFW_KEY_M) && !overlay_->panelShown()) {  // with the panel shown, M is the panel's
       const std::vector<std::string>& modes = fw::render::builtRenderModes();
       const auto it = std::find(modes.begin(), modes.end(), mode_);
       setMode(it == modes.end() || it + 1 == modes.end() ? modes.front() : *(it + 1));
@@ -222,6 +251,8 @@ class DeferredShading final : public fw::core::BaseProject {
   std::optional<fw::render::GpuScene> gpuScene_;  // borrows scene_: its lights change per frame
   std::unique_ptr<fw::render::Renderer> renderer_;
   std::unique_ptr<DifferenceRenderers> difference_;
+  std::optional<fw::world::World> world_;         // the scene's colliders, for the panel's table
+  std::optional<fw::ui::SampleOverlay> overlay_;  // the panel (F1) over the frame
   std::string mode_, wantedMode_;
   std::uint32_t lights_ = kDefaultLights, wantedLights_ = kDefaultLights;
   fw::render::DebugView view_ = fw::render::DebugView::Composite;

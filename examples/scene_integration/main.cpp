@@ -8,8 +8,9 @@
 //
 // A broken edit does not stop the sample: it keeps drawing the last scene that loaded, prints
 // every problem scene-check found (FILE: /json/path: what was expected) to stderr, puts the first
-// one in the window title, and keeps them in messages() for a panel to show. Fix the file and save
-// again: the messages go and the repaired scene appears.
+// one in the window title, and shows them at the top of the debugger's panel (F1; it opens by itself
+// on a broken edit, and closes again with the repair). Fix the file and save again: the messages go and the repaired
+// scene appears. The panel also shows the scene's colliders (a fw::world::World rebuilt with every reload).
 //
 // Note: the GPU copy of a scene (GpuScene) borrows the scene it was made from, so a reload waits for
 // the frames in flight, then replaces the renderer, the GpuScene and the scene, in that order.
@@ -31,6 +32,8 @@
 #include "fw/render/renderer.hpp"
 #include "fw/sample/sample_main.hpp"
 #include "fw/scene/scene.hpp"
+#include "fw/ui/sample_overlay.hpp"
+#include "fw/world/world.hpp"
 
 namespace scene_integration {
 
@@ -38,6 +41,8 @@ const char* const kKeys =
     "  (edit and save the scene file: it is reloaded)\n"
     "  1-6  the view: composite, albedo, normal, position, depth, specular\n"
     "  R    reload now\n"
+    "  C    the colliders' wireframes\n"
+    "  F1   the debugger's panel (scene-check's messages on top, the colliders, the render mode)\n"
     "  Esc  close\n";
 
 class SceneIntegration : public fw::core::BaseProject {
@@ -62,9 +67,14 @@ class SceneIntegration : public fw::core::BaseProject {
     clearColor = glm::vec4(scene_->render.clearColor, 1.0f);
   }
 
-  void localInit() override { upload(); }
+  void localInit() override {
+    overlay_.emplace(context(), target(), framesInFlight(), windowObject());
+    overlay_->debugger().setEnabled(false);  // C shows the colliders' wireframes
+    upload();
+  }
   void pipelinesAndDescriptorSetsInit() override { renderer_->prepareTarget(); }
   void localCleanup() override {
+    overlay_.reset();
     renderer_.reset();
     gpuScene_.reset();
   }
@@ -80,6 +90,12 @@ class SceneIntegration : public fw::core::BaseProject {
       stamp_ = now;
       reload();
     }
+    if (in.keyPressed(GLFW_KEY_F1)) {
+      overlay_->togglePanel();
+      panelForMessages_ = false;  // the user's panel now: a repair leaves it as it is
+    }
+    if (in.keyPressed(GLFW_KEY_C)) overlay_->debugger().setEnabled(!overlay_->debugger().enabled());
+    showPanel();
   }
 
   void updateUniformBuffer(std::uint32_t frameIndex) override {
@@ -89,6 +105,7 @@ class SceneIntegration : public fw::core::BaseProject {
 
   void populateCommandBuffer(VkCommandBuffer cmd, std::uint32_t imageIndex) override {
     renderer_->record(cmd, imageIndex, frameIndex_);
+    overlay_->record(cmd, imageIndex, frameIndex_, renderer_->depth(), scene_->camera, extent());
   }
 
  private:
@@ -114,6 +131,23 @@ class SceneIntegration : public fw::core::BaseProject {
     renderer_ = fw::render::makeRenderer(mode, context(), *gpuScene_, target(),
                                          {framesInFlight(), fw::render::parseDebugView(scene_->render.view)});
     renderer_->setPassTimer(passTimer());
+    world_.emplace(*scene_);  // the colliders of this scene, for the panel and the wireframes
+    last_ = world_->step();
+    overlay_->debugger().clear();
+    overlay_->debugger().sync(*world_);
+  }
+
+  /// The panel: scene-check's messages first, the scene's colliders, mode and view (a mode or view
+  /// asked for there is applied; the scene file stays the only place that places anything).
+  void showPanel() {
+    fw::ui::PanelData& app = overlay_->app();
+    app.messages = messages_;
+    fw::ui::setChoices(app, {std::string(renderer_->mode())}, renderer_->mode(), fw::render::debugViewNames(),
+                       static_cast<std::size_t>(renderer_->view()),
+                       static_cast<std::uint32_t>(scene_->lights.points.size()));
+    app.passTimes = lastPassTimes();
+    const fw::ui::PanelRequests asked = overlay_->update(*world_, last_, extent(), input());
+    if (asked.view) renderer_->setView(static_cast<fw::render::DebugView>(*asked.view));
   }
 
   void reload() {
@@ -142,6 +176,7 @@ class SceneIntegration : public fw::core::BaseProject {
       return;
     }
     messages_.clear();
+    if (std::exchange(panelForMessages_, false) && overlay_->panelShown()) overlay_->togglePanel();  // opened for them
     ++reloads_;
     std::fprintf(stderr, "scene_integration: reloaded %s\n", file_.string().c_str());
     setTitle();
@@ -150,6 +185,10 @@ class SceneIntegration : public fw::core::BaseProject {
   /// Keeps the last good scene and shows what is wrong with the file.
   void report(std::vector<std::string> problems) {
     messages_ = std::move(problems);
+    if (!overlay_->panelShown()) {  // the messages are on its first lines
+      overlay_->togglePanel();
+      panelForMessages_ = true;
+    }
     std::fprintf(stderr, "scene_integration: %s has %zu problem(s); still showing the last scene that loaded\n",
                  file_.string().c_str(), messages_.size());
     for (const std::string& m : messages_) std::fprintf(stderr, "  %s\n", m.c_str());
@@ -173,7 +212,11 @@ class SceneIntegration : public fw::core::BaseProject {
   std::unique_ptr<fw::scene::Scene> scene_;       // heap: GpuScene borrows it, reload() swaps it
   std::optional<fw::render::GpuScene> gpuScene_;  // borrows *scene_
   std::unique_ptr<fw::render::Renderer> renderer_;
+  std::optional<fw::world::World> world_;         // the scene's colliders (rebuilt with the scene)
+  fw::world::StepResult last_;                    // its one step
+  std::optional<fw::ui::SampleOverlay> overlay_;  // the wireframes (off) and the panel
   std::vector<std::string> messages_;
+  bool panelForMessages_ = false;  // the panel was opened by a broken edit (a repair closes it)
   FileStamp stamp_;
   std::uint64_t reloads_ = 0;
   std::uint32_t frameIndex_ = 0;

@@ -7,7 +7,7 @@ if(TARGET fw_sample AND TARGET test_image_check)
                                deferred_shading_test.cpp
                                difference_heat_map_test.cpp scene_integration_test.cpp set_lights_test.cpp)
   target_include_directories(samples_tests PRIVATE ${CMAKE_SOURCE_DIR}/examples)
-  target_link_libraries(samples_tests PRIVATE deferred_shading_parts fw_sample fw_render fw_scene fw_core
+  target_link_libraries(samples_tests PRIVATE deferred_shading_parts fw_sample fw_ui fw_world fw_render fw_scene fw_core
                         test_image_check test_vulkan GTest::gtest_main testbed_warnings)
   target_compile_definitions(samples_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_source_files_properties(deferred_shading_test.cpp PROPERTIES

@@ -45,17 +45,20 @@ std::string sampleScene() {
 
 const std::string kSphere = "\"translate\": [0, 0, 0]";
 
-/// The sample with the test's edits: the file broken before frame kBreakAt, repaired before kRepairAt.
+/// The sample with the test's edits: the file broken before frame kBreakAt, repaired before kRepairAt
+/// (never when `repair` is false).
 class EditedSceneIntegration final : public scene_integration::SceneIntegration {
  public:
   std::vector<std::string> messagesWhileBroken;  ///< messages() just before the repair
   std::uint64_t framesWhileBroken = 0;           ///< frames drawn while the file was broken
+  bool repair = true;                            ///< repair the file at kRepairAt
+  std::uint64_t breakAt = kBreakAt;              ///< the frame before which the file breaks
 
  protected:
   void onFrame() override {
-    if (frameCount() == kBreakAt)
+    if (frameCount() == breakAt)
       std::ofstream(sceneFile()) << replaced(sampleScene(), kSphere, "\"translate\": [0, \"up\", 0]");
-    if (frameCount() == kRepairAt) {
+    if (frameCount() == kRepairAt && repair) {
       messagesWhileBroken = messages();
       std::ofstream(sceneFile()) << replaced(sampleScene(), kSphere, "\"translate\": [0.8, 0.6, 0]");
     }
@@ -93,6 +96,36 @@ TEST(SceneIntegrationSample, ABrokenEditKeepsTheSampleRunningAndTheRepairIsDrawn
   const fw::scene::Image8 last = test_images::image(kWidth, kHeight, app.lastFrame());
   EXPECT_TRUE(test_images::imagesEqual(last, draw(repaired), "repaired"));
   EXPECT_NE(last.rgba, draw(original).rgba) << "the repair moved the sphere";
+}
+
+/// Pixels of `image` in the panel's message colour (fw::ui's orange red, 255 115 77 in 8 bits).
+int messagePixels(const std::vector<std::uint8_t>& rgba) {
+  int n = 0;
+  for (std::size_t i = 0; i + 3 < rgba.size(); i += 4) {
+    n += rgba[i] >= 250 && rgba[i + 1] >= 105 && rgba[i + 1] <= 125 && rgba[i + 2] >= 67 && rgba[i + 2] <= 87;
+  }
+  return n;
+}
+
+// A broken edit left broken: the panel opens by itself with scene-check's message as its first
+// line (text in the message colour, which nothing else in the frame has), over the last good scene.
+TEST(SceneIntegrationSample, ABrokenEditOpensThePanelWithItsMessage) {
+  constexpr std::uint32_t kW = 640, kH = 360;  // room for the panel's text
+  const std::filesystem::path file = std::filesystem::current_path() / "scene_integration_broken.json";
+  const auto run = [&](bool breakIt) {
+    std::ofstream(file) << sampleScene();
+    fw::core::RunOptions options = sample_tests::offscreenRun(kFrames, kW, kH);
+    options.scene = file;
+    EditedSceneIntegration app;
+    app.repair = false;
+    if (!breakIt) app.breakAt = kFrames + 1;
+    app.run(options);
+    EXPECT_EQ(app.messages().empty(), !breakIt);
+    EXPECT_EQ(app.context().validationMessageCount(), 0u);
+    return messagePixels(app.lastFrame());
+  };
+  EXPECT_EQ(run(false), 0) << "the message colour without a message";
+  EXPECT_GT(run(true), 100) << "no message text in the panel";
 }
 
 }  // namespace

@@ -172,6 +172,7 @@ bool BaseProject::drawFrame() {
     // Note: the timestamps are read once the frame has finished, so benchmark frames do not overlap.
     frameLoop_->waitIdle();
     std::vector<PassTime> passes = passTimer_->read();
+    lastPasses_ = passes;
     if (framesDrawn_ > 0) {  // frame 0 is a warm-up (first use of every pipeline)
       benchmarkCpuMs_.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count());

@@ -70,6 +70,9 @@ void drawSelector(const char* name, int key, const std::vector<std::string>& nam
   }
 }
 
+/// The colour of PanelData::messages: an orange red that reads on the panel's dark background.
+const ImVec4 kMessageColour(1.0f, 0.45f, 0.3f, 1.0f);
+
 /// The light count: a logarithmic slider over 1 .. kMaxLights.
 void drawLights(const PanelData& data, PanelRequests& requests, Rects& rects) {
   const std::string label = std::string("Lights [") + static_cast<char>(keys::kFewerLights) + "/" +
@@ -152,6 +155,12 @@ PanelRequests DebugPanel::draw(const PanelData& data) {
   ImGui::SetNextWindowSize(ImVec2(std::min(500.0f, display.x * 0.6f), std::clamp(display.y - 16.0f, 120.0f, 720.0f)),
                            ImGuiCond_FirstUseEver);
   if (ImGui::Begin(kWindowName)) {
+    for (const std::string& message : data.messages) {
+      ImGui::PushStyleColor(ImGuiCol_Text, kMessageColour);
+      ImGui::TextWrapped("%s", message.c_str());
+      ImGui::PopStyleColor();
+    }
+    if (!data.messages.empty()) ImGui::Separator();
     drawRunControls(data, requests, rects_);
     drawSelector("Mode", keys::kMode, data.modes, data.mode, requests.mode, rects_);
     drawSelector("View", keys::kView, data.views, data.view, requests.view, rects_);

@@ -139,6 +139,8 @@ class BaseProject {
   /// With RunOptions::benchmark: the timer to hand to the renderers (Renderer::setPassTimer); BaseProject
   /// begins it before populateCommandBuffer and reads it after each frame. nullptr otherwise.
   [[nodiscard]] PassTimer* passTimer() const { return passTimer_.get(); }
+  /// With RunOptions::benchmark: the passes of the last frame drawn (empty before it and without it).
+  [[nodiscard]] const std::vector<PassTime>& lastPassTimes() const { return lastPasses_; }
   /// With RunOptions::benchmark, after run(): the timed frames' report (the first frame is a warm-up),
   /// with reportSettings() as its settings.
   [[nodiscard]] BenchmarkReport benchmarkReport() const;
@@ -198,6 +200,7 @@ class BaseProject {
   std::unique_ptr<PassTimer> passTimer_;
   std::vector<double> benchmarkCpuMs_;                  // per timed frame
   std::vector<std::vector<PassTime>> benchmarkPasses_;  // per timed frame
+  std::vector<PassTime> lastPasses_;                    // the last frame's (lastPassTimes)
 };
 
 }  // namespace fw::core

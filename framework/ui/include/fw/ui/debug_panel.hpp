@@ -61,6 +61,7 @@ struct PanelData {
   int treeDeepest = 0;                                    ///< the deepest depth of the tree (the range's limit)
   bool paused = false;                                    ///< the step is paused
   std::uint64_t frame = 0;                                ///< steps taken so far
+  std::vector<std::string> messages;                      ///< problems to show first (scene-check's), in warning colour
 };
 
 /// A wireframe switched on or off in the table.
