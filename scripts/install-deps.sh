@@ -21,6 +21,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libfcl-dev libbullet-dev
   # benchmark plots (scripts/bench.sh)
   gnuplot-nox
+  # the report page's tests (tests/report: headless Chromium)
+  chromium
 )
 
 if [[ "${1:-}" == "--print" ]]; then printf '%s\n' "${packages[@]}"; exit 0; fi

@@ -63,5 +63,7 @@ using AddCommand = void(CLI::App& program, int& exitStatus);
 AddCommand addBenchLightsCommand, addBvhCheckCommand, addCheckRenderCommand, addCollideCommand, addMakeAssetsCommand,
     addPairsCommand, addRandomScenesCommand, addRaycastCommand, addReferenceCommand, addRenderCommand,
     addSceneCheckCommand, addViewCommand;
+/// `testbed report` (report.cpp; its sections in report_*.cpp).
+AddCommand addReportCommand;
 
 }  // namespace testbed

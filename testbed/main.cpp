@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
   for (const auto add : {&testbed::addBenchLightsCommand, &testbed::addBvhCheckCommand, &testbed::addCheckRenderCommand,
                          &testbed::addCollideCommand, &testbed::addMakeAssetsCommand, &testbed::addPairsCommand,
                          &testbed::addRandomScenesCommand, &testbed::addRaycastCommand, &testbed::addReferenceCommand,
-                         &testbed::addRenderCommand, &testbed::addSceneCheckCommand, &testbed::addViewCommand}) {
+                         &testbed::addReportCommand, &testbed::addRenderCommand, &testbed::addSceneCheckCommand,
+                         &testbed::addViewCommand}) {
     add(program, exitStatus);
   }
 

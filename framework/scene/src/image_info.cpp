@@ -2,6 +2,7 @@
 // (fw/scene/image_file.hpp). stb_image is compiled only here, with static linkage.
 #include "image_info.hpp"
 
+#include <cstdint>
 #include <memory>
 
 #include "fw/scene/image_file.hpp"
@@ -32,11 +33,12 @@ ImageInfo imageInfo(const std::filesystem::path& file) {
 
 namespace fw::scene {
 
-DecodedImage decodeImage(const std::filesystem::path& file) {
+namespace {
+
+/// What stbi_load* returned, as a DecodedImage.
+DecodedImage decoded(stbi_uc* loaded, int width, int height) {
   DecodedImage image;
-  int width = 0, height = 0, channels = 0;
-  const std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
-      stbi_load(file.string().c_str(), &width, &height, &channels, 4), stbi_image_free);
+  const std::unique_ptr<stbi_uc, void (*)(void*)> pixels(loaded, stbi_image_free);
   if (!pixels) {
     const char* reason = stbi_failure_reason();
     image.failure = reason != nullptr ? reason : "unknown error";
@@ -46,6 +48,21 @@ DecodedImage decodeImage(const std::filesystem::path& file) {
   image.height = static_cast<std::uint32_t>(height);
   image.rgba.assign(pixels.get(), pixels.get() + std::size_t{image.width} * image.height * 4);
   return image;
+}
+
+}  // namespace
+
+DecodedImage decodeImage(const std::filesystem::path& file) {
+  int width = 0, height = 0, channels = 0;
+  stbi_uc* loaded = stbi_load(file.string().c_str(), &width, &height, &channels, 4);
+  return decoded(loaded, width, height);
+}
+
+DecodedImage decodeImage(std::span<const std::uint8_t> bytes) {
+  if (bytes.size() > static_cast<std::size_t>(INT32_MAX)) return {{}, "image data over 2 GiB"};
+  int width = 0, height = 0, channels = 0;
+  stbi_uc* loaded = stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 4);
+  return decoded(loaded, width, height);
 }
 
 }  // namespace fw::scene

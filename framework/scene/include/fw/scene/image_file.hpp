@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -27,5 +28,7 @@ struct DecodedImage : Image8 {
 /// Decodes PNG/JPEG/TGA/BMP/... with stb_image, forced to 4 channels; never throws for a bad file
 /// (the caller names it in its own error from `failure`).
 [[nodiscard]] DecodedImage decodeImage(const std::filesystem::path& file);
+/// The same for an image file's bytes in memory (a PNG from a data URI).
+[[nodiscard]] DecodedImage decodeImage(std::span<const std::uint8_t> bytes);
 
 }  // namespace fw::scene
