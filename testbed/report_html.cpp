@@ -163,8 +163,13 @@ class PageWriter {
     std::stable_sort(cards.begin(), cards.end(), [&](const Card* a, const Card* b) {
       return rank(a) != rank(b) ? rank(a) < rank(b) : a->badness > b->badness;
     });
+    // Failures, known failures and skipped checks as full-width cards; passes as a grid of tiles.
     out_ += "<div class=\"cards\">";
-    for (const Card* c : cards) card(*c);
+    for (const Card* c : cards)
+      if (c->status != Status::Pass) card(*c);
+    out_ += "</div><div class=\"tiles\">";
+    for (const Card* c : cards)
+      if (c->status == Status::Pass) card(*c);
     out_ += "</div></section>";
   }
 
@@ -217,7 +222,8 @@ class PageWriter {
   void card(const Card& c) {
     const std::string status = statusName(c.status);
     out_ += "<details class=\"card " + status + "\" id=\"" + anchor(c.id) + "\" data-check=\"" + escapeHtml(c.id) +
-            "\" data-status=\"" + status + "\"" + (c.status == Status::Fail ? " open" : "") + "><summary>";
+            "\" data-status=\"" + status + "\"" + (c.status == Status::Fail ? " open" : "") + "><summary title=\"" +
+            escapeHtml(c.summary) + "\">";
     if (c.status != Status::Fail && c.images)
       out_ += "<img class=\"thumb\" alt=\"\" src=\"" +
               uri(c.id, "thumb", c.images->result, std::max(2u, passFactor_ * 2)) + "\">";

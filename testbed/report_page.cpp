@@ -39,6 +39,10 @@ details.card .line{color:var(--dim);font-size:12px}
 .badge{font-size:11px;text-transform:uppercase;padding:1px 6px;border-radius:3px;background:#333}
 .badge.pass{background:var(--good)}.badge.fail{background:var(--bad)}.badge.known{background:var(--known)}
 .thumb{height:36px;image-rendering:pixelated;border:1px solid var(--line)}
+.tiles{display:flex;flex-wrap:wrap;gap:6px;margin-top:6px}.tiles details.card{flex:0 0 236px}
+.tiles details.card[open]{flex-basis:100%}.tiles details.card:not([open]) .line{display:none}
+.tiles details.card:not([open]) summary{flex-direction:column;align-items:flex-start;gap:3px;font-size:12px}
+.tiles .thumb{height:auto;width:96px}
 .body{padding:4px 12px 12px}pre.cmd{background:#0b0d12;padding:6px 8px;border-radius:4px;white-space:pre-wrap;word-break:break-all}
 .viewer{display:flex;flex-wrap:wrap;gap:10px;align-items:flex-start}
 .viewer figure{margin:0}.viewer img,.stack img,.shot img{image-rendering:pixelated;display:block;height:auto;border:1px solid var(--line)}

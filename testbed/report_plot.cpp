@@ -49,7 +49,7 @@ std::string ticks(const Axis& axis, bool x) {
     const double t = axis.lo + (axis.hi - axis.lo) * i / n;
     const double value = axis.log ? std::pow(10.0, t) : t;
     const double p = axis.at(value);
-    const std::string label = number(value, 3);
+    const std::string label = number(value, 6);
     if (x) {
       out += "<line x1=\"" + number(p, 5) + "\" y1=\"" + number(kTop, 5) + "\" x2=\"" + number(p, 5) + "\" y2=\"" +
              number(kH - kBottom, 5) + "\" class=\"grid\"/><text x=\"" + number(p, 5) + "\" y=\"" +
