@@ -28,11 +28,17 @@ namespace {
 namespace fs = std::filesystem;
 namespace lights = bench::lights;
 
+/// Progress units (about 0.1 s each, one render check) of one benchmark program.
+constexpr std::size_t kBenchUnits = 35;
+
 /// The light counts of the sweep.
 std::vector<std::uint32_t> lightCounts(const Settings& s) {
   if (s.quick) return {1, 4, 16, 64, 256};
   return {1, 4, 16, 64, 256, 1024, 4096};
 }
+
+/// Progress units of the sweep (a unit: about 0.1 s, one render check), as measured on lavapipe.
+std::size_t lightUnits(const Settings& s) { return lightCounts(s).size() * (s.quick ? 12 : 290); }
 
 Section runLights(const Settings& settings, Progress& progress) {
   Section section;
@@ -50,7 +56,7 @@ Section runLights(const Settings& settings, Progress& progress) {
   o.frames.minFrames = settings.quick ? 3 : 20;
   o.frames.slowFrames = 3;
   const int status = lights::run(o);
-  progress.step("lights");
+  progress.step("lights", lightUnits(settings));
   const std::vector<lights::Row> rows = lights::readCsv(fs::path(o.out) / "lights.csv");
   section.note = "fixed-radius sweep (radius " + number(o.radius) + " m), " + lights::sizeName(size) + ", " +
                  std::to_string(o.frames.minFrames) + " frames per point, counts " + o.countsText +
@@ -196,7 +202,7 @@ Section runBench(const Settings& settings, Progress& progress) {
       "runs, so the spread is wide; scripts/bench.sh runs the real sizes (bench/README.md)";
   for (const std::string name : {"bench_narrow", "bench_broad"}) {
     runBenchProgram(name, settings, section);
-    progress.step(name);
+    progress.step(name, kBenchUnits);
   }
   return section;
 }
@@ -204,13 +210,12 @@ Section runBench(const Settings& settings, Progress& progress) {
 }  // namespace
 
 SectionRunner lightsSection() {
-  return {"lights", "Speed: lighting cost against light count", [](const Settings&) { return std::size_t{1}; },
-          &runLights};
+  return {"lights", "Speed: lighting cost against light count", &lightUnits, &runLights};
 }
 
 SectionRunner benchSection() {
   return {"bench", "Speed: narrow and broad phase against FCL, Bullet and Embree",
-          [](const Settings&) { return std::size_t{2}; }, &runBench};
+          [](const Settings&) { return 2 * kBenchUnits; }, &runBench};
 }
 
 }  // namespace testbed::report

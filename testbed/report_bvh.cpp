@@ -20,13 +20,16 @@ std::vector<Cell> row(const std::string& what, std::size_t value, bool bad = fal
   return {{what, "", ""}, {std::to_string(value), bad && value ? "bad" : "", ""}};
 }
 
+/// Progress units: about one per 200 objects (the exact oracle's judging dominates).
+std::size_t bvhUnits(const Settings& s) { return 1 + objectCount(s) / 200; }
+
 Section runBvh(const Settings& settings, Progress& progress) {
   Section section;
   const std::size_t n = objectCount(settings), r = rayCount(settings);
   const auto objects = fw::cases::randomScene(n, settings.seed);
   const auto rays = fw::cases::randomRays(r, settings.seed, objects);
   const oracle::embree::BvhCheckReport rep = oracle::embree::checkBvh(objects, rays);
-  progress.step("bvh-check");
+  progress.step("bvh-check", bvhUnits(settings));
   section.note = std::to_string(n) + " random objects and " + std::to_string(r) + " rays, seed " +
                  std::to_string(settings.seed) +
                  (settings.quick ? " (--quick; the full report: 20000 and 100000)" : "");
@@ -72,8 +75,6 @@ Section runBvh(const Settings& settings, Progress& progress) {
 
 }  // namespace
 
-SectionRunner bvhSection() {
-  return {"bvh", "Broad phase: the BVH against Embree", [](const Settings&) { return std::size_t{1}; }, &runBvh};
-}
+SectionRunner bvhSection() { return {"bvh", "Broad phase: the BVH against Embree", &bvhUnits, &runBvh}; }
 
 }  // namespace testbed::report

@@ -49,10 +49,10 @@ struct ImageSet {
 struct Card {
   std::string id;     ///< stable key across runs (the baseline compares by it): "render/shapes/forward/composite"
   std::string title;  ///< what it checks, short
-  Status status = Status::Pass;
-  double badness = 0.0;  ///< sort key within a section: larger is worse (failures come first anyway)
-  std::string summary;   ///< one line with the metrics
-  std::string command;   ///< the command line that reproduces it alone
+  Status status = Status::Pass;  ///< its outcome
+  double badness = 0.0;          ///< sort key within a section: larger is worse (failures come first anyway)
+  std::string summary;           ///< one line with the metrics
+  std::string command;           ///< the command line that reproduces it alone
   std::vector<std::pair<std::string, std::string>> facts;  ///< a small key/value table
   std::optional<ImageSet> images;                          ///< an image comparison (render cards)
   std::optional<fw::scene::Image8> picture;                ///< a single image (a sample's screenshot)
@@ -92,14 +92,14 @@ struct Plot {
 
 /// What one section found.
 struct Section {
-  std::string id;        ///< "render", "collide", "bvh", "lights", "bench", "samples"
-  std::string title;     ///< its heading
-  std::string note;      ///< what was run (sizes, subsets, counts)
-  std::string error;     ///< why it could not run at all (bad input: exit 2), else empty
-  double seconds = 0.0;  ///< how long it took
-  std::vector<Card> cards;
-  std::vector<Table> tables;
-  std::vector<Plot> plots;
+  std::string id;             ///< "render", "collide", "bvh", "lights", "bench", "samples"
+  std::string title;          ///< its heading
+  std::string note;           ///< what was run (sizes, subsets, counts)
+  std::string error;          ///< why it could not run at all (bad input: exit 2), else empty
+  double seconds = 0.0;       ///< how long it took
+  std::vector<Card> cards;    ///< its checks
+  std::vector<Table> tables;  ///< its tables, shown before the cards
+  std::vector<Plot> plots;    ///< its plots, shown after the tables
 
   /// Cards with `status`.
   [[nodiscard]] std::size_t count(Status status) const;
@@ -107,9 +107,15 @@ struct Section {
 
 /// The machine and the build the report ran on.
 struct Environment {
-  std::string device, driver, cpu, commit, buildType, started, host;
-  bool dirty = false;
-  unsigned cores = 0;
+  std::string device;        ///< the Vulkan device (VkPhysicalDeviceProperties::deviceName), or "none: why"
+  std::string driver;        ///< VkPhysicalDeviceDriverProperties: name and info
+  std::string cpu;           ///< /proc/cpuinfo's model name
+  std::string commit;        ///< git rev-parse --short HEAD of the source tree
+  std::string buildType;     ///< CMAKE_BUILD_TYPE of this program
+  std::string started;       ///< UTC start time
+  std::string host;          ///< node name and kernel
+  bool dirty = false;        ///< the tree had uncommitted changes to tracked files
+  unsigned cores = 0;        ///< hardware threads
   double loadAverage = 0.0;  ///< the 1-minute load average at the start
 };
 
@@ -121,7 +127,7 @@ struct BaselineDiff {
 
 /// The whole report.
 struct Report {
-  Environment environment;
+  Environment environment;               ///< where it ran
   std::vector<Section> sections;         ///< those done so far
   std::vector<std::string> pending;      ///< titles of the sections still to run
   bool finished = false;                 ///< every section ran
@@ -162,8 +168,8 @@ class Progress {
   explicit Progress(std::size_t total);
   /// Adds `units` to the plan (a section that learns its size late).
   void grow(std::size_t units) { total_ += units; }
-  /// One unit done, described by `what`.
-  void step(const std::string& what);
+  /// `units` done (1 unit: about one render check's time), described by `what`.
+  void step(const std::string& what, std::size_t units = 1);
   /// The share done, 0..1.
   [[nodiscard]] double share() const;
   /// Seconds since the start.
@@ -179,7 +185,8 @@ class Progress {
 
 /// A section: what it is called, how many progress units it plans, and how it runs.
 struct SectionRunner {
-  std::string id, title;
+  std::string id;                                          ///< Section::id
+  std::string title;                                       ///< Section::title
   std::function<std::size_t(const Settings&)> plan;        ///< progress units
   std::function<Section(const Settings&, Progress&)> run;  ///< the checks
 };

@@ -155,8 +155,8 @@ double Progress::elapsed() const {
 
 double Progress::share() const { return std::min(1.0, static_cast<double>(done_) / static_cast<double>(total_)); }
 
-void Progress::step(const std::string& what) {
-  ++done_;
+void Progress::step(const std::string& what, std::size_t units) {
+  done_ += units;
   const auto now = std::chrono::steady_clock::now();
   // On a terminal the bar redraws in place; in a log, a line every 5 s at most.
   if (!tty_ && now - last_ < std::chrono::seconds(5) && done_ < total_) return;

@@ -62,8 +62,10 @@ std::string wireframeSvg(const fw::collision::Collider& a, const fw::collision::
   std::string paths[2];
   for (std::size_t i = 0; i + 1 < flat.size(); i += 2) {
     std::string& d = paths[lines[i].tag == 0 ? 0 : 1];
-    d += "M" + number(ox + flat[i].x * scale, 5) + " " + number(oy + flat[i].y * scale, 5) + "L" +
-         number(ox + flat[i + 1].x * scale, 5) + " " + number(oy + flat[i + 1].y * scale, 5);
+    for (std::size_t end = 0; end < 2; ++end) {
+      d.append(end == 0 ? "M" : "L").append(number(ox + flat[i + end].x * scale, 5));
+      d.append(" ").append(number(oy + flat[i + end].y * scale, 5));
+    }
   }
   return "<svg class=\"wire\" viewBox=\"0 0 240 180\" width=\"240\" height=\"180\" role=\"img\" aria-label=\"the "
          "two shapes\"><rect width=\"240\" height=\"180\" fill=\"#0f1115\"/><path d=\"" +
