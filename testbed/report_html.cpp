@@ -13,6 +13,9 @@
 namespace testbed::report {
 namespace {
 
+/// Up to this many passing checks of a section are shown unfolded.
+constexpr std::size_t kOpenPasses = 12;
+
 /// Writes the page; `passFactor` further downscales passing checks' images.
 class PageWriter {
  public:
@@ -167,10 +170,17 @@ class PageWriter {
     out_ += "<div class=\"cards\">";
     for (const Card* c : cards)
       if (c->status != Status::Pass) card(*c);
-    out_ += "</div><div class=\"tiles\">";
-    for (const Card* c : cards)
-      if (c->status == Status::Pass) card(*c);
-    out_ += "</div></section>";
+    out_ += "</div>";
+    const std::size_t passes = s.count(Status::Pass);
+    if (passes > 0) {
+      // Many passes fold into one group (open it for the thumbnails); a few stay in view.
+      out_ += "<details class=\"passes\"" + std::string(passes <= kOpenPasses ? " open" : "") + "><summary>" +
+              std::to_string(passes) + " passing checks</summary><div class=\"tiles\">";
+      for (const Card* c : cards)
+        if (c->status == Status::Pass) card(*c);
+      out_ += "</div></details>";
+    }
+    out_ += "</section>";
   }
 
   static std::string anchor(const std::string& id) {

@@ -39,6 +39,7 @@ details.card .line{color:var(--dim);font-size:12px}
 .badge{font-size:11px;text-transform:uppercase;padding:1px 6px;border-radius:3px;background:#333}
 .badge.pass{background:var(--good)}.badge.fail{background:var(--bad)}.badge.known{background:var(--known)}
 .thumb{height:36px;image-rendering:pixelated;border:1px solid var(--line)}
+details.passes>summary{cursor:pointer;color:var(--dim);padding:6px 0}
 .tiles{display:flex;flex-wrap:wrap;gap:6px;margin-top:6px}.tiles details.card{flex:0 0 236px}
 .tiles details.card[open]{flex-basis:100%}.tiles details.card:not([open]) .line{display:none}
 .tiles details.card:not([open]) summary{flex-direction:column;align-items:flex-start;gap:3px;font-size:12px}
@@ -172,7 +173,7 @@ const char* pageScript() {
     const v = document.querySelector('details.fail .viewer.js') || document.querySelector('.viewer.js');
     if (!v) problems.push('no image viewer');
     else {
-      v.closest('details').open = true;
+      for (let d = v.closest('details'); d; d = d.parentElement.closest('details')) d.open = true;
       for (const [m] of MODES) {
         v.tabs.querySelector('button[data-mode=' + m + ']').click();
         if (v.dataset.mode !== m) problems.push('tab ' + m + ' did not switch');
