@@ -190,7 +190,8 @@ Section runCollide(const Settings& settings, Progress& progress) {
 
   std::vector<ImplRun> runs;
   std::vector<std::string> specs{"robust", "legacy"};
-  specs.insert(specs.end(), settings.impls.begin(), settings.impls.end());
+  for (const std::string& spec : settings.impls)  // robust and legacy run anyway: once each
+    if (std::find(specs.begin(), specs.end(), spec) == specs.end()) specs.push_back(spec);
   for (const std::string& spec : specs) {
     ImplRun r;
     r.spec = spec;
