@@ -7,7 +7,8 @@
 //    same cards and images are there;
 //  - a scene whose reference is skewed (TESTBED_REPORT_SKEW_REFERENCE) and a plug-in wrong on purpose
 //    make it exit 1, with the failures listed at the top of the page;
-//  - --baseline against an edited results.json lists exactly the edits.
+//  - --baseline against an edited results.json lists exactly the edits;
+//  - a tight --budget-mb stores the passing images smaller and the page fits it.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -16,7 +17,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -89,10 +89,15 @@ std::vector<std::uint8_t> unbase64(const std::string& text) {
 
 /// Every value of attribute `name` in `html`.
 std::vector<std::string> attributes(const std::string& html, const std::string& name) {
+  // A plain search: std::regex recurses per character and overflows the stack on a long data URI.
   std::vector<std::string> out;
-  const std::regex pattern(" " + name + "=\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), pattern); it != std::sregex_iterator(); ++it)
-    out.push_back((*it)[1]);
+  const std::string key = " " + name + "=\"";
+  for (std::size_t at = html.find(key); at != std::string::npos; at = html.find(key, at)) {
+    at += key.size();
+    const std::size_t end = html.find('"', at);
+    if (end == std::string::npos) break;
+    out.push_back(html.substr(at, end - at));
+  }
   return out;
 }
 
@@ -240,6 +245,20 @@ TEST(Report, BaselineListsExactlyTheEditedDifferences) {
   EXPECT_NE(html.find("<ul data-diff=\"regressions\"><li>render/shapes/deferred/composite</li></ul>"),
             std::string::npos);
   EXPECT_NE(html.find("<ul data-diff=\"removed\"><li>" + gone + "</li></ul>"), std::string::npos);
+}
+
+TEST(Report, PassingImagesShrinkToKeepThePageUnderItsBudget) {
+  const std::string options = "--sections render --scene " SOURCE_DIR "/scenes/shapes.json --width 333 --height 217";
+  ASSERT_EQ(report("budget-wide", options).status, 0);
+  ASSERT_EQ(report("budget-tight", options + " --budget-mb 1").status, 0);
+  const std::string wide = readText(fs::path(WORK_DIR) / "budget-wide" / "index.html");
+  const std::string tight = readText(fs::path(WORK_DIR) / "budget-tight" / "index.html");
+  ASSERT_GT(wide.size(), 1024u * 1024) << "the configuration must overflow the tight budget to test it";
+  EXPECT_LE(tight.size(), 1024u * 1024);
+  // The same checks, each image still there, stored smaller (data-scale: the factor).
+  EXPECT_EQ(attributes(tight, "data-check"), attributes(wide, "data-check"));
+  EXPECT_EQ(attributes(tight, "src").size(), attributes(wide, "src").size());
+  for (const std::string& scale : attributes(tight, "data-scale")) EXPECT_GE(std::stoi(scale), 4);
 }
 
 TEST(Report, BadInputIsExitTwo) {
