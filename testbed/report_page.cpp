@@ -10,9 +10,10 @@
 #include "report_html.hpp"
 
 namespace testbed::report {
+namespace {
 
-const char* pageStyle() {
-  return R"CSS(
+/// The style sheet.
+constexpr char kStyle[] = R"CSS(
 :root{--bg:#0f1115;--panel:#171a21;--line:#2a2f3a;--text:#e6e6e6;--dim:#8a93a3;--good:#2f9e44;--bad:#e03131;--known:#f08c00;--zoom:1}
 *{box-sizing:border-box}body{margin:0;background:var(--bg);color:var(--text);font:14px/1.45 system-ui,sans-serif}
 a{color:#74c0fc}code,pre{font:12px/1.4 ui-monospace,monospace}
@@ -62,10 +63,9 @@ figcaption{color:var(--dim);font-size:12px}
 .plotbox{margin:8px 0}.wireframe svg{border:1px solid var(--line);border-radius:4px}
 .pending{opacity:.6}footer{margin:18px 28px 40px;color:var(--dim)}
 )CSS";
-}
 
-const char* pageScript() {
-  return R"JS(
+/// The script.
+constexpr char kScript[] = R"JS(
 'use strict';
 (function () {
   const MODES = [['reference', 'Reference'], ['result', 'Vulkan'], ['heat', 'Heat map'], ['side', 'Side by side'],
@@ -217,6 +217,11 @@ const char* pageScript() {
   });
 })();
 )JS";
-}
+
+}  // namespace
+
+const char* pageStyle() { return kStyle; }
+
+const char* pageScript() { return kScript; }
 
 }  // namespace testbed::report
