@@ -25,6 +25,8 @@ packages=(
   gnuplot-nox
   # judging campaigns over cores and hosts (scripts/campaign.sh)
   parallel
+  # the report page's tests (tests/report: headless Chromium)
+  chromium
 )
 
 if [[ "${1:-}" == "--print" ]]; then printf '%s\n' "${packages[@]}"; exit 0; fi
