@@ -136,7 +136,7 @@ int runReport(const ReportArgs& args0) {
 
   std::vector<rp::SectionRunner> runners;
   for (auto make : {&rp::renderSection, &rp::collideSection, &rp::bvhSection, &rp::lightsSection, &rp::benchSection,
-                    &rp::samplesSection}) {
+                    &rp::samplesSection, &rp::debuggerSection}) {
     rp::SectionRunner r = make();
     if (args.sections.empty() || std::find(args.sections.begin(), args.sections.end(), r.id) != args.sections.end())
       runners.push_back(std::move(r));
@@ -197,7 +197,9 @@ render (check-render of every shipped scene in every built mode and view), colli
 legacy and every --impl against the exact oracle on generated cases, the worst failures shrunk
 and drawn), bvh (the BVH against Embree: pairs and rays), lights (lighting cost against light
 count per mode), bench (bench_narrow and bench_broad --quick: ratios against FCL, Bullet, Embree),
-samples (each built examples/<name> program, 3 frames offscreen). The page is rewritten after
+samples (each built examples/<name> program, 3 frames offscreen), debugger (the collider
+wireframes over every mode, one line mask for all, the step's contacts against the exact
+oracle, for every scene with colliders). The page is rewritten after
 every section; progress and the time left go to stderr. --quick runs a reduced size (the page
 says which). Exit 0 when every check passes, 1 when one fails, 2 on bad input. docs/report.md.)"};
 
@@ -219,7 +221,7 @@ void testbed::addReportCommand(CLI::App& program, int& exitStatus) {
       ->type_name("S,...")
       ->delimiter(',')
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->check(CLI::IsMember({"render", "collide", "bvh", "lights", "bench", "samples"}));
+      ->check(CLI::IsMember({"render", "collide", "bvh", "lights", "bench", "samples", "debugger"}));
   cmd->add_option("--scene", s.scenes, "render: only this scene (repeatable)")
       ->type_name("SCENE.json")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);

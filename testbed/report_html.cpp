@@ -234,9 +234,9 @@ class PageWriter {
     out_ += "<details class=\"card " + status + "\" id=\"" + anchor(c.id) + "\" data-check=\"" + escapeHtml(c.id) +
             "\" data-status=\"" + status + "\"" + (c.status == Status::Fail ? " open" : "") + "><summary title=\"" +
             escapeHtml(c.summary) + "\">";
-    if (c.status != Status::Fail && c.images)
+    if (c.status != Status::Fail && (c.images || c.picture))
       out_ += "<img class=\"thumb\" alt=\"\" src=\"" +
-              uri(c.id, "thumb", c.images->result, std::max(2u, passFactor_ * 2)) + "\">";
+              uri(c.id, "thumb", c.images ? c.images->result : *c.picture, std::max(2u, passFactor_ * 2)) + "\">";
     out_ += "<span class=\"badge " + status + "\">" + status + "</span> <b>" + escapeHtml(c.title) +
             "</b> <span class=\"line\">" + escapeHtml(c.summary) + "</span></summary><div class=\"body\">";
     if (!c.command.empty()) out_ += "<pre class=\"cmd\">" + escapeHtml(c.command) + "</pre>";
@@ -249,8 +249,9 @@ class PageWriter {
     if (c.images) images(c, *c.images);
     if (!c.svg.empty()) out_ += "<div class=\"wireframe\">" + c.svg + "</div>";
     if (c.picture) {
-      out_ += "<figure class=\"shot\"><img alt=\"last frame\" src=\"" + uri(c.id, "picture", *c.picture, 1) +
-              "\"><figcaption>last frame</figcaption></figure>";
+      out_ += "<figure class=\"shot\"><img alt=\"" + escapeHtml(c.pictureCaption) + "\" src=\"" +
+              uri(c.id, "picture", *c.picture, 1) + "\"><figcaption>" + escapeHtml(c.pictureCaption) +
+              "</figcaption></figure>";
     }
     out_ += "</div></details>";
   }

@@ -56,6 +56,7 @@ struct Card {
   std::vector<std::pair<std::string, std::string>> facts;  ///< a small key/value table
   std::optional<ImageSet> images;                          ///< an image comparison (render cards)
   std::optional<fw::scene::Image8> picture;                ///< a single image (a sample's screenshot)
+  std::string pictureCaption = "last frame";               ///< what the picture shows
   std::string svg;  ///< inline SVG drawn by our code (a collision case's shapes); trusted markup
   nlohmann::json metrics = nlohmann::json::object();  ///< the numbers, for results.json
 };
@@ -198,6 +199,7 @@ struct SectionRunner {
 [[nodiscard]] SectionRunner lightsSection();
 [[nodiscard]] SectionRunner benchSection();
 [[nodiscard]] SectionRunner samplesSection();
+[[nodiscard]] SectionRunner debuggerSection();
 
 // ---- the files (report_json.cpp, report_html.cpp) ----
 /// results.json of `report`.
