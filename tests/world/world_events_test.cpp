@@ -172,4 +172,48 @@ TEST(WorldEvents, TwoRunsGiveTheSameEventsAndStateHashes) {
   EXPECT_GT(events, 0u);
 }
 
+/// World::bounds of every collider overlapping `box`, in id order: the brute force.
+std::vector<InstanceId> overlappingByScan(const fw::world::World& w, const fw::collision::Aabb& box) {
+  std::vector<InstanceId> out;
+  for (InstanceId id : w.colliders()) {
+    if (w.bounds(id).overlaps(box)) out.push_back(id);
+  }
+  return out;
+}
+
+TEST(WorldOverlapping, EqualsTheScanOverBoundsOnRandomMovingScenes) {
+  for (const std::uint64_t seed : {5u, 6u, 7u}) {
+    fw::cases::RandomSource draw(seed);
+    std::vector<world_test::Item> items;
+    for (auto& c : fw::cases::randomScene(300, seed)) {
+      items.push_back({std::move(c), glm::mat4(1.0f), draw.chance(0.3) ? Role::Mover : Role::Static});
+    }
+    fw::world::World w(world_test::makeScene(items));
+    std::vector<InstanceId> got;
+    std::size_t found = 0;
+    for (int f = 0; f < 12; ++f) {
+      // Queries between steps see moved and removed colliders (the trees refit only at the step).
+      for (int q = 0; q < 20; ++q) {
+        const glm::vec3 c(draw.uniform(-12, 12), draw.uniform(-12, 12), draw.uniform(-12, 12));
+        const float h = static_cast<float>(draw.uniform(0.0, 4.0));
+        const fw::collision::Aabb box{c - h, c + h};
+        w.overlapping(box, got);
+        const std::vector<InstanceId> want = overlappingByScan(w, box);
+        ASSERT_EQ(got, want) << "seed " << seed << " frame " << f << " query " << q;
+        found += want.size();
+      }
+      for (InstanceId id : w.colliders()) {
+        if (draw.chance(0.05)) {
+          w.remove(id);
+        } else if (draw.chance(0.3)) {
+          const glm::vec3 d(draw.uniform(-2, 2), draw.uniform(-2, 2), draw.uniform(-2, 2));
+          w.setWorld(id, glm::translate(glm::mat4(1.0f), d));
+        }
+      }
+      if (f % 2 == 1) (void)w.step();
+    }
+    EXPECT_GT(found, 100u) << "seed " << seed;  // the queries met colliders
+  }
+}
+
 }  // namespace

@@ -68,10 +68,11 @@ std::optional<std::size_t> firstBlocker(const collision::PlacedCollider& mover, 
 std::vector<Obstacle> gatherObstacles(const World& world, InstanceId mover, const collision::Aabb& reach,
                                       const collision::PlacedCollider& start, std::vector<InstanceId>& startInside) {
   std::vector<Obstacle> out;
-  for (InstanceId id : world.colliders()) {
+  std::vector<InstanceId> near;
+  world.overlapping(reach, near);
+  for (InstanceId id : near) {
     if (id == mover || world.role(id) == Role::Trigger) continue;
     const collision::Aabb b = world.bounds(id);
-    if (!b.overlaps(reach)) continue;
     collision::PlacedCollider placed = world.placed(id);
     if (collision::collides(start, placed)) {
       startInside.push_back(id);

@@ -58,6 +58,8 @@ void World::updateTrees() {
         group->tree.refit();
       }
       group->refit = false;
+      for (const std::uint32_t leaf : group->moved) group->movedMark[leaf] = false;
+      group->moved.clear();
     }
   }
 }

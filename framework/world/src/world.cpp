@@ -4,6 +4,7 @@
 
 #include "fw/base/error.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <map>
@@ -124,6 +125,38 @@ std::vector<InstanceId> World::colliders() const {
   return out;
 }
 
+void World::overlapping(const collision::Aabb& box, std::vector<InstanceId>& out) const {
+  out.clear();
+  std::vector<std::uint32_t> stack;
+  for (const Group* group : {&movers_, &others_}) {
+    const collision::BroadPhase& tree = group->tree;
+    const auto take = [&](std::uint32_t leaf) {
+      const InstanceId id = group->members[leaf];
+      if (entries_[id].alive) out.push_back(id);
+    };
+    // The tree's bounds hold every leaf not moved since it was refit: walk it, skipping moved ones.
+    const std::span<const collision::BvhNode> nodes = tree.nodes();
+    if (!nodes.empty()) stack.push_back(0);
+    while (!stack.empty()) {
+      const collision::BvhNode& node = nodes[stack.back()];
+      stack.pop_back();
+      if (!node.bounds.overlaps(box)) continue;
+      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
+        if (!node.isLeaf) {
+          stack.push_back(k);
+          continue;
+        }
+        const std::uint32_t leaf = tree.leafOrder()[k];
+        if (!group->movedMark[leaf] && tree.leafBounds(leaf).overlaps(box)) take(leaf);
+      }
+    }
+    for (const std::uint32_t leaf : group->moved) {
+      if (collision::worldBounds(tree.leafCollider(leaf)).overlaps(box)) take(leaf);
+    }
+  }
+  std::sort(out.begin(), out.end());
+}
+
 void World::setWorld(InstanceId id, const glm::mat4& world) {
   const Entry& e = entry(id);
   if (!e.alive) throw Error("instance \"" + e.name + "\" has no collider in the world");
@@ -132,6 +165,10 @@ void World::setWorld(InstanceId id, const glm::mat4& world) {
   // The tree refuses an invalid one, or one with bounds beyond the float range, before it changes.
   group.tree.setWorld(e.leaf, world * localWorld_[e.model]);
   group.refit = true;
+  if (!group.movedMark[e.leaf]) {
+    group.movedMark[e.leaf] = true;
+    group.moved.push_back(e.leaf);
+  }
 }
 
 void World::teleport(InstanceId id, const glm::mat4& world) {
@@ -153,6 +190,8 @@ void World::remove(InstanceId id) {
 
 void World::buildGroup(Group& group, std::vector<collision::Collider> colliders) {
   group.tree.rebuild(colliders);
+  group.moved.clear();
+  group.movedMark.assign(group.members.size(), false);
   group.rebuild = false;
   group.refit = false;
   group.refits = 0;

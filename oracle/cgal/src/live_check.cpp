@@ -13,18 +13,15 @@ using Pair = std::pair<InstanceId, InstanceId>;
 
 /// Every pair of a mover with another collider whose world bounds overlap, a < b, each once.
 std::vector<Pair> candidates(const fw::world::World& world) {
-  const std::vector<InstanceId> ids = world.colliders();
-  std::vector<fw::collision::Aabb> bounds;
-  bounds.reserve(ids.size());
-  for (InstanceId id : ids) bounds.push_back(world.bounds(id));
   std::vector<Pair> out;
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    if (world.role(ids[i]) != fw::world::Role::Mover) continue;
-    for (std::size_t j = 0; j < ids.size(); ++j) {
-      if (j == i || !bounds[i].overlaps(bounds[j])) continue;
+  std::vector<InstanceId> near;
+  for (const InstanceId a : world.colliders()) {
+    if (world.role(a) != fw::world::Role::Mover) continue;
+    world.overlapping(world.bounds(a), near);
+    for (const InstanceId b : near) {
       // A pair of movers is visited from both ends: kept from the smaller one.
-      if (world.role(ids[j]) == fw::world::Role::Mover && j < i) continue;
-      out.emplace_back(std::min(ids[i], ids[j]), std::max(ids[i], ids[j]));
+      if (b == a || (world.role(b) == fw::world::Role::Mover && b < a)) continue;
+      out.emplace_back(std::min(a, b), std::max(a, b));
     }
   }
   return out;

@@ -84,6 +84,9 @@ class World {
   [[nodiscard]] collision::Aabb bounds(InstanceId id) const;
   /// The instances with a collider now, in increasing order.
   [[nodiscard]] std::vector<InstanceId> colliders() const;
+  /// The instances whose bounds(id) overlap `box` (closed boxes), in increasing order, into `out`
+  /// (cleared first): both groups' trees walked, colliders moved since the last step tested alone.
+  void overlapping(const collision::Aabb& box, std::vector<InstanceId>& out) const;
 
   /// Moves the instance: its collider is placed again by `world` (finite, affine: fw::Error
   /// otherwise, and nothing changes). Its contacts continue if it still touches.
@@ -123,11 +126,13 @@ class World {
   /// The colliders of one tree: the movers, or the others (statics and triggers).
   struct Group {
     collision::BroadPhase tree;
-    std::vector<InstanceId> members;  // by leaf id
-    collision::PairCache cache;       // the movers' self pairs between frames of small motion
-    bool rebuild = false;             // a member left: build the tree again at the next step
-    bool refit = false;               // a member moved: refit at the next step
-    std::uint32_t refits = 0;         // refits since the last build
+    std::vector<InstanceId> members;   // by leaf id
+    collision::PairCache cache;        // the movers' self pairs between frames of small motion
+    bool rebuild = false;              // a member left: build the tree again at the next step
+    bool refit = false;                // a member moved: refit at the next step
+    std::uint32_t refits = 0;          // refits since the last build
+    std::vector<std::uint32_t> moved;  // leaf ids moved since the tree was last refit or built
+    std::vector<bool> movedMark;       // by leaf id: in `moved` (the tree's bounds are stale)
   };
 
   [[nodiscard]] const Entry& entry(InstanceId id) const;
