@@ -112,18 +112,25 @@ void BroadPhase::rebuild(std::span<const Collider> objects, const BuildOptions& 
   if (objects.size() >= std::numeric_limits<std::uint32_t>::max()) throw fw::Error("BroadPhase: too many objects");
   manual_ = false;
   colliders_.resize(objects.size());
-  leaves_.resize(objects.size());
-  placed_.resize(objects.size());
+  buildOver(objects, options);
+}
+
+void BroadPhase::rebuild(std::vector<Collider>&& objects, const BuildOptions& options) {
+  if (objects.size() >= std::numeric_limits<std::uint32_t>::max()) throw fw::Error("BroadPhase: too many objects");
+  manual_ = false;
+  colliders_ = std::move(objects);
+  buildOver({}, options);
+}
+
+void BroadPhase::buildOver(std::span<const Collider> from, const BuildOptions& options) {
+  leaves_.resize(colliders_.size());
+  placed_.resize(colliders_.size());
   // One pass per object (copy, validate and place, bounds): the arrays are streamed once.
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    try {
-      assignCollider(colliders_[i], objects[i]);
-      leaves_[i].world = worldOf(colliders_[i]);
-      placed_[i] = leaves_[i].place(colliders_[i]);  // validates
-    } catch (const fw::Error& e) {
-      *this = BroadPhase();  // documented: a failed rebuild leaves the empty tree
-      throw fw::Error("BroadPhase: object " + std::to_string(i) + ": " + e.what());
-    }
+  try {
+    placeLeaves("BroadPhase: object ", from);
+  } catch (const fw::Error&) {
+    *this = BroadPhase();  // documented: a failed rebuild leaves the empty tree
+    throw;
   }
   buildNodes(options);
 }

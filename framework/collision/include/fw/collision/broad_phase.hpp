@@ -114,6 +114,9 @@ class BroadPhase {
   /// previous tree, of any size, is replaced; a fromHierarchy tree becomes a build() tree). On
   /// fw::Error (an invalid object, named by index) the tree is left empty.
   void rebuild(std::span<const Collider> objects, const BuildOptions& options = {});
+  /// rebuild(objects, options) taking the colliders over instead of copying them (the caller's
+  /// vector is left empty).
+  void rebuild(std::vector<Collider>&& objects, const BuildOptions& options = {});
   /// Rebuilds a build() tree over its own colliders at their current world matrices (after
   /// setWorld): the same tree as build() of those colliders.
   void rebuild(const BuildOptions& options = {});
@@ -198,6 +201,9 @@ class BroadPhase {
   void placeLeaves(const char* who, std::span<const Collider> from = {});
   /// The SAH tree over the placed leaves (items_ .. taskNodes_ reused).
   void buildNodes(const BuildOptions& options);
+  /// The build over colliders_ (first copied from `from` when given, validated, placed), then its
+  /// nodes; the empty tree and fw::Error naming the object on a bad one.
+  void buildOver(std::span<const Collider> from, const BuildOptions& options);
   /// Every node bound bottom-up from the leaves' (orderLeaves first).
   void refitNodes();
   /// orderedBounds_ and batch_ from leaves_, placed_ and leafOrder_.
