@@ -121,13 +121,13 @@ class CircleMap {
 
 /// Writes lines into space taken from a sink.
 struct LineWriter {
-  LineVertex* at = nullptr;  ///< next vertex to write
-  std::uint32_t rgba8 = 0;   ///< colour
-  std::uint32_t tag = 0;     ///< tag
+  LineVertex* at = nullptr;     ///< next vertex to write
+  std::uint64_t colourTag = 0;  ///< rgba8 in the low word, tag in the high one (LineVertex's order)
 
   /// Takes 2 * lines vertices from `out` and writes from the first.
   [[nodiscard]] static LineWriter reserve(LineSink& out, std::size_t lines, const LineStyle& style) {
-    return {out.take(2 * lines), style.rgba8, style.tag};
+    static_assert(offsetof(LineVertex, tag) == offsetof(LineVertex, rgba8) + 4, "colour and tag as one word");
+    return {out.take(2 * lines), (static_cast<std::uint64_t>(style.tag) << 32) | style.rgba8};
   }
   /// One line a-b.
   void line(const glm::dvec3& a, const glm::dvec3& b) {
@@ -138,8 +138,7 @@ struct LineWriter {
   void vertex(const StoredPoint& p) {
     std::memcpy(&at->position.x, &p.xy, sizeof p.xy);
     at->position.z = p.z;
-    at->rgba8 = rgba8;
-    at->tag = tag;
+    std::memcpy(&at->rgba8, &colourTag, sizeof colourTag);  // one 8-byte store
     ++at;
   }
   /// n lines: the circle c + r (cos t u + sin t v).
@@ -154,8 +153,7 @@ struct LineWriter {
   /// rotation from (cosHalf, -sin h) and the last point set exactly to (cosHalf, sin h).
   void symmetricArc(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v, double r, double cosHalf, int n) {
     const double sinHalf = std::sqrt(std::max(0.0, 1.0 - cosHalf * cosHalf));
-    const double step = 2.0 * std::atan2(sinHalf, cosHalf) / n;
-    const glm::dvec2 turn(std::cos(step), std::sin(step));
+    const glm::dvec2 turn = arcStep(cosHalf, sinHalf, n);
     const CircleMap map(c, u, v, r);
     glm::dvec2 cs(cosHalf, -sinHalf);
     StoredPoint last = map.at(cs.x, cs.y);
@@ -166,6 +164,26 @@ struct LineWriter {
       last = map.at(cs.x, cs.y);
       vertex(last);
     }
+  }
+  /// (cos, sin) of 2 h / n for cos h = cosHalf, sin h = sinHalf >= 0: for n a power of two by
+  /// halving h (the half-angle formula on the side of pi / 2 where it does not cancel), else by
+  /// atan2, cos and sin.
+  [[nodiscard]] static glm::dvec2 arcStep(double cosHalf, double sinHalf, int n) {
+    if (n < 2 || (n & (n - 1)) != 0) {
+      const double step = 2.0 * std::atan2(sinHalf, cosHalf) / n;
+      return {std::cos(step), std::sin(step)};
+    }
+    glm::dvec2 cs(cosHalf, sinHalf);  // the angle h, halved until it is 2 h / n
+    for (int k = n; k > 2; k >>= 1) {
+      if (cs.x >= 0.0) {
+        const double half = std::sqrt(0.5 * (1.0 + cs.x));
+        cs = {half, cs.y / (2.0 * half)};
+      } else {
+        const double half = std::sqrt(0.5 * (1.0 - cs.x));
+        cs = {cs.y / (2.0 * half), half};
+      }
+    }
+    return cs;
   }
   /// A double point rounded to float, as glm::vec3(p) rounds it.
   [[nodiscard]] static StoredPoint stored(const glm::dvec3& p) {

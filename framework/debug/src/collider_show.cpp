@@ -8,6 +8,7 @@
 #include "circle.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <limits>
@@ -26,6 +27,16 @@ constexpr std::size_t kNoRelayout = std::numeric_limits<std::size_t>::max();
 bool viewDependent(collision::ShapeType type) {
   return type == collision::ShapeType::Point || type == collision::ShapeType::Sphere ||
          type == collision::ShapeType::Capsule || type == collision::ShapeType::Bvh;
+}
+
+/// True when `m` is finite with last row 0 0 0 1: what collision::validate asks of a world matrix
+/// (checked here without building a collider; validate names the problem otherwise).
+bool finiteAffine(const glm::mat4& m) {
+  bool finite = true;
+  for (int col = 0; col < 4; ++col) {
+    for (int row = 0; row < 4; ++row) finite &= std::isfinite(m[col][row]);
+  }
+  return finite && m[0][3] == 0.0f && m[1][3] == 0.0f && m[2][3] == 0.0f && m[3][3] == 1.0f;
 }
 
 }  // namespace
@@ -88,7 +99,7 @@ void ColliderShow::remove(std::uint32_t id) {
 
 void ColliderShow::setWorld(std::uint32_t id, const glm::mat4& world) {
   Entry& e = existing(id, "setWorld");
-  collision::validate(collision::Collider::point(glm::vec3(0.0f), world));  // the module's matrix check
+  if (!finiteAffine(world)) collision::validate(collision::Collider::point(glm::vec3(0.0f), world));  // its message
   e.collider.world = world;
   e.world = glm::dmat4(world);
   markDirty(id);

@@ -55,7 +55,13 @@ std::span<const glm::dvec2> unitCircle(int n) {
   return table;
 }
 
-void appendBox(LineSink& out, const collision::WorldObb& box, const LineStyle& style) {
+namespace {
+
+// Note: the generators are inlined into appendShape (and their sink versions), so that the world
+// form toWorld makes stays in registers (a form stored in parts and loaded whole stalls the load).
+
+/// appendBox over a sink, inlined.
+[[gnu::always_inline]] inline void boxLines(LineSink& out, const collision::WorldObb& box, const LineStyle& style) {
   const std::array<dvec3, 8> corners = box.corners();
   std::array<StoredPoint, 8> stored;  // each corner rounded once, written three times
   for (int k = 0; k < 8; ++k) stored[k] = LineWriter::stored(corners[k]);
@@ -69,10 +75,9 @@ void appendBox(LineSink& out, const collision::WorldObb& box, const LineStyle& s
   }
 }
 
-namespace {
-
 /// appendSphereSilhouette over a sink.
-void sphereSilhouette(LineSink& out, const collision::WorldSphere& sphere, const LineStyle& style) {
+[[gnu::always_inline]] inline void sphereSilhouette(LineSink& out, const collision::WorldSphere& sphere,
+                                                    const LineStyle& style) {
   Silhouette s;
   if (!silhouetteOf(sphere.centre, sphere.radius, style.eye, s)) return;
   const int n = circleSegments(style.segments);
@@ -81,9 +86,9 @@ void sphereSilhouette(LineSink& out, const collision::WorldSphere& sphere, const
   w.circle(s.centre, b.u, b.v, s.radius, n);
 }
 
-}  // namespace
-
-void appendSphere(LineSink& out, const collision::WorldSphere& sphere, const LineStyle& style) {
+/// appendSphere over a sink, inlined.
+[[gnu::always_inline]] inline void sphereLines(LineSink& out, const collision::WorldSphere& sphere,
+                                               const LineStyle& style) {
   const int n = circleSegments(style.segments);
   LineWriter w = LineWriter::reserve(out, 3 * static_cast<std::size_t>(n), style);
   const dvec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
@@ -93,8 +98,6 @@ void appendSphere(LineSink& out, const collision::WorldSphere& sphere, const Lin
   sphereSilhouette(out, sphere, style);
 }
 
-namespace {
-
 /// The unit axis p1 -> p2 of a capsule, or nullopt when it has no length (it is then a sphere).
 std::optional<dvec3> unitAxis(const collision::WorldCapsule& capsule) {
   const dvec3 axis = capsule.p2 - capsule.p1;
@@ -103,14 +106,16 @@ std::optional<dvec3> unitAxis(const collision::WorldCapsule& capsule) {
   return axis / length;
 }
 
-void capsuleSilhouette(LineSink& out, const collision::WorldCapsule& capsule, const LineStyle& style);
+/// capsuleSilhouette for a capsule of unit axis `a` (p1 -> p2).
+void capsuleSilhouetteAlong(LineSink& out, const collision::WorldCapsule& capsule, const dvec3& a,
+                            const LineStyle& style);
 
-}  // namespace
-
-void appendCapsule(LineSink& out, const collision::WorldCapsule& capsule, const LineStyle& style) {
+/// appendCapsule over a sink, inlined.
+[[gnu::always_inline]] inline void capsuleLines(LineSink& out, const collision::WorldCapsule& capsule,
+                                                const LineStyle& style) {
   const std::optional<dvec3> axis = unitAxis(capsule);
   if (!axis) {
-    appendSphere(out, {capsule.p1, capsule.radius}, style);
+    sphereLines(out, {capsule.p1, capsule.radius}, style);
     return;
   }
   const dvec3 a = *axis;
@@ -126,10 +131,8 @@ void appendCapsule(LineSink& out, const collision::WorldCapsule& capsule, const 
   w.halfCircle(capsule.p2, b.u, a, r, n);
   w.halfCircle(capsule.p2, b.v, a, r, n);
   for (const dvec3& side : {b.u, -b.u, b.v, -b.v}) w.line(capsule.p1 + side * r, capsule.p2 + side * r);
-  capsuleSilhouette(out, capsule, style);
+  capsuleSilhouetteAlong(out, capsule, a, style);
 }
-
-namespace {
 
 /// The part of the end sphere's silhouette that lies on the cap {q : (q - end).outward >= 0}: an
 /// arc of the circle symmetric about the projection of `outward` onto its plane.
@@ -155,14 +158,8 @@ void appendCapArc(LineSink& out, const dvec3& end, const dvec3& outward, double 
   w.symmetricArc(s.centre, b.u, b.v, s.radius, -offset / reach, n / 2);
 }
 
-/// appendCapsuleSilhouette over a sink.
-void capsuleSilhouette(LineSink& out, const collision::WorldCapsule& capsule, const LineStyle& style) {
-  const std::optional<dvec3> axis = unitAxis(capsule);
-  if (!axis) {
-    sphereSilhouette(out, {capsule.p1, capsule.radius}, style);
-    return;
-  }
-  const dvec3 a = *axis;
+void capsuleSilhouetteAlong(LineSink& out, const collision::WorldCapsule& capsule, const dvec3& a,
+                            const LineStyle& style) {
   const double r = capsule.radius;
   // The side lines: in the plane across the axis the eye is at e' (distance d); the grazing
   // offsets o satisfy (o - e').o = 0 and |o| = r: o = r (cos t e'/d +- sin t w), cos t = r / d.
@@ -183,7 +180,27 @@ void capsuleSilhouette(LineSink& out, const collision::WorldCapsule& capsule, co
   appendCapArc(out, capsule.p2, a, r, style);
 }
 
+/// appendCapsuleSilhouette over a sink.
+void capsuleSilhouette(LineSink& out, const collision::WorldCapsule& capsule, const LineStyle& style) {
+  const std::optional<dvec3> axis = unitAxis(capsule);
+  if (!axis) {
+    sphereSilhouette(out, {capsule.p1, capsule.radius}, style);
+    return;
+  }
+  capsuleSilhouetteAlong(out, capsule, *axis, style);
+}
+
 }  // namespace
+
+void appendBox(LineSink& out, const collision::WorldObb& box, const LineStyle& style) { boxLines(out, box, style); }
+
+void appendSphere(LineSink& out, const collision::WorldSphere& sphere, const LineStyle& style) {
+  sphereLines(out, sphere, style);
+}
+
+void appendCapsule(LineSink& out, const collision::WorldCapsule& capsule, const LineStyle& style) {
+  capsuleLines(out, capsule, style);
+}
 
 double pointHalfArm(double distance, const LineStyle& style) {
   return distance * std::tan(style.pointPixels / style.pixelsPerRadian);
@@ -221,11 +238,11 @@ void appendForm(LineSink& out, const collision::PlacedCollider::Form& form, cons
 void appendShape(LineSink& out, const collision::Collider& shape, const glm::dmat4& world, const LineStyle& style) {
   switch (shape.type) {
     case collision::ShapeType::Point: return appendPoint(out, collision::toWorld(shape.asPoint(), world), style);
-    case collision::ShapeType::Sphere: return appendSphere(out, collision::toWorld(shape.asSphere(), world), style);
+    case collision::ShapeType::Sphere: return sphereLines(out, collision::toWorld(shape.asSphere(), world), style);
     case collision::ShapeType::Aabb:
-      return appendBox(out, collision::asBox(collision::toWorld(shape.asAabb(), world)), style);
-    case collision::ShapeType::Obb: return appendBox(out, collision::toWorld(shape.asObb(), world), style);
-    case collision::ShapeType::Capsule: return appendCapsule(out, collision::toWorld(shape.asCapsule(), world), style);
+      return boxLines(out, collision::asBox(collision::toWorld(shape.asAabb(), world)), style);
+    case collision::ShapeType::Obb: return boxLines(out, collision::toWorld(shape.asObb(), world), style);
+    case collision::ShapeType::Capsule: return capsuleLines(out, collision::toWorld(shape.asCapsule(), world), style);
     case collision::ShapeType::Bvh: break;
   }
   throw fw::Error("appendShape: a bvh collider has no single shape (draw its leaves)");
