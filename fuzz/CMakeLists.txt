@@ -20,3 +20,7 @@ endif()
 # fuzz/bvh: the broad phase against brute force, Embree and the exact oracle (libFuzzer target only
 # with TESTBED_FUZZ; its corpus replay is built by tests/bvh).
 add_subdirectory(bvh)
+
+# fuzz/scene: the scene loader, the world colliders and the shape codec (its corpus replay is
+# registered in tests/scene).
+add_subdirectory(scene)

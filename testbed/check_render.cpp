@@ -35,7 +35,7 @@ struct CheckRenderArgs {
 
 int runCheckRender(const CheckRenderArgs& args) {
   const std::filesystem::path file = args.frame.scene;
-  const fw::scene::Scene scene = fw::scene::loadScene(file);
+  const fw::scene::Scene scene = testbed::loadScene(file.string(), args.frame.strict);
   // A mode that is not built yet is refused by makeRenderer (fw::Error: exit 2, naming the built ones).
   const testbed::FrameSettings settings = testbed::resolveFrame(args.frame, scene.render);
   const std::string& viewName = settings.view;
@@ -93,6 +93,7 @@ void testbed::addCheckRenderCommand(CLI::App& program, int& exitStatus) {
                   "always write the three PNGs into DIR (default: only on failure, into ./check-render)")
       ->type_name("DIR");
   addDeviceOptions(*cmd, args->device, "fails the command");
+  addStrictOption(*cmd, args->frame.strict);
   cmd->add_option("--steps", args->steps,
                   "a tighter tolerance: a covered pixel is within when its difference is <= N steps (default 2)")
       ->type_name("N")

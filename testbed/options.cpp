@@ -1,6 +1,7 @@
 // The options several subcommands share (see options.hpp).
 #include "options.hpp"
 
+#include <cstdio>
 #include <vector>
 
 namespace testbed {
@@ -37,6 +38,23 @@ void addFrameOptions(CLI::App& cmd, FrameArgs& args, const std::string& sceneHel
   cmd.add_option("--height", args.height, surface + " height in pixels (default: the scene's render.height)")
       ->type_name("H")
       ->check(CLI::Range(1, 16384));
+}
+
+void addStrictOption(CLI::App& cmd, bool& strict) {
+  cmd.add_flag("--strict", strict,
+               "treat the scene's warnings (unknown keys, e.g. a misspelt \"eulerAngles\") as errors: exit 2");
+}
+
+fw::scene::Scene loadScene(const std::string& file, bool strict) {
+  fw::scene::Scene scene = fw::scene::loadScene(file);
+  if (strict && !scene.warnings.empty()) {
+    const std::size_t n = scene.warnings.size();
+    throw fw::scene::SceneError(
+        file + ": " + std::to_string(n) + (n == 1 ? " warning" : " warnings") + ", errors under --strict",
+        scene.warnings);
+  }
+  for (const std::string& w : scene.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  return scene;
 }
 
 void addImageOptions(CLI::App& cmd, FrameArgs& frame, std::string& out, const std::string& sceneHelp) {

@@ -1,5 +1,6 @@
 // The options several subcommands share, declared once: the frame of a scene (render, reference,
-// check-render, view), the Vulkan device (render, check-render, view), and the collision commands'
+// check-render, view), --strict and the loading of a scene with its warnings (render, check-render,
+// view, scene-check), the Vulkan device (render, check-render, view), and the collision commands'
 // shapes file, seed and plug-in watchdog (pairs, raycast, collide, bvh-check).
 #pragma once
 
@@ -18,6 +19,7 @@ struct FrameArgs {
   std::string scene;                           ///< SCENE.json
   std::optional<std::string> mode, view;       ///< --mode, --view
   std::optional<std::uint32_t> width, height;  ///< --width, --height
+  bool strict = false;                         ///< --strict (declared by addStrictOption)
 };
 
 /// The frame settings (mode, view, size): every option left out taken from the scene's "render" block.
@@ -34,6 +36,13 @@ struct FrameSettings {
 /// `args`. Modes and views are checked against fw::scene's names.
 void addFrameOptions(CLI::App& cmd, FrameArgs& args, const std::string& sceneHelp, const std::string& surface = "image",
                      bool withView = true);
+
+/// Declares --strict, bound to `strict`: the scene loader's warnings (unknown keys) fail the command.
+void addStrictOption(CLI::App& cmd, bool& strict);
+
+/// Loads the scene `file` and prints each of its warnings to stderr ("warning: FILE: /path: what");
+/// with `strict`, throws fw::scene::SceneError listing them as problems instead (exit 2).
+[[nodiscard]] fw::scene::Scene loadScene(const std::string& file, bool strict);
 
 /// Declares --out FILE.png (required: where the frame goes as a PNG), then addFrameOptions: the
 /// options of the commands that write one frame (render, reference).

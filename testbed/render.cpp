@@ -23,7 +23,7 @@ struct RenderArgs {
 };
 
 int runRender(const RenderArgs& args) {
-  const fw::scene::Scene scene = fw::scene::loadScene(args.frame.scene);
+  const fw::scene::Scene scene = testbed::loadScene(args.frame.scene, args.frame.strict);
   const testbed::FrameSettings frame = testbed::resolveFrame(args.frame, scene.render);
   const fw::render::RenderedImage image =
       fw::render::renderOffscreen(scene, frame.width, frame.height, fw::render::parseDebugView(frame.view),
@@ -49,4 +49,5 @@ void testbed::addRenderCommand(CLI::App& program, int& exitStatus) {
   const auto [cmd, args] = addCommand(program, kHelp, exitStatus, &runRender);
   addImageOptions(*cmd, args->frame, args->out, "the scene to render");
   addDeviceOptions(*cmd, args->device, "fails the command");
+  addStrictOption(*cmd, args->frame.strict);
 }

@@ -194,7 +194,7 @@ struct ViewArgs {
 int runView(const ViewArgs& args) {
   const auto frames = args.frames;
   const auto resizeEvery = args.resizeEvery;
-  const fw::scene::Scene scene = fw::scene::loadScene(args.frame.scene);
+  const fw::scene::Scene scene = testbed::loadScene(args.frame.scene, args.frame.strict);
   const testbed::FrameSettings frame = testbed::resolveFrame(args.frame, scene.render);
   const int width = static_cast<int>(frame.width);
   const int height = static_cast<int>(frame.height);
@@ -253,4 +253,5 @@ void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1000000000));
   addDeviceOptions(*cmd, args->device, "makes the exit status 1");
+  addStrictOption(*cmd, args->frame.strict);
 }

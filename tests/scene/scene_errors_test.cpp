@@ -246,15 +246,14 @@ TEST(SceneErrors, EveryProblemIsReportedNotJustTheFirst) {
   }
 }
 
-TEST(SceneErrors, TopLevelTypoWarnsButLoads) {
+TEST(SceneErrors, TopLevelUnknownKeysWarnButLoad) {
   Json j = baseScene();
   j["camrea"] = j["camera"];
-  j["unrelatedCourseKey"] = 1;  // unknown keys are allowed silently
+  j["unrelatedCourseKey"] = 1;  // allowed, with a warning (commands with --strict refuse it)
   const auto scene = fw::scene::loadSceneFromText(j.dump(), kFile);
-  ASSERT_EQ(scene.warnings.size(), 1u);
-  EXPECT_NE(scene.warnings[0].find(kFile + ": /camrea: unknown key (ignored); did you mean \"camera\"?"),
-            std::string::npos)
-      << scene.warnings[0];
+  const std::vector<std::string> expected = {kFile + ": /camrea: unknown key (ignored); did you mean \"camera\"?",
+                                             kFile + ": /unrelatedCourseKey: unknown key (ignored)"};
+  EXPECT_EQ(scene.warnings, expected);
 }
 
 TEST(SceneErrors, MisspeltRequiredKeyErrorCarriesTheHint) {

@@ -89,6 +89,109 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+/// The known key within two edits of `key` (case-insensitive; keys of 4 letters or more), if any.
+std::optional<std::string_view> nearKey(const std::string& key, std::initializer_list<std::string_view> known) {
+  const std::string k = lower(key);
+  for (std::string_view candidate : known) {
+    const std::string c = lower(std::string(candidate));
+    if (k == c || (c.size() >= 4 && editDistance(k, c) <= 2)) return candidate;
+  }
+  return std::nullopt;
+}
+
+/// A SAX pass that builds nothing: it follows the JSON path of the value being read, so that a
+/// parse error can be reported where it happened ("/models/1/collider/params/3") with its line and
+/// column. The path is a stack of frames (no recursion).
+class ErrorLocator : public nlohmann::json_sax<Json> {
+ public:
+  /// Locates errors in `text` (which must outlive this); nesting deeper than `maxDepth` levels is
+  /// one too (0: any depth).
+  ErrorLocator(std::string_view text, std::size_t maxDepth) : text_(text), maxDepth_(maxDepth) {}
+
+  std::string path;     ///< the JSON pointer of the value being read at the error
+  std::string message;  ///< "not valid JSON at line L, column C: what" (empty until an error)
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool key(string_t& k) override {
+    frames_.back().key = k;
+    frames_.back().hasKey = true;
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override;
+
+ private:
+  struct Frame {
+    bool array = false;
+    bool hasKey = false;
+    std::size_t index = 0;
+    std::string key;
+  };
+  /// A value is complete: the next one is the array's next element, or follows the object's next key.
+  bool value() {
+    if (!frames_.empty()) {
+      ++frames_.back().index;
+      frames_.back().hasKey = false;
+    }
+    return true;
+  }
+  bool open(bool array) {
+    if (maxDepth_ != 0 && frames_.size() >= maxDepth_) {
+      path = pathNow();
+      message = "expected JSON nested at most " + std::to_string(maxDepth_) + " levels deep, got deeper nesting";
+      return false;
+    }
+    frames_.push_back({array, false, 0, {}});
+    return true;
+  }
+  [[nodiscard]] std::string pathNow() const {
+    std::string out;
+    for (const Frame& f : frames_) {
+      if (!f.array && !f.hasKey) continue;
+      out += '/';
+      out += f.array ? std::to_string(f.index) : escapeToken(f.key);
+    }
+    return out;
+  }
+  bool close() {
+    frames_.pop_back();
+    return value();
+  }
+  std::string_view text_;
+  std::size_t maxDepth_;
+  std::vector<Frame> frames_;
+};
+
+bool ErrorLocator::parse_error(std::size_t position, const std::string& lastToken,
+                               const nlohmann::detail::exception& e) {
+  path = pathNow();
+  // nlohmann's own text, without its "[json.exception.parse_error.101] " prefix and position.
+  std::string what = e.what();
+  if (const auto close = what.find("] "); what.rfind("[json.exception.", 0) == 0 && close != std::string::npos) {
+    what.erase(0, close + 2);
+  }
+  if (what.rfind("parse error at line ", 0) == 0) {
+    if (const auto colon = what.find(": "); colon != std::string::npos) what.erase(0, colon + 2);
+  }
+  if (e.id == 406) what += " (expected a finite number)";
+  // Line and column (1-based) of the first byte of the token the parser stopped at.
+  const std::size_t at = std::min(text_.size(), position - std::min(position, lastToken.size()));
+  const std::size_t lineStart = text_.rfind('\n', at == 0 ? 0 : at - 1);
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text_.begin(), text_.begin() + at, '\n'));
+  const std::size_t column = lineStart == std::string_view::npos || at == 0 ? at + 1 : at - lineStart;
+  message = "not valid JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + what;
+  return false;
+}
+
 }  // namespace
 
 Reader::Reader(std::string label, std::size_t maxProblems) : label_(std::move(label)), maxProblems_(maxProblems) {}
@@ -120,15 +223,42 @@ void Reader::warn(const Path& path, const std::string& what) { warnings.push_bac
 void Reader::warnTypos(const Json& obj, const Path& path, std::initializer_list<std::string_view> known) {
   for (const auto& [key, value] : obj.items()) {
     if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-    const std::string k = lower(key);
-    for (std::string_view candidate : known) {
-      const std::string c = lower(std::string(candidate));
-      if (k == c || (c.size() >= 4 && editDistance(k, c) <= 2)) {
-        warn(path / std::string_view(key), "unknown key (ignored); did you mean \"" + std::string(candidate) + "\"?");
-        break;
-      }
+    if (auto candidate = nearKey(key, known)) {
+      warn(path / std::string_view(key), "unknown key (ignored); did you mean \"" + std::string(*candidate) + "\"?");
     }
   }
+}
+
+void Reader::warnUnknown(const Json& obj, const Path& path, std::initializer_list<std::string_view> known) {
+  for (const auto& [key, value] : obj.items()) {
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    const auto candidate = nearKey(key, known);
+    warn(path / std::string_view(key), candidate
+                                           ? "unknown key (ignored); did you mean \"" + std::string(*candidate) + "\"?"
+                                           : std::string("unknown key (ignored)"));
+  }
+}
+
+std::optional<Json> Reader::parse(std::string_view text, bool ignoreComments, std::size_t maxDepth) {
+  // The SAX pass builds nothing and knows the JSON path, line and column of an error: it runs first
+  // when the depth is limited (so that no deep tree is built), otherwise only after a failure.
+  if (maxDepth == 0) {
+    try {
+      return Json::parse(text, nullptr, true, ignoreComments);
+    } catch (const Json::exception&) {
+    }
+  }
+  ErrorLocator locator(text, maxDepth);
+  if (Json::sax_parse(text, &locator, Json::input_format_t::json, true, ignoreComments)) {
+    try {
+      return Json::parse(text, nullptr, true, ignoreComments);
+    } catch (const Json::exception& e) {
+      problem(Path(), std::string("not valid JSON: ") + e.what());  // cannot happen: the SAX pass accepted it
+      return std::nullopt;
+    }
+  }
+  problem(Path(locator.path), locator.message.empty() ? std::string("not valid JSON") : locator.message);
+  return std::nullopt;
 }
 
 const Json* Reader::member(const Json& obj, std::string_view key, const Path& path, bool required,

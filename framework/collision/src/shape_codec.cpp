@@ -226,6 +226,10 @@ const Json* decodeNode(Reader& r, DecodeEntry& f, const NumberRule& rule, const 
 }
 
 void appendFloat(std::string& out, float f) {
+  if (f == 0.0f && std::signbit(f)) {  // "-0" would read back as the integer 0, losing the sign
+    out += "-0.0";
+    return;
+  }
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f));
   out += buf;

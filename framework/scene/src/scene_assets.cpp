@@ -40,7 +40,7 @@ std::optional<ModelCollider> parseCollider(SceneReader& p, const Json& v, const 
                                               : collision::Collider::obb(box.min, box.max, box.frame);
   };
   const auto checkNode = [&](const Json& node, const fw::json::Path& at) {
-    p.warnTypos(node, at, {"type", "visible", "params", "children", "world"});
+    p.warnUnknown(node, at, {"type", "visible", "params", "children", "world"});
     if (auto it = node.find("visible"); it != node.end()) (void)p.boolean(*it, at / "visible");
     if (auto it = node.find("children"); it != node.end() && it->is_array() && it->size() > kMaxChildren) {
       p.problem(at / "children", "expected at most " + std::to_string(kMaxChildren) +

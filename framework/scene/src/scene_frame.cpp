@@ -159,6 +159,24 @@ bool parseInstanceLook(SceneReader& p, const Json& e, const std::string& path, I
   return ok;
 }
 
+/// The instance's collider, if its model has one, placed by its world matrix: its world bounds must
+/// stay within the float range (the world and the debugger place it so); false on a problem.
+bool checkPlacedCollider(SceneReader& p, const Scene& scene, const Instance& inst, const std::string& path) {
+  const auto model =
+      std::find_if(scene.models.begin(), scene.models.end(), [&](const Model& m) { return m.id == inst.model; });
+  if (model == scene.models.end() || !model->collider) return true;
+  try {
+    (void)collision::worldBounds(model->collider->placed(inst.world));
+    return true;
+  } catch (const std::exception& e) {
+    p.problem(path,
+              "expected a transform that keeps the model's collider within the float range, got one that "
+              "places it beyond: " +
+                  std::string(e.what()));
+    return false;
+  }
+}
+
 }  // namespace
 
 void parseInstances(SceneReader& p, const Json& root, Scene& scene) {
@@ -188,6 +206,7 @@ void parseInstances(SceneReader& p, const Json& root, Scene& scene) {
                                   else
                                     ok = false;
                                   ok = parseInstanceLook(p, e, path, inst) && ok;
+                                  ok = ok && checkPlacedCollider(p, scene, inst, path);
                                   if (ok) technique.instances.push_back(std::move(inst));
                                 });
                   scene.techniques.push_back(std::move(technique));
@@ -198,7 +217,7 @@ void parseCamera(SceneReader& p, const Json& root, Scene& scene) {
   const Json* cam = p.object(root, "camera", "", false);
   if (cam == nullptr) return;
   const std::string path = "/camera";
-  p.warnTypos(*cam, path, {"position", "target", "up", "fovY", "near", "far"});
+  p.warnUnknown(*cam, path, {"position", "target", "up", "fovY", "near", "far"});
   Camera& c = scene.camera;
   bool ok = true;
   if (cam->contains("position")) take(p.vec3(*cam, "position", path, kCoordinate), c.position, ok);
@@ -226,7 +245,7 @@ void parseLights(SceneReader& p, const Json& root, Scene& scene) {
   const Json* lights = p.object(root, "lights", "", false);
   if (lights == nullptr) return;
   const std::string path = "/lights";
-  p.warnTypos(*lights, path, {"ambient", "point"});
+  p.warnUnknown(*lights, path, {"ambient", "point"});
   if (lights->contains("ambient")) {
     if (auto a = p.vec3(*lights, "ambient", path, kNonNegative)) scene.lights.ambient = *a;
   }
@@ -247,7 +266,7 @@ void parseRender(SceneReader& p, const Json& root, Scene& scene) {
   const Json* r = p.object(root, "render", "", false);
   if (r == nullptr) return;
   const std::string path = "/render";
-  p.warnTypos(*r, path, {"mode", "view", "clearColor", "width", "height"});
+  p.warnUnknown(*r, path, {"mode", "view", "clearColor", "width", "height"});
   RenderSettings& s = scene.render;
   auto choice = [&](std::string_view key, const std::vector<std::string>& choices, std::string& into) {
     auto v = p.string(*r, key, path, false);
@@ -260,8 +279,8 @@ void parseRender(SceneReader& p, const Json& root, Scene& scene) {
     }
     into = *v;
   };
-  choice("mode", {"forward", "deferred"}, s.mode);
-  choice("view", {"composite", "albedo", "normal", "position", "depth"}, s.view);
+  choice("mode", renderModeNames(), s.mode);
+  choice("view", viewNames(), s.view);
   if (r->contains("clearColor")) {
     if (auto c = p.vec3(*r, "clearColor", path, kUnit)) s.clearColor = *c;
   }

@@ -2,7 +2,8 @@
 //
 // Every problem is collected, not just the first, as "FILE: /json/pointer: expected ..., got ..."
 // (fw::json's dialect, shared with the shape codec). Robustness: the file is size-limited, its
-// nesting depth is checked by a pre-scan before nlohmann parses it, and every value is type-checked
+// nesting depth is checked by a SAX pass before nlohmann builds the document (which also names
+// the JSON path, line and column of a syntax error or of a number such as 1e400), and every value is type-checked
 // before it is read (fw::json::Reader), so no input can crash or hang the loader. The sections are
 // in scene_assets.cpp and scene_frame.cpp.
 #include "scene_reader.hpp"
@@ -64,33 +65,7 @@ namespace {
 using namespace detail;
 
 constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
-constexpr int kMaxDepth = 64;
-
-/// Deepest nesting of [ and { outside strings; stops counting past `limit`.
-std::pair<int, std::size_t> nestingDepth(const std::string& text, int limit) {
-  int depth = 0;
-  bool inString = false, escaped = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (inString) {
-      if (escaped)
-        escaped = false;
-      else if (c == '\\')
-        escaped = true;
-      else if (c == '"')
-        inString = false;
-      continue;
-    }
-    if (c == '"')
-      inString = true;
-    else if (c == '[' || c == '{') {
-      if (++depth > limit) return {depth, i};
-    } else if (c == ']' || c == '}') {
-      depth = std::max(0, depth - 1);
-    }
-  }
-  return {depth, text.size()};
-}
+constexpr std::size_t kMaxDepth = 64;
 
 Scene parseText(const std::string& text, const std::filesystem::path& file) {
   const std::string label = file.string();
@@ -104,23 +79,14 @@ Scene parseText(const std::string& text, const std::filesystem::path& file) {
         label + ": " + std::to_string(p.problems.size()) + (p.problems.size() == 1 ? " problem" : " problems"),
         p.problems);
   };
-  if (auto [depth, at] = nestingDepth(text, kMaxDepth); depth > kMaxDepth) {
-    p.problem("", "expected JSON nested at most " + std::to_string(kMaxDepth) +
-                      " levels deep, got deeper nesting at byte " + std::to_string(at));
-    return fail();
-  }
-  Json root;
-  try {
-    root = Json::parse(text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const Json::exception& e) {
-    p.problem("", std::string("not valid JSON: ") + e.what());
-    return fail();
-  }
+  std::optional<Json> parsed = p.parse(text, /*ignoreComments=*/true, kMaxDepth);
+  if (!parsed) return fail();
+  const Json& root = *parsed;
   if (!root.is_object()) {
     p.expected("", "a JSON object with \"models\" and \"instances\"", &root);
     return fail();
   }
-  p.warnTypos(root, "", {"assets", "models", "textures", "instances", "camera", "lights", "render"});
+  p.warnUnknown(root, "", {"assets", "models", "textures", "instances", "camera", "lights", "render"});
   const auto assets = parseAssets(p, root);
   parseModels(p, root, assets, scene);
   parseTextures(p, root, scene);

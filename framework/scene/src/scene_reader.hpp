@@ -65,7 +65,7 @@ void forEachObject(SceneReader& p, const Json* list, const std::string& listPath
       p.expected(path, what, &item);
       continue;
     }
-    p.warnTypos(item, path, known);
+    p.warnUnknown(item, path, known);
     fn(item, path);
   }
 }

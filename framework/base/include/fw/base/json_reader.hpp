@@ -109,6 +109,16 @@ class Reader {
   void warn(const Path& path, const std::string& what);
   /// Warns about keys of `obj` within two edits of a `known` one (unknown keys are otherwise allowed).
   void warnTypos(const Json& obj, const Path& path, std::initializer_list<std::string_view> known);
+  /// Warns about every key of `obj` not in `known`: "unknown key (ignored)", plus "did you mean ...?"
+  /// for one within two edits of a known key.
+  void warnUnknown(const Json& obj, const Path& path, std::initializer_list<std::string_view> known);
+
+  /// Parses `text` as JSON (comments allowed when `ignoreComments`). On a syntax error or a number
+  /// beyond the double range (1e400) records "LABEL: PATH: not valid JSON at line L, column C: what",
+  /// PATH being the value the parser was reading, and on nesting deeper than `maxDepth` levels
+  /// (0: no limit) "LABEL: PATH: expected JSON nested at most N levels deep, got deeper nesting";
+  /// then returns nullopt. Iterative: any depth.
+  [[nodiscard]] std::optional<Json> parse(std::string_view text, bool ignoreComments = true, std::size_t maxDepth = 0);
 
   /// obj[key] if obj has it; a missing required key is a problem ("expected EXPECTATION, got nothing").
   [[nodiscard]] const Json* member(const Json& obj, std::string_view key, const Path& path, bool required,

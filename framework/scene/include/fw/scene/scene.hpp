@@ -125,8 +125,8 @@ struct Lights {
 };
 
 struct RenderSettings {
-  std::string mode = "forward";    ///< "forward" | "deferred"
-  std::string view = "composite";  ///< "composite" | "albedo" | "normal" | "position" | "depth"
+  std::string mode = "forward";    ///< one of renderModeNames()
+  std::string view = "composite";  ///< one of viewNames()
   glm::vec3 clearColor{0.1f, 0.1f, 0.12f};
   std::uint32_t width = 800;
   std::uint32_t height = 600;
@@ -154,7 +154,8 @@ struct Scene {
   Camera camera;
   Lights lights;
   RenderSettings render;
-  /// Non-fatal remarks (e.g. a top-level key that looks like a typo of a known one: "modles").
+  /// Non-fatal remarks, each "FILE: /json/path: what": every unknown key (ignored), with a
+  /// "did you mean" for a likely typo of a known one ("eulerAngle").
   std::vector<std::string> warnings;
 
   [[nodiscard]] const Model& model(const std::string& id) const;      ///< throws fw::Error if unknown
@@ -175,8 +176,8 @@ struct Bounds {
 
 /// Loads and validates; throws SceneError listing every problem (never crashes on bad input).
 /// Limits: files up to 64 MiB, JSON nesting up to 64 levels, transform/camera numbers |x| <= 1e6.
-/// Unknown keys are ignored (course files carry extra keys), except that a top-level key within
-/// two edits of a known one is reported in Scene::warnings.
+/// Unknown keys are ignored (course files carry extra keys) and each is reported in Scene::warnings
+/// (commands with --strict refuse them).
 [[nodiscard]] Scene loadScene(const std::filesystem::path& file);
 
 /// The same checks on JSON text already in memory; `file` names it in messages and is the folder
