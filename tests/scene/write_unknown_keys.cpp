@@ -10,56 +10,24 @@
 #include <fstream>
 #include <regex>
 #include <set>
-#include <sstream>
 
 #include "mutations.hpp"
-
-namespace {
-
-using Json = nlohmann::json;
-constexpr const char* kKey = "zzUnknownKey";
-
-std::string read(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void write(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream(file, std::ios::binary) << text;
-}
-
-/// The scene's text with its "assets/..." and "../assets/..." paths made absolute.
-std::string absoluteAssets(std::string text, const std::filesystem::path& assets) {
-  for (const std::string from : {"\"../assets/", "\"assets/"}) {
-    std::string to = "\"";
-    to += assets.string();
-    to += '/';
-    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
-      text.replace(at, from.size(), to);
-  }
-  return text;
-}
-
-}  // namespace
+#include "test_util.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: scene_write_unknown_keys OUT_DIR\n");
-    return 2;
-  }
-  const std::filesystem::path out = argv[1];
-  std::filesystem::remove_all(out);
-  std::filesystem::create_directories(out);
-  const std::filesystem::path scenes = std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes";
+  constexpr const char* kKey = "zzUnknownKey";
+  using Json = nlohmann::json;
+  const auto folder = scene_test::outputFolder(argc, argv, "scene_write_unknown_keys");
+  if (!folder) return 2;
+  const std::filesystem::path& out = *folder;
+  const std::filesystem::path scenes = scene_test::scenesDir();
   std::ofstream single(out / "single.txt");
   std::size_t scenesWritten = 0, singles = 0;
   for (const auto& dir : {scenes, scenes / "checks"}) {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
       if (entry.path().extension() != ".json") continue;
       const std::string name = (dir == scenes ? "" : "checks_") + entry.path().stem().string();
-      const Json original = Json::parse(absoluteAssets(read(entry.path()), scenes / "assets"));
+      const Json original = Json::parse(scene_test::withAbsoluteAssets(scene_test::readText(entry.path())));
       std::vector<Json::json_pointer> pointers;
       scene_test::collectPointers(original, Json::json_pointer{}, pointers);
       Json all = original;
@@ -75,12 +43,12 @@ int main(int argc, char** argv) {
         Json one = original;
         one[key] = 1;
         const auto file = out / (name + "_" + std::to_string(kinds.size()) + ".json");
-        write(file, one.dump(1));
+        scene_test::writeText(file, one.dump(1));
         single << file.string() << "|" << key.to_string() << "\n";
         ++singles;
       }
-      write(out / (name + "_all.json"), all.dump(1));
-      write(out / (name + "_all.paths"), paths);
+      scene_test::writeText(out / (name + "_all.json"), all.dump(1));
+      scene_test::writeText(out / (name + "_all.paths"), paths);
       ++scenesWritten;
     }
   }
