@@ -35,6 +35,14 @@ scene_cli_test(write_mutations.cpp mutated_scenes SceneCheckCli.WriteMutatedScen
 scene_cli_test(write_unknown_keys.cpp unknown_key_scenes SceneStrictCli.WriteUnknownKeyMutants
                SceneStrictCli.UnknownKeysWarnedByRenderAndRefusedByStrict
                ${PROJECT_SOURCE_DIR}/tests/cli/strict_scenes.cmake -DWORK=${CMAKE_CURRENT_BINARY_DIR}/strict_work)
+# scripts/check-render-all.sh from the caller's folder, and its exit 2 on bad input.
+if(TARGET testbed)
+  add_test(NAME CheckRenderAllScript.CallerPathsAndBadInputExitTwo
+           COMMAND ${CMAKE_COMMAND} -DTESTBED=$<TARGET_FILE:testbed> -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/check_render_all -P
+                   ${PROJECT_SOURCE_DIR}/tests/cli/check_render_all_script.cmake)
+  set_tests_properties(CheckRenderAllScript.CallerPathsAndBadInputExitTwo PROPERTIES TIMEOUT 600)
+endif()
 
 # The fuzz/scene corpus, replayed through the plain driver (fuzz/scene/CMakeLists.txt builds it).
 if(TARGET fuzz_scene_replay)
