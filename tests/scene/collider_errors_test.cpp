@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fw/scene/scene.hpp"
+#include "mutations.hpp"
 #include "test_util.hpp"
 
 namespace {
@@ -176,15 +177,10 @@ TEST(ColliderErrors, NonFiniteOrNonNumericValuesNameTheirPath) {
   }
 }
 
-/// A bvh chain `levels` deep ending in a point.
-Json chain(int levels) {
-  Json node = {{"type", "point"}, {"params", {0, 0, 0}}};
-  for (int i = 0; i < levels; ++i) {
-    Json parent = {{"type", "BVH"}, {"children", Json::array()}};
-    parent["children"].push_back(std::move(node));  // moved, not copied: linear in the depth
-    node = std::move(parent);
-  }
-  return node;
+/// The problems of a scene whose model's collider is a bvh chain `levels` deep.
+std::vector<std::string> problemsOfChain(std::size_t levels) {
+  std::string text = oneInstance("@@").dump();
+  return problemsOfText(text.replace(text.find("\"@@\""), 4, scene_test::bvhChain(levels)));
 }
 
 /// "/models/0/collider" followed by `levels` times "/children/0".
@@ -197,12 +193,12 @@ std::string chainPath(int levels) {
 TEST(ColliderErrors, ExtremeDepthNamesThePathWhereTheLimitIsPassed) {
   // 64 levels of JSON nesting: the document is 1 level, the models array 2, the model 3, its
   // collider 4, then 2 per bvh level; the first object past 64 is refused at its path.
-  const auto problems = problemsOf(oneInstance(chain(20000)));
+  const auto problems = problemsOfChain(20000);
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_TRUE(hasProblem(problems, chainPath(30) + "/children",
                          "expected JSON nested at most 64 levels deep, got deeper nesting"));
   // Within the nesting limit the collider's own depth limit applies (scene_errors_test.cpp): 16 loads.
-  EXPECT_TRUE(problemsOf(oneInstance(chain(16))).empty());
+  EXPECT_TRUE(problemsOfChain(16).empty());
 }
 
 TEST(ColliderErrors, EveryRenderModeAndViewNameIsAcceptedInTheScene) {

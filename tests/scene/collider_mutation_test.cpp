@@ -44,17 +44,6 @@ std::string withLiteral(const Json& doc, const std::string& literal) {
   return text.replace(at, 4, literal);
 }
 
-/// A bvh chain `levels` deep.
-Json chain(std::size_t levels) {
-  Json node = {{"type", "point"}, {"params", {0, 0, 0}}};
-  for (std::size_t i = 0; i < levels; ++i) {
-    Json parent = {{"type", "BVH"}, {"children", Json::array()}};
-    parent["children"].push_back(std::move(node));  // moved, not copied: linear in the depth
-    node = std::move(parent);
-  }
-  return node;
-}
-
 /// The breakage of one collider node (the value at `at`, inside a model's collider).
 std::string breakNode(scene_test::Rng& rng, Json& doc, const Pointer& at, std::string& kind) {
   const std::vector<Json> wrong = {Json("x"),     Json(7),        Json(nullptr),       Json(true),
@@ -120,8 +109,8 @@ std::string breakNode(scene_test::Rng& rng, Json& doc, const Pointer& at, std::s
     }
     case 10:
       kind = "deep chain";
-      node = chain(std::vector<std::size_t>{17, 25, 40, 1000}[rng.below(4)]);
-      break;
+      node = "@@";
+      return withLiteral(doc, scene_test::bvhChain(std::vector<std::size_t>{17, 25, 40, 1000}[rng.below(4)]));
     default: {
       kind = "huge child count";
       Json children = Json::array();

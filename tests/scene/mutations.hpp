@@ -48,6 +48,16 @@ inline std::string deepNesting(std::size_t levels, bool balanced, bool objects) 
   return s;
 }
 
+/// A bvh chain `levels` deep ending in a point, as JSON text (built as text: nlohmann copies and
+/// prints a value recursively, which a 20,000-level tree would overflow the stack with).
+inline std::string bvhChain(std::size_t levels) {
+  std::string s;
+  for (std::size_t i = 0; i < levels; ++i) s += "{\"type\":\"BVH\",\"children\":[";
+  s += "{\"type\":\"point\",\"params\":[0,0,0]}";
+  for (std::size_t i = 0; i < levels; ++i) s += "]}";
+  return s;
+}
+
 /// `count` mutations of `text` (a valid scene), the same for the same seed.
 inline std::vector<Mutation> mutateScene(const std::string& text, std::uint64_t seed, std::size_t count) {
   using Json = nlohmann::json;
