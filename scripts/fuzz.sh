@@ -42,7 +42,8 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 case "$target" in
-  sat|bvh|scene) name=fuzz_$target ;;
+  sat|bvh) name=fuzz_$target max_len=1024 ;;
+  scene) name=fuzz_scene max_len=131072 ;;  # its seeds (the shipped scenes) go up to 69 KB
   *) echo "fuzz.sh: --target expects sat, bvh or scene, got '$target'" >&2; exit 2 ;;
 esac
 [[ "$seconds" =~ ^[0-9]+$ && "$seconds" -ge 1 ]] || { echo "fuzz.sh: --seconds expects a whole number >= 1, got '$seconds'" >&2; exit 2; }
@@ -82,7 +83,7 @@ status=0
 fork=()
 [[ "$jobs" -gt 1 ]] && fork=(-fork="$jobs" -ignore_crashes=1)
 "$binary" -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$work/artifacts/" \
-  -max_len=1024 "${fork[@]}" "$work/corpus" || status=$?
+  -max_len="$max_len" "${fork[@]}" "$work/corpus" || status=$?
 after=$(lines "$FUZZ_FINDINGS")
 artifacts=$(find "$work/artifacts" -type f -newermt "@$start" | wc -l)
 echo "fuzz.sh: $((after - before)) new case lines in $FUZZ_FINDINGS, $artifacts new inputs in $work/artifacts" >&2

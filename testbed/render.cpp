@@ -36,7 +36,7 @@ fw::render::RenderedImage renderFrame(const RenderArgs& args, const fw::scene::S
 }
 
 int runRender(const RenderArgs& args) {
-  const fw::scene::Scene scene = fw::scene::loadScene(args.frame.scene);
+  const fw::scene::Scene scene = testbed::loadScene(args.frame.scene, args.frame.strict);
   const testbed::FrameSettings frame = testbed::resolveFrame(args.frame, scene.render);
   const fw::render::RenderedImage image = renderFrame(args, scene, frame);
   const std::string& out = args.out;
@@ -65,4 +65,5 @@ void testbed::addRenderCommand(CLI::App& program, int& exitStatus) {
   addDeviceOptions(*cmd, args->device, "fails the command");
   addColliderOptions(*cmd, args->colliders, "draw the colliders' wireframes over the frame",
                      "draw the collider debugger's panel (Dear ImGui) over the frame (docs/debugger.md)");
+  addStrictOption(*cmd, args->frame.strict);
 }

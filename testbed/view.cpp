@@ -217,7 +217,7 @@ struct ViewArgs {
 int runView(const ViewArgs& args) {
   const auto frames = args.frames;
   const auto resizeEvery = args.resizeEvery;
-  const fw::scene::Scene scene = fw::scene::loadScene(args.frame.scene);
+  const fw::scene::Scene scene = testbed::loadScene(args.frame.scene, args.frame.strict);
   const testbed::FrameSettings frame = testbed::resolveFrame(args.frame, scene.render);
   const int width = static_cast<int>(frame.width);
   const int height = static_cast<int>(frame.height);
@@ -279,4 +279,5 @@ void testbed::addViewCommand(CLI::App& program, int& exitStatus) {
   addDeviceOptions(*cmd, args->device, "makes the exit status 1");
   addColliderOptions(*cmd, args->colliders, "start with the collider wireframes on (the C key toggles them)",
                      "start with the debugger's panel shown (the F1 key toggles it)");
+  addStrictOption(*cmd, args->frame.strict);
 }
