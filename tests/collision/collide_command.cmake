@@ -39,9 +39,11 @@ case_file(badscale "{\"a\": {\"type\": \"point\", \"params\": [1,0,0]}, \"b\": $
 # it says nothing about whether the cases are good (the 0-wrong check above does that), only that
 # the same seed still gives the same cases, on every compiler. A change of draw order, or any change
 # of the generator, shows here: then update the hash deliberately and say why in the commit.
+# Updated once: the shape codec now writes negative zero as -0.0 ("-0" read back as +0); the cases
+# are the same numbers, only those zeros' text changed (a5746cf5... before).
 execute_process(COMMAND ${TOOL} collide --generate 2200 --seed 7 --out ${WORK}/pinned.jsonl RESULT_VARIABLE rc)
 file(SHA256 ${WORK}/pinned.jsonl pinned)
-set(expected a5746cf5a1889efe4c55234ddc67617ad06bdf8a11a50a187769e8c1ca8dcaf4)
+set(expected be705376bac4b040bf9984c19c9f941f849f0d82f4b1bfe4355778630e63ac75)
 if(NOT rc EQUAL 0 OR NOT pinned STREQUAL expected)
   message(FATAL_ERROR "collide --generate 2200 --seed 7 no longer gives the pinned cases: SHA-256 ${pinned}, pinned ${expected}")
 endif()
