@@ -13,8 +13,10 @@ find_program(JWM jwm)  # a small window manager (Debian jwm): X11 windows are ic
 set(gtest_skipped "\\[  SKIPPED \\]")
 if(XVFB_RUN)
   add_test(NAME CoreWindow.XvfbSwapchain
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:core_window_tests>
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:core_window_tests>
                    --gtest_filter=-CoreWindow.MinimisedByTheWindowManager*)
+  # -noreset: Xvfb otherwise resets when its last client disconnects, and a test that opens the next
+  # window at that moment cannot connect ("Failed to open display"); the tests here open several in turn.
   # RESOURCE_LOCK: two xvfb-run -a started at once can pick the same display number (one server
   # fails, both clients use the other's, which goes away when that test ends).
   set_tests_properties(CoreWindow.XvfbSwapchain PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 120
@@ -23,7 +25,7 @@ if(XVFB_RUN)
     # jwm manages the Xvfb display from the start; the test waits for it to iconify the window.
     # (twm was tried: it exits on a server without core fonts, as Xvfb here is.)
     add_test(NAME CoreWindow.XvfbMinimiseUnderWindowManager
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset"
                      sh -c "${JWM} & exec \"$0\" --gtest_filter=CoreWindow.MinimisedByTheWindowManager*"
                      $<TARGET_FILE:core_window_tests>)
     set_tests_properties(CoreWindow.XvfbMinimiseUnderWindowManager PROPERTIES

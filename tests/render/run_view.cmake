@@ -12,7 +12,7 @@ endif()
 if(DEFINED MODE_EVERY)
   list(APPEND extra --mode forward --mode-every ${MODE_EVERY})
 endif()
-execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset"
                         ${TESTBED} view ${SCENE} --frames ${FRAMES} --validation --width 400 --height 300 ${extra}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "stdout:\n${out}\nstderr:\n${err}")

@@ -64,7 +64,7 @@ foreach(sample colliders_test complete_example)
       ENVIRONMENT "TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 180 LABELS "samples;vulkan")
     if(XVFB_RUN)
       add_test(NAME Samples.${sample}.XvfbPanelAndWalkSixtyFramesInAWindowWithoutValidationMessages
-               COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:${sample}> ${walk})
+               COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24 -noreset" $<TARGET_FILE:${sample}> ${walk})
       set_tests_properties(Samples.${sample}.XvfbPanelAndWalkSixtyFramesInAWindowWithoutValidationMessages PROPERTIES
         ENVIRONMENT "TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 180 LABELS "samples;vulkan;window"
         RESOURCE_LOCK xvfb)
@@ -89,7 +89,7 @@ foreach(sample deferred_shading scene_integration colliders_test complete_exampl
     find_program(XVFB_RUN xvfb-run)
     if(XVFB_RUN)
       add_test(NAME Samples.${sample}.XvfbSixtyFramesInAWindowWithoutValidationMessages
-               COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
+               COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24 -noreset"
                        $<TARGET_FILE:${sample}> --frames 60 --validation --width 160 --height 90
                        ${window_script_${sample}})
       # RESOURCE_LOCK: two xvfb-run -a started at once can pick the same display number.

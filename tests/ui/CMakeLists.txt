@@ -18,7 +18,7 @@ target_link_libraries(ui_window_tests PRIVATE fw_ui test_vulkan GTest::gtest_mai
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME PanelWindow.XvfbFramesThroughAResize
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:ui_window_tests>)
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:ui_window_tests>)
   set_tests_properties(PanelWindow.XvfbFramesThroughAResize PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1"
                        TIMEOUT 120 LABELS "ui;vulkan;window" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
                        RESOURCE_LOCK xvfb)
