@@ -59,8 +59,8 @@ void viewAndReplay(const std::string& depthMode, const std::string& extra = {}) 
   const std::filesystem::path log =
       std::filesystem::path(testing::TempDir()) / ("view-contacts-" + depthMode + ".jsonl");
   std::filesystem::remove(log);
-  const std::string command = std::string(XVFB_RUN) + " -a -s \"-screen 0 1280x1024x24 -noreset\" " + TESTBED_EXE + " view " +
-                              kScene + " --frames " + std::to_string(kFrames) +
+  const std::string command = std::string(XVFB_RUN) + " -a -s \"-screen 0 1280x1024x24 -noreset\" " + TESTBED_EXE +
+                              " view " + kScene + " --frames " + std::to_string(kFrames) +
                               " --validation --width 320 --height 240 --mode forward --mode-every 2 --colliders" +
                               " --depth-mode " + depthMode + " --dump-contacts " + log.string() + extra;
   const auto [status, output] = run(command);
