@@ -20,7 +20,7 @@
 #include "fw/render/renderer.hpp"
 #include "fw/scene/scene.hpp"
 #include "fw/world/world.hpp"
-#include "oracle/cgal/oracle.hpp"
+#include "oracle/cgal/live_check.hpp"
 #include "report_model.hpp"
 
 namespace testbed::report {
@@ -44,11 +44,7 @@ std::vector<fs::path> colliderScenes(const Settings& settings) {
   };
   for (const fs::path& dir : {settings.sourceDir / "scenes", settings.sourceDir / "scenes" / "checks"}) {
     if (!fs::is_directory(dir)) continue;
-    std::vector<fs::path> here;
-    for (const auto& entry : fs::directory_iterator(dir))
-      if (entry.is_regular_file() && entry.path().extension() == ".json") here.push_back(entry.path());
-    std::sort(here.begin(), here.end());
-    for (const fs::path& f : here) add(f);
+    for (const fs::path& f : jsonFilesIn(dir)) add(f);
   }
   const fs::path examples = settings.sourceDir / "examples";
   if (fs::is_directory(examples)) {
@@ -64,18 +60,12 @@ std::vector<fs::path> colliderScenes(const Settings& settings) {
 /// The pairs with a mover that the exact oracle says collide; `inBand` counts those in its band.
 std::set<std::pair<std::uint32_t, std::uint32_t>> oraclePairs(const fw::world::World& world, int& inBand) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> out;
-  const std::vector<fw::world::InstanceId> ids = world.colliders();
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    for (std::size_t j = i + 1; j < ids.size(); ++j) {
-      const auto a = ids[i], b = ids[j];
-      if (world.role(a) != fw::world::Role::Mover && world.role(b) != fw::world::Role::Mover) continue;
-      const oracle::cgal::Verdict v = oracle::cgal::judge(world.collider(a), world.collider(b));
-      if (v.inBand) {
-        ++inBand;
-        continue;
-      }
-      if (v.collides) out.insert({std::min(a, b), std::max(a, b)});
+  for (const oracle::cgal::JudgedPair& p : oracle::cgal::judgeMoverPairs(world)) {
+    if (p.verdict.inBand) {
+      ++inBand;
+      continue;
     }
+    if (p.verdict.collides) out.insert({std::min(p.a, p.b), std::max(p.a, p.b)});
   }
   return out;
 }

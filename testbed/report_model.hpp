@@ -227,6 +227,8 @@ struct ProgramRun {
 [[nodiscard]] ProgramRun runProgram(const std::string& command);
 /// `text` quoted for the shell.
 [[nodiscard]] std::string shellQuote(const std::string& text);
+/// The .json files directly in `dir`, sorted (std::filesystem's error when it cannot be read).
+[[nodiscard]] std::vector<std::filesystem::path> jsonFilesIn(const std::filesystem::path& dir);
 /// "%.*g" of `value`.
 [[nodiscard]] std::string number(double value, int digits = 3);
 

@@ -42,10 +42,7 @@ std::vector<fs::path> sceneFiles(const Settings& settings) {
   for (const std::string& s : settings.scenes) files.emplace_back(s);
   if (!files.empty()) return files;
   for (const fs::path& dir : {settings.sourceDir / "scenes", settings.sourceDir / "scenes" / "checks"}) {
-    std::vector<fs::path> here;
-    for (const auto& entry : fs::directory_iterator(dir))
-      if (entry.is_regular_file() && entry.path().extension() == ".json") here.push_back(entry.path());
-    std::sort(here.begin(), here.end());
+    const std::vector<fs::path> here = jsonFilesIn(dir);
     files.insert(files.end(), here.begin(), here.end());
   }
   return files;

@@ -7,7 +7,7 @@
 #include "fw/collision/placed.hpp"
 #include "fw/scene/scene.hpp"
 #include "fw/world/world.hpp"
-#include "oracle/cgal/oracle.hpp"
+#include "oracle/cgal/live_check.hpp"
 
 #include <glm/glm.hpp>
 
@@ -165,15 +165,9 @@ inline std::vector<Curve> referenceCurves(const fw::world::World& world, const V
 /// `inBand` counts the pairs in the oracle's band (the scene should have none).
 inline std::set<std::pair<std::uint32_t, std::uint32_t>> oraclePairs(const fw::world::World& world, int& inBand) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> out;
-  const std::vector<fw::world::InstanceId> ids = world.colliders();
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    for (std::size_t j = i + 1; j < ids.size(); ++j) {
-      const auto a = ids[i], b = ids[j];
-      if (world.role(a) != fw::world::Role::Mover && world.role(b) != fw::world::Role::Mover) continue;
-      const oracle::cgal::Verdict v = oracle::cgal::judge(world.collider(a), world.collider(b));
-      inBand += v.inBand;
-      if (v.collides) out.insert({a, b});
-    }
+  for (const oracle::cgal::JudgedPair& p : oracle::cgal::judgeMoverPairs(world)) {
+    inBand += p.verdict.inBand;
+    if (p.verdict.collides) out.insert({p.a, p.b});
   }
   return out;
 }

@@ -54,4 +54,17 @@ LiveCheck checkStep(const fw::world::World& world, std::span<const fw::world::Co
   return out;
 }
 
+std::vector<JudgedPair> judgeMoverPairs(const fw::world::World& world) {
+  std::vector<JudgedPair> out;
+  const std::vector<fw::world::InstanceId> ids = world.colliders();
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    for (std::size_t j = i + 1; j < ids.size(); ++j) {
+      const fw::world::InstanceId a = ids[i], b = ids[j];
+      if (world.role(a) != fw::world::Role::Mover && world.role(b) != fw::world::Role::Mover) continue;
+      out.push_back({a, b, judge(world.collider(a), world.collider(b))});
+    }
+  }
+  return out;
+}
+
 }  // namespace oracle::cgal

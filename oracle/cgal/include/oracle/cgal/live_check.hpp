@@ -34,6 +34,17 @@ struct LiveCheck {
   std::size_t inBand = 0;                   ///< of those, in the oracle's band (never a disagreement)
 };
 
+/// One pair of a world's colliders and the oracle's verdict on it.
+struct JudgedPair {
+  fw::world::InstanceId a = 0;  ///< the first collider (earlier in World::colliders())
+  fw::world::InstanceId b = 0;  ///< the second
+  Verdict verdict;              ///< the oracle's verdict
+};
+
+/// Every pair of `world`'s colliders with a mover in it, judged by the oracle, in World::colliders()
+/// order: the brute force a step's contacts must equal outside the band (a report, the tests).
+[[nodiscard]] std::vector<JudgedPair> judgeMoverPairs(const fw::world::World& world);
+
 /// Re-judges the verdicts of `world`'s last step (its contacts()).
 [[nodiscard]] LiveCheck checkStep(const fw::world::World& world);
 /// Re-judges `contacts` as the verdicts of a step of `world` (each pair a < b; world.contacts(), or
