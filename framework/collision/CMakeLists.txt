@@ -12,13 +12,7 @@ fw_add_module(collision
           src/placed.cpp src/batch.cpp src/batch_kernel.cpp
           src/broad_phase.cpp src/bvh/build.cpp src/bvh/sah_builder.cpp src/bvh/pair_cache.cpp src/bvh/ray_walk.cpp
   PUBLIC_DEPS fw_base glm::glm
-  PRIVATE_DEPS fw_json Eigen3::Eigen hwy::hwy)
+  PRIVATE_DEPS fw_json fw_tasks Eigen3::Eigen hwy::hwy)
 # batch_kernel.cpp re-includes itself once per SIMD target (HWY_TARGET_INCLUDE names it from src/).
 target_include_directories(fw_collision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# Optional parallel BVH build (BroadPhase, BuildOptions::threads): TBB comes with Embree's Debian
-# package; without it the build is serial.
-find_package(TBB QUIET CONFIG)
-if(TBB_FOUND)
-  target_link_libraries(fw_collision PRIVATE TBB::tbb)
-  target_compile_definitions(fw_collision PRIVATE FW_HAVE_TBB=1)
-endif()
+# The parallel BVH build (BroadPhase, BuildOptions::threads) runs on fw::forEachTask (fw_tasks).

@@ -5,7 +5,7 @@
 fw_add_module(debug_lines
   SOURCES src/wireframes.cpp src/tree_lines.cpp src/collider_show.cpp
   PUBLIC_DEPS fw_collision glm::glm
-  PRIVATE_DEPS fw_base)
+  PRIVATE_DEPS fw_base fw_tasks)
 target_include_directories(fw_debug_lines PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 # fw::debug: the GPU half (ColliderLines): one LINE_LIST pipeline (shaders/debug/lines.*), one

@@ -44,6 +44,7 @@ struct Model {
 
   [[nodiscard]] ColliderShow build() const {
     ColliderShow show;
+    show.setThreads(1);
     show.setView(eye, 1000.0);
     for (int k = 0; k < kShapeTypeCount; ++k) show.setKindVisible(static_cast<ShapeType>(k), kinds[k]);
     for (std::uint32_t id = 0; id < colliders.size(); ++id) {
@@ -278,6 +279,26 @@ TEST(ColliderShow, AfterRandomEditsTheBufferEqualsAShowBuiltFromScratch) {
       for (const LineVertex& v : f.show.vertices().subspan(r.first, r.count)) ASSERT_EQ(v.tag, id);
     }
   }
+}
+
+TEST(ColliderShow, ManyChangesDrawnOnSeveralThreadsEqualAShowBuiltOnOne) {
+  // Enough colliders change per update that it splits them into chunks drawn at the same time;
+  // moves, removals and silhouettes changing their counts make the chunks' relayouts meet.
+  constexpr std::uint32_t kCount = 3000;
+  Fixture f(kCount, 12);
+  f.show.setThreads(4);
+  const std::vector<Collider> pool = fw::cases::randomScene(50, 13);
+  fw::cases::RandomSource random(34);
+  for (int step = 0; step < 12; ++step) {
+    const std::vector<LineVertex> before = copyOf(f.show.vertices());
+    for (std::uint32_t id = 0; id < kCount; ++id) {
+      if (random.index(3) != 0) randomEdit(random, f, id, pool);
+    }
+    const LineRange changed = f.show.update();
+    ASSERT_TRUE(sameLines(f.show.vertices(), f.model.build().vertices())) << "step " << step;
+    expectChangesInside(before, f.show.vertices(), changed);
+  }
+  EXPECT_THROW(f.show.setThreads(-1), fw::Error);
 }
 
 TEST(ColliderShow, TheTreeSitsInFrontAndIsReplacedInPlace) {

@@ -3,6 +3,7 @@
 #include "fw/debug/collider_show.hpp"
 
 #include "fw/base/error.hpp"
+#include "fw/base/tasks.hpp"
 #include "fw/collision/placed.hpp"
 
 #include "circle.hpp"
@@ -20,8 +21,6 @@ namespace fw::debug {
 static_assert(offsetof(LineStyle, tag) == offsetof(LineStyle, rgba8) + 4, "draw() stores colour and tag as one word");
 
 namespace {
-
-constexpr std::size_t kNoRelayout = std::numeric_limits<std::size_t>::max();
 
 /// True for shapes whose lines depend on the eye (silhouettes, constant-size crosses).
 bool viewDependent(collision::ShapeType type) {
@@ -200,16 +199,15 @@ void ColliderShow::draw(std::uint32_t id, LineSink& out) const {
   for (const Leaf& leaf : e.leaves) appendShape(out, leaf.shape, e.world * leaf.local, style);
 }
 
-void ColliderShow::stage(std::size_t segment, std::span<const LineVertex> lines) {
-  LineRange& r = ranges_[segment];
+void ColliderShow::stage(Chunk& chunk, std::size_t segment, std::span<const LineVertex> lines) {
+  const LineRange& r = ranges_[segment];
   if (lines.size() == r.count) {
     if (!lines.empty()) std::memcpy(vertices_.data() + r.first, lines.data(), lines.size_bytes());
-    changed_ = changed_.unite(r);
+    chunk.changed = chunk.changed.unite(r);
     return;
   }
-  pendingList_.push_back({segment, pending_.size(), lines.size()});
-  pending_.insert(pending_.end(), lines.begin(), lines.end());
-  relayoutFrom_ = std::min(relayoutFrom_, segment);
+  chunk.pending.push_back({segment, chunk.lines.size(), lines.size()});
+  chunk.lines.insert(chunk.lines.end(), lines.begin(), lines.end());
 }
 
 void ColliderShow::relayout(std::size_t from) {
@@ -220,10 +218,10 @@ void ColliderShow::relayout(std::size_t from) {
     LineRange& r = ranges_[s];
     const LineVertex* src = vertices_.data() + r.first;
     std::size_t count = r.count;
-    if (next < pendingList_.size() && pendingList_[next].segment == s) {
-      src = pending_.data() + pendingList_[next].first;
-      count = pendingList_[next].count;
-      ++next;
+    if (next < pendingList_.size() && pendingList_[next].second->segment == s) {
+      const auto [chunk, pending] = pendingList_[next++];
+      src = chunks_[chunk].lines.data() + pending->first;
+      count = pending->count;
     }
     r = {static_cast<std::uint32_t>(start + scratch_.size()), static_cast<std::uint32_t>(count)};
     scratch_.insert(scratch_.end(), src, src + count);
@@ -236,33 +234,65 @@ void ColliderShow::relayout(std::size_t from) {
   changed_ = {lo, static_cast<std::uint32_t>(vertices_.size() - lo)};
 }
 
+void ColliderShow::setThreads(int threads) {
+  if (threads < 0)
+    throw fw::Error("ColliderShow::setThreads: expected 0 (every core) or more, got " + std::to_string(threads));
+  threads_ = threads;
+}
+
+void ColliderShow::takeDirty() {
+  order_.clear();
+  // Many dirty colliders are found by a walk in id order, a few are sorted.
+  if (dirty_.size() * 8 > entries_.size()) {
+    for (std::uint32_t id = 0; id < entries_.size(); ++id) {
+      if (entries_[id].dirty) order_.push_back(id);
+    }
+  } else {
+    order_ = dirty_;
+    std::sort(order_.begin(), order_.end());
+  }
+  for (const std::uint32_t id : order_) entries_[id].dirty = false;
+  dirty_.clear();
+}
+
+void ColliderShow::redrawDirty(std::size_t chunkCount) {
+  // Each chunk draws a contiguous run of order_ and writes only its own segments' ranges in place,
+  // so that chunks run at the same time and gather in segment order: the buffer is the same for
+  // every chunk count.
+  forEachTask(chunkCount, chunkCount > 1 ? threads_ : 1, [&](std::size_t c) {
+    Chunk& chunk = chunks_[c];
+    const std::size_t lo = order_.size() * c / chunkCount, hi = order_.size() * (c + 1) / chunkCount;
+    for (std::size_t k = lo; k < hi; ++k) {
+      LineSink sink(chunk.drawn, 0);
+      draw(order_[k], sink);
+      stage(chunk, static_cast<std::size_t>(order_[k]) + 1, sink.written());
+    }
+  });
+  for (std::size_t c = 0; c < chunkCount; ++c) {
+    changed_ = changed_.unite(chunks_[c].changed);
+    for (const Pending& p : chunks_[c].pending) pendingList_.emplace_back(c, &p);
+  }
+}
+
 LineRange ColliderShow::update() {
+  // Note: a chunk of fewer colliders than this costs more in task switching than it saves.
+  constexpr std::size_t kCollidersPerChunk = 256, kMaxChunks = 64;
   if (viewChanged_) markAll(true);
   viewChanged_ = false;
   changed_ = {};
-  pending_.clear();
   pendingList_.clear();
-  relayoutFrom_ = kNoRelayout;
-  if (treeDirty_) stage(0, treeLines_);
-  treeDirty_ = false;
-  // Segments in order (the relayout reads pendingList_ in order): many dirty colliders are
-  // walked in id order, a few are sorted.
-  const auto redraw = [&](std::uint32_t id) {
-    entries_[id].dirty = false;
-    LineSink sink(drawn_, 0);
-    draw(id, sink);
-    stage(static_cast<std::size_t>(id) + 1, sink.written());
-  };
-  if (dirty_.size() * 8 > entries_.size()) {
-    for (std::uint32_t id = 0; id < entries_.size(); ++id) {
-      if (entries_[id].dirty) redraw(id);
-    }
-  } else {
-    std::sort(dirty_.begin(), dirty_.end());
-    for (const std::uint32_t id : dirty_) redraw(id);
+  takeDirty();
+  const std::size_t chunkCount = std::clamp<std::size_t>(order_.size() / kCollidersPerChunk, 1, kMaxChunks);
+  if (chunks_.size() < chunkCount) chunks_.resize(chunkCount);
+  for (std::size_t c = 0; c < chunkCount; ++c) {
+    chunks_[c].lines.clear();
+    chunks_[c].pending.clear();
+    chunks_[c].changed = {};
   }
-  dirty_.clear();
-  if (relayoutFrom_ != kNoRelayout) relayout(relayoutFrom_);
+  if (treeDirty_) stage(chunks_[0], 0, treeLines_);  // segment 0 first: the order holds
+  treeDirty_ = false;
+  redrawDirty(chunkCount);
+  if (!pendingList_.empty()) relayout(pendingList_.front().second->segment);
   return changed_;
 }
 

@@ -5,6 +5,7 @@
 
 #include "build_item.hpp"
 #include "fw/base/error.hpp"
+#include "fw/base/tasks.hpp"
 #include "leaf.hpp"
 #include "node_walk.hpp"
 #include "sah_builder.hpp"
@@ -14,12 +15,6 @@
 #include <limits>
 #include <string>
 #include <utility>
-
-#if FW_HAVE_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-#endif
 
 namespace fw::collision {
 namespace {
@@ -47,35 +42,9 @@ void assignCollider(Collider& to, const Collider& from) {
   }
 }
 
-/// Runs body(i) for i in [0, count): on TBB with up to `threads` threads (0: its default) when
-/// available and threads != 1, else in order on the caller.
-template <class Body>
-void forEachTask(std::size_t count, int threads, Body&& body) {
-#if FW_HAVE_TBB
-  if (threads != 1 && count > 1) {
-    tbb::task_arena arena(threads <= 0 ? tbb::task_arena::automatic : threads);
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
-      });
-    });
-    return;
-  }
-#else
-  (void)threads;
-#endif
-  for (std::size_t i = 0; i < count; ++i) body(i);
-}
-
 }  // namespace
 
-bool parallelBuildAvailable() {
-#if FW_HAVE_TBB
-  return true;
-#else
-  return false;
-#endif
-}
+bool parallelBuildAvailable() { return parallelTasksAvailable(); }
 
 BroadPhase::BroadPhase() = default;
 BroadPhase::BroadPhase(BroadPhase&&) noexcept = default;

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace fw::debug {
@@ -58,6 +59,9 @@ class ColliderShow {
   void setSegments(int segments);
   /// Half arm of a point's cross, in pixels.
   void setPointPixels(double pixels);
+  /// Threads update() may draw on when many colliders changed (0: every core, the default; 1: the
+  /// caller only). The buffer is the same whatever the count (fw::Error when negative).
+  void setThreads(int threads);
   /// Replaces the palette (everything is redrawn, the tree too).
   void setPalette(const Palette& palette);
   /// Draws the boxes of a tree (BroadPhase::nodes(), or fromHierarchy's for a bvh collider) whose
@@ -107,9 +111,16 @@ class ColliderShow {
     bool visible = true;
     bool dirty = false;  // listed in dirty_
   };
-  /// Lines for one segment whose vertex count changed, kept in pending_ until the relayout.
+  /// Lines for one segment whose vertex count changed, kept in a chunk's `lines` until the relayout.
   struct Pending {
     std::size_t segment = 0, first = 0, count = 0;
+  };
+  /// What one task of update() drew: a run of dirty ids, in id order.
+  struct Chunk {
+    std::vector<LineVertex> drawn;  // one collider's lines (a LineSink's room: never cut)
+    std::vector<LineVertex> lines;  // the lines of its segments whose count changed
+    std::vector<Pending> pending;   // those segments, in order, into `lines`
+    LineRange changed;              // what it rewrote in place
   };
 
   /// The entry of `id`, made (with its segment) when absent.
@@ -123,8 +134,13 @@ class ColliderShow {
   /// Collider `id`'s lines as they should be now, appended to `out`.
   void draw(std::uint32_t id, LineSink& out) const;
   /// Puts `lines` in place of segment `segment`'s: in place when the count is the same, else kept
-  /// for the relayout.
-  void stage(std::size_t segment, std::span<const LineVertex> lines);
+  /// in `chunk` for the relayout. Chunks of distinct segments may stage at the same time.
+  void stage(Chunk& chunk, std::size_t segment, std::span<const LineVertex> lines);
+  /// The dirty ids in id order (order_), their flags cleared.
+  void takeDirty();
+  /// Draws and stages order_ in chunks (in parallel when there are many), then gathers the chunks'
+  /// changed ranges and pending segments in segment order.
+  void redrawDirty(std::size_t chunkCount);
   /// Rebuilds the buffer from segment `from` on, with the pending lines.
   void relayout(std::size_t from);
 
@@ -140,10 +156,11 @@ class ColliderShow {
   DepthRange treeDepths_;
   std::vector<std::uint32_t> treeVisited_;
   std::vector<LineVertex> treeLines_;
-  std::vector<LineVertex> vertices_, scratch_, pending_;
-  std::vector<LineVertex> drawn_;  // one collider's lines (a LineSink's room: never cut)
-  std::vector<Pending> pendingList_;
-  std::size_t relayoutFrom_ = 0;
+  std::vector<LineVertex> vertices_, scratch_;
+  std::vector<std::uint32_t> order_;                                 // the dirty ids of this update, in id order
+  std::vector<Chunk> chunks_;                                        // chunk 0 also stages the tree
+  std::vector<std::pair<std::size_t, const Pending*>> pendingList_;  // (chunk, segment) in segment order
+  int threads_ = 0;
   LineRange changed_;
 };
 
