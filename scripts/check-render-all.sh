@@ -52,8 +52,8 @@ for scene in "${scenes[@]}"; do
       status=0
       out=$("$testbed" check-render "$scene" --mode "$mode" --view "$view" "${args[@]}" 2>&1) || status=$?
       # The device line once; then one result line per check (and any error).
-      [[ $total -eq 1 ]] && grep '^device: ' <<<"$out" || true
-      grep -v '^device: \|^wrote ' <<<"$out" || true
+      [[ $total -eq 1 ]] && grep '^device: \|^tolerance: ' <<<"$out" || true
+      grep -v '^device: \|^tolerance: \|^wrote ' <<<"$out" || true
       [[ $status -eq 0 ]] || failed=$((failed + 1))
       if [[ $status -eq 2 ]]; then bad=$((bad + 1)); fi
     done

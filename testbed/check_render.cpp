@@ -1,10 +1,10 @@
 // `testbed check-render SCENE.json [--mode MODE] [--view VIEW] [--width W --height H] [--keep DIR]
-// [--device NAME]`: renders the frame on the Vulkan device and with the CPU shading reference, then
-// compares them pixel by pixel (oracle/cpu_shading/compare.hpp: pixels compared, coverage
-// mismatches, share within 2 steps, largest difference, PSNR; the tolerance of docs/rendering.md, or a tighter one
-// with --steps / --min-within / --max-mismatch). On failure, and always with --keep, writes
-// <stem>-result.png, -reference.png and -diff.png (a heat-map). Exit 0 within tolerance, 1 over it,
-// 2 on bad input.
+// [--device NAME] [--result PNG]`: renders the frame on the Vulkan device (or reads --result) and
+// with the CPU shading reference, then compares them pixel by pixel (oracle/cpu_shading/compare.hpp:
+// pixels compared, coverage mismatches, share within 2 steps, largest difference, PSNR; the tolerance
+// of docs/rendering.md, printed on its own line, or a tighter one with --steps / --min-within /
+// --max-mismatch). On failure, and always with --keep, writes <stem>-result.png, -reference.png and
+// -diff.png (a heat-map). Exit 0 within tolerance, 1 over it, 2 on bad input.
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -15,6 +15,7 @@
 #include "fw/render/debug_view.hpp"
 #include "fw/render/offscreen.hpp"
 #include "fw/render/renderer.hpp"
+#include "fw/scene/image_file.hpp"
 #include "fw/scene/scene.hpp"
 #include "options.hpp"
 #include "oracle/cpu_shading/compare.hpp"
@@ -28,10 +29,33 @@ namespace ref = oracle::cpu_shading;
 struct CheckRenderArgs {
   testbed::FrameArgs frame;
   std::optional<std::string> keep;
+  std::optional<std::string> result;  // --result: an image to check instead of the GPU's frame
   testbed::DeviceArgs device;
   int steps = 2;
   double minWithin = 99.5, maxMismatch = 0.2;  // percent
 };
+
+// The image to check: the frame rendered on the device, or the --result file (which must have the
+// frame's size); `device` receives the device's name ("--result FILE" for a file).
+fw::scene::Image8 resultImage(const CheckRenderArgs& args, const fw::scene::Scene& scene,
+                              const testbed::FrameSettings& settings, std::string& device) {
+  if (args.result) {
+    fw::scene::DecodedImage file = fw::scene::decodeImage(*args.result);
+    if (!file.failure.empty()) throw fw::Error("--result: cannot read '" + *args.result + "': " + file.failure);
+    if (file.width != settings.width || file.height != settings.height) {
+      throw fw::Error("--result: '" + *args.result + "' is " + std::to_string(file.width) + "x" +
+                      std::to_string(file.height) + ", the frame " + std::to_string(settings.width) + "x" +
+                      std::to_string(settings.height) + " (expected the same size; set --width/--height)");
+    }
+    device = "--result " + *args.result;
+    return fw::scene::Image8{file.width, file.height, std::move(file.rgba)};
+  }
+  fw::render::RenderedImage gpu =
+      fw::render::renderOffscreen(scene, settings.width, settings.height, fw::render::parseDebugView(settings.view),
+                                  args.device.device, args.device.validation, settings.mode);
+  device = gpu.device;
+  return fw::scene::Image8{gpu.width, gpu.height, std::move(gpu.rgba)};
+}
 
 int runCheckRender(const CheckRenderArgs& args) {
   const std::filesystem::path file = args.frame.scene;
@@ -48,17 +72,14 @@ int runCheckRender(const CheckRenderArgs& args) {
   options.lighting = view == ref::View::Composite;
   const ref::Tolerance tolerance{args.steps, args.minWithin / 100.0, args.maxMismatch / 100.0};
 
-  fw::render::RenderedImage gpu =
-      fw::render::renderOffscreen(scene, options.width, options.height, fw::render::parseDebugView(viewName),
-                                  args.device.device, args.device.validation, mode);
+  std::string device;
+  const fw::scene::Image8 result = resultImage(args, scene, settings, device);
   const ref::ReferenceImage frame = ref::renderReference(scene, options);
   const fw::scene::Image8 reference = ref::viewImage(frame, view);
-  // Where a G-buffer byte may round either way (reference.hpp, step 10), either image is right.
-  const fw::scene::Image8 alternative = ref::viewImage(frame, view, true);
-  const fw::scene::Image8 result{gpu.width, gpu.height, std::move(gpu.rgba)};
-  const ref::Comparison comparison = ref::compareImages(
-      result, reference, frame.coverage, ref::clearColor8(scene.render.clearColor), tolerance, &alternative);
-  std::printf("device: %s\n", gpu.device.c_str());
+  const ref::Comparison comparison =
+      ref::compareImages(result, reference, frame.coverage, ref::clearColor8(scene.render.clearColor), tolerance);
+  std::printf("device: %s\n", device.c_str());
+  std::printf("tolerance: %s\n", tolerance.describe().c_str());
   std::printf("%s %s %s %ux%u: %s\n", file.filename().string().c_str(), mode.c_str(), viewName.c_str(), options.width,
               options.height, comparison.summary().c_str());
   if (!comparison.passes() || args.keep) {
@@ -77,10 +98,11 @@ const testbed::CommandText kHelp{
     "SCENE.json [options]",
     R"(Renders SCENE.json on the Vulkan device (lavapipe by default) and with the CPU shading reference,
 then compares them: per pixel the largest channel difference in 8-bit steps. Passes when at
-least 99.5% of covered pixels are within 2 steps and coverage mismatches (background in one
-image only) are at most 0.2% of covered pixels. Where a deferred mode's 8-bit G-buffer albedo
-or specular value lies within 0.02 steps of a rounding boundary, the GPU may store either
-neighbour, and a channel matching the reference lit from either counts. On failure, or always
+most max(0.5% of covered pixels, 1 pixel) are beyond 2 steps and coverage mismatches
+(background in one image only) are at most max(0.2% of covered pixels, 1 pixel); prints that
+tolerance on a line "tolerance: ...". With --result PNG it checks that image (of the frame's
+size, e.g. another program's) instead of rendering. A deferred mode is compared with the
+reference lit from the G-buffer's stored values (docs/rendering.md, "G-buffer"). On failure, or always
 with --keep, writes the result, the reference and a difference heat-map as PNGs. Exit 0 within
 tolerance, 1 over it.)"};
 
@@ -93,17 +115,21 @@ void testbed::addCheckRenderCommand(CLI::App& program, int& exitStatus) {
                   "always write the three PNGs into DIR (default: only on failure, into ./check-render)")
       ->type_name("DIR");
   addDeviceOptions(*cmd, args->device, "fails the command");
+  cmd->add_option("--result", args->result,
+                  "check this image (a PNG of the frame's size) instead of rendering the frame on the device")
+      ->type_name("PNG");
   addStrictOption(*cmd, args->frame.strict);
   cmd->add_option("--steps", args->steps,
                   "a tighter tolerance: a covered pixel is within when its difference is <= N steps (default 2)")
       ->type_name("N")
       ->check(CLI::Range(0, 2));
-  cmd->add_option("--min-within", args->minWithin,
-                  "a tighter tolerance: required percentage of covered pixels within (default 99.5)")
+  cmd->add_option(
+         "--min-within", args->minWithin,
+         "a tighter tolerance: required percentage of covered pixels within (default 99.5; 100 allows none beyond)")
       ->type_name("PERCENT")
       ->check(CLI::Range(99.5, 100.0));
   cmd->add_option("--max-mismatch", args->maxMismatch,
-                  "a tighter tolerance: allowed percentage of coverage mismatches (default 0.2)")
+                  "a tighter tolerance: allowed percentage of coverage mismatches (default 0.2; 0 allows none)")
       ->type_name("PERCENT")
       ->check(CLI::Range(0.0, 0.2));
 }

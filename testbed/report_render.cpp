@@ -127,11 +127,9 @@ Card checkOne(const CheckInput& in, References& references) {
   const ref::ReferenceImage& frame = references.forMode(in.mode);
   const ref::View view = ref::parseView(in.view);
   fw::scene::Image8 reference = ref::viewImage(frame, view);
-  // Where a G-buffer byte may round either way (reference.hpp, step 10), either image is right.
-  fw::scene::Image8 alternative = ref::viewImage(frame, view, true);
   fw::scene::Image8 result{gpu.width, gpu.height, std::move(gpu.rgba)};
   const glm::u8vec3 clear = ref::clearColor8(in.scene->render.clearColor);
-  const ref::Comparison comparison = ref::compareImages(result, reference, frame.coverage, clear, {}, &alternative);
+  const ref::Comparison comparison = ref::compareImages(result, reference, frame.coverage, clear);
 
   Card card;
   card.id = "render/" + in.key + "/" + in.mode + "/" + in.view;
@@ -157,7 +155,6 @@ Card checkOne(const CheckInput& in, References& references) {
     images.reference = downscale(reference, 2);
     images.heat = downscale(images.heat, 2);
   } else {
-    if (alternative.rgba != reference.rgba) images.alternative = std::move(alternative);
     images.coverage = coverageMask(frame);
     images.result = std::move(result);
     images.reference = std::move(reference);

@@ -24,9 +24,9 @@ layout(location = 2) out vec4 outAlbedo;
 
 void main() {
   vec3 albedo = texture(albedoTexture, inUv).rgb * instance.colorSpecular.rgb;
-  // Rounded here (roundToHalf, ties to even) so that the half-float store is exact on every device.
-  outPosition = vec4(roundToHalf(inWorldPosition), 1.0);  // w = 1 marks a covered pixel (cleared to 0)
-  outNormal = vec4(roundToHalf(normalize(inWorldNormal)), roundToHalf(instance.shininess));
-  // Rounded to k / 255 here (the UNORM8 rule round(255 v)), so the store is exact on every device.
-  outAlbedo = roundEven(clamp(vec4(albedo, instance.colorSpecular.a), 0.0, 1.0) * 255.0) / 255.0;
+  // Position and normal go out as the floats forward.frag lights (RGBA32F stores them exactly).
+  outPosition = vec4(inWorldPosition, 1.0);  // w = 1 marks a covered pixel (cleared to 0)
+  outNormal = vec4(normalize(inWorldNormal), instance.shininess);
+  // Rounded here (roundToHalf, ties to even) so that the RGBA16F store is exact on every device.
+  outAlbedo = roundToHalf(clamp(vec4(albedo, instance.colorSpecular.a), 0.0, 1.0));
 }

@@ -12,11 +12,11 @@
 //   specular           the stored specular intensity (albedo alpha), grey
 // Data views (all but composite and albedo) are written linear, round(255 * clamp(v, 0, 1)).
 //
-// G-buffer layout (docs/rendering.md, "G-buffer"):
-//   position RGBA16F  xyz = world position,   w = 1 where a triangle wrote the pixel, 0 = background
-//   normal   RGBA16F  xyz = unit world normal, w = shininess (the Blinn-Phong exponent; half floats hold
-//                     every integer up to 2048 exactly)
-//   albedo   RGBA8    rgb = linear albedo (texture * instance colour), a = specular intensity
+// G-buffer layout (docs/rendering.md, "G-buffer"; 40 bytes per pixel and the depth's 4):
+//   position RGBA32F  xyz = world position,   w = 1 where a triangle wrote the pixel, 0 = background
+//   normal   RGBA32F  xyz = unit world normal, w = shininess (the Blinn-Phong exponent)
+//   albedo   RGBA16F  rgb = linear albedo (texture * instance colour), a = specular intensity, both
+//                     rounded to half by roundToHalf (half floats keep dark colours' precision)
 //   depth    D32      the fragment depth (only the G-buffer pass and the overlay test against it)
 #ifndef TESTBED_DEFERRED_INTERFACE_GLSL
 #define TESTBED_DEFERRED_INTERFACE_GLSL
@@ -57,6 +57,8 @@ float roundToHalf(float x) {
 }
 
 vec3 roundToHalf(vec3 v) { return vec3(roundToHalf(v.x), roundToHalf(v.y), roundToHalf(v.z)); }
+
+vec4 roundToHalf(vec4 v) { return vec4(roundToHalf(v.xyz), roundToHalf(v.w)); }
 
 /// One G-buffer texel, as the lighting passes read it.
 struct GSample {

@@ -54,8 +54,7 @@ std::string keepImages(const fw::scene::Image8& result, const fw::scene::Image8&
 
 ::testing::AssertionResult matchesFrame(const fw::scene::Image8& result, const cs::ReferenceImage& frame, cs::View view,
                                         glm::u8vec3 clear, const cs::Tolerance& tolerance, const std::string& label) {
-  const fw::scene::Image8 alternative = cs::viewImage(frame, view, true);
-  return imagesMatch(result, cs::viewImage(frame, view), frame.coverage, clear, tolerance, label, &alternative);
+  return imagesMatch(result, cs::viewImage(frame, view), frame.coverage, clear, tolerance, label);
 }
 
 ::testing::AssertionResult imagesEqual(const fw::scene::Image8& result, const fw::scene::Image8& expected,

@@ -41,8 +41,7 @@ namespace test_images {
                                                      const fw::scene::Image8* alternative = nullptr);
 
 /// `result` (a GPU image of `view`) against `frame`'s image of it, with imagesMatch: coverage from
-/// the frame, and its alternative image accepted too, where a G-buffer byte may round either way
-/// (cpu_shading step 10). Every GPU-against-reference check goes through here.
+/// the frame. Every GPU-against-reference check goes through here.
 [[nodiscard]] ::testing::AssertionResult matchesFrame(const fw::scene::Image8& result,
                                                       const oracle::cpu_shading::ReferenceImage& frame,
                                                       oracle::cpu_shading::View view, glm::u8vec3 clear,

@@ -143,9 +143,9 @@ TEST_F(Gpu, GBufferPipelineWithThreeColourTargetsCreatesCleanly) {
   gpu::RenderPass pass(*context, gpu::presetDesc(*context, gpu::RenderPassPreset::GBuffer, VK_FORMAT_UNDEFINED));
   ASSERT_EQ(pass.colorAttachmentCount(), 3u);
   pass.prepare(target);
-  EXPECT_EQ(pass.attachment(0).format(), VK_FORMAT_R16G16B16A16_SFLOAT);
-  EXPECT_EQ(pass.attachment(1).format(), VK_FORMAT_R16G16B16A16_SFLOAT);
-  EXPECT_EQ(pass.attachment(2).format(), VK_FORMAT_R8G8B8A8_UNORM);
+  EXPECT_EQ(pass.attachment(0).format(), VK_FORMAT_R32G32B32A32_SFLOAT);  // docs/rendering.md, "G-buffer"
+  EXPECT_EQ(pass.attachment(1).format(), VK_FORMAT_R32G32B32A32_SFLOAT);
+  EXPECT_EQ(pass.attachment(2).format(), VK_FORMAT_R16G16B16A16_SFLOAT);
   EXPECT_EQ(pass.attachment(3).format(), context->depthFormat());
 
   gpu::DescriptorSetLayout frame(*context, {{0, gpu::DescriptorKind::UniformBuffer,

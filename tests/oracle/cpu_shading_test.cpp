@@ -220,75 +220,26 @@ TEST(GBuffer, AttachmentsHoldTheNearestValueOfTheirFormat) {
     }
     ++covered;
     for (int k = 0; k < 3; ++k) {
+      // RGBA32F: the float nearest the exact value, within half a float step (2^-24 relative).
       const double exact = frame.worldPosition[p][k], stored = frame.gbuffer.position[p][k];
-      EXPECT_EQ(cs::roundToHalf(stored), stored);
-      // Within half a step of a half float: 2^(e - 11) for |x| in [2^e, 2^(e+1)).
-      const double halfStep = std::ldexp(1.0, std::max(int(std::floor(std::log2(std::abs(exact) + 1e-300))), -14) - 11);
-      EXPECT_LE(std::abs(stored - exact), halfStep * (1 + 1e-12));
-      EXPECT_EQ(frame.gbuffer.normal[p][k], float(cs::roundToHalf(frame.normal[p][k])));
-      EXPECT_EQ(int(frame.gbuffer.albedo[p][k]), int(std::lround(std::clamp(frame.albedo[p][k], 0.0, 1.0) * 255.0)));
+      EXPECT_LE(std::abs(stored - exact), std::ldexp(std::abs(exact), -24) * (1 + 1e-12));
+      EXPECT_LE(std::abs(double(frame.gbuffer.normal[p][k]) - frame.normal[p][k]),
+                std::ldexp(std::abs(frame.normal[p][k]), -24) * (1 + 1e-12));
+      // RGBA16F albedo: a half value, the nearest to the clamped exact one, within half a half step.
+      const double albedo = std::clamp(frame.albedo[p][k], 0.0, 1.0), half = frame.gbuffer.albedo[p][k];
+      EXPECT_EQ(cs::roundToHalf(half), half);
+      const double halfStep = std::ldexp(1.0, std::max(int(std::floor(std::log2(albedo + 1e-300))), -14) - 11);
+      EXPECT_LE(std::abs(half - albedo), halfStep * (1 + 1e-12));
     }
     EXPECT_EQ(frame.gbuffer.position[p].w, 1.0f);
-    EXPECT_EQ(int(frame.gbuffer.albedo[p][3]), int(std::lround(frame.specular[p] * 255.0)));
+    EXPECT_EQ(frame.gbuffer.albedo[p][3], float(cs::roundToHalf(frame.specular[p])));
     EXPECT_EQ(frame.gbuffer.normal[p].w, float(frame.shininess[p]));
   }
   EXPECT_GT(covered, frame.coverage.size() / 4);
 }
 
-// The other byte a GPU may store: only within kUnormAmbiguity (0.02 steps) of a half step.
-TEST(GBuffer, AlternativeUnormByteOnlyNearAHalfStep) {
-  EXPECT_EQ(cs::alternativeUnorm8(9.498 / 255.0), 10);  // rounds to 9; 10 is as good
-  EXPECT_EQ(cs::alternativeUnorm8(9.502 / 255.0), 9);   // rounds to 10
-  EXPECT_EQ(cs::alternativeUnorm8(9.47 / 255.0), 9);    // 0.03 from the half step: no alternative
-  EXPECT_EQ(cs::alternativeUnorm8(9.3 / 255.0), 9);
-  EXPECT_EQ(cs::alternativeUnorm8(9.0 / 255.0), 9);
-  EXPECT_EQ(cs::alternativeUnorm8(254.5 / 255.0), 254);  // unorm8 gives 255
-  EXPECT_EQ(cs::alternativeUnorm8(0.5 / 255.0), 0);      // unorm8 gives 1
-  EXPECT_EQ(cs::alternativeUnorm8(0.0), 0);
-  EXPECT_EQ(cs::alternativeUnorm8(1.0), 255);
-  EXPECT_EQ(cs::alternativeUnorm8(-1.0), 0);
-  EXPECT_EQ(cs::alternativeUnorm8(2.0), 255);
-}
-
-// Per covered pixel and byte, the alternative differs from the stored byte exactly where the exact
-// value lies within kUnormAmbiguity of a half step, and then by one; the alternative composite
-// differs from the composite only at such pixels, and the alternative image only there.
-TEST(GBuffer, AlternativeBytesAndColoursOnlyWhereAByteIsAmbiguous) {
-  const fw::scene::Scene s = test_scenes::colouredLightsScene();
-  const cs::ReferenceImage frame = cs::renderReference(s, {.width = 96, .height = 64, .fromGBuffer = true});
-  ASSERT_EQ(frame.linearAlternative.size(), frame.linear.size());
-  const fw::scene::Image8 base = cs::viewImage(frame, cs::View::Albedo),
-                          other = cs::viewImage(frame, cs::View::Albedo, true);
-  std::size_t ambiguous = 0;
-  for (std::size_t p = 0; p < frame.coverage.size(); ++p) {
-    const auto& stored = frame.gbuffer.albedo[p];
-    const auto& alt = frame.gbuffer.albedoAlternative[p];
-    bool any = false;
-    for (int k = 0; k < 4 && frame.coverage[p]; ++k) {
-      const double exact = std::clamp(k < 3 ? frame.albedo[p][k] : frame.specular[p], 0.0, 1.0) * 255.0;
-      const bool nearHalf =
-          exact > 0.0 && exact < 255.0 && std::abs(exact - std::floor(exact) - 0.5) < cs::kUnormAmbiguity;
-      EXPECT_EQ(alt[k] != stored[k], nearHalf) << "pixel " << p << " byte " << k << " exact " << exact;
-      if (alt[k] != stored[k]) {
-        EXPECT_EQ(std::abs(int(alt[k]) - int(stored[k])), 1);
-      }
-      any = any || alt[k] != stored[k];
-    }
-    ambiguous += any;
-    if (!any) {
-      EXPECT_EQ(frame.linearAlternative[p], frame.linear[p]);
-      for (int k = 0; k < 3; ++k) EXPECT_EQ(base.rgba[4 * p + k], other.rgba[4 * p + k]);
-    }
-  }
-  // A forward frame has no alternative composite, and its alternative image is its image.
-  const cs::ReferenceImage forward = cs::renderReference(s, {.width = 96, .height = 64});
-  EXPECT_TRUE(forward.linearAlternative.empty());
-  EXPECT_EQ(cs::viewImage(forward, cs::View::Composite, true).rgba, cs::viewImage(forward, cs::View::Composite).rgba);
-  std::printf("ambiguous pixels: %zu of %zu\n", ambiguous, frame.coverage.size());
-}
-
 // Deferred shading lights the G-buffer's rounded values: its views are the stored values (the
-// albedo view is the stored byte, encoded), and its composite stays within the image tolerance
+// albedo view is the stored half, encoded), and its composite stays within the image tolerance
 // (docs/rendering.md) of the exact (forward) one, so one GPU image can be held to either.
 TEST(GBuffer, ShadingFromTheGBufferMatchesExactShadingWithinTolerance) {
   const fw::scene::Scene s = test_scenes::colouredLightsScene();
@@ -298,7 +249,7 @@ TEST(GBuffer, ShadingFromTheGBufferMatchesExactShadingWithinTolerance) {
   for (std::size_t p = 0; p < deferred.coverage.size(); ++p) {
     if (!deferred.coverage[p]) continue;
     for (int k = 0; k < 3; ++k) {
-      const double stored = deferred.gbuffer.albedo[p][k] / 255.0;
+      const double stored = deferred.gbuffer.albedo[p][k];
       ASSERT_EQ(int(albedo.rgba[4 * p + k]), int(std::lround(cs::srgbEncode(stored) * 255.0))) << "pixel " << p;
     }
   }

@@ -1,17 +1,15 @@
 // The deferred renderer's G-buffer against the CPU reference's (oracle/cpu_shading), attachment by
-// attachment, read back and compared as the stored values: position and normal (RGBA16F) within one
-// half-float step of the reference's rounded value (the GPU interpolates in float, so a value
-// within float error of a rounding tie may round to the other neighbour), albedo (RGBA8) within
-// one step (colour textures are decoded exactly at load into R16G16B16A16_UNORM, so only a few
-// texels whose filtered value lies within float error of a byte's rounding tie differ; with
-// lavapipe's own R8G8B8A8_SRGB decode about 30% did), depth (D32) within float error, the same
-// pixels covered. The G-buffer shader rounds position and normal to half itself (roundToHalf in
-// deferred_interface.glsl; lavapipe's own conversion truncates), so nearly all are bit-exact.
-// Validation layer on.
+// attachment, read back and compared as the stored values (docs/rendering.md, "G-buffer"): position
+// and normal (RGBA32F) within float interpolation error of the reference's (1e-5 relative to the
+// scene's scale, where a half float was 5e-4), albedo and specular (RGBA16F, rounded to half by the
+// shader's roundToHalf) within one half step plus a 16-bit texel's rounding (colour textures are
+// decoded at load into R16G16B16A16_UNORM, the reference decodes exactly), shininess exact, depth
+// (D32) within float error, the same pixels covered. Validation layer on.
 #include <gtest/gtest.h>
 
 #include <glm/gtc/packing.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -24,6 +22,7 @@
 #include "fw/render/deferred_renderer.hpp"
 #include "fw/render/gpu_scene.hpp"
 #include "fw/scene/scene.hpp"
+#include "gbuffer_texels.hpp"
 #include "oracle/cpu_shading/reference.hpp"
 #include "vulkan_fixture.hpp"
 
@@ -32,29 +31,10 @@ namespace {
 namespace cs = oracle::cpu_shading;
 using namespace fw;
 
-// The spacing of half floats around `v` (one step of the format: 2^(e - 10), subnormals 2^-24).
-double halfStep(double v) {
-  const double a = std::abs(v);
-  if (a < std::ldexp(1.0, -14)) return std::ldexp(1.0, -24);
-  return std::ldexp(1.0, std::ilogb(a) - 10);
-}
-
 struct Readback {
-  std::vector<glm::vec4> position, normal;
-  std::vector<std::uint8_t> albedo;
+  std::vector<glm::vec4> position, normal, albedo;
   std::vector<float> depth;
 };
-
-std::vector<glm::vec4> halfTexels(const std::vector<std::byte>& bytes) {
-  std::vector<glm::vec4> out(bytes.size() / 8);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    std::uint16_t h[4];
-    std::memcpy(h, bytes.data() + 8 * i, 8);
-    out[i] = glm::vec4(glm::unpackHalf1x16(h[0]), glm::unpackHalf1x16(h[1]), glm::unpackHalf1x16(h[2]),
-                       glm::unpackHalf1x16(h[3]));
-  }
-  return out;
-}
 
 class DeferredGBufferFixture : public test_vulkan::ValidatedContextTest {
  protected:
@@ -66,14 +46,13 @@ class DeferredGBufferFixture : public test_vulkan::ValidatedContextTest {
     context->submitImmediate([&](VkCommandBuffer cmd) { renderer.record(cmd, 0, 0); });
     const gpu::RenderPass& g = renderer.gbufferPass();
     Readback r;
-    r.position = halfTexels(
+    using test_gbuffer::floatTexels, test_gbuffer::halfTexels;
+    r.position = floatTexels(
         g.attachment(render::DeferredRenderer::kPosition).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
     r.normal =
-        halfTexels(g.attachment(render::DeferredRenderer::kNormal).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
-    const auto albedo =
-        g.attachment(render::DeferredRenderer::kAlbedo).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    r.albedo.resize(albedo.size());
-    std::memcpy(r.albedo.data(), albedo.data(), albedo.size());
+        floatTexels(g.attachment(render::DeferredRenderer::kNormal).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+    r.albedo =
+        halfTexels(g.attachment(render::DeferredRenderer::kAlbedo).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
     const auto depth =
         g.attachment(render::DeferredRenderer::kDepth).download(VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
     r.depth.resize(depth.size() / 4);
@@ -92,7 +71,8 @@ TEST_P(DeferredGBuffer, EveryAttachmentMatchesTheReferenceWithinItsFormatsRoundi
       cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
   const cs::GBuffer& g = ref.gbuffer;
   ASSERT_EQ(gpu.position.size(), g.position.size());
-  std::size_t covered = 0, coverageMismatch = 0, offPixels = 0, exactPixels = 0;
+  const double scale = test_gbuffer::sceneScale(ref);
+  std::size_t covered = 0, coverageMismatch = 0, offPixels = 0;
   std::size_t positionOff = 0, normalOff = 0, albedoOff = 0, depthOff = 0;  // pixels per attachment
   for (std::size_t p = 0; p < g.position.size(); ++p) {
     const bool gpuCovered = gpu.position[p].w == 1.0f;
@@ -105,29 +85,21 @@ TEST_P(DeferredGBuffer, EveryAttachmentMatchesTheReferenceWithinItsFormatsRoundi
       continue;
     }
     ++covered;
-    bool pos = false, nrm = gpu.normal[p].w != g.normal[p].w, alb = false, exact = true;  // shininess is exact
-    for (int k = 0; k < 3; ++k) {
-      pos = pos || std::abs(double(gpu.position[p][k]) - g.position[p][k]) > halfStep(g.position[p][k]);
-      nrm = nrm || std::abs(double(gpu.normal[p][k]) - g.normal[p][k]) > halfStep(g.normal[p][k]);
-      exact = exact && gpu.position[p][k] == g.position[p][k] && gpu.normal[p][k] == g.normal[p][k];
-    }
-    for (int k = 0; k < 4; ++k) alb = alb || std::abs(int(gpu.albedo[4 * p + k]) - int(g.albedo[p][k])) > 1;
+    const bool pos = !test_gbuffer::positionMatches(gpu.position[p], g, p, scale);
+    const bool nrm = !test_gbuffer::normalMatches(gpu.normal[p], g, p);
+    const bool alb = !test_gbuffer::albedoMatches(gpu.albedo[p], g, p);
     const bool dep = std::abs(double(gpu.depth[p]) - g.depth[p]) > 1e-6;
     positionOff += pos, normalOff += nrm, albedoOff += alb, depthOff += dep;
     offPixels += pos || nrm || alb || dep;
-    exactPixels += exact;
   }
   ASSERT_GT(covered, std::size_t{w} * h / 10) << "set-up: the scene should cover the image";
   // Allowed: 0.2% of the covered pixels (docs/rendering.md's coverage share), where a pixel centre within
   // float error of an edge or a depth tie lets another triangle or surface win on one side.
   const std::string counts = "of " + std::to_string(covered) + " covered pixels: position off at " +
                              std::to_string(positionOff) + ", normal " + std::to_string(normalOff) + ", albedo " +
-                             std::to_string(albedoOff) + ", depth " + std::to_string(depthOff) +
-                             "; position and normal bit-exact at " + std::to_string(exactPixels);
+                             std::to_string(albedoOff) + ", depth " + std::to_string(depthOff);
   EXPECT_LE(coverageMismatch, covered / 500) << "coverage mismatches; " << counts;
   EXPECT_LE(offPixels, covered / 500) << counts;
-  EXPECT_GE(exactPixels, covered * 99 / 100)
-      << "the shader's round-to-nearest-even should make nearly all exact; " << counts;
   std::printf("%s\n", counts.c_str());
 }
 

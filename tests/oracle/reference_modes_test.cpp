@@ -40,6 +40,7 @@
 #include "fw/render/renderer.hpp"
 #include "fw/render/subpass_renderer.hpp"
 #include "fw/scene/scene.hpp"
+#include "gbuffer_texels.hpp"
 #include "image_check.hpp"
 #include "oracle/cpu_shading/reference.hpp"
 #include "test_scenes.hpp"
@@ -188,20 +189,9 @@ TEST(SceneBounds, AreTheWorldBoxOfEveryInstancesVertices) {
 // ---- deferred-subpass ----
 
 struct SubpassReadback {
-  std::vector<glm::vec4> position, normal;  // RGBA16F texels
-  std::vector<std::uint8_t> albedo;         // RGBA8 bytes
-  std::vector<float> depth;                 // D32
+  std::vector<glm::vec4> position, normal, albedo;  // RGBA32F, RGBA32F, RGBA16F texels
+  std::vector<float> depth;                         // D32
 };
-
-std::vector<glm::vec4> halfFloats(const std::vector<std::byte>& bytes) {
-  std::vector<glm::vec4> out(bytes.size() / 8);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    glm::uint64 packed = 0;
-    std::memcpy(&packed, bytes.data() + 8 * i, 8);
-    out[i] = glm::unpackHalf4x16(packed);
-  }
-  return out;
-}
 
 // One frame of `s` by the SubpassRenderer; its G-buffer attachments and depth read back in the
 // layouts the pass leaves them in (a wrong layout is a validation message).
@@ -214,11 +204,10 @@ SubpassReadback renderSubpass(const core::Context& context, const scene::Scene& 
   const gpu::RenderPass& pass = renderer.renderPass();
   using R = render::SubpassRenderer;
   SubpassReadback r;
-  r.position = halfFloats(pass.attachment(R::kPosition).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
-  r.normal = halfFloats(pass.attachment(R::kNormal).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
-  for (std::byte b : pass.attachment(R::kAlbedo).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)) {
-    r.albedo.push_back(static_cast<std::uint8_t>(b));
-  }
+  using test_gbuffer::floatTexels, test_gbuffer::halfTexels;
+  r.position = floatTexels(pass.attachment(R::kPosition).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+  r.normal = floatTexels(pass.attachment(R::kNormal).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+  r.albedo = halfTexels(pass.attachment(R::kAlbedo).download(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
   const std::vector<std::byte> depth = renderer.depth().download(VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
   r.depth.resize(depth.size() / 4);
   std::memcpy(r.depth.data(), depth.data(), depth.size());
@@ -227,12 +216,10 @@ SubpassReadback renderSubpass(const core::Context& context, const scene::Scene& 
 
 class SubpassGBuffer : public ModesFixture, public ::testing::WithParamInterface<std::string> {};
 
-// Subpass 0's attachments against the reference's G-buffer as stored. Albedo bytes are equal (colour
-// textures are decoded exactly; before that, 39% of many_lights' covered pixels had a byte one step
-// off); position and normal are bit-exact nearly everywhere (the shader rounds to half itself) and
-// within one half-float step elsewhere (a value within float error of a rounding tie); depth within
-// float error. Allowed exceptions: 0.2% of the covered pixels (docs/rendering.md's coverage share), where a
-// pixel centre within float error of an edge or a depth tie lets another surface win.
+// Subpass 0's attachments against the reference's G-buffer as stored, by the rule of
+// tests/common/gbuffer_texels.hpp (albedo within a half step, position and normal within float
+// interpolation error); depth within float error. Allowed exceptions: 0.2% of the covered pixels (docs/rendering.md's
+// coverage share), where a pixel centre within float error of an edge or a depth tie lets another surface win.
 TEST_P(SubpassGBuffer, AttachmentsAndDepthEqualTheReferencesStoredValues) {
   const scene::Scene s = scene::loadScene(scenePath(GetParam()));
   constexpr std::uint32_t w = 160, h = 120;
@@ -240,31 +227,22 @@ TEST_P(SubpassGBuffer, AttachmentsAndDepthEqualTheReferencesStoredValues) {
   const cs::ReferenceImage ref =
       cs::renderReference(s, {.width = w, .height = h, .fromGBuffer = true, .lighting = false});
   const cs::GBuffer& g = ref.gbuffer;
-  // One step of the half floats around v: 2^(e - 10), e = the exponent of |v| (at least -14).
-  auto halfStep = [](float v) {
-    return std::ldexp(1.0, std::max(std::ilogb(std::max(std::abs(v), 0x1p-14f)), -14) - 10);
-  };
-  std::size_t covered = 0, albedoOff = 0, otherOff = 0, inexact = 0;
+  const double scale = test_gbuffer::sceneScale(ref);
+  std::size_t covered = 0, albedoOff = 0, otherOff = 0;
   for (std::size_t p = 0; p < g.position.size(); ++p) {
     if (ref.coverage[p] == 0 && gpu.position[p].w == 0.0f) continue;
     ++covered;
-    albedoOff += std::memcmp(&gpu.albedo[4 * p], g.albedo[p].data(), 4) != 0;
-    bool off = std::abs(double(gpu.depth[p]) - g.depth[p]) > 1e-6 || gpu.position[p].w != g.position[p].w ||
-               gpu.normal[p].w != g.normal[p].w;
-    for (int k = 0; k < 3; ++k) {
-      off = off || std::abs(gpu.position[p][k] - g.position[p][k]) > halfStep(g.position[p][k]) ||
-            std::abs(gpu.normal[p][k] - g.normal[p][k]) > halfStep(g.normal[p][k]);
-    }
-    otherOff += off;
-    inexact += gpu.position[p] != g.position[p] || gpu.normal[p] != g.normal[p];
+    albedoOff += !test_gbuffer::albedoMatches(gpu.albedo[p], g, p);
+    otherOff += std::abs(double(gpu.depth[p]) - g.depth[p]) > 1e-6 ||
+                !test_gbuffer::positionMatches(gpu.position[p], g, p, scale) ||
+                !test_gbuffer::normalMatches(gpu.normal[p], g, p);
   }
   ASSERT_GT(covered, std::size_t{w} * h / 10) << "set-up: the scene should cover the image";
   const std::string counts = "of " + std::to_string(covered) + " covered pixels: albedo differs at " +
                              std::to_string(albedoOff) + ", position/normal/depth beyond rounding at " +
-                             std::to_string(otherOff) + ", position/normal not bit-exact at " + std::to_string(inexact);
+                             std::to_string(otherOff);
   EXPECT_LE(albedoOff, covered / 500) << counts;
   EXPECT_LE(otherOff, covered / 500) << counts;
-  EXPECT_LE(inexact, covered / 100) << counts;
   std::printf("%s\n", counts.c_str());
 }
 

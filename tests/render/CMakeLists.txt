@@ -46,3 +46,17 @@ if(TARGET testbed)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/no_display.cmake)
   set_tests_properties(RenderView.NoDisplayExitsTwoNamingXvfbRun PROPERTIES TIMEOUT 60 LABELS "render")
 endif()
+
+# Every deferred mode's composite against forward's (deferred_forward_test.cpp), on the device,
+# validation layer on; the CPU reference gives the coverage.
+if(TARGET fw_render AND TARGET oracle_cpu_shading AND TARGET test_image_check AND TARGET fw_cases)
+  add_executable(deferred_forward_tests deferred_forward_test.cpp)
+  target_include_directories(deferred_forward_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+  target_link_libraries(deferred_forward_tests PRIVATE oracle_cpu_shading test_image_check test_vulkan fw_render
+                                                       fw_scene fw_cases GTest::gtest_main testbed_warnings)
+  target_compile_definitions(deferred_forward_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(deferred_forward_tests testbed_shaders)
+  gtest_discover_tests(deferred_forward_tests
+    PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 TIMEOUT 300 LABELS "render;vulkan;oracle"
+    DISCOVERY_TIMEOUT 60)
+endif()

@@ -35,8 +35,10 @@ RenderPassDesc presetDesc(const core::Context& context, RenderPassPreset preset,
   const VkImageUsageFlags readable =
       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   if (preset == RenderPassPreset::GBuffer) {
-    const VkFormat formats[3] = {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R16G16B16A16_SFLOAT,
-                                 VK_FORMAT_R8G8B8A8_UNORM};
+    // position, normal (w = shininess), albedo (a = specular): 40 bytes per pixel, the smallest
+    // storage whose deferred image equals forward's within the image tolerance (docs/rendering.md, "G-buffer").
+    const VkFormat formats[3] = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT,
+                                 VK_FORMAT_R16G16B16A16_SFLOAT};
     for (VkFormat f : formats) {
       d.attachments.push_back({AttachmentSource::Owned, f, false, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, readable,
                                true, colorClear(clearColor)});

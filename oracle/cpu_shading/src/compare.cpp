@@ -17,9 +17,31 @@ double Comparison::withinShare() const { return covered == 0 ? 1.0 : double(with
 
 double Comparison::mismatchShare() const { return covered == 0 ? 0.0 : double(coverageMismatches) / double(covered); }
 
+namespace {
+// The pixels a share of `covered` allows: at least one, unless the share is 0 (a test that allows none).
+double allowedPixels(double share, std::uint64_t covered) {
+  if (!(share > 0.0)) return 0.0;
+  return std::max(share * double(covered), 1.0);
+}
+}  // namespace
+
+double Comparison::allowedBeyond() const { return allowedPixels(1.0 - tolerance.minWithinShare, covered); }
+
+double Comparison::allowedMismatches() const { return allowedPixels(tolerance.maxMismatchShare, covered); }
+
 bool Comparison::passes() const {
+  // Nothing covered in either image: both must be pure background, to the byte.
   if (covered == 0) return largestDifference == 0;
-  return withinShare() >= tolerance.minWithinShare && mismatchShare() <= tolerance.maxMismatchShare;
+  return double(covered - within) <= allowedBeyond() && double(coverageMismatches) <= allowedMismatches();
+}
+
+std::string Tolerance::describe() const {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "at most max(%.1f%% of covered pixels, 1 pixel) beyond %d steps, coverage mismatches at most "
+                "max(%.1f%% of covered pixels, 1 pixel)",
+                100.0 * (1.0 - minWithinShare), steps, 100.0 * maxMismatchShare);
+  return buf;
 }
 
 std::string Comparison::summary() const {
@@ -31,12 +53,13 @@ std::string Comparison::summary() const {
   }
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "pixels compared %llu (covered %llu), coverage mismatches %llu (%.3f%%), within %d steps %.3f%%, "
-                "largest difference %d, PSNR %s dB: %s (tolerance: >= %.1f%% within %d steps, <= %.1f%% mismatches)",
+                "pixels compared %llu (covered %llu), coverage mismatches %llu (%.3f%%, %g allowed), within %d steps "
+                "%.3f%% (%llu beyond, %g allowed), largest difference %d, PSNR %s dB: %s",
                 static_cast<unsigned long long>(pixels), static_cast<unsigned long long>(covered),
-                static_cast<unsigned long long>(coverageMismatches), 100.0 * mismatchShare(), tolerance.steps,
-                100.0 * withinShare(), largestDifference, psnrText, passes() ? "PASS" : "FAIL",
-                100.0 * tolerance.minWithinShare, tolerance.steps, 100.0 * tolerance.maxMismatchShare);
+                static_cast<unsigned long long>(coverageMismatches), 100.0 * mismatchShare(),
+                std::floor(allowedMismatches()), tolerance.steps, 100.0 * withinShare(),
+                static_cast<unsigned long long>(covered - within), std::floor(allowedBeyond()), largestDifference,
+                psnrText, passes() ? "PASS" : "FAIL");
   return buf;
 }
 

@@ -205,14 +205,12 @@ void clearBuffers(ReferenceImage& image) {
   image.specular.assign(pixels, 0.0);
   image.shininess.assign(pixels, 0.0);
   if (options.lighting) image.linear.assign(pixels, image.clearColor);
-  if (options.lighting && options.fromGBuffer) image.linearAlternative.assign(pixels, image.clearColor);
   GBuffer& g = image.gbuffer;
   g.width = options.width;
   g.height = options.height;
   g.position.assign(pixels, glm::vec4(0.0f));
   g.normal.assign(pixels, glm::vec4(0.0f));
-  g.albedo.assign(pixels, {0, 0, 0, 0});
-  g.albedoAlternative.assign(pixels, {0, 0, 0, 0});
+  g.albedo.assign(pixels, glm::vec4(0.0f));
   g.depth.assign(pixels, 1.0f);
 }
 
@@ -310,11 +308,11 @@ PointBox writeGBuffer(const Tile& tile, const std::vector<ScreenTriangle>& trian
       image.albedo[p] = albedo;
       image.specular[p] = mat.specular;
       image.shininess[p] = mat.shininess;
-      g.position[p] = glm::vec4(roundToHalf(a.position.x), roundToHalf(a.position.y), roundToHalf(a.position.z), 1.0f);
-      g.normal[p] = glm::vec4(roundToHalf(N.x), roundToHalf(N.y), roundToHalf(N.z), roundToHalf(mat.shininess));
-      g.albedo[p] = {unorm8(albedo.r), unorm8(albedo.g), unorm8(albedo.b), unorm8(mat.specular)};
-      g.albedoAlternative[p] = {alternativeUnorm8(albedo.r), alternativeUnorm8(albedo.g), alternativeUnorm8(albedo.b),
-                                alternativeUnorm8(mat.specular)};
+      g.position[p] = glm::vec4(glm::vec3(a.position), 1.0f);  // RGBA32F: the nearest floats
+      g.normal[p] = glm::vec4(glm::vec3(N), float(mat.shininess));
+      const glm::dvec4 stored = glm::clamp(glm::dvec4(albedo, mat.specular), 0.0, 1.0);  // as gbuffer.frag clamps
+      g.albedo[p] =
+          glm::vec4(roundToHalf(stored.r), roundToHalf(stored.g), roundToHalf(stored.b), roundToHalf(stored.a));
       g.depth[p] = tile.depth[local];
       const glm::dvec3 x3 = image.options.fromGBuffer ? glm::dvec3(g.position[p]) : a.position;
       box.lo = glm::min(box.lo, x3);
@@ -352,8 +350,8 @@ void shadeTile(const Tile& tile, const fw::scene::Lights& lights, const std::vec
       if (fromGBuffer) {
         xs = glm::dvec3(g.position[p]);
         N = glm::dvec3(g.normal[p]);
-        albedo = storedAlbedo(g.albedo[p]);
-        ks = g.albedo[p][3] / 255.0;
+        albedo = glm::dvec3(g.albedo[p]);
+        ks = g.albedo[p].a;
         n = g.normal[p].w;
       } else {
         xs = image.worldPosition[p];
@@ -364,12 +362,6 @@ void shadeTile(const Tile& tile, const fw::scene::Lights& lights, const std::vec
       }
       const glm::dvec3 V = glm::normalize(image.camera.position - xs);
       image.linear[p] = shade(lights, lightList, xs, N, V, albedo, ks, n);
-      if (fromGBuffer) {
-        const std::array<std::uint8_t, 4>& other = g.albedoAlternative[p];
-        image.linearAlternative[p] = other == g.albedo[p]
-                                         ? image.linear[p]
-                                         : shade(lights, lightList, xs, N, V, storedAlbedo(other), other[3] / 255.0, n);
-      }
     }
   }
 }

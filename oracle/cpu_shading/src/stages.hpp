@@ -1,6 +1,6 @@
 // The CPU shading reference's internal stages shared by its files: the screen triangles that
 // geometry.cpp makes (steps 1-5 of reference.hpp) and reference.cpp rasterises and shades (steps
-// 6-11), and the stored-albedo decoding that the shading and the views (view_image.cpp) share.
+// 6-11).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -42,10 +42,5 @@ inline std::int64_t edge(std::int64_t ax, std::int64_t ay, std::int64_t bx, std:
 /// Transforms, clips, snaps and culls one instance's triangles (appended to `out` in index order).
 void instanceTriangles(const fw::MeshData& mesh, const glm::dmat4& world, const ReferenceCamera& cam,
                        std::uint32_t material, std::vector<ScreenTriangle>& out);
-
-/// The linear albedo a G-buffer albedo texel holds: its RGBA8 UNORM bytes / 255 (step 10).
-inline glm::dvec3 storedAlbedo(const std::array<std::uint8_t, 4>& texel) {
-  return glm::dvec3(texel[0], texel[1], texel[2]) / 255.0;
-}
 
 }  // namespace oracle::cpu_shading

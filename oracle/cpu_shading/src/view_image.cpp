@@ -39,14 +39,6 @@ std::uint8_t unorm8(double v) {
   return static_cast<std::uint8_t>(std::lround(v * 255.0));
 }
 
-std::uint8_t alternativeUnorm8(double v) {
-  const std::uint8_t k = unorm8(v);
-  if (!(v > 0.0) || v >= 1.0) return k;
-  const double x = v * 255.0, below = std::floor(x);
-  if (std::abs(x - below - 0.5) >= kUnormAmbiguity) return k;
-  return static_cast<std::uint8_t>(double(k) == below ? k + 1 : k - 1);
-}
-
 // ---- views ----
 
 // The names are the scene's (fw::scene::viewNames), in the enum's order.
@@ -56,7 +48,7 @@ View parseView(std::string_view name) { return static_cast<View>(fw::scene::view
 
 std::string_view viewName(View view) { return viewNames().at(static_cast<std::size_t>(view)); }
 
-Image8 viewImage(const ReferenceImage& reference, View view, bool alternative) {
+Image8 viewImage(const ReferenceImage& reference, View view) {
   if (view == View::Composite && reference.linear.empty()) {
     throw fw::Error("cpu_shading: the composite view needs an image rendered with Options::lighting");
   }
@@ -66,10 +58,6 @@ Image8 viewImage(const ReferenceImage& reference, View view, bool alternative) {
   const glm::u8vec3 clear = clearColor8(glm::vec3(reference.clearColor));
   const bool fromG = reference.options.fromGBuffer;
   const GBuffer& g = reference.gbuffer;
-  const bool other = alternative && fromG;
-  const std::vector<std::array<std::uint8_t, 4>>& bytes = other ? g.albedoAlternative : g.albedo;
-  const std::vector<glm::dvec3>& lit =
-      other && !reference.linearAlternative.empty() ? reference.linearAlternative : reference.linear;
   const ReferenceCamera& cam = reference.camera;
   for (std::size_t p = 0; p < pixels; ++p) {
     std::uint8_t* out = &img.rgba[4 * p];
@@ -82,11 +70,11 @@ Image8 viewImage(const ReferenceImage& reference, View view, bool alternative) {
     bool encode = false;  // colours are sRGB-encoded, data views linear
     switch (view) {
       case View::Composite:
-        c = lit[p];
+        c = reference.linear[p];
         encode = true;
         break;
       case View::Albedo:
-        c = fromG ? storedAlbedo(bytes[p]) : reference.albedo[p];
+        c = fromG ? glm::dvec3(g.albedo[p]) : reference.albedo[p];
         encode = true;
         break;
       case View::Normal: c = (fromG ? glm::dvec3(g.normal[p]) : reference.normal[p]) * 0.5 + 0.5; break;
@@ -102,7 +90,7 @@ Image8 viewImage(const ReferenceImage& reference, View view, bool alternative) {
         c = glm::dvec3((zView - cam.nearPlane) / (cam.farPlane - cam.nearPlane));
         break;
       }
-      case View::Specular: c = glm::dvec3(bytes[p][3] / 255.0); break;
+      case View::Specular: c = glm::dvec3(fromG ? double(g.albedo[p].a) : reference.specular[p]); break;
     }
     for (int k = 0; k < 3; ++k) out[k] = unorm8(encode ? srgbEncode(c[k]) : c[k]);
   }

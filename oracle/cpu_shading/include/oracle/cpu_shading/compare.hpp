@@ -16,8 +16,9 @@
 //   within         covered pixels whose difference is at most Tolerance::steps (2).
 //   PSNR           10 log10(255^2 / MSE) over the R, G, B channels of every pixel of the image
 //                  (infinity when the images are equal).
-// Tolerance (docs/rendering.md): within >= 99.5% of covered, coverage mismatches <= 0.2% of covered; an image
-// where nothing is covered in either passes when both are pure background.
+// Tolerance (docs/rendering.md, "Image comparison"): at most max(0.5% of covered, 1 pixel) beyond 2 steps, and
+// coverage mismatches at most max(0.2% of covered, 1 pixel); a share of 0 (a test's tighter bound) allows
+// none. An image where nothing is covered in either passes only when the two are equal to the byte.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -34,9 +35,16 @@ namespace oracle::cpu_shading {
 
 /// The tolerance of docs/rendering.md; a test may state a tighter one.
 struct Tolerance {
-  int steps = 2;                    ///< a covered pixel is "within" when its difference is at most this
-  double minWithinShare = 0.995;    ///< required share of covered pixels within `steps`
-  double maxMismatchShare = 0.002;  ///< allowed coverage mismatches, as a share of covered pixels
+  int steps = 2;  ///< a covered pixel is "within" when its difference is at most this
+  /// Required share of covered pixels within `steps`: at most max((1 - it) covered, 1) pixels beyond
+  /// (none when it is 1).
+  double minWithinShare = 0.995;
+  /// Allowed coverage mismatches: at most max(it covered, 1) pixels (none when it is 0).
+  double maxMismatchShare = 0.002;
+
+  /// "at most max(0.5% of covered pixels, 1 pixel) beyond 2 steps, coverage mismatches at most
+  /// max(0.2% of covered pixels, 1 pixel)" for the defaults (what check-render prints).
+  [[nodiscard]] std::string describe() const;
 };
 
 /// The metrics of one comparison (see the definitions above) and the per-pixel data for the heat-map.
@@ -57,18 +65,23 @@ struct Comparison {
   [[nodiscard]] double withinShare() const;
   /// coverageMismatches / covered (0 when nothing is covered).
   [[nodiscard]] double mismatchShare() const;
-  /// The tolerance holds.
+  /// Covered pixels that may lie beyond tolerance.steps: max((1 - minWithinShare) covered, 1), 0 when
+  /// minWithinShare is 1.
+  [[nodiscard]] double allowedBeyond() const;
+  /// Coverage mismatches allowed: max(maxMismatchShare covered, 1), 0 when maxMismatchShare is 0.
+  [[nodiscard]] double allowedMismatches() const;
+  /// The tolerance holds (nothing covered: the images are equal, largestDifference == 0).
   [[nodiscard]] bool passes() const;
-  /// One line: "pixels compared N (covered C), coverage mismatches M (x%), within 2 steps y%, largest
-  /// difference D, PSNR P dB", then PASS/FAIL against the tolerance.
+  /// One line: "pixels compared N (covered C), coverage mismatches M (x%, A allowed), within 2 steps y%
+  /// (B beyond, A allowed), largest difference D, PSNR P dB", then PASS or FAIL.
   [[nodiscard]] std::string summary() const;
 };
 
 /// Compares `result` (the GPU image) with `reference`, whose coverage mask is `referenceCoverage`
 /// (one byte per pixel, non-zero = covered); `clear` is the scene's clear colour in 8-bit steps.
-/// With `alternative` (viewImage(image, view, true): the reference where the GPU stored the other
-/// neighbour of an ambiguous G-buffer byte), a channel's difference is the smaller of those to the
-/// two images; coverage still follows `reference`. Throws fw::Error when the sizes differ.
+/// With `alternative` (a second image that is as right as the reference), a channel's difference is
+/// the smaller of those to the two images; coverage still follows `reference`. Throws fw::Error
+/// when the sizes differ.
 [[nodiscard]] Comparison compareImages(const fw::scene::Image8& result, const fw::scene::Image8& reference,
                                        std::span<const std::uint8_t> referenceCoverage, glm::u8vec3 clear,
                                        const Tolerance& tolerance = {}, const fw::scene::Image8* alternative = nullptr);

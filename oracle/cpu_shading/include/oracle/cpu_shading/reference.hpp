@@ -34,17 +34,14 @@
 //    it: linear min/mag filter, repeat addressing, maxLod 0 (always level 0), sRGB textures ("C")
 //    decoded per texel by the exact IEC 61966-2-1 curve before filtering, data textures ("D") as
 //    byte/255. albedo = sample.rgb * instance colour.
-// 10. G-buffer (docs/rendering.md): position RGBA16F (xyz, w = 1), normal RGBA16F (unit normal, w = shininess,
-//    as shaders/deferred/gbuffer.frag stores it), albedo RGBA8 UNORM (linear albedo, a = specular),
-//    depth D32; every value rounded as that format stores it (half: round to nearest even; UNORM:
-//    round(255 v)). Pixels nothing covers keep the clear values: all zero, depth 1. Where 255 v lies
-//    within kUnormAmbiguity of a half step, the GPU may store the other neighbour: Vulkan lets a
-//    float -> UNORM conversion return either nearest integer, and the GPU's float albedo (a decoded,
-//    filtered texel times the colour) is a little off the exact one. GBuffer::albedoAlternative holds
-//    those other bytes, ReferenceImage::linearAlternative the colour lit from them, and viewImage(.., true)
-//    their image, which compareImages accepts as well, channel by channel. In a dark albedo one step
-//    of a linear byte is up to 3 steps of the sRGB-encoded view, more once lit: a uniformly coloured
-//    region whose value sits on a boundary would otherwise fail as a whole.
+// 10. G-buffer (docs/rendering.md, "G-buffer"; 40 bytes per pixel): position RGBA32F (xyz, w = 1), normal
+//    RGBA32F (unit normal, w = shininess), albedo RGBA16F (linear albedo clamped to [0, 1], a = specular
+//    intensity), as shaders/deferred/gbuffer.frag stores them, depth D32; every value rounded as that
+//    format stores it (float: to nearest; half: to nearest even, roundToHalf). Pixels nothing covers
+//    keep the clear values: all zero, depth 1. A half keeps 11 significant bits at every brightness,
+//    so the GPU's float albedo (a decoded, filtered texel times the colour), a little off the exact
+//    one, may round to the neighbouring half: 1/2048 of the value, far below one 8-bit step of
+//    any view, lit or not (the 8-bit linear albedo this replaced cost dark colours up to 3 steps).
 // 11. Lighting: shaders/include/lighting.glsl's formula in double. The forward renderer lights the
 //    exact interpolated values; a deferred renderer lights what its G-buffer stored, which
 //    Options::fromGBuffer selects. A light is skipped only where the formula is exactly zero (beyond
@@ -127,17 +124,14 @@ struct Options {
   unsigned threads = 0;
 };
 
-/// The G-buffer as its formats (docs/rendering.md) store it, per pixel, rows top first.
+/// The G-buffer as its formats (docs/rendering.md, step 10) store it, per pixel, rows top first.
 struct GBuffer {
-  std::uint32_t width = 0;                          ///< its width
-  std::uint32_t height = 0;                         ///< its height
-  std::vector<glm::vec4> position;                  ///< RGBA16F values: xyz world position, w = 1 (0: background)
-  std::vector<glm::vec4> normal;                    ///< RGBA16F values: unit normal, w = shininess
-  std::vector<std::array<std::uint8_t, 4>> albedo;  ///< RGBA8 UNORM: linear albedo, a = specular intensity
-  /// The same bytes but where a value lies within kUnormAmbiguity of a half step: there the other
-  /// neighbour, which a GPU may store as well (step 10).
-  std::vector<std::array<std::uint8_t, 4>> albedoAlternative;
-  std::vector<float> depth;  ///< D32_SFLOAT: z_f (1 where nothing was drawn)
+  std::uint32_t width = 0;          ///< its width
+  std::uint32_t height = 0;         ///< its height
+  std::vector<glm::vec4> position;  ///< RGBA32F: xyz world position, w = 1 (0: background)
+  std::vector<glm::vec4> normal;    ///< RGBA32F: unit normal, w = shininess
+  std::vector<glm::vec4> albedo;    ///< RGBA16F values: linear albedo, a = specular intensity
+  std::vector<float> depth;         ///< D32_SFLOAT: z_f (1 where nothing was drawn)
 };
 
 /// What the reference renders: the G-buffer, the exact per-pixel values and the linear composite.
@@ -158,20 +152,14 @@ struct ReferenceImage {
   /// The lit colour before clamping and encoding (ambient * albedo + sum over lights), covered
   /// pixels only (background: the clear colour); empty unless Options::lighting.
   std::vector<glm::dvec3> linear;
-  /// `linear` lit from GBuffer::albedoAlternative (Options::fromGBuffer and lighting; else empty):
-  /// different only where an albedo or specular byte has an alternative.
-  std::vector<glm::dvec3> linearAlternative;
   std::uint64_t trianglesDrawn = 0;  ///< fan triangles that survived clipping and culling
 };
 
 /// Renders `scene` (throws fw::Error on a bad size, a missing model/texture or an unreadable texture).
 [[nodiscard]] ReferenceImage renderReference(const fw::scene::Scene& scene, const Options& options);
 
-/// The 8-bit image of one view of `reference` (Composite needs Options::lighting); with `alternative`,
-/// the composite, albedo and specular views from GBuffer::albedoAlternative (step 10): the image a
-/// GPU that stored the other neighbour of the ambiguous bytes would show (the same image as without
-/// it for the other views, for a forward image and where no byte is ambiguous).
-[[nodiscard]] fw::scene::Image8 viewImage(const ReferenceImage& reference, View view, bool alternative = false);
+/// The 8-bit image of one view of `reference` (Composite needs Options::lighting).
+[[nodiscard]] fw::scene::Image8 viewImage(const ReferenceImage& reference, View view);
 
 /// The sRGB transfer function (IEC 61966-2-1) of one channel, linear -> encoded; `c` in [0, 1].
 [[nodiscard]] double srgbEncode(double c);
@@ -181,12 +169,5 @@ struct ReferenceImage {
 [[nodiscard]] double roundToHalf(double v);
 /// round(255 * clamp(v, 0, 1)): what an 8-bit UNORM target stores.
 [[nodiscard]] std::uint8_t unorm8(double v);
-/// How near a half step (in steps of 1/255) 255 v must lie for the other neighbour to count too:
-/// lavapipe was seen 0.002 steps off (an sRGB palette texel times a colour, 9.498 stored as 10);
-/// this leaves ten times that.
-inline constexpr double kUnormAmbiguity = 0.02;
-/// The other byte a GPU may store for `v`: the neighbour of unorm8(v) on the far side of the half
-/// step where |frac(255 v) - 0.5| < kUnormAmbiguity, else unorm8(v) itself.
-[[nodiscard]] std::uint8_t alternativeUnorm8(double v);
 
 }  // namespace oracle::cpu_shading
