@@ -31,8 +31,10 @@ struct CheckRenderArgs {
   std::optional<std::string> keep;
   std::optional<std::string> result;  // --result: an image to check instead of the GPU's frame
   testbed::DeviceArgs device;
-  int steps = 2;
-  double minWithin = 99.5, maxMismatch = 0.2;  // percent
+  // The defaults are the documented tolerance (docs/rendering.md), the one ref::Tolerance holds.
+  int steps = ref::Tolerance{}.steps;
+  double minWithin = 100.0 * ref::Tolerance{}.minWithinShare;      // percent
+  double maxMismatch = 100.0 * ref::Tolerance{}.maxMismatchShare;  // percent
 };
 
 // The image to check: the frame rendered on the device, or the --result file (which must have the
@@ -119,17 +121,20 @@ void testbed::addCheckRenderCommand(CLI::App& program, int& exitStatus) {
                   "check this image (a PNG of the frame's size) instead of rendering the frame on the device")
       ->type_name("PNG");
   addStrictOption(*cmd, args->frame.strict);
+  const CheckRenderArgs defaults;
   cmd->add_option("--steps", args->steps,
-                  "a tighter tolerance: a covered pixel is within when its difference is <= N steps (default 2)")
+                  "a tighter tolerance: a covered pixel is within when its difference is <= N steps")
       ->type_name("N")
-      ->check(CLI::Range(0, 2));
-  cmd->add_option(
-         "--min-within", args->minWithin,
-         "a tighter tolerance: required percentage of covered pixels within (default 99.5; 100 allows none beyond)")
+      ->check(CLI::Range(0, defaults.steps))
+      ->capture_default_str();
+  cmd->add_option("--min-within", args->minWithin,
+                  "a tighter tolerance: required percentage of covered pixels within (100 allows none beyond)")
       ->type_name("PERCENT")
-      ->check(CLI::Range(99.5, 100.0));
+      ->check(CLI::Range(defaults.minWithin, 100.0))
+      ->capture_default_str();
   cmd->add_option("--max-mismatch", args->maxMismatch,
-                  "a tighter tolerance: allowed percentage of coverage mismatches (default 0.2; 0 allows none)")
+                  "a tighter tolerance: allowed percentage of coverage mismatches (0 allows none)")
       ->type_name("PERCENT")
-      ->check(CLI::Range(0.0, 0.2));
+      ->check(CLI::Range(0.0, defaults.maxMismatch))
+      ->capture_default_str();
 }

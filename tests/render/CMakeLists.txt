@@ -60,3 +60,18 @@ if(TARGET fw_render AND TARGET oracle_cpu_shading AND TARGET test_image_check AN
     PROPERTIES ENVIRONMENT TESTBED_VALIDATION=1 TIMEOUT 300 LABELS "render;vulkan;oracle"
     DISCOVERY_TIMEOUT 60)
 endif()
+
+# Planted bugs check-render must catch and the tiny-image tolerance (check_render_test.cpp), through
+# the real binary.
+if(TARGET testbed AND TARGET oracle_cpu_shading AND TARGET fw_cases)
+  add_executable(check_render_tests check_render_test.cpp)
+  target_link_libraries(check_render_tests PRIVATE oracle_cpu_shading fw_render fw_scene fw_cases GTest::gtest_main
+                                                   testbed_warnings)
+  target_compile_definitions(check_render_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                        TESTBED_BINARY="$<TARGET_FILE:testbed>")
+  add_dependencies(check_render_tests testbed testbed_shaders)
+  gtest_discover_tests(check_render_tests
+    PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1;TESTBED_SHADER_DIR=${TESTBED_SHADER_DIR}" TIMEOUT 300
+               LABELS "render;vulkan;oracle"
+    DISCOVERY_TIMEOUT 60)
+endif()
