@@ -36,14 +36,10 @@ ShadeKernel::ShadeKernel(const fw::core::Context& context, const oracle::cpu_sha
   push_.ambient = glm::vec4(ambient, 0.0f);
   push_.width = width_;
   push_.height = height_;
-  std::vector<glm::vec4> albedo(gbuffer.albedo.size());
-  for (std::size_t i = 0; i < albedo.size(); ++i) {
-    const auto& a = gbuffer.albedo[i];
-    albedo[i] = glm::vec4(a[0], a[1], a[2], a[3]) / 255.0f;  // what an RGBA8 UNORM texel reads as
-  }
+  // The G-buffer's stored values (docs/rendering.md, "G-buffer"), as its RGBA32F / RGBA16F texels read.
   for (const std::span<const glm::vec4> data :
        {std::span<const glm::vec4>(gbuffer.position), std::span<const glm::vec4>(gbuffer.normal),
-        std::span<const glm::vec4>(albedo)}) {
+        std::span<const glm::vec4>(gbuffer.albedo)}) {
     inputs_.push_back(fw::core::Buffer::withData(context, std::as_bytes(data), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                                  fw::core::MemoryKind::DeviceLocal));
     set_.setBuffer(static_cast<std::uint32_t>(inputs_.size() - 1), inputs_.back().handle());

@@ -43,9 +43,17 @@ struct CommandRun {
   std::string output;
 };
 
+// `path` in double quotes, for a shell command line.
+std::string quoted(const fs::path& path) {
+  std::string text(1, '"');
+  text += path.string();
+  text += '"';
+  return text;
+}
+
 // Runs `testbed ARGS` (stdout and stderr) and returns its exit status and output.
 CommandRun testbed(const std::string& args) {
-  const std::string command = std::string("\"") + TESTBED_BINARY + "\" " + args + " 2>&1";
+  const std::string command = quoted(TESTBED_BINARY) + " " + args + " 2>&1";
   CommandRun run;
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   if (!pipe) return run;
@@ -95,8 +103,8 @@ TEST(CheckRenderTolerance, DefaultIsTheDocumentedOneAndCheckRenderPrintsIt) {
   EXPECT_EQ(defaults.steps, doc.steps);
   EXPECT_NEAR(100.0 * (1.0 - defaults.minWithinShare), doc.beyondPercent, 1e-9);
   EXPECT_NEAR(100.0 * defaults.maxMismatchShare, doc.mismatchPercent, 1e-9);
-  const CommandRun run = testbed("check-render \"" + (kSource / "scenes" / "shapes.json").string() +
-                                 "\" --width 32 --height 24 --keep \"" + scratch().string() + "\"");
+  const CommandRun run = testbed("check-render " + quoted(kSource / "scenes" / "shapes.json") +
+                                 " --width 32 --height 24 --keep " + quoted(scratch()));
   ASSERT_EQ(run.status, 0) << run.output;
   char expected[256];
   std::snprintf(expected, sizeof expected,
@@ -128,17 +136,15 @@ fs::path plantedImage(const fs::path& dir, double share, std::uint32_t w, std::u
 
 TEST(CheckRenderTolerance, KnownWrongImageFailsAtTheDefaults) {
   const fs::path dir = scratch();
-  const std::string scene = "\"" + (kSource / "scenes" / "shapes.json").string() + "\" --width 96 --height 64";
-  const CommandRun wrong = testbed("check-render " + scene + " --result \"" + plantedImage(dir, 0.02, 96, 64).string() +
-                                   "\" --keep \"" + dir.string() + "\"");
+  const std::string scene = quoted(kSource / "scenes" / "shapes.json") + " --width 96 --height 64";
+  const CommandRun wrong = testbed("check-render " + scene + " --result " + quoted(plantedImage(dir, 0.02, 96, 64)) +
+                                   " --keep " + quoted(dir));
   EXPECT_EQ(wrong.status, 1) << "2% of covered pixels 4 steps off must fail:\n" << wrong.output;
   EXPECT_NE(wrong.output.find("largest difference 4"), std::string::npos) << wrong.output;
-  const CommandRun nearlyRight =
-      testbed("check-render " + scene + " --result \"" + plantedImage(dir, 0.004, 96, 64).string() + "\" --keep \"" +
-              dir.string() + "\"");
+  const CommandRun nearlyRight = testbed("check-render " + scene + " --result " +
+                                         quoted(plantedImage(dir, 0.004, 96, 64)) + " --keep " + quoted(dir));
   EXPECT_EQ(nearlyRight.status, 0) << "0.4% off is within the tolerance:\n" << nearlyRight.output;
-  const CommandRun badSize =
-      testbed("check-render " + scene + " --result \"" + plantedImage(dir, 0.0, 32, 24).string() + "\"");
+  const CommandRun badSize = testbed("check-render " + scene + " --result " + quoted(plantedImage(dir, 0.0, 32, 24)));
   EXPECT_EQ(badSize.status, 2) << badSize.output;
   EXPECT_NE(badSize.output.find("--result"), std::string::npos) << badSize.output;
 }
@@ -201,8 +207,8 @@ TEST(CheckRenderTolerance, TinyRandomSceneWithOneMinifiedTexelPassesInEveryMode)
   ASSERT_EQ(s.render.height, 6u);
   int atTheLimit = 0;  // modes with exactly the one pixel beyond 2 steps that the rule allows
   for (const std::string& mode : fw::render::builtRenderModes()) {
-    const CommandRun run = testbed("check-render \"" + file.string() + "\" --view albedo --mode " + mode +
-                                   " --keep \"" + dir.string() + "\"");
+    const CommandRun run =
+        testbed("check-render " + quoted(file) + " --view albedo --mode " + mode + " --keep " + quoted(dir));
     EXPECT_EQ(run.status, 0) << mode << ":\n" << run.output;
     EXPECT_NE(run.output.find("(covered 41)"), std::string::npos) << run.output;
     atTheLimit += run.output.find("(1 beyond, 1 allowed)") != std::string::npos;
