@@ -110,7 +110,9 @@ struct TileVolume {
   float zMin, zMax, storagePad;
 };
 
-TileVolume tileVolume(uvec2 lo, uvec2 hi) {
+/// The culling volume of the pixel rectangle [lo, hi) around stored points of view depths [zMin, zMax]
+/// in the world box [boxLo, boxHi].
+TileVolume tileVolumeOf(uvec2 lo, uvec2 hi, vec3 boxLo, vec3 boxHi, float zMin, float zMax) {
   // The rectangle's pixel edges in NDC (the viewport maps NDC [-1, 1] to [0, width] and [0, height]).
   vec2 size = vec2(frame.width, frame.height);
   vec2 a = vec2(lo) / size * 2.0 - 1.0;
@@ -119,13 +121,20 @@ TileVolume tileVolume(uvec2 lo, uvec2 hi) {
   TileVolume t;
   t.planes = vec4[4](normalisedPlane(rows[0] - a.x * rows[3]), normalisedPlane(b.x * rows[3] - rows[0]),
                      normalisedPlane(rows[1] - a.y * rows[3]), normalisedPlane(b.y * rows[3] - rows[1]));
-  t.boxLo = vec3(fromOrderedKey(tileBoxLo[0]), fromOrderedKey(tileBoxLo[1]), fromOrderedKey(tileBoxLo[2]));
-  t.boxHi = vec3(fromOrderedKey(tileBoxHi[0]), fromOrderedKey(tileBoxHi[1]), fromOrderedKey(tileBoxHi[2]));
-  t.zMin = uintBitsToFloat(tileMinDepthBits);
-  t.zMax = uintBitsToFloat(tileMaxDepthBits);
+  t.boxLo = boxLo;
+  t.boxHi = boxHi;
+  t.zMin = zMin;
+  t.zMax = zMax;
   vec3 maxAbs = max(abs(t.boxLo), abs(t.boxHi));  // the largest |coordinate| of a stored point, per axis
   t.storagePad = kStoragePad * max(maxAbs.x, max(maxAbs.y, maxAbs.z));
   return t;
+}
+
+/// The culling volume of the pixel rectangle [lo, hi) with the current tile bounds.
+TileVolume tileVolume(uvec2 lo, uvec2 hi) {
+  return tileVolumeOf(lo, hi, vec3(fromOrderedKey(tileBoxLo[0]), fromOrderedKey(tileBoxLo[1]), fromOrderedKey(tileBoxLo[2])),
+                      vec3(fromOrderedKey(tileBoxHi[0]), fromOrderedKey(tileBoxHi[1]), fromOrderedKey(tileBoxHi[2])),
+                      uintBitsToFloat(tileMinDepthBits), uintBitsToFloat(tileMaxDepthBits));
 }
 
 /// False only if the sphere (c, R) lies wholly outside the tile's volume (so it reaches none of its stored points).

@@ -8,6 +8,7 @@
 #define VOLUME_TILES_ACCESS
 #endif
 #include "light_reach.glsl"
+#include "light_rect.glsl"
 
 const uint kVolumeTileSize = 16u;  // VolumeLighting::kTileSize
 
@@ -24,47 +25,16 @@ layout(std430, set = 2, binding = 1) VOLUME_TILES_ACCESS buffer VolumeCull {
 uvec2 volumeTileGrid() { return (uvec2(frame.width, frame.height) + kVolumeTileSize - 1u) / kVolumeTileSize; }
 
 /// False only if no stored point lies where the light (c, R) can light it (|s - c| < 1.0001 R, the
-/// fragment's own test, light_reach.glsl). The argument, for a lit stored point s' of pixel p:
-///   - its tile's box holds s' exactly (the same values), so the box is nearer to c than 1.0001 R,
-///     and the test below (distance to the box <= 1.0001 R + the arithmetic pad) keeps it;
-///   - that tile is among those tested: p's centre is the projection of the exact surface point s,
-///     which lies within rho = 1.0001 R + 2^-9 (max|c_i| + R) of c (s' rounds s to half floats, an
-///     error of at most sqrt(3) 2^-11 max|s'_i|, and |s'_i| <= |c_i| + 1.0001 R). Where all eight
-///     corners of the box [c - rho, c + rho] are in front of the camera (clip w > 0), the rectangle
-///     of their projections holds the projection of that box, hence p's centre; the tested pixels
-///     are that rectangle grown by a pixel on every side (the projection's own rounding). Where a
-///     corner is not in front of the camera, every tile is tested.
+/// fragment's own test, light_reach.glsl). For a lit stored point s' of pixel p: its tile's box holds
+/// s' exactly (the same values), so the box is nearer to c than 1.0001 R, and the test below
+/// (distance to the box <= 1.0001 R + the arithmetic pad) keeps it; that tile is among those tested,
+/// since p lies in lightPixelRect (light_rect.glsl, which says why).
 bool lightReachesAStoredPoint(vec4 sphere) {
   vec3 c = sphere.xyz;
   float R = sphere.w;
-  vec3 absC = abs(c);
-  float rho = 1.0001 * R + kStoragePad * (max(absC.x, max(absC.y, absC.z)) + R);
   float reach = 1.0001 * R + kArithmeticPad * (length(c) + R);
-
-  mat4 m = frame.proj * frame.viewMatrix;
-  vec4 centre = m * vec4(c, 1.0);
-  vec2 size = vec2(frame.width, frame.height);
-  vec2 lo = vec2(0.0), hi = size;  // pixels
-  bool inFront = true;
-  vec2 ndcLo = vec2(1.0 / 0.0), ndcHi = vec2(-1.0 / 0.0);
-  for (int k = 0; k < 8; ++k) {
-    vec3 corner = vec3((k & 1) != 0 ? rho : -rho, (k & 2) != 0 ? rho : -rho, (k & 4) != 0 ? rho : -rho);
-    vec4 clip = centre + m[0] * corner.x + m[1] * corner.y + m[2] * corner.z;
-    inFront = inFront && clip.w > 0.0;
-    vec2 ndc = clip.xy / clip.w;
-    ndcLo = min(ndcLo, ndc);
-    ndcHi = max(ndcHi, ndc);
-  }
-  // A NaN or overflowing projection (a corner barely in front of the camera, huge coordinates)
-  // fails these comparisons too: then every tile is tested.
-  bool finite = all(lessThan(abs(ndcLo), vec2(1e30))) && all(lessThan(abs(ndcHi), vec2(1e30)));
-  if (inFront && finite) {
-    // The viewport maps NDC [-1, 1] to [0, width] and [0, height]; clamped to the image before the
-    // conversion to integers below.
-    lo = clamp((ndcLo * 0.5 + 0.5) * size - 1.0, vec2(0.0), size);
-    hi = clamp((ndcHi * 0.5 + 0.5) * size + 1.0, vec2(0.0), size);
-    if (any(greaterThanEqual(lo, hi))) return false;  // wholly off screen
-  }
+  vec2 lo, hi;  // pixels
+  if (!lightPixelRect(sphere, lo, hi)) return false;
   uvec2 grid = volumeTileGrid();
   uvec2 first = min(uvec2(lo) / kVolumeTileSize, grid - 1u);
   uvec2 last = min(uvec2(hi) / kVolumeTileSize, grid - 1u);

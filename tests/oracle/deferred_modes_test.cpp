@@ -1,4 +1,4 @@
-// deferred-tiled and deferred-volumes against the full-screen `deferred` loop over every light, on
+// deferred-tiled, deferred-volumes and deferred-clustered against the full-screen `deferred` loop over every light, on
 // the GPU (lavapipe on CI, validation layer on: any message fails): the same scene, camera and image
 // size must give the same bytes within 1 step at every pixel (largest channel difference <= 1; the
 // modes only sum the same lighting.glsl terms in another order and another pass), so culling loses
@@ -30,7 +30,7 @@ namespace cs = oracle::cpu_shading;
 using namespace fw;
 
 constexpr std::uint32_t kWidth = 173, kHeight = 97;
-const char* const kModes[] = {"deferred-tiled", "deferred-volumes"};
+const char* const kModes[] = {"deferred-tiled", "deferred-volumes", "deferred-clustered"};
 
 // A validated Context per test (test_vulkan::ValidatedContextTest: any validation message fails it).
 class DeferredModes : public test_vulkan::ValidatedContextTest {
@@ -95,7 +95,7 @@ scene::Scene randomLights(int count, std::uint64_t seed) {
   return s;
 }
 
-TEST_F(DeferredModes, TiledAndVolumesEqualTheFullScreenLoopOnRandomLights) {
+TEST_F(DeferredModes, CulledModesEqualTheFullScreenLoopOnRandomLights) {
   for (const int count : {1, 16, 256, 4096}) {
     scene::Scene s = randomLights(count, 1000 + static_cast<std::uint64_t>(count));
     const std::vector<scene::PointLight> lights = std::move(s.lights.points);

@@ -67,8 +67,9 @@ void viewAndReplay(const std::string& depthMode, const std::string& extra = {}) 
   ASSERT_EQ(status, 0) << command << "\n" << output;
   EXPECT_EQ(output.find("[vulkan "), std::string::npos) << output;
   EXPECT_NE(output.find(" 0 validation message(s)"), std::string::npos) << output;
-  EXPECT_NE(output.find("modes shown: forward deferred deferred-subpass deferred-volumes deferred-tiled"),
-            std::string::npos)
+  EXPECT_NE(
+      output.find("modes shown: forward deferred deferred-subpass deferred-volumes deferred-tiled deferred-clustered"),
+      std::string::npos)
       << output;
 
   const fw::scene::Scene scene = fw::scene::loadScene(kScene);

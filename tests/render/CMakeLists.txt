@@ -23,8 +23,8 @@ if(TARGET testbed AND XVFB_RUN)
   # Every built mode in turn (the M key's switch, every 8 frames), each with frames drawn.
   add_test(NAME RenderView.XvfbEveryModeInTurnWithoutValidationMessages
            COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DTESTBED=$<TARGET_FILE:testbed>
-                   -DSCENE=${CMAKE_SOURCE_DIR}/scenes/shapes.json -DFRAMES=44 -DMODE_EVERY=8
-                   "-DEXPECT_MODES=forward deferred deferred-subpass deferred-volumes deferred-tiled forward" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_view.cmake)
+                   -DSCENE=${CMAKE_SOURCE_DIR}/scenes/shapes.json -DFRAMES=52 -DMODE_EVERY=8
+                   "-DEXPECT_MODES=forward deferred deferred-subpass deferred-volumes deferred-tiled deferred-clustered forward" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_view.cmake)
   # deferred-subpass keeps input attachment descriptors that must follow the G-buffer across resizes.
   add_test(NAME RenderView.XvfbResizedSubpassWindowRepointsInputAttachmentsCleanly
            COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DTESTBED=$<TARGET_FILE:testbed>

@@ -10,7 +10,8 @@
 namespace fw::core {
 
 namespace {
-// TRANSFER_DST for the initial clear, TRANSFER_SRC for readback, SAMPLED for post-processing.
+// TRANSFER_DST for the initial clear, TRANSFER_SRC for readback, SAMPLED for post-processing
+// (plus STORAGE where the format allows it: a compute pass may write the frame, see imageUsage()).
 constexpr VkImageUsageFlags kUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
 }  // namespace
@@ -25,12 +26,14 @@ OffscreenTarget::OffscreenTarget(const Context& context, VkExtent2D extent, std:
   if ((props.optimalTilingFeatures & needed) != needed)
     throw Error("OffscreenTarget: " + formatName(format) + " cannot be a sampled colour attachment on '" +
                 context.deviceName() + "'");
+  usage_ = kUsage |
+           ((props.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT) != 0 ? VK_IMAGE_USAGE_STORAGE_BIT : 0);
   createImages();
 }
 
 OffscreenTarget::~OffscreenTarget() { (void)vkDeviceWaitIdle(context_.device()); }
 
-VkImageUsageFlags OffscreenTarget::imageUsage() const { return kUsage; }
+VkImageUsageFlags OffscreenTarget::imageUsage() const { return usage_; }
 
 const Image& OffscreenTarget::colorImage(std::uint32_t i) const {
   if (i >= images_.size()) throw Error("OffscreenTarget::colorImage: index out of range");
@@ -44,7 +47,7 @@ VkImage OffscreenTarget::image(std::uint32_t i) const { return colorImage(i).han
 void OffscreenTarget::createImages() {
   std::vector<Image> images;
   for (std::uint32_t i = 0; i < count_; ++i)
-    images.emplace_back(context_, ImageDesc{extent_.width, extent_.height, format_, kUsage, VK_IMAGE_ASPECT_COLOR_BIT});
+    images.emplace_back(context_, ImageDesc{extent_.width, extent_.height, format_, usage_, VK_IMAGE_ASPECT_COLOR_BIT});
   // Clear every image and leave it in finalLayout(), so readback and LOAD render passes are
   // defined even before the first frame.
   context_.submitImmediate([&](VkCommandBuffer cmd) {

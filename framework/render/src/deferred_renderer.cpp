@@ -43,7 +43,7 @@ gpu::PipelineDesc lastPassDesc(const std::string& mode, const gpu::DescriptorSet
 }
 
 std::string checkedMode(std::string mode) {
-  if (mode != "deferred" && mode != "deferred-tiled" && mode != "deferred-volumes") {
+  if (mode != "deferred" && mode != "deferred-tiled" && mode != "deferred-volumes" && mode != "deferred-clustered") {
     throw Error("DeferredRenderer: render mode '" + mode + "' is not built yet");
   }
   return mode;
@@ -74,6 +74,7 @@ DeferredRenderer::DeferredRenderer(const core::Context& context, const GpuScene&
       lightCounts_(framesInFlight, 0) {
   if (mode_ == "deferred-tiled") tiled_.emplace(context, frame_.layout(), gbufferLayout_);
   if (mode_ == "deferred-volumes") volumes_.emplace(context, frame_.layout(), gbufferLayout_, framesInFlight);
+  if (mode_ == "deferred-clustered") clustered_.emplace(context, frame_.layout(), gbufferLayout_, target);
   prepareTarget();
 }
 
@@ -83,9 +84,15 @@ void DeferredRenderer::prepareTarget() {
   if (gbuffer_.attachment(kPosition).view() != boundPosition_) bindGBuffer();
   if (tiled_) tiled_->prepare(target_.extent());
   if (volumes_) volumes_->prepare(target_, gbuffer_.attachment(kDepth));
-  const core::Image* lit = tiled_ ? &tiled_->litImage() : volumes_ ? &volumes_->litImage() : nullptr;
+  if (clustered_) clustered_->prepare(target_);
+  const core::Image* lit = tiled_                                      ? &tiled_->litImage()
+                           : volumes_                                  ? &volumes_->litImage()
+                           : clustered_ && !clustered_->writesTarget() ? &clustered_->litImage()
+                                                                       : nullptr;
   if (lit != nullptr && lit->view() != boundLit_) {
-    litSet_.setImage(0, lit->view(), sampler_.get(), tiled_ ? TiledLighting::litLayout() : VolumeLighting::litLayout());
+    // Tiled and clustered leave their lit image in GENERAL (a storage image), volumes theirs sampled.
+    litSet_.setImage(0, lit->view(), sampler_.get(),
+                     volumes_ ? VolumeLighting::litLayout() : TiledLighting::litLayout());
     boundLit_ = lit->view();
   }
 }
@@ -117,7 +124,14 @@ void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std
   if (volumes_)
     volumes_->record(cmd, frameIndex, frameSet, gbufferSet_, lightCounts_.at(frameIndex),
                      view_ == DebugView::Composite);
-  if (tiled_ || volumes_) markPass(cmd, "lighting");
+  if (clustered_) {
+    clustered_->record(cmd, frameSet, gbufferSet_, imageIndex, lightCounts_.at(frameIndex),
+                       view_ == DebugView::Composite);
+  }
+  const bool resolved = tiled_ || volumes_ || clustered_;  // a lighting stage left a lit value
+  if (resolved) markPass(cmd, "lighting");
+  // deferred-clustered wrote the encoded frame itself where the target is a storage image.
+  if (clustered_ && clustered_->writesTarget()) return;
 
   // Last pass, per pixel from the G-buffer: `deferred` lights (or writes a view) here; the other
   // modes encode their lit image (or write the view) with the same viewOutput().
@@ -125,10 +139,10 @@ void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std
   lightingPipeline_.bind(cmd);
   frameSet.bind(cmd, lightingPipeline_.layout(), 0, 0);
   gbufferSet_.bind(cmd, lightingPipeline_.layout(), 1, 0);
-  if (tiled_ || volumes_) litSet_.bind(cmd, lightingPipeline_.layout(), 2, 0);
+  if (resolved) litSet_.bind(cmd, lightingPipeline_.layout(), 2, 0);
   vkCmdDraw(cmd, 3, 1, 0, 0);
   gpu::RenderPass::end(cmd);
-  markPass(cmd, tiled_ || volumes_ ? "resolve" : "lighting");
+  markPass(cmd, resolved ? "resolve" : "lighting");
 }
 
 }  // namespace fw::render

@@ -20,8 +20,8 @@ std::string joined(const std::vector<std::string>& names, const char* separator)
 const std::vector<std::string>& renderModeNames() { return scene::renderModeNames(); }
 
 const std::vector<std::string>& builtRenderModes() {
-  static const std::vector<std::string> names = {"forward", "deferred", "deferred-subpass", "deferred-volumes",
-                                                 "deferred-tiled"};
+  static const std::vector<std::string> names = {"forward",          "deferred",       "deferred-subpass",
+                                                 "deferred-volumes", "deferred-tiled", "deferred-clustered"};
   return names;
 }
 
@@ -32,7 +32,7 @@ std::unique_ptr<Renderer> makeRenderer(std::string_view mode, const core::Contex
     throw Error("unknown render mode '" + std::string(mode) + "': expected " + joined(all, "|"));
   if (mode == "forward")
     return std::make_unique<ForwardRenderer>(context, scene, target, options.framesInFlight, options.view);
-  if (mode == "deferred" || mode == "deferred-tiled" || mode == "deferred-volumes") {
+  if (mode == "deferred" || mode == "deferred-tiled" || mode == "deferred-volumes" || mode == "deferred-clustered") {
     return std::make_unique<DeferredRenderer>(context, scene, target, std::string(mode), options.framesInFlight,
                                               options.view);
   }

@@ -15,8 +15,8 @@ std::string joinProblems(const std::string& message, const std::vector<std::stri
 }  // namespace
 
 const std::vector<std::string>& renderModeNames() {
-  static const std::vector<std::string> names = {"forward", "deferred", "deferred-subpass", "deferred-volumes",
-                                                 "deferred-tiled"};
+  static const std::vector<std::string> names = {"forward",          "deferred",       "deferred-subpass",
+                                                 "deferred-volumes", "deferred-tiled", "deferred-clustered"};
   return names;
 }
 

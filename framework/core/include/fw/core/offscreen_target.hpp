@@ -16,8 +16,9 @@ namespace fw::core {
 class OffscreenTarget final : public RenderTarget {
  public:
   /// Creates `imageCount` images of `extent` in `format` with usage colour attachment + transfer
-  /// src + sampled. Each starts cleared to (0,0,0,0) in finalLayout() (TRANSFER_SRC_OPTIMAL), so
-  /// a render pass may use either UNDEFINED or finalLayout() as its initial layout.
+  /// src + sampled (+ storage where the format supports it, e.g. the mandatory R8G8B8A8_UNORM). Each starts cleared to
+  /// (0,0,0,0) in finalLayout() (TRANSFER_SRC_OPTIMAL), so a render pass may use either UNDEFINED or finalLayout() as
+  /// its initial layout.
   OffscreenTarget(const Context& context, VkExtent2D extent, std::uint32_t imageCount = 2,
                   VkFormat format = VK_FORMAT_R8G8B8A8_UNORM);
   ~OffscreenTarget() override;
@@ -59,6 +60,7 @@ class OffscreenTarget final : public RenderTarget {
   const Context& context_;
   VkExtent2D extent_;
   VkFormat format_;
+  VkImageUsageFlags usage_ = 0;
   std::uint32_t count_;
   std::vector<Image> images_;
   std::uint32_t next_ = 0;

@@ -1,8 +1,9 @@
-// fw::render::DeferredRenderer: the modes "deferred", "deferred-tiled" and "deferred-volumes" over a
-// borrowed GpuScene: the same G-buffer pass (shaders/deferred/gbuffer.*), then the mode's lighting
-// (a full-screen loop over all lights, TiledLighting or VolumeLighting), then the view and encoding
-// rules of viewOutput() (deferred_interface.glsl). Each mode's algorithm and its culling proof:
-// docs/render-modes.md.
+// fw::render::DeferredRenderer: the modes "deferred", "deferred-tiled", "deferred-volumes" and
+// "deferred-clustered" over a borrowed GpuScene: the same G-buffer pass (shaders/deferred/gbuffer.*),
+// then the mode's lighting (a full-screen loop over all lights, TiledLighting, VolumeLighting or
+// ClusteredLighting), then the view and encoding rules of viewOutput() (deferred_interface.glsl;
+// ClusteredLighting applies them in its compute pass where the target allows). Each mode's algorithm and its culling
+// proof: docs/render-modes.md.
 //
 // G-buffer layout (also in shaders/include/deferred_interface.glsl; docs/rendering.md):
 //   attachment 0  position RGBA16F  xyz = world position,    w = 1 where drawn, 0 = background
@@ -29,6 +30,7 @@
 #include "fw/gpu/descriptor.hpp"
 #include "fw/gpu/pipeline.hpp"
 #include "fw/gpu/render_pass.hpp"
+#include "fw/render/clustered_lighting.hpp"
 #include "fw/render/debug_view.hpp"
 #include "fw/render/deferred_frame.hpp"
 #include "fw/render/gpu_scene.hpp"
@@ -44,7 +46,8 @@ class DeferredRenderer final : public Renderer {
   /// The G-buffer attachments (render pass attachment indices).
   static constexpr std::uint32_t kPosition = 0, kNormal = 1, kAlbedo = 2, kDepth = 3;
 
-  /// Builds the passes and pipelines of `mode` ("deferred", "deferred-tiled", "deferred-volumes") for `target` over
+  /// Builds the passes and pipelines of `mode` ("deferred", "deferred-tiled", "deferred-volumes",
+  /// "deferred-clustered") for `target` over
   /// `scene` (both must outlive the renderer); throws fw::Error for a mode it does not implement.
   DeferredRenderer(const core::Context& context, const GpuScene& scene, core::RenderTarget& target,
                    std::string mode = "deferred", std::uint32_t framesInFlight = 2,
@@ -90,6 +93,7 @@ class DeferredRenderer final : public Renderer {
   std::vector<std::uint32_t> lightCounts_;      // per frame slot: the lights its update() wrote
   std::optional<TiledLighting> tiled_;          // mode deferred-tiled
   std::optional<VolumeLighting> volumes_;       // mode deferred-volumes
+  std::optional<ClusteredLighting> clustered_;  // mode deferred-clustered
   VkImageView boundPosition_ = VK_NULL_HANDLE;  // the G-buffer image gbufferSet_ points at
   VkImageView boundLit_ = VK_NULL_HANDLE;       // the lit image litSet_ points at
 };

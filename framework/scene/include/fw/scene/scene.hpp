@@ -137,7 +137,7 @@ struct RenderSettings {
 // renderers owns them).
 
 /// Every render mode, in the order of docs/render-modes.md: forward, deferred, deferred-subpass,
-/// deferred-volumes, deferred-tiled.
+/// deferred-volumes, deferred-tiled, deferred-clustered.
 [[nodiscard]] const std::vector<std::string>& renderModeNames();
 /// Every frame view, in the order of the shaders' kView* constants (forward_interface.glsl):
 /// composite, albedo, normal, position, depth, specular.

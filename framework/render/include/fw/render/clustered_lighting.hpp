@@ -1,0 +1,99 @@
+// fw::render::ClusteredLighting: the lighting stage of mode "deferred-clustered": lights culled per
+// cluster, a 16x16 screen tile x one of 32 exponential view-depth slices (shaders/include/
+// cluster_cull.glsl). Four computes: the clusters' bounds from the G-buffer (clustered_bounds.comp),
+// one thread per light counting itself into the clusters it touches, a scan that gives every cluster
+// its range of one light-list buffer, the same threads filling those ranges (clustered_assign.comp,
+// clustered_allocate.comp), then the shading per tile (clustered.comp). Where the target is an
+// R8G8B8A8_UNORM image with STORAGE usage (every offscreen target), the shading writes the encoded
+// frame itself and no full-screen fragment pass follows; elsewhere it writes the linear lit value
+// into an RGBA32F image that DeferredRenderer's resolve encodes (clustered_lit.comp). The design and
+// why no light is dropped: docs/render-modes.md.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "fw/core/buffer.hpp"
+#include "fw/core/context.hpp"
+#include "fw/core/image.hpp"
+#include "fw/core/render_target.hpp"
+#include "fw/gpu/descriptor.hpp"
+#include "fw/gpu/pipeline.hpp"
+
+namespace fw::render {
+
+class ClusteredLighting {
+ public:
+  /// Pixels per tile side (one 16x16 workgroup per tile; kTileSize in tile_cull.glsl).
+  static constexpr std::uint32_t kTileSize = 16;
+  /// View-depth slices per tile (kSlices in cluster_cull.glsl: one bit each in a tile's mask).
+  static constexpr std::uint32_t kSlices = 32;
+  /// Words per tile in the tile buffer: its slice mask, then its 256 pixels' slices, 4 per word.
+  static constexpr std::uint32_t kTileWords = 1 + kTileSize * kTileSize / 4;
+  /// Light-list entries per cluster the list buffer is sized for (within kMinCapacity, kMaxCapacity);
+  /// a cluster whose list does not fit is shaded from every light instead (never dropped).
+  static constexpr std::uint32_t kEntriesPerCluster = 32;
+  /// The least and the most light-list entries (4 MiB, 128 MiB).
+  static constexpr std::uint32_t kMinCapacity = 1u << 20, kMaxCapacity = 1u << 25;
+  /// The lit image's format where the shading cannot write the target (storage support is mandatory).
+  static constexpr VkFormat kLitFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+
+  /// The pipelines over set 0 `frameLayout` (DeferredFrame), set 1 `gbufferLayout` (the three
+  /// G-buffer samplers, visible to compute), set 2 the cluster buffers and set 3 the output image;
+  /// writesTarget() is decided here from `target` (its format and usage never change).
+  ClusteredLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
+                    const gpu::DescriptorSetLayout& gbufferLayout, const core::RenderTarget& target);
+
+  /// True where `target` can be written by the shading pass itself: R8G8B8A8_UNORM with STORAGE usage.
+  [[nodiscard]] static bool canWriteTarget(const core::RenderTarget& target);
+  /// True if the shading writes the target's encoded frame (no resolve pass needed).
+  [[nodiscard]] bool writesTarget() const { return writesTarget_; }
+
+  /// (Re)creates the cluster buffers and the output image or sets when `target`'s extent or
+  /// generation changed; returns true if it did.
+  bool prepare(const core::RenderTarget& target);
+  /// Records the passes for target image `imageIndex`, with `lightCount` lights in frameSet's buffer;
+  /// the lights are culled only for the composite view (`composite`). Barriers: the G-buffer writes,
+  /// the previous frame's compute, resolve and target uses before; each pass's writes before the next
+  /// reads them; after, the output before its readers (the target in its finalLayout(), ready for
+  /// readback or an overlay pass; the lit image in GENERAL for the resolve's fragment reads).
+  void record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet, const gpu::DescriptorSet& gbufferSet,
+              std::uint32_t imageIndex, std::uint32_t lightCount, bool composite) const;
+
+  /// Entries of the light-list buffer for the current extent.
+  [[nodiscard]] std::uint32_t listCapacity() const { return capacity_; }
+  /// The lit image (only where !writesTarget(): linear ambient + lights per pixel, composite view).
+  [[nodiscard]] const core::Image& litImage() const;
+  /// The layout the lit image is in when the resolve reads it.
+  [[nodiscard]] static VkImageLayout litLayout() { return VK_IMAGE_LAYOUT_GENERAL; }
+
+ private:
+  /// The push constants of every pass (ClusterPush in cluster_cull.glsl).
+  struct Push {
+    std::uint32_t capacity = 0, fill = 0, groupLimit = 0;
+  };
+
+  void recordCull(VkCommandBuffer cmd, const VkDescriptorSet (&sets)[4], std::uint32_t lightCount) const;
+
+  const core::Context& context_;
+  const core::RenderTarget& target_;
+  bool writesTarget_;
+  gpu::DescriptorSetLayout clusterLayout_;  // set 2: the cluster buffers
+  gpu::DescriptorSetLayout outputLayout_;   // set 3: the output storage image
+  gpu::ComputePipeline boundsPipeline_;
+  gpu::ComputePipeline assignPipeline_;
+  gpu::ComputePipeline allocatePipeline_;
+  gpu::ComputePipeline shadePipeline_;
+  gpu::DescriptorSet clusterSet_;
+  std::vector<gpu::DescriptorSet> outputSets_;  // per target image (or one for the lit image)
+  VkExtent2D extent_{0, 0};
+  std::uint64_t generation_ = 0;  // of the target the output sets point at
+  std::uint32_t capacity_ = 0;
+  std::optional<core::Image> lit_;
+  std::optional<core::Buffer> tiles_, bounds_, counts_, ranges_, lists_;
+};
+
+}  // namespace fw::render
