@@ -103,7 +103,7 @@ lights::Options resolve(BenchLightsArgs args) {
   if (args.quick) {
     args.counts = "1,16";
     args.sizes = "64x48";
-    args.sweeps = "fixed-radius,fixed-coverage,surface-coverage";
+    args.sweeps = "fixed-radius,fixed-coverage,surface-coverage,depth-complexity";
     o.frames.minFrames = o.frames.slowFrames = 3;
   }
   o.counts = countsOf(args.counts);
@@ -132,11 +132,15 @@ const testbed::CommandText kHelp{
 the same frame's G-buffer) on a seeded scene with N random point lights, with Vulkan timestamp
 queries: the median of --min-frames frames, or of --slow-frames when a frame takes over
 --slow-frame-ms. Sweeps: fixed-radius (--radius), fixed-coverage (the radius shrinks with N
-so that about --coverage lights reach a pixel) and surface-coverage (the same, with the lights'
-heights shrinking with the radius). Every row reports the measured average lights
-per covered pixel. Writes lights.csv, lights.json and one gnuplot PNG per sweep x size into
---out; progress on stderr. Exit 0, 1 if the kernel's sums differ from the CPU reference, 2 on
-bad input.)"};
+so that about --coverage lights reach a pixel), surface-coverage (the same, with the lights'
+heights shrinking with the radius) and depth-complexity (fixed-coverage's rule in a deep scene
+of pillars, the lights spread through the volume between them). Every row reports the measured
+average lights per covered pixel, and the floor: the least time the lighting can take on the
+device (G-buffer read once + image written once at its memory bandwidth, or the lit
+light-pixels' arithmetic at its peak FP32 rate, from a table by device name or the flags), with
+each mode's ratio to it (printed on stdout). Writes lights.csv, lights.json and one gnuplot PNG
+per sweep x size into --out; progress on stderr. Exit 0, 1 if the kernel's sums differ from the
+CPU reference, 2 on bad input.)"};
 
 }  // namespace
 
@@ -163,9 +167,9 @@ void testbed::addBenchLightsCommand(CLI::App& program, int& exitStatus) {
   cmd->add_option("--height", args->height, "one image size instead of --sizes (with --width)")
       ->type_name("H")
       ->check(CLI::Range(1, 16384));
-  cmd->add_option("--sweeps", args->sweeps, "fixed-radius, fixed-coverage and/or surface-coverage")
+  cmd->add_option("--sweeps", args->sweeps, "fixed-radius, fixed-coverage, surface-coverage and/or depth-complexity")
       ->type_name("S,...")
-      ->check(listOf(CLI::IsMember({"fixed-radius", "fixed-coverage", "surface-coverage"}).description("")))
+      ->check(listOf(CLI::IsMember(lights::sweepNames()).description("")))
       ->capture_default_str();
   lights::Options& o = args->options;
   o.out = "out/bench-lights";
@@ -178,6 +182,11 @@ void testbed::addBenchLightsCommand(CLI::App& program, int& exitStatus) {
   ranged("--radius", o.radius, "the light radius of the fixed-radius sweep (m)", 0.01, 1000.0)->type_name("R");
   ranged("--coverage", o.coverage, "lights per covered pixel aimed at by the coverage sweeps", 0.01, 100000.0)
       ->type_name("K");
+  ranged("--bandwidth-gbs", o.bandwidthGBs, "the floor's memory bandwidth in GB/s (0: the table by device name)", 0.0,
+         1e6)
+      ->type_name("GB/s");
+  ranged("--peak-gflops", o.peakGflops, "the floor's peak FP32 rate in GFLOPS (0: the table by device name)", 0.0, 1e7)
+      ->type_name("GFLOPS");
   ranged("--warmup", o.frames.warmup, "untimed frames before each point", 0, 100);
   ranged("--min-frames", o.frames.minFrames, "frames per point", 1, 100000);
   ranged("--slow-frames", o.frames.slowFrames, "frames per point when a warm-up frame is slow", 1, 100000);

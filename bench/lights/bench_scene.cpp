@@ -120,6 +120,45 @@ std::pair<scene::Scene, LightBox> benchScene(double aspect, std::uint64_t seed, 
   return {std::move(s), box};
 }
 
+std::pair<scene::Scene, LightBox> benchDeepScene(std::uint64_t seed, const std::filesystem::path& assets) {
+  scene::Scene s;
+  s.file = assets / "bench_lights_deep.json";  // a name for messages; the scene is built here
+  s.models.push_back(objModel("floor", assets, "plane.obj"));
+  s.models.push_back(objModel("cube", assets, "cube.obj"));
+  s.textures.push_back({"palette", (assets / "palette.png").lexically_normal(), true});
+  scene::Technique lit{"Lit", {}};
+  scene::Instance floor = paletteInstance("floor", "floor", {0.0f, 0.0f, -40.0f}, 0.0f, {40.0f, 1.0f, 42.0f});
+  floor.color = glm::vec3(0.6f);
+  lit.instances.push_back(std::move(floor));
+  scene::Instance wall = paletteInstance("wall", "cube", {0.0f, 10.0f, -80.0f}, 0.0f, {80.0f, 20.0f, 0.5f});
+  lit.instances.push_back(std::move(wall));
+  // Pillars 0.5 m wide, 4 to 8 m tall, about 3 m apart in x and 4 m in z, jittered.
+  fw::cases::RandomSource random(seed);
+  int index = 0;
+  for (float z = -3.0f; z > -70.0f; z -= 4.0f) {
+    for (float x = -15.0f; x <= 15.0f; x += 3.0f, ++index) {
+      const glm::vec3 at{x + static_cast<float>(random.uniform(-1.0, 1.0)), 0.0f,
+                         z - static_cast<float>(random.uniform(0.0, 2.0))};
+      const float height = static_cast<float>(random.uniform(4.0, 8.0));
+      scene::Instance pillar =
+          paletteInstance("pillar" + std::to_string(index), "cube", {at.x, height / 2, at.z},
+                          static_cast<float>(random.uniform(0.0, 90.0)), {0.25f, height / 2, 0.25f});
+      for (int c = 0; c < 3; ++c) pillar.color[c] = static_cast<float>(random.uniform(0.4, 1.0));
+      pillar.specular = 0.3f;
+      pillar.shininess = 24.0f;
+      lit.instances.push_back(std::move(pillar));
+    }
+  }
+  s.techniques.push_back(std::move(lit));
+  s.camera.position = {0.0f, 1.7f, 0.0f};
+  s.camera.target = {0.0f, 1.2f, -20.0f};
+  s.camera.fovYDegrees = 60.0f;
+  s.camera.nearPlane = 0.5f;
+  s.camera.farPlane = 100.0f;
+  s.lights.ambient = glm::vec3(0.02f);
+  return {std::move(s), LightBox{{-16.0f, 0.1f, -72.0f}, {16.0f, 4.0f, -3.0f}}};
+}
+
 std::vector<scene::PointLight> drawLights(const LightBox& box, std::uint32_t count, std::uint64_t seed) {
   fw::cases::RandomSource random(seed);
   std::vector<scene::PointLight> lights(count);

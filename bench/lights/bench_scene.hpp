@@ -28,6 +28,13 @@ struct LightBox {
 [[nodiscard]] std::pair<fw::scene::Scene, LightBox> benchScene(double aspect, std::uint64_t seed,
                                                                const std::filesystem::path& assets);
 
+/// The depth-complexity scene (any aspect): a long floor seen from eye height along -z,
+/// a seeded field of tall thin pillars from 3 m to 70 m away and a back wall at 80 m, so that many
+/// tiles hold a near pillar's edge and the far floor at once; the light box spans the whole visible
+/// volume between them (x in [-16, 16], y in [0.1, 4], z in [-72, -3]).
+[[nodiscard]] std::pair<fw::scene::Scene, LightBox> benchDeepScene(std::uint64_t seed,
+                                                                   const std::filesystem::path& assets);
+
 /// `count` lights drawn uniformly in `box` (seeded), radius not set yet.
 [[nodiscard]] std::vector<fw::scene::PointLight> drawLights(const LightBox& box, std::uint32_t count,
                                                             std::uint64_t seed);

@@ -27,6 +27,11 @@ double Row::nsPerLightPixel() const {
 
 double Row::nsPerPixelLight() const { return shadingMs() * 1e6 / (double(size.width) * size.height * lights); }
 
+std::optional<double> Row::vsFloor() const {
+  if (!floorMs || *floorMs <= 0.0) return std::nullopt;
+  return shadingMs() / *floorMs;
+}
+
 std::string number(double v, int digits) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
@@ -49,7 +54,8 @@ bool samePoint(const Row& a, const Row& b) {
 void writeCsv(const fs::path& file, const std::vector<Row>& rows) {
   std::ofstream out(file);
   out << "device,mode,sweep,width,height,lights,radius,avg_lights_per_pixel,covered_pixels,frames,gbuffer_ms,"
-         "lighting_ms,total_ms,shading_ms,ns_per_light_pixel,ns_per_pixel_light,vs_kernel,wall_ms,passes\n";
+         "lighting_ms,total_ms,shading_ms,ns_per_light_pixel,ns_per_pixel_light,vs_kernel,wall_ms,passes,floor_ms,"
+         "vs_floor\n";
   for (const Row& r : rows) {
     const Row* k = kernelRow(rows, r);
     std::string passes;
@@ -61,7 +67,7 @@ void writeCsv(const fs::path& file, const std::vector<Row>& rows) {
         << number(r.timing.totalMs) << ',' << number(r.shadingMs()) << ',' << number(r.nsPerLightPixel()) << ','
         << number(r.nsPerPixelLight()) << ','
         << (k != nullptr && k->shadingMs() > 0.0 ? number(r.shadingMs() / k->shadingMs(), 4) : std::string()) << ','
-        << number(r.timing.wallMs) << ',' << passes << '\n';
+        << number(r.timing.wallMs) << ',' << passes << ',' << opt(r.floorMs) << ',' << opt(r.vsFloor()) << '\n';
   }
   if (!out) throw fw::Error("bench-lights: could not write " + file.string());
 }
@@ -85,7 +91,7 @@ std::vector<Row> readCsv(const fs::path& file) {
       f.push_back(line.substr(start, comma - start));
     }
     f.push_back(line.substr(start));
-    if (f.size() != 18) throw bad();
+    if (f.size() != 18 && f.size() != 20) throw bad();  // 18: written before the floor columns
     try {
       r.mode = f[0];
       r.sweep = f[1];
@@ -97,6 +103,7 @@ std::vector<Row> readCsv(const fs::path& file) {
       r.timing.frames = static_cast<std::uint32_t>(std::stoul(f[8]));
       r.timing.totalMs = std::stod(f[11]);
       r.timing.wallMs = std::stod(f[16]);
+      if (f.size() == 20 && !f[18].empty()) r.floorMs = std::stod(f[18]);
       std::istringstream passes(f[17]);  // "name=ms name=ms ..."
       for (std::string pass; passes >> pass;) {
         const std::size_t eq = pass.find('=');
@@ -135,6 +142,8 @@ void writeJson(const fs::path& file, const std::vector<Row>& rows, const nlohman
     if (const Row* k = kernelRow(rows, r); k != nullptr && k->shadingMs() > 0.0)
       row["vs_kernel"] = r.shadingMs() / k->shadingMs();
     if (r.kernelMaxError) row["kernel_max_error"] = *r.kernelMaxError;
+    if (r.floorMs) row["floor_ms"] = *r.floorMs;
+    if (const std::optional<double> v = r.vsFloor()) row["vs_floor"] = *v;
     doc["rows"].push_back(row);
   }
   std::ofstream(file) << doc.dump(1) << '\n';

@@ -25,6 +25,7 @@ struct Row {
   std::size_t covered = 0;
   fw::core::FrameTiming timing;
   std::optional<double> kernelMaxError;  ///< kernel rows checked against the reference
+  std::optional<double> floorMs;  ///< the point's lighting floor (floor.hpp), where the device's figures are known
 
   /// The median of pass `name`, if the frame has one.
   [[nodiscard]] std::optional<double> pass(const std::string& name) const;
@@ -34,6 +35,8 @@ struct Row {
   [[nodiscard]] double nsPerLightPixel() const;
   /// Shading ns per pixel x light (= ms per light per megapixel).
   [[nodiscard]] double nsPerPixelLight() const;
+  /// Shading time over the floor, if known.
+  [[nodiscard]] std::optional<double> vsFloor() const;
 };
 
 /// `v` as printf's %.<digits>g.

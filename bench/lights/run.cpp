@@ -10,12 +10,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 
 #include "bench_scene.hpp"
+#include "floor.hpp"
 #include "fw/base/error.hpp"
 #include "fw/core/context.hpp"
+#include "fw/core/format.hpp"
 #include "fw/core/offscreen_target.hpp"
 #include "fw/core/pass_timer.hpp"
+#include "fw/gpu/render_pass.hpp"
+#include "fw/render/deferred_renderer.hpp"
 #include "fw/render/gpu_scene.hpp"
 #include "fw/render/renderer.hpp"
 #include "lights_bench.hpp"
@@ -29,6 +34,8 @@ namespace {
 namespace fs = std::filesystem;
 namespace ref = oracle::cpu_shading;
 using Clock = std::chrono::steady_clock;
+
+constexpr double kOutputBytesPerPixel = 4.0;  // the R8G8B8A8_UNORM target, written once
 
 /// One image size's view: the scene (its lights set per point), the light box, the CPU
 /// reference's G-buffer (the lights do not change it) and its covered pixels.
@@ -48,6 +55,8 @@ struct Bench {
   fw::core::PassTimer& timer;
   std::string device;
   std::vector<Row> earlier, rows;
+  std::optional<DevicePeak> peak;  // the floor's figures, if known
+  double gbufferBytesPerPixel = 0.0;
   bool kernelOk = true;
   Clock::time_point start = Clock::now();
 
@@ -62,8 +71,23 @@ struct Bench {
   }
 };
 
-View makeView(const Bench& bench, Size size) {
-  auto [scene, box] = benchScene(double(size.width) / size.height, bench.options.seed, bench.options.assets);
+/// The bytes per pixel the lighting reads from the G-buffer: its colour attachments (position,
+/// normal, albedo), in the formats the deferred renderers use on this device.
+double gbufferBytesPerPixel(const fw::core::Context& context) {
+  const fw::gpu::RenderPassDesc d =
+      fw::gpu::presetDesc(context, fw::gpu::RenderPassPreset::GBuffer, VK_FORMAT_UNDEFINED, glm::vec4(0.0f));
+  double bytes = 0.0;
+  for (const std::uint32_t k : {fw::render::DeferredRenderer::kPosition, fw::render::DeferredRenderer::kNormal,
+                                fw::render::DeferredRenderer::kAlbedo})
+    bytes += fw::core::texelSize(d.attachments.at(k).format);
+  return bytes;
+}
+
+/// The view of `size` for `sweep`: the depth-complexity scene or the floor scene.
+View makeView(const Bench& bench, Size size, const std::string& sweep) {
+  auto [scene, box] = sweep == "depth-complexity"
+                          ? benchDeepScene(bench.options.seed, bench.options.assets)
+                          : benchScene(double(size.width) / size.height, bench.options.seed, bench.options.assets);
   View view{std::move(scene), box, {}, {}, {}, nullptr};
   // The G-buffer of this view: the CPU reference's, as the GPU stores it.
   view.refOptions.width = size.width;
@@ -72,9 +96,9 @@ View makeView(const Bench& bench, Size size) {
   view.refOptions.lighting = false;
   view.frame = ref::renderReference(view.scene, view.refOptions);
   view.covered = coveredPixels(view.frame.gbuffer);
-  std::fprintf(stderr, "bench-lights: %s: %zu of %u pixels covered, light box %.1f x %.1f x %.1f m\n",
-               sizeName(size).c_str(), view.covered.size(), size.width * size.height, box.hi.x - box.lo.x,
-               box.hi.y - box.lo.y, box.hi.z - box.lo.z);
+  std::fprintf(stderr, "bench-lights: %s %s: %zu of %u pixels covered, light box %.1f x %.1f x %.1f m\n",
+               sweep == "depth-complexity" ? "deep scene" : "floor scene", sizeName(size).c_str(), view.covered.size(),
+               size.width * size.height, box.hi.x - box.lo.x, box.hi.y - box.lo.y, box.hi.z - box.lo.z);
   const auto& modes = bench.options.modes;
   if (std::find(modes.begin(), modes.end(), kKernel) != modes.end()) {
     view.kernel = std::make_unique<ShadeKernel>(bench.context, view.frame.gbuffer, view.scene.camera.position,
@@ -142,7 +166,7 @@ void runPoint(Bench& bench, View& view, Size size, const std::string& sweep, std
   const double perPixel = lightsPerPixel(view.frame.gbuffer, view.covered, lights, radius);
   view.scene.lights.points = lights;
   for (const std::string& mode : options.modes) {
-    Row row{bench.device, mode, sweep, size, count, radius, perPixel, view.covered.size(), {}, {}};
+    Row row{bench.device, mode, sweep, size, count, radius, perPixel, view.covered.size(), {}, {}, {}};
     if (mode == kKernel) {
       timeKernel(bench, view, row);
     } else {
@@ -150,6 +174,13 @@ void runPoint(Bench& bench, View& view, Size size, const std::string& sweep, std
     }
     std::string passes;
     for (const auto& [name, ms] : row.timing.passes) passes += " " + name + " " + number(ms, 4) + " ms";
+    if (bench.peak) {
+      const double pixels = double(size.width) * size.height;
+      row.floorMs = lightingFloor(*bench.peak, pixels, bench.gbufferBytesPerPixel, kOutputBytesPerPixel,
+                                  double(view.covered.size()) * perPixel)
+                        .ms();
+      passes += "; floor " + number(*row.floorMs, 3) + " ms, lighting x" + number(*row.vsFloor(), 3);
+    }
     std::fprintf(stderr, "bench-lights [%5.0f s] %-16s %-14s %s N=%-6u r=%-7.3g %6.3g lights/px: %u frames,%s\n",
                  std::chrono::duration<double>(Clock::now() - bench.start).count(), mode.c_str(), sweep.c_str(),
                  sizeName(size).c_str(), count, radius, perPixel, row.timing.frames, passes.c_str());
@@ -180,6 +211,28 @@ std::size_t writeTablesAndPlots(const fs::path& outDir) {
   return pngs;
 }
 
+/// The floor of every point of this run and each mode's ratio to it, on stdout (or why there is none).
+void printFloors(const Bench& bench) {
+  if (!bench.peak) {
+    std::printf("floor: no peak figures for this device: pass --bandwidth-gbs and --peak-gflops\n");
+    return;
+  }
+  const DevicePeak& p = *bench.peak;
+  std::printf(
+      "floor: G-buffer %.0f B/px read once + %.0f B/px written once at %.0f GB/s, %.0f FP32 operations per "
+      "lit light-pixel at %.0f GFLOPS (%s)\n",
+      bench.gbufferBytesPerPixel, kOutputBytesPerPixel, p.bandwidthGBs, kFlopsPerPair, p.fp32Gflops, p.source.c_str());
+  std::printf("%-18s %-16s %-9s %8s %10s %10s %10s %10s %9s\n", "mode", "sweep", "size", "lights", "lights/px",
+              "memory ms", "arith ms", "lighting", "x floor");
+  for (const Row& r : bench.rows) {
+    const Floor f = lightingFloor(p, double(r.size.width) * r.size.height, bench.gbufferBytesPerPixel,
+                                  kOutputBytesPerPixel, double(r.covered) * r.lightsPerPixel);
+    std::printf("%-18s %-16s %-9s %8u %10.3g %10.4g %10.4g %10.4g %9.3g\n", r.mode.c_str(), r.sweep.c_str(),
+                sizeName(r.size).c_str(), r.lights, r.lightsPerPixel, f.memoryMs, f.arithmeticMs, r.shadingMs(),
+                r.vsFloor().value_or(0.0));
+  }
+}
+
 /// lights.json over every row, then its tables and plots; the summary on stdout.
 void writeResults(const Bench& bench) {
   const Options& o = bench.options;
@@ -190,14 +243,30 @@ void writeResults(const Bench& bench) {
                                    {"warmup", f.warmup},          {"min_frames", f.minFrames},
                                    {"slow_frames", f.slowFrames}, {"slow_frame_ms", f.slowFrameMs},
                                    {"max_seconds", f.maxSeconds}};
+  nlohmann::json withFloor = settings;
+  withFloor["gbuffer_bytes_per_pixel"] = bench.gbufferBytesPerPixel;
+  withFloor["output_bytes_per_pixel"] = kOutputBytesPerPixel;
+  withFloor["flops_per_pair"] = kFlopsPerPair;
+  if (bench.peak) {
+    withFloor["bandwidth_gbs"] = bench.peak->bandwidthGBs;
+    withFloor["peak_gflops"] = bench.peak->fp32Gflops;
+    withFloor["peak_source"] = bench.peak->source;
+  }
   const fs::path outDir = o.out;
-  writeJson(outDir / "lights.json", bench.allRows(), settings);
+  writeJson(outDir / "lights.json", bench.allRows(), withFloor);
   const std::size_t pngs = writeTablesAndPlots(outDir);
-  std::printf("device: %s\nwrote lights.csv, lights.json, lights.md and %zu plot(s) in %s\n", bench.device.c_str(),
-              pngs, outDir.string().c_str());
+  std::printf("device: %s\n", bench.device.c_str());
+  printFloors(bench);
+  std::printf("wrote lights.csv, lights.json, lights.md and %zu plot(s) in %s\n", pngs, outDir.string().c_str());
 }
 
 }  // namespace
+
+const std::vector<std::string>& sweepNames() {
+  static const std::vector<std::string> names = {"fixed-radius", "fixed-coverage", "surface-coverage",
+                                                 "depth-complexity"};
+  return names;
+}
 
 std::vector<std::string> benchModes() {
   std::vector<std::string> modes = fw::render::builtRenderModes();
@@ -218,11 +287,15 @@ int run(const Options& options) {
   fw::core::Context context(contextOptions);
   fw::core::PassTimer timer(context);
   Bench bench{options, context, timer, context.deviceName(), std::move(earlier), {}};
+  bench.peak = devicePeak(bench.device, options.bandwidthGBs, options.peakGflops);
+  bench.gbufferBytesPerPixel = gbufferBytesPerPixel(context);
   std::fprintf(stderr, "bench-lights: device %s\n", bench.device.c_str());
   for (const Size size : options.sizes) {
-    View view = makeView(bench, size);
+    std::optional<View> floorView, deepView;  // made on first use: the sweeps' two scenes
     for (const std::string& sweep : options.sweeps) {
-      for (const std::uint32_t count : options.counts) runPoint(bench, view, size, sweep, count);
+      std::optional<View>& view = sweep == "depth-complexity" ? deepView : floorView;
+      if (!view) view.emplace(makeView(bench, size, sweep));
+      for (const std::uint32_t count : options.counts) runPoint(bench, *view, size, sweep, count);
     }
   }
   writeResults(bench);

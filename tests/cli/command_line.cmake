@@ -145,10 +145,11 @@ run(0 "objects 5:" bvh-check --objects=5 --rays=1 --seed=2 --skip-oracle)
 # ---- bench-lights (every bad list item is refused before a device is opened) ----
 help(bench-lights "[--modes M,...] [--counts 1,4,...] [--sizes WxH,...] [--sweeps ...] [--out DIR] [options]"
      --modes --counts --sizes --width --height --sweeps --out --radius --coverage --min-frames --slow-frames
-     --slow-frame-ms --max-seconds --quick --device --validation)
+     --slow-frame-ms --max-seconds --quick --device --validation --bandwidth-gbs --peak-gflops)
 run(2 "--no-such-flag" bench-lights --out ${WORK}/bl --no-such-flag)
 foreach(bad "--counts;0" "--counts;1,,4" "--counts;1048577" "--counts;four" "--sizes;1280" "--sizes;0x10"
-            "--sweeps;fixed" "--modes;deferred-magic" "--width;16385" "--radius;0" "--width;64")
+            "--sweeps;fixed" "--modes;deferred-magic" "--width;16385" "--radius;0" "--width;64"
+            "--peak-gflops;-1")
   list(GET bad 0 flag)
   run(2 "${flag}" bench-lights --out ${WORK}/bl ${bad})
 endforeach()
