@@ -6,7 +6,10 @@
 // it touches (clusterCounts); after clustered_allocate.comp gave every cluster its list, push.fill =
 // 1 repeats the same tests and writes its index into those lists (counting each cluster down, so
 // the slots are 0 ... count - 1 of its range). A list that did not fit is left unwritten: the
-// shading pass tests every light for that cluster instead.
+// shading pass tests every light for that cluster instead. The dispatch's z spreads a light's tile
+// rows over gl_NumWorkGroups.z threads (ClusteredLighting: 8 where there are few lights, whose
+// rectangles are large; 1 otherwise); each (light, tile) pair is visited by exactly one of them, the
+// same one in both runs.
 #extension GL_GOOGLE_include_directive : require
 #include "deferred_interface.glsl"
 #include "cluster_cull.glsl"
@@ -25,7 +28,7 @@ void main() {
   uvec2 grid = clusterTileGrid();
   uvec2 first = min(uvec2(lo) / kTileSize, grid - 1u);
   uvec2 last = min(uvec2(hi) / kTileSize, grid - 1u);
-  for (uint y = first.y; y <= last.y; ++y) {
+  for (uint y = first.y + gl_WorkGroupID.z; y <= last.y; y += gl_NumWorkGroups.z) {
     for (uint x = first.x; x <= last.x; ++x) {
       uint tile = y * grid.x + x;
       uint mask = tileWords[tile * kTileWords];

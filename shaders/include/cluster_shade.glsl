@@ -46,15 +46,15 @@ void loadChunk(uint base, uint candidates, uvec2 range, bool overflow, TileVolum
 }
 
 /// The sum of the loaded chunk's terms at G-buffer sample g (x, N, V its point, normal and view
-/// direction), over the lights that may reach x; 0 unless `mine`.
-vec3 shadeChunk(bool mine, GSample g, vec3 x, vec3 N, vec3 V) {
+/// direction), over the lights that may reach x. Only the pixels of the chunk's cluster call it (a
+/// SIMD group or warp whose pixels all lie in other slices skips the whole loop).
+vec3 shadeChunk(GSample g, vec3 x, vec3 N, vec3 V) {
   vec3 sum = vec3(0.0);
   uint count = chunkCount;
   for (uint first = 0u; first < count; first += 32u) {
     uint window = min(32u, count - first);
     uint reaching = 0u;  // bit k: light first + k may reach x
     for (uint k = 0u; k < window; ++k) reaching |= (sphereMayReach(chunkSpheres[first + k], x) ? 1u : 0u) << k;
-    if (!mine) reaching = 0u;
     while (reaching != 0u) {
       uint j = first + uint(findLSB(reaching));
       reaching &= reaching - 1u;
@@ -99,7 +99,7 @@ void main() {
       for (uint base = 0u; base < candidates; base += kChunk) {
         loadChunk(base, candidates, range, overflow, volume);
         barrier();
-        lit += shadeChunk(mine, g, x, N, V);
+        if (mine) lit += shadeChunk(g, x, N, V);
         barrier();
         if (thread == 0u) chunkCount = 0u;
         barrier();

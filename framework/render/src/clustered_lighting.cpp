@@ -13,6 +13,10 @@ namespace {
 constexpr std::uint32_t kLightsPerGroup = 64;     // clustered_assign.comp's workgroup
 constexpr std::uint32_t kClustersPerGroup = 256;  // clustered_allocate.comp's workgroup
 constexpr std::uint32_t kMaxGroups = 65535;       // the least maxComputeWorkGroupCount Vulkan guarantees
+// Up to this many lights, each light's tile rows are spread over kRowLanes threads: few lights are
+// large ones, whose rectangles cover many tiles, and one thread per light would leave most of the
+// device idle (on lavapipe, 64 lights are one workgroup on one core).
+constexpr std::uint32_t kFewLights = 4096, kRowLanes = 8;
 
 /// The workgroups of a linear dispatch of `groups` groups, split over y where x would pass 65535
 /// (the shaders' linearGroup() undoes it; groups beyond `groups` find nothing to do).
@@ -21,7 +25,9 @@ VkExtent2D linearGroups(std::uint32_t groups) {
   return {x, (groups + x - 1) / x};
 }
 
-void dispatchLinear(VkCommandBuffer cmd, VkExtent2D groups) { vkCmdDispatch(cmd, groups.width, groups.height, 1); }
+void dispatchLinear(VkCommandBuffer cmd, VkExtent2D groups, std::uint32_t lanes = 1) {
+  vkCmdDispatch(cmd, groups.width, groups.height, lanes);
+}
 
 void computeBarrier(VkCommandBuffer cmd) {
   core::memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
@@ -116,8 +122,8 @@ bool ClusteredLighting::prepare(const core::RenderTarget& target) {
   return true;
 }
 
-void ClusteredLighting::recordCull(VkCommandBuffer cmd, const VkDescriptorSet (&sets)[4],
-                                   std::uint32_t lightCount) const {
+void ClusteredLighting::recordCull(VkCommandBuffer cmd, const VkDescriptorSet (&sets)[4], std::uint32_t lightCount,
+                                   const PassMark& mark) const {
   const VkExtent2D tiles{(extent_.width + kTileSize - 1) / kTileSize, (extent_.height + kTileSize - 1) / kTileSize};
   const std::uint32_t clusters = tiles.width * tiles.height * kSlices;
   const VkExtent2D allocateGroups = linearGroups((clusters + kClustersPerGroup - 1) / kClustersPerGroup);
@@ -134,13 +140,15 @@ void ClusteredLighting::recordCull(VkCommandBuffer cmd, const VkDescriptorSet (&
   boundsPipeline_.push(cmd, &push, sizeof(push));
   vkCmdDispatch(cmd, tiles.width, tiles.height, 1);
   computeBarrier(cmd);
+  mark("cluster-bounds");
 
   const VkExtent2D lightGroups = linearGroups((lightCount + kLightsPerGroup - 1) / kLightsPerGroup);
+  const std::uint32_t lanes = lightCount <= kFewLights ? kRowLanes : 1;
   if (lightCount > 0) {
     assignPipeline_.bind(cmd);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, assignPipeline_.layout(), 0, 3, sets, 0, nullptr);
     assignPipeline_.push(cmd, &push, sizeof(push));
-    dispatchLinear(cmd, lightGroups);
+    dispatchLinear(cmd, lightGroups, lanes);
     computeBarrier(cmd);
   }
   // Always: the shading reads every occupied cluster's range (count 0 without lights).
@@ -154,14 +162,15 @@ void ClusteredLighting::recordCull(VkCommandBuffer cmd, const VkDescriptorSet (&
     assignPipeline_.bind(cmd);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, assignPipeline_.layout(), 0, 3, sets, 0, nullptr);
     assignPipeline_.push(cmd, &push, sizeof(push));
-    dispatchLinear(cmd, lightGroups);
+    dispatchLinear(cmd, lightGroups, lanes);
     computeBarrier(cmd);
   }
+  mark("cluster-lists");
 }
 
 void ClusteredLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet,
                                const gpu::DescriptorSet& gbufferSet, std::uint32_t imageIndex, std::uint32_t lightCount,
-                               bool composite) const {
+                               bool composite, const PassMark& mark) const {
   // Before: the G-buffer pass's colour writes visible to the computes; the previous frame's
   // computes (they reuse the cluster buffers), its resolve (the lit image) and its readback or
   // overlay (the target) finished. The output's old contents are discarded (UNDEFINED).
@@ -178,7 +187,7 @@ void ClusteredLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& fr
 
   const VkDescriptorSet sets[4] = {frameSet.handle(0), gbufferSet.handle(0), clusterSet_.handle(0),
                                    outputSets_.at(writesTarget_ ? imageIndex : 0).handle(0)};
-  recordCull(cmd, sets, composite ? lightCount : 0);
+  recordCull(cmd, sets, composite ? lightCount : 0, mark);
 
   Push push;
   push.capacity = capacity_;

@@ -126,7 +126,7 @@ void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std
                      view_ == DebugView::Composite);
   if (clustered_) {
     clustered_->record(cmd, frameSet, gbufferSet_, imageIndex, lightCounts_.at(frameIndex),
-                       view_ == DebugView::Composite);
+                       view_ == DebugView::Composite, [&](std::string_view pass) { markPass(cmd, pass); });
   }
   const bool resolved = tiled_ || volumes_ || clustered_;  // a lighting stage left a lit value
   if (resolved) markPass(cmd, "lighting");

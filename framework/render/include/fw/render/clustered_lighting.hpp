@@ -13,7 +13,9 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "fw/core/buffer.hpp"
@@ -27,6 +29,9 @@ namespace fw::render {
 
 class ClusteredLighting {
  public:
+  /// Marks the end of a pass on the renderer's PassTimer (Renderer::markPass), by name.
+  using PassMark = std::function<void(std::string_view)>;
+
   /// Pixels per tile side (one 16x16 workgroup per tile; kTileSize in tile_cull.glsl).
   static constexpr std::uint32_t kTileSize = 16;
   /// View-depth slices per tile (kSlices in cluster_cull.glsl: one bit each in a tile's mask).
@@ -60,8 +65,10 @@ class ClusteredLighting {
   /// the previous frame's compute, resolve and target uses before; each pass's writes before the next
   /// reads them; after, the output before its readers (the target in its finalLayout(), ready for
   /// readback or an overlay pass; the lit image in GENERAL for the resolve's fragment reads).
+  /// `mark` names the stages' ends: "cluster-bounds", "cluster-lists" (count, allocate, fill); the
+  /// caller marks the shading.
   void record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet, const gpu::DescriptorSet& gbufferSet,
-              std::uint32_t imageIndex, std::uint32_t lightCount, bool composite) const;
+              std::uint32_t imageIndex, std::uint32_t lightCount, bool composite, const PassMark& mark) const;
 
   /// Entries of the light-list buffer for the current extent.
   [[nodiscard]] std::uint32_t listCapacity() const { return capacity_; }
@@ -76,7 +83,8 @@ class ClusteredLighting {
     std::uint32_t capacity = 0, fill = 0, groupLimit = 0;
   };
 
-  void recordCull(VkCommandBuffer cmd, const VkDescriptorSet (&sets)[4], std::uint32_t lightCount) const;
+  void recordCull(VkCommandBuffer cmd, const VkDescriptorSet (&sets)[4], std::uint32_t lightCount,
+                  const PassMark& mark) const;
 
   const core::Context& context_;
   const core::RenderTarget& target_;
