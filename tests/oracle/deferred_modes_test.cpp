@@ -17,7 +17,11 @@
 #include <vector>
 
 #include "fw/cases/cases.hpp"
+#include "fw/core/offscreen_target.hpp"
+#include "fw/render/clustered_lighting.hpp"
+#include "fw/render/gpu_scene.hpp"
 #include "fw/render/offscreen.hpp"
+#include "fw/render/renderer.hpp"
 #include "fw/render/volume_lighting.hpp"
 #include "image_check.hpp"
 #include "oracle/cpu_shading/compare.hpp"
@@ -41,6 +45,27 @@ class DeferredModes : public test_vulkan::ValidatedContextTest {
     return fw::scene::Image8{img.width, img.height, std::move(img.rgba)};
   }
 
+  // One frame of `mode` into a kWidth x kHeight offscreen target of `format` (renderOffscreen's
+  // steps, with `options`).
+  [[nodiscard]] fw::scene::Image8 renderInto(const scene::Scene& s, const std::string& mode, VkFormat format,
+                                             const render::RendererOptions& options) const {
+    core::OffscreenTarget target(*context, VkExtent2D{kWidth, kHeight}, 1, format);
+    const render::GpuScene gpuScene(*context, s);
+    const std::unique_ptr<render::Renderer> renderer = render::makeRenderer(mode, *context, gpuScene, target, options);
+    renderer->update(0, s.camera);
+    context->submitImmediate([&](VkCommandBuffer cmd) { renderer->record(cmd, 0, 0); });
+    return fw::scene::Image8{kWidth, kHeight, target.readback(0)};
+  }
+
+  // `image` must equal `full` (deferred's) within 1 step at every pixel.
+  static void expectWithinOneStep(const fw::scene::Image8& image, const fw::scene::Image8& full,
+                                  const std::string& label) {
+    const std::vector<std::uint8_t> everyPixel(std::size_t{kWidth} * kHeight, 1);
+    const cs::Comparison c = cs::compareImages(image, full, everyPixel, glm::u8vec3(0), {1, 1.0, 1.0});
+    EXPECT_LE(c.largestDifference, 1) << label << " vs deferred: " << c.summary() << "; "
+                                      << test_images::keepImages(image, full, c, label);
+  }
+
   // Pixels whose largest channel differs by more than 4 steps between `a` and `b`.
   [[nodiscard]] static std::size_t changedPixels(const fw::scene::Image8& a, const fw::scene::Image8& b) {
     std::size_t changed = 0;
@@ -61,13 +86,7 @@ class DeferredModes : public test_vulkan::ValidatedContextTest {
     const fw::scene::Image8 full = render(s, "deferred");
     ASSERT_GT(double(changedPixels(full, unlit)), minShare * kWidth * kHeight)
         << "set-up: the lights of " << label << " should change many pixels";
-    const std::vector<std::uint8_t> everyPixel(std::size_t{kWidth} * kHeight, 1);
-    for (const char* mode : kModes) {
-      const fw::scene::Image8 image = render(s, mode);
-      const cs::Comparison c = cs::compareImages(image, full, everyPixel, glm::u8vec3(0), {1, 1.0, 1.0});
-      EXPECT_LE(c.largestDifference, 1) << label << ", " << mode << " vs deferred: " << c.summary() << "; "
-                                        << test_images::keepImages(image, full, c, label + "_" + mode);
-    }
+    for (const char* mode : kModes) expectWithinOneStep(render(s, mode), full, label + "_" + mode);
   }
 };
 
@@ -203,3 +222,55 @@ TEST(LightProxy, EveryFacePlaneIsOutsideTheUnitSphereAndFacesOutward) {
 }
 
 }  // namespace
+
+// deferred-clustered with a light-list buffer far too small: every cluster that does not fit is
+// shaded from every light (tested against its volume) instead, so the image is still deferred's.
+// Capacity 1 leaves at most one cluster a list; 2000 lets some fit and some not.
+TEST_F(DeferredModes, ClusteredListsThatDoNotFitFallBackToEveryLight) {
+  const scene::Scene s = randomLights(256, 4242);
+  const fw::scene::Image8 full = render(s, "deferred");
+  ASSERT_GT(double(changedPixels(full, render(randomLights(0, 1), "deferred"))), 0.15 * kWidth * kHeight)
+      << "set-up: the lights should change many pixels";
+  for (const std::uint32_t capacity : {1u, 2000u}) {
+    render::RendererOptions options{1, render::DebugView::Composite, capacity};
+    expectWithinOneStep(renderInto(s, "deferred-clustered", VK_FORMAT_R8G8B8A8_UNORM, options), full,
+                        "capacity_" + std::to_string(capacity));
+  }
+}
+
+// On an *_SRGB target (no storage use) deferred-clustered shades into its lit image and the resolve
+// pass encodes it, the path of a window: the image is deferred's on the same target. The UNORM
+// offscreen target is the one the compute pass writes itself.
+TEST_F(DeferredModes, ClusteredThroughTheResolveOnAnSrgbTargetMatchesTheFullScreenLoop) {
+  {
+    const core::OffscreenTarget srgb(*context, VkExtent2D{8, 8}, 1, VK_FORMAT_R8G8B8A8_SRGB);
+    const core::OffscreenTarget unorm(*context, VkExtent2D{8, 8}, 1, VK_FORMAT_R8G8B8A8_UNORM);
+    ASSERT_FALSE(render::ClusteredLighting::canWriteTarget(srgb)) << "set-up: the SRGB target takes the resolve path";
+    ASSERT_TRUE(render::ClusteredLighting::canWriteTarget(unorm)) << "the UNORM offscreen target is a storage image";
+  }
+  const scene::Scene s = randomLights(256, 777);
+  const render::RendererOptions options{1, render::DebugView::Composite, 0};
+  expectWithinOneStep(renderInto(s, "deferred-clustered", VK_FORMAT_R8G8B8A8_SRGB, options),
+                      renderInto(s, "deferred", VK_FORMAT_R8G8B8A8_SRGB, options), "srgb_target");
+}
+
+// 2^20 lights in the buffer: 64 random ones that light the scene, and the rest hovering 1 m or more
+// above every surface (y in [2, 4], radius at most 0.6; the highest surface is the cube's top at
+// y = 1), where lighting.glsl's window is exactly 0 at every stored point. The full-screen loop over
+// all of them therefore gives the same image as over the 64 (adding 0.0 is exact): deferred renders
+// those, deferred-clustered all 2^20, whose culling must lose none of the 64.
+TEST_F(DeferredModes, ClusteredWithAMillionLightsInTheBufferLosesNone) {
+  const scene::Scene lit = randomLights(64, 64);
+  scene::Scene many = lit;
+  cases::RandomSource draw(2020);
+  many.lights.points.reserve(std::size_t{1} << 20);
+  while (many.lights.points.size() < (std::size_t{1} << 20)) {
+    glm::vec3 p;  // drawn in this order (function arguments would be evaluated in any order)
+    p.x = static_cast<float>(draw.uniform(-2.5, 2.5));
+    p.y = static_cast<float>(draw.uniform(2.0, 4.0));
+    p.z = static_cast<float>(draw.uniform(-2.5, 1.5));
+    const float radius = static_cast<float>(draw.uniform(0.1, 0.6));
+    many.lights.points.push_back(test_scenes::light(p, glm::vec3(1.0f), 1.0f, radius));
+  }
+  expectWithinOneStep(render(many, "deferred-clustered"), render(lit, "deferred"), "million_lights");
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <string>
 
 #include "fw/base/error.hpp"
 #include "fw/core/barrier.hpp"
@@ -61,7 +62,8 @@ bool ClusteredLighting::canWriteTarget(const core::RenderTarget& target) {
 }
 
 ClusteredLighting::ClusteredLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
-                                     const gpu::DescriptorSetLayout& gbufferLayout, const core::RenderTarget& target)
+                                     const gpu::DescriptorSetLayout& gbufferLayout, const core::RenderTarget& target,
+                                     std::uint32_t capacity)
     : context_(context),
       target_(target),
       writesTarget_(canWriteTarget(target)),
@@ -76,7 +78,13 @@ ClusteredLighting::ClusteredLighting(const core::Context& context, const gpu::De
       shadePipeline_(context, writesTarget_ ? "deferred/clustered.comp" : "deferred/clustered_lit.comp",
                      {frameLayout.handle(), gbufferLayout.handle(), clusterLayout_.handle(), outputLayout_.handle()},
                      sizeof(Push)),
-      clusterSet_(context, clusterLayout_, 1) {}
+      clusterSet_(context, clusterLayout_, 1),
+      requestedCapacity_(capacity) {
+  if (capacity > 2 * kMaxCapacity) {
+    throw Error("ClusteredLighting: a light-list capacity of " + std::to_string(capacity) +
+                " entries; expected at most 2^26 (0: by the image size)");
+  }
+}
 
 const core::Image& ClusteredLighting::litImage() const {
   if (!lit_) throw Error("ClusteredLighting::litImage: the shading writes the target itself (no lit image)");
@@ -106,8 +114,9 @@ bool ClusteredLighting::prepare(const core::RenderTarget& target) {
   const VkDeviceSize tiles =
       VkDeviceSize{(extent.width + kTileSize - 1) / kTileSize} * ((extent.height + kTileSize - 1) / kTileSize);
   const VkDeviceSize clusters = tiles * kSlices;
-  capacity_ =
-      static_cast<std::uint32_t>(std::clamp<VkDeviceSize>(clusters * kEntriesPerCluster, kMinCapacity, kMaxCapacity));
+  capacity_ = requestedCapacity_ != 0 ? requestedCapacity_
+                                      : static_cast<std::uint32_t>(std::clamp<VkDeviceSize>(
+                                            clusters * kEntriesPerCluster, kMinCapacity, kMaxCapacity));
   const auto storage = [&](std::optional<core::Buffer>& buffer, VkDeviceSize bytes, std::uint32_t binding) {
     buffer.reset();
     buffer.emplace(context_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryKind::DeviceLocal);

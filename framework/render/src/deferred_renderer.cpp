@@ -52,7 +52,8 @@ std::string checkedMode(std::string mode) {
 }  // namespace
 
 DeferredRenderer::DeferredRenderer(const core::Context& context, const GpuScene& scene, core::RenderTarget& target,
-                                   std::string mode, std::uint32_t framesInFlight, DebugView view)
+                                   std::string mode, std::uint32_t framesInFlight, DebugView view,
+                                   std::uint32_t clusterListCapacity)
     : context_(context),
       scene_(scene),
       target_(target),
@@ -74,7 +75,8 @@ DeferredRenderer::DeferredRenderer(const core::Context& context, const GpuScene&
       lightCounts_(framesInFlight, 0) {
   if (mode_ == "deferred-tiled") tiled_.emplace(context, frame_.layout(), gbufferLayout_);
   if (mode_ == "deferred-volumes") volumes_.emplace(context, frame_.layout(), gbufferLayout_, framesInFlight);
-  if (mode_ == "deferred-clustered") clustered_.emplace(context, frame_.layout(), gbufferLayout_, target);
+  if (mode_ == "deferred-clustered")
+    clustered_.emplace(context, frame_.layout(), gbufferLayout_, target, clusterListCapacity);
   prepareTarget();
 }
 

@@ -34,7 +34,7 @@ std::unique_ptr<Renderer> makeRenderer(std::string_view mode, const core::Contex
     return std::make_unique<ForwardRenderer>(context, scene, target, options.framesInFlight, options.view);
   if (mode == "deferred" || mode == "deferred-tiled" || mode == "deferred-volumes" || mode == "deferred-clustered") {
     return std::make_unique<DeferredRenderer>(context, scene, target, std::string(mode), options.framesInFlight,
-                                              options.view);
+                                              options.view, options.clusterListCapacity);
   }
   if (mode == "deferred-subpass") {
     return std::make_unique<SubpassRenderer>(context, scene, target, options.framesInFlight, options.view);

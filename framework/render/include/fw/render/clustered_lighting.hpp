@@ -48,9 +48,11 @@ class ClusteredLighting {
 
   /// The pipelines over set 0 `frameLayout` (DeferredFrame), set 1 `gbufferLayout` (the three
   /// G-buffer samplers, visible to compute), set 2 the cluster buffers and set 3 the output image;
-  /// writesTarget() is decided here from `target` (its format and usage never change).
+  /// writesTarget() is decided here from `target` (its format and usage never change). `capacity`:
+  /// the light-list entries (0: kEntriesPerCluster per cluster within kMinCapacity, kMaxCapacity).
   ClusteredLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
-                    const gpu::DescriptorSetLayout& gbufferLayout, const core::RenderTarget& target);
+                    const gpu::DescriptorSetLayout& gbufferLayout, const core::RenderTarget& target,
+                    std::uint32_t capacity = 0);
 
   /// True where `target` can be written by the shading pass itself: R8G8B8A8_UNORM with STORAGE usage.
   [[nodiscard]] static bool canWriteTarget(const core::RenderTarget& target);
@@ -98,7 +100,8 @@ class ClusteredLighting {
   gpu::DescriptorSet clusterSet_;
   std::vector<gpu::DescriptorSet> outputSets_;  // per target image (or one for the lit image)
   VkExtent2D extent_{0, 0};
-  std::uint64_t generation_ = 0;  // of the target the output sets point at
+  std::uint64_t generation_ = 0;     // of the target the output sets point at
+  std::uint32_t requestedCapacity_;  // 0: by the image size
   std::uint32_t capacity_ = 0;
   std::optional<core::Image> lit_;
   std::optional<core::Buffer> tiles_, bounds_, counts_, ranges_, lists_;

@@ -47,11 +47,11 @@ class DeferredRenderer final : public Renderer {
   static constexpr std::uint32_t kPosition = 0, kNormal = 1, kAlbedo = 2, kDepth = 3;
 
   /// Builds the passes and pipelines of `mode` ("deferred", "deferred-tiled", "deferred-volumes",
-  /// "deferred-clustered") for `target` over
+  /// "deferred-clustered"; `clusterListCapacity` as RendererOptions') for `target` over
   /// `scene` (both must outlive the renderer); throws fw::Error for a mode it does not implement.
   DeferredRenderer(const core::Context& context, const GpuScene& scene, core::RenderTarget& target,
                    std::string mode = "deferred", std::uint32_t framesInFlight = 2,
-                   DebugView view = DebugView::Composite);
+                   DebugView view = DebugView::Composite, std::uint32_t clusterListCapacity = 0);
 
   void prepareTarget() override;
   void update(std::uint32_t frameIndex, const scene::Camera& camera) override;

@@ -80,6 +80,9 @@ class Renderer {
 struct RendererOptions {
   std::uint32_t framesInFlight = 2;       ///< per-frame resource copies (FrameLoop's count)
   DebugView view = DebugView::Composite;  ///< the first view
+  /// deferred-clustered's light-list entries; 0: ClusteredLighting's size for the image (a small
+  /// one makes clusters fall back to every light, which the tests exercise)
+  std::uint32_t clusterListCapacity = 0;
 };
 
 /// The renderer of `mode` (a docs/render-modes.md name, e.g. scene.render.mode) over `scene` into `target`
