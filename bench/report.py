@@ -337,7 +337,8 @@ def first_seen(values):
 
 def lights_markdown(path, rows, modes, sweeps, sizes):
     """lights.md: per sweep x size, the shading ms of every mode against the light count (with the
-    measured coverage and each mode's ratio to the kernel), then ns per light-pixel."""
+    measured coverage and each mode's ratio to the kernel and, where the floor is known, to it),
+    then ns per light-pixel."""
     out = []
     for sweep in sweeps:
         for size in sizes:
@@ -350,7 +351,8 @@ def lights_markdown(path, rows, modes, sweeps, sizes):
                 out.append("\nns per light-pixel: per light reaching a pixel (lighting ms / (covered pixels × "
                            "lights/px)) / per pixel × light (lighting ms / (W × H × lights), = ms per light per megapixel):"
                            if nanoseconds else
-                           "\nLighting ms (frame minus G-buffer pass; median), in parentheses ÷ kernel at the same point:")
+                           "\nLighting ms (frame minus G-buffer pass; median), in parentheses ÷ kernel at the same point, "
+                           "in brackets ÷ the floor (bench/README.md, \"The floor\"), where known:")
                 out.append("\n\n| lights | radius (m) | lights/px |" + "".join(f" {m} |" for m in modes))
                 out.append("\n| ---: | ---: | ---: |" + " ---: |" * len(modes) + "\n")
                 for n in counts:
@@ -368,6 +370,8 @@ def lights_markdown(path, rows, modes, sweeps, sizes):
                             cells += " " + g(r["shading_ms"], 4)
                             if k is not None and k is not r and k["shading_ms"] > 0:
                                 cells += " (" + g(r["shading_ms"] / k["shading_ms"], 3) + ")"
+                            if r.get("vs_floor") is not None:
+                                cells += " [" + g(r["vs_floor"], 3) + "]"
                         cells += " |"
                     out.append(f"| {n} | {g(any_row['radius'], 3)} | {g(any_row['avg_lights_per_pixel'], 3)} |{cells}\n")
             out.append("\n")

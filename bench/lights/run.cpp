@@ -219,8 +219,8 @@ void printFloors(const Bench& bench) {
   }
   const DevicePeak& p = *bench.peak;
   std::printf(
-      "floor: G-buffer %.0f B/px read once + %.0f B/px written once at %.0f GB/s, %.0f FP32 operations per "
-      "lit light-pixel at %.0f GFLOPS (%s)\n",
+      "floor: G-buffer %.4g B/px read once + %.4g B/px written once at %.4g GB/s, %.4g FP32 operations per "
+      "lit light-pixel at %.4g GFLOPS (%s)\n",
       bench.gbufferBytesPerPixel, kOutputBytesPerPixel, p.bandwidthGBs, kFlopsPerPair, p.fp32Gflops, p.source.c_str());
   std::printf("%-18s %-16s %-9s %8s %10s %10s %10s %10s %9s\n", "mode", "sweep", "size", "lights", "lights/px",
               "memory ms", "arith ms", "lighting", "x floor");
