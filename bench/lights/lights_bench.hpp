@@ -27,6 +27,8 @@
 // light-pixel divides it by covered pixels x measured lights per pixel, ns per pixel-light by
 // W x H x N, vs_kernel by the kernel's shading time at the same point, vs_floor by the point's
 // lighting floor (floor.hpp) where the device's peak figures are known (a table or the flags).
+// Every point also counts, on the CPU, the candidate lights per covered pixel that a tile's and a
+// cluster's box and depth range keep (cull_stats.hpp): lights.json's tile_ / cluster_candidates_per_pixel.
 //
 // Output in `out`: lights.csv (after every point) and lights.json (rows.hpp); then bench/report.py
 // --lights writes lights.md (tables) and one gnuplot script and PNG per sweep x size (when gnuplot is

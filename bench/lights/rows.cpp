@@ -143,6 +143,8 @@ void writeJson(const fs::path& file, const std::vector<Row>& rows, const nlohman
       row["vs_kernel"] = r.shadingMs() / k->shadingMs();
     if (r.kernelMaxError) row["kernel_max_error"] = *r.kernelMaxError;
     if (r.floorMs) row["floor_ms"] = *r.floorMs;
+    if (r.tileCandidates) row["tile_candidates_per_pixel"] = *r.tileCandidates;
+    if (r.clusterCandidates) row["cluster_candidates_per_pixel"] = *r.clusterCandidates;
     if (const std::optional<double> v = r.vsFloor()) row["vs_floor"] = *v;
     doc["rows"].push_back(row);
   }

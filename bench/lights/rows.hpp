@@ -26,6 +26,8 @@ struct Row {
   fw::core::FrameTiming timing;
   std::optional<double> kernelMaxError;  ///< kernel rows checked against the reference
   std::optional<double> floorMs;  ///< the point's lighting floor (floor.hpp), where the device's figures are known
+  std::optional<double> tileCandidates;     ///< lights a tile cull hands a covered pixel (cull_stats.hpp)
+  std::optional<double> clusterCandidates;  ///< ... and a cluster cull
 
   /// The median of pass `name`, if the frame has one.
   [[nodiscard]] std::optional<double> pass(const std::string& name) const;

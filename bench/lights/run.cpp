@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "bench_scene.hpp"
+#include "cull_stats.hpp"
 #include "floor.hpp"
 #include "fw/base/error.hpp"
 #include "fw/core/context.hpp"
@@ -165,8 +166,13 @@ void runPoint(Bench& bench, View& view, Size size, const std::string& sweep, std
   for (fw::scene::PointLight& light : lights) light.radius = static_cast<float>(radius);
   const double perPixel = lightsPerPixel(view.frame.gbuffer, view.covered, lights, radius);
   view.scene.lights.points = lights;
+  const CullCounts culls = cullCounts(view.frame.gbuffer, view.scene.camera, lights, radius);
+  std::fprintf(stderr,
+               "bench-lights: %s %s N=%u: candidate lights per covered pixel: tile %.3g, cluster %.3g, lit %.3g\n",
+               sweep.c_str(), sizeName(size).c_str(), count, culls.tile, culls.cluster, perPixel);
   for (const std::string& mode : options.modes) {
-    Row row{bench.device, mode, sweep, size, count, radius, perPixel, view.covered.size(), {}, {}, {}};
+    Row row{bench.device,        mode, sweep, size, count,      radius,       perPixel,
+            view.covered.size(), {},   {},    {},   culls.tile, culls.cluster};
     if (mode == kKernel) {
       timeKernel(bench, view, row);
     } else {
