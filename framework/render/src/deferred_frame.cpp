@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "fw/base/error.hpp"
+#include "fw/core/barrier.hpp"
 #include "fw/render/frame_uniforms.hpp"
 #include "fw/render/light_buffer.hpp"
 
@@ -36,27 +37,50 @@ DeferredFrame::DeferredFrame(const core::Context& context, const scene::Lights& 
   for (std::uint32_t i = 0; i < framesInFlight; ++i) {
     sets_.emplace_back(context, layout_, 1);
     lightBuffers_.emplace_back(std::in_place, context, lightBytes_.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                               core::MemoryKind::DeviceLocal);
+    lightStaging_.emplace_back(std::in_place, context, lightBytes_.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                core::MemoryKind::HostVisible);
     sets_.back().setBuffer(kLightsBinding, lightBuffers_.back()->handle());
   }
+  slotVersion_.assign(framesInFlight, 0);
+  uploadPending_.assign(framesInFlight, false);
 }
 
 void DeferredFrame::setLights(const scene::Lights& lights) {
   lights_ = lights;
   lightBytes_ = packLights(lights_);
+  ++version_;
 }
 
 void DeferredFrame::write(std::uint32_t frameIndex, const DeferredUniforms& uniforms) {
   gpu::DescriptorSet& set = sets_.at(frameIndex);
   set.update(0, kUniformBinding, std::as_bytes(std::span(&uniforms, 1)));
+  if (slotVersion_.at(frameIndex) == version_) return;  // the slot has these lights (or stages them)
   std::optional<core::Buffer>& buffer = lightBuffers_.at(frameIndex);
+  std::optional<core::Buffer>& staging = lightStaging_.at(frameIndex);
   if (buffer->size() < lightBytes_.size()) {
-    // More lights than this slot's buffer holds: a new buffer (the slot's previous frame has
+    // More lights than this slot's buffers hold: new buffers (the slot's previous frame has
     // finished), the same pipelines and layouts.
-    buffer.emplace(context_, lightBytes_.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryKind::HostVisible);
+    buffer.emplace(context_, lightBytes_.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryKind::DeviceLocal);
+    staging.emplace(context_, lightBytes_.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, core::MemoryKind::HostVisible);
     set.setBuffer(kLightsBinding, buffer->handle());
   }
-  buffer->write(lightBytes_);
+  staging->write(lightBytes_);
+  slotVersion_.at(frameIndex) = version_;
+  uploadPending_.at(frameIndex) = true;
+}
+
+void DeferredFrame::recordUpload(VkCommandBuffer cmd, std::uint32_t frameIndex) {
+  if (!uploadPending_.at(frameIndex)) return;
+  constexpr VkPipelineStageFlags kReaders = VK_PIPELINE_STAGE_VERTEX_SHADER_BIT |
+                                            VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
+                                            VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
+  core::memoryBarrier(cmd, kReaders, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+  const VkBufferCopy region{0, 0, lightBytes_.size()};
+  vkCmdCopyBuffer(cmd, lightStaging_.at(frameIndex)->handle(), lightBuffers_.at(frameIndex)->handle(), 1, &region);
+  core::memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, kReaders,
+                      VK_ACCESS_SHADER_READ_BIT);
+  uploadPending_.at(frameIndex) = false;
 }
 
 gpu::PipelineDesc gbufferPipelineDesc(const GpuScene& scene, const gpu::DescriptorSetLayout& frameLayout,

@@ -113,6 +113,7 @@ void DeferredRenderer::update(std::uint32_t frameIndex, const scene::Camera& cam
 
 void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std::uint32_t frameIndex) {
   prepareTarget();
+  frame_.recordUpload(cmd, frameIndex);  // the lights, where they changed
   const gpu::DescriptorSet& frameSet = frame_.set(frameIndex);
 
   // Pass 1: the G-buffer.

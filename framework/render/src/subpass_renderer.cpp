@@ -68,6 +68,7 @@ void SubpassRenderer::update(std::uint32_t frameIndex, const scene::Camera& came
 
 void SubpassRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std::uint32_t frameIndex) {
   prepareTarget();
+  frame_.recordUpload(cmd, frameIndex);  // the lights, where they changed
   pass_.begin(cmd, imageIndex);
   // Subpass 0 writes the G-buffer; subpass 1 lights (or views) each pixel from its own G-buffer values.
   drawGBuffer(cmd, scene_, frame_.set(frameIndex), gbufferPipeline_, gbufferMirroredPipeline_, view_);

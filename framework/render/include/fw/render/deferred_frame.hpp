@@ -2,7 +2,9 @@
 // modes built beside it):
 //   - DeferredUniforms + deferredUniforms(): set 0, binding 0 of every deferred pass;
 //   - DeferredFrame: per frame slot, that uniform buffer and the light storage buffer (binding 1),
-//     sized for the scene's light count and re-allocated (never the pipelines) when it grows;
+//     sized for the scene's light count and re-allocated (never the pipelines) when it grows; the
+//     lights live in device memory, copied there from a host-visible staging buffer only when they
+//     changed (2^20 lights are 32 MiB, which a GPU would otherwise read over the bus every frame);
 //   - the G-buffer pipeline and the full-screen-triangle pipeline descriptions.
 // The GLSL side of all of it is shaders/include/deferred_interface.glsl.
 #pragma once
@@ -69,9 +71,15 @@ class DeferredFrame {
   void setLights(const scene::Lights& lights);
   /// The current lights.
   [[nodiscard]] const scene::Lights& lights() const { return lights_; }
-  /// Writes slot `frameIndex`'s uniforms and lights (the slot's previous frame must have finished,
-  /// the Renderer::update contract); re-allocates its light buffer if the lights outgrew it.
+  /// Writes slot `frameIndex`'s uniforms, and its lights into its staging buffer if they changed since
+  /// the slot last had them (the slot's previous frame must have finished, the Renderer::update
+  /// contract); re-allocates its light buffers if the lights outgrew them.
   void write(std::uint32_t frameIndex, const DeferredUniforms& uniforms);
+  /// Records, outside a render pass and before the frame's first pass, the copy of slot
+  /// `frameIndex`'s staged lights into its device buffer where write() staged new ones, between two
+  /// barriers (earlier shader reads of the buffer before the copy; the copy before this frame's
+  /// vertex, fragment and compute reads). Nothing when the slot's lights are current.
+  void recordUpload(VkCommandBuffer cmd, std::uint32_t frameIndex);
   /// Slot `frameIndex`'s set (bind it with frame index 0: each slot is a one-frame set).
   [[nodiscard]] const gpu::DescriptorSet& set(std::uint32_t frameIndex) const { return sets_.at(frameIndex); }
   /// Bytes of slot `frameIndex`'s light buffer (header + lights).
@@ -85,7 +93,11 @@ class DeferredFrame {
   std::vector<std::byte> lightBytes_;
   gpu::DescriptorSetLayout layout_;
   std::vector<gpu::DescriptorSet> sets_;                   // one single-frame set per slot
-  std::vector<std::optional<core::Buffer>> lightBuffers_;  // per slot, attached to sets_[slot]
+  std::vector<std::optional<core::Buffer>> lightBuffers_;  // per slot, device-local, attached to sets_[slot]
+  std::vector<std::optional<core::Buffer>> lightStaging_;  // per slot, host-visible: what write() staged
+  std::vector<std::uint64_t> slotVersion_;                 // per slot: the lights version it holds or stages
+  std::vector<bool> uploadPending_;                        // per slot: staged, not yet copied
+  std::uint64_t version_ = 1;                              // incremented by setLights
 };
 
 /// The G-buffer pipeline (shaders/deferred/gbuffer.*) for subpass `subpass` of a render pass whose
