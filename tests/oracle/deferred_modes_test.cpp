@@ -274,3 +274,29 @@ TEST_F(DeferredModes, ClusteredWithAMillionLightsInTheBufferLosesNone) {
   }
   expectWithinOneStep(render(many, "deferred-clustered"), render(lit, "deferred"), "million_lights");
 }
+
+// The lights live in device memory, copied there only when they change (DeferredFrame): after
+// setLights() with as many lights as before, the next frame of the same renderer must show the new
+// lights (the image of a fresh renderer given them, within 1 step), not the old ones.
+TEST_F(DeferredModes, ChangedLightsReachTheNextFrameInEveryDeferredMode) {
+  const scene::Scene first = randomLights(64, 31), second = randomLights(64, 32);
+  for (const char* mode :
+       {"deferred", "deferred-subpass", "deferred-tiled", "deferred-volumes", "deferred-clustered"}) {
+    core::OffscreenTarget target(*context, VkExtent2D{kWidth, kHeight}, 1, VK_FORMAT_R8G8B8A8_UNORM);
+    const render::GpuScene gpuScene(*context, first);
+    const std::unique_ptr<render::Renderer> renderer =
+        render::makeRenderer(mode, *context, gpuScene, target, {1, render::DebugView::Composite, 0});
+    const auto frame = [&] {
+      renderer->update(0, first.camera);
+      context->submitImmediate([&](VkCommandBuffer cmd) { renderer->record(cmd, 0, 0); });
+      return fw::scene::Image8{kWidth, kHeight, target.readback(0)};
+    };
+    const fw::scene::Image8 before = frame();
+    renderer->setLights(second.lights);
+    const fw::scene::Image8 after = frame();
+    const fw::scene::Image8 fresh = render(second, mode);
+    ASSERT_GT(double(changedPixels(before, fresh)), 0.05 * kWidth * kHeight)
+        << "set-up: the two light sets should give different images in " << mode;
+    expectWithinOneStep(after, fresh, std::string("changed_lights_") + mode);
+  }
+}
