@@ -114,10 +114,20 @@ bool ClusteredLighting::prepare(const core::RenderTarget& target) {
   const VkDeviceSize tiles =
       VkDeviceSize{(extent.width + kTileSize - 1) / kTileSize} * ((extent.height + kTileSize - 1) / kTileSize);
   const VkDeviceSize clusters = tiles * kSlices;
-  capacity_ = requestedCapacity_ != 0 ? requestedCapacity_
-                                      : static_cast<std::uint32_t>(std::clamp<VkDeviceSize>(
-                                            clusters * kEntriesPerCluster, kMinCapacity, kMaxCapacity));
+  // By the image size, within the device's largest storage buffer (the lists' 16-byte header first).
+  const VkDeviceSize listLimit = (context_.properties().limits.maxStorageBufferRange - 16) / sizeof(std::uint32_t);
+  capacity_ =
+      requestedCapacity_ != 0
+          ? requestedCapacity_
+          : static_cast<std::uint32_t>(std::min<VkDeviceSize>(
+                std::clamp<VkDeviceSize>(clusters * kEntriesPerCluster, kMinCapacity, kMaxCapacity), listLimit));
   const auto storage = [&](std::optional<core::Buffer>& buffer, VkDeviceSize bytes, std::uint32_t binding) {
+    const VkDeviceSize limit = context_.properties().limits.maxStorageBufferRange;
+    if (bytes > limit) {
+      throw Error("deferred-clustered: a " + std::to_string(extent.width) + "x" + std::to_string(extent.height) +
+                  " image needs a storage buffer of " + std::to_string(bytes) + " bytes, more than this device's " +
+                  std::to_string(limit) + " (maxStorageBufferRange)");
+    }
     buffer.reset();
     buffer.emplace(context_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryKind::DeviceLocal);
     clusterSet_.setBuffer(binding, buffer->handle());

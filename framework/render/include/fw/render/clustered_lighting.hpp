@@ -38,8 +38,8 @@ class ClusteredLighting {
   static constexpr std::uint32_t kSlices = 32;
   /// Words per tile in the tile buffer: its slice mask, then its 256 pixels' slices, 4 per word.
   static constexpr std::uint32_t kTileWords = 1 + kTileSize * kTileSize / 4;
-  /// Light-list entries per cluster the list buffer is sized for (within kMinCapacity, kMaxCapacity);
-  /// a cluster whose list does not fit is shaded from every light instead (never dropped).
+  /// Light-list entries per cluster the list buffer is sized for (within kMinCapacity, kMaxCapacity and the
+  /// device's maxStorageBufferRange); a cluster whose list does not fit is shaded from every light instead.
   static constexpr std::uint32_t kEntriesPerCluster = 32;
   /// The least and the most light-list entries (4 MiB, 128 MiB).
   static constexpr std::uint32_t kMinCapacity = 1u << 20, kMaxCapacity = 1u << 25;
