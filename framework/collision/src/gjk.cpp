@@ -249,4 +249,82 @@ bool hullsWithinScaled(const ConvexHull& a, const ConvexHull& b, double radius, 
 
 }  // namespace
 
+namespace {
+
+/// Barycentric coordinates of v, a point of conv(s), over the reduced simplex s (1 to 3 points).
+std::array<double, 3> barycentric(const Simplex& s, const glm::dvec3& v) {
+  const glm::dvec3 e1 = s.p[1] - s.p[0], e2 = s.p[2] - s.p[0], q = v - s.p[0];
+  if (s.n == 2) {
+    const double len2 = glm::dot(e1, e1);
+    const double t = len2 > 0.0 ? std::clamp(glm::dot(q, e1) / len2, 0.0, 1.0) : 0.0;
+    return {1.0 - t, t, 0.0};
+  }
+  if (s.n == 3) {
+    const double d00 = glm::dot(e1, e1), d01 = glm::dot(e1, e2), d11 = glm::dot(e2, e2);
+    const double d20 = glm::dot(q, e1), d21 = glm::dot(q, e2);
+    const double den = d00 * d11 - d01 * d01;
+    if (den > 0.0) {
+      const double u = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
+      return {1.0 - u - w, u, w};
+    }
+  }
+  return {1.0, 0.0, 0.0};
+}
+
+}  // namespace
+
+// The same iteration as hullsWithinScaled, run to convergence, with each simplex point's A and B
+// supports kept beside it (matched by value after every reduction) so that the nearest point
+// v = sum l_i w_i of D gives pointA = sum l_i a_i and pointB = sum l_i b_i.
+CoreClosest closestCorePoints(const ConvexHull& a, const ConvexHull& b) {
+  struct Support {
+    glm::dvec3 w, pa, pb;
+  };
+  std::array<Support, 4> kept{};
+  kept[0] = {a.points[0] - b.points[0], a.points[0], b.points[0]};
+  double longest = 0.0;
+  for (const ConvexHull* h : {&a, &b}) {
+    for (int i = 0; i < h->count; ++i) longest = std::max(longest, glm::length(h->points[i]));
+  }
+  const double tolerance = 1e-13 * (longest + 1.0);
+  Simplex s;
+  s.p[0] = kept[0].w;
+  s.n = 1;
+  glm::dvec3 v = s.p[0];
+  for (int iter = 0; iter < kMaxIterations; ++iter) {
+    const double vv = glm::dot(v, v);
+    if (std::sqrt(vv) <= tolerance) return {true, 0.0, {}, {}};
+    const glm::dvec3 pa = support(a, -v), pb = support(b, v);
+    const glm::dvec3 w = pa - pb;
+    if (vv - glm::dot(v, w) <= 1e-12 * vv) break;  // w no nearer along v: v is the nearest point
+    bool repeat = false;
+    for (int i = 0; i < s.n; ++i) repeat = repeat || s.p[i] == w;
+    if (repeat) break;
+    kept[s.n] = {w, pa, pb};
+    s.p[s.n++] = w;
+    const std::array<Support, 4> before = kept;
+    const int beforeCount = s.n;
+    switch (s.n) {
+      case 2: v = nearestSegment(s.p[0], s.p[1], s); break;
+      case 3: v = nearestTriangle(s.p[0], s.p[1], s.p[2], s); break;
+      default:
+        if (!nearestTetrahedron(s, v)) return {true, 0.0, {}, {}};
+        break;
+    }
+    for (int i = 0; i < s.n; ++i) {
+      for (int j = 0; j < beforeCount; ++j) {
+        if (before[j].w == s.p[i]) kept[i] = before[j];
+      }
+    }
+  }
+  const std::array<double, 3> l = barycentric(s, v);
+  CoreClosest out;
+  for (int i = 0; i < s.n && i < 3; ++i) {
+    out.pointA += l[i] * kept[i].pa;
+    out.pointB += l[i] * kept[i].pb;
+  }
+  out.distance = glm::length(out.pointA - out.pointB);
+  return out;
+}
+
 }  // namespace fw::collision

@@ -29,10 +29,13 @@
 #include <optional>
 #include <vector>
 
+#include "exact_leaves.hpp"
 #include "exact_numbers.hpp"
 
 namespace oracle::cgal {
-namespace {
+// The leaves, their exact distance and the leaf-pair verdict are shared with the contact oracle
+// (exact_leaves.hpp, exact_contact.cpp).
+namespace detail {
 
 using fw::collision::Collider;
 using fw::collision::ShapeType;
@@ -40,11 +43,6 @@ using K = CGAL::Homogeneous<NT>;
 using ExactPoint = K::Point_3;
 using Traits = CGAL::Polytope_distance_d_traits_3<K, NT, NT>;
 using Distance = CGAL::Polytope_distance_d<Traits>;
-
-/// An exact affine matrix: rows 0..2, columns 0..3 (column 3 is the translation).
-struct Affine {
-  std::array<std::array<NT, 4>, 3> m;
-};
 
 Affine toAffine(const glm::mat4& w) {
   Affine a;
@@ -72,18 +70,6 @@ std::array<NT, 3> apply(const Affine& a, double x, double y, double z) {
   for (int r = 0; r < 3; ++r) out[r] = a.m[r][0] * p[0] + a.m[r][1] * p[1] + a.m[r][2] * p[2] + a.m[r][3];
   return out;
 }
-
-/// One convex leaf: exact core points, exact squared radius, and double copies for the filters.
-struct Leaf {
-  std::vector<std::array<NT, 3>> points;
-  NT radius2{0};
-  double radius = 0.0;
-  std::vector<glm::dvec3> approx;  // the points in double (rounded)
-  ShapeType type = ShapeType::Point;
-  // For the erosion (double): obb centre and half edges; aabb bounds.
-  glm::dvec3 centre{0.0};
-  std::array<glm::dvec3, 3> halfEdges{};
-};
 
 void finish(Leaf& leaf) {
   leaf.approx.clear();
@@ -219,11 +205,6 @@ Affine identity() {
 /// How often the certificates settled a leaf pair, and how often the QP was still needed.
 std::atomic<std::uint64_t> gCertified{0}, gQp{0};
 
-struct PairResult {
-  bool collides = false;
-  bool inBand = false;
-};
-
 /// Certified quick rejection: the double bounding boxes of the cores, inflated by the radii, 2 delta
 /// and a rounding margin, are apart, which bounds the distance from below.
 bool boxesFarApart(const Leaf& a, const Leaf& b, double delta, double scale) {
@@ -242,14 +223,6 @@ bool boxesFarApart(const Leaf& a, const Leaf& b, double delta, double scale) {
   const double radius = a.radius + b.radius;
   return boxGap - margin > radius + 2.0 * delta + margin;
 }
-
-/// Two leaves' cores and squared radii, translated by one exact point and scaled by one exact power
-/// of two s.
-struct ScaledPair {
-  std::vector<Vec> ta, tb;  // the translated, scaled cores
-  NT ra2, rb2;              // the scaled squared radii
-  double s = 1.0;           // the scale
-};
 
 /// Translating both by the same exact point changes no distance; a short (integer) origin keeps
 /// the exact numbers short. Then both are scaled by one exact power of two s that brings the
@@ -354,19 +327,7 @@ struct StatsReporter {
   }
 } gStatsReporter;
 
-}  // namespace
-
-OracleStats oracleStats() { return {gCertified.load(), gQp.load()}; }
-
-Verdict judge(const Collider& a, const Collider& b) { return judge(a, b, Method::Certified); }
-
-Verdict judge(const Collider& a, const Collider& b, Method method) {
-  fw::collision::validate(a);
-  fw::collision::validate(b);
-  std::vector<Leaf> leavesA, leavesB;
-  collectLeaves(a, identity(), leavesA);
-  collectLeaves(b, identity(), leavesB);
-
+Band bandOf(const std::vector<Leaf>& leavesA, const std::vector<Leaf>& leavesB) {
   double largest = 0.0, largestRadius = 0.0;
   for (const auto* leaves : {&leavesA, &leavesB}) {
     for (const Leaf& leaf : *leaves) {
@@ -375,16 +336,35 @@ Verdict judge(const Collider& a, const Collider& b, Method method) {
       largestRadius = std::max(largestRadius, leaf.radius);
     }
   }
+  return {1e-5 * (largest + largestRadius + 1.0), largest + largestRadius + 1.0};
+}
+
+}  // namespace detail
+
+using detail::Leaf;
+using fw::collision::Collider;
+
+OracleStats oracleStats() { return {detail::gCertified.load(), detail::gQp.load()}; }
+
+Verdict judge(const Collider& a, const Collider& b) { return judge(a, b, Method::Certified); }
+
+Verdict judge(const Collider& a, const Collider& b, Method method) {
+  fw::collision::validate(a);
+  fw::collision::validate(b);
+  std::vector<Leaf> leavesA, leavesB;
+  detail::collectLeaves(a, detail::identity(), leavesA);
+  detail::collectLeaves(b, detail::identity(), leavesB);
+  const detail::Band band = detail::bandOf(leavesA, leavesB);
   Verdict v;
-  v.delta = 1e-5 * (largest + largestRadius + 1.0);
-  const double scale = largest + largestRadius + 1.0;
+  v.delta = band.delta;
+  const double scale = band.scale;
 
   // BVH: the OR over leaf pairs; in band when the verdict rests only on in-band leaf pairs
   // (colliding: every colliding pair is in band; separated: some pair is within the band).
   bool anyBandSeparated = false, anySolidHit = false;
   for (const Leaf& la : leavesA) {
     for (const Leaf& lb : leavesB) {
-      const PairResult r = judgeLeaves(la, lb, v.delta, scale, method);
+      const detail::PairResult r = detail::judgeLeaves(la, lb, v.delta, scale, method);
       if (r.collides) {
         v.collides = true;
         anySolidHit = anySolidHit || !r.inBand;

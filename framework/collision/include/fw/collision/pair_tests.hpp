@@ -42,6 +42,17 @@ struct ConvexHull {
 /// distance is within ~1e-9 * (largest |coordinate| + 1) of the radius sum, far inside the band.
 [[nodiscard]] bool hullsWithin(const ConvexHull& a, const ConvexHull& b);
 
+/// The closest points of two hulls' cores (radii ignored), from the same GJK iteration.
+struct CoreClosest {
+  bool overlap = false;    ///< the cores meet (to within rounding): the points below are unset
+  double distance = 0.0;   ///< |pointB - pointA| (0 when overlap)
+  glm::dvec3 pointA{0.0};  ///< a point of core A nearest core B
+  glm::dvec3 pointB{0.0};  ///< a point of core B nearest core A
+};
+/// GJK distance of the cores: closest points to within ~1e-12 of the pair's size, or overlap.
+/// The caller scales the pair to unit magnitude first (contact.cpp does).
+[[nodiscard]] CoreClosest closestCorePoints(const ConvexHull& a, const ConvexHull& b);
+
 // ---- robust pair tests (symmetric: intersects(a, b) == intersects(b, a)) ----
 
 /// Interval overlap on each axis (exact: the world bounds are the set).

@@ -1,0 +1,210 @@
+// The contact oracle (see oracle/cgal/contact.hpp): the exact signed separation of every leaf pair,
+// the deepest facet of the cores' Minkowski difference from an exact convex hull, and the
+// judgement of a reported contact by the band rule of docs/collision.md, "Contacts".
+//
+// Numbers: the cores are the verdict's exact leaves (exact_leaves.hpp), translated and scaled to
+// unit magnitude by one exact power of two; D = A - B is formed exactly in CGAL::Gmpzf; its hull is
+// CGAL::convex_hull_3 over the homogeneous kernel of Gmpzf (exact predicates on the exact points),
+// and each facet's squared distance to the origin (n . p)^2 / (n . n) is compared exactly. Only the
+// final depth is rounded to double.
+#include "oracle/cgal/contact.hpp"
+
+#include <CGAL/Homogeneous.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "exact_leaves.hpp"
+#include "exact_numbers.hpp"
+#include "fw/base/error.hpp"
+
+namespace oracle::cgal {
+namespace {
+
+using detail::Leaf;
+using HK = CGAL::Homogeneous<NT>;
+using HullMesh = CGAL::Surface_mesh<HK::Point_3>;
+
+/// The deepest facet of conv(D) for an origin inside it: its exact squared distance num2 / nn and
+/// its outward unit normal (none when D is a point or collinear).
+struct Facet {
+  NT num2{0};
+  NT nn{1};
+  std::optional<glm::dvec3> normal;
+};
+
+/// The plane normal of a flat D (3 non-collinear points exist, all coplanar), none when it is
+/// collinear; nullopt-with-flag false when D is full-dimensional.
+struct Dimension {
+  bool solid = false;
+  std::optional<Vec> planeNormal;
+};
+
+Dimension dimensionOf(const std::vector<Vec>& d) {
+  Dimension out;
+  const std::size_t n = d.size();
+  std::size_t i1 = 1;
+  while (i1 < n && isZero(sub(d[i1], d[0]))) ++i1;
+  if (i1 >= n) return out;
+  const Vec e1 = sub(d[i1], d[0]);
+  Vec normal{};
+  std::size_t i2 = i1 + 1;
+  for (; i2 < n; ++i2) {
+    normal = cross(e1, sub(d[i2], d[0]));
+    if (!isZero(normal)) break;
+  }
+  if (i2 >= n) return out;
+  out.planeNormal = normal;
+  for (std::size_t i3 = i2 + 1; i3 < n; ++i3) {
+    if (!CGAL::is_zero(dot(normal, sub(d[i3], d[0])))) {
+      out.solid = true;
+      return out;
+    }
+  }
+  return out;
+}
+
+Vec exactPoint(const HK::Point_3& p) {
+  if (!CGAL::is_one(p.hw())) throw fw::Error("oracle::cgal contact: a hull vertex lost its unit weight");
+  return {p.hx(), p.hy(), p.hz()};
+}
+
+/// The facet of conv(d) nearest the origin (the origin inside or on conv(d)).
+Facet deepestFacet(const std::vector<Vec>& d) {
+  Facet best;
+  const Dimension dim = dimensionOf(d);
+  if (!dim.solid) {
+    best.num2 = NT(0);
+    if (dim.planeNormal) best.normal = glm::normalize(toDouble(*dim.planeNormal));
+    return best;
+  }
+  std::vector<HK::Point_3> points;
+  points.reserve(d.size());
+  for (const Vec& p : d) points.emplace_back(p[0], p[1], p[2], NT(1));
+  HullMesh hull;
+  CGAL::convex_hull_3(points.begin(), points.end(), hull);
+  bool found = false;
+  for (const auto f : hull.faces()) {
+    std::array<Vec, 3> v{};
+    int k = 0;
+    for (const auto vd : CGAL::vertices_around_face(hull.halfedge(f), hull)) {
+      if (k < 3) v[k] = exactPoint(hull.point(vd));
+      ++k;
+    }
+    Vec n = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+    if (isZero(n)) continue;
+    NT along = dot(n, v[0]);
+    if (along < NT(0)) {  // outward: the origin is on the inner side
+      n = {-n[0], -n[1], -n[2]};
+      along = -along;
+    }
+    const NT num2 = along * along, nn = dot(n, n);
+    if (!found || num2 * best.nn < best.num2 * nn) {
+      best.num2 = num2;
+      best.nn = nn;
+      best.normal = glm::normalize(toDouble(n));
+      found = true;
+    }
+  }
+  return best;
+}
+
+/// One leaf pair's exact contact and the double points of D for measuring normals.
+struct LeafPairContact {
+  detail::PairResult verdict;
+  double separation = 0.0;
+  std::optional<glm::dvec3> facetNormal;
+  std::vector<glm::dvec3> difference;  // D in the scaled frame, rounded
+  double s = 1.0;                      // that frame's scale
+  double radius = 0.0;                 // rA + rB (world)
+};
+
+LeafPairContact leafPairContact(const Leaf& a, const Leaf& b, const detail::Band& band) {
+  LeafPairContact out;
+  out.verdict = detail::judgeLeaves(a, b, band.delta, band.scale, Method::Certified);
+  const detail::ScaledPair pair = detail::scaleToUnit(a, b);
+  out.s = pair.s;
+  out.radius = a.radius + b.radius;
+  std::vector<Vec> diff;
+  diff.reserve(pair.ta.size() * pair.tb.size());
+  for (const Vec& p : pair.ta) {
+    for (const Vec& q : pair.tb) diff.push_back(sub(p, q));
+  }
+  for (const Vec& p : diff) out.difference.push_back(toDouble(p));
+  const ExactDistance d = detail::squaredDistance(pair, a.type, b.type, Method::Certified);
+  const double radiusS = out.radius * pair.s;
+  if (!CGAL::is_zero(d.num)) {
+    out.separation = (detail::sqrtRatio(d.num, d.den) - radiusS) / pair.s;
+    return out;
+  }
+  const Facet f = deepestFacet(diff);
+  out.separation = -(radiusS + detail::sqrtRatio(f.num2, f.nn)) / pair.s;
+  out.facetNormal = f.normal;
+  return out;
+}
+
+/// T(n) + s*: how much more than the least translation moving b along unit n takes to touch.
+double normalExcess(const LeafPairContact& c, const glm::dvec3& n) {
+  double h = -std::numeric_limits<double>::infinity();
+  for (const glm::dvec3& p : c.difference) h = std::max(h, glm::dot(p, n));
+  return h / c.s + c.radius + c.separation;
+}
+
+struct PairContacts {
+  std::vector<LeafPairContact> pairs;
+  ExactContact exact;
+};
+
+PairContacts allPairs(const fw::collision::Collider& a, const fw::collision::Collider& b) {
+  fw::collision::validate(a);
+  fw::collision::validate(b);
+  PairContacts out;
+  out.exact.verdict = judge(a, b);
+  std::vector<Leaf> leavesA, leavesB;
+  detail::collectLeaves(a, detail::identity(), leavesA);
+  detail::collectLeaves(b, detail::identity(), leavesB);
+  const detail::Band band = detail::bandOf(leavesA, leavesB);
+  out.exact.separation = std::numeric_limits<double>::infinity();
+  for (const Leaf& la : leavesA) {
+    for (const Leaf& lb : leavesB) {
+      out.pairs.push_back(leafPairContact(la, lb, band));
+      if (out.pairs.back().separation < out.exact.separation) {
+        out.exact.separation = out.pairs.back().separation;
+        out.exact.facetNormal = out.pairs.back().facetNormal;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+ExactContact exactContact(const fw::collision::Collider& a, const fw::collision::Collider& b) {
+  return allPairs(a, b).exact;
+}
+
+ContactJudgement judgeContact(const fw::collision::Collider& a, const fw::collision::Collider& b,
+                              const fw::collision::Contact& c) {
+  const PairContacts all = allPairs(a, b);
+  ContactJudgement j;
+  j.exact = all.exact;
+  const double delta = j.exact.verdict.delta;
+  const double reported = c.separation();
+  j.separationError = reported == j.exact.separation ? 0.0 : std::abs(reported - j.exact.separation);
+  // The normal is measured against the leaf pairs that could be the deepest (nearest) one.
+  j.normalExcess = all.pairs.empty() ? 0.0 : std::numeric_limits<double>::infinity();
+  for (const LeafPairContact& p : all.pairs) {
+    if (p.separation <= j.exact.separation + 2.0 * delta)
+      j.normalExcess = std::min(j.normalExcess, normalExcess(p, c.normal));
+  }
+  j.verdictWrong = c.overlap != j.exact.verdict.collides && !j.exact.verdict.inBand;
+  j.wrong = j.verdictWrong || !(j.separationError <= 2.0 * delta) || !(j.normalExcess <= 2.0 * delta);
+  return j;
+}
+
+}  // namespace oracle::cgal

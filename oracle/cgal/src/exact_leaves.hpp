@@ -1,0 +1,72 @@
+// Internal: the exact leaves of the collision oracle and the leaf-pair steps that the verdict
+// (exact_collide.cpp, which defines them) and the contact oracle (exact_contact.cpp) share.
+#pragma once
+
+#include "exact_numbers.hpp"
+#include "oracle/cgal/oracle.hpp"
+
+#include "fw/collision/collider.hpp"
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+namespace oracle::cgal::detail {
+
+/// An exact affine matrix: rows 0..2, columns 0..3 (column 3 is the translation).
+struct Affine {
+  std::array<std::array<NT, 4>, 3> m;
+};
+
+/// One convex leaf: exact core points, exact squared radius, and double copies for the filters.
+struct Leaf {
+  std::vector<std::array<NT, 3>> points;
+  NT radius2{0};
+  double radius = 0.0;
+  std::vector<glm::dvec3> approx;  // the points in double (rounded)
+  fw::collision::ShapeType type = fw::collision::ShapeType::Point;
+  // For the erosion (double): obb centre and half edges; aabb bounds.
+  glm::dvec3 centre{0.0};
+  std::array<glm::dvec3, 3> halfEdges{};
+};
+
+/// Two leaves' cores and squared radii, translated by one exact point and scaled by one exact power
+/// of two s.
+struct ScaledPair {
+  std::vector<Vec> ta, tb;  // the translated, scaled cores
+  NT ra2, rb2;              // the scaled squared radii
+  double s = 1.0;           // the scale
+};
+
+/// A leaf pair's exact verdict and band flag.
+struct PairResult {
+  bool collides = false;
+  bool inBand = false;
+};
+
+/// The band of a pair of leaf lists (docs/collision.md): delta = 1e-5 * scale, scale = M + 1.
+struct Band {
+  double delta = 0.0;
+  double scale = 1.0;
+};
+
+/// The identity matrix.
+[[nodiscard]] Affine identity();
+/// Every non-bvh leaf of `root` placed by the exactly composed matrices (explicit stack).
+void collectLeaves(const fw::collision::Collider& root, const Affine& parent, std::vector<Leaf>& out);
+/// The band of the pair whose leaves these are.
+[[nodiscard]] Band bandOf(const std::vector<Leaf>& leavesA, const std::vector<Leaf>& leavesB);
+/// sqrt(num / den) in double for exact num >= 0, den > 0, without overflow at any magnitude.
+[[nodiscard]] double sqrtRatio(const NT& num, const NT& den);
+/// The pair translated by one exact point and scaled by one exact power of two to unit magnitude.
+[[nodiscard]] ScaledPair scaleToUnit(const Leaf& a, const Leaf& b);
+/// The exact squared distance num / den (den > 0) of the scaled cores.
+[[nodiscard]] ExactDistance squaredDistance(const ScaledPair& pair, fw::collision::ShapeType typeA,
+                                            fw::collision::ShapeType typeB, Method method);
+/// The exact verdict and band flag of two leaves.
+[[nodiscard]] PairResult judgeLeaves(const Leaf& a, const Leaf& b, double delta, double scale, Method method);
+
+}  // namespace oracle::cgal::detail
