@@ -35,7 +35,7 @@ struct Core {
   std::array<glm::dvec3, 3> generators{};
   int count = 0;  // generators used
   double radius = 0.0;
-  ConvexHull hull;
+  ConvexHull hull;  // the core's vertices (radius 0)
 };
 
 Core coreOf(const WorldObb& box) {
@@ -70,6 +70,7 @@ Core coreOf(const PlacedCollider::Form& form) {
           c.radius = f.radius;
           c.hull = toHull(f);
         }
+        c.hull.radius = 0.0;  // the core alone: the radius is kept beside it
         return c;
       },
       form);
@@ -159,7 +160,8 @@ glm::dvec3 perpendicular(const glm::dvec3& g) {
   return glm::normalize(glm::cross(g, axis));
 }
 
-Axis leastOverlap(const Core& a, const Core& b) {
+/// With `stopBelow`, returns as soon as an axis overlaps by less than it (that axis, not the least).
+Axis leastOverlap(const Core& a, const Core& b, double stopBelow = -std::numeric_limits<double>::infinity()) {
   std::array<glm::dvec3, 6> g{};
   int n = 0;
   for (const Core* c : {&a, &b}) {
@@ -169,26 +171,26 @@ Axis leastOverlap(const Core& a, const Core& b) {
   }
   const glm::dvec3 t = b.centre - a.centre;
   Axis best;
-  const auto offer = [&](const glm::dvec3& u) {
+  // The overlap along L / |L|, from the unnormalised L (one square root per axis).
+  const auto offer = [&](const glm::dvec3& L, double l2) {
     double reach = 0.0;
-    for (int k = 0; k < n; ++k) reach += std::abs(glm::dot(g[k], u));
-    const double along = glm::dot(t, u);
-    const double overlap = reach - std::abs(along);
-    if (overlap < best.overlap) best = {overlap, along < 0.0 ? -u : u};
+    for (int k = 0; k < n; ++k) reach += std::abs(glm::dot(g[k], L));
+    const double along = glm::dot(t, L);
+    const double inverse = 1.0 / std::sqrt(l2);
+    const double overlap = (reach - std::abs(along)) * inverse;
+    if (overlap < best.overlap) best = {overlap, (along < 0.0 ? -inverse : inverse) * L};
   };
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
       const glm::dvec3 L = glm::cross(g[i], g[j]);
       const double l2 = glm::dot(L, L);
-      if (l2 > 1e-280) offer(L / std::sqrt(l2));
+      if (l2 > 1e-280) offer(L, l2);
+      if (best.overlap < stopBelow) return best;
     }
   }
   if (std::isinf(best.overlap)) {
     // No two independent generators: D is a segment (any perpendicular is a least axis) or a point.
-    if (n > 0)
-      offer(perpendicular(g[0]));
-    else
-      offer(glm::dvec3(0.0, 0.0, 1.0));
+    offer(n > 0 ? perpendicular(g[0]) : glm::dvec3(0.0, 0.0, 1.0), 1.0);
   }
   return best;
 }
@@ -209,7 +211,7 @@ Contact coreContact(const Core& a, const Core& b) {
   Axis axis;
   bool haveAxis = false;
   if (solidBox(a) || solidBox(b)) {
-    axis = leastOverlap(a, b);
+    axis = leastOverlap(a, b, kTouching);  // stops at the first axis that does not overlap clearly
     haveAxis = axis.overlap >= kTouching;
     coreSeparation = -axis.overlap;
   }

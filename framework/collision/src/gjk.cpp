@@ -282,21 +282,31 @@ CoreClosest closestCorePoints(const ConvexHull& a, const ConvexHull& b) {
   };
   std::array<Support, 4> kept{};
   kept[0] = {a.points[0] - b.points[0], a.points[0], b.points[0]};
-  double longest = 0.0;
-  for (const ConvexHull* h : {&a, &b}) {
-    for (int i = 0; i < h->count; ++i) longest = std::max(longest, glm::length(h->points[i]));
-  }
-  const double tolerance = 1e-13 * (longest + 1.0);
+  const double tolerance = 1e-13 * (maxMagnitude(a, b) + 1.0);
   Simplex s;
   s.p[0] = kept[0].w;
   s.n = 1;
   glm::dvec3 v = s.p[0];
+  // The nearest state seen: rounding can make the iteration cycle near a face, and the last state
+  // of a cycle need not be its best.
+  Simplex bestSimplex = s;
+  std::array<Support, 4> bestKept = kept;
+  glm::dvec3 bestV = v;
+  double bestVV = glm::dot(v, v);
   for (int iter = 0; iter < kMaxIterations; ++iter) {
     const double vv = glm::dot(v, v);
+    if (iter > 0) {
+      if (!(vv < bestVV)) break;  // no progress: rounding has reached the nearest point
+      bestSimplex = s;
+      bestKept = kept;
+      bestV = v;
+      bestVV = vv;
+    }
     if (std::sqrt(vv) <= tolerance) return {true, 0.0, {}, {}};
     const glm::dvec3 pa = support(a, -v), pb = support(b, v);
     const glm::dvec3 w = pa - pb;
-    if (vv - glm::dot(v, w) <= 1e-12 * vv) break;  // w no nearer along v: v is the nearest point
+    // w no nearer along v (relatively, or to within the absolute tolerance): v is the nearest point.
+    if (vv - glm::dot(v, w) <= std::max(1e-12 * vv, tolerance * std::sqrt(vv))) break;
     bool repeat = false;
     for (int i = 0; i < s.n; ++i) repeat = repeat || s.p[i] == w;
     if (repeat) break;
@@ -316,6 +326,11 @@ CoreClosest closestCorePoints(const ConvexHull& a, const ConvexHull& b) {
         if (before[j].w == s.p[i]) kept[i] = before[j];
       }
     }
+  }
+  if (glm::dot(v, v) > glm::dot(bestV, bestV)) {
+    s = bestSimplex;
+    kept = bestKept;
+    v = bestV;
   }
   const std::array<double, 3> l = barycentric(s, v);
   CoreClosest out;
