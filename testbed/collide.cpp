@@ -3,7 +3,7 @@
 //
 //   testbed collide --cases F.jsonl [--impl robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats]
 //                   [--stats-json F.json] [--only-wrong] [--shrink OUT.jsonl] [--regress FILE.jsonl]
-//                   [--plugin-timeout-ms MS] [--shard I/N]
+//                   [--plugin-timeout-ms MS] [--shard I/N] [--contacts]
 //   testbed collide --generate N --seed S [--families F,...] [--types T,...] [--shard I/N] [--out F.jsonl]
 //   testbed collide --generate N --seed S ... --oracle cgal [judging options]   (judged in memory)
 //
@@ -15,6 +15,7 @@
 // outside the band). Exit 0, 1 when M > 0, 2 on bad input (a malformed line is named by number).
 // This file parses the command line and reads or writes case files; running the implementations
 // (built-in or plug-ins), comparing them and shrinking is differential.cpp's.
+#include "collide_contacts.hpp"
 #include "command.hpp"
 #include "differential.hpp"
 #include "fw/cases/cases.hpp"
@@ -50,6 +51,7 @@ struct CollideArgs {
   std::optional<std::string> shard;   // --shard I/N
   std::vector<std::string> families;  // --families (generated names)
   std::vector<std::string> types;     // --types (shape type names)
+  bool contacts = false;              // --contacts: robust's contacts instead of verdicts
 };
 
 /// A shard of a run: block `index` (1-based) of `count`.
@@ -153,6 +155,18 @@ std::vector<Case> readCases(const std::string& path) {
   return cases;
 }
 
+/// --contacts: robust's contact per case, judged by the contact oracle with --oracle.
+int runContactCases(const std::vector<Case>& cases, const CollideArgs& args, std::size_t firstIndex) {
+  const testbed::DifferentialOptions& d = args.differential;
+  if (d.impls != std::vector<std::string>{"robust"})
+    throw testbed::UsageError("--contacts answers with robust only (leave out --impl)");
+  if (d.statsJson || d.shrink || d.regress || d.checkRegressions)
+    throw testbed::UsageError(
+        "--contacts takes --oracle, --json, --stats and --only-wrong (not --stats-json, --shrink, "
+        "--regress or --check-regressions)");
+  return testbed::runContacts(cases, {d.oracle, d.json, d.stats, d.onlyWrong, firstIndex});
+}
+
 int run(const CollideArgs& args) {
   const Shard shard = parseShard(args.shard);
   testbed::DifferentialOptions options = args.differential;
@@ -165,6 +179,7 @@ int run(const CollideArgs& args) {
     if (args.cases) throw testbed::UsageError("give --cases or --generate, not both");
     const auto [begin, end] = shard.block(*args.generate);
     std::vector<Case> cases = generatedCases(args, begin, end);
+    if (args.contacts && !args.out) return runContactCases(cases, args, static_cast<std::size_t>(begin));
     if (!args.oracle) return writeGenerated(cases, args.out);
     if (args.out) throw testbed::UsageError("--out writes generated cases: leave out --oracle to write them");
     options.firstIndex = static_cast<std::size_t>(begin);
@@ -177,6 +192,7 @@ int run(const CollideArgs& args) {
   const auto [begin, end] = shard.block(static_cast<std::int64_t>(cases.size()));
   cases =
       std::vector<Case>(std::make_move_iterator(cases.begin() + begin), std::make_move_iterator(cases.begin() + end));
+  if (args.contacts) return runContactCases(cases, args, static_cast<std::size_t>(begin));
   options.firstIndex = static_cast<std::size_t>(begin);
   // Every implementation, the oracle, the result lines, stats and shrinking: differential.cpp.
   return testbed::runDifferential(cases, options);
@@ -187,12 +203,14 @@ const testbed::CommandText kHelp{
     "collide", "run collision cases against the exact oracle, or generate cases",
     "--cases FILE.jsonl [--impl [NAME=]robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] "
     "[--stats-json FILE.json] [--only-wrong] [--check-regressions] [--shrink OUT.jsonl] [--regress FILE.jsonl] "
-    "[--plugin-timeout-ms MS] [--shard I/N] | "
+    "[--plugin-timeout-ms MS] [--shard I/N] [--contacts] | "
     "--generate N --seed S [--families F,...] [--types T,...] [--shard I/N] [--out FILE.jsonl | --oracle cgal ...]",
     R"(Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.
 A case with "scale": k is answered at 2^k times its size and judged at unit scale (docs/collision.md).
 --generate with --oracle judges the generated cases instead of writing them.
---shard I/N runs the I-th of N consecutive blocks of the cases, numbered as in the whole run.)"};
+--shard I/N runs the I-th of N consecutive blocks of the cases, numbered as in the whole run.
+--contacts prints robust's contact per case (depth, normal and witness points, or distance and closest points);
+with --oracle cgal it judges them by the contact band (docs/collision.md, "Contacts").)"};
 
 }  // namespace
 
@@ -213,6 +231,9 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
       ->type_name("ORACLE")
       ->check(CLI::IsMember({"cgal"}));
   cmd->add_flag("--json", args->differential.json, "one JSON object per result line");
+  cmd->add_flag("--contacts", args->contacts,
+                "robust's contacts: depth, normal and witness points (colliding) or distance and closest points "
+                "(separated); with --oracle cgal judged, with --stats the largest errors by pair type and family");
   cmd->add_flag("--stats", args->differential.stats,
                 "with --oracle: false positives and negatives by pair type and family, answered and unsupported "
                 "counts, in-band cases answered exactly, per implementation");

@@ -37,3 +37,16 @@ if(TARGET testbed)
     set_tests_properties(DeepNesting.AllCommandsExitZeroOrTwoAt${depth}Levels PROPERTIES TIMEOUT 120)
   endforeach()
 endif()
+
+# `collide --contacts` through the real program: every generated family judged by the contact oracle
+# (docs/collision.md, "Contacts"), and the JSON keys of docs/commands.md.
+if(TARGET testbed)
+  add_test(NAME CollideContacts.GeneratedContactsHaveNoWrongAnswer
+           COMMAND testbed collide --generate 440 --seed 24 --contacts --oracle cgal --stats)
+  set_tests_properties(CollideContacts.GeneratedContactsHaveNoWrongAnswer PROPERTIES
+                       PASS_REGULAR_EXPRESSION "440 cases, 0 wrong, [0-9]+ in band" TIMEOUT 120)
+  add_test(NAME CollideContacts.JsonLinesCarryDepthNormalAndPoints
+           COMMAND testbed collide --generate 4 --seed 1 --contacts --json)
+  set_tests_properties(CollideContacts.JsonLinesCarryDepthNormalAndPoints PROPERTIES
+                       PASS_REGULAR_EXPRESSION "\"collides\": true, \"depth\": [-0-9.e]+, \"normal\": \\[[^]]+\\], \"point_a\": \\[[^]]+\\], \"point_b\": \\[[^]]+\\]}.*\"collides\": false, \"distance\": [-0-9.e]+, \"point_a\"" TIMEOUT 60)
+endif()
