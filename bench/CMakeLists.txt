@@ -19,7 +19,7 @@ add_library(bench_common STATIC src/bench_common.cpp)
 target_include_directories(bench_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bench_common PUBLIC benchmark::benchmark fw_cases fw_collision PRIVATE testbed_warnings)
 
-add_executable(bench_narrow src/narrow_main.cpp src/pair_sets.cpp src/narrow_peers.cpp)
+add_executable(bench_narrow src/narrow_main.cpp src/pair_sets.cpp src/narrow_peers.cpp src/contact_peers.cpp)
 target_link_libraries(bench_narrow PRIVATE bench_common oracle_cgal fcl bench_bullet testbed_warnings)
 
 # The collision step of fw::world and its Bullet peer (src/step_peers.*): bench_broad's step rows

@@ -19,6 +19,7 @@
 // the index walks the whole set front to back and wraps, so every run streams a buffer much larger
 // than the caches and never revisits a pair soon enough for the branch predictor to learn it.
 #include "bench_common.hpp"
+#include "contact_peers.hpp"
 #include "narrow_peers.hpp"
 #include "pair_sets.hpp"
 
@@ -99,7 +100,7 @@ struct Agreement {
 
 /// Rows that are the same test as robust (other entry points): any difference fails the run.
 bool mustBeIdentical(const std::string& row) {
-  return row == "collidesWith" || row == "batch" || row == "batch_compact";
+  return row == "collidesWith" || row == "batch" || row == "batch_compact" || row == "contact";
 }
 
 /// Everything one set needs: the colliders, each implementation's row (robust first).
@@ -123,12 +124,14 @@ void addRows(SetData& s) {
                       [b = batch.get()](benchmark::State& st) { streamBatches(st, *b); }, batch});
   }
   s.rows.push_back(streamRow("legacy", std::make_shared<const bench::OursPeer>(s.pairs, Algorithm::Legacy)));
+  s.rows.push_back(streamRow("contact", std::make_shared<const bench::OursContactPeer>(placed)));  // contact_peers.hpp
   if (!bench::peersCanTake(s.set)) return;
   switch (s.type) {
     case PairType::ObbObb:
     case PairType::AabbObb:
       s.rows.push_back(streamRow("fcl", std::make_shared<const bench::FclObbPeer>(s.pairs)));
       s.rows.push_back(streamRow("bullet", std::make_shared<const bench::BulletBoxPeer>(s.pairs)));
+      s.rows.push_back(streamRow("bullet_contact", std::make_shared<const bench::BulletBoxContactPeer>(s.pairs)));
       break;
     case PairType::SphereObb:
       s.rows.push_back(streamRow("fcl", std::make_shared<const bench::FclSphereBoxPeer>(s.pairs)));
@@ -137,6 +140,7 @@ void addRows(SetData& s) {
     case PairType::CapsuleObb:
       s.rows.push_back(streamRow("fcl", std::make_shared<const bench::FclCapsuleBoxPeer>(s.pairs)));
       s.rows.push_back(streamRow("bullet", std::make_shared<const bench::BulletCapsuleBoxPeer>(s.pairs)));
+      s.rows.push_back(streamRow("fcl_contact", std::make_shared<const bench::FclCapsuleBoxContactPeer>(s.pairs)));
       break;
   }
 }
@@ -197,6 +201,8 @@ the checked entry, batch = collideBatch, legacy) against FCL and Bullet, on stre
 pair sets (obb-obb, sphere-obb, aabb-obb, capsule-obb x random, separated, overlapping,
 near_parallel, sheared = ours only), plus verdict agreement judged by the exact oracle
 (untimed); robust, collidesWith and batch must agree on every pair (else exit 1).
+Contact rows (contact_peers.hpp): contact = fw::collision::contact, bullet_contact = btBoxBoxDetector's
+manifold kept (box pairs), fcl_contact = FCL/libccd capsule-box contact.
 Benchmark names: narrow/<pair type>/<set>/<implementation>.)";
 
 }  // namespace
