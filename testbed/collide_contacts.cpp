@@ -20,18 +20,6 @@ namespace {
 using fw::cases::Case;
 using fw::collision::Contact;
 
-/// The contact of a case at its scale, brought back to unit scale.
-Contact contactAtScale(const Case& c) {
-  const Case scaled = fw::cases::applyScale(c);
-  Contact out = fw::collision::contact(scaled.a, scaled.b);
-  const double back = std::ldexp(1.0, -c.scale);
-  out.depth *= back;
-  out.distance *= back;
-  out.pointA *= back;
-  out.pointB *= back;
-  return out;
-}
-
 /// A number for a result line: 17 significant digits, JSON null (or "inf") when not finite.
 std::string number(double x, bool json) {
   if (!std::isfinite(x)) return json ? "null" : "inf";
@@ -109,7 +97,7 @@ int runContacts(const std::vector<Case>& cases, const ContactOptions& options) {
   std::map<std::string, ErrorStats> byPair, byFamily;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Case& k = cases[i];
-    const Contact c = contactAtScale(k);
+    const Contact c = fw::cases::contactAtScale(k);
     if (!options.oracle) {
       std::printf("%s\n", resultLine(options.firstIndex + i, c, nullptr, options.json).c_str());
       continue;

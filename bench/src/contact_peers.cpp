@@ -29,12 +29,8 @@ const fcl::detail::GJKSolver_libccd<double> gSolver;  // FCL's defaults
 }  // namespace
 
 bool BulletBoxContactPair::test() const {
-  btBoxBoxDetector detector(&a, &b);
-  btDiscreteCollisionDetectorInterface::ClosestPointInput input;
-  input.m_transformA = worldA;
-  input.m_transformB = worldB;
   Manifold manifold;
-  detector.getClosestPoints(input, manifold, nullptr);
+  detect(manifold);
   benchmark::DoNotOptimize(manifold.points);
   return manifold.count > 0;
 }

@@ -222,13 +222,17 @@ BulletBoxPair::BulletBoxPair(const ColliderPair& pair) {
   worldB = bulletTransform(wb.axes, wb.centre);
 }
 
-bool BulletBoxPair::test() const {
+void BulletBoxPair::detect(btDiscreteCollisionDetectorInterface::Result& result) const {
   btBoxBoxDetector detector(&a, &b);
   btDiscreteCollisionDetectorInterface::ClosestPointInput input;
   input.m_transformA = worldA;
   input.m_transformB = worldB;
-  AnyContact result;
   detector.getClosestPoints(input, result, nullptr);
+}
+
+bool BulletBoxPair::test() const {
+  AnyContact result;
+  detect(result);
   return result.hit;
 }
 

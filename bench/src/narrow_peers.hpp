@@ -165,6 +165,8 @@ struct FclCapsuleBoxPair {
 struct BulletBoxPair {
   explicit BulletBoxPair(const ColliderPair& pair);
   [[nodiscard]] bool test() const;
+  /// Runs the detector, handing every contact point to `result`.
+  void detect(btDiscreteCollisionDetectorInterface::Result& result) const;
   btBoxShape a{btVector3(1, 1, 1)}, b{btVector3(1, 1, 1)};
   btTransform worldA, worldB;
 };

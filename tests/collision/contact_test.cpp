@@ -29,18 +29,6 @@ void expectVec(const glm::dvec3& got, const glm::dvec3& want, double tol = 1e-12
   EXPECT_NEAR(got.z, want.z, tol);
 }
 
-/// The contact of a case at its scale, brought back to unit scale (docs/collision.md, scale rule).
-Contact contactOf(const Case& c) {
-  const Case scaled = fw::cases::applyScale(c);
-  Contact out = contact(scaled.a, scaled.b);
-  const double back = std::ldexp(1.0, -c.scale);
-  out.depth *= back;
-  out.distance *= back;
-  out.pointA *= back;
-  out.pointB *= back;
-  return out;
-}
-
 bool sameBits(const Contact& x, const Contact& y) {
   return x.overlap == y.overlap && std::memcmp(&x.depth, &y.depth, sizeof(double)) == 0 &&
          std::memcmp(&x.distance, &y.distance, sizeof(double)) == 0 && x.normal == y.normal && x.pointA == y.pointA &&
@@ -130,7 +118,7 @@ TEST(ContactOracle, EveryFamilyIsRightOutsideTheBand) {
   for (const auto& [name, family] : fw::cases::generatedFamilies()) {
     for (int i = 0; i < 60; ++i) {
       const Case k = fw::cases::generateCase(draw, family);
-      const Contact c = contactOf(k);
+      const Contact c = fw::cases::contactAtScale(k);
       const Case scaled = fw::cases::applyScale(k);
       ASSERT_EQ(c.overlap, fw::collision::collidesWith(scaled.a, scaled.b)) << fw::cases::formatCase(k);
       ASSERT_TRUE(sameBits(contact(scaled.b, scaled.a), fw::collision::mirrored(contact(scaled.a, scaled.b))))

@@ -37,4 +37,15 @@ Case applyScale(const Case& c) {
   return std::move(*out);
 }
 
+collision::Contact contactAtScale(const Case& c) {
+  const Case scaled = applyScale(c);
+  collision::Contact out = collision::contact(scaled.a, scaled.b);
+  const double back = std::ldexp(1.0, -c.scale);
+  out.depth *= back;
+  out.distance *= back;
+  out.pointA *= back;
+  out.pointB *= back;
+  return out;
+}
+
 }  // namespace fw::cases

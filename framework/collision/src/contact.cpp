@@ -28,6 +28,7 @@ namespace {
 
 constexpr double kTouching = 1e-7;  // core distances below it (unit magnitude) take the axis method
 constexpr double kPushGap = 1e-9;   // the gap the witness search pushes the cores to
+constexpr double kDecided = 1e-6;   // separations beyond it (unit magnitude) need no verdict check
 
 /// A zonotope core swept by a ball, with its vertices for GJK.
 struct Core {
@@ -200,7 +201,7 @@ bool solidBox(const Core& c) {
   if (c.count != 3) return false;
   const auto& g = c.generators;
   const double det = glm::dot(glm::cross(g[0], g[1]), g[2]);
-  return std::abs(det) > 1e-12 * glm::length(g[0]) * glm::length(g[1]) * glm::length(g[2]);
+  return det * det > 1e-24 * glm::dot(g[0], g[0]) * glm::dot(g[1], g[1]) * glm::dot(g[2], g[2]);
 }
 
 /// The contact of two cores at unit magnitude, without the verdict (the caller reconciles it).
@@ -269,19 +270,24 @@ Contact orderedContact(const PlacedCollider::Form& fa, const Core& a0, const Pla
   scale(a, s);
   scale(b, s);
   Contact c = coreContact(a, b);
+  // The verdict is the robust one. Where the pair is clearly apart or clearly overlapping (|s| at
+  // least kDecided of the unit magnitude, far beyond both computations' rounding: robust's verdict
+  // is right to ~1e-9, this geometry to ~1e-12) they agree and the verdict is not recomputed;
+  // nearer touching, where the float geometry may disagree, the verdict wins and the contact is a
+  // touching one: depth or distance 0.
+  if (!(std::abs(c.separation()) >= kDecided)) {
+    const bool verdict = collides(fa, fb);
+    if (verdict != c.overlap) {
+      c.overlap = verdict;
+      c.depth = 0.0;
+      c.distance = 0.0;
+    }
+  }
   const double back = 1.0 / s;  // a power of two: exact
   c.depth *= back;
   c.distance *= back;
   c.pointA *= back;
   c.pointB *= back;
-  // The verdict is the robust one; where the float geometry disagrees (only within its rounding
-  // of touching) the contact is a touching one: depth or distance 0.
-  const bool verdict = collides(fa, fb);
-  if (verdict != c.overlap) {
-    c.overlap = verdict;
-    c.depth = 0.0;
-    c.distance = 0.0;
-  }
   return c;
 }
 

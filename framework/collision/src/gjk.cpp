@@ -273,47 +273,55 @@ std::array<double, 3> barycentric(const Simplex& s, const glm::dvec3& v) {
 
 }  // namespace
 
-// The same iteration as hullsWithinScaled, run to convergence, with each simplex point's A and B
-// supports kept beside it (matched by value after every reduction) so that the nearest point
-// v = sum l_i w_i of D gives pointA = sum l_i a_i and pointB = sum l_i b_i.
+// The same iteration as hullsWithinScaled, run to convergence. Each simplex point's A and B
+// supports sit in a pool of four slots (slot[i] is point i's; matched by value after every
+// reduction), so that the nearest point v = sum l_i w_i of D gives pointA = sum l_i a_i and
+// pointB = sum l_i b_i. Rounding can make the iteration cycle near a face: it stops when |v| no
+// longer falls, and answers with the nearest state seen.
 CoreClosest closestCorePoints(const ConvexHull& a, const ConvexHull& b) {
   struct Support {
-    glm::dvec3 w, pa, pb;
+    glm::dvec3 pa, pb;
   };
-  std::array<Support, 4> kept{};
-  kept[0] = {a.points[0] - b.points[0], a.points[0], b.points[0]};
+  std::array<Support, 4> pool{};
+  std::array<int, 4> slot{};
+  pool[0] = {a.points[0], b.points[0]};
   const double tolerance = 1e-13 * (maxMagnitude(a, b) + 1.0);
   Simplex s;
-  s.p[0] = kept[0].w;
+  s.p[0] = a.points[0] - b.points[0];
   s.n = 1;
   glm::dvec3 v = s.p[0];
-  // The nearest state seen: rounding can make the iteration cycle near a face, and the last state
-  // of a cycle need not be its best.
-  Simplex bestSimplex = s;
-  std::array<Support, 4> bestKept = kept;
-  glm::dvec3 bestV = v;
-  double bestVV = glm::dot(v, v);
+  CoreClosest best;
+  double bestVV = std::numeric_limits<double>::infinity();
   for (int iter = 0; iter < kMaxIterations; ++iter) {
     const double vv = glm::dot(v, v);
-    if (iter > 0) {
-      if (!(vv < bestVV)) break;  // no progress: rounding has reached the nearest point
-      bestSimplex = s;
-      bestKept = kept;
-      bestV = v;
-      bestVV = vv;
-    }
+    if (!(vv < bestVV)) break;  // no progress: rounding has reached the nearest point
+    bestVV = vv;
     if (std::sqrt(vv) <= tolerance) return {true, 0.0, {}, {}};
+    const std::array<double, 3> l = barycentric(s, v);
+    best.pointA = glm::dvec3(0.0);
+    best.pointB = glm::dvec3(0.0);
+    for (int i = 0; i < s.n && i < 3; ++i) {
+      best.pointA += l[i] * pool[slot[i]].pa;
+      best.pointB += l[i] * pool[slot[i]].pb;
+    }
     const glm::dvec3 pa = support(a, -v), pb = support(b, v);
     const glm::dvec3 w = pa - pb;
     // w no nearer along v (relatively, or to within the absolute tolerance): v is the nearest point.
     if (vv - glm::dot(v, w) <= std::max(1e-12 * vv, tolerance * std::sqrt(vv))) break;
     bool repeat = false;
-    for (int i = 0; i < s.n; ++i) repeat = repeat || s.p[i] == w;
+    int used = 0;
+    for (int i = 0; i < s.n; ++i) {
+      repeat = repeat || s.p[i] == w;
+      used |= 1 << slot[i];
+    }
     if (repeat) break;
-    kept[s.n] = {w, pa, pb};
+    int free = 0;
+    while ((used >> free) & 1) ++free;
+    pool[free] = {pa, pb};
+    slot[s.n] = free;
     s.p[s.n++] = w;
-    const std::array<Support, 4> before = kept;
-    const int beforeCount = s.n;
+    const Simplex before = s;
+    const std::array<int, 4> beforeSlot = slot;
     switch (s.n) {
       case 2: v = nearestSegment(s.p[0], s.p[1], s); break;
       case 3: v = nearestTriangle(s.p[0], s.p[1], s.p[2], s); break;
@@ -322,24 +330,13 @@ CoreClosest closestCorePoints(const ConvexHull& a, const ConvexHull& b) {
         break;
     }
     for (int i = 0; i < s.n; ++i) {
-      for (int j = 0; j < beforeCount; ++j) {
-        if (before[j].w == s.p[i]) kept[i] = before[j];
+      for (int k = 0; k < before.n; ++k) {
+        if (before.p[k] == s.p[i]) slot[i] = beforeSlot[k];
       }
     }
   }
-  if (glm::dot(v, v) > glm::dot(bestV, bestV)) {
-    s = bestSimplex;
-    kept = bestKept;
-    v = bestV;
-  }
-  const std::array<double, 3> l = barycentric(s, v);
-  CoreClosest out;
-  for (int i = 0; i < s.n && i < 3; ++i) {
-    out.pointA += l[i] * kept[i].pa;
-    out.pointB += l[i] * kept[i].pb;
-  }
-  out.distance = glm::length(out.pointA - out.pointB);
-  return out;
+  best.distance = glm::length(best.pointA - best.pointB);
+  return best;
 }
 
 }  // namespace fw::collision

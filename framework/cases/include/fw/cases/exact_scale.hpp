@@ -7,6 +7,7 @@
 
 #include "fw/cases/cases.hpp"
 #include "fw/collision/collider.hpp"
+#include "fw/collision/contact.hpp"
 
 #include <optional>
 
@@ -23,5 +24,10 @@ namespace fw::cases {
 
 /// tryApplyScale, or fw::Error "/scale: ..." when the scaling is not exact.
 [[nodiscard]] Case applyScale(const Case& c);
+
+/// The contact robust answers for `c` (fw::collision::contact of applyScale(c)), its lengths and
+/// points brought back to the pair as written (times 2^-c.scale, exact), as the contact oracle
+/// judges it.
+[[nodiscard]] collision::Contact contactAtScale(const Case& c);
 
 }  // namespace fw::cases
