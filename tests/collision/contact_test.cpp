@@ -153,6 +153,66 @@ TEST(ContactOracle, JudgesATiltedNormalAndAWrongDepthWrong) {
   EXPECT_TRUE(oracle::cgal::judgeContact(a, b, flipped).verdictWrong);
 }
 
+TEST(ContactManifold, BoxRestingOnABoxFaceTouchesAtItsFourBottomCorners) {
+  const Collider floor = Collider::aabb({-2, -2, -1}, {2, 2, 1});
+  const glm::mat4 placeB =
+      glm::translate(glm::mat4(1.0f), {0.25f, 0, 0.9f}) * glm::rotate(glm::mat4(1.0f), 0.3f, {0, 0, 1});
+  const Collider box = Collider::obb({-0.5f, -0.5f, 0}, {0.5f, 0.5f, 1}, placeB);
+  const fw::collision::Manifold m = fw::collision::contactManifold(fw::collision::PlacedCollider::place(floor),
+                                                                   fw::collision::PlacedCollider::place(box));
+  ASSERT_TRUE(m.contact.overlap);
+  ASSERT_EQ(m.count, 4);
+  expectVec(m.contact.normal, {0, 0, 1}, 1e-9);
+  for (int i = 0; i < m.count; ++i) {
+    EXPECT_NEAR(m.points[i].depth, 0.1, 1e-6);
+    EXPECT_NEAR(m.points[i].pointA.z, 1.0, 1e-6);
+    EXPECT_NEAR(m.points[i].pointB.z, 0.9, 1e-6);
+    // A bottom corner of b: sqrt(0.5) from its axis.
+    EXPECT_NEAR(glm::length(glm::dvec2(m.points[i].pointB) - glm::dvec2(0.25, 0)), std::sqrt(0.5), 1e-6);
+    for (int j = 0; j < i; ++j) EXPECT_NE(m.points[i].feature, m.points[j].feature);
+  }
+}
+
+TEST(ContactManifold, OverhangingBoxIsClippedToTheReferenceFace) {
+  const Collider floor = Collider::aabb({-1, -1, -1}, {1, 1, 1});
+  const Collider box = Collider::obb({0.5f, -0.5f, 0.95f}, {2.5f, 0.5f, 2});
+  const fw::collision::Manifold m = fw::collision::contactManifold(fw::collision::PlacedCollider::place(floor),
+                                                                   fw::collision::PlacedCollider::place(box));
+  ASSERT_EQ(m.count, 4);
+  for (int i = 0; i < m.count; ++i) {
+    EXPECT_NEAR(m.points[i].depth, 0.05, 1e-6);
+    EXPECT_LE(m.points[i].pointA.x, 1.0 + 1e-9);  // inside the floor's top face
+    EXPECT_GE(m.points[i].pointA.x, 0.5 - 1e-9);
+  }
+}
+
+TEST(ContactManifold, EveryPointLiesOnBothSurfacesAtItsDepth) {
+  fw::cases::RandomSource draw(2403);
+  int faceContacts = 0;
+  for (const auto& [name, family] : fw::cases::generatedFamilies()) {
+    if (name == "tiny_scale" || name == "huge_scale") continue;
+    for (int i = 0; i < 80; ++i) {
+      const Case k = fw::cases::generateCase(draw, family);
+      const fw::collision::Manifold m = fw::collision::contactManifold(fw::collision::PlacedCollider::place(k.a),
+                                                                       fw::collision::PlacedCollider::place(k.b));
+      if (m.count < 2) continue;
+      ++faceContacts;
+      const double delta = oracle::cgal::judge(k.a, k.b).delta;
+      for (int p = 0; p < m.count; ++p) {
+        const fw::collision::ManifoldPoint& q = m.points[p];
+        EXPECT_GE(q.depth, -2.0 * delta);
+        EXPECT_LE(q.depth, m.contact.depth + 2.0 * delta) << fw::cases::formatCase(k);
+        EXPECT_LE(glm::length(q.pointA - q.pointB - q.depth * m.contact.normal), 2.0 * delta);
+        const double onA = oracle::cgal::exactContact(Collider::point(glm::vec3(q.pointA)), k.a).separation;
+        const double onB = oracle::cgal::exactContact(Collider::point(glm::vec3(q.pointB)), k.b).separation;
+        EXPECT_LE(std::abs(onA), 2.0 * delta) << name << ": " << fw::cases::formatCase(k);
+        EXPECT_LE(std::abs(onB), 2.0 * delta) << name << ": " << fw::cases::formatCase(k);
+      }
+    }
+  }
+  EXPECT_GT(faceContacts, 10);
+}
+
 /// The collider moved by t (its top-level world matrix, in float).
 Collider moved(Collider c, const glm::dvec3& t) {
   c.world = glm::translate(glm::mat4(1.0f), glm::vec3(t)) * c.world;

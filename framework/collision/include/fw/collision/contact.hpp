@@ -7,12 +7,16 @@
 // core generators (the facet normals of the cores' Minkowski difference) gives the least overlap
 // and its axis; the witness points come from the closest points of the pair pushed just apart
 // along that axis. A bvh answers with its deepest colliding leaf pair, else its nearest one.
+// contactManifold adds the clipped face-to-face region of two boxes (src/contact_manifold.cpp).
 #pragma once
 
 #include "fw/collision/collider.hpp"
 #include "fw/collision/placed.hpp"
 
 #include <glm/glm.hpp>
+
+#include <array>
+#include <cstdint>
 
 namespace fw::collision {
 
@@ -39,5 +43,26 @@ struct Contact {
 [[nodiscard]] Contact contact(const PlacedCollider& a, const PlacedCollider& b);
 /// The contact of two world forms (non-bvh leaves).
 [[nodiscard]] Contact contact(const PlacedCollider::Form& a, const PlacedCollider::Form& b);
+
+/// One point of a contact manifold.
+struct ManifoldPoint {
+  glm::dvec3 pointA{0.0};     ///< on a's surface
+  glm::dvec3 pointB{0.0};     ///< on b's surface; pointA - pointB = depth * the manifold's normal
+  double depth = 0.0;         ///< the overlap along the normal at this point (>= 0)
+  std::uint32_t feature = 0;  ///< which features made it (docs/collision.md, "Manifolds"): stable while they touch
+};
+
+/// The contact and, for two boxes touching face to face, the points of their contact region.
+struct Manifold {
+  Contact contact;                      ///< as contact(a, b)
+  std::array<ManifoldPoint, 4> points;  ///< the first `count` are used
+  int count = 0;                        ///< 0 when separated; 1 (the contact's witnesses) unless a box face is met
+};
+
+/// The manifold of two placed colliders: for two boxes (aabb, obb, sheared too) whose normal is a
+/// face normal of one of them, b's or a's incident face clipped to that reference face (up to 4
+/// points kept: the deepest, then the farthest apart); otherwise (other shapes, edge contacts, a
+/// bvh) the contact's one witness pair.
+[[nodiscard]] Manifold contactManifold(const PlacedCollider& a, const PlacedCollider& b);
 
 }  // namespace fw::collision
