@@ -1,6 +1,7 @@
 // The contact rows of bench_narrow: each computes the whole contact (depth, normal, points), not
 // just the verdict.
-//  - ours:   fw::collision::contact on colliders placed once outside the timed loop;
+//  - ours:   fw::collision::contact (row contact) and contactManifold (row manifold, box pairs) on
+//            colliders placed once outside the timed loop;
 //  - Bullet: btBoxBoxDetector with every manifold point kept (obb-obb, aabb-obb: its box-box
 //            clipping computes up to 4 points, depths and the normal in any case);
 //  - FCL:    GJKSolver_libccd<double>::shapeIntersect with contact output (capsule-obb: libccd's
@@ -27,6 +28,22 @@ class OursContactPeer {
   [[nodiscard]] bool test(std::size_t i) const {
     const auto colliders = placed_->colliders();
     return fw::collision::contact(colliders[2 * i], colliders[2 * i + 1]).overlap;
+  }
+
+ private:
+  std::shared_ptr<const OursRobustPeer> placed_;
+};
+
+/// Our manifold (contactManifold: the contact and, face to face, up to 4 clipped points) on the
+/// placed colliders of the robust row; pair i's "verdict" is its contact's overlap flag.
+class OursManifoldPeer {
+ public:
+  explicit OursManifoldPeer(std::shared_ptr<const OursRobustPeer> placed) : placed_(std::move(placed)) {}
+  [[nodiscard]] std::size_t size() const { return placed_->size(); }
+  /// The manifold of pair i (its overlap flag is robust's verdict).
+  [[nodiscard]] bool test(std::size_t i) const {
+    const auto colliders = placed_->colliders();
+    return fw::collision::contactManifold(colliders[2 * i], colliders[2 * i + 1]).contact.overlap;
   }
 
  private:

@@ -100,7 +100,7 @@ struct Agreement {
 
 /// Rows that are the same test as robust (other entry points): any difference fails the run.
 bool mustBeIdentical(const std::string& row) {
-  return row == "collidesWith" || row == "batch" || row == "batch_compact" || row == "contact";
+  return row == "collidesWith" || row == "batch" || row == "batch_compact" || row == "contact" || row == "manifold";
 }
 
 /// Everything one set needs: the colliders, each implementation's row (robust first).
@@ -132,6 +132,7 @@ void addRows(SetData& s) {
       s.rows.push_back(streamRow("fcl", std::make_shared<const bench::FclObbPeer>(s.pairs)));
       s.rows.push_back(streamRow("bullet", std::make_shared<const bench::BulletBoxPeer>(s.pairs)));
       s.rows.push_back(streamRow("bullet_contact", std::make_shared<const bench::BulletBoxContactPeer>(s.pairs)));
+      s.rows.push_back(streamRow("manifold", std::make_shared<const bench::OursManifoldPeer>(placed)));
       break;
     case PairType::SphereObb:
       s.rows.push_back(streamRow("fcl", std::make_shared<const bench::FclSphereBoxPeer>(s.pairs)));
@@ -201,7 +202,8 @@ the checked entry, batch = collideBatch, legacy) against FCL and Bullet, on stre
 pair sets (obb-obb, sphere-obb, aabb-obb, capsule-obb x random, separated, overlapping,
 near_parallel, sheared = ours only), plus verdict agreement judged by the exact oracle
 (untimed); robust, collidesWith and batch must agree on every pair (else exit 1).
-Contact rows (contact_peers.hpp): contact = fw::collision::contact, bullet_contact = btBoxBoxDetector's
+Contact rows (contact_peers.hpp): contact = fw::collision::contact, manifold = contactManifold (box
+pairs), bullet_contact = btBoxBoxDetector's
 manifold kept (box pairs), fcl_contact = FCL/libccd capsule-box contact.
 Benchmark names: narrow/<pair type>/<set>/<implementation>.)";
 
