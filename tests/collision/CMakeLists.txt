@@ -4,7 +4,7 @@
 find_package(hwy REQUIRED)  # batch_test forces each SIMD target of the batched filter
 add_executable(collision_tests
   shapes_test.cpp differential_test.cpp legacy_test.cpp fit_test.cpp oracle_test.cpp codec_test.cpp deep_test.cpp
-  extreme_test.cpp placed_test.cpp batch_test.cpp)
+  extreme_test.cpp placed_test.cpp batch_test.cpp contact_test.cpp)
 target_link_libraries(collision_tests PRIVATE fw_collision fw_cases oracle_cgal
                       GTest::gtest_main testbed_warnings hwy::hwy)
 target_compile_definitions(collision_tests PRIVATE COLLISION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -36,4 +36,17 @@ if(TARGET testbed)
                      "-DCOMMANDS=collide;pairs;raycast" -P ${CMAKE_CURRENT_SOURCE_DIR}/deep_nesting.cmake)
     set_tests_properties(DeepNesting.AllCommandsExitZeroOrTwoAt${depth}Levels PROPERTIES TIMEOUT 120)
   endforeach()
+endif()
+
+# `collide --contacts` through the real program: every generated family judged by the contact oracle
+# (docs/collision.md, "Contacts"), and the JSON keys of docs/commands.md.
+if(TARGET testbed)
+  add_test(NAME CollideContacts.GeneratedContactsHaveNoWrongAnswer
+           COMMAND testbed collide --generate 440 --seed 24 --contacts --oracle cgal --stats)
+  set_tests_properties(CollideContacts.GeneratedContactsHaveNoWrongAnswer PROPERTIES
+                       PASS_REGULAR_EXPRESSION "440 cases, 0 wrong, [0-9]+ in band" TIMEOUT 120)
+  add_test(NAME CollideContacts.JsonLinesCarryDepthNormalAndPoints
+           COMMAND testbed collide --generate 4 --seed 1 --contacts --json)
+  set_tests_properties(CollideContacts.JsonLinesCarryDepthNormalAndPoints PROPERTIES
+                       PASS_REGULAR_EXPRESSION "\"collides\": true, \"depth\": [-0-9.e]+, \"normal\": \\[[^]]+\\], \"point_a\": \\[[^]]+\\], \"point_b\": \\[[^]]+\\]}.*\"collides\": false, \"distance\": [-0-9.e]+, \"point_a\"" TIMEOUT 60)
 endif()

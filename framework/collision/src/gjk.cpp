@@ -249,4 +249,94 @@ bool hullsWithinScaled(const ConvexHull& a, const ConvexHull& b, double radius, 
 
 }  // namespace
 
+namespace {
+
+/// Barycentric coordinates of v, a point of conv(s), over the reduced simplex s (1 to 3 points).
+std::array<double, 3> barycentric(const Simplex& s, const glm::dvec3& v) {
+  const glm::dvec3 e1 = s.p[1] - s.p[0], e2 = s.p[2] - s.p[0], q = v - s.p[0];
+  if (s.n == 2) {
+    const double len2 = glm::dot(e1, e1);
+    const double t = len2 > 0.0 ? std::clamp(glm::dot(q, e1) / len2, 0.0, 1.0) : 0.0;
+    return {1.0 - t, t, 0.0};
+  }
+  if (s.n == 3) {
+    const double d00 = glm::dot(e1, e1), d01 = glm::dot(e1, e2), d11 = glm::dot(e2, e2);
+    const double d20 = glm::dot(q, e1), d21 = glm::dot(q, e2);
+    const double den = d00 * d11 - d01 * d01;
+    if (den > 0.0) {
+      const double u = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
+      return {1.0 - u - w, u, w};
+    }
+  }
+  return {1.0, 0.0, 0.0};
+}
+
+}  // namespace
+
+// The same iteration as hullsWithinScaled, run to convergence. Each simplex point's A and B
+// supports sit in a pool of four slots (slot[i] is point i's; matched by value after every
+// reduction), so that the nearest point v = sum l_i w_i of D gives pointA = sum l_i a_i and
+// pointB = sum l_i b_i. Rounding can make the iteration cycle near a face: it stops when |v| no
+// longer falls, and answers with the nearest state seen.
+CoreClosest closestCorePoints(const ConvexHull& a, const ConvexHull& b) {
+  struct Support {
+    glm::dvec3 pa, pb;
+  };
+  std::array<Support, 4> pool{};
+  std::array<int, 4> slot{};
+  pool[0] = {a.points[0], b.points[0]};
+  const double tolerance = 1e-13 * (maxMagnitude(a, b) + 1.0);
+  Simplex s;
+  s.p[0] = a.points[0] - b.points[0];
+  s.n = 1;
+  glm::dvec3 v = s.p[0];
+  CoreClosest best;
+  double bestVV = std::numeric_limits<double>::infinity();
+  for (int iter = 0; iter < kMaxIterations; ++iter) {
+    const double vv = glm::dot(v, v);
+    if (!(vv < bestVV)) break;  // no progress: rounding has reached the nearest point
+    bestVV = vv;
+    if (std::sqrt(vv) <= tolerance) return {true, 0.0, {}, {}};
+    const std::array<double, 3> l = barycentric(s, v);
+    best.pointA = glm::dvec3(0.0);
+    best.pointB = glm::dvec3(0.0);
+    for (int i = 0; i < s.n && i < 3; ++i) {
+      best.pointA += l[i] * pool[slot[i]].pa;
+      best.pointB += l[i] * pool[slot[i]].pb;
+    }
+    const glm::dvec3 pa = support(a, -v), pb = support(b, v);
+    const glm::dvec3 w = pa - pb;
+    // w no nearer along v (relatively, or to within the absolute tolerance): v is the nearest point.
+    if (vv - glm::dot(v, w) <= std::max(1e-12 * vv, tolerance * std::sqrt(vv))) break;
+    bool repeat = false;
+    int used = 0;
+    for (int i = 0; i < s.n; ++i) {
+      repeat = repeat || s.p[i] == w;
+      used |= 1 << slot[i];
+    }
+    if (repeat) break;
+    int free = 0;
+    while ((used >> free) & 1) ++free;
+    pool[free] = {pa, pb};
+    slot[s.n] = free;
+    s.p[s.n++] = w;
+    const Simplex before = s;
+    const std::array<int, 4> beforeSlot = slot;
+    switch (s.n) {
+      case 2: v = nearestSegment(s.p[0], s.p[1], s); break;
+      case 3: v = nearestTriangle(s.p[0], s.p[1], s.p[2], s); break;
+      default:
+        if (!nearestTetrahedron(s, v)) return {true, 0.0, {}, {}};
+        break;
+    }
+    for (int i = 0; i < s.n; ++i) {
+      for (int k = 0; k < before.n; ++k) {
+        if (before.p[k] == s.p[i]) slot[i] = beforeSlot[k];
+      }
+    }
+  }
+  best.distance = glm::length(best.pointA - best.pointB);
+  return best;
+}
+
 }  // namespace fw::collision
