@@ -108,9 +108,9 @@ if(EXISTS ${WORK}/assets)
 endif()
 
 # ---- collide ----
-help(collide "--cases FILE.jsonl [--impl [NAME=]robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--stats-json FILE.json] [--only-wrong] [--check-regressions] [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] [--shard I/N] | --generate N --seed S [--families F,...] [--types T,...] [--shard I/N] [--out FILE.jsonl | --oracle cgal ...]"
+help(collide "--cases FILE.jsonl [--impl [NAME=]robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--stats-json FILE.json] [--only-wrong] [--check-regressions] [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] [--shard I/N] [--contacts] | --generate N --seed S [--families F,...] [--types T,...] [--shard I/N] [--out FILE.jsonl | --oracle cgal ...]"
      --cases --impl --oracle --json --stats --stats-json --only-wrong --check-regressions --shrink --regress
-     --plugin-timeout-ms --shard
+     --plugin-timeout-ms --shard --contacts
      --generate --seed --families --types --out)
 run(2 "--no-such-flag" collide --generate 1 --no-such-flag)
 run(2 "--cases" collide)
