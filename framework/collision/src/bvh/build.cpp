@@ -7,6 +7,7 @@
 #include "fw/base/error.hpp"
 #include "leaf.hpp"
 #include "node_walk.hpp"
+#include "ray_nodes.hpp"
 #include "sah_builder.hpp"
 
 #include <algorithm>
@@ -89,6 +90,8 @@ BroadPhase::BroadPhase(const BroadPhase& other)
       placed_(other.placed_),
       leaves_(other.leaves_),
       colliders_(other.colliders_),
+      rayNodes_(other.rayNodes_),
+      raySources_(other.raySources_),
       manual_(other.manual_),
       generation_(other.generation_) {
   orderLeaves();  // the batch over this tree's own placed leaves
@@ -170,6 +173,7 @@ void BroadPhase::buildNodes(const BuildOptions& options) {
   }
   if (items_.empty()) {
     orderLeaves();
+    rayNodes_.clear();
     return;
   }
   spare_.resize(items_.size());
@@ -198,6 +202,12 @@ void BroadPhase::buildNodes(const BuildOptions& options) {
     for (std::size_t j = 1; j < local.size(); ++j) nodes_.push_back(place(local[j]));
   }
   orderLeaves();
+  layRayNodes();
+}
+
+void BroadPhase::layRayNodes() {
+  detail::collapseRayNodes(nodes_, rayNodes_, raySources_);
+  detail::fillRayNodes(nodes_, rayNodes_, raySources_);
 }
 
 void BroadPhase::placeHierarchy(const Collider& root, std::vector<Collider>& colliders,
@@ -252,6 +262,7 @@ BroadPhase BroadPhase::fromHierarchy(const Collider& root) {
     for (std::size_t i = c->children.size(); i-- > 0;) stack.emplace_back(&c->children[i], first + i);
   }
   tree.refitNodes();
+  tree.layRayNodes();
   return tree;
 }
 
@@ -265,6 +276,7 @@ void BroadPhase::orderLeaves() {
 void BroadPhase::refitNodes() {
   orderLeaves();
   detail::refitBounds(nodes_, orderedBounds_);
+  detail::fillRayNodes(nodes_, rayNodes_, raySources_);
 }
 
 void BroadPhase::setWorld(std::uint32_t id, const glm::mat4& world) {

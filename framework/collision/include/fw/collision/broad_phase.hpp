@@ -15,6 +15,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <compare>
 #include <cstdint>
 #include <optional>
@@ -27,6 +28,8 @@ namespace detail {
 struct BvhLeaf;    // a leaf's world matrix and bounds (src/bvh/leaf.hpp)
 struct BuildItem;  // what the SAH build sorts (src/bvh/build_item.hpp)
 struct BuildTask;  // a subtree built as one task (src/bvh/build_item.hpp)
+struct FloatRay;   // the float ray-box test (src/bvh/ray_box.hpp)
+struct RayNode;    // a wide node of the ray walk (src/bvh/ray_nodes.hpp)
 }  // namespace detail
 
 /// One node of the flat array (node 0 is the root; an inner node's children are `count`
@@ -184,13 +187,15 @@ class BroadPhase {
  private:
   std::vector<BvhNode> nodes_;
   std::vector<std::uint32_t> leafOrder_;
-  std::vector<Aabb> orderedBounds_;      // by slot: leafBounds(leafOrder_[k]) at k (what the walks read)
-  BoxBatch batch_;                       // by slot: placed_ in node order (slot pairs index it)
-  std::vector<PlacedCollider> placed_;   // by leaf id: the leaf placed by leafWorld()
-  std::vector<detail::BvhLeaf> leaves_;  // by leaf id
-  std::vector<Collider> colliders_;      // by leaf id: owned copies
-  bool manual_ = false;                  // built by fromHierarchy
-  std::uint64_t generation_ = 0;         // a number no other topology has had (new at every build)
+  std::vector<Aabb> orderedBounds_;        // by slot: leafBounds(leafOrder_[k]) at k (what the walks read)
+  BoxBatch batch_;                         // by slot: placed_ in node order (slot pairs index it)
+  std::vector<PlacedCollider> placed_;     // by leaf id: the leaf placed by leafWorld()
+  std::vector<detail::BvhLeaf> leaves_;    // by leaf id
+  std::vector<Collider> colliders_;        // by leaf id: owned copies
+  std::vector<detail::RayNode> rayNodes_;  // the ray walk's wide nodes over nodes_ (empty: walk nodes_)
+  std::vector<std::array<std::uint32_t, 4>> raySources_;  // by wide node: its lanes' nodes in nodes_
+  bool manual_ = false;                                   // built by fromHierarchy
+  std::uint64_t generation_ = 0;                          // a number no other topology has had (new at every build)
   // Build scratch, kept between rebuilds so that a frame allocates nothing.
   std::vector<detail::BuildItem> items_, spare_;  // a split moves items from one to the other
   std::vector<detail::BuildTask> tasks_;
@@ -218,6 +223,16 @@ class BroadPhase {
   /// colliding ones as leaf ids, sorted (a < b when `self`).
   [[nodiscard]] std::vector<LeafPair> collidingSlots(std::span<const IndexPair> candidates, const BroadPhase& other,
                                                      Algorithm algorithm, bool self) const;
+  /// The wide nodes of nodes_ (topology and bounds), after a build.
+  void layRayNodes();
+  /// closestHit over the wide nodes (rayNodes_ not empty) with the float test.
+  [[nodiscard]] std::optional<RayHit> closestHitWide(const Ray& ray, const detail::FloatRay& test) const;
+  /// closestHit over `test`'s ray-box test (detail::FloatRay or DoubleRay: src/bvh/ray_box.hpp).
+  template <class BoxTest>
+  [[nodiscard]] std::optional<RayHit> closestHitWith(const Ray& ray, const BoxTest& test) const;
+  /// anyHit over `test`'s ray-box test.
+  template <class BoxTest>
+  [[nodiscard]] bool anyHitWith(const Ray& ray, const BoxTest& test) const;
   /// The non-bvh leaves of `root` in depth-first order, as shallow copies, composed matrices with
   /// bounds, and placed.
   static void placeHierarchy(const Collider& root, std::vector<Collider>& colliders,

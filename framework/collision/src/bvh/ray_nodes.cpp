@@ -1,0 +1,95 @@
+// The ray walk's wide nodes: the collapse of the binary tree and the refresh of their bounds.
+#include "ray_nodes.hpp"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <utility>
+
+namespace fw::collision::detail {
+namespace {
+
+/// Half the surface area of a box (what the collapse compares).
+float halfArea(const Aabb& b) {
+  const glm::vec3 e = b.max - b.min;
+  return e.x * e.y + e.y * e.z + e.z * e.x;
+}
+
+/// The up to four binary nodes that become the children of the wide node of inner node `n`.
+std::array<std::uint32_t, 4> collapsedChildren(std::span<const BvhNode> nodes, std::uint32_t n, std::uint32_t& count) {
+  std::array<std::uint32_t, 4> kids{};
+  count = nodes[n].count;
+  for (std::uint32_t i = 0; i < count; ++i) kids[i] = nodes[n].first + i;
+  for (;;) {
+    // The inner child of largest surface area whose children still fit in the wide node.
+    std::uint32_t pick = count;
+    float area = -1.0f;
+    for (std::uint32_t i = 0; i < count; ++i) {
+      const BvhNode& c = nodes[kids[i]];
+      if (c.isLeaf || count - 1 + c.count > 4) continue;
+      const float a = halfArea(c.bounds);
+      if (a > area) {
+        area = a;
+        pick = i;
+      }
+    }
+    if (pick == count) return kids;
+    const BvhNode& c = nodes[kids[pick]];
+    kids[pick] = c.first;
+    for (std::uint32_t j = 1; j < c.count; ++j) kids[count++] = c.first + j;
+  }
+}
+
+}  // namespace
+
+void collapseRayNodes(std::span<const BvhNode> nodes, std::vector<RayNode>& wide, std::vector<RaySources>& sources) {
+  wide.clear();
+  sources.clear();
+  if (nodes.empty() || nodes[0].isLeaf) return;
+  for (const BvhNode& n : nodes) {
+    if ((!n.isLeaf && n.count > 4) || (n.isLeaf && n.first >= RayNode::kLeafChild)) return;
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0u, 0u}};  // (binary inner node, wide node)
+  wide.emplace_back();
+  sources.emplace_back();
+  while (!stack.empty()) {
+    const auto [n, w] = stack.back();
+    stack.pop_back();
+    std::uint32_t count = 0;
+    const std::array<std::uint32_t, 4> kids = collapsedChildren(nodes, n, count);
+    for (std::uint32_t j = 0; j < 4; ++j) {
+      sources[w][j] = j < count ? kids[j] : RayNode::kNoChild;
+      wide[w].next[j] = RayNode::kNoChild;
+      wide[w].count[j] = 0;
+      if (j >= count) continue;
+      const BvhNode& kid = nodes[kids[j]];
+      if (kid.isLeaf) {
+        wide[w].next[j] = RayNode::kLeafChild | kid.first;
+        wide[w].count[j] = kid.count;
+        continue;
+      }
+      wide[w].next[j] = static_cast<std::uint32_t>(wide.size());
+      stack.emplace_back(kids[j], static_cast<std::uint32_t>(wide.size()));
+      wide.emplace_back();
+      sources.emplace_back();
+    }
+  }
+}
+
+void fillRayNodes(std::span<const BvhNode> nodes, std::span<RayNode> wide, std::span<const RaySources> sources) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  for (std::size_t k = 0; k < wide.size(); ++k) {
+    RayNode& w = wide[k];
+    for (int j = 0; j < 4; ++j) {
+      const std::uint32_t src = sources[k][j];
+      const bool none = src == RayNode::kNoChild || nodes[src].bounds.isEmpty();
+      const Aabb& b = nodes[none ? 0 : src].bounds;
+      for (int a = 0; a < 3; ++a) {
+        w.lo[a][j] = none ? kInf : b.min[a];
+        w.hi[a][j] = none ? kInf : b.max[a];
+      }
+    }
+  }
+}
+
+}  // namespace fw::collision::detail
