@@ -207,7 +207,7 @@ void BroadPhase::buildNodes(const BuildOptions& options) {
 
 void BroadPhase::layRayNodes() {
   detail::collapseRayNodes(nodes_, rayNodes_, raySources_);
-  detail::fillRayNodes(nodes_, rayNodes_, raySources_);
+  detail::fillRayNodes(nodes_, orderedBounds_, rayNodes_, raySources_);
 }
 
 void BroadPhase::placeHierarchy(const Collider& root, std::vector<Collider>& colliders,
@@ -276,7 +276,7 @@ void BroadPhase::orderLeaves() {
 void BroadPhase::refitNodes() {
   orderLeaves();
   detail::refitBounds(nodes_, orderedBounds_);
-  detail::fillRayNodes(nodes_, rayNodes_, raySources_);
+  detail::fillRayNodes(nodes_, orderedBounds_, rayNodes_, raySources_);
 }
 
 void BroadPhase::setWorld(std::uint32_t id, const glm::mat4& world) {

@@ -38,7 +38,7 @@ struct FloatRay {
     for (int i = 0; i < 3; ++i) {
       const float d = ray.dir[i];
       if (d != 0.0f && std::abs(d) < std::numeric_limits<float>::min()) return std::nullopt;
-      r.inv[i] = 1.0f / d;
+      r.inv[i] = d == 0.0f ? kInf : 1.0f / d;  // -0 too: +inf, so near is the lower plane (WideRay)
       r.pad[i] = d == 0.0f ? 0.0f : 0x1p-36f * (scale + 1.0f) * std::abs(r.inv[i]);
     }
     return r;

@@ -15,29 +15,39 @@ float halfArea(const Aabb& b) {
   return e.x * e.y + e.y * e.z + e.z * e.x;
 }
 
-/// The up to four binary nodes that become the children of the wide node of inner node `n`.
+/// A lane's source: a node of the binary array, or (with kSlot) one leaf slot.
+constexpr std::uint32_t kSlot = 0x80000000u;
+
+/// What the wide node of `n` holds: the slots of a leaf node (of 2 to 4 leaves), or the children of
+/// an inner node, an inner child replaced by its own children while they fit (largest surface
+/// area first), then a leaf child by its slots while they fit.
 std::array<std::uint32_t, 4> collapsedChildren(std::span<const BvhNode> nodes, std::uint32_t n, std::uint32_t& count) {
   std::array<std::uint32_t, 4> kids{};
   count = nodes[n].count;
-  for (std::uint32_t i = 0; i < count; ++i) kids[i] = nodes[n].first + i;
-  for (;;) {
-    // The inner child of largest surface area whose children still fit in the wide node.
-    std::uint32_t pick = count;
-    float area = -1.0f;
-    for (std::uint32_t i = 0; i < count; ++i) {
-      const BvhNode& c = nodes[kids[i]];
-      if (c.isLeaf || count - 1 + c.count > 4) continue;
-      const float a = halfArea(c.bounds);
-      if (a > area) {
-        area = a;
-        pick = i;
+  for (std::uint32_t i = 0; i < count; ++i) kids[i] = (nodes[n].isLeaf ? kSlot : 0u) | (nodes[n].first + i);
+  if (nodes[n].isLeaf) return kids;
+  for (bool inner : {true, false}) {
+    for (;;) {
+      std::uint32_t pick = count;
+      float area = -1.0f;
+      for (std::uint32_t i = 0; i < count; ++i) {
+        if ((kids[i] & kSlot) != 0) continue;
+        const BvhNode& c = nodes[kids[i]];
+        if (c.isLeaf == inner || count - 1 + c.count > 4) continue;
+        const float a = halfArea(c.bounds);
+        if (a > area) {
+          area = a;
+          pick = i;
+        }
       }
+      if (pick == count) break;
+      const BvhNode c = nodes[kids[pick]];
+      const std::uint32_t tag = c.isLeaf ? kSlot : 0u;
+      kids[pick] = tag | c.first;
+      for (std::uint32_t j = 1; j < c.count; ++j) kids[count++] = tag | (c.first + j);
     }
-    if (pick == count) return kids;
-    const BvhNode& c = nodes[kids[pick]];
-    kids[pick] = c.first;
-    for (std::uint32_t j = 1; j < c.count; ++j) kids[count++] = c.first + j;
   }
+  return kids;
 }
 
 }  // namespace
@@ -45,11 +55,12 @@ std::array<std::uint32_t, 4> collapsedChildren(std::span<const BvhNode> nodes, s
 void collapseRayNodes(std::span<const BvhNode> nodes, std::vector<RayNode>& wide, std::vector<RaySources>& sources) {
   wide.clear();
   sources.clear();
-  if (nodes.empty() || nodes[0].isLeaf) return;
+  if (nodes.empty() || nodes[0].isLeaf || nodes.size() >= kSlot) return;
   for (const BvhNode& n : nodes) {
-    if ((!n.isLeaf && n.count > 4) || (n.isLeaf && n.first >= RayNode::kLeafChild)) return;
+    if ((!n.isLeaf && n.count > 4) || (n.isLeaf && n.first + n.count >= RayNode::kLeafChild)) return;
   }
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0u, 0u}};  // (binary inner node, wide node)
+  // (binary node, wide node): an inner node, or a leaf node of 2 to 4 leaves (a lane per leaf).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0u, 0u}};
   wide.emplace_back();
   sources.emplace_back();
   while (!stack.empty()) {
@@ -62,8 +73,13 @@ void collapseRayNodes(std::span<const BvhNode> nodes, std::vector<RayNode>& wide
       wide[w].next[j] = RayNode::kNoChild;
       wide[w].count[j] = 0;
       if (j >= count) continue;
+      if ((kids[j] & kSlot) != 0) {  // one leaf
+        wide[w].next[j] = RayNode::kLeafChild | (kids[j] & ~kSlot);
+        wide[w].count[j] = 1;
+        continue;
+      }
       const BvhNode& kid = nodes[kids[j]];
-      if (kid.isLeaf) {
+      if (kid.isLeaf && (kid.count == 1 || kid.count > 4)) {  // tested leaf by leaf in the walk
         wide[w].next[j] = RayNode::kLeafChild | kid.first;
         wide[w].count[j] = kid.count;
         continue;
@@ -76,17 +92,19 @@ void collapseRayNodes(std::span<const BvhNode> nodes, std::vector<RayNode>& wide
   }
 }
 
-void fillRayNodes(std::span<const BvhNode> nodes, std::span<RayNode> wide, std::span<const RaySources> sources) {
+void fillRayNodes(std::span<const BvhNode> nodes, std::span<const Aabb> slotBounds, std::span<RayNode> wide,
+                  std::span<const RaySources> sources) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   for (std::size_t k = 0; k < wide.size(); ++k) {
     RayNode& w = wide[k];
     for (int j = 0; j < 4; ++j) {
       const std::uint32_t src = sources[k][j];
-      const bool none = src == RayNode::kNoChild || nodes[src].bounds.isEmpty();
-      const Aabb& b = nodes[none ? 0 : src].bounds;
+      const Aabb* b = &nodes[0].bounds;
+      if (src != RayNode::kNoChild) b = (src & kSlot) != 0 ? &slotBounds[src & ~kSlot] : &nodes[src].bounds;
+      const bool none = src == RayNode::kNoChild || b->isEmpty();
       for (int a = 0; a < 3; ++a) {
-        w.lo[a][j] = none ? kInf : b.min[a];
-        w.hi[a][j] = none ? kInf : b.max[a];
+        w.lo[a][j] = none ? kInf : b->min[a];
+        w.hi[a][j] = none ? kInf : b->max[a];
       }
     }
   }

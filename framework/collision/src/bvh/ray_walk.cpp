@@ -37,28 +37,35 @@ struct WideEntry {
 };
 
 /// FloatRay spread over four lanes for the wide nodes: origin and 1 / dir per axis in every lane,
-/// and the largest of the three axes' absolute pads (a larger pad only keeps more).
+/// the largest of the three axes' absolute pads (a larger pad only keeps more), and per axis which
+/// plane the ray meets first (inv >= 0, +inf for a zero dir: the lower one), so that no min or max
+/// of the two plane t is needed.
 struct WideRay {
   detail::F4 origin[3], inv[3], pad;
+  int nearPlane[3], farPlane[3];  // index into RayNode::lo[0..2], hi[0..2] read as one array of 6
 
   explicit WideRay(const detail::FloatRay& r) {
     for (int a = 0; a < 3; ++a) {
       origin[a] = detail::splat(r.origin[a]);
       inv[a] = detail::splat(r.inv[a]);
+      nearPlane[a] = r.inv[a] >= 0.0f ? a : 3 + a;
+      farPlane[a] = r.inv[a] >= 0.0f ? 3 + a : a;
     }
     pad = detail::splat(std::max({r.pad[0], r.pad[1], r.pad[2]}));
   }
 
   /// The conservative entry t of the segment [0, limit] into each of a wide node's four children
-  /// (FloatRay::entry on four lanes: the children are the lanes), and the lanes hit as bits.
+  /// (FloatRay::entry on four lanes: the children are the lanes), and the lanes hit as bits. The
+  /// near t is formed as -(origin - plane) * inv: with inv = +inf (a zero dir) a ray on the lower
+  /// plane gets -inf and on the upper +inf (inside the closed slab), never NaN.
   [[nodiscard]] int entries(const detail::RayNode& w, float limit, detail::F4& enter) const {
     using detail::F4;
+    const F4* planes = w.lo;  // lo[0..2] then hi[0..2]
     F4 exit = detail::splat(detail::FloatRay::kInf);
     enter = detail::splat(0.0f);
     for (int a = 0; a < 3; ++a) {
-      const F4 tLo = -(origin[a] - w.lo[a]) * inv[a], tHi = (w.hi[a] - origin[a]) * inv[a];
-      enter = detail::vmax(enter, detail::vmin(tLo, tHi));
-      exit = detail::vmin(exit, detail::vmax(tLo, tHi));
+      enter = detail::vmax(enter, -(origin[a] - planes[nearPlane[a]]) * inv[a]);
+      exit = detail::vmin(exit, (planes[farPlane[a]] - origin[a]) * inv[a]);
     }
     // enter >= 0 (it started at 0); exit < 0 is a miss whatever its padding, so |exit| = exit.
     const F4 rel = detail::splat(detail::FloatRay::kRelative);
@@ -113,7 +120,8 @@ std::optional<RayHit> BroadPhase::closestHitWide(const Ray& ray, const detail::F
     if ((at & RayNode::kLeafChild) == 0) continue;
     const std::uint32_t first = at & ~RayNode::kLeafChild;
     for (std::uint32_t i = 0; i < count; ++i) {
-      if (!(test.entry(orderedBounds_[first + i], limitF) <= limitF)) continue;
+      // A leaf's own bounds first, unless it is alone in its node (its bounds are the lane's).
+      if (count > 1 && !(test.entry(orderedBounds_[first + i], limitF) <= limitF)) continue;
       const std::uint32_t id = leafOrder_[first + i];
       const auto t = raycast(colliders_[id], leaves_[id].world, ray);
       if (t && *t <= limit && (!best || *t < best->t || (*t == best->t && id < best->id))) {
