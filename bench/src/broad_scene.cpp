@@ -88,4 +88,24 @@ std::vector<fw::collision::Ray> makeRays(const BroadScene& scene, std::size_t co
   return rays;
 }
 
+std::vector<fw::collision::Ray> makeCameraRays(const BroadScene& scene, int side) {
+  const double half = cubeHalf(scene.objects.size()) * 1.1;
+  const glm::vec3 eye(0.0f, 0.0f, static_cast<float>(2.5 * half));
+  const float focal = 1.0f / std::tan(glm::radians(30.0f));  // 60 degrees across
+  std::vector<fw::collision::Ray> rays;
+  rays.reserve(static_cast<std::size_t>(side) * static_cast<std::size_t>(side));
+  for (int y = 0; y < side; ++y) {
+    for (int x = 0; x < side; ++x) {
+      const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(side) * 2.0f - 1.0f;
+      const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(side) * 2.0f - 1.0f;
+      fw::collision::Ray r;
+      r.origin = eye;
+      r.dir = glm::normalize(glm::vec3(u, v, -focal));
+      r.tmax = static_cast<float>(5.0 * half);
+      rays.push_back(r);
+    }
+  }
+  return rays;
+}
+
 }  // namespace bench

@@ -44,5 +44,8 @@ struct BroadScene {
 
 /// `count` rays through the scene's current placement, from `seed`.
 [[nodiscard]] std::vector<fw::collision::Ray> makeRays(const BroadScene& scene, std::size_t count, std::uint64_t seed);
+/// Coherent rays: a pinhole camera's, one per pixel of a `side` x `side` image in row order, from
+/// outside the scene's cube on +z towards its centre (60 degree field of view).
+[[nodiscard]] std::vector<fw::collision::Ray> makeCameraRays(const BroadScene& scene, int side);
 
 }  // namespace bench

@@ -1,0 +1,172 @@
+// tests/bvh: the float ray walk's edge cases (zero direction components, rays lying in face planes,
+// scenes and rays out of the float test's range) against the brute force, and the batched entry
+// closestHits against closestHit bit for bit (packets of coherent rays and single rays alike).
+#include "fw/base/error.hpp"
+#include "fw/cases/cases.hpp"
+#include "fw/cases/random_scene.hpp"
+#include "fw/collision/broad_phase.hpp"
+#include "fw/collision/ray.hpp"
+#include "oracle/embree/brute_force.hpp"
+
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace fw::collision;
+using oracle::embree::bruteForceHit;
+
+/// closestHit, anyHit and closestHits of every ray equal the brute force's answer; returns the hits.
+std::size_t expectRaysAsBruteForce(const BroadPhase& tree, const std::vector<Collider>& objects,
+                                   const std::vector<Ray>& rays, const std::string& what) {
+  std::vector<std::optional<RayHit>> batch(rays.size());
+  tree.closestHits(rays, batch);
+  std::size_t hits = 0;
+  for (std::size_t r = 0; r < rays.size(); ++r) {
+    const auto want = bruteForceHit(objects, rays[r]);
+    const auto got = tree.closestHit(rays[r]);
+    EXPECT_EQ(tree.anyHit(rays[r]), want.has_value()) << what << ", ray " << r;
+    EXPECT_EQ(got.has_value(), want.has_value()) << what << ", ray " << r;
+    EXPECT_EQ(batch[r].has_value(), want.has_value()) << what << ", ray " << r << " (closestHits)";
+    if (!want || !got || !batch[r]) continue;
+    ++hits;
+    EXPECT_TRUE(got->id == want->id && got->t == want->t) << what << ", ray " << r;
+    EXPECT_TRUE(batch[r]->id == want->id && batch[r]->t == want->t) << what << ", ray " << r << " (closestHits)";
+  }
+  return hits;
+}
+
+/// Unit cubes (aabb colliders) on an integer grid, every other cell, so faces lie on integer planes.
+std::vector<Collider> gridCubes(float scale) {
+  std::vector<Collider> out;
+  for (int x = 0; x < 8; ++x)
+    for (int y = 0; y < 8; ++y)
+      for (int z = 0; z < 8; ++z)
+        if ((x + y + z) % 2 == 0)
+          out.push_back(Collider::aabb(scale * glm::vec3(2 * x, 2 * y, 2 * z),
+                                       scale * glm::vec3(2 * x + 1, 2 * y + 1, 2 * z + 1)));
+  return out;
+}
+
+/// Axis-parallel rays (two direction components exactly 0 or -0) whose origins lie on the cubes'
+/// face planes and edges (integer coordinates), and rays with one zero component.
+std::vector<Ray> planeRays(float scale) {
+  std::vector<Ray> rays;
+  for (int a = 0; a < 3; ++a) {
+    for (const float sign : {1.0f, -1.0f}) {
+      for (int u = -1; u <= 16; ++u) {
+        for (int v = -1; v <= 16; v += 3) {
+          Ray r;
+          r.origin = glm::vec3(scale * static_cast<float>(u));
+          r.origin[(a + 2) % 3] = scale * static_cast<float>(v);
+          r.origin[a] = sign > 0 ? -scale : 17.0f * scale;
+          r.dir = glm::vec3(sign > 0 ? 0.0f : -0.0f);
+          r.dir[a] = sign;
+          r.tmax = 40.0f * scale;
+          rays.push_back(r);
+          r.dir[(a + 1) % 3] = 0.25f * sign;  // one zero component left
+          rays.push_back(r);
+        }
+      }
+    }
+  }
+  return rays;
+}
+
+TEST(BvhRayEdges, RaysInFacePlanesWithZeroDirectionComponents) {
+  for (const float scale : {1.0f, 0.001f, 1000.0f}) {
+    const auto objects = gridCubes(scale);
+    const auto tree = BroadPhase::build(objects);
+    const auto rays = planeRays(scale);
+    const std::size_t hits = expectRaysAsBruteForce(tree, objects, rays, "scale " + std::to_string(scale));
+    EXPECT_GT(hits, rays.size() / 4);  // not a scene that every ray misses
+    EXPECT_LT(hits, rays.size());
+  }
+}
+
+TEST(BvhRayEdges, RaysGrazingBoxCornersAndEdges) {
+  // Rays aimed at the cubes' corners and edge midpoints from random origins: the direction is
+  // rounded to float, so each ray passes within rounding of a box's boundary, where the float test
+  // must still never miss a box the exact cast hits.
+  const auto objects = gridCubes(0.37f);
+  const auto tree = BroadPhase::build(objects);
+  fw::cases::RandomSource rng(405);
+  std::vector<Ray> rays;
+  for (std::size_t i = 0; i < objects.size(); i += 3) {
+    const Aabb b = worldBounds(objects[i]);
+    for (int k = 0; k < 12; ++k) {
+      glm::vec3 at((k & 1) ? b.max.x : b.min.x, (k & 2) ? b.max.y : b.min.y, (k & 4) ? b.max.z : b.min.z);
+      const int axis = (k - 8) % 3;  // k >= 8: the midpoint of an edge along this axis
+      if (k >= 8) at[axis] = 0.5f * (b.min[axis] + b.max[axis]);
+      const glm::vec3 from(static_cast<float>(rng.uniform(-3.0, 9.0)), static_cast<float>(rng.uniform(-3.0, 9.0)),
+                           static_cast<float>(rng.uniform(-3.0, 9.0)));
+      rays.push_back({from, at - from, 2.0f});
+    }
+  }
+  const std::size_t hits = expectRaysAsBruteForce(tree, objects, rays, "grazing");
+  EXPECT_GT(hits, rays.size() / 2);
+}
+
+TEST(BvhRayEdges, HugeScenesAndSubnormalDirectionsTakeTheExactTest) {
+  // Coordinates near the float range (beyond 2^125) and a subnormal direction component: the float
+  // test cannot hold them, and the answers are still the brute force's.
+  std::vector<Collider> objects;
+  for (int i = 0; i < 40; ++i) objects.push_back(Collider::sphere({static_cast<float>(i) * 4e36f, 0.0f, 0.0f}, 1e36f));
+  objects.push_back(Collider::aabb({-1.0f, -1.0f, -1.0f}, {1.0f, 1.0f, 1.0f}));
+  const auto tree = BroadPhase::build(objects);
+  std::vector<Ray> rays;
+  for (int i = 0; i < 40; ++i) {
+    rays.push_back({{static_cast<float>(i) * 4e36f - 3e36f, 0.0f, 0.0f}, {1.0f, 1e-40f, 0.0f}, 3e38f});
+    rays.push_back({{static_cast<float>(i) * 4e36f, 5e36f, 0.0f}, {0.0f, -1.0f, 0.0f}, 3e38f});
+  }
+  rays.push_back({{-5.0f, 0.0f, 0.0f}, {1.0f, 1e-42f, -1e-41f}, 10.0f});
+  EXPECT_GT(expectRaysAsBruteForce(tree, objects, rays, "huge"), 40u);
+}
+
+TEST(BvhRayBatch, ClosestHitsEqualsClosestHitOnCoherentAndRandomRays) {
+  const auto objects = fw::cases::randomScene(4000, 401);
+  const auto tree = BroadPhase::build(objects);
+  auto rays = fw::cases::randomRays(1001, 402, objects);  // not a multiple of four
+  // Camera rays: a 24 x 24 image from outside the scene, consecutive rays in one octant (packets).
+  const glm::vec3 eye(0.5f, 0.25f, 60.0f);
+  for (int y = 0; y < 24; ++y)
+    for (int x = 0; x < 24; ++x)
+      rays.push_back({eye, glm::normalize(glm::vec3((x - 11.5f) / 24.0f, (y - 11.5f) / 24.0f, -1.0f)), 200.0f});
+  const std::size_t hits = expectRaysAsBruteForce(tree, objects, rays, "random scene");
+  EXPECT_GT(hits, rays.size() / 4);
+  // A manual hierarchy (no wide nodes) and the empty tree answer the same way.
+  // (Of the scene's non-bvh objects, so that leaf ids are their indices and the matrices stay float.)
+  std::vector<Collider> flat;
+  for (const Collider& c : objects)
+    if (c.type != ShapeType::Bvh && flat.size() < 300) flat.push_back(c);
+  const auto manual = BroadPhase::fromHierarchy(Collider::bvh(flat));
+  expectRaysAsBruteForce(manual, flat, std::vector<Ray>(rays.begin(), rays.begin() + 200), "manual");
+  std::vector<std::optional<RayHit>> out(rays.size(), RayHit{});
+  BroadPhase().closestHits(rays, out);
+  for (const auto& h : out) EXPECT_FALSE(h.has_value());
+}
+
+TEST(BvhRayBatch, BadInputIsRefusedNamingTheRay) {
+  const auto objects = fw::cases::randomScene(100, 403);
+  const auto tree = BroadPhase::build(objects);
+  std::vector<Ray> rays = fw::cases::randomRays(9, 404, objects);
+  std::vector<std::optional<RayHit>> out(rays.size());
+  rays[6].dir = glm::vec3(0.0f);
+  try {
+    tree.closestHits(rays, out);
+    FAIL() << "a zero direction was accepted";
+  } catch (const fw::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("ray 6"), std::string::npos) << e.what();
+  }
+  rays[6].dir = glm::vec3(1.0f, 0.0f, 0.0f);
+  out.pop_back();
+  EXPECT_THROW(tree.closestHits(rays, out), fw::Error);
+}
+
+}  // namespace
