@@ -2,6 +2,7 @@
 // (and just inside) their grown bounds, against selfPairs() and the brute force with the exact
 // filter; and every node's bounds holding its children's and its leaves' bounds, checked by a walk
 // of the node array here (not by the tree's own code), after every way a tree is made or moved.
+#include "fw/base/error.hpp"
 #include "fw/cases/cases.hpp"
 #include "fw/cases/random_scene.hpp"
 #include "fw/collision/broad_phase.hpp"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -202,6 +204,31 @@ TEST(BvhBoundsNested, AfterBuildRebuildAndRefit) {
   auto moved = objects;
   tree.rebuild(std::move(moved));
   expectBoundsNested(tree, "rebuild(vector&&)", kInner);
+}
+
+TEST(BvhParallelPlacement, BadObjectNamedAsSeriallyAndTheSameTree) {
+  // Placement runs in chunks on several threads: the error names the smallest bad index, as the
+  // serial pass does, and a good scene gives the serial tree.
+  auto objects = fw::cases::randomScene(20000, 305);
+  objects[15000].params[0] = NAN;
+  objects[9000].params[1] = NAN;
+  for (const int threads : {1, 0, 3}) {
+    try {
+      (void)BroadPhase::build(objects, {.threads = threads});
+      FAIL() << "a NaN parameter was accepted";
+    } catch (const fw::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("object 9000:"), std::string::npos) << threads << ": " << e.what();
+    }
+  }
+  objects = fw::cases::randomScene(20000, 306);
+  const auto serial = BroadPhase::build(objects);
+  auto parallel = BroadPhase::build(objects, {.threads = 0});
+  ASSERT_EQ(parallel.nodes().size(), serial.nodes().size());
+  for (std::uint32_t id = 0; id < objects.size(); ++id) {
+    ASSERT_EQ(parallel.leafBounds(id).min, serial.leafBounds(id).min) << id;
+    ASSERT_EQ(parallel.leafBounds(id).max, serial.leafBounds(id).max) << id;
+  }
+  expectBoundsNested(parallel, "parallel placement", 20000 / 8);
 }
 
 TEST(BvhBoundsNested, ManualHierarchyAfterRefit) {

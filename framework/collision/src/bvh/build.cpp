@@ -130,7 +130,7 @@ void BroadPhase::buildOver(std::span<const Collider> from, const BuildOptions& o
   placed_.resize(colliders_.size());
   // One pass per object (copy, validate and place, bounds): the arrays are streamed once.
   try {
-    placeLeaves("BroadPhase: object ", from);
+    placeLeaves("BroadPhase: object ", from, options.threads);
   } catch (const fw::Error&) {
     *this = BroadPhase();  // documented: a failed rebuild leaves the empty tree
     throw;
@@ -140,20 +140,31 @@ void BroadPhase::buildOver(std::span<const Collider> from, const BuildOptions& o
 
 void BroadPhase::rebuild(const BuildOptions& options) {
   if (manual_) throw fw::Error("BroadPhase::rebuild: this tree mirrors a hierarchy; use fromHierarchy or refit(root)");
-  placeLeaves("BroadPhase::rebuild: leaf ");  // colliders were validated by build / setWorld
+  placeLeaves("BroadPhase::rebuild: leaf ", {}, options.threads);  // validated by build / setWorld
   buildNodes(options);
 }
 
-void BroadPhase::placeLeaves(const char* who, std::span<const Collider> from) {
-  for (std::size_t i = 0; i < leaves_.size(); ++i) {
-    if (!from.empty()) assignCollider(colliders_[i], from[i]);
-    // Manual trees keep their composed matrices (refit(root) replaces them).
-    if (!manual_) leaves_[i].world = worldOf(colliders_[i]);
-    try {
-      placed_[i] = leaves_[i].place(colliders_[i]);
-    } catch (const fw::Error& e) {
-      throw fw::Error(who + std::to_string(i) + ": " + e.what());
+void BroadPhase::placeLeaves(const char* who, std::span<const Collider> from, int threads) {
+  // Leaves in chunks (on TBB with `threads`): each leaf is independent. The error reported is the
+  // one of the smallest bad index, as a serial pass would find first.
+  constexpr std::size_t kChunk = 4096;
+  const std::size_t chunks = (leaves_.size() + kChunk - 1) / kChunk;
+  std::vector<std::pair<std::size_t, std::string>> errors(chunks, {leaves_.size(), {}});
+  forEachTask(chunks, leaves_.size() > kChunk ? threads : 1, [&](std::size_t c) {
+    for (std::size_t i = c * kChunk; i < std::min(leaves_.size(), (c + 1) * kChunk); ++i) {
+      if (!from.empty()) assignCollider(colliders_[i], from[i]);
+      // Manual trees keep their composed matrices (refit(root) replaces them).
+      if (!manual_) leaves_[i].world = worldOf(colliders_[i]);
+      try {
+        placed_[i] = leaves_[i].place(colliders_[i]);
+      } catch (const fw::Error& e) {
+        errors[c] = {i, e.what()};
+        return;
+      }
     }
+  });
+  for (const auto& [i, what] : errors) {
+    if (i < leaves_.size()) throw fw::Error(who + std::to_string(i) + ": " + what);
   }
 }
 

@@ -93,7 +93,7 @@ class PairCache {
 struct BuildOptions {
   int binCount = 16;    ///< SAH bins per axis (2 .. 64)
   int maxLeafSize = 4;  ///< a node with more leaves is always split
-  int threads = 1;      ///< subtree tasks on up to this many threads (0: TBB's default; 1: the caller only)
+  int threads = 1;  ///< placement and subtree tasks on up to this many threads (0: TBB's default; 1: the caller only)
 };
 
 /// True when the library was built with TBB (BuildOptions::threads other than 1 runs in parallel).
@@ -207,8 +207,9 @@ class BroadPhase {
   std::vector<std::vector<BvhNode>> taskNodes_;  // by task: its subtree, local root at 0
 
   /// Recomputes every leaf's world matrix (build trees) and world bounds, first copying `from[i]`
-  /// (validated, as many as leaves) over collider i when given; `who` names the caller in errors.
-  void placeLeaves(const char* who, std::span<const Collider> from = {});
+  /// (validated, as many as leaves) over collider i when given; `who` names the caller in errors;
+  /// on up to `threads` threads (BuildOptions::threads).
+  void placeLeaves(const char* who, std::span<const Collider> from = {}, int threads = 1);
   /// The SAH tree over the placed leaves (items_ .. taskNodes_ reused).
   void buildNodes(const BuildOptions& options);
   /// The build over colliders_ (first copied from `from` when given, validated, placed), then its
