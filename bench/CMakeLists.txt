@@ -30,6 +30,12 @@ target_link_libraries(bench_step PUBLIC bench_common fw_world bench_bullet PRIVA
 add_executable(bench_broad src/broad_main.cpp src/broad_scene.cpp src/broad_peers.cpp)
 target_link_libraries(bench_broad PRIVATE bench_common bench_step oracle_embree embree bench_bullet Threads::Threads
                                           testbed_warnings)
+# The many-cores rows (--threads): the peers' placement on TBB too (it comes with Embree).
+find_package(TBB QUIET CONFIG)
+if(TBB_FOUND)
+  target_link_libraries(bench_broad PRIVATE TBB::tbb)
+  target_compile_definitions(bench_broad PRIVATE BENCH_HAVE_TBB=1)
+endif()
 
 add_executable(bench_world src/world_main.cpp)
 target_link_libraries(bench_world PRIVATE bench_step testbed_warnings)

@@ -3,8 +3,9 @@
 with the ratios ours/peer, and gnuplot data + scripts for the PNG plots (python3 standard library
 only; scripts/bench.sh runs gnuplot on the scripts).
 
-Usage: report.py OUT_DIR     (reads OUT_DIR/narrow.json, broad.json, narrow_agreement.csv;
-                              writes OUT_DIR/narrow.csv, broad.csv, rays.csv, tables.md, plots/*.gp|*.dat)
+Usage: report.py OUT_DIR     (reads OUT_DIR/narrow.json, broad.json, narrow_agreement.csv, and cores.json of
+                              bench_broad --threads; writes OUT_DIR/narrow.csv, broad.csv, rays.csv,
+                              cores.csv, tables.md, plots/*.gp|*.dat)
        report.py --lights DIR  (reads DIR/lights.json of `testbed bench-lights`, which runs it; writes
                               DIR/lights.md and per sweep x size lights-SWEEP-WxH.dat|.gp, and the .png
                               when gnuplot is on the PATH; prints the number of PNGs written)
@@ -190,8 +191,9 @@ def broad(out_dir, md, plots):
                               "ms_per_frame": b["cpu_time"], "ms_per_frame_wall": b["real_time"],
                               "repetitions": b["repetitions"], "pairs": b.get("pairs")})
         else:
-            ray_rows.append({"objects": int(parts[1]), "impl": parts[2], "ns_per_ray": b["cpu_time"],
-                             "rays_per_second": 1e9 / b["cpu_time"], "repetitions": b["repetitions"],
+            per_ray = b["cpu_time"] / b.get("rays_per_iteration", 1)  # batched rows time many rays an iteration
+            ray_rows.append({"objects": int(parts[1]), "impl": parts[2], "ns_per_ray": per_ray,
+                             "rays_per_second": 1e9 / per_ray, "repetitions": b["repetitions"],
                              "hit_fraction": b.get("hit_fraction"), "disagree": b.get("disagree")})
     ms = {(r["motion"], r["objects"], r["impl"]): r["ms_per_frame"] for r in rows}
     for r in rows:
@@ -265,14 +267,18 @@ plot for [c=2:{len(impls) + 1}] '{dat}' using 1:c with linespoints lw 2 title co
     if step_rows:
         step(out_dir, md, step_rows)
     md.append("## Rays: ns per ray and rays per second (median CPU time); ratio ours/Embree (< 1: ours faster)\n")
-    md.append("| objects | hit fraction | ours ns/ray | Embree ns/ray | ours Mrays/s | Embree Mrays/s | ours/Embree | answers differ |")
-    md.append("|---|---|---|---|---|---|---|---|")
+    md.append("| objects | rays | hit fraction | ours ns/ray | ours batched ns/ray | Embree ns/ray | ours Mrays/s | Embree Mrays/s | ours/Embree | batched/Embree | answers differ |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|---|")
     ray_sizes = sorted({r["objects"] for r in ray_rows})
+    ratio = lambda a, b: a / b if a and b else None
     for n in ray_sizes:
-        o, e = ns.get((n, "ours")), ns.get((n, "embree"))
-        hit = next(r["hit_fraction"] for r in ray_rows if r["objects"] == n)
-        dis = next(r["disagree"] for r in ray_rows if r["objects"] == n)
-        md.append(f"| {n} | {hit:.2f} | {fmt(o)} | {fmt(e)} | {fmt(1e3 / o)} | {fmt(1e3 / e)} | {fmt(o / e, 2)} | {fmt(dis)} |")
+        for kind, tail in (("random", ""), ("camera", "_camera")):
+            o, e, bt = ns.get((n, "ours" + tail)), ns.get((n, "embree" + tail)), ns.get((n, "ours_batch" + tail))
+            if o is None or e is None:
+                continue
+            row = next(r for r in ray_rows if r["objects"] == n and r["impl"] == "ours" + tail)
+            md.append(f"| {n} | {kind} | {row['hit_fraction']:.2f} | {fmt(o)} | {fmt(bt)} | {fmt(e)} | {fmt(1e3 / o)} | {fmt(1e3 / e)} "
+                      f"| {fmt(o / e, 2)} | {fmt(ratio(bt, e), 2)} | {fmt(row['disagree'])} |")
     md.append("")
     dat = os.path.join(plots, "rays.dat")
     with open(dat, "w") as f:
@@ -424,6 +430,42 @@ def lights(out_dir):
     return 0
 
 
+def cores(out_dir, md):
+    """The many-cores rows (bench_broad --threads): wall-clock ms per frame (median real time: the
+    process CPU time sums every thread's), by thread count."""
+    runs, context = load(os.path.join(out_dir, "cores.json"))
+    ms, threads, rows = {}, set(), []
+    for key, b in runs.items():
+        parts = key.split("/")
+        if parts[0] != "cores":
+            continue
+        motion, n, impl, t = parts[1], int(parts[2]), parts[3], int(parts[4])
+        ms[(motion, n, impl, t)] = b["real_time"]
+        threads.add(t)
+        rows.append({"motion": motion, "objects": n, "impl": impl, "threads": t, "ms_per_frame_wall": b["real_time"],
+                     "ms_per_frame_cpu": b["cpu_time"], "repetitions": b["repetitions"], "pairs": b.get("pairs")})
+    if not rows:
+        return
+    rows.sort(key=lambda r: (r["motion"] != "replace", r["objects"], r["impl"], r["threads"]))
+    with open(os.path.join(out_dir, "cores.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    ts = sorted(threads)
+    md.append(f"## Many cores: wall ms per frame (median real time) by thread count ({context.get('num_cpus', '?')} CPUs)\n")
+    md.append("| motion | objects | implementation | " + " | ".join(f"{t} threads" for t in ts) + " |")
+    md.append("|---|---|---|" + "---|" * len(ts))
+    keys = sorted({(r["motion"], r["objects"], r["impl"]) for r in rows}, key=lambda k: (k[0] != "replace", k[1], k[2]))
+    for motion, n, impl in keys:
+        md.append(f"| {motion} | {n} | {impl} | " + " | ".join(fmt(ms.get((motion, n, impl, t))) for t in ts) + " |")
+    for n in sorted({k[1] for k in keys if k[0] == "replace"}):
+        md.append(f"| replace | {n} | ours/Embree | " + " | ".join(
+            fmt(ms[("replace", n, "ours_par_frame", t)] / ms[("replace", n, "embree_frame", t)], 2)
+            if ("replace", n, "ours_par_frame", t) in ms and ("replace", n, "embree_frame", t) in ms else "–"
+            for t in ts) + " |")
+    md.append("")
+
+
 def main():
     if len(sys.argv) == 3 and sys.argv[1] == "--lights":
         return lights(sys.argv[2])
@@ -438,6 +480,8 @@ def main():
         narrow(out_dir, md, plots)
     if os.path.exists(os.path.join(out_dir, "broad.json")):
         broad(out_dir, md, plots)
+    if os.path.exists(os.path.join(out_dir, "cores.json")):
+        cores(out_dir, md)
     with open(os.path.join(out_dir, "tables.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     return 0

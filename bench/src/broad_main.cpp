@@ -122,16 +122,19 @@ bool sameHit(const std::optional<fw::collision::RayHit>& a, const std::optional<
   return a->id == b->id || std::abs(a->t - b->t) <= 1e-5 * std::max({1.0, a->t, b->t});
 }
 
-std::vector<std::size_t> parseSizes(const std::string& text) {
+/// A comma-separated list of numbers >= `least` (fw::Error naming `flag` otherwise).
+std::vector<std::size_t> parseSizes(const std::string& text, unsigned long long least = 2,
+                                    const std::string& flag = "--sizes") {
   std::vector<std::size_t> out;
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ',');) {
     char* end = nullptr;
     const unsigned long long n = std::strtoull(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0' || n < 2)
-      throw fw::Error("--sizes=" + text + ": expected numbers >= 2 separated by commas");
+    if (item.empty() || *end != '\0' || n < least || n > (1ull << 31))
+      throw fw::Error(flag + "=" + text + ": expected numbers >= " + std::to_string(least) + " separated by commas");
     out.push_back(n);
   }
+  if (out.empty()) throw fw::Error(flag + "=" + text + ": expected at least one number");
   return out;
 }
 
@@ -144,7 +147,7 @@ Rays per second: ours (closestHit) against Embree rtcIntersect1 on the same scen
 The collision step: fw::world::World::step() against btCollisionWorld::performDiscreteCollisionDetection,
 the same exact filter, the same pairs every frame.
 Benchmark names: broad/<motion>/<objects>/<implementation>, rays/<objects>/<implementation>,
-step/<statics>/<implementation>.)";
+step/<statics>/<implementation>; with --threads only cores/<motion>/<objects>/<implementation>/<threads>.)";
 
 /// The program's settings, from its flags.
 struct Options {
@@ -154,6 +157,8 @@ struct Options {
   std::uint64_t seed = 0;
   std::size_t stepStatics = 0, stepMovers = 0, stepFrames = 0;
   std::uint64_t stepSeed = 0;
+  std::vector<int> threads;             // the many-cores rows' thread counts (empty: the usual rows)
+  std::vector<std::size_t> smallSizes;  // the many-cores rows' small-motion sizes
 };
 
 Options readOptions(const bench::Flags& flags) {
@@ -168,29 +173,39 @@ Options readOptions(const bench::Flags& flags) {
   o.stepMovers = flags.number("step_movers", o.quick ? 20 : 100);
   o.stepFrames = std::max<std::uint64_t>(1, flags.number("step_frames", o.quick ? 20 : 2000));
   o.stepSeed = flags.number("step_seed", 21);
+  if (flags.has("threads")) {
+    for (const std::size_t t : parseSizes(flags.value("threads", ""), 1, "--threads"))
+      o.threads.push_back(static_cast<int>(t));
+    o.sizes = parseSizes(flags.value("sizes", "1000000"));
+    o.smallSizes = parseSizes(flags.value("small_sizes", "100000,1000000"), 2, "--small_sizes");
+    o.frames = std::max<std::uint64_t>(2, flags.number("frames", 3));
+  }
   return o;
 }
 
-/// The broad-phase scenes: every size under both motions, with their reference counts and frame-0 checks.
+/// One broad-phase scene under `motion` with its reference counts and frame-0 checks, labelled
+/// `prefix`/<motion>/<n>.
+std::unique_ptr<SceneData> makeScene(Motion motion, std::size_t n, const Options& o, const std::string& prefix) {
+  auto d = std::make_unique<SceneData>();
+  d->motion = motion;
+  d->count = n;
+  d->label = prefix + "/" + std::string(bench::motionName(motion)) + "/" + std::to_string(n);
+  bench::progress(d->label + ": making " + std::to_string(o.frames) + " frames, reference pair counts, frame-0 checks");
+  d->scene = bench::makeBroadScene(n, motion, o.frames, o.seed);
+  d->expected.resize(o.frames);
+  for (std::size_t f = 0; f < o.frames; ++f) {
+    d->scene.place(f);
+    d->expected[f] = BroadPhase::build(d->scene.objects, {.threads = o.threads.empty() ? 1 : 0}).selfPairs().size();
+  }
+  checkFrameZero(*d, o.bruteMax);
+  return d;
+}
+
+/// The broad-phase scenes: every size under both motions.
 std::vector<std::unique_ptr<SceneData>> makeScenes(const Options& o) {
   std::vector<std::unique_ptr<SceneData>> scenes;
   for (const Motion motion : {Motion::Replace, Motion::Small}) {
-    for (const std::size_t n : o.sizes) {
-      auto d = std::make_unique<SceneData>();
-      d->motion = motion;
-      d->count = n;
-      d->label = "broad/" + std::string(bench::motionName(motion)) + "/" + std::to_string(n);
-      bench::progress(d->label + ": making " + std::to_string(o.frames) +
-                      " frames, reference pair counts, frame-0 checks");
-      d->scene = bench::makeBroadScene(n, motion, o.frames, o.seed);
-      d->expected.resize(o.frames);
-      for (std::size_t f = 0; f < o.frames; ++f) {
-        d->scene.place(f);
-        d->expected[f] = BroadPhase::build(d->scene.objects).selfPairs().size();
-      }
-      checkFrameZero(*d, o.bruteMax);
-      scenes.push_back(std::move(d));
-    }
+    for (const std::size_t n : o.sizes) scenes.push_back(makeScene(motion, n, o, "broad"));
   }
   return scenes;
 }
@@ -343,6 +358,76 @@ void addBroadRows(SceneData& d, const Options& o) {
   };
   embree("embree_rebuild_frame", false);
   if (small) embree("embree_refit_frame", true);
+}
+
+/// The many-cores rows (--threads), named cores/<motion>/<objects>/<implementation>/<threads>:
+/// re-placed, ours' parallel rebuild (placement and subtree tasks on TBB) + selfPairs against
+/// Embree's parallel build (its device's threads, the placement on TBB too) + rtcCollide, at every
+/// thread count; small motion, ours (refit + selfPairs, and with the pair cache) and Bullet on one
+/// thread against Embree's refit and rebuild on one and on the most threads.
+std::vector<std::unique_ptr<SceneData>> addCoresRows(const Options& o) {
+  std::vector<std::unique_ptr<SceneData>> scenes;
+  const int most = *std::max_element(o.threads.begin(), o.threads.end());
+  for (const std::size_t n : o.sizes) {
+    SceneData& d = *scenes.emplace_back(makeScene(Motion::Replace, n, o, "cores"));
+    const auto start = [&d] { return startTree(d); };
+    for (const int t : o.threads) {
+      const std::string ours = "ours_par_frame/" + std::to_string(t);
+      addBroadRow(d, o.quick, ours, [=, &d](benchmark::State& st) {
+        runFrames(st, d, ours.c_str(), start, rebuildFrame(d, {.threads = t}));
+      });
+      const std::string embree = "embree_frame/" + std::to_string(t);
+      addBroadRow(d, o.quick, embree, [=, &d](benchmark::State& st) {
+        runFrames(
+            st, d, embree.c_str(), [&d, t] { return std::make_unique<bench::EmbreeBroad>(d.scene.objects, false, t); },
+            [](std::unique_ptr<bench::EmbreeBroad>& e) { return e->frame().size(); });
+      });
+    }
+  }
+  for (const std::size_t n : o.smallSizes) {
+    SceneData& d = *scenes.emplace_back(makeScene(Motion::Small, n, o, "cores"));
+    const auto start = [&d] { return startTree(d); };
+    addBroadRow(d, o.quick, "ours_frame/1", [&d, start](benchmark::State& st) {
+      runFrames(st, d, "ours_frame/1", start, [&d](BroadPhase& tree) {
+        tree.refit(d.scene.objects);
+        return tree.selfPairs().size();
+      });
+    });
+    addBroadRow(d, o.quick, "ours_cached_frame/1", [&d, start](benchmark::State& st) {
+      struct Cached {
+        BroadPhase tree;
+        fw::collision::PairCache cache;
+      };
+      runFrames(
+          st, d, "ours_cached_frame/1",
+          [&] {
+            return std::make_unique<Cached>(Cached{start(), fw::collision::PairCache()});
+          },
+          [&d](std::unique_ptr<Cached>& c) {
+            c->tree.refit(d.scene.objects);
+            return c->tree.selfPairs(c->cache).size();
+          });
+    });
+    addBroadRow(d, o.quick, "bullet_frame/1", [&d](benchmark::State& st) {
+      runFrames(
+          st, d, "bullet_frame/1", [&d] { return std::make_unique<bench::BulletDbvt>(d.scene.objects); },
+          [](std::unique_ptr<bench::BulletDbvt>& b) { return b->frame().size(); });
+    });
+    for (const int t : {1, most}) {
+      for (const bool refit : {true, false}) {
+        const std::string impl =
+            std::string(refit ? "embree_refit_frame/" : "embree_rebuild_frame/") + std::to_string(t);
+        addBroadRow(d, o.quick, impl, [=, &d](benchmark::State& st) {
+          runFrames(
+              st, d, impl.c_str(),
+              [&d, refit, t] { return std::make_unique<bench::EmbreeBroad>(d.scene.objects, refit, t); },
+              [](std::unique_ptr<bench::EmbreeBroad>& e) { return e->frame().size(); });
+        });
+      }
+      if (most == 1) break;
+    }
+  }
+  return scenes;
 }
 
 /// One ray scene (replace-motion frame 0), both BVHs built once, untimed; random and camera rays.
@@ -512,11 +597,20 @@ int main(int argc, char** argv) {
        {"step_movers", "movers of the step rows (default 100)"},
        {"step_frames", "timed frames per repetition of a step row (default 2000)"},
        {"step_seed", "seed of the step's scene (default 21, bench_world's)"},
+       {"threads",
+        "the many-cores rows only (cores/...): thread counts, comma-separated (e.g. 1,2,4,8,16); --sizes are then "
+        "the re-placed sizes (default 1000000), --frames defaults to 3"},
+       {"small_sizes", "with --threads: the small-motion sizes (default 100000,1000000)"},
        {"quick",
         "tiny scenes (300, 2000 objects; a step of 2000 + 20), few frames and rays, short runs: the smoke test",
         true}});
   const int status = bench::guarded("bench_broad", [&] {
     const Options o = readOptions(flags);
+    if (!o.threads.empty()) {
+      const std::vector<std::unique_ptr<SceneData>> scenes = addCoresRows(o);
+      bench::runBenchmarks();
+      return;
+    }
     const std::vector<std::unique_ptr<SceneData>> scenes = makeScenes(o);
     for (const auto& d : scenes) addBroadRows(*d, o);
     std::vector<std::unique_ptr<RayData>> rayScenes;

@@ -8,8 +8,15 @@
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <embree3/rtcore.h>
 
+#if BENCH_HAVE_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#endif
+
 #include <algorithm>
 #include <limits>
+#include <mutex>
 #include <string>
 
 namespace bench {
@@ -18,14 +25,27 @@ using fw::collision::Aabb;
 using fw::collision::Collider;
 using fw::collision::LeafPair;
 
-void Placement::update(std::span<const Collider> objects) {
+void Placement::update(std::span<const Collider> objects, int threads) {
   bounds.resize(objects.size());
   world.resize(objects.size());
   placed.resize(objects.size());
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    world[i] = glm::dmat4(objects[i].world);
-    placed[i] = fw::collision::PlacedCollider::place(objects[i], world[i], bounds[i]);
+  const auto place = [&](std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i) {
+      world[i] = glm::dmat4(objects[i].world);
+      placed[i] = fw::collision::PlacedCollider::place(objects[i], world[i], bounds[i]);
+    }
+  };
+#if BENCH_HAVE_TBB
+  if (threads != 1) {
+    tbb::task_arena arena(threads <= 0 ? tbb::task_arena::automatic : threads);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, objects.size(), 4096),
+                        [&](const tbb::blocked_range<std::size_t>& r) { place(r.begin(), r.end()); });
+    });
+    return;
   }
+#endif
+  place(0, objects.size());
 }
 
 const std::vector<LeafPair>& Placement::filter(std::span<const LeafPair> candidates) {
@@ -113,6 +133,8 @@ struct EmbreeBroad::State {
   RTCScene scene = nullptr;
   RTCGeometry geometry = nullptr;
   std::vector<LeafPair> candidates;
+  int threads = 1;
+  std::mutex mutex;  // guards candidates when threads != 1
 
   ~State() {
     if (scene != nullptr) rtcReleaseScene(scene);
@@ -145,6 +167,9 @@ void intersectFn(const RTCIntersectFunctionNArguments* args) {
 
 void collideFn(void* user, RTCCollision* collisions, unsigned int count) {
   auto* s = static_cast<EmbreeBroad::State*>(user);
+  // A device of several threads calls this from several threads at once: one lock per batch.
+  std::unique_lock<std::mutex> lock(s->mutex, std::defer_lock);
+  if (s->threads != 1) lock.lock();
   for (unsigned int i = 0; i < count; ++i) {
     // Colliding a scene with itself, Embree reports every pair in both orders (and each primitive
     // with itself): keep one order. (Were a pair ever reported in one order only, the per-frame
@@ -156,12 +181,16 @@ void collideFn(void* user, RTCCollision* collisions, unsigned int count) {
 
 }  // namespace
 
-EmbreeBroad::EmbreeBroad(std::span<const Collider> objects, bool refit) : state_(std::make_unique<State>()) {
+EmbreeBroad::EmbreeBroad(std::span<const Collider> objects, bool refit, int threads)
+    : state_(std::make_unique<State>()) {
   State& s = *state_;
   s.objects = objects;
-  s.placement.update(objects);
-  // One thread, like ours and Bullet's: the times compare algorithms, not the core count.
-  s.device = rtcNewDevice("threads=1");
+  s.threads = threads;
+  s.placement.update(objects, threads);
+  // One thread, like ours and Bullet's, unless the many-cores rows ask for more: the times compare
+  // algorithms, not the core count.
+  const std::string config = "threads=" + std::to_string(threads);
+  s.device = rtcNewDevice(config.c_str());
   if (s.device == nullptr) throw fw::Error("Embree: rtcNewDevice failed");
   s.scene = rtcNewScene(s.device);
   rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_DYNAMIC);
@@ -183,7 +212,7 @@ EmbreeBroad::~EmbreeBroad() = default;
 
 const std::vector<LeafPair>& EmbreeBroad::frame() {
   State& s = *state_;
-  s.placement.update(s.objects);
+  s.placement.update(s.objects, s.threads);
   rtcCommitGeometry(s.geometry);
   rtcCommitScene(s.scene);
   s.candidates.clear();

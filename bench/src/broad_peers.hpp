@@ -35,8 +35,9 @@ struct Placement {
   std::vector<glm::dmat4> world;                      ///< its world matrix in double
   std::vector<fw::collision::PlacedCollider> placed;  ///< it, placed (validated) once
 
-  /// Recomputes all three from the objects' current matrices (reusing the arrays).
-  void update(std::span<const fw::collision::Collider> objects);
+  /// Recomputes all three from the objects' current matrices (reusing the arrays), on up to
+  /// `threads` threads (TBB; 1: the caller only).
+  void update(std::span<const fw::collision::Collider> objects, int threads = 1);
   /// The timed exact filter: the candidates that collide, in order (collideBatch, robust: the
   /// same test and the same batch as BroadPhase's).
   [[nodiscard]] const std::vector<fw::collision::LeafPair>& filter(std::span<const fw::collision::LeafPair> candidates);
@@ -76,8 +77,9 @@ class BulletDbvt {
 /// Embree's BVH over the objects, recommitted per frame. Not copyable (it owns Embree's state).
 class EmbreeBroad {
  public:
-  /// refit: RTC_BUILD_QUALITY_REFIT (topology kept) instead of a rebuild per commit.
-  EmbreeBroad(std::span<const fw::collision::Collider> objects, bool refit);
+  /// refit: RTC_BUILD_QUALITY_REFIT (topology kept) instead of a rebuild per commit; threads: the
+  /// device's (its parallel build) and the placement's thread count (1 unless the many-cores rows).
+  EmbreeBroad(std::span<const fw::collision::Collider> objects, bool refit, int threads = 1);
   ~EmbreeBroad();
   /// One frame: bounds from the current matrices, commit, rtcCollide, the exact filter.
   /// Returns the colliding pairs (a < b, unsorted).
