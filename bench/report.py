@@ -172,7 +172,7 @@ plot for [c=2:{len(NARROW_IMPLS) + 1}] '{dat}' using c:xtic(1) title columnhead
 
 
 BROAD_IMPLS = ["ours_frame", "ours_cached_frame", "ours_rebuild_frame", "ours_par_frame", "ours_par_rebuild_frame", "ours_fresh_frame",
-               "ours_build", "ours_par_build", "ours_refit", "ours_selfpairs", "brute_frame",
+               "ours_build", "ours_par_build", "ours_refit", "ours_place", "ours_candidates", "ours_selfpairs", "peer_place", "brute_frame",
                "bullet_frame", "embree_rebuild_frame", "embree_refit_frame"]
 FRAME_IMPLS = ["ours_frame", "ours_cached_frame", "ours_rebuild_frame", "ours_par_frame", "ours_par_rebuild_frame", "ours_fresh_frame",
                "brute_frame", "bullet_frame", "embree_rebuild_frame", "embree_refit_frame"]
@@ -220,7 +220,8 @@ def broad(out_dir, md, plots):
     for motion in ["replace", "small"]:
         md.append(f"### {motion}: {titles[motion]}\n")
         if motion == "replace":
-            cols = [("ours: build + selfPairs", "ours_frame"), ("ours: build", "ours_build"), ("ours: selfPairs", "ours_selfpairs"),
+            cols = [("ours: build + selfPairs", "ours_frame"), ("ours: build", "ours_build"), ("ours: placement", "ours_place"),
+                    ("ours: selfPairs", "ours_selfpairs"), ("ours: candidate walk", "ours_candidates"), ("peers' placement", "peer_place"),
                     ("ours: parallel build + selfPairs", "ours_par_frame"), ("ours: parallel build", "ours_par_build"),
                     ("ours: new tree + selfPairs", "ours_fresh_frame"), ("brute force", "brute_frame"), ("Bullet dbvt", "bullet_frame"), ("Embree rebuild + rtcCollide", "embree_rebuild_frame")]
             ratio = [("ours/Bullet", "ours_frame", "bullet_frame"), ("ours/Embree", "ours_frame", "embree_rebuild_frame"),

@@ -248,6 +248,33 @@ void addOursBuild(SceneData& d, bool quick) {
   };
   addBroadRow(d, quick, "ours_build",
               [=, &d](benchmark::State& st) { runFrames(st, d, "ours_build", start, rebuildWith({})); });
+  // The frame's stages: placement alone (refit(objects): copy, validate, place and bound every leaf,
+  // then the node bounds), the candidate walk alone (candidatePairs on the rebuilt tree), and the
+  // peers' placement (bench::Placement::update: what Embree's and Bullet's frames do first).
+  addBroadRow(d, quick, "ours_place", [=, &d](benchmark::State& st) {
+    runFrames(st, d, "ours_place", start, [&d](BroadPhase& tree) {
+      tree.refit(d.scene.objects);
+      benchmark::DoNotOptimize(tree.nodes().data());
+      return d.expected[d.scene.sequence[d.scene.current]];  // placement alone finds no pairs
+    });
+  });
+  addBroadRow(d, quick, "ours_candidates", [&d](benchmark::State& st) {
+    runFrames(
+        st, d, "ours_candidates", [&d] { return startTree(d); },
+        [&d](BroadPhase& tree) {
+          benchmark::DoNotOptimize(tree.candidatePairs().data());
+          return d.expected[d.scene.sequence[d.scene.current]];  // candidates, not pairs
+        },
+        [&d](BroadPhase& tree) { tree.rebuild(d.scene.objects); });
+  });
+  addBroadRow(d, quick, "peer_place", [&d](benchmark::State& st) {
+    runFrames(
+        st, d, "peer_place", [] { return bench::Placement{}; },
+        [&d](bench::Placement& p) {
+          p.update(d.scene.objects);
+          return d.expected[d.scene.sequence[d.scene.current]];
+        });
+  });
   if (fw::collision::parallelBuildAvailable()) {
     addBroadRow(d, quick, "ours_par_build", [=, &d](benchmark::State& st) {
       runFrames(st, d, "ours_par_build", start, rebuildWith({.threads = 0}));
