@@ -171,10 +171,10 @@ plot for [c=2:{len(NARROW_IMPLS) + 1}] '{dat}' using c:xtic(1) title columnhead
 """)
 
 
-BROAD_IMPLS = ["ours_frame", "ours_cached_frame", "ours_rebuild_frame", "ours_par_frame", "ours_par_rebuild_frame", "ours_fresh_frame",
+BROAD_IMPLS = ["ours_frame", "ours_morton_frame", "ours_cached_frame", "ours_rebuild_frame", "ours_par_frame", "ours_par_rebuild_frame", "ours_fresh_frame",
                "ours_build", "ours_par_build", "ours_refit", "ours_place", "ours_candidates", "ours_selfpairs", "peer_place", "brute_frame",
                "bullet_frame", "embree_rebuild_frame", "embree_refit_frame"]
-FRAME_IMPLS = ["ours_frame", "ours_cached_frame", "ours_rebuild_frame", "ours_par_frame", "ours_par_rebuild_frame", "ours_fresh_frame",
+FRAME_IMPLS = ["ours_frame", "ours_morton_frame", "ours_cached_frame", "ours_rebuild_frame", "ours_par_frame", "ours_par_rebuild_frame", "ours_fresh_frame",
                "brute_frame", "bullet_frame", "embree_rebuild_frame", "embree_refit_frame"]
 
 
@@ -220,12 +220,13 @@ def broad(out_dir, md, plots):
     for motion in ["replace", "small"]:
         md.append(f"### {motion}: {titles[motion]}\n")
         if motion == "replace":
-            cols = [("ours: build + selfPairs", "ours_frame"), ("ours: build", "ours_build"), ("ours: placement", "ours_place"),
+            cols = [("ours: build + selfPairs", "ours_frame"), ("ours: Morton build + selfPairs", "ours_morton_frame"),
+                    ("ours: build", "ours_build"), ("ours: placement", "ours_place"),
                     ("ours: selfPairs", "ours_selfpairs"), ("ours: candidate walk", "ours_candidates"), ("peers' placement", "peer_place"),
                     ("ours: parallel build + selfPairs", "ours_par_frame"), ("ours: parallel build", "ours_par_build"),
                     ("ours: new tree + selfPairs", "ours_fresh_frame"), ("brute force", "brute_frame"), ("Bullet dbvt", "bullet_frame"), ("Embree rebuild + rtcCollide", "embree_rebuild_frame")]
             ratio = [("ours/Bullet", "ours_frame", "bullet_frame"), ("ours/Embree", "ours_frame", "embree_rebuild_frame"),
-                     ("ours/brute", "ours_frame", "brute_frame")]
+                     ("Morton/Embree", "ours_morton_frame", "embree_rebuild_frame"), ("ours/brute", "ours_frame", "brute_frame")]
         else:
             cols = [("ours: refit + selfPairs", "ours_frame"), ("ours: refit + selfPairs(cache)", "ours_cached_frame"),
                     ("ours: refit", "ours_refit"), ("ours: selfPairs", "ours_selfpairs"),
@@ -460,10 +461,11 @@ def cores(out_dir, md):
     for motion, n, impl in keys:
         md.append(f"| {motion} | {n} | {impl} | " + " | ".join(fmt(ms.get((motion, n, impl, t))) for t in ts) + " |")
     for n in sorted({k[1] for k in keys if k[0] == "replace"}):
-        md.append(f"| replace | {n} | ours/Embree | " + " | ".join(
-            fmt(ms[("replace", n, "ours_par_frame", t)] / ms[("replace", n, "embree_frame", t)], 2)
-            if ("replace", n, "ours_par_frame", t) in ms and ("replace", n, "embree_frame", t) in ms else "–"
-            for t in ts) + " |")
+        for impl in ("ours_par_frame", "ours_morton_frame"):
+            md.append(f"| replace | {n} | {impl}/embree_frame | " + " | ".join(
+                fmt(ms[("replace", n, impl, t)] / ms[("replace", n, "embree_frame", t)], 2)
+                if ("replace", n, impl, t) in ms and ("replace", n, "embree_frame", t) in ms else "–"
+                for t in ts) + " |")
     md.append("")
 
 

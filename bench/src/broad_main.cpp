@@ -340,6 +340,11 @@ void addBroadRows(SceneData& d, const Options& o) {
   const std::string rebuilt = small ? "ours_rebuild_frame" : "ours_frame";
   addBroadRow(d, o.quick, rebuilt,
               [=, &d](benchmark::State& st) { runFrames(st, d, rebuilt.c_str(), start, rebuildFrame(d, {})); });
+  if (!small) {  // the Morton-order build (BuildMethod::Morton), Embree's low-quality build's kind
+    addBroadRow(d, o.quick, "ours_morton_frame", [=, &d](benchmark::State& st) {
+      runFrames(st, d, "ours_morton_frame", start, rebuildFrame(d, {.method = fw::collision::BuildMethod::Morton}));
+    });
+  }
   if (fw::collision::parallelBuildAvailable()) {
     const std::string par = small ? "ours_par_rebuild_frame" : "ours_par_frame";
     addBroadRow(d, o.quick, par, [=, &d](benchmark::State& st) {
@@ -388,7 +393,8 @@ void addBroadRows(SceneData& d, const Options& o) {
 }
 
 /// The many-cores rows (--threads), named cores/<motion>/<objects>/<implementation>/<threads>:
-/// re-placed, ours' parallel rebuild (placement and subtree tasks on TBB) + selfPairs against
+/// re-placed, ours' parallel rebuild (placement and subtree tasks on TBB; SAH, and Morton order
+/// with the placement on TBB) + selfPairs against
 /// Embree's parallel build (its device's threads, the placement on TBB too) + rtcCollide, at every
 /// thread count; small motion, ours (refit + selfPairs, and with the pair cache) and Bullet on one
 /// thread against Embree's refit and rebuild on one and on the most threads.
@@ -402,6 +408,11 @@ std::vector<std::unique_ptr<SceneData>> addCoresRows(const Options& o) {
       const std::string ours = "ours_par_frame/" + std::to_string(t);
       addBroadRow(d, o.quick, ours, [=, &d](benchmark::State& st) {
         runFrames(st, d, ours.c_str(), start, rebuildFrame(d, {.threads = t}));
+      });
+      const std::string morton = "ours_morton_frame/" + std::to_string(t);
+      addBroadRow(d, o.quick, morton, [=, &d](benchmark::State& st) {
+        runFrames(st, d, morton.c_str(), start,
+                  rebuildFrame(d, {.threads = t, .method = fw::collision::BuildMethod::Morton}));
       });
       const std::string embree = "embree_frame/" + std::to_string(t);
       addBroadRow(d, o.quick, embree, [=, &d](benchmark::State& st) {

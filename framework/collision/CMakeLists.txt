@@ -11,7 +11,7 @@ fw_add_module(collision
           src/collider_children.cpp src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp
           src/placed.cpp src/batch.cpp src/batch_kernel.cpp
           src/broad_phase.cpp src/bvh/build.cpp src/bvh/sah_builder.cpp src/bvh/pair_cache.cpp src/bvh/ray_walk.cpp
-          src/bvh/ray_nodes.cpp src/bvh/ray_packet.cpp
+          src/bvh/ray_nodes.cpp src/bvh/ray_packet.cpp src/bvh/morton_builder.cpp
   PUBLIC_DEPS fw_base glm::glm
   PRIVATE_DEPS fw_json Eigen3::Eigen hwy::hwy)
 # batch_kernel.cpp re-includes itself once per SIMD target (HWY_TARGET_INCLUDE names it from src/).

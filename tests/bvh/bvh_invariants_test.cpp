@@ -206,6 +206,55 @@ TEST(BvhBoundsNested, AfterBuildRebuildAndRefit) {
   expectBoundsNested(tree, "rebuild(vector&&)", kInner);
 }
 
+TEST(BvhBoundsNested, MortonBuildRebuildAndRefit) {
+  auto objects = fw::cases::randomScene(6000, 307);
+  const BuildOptions morton{.method = BuildMethod::Morton};
+  expectBoundsNested(BroadPhase::build(objects, morton), "Morton build", 6000 / 8);
+  expectBoundsNested(BroadPhase::build(objects, {.maxLeafSize = 1, .method = BuildMethod::Morton}),
+                     "Morton, leaves of 1", 6000 / 2);
+  auto tree = BroadPhase::build(fw::cases::randomScene(300, 308), morton);
+  tree.rebuild(objects, morton);
+  expectBoundsNested(tree, "Morton rebuild(objects)", 6000 / 8);
+  scatter(objects, 4.0f, 309);
+  tree.refit(objects);
+  expectBoundsNested(tree, "Morton refit(objects)", 6000 / 8);
+  // Coincident centroids (one Morton code for all): median splits, still nested.
+  std::vector<Collider> same(500, Collider::sphere({1.0f, 2.0f, 3.0f}, 0.5f));
+  expectBoundsNested(BroadPhase::build(same, morton), "Morton, one code", 500 / 8);
+}
+
+TEST(BvhMorton, PairsAndQueriesAsBruteForceAndRebuildAsFreshBuild) {
+  auto objects = fw::cases::randomScene(5000, 310);
+  const BuildOptions morton{.method = BuildMethod::Morton};
+  auto tree = BroadPhase::build(objects, morton);
+  const auto pairs = tree.selfPairs();
+  EXPECT_EQ(pairs, bruteForcePairs(objects, true));
+  EXPECT_GT(pairs.size(), objects.size() / 2);
+  EXPECT_EQ(tree.candidatePairs(), BroadPhase::build(objects).candidatePairs());  // the SAH tree's
+  for (const Collider& probe : fw::cases::randomScene(50, 311)) {
+    std::vector<std::uint32_t> want;
+    for (std::uint32_t i = 0; i < objects.size(); ++i)
+      if (collidesWith(objects[i], probe)) want.push_back(i);
+    EXPECT_EQ(tree.query(probe), want);
+  }
+  // In place, after motion: the fresh Morton tree node for node.
+  scatter(objects, 2.0f, 312);
+  tree.rebuild(objects, morton);
+  const auto fresh = BroadPhase::build(objects, morton);
+  ASSERT_EQ(tree.nodes().size(), fresh.nodes().size());
+  for (std::size_t k = 0; k < fresh.nodes().size(); ++k) {
+    const BvhNode& a = tree.nodes()[k];
+    const BvhNode& b = fresh.nodes()[k];
+    ASSERT_TRUE(a.isLeaf == b.isLeaf && a.first == b.first && a.count == b.count && a.bounds.min == b.bounds.min &&
+                a.bounds.max == b.bounds.max)
+        << "node " << k;
+  }
+  EXPECT_EQ(tree.selfPairs(), bruteForcePairs(objects, true));
+  EXPECT_TRUE(BroadPhase::build(std::vector<Collider>{}, morton).selfPairs().empty());
+  EXPECT_EQ(BroadPhase::build(std::vector<Collider>(1, objects[0]), morton).leafOrder().size(),
+            worldBounds(objects[0]).isEmpty() ? 0u : 1u);
+}
+
 TEST(BvhParallelPlacement, BadObjectNamedAsSeriallyAndTheSameTree) {
   // Placement runs in chunks on several threads: the error names the smallest bad index, as the
   // serial pass does, and a good scene gives the serial tree.

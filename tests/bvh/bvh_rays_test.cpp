@@ -140,6 +140,8 @@ TEST(BvhRayBatch, ClosestHitsEqualsClosestHitOnCoherentAndRandomRays) {
       rays.push_back({eye, glm::normalize(glm::vec3((x - 11.5f) / 24.0f, (y - 11.5f) / 24.0f, -1.0f)), 200.0f});
   const std::size_t hits = expectRaysAsBruteForce(tree, objects, rays, "random scene");
   EXPECT_GT(hits, rays.size() / 4);
+  const auto morton = BroadPhase::build(objects, {.method = BuildMethod::Morton});
+  EXPECT_EQ(expectRaysAsBruteForce(morton, objects, rays, "Morton tree"), hits);
   // A manual hierarchy (no wide nodes) and the empty tree answer the same way.
   // (Of the scene's non-bvh objects, so that leaf ids are their indices and the matrices stay float.)
   std::vector<Collider> flat;

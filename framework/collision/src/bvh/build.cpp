@@ -6,6 +6,7 @@
 #include "build_item.hpp"
 #include "fw/base/error.hpp"
 #include "leaf.hpp"
+#include "morton_builder.hpp"
 #include "node_walk.hpp"
 #include "ray_nodes.hpp"
 #include "sah_builder.hpp"
@@ -185,6 +186,13 @@ void BroadPhase::buildNodes(const BuildOptions& options) {
   if (items_.empty()) {
     orderLeaves();
     rayNodes_.clear();
+    return;
+  }
+  if (options.method == BuildMethod::Morton) {
+    detail::buildMorton(items_, root, options.maxLeafSize, nodes_, leafOrder_, mortonKeys_, mortonSpare_);
+    orderLeaves();
+    detail::refitBounds(nodes_, orderedBounds_);
+    layRayNodes();
     return;
   }
   spare_.resize(items_.size());

@@ -89,11 +89,18 @@ class PairCache {
   [[nodiscard]] Aabb grow(const Aabb& b) const;
 };
 
-/// Build parameters of the SAH tree.
+/// How build() splits the objects into a tree.
+enum class BuildMethod : std::uint8_t {
+  Sah,     ///< binned surface-area heuristic: the best tree for queries and rays
+  Morton,  ///< the Morton order of the centroids: a build several times faster, a looser tree (re-placed scenes)
+};
+
+/// Build parameters of the tree.
 struct BuildOptions {
   int binCount = 16;    ///< SAH bins per axis (2 .. 64)
   int maxLeafSize = 4;  ///< a node with more leaves is always split
   int threads = 1;  ///< placement and subtree tasks on up to this many threads (0: TBB's default; 1: the caller only)
+  BuildMethod method = BuildMethod::Sah;  ///< how the objects are split (Morton: serial, binCount unused)
 };
 
 /// True when the library was built with TBB (BuildOptions::threads other than 1 runs in parallel).
@@ -204,7 +211,8 @@ class BroadPhase {
   // Build scratch, kept between rebuilds so that a frame allocates nothing.
   std::vector<detail::BuildItem> items_, spare_;  // a split moves items from one to the other
   std::vector<detail::BuildTask> tasks_;
-  std::vector<std::vector<BvhNode>> taskNodes_;  // by task: its subtree, local root at 0
+  std::vector<std::vector<BvhNode>> taskNodes_;          // by task: its subtree, local root at 0
+  std::vector<std::uint64_t> mortonKeys_, mortonSpare_;  // BuildMethod::Morton's sort
 
   /// Recomputes every leaf's world matrix (build trees) and world bounds, first copying `from[i]`
   /// (validated, as many as leaves) over collider i when given; `who` names the caller in errors;
