@@ -33,20 +33,21 @@ struct PacketEntry {
   std::uint32_t node, count;
 };
 
-/// Four rays in four lanes: origin and 1 / dir per axis, their absolute pads (each ray's largest),
-/// their float limits (rounded up; -inf in an unused lane, which then never enters anything).
+/// Four rays of one octant in four lanes: origin and 1 / dir per axis, their absolute pads (each
+/// ray's largest), their float limits (rounded up; -inf in an unused lane, which then never enters
+/// anything), and per axis the plane all four meet first (their signs agree: WideRay's choice).
 struct Packet {
   F4 origin[3], inv[3], pad, limit;
   std::array<detail::FloatRay, kLanes> single;
+  int nearPlane[3], farPlane[3];  // index into RayNode::lo[0..2], hi[0..2] read as one array of 6
 
   /// Each ray's conservative entry t into lane `j` of `w` (FloatRay::entry, four rays at once).
   [[nodiscard]] F4 entries(const RayNode& w, int j) const {
+    const F4* planes = w.lo;  // lo[0..2] then hi[0..2]
     F4 enter = splat(0.0f), exit = splat(detail::FloatRay::kInf);
     for (int a = 0; a < 3; ++a) {
-      const F4 lo = splat(w.lo[a][j]), hi = splat(w.hi[a][j]);
-      const F4 tLo = -(origin[a] - lo) * inv[a], tHi = (hi - origin[a]) * inv[a];
-      enter = detail::vmax(enter, detail::vmin(tLo, tHi));
-      exit = detail::vmin(exit, detail::vmax(tLo, tHi));
+      enter = detail::vmax(enter, -(origin[a] - splat(planes[nearPlane[a]][j])) * inv[a]);
+      exit = detail::vmin(exit, (splat(planes[farPlane[a]][j]) - origin[a]) * inv[a]);
     }
     const F4 rel = splat(detail::FloatRay::kRelative);
     enter = enter - enter * rel - pad;
@@ -86,6 +87,10 @@ void BroadPhase::closestHitPacket(const Ray* const* rays, const detail::FloatRay
     limit[l] = l < count ? static_cast<double>(rays[l]->tmax) : -1.0;
     p.limit[l] = l < count ? detail::upperFloat(limit[l]) : -detail::FloatRay::kInf;
     if (l < count) out[l].reset();
+  }
+  for (int a = 0; a < 3; ++a) {  // the caller's rays share their octant (sameOctant)
+    p.nearPlane[a] = tests[0].inv[a] >= 0.0f ? a : 3 + a;
+    p.farPlane[a] = tests[0].inv[a] >= 0.0f ? 3 + a : a;
   }
   detail::SmallStack<PacketEntry, detail::kWalkStack> stack;
   stack.push({splat(0.0f), 0, 0});

@@ -241,7 +241,8 @@ class BroadPhase {
   void layRayNodes();
   /// closestHit over the wide nodes (rayNodes_ not empty) with the float test.
   [[nodiscard]] std::optional<RayHit> closestHitWide(const Ray& ray, const detail::FloatRay& test) const;
-  /// The closest hits of `count` (<= 4) rays with their float tests, walked together down rayNodes_.
+  /// The closest hits of `count` (<= 4) rays of one octant with their float tests, walked together
+  /// down rayNodes_.
   void closestHitPacket(const Ray* const* rays, const detail::FloatRay* tests, int count,
                         std::optional<RayHit>* out) const;
   /// closestHit over `test`'s ray-box test (detail::FloatRay or DoubleRay: src/bvh/ray_box.hpp).
