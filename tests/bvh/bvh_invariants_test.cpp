@@ -7,6 +7,7 @@
 #include "fw/cases/random_scene.hpp"
 #include "fw/collision/broad_phase.hpp"
 #include "oracle/embree/brute_force.hpp"
+#include "same_tree.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -240,15 +241,7 @@ TEST(BvhMorton, PairsAndQueriesAsBruteForceAndRebuildAsFreshBuild) {
   // In place, after motion: the fresh Morton tree node for node.
   scatter(objects, 2.0f, 312);
   tree.rebuild(objects, morton);
-  const auto fresh = BroadPhase::build(objects, morton);
-  ASSERT_EQ(tree.nodes().size(), fresh.nodes().size());
-  for (std::size_t k = 0; k < fresh.nodes().size(); ++k) {
-    const BvhNode& a = tree.nodes()[k];
-    const BvhNode& b = fresh.nodes()[k];
-    ASSERT_TRUE(a.isLeaf == b.isLeaf && a.first == b.first && a.count == b.count && a.bounds.min == b.bounds.min &&
-                a.bounds.max == b.bounds.max)
-        << "node " << k;
-  }
+  bvh_test::expectSameTree(tree, BroadPhase::build(objects, morton));
   EXPECT_EQ(tree.selfPairs(), bruteForcePairs(objects, true));
   EXPECT_TRUE(BroadPhase::build(std::vector<Collider>{}, morton).selfPairs().empty());
   EXPECT_EQ(BroadPhase::build(std::vector<Collider>(1, objects[0]), morton).leafOrder().size(),

@@ -9,6 +9,7 @@
 #include "oracle/embree/bvh_check.hpp"
 #include "oracle/embree/embree_scene.hpp"
 #include "oracle/embree/reference_ray.hpp"
+#include "same_tree.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -586,7 +587,7 @@ TEST(BvhStableIds, TreeOutlivesAndIgnoresTheCallersVector) {
   expectSameHits(tree, reference, fw::cases::randomRays(200, 82, reference));
 }
 
-void expectSameTree(const BroadPhase& a, const BroadPhase& b);
+using bvh_test::expectSameTree;
 
 TEST(BvhStableIds, SetWorldByIdAnswersAsRebuild) {
   // setWorld, then refit() (topology kept) or rebuild() (a new tree in place): the pairs of a
@@ -614,19 +615,6 @@ TEST(BvhStableIds, SetWorldByIdAnswersAsRebuild) {
 }
 
 // ---------------------------------------------------------------- rebuild in place, parallel build
-
-/// The two trees are the same node for node (bounds bit for bit) with the same leaf order.
-void expectSameTree(const BroadPhase& a, const BroadPhase& b) {
-  ASSERT_EQ(a.nodes().size(), b.nodes().size());
-  for (std::size_t k = 0; k < a.nodes().size(); ++k) {
-    const BvhNode& x = a.nodes()[k];
-    const BvhNode& y = b.nodes()[k];
-    ASSERT_TRUE(x.isLeaf == y.isLeaf && x.first == y.first && x.count == y.count && x.bounds.min == y.bounds.min &&
-                x.bounds.max == y.bounds.max)
-        << "node " << k;
-  }
-  ASSERT_TRUE(std::equal(a.leafOrder().begin(), a.leafOrder().end(), b.leafOrder().begin(), b.leafOrder().end()));
-}
 
 TEST(BvhParallel, SameTreeOnAnyThreadCount) {
   // 40k objects: the top levels split on the caller, then several dozen subtree tasks.
