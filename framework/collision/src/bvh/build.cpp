@@ -7,7 +7,9 @@
 #include "fw/base/error.hpp"
 #include "fw/base/tasks.hpp"
 #include "leaf.hpp"
+#include "morton_builder.hpp"
 #include "node_walk.hpp"
+#include "ray_nodes.hpp"
 #include "sah_builder.hpp"
 
 #include <algorithm>
@@ -58,6 +60,8 @@ BroadPhase::BroadPhase(const BroadPhase& other)
       placed_(other.placed_),
       leaves_(other.leaves_),
       colliders_(other.colliders_),
+      rayNodes_(other.rayNodes_),
+      raySources_(other.raySources_),
       manual_(other.manual_),
       generation_(other.generation_) {
   orderLeaves();  // the batch over this tree's own placed leaves
@@ -96,7 +100,7 @@ void BroadPhase::buildOver(std::span<const Collider> from, const BuildOptions& o
   placed_.resize(colliders_.size());
   // One pass per object (copy, validate and place, bounds): the arrays are streamed once.
   try {
-    placeLeaves("BroadPhase: object ", from);
+    placeLeaves("BroadPhase: object ", from, options.threads);
   } catch (const fw::Error&) {
     *this = BroadPhase();  // documented: a failed rebuild leaves the empty tree
     throw;
@@ -106,20 +110,31 @@ void BroadPhase::buildOver(std::span<const Collider> from, const BuildOptions& o
 
 void BroadPhase::rebuild(const BuildOptions& options) {
   if (manual_) throw fw::Error("BroadPhase::rebuild: this tree mirrors a hierarchy; use fromHierarchy or refit(root)");
-  placeLeaves("BroadPhase::rebuild: leaf ");  // colliders were validated by build / setWorld
+  placeLeaves("BroadPhase::rebuild: leaf ", {}, options.threads);  // validated by build / setWorld
   buildNodes(options);
 }
 
-void BroadPhase::placeLeaves(const char* who, std::span<const Collider> from) {
-  for (std::size_t i = 0; i < leaves_.size(); ++i) {
-    if (!from.empty()) assignCollider(colliders_[i], from[i]);
-    // Manual trees keep their composed matrices (refit(root) replaces them).
-    if (!manual_) leaves_[i].world = worldOf(colliders_[i]);
-    try {
-      placed_[i] = leaves_[i].place(colliders_[i]);
-    } catch (const fw::Error& e) {
-      throw fw::Error(who + std::to_string(i) + ": " + e.what());
+void BroadPhase::placeLeaves(const char* who, std::span<const Collider> from, int threads) {
+  // Leaves in chunks (on TBB with `threads`): each leaf is independent. The error reported is the
+  // one of the smallest bad index, as a serial pass would find first.
+  constexpr std::size_t kChunk = 4096;
+  const std::size_t chunks = (leaves_.size() + kChunk - 1) / kChunk;
+  std::vector<std::pair<std::size_t, std::string>> errors(chunks, {leaves_.size(), {}});
+  forEachTask(chunks, leaves_.size() > kChunk ? threads : 1, [&](std::size_t c) {
+    for (std::size_t i = c * kChunk; i < std::min(leaves_.size(), (c + 1) * kChunk); ++i) {
+      if (!from.empty()) assignCollider(colliders_[i], from[i]);
+      // Manual trees keep their composed matrices (refit(root) replaces them).
+      if (!manual_) leaves_[i].world = worldOf(colliders_[i]);
+      try {
+        placed_[i] = leaves_[i].place(colliders_[i]);
+      } catch (const fw::Error& e) {
+        errors[c] = {i, e.what()};
+        return;
+      }
     }
+  });
+  for (const auto& [i, what] : errors) {
+    if (i < leaves_.size()) throw fw::Error(who + std::to_string(i) + ": " + what);
   }
 }
 
@@ -139,6 +154,14 @@ void BroadPhase::buildNodes(const BuildOptions& options) {
   }
   if (items_.empty()) {
     orderLeaves();
+    rayNodes_.clear();
+    return;
+  }
+  if (options.method == BuildMethod::Morton) {
+    detail::buildMorton(items_, root, options.maxLeafSize, nodes_, leafOrder_, mortonKeys_, mortonSpare_);
+    orderLeaves();
+    detail::refitBounds(nodes_, orderedBounds_);
+    layRayNodes();
     return;
   }
   spare_.resize(items_.size());
@@ -167,6 +190,12 @@ void BroadPhase::buildNodes(const BuildOptions& options) {
     for (std::size_t j = 1; j < local.size(); ++j) nodes_.push_back(place(local[j]));
   }
   orderLeaves();
+  layRayNodes();
+}
+
+void BroadPhase::layRayNodes() {
+  detail::collapseRayNodes(nodes_, rayNodes_, raySources_);
+  detail::fillRayNodes(nodes_, orderedBounds_, rayNodes_, raySources_);
 }
 
 void BroadPhase::placeHierarchy(const Collider& root, std::vector<Collider>& colliders,
@@ -221,6 +250,7 @@ BroadPhase BroadPhase::fromHierarchy(const Collider& root) {
     for (std::size_t i = c->children.size(); i-- > 0;) stack.emplace_back(&c->children[i], first + i);
   }
   tree.refitNodes();
+  tree.layRayNodes();
   return tree;
 }
 
@@ -234,6 +264,7 @@ void BroadPhase::orderLeaves() {
 void BroadPhase::refitNodes() {
   orderLeaves();
   detail::refitBounds(nodes_, orderedBounds_);
+  detail::fillRayNodes(nodes_, orderedBounds_, rayNodes_, raySources_);
 }
 
 void BroadPhase::setWorld(std::uint32_t id, const glm::mat4& world) {

@@ -15,6 +15,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <compare>
 #include <cstdint>
 #include <optional>
@@ -27,6 +28,8 @@ namespace detail {
 struct BvhLeaf;    // a leaf's world matrix and bounds (src/bvh/leaf.hpp)
 struct BuildItem;  // what the SAH build sorts (src/bvh/build_item.hpp)
 struct BuildTask;  // a subtree built as one task (src/bvh/build_item.hpp)
+struct FloatRay;   // the float ray-box test (src/bvh/ray_box.hpp)
+struct RayNode;    // a wide node of the ray walk (src/bvh/ray_nodes.hpp)
 }  // namespace detail
 
 /// One node of the flat array (node 0 is the root; an inner node's children are `count`
@@ -86,11 +89,18 @@ class PairCache {
   [[nodiscard]] Aabb grow(const Aabb& b) const;
 };
 
-/// Build parameters of the SAH tree.
+/// How build() splits the objects into a tree.
+enum class BuildMethod : std::uint8_t {
+  Sah,     ///< binned surface-area heuristic: the best tree for queries and rays
+  Morton,  ///< the Morton order of the centroids: a build several times faster, a looser tree (re-placed scenes)
+};
+
+/// Build parameters of the tree.
 struct BuildOptions {
   int binCount = 16;    ///< SAH bins per axis (2 .. 64)
   int maxLeafSize = 4;  ///< a node with more leaves is always split
-  int threads = 1;      ///< subtree tasks on up to this many threads (0: TBB's default; 1: the caller only)
+  int threads = 1;  ///< placement and subtree tasks on up to this many threads (0: TBB's default; 1: the caller only)
+  BuildMethod method = BuildMethod::Sah;  ///< how the objects are split (Morton: serial, binCount unused)
 };
 
 /// True when the library was built with TBB (BuildOptions::threads other than 1 runs in parallel).
@@ -162,6 +172,11 @@ class BroadPhase {
 
   /// The closest hit along the ray (ties: smallest id); nullopt on a miss. Validates the ray.
   [[nodiscard]] std::optional<RayHit> closestHit(const Ray& ray) const;
+  /// closestHit of every ray, into `hits` (as many as rays; fw::Error naming the ray on a bad one,
+  /// before any is cast): the same answers bit for bit. Four consecutive rays whose directions lie
+  /// in one octant go down the tree together (a packet: coherent rays, e.g. a camera's, share their
+  /// node tests); the others are cast one by one.
+  void closestHits(std::span<const Ray> rays, std::span<std::optional<RayHit>> hits) const;
   /// True if the ray hits any leaf within [0, tmax] (stops at the first one found).
   [[nodiscard]] bool anyHit(const Ray& ray) const;
 
@@ -184,21 +199,25 @@ class BroadPhase {
  private:
   std::vector<BvhNode> nodes_;
   std::vector<std::uint32_t> leafOrder_;
-  std::vector<Aabb> orderedBounds_;      // by slot: leafBounds(leafOrder_[k]) at k (what the walks read)
-  BoxBatch batch_;                       // by slot: placed_ in node order (slot pairs index it)
-  std::vector<PlacedCollider> placed_;   // by leaf id: the leaf placed by leafWorld()
-  std::vector<detail::BvhLeaf> leaves_;  // by leaf id
-  std::vector<Collider> colliders_;      // by leaf id: owned copies
-  bool manual_ = false;                  // built by fromHierarchy
-  std::uint64_t generation_ = 0;         // a number no other topology has had (new at every build)
+  std::vector<Aabb> orderedBounds_;        // by slot: leafBounds(leafOrder_[k]) at k (what the walks read)
+  BoxBatch batch_;                         // by slot: placed_ in node order (slot pairs index it)
+  std::vector<PlacedCollider> placed_;     // by leaf id: the leaf placed by leafWorld()
+  std::vector<detail::BvhLeaf> leaves_;    // by leaf id
+  std::vector<Collider> colliders_;        // by leaf id: owned copies
+  std::vector<detail::RayNode> rayNodes_;  // the ray walk's wide nodes over nodes_ (empty: walk nodes_)
+  std::vector<std::array<std::uint32_t, 4>> raySources_;  // by wide node: its lanes' nodes in nodes_
+  bool manual_ = false;                                   // built by fromHierarchy
+  std::uint64_t generation_ = 0;                          // a number no other topology has had (new at every build)
   // Build scratch, kept between rebuilds so that a frame allocates nothing.
   std::vector<detail::BuildItem> items_, spare_;  // a split moves items from one to the other
   std::vector<detail::BuildTask> tasks_;
-  std::vector<std::vector<BvhNode>> taskNodes_;  // by task: its subtree, local root at 0
+  std::vector<std::vector<BvhNode>> taskNodes_;          // by task: its subtree, local root at 0
+  std::vector<std::uint64_t> mortonKeys_, mortonSpare_;  // BuildMethod::Morton's sort
 
   /// Recomputes every leaf's world matrix (build trees) and world bounds, first copying `from[i]`
-  /// (validated, as many as leaves) over collider i when given; `who` names the caller in errors.
-  void placeLeaves(const char* who, std::span<const Collider> from = {});
+  /// (validated, as many as leaves) over collider i when given; `who` names the caller in errors;
+  /// on up to `threads` threads (BuildOptions::threads).
+  void placeLeaves(const char* who, std::span<const Collider> from = {}, int threads = 1);
   /// The SAH tree over the placed leaves (items_ .. taskNodes_ reused).
   void buildNodes(const BuildOptions& options);
   /// The build over colliders_ (first copied from `from` when given, validated, placed), then its
@@ -218,6 +237,20 @@ class BroadPhase {
   /// colliding ones as leaf ids, sorted (a < b when `self`).
   [[nodiscard]] std::vector<LeafPair> collidingSlots(std::span<const IndexPair> candidates, const BroadPhase& other,
                                                      Algorithm algorithm, bool self) const;
+  /// The wide nodes of nodes_ (topology and bounds), after a build.
+  void layRayNodes();
+  /// closestHit over the wide nodes (rayNodes_ not empty) with the float test.
+  [[nodiscard]] std::optional<RayHit> closestHitWide(const Ray& ray, const detail::FloatRay& test) const;
+  /// The closest hits of `count` (<= 4) rays of one octant with their float tests, walked together
+  /// down rayNodes_.
+  void closestHitPacket(const Ray* const* rays, const detail::FloatRay* tests, int count,
+                        std::optional<RayHit>* out) const;
+  /// closestHit over `test`'s ray-box test (detail::FloatRay or DoubleRay: src/bvh/ray_box.hpp).
+  template <class BoxTest>
+  [[nodiscard]] std::optional<RayHit> closestHitWith(const Ray& ray, const BoxTest& test) const;
+  /// anyHit over `test`'s ray-box test.
+  template <class BoxTest>
+  [[nodiscard]] bool anyHitWith(const Ray& ray, const BoxTest& test) const;
   /// The non-bvh leaves of `root` in depth-first order, as shallow copies, composed matrices with
   /// bounds, and placed.
   static void placeHierarchy(const Collider& root, std::vector<Collider>& colliders,
