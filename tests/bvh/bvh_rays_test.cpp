@@ -90,6 +90,35 @@ TEST(BvhRayEdges, RaysInFacePlanesWithZeroDirectionComponents) {
   }
 }
 
+/// Boxes flat along one axis (min = max there) and points, all on the integer planes planeRays' origins
+/// lie in: a ray whose zero direction component lies in such a box's plane enters it.
+std::vector<Collider> flatBoxesAndPoints(float scale) {
+  std::vector<Collider> out;
+  for (int x = 0; x < 8; ++x)
+    for (int y = 0; y < 8; ++y)
+      for (int z = 0; z < 8; ++z) {
+        const glm::vec3 at = scale * glm::vec3(2 * x, 2 * y, 2 * z);
+        if ((x + y + z) % 3 == 0) {
+          glm::vec3 hi = at + scale;
+          hi[(x + y + z) % 2] = at[(x + y + z) % 2];
+          out.push_back(Collider::aabb(at, hi));
+        } else if ((x + y + z) % 3 == 1) {
+          out.push_back(Collider::point(at));
+        }
+      }
+  return out;
+}
+
+TEST(BvhRayEdges, RaysInThePlaneOfFlatBoxesAndThroughPoints) {
+  for (const float scale : {1.0f, 0.001f, 1000.0f}) {
+    const auto objects = flatBoxesAndPoints(scale);
+    const auto tree = BroadPhase::build(objects);
+    const auto rays = planeRays(scale);
+    const std::size_t hits = expectRaysAsBruteForce(tree, objects, rays, "scale " + std::to_string(scale));
+    EXPECT_GT(hits, rays.size() / 8);
+  }
+}
+
 TEST(BvhRayEdges, RaysGrazingBoxCornersAndEdges) {
   // Rays aimed at the cubes' corners and edge midpoints from random origins: the direction is
   // rounded to float, so each ray passes within rounding of a box's boundary, where the float test

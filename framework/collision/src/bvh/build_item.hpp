@@ -20,6 +20,7 @@ using F4 = float __attribute__((vector_size(16)));
 using I4 = std::int32_t __attribute__((vector_size(16)));
 
 inline F4 splat(float v) { return F4{v, v, v, v}; }
+/// Lane-wise min and max; a lane where either is NaN gives b's (the ray walks rely on it).
 inline F4 vmin(F4 a, F4 b) { return a < b ? a : b; }
 inline F4 vmax(F4 a, F4 b) { return a > b ? a : b; }
 inline F4 load(const float* p) {

@@ -19,9 +19,9 @@ namespace fw::collision::detail {
 /// each, so the computed t is within 4u of the exact one; the entry is lowered and the exit raised by
 /// kRelative (2^-20 = 16u) of their size, and by an absolute pad per axis of 2^-36 of the scene's
 /// coordinates (divided by |dir|) that covers the rounding of the shapes' own ray casts, so a box
-/// any exact hit lies in is never missed. A dir component of 0 gives 1 / dir = +-inf: the lower
-/// plane's t is formed as -(origin - plane) * inv, so a ray lying on a face plane gets -inf and +inf
-/// (inside the closed slab), never NaN.
+/// any exact hit lies in is never missed. A dir component of 0 gives 1 / dir = +inf: a plane the
+/// origin is off gives -inf or +inf, and one it lies on 0 * inf = NaN, which every walk reads as
+/// "no bound" (the ray lies in the closed slab).
 struct FloatRay {
   F4 origin, inv, pad;  ///< lane 3 is 0 in all three
   static constexpr float kRelative = 0x1p-20f;
@@ -48,7 +48,11 @@ struct FloatRay {
   /// only when a t is infinite, fails every comparison: a miss too).
   [[nodiscard]] float entry(const Aabb& box, float limit) const {
     const F4 lo{box.min.x, box.min.y, box.min.z, 0.0f}, hi{box.max.x, box.max.y, box.max.z, 0.0f};
-    const F4 tLo = -(origin - lo) * inv, tHi = (hi - origin) * inv;
+    F4 tLo = -(origin - lo) * inv, tHi = (hi - origin) * inv;
+    // 0 * inf (a zero dir component whose origin lies on that plane) is NaN: the ray is in the
+    // closed slab there, so the plane constrains nothing.
+    tLo = tLo == tLo ? tLo : -splat(kInf);
+    tHi = tHi == tHi ? tHi : splat(kInf);
     const F4 near = vmin(tLo, tHi) - pad, far = vmax(tLo, tHi) + pad;
     float enter = std::max(std::max(near[0], near[1]), near[2]);
     float exit = std::min(std::min(far[0], far[1]), far[2]);

@@ -46,8 +46,9 @@ struct Packet {
     const F4* planes = w.lo;  // lo[0..2] then hi[0..2]
     F4 enter = splat(0.0f), exit = splat(detail::FloatRay::kInf);
     for (int a = 0; a < 3; ++a) {
-      enter = detail::vmax(enter, -(origin[a] - splat(planes[nearPlane[a]][j])) * inv[a]);
-      exit = detail::vmin(exit, (splat(planes[farPlane[a]][j]) - origin[a]) * inv[a]);
+      // The plane's t first, so that a NaN (a zero dir component on that plane) bounds nothing.
+      enter = detail::vmax(-(origin[a] - splat(planes[nearPlane[a]][j])) * inv[a], enter);
+      exit = detail::vmin((splat(planes[farPlane[a]][j]) - origin[a]) * inv[a], exit);
     }
     const F4 rel = splat(detail::FloatRay::kRelative);
     enter = enter - enter * rel - pad;

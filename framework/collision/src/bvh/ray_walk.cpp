@@ -55,17 +55,18 @@ struct WideRay {
   }
 
   /// The conservative entry t of the segment [0, limit] into each of a wide node's four children
-  /// (FloatRay::entry on four lanes: the children are the lanes), and the lanes hit as bits. The
-  /// near t is formed as -(origin - plane) * inv: with inv = +inf (a zero dir) a ray on the lower
-  /// plane gets -inf and on the upper +inf (inside the closed slab), never NaN.
+  /// (FloatRay::entry on four lanes: the children are the lanes), and the lanes hit as bits. With
+  /// inv = +inf (a zero dir) a plane the origin lies on gives NaN, which the min and max skip.
   [[nodiscard]] int entries(const detail::RayNode& w, float limit, detail::F4& enter) const {
     using detail::F4;
     const F4* planes = w.lo;  // lo[0..2] then hi[0..2]
     F4 exit = detail::splat(detail::FloatRay::kInf);
     enter = detail::splat(0.0f);
     for (int a = 0; a < 3; ++a) {
-      enter = detail::vmax(enter, -(origin[a] - planes[nearPlane[a]]) * inv[a]);
-      exit = detail::vmin(exit, (planes[farPlane[a]] - origin[a]) * inv[a]);
+      // The plane's t first: vmax / vmin return their second operand when the first is NaN (a zero
+      // dir component on that plane, which bounds nothing).
+      enter = detail::vmax(-(origin[a] - planes[nearPlane[a]]) * inv[a], enter);
+      exit = detail::vmin((planes[farPlane[a]] - origin[a]) * inv[a], exit);
     }
     // enter >= 0 (it started at 0); exit < 0 is a miss whatever its padding, so |exit| = exit.
     const F4 rel = detail::splat(detail::FloatRay::kRelative);
