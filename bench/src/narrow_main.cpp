@@ -121,6 +121,14 @@ void addRows(SetData& s) {
     s.rows.push_back({compact ? "batch_compact" : "batch",
                       [b = batch.get()](std::size_t i) { return b->fullVerdict(i); },
                       [b = batch.get()](benchmark::State& st) { streamBatches(st, *b); }, batch});
+    if (compact && batch->stats().filtered > 0) {
+      const fw::collision::BatchStats& st = batch->stats();
+      bench::progress("  batch stages: " + std::to_string(st.filtered) + " box pairs through the float filter, " +
+                      std::to_string(st.exactOnly) + " straight to the exact stage, " + std::to_string(st.bypassed) +
+                      " straight to the scalar test; decided by float " +
+                      std::to_string(st.filtered + st.exactOnly - st.refined - st.undecided) + ", exact stage " +
+                      std::to_string(st.refined) + ", scalar " + std::to_string(st.undecided + st.bypassed));
+    }
   }
   s.rows.push_back(streamRow("legacy", std::make_shared<const bench::OursPeer>(s.pairs, Algorithm::Legacy)));
   if (!bench::peersCanTake(s.set)) return;

@@ -143,7 +143,15 @@ OursBatchPeer::OursBatchPeer(const OursRobustPeer& placed, std::size_t chunk, bo
     indices_.reserve(pairs_.size());
     for (std::uint32_t i = 0; i < pairs_.size(); ++i) indices_.push_back({2 * i, 2 * i + 1});
   }
-  for (std::size_t c = 0; c < chunks(); ++c) run(c, verdicts_.get() + c * chunk_);
+  for (std::size_t c = 0; c < chunks(); ++c) {
+    fw::collision::BatchStats chunkStats;
+    run(c, verdicts_.get() + c * chunk_, &chunkStats);
+    stats_.filtered += chunkStats.filtered;
+    stats_.exactOnly += chunkStats.exactOnly;
+    stats_.refined += chunkStats.refined;
+    stats_.undecided += chunkStats.undecided;
+    stats_.bypassed += chunkStats.bypassed;
+  }
 }
 
 namespace {

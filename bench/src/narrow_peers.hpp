@@ -95,6 +95,8 @@ class OursBatchPeer {
   [[nodiscard]] const bool* scratch() const { return scratch_.get(); }
   /// Verdict of pair i from the constructor's full pass.
   [[nodiscard]] bool fullVerdict(std::size_t i) const { return verdicts_[i]; }
+  /// The filter's counts over the constructor's full pass (which stage decided how many pairs).
+  [[nodiscard]] const fw::collision::BatchStats& stats() const { return stats_; }
 
  private:
   std::span<const fw::collision::PlacedPair> pairs_;
@@ -104,13 +106,15 @@ class OursBatchPeer {
   std::vector<fw::collision::IndexPair> indices_;  // compact: pair i = (2i, 2i + 1)
   std::unique_ptr<bool[]> scratch_;
   std::unique_ptr<bool[]> verdicts_;
+  fw::collision::BatchStats stats_;
 
-  void run(std::size_t c, bool* out) const {
+  void run(std::size_t c, bool* out, fw::collision::BatchStats* stats = nullptr) const {
     const std::size_t first = c * chunk_, count = chunkPairs(c);
     if (compact_) {
-      fw::collision::collideBatch(boxes_, std::span(indices_).subspan(first, count), std::span<bool>(out, count));
+      fw::collision::collideBatch(boxes_, std::span(indices_).subspan(first, count), std::span<bool>(out, count),
+                                  stats);
     } else {
-      fw::collision::collideBatch(pairs_.subspan(first, count), std::span<bool>(out, count));
+      fw::collision::collideBatch(pairs_.subspan(first, count), std::span<bool>(out, count), stats);
     }
   }
 };

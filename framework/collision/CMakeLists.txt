@@ -9,10 +9,13 @@ find_package(hwy REQUIRED)
 fw_add_module(collision
   SOURCES src/collider.cpp src/dispatch.cpp src/robust.cpp src/gjk.cpp src/legacy.cpp src/fit.cpp
           src/collider_children.cpp src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp
-          src/placed.cpp src/batch.cpp src/batch_kernel.cpp
+          src/placed.cpp src/batch.cpp src/batch_kernel.cpp src/batch_exact.cpp
           src/broad_phase.cpp src/bvh/build.cpp src/bvh/sah_builder.cpp src/bvh/pair_cache.cpp src/bvh/ray_walk.cpp
   PUBLIC_DEPS fw_base glm::glm
   PRIVATE_DEPS fw_json Eigen3::Eigen hwy::hwy)
+# The exact stage (batch_exact.cpp) repeats robust.cpp's double arithmetic bit for bit: neither may
+# fuse a product into a sum (FMA) where the other does not.
+set_source_files_properties(src/robust.cpp src/batch_exact.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # batch_kernel.cpp re-includes itself once per SIMD target (HWY_TARGET_INCLUDE names it from src/).
 target_include_directories(fw_collision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Optional parallel BVH build (BroadPhase, BuildOptions::threads): TBB comes with Embree's Debian

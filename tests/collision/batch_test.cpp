@@ -1,8 +1,9 @@
 // collideBatch (both entries: placed pairs and BoxBatch index pairs) gives the scalar collides()
-// verdict on every pair: every generator family in both orders (extreme magnitudes included),
-// near-contact box pairs placed at relative gaps of 1e-7 .. 1e-4 on face and cross axes (around
-// the float filter's rounding bound, near-parallel faces and edges among them), mixed pair types in
-// one batch, sizes that are not multiples of the 16 lanes, and the errors on bad spans or indices.
+// verdict on every pair, through all three stages (float filter, exact stage, scalar test): every generator family in
+// both orders (extreme magnitudes included), near-contact box pairs placed at relative gaps of 1e-7 .. 1e-4 on face and
+// cross axes (around the float filter's rounding bound, near-parallel faces and edges among them), mixed pair types in
+// one batch, sizes that are not multiples of the 16 lanes, near-parallel faces (the exact stage's
+// pairs) under every SIMD target, and the errors on bad spans or indices.
 // The share of lanes the filter leaves to the scalar test is printed, not asserted, except that
 // the filter must decide most well-separated random box pairs (else the equality would be empty).
 #include "fw/collision/batch.hpp"
@@ -79,12 +80,14 @@ BatchStats expectBatchEqualsScalar(const std::vector<PlacedCollider>& pool, cons
   }
   BatchStats filter = checkBatchEqualsScalar(interleaved, what + " (between clear pairs)");
   EXPECT_EQ(filter.bypassed, 0u) << what;
+  EXPECT_EQ(filter.exactOnly, 0u) << what;
   filter.filtered -= pool.size() / 2;  // the clear pairs: always filtered, all decided (see below)
   std::printf(
-      "[ share    ] %-28s %7zu pairs, %7zu filtered, %6zu undecided (%6.2f%%); as given %6zu bypassed\n", what.c_str(),
-      pool.size() / 2, filter.filtered, filter.undecided,
+      "[ share    ] %-28s %7zu pairs, %7zu filtered, %6zu exact stage, %6zu scalar (%6.2f%%); as given %6zu "
+      "straight to the exact stage, %6zu bypassed\n",
+      what.c_str(), pool.size() / 2, filter.filtered, filter.refined, filter.undecided,
       filter.filtered > 0 ? 100.0 * static_cast<double>(filter.undecided) / static_cast<double>(filter.filtered) : 0.0,
-      asGiven.bypassed);
+      asGiven.exactOnly, asGiven.bypassed);
   return asGiven;
 }
 
@@ -248,20 +251,57 @@ TEST(Batch, MostlyUndecidedStretchesBypassTheFilterAndItComesBack) {
   const std::vector<PlacedCollider> clear = clearBoxPairs();
   pool.insert(pool.end(), clear.begin(), clear.end());
   const BatchStats stats = expectBatchEqualsScalar(pool, "resting contact, then clear");
-  EXPECT_EQ(stats.filtered + stats.bypassed, 6000u);
+  EXPECT_EQ(stats.filtered + stats.exactOnly + stats.bypassed, 6000u);
   EXPECT_GT(stats.bypassed, 1500u);                                        // the resting stretch skips it
   EXPECT_GT(stats.filtered - stats.undecided, 4000u - kMaxBypassForTest);  // the clear pairs do not
 }
 
+/// Overlapping or separated boxes face to face (gap -1e-4 .. 1e-4 of the centre distance), the
+/// second turned by 1e-6 .. 1e-3 rad, every third pair an aabb-obb one: the float filter cannot see
+/// their cross axes, the exact stage can.
+std::vector<PlacedCollider> nearParallelBoxPairs() {
+  fw::cases::RandomSource draw(8086);
+  std::vector<PlacedCollider> pool;
+  for (int i = 0; i < 3000; ++i) {
+    const glm::dvec3 halfA = randomHalfExtents(draw), halfB = randomHalfExtents(draw);
+    const bool aabb = i % 3 == 0;
+    const glm::dmat3 ra = aabb ? glm::dmat3(1.0) : randomRotation(draw);
+    const double angle = std::pow(10.0, draw.uniform(-6.0, -3.0));
+    const glm::dmat3 rb = glm::dmat3(glm::rotate(glm::dmat4(ra), angle, randomUnit(draw)));
+    const int k = draw.index(3);
+    const double gap = draw.uniform(-1e-4, 1e-4);
+    const glm::dvec3 ca = randomPoint(draw, 5);
+    const glm::dvec3 cb = ca + ra[k] * ((halfA[k] + halfB[k]) * (1.0 + gap));
+    pool.push_back(aabb ? PlacedCollider::place(Collider::aabb(glm::vec3(ca - halfA), glm::vec3(ca + halfA)))
+                        : PlacedCollider::place(box(halfA, ra, ca)));
+    pool.push_back(PlacedCollider::place(box(halfB, rb, cb)));
+  }
+  return pool;
+}
+
+TEST(Batch, ExactStageDecidesNearParallelBoxPairs) {
+  // The exact stage must carry these pairs (else "batch == scalar" would say nothing about it), and
+  // the stretches sent straight to it must give the same verdicts.
+  const std::vector<PlacedCollider> pool = nearParallelBoxPairs();
+  const BatchStats stats = expectBatchEqualsScalar(pool, "near-parallel faces");
+  EXPECT_GT(stats.refined, 2000u);
+  EXPECT_GT(stats.exactOnly, 1000u);
+  EXPECT_LT(stats.undecided + stats.bypassed, 300u);
+}
+
 TEST(Batch, EverySimdTargetGivesTheScalarVerdicts) {
-  // Highway compiled the filter for each x86-64 target: run it under each one this CPU has.
-  const std::vector<PlacedCollider> pool = clearBoxPairs();
+  // Highway compiled the float filter and the exact stage for each x86-64 target: run both under
+  // each one this CPU has.
+  const std::vector<PlacedCollider> pool = clearBoxPairs(), nearParallel = nearParallelBoxPairs();
   const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
   ASSERT_FALSE(targets.empty());
   for (const std::int64_t target : targets) {
     hwy::SetSupportedTargetsForTest(target);
     const BatchStats stats = expectBatchEqualsScalar(pool, std::string("clear pairs on ") + hwy::TargetName(target));
     EXPECT_LT(stats.undecided, 40u) << hwy::TargetName(target);
+    const BatchStats exact =
+        expectBatchEqualsScalar(nearParallel, std::string("near-parallel on ") + hwy::TargetName(target));
+    EXPECT_GT(exact.refined, 2000u) << hwy::TargetName(target);
   }
   hwy::SetSupportedTargetsForTest(0);
 }

@@ -1,4 +1,5 @@
-// collideBatch: many placed pairs at once, through the batch loop of batch_run.hpp.
+// collideBatch: many placed pairs at once, through the batch loop of batch_run.hpp (the float
+// filter, then the exact stage, then the scalar test).
 #include "fw/collision/batch.hpp"
 
 #include "batch_run.hpp"
@@ -6,6 +7,7 @@
 #include "fw/base/error.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 #include <variant>
 
@@ -13,6 +15,7 @@ namespace fw::collision {
 
 using detail::BoxLaneBlock;
 using detail::compactBox;
+using detail::ExactLaneBlock;
 using detail::fillLane;
 using detail::filterTakes;
 using detail::kAabbBox;
@@ -32,6 +35,48 @@ std::uint32_t boxKind(const PlacedCollider& collider) {
   }
 }
 
+/// The box of a box collider (an aabb as asBox): the exact shape the filter's lanes stand for.
+WorldObb exactBox(const PlacedCollider& collider) {
+  return collider.type() == ShapeType::Obb ? std::get_if<PlacedObb>(&collider.form())->box
+                                           : asBox(*std::get_if<WorldAabb>(&collider.form()));
+}
+
+/// An exact box as the exact stage reads it: its double centre and half edges (e0, e1, e2; x, y,
+/// z each), laid out as in WorldObb, and its kind.
+struct ExactView {
+  const double* centre;     ///< 3 doubles
+  const double* halfEdges;  ///< 9 doubles
+  std::uint32_t kind;       ///< kAabbBox or kObbBox
+};
+
+ExactView viewOf(const WorldObb& box, std::uint32_t kind) { return {&box.centre.x, &box.halfEdges[0].x, kind}; }
+
+/// placed.cpp's canonical order of two obbs (bytesBefore on their WorldObb bytes, centre then half
+/// edges): whether y comes first.
+bool obbBefore(const ExactView& y, const ExactView& x) {
+  std::uint64_t ky = 0, kx = 0;
+  std::memcpy(&ky, y.centre, sizeof ky);
+  std::memcpy(&kx, x.centre, sizeof kx);
+  if (ky != kx) return ky < kx;
+  const int c = std::memcmp(y.centre, x.centre, 3 * sizeof(double));
+  if (c != 0) return c < 0;
+  return std::memcmp(y.halfEdges, x.halfEdges, 9 * sizeof(double)) < 0;
+}
+
+/// Writes the box pair (x, y as the pair gives them) into lane `lane` of the exact stage's block in
+/// the order collides() tests it: an aabb before an obb (WorldAabb's form index is the lower), two
+/// obbs by their bytes; t = second centre - first centre, as fastSat forms it.
+void fillExactLane(ExactLaneBlock& block, std::size_t lane, const ExactView& x, const ExactView& y) {
+  const bool swap = x.kind != y.kind ? x.kind > y.kind : obbBefore(y, x);
+  const ExactView& first = swap ? y : x;
+  const ExactView& second = swap ? x : y;
+  for (int k = 0; k < 3; ++k) block.field[k][lane] = second.centre[k] - first.centre[k];
+  for (int k = 0; k < 9; ++k) {
+    block.field[3 + k][lane] = first.halfEdges[k];
+    block.field[12 + k][lane] = second.halfEdges[k];
+  }
+}
+
 void checkSizes(std::size_t pairs, std::size_t out) {
   if (pairs != out) {
     throw fw::Error("collideBatch: " + std::to_string(pairs) + " pairs but " + std::to_string(out) +
@@ -45,8 +90,7 @@ BoxBatch::Box detail::compactBox(const PlacedCollider& collider) {
   BoxBatch::Box box;
   box.kind = boxKind(collider);
   if (box.kind == kNotBox) return box;
-  const WorldObb shape = box.kind == kObbBox ? std::get_if<PlacedObb>(&collider.form())->box  // the kind is the index
-                                             : asBox(*std::get_if<WorldAabb>(&collider.form()));
+  const WorldObb shape = exactBox(collider);
   for (int k = 0; k < 3; ++k) box.centre[k] = shape.centre[k];
   for (int i = 0; i < 3; ++i) {
     for (int k = 0; k < 3; ++k) box.halfEdges[3 * i + k] = toFilterFloat(shape.halfEdges[i][k]);
@@ -57,13 +101,18 @@ BoxBatch::Box detail::compactBox(const PlacedCollider& collider) {
 void BoxBatch::assign(std::span<const PlacedCollider> colliders, std::span<const std::uint32_t> order) {
   colliders_ = colliders;
   order_ = order;
-  if (order.empty()) {
-    boxes_.resize(colliders.size());
-    std::transform(colliders.begin(), colliders.end(), boxes_.begin(), detail::compactBox);
-    return;
+  const std::size_t count = order.empty() ? colliders.size() : order.size();
+  boxes_.resize(count);
+  exact_.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const PlacedCollider& collider = order.empty() ? colliders[k] : colliders[order[k]];
+    boxes_[k] = detail::compactBox(collider);
+    if (boxes_[k].kind == kNotBox) continue;
+    const WorldObb shape = exactBox(collider);
+    for (int i = 0; i < 3; ++i) {
+      for (int c = 0; c < 3; ++c) exact_[k][3 * i + c] = shape.halfEdges[i][c];
+    }
   }
-  boxes_.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) boxes_[k] = detail::compactBox(colliders[order[k]]);
 }
 
 void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out, BatchStats* stats) {
@@ -77,6 +126,12 @@ void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out, BatchS
         return filterTakes(a.kind, b.kind);
       },
       [&](std::size_t, BoxLaneBlock& block, std::size_t lane) { fillLane(block, lane, a, b); },
+      [&](std::size_t i, ExactLaneBlock& block, std::size_t lane) {
+        const PlacedCollider& x = *pairs[i].a;
+        const PlacedCollider& y = *pairs[i].b;
+        const WorldObb bx = exactBox(x), by = exactBox(y);
+        fillExactLane(block, lane, viewOf(bx, boxKind(x)), viewOf(by, boxKind(y)));
+      },
       [&](std::size_t i) { return collides(*pairs[i].a, *pairs[i].b); }, out, stats);
 }
 
@@ -85,6 +140,7 @@ void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out) { coll
 void collideBatch(const BoxBatch& batch, std::span<const IndexPair> pairs, std::span<bool> out, BatchStats* stats) {
   checkSizes(pairs.size(), out.size());
   const std::span<const BoxBatch::Box> boxes = batch.boxes();
+  const std::span<const std::array<double, 9>> halfEdges = batch.exactHalfEdges();
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     if (pairs[i].a >= boxes.size() || pairs[i].b >= boxes.size()) {
       throw fw::Error("collideBatch: pair " + std::to_string(i) + " names collider " +
@@ -96,6 +152,12 @@ void collideBatch(const BoxBatch& batch, std::span<const IndexPair> pairs, std::
       pairs.size(), [&](std::size_t i) { return filterTakes(boxes[pairs[i].a].kind, boxes[pairs[i].b].kind); },
       [&](std::size_t i, BoxLaneBlock& block, std::size_t lane) {
         fillLane(block, lane, boxes[pairs[i].a], boxes[pairs[i].b]);
+      },
+      [&](std::size_t i, ExactLaneBlock& block, std::size_t lane) {
+        const BoxBatch::Box& x = boxes[pairs[i].a];
+        const BoxBatch::Box& y = boxes[pairs[i].b];
+        fillExactLane(block, lane, {x.centre, halfEdges[pairs[i].a].data(), x.kind},
+                      {y.centre, halfEdges[pairs[i].b].data(), y.kind});
       },
       [&](std::size_t i) { return collides(batch.collider(pairs[i].a), batch.collider(pairs[i].b)); }, out, stats);
 }

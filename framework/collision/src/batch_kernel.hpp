@@ -20,4 +20,18 @@ struct alignas(64) BoxLaneBlock {
 /// for the exact boxes, bit l of `overlap` where that certain verdict is "overlap".
 void filterBoxLanes(const BoxLaneBlock& block, std::uint32_t& decided, std::uint32_t& overlap);
 
+/// Fields per lane of the exact stage: t = centre B - centre A (3, in double), A's half edges e0,
+/// e1, e2 (9), B's f0, f1, f2 (9); A and B in the scalar test's canonical order.
+inline constexpr std::size_t kExactFields = 21;
+
+/// A block of box pairs for the exact stage (batch_exact.cpp): field[k][lane], in double.
+struct alignas(64) ExactLaneBlock {
+  double field[kExactFields][kBlockLanes];  ///< see kExactFields
+};
+
+/// The exact stage on the first `lanes` lanes: robust.cpp's fast SAT (fastSat) in double, the same
+/// operations in the same order, so bit l of `decided` is set exactly where fastSat decides lane l
+/// (its bounding-sphere test aside), bit l of `overlap` where it says "overlap".
+void refineBoxLanes(const ExactLaneBlock& block, std::size_t lanes, std::uint32_t& decided, std::uint32_t& overlap);
+
 }  // namespace fw::collision::detail

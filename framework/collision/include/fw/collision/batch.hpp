@@ -3,13 +3,16 @@
 //
 // Box pairs (obb-obb, aabb-obb; an aabb is the box with axis half edges) go through a vectorised
 // float filter (Google Highway, the best SIMD target of the running CPU) that decides a lane only
-// where its rounding bound proves the verdict of the exact double boxes; every undecided lane and
-// every other pair type takes the scalar collides(), and so do the box pairs that follow a block of
-// mostly undecided lanes (a short, growing stretch). So out[i] == collides(a, b) for every pair.
+// where its rounding bound proves the verdict of the exact double boxes; its undecided lanes go
+// through the exact stage, the scalar test's fast SAT in double run on several lanes at once with
+// the same operations (near-parallel boxes end there); what that leaves and every other pair type
+// takes the scalar collides(), and so do the box pairs that follow a block of mostly undecided
+// lanes (a short, growing stretch). So out[i] == collides(a, b) for every pair.
 #pragma once
 
 #include "fw/collision/placed.hpp"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -23,13 +26,17 @@ struct IndexPair {
   std::uint32_t b = 0;  ///< index of the second collider
 };
 
-/// How many box pairs a batched call sent through the filter, how many of those it left to the
-/// scalar test, and how many it sent straight to the scalar test (after a block of mostly
-/// undecided lanes: near-parallel resting contact). For reports: the verdicts do not depend on it.
+/// Which stage decided how many box pairs of a batched call: the float filter, the exact stage (the
+/// scalar fast SAT in double, on several lanes at once) or the scalar test, and how many pairs
+/// skipped a stage (near-parallel stretches skip the float filter, resting contact of exactly
+/// parallel boxes both). Box pairs = filtered + exactOnly + bypassed; the float filter decided
+/// filtered + exactOnly - refined - undecided. For reports: the verdicts do not depend on it.
 struct BatchStats {
-  std::size_t filtered = 0;   ///< box pairs that went through the filter
-  std::size_t undecided = 0;  ///< of those, the lanes the filter left to collides()
-  std::size_t bypassed = 0;   ///< box pairs that skipped the filter
+  std::size_t filtered = 0;   ///< box pairs that went through the float filter
+  std::size_t exactOnly = 0;  ///< box pairs sent straight to the exact stage (after mostly undecided float blocks)
+  std::size_t refined = 0;    ///< pairs the exact stage decided (left by the float filter, or sent straight to it)
+  std::size_t undecided = 0;  ///< pairs the exact stage left to collides()
+  std::size_t bypassed = 0;   ///< box pairs sent straight to collides() (after mostly undecided exact lanes)
 };
 
 /// The compact form of placed colliders for the filter: 64 bytes per collider (the double centre,
@@ -63,9 +70,12 @@ class BoxBatch {
   }
   /// The compact boxes, one per index.
   [[nodiscard]] std::span<const Box> boxes() const { return boxes_; }
+  /// The double half edges of each box (e0, e1, e2: x, y, z each), one per index, for the exact stage.
+  [[nodiscard]] std::span<const std::array<double, 9>> exactHalfEdges() const { return exact_; }
 
  private:
   std::vector<Box> boxes_;
+  std::vector<std::array<double, 9>> exact_;  // read only for the lanes the float filter leaves
   std::span<const PlacedCollider> colliders_;
   std::span<const std::uint32_t> order_;
 };
