@@ -7,6 +7,7 @@
 #include "fw/base/error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <string>
 #include <variant>
@@ -19,6 +20,7 @@ using detail::ExactLaneBlock;
 using detail::fillLane;
 using detail::filterTakes;
 using detail::kAabbBox;
+using detail::kExactFields;
 using detail::kNotBox;
 using detail::kObbBox;
 using detail::runBatch;
@@ -63,18 +65,18 @@ bool obbBefore(const ExactView& y, const ExactView& x) {
   return std::memcmp(y.halfEdges, x.halfEdges, 9 * sizeof(double)) < 0;
 }
 
-/// Writes the box pair (x, y as the pair gives them) into lane `lane` of the exact stage's block in
+/// Writes the box pair (x, y as the pair gives them) into lane `index` of the exact stage's block in
 /// the order collides() tests it: an aabb before an obb (WorldAabb's form index is the lower), two
 /// obbs by their bytes; t = second centre - first centre, as fastSat forms it.
-void fillExactLane(ExactLaneBlock& block, std::size_t lane, const ExactView& x, const ExactView& y) {
+void fillExactLane(ExactLaneBlock& block, std::size_t index, const ExactView& x, const ExactView& y) {
   const bool swap = x.kind != y.kind ? x.kind > y.kind : obbBefore(y, x);
   const ExactView& first = swap ? y : x;
   const ExactView& second = swap ? x : y;
-  for (int k = 0; k < 3; ++k) block.field[k][lane] = second.centre[k] - first.centre[k];
-  for (int k = 0; k < 9; ++k) {
-    block.field[3 + k][lane] = first.halfEdges[k];
-    block.field[12 + k][lane] = second.halfEdges[k];
-  }
+  std::array<double, kExactFields> lane{};  // gathered first: the block's stores cannot alias it
+  for (int k = 0; k < 3; ++k) lane[k] = second.centre[k] - first.centre[k];
+  std::memcpy(&lane[3], first.halfEdges, 9 * sizeof(double));
+  std::memcpy(&lane[12], second.halfEdges, 9 * sizeof(double));
+  for (std::size_t k = 0; k < kExactFields; ++k) block.field[k][index] = lane[k];
 }
 
 void checkSizes(std::size_t pairs, std::size_t out) {

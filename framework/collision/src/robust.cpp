@@ -429,24 +429,24 @@ bool intersects(const WorldSphere& s, const PlacedObb& placed) {
     const double boundT = 10.0 * kU * a * a * (P + a);    // |T_i| - |det_i|, both rounded
     bool inside = true;
     bool clampSafe = true;
-    std::array<double, 3> coefficient{};
+    std::array<double, 3> T{};
     for (int i = 0; i < 3; ++i) {
       const glm::dvec3& n = placed.normals[i];
-      const double T = glm::dot(n, p);
+      T[i] = glm::dot(n, p);
       const double det = placed.dets[i];
-      const double slack = std::abs(T) - std::abs(det) - boundT;
+      const double slack = std::abs(T[i]) - std::abs(det) - boundT;
       // slack > r |n|, compared squared (both sides positive); |n| padded for its rounding.
       const double nLength2 = glm::dot(n, n) * (1.0 + 8.0 * kU) + 8.0 * kU * a * a * a * a;
       if (slack > 0.0 && slack * slack * (1.0 - 4.0 * kU) > r * r * nLength2) return false;
       inside = inside && slack < -2.0 * boundT;
       clampSafe = clampSafe && std::abs(det) > boundT;
-      coefficient[i] = clampSafe ? std::clamp(T / det, -1.0, 1.0) : 0.0;
     }
     if (inside) return true;
     if (clampSafe) {
-      // q is within 4u (|a|_1 + 3a) of the box point a + sum coefficient_i e_i (exact coefficients).
+      // The divisions only now, past every slab: q is within 4u (|a|_1 + 3a) of the box point
+      // a + sum coefficient_i e_i (exact coefficients).
       glm::dvec3 q = box.centre;
-      for (int i = 0; i < 3; ++i) q += coefficient[i] * e[i];
+      for (int i = 0; i < 3; ++i) q += std::clamp(T[i] / placed.dets[i], -1.0, 1.0) * e[i];
       const double slop = 8.0 * kU * (norm1(box.centre) + norm1(s.centre) + 3.0 * a);
       const double distance = glm::length(s.centre - q) * (1.0 + 4.0 * kU) + slop;
       if (distance <= r * (1.0 - 4.0 * kU)) return true;
