@@ -11,9 +11,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <array>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <memory>
 #include <string>
@@ -101,27 +99,6 @@ TEST(Placed, BatchGivesTheScalarVerdicts) {
     ASSERT_EQ(out[i], collidesWith(cases[i].a, cases[i].b)) << fw::cases::formatCase(cases[i]);
   }
   EXPECT_THROW(collideBatch(pairs, std::span<bool>(out.get(), pairs.size() - 1)), fw::Error);
-}
-
-TEST(Placed, AnAabbPreparesAsItsBoxBitForBit) {
-  // prepare(WorldAabb) skips prepare(asBox(a))'s products of zeros: every double must be the same,
-  // over unit, tiny, huge and zero extents (flat and point-sized boxes) and both signs of centre.
-  fw::cases::RandomSource draw(2025);
-  const std::array<double, 6> scales = {1.0, 1e-30, 1e-300, 1e30, 1e300, 0.0};
-  for (int i = 0; i < 20000; ++i) {
-    const double centreScale = scales[draw.index(5)], extentScale = scales[draw.index(6)];
-    WorldAabb a;
-    for (int k = 0; k < 3; ++k) {
-      const double c = draw.uniform(-1.0, 1.0) * centreScale;
-      const double h = draw.chance(0.1) ? 0.0 : draw.uniform(0.0, 1.0) * extentScale;
-      a.min[k] = c - h;
-      a.max[k] = c + h;
-    }
-    const PlacedObb fast = prepare(a), reference = prepare(asBox(a));
-    ASSERT_EQ(std::memcmp(&fast, &reference, sizeof(PlacedObb)), 0)
-        << "aabb " << i << ": min " << a.min.x << " " << a.min.y << " " << a.min.z << ", max " << a.max.x << " "
-        << a.max.y << " " << a.max.z;
-  }
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ std::uint32_t boxKind(const PlacedCollider& collider) {
 }
 
 /// The box of a box collider (an aabb as asBox): the exact shape the filter's lanes stand for.
-WorldObb exactBox(const PlacedCollider& collider) {
+inline WorldObb exactBox(const PlacedCollider& collider) {
   return collider.type() == ShapeType::Obb ? std::get_if<PlacedObb>(&collider.form())->box
                                            : asBox(*std::get_if<WorldAabb>(&collider.form()));
 }
@@ -50,6 +50,8 @@ struct ExactView {
   const double* halfEdges;  ///< 9 doubles
   std::uint32_t kind;       ///< kAabbBox or kObbBox
 };
+
+static_assert(sizeof(WorldObb) == 12 * sizeof(double), "a WorldObb is its centre and half edges, 12 plain doubles");
 
 ExactView viewOf(const WorldObb& box, std::uint32_t kind) { return {&box.centre.x, &box.halfEdges[0].x, kind}; }
 
@@ -92,7 +94,8 @@ BoxBatch::Box detail::compactBox(const PlacedCollider& collider) {
   BoxBatch::Box box;
   box.kind = boxKind(collider);
   if (box.kind == kNotBox) return box;
-  const WorldObb shape = exactBox(collider);
+  const WorldObb shape = box.kind == kObbBox ? std::get_if<PlacedObb>(&collider.form())->box  // the kind is the index
+                                             : asBox(*std::get_if<WorldAabb>(&collider.form()));
   for (int k = 0; k < 3; ++k) box.centre[k] = shape.centre[k];
   for (int i = 0; i < 3; ++i) {
     for (int k = 0; k < 3; ++k) box.halfEdges[3 * i + k] = toFilterFloat(shape.halfEdges[i][k]);
@@ -111,9 +114,7 @@ void BoxBatch::assign(std::span<const PlacedCollider> colliders, std::span<const
     boxes_[k] = detail::compactBox(collider);
     if (boxes_[k].kind == kNotBox) continue;
     const WorldObb shape = exactBox(collider);
-    for (int i = 0; i < 3; ++i) {
-      for (int c = 0; c < 3; ++c) exact_[k][3 * i + c] = shape.halfEdges[i][c];
-    }
+    std::memcpy(exact_[k].data(), &shape.halfEdges[0].x, sizeof(exact_[k]));
   }
 }
 

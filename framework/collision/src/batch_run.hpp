@@ -89,7 +89,7 @@ void runBatch(std::size_t count, const Takes& takes, const Fill& fill, const Exa
   BatchStats counts;
   // The exact stage on the queued lanes; a stretch past both stages follows when it left most of
   // the `probe` pairs those lanes came from to the scalar test.
-  auto refine = [&](std::size_t probe) {
+  auto refine = [&](std::size_t probe) __attribute__((noinline)) {
     std::uint32_t decided = 0, overlap = 0;
     refineBoxLanes(exactBlock, pending, decided, overlap);
     std::size_t undecided = 0;
@@ -129,18 +129,24 @@ void runBatch(std::size_t count, const Takes& takes, const Fill& fill, const Exa
     toExact.probe(left, lanes);
     lanes = 0;
   };
+  // A pair in a stretch that skips a stage (rare: kept off the float path's branch).
+  auto skip = [&](std::size_t i) {
+    if (toScalar.take()) {
+      ++counts.bypassed;
+      out[i] = scalar(i);
+      return;
+    }
+    (void)toExact.take();
+    ++counts.exactOnly;
+    queue(i);
+    if (pending == kBlockLanes || toExact.left == 0) refine(pending);  // a full queue, or the stretch's end
+  };
   for (std::size_t i = 0; i < count; ++i) {
     if (!takes(i)) {
       out[i] = scalar(i);
-    } else if (toScalar.take()) {
-      ++counts.bypassed;
-      out[i] = scalar(i);
-    } else if (toExact.take()) {
-      ++counts.exactOnly;
-      queue(i);
-      if (pending == kBlockLanes) refine(pending);
+    } else if ((toScalar.left | toExact.left) != 0) {
+      skip(i);
     } else {
-      if (pending > 0) refine(pending);  // the end of a stretch straight to the exact stage
       fill(i, block, lanes);
       pairOfLane[lanes++] = i;
       if (lanes == kBlockLanes) flush();

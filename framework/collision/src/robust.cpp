@@ -370,19 +370,6 @@ PlacedObb prepare(const WorldObb& box) {
   return p;
 }
 
-// asBox's half edges are (hx, 0, 0), (0, hy, 0), (0, 0, hz) with h >= 0, so each term prepare()
-// would add is +0 or a product with +0: dropping them changes no bit (x + 0 = x for x >= +0).
-PlacedObb prepare(const WorldAabb& aabb) {
-  PlacedObb p;
-  p.box = asBox(aabb);
-  const double hx = p.box.halfEdges[0].x, hy = p.box.halfEdges[1].y, hz = p.box.halfEdges[2].z;
-  p.normals = {glm::dvec3(hy * hz, 0.0, 0.0), glm::dvec3(0.0, hz * hx, 0.0), glm::dvec3(0.0, 0.0, hx * hy)};
-  p.dets = {hy * hz * hx, hz * hx * hy, hx * hy * hz};
-  p.edgeScale = std::max({hx, hy, hz});
-  p.radius = std::sqrt(hx * hx + hy * hy + hz * hz) * (1.0 + 8.0 * kU) + 8.0 * kU * p.edgeScale;
-  return p;
-}
-
 ConvexHull toHull(const PlacedObb& s) { return toHull(s.box); }
 
 bool intersects(const WorldObb& a, const WorldObb& b) { return intersects(prepare(a), prepare(b)); }
@@ -406,7 +393,7 @@ bool intersects(const PlacedObb& pa, const PlacedObb& pb) {
   return generalObbTest(a, b);
 }
 
-bool intersects(const WorldAabb& a, const PlacedObb& b) { return intersects(prepare(a), b); }
+bool intersects(const WorldAabb& a, const PlacedObb& b) { return intersects(prepare(asBox(a)), b); }
 
 bool intersects(const WorldAabb& a, const WorldObb& b) { return intersects(a, prepare(b)); }
 
@@ -513,6 +500,6 @@ bool intersects(const PlacedObb& box, const WorldCapsule& s) {
   return hullsWithin(toHull(box), toHull(s));
 }
 
-bool intersects(const WorldAabb& a, const WorldCapsule& s) { return intersects(prepare(a), s); }
+bool intersects(const WorldAabb& a, const WorldCapsule& s) { return intersects(prepare(asBox(a)), s); }
 
 }  // namespace fw::collision

@@ -65,8 +65,6 @@ struct PlacedObb {
 };
 /// The face normals, determinants and scale of a box.
 [[nodiscard]] PlacedObb prepare(const WorldObb& box);
-/// An aabb as a placed box: prepare(asBox(box)) bit for bit, without its products of zeros.
-[[nodiscard]] PlacedObb prepare(const WorldAabb& box);
 /// The box's 8 corners.
 [[nodiscard]] ConvexHull toHull(const PlacedObb& s);
 
