@@ -23,6 +23,7 @@
 #include <hwy/highway.h>
 
 #include "batch_kernel.hpp"
+#include "batch_simd-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace fw::collision::detail {
@@ -32,10 +33,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 using D = hn::CappedTag<double, kBlockLanes>;
 using V = hn::Vec<D>;
 
-/// Three lanes-wide coordinates.
-struct V3 {
-  V x, y, z;
-};
+using V3 = Lanes3<D>;
 
 /// glm::cross, operation for operation.
 HWY_INLINE V3 cross(const V3& p, const V3& q) {
@@ -48,19 +46,9 @@ HWY_INLINE V dot(const V3& p, const V3& q) {
   return hn::Add(hn::Add(hn::Mul(p.x, q.x), hn::Mul(p.y, q.y)), hn::Mul(p.z, q.z));
 }
 
-/// robust.cpp's norm1: (|x| + |y|) + |z|.
-HWY_INLINE V norm1(const V3& p) { return hn::Add(hn::Add(hn::Abs(p.x), hn::Abs(p.y)), hn::Abs(p.z)); }
-
 /// (((|w| + |x|) + |y|) + |z|).
 HWY_INLINE V absSum(V w, V x, V y, V z) {
   return hn::Add(hn::Add(hn::Add(hn::Abs(w), hn::Abs(x)), hn::Abs(y)), hn::Abs(z));
-}
-
-/// The mask's lanes as bits, lane l at bit shift + l.
-HWY_INLINE std::uint32_t maskBits(hn::Mask<D> mask, std::size_t shift) {
-  std::uint8_t bits[8] = {};
-  (void)hn::StoreMaskBits(D(), mask, bits);
-  return (std::uint32_t{bits[0]} | std::uint32_t{bits[1]} << 8) << shift;
 }
 
 /// fastSat on the lanes from `lane0` (see above), their bits ORed into decided and overlap.
@@ -125,8 +113,8 @@ HWY_INLINE void exactVector(const ExactLaneBlock& block, std::size_t lane0, std:
     }
   }
   const hn::Mask<D> overlapping = hn::AndNot(separated, hn::And(overlap, inRange));
-  decided |= maskBits(hn::Or(hn::And(separated, inRange), overlapping), lane0);
-  overlapBits |= maskBits(overlapping, lane0);
+  decided |= maskBits(d, hn::Or(hn::And(separated, inRange), overlapping), lane0);
+  overlapBits |= maskBits(d, overlapping, lane0);
 }
 
 /// refineBoxLanes for this target.

@@ -57,6 +57,7 @@
 #include <hwy/highway.h>
 
 #include "batch_kernel.hpp"
+#include "batch_simd-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace fw::collision::detail {
@@ -66,10 +67,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 using D = hn::CappedTag<float, kBlockLanes>;
 using V = hn::Vec<D>;
 
-/// Three lanes-wide coordinates.
-struct V3 {
-  V x, y, z;
-};
+using V3 = Lanes3<D>;
 
 HWY_INLINE V3 cross(const V3& p, const V3& q) {
   return {hn::MulSub(p.y, q.z, hn::Mul(p.z, q.y)), hn::MulSub(p.z, q.x, hn::Mul(p.x, q.z)),
@@ -77,15 +75,6 @@ HWY_INLINE V3 cross(const V3& p, const V3& q) {
 }
 
 HWY_INLINE V dot(const V3& p, const V3& q) { return hn::MulAdd(p.x, q.x, hn::MulAdd(p.y, q.y, hn::Mul(p.z, q.z))); }
-
-HWY_INLINE V norm1(const V3& p) { return hn::Add(hn::Add(hn::Abs(p.x), hn::Abs(p.y)), hn::Abs(p.z)); }
-
-/// The mask's lanes as bits, lane l at bit shift + l.
-HWY_INLINE std::uint32_t maskBits(hn::Mask<D> mask, std::size_t shift) {
-  std::uint8_t bits[8] = {};
-  (void)hn::StoreMaskBits(D(), mask, bits);
-  return (std::uint32_t{bits[0]} | std::uint32_t{bits[1]} << 8) << shift;
-}
 
 /// The 15 axes of the lanes from `lane0` (see above), their bits ORed into decided and overlap.
 HWY_INLINE void filterVector(const BoxLaneBlock& block, std::size_t lane0, std::uint32_t& decided,
@@ -152,8 +141,8 @@ HWY_INLINE void filterVector(const BoxLaneBlock& block, std::size_t lane0, std::
       hn::And(hn::And(hn::And(hn::Ge(a, lo), hn::Le(a, hi)), hn::And(hn::Ge(b, lo), hn::Le(b, hi))),
               hn::And(hn::Le(dist, hi), conditioned));
   const hn::Mask<D> overlapping = hn::AndNot(separated, hn::And(overlap, inRange));
-  decided |= maskBits(hn::Or(hn::And(separated, inRange), overlapping), lane0);
-  overlapBits |= maskBits(overlapping, lane0);
+  decided |= maskBits(d, hn::Or(hn::And(separated, inRange), overlapping), lane0);
+  overlapBits |= maskBits(d, overlapping, lane0);
 }
 
 /// filterBoxLanes for this target.

@@ -1,0 +1,47 @@
+// Internal: what both SIMD stages of collideBatch share (batch_kernel.cpp, batch_exact.cpp), once
+// per Highway target: lanes-wide 3-vectors, robust.cpp's L1 norm and a mask as lane bits. Include it
+// after hwy/highway.h in a file that hwy/foreach_target.h re-includes: Highway's toggle guard below
+// compiles it once per target.
+#if defined(FW_COLLISION_BATCH_SIMD_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef FW_COLLISION_BATCH_SIMD_INL_H_
+#undef FW_COLLISION_BATCH_SIMD_INL_H_
+#else
+#define FW_COLLISION_BATCH_SIMD_INL_H_
+#endif
+
+#include <hwy/highway.h>
+
+#include <cstddef>
+#include <cstdint>
+
+HWY_BEFORE_NAMESPACE();
+namespace fw::collision::detail {
+namespace HWY_NAMESPACE {
+
+namespace hn = hwy::HWY_NAMESPACE;
+
+/// Three lanes-wide coordinates of the tag D.
+template <class D>
+struct Lanes3 {
+  hn::Vec<D> x, y, z;  ///< the coordinates, one lane per pair
+};
+
+/// (|x| + |y|) + |z| on every lane (robust.cpp's norm1, in that order).
+template <class D>
+HWY_INLINE hn::Vec<D> norm1(const Lanes3<D>& p) {
+  return hn::Add(hn::Add(hn::Abs(p.x), hn::Abs(p.y)), hn::Abs(p.z));
+}
+
+/// The mask's lanes as bits, lane l at bit shift + l (16 lanes at most).
+template <class D>
+HWY_INLINE std::uint32_t maskBits(D d, hn::Mask<D> mask, std::size_t shift) {
+  std::uint8_t bits[8] = {};
+  (void)hn::StoreMaskBits(d, mask, bits);
+  return (std::uint32_t{bits[0]} | std::uint32_t{bits[1]} << 8) << shift;
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace fw::collision::detail
+HWY_AFTER_NAMESPACE();
+
+#endif  // FW_COLLISION_BATCH_SIMD_INL_H_ toggle
