@@ -1,4 +1,5 @@
-// collideBatch: many placed pairs at once, through the batch loop of batch_run.hpp.
+// collideBatch: many placed pairs at once, through the batch loop of batch_run.hpp (the float
+// filter, then the exact stage, then the scalar test).
 #include "fw/collision/batch.hpp"
 
 #include "batch_run.hpp"
@@ -6,6 +7,8 @@
 #include "fw/base/error.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 #include <string>
 #include <variant>
 
@@ -13,9 +16,11 @@ namespace fw::collision {
 
 using detail::BoxLaneBlock;
 using detail::compactBox;
+using detail::ExactLaneBlock;
 using detail::fillLane;
 using detail::filterTakes;
 using detail::kAabbBox;
+using detail::kExactFields;
 using detail::kNotBox;
 using detail::kObbBox;
 using detail::runBatch;
@@ -30,6 +35,50 @@ std::uint32_t boxKind(const PlacedCollider& collider) {
     case ShapeType::Aabb: return kAabbBox;
     default: return kNotBox;
   }
+}
+
+/// The box of a box collider (an aabb as asBox): the exact shape the filter's lanes stand for.
+inline WorldObb exactBox(const PlacedCollider& collider) {
+  return collider.type() == ShapeType::Obb ? std::get_if<PlacedObb>(&collider.form())->box
+                                           : asBox(*std::get_if<WorldAabb>(&collider.form()));
+}
+
+/// An exact box as the exact stage reads it: its double centre and half edges (e0, e1, e2; x, y,
+/// z each), laid out as in WorldObb, and its kind.
+struct ExactView {
+  const double* centre;     ///< 3 doubles
+  const double* halfEdges;  ///< 9 doubles
+  std::uint32_t kind;       ///< kAabbBox or kObbBox
+};
+
+static_assert(sizeof(WorldObb) == 12 * sizeof(double), "a WorldObb is its centre and half edges, 12 plain doubles");
+
+ExactView viewOf(const WorldObb& box, std::uint32_t kind) { return {&box.centre.x, &box.halfEdges[0].x, kind}; }
+
+/// placed.cpp's canonical order of two obbs (bytesBefore on their WorldObb bytes, centre then half
+/// edges): whether y comes first.
+bool obbBefore(const ExactView& y, const ExactView& x) {
+  std::uint64_t ky = 0, kx = 0;
+  std::memcpy(&ky, y.centre, sizeof ky);
+  std::memcpy(&kx, x.centre, sizeof kx);
+  if (ky != kx) return ky < kx;
+  const int c = std::memcmp(y.centre, x.centre, 3 * sizeof(double));
+  if (c != 0) return c < 0;
+  return std::memcmp(y.halfEdges, x.halfEdges, 9 * sizeof(double)) < 0;
+}
+
+/// Writes the box pair (x, y as the pair gives them) into lane `index` of the exact stage's block in
+/// the order collides() tests it: an aabb before an obb (WorldAabb's form index is the lower), two
+/// obbs by their bytes; t = second centre - first centre, as fastSat forms it.
+void fillExactLane(ExactLaneBlock& block, std::size_t index, const ExactView& x, const ExactView& y) {
+  const bool swap = x.kind != y.kind ? x.kind > y.kind : obbBefore(y, x);
+  const ExactView& first = swap ? y : x;
+  const ExactView& second = swap ? x : y;
+  std::array<double, kExactFields> lane{};  // gathered first: the block's stores cannot alias it
+  for (int k = 0; k < 3; ++k) lane[k] = second.centre[k] - first.centre[k];
+  std::memcpy(&lane[3], first.halfEdges, 9 * sizeof(double));
+  std::memcpy(&lane[12], second.halfEdges, 9 * sizeof(double));
+  for (std::size_t k = 0; k < kExactFields; ++k) block.field[k][index] = lane[k];
 }
 
 void checkSizes(std::size_t pairs, std::size_t out) {
@@ -57,13 +106,16 @@ BoxBatch::Box detail::compactBox(const PlacedCollider& collider) {
 void BoxBatch::assign(std::span<const PlacedCollider> colliders, std::span<const std::uint32_t> order) {
   colliders_ = colliders;
   order_ = order;
-  if (order.empty()) {
-    boxes_.resize(colliders.size());
-    std::transform(colliders.begin(), colliders.end(), boxes_.begin(), detail::compactBox);
-    return;
+  const std::size_t count = order.empty() ? colliders.size() : order.size();
+  boxes_.resize(count);
+  exact_.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const PlacedCollider& collider = order.empty() ? colliders[k] : colliders[order[k]];
+    boxes_[k] = detail::compactBox(collider);
+    if (boxes_[k].kind == kNotBox) continue;
+    const WorldObb shape = exactBox(collider);
+    std::memcpy(exact_[k].data(), &shape.halfEdges[0].x, sizeof(exact_[k]));
   }
-  boxes_.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) boxes_[k] = detail::compactBox(colliders[order[k]]);
 }
 
 void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out, BatchStats* stats) {
@@ -77,6 +129,12 @@ void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out, BatchS
         return filterTakes(a.kind, b.kind);
       },
       [&](std::size_t, BoxLaneBlock& block, std::size_t lane) { fillLane(block, lane, a, b); },
+      [&](std::size_t i, ExactLaneBlock& block, std::size_t lane) {
+        const PlacedCollider& x = *pairs[i].a;
+        const PlacedCollider& y = *pairs[i].b;
+        const WorldObb bx = exactBox(x), by = exactBox(y);
+        fillExactLane(block, lane, viewOf(bx, boxKind(x)), viewOf(by, boxKind(y)));
+      },
       [&](std::size_t i) { return collides(*pairs[i].a, *pairs[i].b); }, out, stats);
 }
 
@@ -85,6 +143,7 @@ void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out) { coll
 void collideBatch(const BoxBatch& batch, std::span<const IndexPair> pairs, std::span<bool> out, BatchStats* stats) {
   checkSizes(pairs.size(), out.size());
   const std::span<const BoxBatch::Box> boxes = batch.boxes();
+  const std::span<const std::array<double, 9>> halfEdges = batch.exactHalfEdges();
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     if (pairs[i].a >= boxes.size() || pairs[i].b >= boxes.size()) {
       throw fw::Error("collideBatch: pair " + std::to_string(i) + " names collider " +
@@ -96,6 +155,12 @@ void collideBatch(const BoxBatch& batch, std::span<const IndexPair> pairs, std::
       pairs.size(), [&](std::size_t i) { return filterTakes(boxes[pairs[i].a].kind, boxes[pairs[i].b].kind); },
       [&](std::size_t i, BoxLaneBlock& block, std::size_t lane) {
         fillLane(block, lane, boxes[pairs[i].a], boxes[pairs[i].b]);
+      },
+      [&](std::size_t i, ExactLaneBlock& block, std::size_t lane) {
+        const BoxBatch::Box& x = boxes[pairs[i].a];
+        const BoxBatch::Box& y = boxes[pairs[i].b];
+        fillExactLane(block, lane, {x.centre, halfEdges[pairs[i].a].data(), x.kind},
+                      {y.centre, halfEdges[pairs[i].b].data(), y.kind});
       },
       [&](std::size_t i) { return collides(batch.collider(pairs[i].a), batch.collider(pairs[i].b)); }, out, stats);
 }
