@@ -119,6 +119,28 @@ TEST(BvhRayEdges, RaysInThePlaneOfFlatBoxesAndThroughPoints) {
   }
 }
 
+TEST(BvhRayEdges, ManualHierarchiesWithEmptyNodesAnswerAsWorkedOutByHand) {
+  // Empty bvh children give nodes of no children next to leaves: the wide nodes must not splice
+  // them in. Leaves depth first: the sphere (id 0), the point (id 1).
+  const Collider root =
+      Collider::bvh({Collider::bvh({}), Collider::sphere({0, 0, 0}, 1.0f),
+                     Collider::bvh({Collider::bvh({}), Collider::point({5, 0, 0})}), Collider::bvh({})});
+  const auto tree = BroadPhase::fromHierarchy(root);
+  ASSERT_EQ(tree.leafCount(), 2u);
+  const std::vector<Ray> rays = {
+      {{-10, 0, 0}, {1, 0, 0}, 100.0f}, {{5, 0, 10}, {0, 0, -1}, 100.0f}, {{0, 10, 0}, {1, 0, 0}, 100.0f}};
+  std::vector<std::optional<RayHit>> batch(rays.size());
+  tree.closestHits(rays, batch);
+  for (const auto& hits : {std::vector<std::optional<RayHit>>{tree.closestHit(rays[0]), tree.closestHit(rays[1]),
+                                                              tree.closestHit(rays[2])},
+                           batch}) {
+    ASSERT_TRUE(hits[0] && hits[1]);
+    EXPECT_TRUE(hits[0]->id == 0 && hits[0]->t == 9.0);
+    EXPECT_TRUE(hits[1]->id == 1 && hits[1]->t == 10.0);
+    EXPECT_FALSE(hits[2]);
+  }
+}
+
 TEST(BvhRayEdges, RaysGrazingBoxCornersAndEdges) {
   // Rays aimed at the cubes' corners and edge midpoints from random origins: the direction is
   // rounded to float, so each ray passes within rounding of a box's boundary, where the float test

@@ -33,7 +33,8 @@ std::array<std::uint32_t, 4> collapsedChildren(std::span<const BvhNode> nodes, s
       for (std::uint32_t i = 0; i < count; ++i) {
         if ((kids[i] & kSlot) != 0) continue;
         const BvhNode& c = nodes[kids[i]];
-        if (c.isLeaf == inner || count - 1 + c.count > 4) continue;
+        // A node of no children (an empty manual node) has nothing to put in its lane's place.
+        if (c.isLeaf == inner || c.count == 0 || count - 1 + c.count > 4) continue;
         const float a = halfArea(c.bounds);
         if (a > area) {
           area = a;
