@@ -112,10 +112,12 @@ std::vector<Collider> flatBoxesAndPoints(float scale) {
 TEST(BvhRayEdges, RaysInThePlaneOfFlatBoxesAndThroughPoints) {
   for (const float scale : {1.0f, 0.001f, 1000.0f}) {
     const auto objects = flatBoxesAndPoints(scale);
-    const auto tree = BroadPhase::build(objects);
     const auto rays = planeRays(scale);
-    const std::size_t hits = expectRaysAsBruteForce(tree, objects, rays, "scale " + std::to_string(scale));
-    EXPECT_GT(hits, rays.size() / 8);
+    for (const bool wide : {true, false}) {  // the wide nodes' walk and the binary nodes' walk
+      const auto tree = BroadPhase::build(objects, BuildOptions{.rayNodes = wide});
+      const std::string what = "scale " + std::to_string(scale) + (wide ? "" : ", no wide nodes");
+      EXPECT_GT(expectRaysAsBruteForce(tree, objects, rays, what), rays.size() / 8);
+    }
   }
 }
 

@@ -52,7 +52,7 @@ void World::updateTrees() {
       buildGroup(*group, std::move(colliders));
     } else if (group->refit) {
       if (++group->refits >= kRefitsBeforeRebuild) {
-        group->tree.rebuild();
+        group->tree.rebuild(kTreeOptions);
         group->refits = 0;
       } else {
         group->tree.refit();

@@ -189,7 +189,7 @@ void World::remove(InstanceId id) {
 }
 
 void World::buildGroup(Group& group, std::vector<collision::Collider> colliders) {
-  group.tree.rebuild(std::move(colliders));  // taken over, not copied
+  group.tree.rebuild(std::move(colliders), kTreeOptions);  // taken over, not copied
   group.moved.clear();
   group.movedMark.assign(group.members.size(), false);
   group.rebuild = false;

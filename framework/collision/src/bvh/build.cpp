@@ -62,6 +62,7 @@ BroadPhase::BroadPhase(const BroadPhase& other)
       colliders_(other.colliders_),
       rayNodes_(other.rayNodes_),
       raySources_(other.raySources_),
+      layRays_(other.layRays_),
       manual_(other.manual_),
       generation_(other.generation_) {
   orderLeaves();  // the batch over this tree's own placed leaves
@@ -140,6 +141,7 @@ void BroadPhase::placeLeaves(const char* who, std::span<const Collider> from, in
 
 void BroadPhase::buildNodes(const BuildOptions& options) {
   generation_ = newGeneration();
+  layRays_ = options.rayNodes;
   nodes_.clear();
   leafOrder_.clear();
   items_.clear();
@@ -194,6 +196,11 @@ void BroadPhase::buildNodes(const BuildOptions& options) {
 }
 
 void BroadPhase::layRayNodes() {
+  if (!layRays_) {
+    rayNodes_.clear();
+    raySources_.clear();
+    return;
+  }
   detail::collapseRayNodes(nodes_, rayNodes_, raySources_);
   detail::fillRayNodes(nodes_, orderedBounds_, rayNodes_, raySources_);
 }

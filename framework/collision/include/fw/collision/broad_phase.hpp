@@ -101,6 +101,9 @@ struct BuildOptions {
   int maxLeafSize = 4;  ///< a node with more leaves is always split
   int threads = 1;  ///< placement and subtree tasks on up to this many threads (0: TBB's default; 1: the caller only)
   BuildMethod method = BuildMethod::Sah;  ///< how the objects are split (Morton: serial, binCount unused)
+  /// Lays the ray walk's wide nodes (about 50 bytes a leaf, refreshed by every refit); without them
+  /// rays walk the binary nodes, with the same answers (a tree that is never cast at can skip them).
+  bool rayNodes = true;
 };
 
 /// True when the library was built with TBB (BuildOptions::threads other than 1 runs in parallel).
@@ -206,6 +209,7 @@ class BroadPhase {
   std::vector<Collider> colliders_;        // by leaf id: owned copies
   std::vector<detail::RayNode> rayNodes_;  // the ray walk's wide nodes over nodes_ (empty: walk nodes_)
   std::vector<std::array<std::uint32_t, 4>> raySources_;  // by wide node: its lanes' nodes in nodes_
+  bool layRays_ = true;                                   // the last build's BuildOptions::rayNodes
   bool manual_ = false;                                   // built by fromHierarchy
   std::uint64_t generation_ = 0;                          // a number no other topology has had (new at every build)
   // Build scratch, kept between rebuilds so that a frame allocates nothing.

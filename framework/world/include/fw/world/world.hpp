@@ -138,6 +138,9 @@ class World {
   [[nodiscard]] const Entry& entry(InstanceId id) const;
   [[nodiscard]] Group& groupOf(const Entry& e) { return e.role == Role::Mover ? movers_ : others_; }
   [[nodiscard]] const Group& groupOf(const Entry& e) const { return e.role == Role::Mover ? movers_ : others_; }
+  /// How the trees are built: no wide ray nodes (the step casts no ray; they would cost memory and
+  /// every refit).
+  static constexpr collision::BuildOptions kTreeOptions{.rayNodes = false};
   /// Builds `group`'s tree over its live members' current colliders (leaf ids renumbered).
   void buildGroup(Group& group, std::vector<collision::Collider> colliders);
   /// Brings both trees up to date with the moves and removals since the last step.
