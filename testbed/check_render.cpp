@@ -78,10 +78,18 @@ int runCheckRender(const CheckRenderArgs& args) {
   const fw::scene::Image8 result = resultImage(args, scene, settings, device);
   const ref::ReferenceImage frame = ref::renderReference(scene, options);
   const fw::scene::Image8 reference = ref::viewImage(frame, view);
-  const ref::Comparison comparison =
-      ref::compareImages(result, reference, frame.coverage, ref::clearColor8(scene.render.clearColor), tolerance);
+  const glm::u8vec3 clear = ref::clearColor8(scene.render.clearColor);
+  ref::Comparison comparison = ref::compareImages(result, reference, frame.coverage, clear, tolerance);
+  const char* interpolation = "unsnapped positions";
+  if (!comparison.passes()) {  // the implementation may interpolate from the snapped positions (NVIDIA does)
+    options.snappedInterpolation = true;
+    const fw::scene::Image8 alternative = ref::viewImage(ref::renderReference(scene, options), view);
+    comparison = ref::compareImages(result, reference, frame.coverage, clear, tolerance, &alternative);
+    interpolation = "unsnapped or snapped positions (either, per channel)";
+  }
   std::printf("device: %s\n", device.c_str());
   std::printf("tolerance: %s\n", tolerance.describe().c_str());
+  std::printf("reference: attributes interpolated from the %s\n", interpolation);
   std::printf("%s %s %s %ux%u: %s\n", file.filename().string().c_str(), mode.c_str(), viewName.c_str(), options.width,
               options.height, comparison.summary().c_str());
   if (!comparison.passes() || args.keep) {

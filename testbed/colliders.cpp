@@ -74,15 +74,20 @@ void ContactLog::write(const fw::world::World& world, const fw::world::StepResul
 
 fw::render::RenderedImage renderWithColliders(const fw::scene::Scene& scene, const FrameSettings& frame,
                                               const DeviceArgs& device, const ColliderArgs& args) {
-  fw::world::World world(scene);
-  const fw::world::StepResult events = world.step();
-  if (!args.dumpContacts.empty()) ContactLog(args.dumpContacts).write(world, events);
-
   fw::core::ContextOptions options;
   options.applicationName = "testbed render";
   options.deviceName = device.device;
   options.validation = device.validation;
   const fw::core::Context context(options);
+  return renderWithColliders(context, scene, frame, args);
+}
+
+fw::render::RenderedImage renderWithColliders(const fw::core::Context& context, const fw::scene::Scene& scene,
+                                              const FrameSettings& frame, const ColliderArgs& args) {
+  const std::uint32_t before = context.validationMessageCount();
+  fw::world::World world(scene);
+  const fw::world::StepResult events = world.step();
+  if (!args.dumpContacts.empty()) ContactLog(args.dumpContacts).write(world, events);
   // Made for the target, destroyed before the context (the panel before the debugger it draws over).
   std::optional<fw::debug::Debugger> debugger;
   std::optional<fw::ui::DebuggerPanel> panel;
@@ -115,8 +120,8 @@ fw::render::RenderedImage renderWithColliders(const fw::scene::Scene& scene, con
   context.waitIdle();
   panel.reset();
   debugger.reset();
-  if (context.validationMessageCount() > 0) {
-    throw fw::Error("the validation layer reported " + std::to_string(context.validationMessageCount()) +
+  if (const std::uint32_t messages = context.validationMessageCount() - before; messages > 0) {
+    throw fw::Error("the validation layer reported " + std::to_string(messages) +
                     " message(s) while rendering (printed above)");
   }
   return image;

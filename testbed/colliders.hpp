@@ -47,6 +47,11 @@ class ContactLog {
 /// throw fw::Error after the frame, as fw::render::renderOffscreen does.
 [[nodiscard]] fw::render::RenderedImage renderWithColliders(const fw::scene::Scene& scene, const FrameSettings& frame,
                                                             const DeviceArgs& device, const ColliderArgs& args);
+/// The same on an existing context (the report renders many frames on one: NVIDIA's driver refused
+/// a new instance after a few dozen in one process). Validation messages counted from the call on.
+[[nodiscard]] fw::render::RenderedImage renderWithColliders(const fw::core::Context& context,
+                                                            const fw::scene::Scene& scene, const FrameSettings& frame,
+                                                            const ColliderArgs& args);
 
 /// What the panel asked `testbed view` for this frame (the viewer owns the mode and the view).
 struct ViewRequests {

@@ -1,4 +1,4 @@
-// `testbed reference SCENE.json --out FILE.png [--view VIEW] [--mode MODE] [--width W --height H]`:
+// `testbed reference SCENE.json --out FILE.png [--view VIEW] [--mode MODE] [--width W --height H] [--snapped]`:
 // the same frame as `testbed render`, from the CPU shading reference (oracle/cpu_shading: double
 // precision, Vulkan's rasterisation rules, lighting.glsl's formula). Defaults come from the scene's
 // "render" block. Exit 0, or 2 on bad input.
@@ -20,6 +20,7 @@ namespace ref = oracle::cpu_shading;
 struct ReferenceArgs {
   testbed::FrameArgs frame;
   std::string out;
+  bool snapped = false;
 };
 
 int runReference(const ReferenceArgs& args) {
@@ -31,6 +32,7 @@ int runReference(const ReferenceArgs& args) {
   options.height = frame.height;
   options.fromGBuffer = frame.mode != "forward";
   options.lighting = view == ref::View::Composite;
+  options.snappedInterpolation = args.snapped;
 
   const auto start = std::chrono::steady_clock::now();
   const ref::ReferenceImage rendered = ref::renderReference(scene, options);
@@ -49,11 +51,16 @@ const testbed::CommandText kHelp{
     R"(Renders one frame of SCENE.json with the CPU shading reference (double precision, every core)
 and writes it as an 8-bit RGBA PNG, with the same conventions as `testbed render`: composite
 and albedo sRGB-encoded, the data views linear. The deferred modes light the G-buffer's
-stored (half-float / 8-bit) values, forward the exact interpolated ones.)"};
+stored values (RGBA32F position and normal, RGBA16F albedo), forward the exact interpolated ones.
+Attributes are interpolated from the unsnapped vertex positions, as lavapipe does; --snapped
+renders the alternative check-render also accepts: from the positions snapped to 1/256 pixel,
+as NVIDIA does.)"};
 
 }  // namespace
 
 void testbed::addReferenceCommand(CLI::App& program, int& exitStatus) {
   const auto [cmd, args] = addCommand(program, kHelp, exitStatus, &runReference);
   addImageOptions(*cmd, args->frame, args->out, "the scene to render");
+  cmd->add_flag("--snapped", args->snapped,
+                "interpolate from the snapped vertex positions (the alternative reference)");
 }

@@ -10,12 +10,14 @@
 // contact, green elsewhere.
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "colliders.hpp"
+#include "fw/core/context.hpp"
 #include "fw/render/offscreen.hpp"
 #include "fw/render/renderer.hpp"
 #include "fw/scene/scene.hpp"
@@ -86,7 +88,7 @@ std::string sceneKey(const fs::path& file, const Settings& settings) {
   return key;
 }
 
-Card checkScene(const fs::path& file, const Settings& settings, Progress& progress) {
+Card checkScene(const fw::core::Context& context, const fs::path& file, const Settings& settings, Progress& progress) {
   const fw::scene::Scene scene = fw::scene::loadScene(file);
   const VkExtent2D size = frameSize(settings);
   Card card;
@@ -103,15 +105,15 @@ Card checkScene(const fs::path& file, const Settings& settings, Progress& progre
   int inBand = 0;
   const auto expected = oraclePairs(world, inBand);
 
-  const DeviceArgs device{settings.device, false};
   const ColliderArgs colliders{.colliders = true, .depthMode = "xray"};
   std::vector<char> forwardMask;
   std::size_t modesDiffering = 0, lit = 0;
+  const std::uint32_t messagesBefore = context.validationMessageCount();
   for (const std::string& mode : fw::render::builtRenderModes()) {
     const FrameSettings frame{mode, "composite", size.width, size.height};
-    fw::render::RenderedImage with = renderWithColliders(scene, frame, device, colliders);
-    const fw::render::RenderedImage without = fw::render::renderOffscreen(
-        scene, size.width, size.height, fw::render::DebugView::Composite, settings.device, false, mode);
+    fw::render::RenderedImage with = renderWithColliders(context, scene, frame, colliders);
+    const fw::render::RenderedImage without =
+        fw::render::renderOffscreen(context, scene, size.width, size.height, fw::render::DebugView::Composite, mode);
     const std::vector<char> mask = lineMask(with, without);
     if (mode == "forward") {
       forwardMask = mask;
@@ -125,12 +127,14 @@ Card checkScene(const fs::path& file, const Settings& settings, Progress& progre
   }
 
   const bool contactsRight = found == expected;
-  card.status = contactsRight && modesDiffering == 0 && lit > 0 ? Status::Pass : Status::Fail;
+  const std::uint32_t messages = context.validationMessageCount() - messagesBefore;
+  card.status = contactsRight && modesDiffering == 0 && lit > 0 && messages == 0 ? Status::Pass : Status::Fail;
   card.badness = static_cast<double>(modesDiffering) + (contactsRight ? 0.0 : 10.0);
   card.summary = std::to_string(world.colliderCount()) + " colliders, " + std::to_string(found.size()) +
                  " contacts (the oracle: " + std::to_string(expected.size()) + ", " + std::to_string(inBand) +
                  " in its band); " + std::to_string(lit) + " line pixels over forward, " +
-                 std::to_string(modesDiffering) + " deferred modes with another line mask";
+                 std::to_string(modesDiffering) + " deferred modes with another line mask" +
+                 (messages ? ", " + std::to_string(messages) + " validation messages" : "");
   card.facts = {{"colliders", std::to_string(world.colliderCount())},
                 {"contacts (step)", std::to_string(found.size())},
                 {"contacts (oracle)", std::to_string(expected.size())},
@@ -153,9 +157,15 @@ Section runDebugger(const Settings& settings, Progress& progress) {
   section.note = std::to_string(files.size()) + " scenes with colliders, each in " +
                  std::to_string(fw::render::builtRenderModes().size()) + " modes at " + std::to_string(size.width) +
                  "x" + std::to_string(size.height) + " with and without the wireframes (x-ray)";
+  std::optional<fw::core::Context> context;  // one for the section (see renderWithColliders)
   for (const fs::path& file : files) {
     try {
-      section.cards.push_back(checkScene(file, settings, progress));
+      if (!context) {
+        fw::core::ContextOptions options;
+        options.deviceName = settings.device;
+        context.emplace(options);
+      }
+      section.cards.push_back(checkScene(*context, file, settings, progress));
     } catch (const fw::Error& e) {
       Card card;
       card.id = "debugger/" + sceneKey(file, settings);

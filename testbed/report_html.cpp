@@ -215,8 +215,7 @@ class PageWriter {
     figure(c, "result", "Vulkan", set.result, factor, fullWidth);
     figure(c, "heat", "heat map", set.heat, factor, fullWidth);
     if (scale == 1) {
-      if (set.alternative)
-        figure(c, "alternative", "reference, other G-buffer rounding", *set.alternative, 1, fullWidth);
+      if (set.alternative) figure(c, "alternative", "reference, snapped interpolation", *set.alternative, 1, fullWidth);
       if (!set.coverage.rgba.empty()) figure(c, "coverage", "reference coverage", set.coverage, 1, fullWidth);
     }
     out_ +=

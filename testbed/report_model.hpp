@@ -35,14 +35,15 @@ enum class Status : std::uint8_t {
 
 /// The images of one image comparison, as the comparison saw them.
 struct ImageSet {
-  fw::scene::Image8 result;                      ///< the Vulkan image
-  fw::scene::Image8 reference;                   ///< the CPU reference's
-  std::optional<fw::scene::Image8> alternative;  ///< the reference from the other G-buffer neighbours, where it differs
-  fw::scene::Image8 heat;                        ///< the difference heat-map (oracle::cpu_shading::heatMap)
-  fw::scene::Image8 coverage;                    ///< the reference's coverage mask: white where covered
-  int steps = 2;                                 ///< the tolerance's steps: the band's half-width per channel
-  glm::u8vec3 clear{0};                          ///< the clear colour's bytes (uncovered in the result)
-  std::uint32_t scale = 1;  ///< stored box-filtered down by this factor (passing checks: the size budget)
+  fw::scene::Image8 result;     ///< the Vulkan image
+  fw::scene::Image8 reference;  ///< the CPU reference's
+  std::optional<fw::scene::Image8>
+      alternative;         ///< the reference interpolated from the snapped positions, where it differs and was needed
+  fw::scene::Image8 heat;  ///< the difference heat-map (oracle::cpu_shading::heatMap)
+  fw::scene::Image8 coverage;  ///< the reference's coverage mask: white where covered
+  int steps = 2;               ///< the tolerance's steps: the band's half-width per channel
+  glm::u8vec3 clear{0};        ///< the clear colour's bytes (uncovered in the result)
+  std::uint32_t scale = 1;     ///< stored box-filtered down by this factor (passing checks: the size budget)
 };
 
 /// One check: a card on the page, an entry of results.json.

@@ -3,7 +3,8 @@
 // card, the tabs reference / Vulkan / heat map / side by side / slider / blink (hold the mouse
 // button to see the reference), one zoom shared by every card, and the pixel inspector: under the
 // pointer, both values and the band the comparison accepts there (per channel: within `steps` of
-// the reference or, where a G-buffer byte may round either way, of its alternative; covered in
+// the reference or, where the check needed it, of its alternative interpolated from the snapped
+// vertex positions (oracle::cpu_shading::Options::snappedInterpolation); covered in
 // both or in neither). Opened as index.html#selftest it drives those controls with synthetic
 // events and writes what it saw into <body data-selftest> (tests/report reads it with
 // chromium --dump-dom).

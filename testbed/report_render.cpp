@@ -11,7 +11,9 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fw/core/context.hpp"
@@ -65,15 +67,17 @@ std::string sceneKey(const fs::path& file, const Settings& settings) {
 class References {
  public:
   References(const fw::scene::Scene& scene, glm::uvec2 size) : scene_(scene), size_(size) {}
-  /// The reference a mode compares with.
-  const ref::ReferenceImage& forMode(const std::string& mode) {
+  /// The reference a mode compares with; `snapped`: its alternative interpolation
+  /// (ref::Options::snappedInterpolation), which a result failing the first may match instead.
+  const ref::ReferenceImage& forMode(const std::string& mode, bool snapped = false) {
     const bool fromGBuffer = mode != "forward";  // the deferred modes light their G-buffer's rounded values
-    auto& slot = images_[fromGBuffer];
+    auto& slot = images_[{fromGBuffer, snapped}];
     if (!slot) {
       ref::Options options;
       options.width = size_.x;
       options.height = size_.y;
       options.fromGBuffer = fromGBuffer;
+      options.snappedInterpolation = snapped;
       slot = std::make_unique<ref::ReferenceImage>(ref::renderReference(scene_, options));
     }
     return *slot;
@@ -82,7 +86,7 @@ class References {
  private:
   const fw::scene::Scene& scene_;
   glm::uvec2 size_;
-  std::map<bool, std::unique_ptr<ref::ReferenceImage>> images_;
+  std::map<std::pair<bool, bool>, std::unique_ptr<ref::ReferenceImage>> images_;
 };
 
 /// The scene the reference renders: `scene`, darkened when the test-only knob names it.
@@ -129,7 +133,12 @@ Card checkOne(const CheckInput& in, References& references) {
   fw::scene::Image8 reference = ref::viewImage(frame, view);
   fw::scene::Image8 result{gpu.width, gpu.height, std::move(gpu.rgba)};
   const glm::u8vec3 clear = ref::clearColor8(in.scene->render.clearColor);
-  const ref::Comparison comparison = ref::compareImages(result, reference, frame.coverage, clear);
+  ref::Comparison comparison = ref::compareImages(result, reference, frame.coverage, clear);
+  std::optional<fw::scene::Image8> alternative;
+  if (!comparison.passes()) {  // the implementation may interpolate from the snapped positions (NVIDIA does)
+    alternative = ref::viewImage(references.forMode(in.mode, true), view);
+    comparison = ref::compareImages(result, reference, frame.coverage, clear, {}, &*alternative);
+  }
 
   Card card;
   card.id = "render/" + in.key + "/" + in.mode + "/" + in.view;
@@ -158,6 +167,7 @@ Card checkOne(const CheckInput& in, References& references) {
     images.coverage = coverageMask(frame);
     images.result = std::move(result);
     images.reference = std::move(reference);
+    if (alternative && alternative->rgba != images.reference.rgba) images.alternative = std::move(alternative);
   }
   card.images = std::move(images);
   return card;

@@ -137,6 +137,41 @@ TEST(Rasterisation, QuadFromTheFrustumTopEdgeCoversRowsFromZero) {
   }
 }
 
+// Interpolation (step 7): a quad parallel to the image plane, its corners off the 1/256 grid. From the
+// unsnapped positions every covered pixel centre shows the world point the pinhole sees there; with
+// Options::snappedInterpolation it shows the point of the snapped rectangle's affine map (corner X
+// snapped to round(256 X) / 256), as a GPU that interpolates from its snapped positions does.
+TEST(Rasterisation, AttributesFollowTheUnsnappedOrTheSnappedPositions) {
+  const double x0 = 10.3017, y0 = 5.1234, x1 = 30.7771, y1 = 17.913;  // 256 x: fractions far from 0.5
+  const fw::scene::Scene s = screenQuad(x0, y0, x1, y1, 40, 24);
+  const Pinhole pin(s.camera, 40, 24);
+  auto snap = [](double v) { return std::round(v * 256.0) / 256.0; };
+  const double sx0 = snap(x0), sy0 = snap(y0), sx1 = snap(x1), sy1 = snap(y1);
+  for (const bool snapped : {false, true}) {
+    const cs::ReferenceImage frame =
+        cs::renderReference(s, {.width = 40, .height = 24, .lighting = false, .snappedInterpolation = snapped});
+    int covered = 0;
+    double largestShift = 0.0;  // between the two expectations, so that they can be told apart
+    for (int y = 0; y < 24; ++y) {
+      for (int x = 0; x < 40; ++x) {
+        const std::size_t p = std::size_t(y) * 40 + x;
+        if (!frame.coverage[p]) continue;
+        ++covered;
+        const double cx = x + 0.5, cy = y + 0.5;
+        const glm::dvec3 unsnappedPoint = pin.point(cx, cy, 1.0);
+        const glm::dvec3 snappedPoint =
+            pin.point(x0 + (cx - sx0) / (sx1 - sx0) * (x1 - x0), y0 + (cy - sy0) / (sy1 - sy0) * (y1 - y0), 1.0);
+        largestShift = std::max(largestShift, glm::length(snappedPoint - unsnappedPoint));
+        const glm::dvec3 expected = snapped ? snappedPoint : unsnappedPoint;
+        ASSERT_LT(glm::length(frame.worldPosition[p] - expected), 1e-6)  // the corners are floats
+            << "pixel (" << x << ", " << y << "), snapped " << snapped;
+      }
+    }
+    EXPECT_EQ(covered, 21 * 13);    // columns 10..30, rows 5..17 by the centres
+    EXPECT_GT(largestShift, 1e-4);  // a 1/512-pixel shift is 2e-4 here
+  }
+}
+
 // A 2x2 texture stretched over a 4x4 image: pixel centres sit at texel coordinates -0.25, 0.25, 0.75,
 // 1.25, so the linear filter blends texels 0 and 1 with weights (0.75, 0.25) in columns 0, 1 and
 // (0.25, 0.75) in columns 2, 3 (column 0 wraps to texel 1 by repeat addressing), the same for rows.

@@ -238,15 +238,16 @@ struct Tile {
 bool topLeft(std::int64_t dx, std::int64_t dy) { return dy < 0 || (dy == 0 && dx > 0); }
 
 // Rasterises one triangle into the tile and depth-tests its fragments (steps 6-8).
-void rasteriseTriangle(const ScreenTriangle& s, std::uint32_t t, Tile& tile) {
+void rasteriseTriangle(const ScreenTriangle& s, std::uint32_t t, bool snapped, Tile& tile) {
   const int ax = std::max(s.minX, tile.x0), bx = std::min(s.maxX, tile.x1);
   const int ay = std::max(s.minY, tile.y0), by = std::min(s.maxY, tile.y1);
   const bool tl0 = topLeft(s.x[2] - s.x[1], s.y[2] - s.y[1]);  // edge 1 -> 2 (opposite vertex 0)
   const bool tl1 = topLeft(s.x[0] - s.x[2], s.y[0] - s.y[2]);  // edge 2 -> 0
   const bool tl2 = topLeft(s.x[1] - s.x[0], s.y[1] - s.y[0]);  // edge 0 -> 1
-  // Barycentrics for interpolation from the unsnapped positions (as lavapipe's setup does);
-  // coverage above uses the snapped ones.
+  // Barycentrics for interpolation from the unsnapped positions (as lavapipe's setup does), or with
+  // Options::snappedInterpolation from the snapped ones (as NVIDIA's does); coverage always uses the snapped.
   const double invArea = 1.0 / ((s.fx[1] - s.fx[0]) * (s.fy[2] - s.fy[0]) - (s.fy[1] - s.fy[0]) * (s.fx[2] - s.fx[0]));
+  const double invSnapped = 1.0 / double(s.area2);  // e0 + e1 + e2 == area2 at every pixel
   auto bary0 = [&](double px, double py, int a, int b) {
     return (s.fx[b] - s.fx[a]) * (py - s.fy[a]) - (s.fy[b] - s.fy[a]) * (px - s.fx[a]);
   };
@@ -260,7 +261,8 @@ void rasteriseTriangle(const ScreenTriangle& s, std::uint32_t t, Tile& tile) {
       if (e0 < 0 || e1 < 0 || e2 < 0) continue;
       if ((e0 == 0 && !tl0) || (e1 == 0 && !tl1) || (e2 == 0 && !tl2)) continue;
       const double cx = x + 0.5, cy = y + 0.5;
-      const double l0 = bary0(cx, cy, 1, 2) * invArea, l1 = bary0(cx, cy, 2, 0) * invArea;
+      const double l0 = snapped ? double(e0) * invSnapped : bary0(cx, cy, 1, 2) * invArea;
+      const double l1 = snapped ? double(e1) * invSnapped : bary0(cx, cy, 2, 0) * invArea;
       const double l2 = 1.0 - l0 - l1;
       const float z = static_cast<float>(std::clamp(l0 * s.z[0] + l1 * s.z[1] + l2 * s.z[2], 0.0, 1.0));
       const int local = tile.local(x, y);
@@ -382,7 +384,7 @@ ReferenceImage renderReference(const fw::scene::Scene& scene, const Options& opt
   clearBuffers(image);
   parallelFor(grid.bins.size(), threads, [&](std::size_t tileIndex) {
     Tile tile(grid, tileIndex);
-    for (std::uint32_t t : grid.bins[tileIndex]) rasteriseTriangle(triangles[t], t, tile);
+    for (std::uint32_t t : grid.bins[tileIndex]) rasteriseTriangle(triangles[t], t, options.snappedInterpolation, tile);
     const PointBox box = writeGBuffer(tile, triangles, list.materials, image);
     if (!options.lighting || !(box.lo.x <= box.hi.x)) return;
     shadeTile(tile, scene.lights, tileLights(scene.lights, box, options.cullLights), image);

@@ -28,6 +28,10 @@
 //    correct ones (divided by w, renormalised) for world position, normal and uv; both computed from
 //    the unsnapped positions (lavapipe does so: with the snapped ones, minified textures picked other
 //    texels at 0.5% of the pixels of shapes.json at 96x64, up to 202 steps off; now at most 1 step).
+//    NVIDIA computes them from the snapped positions (checks/grazing on an H200: 57-62 pixels beyond
+//    2 steps at 128x96 against the unsnapped reference, as many as the two references differ by), and
+//    Vulkan leaves the choice to the implementation; Options::snappedInterpolation renders that
+//    alternative, which check-render and the report accept beside the reference (docs/rendering.md).
 // 8. Depth: the fragment depth rounded to float (D32_SFLOAT) passes when less than the stored value
 //    (VK_COMPARE_OP_LESS, cleared to 1.0); so the first of equal-depth fragments wins, as in draw order.
 // 9. Textures: the first texture of an instance (white when it has none), as gpu::createSampler sets
@@ -120,6 +124,9 @@ struct Options {
   /// Skip, per 16x16 tile, the lights that cannot reach its points (where the formula is exactly 0);
   /// false evaluates every light at every pixel (the test that the culling loses nothing).
   bool cullLights = true;
+  /// Barycentrics for attributes and depth from the snapped (1/256 pixel) positions, as NVIDIA
+  /// interpolates; false: from the unsnapped ones, as lavapipe does (step 7).
+  bool snappedInterpolation = false;
   /// Worker threads; 0: std::thread::hardware_concurrency().
   unsigned threads = 0;
 };
