@@ -1,12 +1,12 @@
 #version 450
-// `deferred-clustered`, between the assign pass's count and fill: one thread per cluster gives the
-// cluster its list, a range of the light-list buffer. A workgroup of 256 clusters scans its counts
+// `deferred-clustered`, between the bin pass's count and fill (clustered_bin.comp): one thread per bin
+// gives the bin its list, a range of the light-list buffer. A workgroup of 256 bins scans its counts
 // in shared memory (saturating at 2^30, so no sum wraps) and takes its total with one atomicAdd on
 // the buffer's counter; a workgroup takes at most push.groupLimit entries (the host sets it so that
-// the number of workgroups times it stays below 2^32: the counter never wraps). A cluster whose
-// list would end beyond the group's share or beyond push.capacity gets first = capacity + 1, which
-// marks it as not fitting (first + count > capacity): the fill pass then skips it and the shading
-// tests every light for it, so no light is ever dropped.
+// the number of workgroups times it stays below 2^32: the counter never wraps). A bin whose list
+// would end beyond the group's share or beyond push.capacity gets first = capacity + 1, which marks
+// it as not fitting (first + count > capacity): the fill pass then skips it and its tiles test every
+// light, so no light is ever dropped.
 #extension GL_GOOGLE_include_directive : require
 #include "deferred_interface.glsl"
 #include "cluster_cull.glsl"
@@ -20,10 +20,10 @@ shared uint groupBase;
 
 void main() {
   uint thread = gl_LocalInvocationIndex;
-  uint cluster = linearGroup() * 256u + thread;
-  uvec2 grid = clusterTileGrid();
-  bool real = cluster < grid.x * grid.y * kSlices;
-  uint count = real ? min(clusterCounts[cluster], kSaturated) : 0u;
+  uint bin = linearGroup() * 256u + thread;
+  uvec2 grid = clusterBinGrid();
+  bool real = bin < grid.x * grid.y;
+  uint count = real ? min(binCounts[bin], kSaturated) : 0u;
   prefix[thread] = count;
   barrier();
   for (uint offset = 1u; offset < 256u; offset *= 2u) {
@@ -33,10 +33,10 @@ void main() {
     barrier();
   }
   uint total = min(prefix[255], push.groupLimit);
-  if (thread == 0u) groupBase = atomicAdd(lists.allocated, total);
+  if (thread == 0u) groupBase = atomicAdd(lists.binAllocated, total);
   barrier();
   if (!real) return;
   uint start = prefix[thread] - count;  // exclusive prefix within the group
   bool fits = prefix[thread] <= total && prefix[thread] <= push.capacity && groupBase <= push.capacity - prefix[thread];
-  clusterRanges[cluster] = uvec2(fits ? groupBase + start : push.capacity + 1u, count);
+  binRanges[bin] = uvec2(fits ? groupBase + start : push.capacity + 1u, count);
 }

@@ -1,18 +1,19 @@
 #version 450
-// `deferred-clustered`, first pass: one 16x16 workgroup per screen tile, one thread per pixel. Each
-// covered pixel finds the slice of its stored point's view depth (cluster_cull.glsl, clusterSlice)
-// and its point goes into that cluster's bounds (its world box and depth range, shared atomics on
-// order-preserving keys as in tile_cull.glsl). The atomics are few: the pixels leave their slice,
-// depth and point in shared memory, then 32 threads walk 8 pixels each (half a row) and merge a run
-// of one slice only when the slice changes, so a tile pays a few atomics per run, not 8 per pixel
-// (on lavapipe, which serialises shared atomics, that made the pass cost more than the shading).
-// The tile then writes its occupied-slice mask, its pixels' slices (so that the shading pass reads
-// the very cluster each pixel was counted in, never a recomputed one), every cluster's bounds, and
-// zeroes every cluster's light count for the assign pass. Threads beyond the image edge take part in
-// the barriers only.
+// `deferred-clustered`, the tiles' pass (after the bins' lists, clustered_bin.comp): one 16x16
+// workgroup per screen tile, one thread per pixel. Each covered pixel finds the slice of its stored
+// point's view depth (cluster_cull.glsl, clusterSlice) and its point goes into that cluster's bounds
+// (its world box and depth range, shared atomics on order-preserving keys as in tile_cull.glsl). The
+// atomics are few: the pixels leave their slice, depth and point in shared memory, then 32 threads
+// walk 8 pixels each (half a row) and merge a run of one slice only when the slice changes, so a
+// tile pays a few atomics per run, not 8 per pixel (on lavapipe, which serialises shared atomics,
+// that made the pass cost more than the shading). The tile then writes its occupied-slice mask, its
+// pixels' slices (so that the shading pass reads the very cluster each pixel was counted in, never a
+// recomputed one) and every cluster's bounds, and builds its clusters' light lists from its bin's
+// (cluster_lists.glsl). Threads beyond the image edge take part in the barriers only.
 #extension GL_GOOGLE_include_directive : require
 #include "deferred_interface.glsl"
 #include "cluster_cull.glsl"
+#include "cluster_lists.glsl"
 
 layout(local_size_x = 16, local_size_y = 16) in;
 
@@ -90,9 +91,11 @@ void main() {
                    fromOrderedKey(clusterKeys[base + 4u]));
     vec3 hi = vec3(fromOrderedKey(clusterKeys[base + 5u]), fromOrderedKey(clusterKeys[base + 6u]),
                    fromOrderedKey(clusterKeys[base + 7u]));
-    clusterBounds[2u * cluster] = vec4(lo, uintBitsToFloat(clusterKeys[base]));
-    clusterBounds[2u * cluster + 1u] = vec4(hi, uintBitsToFloat(clusterKeys[base + 1u]));
-    clusterCounts[cluster] = 0u;
+    listLo[thread] = vec4(lo, uintBitsToFloat(clusterKeys[base]));
+    listHi[thread] = vec4(hi, uintBitsToFloat(clusterKeys[base + 1u]));
+    clusterBounds[2u * cluster] = listLo[thread];
+    clusterBounds[2u * cluster + 1u] = listHi[thread];
   }
-  if (thread == 0u && tile == 0u) lists.allocated = 0u;
+  barrier();
+  buildClusterLists(gl_WorkGroupID.xy, sliceMask);
 }

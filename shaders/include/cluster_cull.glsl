@@ -2,14 +2,19 @@
 // that the cull drops no light: docs/render-modes.md, "deferred-clustered"). A cluster is one 16x16
 // screen tile x one of kSlices exponential view-depth slices; its bounds are those of the covered
 // stored points that fall in it (their world box and view-depth range), so an empty cluster has none
-// and a light between two surfaces of one tile is kept by neither. Set 2 (binding numbers are
+// and a light between two surfaces of one tile is kept by neither. The lists are built in two levels:
+// per bin (kBinTiles x kBinTiles tiles) the lights whose pixel rectangle meets it, light by light
+// (clustered_bin.comp, clustered_allocate.comp); then per cluster, by its tile's workgroup testing
+// its bin's lights (clustered_bounds.comp, cluster_lists.glsl). Set 2 (binding numbers are
 // ClusteredLighting's):
 //   0  per tile (row-major), kTileWords words: its occupied-slice mask, then its 256 pixels' slices
 //      (one byte each, 4 per word, 0 = background, else slice + 1)
 //   1  per cluster (tile * kSlices + slice) two vec4: (box lo, zMin), (box hi, zMax)
-//   2  per cluster its light count (counted by the assign pass, counted down again by the fill)
-//   3  per cluster its list: (first entry, count); first > capacity marks a list that did not fit
-//   4  the light lists: the allocation counter, 3 words of padding, then `capacity` light indices
+//   2  per bin its light count (zeroed before the frame, counted up by the bin pass, down by its fill)
+//   3  per bin its list: (first entry, count); first > capacity marks a list that did not fit
+//   4  the light lists: the bins' and the clusters' allocation counters, 2 words of padding, then
+//      `capacity` light indices (the bins' lists first, the clusters' after them)
+//   5  per cluster its list: (first entry, count); first > capacity marks a list that did not fit
 // Include after deferred_interface.glsl, in a compute shader.
 #ifndef TESTBED_CLUSTER_CULL_GLSL
 #define TESTBED_CLUSTER_CULL_GLSL
@@ -20,27 +25,36 @@
 const uint kSlices = 32u;                                     // ClusteredLighting::kSlices
 const uint kSliceWords = kTileSize * kTileSize / 4u;          // a tile's pixel slices, 4 per word
 const uint kTileWords = 1u + kSliceWords;                     // per tile: its mask, then its slices
+const uint kBinTiles = 2u;                                    // ClusteredLighting::kBinTiles
+const uint kBinSize = kTileSize * kBinTiles;                  // a bin's side in pixels
 
 layout(std430, set = 2, binding = 0) buffer ClusterTiles { uint tileWords[]; };
 layout(std430, set = 2, binding = 1) buffer ClusterBounds { vec4 clusterBounds[]; };
-layout(std430, set = 2, binding = 2) buffer ClusterCounts { uint clusterCounts[]; };
-layout(std430, set = 2, binding = 3) buffer ClusterRanges { uvec2 clusterRanges[]; };
+layout(std430, set = 2, binding = 2) buffer BinCounts { uint binCounts[]; };
+layout(std430, set = 2, binding = 3) buffer BinRanges { uvec2 binRanges[]; };
 layout(std430, set = 2, binding = 4) buffer ClusterLists {
-  uint allocated;  // entries handed out so far (at most allocationLimit, so it never wraps)
-  uint pad1, pad2, pad3;
+  uint binAllocated;      // entries handed to the bins (each workgroup at most groupLimit: never wraps)
+  uint clusterAllocated;  // entries handed to the clusters after the bins' (each tile at most tileLimit)
+  uint pad2, pad3;
   uint lightIndices[];
 } lists;
+layout(std430, set = 2, binding = 5) buffer ClusterRanges { uvec2 clusterRanges[]; };
 
-/// ClusteredLighting::Push: the list capacity (entries of lists.lightIndices) and, for the assign
-/// pass, 0 = count, 1 = fill; for the allocation, the most one workgroup may take.
+/// ClusteredLighting::Push: the list capacity (entries of lists.lightIndices); for the bin pass, 0 =
+/// count, 1 = fill; for the allocation, the most one workgroup may take; for the cluster lists, the
+/// most one tile may take.
 layout(push_constant) uniform ClusterPush {
   uint capacity;
   uint fill;
   uint groupLimit;
+  uint tileLimit;
 } push;
 
 /// Tiles per row and column of the image.
 uvec2 clusterTileGrid() { return (uvec2(frame.width, frame.height) + kTileSize - 1u) / kTileSize; }
+
+/// Bins per row and column of the image.
+uvec2 clusterBinGrid() { return (uvec2(frame.width, frame.height) + kBinSize - 1u) / kBinSize; }
 
 /// The linear index of this workgroup in a dispatch that may be split over y (ClusteredLighting's
 /// dispatchLinear: at most 65535 groups per dimension).
@@ -63,10 +77,10 @@ float clusterReach(vec4 sphere) {
   return 1.0001 * sphere.w + kArithmeticPad * (length(sphere.xyz) + sphere.w + length(frame.cameraPosition.xyz));
 }
 
-/// True unless light (c, R), of view depth zc and padded reach `reach`, misses cluster `cluster`'s
-/// stored points: beyond its depth range or farther than the reach from its world box.
-bool sphereTouchesCluster(vec3 c, float zc, float reach, uint cluster) {
-  vec4 lo = clusterBounds[2u * cluster], hi = clusterBounds[2u * cluster + 1u];
+/// True unless light (c, R), of view depth zc and padded reach `reach`, misses the stored points of a
+/// cluster with bounds (lo.xyz, zMin = lo.w), (hi.xyz, zMax = hi.w): beyond its depth range or
+/// farther than the reach from its world box.
+bool sphereTouchesCluster(vec3 c, float zc, float reach, vec4 lo, vec4 hi) {
   return zc + reach >= lo.w && zc - reach <= hi.w && distanceToBox(c, lo.xyz, hi.xyz) <= reach;
 }
 

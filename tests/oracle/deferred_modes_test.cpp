@@ -223,9 +223,10 @@ TEST(LightProxy, EveryFacePlaneIsOutsideTheUnitSphereAndFacesOutward) {
 
 }  // namespace
 
-// deferred-clustered with a light-list buffer far too small: every cluster that does not fit is
-// shaded from every light (tested against its volume) instead, so the image is still deferred's.
-// Capacity 1 leaves at most one cluster a list; 2000 lets some fit and some not.
+// deferred-clustered with a light-list buffer far too small: a bin whose list does not fit has its
+// tiles test every light, and every cluster that does not fit is shaded from every light (tested
+// against its volume) instead, so the image is still deferred's. Capacity 1 fits no bin list (its
+// tiles test every light, and no cluster list fits after them); 2000 fits some lists and not others.
 TEST_F(DeferredModes, ClusteredListsThatDoNotFitFallBackToEveryLight) {
   const scene::Scene s = randomLights(256, 4242);
   const fw::scene::Image8 full = render(s, "deferred");

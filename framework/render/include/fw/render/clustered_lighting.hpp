@@ -1,9 +1,10 @@
 // fw::render::ClusteredLighting: the lighting stage of mode "deferred-clustered": lights culled per
 // cluster, a 16x16 screen tile x one of 32 exponential view-depth slices (shaders/include/
-// cluster_cull.glsl). Four computes: the clusters' bounds from the G-buffer (clustered_bounds.comp),
-// one thread per light counting itself into the clusters it touches, a scan that gives every cluster
-// its range of one light-list buffer, the same threads filling those ranges (clustered_assign.comp,
-// clustered_allocate.comp), then the shading per tile (clustered.comp). Where the target is an
+// cluster_cull.glsl). Five computes: one thread per light counting itself into the bins (2x2 tiles)
+// its pixel rectangle meets, a scan that gives every bin its range of one light-list buffer, the
+// same threads filling those ranges (clustered_bin.comp, clustered_allocate.comp); per tile, the
+// clusters' bounds from the G-buffer and each cluster's list from its bin's lights
+// (clustered_bounds.comp, cluster_lists.glsl); then the shading per tile (clustered.comp). Where the target is an
 // R8G8B8A8_UNORM image with STORAGE usage (every offscreen target), the shading writes the encoded
 // frame itself and no full-screen fragment pass follows; elsewhere it writes the linear lit value
 // into an RGBA32F image that DeferredRenderer's resolve encodes (clustered_lit.comp). The design and
@@ -36,10 +37,16 @@ class ClusteredLighting {
   static constexpr std::uint32_t kTileSize = 16;
   /// View-depth slices per tile (kSlices in cluster_cull.glsl: one bit each in a tile's mask).
   static constexpr std::uint32_t kSlices = 32;
+  /// Tiles per bin side (kBinTiles in cluster_cull.glsl): the first level of the lists, by pixel rectangle.
+  static constexpr std::uint32_t kBinTiles = 2;
+  /// Pixels per bin side.
+  static constexpr std::uint32_t kBinSize = kTileSize * kBinTiles;
   /// Words per tile in the tile buffer: its slice mask, then its 256 pixels' slices, 4 per word.
   static constexpr std::uint32_t kTileWords = 1 + kTileSize * kTileSize / 4;
-  /// Light-list entries per cluster the list buffer is sized for (within kMinCapacity, kMaxCapacity and the
-  /// device's maxStorageBufferRange); a cluster whose list does not fit is shaded from every light instead.
+  /// Light-list entries per cluster the list buffer is sized for, the bins' and the clusters' lists
+  /// together (within kMinCapacity, kMaxCapacity and the device's maxStorageBufferRange); a bin whose
+  /// list does not fit has its tiles test every light, a cluster whose list does not fit is shaded
+  /// from every light.
   static constexpr std::uint32_t kEntriesPerCluster = 32;
   /// The least and the most light-list entries (4 MiB, 128 MiB).
   static constexpr std::uint32_t kMinCapacity = 1u << 20, kMaxCapacity = 1u << 25;
@@ -67,8 +74,8 @@ class ClusteredLighting {
   /// the previous frame's compute, resolve and target uses before; each pass's writes before the next
   /// reads them; after, the output before its readers (the target in its finalLayout(), ready for
   /// readback or an overlay pass; the lit image in GENERAL for the resolve's fragment reads).
-  /// `mark` names the stages' ends: "cluster-bounds", "cluster-lists" (count, allocate, fill); the
-  /// caller marks the shading.
+  /// `mark` names the stages' ends: "cluster-bins" (count, allocate, fill), "cluster-lists" (the
+  /// tiles' bounds and their clusters' lists); the caller marks the shading.
   void record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet, const gpu::DescriptorSet& gbufferSet,
               std::uint32_t imageIndex, std::uint32_t lightCount, bool composite, const PassMark& mark) const;
 
@@ -82,7 +89,7 @@ class ClusteredLighting {
  private:
   /// The push constants of every pass (ClusterPush in cluster_cull.glsl).
   struct Push {
-    std::uint32_t capacity = 0, fill = 0, groupLimit = 0;
+    std::uint32_t capacity = 0, fill = 0, groupLimit = 0, tileLimit = 0;
   };
 
   void recordCull(VkCommandBuffer cmd, const VkDescriptorSet (&sets)[4], std::uint32_t lightCount,
@@ -94,7 +101,7 @@ class ClusteredLighting {
   gpu::DescriptorSetLayout clusterLayout_;  // set 2: the cluster buffers
   gpu::DescriptorSetLayout outputLayout_;   // set 3: the output storage image
   gpu::ComputePipeline boundsPipeline_;
-  gpu::ComputePipeline assignPipeline_;
+  gpu::ComputePipeline binPipeline_;
   gpu::ComputePipeline allocatePipeline_;
   gpu::ComputePipeline shadePipeline_;
   gpu::DescriptorSet clusterSet_;
@@ -103,8 +110,9 @@ class ClusteredLighting {
   std::uint64_t generation_ = 0;     // of the target the output sets point at
   std::uint32_t requestedCapacity_;  // 0: by the image size
   std::uint32_t capacity_ = 0;
+  std::uint32_t bins_ = 0;  // bins of the current extent
   std::optional<core::Image> lit_;
-  std::optional<core::Buffer> tiles_, bounds_, counts_, ranges_, lists_;
+  std::optional<core::Buffer> tiles_, bounds_, binCounts_, binRanges_, lists_, ranges_;
 };
 
 }  // namespace fw::render
