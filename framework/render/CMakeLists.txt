@@ -13,6 +13,7 @@ add_library(fw_render
   src/deferred_renderer.cpp
   src/subpass_renderer.cpp
   src/tiled_lighting.cpp
+  src/compute_output.cpp
   src/clustered_lighting.cpp
   src/volume_lighting.cpp
   src/offscreen.cpp)

@@ -15,7 +15,7 @@ layout(local_size_x = 16, local_size_y = 16) in;
 
 layout(set = 1, binding = 0) uniform sampler2D gPosition;
 /// Per coarse tile: its light count, then (from coarseListBase) its kept light indices.
-layout(set = 2, binding = 1, std430) writeonly buffer CoarseLists { uint coarse[]; };
+layout(set = 2, binding = 0, std430) writeonly buffer CoarseLists { uint coarse[]; };
 
 shared uint listCount;
 

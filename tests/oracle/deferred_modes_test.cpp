@@ -18,7 +18,7 @@
 
 #include "fw/cases/cases.hpp"
 #include "fw/core/offscreen_target.hpp"
-#include "fw/render/clustered_lighting.hpp"
+#include "fw/render/compute_output.hpp"
 #include "fw/render/gpu_scene.hpp"
 #include "fw/render/offscreen.hpp"
 #include "fw/render/renderer.hpp"
@@ -239,20 +239,23 @@ TEST_F(DeferredModes, ClusteredListsThatDoNotFitFallBackToEveryLight) {
   }
 }
 
-// On an *_SRGB target (no storage use) deferred-clustered shades into its lit image and the resolve
-// pass encodes it, the path of a window: the image is deferred's on the same target. The UNORM
-// offscreen target is the one the compute pass writes itself.
-TEST_F(DeferredModes, ClusteredThroughTheResolveOnAnSrgbTargetMatchesTheFullScreenLoop) {
+// On an *_SRGB target (no storage use) deferred-tiled and deferred-clustered shade into their lit
+// image and the resolve pass encodes it, the path of a window: the image is deferred's on the same
+// target. The UNORM offscreen target is the one their compute pass writes itself.
+TEST_F(DeferredModes, ComputeModesThroughTheResolveOnAnSrgbTargetMatchTheFullScreenLoop) {
   {
     const core::OffscreenTarget srgb(*context, VkExtent2D{8, 8}, 1, VK_FORMAT_R8G8B8A8_SRGB);
     const core::OffscreenTarget unorm(*context, VkExtent2D{8, 8}, 1, VK_FORMAT_R8G8B8A8_UNORM);
-    ASSERT_FALSE(render::ClusteredLighting::canWriteTarget(srgb)) << "set-up: the SRGB target takes the resolve path";
-    ASSERT_TRUE(render::ClusteredLighting::canWriteTarget(unorm)) << "the UNORM offscreen target is a storage image";
+    ASSERT_FALSE(render::ComputeOutput::canWriteTarget(srgb)) << "set-up: the SRGB target takes the resolve path";
+    ASSERT_TRUE(render::ComputeOutput::canWriteTarget(unorm)) << "the UNORM offscreen target is a storage image";
   }
   const scene::Scene s = randomLights(256, 777);
   const render::RendererOptions options{1, render::DebugView::Composite, 0};
-  expectWithinOneStep(renderInto(s, "deferred-clustered", VK_FORMAT_R8G8B8A8_SRGB, options),
-                      renderInto(s, "deferred", VK_FORMAT_R8G8B8A8_SRGB, options), "srgb_target");
+  const fw::scene::Image8 full = renderInto(s, "deferred", VK_FORMAT_R8G8B8A8_SRGB, options);
+  for (const char* mode : {"deferred-tiled", "deferred-clustered"}) {
+    expectWithinOneStep(renderInto(s, mode, VK_FORMAT_R8G8B8A8_SRGB, options), full,
+                        std::string(mode) + "_srgb_target");
+  }
 }
 
 // 2^20 lights in the buffer: 64 random ones that light the scene, and the rest hovering 1 m or more

@@ -33,19 +33,6 @@ void computeBarrier(VkCommandBuffer cmd) {
                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
 }
 
-VkImageMemoryBarrier imageBarrier(VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags src,
-                                  VkAccessFlags dst) {
-  VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-  b.srcAccessMask = src;
-  b.dstAccessMask = dst;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  return b;
-}
-
 gpu::DescriptorSetLayout clusterLayout(const core::Context& context) {
   std::vector<gpu::DescriptorBinding> bindings;
   for (std::uint32_t b = 0; b < kBindings; ++b)
@@ -55,26 +42,20 @@ gpu::DescriptorSetLayout clusterLayout(const core::Context& context) {
 
 }  // namespace
 
-bool ClusteredLighting::canWriteTarget(const core::RenderTarget& target) {
-  return target.colorFormat() == VK_FORMAT_R8G8B8A8_UNORM && (target.imageUsage() & VK_IMAGE_USAGE_STORAGE_BIT) != 0;
-}
-
 ClusteredLighting::ClusteredLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
                                      const gpu::DescriptorSetLayout& gbufferLayout, const core::RenderTarget& target,
                                      std::uint32_t capacity)
     : context_(context),
-      target_(target),
-      writesTarget_(canWriteTarget(target)),
+      output_(context, target),
       clusterLayout_(clusterLayout(context)),
-      outputLayout_(context, {{0, gpu::DescriptorKind::StorageImage, VK_SHADER_STAGE_COMPUTE_BIT, 0}}),
       boundsPipeline_(context, "deferred/clustered_bounds.comp",
                       {frameLayout.handle(), gbufferLayout.handle(), clusterLayout_.handle()}, sizeof(Push)),
       binPipeline_(context, "deferred/clustered_bin.comp",
                    {frameLayout.handle(), gbufferLayout.handle(), clusterLayout_.handle()}, sizeof(Push)),
       allocatePipeline_(context, "deferred/clustered_allocate.comp",
                         {frameLayout.handle(), gbufferLayout.handle(), clusterLayout_.handle()}, sizeof(Push)),
-      shadePipeline_(context, writesTarget_ ? "deferred/clustered.comp" : "deferred/clustered_lit.comp",
-                     {frameLayout.handle(), gbufferLayout.handle(), clusterLayout_.handle(), outputLayout_.handle()},
+      shadePipeline_(context, output_.writesTarget() ? "deferred/clustered.comp" : "deferred/clustered_lit.comp",
+                     {frameLayout.handle(), gbufferLayout.handle(), clusterLayout_.handle(), output_.layout().handle()},
                      sizeof(Push)),
       clusterSet_(context, clusterLayout_, 1),
       requestedCapacity_(capacity) {
@@ -84,30 +65,10 @@ ClusteredLighting::ClusteredLighting(const core::Context& context, const gpu::De
   }
 }
 
-const core::Image& ClusteredLighting::litImage() const {
-  if (!lit_) throw Error("ClusteredLighting::litImage: the shading writes the target itself (no lit image)");
-  return *lit_;
-}
-
 bool ClusteredLighting::prepare(const core::RenderTarget& target) {
+  const bool outputChanged = output_.prepare(target);
   const VkExtent2D extent = target.extent();
-  const bool sameExtent = extent.width == extent_.width && extent.height == extent_.height;
-  if (sameExtent && target.generation() == generation_) return false;
-  outputSets_.clear();  // the old sets and images go first: the frames using them have finished (a resize waits)
-  lit_.reset();
-  if (writesTarget_) {
-    for (std::uint32_t i = 0; i < target.imageCount(); ++i) {
-      outputSets_.emplace_back(context_, outputLayout_, 1);
-      outputSets_.back().setImage(0, target.imageView(i), VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
-    }
-  } else {
-    lit_.emplace(context_, core::ImageDesc{extent.width, extent.height, kLitFormat,
-                                           VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT});
-    outputSets_.emplace_back(context_, outputLayout_, 1);
-    outputSets_.back().setImage(0, lit_->view(), VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
-  }
-  generation_ = target.generation();
-  if (sameExtent) return true;
+  if (extent.width == extent_.width && extent.height == extent_.height) return outputChanged;
 
   const VkDeviceSize tiles =
       VkDeviceSize{(extent.width + kTileSize - 1) / kTileSize} * ((extent.height + kTileSize - 1) / kTileSize);
@@ -190,23 +151,9 @@ void ClusteredLighting::recordCull(VkCommandBuffer cmd, const VkDescriptorSet (&
 void ClusteredLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet,
                                const gpu::DescriptorSet& gbufferSet, std::uint32_t imageIndex, std::uint32_t lightCount,
                                bool composite, const PassMark& mark) const {
-  // Before: the G-buffer pass's colour writes visible to the computes; the previous frame's
-  // computes (they reuse the cluster buffers), its resolve (the lit image) and its readback or
-  // overlay (the target) finished. The output's old contents are discarded (UNDEFINED).
-  const VkImage output = writesTarget_ ? target_.image(imageIndex) : lit_->handle();
-  VkMemoryBarrier before{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  before.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_SHADER_WRITE_BIT;
-  before.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
-  const VkImageMemoryBarrier toStorage =
-      imageBarrier(output, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, 0, VK_ACCESS_SHADER_WRITE_BIT);
-  vkCmdPipelineBarrier(cmd,
-                       VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
-                           VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &before, 0, nullptr,
-                       1, &toStorage);
-
+  output_.recordBefore(cmd, imageIndex);
   const VkDescriptorSet sets[4] = {frameSet.handle(0), gbufferSet.handle(0), clusterSet_.handle(0),
-                                   outputSets_.at(writesTarget_ ? imageIndex : 0).handle(0)};
+                                   output_.set(imageIndex)};
   recordCull(cmd, sets, composite ? lightCount : 0, mark);
 
   Push push;
@@ -215,24 +162,7 @@ void ClusteredLighting::record(VkCommandBuffer cmd, const gpu::DescriptorSet& fr
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shadePipeline_.layout(), 0, 4, sets, 0, nullptr);
   shadePipeline_.push(cmd, &push, sizeof(push));
   vkCmdDispatch(cmd, (extent_.width + kTileSize - 1) / kTileSize, (extent_.height + kTileSize - 1) / kTileSize, 1);
-
-  // After: the target in its final layout for the readback, the present or an overlay pass; the lit
-  // image (GENERAL) for the resolve's fragment reads.
-  if (writesTarget_) {
-    const VkImageMemoryBarrier done =
-        imageBarrier(output, VK_IMAGE_LAYOUT_GENERAL, target_.finalLayout(), VK_ACCESS_SHADER_WRITE_BIT,
-                     VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT |
-                         VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT);
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                         VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
-                             VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
-                         0, 0, nullptr, 0, nullptr, 1, &done);
-  } else {
-    const VkImageMemoryBarrier done = imageBarrier(output, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
-                                                   VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT);
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, 0, 0,
-                         nullptr, 0, nullptr, 1, &done);
-  }
+  output_.recordAfter(cmd, imageIndex);
 }
 
 }  // namespace fw::render

@@ -73,7 +73,7 @@ DeferredRenderer::DeferredRenderer(const core::Context& context, const GpuScene&
       litSet_(context, litLayout_, 1),
       sampler_(gpu::createSampler(context, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_FILTER_NEAREST)),
       lightCounts_(framesInFlight, 0) {
-  if (mode_ == "deferred-tiled") tiled_.emplace(context, frame_.layout(), gbufferLayout_);
+  if (mode_ == "deferred-tiled") tiled_.emplace(context, frame_.layout(), gbufferLayout_, target);
   if (mode_ == "deferred-volumes") volumes_.emplace(context, frame_.layout(), gbufferLayout_, framesInFlight);
   if (mode_ == "deferred-clustered")
     clustered_.emplace(context, frame_.layout(), gbufferLayout_, target, clusterListCapacity);
@@ -84,17 +84,17 @@ void DeferredRenderer::prepareTarget() {
   gbuffer_.prepare(target_);
   lighting_.prepare(target_);
   if (gbuffer_.attachment(kPosition).view() != boundPosition_) bindGBuffer();
-  if (tiled_) tiled_->prepare(target_.extent());
+  if (tiled_) tiled_->prepare(target_);
   if (volumes_) volumes_->prepare(target_, gbuffer_.attachment(kDepth));
   if (clustered_) clustered_->prepare(target_);
-  const core::Image* lit = tiled_                                      ? &tiled_->litImage()
+  const core::Image* lit = tiled_ && !tiled_->writesTarget()           ? &tiled_->litImage()
                            : volumes_                                  ? &volumes_->litImage()
                            : clustered_ && !clustered_->writesTarget() ? &clustered_->litImage()
                                                                        : nullptr;
   if (lit != nullptr && lit->view() != boundLit_) {
     // Tiled and clustered leave their lit image in GENERAL (a storage image), volumes theirs sampled.
     litSet_.setImage(0, lit->view(), sampler_.get(),
-                     volumes_ ? VolumeLighting::litLayout() : TiledLighting::litLayout());
+                     volumes_ ? VolumeLighting::litLayout() : ComputeOutput::litLayout());
     boundLit_ = lit->view();
   }
 }
@@ -122,8 +122,9 @@ void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std
   gpu::RenderPass::end(cmd);
   markPass(cmd, "gbuffer");
 
-  // Tiled and volumes: the lighting stage sums the linear lit value into its lit image.
-  if (tiled_) tiled_->record(cmd, frameSet, gbufferSet_);
+  // Tiled, volumes and clustered: the lighting stage writes the frame or sums the linear lit value
+  // into its lit image.
+  if (tiled_) tiled_->record(cmd, frameSet, gbufferSet_, imageIndex);
   if (volumes_)
     volumes_->record(cmd, frameIndex, frameSet, gbufferSet_, lightCounts_.at(frameIndex),
                      view_ == DebugView::Composite);
@@ -133,8 +134,9 @@ void DeferredRenderer::record(VkCommandBuffer cmd, std::uint32_t imageIndex, std
   }
   const bool resolved = tiled_ || volumes_ || clustered_;  // a lighting stage left a lit value
   if (resolved) markPass(cmd, "lighting");
-  // deferred-clustered wrote the encoded frame itself where the target is a storage image.
-  if (clustered_ && clustered_->writesTarget()) return;
+  // deferred-tiled and deferred-clustered wrote the encoded frame themselves where the target is a
+  // storage image.
+  if ((tiled_ && tiled_->writesTarget()) || (clustered_ && clustered_->writesTarget())) return;
 
   // Last pass, per pixel from the G-buffer: `deferred` lights (or writes a view) here; the other
   // modes encode their lit image (or write the view) with the same viewOutput().

@@ -25,6 +25,7 @@
 #include "fw/core/render_target.hpp"
 #include "fw/gpu/descriptor.hpp"
 #include "fw/gpu/pipeline.hpp"
+#include "fw/render/compute_output.hpp"
 
 namespace fw::render {
 
@@ -50,8 +51,6 @@ class ClusteredLighting {
   static constexpr std::uint32_t kEntriesPerCluster = 32;
   /// The least and the most light-list entries (4 MiB, 128 MiB).
   static constexpr std::uint32_t kMinCapacity = 1u << 20, kMaxCapacity = 1u << 25;
-  /// The lit image's format where the shading cannot write the target (storage support is mandatory).
-  static constexpr VkFormat kLitFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
   /// The pipelines over set 0 `frameLayout` (DeferredFrame), set 1 `gbufferLayout` (the three
   /// G-buffer samplers, visible to compute), set 2 the cluster buffers and set 3 the output image;
@@ -61,10 +60,12 @@ class ClusteredLighting {
                     const gpu::DescriptorSetLayout& gbufferLayout, const core::RenderTarget& target,
                     std::uint32_t capacity = 0);
 
-  /// True where `target` can be written by the shading pass itself: R8G8B8A8_UNORM with STORAGE usage.
-  [[nodiscard]] static bool canWriteTarget(const core::RenderTarget& target);
+  /// True where `target` can be written by the shading pass itself (ComputeOutput::canWriteTarget).
+  [[nodiscard]] static bool canWriteTarget(const core::RenderTarget& target) {
+    return ComputeOutput::canWriteTarget(target);
+  }
   /// True if the shading writes the target's encoded frame (no resolve pass needed).
-  [[nodiscard]] bool writesTarget() const { return writesTarget_; }
+  [[nodiscard]] bool writesTarget() const { return output_.writesTarget(); }
 
   /// (Re)creates the cluster buffers and the output image or sets when `target`'s extent or
   /// generation changed; returns true if it did.
@@ -82,9 +83,7 @@ class ClusteredLighting {
   /// Entries of the light-list buffer for the current extent.
   [[nodiscard]] std::uint32_t listCapacity() const { return capacity_; }
   /// The lit image (only where !writesTarget(): linear ambient + lights per pixel, composite view).
-  [[nodiscard]] const core::Image& litImage() const;
-  /// The layout the lit image is in when the resolve reads it.
-  [[nodiscard]] static VkImageLayout litLayout() { return VK_IMAGE_LAYOUT_GENERAL; }
+  [[nodiscard]] const core::Image& litImage() const { return output_.litImage(); }
 
  private:
   /// The push constants of every pass (ClusterPush in cluster_cull.glsl).
@@ -96,22 +95,17 @@ class ClusteredLighting {
                   const PassMark& mark) const;
 
   const core::Context& context_;
-  const core::RenderTarget& target_;
-  bool writesTarget_;
+  ComputeOutput output_;                    // set 3: the target or the lit image
   gpu::DescriptorSetLayout clusterLayout_;  // set 2: the cluster buffers
-  gpu::DescriptorSetLayout outputLayout_;   // set 3: the output storage image
   gpu::ComputePipeline boundsPipeline_;
   gpu::ComputePipeline binPipeline_;
   gpu::ComputePipeline allocatePipeline_;
   gpu::ComputePipeline shadePipeline_;
   gpu::DescriptorSet clusterSet_;
-  std::vector<gpu::DescriptorSet> outputSets_;  // per target image (or one for the lit image)
   VkExtent2D extent_{0, 0};
-  std::uint64_t generation_ = 0;     // of the target the output sets point at
   std::uint32_t requestedCapacity_;  // 0: by the image size
   std::uint32_t capacity_ = 0;
   std::uint32_t bins_ = 0;  // bins of the current extent
-  std::optional<core::Image> lit_;
   std::optional<core::Buffer> tiles_, bounds_, binCounts_, binRanges_, lists_, ranges_;
 };
 

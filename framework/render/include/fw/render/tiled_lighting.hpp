@@ -1,8 +1,11 @@
 // fw::render::TiledLighting: the lighting stage of mode "deferred-tiled": lights culled per
 // 128x128-pixel coarse tile (shaders/deferred/tiled_coarse.comp), then per 16x16 tile against its
-// frustum, depth range and world box (tiled.comp, tile_cull.glsl), each pixel's linear lit value
-// written into an RGBA32F storage image that DeferredRenderer's resolve pass encodes. The culling
-// test and why it drops no light: docs/render-modes.md.
+// frustum, depth range and world box (tiled.comp, tile_cull.glsl, tiled_shade.glsl). Where the
+// target is an R8G8B8A8_UNORM image with STORAGE usage (every offscreen target), the compute writes
+// the encoded frame itself and no full-screen fragment pass follows; elsewhere it writes each
+// pixel's linear lit value into an RGBA32F storage image that DeferredRenderer's resolve pass
+// encodes (tiled_lit.comp; fw::render::ComputeOutput). The culling test and why it drops no light:
+// docs/render-modes.md.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -13,8 +16,10 @@
 #include "fw/core/buffer.hpp"
 #include "fw/core/context.hpp"
 #include "fw/core/image.hpp"
+#include "fw/core/render_target.hpp"
 #include "fw/gpu/descriptor.hpp"
 #include "fw/gpu/pipeline.hpp"
+#include "fw/render/compute_output.hpp"
 
 namespace fw::render {
 
@@ -27,35 +32,35 @@ class TiledLighting {
   /// Entries of a coarse tile's light list (kCoarseCapacity in tile_cull.glsl); a coarse tile with
   /// more lights makes its fine tiles test all lights instead.
   static constexpr std::uint32_t kCoarseCapacity = 8192;
-  /// The lit image's format (storage support for it is mandatory in Vulkan).
-  static constexpr VkFormat kLitFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-
-  /// The compute pipeline over set 0 `frameLayout` (DeferredFrame), set 1 `gbufferLayout` (the three
-  /// G-buffer samplers, visible to compute) and set 2 the lit image.
+  /// The compute pipelines over set 0 `frameLayout` (DeferredFrame), set 1 `gbufferLayout` (the
+  /// three G-buffer samplers, visible to compute), set 2 the coarse lists and set 3 the output;
+  /// writesTarget() is decided here from `target` (its format and usage never change).
   TiledLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
-                const gpu::DescriptorSetLayout& gbufferLayout);
+                const gpu::DescriptorSetLayout& gbufferLayout, const core::RenderTarget& target);
 
-  /// (Re)creates the lit image and the coarse lists when `extent` differs from its size; returns true if it did.
-  bool prepare(VkExtent2D extent);
-  /// Records the passes: a barrier (G-buffer writes, the previous resolve's reads and the previous
-  /// frame's compute before the compute), the coarse dispatch over ceil(width / 128) x ceil(height / 128)
-  /// coarse tiles, a barrier (its lists before the fine pass reads them), the fine dispatch over
-  /// ceil(width / 16) x ceil(height / 16) tiles, and a barrier (the compute's writes before the
-  /// resolve's fragment reads). Needs prepare() for this extent.
-  void record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet, const gpu::DescriptorSet& gbufferSet) const;
+  /// True if the compute writes the target's encoded frame (no resolve pass needed).
+  [[nodiscard]] bool writesTarget() const { return output_.writesTarget(); }
+  /// (Re)creates the output sets or lit image and the coarse lists when `target`'s extent or
+  /// generation changed; returns true if it did.
+  bool prepare(const core::RenderTarget& target);
+  /// Records the passes for target image `imageIndex`: ComputeOutput's barrier before, the coarse
+  /// dispatch over ceil(width / 128) x ceil(height / 128) coarse tiles, a barrier (its lists before
+  /// the fine pass reads them), the fine dispatch over ceil(width / 16) x ceil(height / 16) tiles,
+  /// and ComputeOutput's barrier after. Needs prepare() for this target.
+  void record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet, const gpu::DescriptorSet& gbufferSet,
+              std::uint32_t imageIndex) const;
 
-  /// The lit image (linear ambient + lights per pixel; composite view only).
-  [[nodiscard]] const core::Image& litImage() const { return *lit_; }
-  /// The layout the lit image is in when the resolve reads it.
-  [[nodiscard]] static VkImageLayout litLayout() { return VK_IMAGE_LAYOUT_GENERAL; }
+  /// The lit image (only where !writesTarget(): linear ambient + lights per pixel, composite view).
+  [[nodiscard]] const core::Image& litImage() const { return output_.litImage(); }
 
  private:
   const core::Context& context_;
-  gpu::DescriptorSetLayout outputLayout_;  // set 2: the lit image as a storage image, the coarse lists
+  ComputeOutput output_;                  // set 3: the target or the lit image
+  gpu::DescriptorSetLayout listsLayout_;  // set 2: the coarse lists
   gpu::ComputePipeline coarsePipeline_;
   gpu::ComputePipeline pipeline_;
-  gpu::DescriptorSet outputSet_;
-  std::optional<core::Image> lit_;
+  gpu::DescriptorSet listsSet_;
+  VkExtent2D extent_{0, 0};
   std::optional<core::Buffer> coarseLists_;  // per coarse tile: its count, then (after all counts) its list
 };
 
