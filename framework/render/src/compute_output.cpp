@@ -82,20 +82,19 @@ void ComputeOutput::recordBefore(VkCommandBuffer cmd, std::uint32_t imageIndex) 
 
 void ComputeOutput::recordAfter(VkCommandBuffer cmd, std::uint32_t imageIndex) const {
   if (writesTarget_) {
-    const VkImageMemoryBarrier done =
-        imageBarrier(outputImage(imageIndex), VK_IMAGE_LAYOUT_GENERAL, target_.finalLayout(),
-                     VK_ACCESS_SHADER_WRITE_BIT,
-                     VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT |
-                         VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT);
+    const VkImageMemoryBarrier done = imageBarrier(
+        outputImage(imageIndex), VK_IMAGE_LAYOUT_GENERAL, target_.finalLayout(), VK_ACCESS_SHADER_WRITE_BIT,
+        VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
+            VK_ACCESS_SHADER_READ_BIT);
     vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                          VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
                              VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
                          0, 0, nullptr, 0, nullptr, 1, &done);
     return;
   }
-  const VkImageMemoryBarrier done = imageBarrier(outputImage(imageIndex), VK_IMAGE_LAYOUT_GENERAL,
-                                                 VK_IMAGE_LAYOUT_GENERAL, VK_ACCESS_SHADER_WRITE_BIT,
-                                                 VK_ACCESS_SHADER_READ_BIT);
+  const VkImageMemoryBarrier done =
+      imageBarrier(outputImage(imageIndex), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+                   VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, 0, 0, nullptr,
                        0, nullptr, 1, &done);
 }

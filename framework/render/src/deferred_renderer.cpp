@@ -9,7 +9,8 @@
 namespace fw::render {
 
 namespace {
-// The G-buffer textures are read by fragment shaders (lighting, resolve, volumes) and by tiled.comp.
+// The G-buffer textures are read by fragment shaders (lighting, resolve, volumes) and by the tiled,
+// volume and clustered computes.
 constexpr VkShaderStageFlags kGBufferReaders = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
 
 // The G-buffer preset with every colour target cleared to 0 (position.w = 0 marks the background)

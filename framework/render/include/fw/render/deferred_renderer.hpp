@@ -2,13 +2,13 @@
 // "deferred-clustered" over a borrowed GpuScene: the same G-buffer pass (shaders/deferred/gbuffer.*),
 // then the mode's lighting (a full-screen loop over all lights, TiledLighting, VolumeLighting or
 // ClusteredLighting), then the view and encoding rules of viewOutput() (deferred_interface.glsl;
-// ClusteredLighting applies them in its compute pass where the target allows). Each mode's algorithm and its culling
-// proof: docs/render-modes.md.
+// TiledLighting and ClusteredLighting apply them in their compute pass where the target allows,
+// ComputeOutput). Each mode's algorithm and its culling proof: docs/render-modes.md.
 //
 // G-buffer layout (also in shaders/include/deferred_interface.glsl; docs/rendering.md):
-//   attachment 0  position RGBA16F  xyz = world position,    w = 1 where drawn, 0 = background
-//   attachment 1  normal   RGBA16F  xyz = unit world normal,  w = shininess (Blinn-Phong exponent)
-//   attachment 2  albedo   RGBA8    rgb = linear albedo,      a = specular intensity
+//   attachment 0  position RGBA32F  xyz = world position,    w = 1 where drawn, 0 = background
+//   attachment 1  normal   RGBA32F  xyz = unit world normal,  w = shininess (Blinn-Phong exponent)
+//   attachment 2  albedo   RGBA16F  rgb = linear albedo,      a = specular intensity (both rounded to half)
 //   attachment 3  depth    D32      (left in DEPTH_STENCIL_ATTACHMENT_OPTIMAL for the overlay)
 // Note: the depth view is computed from the stored position (as the CPU reference's fromGBuffer
 // does); lights are re-allocated by setLights(), never the pipelines (docs/render-modes.md).
