@@ -81,7 +81,8 @@ bool ClusteredLighting::prepare(const core::RenderTarget& target) {
       requestedCapacity_ != 0
           ? requestedCapacity_
           : static_cast<std::uint32_t>(std::min<VkDeviceSize>(
-                std::clamp<VkDeviceSize>(clusters * kEntriesPerCluster, kMinCapacity, kMaxCapacity), listLimit));
+                std::clamp<VkDeviceSize>(clusters * kEntriesPerCluster, kMinCapacity, kMaxCapacity) + kBinEntries,
+                listLimit));
   const auto storage = [&](std::optional<core::Buffer>& buffer, VkDeviceSize bytes, std::uint32_t binding,
                            VkBufferUsageFlags extra = 0) {
     const VkDeviceSize limit = context_.properties().limits.maxStorageBufferRange;

@@ -44,18 +44,22 @@ class ClusteredLighting {
   static constexpr std::uint32_t kBinSize = kTileSize * kBinTiles;
   /// Words per tile in the tile buffer: its slice mask, then its 256 pixels' slices, 4 per word.
   static constexpr std::uint32_t kTileWords = 1 + kTileSize * kTileSize / 4;
-  /// Light-list entries per cluster the list buffer is sized for, the bins' and the clusters' lists
-  /// together (within kMinCapacity, kMaxCapacity and the device's maxStorageBufferRange); a bin whose
+  /// Light-list entries per cluster the list buffer is sized for (within kMinCapacity, kMaxCapacity),
+  /// plus kBinEntries for the bins' lists, within the device's maxStorageBufferRange; a bin whose
   /// list does not fit has its tiles test every light, a cluster whose list does not fit is shaded
   /// from every light.
   static constexpr std::uint32_t kEntriesPerCluster = 32;
-  /// The least and the most light-list entries (4 MiB, 128 MiB).
+  /// The least and the most light-list entries for the clusters (4 MiB, 128 MiB).
   static constexpr std::uint32_t kMinCapacity = 1u << 20, kMaxCapacity = 1u << 25;
+  /// Entries added for the bins' lists: two per light of the largest light count (2^20), so that a
+  /// million small lights, each in one or two bins, leave the clusters their share.
+  static constexpr std::uint32_t kBinEntries = 1u << 21;
 
   /// The pipelines over set 0 `frameLayout` (DeferredFrame), set 1 `gbufferLayout` (the three
   /// G-buffer samplers, visible to compute), set 2 the cluster buffers and set 3 the output image;
   /// writesTarget() is decided here from `target` (its format and usage never change). `capacity`:
-  /// the light-list entries (0: kEntriesPerCluster per cluster within kMinCapacity, kMaxCapacity).
+  /// the light-list entries (0: kEntriesPerCluster per cluster within kMinCapacity, kMaxCapacity,
+  /// plus kBinEntries).
   ClusteredLighting(const core::Context& context, const gpu::DescriptorSetLayout& frameLayout,
                     const gpu::DescriptorSetLayout& gbufferLayout, const core::RenderTarget& target,
                     std::uint32_t capacity = 0);
