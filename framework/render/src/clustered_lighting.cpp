@@ -139,12 +139,14 @@ void ClusteredLighting::recordCull(VkCommandBuffer cmd, const VkDescriptorSet (&
   const VkExtent2D lightGroups = linearGroups((lightCount + kLightsPerGroup - 1) / kLightsPerGroup);
   const std::uint32_t lanes = std::clamp(kLaneThreads / std::max(lightCount, 1u), 1u, kMaxLanes);
   if (lightCount > 0) run(binPipeline_, lightGroups, lanes);
+  mark("cluster-count");
   run(allocatePipeline_, allocateGroups, 1);  // always: every bin gets a range (count 0 without lights)
+  mark("cluster-allocate");
   if (lightCount > 0) {
     push.fill = 1;
     run(binPipeline_, lightGroups, lanes);
   }
-  mark("cluster-bins");
+  mark("cluster-fill");
   run(boundsPipeline_, tiles, 1);
   mark("cluster-lists");
 }

@@ -79,8 +79,9 @@ class ClusteredLighting {
   /// the previous frame's compute, resolve and target uses before; each pass's writes before the next
   /// reads them; after, the output before its readers (the target in its finalLayout(), ready for
   /// readback or an overlay pass; the lit image in GENERAL for the resolve's fragment reads).
-  /// `mark` names the stages' ends: "cluster-bins" (count, allocate, fill), "cluster-lists" (the
-  /// tiles' bounds and their clusters' lists); the caller marks the shading.
+  /// `mark` names the stages' ends: "cluster-count", "cluster-allocate", "cluster-fill" (the bins'
+  /// lists; the count includes zeroing the counters), "cluster-lists" (the tiles' bounds and their
+  /// clusters' lists); the caller marks the shading.
   void record(VkCommandBuffer cmd, const gpu::DescriptorSet& frameSet, const gpu::DescriptorSet& gbufferSet,
               std::uint32_t imageIndex, std::uint32_t lightCount, bool composite, const PassMark& mark) const;
 
