@@ -54,6 +54,11 @@ class Aliased final : public Implementation {
   std::vector<Answer> answer(std::span<const fw::differential::ColliderPair> pairs) override {
     return inner_->answer(pairs);
   }
+  bool hasContacts() const override { return inner_->hasContacts(); }
+  std::vector<fw::differential::ContactAnswer> contacts(
+      std::span<const fw::differential::ColliderPair> pairs) override {
+    return inner_->contacts(pairs);
+  }
 
  private:
   std::string name_;

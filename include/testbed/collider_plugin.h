@@ -23,6 +23,8 @@
  *     obb      params = xmin, ymin, zmin, xmax, ymax, zmax
  *     capsule  params = x1, y1, z1, x2, y2, z2, r  segment ends and radius
  *     bvh      no params; children[0 .. child_count-1] are its subtrees
+ *     hull     no params; points[0 .. 3*point_count-1] are x, y, z of its points (ABI 2)
+ *     cylinder params = x1, y1, z1, x2, y2, z2, r  axis ends and radius (ABI 2)
  * world[16] is column-major (OpenGL / glm order): world[4*c + r] is row r of column c, so the
  * translation is world[12], world[13], world[14] and world[3] = world[7] = world[11] = 0,
  * world[15] = 1. A point p of the local frame is at  world * (p, 1)  in the world.
@@ -37,6 +39,11 @@
  *            scale under a rotation, e.g. in a hierarchy). Its face normals are then NOT its edges.
  *   capsule  the segment world*p1 - world*p2 swept by a ball of radius r * (largest column length).
  *   bvh      collides with X iff one of its leaves does; a bvh without children collides with nothing.
+ *   hull     the convex hull of world * points (ABI 2).
+ *   cylinder the solid cylinder of the axis world*p1 - world*p2, radius r * (largest column length),
+ *            flat end discs (ABI 2).
+ * A plug-in that does not handle a type (say, an ABI 1 plug-in and hull) returns
+ * TESTBED_COLLIDE_UNSUPPORTED for it; the testbed never sends hull or cylinder to an ABI 1 plug-in.
  * Degenerate shapes (zero extent, zero radius, singular world matrix) are the same sets and need the
  * right answer too. The testbed never sends NaN or infinite numbers.
  *
@@ -63,6 +70,19 @@
  *       success (non-zero: the whole batch counts as failed). Use it to amortise set-up costs.
  *   const char *testbed_collider_name(void);      a short name for reports ("my-sat")
  *   const char *testbed_collider_version(void);   your own version string ("1.2")
+ *   int testbed_contact(const testbed_shape *a, const testbed_shape *b, testbed_contact_result *out);
+ *       (ABI 2) how a and b touch: 1 colliding, 0 separated, TESTBED_COLLIDE_UNSUPPORTED; anything
+ *       else is garbage. Colliding: out->depth (>= 0) is how far b must move along out->normal (unit,
+ *       from a to b) until the sets only touch; out->point_a is a's point deepest in b, point_b b's
+ *       point deepest in a (point_a - point_b = depth * normal). Separated: out->distance (>= 0) is
+ *       the gap, point_a and point_b the closest points, normal = (point_b - point_a) / distance (any
+ *       unit vector when the distance is 0). Every number finite (a NaN, a negative depth or
+ *       distance, or a normal whose length is not 1 within 1e-6 is garbage). The testbed zeroes *out
+ *       before the call. `testbed collide --contacts --impl plugin:./libmine.so --oracle cgal` judges
+ *       it by the contact band of the testbed's docs/collision.md ("Contacts"): the verdict as
+ *       above, |separation - exact| <= 2 delta, the normal within the band (any normal that moves b
+ *       out within 2 delta of the exact depth), the separation being distance or -depth; --shrink
+ *       and --regress shrink and keep the wrong ones.
  * The testbed owns every shape; the pointers are valid only during the call. Do not keep them.
  * Calls come from one thread, one at a time. Do not print to stdout (it is redirected to stderr).
  *
@@ -76,15 +96,16 @@
  * the exit status is then 1, as for any wrong answer.
  *
  * ---- Versioning ----------------------------------------------------------------------------------
- * TESTBED_COLLIDER_ABI_VERSION changes whenever a struct layout or a function signature here changes;
- * the testbed refuses a plug-in that reports another version (rebuild the plug-in against the new
- * header).
+ * TESTBED_COLLIDER_ABI_VERSION changes whenever a struct layout or a function signature here changes.
+ * Version 2 added points / point_count to testbed_shape (hull), the hull and cylinder types and
+ * testbed_contact. The testbed loads plug-ins of version 1 (it hands them the version 1 shape
+ * layout, without the two new members, and no hull or cylinder) and 2, and refuses any other.
  */
 #ifndef TESTBED_COLLIDER_PLUGIN_H
 #define TESTBED_COLLIDER_PLUGIN_H
 
 /* The ABI version of this header. */
-#define TESTBED_COLLIDER_ABI_VERSION 1UL
+#define TESTBED_COLLIDER_ABI_VERSION 2UL
 
 /* What testbed_collide returns for a pair of types the plug-in does not handle. */
 #define TESTBED_COLLIDE_UNSUPPORTED (-1)
@@ -96,6 +117,8 @@
 #define TESTBED_SHAPE_OBB 3
 #define TESTBED_SHAPE_CAPSULE 4
 #define TESTBED_SHAPE_BVH 5
+#define TESTBED_SHAPE_HULL 6     /* ABI 2 */
+#define TESTBED_SHAPE_CYLINDER 7 /* ABI 2 */
 
 /* Exported symbols need default visibility (also under -fvisibility=hidden) and C linkage. */
 #if defined(_WIN32)
@@ -117,12 +140,23 @@ extern "C" {
 
 /* One shape. For a bvh, children points to child_count shapes stored one after another. */
 typedef struct testbed_shape {
-  int type;                             /* TESTBED_SHAPE_POINT ... TESTBED_SHAPE_BVH */
-  float params[7];                      /* the first 3/4/6/6/7/0 are used (see above); rest 0 */
+  int type;                             /* TESTBED_SHAPE_POINT ... TESTBED_SHAPE_CYLINDER */
+  float params[7];                      /* the first 3/4/6/6/7/0/0/7 are used (see above); rest 0 */
   float world[16];                      /* affine, column-major; a child's is relative to its parent */
   const struct testbed_shape* children; /* bvh: its children; otherwise a null pointer */
   unsigned long child_count;            /* bvh: how many children (may be 0); otherwise 0 */
+  const float* points;                  /* hull: 3 * point_count floats (local frame); else null */
+  unsigned long point_count;            /* hull: how many points (at least 1); otherwise 0 */
 } testbed_shape;
+
+/* What testbed_contact writes (ABI 2; see above). */
+typedef struct testbed_contact_result {
+  double depth;      /* colliding: the penetration depth (>= 0); separated: 0 */
+  double distance;   /* separated: the gap (>= 0); colliding: 0 */
+  double normal[3];  /* unit, from a to b */
+  double point_a[3]; /* on a's surface (world) */
+  double point_b[3]; /* on b's surface (world) */
+} testbed_contact_result;
 
 /* One pair for the batch entry point. */
 typedef struct testbed_pair {
@@ -135,6 +169,7 @@ typedef unsigned long (*testbed_collider_abi_version_fn)(void);
 typedef int (*testbed_collide_fn)(const testbed_shape* a, const testbed_shape* b);
 typedef int (*testbed_collide_batch_fn)(const testbed_pair* pairs, unsigned long count, int* answers);
 typedef const char* (*testbed_collider_name_fn)(void);
+typedef int (*testbed_contact_fn)(const testbed_shape* a, const testbed_shape* b, testbed_contact_result* out);
 
 #ifdef __cplusplus
 }

@@ -27,18 +27,30 @@ set_target_properties(cutoff_sat_fixed PROPERTIES
 target_compile_definitions(cutoff_sat_fixed PRIVATE CUTOFF_SAT_FIXED)
 target_link_libraries(cutoff_sat_fixed PRIVATE m)
 
-add_executable(plugin_tests plugin_test.cpp)
+# The example plug-ins built unchanged against the version 1 header (abi1/: include/testbed/
+# collider_plugin.h as ABI version 1 left it): what a user's old build is; abi_test.cpp runs them.
+foreach(name corner_sat ericson_sat)
+  get_target_property(source ${name} SOURCES)
+  add_library(${name}_abi1 MODULE ${PROJECT_SOURCE_DIR}/examples/plugins/${source})
+  set_target_properties(${name}_abi1 PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} C_STANDARD 90 C_VISIBILITY_PRESET hidden
+    CXX_VISIBILITY_PRESET hidden INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR}/abi1)
+  target_link_libraries(${name}_abi1 PRIVATE m)
+endforeach()
+
+add_executable(plugin_tests plugin_test.cpp abi_test.cpp)
 target_link_libraries(plugin_tests PRIVATE fw_plugin fw_differential fw_cases oracle_cgal GTest::gtest_main testbed_warnings)
 target_compile_definitions(plugin_tests PRIVATE
   CORNER_SAT_PLUGIN="$<TARGET_FILE:corner_sat>" ERICSON_SAT_PLUGIN="$<TARGET_FILE:ericson_sat>"
   CUTOFF_SAT_PLUGIN="$<TARGET_FILE:cutoff_sat>"
+  CORNER_SAT_ABI1_PLUGIN="$<TARGET_FILE:corner_sat_abi1>" ERICSON_SAT_ABI1_PLUGIN="$<TARGET_FILE:ericson_sat_abi1>"
   SEGFAULT_PLUGIN="$<TARGET_FILE:bad_plugin_segfault>" HANG_PLUGIN="$<TARGET_FILE:bad_plugin_hang>"
   GARBAGE_PLUGIN="$<TARGET_FILE:bad_plugin_garbage>" WRONG_ABI_PLUGIN="$<TARGET_FILE:bad_plugin_wrong_abi>"
   PLUGIN_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 if(TESTBED_SANITIZE)
   target_compile_definitions(plugin_tests PRIVATE TESTBED_SANITIZED)
 endif()
-add_dependencies(plugin_tests corner_sat ericson_sat cutoff_sat bad_plugin_segfault bad_plugin_hang bad_plugin_garbage bad_plugin_wrong_abi)
+add_dependencies(plugin_tests corner_sat ericson_sat corner_sat_abi1 ericson_sat_abi1 cutoff_sat bad_plugin_segfault bad_plugin_hang bad_plugin_garbage bad_plugin_wrong_abi)
 gtest_discover_tests(plugin_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 300)
 
 if(TARGET testbed)

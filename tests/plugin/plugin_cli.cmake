@@ -55,7 +55,7 @@ endif()
 
 execute_process(COMMAND ${TESTBED} collide --cases ${WORK}/five.jsonl --impl plugin:${WRONG_ABI}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "ABI version 999, the testbed needs 1" OR NOT out STREQUAL "")
+if(NOT rc EQUAL 2 OR NOT err MATCHES "ABI version 999, the testbed needs 1 or 2" OR NOT out STREQUAL "")
   fail("wrong ABI: exit '${rc}' (want 2), stdout '${out}', stderr '${err}'")
 endif()
 

@@ -148,7 +148,7 @@ TEST(ExamplePlugins, NamesComeFromThePlugin) {
   EXPECT_EQ(fw::plugin::makeImplementation(std::string("plugin:") + CORNER_SAT_PLUGIN)->name(), "plugin:corner_sat");
   const auto lib = fw::plugin::Library::open(ERICSON_SAT_PLUGIN);
   EXPECT_EQ(lib.name(), "ericson_sat");
-  EXPECT_NE(lib.batch(), nullptr);
+  EXPECT_TRUE(lib.hasBatch());
 }
 
 // ---- misbehaving plug-ins ----

@@ -37,15 +37,18 @@ Case applyScale(const Case& c) {
   return std::move(*out);
 }
 
+collision::Contact atUnitScale(collision::Contact c, int scale) {
+  const double back = std::ldexp(1.0, -scale);
+  c.depth *= back;
+  c.distance *= back;
+  c.pointA *= back;
+  c.pointB *= back;
+  return c;
+}
+
 collision::Contact contactAtScale(const Case& c) {
   const Case scaled = applyScale(c);
-  collision::Contact out = collision::contact(scaled.a, scaled.b);
-  const double back = std::ldexp(1.0, -c.scale);
-  out.depth *= back;
-  out.distance *= back;
-  out.pointA *= back;
-  out.pointB *= back;
-  return out;
+  return atUnitScale(collision::contact(scaled.a, scaled.b), c.scale);
 }
 
 }  // namespace fw::cases

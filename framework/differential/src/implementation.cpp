@@ -19,10 +19,40 @@ class Builtin final : public Implementation {
     }
     return out;
   }
+  bool hasContacts() const override { return impl_ == fw::collision::Algorithm::Robust; }
+  std::vector<ContactAnswer> contacts(std::span<const ColliderPair> pairs) override {
+    if (!hasContacts()) return Implementation::contacts(pairs);
+    std::vector<ContactAnswer> out;
+    out.reserve(pairs.size());
+    for (const auto& [a, b] : pairs) {
+      const fw::collision::Contact c = fw::collision::contact(*a, *b);
+      out.push_back({{c.overlap ? Outcome::Collides : Outcome::Separate, {}}, c});
+    }
+    return out;
+  }
 
  private:
   std::string name_;
   fw::collision::Algorithm impl_;
+};
+
+/// The pairs an implementation answers for a list of cases, each at its scale (the scaled copies,
+/// only of cases with a scale, live here).
+struct PairsAtScale {
+  explicit PairsAtScale(std::span<const fw::cases::Case> cases) {
+    scaled.reserve(cases.size());  // no reallocation: the pairs point into it
+    pairs.reserve(cases.size());
+    for (const auto& c : cases) {
+      if (c.scale == 0) {
+        pairs.emplace_back(&c.a, &c.b);
+      } else {
+        scaled.push_back(fw::cases::applyScale(c));
+        pairs.emplace_back(&scaled.back().a, &scaled.back().b);
+      }
+    }
+  }
+  std::vector<fw::cases::Case> scaled;
+  std::vector<ColliderPair> pairs;
 };
 
 }  // namespace
@@ -51,21 +81,20 @@ Answer Implementation::answer(const fw::cases::Case& c) {
 }
 
 std::vector<Answer> Implementation::answerAll(std::span<const fw::cases::Case> cases) {
-  // The scaled copies live as long as the call (only cases with a scale are copied).
-  std::vector<fw::cases::Case> scaled;
-  scaled.reserve(cases.size());
-  std::vector<ColliderPair> pairs;
-  pairs.reserve(cases.size());
-  for (const auto& c : cases) {
-    if (c.scale == 0) {
-      pairs.emplace_back(&c.a, &c.b);
-    } else {
-      scaled.push_back(fw::cases::applyScale(c));
-      pairs.emplace_back(&scaled.back().a, &scaled.back().b);
-    }
-  }
-  return answer(pairs);
+  return answer(PairsAtScale(cases).pairs);
 }
+
+std::vector<ContactAnswer> Implementation::contacts(std::span<const ColliderPair> pairs) {
+  return std::vector<ContactAnswer>(pairs.size(), ContactAnswer{{Outcome::Unsupported, {}}, {}});
+}
+
+std::vector<ContactAnswer> Implementation::contactsAll(std::span<const fw::cases::Case> cases) {
+  std::vector<ContactAnswer> out = contacts(PairsAtScale(cases).pairs);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].contact = fw::cases::atUnitScale(out[i].contact, cases[i].scale);
+  return out;
+}
+
+ContactAnswer Implementation::contact(const fw::cases::Case& c) { return contactsAll(std::span(&c, 1)).front(); }
 
 std::unique_ptr<Implementation> makeBuiltin(std::string_view name) {
   if (name == "robust") return std::make_unique<Builtin>(std::string(name), fw::collision::Algorithm::Robust);

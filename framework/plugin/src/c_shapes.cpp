@@ -3,6 +3,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <deque>
 
@@ -35,35 +36,46 @@ CShapeTree::CShapeTree(const Collider& root) {
   relink();
 }
 
-CShapeTree::CShapeTree(const CShapeTree& other) : nodes_(other.nodes_), first_(other.first_) { relink(); }
+CShapeTree::CShapeTree(const CShapeTree& other) : nodes_(other.nodes_), first_(other.first_), points_(other.points_) {
+  relink();
+}
 
 CShapeTree& CShapeTree::operator=(const CShapeTree& other) {
   if (this != &other) {
     nodes_ = other.nodes_;
     first_ = other.first_;
+    points_ = other.points_;
     relink();
   }
   return *this;
 }
 
-CShapeTree CShapeTree::fromWire(std::vector<testbed_shape> nodes, std::vector<std::uint32_t> first) {
+CShapeTree CShapeTree::fromWire(std::vector<testbed_shape> nodes, std::vector<std::uint32_t> first,
+                                std::vector<float> points) {
   CShapeTree t;
   t.nodes_ = std::move(nodes);
   t.first_ = std::move(first);
+  t.points_ = std::move(points);
+  std::size_t pointsLeft = t.points_.size() / 3;
   for (std::size_t i = 0; i < t.nodes_.size(); ++i) {
     // A corrupt message must not make the worker read out of bounds.
-    if (t.nodes_[i].child_count &&
-        (t.first_[i] > t.nodes_.size() || t.nodes_[i].child_count > t.nodes_.size() - t.first_[i])) {
-      t.nodes_[i].child_count = 0;
+    testbed_shape& s = t.nodes_[i];
+    if (s.child_count && (t.first_[i] > t.nodes_.size() || s.child_count > t.nodes_.size() - t.first_[i])) {
+      s.child_count = 0;
     }
+    if (s.point_count > pointsLeft) s.point_count = 0;
+    pointsLeft -= s.point_count;
   }
   t.relink();
   return t;
 }
 
 void CShapeTree::relink() {
+  std::size_t point = 0;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     nodes_[i].children = nodes_[i].child_count ? nodes_.data() + first_[i] : nullptr;
+    nodes_[i].points = nodes_[i].point_count ? points_.data() + 3 * point : nullptr;
+    point += nodes_[i].point_count;
   }
 }
 
@@ -75,6 +87,29 @@ Answer fromReturnValue(int value) {
     default:
       return {Outcome::Garbage, "returned " + std::to_string(value) + " (not 0, 1 or TESTBED_COLLIDE_UNSUPPORTED)"};
   }
+}
+
+fw::differential::ContactAnswer fromContactValue(int value, const testbed_contact_result& r) {
+  fw::differential::ContactAnswer out{fromReturnValue(value), {}};
+  if (out.answer.outcome != Outcome::Collides && out.answer.outcome != Outcome::Separate) return out;
+  const auto garbage = [&](const std::string& why) {
+    return fw::differential::ContactAnswer{{Outcome::Garbage, "testbed_contact: " + why}, {}};
+  };
+  const double numbers[] = {r.depth,      r.distance,   r.normal[0],  r.normal[1],  r.normal[2], r.point_a[0],
+                            r.point_a[1], r.point_a[2], r.point_b[0], r.point_b[1], r.point_b[2]};
+  for (double x : numbers) {
+    if (!std::isfinite(x)) return garbage("a number that is not finite");
+  }
+  fw::collision::Contact& c = out.contact;
+  c.overlap = out.answer.outcome == Outcome::Collides;
+  c.depth = c.overlap ? r.depth : 0.0;
+  c.distance = c.overlap ? 0.0 : r.distance;
+  if (c.depth < 0.0 || c.distance < 0.0) return garbage("a negative depth or distance");
+  c.normal = {r.normal[0], r.normal[1], r.normal[2]};
+  if (!(std::abs(glm::length(c.normal) - 1.0) <= 1e-6)) return garbage("a normal that is not unit");
+  c.pointA = {r.point_a[0], r.point_a[1], r.point_a[2]};
+  c.pointB = {r.point_b[0], r.point_b[1], r.point_b[2]};
+  return out;
 }
 
 }  // namespace fw::plugin

@@ -18,6 +18,10 @@ class Plugin final : public fw::differential::Implementation {
       : plugin_(path, options), name_("plugin:" + plugin_.name()) {}
   const std::string& name() const override { return name_; }
   std::vector<Answer> answer(std::span<const ColliderPair> pairs) override { return plugin_.answer(pairs); }
+  bool hasContacts() const override { return plugin_.hasContact(); }
+  std::vector<fw::differential::ContactAnswer> contacts(std::span<const ColliderPair> pairs) override {
+    return plugin_.contacts(pairs);
+  }
 
  private:
   IsolatedPlugin plugin_;

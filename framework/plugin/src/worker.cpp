@@ -2,12 +2,14 @@
 // top of fw/plugin/plugin.hpp).
 //
 // Wire protocol over one socketpair, all integers in host byte order (both ends are one binary):
-//   handshake (worker -> host): i32 status (0 ok), str name-or-error, str version, u32 hasBatch
-//                               (str = u32 length + bytes)
-//   request   (host -> worker): u32 count, u32 mode (0 one answer per case, 1 the batch entry),
-//                               then per case two trees: u32 n, n raw testbed_shape, n u32 first child
+//   handshake (worker -> host): i32 status (0 ok), str name-or-error, str version, u32 hasBatch,
+//                               u32 hasContact (str = u32 length + bytes)
+//   request   (host -> worker): u32 count, u32 mode (0 one answer per case, 1 the batch entry,
+//                               2 one contact per case), then per case two trees: u32 n, n raw
+//                               testbed_shape, n u32 first child, u32 m, m floats (the hull points)
 //   answers   (worker -> host): mode 0: one i32 per case, written as soon as it is known;
-//                               mode 1: i32 batch status, then (status 0) one i32 per case.
+//                               mode 1: i32 batch status, then (status 0) one i32 per case;
+//                               mode 2: per case one i32 and a raw testbed_contact_result.
 #include "fw/base/error.hpp"
 #include "fw/plugin/plugin.hpp"
 
@@ -37,7 +39,7 @@ struct IsolatedPlugin::Worker {
 
 namespace {
 
-constexpr std::uint32_t kModeSingle = 0, kModeBatch = 1;
+constexpr std::uint32_t kModeSingle = 0, kModeBatch = 1, kModeContact = 2;
 
 bool writeAll(int fd, const void* data, std::size_t n) {
   const char* p = static_cast<const char*>(data);
@@ -107,6 +109,9 @@ void putTree(std::vector<char>& buf, const CShapeTree& tree) {
   put(buf, static_cast<std::uint32_t>(nodes.size()));
   putBytes(buf, nodes.data(), nodes.size_bytes());
   for (std::size_t i = 0; i < nodes.size(); ++i) put(buf, tree.firstChild(i));
+  const auto points = tree.points();
+  put(buf, static_cast<std::uint32_t>(points.size()));
+  putBytes(buf, points.data(), points.size_bytes());
 }
 
 bool readTree(int fd, std::vector<CShapeTree>& out) {
@@ -114,11 +119,14 @@ bool readTree(int fd, std::vector<CShapeTree>& out) {
   if (!readBlocking(fd, &n, sizeof n) || n == 0) return false;
   std::vector<testbed_shape> nodes(n);
   std::vector<std::uint32_t> first(n);
+  std::uint32_t m = 0;
   if (!readBlocking(fd, nodes.data(), n * sizeof(testbed_shape)) ||
-      !readBlocking(fd, first.data(), n * sizeof(std::uint32_t))) {
+      !readBlocking(fd, first.data(), n * sizeof(std::uint32_t)) || !readBlocking(fd, &m, sizeof m)) {
     return false;
   }
-  out.push_back(CShapeTree::fromWire(std::move(nodes), std::move(first)));
+  std::vector<float> points(m);
+  if (!readBlocking(fd, points.data(), m * sizeof(float))) return false;
+  out.push_back(CShapeTree::fromWire(std::move(nodes), std::move(first), std::move(points)));
   return true;
 }
 
@@ -134,13 +142,15 @@ bool readTree(int fd, std::vector<CShapeTree>& out) {
     putString(buf, e.what());
     putString(buf, "");
     put(buf, std::uint32_t{0});
+    put(buf, std::uint32_t{0});
     (void)writeAll(fd, buf.data(), buf.size());
     _exit(0);
   }
   put(buf, std::int32_t{0});
   putString(buf, lib->name());
   putString(buf, lib->version());
-  put(buf, std::uint32_t{lib->batch() != nullptr});
+  put(buf, std::uint32_t{lib->hasBatch()});
+  put(buf, std::uint32_t{lib->hasContact()});
   if (!writeAll(fd, buf.data(), buf.size())) _exit(0);
   for (;;) {
     std::uint32_t header[2];
@@ -150,11 +160,21 @@ bool readTree(int fd, std::vector<CShapeTree>& out) {
     for (std::uint32_t i = 0; i < 2 * header[0]; ++i) {
       if (!readTree(fd, trees)) _exit(0);
     }
-    if (header[1] == kModeBatch && lib->batch()) {
+    if (header[1] == kModeContact) {
+      for (std::uint32_t i = 0; i < header[0]; ++i) {
+        testbed_contact_result r{};
+        const std::int32_t a = lib->hasContact() ? lib->contact(trees[2 * i].root(), trees[2 * i + 1].root(), &r)
+                                                 : TESTBED_COLLIDE_UNSUPPORTED;
+        buf.clear();
+        put(buf, a);
+        put(buf, r);
+        if (!writeAll(fd, buf.data(), buf.size())) _exit(0);
+      }
+    } else if (header[1] == kModeBatch && lib->hasBatch()) {
       std::vector<testbed_pair> pairs(header[0]);
       for (std::uint32_t i = 0; i < header[0]; ++i) pairs[i] = {trees[2 * i].root(), trees[2 * i + 1].root()};
       std::vector<int> answers(header[0], 0);
-      const std::int32_t status = lib->batch()(pairs.data(), header[0], answers.data());
+      const std::int32_t status = lib->collideBatch(pairs.data(), header[0], answers.data());
       buf.clear();
       put(buf, status);
       if (status == 0) {
@@ -222,7 +242,7 @@ void IsolatedPlugin::start() {
   // Hand-shake: loading may run the library's constructors, so it is watched too.
   const auto deadline = Clock::now() + std::max<std::chrono::milliseconds>(options_.timeout, std::chrono::seconds(10));
   std::int32_t status = 0;
-  std::uint32_t len = 0, batch = 0;
+  std::uint32_t len = 0, batch = 0, contact = 0;
   std::string text, version;
   Read r = readAll(worker_->fd, &status, sizeof status, deadline);
   const auto readString = [&](std::string& s) {
@@ -236,6 +256,7 @@ void IsolatedPlugin::start() {
   readString(text);
   readString(version);
   if (r == Read::Ok) r = readAll(worker_->fd, &batch, sizeof batch, deadline);
+  if (r == Read::Ok) r = readAll(worker_->fd, &contact, sizeof contact, deadline);
   if (r != Read::Ok) {
     const bool hung = r == Read::Timeout;
     const std::string how = hung ? "did not finish loading in time (killed)" : "died while loading";
@@ -253,6 +274,7 @@ void IsolatedPlugin::start() {
   name_ = text;
   version_ = version;
   hasBatch_ = batch != 0;
+  hasContact_ = contact != 0;
 }
 
 // Ends the worker (however it is doing) and says how it ended.
@@ -280,10 +302,12 @@ void IsolatedPlugin::stop() {
   worker_.reset();
 }
 
-std::size_t IsolatedPlugin::runRequest(Pairs pairs, bool asBatch, std::vector<Answer>& out) {
+std::size_t IsolatedPlugin::runRequest(Pairs pairs, std::uint32_t mode, std::vector<Answer>& out,
+                                       std::vector<fw::collision::Contact>* contacts) {
+  const bool asBatch = mode == kModeBatch;
   std::vector<char> buf;
   put(buf, static_cast<std::uint32_t>(pairs.size()));
-  put(buf, asBatch ? kModeBatch : kModeSingle);
+  put(buf, mode);
   for (const auto& [a, b] : pairs) {
     putTree(buf, CShapeTree(*a));
     putTree(buf, CShapeTree(*b));
@@ -297,6 +321,7 @@ std::size_t IsolatedPlugin::runRequest(Pairs pairs, bool asBatch, std::vector<An
       const std::string how = endWorker(worker_->pid, worker_->fd, false);
       worker_.reset();
       out.push_back({Outcome::Crashed, "the worker " + how + " before reading the case"});
+      if (contacts) contacts->emplace_back();
       return 1;
     }
   }
@@ -343,12 +368,22 @@ std::size_t IsolatedPlugin::runRequest(Pairs pairs, bool asBatch, std::vector<An
   }
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     std::int32_t v = 0;
-    const Read r = readAll(fd, &v, sizeof v, Clock::now() + options_.timeout);
+    const auto deadline = Clock::now() + options_.timeout;
+    Read r = readAll(fd, &v, sizeof v, deadline);
+    testbed_contact_result result{};
+    if (r == Read::Ok && contacts) r = readAll(fd, &result, sizeof result, deadline);
     if (r != Read::Ok) {
       out.push_back(fail(r));
+      if (contacts) contacts->emplace_back();
       return i + 1;
     }
-    out.push_back(fromReturnValue(v));
+    if (contacts) {
+      fw::differential::ContactAnswer c = fromContactValue(v, result);
+      out.push_back(std::move(c.answer));
+      contacts->push_back(c.contact);
+    } else {
+      out.push_back(fromReturnValue(v));
+    }
     if (out.back().outcome == Outcome::Garbage) {
       stop();  // its memory may be corrupt: the next case gets a fresh worker
       return i + 1;
@@ -365,7 +400,7 @@ std::vector<Answer> IsolatedPlugin::answer(Pairs pairs) {
     const auto chunk = pairs.subspan(done, std::min(options_.batchSize, pairs.size() - done));
     if (hasBatch_ && chunk.size() > 1) {
       std::vector<Answer> batch;
-      if (runRequest(chunk, true, batch) == chunk.size()) {
+      if (runRequest(chunk, kModeBatch, batch) == chunk.size()) {
         out.insert(out.end(), batch.begin(), batch.end());
         done += chunk.size();
         continue;
@@ -373,7 +408,7 @@ std::vector<Answer> IsolatedPlugin::answer(Pairs pairs) {
       // The batch failed somewhere: answer it again case by case to pin the failure down.
     }
     std::size_t k = 0;
-    while (k < chunk.size()) k += runRequest(chunk.subspan(k), false, out);
+    while (k < chunk.size()) k += runRequest(chunk.subspan(k), kModeSingle, out);
     done += chunk.size();
   }
   return out;
@@ -382,6 +417,27 @@ std::vector<Answer> IsolatedPlugin::answer(Pairs pairs) {
 Answer IsolatedPlugin::answer(const fw::collision::Collider& a, const fw::collision::Collider& b) {
   const std::pair<const fw::collision::Collider*, const fw::collision::Collider*> p{&a, &b};
   return answer(Pairs(&p, 1)).front();
+}
+
+std::vector<fw::differential::ContactAnswer> IsolatedPlugin::contacts(Pairs pairs) {
+  std::vector<Answer> answers;
+  std::vector<fw::collision::Contact> found;
+  answers.reserve(pairs.size());
+  found.reserve(pairs.size());
+  if (hasContact_) {
+    std::size_t k = 0;
+    while (k < pairs.size()) k += runRequest(pairs.subspan(k), kModeContact, answers, &found);
+  }
+  std::vector<fw::differential::ContactAnswer> out;
+  out.reserve(pairs.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (!hasContact_) {
+      out.push_back({{Outcome::Unsupported, {}}, {}});
+    } else {
+      out.push_back({std::move(answers[i]), found[i]});
+    }
+  }
+  return out;
 }
 
 }  // namespace fw::plugin

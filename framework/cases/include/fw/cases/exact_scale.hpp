@@ -25,6 +25,10 @@ namespace fw::cases {
 /// tryApplyScale, or fw::Error "/scale: ..." when the scaling is not exact.
 [[nodiscard]] Case applyScale(const Case& c);
 
+/// A contact answered for a pair scaled by 2^scale, brought back to the pair as written (depth,
+/// distance and points times 2^-scale: exact; the normal as it is).
+[[nodiscard]] collision::Contact atUnitScale(collision::Contact c, int scale);
+
 /// The contact robust answers for `c` (fw::collision::contact of applyScale(c)), its lengths and
 /// points brought back to the pair as written (times 2^-c.scale, exact), as the contact oracle
 /// judges it.

@@ -1,8 +1,9 @@
-// What an implementation under test is asked (a pair of colliders) and answers: a verdict,
-// "unsupported", or a failure (a plug-in's crash, hang or garbage answer) with what happened.
+// What an implementation under test is asked (a pair of colliders) and answers: a verdict (or a
+// contact), "unsupported", or a failure (a plug-in's crash, hang or garbage answer) with what happened.
 #pragma once
 
 #include "fw/collision/collider.hpp"
+#include "fw/collision/contact.hpp"
 
 #include <cstdint>
 #include <string>
@@ -34,6 +35,13 @@ enum class Outcome : std::uint8_t {
 struct Answer {
   Outcome outcome = Outcome::Separate;  ///< the verdict or the failure
   std::string detail;                   ///< empty for verdicts
+};
+
+/// One contact answer: the outcome as for verdicts (Collides / Separate: `contact` holds the numbers,
+/// its overlap flag the verdict) or Unsupported or a failure (`contact` then all zero).
+struct ContactAnswer {
+  Answer answer;                   ///< the verdict or the failure
+  fw::collision::Contact contact;  ///< depth, normal and witness points, or distance and closest points
 };
 
 }  // namespace fw::differential

@@ -30,6 +30,17 @@ class Implementation {
   [[nodiscard]] Answer answer(const fw::cases::Case& c);
   /// Every case of a list, in order (batched for plug-ins), each at its scale.
   [[nodiscard]] std::vector<Answer> answerAll(std::span<const fw::cases::Case> cases);
+
+  /// True when contacts() answers: robust, a plug-in with testbed_contact (ABI 2).
+  [[nodiscard]] virtual bool hasContacts() const { return false; }
+  /// One contact per pair, in order; failures are answers. Without hasContacts() every one is
+  /// Unsupported.
+  [[nodiscard]] virtual std::vector<ContactAnswer> contacts(std::span<const ColliderPair> pairs);
+  /// Every case's contact, answered at its scale and brought back to the pair as written (lengths
+  /// and points times 2^-scale, exact), as the contact oracle judges it.
+  [[nodiscard]] std::vector<ContactAnswer> contactsAll(std::span<const fw::cases::Case> cases);
+  /// One case's contact (as contactsAll).
+  [[nodiscard]] ContactAnswer contact(const fw::cases::Case& c);
 };
 
 /// fw::collision's own pair test named `name` ("robust" or "legacy"); nullptr for any other name.
