@@ -51,7 +51,7 @@ struct CollideArgs {
   std::optional<std::string> shard;   // --shard I/N
   std::vector<std::string> families;  // --families (generated names)
   std::vector<std::string> types;     // --types (shape type names)
-  bool contacts = false;              // --contacts: robust's contacts instead of verdicts
+  bool contacts = false;              // --contacts: contacts instead of verdicts
 };
 
 /// A shard of a run: block `index` (1-based) of `count`.
@@ -155,16 +155,15 @@ std::vector<Case> readCases(const std::string& path) {
   return cases;
 }
 
-/// --contacts: robust's contact per case, judged by the contact oracle with --oracle.
+/// --contacts: one implementation's contact per case, judged by the contact oracle with --oracle.
 int runContactCases(const std::vector<Case>& cases, const CollideArgs& args, std::size_t firstIndex) {
   const testbed::DifferentialOptions& d = args.differential;
-  if (d.impls != std::vector<std::string>{"robust"})
-    throw testbed::UsageError("--contacts answers with robust only (leave out --impl)");
-  if (d.statsJson || d.shrink || d.regress || d.checkRegressions)
-    throw testbed::UsageError(
-        "--contacts takes --oracle, --json, --stats and --only-wrong (not --stats-json, --shrink, "
-        "--regress or --check-regressions)");
-  return testbed::runContacts(cases, {d.oracle, d.json, d.stats, d.onlyWrong, firstIndex});
+  if (d.impls.size() != 1)
+    throw testbed::UsageError("--contacts takes one --impl (robust or plugin:PATH.so with testbed_contact)");
+  if (d.statsJson || d.checkRegressions)
+    throw testbed::UsageError("--contacts takes no --stats-json or --check-regressions");
+  return testbed::runContacts(cases, {d.oracle, d.json, d.stats, d.onlyWrong, firstIndex, d.impls.front(),
+                                      d.pluginTimeout, d.shrink, d.regress});
 }
 
 int run(const CollideArgs& args) {
@@ -209,8 +208,9 @@ const testbed::CommandText kHelp{
 A case with "scale": k is answered at 2^k times its size and judged at unit scale (docs/collision.md).
 --generate with --oracle judges the generated cases instead of writing them.
 --shard I/N runs the I-th of N consecutive blocks of the cases, numbered as in the whole run.
---contacts prints robust's contact per case (depth, normal and witness points, or distance and closest points);
-with --oracle cgal it judges them by the contact band (docs/collision.md, "Contacts").)"};
+--contacts prints one implementation's contact per case (depth, normal and witness points, or distance and closest
+points): robust's, or a plug-in's testbed_contact (--impl plugin:PATH.so, ABI 2); with --oracle cgal it judges them by
+the contact band (docs/collision.md, "Contacts"), and --shrink / --regress shrink the wrong ones.)"};
 
 }  // namespace
 
@@ -232,8 +232,9 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
       ->check(CLI::IsMember({"cgal"}));
   cmd->add_flag("--json", args->differential.json, "one JSON object per result line");
   cmd->add_flag("--contacts", args->contacts,
-                "robust's contacts: depth, normal and witness points (colliding) or distance and closest points "
-                "(separated); with --oracle cgal judged, with --stats the largest errors by pair type and family");
+                "contacts of robust or of the one --impl plugin: depth, normal and witness points (colliding) or "
+                "distance and closest points (separated); with --oracle cgal judged, with --stats the largest errors "
+                "by pair type and family, with --shrink / --regress the wrong ones shrunk");
   cmd->add_flag("--stats", args->differential.stats,
                 "with --oracle: false positives and negatives by pair type and family, answered and unsupported "
                 "counts, in-band cases answered exactly, per implementation");

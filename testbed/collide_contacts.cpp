@@ -1,17 +1,22 @@
-// `testbed collide --contacts` (see collide_contacts.hpp): each case's contact from
-// fw::collision::contact, answered at the case's scale and brought back to unit scale (the scale
-// rule of docs/collision.md), printed, and judged by oracle::cgal::judgeContact.
+// `testbed collide --contacts` (see collide_contacts.hpp): each case's contact from the
+// implementation (robust's fw::collision::contact or a plug-in's testbed_contact), answered at the
+// case's scale and brought back to unit scale (the scale rule of docs/collision.md), printed, judged
+// by oracle::cgal::judgeContact, and its wrong cases shrunk.
 #include "collide_contacts.hpp"
 
 #include "command.hpp"
-#include "fw/cases/exact_scale.hpp"
+#include "differential.hpp"
 #include "fw/collision/contact.hpp"
+#include "fw/differential/shrink.hpp"
 #include "oracle/cgal/contact.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <string>
 
 namespace testbed {
@@ -19,6 +24,8 @@ namespace {
 
 using fw::cases::Case;
 using fw::collision::Contact;
+using fw::differential::ContactAnswer;
+using fw::differential::Outcome;
 
 /// A number for a result line: 17 significant digits, JSON null (or "inf") when not finite.
 std::string number(double x, bool json) {
@@ -90,30 +97,110 @@ void printStats(const char* title, const std::map<std::string, ErrorStats>& grou
   }
 }
 
+/// The rule of the contact band (docs/collision.md, "Contacts") a wrong contact breaks first:
+/// "verdict", "separation" or "normal"; "" for a right one.
+std::string brokenRule(const oracle::cgal::ContactJudgement& j) {
+  if (!j.wrong) return "";
+  if (j.verdictWrong) return "verdict";
+  const double delta = j.exact.verdict.delta;
+  return j.separationError <= 2.0 * delta ? "normal" : "separation";
+}
+
+/// How a case's contact fails: its failure ("crash", "garbage"), the broken rule, or "" when right
+/// (unsupported and in-band answers included).
+std::string failureOf(const Case& c, const ContactAnswer& a, oracle::cgal::ContactJudgement* judged = nullptr) {
+  if (fw::differential::isFailure(a.answer.outcome)) return fw::differential::outcomeName(a.answer.outcome);
+  if (a.answer.outcome == Outcome::Unsupported) return "";
+  const oracle::cgal::ContactJudgement j = oracle::cgal::judgeContact(c.a, c.b, a.contact);
+  if (judged) *judged = j;
+  return brokenRule(j);
+}
+
+/// The line of a case the implementation did not answer: unsupported, or a failure.
+std::string unansweredLine(std::size_t index, const fw::differential::Answer& a, bool json) {
+  const char* what = fw::differential::outcomeName(a.outcome);
+  const bool failed = fw::differential::isFailure(a.outcome);
+  if (!json) return std::to_string(index) + (failed ? std::string(" FAILED(") + what + ") WRONG" : " unsupported");
+  nlohmann::ordered_json line = {{"index", index}, {"collides", nullptr}, {"outcome", what}};
+  if (failed) line["detail"] = a.detail;
+  line["wrong"] = failed;
+  return line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+/// Every wrong case (a hang excepted) shrunk to a smaller case whose contact fails the same way,
+/// each a case line with "impl", "impl_spec", "answer" ("contact"), "contact_rule" and "source_index".
+std::vector<std::string> shrinkWrong(const std::vector<Case>& cases, const std::vector<std::string>& failures,
+                                     fw::differential::Implementation& impl, const ContactOptions& options) {
+  std::vector<std::string> lines;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string& failure = failures[i];
+    if (failure.empty() || failure == "hang") continue;  // hangs: every check would wait for the watchdog
+    const fw::differential::StillFails stillFails = [&](const Case& c) {
+      return failureOf(c, impl.contact(c)) == failure;
+    };
+    const fw::differential::ShrinkResult r = fw::differential::shrinkCase(cases[i], stillFails, {4000});
+    reportShrink(options.firstIndex + i, impl.name(), "a contact wrong by " + failure, cases[i], r);
+    const nlohmann::ordered_json extra = {{"impl", impl.name()},
+                                          {"impl_spec", options.impl},
+                                          {"answer", "contact"},
+                                          {"contact_rule", failure},
+                                          {"source_index", options.firstIndex + i}};
+    if (seen.insert(fw::cases::formatCase(r.shrunk)).second) lines.push_back(caseLine(r.shrunk, extra));
+  }
+  return lines;
+}
+
 }  // namespace
 
 int runContacts(const std::vector<Case>& cases, const ContactOptions& options) {
-  std::size_t wrong = 0, inBand = 0;
+  Impls impls = makeImpls({options.impl}, options.pluginTimeout);
+  fw::differential::Implementation& impl = *impls.front();
+  if (!impl.hasContacts())
+    throw UsageError("--contacts --impl " + options.impl + ": " + impl.name() +
+                     " answers no contacts (robust does, and a plug-in exporting testbed_contact, ABI 2)");
+  std::size_t wrong = 0, inBand = 0, failed = 0, unsupported = 0;
   std::map<std::string, ErrorStats> byPair, byFamily;
+  std::vector<std::string> failures(cases.size());
+  const std::vector<ContactAnswer> answers = impl.contactsAll(cases);
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Case& k = cases[i];
-    const Contact c = fw::cases::contactAtScale(k);
-    if (!options.oracle) {
-      std::printf("%s\n", resultLine(options.firstIndex + i, c, nullptr, options.json).c_str());
+    const ContactAnswer& a = answers[i];
+    const std::size_t index = options.firstIndex + i;
+    if (a.answer.outcome == Outcome::Unsupported || fw::differential::isFailure(a.answer.outcome)) {
+      const bool bad = a.answer.outcome != Outcome::Unsupported;
+      ++(bad ? failed : unsupported);
+      if (bad) {
+        failures[i] = fw::differential::outcomeName(a.answer.outcome);
+        ++wrong;
+        std::fprintf(stderr, "testbed collide: %s failed on case %zu: %s (%s). The case:\n%s\n", impl.name().c_str(),
+                     index, failures[i].c_str(), a.answer.detail.c_str(), fw::cases::formatCase(k).c_str());
+      }
+      if (!options.onlyWrong || bad) std::printf("%s\n", unansweredLine(index, a.answer, options.json).c_str());
       continue;
     }
-    const oracle::cgal::ContactJudgement j = oracle::cgal::judgeContact(k.a, k.b, c);
+    if (!options.oracle) {
+      std::printf("%s\n", resultLine(index, a.contact, nullptr, options.json).c_str());
+      continue;
+    }
+    oracle::cgal::ContactJudgement j;
+    failures[i] = failureOf(k, a, &j);
     wrong += j.wrong ? 1 : 0;
     inBand += j.exact.verdict.inBand ? 1 : 0;
     byPair[fw::cases::pairName(k)].add(j);
     byFamily[k.family.empty() ? "(none)" : k.family].add(j);
-    if (!options.onlyWrong || j.wrong)
-      std::printf("%s\n", resultLine(options.firstIndex + i, c, &j, options.json).c_str());
+    if (!options.onlyWrong || j.wrong) std::printf("%s\n", resultLine(index, a.contact, &j, options.json).c_str());
   }
   if (options.stats) {
     printStats("pair", byPair);
     printStats("family", byFamily);
   }
+  if (options.shrink || options.regress) {
+    const std::vector<std::string> lines = shrinkWrong(cases, failures, impl, options);
+    if (options.shrink) writeShrunk(lines, *options.shrink);
+    if (options.regress) appendRegressions(lines, *options.regress);
+  }
+  if (failed || unsupported) std::printf("%s: %zu failed, %zu unsupported\n", impl.name().c_str(), failed, unsupported);
   std::printf("%zu cases, %zu wrong, %zu in band\n", cases.size(), wrong, inBand);
   return wrong > 0 ? kExitCheckFailed : kExitOk;
 }

@@ -137,14 +137,28 @@ void appendJson(std::string& out, const JsonValue& value) {
   out += '}';
 }
 
-/// The case as a line of the case format, with `extra`'s members (ignored by readers) before the
-/// last '}'.
-std::string caseLine(const Case& c, const JsonValue& extra) {
+}  // namespace
+
+std::string caseLine(const Case& c, const nlohmann::ordered_json& extra) {
   std::string line = fw::cases::formatCase(c), members;
   appendJson(members, extra);
   if (members.size() > 2) line.insert(line.size() - 1, ", " + members.substr(1, members.size() - 2));
   return line;
 }
+
+void reportShrink(std::size_t index, const std::string& impl, const std::string& answer, const Case& original,
+                  const fw::differential::ShrinkResult& r) {
+  const fw::differential::CaseSize before = fw::differential::measure(original),
+                                   after = fw::differential::measure(r.shrunk);
+  std::fprintf(stderr,
+               "collide: case %zu (%s answers %s): shrunk from %zu shapes, %zu numbers, %zu digits to %zu shapes, %zu "
+               "numbers, %zu digits in %zu checks%s\n",
+               index, impl.c_str(), answer.c_str(), before.shapes, before.nontrivialNumbers, before.digits,
+               after.shapes, after.nontrivialNumbers, after.digits, r.checks,
+               r.budgetExhausted ? " (check budget used up)" : "");
+}
+
+namespace {
 
 /// What the run learns, case by case: the inputs of the stats, the shrinker and the summary.
 struct Results {
@@ -354,15 +368,7 @@ std::vector<std::string> shrinkWrong(const std::vector<Case>& cases, const Impls
         return !v.inBand && v.collides != (original == Outcome::Collides);
       };
       const fw::differential::ShrinkResult r = fw::differential::shrinkCase(cases[i], stillFails);
-      const fw::differential::CaseSize before = fw::differential::measure(cases[i]),
-                                       after = fw::differential::measure(r.shrunk);
-      std::fprintf(
-          stderr,
-          "collide: case %zu (%s answers %s): shrunk from %zu shapes, %zu numbers, %zu digits to %zu shapes, %zu "
-          "numbers, %zu digits in %zu checks%s\n",
-          firstIndex + i, impl.name().c_str(), fw::differential::outcomeName(original), before.shapes,
-          before.nontrivialNumbers, before.digits, after.shapes, after.nontrivialNumbers, after.digits, r.checks,
-          r.budgetExhausted ? " (check budget used up)" : "");
+      reportShrink(firstIndex + i, impl.name(), fw::differential::outcomeName(original), cases[i], r);
       const JsonValue extra = {{"impl", impl.name()},
                                {"impl_spec", specs[k]},
                                {"answer", fw::differential::outcomeName(original)},
@@ -372,41 +378,6 @@ std::vector<std::string> shrinkWrong(const std::vector<Case>& cases, const Impls
     }
   }
   return lines;
-}
-
-/// Writes the shrunk cases to `path` (--shrink).
-void writeShrunk(const std::vector<std::string>& lines, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw UsageError("--shrink: cannot write " + path);
-  for (const auto& l : lines) out << l << '\n';
-  std::fprintf(stderr, "collide: %zu shrunk cases written to %s\n", lines.size(), path.c_str());
-}
-
-/// Appends to the regression file `path` (--regress) the shrunk cases it does not hold yet
-/// (compared as cases, without the extra keys).
-void appendRegressions(const std::vector<std::string>& lines, const std::string& path) {
-  std::set<std::string> present;
-  {
-    std::ifstream in(path);
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      try {
-        present.insert(fw::cases::formatCase(fw::cases::parseCase(line)));
-      } catch (const std::exception&) {
-      }
-    }
-  }
-  std::ofstream out(path, std::ios::app);
-  if (!out) throw UsageError("--regress: cannot write " + path);
-  std::size_t added = 0;
-  for (const auto& l : lines) {
-    if (present.insert(fw::cases::formatCase(fw::cases::parseCase(l))).second) {
-      out << l << '\n';
-      ++added;
-    }
-  }
-  std::fprintf(stderr, "collide: %zu new regression cases appended to %s\n", added, path.c_str());
 }
 
 /// The per-implementation lines ("NAME: W wrong, F failed, U unsupported"; with one implementation
@@ -447,6 +418,38 @@ bool regressionsHold(const std::vector<Case>& cases, const Impls& impls, const R
 }
 
 }  // namespace
+
+void writeShrunk(const std::vector<std::string>& lines, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw UsageError("--shrink: cannot write " + path);
+  for (const auto& l : lines) out << l << '\n';
+  std::fprintf(stderr, "collide: %zu shrunk cases written to %s\n", lines.size(), path.c_str());
+}
+
+void appendRegressions(const std::vector<std::string>& lines, const std::string& path) {
+  std::set<std::string> present;
+  {
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      try {
+        present.insert(fw::cases::formatCase(fw::cases::parseCase(line)));
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  std::ofstream out(path, std::ios::app);
+  if (!out) throw UsageError("--regress: cannot write " + path);
+  std::size_t added = 0;
+  for (const auto& l : lines) {
+    if (present.insert(fw::cases::formatCase(fw::cases::parseCase(l))).second) {
+      out << l << '\n';
+      ++added;
+    }
+  }
+  std::fprintf(stderr, "collide: %zu new regression cases appended to %s\n", added, path.c_str());
+}
 
 int runDifferential(const std::vector<Case>& cases, const DifferentialOptions& options) {
   const Impls impls = makeImpls(options.impls, options.pluginTimeout);

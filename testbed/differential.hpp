@@ -25,8 +25,10 @@
 #include "fw/cases/cases.hpp"
 #include "fw/collision/collider.hpp"
 #include "fw/differential/implementation.hpp"
+#include "fw/differential/shrink.hpp"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <chrono>
 #include <memory>
@@ -62,5 +64,17 @@ using Impls = std::vector<std::unique_ptr<fw::differential::Implementation>>;
 
 /// The --impl check: "robust", "legacy" or "plugin:PATH", each with an optional "NAME=" alias.
 [[nodiscard]] CLI::Validator implValidator();
+
+/// The case as a line of the case format, with `extra`'s members (ignored by readers: "impl",
+/// "answer", ...) before the last '}'.
+[[nodiscard]] std::string caseLine(const fw::cases::Case& c, const nlohmann::ordered_json& extra);
+/// The stderr line of one shrink: the case's index, who answered what, its size before and after.
+void reportShrink(std::size_t index, const std::string& impl, const std::string& answer,
+                  const fw::cases::Case& original, const fw::differential::ShrinkResult& r);
+/// Writes shrunk case lines to `path` (--shrink).
+void writeShrunk(const std::vector<std::string>& lines, const std::string& path);
+/// Appends to the regression file `path` (--regress) the lines whose case it does not hold yet
+/// (compared as cases, without the extra keys).
+void appendRegressions(const std::vector<std::string>& lines, const std::string& path);
 
 }  // namespace testbed

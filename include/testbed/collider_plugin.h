@@ -76,8 +76,9 @@
  *       from a to b) until the sets only touch; out->point_a is a's point deepest in b, point_b b's
  *       point deepest in a (point_a - point_b = depth * normal). Separated: out->distance (>= 0) is
  *       the gap, point_a and point_b the closest points, normal = (point_b - point_a) / distance (any
- *       unit vector when the distance is 0). Every number finite (a NaN, a negative depth or
- *       distance, or a normal whose length is not 1 within 1e-6 is garbage). The testbed zeroes *out
+ *       unit vector when the distance is 0). Every number finite but for the distance to nothing
+ *       (a bvh without leaves: HUGE_VAL); a NaN, an infinity elsewhere, a negative depth or
+ *       distance, or a normal whose length is not 1 within 1e-6 is garbage. The testbed zeroes *out
  *       before the call. `testbed collide --contacts --impl plugin:./libmine.so --oracle cgal` judges
  *       it by the contact band of the testbed's docs/collision.md ("Contacts"): the verdict as
  *       above, |separation - exact| <= 2 delta, the normal within the band (any normal that moves b
@@ -152,7 +153,7 @@ typedef struct testbed_shape {
 /* What testbed_contact writes (ABI 2; see above). */
 typedef struct testbed_contact_result {
   double depth;      /* colliding: the penetration depth (>= 0); separated: 0 */
-  double distance;   /* separated: the gap (>= 0); colliding: 0 */
+  double distance;   /* separated: the gap (>= 0; HUGE_VAL to an empty bvh); colliding: 0 */
   double normal[3];  /* unit, from a to b */
   double point_a[3]; /* on a's surface (world) */
   double point_b[3]; /* on b's surface (world) */

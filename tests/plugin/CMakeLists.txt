@@ -38,19 +38,34 @@ foreach(name corner_sat ericson_sat)
   target_link_libraries(${name}_abi1 PRIVATE m)
 endforeach()
 
-add_executable(plugin_tests plugin_test.cpp abi_test.cpp)
+# gjk_epa built wrong on purpose (examples/plugins/gjk_epa.c, GJK_EPA_FLAW): the normal reversed
+# (flipped), the depth 10% too deep (deep); contact_plugin_test.cpp and contact_cli.cmake catch them.
+set(flaw 1)
+foreach(name flipped deep)
+  add_library(gjk_epa_${name} MODULE ${PROJECT_SOURCE_DIR}/examples/plugins/gjk_epa.c)
+  set_target_properties(gjk_epa_${name} PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} C_STANDARD 99 C_VISIBILITY_PRESET hidden
+    INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/include)
+  target_compile_definitions(gjk_epa_${name} PRIVATE GJK_EPA_FLAW=${flaw})
+  target_link_libraries(gjk_epa_${name} PRIVATE m)
+  math(EXPR flaw "${flaw} + 1")
+endforeach()
+
+add_executable(plugin_tests plugin_test.cpp abi_test.cpp contact_plugin_test.cpp)
 target_link_libraries(plugin_tests PRIVATE fw_plugin fw_differential fw_cases oracle_cgal GTest::gtest_main testbed_warnings)
 target_compile_definitions(plugin_tests PRIVATE
   CORNER_SAT_PLUGIN="$<TARGET_FILE:corner_sat>" ERICSON_SAT_PLUGIN="$<TARGET_FILE:ericson_sat>"
   CUTOFF_SAT_PLUGIN="$<TARGET_FILE:cutoff_sat>"
   CORNER_SAT_ABI1_PLUGIN="$<TARGET_FILE:corner_sat_abi1>" ERICSON_SAT_ABI1_PLUGIN="$<TARGET_FILE:ericson_sat_abi1>"
+  GJK_EPA_PLUGIN="$<TARGET_FILE:gjk_epa>" GJK_EPA_FLIPPED_PLUGIN="$<TARGET_FILE:gjk_epa_flipped>"
+  GJK_EPA_DEEP_PLUGIN="$<TARGET_FILE:gjk_epa_deep>"
   SEGFAULT_PLUGIN="$<TARGET_FILE:bad_plugin_segfault>" HANG_PLUGIN="$<TARGET_FILE:bad_plugin_hang>"
   GARBAGE_PLUGIN="$<TARGET_FILE:bad_plugin_garbage>" WRONG_ABI_PLUGIN="$<TARGET_FILE:bad_plugin_wrong_abi>"
   PLUGIN_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 if(TESTBED_SANITIZE)
   target_compile_definitions(plugin_tests PRIVATE TESTBED_SANITIZED)
 endif()
-add_dependencies(plugin_tests corner_sat ericson_sat corner_sat_abi1 ericson_sat_abi1 cutoff_sat bad_plugin_segfault bad_plugin_hang bad_plugin_garbage bad_plugin_wrong_abi)
+add_dependencies(plugin_tests corner_sat ericson_sat corner_sat_abi1 ericson_sat_abi1 gjk_epa gjk_epa_flipped gjk_epa_deep cutoff_sat bad_plugin_segfault bad_plugin_hang bad_plugin_garbage bad_plugin_wrong_abi)
 gtest_discover_tests(plugin_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 300)
 
 if(TARGET testbed)
@@ -62,6 +77,15 @@ if(TARGET testbed)
                    -DGARBAGE=$<TARGET_FILE:bad_plugin_garbage> -DWRONG_ABI=$<TARGET_FILE:bad_plugin_wrong_abi>
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_cli.cmake)
   set_tests_properties(PluginCli.CollidePairsShrinkAndFailuresThroughTheCommandLine PROPERTIES TIMEOUT 300)
+endif()
+if(TARGET testbed)
+  # collide --contacts with the contact plug-in and its flawed builds: judged, shrunk, regressed.
+  add_test(NAME ContactPluginCli.FlawedContactsAreCaughtShrunkAndRegressed
+           COMMAND ${CMAKE_COMMAND} -DTESTBED=$<TARGET_FILE:testbed> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/contact_cli
+                   -DGJK=$<TARGET_FILE:gjk_epa> -DFLIPPED=$<TARGET_FILE:gjk_epa_flipped>
+                   -DDEEP=$<TARGET_FILE:gjk_epa_deep> -DCORNER=$<TARGET_FILE:corner_sat>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/contact_cli.cmake)
+  set_tests_properties(ContactPluginCli.FlawedContactsAreCaughtShrunkAndRegressed PROPERTIES TIMEOUT 300)
 endif()
 if(TARGET fuzz_sat_replay)
   # The SAT fuzz target with a plug-in under test: the corpus finds the corner SAT's shear bug.

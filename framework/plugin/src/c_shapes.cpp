@@ -95,11 +95,13 @@ fw::differential::ContactAnswer fromContactValue(int value, const testbed_contac
   const auto garbage = [&](const std::string& why) {
     return fw::differential::ContactAnswer{{Outcome::Garbage, "testbed_contact: " + why}, {}};
   };
-  const double numbers[] = {r.depth,      r.distance,   r.normal[0],  r.normal[1],  r.normal[2], r.point_a[0],
+  // Every number finite, but for the distance to nothing (an empty bvh): +infinity.
+  const double numbers[] = {r.depth,      r.normal[0],  r.normal[1],  r.normal[2],  r.point_a[0],
                             r.point_a[1], r.point_a[2], r.point_b[0], r.point_b[1], r.point_b[2]};
   for (double x : numbers) {
     if (!std::isfinite(x)) return garbage("a number that is not finite");
   }
+  if (std::isnan(r.distance) || r.distance == -HUGE_VAL) return garbage("a distance that is not a number");
   fw::collision::Contact& c = out.contact;
   c.overlap = out.answer.outcome == Outcome::Collides;
   c.depth = c.overlap ? r.depth : 0.0;

@@ -68,7 +68,8 @@ class CShapeTree {
 /// Maps a raw plug-in return value to an Answer (0, 1, -1 are verdicts; anything else garbage).
 [[nodiscard]] fw::differential::Answer fromReturnValue(int value);
 /// Maps testbed_contact's return value and result to a contact answer (garbage: another return
-/// value, a non-finite number, a negative depth or distance, a normal not unit within 1e-6).
+/// value, a non-finite number (a distance may be +inf: to an empty bvh), a negative depth or distance,
+/// a normal not unit within 1e-6).
 [[nodiscard]] fw::differential::ContactAnswer fromContactValue(int value, const testbed_contact_result& r);
 
 /// A plug-in loaded in this process: no isolation (a crash is this process's crash). The fuzzer uses

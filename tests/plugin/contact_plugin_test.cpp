@@ -1,0 +1,144 @@
+// tests/plugin: contact plug-ins (ABI 2, testbed_contact). The textbook GJK + EPA example
+// (examples/plugins/gjk_epa.c) judged by the exact contact oracle on every generator family; the
+// same source built wrong on purpose (the normal reversed, the depth 10% too deep) is caught, on a
+// hand-computed pair and on the families; a malformed contact answer is a failure of its case.
+#include "fw/cases/cases.hpp"
+#include "fw/differential/implementation.hpp"
+#include "fw/plugin/plugin.hpp"
+#include "fw/plugin/plugin_implementation.hpp"
+#include "oracle/cgal/contact.hpp"
+
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace {
+
+using fw::cases::Case;
+using fw::collision::Collider;
+using fw::differential::ContactAnswer;
+using fw::differential::Outcome;
+
+std::vector<Case> generated(std::uint64_t seed, int count) {
+  fw::cases::RandomSource draw(seed);
+  std::vector<Case> out;
+  const int families = static_cast<int>(fw::cases::familyNames().size());
+  for (int i = 0; i < count; ++i) out.push_back(fw::cases::generateCase(draw, i % families));
+  return out;
+}
+
+struct ContactScore {
+  std::size_t wrong = 0, answered = 0, colliding = 0, wrongSeparation = 0, wrongNormal = 0;
+};
+
+ContactScore score(fw::differential::Implementation& impl, const std::vector<Case>& cases) {
+  ContactScore s;
+  const std::vector<ContactAnswer> answers = impl.contactsAll(cases);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const ContactAnswer& a = answers[i];
+    EXPECT_FALSE(fw::differential::isFailure(a.answer.outcome)) << i << ": " << a.answer.detail;
+    if (a.answer.outcome != Outcome::Collides && a.answer.outcome != Outcome::Separate) continue;
+    ++s.answered;
+    s.colliding += a.contact.overlap;
+    const oracle::cgal::ContactJudgement j = oracle::cgal::judgeContact(cases[i].a, cases[i].b, a.contact);
+    s.wrong += j.wrong;
+    const double delta = j.exact.verdict.delta;
+    s.wrongSeparation += !(j.separationError <= 2 * delta);
+    s.wrongNormal += !(j.normalExcess <= 2 * delta);
+  }
+  return s;
+}
+
+std::unique_ptr<fw::differential::Implementation> plugin(const char* path) {
+  return fw::plugin::makeImplementation(std::string("plugin:") + path);
+}
+
+TEST(ContactPlugin, TextbookGjkEpaIsRightOutsideTheBandOnEveryFamily) {
+  const std::vector<Case> cases = generated(2026, 1320);  // 120 per family, scaled ones included
+  auto impl = plugin(GJK_EPA_PLUGIN);
+  ASSERT_TRUE(impl->hasContacts());
+  const ContactScore s = score(*impl, cases);
+  EXPECT_EQ(s.answered, cases.size());  // every existing shape type is supported
+  EXPECT_GT(s.colliding, cases.size() / 4);
+  EXPECT_GT(cases.size() - s.colliding, cases.size() / 4);  // both kinds of answer are judged
+  EXPECT_EQ(s.wrong, 0u);
+}
+
+/// Two unit boxes, b 0.75 along +x of a: they overlap by 0.25, and b moves out along +x.
+Case overlappingBoxes() {
+  Case c;
+  c.a = Collider::obb({-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}, glm::mat4(1.0f));
+  c.b = Collider::obb({-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f},
+                      glm::translate(glm::mat4(1.0f), glm::vec3(0.75f, 0.1f, -0.05f)));
+  return c;
+}
+
+TEST(ContactPlugin, HandComputedBoxPairIsAnsweredByTheBook) {
+  const ContactAnswer a = plugin(GJK_EPA_PLUGIN)->contact(overlappingBoxes());
+  ASSERT_EQ(a.answer.outcome, Outcome::Collides);
+  EXPECT_NEAR(a.contact.depth, 0.25, 1e-9);
+  EXPECT_NEAR(a.contact.normal.x, 1.0, 1e-9);
+  // The witnesses are a's face x = 0.5 and b's face x = 0.25, one depth apart along the normal.
+  EXPECT_NEAR(a.contact.pointA.x, 0.5, 1e-9);
+  EXPECT_NEAR(a.contact.pointB.x, 0.25, 1e-9);
+  const glm::dvec3 gap = a.contact.pointA - a.contact.pointB - a.contact.depth * a.contact.normal;
+  EXPECT_LT(glm::length(gap), 1e-9);
+}
+
+TEST(ContactPlugin, ReversedNormalAndTooDeepDepthAreCaught) {
+  const Case boxes = overlappingBoxes();
+  const auto flipped = plugin(GJK_EPA_FLIPPED_PLUGIN), deep = plugin(GJK_EPA_DEEP_PLUGIN);
+  const oracle::cgal::ContactJudgement jf =
+      oracle::cgal::judgeContact(boxes.a, boxes.b, flipped->contact(boxes).contact);
+  const oracle::cgal::ContactJudgement jd = oracle::cgal::judgeContact(boxes.a, boxes.b, deep->contact(boxes).contact);
+  EXPECT_TRUE(jf.wrong);
+  EXPECT_GT(jf.normalExcess, 0.4);  // moving b along -x takes 1.75, not 0.25: excess 1.5
+  EXPECT_TRUE(jd.wrong);
+  EXPECT_NEAR(jd.separationError, 0.025, 1e-9);
+  // On the families: every wrong one is wrong for its flaw (the depth stays right when the normal
+  // is reversed, and the other way round), and there are many.
+  const std::vector<Case> cases = generated(99, 440);
+  const ContactScore f = score(*flipped, cases), d = score(*deep, cases);
+  EXPECT_GT(f.wrong, cases.size() / 8);
+  EXPECT_EQ(f.wrongSeparation, 0u);
+  EXPECT_EQ(f.wrongNormal, f.wrong);
+  EXPECT_GT(d.wrong, cases.size() / 8);
+  EXPECT_EQ(d.wrongSeparation, d.wrong);
+}
+
+TEST(ContactPlugin, MalformedContactAnswersAreGarbage) {
+  testbed_contact_result r{};
+  r.depth = 0.5;
+  r.normal[2] = 1.0;
+  EXPECT_EQ(fw::plugin::fromContactValue(1, r).answer.outcome, Outcome::Collides);
+  EXPECT_EQ(fw::plugin::fromContactValue(1, r).contact.depth, 0.5);
+  EXPECT_EQ(fw::plugin::fromContactValue(TESTBED_COLLIDE_UNSUPPORTED, r).answer.outcome, Outcome::Unsupported);
+  EXPECT_EQ(fw::plugin::fromContactValue(2, r).answer.outcome, Outcome::Garbage);
+  auto bad = r;
+  bad.point_a[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(fw::plugin::fromContactValue(1, bad).answer.outcome, Outcome::Garbage);
+  bad = r;
+  bad.depth = -1e-3;
+  EXPECT_EQ(fw::plugin::fromContactValue(1, bad).answer.outcome, Outcome::Garbage);
+  bad = r;
+  bad.normal[2] = 0.9;
+  EXPECT_EQ(fw::plugin::fromContactValue(0, bad).answer.outcome, Outcome::Garbage);
+  bad = r;
+  bad.distance = std::numeric_limits<double>::infinity();  // to an empty bvh: allowed
+  EXPECT_EQ(fw::plugin::fromContactValue(0, bad).answer.outcome, Outcome::Separate);
+}
+
+TEST(ContactPlugin, EmptyBvhIsSeparatedByInfinityAsTheOracleSays) {
+  Case c;
+  c.a = Collider::bvh({});
+  c.b = Collider::sphere({0, 0, 0}, 1.0f);
+  const ContactAnswer a = plugin(GJK_EPA_PLUGIN)->contact(c);
+  ASSERT_EQ(a.answer.outcome, Outcome::Separate);
+  EXPECT_FALSE(oracle::cgal::judgeContact(c.a, c.b, a.contact).wrong);
+}
+
+}  // namespace
