@@ -543,7 +543,32 @@ static void put(double* out, vec3 v) {
   out[2] = v.z;
 }
 
+/* A fixed order of two shapes (type, then params, then matrix; the bytes of the numbers), so that
+ * (a, b) and (b, a) are computed the same way: float GJK and EPA are not symmetric near touching. */
+static int before(const testbed_shape* x, const testbed_shape* y) {
+  int k;
+  if (x->type != y->type) return x->type < y->type;
+  if ((k = memcmp(x->params, y->params, sizeof x->params)) != 0) return k < 0;
+  if ((k = memcmp(x->world, y->world, sizeof x->world)) != 0) return k < 0;
+  return x->child_count < y->child_count;
+}
+
+static int contactInOrder(const testbed_shape* a, const testbed_shape* b, testbed_contact_result* out);
+
 TESTBED_PLUGIN_EXPORT int testbed_contact(const testbed_shape* a, const testbed_shape* b, testbed_contact_result* out) {
+  if (!before(b, a)) return contactInOrder(a, b, out);
+  /* The mirror of (b, a): the normal reversed, the points swapped. */
+  const int answer = contactInOrder(b, a, out);
+  for (int k = 0; k < 3; ++k) {
+    const double t = out->point_a[k];
+    out->point_a[k] = out->point_b[k];
+    out->point_b[k] = t;
+    out->normal[k] = -out->normal[k];
+  }
+  return answer;
+}
+
+static int contactInOrder(const testbed_shape* a, const testbed_shape* b, testbed_contact_result* out) {
   unsigned long na, nb;
   leaf* la = collectLeaves(a, &na);
   leaf* lb = collectLeaves(b, &nb);

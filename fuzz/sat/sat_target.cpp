@@ -10,6 +10,13 @@
 // beyond): the scaled pair must get the unit-scale oracle's verdict.
 // An input that is a case line (JSON starting with '{', as `testbed collide` reads them, "scale"
 // included) is judged as that case instead, so case files and the corpus feed each other.
+// Contacts too (docs/collision.md, "Contacts"): the contact of the implementation under test (robust's
+// fw::collision::contact, or a plug-in's testbed_contact when it exports one), answered at the
+// case's scale, must be right by the contact band of the exact contact oracle; robust's overlap
+// flag must be its verdict and contact(b, a) the bit-exact mirror of contact(a, b). As for verdicts,
+// only pairs outside the verdict band are judged by default; FUZZ_CONTACT_IN_BAND=1 judges the
+// in-band ones too (where fuzz/corpus/sat holds robust contacts still wrong: docs/collision.md,
+// "Plug-in contacts (ABI version 2)").
 // Every finding is reported with its case line (fuzz/finding.hpp): the unit-scale case plus the
 // "scale": k it failed at, which `testbed collide --cases` judges by the same rule
 // (docs/collision.md, "Scale invariance").
@@ -22,8 +29,10 @@
 
 #include "fw/base/error.hpp"
 #include "fw/collision/collider.hpp"
+#include "fw/collision/contact.hpp"
 #include "fw/collision/placed.hpp"
 #include "fw/plugin/plugin.hpp"
+#include "oracle/cgal/contact.hpp"
 #include "oracle/cgal/oracle.hpp"
 
 #include <array>
@@ -218,6 +227,60 @@ void checkScaled(const fw::cases::Case& c, const oracle::cgal::Verdict& v) {
   }
 }
 
+/// The contact of the implementation under test for c, answered at c's scale and brought back to unit
+/// scale; nullopt when a plug-in has no testbed_contact or does not support the pair.
+std::optional<fw::collision::Contact> contactUnderTest(const fw::cases::Case& c) {
+  const fw::plugin::Library* lib = pluginUnderTest();
+  if (!lib) return fw::cases::contactAtScale(c);
+  if (!lib->hasContact()) return std::nullopt;
+  const fw::cases::Case scaled = fw::cases::applyScale(c);
+  const fw::plugin::CShapeTree ta(scaled.a), tb(scaled.b);
+  testbed_contact_result result{};
+  const int r = lib->contact(ta.root(), tb.root(), &result);
+  const fw::differential::ContactAnswer a = fw::plugin::fromContactValue(r, result);
+  if (a.answer.outcome == fw::differential::Outcome::Unsupported) return std::nullopt;
+  if (a.answer.outcome == fw::differential::Outcome::Garbage)
+    fuzz::report({"plug-in " + lib->name() + ": " + a.answer.detail, fw::cases::formatCase(c), {}});
+  return fw::cases::atUnitScale(a.contact, c.scale);
+}
+
+bool sameContact(const fw::collision::Contact& x, const fw::collision::Contact& y) {
+  return x.overlap == y.overlap && x.depth == y.depth && x.distance == y.distance && x.normal == y.normal &&
+         x.pointA == y.pointA && x.pointB == y.pointB;
+}
+
+/// The contact checks of a valid pair inside the oracle's gate; `verdict` is the implementation's,
+/// `v` the oracle's (pairs in its band only with FUZZ_CONTACT_IN_BAND).
+void checkContacts(const fw::cases::Case& c, bool verdict, const oracle::cgal::Verdict& v) {
+  static const bool inBandChecks = std::getenv("FUZZ_CONTACT_IN_BAND") != nullptr;
+  if (v.inBand && !inBandChecks) return;
+  std::optional<fw::collision::Contact> found;
+  try {
+    found = contactUnderTest(c);
+    if (!found) return;
+    if (pluginUnderTest() == nullptr) {
+      const fw::collision::Contact unit = fw::collision::contact(c.a, c.b);
+      if (unit.overlap != verdict) fuzz::report({"robust's contact overlap differs from its verdict", unitLine(c), {}});
+      if (!sameContact(fw::collision::contact(c.b, c.a), fw::collision::mirrored(unit)))
+        fuzz::report({"contact(b, a) is not the mirror of contact(a, b)", unitLine(c), {}});
+    }
+  } catch (const fw::Error& e) {
+    fuzz::report(
+        {underTestName() + "'s contact rejected a valid pair (" + e.what() + ")", fw::cases::formatCase(c), {}});
+  }
+  const oracle::cgal::ContactJudgement j = oracle::cgal::judgeContact(c.a, c.b, *found);
+  if (!j.wrong) return;
+  char numbers[160];
+  std::snprintf(numbers, sizeof numbers, "separation error %g delta, normal excess %g delta, delta %g",
+                j.separationError / j.exact.verdict.delta, j.normalExcess / j.exact.verdict.delta,
+                j.exact.verdict.delta);
+  fuzz::report({underTestName() + "'s contact is wrong outside the contact band" +
+                    (j.verdictWrong ? std::string(" (its overlap flag)") : std::string()) + ": " + numbers +
+                    (c.scale ? " at scale 2^" + std::to_string(c.scale) : std::string()),
+                fw::cases::formatCase(c),
+                {}});
+}
+
 /// Every check of one decoded input (each failure is a fuzz::report).
 void checkCase(const Decoded& d) {
   const fw::cases::Case& c = d.c;
@@ -250,6 +313,7 @@ void checkCase(const Decoded& d) {
   }
   if (underTest(c.b, c.a) != static_cast<int>(robust)) fuzz::report({"asymmetric answer", unitLine(c), {}});
   checkScaled(c, v);
+  checkContacts(c, robust, v);
 }
 
 /// The case line an input decodes to (for `fuzz_sat_replay --print-cases`).
@@ -263,8 +327,8 @@ std::optional<std::string> caseOf(std::span<const std::uint8_t> input) {
 
 const fuzz::TargetInfo& fuzz::targetInfo() {
   static const TargetInfo kInfo{"fuzz_sat",
-                                "the SAT target: bytes (or a case line) -> a pair of shapes, judged against the exact "
-                                "oracle outside the band, at unit scale and scaled by 2^k",
+                                "the SAT target: bytes (or a case line) -> a pair of shapes, its verdict and contact "
+                                "judged against the exact oracles outside the band, at unit scale and scaled by 2^k",
                                 &caseOf};
   return kInfo;
 }

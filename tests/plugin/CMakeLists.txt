@@ -92,7 +92,7 @@ if(TARGET fuzz_sat_replay)
   add_test(NAME PluginFuzz.CornerSatUnderTestIsCaughtByTheSatCorpus
            COMMAND ${CMAKE_COMMAND} -DREPLAY=$<TARGET_FILE:fuzz_sat_replay> -DCORPUS=${PROJECT_SOURCE_DIR}/fuzz/corpus/sat
                    -DCORNER=$<TARGET_FILE:corner_sat> -DWRONG_ABI=$<TARGET_FILE:bad_plugin_wrong_abi>
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_fuzz.cmake)
+                   -DFLIPPED=$<TARGET_FILE:gjk_epa_flipped> -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_fuzz.cmake)
   set_tests_properties(PluginFuzz.CornerSatUnderTestIsCaughtByTheSatCorpus PROPERTIES TIMEOUT 300)
 endif()
 if(TARGET fuzz_sat_replay AND TARGET testbed)

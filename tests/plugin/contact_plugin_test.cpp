@@ -1,7 +1,8 @@
 // tests/plugin: contact plug-ins (ABI 2, testbed_contact). The textbook GJK + EPA example
 // (examples/plugins/gjk_epa.c) judged by the exact contact oracle on every generator family; the
 // same source built wrong on purpose (the normal reversed, the depth 10% too deep) is caught, on a
-// hand-computed pair and on the families; a malformed contact answer is a failure of its case.
+// hand-computed pair and on the families; a malformed contact answer is a failure of its case; the
+// contact regression file (fuzz findings on gjk_epa, shrunk) replays.
 #include "fw/cases/cases.hpp"
 #include "fw/differential/implementation.hpp"
 #include "fw/plugin/plugin.hpp"
@@ -12,6 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -139,6 +141,31 @@ TEST(ContactPlugin, EmptyBvhIsSeparatedByInfinityAsTheOracleSays) {
   const ContactAnswer a = plugin(GJK_EPA_PLUGIN)->contact(c);
   ASSERT_EQ(a.answer.outcome, Outcome::Separate);
   EXPECT_FALSE(oracle::cgal::judgeContact(c.a, c.b, a.contact).wrong);
+}
+
+TEST(ContactRegression, ShrunkGjkEpaFindingsStayWrongByTheirRuleAndRobustIsRight) {
+  // data/regress_contacts.jsonl: fuzz_sat findings on gjk_epa (extreme shears from raw overwrites),
+  // shrunk by `collide --contacts --regress`; "contact_rule" names the rule each broke.
+  std::ifstream in(std::string(PLUGIN_DATA_DIR) + "/regress_contacts.jsonl");
+  auto gjk = plugin(GJK_EPA_PLUGIN), robust = fw::plugin::makeImplementation("robust");
+  std::string line;
+  std::size_t replayed = 0;
+  while (std::getline(in, line)) {
+    SCOPED_TRACE(line);
+    const Case c = fw::cases::parseCase(line);
+    const auto rule = line.substr(line.find("\"contact_rule\": \"") + 17);
+    const oracle::cgal::ContactJudgement j = oracle::cgal::judgeContact(c.a, c.b, gjk->contact(c).contact);
+    EXPECT_TRUE(j.wrong);
+    if (rule.starts_with("verdict")) {
+      EXPECT_TRUE(j.verdictWrong);
+    }
+    if (rule.starts_with("normal")) {
+      EXPECT_GT(j.normalExcess, 2 * j.exact.verdict.delta);
+    }
+    EXPECT_FALSE(oracle::cgal::judgeContact(c.a, c.b, robust->contact(c).contact).wrong);
+    ++replayed;
+  }
+  EXPECT_GE(replayed, 3u);
 }
 
 }  // namespace

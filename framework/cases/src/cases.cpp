@@ -20,8 +20,8 @@ using fw::collision::Collider;
 using fw::collision::ShapeType;
 
 const std::vector<std::string>& caseKeys() {
-  static const std::vector<std::string> kKeys = {"a",    "b",         "family", "scale",
-                                                 "impl", "impl_spec", "answer", "source_index"};
+  static const std::vector<std::string> kKeys = {"a",         "b",      "family",       "scale",       "impl",
+                                                 "impl_spec", "answer", "source_index", "contact_rule"};
   return kKeys;
 }
 
