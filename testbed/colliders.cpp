@@ -91,6 +91,7 @@ fw::render::RenderedImage renderWithColliders(const fw::scene::Scene& scene, con
     debugger.emplace(context, target, 1);
     debugger->setDepthMode(depthModeOf(args));
     debugger->setEnabled(args.colliders);
+    debugger->setContactsShown(args.contactLines);
     debugger->sync(world);
     debugger->setCamera(scene.camera, target.extent());
     if (!args.panel) return;
@@ -123,7 +124,12 @@ fw::render::RenderedImage renderWithColliders(const fw::scene::Scene& scene, con
 }
 
 ViewColliders::ViewColliders(const fw::scene::Scene& scene, const ColliderArgs& args)
-    : scene_(scene), world_(scene), mode_(depthModeOf(args)), on_(args.colliders), panelOn_(args.panel) {
+    : scene_(scene),
+      world_(scene),
+      mode_(depthModeOf(args)),
+      on_(args.colliders),
+      panelOn_(args.panel),
+      contactLines_(args.contactLines) {
   if (!args.dumpContacts.empty()) log_.emplace(args.dumpContacts);
 }
 
@@ -132,6 +138,7 @@ void ViewColliders::init(const fw::core::Context& context, const fw::core::Rende
   debugger_.emplace(context, target, framesInFlight);
   debugger_->setDepthMode(mode_);
   debugger_->setEnabled(on_);
+  debugger_->setContactsShown(contactLines_);
   panel_.emplace(context, *debugger_, fw::ui::ImGuiLayerOptions{.framesInFlight = framesInFlight, .window = window});
   for (std::uint32_t i = 0; i < framesInFlight; ++i) timers_.push_back(std::make_unique<fw::core::PassTimer>(context));
   timed_.assign(framesInFlight, false);

@@ -1,9 +1,9 @@
 # fw::debug_lines: the wireframe collider debugger's CPU half (ColliderShow): the line buffer
 # (position, RGBA8, collider tag) filled by one free function per world shape, tree boxes by depth,
-# and the per-collider state that rewrites only what changed. No Vulkan: it builds and tests on any
+# contacts (witness points, normal arrows), and the per-collider state that rewrites only what changed. No Vulkan: it builds and tests on any
 # machine (docs/debugger.md).
 fw_add_module(debug_lines
-  SOURCES src/wireframes.cpp src/tree_lines.cpp src/collider_show.cpp
+  SOURCES src/wireframes.cpp src/tree_lines.cpp src/contact_lines.cpp src/collider_show.cpp
   PUBLIC_DEPS fw_collision glm::glm
   PRIVATE_DEPS fw_base fw_tasks)
 target_include_directories(fw_debug_lines PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

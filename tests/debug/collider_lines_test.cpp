@@ -3,11 +3,13 @@
 // farther than 2 px from every projected edge), green when free and red in contact; behind a wall
 // the depth modes hide (tested), show (x-ray) or dim exactly the occluded pixels (hidden-line),
 // with one line mask; each frame in flight receives exactly what changed since it was last
-// written. The fixture fails on any validation message.
+// written; a contact's witness crosses and normal arrow lie on their projected lines in their
+// colours. The fixture fails on any validation message.
 #include "flat_pipeline.hpp"
 #include "vulkan_fixture.hpp"
 
 #include "fw/collision/collider.hpp"
+#include "fw/collision/contact.hpp"
 #include "fw/core/buffer.hpp"
 #include "fw/core/offscreen_target.hpp"
 #include "fw/debug/collider_lines.hpp"
@@ -307,3 +309,80 @@ TEST_F(ColliderLinesTest, EachFrameInFlightReceivesExactlyWhatChangedSinceItWasW
 }
 
 }  // namespace
+
+// A contact drawn through the Overlay pass (x-ray): the pixels of its witness crosses and normal
+// arrow lie on those lines projected from fw::collision::contact's own points, each line's ends
+// and middle are lit, and away from where they meet every pixel has its line's colour (witness A
+// orange, witness B blue, the normal white).
+TEST_F(ColliderLinesTest, AContactsPixelsLieOnItsProjectedWitnessesAndNormalArrow) {
+  OverlayFrame frame(*context);
+  const glm::mat4 clip = viewProj({2.5f, 1.5f, 3.5f});
+  const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), 0.4f, glm::normalize(glm::vec3(1, 2, 3)));
+  const collision::Contact c = collision::contact(Collider::obb({-1, -0.5f, -1}, {1, 0.5f, 1}, turn),
+                                                  Collider::sphere({0.1f, 0.5f, 0.0f}, 0.8f, turn));
+  ASSERT_TRUE(c.overlap);
+  ASSERT_GT(c.depth, 0.5);
+  const debug::ContactStyle style{0.15, 0.25};
+  debug::ColliderShow show;
+  show.setContacts(std::span(&c, 1), style);
+  show.update();
+  debug::ColliderLines lines(*context, frame.overlay, 1);
+  lines.setDepthMode(debug::DepthMode::XRay);
+  lines.upload(show, 0);
+  const std::vector<std::uint8_t> px = frame.draw(*context, lines, clip);
+
+  // The expected lines, from the contact's numbers, each with its colour.
+  const debug::Palette palette;
+  std::vector<std::pair<Segment2, std::uint32_t>> expected;
+  const auto add = [&](const glm::dvec3& p, const glm::dvec3& q, std::uint32_t rgba8) {
+    expected.push_back({{project(clip, glm::vec3(p)), project(clip, glm::vec3(q))}, rgba8});
+  };
+  for (int axis = 0; axis < 3; ++axis) {
+    glm::dvec3 arm(0.0);
+    arm[axis] = style.crossHalf;
+    add(c.pointA - arm, c.pointA + arm, palette.witnessA);
+    add(c.pointB - arm, c.pointB + arm, palette.witnessB);
+  }
+  const glm::dvec3 tip = c.pointB + c.depth * c.normal;
+  add(c.pointB, tip, palette.normal);
+  for (int k = 0; k < 3; ++k) {  // ends and middle of every line lit
+    for (const auto& [s, colour] : expected) {
+      const glm::dvec2 p = s.a + (s.b - s.a) * (0.5 * k);
+      bool found = false;
+      for (int dy = -1; dy <= 1 && !found; ++dy) {
+        for (int dx = -1; dx <= 1 && !found; ++dx) found = lit(px, int(p.x) + dx, int(p.y) + dy);
+      }
+      EXPECT_TRUE(found) << "no lit pixel near (" << p.x << ", " << p.y << ")";
+    }
+  }
+  int litCount = 0, far = 0, wrongColour = 0;
+  for (int y = 0; y < int(kH); ++y) {
+    for (int x = 0; x < int(kW); ++x) {
+      if (!lit(px, x, y)) continue;
+      ++litCount;
+      // The arrowhead's barbs are within headFraction * depth of the tip: allowed near it.
+      const glm::dvec2 centre{x + 0.5, y + 0.5}, tipPx = project(clip, glm::vec3(tip));
+      double best = 1e9;
+      std::uint32_t nearestColour = 0;
+      int near = 0;
+      for (const auto& [s, colour] : expected) {
+        const double d = distanceToSegment(centre, s);
+        near += d <= 2.5;
+        if (d < best) {
+          best = d;
+          nearestColour = colour;
+        }
+      }
+      const bool headRegion =
+          glm::length(centre - tipPx) < glm::length(tipPx - project(clip, glm::vec3(c.pointB))) * 0.4;
+      if (best > 2.0 && !headRegion) ++far;
+      if (near != 1 || headRegion) continue;  // where lines meet, either colour
+      const std::size_t i = (std::size_t(y) * kW + std::size_t(x)) * 4;
+      const std::uint32_t got = debug::packRgba8(px[i], px[i + 1], px[i + 2]);
+      wrongColour += got != nearestColour;
+    }
+  }
+  EXPECT_GT(litCount, 40);
+  EXPECT_EQ(far, 0) << "lit pixels farther than 2 px from every projected contact line";
+  EXPECT_EQ(wrongColour, 0);
+}

@@ -159,7 +159,17 @@ void ColliderShow::setPalette(const Palette& palette) {
   markAll(false);
   treeLines_.clear();
   appendTree(treeLines_, treeNodes_, palette_, treeDepths_, treeVisited_);  // checked when set
+  contactLines_.clear();
+  for (const collision::Contact& c : contacts_) appendContact(contactLines_, c, palette_, contactStyle_);
   treeDirty_ = true;
+}
+
+void ColliderShow::setContacts(std::span<const collision::Contact> contacts, const ContactStyle& style) {
+  contacts_.assign(contacts.begin(), contacts.end());
+  contactStyle_ = style;
+  contactLines_.clear();
+  for (const collision::Contact& c : contacts_) appendContact(contactLines_, c, palette_, contactStyle_);
+  treeDirty_ = true;  // segment 0 holds both
 }
 
 void ColliderShow::setTree(std::span<const collision::BvhNode> nodes, const DepthRange& depths,
@@ -288,7 +298,12 @@ LineRange ColliderShow::update() {
     chunks_[c].pending.clear();
     chunks_[c].changed = {};
   }
-  if (treeDirty_) stage(chunks_[0], 0, treeLines_);  // segment 0 first: the order holds
+  if (treeDirty_) {  // segment 0 first: the order holds
+    frontLines_.assign(treeLines_.begin(), treeLines_.end());
+    frontLines_.insert(frontLines_.end(), contactLines_.begin(), contactLines_.end());
+    frontTree_ = static_cast<std::uint32_t>(treeLines_.size());
+    stage(chunks_[0], 0, frontLines_);
+  }
   treeDirty_ = false;
   redrawDirty(chunkCount);
   if (!pendingList_.empty()) relayout(pendingList_.front().second->segment);

@@ -67,6 +67,22 @@ void Debugger::sync(const world::World& world) {
     show_.setTree({}, treeDepths_);
     treeDrawn_ = false;
   }
+  if (contactsShown_) {
+    std::vector<collision::Contact> contacts;
+    contacts.reserve(world.contacts().size());
+    for (const world::Contact& c : world.contacts())
+      contacts.push_back(collision::contact(world.placed(c.a), world.placed(c.b)));
+    show_.setContacts(contacts, contactStyle_);
+    contactsDrawn_ = true;
+  } else if (contactsDrawn_) {
+    show_.setContacts({});
+    contactsDrawn_ = false;
+  }
+}
+
+void Debugger::setContactsShown(bool shown, const ContactStyle& style) {
+  contactsShown_ = shown;
+  contactStyle_ = style;
 }
 
 void Debugger::clear() {

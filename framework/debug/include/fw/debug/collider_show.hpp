@@ -7,6 +7,8 @@
 
 #include "fw/collision/broad_phase.hpp"
 #include "fw/collision/collider.hpp"
+#include "fw/collision/contact.hpp"
+#include "fw/debug/contact_lines.hpp"
 #include "fw/debug/line_vertex.hpp"
 #include "fw/debug/palette.hpp"
 #include "fw/debug/tree_lines.hpp"
@@ -27,7 +29,8 @@ class LineSink;
 
 /// The line buffer of a set of colliders, rewritten where they change.
 ///
-/// Layout: the tree's boxes first (setTree), then collider 0, 1, 2 ... in id order, each a
+/// Layout: the tree's boxes first (setTree), then the contacts' lines (setContacts), then collider
+/// 0, 1, 2 ... in id order, each a
 /// contiguous range (range(id)). When a collider's vertex count changes (shown, hidden, added,
 /// removed, a silhouette appearing), everything after it moves and the changed range runs to the end.
 /// Note: ids are indices (one slot per id up to the largest): use small dense ids.
@@ -69,6 +72,9 @@ class ColliderShow {
   /// an empty node span removes them.
   void setTree(std::span<const collision::BvhNode> nodes, const DepthRange& depths,
                std::span<const std::uint32_t> visited = {});
+  /// Draws these contacts (appendContact: the colliding ones' witness points and normal arrows),
+  /// replacing the last ones; an empty span removes them.
+  void setContacts(std::span<const collision::Contact> contacts, const ContactStyle& style = {});
 
   /// Rewrites the lines of what changed since the last update(); returns changed().
   LineRange update();
@@ -80,7 +86,11 @@ class ColliderShow {
   /// Collider `id`'s vertices (empty when absent, hidden or not yet drawn).
   [[nodiscard]] LineRange range(std::uint32_t id) const;
   /// The tree's vertices.
-  [[nodiscard]] LineRange treeRange() const { return ranges_[0]; }
+  [[nodiscard]] LineRange treeRange() const { return {ranges_[0].first, frontTree_}; }
+  /// The contacts' vertices (right after the tree's).
+  [[nodiscard]] LineRange contactRange() const {
+    return {ranges_[0].first + frontTree_, ranges_[0].count - frontTree_};
+  }
 
   /// Number of id slots (largest id set + 1).
   [[nodiscard]] std::size_t slots() const { return entries_.size(); }
@@ -156,6 +166,10 @@ class ColliderShow {
   DepthRange treeDepths_;
   std::vector<std::uint32_t> treeVisited_;
   std::vector<LineVertex> treeLines_;
+  std::vector<collision::Contact> contacts_;  // what setContacts drew, kept to recolour them
+  ContactStyle contactStyle_;
+  std::vector<LineVertex> contactLines_, frontLines_;  // frontLines_: the tree's then the contacts'
+  std::uint32_t frontTree_ = 0;                        // the tree's vertices in segment 0
   std::vector<LineVertex> vertices_, scratch_;
   std::vector<std::uint32_t> order_;                                 // the dirty ids of this update, in id order
   std::vector<Chunk> chunks_;                                        // chunk 0 also stages the tree

@@ -66,8 +66,9 @@ class Debugger {
 
   /// Brings the show up to `world`: adds the colliders it does not hold yet, re-places those whose
   /// world matrix changed, removes those the world no longer has, colours red exactly the
-  /// colliders in world.contacts() (the last step's), green the others, and redraws the tree
-  /// chosen by setTree(). Ids are the world's instance ids.
+  /// colliders in world.contacts() (the last step's), green the others, redraws the tree chosen by
+  /// setTree() and, with setContactsShown(), each of those contacts' witness points and normal
+  /// (fw::collision::contact of the two placed colliders). Ids are the world's instance ids.
   void sync(const world::World& world);
   /// The camera the next upload() and record() draw with: its clip-from-world matrix for a
   /// target of `extent`, and its eye and pixels per radian for silhouettes and point crosses.
@@ -109,6 +110,11 @@ class Debugger {
   void setKindVisible(collision::ShapeType kind, bool visible) { show_.setKindVisible(kind, visible); }
   /// Draws the node boxes of one of the world's trees whose depth is in `depths` (at the next sync()).
   void setTree(TreeShown tree, const DepthRange& depths = {});
+  /// Draws the contacts of the world's colliding pairs at the next sync() (off at first): both
+  /// witness points (palette.witnessA, witnessB) and the normal as an arrow as long as the depth.
+  void setContactsShown(bool shown, const ContactStyle& style = {});
+  /// True when sync() draws the contacts.
+  [[nodiscard]] bool contactsShown() const { return contactsShown_; }
   /// Lines per full circle of spheres and capsules (ColliderShow::setSegments).
   void setSegments(int segments) { show_.setSegments(segments); }
   /// Line width in pixels (ColliderLines::setLineWidth; 1 at first).
@@ -134,6 +140,8 @@ class Debugger {
   TreeShown tree_ = TreeShown::None;
   DepthRange treeDepths_;
   bool treeDrawn_ = false;
+  bool contactsShown_ = false, contactsDrawn_ = false;
+  ContactStyle contactStyle_;
   bool enabled_ = true;
   std::vector<char> contact_;  // by instance id: in the last step's contacts
 };
