@@ -457,27 +457,32 @@ static void barycentric(vec3 p, vec3 a, vec3 b, vec3 c, double* l) {
   l[0] = 1.0 - l[1] - l[2];
 }
 
+/* A leaf pair's answer from the core points sum(l[k] * (a_k, b_k)) of n vertices, the unit normal
+ * and the signed separation: the points moved out to the surfaces by the radii. */
+static result answer(const vertex* p, const double* l, int n, vec3 normal, double separation, const core* a,
+                     const core* b) {
+  result r;
+  vec3 ca = v3(0, 0, 0), cb = v3(0, 0, 0);
+  for (int k = 0; k < n; ++k) {
+    ca = add(ca, mul(p[k].a, l[k]));
+    cb = add(cb, mul(p[k].b, l[k]));
+  }
+  r.collides = separation <= 0.0;
+  r.separation = separation;
+  r.normal = normal;
+  r.pa = add(ca, mul(normal, a->radius));
+  r.pb = sub(cb, mul(normal, b->radius));
+  return r;
+}
+
 /* The cores meet: the depth of the cores by EPA (0 for a flat D), plus the radii. */
 static result penetration(const core* a, const core* b, double scale, simplex* s) {
   static polytope p;
-  result r;
   vec3 flat;
-  double R = a->radius + b->radius;
+  const double R = a->radius + b->radius;
   const simplex found = *s; /* GJK's simplex and its weights of the point nearest the origin */
-  r.collides = 1;
-  if (!blowUp(a, b, scale, s, &flat)) {
-    /* D is flat and holds the origin: the core points GJK met at (a - b = 0), offset by the radii. */
-    vec3 ca = v3(0, 0, 0), cb = v3(0, 0, 0);
-    for (int k = 0; k < found.n; ++k) {
-      ca = add(ca, mul(found.p[k].a, found.l[k]));
-      cb = add(cb, mul(found.p[k].b, found.l[k]));
-    }
-    r.separation = -R;
-    r.normal = flat;
-    r.pa = add(ca, mul(flat, a->radius));
-    r.pb = sub(cb, mul(flat, b->radius));
-    return r;
-  }
+  /* D flat, holding the origin: the core points GJK met at (a - b = 0), depth R along the flat's normal. */
+  if (!blowUp(a, b, scale, s, &flat)) return answer(found.p, found.l, found.n, flat, -R, a, b);
   p.nv = 4;
   p.nf = 0;
   p.inside = v3(0, 0, 0);
@@ -490,26 +495,17 @@ static result penetration(const core* a, const core* b, double scale, simplex* s
   (void)addFace(&p, 0, 2, 3);
   (void)addFace(&p, 1, 2, 3);
   const face f = p.faces[epa(a, b, scale, &p)];
+  const vertex v[3] = {p.vert[f.v[0]], p.vert[f.v[1]], p.vert[f.v[2]]};
   double l[3];
   const double depth = f.dist > 0.0 ? f.dist : 0.0;
-  barycentric(mul(f.n, depth), p.vert[f.v[0]].w, p.vert[f.v[1]].w, p.vert[f.v[2]].w, l);
-  vec3 ca = v3(0, 0, 0), cb = v3(0, 0, 0);
-  for (int k = 0; k < 3; ++k) {
-    ca = add(ca, mul(p.vert[f.v[k]].a, l[k]));
-    cb = add(cb, mul(p.vert[f.v[k]].b, l[k]));
-  }
-  r.separation = -(depth + R);
-  r.normal = f.n;
-  r.pa = add(ca, mul(f.n, a->radius));
-  r.pb = sub(cb, mul(f.n, b->radius));
-  return r;
+  barycentric(mul(f.n, depth), v[0].w, v[1].w, v[2].w, l);
+  return answer(v, l, 3, f.n, -(depth + R), a, b);
 }
 
 static result leafContact(const leaf* la, const leaf* lb) {
   core a, b;
   simplex s;
   vec3 v;
-  result r;
   double scale = 1e-300;
   makeCore(la, &a);
   makeCore(lb, &b);
@@ -517,18 +513,8 @@ static result leafContact(const leaf* la, const leaf* lb) {
   for (int k = 0; k < b.n; ++k) scale = fmax(scale, maxAbs(b.v[k]));
   scale = fmax(scale, fmax(a.radius, b.radius));
   if (gjk(&a, &b, scale, &s, &v)) return penetration(&a, &b, scale, &s);
-  vec3 ca = v3(0, 0, 0), cb = v3(0, 0, 0);
-  for (int k = 0; k < s.n; ++k) {
-    ca = add(ca, mul(s.p[k].a, s.l[k]));
-    cb = add(cb, mul(s.p[k].b, s.l[k]));
-  }
-  const double d = len(v);
-  r.normal = mul(v, -1.0 / d); /* v = a - b: the normal a -> b is -v / |v| */
-  r.separation = d - (a.radius + b.radius);
-  r.collides = r.separation <= 0.0;
-  r.pa = add(ca, mul(r.normal, a.radius));
-  r.pb = sub(cb, mul(r.normal, b.radius));
-  return r;
+  const double d = len(v); /* v = a - b: the normal a -> b is -v / |v| */
+  return answer(s.p, s.l, s.n, mul(v, -1.0 / d), d - (a.radius + b.radius), &a, &b);
 }
 
 static int allSupported(const leaf* l, unsigned long n) {
@@ -551,21 +537,6 @@ static int before(const testbed_shape* x, const testbed_shape* y) {
   if ((k = memcmp(x->params, y->params, sizeof x->params)) != 0) return k < 0;
   if ((k = memcmp(x->world, y->world, sizeof x->world)) != 0) return k < 0;
   return x->child_count < y->child_count;
-}
-
-static int contactInOrder(const testbed_shape* a, const testbed_shape* b, testbed_contact_result* out);
-
-TESTBED_PLUGIN_EXPORT int testbed_contact(const testbed_shape* a, const testbed_shape* b, testbed_contact_result* out) {
-  if (!before(b, a)) return contactInOrder(a, b, out);
-  /* The mirror of (b, a): the normal reversed, the points swapped. */
-  const int answer = contactInOrder(b, a, out);
-  for (int k = 0; k < 3; ++k) {
-    const double t = out->point_a[k];
-    out->point_a[k] = out->point_b[k];
-    out->point_b[k] = t;
-    out->normal[k] = -out->normal[k];
-  }
-  return answer;
 }
 
 static int contactInOrder(const testbed_shape* a, const testbed_shape* b, testbed_contact_result* out) {
@@ -599,6 +570,19 @@ static int contactInOrder(const testbed_shape* a, const testbed_shape* b, testbe
   }
   free(la);
   free(lb);
+  return answer;
+}
+
+TESTBED_PLUGIN_EXPORT int testbed_contact(const testbed_shape* a, const testbed_shape* b, testbed_contact_result* out) {
+  if (!before(b, a)) return contactInOrder(a, b, out);
+  /* The mirror of (b, a): the normal reversed, the points swapped. */
+  const int answer = contactInOrder(b, a, out);
+  for (int k = 0; k < 3; ++k) {
+    const double t = out->point_a[k];
+    out->point_a[k] = out->point_b[k];
+    out->point_b[k] = t;
+    out->normal[k] = -out->normal[k];
+  }
   return answer;
 }
 

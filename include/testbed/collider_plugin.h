@@ -9,6 +9,8 @@
  *     testbed collide --cases cases.jsonl --impl robust --impl plugin:./libmine.so --oracle cgal --stats
  *     testbed collide --cases cases.jsonl --impl plugin:./libmine.so --oracle cgal --shrink small.jsonl
  *     testbed pairs --shapes shapes.jsonl --impl plugin:./libmine.so
+ *     testbed collide --cases cases.jsonl --contacts --impl plugin:./libmine.so --oracle cgal --stats
+ *                                                      (testbed_contact, ABI 2: depth, normal, points)
  *     TESTBED_FUZZ_PLUGIN=./libmine.so fuzz_sat_replay fuzz/corpus/sat --random 20000 --keep-going
  *     scripts/fuzz.sh --target sat --plugin ./libmine.so --seconds 600   (libFuzzer; needs clang)
  *

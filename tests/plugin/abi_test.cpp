@@ -7,6 +7,8 @@
 #include "fw/plugin/plugin.hpp"
 #include "fw/plugin/plugin_implementation.hpp"
 
+#include "generated_cases.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -17,13 +19,7 @@ namespace {
 using fw::cases::Case;
 using fw::differential::Outcome;
 
-std::vector<Case> generated(std::uint64_t seed, int count) {
-  fw::cases::RandomSource draw(seed);
-  std::vector<Case> out;
-  const int families = static_cast<int>(fw::cases::familyNames().size());
-  for (int i = 0; i < count; ++i) out.push_back(fw::cases::generateCase(draw, i % families));
-  return out;
-}
+using plugin_tests::generated;
 
 TEST(PluginAbi, VersionOnePluginsAnswerExactlyAsTheirVersionTwoBuilds) {
   const std::vector<Case> cases = generated(77, 1500);

@@ -9,6 +9,8 @@
 #include "fw/plugin/plugin_implementation.hpp"
 #include "oracle/cgal/contact.hpp"
 
+#include "generated_cases.hpp"
+
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -25,13 +27,7 @@ using fw::collision::Collider;
 using fw::differential::ContactAnswer;
 using fw::differential::Outcome;
 
-std::vector<Case> generated(std::uint64_t seed, int count) {
-  fw::cases::RandomSource draw(seed);
-  std::vector<Case> out;
-  const int families = static_cast<int>(fw::cases::familyNames().size());
-  for (int i = 0; i < count; ++i) out.push_back(fw::cases::generateCase(draw, i % families));
-  return out;
-}
+using plugin_tests::generated;
 
 struct ContactScore {
   std::size_t wrong = 0, answered = 0, colliding = 0, wrongSeparation = 0, wrongNormal = 0;

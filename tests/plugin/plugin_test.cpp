@@ -9,6 +9,8 @@
 #include "fw/plugin/plugin_implementation.hpp"
 #include "oracle/cgal/oracle.hpp"
 
+#include "generated_cases.hpp"
+
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -116,13 +118,7 @@ Judged judge(fw::differential::Implementation& impl, const std::vector<Case>& ca
   return j;
 }
 
-std::vector<Case> generated(std::uint64_t seed, int count) {
-  fw::cases::RandomSource draw(seed);
-  std::vector<Case> out;
-  const int families = static_cast<int>(fw::cases::familyNames().size());
-  for (int i = 0; i < count; ++i) out.push_back(fw::cases::generateCase(draw, i % families));
-  return out;
-}
+using plugin_tests::generated;
 
 TEST(ExamplePlugins, LoadAndAreJudgedWrongWhereShearBreaksThemWhileRobustIsNot) {
   const std::vector<Case> cases = generated(2024, 4500);
