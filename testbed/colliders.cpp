@@ -91,7 +91,7 @@ fw::render::RenderedImage renderWithColliders(const fw::scene::Scene& scene, con
     debugger.emplace(context, target, 1);
     debugger->setDepthMode(depthModeOf(args));
     debugger->setEnabled(args.colliders);
-    debugger->setContactsShown(args.contactLines);
+    debugger->setContactsShown(args.contactsOn);
     debugger->sync(world);
     debugger->setCamera(scene.camera, target.extent());
     if (!args.panel) return;
@@ -124,12 +124,8 @@ fw::render::RenderedImage renderWithColliders(const fw::scene::Scene& scene, con
 }
 
 ViewColliders::ViewColliders(const fw::scene::Scene& scene, const ColliderArgs& args)
-    : scene_(scene),
-      world_(scene),
-      mode_(depthModeOf(args)),
-      on_(args.colliders),
-      panelOn_(args.panel),
-      contactLines_(args.contactLines) {
+    : scene_(scene), world_(scene), mode_(depthModeOf(args)), on_(args.colliders), panelOn_(args.panel) {
+  contactLines_ = args.contactsOn;
   if (!args.dumpContacts.empty()) log_.emplace(args.dumpContacts);
 }
 

@@ -103,7 +103,7 @@ class ViewColliders {
   fw::debug::DepthMode mode_;
   bool on_;
   bool panelOn_;
-  bool contactLines_;  // --contact-lines: the contacts drawn too
+  bool contactLines_ = false;  // --contact-lines: the contacts drawn too
   bool paused_ = false;
   bool stepOnce_ = false;
 };

@@ -83,7 +83,7 @@ void addColliderOptions(CLI::App& cmd, ColliderArgs& args, const std::string& co
                  "(docs/formats.md)")
       ->type_name("FILE.jsonl");
   cmd.add_flag("--panel", args.panel, panelHelp);
-  cmd.add_flag("--contact-lines", args.contactLines,
+  cmd.add_flag("--contact-lines", args.contactsOn,
                "with the wireframes: each colliding pair's witness points (orange on the first, blue on the second) "
                "and its normal as a white arrow as long as the depth (docs/debugger.md)");
 }

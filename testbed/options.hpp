@@ -60,11 +60,11 @@ void addDeviceOptions(CLI::App& cmd, DeviceArgs& args, const std::string& onMess
 
 /// The collider debugger's options of render and view.
 struct ColliderArgs {
-  bool colliders = false;     ///< --colliders: draw the wireframes (in view: start with them on)
-  std::string depthMode;      ///< --depth-mode: tested|xray|hidden-line (empty: tested)
-  std::string dumpContacts;   ///< --dump-contacts FILE.jsonl: each step's events (empty: none)
-  bool panel = false;         ///< --panel: the debugger's Dear ImGui panel over the frame (view: start with it on)
-  bool contactLines = false;  ///< --contact-lines: each contact's witness points and normal arrow too
+  bool colliders = false;    ///< --colliders: draw the wireframes (in view: start with them on)
+  std::string depthMode;     ///< --depth-mode: tested|xray|hidden-line (empty: tested)
+  std::string dumpContacts;  ///< --dump-contacts FILE.jsonl: each step's events (empty: none)
+  bool panel = false;        ///< --panel: the debugger's Dear ImGui panel over the frame (view: start with it on)
+  bool contactsOn = false;   ///< --contact-lines: each contact's witness points and normal arrow too
 };
 
 /// Declares --colliders (`collidersHelp` says what it does in this command), --depth-mode,
