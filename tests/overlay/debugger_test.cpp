@@ -2,9 +2,11 @@
 // World through moves, teleports and removals (the show's matrices are the world's, red exactly
 // on the step's contacts); with two frames in flight each slot draws the state of its own upload
 // (a slot that missed changes draws the same pixels as a fresh debugger of that state); disabled,
-// it leaves the renderer's frame untouched; the tree boxes follow the world's tree.
+// it leaves the renderer's frame untouched; the tree boxes follow the world's tree; shown contacts
+// are the step's, as fw::collision::contact gives them.
 #include "vulkan_fixture.hpp"
 
+#include "fw/collision/contact.hpp"
 #include "fw/core/offscreen_target.hpp"
 #include "fw/debug/debugger.hpp"
 #include "fw/render/gpu_scene.hpp"
@@ -85,6 +87,51 @@ TEST_F(DebuggerTest, SyncFollowsTheWorldThroughMovesTeleportsAndRemovals) {
   debugger.setTree(debug::TreeShown::None);
   sync();
   EXPECT_TRUE(debugger.show().treeRange().empty());
+}
+
+/// The lines every contact of the world's last step should have: appendContact of contact() of its
+/// two placed colliders, in world.contacts() order.
+std::vector<debug::LineVertex> expectedContactLines(const world::World& world) {
+  std::vector<debug::LineVertex> out;
+  for (const world::Contact& c : world.contacts())
+    debug::appendContact(out, collision::contact(world.placed(c.a), world.placed(c.b)), debug::Palette{});
+  return out;
+}
+
+TEST_F(DebuggerTest, ContactsShownAreTheStepsContactsAsContactGivesThem) {
+  const scene::Scene scene = scene::loadScene(kScene);
+  world::World world(scene);
+  core::OffscreenTarget target(*context, kExtent, 1);
+  debug::Debugger debugger(*context, target, 1);
+  const auto contactLines = [&] {
+    debugger.sync(world);
+    debugger.upload(0);
+    const debug::LineRange r = debugger.show().contactRange();
+    return std::vector<debug::LineVertex>(debugger.show().vertices().begin() + r.first,
+                                          debugger.show().vertices().begin() + r.end());
+  };
+  (void)world.step();
+  ASSERT_GE(world.contacts().size(), 2u);
+  EXPECT_TRUE(contactLines().empty());  // off at first
+  debugger.setContactsShown(true);
+  const auto compare = [&](const std::vector<debug::LineVertex>& got) {
+    const std::vector<debug::LineVertex> want = expectedContactLines(world);
+    ASSERT_EQ(got.size(), want.size());
+    EXPECT_GE(want.size(), 14u * world.contacts().size());  // two crosses and a shaft each, at least
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      EXPECT_EQ(got[i].position, want[i].position) << i;
+      EXPECT_EQ(got[i].rgba8, want[i].rgba8) << i;
+    }
+  };
+  compare(contactLines());
+  // The ball lifted off the box: its contact goes, the others stay.
+  const std::size_t before = world.contacts().size();
+  world.setWorld(*world.find("mover-ball"), glm::translate(glm::mat4(1.0f), glm::vec3(-3.3f, 4.0f, 3.0f)));
+  (void)world.step();
+  ASSERT_LT(world.contacts().size(), before);
+  compare(contactLines());
+  debugger.setContactsShown(false);
+  EXPECT_TRUE(contactLines().empty());
 }
 
 /// The forward renderer of the scene into a two-image target, and a way to draw one frame.
