@@ -96,6 +96,7 @@ fw::render::RenderedImage renderWithColliders(const fw::core::Context& context, 
     debugger.emplace(context, target, 1);
     debugger->setDepthMode(depthModeOf(args));
     debugger->setEnabled(args.colliders);
+    debugger->setContactsShown(args.contactsOn);
     debugger->sync(world);
     debugger->setCamera(scene.camera, target.extent());
     if (!args.panel) return;
@@ -129,6 +130,7 @@ fw::render::RenderedImage renderWithColliders(const fw::core::Context& context, 
 
 ViewColliders::ViewColliders(const fw::scene::Scene& scene, const ColliderArgs& args)
     : scene_(scene), world_(scene), mode_(depthModeOf(args)), on_(args.colliders), panelOn_(args.panel) {
+  contactLines_ = args.contactsOn;
   if (!args.dumpContacts.empty()) log_.emplace(args.dumpContacts);
 }
 
@@ -137,6 +139,7 @@ void ViewColliders::init(const fw::core::Context& context, const fw::core::Rende
   debugger_.emplace(context, target, framesInFlight);
   debugger_->setDepthMode(mode_);
   debugger_->setEnabled(on_);
+  debugger_->setContactsShown(contactLines_);
   panel_.emplace(context, *debugger_, fw::ui::ImGuiLayerOptions{.framesInFlight = framesInFlight, .window = window});
   for (std::uint32_t i = 0; i < framesInFlight; ++i) timers_.push_back(std::make_unique<fw::core::PassTimer>(context));
   timed_.assign(framesInFlight, false);

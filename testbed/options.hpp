@@ -64,10 +64,11 @@ struct ColliderArgs {
   std::string depthMode;     ///< --depth-mode: tested|xray|hidden-line (empty: tested)
   std::string dumpContacts;  ///< --dump-contacts FILE.jsonl: each step's events (empty: none)
   bool panel = false;        ///< --panel: the debugger's Dear ImGui panel over the frame (view: start with it on)
+  bool contactsOn = false;   ///< --contact-lines: each contact's witness points and normal arrow too
 };
 
 /// Declares --colliders (`collidersHelp` says what it does in this command), --depth-mode,
-/// --dump-contacts and --panel (`panelHelp`), bound to `args`.
+/// --dump-contacts, --panel (`panelHelp`) and --contact-lines, bound to `args`.
 void addColliderOptions(CLI::App& cmd, ColliderArgs& args, const std::string& collidersHelp,
                         const std::string& panelHelp);
 
