@@ -49,6 +49,7 @@ struct SceneData {
   BroadScene scene;
   std::vector<std::size_t> expected;  // by frame index
   std::string label;
+  std::unique_ptr<BroadPhase> start;  // the many-cores small rows' tree, built once (SAH, every thread)
 };
 
 /// Does nothing: the untimed step before a frame of most implementations.
@@ -98,10 +99,11 @@ void runFrames(benchmark::State& state, SceneData& d, const char* impl, Start&& 
   state.counters["pairs"] = benchmark::Counter(pairs, benchmark::Counter::kAvgIterations);
 }
 
-/// Frame 0: ours against brute force and against oracle::embree's scene (both through the exact filter).
-void checkFrameZero(SceneData& d, std::size_t bruteMax) {
+/// Frame 0: ours (built with `options`) against brute force and against oracle::embree's scene (both
+/// through the exact filter).
+void checkFrameZero(SceneData& d, std::size_t bruteMax, const fw::collision::BuildOptions& options) {
   d.scene.place(0);
-  const std::vector<LeafPair> ours = BroadPhase::build(d.scene.objects).selfPairs();
+  const std::vector<LeafPair> ours = BroadPhase::build(d.scene.objects, options).selfPairs();
   if (d.count <= bruteMax) {
     bench::Placement placement;
     if (bench::bruteForcePairs(d.scene.objects, placement) != ours)
@@ -154,6 +156,7 @@ struct Options {
   std::uint64_t stepSeed = 0;
   std::vector<int> threads;             // the many-cores rows' thread counts (empty: the usual rows)
   std::vector<std::size_t> smallSizes;  // the many-cores rows' small-motion sizes
+  bool coresSah = false;                // the many-cores rows: ours' SAH frame too
 };
 
 Options readOptions(const bench::Flags& flags) {
@@ -174,6 +177,7 @@ Options readOptions(const bench::Flags& flags) {
     o.sizes = parseSizes(flags.value("sizes", "1000000"));
     o.smallSizes = parseSizes(flags.value("small_sizes", "100000,1000000"), 2, "--small_sizes");
     o.frames = std::max<std::uint64_t>(2, flags.number("frames", 3));
+    o.coresSah = flags.has("cores_sah");
   }
   return o;
 }
@@ -188,11 +192,16 @@ std::unique_ptr<SceneData> makeScene(Motion motion, std::size_t n, const Options
   bench::progress(d->label + ": making " + std::to_string(o.frames) + " frames, reference pair counts, frame-0 checks");
   d->scene = bench::makeBroadScene(n, motion, o.frames, o.seed);
   d->expected.resize(o.frames);
+  // The many-cores rows' references: the Morton build on every thread (the SAH tree's pairs are the
+  // same, and frame 0 is checked against brute force and oracle::embree).
+  const fw::collision::BuildOptions reference =
+      o.threads.empty() ? fw::collision::BuildOptions{}
+                        : fw::collision::BuildOptions{.threads = 0, .method = fw::collision::BuildMethod::Morton};
   for (std::size_t f = 0; f < o.frames; ++f) {
     d->scene.place(f);
-    d->expected[f] = BroadPhase::build(d->scene.objects, {.threads = o.threads.empty() ? 1 : 0}).selfPairs().size();
+    d->expected[f] = BroadPhase::build(d->scene.objects, reference).selfPairs().size();
   }
-  checkFrameZero(*d, o.bruteMax);
+  checkFrameZero(*d, o.bruteMax, reference);
   return d;
 }
 
@@ -387,79 +396,106 @@ void addBroadRows(SceneData& d, const Options& o) {
   if (small) embree("embree_refit_frame", true);
 }
 
-/// The many-cores rows (--threads), named cores/<motion>/<objects>/<implementation>/<threads>:
-/// re-placed, ours' parallel rebuild (placement and subtree tasks on TBB; SAH, and Morton order
-/// with the placement on TBB) + selfPairs against
-/// Embree's parallel build (its device's threads, the placement on TBB too) + rtcCollide, at every
-/// thread count; small motion, ours (refit + selfPairs, and with the pair cache) and Bullet on one
-/// thread against Embree's refit and rebuild on one and on the most threads.
+/// A row of the many-cores rows: cores/<motion>/<objects>/<impl>/<threads>.
+template <class Start, class Frame, class Prepare = NoPrepare>
+void addCoresRow(SceneData& d, const Options& o, const std::string& impl, int threads, Start start, Frame frame,
+                 Prepare prepare = {}) {
+  const std::string name = impl + "/" + std::to_string(threads);
+  addBroadRow(d, o.quick, name,
+              [=, &d](benchmark::State& st) { runFrames(st, d, name.c_str(), start, frame, prepare); });
+}
+
+/// The re-placed many-cores rows of one scene at every thread count: ours' Morton rebuild + selfPairs
+/// (every stage on the tree's threads) against Embree's parallel build + rtcCollide + the filter (its
+/// device's threads, placement and filter on TBB too); ours' SAH frame with --cores_sah; and at 1 and
+/// the most threads the frame's stages: the Morton build alone (placement included), the placement
+/// alone (refit(objects)), the candidate walk alone and selfPairs alone (walk + exact filter + sort).
+void addCoresReplace(SceneData& d, const Options& o, int most) {
+  using fw::collision::BuildMethod;
+  const auto morton = [](int t) { return fw::collision::BuildOptions{.threads = t, .method = BuildMethod::Morton}; };
+  const auto start = [&d, morton] { return BroadPhase::build(d.scene.objects, morton(0)); };
+  const auto expected = [&d] { return d.expected[d.scene.sequence[d.scene.current]]; };
+  for (const int t : o.threads) {
+    addCoresRow(d, o, "ours_morton_frame", t, start, rebuildFrame(d, morton(t)));
+    if (o.coresSah) addCoresRow(d, o, "ours_par_frame", t, start, rebuildFrame(d, {.threads = t}));
+    addCoresRow(
+        d, o, "embree_frame", t, [&d, t] { return std::make_unique<bench::EmbreeBroad>(d.scene.objects, false, t); },
+        [](std::unique_ptr<bench::EmbreeBroad>& e) { return e->frame().size(); });
+  }
+  for (const int t : {1, most}) {
+    addCoresRow(d, o, "ours_morton_build", t, start, [&d, morton, t, expected](BroadPhase& tree) {
+      tree.rebuild(d.scene.objects, morton(t));
+      benchmark::DoNotOptimize(tree.nodes().data());
+      return expected();  // a build alone finds no pairs
+    });
+    addCoresRow(d, o, "ours_place", t, start, [&d, t, expected](BroadPhase& tree) {
+      tree.setThreads(t);
+      tree.refit(d.scene.objects);
+      benchmark::DoNotOptimize(tree.nodes().data());
+      return expected();
+    });
+    const auto rebuilt = [&d, morton, t](BroadPhase& tree) { tree.rebuild(d.scene.objects, morton(t)); };
+    addCoresRow(
+        d, o, "ours_candidates", t, start,
+        [expected](BroadPhase& tree) {
+          benchmark::DoNotOptimize(tree.candidatePairs().data());
+          return expected();  // candidates, not pairs
+        },
+        rebuilt);
+    addCoresRow(
+        d, o, "ours_selfpairs", t, start, [](BroadPhase& tree) { return tree.selfPairs().size(); }, rebuilt);
+    if (most == 1) break;
+  }
+}
+
+/// The small-motion many-cores rows of one scene: ours (refit + selfPairs, and with the pair cache)
+/// on 1 and the most threads (the SAH tree, built once before the rows), Bullet on one thread,
+/// Embree's refit and rebuild on 1 and the most threads.
+void addCoresSmall(SceneData& d, const Options& o, int most) {
+  d.start = std::make_unique<BroadPhase>(BroadPhase::build(d.scene.objects, {.threads = 0}));
+  const auto start = [&d] { return BroadPhase(*d.start); };
+  for (const int t : {1, most}) {
+    addCoresRow(d, o, "ours_frame", t, start, [&d, t](BroadPhase& tree) {
+      tree.setThreads(t);
+      tree.refit(d.scene.objects);
+      return tree.selfPairs().size();
+    });
+    struct Cached {
+      BroadPhase tree;
+      fw::collision::PairCache cache;
+    };
+    addCoresRow(
+        d, o, "ours_cached_frame", t,
+        [start] {
+          return std::make_unique<Cached>(Cached{start(), fw::collision::PairCache()});
+        },
+        [&d, t](std::unique_ptr<Cached>& c) {
+          c->tree.setThreads(t);
+          c->tree.refit(d.scene.objects);
+          return c->tree.selfPairs(c->cache).size();
+        });
+    for (const bool refit : {true, false}) {
+      addCoresRow(
+          d, o, refit ? "embree_refit_frame" : "embree_rebuild_frame", t,
+          [&d, refit, t] { return std::make_unique<bench::EmbreeBroad>(d.scene.objects, refit, t); },
+          [](std::unique_ptr<bench::EmbreeBroad>& e) { return e->frame().size(); });
+    }
+    if (most == 1) break;
+  }
+  addCoresRow(
+      d, o, "bullet_frame", 1, [&d] { return std::make_unique<bench::BulletDbvt>(d.scene.objects); },
+      [](std::unique_ptr<bench::BulletDbvt>& b) { return b->frame().size(); });
+}
+
+/// The many-cores rows (--threads), named cores/<motion>/<objects>/<implementation>/<threads>: the
+/// re-placed sizes (addCoresReplace), then the small-motion sizes (addCoresSmall).
 std::vector<std::unique_ptr<SceneData>> addCoresRows(const Options& o) {
   std::vector<std::unique_ptr<SceneData>> scenes;
   const int most = *std::max_element(o.threads.begin(), o.threads.end());
-  for (const std::size_t n : o.sizes) {
-    SceneData& d = *scenes.emplace_back(makeScene(Motion::Replace, n, o, "cores"));
-    const auto start = [&d] { return startTree(d); };
-    for (const int t : o.threads) {
-      const std::string ours = "ours_par_frame/" + std::to_string(t);
-      addBroadRow(d, o.quick, ours, [=, &d](benchmark::State& st) {
-        runFrames(st, d, ours.c_str(), start, rebuildFrame(d, {.threads = t}));
-      });
-      const std::string morton = "ours_morton_frame/" + std::to_string(t);
-      addBroadRow(d, o.quick, morton, [=, &d](benchmark::State& st) {
-        runFrames(st, d, morton.c_str(), start,
-                  rebuildFrame(d, {.threads = t, .method = fw::collision::BuildMethod::Morton}));
-      });
-      const std::string embree = "embree_frame/" + std::to_string(t);
-      addBroadRow(d, o.quick, embree, [=, &d](benchmark::State& st) {
-        runFrames(
-            st, d, embree.c_str(), [&d, t] { return std::make_unique<bench::EmbreeBroad>(d.scene.objects, false, t); },
-            [](std::unique_ptr<bench::EmbreeBroad>& e) { return e->frame().size(); });
-      });
-    }
-  }
-  for (const std::size_t n : o.smallSizes) {
-    SceneData& d = *scenes.emplace_back(makeScene(Motion::Small, n, o, "cores"));
-    const auto start = [&d] { return startTree(d); };
-    addBroadRow(d, o.quick, "ours_frame/1", [&d, start](benchmark::State& st) {
-      runFrames(st, d, "ours_frame/1", start, [&d](BroadPhase& tree) {
-        tree.refit(d.scene.objects);
-        return tree.selfPairs().size();
-      });
-    });
-    addBroadRow(d, o.quick, "ours_cached_frame/1", [&d, start](benchmark::State& st) {
-      struct Cached {
-        BroadPhase tree;
-        fw::collision::PairCache cache;
-      };
-      runFrames(
-          st, d, "ours_cached_frame/1",
-          [&] {
-            return std::make_unique<Cached>(Cached{start(), fw::collision::PairCache()});
-          },
-          [&d](std::unique_ptr<Cached>& c) {
-            c->tree.refit(d.scene.objects);
-            return c->tree.selfPairs(c->cache).size();
-          });
-    });
-    addBroadRow(d, o.quick, "bullet_frame/1", [&d](benchmark::State& st) {
-      runFrames(
-          st, d, "bullet_frame/1", [&d] { return std::make_unique<bench::BulletDbvt>(d.scene.objects); },
-          [](std::unique_ptr<bench::BulletDbvt>& b) { return b->frame().size(); });
-    });
-    for (const int t : {1, most}) {
-      for (const bool refit : {true, false}) {
-        const std::string impl =
-            std::string(refit ? "embree_refit_frame/" : "embree_rebuild_frame/") + std::to_string(t);
-        addBroadRow(d, o.quick, impl, [=, &d](benchmark::State& st) {
-          runFrames(
-              st, d, impl.c_str(),
-              [&d, refit, t] { return std::make_unique<bench::EmbreeBroad>(d.scene.objects, refit, t); },
-              [](std::unique_ptr<bench::EmbreeBroad>& e) { return e->frame().size(); });
-        });
-      }
-      if (most == 1) break;
-    }
-  }
+  for (const std::size_t n : o.sizes)
+    addCoresReplace(*scenes.emplace_back(makeScene(Motion::Replace, n, o, "cores")), o, most);
+  for (const std::size_t n : o.smallSizes)
+    addCoresSmall(*scenes.emplace_back(makeScene(Motion::Small, n, o, "cores")), o, most);
   return scenes;
 }
 
@@ -538,6 +574,8 @@ int main(int argc, char** argv) {
         "the many-cores rows only (cores/...): thread counts, comma-separated (e.g. 1,2,4,8,16); --sizes are then "
         "the re-placed sizes (default 1000000), --frames defaults to 3"},
        {"small_sizes", "with --threads: the small-motion sizes (default 100000,1000000)"},
+       {"cores_sah", "with --threads: ours' SAH frame at every thread count too (slow: 7 s a frame at 10^6, 1 thread)",
+        true},
        {"quick",
         "tiny scenes (300, 2000 objects; a step of 2000 + 20), few frames and rays, short runs: the smoke test",
         true}});

@@ -48,14 +48,32 @@ void Placement::update(std::span<const Collider> objects, int threads) {
   place(0, objects.size());
 }
 
-const std::vector<LeafPair>& Placement::filter(std::span<const LeafPair> candidates) {
+const std::vector<LeafPair>& Placement::filter(std::span<const LeafPair> candidates, int threads) {
   batch_.clear();
   for (const LeafPair& p : candidates) batch_.push_back({&placed[p.a], &placed[p.b]});
   if (capacity_ < candidates.size()) {
     verdicts_ = std::make_unique<bool[]>(candidates.size());
     capacity_ = candidates.size();
   }
-  fw::collision::collideBatch(batch_, std::span<bool>(verdicts_.get(), candidates.size()));
+  const std::span<bool> verdicts(verdicts_.get(), candidates.size());
+  const auto test = [&](std::size_t from, std::size_t to) {
+    fw::collision::collideBatch(std::span<const fw::collision::PlacedPair>(batch_).subspan(from, to - from),
+                                verdicts.subspan(from, to - from));
+  };
+#if BENCH_HAVE_TBB
+  if (threads != 1) {  // chunks as ours' narrow phase runs them (BroadPhase's threads)
+    tbb::task_arena arena(threads <= 0 ? tbb::task_arena::automatic : threads);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidates.size(), 1 << 14),
+                        [&](const tbb::blocked_range<std::size_t>& r) { test(r.begin(), r.end()); });
+    });
+  } else {
+    test(0, candidates.size());
+  }
+#else
+  (void)threads;
+  test(0, candidates.size());
+#endif
   kept_.clear();
   for (std::size_t k = 0; k < candidates.size(); ++k)
     if (verdicts_[k]) kept_.push_back(candidates[k]);
@@ -218,7 +236,7 @@ const std::vector<LeafPair>& EmbreeBroad::frame() {
   s.candidates.clear();
   if (s.objects.size() >= 2) rtcCollide(s.scene, s.scene, collideFn, &s);
   checkDevice(s.device, "rtcCollide");
-  return s.placement.filter(s.candidates);
+  return s.placement.filter(s.candidates, s.threads);
 }
 
 std::optional<fw::collision::RayHit> EmbreeBroad::closestHit(const fw::collision::Ray& ray) const {

@@ -39,8 +39,9 @@ struct Placement {
   /// `threads` threads (TBB; 1: the caller only).
   void update(std::span<const fw::collision::Collider> objects, int threads = 1);
   /// The timed exact filter: the candidates that collide, in order (collideBatch, robust: the
-  /// same test and the same batch as BroadPhase's).
-  [[nodiscard]] const std::vector<fw::collision::LeafPair>& filter(std::span<const fw::collision::LeafPair> candidates);
+  /// same test and the same batch as BroadPhase's), in chunks on up to `threads` threads (TBB).
+  [[nodiscard]] const std::vector<fw::collision::LeafPair>& filter(std::span<const fw::collision::LeafPair> candidates,
+                                                                   int threads = 1);
   /// The reference verdict for the untimed checks, one pair at a time through the checked door
   /// (collidesWith, robust; each object placed by its own world matrix), independent of the batch.
   [[nodiscard]] bool collide(std::span<const fw::collision::Collider> objects, std::uint32_t a, std::uint32_t b) const {

@@ -213,6 +213,8 @@ TEST(BvhBoundsNested, MortonBuildRebuildAndRefit) {
   expectBoundsNested(BroadPhase::build(objects, morton), "Morton build", 6000 / 8);
   expectBoundsNested(BroadPhase::build(objects, {.maxLeafSize = 1, .method = BuildMethod::Morton}),
                      "Morton, leaves of 1", 6000 / 2);
+  expectBoundsNested(BroadPhase::build(objects, {.threads = 7, .method = BuildMethod::Morton}), "Morton, 7 threads",
+                     6000 / 8);
   auto tree = BroadPhase::build(fw::cases::randomScene(300, 308), morton);
   tree.rebuild(objects, morton);
   expectBoundsNested(tree, "Morton rebuild(objects)", 6000 / 8);

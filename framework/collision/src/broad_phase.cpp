@@ -8,9 +8,13 @@
 #include "bvh/leaf.hpp"
 #include "bvh/node_walk.hpp"
 #include "bvh/pair_walk.hpp"
+#include "bvh/radix_sort.hpp"
 #include "dispatch.hpp"
 
+#include "fw/base/tasks.hpp"
+
 #include <algorithm>
+#include <bit>
 #include <memory>
 
 namespace fw::collision {
@@ -78,25 +82,55 @@ std::vector<std::uint32_t> BroadPhase::query(const Collider& collider, Algorithm
 
 namespace {
 
-/// The slot pairs (a of `ordersA`, b of `orderB`) kept by `verdicts` (all when empty) as leaf id
-/// pairs, a < b when `self`, sorted as one 64-bit key per pair (a in the high half), which sorts
-/// faster than the pairs.
+/// Work split into chunks of this many pairs (or leaves) for the tree's threads.
+constexpr std::size_t kChunk = 1 << 14;
+
+/// fn(begin, end) over [0, n) in chunks of kChunk, on up to `threads` threads when there are several.
+template <class Fn>
+void inChunks(std::size_t n, int threads, const Fn& fn) {
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  fw::forEachTask(chunks, chunks > 1 ? threads : 1,
+                  [&](std::size_t c) { fn(c * kChunk, std::min(n, (c + 1) * kChunk)); });
+}
+
+/// The slot pairs (a of `orderA`, b of `orderB`) kept by `verdicts` (all when empty) as leaf id
+/// pairs, a < b when `self`, sorted as one key per pair ((a << w) | b, w the bits of the largest
+/// id below `ids`) by the parallel radix sort on up to `threads` threads: the same list on any count.
 std::vector<LeafPair> sortedLeafPairs(std::span<const IndexPair> slots, std::span<const bool> verdicts,
                                       std::span<const std::uint32_t> orderA, std::span<const std::uint32_t> orderB,
-                                      bool self) {
-  thread_local std::vector<std::uint64_t> keys;
-  keys.clear();
-  for (std::size_t i = 0; i < slots.size(); ++i) {
-    if (!verdicts.empty() && !verdicts[i]) continue;
-    std::uint32_t a = orderA[slots[i].a], b = orderB[slots[i].b];
-    if (self && b < a) std::swap(a, b);
-    keys.push_back((std::uint64_t{a} << 32) | b);
-  }
-  std::sort(keys.begin(), keys.end());
+                                      bool self, std::size_t ids, int threads) {
+  const int w = std::max(1, static_cast<int>(std::bit_width(ids > 1 ? ids - 1 : 1)));
+  const std::uint64_t mask = (std::uint64_t{1} << w) - 1;
+  thread_local std::vector<std::uint64_t> keysOfThisThread, spareOfThisThread;
+  std::vector<std::uint64_t>& keys = keysOfThisThread;  // the caller's, also inside tasks
+  const std::size_t chunks = (slots.size() + kChunk - 1) / kChunk;
+  std::vector<std::size_t> offset(chunks + 1, 0);
+  const auto kept = [&](std::size_t i) { return verdicts.empty() || verdicts[i]; };
+  inChunks(slots.size(), threads, [&](std::size_t begin, std::size_t end) {
+    std::size_t k = 0;
+    for (std::size_t i = begin; i < end; ++i) k += kept(i) ? 1 : 0;
+    offset[begin / kChunk + 1] = k;
+  });
+  for (std::size_t c = 0; c < chunks; ++c) offset[c + 1] += offset[c];
+  keys.resize(offset.back());
+  inChunks(slots.size(), threads, [&](std::size_t begin, std::size_t end) {
+    std::size_t k = offset[begin / kChunk];
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!kept(i)) continue;
+      std::uint32_t a = orderA[slots[i].a], b = orderB[slots[i].b];
+      if (self && b < a) std::swap(a, b);
+      keys[k++] = (std::uint64_t{a} << w) | b;
+    }
+  });
+  if (keys.size() < 4096)
+    std::sort(keys.begin(), keys.end());
+  else
+    detail::radixSort(keys, spareOfThisThread, 0, 2 * w, threads);
   std::vector<LeafPair> out(keys.size());
-  for (std::size_t k = 0; k < keys.size(); ++k) {
-    out[k] = {static_cast<std::uint32_t>(keys[k] >> 32), static_cast<std::uint32_t>(keys[k])};
-  }
+  inChunks(keys.size(), threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k)
+      out[k] = {static_cast<std::uint32_t>(keys[k] >> w), static_cast<std::uint32_t>(keys[k] & mask)};
+  });
   return out;
 }
 
@@ -114,21 +148,27 @@ std::vector<LeafPair> BroadPhase::collidingSlots(std::span<const IndexPair> cand
     }
   } else if (&other == this) {
     // Slot pairs index this tree's batch, whose compact boxes are in node order: spatially close
-    // candidates read close memory.
-    collideBatch(batch_, candidates, verdicts);
+    // candidates read close memory. Chunks on the tree's threads (each verdict is the pair's own).
+    inChunks(candidates.size(), threads_, [&](std::size_t begin, std::size_t end) {
+      collideBatch(batch_, candidates.subspan(begin, end - begin), verdicts.subspan(begin, end - begin));
+    });
   } else {
     for (const IndexPair& p : candidates) scratch.pairs.push_back({&batch_.collider(p.a), &other.batch_.collider(p.b)});
-    collideBatch(scratch.pairs, verdicts);
+    const std::span<const PlacedPair> placedPairs = scratch.pairs;
+    inChunks(candidates.size(), threads_, [&](std::size_t begin, std::size_t end) {
+      collideBatch(placedPairs.subspan(begin, end - begin), verdicts.subspan(begin, end - begin));
+    });
   }
-  return sortedLeafPairs(candidates, verdicts, leafOrder_, other.leafOrder_, self);
+  return sortedLeafPairs(candidates, verdicts, leafOrder_, other.leafOrder_, self,
+                         std::max(colliders_.size(), other.colliders_.size()), threads_);
 }
 
 std::span<const IndexPair> BroadPhase::candidateSlots() const {
-  return detail::touchingSelfPairs(nodes_, orderedBounds_);
+  return detail::touchingPairs(nodes_, orderedBounds_, nodes_, orderedBounds_, true, threads_);
 }
 
 std::vector<LeafPair> BroadPhase::candidatePairs() const {
-  return sortedLeafPairs(candidateSlots(), {}, leafOrder_, leafOrder_, true);
+  return sortedLeafPairs(candidateSlots(), {}, leafOrder_, leafOrder_, true, colliders_.size(), threads_);
 }
 
 std::vector<LeafPair> BroadPhase::selfPairs(Algorithm algorithm) const {
@@ -136,11 +176,9 @@ std::vector<LeafPair> BroadPhase::selfPairs(Algorithm algorithm) const {
 }
 
 std::vector<LeafPair> BroadPhase::pairs(const BroadPhase& other, Algorithm algorithm) const {
-  GrowBuffer<IndexPair>& candidates = GrowBuffer<IndexPair>::get();
-  detail::descend(nodes_, other.nodes_, false, [&](const BvhNode& A, const BvhNode& B, bool) {
-    detail::appendTouching(A, orderedBounds_, B, other.orderedBounds_, false, candidates);
-  });
-  return collidingSlots(candidates.view(), other, algorithm, false);
+  const std::span<const IndexPair> candidates =
+      detail::touchingPairs(nodes_, orderedBounds_, other.nodes_, other.orderedBounds_, false, threads_);
+  return collidingSlots(candidates, other, algorithm, false);
 }
 
 }  // namespace fw::collision

@@ -64,6 +64,7 @@ BroadPhase::BroadPhase(const BroadPhase& other)
       raySources_(other.raySources_),
       layRays_(other.layRays_),
       manual_(other.manual_),
+      threads_(other.threads_),
       generation_(other.generation_) {
   orderLeaves();  // the batch over this tree's own placed leaves
 }
@@ -139,30 +140,53 @@ void BroadPhase::placeLeaves(const char* who, std::span<const Collider> from, in
   }
 }
 
+detail::NodeStats BroadPhase::collectItems() {
+  // In chunks (on the tree's threads): each chunk counts its items, then writes them from its offset,
+  // so items_ is in id order on any thread count; min and max merge in any order.
+  constexpr std::size_t kChunk = 1 << 14;
+  const std::size_t n = leaves_.size(), chunks = (n + kChunk - 1) / kChunk;
+  const int workers = chunks > 1 ? threads_ : 1;
+  std::vector<std::size_t> offset(chunks + 1, 0);
+  std::vector<detail::NodeStats> stats(chunks);
+  forEachTask(chunks, workers, [&](std::size_t c) {
+    std::size_t k = 0;
+    for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) k += leaves_[i].bounds.isEmpty() ? 0 : 1;
+    offset[c + 1] = k;
+  });
+  for (std::size_t c = 0; c < chunks; ++c) offset[c + 1] += offset[c];
+  items_.resize(offset.back());
+  forEachTask(chunks, workers, [&](std::size_t c) {
+    std::size_t k = offset[c];
+    for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+      // Leaves with empty bounds (empty bvh colliders) collide with nothing: they stay out of the tree.
+      const Aabb& b = leaves_[i].bounds;
+      if (b.isEmpty()) continue;
+      items_[k] = detail::makeItem(b, static_cast<std::uint32_t>(i));
+      stats[c].add(items_[k++]);
+    }
+  });
+  detail::NodeStats root;
+  for (const detail::NodeStats& s : stats) root.add(s);
+  return root;
+}
+
 void BroadPhase::buildNodes(const BuildOptions& options) {
   generation_ = newGeneration();
   layRays_ = options.rayNodes;
+  threads_ = options.threads;
   nodes_.clear();
   leafOrder_.clear();
-  items_.clear();
   tasks_.clear();
-  detail::NodeStats root;
-  for (std::size_t i = 0; i < leaves_.size(); ++i) {
-    // Leaves with empty bounds (empty bvh colliders) collide with nothing: they stay out of the tree.
-    const Aabb& b = leaves_[i].bounds;
-    if (b.isEmpty()) continue;
-    items_.push_back(detail::makeItem(b, static_cast<std::uint32_t>(i)));
-    root.add(items_.back());
-  }
+  const detail::NodeStats root = collectItems();
   if (items_.empty()) {
     orderLeaves();
     rayNodes_.clear();
     return;
   }
   if (options.method == BuildMethod::Morton) {
-    detail::buildMorton(items_, root, options.maxLeafSize, nodes_, leafOrder_, mortonKeys_, mortonSpare_);
+    detail::mortonOrder(items_, root, threads_, leafOrder_, mortonKeys_, mortonSpare_);
     orderLeaves();
-    detail::refitBounds(nodes_, orderedBounds_);
+    detail::mortonNodes(mortonKeys_, options.maxLeafSize, orderedBounds_, threads_, nodes_, tasks_, taskNodes_);
     layRayNodes();
     return;
   }
@@ -262,8 +286,13 @@ BroadPhase BroadPhase::fromHierarchy(const Collider& root) {
 }
 
 void BroadPhase::orderLeaves() {
-  orderedBounds_.resize(leafOrder_.size());
-  for (std::size_t k = 0; k < leafOrder_.size(); ++k) orderedBounds_[k] = leaves_[leafOrder_[k]].bounds;
+  constexpr std::size_t kChunk = 1 << 14;
+  const std::size_t n = leafOrder_.size(), chunks = (n + kChunk - 1) / kChunk;
+  orderedBounds_.resize(n);
+  forEachTask(chunks, chunks > 1 ? threads_ : 1, [&](std::size_t c) {
+    for (std::size_t k = c * kChunk; k < std::min(n, (c + 1) * kChunk); ++k)
+      orderedBounds_[k] = leaves_[leafOrder_[k]].bounds;
+  });
   // An empty order would mean every collider: no leaf in the tree, no collider in the batch.
   batch_.assign(leafOrder_.empty() ? std::span<const PlacedCollider>() : placed_, leafOrder_);
 }
@@ -289,7 +318,7 @@ void BroadPhase::setWorld(std::uint32_t id, const glm::mat4& world) {
 
 void BroadPhase::refit() {
   // A leaf left out of the tree at build (empty bounds) stays out; it still collides with nothing.
-  placeLeaves("BroadPhase::refit: leaf ");
+  placeLeaves("BroadPhase::refit: leaf ", {}, threads_);
   refitNodes();
 }
 
@@ -302,7 +331,7 @@ void BroadPhase::refit(std::span<const Collider> objects) {
   // Copied, validated and placed in one pass (PlacedCollider::place validates), then the nodes
   // bottom-up.
   try {
-    placeLeaves("BroadPhase::refit: object ", objects);
+    placeLeaves("BroadPhase::refit: object ", objects, threads_);
   } catch (...) {
     *this = BroadPhase();  // documented: a refused object leaves the empty tree
     throw;
@@ -328,6 +357,12 @@ void BroadPhase::refit(const Collider& root) {
   leaves_ = std::move(leaves);
   placed_ = std::move(placed);
   refitNodes();
+}
+
+void BroadPhase::setThreads(int threads) {
+  if (threads < 0)
+    throw fw::Error("BroadPhase::setThreads: expected 0 (every core) or more, got " + std::to_string(threads));
+  threads_ = threads;
 }
 
 int BroadPhase::depth() const {

@@ -57,6 +57,13 @@ struct NodeStats {
     clo = vmin(clo, c);
     chi = vmax(chi, c);
   }
+  /// The union with another run's stats (min and max: the same in any order).
+  void add(const NodeStats& o) {
+    lo = vmin(lo, o.lo);
+    hi = vmax(hi, o.hi);
+    clo = vmin(clo, o.clo);
+    chi = vmax(chi, o.chi);
+  }
 };
 
 inline NodeStats statsOf(const BuildItem* first, const BuildItem* last) {

@@ -1,17 +1,22 @@
-// The Morton-order builder: quantised centroids, a radix sort, splits at the highest differing bit.
+// The Morton-order builder: quantised centroids, a parallel radix sort, splits at the highest
+// differing bit (the top levels on the caller, subtrees as tasks).
 #include "morton_builder.hpp"
 
+#include "fw/base/tasks.hpp"
+#include "node_walk.hpp"
+#include "radix_sort.hpp"
+#include "sah_builder.hpp"
+
 #include <algorithm>
-#include <array>
 #include <bit>
 #include <limits>
-#include <utility>
 
 namespace fw::collision::detail {
 namespace {
 
 constexpr int kBits = 10;                   // per axis
 constexpr float kCells = (1 << kBits) - 1;  // the largest quantised coordinate
+constexpr std::size_t kChunk = 1 << 14;     // items per task of the code pass
 
 /// The 10 low bits of v spread to every third bit (bit i to bit 3i).
 std::uint32_t spread(std::uint32_t v) {
@@ -22,29 +27,67 @@ std::uint32_t spread(std::uint32_t v) {
   return v;
 }
 
-/// Sorts `keys` (code in the high 32 bits, item index in the low) by code, stably, in three passes of
-/// ten bits; the indices are unique, so the order is the order of the whole keys.
-void radixSort(std::vector<std::uint64_t>& keys, std::vector<std::uint64_t>& spare) {
-  constexpr int kDigit = 10;
-  for (int pass = 0; pass < 3; ++pass) {
-    const int shift = 32 + kDigit * pass;
-    std::array<std::uint32_t, 1 << kDigit> count{};
-    for (const std::uint64_t k : keys) ++count[(k >> shift) & ((1u << kDigit) - 1)];
-    std::uint32_t sum = 0;
-    for (std::uint32_t& c : count) sum += std::exchange(c, sum);
-    for (const std::uint64_t k : keys) spare[count[(k >> shift) & ((1u << kDigit) - 1)]++] = k;
-    keys.swap(spare);
+/// A run of slots [begin, end) waiting to be split, and the node it becomes.
+struct Range {
+  std::uint32_t node, begin, end;
+};
+
+/// Where the run of sorted keys [begin, end) splits: the first key with the highest bit in which
+/// the first and last codes differ set, or the median when they are equal.
+std::uint32_t splitOf(std::span<const std::uint64_t> keys, std::uint32_t begin, std::uint32_t end) {
+  const auto codeAt = [&keys](std::uint32_t i) { return static_cast<std::uint32_t>(keys[i] >> 32); };
+  const std::uint32_t first = codeAt(begin), last = codeAt(end - 1);
+  if (first == last) return begin + (end - begin) / 2;
+  const std::uint32_t bit = 1u << (31 - std::countl_zero(first ^ last));
+  std::uint32_t lo = begin, hi = end - 1;
+  while (lo < hi) {
+    const std::uint32_t m = lo + (hi - lo) / 2;
+    if ((codeAt(m) & bit) != 0)
+      hi = m;
+    else
+      lo = m + 1;
+  }
+  return lo;
+}
+
+/// Splits `start` into `nodes` (its node already there) down to leaves of at most `leafSize`; a run
+/// of at most `taskSize` items (but not the start itself when `tasks` is null) goes to `tasks`
+/// instead. Children are two new nodes appended, the left run popped first.
+void splitDown(std::span<const std::uint64_t> keys, Range start, std::uint32_t leafSize, std::uint32_t taskSize,
+               std::vector<BvhNode>& nodes, std::vector<BuildTask>* tasks) {
+  SmallStack<Range, kWalkStack> stack;
+  stack.push(start);
+  while (!stack.empty()) {
+    const Range r = stack.pop();
+    if (tasks != nullptr && r.end - r.begin <= taskSize) {
+      BuildTask task;
+      task.node = r.node;
+      task.begin = r.begin;
+      task.end = r.end;
+      tasks->push_back(task);
+      continue;
+    }
+    if (r.end - r.begin <= leafSize) {
+      nodes[r.node] = BvhNode{Aabb::empty(), r.begin, r.end - r.begin, true};
+      continue;
+    }
+    const std::uint32_t mid = splitOf(keys, r.begin, r.end);
+    const auto child = static_cast<std::uint32_t>(nodes.size());
+    nodes[r.node] = BvhNode{Aabb::empty(), child, 2, false};
+    nodes.emplace_back();
+    nodes.emplace_back();
+    stack.push({child + 1, mid, r.end});
+    stack.push({child, r.begin, mid});
   }
 }
 
 }  // namespace
 
-void buildMorton(std::span<const BuildItem> items, const NodeStats& root, int maxLeaf, std::vector<BvhNode>& nodes,
+void mortonOrder(std::span<const BuildItem> items, const NodeStats& root, int threads,
                  std::vector<std::uint32_t>& leafOrder, std::vector<std::uint64_t>& keys,
                  std::vector<std::uint64_t>& spare) {
   const std::size_t n = items.size();
   keys.resize(n);
-  spare.resize(n);
   // The scale per axis, in double then held in float (capped: finite), 0 on an axis of no extent.
   F4 scale = splat(0.0f);
   for (int a = 0; a < 3; ++a) {
@@ -52,52 +95,59 @@ void buildMorton(std::span<const BuildItem> items, const NodeStats& root, int ma
     if (extent > 0.0)
       scale[a] = static_cast<float>(std::min(kCells / extent, static_cast<double>(std::numeric_limits<float>::max())));
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    // c - min >= 0, so q >= 0 or +inf (clamped to the last cell); lane 3 is not used.
-    const F4 q = (centroidOf(items[i]) - root.clo) * scale;
-    std::uint32_t code = 0;
-    for (int a = 0; a < 3; ++a) code |= spread(static_cast<std::uint32_t>(std::min(q[a], kCells))) << (2 - a);
-    keys[i] = (static_cast<std::uint64_t>(code) << 32) | i;
-  }
-  radixSort(keys, spare);
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  forEachTask(chunks, threads, [&](std::size_t c) {
+    for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+      // c - min >= 0, so q >= 0 or +inf (clamped to the last cell); lane 3 is not used.
+      const F4 q = (centroidOf(items[i]) - root.clo) * scale;
+      std::uint32_t code = 0;
+      for (int a = 0; a < 3; ++a) code |= spread(static_cast<std::uint32_t>(std::min(q[a], kCells))) << (2 - a);
+      keys[i] = (static_cast<std::uint64_t>(code) << 32) | i;
+    }
+  });
+  radixSort(keys, spare, 32, 3 * kBits, threads);
   leafOrder.resize(n);
-  for (std::size_t i = 0; i < n; ++i) leafOrder[i] = idOf(items[keys[i] & 0xffffffffu]);
-  const auto codeAt = [&keys](std::uint32_t i) { return static_cast<std::uint32_t>(keys[i] >> 32); };
+  forEachTask(chunks, threads, [&](std::size_t c) {
+    for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i)
+      leafOrder[i] = idOf(items[keys[i] & 0xffffffffu]);
+  });
+}
+
+void mortonNodes(std::span<const std::uint64_t> keys, int maxLeaf, std::span<const Aabb> slotBounds, int threads,
+                 std::vector<BvhNode>& nodes, std::vector<BuildTask>& tasks,
+                 std::vector<std::vector<BvhNode>>& taskNodes) {
   const auto leafSize = static_cast<std::uint32_t>(std::max(maxLeaf, 1));
   nodes.clear();
   nodes.emplace_back();
-  struct Range {
-    std::uint32_t node, begin, end;
-  };
-  std::vector<Range> stack{{0, 0, static_cast<std::uint32_t>(n)}};
-  while (!stack.empty()) {
-    const Range r = stack.back();
-    stack.pop_back();
-    if (r.end - r.begin <= leafSize) {
-      nodes[r.node] = BvhNode{Aabb::empty(), r.begin, r.end - r.begin, true};
-      continue;
-    }
-    std::uint32_t mid = r.begin + (r.end - r.begin) / 2;
-    const std::uint32_t first = codeAt(r.begin), last = codeAt(r.end - 1);
-    if (first != last) {  // the first code with the highest differing bit set
-      const std::uint32_t bit = 1u << (31 - std::countl_zero(first ^ last));
-      std::uint32_t lo = r.begin, hi = r.end - 1;
-      while (lo < hi) {
-        const std::uint32_t m = lo + (hi - lo) / 2;
-        if ((codeAt(m) & bit) != 0)
-          hi = m;
-        else
-          lo = m + 1;
-      }
-      mid = lo;
-    }
-    const auto child = static_cast<std::uint32_t>(nodes.size());
-    nodes[r.node] = BvhNode{Aabb::empty(), child, 2, false};
-    nodes.emplace_back();
-    nodes.emplace_back();
-    stack.push_back({child + 1, mid, r.end});
-    stack.push_back({child, r.begin, mid});
+  tasks.clear();
+  splitDown(keys, {0, 0, static_cast<std::uint32_t>(keys.size())}, leafSize, kTaskItems, nodes, &tasks);
+  const auto top = static_cast<std::uint32_t>(nodes.size());
+  if (taskNodes.size() < tasks.size()) taskNodes.resize(tasks.size());
+  forEachTask(tasks.size(), threads, [&](std::size_t t) {
+    std::vector<BvhNode>& local = taskNodes[t];
+    local.clear();
+    local.emplace_back();
+    splitDown(keys, {0, tasks[t].begin, tasks[t].end}, leafSize, 0, local, nullptr);
+    refitBounds(local, slotBounds);  // leaf nodes index slots, inner nodes the local array
+  });
+  // Stitch in task order: the task's root goes to its slot, its local node j >= 1 to base + j - 1.
+  std::vector<std::uint32_t> base(tasks.size());
+  std::uint32_t size = top;
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    base[t] = size;
+    size += static_cast<std::uint32_t>(taskNodes[t].size() - 1);
   }
+  nodes.resize(size);
+  forEachTask(tasks.size(), threads, [&](std::size_t t) {
+    const std::vector<BvhNode>& local = taskNodes[t];
+    const auto place = [b = base[t]](BvhNode node) {
+      if (!node.isLeaf) node.first = b + node.first - 1;
+      return node;
+    };
+    nodes[tasks[t].node] = place(local[0]);
+    for (std::size_t j = 1; j < local.size(); ++j) nodes[base[t] + j - 1] = place(local[j]);
+  });
+  refitBounds(nodes, slotBounds, top);  // the top levels, over the tasks' roots
 }
 
 }  // namespace fw::collision::detail

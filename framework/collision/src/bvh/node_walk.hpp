@@ -45,9 +45,11 @@ bool walkSlots(std::span<const BvhNode> nodes, Enters enters, Visit visit) {
   return false;
 }
 
-/// Every node bound of `nodes`, bottom-up, from the leaf bounds in node order.
-inline void refitBounds(std::span<BvhNode> nodes, std::span<const Aabb> leafBounds) {
-  for (std::size_t k = nodes.size(); k-- > 0;) {
+/// Every node bound of `nodes`, bottom-up, from the leaf bounds in node order; with `count`, only
+/// the first `count` nodes' (their children's bounds already set).
+inline void refitBounds(std::span<BvhNode> nodes, std::span<const Aabb> leafBounds,
+                        std::size_t count = static_cast<std::size_t>(-1)) {
+  for (std::size_t k = std::min(count, nodes.size()); k-- > 0;) {
     BvhNode& node = nodes[k];
     Aabb b = Aabb::empty();
     if (node.isLeaf) {

@@ -39,7 +39,8 @@ void BroadPhase::fill(PairCache& cache) const {
   for (std::size_t k = 0; k < orderedBounds_.size(); ++k) cache.grown_[k] = cache.grow(orderedBounds_[k]);
   cache.nodes_.assign(nodes_.begin(), nodes_.end());
   detail::refitBounds(cache.nodes_, cache.grown_);
-  const std::span<const IndexPair> found = detail::touchingSelfPairs(cache.nodes_, cache.grown_);
+  const std::span<const IndexPair> found =
+      detail::touchingPairs(cache.nodes_, cache.grown_, cache.nodes_, cache.grown_, true, threads_);
   cache.candidates_.assign(found.begin(), found.end());
 }
 

@@ -28,6 +28,7 @@ namespace detail {
 struct BvhLeaf;    // a leaf's world matrix and bounds (src/bvh/leaf.hpp)
 struct BuildItem;  // what the SAH build sorts (src/bvh/build_item.hpp)
 struct BuildTask;  // a subtree built as one task (src/bvh/build_item.hpp)
+struct NodeStats;  // the bounds of a run of build items (src/bvh/build_item.hpp)
 struct FloatRay;   // the float ray-box test (src/bvh/ray_box.hpp)
 struct RayNode;    // a wide node of the ray walk (src/bvh/ray_nodes.hpp)
 }  // namespace detail
@@ -99,8 +100,11 @@ enum class BuildMethod : std::uint8_t {
 struct BuildOptions {
   int binCount = 16;    ///< SAH bins per axis (2 .. 64)
   int maxLeafSize = 4;  ///< a node with more leaves is always split
-  int threads = 1;  ///< placement and subtree tasks on up to this many threads (0: TBB's default; 1: the caller only)
-  BuildMethod method = BuildMethod::Sah;  ///< how the objects are split (Morton: serial, binCount unused)
+  /// Placement, the build, and (kept by the tree: setThreads) every later refit, pair walk and narrow
+  /// phase on up to this many threads (0: TBB's default; 1: the caller only). Answers and trees are
+  /// the same on any count.
+  int threads = 1;
+  BuildMethod method = BuildMethod::Sah;  ///< how the objects are split (Morton: binCount unused)
   /// Lays the ray walk's wide nodes (about 50 bytes a leaf, refreshed by every refit); without them
   /// rays walk the binary nodes, with the same answers (a tree that is never cast at can skip them).
   bool rayNodes = true;
@@ -150,6 +154,13 @@ class BroadPhase {
   void refit(std::span<const Collider> objects);
   /// For fromHierarchy trees: re-reads the moved hierarchy `root` (same tree shape), then refit().
   void refit(const Collider& root);
+
+  /// The threads of this tree's refits, pair walks and narrow phase from now on (as
+  /// BuildOptions::threads: 0 TBB's default, 1 the caller only; every build sets it from its options).
+  /// fw::Error when negative.
+  void setThreads(int threads);
+  /// The thread count of setThreads() or of the last build's options.
+  [[nodiscard]] int threads() const { return threads_; }
 
   /// Ids of the leaves colliding with `collider` (placed by its own world matrix), sorted.
   /// @param collider   the query (validated)
@@ -211,6 +222,7 @@ class BroadPhase {
   std::vector<std::array<std::uint32_t, 4>> raySources_;  // by wide node: its lanes' nodes in nodes_
   bool layRays_ = true;                                   // the last build's BuildOptions::rayNodes
   bool manual_ = false;                                   // built by fromHierarchy
+  int threads_ = 1;                                       // setThreads or the last build's BuildOptions::threads
   std::uint64_t generation_ = 0;                          // a number no other topology has had (new at every build)
   // Build scratch, kept between rebuilds so that a frame allocates nothing.
   std::vector<detail::BuildItem> items_, spare_;  // a split moves items from one to the other
@@ -231,6 +243,8 @@ class BroadPhase {
   void refitNodes();
   /// orderedBounds_ and batch_ from leaves_, placed_ and leafOrder_.
   void orderLeaves();
+  /// items_ (the leaves with bounds, in id order) and their bounds' stats.
+  [[nodiscard]] detail::NodeStats collectItems();
   /// Walks the tree over `cache`'s grown leaf bounds and keeps the slot pairs whose grown bounds touch.
   void fill(PairCache& cache) const;
   /// Gives the leaves that left their grown bounds new ones and their pairs again (or fills).
