@@ -50,6 +50,7 @@ struct SceneData {
   std::vector<std::size_t> expected;  // by frame index
   std::string label;
   std::unique_ptr<BroadPhase> start;  // the many-cores small rows' tree, built once (SAH, every thread)
+  int warmups = 2;                    // untimed frames before the timed ones (1 in the many-cores rows)
 };
 
 /// Does nothing: the untimed step before a frame of most implementations.
@@ -77,7 +78,7 @@ void runFrames(benchmark::State& state, SceneData& d, const char* impl, Start&& 
     state.SkipWithError("pair count differs from the reference (see stderr)");
     return false;
   };
-  for (int w = 0; w < 2; ++w) {
+  for (int w = 0; w < d.warmups; ++w) {
     const std::size_t f = d.scene.advance();
     prepare(ctx);
     if (!verify(f, frame(ctx))) return;
@@ -191,6 +192,7 @@ std::unique_ptr<SceneData> makeScene(Motion motion, std::size_t n, const Options
   d->label = prefix + "/" + std::string(bench::motionName(motion)) + "/" + std::to_string(n);
   bench::progress(d->label + ": making " + std::to_string(o.frames) + " frames, reference pair counts, frame-0 checks");
   d->scene = bench::makeBroadScene(n, motion, o.frames, o.seed);
+  if (prefix == "cores") d->warmups = 1;
   d->expected.resize(o.frames);
   // The many-cores rows' references: the Morton build on every thread (the SAH tree's pairs are the
   // same, and frame 0 is checked against brute force and oracle::embree).
@@ -219,8 +221,10 @@ std::vector<std::unique_ptr<SceneData>> makeScenes(const Options& o) {
 /// slow setups (Bullet's proxies).
 template <class Fn>
 void addBroadRow(const SceneData& d, bool quick, const std::string& impl, Fn fn) {
-  const bool brute = impl.rfind("brute", 0) == 0;
-  const std::size_t frameCount = quick ? 2 : std::max<std::size_t>(3, (brute ? 10000 : 100000) / d.count);
+  const bool brute = impl.rfind("brute", 0) == 0, cores = d.label.rfind("cores", 0) == 0;
+  // The many-cores rows (10^5, 10^6 objects): 2 frames a repetition, so that the run stays short.
+  const std::size_t least = cores ? 2 : 3;
+  const std::size_t frameCount = quick ? 2 : std::max<std::size_t>(least, (brute ? 10000 : 100000) / d.count);
   benchmark::RegisterBenchmark((d.label + "/" + impl).c_str(), fn)
       ->Unit(benchmark::kMillisecond)
       ->Iterations(static_cast<benchmark::IterationCount>(frameCount))

@@ -11,7 +11,7 @@ fw_add_module(collision
           src/collider_children.cpp src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp
           src/placed.cpp src/batch.cpp src/batch_kernel.cpp src/batch_exact.cpp src/contact.cpp src/contact_manifold.cpp
           src/broad_phase.cpp src/bvh/build.cpp src/bvh/sah_builder.cpp src/bvh/pair_cache.cpp src/bvh/ray_walk.cpp
-          src/bvh/ray_nodes.cpp src/bvh/ray_packet.cpp src/bvh/morton_builder.cpp src/bvh/radix_sort.cpp
+          src/bvh/ray_nodes.cpp src/bvh/ray_packet.cpp src/bvh/ray_packet_kernel.cpp src/bvh/morton_builder.cpp src/bvh/radix_sort.cpp
   PUBLIC_DEPS fw_base glm::glm
   PRIVATE_DEPS fw_json fw_tasks Eigen3::Eigen hwy::hwy)
 # The exact stage (batch_exact.cpp) repeats robust.cpp's double arithmetic bit for bit: neither may

@@ -2,7 +2,8 @@
 # force, Embree + the exact CGAL oracle and an independent ray reference; the invariants a planted bug
 # breaks (pair cache at its margin, nested node bounds); the fuzz/bvh corpus replay.
 add_executable(bvh_tests bvh_test.cpp bvh_invariants_test.cpp bvh_rays_test.cpp bvh_parallel_test.cpp)
-target_link_libraries(bvh_tests PRIVATE oracle_embree fw_collision fw_cases GTest::gtest_main testbed_warnings)
+find_package(hwy REQUIRED)  # bvh_rays_test forces each SIMD target of the packet walk
+target_link_libraries(bvh_tests PRIVATE oracle_embree fw_collision fw_cases GTest::gtest_main testbed_warnings hwy::hwy)
 gtest_discover_tests(bvh_tests PROPERTIES ENVIRONMENT "TESTBED_VALIDATION=1" TIMEOUT 600)
 
 # Replays every input of fuzz/corpus/bvh through the fuzz target's check (no libFuzzer needed).

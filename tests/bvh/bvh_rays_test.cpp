@@ -1,6 +1,7 @@
 // tests/bvh: the float ray walk's edge cases (zero direction components, rays lying in face planes,
 // scenes and rays out of the float test's range) against the brute force, and the batched entry
-// closestHits against closestHit bit for bit (packets of coherent rays and single rays alike).
+// closestHits against closestHit bit for bit (packets of coherent rays and single rays alike, on
+// every SIMD target of the packet walk).
 #include "fw/base/error.hpp"
 #include "fw/cases/cases.hpp"
 #include "fw/cases/random_scene.hpp"
@@ -9,6 +10,8 @@
 #include "oracle/embree/brute_force.hpp"
 
 #include <gtest/gtest.h>
+#include <hwy/highway.h>
+#include <hwy/targets.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
@@ -205,6 +208,32 @@ TEST(BvhRayBatch, ClosestHitsEqualsClosestHitOnCoherentAndRandomRays) {
   std::vector<std::optional<RayHit>> out(rays.size(), RayHit{});
   BroadPhase().closestHits(rays, out);
   for (const auto& h : out) EXPECT_FALSE(h.has_value());
+}
+
+TEST(BvhRayBatch, EverySimdTargetAndMixedOctantsGiveClosestHitsAnswers) {
+  // Highway compiled the packet walk for each x86-64 target (eight lanes on AVX2 and AVX-512, four
+  // on SSE): run it under each one this CPU has, on camera rays and on runs of eight rays whose
+  // octants change after 1 .. 7 rays (a partial packet of four or more, the rest one by one).
+  const auto objects = fw::cases::randomScene(3000, 405);
+  const auto tree = BroadPhase::build(objects);
+  std::vector<Ray> rays;
+  const glm::vec3 eye(-0.5f, 0.75f, 55.0f);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 32; ++x)
+      rays.push_back({eye, glm::normalize(glm::vec3((x - 15.5f) / 32.0f, (y - 7.5f) / 16.0f, -1.0f)), 200.0f});
+  for (int split = 1; split < 8; ++split) {
+    for (int l = 0; l < 8; ++l) {
+      const float side = l < split ? 1.0f : -1.0f;  // the x sign of the direction flips at `split`
+      rays.push_back({eye, glm::normalize(glm::vec3(side * 0.05f * (l + 1), 0.02f * l, -1.0f)), 200.0f});
+    }
+  }
+  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  ASSERT_FALSE(targets.empty());
+  for (const std::int64_t target : targets) {
+    hwy::SetSupportedTargetsForTest(target);
+    EXPECT_GT(expectRaysAsBruteForce(tree, objects, rays, hwy::TargetName(target)), rays.size() / 4);
+  }
+  hwy::SetSupportedTargetsForTest(0);
 }
 
 TEST(BvhRayBatch, BadInputIsRefusedNamingTheRay) {

@@ -187,9 +187,9 @@ class BroadPhase {
   /// The closest hit along the ray (ties: smallest id); nullopt on a miss. Validates the ray.
   [[nodiscard]] std::optional<RayHit> closestHit(const Ray& ray) const;
   /// closestHit of every ray, into `hits` (as many as rays; fw::Error naming the ray on a bad one,
-  /// before any is cast): the same answers bit for bit. Four consecutive rays whose directions lie
-  /// in one octant go down the tree together (a packet: coherent rays, e.g. a camera's, share their
-  /// node tests); the others are cast one by one.
+  /// before any is cast): the same answers bit for bit. Up to eight consecutive rays whose
+  /// directions lie in one octant go down the tree together (a packet in SIMD lanes: coherent rays,
+  /// e.g. a camera's, share their node tests); the others are cast one by one.
   void closestHits(std::span<const Ray> rays, std::span<std::optional<RayHit>> hits) const;
   /// True if the ray hits any leaf within [0, tmax] (stops at the first one found).
   [[nodiscard]] bool anyHit(const Ray& ray) const;
@@ -259,10 +259,6 @@ class BroadPhase {
   void layRayNodes();
   /// closestHit over the wide nodes (rayNodes_ not empty) with the float test.
   [[nodiscard]] std::optional<RayHit> closestHitWide(const Ray& ray, const detail::FloatRay& test) const;
-  /// The closest hits of `count` (<= 4) rays of one octant with their float tests, walked together
-  /// down rayNodes_.
-  void closestHitPacket(const Ray* const* rays, const detail::FloatRay* tests, int count,
-                        std::optional<RayHit>* out) const;
   /// closestHit over `test`'s ray-box test (detail::FloatRay or DoubleRay: src/bvh/ray_box.hpp).
   template <class BoxTest>
   [[nodiscard]] std::optional<RayHit> closestHitWith(const Ray& ray, const BoxTest& test) const;
