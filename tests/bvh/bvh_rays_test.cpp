@@ -18,6 +18,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -234,6 +235,44 @@ TEST(BvhRayBatch, EverySimdTargetAndMixedOctantsGiveClosestHitsAnswers) {
     EXPECT_GT(expectRaysAsBruteForce(tree, objects, rays, hwy::TargetName(target)), rays.size() / 4);
   }
   hwy::SetSupportedTargetsForTest(0);
+}
+
+TEST(BvhRayLazyNodes, CastsAfterBuildRefitAndCopyAnswerAsBruteForceOnSeveralThreads) {
+  // The wide nodes are laid out and refreshed by the first cast after a build or refit: casts
+  // right after each (from four threads at once, on one const tree, and on a copy made before the
+  // refresh) answer as the brute force over the moved objects.
+  auto objects = fw::cases::randomScene(3000, 407);
+  const auto rays = fw::cases::randomRays(400, 408, objects);
+  auto tree = BroadPhase::build(objects, {.method = BuildMethod::Morton});
+  const auto castFromThreads = [&](const BroadPhase& t, const std::vector<Collider>& truth, const char* what) {
+    std::vector<std::vector<std::optional<RayHit>>> got(4, std::vector<std::optional<RayHit>>(rays.size()));
+    std::vector<std::thread> threads;
+    for (std::size_t k = 0; k < got.size(); ++k)
+      threads.emplace_back([&, k] {
+        if (k % 2 == 0) {
+          t.closestHits(rays, got[k]);
+        } else {
+          for (std::size_t r = 0; r < rays.size(); ++r) got[k][r] = t.closestHit(rays[r]);
+        }
+      });
+    for (std::thread& th : threads) th.join();
+    for (std::size_t r = 0; r < rays.size(); ++r) {
+      const auto want = bruteForceHit(truth, rays[r]);
+      for (const auto& g : got) {
+        ASSERT_EQ(g[r].has_value(), want.has_value()) << what << ", ray " << r;
+        if (!want) continue;
+        ASSERT_TRUE(g[r]->id == want->id && g[r]->t == want->t) << what << ", ray " << r;
+      }
+    }
+  };
+  castFromThreads(tree, objects, "after the build");
+  for (auto& c : objects) c.world = glm::translate(glm::mat4(1.0f), glm::vec3(3.0f, -2.0f, 1.0f)) * c.world;
+  tree.refit(objects);  // far beyond the boxes' sizes: stale wide bounds would miss every hit
+  const BroadPhase copy = tree;
+  castFromThreads(tree, objects, "after the refit");
+  castFromThreads(copy, objects, "a copy made before the first cast");
+  tree.rebuild(objects, {});  // the SAH layout replaces the Morton one
+  castFromThreads(tree, objects, "after the rebuild");
 }
 
 TEST(BvhRayBatch, BadInputIsRefusedNamingTheRay) {

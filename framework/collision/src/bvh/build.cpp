@@ -62,6 +62,7 @@ BroadPhase::BroadPhase(const BroadPhase& other)
       colliders_(other.colliders_),
       rayNodes_(other.rayNodes_),
       raySources_(other.raySources_),
+      rayRefresh_(other.rayRefresh_),
       layRays_(other.layRays_),
       manual_(other.manual_),
       threads_(other.threads_),
@@ -180,14 +181,14 @@ void BroadPhase::buildNodes(const BuildOptions& options) {
   const detail::NodeStats root = collectItems();
   if (items_.empty()) {
     orderLeaves();
-    rayNodes_.clear();
+    markRayNodes(detail::RayRefresh::kLayout);
     return;
   }
   if (options.method == BuildMethod::Morton) {
     detail::mortonOrder(items_, root, threads_, leafOrder_, mortonKeys_, mortonSpare_);
     orderLeaves();
     detail::mortonNodes(mortonKeys_, options.maxLeafSize, orderedBounds_, threads_, nodes_, tasks_, taskNodes_);
-    layRayNodes();
+    markRayNodes(detail::RayRefresh::kLayout);
     return;
   }
   spare_.resize(items_.size());
@@ -216,17 +217,28 @@ void BroadPhase::buildNodes(const BuildOptions& options) {
     for (std::size_t j = 1; j < local.size(); ++j) nodes_.push_back(place(local[j]));
   }
   orderLeaves();
-  layRayNodes();
+  markRayNodes(detail::RayRefresh::kLayout);
 }
 
-void BroadPhase::layRayNodes() {
+void BroadPhase::markRayNodes(std::uint8_t what) {
   if (!layRays_) {
     rayNodes_.clear();
     raySources_.clear();
     return;
   }
-  detail::collapseRayNodes(nodes_, rayNodes_, raySources_);
-  detail::fillRayNodes(nodes_, orderedBounds_, rayNodes_, raySources_);
+  rayRefresh_.mark(what);
+}
+
+void BroadPhase::refreshRayNodes() const {
+  rayRefresh_.ensure([this](std::uint8_t what) {
+    if (what == detail::RayRefresh::kLayout) {
+      rayNodes_.clear();
+      raySources_.clear();
+      if (nodes_.empty()) return;
+      detail::collapseRayNodes(nodes_, rayNodes_, raySources_);
+    }
+    detail::fillRayNodes(nodes_, orderedBounds_, rayNodes_, raySources_);
+  });
 }
 
 void BroadPhase::placeHierarchy(const Collider& root, std::vector<Collider>& colliders,
@@ -281,7 +293,7 @@ BroadPhase BroadPhase::fromHierarchy(const Collider& root) {
     for (std::size_t i = c->children.size(); i-- > 0;) stack.emplace_back(&c->children[i], first + i);
   }
   tree.refitNodes();
-  tree.layRayNodes();
+  tree.markRayNodes(detail::RayRefresh::kLayout);
   return tree;
 }
 
@@ -300,7 +312,7 @@ void BroadPhase::orderLeaves() {
 void BroadPhase::refitNodes() {
   orderLeaves();
   detail::refitBounds(nodes_, orderedBounds_);
-  detail::fillRayNodes(nodes_, orderedBounds_, rayNodes_, raySources_);
+  markRayNodes(detail::RayRefresh::kBounds);
 }
 
 void BroadPhase::setWorld(std::uint32_t id, const glm::mat4& world) {

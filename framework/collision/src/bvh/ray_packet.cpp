@@ -41,6 +41,7 @@ void BroadPhase::closestHits(std::span<const Ray> rays, std::span<std::optional<
       throw fw::Error("BroadPhase::closestHits: ray " + std::to_string(i) + ": " + e.what());
     }
   }
+  refreshRayNodes();
   std::size_t i = 0;
   if (!rayNodes_.empty()) {
     constexpr int kRays = detail::kPacketRays;

@@ -11,8 +11,8 @@
 
 #include <hwy/highway.h>
 
-#include "bvh/ray_packet_kernel.hpp"
 #include "bvh/node_walk.hpp"
+#include "bvh/ray_packet_kernel.hpp"
 
 #include <algorithm>
 #include <cstddef>

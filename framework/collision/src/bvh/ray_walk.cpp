@@ -195,6 +195,7 @@ std::optional<RayHit> BroadPhase::closestHitWith(const Ray& ray, const BoxTest& 
 std::optional<RayHit> BroadPhase::closestHit(const Ray& ray) const {
   validate(ray);
   if (nodes_.empty()) return std::nullopt;
+  refreshRayNodes();
   if (const auto fast = detail::FloatRay::make(ray, nodes_[0].bounds))
     return rayNodes_.empty() ? closestHitWith(ray, *fast) : closestHitWide(ray, *fast);
   return closestHitWith(ray, detail::DoubleRay{glm::dvec3(ray.origin), glm::dvec3(ray.dir)});

@@ -15,9 +15,12 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <array>
+#include <atomic>
 #include <compare>
 #include <cstdint>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <vector>
@@ -31,6 +34,39 @@ struct BuildTask;  // a subtree built as one task (src/bvh/build_item.hpp)
 struct NodeStats;  // the bounds of a run of build items (src/bvh/build_item.hpp)
 struct FloatRay;   // the float ray-box test (src/bvh/ray_box.hpp)
 struct RayNode;    // a wide node of the ray walk (src/bvh/ray_nodes.hpp)
+
+/// The lazy refresh of a tree's wide ray nodes: a build or a refit marks what is out of date, and the
+/// first ray cast after it brings them up to date, under a lock (concurrent casts on one const tree
+/// wait for that one refresh). A copy carries the mark, not the lock.
+class RayRefresh {
+ public:
+  static constexpr std::uint8_t kFresh = 0;   ///< nothing to do
+  static constexpr std::uint8_t kBounds = 1;  ///< the bounds (after a refit)
+  static constexpr std::uint8_t kLayout = 2;  ///< the layout and the bounds (after a build)
+
+  RayRefresh() = default;
+  RayRefresh(const RayRefresh& other) noexcept : pending_(other.pending_.load()) {}
+  RayRefresh& operator=(const RayRefresh& other) noexcept {
+    pending_.store(other.pending_.load());
+    return *this;
+  }
+  /// Marks `what` out of date (a layout mark stays until the refresh).
+  void mark(std::uint8_t what) { pending_.store(std::max(pending_.load(), what)); }
+  /// Runs refresh(what is out of date) once when anything is, then marks everything fresh.
+  template <class Refresh>
+  void ensure(Refresh&& refresh) {
+    if (pending_.load(std::memory_order_acquire) == kFresh) return;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const std::uint8_t what = pending_.load(std::memory_order_relaxed);
+    if (what == kFresh) return;
+    refresh(what);
+    pending_.store(kFresh, std::memory_order_release);
+  }
+
+ private:
+  std::atomic<std::uint8_t> pending_{kFresh};
+  std::mutex mutex_;
+};
 }  // namespace detail
 
 /// One node of the flat array (node 0 is the root; an inner node's children are `count`
@@ -105,8 +141,9 @@ struct BuildOptions {
   /// the same on any count.
   int threads = 1;
   BuildMethod method = BuildMethod::Sah;  ///< how the objects are split (Morton: binCount unused)
-  /// Lays the ray walk's wide nodes (about 50 bytes a leaf, refreshed by every refit); without them
-  /// rays walk the binary nodes, with the same answers (a tree that is never cast at can skip them).
+  /// Lays the ray walk's wide nodes (about 50 bytes a leaf, laid out and refreshed by the first ray
+  /// cast after each build or refit); without them rays walk the binary nodes, with the same answers
+  /// (a tree that is never cast at can skip them).
   bool rayNodes = true;
 };
 
@@ -213,17 +250,20 @@ class BroadPhase {
  private:
   std::vector<BvhNode> nodes_;
   std::vector<std::uint32_t> leafOrder_;
-  std::vector<Aabb> orderedBounds_;        // by slot: leafBounds(leafOrder_[k]) at k (what the walks read)
-  BoxBatch batch_;                         // by slot: placed_ in node order (slot pairs index it)
-  std::vector<PlacedCollider> placed_;     // by leaf id: the leaf placed by leafWorld()
-  std::vector<detail::BvhLeaf> leaves_;    // by leaf id
-  std::vector<Collider> colliders_;        // by leaf id: owned copies
-  std::vector<detail::RayNode> rayNodes_;  // the ray walk's wide nodes over nodes_ (empty: walk nodes_)
-  std::vector<std::array<std::uint32_t, 4>> raySources_;  // by wide node: its lanes' nodes in nodes_
-  bool layRays_ = true;                                   // the last build's BuildOptions::rayNodes
-  bool manual_ = false;                                   // built by fromHierarchy
-  int threads_ = 1;                                       // setThreads or the last build's BuildOptions::threads
-  std::uint64_t generation_ = 0;                          // a number no other topology has had (new at every build)
+  std::vector<Aabb> orderedBounds_;      // by slot: leafBounds(leafOrder_[k]) at k (what the walks read)
+  BoxBatch batch_;                       // by slot: placed_ in node order (slot pairs index it)
+  std::vector<PlacedCollider> placed_;   // by leaf id: the leaf placed by leafWorld()
+  std::vector<detail::BvhLeaf> leaves_;  // by leaf id
+  std::vector<Collider> colliders_;      // by leaf id: owned copies
+  // The ray walk's wide nodes over nodes_ (empty: walk nodes_) and, by wide node, its lanes' nodes in
+  // nodes_: laid out and refreshed by the first ray cast after a build or refit (rayRefresh_).
+  mutable std::vector<detail::RayNode> rayNodes_;
+  mutable std::vector<std::array<std::uint32_t, 4>> raySources_;
+  mutable detail::RayRefresh rayRefresh_;
+  bool layRays_ = true;           // the last build's BuildOptions::rayNodes
+  bool manual_ = false;           // built by fromHierarchy
+  int threads_ = 1;               // setThreads or the last build's BuildOptions::threads
+  std::uint64_t generation_ = 0;  // a number no other topology has had (new at every build)
   // Build scratch, kept between rebuilds so that a frame allocates nothing.
   std::vector<detail::BuildItem> items_, spare_;  // a split moves items from one to the other
   std::vector<detail::BuildTask> tasks_;
@@ -255,8 +295,12 @@ class BroadPhase {
   /// colliding ones as leaf ids, sorted (a < b when `self`).
   [[nodiscard]] std::vector<LeafPair> collidingSlots(std::span<const IndexPair> candidates, const BroadPhase& other,
                                                      Algorithm algorithm, bool self) const;
-  /// The wide nodes of nodes_ (topology and bounds), after a build.
-  void layRayNodes();
+  /// Marks the wide nodes out of date after a build (their layout) or a refit (their bounds); without
+  /// BuildOptions::rayNodes there are none.
+  void markRayNodes(std::uint8_t what);
+  /// Lays out or refreshes the wide nodes when a build or refit left them out of date (every closest-hit
+  /// cast calls it first).
+  void refreshRayNodes() const;
   /// closestHit over the wide nodes (rayNodes_ not empty) with the float test.
   [[nodiscard]] std::optional<RayHit> closestHitWide(const Ray& ray, const detail::FloatRay& test) const;
   /// closestHit over `test`'s ray-box test (detail::FloatRay or DoubleRay: src/bvh/ray_box.hpp).
