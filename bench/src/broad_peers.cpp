@@ -122,6 +122,12 @@ BulletDbvt::BulletDbvt(std::span<const Collider> objects) : state_(std::make_uni
 }
 
 BulletDbvt::~BulletDbvt() {
+  // The pairs first, in one pass: destroyProxy scans the whole pair cache for each proxy, which is
+  // quadratic (minutes at 10^6 proxies) while pairs are left.
+  struct RemoveEvery : btOverlapCallback {
+    bool processOverlap(btBroadphasePair&) override { return true; }
+  } every;
+  state_->broadphase.getOverlappingPairCache()->processAllOverlappingPairs(&every, &state_->dispatcher);
   for (btBroadphaseProxy* p : state_->proxies) state_->broadphase.destroyProxy(p, &state_->dispatcher);
 }
 
