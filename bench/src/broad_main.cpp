@@ -290,6 +290,12 @@ void addOursBuild(SceneData& d, bool quick) {
   }
 }
 
+/// A tree and its pair cache: the state of the rows of refit + selfPairs(cache).
+struct Cached {
+  BroadPhase tree;
+  fw::collision::PairCache cache;
+};
+
 /// Ours' rows under the small motion: refit alone, refit + selfPairs, and with the pair cache.
 void addOursSmall(SceneData& d, bool quick) {
   const auto start = [&d] { return startTree(d); };
@@ -310,10 +316,6 @@ void addOursSmall(SceneData& d, bool quick) {
   // (a tenth of each leaf's largest side) kept between frames; per frame, how often the whole tree
   // was walked again (fills) and how many leaves were regrown one by one.
   addBroadRow(d, quick, "ours_cached_frame", [&d, start](benchmark::State& st) {
-    struct Cached {
-      BroadPhase tree;
-      fw::collision::PairCache cache;
-    };
     std::size_t frames = 0;
     Cached* last = nullptr;
     runFrames(
@@ -409,11 +411,9 @@ void addCoresRow(SceneData& d, const Options& o, const std::string& impl, int th
               [=, &d](benchmark::State& st) { runFrames(st, d, name.c_str(), start, frame, prepare); });
 }
 
-/// The re-placed many-cores rows of one scene at every thread count: ours' Morton rebuild + selfPairs
-/// (every stage on the tree's threads) against Embree's parallel build + rtcCollide + the filter (its
-/// device's threads, placement and filter on TBB too); ours' SAH frame with --cores_sah; and at 1 and
-/// the most threads the frame's stages: the Morton build alone (placement included), the placement
-/// alone (refit(objects)), the candidate walk alone and selfPairs alone (walk + exact filter + sort).
+/// The re-placed many-cores rows at every thread count: ours' Morton rebuild + selfPairs against
+/// Embree's parallel build + rtcCollide + filter (ours' SAH frame with --cores_sah); at 1 and the most
+/// threads the stages: Morton build, placement (refit(objects)), candidate walk, selfPairs.
 void addCoresReplace(SceneData& d, const Options& o, int most) {
   using fw::collision::BuildMethod;
   const auto morton = [](int t) { return fw::collision::BuildOptions{.threads = t, .method = BuildMethod::Morton}; };
@@ -452,9 +452,8 @@ void addCoresReplace(SceneData& d, const Options& o, int most) {
   }
 }
 
-/// The small-motion many-cores rows of one scene: ours (refit + selfPairs, and with the pair cache)
-/// on 1 and the most threads (the SAH tree, built once before the rows), Bullet on one thread,
-/// Embree's refit and rebuild on 1 and the most threads.
+/// The small-motion many-cores rows: ours (refit + selfPairs, with the pair cache too; the SAH tree
+/// built once) and Embree's refit and rebuild on 1 and the most threads, Bullet on one.
 void addCoresSmall(SceneData& d, const Options& o, int most) {
   d.start = std::make_unique<BroadPhase>(BroadPhase::build(d.scene.objects, {.threads = 0}));
   const auto start = [&d] { return BroadPhase(*d.start); };
@@ -464,10 +463,6 @@ void addCoresSmall(SceneData& d, const Options& o, int most) {
       tree.refit(d.scene.objects);
       return tree.selfPairs().size();
     });
-    struct Cached {
-      BroadPhase tree;
-      fw::collision::PairCache cache;
-    };
     addCoresRow(
         d, o, "ours_cached_frame", t,
         [start] {
@@ -578,8 +573,7 @@ int main(int argc, char** argv) {
         "the many-cores rows only (cores/...): thread counts, comma-separated (e.g. 1,2,4,8,16); --sizes are then "
         "the re-placed sizes (default 1000000), --frames defaults to 3"},
        {"small_sizes", "with --threads: the small-motion sizes (default 100000,1000000)"},
-       {"cores_sah", "with --threads: ours' SAH frame at every thread count too (slow: 7 s a frame at 10^6, 1 thread)",
-        true},
+       {"cores_sah", "with --threads: ours' SAH frame at every thread count too (slow at 10^6 objects)", true},
        {"quick",
         "tiny scenes (300, 2000 objects; a step of 2000 + 20), few frames and rays, short runs: the smoke test",
         true}});
