@@ -1,6 +1,7 @@
 // tests/bvh: the float ray walk's edge cases (zero direction components, rays lying in face planes,
 // scenes and rays out of the float test's range) against the brute force, and the batched entry
-// closestHits against closestHit bit for bit (packets of coherent rays and single rays alike).
+// closestHits against closestHit bit for bit (packets of coherent rays and single rays alike, on
+// every SIMD target of the packet walk).
 #include "fw/base/error.hpp"
 #include "fw/cases/cases.hpp"
 #include "fw/cases/random_scene.hpp"
@@ -9,12 +10,15 @@
 #include "oracle/embree/brute_force.hpp"
 
 #include <gtest/gtest.h>
+#include <hwy/highway.h>
+#include <hwy/targets.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -205,6 +209,70 @@ TEST(BvhRayBatch, ClosestHitsEqualsClosestHitOnCoherentAndRandomRays) {
   std::vector<std::optional<RayHit>> out(rays.size(), RayHit{});
   BroadPhase().closestHits(rays, out);
   for (const auto& h : out) EXPECT_FALSE(h.has_value());
+}
+
+TEST(BvhRayBatch, EverySimdTargetAndMixedOctantsGiveClosestHitsAnswers) {
+  // Highway compiled the packet walk for each x86-64 target (eight lanes on AVX2 and AVX-512, four
+  // on SSE): run it under each one this CPU has, on camera rays and on runs of eight rays whose
+  // octants change after 1 .. 7 rays (a partial packet of four or more, the rest one by one).
+  const auto objects = fw::cases::randomScene(3000, 405);
+  const auto tree = BroadPhase::build(objects);
+  std::vector<Ray> rays;
+  const glm::vec3 eye(-0.5f, 0.75f, 55.0f);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 32; ++x)
+      rays.push_back({eye, glm::normalize(glm::vec3((x - 15.5f) / 32.0f, (y - 7.5f) / 16.0f, -1.0f)), 200.0f});
+  for (int split = 1; split < 8; ++split) {
+    for (int l = 0; l < 8; ++l) {
+      const float side = l < split ? 1.0f : -1.0f;  // the x sign of the direction flips at `split`
+      rays.push_back({eye, glm::normalize(glm::vec3(side * 0.05f * (l + 1), 0.02f * l, -1.0f)), 200.0f});
+    }
+  }
+  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  ASSERT_FALSE(targets.empty());
+  for (const std::int64_t target : targets) {
+    hwy::SetSupportedTargetsForTest(target);
+    EXPECT_GT(expectRaysAsBruteForce(tree, objects, rays, hwy::TargetName(target)), rays.size() / 4);
+  }
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+TEST(BvhRayLazyNodes, CastsAfterBuildRefitAndCopyAnswerAsBruteForceOnSeveralThreads) {
+  // The wide nodes are laid out and refreshed by the first cast after a build or refit: casts
+  // right after each (from four threads at once, on one const tree, and on a copy made before the
+  // refresh) answer as the brute force over the moved objects.
+  auto objects = fw::cases::randomScene(3000, 407);
+  const auto rays = fw::cases::randomRays(400, 408, objects);
+  auto tree = BroadPhase::build(objects, {.method = BuildMethod::Morton});
+  const auto castFromThreads = [&](const BroadPhase& t, const std::vector<Collider>& truth, const char* what) {
+    std::vector<std::vector<std::optional<RayHit>>> got(4, std::vector<std::optional<RayHit>>(rays.size()));
+    std::vector<std::thread> threads;
+    for (std::size_t k = 0; k < got.size(); ++k)
+      threads.emplace_back([&, k] {
+        if (k % 2 == 0) {
+          t.closestHits(rays, got[k]);
+        } else {
+          for (std::size_t r = 0; r < rays.size(); ++r) got[k][r] = t.closestHit(rays[r]);
+        }
+      });
+    for (std::thread& th : threads) th.join();
+    for (std::size_t r = 0; r < rays.size(); ++r) {
+      const auto want = bruteForceHit(truth, rays[r]);
+      for (const auto& g : got) {
+        ASSERT_EQ(g[r].has_value(), want.has_value()) << what << ", ray " << r;
+        if (!want) continue;
+        ASSERT_TRUE(g[r]->id == want->id && g[r]->t == want->t) << what << ", ray " << r;
+      }
+    }
+  };
+  castFromThreads(tree, objects, "after the build");
+  for (auto& c : objects) c.world = glm::translate(glm::mat4(1.0f), glm::vec3(3.0f, -2.0f, 1.0f)) * c.world;
+  tree.refit(objects);  // far beyond the boxes' sizes: stale wide bounds would miss every hit
+  const BroadPhase copy = tree;
+  castFromThreads(tree, objects, "after the refit");
+  castFromThreads(copy, objects, "a copy made before the first cast");
+  tree.rebuild(objects, {});  // the SAH layout replaces the Morton one
+  castFromThreads(tree, objects, "after the rebuild");
 }
 
 TEST(BvhRayBatch, BadInputIsRefusedNamingTheRay) {

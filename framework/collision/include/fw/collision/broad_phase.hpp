@@ -15,9 +15,12 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <array>
+#include <atomic>
 #include <compare>
 #include <cstdint>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <vector>
@@ -28,8 +31,42 @@ namespace detail {
 struct BvhLeaf;    // a leaf's world matrix and bounds (src/bvh/leaf.hpp)
 struct BuildItem;  // what the SAH build sorts (src/bvh/build_item.hpp)
 struct BuildTask;  // a subtree built as one task (src/bvh/build_item.hpp)
+struct NodeStats;  // the bounds of a run of build items (src/bvh/build_item.hpp)
 struct FloatRay;   // the float ray-box test (src/bvh/ray_box.hpp)
 struct RayNode;    // a wide node of the ray walk (src/bvh/ray_nodes.hpp)
+
+/// The lazy refresh of a tree's wide ray nodes: a build or a refit marks what is out of date, and the
+/// first ray cast after it brings them up to date, under a lock (concurrent casts on one const tree
+/// wait for that one refresh). A copy carries the mark, not the lock.
+class RayRefresh {
+ public:
+  static constexpr std::uint8_t kFresh = 0;   ///< nothing to do
+  static constexpr std::uint8_t kBounds = 1;  ///< the bounds (after a refit)
+  static constexpr std::uint8_t kLayout = 2;  ///< the layout and the bounds (after a build)
+
+  RayRefresh() = default;
+  RayRefresh(const RayRefresh& other) noexcept : pending_(other.pending_.load()) {}
+  RayRefresh& operator=(const RayRefresh& other) noexcept {
+    pending_.store(other.pending_.load());
+    return *this;
+  }
+  /// Marks `what` out of date (a layout mark stays until the refresh).
+  void mark(std::uint8_t what) { pending_.store(std::max(pending_.load(), what)); }
+  /// Runs refresh(what is out of date) once when anything is, then marks everything fresh.
+  template <class Refresh>
+  void ensure(Refresh&& refresh) {
+    if (pending_.load(std::memory_order_acquire) == kFresh) return;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const std::uint8_t what = pending_.load(std::memory_order_relaxed);
+    if (what == kFresh) return;
+    refresh(what);
+    pending_.store(kFresh, std::memory_order_release);
+  }
+
+ private:
+  std::atomic<std::uint8_t> pending_{kFresh};
+  std::mutex mutex_;
+};
 }  // namespace detail
 
 /// One node of the flat array (node 0 is the root; an inner node's children are `count`
@@ -99,10 +136,14 @@ enum class BuildMethod : std::uint8_t {
 struct BuildOptions {
   int binCount = 16;    ///< SAH bins per axis (2 .. 64)
   int maxLeafSize = 4;  ///< a node with more leaves is always split
-  int threads = 1;  ///< placement and subtree tasks on up to this many threads (0: TBB's default; 1: the caller only)
-  BuildMethod method = BuildMethod::Sah;  ///< how the objects are split (Morton: serial, binCount unused)
-  /// Lays the ray walk's wide nodes (about 50 bytes a leaf, refreshed by every refit); without them
-  /// rays walk the binary nodes, with the same answers (a tree that is never cast at can skip them).
+  /// Placement, the build, and (kept by the tree: setThreads) every later refit, pair walk and narrow
+  /// phase on up to this many threads (0: TBB's default; 1: the caller only). Answers and trees are
+  /// the same on any count.
+  int threads = 1;
+  BuildMethod method = BuildMethod::Sah;  ///< how the objects are split (Morton: binCount unused)
+  /// Lays the ray walk's wide nodes (about 50 bytes a leaf, laid out and refreshed by the first ray
+  /// cast after each build or refit); without them rays walk the binary nodes, with the same answers
+  /// (a tree that is never cast at can skip them).
   bool rayNodes = true;
 };
 
@@ -151,6 +192,13 @@ class BroadPhase {
   /// For fromHierarchy trees: re-reads the moved hierarchy `root` (same tree shape), then refit().
   void refit(const Collider& root);
 
+  /// The threads of this tree's refits, pair walks and narrow phase from now on (as
+  /// BuildOptions::threads: 0 TBB's default, 1 the caller only; every build sets it from its options).
+  /// fw::Error when negative.
+  void setThreads(int threads);
+  /// The thread count of setThreads() or of the last build's options.
+  [[nodiscard]] int threads() const { return threads_; }
+
   /// Ids of the leaves colliding with `collider` (placed by its own world matrix), sorted.
   /// @param collider   the query (validated)
   /// @param algorithm  whose pair tests answer
@@ -176,9 +224,9 @@ class BroadPhase {
   /// The closest hit along the ray (ties: smallest id); nullopt on a miss. Validates the ray.
   [[nodiscard]] std::optional<RayHit> closestHit(const Ray& ray) const;
   /// closestHit of every ray, into `hits` (as many as rays; fw::Error naming the ray on a bad one,
-  /// before any is cast): the same answers bit for bit. Four consecutive rays whose directions lie
-  /// in one octant go down the tree together (a packet: coherent rays, e.g. a camera's, share their
-  /// node tests); the others are cast one by one.
+  /// before any is cast): the same answers bit for bit. Up to eight consecutive rays whose
+  /// directions lie in one octant go down the tree together (a packet in SIMD lanes: coherent rays,
+  /// e.g. a camera's, share their node tests); the others are cast one by one.
   void closestHits(std::span<const Ray> rays, std::span<std::optional<RayHit>> hits) const;
   /// True if the ray hits any leaf within [0, tmax] (stops at the first one found).
   [[nodiscard]] bool anyHit(const Ray& ray) const;
@@ -202,16 +250,20 @@ class BroadPhase {
  private:
   std::vector<BvhNode> nodes_;
   std::vector<std::uint32_t> leafOrder_;
-  std::vector<Aabb> orderedBounds_;        // by slot: leafBounds(leafOrder_[k]) at k (what the walks read)
-  BoxBatch batch_;                         // by slot: placed_ in node order (slot pairs index it)
-  std::vector<PlacedCollider> placed_;     // by leaf id: the leaf placed by leafWorld()
-  std::vector<detail::BvhLeaf> leaves_;    // by leaf id
-  std::vector<Collider> colliders_;        // by leaf id: owned copies
-  std::vector<detail::RayNode> rayNodes_;  // the ray walk's wide nodes over nodes_ (empty: walk nodes_)
-  std::vector<std::array<std::uint32_t, 4>> raySources_;  // by wide node: its lanes' nodes in nodes_
-  bool layRays_ = true;                                   // the last build's BuildOptions::rayNodes
-  bool manual_ = false;                                   // built by fromHierarchy
-  std::uint64_t generation_ = 0;                          // a number no other topology has had (new at every build)
+  std::vector<Aabb> orderedBounds_;      // by slot: leafBounds(leafOrder_[k]) at k (what the walks read)
+  BoxBatch batch_;                       // by slot: placed_ in node order (slot pairs index it)
+  std::vector<PlacedCollider> placed_;   // by leaf id: the leaf placed by leafWorld()
+  std::vector<detail::BvhLeaf> leaves_;  // by leaf id
+  std::vector<Collider> colliders_;      // by leaf id: owned copies
+  // The ray walk's wide nodes over nodes_ (empty: walk nodes_) and, by wide node, its lanes' nodes in
+  // nodes_: laid out and refreshed by the first ray cast after a build or refit (rayRefresh_).
+  mutable std::vector<detail::RayNode> rayNodes_;
+  mutable std::vector<std::array<std::uint32_t, 4>> raySources_;
+  mutable detail::RayRefresh rayRefresh_;
+  bool layRays_ = true;           // the last build's BuildOptions::rayNodes
+  bool manual_ = false;           // built by fromHierarchy
+  int threads_ = 1;               // setThreads or the last build's BuildOptions::threads
+  std::uint64_t generation_ = 0;  // a number no other topology has had (new at every build)
   // Build scratch, kept between rebuilds so that a frame allocates nothing.
   std::vector<detail::BuildItem> items_, spare_;  // a split moves items from one to the other
   std::vector<detail::BuildTask> tasks_;
@@ -231,6 +283,8 @@ class BroadPhase {
   void refitNodes();
   /// orderedBounds_ and batch_ from leaves_, placed_ and leafOrder_.
   void orderLeaves();
+  /// items_ (the leaves with bounds, in id order) and their bounds' stats.
+  [[nodiscard]] detail::NodeStats collectItems();
   /// Walks the tree over `cache`'s grown leaf bounds and keeps the slot pairs whose grown bounds touch.
   void fill(PairCache& cache) const;
   /// Gives the leaves that left their grown bounds new ones and their pairs again (or fills).
@@ -241,14 +295,14 @@ class BroadPhase {
   /// colliding ones as leaf ids, sorted (a < b when `self`).
   [[nodiscard]] std::vector<LeafPair> collidingSlots(std::span<const IndexPair> candidates, const BroadPhase& other,
                                                      Algorithm algorithm, bool self) const;
-  /// The wide nodes of nodes_ (topology and bounds), after a build.
-  void layRayNodes();
+  /// Marks the wide nodes out of date after a build (their layout) or a refit (their bounds); without
+  /// BuildOptions::rayNodes there are none.
+  void markRayNodes(std::uint8_t what);
+  /// Lays out or refreshes the wide nodes when a build or refit left them out of date (every closest-hit
+  /// cast calls it first).
+  void refreshRayNodes() const;
   /// closestHit over the wide nodes (rayNodes_ not empty) with the float test.
   [[nodiscard]] std::optional<RayHit> closestHitWide(const Ray& ray, const detail::FloatRay& test) const;
-  /// The closest hits of `count` (<= 4) rays of one octant with their float tests, walked together
-  /// down rayNodes_.
-  void closestHitPacket(const Ray* const* rays, const detail::FloatRay* tests, int count,
-                        std::optional<RayHit>* out) const;
   /// closestHit over `test`'s ray-box test (detail::FloatRay or DoubleRay: src/bvh/ray_box.hpp).
   template <class BoxTest>
   [[nodiscard]] std::optional<RayHit> closestHitWith(const Ray& ray, const BoxTest& test) const;
