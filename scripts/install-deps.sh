@@ -19,6 +19,8 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev libembree-dev
   # SIMD (Google Highway: the batched box filter of fw::collision)
   libhwy-dev
+  # convex hulls of the hull shape (qhull's reentrant C library, libqhull_r)
+  libqhull-dev
   # tests and benchmarks (FCL and Bullet are benchmark peers)
   libgtest-dev libgmock-dev libbenchmark-dev libfcl-dev libbullet-dev
   # benchmark plots (scripts/bench.sh)

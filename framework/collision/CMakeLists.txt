@@ -1,4 +1,4 @@
-# fw::collision: shapes (point, sphere, aabb, obb, capsule, bvh), pairwise tests in two
+# fw::collision: shapes (point, sphere, aabb, obb, capsule, bvh, hull), pairwise tests in two
 # algorithms (robust, legacy), the Collider value and its dispatcher, the broad phase (BVH,
 # src/bvh/) and box fitting.
 # The params layout table and the one SHAPE/ray JSON codec (shape_layout.hpp, shape_codec.hpp;
@@ -6,14 +6,16 @@
 # The batched box filter (src/batch_kernel.cpp) is compiled for every x86-64 SIMD target by Google
 # Highway (libhwy-dev) and picked at run time.
 find_package(hwy REQUIRED)
+# Hull colliders are built by qhull's reentrant C library (libqhull-dev: Qhull::qhull_r).
+find_package(Qhull REQUIRED)
 fw_add_module(collision
   SOURCES src/collider.cpp src/dispatch.cpp src/robust.cpp src/gjk.cpp src/legacy.cpp src/fit.cpp
-          src/collider_children.cpp src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp
+          src/collider_children.cpp src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp src/hull.cpp src/contact_hull.cpp
           src/placed.cpp src/batch.cpp src/batch_kernel.cpp src/batch_exact.cpp src/contact.cpp src/contact_manifold.cpp
           src/broad_phase.cpp src/bvh/build.cpp src/bvh/sah_builder.cpp src/bvh/pair_cache.cpp src/bvh/ray_walk.cpp
           src/bvh/ray_nodes.cpp src/bvh/ray_packet.cpp src/bvh/morton_builder.cpp
   PUBLIC_DEPS fw_base glm::glm
-  PRIVATE_DEPS fw_json fw_tasks Eigen3::Eigen hwy::hwy)
+  PRIVATE_DEPS fw_json fw_tasks Eigen3::Eigen hwy::hwy Qhull::qhull_r)
 # The exact stage (batch_exact.cpp) repeats robust.cpp's double arithmetic bit for bit: neither may
 # fuse a product into a sum (FMA) where the other does not.
 set_source_files_properties(src/robust.cpp src/batch_exact.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -116,7 +116,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadShape{"MissingType", R"({"params": [0, 0, 0]})",
                  "/type: expected a string, got nothing (the key is missing)"},
         BadShape{"UnknownType", R"({"type": "cube"})",
-                 "/type: expected one of Point, Sphere, AABB, OBB, Capsule, BVH, got \"cube\""},
+                 "/type: expected one of Point, Sphere, AABB, OBB, Capsule, BVH, Hull, got \"cube\""},
         BadShape{"ParamNotNumber", R"({"type": "sphere", "params": [0, 0, "x", 1]})",
                  "/params/2: expected a finite number, got a string"},
         BadShape{"ParamCount", R"({"type": "capsule", "params": [0, 0, 0]})",
@@ -278,9 +278,10 @@ TEST_P(DeepShape, CaseParserTakesTheSameDepth) {
   const std::string e =
       errorOf([](const std::string& t) { return fw::cases::parseCase(t); },
               R"({"a": {"type": "point", "params": [0, 0, 0]}, "b": )" + nested(depth, R"({"type": "cube"})") + "}");
-  EXPECT_EQ(e.size(),
-            std::string("/b").size() + depth * std::string("/children/0").size() +
-                std::string("/type: expected one of Point, Sphere, AABB, OBB, Capsule, BVH, got \"cube\"").size());
+  EXPECT_EQ(
+      e.size(),
+      std::string("/b").size() + depth * std::string("/children/0").size() +
+          std::string("/type: expected one of Point, Sphere, AABB, OBB, Capsule, BVH, Hull, got \"cube\"").size());
   dismantle(std::move(c.a));
 }
 

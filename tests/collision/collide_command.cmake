@@ -33,17 +33,19 @@ case_file(typo "{\"a\": {\"type\": \"point\", \"params\": [0,0,0], \"eulerAngle\
           "warning: [^\n]*typo.jsonl:1: /a/eulerAngle: unknown key \\(ignored\\)" "unknown key")
 case_file(badscale "{\"a\": {\"type\": \"point\", \"params\": [1,0,0]}, \"b\": ${point}, \"scale\": 299}" 2
           "badscale.jsonl:1: /scale: " "inexact scale")
-# The generator's bytes, pinned: the SHA-256 of `collide --generate 2200 --seed 7` (200 cases of each
-# family). This is a regression pin, not an oracle: the hash was computed once from the generator
+# The generator's bytes, pinned: the SHA-256 of `collide --generate 2200 --seed 7` (129 or 130 cases
+# of each family). This is a regression pin, not an oracle: the hash was computed once from the generator
 # (every draw sequenced, framework/cases/src/cases.cpp) and found equal in a GCC and a clang build;
 # it says nothing about whether the cases are good (the 0-wrong check above does that), only that
 # the same seed still gives the same cases, on every compiler. A change of draw order, or any change
 # of the generator, shows here: then update the hash deliberately and say why in the commit.
 # Updated once: the shape codec now writes negative zero as -0.0 ("-0" read back as +0); the cases
-# are the same numbers, only those zeros' text changed (a5746cf5... before).
+# are the same numbers, only those zeros' text changed (a5746cf5... before). Updated again: the
+# cycle gained the six hull families after the scaled ones (17 families; the standard families'
+# draws are unchanged, each case now comes at another index: be705376... before).
 execute_process(COMMAND ${TOOL} collide --generate 2200 --seed 7 --out ${WORK}/pinned.jsonl RESULT_VARIABLE rc)
 file(SHA256 ${WORK}/pinned.jsonl pinned)
-set(expected be705376bac4b040bf9984c19c9f941f849f0d82f4b1bfe4355778630e63ac75)
+set(expected 483ee7bc3e13a42a1fdc72c28f913678fc61dd9876a730c95195e86ea1b813d0)
 if(NOT rc EQUAL 0 OR NOT pinned STREQUAL expected)
   message(FATAL_ERROR "collide --generate 2200 --seed 7 no longer gives the pinned cases: SHA-256 ${pinned}, pinned ${expected}")
 endif()

@@ -2,6 +2,8 @@
 #include "fw/cases/cases.hpp"
 #include "fw/cases/exact_scale.hpp"
 
+#include "draws.hpp"
+
 #include "fw/base/error.hpp"
 #include "fw/collision/shape_json.hpp"
 #include "fw/collision/shape_layout.hpp"
@@ -103,7 +105,7 @@ std::string pairName(const Case& c) {
 namespace {
 
 enum Family { kRandom, kParallel, kNearParallel, kTouching, kNested, kFlat, kSingular, kLarge, kBvh, kFamilyCount };
-enum ExtremeFamily { kHuge = kFamilyCount, kDeep, kTinyScale, kHugeScale, kAllFamilies };
+enum ExtremeFamily { kHuge = kFamilyCount, kDeep, kTinyScale, kHugeScale, kFirstHull };
 
 // Note: every draw is its own statement (or sits in a braced list, which C++ evaluates left to
 // right). The arguments of one call and the operands of one operator are evaluated in an order C++
@@ -111,8 +113,12 @@ enum ExtremeFamily { kHuge = kFamilyCount, kDeep, kTinyScale, kHugeScale, kAllFa
 // and the clang fuzz build different cases from the same seed. tests/collision/collide_command.cmake
 // pins the bytes of a generated file.
 
-/// x, y, z = uniform(lo, hi) * scale, drawn in that order.
-glm::vec3 uniform3(RandomSource& d, double lo, double hi, double scale = 1.0) {
+}  // namespace
+
+// The draws the families share (draws.hpp: hull_cases.cpp uses them too).
+namespace detail {
+
+glm::vec3 uniform3(RandomSource& d, double lo, double hi, double scale) {
   const auto x = static_cast<float>(d.uniform(lo, hi) * scale);
   const auto y = static_cast<float>(d.uniform(lo, hi) * scale);
   const auto z = static_cast<float>(d.uniform(lo, hi) * scale);
@@ -215,7 +221,9 @@ Collider withWorld(Collider c, const glm::mat4& w) {
   return c;
 }
 
-}  // namespace
+}  // namespace detail
+
+using namespace detail;  // NOLINT(google-build-using-namespace): the generator's own draws
 
 const std::vector<std::string>& familyNames() {
   static const std::vector<std::string> kNames = {
@@ -242,6 +250,8 @@ const std::vector<std::pair<std::string, int>>& generatedFamilies() {
     for (int k = 0; k < standard; ++k) out.emplace_back(familyNames()[static_cast<std::size_t>(k)], k);
     for (std::size_t k = 0; k < scaledFamilyNames().size(); ++k)
       out.emplace_back(scaledFamilyNames()[k], firstScaled + static_cast<int>(k));
+    for (std::size_t k = 0; k < hullFamilyNames().size(); ++k)
+      out.emplace_back(hullFamilyNames()[k], kFirstHull + static_cast<int>(k));
     return out;
   }();
   return kFamilies;
@@ -556,6 +566,7 @@ Case generateScaled(RandomSource& d, int family, int lo, int hi) {
 }  // namespace
 
 Case generateCase(RandomSource& d, int family) {
+  if (family >= kFirstHull) return detail::generateHull(d, family - kFirstHull);
   if (family == kTinyScale) return generateScaled(d, family, -124, -20);
   if (family == kHugeScale) return generateScaled(d, family, 20, 124);
   if (family == kHuge) return generateHuge(d);

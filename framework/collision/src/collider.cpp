@@ -38,6 +38,9 @@ void detail::checkNode(const Collider& c) {
     }
   }
   if (c.type != ShapeType::Bvh && !c.children.empty()) fail("only a bvh has children");
+  if (c.type == ShapeType::Hull && (!c.hull || c.hull->vertices.empty()))
+    fail("it has no hull (make it with Collider::convexHull or a \"points\" list)");
+  if (c.type != ShapeType::Hull && c.hull) fail("only a hull has points");
 }
 
 void detail::checkFloatRange(const Collider& c, const Aabb& bounds) {
@@ -95,6 +98,16 @@ Aabb leafBoundsUnchecked(const Collider& c, const glm::dmat4& w) {
     case ShapeType::Capsule: {
       const WorldCapsule s = toWorld(c.asCapsule(), w);
       return toFloatOutward(glm::min(s.p1, s.p2) - s.radius, glm::max(s.p1, s.p2) + s.radius);
+    }
+    case ShapeType::Hull: {
+      const PlacedHull h = toWorld(c.hull, w);
+      glm::dvec3 lo = h.hull->vertices[0], hi = lo;
+      for (const glm::dvec3& v : h.hull->vertices) {
+        lo = glm::min(lo, v);
+        hi = glm::max(hi, v);
+      }
+      const glm::dvec3 pad = (glm::abs(lo) + glm::abs(hi)) * 1e-15;  // the rounding of the placement
+      return toFloatOutward(lo - pad, hi + pad);
     }
     case ShapeType::Aabb:
     case ShapeType::Obb: {

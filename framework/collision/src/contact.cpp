@@ -14,6 +14,7 @@
 // moved back, each offset by its radius along the normal: so pointA - pointB = depth * normal.
 #include "fw/collision/contact.hpp"
 
+#include "contact_hull.hpp"
 #include "fw/collision/pair_tests.hpp"
 
 #include <algorithm>
@@ -22,13 +23,13 @@
 #include <limits>
 #include <type_traits>
 #include <variant>
+#include <vector>
 
 namespace fw::collision {
 namespace {
 
 constexpr double kTouching = 1e-7;  // core distances below it (unit magnitude) take the axis method
 constexpr double kPushGap = 1e-9;   // the gap the witness search pushes the cores to
-constexpr double kDecided = 1e-6;   // separations beyond it (unit magnitude) need no verdict check
 
 /// A zonotope core swept by a ball, with its vertices for GJK.
 struct Core {
@@ -64,6 +65,11 @@ Core coreOf(const PlacedCollider::Form& form) {
           c = coreOf(asBox(f));
         } else if constexpr (std::is_same_v<F, PlacedObb>) {
           c = coreOf(f.box);
+        } else if constexpr (std::is_same_v<F, PlacedHull>) {
+          // Only the canonical key (contact_hull.cpp answers hull pairs): the first four vertices.
+          const std::vector<glm::dvec3>& v = f.hull->vertices;
+          c.centre = v[0];
+          for (std::size_t i = 1; i < 4 && i < v.size(); ++i) c.generators[i - 1] = v[i] - v[0];
         } else {
           c.centre = (f.p1 + f.p2) * 0.5;
           c.generators[0] = (f.p2 - f.p1) * 0.5;
@@ -269,26 +275,8 @@ Contact orderedContact(const PlacedCollider::Form& fa, const Core& a0, const Pla
   const double s = m > 0.0 ? std::ldexp(1.0, -std::ilogb(m)) : 1.0;
   scale(a, s);
   scale(b, s);
-  Contact c = coreContact(a, b);
-  // The verdict is the robust one. Where the pair is clearly apart or clearly overlapping (|s| at
-  // least kDecided of the unit magnitude, far beyond both computations' rounding: robust's verdict
-  // is right to ~1e-9, this geometry to ~1e-12) they agree and the verdict is not recomputed;
-  // nearer touching, where the float geometry may disagree, the verdict wins and the contact is a
-  // touching one: depth or distance 0.
-  if (!(std::abs(c.separation()) >= kDecided)) {
-    const bool verdict = collides(fa, fb);
-    if (verdict != c.overlap) {
-      c.overlap = verdict;
-      c.depth = 0.0;
-      c.distance = 0.0;
-    }
-  }
-  const double back = 1.0 / s;  // a power of two: exact
-  c.depth *= back;
-  c.distance *= back;
-  c.pointA *= back;
-  c.pointB *= back;
-  return c;
+  // The verdict is the robust one (contact_hull.hpp, withVerdict).
+  return detail::withVerdict(coreContact(a, b), fa, fb, s);
 }
 
 }  // namespace
@@ -302,6 +290,7 @@ Contact mirrored(const Contact& c) {
 }
 
 Contact contact(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb) {
+  if (detail::involvesHull(fa, fb)) return detail::hullContact(fa, fb);
   const Core a = coreOf(fa), b = coreOf(fb);
   if (keyOf(fb.index(), b) < keyOf(fa.index(), a)) return mirrored(orderedContact(fb, b, fa, a));
   return orderedContact(fa, a, fb, b);

@@ -9,6 +9,7 @@
 // world bounds first, as the course did (bounds computed once per tree, linear time).
 #include "dispatch.hpp"
 
+#include "fw/base/error.hpp"
 #include "fw/collision/pair_tests.hpp"
 #include "fw/collision/placed.hpp"
 #include "legacy.hpp"
@@ -26,6 +27,14 @@ namespace {
 /// A test between two placed non-bvh leaves.
 using PairFn = bool (*)(const Collider&, const glm::dmat4&, const Collider&, const glm::dmat4&);
 constexpr int kLeafTypeCount = kShapeTypeCount - 1;  // every type but bvh
+
+/// The row / column of a leaf type in the tables (bvh has none).
+constexpr int leafIndex(ShapeType type) {
+  return static_cast<int>(type) < static_cast<int>(ShapeType::Bvh) ? static_cast<int>(type)
+                                                                   : static_cast<int>(type) - 1;
+}
+/// The leaf type of a table row / column.
+constexpr ShapeType leafType(int index) { return PlacedCollider::formType(static_cast<std::size_t>(index)); }
 
 template <ShapeType T>
 auto placedLegacy(const Collider& c, const glm::dmat4& w) {
@@ -48,7 +57,9 @@ bool robustPair(const Collider& a, const glm::dmat4& wa, const Collider& b, cons
 
 template <ShapeType A, ShapeType B>
 bool legacyPair(const Collider& a, const glm::dmat4& wa, const Collider& b, const glm::dmat4& wb) {
-  if constexpr (A == ShapeType::Capsule || B == ShapeType::Capsule)
+  if constexpr (A == ShapeType::Hull || B == ShapeType::Hull)
+    throw fw::Error("legacy (the course's pair tests) has no hull: ask robust, or see legacySupports()");
+  else if constexpr (A == ShapeType::Capsule || B == ShapeType::Capsule)
     return robustPair<A, B>(a, wa, b, wb);
   else if constexpr (A <= B)
     return legacy::test(placedLegacy<A>(a, wa), placedLegacy<B>(b, wb));
@@ -58,11 +69,11 @@ bool legacyPair(const Collider& a, const glm::dmat4& wa, const Collider& b, cons
 
 template <int... Is>
 constexpr std::array<PairFn, kLeafTypeCount * kLeafTypeCount> robustTable(std::integer_sequence<int, Is...>) {
-  return {&robustPair<static_cast<ShapeType>(Is / kLeafTypeCount), static_cast<ShapeType>(Is % kLeafTypeCount)>...};
+  return {&robustPair<leafType(Is / kLeafTypeCount), leafType(Is % kLeafTypeCount)>...};
 }
 template <int... Is>
 constexpr std::array<PairFn, kLeafTypeCount * kLeafTypeCount> legacyTable(std::integer_sequence<int, Is...>) {
-  return {&legacyPair<static_cast<ShapeType>(Is / kLeafTypeCount), static_cast<ShapeType>(Is % kLeafTypeCount)>...};
+  return {&legacyPair<leafType(Is / kLeafTypeCount), leafType(Is % kLeafTypeCount)>...};
 }
 
 constexpr auto kRobust = robustTable(std::make_integer_sequence<int, kLeafTypeCount * kLeafTypeCount>{});
@@ -85,7 +96,7 @@ bool leafPair(const Collider& a, const glm::dmat4& wa, const Collider& b, const 
   const glm::dmat4& wx = swap ? wb : wa;
   const glm::dmat4& wy = swap ? wa : wb;
   const auto& table = algorithm == Algorithm::Robust ? kRobust : kLegacy;
-  return table[static_cast<int>(x.type) * kLeafTypeCount + static_cast<int>(y.type)](x, wx, y, wy);
+  return table[leafIndex(x.type) * kLeafTypeCount + leafIndex(y.type)](x, wx, y, wy);
 }
 
 /// The course's walk of a flattened tree: every bvh node is first tested as its aggregate AABB (an
@@ -149,9 +160,16 @@ bool detail::collidesPlaced(const Collider& a, const glm::dmat4& wa, const Colli
   });
 }
 
+bool legacySupports(const Collider& collider) {
+  return !detail::anyLeaf(collider, glm::dmat4(1.0),
+                          [](const Collider& leaf, const glm::dmat4&) { return leaf.type == ShapeType::Hull; });
+}
+
 bool collidesWith(const Collider& a, const Collider& b, Algorithm algorithm) {
   validate(a);
   validate(b);
+  if (algorithm == Algorithm::Legacy && !(legacySupports(a) && legacySupports(b)))
+    throw fw::Error("legacy (the course's pair tests) has no hull: the pair is unsupported there");
   return detail::collidesPlaced(a, glm::dmat4(a.world), b, glm::dmat4(b.world), algorithm);
 }
 

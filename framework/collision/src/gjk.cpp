@@ -28,16 +28,17 @@ constexpr double kSafeMin = 1.0;
 bool hullsWithinScaled(const ConvexHull& a, const ConvexHull& b, double radius, double longest);
 
 glm::dvec3 support(const ConvexHull& h, const glm::dvec3& d) {
-  int best = 0;
-  double bestDot = glm::dot(h.points[0], d);
-  for (int i = 1; i < h.count; ++i) {
-    const double t = glm::dot(h.points[i], d);
+  const std::span<const glm::dvec3> p = h.vertices();
+  std::size_t best = 0;
+  double bestDot = glm::dot(p[0], d);
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    const double t = glm::dot(p[i], d);
     if (t > bestDot) {
       bestDot = t;
       best = i;
     }
   }
-  return h.points[best];
+  return p[best];
 }
 
 /// A simplex of up to 4 points of D.
@@ -168,7 +169,7 @@ bool nearestTetrahedron(Simplex& s, glm::dvec3& v) {
 /// The hull scaled by s (a power of two: exact, unless a coordinate falls below 2^-1022 * s).
 ConvexHull scaledHull(const ConvexHull& h, double s) {
   ConvexHull out = h;
-  for (int i = 0; i < h.count; ++i) out.points[i] *= s;
+  for (glm::dvec3& p : out.vertices()) p *= s;
   out.radius *= s;
   return out;
 }
@@ -177,9 +178,7 @@ ConvexHull scaledHull(const ConvexHull& h, double s) {
 double maxMagnitude(const ConvexHull& a, const ConvexHull& b) {
   double m = std::max(a.radius, b.radius);
   for (const ConvexHull* h : {&a, &b}) {
-    for (int i = 0; i < h->count; ++i) {
-      m = std::max({m, std::abs(h->points[i].x), std::abs(h->points[i].y), std::abs(h->points[i].z)});
-    }
+    for (const glm::dvec3& p : h->vertices()) m = std::max({m, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
   }
   return m;
 }
@@ -189,8 +188,8 @@ double maxMagnitude(const ConvexHull& a, const ConvexHull& b) {
 bool hullsWithin(const ConvexHull& a, const ConvexHull& b) {
   const double radius = a.radius + b.radius;
   double longest = 0.0;
-  for (int i = 0; i < a.count; ++i) longest = std::max(longest, glm::length(a.points[i]));
-  for (int i = 0; i < b.count; ++i) longest = std::max(longest, glm::length(b.points[i]));
+  for (const glm::dvec3& p : a.vertices()) longest = std::max(longest, glm::length(p));
+  for (const glm::dvec3& p : b.vertices()) longest = std::max(longest, glm::length(p));
   // Range: the triangle and tetrahedron steps form products of up to six lengths (and 1e-24 times
   // four), so they are only safe for magnitudes up to 2^100; below 1 the tolerance's "+ 1" would make
   // it absolute. Outside [1, 2^100] (finite floats reach world coordinates of ~1e77 and ~1e-76) both
@@ -216,7 +215,7 @@ bool hullsWithinScaled(const ConvexHull& a, const ConvexHull& b, double radius, 
   const double tolerance = kGapTolerance * scale;
 
   Simplex s;
-  glm::dvec3 v = a.points[0] - b.points[0];
+  glm::dvec3 v = a.vertices()[0] - b.vertices()[0];
   s.p[0] = v;
   s.n = 1;
   double lower = 0.0;
@@ -284,10 +283,10 @@ CoreClosest closestCorePoints(const ConvexHull& a, const ConvexHull& b) {
   };
   std::array<Support, 4> pool{};
   std::array<int, 4> slot{};
-  pool[0] = {a.points[0], b.points[0]};
+  pool[0] = {a.vertices()[0], b.vertices()[0]};
   const double tolerance = 1e-13 * (maxMagnitude(a, b) + 1.0);
   Simplex s;
-  s.p[0] = a.points[0] - b.points[0];
+  s.p[0] = pool[0].pa - pool[0].pb;
   s.n = 1;
   glm::dvec3 v = s.p[0];
   CoreClosest best;

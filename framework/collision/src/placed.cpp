@@ -10,6 +10,7 @@
 #include <cstring>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace fw::collision {
 
@@ -19,7 +20,7 @@ namespace {
 template <class F>
 constexpr std::size_t variantIndex() {
   using Form = PlacedCollider::Form;
-  static_assert(std::variant_size_v<Form> == 5);
+  static_assert(std::variant_size_v<Form> == 6);
   if constexpr (std::is_same_v<F, std::variant_alternative_t<0, Form>>)
     return 0;
   else if constexpr (std::is_same_v<F, std::variant_alternative_t<1, Form>>)
@@ -28,8 +29,10 @@ constexpr std::size_t variantIndex() {
     return 2;
   else if constexpr (std::is_same_v<F, std::variant_alternative_t<3, Form>>)
     return 3;
-  else
+  else if constexpr (std::is_same_v<F, std::variant_alternative_t<4, Form>>)
     return 4;
+  else
+    return 5;
 }
 
 /// True when form y comes before form x of the same type: a strict order on their bytes (plain
@@ -38,6 +41,12 @@ template <class F>
 bool bytesBefore(const F& y, const F& x) {
   if constexpr (std::is_same_v<F, PlacedObb>) {
     return bytesBefore(y.box, x.box);  // the rest derives from the box
+  } else if constexpr (std::is_same_v<F, PlacedHull>) {
+    // The vertex count, then the vertices' bytes (faces and edges derive from the vertices).
+    const std::vector<glm::dvec3>& vy = y.hull->vertices;
+    const std::vector<glm::dvec3>& vx = x.hull->vertices;
+    if (vy.size() != vx.size()) return vy.size() < vx.size();
+    return std::memcmp(vy.data(), vx.data(), vy.size() * sizeof(glm::dvec3)) < 0;
   } else {
     static_assert(sizeof(F) % sizeof(double) == 0, "world forms are plain doubles (no padding)");
     // The first double's bits decide almost always; the whole bytes break a tie.
@@ -65,6 +74,7 @@ PlacedCollider::Form PlacedCollider::placeForm(const Collider& c, const glm::dma
     case ShapeType::Aabb: return toWorld(c.asAabb(), w);
     case ShapeType::Obb: return prepare(toWorld(c.asObb(), w));
     case ShapeType::Capsule: return toWorld(c.asCapsule(), w);
+    case ShapeType::Hull: return toWorld(c.hull, w);
     case ShapeType::Bvh: break;
   }
   throw fw::Error("bvh collider: a bvh has no single world form (place it whole: its leaves are placed)");

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace fw::collision {
 
@@ -196,6 +197,52 @@ std::optional<double> rayAabb(const DRay& ray, const WorldAabb& box) {
   return std::max(enter, 0.0);
 }
 
+/// The first t of the ray in a triangle (Moller-Trumbore, both sides), for a flattened hull.
+std::optional<double> rayTriangle(const DRay& ray, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 e1 = b - a, e2 = c - a, p = glm::cross(ray.d, e2);
+  const double det = glm::dot(e1, p);
+  if (det == 0.0) return std::nullopt;
+  const glm::dvec3 s = ray.o - a;
+  const double u = glm::dot(s, p) / det;
+  const glm::dvec3 q = glm::cross(s, e1);
+  const double v = glm::dot(ray.d, q) / det;
+  const double t = glm::dot(e2, q) / det;
+  if (u < 0.0 || v < 0.0 || u + v > 1.0 || t < 0.0 || t > ray.tmax) return std::nullopt;
+  return t;
+}
+
+/// A hull: the ray clipped by every face plane (outward normals from the triangles); a hull that a
+/// singular matrix flattened (a face of zero area) is the union of its triangles instead.
+std::optional<double> rayHull(const DRay& ray, const PlacedHull& placed) {
+  const std::vector<glm::dvec3>& v = placed.hull->vertices;
+  const auto& faces = placed.hull->shape->faces;
+  double enter = 0.0, exit = ray.tmax;
+  bool flat = false;
+  for (const auto& f : faces) {
+    const glm::dvec3 n = glm::cross(v[f[1]] - v[f[0]], v[f[2]] - v[f[0]]);
+    const double e2 =
+        std::max(glm::dot(v[f[1]] - v[f[0]], v[f[1]] - v[f[0]]), glm::dot(v[f[2]] - v[f[0]], v[f[2]] - v[f[0]]));
+    if (!(glm::dot(n, n) > 1e-24 * e2 * e2)) flat = true;
+    const double denom = glm::dot(n, ray.d), dist = glm::dot(n, ray.o - v[f[0]]);
+    if (denom == 0.0) {
+      if (dist > 0.0) exit = -1.0;
+      continue;
+    }
+    const double t = -dist / denom;
+    if (denom < 0.0)
+      enter = std::max(enter, t);
+    else
+      exit = std::min(exit, t);
+  }
+  if (!flat) return enter <= exit ? std::optional<double>(enter) : std::nullopt;
+  std::optional<double> best;
+  for (const auto& f : faces) {
+    const std::optional<double> t = rayTriangle(ray, v[f[0]], v[f[1]], v[f[2]]);
+    if (t && (!best || *t < *best)) best = t;
+  }
+  return best;
+}
+
 std::optional<double> castPlaced(const Collider& c, const glm::dmat4& w, const DRay& ray) {
   switch (c.type) {
     case ShapeType::Point: return rayBall(ray, toWorld(c.asPoint(), w).position, 0.0);
@@ -212,6 +259,7 @@ std::optional<double> castPlaced(const Collider& c, const glm::dmat4& w, const D
       const WorldCapsule s = toWorld(c.asCapsule(), w);
       return rayCapsule(ray, s.p1, s.p2, s.radius);
     }
+    case ShapeType::Hull: return rayHull(ray, toWorld(c.hull, w));
     case ShapeType::Bvh: {
       // Every leaf in depth-first order (explicit stack: any depth), the limit shrinking to the
       // closest hit so far; a leaf is never a bvh, so castPlaced goes one level down at most.

@@ -48,6 +48,12 @@ ConvexHull toHull(const WorldCapsule& s) {
   return h;
 }
 
+ConvexHull toHull(const PlacedHull& s) {
+  ConvexHull h;
+  h.many = s.hull->vertices;
+  return h;
+}
+
 // Closed intervals overlap on x, y and z.
 bool intersects(const WorldAabb& a, const WorldAabb& b) {
   return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y && a.min.z <= b.max.z &&

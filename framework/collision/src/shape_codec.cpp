@@ -68,24 +68,71 @@ struct DecodeEntry {
   std::size_t depth;
 };
 
-/// A fitted box for `type` (AABB or OBB) from options.fitBox, composed with c.world; none: c keeps its params.
+/// A fitted box or hull for `type` (AABB, OBB or HULL) from options.fitBox, composed with c.world;
+/// none: c keeps its params (a hull stays without points: the caller has reported why).
 void fitBox(Collider& c, ShapeType type, const ShapeOptions& options) {
   c.type = type;
   if (auto box = options.fitBox(type)) {
     c.params = box->params;
+    c.hull = box->hull;
     c.world = c.world * box->world;
   }
+}
+
+/// A hull's "points" (an array of at least 4 [x, y, z]) built into c.hull; problems reported. Without
+/// them a hull is fitted to the mesh when the decoder may fit (the scenes' models).
+bool decodePoints(Reader& r, const DecodeEntry& f, const NumberRule& rule, const ShapeOptions& options) {
+  const Json& v = *f.node;
+  Collider& c = *f.out;
+  const auto it = v.find("points");
+  const Path pointsPath = f.path / "points";
+  if (c.type != ShapeType::Hull) {
+    if (it != v.end())
+      r.problem(pointsPath,
+                "expected points only on a hull collider, got them on " + article(shapeLayout(c.type).name));
+    return it == v.end();
+  }
+  if (it == v.end()) {
+    if (options.fitBox) {
+      fitBox(c, ShapeType::Hull, options);
+      return true;
+    }
+    r.problem(pointsPath,
+              "expected an array of at least 4 points [x, y, z] for a hull collider, got nothing (the key is missing)");
+    return false;
+  }
+  if (!it->is_array() || it->size() < 4) {
+    r.expected(pointsPath, "an array of at least 4 points [x, y, z] (not all in one plane)", &*it);
+    return false;
+  }
+  std::vector<glm::vec3> points;
+  points.reserve(it->size());
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const auto xyz = readFloats(r, (*it)[i], pointsPath / i, 3, rule);
+    if (!xyz) return false;
+    points.emplace_back((*xyz)[0], (*xyz)[1], (*xyz)[2]);
+  }
+  try {
+    c.hull = std::make_shared<const HullShape>(buildHull(points));
+  } catch (const fw::Error& e) {
+    r.problem(
+        pointsPath,
+        std::string("expected the points of a solid convex hull, got points that qhull cannot hull: ") + e.what());
+    return false;
+  }
+  return true;
 }
 
 /// The "AABB" / "OBB" shorthand (a string instead of a collider object): fits the box.
 void decodeShorthand(Reader& r, const DecodeEntry& f, const ShapeOptions& options) {
   const Json& v = *f.node;
   const auto type = parseShapeType(v.get<std::string>());
-  if (type == ShapeType::Aabb || type == ShapeType::Obb) {
+  if (type == ShapeType::Aabb || type == ShapeType::Obb || type == ShapeType::Hull) {
     fitBox(*f.out, *type, options);
   } else {
-    r.problem(f.path, "expected \"AABB\", \"OBB\" (fitted to the mesh) or a collider object, got the string \"" +
-                          v.get<std::string>() + "\"");
+    r.problem(f.path,
+              "expected \"AABB\", \"OBB\", \"HULL\" (fitted to the mesh) or a collider object, got the string \"" +
+                  v.get<std::string>() + "\"");
   }
 }
 
@@ -122,8 +169,10 @@ ParamsRead decodeParams(Reader& r, const DecodeEntry& f, const NumberRule& rule,
   const std::string kind = article(layout.name) + " collider";
   const Path paramsPath = f.path / "params";
   const bool canFit = layout.box && options.fitBox;
-  std::string expectation = layout.count == 0 ? "no params (a BVH's bound is the union of its children)"
-                                              : std::to_string(layout.count) + " numbers " + std::string(layout.fields);
+  std::string expectation = layout.count == 0
+                                ? (c.type == ShapeType::Hull ? "no params (a hull's shape is its \"points\")"
+                                                             : "no params (a BVH's bound is the union of its children)")
+                                : std::to_string(layout.count) + " numbers " + std::string(layout.fields);
   if (canFit) expectation += " (or none, to fit the mesh)";
   const auto it = v.find("params");
   if (it == v.end()) {
@@ -212,14 +261,16 @@ const Json* decodeNode(Reader& r, DecodeEntry& f, const NumberRule& rule, const 
   if (!typeName) return nullptr;
   const auto type = parseShapeType(*typeName);
   if (!type) {
-    r.problem(f.path / "type", "expected one of Point, Sphere, AABB, OBB, Capsule, BVH, got \"" + *typeName + "\"");
+    r.problem(f.path / "type",
+              "expected one of Point, Sphere, AABB, OBB, Capsule, BVH, Hull, got \"" + *typeName + "\"");
     return nullptr;
   }
   f.out->type = *type;
   // world first: a fitted box's frame composes with it.
   const bool worldOk = decodeWorld(r, f, rule);
   const ParamsRead params = decodeParams(r, f, rule, options);
-  const bool ok = worldOk && params.ok;
+  const bool pointsOk = worldOk && decodePoints(r, f, rule, options);
+  const bool ok = worldOk && params.ok && pointsOk;
   if (ok && !params.needFit) checkParamValues(r, f);
   if (ok && params.needFit) fitBox(*f.out, f.out->type, options);
   return childrenToDescend(r, f, options);
@@ -248,8 +299,17 @@ void appendFloats(std::string& out, const float* xs, int n) {
 void openShape(std::string& out, const Collider& c) {
   out += "{\"type\": \"";
   out += shapeTypeName(c.type);
-  out += "\", \"params\": ";
-  appendFloats(out, c.params.data(), paramCount(c.type));
+  if (c.type == ShapeType::Hull && c.hull) {
+    out += "\", \"points\": [";
+    for (std::size_t i = 0; i < c.hull->vertices.size(); ++i) {
+      if (i) out += ", ";
+      appendFloats(out, &c.hull->vertices[i].x, 3);
+    }
+    out += "]";
+  } else {
+    out += "\", \"params\": ";
+    appendFloats(out, c.params.data(), paramCount(c.type));
+  }
   out += ", \"world\": [";
   for (int i = 0; i < 16; ++i) {
     if (i) out += ", ";

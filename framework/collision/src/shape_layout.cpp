@@ -20,6 +20,7 @@ constexpr std::array<ShapeLayout, kShapeTypeCount> kLayouts = {{
     {ShapeType::Obb, "obb", "OBB", 6, "[xmin,ymin,zmin,xmax,ymax,zmax]", -1, true},
     {ShapeType::Capsule, "capsule", "Capsule", 7, "[x1,y1,z1,x2,y2,z2,r]", param::kCapsuleRadius, false},
     {ShapeType::Bvh, "bvh", "BVH", 0, "", -1, false},
+    {ShapeType::Hull, "hull", "Hull", 0, "", -1, false},
 }};
 
 Collider make(ShapeType type, std::initializer_list<float> params, const glm::mat4& world) {
@@ -76,6 +77,12 @@ Collider Collider::bvh(std::vector<Collider> children, const glm::mat4& world) {
   return c;
 }
 
+Collider Collider::convexHull(std::span<const glm::vec3> points, const glm::mat4& world) {
+  Collider c = make(ShapeType::Hull, {}, world);
+  c.hull = std::make_shared<const HullShape>(buildHull(points));
+  return c;
+}
+
 Point Collider::asPoint() const {
   requireType(*this, ShapeType::Point);
   return {vec(*this, param::kPoint)};
@@ -95,6 +102,16 @@ Obb Collider::asObb() const {
 Capsule Collider::asCapsule() const {
   requireType(*this, ShapeType::Capsule);
   return {vec(*this, param::kCapsuleP1), vec(*this, param::kCapsuleP2), params[param::kCapsuleRadius]};
+}
+
+}  // namespace fw::collision
+
+namespace fw::collision {
+
+const HullShape& Collider::asHull() const {
+  requireType(*this, ShapeType::Hull);
+  if (!hull) throw fw::Error("hull collider: it has no hull (make it with Collider::convexHull)");
+  return *hull;
 }
 
 }  // namespace fw::collision

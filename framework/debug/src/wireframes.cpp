@@ -217,6 +217,13 @@ void appendPoint(LineSink& out, const collision::WorldPoint& point, const LineSt
   }
 }
 
+/// A hull: its edges.
+void appendHull(LineSink& out, const collision::PlacedHull& hull, const LineStyle& style) {
+  const auto& edges = hull.hull->shape->edges;
+  LineWriter w = LineWriter::reserve(out, edges.size(), style);
+  for (const auto& e : edges) w.line(hull.hull->vertices[e[0]], hull.hull->vertices[e[1]]);
+}
+
 void appendForm(LineSink& out, const collision::PlacedCollider::Form& form, const LineStyle& style) {
   std::visit(
       [&](const auto& shape) {
@@ -229,6 +236,8 @@ void appendForm(LineSink& out, const collision::PlacedCollider::Form& form, cons
           appendBox(out, collision::asBox(shape), style);
         else if constexpr (std::is_same_v<T, collision::PlacedObb>)
           appendBox(out, shape.box, style);
+        else if constexpr (std::is_same_v<T, collision::PlacedHull>)
+          appendHull(out, shape, style);
         else
           appendCapsule(out, shape, style);
       },
@@ -243,6 +252,7 @@ void appendShape(LineSink& out, const collision::Collider& shape, const glm::dma
       return boxLines(out, collision::asBox(collision::toWorld(shape.asAabb(), world)), style);
     case collision::ShapeType::Obb: return boxLines(out, collision::toWorld(shape.asObb(), world), style);
     case collision::ShapeType::Capsule: return capsuleLines(out, collision::toWorld(shape.asCapsule(), world), style);
+    case collision::ShapeType::Hull: return appendHull(out, collision::toWorld(shape.hull, world), style);
     case collision::ShapeType::Bvh: break;
   }
   throw fw::Error("appendShape: a bvh collider has no single shape (draw its leaves)");

@@ -12,6 +12,14 @@ class Builtin final : public Implementation {
   Builtin(std::string name, fw::collision::Algorithm impl) : name_(std::move(name)), impl_(impl) {}
   const std::string& name() const override { return name_; }
   std::vector<Answer> answer(std::span<const ColliderPair> pairs) override {
+    // legacy keeps the course's shapes: a pair with a hull is unsupported there.
+    if (impl_ == fw::collision::Algorithm::Legacy)
+      return answerKnownShapes(pairs, [this](std::span<const ColliderPair> known) { return verdicts(known); });
+    return verdicts(pairs);
+  }
+
+ private:
+  std::vector<Answer> verdicts(std::span<const ColliderPair> pairs) const {
     std::vector<Answer> out;
     out.reserve(pairs.size());
     for (const auto& [a, b] : pairs) {
@@ -20,7 +28,6 @@ class Builtin final : public Implementation {
     return out;
   }
 
- private:
   std::string name_;
   fw::collision::Algorithm impl_;
 };
@@ -65,6 +72,23 @@ std::vector<Answer> Implementation::answerAll(std::span<const fw::cases::Case> c
     }
   }
   return answer(pairs);
+}
+
+std::vector<Answer> answerKnownShapes(std::span<const ColliderPair> pairs,
+                                      const std::function<std::vector<Answer>(std::span<const ColliderPair>)>& ask) {
+  std::vector<Answer> out(pairs.size(), Answer{Outcome::Unsupported, {}});
+  std::vector<ColliderPair> known;
+  std::vector<std::size_t> where;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (fw::collision::legacySupports(*pairs[i].first) && fw::collision::legacySupports(*pairs[i].second)) {
+      known.push_back(pairs[i]);
+      where.push_back(i);
+    }
+  }
+  if (known.empty()) return out;
+  const std::vector<Answer> answers = ask(known);
+  for (std::size_t k = 0; k < where.size() && k < answers.size(); ++k) out[where[k]] = answers[k];
+  return out;
 }
 
 std::unique_ptr<Implementation> makeBuiltin(std::string_view name) {

@@ -17,7 +17,10 @@ class Plugin final : public fw::differential::Implementation {
   Plugin(const std::string& path, const WorkerOptions& options)
       : plugin_(path, options), name_("plugin:" + plugin_.name()) {}
   const std::string& name() const override { return name_; }
-  std::vector<Answer> answer(std::span<const ColliderPair> pairs) override { return plugin_.answer(pairs); }
+  std::vector<Answer> answer(std::span<const ColliderPair> pairs) override {
+    return fw::differential::answerKnownShapes(
+        pairs, [this](std::span<const ColliderPair> known) { return plugin_.answer(known); });
+  }
 
  private:
   IsolatedPlugin plugin_;

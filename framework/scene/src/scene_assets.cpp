@@ -2,6 +2,7 @@
 #include "image_info.hpp"
 #include "scene_reader.hpp"
 
+#include "fw/base/error.hpp"
 #include "fw/collision/fit.hpp"
 #include "fw/collision/shape_json.hpp"
 
@@ -30,8 +31,22 @@ std::optional<ModelCollider> parseCollider(SceneReader& p, const Json& v, const 
   options.fitBox = [&](collision::ShapeType type) -> std::optional<collision::Collider> {
     if (mesh == nullptr || mesh->positions.empty()) {  // the mesh's own problem is reported at /models/N/model
       p.problem(path, std::string("expected a mesh to fit the ") +
-                          (type == collision::ShapeType::Aabb ? "AABB" : "OBB") + " to, got a model without vertices");
+                          (type == collision::ShapeType::Aabb  ? "AABB"
+                           : type == collision::ShapeType::Obb ? "OBB"
+                                                               : "HULL") +
+                          " to, got a model without vertices");
       return std::nullopt;
+    }
+    if (type == collision::ShapeType::Hull) {  // the convex hull of the mesh's vertices (qhull)
+      try {
+        collision::Collider hull = collision::Collider::convexHull(mesh->positions);
+        out.fitted = true;
+        return hull;
+      } catch (const fw::Error& e) {
+        p.problem(path,
+                  std::string("expected a mesh whose vertices span a solid to fit the HULL to, got: ") + e.what());
+        return std::nullopt;
+      }
     }
     out.fitted = true;
     const collision::FittedBox box =
@@ -40,7 +55,7 @@ std::optional<ModelCollider> parseCollider(SceneReader& p, const Json& v, const 
                                               : collision::Collider::obb(box.min, box.max, box.frame);
   };
   const auto checkNode = [&](const Json& node, const fw::json::Path& at) {
-    p.warnUnknown(node, at, {"type", "visible", "params", "children", "world"});
+    p.warnUnknown(node, at, {"type", "visible", "params", "children", "world", "points"});
     if (auto it = node.find("visible"); it != node.end()) (void)p.boolean(*it, at / "visible");
     if (auto it = node.find("children"); it != node.end() && it->is_array() && it->size() > kMaxChildren) {
       p.problem(at / "children", "expected at most " + std::to_string(kMaxChildren) +

@@ -141,6 +141,9 @@ Leaf makeLeaf(const Collider& c, const Affine& w) {
       leaf.halfEdges = {(leaf.approx[1] - c0) * 0.5, (leaf.approx[2] - c0) * 0.5, (leaf.approx[4] - c0) * 0.5};
       return leaf;
     }
+    case ShapeType::Hull:
+      for (const glm::vec3& v : c.asHull().vertices) leaf.points.push_back(at(v));
+      break;
     case ShapeType::Bvh: break;
   }
   finish(leaf);
@@ -261,7 +264,11 @@ ScaledPair scaleToUnit(const Leaf& a, const Leaf& b) {
 /// from CGAL's exact QP as the last resort (slow, and very slow on some near-degenerate inputs).
 ExactDistance squaredDistance(const ScaledPair& pair, ShapeType typeA, ShapeType typeB, Method method) {
   std::optional<ExactDistance> cd;
-  if (method == Method::Certified) cd = certifiedDistance(pair.ta, typeA, pair.tb, typeB);
+  // A hull is no zonotope, so the edge-axis proof of certifiedDistance is not complete for it: the
+  // exact hull of the difference decides (exact_hull.cpp).
+  const bool hull = typeA == ShapeType::Hull || typeB == ShapeType::Hull;
+  if (method == Method::Certified)
+    cd = hull ? hullSquaredDistance(pair) : certifiedDistance(pair.ta, typeA, pair.tb, typeB);
   ExactDistance d;
   if (cd) {
     ++gCertified;

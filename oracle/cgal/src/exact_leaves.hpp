@@ -12,6 +12,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace oracle::cgal::detail {
@@ -66,6 +67,11 @@ void collectLeaves(const fw::collision::Collider& root, const Affine& parent, st
 /// The exact squared distance num / den (den > 0) of the scaled cores.
 [[nodiscard]] ExactDistance squaredDistance(const ScaledPair& pair, fw::collision::ShapeType typeA,
                                             fw::collision::ShapeType typeB, Method method);
+/// The exact squared distance num / den of two scaled cores of which one at least is a hull
+/// (exact_hull.cpp): 0 when the origin is in the exact convex hull of their difference, else the
+/// least exact distance to its facets; nullopt when that difference is not solid (the caller asks
+/// CGAL's QP, which takes any points).
+[[nodiscard]] std::optional<ExactDistance> hullSquaredDistance(const ScaledPair& pair);
 /// The exact verdict and band flag of two leaves.
 [[nodiscard]] PairResult judgeLeaves(const Leaf& a, const Leaf& b, double delta, double scale, Method method);
 

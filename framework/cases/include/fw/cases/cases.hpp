@@ -90,11 +90,24 @@ class RandomSource {
 /// |k| halved until 2^k scales the pair exactly. `collide --generate` cycles through familyNames()
 /// and then these; a judge answers them scaled and judges them at unit scale (exact_scale.hpp).
 [[nodiscard]] const std::vector<std::string>& scaledFamilyNames();
-/// The families of `collide --generate`, in its cycle order: familyNames() then scaledFamilyNames(),
-/// each with its generateCase number.
+/// The hull families, numbered after the scaled ones (generateCase(random, familyNames().size() +
+/// extremeFamilyNames().size() + scaledFamilyNames().size() + k)), each a hull collider against
+/// another shape:
+///   hull_random      a random hull (4 to 24 points, sheared) against any leaf or hull, near it;
+///   hull_faces       two hulls, or a hull and a box, face to face, tilted by 1e-6 .. 1e-2 rad, gaps
+///                    of -1e-2 .. 1e-2 of their size (near-parallel faces);
+///   hull_edges       two wedges whose ridges cross, gaps of -1e-2 .. 1e-2 (edge to edge);
+///   hull_deep        deep overlaps: a small shape inside a hull, or two hulls over each other;
+///   hull_grazing     a shape moved along a direction until its support point meets the hull's,
+///                    +-1e-6 .. 1e-4 (grazing contacts);
+///   hull_degenerate  hulls of duplicated points, nearly flat or needle-like point sets, hulls under
+///                    rank-2 and rank-1 matrices (flat and collinear in the world).
+[[nodiscard]] const std::vector<std::string>& hullFamilyNames();
+/// The families of `collide --generate`, in its cycle order: familyNames(), scaledFamilyNames(),
+/// then hullFamilyNames(), each with its generateCase number.
 [[nodiscard]] const std::vector<std::pair<std::string, int>>& generatedFamilies();
-/// One case of family `family`: an index into familyNames(), or past it into extremeFamilyNames()
-/// and then scaledFamilyNames().
+/// One case of family `family`: an index into familyNames(), or past it into extremeFamilyNames(),
+/// scaledFamilyNames() and then hullFamilyNames().
 [[nodiscard]] Case generateCase(RandomSource& random, int family);
 
 }  // namespace fw::cases

@@ -10,6 +10,7 @@
 
 #include "fw/collision/aabb.hpp"
 #include "fw/collision/capsule.hpp"
+#include "fw/collision/hull.hpp"
 #include "fw/collision/obb.hpp"
 #include "fw/collision/point.hpp"
 #include "fw/collision/sphere.hpp"
@@ -19,6 +20,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -26,9 +28,10 @@
 
 namespace fw::collision {
 
-/// The shape of a collider. The order is the row/column order of the dispatch table.
-enum class ShapeType : std::uint8_t { Point, Sphere, Aabb, Obb, Capsule, Bvh };
-inline constexpr int kShapeTypeCount = 6;
+/// The shape of a collider. The order is the row/column order of the dispatch table (bvh excluded);
+/// the values are the plug-in ABI's TESTBED_SHAPE_* numbers.
+enum class ShapeType : std::uint8_t { Point, Sphere, Aabb, Obb, Capsule, Bvh, Hull };
+inline constexpr int kShapeTypeCount = 7;
 
 /// Which pair tests answer: ours (exact up to the band for every shape), or the course's
 /// (docs/collision.md, "Legacy and robust").
@@ -38,7 +41,8 @@ enum class Algorithm : std::uint8_t { Robust, Legacy };
 [[nodiscard]] std::string_view shapeTypeName(ShapeType type);
 /// Parses a name (case-insensitive, "oobb" accepted for obb); nullopt if unknown.
 [[nodiscard]] std::optional<ShapeType> parseShapeType(std::string_view name);
-/// How many params a type takes: point 3, sphere 4, aabb/obb 6, capsule 7, bvh 0.
+/// How many params a type takes: point 3, sphere 4, aabb/obb 6, capsule 7, bvh 0, hull 0 (its
+/// points are Collider::hull).
 [[nodiscard]] int paramCount(ShapeType type);
 
 struct Collider;
@@ -65,10 +69,11 @@ class ColliderChildren : public std::vector<Collider> {
 
 /// One collider: what it is, where it is, and (for a bvh) what it holds.
 struct Collider {
-  ShapeType type = ShapeType::Point;  ///< shape
-  std::array<float, 7> params{};      ///< local parameters, the first paramCount(type) are used
-  glm::mat4 world{1.0f};              ///< affine, column-major; a child's composes with its parent's
-  ColliderChildren children;          ///< bvh only: the subtrees, owned by value
+  ShapeType type = ShapeType::Point;      ///< shape
+  std::array<float, 7> params{};          ///< local parameters, the first paramCount(type) are used
+  glm::mat4 world{1.0f};                  ///< affine, column-major; a child's composes with its parent's
+  ColliderChildren children;              ///< bvh only: the subtrees, owned by value
+  std::shared_ptr<const HullShape> hull;  ///< hull only: the local convex hull (shared, immutable)
 
   [[nodiscard]] static Collider point(glm::vec3 p, const glm::mat4& world = glm::mat4(1.0f));
   [[nodiscard]] static Collider sphere(glm::vec3 centre, float radius, const glm::mat4& world = glm::mat4(1.0f));
@@ -77,6 +82,8 @@ struct Collider {
   [[nodiscard]] static Collider capsule(glm::vec3 p1, glm::vec3 p2, float radius,
                                         const glm::mat4& world = glm::mat4(1.0f));
   [[nodiscard]] static Collider bvh(std::vector<Collider> children, const glm::mat4& world = glm::mat4(1.0f));
+  /// The convex hull of `points` (buildHull: fw::Error on fewer than 4 distinct, collinear or flat points).
+  [[nodiscard]] static Collider convexHull(std::span<const glm::vec3> points, const glm::mat4& world = glm::mat4(1.0f));
 
   /// The local shape (the type must match, else fw::Error).
   [[nodiscard]] Point asPoint() const;
@@ -84,10 +91,11 @@ struct Collider {
   [[nodiscard]] Aabb asAabb() const;
   [[nodiscard]] Obb asObb() const;
   [[nodiscard]] Capsule asCapsule() const;
+  [[nodiscard]] const HullShape& asHull() const;
 };
 
 /// Throws fw::Error (naming the problem) unless every number is finite, every matrix affine,
-/// radii >= 0 and boxes have min <= max, in the whole tree.
+/// radii >= 0, boxes have min <= max and every hull has its shape, in the whole tree.
 void validate(const Collider& collider);
 
 /// The checked door: true iff the two colliders (closed sets, each placed by its own world matrix)
@@ -98,6 +106,10 @@ void validate(const Collider& collider);
 /// @param a, b       the colliders
 /// @param algorithm  whose pair tests answer (Algorithm::Robust: ours; Algorithm::Legacy: the course's)
 [[nodiscard]] bool collidesWith(const Collider& a, const Collider& b, Algorithm algorithm = Algorithm::Robust);
+
+/// Whether Algorithm::Legacy answers for this collider: the course's shapes only (no hull leaf
+/// anywhere in the tree); collidesWith(..., Legacy) throws fw::Error on a pair it does not support.
+[[nodiscard]] bool legacySupports(const Collider& collider);
 
 /// The float world bounds of a collider (rounded outward so they contain the exact set); a bvh's is
 /// the union of its children's; an empty bvh's is Aabb::empty(). Never infinite: finite inputs whose

@@ -12,6 +12,7 @@
 
 #include "fw/collision/aabb.hpp"
 #include "fw/collision/capsule.hpp"
+#include "fw/collision/hull.hpp"
 #include "fw/collision/obb.hpp"
 #include "fw/collision/point.hpp"
 #include "fw/collision/sphere.hpp"
@@ -19,14 +20,28 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <span>
+#include <vector>
 
 namespace fw::collision {
 
-/// A convex core (the hull of up to 8 points) swept by a ball: every robust shape is one.
+/// A convex core (the hull of a few points) swept by a ball: every robust shape is one.
 struct ConvexHull {
-  std::array<glm::dvec3, 8> points{};  ///< hull vertices (count used)
-  int count = 0;                       ///< 1 .. 8
+  std::array<glm::dvec3, 8> points{};  ///< hull vertices (count used), when `many` is empty
+  int count = 0;                       ///< 1 .. 8 (0 when `many` holds the vertices)
   double radius = 0.0;                 ///< swept ball radius (0 for polytopes)
+  std::vector<glm::dvec3> many;        ///< a hull collider's vertices (any number; copied per test)
+
+  /// The vertices: `many` when it is used, else the first `count` points.
+  [[nodiscard]] std::span<const glm::dvec3> vertices() const {
+    return many.empty() ? std::span<const glm::dvec3>(points.data(), static_cast<std::size_t>(count))
+                        : std::span<const glm::dvec3>(many);
+  }
+  /// The vertices, writable.
+  [[nodiscard]] std::span<glm::dvec3> vertices() {
+    return many.empty() ? std::span<glm::dvec3>(points.data(), static_cast<std::size_t>(count))
+                        : std::span<glm::dvec3>(many);
+  }
 };
 
 /// The world shape as a ConvexHull (point: 1 point; sphere: 1 point + r; aabb/obb: 8 corners;
@@ -36,6 +51,8 @@ struct ConvexHull {
 [[nodiscard]] ConvexHull toHull(const WorldAabb& s);
 [[nodiscard]] ConvexHull toHull(const WorldObb& s);
 [[nodiscard]] ConvexHull toHull(const WorldCapsule& s);
+/// A hull collider: its world vertices (copied into `many`).
+[[nodiscard]] ConvexHull toHull(const PlacedHull& s);
 
 /// GJK: true iff dist(hull(a), hull(b)) <= a.radius + b.radius, decided in double with bounds on
 /// the distance (lower bound v.w/|v|, upper bound |v|) so that the answer can only be wrong when the

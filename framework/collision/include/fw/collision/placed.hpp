@@ -22,8 +22,9 @@ namespace fw::collision {
 /// A collider made ready for pair tests.
 class PlacedCollider {
  public:
-  /// The world form of a non-bvh collider; the alternative index is the ShapeType's value.
-  using Form = std::variant<WorldPoint, WorldSphere, WorldAabb, PlacedObb, WorldCapsule>;
+  /// The world form of a non-bvh collider; the alternative index is the ShapeType's value, skipping
+  /// bvh (formType() maps it).
+  using Form = std::variant<WorldPoint, WorldSphere, WorldAabb, PlacedObb, WorldCapsule, PlacedHull>;
 
   PlacedCollider() = default;
   /// Validates `collider` (fw::Error as validate()) and places it by its own world matrix.
@@ -42,7 +43,11 @@ class PlacedCollider {
   [[nodiscard]] static Form placeForm(const Collider& leaf, const glm::dmat4& world);
 
   /// The collider's shape type.
-  [[nodiscard]] ShapeType type() const { return leaves_ ? ShapeType::Bvh : static_cast<ShapeType>(form_.index()); }
+  [[nodiscard]] ShapeType type() const { return leaves_ ? ShapeType::Bvh : formType(form_.index()); }
+  /// The shape type of a Form alternative index (every type but bvh, in order).
+  [[nodiscard]] static constexpr ShapeType formType(std::size_t index) {
+    return static_cast<ShapeType>(index < static_cast<std::size_t>(ShapeType::Bvh) ? index : index + 1);
+  }
   /// The world form (a bvh's is the default point: use leaves()).
   [[nodiscard]] const Form& form() const { return form_; }
   /// A bvh's non-bvh leaves, placed by their composed matrices, depth first (empty otherwise).

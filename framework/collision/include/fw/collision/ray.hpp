@@ -1,5 +1,5 @@
 // Ray casts against every collider type (point, sphere, aabb, obb incl. shear and flat boxes,
-// capsule, bvh): the first point of the closed shape along the ray.
+// capsule, bvh, hull): the first point of the closed shape along the ray.
 //
 // A ray is origin + t * dir for t in [0, tmax]; dir need not be unit length and t is in units of dir
 // (docs/formats.md, "Rays file"). A ray that starts inside (or on) a shape hits it at t = 0. All arithmetic
@@ -13,6 +13,7 @@
 //             so sheared boxes need no orthonormal frame). A flat box (rank 2) adds its in-plane edge
 //             normals m x e_k, m the plane normal; a box of rank 1 is a segment, of rank 0 a point.
 //  - capsule: the union of its two end balls and its lateral cylinder (first hit = the smallest).
+//  - hull: the ray clipped by its face planes (a hull flattened by a singular matrix: its triangles).
 //  - point / segments: hit only when exactly on the ray (within ~1e-12 relative): in practice never.
 //  - bvh:     the closest hit over its leaves (matrices composed in double), children pruned by their
 //             world bounds.

@@ -1,7 +1,8 @@
 // The one JSON codec of fw::collision: SHAPE JSON <-> Collider and ray JSON <-> Ray, as
 // docs/formats.md ("Collision case format", "Rays file") defines them:
-//   SHAPE = {"type": "point"|"sphere"|"aabb"|"obb"|"capsule"|"bvh", "params": [...],
-//            "world": [16 numbers, column-major], "children": [SHAPE, ...]}
+//   SHAPE = {"type": "point"|"sphere"|"aabb"|"obb"|"capsule"|"bvh"|"hull", "params": [...],
+//            "world": [16 numbers, column-major], "children": [SHAPE, ...],
+//            "points": [[x,y,z], ...]}                  (points: a hull's, at least 4, built by qhull)
 //   RAY   = {"origin": [x,y,z], "dir": [x,y,z], "tmax": t}        (tmax optional: the largest float)
 // Decoding validates everything collision::validate checks (finite floats, affine matrices,
 // radii >= 0, min <= max, children only on a bvh) and reports the first problem as fw::Error in the
@@ -36,9 +37,10 @@ struct ShapeOptions {
   std::size_t maxDepth = 0;
   /// A bvh must say "children" (the scene format); the case format reads a missing one as empty.
   bool bvhNeedsChildren = false;
-  /// Fits an aabb/obb written without params (or as the string "AABB"/"OBB") to a mesh: returns
-  /// the box (params and a frame as world); empty: such boxes are errors. Returning nullopt leaves
-  /// the box at zero params (the caller has reported why it cannot fit).
+  /// Fits an aabb/obb written without params (or as the string "AABB"/"OBB"), or a hull without
+  /// points (or "HULL"), to a mesh: returns the collider (params or hull, and a frame as world);
+  /// empty: such shapes are errors. Returning nullopt leaves the box at zero params, the hull
+  /// without points (the caller has reported why it cannot fit).
   std::function<std::optional<Collider>(ShapeType)> fitBox;
 };
 

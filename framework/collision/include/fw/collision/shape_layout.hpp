@@ -30,7 +30,7 @@ struct ShapeLayout {
   std::string_view name;    ///< lower-case name in files: "sphere"
   std::string_view title;   ///< as error messages list the types: "Sphere", "AABB"
   int count;                ///< how many params
-  std::string_view fields;  ///< "[x,y,z,r]" ("" for bvh)
+  std::string_view fields;  ///< "[x,y,z,r]" ("" for bvh and hull)
   int radius;               ///< index of the radius in params, -1 if none
   bool box;                 ///< params are [min xyz, max xyz] (aabb, obb)
 };

@@ -7,6 +7,7 @@
 #include "fw/cases/cases.hpp"
 #include "fw/differential/answer.hpp"
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -31,6 +32,12 @@ class Implementation {
   /// Every case of a list, in order (batched for plug-ins), each at its scale.
   [[nodiscard]] std::vector<Answer> answerAll(std::span<const fw::cases::Case> cases);
 };
+
+/// The answers of `ask` for the pairs of the course's shapes and the capsule; a pair with a hull
+/// leaf (which legacy and the plug-in ABI v1 do not know) is Unsupported without asking. `ask`
+/// gets the other pairs in order, in one call (none when there are none).
+[[nodiscard]] std::vector<Answer> answerKnownShapes(
+    std::span<const ColliderPair> pairs, const std::function<std::vector<Answer>(std::span<const ColliderPair>)>& ask);
 
 /// fw::collision's own pair test named `name` ("robust" or "legacy"); nullptr for any other name.
 [[nodiscard]] std::unique_ptr<Implementation> makeBuiltin(std::string_view name);
