@@ -216,6 +216,25 @@ TEST(RayShapes, ShearedObbMatchesReference) {
   checkShapeRays(s, 6, "sheared obb");
 }
 
+TEST(RayShapes, HullMatchesReference) {
+  // Random hulls (qhull) under sheared placements, and a few under rank-2 matrices (flat hulls).
+  fw::cases::RandomSource rng(21);
+  std::vector<Collider> s;
+  for (int i = 0; i < 40; ++i) {
+    std::vector<glm::vec3> points;
+    for (int k = 0; k < 5 + i % 12; ++k) {
+      const auto x = static_cast<float>(rng.uniform(-0.6, 0.6));
+      const auto y = static_cast<float>(rng.uniform(-0.6, 0.6));
+      const auto z = static_cast<float>(rng.uniform(-0.6, 0.6));
+      points.emplace_back(x, y, z);
+    }
+    glm::mat4 m = randomPlacement(rng, true);
+    if (i % 8 == 7) m[2] = glm::vec4(glm::vec3(m[0]) * 0.5f + glm::vec3(m[1]) * 0.7f, 0.0f);
+    s.push_back(Collider::convexHull(points, m));
+  }
+  checkShapeRays(s, 22, "hull", 0.1);
+}
+
 TEST(RayShapes, FlatObbMatchesReference) {
   fw::cases::RandomSource rng(7);
   std::vector<Collider> s;

@@ -95,6 +95,29 @@ TEST(ColliderErrors, ShorthandOnAModelWithoutVerticesNamesTheCollider) {
   }
 }
 
+// "HULL" (and a hull without points) is the convex hull of the mesh: the cube's 8 corners (by hand,
+// scenes/assets/cube.obj spans [-1, 1]^3), fitted; a mesh without vertices is a problem naming it.
+TEST(ColliderErrors, HullShorthandIsTheMeshsConvexHull) {
+  for (const Json& collider : {Json("HULL"), Json{{"type", "hull"}}}) {
+    const auto scene = fw::scene::loadSceneFromText(oneInstance(collider).dump(), kFile);
+    ASSERT_TRUE(scene.models[0].collider.has_value());
+    const fw::collision::Collider& shape = scene.models[0].collider->shape;
+    ASSERT_EQ(shape.type, fw::collision::ShapeType::Hull);
+    EXPECT_TRUE(scene.models[0].collider->fitted);
+    const auto& vertices = shape.asHull().vertices;
+    ASSERT_EQ(vertices.size(), 8u);
+    for (const glm::vec3& v : vertices) EXPECT_EQ(glm::abs(v), glm::vec3(1.0f));
+  }
+  const auto dir = std::filesystem::temp_directory_path() / "fw_collider_errors";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "empty.obj") << "# no vertices\n";
+  const std::string file = (dir / "scene.json").string();
+  Json j = oneInstance("HULL");
+  j["models"][0]["model"] = "empty.obj";
+  EXPECT_TRUE(hasProblem(problemsOf(j, file), "/models/0/collider",
+                         "expected a mesh to fit the HULL to, got a model without vertices", file));
+}
+
 TEST(ColliderErrors, HugeChildCountIsRefusedWithItsPath) {
   const Json leaf = {{"type", "point"}, {"params", {0, 0, 0}}};
   Json inner = {{"type", "BVH"}, {"children", Json::array()}};

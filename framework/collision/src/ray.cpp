@@ -211,15 +211,20 @@ std::optional<double> rayTriangle(const DRay& ray, const glm::dvec3& a, const gl
   return t;
 }
 
-/// A hull: the ray clipped by every face plane (outward normals from the triangles); a hull that a
-/// singular matrix flattened (a face of zero area) is the union of its triangles instead.
+/// A hull: the ray clipped by every face plane (normals from the triangles, turned outward from the
+/// vertices' centroid); a hull that a singular matrix flattened (a face of zero area) is the union of
+/// its triangles instead.
 std::optional<double> rayHull(const DRay& ray, const PlacedHull& placed) {
   const std::vector<glm::dvec3>& v = placed.hull->vertices;
   const auto& faces = placed.hull->shape->faces;
   double enter = 0.0, exit = ray.tmax;
   bool flat = false;
+  glm::dvec3 centroid(0.0);
+  for (const glm::dvec3& p : v) centroid += p;
+  centroid /= static_cast<double>(v.size());
   for (const auto& f : faces) {
-    const glm::dvec3 n = glm::cross(v[f[1]] - v[f[0]], v[f[2]] - v[f[0]]);
+    glm::dvec3 n = glm::cross(v[f[1]] - v[f[0]], v[f[2]] - v[f[0]]);
+    if (glm::dot(n, v[f[0]] - centroid) < 0.0) n = -n;  // outward in the world (a mirroring matrix flips it)
     const double e2 =
         std::max(glm::dot(v[f[1]] - v[f[0]], v[f[1]] - v[f[0]]), glm::dot(v[f[2]] - v[f[0]], v[f[2]] - v[f[0]]));
     if (!(glm::dot(n, n) > 1e-24 * e2 * e2)) flat = true;

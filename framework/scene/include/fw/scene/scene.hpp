@@ -37,8 +37,7 @@ struct SceneError : fw::Error {
 struct ModelCollider {
   collision::Collider shape;  ///< local space; shape.world places it inside the model
   bool visible = false;       ///< draw its wireframe in the debugger (the collider's "visible")
-  bool fitted =
-      false;  ///< some box or hull was fitted to the mesh ("AABB"/"OBB"/"HULL" shorthand, no params or points)
+  bool fitted = false;        ///< a box or hull was fitted to the mesh ("AABB"/"OBB"/"HULL", no params or points)
 
   /// The collider of one instance: shape with world = instanceWorld * shape.world.
   [[nodiscard]] collision::Collider placed(const glm::mat4& instanceWorld) const {
