@@ -7,6 +7,7 @@
 #include "fw/collision/collider.hpp"
 #include "fw/collision/contact.hpp"
 #include "fw/collision/shape_codec.hpp"
+#include "fw/differential/implementation.hpp"
 #include "oracle/cgal/contact.hpp"
 #include "oracle/cgal/oracle.hpp"
 
@@ -158,6 +159,35 @@ TEST(HullHand, BoxRestingOnAHullFace) {
   EXPECT_TRUE(fw::collision::collidesWith(frustum, Collider::obb({-0.5f, -0.5f, 1.0f}, {0.5f, 0.5f, 2.0f})));
   EXPECT_FALSE(fw::collision::legacySupports(frustum));
   EXPECT_THROW((void)fw::collision::collidesWith(frustum, box, fw::collision::Algorithm::Legacy), fw::Error);
+}
+
+// legacy and the ABI v1 plug-ins know no hull: such a pair is Unsupported without asking, and the
+// other pairs are asked for in one call, in order.
+TEST(HullUnsupported, LegacyAndPluginsAreNotAskedAboutHulls) {
+  const Collider hull = Collider::convexHull(std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
+  const Collider box = Collider::obb({0, 0, 0}, {1, 1, 1});
+  const Collider far = Collider::obb({5, 5, 5}, {6, 6, 6});
+  const Collider tree = Collider::bvh({box, hull});
+  const std::vector<fw::differential::ColliderPair> pairs = {{&hull, &box}, {&box, &far}, {&tree, &box}, {&box, &box}};
+  std::vector<fw::differential::ColliderPair> asked;
+  const auto answers =
+      fw::differential::answerKnownShapes(pairs, [&](std::span<const fw::differential::ColliderPair> p) {
+        asked.assign(p.begin(), p.end());
+        return std::vector<fw::differential::Answer>(p.size(), {fw::differential::Outcome::Collides, {}});
+      });
+  ASSERT_EQ(answers.size(), 4u);
+  EXPECT_EQ(answers[0].outcome, fw::differential::Outcome::Unsupported);
+  EXPECT_EQ(answers[1].outcome, fw::differential::Outcome::Collides);
+  EXPECT_EQ(answers[2].outcome, fw::differential::Outcome::Unsupported);
+  ASSERT_EQ(asked.size(), 2u);
+  EXPECT_EQ(asked[0], pairs[1]);
+  EXPECT_EQ(asked[1], pairs[3]);
+  const auto legacy = fw::differential::makeBuiltin("legacy");
+  const auto out = legacy->answer(pairs);
+  EXPECT_EQ(out[0].outcome, fw::differential::Outcome::Unsupported);
+  EXPECT_EQ(out[1].outcome, fw::differential::Outcome::Separate);
+  EXPECT_EQ(out[3].outcome, fw::differential::Outcome::Collides);
+  EXPECT_EQ(fw::differential::makeBuiltin("robust")->answer(hull, box).outcome, fw::differential::Outcome::Collides);
 }
 
 }  // namespace
