@@ -151,8 +151,8 @@ TEST(WorldColliders, EqualHandBuiltPlacementsUnderEveryTransform) {
         expectPlaced(w.placed(id), local, m, what);
       }
       // Its bounds are the collision module's world bounds of the hand-built collider.
-      const auto want =
-          fw::collision::worldBounds(Collider{local.type, local.params, world * local.world, local.children});
+      const auto want = fw::collision::worldBounds(
+          Collider{local.type, local.params, world * local.world, local.hull, local.children});
       EXPECT_EQ(w.bounds(id).min, want.min) << what;
       EXPECT_EQ(w.bounds(id).max, want.max) << what;
     }

@@ -79,7 +79,7 @@ void ColliderShow::set(std::uint32_t id, const collision::Collider& collider) {
     // The leaves depth first, each placed relative to the bvh's own world as the collision module
     // composes them, so that setWorld() moves them all.
     collision::forEachLeaf(collider, glm::dmat4(1.0), [&](const collision::Collider& leaf, const glm::dmat4& local) {
-      e.leaves.push_back(Leaf{collision::Collider{leaf.type, leaf.params, glm::mat4(1.0f), {}}, local});
+      e.leaves.push_back(Leaf{collision::Collider{leaf.type, leaf.params, glm::mat4(1.0f), leaf.hull, {}}, local});
     });
   }
   markDirty(id);

@@ -72,8 +72,10 @@ struct Collider {
   ShapeType type = ShapeType::Point;      ///< shape
   std::array<float, 7> params{};          ///< local parameters, the first paramCount(type) are used
   glm::mat4 world{1.0f};                  ///< affine, column-major; a child's composes with its parent's
-  ColliderChildren children;              ///< bvh only: the subtrees, owned by value
   std::shared_ptr<const HullShape> hull;  ///< hull only: the local convex hull (shared, immutable)
+  // Last: moving a collider from one of its own children (root = std::move(root.children[0])) frees
+  // that child when the children are assigned, so no member may be assigned after them.
+  ColliderChildren children;  ///< bvh only: the subtrees, owned by value
 
   [[nodiscard]] static Collider point(glm::vec3 p, const glm::mat4& world = glm::mat4(1.0f));
   [[nodiscard]] static Collider sphere(glm::vec3 centre, float radius, const glm::mat4& world = glm::mat4(1.0f));
