@@ -12,12 +12,10 @@ class Builtin final : public Implementation {
   Builtin(std::string name, fw::collision::Algorithm impl) : name_(std::move(name)), impl_(impl) {}
   const std::string& name() const override { return name_; }
   std::vector<Answer> answer(std::span<const ColliderPair> pairs) override {
-    std::vector<Answer> out;
-    out.reserve(pairs.size());
-    for (const auto& [a, b] : pairs) {
-      out.push_back({fw::collision::collidesWith(*a, *b, impl_) ? Outcome::Collides : Outcome::Separate, {}});
-    }
-    return out;
+    // legacy keeps the course's shapes: a pair with a hull is unsupported there.
+    if (impl_ == fw::collision::Algorithm::Legacy)
+      return answerKnownShapes(pairs, [this](std::span<const ColliderPair> known) { return verdicts(known); });
+    return verdicts(pairs);
   }
   bool hasContacts() const override { return impl_ == fw::collision::Algorithm::Robust; }
   std::vector<ContactAnswer> contacts(std::span<const ColliderPair> pairs) override {
@@ -32,6 +30,14 @@ class Builtin final : public Implementation {
   }
 
  private:
+  std::vector<Answer> verdicts(std::span<const ColliderPair> pairs) const {
+    std::vector<Answer> out;
+    out.reserve(pairs.size());
+    for (const auto& [a, b] : pairs) {
+      out.push_back({fw::collision::collidesWith(*a, *b, impl_) ? Outcome::Collides : Outcome::Separate, {}});
+    }
+    return out;
+  }
   std::string name_;
   fw::collision::Algorithm impl_;
 };
@@ -95,6 +101,18 @@ std::vector<ContactAnswer> Implementation::contactsAll(std::span<const fw::cases
 }
 
 ContactAnswer Implementation::contact(const fw::cases::Case& c) { return contactsAll(std::span(&c, 1)).front(); }
+
+std::vector<bool> knownShapePairs(std::span<const ColliderPair> pairs) {
+  std::vector<bool> out(pairs.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    out[i] = fw::collision::legacySupports(*pairs[i].first) && fw::collision::legacySupports(*pairs[i].second);
+  return out;
+}
+
+std::vector<Answer> answerKnownShapes(std::span<const ColliderPair> pairs,
+                                      const std::function<std::vector<Answer>(std::span<const ColliderPair>)>& ask) {
+  return askKnownShapes(pairs, Answer{Outcome::Unsupported, {}}, ask);
+}
 
 std::unique_ptr<Implementation> makeBuiltin(std::string_view name) {
   if (name == "robust") return std::make_unique<Builtin>(std::string(name), fw::collision::Algorithm::Robust);

@@ -7,6 +7,7 @@
 #include "fw/cases/cases.hpp"
 #include "fw/differential/answer.hpp"
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -42,6 +43,31 @@ class Implementation {
   /// One case's contact (as contactsAll).
   [[nodiscard]] ContactAnswer contact(const fw::cases::Case& c);
 };
+
+/// Which pairs `ask` answers: `out[i]` is true when neither shape has a hull leaf (which legacy and
+/// the plug-in ABI do not know yet).
+[[nodiscard]] std::vector<bool> knownShapePairs(std::span<const ColliderPair> pairs);
+
+/// The answers of `ask` for the pairs of the course's shapes and the capsule; a pair with a hull
+/// leaf is `unsupported` without asking. `ask` gets the other pairs in order, in one call (none when
+/// there are none). A is Answer or ContactAnswer.
+template <class A, class Ask>
+[[nodiscard]] std::vector<A> askKnownShapes(std::span<const ColliderPair> pairs, const A& unsupported, Ask&& ask) {
+  const std::vector<bool> known = knownShapePairs(pairs);
+  std::vector<ColliderPair> asked;
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    if (known[i]) asked.push_back(pairs[i]);
+  std::vector<A> out(pairs.size(), unsupported);
+  if (asked.empty()) return out;
+  const std::vector<A> answers = ask(std::span<const ColliderPair>(asked));
+  for (std::size_t i = 0, k = 0; i < pairs.size() && k < answers.size(); ++i)
+    if (known[i]) out[i] = answers[k++];
+  return out;
+}
+
+/// askKnownShapes for verdicts.
+[[nodiscard]] std::vector<Answer> answerKnownShapes(
+    std::span<const ColliderPair> pairs, const std::function<std::vector<Answer>(std::span<const ColliderPair>)>& ask);
 
 /// fw::collision's own pair test named `name` ("robust" or "legacy"); nullptr for any other name.
 [[nodiscard]] std::unique_ptr<Implementation> makeBuiltin(std::string_view name);
