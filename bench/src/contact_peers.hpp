@@ -1,7 +1,8 @@
 // The contact rows of bench_narrow: each computes the whole contact (depth, normal, points), not
 // just the verdict.
-//  - ours:   fw::collision::contact (row contact) and contactManifold (row manifold, box pairs) on
-//            colliders placed once outside the timed loop;
+//  - ours:   fw::collision::contact (row contact), penetration (row penetration: separated pairs
+//            answer their verdict alone, as Bullet's detector does) and contactManifold (row
+//            manifold, box pairs) on colliders placed once outside the timed loop;
 //  - Bullet: btBoxBoxDetector with every manifold point kept (obb-obb, aabb-obb: its box-box
 //            clipping computes up to 4 points, depths and the normal in any case);
 //  - FCL:    GJKSolver_libccd<double>::shapeIntersect with contact output (capsule-obb: libccd's
@@ -28,6 +29,22 @@ class OursContactPeer {
   [[nodiscard]] bool test(std::size_t i) const {
     const auto colliders = placed_->colliders();
     return fw::collision::contact(colliders[2 * i], colliders[2 * i + 1]).overlap;
+  }
+
+ private:
+  std::shared_ptr<const OursRobustPeer> placed_;
+};
+
+/// Our penetration (the contact of an overlapping pair, the verdict alone for a separated one, as
+/// Bullet's box-box detector answers) on the placed colliders of the robust row.
+class OursPenetrationPeer {
+ public:
+  explicit OursPenetrationPeer(std::shared_ptr<const OursRobustPeer> placed) : placed_(std::move(placed)) {}
+  [[nodiscard]] std::size_t size() const { return placed_->size(); }
+  /// Whether pair i has a contact (robust's verdict).
+  [[nodiscard]] bool test(std::size_t i) const {
+    const auto colliders = placed_->colliders();
+    return fw::collision::penetration(colliders[2 * i], colliders[2 * i + 1]).has_value();
   }
 
  private:

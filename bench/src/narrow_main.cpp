@@ -100,7 +100,8 @@ struct Agreement {
 
 /// Rows that are the same test as robust (other entry points): any difference fails the run.
 bool mustBeIdentical(const std::string& row) {
-  return row == "collidesWith" || row == "batch" || row == "batch_compact" || row == "contact" || row == "manifold";
+  return row == "collidesWith" || row == "batch" || row == "batch_compact" || row == "contact" ||
+         row == "penetration" || row == "manifold";
 }
 
 /// Everything one set needs: the colliders, each implementation's row (robust first).
@@ -133,6 +134,7 @@ void addRows(SetData& s) {
   }
   s.rows.push_back(streamRow("legacy", std::make_shared<const bench::OursPeer>(s.pairs, Algorithm::Legacy)));
   s.rows.push_back(streamRow("contact", std::make_shared<const bench::OursContactPeer>(placed)));  // contact_peers.hpp
+  s.rows.push_back(streamRow("penetration", std::make_shared<const bench::OursPenetrationPeer>(placed)));
   if (!bench::peersCanTake(s.set)) return;
   switch (s.type) {
     case PairType::ObbObb:
@@ -210,9 +212,10 @@ the checked entry, batch = collideBatch, legacy) against FCL and Bullet, on stre
 pair sets (obb-obb, sphere-obb, aabb-obb, capsule-obb x random, separated, overlapping,
 near_parallel, sheared = ours only), plus verdict agreement judged by the exact oracle
 (untimed); robust, collidesWith and batch must agree on every pair (else exit 1).
-Contact rows (contact_peers.hpp): contact = fw::collision::contact, manifold = contactManifold (box
-pairs), bullet_contact = btBoxBoxDetector's
-manifold kept (box pairs), fcl_contact = FCL/libccd capsule-box contact.
+Contact rows (contact_peers.hpp): contact = fw::collision::contact, penetration = the contact of
+overlapping pairs, the verdict alone for separated ones (fw::collision::penetration), manifold =
+contactManifold (box pairs), bullet_contact = btBoxBoxDetector's manifold kept (box pairs),
+fcl_contact = FCL/libccd capsule-box contact.
 Benchmark names: narrow/<pair type>/<set>/<implementation>.)";
 
 }  // namespace

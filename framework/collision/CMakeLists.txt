@@ -9,7 +9,8 @@ find_package(hwy REQUIRED)
 fw_add_module(collision
   SOURCES src/collider.cpp src/dispatch.cpp src/robust.cpp src/gjk.cpp src/legacy.cpp src/fit.cpp
           src/collider_children.cpp src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp
-          src/placed.cpp src/batch.cpp src/batch_kernel.cpp src/batch_exact.cpp src/contact.cpp src/contact_manifold.cpp
+          src/placed.cpp src/batch.cpp src/batch_kernel.cpp src/batch_exact.cpp src/contact.cpp src/contact_box.cpp src/contact_manifold.cpp
+          src/penetration.cpp
           src/broad_phase.cpp src/bvh/build.cpp src/bvh/sah_builder.cpp src/bvh/pair_cache.cpp src/bvh/ray_walk.cpp
           src/bvh/ray_nodes.cpp src/bvh/ray_packet.cpp src/bvh/morton_builder.cpp
   PUBLIC_DEPS fw_base glm::glm

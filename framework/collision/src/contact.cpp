@@ -14,6 +14,7 @@
 // moved back, each offset by its radius along the normal: so pointA - pointB = depth * normal.
 #include "fw/collision/contact.hpp"
 
+#include "contact_box.hpp"
 #include "fw/collision/pair_tests.hpp"
 
 #include <algorithm>
@@ -302,6 +303,7 @@ Contact mirrored(const Contact& c) {
 }
 
 Contact contact(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb) {
+  if (const std::optional<Contact> boxes = boxContact(fa, fb)) return *boxes;  // closed forms (contact_box.cpp)
   const Core a = coreOf(fa), b = coreOf(fb);
   if (keyOf(fb.index(), b) < keyOf(fa.index(), a)) return mirrored(orderedContact(fb, b, fa, a));
   return orderedContact(fa, a, fb, b);

@@ -1,0 +1,318 @@
+// Box-box contacts by closed forms (see contact_box.hpp and docs/collision.md, "Box pairs").
+//
+// Two parallelepipeds A = cA + sum [-1, 1] a_i and B = cB + sum [-1, 1] b_j, t = cB - cA. Their
+// Minkowski difference is a zonotope whose facet normals are the 15 axes: A's face normals
+// nA_i = a_{i+1} x a_{i+2}, B's nB_j, and the edge axes a_i x b_j. Along an axis L the overlap is
+// (reach - |t . L|) / |L| with reach = sum |a_k . L| + sum |b_k . L|, taken without a cross
+// product per term: a_k . nA_i is nA_i's determinant for k = i and 0 otherwise, and
+// |a_k . (a_i x b_j)| = |nA_m . b_j| for the two m != i (likewise for b). The least overlap over the
+// axes is minus the core separation s along its axis n (a to b):
+//   - s < 0: the penetration depth (the zonotope's nearest facet);
+//   - s > 0: a lower bound of the distance, which is the distance when the axis' facet holds the
+//     nearest point, i.e. when the feature pair below meets across the gap.
+// The features of axis n: for A's face, B's vertex deepest along -n and its projection on that
+// face; for B's face, A's vertex deepest along n and its projection; for a_i x b_j, A's edge along
+// a_i extremal in n and B's edge along b_j extremal in -n, and the closest points of their lines.
+// Where the projected point lies on the feature (in the face's oblique coordinates, or within the
+// edges' parameters), the two points are the witnesses (s < 0) or the closest points (s > 0),
+// exactly: they are |s| apart along n and no pair of points can be nearer than a separating
+// plane's gap. Otherwise a separated pair takes alternating clamps (the point of A nearest B's
+// point, in A's frame, and back), certified by the support gap along their difference (the
+// distance lies between the two); an overlapping one, or an uncertified one, goes to the general
+// method (contact.cpp).
+#include "contact_box.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace fw::collision {
+namespace {
+
+constexpr double kTouching = 1e-7;    // the least distance (unit magnitude) a clamped pair may certify
+constexpr double kDecided = 1e-6;     // |s| beyond it needs no verdict check, as contact.cpp
+constexpr double kOnFeature = 1e-9;   // how far past a feature's bounds (its own coordinates) a projection may lie
+constexpr double kCertified = 1e-12;  // the largest distance error a clamped pair may carry (unit magnitude)
+constexpr int kClampRounds = 16;      // alternating clamps before the general method takes over
+constexpr int kCertifyEvery = 2;      // clamp rounds between two certificates
+
+/// A parallelepiped with its face normals n_i = g_{i+1} x g_{i+2} and dets_i = n_i . g_i.
+struct Box {
+  glm::dvec3 centre{0.0};
+  std::array<glm::dvec3, 3> g{};
+  std::array<glm::dvec3, 3> n{};
+  glm::dvec3 det{0.0};
+};
+
+/// A box form's parallelepiped (an aabb's with axis half edges), or null for every other form.
+const WorldObb* boxOf(const PlacedCollider::Form& f, WorldObb& storage) {
+  if (const auto* o = std::get_if<PlacedObb>(&f)) return &o->box;
+  if (const auto* a = std::get_if<WorldAabb>(&f)) {
+    storage = asBox(*a);
+    return &storage;
+  }
+  return nullptr;
+}
+
+/// The canonical key of contact.cpp (type, centre, generators, radius 0) for a box form.
+std::array<double, 14> keyOf(std::size_t type, const WorldObb& box) {
+  std::array<double, 14> k{static_cast<double>(type), box.centre.x, box.centre.y, box.centre.z};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) k[4 + 3 * i + j] = box.halfEdges[i][j];
+  }
+  return k;
+}
+
+/// The largest |coordinate| of a corner: |c| + sum |g_i| per axis.
+double magnitude(const WorldObb& box) {
+  double m = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    m = std::max(m, std::abs(box.centre[k]) + std::abs(box.halfEdges[0][k]) + std::abs(box.halfEdges[1][k]) +
+                        std::abs(box.halfEdges[2][k]));
+  }
+  return m;
+}
+
+/// The box scaled by `scale` (a power of two: exact), its normals and determinants those of
+/// prepare() (robust.cpp: the placed obb's own, scaled), computed the same way for an aabb.
+Box prepared(const PlacedCollider::Form& form, const WorldObb& box, double scale) {
+  Box b;
+  b.centre = box.centre * scale;
+  for (int i = 0; i < 3; ++i) b.g[i] = box.halfEdges[i] * scale;
+  if (const auto* o = std::get_if<PlacedObb>(&form)) {
+    const double s2 = scale * scale;
+    for (int i = 0; i < 3; ++i) b.n[i] = o->normals[i] * s2;
+    b.det = o->dets * (s2 * scale);
+    return b;
+  }
+  for (int i = 0; i < 3; ++i) {
+    b.n[i] = glm::cross(b.g[(i + 1) % 3], b.g[(i + 2) % 3]);
+    b.det[i] = glm::dot(b.n[i], b.g[i]);
+  }
+  return b;
+}
+
+/// Whether the box is solid (as contact.cpp's solidBox): only then do the 15 axes decide alone.
+bool solid(const Box& b) {
+  return b.det[0] * b.det[0] > 1e-24 * glm::dot(b.g[0], b.g[0]) * glm::dot(b.g[1], b.g[1]) * glm::dot(b.g[2], b.g[2]);
+}
+
+/// +1 or -1 as the sign bit of x (branch-free: the signs of random pairs are unpredictable).
+double sign(double x) { return std::copysign(1.0, x); }
+
+/// The least-overlap axis: its overlap (minus the core separation), unit normal a to b, and index
+/// (0-2: A's faces, 3-5: B's faces, 6 + 3 i + j: a_i x b_j).
+struct Axis {
+  double overlap = std::numeric_limits<double>::infinity();
+  glm::dvec3 normal{0.0, 0.0, 1.0};
+  int index = -1;
+};
+
+Axis leastOverlap(const Box& a, const Box& b) {
+  const glm::dvec3 t = b.centre - a.centre;
+  std::array<std::array<double, 3>, 3> ma, mb;  // ma[i][j] = |nA_i . b_j|, mb[i][j] = |a_i . nB_j|
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      ma[i][j] = std::abs(glm::dot(a.n[i], b.g[j]));
+      mb[i][j] = std::abs(glm::dot(a.g[i], b.n[j]));
+    }
+  }
+  // The least x / |L| (x = reach - |t . L|) is the least x |x| / |L|^2 (the same order, no root);
+  // selected without a branch, as random pairs make every comparison unpredictable.
+  std::array<glm::dvec3, 15> L;  // every entry written by offer() below
+  std::array<double, 15> x, l2, along;
+  int best = -1;
+  double bestKey = std::numeric_limits<double>::infinity();
+  const auto offer = [&](int k, const glm::dvec3& axis, double reach) {
+    L[k] = axis;
+    l2[k] = glm::dot(axis, axis);
+    along[k] = glm::dot(t, axis);
+    x[k] = reach - std::abs(along[k]);
+    const double key = l2[k] > 1e-280 ? x[k] * std::abs(x[k]) / l2[k] : std::numeric_limits<double>::infinity();
+    const bool better = key < bestKey;
+    best = better ? k : best;
+    bestKey = better ? key : bestKey;
+  };
+  for (int i = 0; i < 3; ++i) {
+    offer(i, a.n[i], std::abs(a.det[i]) + ma[i][0] + ma[i][1] + ma[i][2]);
+    offer(3 + i, b.n[i], std::abs(b.det[i]) + mb[0][i] + mb[1][i] + mb[2][i]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      offer(6 + 3 * i + j, glm::cross(a.g[i], b.g[j]), ma[i1][j] + ma[i2][j] + mb[i][j1] + mb[i][j2]);
+    }
+  }
+  if (best < 0) return {};
+  const double inverse = 1.0 / std::sqrt(l2[best]);
+  return {x[best] * inverse, (along[best] < 0.0 ? -inverse : inverse) * L[best], best};
+}
+
+/// The box's vertex extremal along d (ties to the + side), leaving out generator `skip`.
+glm::dvec3 extremal(const Box& box, const glm::dvec3& d, int skip = -1) {
+  glm::dvec3 p = box.centre;
+  for (int k = 0; k < 3; ++k) {
+    if (k != skip) p += sign(glm::dot(box.g[k], d)) * box.g[k];
+  }
+  return p;
+}
+
+/// Whether point p (on a plane of the face normal to g_face) lies on that face: its oblique
+/// coordinates along the other two generators within [-1, 1].
+bool onFace(const Box& box, int face, const glm::dvec3& p) {
+  const glm::dvec3 r = p - box.centre;
+  for (int m = 0; m < 3; ++m) {
+    if (m != face && !(std::abs(glm::dot(r, box.n[m])) <= (1.0 + kOnFeature) * std::abs(box.det[m]))) return false;
+  }
+  return true;
+}
+
+/// The witness or closest points of the axis' feature pair, at core separation s = -overlap;
+/// false where the projection misses the feature.
+bool featurePoints(const Box& a, const Box& b, const Axis& axis, glm::dvec3& pointA, glm::dvec3& pointB) {
+  const glm::dvec3& n = axis.normal;
+  const double s = -axis.overlap;
+  if (axis.index < 3) {
+    pointB = extremal(b, -n);
+    pointA = pointB - s * n;
+    return onFace(a, axis.index, pointA);
+  }
+  if (axis.index < 6) {
+    pointA = extremal(a, n);
+    pointB = pointA + s * n;
+    return onFace(b, axis.index - 3, pointB);
+  }
+  const int i = (axis.index - 6) / 3, j = (axis.index - 6) % 3;
+  const glm::dvec3 ea = extremal(a, n, i), eb = extremal(b, -n, j);
+  const glm::dvec3 &u = a.g[i], &v = b.g[j];
+  // The closest points ea + x u and eb + y v of the two lines.
+  const glm::dvec3 r = ea - eb;
+  const double uu = glm::dot(u, u), vv = glm::dot(v, v), uv = glm::dot(u, v);
+  const double ru = glm::dot(r, u), rv = glm::dot(r, v);
+  const double den = uu * vv - uv * uv;
+  if (!(den > 0.0)) return false;
+  const double x = (uv * rv - vv * ru) / den, y = (uu * rv - uv * ru) / den;
+  if (!(std::abs(x) <= 1.0 + kOnFeature && std::abs(y) <= 1.0 + kOnFeature)) return false;
+  pointA = ea + std::clamp(x, -1.0, 1.0) * u;
+  pointB = eb + std::clamp(y, -1.0, 1.0) * v;
+  return true;
+}
+
+/// The point of the box nearest q (a point of the box in any case): q's coordinates along each
+/// generator clamped to [-1, 1], then the free ones (not clamped) solved again from the clamped
+/// feature's origin, so that edges a rounding off orthogonal (float frames) cost no accuracy.
+glm::dvec3 clamped(const Box& box, const glm::dvec3& q) {
+  const glm::dvec3 r = q - box.centre;
+  glm::dvec3 origin = box.centre;
+  std::array<int, 3> free{};
+  int nFree = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double x = glm::dot(r, box.g[k]) / glm::dot(box.g[k], box.g[k]);
+    if (x >= 1.0 || x <= -1.0) {
+      origin += (x > 0.0 ? 1.0 : -1.0) * box.g[k];
+    } else {
+      free[nFree++] = k;
+    }
+  }
+  if (nFree == 3) return q;  // inside
+  const glm::dvec3 w = q - origin;
+  if (nFree == 0) return origin;
+  const glm::dvec3& u = box.g[free[0]];
+  if (nFree == 1) return origin + std::clamp(glm::dot(w, u) / glm::dot(u, u), -1.0, 1.0) * u;
+  // Two free coordinates: the projection on the face's plane, in its oblique coordinates.
+  const glm::dvec3& v = box.g[free[1]];
+  const double uu = glm::dot(u, u), vv = glm::dot(v, v), uv = glm::dot(u, v), wu = glm::dot(w, u), wv = glm::dot(w, v);
+  const double den = uu * vv - uv * uv;
+  const double x = std::clamp((wu * vv - wv * uv) / den, -1.0, 1.0),
+               y = std::clamp((wv * uu - wu * uv) / den, -1.0, 1.0);
+  return origin + x * u + y * v;
+}
+
+/// Whether the points of separated boxes are their closest points to within kCertified: the
+/// support gap along their difference (a lower bound of the distance) is that near their distance.
+bool certified(const Box& a, const Box& b, const glm::dvec3& pointA, const glm::dvec3& pointB) {
+  const glm::dvec3 w = pointB - pointA;
+  const double d = glm::length(w);
+  if (!(d >= kTouching)) return false;
+  const glm::dvec3 u = w / d;
+  double gap = glm::dot(b.centre - a.centre, u);
+  for (int k = 0; k < 3; ++k) gap -= std::abs(glm::dot(a.g[k], u)) + std::abs(glm::dot(b.g[k], u));
+  return d - gap <= kCertified;
+}
+
+/// The closest points of separated boxes by alternating clamps from B's vertex deepest along -n,
+/// certified every kCertifyEvery rounds and where they stop moving; false when none certifies.
+bool clampedPoints(const Box& a, const Box& b, const glm::dvec3& n, glm::dvec3& pointA, glm::dvec3& pointB) {
+  pointB = extremal(b, -n);
+  for (int round = 1; round <= kClampRounds; ++round) {
+    pointA = clamped(a, pointB);
+    const glm::dvec3 next = clamped(b, pointA);
+    const bool still = next == pointB;
+    pointB = next;
+    if ((still || round % kCertifyEvery == 0) && certified(a, b, pointA, pointB)) return true;
+    if (still) return false;
+  }
+  return false;
+}
+
+/// The contact of two solid boxes at unit magnitude, in canonical order, without the verdict check.
+std::optional<Contact> unitContact(const Box& a, const Box& b) {
+  const Axis axis = leastOverlap(a, b);
+  if (axis.index < 0) return std::nullopt;
+  Contact c;
+  c.normal = axis.normal;
+  double s = -axis.overlap;  // the core separation
+  if (!featurePoints(a, b, axis, c.pointA, c.pointB)) {
+    if (s < 0.0 || !clampedPoints(a, b, axis.normal, c.pointA, c.pointB)) return std::nullopt;
+    s = glm::length(c.pointB - c.pointA);
+    c.normal = (c.pointB - c.pointA) / s;
+  }
+  c.overlap = s < 0.0;
+  c.depth = c.overlap ? -s : 0.0;
+  c.distance = c.overlap ? 0.0 : s;
+  return c;
+}
+
+/// The contact of the two box forms in the given (canonical) order.
+std::optional<Contact> orderedBoxContact(const PlacedCollider::Form& fa, const WorldObb& ba,
+                                         const PlacedCollider::Form& fb, const WorldObb& bb) {
+  const double m = std::max(magnitude(ba), magnitude(bb));
+  const double scale = m > 0.0 ? std::ldexp(1.0, -std::ilogb(m)) : 1.0;  // a power of two: exact
+  const Box a = prepared(fa, ba, scale), b = prepared(fb, bb, scale);
+  if (!solid(a) || !solid(b)) return std::nullopt;
+  std::optional<Contact> c = unitContact(a, b);
+  if (!c) return std::nullopt;
+  // The verdict is robust's, as in contact.cpp: rechecked only within kDecided of touching.
+  if (!(std::abs(c->separation()) >= kDecided)) {
+    const bool verdict = collides(fa, fb);
+    if (verdict != c->overlap) {
+      c->overlap = verdict;
+      c->depth = 0.0;
+      c->distance = 0.0;
+    }
+  }
+  const double back = 1.0 / scale;
+  c->depth *= back;
+  c->distance *= back;
+  c->pointA *= back;
+  c->pointB *= back;
+  return c;
+}
+
+}  // namespace
+
+std::optional<Contact> boxContact(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb) {
+  WorldObb sa, sb;
+  const WorldObb* ba = boxOf(fa, sa);
+  const WorldObb* bb = boxOf(fb, sb);
+  if (ba == nullptr || bb == nullptr) return std::nullopt;
+  if (keyOf(fb.index(), *bb) < keyOf(fa.index(), *ba)) {
+    const std::optional<Contact> c = orderedBoxContact(fb, *bb, fa, *ba);
+    return c ? std::optional<Contact>(mirrored(*c)) : std::nullopt;
+  }
+  return orderedBoxContact(fa, *ba, fb, *bb);
+}
+
+}  // namespace fw::collision
