@@ -37,49 +37,63 @@ constexpr double kCertified = 1e-12;  // the largest distance error a clamped pa
 constexpr int kClampRounds = 16;      // alternating clamps before the general method takes over
 constexpr int kCertifyEvery = 2;      // clamp rounds between two certificates
 
-/// A parallelepiped with its face normals n_i = g_{i+1} x g_{i+2} and dets_i = n_i . g_i.
+/// A core (a parallelepiped, or a segment: one generator, the others zero) with its face normals
+/// n_i = g_{i+1} x g_{i+2} and dets_i = n_i . g_i (all zero for a segment), swept by a ball.
 struct Box {
   glm::dvec3 centre{0.0};
   std::array<glm::dvec3, 3> g{};
   std::array<glm::dvec3, 3> n{};
   glm::dvec3 det{0.0};
+  double radius = 0.0;
+  int count = 3;  // generators: 3, or 1 for a segment
 };
 
-/// A box form's parallelepiped (an aabb's with axis half edges), or null for every other form.
-const WorldObb* boxOf(const PlacedCollider::Form& f, WorldObb& storage) {
-  if (const auto* o = std::get_if<PlacedObb>(&f)) return &o->box;
-  if (const auto* a = std::get_if<WorldAabb>(&f)) {
-    storage = asBox(*a);
-    return &storage;
+/// A form's core as a parallelepiped (an aabb's with axis half edges, a capsule's segment with
+/// one), and its radius; false for every other form.
+bool coreOf(const PlacedCollider::Form& f, WorldObb& core, double& radius) {
+  radius = 0.0;
+  if (const auto* o = std::get_if<PlacedObb>(&f)) {
+    core = o->box;
+  } else if (const auto* a = std::get_if<WorldAabb>(&f)) {
+    core = asBox(*a);
+  } else if (const auto* c = std::get_if<WorldCapsule>(&f)) {
+    core.centre = (c->p1 + c->p2) * 0.5;
+    core.halfEdges = {(c->p2 - c->p1) * 0.5, glm::dvec3(0.0), glm::dvec3(0.0)};
+    radius = c->radius;
+  } else {
+    return false;
   }
-  return nullptr;
+  return true;
 }
 
-/// The canonical key of contact.cpp (type, centre, generators, radius 0) for a box form.
-std::array<double, 14> keyOf(std::size_t type, const WorldObb& box) {
-  std::array<double, 14> k{static_cast<double>(type), box.centre.x, box.centre.y, box.centre.z};
+/// The canonical key of contact.cpp (type, centre, generators, radius).
+std::array<double, 14> keyOf(std::size_t type, const WorldObb& core, double radius) {
+  std::array<double, 14> k{static_cast<double>(type), core.centre.x, core.centre.y, core.centre.z};
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) k[4 + 3 * i + j] = box.halfEdges[i][j];
+    for (int j = 0; j < 3; ++j) k[4 + 3 * i + j] = core.halfEdges[i][j];
   }
+  k[13] = radius;
   return k;
 }
 
-/// The largest |coordinate| of a corner: |c| + sum |g_i| per axis.
-double magnitude(const WorldObb& box) {
-  double m = 0.0;
+/// The largest |coordinate| of a core point (|c| + sum |g_i| per axis), or the radius if larger.
+double magnitude(const WorldObb& core, double radius) {
+  double m = radius;
   for (int k = 0; k < 3; ++k) {
-    m = std::max(m, std::abs(box.centre[k]) + std::abs(box.halfEdges[0][k]) + std::abs(box.halfEdges[1][k]) +
-                        std::abs(box.halfEdges[2][k]));
+    m = std::max(m, std::abs(core.centre[k]) + std::abs(core.halfEdges[0][k]) + std::abs(core.halfEdges[1][k]) +
+                        std::abs(core.halfEdges[2][k]));
   }
   return m;
 }
 
-/// The box scaled by `scale` (a power of two: exact), its normals and determinants those of
-/// prepare() (robust.cpp: the placed obb's own, scaled), computed the same way for an aabb.
-Box prepared(const PlacedCollider::Form& form, const WorldObb& box, double scale) {
+/// The core scaled by `scale` (a power of two: exact), its normals and determinants those of
+/// prepare() (robust.cpp: the placed obb's own, scaled), computed the same way for the others.
+Box prepared(const PlacedCollider::Form& form, const WorldObb& core, double radius, double scale) {
   Box b;
-  b.centre = box.centre * scale;
-  for (int i = 0; i < 3; ++i) b.g[i] = box.halfEdges[i] * scale;
+  b.centre = core.centre * scale;
+  for (int i = 0; i < 3; ++i) b.g[i] = core.halfEdges[i] * scale;
+  b.radius = radius * scale;
+  b.count = std::holds_alternative<WorldCapsule>(form) ? 1 : 3;
   if (const auto* o = std::get_if<PlacedObb>(&form)) {
     const double s2 = scale * scale;
     for (int i = 0; i < 3; ++i) b.n[i] = o->normals[i] * s2;
@@ -111,11 +125,12 @@ struct Axis {
 
 Axis leastOverlap(const Box& a, const Box& b) {
   const glm::dvec3 t = b.centre - a.centre;
-  std::array<std::array<double, 3>, 3> ma, mb;  // ma[i][j] = |nA_i . b_j|, mb[i][j] = |a_i . nB_j|
+  // ma[i][j] = |nA_i . b_j|, mb[i][j] = |a_i . nB_j| (a segment b: b_0 alone, no face normals).
+  std::array<std::array<double, 3>, 3> ma, mb;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
-      ma[i][j] = std::abs(glm::dot(a.n[i], b.g[j]));
-      mb[i][j] = std::abs(glm::dot(a.g[i], b.n[j]));
+      ma[i][j] = j < b.count ? std::abs(glm::dot(a.n[i], b.g[j])) : 0.0;
+      mb[i][j] = b.count == 3 ? std::abs(glm::dot(a.g[i], b.n[j])) : 0.0;
     }
   }
   // The least x / |L| (x = reach - |t . L|) is the least x |x| / |L|^2 (the same order, no root);
@@ -136,11 +151,11 @@ Axis leastOverlap(const Box& a, const Box& b) {
   };
   for (int i = 0; i < 3; ++i) {
     offer(i, a.n[i], std::abs(a.det[i]) + ma[i][0] + ma[i][1] + ma[i][2]);
-    offer(3 + i, b.n[i], std::abs(b.det[i]) + mb[0][i] + mb[1][i] + mb[2][i]);
+    if (b.count == 3) offer(3 + i, b.n[i], std::abs(b.det[i]) + mb[0][i] + mb[1][i] + mb[2][i]);
   }
   for (int i = 0; i < 3; ++i) {
     const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-    for (int j = 0; j < 3; ++j) {
+    for (int j = 0; j < b.count; ++j) {
       const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
       offer(6 + 3 * i + j, glm::cross(a.g[i], b.g[j]), ma[i1][j] + ma[i2][j] + mb[i][j1] + mb[i][j2]);
     }
@@ -209,7 +224,9 @@ glm::dvec3 clamped(const Box& box, const glm::dvec3& q) {
   std::array<int, 3> free{};
   int nFree = 0;
   for (int k = 0; k < 3; ++k) {
-    const double x = glm::dot(r, box.g[k]) / glm::dot(box.g[k], box.g[k]);
+    const double gg = glm::dot(box.g[k], box.g[k]);
+    if (!(gg > 0.0)) continue;  // a segment's missing generators
+    const double x = glm::dot(r, box.g[k]) / gg;
     if (x >= 1.0 || x <= -1.0) {
       origin += (x > 0.0 ? 1.0 : -1.0) * box.g[k];
     } else {
@@ -257,7 +274,8 @@ bool clampedPoints(const Box& a, const Box& b, const glm::dvec3& n, glm::dvec3& 
   return false;
 }
 
-/// The contact of two solid boxes at unit magnitude, in canonical order, without the verdict check.
+/// The contact of a solid box a and a box or segment core b at unit magnitude, in canonical order,
+/// without the verdict check: the cores' separation and points, then b's radius.
 std::optional<Contact> unitContact(const Box& a, const Box& b) {
   const Axis axis = leastOverlap(a, b);
   if (axis.index < 0) return std::nullopt;
@@ -269,19 +287,22 @@ std::optional<Contact> unitContact(const Box& a, const Box& b) {
     s = glm::length(c.pointB - c.pointA);
     c.normal = (c.pointB - c.pointA) / s;
   }
+  s -= b.radius;
+  c.pointB -= b.radius * c.normal;
   c.overlap = s < 0.0;
   c.depth = c.overlap ? -s : 0.0;
   c.distance = c.overlap ? 0.0 : s;
   return c;
 }
 
-/// The contact of the two box forms in the given (canonical) order.
-std::optional<Contact> orderedBoxContact(const PlacedCollider::Form& fa, const WorldObb& ba,
-                                         const PlacedCollider::Form& fb, const WorldObb& bb) {
-  const double m = std::max(magnitude(ba), magnitude(bb));
+/// The contact of the two forms in the given (canonical) order: a a box, b a box or a capsule.
+std::optional<Contact> orderedBoxContact(const PlacedCollider::Form& fa, const WorldObb& ca,
+                                         const PlacedCollider::Form& fb, const WorldObb& cb, double rb) {
+  const double m = std::max(magnitude(ca, 0.0), magnitude(cb, rb));
   const double scale = m > 0.0 ? std::ldexp(1.0, -std::ilogb(m)) : 1.0;  // a power of two: exact
-  const Box a = prepared(fa, ba, scale), b = prepared(fb, bb, scale);
-  if (!solid(a) || !solid(b)) return std::nullopt;
+  const Box a = prepared(fa, ca, 0.0, scale), b = prepared(fb, cb, rb, scale);
+  const bool segment = fb.index() == static_cast<std::size_t>(ShapeType::Capsule);
+  if (!solid(a) || (!segment && !solid(b))) return std::nullopt;
   std::optional<Contact> c = unitContact(a, b);
   if (!c) return std::nullopt;
   // The verdict is robust's, as in contact.cpp: rechecked only within kDecided of touching.
@@ -304,15 +325,17 @@ std::optional<Contact> orderedBoxContact(const PlacedCollider::Form& fa, const W
 }  // namespace
 
 std::optional<Contact> boxContact(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb) {
-  WorldObb sa, sb;
-  const WorldObb* ba = boxOf(fa, sa);
-  const WorldObb* bb = boxOf(fb, sb);
-  if (ba == nullptr || bb == nullptr) return std::nullopt;
-  if (keyOf(fb.index(), *bb) < keyOf(fa.index(), *ba)) {
-    const std::optional<Contact> c = orderedBoxContact(fb, *bb, fa, *ba);
+  WorldObb ca, cb;
+  double ra = 0.0, rb = 0.0;
+  const auto capsule = static_cast<std::size_t>(ShapeType::Capsule);
+  if ((fa.index() == capsule && fb.index() == capsule) || !coreOf(fa, ca, ra) || !coreOf(fb, cb, rb))
+    return std::nullopt;
+  // In canonical order a box (aabb, obb) comes before a capsule (contact.cpp's key starts with the type).
+  if (keyOf(fb.index(), cb, rb) < keyOf(fa.index(), ca, ra)) {
+    const std::optional<Contact> c = orderedBoxContact(fb, cb, fa, ca, ra);
     return c ? std::optional<Contact>(mirrored(*c)) : std::nullopt;
   }
-  return orderedBoxContact(fa, *ba, fb, *bb);
+  return orderedBoxContact(fa, ca, fb, cb, rb);
 }
 
 }  // namespace fw::collision

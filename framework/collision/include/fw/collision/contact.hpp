@@ -45,10 +45,9 @@ struct Contact {
 /// The contact of two world forms (non-bvh leaves).
 [[nodiscard]] Contact contact(const PlacedCollider::Form& a, const PlacedCollider::Form& b);
 
-/// The contact of two placed colliders when they overlap, nullopt when they are apart: as
-/// contact(a, b) for an overlapping pair (bit for bit), and for a separated one the verdict alone,
-/// without its distance and closest points (two boxes stop at the first axis that shows them
-/// apart). What a rigid-body solver asks, and all that a box-box manifold detector answers.
+/// The contact of two placed colliders when they overlap (contact(a, b), bit for bit), nullopt when
+/// they are apart: two boxes then skip the distance and closest points (their verdict stops at the
+/// first separating axis). What a rigid-body solver asks, and all a box-box manifold detector answers.
 [[nodiscard]] std::optional<Contact> penetration(const PlacedCollider& a, const PlacedCollider& b);
 
 /// One point of a contact manifold.
