@@ -19,53 +19,48 @@
 
 namespace bench {
 
-/// Our contact on the placed colliders of the robust row (shared, not placed twice); pair i's
-/// "verdict" is its overlap flag.
-class OursContactPeer {
+/// One of our contact computations on the placed colliders of the robust row (shared, not placed
+/// twice); pair i's "verdict" is whether it reports a contact (robust's verdict in each case).
+/// @tparam Answer  a stateless functor (a, b) -> bool that runs the computation
+template <class Answer>
+class OursPlacedPeer {
  public:
-  explicit OursContactPeer(std::shared_ptr<const OursRobustPeer> placed) : placed_(std::move(placed)) {}
+  explicit OursPlacedPeer(std::shared_ptr<const OursRobustPeer> placed) : placed_(std::move(placed)) {}
   [[nodiscard]] std::size_t size() const { return placed_->size(); }
-  /// The contact of pair i (its overlap flag is robust's verdict).
+  /// The computation on pair i.
   [[nodiscard]] bool test(std::size_t i) const {
     const auto colliders = placed_->colliders();
-    return fw::collision::contact(colliders[2 * i], colliders[2 * i + 1]).overlap;
+    return Answer{}(colliders[2 * i], colliders[2 * i + 1]);
   }
 
  private:
   std::shared_ptr<const OursRobustPeer> placed_;
 };
 
-/// Our penetration (the contact of an overlapping pair, the verdict alone for a separated one, as
-/// Bullet's box-box detector answers) on the placed colliders of the robust row.
-class OursPenetrationPeer {
- public:
-  explicit OursPenetrationPeer(std::shared_ptr<const OursRobustPeer> placed) : placed_(std::move(placed)) {}
-  [[nodiscard]] std::size_t size() const { return placed_->size(); }
-  /// Whether pair i has a contact (robust's verdict).
-  [[nodiscard]] bool test(std::size_t i) const {
-    const auto colliders = placed_->colliders();
-    return fw::collision::penetration(colliders[2 * i], colliders[2 * i + 1]).has_value();
+/// fw::collision::contact; its overlap flag.
+struct ContactAnswer {
+  bool operator()(const fw::collision::PlacedCollider& a, const fw::collision::PlacedCollider& b) const {
+    return fw::collision::contact(a, b).overlap;
   }
-
- private:
-  std::shared_ptr<const OursRobustPeer> placed_;
+};
+/// fw::collision::penetration (the contact of an overlapping pair, nothing for a separated one, as
+/// Bullet's box-box detector answers); whether it has one.
+struct PenetrationAnswer {
+  bool operator()(const fw::collision::PlacedCollider& a, const fw::collision::PlacedCollider& b) const {
+    return fw::collision::penetration(a, b).has_value();
+  }
+};
+/// fw::collision::contactManifold (the contact and, face to face, up to 4 clipped points); its
+/// contact's overlap flag.
+struct ManifoldAnswer {
+  bool operator()(const fw::collision::PlacedCollider& a, const fw::collision::PlacedCollider& b) const {
+    return fw::collision::contactManifold(a, b).contact.overlap;
+  }
 };
 
-/// Our manifold (contactManifold: the contact and, face to face, up to 4 clipped points) on the
-/// placed colliders of the robust row; pair i's "verdict" is its contact's overlap flag.
-class OursManifoldPeer {
- public:
-  explicit OursManifoldPeer(std::shared_ptr<const OursRobustPeer> placed) : placed_(std::move(placed)) {}
-  [[nodiscard]] std::size_t size() const { return placed_->size(); }
-  /// The manifold of pair i (its overlap flag is robust's verdict).
-  [[nodiscard]] bool test(std::size_t i) const {
-    const auto colliders = placed_->colliders();
-    return fw::collision::contactManifold(colliders[2 * i], colliders[2 * i + 1]).contact.overlap;
-  }
-
- private:
-  std::shared_ptr<const OursRobustPeer> placed_;
-};
+using OursContactPeer = OursPlacedPeer<ContactAnswer>;          ///< row contact
+using OursPenetrationPeer = OursPlacedPeer<PenetrationAnswer>;  ///< row penetration
+using OursManifoldPeer = OursPlacedPeer<ManifoldAnswer>;        ///< row manifold
 
 /// Bullet's box-box detector with its manifold kept (obb-obb, aabb-obb).
 struct BulletBoxContactPair : BulletBoxPair {

@@ -2,6 +2,7 @@
 // hand-computed edge-edge, vertex-vertex and capsule cases, and the generated box and capsule-box
 // pairs of every family judged by the exact contact oracle to well inside the band, with the
 // mirror, the verdict and penetration() checked beside them.
+#include "contact_checks.hpp"
 #include "fw/cases/cases.hpp"
 #include "fw/cases/exact_scale.hpp"
 
@@ -13,7 +14,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
-#include <cstring>
 
 namespace {
 
@@ -24,17 +24,8 @@ using fw::collision::contact;
 using fw::collision::PlacedCollider;
 using fw::collision::ShapeType;
 
-void expectVec(const glm::dvec3& got, const glm::dvec3& want, double tol) {
-  EXPECT_NEAR(got.x, want.x, tol);
-  EXPECT_NEAR(got.y, want.y, tol);
-  EXPECT_NEAR(got.z, want.z, tol);
-}
-
-bool sameBits(const Contact& x, const Contact& y) {
-  return x.overlap == y.overlap && std::memcmp(&x.depth, &y.depth, sizeof(double)) == 0 &&
-         std::memcmp(&x.distance, &y.distance, sizeof(double)) == 0 && x.normal == y.normal && x.pointA == y.pointA &&
-         x.pointB == y.pointB;
-}
+using contact_checks::expectVec;
+using contact_checks::sameBits;
 
 const float kQuarterTurn = 0.25f * 3.14159265358979f;
 

@@ -1,6 +1,7 @@
 // fw::collision::contact: hand-computed contacts, the exact contact oracle on every generator
 // family, and properties without an oracle (mirror symmetry, the verdict, touching after the
 // push-out, a grown b is at least as deep, witness points on the surfaces).
+#include "contact_checks.hpp"
 #include "fw/cases/cases.hpp"
 #include "fw/cases/exact_scale.hpp"
 
@@ -12,7 +13,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
-#include <cstring>
 #include <optional>
 #include <string>
 
@@ -23,17 +23,8 @@ using fw::collision::Collider;
 using fw::collision::Contact;
 using fw::collision::contact;
 
-void expectVec(const glm::dvec3& got, const glm::dvec3& want, double tol = 1e-12) {
-  EXPECT_NEAR(got.x, want.x, tol);
-  EXPECT_NEAR(got.y, want.y, tol);
-  EXPECT_NEAR(got.z, want.z, tol);
-}
-
-bool sameBits(const Contact& x, const Contact& y) {
-  return x.overlap == y.overlap && std::memcmp(&x.depth, &y.depth, sizeof(double)) == 0 &&
-         std::memcmp(&x.distance, &y.distance, sizeof(double)) == 0 && x.normal == y.normal && x.pointA == y.pointA &&
-         x.pointB == y.pointB;
-}
+using contact_checks::expectVec;
+using contact_checks::sameBits;
 
 TEST(ContactHand, AxisAlignedBoxesOverlapAlongTheLeastAxis) {
   const Collider a = Collider::aabb({-1, -1, -1}, {1, 1, 1});
