@@ -184,6 +184,20 @@ bool onFace(const Box& box, int face, const glm::dvec3& p) {
   return true;
 }
 
+/// The parameters x, y of the closest points p + x u and q + y v of two lines; false when they
+/// are parallel.
+bool lineParameters(const glm::dvec3& p, const glm::dvec3& u, const glm::dvec3& q, const glm::dvec3& v, double& x,
+                    double& y) {
+  const glm::dvec3 r = p - q;
+  const double uu = glm::dot(u, u), vv = glm::dot(v, v), uv = glm::dot(u, v);
+  const double ru = glm::dot(r, u), rv = glm::dot(r, v);
+  const double den = uu * vv - uv * uv;
+  if (!(den > 0.0)) return false;
+  x = (uv * rv - vv * ru) / den;
+  y = (uu * rv - uv * ru) / den;
+  return true;
+}
+
 /// The witness or closest points of the axis' feature pair, at core separation s = -overlap;
 /// false where the projection misses the feature.
 bool featurePoints(const Box& a, const Box& b, const Axis& axis, glm::dvec3& pointA, glm::dvec3& pointB) {
@@ -202,13 +216,8 @@ bool featurePoints(const Box& a, const Box& b, const Axis& axis, glm::dvec3& poi
   const int i = (axis.index - 6) / 3, j = (axis.index - 6) % 3;
   const glm::dvec3 ea = extremal(a, n, i), eb = extremal(b, -n, j);
   const glm::dvec3 &u = a.g[i], &v = b.g[j];
-  // The closest points ea + x u and eb + y v of the two lines.
-  const glm::dvec3 r = ea - eb;
-  const double uu = glm::dot(u, u), vv = glm::dot(v, v), uv = glm::dot(u, v);
-  const double ru = glm::dot(r, u), rv = glm::dot(r, v);
-  const double den = uu * vv - uv * uv;
-  if (!(den > 0.0)) return false;
-  const double x = (uv * rv - vv * ru) / den, y = (uu * rv - uv * ru) / den;
+  double x = 0.0, y = 0.0;
+  if (!lineParameters(ea, u, eb, v, x, y)) return false;
   if (!(std::abs(x) <= 1.0 + kOnFeature && std::abs(y) <= 1.0 + kOnFeature)) return false;
   pointA = ea + std::clamp(x, -1.0, 1.0) * u;
   pointB = eb + std::clamp(y, -1.0, 1.0) * v;
@@ -218,7 +227,14 @@ bool featurePoints(const Box& a, const Box& b, const Axis& axis, glm::dvec3& poi
 /// The point of the box nearest q (a point of the box in any case): q's coordinates along each
 /// generator clamped to [-1, 1], then the free ones (not clamped) solved again from the clamped
 /// feature's origin, so that edges a rounding off orthogonal (float frames) cost no accuracy.
-glm::dvec3 clamped(const Box& box, const glm::dvec3& q) {
+/// `edge` receives the edge the point is on when one coordinate alone is free.
+/// An edge origin + [-1, 1] g[axis] of a box (axis -1: the point is not inside an edge).
+struct Edge {
+  glm::dvec3 origin{0.0};
+  int axis = -1;
+};
+
+glm::dvec3 clamped(const Box& box, const glm::dvec3& q, Edge& edge) {
   const glm::dvec3 r = q - box.centre;
   glm::dvec3 origin = box.centre;
   std::array<int, 3> free{};
@@ -233,6 +249,7 @@ glm::dvec3 clamped(const Box& box, const glm::dvec3& q) {
       free[nFree++] = k;
     }
   }
+  edge = {origin, nFree == 1 ? free[0] : -1};
   if (nFree == 3) return q;  // inside
   const glm::dvec3 w = q - origin;
   if (nFree == 0) return origin;
@@ -245,6 +262,23 @@ glm::dvec3 clamped(const Box& box, const glm::dvec3& q) {
   const double x = std::clamp((wu * vv - wv * uv) / den, -1.0, 1.0),
                y = std::clamp((wv * uu - wu * uv) / den, -1.0, 1.0);
   return origin + x * u + y * v;
+}
+
+/// The closest points of segments p + [-1, 1] u and q + [-1, 1] v: the lines' parameters, x
+/// clamped, y from it (clamped), then x again from y where y was clamped.
+bool segmentPoints(const glm::dvec3& u, const glm::dvec3& p, const glm::dvec3& v, const glm::dvec3& q,
+                   glm::dvec3& pointP, glm::dvec3& pointQ) {
+  double x = 0.0, y = 0.0;
+  if (!lineParameters(p, u, q, v, x, y)) return false;
+  x = std::clamp(x, -1.0, 1.0);
+  y = glm::dot(p + x * u - q, v) / glm::dot(v, v);
+  if (std::abs(y) > 1.0) {
+    y = std::clamp(y, -1.0, 1.0);
+    x = std::clamp(glm::dot(q + y * v - p, u) / glm::dot(u, u), -1.0, 1.0);
+  }
+  pointP = p + x * u;
+  pointQ = q + y * v;
+  return true;
 }
 
 /// Whether the points of separated boxes are their closest points to within kCertified: the
@@ -264,11 +298,17 @@ bool certified(const Box& a, const Box& b, const glm::dvec3& pointA, const glm::
 bool clampedPoints(const Box& a, const Box& b, const glm::dvec3& n, glm::dvec3& pointA, glm::dvec3& pointB) {
   pointB = extremal(b, -n);
   for (int round = 1; round <= kClampRounds; ++round) {
-    pointA = clamped(a, pointB);
-    const glm::dvec3 next = clamped(b, pointA);
+    Edge ea, eb;
+    pointA = clamped(a, pointB, ea);
+    const glm::dvec3 next = clamped(b, pointA, eb);
     const bool still = next == pointB;
     pointB = next;
     if ((still || round % kCertifyEvery == 0) && certified(a, b, pointA, pointB)) return true;
+    // On two edges, where the clamps converge slowest: their closest points directly.
+    if (ea.axis >= 0 && eb.axis >= 0 &&
+        segmentPoints(a.g[ea.axis], ea.origin, b.g[eb.axis], eb.origin, pointA, pointB) &&
+        certified(a, b, pointA, pointB))
+      return true;
     if (still) return false;
   }
   return false;
