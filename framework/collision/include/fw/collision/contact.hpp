@@ -6,7 +6,9 @@
 // GJK otherwise); when the cores meet, the separating-axis test over every cross product of two
 // core generators (the facet normals of the cores' Minkowski difference) gives the least overlap
 // and its axis; the witness points come from the closest points of the pair pushed just apart
-// along that axis. A bvh answers with its deepest colliding leaf pair, else its nearest one.
+// along that axis. Box-box and capsule-box pairs take closed forms first: the same axes, then the
+// feature pair of the least-overlap axis, or certified clamps (src/contact_box.cpp). A bvh answers
+// with its deepest colliding leaf pair, else its nearest one.
 // contactManifold adds the clipped face-to-face region of two boxes (src/contact_manifold.cpp).
 #pragma once
 
