@@ -15,6 +15,7 @@
 #include "fw/collision/contact.hpp"
 
 #include "contact_hull.hpp"
+#include "contact_box.hpp"
 #include "fw/collision/pair_tests.hpp"
 
 #include <algorithm>
@@ -291,6 +292,7 @@ Contact mirrored(const Contact& c) {
 
 Contact contact(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb) {
   if (detail::involvesHull(fa, fb)) return detail::hullContact(fa, fb);
+  if (const std::optional<Contact> boxes = boxContact(fa, fb)) return *boxes;  // closed forms (contact_box.cpp)
   const Core a = coreOf(fa), b = coreOf(fb);
   if (keyOf(fb.index(), b) < keyOf(fa.index(), a)) return mirrored(orderedContact(fb, b, fa, a));
   return orderedContact(fa, a, fb, b);

@@ -6,7 +6,9 @@
 // GJK otherwise); when the cores meet, the separating-axis test over every cross product of two
 // core generators (the facet normals of the cores' Minkowski difference) gives the least overlap
 // and its axis; the witness points come from the closest points of the pair pushed just apart
-// along that axis. A bvh answers with its deepest colliding leaf pair, else its nearest one.
+// along that axis. Box-box and capsule-box pairs take closed forms first: the same axes, then the
+// feature pair of the least-overlap axis, or certified clamps (src/contact_box.cpp). A bvh answers
+// with its deepest colliding leaf pair, else its nearest one.
 // contactManifold adds the clipped face-to-face region of two boxes (src/contact_manifold.cpp).
 #pragma once
 
@@ -17,6 +19,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 namespace fw::collision {
 
@@ -43,6 +46,11 @@ struct Contact {
 [[nodiscard]] Contact contact(const PlacedCollider& a, const PlacedCollider& b);
 /// The contact of two world forms (non-bvh leaves).
 [[nodiscard]] Contact contact(const PlacedCollider::Form& a, const PlacedCollider::Form& b);
+
+/// The contact of two placed colliders when they overlap (contact(a, b), bit for bit), nullopt when
+/// they are apart: two boxes then skip the distance and closest points (their verdict stops at the
+/// first separating axis). What a rigid-body solver asks, and all a box-box manifold detector answers.
+[[nodiscard]] std::optional<Contact> penetration(const PlacedCollider& a, const PlacedCollider& b);
 
 /// One point of a contact manifold.
 struct ManifoldPoint {
