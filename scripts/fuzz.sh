@@ -4,6 +4,7 @@
 # every finding out as a case line (docs/commands.md, "Fuzz replay drivers").
 #
 #   scripts/fuzz.sh [--target sat|bvh|scene] [--plugin PATH.so] [--seconds N] [--jobs J] [--work DIR]
+#                   [--rss-limit-mb MB]
 #
 #   --target T      sat (default; fuzz/sat: pairs of shapes against the exact oracle), bvh (fuzz/bvh:
 #                   the broad phase) or scene (the fuzz_scene target, corpus fuzz/corpus/scene)
@@ -17,6 +18,8 @@
 #   --work DIR      the private work folder (default build/fuzz-work/<target>): corpus/ (grows
 #                   from run to run), artifacts/ (crash-*, timeout-*, oom-* inputs), findings.jsonl
 #                   (the case line of every finding, appended)
+#   --rss-limit-mb MB  libFuzzer's -rss_limit_mb (default 4096 for sat, whose corpus replay with the
+#                   exact oracle passes libFuzzer's own 2048, else 2048); 0 turns the limit off
 # The fuzz build (FUZZ_BUILD=DIR, default build/fuzz; preset "fuzz") needs clang; measured for the
 # sat and bvh targets: 17 minutes and 160 MB the first time (2 cores shared with other builds, cold
 # ccache; most of it the exact oracle's CGAL code), seconds when only a target changed. The script
@@ -26,28 +29,32 @@
 # A finding's case line is itself an input: copy one into the work corpus to fuzz around it.
 # Exit: 0 no finding, 1 a finding (listed at the end), 2 bad usage.
 set -euo pipefail
-usage() { sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; }
 root=$(cd "$(dirname "$0")/.." && pwd)
-target=sat plugin="" seconds=1800 jobs=1 work=""
+target=sat plugin="" seconds=1800 jobs=1 work="" rss=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     -h|--help) usage; exit 0 ;;
-    --target|--plugin|--seconds|--jobs|--work)
+    --target|--plugin|--seconds|--jobs|--work|--rss-limit-mb)
       [[ $# -ge 2 ]] || { echo "fuzz.sh: $1 needs a value (see --help)" >&2; exit 2; }
       case "$1" in
         --target) target=$2 ;; --plugin) plugin=$2 ;; --seconds) seconds=$2 ;; --jobs) jobs=$2 ;; --work) work=$2 ;;
+        --rss-limit-mb) rss=$2 ;;
       esac
       shift 2 ;;
     *) echo "fuzz.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 case "$target" in
-  sat|bvh) name=fuzz_$target max_len=1024 ;;
+  sat) name=fuzz_sat max_len=1024 rss=${rss:-4096} ;;
+  bvh) name=fuzz_bvh max_len=1024 ;;
   scene) name=fuzz_scene max_len=131072 ;;  # its seeds (the shipped scenes) go up to 69 KB
   *) echo "fuzz.sh: --target expects sat, bvh or scene, got '$target'" >&2; exit 2 ;;
 esac
 [[ "$seconds" =~ ^[0-9]+$ && "$seconds" -ge 1 ]] || { echo "fuzz.sh: --seconds expects a whole number >= 1, got '$seconds'" >&2; exit 2; }
 [[ "$jobs" =~ ^[0-9]+$ && "$jobs" -ge 1 ]] || { echo "fuzz.sh: --jobs expects a whole number >= 1, got '$jobs'" >&2; exit 2; }
+rss=${rss:-2048}
+[[ "$rss" =~ ^[0-9]+$ ]] || { echo "fuzz.sh: --rss-limit-mb expects a whole number of MB (0: no limit), got '$rss'" >&2; exit 2; }
 if [[ -n "$plugin" ]]; then
   [[ "$target" == sat ]] || { echo "fuzz.sh: --plugin works with --target sat only" >&2; exit 2; }
   [[ -r "$plugin" ]] || { echo "fuzz.sh: --plugin: cannot read $plugin" >&2; exit 2; }
@@ -83,7 +90,7 @@ status=0
 fork=()
 [[ "$jobs" -gt 1 ]] && fork=(-fork="$jobs" -ignore_crashes=1)
 "$binary" -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$work/artifacts/" \
-  -max_len="$max_len" "${fork[@]}" "$work/corpus" || status=$?
+  -max_len="$max_len" -rss_limit_mb="$rss" "${fork[@]}" "$work/corpus" || status=$?
 after=$(lines "$FUZZ_FINDINGS")
 artifacts=$(find "$work/artifacts" -type f -newermt "@$start" | wc -l)
 echo "fuzz.sh: $((after - before)) new case lines in $FUZZ_FINDINGS, $artifacts new inputs in $work/artifacts" >&2
