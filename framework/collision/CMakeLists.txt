@@ -3,13 +3,14 @@
 # src/bvh/) and box fitting.
 # The params layout table and the one SHAPE/ray JSON codec (shape_layout.hpp, shape_codec.hpp;
 # shape_json.hpp for users of fw::json). No Vulkan: it builds and tests on any machine.
-# The batched box filter (src/batch_kernel.cpp) is compiled for every x86-64 SIMD target by Google
-# Highway (libhwy-dev) and picked at run time.
+# The batched filters (src/batch_kernel.cpp, batch_exact.cpp, batch_sphere.cpp) are compiled for
+# every x86-64 SIMD target by Google Highway (libhwy-dev) and picked at run time.
 find_package(hwy REQUIRED)
 fw_add_module(collision
   SOURCES src/collider.cpp src/dispatch.cpp src/robust.cpp src/gjk.cpp src/legacy.cpp src/fit.cpp
           src/collider_children.cpp src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp
-          src/placed.cpp src/batch.cpp src/batch_kernel.cpp src/batch_exact.cpp src/contact.cpp src/contact_manifold.cpp
+          src/placed.cpp src/batch.cpp src/batch_kernel.cpp src/batch_exact.cpp src/batch_sphere.cpp
+          src/contact.cpp src/contact_manifold.cpp
           src/broad_phase.cpp src/bvh/build.cpp src/bvh/sah_builder.cpp src/bvh/pair_cache.cpp src/bvh/ray_walk.cpp
           src/bvh/ray_nodes.cpp src/bvh/ray_packet.cpp src/bvh/morton_builder.cpp
   PUBLIC_DEPS fw_base glm::glm

@@ -306,6 +306,99 @@ TEST(Batch, EverySimdTargetGivesTheScalarVerdicts) {
   hwy::SetSupportedTargetsForTest(0);
 }
 
+/// A sheared frame: the rotation times a shear with off-diagonal entries in [-0.5, 0.5] (above the
+/// diagonal), or the rotation alone.
+glm::dmat3 randomFrame(fw::cases::RandomSource& draw, bool sheared) {
+  glm::dmat3 h(1.0);
+  if (sheared) {
+    h[1].x = draw.uniform(-0.5, 0.5);
+    h[2].x = draw.uniform(-0.5, 0.5);
+    h[2].y = draw.uniform(-0.5, 0.5);
+  }
+  return randomRotation(draw) * h;
+}
+
+/// Sphere-obb and point-obb pairs around the float filter's bounds: the sphere's centre off a face,
+/// an edge or a corner of the box, its radius the distance to the box times (1 + gap) for gap 0 or
+/// +-1e-7 .. 1e-3 (log-uniform), or centred inside the box (one in eight); every fourth box sheared
+/// (there the radius is not the distance), every fifth pair a point, every third at another scale
+/// (1e-4 .. 1e3) and far from the origin (up to 1e4).
+std::vector<PlacedCollider> sphereBoxPairs(std::uint64_t seed, int count) {
+  fw::cases::RandomSource draw(seed);
+  std::vector<PlacedCollider> pool;
+  for (int i = 0; i < count; ++i) {
+    const bool rescaled = i % 3 == 2;
+    const double scale = rescaled ? std::pow(10.0, draw.uniform(-4.0, 3.0)) : 1.0;
+    const double reach = rescaled ? std::pow(10.0, draw.uniform(1.0, 4.0)) : 10.0;
+    const glm::dvec3 half = scale * randomHalfExtents(draw);
+    const glm::dmat3 frame = randomFrame(draw, i % 4 == 0);
+    const glm::dvec3 centre = randomPoint(draw, reach);
+    // A box point on a face, an edge or a corner (each coordinate at a face with probability 1/2,
+    // one at least) and an offset out of the box along those faces' normals: for an unsheared box
+    // the offset's length is the distance to the box.
+    glm::dvec3 local(draw.uniform(-1.0, 1.0), draw.uniform(-1.0, 1.0), draw.uniform(-1.0, 1.0));
+    glm::dvec3 offset(0.0);
+    const int first = draw.index(3);
+    for (int k = 0; k < 3; ++k) {
+      if (k != first && draw.chance(0.5)) continue;
+      local[k] = local[k] < 0.0 ? -1.0 : 1.0;
+      offset[k] = local[k] * scale * draw.uniform(0.05, 1.0);
+    }
+    const double lift = glm::length(offset);
+    const int kind = draw.index(8);
+    const double gap = kind == 0 ? 0.0 : (kind < 4 ? -1.0 : 1.0) * std::pow(10.0, draw.uniform(-7.0, -3.0));
+    const glm::dvec3 c = kind == 7 ? centre + frame * (0.5 * local * half) : centre + frame * (local * half + offset);
+    const bool point = i % 5 == 0;
+    const Collider obb = box(glm::dvec3(1.0), frame * glm::dmat3(half.x, 0, 0, 0, half.y, 0, 0, 0, half.z), centre);
+    const double radius = point ? 0.0 : lift * (1.0 + gap);
+    pool.push_back(PlacedCollider::place(point ? Collider::point(glm::vec3(c))
+                                               : Collider::sphere(glm::vec3(c), static_cast<float>(radius))));
+    pool.push_back(PlacedCollider::place(obb));
+  }
+  return pool;
+}
+
+TEST(Batch, SphereFilterGivesTheScalarVerdictNearContact) {
+  // Many of these pairs touch within the float bounds (the sphere filter must leave them), the rest
+  // are clear: the filter must decide most of those, under every SIMD target.
+  const std::vector<PlacedCollider> pool = sphereBoxPairs(6021, 12000);
+  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  ASSERT_FALSE(targets.empty());
+  for (const std::int64_t target : targets) {
+    hwy::SetSupportedTargetsForTest(target);
+    const BatchStats stats = checkBatchEqualsScalar(pool, std::string("sphere-box on ") + hwy::TargetName(target));
+    EXPECT_EQ(stats.sphereFiltered, 12000u) << hwy::TargetName(target);
+    EXPECT_EQ(stats.filtered + stats.exactOnly + stats.bypassed, 0u) << hwy::TargetName(target);
+    EXPECT_GT(stats.sphereUndecided, 600u) << hwy::TargetName(target);   // the near-contact pairs
+    EXPECT_LT(stats.sphereUndecided, 9000u) << hwy::TargetName(target);  // not the clear ones
+    std::printf("[ share    ] sphere-box on %-16s %zu pairs, %zu left to the scalar test\n", hwy::TargetName(target),
+                stats.sphereFiltered, stats.sphereUndecided);
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  int hits = 0;
+  for (std::size_t i = 0; i < pool.size(); i += 2) hits += collides(pool[i], pool[i + 1]) ? 1 : 0;
+  EXPECT_GT(hits, 3000);  // both verdicts are well represented
+  EXPECT_LT(hits, 9000);
+}
+
+TEST(Batch, SphereFilterDecidesClearSpherePairs) {
+  // Spheres of radius 0.2 .. 1 at 0 .. 0.3 or 4 .. 8 from a unit-sized box's centre: every pair
+  // is clear by far more than the filter's bound, so it must decide all but a few.
+  fw::cases::RandomSource draw(1729);
+  std::vector<PlacedCollider> pool;
+  for (int i = 0; i < 4000; ++i) {
+    const glm::dvec3 half = randomHalfExtents(draw);
+    const glm::dvec3 centre = randomPoint(draw, 5);
+    const double distance = draw.chance(0.5) ? draw.uniform(0.0, 0.3) : draw.uniform(4.0, 8.0);
+    const glm::dvec3 c = centre + randomUnit(draw) * distance;
+    pool.push_back(PlacedCollider::place(box(half, randomFrame(draw, i % 2 == 0), centre)));
+    pool.push_back(PlacedCollider::place(Collider::sphere(glm::vec3(c), static_cast<float>(draw.uniform(0.2, 1.0)))));
+  }
+  const BatchStats stats = checkBatchEqualsScalar(pool, "clear sphere pairs");
+  EXPECT_EQ(stats.sphereFiltered, 4000u);
+  EXPECT_LT(stats.sphereUndecided, 40u);
+}
+
 TEST(Batch, MixedPairTypesInOneBatch) {
   // Pairs of every family interleaved, so boxes, spheres, capsules and bvhs share blocks and the
   // lanes of a block belong to scattered pairs.

@@ -1,5 +1,5 @@
 // collideBatch: many placed pairs at once, through the batch loop of batch_run.hpp (the float
-// filter, then the exact stage, then the scalar test).
+// filters, then the exact stage, then the scalar test).
 #include "fw/collision/batch.hpp"
 
 #include "batch_run.hpp"
@@ -14,16 +14,20 @@
 
 namespace fw::collision {
 
+using detail::BatchSteps;
 using detail::BoxLaneBlock;
 using detail::compactBox;
 using detail::ExactLaneBlock;
 using detail::fillLane;
-using detail::filterTakes;
+using detail::fillSphereLane;
 using detail::kAabbBox;
 using detail::kExactFields;
 using detail::kNotBox;
 using detail::kObbBox;
+using detail::kSphereLike;
+using detail::pathOf;
 using detail::runBatch;
+using detail::SphereLaneBlock;
 using detail::toFilterFloat;
 
 namespace {
@@ -33,6 +37,8 @@ std::uint32_t boxKind(const PlacedCollider& collider) {
   switch (collider.type()) {
     case ShapeType::Obb: return kObbBox;
     case ShapeType::Aabb: return kAabbBox;
+    case ShapeType::Sphere:
+    case ShapeType::Point: return kSphereLike;
     default: return kNotBox;
   }
 }
@@ -88,12 +94,39 @@ void checkSizes(std::size_t pairs, std::size_t out) {
   }
 }
 
+/// The centre and exact radius of a sphere-like collider (a point: radius 0).
+WorldSphere sphereOf(const PlacedCollider& collider) {
+  if (const auto* point = std::get_if<WorldPoint>(&collider.form())) return {point->position, 0.0};
+  return *std::get_if<WorldSphere>(&collider.form());
+}
+
+/// The scalar sphere-box verdict from a batch's double forms: the test collides() runs (a point is
+/// the sphere of radius 0 there too), on the same box made ready by the same prepare().
+bool sphereBoxVerdict(const BoxBatch::Box& x, const std::array<double, 9>& exactX, const BoxBatch::Box& y,
+                      const std::array<double, 9>& exactY) {
+  const bool sphereFirst = x.kind == kSphereLike;
+  const BoxBatch::Box& s = sphereFirst ? x : y;
+  const BoxBatch::Box& b = sphereFirst ? y : x;
+  const std::array<double, 9>& edges = sphereFirst ? exactY : exactX;
+  const WorldSphere sphere{{s.centre[0], s.centre[1], s.centre[2]}, (sphereFirst ? exactX : exactY)[0]};
+  const WorldObb box{{b.centre[0], b.centre[1], b.centre[2]},
+                     {glm::dvec3(edges[0], edges[1], edges[2]), glm::dvec3(edges[3], edges[4], edges[5]),
+                      glm::dvec3(edges[6], edges[7], edges[8])}};
+  return intersects(sphere, prepare(box));
+}
+
 }  // namespace
 
 BoxBatch::Box detail::compactBox(const PlacedCollider& collider) {
   BoxBatch::Box box;
   box.kind = boxKind(collider);
   if (box.kind == kNotBox) return box;
+  if (box.kind == kSphereLike) {
+    const WorldSphere sphere = sphereOf(collider);
+    for (int k = 0; k < 3; ++k) box.centre[k] = sphere.centre[k];
+    box.halfEdges[0] = toFilterFloat(sphere.radius);
+    return box;
+  }
   const WorldObb shape = box.kind == kObbBox ? std::get_if<PlacedObb>(&collider.form())->box  // the kind is the index
                                              : asBox(*std::get_if<WorldAabb>(&collider.form()));
   for (int k = 0; k < 3; ++k) box.centre[k] = shape.centre[k];
@@ -113,6 +146,10 @@ void BoxBatch::assign(std::span<const PlacedCollider> colliders, std::span<const
     const PlacedCollider& collider = order.empty() ? colliders[k] : colliders[order[k]];
     boxes_[k] = detail::compactBox(collider);
     if (boxes_[k].kind == kNotBox) continue;
+    if (boxes_[k].kind == kSphereLike) {
+      exact_[k] = {sphereOf(collider).radius};
+      continue;
+    }
     const WorldObb shape = exactBox(collider);
     std::memcpy(exact_[k].data(), &shape.halfEdges[0].x, sizeof(exact_[k]));
   }
@@ -120,22 +157,24 @@ void BoxBatch::assign(std::span<const PlacedCollider> colliders, std::span<const
 
 void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out, BatchStats* stats) {
   checkSizes(pairs.size(), out.size());
-  BoxBatch::Box a, b;  // pair i's compact boxes, made by takes(i) for fill(i, ...)
-  runBatch(
-      pairs.size(),
-      [&](std::size_t i) {
-        a = compactBox(*pairs[i].a);
-        b = compactBox(*pairs[i].b);
-        return filterTakes(a.kind, b.kind);
-      },
-      [&](std::size_t, BoxLaneBlock& block, std::size_t lane) { fillLane(block, lane, a, b); },
-      [&](std::size_t i, ExactLaneBlock& block, std::size_t lane) {
-        const PlacedCollider& x = *pairs[i].a;
-        const PlacedCollider& y = *pairs[i].b;
-        const WorldObb bx = exactBox(x), by = exactBox(y);
-        fillExactLane(block, lane, viewOf(bx, boxKind(x)), viewOf(by, boxKind(y)));
-      },
-      [&](std::size_t i) { return collides(*pairs[i].a, *pairs[i].b); }, out, stats);
+  BoxBatch::Box a, b;  // pair i's compact forms, made by path(i) for the fills
+  const auto path = [&](std::size_t i) {
+    a = compactBox(*pairs[i].a);
+    b = compactBox(*pairs[i].b);
+    return pathOf(a.kind, b.kind);
+  };
+  const auto fill = [&](std::size_t, BoxLaneBlock& block, std::size_t lane) { fillLane(block, lane, a, b); };
+  const auto exact = [&](std::size_t i, ExactLaneBlock& block, std::size_t lane) {
+    const PlacedCollider& x = *pairs[i].a;
+    const PlacedCollider& y = *pairs[i].b;
+    const WorldObb bx = exactBox(x), by = exactBox(y);
+    fillExactLane(block, lane, viewOf(bx, boxKind(x)), viewOf(by, boxKind(y)));
+  };
+  const auto fillSphere = [&](std::size_t, SphereLaneBlock& block, std::size_t lane) {
+    fillSphereLane(block, lane, a, b);
+  };
+  const auto scalar = [&](std::size_t i) { return collides(*pairs[i].a, *pairs[i].b); };
+  runBatch(pairs.size(), BatchSteps{path, fill, exact, fillSphere, scalar, scalar}, out, stats);
 }
 
 void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out) { collideBatch(pairs, out, nullptr); }
@@ -143,7 +182,7 @@ void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out) { coll
 void collideBatch(const BoxBatch& batch, std::span<const IndexPair> pairs, std::span<bool> out, BatchStats* stats) {
   checkSizes(pairs.size(), out.size());
   const std::span<const BoxBatch::Box> boxes = batch.boxes();
-  const std::span<const std::array<double, 9>> halfEdges = batch.exactHalfEdges();
+  const std::span<const std::array<double, 9>> exactShapes = batch.exactShapes();
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     if (pairs[i].a >= boxes.size() || pairs[i].b >= boxes.size()) {
       throw fw::Error("collideBatch: pair " + std::to_string(i) + " names collider " +
@@ -151,18 +190,24 @@ void collideBatch(const BoxBatch& batch, std::span<const IndexPair> pairs, std::
                       std::to_string(boxes.size()) + " (expected indices below the batch size)");
     }
   }
-  runBatch(
-      pairs.size(), [&](std::size_t i) { return filterTakes(boxes[pairs[i].a].kind, boxes[pairs[i].b].kind); },
-      [&](std::size_t i, BoxLaneBlock& block, std::size_t lane) {
-        fillLane(block, lane, boxes[pairs[i].a], boxes[pairs[i].b]);
-      },
-      [&](std::size_t i, ExactLaneBlock& block, std::size_t lane) {
-        const BoxBatch::Box& x = boxes[pairs[i].a];
-        const BoxBatch::Box& y = boxes[pairs[i].b];
-        fillExactLane(block, lane, {x.centre, halfEdges[pairs[i].a].data(), x.kind},
-                      {y.centre, halfEdges[pairs[i].b].data(), y.kind});
-      },
-      [&](std::size_t i) { return collides(batch.collider(pairs[i].a), batch.collider(pairs[i].b)); }, out, stats);
+  const auto path = [&](std::size_t i) { return pathOf(boxes[pairs[i].a].kind, boxes[pairs[i].b].kind); };
+  const auto fill = [&](std::size_t i, BoxLaneBlock& block, std::size_t lane) {
+    fillLane(block, lane, boxes[pairs[i].a], boxes[pairs[i].b]);
+  };
+  const auto exact = [&](std::size_t i, ExactLaneBlock& block, std::size_t lane) {
+    const BoxBatch::Box& x = boxes[pairs[i].a];
+    const BoxBatch::Box& y = boxes[pairs[i].b];
+    fillExactLane(block, lane, {x.centre, exactShapes[pairs[i].a].data(), x.kind},
+                  {y.centre, exactShapes[pairs[i].b].data(), y.kind});
+  };
+  const auto fillSphere = [&](std::size_t i, SphereLaneBlock& block, std::size_t lane) {
+    fillSphereLane(block, lane, boxes[pairs[i].a], boxes[pairs[i].b]);
+  };
+  const auto sphereExact = [&](std::size_t i) {
+    return sphereBoxVerdict(boxes[pairs[i].a], exactShapes[pairs[i].a], boxes[pairs[i].b], exactShapes[pairs[i].b]);
+  };
+  const auto scalar = [&](std::size_t i) { return collides(batch.collider(pairs[i].a), batch.collider(pairs[i].b)); };
+  runBatch(pairs.size(), BatchSteps{path, fill, exact, fillSphere, sphereExact, scalar}, out, stats);
 }
 
 }  // namespace fw::collision

@@ -1,4 +1,5 @@
-// The float box filter of collideBatch (batch_kernel.cpp, one copy per SIMD target).
+// The SIMD stages of collideBatch, one copy per SIMD target: the float box filter (batch_kernel.cpp),
+// the exact box stage (batch_exact.cpp) and the float sphere-box filter (batch_sphere.cpp).
 #pragma once
 
 #include <cstddef>
@@ -33,5 +34,21 @@ struct alignas(64) ExactLaneBlock {
 /// operations in the same order, so bit l of `decided` is set exactly where fastSat decides lane l
 /// (its bounding-sphere test aside), bit l of `overlap` where it says "overlap".
 void refineBoxLanes(const ExactLaneBlock& block, std::size_t lanes, std::uint32_t& decided, std::uint32_t& overlap);
+
+/// Fields per lane of the sphere-box filter (batch_sphere.cpp): p = sphere centre - box centre (3,
+/// from the double difference), the box's half edges e0, e1, e2 (9), the radius (1; NaN where the
+/// double p is nonzero but below 2^-126), |sphere centre|_1 + |box centre|_1 (1, for the scalar
+/// test's slop).
+inline constexpr std::size_t kSphereFields = 14;
+
+/// A block of sphere-box pairs in structure-of-arrays form: field[k][lane], in float.
+struct alignas(64) SphereLaneBlock {
+  float field[kSphereFields][kBlockLanes];  ///< see kSphereFields
+};
+
+/// The sphere-box filter on all 16 lanes: bit l of `decided` is set where the verdict of lane l is
+/// certain for the exact shapes and the scalar test (intersects(WorldSphere, PlacedObb)) decides it
+/// on its own fast path, bit l of `overlap` where that verdict is "overlap".
+void filterSphereLanes(const SphereLaneBlock& block, std::uint32_t& decided, std::uint32_t& overlap);
 
 }  // namespace fw::collision::detail

@@ -3,7 +3,9 @@
 // gathered, 16 at a time, into a structure-of-arrays block for the float filter (batch_kernel.cpp);
 // the lanes it cannot decide go, together, through the exact stage (batch_exact.cpp: the scalar
 // fast SAT in double, operation for operation), and the lanes that one leaves and every other pair
-// type take the scalar collides(), so every verdict is the scalar one.
+// type take the scalar collides(), so every verdict is the scalar one. Sphere-obb and point-obb
+// pairs have their own float filter (batch_sphere.cpp), whose undecided lanes take the scalar
+// sphere-box test.
 #pragma once
 
 #include "batch_kernel.hpp"
@@ -12,23 +14,36 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 
 namespace fw::collision::detail {
 
 /// BoxBatch::Box::kind.
-enum BoxKind : std::uint32_t { kNotBox = 0, kAabbBox = 1, kObbBox = 2 };
+enum BoxKind : std::uint32_t { kNotBox = 0, kAabbBox = 1, kObbBox = 2, kSphereLike = 3 };
 
 /// The compact box of a placed collider: an obb's parallelepiped, an aabb as the box with axis
-/// half edges (asBox), kind kNotBox for the rest.
+/// half edges (asBox), a sphere or a point (radius 0) as its centre and float radius (halfEdges[0]),
+/// kind kNotBox for the rest.
 [[nodiscard]] BoxBatch::Box compactBox(const PlacedCollider& collider);
 
-/// Whether the filter takes the pair: two boxes, not both aabbs (two aabbs are an interval test,
-/// and their parallel edges would leave every overlap undecided).
-[[nodiscard]] inline bool filterTakes(std::uint32_t a, std::uint32_t b) {
-  return a != kNotBox && b != kNotBox && (a == kObbBox || b == kObbBox);
+/// Which stage takes a pair first.
+enum class PairPath : std::uint8_t {
+  Scalar,  ///< collides() alone
+  Box,     ///< the float box filter: two boxes, not both aabbs (two aabbs are an interval test,
+           ///< and their parallel edges would leave every overlap undecided)
+  Sphere,  ///< the float sphere-box filter: a sphere or point and an obb
+};
+
+/// The path of a pair of kinds.
+[[nodiscard]] inline PairPath pathOf(std::uint32_t a, std::uint32_t b) {
+  const bool boxA = a == kAabbBox || a == kObbBox, boxB = b == kAabbBox || b == kObbBox;
+  if (boxA && boxB && (a == kObbBox || b == kObbBox)) return PairPath::Box;
+  if ((a == kSphereLike && b == kObbBox) || (a == kObbBox && b == kSphereLike)) return PairPath::Sphere;
+  return PairPath::Scalar;
 }
 
 /// A double rounded to float, clamped first so that magnitudes beyond float's range stay finite
@@ -42,6 +57,24 @@ inline void fillLane(BoxLaneBlock& block, std::size_t lane, const BoxBatch::Box&
     block.field[3 + k][lane] = a.halfEdges[k];
     block.field[12 + k][lane] = b.halfEdges[k];
   }
+}
+
+/// Writes a sphere-box pair (either order) into lane `lane` of the sphere block (kSphereFields).
+inline void fillSphereLane(SphereLaneBlock& block, std::size_t lane, const BoxBatch::Box& a, const BoxBatch::Box& b) {
+  const bool sphereFirst = a.kind == kSphereLike;
+  const BoxBatch::Box& sphere = sphereFirst ? a : b;
+  const BoxBatch::Box& box = sphereFirst ? b : a;
+  double scale = 0.0, centres = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double p = sphere.centre[k] - box.centre[k];
+    block.field[k][lane] = toFilterFloat(p);
+    scale += std::abs(p);
+    centres += std::abs(sphere.centre[k]) + std::abs(box.centre[k]);
+  }
+  for (int k = 0; k < 9; ++k) block.field[3 + k][lane] = box.halfEdges[k];
+  const bool tiny = scale != 0.0 && scale < 0x1p-126;  // the scalar test would leave its fast path
+  block.field[12][lane] = tiny ? std::numeric_limits<float>::quiet_NaN() : sphere.halfEdges[0];
+  block.field[13][lane] = static_cast<float>(std::min(centres, 0x1p120));  // past float's range: undecided
 }
 
 /// Stretches that skip a stage: box pairs sent straight to the scalar test after exact-stage lanes
@@ -73,16 +106,55 @@ struct Stretch {
   }
 };
 
-/// The batch loop: takes(i) says whether the filter takes pair i, fill(i, block, lane) writes it
-/// into a lane of the float filter, exact(i, block, lane) into a lane of the exact stage, scalar(i)
-/// is its scalar verdict. Lanes fill in pair order; each full float block is filtered and its
-/// undecided lanes go through the exact stage together (as do each 16 pairs of a stretch straight
-/// to it); what that leaves is tested one by one.
-template <class Takes, class Fill, class Exact, class Scalar>
-void runBatch(std::size_t count, const Takes& takes, const Fill& fill, const Exact& exact, const Scalar& scalar,
-              std::span<bool> out, BatchStats* stats) {
+/// The sphere-box lanes of a batched call: filled in pair order, filtered 16 at a time; exact(i) is
+/// the scalar verdict of an undecided lane's pair.
+struct SphereLanes {
+  SphereLaneBlock block{};
+  std::array<std::size_t, kBlockLanes> pairOfLane{};
+  std::size_t lanes = 0;
+
+  /// Filters the filled lanes, writing each pair's verdict.
+  template <class Exact>
+  void flush(std::span<bool> out, const Exact& exact, BatchStats& counts) {
+    std::uint32_t decided = 0, overlap = 0;
+    filterSphereLanes(block, decided, overlap);
+    for (std::size_t l = 0; l < lanes; ++l) {
+      const std::size_t i = pairOfLane[l];
+      const bool certain = ((decided >> l) & 1u) != 0;
+      out[i] = certain ? ((overlap >> l) & 1u) != 0 : exact(i);
+      counts.sphereUndecided += certain ? 0 : 1;
+    }
+    counts.sphereFiltered += lanes;
+    lanes = 0;
+  }
+};
+
+/// The batch callables of runBatch: path(i) is pair i's PairPath, fill(i, block, lane) writes a box
+/// pair into a lane of the float filter, exact(i, block, lane) into a lane of the exact stage,
+/// fillSphere(i, block, lane) a sphere pair into the sphere filter's, sphereExact(i) is a sphere
+/// pair's scalar verdict, scalar(i) any pair's.
+template <class Path, class Fill, class Exact, class FillSphere, class SphereExact, class Scalar>
+struct BatchSteps {
+  const Path& path;                ///< see above
+  const Fill& fill;                ///< see above
+  const Exact& exact;              ///< see above
+  const FillSphere& fillSphere;    ///< see above
+  const SphereExact& sphereExact;  ///< see above
+  const Scalar& scalar;            ///< see above
+};
+
+/// The batch loop over the callables of `steps` (BatchSteps). Lanes fill in pair order; each full
+/// float block is filtered and its undecided lanes go through the exact stage together (as do each 16
+/// pairs of a stretch straight to it); what that leaves is tested one by one. Sphere pairs fill the
+/// sphere block, whose undecided lanes take sphereExact.
+template <class Steps>
+void runBatch(std::size_t count, const Steps& steps, std::span<bool> out, BatchStats* stats) {
+  const auto& fill = steps.fill;
+  const auto& exact = steps.exact;
+  const auto& scalar = steps.scalar;
   BoxLaneBlock block{};
   ExactLaneBlock exactBlock{};
+  SphereLanes spheres;
   std::array<std::size_t, kBlockLanes> pairOfLane{}, pairOfExact{};
   std::size_t lanes = 0, pending = 0;
   Stretch toScalar, toExact;
@@ -142,7 +214,12 @@ void runBatch(std::size_t count, const Takes& takes, const Fill& fill, const Exa
     if (pending == kBlockLanes || toExact.left == 0) refine(pending);  // a full queue, or the stretch's end
   };
   for (std::size_t i = 0; i < count; ++i) {
-    if (!takes(i)) {
+    const PairPath path = steps.path(i);
+    if (path == PairPath::Sphere) {
+      steps.fillSphere(i, spheres.block, spheres.lanes);
+      spheres.pairOfLane[spheres.lanes++] = i;
+      if (spheres.lanes == kBlockLanes) spheres.flush(out, steps.sphereExact, counts);
+    } else if (path == PairPath::Scalar) {
       out[i] = scalar(i);
     } else if ((toScalar.left | toExact.left) != 0) {
       skip(i);
@@ -154,6 +231,7 @@ void runBatch(std::size_t count, const Takes& takes, const Fill& fill, const Exa
   }
   if (pending > 0) refine(pending);
   if (lanes > 0) flush();  // the lanes past `lanes` hold older pairs: their bits are ignored
+  if (spheres.lanes > 0) spheres.flush(out, steps.sphereExact, counts);
   if (stats != nullptr) *stats = counts;
 }
 

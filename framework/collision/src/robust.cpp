@@ -400,8 +400,9 @@ bool intersects(const WorldAabb& a, const WorldObb& b) { return intersects(a, pr
 // Sphere (centre c, radius r) against box A. With p = c - a and T_i = n_i . p (= det * the edge
 // coordinate of c): the box lies in the slab |n_i . x| <= |det_i|, so (|T_i| - |det_i|) / |n_i| > r
 // proves a separation; the point q = a + sum_i clamp(T_i / det_i, -1, 1) e_i lies in the box, so
-// |c - q| <= r proves an overlap (for orthogonal edges q is the closest point and the two bounds
-// meet up to rounding); GJK decides what falls between.
+// |c - q| <= r proves an overlap, and with v = c - q, v . p - sum_i |v . e_i| > r |v| (c beyond the
+// box's support plane normal to v) a separation (for orthogonal edges q is the closest point and
+// these bounds meet up to rounding); GJK decides what falls between.
 bool intersects(const WorldSphere& s, const WorldObb& box) { return intersects(s, prepare(box)); }
 
 bool intersects(const WorldSphere& s, const PlacedObb& placed) {
@@ -435,8 +436,15 @@ bool intersects(const WorldSphere& s, const PlacedObb& placed) {
       glm::dvec3 q = box.centre;
       for (int i = 0; i < 3; ++i) q += std::clamp(T[i] / placed.dets[i], -1.0, 1.0) * e[i];
       const double slop = 8.0 * kU * (norm1(box.centre) + norm1(s.centre) + 3.0 * a);
-      const double distance = glm::length(s.centre - q) * (1.0 + 4.0 * kU) + slop;
-      if (distance <= r * (1.0 - 4.0 * kU)) return true;
+      const glm::dvec3 v = s.centre - q;
+      const double length = glm::length(v);
+      if (length * (1.0 + 4.0 * kU) + slop <= r * (1.0 - 4.0 * kU)) return true;
+      // The box's support plane normal to v (through q when q is the closest point): separated when
+      // c lies beyond it by more than r |v|. Valid for any v; the bound covers the rounding of p and
+      // of every product (within 8u |v|_1 (P + 3a + r)), and |v|_1 >= 2^-300 keeps it above underflow.
+      const double reach = std::abs(glm::dot(v, e[0])) + std::abs(glm::dot(v, e[1])) + std::abs(glm::dot(v, e[2]));
+      const double v1 = norm1(v);
+      if (v1 >= 0x1p-300 && glm::dot(v, p) - reach - r * length > 16.0 * kU * v1 * (P + 3.0 * a + r)) return false;
     }
   }
   return hullsWithin(toHull(s), toHull(box));

@@ -7,7 +7,9 @@
 // through the exact stage, the scalar test's fast SAT in double run on several lanes at once with
 // the same operations (near-parallel boxes end there); what that leaves and every other pair type
 // takes the scalar collides(), and so do the box pairs that follow a block of mostly undecided
-// lanes (a short, growing stretch). So out[i] == collides(a, b) for every pair.
+// lanes (a short, growing stretch). Sphere-obb and point-obb pairs go through a float sphere-box
+// filter of the same kind, its undecided lanes through the scalar sphere-box test (on the batch's
+// double forms). So out[i] == collides(a, b) for every pair.
 #pragma once
 
 #include "fw/collision/placed.hpp"
@@ -32,22 +34,25 @@ struct IndexPair {
 /// parallel boxes both). Box pairs = filtered + exactOnly + bypassed; the float filter decided
 /// filtered + exactOnly - refined - undecided. For reports: the verdicts do not depend on it.
 struct BatchStats {
-  std::size_t filtered = 0;   ///< box pairs that went through the float filter
-  std::size_t exactOnly = 0;  ///< box pairs sent straight to the exact stage (after mostly undecided float blocks)
-  std::size_t refined = 0;    ///< pairs the exact stage decided (left by the float filter, or sent straight to it)
-  std::size_t undecided = 0;  ///< pairs the exact stage left to collides()
-  std::size_t bypassed = 0;   ///< box pairs sent straight to collides() (after mostly undecided exact lanes)
+  std::size_t filtered = 0;        ///< box pairs that went through the float filter
+  std::size_t exactOnly = 0;       ///< box pairs sent straight to the exact stage (after mostly undecided float blocks)
+  std::size_t refined = 0;         ///< pairs the exact stage decided (left by the float filter, or sent straight to it)
+  std::size_t undecided = 0;       ///< pairs the exact stage left to collides()
+  std::size_t bypassed = 0;        ///< box pairs sent straight to collides() (after mostly undecided exact lanes)
+  std::size_t sphereFiltered = 0;  ///< sphere-obb and point-obb pairs that went through the sphere filter
+  std::size_t sphereUndecided = 0;  ///< of those, the pairs it left to the scalar sphere-box test
 };
 
-/// The compact form of placed colliders for the filter: 64 bytes per collider (the double centre,
-/// the three half edges in float, its kind), so that a streamed pair reads two cache lines.
+/// The compact form of placed colliders for the filters: 64 bytes per collider (the double centre,
+/// the three half edges or the radius in float, its kind), so that a streamed pair reads two cache
+/// lines.
 class BoxBatch {
  public:
   /// One collider as the filter reads it.
   struct alignas(64) Box {
     double centre[3] = {0.0, 0.0, 0.0};  ///< world centre (double: the filter subtracts centres first)
-    float halfEdges[9] = {};             ///< e0, e1, e2 (x, y, z each), rounded to float
-    std::uint32_t kind = 0;              ///< 0: not a box (scalar only), 1: aabb, 2: obb
+    float halfEdges[9] = {};             ///< e0, e1, e2 (x, y, z each), rounded to float; a sphere: [0] = radius
+    std::uint32_t kind = 0;              ///< 0: scalar only, 1: aabb, 2: obb, 3: sphere or point (radius 0)
   };
 
   BoxBatch() = default;
@@ -70,8 +75,9 @@ class BoxBatch {
   }
   /// The compact boxes, one per index.
   [[nodiscard]] std::span<const Box> boxes() const { return boxes_; }
-  /// The double half edges of each box (e0, e1, e2: x, y, z each), one per index, for the exact stage.
-  [[nodiscard]] std::span<const std::array<double, 9>> exactHalfEdges() const { return exact_; }
+  /// The exact double form of each index, for the exact stages: a box's half edges (e0, e1, e2: x,
+  /// y, z each), a sphere's radius in [0] (0 for a point).
+  [[nodiscard]] std::span<const std::array<double, 9>> exactShapes() const { return exact_; }
 
  private:
   std::vector<Box> boxes_;
