@@ -15,9 +15,10 @@ fw_add_module(collision
           src/bvh/ray_nodes.cpp src/bvh/ray_packet.cpp src/bvh/morton_builder.cpp
   PUBLIC_DEPS fw_base glm::glm
   PRIVATE_DEPS fw_json fw_tasks Eigen3::Eigen hwy::hwy)
-# The exact stage (batch_exact.cpp) repeats robust.cpp's double arithmetic bit for bit: neither may
-# fuse a product into a sum (FMA) where the other does not.
-set_source_files_properties(src/robust.cpp src/batch_exact.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The exact stages (batch_exact.cpp, batch_sphere.cpp) repeat robust.cpp's double arithmetic bit for
+# bit: none may fuse a product into a sum (FMA) where another does not.
+set_source_files_properties(src/robust.cpp src/batch_exact.cpp src/batch_sphere.cpp PROPERTIES COMPILE_OPTIONS
+                            -ffp-contract=off)
 # batch_kernel.cpp re-includes itself once per SIMD target (HWY_TARGET_INCLUDE names it from src/).
 target_include_directories(fw_collision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The parallel BVH build (BroadPhase, BuildOptions::threads) runs on fw::forEachTask (fw_tasks).

@@ -359,8 +359,9 @@ std::vector<PlacedCollider> sphereBoxPairs(std::uint64_t seed, int count) {
 }
 
 TEST(Batch, SphereFilterGivesTheScalarVerdictNearContact) {
-  // Many of these pairs touch within the float bounds (the sphere filter must leave them), the rest
-  // are clear: the filter must decide most of those, under every SIMD target.
+  // Many of these pairs touch within the float bounds (the sphere filter must leave them to the exact
+  // stage, which must decide nearly all), the rest are clear: the filter must decide most of
+  // those, under every SIMD target.
   const std::vector<PlacedCollider> pool = sphereBoxPairs(6021, 12000);
   const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
   ASSERT_FALSE(targets.empty());
@@ -369,10 +370,13 @@ TEST(Batch, SphereFilterGivesTheScalarVerdictNearContact) {
     const BatchStats stats = checkBatchEqualsScalar(pool, std::string("sphere-box on ") + hwy::TargetName(target));
     EXPECT_EQ(stats.sphereFiltered, 12000u) << hwy::TargetName(target);
     EXPECT_EQ(stats.filtered + stats.exactOnly + stats.bypassed, 0u) << hwy::TargetName(target);
-    EXPECT_GT(stats.sphereUndecided, 600u) << hwy::TargetName(target);   // the near-contact pairs
-    EXPECT_LT(stats.sphereUndecided, 9000u) << hwy::TargetName(target);  // not the clear ones
-    std::printf("[ share    ] sphere-box on %-16s %zu pairs, %zu left to the scalar test\n", hwy::TargetName(target),
-                stats.sphereFiltered, stats.sphereUndecided);
+    EXPECT_GT(stats.sphereRefined + stats.sphereUndecided, 600u) << hwy::TargetName(target);   // near contact
+    EXPECT_LT(stats.sphereRefined + stats.sphereUndecided, 9000u) << hwy::TargetName(target);  // not the clear ones
+    EXPECT_GT(stats.sphereRefined, 4 * stats.sphereUndecided)
+        << hwy::TargetName(target);  // the exact stage decides most
+    std::printf("[ share    ] sphere-box on %-16s %zu pairs, %zu to the exact stage, %zu left to the scalar test\n",
+                hwy::TargetName(target), stats.sphereFiltered, stats.sphereRefined + stats.sphereUndecided,
+                stats.sphereUndecided);
   }
   hwy::SetSupportedTargetsForTest(0);
   int hits = 0;
@@ -396,7 +400,7 @@ TEST(Batch, SphereFilterDecidesClearSpherePairs) {
   }
   const BatchStats stats = checkBatchEqualsScalar(pool, "clear sphere pairs");
   EXPECT_EQ(stats.sphereFiltered, 4000u);
-  EXPECT_LT(stats.sphereUndecided, 40u);
+  EXPECT_LT(stats.sphereRefined + stats.sphereUndecided, 40u);
 }
 
 TEST(Batch, MixedPairTypesInOneBatch) {

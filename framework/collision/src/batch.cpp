@@ -19,6 +19,7 @@ using detail::BoxLaneBlock;
 using detail::compactBox;
 using detail::ExactLaneBlock;
 using detail::fillLane;
+using detail::fillSphereExactLane;
 using detail::fillSphereLane;
 using detail::kAabbBox;
 using detail::kExactFields;
@@ -27,6 +28,7 @@ using detail::kObbBox;
 using detail::kSphereLike;
 using detail::pathOf;
 using detail::runBatch;
+using detail::SphereExactBlock;
 using detail::SphereLaneBlock;
 using detail::toFilterFloat;
 
@@ -173,8 +175,14 @@ void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out, BatchS
   const auto fillSphere = [&](std::size_t, SphereLaneBlock& block, std::size_t lane) {
     fillSphereLane(block, lane, a, b);
   };
+  const auto fillSphereExact = [&](std::size_t i, SphereExactBlock& block, std::size_t lane) {
+    const bool sphereFirst = boxKind(*pairs[i].a) == kSphereLike;
+    const WorldSphere sphere = sphereOf(sphereFirst ? *pairs[i].a : *pairs[i].b);
+    const WorldObb& box = std::get_if<PlacedObb>(&(sphereFirst ? *pairs[i].b : *pairs[i].a).form())->box;
+    fillSphereExactLane(block, lane, &box.centre.x, &box.halfEdges[0].x, &sphere.centre.x, sphere.radius);
+  };
   const auto scalar = [&](std::size_t i) { return collides(*pairs[i].a, *pairs[i].b); };
-  runBatch(pairs.size(), BatchSteps{path, fill, exact, fillSphere, scalar, scalar}, out, stats);
+  runBatch(pairs.size(), BatchSteps{path, fill, exact, fillSphere, fillSphereExact, scalar, scalar}, out, stats);
 }
 
 void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out) { collideBatch(pairs, out, nullptr); }
@@ -203,11 +211,16 @@ void collideBatch(const BoxBatch& batch, std::span<const IndexPair> pairs, std::
   const auto fillSphere = [&](std::size_t i, SphereLaneBlock& block, std::size_t lane) {
     fillSphereLane(block, lane, boxes[pairs[i].a], boxes[pairs[i].b]);
   };
+  const auto fillSphereExact = [&](std::size_t i, SphereExactBlock& block, std::size_t lane) {
+    const bool sphereFirst = boxes[pairs[i].a].kind == kSphereLike;
+    const std::uint32_t s = sphereFirst ? pairs[i].a : pairs[i].b, b = sphereFirst ? pairs[i].b : pairs[i].a;
+    fillSphereExactLane(block, lane, boxes[b].centre, exactShapes[b].data(), boxes[s].centre, exactShapes[s][0]);
+  };
   const auto sphereExact = [&](std::size_t i) {
     return sphereBoxVerdict(boxes[pairs[i].a], exactShapes[pairs[i].a], boxes[pairs[i].b], exactShapes[pairs[i].b]);
   };
   const auto scalar = [&](std::size_t i) { return collides(batch.collider(pairs[i].a), batch.collider(pairs[i].b)); };
-  runBatch(pairs.size(), BatchSteps{path, fill, exact, fillSphere, sphereExact, scalar}, out, stats);
+  runBatch(pairs.size(), BatchSteps{path, fill, exact, fillSphere, fillSphereExact, sphereExact, scalar}, out, stats);
 }
 
 }  // namespace fw::collision

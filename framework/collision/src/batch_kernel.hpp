@@ -51,4 +51,20 @@ struct alignas(64) SphereLaneBlock {
 /// on its own fast path, bit l of `overlap` where that verdict is "overlap".
 void filterSphereLanes(const SphereLaneBlock& block, std::uint32_t& decided, std::uint32_t& overlap);
 
+/// Fields per lane of the exact sphere-box stage: the box's half edges e0, e1, e2 (9), the radius
+/// (1), the box's centre (3), the sphere's centre (3), all in double.
+inline constexpr std::size_t kSphereExactFields = 16;
+
+/// A block of sphere-box pairs for the exact sphere-box stage (batch_sphere.cpp): field[k][lane].
+struct alignas(64) SphereExactBlock {
+  double field[kSphereExactFields][kBlockLanes];  ///< see kSphereExactFields
+};
+
+/// The exact sphere-box stage on the first `lanes` lanes: robust.cpp's sphere-box test
+/// (intersects(WorldSphere, PlacedObb), prepare() included) in double, the same operations in the
+/// same order, so bit l of `decided` is set exactly where that test decides lane l short of GJK (its
+/// bounding-sphere test aside), bit l of `overlap` where it says "overlap".
+void refineSphereLanes(const SphereExactBlock& block, std::size_t lanes, std::uint32_t& decided,
+                       std::uint32_t& overlap);
+
 }  // namespace fw::collision::detail

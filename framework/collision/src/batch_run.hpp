@@ -77,6 +77,18 @@ inline void fillSphereLane(SphereLaneBlock& block, std::size_t lane, const BoxBa
   block.field[13][lane] = static_cast<float>(std::min(centres, 0x1p120));  // past float's range: undecided
 }
 
+/// Writes a sphere-box pair into lane `lane` of the exact sphere block (kSphereExactFields): the box's
+/// double half edges `edges`, the exact radius, both double centres.
+inline void fillSphereExactLane(SphereExactBlock& block, std::size_t lane, const double* boxCentre, const double* edges,
+                                const double* sphereCentre, double radius) {
+  for (int k = 0; k < 9; ++k) block.field[k][lane] = edges[k];
+  block.field[9][lane] = radius;
+  for (int k = 0; k < 3; ++k) {
+    block.field[10 + k][lane] = boxCentre[k];
+    block.field[13 + k][lane] = sphereCentre[k];
+  }
+}
+
 /// Stretches that skip a stage: box pairs sent straight to the scalar test after exact-stage lanes
 /// that were mostly left to it (resting contact of exactly parallel boxes: a cross axis with no
 /// value either way), and straight to the exact stage after a float block that was mostly left to
@@ -106,41 +118,59 @@ struct Stretch {
   }
 };
 
-/// The sphere-box lanes of a batched call: filled in pair order, filtered 16 at a time; exact(i) is
-/// the scalar verdict of an undecided lane's pair.
+/// The sphere-box lanes of a batched call: filled in pair order, filtered 16 at a time; the lanes
+/// the float filter leaves go through the exact sphere-box stage, and what that leaves takes the
+/// scalar sphere-box test.
 struct SphereLanes {
   SphereLaneBlock block{};
-  std::array<std::size_t, kBlockLanes> pairOfLane{};
+  SphereExactBlock exactBlock{};
+  std::array<std::size_t, kBlockLanes> pairOfLane{}, pairOfExact{};
   std::size_t lanes = 0;
 
-  /// Filters the filled lanes, writing each pair's verdict.
-  template <class Exact>
-  void flush(std::span<bool> out, const Exact& exact, BatchStats& counts) {
+  /// Filters the filled lanes, writing each pair's verdict: fillExact(i, block, lane) writes pair i
+  /// into a lane of the exact stage, exact(i) is its scalar verdict.
+  template <class FillExact, class Exact>
+  void flush(std::span<bool> out, const FillExact& fillExact, const Exact& exact, BatchStats& counts) {
     std::uint32_t decided = 0, overlap = 0;
     filterSphereLanes(block, decided, overlap);
+    std::size_t pending = 0;
     for (std::size_t l = 0; l < lanes; ++l) {
       const std::size_t i = pairOfLane[l];
-      const bool certain = ((decided >> l) & 1u) != 0;
-      out[i] = certain ? ((overlap >> l) & 1u) != 0 : exact(i);
-      counts.sphereUndecided += certain ? 0 : 1;
+      if ((decided >> l) & 1u) {
+        out[i] = ((overlap >> l) & 1u) != 0;
+      } else {
+        fillExact(i, exactBlock, pending);
+        pairOfExact[pending++] = i;
+      }
     }
     counts.sphereFiltered += lanes;
     lanes = 0;
+    if (pending == 0) return;
+    refineSphereLanes(exactBlock, pending, decided, overlap);
+    for (std::size_t l = 0; l < pending; ++l) {
+      const std::size_t i = pairOfExact[l];
+      const bool certain = ((decided >> l) & 1u) != 0;
+      out[i] = certain ? ((overlap >> l) & 1u) != 0 : exact(i);
+      counts.sphereRefined += certain ? 1 : 0;
+      counts.sphereUndecided += certain ? 0 : 1;
+    }
   }
 };
 
 /// The batch callables of runBatch: path(i) is pair i's PairPath, fill(i, block, lane) writes a box
 /// pair into a lane of the float filter, exact(i, block, lane) into a lane of the exact stage,
-/// fillSphere(i, block, lane) a sphere pair into the sphere filter's, sphereExact(i) is a sphere
-/// pair's scalar verdict, scalar(i) any pair's.
-template <class Path, class Fill, class Exact, class FillSphere, class SphereExact, class Scalar>
+/// fillSphere(i, block, lane) a sphere pair into the sphere filter's, fillSphereExact(i, block,
+/// lane) into the exact sphere stage's, sphereExact(i) is a sphere pair's scalar verdict, scalar(i)
+/// any pair's.
+template <class Path, class Fill, class Exact, class FillSphere, class FillSphereExact, class SphereExact, class Scalar>
 struct BatchSteps {
-  const Path& path;                ///< see above
-  const Fill& fill;                ///< see above
-  const Exact& exact;              ///< see above
-  const FillSphere& fillSphere;    ///< see above
-  const SphereExact& sphereExact;  ///< see above
-  const Scalar& scalar;            ///< see above
+  const Path& path;                        ///< see above
+  const Fill& fill;                        ///< see above
+  const Exact& exact;                      ///< see above
+  const FillSphere& fillSphere;            ///< see above
+  const FillSphereExact& fillSphereExact;  ///< see above
+  const SphereExact& sphereExact;          ///< see above
+  const Scalar& scalar;                    ///< see above
 };
 
 /// The batch loop over the callables of `steps` (BatchSteps). Lanes fill in pair order; each full
@@ -218,7 +248,7 @@ void runBatch(std::size_t count, const Steps& steps, std::span<bool> out, BatchS
     if (path == PairPath::Sphere) {
       steps.fillSphere(i, spheres.block, spheres.lanes);
       spheres.pairOfLane[spheres.lanes++] = i;
-      if (spheres.lanes == kBlockLanes) spheres.flush(out, steps.sphereExact, counts);
+      if (spheres.lanes == kBlockLanes) spheres.flush(out, steps.fillSphereExact, steps.sphereExact, counts);
     } else if (path == PairPath::Scalar) {
       out[i] = scalar(i);
     } else if ((toScalar.left | toExact.left) != 0) {
@@ -231,7 +261,7 @@ void runBatch(std::size_t count, const Steps& steps, std::span<bool> out, BatchS
   }
   if (pending > 0) refine(pending);
   if (lanes > 0) flush();  // the lanes past `lanes` hold older pairs: their bits are ignored
-  if (spheres.lanes > 0) spheres.flush(out, steps.sphereExact, counts);
+  if (spheres.lanes > 0) spheres.flush(out, steps.fillSphereExact, steps.sphereExact, counts);
   if (stats != nullptr) *stats = counts;
 }
 

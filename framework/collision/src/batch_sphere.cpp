@@ -141,6 +141,97 @@ void FilterSphereLanes(const SphereLaneBlock* block, std::uint32_t* decided, std
   *overlap = overlapBits;
 }
 
+// ---- the exact stage: robust.cpp's sphere-box test in double, operation for operation ----------
+//
+// Its verdicts are the scalar ones for the reason batch_exact.cpp gives for boxes: the same IEEE
+// operations in the same order (this file and robust.cpp are compiled with -ffp-contract=off), so
+// every value, bound and comparison is the scalar one, and a lane is decided where the scalar test
+// decides before GJK. Its first test, the bounding spheres, is left out: where it separates, every
+// other test either proves "separated" too or leaves the lane to the scalar test, which then
+// answers from the same spheres.
+
+using DD = hn::CappedTag<double, kBlockLanes>;
+using VD = hn::Vec<DD>;
+using VD3 = Lanes3<DD>;
+
+/// glm::cross, operation for operation.
+HWY_INLINE VD3 crossD(const VD3& p, const VD3& q) {
+  return {hn::Sub(hn::Mul(p.y, q.z), hn::Mul(q.y, p.z)), hn::Sub(hn::Mul(p.z, q.x), hn::Mul(q.z, p.x)),
+          hn::Sub(hn::Mul(p.x, q.y), hn::Mul(q.x, p.y))};
+}
+
+/// glm::dot: (x + y) + z of the products.
+HWY_INLINE VD dotD(const VD3& p, const VD3& q) {
+  return hn::Add(hn::Add(hn::Mul(p.x, q.x), hn::Mul(p.y, q.y)), hn::Mul(p.z, q.z));
+}
+
+HWY_INLINE VD3 subD(const VD3& p, const VD3& q) { return {hn::Sub(p.x, q.x), hn::Sub(p.y, q.y), hn::Sub(p.z, q.z)}; }
+
+/// intersects(WorldSphere, PlacedObb) on the lanes from `lane0`, short of its bounding spheres and GJK.
+HWY_INLINE void sphereExactVector(const SphereExactBlock& block, std::size_t lane0, std::uint32_t& decided,
+                                  std::uint32_t& overlapBits) {
+  const DD d;
+  auto load = [&](std::size_t k) HWY_ATTR { return hn::Load(d, &block.field[k][lane0]); };
+  const VD3 e[3] = {{load(0), load(1), load(2)}, {load(3), load(4), load(5)}, {load(6), load(7), load(8)}};
+  const VD r = load(9);
+  const VD3 cb{load(10), load(11), load(12)}, cs{load(13), load(14), load(15)};
+  constexpr double kU = 0x1p-53;
+  const VD a = hn::Max(hn::Max(norm1(e[0]), norm1(e[1])), norm1(e[2]));  // prepare()'s edgeScale
+  const VD3 p = subD(cs, cb);
+  const VD P = norm1(p);
+  const VD lo = hn::Set(d, 0x1p-150), hi = hn::Set(d, 0x1p150);
+  const hn::Mask<DD> fast =
+      hn::And(hn::And(hn::And(hn::Ge(a, lo), hn::Le(a, hi)), hn::And(hn::Le(P, hi), hn::Le(r, hi))),
+              hn::Or(hn::Ge(P, lo), hn::Eq(P, hn::Zero(d))));
+  const VD boundT = hn::Mul(hn::Mul(hn::Mul(hn::Set(d, 10.0 * kU), a), a), hn::Add(P, a));
+  const VD aaaa = hn::Mul(hn::Mul(hn::Mul(hn::Mul(hn::Set(d, 8.0 * kU), a), a), a), a);
+  hn::Mask<DD> slab = hn::Lt(a, hn::Zero(d));  // all false
+  hn::Mask<DD> inside = hn::Not(slab), clampSafe = hn::Not(slab);
+  VD3 q = cb;
+  for (int i = 0; i < 3; ++i) {
+    const VD3 n = crossD(e[(i + 1) % 3], e[(i + 2) % 3]);  // prepare()'s normals and dets
+    const VD det = dotD(n, e[i]);
+    const VD T = dotD(n, p);
+    const VD slack = hn::Sub(hn::Sub(hn::Abs(T), hn::Abs(det)), boundT);
+    const VD nLength2 = hn::Add(hn::Mul(dotD(n, n), hn::Set(d, 1.0 + 8.0 * kU)), aaaa);
+    slab = hn::Or(slab,
+                  hn::And(hn::Gt(slack, hn::Zero(d)), hn::Gt(hn::Mul(hn::Mul(slack, slack), hn::Set(d, 1.0 - 4.0 * kU)),
+                                                             hn::Mul(hn::Mul(r, r), nLength2))));
+    inside = hn::And(inside, hn::Lt(slack, hn::Mul(hn::Set(d, -2.0), boundT)));
+    clampSafe = hn::And(clampSafe, hn::Gt(hn::Abs(det), boundT));
+    const VD c = hn::Clamp(hn::Div(T, det), hn::Set(d, -1.0), hn::Set(d, 1.0));
+    q = {hn::Add(q.x, hn::Mul(c, e[i].x)), hn::Add(q.y, hn::Mul(c, e[i].y)), hn::Add(q.z, hn::Mul(c, e[i].z))};
+  }
+  const VD slop = hn::Mul(hn::Set(d, 8.0 * kU), hn::Add(hn::Add(norm1(cb), norm1(cs)), hn::Mul(hn::Set(d, 3.0), a)));
+  const VD3 v = subD(cs, q);
+  const VD length = hn::Sqrt(dotD(v, v));
+  const hn::Mask<DD> reaches =
+      hn::Le(hn::Add(hn::Mul(length, hn::Set(d, 1.0 + 4.0 * kU)), slop), hn::Mul(r, hn::Set(d, 1.0 - 4.0 * kU)));
+  const VD reach = hn::Add(hn::Add(hn::Abs(dotD(v, e[0])), hn::Abs(dotD(v, e[1]))), hn::Abs(dotD(v, e[2])));
+  const VD v1 = norm1(v);
+  const VD beyond = hn::Sub(hn::Sub(dotD(v, p), reach), hn::Mul(r, length));
+  const VD bound = hn::Mul(hn::Mul(hn::Set(d, 16.0 * kU), v1), hn::Add(hn::Add(P, hn::Mul(hn::Set(d, 3.0), a)), r));
+  const hn::Mask<DD> plane = hn::And(hn::Ge(v1, hn::Set(d, 0x1p-300)), hn::Gt(beyond, bound));
+  // The scalar order: a slab, then inside, then (clamp-safe) the clamped point, then its plane.
+  const hn::Mask<DD> overlapping = hn::And(fast, hn::AndNot(slab, hn::Or(inside, hn::And(clampSafe, reaches))));
+  const hn::Mask<DD> separated =
+      hn::And(fast, hn::Or(slab, hn::AndNot(hn::Or(inside, reaches), hn::And(clampSafe, plane))));
+  decided |= maskBits(d, hn::Or(separated, overlapping), lane0);
+  overlapBits |= maskBits(d, overlapping, lane0);
+}
+
+/// refineSphereLanes for this target.
+void RefineSphereLanes(const SphereExactBlock* block, std::size_t lanes, std::uint32_t* decided,
+                       std::uint32_t* overlap) {
+  const DD d;
+  const std::size_t step = hn::Lanes(d);
+  std::uint32_t decidedBits = 0, overlapBits = 0;
+  for (std::size_t lane0 = 0; lane0 < lanes; lane0 += step) sphereExactVector(*block, lane0, decidedBits, overlapBits);
+  const std::uint32_t used = lanes >= 32 ? ~0u : (1u << lanes) - 1u;
+  *decided = decidedBits & used;
+  *overlap = overlapBits & used;
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace fw::collision::detail
 HWY_AFTER_NAMESPACE();
@@ -149,9 +240,15 @@ HWY_AFTER_NAMESPACE();
 namespace fw::collision::detail {
 
 HWY_EXPORT(FilterSphereLanes);
+HWY_EXPORT(RefineSphereLanes);
 
 void filterSphereLanes(const SphereLaneBlock& block, std::uint32_t& decided, std::uint32_t& overlap) {
   HWY_DYNAMIC_DISPATCH(FilterSphereLanes)(&block, &decided, &overlap);
+}
+
+void refineSphereLanes(const SphereExactBlock& block, std::size_t lanes, std::uint32_t& decided,
+                       std::uint32_t& overlap) {
+  HWY_DYNAMIC_DISPATCH(RefineSphereLanes)(&block, lanes, &decided, &overlap);
 }
 
 }  // namespace fw::collision::detail

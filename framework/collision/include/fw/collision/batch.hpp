@@ -8,8 +8,9 @@
 // the same operations (near-parallel boxes end there); what that leaves and every other pair type
 // takes the scalar collides(), and so do the box pairs that follow a block of mostly undecided
 // lanes (a short, growing stretch). Sphere-obb and point-obb pairs go through a float sphere-box
-// filter of the same kind, its undecided lanes through the scalar sphere-box test (on the batch's
-// double forms). So out[i] == collides(a, b) for every pair.
+// filter of the same kind, its undecided lanes through an exact stage (the scalar sphere-box test in
+// double on several lanes, operation for operation) and what that leaves through the scalar test.
+// So out[i] == collides(a, b) for every pair.
 #pragma once
 
 #include "fw/collision/placed.hpp"
@@ -40,7 +41,8 @@ struct BatchStats {
   std::size_t undecided = 0;       ///< pairs the exact stage left to collides()
   std::size_t bypassed = 0;        ///< box pairs sent straight to collides() (after mostly undecided exact lanes)
   std::size_t sphereFiltered = 0;  ///< sphere-obb and point-obb pairs that went through the sphere filter
-  std::size_t sphereUndecided = 0;  ///< of those, the pairs it left to the scalar sphere-box test
+  std::size_t sphereRefined = 0;   ///< of those, the pairs the exact sphere-box stage decided
+  std::size_t sphereUndecided = 0;  ///< of those, the pairs both left to the scalar sphere-box test
 };
 
 /// The compact form of placed colliders for the filters: 64 bytes per collider (the double centre,
