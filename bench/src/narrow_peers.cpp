@@ -151,6 +151,9 @@ OursBatchPeer::OursBatchPeer(const OursRobustPeer& placed, std::size_t chunk, bo
     stats_.refined += chunkStats.refined;
     stats_.undecided += chunkStats.undecided;
     stats_.bypassed += chunkStats.bypassed;
+    stats_.sphereFiltered += chunkStats.sphereFiltered;
+    stats_.sphereRefined += chunkStats.sphereRefined;
+    stats_.sphereUndecided += chunkStats.sphereUndecided;
   }
 }
 

@@ -3,7 +3,9 @@
 // both orders (extreme magnitudes included), near-contact box pairs placed at relative gaps of 1e-7 .. 1e-4 on face and
 // cross axes (around the float filter's rounding bound, near-parallel faces and edges among them), mixed pair types in
 // one batch, sizes that are not multiples of the 16 lanes, near-parallel faces (the exact stage's
-// pairs) under every SIMD target, and the errors on bad spans or indices.
+// pairs) under every SIMD target, sphere-obb and point-obb pairs off faces, edges and corners at
+// relative gaps of 1e-7 .. 1e-3 (the sphere filter and its exact stage) under every SIMD target,
+// and the errors on bad spans or indices.
 // The share of lanes the filter leaves to the scalar test is printed, not asserted, except that
 // the filter must decide most well-separated random box pairs (else the equality would be empty).
 #include "fw/collision/batch.hpp"

@@ -37,8 +37,8 @@ void refineBoxLanes(const ExactLaneBlock& block, std::size_t lanes, std::uint32_
 
 /// Fields per lane of the sphere-box filter (batch_sphere.cpp): p = sphere centre - box centre (3,
 /// from the double difference), the box's half edges e0, e1, e2 (9), the radius (1; NaN where the
-/// double p is nonzero but below 2^-126), |sphere centre|_1 + |box centre|_1 (1, for the scalar
-/// test's slop).
+/// double p is nonzero but below 2^-126), 2 |box centre|_1 + |p|_1 >= |sphere centre|_1 + |box
+/// centre|_1 (1, for the scalar test's slop).
 inline constexpr std::size_t kSphereFields = 14;
 
 /// A block of sphere-box pairs in structure-of-arrays form: field[k][lane], in float.

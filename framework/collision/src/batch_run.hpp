@@ -47,8 +47,11 @@ enum class PairPath : std::uint8_t {
 }
 
 /// A double rounded to float, clamped first so that magnitudes beyond float's range stay finite
-/// (2^30 is already far outside the filter's range: such a lane is undecided).
-[[nodiscard]] inline float toFilterFloat(double x) { return static_cast<float>(std::clamp(x, -0x1p30, 0x1p30)); }
+/// (2^30 is already far outside the filter's range: such a lane is undecided); a NaN stays NaN. The
+/// max-then-min form compiles to two branch-free instructions.
+[[nodiscard]] inline float toFilterFloat(double x) {
+  return static_cast<float>(std::min(std::max(x, -0x1p30), 0x1p30));
+}
 
 /// Writes the pair into lane `lane` of the block (t from the double centres, then rounded).
 inline void fillLane(BoxLaneBlock& block, std::size_t lane, const BoxBatch::Box& a, const BoxBatch::Box& b) {
@@ -64,13 +67,14 @@ inline void fillSphereLane(SphereLaneBlock& block, std::size_t lane, const BoxBa
   const bool sphereFirst = a.kind == kSphereLike;
   const BoxBatch::Box& sphere = sphereFirst ? a : b;
   const BoxBatch::Box& box = sphereFirst ? b : a;
-  double scale = 0.0, centres = 0.0;
+  double scale = 0.0, centre = 0.0;
   for (int k = 0; k < 3; ++k) {
     const double p = sphere.centre[k] - box.centre[k];
     block.field[k][lane] = toFilterFloat(p);
     scale += std::abs(p);
-    centres += std::abs(sphere.centre[k]) + std::abs(box.centre[k]);
+    centre += std::abs(box.centre[k]);
   }
+  const double centres = 2.0 * centre + scale;  // >= |sphere centre|_1 + |box centre|_1 (by far, with rounding)
   for (int k = 0; k < 9; ++k) block.field[3 + k][lane] = box.halfEdges[k];
   const bool tiny = scale != 0.0 && scale < 0x1p-126;  // the scalar test would leave its fast path
   block.field[12][lane] = tiny ? std::numeric_limits<float>::quiet_NaN() : sphere.halfEdges[0];

@@ -4,7 +4,7 @@
 //
 // The tests are robust.cpp's, in the box's face frame: with p = sphere centre - box centre, n_i =
 // e_{i+1} x e_{i+2}, det_i = n_i . e_i, T_i = n_i . p (det_i times the edge coordinate of p):
-//   slab i:  |T_i| - |det_i| - r |n_i| > 0 proves a separation (the box lies in |n_i . x| <= |det_i|);
+//   slab i:  |T_i| - |det_i| - r |n_i|_1 > 0 proves a separation (the box lies in |n_i . x| <= |det_i|);
 //   inside:  |T_i| - |det_i| < 0 on every i proves an overlap (the centre is in the box);
 //   clamp:   q = sum_i c_i e_i with c_i = clamp(T_i / det_i, -1, 1) is a box point, so |p - q| < r
 //            proves an overlap;
@@ -16,17 +16,17 @@
 // u), a_i = |e_i|_1, a = max_i a_i, P = |p|_1, N_i = a_{i+1} a_{i+2} >= |n_i|_1, every input has
 // relative error gamma_1 (an underflowing coordinate adds at most 2^-150 absolute, see the range
 // below) and, bounding each computed quantity by the same expression in absolute values:
-//   n_i: gamma_4 N_i (in L1);  T_i: gamma_8 N_i P;  det_i: gamma_8 N_i a_i;  |n_i| (a square
-//   root): gamma_8 a^2;  r |n_i|: gamma_10 r a^2;  slab value: gamma_12 a^2 (P + a + r).
+//   n_i: gamma_4 N_i (in L1);  T_i: gamma_8 N_i P;  det_i: gamma_8 N_i a_i;  |n_i|_1 (which
+//   bounds |n_i| from above, so the slab test stays a proof): gamma_6 a^2;  r |n_i|_1: gamma_8 r
+//   a^2;  slab value: gamma_12 a^2 (P + a + r).
 //   A coefficient c(T, det) = clamp(T / det, -1, 1) moves by at most (|dT| + |ddet|) / min |det|
 //   (its partial derivatives are 1 / det and -T / det^2, both at most 1 / |det| where it is not
 //   clamped), so c_i is within 10u N_i (P + a_i) / |det_i| + 2u of the exact clamped coefficient
-//   (given |det_i| >= 2^-16 N_i (P + a_i), required below), and q within qErr = sum_i a_i times
-//   that; |p - q| with the float coefficients taken as exact is within gamma_6 (P + 3a) + gamma_3
-//   |p - q| of the exact distance to that box point.
-//   The plane value is within gamma_10 |w|_1 (P + 3a + r) for the float w taken as exact, and
-//   moves by at most |dw| (P + 3a + r) when w moves by dw (the float w is within 8u (P + 3a) of
-//   p - q with its coefficients).
+//   (given |det_i| >= 2^-16 N_i (P + a_i), required below), and q within sum_i a_i times that,
+//   at most qErr = 10u a_0 a_1 a_2 (3P + sum_i a_i) / min_i |det_i| + 2u sum_i a_i; |p - q| with the float coefficients
+//   taken as exact is within gamma_6 (P + 3a) + gamma_3 |p - q| of the exact distance to that box point. The plane
+//   value is within gamma_10 |w|_1 (P + 3a + r) for the float w taken as exact, and moves by at most |dw| (P + 3a + r)
+//   when w moves by dw (the float w is within 8u (P + 3a) of p - q with its coefficients).
 // A lane is decided only past bounds of at least twice those errors: slab 32u a^2 (P + a + r),
 // inside 32u a^2 (P + a), clamp 16u (P + 3a + r + |p - q|) + slop, plane (16u |w|_1 + 8u (P + 3a +
 // r) + slop) (P + 3a + r), where slop = 2 qErr + 2^-40 (|c_s|_1 + |c_b|_1) also covers the scalar
@@ -89,7 +89,7 @@ HWY_INLINE void sphereVector(const SphereLaneBlock& block, std::size_t lane0, st
   hn::Mask<D> separated = hn::Lt(a, hn::Zero(d));  // all false
   hn::Mask<D> inside = hn::Not(separated);
   hn::Mask<D> conditioned = inside;
-  V qErr = hn::Zero(d);
+  V minDet = hn::Set(d, 0x1p100f);
   V3 q{hn::Zero(d), hn::Zero(d), hn::Zero(d)};
   for (int i = 0; i < 3; ++i) {
     const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
@@ -98,16 +98,22 @@ HWY_INLINE void sphereVector(const SphereLaneBlock& block, std::size_t lane0, st
     const V absDet = hn::Abs(det);
     const V T = dot(n, p);
     const V gap = hn::Sub(hn::Abs(T), absDet);
-    separated = hn::Or(separated, hn::Gt(hn::NegMulAdd(r, hn::Sqrt(dot(n, n)), gap), boundSlab));
+    separated = hn::Or(separated, hn::Gt(hn::NegMulAdd(r, norm1(n), gap), boundSlab));  // |n|_1 >= |n|
     inside = hn::And(inside, hn::Lt(gap, hn::Neg(boundIn)));
     // N_i (P + a_i), N_i = a_i1 a_i2 >= |n_i|_1: the coefficient's error is 10u N_i (P + a_i) / |det_i| + 2u.
     const V reach = hn::Mul(hn::Mul(edge[i1], edge[i2]), hn::Add(dist, edge[i]));
     conditioned = hn::And(conditioned, hn::And(hn::Ge(absDet, hn::Mul(hn::Set(d, 0x1p-16f), reach)),
                                                hn::Ge(absDet, hn::Mul(hn::Set(d, 0x1p-30f), scale))));
-    qErr = hn::MulAdd(edge[i], hn::MulAdd(hn::Set(d, 10.0f * 0x1p-24f), hn::Div(reach, absDet), hn::Add(u, u)), qErr);
+    minDet = hn::Min(minDet, absDet);
     const V c = hn::Clamp(hn::Div(T, det), hn::Set(d, -1.0f), hn::Set(d, 1.0f));
     q = {hn::MulAdd(c, e[i].x, q.x), hn::MulAdd(c, e[i].y, q.y), hn::MulAdd(c, e[i].z, q.z)};
   }
+  // qErr = sum_i a_i (10u N_i (P + a_i) / |det_i| + 2u) <= 10u a_0 a_1 a_2 (3P + sum_i a_i) / min_i |det_i|
+  // + 2u sum_i a_i (a_i N_i = a_0 a_1 a_2).
+  const V edges = hn::Add(hn::Add(edge[0], edge[1]), edge[2]);
+  const V volume = hn::Mul(hn::Mul(edge[0], edge[1]), edge[2]);
+  const V qErr = hn::MulAdd(hn::Mul(hn::Set(d, 10.0f * 0x1p-24f), volume),
+                            hn::Div(hn::MulAdd(hn::Set(d, 3.0f), dist, edges), minDet), hn::Mul(hn::Add(u, u), edges));
   const V3 w{hn::Sub(p.x, q.x), hn::Sub(p.y, q.y), hn::Sub(p.z, q.z)};
   const V length = hn::Sqrt(dot(w, w));
   const V size = hn::Add(hn::MulAdd(hn::Set(d, 3.0f), a, dist), r);  // P + 3a + r

@@ -393,7 +393,22 @@ bool intersects(const PlacedObb& pa, const PlacedObb& pb) {
   return generalObbTest(a, b);
 }
 
-bool intersects(const WorldAabb& a, const PlacedObb& b) { return intersects(prepare(asBox(a)), b); }
+// An aabb against a box: first the box's world bounds against the aabb (the aabb's own face axes):
+// on axis k the box spans c_k +- ext_k, ext_k = sum_i |e_ik|, so c_k - ext_k > max_k (or c_k +
+// ext_k < min_k) proves a separation; the computed difference is within 4u (|c_k| + ext_k +
+// |max_k|) of the exact one (two roundings of ext_k, two subtractions). Then the SAT of the aabb
+// as a box.
+bool intersects(const WorldAabb& a, const PlacedObb& b) {
+  const WorldObb& box = b.box;
+  for (int k = 0; k < 3; ++k) {
+    const double ext = std::abs(box.halfEdges[0][k]) + std::abs(box.halfEdges[1][k]) + std::abs(box.halfEdges[2][k]);
+    const double c = box.centre[k];
+    const double above = (c - ext) - a.max[k], below = a.min[k] - (c + ext);
+    if (std::max(above, below) > 8.0 * kU * (std::abs(c) + ext + std::max(std::abs(a.max[k]), std::abs(a.min[k]))))
+      return false;
+  }
+  return intersects(prepare(asBox(a)), b);
+}
 
 bool intersects(const WorldAabb& a, const WorldObb& b) { return intersects(a, prepare(b)); }
 
