@@ -211,6 +211,13 @@ TEST(Batch, NearContactBoxPairsGetTheScalarVerdict) {
   }
 }
 
+/// A second centre 0 .. 0.3 or 4 .. 8 from `centre` in a random direction: a clear pair for shapes of
+/// unit size (deep overlap or far apart).
+glm::dvec3 clearPartner(fw::cases::RandomSource& draw, const glm::dvec3& centre) {
+  const double distance = draw.chance(0.5) ? draw.uniform(0.0, 0.3) : draw.uniform(4.0, 8.0);
+  return centre + randomUnit(draw) * distance;
+}
+
 /// Random well-separated or deeply overlapping box pairs (every fourth an aabb-obb pair).
 std::vector<PlacedCollider> clearBoxPairs() {
   fw::cases::RandomSource draw(31337);
@@ -218,8 +225,7 @@ std::vector<PlacedCollider> clearBoxPairs() {
   for (int i = 0; i < 4000; ++i) {
     const glm::dvec3 half = randomHalfExtents(draw);
     const glm::dvec3 ca = randomPoint(draw, 5);
-    const double distance = draw.chance(0.5) ? draw.uniform(0.0, 0.3) : draw.uniform(4.0, 8.0);
-    const glm::dvec3 cb = ca + randomUnit(draw) * distance;
+    const glm::dvec3 cb = clearPartner(draw, ca);
     pool.push_back(PlacedCollider::place(box(half, randomRotation(draw), ca)));
     if (i % 4 == 0) {
       pool.push_back(PlacedCollider::place(Collider::aabb(glm::vec3(cb - half), glm::vec3(cb + half))));
@@ -291,21 +297,29 @@ TEST(Batch, ExactStageDecidesNearParallelBoxPairs) {
   EXPECT_LT(stats.undecided + stats.bypassed, 300u);
 }
 
-TEST(Batch, EverySimdTargetGivesTheScalarVerdicts) {
-  // Highway compiled the float filter and the exact stage for each x86-64 target: run both under
-  // each one this CPU has.
-  const std::vector<PlacedCollider> pool = clearBoxPairs(), nearParallel = nearParallelBoxPairs();
+/// Runs `check(target name)` under each SIMD target Highway compiled the filters for that this CPU
+/// has, then restores the default dispatch.
+template <class Check>
+void forEachSimdTarget(const Check& check) {
   const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
   ASSERT_FALSE(targets.empty());
   for (const std::int64_t target : targets) {
     hwy::SetSupportedTargetsForTest(target);
-    const BatchStats stats = expectBatchEqualsScalar(pool, std::string("clear pairs on ") + hwy::TargetName(target));
-    EXPECT_LT(stats.undecided, 40u) << hwy::TargetName(target);
-    const BatchStats exact =
-        expectBatchEqualsScalar(nearParallel, std::string("near-parallel on ") + hwy::TargetName(target));
-    EXPECT_GT(exact.refined, 2000u) << hwy::TargetName(target);
+    check(std::string(hwy::TargetName(target)));
   }
   hwy::SetSupportedTargetsForTest(0);
+}
+
+TEST(Batch, EverySimdTargetGivesTheScalarVerdicts) {
+  // Highway compiled the float filter and the exact stage for each x86-64 target: run both under
+  // each one this CPU has.
+  const std::vector<PlacedCollider> pool = clearBoxPairs(), nearParallel = nearParallelBoxPairs();
+  forEachSimdTarget([&](const std::string& target) {
+    const BatchStats stats = expectBatchEqualsScalar(pool, "clear pairs on " + target);
+    EXPECT_LT(stats.undecided, 40u) << target;
+    const BatchStats exact = expectBatchEqualsScalar(nearParallel, "near-parallel on " + target);
+    EXPECT_GT(exact.refined, 2000u) << target;
+  });
 }
 
 /// A sheared frame: the rotation times a shear with off-diagonal entries in [-0.5, 0.5] (above the
@@ -365,22 +379,17 @@ TEST(Batch, SphereFilterGivesTheScalarVerdictNearContact) {
   // stage, which must decide nearly all), the rest are clear: the filter must decide most of
   // those, under every SIMD target.
   const std::vector<PlacedCollider> pool = sphereBoxPairs(6021, 12000);
-  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
-  ASSERT_FALSE(targets.empty());
-  for (const std::int64_t target : targets) {
-    hwy::SetSupportedTargetsForTest(target);
-    const BatchStats stats = checkBatchEqualsScalar(pool, std::string("sphere-box on ") + hwy::TargetName(target));
-    EXPECT_EQ(stats.sphereFiltered, 12000u) << hwy::TargetName(target);
-    EXPECT_EQ(stats.filtered + stats.exactOnly + stats.bypassed, 0u) << hwy::TargetName(target);
-    EXPECT_GT(stats.sphereRefined + stats.sphereUndecided, 600u) << hwy::TargetName(target);   // near contact
-    EXPECT_LT(stats.sphereRefined + stats.sphereUndecided, 9000u) << hwy::TargetName(target);  // not the clear ones
-    EXPECT_GT(stats.sphereRefined, 4 * stats.sphereUndecided)
-        << hwy::TargetName(target);  // the exact stage decides most
+  forEachSimdTarget([&](const std::string& target) {
+    const BatchStats stats = checkBatchEqualsScalar(pool, "sphere-box on " + target);
+    EXPECT_EQ(stats.sphereFiltered, 12000u) << target;
+    EXPECT_EQ(stats.filtered + stats.exactOnly + stats.bypassed, 0u) << target;
+    EXPECT_GT(stats.sphereRefined + stats.sphereUndecided, 600u) << target;   // near contact
+    EXPECT_LT(stats.sphereRefined + stats.sphereUndecided, 9000u) << target;  // not the clear ones
+    EXPECT_GT(stats.sphereRefined, 4 * stats.sphereUndecided) << target;      // the exact stage decides most
     std::printf("[ share    ] sphere-box on %-16s %zu pairs, %zu to the exact stage, %zu left to the scalar test\n",
-                hwy::TargetName(target), stats.sphereFiltered, stats.sphereRefined + stats.sphereUndecided,
+                target.c_str(), stats.sphereFiltered, stats.sphereRefined + stats.sphereUndecided,
                 stats.sphereUndecided);
-  }
-  hwy::SetSupportedTargetsForTest(0);
+  });
   int hits = 0;
   for (std::size_t i = 0; i < pool.size(); i += 2) hits += collides(pool[i], pool[i + 1]) ? 1 : 0;
   EXPECT_GT(hits, 3000);  // both verdicts are well represented
@@ -395,8 +404,7 @@ TEST(Batch, SphereFilterDecidesClearSpherePairs) {
   for (int i = 0; i < 4000; ++i) {
     const glm::dvec3 half = randomHalfExtents(draw);
     const glm::dvec3 centre = randomPoint(draw, 5);
-    const double distance = draw.chance(0.5) ? draw.uniform(0.0, 0.3) : draw.uniform(4.0, 8.0);
-    const glm::dvec3 c = centre + randomUnit(draw) * distance;
+    const glm::dvec3 c = clearPartner(draw, centre);
     pool.push_back(PlacedCollider::place(box(half, randomFrame(draw, i % 2 == 0), centre)));
     pool.push_back(PlacedCollider::place(Collider::sphere(glm::vec3(c), static_cast<float>(draw.uniform(0.2, 1.0)))));
   }

@@ -35,17 +35,6 @@ using V = hn::Vec<D>;
 
 using V3 = Lanes3<D>;
 
-/// glm::cross, operation for operation.
-HWY_INLINE V3 cross(const V3& p, const V3& q) {
-  return {hn::Sub(hn::Mul(p.y, q.z), hn::Mul(q.y, p.z)), hn::Sub(hn::Mul(p.z, q.x), hn::Mul(q.z, p.x)),
-          hn::Sub(hn::Mul(p.x, q.y), hn::Mul(q.x, p.y))};
-}
-
-/// glm::dot: (x + y) + z of the products.
-HWY_INLINE V dot(const V3& p, const V3& q) {
-  return hn::Add(hn::Add(hn::Mul(p.x, q.x), hn::Mul(p.y, q.y)), hn::Mul(p.z, q.z));
-}
-
 /// (((|w| + |x|) + |y|) + |z|).
 HWY_INLINE V absSum(V w, V x, V y, V z) {
   return hn::Add(hn::Add(hn::Add(hn::Abs(w), hn::Abs(x)), hn::Abs(y)), hn::Abs(z));
@@ -60,8 +49,8 @@ HWY_INLINE void exactVector(const ExactLaneBlock& block, std::size_t lane0, std:
   const V3 e[3] = {{load(3), load(4), load(5)}, {load(6), load(7), load(8)}, {load(9), load(10), load(11)}};
   const V3 f[3] = {{load(12), load(13), load(14)}, {load(15), load(16), load(17)}, {load(18), load(19), load(20)}};
   // prepare(): n_i = e_{i+1} x e_{i+2}, dets_i = n_i . e_i, edgeScale = max_i |e_i|_1.
-  const V3 n[3] = {cross(e[1], e[2]), cross(e[2], e[0]), cross(e[0], e[1])};
-  const V3 m[3] = {cross(f[1], f[2]), cross(f[2], f[0]), cross(f[0], f[1])};
+  const V3 n[3] = {crossExact(e[1], e[2]), crossExact(e[2], e[0]), crossExact(e[0], e[1])};
+  const V3 m[3] = {crossExact(f[1], f[2]), crossExact(f[2], f[0]), crossExact(f[0], f[1])};
   const V a = hn::Max(hn::Max(norm1(e[0]), norm1(e[1])), norm1(e[2]));
   const V b = hn::Max(hn::Max(norm1(f[0]), norm1(f[1])), norm1(f[2]));
   const V dist = norm1(t);
@@ -84,19 +73,19 @@ HWY_INLINE void exactVector(const ExactLaneBlock& block, std::size_t lane0, std:
   V T[3], R[3][3];
   V det = hn::Zero(d);
   for (int i = 0; i < 3; ++i) {
-    const V detI = dot(n[i], e[i]);
+    const V detI = dotExact(n[i], e[i]);
     if (i == 0) det = detI;
-    T[i] = dot(n[i], t);
-    for (int j = 0; j < 3; ++j) R[i][j] = dot(n[i], f[j]);
+    T[i] = dotExact(n[i], t);
+    for (int j = 0; j < 3; ++j) R[i][j] = dotExact(n[i], f[j]);
     axis(hn::Sub(hn::Abs(T[i]), absSum(detI, R[i][0], R[i][1], R[i][2])), boundA);
   }
   // Faces of B: boundB = 16 u b b (D + b + 3 a).
   const V boundB = hn::Mul(hn::Mul(hn::Mul(hn::Set(d, 16.0 * kU), b), b), hn::Add(hn::Add(dist, b), hn::Mul(three, a)));
   V S[3][3];
   for (int j = 0; j < 3; ++j) {
-    const V U = dot(m[j], t);
-    for (int i = 0; i < 3; ++i) S[i][j] = dot(e[i], m[j]);
-    axis(hn::Sub(hn::Abs(U), absSum(dot(m[j], f[j]), S[0][j], S[1][j], S[2][j])), boundB);
+    const V U = dotExact(m[j], t);
+    for (int i = 0; i < 3; ++i) S[i][j] = dotExact(e[i], m[j]);
+    axis(hn::Sub(hn::Abs(U), absSum(dotExact(m[j], f[j]), S[0][j], S[1][j], S[2][j])), boundB);
   }
   // The nine cross axes, scaled by |det|: boundX = 48 u a a a a b (D + a + b).
   const V absDet = hn::Abs(det);

@@ -69,13 +69,6 @@ using V = hn::Vec<D>;
 
 using V3 = Lanes3<D>;
 
-HWY_INLINE V3 cross(const V3& p, const V3& q) {
-  return {hn::MulSub(p.y, q.z, hn::Mul(p.z, q.y)), hn::MulSub(p.z, q.x, hn::Mul(p.x, q.z)),
-          hn::MulSub(p.x, q.y, hn::Mul(p.y, q.x))};
-}
-
-HWY_INLINE V dot(const V3& p, const V3& q) { return hn::MulAdd(p.x, q.x, hn::MulAdd(p.y, q.y, hn::Mul(p.z, q.z))); }
-
 /// The 15 axes of the lanes from `lane0` (see above), their bits ORed into decided and overlap.
 HWY_INLINE void filterVector(const BoxLaneBlock& block, std::size_t lane0, std::uint32_t& decided,
                              std::uint32_t& overlapBits) {
@@ -84,10 +77,10 @@ HWY_INLINE void filterVector(const BoxLaneBlock& block, std::size_t lane0, std::
   const V3 t{load(0), load(1), load(2)};
   const V3 e[3] = {{load(3), load(4), load(5)}, {load(6), load(7), load(8)}, {load(9), load(10), load(11)}};
   const V3 f[3] = {{load(12), load(13), load(14)}, {load(15), load(16), load(17)}, {load(18), load(19), load(20)}};
-  const V3 n[3] = {cross(e[1], e[2]), cross(e[2], e[0]), cross(e[0], e[1])};
-  const V3 m[3] = {cross(f[1], f[2]), cross(f[2], f[0]), cross(f[0], f[1])};
-  const V absDet = hn::Abs(dot(n[0], e[0]));
-  const V absDetB = hn::Abs(dot(m[0], f[0]));
+  const V3 n[3] = {crossFused(e[1], e[2]), crossFused(e[2], e[0]), crossFused(e[0], e[1])};
+  const V3 m[3] = {crossFused(f[1], f[2]), crossFused(f[2], f[0]), crossFused(f[0], f[1])};
+  const V absDet = hn::Abs(dotFused(n[0], e[0]));
+  const V absDetB = hn::Abs(dotFused(m[0], f[0]));
   const V a = hn::Max(hn::Max(norm1(e[0]), norm1(e[1])), norm1(e[2]));
   const V b = hn::Max(hn::Max(norm1(f[0]), norm1(f[1])), norm1(f[2]));
   const V dist = norm1(t);
@@ -110,16 +103,16 @@ HWY_INLINE void filterVector(const BoxLaneBlock& block, std::size_t lane0, std::
   };
   V T[3], absR[3][3], R[3][3], absS[3][3];
   for (int i = 0; i < 3; ++i) {
-    T[i] = dot(n[i], t);
+    T[i] = dotFused(n[i], t);
     for (int j = 0; j < 3; ++j) {
-      R[i][j] = dot(n[i], f[j]);
+      R[i][j] = dotFused(n[i], f[j]);
       absR[i][j] = hn::Abs(R[i][j]);
     }
     axis(hn::Sub(hn::Abs(T[i]), hn::Add(hn::Add(absDet, absR[i][0]), hn::Add(absR[i][1], absR[i][2]))), boundA);
   }
   for (int j = 0; j < 3; ++j) {
-    const V U = dot(m[j], t);
-    for (int i = 0; i < 3; ++i) absS[i][j] = hn::Abs(dot(e[i], m[j]));
+    const V U = dotFused(m[j], t);
+    for (int i = 0; i < 3; ++i) absS[i][j] = hn::Abs(dotFused(e[i], m[j]));
     axis(hn::Sub(hn::Abs(U), hn::Add(hn::Add(absDetB, absS[0][j]), hn::Add(absS[1][j], absS[2][j]))), boundB);
   }
   for (int i = 0; i < 3; ++i) {

@@ -12,10 +12,14 @@ inline constexpr std::size_t kBlockLanes = 16;
 /// Fields per lane: t = centre B - centre A (3), A's half edges e0, e1, e2 (9), B's f0, f1, f2 (9).
 inline constexpr std::size_t kBlockFields = 21;
 
-/// A block of box pairs in structure-of-arrays form: field[k][lane].
-struct alignas(64) BoxLaneBlock {
-  float field[kBlockFields][kBlockLanes];  ///< see kBlockFields
+/// A block of pairs in structure-of-arrays form, `Fields` values of type T per lane: field[k][lane].
+template <class T, std::size_t Fields>
+struct alignas(64) LaneBlock {
+  T field[Fields][kBlockLanes];  ///< value k of lane l at [k][l]
 };
+
+/// A block of box pairs for the float filter (fields: see kBlockFields).
+using BoxLaneBlock = LaneBlock<float, kBlockFields>;
 
 /// The filter on all 16 lanes: bit l of `decided` is set where the verdict of lane l is certain
 /// for the exact boxes, bit l of `overlap` where that certain verdict is "overlap".
@@ -25,10 +29,8 @@ void filterBoxLanes(const BoxLaneBlock& block, std::uint32_t& decided, std::uint
 /// e1, e2 (9), B's f0, f1, f2 (9); A and B in the scalar test's canonical order.
 inline constexpr std::size_t kExactFields = 21;
 
-/// A block of box pairs for the exact stage (batch_exact.cpp): field[k][lane], in double.
-struct alignas(64) ExactLaneBlock {
-  double field[kExactFields][kBlockLanes];  ///< see kExactFields
-};
+/// A block of box pairs for the exact stage (batch_exact.cpp), in double (fields: see kExactFields).
+using ExactLaneBlock = LaneBlock<double, kExactFields>;
 
 /// The exact stage on the first `lanes` lanes: robust.cpp's fast SAT (fastSat) in double, the same
 /// operations in the same order, so bit l of `decided` is set exactly where fastSat decides lane l
@@ -41,10 +43,8 @@ void refineBoxLanes(const ExactLaneBlock& block, std::size_t lanes, std::uint32_
 /// centre|_1 (1, for the scalar test's slop).
 inline constexpr std::size_t kSphereFields = 14;
 
-/// A block of sphere-box pairs in structure-of-arrays form: field[k][lane], in float.
-struct alignas(64) SphereLaneBlock {
-  float field[kSphereFields][kBlockLanes];  ///< see kSphereFields
-};
+/// A block of sphere-box pairs for the float sphere filter (fields: see kSphereFields).
+using SphereLaneBlock = LaneBlock<float, kSphereFields>;
 
 /// The sphere-box filter on all 16 lanes: bit l of `decided` is set where the verdict of lane l is
 /// certain for the exact shapes and the scalar test (intersects(WorldSphere, PlacedObb)) decides it
@@ -55,10 +55,8 @@ void filterSphereLanes(const SphereLaneBlock& block, std::uint32_t& decided, std
 /// (1), the box's centre (3), the sphere's centre (3), all in double.
 inline constexpr std::size_t kSphereExactFields = 16;
 
-/// A block of sphere-box pairs for the exact sphere-box stage (batch_sphere.cpp): field[k][lane].
-struct alignas(64) SphereExactBlock {
-  double field[kSphereExactFields][kBlockLanes];  ///< see kSphereExactFields
-};
+/// A block of sphere-box pairs for the exact sphere-box stage, in double (fields: see kSphereExactFields).
+using SphereExactBlock = LaneBlock<double, kSphereExactFields>;
 
 /// The exact sphere-box stage on the first `lanes` lanes: robust.cpp's sphere-box test
 /// (intersects(WorldSphere, PlacedObb), prepare() included) in double, the same operations in the

@@ -1,5 +1,6 @@
 // Internal: what both SIMD stages of collideBatch share (batch_kernel.cpp, batch_exact.cpp), once
-// per Highway target: lanes-wide 3-vectors, robust.cpp's L1 norm and a mask as lane bits. Include it
+// per Highway target: lanes-wide 3-vectors, their cross and dot products (fused for the float filters, glm's order for
+// the exact stages), robust.cpp's L1 norm and a mask as lane bits. Include it
 // after hwy/highway.h in a file that hwy/foreach_target.h re-includes: Highway's toggle guard below
 // compiles it once per target.
 #if defined(FW_COLLISION_BATCH_SIMD_INL_H_) == defined(HWY_TARGET_TOGGLE)
@@ -25,6 +26,32 @@ template <class D>
 struct Lanes3 {
   hn::Vec<D> x, y, z;  ///< the coordinates, one lane per pair
 };
+
+/// p x q with each component as one product and one fused multiply-subtract (the float filters).
+template <class D>
+HWY_INLINE Lanes3<D> crossFused(const Lanes3<D>& p, const Lanes3<D>& q) {
+  return {hn::MulSub(p.y, q.z, hn::Mul(p.z, q.y)), hn::MulSub(p.z, q.x, hn::Mul(p.x, q.z)),
+          hn::MulSub(p.x, q.y, hn::Mul(p.y, q.x))};
+}
+
+/// p . q as fused multiply-adds (the float filters).
+template <class D>
+HWY_INLINE hn::Vec<D> dotFused(const Lanes3<D>& p, const Lanes3<D>& q) {
+  return hn::MulAdd(p.x, q.x, hn::MulAdd(p.y, q.y, hn::Mul(p.z, q.z)));
+}
+
+/// glm::cross, operation for operation (the exact stages).
+template <class D>
+HWY_INLINE Lanes3<D> crossExact(const Lanes3<D>& p, const Lanes3<D>& q) {
+  return {hn::Sub(hn::Mul(p.y, q.z), hn::Mul(q.y, p.z)), hn::Sub(hn::Mul(p.z, q.x), hn::Mul(q.z, p.x)),
+          hn::Sub(hn::Mul(p.x, q.y), hn::Mul(q.x, p.y))};
+}
+
+/// glm::dot: (x + y) + z of the products (the exact stages).
+template <class D>
+HWY_INLINE hn::Vec<D> dotExact(const Lanes3<D>& p, const Lanes3<D>& q) {
+  return hn::Add(hn::Add(hn::Mul(p.x, q.x), hn::Mul(p.y, q.y)), hn::Mul(p.z, q.z));
+}
 
 /// (|x| + |y|) + |z| on every lane (robust.cpp's norm1, in that order).
 template <class D>

@@ -63,13 +63,6 @@ using D = hn::CappedTag<float, kBlockLanes>;
 using V = hn::Vec<D>;
 using V3 = Lanes3<D>;
 
-HWY_INLINE V3 cross(const V3& p, const V3& q) {
-  return {hn::MulSub(p.y, q.z, hn::Mul(p.z, q.y)), hn::MulSub(p.z, q.x, hn::Mul(p.x, q.z)),
-          hn::MulSub(p.x, q.y, hn::Mul(p.y, q.x))};
-}
-
-HWY_INLINE V dot(const V3& p, const V3& q) { return hn::MulAdd(p.x, q.x, hn::MulAdd(p.y, q.y, hn::Mul(p.z, q.z))); }
-
 /// The four tests of the lanes from `lane0` (see above), their bits ORed into decided and overlap.
 HWY_INLINE void sphereVector(const SphereLaneBlock& block, std::size_t lane0, std::uint32_t& decided,
                              std::uint32_t& overlapBits) {
@@ -93,10 +86,10 @@ HWY_INLINE void sphereVector(const SphereLaneBlock& block, std::size_t lane0, st
   V3 q{hn::Zero(d), hn::Zero(d), hn::Zero(d)};
   for (int i = 0; i < 3; ++i) {
     const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-    const V3 n = cross(e[i1], e[i2]);
-    const V det = dot(n, e[i]);
+    const V3 n = crossFused(e[i1], e[i2]);
+    const V det = dotFused(n, e[i]);
     const V absDet = hn::Abs(det);
-    const V T = dot(n, p);
+    const V T = dotFused(n, p);
     const V gap = hn::Sub(hn::Abs(T), absDet);
     separated = hn::Or(separated, hn::Gt(hn::NegMulAdd(r, norm1(n), gap), boundSlab));  // |n|_1 >= |n|
     inside = hn::And(inside, hn::Lt(gap, hn::Neg(boundIn)));
@@ -115,7 +108,7 @@ HWY_INLINE void sphereVector(const SphereLaneBlock& block, std::size_t lane0, st
   const V qErr = hn::MulAdd(hn::Mul(hn::Set(d, 10.0f * 0x1p-24f), volume),
                             hn::Div(hn::MulAdd(hn::Set(d, 3.0f), dist, edges), minDet), hn::Mul(hn::Add(u, u), edges));
   const V3 w{hn::Sub(p.x, q.x), hn::Sub(p.y, q.y), hn::Sub(p.z, q.z)};
-  const V length = hn::Sqrt(dot(w, w));
+  const V length = hn::Sqrt(dotFused(w, w));
   const V size = hn::Add(hn::MulAdd(hn::Set(d, 3.0f), a, dist), r);  // P + 3a + r
   // The clamped point within r: overlap.
   const V slop = hn::MulAdd(hn::Set(d, 0x1p-40f), centres, hn::Add(qErr, qErr));
@@ -124,8 +117,9 @@ HWY_INLINE void sphereVector(const SphereLaneBlock& block, std::size_t lane0, st
   // The centre beyond the box's support plane normal to w by more than r |w|: separated. The
   // scalar's v is within 2 qErr + 2u (P + 3a) + slop of w, which moves the value by at most that
   // times P + 3a + r.
-  const V support = hn::Add(hn::Add(hn::Abs(dot(w, e[0])), hn::Abs(dot(w, e[1]))), hn::Abs(dot(w, e[2])));
-  const V beyond = hn::NegMulAdd(r, length, hn::Sub(dot(w, p), support));
+  const V support =
+      hn::Add(hn::Add(hn::Abs(dotFused(w, e[0])), hn::Abs(dotFused(w, e[1]))), hn::Abs(dotFused(w, e[2])));
+  const V beyond = hn::NegMulAdd(r, length, hn::Sub(dotFused(w, p), support));
   const V moved = hn::MulAdd(hn::Set(d, 8.0f * 0x1p-24f), size, slop);
   const V boundV = hn::Mul(hn::MulAdd(hn::Set(d, 16.0f * 0x1p-24f), norm1(w), moved), size);
   separated = hn::Or(separated, hn::And(conditioned, hn::Gt(beyond, boundV)));
@@ -160,17 +154,6 @@ using DD = hn::CappedTag<double, kBlockLanes>;
 using VD = hn::Vec<DD>;
 using VD3 = Lanes3<DD>;
 
-/// glm::cross, operation for operation.
-HWY_INLINE VD3 crossD(const VD3& p, const VD3& q) {
-  return {hn::Sub(hn::Mul(p.y, q.z), hn::Mul(q.y, p.z)), hn::Sub(hn::Mul(p.z, q.x), hn::Mul(q.z, p.x)),
-          hn::Sub(hn::Mul(p.x, q.y), hn::Mul(q.x, p.y))};
-}
-
-/// glm::dot: (x + y) + z of the products.
-HWY_INLINE VD dotD(const VD3& p, const VD3& q) {
-  return hn::Add(hn::Add(hn::Mul(p.x, q.x), hn::Mul(p.y, q.y)), hn::Mul(p.z, q.z));
-}
-
 HWY_INLINE VD3 subD(const VD3& p, const VD3& q) { return {hn::Sub(p.x, q.x), hn::Sub(p.y, q.y), hn::Sub(p.z, q.z)}; }
 
 /// intersects(WorldSphere, PlacedObb) on the lanes from `lane0`, short of its bounding spheres and GJK.
@@ -195,11 +178,11 @@ HWY_INLINE void sphereExactVector(const SphereExactBlock& block, std::size_t lan
   hn::Mask<DD> inside = hn::Not(slab), clampSafe = hn::Not(slab);
   VD3 q = cb;
   for (int i = 0; i < 3; ++i) {
-    const VD3 n = crossD(e[(i + 1) % 3], e[(i + 2) % 3]);  // prepare()'s normals and dets
-    const VD det = dotD(n, e[i]);
-    const VD T = dotD(n, p);
+    const VD3 n = crossExact(e[(i + 1) % 3], e[(i + 2) % 3]);  // prepare()'s normals and dets
+    const VD det = dotExact(n, e[i]);
+    const VD T = dotExact(n, p);
     const VD slack = hn::Sub(hn::Sub(hn::Abs(T), hn::Abs(det)), boundT);
-    const VD nLength2 = hn::Add(hn::Mul(dotD(n, n), hn::Set(d, 1.0 + 8.0 * kU)), aaaa);
+    const VD nLength2 = hn::Add(hn::Mul(dotExact(n, n), hn::Set(d, 1.0 + 8.0 * kU)), aaaa);
     slab = hn::Or(slab,
                   hn::And(hn::Gt(slack, hn::Zero(d)), hn::Gt(hn::Mul(hn::Mul(slack, slack), hn::Set(d, 1.0 - 4.0 * kU)),
                                                              hn::Mul(hn::Mul(r, r), nLength2))));
@@ -210,12 +193,12 @@ HWY_INLINE void sphereExactVector(const SphereExactBlock& block, std::size_t lan
   }
   const VD slop = hn::Mul(hn::Set(d, 8.0 * kU), hn::Add(hn::Add(norm1(cb), norm1(cs)), hn::Mul(hn::Set(d, 3.0), a)));
   const VD3 v = subD(cs, q);
-  const VD length = hn::Sqrt(dotD(v, v));
+  const VD length = hn::Sqrt(dotExact(v, v));
   const hn::Mask<DD> reaches =
       hn::Le(hn::Add(hn::Mul(length, hn::Set(d, 1.0 + 4.0 * kU)), slop), hn::Mul(r, hn::Set(d, 1.0 - 4.0 * kU)));
-  const VD reach = hn::Add(hn::Add(hn::Abs(dotD(v, e[0])), hn::Abs(dotD(v, e[1]))), hn::Abs(dotD(v, e[2])));
+  const VD reach = hn::Add(hn::Add(hn::Abs(dotExact(v, e[0])), hn::Abs(dotExact(v, e[1]))), hn::Abs(dotExact(v, e[2])));
   const VD v1 = norm1(v);
-  const VD beyond = hn::Sub(hn::Sub(dotD(v, p), reach), hn::Mul(r, length));
+  const VD beyond = hn::Sub(hn::Sub(dotExact(v, p), reach), hn::Mul(r, length));
   const VD bound = hn::Mul(hn::Mul(hn::Set(d, 16.0 * kU), v1), hn::Add(hn::Add(P, hn::Mul(hn::Set(d, 3.0), a)), r));
   const hn::Mask<DD> plane = hn::And(hn::Ge(v1, hn::Set(d, 0x1p-300)), hn::Gt(beyond, bound));
   // The scalar order: a slab, then inside, then (clamp-safe) the clamped point, then its plane.
