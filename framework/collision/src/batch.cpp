@@ -26,6 +26,7 @@ using detail::kExactFields;
 using detail::kNotBox;
 using detail::kObbBox;
 using detail::kSphereLike;
+using detail::PairPath;
 using detail::pathOf;
 using detail::runBatch;
 using detail::SphereExactBlock;
@@ -159,11 +160,14 @@ void BoxBatch::assign(std::span<const PlacedCollider> colliders, std::span<const
 
 void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out, BatchStats* stats) {
   checkSizes(pairs.size(), out.size());
-  BoxBatch::Box a, b;  // pair i's compact forms, made by path(i) for the fills
+  BoxBatch::Box a, b;  // pair i's compact boxes, made by path(i) for the fills
+  // Sphere pairs take the scalar test here: it reads the same placed forms, which is cheaper than
+  // compacting them per pair (the BoxBatch entry compacts them once per frame).
   const auto path = [&](std::size_t i) {
+    if (pathOf(boxKind(*pairs[i].a), boxKind(*pairs[i].b)) != PairPath::Box) return PairPath::Scalar;
     a = compactBox(*pairs[i].a);
     b = compactBox(*pairs[i].b);
-    return pathOf(a.kind, b.kind);
+    return PairPath::Box;
   };
   const auto fill = [&](std::size_t, BoxLaneBlock& block, std::size_t lane) { fillLane(block, lane, a, b); };
   const auto exact = [&](std::size_t i, ExactLaneBlock& block, std::size_t lane) {
@@ -172,17 +176,9 @@ void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out, BatchS
     const WorldObb bx = exactBox(x), by = exactBox(y);
     fillExactLane(block, lane, viewOf(bx, boxKind(x)), viewOf(by, boxKind(y)));
   };
-  const auto fillSphere = [&](std::size_t, SphereLaneBlock& block, std::size_t lane) {
-    fillSphereLane(block, lane, a, b);
-  };
-  const auto fillSphereExact = [&](std::size_t i, SphereExactBlock& block, std::size_t lane) {
-    const bool sphereFirst = boxKind(*pairs[i].a) == kSphereLike;
-    const WorldSphere sphere = sphereOf(sphereFirst ? *pairs[i].a : *pairs[i].b);
-    const WorldObb& box = std::get_if<PlacedObb>(&(sphereFirst ? *pairs[i].b : *pairs[i].a).form())->box;
-    fillSphereExactLane(block, lane, &box.centre.x, &box.halfEdges[0].x, &sphere.centre.x, sphere.radius);
-  };
+  const auto noSphereLanes = [](std::size_t, auto&, std::size_t) {};  // path() never gives PairPath::Sphere
   const auto scalar = [&](std::size_t i) { return collides(*pairs[i].a, *pairs[i].b); };
-  runBatch(pairs.size(), BatchSteps{path, fill, exact, fillSphere, fillSphereExact, scalar, scalar}, out, stats);
+  runBatch(pairs.size(), BatchSteps{path, fill, exact, noSphereLanes, noSphereLanes, scalar, scalar}, out, stats);
 }
 
 void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out) { collideBatch(pairs, out, nullptr); }

@@ -7,8 +7,9 @@
 // through the exact stage, the scalar test's fast SAT in double run on several lanes at once with
 // the same operations (near-parallel boxes end there); what that leaves and every other pair type
 // takes the scalar collides(), and so do the box pairs that follow a block of mostly undecided
-// lanes (a short, growing stretch). Sphere-obb and point-obb pairs go through a float sphere-box
-// filter of the same kind, its undecided lanes through an exact stage (the scalar sphere-box test in
+// lanes (a short, growing stretch). Over a BoxBatch, sphere-obb and point-obb pairs go through a
+// float sphere-box filter of the same kind (over placed pairs, the scalar test), its undecided lanes
+// through an exact stage (the scalar sphere-box test in
 // double on several lanes, operation for operation) and what that leaves through the scalar test.
 // So out[i] == collides(a, b) for every pair.
 #pragma once
