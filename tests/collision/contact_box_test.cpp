@@ -119,7 +119,9 @@ TEST(ContactBox, GeneratedBoxAndCapsulePairsAreExactToWellInsideTheBand) {
       const std::optional<Contact> p =
           fw::collision::penetration(PlacedCollider::place(scaled.a), PlacedCollider::place(scaled.b));
       ASSERT_EQ(p.has_value(), ab.overlap) << fw::cases::formatCase(k);
-      if (p) EXPECT_TRUE(sameBits(*p, ab)) << fw::cases::formatCase(k);
+      if (p) {
+        EXPECT_TRUE(sameBits(*p, ab)) << fw::cases::formatCase(k);
+      }
       const oracle::cgal::ContactJudgement j = oracle::cgal::judgeContact(k.a, k.b, c);
       EXPECT_FALSE(j.wrong) << name << ": " << fw::cases::formatCase(k);
       const double delta = j.exact.verdict.delta;

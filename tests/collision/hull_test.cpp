@@ -123,13 +123,17 @@ TEST(HullOracle, EveryHullFamilyIsRightOutsideTheBand) {
       SCOPED_TRACE(fw::cases::formatCase(c));
       const oracle::cgal::Verdict v = oracle::cgal::judge(c.a, c.b);
       const bool robust = fw::collision::collidesWith(c.a, c.b);
-      if (!v.inBand) EXPECT_EQ(robust, v.collides);
+      if (!v.inBand) {
+        EXPECT_EQ(robust, v.collides);
+      }
       (v.collides ? hits : misses) += 1;
       const Contact ab = fw::collision::contact(c.a, c.b);
       EXPECT_EQ(ab.overlap, robust);
       const Contact ba = fw::collision::contact(c.b, c.a);
       const bool identical = fw::collision::encodeShape(c.a) == fw::collision::encodeShape(c.b);
-      if (!identical) EXPECT_TRUE(sameBits(ba, fw::collision::mirrored(ab)));
+      if (!identical) {
+        EXPECT_TRUE(sameBits(ba, fw::collision::mirrored(ab)));
+      }
       const oracle::cgal::ContactJudgement j = oracle::cgal::judgeContact(c.a, c.b, ab);
       EXPECT_FALSE(j.wrong) << "separation error " << j.separationError << ", normal excess " << j.normalExcess
                             << ", delta " << j.exact.verdict.delta;

@@ -169,6 +169,7 @@ Collider randomLeaf(RandomSource& d, ShapeType type, float size) {
       const glm::vec3 e = dir * static_cast<float>(d.uniform(0.0, 1.0) * size);
       return Collider::capsule(c - e, c + e, static_cast<float>(d.uniform(0.1, 0.6) * size));
     }
+    case ShapeType::Hull:  // the hull families draw their own (hull_cases.cpp)
     case ShapeType::Bvh: break;
   }
   return Collider::point(c);

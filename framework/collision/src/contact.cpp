@@ -14,8 +14,8 @@
 // moved back, each offset by its radius along the normal: so pointA - pointB = depth * normal.
 #include "fw/collision/contact.hpp"
 
-#include "contact_hull.hpp"
 #include "contact_box.hpp"
+#include "contact_hull.hpp"
 #include "fw/collision/pair_tests.hpp"
 
 #include <algorithm>
