@@ -251,8 +251,9 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
       ->type_name("F,...")
       ->delimiter(',')
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cmd->add_option("--types", args->types,
-                  "--generate only cases whose shapes are all of these types (point, sphere, aabb, obb, capsule, bvh, hull)")
+  cmd->add_option(
+         "--types", args->types,
+         "--generate only cases whose shapes are all of these types (point, sphere, aabb, obb, capsule, bvh, hull)")
       ->type_name("T,...")
       ->delimiter(',')
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)

@@ -176,6 +176,10 @@ struct BatchSteps {
   const SphereExact& sphereExact;          ///< see above
   const Scalar& scalar;                    ///< see above
 };
+/// Spelled out for compilers without aggregate deduction (clang before 17: the fuzz build).
+template <class Path, class Fill, class Exact, class FillSphere, class FillSphereExact, class SphereExact, class Scalar>
+BatchSteps(const Path&, const Fill&, const Exact&, const FillSphere&, const FillSphereExact&, const SphereExact&,
+           const Scalar&) -> BatchSteps<Path, Fill, Exact, FillSphere, FillSphereExact, SphereExact, Scalar>;
 
 /// The batch loop over the callables of `steps` (BatchSteps). Lanes fill in pair order; each full
 /// float block is filtered and its undecided lanes go through the exact stage together (as do each 16
