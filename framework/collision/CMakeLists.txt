@@ -12,7 +12,7 @@ fw_add_module(collision
   SOURCES src/collider.cpp src/dispatch.cpp src/robust.cpp src/gjk.cpp src/legacy.cpp src/fit.cpp
           src/collider_children.cpp src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp src/hull.cpp src/contact_hull.cpp
           src/placed.cpp src/batch.cpp src/batch_kernel.cpp src/batch_exact.cpp src/batch_sphere.cpp src/contact.cpp
-          src/contact_box.cpp src/contact_manifold.cpp src/penetration.cpp
+          src/contact_box.cpp src/closest_zonotope.cpp src/contact_manifold.cpp src/penetration.cpp
           src/broad_phase.cpp src/bvh/build.cpp src/bvh/sah_builder.cpp src/bvh/pair_cache.cpp src/bvh/ray_walk.cpp
           src/bvh/ray_nodes.cpp src/bvh/ray_packet.cpp src/bvh/ray_packet_kernel.cpp src/bvh/morton_builder.cpp src/bvh/radix_sort.cpp
   PUBLIC_DEPS fw_base glm::glm

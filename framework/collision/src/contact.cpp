@@ -14,6 +14,7 @@
 // moved back, each offset by its radius along the normal: so pointA - pointB = depth * normal.
 #include "fw/collision/contact.hpp"
 
+#include "closest_zonotope.hpp"
 #include "contact_box.hpp"
 #include "contact_hull.hpp"
 #include "fw/collision/pair_tests.hpp"
@@ -29,8 +30,9 @@
 namespace fw::collision {
 namespace {
 
-constexpr double kTouching = 1e-7;  // core distances below it (unit magnitude) take the axis method
-constexpr double kPushGap = 1e-9;   // the gap the witness search pushes the cores to
+constexpr double kTouching = 1e-7;    // core distances below it (unit magnitude) take the axis method
+constexpr double kPushGap = 1e-9;     // the gap the witness search pushes the cores to
+constexpr double kCertified = 1e-10;  // the largest uncertainty (unit magnitude) a separated answer keeps unchecked
 
 /// A zonotope core swept by a ball, with its vertices for GJK.
 struct Core {
@@ -146,10 +148,32 @@ CoreClosest closestSegments(const Core& a, const Core& b) {
   return out;
 }
 
-/// The cores' distance: closed form for points and segments, GJK otherwise.
+/// The support gap of the cores along the unit u (a to b): the gap between the planes normal to u
+/// that touch each core, a lower bound of their distance (a zonotope's support is |g . u| per
+/// generator; unused generators are zero).
+double supportGap(const Core& a, const Core& b, const glm::dvec3& u) {
+  double gap = glm::dot(b.centre - a.centre, u);
+  for (int k = 0; k < 3; ++k) gap -= std::abs(glm::dot(a.generators[k], u)) + std::abs(glm::dot(b.generators[k], u));
+  return gap;
+}
+
+/// How far separated closest points may be from certified: their distance minus the support gap
+/// along their direction (>= the distance's error plus the normal's excess, docs/collision.md).
+double uncertainty(const Core& a, const Core& b, const CoreClosest& c) {
+  if (c.overlap || !(c.distance > 0.0)) return std::numeric_limits<double>::infinity();
+  return c.distance - supportGap(a, b, (c.pointB - c.pointA) / c.distance);
+}
+
+/// The cores' distance: closed form for points and segments, GJK otherwise; a separated answer
+/// that its support gap does not certify to kCertified is checked against the facets of the
+/// cores' difference (closest_zonotope.cpp), and the better-certified of the two is kept.
 CoreClosest closestCores(const Core& a, const Core& b) {
-  if (a.count <= 1 && b.count <= 1) return closestSegments(a, b);
-  return closestCorePoints(a.hull, b.hull);
+  CoreClosest c = a.count <= 1 && b.count <= 1 ? closestSegments(a, b) : closestCorePoints(a.hull, b.hull);
+  if (c.overlap || !(c.distance >= kTouching)) return c;
+  const double doubt = uncertainty(a, b, c);
+  if (doubt <= kCertified) return c;
+  const CoreClosest f = detail::closestZonotopes({a.centre, a.generators}, {b.centre, b.generators});
+  return uncertainty(a, b, f) < doubt ? f : c;
 }
 
 /// The least overlap of the cores over the facet normals of their difference, and its unit axis

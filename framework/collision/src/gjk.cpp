@@ -251,6 +251,10 @@ bool hullsWithinScaled(const ConvexHull& a, const ConvexHull& b, double radius, 
 namespace {
 
 /// Barycentric coordinates of v, a point of conv(s), over the reduced simplex s (1 to 3 points).
+/// A triangle's come from cross products (sub-areas over the area, both along the normal), not
+/// from its Gram matrix: a sliver of D (a long edge beside a short one, as a long segment against
+/// a small box gives) squares the Gram matrix's condition number, and the points' error along the
+/// long edge grows with it (docs/collision.md, "How robust computes it").
 std::array<double, 3> barycentric(const Simplex& s, const glm::dvec3& v) {
   const glm::dvec3 e1 = s.p[1] - s.p[0], e2 = s.p[2] - s.p[0], q = v - s.p[0];
   if (s.n == 2) {
@@ -259,11 +263,10 @@ std::array<double, 3> barycentric(const Simplex& s, const glm::dvec3& v) {
     return {1.0 - t, t, 0.0};
   }
   if (s.n == 3) {
-    const double d00 = glm::dot(e1, e1), d01 = glm::dot(e1, e2), d11 = glm::dot(e2, e2);
-    const double d20 = glm::dot(q, e1), d21 = glm::dot(q, e2);
-    const double den = d00 * d11 - d01 * d01;
-    if (den > 0.0) {
-      const double u = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
+    const glm::dvec3 n = glm::cross(e1, e2);
+    const double n2 = glm::dot(n, n);
+    if (n2 > 0.0) {
+      const double u = glm::dot(glm::cross(q, e2), n) / n2, w = glm::dot(glm::cross(e1, q), n) / n2;
       return {1.0 - u - w, u, w};
     }
   }
