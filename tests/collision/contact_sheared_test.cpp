@@ -12,6 +12,7 @@
 #include "oracle/cgal/contact.hpp"
 
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <fstream>
 #include <string>
@@ -39,8 +40,9 @@ oracle::cgal::ContactJudgement expectRightContact(const Case& c, const std::stri
 }
 
 // Two obbs (b's shear -51466 / -102287), an aabb flat to a segment against a capsule sheared by
-// -10000, a rank-one obb against a capsule, and two bvh pairs with a matrix entry of -1.39e6: the
-// normals were off by 5.7 and 5.5 (world units, 110 delta) and 84,000 delta before.
+// -10000, a rank-one obb against a capsule, two bvh pairs with a matrix entry of -1.39e6 (the
+// normals were off by 5.7 and 5.5 world units, 110 delta, and 84,000 delta before), and two
+// overlapping obbs with a common world column (a spurious separating edge axis: "separated").
 TEST(ContactSheared, RecordedFuzzFindingsAreRightWellInsideTheBand) {
   std::ifstream in(std::string(COLLISION_TEST_DATA) + "/sheared_contact_cases.jsonl");
   ASSERT_TRUE(in.good());
@@ -55,7 +57,7 @@ TEST(ContactSheared, RecordedFuzzFindingsAreRightWellInsideTheBand) {
     EXPECT_LE(j.normalExcess, 1e-3 * j.exact.verdict.delta) << "line " << count;
     EXPECT_LE(j.separationError, 1e-3 * j.exact.verdict.delta) << "line " << count;
   }
-  EXPECT_EQ(count, 5);
+  EXPECT_EQ(count, 6);
 }
 
 /// A world matrix that shears z into x and y by up to +-10^k (k in [3, 6]), after a turn.
@@ -105,6 +107,29 @@ TEST(ContactSheared, GeneratedShearedPairsAreRightByTheBand) {
   }
   EXPECT_GT(separated, judged / 4);  // mostly separated pairs: the closest points are what is judged
   EXPECT_LT(separated, judged);
+}
+
+// Two boxes whose frames share two world columns (a third one differs): their edges along the
+// common columns are parallel, so the cross axes of those edge pairs are rounding noise.
+TEST(ContactSheared, BoxesWithCommonWorldColumnsAreRightByTheBand) {
+  fw::cases::RandomSource draw(2426);
+  const auto u = [&](double lo, double hi) { return static_cast<float>(draw.uniform(lo, hi)); };
+  int colliding = 0, judged = 0;
+  for (int i = 0; i < 300; ++i) {
+    const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), u(0, 6.28f), glm::normalize(glm::vec3(u(-1, 1), u(-1, 1), 1)));
+    glm::mat4 wa = turn, wb = turn;
+    wb[0] = glm::vec4(u(-1, 1), u(-1, 1), u(-1, 1), 0);
+    wb[3] = glm::vec4(u(-0.5, 0.5), u(-0.5, 0.5), u(-0.5, 0.5), 1);
+    Case c;
+    c.a = Collider::obb({0, u(-1, 0), u(-1, -0.1)}, {u(0, 1), u(0, 1), -static_cast<float>(std::pow(10.0, u(-6, -2)))},
+                        wa);
+    c.b = Collider::obb({u(-1, 0), u(-1, 0), u(-1, 0)}, {u(0, 1), u(0, 1), u(0, 1)}, wb);
+    const oracle::cgal::ContactJudgement j = expectRightContact(c, fw::cases::formatCase(c));
+    colliding += j.exact.separation < 0.0 ? 1 : 0;
+    ++judged;
+  }
+  EXPECT_GT(colliding, judged / 4);
+  EXPECT_LT(colliding, judged);
 }
 
 }  // namespace

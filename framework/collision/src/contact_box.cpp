@@ -24,7 +24,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace fw::collision {
@@ -36,6 +38,17 @@ constexpr double kOnFeature = 1e-9;   // how far past a feature's bounds (its ow
 constexpr double kCertified = 1e-12;  // the largest distance error a clamped pair may carry (unit magnitude)
 constexpr int kClampRounds = 16;      // alternating clamps before the general method takes over
 constexpr int kCertifyEvery = 2;      // clamp rounds between two certificates
+// An axis L = u x v (an edge axis a_i x b_j, or a face normal g_{i+1} x g_{i+2}) is kept only where
+// |L|^2 > kParallel |u|^2 |v|^2 (sin^2 of the angle between the edges). The reach along an axis comes
+// from identities (|a_k . (a_i x b_j)| = |nA_m . b_j|, a_k . nA_i = 0 for k != i) that hold for the
+// exact cross product; the rounded one errs by ~4e-16 |u| |v|, so its direction, and the reach
+// along it, err by ~4e-16 / sin: for nearly parallel edges (two boxes with a common world column)
+// that made a spurious separating axis far outside the band. At sin = 1e-7 the error is 4e-9 of
+// the pair's size; an edge axis left out moves the least overlap by at most sin times the size,
+// 1e-7, under the verdict check's 1e-6 (kDecided); a box with an ill-conditioned face normal (a
+// shear of more than 10^7) takes the general method (contact.cpp), whose reach is measured along
+// each axis as computed.
+constexpr double kParallel = 1e-14;
 
 /// A core (a parallelepiped, or a segment: one generator, the others zero) with its face normals
 /// n_i = g_{i+1} x g_{i+2} and dets_i = n_i . g_i (all zero for a segment), swept by a ball.
@@ -66,14 +79,23 @@ bool coreOf(const PlacedCollider::Form& f, WorldObb& core, double& radius) {
   return true;
 }
 
-/// The canonical key of contact.cpp (type, centre, generators, radius).
-std::array<double, 14> keyOf(std::size_t type, const WorldObb& core, double radius) {
-  std::array<double, 14> k{static_cast<double>(type), core.centre.x, core.centre.y, core.centre.z};
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) k[4 + 3 * i + j] = core.halfEdges[i][j];
+/// Whether the form (type y, core y, radius ry) comes before (type x, core x, radius rx) in the
+/// canonical order of contact.cpp: its key (type, centre, generators, radius) compared
+/// lexicographically as std::array's operator< does, element by element so that the usual pair
+/// is decided by its first elements without forming the 14-number keys.
+bool keyBefore(std::size_t ty, const WorldObb& y, double ry, std::size_t tx, const WorldObb& x, double rx) {
+  const auto element = [](std::size_t type, const WorldObb& core, double radius, int i) {
+    if (i == 0) return static_cast<double>(type);
+    if (i < 4) return core.centre[i - 1];
+    if (i < 13) return core.halfEdges[(i - 4) / 3][(i - 4) % 3];
+    return radius;
+  };
+  for (int i = 0; i < 14; ++i) {
+    const double ey = element(ty, y, ry, i), ex = element(tx, x, rx, i);
+    if (ey < ex) return true;
+    if (ex < ey) return false;
   }
-  k[13] = radius;
-  return k;
+  return false;
 }
 
 /// The largest |coordinate| of a core point (|c| + sum |g_i| per axis), or the radius if larger.
@@ -84,6 +106,16 @@ double magnitude(const WorldObb& core, double radius) {
                         std::abs(core.halfEdges[2][k]));
   }
   return m;
+}
+
+/// The power of two 2^-e that brings m (>= 0) to [1, 2), e = ilogb(m); 1 for m = 0. Read from the
+/// exponent bits where m and the scale are normal numbers (the libm calls cost more than the rest of
+/// the scaling), else by ldexp.
+double unitScale(double m) {
+  const auto bits = std::bit_cast<std::uint64_t>(m);
+  const auto biased = static_cast<int>((bits >> 52) & 0x7ff);
+  if (biased >= 1 && biased <= 2045) return std::bit_cast<double>(static_cast<std::uint64_t>(2046 - biased) << 52);
+  return m > 0.0 ? std::ldexp(1.0, -std::ilogb(m)) : 1.0;
 }
 
 /// The core scaled by `scale` (a power of two: exact), its normals and determinants those of
@@ -107,9 +139,13 @@ Box prepared(const PlacedCollider::Form& form, const WorldObb& core, double radi
   return b;
 }
 
-/// Whether the box is solid (as contact.cpp's solidBox): only then do the 15 axes decide alone.
+/// Whether the box is solid (as contact.cpp's solidBox): only then do the 15 axes decide alone;
+/// and whether its face normals are well conditioned (kParallel).
 bool solid(const Box& b) {
-  return b.det[0] * b.det[0] > 1e-24 * glm::dot(b.g[0], b.g[0]) * glm::dot(b.g[1], b.g[1]) * glm::dot(b.g[2], b.g[2]);
+  const glm::dvec3 gg(glm::dot(b.g[0], b.g[0]), glm::dot(b.g[1], b.g[1]), glm::dot(b.g[2], b.g[2]));
+  bool faces = true;
+  for (int i = 0; i < 3; ++i) faces = faces && glm::dot(b.n[i], b.n[i]) > kParallel * gg[(i + 1) % 3] * gg[(i + 2) % 3];
+  return faces && b.det[0] * b.det[0] > 1e-24 * gg[0] * gg[1] * gg[2];
 }
 
 /// +1 or -1 as the sign bit of x (branch-free: the signs of random pairs are unpredictable).
@@ -123,46 +159,60 @@ struct Axis {
   int index = -1;
 };
 
-Axis leastOverlap(const Box& a, const Box& b) {
+/// leastOverlap for a b of kCount generators (3: a box, 1: a segment), so that every loop below
+/// has a constant trip count and unrolls with constant indices.
+template <int kCount>
+Axis leastOverlapOf(const Box& a, const Box& b) {
   const glm::dvec3 t = b.centre - a.centre;
   // ma[i][j] = |nA_i . b_j|, mb[i][j] = |a_i . nB_j| (a segment b: b_0 alone, no face normals).
-  std::array<std::array<double, 3>, 3> ma, mb;
+  std::array<std::array<double, 3>, 3> ma{}, mb{};
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      ma[i][j] = j < b.count ? std::abs(glm::dot(a.n[i], b.g[j])) : 0.0;
-      mb[i][j] = b.count == 3 ? std::abs(glm::dot(a.g[i], b.n[j])) : 0.0;
+    for (int j = 0; j < kCount; ++j) ma[i][j] = std::abs(glm::dot(a.n[i], b.g[j]));
+    if constexpr (kCount == 3) {
+      for (int j = 0; j < 3; ++j) mb[i][j] = std::abs(glm::dot(a.g[i], b.n[j]));
     }
   }
-  // The least x / |L| (x = reach - |t . L|) is the least x |x| / |L|^2 (the same order, no root);
-  // selected without a branch, as random pairs make every comparison unpredictable.
-  std::array<glm::dvec3, 15> L;  // every entry written by offer() below
-  std::array<double, 15> x, l2, along;
+  // The least x / |L| (x = reach - |t . L|) is the least x |x| / |L|^2 (the same order, no root),
+  // compared as fractions (x|x| l2' < x'|x'| l2: no division either); selected without a branch, as
+  // random pairs make every comparison unpredictable. The best starts as 1 / 0, above every axis;
+  // only its x, t . L and |L|^2 are kept (L itself is formed again from its index).
   int best = -1;
-  double bestKey = std::numeric_limits<double>::infinity();
-  const auto offer = [&](int k, const glm::dvec3& axis, double reach) {
-    L[k] = axis;
-    l2[k] = glm::dot(axis, axis);
-    along[k] = glm::dot(t, axis);
-    x[k] = reach - std::abs(along[k]);
-    const double key = l2[k] > 1e-280 ? x[k] * std::abs(x[k]) / l2[k] : std::numeric_limits<double>::infinity();
-    const bool better = key < bestKey;
+  double bestKey = 1.0, bestL2 = 0.0, bestX = 0.0, bestAlong = 0.0;
+  // `least` is the smallest |L|^2 an axis may have: 1e-280 (so that 1 / |L| is finite), and for an
+  // edge axis kParallel |a_i|^2 |b_j|^2 (see kParallel).
+  const auto offer = [&](int k, const glm::dvec3& axis, double reach, double least = 1e-280) {
+    const double l2 = glm::dot(axis, axis), along = glm::dot(t, axis);
+    const double x = reach - std::abs(along), key = x * std::abs(x);
+    const bool better = (l2 > 1e-280) & (l2 > least) & (key * bestL2 < bestKey * l2);
     best = better ? k : best;
     bestKey = better ? key : bestKey;
+    bestL2 = better ? l2 : bestL2;
+    bestX = better ? x : bestX;
+    bestAlong = better ? along : bestAlong;
   };
   for (int i = 0; i < 3; ++i) {
     offer(i, a.n[i], std::abs(a.det[i]) + ma[i][0] + ma[i][1] + ma[i][2]);
-    if (b.count == 3) offer(3 + i, b.n[i], std::abs(b.det[i]) + mb[0][i] + mb[1][i] + mb[2][i]);
+    if constexpr (kCount == 3) offer(3 + i, b.n[i], std::abs(b.det[i]) + mb[0][i] + mb[1][i] + mb[2][i]);
   }
   for (int i = 0; i < 3; ++i) {
     const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-    for (int j = 0; j < b.count; ++j) {
+    const double ai = glm::dot(a.g[i], a.g[i]);
+    for (int j = 0; j < kCount; ++j) {
       const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-      offer(6 + 3 * i + j, glm::cross(a.g[i], b.g[j]), ma[i1][j] + ma[i2][j] + mb[i][j1] + mb[i][j2]);
+      offer(6 + 3 * i + j, glm::cross(a.g[i], b.g[j]), ma[i1][j] + ma[i2][j] + mb[i][j1] + mb[i][j2],
+            kParallel * ai * glm::dot(b.g[j], b.g[j]));
     }
   }
   if (best < 0) return {};
-  const double inverse = 1.0 / std::sqrt(l2[best]);
-  return {x[best] * inverse, (along[best] < 0.0 ? -inverse : inverse) * L[best], best};
+  const glm::dvec3 L = best < 3   ? a.n[best]
+                       : best < 6 ? b.n[best - 3]
+                                  : glm::cross(a.g[(best - 6) / 3], b.g[(best - 6) % 3]);
+  const double inverse = 1.0 / std::sqrt(bestL2);
+  return {bestX * inverse, (bestAlong < 0.0 ? -inverse : inverse) * L, best};
+}
+
+Axis leastOverlap(const Box& a, const Box& b) {
+  return b.count == 3 ? leastOverlapOf<3>(a, b) : leastOverlapOf<1>(a, b);
 }
 
 /// The box's vertex extremal along d (ties to the + side), leaving out generator `skip`.
@@ -339,7 +389,7 @@ std::optional<Contact> unitContact(const Box& a, const Box& b) {
 std::optional<Contact> orderedBoxContact(const PlacedCollider::Form& fa, const WorldObb& ca,
                                          const PlacedCollider::Form& fb, const WorldObb& cb, double rb) {
   const double m = std::max(magnitude(ca, 0.0), magnitude(cb, rb));
-  const double scale = m > 0.0 ? std::ldexp(1.0, -std::ilogb(m)) : 1.0;  // a power of two: exact
+  const double scale = unitScale(m);  // a power of two: exact
   const Box a = prepared(fa, ca, 0.0, scale), b = prepared(fb, cb, rb, scale);
   const bool segment = fb.index() == static_cast<std::size_t>(ShapeType::Capsule);
   if (!solid(a) || (!segment && !solid(b))) return std::nullopt;
@@ -371,7 +421,7 @@ std::optional<Contact> boxContact(const PlacedCollider::Form& fa, const PlacedCo
   if ((fa.index() == capsule && fb.index() == capsule) || !coreOf(fa, ca, ra) || !coreOf(fb, cb, rb))
     return std::nullopt;
   // In canonical order a box (aabb, obb) comes before a capsule (contact.cpp's key starts with the type).
-  if (keyOf(fb.index(), cb, rb) < keyOf(fa.index(), ca, ra)) {
+  if (keyBefore(fb.index(), cb, rb, fa.index(), ca, ra)) {
     const std::optional<Contact> c = orderedBoxContact(fb, cb, fa, ca, ra);
     return c ? std::optional<Contact>(mirrored(*c)) : std::nullopt;
   }
