@@ -131,12 +131,13 @@ void addRows(SetData& s) {
                       std::to_string(st.filtered + st.exactOnly - st.refined - st.undecided) + ", exact stage " +
                       std::to_string(st.refined) + ", scalar " + std::to_string(st.undecided + st.bypassed));
     }
-    if (compact && batch->stats().sphereFiltered > 0) {
+    if (compact && batch->stats().sphereFiltered + batch->stats().sphereExactOnly > 0) {
       const fw::collision::BatchStats& st = batch->stats();
-      bench::progress("  batch stages: " + std::to_string(st.sphereFiltered) +
-                      " sphere pairs through the float filter; decided by float " +
-                      std::to_string(st.sphereFiltered - st.sphereRefined - st.sphereUndecided) + ", exact stage " +
-                      std::to_string(st.sphereRefined) + ", scalar " + std::to_string(st.sphereUndecided));
+      bench::progress(
+          "  batch stages: " + std::to_string(st.sphereFiltered) + " sphere pairs through the float filter, " +
+          std::to_string(st.sphereExactOnly) + " straight to the exact stage; decided by float " +
+          std::to_string(st.sphereFiltered + st.sphereExactOnly - st.sphereRefined - st.sphereUndecided) +
+          ", exact stage " + std::to_string(st.sphereRefined) + ", scalar " + std::to_string(st.sphereUndecided));
     }
   }
   s.rows.push_back(streamRow("legacy", std::make_shared<const bench::OursPeer>(s.pairs, Algorithm::Legacy)));

@@ -152,6 +152,7 @@ OursBatchPeer::OursBatchPeer(const OursRobustPeer& placed, std::size_t chunk, bo
     stats_.undecided += chunkStats.undecided;
     stats_.bypassed += chunkStats.bypassed;
     stats_.sphereFiltered += chunkStats.sphereFiltered;
+    stats_.sphereExactOnly += chunkStats.sphereExactOnly;
     stats_.sphereRefined += chunkStats.sphereRefined;
     stats_.sphereUndecided += chunkStats.sphereUndecided;
   }

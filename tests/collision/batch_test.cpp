@@ -374,21 +374,56 @@ std::vector<PlacedCollider> sphereBoxPairs(std::uint64_t seed, int count) {
   return pool;
 }
 
+/// Sphere-obb pairs clear by far more than the filter's bound: spheres of radius 0.2 .. 1 at 0 ..
+/// 0.3 or 4 .. 8 from a unit-sized box's centre (box first, every other box sheared).
+std::vector<PlacedCollider> clearSpherePairs(std::uint64_t seed, int count) {
+  fw::cases::RandomSource draw(seed);
+  std::vector<PlacedCollider> pool;
+  for (int i = 0; i < count; ++i) {
+    const glm::dvec3 half = randomHalfExtents(draw);
+    const glm::dvec3 centre = randomPoint(draw, 5);
+    const glm::dvec3 c = clearPartner(draw, centre);
+    pool.push_back(PlacedCollider::place(box(half, randomFrame(draw, i % 2 == 0), centre)));
+    pool.push_back(PlacedCollider::place(Collider::sphere(glm::vec3(c), static_cast<float>(draw.uniform(0.2, 1.0)))));
+  }
+  return pool;
+}
+
+/// The pairs of `pool` with a pair of `clear` after each one (so that no float block is mostly
+/// undecided and every pair of the pool goes through the float filter).
+std::vector<PlacedCollider> withClearPairs(const std::vector<PlacedCollider>& pool,
+                                           const std::vector<PlacedCollider>& clear) {
+  std::vector<PlacedCollider> out;
+  for (std::size_t i = 0; i + 1 < pool.size(); i += 2) {
+    const std::size_t k = 2 * ((i / 2) % (clear.size() / 2));
+    out.insert(out.end(), {pool[i], pool[i + 1], clear[k], clear[k + 1]});
+  }
+  return out;
+}
+
 TEST(Batch, SphereFilterGivesTheScalarVerdictNearContact) {
   // Many of these pairs touch within the float bounds (the sphere filter must leave them to the exact
   // stage, which must decide nearly all), the rest are clear: the filter must decide most of
-  // those, under every SIMD target.
+  // those, under every SIMD target. As given, about half of each float block is left to the exact
+  // stage, so stretches of pairs go straight to it too; with a clear pair after each, none does.
   const std::vector<PlacedCollider> pool = sphereBoxPairs(6021, 12000);
+  const std::vector<PlacedCollider> interleaved = withClearPairs(pool, clearSpherePairs(77, 512));
   forEachSimdTarget([&](const std::string& target) {
-    const BatchStats stats = checkBatchEqualsScalar(pool, "sphere-box on " + target);
-    EXPECT_EQ(stats.sphereFiltered, 12000u) << target;
-    EXPECT_EQ(stats.filtered + stats.exactOnly + stats.bypassed, 0u) << target;
+    const BatchStats given = checkBatchEqualsScalar(pool, "sphere-box on " + target);
+    EXPECT_EQ(given.sphereFiltered + given.sphereExactOnly, 12000u) << target;
+    EXPECT_EQ(given.filtered + given.exactOnly + given.bypassed, 0u) << target;
+    EXPECT_GT(given.sphereRefined, 4 * given.sphereUndecided) << target;  // the exact stage decides most
+    const BatchStats stats = checkBatchEqualsScalar(interleaved, "sphere-box between clear pairs on " + target);
+    EXPECT_EQ(stats.sphereFiltered, 24000u) << target;
+    EXPECT_EQ(stats.sphereExactOnly, 0u) << target;
     EXPECT_GT(stats.sphereRefined + stats.sphereUndecided, 600u) << target;   // near contact
     EXPECT_LT(stats.sphereRefined + stats.sphereUndecided, 9000u) << target;  // not the clear ones
-    EXPECT_GT(stats.sphereRefined, 4 * stats.sphereUndecided) << target;      // the exact stage decides most
-    std::printf("[ share    ] sphere-box on %-16s %zu pairs, %zu to the exact stage, %zu left to the scalar test\n",
-                target.c_str(), stats.sphereFiltered, stats.sphereRefined + stats.sphereUndecided,
-                stats.sphereUndecided);
+    EXPECT_GT(stats.sphereRefined, 4 * stats.sphereUndecided) << target;
+    std::printf(
+        "[ share    ] sphere-box on %-16s %zu pairs, %zu to the exact stage (%zu straight), %zu left to the "
+        "scalar test\n",
+        target.c_str(), std::size_t{12000}, given.sphereRefined + given.sphereUndecided, given.sphereExactOnly,
+        given.sphereUndecided);
   });
   int hits = 0;
   for (std::size_t i = 0; i < pool.size(); i += 2) hits += collides(pool[i], pool[i + 1]) ? 1 : 0;
@@ -396,19 +431,46 @@ TEST(Batch, SphereFilterGivesTheScalarVerdictNearContact) {
   EXPECT_LT(hits, 9000);
 }
 
-TEST(Batch, SphereFilterDecidesClearSpherePairs) {
-  // Spheres of radius 0.2 .. 1 at 0 .. 0.3 or 4 .. 8 from a unit-sized box's centre: every pair
-  // is clear by far more than the filter's bound, so it must decide all but a few.
-  fw::cases::RandomSource draw(1729);
+TEST(Batch, SpheresRestingOnFacesGoStraightToTheExactStage) {
+  // 3000 spheres resting on a face (touching within 1e-9 .. 1e-6 of the radius, either way): float
+  // cannot decide them, so after the first blocks most pairs skip the float filter; then 3000 clear
+  // pairs, which end the stretch at its next probe (at most kMaxBypass pairs in) and go through the
+  // float filter again.
+  fw::cases::RandomSource draw(4242);
+  const std::vector<PlacedCollider> clear = clearSpherePairs(99, 3000);
   std::vector<PlacedCollider> pool;
-  for (int i = 0; i < 4000; ++i) {
+  for (int i = 0; i < 3000; ++i) {
     const glm::dvec3 half = randomHalfExtents(draw);
+    const glm::dmat3 frame = randomFrame(draw, false);
     const glm::dvec3 centre = randomPoint(draw, 5);
-    const glm::dvec3 c = clearPartner(draw, centre);
-    pool.push_back(PlacedCollider::place(box(half, randomFrame(draw, i % 2 == 0), centre)));
-    pool.push_back(PlacedCollider::place(Collider::sphere(glm::vec3(c), static_cast<float>(draw.uniform(0.2, 1.0)))));
+    const int axis = draw.index(3);
+    const double radius = draw.uniform(0.2, 1.0);
+    glm::dvec3 local(draw.uniform(-0.9, 0.9) * half.x, draw.uniform(-0.9, 0.9) * half.y,
+                     draw.uniform(-0.9, 0.9) * half.z);
+    const double gap = (draw.chance(0.5) ? 1.0 : -1.0) * std::pow(10.0, draw.uniform(-9.0, -6.0));
+    local[axis] = (draw.chance(0.5) ? 1.0 : -1.0) * (half[axis] + radius * (1.0 + gap));
+    pool.push_back(
+        PlacedCollider::place(Collider::sphere(glm::vec3(centre + frame * local), static_cast<float>(radius))));
+    pool.push_back(PlacedCollider::place(box(half, frame, centre)));
   }
-  const BatchStats stats = checkBatchEqualsScalar(pool, "clear sphere pairs");
+  pool.insert(pool.end(), clear.begin(), clear.end());
+  forEachSimdTarget([&](const std::string& target) {
+    const BatchStats stats = checkBatchEqualsScalar(pool, "resting spheres on " + target);
+    EXPECT_EQ(stats.sphereFiltered + stats.sphereExactOnly, 6000u) << target;
+    EXPECT_GT(stats.sphereExactOnly, 2000u) << target;                     // the stretches run
+    EXPECT_GT(stats.sphereFiltered, 3000u - kMaxBypassForTest) << target;  // and end
+    EXPECT_LT(stats.sphereRefined + stats.sphereUndecided, 3000u + kMaxBypassForTest)
+        << target;  // float: the clear ones
+  });
+  int hits = 0;
+  for (std::size_t i = 0; i < 6000; i += 2) hits += collides(pool[i], pool[i + 1]) ? 1 : 0;
+  EXPECT_GT(hits, 1000);  // both verdicts are well represented among the resting spheres
+  EXPECT_LT(hits, 2000);
+}
+
+TEST(Batch, SphereFilterDecidesClearSpherePairs) {
+  // Every pair is clear by far more than the filter's bound, so it must decide all but a few.
+  const BatchStats stats = checkBatchEqualsScalar(clearSpherePairs(1729, 4000), "clear sphere pairs");
   EXPECT_EQ(stats.sphereFiltered, 4000u);
   EXPECT_LT(stats.sphereRefined + stats.sphereUndecided, 40u);
 }

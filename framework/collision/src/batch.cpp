@@ -14,7 +14,6 @@
 
 namespace fw::collision {
 
-using detail::BatchSteps;
 using detail::BoxLaneBlock;
 using detail::compactBox;
 using detail::ExactLaneBlock;
@@ -28,7 +27,6 @@ using detail::kObbBox;
 using detail::kSphereLike;
 using detail::PairPath;
 using detail::pathOf;
-using detail::runBatch;
 using detail::SphereExactBlock;
 using detail::SphereLaneBlock;
 using detail::toFilterFloat;
@@ -76,11 +74,14 @@ bool obbBefore(const ExactView& y, const ExactView& x) {
   return std::memcmp(y.halfEdges, x.halfEdges, 9 * sizeof(double)) < 0;
 }
 
+/// Whether collides() tests the box pair (x, y as the pair gives them) as (y, x): an aabb before an
+/// obb (WorldAabb's form index is the lower), two obbs by their bytes.
+bool swapped(const ExactView& x, const ExactView& y) { return x.kind != y.kind ? x.kind > y.kind : obbBefore(y, x); }
+
 /// Writes the box pair (x, y as the pair gives them) into lane `index` of the exact stage's block in
-/// the order collides() tests it: an aabb before an obb (WorldAabb's form index is the lower), two
-/// obbs by their bytes; t = second centre - first centre, as fastSat forms it.
+/// the order collides() tests it (swapped()); t = second centre - first centre, as fastSat forms it.
 void fillExactLane(ExactLaneBlock& block, std::size_t index, const ExactView& x, const ExactView& y) {
-  const bool swap = x.kind != y.kind ? x.kind > y.kind : obbBefore(y, x);
+  const bool swap = swapped(x, y);
   const ExactView& first = swap ? y : x;
   const ExactView& second = swap ? x : y;
   std::array<double, kExactFields> lane{};  // gathered first: the block's stores cannot alias it
@@ -158,65 +159,107 @@ void BoxBatch::assign(std::span<const PlacedCollider> colliders, std::span<const
   }
 }
 
-void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out, BatchStats* stats) {
-  checkSizes(pairs.size(), out.size());
-  BoxBatch::Box a, b;  // pair i's compact boxes, made by path(i) for the fills
-  // Sphere pairs take the scalar test here: it reads the same placed forms, which is cheaper than
-  // compacting them per pair (the BoxBatch entry compacts them once per frame).
-  const auto path = [&](std::size_t i) {
-    if (pathOf(boxKind(*pairs[i].a), boxKind(*pairs[i].b)) != PairPath::Box) return PairPath::Scalar;
-    a = compactBox(*pairs[i].a);
-    b = compactBox(*pairs[i].b);
+namespace {
+
+/// runBatch's source over placed pairs (batch_run.hpp): each box pair compacted as its lane is
+/// filled. Sphere pairs take the scalar test here: it reads the same placed forms, which is cheaper
+/// than compacting them per pair (the BoxBatch entry compacts them once per frame).
+class PlacedSource {
+ public:
+  explicit PlacedSource(std::span<const PlacedPair> pairs) : pairs_(pairs) {}
+  PairPath path(std::size_t i) {
+    if (pathOf(boxKind(*pairs_[i].a), boxKind(*pairs_[i].b)) != PairPath::Box) return PairPath::Scalar;
+    a_ = compactBox(*pairs_[i].a);  // pair i's compact boxes, for fillBox
+    b_ = compactBox(*pairs_[i].b);
     return PairPath::Box;
-  };
-  const auto fill = [&](std::size_t, BoxLaneBlock& block, std::size_t lane) { fillLane(block, lane, a, b); };
-  const auto exact = [&](std::size_t i, ExactLaneBlock& block, std::size_t lane) {
-    const PlacedCollider& x = *pairs[i].a;
-    const PlacedCollider& y = *pairs[i].b;
+  }
+  void fillBox(std::size_t, BoxLaneBlock& block, std::size_t lane) const { fillLane(block, lane, a_, b_); }
+  void fillExact(std::size_t i, ExactLaneBlock& block, std::size_t lane) const {
+    const PlacedCollider& x = *pairs_[i].a;
+    const PlacedCollider& y = *pairs_[i].b;
     const WorldObb bx = exactBox(x), by = exactBox(y);
     fillExactLane(block, lane, viewOf(bx, boxKind(x)), viewOf(by, boxKind(y)));
-  };
-  const auto noSphereLanes = [](std::size_t, auto&, std::size_t) {};  // path() never gives PairPath::Sphere
-  const auto scalar = [&](std::size_t i) { return collides(*pairs[i].a, *pairs[i].b); };
-  runBatch(pairs.size(), BatchSteps{path, fill, exact, noSphereLanes, noSphereLanes, scalar, scalar}, out, stats);
+  }
+  // path() never gives PairPath::Sphere.
+  static void fillSphere(std::size_t, SphereLaneBlock&, std::size_t) {}
+  static void fillSphereExact(std::size_t, SphereExactBlock&, std::size_t) {}
+  [[nodiscard]] bool sphereScalar(std::size_t i) const { return scalar(i); }
+  [[nodiscard]] bool scalar(std::size_t i) const { return collides(*pairs_[i].a, *pairs_[i].b); }
+
+ private:
+  std::span<const PlacedPair> pairs_;
+  BoxBatch::Box a_, b_;
+};
+
+/// runBatch's source over index pairs into a BoxBatch: its compact boxes and exact half edges.
+class IndexSource {
+ public:
+  IndexSource(const BoxBatch& batch, std::span<const IndexPair> pairs)
+      : batch_(batch), boxes_(batch.boxes()), exact_(batch.exactShapes()), pairs_(pairs) {}
+  PairPath path(std::size_t i) const { return pathOf(boxes_[pairs_[i].a].kind, boxes_[pairs_[i].b].kind); }
+  void fillBox(std::size_t i, BoxLaneBlock& block, std::size_t lane) const {
+    fillLane(block, lane, boxes_[pairs_[i].a], boxes_[pairs_[i].b]);
+  }
+  void fillExact(std::size_t i, ExactLaneBlock& block, std::size_t lane) const {
+    const BoxBatch::Box& x = boxes_[pairs_[i].a];
+    const BoxBatch::Box& y = boxes_[pairs_[i].b];
+    fillExactLane(block, lane, {x.centre, exact_[pairs_[i].a].data(), x.kind},
+                  {y.centre, exact_[pairs_[i].b].data(), y.kind});
+  }
+  void fillSphere(std::size_t i, SphereLaneBlock& block, std::size_t lane) const {
+    fillSphereLane(block, lane, boxes_[pairs_[i].a], boxes_[pairs_[i].b]);
+  }
+  void fillSphereExact(std::size_t i, SphereExactBlock& block, std::size_t lane) const {
+    const bool sphereFirst = boxes_[pairs_[i].a].kind == kSphereLike;
+    const std::uint32_t s = sphereFirst ? pairs_[i].a : pairs_[i].b, b = sphereFirst ? pairs_[i].b : pairs_[i].a;
+    fillSphereExactLane(block, lane, boxes_[b].centre, exact_[b].data(), boxes_[s].centre, exact_[s][0]);
+  }
+  [[nodiscard]] bool sphereScalar(std::size_t i) const {
+    const std::uint32_t a = pairs_[i].a, b = pairs_[i].b;
+    return sphereBoxVerdict(boxes_[a], exact_[a], boxes_[b], exact_[b]);
+  }
+  [[nodiscard]] bool scalar(std::size_t i) const {
+    return collides(batch_.collider(pairs_[i].a), batch_.collider(pairs_[i].b));
+  }
+
+ private:
+  const BoxBatch& batch_;
+  std::span<const BoxBatch::Box> boxes_;
+  std::span<const std::array<double, 9>> exact_;
+  std::span<const IndexPair> pairs_;
+};
+
+/// The first pair of `pairs` that names an index past `size`, or pairs.size() (a branch-free
+/// maximum over all pairs first: the usual case, every index in range, costs a vector pass).
+std::size_t firstOutOfRange(std::span<const IndexPair> pairs, std::size_t size) {
+  std::uint32_t largest = 0;
+  for (const IndexPair& p : pairs) largest = std::max(largest, std::max(p.a, p.b));
+  if (pairs.empty() || largest < size) return pairs.size();
+  std::size_t i = 0;
+  while (pairs[i].a < size && pairs[i].b < size) ++i;
+  return i;
+}
+
+}  // namespace
+
+void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out, BatchStats* stats) {
+  checkSizes(pairs.size(), out.size());
+  PlacedSource source(pairs);
+  detail::runBatch(pairs.size(), source, out, stats);
 }
 
 void collideBatch(std::span<const PlacedPair> pairs, std::span<bool> out) { collideBatch(pairs, out, nullptr); }
 
 void collideBatch(const BoxBatch& batch, std::span<const IndexPair> pairs, std::span<bool> out, BatchStats* stats) {
   checkSizes(pairs.size(), out.size());
-  const std::span<const BoxBatch::Box> boxes = batch.boxes();
-  const std::span<const std::array<double, 9>> exactShapes = batch.exactShapes();
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    if (pairs[i].a >= boxes.size() || pairs[i].b >= boxes.size()) {
-      throw fw::Error("collideBatch: pair " + std::to_string(i) + " names collider " +
-                      std::to_string(std::max(pairs[i].a, pairs[i].b)) + " of a batch of " +
-                      std::to_string(boxes.size()) + " (expected indices below the batch size)");
-    }
+  const std::size_t size = batch.size();
+  if (const std::size_t i = firstOutOfRange(pairs, size); i != pairs.size()) {
+    throw fw::Error("collideBatch: pair " + std::to_string(i) + " names collider " +
+                    std::to_string(std::max(pairs[i].a, pairs[i].b)) + " of a batch of " + std::to_string(size) +
+                    " (expected indices below the batch size)");
   }
-  const auto path = [&](std::size_t i) { return pathOf(boxes[pairs[i].a].kind, boxes[pairs[i].b].kind); };
-  const auto fill = [&](std::size_t i, BoxLaneBlock& block, std::size_t lane) {
-    fillLane(block, lane, boxes[pairs[i].a], boxes[pairs[i].b]);
-  };
-  const auto exact = [&](std::size_t i, ExactLaneBlock& block, std::size_t lane) {
-    const BoxBatch::Box& x = boxes[pairs[i].a];
-    const BoxBatch::Box& y = boxes[pairs[i].b];
-    fillExactLane(block, lane, {x.centre, exactShapes[pairs[i].a].data(), x.kind},
-                  {y.centre, exactShapes[pairs[i].b].data(), y.kind});
-  };
-  const auto fillSphere = [&](std::size_t i, SphereLaneBlock& block, std::size_t lane) {
-    fillSphereLane(block, lane, boxes[pairs[i].a], boxes[pairs[i].b]);
-  };
-  const auto fillSphereExact = [&](std::size_t i, SphereExactBlock& block, std::size_t lane) {
-    const bool sphereFirst = boxes[pairs[i].a].kind == kSphereLike;
-    const std::uint32_t s = sphereFirst ? pairs[i].a : pairs[i].b, b = sphereFirst ? pairs[i].b : pairs[i].a;
-    fillSphereExactLane(block, lane, boxes[b].centre, exactShapes[b].data(), boxes[s].centre, exactShapes[s][0]);
-  };
-  const auto sphereExact = [&](std::size_t i) {
-    return sphereBoxVerdict(boxes[pairs[i].a], exactShapes[pairs[i].a], boxes[pairs[i].b], exactShapes[pairs[i].b]);
-  };
-  const auto scalar = [&](std::size_t i) { return collides(batch.collider(pairs[i].a), batch.collider(pairs[i].b)); };
-  runBatch(pairs.size(), BatchSteps{path, fill, exact, fillSphere, fillSphereExact, sphereExact, scalar}, out, stats);
+  IndexSource source(batch, pairs);
+  detail::runBatch(pairs.size(), source, out, stats);
 }
 
 }  // namespace fw::collision

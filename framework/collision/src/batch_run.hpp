@@ -80,7 +80,6 @@ inline void fillSphereLane(SphereLaneBlock& block, std::size_t lane, const BoxBa
   block.field[12][lane] = tiny ? std::numeric_limits<float>::quiet_NaN() : sphere.halfEdges[0];
   block.field[13][lane] = static_cast<float>(std::min(centres, 0x1p120));  // past float's range: undecided
 }
-
 /// Writes a sphere-box pair into lane `lane` of the exact sphere block (kSphereExactFields): the box's
 /// double half edges `edges`, the exact radius, both double centres.
 inline void fillSphereExactLane(SphereExactBlock& block, std::size_t lane, const double* boxCentre, const double* edges,
@@ -124,72 +123,92 @@ struct Stretch {
 
 /// The sphere-box lanes of a batched call: filled in pair order, filtered 16 at a time; the lanes
 /// the float filter leaves go through the exact sphere-box stage, and what that leaves takes the
-/// scalar sphere-box test.
+/// scalar sphere-box test. After a float block that was mostly left to the exact stage, a stretch of
+/// pairs (see Stretch) goes straight to it (spheres resting on faces: float cannot see them; the
+/// exact stage costs about what the float lane and its filter do).
 struct SphereLanes {
   SphereLaneBlock block{};
   SphereExactBlock exactBlock{};
   std::array<std::size_t, kBlockLanes> pairOfLane{}, pairOfExact{};
-  std::size_t lanes = 0;
+  std::size_t lanes = 0, pending = 0;
+  Stretch toExact;
 
-  /// Filters the filled lanes, writing each pair's verdict: fillExact(i, block, lane) writes pair i
-  /// into a lane of the exact stage, exact(i) is its scalar verdict.
-  template <class FillExact, class Exact>
-  void flush(std::span<bool> out, const FillExact& fillExact, const Exact& exact, BatchStats& counts) {
+  /// Sphere pair i into its lane (the source: see runBatch), testing a block when it is full.
+  template <class Source>
+  void add(std::size_t i, std::span<bool> out, Source& source, BatchStats& counts) {
+    if (toExact.take()) {
+      ++counts.sphereExactOnly;
+      queue(i, source);
+      if (pending == kBlockLanes || toExact.left == 0) refine(out, source, counts);
+      return;
+    }
+    source.fillSphere(i, block, lanes);
+    pairOfLane[lanes++] = i;
+    if (lanes == kBlockLanes) flush(out, source, counts);
+  }
+
+  /// Tests what is left (the end of a call).
+  template <class Source>
+  void finish(std::span<bool> out, Source& source, BatchStats& counts) {
+    if (pending > 0) refine(out, source, counts);
+    if (lanes > 0) flush(out, source, counts);
+  }
+
+ private:
+  template <class Source>
+  void queue(std::size_t i, Source& source) {
+    source.fillSphereExact(i, exactBlock, pending);
+    pairOfExact[pending++] = i;
+  }
+
+  /// Filters the filled lanes, writing each decided pair's verdict; the rest go to the exact stage.
+  template <class Source>
+  void flush(std::span<bool> out, Source& source, BatchStats& counts) {
     std::uint32_t decided = 0, overlap = 0;
     filterSphereLanes(block, decided, overlap);
-    std::size_t pending = 0;
     for (std::size_t l = 0; l < lanes; ++l) {
       const std::size_t i = pairOfLane[l];
       if ((decided >> l) & 1u) {
         out[i] = ((overlap >> l) & 1u) != 0;
       } else {
-        fillExact(i, exactBlock, pending);
-        pairOfExact[pending++] = i;
+        queue(i, source);
       }
     }
     counts.sphereFiltered += lanes;
+    toExact.probe(pending, lanes);
     lanes = 0;
-    if (pending == 0) return;
+    if (pending > 0) refine(out, source, counts);
+  }
+
+  /// The exact stage on the queued lanes; what it leaves takes the scalar sphere-box test.
+  template <class Source>
+  void refine(std::span<bool> out, Source& source, BatchStats& counts) {
+    std::uint32_t decided = 0, overlap = 0;
     refineSphereLanes(exactBlock, pending, decided, overlap);
     for (std::size_t l = 0; l < pending; ++l) {
       const std::size_t i = pairOfExact[l];
       const bool certain = ((decided >> l) & 1u) != 0;
-      out[i] = certain ? ((overlap >> l) & 1u) != 0 : exact(i);
+      out[i] = certain ? ((overlap >> l) & 1u) != 0 : source.sphereScalar(i);
       counts.sphereRefined += certain ? 1 : 0;
       counts.sphereUndecided += certain ? 0 : 1;
     }
+    pending = 0;
   }
 };
 
-/// The batch callables of runBatch: path(i) is pair i's PairPath, fill(i, block, lane) writes a box
-/// pair into a lane of the float filter, exact(i, block, lane) into a lane of the exact stage,
-/// fillSphere(i, block, lane) a sphere pair into the sphere filter's, fillSphereExact(i, block,
-/// lane) into the exact sphere stage's, sphereExact(i) is a sphere pair's scalar verdict, scalar(i)
-/// any pair's.
-template <class Path, class Fill, class Exact, class FillSphere, class FillSphereExact, class SphereExact, class Scalar>
-struct BatchSteps {
-  const Path& path;                        ///< see above
-  const Fill& fill;                        ///< see above
-  const Exact& exact;                      ///< see above
-  const FillSphere& fillSphere;            ///< see above
-  const FillSphereExact& fillSphereExact;  ///< see above
-  const SphereExact& sphereExact;          ///< see above
-  const Scalar& scalar;                    ///< see above
-};
-/// Spelled out for compilers without aggregate deduction (clang before 17: the fuzz build).
-template <class Path, class Fill, class Exact, class FillSphere, class FillSphereExact, class SphereExact, class Scalar>
-BatchSteps(const Path&, const Fill&, const Exact&, const FillSphere&, const FillSphereExact&, const SphereExact&,
-           const Scalar&) -> BatchSteps<Path, Fill, Exact, FillSphere, FillSphereExact, SphereExact, Scalar>;
-
-/// The batch loop over the callables of `steps` (BatchSteps). Lanes fill in pair order; each full
-/// float block is filtered and its undecided lanes go through the exact stage together (as do each 16
-/// pairs of a stretch straight to it); what that leaves is tested one by one. Sphere pairs fill the
-/// sphere block, whose undecided lanes take sphereExact.
-template <class Steps>
-void runBatch(std::size_t count, const Steps& steps, std::span<bool> out, BatchStats* stats) {
-  const auto& fill = steps.fill;
-  const auto& exact = steps.exact;
-  const auto& scalar = steps.scalar;
+/// The batch loop over a pair source (batch.cpp has two: placed pairs, and index pairs into a
+/// BoxBatch), which gives:
+///   path(i): pair i's PairPath;
+///   fillBox(i, block, lane): pair i into a lane of the float box filter;
+///   fillExact(i, block, lane): into a lane of the exact box stage;
+///   fillSphere(i, block, lane), fillSphereExact(i, block, lane): likewise for the sphere filter
+///   and its exact stage;
+///   sphereScalar(i): a sphere pair's scalar verdict; scalar(i): any pair's.
+/// Lanes fill in pair order; each full float block is filtered and its undecided lanes go through
+/// the exact stage together (as do each 16 pairs of a stretch straight to it); what that leaves is
+/// tested one by one. Sphere pairs fill the sphere block.
+template <class Source>
+void runBatch(std::size_t count, Source& source, std::span<bool> out, BatchStats* stats) {
   BoxLaneBlock block{};
   ExactLaneBlock exactBlock{};
   SphereLanes spheres;
@@ -208,7 +227,7 @@ void runBatch(std::size_t count, const Steps& steps, std::span<bool> out, BatchS
       if ((decided >> l) & 1u) {
         out[i] = ((overlap >> l) & 1u) != 0;
       } else {
-        out[i] = scalar(i);
+        out[i] = source.scalar(i);
         ++undecided;
       }
     }
@@ -218,7 +237,7 @@ void runBatch(std::size_t count, const Steps& steps, std::span<bool> out, BatchS
     pending = 0;
   };
   auto queue = [&](std::size_t i) {
-    exact(i, exactBlock, pending);
+    source.fillExact(i, exactBlock, pending);
     pairOfExact[pending++] = i;
   };
   auto flush = [&] {
@@ -243,7 +262,7 @@ void runBatch(std::size_t count, const Steps& steps, std::span<bool> out, BatchS
   auto skip = [&](std::size_t i) {
     if (toScalar.take()) {
       ++counts.bypassed;
-      out[i] = scalar(i);
+      out[i] = source.scalar(i);
       return;
     }
     (void)toExact.take();
@@ -252,24 +271,22 @@ void runBatch(std::size_t count, const Steps& steps, std::span<bool> out, BatchS
     if (pending == kBlockLanes || toExact.left == 0) refine(pending);  // a full queue, or the stretch's end
   };
   for (std::size_t i = 0; i < count; ++i) {
-    const PairPath path = steps.path(i);
+    const PairPath path = source.path(i);
     if (path == PairPath::Sphere) {
-      steps.fillSphere(i, spheres.block, spheres.lanes);
-      spheres.pairOfLane[spheres.lanes++] = i;
-      if (spheres.lanes == kBlockLanes) spheres.flush(out, steps.fillSphereExact, steps.sphereExact, counts);
+      spheres.add(i, out, source, counts);
     } else if (path == PairPath::Scalar) {
-      out[i] = scalar(i);
+      out[i] = source.scalar(i);
     } else if ((toScalar.left | toExact.left) != 0) {
       skip(i);
     } else {
-      fill(i, block, lanes);
+      source.fillBox(i, block, lanes);
       pairOfLane[lanes++] = i;
       if (lanes == kBlockLanes) flush();
     }
   }
   if (pending > 0) refine(pending);
   if (lanes > 0) flush();  // the lanes past `lanes` hold older pairs: their bits are ignored
-  if (spheres.lanes > 0) spheres.flush(out, steps.fillSphereExact, steps.sphereExact, counts);
+  spheres.finish(out, source, counts);
   if (stats != nullptr) *stats = counts;
 }
 

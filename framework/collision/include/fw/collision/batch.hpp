@@ -10,7 +10,8 @@
 // lanes (a short, growing stretch). Over a BoxBatch, sphere-obb and point-obb pairs go through a
 // float sphere-box filter of the same kind (over placed pairs, the scalar test), its undecided lanes
 // through an exact stage (the scalar sphere-box test in
-// double on several lanes, operation for operation) and what that leaves through the scalar test.
+// double on several lanes, operation for operation; after a float block that was mostly left to it,
+// a stretch of sphere pairs goes straight to it) and what that leaves through the scalar test.
 // So out[i] == collides(a, b) for every pair.
 #pragma once
 
@@ -42,8 +43,10 @@ struct BatchStats {
   std::size_t undecided = 0;       ///< pairs the exact stage left to collides()
   std::size_t bypassed = 0;        ///< box pairs sent straight to collides() (after mostly undecided exact lanes)
   std::size_t sphereFiltered = 0;  ///< sphere-obb and point-obb pairs that went through the sphere filter
-  std::size_t sphereRefined = 0;   ///< of those, the pairs the exact sphere-box stage decided
-  std::size_t sphereUndecided = 0;  ///< of those, the pairs both left to the scalar sphere-box test
+  std::size_t sphereExactOnly =
+      0;  ///< sphere pairs sent straight to the exact stage (after mostly undecided float blocks)
+  std::size_t sphereRefined = 0;    ///< sphere pairs the exact sphere-box stage decided
+  std::size_t sphereUndecided = 0;  ///< sphere pairs both left to the scalar sphere-box test
 };
 
 /// The compact form of placed colliders for the filters: 64 bytes per collider (the double centre,
