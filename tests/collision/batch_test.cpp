@@ -69,21 +69,24 @@ BatchStats checkBatchEqualsScalar(const std::vector<PlacedCollider>& pool, const
 std::vector<PlacedCollider> clearBoxPairs();
 
 /// checkBatchEqualsScalar on `pool` as given (stretches of undecided lanes may bypass the filter),
-/// then with a clear box pair after each of its pairs, so that no block is mostly undecided and
-/// every box pair of the pool goes through the filter; prints the filter's share on the pool's
-/// pairs and returns the counts of the first run.
+/// then with three clear box pairs after each of its pairs, so that no block leaves more than a
+/// quarter of its lanes undecided and every box pair of the pool goes through the filter; prints the filter's share on
+/// the pool's pairs and returns the counts of the first run.
 BatchStats expectBatchEqualsScalar(const std::vector<PlacedCollider>& pool, const std::string& what) {
   const BatchStats asGiven = checkBatchEqualsScalar(pool, what);
   static const std::vector<PlacedCollider> clear = clearBoxPairs();
   std::vector<PlacedCollider> interleaved;
   for (std::size_t i = 0; i + 1 < pool.size(); i += 2) {
-    const std::size_t k = 2 * ((i / 2) % (clear.size() / 2));
-    interleaved.insert(interleaved.end(), {pool[i], pool[i + 1], clear[k], clear[k + 1]});
+    interleaved.insert(interleaved.end(), {pool[i], pool[i + 1]});
+    for (std::size_t c = 0; c < 3; ++c) {
+      const std::size_t k = 2 * ((3 * (i / 2) + c) % (clear.size() / 2));
+      interleaved.insert(interleaved.end(), {clear[k], clear[k + 1]});
+    }
   }
   BatchStats filter = checkBatchEqualsScalar(interleaved, what + " (between clear pairs)");
   EXPECT_EQ(filter.bypassed, 0u) << what;
   EXPECT_EQ(filter.exactOnly, 0u) << what;
-  filter.filtered -= pool.size() / 2;  // the clear pairs: always filtered, all decided (see below)
+  filter.filtered -= 3 * (pool.size() / 2);  // the clear pairs: always filtered, all decided (see below)
   std::printf(
       "[ share    ] %-28s %7zu pairs, %7zu filtered, %6zu exact stage, %6zu scalar (%6.2f%%); as given %6zu "
       "straight to the exact stage, %6zu bypassed\n",

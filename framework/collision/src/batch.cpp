@@ -84,7 +84,9 @@ void fillExactLane(ExactLaneBlock& block, std::size_t index, const ExactView& x,
   const bool swap = swapped(x, y);
   const ExactView& first = swap ? y : x;
   const ExactView& second = swap ? x : y;
-  std::array<double, kExactFields> lane{};  // gathered first: the block's stores cannot alias it
+  // Gathered first (uninitialised: every entry is written), so that the block's stores need no
+  // checks for aliasing the shapes.
+  std::array<double, kExactFields> lane;  // NOLINT(cppcoreguidelines-pro-type-member-init)
   for (int k = 0; k < 3; ++k) lane[k] = second.centre[k] - first.centre[k];
   std::memcpy(&lane[3], first.halfEdges, 9 * sizeof(double));
   std::memcpy(&lane[12], second.halfEdges, 9 * sizeof(double));

@@ -94,19 +94,24 @@ inline void fillSphereExactLane(SphereExactBlock& block, std::size_t lane, const
 
 /// Stretches that skip a stage: box pairs sent straight to the scalar test after exact-stage lanes
 /// that were mostly left to it (resting contact of exactly parallel boxes: a cross axis with no
-/// value either way), and straight to the exact stage after a float block that was mostly left to
-/// it (near-parallel boxes: float cannot see their cross axes). Each stretch is 16 pairs, doubling
-/// while the probe after it still goes that way, at most 1024.
+/// value either way), and straight to the exact stage after a float block that left more than a
+/// quarter of its lanes to it (near-parallel boxes: float cannot see their cross axes; a box lane
+/// through the exact stage costs about what a float lane and its filter do, and the float filter
+/// that decides only half of a block saves less than it costs); sphere pairs straight to their exact
+/// stage after a float block mostly left to it. Each stretch is 16 pairs, doubling while the probe
+/// after it still goes that way, at most 1024.
 inline constexpr std::size_t kMinBypass = 16;
 inline constexpr std::size_t kMaxBypass = 1024;
 
 /// A stretch that skips a stage (see kMinBypass).
 struct Stretch {
+  std::size_t numerator = 1;      ///< a stretch follows a probe that sent more than numerator / denominator
+  std::size_t denominator = 2;    ///< of its pairs the skipping way
   std::size_t left = 0;           ///< pairs of the current stretch still to send
   std::size_t next = kMinBypass;  ///< length of the next stretch
-  /// After a probe: a new (longer) stretch when most of the probe went the skipping way.
+  /// After a probe: a new (longer) stretch when more than the share went the skipping way.
   void probe(std::size_t skipping, std::size_t of) {
-    if (2 * skipping > of) {
+    if (denominator * skipping > numerator * of) {
       left = next;
       next = std::min(2 * next, kMaxBypass);
     } else {
@@ -214,7 +219,7 @@ void runBatch(std::size_t count, Source& source, std::span<bool> out, BatchStats
   SphereLanes spheres;
   std::array<std::size_t, kBlockLanes> pairOfLane{}, pairOfExact{};
   std::size_t lanes = 0, pending = 0;
-  Stretch toScalar, toExact;
+  Stretch toScalar, toExact{1, 4};
   BatchStats counts;
   // The exact stage on the queued lanes; a stretch past both stages follows when it left most of
   // the `probe` pairs those lanes came from to the scalar test.

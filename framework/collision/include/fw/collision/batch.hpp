@@ -37,8 +37,9 @@ struct IndexPair {
 /// parallel boxes both). Box pairs = filtered + exactOnly + bypassed; the float filter decided
 /// filtered + exactOnly - refined - undecided. For reports: the verdicts do not depend on it.
 struct BatchStats {
-  std::size_t filtered = 0;        ///< box pairs that went through the float filter
-  std::size_t exactOnly = 0;       ///< box pairs sent straight to the exact stage (after mostly undecided float blocks)
+  std::size_t filtered = 0;  ///< box pairs that went through the float filter
+  std::size_t exactOnly =
+      0;  ///< box pairs sent straight to the exact stage (after float blocks that left over a quarter undecided)
   std::size_t refined = 0;         ///< pairs the exact stage decided (left by the float filter, or sent straight to it)
   std::size_t undecided = 0;       ///< pairs the exact stage left to collides()
   std::size_t bypassed = 0;        ///< box pairs sent straight to collides() (after mostly undecided exact lanes)
