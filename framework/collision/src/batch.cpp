@@ -44,12 +44,10 @@ std::uint32_t boxKind(const PlacedCollider& collider) {
   }
 }
 
-/// The box of a box collider (an aabb as asBox, made in `scratch`): the exact shape the filter's
-/// lanes stand for.
-inline const WorldObb& exactBox(const PlacedCollider& collider, WorldObb& scratch) {
-  if (const auto* obb = std::get_if<PlacedObb>(&collider.form())) return obb->box;
-  scratch = asBox(*std::get_if<WorldAabb>(&collider.form()));
-  return scratch;
+/// The box of a box collider (an aabb as asBox): the exact shape the filter's lanes stand for.
+inline WorldObb exactBox(const PlacedCollider& collider) {
+  return collider.type() == ShapeType::Obb ? std::get_if<PlacedObb>(&collider.form())->box
+                                           : asBox(*std::get_if<WorldAabb>(&collider.form()));
 }
 
 /// An exact box as the exact stage reads it: its double centre and half edges (e0, e1, e2; x, y,
@@ -158,32 +156,31 @@ void BoxBatch::assign(std::span<const PlacedCollider> colliders, std::span<const
       exact_[k] = {sphereOf(collider).radius};
       continue;
     }
-    WorldObb scratch;
-    const WorldObb& shape = exactBox(collider, scratch);
+    const WorldObb shape = exactBox(collider);
     std::memcpy(exact_[k].data(), &shape.halfEdges[0].x, sizeof(exact_[k]));
   }
 }
 
 namespace {
 
-/// runBatch's source over placed pairs (batch_run.hpp): each box pair compacted as its float lane is
-/// filled (not for the pairs a stretch sends straight to the exact stage). Sphere pairs take the
-/// scalar test here: it reads the same placed forms, which is cheaper than compacting them per pair
-/// (the BoxBatch entry compacts them once per frame).
+/// runBatch's source over placed pairs (batch_run.hpp): each box pair compacted as its lane is
+/// filled. Sphere pairs take the scalar test here: it reads the same placed forms, which is cheaper
+/// than compacting them per pair (the BoxBatch entry compacts them once per frame).
 class PlacedSource {
  public:
   explicit PlacedSource(std::span<const PlacedPair> pairs) : pairs_(pairs) {}
-  PairPath path(std::size_t i) const {
-    return pathOf(boxKind(*pairs_[i].a), boxKind(*pairs_[i].b)) == PairPath::Box ? PairPath::Box : PairPath::Scalar;
+  PairPath path(std::size_t i) {
+    if (pathOf(boxKind(*pairs_[i].a), boxKind(*pairs_[i].b)) != PairPath::Box) return PairPath::Scalar;
+    a_ = compactBox(*pairs_[i].a);  // pair i's compact boxes, for fillBox
+    b_ = compactBox(*pairs_[i].b);
+    return PairPath::Box;
   }
-  void fillBox(std::size_t i, BoxLaneBlock& block, std::size_t lane) const {
-    fillLane(block, lane, compactBox(*pairs_[i].a), compactBox(*pairs_[i].b));
-  }
+  void fillBox(std::size_t, BoxLaneBlock& block, std::size_t lane) const { fillLane(block, lane, a_, b_); }
   void fillExact(std::size_t i, ExactLaneBlock& block, std::size_t lane) const {
     const PlacedCollider& x = *pairs_[i].a;
     const PlacedCollider& y = *pairs_[i].b;
-    WorldObb scratchX, scratchY;
-    fillExactLane(block, lane, viewOf(exactBox(x, scratchX), boxKind(x)), viewOf(exactBox(y, scratchY), boxKind(y)));
+    const WorldObb bx = exactBox(x), by = exactBox(y);
+    fillExactLane(block, lane, viewOf(bx, boxKind(x)), viewOf(by, boxKind(y)));
   }
   // path() never gives PairPath::Sphere.
   static void fillSphere(std::size_t, SphereLaneBlock&, std::size_t) {}
@@ -193,6 +190,7 @@ class PlacedSource {
 
  private:
   std::span<const PlacedPair> pairs_;
+  BoxBatch::Box a_, b_;
 };
 
 /// runBatch's source over index pairs into a BoxBatch: its compact boxes and exact half edges.
