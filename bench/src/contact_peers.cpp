@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <map>
 #include <vector>
 
 namespace bench {
@@ -26,6 +27,30 @@ struct Manifold : btDiscreteCollisionDetectorInterface::Result {
 
 const fcl::detail::GJKSolver_libccd<double> gSolver;  // FCL's defaults
 
+/// The fcl::Convex of a hull shape, made once per shape (the sets share a pool of shapes).
+std::shared_ptr<const fcl::Convexd> convexOf(const std::shared_ptr<const fw::collision::HullShape>& shape) {
+  static std::map<const fw::collision::HullShape*, std::shared_ptr<const fcl::Convexd>> made;
+  auto& convex = made[shape.get()];
+  if (convex == nullptr) {
+    auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
+    for (const glm::vec3& v : shape->vertices) vertices->emplace_back(v.x, v.y, v.z);
+    auto faces = std::make_shared<std::vector<int>>();
+    for (const auto& f : shape->faces) faces->insert(faces->end(), {3, int(f[0]), int(f[1]), int(f[2])});
+    convex = std::make_shared<const fcl::Convexd>(vertices, static_cast<int>(shape->faces.size()), faces);
+  }
+  return convex;
+}
+
+/// A collider's frame (a rotation and a translation) as FCL's transform.
+fcl::Transform3d fclFrame(const glm::mat4& world) {
+  fcl::Transform3d t = fcl::Transform3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) t.linear()(r, c) = world[c][r];
+    t.translation()(r) = world[3][r];
+  }
+  return t;
+}
+
 }  // namespace
 
 bool BulletBoxContactPair::test() const {
@@ -39,6 +64,26 @@ bool FclCapsuleBoxContactPair::test() const {
   thread_local std::vector<fcl::ContactPoint<double>> contacts;  // reused: no allocation per call
   contacts.clear();
   const bool hit = gSolver.shapeIntersect(capsule, capsuleWorld, box, boxWorld, &contacts);
+  benchmark::DoNotOptimize(contacts.data());
+  return hit;
+}
+
+}  // namespace bench
+
+namespace bench {
+
+FclHullPair::FclHullPair(const ColliderPair& pair)
+    : a(convexOf(pair.a.hull)),
+      b(convexOf(pair.b.hull)),
+      worldA(fclFrame(pair.a.world)),
+      worldB(fclFrame(pair.b.world)) {}
+
+bool FclHullPair::test() const { return gSolver.shapeIntersect(*a, worldA, *b, worldB, nullptr); }
+
+bool FclHullContactPair::test() const {
+  thread_local std::vector<fcl::ContactPoint<double>> contacts;  // reused: no allocation per call
+  contacts.clear();
+  const bool hit = gSolver.shapeIntersect(*a, worldA, *b, worldB, &contacts);
   benchmark::DoNotOptimize(contacts.data());
   return hit;
 }

@@ -5,13 +5,16 @@
 //            manifold, box pairs) on colliders placed once outside the timed loop;
 //  - Bullet: btBoxBoxDetector with every manifold point kept (obb-obb, aabb-obb: its box-box
 //            clipping computes up to 4 points, depths and the normal in any case);
-//  - FCL:    GJKSolver_libccd<double>::shapeIntersect with contact output (capsule-obb: libccd's
-//            MPR penetration, ccdMPRPenetration, for the depth, normal and point).
+//  - FCL:    GJKSolver_libccd<double>::shapeIntersect with contact output (capsule-obb, and
+//            hull-hull on fcl::Convex shapes: libccd's MPR penetration, ccdMPRPenetration, for the
+//            depth, normal and point); without it for the hull-hull verdict row (fcl).
 // The conversions are those of narrow_peers.hpp.
 #pragma once
 
 #include "fw/collision/contact.hpp"
 #include "narrow_peers.hpp"
+
+#include <fcl/geometry/shape/convex.h>
 
 #include <memory>
 #include <span>
@@ -76,7 +79,27 @@ struct FclCapsuleBoxContactPair : FclCapsuleBoxPair {
   [[nodiscard]] bool test() const;
 };
 
+/// FCL's convex-convex intersection through libccd (hull-hull): each hull an fcl::Convex of its
+/// local vertices and triangles (one per hull shape of the set, shared), placed by its frame.
+struct FclHullPair {
+  explicit FclHullPair(const ColliderPair& pair);
+  /// True when FCL reports an intersection (no contact computed).
+  [[nodiscard]] bool test() const;
+  std::shared_ptr<const fcl::Convexd> a, b;
+  fcl::Transform3d worldA = fcl::Transform3d::Identity();
+  fcl::Transform3d worldB = fcl::Transform3d::Identity();
+};
+
+/// FCL's convex-convex contact through libccd (hull-hull).
+struct FclHullContactPair : FclHullPair {
+  using FclHullPair::FclHullPair;
+  /// True when FCL reports an intersection; its contact (depth, normal, point) is computed.
+  [[nodiscard]] bool test() const;
+};
+
 using BulletBoxContactPeer = Peer<BulletBoxContactPair>;          ///< Bullet's box-box manifolds
 using FclCapsuleBoxContactPeer = Peer<FclCapsuleBoxContactPair>;  ///< FCL's capsule-box contacts
+using FclHullPeer = Peer<FclHullPair>;                            ///< FCL's hull-hull verdicts
+using FclHullContactPeer = Peer<FclHullContactPair>;              ///< FCL's hull-hull contacts
 
 }  // namespace bench

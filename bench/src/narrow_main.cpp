@@ -139,7 +139,8 @@ void addRows(SetData& s) {
                       std::to_string(st.sphereRefined) + ", scalar " + std::to_string(st.sphereUndecided));
     }
   }
-  s.rows.push_back(streamRow("legacy", std::make_shared<const bench::OursPeer>(s.pairs, Algorithm::Legacy)));
+  if (s.type != PairType::HullHull)  // legacy has the course's shapes only
+    s.rows.push_back(streamRow("legacy", std::make_shared<const bench::OursPeer>(s.pairs, Algorithm::Legacy)));
   s.rows.push_back(streamRow("contact", std::make_shared<const bench::OursContactPeer>(placed)));  // contact_peers.hpp
   s.rows.push_back(streamRow("penetration", std::make_shared<const bench::OursPenetrationPeer>(placed)));
   if (!bench::peersCanTake(s.set)) return;
@@ -159,6 +160,10 @@ void addRows(SetData& s) {
       s.rows.push_back(streamRow("fcl", std::make_shared<const bench::FclCapsuleBoxPeer>(s.pairs)));
       s.rows.push_back(streamRow("bullet", std::make_shared<const bench::BulletCapsuleBoxPeer>(s.pairs)));
       s.rows.push_back(streamRow("fcl_contact", std::make_shared<const bench::FclCapsuleBoxContactPeer>(s.pairs)));
+      break;
+    case PairType::HullHull:
+      s.rows.push_back(streamRow("fcl", std::make_shared<const bench::FclHullPeer>(s.pairs)));
+      s.rows.push_back(streamRow("fcl_contact", std::make_shared<const bench::FclHullContactPeer>(s.pairs)));
       break;
   }
 }
@@ -232,6 +237,9 @@ int main(int argc, char** argv) {
                            {{"pairs", "pairs per set (default 262144 = 2^18, ~64 MB of colliders per set)"},
                             {"quick", "tiny sets (4096 pairs) and short runs: the smoke test", true},
                             {"seed", "seed of the pair sets (default 1)"},
+                            {"types",
+                             "pair types to run, comma-separated (default all: obb-obb,sphere-obb,"
+                             "aabb-obb,capsule-obb,hull-hull)"},
                             {"agreement_out", "write the agreement table (CSV) here"},
                             {"disagreements_out", "write every disagreement (JSON lines, with the case) here"}});
   const int status = bench::guarded("bench_narrow", [&] {
@@ -244,17 +252,21 @@ int main(int argc, char** argv) {
       if (!*details) throw fw::Error("--disagreements_out=" + path + ": cannot open for writing");
     }
 
+    const std::string types = "," + flags.value("types", "") + ",";
     std::vector<std::unique_ptr<SetData>> sets;
     for (int t = 0; t < bench::kPairTypeCount; ++t) {
+      const std::string name(bench::pairTypeName(static_cast<PairType>(t)));
+      if (types != ",," && types.find("," + name + ",") == std::string::npos) continue;
       for (int k = 0; k < bench::kPairSetCount; ++k) {
         auto s = std::make_unique<SetData>();
         s->type = static_cast<PairType>(t);
         s->set = static_cast<PairSet>(k);
         const std::string label =
             std::string(bench::pairTypeName(s->type)) + "/" + std::string(bench::pairSetName(s->set));
-        bench::progress("generating " + label + " (" + std::to_string(count) +
-                        " pairs), converting, checking verdicts");
-        s->pairs = bench::makePairSet(s->type, s->set, count, seed);
+        // Hull pairs hold ~20 vertices a collider: an eighth as many keep the set's size alike.
+        const std::size_t n = s->type == PairType::HullHull ? std::max<std::size_t>(1, count / 8) : count;
+        bench::progress("generating " + label + " (" + std::to_string(n) + " pairs), converting, checking verdicts");
+        s->pairs = bench::makePairSet(s->type, s->set, n, seed);
         addRows(*s);
         checkAgreement(*s, details.get());
         for (const auto& [peer, a] : s->agreement)
@@ -279,7 +291,7 @@ int main(int argc, char** argv) {
       const std::string prefix =
           "narrow/" + std::string(bench::pairTypeName(s.type)) + "/" + std::string(bench::pairSetName(s.set)) + "/";
       const double collideFraction =
-          static_cast<double>(s.agreement["legacy"].robustCollide) / static_cast<double>(s.pairs.size());
+          static_cast<double>(s.agreement["contact"].robustCollide) / static_cast<double>(s.pairs.size());
       for (const Row& row : s.rows) {
         const Agreement* a = row.name == "robust" ? nullptr : &s.agreement[row.name];
         benchmark::internal::Benchmark* b =

@@ -18,6 +18,7 @@ std::string_view pairTypeName(PairType type) {
     case PairType::SphereObb: return "sphere-obb";
     case PairType::AabbObb: return "aabb-obb";
     case PairType::CapsuleObb: return "capsule-obb";
+    case PairType::HullHull: return "hull-hull";
   }
   return "?";
 }
@@ -161,6 +162,7 @@ class Generator {
         s.radius = static_cast<float>(d_.uniform(0.2, 1.0) * d_.uniform(0.5, 1.5));
         s.bounding = s.radius;
         break;
+      case PairType::HullHull:  // hullPairs draws these
       case PairType::CapsuleObb: {
         const float halfLength = static_cast<float>(d_.uniform(0.2, 1.0));
         s.axis = randomUnit(d_) * halfLength;
@@ -178,6 +180,7 @@ class Generator {
       case PairType::ObbObb: return box(s.half, s.frame, centre);
       case PairType::AabbObb: return Collider::aabb(-s.half, s.half, affine(s.frame, centre));
       case PairType::SphereObb: return Collider::sphere(centre, s.radius);
+      case PairType::HullHull:
       case PairType::CapsuleObb: return Collider::capsule(centre - s.axis, centre + s.axis, s.radius);
     }
     return {};
@@ -232,15 +235,123 @@ class Generator {
   RandomSource& shear_;
 };
 
+/// How many distinct hull shapes a hull-hull set draws from.
+constexpr int kHullPool = 512;
+
+/// A hull of 12 .. 32 points near an ellipsoid of half axes ~ `size` (so most are vertices).
+Collider randomHull(RandomSource& d, double size) {
+  const glm::vec3 h = halfExtents(d, size);
+  std::vector<glm::vec3> points(static_cast<std::size_t>(12 + d.index(21)));
+  for (glm::vec3& p : points) p = randomUnit(d) * h * static_cast<float>(d.uniform(0.8, 1.0));
+  return Collider::convexHull(points);
+}
+
+/// The largest distance of a hull's local vertex from its origin.
+float hullRadius(const Collider& c) {
+  float r = 0.0f;
+  for (const glm::vec3& v : c.hull->vertices) r = std::max(r, glm::length(v));
+  return r;
+}
+
+/// A rotation taking unit u to unit v.
+glm::mat3 rotationTaking(const glm::vec3& u, const glm::vec3& v) {
+  const glm::vec3 axis = glm::cross(u, v);
+  const float s = glm::length(axis), c = glm::dot(u, v);
+  if (s < 1e-6f) {
+    if (c > 0.0f) return glm::mat3(1.0f);
+    const glm::vec3 any = std::abs(u.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    return glm::mat3(glm::rotate(glm::mat4(1.0f), 3.14159265f, glm::normalize(glm::cross(u, any))));
+  }
+  return glm::mat3(glm::rotate(glm::mat4(1.0f), std::atan2(s, c), axis / s));
+}
+
+/// A triangle of a hull: its outward unit normal and centroid in the local frame.
+std::pair<glm::vec3, glm::vec3> hullFace(const Collider& c, std::size_t face) {
+  const auto& f = c.hull->faces[face];
+  const glm::vec3 a = c.hull->vertices[f[0]], b = c.hull->vertices[f[1]], e = c.hull->vertices[f[2]];
+  return {glm::normalize(glm::cross(b - a, e - a)), (a + b + e) / 3.0f};
+}
+
+/// The hull-hull pair generator: shapes from a pool, frames and placement as the box sets'.
+class HullGenerator {
+ public:
+  HullGenerator(PairSet set, RandomSource& d, RandomSource& shear) : set_(set), d_(d), shear_(shear) {
+    pool_.reserve(kHullPool);
+    for (int i = 0; i < kHullPool; ++i) pool_.push_back(randomHull(d_, d_.uniform(0.5, 1.5)));
+  }
+
+  ColliderPair next() {
+    const glm::vec3 origin(d_.uniform(-10, 10), d_.uniform(-10, 10), d_.uniform(-10, 10));
+    Collider a = pool_[static_cast<std::size_t>(d_.index(kHullPool))];
+    Collider b = pool_[static_cast<std::size_t>(d_.index(kHullPool))];
+    if (set_ == PairSet::NearParallel) return nearParallel(std::move(a), std::move(b), origin);
+    const glm::mat3 ra = randomRotation(d_), rb = randomRotation(d_);
+    double lo = 0, hi = 1;
+    distanceRange(set_, lo, hi);
+    const float dist = static_cast<float>(d_.uniform(lo, hi)) * (hullRadius(a) + hullRadius(b));
+    a.world = affine(ra * shear(), origin);
+    b.world = affine(rb * shear(), origin + randomUnit(d_) * dist);
+    return {std::move(a), std::move(b)};
+  }
+
+ private:
+  /// A shear (unit diagonal, three terms in [-0.5, 0.5]) in the sheared set, else the identity.
+  glm::mat3 shear() {
+    glm::mat3 h(1.0f);
+    if (set_ != PairSet::Sheared) return h;
+    h[1].x = static_cast<float>(shear_.uniform(-0.5, 0.5));
+    h[2].x = static_cast<float>(shear_.uniform(-0.5, 0.5));
+    h[2].y = static_cast<float>(shear_.uniform(-0.5, 0.5));
+    return h;
+  }
+
+  /// b's face turned against a's face and by a small angle, centroids over each other, b's lowest
+  /// point along a's face normal at a's support there plus the relative gap.
+  ColliderPair nearParallel(Collider a, Collider b, const glm::vec3& origin) {
+    const glm::mat3 ra = randomRotation(d_);
+    const auto [na, ca] = hullFace(a, static_cast<std::size_t>(d_.index(static_cast<int>(a.hull->faces.size()))));
+    const auto [nb, cb] = hullFace(b, static_cast<std::size_t>(d_.index(static_cast<int>(b.hull->faces.size()))));
+    const glm::vec3 n = ra * na;
+    const glm::mat3 rb = smallTurn(d_) * rotationTaking(nb, -na);
+    const glm::mat3 rbWorld = ra * rb;
+    float supportA = -1e30f, lowB = 1e30f;
+    for (const glm::vec3& v : a.hull->vertices) supportA = std::max(supportA, glm::dot(ra * v, n));
+    for (const glm::vec3& v : b.hull->vertices) lowB = std::min(lowB, glm::dot(rbWorld * v, n));
+    const float size = 0.5f * (hullRadius(a) + hullRadius(b));
+    glm::vec3 centre = ra * ca - rbWorld * cb;  // the centroids over each other
+    centre += (supportA - lowB + static_cast<float>(gap(d_)) * size - glm::dot(centre, n)) * n;
+    a.world = affine(ra, origin);
+    b.world = affine(rbWorld, origin + centre);
+    return {std::move(a), std::move(b)};
+  }
+
+  PairSet set_;
+  RandomSource& d_;
+  RandomSource& shear_;
+  std::vector<Collider> pool_;
+};
+
+std::vector<ColliderPair> hullPairs(PairSet set, std::size_t count, RandomSource& d, RandomSource& shear) {
+  HullGenerator generate(set, d, shear);
+  std::vector<ColliderPair> out;
+  out.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) out.push_back(generate.next());
+  return out;
+}
+
 }  // namespace
 
 std::vector<ColliderPair> makePairSet(PairType type, PairSet set, std::size_t count, std::uint64_t seed) {
   RandomSource d = setSource(type, set, seed);
   RandomSource shear(seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(type) * 131 + 977);
-  Generator generate(type, set, d, shear);
   std::vector<ColliderPair> out;
-  out.reserve(count);
-  for (std::size_t i = 0; i < count; ++i) out.push_back(generate.next());
+  if (type == PairType::HullHull) {
+    out = hullPairs(set, count, d, shear);
+  } else {
+    Generator generate(type, set, d, shear);
+    out.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) out.push_back(generate.next());
+  }
   // Fisher-Yates with the same source: the stored order is the streamed order (and the sheared
   // set's order is the random set's). The pairs are independent draws already; the shuffle keeps
   // that true for any generator change.

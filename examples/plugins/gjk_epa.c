@@ -3,7 +3,8 @@
  * Every leaf shape is a convex CORE (a point, a segment or the 8 corners of a box) swept by a ball:
  *   point: the point, radius 0;  sphere: the centre, radius r * largest column;  capsule: the
  *   segment, radius r * largest column;  obb: the 8 world corners;  aabb: the 8 corners of the world
- *   bounds of the 8 world corners.  hull and cylinder: unsupported.
+ *   bounds of the 8 world corners;  hull: its world points (the support scans them all).  cylinder:
+ *   unsupported.
  * With D = core A - core B (the Minkowski difference, given by its support function) and R = rA + rB:
  *   1. GJK (Gilbert, Johnson and Keerthi; the closest-point-on-simplex steps of Ericson's Real-Time
  *      Collision Detection, 5.1.5 and 9.5) finds the point v of D nearest the origin and the closest
@@ -103,14 +104,20 @@ static leaf* collectLeaves(const testbed_shape* root, unsigned long* count) {
   return out;
 }
 
-/* A core: up to 8 world vertices (its convex hull), and the ball radius around it. */
+/* A core: up to 8 world vertices (its convex hull), or a hull's local points and world matrix,
+ * and the ball radius around it. */
 typedef struct {
   vec3 v[8];
   int n;
   double radius;
+  const float* points; /* hull: point_count local points (n = 0); else null */
+  unsigned long pointCount;
+  const double* world;
 } core;
 
-static int hasCore(int type) { return type >= TESTBED_SHAPE_POINT && type <= TESTBED_SHAPE_CAPSULE; }
+static int hasCore(int type) {
+  return (type >= TESTBED_SHAPE_POINT && type <= TESTBED_SHAPE_CAPSULE) || type == TESTBED_SHAPE_HULL;
+}
 
 static void makeCore(const leaf* l, core* c) {
   const float* p = l->shape->params;
@@ -121,7 +128,15 @@ static void makeCore(const leaf* l, core* c) {
     if (s > col) col = s;
   }
   c->radius = 0.0;
+  c->points = NULL;
+  c->pointCount = 0;
+  c->world = m;
   switch (l->shape->type) {
+    case TESTBED_SHAPE_HULL:
+      c->n = 0;
+      c->points = l->shape->points;
+      c->pointCount = l->shape->point_count;
+      break;
     case TESTBED_SHAPE_POINT:
       c->n = 1;
       c->v[0] = transform(m, p[0], p[1], p[2]);
@@ -158,8 +173,21 @@ typedef struct {
   vec3 w, a, b;
 } vertex;
 
+/* The hull's point k in the world. */
+static vec3 hullPoint(const core* c, unsigned long k) {
+  return transform(c->world, c->points[3 * k], c->points[3 * k + 1], c->points[3 * k + 2]);
+}
+
 static vec3 supportOf(const core* c, vec3 d) {
   int best = 0;
+  if (c->points != NULL) {
+    vec3 top = hullPoint(c, 0);
+    for (unsigned long k = 1; k < c->pointCount; ++k) {
+      const vec3 q = hullPoint(c, k);
+      if (dot(q, d) > dot(top, d)) top = q;
+    }
+    return top;
+  }
   for (int k = 1; k < c->n; ++k)
     if (dot(c->v[k], d) > dot(c->v[best], d)) best = k;
   return c->v[best];
@@ -511,6 +539,8 @@ static result leafContact(const leaf* la, const leaf* lb) {
   makeCore(lb, &b);
   for (int k = 0; k < a.n; ++k) scale = fmax(scale, maxAbs(a.v[k]));
   for (int k = 0; k < b.n; ++k) scale = fmax(scale, maxAbs(b.v[k]));
+  for (unsigned long k = 0; k < a.pointCount; ++k) scale = fmax(scale, maxAbs(hullPoint(&a, k)));
+  for (unsigned long k = 0; k < b.pointCount; ++k) scale = fmax(scale, maxAbs(hullPoint(&b, k)));
   scale = fmax(scale, fmax(a.radius, b.radius));
   if (gjk(&a, &b, scale, &s, &v)) return penetration(&a, &b, scale, &s);
   const double d = len(v); /* v = a - b: the normal a -> b is -v / |v| */
@@ -519,7 +549,8 @@ static result leafContact(const leaf* la, const leaf* lb) {
 
 static int allSupported(const leaf* l, unsigned long n) {
   for (unsigned long i = 0; i < n; ++i)
-    if (!hasCore(l[i].shape->type)) return 0;
+    if (!hasCore(l[i].shape->type) || (l[i].shape->type == TESTBED_SHAPE_HULL && l[i].shape->point_count == 0))
+      return 0;
   return 1;
 }
 
@@ -536,6 +567,8 @@ static int before(const testbed_shape* x, const testbed_shape* y) {
   if (x->type != y->type) return x->type < y->type;
   if ((k = memcmp(x->params, y->params, sizeof x->params)) != 0) return k < 0;
   if ((k = memcmp(x->world, y->world, sizeof x->world)) != 0) return k < 0;
+  if (x->point_count != y->point_count) return x->point_count < y->point_count;
+  if (x->point_count > 0 && (k = memcmp(x->points, y->points, 3 * x->point_count * sizeof(float))) != 0) return k < 0;
   return x->child_count < y->child_count;
 }
 

@@ -66,6 +66,29 @@ TEST(ContactPlugin, TextbookGjkEpaIsRightOutsideTheBandOnEveryFamily) {
   EXPECT_EQ(s.wrong, 0u);
 }
 
+// Hulls reach version 2 plug-ins (their local points in `points`): gjk_epa's contacts on every
+// hull family are right outside the band; a version 1 plug-in still answers every hull pair
+// Unsupported, uncalled, and its other pairs as before.
+TEST(ContactPlugin, HullsReachVersionTwoPluginsAndGjkEpaIsRightOnEveryHullFamily) {
+  const int first = static_cast<int>(fw::cases::familyNames().size() + fw::cases::extremeFamilyNames().size() +
+                                     fw::cases::scaledFamilyNames().size());
+  const int families = static_cast<int>(fw::cases::hullFamilyNames().size());
+  fw::cases::RandomSource draw(2414);
+  std::vector<Case> cases;
+  for (int i = 0; i < 60 * families; ++i) cases.push_back(fw::cases::generateCase(draw, first + i % families));
+  auto impl = plugin(GJK_EPA_PLUGIN);
+  const ContactScore s = score(*impl, cases);
+  EXPECT_EQ(s.answered, cases.size());  // every hull pair is answered (no cylinder in these families)
+  EXPECT_GT(s.colliding, cases.size() / 4);
+  EXPECT_GT(cases.size() - s.colliding, cases.size() / 4);
+  EXPECT_EQ(s.wrong, 0u);
+  const auto verdicts = impl->answerAll(cases);
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    EXPECT_TRUE(verdicts[i].outcome == Outcome::Collides || verdicts[i].outcome == Outcome::Separate) << i;
+  auto v1 = plugin(CORNER_SAT_ABI1_PLUGIN);
+  for (const auto& a : v1->answerAll(cases)) EXPECT_EQ(a.outcome, Outcome::Unsupported);
+}
+
 /// Two unit boxes, b 0.75 along +x of a: they overlap by 0.25, and b moves out along +x.
 Case overlappingBoxes() {
   Case c;

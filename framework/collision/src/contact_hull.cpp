@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <type_traits>
 #include <variant>
 #include <vector>
@@ -148,15 +149,19 @@ Axis leastOverlap(const Polytope& a, const Polytope& b) {
 }
 
 /// The contact from the cores' separation along unit n (closest points already known to be unusable).
-Contact pushedContact(const Polytope& a, const Polytope& b, const glm::dvec3& n, double coreSeparation) {
+Contact pushedContact(const ConvexHull& a, double ra, const ConvexHull& b, double rb, const glm::dvec3& n,
+                      double coreSeparation) {
   const double push = kPushGap - coreSeparation;
-  Polytope moved = b;
-  for (glm::dvec3& v : moved.hull.vertices()) v += push * n;
-  const CoreClosest witness = closestCorePoints(a.hull, moved.hull);
+  thread_local ConvexHull moved;  // scratch: its storage is reused, its contents set here
+  moved.count = b.count;
+  moved.points = b.points;
+  moved.many.assign(b.many.begin(), b.many.end());
+  for (glm::dvec3& v : moved.vertices()) v += push * n;
+  const CoreClosest witness = closestCorePoints(a, moved);
   glm::dvec3 coreA, coreB;
   if (witness.overlap) {
     // Not pushed apart (the overlap was underestimated): b's core vertex deepest along -n.
-    const std::span<const glm::dvec3> vb = b.hull.vertices();
+    const std::span<const glm::dvec3> vb = b.vertices();
     coreB = vb[0];
     for (const glm::dvec3& v : vb) {
       if (glm::dot(v, n) < glm::dot(coreB, n)) coreB = v;
@@ -168,9 +173,23 @@ Contact pushedContact(const Polytope& a, const Polytope& b, const glm::dvec3& n,
   }
   Contact out;
   out.normal = n;
-  out.pointA = coreA + a.radius * n;
-  out.pointB = coreB - b.radius * n;
-  const double s = coreSeparation - (a.radius + b.radius);
+  out.pointA = coreA + ra * n;
+  out.pointB = coreB - rb * n;
+  const double s = coreSeparation - (ra + rb);
+  out.overlap = s < 0.0;
+  out.depth = out.overlap ? -s : 0.0;
+  out.distance = out.overlap ? 0.0 : s;
+  return out;
+}
+
+/// The contact of cores apart by at least kTouching, from their closest points.
+Contact closestContact(const CoreClosest& closest, double ra, double rb) {
+  const glm::dvec3 u = (closest.pointB - closest.pointA) / closest.distance;
+  Contact out;
+  out.normal = u;
+  out.pointA = closest.pointA + ra * u;
+  out.pointB = closest.pointB - rb * u;
+  const double s = closest.distance - (ra + rb);
   out.overlap = s < 0.0;
   out.depth = out.overlap ? -s : 0.0;
   out.distance = out.overlap ? 0.0 : s;
@@ -180,24 +199,197 @@ Contact pushedContact(const Polytope& a, const Polytope& b, const glm::dvec3& n,
 /// The contact of two cores at unit magnitude, without the verdict (the caller reconciles it).
 Contact coreContact(const Polytope& a, const Polytope& b) {
   const CoreClosest closest = closestCorePoints(a.hull, b.hull);
-  if (!closest.overlap && closest.distance >= kTouching) {
-    const glm::dvec3 u = (closest.pointB - closest.pointA) / closest.distance;
-    Contact out;
-    out.normal = u;
-    out.pointA = closest.pointA + a.radius * u;
-    out.pointB = closest.pointB - b.radius * u;
-    const double s = closest.distance - (a.radius + b.radius);
-    out.overlap = s < 0.0;
-    out.depth = out.overlap ? -s : 0.0;
-    out.distance = out.overlap ? 0.0 : s;
-    return out;
-  }
+  if (!closest.overlap && closest.distance >= kTouching) return closestContact(closest, a.radius, b.radius);
   const Axis axis = leastOverlap(a, b);
-  return pushedContact(a, b, axis.normal, closest.overlap ? -std::max(axis.overlap, 0.0) : closest.distance);
+  return pushedContact(a.hull, a.radius, b.hull, b.radius, axis.normal,
+                       closest.overlap ? -std::max(axis.overlap, 0.0) : closest.distance);
+}
+
+// ---- Two solid hulls: the separating-axis test over their Gauss maps ----
+//
+// Each face of a hull is a point of its Gauss map (its outward unit normal), each edge the arc
+// between its two faces' points. A facet normal of D = A - B from an edge pair is where an arc of
+// A crosses an arc of -B (B's map negated); there both edges support their hulls, so the pair's
+// value h_A(L) + h_B(-L) is L . (pA - pB) for L = eA x eB oriented outward, in O(1). Arcs whose
+// sign tests clearly fail are skipped; tests within kArcTolerance of zero take the full support
+// (an upper bound of p whether or not they cross). Edges between (nearly) coplanar triangles (the
+// diagonals of a triangulated face) are a point of the map: their facet would be within
+// kCoplanar of the face's, whose own candidate stands for it.
+
+constexpr double kArcTolerance = 1e-7;  // |sign test| below it: undecided (the full support decides)
+constexpr double kCoplanar = 1e-8;      // |a x b| below it (a . b > 0): the edge is a face's diagonal
+
+/// Per-thread scratch of the solid hull path: storage reused by every call; no result is kept.
+struct HullScratch {
+  ConvexHull a, b;
+  std::vector<glm::dvec3> normalsA, normalsB;  // unit outward face normals
+  std::vector<glm::dvec3> arcsA, arcsB;        // unit arc-plane normals (b x a; B's of -B), zero: skipped
+  std::vector<double> side;                    // -n . arc of A's current edge, for each face n of B
+  std::vector<std::uint64_t> masksB;           // B's edges: the bits of their two faces
+  std::vector<std::uint32_t> candidates;       // B's edges that may cross A's current arc
+};
+
+/// The hull's world vertices times s (a power of two: exact).
+void scaledInto(const PlacedHull& h, double s, ConvexHull& out) {
+  out.count = 0;
+  out.radius = 0.0;
+  out.many.resize(h.hull->vertices.size());
+  for (std::size_t i = 0; i < out.many.size(); ++i) out.many[i] = h.hull->vertices[i] * s;
+}
+
+/// The unit outward triangle normals and the edges' arc normals (negated for -B); false where the
+/// Gauss map would be ill-conditioned (a flat or knife-thin world hull, an edge with one face).
+bool gaussMap(const HullShape& shape, std::span<const glm::dvec3> v, bool negate, std::vector<glm::dvec3>& normals,
+              std::vector<glm::dvec3>& arcs) {
+  if (shape.edgeFaces.size() != shape.edges.size()) return false;
+  normals.resize(shape.faces.size());
+  double volume = 0.0;  // 6 times the signed volume (the orientation under the world matrix)
+  for (std::size_t i = 0; i < shape.faces.size(); ++i) {
+    const auto& f = shape.faces[i];
+    normals[i] = glm::cross(v[f[1]] - v[f[0]], v[f[2]] - v[f[0]]);
+    volume += glm::dot(v[f[0]] - v[0], normals[i]);
+  }
+  if (!(std::abs(volume) > 1e-9)) return false;
+  const double sign = (volume > 0.0) != negate ? 1.0 : -1.0;
+  for (glm::dvec3& n : normals) {
+    const double l = glm::length(n);
+    if (!(l > 0.0)) return false;
+    n *= sign / l;
+  }
+  arcs.resize(shape.edges.size());
+  for (std::size_t i = 0; i < shape.edges.size(); ++i) {
+    const auto [f, g] = shape.edgeFaces[i];
+    if (g == ~0u) return false;
+    const glm::dvec3 c = glm::cross(normals[g], normals[f]);
+    const double l = glm::length(c);
+    if (l < kCoplanar && glm::dot(normals[f], normals[g]) < 0.0) return false;  // a knife edge
+    arcs[i] = l < kCoplanar ? glm::dvec3(0.0) : c / l;
+  }
+  return true;
+}
+
+/// max over the vertices of v . L.
+double support(std::span<const glm::dvec3> vertices, const glm::dvec3& L) {
+  double m = -std::numeric_limits<double>::infinity();
+  for (const glm::dvec3& v : vertices) m = std::max(m, glm::dot(v, L));
+  return m;
+}
+
+/// Whether sign tests x and y (of one arc's ends against the other's plane) clearly agree in sign.
+bool sameSide(double x, double y) {
+  return (x > kArcTolerance && y > kArcTolerance) || (x < -kArcTolerance && y < -kArcTolerance);
+}
+
+/// The edge-pair candidates of A's edge i against every edge of B (docs/collision.md, "Contacts of
+/// hulls"). B's faces' sides of the arc's plane are bits (B has at most 64 faces here), so that the
+/// edges of B whose arcs cannot meet the plane are dropped without a branch per edge.
+void offerEdgePairs(const HullShape& sa, const HullShape& sb, HullScratch& w, std::size_t i, const glm::dvec3& centreA,
+                    Axis& best) {
+  const glm::dvec3& arcA = w.arcsA[i];
+  const auto [fa, ga] = sa.edgeFaces[i];
+  const glm::dvec3 &a = w.normalsA[fa], &b = w.normalsA[ga];
+  const std::span<const glm::dvec3> va = w.a.vertices(), vb = w.b.vertices();
+  const glm::dvec3 pA = va[sa.edges[i][0]], eA = va[sa.edges[i][1]] - pA;
+  std::uint64_t above = 0, near = 0;  // bit h: B's face h (of -B) above the arc's plane; within kArcTolerance of it
+  for (std::size_t h = 0; h < w.normalsB.size(); ++h) {
+    const double x = glm::dot(w.normalsB[h], arcA);
+    w.side[h] = x;
+    above |= static_cast<std::uint64_t>(x > 0.0) << h;
+    near |= static_cast<std::uint64_t>(std::abs(x) <= kArcTolerance) << h;
+  }
+  std::size_t count = 0;
+  for (std::size_t j = 0; j < sb.edges.size(); ++j) {
+    const std::uint64_t m = w.masksB[j], up = above & m;
+    w.candidates[count] = static_cast<std::uint32_t>(j);
+    count += static_cast<std::size_t>((up != 0 && up != m) || (near & m) != 0);
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t j = w.candidates[k];
+    const auto [fb, gb] = sb.edgeFaces[j];
+    const double cba = w.side[fb], dba = w.side[gb];
+    if (w.arcsB[j] == glm::dvec3(0.0)) continue;
+    const double adc = glm::dot(a, w.arcsB[j]), bdc = glm::dot(b, w.arcsB[j]);
+    if (sameSide(adc, bdc) || sameSide(cba, -bdc)) continue;  // apart, or on opposite hemispheres
+    const glm::dvec3 pB = vb[sb.edges[j][0]], eB = vb[sb.edges[j][1]] - pB;
+    glm::dvec3 L = glm::cross(eA, eB);
+    const double l2 = glm::dot(L, L);
+    if (!(l2 > 1e-24 * glm::dot(eA, eA) * glm::dot(eB, eB)) || !(l2 > 1e-280)) continue;  // parallel edges
+    L /= std::sqrt(l2);
+    const bool crossing = std::min({std::abs(cba), std::abs(dba), std::abs(adc), std::abs(bdc)}) > kArcTolerance;
+    if (crossing) {
+      if (glm::dot(L, pA - centreA) < 0.0) L = -L;
+      const double value = glm::dot(L, pA - pB);
+      if (value < best.overlap) best = {value, L};
+    } else {
+      for (const glm::dvec3& M : {L, -L}) {
+        const double value = support(va, M) + support(vb, -M);
+        if (value < best.overlap) best = {value, M};
+      }
+    }
+  }
+}
+
+/// The least h_A(L) + h_B(-L) over D's facet normals (the cores meeting or within kTouching).
+Axis solidLeastOverlap(const HullShape& sa, const HullShape& sb, HullScratch& w) {
+  Axis best;
+  const std::span<const glm::dvec3> va = w.a.vertices(), vb = w.b.vertices();
+  for (std::size_t f = 0; f < sa.faces.size(); ++f) {
+    const glm::dvec3& n = w.normalsA[f];
+    const double value = glm::dot(n, va[sa.faces[f][0]]) + support(vb, -n);
+    if (value < best.overlap) best = {value, n};
+  }
+  for (std::size_t f = 0; f < sb.faces.size(); ++f) {
+    const glm::dvec3& m = w.normalsB[f];  // -B's outward normal: L = m
+    const double value = support(va, m) - glm::dot(m, vb[sb.faces[f][0]]);
+    if (value < best.overlap) best = {value, m};
+  }
+  glm::dvec3 centreA(0.0);
+  for (const glm::dvec3& v : va) centreA += v;
+  centreA /= static_cast<double>(va.size());
+  w.side.resize(sb.faces.size());
+  w.candidates.resize(sb.edges.size());
+  w.masksB.resize(sb.edges.size());
+  for (std::size_t j = 0; j < sb.edges.size(); ++j)
+    w.masksB[j] = std::uint64_t{1} << sb.edgeFaces[j][0] | std::uint64_t{1} << sb.edgeFaces[j][1];
+  for (std::size_t i = 0; i < sa.edges.size(); ++i) {
+    if (w.arcsA[i] != glm::dvec3(0.0)) offerEdgePairs(sa, sb, w, i, centreA, best);
+  }
+  return best;
+}
+
+/// The contact of two hulls by their Gauss maps, or nullopt where one is not solid enough for them.
+std::optional<Contact> solidHullContact(const PlacedHull& ha, const PlacedHull& hb, const PlacedCollider::Form& fa,
+                                        const PlacedCollider::Form& fb) {
+  thread_local HullScratch w;
+  double m = 0.0;
+  for (const PlacedHull* h : {&ha, &hb}) {
+    for (const glm::dvec3& v : h->hull->vertices) m = std::max({m, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  }
+  const double s = m > 0.0 ? std::ldexp(1.0, -std::ilogb(m)) : 1.0;
+  scaledInto(ha, s, w.a);
+  scaledInto(hb, s, w.b);
+  const CoreClosest closest = closestCorePoints(w.a, w.b);
+  if (!closest.overlap && closest.distance >= kTouching)
+    return withVerdict(closestContact(closest, 0.0, 0.0), fa, fb, s);
+  const HullShape &sa = *ha.hull->shape, &sb = *hb.hull->shape;
+  if (sb.faces.size() > 64) return std::nullopt;  // the face bits of offerEdgePairs
+  if (!gaussMap(sa, w.a.vertices(), false, w.normalsA, w.arcsA) ||
+      !gaussMap(sb, w.b.vertices(), true, w.normalsB, w.arcsB))
+    return std::nullopt;
+  const Axis axis = solidLeastOverlap(sa, sb, w);
+  // normalsB were negated for -B; the arcs of B are those of -B (both ends negated).
+  return withVerdict(
+      pushedContact(w.a, 0.0, w.b, 0.0, axis.normal, closest.overlap ? -std::max(axis.overlap, 0.0) : closest.distance),
+      fa, fb, s);
 }
 
 /// The contact of two forms in the given (canonical) order.
 Contact orderedContact(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb) {
+  const auto* ha = std::get_if<PlacedHull>(&fa);
+  const auto* hb = std::get_if<PlacedHull>(&fb);
+  if (ha != nullptr && hb != nullptr) {
+    if (const std::optional<Contact> c = solidHullContact(*ha, *hb, fa, fb)) return *c;
+  }
   Polytope a = polytopeOf(fa), b = polytopeOf(fb);
   const double m = std::max(magnitude(a), magnitude(b));
   const double s = m > 0.0 ? std::ldexp(1.0, -std::ilogb(m)) : 1.0;

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <variant>
@@ -32,33 +33,52 @@ struct Face {
   std::uint32_t id = 0;
 };
 
-std::optional<WorldObb> boxOf(const PlacedCollider& c) {
-  if (c.type() == ShapeType::Obb) return std::get<PlacedObb>(c.form()).box;
-  if (c.type() == ShapeType::Aabb) return asBox(std::get<WorldAabb>(c.form()));
-  return std::nullopt;
+/// A box and its three face normals (unnormalised, normals[k] = e_{k+1} x e_{k+2}): a placed obb's
+/// own, computed once when it was placed, or an aabb's.
+struct Box {
+  WorldObb box;
+  std::array<glm::dvec3, 3> normals{};
+};
+
+std::optional<Box> boxOf(const PlacedCollider& c) {
+  if (c.type() == ShapeType::Obb) {
+    const PlacedObb& p = std::get<PlacedObb>(c.form());
+    return Box{p.box, p.normals};
+  }
+  if (c.type() != ShapeType::Aabb) return std::nullopt;
+  Box b{asBox(std::get<WorldAabb>(c.form())), {}};
+  for (int k = 0; k < 3; ++k) b.normals[k] = glm::cross(b.box.halfEdges[(k + 1) % 3], b.box.halfEdges[(k + 2) % 3]);
+  return b;
 }
 
 /// The face of `box` whose outward normal is most along `direction` (unit), and that alignment.
-std::pair<Face, double> faceAlong(const WorldObb& box, const glm::dvec3& direction) {
-  Face best;
-  double bestDot = -2.0;
+/// The six faces are compared by the signed squares of their cosines (no root but the winner's).
+std::pair<Face, double> faceAlong(const Box& b, const glm::dvec3& direction) {
+  const WorldObb& box = b.box;
+  int bestK = -1;
+  double bestSign = 1.0, bestScore = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < 3; ++k) {
-    const glm::dvec3& u = box.halfEdges[(k + 1) % 3];
-    const glm::dvec3& v = box.halfEdges[(k + 2) % 3];
-    glm::dvec3 m = glm::cross(u, v);
-    const double length = glm::length(m);
-    if (!(length > 0.0)) continue;
-    m /= length;
-    if (glm::dot(m, box.halfEdges[k]) < 0.0) m = -m;  // outward on the +e_k side
+    const glm::dvec3& m = b.normals[k];
+    const double mm = glm::dot(m, m);
+    if (!(mm > 0.0)) continue;
+    const double outward = glm::dot(m, box.halfEdges[k]) < 0.0 ? -1.0 : 1.0;  // m's sign on the +e_k side
+    const double d = outward * glm::dot(m, direction);
+    const double score = d * std::abs(d) / mm;  // sign(cos) cos^2 of the +e_k face; the -e_k face has -score
     for (const double sign : {1.0, -1.0}) {
-      const double d = sign * glm::dot(m, direction);
-      if (d > bestDot) {
-        bestDot = d;
-        best = {box.centre + sign * box.halfEdges[k], u, v, sign * m, static_cast<std::uint32_t>(2 * k + (sign > 0.0))};
+      if (sign * score > bestScore) {
+        bestScore = sign * score;
+        bestK = k;
+        bestSign = sign * outward;
       }
     }
   }
-  return {best, bestDot};
+  if (bestK < 0) return {Face{}, -2.0};
+  const int k = bestK;
+  const glm::dvec3 normal = bestSign * b.normals[k] / std::sqrt(glm::dot(b.normals[k], b.normals[k]));
+  const double side = bestSign * (glm::dot(b.normals[k], box.halfEdges[k]) < 0.0 ? -1.0 : 1.0);
+  const Face face{box.centre + side * box.halfEdges[k], box.halfEdges[(k + 1) % 3], box.halfEdges[(k + 2) % 3], normal,
+                  static_cast<std::uint32_t>(2 * k + (side > 0.0))};
+  return {face, glm::dot(normal, direction)};
 }
 
 /// The polygon clipped to f(x) <= 1, f linear (Sutherland-Hodgman), each point with its feature.
@@ -111,8 +131,9 @@ void keepFour(std::array<ManifoldPoint, 8>& all, int n, Manifold& out) {
 
 /// The face-to-face manifold of boxes ra (reference) and ib (incident); `n` the unit normal out of
 /// the reference box. Points come back as (on the reference box, on the incident box).
-int faceManifold(const Face& ref, const WorldObb& incident, const glm::dvec3& n, std::array<ManifoldPoint, 8>& out) {
-  const Face inc = faceAlong(incident, -n).first;
+int faceManifold(const Face& ref, const Box& incident, const glm::dvec3& n, std::array<ManifoldPoint, 8>& out) {
+  const auto [inc, alignment] = faceAlong(incident, -n);
+  if (alignment < -1.5) return 0;  // a box of rank 1 or 0 has no face: the contact's one point stands
   Polygon poly;
   const double su[4] = {1, -1, -1, 1}, sv[4] = {1, 1, -1, -1};
   for (int i = 0; i < 4; ++i) {
@@ -129,22 +150,33 @@ int faceManifold(const Face& ref, const WorldObb& incident, const glm::dvec3& n,
   for (int i = 0; i < poly.n; ++i) {
     const double depth = glm::dot(ref.centre - poly.p[i], n);
     if (depth < 0.0) continue;
+    // A flat incident face (a zero half edge) repeats its corners: each point once.
+    if (std::any_of(out.begin(), out.begin() + count, [&](const ManifoldPoint& q) { return q.pointB == poly.p[i]; }))
+      continue;
     const std::uint32_t feature = ref.id | (inc.id << 3) | (poly.feature[i] << 6);
     out[count++] = {poly.p[i] + depth * n, poly.p[i], depth, feature};
   }
   return count;
 }
 
-}  // namespace
+/// Whether y comes before x in the manifold's canonical order: the lower type first, two boxes of
+/// one type by their world boxes' bytes (so that the reference face of a tie is chosen once).
+bool manifoldBefore(const PlacedCollider& y, const PlacedCollider& x) {
+  if (y.type() != x.type()) return y.type() < x.type();
+  const std::optional<Box> by = boxOf(y), bx = boxOf(x);
+  if (!by || !bx) return false;
+  return std::memcmp(&by->box, &bx->box, sizeof(WorldObb)) < 0;
+}
 
-Manifold contactManifold(const PlacedCollider& a, const PlacedCollider& b) {
+/// The manifold of (a, b) in the canonical order.
+Manifold orderedManifold(const PlacedCollider& a, const PlacedCollider& b) {
   Manifold m;
   m.contact = contact(a, b);
   const Contact& c = m.contact;
   if (!c.overlap) return m;
   m.points[0] = {c.pointA, c.pointB, c.depth, 0};
   m.count = 1;
-  const std::optional<WorldObb> boxA = boxOf(a), boxB = boxOf(b);
+  const std::optional<Box> boxA = boxOf(a), boxB = boxOf(b);
   if (!boxA || !boxB || !(c.depth > 0.0)) return m;
   const auto [faceA, alignA] = faceAlong(*boxA, c.normal);
   const auto [faceB, alignB] = faceAlong(*boxB, -c.normal);
@@ -159,6 +191,18 @@ Manifold contactManifold(const PlacedCollider& a, const PlacedCollider& b) {
   }
   m.count = 0;
   keepFour(all, n, m);
+  return m;
+}
+
+}  // namespace
+
+Manifold contactManifold(const PlacedCollider& a, const PlacedCollider& b) {
+  if (!manifoldBefore(b, a)) return orderedManifold(a, b);
+  // The mirror: the contact mirrored (as contact(a, b) is), each point's pair swapped, the depths
+  // and feature ids kept.
+  Manifold m = orderedManifold(b, a);
+  m.contact = mirrored(m.contact);
+  for (int i = 0; i < m.count; ++i) std::swap(m.points[i].pointA, m.points[i].pointB);
   return m;
 }
 

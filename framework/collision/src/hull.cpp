@@ -119,7 +119,8 @@ HullShape buildHull(std::span<const glm::vec3> points) {
   glm::dvec3 centroid(0.0);
   for (const glm::vec3& v : out.vertices) centroid += glm::dvec3(v);
   centroid /= static_cast<double>(out.vertices.size());
-  std::set<std::array<std::uint32_t, 2>> edges;
+  std::map<std::array<std::uint32_t, 2>, std::array<std::uint32_t, 2>> edges;  // edge -> its two faces
+  constexpr std::uint32_t kNone = ~0u;
   facetT* facet = nullptr;
   FORALLfacets {
     std::array<std::uint32_t, 3> f{};
@@ -132,13 +133,18 @@ HullShape buildHull(std::span<const glm::vec3> points) {
     if (k != 3) continue;  // "Qt" makes every facet a triangle
     const glm::dvec3 a(out.vertices[f[0]]), b(out.vertices[f[1]]), c(out.vertices[f[2]]);
     if (glm::dot(glm::cross(b - a, c - a), a - centroid) < 0.0) std::swap(f[1], f[2]);
+    const auto face = static_cast<std::uint32_t>(out.faces.size());
     out.faces.push_back(f);
     for (int e = 0; e < 3; ++e) {
       const std::uint32_t u = f[static_cast<std::size_t>(e)], v = f[static_cast<std::size_t>((e + 1) % 3)];
-      edges.insert({std::min(u, v), std::max(u, v)});
+      auto [it, added] = edges.try_emplace({std::min(u, v), std::max(u, v)}, std::array{face, kNone});
+      if (!added) it->second[1] = face;
     }
   }
-  out.edges.assign(edges.begin(), edges.end());
+  for (const auto& [edge, faces] : edges) {  // an edge with one face keeps kNone (contacts check)
+    out.edges.push_back(edge);
+    out.edgeFaces.push_back(faces);
+  }
   return out;
 }
 

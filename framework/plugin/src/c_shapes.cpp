@@ -26,6 +26,10 @@ CShapeTree::CShapeTree(const Collider& root) {
     for (std::size_t i = 0; i < c->params.size(); ++i) s.params[i] = c->params[i];
     std::memcpy(s.world, glm::value_ptr(c->world), sizeof s.world);
     s.child_count = c->type == fw::collision::ShapeType::Bvh ? c->children.size() : 0;
+    if (c->type == fw::collision::ShapeType::Hull && c->hull != nullptr) {  // its local vertices (ABI 2)
+      s.point_count = c->hull->vertices.size();
+      for (const glm::vec3& v : c->hull->vertices) points_.insert(points_.end(), {v.x, v.y, v.z});
+    }
     // Children are placed after every node already queued.
     first_.push_back(s.child_count ? static_cast<std::uint32_t>(nodes_.size() + queue.size() + 1) : 0);
     nodes_.push_back(s);

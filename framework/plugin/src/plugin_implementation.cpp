@@ -17,15 +17,12 @@ class Plugin final : public fw::differential::Implementation {
   Plugin(const std::string& path, const WorkerOptions& options)
       : plugin_(path, options), name_("plugin:" + plugin_.name()) {}
   const std::string& name() const override { return name_; }
-  std::vector<Answer> answer(std::span<const ColliderPair> pairs) override {
-    return fw::differential::answerKnownShapes(
-        pairs, [this](std::span<const ColliderPair> known) { return plugin_.answer(known); });
-  }
+  // Every pair is asked, hulls too (their points in the ABI's `points`): a version 1 plug-in's
+  // Library answers a pair with a hull Unsupported without calling it (src/library.cpp).
+  std::vector<Answer> answer(std::span<const ColliderPair> pairs) override { return plugin_.answer(pairs); }
   bool hasContacts() const override { return plugin_.hasContact(); }
   std::vector<fw::differential::ContactAnswer> contacts(std::span<const ColliderPair> pairs) override {
-    return fw::differential::askKnownShapes(
-        pairs, fw::differential::ContactAnswer{{fw::differential::Outcome::Unsupported, {}}, {}},
-        [this](std::span<const ColliderPair> known) { return plugin_.contacts(known); });
+    return plugin_.contacts(pairs);
   }
 
  private:

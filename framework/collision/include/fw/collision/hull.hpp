@@ -19,9 +19,10 @@ namespace fw::collision {
 
 /// A convex polytope in its local frame, as qhull builds it.
 struct HullShape {
-  std::vector<glm::vec3> vertices;                  ///< the hull's vertices, each an input point, sorted (x, y, z)
-  std::vector<std::array<std::uint32_t, 3>> faces;  ///< triangles, counter-clockwise seen from outside
-  std::vector<std::array<std::uint32_t, 2>> edges;  ///< the triangles' edges, each once (lower index first)
+  std::vector<glm::vec3> vertices;                      ///< the hull's vertices, each an input point, sorted (x, y, z)
+  std::vector<std::array<std::uint32_t, 3>> faces;      ///< triangles, counter-clockwise seen from outside
+  std::vector<std::array<std::uint32_t, 2>> edges;      ///< the triangles' edges, each once (lower index first)
+  std::vector<std::array<std::uint32_t, 2>> edgeFaces;  ///< each edge's two triangles (~0u: none)
 };
 
 /// The convex hull of `points` (qhull, reentrant libqhull_r, triangulated output). Throws fw::Error

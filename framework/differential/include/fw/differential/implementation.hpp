@@ -44,8 +44,8 @@ class Implementation {
   [[nodiscard]] ContactAnswer contact(const fw::cases::Case& c);
 };
 
-/// Which pairs `ask` answers: `out[i]` is true when neither shape has a hull leaf (which legacy and
-/// the plug-in ABI do not know yet).
+/// Which pairs `ask` answers: `out[i]` is true when neither shape has a hull leaf (which legacy does
+/// not know; plug-ins are asked about every pair, src/plugin_implementation.cpp of fw::plugin).
 [[nodiscard]] std::vector<bool> knownShapePairs(std::span<const ColliderPair> pairs);
 
 /// The answers of `ask` for the pairs of the course's shapes and the capsule; a pair with a hull
