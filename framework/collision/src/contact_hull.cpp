@@ -223,10 +223,15 @@ constexpr double kCoplanar = 1e-8;      // |a x b| below it (a . b > 0): the edg
 struct HullScratch {
   ConvexHull a, b;
   std::vector<glm::dvec3> normalsA, normalsB;  // unit outward face normals
-  std::vector<glm::dvec3> arcsA, arcsB;        // unit arc-plane normals (b x a; B's of -B), zero: skipped
+  std::vector<glm::dvec3> arcsB;               // unit arc-plane normals of B's tried edges (of -B)
   std::vector<double> side;                    // -n . arc of A's current edge, for each face n of B
-  std::vector<std::uint64_t> masksB;           // B's edges: the bits of their two faces
-  std::vector<std::uint32_t> candidates;       // B's edges that may cross A's current arc
+  std::vector<double> valuesA, valuesB;        // h_D at each face's point of the map (its candidate value)
+  std::vector<glm::dvec3> pointsA, pointsB;    // D's support point there (a vertex of A minus one of B)
+  std::vector<double> lengthsA, lengthsB;      // their lengths
+  std::vector<double> sagsA, sagsB;            // each edge's bound of 1 - cos(its arc's angle / 2)
+  std::vector<std::uint32_t> listB;            // B's edges not ruled out by their bound
+  std::vector<std::uint64_t> masksB;           // those edges: the bits of their two faces
+  std::vector<std::uint32_t> candidates;       // those that may cross A's current arc
 };
 
 /// The hull's world vertices times s (a power of two: exact).
@@ -237,10 +242,11 @@ void scaledInto(const PlacedHull& h, double s, ConvexHull& out) {
   for (std::size_t i = 0; i < out.many.size(); ++i) out.many[i] = h.hull->vertices[i] * s;
 }
 
-/// The unit outward triangle normals and the edges' arc normals (negated for -B); false where the
-/// Gauss map would be ill-conditioned (a flat or knife-thin world hull, an edge with one face).
+/// The unit outward triangle normals (negated for -B) and each edge's sag bound (see arcBound);
+/// false where the Gauss map would be ill-conditioned (a flat or knife-thin world hull, an edge
+/// with one face). The arcs' plane normals are made where an edge is tried (arcNormal).
 bool gaussMap(const HullShape& shape, std::span<const glm::dvec3> v, bool negate, std::vector<glm::dvec3>& normals,
-              std::vector<glm::dvec3>& arcs) {
+              std::vector<double>& sags) {
   if (shape.edgeFaces.size() != shape.edges.size()) return false;
   normals.resize(shape.faces.size());
   double volume = 0.0;  // 6 times the signed volume (the orientation under the world matrix)
@@ -256,16 +262,25 @@ bool gaussMap(const HullShape& shape, std::span<const glm::dvec3> v, bool negate
     if (!(l > 0.0)) return false;
     n *= sign / l;
   }
-  arcs.resize(shape.edges.size());
+  sags.resize(shape.edges.size());
   for (std::size_t i = 0; i < shape.edges.size(); ++i) {
     const auto [f, g] = shape.edgeFaces[i];
     if (g == ~0u) return false;
-    const glm::dvec3 c = glm::cross(normals[g], normals[f]);
-    const double l = glm::length(c);
-    if (l < kCoplanar && glm::dot(normals[f], normals[g]) < 0.0) return false;  // a knife edge
-    arcs[i] = l < kCoplanar ? glm::dvec3(0.0) : c / l;
+    const double cosine = glm::dot(normals[f], normals[g]);
+    if (cosine < -0.99 && glm::length(glm::cross(normals[f], normals[g])) < kCoplanar) return false;  // a knife edge
+    // 1 - cos(angle / 2) = 1 - sqrt(1 - u), u = (1 - cos angle) / 2, is at most u/2 + u^2/2 on [0, 1].
+    const double u = std::clamp(0.5 * (1.0 - cosine), 0.0, 1.0);
+    sags[i] = 0.5 * u + 0.5 * u * u;
   }
   return true;
+}
+
+/// The unit normal of the plane of the arc from face normal f to g (g x f), or zero for an edge
+/// between (nearly) coplanar faces.
+glm::dvec3 arcNormal(const std::vector<glm::dvec3>& normals, std::uint32_t f, std::uint32_t g) {
+  const glm::dvec3 c = glm::cross(normals[g], normals[f]);
+  const double l = glm::length(c);
+  return l < kCoplanar ? glm::dvec3(0.0) : c / l;
 }
 
 /// max over the vertices of v . L.
@@ -273,6 +288,20 @@ double support(std::span<const glm::dvec3> vertices, const glm::dvec3& L) {
   double m = -std::numeric_limits<double>::infinity();
   for (const glm::dvec3& v : vertices) m = std::max(m, glm::dot(v, L));
   return m;
+}
+
+/// The vertex with the largest v . L.
+const glm::dvec3& supportVertex(std::span<const glm::dvec3> vertices, const glm::dvec3& L) {
+  std::size_t best = 0;
+  double m = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const double x = glm::dot(vertices[i], L);
+    if (x > m) {
+      m = x;
+      best = i;
+    }
+  }
+  return vertices[best];
 }
 
 /// Whether sign tests x and y (of one arc's ends against the other's plane) clearly agree in sign.
@@ -283,9 +312,8 @@ bool sameSide(double x, double y) {
 /// The edge-pair candidates of A's edge i against every edge of B (docs/collision.md, "Contacts of
 /// hulls"). B's faces' sides of the arc's plane are bits (B has at most 64 faces here), so that the
 /// edges of B whose arcs cannot meet the plane are dropped without a branch per edge.
-void offerEdgePairs(const HullShape& sa, const HullShape& sb, HullScratch& w, std::size_t i, const glm::dvec3& centreA,
-                    Axis& best) {
-  const glm::dvec3& arcA = w.arcsA[i];
+void offerEdgePairs(const HullShape& sa, const HullShape& sb, HullScratch& w, std::size_t i, const glm::dvec3& arcA,
+                    const glm::dvec3& centreA, Axis& best) {
   const auto [fa, ga] = sa.edgeFaces[i];
   const glm::dvec3 &a = w.normalsA[fa], &b = w.normalsA[ga];
   const std::span<const glm::dvec3> va = w.a.vertices(), vb = w.b.vertices();
@@ -298,16 +326,15 @@ void offerEdgePairs(const HullShape& sa, const HullShape& sb, HullScratch& w, st
     near |= static_cast<std::uint64_t>(std::abs(x) <= kArcTolerance) << h;
   }
   std::size_t count = 0;
-  for (std::size_t j = 0; j < sb.edges.size(); ++j) {
-    const std::uint64_t m = w.masksB[j], up = above & m;
-    w.candidates[count] = static_cast<std::uint32_t>(j);
+  for (std::size_t k = 0; k < w.listB.size(); ++k) {
+    const std::uint64_t m = w.masksB[k], up = above & m;
+    w.candidates[count] = w.listB[k];
     count += static_cast<std::size_t>((up != 0 && up != m) || (near & m) != 0);
   }
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t j = w.candidates[k];
     const auto [fb, gb] = sb.edgeFaces[j];
     const double cba = w.side[fb], dba = w.side[gb];
-    if (w.arcsB[j] == glm::dvec3(0.0)) continue;
     const double adc = glm::dot(a, w.arcsB[j]), bdc = glm::dot(b, w.arcsB[j]);
     if (sameSide(adc, bdc) || sameSide(cba, -bdc)) continue;  // apart, or on opposite hemispheres
     const glm::dvec3 pB = vb[sb.edges[j][0]], eB = vb[sb.edges[j][1]] - pB;
@@ -329,30 +356,67 @@ void offerEdgePairs(const HullShape& sa, const HullShape& sb, HullScratch& w, st
   }
 }
 
-/// The least h_A(L) + h_B(-L) over D's facet normals (the cores meeting or within kTouching).
+/// A lower bound of h_D over an edge's arc (unit ends a, b) from D's support points x_a, x_b at its
+/// ends: h_D(L) >= L . x, and along the arc L . x is a sinusoid of amplitude at most |x|, which dips
+/// below the lesser of its end values by at most |x| (1 - cos(angle / 2)) <= |x| sag.
+double arcBound(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& xa, const glm::dvec3& xb, double lengthA,
+                double lengthB, double sag) {
+  const double fromA = std::min(glm::dot(a, xa), glm::dot(b, xa)) - lengthA * sag;
+  const double fromB = std::min(glm::dot(a, xb), glm::dot(b, xb)) - lengthB * sag;
+  return std::max(fromA, fromB);
+}
+
+/// The least h_A(L) + h_B(-L) over D's facet normals (the cores meeting or within kTouching). Edge
+/// pairs are tried only where both edges' arc bounds are below the least value found so far.
 Axis solidLeastOverlap(const HullShape& sa, const HullShape& sb, HullScratch& w) {
+  constexpr double kMargin = 1e-12;  // rounding of the bounds (unit magnitude)
   Axis best;
   const std::span<const glm::dvec3> va = w.a.vertices(), vb = w.b.vertices();
+  w.valuesA.resize(sa.faces.size());
+  w.valuesB.resize(sb.faces.size());
+  w.pointsA.resize(sa.faces.size());
+  w.pointsB.resize(sb.faces.size());
+  w.lengthsA.resize(sa.faces.size());
+  w.lengthsB.resize(sb.faces.size());
   for (std::size_t f = 0; f < sa.faces.size(); ++f) {
     const glm::dvec3& n = w.normalsA[f];
-    const double value = glm::dot(n, va[sa.faces[f][0]]) + support(vb, -n);
-    if (value < best.overlap) best = {value, n};
+    w.pointsA[f] = va[sa.faces[f][0]] - supportVertex(vb, -n);
+    w.valuesA[f] = glm::dot(n, w.pointsA[f]);
+    w.lengthsA[f] = glm::length(w.pointsA[f]);
+    if (w.valuesA[f] < best.overlap) best = {w.valuesA[f], n};
   }
   for (std::size_t f = 0; f < sb.faces.size(); ++f) {
     const glm::dvec3& m = w.normalsB[f];  // -B's outward normal: L = m
-    const double value = support(va, m) - glm::dot(m, vb[sb.faces[f][0]]);
-    if (value < best.overlap) best = {value, m};
+    w.pointsB[f] = supportVertex(va, m) - vb[sb.faces[f][0]];
+    w.valuesB[f] = glm::dot(m, w.pointsB[f]);
+    w.lengthsB[f] = glm::length(w.pointsB[f]);
+    if (w.valuesB[f] < best.overlap) best = {w.valuesB[f], m};
   }
   glm::dvec3 centreA(0.0);
   for (const glm::dvec3& v : va) centreA += v;
   centreA /= static_cast<double>(va.size());
   w.side.resize(sb.faces.size());
-  w.candidates.resize(sb.edges.size());
-  w.masksB.resize(sb.edges.size());
-  for (std::size_t j = 0; j < sb.edges.size(); ++j)
-    w.masksB[j] = std::uint64_t{1} << sb.edgeFaces[j][0] | std::uint64_t{1} << sb.edgeFaces[j][1];
+  w.arcsB.resize(sb.edges.size());
+  w.listB.clear();
+  w.masksB.clear();
+  for (std::size_t j = 0; j < sb.edges.size(); ++j) {
+    const auto [f, g] = sb.edgeFaces[j];
+    if (arcBound(w.normalsB[f], w.normalsB[g], w.pointsB[f], w.pointsB[g], w.lengthsB[f], w.lengthsB[g], w.sagsB[j]) >
+        best.overlap + kMargin)
+      continue;
+    w.arcsB[j] = arcNormal(w.normalsB, f, g);
+    if (w.arcsB[j] == glm::dvec3(0.0)) continue;
+    w.listB.push_back(static_cast<std::uint32_t>(j));
+    w.masksB.push_back(std::uint64_t{1} << f | std::uint64_t{1} << g);
+  }
+  w.candidates.resize(w.listB.size());
   for (std::size_t i = 0; i < sa.edges.size(); ++i) {
-    if (w.arcsA[i] != glm::dvec3(0.0)) offerEdgePairs(sa, sb, w, i, centreA, best);
+    const auto [f, g] = sa.edgeFaces[i];
+    if (arcBound(w.normalsA[f], w.normalsA[g], w.pointsA[f], w.pointsA[g], w.lengthsA[f], w.lengthsA[g], w.sagsA[i]) >
+        best.overlap + kMargin)
+      continue;
+    const glm::dvec3 arc = arcNormal(w.normalsA, f, g);
+    if (arc != glm::dvec3(0.0)) offerEdgePairs(sa, sb, w, i, arc, centreA, best);
   }
   return best;
 }
@@ -373,8 +437,8 @@ std::optional<Contact> solidHullContact(const PlacedHull& ha, const PlacedHull& 
     return withVerdict(closestContact(closest, 0.0, 0.0), fa, fb, s);
   const HullShape &sa = *ha.hull->shape, &sb = *hb.hull->shape;
   if (sb.faces.size() > 64) return std::nullopt;  // the face bits of offerEdgePairs
-  if (!gaussMap(sa, w.a.vertices(), false, w.normalsA, w.arcsA) ||
-      !gaussMap(sb, w.b.vertices(), true, w.normalsB, w.arcsB))
+  if (!gaussMap(sa, w.a.vertices(), false, w.normalsA, w.sagsA) ||
+      !gaussMap(sb, w.b.vertices(), true, w.normalsB, w.sagsB))
     return std::nullopt;
   const Axis axis = solidLeastOverlap(sa, sb, w);
   // normalsB were negated for -B; the arcs of B are those of -B (both ends negated).
