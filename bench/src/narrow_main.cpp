@@ -253,6 +253,14 @@ int main(int argc, char** argv) {
     }
 
     const std::string types = "," + flags.value("types", "") + ",";
+    for (std::size_t at = 1; at < types.size(); at = types.find(',', at) + 1) {  // every name must be a pair type
+      const std::string name = types.substr(at, types.find(',', at) - at);
+      bool known = name.empty() && types == ",,";
+      for (int t = 0; t < bench::kPairTypeCount; ++t) known |= name == bench::pairTypeName(static_cast<PairType>(t));
+      if (!known)
+        throw fw::Error("--types: unknown pair type '" + name +
+                        "' (expected obb-obb, sphere-obb, aabb-obb, capsule-obb or hull-hull)");
+    }
     std::vector<std::unique_ptr<SetData>> sets;
     for (int t = 0; t < bench::kPairTypeCount; ++t) {
       const std::string name(bench::pairTypeName(static_cast<PairType>(t)));

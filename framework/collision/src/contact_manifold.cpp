@@ -117,7 +117,10 @@ void keepFour(std::array<ManifoldPoint, 8>& all, int n, Manifold& out) {
       double s = all[i].depth;
       if (k > 0) {
         s = std::numeric_limits<double>::infinity();
-        for (int j = 0; j < out.count; ++j) s = std::min(s, glm::length(all[i].pointB - out.points[j].pointB));
+        for (int j = 0; j < out.count; ++j) {
+          const glm::dvec3 d = all[i].pointB - out.points[j].pointB;
+          s = std::min(s, glm::dot(d, d));  // squared: the same order, no root
+        }
       }
       if (s > score) {
         score = s;
@@ -163,9 +166,14 @@ int faceManifold(const Face& ref, const Box& incident, const glm::dvec3& n, std:
 /// one type by their world boxes' bytes (so that the reference face of a tie is chosen once).
 bool manifoldBefore(const PlacedCollider& y, const PlacedCollider& x) {
   if (y.type() != x.type()) return y.type() < x.type();
-  const std::optional<Box> by = boxOf(y), bx = boxOf(x);
-  if (!by || !bx) return false;
-  return std::memcmp(&by->box, &bx->box, sizeof(WorldObb)) < 0;
+  if (y.type() != ShapeType::Obb && y.type() != ShapeType::Aabb) return false;  // no manifold: any order
+  if (const auto* oy = std::get_if<PlacedObb>(&y.form())) {
+    return std::memcmp(&oy->box, &std::get<PlacedObb>(x.form()).box, sizeof(WorldObb)) < 0;
+  }
+  if (const auto* ay = std::get_if<WorldAabb>(&y.form())) {
+    return std::memcmp(ay, &std::get<WorldAabb>(x.form()), sizeof(WorldAabb)) < 0;
+  }
+  return false;
 }
 
 /// The manifold of (a, b) in the canonical order.
