@@ -25,7 +25,7 @@ import sys
 NARROW_IMPLS = ["robust", "collidesWith", "batch", "batch_compact", "legacy", "fcl", "bullet",
                 "contact", "penetration", "manifold", "bullet_contact", "fcl_contact"]  # the contact rows: bench/src/contact_peers.hpp
 NARROW_SETS = ["random", "separated", "overlapping", "near_parallel", "sheared"]
-PAIR_TYPES = ["obb-obb", "aabb-obb", "sphere-obb", "capsule-obb"]
+PAIR_TYPES = ["obb-obb", "aabb-obb", "sphere-obb", "capsule-obb", "hull-hull"]
 # Column titles of the narrow-phase tables.
 NARROW_TITLES = {"robust": "robust (placed once)", "collidesWith": "collidesWith (checked)", "batch": "batch (PlacedPair)", "batch_compact": "batch (BoxBatch)",
                  "legacy": "legacy", "fcl": "FCL", "bullet": "Bullet", "contact": "contact (ours)", "penetration": "penetration (ours)", "manifold": "manifold (ours)",

@@ -123,7 +123,7 @@ fi
 # Everything the run promises must be there.
 if run narrow; then
   expected+=(narrow.json narrow.csv narrow_agreement.csv narrow_obb-obb.png narrow_aabb-obb.png narrow_sphere-obb.png
-            narrow_capsule-obb.png)
+            narrow_capsule-obb.png narrow_hull-hull.png)
 fi
 if run lights; then expected+=(lights/lights.csv lights/lights.json); fi
 if run broad; then expected+=(broad.json broad.csv rays.csv broad_replace.png broad_small.png rays.png); fi

@@ -165,9 +165,10 @@ TEST(HullHand, BoxRestingOnAHullFace) {
   EXPECT_THROW((void)fw::collision::collidesWith(frustum, box, fw::collision::Algorithm::Legacy), fw::Error);
 }
 
-// legacy and the ABI v1 plug-ins know no hull: such a pair is Unsupported without asking, and the
-// other pairs are asked for in one call, in order.
-TEST(HullUnsupported, LegacyAndPluginsAreNotAskedAboutHulls) {
+// legacy knows no hull (answerKnownShapes): such a pair is Unsupported without asking, and the
+// other pairs are asked for in one call, in order. (Plug-ins are asked about hulls:
+// tests/plugin/contact_plugin_test.cpp.)
+TEST(HullUnsupported, LegacyIsNotAskedAboutHulls) {
   const Collider hull = Collider::convexHull(std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
   const Collider box = Collider::obb({0, 0, 0}, {1, 1, 1});
   const Collider far = Collider::obb({5, 5, 5}, {6, 6, 6});
