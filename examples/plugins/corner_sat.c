@@ -9,7 +9,8 @@
  *   - point against obb: the point moved into the box's local frame by the inverse matrix;
  *   - aabb: the world bounds of the transformed box; spheres: centre distance against the radius sum;
  *   - bvh: every leaf of one against every leaf of the other.
- * Capsules did not exist in the course: it answers TESTBED_COLLIDE_UNSUPPORTED for them.
+ * Capsules did not exist in the course: it answers TESTBED_COLLIDE_UNSUPPORTED for them (and for
+ * the hull and cylinder types of ABI 2).
  *
  * What is wrong with it (the testbed's oracle finds it): under shear (a non-uniform scale under a
  * rotation) an obb is a parallelepiped whose face normals are NOT its edge directions, so the 15
@@ -212,6 +213,7 @@ static int leafPair(const leaf* a, const leaf* b) {
   int ta = a->shape->type, tb = b->shape->type;
   const float *pa = a->shape->params, *pb = b->shape->params;
   if (ta == TESTBED_SHAPE_CAPSULE || tb == TESTBED_SHAPE_CAPSULE) return TESTBED_COLLIDE_UNSUPPORTED;
+  if (ta > TESTBED_SHAPE_BVH || tb > TESTBED_SHAPE_BVH) return TESTBED_COLLIDE_UNSUPPORTED; /* hull, cylinder */
   if (isBox(ta) && isBox(tb)) {
     box ba, bb;
     makeBox(a, &ba);

@@ -12,7 +12,7 @@
 //   - point against obb: the offset from the centre projected on each axis against the half extent;
 //   - a point is otherwise a sphere of radius 0; an aabb is the box of its world bounds with the world axes;
 //   - bvh: every leaf of one against every leaf of the other.
-// Capsules answer TESTBED_COLLIDE_UNSUPPORTED.
+// Capsules (and the hull and cylinder types of ABI 2) answer TESTBED_COLLIDE_UNSUPPORTED.
 //
 // What is wrong with it (the testbed's oracle finds it): the representation has no room for shear -
 // a sheared obb (a non-uniform scale under a rotation) is not c + sum(e_i u_i) with orthonormal u,
@@ -223,6 +223,7 @@ std::vector<Leaf> Leaves(const testbed_shape& root) {
 int LeafPair(const Leaf& a, const Leaf& b) {
   const int ta = a.shape->type, tb = b.shape->type;
   if (ta == TESTBED_SHAPE_CAPSULE || tb == TESTBED_SHAPE_CAPSULE) return TESTBED_COLLIDE_UNSUPPORTED;
+  if (ta > TESTBED_SHAPE_BVH || tb > TESTBED_SHAPE_BVH) return TESTBED_COLLIDE_UNSUPPORTED;  // hull, cylinder
   if (IsBox(ta) && IsBox(tb)) return TestOBBOBB(MakeObb(*a.shape, a.world), MakeObb(*b.shape, b.world));
   if (IsBox(ta) && tb == TESTBED_SHAPE_POINT)
     return TestPointOBB(MakeSphere(*b.shape, b.world).c, MakeObb(*a.shape, a.world));
