@@ -140,12 +140,18 @@ BoxBatch::Box detail::compactBox(const PlacedCollider& collider) {
 }
 
 void BoxBatch::assign(std::span<const PlacedCollider> colliders, std::span<const std::uint32_t> order) {
+  constexpr std::size_t kGatherAhead = 16;  // colliders ahead, enough to cover a cache miss
   colliders_ = colliders;
   order_ = order;
   const std::size_t count = order.empty() ? colliders.size() : order.size();
   boxes_.resize(count);
   exact_.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
+    if (!order.empty() && k + kGatherAhead < count) {  // a gather: each collider fetched ahead
+      const auto* ahead = reinterpret_cast<const char*>(&colliders[order[k + kGatherAhead]]);
+      for (std::size_t b = 0; b < sizeof(PlacedCollider); b += 64) __builtin_prefetch(ahead + b);
+      __builtin_prefetch(ahead + sizeof(PlacedCollider) - 1);
+    }
     const PlacedCollider& collider = order.empty() ? colliders[k] : colliders[order[k]];
     boxes_[k] = detail::compactBox(collider);
     if (boxes_[k].kind == kNotBox) continue;

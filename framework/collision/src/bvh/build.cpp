@@ -32,6 +32,9 @@ std::uint64_t newGeneration() {
 
 glm::dmat4 worldOf(const Collider& c) { return glm::dmat4(c.world); }
 
+/// How many leaves ahead the gathers into node order fetch what they will read.
+constexpr std::size_t kGatherAhead = 16;
+
 /// `to = from`, without the copy-and-swap of the children when neither has any (every non-bvh
 /// collider): the per-frame copy of a rebuild or refit(objects).
 void assignCollider(Collider& to, const Collider& from) {
@@ -302,8 +305,12 @@ void BroadPhase::orderLeaves() {
   const std::size_t n = leafOrder_.size(), chunks = (n + kChunk - 1) / kChunk;
   orderedBounds_.resize(n);
   forEachTask(chunks, chunks > 1 ? threads_ : 1, [&](std::size_t c) {
-    for (std::size_t k = c * kChunk; k < std::min(n, (c + 1) * kChunk); ++k)
+    const std::size_t end = std::min(n, (c + 1) * kChunk);
+    for (std::size_t k = c * kChunk; k < end; ++k) {
+      // A gather in node order from id order: each read is a cache miss, so it is fetched ahead.
+      if (k + kGatherAhead < end) __builtin_prefetch(&leaves_[leafOrder_[k + kGatherAhead]].bounds);
       orderedBounds_[k] = leaves_[leafOrder_[k]].bounds;
+    }
   });
   // An empty order would mean every collider: no leaf in the tree, no collider in the batch.
   batch_.assign(leafOrder_.empty() ? std::span<const PlacedCollider>() : placed_, leafOrder_);
