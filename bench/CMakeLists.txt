@@ -27,7 +27,7 @@ target_link_libraries(bench_narrow PRIVATE bench_common oracle_cgal fcl bench_bu
 add_library(bench_step STATIC src/step_peers.cpp)
 target_link_libraries(bench_step PUBLIC bench_common fw_world bench_bullet PRIVATE testbed_warnings)
 
-add_executable(bench_broad src/broad_main.cpp src/broad_scene.cpp src/broad_peers.cpp src/broad_rays.cpp)
+add_executable(bench_broad src/broad_main.cpp src/broad_scene.cpp src/broad_peers.cpp src/broad_rays.cpp src/broad_step.cpp)
 target_link_libraries(bench_broad PRIVATE bench_common bench_step oracle_embree embree bench_bullet Threads::Threads
                                           testbed_warnings)
 # The many-cores rows (--threads): the peers' placement on TBB too (it comes with Embree).

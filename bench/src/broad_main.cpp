@@ -15,7 +15,7 @@
 #include "broad_peers.hpp"
 #include "broad_rays.hpp"
 #include "broad_scene.hpp"
-#include "step_peers.hpp"
+#include "broad_step.hpp"
 
 #include "fw/base/error.hpp"
 #include "fw/collision/broad_phase.hpp"
@@ -157,6 +157,7 @@ struct Options {
   std::uint64_t stepSeed = 0;
   std::vector<int> threads;             // the many-cores rows' thread counts (empty: the usual rows)
   std::vector<std::size_t> smallSizes;  // the many-cores rows' small-motion sizes
+  std::size_t smallFrames = 0;          // the many-cores rows' small-motion frames (a row times their cycle)
   bool coresSah = false;                // the many-cores rows: ours' SAH frame too
 };
 
@@ -178,6 +179,7 @@ Options readOptions(const bench::Flags& flags) {
     o.sizes = parseSizes(flags.value("sizes", "1000000"));
     o.smallSizes = parseSizes(flags.value("small_sizes", "100000,1000000"), 2, "--small_sizes");
     o.frames = std::max<std::uint64_t>(2, flags.number("frames", 3));
+    o.smallFrames = std::max<std::uint64_t>(2, flags.number("small_frames", o.quick ? 3 : 8));
     o.coresSah = flags.has("cores_sah");
   }
   return o;
@@ -190,16 +192,18 @@ std::unique_ptr<SceneData> makeScene(Motion motion, std::size_t n, const Options
   d->motion = motion;
   d->count = n;
   d->label = prefix + "/" + std::string(bench::motionName(motion)) + "/" + std::to_string(n);
-  bench::progress(d->label + ": making " + std::to_string(o.frames) + " frames, reference pair counts, frame-0 checks");
-  d->scene = bench::makeBroadScene(n, motion, o.frames, o.seed);
+  // The many-cores small rows: their own frame count (each row times the whole cycle of them).
+  const std::size_t frames = prefix == "cores" && motion == Motion::Small ? o.smallFrames : o.frames;
+  bench::progress(d->label + ": making " + std::to_string(frames) + " frames, reference pair counts, frame-0 checks");
+  d->scene = bench::makeBroadScene(n, motion, frames, o.seed);
   if (prefix == "cores") d->warmups = 1;
-  d->expected.resize(o.frames);
+  d->expected.resize(frames);
   // The many-cores rows' references: the Morton build on every thread (the SAH tree's pairs are the
   // same, and frame 0 is checked against brute force and oracle::embree).
   const fw::collision::BuildOptions reference =
       o.threads.empty() ? fw::collision::BuildOptions{}
                         : fw::collision::BuildOptions{.threads = 0, .method = fw::collision::BuildMethod::Morton};
-  for (std::size_t f = 0; f < o.frames; ++f) {
+  for (std::size_t f = 0; f < frames; ++f) {
     d->scene.place(f);
     d->expected[f] = BroadPhase::build(d->scene.objects, reference).selfPairs().size();
   }
@@ -222,9 +226,13 @@ std::vector<std::unique_ptr<SceneData>> makeScenes(const Options& o) {
 template <class Fn>
 void addBroadRow(const SceneData& d, bool quick, const std::string& impl, Fn fn) {
   const bool brute = impl.rfind("brute", 0) == 0, cores = d.label.rfind("cores", 0) == 0;
-  // The many-cores rows (10^5, 10^6 objects): 2 frames a repetition, so that the run stays short.
+  // The many-cores rows (10^5, 10^6 objects): re-placed, 2 frames a repetition, so that the run stays
+  // short; small motion, one whole cycle of the frames (forward and back), so that every incremental
+  // method (Bullet's re-insertions of the leaves that left their fattened bounds, ours' pair cache
+  // regrowing) pays what the motion costs it once per cycle, not only the frames right after its start.
   const std::size_t least = cores ? 2 : 3;
-  const std::size_t frameCount = quick ? 2 : std::max<std::size_t>(least, (brute ? 10000 : 100000) / d.count);
+  std::size_t frameCount = quick ? 2 : std::max<std::size_t>(least, (brute ? 10000 : 100000) / d.count);
+  if (cores && d.motion == Motion::Small && !quick) frameCount = d.scene.sequence.size();
   benchmark::RegisterBenchmark((d.label + "/" + impl).c_str(), fn)
       ->Unit(benchmark::kMillisecond)
       ->Iterations(static_cast<benchmark::IterationCount>(frameCount))
@@ -453,11 +461,32 @@ void addCoresReplace(SceneData& d, const Options& o, int most) {
 }
 
 /// The small-motion many-cores rows: ours (refit + selfPairs, with the pair cache too; the SAH tree
-/// built once) and Embree's refit and rebuild on 1 and the most threads, Bullet on one.
+/// built once) and Embree's refit and rebuild on 1 and the most threads, Bullet on one; the stages
+/// of ours' frame (refit alone, selfPairs alone) and the peers' placement (what Bullet's and
+/// Embree's frames do first) on 1 and the most threads.
 void addCoresSmall(SceneData& d, const Options& o, int most) {
   d.start = std::make_unique<BroadPhase>(BroadPhase::build(d.scene.objects, {.threads = 0}));
   const auto start = [&d] { return BroadPhase(*d.start); };
+  const auto expected = [&d] { return d.expected[d.scene.sequence[d.scene.current]]; };
   for (const int t : {1, most}) {
+    addCoresRow(d, o, "ours_refit", t, start, [&d, t, expected](BroadPhase& tree) {
+      tree.setThreads(t);
+      tree.refit(d.scene.objects);
+      benchmark::DoNotOptimize(tree.nodes().data());
+      return expected();  // refit alone finds no pairs
+    });
+    addCoresRow(
+        d, o, "ours_selfpairs", t, start, [](BroadPhase& tree) { return tree.selfPairs().size(); },
+        [&d, t](BroadPhase& tree) {
+          tree.setThreads(t);
+          tree.refit(d.scene.objects);
+        });
+    addCoresRow(
+        d, o, "peer_place", t, [] { return bench::Placement{}; },
+        [&d, t, expected](bench::Placement& p) {
+          p.update(d.scene.objects, t);
+          return expected();  // placement alone finds no pairs
+        });
     addCoresRow(d, o, "ours_frame", t, start, [&d, t](BroadPhase& tree) {
       tree.setThreads(t);
       tree.refit(d.scene.objects);
@@ -498,63 +527,6 @@ std::vector<std::unique_ptr<SceneData>> addCoresRows(const Options& o) {
   return scenes;
 }
 
-/// The step's scene and each frame's pair count from the untimed pass in which ours and Bullet
-/// agreed pair for pair.
-struct StepData {
-  bench::StepScene scene;
-  std::vector<std::size_t> expected;  // by frame
-  std::string label;
-};
-
-/// Times one step peer over the frames 2 .. 2 + iterations of its own world (frames 0 and 1 untimed,
-/// as the broad rows' warm-up): the movers' moves and the step, each frame's pair count checked.
-template <class Peer>
-void runStep(benchmark::State& state, const StepData& d, const char* impl) {
-  Peer peer(d.scene);
-  std::size_t f = 0;
-  const auto verify = [&](std::size_t got) {
-    if (f < d.expected.size() && got == d.expected[f]) return true;
-    bench::fail(d.label + " " + impl + ": frame " + std::to_string(f) + " has " + std::to_string(got) +
-                " pairs, the checked pass had " + (f < d.expected.size() ? std::to_string(d.expected[f]) : "none"));
-    state.SkipWithError("pair count differs from the checked pass (see stderr)");
-    return false;
-  };
-  for (; f < 2; ++f) {
-    if (!verify(peer.frame(f).size())) return;
-  }
-  double pairs = 0;
-  for (auto _ : state) {
-    const std::size_t got = peer.frame(f).size();
-    if (!verify(got)) break;
-    pairs += static_cast<double>(got);
-    ++f;
-  }
-  state.counters["statics"] = static_cast<double>(d.scene.statics);
-  state.counters["movers"] = static_cast<double>(d.scene.base.size());
-  state.counters["pairs"] = benchmark::Counter(pairs, benchmark::Counter::kAvgIterations);
-}
-
-/// The step's scene, the pair-for-pair pass over every frame a repetition runs, and its two rows.
-std::unique_ptr<StepData> addStepRows(const Options& o) {
-  auto d = std::make_unique<StepData>();
-  d->label = "step/" + std::to_string(o.stepStatics);
-  bench::progress(d->label + ": " + std::to_string(o.stepStatics) + " statics, " + std::to_string(o.stepMovers) +
-                  " movers; ours and Bullet compared pair for pair over " + std::to_string(o.stepFrames + 2) +
-                  " frames");
-  d->scene = bench::makeStepScene(o.stepStatics, o.stepMovers, o.stepSeed);
-  d->expected = bench::checkStepPeers(d->scene, o.stepFrames + 2);
-  const StepData& data = *d;
-  const auto add = [&](const std::string& impl, auto fn) {
-    benchmark::RegisterBenchmark((d->label + "/" + impl).c_str(), fn)
-        ->Unit(benchmark::kMillisecond)
-        ->Iterations(static_cast<benchmark::IterationCount>(o.stepFrames))
-        ->MeasureProcessCPUTime();
-  };
-  add("ours", [&data](benchmark::State& st) { runStep<bench::OursStep>(st, data, "ours"); });
-  add("bullet", [&data](benchmark::State& st) { runStep<bench::BulletStep>(st, data, "bullet"); });
-  return d;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -573,6 +545,9 @@ int main(int argc, char** argv) {
         "the many-cores rows only (cores/...): thread counts, comma-separated (e.g. 1,2,4,8,16); --sizes are then "
         "the re-placed sizes (default 1000000), --frames defaults to 3"},
        {"small_sizes", "with --threads: the small-motion sizes (default 100000,1000000)"},
+       {"small_frames",
+        "with --threads: precomputed frames of the small motion (default 8); each small row times their whole cycle "
+        "(2N - 2 frames, forward and back) per repetition"},
        {"cores_sah", "with --threads: ours' SAH frame at every thread count too (slow at 10^6 objects)", true},
        {"quick",
         "tiny scenes (300, 2000 objects; a step of 2000 + 20), few frames and rays, short runs: the smoke test",
@@ -588,7 +563,8 @@ int main(int argc, char** argv) {
     for (const auto& d : scenes) addBroadRows(*d, o);
     std::vector<std::unique_ptr<bench::RayData>> rayScenes;
     for (const std::size_t n : o.sizes) rayScenes.push_back(bench::addRayRows(n, o.rayCount, o.seed, o.quick));
-    const std::unique_ptr<StepData> step = addStepRows(o);
+    const std::unique_ptr<bench::StepData> step =
+        bench::addStepRows(o.stepStatics, o.stepMovers, o.stepFrames, o.stepSeed);
     bench::runBenchmarks();
   });
   if (status != 0) return status;
