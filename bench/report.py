@@ -474,7 +474,19 @@ def cores(out_dir, md):
                 fmt(ms[("replace", n, impl, t)] / ms[("replace", n, "embree_frame", t)], 2)
                 if ("replace", n, impl, t) in ms and ("replace", n, "embree_frame", t) in ms else "–"
                 for t in ts) + " |")
+    for n in sorted({k[1] for k in keys if k[0] == "small"}):
+        for impl in ("ours_frame", "ours_cached_frame"):
+            for peer in ("bullet_frame", "embree_refit_frame"):
+                md.append(f"| small | {n} | {impl}/{peer} | " + " | ".join(
+                    fmt(ms[("small", n, impl, t)] / ms[("small", n, peer, peer_threads(peer, t))], 2)
+                    if ("small", n, impl, t) in ms and ("small", n, peer, peer_threads(peer, t)) in ms else "–"
+                    for t in ts) + " |")
     md.append("")
+
+
+def peer_threads(peer, t):
+    """The thread count of the peer row a ratio at t threads divides by: Bullet runs on one thread only."""
+    return 1 if peer == "bullet_frame" else t
 
 
 def main():
