@@ -74,9 +74,10 @@ bool withWorldForm(const Collider& c, F&& f) {
     case ShapeType::Aabb: return f(fw::collision::toWorld(c.asAabb(), w));
     case ShapeType::Obb: return f(fw::collision::toWorld(c.asObb(), w));
     case ShapeType::Capsule: return f(fw::collision::toWorld(c.asCapsule(), w));
-    case ShapeType::Bvh: break;
+    case ShapeType::Bvh:
+    case ShapeType::Hull: break;
   }
-  ADD_FAILURE() << "no world form for a bvh";
+  ADD_FAILURE() << "no world form for a bvh or a hull here";
   return false;
 }
 

@@ -91,19 +91,6 @@ Collider baseHull(RandomSource& d, float size) {
   return hullOf(p, size);
 }
 
-/// A frame whose z axis is `normal` (unit), at `origin`.
-glm::mat4 frameAlong(const glm::vec3& normal, const glm::vec3& origin) {
-  const glm::vec3 helper = std::abs(normal.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-  const glm::vec3 x = glm::normalize(glm::cross(helper, normal));
-  const glm::vec3 y = glm::cross(normal, x);
-  glm::mat4 m(1.0f);
-  m[0] = glm::vec4(x, 0);
-  m[1] = glm::vec4(y, 0);
-  m[2] = glm::vec4(normal, 0);
-  m[3] = glm::vec4(origin, 1);
-  return m;
-}
-
 /// hull_faces: a base hull A (base on z = 0, above), B a base hull or a box below it, its base face
 /// on z = -gap turned by a tiny angle; then both moved by one random rigid motion.
 void facesPair(RandomSource& d, Case& out) {

@@ -80,7 +80,7 @@ Ratio triangleDistance(const Vec& a, const Vec& b, const Vec& c) {
     return {dot(x, x), det * det};
   }
   Ratio best = segmentDistance(a, b);
-  for (const Ratio r : {segmentDistance(b, c), segmentDistance(c, a)}) {
+  for (const Ratio& r : {segmentDistance(b, c), segmentDistance(c, a)}) {
     if (r.less(best)) best = r;
   }
   return best;
