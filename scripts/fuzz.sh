@@ -16,7 +16,7 @@
 #                   -jobs=J -workers=J runs J independent processes that each stop at their first
 #                   crash (fuzz-N.log each) - pass it yourself if you want that
 #   --work DIR      the private work folder (default build/fuzz-work/<target>): corpus/ (grows
-#                   from run to run), artifacts/ (crash-*, timeout-*, oom-* inputs), findings.jsonl
+#                   from run to run), artifacts/ (crash-*, timeout-*, oom-* inputs; slow-unit-* are not findings), findings.jsonl
 #                   (the case line of every finding, appended)
 #   --rss-limit-mb MB  libFuzzer's -rss_limit_mb (default 4096 for sat, whose corpus replay with the
 #                   exact oracle passes libFuzzer's own 2048, else 2048); 0 turns the limit off
@@ -92,8 +92,11 @@ fork=()
 "$binary" -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$work/artifacts/" \
   -max_len="$max_len" -rss_limit_mb="$rss" "${fork[@]}" "$work/corpus" || status=$?
 after=$(lines "$FUZZ_FINDINGS")
-artifacts=$(find "$work/artifacts" -type f -newermt "@$start" | wc -l)
-echo "fuzz.sh: $((after - before)) new case lines in $FUZZ_FINDINGS, $artifacts new inputs in $work/artifacts" >&2
+# crash-, leak-, timeout- and oom- inputs are findings; slow-unit- inputs (libFuzzer's note of a run
+# over 10 s, not an error) are counted apart and do not fail the run.
+artifacts=$(find "$work/artifacts" -type f -newermt "@$start" ! -name 'slow-unit-*' | wc -l)
+slow=$(find "$work/artifacts" -type f -newermt "@$start" -name 'slow-unit-*' | wc -l)
+echo "fuzz.sh: $((after - before)) new case lines in $FUZZ_FINDINGS, $artifacts new inputs in $work/artifacts ($slow slow units besides, not findings)" >&2
 if [[ $((after - before)) -gt 0 ]]; then tail -n $((after - before)) "$FUZZ_FINDINGS"; fi
 if [[ $((after - before)) -gt 0 || "$artifacts" -gt 0 || "$status" -ne 0 ]]; then exit 1; fi
 exit 0
