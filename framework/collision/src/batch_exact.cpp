@@ -108,13 +108,7 @@ HWY_INLINE void exactVector(const ExactLaneBlock& block, std::size_t lane0, std:
 
 /// refineBoxLanes for this target.
 void RefineBoxLanes(const ExactLaneBlock* block, std::size_t lanes, std::uint32_t* decided, std::uint32_t* overlap) {
-  const D d;
-  const std::size_t step = hn::Lanes(d);
-  std::uint32_t decidedBits = 0, overlapBits = 0;
-  for (std::size_t lane0 = 0; lane0 < lanes; lane0 += step) exactVector(*block, lane0, decidedBits, overlapBits);
-  const std::uint32_t used = lanes >= 32 ? ~0u : (1u << lanes) - 1u;
-  *decided = decidedBits & used;
-  *overlap = overlapBits & used;
+  runLanes(D(), *block, lanes, exactVector, decided, overlap);
 }
 
 }  // namespace HWY_NAMESPACE

@@ -67,6 +67,19 @@ HWY_INLINE std::uint32_t maskBits(D d, hn::Mask<D> mask, std::size_t shift) {
   return (std::uint32_t{bits[0]} | std::uint32_t{bits[1]} << 8) << shift;
 }
 
+/// Runs `vector(block, lane0, decided, overlap)` over the first `lanes` lanes of a block, a vector
+/// of d at a time, and keeps only those lanes' bits (the refine stages' partly filled blocks).
+template <class D, class Block, class Vector>
+HWY_INLINE void runLanes(D d, const Block& block, std::size_t lanes, Vector vector, std::uint32_t* decided,
+                         std::uint32_t* overlap) {
+  const std::size_t step = hn::Lanes(d);
+  std::uint32_t decidedBits = 0, overlapBits = 0;
+  for (std::size_t lane0 = 0; lane0 < lanes; lane0 += step) vector(block, lane0, decidedBits, overlapBits);
+  const std::uint32_t used = lanes >= 32 ? ~0u : (1u << lanes) - 1u;
+  *decided = decidedBits & used;
+  *overlap = overlapBits & used;
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace fw::collision::detail
 HWY_AFTER_NAMESPACE();

@@ -212,13 +212,7 @@ HWY_INLINE void sphereExactVector(const SphereExactBlock& block, std::size_t lan
 /// refineSphereLanes for this target.
 void RefineSphereLanes(const SphereExactBlock* block, std::size_t lanes, std::uint32_t* decided,
                        std::uint32_t* overlap) {
-  const DD d;
-  const std::size_t step = hn::Lanes(d);
-  std::uint32_t decidedBits = 0, overlapBits = 0;
-  for (std::size_t lane0 = 0; lane0 < lanes; lane0 += step) sphereExactVector(*block, lane0, decidedBits, overlapBits);
-  const std::uint32_t used = lanes >= 32 ? ~0u : (1u << lanes) - 1u;
-  *decided = decidedBits & used;
-  *overlap = overlapBits & used;
+  runLanes(DD(), *block, lanes, sphereExactVector, decided, overlap);
 }
 
 }  // namespace HWY_NAMESPACE
