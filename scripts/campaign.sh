@@ -6,7 +6,7 @@
 # "Campaigns"), so the merged stats are that run's, whatever K, the job count or the hosts.
 #
 #   scripts/campaign.sh --cases N [--seed S] [--shards K] [--jobs J] [--impl IMPL]... [--out DIR]
-#                       [--families F,...] [--types T,...] [--testbed PATH] [--sshloginfile FILE]
+#                       [--families F,...] [--types T,...] [--contacts] [--testbed PATH] [--sshloginfile FILE]
 #
 #   --cases N          cases in the whole run (required)
 #   --seed S           the generator's seed (default 1)
@@ -15,6 +15,7 @@
 #   --impl IMPL        an implementation to judge, repeatable (default robust): robust, legacy,
 #                      plugin:PATH.so (the path must exist on every host)
 #   --families, --types  passed to collide --generate
+#   --contacts         judge contacts (depth, normal, witness points) instead of verdicts: one --impl
 #   --out DIR          where shard-I.json, wrong-I.txt (the wrong cases' result lines), merged.json
 #                      and log.txt go (default: campaign-S-N in the current folder)
 #   --testbed PATH     the testbed program (default build/release/testbed/testbed of this checkout)
@@ -25,13 +26,14 @@
 # Exit: merge-stats's: 0 no case wrong, 1 a case wrong or failed, 2 bad usage or a failed shard.
 # For a cluster with Slurm instead of ssh, see scripts/slurm/campaign.sbatch.
 set -euo pipefail
-usage() { sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { awk 'NR == 1 { next } !/^#/ { exit } { sub(/^# ?/, ""); print }' "$0"; }
 root=$(cd "$(dirname "$0")/.." && pwd)
 cases="" seed=1 shards="" jobs=$(nproc) out="" testbed="$root/build/release/testbed/testbed" sshlogin=""
 impls=() extra=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     -h|--help) usage; exit 0 ;;
+    --contacts) extra+=(--contacts); shift ;;
     --cases|--seed|--shards|--jobs|--impl|--out|--testbed|--sshloginfile|--families|--types)
       [[ $# -ge 2 ]] || { echo "campaign.sh: $1 needs a value (see --help)" >&2; exit 2; }
       case "$1" in

@@ -160,10 +160,9 @@ int runContactCases(const std::vector<Case>& cases, const CollideArgs& args, std
   const testbed::DifferentialOptions& d = args.differential;
   if (d.impls.size() != 1)
     throw testbed::UsageError("--contacts takes one --impl (robust or plugin:PATH.so with testbed_contact)");
-  if (d.statsJson || d.checkRegressions)
-    throw testbed::UsageError("--contacts takes no --stats-json or --check-regressions");
+  if (d.checkRegressions) throw testbed::UsageError("--contacts takes no --check-regressions");
   return testbed::runContacts(cases, {d.oracle, d.json, d.stats, d.onlyWrong, firstIndex, d.impls.front(),
-                                      d.pluginTimeout, d.shrink, d.regress});
+                                      d.pluginTimeout, d.shrink, d.regress, d.statsJson});
 }
 
 int run(const CollideArgs& args) {
@@ -238,8 +237,10 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
   cmd->add_flag("--stats", args->differential.stats,
                 "with --oracle: false positives and negatives by pair type and family, answered and unsupported "
                 "counts, in-band cases answered exactly, per implementation");
-  cmd->add_option("--stats-json", args->differential.statsJson,
-                  "with --oracle: write the stats as JSON (testbed merge-stats adds such files up)")
+  cmd->add_option(
+         "--stats-json", args->differential.statsJson,
+         "with --oracle: write the stats as JSON (testbed merge-stats adds such files up; with --contacts the contact "
+         "stats)")
       ->type_name("FILE.json");
   cmd->add_flag("--only-wrong", args->differential.onlyWrong, "with --oracle: result lines of wrong cases only");
   cmd->add_flag("--check-regressions", args->differential.checkRegressions,

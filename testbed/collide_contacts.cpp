@@ -5,6 +5,7 @@
 #include "collide_contacts.hpp"
 
 #include "command.hpp"
+#include "contact_stats.hpp"
 #include "differential.hpp"
 #include "fw/collision/contact.hpp"
 #include "fw/differential/shrink.hpp"
@@ -77,26 +78,6 @@ std::string resultLine(std::size_t index, const Contact& c, const oracle::cgal::
   return json ? line + "}" : line;
 }
 
-/// The largest errors of one group of cases (a pair type or a family), in band units.
-struct ErrorStats {
-  std::size_t cases = 0, wrong = 0;
-  double separation = 0.0, normal = 0.0;  // the largest error / delta
-  void add(const oracle::cgal::ContactJudgement& j) {
-    ++cases;
-    wrong += j.wrong ? 1 : 0;
-    const double delta = j.exact.verdict.delta;
-    if (std::isfinite(j.separationError)) separation = std::max(separation, j.separationError / delta);
-    if (std::isfinite(j.normalExcess)) normal = std::max(normal, j.normalExcess / delta);
-  }
-};
-
-void printStats(const char* title, const std::map<std::string, ErrorStats>& groups) {
-  std::printf("%-24s %8s %8s %16s %16s\n", title, "cases", "wrong", "depth err/delta", "normal err/delta");
-  for (const auto& [name, s] : groups) {
-    std::printf("%-24s %8zu %8zu %16.3g %16.3g\n", name.c_str(), s.cases, s.wrong, s.separation, s.normal);
-  }
-}
-
 /// The rule of the contact band (docs/collision.md, "Contacts") a wrong contact breaks first:
 /// "verdict", "separation" or "normal"; "" for a right one.
 std::string brokenRule(const oracle::cgal::ContactJudgement& j) {
@@ -159,8 +140,9 @@ int runContacts(const std::vector<Case>& cases, const ContactOptions& options) {
   if (!impl.hasContacts())
     throw UsageError("--contacts --impl " + options.impl + ": " + impl.name() +
                      " answers no contacts (robust does, and a plug-in exporting testbed_contact, ABI 2)");
-  std::size_t wrong = 0, inBand = 0, failed = 0, unsupported = 0;
-  std::map<std::string, ErrorStats> byPair, byFamily;
+  ContactStats stats;
+  stats.impl = impl.name();
+  stats.cases = cases.size();
   std::vector<std::string> failures(cases.size());
   const std::vector<ContactAnswer> answers = impl.contactsAll(cases);
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -169,10 +151,10 @@ int runContacts(const std::vector<Case>& cases, const ContactOptions& options) {
     const std::size_t index = options.firstIndex + i;
     if (a.answer.outcome == Outcome::Unsupported || fw::differential::isFailure(a.answer.outcome)) {
       const bool bad = a.answer.outcome != Outcome::Unsupported;
-      ++(bad ? failed : unsupported);
+      ++(bad ? stats.failed : stats.unsupported);
       if (bad) {
         failures[i] = fw::differential::outcomeName(a.answer.outcome);
-        ++wrong;
+        ++stats.wrong;
         std::fprintf(stderr, "testbed collide: %s failed on case %zu: %s (%s). The case:\n%s\n", impl.name().c_str(),
                      index, failures[i].c_str(), a.answer.detail.c_str(), fw::cases::formatCase(k).c_str());
       }
@@ -185,24 +167,25 @@ int runContacts(const std::vector<Case>& cases, const ContactOptions& options) {
     }
     oracle::cgal::ContactJudgement j;
     failures[i] = failureOf(k, a, &j);
-    wrong += j.wrong ? 1 : 0;
-    inBand += j.exact.verdict.inBand ? 1 : 0;
-    byPair[fw::cases::pairName(k)].add(j);
-    byFamily[k.family.empty() ? "(none)" : k.family].add(j);
+    stats.wrong += j.wrong ? 1 : 0;
+    stats.inBand += j.exact.verdict.inBand ? 1 : 0;
+    stats.byPair[fw::cases::pairName(k)].add(j);
+    stats.byFamily[k.family.empty() ? "(none)" : k.family].add(j);
     if (!options.onlyWrong || j.wrong) std::printf("%s\n", resultLine(index, a.contact, &j, options.json).c_str());
   }
-  if (options.stats) {
-    printStats("pair", byPair);
-    printStats("family", byFamily);
-  }
+  if (options.stats) printContactStats(stats);
+  if (options.statsJson) writeContactStatsJson(stats, *options.statsJson);
   if (options.shrink || options.regress) {
     const std::vector<std::string> lines = shrinkWrong(cases, failures, impl, options);
     if (options.shrink) writeShrunk(lines, *options.shrink);
     if (options.regress) appendRegressions(lines, *options.regress);
   }
-  if (failed || unsupported) std::printf("%s: %zu failed, %zu unsupported\n", impl.name().c_str(), failed, unsupported);
-  std::printf("%zu cases, %zu wrong, %zu in band\n", cases.size(), wrong, inBand);
-  return wrong > 0 ? kExitCheckFailed : kExitOk;
+  const auto count = [](std::uint64_t n) { return static_cast<unsigned long long>(n); };
+  if (stats.failed || stats.unsupported)
+    std::printf("%s: %llu failed, %llu unsupported\n", impl.name().c_str(), count(stats.failed),
+                count(stats.unsupported));
+  std::printf("%llu cases, %llu wrong, %llu in band\n", count(stats.cases), count(stats.wrong), count(stats.inBand));
+  return stats.wrong > 0 ? kExitCheckFailed : kExitOk;
 }
 
 }  // namespace testbed

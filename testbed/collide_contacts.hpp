@@ -25,6 +25,7 @@ struct ContactOptions {
   std::chrono::milliseconds pluginTimeout{2000};  ///< --plugin-timeout-ms
   std::optional<std::string> shrink;              ///< --shrink OUT.jsonl: the wrong cases shrunk
   std::optional<std::string> regress;             ///< --regress FILE.jsonl: appended there (new ones)
+  std::optional<std::string> statsJson;           ///< --stats-json F.json: the stats for merge-stats
 };
 
 /// Prints one result line per case (and the stats), then "N cases, M wrong, K in band"; the exit

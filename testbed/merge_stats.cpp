@@ -1,6 +1,7 @@
 // The judging run's counters (stats.hpp): JSON, merging, the --stats tables, and `testbed
 // merge-stats FILE.json...`, which adds up the --stats-json files of the shards of a run.
 #include "command.hpp"
+#include "contact_stats.hpp"
 #include "stats.hpp"
 
 #include <algorithm>
@@ -245,31 +246,56 @@ struct MergeArgs {
   std::string out;
 };
 
+/// A file's JSON; UsageError naming the file when it cannot be read or parsed.
+nlohmann::json readJson(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw UsageError(file + ": cannot read");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(file + ": not JSON: " + e.what());
+  }
+}
+
+/// Prints the merged run's last line, "N cases, M wrong, K in band", and gives merge-stats' exit status.
+int summary(std::uint64_t cases, std::uint64_t wrong, std::uint64_t inBand, std::uint64_t failed) {
+  std::printf("%llu cases, %llu wrong, %llu in band\n", static_cast<unsigned long long>(cases),
+              static_cast<unsigned long long>(wrong), static_cast<unsigned long long>(inBand));
+  return wrong || failed ? kExitCheckFailed : kExitOk;
+}
+
+/// The shards of a `collide --contacts` run (the first file's "kind" chose this path).
+int mergeContacts(const MergeArgs& args, const std::vector<nlohmann::json>& files) {
+  ContactStats merged;
+  for (std::size_t i = 0; i < files.size(); ++i)
+    mergeContactStats(merged, contactStatsFromJson(files[i], args.files[i]), args.files[i]);
+  if (!args.out.empty()) writeContactStatsJson(merged, args.out);
+  printContactStats(merged);
+  return summary(merged.cases, merged.wrong, merged.inBand, merged.failed);
+}
+
 int runMerge(const MergeArgs& args) {
+  std::vector<nlohmann::json> files;
+  for (const std::string& file : args.files) files.push_back(readJson(file));
+  if (isContactStats(files.front())) return mergeContacts(args, files);
   Stats merged;
-  for (const std::string& file : args.files) {
-    std::ifstream in(file);
-    if (!in) throw UsageError(file + ": cannot read");
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw UsageError(file + ": not JSON: " + e.what());
-    }
-    mergeStats(merged, statsFromJson(j, file), file);
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (isContactStats(files[i]))
+      throw UsageError(args.files[i] + ": /kind: a contacts run's stats, the files before it judge verdicts");
+    mergeStats(merged, statsFromJson(files[i], args.files[i]), args.files[i]);
   }
   if (!args.out.empty()) writeStatsJson(merged, args.out);
   printStats(merged);
-  std::printf("%llu cases, %llu wrong, %llu in band\n", static_cast<unsigned long long>(merged.cases),
-              static_cast<unsigned long long>(merged.wrongCases), static_cast<unsigned long long>(merged.inBand));
-  return merged.wrongCases || merged.failedCases ? kExitCheckFailed : kExitOk;
+  return summary(merged.cases, merged.wrongCases, merged.inBand, merged.failedCases);
 }
 
 const CommandText kHelp{"merge-stats", "add up the --stats-json files of the shards of a collide run",
                         "FILE.json... [--out MERGED.json]",
                         R"(Adds up `testbed collide --stats-json` files (every count is a sum, so the shards of a run
 merge into exactly the single run's stats), prints the --stats tables and "N cases, M wrong, K in
-band". Exit 1 when a case was wrong or failed, 2 on a file that cannot be read or is not such a file.)"};
+band". The files of a `collide --contacts` run merge the same way (counts add up, the largest errors
+are kept). Exit 1 when a case was wrong or failed, 2 on a file that cannot be read or is not such a
+file, or on verdict and contact files mixed.)"};
 
 }  // namespace
 

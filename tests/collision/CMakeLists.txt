@@ -50,4 +50,9 @@ if(TARGET testbed)
            COMMAND testbed collide --generate 4 --seed 1 --contacts --json)
   set_tests_properties(CollideContacts.JsonLinesCarryDepthNormalAndPoints PROPERTIES
                        PASS_REGULAR_EXPRESSION "\"collides\": true, \"depth\": [-0-9.e]+, \"normal\": \\[[^]]+\\], \"point_a\": \\[[^]]+\\], \"point_b\": \\[[^]]+\\]}.*\"collides\": false, \"distance\": [-0-9.e]+, \"point_a\"" TIMEOUT 60)
+  # Contact runs shard and merge exactly too (collide --contacts --stats-json, merge-stats, campaign.sh --contacts).
+  add_test(NAME CollideContacts.ShardsAndTheCampaignMergeToTheSingleRunExactly
+           COMMAND ${CMAKE_COMMAND} -DTESTBED=$<TARGET_FILE:testbed> -DCAMPAIGN=${PROJECT_SOURCE_DIR}/scripts/campaign.sh
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/contact_shards -P ${CMAKE_CURRENT_SOURCE_DIR}/contact_shards.cmake)
+  set_tests_properties(CollideContacts.ShardsAndTheCampaignMergeToTheSingleRunExactly PROPERTIES TIMEOUT 300)
 endif()
