@@ -15,7 +15,7 @@ endif()
 
 if(TARGET testbed AND TARGET oracle_cgal)
   add_executable(overlay_render_tests overlay_render_test.cpp)
-  target_link_libraries(overlay_render_tests PRIVATE fw_world fw_scene fw_render oracle_live GTest::gtest_main
+  target_link_libraries(overlay_render_tests PRIVATE fw_world fw_scene fw_render fw_debug oracle_live oracle_cgal GTest::gtest_main
                         testbed_warnings)
   target_compile_definitions(overlay_render_tests PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              TESTBED_EXE="$<TARGET_FILE:testbed>")

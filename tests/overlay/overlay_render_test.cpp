@@ -7,13 +7,18 @@
 // and oracle::cgal, never against the debugger's own vertices.
 #include "reference_lines.hpp"
 
+#include "fw/collision/contact.hpp"
+#include "fw/debug/contact_lines.hpp"
+#include "fw/debug/palette.hpp"
 #include "fw/render/renderer.hpp"
 #include "fw/scene/image_file.hpp"
 #include "fw/scene/png.hpp"
+#include "oracle/cgal/contact.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -30,17 +35,19 @@ const std::string kScene = std::string(TESTBED_SOURCE_DIR) + "/scenes/checks/col
 constexpr std::uint32_t kW = 320, kH = 240;
 const char* const kDepthModes[] = {"tested", "xray", "hidden-line"};
 
-/// The frame of `mode` with the wireframes in `depthMode` (empty: without --colliders), rendered
-/// once by the real command.
-const fw::scene::Image8& frame(const std::string& mode, const std::string& depthMode) {
-  static std::map<std::pair<std::string, std::string>, fw::scene::Image8> frames;
-  const auto key = std::pair{mode, depthMode};
+/// The frame of `mode` with the wireframes in `depthMode` (empty: without --colliders) and the
+/// `extra` flags, rendered once by the real command.
+const fw::scene::Image8& frame(const std::string& mode, const std::string& depthMode, const std::string& extra = "") {
+  static std::map<std::string, fw::scene::Image8> frames;
+  const std::string key = mode + "-" + (depthMode.empty() ? "none" : depthMode) + extra;
   if (const auto it = frames.find(key); it != frames.end()) return it->second;
-  const std::filesystem::path out = std::filesystem::path(testing::TempDir()) /
-                                    ("overlay-" + mode + "-" + (depthMode.empty() ? "none" : depthMode) + ".png");
+  std::string name = "overlay-" + key + ".png";
+  std::replace(name.begin(), name.end(), ' ', '_');
+  const std::filesystem::path out = std::filesystem::path(testing::TempDir()) / name;
   std::string command = std::string(TESTBED_EXE) + " render " + kScene + " --out " + out.string() + " --mode " + mode +
                         " --width " + std::to_string(kW) + " --height " + std::to_string(kH) + " --validation";
   if (!depthMode.empty()) command += " --colliders --depth-mode " + depthMode;
+  command += extra;
   EXPECT_EQ(std::system((command + " > /dev/null").c_str()), 0) << command;
   fw::scene::DecodedImage image = fw::scene::decodeImage(out);
   EXPECT_TRUE(image.failure.empty()) << out << ": " << image.failure;
@@ -204,6 +211,64 @@ TEST(OverlayRender, RedExactlyOnTheCollidersInContactGreenElsewhere) {
     EXPECT_EQ(wrong, 0) << mode;
     for (const fw::world::InstanceId id : r.world.colliders()) {
       EXPECT_GT(checked[id], 10) << mode << ": too few pixels of " << r.world.name(id);
+    }
+  }
+}
+
+// --contact-lines adds, over the wireframes, each step contact's witness crosses and its normal
+// arrow (docs/debugger.md, "Contacts"): every added pixel is in the witness or normal colour of the
+// palette and lies on the projected arrow of a contact that the exact oracle judges right (its
+// shaft from point_b to point_b + depth * normal, crosses and barbs within their reach of its
+// ends), and each contact's arrow is drawn along its length.
+TEST(OverlayRender, ContactLinesAreTheJudgedContactsArrowsInThePalettesColours) {
+  const Reference& r = reference();
+  struct Arrow {
+    glm::dvec2 tail, tip;
+    double reach = 0.0;  // px: the crosses' arms and the barbs around the ends
+  };
+  std::vector<Arrow> arrows;
+  const fw::debug::ContactStyle style;
+  for (const fw::world::Contact& c : r.world.contacts()) {
+    const fw::collision::Contact k = fw::collision::contact(r.world.placed(c.a), r.world.placed(c.b));
+    const oracle::cgal::ContactJudgement j =
+        oracle::cgal::judgeContact(r.world.collider(c.a), r.world.collider(c.b), k);
+    ASSERT_TRUE(k.overlap && !j.wrong) << r.world.name(c.a) << " - " << r.world.name(c.b);
+    const glm::dvec3 tip = k.pointB + k.depth * k.normal;
+    const double world = std::max(style.crossHalf, style.headFraction * k.depth * std::sqrt(2.0));
+    const double perUnit = r.view.pixelsPerRadian / glm::length(tip - r.view.eye);
+    arrows.push_back({r.view.project(k.pointB), r.view.project(tip), 2.0 + 1.5 * world * perUnit});
+  }
+  ASSERT_EQ(arrows.size(), 2u) << "the scene has two contacts";
+  const fw::debug::Palette palette;
+  const std::set<std::uint32_t> colours{palette.witnessA, palette.witnessB, palette.normal};
+  for (const std::string& mode : {std::string("forward"), std::string("deferred")}) {
+    const fw::scene::Image8& image = frame(mode, "xray", " --contact-lines");
+    const std::vector<char> mask = lineMask(image, frame(mode, "xray"));
+    int off = 0, wrongColour = 0;
+    std::vector<int> onShaft(arrows.size(), 0);
+    for (int y = 0; y < int(kH); ++y) {
+      for (int x = 0; x < int(kW); ++x) {
+        if (!lit(mask, x, y)) continue;
+        const glm::dvec2 p{x + 0.5, y + 0.5};
+        const std::uint8_t* px = pixel(image, x, y);
+        wrongColour += colours.count(fw::debug::packRgba8(px[0], px[1], px[2])) == 0;
+        bool near = false;
+        for (std::size_t k = 0; k < arrows.size(); ++k) {
+          const Arrow& a = arrows[k];
+          const double shaft = overlay_test::distanceToSegment(p, a.tail, a.tip);
+          onShaft[k] += shaft <= 1.0;
+          near = near || shaft <= 2.0 || glm::length(p - a.tail) <= a.reach || glm::length(p - a.tip) <= a.reach;
+        }
+        off += !near;
+      }
+    }
+    EXPECT_EQ(off, 0) << mode << ": pixels away from every contact's arrow; mask "
+                      << keepMask(mask, "contacts-" + mode);
+    EXPECT_EQ(wrongColour, 0) << mode << ": pixels in none of the witness and normal colours";
+    for (std::size_t k = 0; k < arrows.size(); ++k) {
+      const double length = glm::length(arrows[k].tip - arrows[k].tail);
+      EXPECT_GE(onShaft[k], int(0.8 * length))
+          << mode << ": contact " << k << "'s arrow (" << length << " px) is not drawn";
     }
   }
 }
