@@ -365,14 +365,18 @@ bool clampedPoints(const Box& a, const Box& b, const glm::dvec3& n, glm::dvec3& 
 }
 
 /// The contact of a solid box a and a box or segment core b at unit magnitude, in canonical order,
-/// without the verdict check: the cores' separation and points, then b's radius.
-std::optional<Contact> unitContact(const Box& a, const Box& b) {
+/// without the verdict check: the cores' separation and points, then b's radius. `index` receives
+/// the least-overlap axis' index where its features gave the points, else -1.
+std::optional<Contact> unitContact(const Box& a, const Box& b, int& index) {
   const Axis axis = leastOverlap(a, b);
+  index = -1;
   if (axis.index < 0) return std::nullopt;
   Contact c;
   c.normal = axis.normal;
   double s = -axis.overlap;  // the core separation
-  if (!featurePoints(a, b, axis, c.pointA, c.pointB)) {
+  if (featurePoints(a, b, axis, c.pointA, c.pointB)) {
+    index = axis.index;
+  } else {
     if (s < 0.0 || !clampedPoints(a, b, axis.normal, c.pointA, c.pointB)) return std::nullopt;
     s = glm::length(c.pointB - c.pointA);
     c.normal = (c.pointB - c.pointA) / s;
@@ -387,13 +391,14 @@ std::optional<Contact> unitContact(const Box& a, const Box& b) {
 
 /// The contact of the two forms in the given (canonical) order: a a box, b a box or a capsule.
 std::optional<Contact> orderedBoxContact(const PlacedCollider::Form& fa, const WorldObb& ca,
-                                         const PlacedCollider::Form& fb, const WorldObb& cb, double rb) {
+                                         const PlacedCollider::Form& fb, const WorldObb& cb, double rb, int& index) {
+  index = -1;
   const double m = std::max(magnitude(ca, 0.0), magnitude(cb, rb));
   const double scale = unitScale(m);  // a power of two: exact
   const Box a = prepared(fa, ca, 0.0, scale), b = prepared(fb, cb, rb, scale);
   const bool segment = fb.index() == static_cast<std::size_t>(ShapeType::Capsule);
   if (!solid(a) || (!segment && !solid(b))) return std::nullopt;
-  std::optional<Contact> c = unitContact(a, b);
+  std::optional<Contact> c = unitContact(a, b, index);
   if (!c) return std::nullopt;
   // The verdict is robust's, as in contact.cpp: rechecked only within kDecided of touching.
   if (!(std::abs(c->separation()) >= kDecided)) {
@@ -414,18 +419,26 @@ std::optional<Contact> orderedBoxContact(const PlacedCollider::Form& fa, const W
 
 }  // namespace
 
-std::optional<Contact> boxContact(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb) {
+BoxContact boxContactOf(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb) {
+  BoxContact out;
   WorldObb ca, cb;
   double ra = 0.0, rb = 0.0;
   const auto capsule = static_cast<std::size_t>(ShapeType::Capsule);
-  if ((fa.index() == capsule && fb.index() == capsule) || !coreOf(fa, ca, ra) || !coreOf(fb, cb, rb))
-    return std::nullopt;
+  if ((fa.index() == capsule && fb.index() == capsule) || !coreOf(fa, ca, ra) || !coreOf(fb, cb, rb)) return out;
   // In canonical order a box (aabb, obb) comes before a capsule (contact.cpp's key starts with the type).
-  if (keyBefore(fb.index(), cb, rb, fa.index(), ca, ra)) {
-    const std::optional<Contact> c = orderedBoxContact(fb, cb, fa, ca, ra);
-    return c ? std::optional<Contact>(mirrored(*c)) : std::nullopt;
+  out.swapped = keyBefore(fb.index(), cb, rb, fa.index(), ca, ra);
+  if (out.swapped) {
+    const std::optional<Contact> c = orderedBoxContact(fb, cb, fa, ca, ra, out.axis);
+    if (c) out.contact = mirrored(*c);
+  } else {
+    out.contact = orderedBoxContact(fa, ca, fb, cb, rb, out.axis);
   }
-  return orderedBoxContact(fa, ca, fb, cb, rb);
+  if (!out.contact) out.axis = -1;
+  return out;
+}
+
+std::optional<Contact> boxContact(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb) {
+  return boxContactOf(fa, fb).contact;
 }
 
 }  // namespace fw::collision

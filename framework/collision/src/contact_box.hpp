@@ -13,4 +13,17 @@ namespace fw::collision {
 /// the answer (then the caller's general method answers).
 [[nodiscard]] std::optional<Contact> boxContact(const PlacedCollider::Form& a, const PlacedCollider::Form& b);
 
+/// boxContact's answer and where it came from (what the box manifold builds on).
+struct BoxContact {
+  std::optional<Contact> contact;  ///< boxContact(a, b)
+  bool swapped = false;            ///< whether the canonical order is (b, a)
+  /// The least-overlap axis in the canonical order whose feature pair gave the contact (0-2: the
+  /// first box's face normals, 3-5: the second's, 6 + 3 i + j: edge i of the first x edge j of the
+  /// second), or -1 (clamped points, or no contact).
+  int axis = -1;
+};
+
+/// boxContact(a, b) with the canonical order and the axis behind it.
+[[nodiscard]] BoxContact boxContactOf(const PlacedCollider::Form& a, const PlacedCollider::Form& b);
+
 }  // namespace fw::collision

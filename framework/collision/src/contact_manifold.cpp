@@ -3,18 +3,20 @@
 //
 // With the contact normal n (a to b): the reference face is the box face whose outward normal is
 // n (a face of a) or -n (a face of b), to within kFaceAlignment; the incident face is the other
-// box's face whose outward normal is most opposed to it. The incident parallelogram is clipped
-// (Sutherland-Hodgman) to the reference face's four side planes, |s_1|, |s_2| <= 1 in the face's
-// oblique coordinates (so sheared boxes clip to their true parallelogram); every clipped point
-// below the reference plane is a contact point, its depth its distance below that plane, its
-// partner its projection on the plane. More than four are reduced to the deepest and then, in
-// turn, the one farthest from those kept.
+// box's face whose outward normal is most opposed to it. Where the contact came from a face axis
+// of the separating-axis test (contact_box.cpp), that face is the reference face and no search is
+// made for it. The incident parallelogram is clipped (Sutherland-Hodgman) to the reference face's
+// four side planes, |s_1|, |s_2| <= 1 in the face's oblique coordinates (so sheared boxes clip to
+// their true parallelogram), the coordinates carried with each vertex; every clipped point below
+// the reference plane is a contact point, its depth its distance below that plane, its partner its
+// projection on the plane. More than four are reduced to the deepest and then, in turn, the one
+// farthest from those kept.
+#include "contact_box.hpp"
 #include "fw/collision/contact.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <optional>
 #include <variant>
@@ -23,90 +25,112 @@ namespace fw::collision {
 namespace {
 
 constexpr double kFaceAlignment = 1e-9;  // 1 - cos: how close to a face normal n must be
+/// The least signed squared cosine of a reference face's normal with n.
+constexpr double kLeastScore = (1.0 - kFaceAlignment) * (1.0 - kFaceAlignment);
 
-/// A box face: its centre, its two half-edge vectors, its unit outward normal, and its id
-/// (2 * axis + (outward sign > 0)).
-struct Face {
-  glm::dvec3 centre{0.0};
-  glm::dvec3 u{0.0}, v{0.0};
-  glm::dvec3 normal{0.0};
-  std::uint32_t id = 0;
-};
-
-/// A box and its three face normals (unnormalised, normals[k] = e_{k+1} x e_{k+2}): a placed obb's
-/// own, computed once when it was placed, or an aabb's.
+/// A box, its three face normals (unnormalised, normals[k] = e_{k+1} x e_{k+2}: a placed obb's
+/// own, computed once when it was placed, or an aabb's) and dets[k] = normals[k] . e_k.
 struct Box {
   WorldObb box;
   std::array<glm::dvec3, 3> normals{};
+  glm::dvec3 dets{0.0};
 };
 
 std::optional<Box> boxOf(const PlacedCollider& c) {
   if (c.type() == ShapeType::Obb) {
     const PlacedObb& p = std::get<PlacedObb>(c.form());
-    return Box{p.box, p.normals};
+    return Box{p.box, p.normals, p.dets};
   }
   if (c.type() != ShapeType::Aabb) return std::nullopt;
-  Box b{asBox(std::get<WorldAabb>(c.form())), {}};
-  for (int k = 0; k < 3; ++k) b.normals[k] = glm::cross(b.box.halfEdges[(k + 1) % 3], b.box.halfEdges[(k + 2) % 3]);
+  Box b{asBox(std::get<WorldAabb>(c.form())), {}, {}};
+  const glm::dvec3 h(b.box.halfEdges[0].x, b.box.halfEdges[1].y, b.box.halfEdges[2].z);
+  b.normals = {glm::dvec3(h.y * h.z, 0, 0), glm::dvec3(0, h.z * h.x, 0), glm::dvec3(0, 0, h.x * h.y)};
+  b.dets = glm::dvec3(h.x * h.y * h.z);
   return b;
 }
 
-/// The face of `box` whose outward normal is most along `direction` (unit), and that alignment.
-/// The six faces are compared by the signed squares of their cosines (no root but the winner's).
-std::pair<Face, double> faceAlong(const Box& b, const glm::dvec3& direction) {
-  const WorldObb& box = b.box;
-  int bestK = -1;
-  double bestSign = 1.0, bestScore = -std::numeric_limits<double>::infinity();
+/// +1 where x >= 0, else -1.
+double signOf(double x) { return x < 0.0 ? -1.0 : 1.0; }
+
+/// A box face: its axis k (-1: none), its side along +e_k (+1 or -1), and, from a search, the
+/// signed squared cosine of its outward normal with the search direction.
+struct Face {
+  int k = -1;
+  double side = 1.0;
+  double score = -2.0;
+};
+
+/// The face of `b` whose outward normal is most along `direction`: the six faces compared by the
+/// signed squares of their cosines (no root); the first axis wins a tie, the + side a zero.
+Face faceAlong(const Box& b, const glm::dvec3& direction) {
+  Face best;
+  double bestAbs = -1.0;
   for (int k = 0; k < 3; ++k) {
     const glm::dvec3& m = b.normals[k];
     const double mm = glm::dot(m, m);
     if (!(mm > 0.0)) continue;
-    const double outward = glm::dot(m, box.halfEdges[k]) < 0.0 ? -1.0 : 1.0;  // m's sign on the +e_k side
-    const double d = outward * glm::dot(m, direction);
-    const double score = d * std::abs(d) / mm;  // sign(cos) cos^2 of the +e_k face; the -e_k face has -score
-    for (const double sign : {1.0, -1.0}) {
-      if (sign * score > bestScore) {
-        bestScore = sign * score;
-        bestK = k;
-        bestSign = sign * outward;
-      }
+    const double d = signOf(b.dets[k]) * glm::dot(m, direction);  // along the +e_k face's outward normal
+    const double score = d * std::abs(d) / mm;
+    if (std::abs(score) > bestAbs) {
+      bestAbs = std::abs(score);
+      best = {k, signOf(score), std::abs(score)};
     }
   }
-  if (bestK < 0) return {Face{}, -2.0};
-  const int k = bestK;
-  const glm::dvec3 normal = bestSign * b.normals[k] / std::sqrt(glm::dot(b.normals[k], b.normals[k]));
-  const double side = bestSign * (glm::dot(b.normals[k], box.halfEdges[k]) < 0.0 ? -1.0 : 1.0);
-  const Face face{box.centre + side * box.halfEdges[k], box.halfEdges[(k + 1) % 3], box.halfEdges[(k + 2) % 3], normal,
-                  static_cast<std::uint32_t>(2 * k + (side > 0.0))};
-  return {face, glm::dot(normal, direction)};
+  return best;
 }
 
-/// The polygon clipped to f(x) <= 1, f linear (Sutherland-Hodgman), each point with its feature.
+/// The outward unit normal of the face.
+glm::dvec3 unitNormal(const Box& b, const Face& f) {
+  const glm::dvec3& m = b.normals[f.k];
+  return (f.side * signOf(b.dets[f.k]) / std::sqrt(glm::dot(m, m))) * m;
+}
+
+/// The face's id: 2 k + (on the + side).
+std::uint32_t faceId(const Face& f) { return static_cast<std::uint32_t>(2 * f.k + (f.side > 0.0)); }
+
+/// A polygon vertex on the incident face: its oblique coordinates (s, t) on the reference face,
+/// its height h above the reference plane, and its feature. No default values: the polygons'
+/// unused slots are never read, and filling them would cost as much as the clipping.
+struct Vertex {
+  double s, t, h;
+  std::uint32_t feature;
+};
+
+/// A polygon of up to 8 vertices.
 struct Polygon {
-  std::array<glm::dvec3, 8> p{};
-  std::array<std::uint32_t, 8> feature{};
+  std::array<Vertex, 8> v;
   int n = 0;
 };
 
-Polygon clip(const Polygon& in, const glm::dvec3& dual, const glm::dvec3& centre, std::uint32_t plane) {
-  Polygon out;
+/// `in` clipped (Sutherland-Hodgman) to side plane `plane` of the reference face into `out`:
+/// 0: s <= 1, 1: s >= -1, 2: t <= 1, 3: t >= -1. A point cut from edge i gets feature
+/// 16 + 4 plane + i.
+void clip(const Polygon& in, std::uint32_t plane, Polygon& out) {
+  std::array<double, 8> f;
+  const double flip = (plane & 1u) != 0u ? -1.0 : 1.0;
+  for (int i = 0; i < in.n; ++i) f[i] = flip * (plane < 2 ? in.v[i].s : in.v[i].t) - 1.0;
+  out.n = 0;
   for (int i = 0; i < in.n; ++i) {
-    const int j = (i + 1) % in.n;
-    const double fi = glm::dot(in.p[i] - centre, dual) - 1.0, fj = glm::dot(in.p[j] - centre, dual) - 1.0;
-    if (fi <= 0.0 && out.n < 8) {
-      out.p[out.n] = in.p[i];
-      out.feature[out.n++] = in.feature[i];
-    }
+    const int j = i + 1 == in.n ? 0 : i + 1;
+    const double fi = f[i], fj = f[j];
+    if (fi <= 0.0 && out.n < 8) out.v[out.n++] = in.v[i];
     if (((fi < 0.0 && fj > 0.0) || (fi > 0.0 && fj < 0.0)) && out.n < 8) {
       const double t = fi / (fi - fj);
-      out.p[out.n] = in.p[i] + t * (in.p[j] - in.p[i]);
-      out.feature[out.n++] = 16u + 4u * plane + static_cast<std::uint32_t>(i);  // edge i cut by side plane
+      const Vertex &a = in.v[i], &b = in.v[j];
+      out.v[out.n++] = {a.s + t * (b.s - a.s), a.t + t * (b.t - a.t), a.h + t * (b.h - a.h),
+                        16u + 4u * plane + static_cast<std::uint32_t>(i)};
     }
   }
-  return out;
 }
 
-/// Up to four of the points: the deepest, then each time the one farthest from those kept.
+/// Whether every vertex lies within the reference face's four side planes (nothing to clip).
+bool inside(const Polygon& p) {
+  bool in = true;
+  for (int i = 0; i < p.n; ++i) in = in & (std::abs(p.v[i].s) <= 1.0) & (std::abs(p.v[i].t) <= 1.0);
+  return in;
+}
+
+/// Up to four of the points: the deepest, then each time the one farthest (by pointB) from those kept.
 void keepFour(std::array<ManifoldPoint, 8>& all, int n, Manifold& out) {
   std::array<bool, 8> taken{};
   for (int k = 0; k < std::min(n, 4); ++k) {
@@ -132,85 +156,106 @@ void keepFour(std::array<ManifoldPoint, 8>& all, int n, Manifold& out) {
   }
 }
 
-/// The face-to-face manifold of boxes ra (reference) and ib (incident); `n` the unit normal out of
-/// the reference box. Points come back as (on the reference box, on the incident box).
-int faceManifold(const Face& ref, const Box& incident, const glm::dvec3& n, std::array<ManifoldPoint, 8>& out) {
-  const auto [inc, alignment] = faceAlong(incident, -n);
-  if (alignment < -1.5) return 0;  // a box of rank 1 or 0 has no face: the contact's one point stands
-  Polygon poly;
+/// The reference face of the contact of p and q (normal n, p to q; `axis` the contact's
+/// separating axis, -1 unknown): on p or q, and its unit outward normal; false where no face of
+/// either is within kFaceAlignment of n.
+bool referenceFace(const Box& p, const Box& q, const glm::dvec3& n, int axis, bool& onP, Face& ref,
+                   glm::dvec3& normal) {
+  if (axis >= 0 && axis < 6) {
+    // The normal is that face normal, normalised: the face along it (cosine 1) is the reference.
+    onP = axis < 3;
+    const Box& r = onP ? p : q;
+    ref.k = onP ? axis : axis - 3;
+    normal = onP ? n : -n;
+    ref.side = signOf(glm::dot(r.normals[ref.k], normal)) * signOf(r.dets[ref.k]);
+    return true;
+  }
+  const Face fp = faceAlong(p, n), fq = faceAlong(q, -n);
+  onP = fp.score >= fq.score;
+  ref = onP ? fp : fq;
+  if (!(ref.score >= kLeastScore)) return false;  // an edge or vertex contact
+  normal = unitNormal(onP ? p : q, ref);
+  return true;
+}
+
+/// The face-to-face points of boxes p and q in contact c (p to q; `axis` as referenceFace), each
+/// (on p, on q); 0 where they do not touch face to face.
+int facePoints(const Box& p, const Box& q, const Contact& c, int axis, std::array<ManifoldPoint, 8>& out) {
+  bool onP = true;
+  Face ref;
+  glm::dvec3 n{0.0};
+  if (!referenceFace(p, q, c.normal, axis, onP, ref, n)) return 0;
+  const Box &r = onP ? p : q, &incident = onP ? q : p;
+  const Face inc = faceAlong(incident, -n);
+  if (inc.k < 0) return 0;  // a box of rank 1 or 0 has no face: the contact's one point stands
+  const int k = ref.k;
+  const glm::dvec3 centre = r.box.centre + ref.side * r.box.halfEdges[k];
+  const glm::dvec3 &u = r.box.halfEdges[(k + 1) % 3], &v = r.box.halfEdges[(k + 2) % 3];
+  // Dual vectors in the face's plane: (x - centre) . du = the coordinate along u (and dv along v).
+  const double uu = glm::dot(u, u), vv = glm::dot(v, v), uv = glm::dot(u, v), den = uu * vv - uv * uv;
+  if (!(den > 0.0)) return 0;
+  const double inverse = 1.0 / den;
+  const glm::dvec3 du = (inverse * vv) * u - (inverse * uv) * v, dv = (inverse * uu) * v - (inverse * uv) * u;
+  const glm::dvec3 ic = incident.box.centre + inc.side * incident.box.halfEdges[inc.k];
+  const glm::dvec3 &iu = incident.box.halfEdges[(inc.k + 1) % 3], &iv = incident.box.halfEdges[(inc.k + 2) % 3];
+  // The incident corners' coordinates, from those of its centre and half edges (all linear).
+  const glm::dvec3 w = ic - centre;
+  const glm::dvec3 cc(glm::dot(w, du), glm::dot(w, dv), glm::dot(w, n));
+  const glm::dvec3 cu(glm::dot(iu, du), glm::dot(iu, dv), glm::dot(iu, n));
+  const glm::dvec3 cv(glm::dot(iv, du), glm::dot(iv, dv), glm::dot(iv, n));
+  std::array<Polygon, 2> buffers;
+  Polygon* poly = &buffers[0];
   const double su[4] = {1, -1, -1, 1}, sv[4] = {1, 1, -1, -1};
   for (int i = 0; i < 4; ++i) {
-    poly.p[i] = inc.centre + su[i] * inc.u + sv[i] * inc.v;
-    poly.feature[i] = static_cast<std::uint32_t>(i);
+    const glm::dvec3 x = cc + su[i] * cu + sv[i] * cv;
+    poly->v[i] = {x.x, x.y, x.z, static_cast<std::uint32_t>(i)};
   }
-  poly.n = 4;
-  // Dual vectors: (x - centre) . du = the coordinate along ref.u (and dv along ref.v).
-  const glm::dvec3 cu = glm::cross(ref.v, n), cv = glm::cross(ref.u, n);
-  const glm::dvec3 du = cu / glm::dot(cu, ref.u), dv = cv / glm::dot(cv, ref.v);
-  const glm::dvec3 duals[4] = {du, -du, dv, -dv};
-  for (std::uint32_t k = 0; k < 4 && poly.n > 0; ++k) poly = clip(poly, duals[k], ref.centre, k);
+  poly->n = 4;
+  if (!inside(*poly)) {
+    for (std::uint32_t plane = 0; plane < 4 && poly->n > 0; ++plane) {
+      Polygon* next = poly == &buffers[0] ? &buffers[1] : &buffers[0];
+      clip(*poly, plane, *next);
+      poly = next;
+    }
+  }
+  const std::uint32_t faces = faceId(ref) | (faceId(inc) << 3);
   int count = 0;
-  for (int i = 0; i < poly.n; ++i) {
-    const double depth = glm::dot(ref.centre - poly.p[i], n);
-    if (depth < 0.0) continue;
+  for (int i = 0; i < poly->n; ++i) {
+    const Vertex& x = poly->v[i];
+    if (x.h > 0.0) continue;  // above the reference plane
     // A flat incident face (a zero half edge) repeats its corners: each point once.
-    if (std::any_of(out.begin(), out.begin() + count, [&](const ManifoldPoint& q) { return q.pointB == poly.p[i]; }))
-      continue;
-    const std::uint32_t feature = ref.id | (inc.id << 3) | (poly.feature[i] << 6);
-    out[count++] = {poly.p[i] + depth * n, poly.p[i], depth, feature};
+    const glm::dvec3 onRef = centre + x.s * u + x.t * v, onInc = onRef + x.h * n;
+    const auto repeated = [&](const ManifoldPoint& m) { return (onP ? m.pointB : m.pointA) == onInc; };
+    if (std::any_of(out.begin(), out.begin() + count, repeated)) continue;
+    out[count++] = {onP ? onRef : onInc, onP ? onInc : onRef, 0.0 - x.h, faces | (x.feature << 6)};
   }
   return count;
-}
-
-/// Whether y comes before x in the manifold's canonical order: the lower type first, two boxes of
-/// one type by their world boxes' bytes (so that the reference face of a tie is chosen once).
-bool manifoldBefore(const PlacedCollider& y, const PlacedCollider& x) {
-  if (y.type() != x.type()) return y.type() < x.type();
-  if (y.type() != ShapeType::Obb && y.type() != ShapeType::Aabb) return false;  // no manifold: any order
-  if (const auto* oy = std::get_if<PlacedObb>(&y.form())) {
-    return std::memcmp(&oy->box, &std::get<PlacedObb>(x.form()).box, sizeof(WorldObb)) < 0;
-  }
-  if (const auto* ay = std::get_if<WorldAabb>(&y.form())) {
-    return std::memcmp(ay, &std::get<WorldAabb>(x.form()), sizeof(WorldAabb)) < 0;
-  }
-  return false;
-}
-
-/// The manifold of (a, b) in the canonical order.
-Manifold orderedManifold(const PlacedCollider& a, const PlacedCollider& b) {
-  Manifold m;
-  m.contact = contact(a, b);
-  const Contact& c = m.contact;
-  if (!c.overlap) return m;
-  m.points[0] = {c.pointA, c.pointB, c.depth, 0};
-  m.count = 1;
-  const std::optional<Box> boxA = boxOf(a), boxB = boxOf(b);
-  if (!boxA || !boxB || !(c.depth > 0.0)) return m;
-  const auto [faceA, alignA] = faceAlong(*boxA, c.normal);
-  const auto [faceB, alignB] = faceAlong(*boxB, -c.normal);
-  const bool onA = alignA >= alignB;
-  if (!(std::max(alignA, alignB) >= 1.0 - kFaceAlignment)) return m;  // an edge or vertex contact
-  std::array<ManifoldPoint, 8> all{};
-  const int n = onA ? faceManifold(faceA, *boxB, faceA.normal, all) : faceManifold(faceB, *boxA, faceB.normal, all);
-  if (n == 0) return m;
-  if (!onA) {
-    // The reference face is b's: its points are b's, the incident ones a's.
-    for (int i = 0; i < n; ++i) std::swap(all[i].pointA, all[i].pointB);
-  }
-  m.count = 0;
-  keepFour(all, n, m);
-  return m;
 }
 
 }  // namespace
 
 Manifold contactManifold(const PlacedCollider& a, const PlacedCollider& b) {
-  if (!manifoldBefore(b, a)) return orderedManifold(a, b);
-  // The mirror: the contact mirrored (as contact(a, b) is), each point's pair swapped, the depths
-  // and feature ids kept.
-  Manifold m = orderedManifold(b, a);
-  m.contact = mirrored(m.contact);
-  for (int i = 0; i < m.count; ++i) std::swap(m.points[i].pointA, m.points[i].pointB);
+  Manifold m;
+  const std::optional<Box> boxA = boxOf(a), boxB = boxOf(b);
+  BoxContact boxes;
+  if (boxA && boxB) boxes = boxContactOf(a.form(), b.form());
+  m.contact = boxes.contact ? *boxes.contact : contact(a, b);
+  const Contact& c = m.contact;
+  if (!c.overlap) return m;
+  m.points[0] = {c.pointA, c.pointB, c.depth, 0};
+  m.count = 1;
+  if (!boxA || !boxB || !(c.depth > 0.0)) return m;
+  // In the contact's canonical order (contact_box.cpp), so that contactManifold(b, a) is the mirror
+  // of contactManifold(a, b) bit for bit and a tie between the two boxes' faces picks one face.
+  std::array<ManifoldPoint, 8> all{};
+  const int n = boxes.swapped ? facePoints(*boxB, *boxA, mirrored(c), boxes.axis, all)
+                              : facePoints(*boxA, *boxB, c, boxes.axis, all);
+  if (n == 0) return m;
+  m.count = 0;
+  keepFour(all, n, m);
+  if (boxes.swapped) {
+    for (int i = 0; i < m.count; ++i) std::swap(m.points[i].pointA, m.points[i].pointB);
+  }
   return m;
 }
 
