@@ -1,8 +1,9 @@
 // The contact rows of bench_narrow: each computes the whole contact (depth, normal, points), not
 // just the verdict.
 //  - ours:   fw::collision::contact (row contact), penetration (row penetration: separated pairs
-//            answer their verdict alone, as Bullet's detector does) and contactManifold (row
-//            manifold, box pairs) on colliders placed once outside the timed loop;
+//            answer their verdict alone, as Bullet's detector does), contactManifold (row
+//            manifold, box pairs) and penetrationManifold (row penetration_manifold: likewise) on
+//            colliders placed once outside the timed loop;
 //  - Bullet: btBoxBoxDetector with every manifold point kept (obb-obb, aabb-obb: its box-box
 //            clipping computes up to 4 points, depths and the normal in any case);
 //  - FCL:    GJKSolver_libccd<double>::shapeIntersect with contact output (capsule-obb, and
@@ -61,9 +62,18 @@ struct ManifoldAnswer {
   }
 };
 
-using OursContactPeer = OursPlacedPeer<ContactAnswer>;          ///< row contact
-using OursPenetrationPeer = OursPlacedPeer<PenetrationAnswer>;  ///< row penetration
-using OursManifoldPeer = OursPlacedPeer<ManifoldAnswer>;        ///< row manifold
+/// fw::collision::penetrationManifold (the manifold of an overlapping pair, nothing for a separated
+/// one: what Bullet's box-box detector answers); whether it has one.
+struct PenetrationManifoldAnswer {
+  bool operator()(const fw::collision::PlacedCollider& a, const fw::collision::PlacedCollider& b) const {
+    return fw::collision::penetrationManifold(a, b).has_value();
+  }
+};
+
+using OursContactPeer = OursPlacedPeer<ContactAnswer>;                          ///< row contact
+using OursPenetrationPeer = OursPlacedPeer<PenetrationAnswer>;                  ///< row penetration
+using OursManifoldPeer = OursPlacedPeer<ManifoldAnswer>;                        ///< row manifold
+using OursPenetrationManifoldPeer = OursPlacedPeer<PenetrationManifoldAnswer>;  ///< row penetration_manifold
 
 /// Bullet's box-box detector with its manifold kept (obb-obb, aabb-obb).
 struct BulletBoxContactPair : BulletBoxPair {

@@ -101,7 +101,7 @@ struct Agreement {
 /// Rows that are the same test as robust (other entry points): any difference fails the run.
 bool mustBeIdentical(const std::string& row) {
   return row == "collidesWith" || row == "batch" || row == "batch_compact" || row == "contact" ||
-         row == "penetration" || row == "manifold";
+         row == "penetration" || row == "manifold" || row == "penetration_manifold";
 }
 
 /// Everything one set needs: the colliders, each implementation's row (robust first).
@@ -152,6 +152,8 @@ void addRows(SetData& s) {
       s.rows.push_back(streamRow("bullet", std::make_shared<const bench::BulletBoxPeer>(s.pairs)));
       s.rows.push_back(streamRow("bullet_contact", std::make_shared<const bench::BulletBoxContactPeer>(s.pairs)));
       s.rows.push_back(streamRow("manifold", std::make_shared<const bench::OursManifoldPeer>(placed)));
+      s.rows.push_back(
+          streamRow("penetration_manifold", std::make_shared<const bench::OursPenetrationManifoldPeer>(placed)));
       break;
     case PairType::SphereObb:
       s.rows.push_back(streamRow("fcl", std::make_shared<const bench::FclSphereBoxPeer>(s.pairs)));
@@ -227,7 +229,8 @@ near_parallel, sheared = ours only), plus verdict agreement judged by the exact 
 (untimed); robust, collidesWith and batch must agree on every pair (else exit 1).
 Contact rows (contact_peers.hpp): contact = fw::collision::contact, penetration = the contact of
 overlapping pairs, the verdict alone for separated ones (fw::collision::penetration), manifold =
-contactManifold (box pairs), bullet_contact = btBoxBoxDetector's manifold kept (box pairs),
+contactManifold (box pairs), penetration_manifold = the manifold of overlapping pairs, the
+verdict alone for separated ones (penetrationManifold: what Bullet's detector answers), bullet_contact = btBoxBoxDetector's manifold kept (box pairs),
 fcl_contact = FCL/libccd capsule-box contact.
 Benchmark names: narrow/<pair type>/<set>/<implementation>.)";
 

@@ -2,7 +2,8 @@
 // inside both shapes within the band (the exact oracle, the point as a point collider), the deepest
 // point is as deep as contact() within the band, each pair is apart by its depth along contact()'s
 // normal, the points' pairs are distinct, the feature ids stay while b sinks a little deeper (which
-// changes no clipping), and contactManifold(b, a) mirrors contactManifold(a, b) bit for bit.
+// changes no clipping), contactManifold(b, a) mirrors contactManifold(a, b) bit for bit, and
+// penetrationManifold(a, b) is contactManifold(a, b) for an overlapping pair and none for a separated one.
 #include "contact_checks.hpp"
 #include "fw/cases/cases.hpp"
 
@@ -15,6 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,10 +48,30 @@ std::vector<std::uint32_t> features(const Manifold& m) {
 /// The reference and incident face ids of a face manifold (the low 6 bits of every feature id).
 std::uint32_t faces(const Manifold& m) { return m.count > 0 ? m.points[0].feature & 63u : 0u; }
 
+/// Whether two manifolds are the same bit for bit.
+bool sameBits(const Manifold& x, const Manifold& y) {
+  if (!contact_checks::sameBits(x.contact, y.contact) || x.count != y.count) return false;
+  for (int i = 0; i < x.count; ++i) {
+    const fw::collision::ManifoldPoint &p = x.points[i], &q = y.points[i];
+    if (p.pointA != q.pointA || p.pointB != q.pointB || std::memcmp(&p.depth, &q.depth, sizeof(double)) != 0 ||
+        p.feature != q.feature)
+      return false;
+  }
+  return true;
+}
+
 /// The checks of one case; returns whether it was a face contact (more than one point).
 bool checkCase(const Case& k, const std::string& name) {
   const Manifold m = manifoldOf(k.a, k.b);
   EXPECT_TRUE(contact_checks::sameBits(m.contact, fw::collision::contact(k.a, k.b))) << name;
+  // penetrationManifold: contactManifold's answer bit for bit when they overlap, none when apart
+  // (the boxes' separating-axis test stops early: it must never call an overlapping pair apart).
+  const std::optional<Manifold> p =
+      fw::collision::penetrationManifold(PlacedCollider::place(k.a), PlacedCollider::place(k.b));
+  EXPECT_EQ(p.has_value(), m.contact.overlap) << name << ": " << fw::cases::formatCase(k);
+  if (p) {
+    EXPECT_TRUE(sameBits(*p, m)) << name << ": " << fw::cases::formatCase(k);
+  }
   if (!m.contact.overlap) {
     EXPECT_EQ(m.count, 0) << name;
     return false;

@@ -28,61 +28,79 @@ constexpr double kFaceAlignment = 1e-9;  // 1 - cos: how close to a face normal 
 /// The least signed squared cosine of a reference face's normal with n.
 constexpr double kLeastScore = (1.0 - kFaceAlignment) * (1.0 - kFaceAlignment);
 
-/// A box, its three face normals (unnormalised, normals[k] = e_{k+1} x e_{k+2}: a placed obb's
-/// own, computed once when it was placed, or an aabb's) and dets[k] = normals[k] . e_k.
-struct Box {
-  WorldObb box;
-  std::array<glm::dvec3, 3> normals{};
-  glm::dvec3 dets{0.0};
+/// An aabb's box data (no default values: filled by boxOf() before any use).
+struct BoxData {
+  glm::dvec3 centre;
+  std::array<glm::dvec3, 3> edges, normals;
+  glm::dvec3 dets;
 };
 
-std::optional<Box> boxOf(const PlacedCollider& c) {
+/// A box where its data are (a placed obb's own, its normals computed once when it was placed, or
+/// an aabb's in a BoxData): no copy per call.
+struct Box {
+  const glm::dvec3* c = nullptr;
+  const std::array<glm::dvec3, 3>* edges = nullptr;
+  const std::array<glm::dvec3, 3>* normals = nullptr;  // normals[k] = e_{k+1} x e_{k+2}, unnormalised
+  const glm::dvec3* dets = nullptr;                    // dets[k] = normals[k] . e_k
+
+  [[nodiscard]] const glm::dvec3& centre() const { return *c; }                  ///< the centre
+  [[nodiscard]] const glm::dvec3& edge(int k) const { return (*edges)[k]; }      ///< half edge e_k
+  [[nodiscard]] const glm::dvec3& normal(int k) const { return (*normals)[k]; }  ///< e_{k+1} x e_{k+2}
+  [[nodiscard]] double det(int k) const { return (*dets)[k]; }                   ///< normal(k) . e_k
+};
+
+/// The box of an obb or aabb collider (an aabb's data in `storage`); nullopt for other shapes.
+std::optional<Box> boxOf(const PlacedCollider& c, BoxData& storage) {
   if (c.type() == ShapeType::Obb) {
     const PlacedObb& p = std::get<PlacedObb>(c.form());
-    return Box{p.box, p.normals, p.dets};
+    return Box{&p.box.centre, &p.box.halfEdges, &p.normals, &p.dets};
   }
   if (c.type() != ShapeType::Aabb) return std::nullopt;
-  Box b{asBox(std::get<WorldAabb>(c.form())), {}, {}};
-  const glm::dvec3 h(b.box.halfEdges[0].x, b.box.halfEdges[1].y, b.box.halfEdges[2].z);
-  b.normals = {glm::dvec3(h.y * h.z, 0, 0), glm::dvec3(0, h.z * h.x, 0), glm::dvec3(0, 0, h.x * h.y)};
-  b.dets = glm::dvec3(h.x * h.y * h.z);
-  return b;
+  const WorldAabb& a = std::get<WorldAabb>(c.form());
+  storage.centre = (a.min + a.max) * 0.5;  // as asBox()
+  const glm::dvec3 h = (a.max - a.min) * 0.5;
+  storage.edges = {glm::dvec3(h.x, 0, 0), glm::dvec3(0, h.y, 0), glm::dvec3(0, 0, h.z)};
+  storage.normals = {glm::dvec3(h.y * h.z, 0, 0), glm::dvec3(0, h.z * h.x, 0), glm::dvec3(0, 0, h.x * h.y)};
+  storage.dets = glm::dvec3(h.x * h.y * h.z);
+  return Box{&storage.centre, &storage.edges, &storage.normals, &storage.dets};
 }
 
 /// +1 where x >= 0, else -1.
 double signOf(double x) { return x < 0.0 ? -1.0 : 1.0; }
 
-/// A box face: its axis k (-1: none), its side along +e_k (+1 or -1), and, from a search, the
-/// signed squared cosine of its outward normal with the search direction.
+/// A box face: its axis k (-1: none), its side along +e_k (+1 or -1), and, from a search along a
+/// direction, d = the direction's dot product with the face's outward (unnormalised) normal and
+/// mm = that normal's squared length.
 struct Face {
   int k = -1;
   double side = 1.0;
-  double score = -2.0;
+  double d = 0.0, mm = 1.0;
+
+  /// The signed squared cosine of the face's outward normal with the search direction.
+  [[nodiscard]] double score() const { return k < 0 ? -2.0 : d * std::abs(d) / mm; }
 };
 
 /// The face of `b` whose outward normal is most along `direction`: the six faces compared by the
-/// signed squares of their cosines (no root); the first axis wins a tie, the + side a zero.
+/// squares of their cosines, cross-multiplied (no root, no division); the first axis wins a tie,
+/// the + side a zero.
 Face faceAlong(const Box& b, const glm::dvec3& direction) {
   Face best;
-  double bestAbs = -1.0;
+  best.d = 0.0;
+  best.mm = 0.0;
   for (int k = 0; k < 3; ++k) {
-    const glm::dvec3& m = b.normals[k];
+    const glm::dvec3& m = b.normal(k);
     const double mm = glm::dot(m, m);
-    if (!(mm > 0.0)) continue;
-    const double d = signOf(b.dets[k]) * glm::dot(m, direction);  // along the +e_k face's outward normal
-    const double score = d * std::abs(d) / mm;
-    if (std::abs(score) > bestAbs) {
-      bestAbs = std::abs(score);
-      best = {k, signOf(score), std::abs(score)};
-    }
+    const double d = glm::dot(m, direction);  // along m, the +e_k face's normal up to sign(det)
+    const bool better = (mm > 0.0) & (d * d * best.mm > best.d * best.d * mm || best.k < 0);
+    if (better) best = {k, signOf(d) * signOf(b.det(k)), std::abs(d), mm};
   }
   return best;
 }
 
 /// The outward unit normal of the face.
 glm::dvec3 unitNormal(const Box& b, const Face& f) {
-  const glm::dvec3& m = b.normals[f.k];
-  return (f.side * signOf(b.dets[f.k]) / std::sqrt(glm::dot(m, m))) * m;
+  const glm::dvec3& m = b.normal(f.k);
+  return (f.side * signOf(b.det(f.k)) / std::sqrt(glm::dot(m, m))) * m;
 }
 
 /// The face's id: 2 k + (on the + side).
@@ -96,42 +114,54 @@ struct Vertex {
   std::uint32_t feature;
 };
 
-/// A polygon of up to 8 vertices.
+/// A polygon of up to 8 vertices (one slot more, written and not counted by clip()).
 struct Polygon {
-  std::array<Vertex, 8> v;
+  std::array<Vertex, 9> v;
   int n = 0;
 };
 
-/// `in` clipped (Sutherland-Hodgman) to side plane `plane` of the reference face into `out`:
-/// 0: s <= 1, 1: s >= -1, 2: t <= 1, 3: t >= -1. A point cut from edge i gets feature
-/// 16 + 4 plane + i.
-void clip(const Polygon& in, std::uint32_t plane, Polygon& out) {
+/// `poly` clipped (Sutherland-Hodgman) to side plane `plane` of the reference face, 0: s <= 1,
+/// 1: s >= -1, 2: t <= 1, 3: t >= -1, through `spare`; a point cut from edge i gets feature
+/// 16 + 4 plane + i. A plane that no vertex crosses leaves the polygon as it is; otherwise no
+/// branch on the vertices' sides (random pairs make each one a coin toss): each candidate is
+/// written and counted by its condition.
+void clip(Polygon*& poly, Polygon*& spare, std::uint32_t plane) {
+  const Polygon& in = *poly;
   std::array<double, 8> f;
   const double flip = (plane & 1u) != 0u ? -1.0 : 1.0;
-  for (int i = 0; i < in.n; ++i) f[i] = flip * (plane < 2 ? in.v[i].s : in.v[i].t) - 1.0;
-  out.n = 0;
+  bool outside = false;
+  for (int i = 0; i < in.n; ++i) {
+    f[i] = flip * (plane < 2 ? in.v[i].s : in.v[i].t) - 1.0;
+    outside = outside | (f[i] > 0.0);
+  }
+  if (!outside) return;
+  Polygon& out = *spare;
+  int n = 0;
   for (int i = 0; i < in.n; ++i) {
     const int j = i + 1 == in.n ? 0 : i + 1;
     const double fi = f[i], fj = f[j];
-    if (fi <= 0.0 && out.n < 8) out.v[out.n++] = in.v[i];
-    if (((fi < 0.0 && fj > 0.0) || (fi > 0.0 && fj < 0.0)) && out.n < 8) {
-      const double t = fi / (fi - fj);
-      const Vertex &a = in.v[i], &b = in.v[j];
-      out.v[out.n++] = {a.s + t * (b.s - a.s), a.t + t * (b.t - a.t), a.h + t * (b.h - a.h),
-                        16u + 4u * plane + static_cast<std::uint32_t>(i)};
-    }
+    out.v[n] = in.v[i];
+    n = std::min(n + static_cast<int>(fi <= 0.0), 8);
+    const bool cut = (fi < 0.0 && fj > 0.0) || (fi > 0.0 && fj < 0.0);
+    const double t = cut ? fi / (fi - fj) : 0.0;
+    const Vertex &a = in.v[i], &b = in.v[j];
+    out.v[n] = {a.s + t * (b.s - a.s), a.t + t * (b.t - a.t), a.h + t * (b.h - a.h),
+                16u + 4u * plane + static_cast<std::uint32_t>(i)};
+    n = std::min(n + static_cast<int>(cut), 8);
   }
+  out.n = n;
+  std::swap(poly, spare);
 }
 
-/// Whether every vertex lies within the reference face's four side planes (nothing to clip).
-bool inside(const Polygon& p) {
-  bool in = true;
-  for (int i = 0; i < p.n; ++i) in = in & (std::abs(p.v[i].s) <= 1.0) & (std::abs(p.v[i].t) <= 1.0);
-  return in;
-}
+/// A candidate point of the manifold (no default values: written before it is read).
+struct Candidate {
+  glm::dvec3 pointA, pointB;
+  double depth;
+  std::uint32_t feature;
+};
 
 /// Up to four of the points: the deepest, then each time the one farthest (by pointB) from those kept.
-void keepFour(std::array<ManifoldPoint, 8>& all, int n, Manifold& out) {
+void keepFour(const std::array<Candidate, 8>& all, int n, Manifold& out) {
   std::array<bool, 8> taken{};
   for (int k = 0; k < std::min(n, 4); ++k) {
     int pick = -1;
@@ -152,7 +182,8 @@ void keepFour(std::array<ManifoldPoint, 8>& all, int n, Manifold& out) {
       }
     }
     taken[pick] = true;
-    out.points[out.count++] = all[pick];
+    const Candidate& q = all[pick];
+    out.points[out.count++] = {q.pointA, q.pointB, q.depth, q.feature};
   }
 }
 
@@ -167,20 +198,21 @@ bool referenceFace(const Box& p, const Box& q, const glm::dvec3& n, int axis, bo
     const Box& r = onP ? p : q;
     ref.k = onP ? axis : axis - 3;
     normal = onP ? n : -n;
-    ref.side = signOf(glm::dot(r.normals[ref.k], normal)) * signOf(r.dets[ref.k]);
+    ref.side = signOf(glm::dot(r.normal(ref.k), normal)) * signOf(r.det(ref.k));
     return true;
   }
   const Face fp = faceAlong(p, n), fq = faceAlong(q, -n);
-  onP = fp.score >= fq.score;
+  const double sp = fp.score(), sq = fq.score();
+  onP = sp >= sq;
   ref = onP ? fp : fq;
-  if (!(ref.score >= kLeastScore)) return false;  // an edge or vertex contact
+  if (!(std::max(sp, sq) >= kLeastScore)) return false;  // an edge or vertex contact
   normal = unitNormal(onP ? p : q, ref);
   return true;
 }
 
 /// The face-to-face points of boxes p and q in contact c (p to q; `axis` as referenceFace), each
 /// (on p, on q); 0 where they do not touch face to face.
-int facePoints(const Box& p, const Box& q, const Contact& c, int axis, std::array<ManifoldPoint, 8>& out) {
+int facePoints(const Box& p, const Box& q, const Contact& c, int axis, std::array<Candidate, 8>& out) {
   bool onP = true;
   Face ref;
   glm::dvec3 n{0.0};
@@ -189,15 +221,15 @@ int facePoints(const Box& p, const Box& q, const Contact& c, int axis, std::arra
   const Face inc = faceAlong(incident, -n);
   if (inc.k < 0) return 0;  // a box of rank 1 or 0 has no face: the contact's one point stands
   const int k = ref.k;
-  const glm::dvec3 centre = r.box.centre + ref.side * r.box.halfEdges[k];
-  const glm::dvec3 &u = r.box.halfEdges[(k + 1) % 3], &v = r.box.halfEdges[(k + 2) % 3];
+  const glm::dvec3 centre = r.centre() + ref.side * r.edge(k);
+  const glm::dvec3 &u = r.edge((k + 1) % 3), &v = r.edge((k + 2) % 3);
   // Dual vectors in the face's plane: (x - centre) . du = the coordinate along u (and dv along v).
   const double uu = glm::dot(u, u), vv = glm::dot(v, v), uv = glm::dot(u, v), den = uu * vv - uv * uv;
   if (!(den > 0.0)) return 0;
   const double inverse = 1.0 / den;
   const glm::dvec3 du = (inverse * vv) * u - (inverse * uv) * v, dv = (inverse * uu) * v - (inverse * uv) * u;
-  const glm::dvec3 ic = incident.box.centre + inc.side * incident.box.halfEdges[inc.k];
-  const glm::dvec3 &iu = incident.box.halfEdges[(inc.k + 1) % 3], &iv = incident.box.halfEdges[(inc.k + 2) % 3];
+  const glm::dvec3 ic = incident.centre() + inc.side * incident.edge(inc.k);
+  const glm::dvec3 &iu = incident.edge((inc.k + 1) % 3), &iv = incident.edge((inc.k + 2) % 3);
   // The incident corners' coordinates, from those of its centre and half edges (all linear).
   const glm::dvec3 w = ic - centre;
   const glm::dvec3 cc(glm::dot(w, du), glm::dot(w, dv), glm::dot(w, n));
@@ -211,34 +243,31 @@ int facePoints(const Box& p, const Box& q, const Contact& c, int axis, std::arra
     poly->v[i] = {x.x, x.y, x.z, static_cast<std::uint32_t>(i)};
   }
   poly->n = 4;
-  if (!inside(*poly)) {
-    for (std::uint32_t plane = 0; plane < 4 && poly->n > 0; ++plane) {
-      Polygon* next = poly == &buffers[0] ? &buffers[1] : &buffers[0];
-      clip(*poly, plane, *next);
-      poly = next;
-    }
-  }
+  Polygon* spare = &buffers[1];
+  for (std::uint32_t plane = 0; plane < 4; ++plane) clip(poly, spare, plane);
   const std::uint32_t faces = faceId(ref) | (faceId(inc) << 3);
+  // A flat incident face (a zero half edge) repeats its corners: each point once.
+  const bool flat = !(glm::dot(iu, iu) > 0.0) || !(glm::dot(iv, iv) > 0.0);
   int count = 0;
   for (int i = 0; i < poly->n; ++i) {
     const Vertex& x = poly->v[i];
-    if (x.h > 0.0) continue;  // above the reference plane
-    // A flat incident face (a zero half edge) repeats its corners: each point once.
     const glm::dvec3 onRef = centre + x.s * u + x.t * v, onInc = onRef + x.h * n;
-    const auto repeated = [&](const ManifoldPoint& m) { return (onP ? m.pointB : m.pointA) == onInc; };
-    if (std::any_of(out.begin(), out.begin() + count, repeated)) continue;
-    out[count++] = {onP ? onRef : onInc, onP ? onInc : onRef, 0.0 - x.h, faces | (x.feature << 6)};
+    bool keep = !(x.h > 0.0);  // on or below the reference plane
+    if (flat) {
+      keep = keep && std::none_of(out.begin(), out.begin() + count,
+                                  [&](const Candidate& m) { return (onP ? m.pointB : m.pointA) == onInc; });
+    }
+    out[count] = {onP ? onRef : onInc, onP ? onInc : onRef, 0.0 - x.h, faces | (x.feature << 6)};
+    count += static_cast<int>(keep);
   }
   return count;
 }
 
-}  // namespace
-
-Manifold contactManifold(const PlacedCollider& a, const PlacedCollider& b) {
+/// The manifold of a and b (boxA, boxB their boxes where both are boxes) given boxContactOf's
+/// answer `boxes` (none: the contact comes from contact()).
+Manifold manifoldOf(const PlacedCollider& a, const PlacedCollider& b, const std::optional<Box>& boxA,
+                    const std::optional<Box>& boxB, const BoxContact& boxes) {
   Manifold m;
-  const std::optional<Box> boxA = boxOf(a), boxB = boxOf(b);
-  BoxContact boxes;
-  if (boxA && boxB) boxes = boxContactOf(a.form(), b.form());
   m.contact = boxes.contact ? *boxes.contact : contact(a, b);
   const Contact& c = m.contact;
   if (!c.overlap) return m;
@@ -247,15 +276,38 @@ Manifold contactManifold(const PlacedCollider& a, const PlacedCollider& b) {
   if (!boxA || !boxB || !(c.depth > 0.0)) return m;
   // In the contact's canonical order (contact_box.cpp), so that contactManifold(b, a) is the mirror
   // of contactManifold(a, b) bit for bit and a tie between the two boxes' faces picks one face.
-  std::array<ManifoldPoint, 8> all{};
+  std::array<Candidate, 8> all;
   const int n = boxes.swapped ? facePoints(*boxB, *boxA, mirrored(c), boxes.axis, all)
                               : facePoints(*boxA, *boxB, c, boxes.axis, all);
   if (n == 0) return m;
   m.count = 0;
-  keepFour(all, n, m);
+  if (n <= 4) {
+    for (int i = 0; i < n; ++i) m.points[i] = {all[i].pointA, all[i].pointB, all[i].depth, all[i].feature};
+    m.count = n;
+  } else {
+    keepFour(all, n, m);
+  }
   if (boxes.swapped) {
     for (int i = 0; i < m.count; ++i) std::swap(m.points[i].pointA, m.points[i].pointB);
   }
+  return m;
+}
+
+}  // namespace
+
+Manifold contactManifold(const PlacedCollider& a, const PlacedCollider& b) {
+  BoxData storageA, storageB;
+  const std::optional<Box> boxA = boxOf(a, storageA), boxB = boxOf(b, storageB);
+  return manifoldOf(a, b, boxA, boxB, boxA && boxB ? boxContactOf(a.form(), b.form()) : BoxContact{});
+}
+
+std::optional<Manifold> penetrationManifold(const PlacedCollider& a, const PlacedCollider& b) {
+  BoxData storageA, storageB;
+  const std::optional<Box> boxA = boxOf(a, storageA), boxB = boxOf(b, storageB);
+  // Two boxes ask the verdict first (as penetration()): it stops at the first separating axis.
+  if (boxA && boxB && !collides(a, b)) return std::nullopt;
+  Manifold m = manifoldOf(a, b, boxA, boxB, boxA && boxB ? boxContactOf(a.form(), b.form()) : BoxContact{});
+  if (!m.contact.overlap) return std::nullopt;
   return m;
 }
 

@@ -73,4 +73,9 @@ struct Manifold {
 /// bvh) the contact's one witness pair.
 [[nodiscard]] Manifold contactManifold(const PlacedCollider& a, const PlacedCollider& b);
 
+/// The manifold of two placed colliders when they overlap (contactManifold(a, b), bit for bit),
+/// nullopt when they are apart: two boxes then stop at their verdict's first separating axis (no
+/// distance, no closest points). What a rigid-body solver asks, and what Bullet's box-box detector answers.
+[[nodiscard]] std::optional<Manifold> penetrationManifold(const PlacedCollider& a, const PlacedCollider& b);
+
 }  // namespace fw::collision
