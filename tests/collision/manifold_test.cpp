@@ -19,6 +19,7 @@
 #include <cstring>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -107,6 +108,38 @@ bool checkCase(const Case& k, const std::string& name) {
         << name << ": " << fw::cases::formatCase(k);
   }
   return true;
+}
+
+// A box resting across the edge of a sheared box's top face: the top face is the parallelogram
+// x in [-0.5, 1.5] (the unit cube sheared by x += 0.5 z), so the contact region is the rectangle
+// x in [1, 1.5], |y| <= 0.5 at depth 0.1, clipped perpendicular to the face (an oblique clip along
+// the sheared edge would put the x = 1.5 side at 1.5 - 0.5 depth).
+TEST(ManifoldHand, BoxAcrossAShearedFacesEdgeIsClippedToTheTrueParallelogram) {
+  glm::mat4 shear(1.0f);
+  shear[2][0] = 0.5f;  // x += 0.5 z
+  const Collider floor = Collider::obb({-1, -1, -1}, {1, 1, 1}, shear);
+  // An obb (not an aabb, which would come first in the canonical order and win the tie between the
+  // two parallel faces): the floor's top face is the reference face.
+  const Collider box = Collider::obb({1.0f, -0.5f, 0.9f}, {3.0f, 0.5f, 2.0f});
+  for (const bool swapped : {false, true}) {
+    const Manifold m = swapped ? manifoldOf(box, floor) : manifoldOf(floor, box);
+    ASSERT_TRUE(m.contact.overlap);
+    ASSERT_EQ(m.count, 4) << swapped;
+    std::vector<std::pair<double, double>> corners;
+    for (int i = 0; i < m.count; ++i) {
+      const glm::dvec3 onFloor = swapped ? m.points[i].pointB : m.points[i].pointA;
+      const glm::dvec3 onBox = swapped ? m.points[i].pointA : m.points[i].pointB;
+      EXPECT_NEAR(m.points[i].depth, 0.1, 1e-6);
+      EXPECT_NEAR(onFloor.z, 1.0, 1e-6);
+      EXPECT_NEAR(onBox.z, 0.9, 1e-6);
+      EXPECT_NEAR(glm::length(glm::dvec2(onFloor) - glm::dvec2(onBox)), 0.0, 1e-6);
+      corners.emplace_back(std::round(onFloor.x * 1e6) / 1e6, std::round(onFloor.y * 1e6) / 1e6);
+      EXPECT_EQ(m.points[i].feature & 7u, 5u) << swapped;  // the reference face: the floor's +z face
+    }
+    std::sort(corners.begin(), corners.end());
+    const std::vector<std::pair<double, double>> expected = {{1.0, -0.5}, {1.0, 0.5}, {1.5, -0.5}, {1.5, 0.5}};
+    EXPECT_EQ(corners, expected) << swapped;
+  }
 }
 
 TEST(ManifoldOracle, EveryFamilysManifoldsLieInBothShapesMirrorAndKeepTheirFeatures) {
