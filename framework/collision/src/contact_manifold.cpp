@@ -91,8 +91,12 @@ Face faceAlong(const Box& b, const glm::dvec3& direction) {
     const glm::dvec3& m = b.normal(k);
     const double mm = glm::dot(m, m);
     const double d = glm::dot(m, direction);  // along m, the +e_k face's normal up to sign(det)
-    const bool better = (mm > 0.0) & (d * d * best.mm > best.d * best.d * mm || best.k < 0);
-    if (better) best = {k, signOf(d) * signOf(b.det(k)), std::abs(d), mm};
+    const bool better = (mm > 0.0) & ((d * d * best.mm > best.d * best.d * mm) | (best.k < 0));
+    // Selected by conditional moves: random pairs make the comparison unpredictable.
+    best.k = better ? k : best.k;
+    best.side = better ? std::copysign(1.0, d) * std::copysign(1.0, b.det(k)) : best.side;
+    best.d = better ? std::abs(d) : best.d;
+    best.mm = better ? mm : best.mm;
   }
   return best;
 }
@@ -143,7 +147,8 @@ void clip(Polygon*& poly, Polygon*& spare, std::uint32_t plane) {
     out.v[n] = in.v[i];
     n = std::min(n + static_cast<int>(fi <= 0.0), 8);
     const bool cut = (fi < 0.0 && fj > 0.0) || (fi > 0.0 && fj < 0.0);
-    const double t = cut ? fi / (fi - fj) : 0.0;
+    const double den = fi - fj;
+    const double t = fi / (den != 0.0 ? den : 1.0);  // used only where cut (then den != 0): no branch
     const Vertex &a = in.v[i], &b = in.v[j];
     out.v[n] = {a.s + t * (b.s - a.s), a.t + t * (b.t - a.t), a.h + t * (b.h - a.h),
                 16u + 4u * plane + static_cast<std::uint32_t>(i)};
