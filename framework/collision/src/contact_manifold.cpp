@@ -165,30 +165,28 @@ struct Candidate {
   std::uint32_t feature;
 };
 
-/// Up to four of the points: the deepest, then each time the one farthest (by pointB) from those kept.
+/// Up to four of the points: the deepest, then each time the one farthest (by pointB) from those
+/// kept (the first of equals). Each point's squared distance to the kept ones is updated as each is
+/// kept, and the choices are made by conditional moves.
 void keepFour(const std::array<Candidate, 8>& all, int n, Manifold& out) {
-  std::array<bool, 8> taken{};
+  std::array<double, 8> score;  // the depth, then the squared distance to the nearest kept point; -1: kept
+  for (int i = 0; i < n; ++i) score[i] = all[i].depth;
   for (int k = 0; k < std::min(n, 4); ++k) {
-    int pick = -1;
-    double score = -1.0;
+    int pick = 0;
+    double best = -1.0;
     for (int i = 0; i < n; ++i) {
-      if (taken[i]) continue;
-      double s = all[i].depth;
-      if (k > 0) {
-        s = std::numeric_limits<double>::infinity();
-        for (int j = 0; j < out.count; ++j) {
-          const glm::dvec3 d = all[i].pointB - out.points[j].pointB;
-          s = std::min(s, glm::dot(d, d));  // squared: the same order, no root
-        }
-      }
-      if (s > score) {
-        score = s;
-        pick = i;
-      }
+      const bool better = score[i] > best;
+      pick = better ? i : pick;
+      best = better ? score[i] : best;
     }
-    taken[pick] = true;
     const Candidate& q = all[pick];
     out.points[out.count++] = {q.pointA, q.pointB, q.depth, q.feature};
+    for (int i = 0; i < n; ++i) {
+      const glm::dvec3 d = all[i].pointB - q.pointB;
+      const double d2 = glm::dot(d, d);  // squared: the same order, no root
+      score[i] = k == 0 ? d2 : std::min(score[i], d2);
+    }
+    score[pick] = -1.0;  // kept: min() keeps it at -1
   }
 }
 
