@@ -417,28 +417,37 @@ std::optional<Contact> orderedBoxContact(const PlacedCollider::Form& fa, const W
   return c;
 }
 
+/// boxContact(fa, fb), with the canonical order (`swapped`: it is (fb, fa)) and the axis of
+/// orderedBoxContact in it.
+std::optional<Contact> orderedOrMirrored(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb, bool& swapped,
+                                         int& axis) {
+  WorldObb ca, cb;
+  double ra = 0.0, rb = 0.0;
+  const auto capsule = static_cast<std::size_t>(ShapeType::Capsule);
+  if ((fa.index() == capsule && fb.index() == capsule) || !coreOf(fa, ca, ra) || !coreOf(fb, cb, rb))
+    return std::nullopt;
+  // In canonical order a box (aabb, obb) comes before a capsule (contact.cpp's key starts with the type).
+  swapped = keyBefore(fb.index(), cb, rb, fa.index(), ca, ra);
+  if (swapped) {
+    const std::optional<Contact> c = orderedBoxContact(fb, cb, fa, ca, ra, axis);
+    return c ? std::optional<Contact>(mirrored(*c)) : std::nullopt;
+  }
+  return orderedBoxContact(fa, ca, fb, cb, rb, axis);
+}
+
 }  // namespace
 
 BoxContact boxContactOf(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb) {
   BoxContact out;
-  WorldObb ca, cb;
-  double ra = 0.0, rb = 0.0;
-  const auto capsule = static_cast<std::size_t>(ShapeType::Capsule);
-  if ((fa.index() == capsule && fb.index() == capsule) || !coreOf(fa, ca, ra) || !coreOf(fb, cb, rb)) return out;
-  // In canonical order a box (aabb, obb) comes before a capsule (contact.cpp's key starts with the type).
-  out.swapped = keyBefore(fb.index(), cb, rb, fa.index(), ca, ra);
-  if (out.swapped) {
-    const std::optional<Contact> c = orderedBoxContact(fb, cb, fa, ca, ra, out.axis);
-    if (c) out.contact = mirrored(*c);
-  } else {
-    out.contact = orderedBoxContact(fa, ca, fb, cb, rb, out.axis);
-  }
+  out.contact = orderedOrMirrored(fa, fb, out.swapped, out.axis);
   if (!out.contact) out.axis = -1;
   return out;
 }
 
 std::optional<Contact> boxContact(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb) {
-  return boxContactOf(fa, fb).contact;
+  bool swapped = false;
+  int axis = -1;
+  return orderedOrMirrored(fa, fb, swapped, axis);
 }
 
 }  // namespace fw::collision

@@ -9,7 +9,8 @@
 // along that axis. Box-box and capsule-box pairs take closed forms first: the same axes, then the
 // feature pair of the least-overlap axis, or certified clamps (src/contact_box.cpp). A bvh answers
 // with its deepest colliding leaf pair, else its nearest one.
-// contactManifold adds the clipped face-to-face region of two boxes (src/contact_manifold.cpp).
+// contactManifold adds the clipped face-to-face region of two boxes (src/contact_manifold.cpp);
+// penetrationManifold answers it for overlapping pairs only.
 #pragma once
 
 #include "fw/collision/collider.hpp"
