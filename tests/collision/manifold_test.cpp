@@ -2,7 +2,8 @@
 // inside both shapes within the band (the exact oracle, the point as a point collider), the deepest
 // point is as deep as contact() within the band, each pair is apart by its depth along contact()'s
 // normal, the points' pairs are distinct, the feature ids stay while b sinks a little deeper (which
-// changes no clipping), and contactManifold(b, a) mirrors contactManifold(a, b) bit for bit.
+// changes no clipping), contactManifold(b, a) mirrors contactManifold(a, b) bit for bit, and
+// penetrationManifold(a, b) is contactManifold(a, b) for an overlapping pair and none for a separated one.
 #include "contact_checks.hpp"
 #include "fw/cases/cases.hpp"
 
@@ -15,7 +16,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -45,10 +49,30 @@ std::vector<std::uint32_t> features(const Manifold& m) {
 /// The reference and incident face ids of a face manifold (the low 6 bits of every feature id).
 std::uint32_t faces(const Manifold& m) { return m.count > 0 ? m.points[0].feature & 63u : 0u; }
 
+/// Whether two manifolds are the same bit for bit.
+bool sameBits(const Manifold& x, const Manifold& y) {
+  if (!contact_checks::sameBits(x.contact, y.contact) || x.count != y.count) return false;
+  for (int i = 0; i < x.count; ++i) {
+    const fw::collision::ManifoldPoint &p = x.points[i], &q = y.points[i];
+    if (p.pointA != q.pointA || p.pointB != q.pointB || std::memcmp(&p.depth, &q.depth, sizeof(double)) != 0 ||
+        p.feature != q.feature)
+      return false;
+  }
+  return true;
+}
+
 /// The checks of one case; returns whether it was a face contact (more than one point).
 bool checkCase(const Case& k, const std::string& name) {
   const Manifold m = manifoldOf(k.a, k.b);
   EXPECT_TRUE(contact_checks::sameBits(m.contact, fw::collision::contact(k.a, k.b))) << name;
+  // penetrationManifold: contactManifold's answer bit for bit when they overlap, none when apart
+  // (the boxes' separating-axis test stops early: it must never call an overlapping pair apart).
+  const std::optional<Manifold> p =
+      fw::collision::penetrationManifold(PlacedCollider::place(k.a), PlacedCollider::place(k.b));
+  EXPECT_EQ(p.has_value(), m.contact.overlap) << name << ": " << fw::cases::formatCase(k);
+  if (p) {
+    EXPECT_TRUE(sameBits(*p, m)) << name << ": " << fw::cases::formatCase(k);
+  }
   if (!m.contact.overlap) {
     EXPECT_EQ(m.count, 0) << name;
     return false;
@@ -84,6 +108,38 @@ bool checkCase(const Case& k, const std::string& name) {
         << name << ": " << fw::cases::formatCase(k);
   }
   return true;
+}
+
+// A box resting across the edge of a sheared box's top face: the top face is the parallelogram
+// x in [-0.5, 1.5] (the unit cube sheared by x += 0.5 z), so the contact region is the rectangle
+// x in [1, 1.5], |y| <= 0.5 at depth 0.1, clipped perpendicular to the face (an oblique clip along
+// the sheared edge would put the x = 1.5 side at 1.5 - 0.5 depth).
+TEST(ManifoldHand, BoxAcrossAShearedFacesEdgeIsClippedToTheTrueParallelogram) {
+  glm::mat4 shear(1.0f);
+  shear[2][0] = 0.5f;  // x += 0.5 z
+  const Collider floor = Collider::obb({-1, -1, -1}, {1, 1, 1}, shear);
+  // An obb (not an aabb, which would come first in the canonical order and win the tie between the
+  // two parallel faces): the floor's top face is the reference face.
+  const Collider box = Collider::obb({1.0f, -0.5f, 0.9f}, {3.0f, 0.5f, 2.0f});
+  for (const bool swapped : {false, true}) {
+    const Manifold m = swapped ? manifoldOf(box, floor) : manifoldOf(floor, box);
+    ASSERT_TRUE(m.contact.overlap);
+    ASSERT_EQ(m.count, 4) << swapped;
+    std::vector<std::pair<double, double>> corners;
+    for (int i = 0; i < m.count; ++i) {
+      const glm::dvec3 onFloor = swapped ? m.points[i].pointB : m.points[i].pointA;
+      const glm::dvec3 onBox = swapped ? m.points[i].pointA : m.points[i].pointB;
+      EXPECT_NEAR(m.points[i].depth, 0.1, 1e-6);
+      EXPECT_NEAR(onFloor.z, 1.0, 1e-6);
+      EXPECT_NEAR(onBox.z, 0.9, 1e-6);
+      EXPECT_NEAR(glm::length(glm::dvec2(onFloor) - glm::dvec2(onBox)), 0.0, 1e-6);
+      corners.emplace_back(std::round(onFloor.x * 1e6) / 1e6, std::round(onFloor.y * 1e6) / 1e6);
+      EXPECT_EQ(m.points[i].feature & 7u, 5u) << swapped;  // the reference face: the floor's +z face
+    }
+    std::sort(corners.begin(), corners.end());
+    const std::vector<std::pair<double, double>> expected = {{1.0, -0.5}, {1.0, 0.5}, {1.5, -0.5}, {1.5, 0.5}};
+    EXPECT_EQ(corners, expected) << swapped;
+  }
 }
 
 TEST(ManifoldOracle, EveryFamilysManifoldsLieInBothShapesMirrorAndKeepTheirFeatures) {

@@ -9,7 +9,8 @@
 // along that axis. Box-box and capsule-box pairs take closed forms first: the same axes, then the
 // feature pair of the least-overlap axis, or certified clamps (src/contact_box.cpp). A bvh answers
 // with its deepest colliding leaf pair, else its nearest one.
-// contactManifold adds the clipped face-to-face region of two boxes (src/contact_manifold.cpp).
+// contactManifold adds the clipped face-to-face region of two boxes (src/contact_manifold.cpp);
+// penetrationManifold answers it for overlapping pairs only.
 #pragma once
 
 #include "fw/collision/collider.hpp"
@@ -72,5 +73,10 @@ struct Manifold {
 /// points kept: the deepest, then the farthest apart); otherwise (other shapes, edge contacts, a
 /// bvh) the contact's one witness pair.
 [[nodiscard]] Manifold contactManifold(const PlacedCollider& a, const PlacedCollider& b);
+
+/// The manifold of two placed colliders when they overlap (contactManifold(a, b), bit for bit),
+/// nullopt when they are apart: two boxes then stop at their verdict's first separating axis (no
+/// distance, no closest points). What a rigid-body solver asks, and what Bullet's box-box detector answers.
+[[nodiscard]] std::optional<Manifold> penetrationManifold(const PlacedCollider& a, const PlacedCollider& b);
 
 }  // namespace fw::collision
