@@ -52,6 +52,7 @@ struct CollideArgs {
   std::vector<std::string> families;  // --families (generated names)
   std::vector<std::string> types;     // --types (shape type names)
   bool contacts = false;              // --contacts: contacts instead of verdicts
+  bool manifold = false;              // --manifold: with --contacts, robust's manifolds too
 };
 
 /// A shard of a run: block `index` (1-based) of `count`.
@@ -161,11 +162,15 @@ int runContactCases(const std::vector<Case>& cases, const CollideArgs& args, std
   if (d.impls.size() != 1)
     throw testbed::UsageError("--contacts takes one --impl (robust or plugin:PATH.so with testbed_contact)");
   if (d.checkRegressions) throw testbed::UsageError("--contacts takes no --check-regressions");
+  if (args.manifold && d.impls.front() != "robust")
+    throw testbed::UsageError("--manifold: only robust answers manifolds (fw::collision::contactManifold), not " +
+                              d.impls.front());
   return testbed::runContacts(cases, {d.oracle, d.json, d.stats, d.onlyWrong, firstIndex, d.impls.front(),
-                                      d.pluginTimeout, d.shrink, d.regress, d.statsJson});
+                                      d.pluginTimeout, d.shrink, d.regress, d.statsJson, args.manifold});
 }
 
 int run(const CollideArgs& args) {
+  if (args.manifold && !args.contacts) throw testbed::UsageError("--manifold goes with --contacts");
   const Shard shard = parseShard(args.shard);
   testbed::DifferentialOptions options = args.differential;
   if (!options.oracle && (options.stats || options.statsJson || options.onlyWrong || options.shrink ||
@@ -201,7 +206,7 @@ const testbed::CommandText kHelp{
     "collide", "run collision cases against the exact oracle, or generate cases",
     "--cases FILE.jsonl [--impl [NAME=]robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] "
     "[--stats-json FILE.json] [--only-wrong] [--check-regressions] [--shrink OUT.jsonl] [--regress FILE.jsonl] "
-    "[--plugin-timeout-ms MS] [--shard I/N] [--contacts] | "
+    "[--plugin-timeout-ms MS] [--shard I/N] [--contacts [--manifold]] | "
     "--generate N --seed S [--families F,...] [--types T,...] [--shard I/N] [--out FILE.jsonl | --oracle cgal ...]",
     R"(Runs collision cases through the framework's colliders (and the exact oracle), or writes random and adversarial cases.
 A case with "scale": k is answered at 2^k times its size and judged at unit scale (docs/collision.md).
@@ -209,7 +214,9 @@ A case with "scale": k is answered at 2^k times its size and judged at unit scal
 --shard I/N runs the I-th of N consecutive blocks of the cases, numbered as in the whole run.
 --contacts prints one implementation's contact per case (depth, normal and witness points, or distance and closest
 points): robust's, or a plug-in's testbed_contact (--impl plugin:PATH.so, ABI 2); with --oracle cgal it judges them by
-the contact band (docs/collision.md, "Contacts"), and --shrink / --regress shrink the wrong ones.)"};
+the contact band (docs/collision.md, "Contacts"), and --shrink / --regress shrink the wrong ones. --manifold adds
+robust's contact manifold (up to 4 points with feature ids), judged by the manifold rules (docs/collision.md,
+"Manifolds").)"};
 
 }  // namespace
 
@@ -234,6 +241,9 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
                 "contacts of robust or of the one --impl plugin: depth, normal and witness points (colliding) or "
                 "distance and closest points (separated); with --oracle cgal judged, with --stats the largest errors "
                 "by pair type and family, with --shrink / --regress the wrong ones shrunk");
+  cmd->add_flag("--manifold", args->manifold,
+                "with --contacts (robust): each case's contact manifold too, up to 4 points with depths and feature "
+                "ids; with --oracle cgal judged by the manifold rules");
   cmd->add_flag("--stats", args->differential.stats,
                 "with --oracle: false positives and negatives by pair type and family, answered and unsupported "
                 "counts, in-band cases answered exactly, per implementation");

@@ -7,9 +7,11 @@
 #include "command.hpp"
 #include "contact_stats.hpp"
 #include "differential.hpp"
+#include "fw/cases/exact_scale.hpp"
 #include "fw/collision/contact.hpp"
 #include "fw/differential/shrink.hpp"
 #include "oracle/cgal/contact.hpp"
+#include "oracle/cgal/manifold.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -42,11 +45,18 @@ std::string vec(const glm::dvec3& v, bool json) {
   return json ? "[" + inner + "]" : inner;
 }
 
-/// One result line.
-std::string resultLine(std::size_t index, const Contact& c, const oracle::cgal::ContactJudgement* j, bool json) {
+/// robust's manifold of a case and, with --oracle, its judgement (a result line's manifold part).
+struct ManifoldPart {
+  fw::collision::Manifold manifold;
+  std::optional<oracle::cgal::ManifoldJudgement> judged;
+};
+
+/// One result line: the contact, the oracle's judgement (j, when judged) and the manifold (m, with --manifold).
+std::string resultLine(std::size_t index, const Contact& c, const oracle::cgal::ContactJudgement* j,
+                       const ManifoldPart* m, bool json) {
   std::string line;
-  const auto field = [&](const char* key, const std::string& value) {
-    line += json ? std::string(", \"") + key + "\": " + value : std::string(" ") + key + "=" + value;
+  const auto field = [&](const std::string& key, const std::string& value) {
+    line += json ? ", \"" + key + "\": " + value : " " + key + "=" + value;
   };
   line = json ? "{\"index\": " + std::to_string(index) + ", \"collides\": " + (c.overlap ? "true" : "false")
               : std::to_string(index) + (c.overlap ? " collides" : " separate");
@@ -58,6 +68,32 @@ std::string resultLine(std::size_t index, const Contact& c, const oracle::cgal::
   }
   field("point_a", vec(c.pointA, json));
   field("point_b", vec(c.pointB, json));
+  if (m != nullptr) {
+    std::string points;
+    for (int i = 0; i < m->manifold.count; ++i) {
+      const fw::collision::ManifoldPoint& q = m->manifold.points[static_cast<std::size_t>(i)];
+      if (!json) {
+        const std::string at = "m" + std::to_string(i);
+        points += " " + at + "_a=" + vec(q.pointA, false) + " " + at + "_b=" + vec(q.pointB, false) + " " + at +
+                  "_depth=" + number(q.depth, false) + " " + at + "_feature=" + std::to_string(q.feature);
+        continue;
+      }
+      points += std::string(i ? ", " : "") + "{\"point_a\": " + vec(q.pointA, true) +
+                ", \"point_b\": " + vec(q.pointB, true) + ", \"depth\": " + number(q.depth, true) +
+                ", \"feature\": " + std::to_string(q.feature) + "}";
+    }
+    if (json) {
+      field("manifold", "[" + points + "]");
+    } else {
+      field("manifold", std::to_string(m->manifold.count));
+      line += points;
+    }
+    if (m->judged) {
+      field("manifold_excess", number(m->judged->worst, json));
+      if (m->judged->wrong) field("manifold_rule", json ? "\"" + m->judged->rule + "\"" : m->judged->rule);
+    }
+  }
+  const bool wrong = (j && j->wrong) || (m && m->judged && m->judged->wrong);
   if (j != nullptr) {
     const char* verdict = j->exact.verdict.collides ? "collides" : "separate";
     if (json) {
@@ -66,13 +102,13 @@ std::string resultLine(std::size_t index, const Contact& c, const oracle::cgal::
       field("oracle_separation", number(j->exact.separation, true));
       field("separation_error", number(j->separationError, true));
       field("normal_excess", number(j->normalExcess, true));
-      field("wrong", j->wrong ? "true" : "false");
+      field("wrong", wrong ? "true" : "false");
     } else {
       field("oracle", verdict);
       field("separation_error", number(j->separationError, false));
       field("normal_excess", number(j->normalExcess, false));
       if (j->exact.verdict.inBand) line += " in-band";
-      if (j->wrong) line += " WRONG";
+      if (wrong) line += " WRONG";
     }
   }
   return json ? line + "}" : line;
@@ -87,14 +123,22 @@ std::string brokenRule(const oracle::cgal::ContactJudgement& j) {
   return j.separationError <= 2.0 * delta ? "normal" : "separation";
 }
 
-/// How a case's contact fails: its failure ("crash", "garbage"), the broken rule, or "" when right
-/// (unsupported and in-band answers included).
-std::string failureOf(const Case& c, const ContactAnswer& a, oracle::cgal::ContactJudgement* judged = nullptr) {
+/// How a case's contact fails: its failure ("crash", "garbage"), the broken rule, with `manifold`
+/// robust's manifold's broken rule ("manifold-RULE"), or "" when right (unsupported and in-band
+/// answers included). `judged` / `part` receive the judgements when given.
+std::string failureOf(const Case& c, const ContactAnswer& a, bool manifold,
+                      oracle::cgal::ContactJudgement* judged = nullptr, ManifoldPart* part = nullptr) {
   if (fw::differential::isFailure(a.answer.outcome)) return fw::differential::outcomeName(a.answer.outcome);
   if (a.answer.outcome == Outcome::Unsupported) return "";
   const oracle::cgal::ContactJudgement j = oracle::cgal::judgeContact(c.a, c.b, a.contact);
   if (judged) *judged = j;
-  return brokenRule(j);
+  std::string rule = brokenRule(j);
+  if (!manifold) return rule;
+  ManifoldPart m{fw::cases::manifoldAtScale(c), std::nullopt};
+  m.judged = oracle::cgal::judgeManifold(c.a, c.b, m.manifold, j.exact.verdict.delta);
+  if (rule.empty() && m.judged->wrong) rule = "manifold-" + m.judged->rule;
+  if (part) *part = std::move(m);
+  return rule;
 }
 
 /// The line of a case the implementation did not answer: unsupported, or a failure.
@@ -118,7 +162,7 @@ std::vector<std::string> shrinkWrong(const std::vector<Case>& cases, const std::
     const std::string& failure = failures[i];
     if (failure.empty() || failure == "hang") continue;  // hangs: every check would wait for the watchdog
     const fw::differential::StillFails stillFails = [&](const Case& c) {
-      return failureOf(c, impl.contact(c)) == failure;
+      return failureOf(c, impl.contact(c), options.manifold) == failure;
     };
     const fw::differential::ShrinkResult r = fw::differential::shrinkCase(cases[i], stillFails, {4000});
     reportShrink(options.firstIndex + i, impl.name(), "a contact wrong by " + failure, cases[i], r);
@@ -162,16 +206,22 @@ int runContacts(const std::vector<Case>& cases, const ContactOptions& options) {
       continue;
     }
     if (!options.oracle) {
-      std::printf("%s\n", resultLine(index, a.contact, nullptr, options.json).c_str());
+      std::optional<ManifoldPart> m;
+      if (options.manifold) m = ManifoldPart{fw::cases::manifoldAtScale(k), std::nullopt};
+      std::printf("%s\n", resultLine(index, a.contact, nullptr, m ? &*m : nullptr, options.json).c_str());
       continue;
     }
     oracle::cgal::ContactJudgement j;
-    failures[i] = failureOf(k, a, &j);
+    ManifoldPart m;
+    failures[i] = failureOf(k, a, options.manifold, &j, &m);
     stats.wrong += j.wrong ? 1 : 0;
     stats.inBand += j.exact.verdict.inBand ? 1 : 0;
     stats.byPair[fw::cases::pairName(k)].add(j);
     stats.byFamily[k.family.empty() ? "(none)" : k.family].add(j);
-    if (!options.onlyWrong || j.wrong) std::printf("%s\n", resultLine(index, a.contact, &j, options.json).c_str());
+    if (options.manifold) stats.addManifold(fw::cases::pairName(k), k.family, *m.judged, j.wrong);
+    const bool wrong = !failures[i].empty();
+    if (!options.onlyWrong || wrong)
+      std::printf("%s\n", resultLine(index, a.contact, &j, options.manifold ? &m : nullptr, options.json).c_str());
   }
   if (options.stats) printContactStats(stats);
   if (options.statsJson) writeContactStatsJson(stats, *options.statsJson);

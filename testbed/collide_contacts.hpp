@@ -26,6 +26,7 @@ struct ContactOptions {
   std::optional<std::string> shrink;              ///< --shrink OUT.jsonl: the wrong cases shrunk
   std::optional<std::string> regress;             ///< --regress FILE.jsonl: appended there (new ones)
   std::optional<std::string> statsJson;           ///< --stats-json F.json: the stats for merge-stats
+  bool manifold = false;                          ///< --manifold: robust's manifolds, judged with the oracle
 };
 
 /// Prints one result line per case (and the stats), then "N cases, M wrong, K in band"; the exit

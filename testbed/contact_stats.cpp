@@ -3,6 +3,7 @@
 
 #include "command.hpp"
 #include "oracle/cgal/contact.hpp"
+#include "oracle/cgal/manifold.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -35,7 +36,11 @@ double errorAt(const nlohmann::json& j, const char* key, const std::string& path
 Json groupJson(const std::map<std::string, ContactErrors>& groups) {
   Json j = Json::object();
   for (const auto& [name, e] : groups)
-    j[name] = {{"cases", e.cases}, {"wrong", e.wrong}, {"separation_error", e.separation}, {"normal_excess", e.normal}};
+    j[name] = {{"cases", e.cases},
+               {"wrong", e.wrong},
+               {"separation_error", e.separation},
+               {"normal_excess", e.normal},
+               {"manifold_excess", e.manifold}};
   return j;
 }
 
@@ -47,16 +52,20 @@ std::map<std::string, ContactErrors> groupFrom(const nlohmann::json& j, const ch
     const std::string at = path + "/" + key + "/" + name;
     if (!g.is_object()) throw UsageError(at + ": expected an object of counts and errors");
     out[name] = {countAt(g, "cases", at), countAt(g, "wrong", at), errorAt(g, "separation_error", at),
-                 errorAt(g, "normal_excess", at)};
+                 errorAt(g, "normal_excess", at), errorAt(g, "manifold_excess", at)};
   }
   return out;
 }
 
-void printGroups(const char* title, const std::map<std::string, ContactErrors>& groups) {
-  std::printf("%-24s %8s %8s %16s %16s\n", title, "cases", "wrong", "depth err/delta", "normal err/delta");
-  for (const auto& [name, e] : groups)
-    std::printf("%-24s %8llu %8llu %16.3g %16.3g\n", name.c_str(), static_cast<unsigned long long>(e.cases),
+void printGroups(const char* title, const std::map<std::string, ContactErrors>& groups, bool manifolds) {
+  std::printf("%-24s %8s %8s %16s %16s%s\n", title, "cases", "wrong", "depth err/delta", "normal err/delta",
+              manifolds ? "   manifold/delta" : "");
+  for (const auto& [name, e] : groups) {
+    std::printf("%-24s %8llu %8llu %16.3g %16.3g", name.c_str(), static_cast<unsigned long long>(e.cases),
                 static_cast<unsigned long long>(e.wrong), e.separation, e.normal);
+    if (manifolds) std::printf(" %16.3g", e.manifold);
+    std::printf("\n");
+  }
 }
 
 }  // namespace
@@ -74,6 +83,20 @@ void ContactErrors::merge(const ContactErrors& other) {
   wrong += other.wrong;
   separation = std::max(separation, other.separation);
   normal = std::max(normal, other.normal);
+  manifold = std::max(manifold, other.manifold);
+}
+
+void ContactStats::addManifold(const std::string& pair, const std::string& family,
+                               const oracle::cgal::ManifoldJudgement& j, bool contactWrong) {
+  ++manifolds;
+  manifoldWrong += j.wrong ? 1 : 0;
+  unjudgedPoints += static_cast<std::uint64_t>(j.unjudgedPoints);
+  const bool newlyWrong = j.wrong && !contactWrong;
+  wrong += newlyWrong ? 1 : 0;
+  for (ContactErrors* e : {&byPair[pair], &byFamily[family.empty() ? "(none)" : family]}) {
+    e->wrong += newlyWrong ? 1 : 0;
+    e->manifold = std::max(e->manifold, j.worst);
+  }
 }
 
 bool isContactStats(const nlohmann::json& j) { return j.is_object() && j.contains("kind") && j["kind"] == kKind; }
@@ -86,6 +109,9 @@ nlohmann::ordered_json contactStatsToJson(const ContactStats& s) {
           {"in_band", s.inBand},
           {"failed", s.failed},
           {"unsupported", s.unsupported},
+          {"manifolds", s.manifolds},
+          {"manifold_wrong", s.manifoldWrong},
+          {"unjudged_points", s.unjudgedPoints},
           {"by_pair", groupJson(s.byPair)},
           {"by_family", groupJson(s.byFamily)}};
 }
@@ -102,6 +128,9 @@ ContactStats contactStatsFromJson(const nlohmann::json& j, const std::string& so
   s.inBand = countAt(j, "in_band", at);
   s.failed = countAt(j, "failed", at);
   s.unsupported = countAt(j, "unsupported", at);
+  s.manifolds = countAt(j, "manifolds", at);
+  s.manifoldWrong = countAt(j, "manifold_wrong", at);
+  s.unjudgedPoints = countAt(j, "unjudged_points", at);
   s.byPair = groupFrom(j, "by_pair", at);
   s.byFamily = groupFrom(j, "by_family", at);
   return s;
@@ -119,13 +148,21 @@ void mergeContactStats(ContactStats& into, const ContactStats& from, const std::
   into.inBand += from.inBand;
   into.failed += from.failed;
   into.unsupported += from.unsupported;
+  into.manifolds += from.manifolds;
+  into.manifoldWrong += from.manifoldWrong;
+  into.unjudgedPoints += from.unjudgedPoints;
   for (const auto& [name, e] : from.byPair) into.byPair[name].merge(e);
   for (const auto& [name, e] : from.byFamily) into.byFamily[name].merge(e);
 }
 
 void printContactStats(const ContactStats& stats) {
-  printGroups("pair", stats.byPair);
-  printGroups("family", stats.byFamily);
+  const bool manifolds = stats.manifolds > 0;
+  printGroups("pair", stats.byPair, manifolds);
+  printGroups("family", stats.byFamily, manifolds);
+  if (manifolds)
+    std::printf("manifolds: %llu judged, %llu wrong, %llu points the surface rule left unjudged\n",
+                static_cast<unsigned long long>(stats.manifolds), static_cast<unsigned long long>(stats.manifoldWrong),
+                static_cast<unsigned long long>(stats.unjudgedPoints));
 }
 
 void writeContactStatsJson(const ContactStats& stats, const std::string& path) {

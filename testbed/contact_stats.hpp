@@ -12,7 +12,8 @@
 
 namespace oracle::cgal {
 struct ContactJudgement;
-}
+struct ManifoldJudgement;
+}  // namespace oracle::cgal
 
 namespace testbed {
 
@@ -22,6 +23,7 @@ struct ContactErrors {
   std::uint64_t wrong = 0;  ///< of those, wrong outside the band
   double separation = 0.0;  ///< the largest |depth or distance error| / delta
   double normal = 0.0;      ///< the largest normal excess / delta
+  double manifold = 0.0;    ///< the largest manifold excess / delta (--manifold; 0 without)
 
   /// Counts one judged contact.
   void add(const oracle::cgal::ContactJudgement& j);
@@ -37,8 +39,16 @@ struct ContactStats {
   std::uint64_t inBand = 0;                       ///< judged cases the oracle puts in the band
   std::uint64_t failed = 0;                       ///< crash, hang or garbage
   std::uint64_t unsupported = 0;                  ///< pairs the implementation does not handle
+  std::uint64_t manifolds = 0;                    ///< manifolds judged (--manifold)
+  std::uint64_t manifoldWrong = 0;                ///< of those, wrong (the case's contact right)
+  std::uint64_t unjudgedPoints = 0;               ///< manifold points the surface rule could not judge
   std::map<std::string, ContactErrors> byPair;    ///< per pair type ("obb-obb")
   std::map<std::string, ContactErrors> byFamily;  ///< per family ("(none)" when a case has none)
+
+  /// Counts a judged manifold of a case of `pair` and `family` (a wrong one adds to `wrong` unless
+  /// the case's contact was already wrong).
+  void addManifold(const std::string& pair, const std::string& family, const oracle::cgal::ManifoldJudgement& j,
+                   bool contactWrong);
 };
 
 /// True when `j` is the object a contacts run's --stats-json writes (its "kind" is "contacts").

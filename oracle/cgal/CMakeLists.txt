@@ -12,3 +12,5 @@ target_link_libraries(oracle_cgal PUBLIC fw_collision PRIVATE CGAL::CGAL Eigen3:
 add_library(oracle_live src/live_check.cpp)
 add_library(oracle::live ALIAS oracle_live)
 target_link_libraries(oracle_live PUBLIC oracle_cgal fw_world PRIVATE testbed_warnings)
+# The manifold rules (no CGAL of their own: each point is judged by the exact contact above).
+target_sources(oracle_cgal PRIVATE src/judge_manifold.cpp)

@@ -108,12 +108,14 @@ if(EXISTS ${WORK}/assets)
 endif()
 
 # ---- collide ----
-help(collide "--cases FILE.jsonl [--impl [NAME=]robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--stats-json FILE.json] [--only-wrong] [--check-regressions] [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] [--shard I/N] [--contacts] | --generate N --seed S [--families F,...] [--types T,...] [--shard I/N] [--out FILE.jsonl | --oracle cgal ...]"
+help(collide "--cases FILE.jsonl [--impl [NAME=]robust|legacy|plugin:PATH.so]... [--oracle cgal] [--json] [--stats] [--stats-json FILE.json] [--only-wrong] [--check-regressions] [--shrink OUT.jsonl] [--regress FILE.jsonl] [--plugin-timeout-ms MS] [--shard I/N] [--contacts [--manifold]] | --generate N --seed S [--families F,...] [--types T,...] [--shard I/N] [--out FILE.jsonl | --oracle cgal ...]"
      --cases --impl --oracle --json --stats --stats-json --only-wrong --check-regressions --shrink --regress
-     --plugin-timeout-ms --shard --contacts
+     --plugin-timeout-ms --shard --contacts --manifold
      --generate --seed --families --types --out)
 run(2 "--no-such-flag" collide --generate 1 --no-such-flag)
 run(2 "--cases" collide)
+run(2 "--manifold goes with --contacts" collide --generate 1 --manifold)
+run(2 "--manifold: only robust answers manifolds" collide --generate 1 --contacts --manifold --impl legacy)
 foreach(bad "--generate;-1" "--generate;1000000001" "--seed;-1" "--impl;fast" "--oracle;bullet" "--shard;0/4"
             "--shard;5/4" "--shard;1-4" "--families;no_such_family" "--types;cube" "--stats" "--impl;bad name=robust")
   list(GET bad 0 flag)

@@ -51,4 +51,18 @@ collision::Contact contactAtScale(const Case& c) {
   return atUnitScale(collision::contact(scaled.a, scaled.b), c.scale);
 }
 
+collision::Manifold manifoldAtScale(const Case& c) {
+  const Case scaled = applyScale(c);
+  collision::Manifold m = collision::contactManifold(collision::PlacedCollider::place(scaled.a),
+                                                     collision::PlacedCollider::place(scaled.b));
+  m.contact = atUnitScale(m.contact, c.scale);
+  const double back = std::ldexp(1.0, -c.scale);
+  for (collision::ManifoldPoint& q : m.points) {
+    q.pointA *= back;
+    q.pointB *= back;
+    q.depth *= back;
+  }
+  return m;
+}
+
 }  // namespace fw::cases

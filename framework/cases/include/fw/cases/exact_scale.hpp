@@ -34,4 +34,8 @@ namespace fw::cases {
 /// judges it.
 [[nodiscard]] collision::Contact contactAtScale(const Case& c);
 
+/// The manifold robust answers for `c` (fw::collision::contactManifold of applyScale(c)), its
+/// contact, points and depths brought back to the pair as written (times 2^-c.scale, exact).
+[[nodiscard]] collision::Manifold manifoldAtScale(const Case& c);
+
 }  // namespace fw::cases
