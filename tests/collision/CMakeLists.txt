@@ -50,6 +50,11 @@ if(TARGET testbed)
            COMMAND testbed collide --generate 4 --seed 1 --contacts --json)
   set_tests_properties(CollideContacts.JsonLinesCarryDepthNormalAndPoints PROPERTIES
                        PASS_REGULAR_EXPRESSION "\"collides\": true, \"depth\": [-0-9.e]+, \"normal\": \\[[^]]+\\], \"point_a\": \\[[^]]+\\], \"point_b\": \\[[^]]+\\]}.*\"collides\": false, \"distance\": [-0-9.e]+, \"point_a\"" TIMEOUT 60)
+  # --manifold: robust's manifolds of every family judged by oracle::cgal::judgeManifold.
+  add_test(NAME CollideContacts.ManifoldsOfEveryFamilyPassTheirRules
+           COMMAND testbed collide --generate 600 --seed 31 --contacts --manifold --oracle cgal --stats)
+  set_tests_properties(CollideContacts.ManifoldsOfEveryFamilyPassTheirRules PROPERTIES
+                       PASS_REGULAR_EXPRESSION "manifolds: 600 judged, 0 wrong, 0 points[^\n]*\n600 cases, 0 wrong" TIMEOUT 120)
   # Contact runs shard and merge exactly too (collide --contacts --stats-json, merge-stats, campaign.sh --contacts).
   add_test(NAME CollideContacts.ShardsAndTheCampaignMergeToTheSingleRunExactly
            COMMAND ${CMAKE_COMMAND} -DTESTBED=$<TARGET_FILE:testbed> -DCAMPAIGN=${PROJECT_SOURCE_DIR}/scripts/campaign.sh

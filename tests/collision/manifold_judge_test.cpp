@@ -2,14 +2,22 @@
 // box resting on a box (4 points) and of a ball on a box (1 point) passes every rule, and each rule
 // catches a manifold broken on purpose by more than its 2 delta: a point lifted off its shape, a
 // depth that no longer matches its pair's gap, a deepest point shallower than the contact, a
-// repeated pair, and a count the contact does not allow.
+// repeated pair, and a count the contact does not allow. And the manifolds the judge first found
+// wrong (`collide --contacts --manifold`): flat and rank-one boxes whose clipped face missed the
+// contact's deepest point.
 #include "fw/collision/collider.hpp"
 #include "fw/collision/contact.hpp"
 #include "oracle/cgal/contact.hpp"
 #include "oracle/cgal/manifold.hpp"
 
+#include "fw/cases/cases.hpp"
+#include "fw/cases/exact_scale.hpp"
+
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
+
+#include <fstream>
+#include <string>
 
 namespace {
 
@@ -88,6 +96,27 @@ TEST(ManifoldJudge, EachRuleCatchesAManifoldBrokenBeyondTheBand) {
   Manifold ghost = apart.m;  // separated, yet a point
   ghost.count = 1;
   EXPECT_EQ(rule(apart, ghost), "count");
+}
+
+// Shrunk from `collide --generate 20000 --seed 77 --contacts --manifold --oracle cgal` (5 cases of the
+// singular and tiny_scale families) and a rank-one obb under a sheared aabb (--generate 600 --seed 31):
+// each manifold's deepest point was 0 to 0.05 of the contact's depth (up to 25,000 delta short).
+TEST(ManifoldJudge, RecordedFlatAndRankOneBoxesKeepTheContactsDeepestPoint) {
+  std::ifstream in(std::string(COLLISION_TEST_DATA) + "/manifold_degenerate_cases.jsonl");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  int count = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    ++count;
+    const fw::cases::Case k = fw::cases::parseCase(line);
+    const fw::collision::Manifold m = fw::cases::manifoldAtScale(k);
+    ASSERT_TRUE(m.contact.overlap) << "line " << count;
+    const oracle::cgal::ManifoldJudgement j =
+        oracle::cgal::judgeManifold(k.a, k.b, m, oracle::cgal::judge(k.a, k.b).delta);
+    EXPECT_FALSE(j.wrong) << "line " << count << ": " << j.rule << ", " << j.worst << " delta";
+  }
+  EXPECT_EQ(count, 6);
 }
 
 }  // namespace

@@ -282,6 +282,12 @@ Manifold manifoldOf(const PlacedCollider& a, const PlacedCollider& b, const std:
   const int n = boxes.swapped ? facePoints(*boxB, *boxA, mirrored(c), boxes.axis, all)
                               : facePoints(*boxA, *boxB, c, boxes.axis, all);
   if (n == 0) return m;
+  // The region's deepest point is the contact's: where it is not (a flat or rank-one box whose
+  // face or side planes lose the contact's place), the contact's one point stands.
+  double deepest = 0.0;
+  for (int i = 0; i < n; ++i) deepest = std::max(deepest, all[i].depth);
+  const double slack = 1e-9 * (c.depth + glm::length(c.pointA) + glm::length(c.pointB));
+  if (!(deepest >= c.depth - slack)) return m;
   m.count = 0;
   if (n <= 4) {
     for (int i = 0; i < n; ++i) m.points[i] = {all[i].pointA, all[i].pointB, all[i].depth, all[i].feature};
