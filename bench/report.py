@@ -23,12 +23,13 @@ import subprocess
 import sys
 
 NARROW_IMPLS = ["robust", "collidesWith", "batch", "batch_compact", "legacy", "fcl", "bullet",
-                "contact", "penetration", "manifold", "bullet_contact", "fcl_contact"]  # the contact rows: bench/src/contact_peers.hpp
+                "contact", "penetration", "manifold", "penetration_manifold", "bullet_contact", "fcl_contact"]  # the contact rows: bench/src/contact_peers.hpp
 NARROW_SETS = ["random", "separated", "overlapping", "near_parallel", "sheared"]
 PAIR_TYPES = ["obb-obb", "aabb-obb", "sphere-obb", "capsule-obb", "hull-hull"]
 # Column titles of the narrow-phase tables.
 NARROW_TITLES = {"robust": "robust (placed once)", "collidesWith": "collidesWith (checked)", "batch": "batch (PlacedPair)", "batch_compact": "batch (BoxBatch)",
                  "legacy": "legacy", "fcl": "FCL", "bullet": "Bullet", "contact": "contact (ours)", "penetration": "penetration (ours)", "manifold": "manifold (ours)",
+                 "penetration_manifold": "penetration manifold (ours)",
                  "bullet_contact": "Bullet contact", "fcl_contact": "FCL contact"}
 
 
@@ -105,7 +106,8 @@ def narrow(out_dir, md, plots):
     ratios = [("robust/FCL", "robust", "fcl"), ("robust/Bullet", "robust", "bullet"), ("batch/FCL", "batch", "fcl"), ("BoxBatch/FCL", "batch_compact", "fcl"),
               ("robust/legacy", "robust", "legacy"), ("robust/collidesWith", "robust", "collidesWith"),
               ("contact/Bullet contact", "contact", "bullet_contact"), ("penetration/Bullet contact", "penetration", "bullet_contact"),
-              ("manifold/Bullet contact", "manifold", "bullet_contact"), ("contact/FCL contact", "contact", "fcl_contact")]
+              ("manifold/Bullet contact", "manifold", "bullet_contact"),
+              ("penetration manifold/Bullet contact", "penetration_manifold", "bullet_contact"), ("contact/FCL contact", "contact", "fcl_contact")]
     md.append("## Narrow phase: ns per test (median CPU time); ratios ours/peer (< 1: ours faster)\n")
     for t in PAIR_TYPES:
         if not any(k[0] == t for k in ns):
@@ -136,9 +138,10 @@ def narrow(out_dir, md, plots):
     md.append("")
     md.append("### Verdict agreement with robust (untimed pass over the same sets; oracle::cgal on every disagreement)\n")
     same = [k for k, a in agreement.items() if int(a["disagree"]) == 0]
-    identical = [k for k in agreement if k[2] in ("collidesWith", "batch", "batch_compact", "contact", "penetration", "manifold")]
+    identical = [k for k in agreement if k[2] in ("collidesWith", "batch", "batch_compact", "contact", "penetration", "manifold",
+                                                  "penetration_manifold")]
     identical_differ = sum(int(agreement[k]["disagree"]) for k in identical)
-    md.append(f"collidesWith, both batch rows and the contact, penetration and manifold rows (their overlap flag) must equal robust on every pair (the run fails otherwise): they differ on "
+    md.append(f"collidesWith, both batch rows and the contact, penetration and both manifold rows (their overlap flag) must equal robust on every pair (the run fails otherwise): they differ on "
               f"{identical_differ} pairs in all {len({(k[0], k[1]) for k in identical})} sets. Of all {len(agreement)} "
               f"(pair type, set, row) combinations, {len(same)} agree with robust on every pair; the others:\n")
     md.append("| pair type | set | peer | pairs | differ | oracle sides with robust | with peer | in band | peer wrong outside band | robust wrong outside band |")
