@@ -251,13 +251,13 @@ void testbed::addCollideCommand(CLI::App& program, int& exitStatus) {
       ->type_name("F,...")
       ->delimiter(',')
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cmd->add_option(
-         "--types", args->types,
-         "--generate only cases whose shapes are all of these types (point, sphere, aabb, obb, capsule, bvh, hull)")
+  cmd->add_option("--types", args->types,
+                  "--generate only cases whose shapes are all of these types (point, sphere, aabb, obb, capsule, bvh, "
+                  "hull, cylinder)")
       ->type_name("T,...")
       ->delimiter(',')
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->check(CLI::IsMember({"point", "sphere", "aabb", "obb", "capsule", "bvh", "hull"}));
+      ->check(CLI::IsMember({"point", "sphere", "aabb", "obb", "capsule", "bvh", "hull", "cylinder"}));
   cmd->add_option("--shrink", args->differential.shrink,
                   "with --oracle: shrink every wrong case (outside the band) to a minimal one that fails the same way, "
                   "written here in the case format")

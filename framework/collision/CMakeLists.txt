@@ -1,4 +1,4 @@
-# fw::collision: shapes (point, sphere, aabb, obb, capsule, bvh, hull), pairwise tests in two
+# fw::collision: shapes (point, sphere, aabb, obb, capsule, bvh, hull, cylinder), pairwise tests in two
 # algorithms (robust, legacy), the Collider value and its dispatcher, the broad phase (BVH,
 # src/bvh/) and box fitting.
 # The params layout table and the one SHAPE/ray JSON codec (shape_layout.hpp, shape_codec.hpp;
@@ -11,6 +11,7 @@ find_package(Qhull REQUIRED)
 fw_add_module(collision
   SOURCES src/collider.cpp src/dispatch.cpp src/robust.cpp src/gjk.cpp src/legacy.cpp src/fit.cpp
           src/collider_children.cpp src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp src/hull.cpp src/contact_hull.cpp
+          src/contact_cylinder.cpp src/support_epa.cpp
           src/placed.cpp src/batch.cpp src/batch_kernel.cpp src/batch_exact.cpp src/batch_sphere.cpp src/contact.cpp
           src/contact_box.cpp src/contact_manifold.cpp src/penetration.cpp
           src/broad_phase.cpp src/bvh/build.cpp src/bvh/sah_builder.cpp src/bvh/pair_cache.cpp src/bvh/ray_walk.cpp

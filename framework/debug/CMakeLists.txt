@@ -3,7 +3,7 @@
 # contacts (witness points, normal arrows), and the per-collider state that rewrites only what changed. No Vulkan: it builds and tests on any
 # machine (docs/debugger.md).
 fw_add_module(debug_lines
-  SOURCES src/wireframes.cpp src/tree_lines.cpp src/contact_lines.cpp src/collider_show.cpp
+  SOURCES src/wireframes.cpp src/cylinder_lines.cpp src/tree_lines.cpp src/contact_lines.cpp src/collider_show.cpp
   PUBLIC_DEPS fw_collision glm::glm
   PRIVATE_DEPS fw_base fw_tasks)
 target_include_directories(fw_debug_lines PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

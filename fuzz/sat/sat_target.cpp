@@ -132,12 +132,18 @@ std::optional<Decoded> decode(const std::uint8_t* data, std::size_t size) {
       // not a case line: generator bytes like any other input
     }
   }
-  // data[0] picks the family: below 252 one of the standard families (as always), 252 .. 255 the
-  // extreme ones (huge magnitudes, deep nesting; fw/cases/cases.hpp).
+  // data[0] picks the family: below 224 one of the standard families, 224 .. 237 a hull family,
+  // 238 .. 251 a cylinder family, 252 .. 255 the extreme ones (huge magnitudes, deep nesting;
+  // fw/cases/cases.hpp numbers them: standard, extreme, scaled, hull, cylinder).
   const int standard = static_cast<int>(fw::cases::familyNames().size());
-  const int family = data[0] < 252
-                         ? data[0] % standard
-                         : standard + (data[0] - 252) % static_cast<int>(fw::cases::extremeFamilyNames().size());
+  const int extreme = static_cast<int>(fw::cases::extremeFamilyNames().size());
+  const int firstHull = standard + extreme + static_cast<int>(fw::cases::scaledFamilyNames().size());
+  const int hulls = static_cast<int>(fw::cases::hullFamilyNames().size());
+  const int cylinders = static_cast<int>(fw::cases::cylinderFamilyNames().size());
+  const int family = data[0] < 224   ? data[0] % standard
+                     : data[0] < 238 ? firstHull + (data[0] - 224) % hulls
+                     : data[0] < 252 ? firstHull + hulls + (data[0] - 238) % cylinders
+                                     : standard + (data[0] - 252) % extreme;
   const int overwrites = data[1] % 4;
   fw::cases::RandomSource draw(std::span<const std::uint8_t>(data + 2, size - 2));
   Decoded d{fw::cases::generateCase(draw, family), false};

@@ -42,8 +42,9 @@
  *   capsule  the segment world*p1 - world*p2 swept by a ball of radius r * (largest column length).
  *   bvh      collides with X iff one of its leaves does; a bvh without children collides with nothing.
  *   hull     the convex hull of world * points (ABI 2).
- *   cylinder the solid cylinder of the axis world*p1 - world*p2, radius r * (largest column length),
- *            flat end discs (ABI 2).
+ *   cylinder exactly world * (the segment p1 - p2 + the disc of radius r across it): flat end discs; an
+ *            elliptic cylinder when world has shear or a non-uniform scale (ABI 2; the testbed sends
+ *            none yet: cylinder pairs are answered Unsupported for plug-ins of either version).
  * A plug-in that does not handle a type (say, an ABI 1 plug-in and hull) returns
  * TESTBED_COLLIDE_UNSUPPORTED for it; the testbed never sends hull or cylinder to an ABI 1 plug-in.
  * Degenerate shapes (zero extent, zero radius, singular world matrix) are the same sets and need the

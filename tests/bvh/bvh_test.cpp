@@ -235,6 +235,20 @@ TEST(RayShapes, HullMatchesReference) {
   checkShapeRays(s, 22, "hull", 0.1);
 }
 
+TEST(RayShapes, CylinderMatchesReference) {
+  // Random cylinders under sheared placements (elliptic, oblique axes).
+  fw::cases::RandomSource rng(23);
+  std::vector<Collider> s;
+  for (int i = 0; i < 40; ++i) {
+    const auto x = static_cast<float>(rng.uniform(-0.6, 0.6));
+    const auto y = static_cast<float>(rng.uniform(-0.6, 0.6));
+    const auto z = static_cast<float>(rng.uniform(-0.6, 0.6));
+    const auto r = static_cast<float>(rng.uniform(0.05, 0.5));
+    s.push_back(Collider::cylinder({-x, -y, -z}, {x, y, z}, r, randomPlacement(rng, true)));
+  }
+  checkShapeRays(s, 24, "cylinder");
+}
+
 TEST(RayShapes, FlatObbMatchesReference) {
   fw::cases::RandomSource rng(7);
   std::vector<Collider> s;

@@ -116,7 +116,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadShape{"MissingType", R"({"params": [0, 0, 0]})",
                  "/type: expected a string, got nothing (the key is missing)"},
         BadShape{"UnknownType", R"({"type": "cube"})",
-                 "/type: expected one of Point, Sphere, AABB, OBB, Capsule, BVH, Hull, got \"cube\""},
+                 "/type: expected one of Point, Sphere, AABB, OBB, Capsule, BVH, Hull, Cylinder, got \"cube\""},
         BadShape{"ParamNotNumber", R"({"type": "sphere", "params": [0, 0, "x", 1]})",
                  "/params/2: expected a finite number, got a string"},
         BadShape{"ParamCount", R"({"type": "capsule", "params": [0, 0, 0]})",
@@ -281,7 +281,8 @@ TEST_P(DeepShape, CaseParserTakesTheSameDepth) {
   EXPECT_EQ(
       e.size(),
       std::string("/b").size() + depth * std::string("/children/0").size() +
-          std::string("/type: expected one of Point, Sphere, AABB, OBB, Capsule, BVH, Hull, got \"cube\"").size());
+          std::string("/type: expected one of Point, Sphere, AABB, OBB, Capsule, BVH, Hull, Cylinder, got \"cube\"")
+              .size());
   dismantle(std::move(c.a));
 }
 

@@ -33,7 +33,7 @@ case_file(typo "{\"a\": {\"type\": \"point\", \"params\": [0,0,0], \"eulerAngle\
           "warning: [^\n]*typo.jsonl:1: /a/eulerAngle: unknown key \\(ignored\\)" "unknown key")
 case_file(badscale "{\"a\": {\"type\": \"point\", \"params\": [1,0,0]}, \"b\": ${point}, \"scale\": 299}" 2
           "badscale.jsonl:1: /scale: " "inexact scale")
-# The generator's bytes, pinned: the SHA-256 of `collide --generate 2200 --seed 7` (129 or 130 cases
+# The generator's bytes, pinned: the SHA-256 of `collide --generate 2200 --seed 7` (95 or 96 cases
 # of each family). This is a regression pin, not an oracle: the hash was computed once from the generator
 # (every draw sequenced, framework/cases/src/cases.cpp) and found equal in a GCC and a clang build;
 # it says nothing about whether the cases are good (the 0-wrong check above does that), only that
@@ -42,10 +42,11 @@ case_file(badscale "{\"a\": {\"type\": \"point\", \"params\": [1,0,0]}, \"b\": $
 # Updated once: the shape codec now writes negative zero as -0.0 ("-0" read back as +0); the cases
 # are the same numbers, only those zeros' text changed (a5746cf5... before). Updated again: the
 # cycle gained the six hull families after the scaled ones (17 families; the standard families'
-# draws are unchanged, each case now comes at another index: be705376... before).
+# draws are unchanged, each case now comes at another index: be705376... before). And again: the six
+# cylinder families after the hull ones (23 families, the same reason: 483ee7bc... before).
 execute_process(COMMAND ${TOOL} collide --generate 2200 --seed 7 --out ${WORK}/pinned.jsonl RESULT_VARIABLE rc)
 file(SHA256 ${WORK}/pinned.jsonl pinned)
-set(expected 483ee7bc3e13a42a1fdc72c28f913678fc61dd9876a730c95195e86ea1b813d0)
+set(expected bd86bcc1f2dfc20537a612ec3f64bd56be90885b1cb78f94d34174be174f614d)
 if(NOT rc EQUAL 0 OR NOT pinned STREQUAL expected)
   message(FATAL_ERROR "collide --generate 2200 --seed 7 no longer gives the pinned cases: SHA-256 ${pinned}, pinned ${expected}")
 endif()

@@ -107,7 +107,9 @@ TEST(ContactOracle, EveryFamilyIsRightOutsideTheBand) {
   fw::cases::RandomSource draw(2401);
   int judged = 0, colliding = 0;
   for (const auto& [name, family] : fw::cases::generatedFamilies()) {
-    for (int i = 0; i < 60; ++i) {
+    // The cylinder families few times: their oracle hulls two prisms per pair (cylinder_test.cpp has more).
+    const int count = name.rfind("cylinder_", 0) == 0 ? 6 : 60;
+    for (int i = 0; i < count; ++i) {
       const Case k = fw::cases::generateCase(draw, family);
       const Contact c = fw::cases::contactAtScale(k);
       const Case scaled = fw::cases::applyScale(k);
@@ -227,12 +229,21 @@ std::optional<Collider> grown(Collider c) {
   }
 }
 
+/// How far 0 lies outside the oracle's interval [separation - bracket, separation] (the bracket is a
+/// cylinder's, 0 for exact shapes).
+double offBracket(const oracle::cgal::ExactContact& e) {
+  if (e.separation < 0.0) return -e.separation;
+  return std::max(0.0, e.separation - e.bracket);
+}
+
 TEST(ContactProperties, PushingOutTouchesGrowingDeepensWitnessesOnTheSurfaces) {
   fw::cases::RandomSource draw(2402);
   int checked = 0;
   for (const auto& [name, family] : fw::cases::generatedFamilies()) {
     if (name == "tiny_scale" || name == "huge_scale") continue;
-    for (int i = 0; i < 40; ++i) {
+    // The cylinder families few times: their oracle hulls two prisms per pair (cylinder_test.cpp has more).
+    const int count = name.rfind("cylinder_", 0) == 0 ? 4 : 40;
+    for (int i = 0; i < count; ++i) {
       const Case k = fw::cases::generateCase(draw, family);
       const Contact c = contact(k.a, k.b);
       if (!c.overlap || !(c.depth > 0.0) || k.b.type == fw::collision::ShapeType::Bvh) continue;
@@ -240,8 +251,8 @@ TEST(ContactProperties, PushingOutTouchesGrowingDeepensWitnessesOnTheSurfaces) {
       // Pushed out by depth along the normal: touching, within the band (a bvh's other leaf pairs
       // may still overlap: only leaf pairs are pushed).
       if (k.a.type != fw::collision::ShapeType::Bvh) {
-        const double out = oracle::cgal::exactContact(k.a, moved(k.b, c.depth * c.normal)).separation;
-        EXPECT_LE(std::abs(out), 2.0 * delta) << name << ": " << fw::cases::formatCase(k);
+        const double out = offBracket(oracle::cgal::exactContact(k.a, moved(k.b, c.depth * c.normal)));
+        EXPECT_LE(out, 2.0 * delta) << name << ": " << fw::cases::formatCase(k);
       }
       // b grown (a superset): at least as deep (the depth is monotone under inclusion).
       if (const std::optional<Collider> big = grown(k.b)) {
@@ -249,11 +260,11 @@ TEST(ContactProperties, PushingOutTouchesGrowingDeepensWitnessesOnTheSurfaces) {
       }
       // Each witness point on its shape's surface: a point there is within the band of touching.
       if (k.a.type != fw::collision::ShapeType::Bvh) {
-        const double onA = oracle::cgal::exactContact(Collider::point(glm::vec3(c.pointA)), k.a).separation;
-        EXPECT_LE(std::abs(onA), 2.0 * delta) << "pointA " << fw::cases::formatCase(k);
+        const double onA = offBracket(oracle::cgal::exactContact(Collider::point(glm::vec3(c.pointA)), k.a));
+        EXPECT_LE(onA, 2.0 * delta) << "pointA " << fw::cases::formatCase(k);
       }
-      const double onB = oracle::cgal::exactContact(Collider::point(glm::vec3(c.pointB)), k.b).separation;
-      EXPECT_LE(std::abs(onB), 2.0 * delta) << "pointB " << fw::cases::formatCase(k);
+      const double onB = offBracket(oracle::cgal::exactContact(Collider::point(glm::vec3(c.pointB)), k.b));
+      EXPECT_LE(onB, 2.0 * delta) << "pointB " << fw::cases::formatCase(k);
       // And they are depth apart along the normal.
       EXPECT_LE(glm::length(c.pointA - c.pointB - c.depth * c.normal), 2.0 * delta);
       ++checked;

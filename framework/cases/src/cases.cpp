@@ -169,7 +169,8 @@ Collider randomLeaf(RandomSource& d, ShapeType type, float size) {
       const glm::vec3 e = dir * static_cast<float>(d.uniform(0.0, 1.0) * size);
       return Collider::capsule(c - e, c + e, static_cast<float>(d.uniform(0.1, 0.6) * size));
     }
-    case ShapeType::Hull:  // the hull families draw their own (hull_cases.cpp)
+    case ShapeType::Hull:      // the hull families draw their own (hull_cases.cpp)
+    case ShapeType::Cylinder:  // and the cylinder families theirs (cylinder_cases.cpp)
     case ShapeType::Bvh: break;
   }
   return Collider::point(c);
@@ -253,6 +254,9 @@ const std::vector<std::pair<std::string, int>>& generatedFamilies() {
       out.emplace_back(scaledFamilyNames()[k], firstScaled + static_cast<int>(k));
     for (std::size_t k = 0; k < hullFamilyNames().size(); ++k)
       out.emplace_back(hullFamilyNames()[k], kFirstHull + static_cast<int>(k));
+    const int firstCylinder = kFirstHull + static_cast<int>(hullFamilyNames().size());
+    for (std::size_t k = 0; k < cylinderFamilyNames().size(); ++k)
+      out.emplace_back(cylinderFamilyNames()[k], firstCylinder + static_cast<int>(k));
     return out;
   }();
   return kFamilies;
@@ -567,6 +571,8 @@ Case generateScaled(RandomSource& d, int family, int lo, int hi) {
 }  // namespace
 
 Case generateCase(RandomSource& d, int family) {
+  const int firstCylinder = kFirstHull + static_cast<int>(hullFamilyNames().size());
+  if (family >= firstCylinder) return detail::generateCylinder(d, family - firstCylinder);
   if (family >= kFirstHull) return detail::generateHull(d, family - kFirstHull);
   if (family == kTinyScale) return generateScaled(d, family, -124, -20);
   if (family == kHugeScale) return generateScaled(d, family, 20, 124);

@@ -29,5 +29,7 @@ void place(RandomSource& d, const fw::collision::Collider& a, fw::collision::Col
 
 /// The hull family `k` (an index into hullFamilyNames()).
 [[nodiscard]] Case generateHull(RandomSource& d, int k);
+/// The cylinder family `k` (an index into cylinderFamilyNames(); cylinder_cases.cpp).
+[[nodiscard]] Case generateCylinder(RandomSource& d, int k);
 
 }  // namespace fw::cases::detail

@@ -30,6 +30,11 @@ void detail::checkNode(const Collider& c) {
   if ((c.type == ShapeType::Sphere && c.params[3] < 0.0f) || (c.type == ShapeType::Capsule && c.params[6] < 0.0f)) {
     fail("negative radius");
   }
+  if (c.type == ShapeType::Cylinder) {
+    if (!(c.params[6] > 0.0f)) fail("radius " + std::to_string(c.params[6]) + " (a cylinder's must be > 0)");
+    if (c.params[0] == c.params[3] && c.params[1] == c.params[4] && c.params[2] == c.params[5])
+      fail("its ends p1 and p2 are the same point (a cylinder needs an axis)");
+  }
   if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
     for (int i = 0; i < 3; ++i) {
       if (c.params[i] > c.params[i + 3]) {
@@ -98,6 +103,14 @@ Aabb leafBoundsUnchecked(const Collider& c, const glm::dmat4& w) {
     case ShapeType::Capsule: {
       const WorldCapsule s = toWorld(c.asCapsule(), w);
       return toFloatOutward(glm::min(s.p1, s.p2) - s.radius, glm::max(s.p1, s.p2) + s.radius);
+    }
+    case ShapeType::Cylinder: {
+      // Per axis the disk reaches sqrt(u_k^2 + v_k^2) beyond the segment.
+      const WorldCylinder s = toWorld(c.asCylinder(), w);
+      const glm::dvec3 reach = glm::sqrt(s.u * s.u + s.v * s.v);
+      const glm::dvec3 lo = glm::min(s.p1, s.p2) - reach, hi = glm::max(s.p1, s.p2) + reach;
+      const glm::dvec3 pad = (glm::abs(lo) + glm::abs(hi)) * 1e-15;
+      return toFloatOutward(lo - pad, hi + pad);
     }
     case ShapeType::Hull: {
       const PlacedHull h = toWorld(c.hull, w);

@@ -15,6 +15,7 @@
 #include "fw/collision/contact.hpp"
 
 #include "contact_box.hpp"
+#include "contact_cylinder.hpp"
 #include "contact_hull.hpp"
 #include "fw/collision/pair_tests.hpp"
 
@@ -66,6 +67,8 @@ Core coreOf(const PlacedCollider::Form& form) {
           c = coreOf(asBox(f));
         } else if constexpr (std::is_same_v<F, PlacedObb>) {
           c = coreOf(f.box);
+        } else if constexpr (std::is_same_v<F, WorldCylinder>) {
+          // Never used: contact_cylinder.cpp answers cylinder pairs before a core is made.
         } else if constexpr (std::is_same_v<F, PlacedHull>) {
           // Only the canonical key (contact_hull.cpp answers hull pairs): the first four vertices.
           const std::vector<glm::dvec3>& v = f.hull->vertices;
@@ -291,6 +294,7 @@ Contact mirrored(const Contact& c) {
 }
 
 Contact contact(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb) {
+  if (detail::involvesCylinder(fa, fb)) return detail::cylinderContact(fa, fb);
   if (detail::involvesHull(fa, fb)) return detail::hullContact(fa, fb);
   if (const std::optional<Contact> boxes = boxContact(fa, fb)) return *boxes;  // closed forms (contact_box.cpp)
   const Core a = coreOf(fa), b = coreOf(fb);

@@ -57,8 +57,8 @@ bool robustPair(const Collider& a, const glm::dmat4& wa, const Collider& b, cons
 
 template <ShapeType A, ShapeType B>
 bool legacyPair(const Collider& a, const glm::dmat4& wa, const Collider& b, const glm::dmat4& wb) {
-  if constexpr (A == ShapeType::Hull || B == ShapeType::Hull)
-    throw fw::Error("legacy (the course's pair tests) has no hull: ask robust, or see legacySupports()");
+  if constexpr (A == ShapeType::Hull || B == ShapeType::Hull || A == ShapeType::Cylinder || B == ShapeType::Cylinder)
+    throw fw::Error("legacy (the course's pair tests) has no hull or cylinder: ask robust, or see legacySupports()");
   else if constexpr (A == ShapeType::Capsule || B == ShapeType::Capsule)
     return robustPair<A, B>(a, wa, b, wb);
   else if constexpr (A <= B)
@@ -161,15 +161,16 @@ bool detail::collidesPlaced(const Collider& a, const glm::dmat4& wa, const Colli
 }
 
 bool legacySupports(const Collider& collider) {
-  return !detail::anyLeaf(collider, glm::dmat4(1.0),
-                          [](const Collider& leaf, const glm::dmat4&) { return leaf.type == ShapeType::Hull; });
+  return !detail::anyLeaf(collider, glm::dmat4(1.0), [](const Collider& leaf, const glm::dmat4&) {
+    return leaf.type == ShapeType::Hull || leaf.type == ShapeType::Cylinder;
+  });
 }
 
 bool collidesWith(const Collider& a, const Collider& b, Algorithm algorithm) {
   validate(a);
   validate(b);
   if (algorithm == Algorithm::Legacy && !(legacySupports(a) && legacySupports(b)))
-    throw fw::Error("legacy (the course's pair tests) has no hull: the pair is unsupported there");
+    throw fw::Error("legacy (the course's pair tests) has no hull or cylinder: the pair is unsupported there");
   return detail::collidesPlaced(a, glm::dmat4(a.world), b, glm::dmat4(b.world), algorithm);
 }
 

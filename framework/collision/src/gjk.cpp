@@ -1,4 +1,6 @@
 // GJK distance decision between two convex hulls of a few points, each swept by a ball.
+// A cylinder's core is its segment plus an elliptic disk: only its support function differs
+// (coreSupport), and a curved core takes more iterations to close the bounds (kMaxCurvedIterations).
 //
 // The Minkowski difference D = A - B is explored through its support function
 // s_D(d) = s_A(d) - s_B(-d). Each iteration keeps a simplex W of D points and the point v of conv(W)
@@ -19,6 +21,7 @@ namespace {
 
 constexpr double kGapTolerance = 1e-11;
 constexpr int kMaxIterations = 64;
+constexpr int kMaxCurvedIterations = 512;
 // Magnitudes above kSafeMax are scaled down (every intermediate stays in range below it); below
 // kSafeMin = 1 scaled up, so that the tolerance kGapTolerance * (magnitude + 1) is relative to the
 // pair's size at every scale (tiny shapes are judged as finely as unit ones).
@@ -27,7 +30,15 @@ constexpr double kSafeMin = 1.0;
 
 bool hullsWithinScaled(const ConvexHull& a, const ConvexHull& b, double radius, double longest);
 
-glm::dvec3 support(const ConvexHull& h, const glm::dvec3& d) {
+/// The disk's reach |u| + |v| (0 for every shape but a cylinder).
+double diskReach(const ConvexHull& h) { return glm::length(h.diskU) + glm::length(h.diskV); }
+
+/// How many GJK iterations a pair may take: more when a core is curved.
+int iterationLimit(const ConvexHull& a, const ConvexHull& b) {
+  return diskReach(a) > 0.0 || diskReach(b) > 0.0 ? kMaxCurvedIterations : kMaxIterations;
+}
+
+glm::dvec3 vertexSupport(const ConvexHull& h, const glm::dvec3& d) {
   const std::span<const glm::dvec3> p = h.vertices();
   std::size_t best = 0;
   double bestDot = glm::dot(p[0], d);
@@ -40,6 +51,18 @@ glm::dvec3 support(const ConvexHull& h, const glm::dvec3& d) {
   }
   return p[best];
 }
+
+}  // namespace
+
+glm::dvec3 coreSupport(const ConvexHull& h, const glm::dvec3& d) {
+  const glm::dvec3 p = vertexSupport(h, d);
+  if (h.diskU == glm::dvec3(0.0) && h.diskV == glm::dvec3(0.0)) return p;
+  return p + diskSupport(h.diskU, h.diskV, d);
+}
+
+namespace {
+
+glm::dvec3 support(const ConvexHull& h, const glm::dvec3& d) { return coreSupport(h, d); }
 
 /// A simplex of up to 4 points of D.
 struct Simplex {
@@ -171,6 +194,8 @@ ConvexHull scaledHull(const ConvexHull& h, double s) {
   ConvexHull out = h;
   for (glm::dvec3& p : out.vertices()) p *= s;
   out.radius *= s;
+  out.diskU *= s;
+  out.diskV *= s;
   return out;
 }
 
@@ -179,6 +204,7 @@ double maxMagnitude(const ConvexHull& a, const ConvexHull& b) {
   double m = std::max(a.radius, b.radius);
   for (const ConvexHull* h : {&a, &b}) {
     for (const glm::dvec3& p : h->vertices()) m = std::max({m, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    for (const glm::dvec3& p : {h->diskU, h->diskV}) m = std::max({m, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
   }
   return m;
 }
@@ -190,6 +216,7 @@ bool hullsWithin(const ConvexHull& a, const ConvexHull& b) {
   double longest = 0.0;
   for (const glm::dvec3& p : a.vertices()) longest = std::max(longest, glm::length(p));
   for (const glm::dvec3& p : b.vertices()) longest = std::max(longest, glm::length(p));
+  longest += std::max(diskReach(a), diskReach(b));
   // Range: the triangle and tetrahedron steps form products of up to six lengths (and 1e-24 times
   // four), so they are only safe for magnitudes up to 2^100; below 1 the tolerance's "+ 1" would make
   // it absolute. Outside [1, 2^100] (finite floats reach world coordinates of ~1e77 and ~1e-76) both
@@ -219,7 +246,7 @@ bool hullsWithinScaled(const ConvexHull& a, const ConvexHull& b, double radius, 
   s.p[0] = v;
   s.n = 1;
   double lower = 0.0;
-  for (int iter = 0; iter < kMaxIterations; ++iter) {
+  for (int iter = 0, limit = iterationLimit(a, b); iter < limit; ++iter) {
     const double vv = glm::dot(v, v);
     const double upper = std::sqrt(vv);
     if (upper <= radius) return true;
@@ -291,7 +318,7 @@ CoreClosest closestCorePoints(const ConvexHull& a, const ConvexHull& b) {
   glm::dvec3 v = s.p[0];
   CoreClosest best;
   double bestVV = std::numeric_limits<double>::infinity();
-  for (int iter = 0; iter < kMaxIterations; ++iter) {
+  for (int iter = 0, limit = iterationLimit(a, b); iter < limit; ++iter) {
     const double vv = glm::dot(v, v);
     if (!(vv < bestVV)) break;  // no progress: rounding has reached the nearest point
     bestVV = vv;

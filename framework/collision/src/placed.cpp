@@ -20,7 +20,7 @@ namespace {
 template <class F>
 constexpr std::size_t variantIndex() {
   using Form = PlacedCollider::Form;
-  static_assert(std::variant_size_v<Form> == 6);
+  static_assert(std::variant_size_v<Form> == 7);
   if constexpr (std::is_same_v<F, std::variant_alternative_t<0, Form>>)
     return 0;
   else if constexpr (std::is_same_v<F, std::variant_alternative_t<1, Form>>)
@@ -31,8 +31,10 @@ constexpr std::size_t variantIndex() {
     return 3;
   else if constexpr (std::is_same_v<F, std::variant_alternative_t<4, Form>>)
     return 4;
-  else
+  else if constexpr (std::is_same_v<F, std::variant_alternative_t<5, Form>>)
     return 5;
+  else
+    return 6;
 }
 
 /// True when form y comes before form x of the same type: a strict order on their bytes (plain
@@ -75,6 +77,7 @@ PlacedCollider::Form PlacedCollider::placeForm(const Collider& c, const glm::dma
     case ShapeType::Obb: return prepare(toWorld(c.asObb(), w));
     case ShapeType::Capsule: return toWorld(c.asCapsule(), w);
     case ShapeType::Hull: return toWorld(c.hull, w);
+    case ShapeType::Cylinder: return toWorld(c.asCylinder(), w);
     case ShapeType::Bvh: break;
   }
   throw fw::Error("bvh collider: a bvh has no single world form (place it whole: its leaves are placed)");

@@ -248,6 +248,40 @@ std::optional<double> rayHull(const DRay& ray, const PlacedHull& placed) {
   return best;
 }
 
+/// A cylinder p1 + s (p2 - p1) + x u + y v (s in [0, 1], x^2 + y^2 <= 1): the ray in those
+/// coordinates (F = [p2 - p1, u, v] inverted) meets the slab 0 <= s <= 1 and the unit circular
+/// cylinder x^2 + y^2 <= 1 (a quadratic in t); the entry into both. A cylinder that a singular
+/// matrix flattened has no interior in those coordinates: it is answered as a miss.
+std::optional<double> rayCylinder(const DRay& ray, const WorldCylinder& c) {
+  const glm::dmat3 f(c.p2 - c.p1, c.u, c.v);
+  const double det = glm::determinant(f);
+  const double size = glm::length(c.p2 - c.p1) * glm::length(c.u) * glm::length(c.v);
+  if (!(std::abs(det) > 1e-12 * size)) return std::nullopt;
+  const glm::dmat3 inv = glm::inverse(f);
+  const glm::dvec3 o = inv * (ray.o - c.p1), d = inv * ray.d;
+  double enter = 0.0, exit = ray.tmax;
+  if (d.x == 0.0) {
+    if (o.x < 0.0 || o.x > 1.0) return std::nullopt;
+  } else {
+    const double t0 = -o.x / d.x, t1 = (1.0 - o.x) / d.x;
+    enter = std::max(enter, std::min(t0, t1));
+    exit = std::min(exit, std::max(t0, t1));
+  }
+  const double a = d.y * d.y + d.z * d.z, b = o.y * d.y + o.z * d.z, q = o.y * o.y + o.z * o.z - 1.0;
+  if (a == 0.0) {
+    if (q > 0.0) return std::nullopt;
+  } else {
+    const double disc = b * b - a * q;
+    if (disc < 0.0) return std::nullopt;
+    // The roots of a t^2 + 2 b t + q without cancellation: k = -(b + sign(b) sqrt(disc)).
+    const double k = -(b + std::copysign(std::sqrt(disc), b));
+    const double r0 = k / a, r1 = k != 0.0 ? q / k : r0;
+    enter = std::max(enter, std::min(r0, r1));
+    exit = std::min(exit, std::max(r0, r1));
+  }
+  return enter <= exit ? std::optional<double>(enter) : std::nullopt;
+}
+
 std::optional<double> castPlaced(const Collider& c, const glm::dmat4& w, const DRay& ray) {
   switch (c.type) {
     case ShapeType::Point: return rayBall(ray, toWorld(c.asPoint(), w).position, 0.0);
@@ -265,6 +299,7 @@ std::optional<double> castPlaced(const Collider& c, const glm::dmat4& w, const D
       return rayCapsule(ray, s.p1, s.p2, s.radius);
     }
     case ShapeType::Hull: return rayHull(ray, toWorld(c.hull, w));
+    case ShapeType::Cylinder: return rayCylinder(ray, toWorld(c.asCylinder(), w));
     case ShapeType::Bvh: {
       // Every leaf in depth-first order (explicit stack: any depth), the limit shrinking to the
       // closest hit so far; a leaf is never a bvh, so castPlaced goes one level down at most.

@@ -54,6 +54,16 @@ ConvexHull toHull(const PlacedHull& s) {
   return h;
 }
 
+ConvexHull toHull(const WorldCylinder& s) {
+  ConvexHull h;
+  h.points[0] = s.p1;
+  h.points[1] = s.p2;
+  h.count = 2;
+  h.diskU = s.u;
+  h.diskV = s.v;
+  return h;
+}
+
 // Closed intervals overlap on x, y and z.
 bool intersects(const WorldAabb& a, const WorldAabb& b) {
   return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y && a.min.z <= b.max.z &&

@@ -9,6 +9,7 @@
 #include "fw/base/error.hpp"
 #include "fw/collision/shape_layout.hpp"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -200,6 +201,15 @@ void checkParamValues(Reader& r, const DecodeEntry& f) {
   const Collider& c = *f.out;
   const ShapeLayout& layout = shapeLayout(c.type);
   const Path paramsPath = f.path / "params";
+  if (c.type == ShapeType::Cylinder) {
+    const std::size_t at = static_cast<std::size_t>(param::kCylinderRadius);
+    if (!(c.params[at] > 0.0f))
+      r.problem(paramsPath / at, "expected a cylinder radius > 0, got " + json::numberText(c.params[at]));
+    if (std::equal(c.params.begin() + param::kCylinderP1, c.params.begin() + param::kCylinderP1 + 3,
+                   c.params.begin() + param::kCylinderP2))
+      r.problem(paramsPath, "expected distinct cylinder ends [x1,y1,z1] != [x2,y2,z2], got the same point twice");
+    return;
+  }
   if (layout.radius >= 0 && c.params[static_cast<std::size_t>(layout.radius)] < 0.0f) {
     r.problem(paramsPath / static_cast<std::size_t>(layout.radius),
               "expected a radius >= 0, got " + json::numberText(c.params[static_cast<std::size_t>(layout.radius)]));
@@ -262,7 +272,7 @@ const Json* decodeNode(Reader& r, DecodeEntry& f, const NumberRule& rule, const 
   const auto type = parseShapeType(*typeName);
   if (!type) {
     r.problem(f.path / "type",
-              "expected one of Point, Sphere, AABB, OBB, Capsule, BVH, Hull, got \"" + *typeName + "\"");
+              "expected one of Point, Sphere, AABB, OBB, Capsule, BVH, Hull, Cylinder, got \"" + *typeName + "\"");
     return nullptr;
   }
   f.out->type = *type;

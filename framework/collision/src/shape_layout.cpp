@@ -21,6 +21,7 @@ constexpr std::array<ShapeLayout, kShapeTypeCount> kLayouts = {{
     {ShapeType::Capsule, "capsule", "Capsule", 7, "[x1,y1,z1,x2,y2,z2,r]", param::kCapsuleRadius, false},
     {ShapeType::Bvh, "bvh", "BVH", 0, "", -1, false},
     {ShapeType::Hull, "hull", "Hull", 0, "", -1, false},
+    {ShapeType::Cylinder, "cylinder", "Cylinder", 7, "[x1,y1,z1,x2,y2,z2,r]", param::kCylinderRadius, false},
 }};
 
 Collider make(ShapeType type, std::initializer_list<float> params, const glm::mat4& world) {
@@ -71,6 +72,9 @@ Collider Collider::obb(glm::vec3 lo, glm::vec3 hi, const glm::mat4& world) {
 Collider Collider::capsule(glm::vec3 p1, glm::vec3 p2, float r, const glm::mat4& world) {
   return make(ShapeType::Capsule, {p1.x, p1.y, p1.z, p2.x, p2.y, p2.z, r}, world);
 }
+Collider Collider::cylinder(glm::vec3 p1, glm::vec3 p2, float r, const glm::mat4& world) {
+  return make(ShapeType::Cylinder, {p1.x, p1.y, p1.z, p2.x, p2.y, p2.z, r}, world);
+}
 Collider Collider::bvh(std::vector<Collider> children, const glm::mat4& world) {
   Collider c = make(ShapeType::Bvh, {}, world);
   c.children = std::move(children);
@@ -107,6 +111,11 @@ Capsule Collider::asCapsule() const {
 }  // namespace fw::collision
 
 namespace fw::collision {
+
+Cylinder Collider::asCylinder() const {
+  requireType(*this, ShapeType::Cylinder);
+  return {vec(*this, param::kCylinderP1), vec(*this, param::kCylinderP2), params[param::kCylinderRadius]};
+}
 
 const HullShape& Collider::asHull() const {
   requireType(*this, ShapeType::Hull);

@@ -81,6 +81,8 @@ void appendBox(LineSink& out, const collision::WorldObb& box, const LineStyle& s
 void appendSphere(LineSink& out, const collision::WorldSphere& sphere, const LineStyle& style);
 /// appendCapsule over a sink.
 void appendCapsule(LineSink& out, const collision::WorldCapsule& capsule, const LineStyle& style);
+/// appendCylinder over a sink (cylinder_lines.cpp).
+void appendCylinder(LineSink& out, const collision::WorldCylinder& cylinder, const LineStyle& style);
 /// appendPoint over a sink.
 void appendPoint(LineSink& out, const collision::WorldPoint& point, const LineStyle& style);
 /// appendForm over a sink.

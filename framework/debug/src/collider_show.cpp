@@ -24,7 +24,8 @@ namespace {
 /// True for shapes whose lines depend on the eye (silhouettes, constant-size crosses).
 bool viewDependent(collision::ShapeType type) {
   return type == collision::ShapeType::Point || type == collision::ShapeType::Sphere ||
-         type == collision::ShapeType::Capsule || type == collision::ShapeType::Bvh;
+         type == collision::ShapeType::Capsule || type == collision::ShapeType::Cylinder ||
+         type == collision::ShapeType::Bvh;
 }
 
 /// True when `m` is finite with last row 0 0 0 1: what collision::validate asks of a world matrix

@@ -238,6 +238,8 @@ void appendForm(LineSink& out, const collision::PlacedCollider::Form& form, cons
           appendBox(out, shape.box, style);
         else if constexpr (std::is_same_v<T, collision::PlacedHull>)
           appendHull(out, shape, style);
+        else if constexpr (std::is_same_v<T, collision::WorldCylinder>)
+          appendCylinder(out, shape, style);
         else
           appendCapsule(out, shape, style);
       },
@@ -253,6 +255,8 @@ void appendShape(LineSink& out, const collision::Collider& shape, const glm::dma
     case collision::ShapeType::Obb: return boxLines(out, collision::toWorld(shape.asObb(), world), style);
     case collision::ShapeType::Capsule: return capsuleLines(out, collision::toWorld(shape.asCapsule(), world), style);
     case collision::ShapeType::Hull: return appendHull(out, collision::toWorld(shape.hull, world), style);
+    case collision::ShapeType::Cylinder:
+      return appendCylinder(out, collision::toWorld(shape.asCylinder(), world), style);
     case collision::ShapeType::Bvh: break;
   }
   throw fw::Error("appendShape: a bvh collider has no single shape (draw its leaves)");

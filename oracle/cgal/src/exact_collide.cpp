@@ -141,6 +141,7 @@ Leaf makeLeaf(const Collider& c, const Affine& w) {
       leaf.halfEdges = {(leaf.approx[1] - c0) * 0.5, (leaf.approx[2] - c0) * 0.5, (leaf.approx[4] - c0) * 0.5};
       return leaf;
     }
+    case ShapeType::Cylinder: cylinderLeaf(c, w, leaf); break;
     case ShapeType::Hull:
       for (const glm::vec3& v : c.asHull().vertices) leaf.points.push_back(at(v));
       break;
@@ -299,6 +300,7 @@ ExactDistance squaredDistance(const ScaledPair& pair, ShapeType typeA, ShapeType
 /// separated and dist <= R + 2 delta, or colliding with penetration depth <= 2 delta
 /// (depth = R - dist when the cores are apart, R + depth of the origin inside conv(D) otherwise).
 PairResult judgeLeaves(const Leaf& a, const Leaf& b, double delta, double scale, Method method) {
+  if (!a.outer.empty() || !b.outer.empty()) return judgeBracket(a, b, delta, scale, method);
   if (boxesFarApart(a, b, delta, scale)) return {false, false};
   const ScaledPair pair = scaleToUnit(a, b);
   const NT& ra2 = pair.ra2;

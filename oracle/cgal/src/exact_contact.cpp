@@ -118,13 +118,22 @@ Facet deepestFacet(const std::vector<Vec>& d) {
 struct LeafPairContact {
   detail::PairResult verdict;
   double separation = 0.0;
+  double separationLow = 0.0;  // a cylinder pair's circumscribed separation (= separation otherwise)
   std::optional<glm::dvec3> facetNormal;
-  std::vector<glm::dvec3> difference;  // D in the scaled frame, rounded
+  std::vector<glm::dvec3> difference;  // D in the scaled frame, rounded (a cylinder's inscribed prism)
   double s = 1.0;                      // that frame's scale
   double radius = 0.0;                 // rA + rB (world)
 };
 
 LeafPairContact leafPairContact(const Leaf& a, const Leaf& b, const detail::Band& band) {
+  if (!a.outer.empty() || !b.outer.empty()) {
+    // A cylinder: the inscribed pair's contact, bracketed below by the circumscribed pair's.
+    LeafPairContact inner = leafPairContact(detail::bracketSide(a, false), detail::bracketSide(b, false), band);
+    const LeafPairContact outer = leafPairContact(detail::bracketSide(a, true), detail::bracketSide(b, true), band);
+    inner.separationLow = outer.separation;
+    inner.verdict = detail::bracketVerdict(inner.verdict, outer.verdict);
+    return inner;
+  }
   LeafPairContact out;
   out.verdict = detail::judgeLeaves(a, b, band.delta, band.scale, Method::Certified);
   const detail::ScaledPair pair = detail::scaleToUnit(a, b);
@@ -140,19 +149,22 @@ LeafPairContact leafPairContact(const Leaf& a, const Leaf& b, const detail::Band
   const double radiusS = out.radius * pair.s;
   if (!CGAL::is_zero(d.num)) {
     out.separation = (detail::sqrtRatio(d.num, d.den) - radiusS) / pair.s;
+    out.separationLow = out.separation;
     return out;
   }
   const Facet f = deepestFacet(diff);
   out.separation = -(radiusS + detail::sqrtRatio(f.num2, f.nn)) / pair.s;
+  out.separationLow = out.separation;
   out.facetNormal = f.normal;
   return out;
 }
 
-/// T(n) + s*: how much more than the least translation moving b along unit n takes to touch.
+/// T(n) + s*: how much more than the least translation moving b along unit n takes to touch (for
+/// a cylinder the lower bound T_in(n) + s_out).
 double normalExcess(const LeafPairContact& c, const glm::dvec3& n) {
   double h = -std::numeric_limits<double>::infinity();
   for (const glm::dvec3& p : c.difference) h = std::max(h, glm::dot(p, n));
-  return h / c.s + c.radius + c.separation;
+  return h / c.s + c.radius + c.separationLow;
 }
 
 struct PairContacts {
@@ -170,6 +182,7 @@ PairContacts allPairs(const fw::collision::Collider& a, const fw::collision::Col
   detail::collectLeaves(b, detail::identity(), leavesB);
   const detail::Band band = detail::bandOf(leavesA, leavesB);
   out.exact.separation = std::numeric_limits<double>::infinity();
+  double lowest = out.exact.separation;
   for (const Leaf& la : leavesA) {
     for (const Leaf& lb : leavesB) {
       out.pairs.push_back(leafPairContact(la, lb, band));
@@ -177,8 +190,10 @@ PairContacts allPairs(const fw::collision::Collider& a, const fw::collision::Col
         out.exact.separation = out.pairs.back().separation;
         out.exact.facetNormal = out.pairs.back().facetNormal;
       }
+      lowest = std::min(lowest, out.pairs.back().separationLow);
     }
   }
+  if (std::isfinite(out.exact.separation)) out.exact.bracket = out.exact.separation - lowest;
   return out;
 }
 
@@ -195,11 +210,16 @@ ContactJudgement judgeContact(const fw::collision::Collider& a, const fw::collis
   j.exact = all.exact;
   const double delta = j.exact.verdict.delta;
   const double reported = c.separation();
-  j.separationError = reported == j.exact.separation ? 0.0 : std::abs(reported - j.exact.separation);
+  // The distance to [s* - bracket, s*] (the point s* for exact shapes).
+  const double low = j.exact.separation - j.exact.bracket;
+  j.separationError = reported == j.exact.separation  ? 0.0
+                      : reported > j.exact.separation ? reported - j.exact.separation
+                      : reported < low                ? low - reported
+                                                      : 0.0;
   // The normal is measured against the leaf pairs that could be the deepest (nearest) one.
   j.normalExcess = all.pairs.empty() ? 0.0 : std::numeric_limits<double>::infinity();
   for (const LeafPairContact& p : all.pairs) {
-    if (p.separation <= j.exact.separation + 2.0 * delta)
+    if (p.separationLow <= j.exact.separation + 2.0 * delta)
       j.normalExcess = std::min(j.normalExcess, normalExcess(p, c.normal));
   }
   j.verdictWrong = c.overlap != j.exact.verdict.collides && !j.exact.verdict.inBand;

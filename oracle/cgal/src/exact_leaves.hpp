@@ -28,6 +28,8 @@ struct Leaf {
   NT radius2{0};
   double radius = 0.0;
   std::vector<glm::dvec3> approx;  // the points in double (rounded)
+  // A cylinder: `points` is its inscribed prism, `outer` its circumscribed one (empty otherwise).
+  std::vector<std::array<NT, 3>> outer;
   fw::collision::ShapeType type = fw::collision::ShapeType::Point;
   // For the erosion (double): obb centre and half edges; aabb bounds.
   glm::dvec3 centre{0.0};
@@ -72,6 +74,18 @@ void collectLeaves(const fw::collision::Collider& root, const Affine& parent, st
 /// least exact distance to its facets; nullopt when that difference is not solid (the caller asks
 /// CGAL's QP, which takes any points).
 [[nodiscard]] std::optional<ExactDistance> hullSquaredDistance(const ScaledPair& pair);
+/// A cylinder's leaf (exact_cylinder.cpp): its inscribed prism in `points`, its circumscribed one in
+/// `outer`, both placed by w exactly; typed as a hull (both are exact polytopes).
+void cylinderLeaf(const fw::collision::Collider& c, const Affine& w, Leaf& leaf);
+/// One side of a leaf's bracket as a plain leaf: the inscribed (outer false) or the circumscribed
+/// prism of a cylinder; any other leaf unchanged.
+[[nodiscard]] Leaf bracketSide(const Leaf& leaf, bool outer);
+/// The bracket's verdict from the inscribed and the circumscribed pairs' (exact_cylinder.cpp).
+[[nodiscard]] PairResult bracketVerdict(const PairResult& inner, const PairResult& outer);
+/// The verdict of a pair with a cylinder leaf (exact_cylinder.cpp): colliding when the inscribed
+/// pair collides outside the band, separated when the circumscribed pair is apart outside it, else
+/// in band.
+[[nodiscard]] PairResult judgeBracket(const Leaf& a, const Leaf& b, double delta, double scale, Method method);
 /// The exact verdict and band flag of two leaves.
 [[nodiscard]] PairResult judgeLeaves(const Leaf& a, const Leaf& b, double delta, double scale, Method method);
 

@@ -20,6 +20,7 @@ ConvexHull hullOf(const Collider& leaf, const glm::dmat4& world) {
     case ShapeType::Obb: return toHull(toWorld(leaf.asObb(), world));
     case ShapeType::Capsule: return toHull(toWorld(leaf.asCapsule(), world));
     case ShapeType::Hull: return toHull(toWorld(leaf.hull, world));
+    case ShapeType::Cylinder: return toHull(toWorld(leaf.asCylinder(), world));
     case ShapeType::Bvh: break;
   }
   throw fw::Error("oracle::embree::hullOf: a bvh is not a leaf");

@@ -103,11 +103,22 @@ class RandomSource {
 ///   hull_degenerate  hulls of duplicated points, nearly flat or needle-like point sets, hulls under
 ///                    rank-2 and rank-1 matrices (flat and collinear in the world).
 [[nodiscard]] const std::vector<std::string>& hullFamilyNames();
+/// The cylinder families, numbered after the hull ones, each a cylinder against another shape:
+///   cylinder_random   a random cylinder (sheared: elliptic) against any leaf or cylinder, near it;
+///   cylinder_caps     a cylinder standing on its cap on a box face or another cap, tilted by
+///                     1e-6 .. 1e-2 rad, gaps of -1e-2 .. 1e-2 of its size;
+///   cylinder_rims     a cylinder tipped over onto its rim, on a box face or a box edge, at such gaps;
+///   cylinder_sides    two cylinders, or a cylinder and a capsule, side by side with nearly parallel
+///                     axes (lateral line contact), at such gaps;
+///   cylinder_deep     deep overlaps: a shape well inside a large cylinder;
+///   cylinder_grazing  a shape moved along a direction until its support point meets the
+///                     cylinder's, +-1e-6 .. 1e-4.
+[[nodiscard]] const std::vector<std::string>& cylinderFamilyNames();
 /// The families of `collide --generate`, in its cycle order: familyNames(), scaledFamilyNames(),
-/// then hullFamilyNames(), each with its generateCase number.
+/// hullFamilyNames(), then cylinderFamilyNames(), each with its generateCase number.
 [[nodiscard]] const std::vector<std::pair<std::string, int>>& generatedFamilies();
 /// One case of family `family`: an index into familyNames(), or past it into extremeFamilyNames(),
-/// scaledFamilyNames() and then hullFamilyNames().
+/// scaledFamilyNames(), hullFamilyNames() and then cylinderFamilyNames().
 [[nodiscard]] Case generateCase(RandomSource& random, int family);
 
 }  // namespace fw::cases

@@ -10,6 +10,7 @@
 
 #include "fw/collision/aabb.hpp"
 #include "fw/collision/capsule.hpp"
+#include "fw/collision/cylinder.hpp"
 #include "fw/collision/hull.hpp"
 #include "fw/collision/obb.hpp"
 #include "fw/collision/point.hpp"
@@ -30,8 +31,8 @@ namespace fw::collision {
 
 /// The shape of a collider. The order is the row/column order of the dispatch table (bvh excluded);
 /// the values are the plug-in ABI's TESTBED_SHAPE_* numbers.
-enum class ShapeType : std::uint8_t { Point, Sphere, Aabb, Obb, Capsule, Bvh, Hull };
-inline constexpr int kShapeTypeCount = 7;
+enum class ShapeType : std::uint8_t { Point, Sphere, Aabb, Obb, Capsule, Bvh, Hull, Cylinder };
+inline constexpr int kShapeTypeCount = 8;
 
 /// Which pair tests answer: ours (exact up to the band for every shape), or the course's
 /// (docs/collision.md, "Legacy and robust").
@@ -41,7 +42,7 @@ enum class Algorithm : std::uint8_t { Robust, Legacy };
 [[nodiscard]] std::string_view shapeTypeName(ShapeType type);
 /// Parses a name (case-insensitive, "oobb" accepted for obb); nullopt if unknown.
 [[nodiscard]] std::optional<ShapeType> parseShapeType(std::string_view name);
-/// How many params a type takes: point 3, sphere 4, aabb/obb 6, capsule 7, bvh 0, hull 0 (its
+/// How many params a type takes: point 3, sphere 4, aabb/obb 6, capsule 7, cylinder 7, bvh 0, hull 0 (its
 /// points are Collider::hull).
 [[nodiscard]] int paramCount(ShapeType type);
 
@@ -83,6 +84,9 @@ struct Collider {
   [[nodiscard]] static Collider obb(glm::vec3 min, glm::vec3 max, const glm::mat4& world = glm::mat4(1.0f));
   [[nodiscard]] static Collider capsule(glm::vec3 p1, glm::vec3 p2, float radius,
                                         const glm::mat4& world = glm::mat4(1.0f));
+  /// A cylinder: cap centres p1, p2 and radius (flat caps; validate: radius > 0, p1 != p2).
+  [[nodiscard]] static Collider cylinder(glm::vec3 p1, glm::vec3 p2, float radius,
+                                         const glm::mat4& world = glm::mat4(1.0f));
   [[nodiscard]] static Collider bvh(std::vector<Collider> children, const glm::mat4& world = glm::mat4(1.0f));
   /// The convex hull of `points` (buildHull: fw::Error on fewer than 4 distinct, collinear or flat points).
   [[nodiscard]] static Collider convexHull(std::span<const glm::vec3> points, const glm::mat4& world = glm::mat4(1.0f));
@@ -94,10 +98,12 @@ struct Collider {
   [[nodiscard]] Obb asObb() const;
   [[nodiscard]] Capsule asCapsule() const;
   [[nodiscard]] const HullShape& asHull() const;
+  [[nodiscard]] Cylinder asCylinder() const;
 };
 
 /// Throws fw::Error (naming the problem) unless every number is finite, every matrix affine,
-/// radii >= 0, boxes have min <= max and every hull has its shape, in the whole tree.
+/// radii >= 0 (a cylinder's > 0, its ends distinct), boxes have min <= max and every hull has its
+/// shape, in the whole tree.
 void validate(const Collider& collider);
 
 /// The checked door: true iff the two colliders (closed sets, each placed by its own world matrix)
@@ -109,7 +115,7 @@ void validate(const Collider& collider);
 /// @param algorithm  whose pair tests answer (Algorithm::Robust: ours; Algorithm::Legacy: the course's)
 [[nodiscard]] bool collidesWith(const Collider& a, const Collider& b, Algorithm algorithm = Algorithm::Robust);
 
-/// Whether Algorithm::Legacy answers for this collider: the course's shapes only (no hull leaf
+/// Whether Algorithm::Legacy answers for this collider: the course's shapes only (no hull or cylinder leaf
 /// anywhere in the tree); collidesWith(..., Legacy) throws fw::Error on a pair it does not support.
 [[nodiscard]] bool legacySupports(const Collider& collider);
 

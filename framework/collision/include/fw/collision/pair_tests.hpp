@@ -12,6 +12,7 @@
 
 #include "fw/collision/aabb.hpp"
 #include "fw/collision/capsule.hpp"
+#include "fw/collision/cylinder.hpp"
 #include "fw/collision/hull.hpp"
 #include "fw/collision/obb.hpp"
 #include "fw/collision/point.hpp"
@@ -25,12 +26,15 @@
 
 namespace fw::collision {
 
-/// A convex core (the hull of a few points) swept by a ball: every robust shape is one.
+/// A convex core (the hull of a few points, plus an elliptic disk for a cylinder) swept by a ball:
+/// every robust shape is one.
 struct ConvexHull {
   std::array<glm::dvec3, 8> points{};  ///< hull vertices (count used), when `many` is empty
   int count = 0;                       ///< 1 .. 8 (0 when `many` holds the vertices)
   double radius = 0.0;                 ///< swept ball radius (0 for polytopes)
   std::vector<glm::dvec3> many;        ///< a hull collider's vertices (any number; copied per test)
+  glm::dvec3 diskU{0.0};               ///< a cylinder's disk {s u + t v : s^2 + t^2 <= 1}, added to the
+  glm::dvec3 diskV{0.0};               ///< hull of the points (Minkowski sum); zero for other shapes
 
   /// The vertices: `many` when it is used, else the first `count` points.
   [[nodiscard]] std::span<const glm::dvec3> vertices() const {
@@ -53,6 +57,10 @@ struct ConvexHull {
 [[nodiscard]] ConvexHull toHull(const WorldCapsule& s);
 /// A hull collider: its world vertices (copied into `many`).
 [[nodiscard]] ConvexHull toHull(const PlacedHull& s);
+/// A cylinder: its segment's two ends and its disk.
+[[nodiscard]] ConvexHull toHull(const WorldCylinder& s);
+/// The support point of a core (its vertices' and its disk's) farthest along d, radius ignored.
+[[nodiscard]] glm::dvec3 coreSupport(const ConvexHull& h, const glm::dvec3& d);
 
 /// GJK: true iff dist(hull(a), hull(b)) <= a.radius + b.radius, decided in double with bounds on
 /// the distance (lower bound v.w/|v|, upper bound |v|) so that the answer can only be wrong when the

@@ -24,7 +24,7 @@ class PlacedCollider {
  public:
   /// The world form of a non-bvh collider; the alternative index is the ShapeType's value, skipping
   /// bvh (formType() maps it).
-  using Form = std::variant<WorldPoint, WorldSphere, WorldAabb, PlacedObb, WorldCapsule, PlacedHull>;
+  using Form = std::variant<WorldPoint, WorldSphere, WorldAabb, PlacedObb, WorldCapsule, PlacedHull, WorldCylinder>;
 
   PlacedCollider() = default;
   /// Validates `collider` (fw::Error as validate()) and places it by its own world matrix.

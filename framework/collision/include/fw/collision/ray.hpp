@@ -1,5 +1,5 @@
 // Ray casts against every collider type (point, sphere, aabb, obb incl. shear and flat boxes,
-// capsule, bvh, hull): the first point of the closed shape along the ray.
+// capsule, bvh, hull, cylinder): the first point of the closed shape along the ray.
 //
 // A ray is origin + t * dir for t in [0, tmax]; dir need not be unit length and t is in units of dir
 // (docs/formats.md, "Rays file"). A ray that starts inside (or on) a shape hits it at t = 0. All arithmetic
@@ -14,6 +14,8 @@
 //             normals m x e_k, m the plane normal; a box of rank 1 is a segment, of rank 0 a point.
 //  - capsule: the union of its two end balls and its lateral cylinder (first hit = the smallest).
 //  - hull: the ray clipped by its face planes (a hull flattened by a singular matrix: its triangles).
+//  - cylinder: in the frame of its axis and disk (an elliptic cylinder becomes the unit circular one):
+//             the slab of the caps and the quadratic of the lateral surface.
 //  - point / segments: hit only when exactly on the ray (within ~1e-12 relative): in practice never.
 //  - bvh:     the closest hit over its leaves (matrices composed in double), children pruned by their
 //             world bounds.

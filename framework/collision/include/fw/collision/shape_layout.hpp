@@ -14,14 +14,17 @@ namespace fw::collision {
 
 /// Positions in Collider::params.
 namespace param {
-inline constexpr int kPoint = 0;          ///< point [x,y,z]: the position
-inline constexpr int kSphereCentre = 0;   ///< sphere [x,y,z,r]: the centre
-inline constexpr int kSphereRadius = 3;   ///< sphere: the radius
-inline constexpr int kBoxMin = 0;         ///< aabb / obb [xmin,ymin,zmin,xmax,ymax,zmax]: the lower corner
-inline constexpr int kBoxMax = 3;         ///< aabb / obb: the upper corner
-inline constexpr int kCapsuleP1 = 0;      ///< capsule [x1,y1,z1,x2,y2,z2,r]: the first segment end
-inline constexpr int kCapsuleP2 = 3;      ///< capsule: the second segment end
-inline constexpr int kCapsuleRadius = 6;  ///< capsule: the radius
+inline constexpr int kPoint = 0;           ///< point [x,y,z]: the position
+inline constexpr int kSphereCentre = 0;    ///< sphere [x,y,z,r]: the centre
+inline constexpr int kSphereRadius = 3;    ///< sphere: the radius
+inline constexpr int kBoxMin = 0;          ///< aabb / obb [xmin,ymin,zmin,xmax,ymax,zmax]: the lower corner
+inline constexpr int kBoxMax = 3;          ///< aabb / obb: the upper corner
+inline constexpr int kCapsuleP1 = 0;       ///< capsule [x1,y1,z1,x2,y2,z2,r]: the first segment end
+inline constexpr int kCapsuleP2 = 3;       ///< capsule: the second segment end
+inline constexpr int kCapsuleRadius = 6;   ///< capsule: the radius
+inline constexpr int kCylinderP1 = 0;      ///< cylinder [x1,y1,z1,x2,y2,z2,r]: the first cap's centre
+inline constexpr int kCylinderP2 = 3;      ///< cylinder: the second cap's centre
+inline constexpr int kCylinderRadius = 6;  ///< cylinder: the radius
 }  // namespace param
 
 /// One row of the layout table.

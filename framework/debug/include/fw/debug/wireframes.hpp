@@ -50,6 +50,10 @@ void appendCapsule(std::vector<LineVertex>& out, const collision::WorldCapsule& 
 void appendCapsuleSilhouette(std::vector<LineVertex>& out, const collision::WorldCapsule& capsule,
                              const LineStyle& style);
 
+/// A cylinder's two rim ellipses and the two side lines where view rays from style.eye graze its
+/// lateral surface (none when the eye is inside it, or the cylinder is flat).
+void appendCylinder(std::vector<LineVertex>& out, const collision::WorldCylinder& cylinder, const LineStyle& style);
+
 /// A three-axis cross whose half arm subtends style.pointPixels / style.pixelsPerRadian radians
 /// at the eye, so that it keeps its screen size: half arm = that angle * |eye - point|.
 void appendPoint(std::vector<LineVertex>& out, const collision::WorldPoint& point, const LineStyle& style);

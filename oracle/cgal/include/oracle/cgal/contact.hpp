@@ -7,6 +7,10 @@
 //                  exact convex hull of D (CGAL::convex_hull_3 over an exact kernel, squared
 //                  distances compared exactly; 0 when D is flat), with that facet's normal.
 // A bvh's s* is the least over its leaf pairs (its deepest contact, else its nearest pair).
+// A cylinder is bracketed by an inscribed and a circumscribed prism (exact_cylinder.cpp): s* is only
+// known to lie in [s_out, s_in] (the circumscribed and the inscribed pair's), a reported separation
+// is measured by its distance to that interval, and a normal by T_in(n) + s_out, a lower bound of its
+// excess (docs/collision.md, "Cylinders").
 // A reported normal n is measured by its excess: T(n) - (-s*), with T(n) = h_D(n) + R the least
 // translation of b along n that leaves the pair touching (h_D the support function of D); every
 // unit n has T(n) >= -s*, with equality at the exact normal and at every tied one.
@@ -26,6 +30,7 @@ namespace oracle::cgal {
 struct ExactContact {
   Verdict verdict;                        ///< as judge(a, b)
   double separation = 0.0;                ///< s*: the distance when separated, minus the depth when colliding
+  double bracket = 0.0;                   ///< with a cylinder: s* lies in [separation - bracket, separation]
   std::optional<glm::dvec3> facetNormal;  ///< the unit a->b normal of the deepest facet (cores meeting)
 };
 
