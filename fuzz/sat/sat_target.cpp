@@ -67,6 +67,10 @@ bool validInput(const fw::collision::Collider& root) {
     if (c.world[0][3] != 0.0f || c.world[1][3] != 0.0f || c.world[2][3] != 0.0f || c.world[3][3] != 1.0f) return false;
     if (c.type == ShapeType::Sphere && c.params[3] < 0.0f) return false;
     if (c.type == ShapeType::Capsule && c.params[6] < 0.0f) return false;
+    if (c.type == ShapeType::Cylinder &&
+        (!(c.params[6] > 0.0f) ||
+         (c.params[0] == c.params[3] && c.params[1] == c.params[4] && c.params[2] == c.params[5])))
+      return false;  // a cylinder needs a radius > 0 and two distinct ends
     if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
       for (std::size_t i = 0; i < 3; ++i) {
         if (c.params[i] > c.params[i + 3]) return false;

@@ -177,6 +177,44 @@ TEST(CapsuleLines, SilhouetteRaysGrazeTheSurfaceAndTheArcsMeetTheSideLines) {
   }
 }
 
+/// The distance from q to the line through a and b.
+double lineDistance(const glm::dvec3& q, const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 u = glm::normalize(b - a);
+  const glm::dvec3 r = q - a;
+  return glm::length(r - u * glm::dot(r, u));
+}
+
+TEST(CylinderLines, RimsAreAtTheRadiusAndSideLinesGrazeTheLateralSurface) {
+  const glm::dvec3 p1(-1.0, 0.2, 0.5), p2(1.5, 0.7, -0.5);
+  const double r = 0.6;
+  const glm::dvec3 axis = glm::normalize(p2 - p1);
+  const glm::dvec3 e1 = perpendicularUnit(axis), e2 = glm::cross(axis, e1);
+  const WorldCylinder cyl{p1, p2, e1 * r, e2 * r};
+  const double tol = floatTolerance(4.0);
+  for (const glm::dvec3& eye : eyesAround((p1 + p2) * 0.5)) {
+    LineStyle style;
+    style.eye = eye;
+    std::vector<LineVertex> lines;
+    fw::debug::appendCylinder(lines, cyl, style);
+    ASSERT_GE(lines.size(), 2u * 2 * 16);  // two rims of 16 lines, then the side lines
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const glm::dvec3 q(lines[i].position);
+      EXPECT_NEAR(lineDistance(q, p1, p2), r, tol);
+      const double along = glm::dot(q - p1, axis);
+      if (i < 2 * 2 * 16) {  // a rim: on a cap's plane
+        EXPECT_NEAR(std::min(std::abs(along), std::abs(along - glm::length(p2 - p1))), 0.0, tol);
+      } else {  // a side line: the view ray grazes (the radial normal is across it)
+        const glm::dvec3 radial = glm::normalize(q - p1 - axis * along);
+        EXPECT_NEAR(glm::dot(radial, glm::normalize(q - eye)), 0.0, 1e-5) << "the view ray crosses";
+      }
+    }
+    // Outside the infinite cylinder the eye sees two side lines.
+    if (lineDistance(eye, p1, p2) > r) {
+      EXPECT_EQ(lines.size(), 2u * (2 * 16 + 2));
+    }
+  }
+}
+
 TEST(CapsuleLines, SeenAlongTheAxisTheOutlineIsTheNearCapsCircle) {
   const WorldCapsule cap{{0.0, 0.0, 0.0}, {0.0, 0.0, 2.0}, 0.5};
   LineStyle style;

@@ -103,6 +103,7 @@ void expectPlaced(const PlacedCollider& placed, const Collider& local, const glm
       expectNear(std::get<WorldPoint>(form).position, apply(m, glm::dvec3(local.asPoint().position)), what);
       break;
     case ShapeType::Hull: FAIL() << what << ": no hull among the scene's shapes";
+    case ShapeType::Cylinder: FAIL() << what << ": no cylinder among the scene's shapes";
     case ShapeType::Bvh: FAIL() << what << ": a bvh leaf";
   }
 }

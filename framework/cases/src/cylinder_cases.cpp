@@ -145,19 +145,22 @@ glm::dvec3 lowest(const Collider& c, const glm::dvec3& u) {
   return fw::collision::coreSupport(h, -u) - h.radius * u;
 }
 
-/// cylinder_grazing: b moved so that its point lowest along a random direction u lands on a
-/// cylinder's point highest along u, plus a tiny gap along u either way.
+/// cylinder_grazing: b moved to graze a random (sheared) cylinder.
 void grazingPair(RandomSource& d, Case& out) {
   out.a = withWorld(randomCylinder(d, 1.0f), randomLinear(d, true));
   out.b = anyShape(d, static_cast<float>(d.uniform(0.3, 1.5)));
+  graze(d, out);
+}
+
+}  // namespace
+
+void graze(RandomSource& d, Case& out) {
   const glm::dvec3 u(randomUnit(d));
   const double gaps[] = {-1e-4, -1e-6, 0.0, 1e-6, 1e-4};
   const double gap = gaps[d.index(5)];
   const glm::dvec3 highA = lowest(out.a, -u), lowB = lowest(out.b, u);
   out.b.world[3] += glm::vec4(glm::vec3(highA - lowB + gap * u), 0.0f);
 }
-
-}  // namespace
 
 Case generateCylinder(RandomSource& d, int k) {
   Case out;

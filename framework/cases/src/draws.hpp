@@ -27,6 +27,10 @@ void place(RandomSource& d, const fw::collision::Collider& a, fw::collision::Col
 /// The collider with `w` applied before its world matrix.
 [[nodiscard]] fw::collision::Collider withWorld(fw::collision::Collider c, const glm::mat4& w);
 
+/// Moves b so that its point lowest along a random direction u lands on a's point highest along u,
+/// plus a gap of -1e-4 .. 1e-4 along u (drawn: u, then the gap): the pair grazes at one point.
+void graze(RandomSource& d, Case& out);
+
 /// The hull family `k` (an index into hullFamilyNames()).
 [[nodiscard]] Case generateHull(RandomSource& d, int k);
 /// The cylinder family `k` (an index into cylinderFamilyNames(); cylinder_cases.cpp).

@@ -153,27 +153,12 @@ void edgesPair(RandomSource& d, Case& out) {
   out.b = withWorld(wedge(size, h), motion * up * turn * flip);
 }
 
-/// The point of the world form lowest along u (a vertex, moved by the radius along -u).
-glm::dvec3 lowest(const Collider& c, const glm::dvec3& u) {
-  const fw::collision::PlacedCollider placed = fw::collision::PlacedCollider::place(c);
-  const fw::collision::ConvexHull h = std::visit([](const auto& f) { return fw::collision::toHull(f); }, placed.form());
-  glm::dvec3 best = h.vertices()[0];
-  for (const glm::dvec3& v : h.vertices()) {
-    if (glm::dot(v, u) < glm::dot(best, u)) best = v;
-  }
-  return best - h.radius * u;
-}
-
 /// hull_grazing: b moved so that its point lowest along a random direction u lands on a's point
-/// highest along u, plus a tiny gap along u either way: the pair grazes at one point.
+/// highest along u, plus a tiny gap along u either way: the pair grazes at one point (graze).
 void grazingPair(RandomSource& d, Case& out) {
   out.a = randomHullUnderLinear(d, 1.0f);
   out.b = anyShape(d, static_cast<float>(d.uniform(0.3, 1.5)));
-  const glm::dvec3 u(randomUnit(d));
-  const double gaps[] = {-1e-4, -1e-6, 0.0, 1e-6, 1e-4};
-  const double gap = gaps[d.index(5)];
-  const glm::dvec3 highA = lowest(out.a, -u), lowB = lowest(out.b, u);
-  out.b.world[3] += glm::vec4(glm::vec3(highA - lowB + gap * u), 0.0f);
+  graze(d, out);
 }
 
 /// hull_degenerate: a hull of duplicated, nearly flat or needle-like points, or under a rank-2 or

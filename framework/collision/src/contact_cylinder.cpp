@@ -128,6 +128,21 @@ glm::dvec3 refine(const ConvexHull& a, const ConvexHull& b, const glm::dvec3& n)
   return polish(a, b, descend(a, b, polish(a, b, n)));
 }
 
+/// The contact of core points coreA, coreB along unit n with the cores' signed separation s (b's
+/// core beyond a's by s along n), each point moved out by its shape's radius.
+Contact fromCores(const SupportShape& a, const SupportShape& b, const glm::dvec3& coreA, const glm::dvec3& coreB,
+                  const glm::dvec3& n, double coreSeparation) {
+  Contact out;
+  out.normal = n;
+  out.pointA = coreA + a.radius * n;
+  out.pointB = coreB - b.radius * n;
+  const double s = coreSeparation - (a.radius + b.radius);
+  out.overlap = s < 0.0;
+  out.depth = out.overlap ? -s : 0.0;
+  out.distance = out.overlap ? 0.0 : s;
+  return out;
+}
+
 /// The contact along unit n with the signed core overlap p = h_D(n): witnesses from the pair
 /// pushed apart to kPushGap (b's and a's support points if the push fell short).
 Contact alongNormal(const SupportShape& a, const SupportShape& b, const glm::dvec3& n, double p) {
@@ -141,15 +156,7 @@ Contact alongNormal(const SupportShape& a, const SupportShape& b, const glm::dve
     coreA = w.pointA;
     coreB = w.pointB - push * n;
   }
-  Contact out;
-  out.normal = n;
-  out.pointA = coreA + a.radius * n;
-  out.pointB = coreB - b.radius * n;
-  const double s = -p - (a.radius + b.radius);
-  out.overlap = s < 0.0;
-  out.depth = out.overlap ? -s : 0.0;
-  out.distance = out.overlap ? 0.0 : s;
-  return out;
+  return fromCores(a, b, coreA, coreB, n, -p);
 }
 
 /// The contact of two shapes at unit magnitude, without the verdict (the caller reconciles it).
@@ -159,15 +166,7 @@ Contact shapeContact(const SupportShape& a, const SupportShape& b) {
     const glm::dvec3 u = (closest.pointB - closest.pointA) / closest.distance;
     const glm::dvec3 n = refine(a.core, b.core, u);
     if (n != u) return alongNormal(a, b, n, overlapAlong(a.core, b.core, n));
-    Contact out;
-    out.normal = u;
-    out.pointA = closest.pointA + a.radius * u;
-    out.pointB = closest.pointB - b.radius * u;
-    const double s = closest.distance - (a.radius + b.radius);
-    out.overlap = s < 0.0;
-    out.depth = out.overlap ? -s : 0.0;
-    out.distance = out.overlap ? 0.0 : s;
-    return out;
+    return fromCores(a, b, closest.pointA, closest.pointB, u, closest.distance);
   }
   const EpaResult epa = epaNormal(a.core, b.core);
   glm::dvec3 n = refine(a.core, b.core, epa.normal);
