@@ -67,6 +67,10 @@ bool validInput(const fw::collision::Collider& root) {
     if (c.world[0][3] != 0.0f || c.world[1][3] != 0.0f || c.world[2][3] != 0.0f || c.world[3][3] != 1.0f) return false;
     if (c.type == ShapeType::Sphere && c.params[3] < 0.0f) return false;
     if (c.type == ShapeType::Capsule && c.params[6] < 0.0f) return false;
+    if (c.type == ShapeType::Cylinder &&
+        (!(c.params[6] > 0.0f) ||
+         (c.params[0] == c.params[3] && c.params[1] == c.params[4] && c.params[2] == c.params[5])))
+      return false;  // a cylinder needs a radius > 0 and two distinct ends
     if (c.type == ShapeType::Aabb || c.type == ShapeType::Obb) {
       for (std::size_t i = 0; i < 3; ++i) {
         if (c.params[i] > c.params[i + 3]) return false;
@@ -132,12 +136,18 @@ std::optional<Decoded> decode(const std::uint8_t* data, std::size_t size) {
       // not a case line: generator bytes like any other input
     }
   }
-  // data[0] picks the family: below 252 one of the standard families (as always), 252 .. 255 the
-  // extreme ones (huge magnitudes, deep nesting; fw/cases/cases.hpp).
+  // data[0] picks the family: below 224 one of the standard families, 224 .. 237 a hull family,
+  // 238 .. 251 a cylinder family, 252 .. 255 the extreme ones (huge magnitudes, deep nesting;
+  // fw/cases/cases.hpp numbers them: standard, extreme, scaled, hull, cylinder).
   const int standard = static_cast<int>(fw::cases::familyNames().size());
-  const int family = data[0] < 252
-                         ? data[0] % standard
-                         : standard + (data[0] - 252) % static_cast<int>(fw::cases::extremeFamilyNames().size());
+  const int extreme = static_cast<int>(fw::cases::extremeFamilyNames().size());
+  const int firstHull = standard + extreme + static_cast<int>(fw::cases::scaledFamilyNames().size());
+  const int hulls = static_cast<int>(fw::cases::hullFamilyNames().size());
+  const int cylinders = static_cast<int>(fw::cases::cylinderFamilyNames().size());
+  const int family = data[0] < 224   ? data[0] % standard
+                     : data[0] < 238 ? firstHull + (data[0] - 224) % hulls
+                     : data[0] < 252 ? firstHull + hulls + (data[0] - 238) % cylinders
+                                     : standard + (data[0] - 252) % extreme;
   const int overwrites = data[1] % 4;
   fw::cases::RandomSource draw(std::span<const std::uint8_t>(data + 2, size - 2));
   Decoded d{fw::cases::generateCase(draw, family), false};
