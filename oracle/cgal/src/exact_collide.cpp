@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -295,36 +296,49 @@ ExactDistance squaredDistance(const ScaledPair& pair, ShapeType typeA, ShapeType
   return d;
 }
 
-/// The exact verdict for two leaves and the band flag: with D = core A - core B swept by
-/// R = rA + rB, the pair is in band iff the origin is within 2 delta of the boundary of D:
-/// separated and dist <= R + 2 delta, or colliding with penetration depth <= 2 delta
-/// (depth = R - dist when the cores are apart, R + depth of the origin inside conv(D) otherwise).
-PairResult judgeLeaves(const Leaf& a, const Leaf& b, double delta, double scale, Method method) {
-  if (!a.outer.empty() || !b.outer.empty()) return judgeBracket(a, b, delta, scale, method);
-  if (boxesFarApart(a, b, delta, scale)) return {false, false};
-  const ScaledPair pair = scaleToUnit(a, b);
-  const NT& ra2 = pair.ra2;
-  const NT& rb2 = pair.rb2;
-  const double radiusS = (a.radius + b.radius) * pair.s, deltaS = delta * pair.s;
-  const ExactDistance d = squaredDistance(pair, a.type, b.type, method);
+PairResult verdictOf(const ExactDistance& d, const NT& ra2, const NT& rb2, double radiusS, double deltaS,
+                     const std::function<double()>& insideDepth) {
   const NT& num = d.num;
   const NT& den = d.den;
   // sqrt(num / den) <= sqrt(ra2) + sqrt(rb2)  <=>  t <= 0 or t^2 <= 4 ra2 rb2 den^2.
   const NT t = num - den * (ra2 + rb2);
   const bool collides = !(t > NT(0)) || !(t * t > NT(4) * ra2 * rb2 * den * den);
-  // Everything below is in the scaled frame (distances times s).
   const double dist = sqrtRatio(num, den);
   if (!collides) return {false, dist <= radiusS + 2.0 * deltaS};
-  double depth = radiusS - dist;
-  if (CGAL::is_zero(num)) {
+  const double depth = CGAL::is_zero(num) ? radiusS + insideDepth() : radiusS - dist;
+  return {true, depth <= 2.0 * deltaS};
+}
+
+/// The exact verdict for two leaves and the band flag: with D = core A - core B swept by
+/// R = rA + rB, the pair is in band iff the origin is within 2 delta of the boundary of D:
+/// separated and dist <= R + 2 delta, or colliding with penetration depth <= 2 delta
+/// (depth = R - dist when the cores are apart, R + depth of the origin inside conv(D) otherwise).
+/// A pair with a hull takes its exact difference hull once, for the distance and the depth.
+PairResult judgeLeaves(const Leaf& a, const Leaf& b, double delta, double scale, Method method) {
+  if (!a.outer.empty() || !b.outer.empty()) return judgeBracket(a, b, delta, scale, method);
+  if (boxesFarApart(a, b, delta, scale)) return {false, false};
+  const ScaledPair pair = scaleToUnit(a, b);
+  // Everything below is in the scaled frame (distances times s).
+  const double radiusS = (a.radius + b.radius) * pair.s, deltaS = delta * pair.s;
+  if (method == Method::Certified && (a.type == ShapeType::Hull || b.type == ShapeType::Hull)) {
+    const DifferenceHull hull = differenceHull(pair);
+    if (hull.solid) {
+      ++gCertified;
+      return verdictOf(hullDistance(hull), pair.ra2, pair.rb2, radiusS, deltaS, [&] {
+        const NearestFacet f = nearestFacet(hull);
+        return sqrtRatio(f.num2, f.nn);
+      });
+    }
+  }
+  const ExactDistance d = squaredDistance(pair, a.type, b.type, method);
+  return verdictOf(d, pair.ra2, pair.rb2, radiusS, deltaS, [&] {
     std::vector<glm::dvec3> diff;
     diff.reserve(pair.ta.size() * pair.tb.size());
     for (const Vec& p : pair.ta) {
       for (const Vec& q : pair.tb) diff.push_back(toDouble(sub(p, q)));
     }
-    depth = radiusS + depthInside(diff);
-  }
-  return {true, depth <= 2.0 * deltaS};
+    return depthInside(diff);
+  });
 }
 
 /// With ORACLE_CGAL_STATS set, prints at exit how often the QP was still reached.

@@ -4,14 +4,11 @@
 //
 // Numbers: the cores are the verdict's exact leaves (exact_leaves.hpp), translated and scaled to
 // unit magnitude by one exact power of two; D = A - B is formed exactly in CGAL::Gmpzf; its hull is
-// CGAL::convex_hull_3 over the homogeneous kernel of Gmpzf (exact predicates on the exact points),
-// and each facet's squared distance to the origin (n . p)^2 / (n . n) is compared exactly. Only the
+// exact_hull.cpp's differenceHull (CGAL::convex_hull_3 with exact, interval-filtered predicates on
+// the exact points), built once per leaf pair for the distance, the verdict and the deepest facet;
+// each facet's squared distance to the origin (n . p)^2 / (n . n) is compared exactly. Only the
 // final depth is rounded to double.
 #include "oracle/cgal/contact.hpp"
-
-#include <CGAL/Homogeneous.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/convex_hull_3.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,8 +24,6 @@ namespace oracle::cgal {
 namespace {
 
 using detail::Leaf;
-using HK = CGAL::Homogeneous<NT>;
-using HullMesh = CGAL::Surface_mesh<HK::Point_3>;
 
 /// The deepest facet of conv(D) for an origin inside it: its exact squared distance num2 / nn and
 /// its outward unit normal (none when D is a point or collinear).
@@ -69,48 +64,24 @@ Dimension dimensionOf(const std::vector<Vec>& d) {
   return out;
 }
 
-Vec exactPoint(const HK::Point_3& p) {
-  if (!CGAL::is_one(p.hw())) throw fw::Error("oracle::cgal contact: a hull vertex lost its unit weight");
-  return {p.hx(), p.hy(), p.hz()};
-}
-
-/// The facet of conv(d) nearest the origin (the origin inside or on conv(d)).
-Facet deepestFacet(const std::vector<Vec>& d) {
+/// The facet of conv(D) nearest the origin (the origin inside or on conv(D)), from its exact hull
+/// when D is solid, else none (a flat D's plane normal).
+Facet deepestFacet(const detail::ScaledPair& pair, const detail::DifferenceHull& hull) {
   Facet best;
-  const Dimension dim = dimensionOf(d);
-  if (!dim.solid) {
-    best.num2 = NT(0);
+  if (!hull.solid) {
+    std::vector<Vec> d;
+    d.reserve(pair.ta.size() * pair.tb.size());
+    for (const Vec& p : pair.ta) {
+      for (const Vec& q : pair.tb) d.push_back(sub(p, q));
+    }
+    const Dimension dim = dimensionOf(d);
     if (dim.planeNormal) best.normal = glm::normalize(toDouble(*dim.planeNormal));
     return best;
   }
-  std::vector<HK::Point_3> points;
-  points.reserve(d.size());
-  for (const Vec& p : d) points.emplace_back(p[0], p[1], p[2], NT(1));
-  HullMesh hull;
-  CGAL::convex_hull_3(points.begin(), points.end(), hull);
-  bool found = false;
-  for (const auto f : hull.faces()) {
-    std::array<Vec, 3> v{};
-    int k = 0;
-    for (const auto vd : CGAL::vertices_around_face(hull.halfedge(f), hull)) {
-      if (k < 3) v[k] = exactPoint(hull.point(vd));
-      ++k;
-    }
-    Vec n = cross(sub(v[1], v[0]), sub(v[2], v[0]));
-    if (isZero(n)) continue;
-    NT along = dot(n, v[0]);
-    if (along < NT(0)) {  // outward: the origin is on the inner side
-      n = {-n[0], -n[1], -n[2]};
-      along = -along;
-    }
-    const NT num2 = along * along, nn = dot(n, n);
-    if (!found || num2 * best.nn < best.num2 * nn) {
-      best.num2 = num2;
-      best.nn = nn;
-      best.normal = glm::normalize(toDouble(n));
-      found = true;
-    }
-  }
+  const detail::NearestFacet f = detail::nearestFacet(hull);
+  best.num2 = f.num2;
+  best.nn = f.nn;
+  best.normal = glm::normalize(toDouble(f.normal));
   return best;
 }
 
@@ -135,27 +106,32 @@ LeafPairContact leafPairContact(const Leaf& a, const Leaf& b, const detail::Band
     return inner;
   }
   LeafPairContact out;
-  out.verdict = detail::judgeLeaves(a, b, band.delta, band.scale, Method::Certified);
   const detail::ScaledPair pair = detail::scaleToUnit(a, b);
   out.s = pair.s;
   out.radius = a.radius + b.radius;
-  std::vector<Vec> diff;
-  diff.reserve(pair.ta.size() * pair.tb.size());
+  out.difference.reserve(pair.ta.size() * pair.tb.size());
   for (const Vec& p : pair.ta) {
-    for (const Vec& q : pair.tb) diff.push_back(sub(p, q));
+    for (const Vec& q : pair.tb) out.difference.push_back(toDouble(sub(p, q)));
   }
-  for (const Vec& p : diff) out.difference.push_back(toDouble(p));
-  const ExactDistance d = detail::squaredDistance(pair, a.type, b.type, Method::Certified);
+  // A pair with a hull builds the exact hull of D once, for its distance, verdict and facet; the
+  // others take the certified distance and hull D only when the cores meet.
+  const bool hullPair = a.type == fw::collision::ShapeType::Hull || b.type == fw::collision::ShapeType::Hull;
+  detail::DifferenceHull hull;
+  if (hullPair) hull = detail::differenceHull(pair);
+  const ExactDistance d =
+      hull.solid ? detail::hullDistance(hull) : detail::squaredDistance(pair, a.type, b.type, Method::Certified);
+  if (CGAL::is_zero(d.num) && !hullPair) hull = detail::differenceHull(pair);
+  const Facet f = CGAL::is_zero(d.num) ? deepestFacet(pair, hull) : Facet{};
   const double radiusS = out.radius * pair.s;
+  out.verdict = detail::verdictOf(d, pair.ra2, pair.rb2, radiusS, band.delta * pair.s,
+                                  [&] { return detail::sqrtRatio(f.num2, f.nn); });
   if (!CGAL::is_zero(d.num)) {
     out.separation = (detail::sqrtRatio(d.num, d.den) - radiusS) / pair.s;
-    out.separationLow = out.separation;
-    return out;
+  } else {
+    out.separation = -(radiusS + detail::sqrtRatio(f.num2, f.nn)) / pair.s;
+    out.facetNormal = f.normal;
   }
-  const Facet f = deepestFacet(diff);
-  out.separation = -(radiusS + detail::sqrtRatio(f.num2, f.nn)) / pair.s;
   out.separationLow = out.separation;
-  out.facetNormal = f.normal;
   return out;
 }
 
@@ -176,16 +152,24 @@ PairContacts allPairs(const fw::collision::Collider& a, const fw::collision::Col
   fw::collision::validate(a);
   fw::collision::validate(b);
   PairContacts out;
-  out.exact.verdict = judge(a, b);
   std::vector<Leaf> leavesA, leavesB;
   detail::collectLeaves(a, detail::identity(), leavesA);
   detail::collectLeaves(b, detail::identity(), leavesB);
   const detail::Band band = detail::bandOf(leavesA, leavesB);
   out.exact.separation = std::numeric_limits<double>::infinity();
   double lowest = out.exact.separation;
+  // The verdict as judge(a, b) forms it from the same leaf-pair verdicts (an OR over the pairs; in
+  // band when it rests on in-band pairs only), without building their hulls again.
+  Verdict& v = out.exact.verdict;
+  v.delta = band.delta;
+  bool anyBandSeparated = false, anySolidHit = false;
   for (const Leaf& la : leavesA) {
     for (const Leaf& lb : leavesB) {
       out.pairs.push_back(leafPairContact(la, lb, band));
+      const detail::PairResult& r = out.pairs.back().verdict;
+      v.collides = v.collides || r.collides;
+      anySolidHit = anySolidHit || (r.collides && !r.inBand);
+      anyBandSeparated = anyBandSeparated || (!r.collides && r.inBand);
       if (out.pairs.back().separation < out.exact.separation) {
         out.exact.separation = out.pairs.back().separation;
         out.exact.facetNormal = out.pairs.back().facetNormal;
@@ -193,6 +177,7 @@ PairContacts allPairs(const fw::collision::Collider& a, const fw::collision::Col
       lowest = std::min(lowest, out.pairs.back().separationLow);
     }
   }
+  v.inBand = v.collides ? !anySolidHit : anyBandSeparated;
   if (std::isfinite(out.exact.separation)) out.exact.bracket = out.exact.separation - lowest;
   return out;
 }

@@ -10,7 +10,15 @@
 //     vertex), each a ratio num / den of Gmpzf compared by cross-multiplication.
 // Nothing is rounded: the caller gets num / den exactly. A flat D (a hull under a singular matrix
 // against a flat shape) is left to CGAL's QP.
-#include <CGAL/Homogeneous.h>
+//
+// Speed: the hull is built over a filtered kernel (CGAL::Filtered_kernel over Cartesian Gmpzf: each
+// orientation is first evaluated in interval arithmetic and only in exact Gmpzf when the interval
+// does not decide its sign, so every predicate stays exact), and a caller that needs both the
+// distance and the deepest facet builds it once (differenceHull).
+#include <CGAL/Convex_hull_traits_3.h>
+#include <CGAL/Filtered_kernel.h>
+#include <CGAL/Lazy_exact_nt.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 
@@ -22,11 +30,29 @@
 #include "exact_numbers.hpp"
 #include "fw/base/error.hpp"
 
+// The filter's exact fallback: the points' own Gmpzf (every predicate the hull asks is a sign of a
+// polynomial of the coordinates: no division, so CGAL's choice of a rational field is not needed,
+// and a predicate that did divide would not compile, Gmpzf having no operator/).
+template <>
+struct CGAL::internal::Exact_field_selector<CGAL::Lazy_exact_nt<CGAL::Gmpzf>> {
+  using Type = CGAL::Gmpzf;
+};
+template <>
+struct CGAL::internal::Exact_ring_selector<CGAL::Lazy_exact_nt<CGAL::Gmpzf>> {
+  using Type = CGAL::Gmpzf;
+};
+template <>
+struct CGAL::NT_converter<CGAL::Lazy_exact_nt<CGAL::Gmpzf>, CGAL::Gmpzf> {
+  const CGAL::Gmpzf& operator()(const CGAL::Lazy_exact_nt<CGAL::Gmpzf>& lazy) const { return lazy.exact(); }
+};
+
 namespace oracle::cgal::detail {
 namespace {
 
-using HK = CGAL::Homogeneous<NT>;
-using HullMesh = CGAL::Surface_mesh<HK::Point_3>;
+using LazyNT = CGAL::Lazy_exact_nt<NT>;
+using FK = CGAL::Filtered_kernel<CGAL::Simple_cartesian<LazyNT>>;
+using HullMesh = CGAL::Surface_mesh<FK::Point_3>;
+using HullTraits = CGAL::Convex_hull_traits_3<FK, HullMesh, CGAL::Tag_false>;
 
 Vec scaled(const Vec& p, const NT& s) { return {p[0] * s, p[1] * s, p[2] * s}; }
 Vec add(const Vec& p, const Vec& q) { return {p[0] + q[0], p[1] + q[1], p[2] + q[2]}; }
@@ -86,34 +112,29 @@ Ratio triangleDistance(const Vec& a, const Vec& b, const Vec& c) {
   return best;
 }
 
-Vec exactPoint(const HK::Point_3& p) {
-  if (!CGAL::is_one(p.hw())) throw fw::Error("oracle::cgal hull distance: a hull vertex lost its unit weight");
-  return {p.hx(), p.hy(), p.hz()};
-}
+Vec exactPoint(const FK::Point_3& p) { return {p.x().exact(), p.y().exact(), p.z().exact()}; }
 
 }  // namespace
 
-std::optional<ExactDistance> hullSquaredDistance(const ScaledPair& pair) {
+DifferenceHull differenceHull(const ScaledPair& pair) {
+  DifferenceHull out;
   std::vector<Vec> d;
   d.reserve(pair.ta.size() * pair.tb.size());
   for (const Vec& p : pair.ta) {
     for (const Vec& q : pair.tb) d.push_back(sub(p, q));
   }
-  if (!solid(d)) return std::nullopt;
-  std::vector<HK::Point_3> points;
+  if (!solid(d)) return out;
+  out.solid = true;
+  std::vector<FK::Point_3> points;
   points.reserve(d.size());
-  for (const Vec& p : d) points.emplace_back(p[0], p[1], p[2], NT(1));
+  for (const Vec& p : d) points.emplace_back(LazyNT(p[0]), LazyNT(p[1]), LazyNT(p[2]));
   HullMesh hull;
-  CGAL::convex_hull_3(points.begin(), points.end(), hull);
-  // k * the centroid: strictly inside the solid hull.
-  Vec sum{NT(0), NT(0), NT(0)};
-  NT k(0);
+  CGAL::convex_hull_3(points.begin(), points.end(), hull, HullTraits());
   for (const auto v : hull.vertices()) {
-    sum = add(sum, exactPoint(hull.point(v)));
-    k = k + NT(1);
+    out.centroidK = add(out.centroidK, exactPoint(hull.point(v)));
+    out.count = out.count + NT(1);
   }
-  bool inside = true, found = false;
-  Ratio best;
+  out.facets.reserve(hull.number_of_faces());
   for (const auto f : hull.faces()) {
     std::array<Vec, 3> v{};
     int n = 0;
@@ -121,10 +142,18 @@ std::optional<ExactDistance> hullSquaredDistance(const ScaledPair& pair) {
       if (n < 3) v[static_cast<std::size_t>(n)] = exactPoint(hull.point(vd));
       ++n;
     }
+    if (!isZero(cross(sub(v[1], v[0]), sub(v[2], v[0])))) out.facets.push_back(v);
+  }
+  return out;
+}
+
+ExactDistance hullDistance(const DifferenceHull& hull) {
+  bool inside = true, found = false;
+  Ratio best;
+  for (const std::array<Vec, 3>& v : hull.facets) {
     const Vec normal = cross(sub(v[1], v[0]), sub(v[2], v[0]));
-    if (isZero(normal)) continue;
     const NT origin = -dot(normal, v[0]);
-    const NT centre = dot(normal, sum) - k * dot(normal, v[0]);
+    const NT centre = dot(normal, hull.centroidK) - hull.count * dot(normal, v[0]);
     if (!(origin * centre < NT(0))) continue;  // the origin is on the inner side of this facet (or on it)
     inside = false;
     const Ratio r = triangleDistance(v[0], v[1], v[2]);
@@ -133,6 +162,29 @@ std::optional<ExactDistance> hullSquaredDistance(const ScaledPair& pair) {
   }
   if (inside) return ExactDistance{NT(0), NT(1)};
   return ExactDistance{best.num, best.den};
+}
+
+NearestFacet nearestFacet(const DifferenceHull& hull) {
+  NearestFacet best;
+  bool found = false;
+  for (const std::array<Vec, 3>& v : hull.facets) {
+    Vec n = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+    NT along = dot(n, v[0]);
+    if (along < NT(0)) {  // outward: the origin is on the inner side
+      n = {-n[0], -n[1], -n[2]};
+      along = -along;
+    }
+    const NT num2 = along * along, nn = dot(n, n);
+    if (!found || num2 * best.nn < best.num2 * nn) best = {num2, nn, n};
+    found = true;
+  }
+  return best;
+}
+
+std::optional<ExactDistance> hullSquaredDistance(const ScaledPair& pair) {
+  const DifferenceHull hull = differenceHull(pair);
+  if (!hull.solid) return std::nullopt;
+  return hullDistance(hull);
 }
 
 }  // namespace oracle::cgal::detail

@@ -12,6 +12,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -74,6 +75,28 @@ void collectLeaves(const fw::collision::Collider& root, const Affine& parent, st
 /// least exact distance to its facets; nullopt when that difference is not solid (the caller asks
 /// CGAL's QP, which takes any points).
 [[nodiscard]] std::optional<ExactDistance> hullSquaredDistance(const ScaledPair& pair);
+/// The exact convex hull of D = core A - core B of a scaled pair (exact_hull.cpp): its facets as
+/// exact triangles (one per face of CGAL's hull, degenerate ones dropped) and count * the centroid
+/// of its vertices; solid false (and no facets) when D spans no volume.
+struct DifferenceHull {
+  bool solid = false;
+  std::vector<std::array<Vec, 3>> facets;
+  Vec centroidK{NT(0), NT(0), NT(0)};
+  NT count{0};
+};
+/// The exact hull of the pair's difference (filtered exact predicates).
+[[nodiscard]] DifferenceHull differenceHull(const ScaledPair& pair);
+/// The exact squared distance from the origin to a solid difference hull (0 when inside or on it).
+[[nodiscard]] ExactDistance hullDistance(const DifferenceHull& hull);
+/// The facet of a difference hull nearest the origin: its exact squared distance num2 / nn and its
+/// outward normal (for an origin inside or on the hull).
+struct NearestFacet {
+  NT num2{0};
+  NT nn{1};
+  Vec normal{NT(0), NT(0), NT(0)};
+};
+/// The facet of a solid difference hull nearest the origin (which lies inside or on it).
+[[nodiscard]] NearestFacet nearestFacet(const DifferenceHull& hull);
 /// A cylinder's leaf (exact_cylinder.cpp): its inscribed prism in `points`, its circumscribed one in
 /// `outer`, both placed by w exactly; typed as a hull (both are exact polytopes).
 void cylinderLeaf(const fw::collision::Collider& c, const Affine& w, Leaf& leaf);
@@ -86,6 +109,11 @@ void cylinderLeaf(const fw::collision::Collider& c, const Affine& w, Leaf& leaf)
 /// pair collides outside the band, separated when the circumscribed pair is apart outside it, else
 /// in band.
 [[nodiscard]] PairResult judgeBracket(const Leaf& a, const Leaf& b, double delta, double scale, Method method);
+/// The verdict and band flag of a scaled pair from its exact squared core distance d, its scaled
+/// squared radii, radius sum and delta; insideDepth() gives the (scaled) depth of the origin inside
+/// conv(D), asked only when the cores meet.
+[[nodiscard]] PairResult verdictOf(const ExactDistance& d, const NT& ra2, const NT& rb2, double radiusS, double deltaS,
+                                   const std::function<double()>& insideDepth);
 /// The exact verdict and band flag of two leaves.
 [[nodiscard]] PairResult judgeLeaves(const Leaf& a, const Leaf& b, double delta, double scale, Method method);
 
