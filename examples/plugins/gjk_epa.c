@@ -3,8 +3,11 @@
  * Every leaf shape is a convex CORE (a point, a segment or the 8 corners of a box) swept by a ball:
  *   point: the point, radius 0;  sphere: the centre, radius r * largest column;  capsule: the
  *   segment, radius r * largest column;  obb: the 8 world corners;  aabb: the 8 corners of the world
- *   bounds of the 8 world corners;  hull: its world points (the support scans them all).  cylinder:
- *   unsupported.
+ *   bounds of the 8 world corners;  hull: its world points (the support scans them all);  cylinder:
+ *   the world segment plus the (elliptic) world disk {s u + t v : s^2 + t^2 <= 1}, u and v the images
+ *   of r e1, r e2 (e1, e2 orthonormal across the local axis), radius 0: its support in direction d
+ *   is the segment's plus (u (u.d) + v (v.d)) / |(u.d, v.d)|. GJK and EPA take any support function;
+ *   on the curved side EPA stops at its vertex limit with the best face so far.
  * With D = core A - core B (the Minkowski difference, given by its support function) and R = rA + rB:
  *   1. GJK (Gilbert, Johnson and Keerthi; the closest-point-on-simplex steps of Ericson's Real-Time
  *      Collision Detection, 5.1.5 and 9.5) finds the point v of D nearest the origin and the closest
@@ -113,10 +116,36 @@ typedef struct {
   const float* points; /* hull: point_count local points (n = 0); else null */
   unsigned long pointCount;
   const double* world;
+  int disk; /* cylinder: v[0], v[1] are the axis ends and u, w the disk's axes */
+  vec3 u, w;
 } core;
 
 static int hasCore(int type) {
-  return (type >= TESTBED_SHAPE_POINT && type <= TESTBED_SHAPE_CAPSULE) || type == TESTBED_SHAPE_HULL;
+  return (type >= TESTBED_SHAPE_POINT && type <= TESTBED_SHAPE_CAPSULE) || type == TESTBED_SHAPE_HULL ||
+         type == TESTBED_SHAPE_CYLINDER;
+}
+
+/* The world image of the local direction d (the linear part of m). */
+static vec3 turn(const double* m, vec3 d) {
+  return v3(m[0] * d.x + m[4] * d.y + m[8] * d.z, m[1] * d.x + m[5] * d.y + m[9] * d.z,
+            m[2] * d.x + m[6] * d.y + m[10] * d.z);
+}
+
+/* A cylinder's core: its world axis ends and the world images of r e1, r e2. */
+static void cylinderCore(const float* p, const double* m, core* c) {
+  const vec3 axis = v3((double)p[3] - p[0], (double)p[4] - p[1], (double)p[5] - p[2]);
+  const double ax = fabs(axis.x), ay = fabs(axis.y), az = fabs(axis.z);
+  const vec3 k = ax <= ay && ax <= az ? v3(1, 0, 0) : (ay <= az ? v3(0, 1, 0) : v3(0, 0, 1));
+  vec3 e1 = cross(axis, k), e2;
+  e1 = mul(e1, 1.0 / len(e1));
+  e2 = cross(axis, e1);
+  e2 = mul(e2, 1.0 / len(e2));
+  c->n = 2;
+  c->v[0] = transform(m, p[0], p[1], p[2]);
+  c->v[1] = transform(m, p[3], p[4], p[5]);
+  c->disk = 1;
+  c->u = turn(m, mul(e1, p[6]));
+  c->w = turn(m, mul(e2, p[6]));
 }
 
 static void makeCore(const leaf* l, core* c) {
@@ -131,7 +160,9 @@ static void makeCore(const leaf* l, core* c) {
   c->points = NULL;
   c->pointCount = 0;
   c->world = m;
+  c->disk = 0;
   switch (l->shape->type) {
+    case TESTBED_SHAPE_CYLINDER: cylinderCore(p, m, c); break;
     case TESTBED_SHAPE_HULL:
       c->n = 0;
       c->points = l->shape->points;
@@ -190,6 +221,10 @@ static vec3 supportOf(const core* c, vec3 d) {
   }
   for (int k = 1; k < c->n; ++k)
     if (dot(c->v[k], d) > dot(c->v[best], d)) best = k;
+  if (c->disk) {
+    const double su = dot(c->u, d), sw = dot(c->w, d), h = sqrt(su * su + sw * sw);
+    if (h > 0.0) return add(c->v[best], add(mul(c->u, su / h), mul(c->w, sw / h)));
+  }
   return c->v[best];
 }
 
@@ -335,8 +370,8 @@ static int gjk(const core* a, const core* b, double scale, simplex* s, vec3* v) 
 }
 
 /* ---- EPA: the face of D nearest the origin ---- */
-#define EPA_VERTICES 128
-#define EPA_FACES 512
+#define EPA_VERTICES 1024
+#define EPA_FACES 4096
 
 typedef struct {
   int v[3];
@@ -542,6 +577,8 @@ static result leafContact(const leaf* la, const leaf* lb) {
   for (unsigned long k = 0; k < a.pointCount; ++k) scale = fmax(scale, maxAbs(hullPoint(&a, k)));
   for (unsigned long k = 0; k < b.pointCount; ++k) scale = fmax(scale, maxAbs(hullPoint(&b, k)));
   scale = fmax(scale, fmax(a.radius, b.radius));
+  if (a.disk) scale = fmax(scale, maxAbs(a.v[0]) + len(a.u) + len(a.w));
+  if (b.disk) scale = fmax(scale, maxAbs(b.v[0]) + len(b.u) + len(b.w));
   if (gjk(&a, &b, scale, &s, &v)) return penetration(&a, &b, scale, &s);
   const double d = len(v); /* v = a - b: the normal a -> b is -v / |v| */
   return answer(s.p, s.l, s.n, mul(v, -1.0 / d), d - (a.radius + b.radius), &a, &b);

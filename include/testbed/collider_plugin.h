@@ -43,8 +43,8 @@
  *   bvh      collides with X iff one of its leaves does; a bvh without children collides with nothing.
  *   hull     the convex hull of world * points (ABI 2).
  *   cylinder exactly world * (the segment p1 - p2 + the disc of radius r across it): flat end discs; an
- *            elliptic cylinder when world has shear or a non-uniform scale (ABI 2; the testbed sends
- *            none yet: cylinder pairs are answered Unsupported for plug-ins of either version).
+ *            elliptic cylinder when world has shear or a non-uniform scale (ABI 2; judged by the
+ *            oracle's inscribed and circumscribed prisms, so a band about 1% of r wide surrounds it).
  * A plug-in that does not handle a type (say, an ABI 1 plug-in and hull) returns
  * TESTBED_COLLIDE_UNSUPPORTED for it; the testbed never sends hull or cylinder to an ABI 1 plug-in.
  * Degenerate shapes (zero extent, zero radius, singular world matrix) are the same sets and need the

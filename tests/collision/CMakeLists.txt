@@ -45,7 +45,7 @@ if(TARGET testbed)
   add_test(NAME CollideContacts.GeneratedContactsHaveNoWrongAnswer
            COMMAND testbed collide --generate 440 --seed 24 --contacts --oracle cgal --stats)
   set_tests_properties(CollideContacts.GeneratedContactsHaveNoWrongAnswer PROPERTIES
-                       PASS_REGULAR_EXPRESSION "440 cases, 0 wrong, [0-9]+ in band" TIMEOUT 300)
+                       PASS_REGULAR_EXPRESSION "440 cases, 0 wrong, [0-9]+ in band" TIMEOUT 120)
   add_test(NAME CollideContacts.JsonLinesCarryDepthNormalAndPoints
            COMMAND testbed collide --generate 4 --seed 1 --contacts --json)
   set_tests_properties(CollideContacts.JsonLinesCarryDepthNormalAndPoints PROPERTIES

@@ -1,7 +1,7 @@
 // Cylinder colliders: hand cases (a cylinder on a box face, two cylinders side by side, cap on
-// cap), the codec and its named errors, every cylinder family against the exact oracle's bracket
-// (verdict, contact, bit-exact mirror), and properties of the contact (b moved by the depth along
-// the normal touches; the witness points lie on the surfaces).
+// cap), the codec and its named errors, every cylinder family and every pair type with a cylinder
+// against the exact oracle's bracket (verdict, contact, bit-exact mirror), and properties of the contact (b moved by
+// the depth along the normal touches; the witness points lie on the surfaces).
 #include "fw/cases/cases.hpp"
 
 #include "fw/base/error.hpp"
@@ -17,6 +17,8 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <tuple>
+#include <vector>
 
 namespace {
 
@@ -140,7 +142,70 @@ TEST(CylinderOracle, EveryCylinderFamilyIsRightOutsideTheBand) {
                             << ", delta " << j.exact.verdict.delta;
     }
     EXPECT_GT(hits, 0);
-    if (fw::cases::cylinderFamilyNames()[k] != "cylinder_deep") EXPECT_GT(misses, 0);  // deep: overlaps only
+    if (fw::cases::cylinderFamilyNames()[k] != "cylinder_deep") {
+      EXPECT_GT(misses, 0);  // deep: overlaps only
+    }
+  }
+}
+
+/// A random rotation (and, with shear, a shear of x by y and z), moved by up to `reach` per axis.
+glm::mat4 randomPlacement(fw::cases::RandomSource& d, bool shear, double reach) {
+  glm::mat4 m = glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(0.0, 6.283)),
+                            glm::normalize(glm::vec3(d.uniform(-1, 1), d.uniform(-1, 1), d.uniform(0.1, 1))));
+  if (shear) {
+    glm::mat4 s(1.0f);
+    s[1][0] = static_cast<float>(d.uniform(-0.8, 0.8));
+    s[2][0] = static_cast<float>(d.uniform(-0.8, 0.8));
+    m = m * s;
+  }
+  const glm::vec3 t(d.uniform(-reach, reach), d.uniform(-reach, reach), d.uniform(-reach, reach));
+  return glm::translate(glm::mat4(1.0f), t) * m;
+}
+
+/// A partner of kind k (point, sphere, aabb, sheared obb, capsule, bvh of two leaves, hull,
+/// cylinder), of size ~0.5, placed near the origin.
+Collider partner(fw::cases::RandomSource& d, int k) {
+  const glm::mat4 w = randomPlacement(d, k == 3 || k == 7, k == 0 ? 0.4 : (k == 2 || k == 5 ? 1.0 : 0.6));
+  const glm::vec3 lo(-0.3f, -0.2f, -0.25f), hi(0.3f, 0.25f, 0.2f);
+  switch (k) {
+    case 0: return Collider::point({0, 0, 0}, w);
+    case 1: return Collider::sphere({0, 0, 0}, 0.3f, w);
+    case 2: return Collider::aabb(lo, hi, w);
+    case 3: return Collider::obb(lo, hi, w);
+    case 4: return Collider::capsule({-0.3f, 0, 0}, {0.3f, 0.1f, 0}, 0.2f, w);
+    case 5: return Collider::bvh({Collider::sphere({0.2f, 0, 0}, 0.2f), Collider::obb(lo, hi * 0.5f)}, w);
+    case 6: {
+      const std::vector<glm::vec3> pts = {{-0.3f, -0.2f, -0.2f}, {0.3f, -0.25f, -0.1f}, {0.0f, 0.3f, -0.2f},
+                                          {0.05f, 0.0f, 0.35f},  {0.2f, 0.2f, 0.2f},    {-0.2f, 0.1f, 0.25f}};
+      return Collider::convexHull(pts, w);
+    }
+    default: return Collider::cylinder({0, 0, -0.3f}, {0, 0.1f, 0.3f}, 0.25f, w);
+  }
+}
+
+// Every pair type with a cylinder (point, sphere, aabb, sheared obb, capsule, bvh, hull, cylinder),
+// in both orders: robust's verdict and contact judged by the oracle's bracket outside the band,
+// contact(b, a) the bit-exact mirror of contact(a, b), and both verdicts met for every type.
+TEST(CylinderOracle, EveryPairTypeWithACylinderIsRightInBothOrders) {
+  fw::cases::RandomSource d(2424);
+  for (int k = 0; k < 8; ++k) {
+    int hits = 0, misses = 0;
+    for (int i = 0; i < 12; ++i) {
+      const Collider cyl =
+          Collider::cylinder({0, 0, -0.4f}, {0.1f, 0, 0.4f}, 0.35f, randomPlacement(d, i % 2 == 1, 0.3));
+      const Collider other = partner(d, k);
+      SCOPED_TRACE(fw::collision::encodeShape(other) + " / " + fw::collision::encodeShape(cyl));
+      const Contact ab = fw::collision::contact(cyl, other), ba = fw::collision::contact(other, cyl);
+      EXPECT_TRUE(sameBits(ba, fw::collision::mirrored(ab)));
+      for (const auto& [x, y, c] : {std::tuple{&cyl, &other, ab}, std::tuple{&other, &cyl, ba}}) {
+        EXPECT_EQ(c.overlap, fw::collision::collidesWith(*x, *y));
+        const oracle::cgal::ContactJudgement j = oracle::cgal::judgeContact(*x, *y, c);
+        EXPECT_FALSE(j.wrong) << "separation error " << j.separationError << ", normal excess " << j.normalExcess;
+        (j.exact.verdict.collides ? hits : misses) += 1;
+      }
+    }
+    EXPECT_GT(hits, 0) << k;
+    EXPECT_GT(misses, 0) << k;
   }
 }
 

@@ -29,9 +29,12 @@ Manifold manifoldOf(const Collider& a, const Collider& b) {
   return fw::collision::contactManifold(PlacedCollider::place(a), PlacedCollider::place(b));
 }
 
-/// The exact signed separation of the point p from collider c (<= 0: inside or on it).
+/// The exact signed separation of the point p from collider c (<= 0: inside or on it); for a
+/// cylinder the lower end of the oracle's bracket (the circumscribed prism's: docs/collision.md,
+/// "Cylinders"), since a point on the surface lies outside the inscribed one.
 double pointSeparation(const glm::dvec3& p, const Collider& c) {
-  return oracle::cgal::exactContact(Collider::point(glm::vec3(p)), c).separation;
+  const oracle::cgal::ExactContact e = oracle::cgal::exactContact(Collider::point(glm::vec3(p)), c);
+  return e.separation - e.bracket;
 }
 
 /// The feature ids of a manifold, sorted.

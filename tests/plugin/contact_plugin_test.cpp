@@ -89,6 +89,32 @@ TEST(ContactPlugin, HullsReachVersionTwoPluginsAndGjkEpaIsRightOnEveryHullFamily
   for (const auto& a : v1->answerAll(cases)) EXPECT_EQ(a.outcome, Outcome::Unsupported);
 }
 
+// Cylinders reach version 2 plug-ins (type 7, params as the capsule's): gjk_epa answers every pair
+// of the cylinder families (its support is the segment's plus the disk's) and is judged by the
+// oracle's prism bracket; a version 1 plug-in answers them Unsupported, uncalled. Textbook GJK stops
+// early on two near-parallel cylinder sides a hair apart (a gap ~1e-8, its normal off by up to a
+// radian: in band for the verdict, not for the normal), so a few such cases may be wrong: at most
+// 1 in 100 (the 360 cases of seed 2415 give 2; docs/collision.md, "Cylinders").
+TEST(ContactPlugin, CylindersReachVersionTwoPluginsAndGjkEpaIsJudgedOnEveryCylinderFamily) {
+  const int first = static_cast<int>(fw::cases::familyNames().size() + fw::cases::extremeFamilyNames().size() +
+                                     fw::cases::scaledFamilyNames().size() + fw::cases::hullFamilyNames().size());
+  const int families = static_cast<int>(fw::cases::cylinderFamilyNames().size());
+  fw::cases::RandomSource draw(2415);
+  std::vector<Case> cases;
+  for (int i = 0; i < 60 * families; ++i) cases.push_back(fw::cases::generateCase(draw, first + i % families));
+  for (const Case& c : cases)
+    ASSERT_TRUE(c.a.type == fw::collision::ShapeType::Cylinder || c.b.type == fw::collision::ShapeType::Cylinder);
+  auto impl = plugin(GJK_EPA_PLUGIN);
+  const ContactScore s = score(*impl, cases);
+  EXPECT_EQ(s.answered, cases.size());
+  EXPECT_GT(s.colliding, cases.size() / 4);
+  EXPECT_GT(cases.size() - s.colliding, cases.size() / 4);
+  EXPECT_LE(s.wrong, cases.size() / 100);
+  EXPECT_EQ(s.wrongSeparation, 0u);
+  auto v1 = plugin(CORNER_SAT_ABI1_PLUGIN);
+  for (const auto& a : v1->answerAll(cases)) EXPECT_EQ(a.outcome, Outcome::Unsupported);
+}
+
 /// Two unit boxes, b 0.75 along +x of a: they overlap by 0.25, and b moves out along +x.
 Case overlappingBoxes() {
   Case c;

@@ -7,7 +7,7 @@ include(${CMAKE_CURRENT_LIST_DIR}/../cli/script_checks.cmake)
 
 execute_process(COMMAND ${TESTBED} collide --generate 2200 --seed 3 --impl plugin:${CUTOFF} --impl robust --oracle cgal
                         --json --stats-json ${WORK}/stats.json
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 280)
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
 file(READ ${WORK}/stats.json stats)
 string(JSON name GET "${stats}" impls 0 name)
 if(NOT rc EQUAL 1 OR NOT name STREQUAL "plugin:cutoff_sat")

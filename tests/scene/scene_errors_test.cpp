@@ -164,8 +164,18 @@ std::vector<ErrorCase> cases() {
        "expected one of forward|deferred"},
       {"RenderBadView", [](Json& j) { j["render"]["view"] = "uv"; }, "/render/view",
        "expected one of composite|albedo|normal|position|depth"},
-      {"ColliderUnknownType", [](Json& j) { j["models"][0]["collider"]["type"] = "cylinder"; },
-       "/models/0/collider/type", "expected one of Point, Sphere, AABB, OBB, Capsule, BVH"},
+      {"ColliderUnknownType", [](Json& j) { j["models"][0]["collider"]["type"] = "cone"; }, "/models/0/collider/type",
+       "expected one of Point, Sphere, AABB, OBB, Capsule, BVH, Hull, Cylinder"},
+      {"ColliderCylinderParams",
+       [](Json& j) {
+         j["models"][0]["collider"] = {{"type", "Cylinder"}, {"params", {0, 0, 0, 0, 0, 1}}};
+       },
+       "/models/0/collider/params", "expected 7 numbers [x1,y1,z1,x2,y2,z2,r] for a cylinder collider"},
+      {"ColliderCylinderRadius",
+       [](Json& j) {
+         j["models"][0]["collider"] = {{"type", "Cylinder"}, {"params", {0, 0, 0, 0, 0, 1, 0}}};
+       },
+       "/models/0/collider/params/6", "expected a cylinder radius > 0, got 0"},
       {"ColliderBadShorthand", [](Json& j) { j["models"][0]["collider"] = "Sphere"; }, "/models/0/collider",
        "expected \"AABB\", \"OBB\""},
       {"ColliderPointCount",
