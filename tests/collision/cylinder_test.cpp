@@ -2,6 +2,7 @@
 // cap), the codec and its named errors, every cylinder family and every pair type with a cylinder
 // against the exact oracle's bracket (verdict, contact, bit-exact mirror), and properties of the contact (b moved by
 // the depth along the normal touches; the witness points lie on the surfaces).
+#include "contact_checks.hpp"
 #include "fw/cases/cases.hpp"
 
 #include "fw/base/error.hpp"
@@ -15,13 +16,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
-#include <cstring>
 #include <string>
 #include <tuple>
 #include <vector>
 
 namespace {
 
+using contact_checks::sameBits;
 using fw::collision::Collider;
 using fw::collision::Contact;
 
@@ -108,12 +109,6 @@ TEST(CylinderCodec, RoundTripsAndNamesBadParams) {
   EXPECT_THROW(fw::collision::validate(Collider::cylinder({0, 0, NAN}, {0, 0, 1}, 1.0f)), fw::Error);
   EXPECT_FALSE(fw::collision::legacySupports(c));
   EXPECT_THROW((void)fw::collision::collidesWith(c, c, fw::collision::Algorithm::Legacy), fw::Error);
-}
-
-bool sameBits(const Contact& x, const Contact& y) {
-  return x.overlap == y.overlap && std::memcmp(&x.depth, &y.depth, sizeof(double)) == 0 &&
-         std::memcmp(&x.distance, &y.distance, sizeof(double)) == 0 && x.normal == y.normal && x.pointA == y.pointA &&
-         x.pointB == y.pointB;
 }
 
 // Every cylinder family: robust's verdict and contact against the oracle's bracket (outside the
