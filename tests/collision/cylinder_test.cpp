@@ -143,6 +143,19 @@ TEST(CylinderOracle, EveryCylinderFamilyIsRightOutsideTheBand) {
   }
 }
 
+// A point 4.2e-5 off the axis of a cylinder of radius 0.7237 (a cylinder_deep case of seed 5): the
+// depth is r - 4.2e-5 toward the nearest side. h_D has a crease there (n perpendicular to the axis)
+// that the pattern search's 8 turns could not follow, and robust stopped at 0.72375, deeper than
+// even the circumscribed prism allows.
+TEST(CylinderOracle, APointNearTheAxisTakesTheNearestSide) {
+  const fw::cases::Case c = fw::cases::parseCase(
+      R"({"a": {"type": "point", "params": [-0.270935178, 0.0700714663, 0.20209761], "world": [1.16324973, 0, 0, 0, 0, 1.28980136, 0, 0, 0, 0, 1.07049453, 0, 0.656229258, -0.584045053, -0.209391132, 1]}, "b": {"type": "cylinder", "params": [-1.04673469, 0.0377104878, 1.03725374, 0.715566337, 1.11573768, -1.02161658, 0.723718226], "world": [0.161374271, 0.434540063, -0.886077702, 0, 0.647853255, -0.723945975, -0.237041101, 0, -0.744476259, -0.535795987, -0.3983441, 0, 0, 0, 0, 1]}, "family": "cylinder_deep"})");
+  const Contact ct = fw::collision::contact(c.a, c.b);
+  const oracle::cgal::ContactJudgement j = oracle::cgal::judgeContact(c.a, c.b, ct);
+  EXPECT_FALSE(j.wrong) << "separation error " << j.separationError << ", delta " << j.exact.verdict.delta;
+  EXPECT_NEAR(ct.depth, 0.723718226 - 4.2037e-5, 1e-6);  // r minus the point's distance to the axis
+}
+
 /// A random rotation (and, with shear, a shear of x by y and z), moved by up to `reach` per axis.
 glm::mat4 randomPlacement(fw::cases::RandomSource& d, bool shear, double reach) {
   glm::mat4 m = glm::rotate(glm::mat4(1.0f), static_cast<float>(d.uniform(0.0, 6.283)),

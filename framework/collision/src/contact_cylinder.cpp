@@ -10,9 +10,9 @@
 //     to ~1e-10; on a curved D it is then polished: the point x = (h_D(n) + g) n just outside D is
 //     projected on D (GJK of the pushed pair) and the outward normal there, (x - proj) / |x - proj|,
 //     replaces n while it lowers h_D; then a pattern search on the sphere (n turned by a step in 8
-//     directions, the step halved down to 1e-10) for the smooth, curved parts where the projection
-//     is slow. The reported normal is that n and the depth h_D(n) + R exactly the translation of b
-//     along n that leaves the pair touching (what the oracle measures).
+//     directions and along a cylinder's crease, the step halved down to 1e-10) for the smooth,
+//     curved parts where the projection is slow. The reported normal is that n and the depth h_D(n) + R exactly the
+//     translation of b along n that leaves the pair touching (what the oracle measures).
 //   - cores apart, their GJK direction is polished the same way (a curved pair, such as two
 //     cylinders side by side, leaves GJK short of its closest points in the lever-arm direction).
 // As contact_hull.cpp: scaled to unit magnitude by a power of two, witnesses from the pair pushed
@@ -22,6 +22,7 @@
 #include "contact_hull.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <type_traits>
@@ -97,17 +98,42 @@ glm::dvec3 polish(const ConvexHull& a, const ConvexHull& b, glm::dvec3 n) {
   return n;
 }
 
-/// Lowers h_D(n) by a pattern search on the sphere: n turned by `step` toward 8 directions of its
-/// tangent plane, the first that lowers h_D taken, the step halved when none does.
+/// The directions the pattern search turns n toward: 8 around its tangent plane, and both ways along
+/// each cylinder core's crease (h_D has a crease where n is perpendicular to that core's segment,
+/// along which only a turn about the segment descends: a point near a cylinder's axis, say).
+struct Turns {
+  std::array<glm::dvec3, 12> t{};
+  int count = 0;
+};
+
+Turns turnsAt(const ConvexHull& a, const ConvexHull& b, const glm::dvec3& n) {
+  Turns out;
+  const glm::dvec3 t1 = perpendicularUnit(n), t2 = glm::cross(n, t1);
+  for (int k = 0; k < 8; ++k) {
+    const double angle = 0.7853981633974483 * k;
+    out.t[static_cast<std::size_t>(out.count++)] = std::cos(angle) * t1 + std::sin(angle) * t2;
+  }
+  for (const ConvexHull* c : {&a, &b}) {
+    if (c->count != 2 || (c->diskU == glm::dvec3(0.0) && c->diskV == glm::dvec3(0.0))) continue;
+    const glm::dvec3 t = glm::cross(c->points[1] - c->points[0], n);
+    const double l = glm::length(t);
+    if (!(l > 0.0)) continue;
+    out.t[static_cast<std::size_t>(out.count++)] = t / l;
+    out.t[static_cast<std::size_t>(out.count++)] = -t / l;
+  }
+  return out;
+}
+
+/// Lowers h_D(n) by a pattern search on the sphere: n turned by `step` toward each of turnsAt's
+/// directions, the first that lowers h_D taken, the step halved when none does.
 glm::dvec3 descend(const ConvexHull& a, const ConvexHull& b, glm::dvec3 n) {
   double h = overlapAlong(a, b, n);
   int moves = 0;
   for (double step = 1e-2; step > 1e-10 && moves < kMaxDescentMoves;) {
-    const glm::dvec3 t1 = perpendicularUnit(n), t2 = glm::cross(n, t1);
+    const Turns turns = turnsAt(a, b, n);
     bool moved = false;
-    for (int k = 0; k < 8 && !moved; ++k) {
-      const double angle = 0.7853981633974483 * k;
-      const glm::dvec3 m = glm::normalize(n + step * (std::cos(angle) * t1 + std::sin(angle) * t2));
+    for (int k = 0; k < turns.count && !moved; ++k) {
+      const glm::dvec3 m = glm::normalize(n + step * turns.t[static_cast<std::size_t>(k)]);
       const double hm = overlapAlong(a, b, m);
       if (hm < h) {
         n = m;
