@@ -12,6 +12,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -28,6 +29,8 @@ struct Leaf {
   NT radius2{0};
   double radius = 0.0;
   std::vector<glm::dvec3> approx;  // the points in double (rounded)
+  // A cylinder: `points` is its inscribed prism, `outer` its circumscribed one (empty otherwise).
+  std::vector<std::array<NT, 3>> outer;
   fw::collision::ShapeType type = fw::collision::ShapeType::Point;
   // For the erosion (double): obb centre and half edges; aabb bounds.
   glm::dvec3 centre{0.0};
@@ -72,6 +75,45 @@ void collectLeaves(const fw::collision::Collider& root, const Affine& parent, st
 /// least exact distance to its facets; nullopt when that difference is not solid (the caller asks
 /// CGAL's QP, which takes any points).
 [[nodiscard]] std::optional<ExactDistance> hullSquaredDistance(const ScaledPair& pair);
+/// The exact convex hull of D = core A - core B of a scaled pair (exact_hull.cpp): its facets as
+/// exact triangles (one per face of CGAL's hull, degenerate ones dropped) and count * the centroid
+/// of its vertices; solid false (and no facets) when D spans no volume.
+struct DifferenceHull {
+  bool solid = false;
+  std::vector<std::array<Vec, 3>> facets;
+  Vec centroidK{NT(0), NT(0), NT(0)};
+  NT count{0};
+};
+/// The exact hull of the pair's difference (filtered exact predicates).
+[[nodiscard]] DifferenceHull differenceHull(const ScaledPair& pair);
+/// The exact squared distance from the origin to a solid difference hull (0 when inside or on it).
+[[nodiscard]] ExactDistance hullDistance(const DifferenceHull& hull);
+/// The facet of a difference hull nearest the origin: its exact squared distance num2 / nn and its
+/// outward normal (for an origin inside or on the hull).
+struct NearestFacet {
+  NT num2{0};
+  NT nn{1};
+  Vec normal{NT(0), NT(0), NT(0)};
+};
+/// The facet of a solid difference hull nearest the origin (which lies inside or on it).
+[[nodiscard]] NearestFacet nearestFacet(const DifferenceHull& hull);
+/// A cylinder's leaf (exact_cylinder.cpp): its inscribed prism in `points`, its circumscribed one in
+/// `outer`, both placed by w exactly; typed as a hull (both are exact polytopes).
+void cylinderLeaf(const fw::collision::Collider& c, const Affine& w, Leaf& leaf);
+/// One side of a leaf's bracket as a plain leaf: the inscribed (outer false) or the circumscribed
+/// prism of a cylinder; any other leaf unchanged.
+[[nodiscard]] Leaf bracketSide(const Leaf& leaf, bool outer);
+/// The bracket's verdict from the inscribed and the circumscribed pairs' (exact_cylinder.cpp).
+[[nodiscard]] PairResult bracketVerdict(const PairResult& inner, const PairResult& outer);
+/// The verdict of a pair with a cylinder leaf (exact_cylinder.cpp): colliding when the inscribed
+/// pair collides outside the band, separated when the circumscribed pair is apart outside it, else
+/// in band.
+[[nodiscard]] PairResult judgeBracket(const Leaf& a, const Leaf& b, double delta, double scale, Method method);
+/// The verdict and band flag of a scaled pair from its exact squared core distance d, its scaled
+/// squared radii, radius sum and delta; insideDepth() gives the (scaled) depth of the origin inside
+/// conv(D), asked only when the cores meet.
+[[nodiscard]] PairResult verdictOf(const ExactDistance& d, const NT& ra2, const NT& rb2, double radiusS, double deltaS,
+                                   const std::function<double()>& insideDepth);
 /// The exact verdict and band flag of two leaves.
 [[nodiscard]] PairResult judgeLeaves(const Leaf& a, const Leaf& b, double delta, double scale, Method method);
 
