@@ -5,7 +5,7 @@ find_package(hwy REQUIRED)  # batch_test forces each SIMD target of the batched 
 add_executable(collision_tests
   shapes_test.cpp differential_test.cpp legacy_test.cpp fit_test.cpp oracle_test.cpp codec_test.cpp deep_test.cpp
   extreme_test.cpp placed_test.cpp batch_test.cpp contact_test.cpp contact_box_test.cpp hull_test.cpp
-  contact_sheared_test.cpp manifold_test.cpp cylinder_test.cpp)
+  contact_sheared_test.cpp manifold_test.cpp cylinder_test.cpp hull_epa_test.cpp)
 target_link_libraries(collision_tests PRIVATE fw_collision fw_cases fw_differential oracle_cgal
                       GTest::gtest_main testbed_warnings hwy::hwy)
 target_compile_definitions(collision_tests PRIVATE COLLISION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

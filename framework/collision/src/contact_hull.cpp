@@ -15,6 +15,8 @@
 // kPushGap, and the overlap flag is robust's verdict.
 #include "contact_hull.hpp"
 
+#include "hull_epa.hpp"
+
 #include "fw/collision/pair_tests.hpp"
 
 #include <algorithm>
@@ -242,6 +244,18 @@ void scaledInto(const PlacedHull& h, double s, ConvexHull& out) {
   for (std::size_t i = 0; i < out.many.size(); ++i) out.many[i] = h.hull->vertices[i] * s;
 }
 
+/// The pair's largest |coordinate|.
+double magnitudeOf(const PlacedHull& ha, const PlacedHull& hb) {
+  double m = 0.0;
+  for (const PlacedHull* h : {&ha, &hb}) {
+    for (const glm::dvec3& v : h->hull->vertices) m = std::max({m, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  }
+  return m;
+}
+
+/// The power of two that brings magnitude m to [1, 2).
+double unitScale(double m) { return m > 0.0 ? std::ldexp(1.0, -std::ilogb(m)) : 1.0; }
+
 /// The unit outward triangle normals (negated for -B) and each edge's sag bound (see arcBound);
 /// false where the Gauss map would be ill-conditioned (a flat or knife-thin world hull, an edge
 /// with one face). The arcs' plane normals are made where an edge is tried (arcNormal).
@@ -425,11 +439,7 @@ Axis solidLeastOverlap(const HullShape& sa, const HullShape& sb, HullScratch& w)
 std::optional<Contact> solidHullContact(const PlacedHull& ha, const PlacedHull& hb, const PlacedCollider::Form& fa,
                                         const PlacedCollider::Form& fb) {
   thread_local HullScratch w;
-  double m = 0.0;
-  for (const PlacedHull* h : {&ha, &hb}) {
-    for (const glm::dvec3& v : h->hull->vertices) m = std::max({m, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  }
-  const double s = m > 0.0 ? std::ldexp(1.0, -std::ilogb(m)) : 1.0;
+  const double s = unitScale(magnitudeOf(ha, hb));
   scaledInto(ha, s, w.a);
   scaledInto(hb, s, w.b);
   const CoreClosest closest = closestCorePoints(w.a, w.b);
@@ -447,11 +457,32 @@ std::optional<Contact> solidHullContact(const PlacedHull& ha, const PlacedHull& 
       fa, fb, s);
 }
 
+/// The contact of two hulls by GJK and the certified EPA (hull_epa.hpp), or nullopt where that is
+/// unsure (touching within kTouching, a flat difference, rounding): the separating-axis test decides then.
+std::optional<Contact> certifiedHullContact(const PlacedHull& ha, const PlacedHull& hb, const PlacedCollider::Form& fa,
+                                            const PlacedCollider::Form& fb) {
+  const double m = magnitudeOf(ha, hb), s = unitScale(m);
+  // Run at the world's size (the tolerances scaled instead): scaling by s is exact, so the answer
+  // is the scaled pair's, brought to unit magnitude for withVerdict by exact products.
+  const HullPenetration p = hullPenetration(ha.hull->vertices, hb.hull->vertices, m, 1.0 / s);
+  if (p.kind == HullPenetration::Kind::Apart && p.value * s >= kTouching)
+    return withVerdict(closestContact({false, p.value * s, p.pointA * s, p.pointB * s}, 0.0, 0.0), fa, fb, s);
+  if (p.kind != HullPenetration::Kind::Deep) return std::nullopt;
+  Contact c;
+  c.normal = p.normal;
+  c.pointA = p.pointA * s;
+  c.pointB = p.pointB * s;
+  c.overlap = true;
+  c.depth = p.value * s;
+  return withVerdict(c, fa, fb, s);
+}
+
 /// The contact of two forms in the given (canonical) order.
 Contact orderedContact(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb) {
   const auto* ha = std::get_if<PlacedHull>(&fa);
   const auto* hb = std::get_if<PlacedHull>(&fb);
   if (ha != nullptr && hb != nullptr) {
+    if (const std::optional<Contact> c = certifiedHullContact(*ha, *hb, fa, fb)) return *c;
     if (const std::optional<Contact> c = solidHullContact(*ha, *hb, fa, fb)) return *c;
   }
   Polytope a = polytopeOf(fa), b = polytopeOf(fb);

@@ -1,0 +1,334 @@
+// GJK and a certified EPA on D = conv(a) - conv(b) (hull_epa.hpp).
+//
+// GJK keeps each simplex point with the two vertices it came from and runs to convergence (the
+// criteria of closestCorePoints), so that a separated pair gets its closest points at once. Where
+// the origin falls inside a tetrahedron, EPA grows a closed triangulated surface S of points of D
+// from it: S encloses the origin and lies in D, so every facet plane's distance from the origin
+// bounds p = min over unit n of h_D(n) from below, and h_D(n) bounds it from above. EPA stops only
+// where the two meet within kEpaCertificate at its nearest facet; a sliver facet (its normal
+// untrustworthy), the origin outside a new facet, or too many vertices answer Unsure instead, and
+// the caller falls back to the separating-axis test.
+#include "hull_epa.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace fw::collision::detail {
+namespace {
+
+constexpr std::size_t kMaxVertices = 128;  // EPA's polytope: beyond it, Unsure
+constexpr double kSliver = 1e-6;           // |cross| / (|e1| |e2|) below it: the facet's normal is not trusted
+
+/// A point of D and the vertices it came from: w = a - b.
+struct Vert {
+  glm::dvec3 w{0.0}, a{0.0}, b{0.0};
+};
+
+/// The vertex of v with the largest v . d.
+const glm::dvec3& supportOf(std::span<const glm::dvec3> v, const glm::dvec3& d) {
+  std::size_t best = 0;
+  double m = glm::dot(v[0], d);
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    const double x = glm::dot(v[i], d);
+    best = x > m ? i : best;
+    m = std::max(x, m);
+  }
+  return v[best];
+}
+
+/// The two vertex sets.
+struct Pair {
+  std::span<const glm::dvec3> a, b;
+};
+
+Vert supportD(const Pair& p, const glm::dvec3& d) {
+  Vert q;
+  q.a = supportOf(p.a, d);
+  q.b = supportOf(p.b, -d);
+  q.w = q.a - q.b;
+  return q;
+}
+
+/// A simplex and the barycentric weights of its point nearest the origin.
+struct Simplex {
+  std::array<Vert, 4> p{};
+  std::array<double, 4> l{};
+  int n = 0;
+};
+
+glm::dvec3 pointOf(const Simplex& s) {
+  glm::dvec3 v(0.0);
+  for (int i = 0; i < s.n; ++i) v += s.l[i] * s.p[i].w;
+  return v;
+}
+
+/// Weights over simplex slots (the others zero).
+using Weights = std::array<double, 4>;
+
+Weights onSegment(const Simplex& s, int i, int j) {
+  const glm::dvec3 p = s.p[i].w, e = s.p[j].w - p;
+  const double ee = glm::dot(e, e);
+  const double t = ee > 0.0 ? std::clamp(-glm::dot(p, e) / ee, 0.0, 1.0) : 0.0;
+  Weights l{};
+  l[i] = 1.0 - t;
+  l[j] = t;
+  return l;
+}
+
+double lengthSquared(const Simplex& s, const Weights& l) {
+  glm::dvec3 v(0.0);
+  for (int k = 0; k < 4; ++k) v += l[k] * s.p[k].w;
+  return glm::dot(v, v);
+}
+
+/// The nearest point of triangle (i, j, k): the origin's projection on its plane where its
+/// coordinates (from cross products) are all non-negative, else the nearest of its three edges.
+Weights onTriangle(const Simplex& s, int i, int j, int k) {
+  const glm::dvec3 a = s.p[i].w, b = s.p[j].w, c = s.p[k].w;
+  const glm::dvec3 n = glm::cross(b - a, c - a);
+  const double nn = glm::dot(n, n);
+  if (nn > 1e-28 * glm::dot(b - a, b - a) * glm::dot(c - a, c - a)) {
+    const glm::dvec3 q = (glm::dot(n, a) / nn) * n;
+    const double la = glm::dot(n, glm::cross(b - q, c - q)) / nn, lb = glm::dot(n, glm::cross(c - q, a - q)) / nn;
+    const double lc = 1.0 - la - lb;
+    if (la >= 0.0 && lb >= 0.0 && lc >= 0.0) {
+      Weights l{};
+      l[i] = la;
+      l[j] = lb;
+      l[k] = lc;
+      return l;
+    }
+  }
+  Weights best = onSegment(s, i, j);
+  for (const Weights& e : {onSegment(s, j, k), onSegment(s, i, k)}) {
+    if (lengthSquared(s, e) < lengthSquared(s, best)) best = e;
+  }
+  return best;
+}
+
+/// The simplex's nearest point (its weights set, the simplex cut to the points it needs); true when
+/// the origin is strictly inside a tetrahedron that is not flat (the simplex then kept whole).
+bool nearest(Simplex& s) {
+  Weights l{1.0, 0.0, 0.0, 0.0};
+  if (s.n == 2) l = onSegment(s, 0, 1);
+  if (s.n == 3) l = onTriangle(s, 0, 1, 2);
+  if (s.n == 4) {
+    constexpr int kFaces[4][4] = {{0, 1, 2, 3}, {0, 1, 3, 2}, {0, 2, 3, 1}, {1, 2, 3, 0}};
+    bool outside = false;
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& f : kFaces) {
+      const glm::dvec3 o = s.p[f[0]].w, n = glm::cross(s.p[f[1]].w - o, s.p[f[2]].w - o);
+      const double origin = -glm::dot(n, o), opposite = glm::dot(n, s.p[f[3]].w - o);
+      if (origin * opposite > 0.0) continue;  // the origin on the tetrahedron's side of this face
+      outside = true;
+      const Weights e = onTriangle(s, f[0], f[1], f[2]);
+      if (const double d = lengthSquared(s, e); d < best) {
+        best = d;
+        l = e;
+      }
+    }
+    if (!outside) {
+      const glm::dvec3 o = s.p[0].w;
+      const double volume = std::abs(glm::dot(glm::cross(s.p[1].w - o, s.p[2].w - o), s.p[3].w - o));
+      double size = 0.0;
+      for (int k = 1; k < 4; ++k) size = std::max(size, glm::length(s.p[k].w - o));
+      if (volume > 1e-12 * size * size * size) return true;
+      l = onTriangle(s, 0, 1, 2);  // flat: a face stands for it (the iteration goes on)
+    }
+  }
+  int k = 0;
+  for (int i = 0; i < s.n; ++i) {
+    if (l[i] > 0.0) {
+      s.p[k] = s.p[i];
+      s.l[k++] = l[i];
+    }
+  }
+  s.n = k;
+  return false;
+}
+
+/// A facet of EPA's surface: its vertices counter-clockwise from outside, unit normal, and the
+/// least of n . w over its vertices (a lower bound of its plane's distance from the origin).
+struct Facet {
+  std::array<int, 3> v{};
+  glm::dvec3 n{0.0};
+  double dist = 0.0;
+  double offset = 0.0;  // n . (its first vertex): a point beyond it sees it
+};
+
+/// Per-thread scratch of EPA: storage reused by every call; no result is kept.
+struct EpaScratch {
+  std::vector<Vert> vert;
+  std::vector<Facet> facets;
+  std::vector<std::array<int, 2>> horizon;
+};
+
+/// Adds facet (i, j, k); false for a sliver or the origin outside it.
+bool addFacet(EpaScratch& e, int i, int j, int k, double unit) {
+  const glm::dvec3 a = e.vert[static_cast<std::size_t>(i)].w, b = e.vert[static_cast<std::size_t>(j)].w,
+                   c = e.vert[static_cast<std::size_t>(k)].w;
+  const glm::dvec3 cross = glm::cross(b - a, c - a);
+  const double len2 = glm::dot(cross, cross);
+  if (!(len2 > kSliver * kSliver * glm::dot(b - a, b - a) * glm::dot(c - a, c - a))) return false;
+  const glm::dvec3 n = cross * (1.0 / std::sqrt(len2));
+  const double dist = std::min({glm::dot(n, a), glm::dot(n, b), glm::dot(n, c)});
+  if (!(dist >= -1e-13 * unit)) return false;
+  e.facets.push_back({{i, j, k}, n, std::max(dist, 0.0), glm::dot(n, a)});
+  return true;
+}
+
+/// The horizon of the removed facets: an edge seen from two of them is dropped.
+void toggle(std::vector<std::array<int, 2>>& edges, int i, int j) {
+  for (auto& e : edges) {
+    if (e[0] == j && e[1] == i) {
+      e = edges.back();
+      edges.pop_back();
+      return;
+    }
+  }
+  edges.push_back({i, j});
+}
+
+/// The weights of the origin's projection on facet g's plane (its own: they sum to |e1 x e2|), and
+/// the least of them over that sum.
+double projectionWeights(const EpaScratch& e, const Facet& g, std::array<double, 3>& l) {
+  const glm::dvec3 q = g.dist * g.n;
+  double sum = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec3 u = e.vert[static_cast<std::size_t>(g.v[(k + 1) % 3])].w - q;
+    const glm::dvec3 v = e.vert[static_cast<std::size_t>(g.v[(k + 2) % 3])].w - q;
+    l[k] = glm::dot(g.n, glm::cross(u, v));
+    sum += l[k];
+  }
+  return sum > 0.0 ? std::min({l[0], l[1], l[2]}) / sum : -1.0;
+}
+
+/// The answer at certified facet f with upper bound `upper` = h_D(n). The witnesses are the weights
+/// of the origin's projection applied to the vertices of A and B that made the facet; where D's
+/// facet is a polygon that EPA has cut into coplanar triangles, the projection may fall in a
+/// neighbour of f, so the facet of f's plane holding it is taken (Unsure if none does).
+HullPenetration certified(const EpaScratch& e, const Facet& f, double upper, double unit) {
+  constexpr double kInside = -1e-9;  // the least weight accepted (relative to their sum)
+  std::array<double, 3> l{};
+  const Facet* at = &f;
+  if (projectionWeights(e, f, l) < kInside) {
+    at = nullptr;
+    for (const Facet& g : e.facets) {
+      if (glm::dot(g.n, f.n) < 1.0 - 1e-12 || std::abs(g.dist - f.dist) > kEpaCertificate * unit) continue;
+      if (projectionWeights(e, g, l) >= kInside) {
+        at = &g;
+        break;
+      }
+    }
+    if (at == nullptr) return {};
+  }
+  double sum = 0.0;
+  for (double& x : l) sum += (x = std::max(x, 0.0));
+  HullPenetration out;
+  out.kind = HullPenetration::Kind::Deep;
+  out.value = upper;
+  out.normal = f.n;
+  for (int k = 0; k < 3; ++k) {
+    const double w = sum > 0.0 ? l[k] / sum : 1.0 / 3.0;
+    out.pointA += w * e.vert[static_cast<std::size_t>(at->v[k])].a;
+    out.pointB += w * e.vert[static_cast<std::size_t>(at->v[k])].b;
+  }
+  return out;
+}
+
+/// EPA from a tetrahedron around the origin (docs/collision.md, "Contacts of hulls").
+HullPenetration expand(const Pair& pair, const Simplex& s, double unit) {
+  thread_local EpaScratch e;
+  e.vert.assign(s.p.begin(), s.p.end());
+  e.facets.clear();
+  const glm::dvec3 o = s.p[0].w;
+  if (glm::dot(glm::cross(s.p[1].w - o, s.p[2].w - o), s.p[3].w - o) < 0.0) std::swap(e.vert[1], e.vert[2]);
+  if (!addFacet(e, 0, 2, 1, unit) || !addFacet(e, 0, 1, 3, unit) || !addFacet(e, 1, 2, 3, unit) ||
+      !addFacet(e, 0, 3, 2, unit))
+    return {};
+  std::size_t best = 0;
+  for (std::size_t f = 1; f < e.facets.size(); ++f) {
+    if (e.facets[f].dist < e.facets[best].dist) best = f;
+  }
+  while (true) {
+    const Facet f = e.facets[best];
+    const Vert w = supportD(pair, f.n);
+    const double upper = glm::dot(f.n, w.w);
+    if (upper - f.dist <= kEpaCertificate * unit) return certified(e, f, upper, unit);
+    if (e.vert.size() >= kMaxVertices || !(upper > f.offset)) return {};  // too many, or rounding
+    const int added = static_cast<int>(e.vert.size());
+    e.vert.push_back(w);
+    e.horizon.clear();
+    // The facets w sees go (their edges toggled into the horizon), the others stay in order, and
+    // the nearest of those left and of the new ones is the next to expand.
+    std::size_t kept = 0;
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < e.facets.size(); ++k) {
+      const Facet& q = e.facets[k];
+      if (glm::dot(q.n, w.w) > q.offset) {
+        for (int j = 0; j < 3; ++j) toggle(e.horizon, q.v[j], q.v[(j + 1) % 3]);
+        continue;
+      }
+      if (q.dist < least) {
+        least = q.dist;
+        best = kept;
+      }
+      e.facets[kept++] = q;
+    }
+    e.facets.resize(kept);
+    for (const auto& edge : e.horizon) {
+      if (!addFacet(e, edge[0], edge[1], added, unit)) return {};
+      if (e.facets.back().dist < least) {
+        least = e.facets.back().dist;
+        best = e.facets.size() - 1;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+HullPenetration hullPenetration(std::span<const glm::dvec3> a, std::span<const glm::dvec3> b, double magnitude,
+                                double unit) {
+  const double tolerance = 1e-13 * (magnitude / unit + 1.0) * unit;  // as closestCorePoints at unit magnitude
+  glm::dvec3 ca(0.0), cb(0.0);
+  for (const glm::dvec3& v : a) ca += v;
+  for (const glm::dvec3& v : b) cb += v;
+  const Pair pair{a, b};
+  Simplex s;
+  s.p[0] = supportD(pair, cb / static_cast<double>(b.size()) - ca / static_cast<double>(a.size()));
+  s.l[0] = 1.0;
+  s.n = 1;
+  Simplex best = s;
+  double bestVV = std::numeric_limits<double>::infinity();
+  for (int iter = 0; iter < 128; ++iter) {
+    const glm::dvec3 v = pointOf(s);
+    const double vv = glm::dot(v, v);
+    if (!(vv < bestVV)) break;  // no progress: rounding has reached the nearest point
+    bestVV = vv;
+    best = s;
+    if (std::sqrt(vv) <= tolerance) return {};  // touching
+    const Vert w = supportD(pair, -v);
+    if (vv - glm::dot(v, w.w) <= std::max(1e-12 * vv, tolerance * std::sqrt(vv))) break;
+    bool repeat = false;
+    for (int i = 0; i < s.n; ++i) repeat = repeat || s.p[i].w == w.w;
+    if (repeat) break;
+    s.p[s.n++] = w;
+    if (nearest(s)) return expand(pair, s, unit);
+  }
+  HullPenetration out;
+  for (int i = 0; i < best.n; ++i) {
+    out.pointA += best.l[i] * best.p[i].a;
+    out.pointB += best.l[i] * best.p[i].b;
+  }
+  out.value = glm::length(out.pointB - out.pointA);
+  if (!(out.value > 0.0)) return {};
+  out.kind = HullPenetration::Kind::Apart;
+  out.normal = (out.pointB - out.pointA) / out.value;
+  return out;
+}
+
+}  // namespace fw::collision::detail
