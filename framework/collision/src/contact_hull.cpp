@@ -244,15 +244,6 @@ void scaledInto(const PlacedHull& h, double s, ConvexHull& out) {
   for (std::size_t i = 0; i < out.many.size(); ++i) out.many[i] = h.hull->vertices[i] * s;
 }
 
-/// The pair's largest |coordinate|.
-double magnitudeOf(const PlacedHull& ha, const PlacedHull& hb) {
-  double m = 0.0;
-  for (const PlacedHull* h : {&ha, &hb}) {
-    for (const glm::dvec3& v : h->hull->vertices) m = std::max({m, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  }
-  return m;
-}
-
 /// The power of two that brings magnitude m to [1, 2).
 double unitScale(double m) { return m > 0.0 ? std::ldexp(1.0, -std::ilogb(m)) : 1.0; }
 
@@ -439,7 +430,7 @@ Axis solidLeastOverlap(const HullShape& sa, const HullShape& sb, HullScratch& w)
 std::optional<Contact> solidHullContact(const PlacedHull& ha, const PlacedHull& hb, const PlacedCollider::Form& fa,
                                         const PlacedCollider::Form& fb) {
   thread_local HullScratch w;
-  const double s = unitScale(magnitudeOf(ha, hb));
+  const double s = unitScale(std::max(ha.hull->magnitude, hb.hull->magnitude));
   scaledInto(ha, s, w.a);
   scaledInto(hb, s, w.b);
   const CoreClosest closest = closestCorePoints(w.a, w.b);
@@ -461,10 +452,11 @@ std::optional<Contact> solidHullContact(const PlacedHull& ha, const PlacedHull& 
 /// unsure (touching within kTouching, a flat difference, rounding): the separating-axis test decides then.
 std::optional<Contact> certifiedHullContact(const PlacedHull& ha, const PlacedHull& hb, const PlacedCollider::Form& fa,
                                             const PlacedCollider::Form& fb) {
-  const double m = magnitudeOf(ha, hb), s = unitScale(m);
+  const double m = std::max(ha.hull->magnitude, hb.hull->magnitude), s = unitScale(m);
   // Run at the world's size (the tolerances scaled instead): scaling by s is exact, so the answer
   // is the scaled pair's, brought to unit magnitude for withVerdict by exact products.
-  const HullPenetration p = hullPenetration(ha.hull->vertices, hb.hull->vertices, m, 1.0 / s);
+  const HullPenetration p =
+      hullPenetration(ha.hull->vertices, hb.hull->vertices, hb.hull->centroid - ha.hull->centroid, m, 1.0 / s);
   if (p.kind == HullPenetration::Kind::Apart && p.value * s >= kTouching)
     return withVerdict(closestContact({false, p.value * s, p.pointA * s, p.pointB * s}, 0.0, 0.0), fa, fb, s);
   if (p.kind != HullPenetration::Kind::Deep) return std::nullopt;

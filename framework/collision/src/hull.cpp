@@ -152,7 +152,12 @@ PlacedHull toWorld(const std::shared_ptr<const HullShape>& shape, const glm::dma
   auto placed = std::make_shared<WorldHull>();
   placed->shape = shape;
   placed->vertices.reserve(shape->vertices.size());
-  for (const glm::vec3& v : shape->vertices) placed->vertices.emplace_back(world * glm::dvec4(glm::dvec3(v), 1.0));
+  for (const glm::vec3& v : shape->vertices) {
+    const glm::dvec3& w = placed->vertices.emplace_back(world * glm::dvec4(glm::dvec3(v), 1.0));
+    placed->centroid += w;
+    placed->magnitude = std::max({placed->magnitude, std::abs(w.x), std::abs(w.y), std::abs(w.z)});
+  }
+  placed->centroid /= static_cast<double>(placed->vertices.size());
   return {std::move(placed)};
 }
 

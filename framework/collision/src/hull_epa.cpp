@@ -291,15 +291,12 @@ HullPenetration expand(const Pair& pair, const Simplex& s, double unit) {
 
 }  // namespace
 
-HullPenetration hullPenetration(std::span<const glm::dvec3> a, std::span<const glm::dvec3> b, double magnitude,
-                                double unit) {
+HullPenetration hullPenetration(std::span<const glm::dvec3> a, std::span<const glm::dvec3> b, const glm::dvec3& start,
+                                double magnitude, double unit) {
   const double tolerance = 1e-13 * (magnitude / unit + 1.0) * unit;  // as closestCorePoints at unit magnitude
-  glm::dvec3 ca(0.0), cb(0.0);
-  for (const glm::dvec3& v : a) ca += v;
-  for (const glm::dvec3& v : b) cb += v;
   const Pair pair{a, b};
   Simplex s;
-  s.p[0] = supportD(pair, cb / static_cast<double>(b.size()) - ca / static_cast<double>(a.size()));
+  s.p[0] = supportD(pair, start);
   s.l[0] = 1.0;
   s.n = 1;
   Simplex best = s;

@@ -26,9 +26,10 @@ inline constexpr double kEpaCertificate = 1e-10;
 
 /// GJK on D = conv(a) - conv(b) (their vertices) to convergence; where the origin is inside, EPA from GJK's
 /// tetrahedron, stopping only on a certified facet (docs/collision.md, "Contacts of hulls").
-/// `magnitude` is the pair's largest |coordinate|, `unit` the power of two that length scales to 1
-/// (every tolerance is that of the pair scaled to unit magnitude, without scaling it).
+/// `start` is GJK's first direction (b's centroid minus a's), `magnitude` the pair's largest
+/// |coordinate|, `unit` the power of two that length scales to 1 (every tolerance is that of the
+/// pair scaled to unit magnitude, without scaling it).
 [[nodiscard]] HullPenetration hullPenetration(std::span<const glm::dvec3> a, std::span<const glm::dvec3> b,
-                                              double magnitude, double unit);
+                                              const glm::dvec3& start, double magnitude, double unit);
 
 }  // namespace fw::collision::detail

@@ -35,6 +35,8 @@ struct HullShape {
 struct WorldHull {
   std::vector<glm::dvec3> vertices;        ///< Wm * vertex, in the order of shape->vertices
   std::shared_ptr<const HullShape> shape;  ///< the local hull (faces, edges)
+  glm::dvec3 centroid{0.0};                ///< the mean of the vertices
+  double magnitude = 0.0;                  ///< the largest |coordinate| of the vertices
 };
 
 /// A placed hull as a pair test takes it: the world form, shared (placing once, copying cheaply).
