@@ -75,9 +75,10 @@ bool withWorldForm(const Collider& c, F&& f) {
     case ShapeType::Obb: return f(fw::collision::toWorld(c.asObb(), w));
     case ShapeType::Capsule: return f(fw::collision::toWorld(c.asCapsule(), w));
     case ShapeType::Bvh:
-    case ShapeType::Hull: break;
+    case ShapeType::Hull:
+    case ShapeType::Cylinder: break;
   }
-  ADD_FAILURE() << "no world form for a bvh or a hull here";
+  ADD_FAILURE() << "no world form for a bvh, a hull or a cylinder here";
   return false;
 }
 
