@@ -14,7 +14,6 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <fstream>
 #include <string>
 
 namespace {
@@ -44,20 +43,15 @@ oracle::cgal::ContactJudgement expectRightContact(const Case& c, const std::stri
 // normals were off by 5.7 and 5.5 world units, 110 delta, and 84,000 delta before), and two
 // overlapping obbs with a common world column (a spurious separating edge axis: "separated").
 TEST(ContactSheared, RecordedFuzzFindingsAreRightWellInsideTheBand) {
-  std::ifstream in(std::string(COLLISION_TEST_DATA) + "/sheared_contact_cases.jsonl");
-  ASSERT_TRUE(in.good());
-  std::string line;
-  int count = 0;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    ++count;
-    const Case c = fw::cases::parseCase(line);
-    const oracle::cgal::ContactJudgement j = expectRightContact(c, "line " + std::to_string(count));
+  const std::vector<Case> cases = contact_checks::recordedCases("sheared_contact_cases.jsonl");
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string name = "line " + std::to_string(i + 1);
+    const oracle::cgal::ContactJudgement j = expectRightContact(cases[i], name);
     // Well inside, not only inside: the excess is far below the band's 2 delta.
-    EXPECT_LE(j.normalExcess, 1e-3 * j.exact.verdict.delta) << "line " << count;
-    EXPECT_LE(j.separationError, 1e-3 * j.exact.verdict.delta) << "line " << count;
+    EXPECT_LE(j.normalExcess, 1e-3 * j.exact.verdict.delta) << name;
+    EXPECT_LE(j.separationError, 1e-3 * j.exact.verdict.delta) << name;
   }
-  EXPECT_EQ(count, 6);
+  EXPECT_EQ(cases.size(), 6u);
 }
 
 /// A world matrix that shears z into x and y by up to +-10^k (k in [3, 6]), after a turn.

@@ -10,13 +10,13 @@
 #include "oracle/cgal/contact.hpp"
 #include "oracle/cgal/manifold.hpp"
 
+#include "contact_checks.hpp"
 #include "fw/cases/cases.hpp"
 #include "fw/cases/exact_scale.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <fstream>
 #include <string>
 
 namespace {
@@ -102,21 +102,16 @@ TEST(ManifoldJudge, EachRuleCatchesAManifoldBrokenBeyondTheBand) {
 // singular and tiny_scale families) and a rank-one obb under a sheared aabb (--generate 600 --seed 31):
 // each manifold's deepest point was 0 to 0.05 of the contact's depth (up to 25,000 delta short).
 TEST(ManifoldJudge, RecordedFlatAndRankOneBoxesKeepTheContactsDeepestPoint) {
-  std::ifstream in(std::string(COLLISION_TEST_DATA) + "/manifold_degenerate_cases.jsonl");
-  ASSERT_TRUE(in.good());
-  std::string line;
-  int count = 0;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    ++count;
-    const fw::cases::Case k = fw::cases::parseCase(line);
+  const std::vector<fw::cases::Case> cases = contact_checks::recordedCases("manifold_degenerate_cases.jsonl");
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const fw::cases::Case& k = cases[i];
     const fw::collision::Manifold m = fw::cases::manifoldAtScale(k);
-    ASSERT_TRUE(m.contact.overlap) << "line " << count;
+    ASSERT_TRUE(m.contact.overlap) << "line " << i + 1;
     const oracle::cgal::ManifoldJudgement j =
         oracle::cgal::judgeManifold(k.a, k.b, m, oracle::cgal::judge(k.a, k.b).delta);
-    EXPECT_FALSE(j.wrong) << "line " << count << ": " << j.rule << ", " << j.worst << " delta";
+    EXPECT_FALSE(j.wrong) << "line " << i + 1 << ": " << j.rule << ", " << j.worst << " delta";
   }
-  EXPECT_EQ(count, 6);
+  EXPECT_EQ(cases.size(), 6u);
 }
 
 }  // namespace

@@ -16,13 +16,16 @@ namespace {
 
 using fw::collision::Collider;
 
-/// The exact signed separation of point p from c (<= 0: on or inside it); nullopt when p as a
-/// float point collider is not within delta / 100 of p, or the oracle refuses it.
+/// The exact signed separation of point p from c (<= 0: on or inside it), for a cylinder the lower
+/// end of the oracle's bracket (its circumscribed prism: a point on the surface lies outside the
+/// inscribed one); nullopt when p as a float point collider is not within delta / 100 of p, or the
+/// oracle refuses it.
 std::optional<double> pointSeparation(const glm::dvec3& p, const Collider& c, double delta) {
   const glm::vec3 f(p);
   if (!(glm::length(glm::dvec3(f) - p) <= 0.01 * delta)) return std::nullopt;
   try {
-    return exactContact(Collider::point(f), c).separation;
+    const ExactContact e = exactContact(Collider::point(f), c);
+    return e.separation - e.bracket;
   } catch (const fw::Error&) {
     return std::nullopt;
   }

@@ -2,7 +2,8 @@
 // of docs/collision.md, "Manifolds", each measured with the exact oracle:
 //   count:    0 for a separated pair, 1 to 4 for a colliding one;
 //   surfaces: each point_a lies on or inside a, each point_b on or inside b, within 2 delta (the
-//             exact separation of the point from the shape, the point as a point collider);
+//             exact separation of the point from the shape, the point as a point collider; a
+//             cylinder by its circumscribed prism, the lower end of its bracket);
 //   gap:      point_a - point_b = depth * the contact's normal within 2 delta, depth >= 0;
 //   deepest:  the deepest point's depth is the contact's depth within 2 delta;
 //   distinct: no two points share both positions.
