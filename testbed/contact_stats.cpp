@@ -4,11 +4,11 @@
 #include "command.hpp"
 #include "oracle/cgal/contact.hpp"
 #include "oracle/cgal/manifold.hpp"
+#include "stats.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 namespace testbed {
 namespace {
@@ -16,14 +16,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kKind = "contacts";
-
-/// j[key] as a count; UsageError naming `path` otherwise.
-std::uint64_t countAt(const nlohmann::json& j, const char* key, const std::string& path) {
-  const auto it = j.find(key);
-  if (it == j.end() || !it->is_number_unsigned())
-    throw UsageError(path + "/" + key + ": expected a count (an integer >= 0)");
-  return it->get<std::uint64_t>();
-}
 
 /// j[key] as an error in band units (a number >= 0); UsageError naming `path` otherwise.
 double errorAt(const nlohmann::json& j, const char* key, const std::string& path) {
@@ -166,10 +158,7 @@ void printContactStats(const ContactStats& stats) {
 }
 
 void writeContactStatsJson(const ContactStats& stats, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw UsageError("--stats-json: cannot write " + path);
-  out << contactStatsToJson(stats).dump(1) << '\n';
-  if (!out) throw UsageError("--stats-json: cannot write " + path);
+  writeStatsFile(contactStatsToJson(stats), path);
 }
 
 }  // namespace testbed

@@ -41,14 +41,6 @@ Json groupJson(const std::map<std::string, Counts>& groups) {
   return j;
 }
 
-/// j[key] as a count; UsageError naming `path` otherwise.
-std::uint64_t countAt(const nlohmann::json& j, const char* key, const std::string& path) {
-  const auto it = j.find(key);
-  if (it == j.end() || !it->is_number_unsigned())
-    throw UsageError(path + "/" + key + ": expected a count (an integer >= 0)");
-  return it->get<std::uint64_t>();
-}
-
 Counts countsFrom(const nlohmann::json& j, const std::string& path) {
   if (!j.is_object()) throw UsageError(path + ": expected an object of counts");
   Counts c;
@@ -231,12 +223,21 @@ void printStats(const Stats& stats) {
   }
 }
 
-void writeStatsJson(const Stats& stats, const std::string& path) {
+std::uint64_t countAt(const nlohmann::json& j, const char* key, const std::string& path) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_number_unsigned())
+    throw UsageError(path + "/" + key + ": expected a count (an integer >= 0)");
+  return it->get<std::uint64_t>();
+}
+
+void writeStatsFile(const nlohmann::ordered_json& j, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw UsageError("--stats-json: cannot write " + path);
-  out << statsToJson(stats).dump(1) << '\n';
+  out << j.dump(1) << '\n';
   if (!out) throw UsageError("--stats-json: cannot write " + path);
 }
+
+void writeStatsJson(const Stats& stats, const std::string& path) { writeStatsFile(statsToJson(stats), path); }
 
 namespace {
 

@@ -60,4 +60,11 @@ void printStats(const Stats& stats);
 /// Writes statsToJson to `path` (UsageError naming the option when it cannot).
 void writeStatsJson(const Stats& stats, const std::string& path);
 
+/// j[key] as a count; UsageError "PATH/KEY: expected a count (an integer >= 0)" otherwise (the
+/// readers of verdict and contact stats files).
+[[nodiscard]] std::uint64_t countAt(const nlohmann::json& j, const char* key, const std::string& path);
+/// Writes `j` (indented by 1) and a newline to `path`: a --stats-json file (UsageError naming the
+/// option when it cannot).
+void writeStatsFile(const nlohmann::ordered_json& j, const std::string& path);
+
 }  // namespace testbed
