@@ -383,7 +383,17 @@ PlacedObb prepare(const WorldObb& box) {
     }
   }
   p.radius = std::sqrt(corner2) * (1.0 + 8.0 * kU) + 8.0 * kU * p.edgeScale;
+  p.magnitude = boxMagnitude(box);
   return p;
+}
+
+double boxMagnitude(const WorldObb& box) {
+  double m = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    m = std::max(m, std::abs(box.centre[k]) + std::abs(box.halfEdges[0][k]) + std::abs(box.halfEdges[1][k]) +
+                        std::abs(box.halfEdges[2][k]));
+  }
+  return m;
 }
 
 ConvexHull toHull(const PlacedObb& s) { return toHull(s.box); }

@@ -189,9 +189,14 @@ void collectLeaves(const Collider& root, const Affine& parent, std::vector<Leaf>
 /// once the world coordinates reach ~1e35, since num grows like the tenth power of a length).
 double sqrtRatio(const NT& num, const NT& den) {
   if (CGAL::is_zero(num)) return 0.0;
-  const std::pair<double, long> n = num.to_double_exp(), d = den.to_double_exp();
-  double q = n.first / d.first;
-  long e = n.second - d.second;
+  // The ratio in lowest terms first (the mantissas' gcd divided out), so that one value written
+  // two ways (the distance to two triangles of one facet) gives one double.
+  const CGAL::Gmpz g = CGAL::gcd(CGAL::Gmpz(num.man()), CGAL::Gmpz(den.man()));
+  const CGAL::Gmpz mn = CGAL::Gmpz(num.man()) / g, md = CGAL::Gmpz(den.man()) / g;
+  long en = 0, ed = 0;
+  const double fn = mpz_get_d_2exp(&en, mn.mpz()), fd = mpz_get_d_2exp(&ed, md.mpz());
+  double q = fn / fd;
+  long e = en + num.exp() - ed - den.exp();
   if (e % 2 != 0) {
     q *= 2.0;
     e -= 1;

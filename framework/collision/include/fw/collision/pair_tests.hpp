@@ -98,7 +98,10 @@ struct PlacedObb {
   glm::dvec3 dets{0.0};                 ///< normals[i] . halfEdges[i]
   double edgeScale = 0.0;               ///< max_i |halfEdges[i]|_1
   double radius = 0.0;                  ///< >= the largest centre-to-corner distance
+  double magnitude = 0.0;               ///< boxMagnitude(box): the contacts' unit scale (contact_box.cpp)
 };
+/// The largest |coordinate| of a point of the box: max over k of |centre_k| + sum_i |halfEdges_i[k]|.
+[[nodiscard]] double boxMagnitude(const WorldObb& box);
 /// The face normals, determinants and scale of a box.
 [[nodiscard]] PlacedObb prepare(const WorldObb& box);
 /// The box's 8 corners.
