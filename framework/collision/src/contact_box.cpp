@@ -522,12 +522,14 @@ std::optional<Contact> orderedOrMirrored(const PlacedCollider::Form& fa, const P
   const auto capsule = static_cast<std::size_t>(ShapeType::Capsule);
   if ((fa.index() == capsule && fb.index() == capsule) || !coreOf(fa, ca) || !coreOf(fb, cb)) return std::nullopt;
   // In canonical order a box (aabb, obb) comes before a capsule (contact.cpp's key starts with the type).
+  // The order picks the arguments by index rather than a branch (mirroredIf).
   swapped = keyBefore(fb.index(), *cb.box, cb.radius, fa.index(), *ca.box, ca.radius);
-  if (swapped) {
-    const std::optional<Contact> c = orderedBoxContact(fb, cb, fa, ca, axis);
-    return c ? std::optional<Contact>(mirrored(*c)) : std::nullopt;
-  }
-  return orderedBoxContact(fa, ca, fb, cb, axis);
+  const std::array<const PlacedCollider::Form*, 2> forms{&fa, &fb};
+  const std::array<const Core*, 2> cores{&ca, &cb};
+  const auto first = static_cast<std::size_t>(swapped), second = static_cast<std::size_t>(!swapped);
+  std::optional<Contact> c = orderedBoxContact(*forms[first], *cores[first], *forms[second], *cores[second], axis);
+  if (c) *c = mirroredIf(*c, swapped);
+  return c;
 }
 
 }  // namespace
