@@ -24,6 +24,14 @@ struct BoxContact {
   int axis = -1;
 };
 
+/// Whether the forms are two obbs whose inner balls overlap (innerBallsOverlap): a verdict known
+/// without an axis, which penetration() and penetrationManifold() need not ask.
+[[nodiscard]] inline bool surelyOverlapping(const PlacedCollider& a, const PlacedCollider& b) {
+  const auto* oa = std::get_if<PlacedObb>(&a.form());
+  const auto* ob = std::get_if<PlacedObb>(&b.form());
+  return oa != nullptr && ob != nullptr && innerBallsOverlap(*oa, *ob);
+}
+
 /// mirrored(c) where `mirror`, else c, bit for bit, without a branch: the canonical order is a coin
 /// flip per pair, which a branch mispredicts half the time.
 [[nodiscard]] inline Contact mirroredIf(const Contact& c, bool mirror) {

@@ -317,7 +317,7 @@ std::optional<Manifold> penetrationManifold(const PlacedCollider& a, const Place
   BoxData storageA, storageB;
   const std::optional<Box> boxA = boxOf(a, storageA), boxB = boxOf(b, storageB);
   // Two boxes ask the verdict first (as penetration()): it stops at the first separating axis.
-  if (boxA && boxB && !collides(a, b)) return std::nullopt;
+  if (boxA && boxB && !surelyOverlapping(a, b) && !collides(a, b)) return std::nullopt;
   Manifold m = manifoldOf(a, b, boxA, boxB, boxA && boxB ? boxContactOf(a.form(), b.form()) : BoxContact{});
   if (!m.contact.overlap) return std::nullopt;
   return m;
