@@ -10,7 +10,7 @@ find_package(hwy REQUIRED)
 find_package(Qhull REQUIRED)
 fw_add_module(collision
   SOURCES src/collider.cpp src/dispatch.cpp src/robust.cpp src/gjk.cpp src/legacy.cpp src/fit.cpp
-          src/collider_children.cpp src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp src/hull.cpp src/contact_hull.cpp src/hull_epa.cpp
+          src/collider_children.cpp src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp src/hull.cpp src/contact_hull.cpp src/hull_epa.cpp src/hull_support.cpp
           src/contact_cylinder.cpp src/support_epa.cpp
           src/placed.cpp src/batch.cpp src/batch_kernel.cpp src/batch_exact.cpp src/batch_sphere.cpp src/contact.cpp
           src/contact_box.cpp src/closest_zonotope.cpp src/contact_manifold.cpp src/penetration.cpp

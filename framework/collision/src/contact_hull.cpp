@@ -455,8 +455,7 @@ std::optional<Contact> certifiedHullContact(const PlacedHull& ha, const PlacedHu
   const double m = std::max(ha.hull->magnitude, hb.hull->magnitude), s = unitScale(m);
   // Run at the world's size (the tolerances scaled instead): scaling by s is exact, so the answer
   // is the scaled pair's, brought to unit magnitude for withVerdict by exact products.
-  const HullPenetration p =
-      hullPenetration(ha.hull->vertices, hb.hull->vertices, hb.hull->centroid - ha.hull->centroid, m, 1.0 / s);
+  const HullPenetration p = hullPenetration(*ha.hull, *hb.hull, hb.hull->centroid - ha.hull->centroid, m, 1.0 / s);
   if (p.kind == HullPenetration::Kind::Apart && p.value * s >= kTouching)
     return withVerdict(closestContact({false, p.value * s, p.pointA * s, p.pointB * s}, 0.0, 0.0), fa, fb, s);
   if (p.kind != HullPenetration::Kind::Deep) return std::nullopt;
@@ -485,7 +484,8 @@ Contact orderedContact(const PlacedCollider::Form& fa, const PlacedCollider::For
   return withVerdict(coreContact(a, b), fa, fb, s);
 }
 
-/// Whether form y comes before form x: the lower type first, two hulls by their vertices' bytes.
+/// Whether form y comes before form x: the lower type first, two hulls by their vertex counts,
+/// centroids' bytes and vertices' bytes.
 bool formBefore(const PlacedCollider::Form& y, const PlacedCollider::Form& x) {
   if (y.index() != x.index()) return y.index() < x.index();
   const auto* hy = std::get_if<PlacedHull>(&y);
@@ -494,6 +494,8 @@ bool formBefore(const PlacedCollider::Form& y, const PlacedCollider::Form& x) {
   const std::vector<glm::dvec3>& vy = hy->hull->vertices;
   const std::vector<glm::dvec3>& vx = hx->hull->vertices;
   if (vy.size() != vx.size()) return vy.size() < vx.size();
+  // The centroids (beside the count: the vertices are read only when they tie), then the vertices.
+  if (const int c = std::memcmp(&hy->hull->centroid, &hx->hull->centroid, sizeof(glm::dvec3)); c != 0) return c < 0;
   return std::memcmp(vy.data(), vx.data(), vy.size() * sizeof(glm::dvec3)) < 0;
 }
 

@@ -10,6 +10,8 @@
 // the caller falls back to the separating-axis test.
 #include "hull_epa.hpp"
 
+#include "hull_support.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -27,27 +29,16 @@ struct Vert {
   glm::dvec3 w{0.0}, a{0.0}, b{0.0};
 };
 
-/// The vertex of v with the largest v . d.
-const glm::dvec3& supportOf(std::span<const glm::dvec3> v, const glm::dvec3& d) {
-  std::size_t best = 0;
-  double m = glm::dot(v[0], d);
-  for (std::size_t i = 1; i < v.size(); ++i) {
-    const double x = glm::dot(v[i], d);
-    best = x > m ? i : best;
-    m = std::max(x, m);
-  }
-  return v[best];
-}
-
-/// The two vertex sets.
+/// The two hulls.
 struct Pair {
-  std::span<const glm::dvec3> a, b;
+  const WorldHull &a, &b;
 };
 
 Vert supportD(const Pair& p, const glm::dvec3& d) {
+  const SupportPair at = supportPair(p.a.vertices, p.b.vertices, d);
   Vert q;
-  q.a = supportOf(p.a, d);
-  q.b = supportOf(p.b, -d);
+  q.a = p.a.vertices[at.a];
+  q.b = p.b.vertices[at.b];
   q.w = q.a - q.b;
   return q;
 }
@@ -150,23 +141,28 @@ bool nearest(Simplex& s) {
   return false;
 }
 
-/// A facet of EPA's surface: its vertices counter-clockwise from outside, unit normal, and the
-/// least of n . w over its vertices (a lower bound of its plane's distance from the origin).
+/// A facet of EPA's surface: its vertices counter-clockwise from outside, its neighbours, unit
+/// normal, and the least of n . w over its vertices (a lower bound of its plane's distance from the origin).
 struct Facet {
   std::array<int, 3> v{};
+  std::array<int, 3> adj{-1, -1, -1};  // the facet across edge (v[k], v[k + 1])
   glm::dvec3 n{0.0};
   double dist = 0.0;
   double offset = 0.0;  // n . (its first vertex): a point beyond it sees it
+  bool alive = true;
 };
 
 /// Per-thread scratch of EPA: storage reused by every call; no result is kept.
 struct EpaScratch {
   std::vector<Vert> vert;
-  std::vector<Facet> facets;
-  std::vector<std::array<int, 2>> horizon;
+  std::vector<Facet> facets;                 // removed facets stay (alive false) until the call ends
+  std::vector<std::array<int, 2>> horizon;   // the facets left beside the removed ones, and their edge
+  std::vector<std::array<int, 2>> stack;     // the walk over the removed facets: (facet, edge it was entered by)
+  std::array<int, kMaxVertices> starting{};  // the new facet whose first vertex is v (this round's)
+  std::array<int, kMaxVertices> round{};     // the round that set starting[v]
 };
 
-/// Adds facet (i, j, k); false for a sliver or the origin outside it.
+/// Adds facet (i, j, k) without neighbours; false for a sliver or the origin outside it.
 bool addFacet(EpaScratch& e, int i, int j, int k, double unit) {
   const glm::dvec3 a = e.vert[static_cast<std::size_t>(i)].w, b = e.vert[static_cast<std::size_t>(j)].w,
                    c = e.vert[static_cast<std::size_t>(k)].w;
@@ -176,20 +172,70 @@ bool addFacet(EpaScratch& e, int i, int j, int k, double unit) {
   const glm::dvec3 n = cross * (1.0 / std::sqrt(len2));
   const double dist = std::min({glm::dot(n, a), glm::dot(n, b), glm::dot(n, c)});
   if (!(dist >= -1e-13 * unit)) return false;
-  e.facets.push_back({{i, j, k}, n, std::max(dist, 0.0), glm::dot(n, a)});
+  Facet& f = e.facets.emplace_back();
+  f.v = {i, j, k};
+  f.n = n;
+  f.dist = std::max(dist, 0.0);
+  f.offset = glm::dot(n, a);
   return true;
 }
 
-/// The horizon of the removed facets: an edge seen from two of them is dropped.
-void toggle(std::vector<std::array<int, 2>>& edges, int i, int j) {
-  for (auto& e : edges) {
-    if (e[0] == j && e[1] == i) {
-      e = edges.back();
-      edges.pop_back();
-      return;
+/// The edge of facet g that borders facet f.
+int edgeTo(const Facet& g, int f) { return g.adj[0] == f ? 0 : g.adj[1] == f ? 1 : 2; }
+
+/// Removes the facets that w sees, walking from facet `seen` (which it sees) over neighbours, and
+/// leaves in e.horizon the facets beside them that stay, with their edge along the removed region.
+void carve(EpaScratch& e, int seen, const glm::dvec3& w) {
+  e.horizon.clear();
+  e.stack.clear();
+  e.facets[static_cast<std::size_t>(seen)].alive = false;
+  for (int k = 0; k < 3; ++k) {
+    const int g = e.facets[static_cast<std::size_t>(seen)].adj[k];
+    e.stack.push_back({g, edgeTo(e.facets[static_cast<std::size_t>(g)], seen)});
+  }
+  while (!e.stack.empty()) {
+    const auto [g, entered] = e.stack.back();
+    e.stack.pop_back();
+    Facet& q = e.facets[static_cast<std::size_t>(g)];
+    if (!q.alive) continue;
+    if (!(glm::dot(q.n, w) > q.offset)) {
+      e.horizon.push_back({g, entered});
+      continue;
+    }
+    q.alive = false;
+    for (int k = 1; k < 3; ++k) {
+      const int h = q.adj[(entered + k) % 3];
+      e.stack.push_back({h, edgeTo(e.facets[static_cast<std::size_t>(h)], g)});
     }
   }
-  edges.push_back({i, j});
+}
+
+/// Closes the surface over the horizon with facets to vertex `added`, linked to their neighbours;
+/// false for a sliver, the origin outside a new facet, or a horizon that is not one loop.
+bool cap(EpaScratch& e, int added, int roundNo, double unit) {
+  const int first = static_cast<int>(e.facets.size());
+  for (const auto& [g, k] : e.horizon) {
+    const Facet& outside = e.facets[static_cast<std::size_t>(g)];
+    const int p = outside.v[static_cast<std::size_t>(k)], q = outside.v[static_cast<std::size_t>((k + 1) % 3)];
+    if (e.round[static_cast<std::size_t>(q)] == roundNo) return false;  // q starts two horizon edges
+    e.round[static_cast<std::size_t>(q)] = roundNo;
+    const int made = static_cast<int>(e.facets.size());
+    e.starting[static_cast<std::size_t>(q)] = made;
+    if (!addFacet(e, q, p, added, unit)) return false;
+    e.facets.back().adj[0] = g;
+    e.facets[static_cast<std::size_t>(g)].adj[static_cast<std::size_t>(k)] = made;
+  }
+  for (int f = first; f < static_cast<int>(e.facets.size()); ++f) {
+    const int p = e.facets[static_cast<std::size_t>(f)].v[1];  // edge (p, added) borders the facet starting at p
+    if (e.round[static_cast<std::size_t>(p)] != roundNo) return false;
+    const int h = e.starting[static_cast<std::size_t>(p)];
+    e.facets[static_cast<std::size_t>(f)].adj[1] = h;
+    e.facets[static_cast<std::size_t>(h)].adj[2] = f;
+  }
+  for (int f = first; f < static_cast<int>(e.facets.size()); ++f) {
+    if (e.facets[static_cast<std::size_t>(f)].adj[2] < 0) return false;  // the horizon is not one loop
+  }
+  return true;
 }
 
 /// The weights of the origin's projection on facet g's plane (its own: they sum to |e1 x e2|), and
@@ -217,6 +263,7 @@ HullPenetration certified(const EpaScratch& e, const Facet& f, double upper, dou
   if (projectionWeights(e, f, l) < kInside) {
     at = nullptr;
     for (const Facet& g : e.facets) {
+      if (!g.alive) continue;
       if (glm::dot(g.n, f.n) < 1.0 - 1e-12 || std::abs(g.dist - f.dist) > kEpaCertificate * unit) continue;
       if (projectionWeights(e, g, l) >= kInside) {
         at = &g;
@@ -239,21 +286,44 @@ HullPenetration certified(const EpaScratch& e, const Facet& f, double upper, dou
   return out;
 }
 
+/// The surface of the tetrahedron: four facets and their neighbours; false for a sliver.
+bool tetrahedron(EpaScratch& e, double unit) {
+  constexpr int kFaces[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  for (const auto& f : kFaces) {
+    if (!addFacet(e, f[0], f[1], f[2], unit)) return false;
+  }
+  for (int f = 0; f < 4; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int i = kFaces[f][k], j = kFaces[f][(k + 1) % 3];
+      for (int g = 0; g < 4; ++g) {
+        for (int m = 0; m < 3; ++m) {
+          if (kFaces[g][m] == j && kFaces[g][(m + 1) % 3] == i) e.facets[static_cast<std::size_t>(f)].adj[k] = g;
+        }
+      }
+    }
+  }
+  return true;
+}
+
 /// EPA from a tetrahedron around the origin (docs/collision.md, "Contacts of hulls").
 HullPenetration expand(const Pair& pair, const Simplex& s, double unit) {
   thread_local EpaScratch e;
   e.vert.assign(s.p.begin(), s.p.end());
   e.facets.clear();
+  e.round.fill(-1);
   const glm::dvec3 o = s.p[0].w;
   if (glm::dot(glm::cross(s.p[1].w - o, s.p[2].w - o), s.p[3].w - o) < 0.0) std::swap(e.vert[1], e.vert[2]);
-  if (!addFacet(e, 0, 2, 1, unit) || !addFacet(e, 0, 1, 3, unit) || !addFacet(e, 1, 2, 3, unit) ||
-      !addFacet(e, 0, 3, 2, unit))
-    return {};
-  std::size_t best = 0;
-  for (std::size_t f = 1; f < e.facets.size(); ++f) {
-    if (e.facets[f].dist < e.facets[best].dist) best = f;
-  }
-  while (true) {
+  if (!tetrahedron(e, unit)) return {};
+  for (int roundNo = 0;; ++roundNo) {
+    std::size_t best = 0;
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t f = 0; f < e.facets.size(); ++f) {
+      const Facet& q = e.facets[f];
+      if (q.alive && q.dist < least) {
+        least = q.dist;
+        best = f;
+      }
+    }
     const Facet f = e.facets[best];
     const Vert w = supportD(pair, f.n);
     const double upper = glm::dot(f.n, w.w);
@@ -261,38 +331,15 @@ HullPenetration expand(const Pair& pair, const Simplex& s, double unit) {
     if (e.vert.size() >= kMaxVertices || !(upper > f.offset)) return {};  // too many, or rounding
     const int added = static_cast<int>(e.vert.size());
     e.vert.push_back(w);
-    e.horizon.clear();
-    // The facets w sees go (their edges toggled into the horizon), the others stay in order, and
-    // the nearest of those left and of the new ones is the next to expand.
-    std::size_t kept = 0;
-    double least = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < e.facets.size(); ++k) {
-      const Facet& q = e.facets[k];
-      if (glm::dot(q.n, w.w) > q.offset) {
-        for (int j = 0; j < 3; ++j) toggle(e.horizon, q.v[j], q.v[(j + 1) % 3]);
-        continue;
-      }
-      if (q.dist < least) {
-        least = q.dist;
-        best = kept;
-      }
-      e.facets[kept++] = q;
-    }
-    e.facets.resize(kept);
-    for (const auto& edge : e.horizon) {
-      if (!addFacet(e, edge[0], edge[1], added, unit)) return {};
-      if (e.facets.back().dist < least) {
-        least = e.facets.back().dist;
-        best = e.facets.size() - 1;
-      }
-    }
+    carve(e, static_cast<int>(best), w.w);
+    if (!cap(e, added, roundNo, unit)) return {};
   }
 }
 
 }  // namespace
 
-HullPenetration hullPenetration(std::span<const glm::dvec3> a, std::span<const glm::dvec3> b, const glm::dvec3& start,
-                                double magnitude, double unit) {
+HullPenetration hullPenetration(const WorldHull& a, const WorldHull& b, const glm::dvec3& start, double magnitude,
+                                double unit) {
   const double tolerance = 1e-13 * (magnitude / unit + 1.0) * unit;  // as closestCorePoints at unit magnitude
   const Pair pair{a, b};
   Simplex s;

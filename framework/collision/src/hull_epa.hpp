@@ -2,9 +2,9 @@
 // path of contact_hull.cpp's hull pairs (docs/collision.md, "Contacts of hulls").
 #pragma once
 
-#include <glm/glm.hpp>
+#include "fw/collision/hull.hpp"
 
-#include <span>
+#include <glm/glm.hpp>
 
 namespace fw::collision::detail {
 
@@ -24,12 +24,12 @@ struct HullPenetration {
 /// facet) for which Deep is answered (at unit magnitude).
 inline constexpr double kEpaCertificate = 1e-10;
 
-/// GJK on D = conv(a) - conv(b) (their vertices) to convergence; where the origin is inside, EPA from GJK's
-/// tetrahedron, stopping only on a certified facet (docs/collision.md, "Contacts of hulls").
+/// GJK on D = conv(a) - conv(b) (their vertices, supported over their coordinate runs) to convergence; where the origin
+/// is inside, EPA from GJK's tetrahedron, stopping only on a certified facet (docs/collision.md, "Contacts of hulls").
 /// `start` is GJK's first direction (b's centroid minus a's), `magnitude` the pair's largest
 /// |coordinate|, `unit` the power of two that length scales to 1 (every tolerance is that of the
 /// pair scaled to unit magnitude, without scaling it).
-[[nodiscard]] HullPenetration hullPenetration(std::span<const glm::dvec3> a, std::span<const glm::dvec3> b,
-                                              const glm::dvec3& start, double magnitude, double unit);
+[[nodiscard]] HullPenetration hullPenetration(const WorldHull& a, const WorldHull& b, const glm::dvec3& start,
+                                              double magnitude, double unit);
 
 }  // namespace fw::collision::detail
