@@ -141,16 +141,26 @@ bool nearest(Simplex& s) {
   return false;
 }
 
-/// A facet of EPA's surface: its vertices counter-clockwise from outside, its neighbours, unit
-/// normal, and the least of n . w over its vertices (a lower bound of its plane's distance from the origin).
+/// A facet of EPA's surface: its vertices counter-clockwise from outside, its neighbours, its
+/// outward normal unnormalised (the unit one is made only for the facets EPA expands), and its
+/// squared lower bound of the plane's distance from the origin (the least of n . w over its
+/// vertices, n unit, at least 0), which orders the facets as that bound does.
 struct Facet {
   std::array<int, 3> v{};
   std::array<int, 3> adj{-1, -1, -1};  // the facet across edge (v[k], v[k + 1])
-  glm::dvec3 n{0.0};
-  double dist = 0.0;
-  double offset = 0.0;  // n . (its first vertex): a point beyond it sees it
+  glm::dvec3 c{0.0};                   // the cross product of its edges (outward)
+  double offset = 0.0;                 // c . (its first vertex): a point w beyond it (c . w > offset) sees it
+  double key = 0.0;                    // (the least of c . w over its vertices, at least 0)^2 / |c|^2
   bool alive = true;
 };
+
+/// A facet's unit normal and lower bound of its plane's distance from the origin.
+struct Plane {
+  glm::dvec3 n{0.0};
+  double dist = 0.0;
+};
+
+Plane planeOf(const Facet& f) { return {f.c * (1.0 / std::sqrt(glm::dot(f.c, f.c))), std::sqrt(f.key)}; }
 
 /// Per-thread scratch of EPA: storage reused by every call; no result is kept.
 struct EpaScratch {
@@ -162,21 +172,23 @@ struct EpaScratch {
   std::array<int, kMaxVertices> round{};     // the round that set starting[v]
 };
 
-/// Adds facet (i, j, k) without neighbours; false for a sliver or the origin outside it.
+/// Adds facet (i, j, k) without neighbours; false for a sliver or the origin outside it (beyond
+/// 1e-13 unit: rounding).
 bool addFacet(EpaScratch& e, int i, int j, int k, double unit) {
-  const glm::dvec3 a = e.vert[static_cast<std::size_t>(i)].w, b = e.vert[static_cast<std::size_t>(j)].w,
-                   c = e.vert[static_cast<std::size_t>(k)].w;
-  const glm::dvec3 cross = glm::cross(b - a, c - a);
+  const glm::dvec3& a = e.vert[static_cast<std::size_t>(i)].w;
+  const glm::dvec3 ab = e.vert[static_cast<std::size_t>(j)].w - a, ac = e.vert[static_cast<std::size_t>(k)].w - a;
+  const glm::dvec3 cross = glm::cross(ab, ac);
   const double len2 = glm::dot(cross, cross);
-  if (!(len2 > kSliver * kSliver * glm::dot(b - a, b - a) * glm::dot(c - a, c - a))) return false;
-  const glm::dvec3 n = cross * (1.0 / std::sqrt(len2));
-  const double dist = std::min({glm::dot(n, a), glm::dot(n, b), glm::dot(n, c)});
-  if (!(dist >= -1e-13 * unit)) return false;
+  if (!(len2 > kSliver * kSliver * glm::dot(ab, ab) * glm::dot(ac, ac))) return false;
+  const double offset = glm::dot(cross, a);
+  const double least = std::min({offset, glm::dot(cross, e.vert[static_cast<std::size_t>(j)].w),
+                                 glm::dot(cross, e.vert[static_cast<std::size_t>(k)].w)});
+  if (!(least >= 0.0) && !(least * least <= 1e-26 * unit * unit * len2)) return false;
   Facet& f = e.facets.emplace_back();
   f.v = {i, j, k};
-  f.n = n;
-  f.dist = std::max(dist, 0.0);
-  f.offset = glm::dot(n, a);
+  f.c = cross;
+  f.offset = offset;
+  f.key = least > 0.0 ? least * least / len2 : 0.0;
   return true;
 }
 
@@ -198,7 +210,7 @@ void carve(EpaScratch& e, int seen, const glm::dvec3& w) {
     e.stack.pop_back();
     Facet& q = e.facets[static_cast<std::size_t>(g)];
     if (!q.alive) continue;
-    if (!(glm::dot(q.n, w) > q.offset)) {
+    if (!(glm::dot(q.c, w) > q.offset)) {
       e.horizon.push_back({g, entered});
       continue;
     }
@@ -240,13 +252,13 @@ bool cap(EpaScratch& e, int added, int roundNo, double unit) {
 
 /// The weights of the origin's projection on facet g's plane (its own: they sum to |e1 x e2|), and
 /// the least of them over that sum.
-double projectionWeights(const EpaScratch& e, const Facet& g, std::array<double, 3>& l) {
-  const glm::dvec3 q = g.dist * g.n;
+double projectionWeights(const EpaScratch& e, const Facet& g, const Plane& plane, std::array<double, 3>& l) {
+  const glm::dvec3 q = plane.dist * plane.n;
   double sum = 0.0;
   for (int k = 0; k < 3; ++k) {
     const glm::dvec3 u = e.vert[static_cast<std::size_t>(g.v[(k + 1) % 3])].w - q;
     const glm::dvec3 v = e.vert[static_cast<std::size_t>(g.v[(k + 2) % 3])].w - q;
-    l[k] = glm::dot(g.n, glm::cross(u, v));
+    l[k] = glm::dot(plane.n, glm::cross(u, v));
     sum += l[k];
   }
   return sum > 0.0 ? std::min({l[0], l[1], l[2]}) / sum : -1.0;
@@ -256,16 +268,18 @@ double projectionWeights(const EpaScratch& e, const Facet& g, std::array<double,
 /// of the origin's projection applied to the vertices of A and B that made the facet; where D's
 /// facet is a polygon that EPA has cut into coplanar triangles, the projection may fall in a
 /// neighbour of f, so the facet of f's plane holding it is taken (Unsure if none does).
-HullPenetration certified(const EpaScratch& e, const Facet& f, double upper, double unit) {
+HullPenetration certified(const EpaScratch& e, const Facet& f, const Plane& plane, double upper, double unit) {
   constexpr double kInside = -1e-9;  // the least weight accepted (relative to their sum)
   std::array<double, 3> l{};
   const Facet* at = &f;
-  if (projectionWeights(e, f, l) < kInside) {
+  if (projectionWeights(e, f, plane, l) < kInside) {
     at = nullptr;
     for (const Facet& g : e.facets) {
       if (!g.alive) continue;
-      if (glm::dot(g.n, f.n) < 1.0 - 1e-12 || std::abs(g.dist - f.dist) > kEpaCertificate * unit) continue;
-      if (projectionWeights(e, g, l) >= kInside) {
+      const Plane other = planeOf(g);
+      if (glm::dot(other.n, plane.n) < 1.0 - 1e-12 || std::abs(other.dist - plane.dist) > kEpaCertificate * unit)
+        continue;
+      if (projectionWeights(e, g, other, l) >= kInside) {
         at = &g;
         break;
       }
@@ -277,7 +291,7 @@ HullPenetration certified(const EpaScratch& e, const Facet& f, double upper, dou
   HullPenetration out;
   out.kind = HullPenetration::Kind::Deep;
   out.value = upper;
-  out.normal = f.n;
+  out.normal = plane.n;
   for (int k = 0; k < 3; ++k) {
     const double w = sum > 0.0 ? l[k] / sum : 1.0 / 3.0;
     out.pointA += w * e.vert[static_cast<std::size_t>(at->v[k])].a;
@@ -319,16 +333,17 @@ HullPenetration expand(const Pair& pair, const Simplex& s, double unit) {
     double least = std::numeric_limits<double>::infinity();
     for (std::size_t f = 0; f < e.facets.size(); ++f) {
       const Facet& q = e.facets[f];
-      if (q.alive && q.dist < least) {
-        least = q.dist;
+      if (q.alive && q.key < least) {
+        least = q.key;
         best = f;
       }
     }
     const Facet f = e.facets[best];
-    const Vert w = supportD(pair, f.n);
-    const double upper = glm::dot(f.n, w.w);
-    if (upper - f.dist <= kEpaCertificate * unit) return certified(e, f, upper, unit);
-    if (e.vert.size() >= kMaxVertices || !(upper > f.offset)) return {};  // too many, or rounding
+    const Plane plane = planeOf(f);
+    const Vert w = supportD(pair, plane.n);
+    const double upper = glm::dot(plane.n, w.w);
+    if (upper - plane.dist <= kEpaCertificate * unit) return certified(e, f, plane, upper, unit);
+    if (e.vert.size() >= kMaxVertices || !(glm::dot(f.c, w.w) > f.offset)) return {};  // too many, or rounding
     const int added = static_cast<int>(e.vert.size());
     e.vert.push_back(w);
     carve(e, static_cast<int>(best), w.w);
