@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -166,10 +167,12 @@ Plane planeOf(const Facet& f) { return {f.c * (1.0 / std::sqrt(glm::dot(f.c, f.c
 struct EpaScratch {
   std::vector<Vert> vert;
   std::vector<Facet> facets;                 // removed facets stay (alive false) until the call ends
+  std::vector<double> keys;                  // each facet's key, infinite once removed (the nearest: their least)
   std::vector<std::array<int, 2>> horizon;   // the facets left beside the removed ones, and their edge
   std::vector<std::array<int, 2>> stack;     // the walk over the removed facets: (facet, edge it was entered by)
   std::array<int, kMaxVertices> starting{};  // the new facet whose first vertex is v (this round's)
-  std::array<int, kMaxVertices> round{};     // the round that set starting[v]
+  std::array<std::uint64_t, kMaxVertices> round{};  // the round that set starting[v]
+  std::uint64_t rounds = 0;                         // rounds so far, over every call (never repeats)
 };
 
 /// Adds facet (i, j, k) without neighbours; false for a sliver or the origin outside it (beyond
@@ -189,6 +192,7 @@ bool addFacet(EpaScratch& e, int i, int j, int k, double unit) {
   f.c = cross;
   f.offset = offset;
   f.key = least > 0.0 ? least * least / len2 : 0.0;
+  e.keys.push_back(f.key);
   return true;
 }
 
@@ -201,6 +205,7 @@ void carve(EpaScratch& e, int seen, const glm::dvec3& w) {
   e.horizon.clear();
   e.stack.clear();
   e.facets[static_cast<std::size_t>(seen)].alive = false;
+  e.keys[static_cast<std::size_t>(seen)] = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 3; ++k) {
     const int g = e.facets[static_cast<std::size_t>(seen)].adj[k];
     e.stack.push_back({g, edgeTo(e.facets[static_cast<std::size_t>(g)], seen)});
@@ -215,6 +220,7 @@ void carve(EpaScratch& e, int seen, const glm::dvec3& w) {
       continue;
     }
     q.alive = false;
+    e.keys[static_cast<std::size_t>(g)] = std::numeric_limits<double>::infinity();
     for (int k = 1; k < 3; ++k) {
       const int h = q.adj[(entered + k) % 3];
       e.stack.push_back({h, edgeTo(e.facets[static_cast<std::size_t>(h)], g)});
@@ -224,7 +230,8 @@ void carve(EpaScratch& e, int seen, const glm::dvec3& w) {
 
 /// Closes the surface over the horizon with facets to vertex `added`, linked to their neighbours;
 /// false for a sliver, the origin outside a new facet, or a horizon that is not one loop.
-bool cap(EpaScratch& e, int added, int roundNo, double unit) {
+bool cap(EpaScratch& e, int added, double unit) {
+  const std::uint64_t roundNo = ++e.rounds;
   const int first = static_cast<int>(e.facets.size());
   for (const auto& [g, k] : e.horizon) {
     const Facet& outside = e.facets[static_cast<std::size_t>(g)];
@@ -324,19 +331,17 @@ HullPenetration expand(const Pair& pair, const Simplex& s, double unit) {
   thread_local EpaScratch e;
   e.vert.assign(s.p.begin(), s.p.end());
   e.facets.clear();
-  e.round.fill(-1);
+  e.keys.clear();
   const glm::dvec3 o = s.p[0].w;
   if (glm::dot(glm::cross(s.p[1].w - o, s.p[2].w - o), s.p[3].w - o) < 0.0) std::swap(e.vert[1], e.vert[2]);
   if (!tetrahedron(e, unit)) return {};
-  for (int roundNo = 0;; ++roundNo) {
+  while (true) {
     std::size_t best = 0;
-    double least = std::numeric_limits<double>::infinity();
-    for (std::size_t f = 0; f < e.facets.size(); ++f) {
-      const Facet& q = e.facets[f];
-      if (q.alive && q.key < least) {
-        least = q.key;
-        best = f;
-      }
+    double least = e.keys[0];
+    for (std::size_t f = 1; f < e.keys.size(); ++f) {  // without a branch: the removed are infinite
+      const double k = e.keys[f];
+      best = k < least ? f : best;
+      least = k < least ? k : least;
     }
     const Facet f = e.facets[best];
     const Plane plane = planeOf(f);
@@ -347,7 +352,7 @@ HullPenetration expand(const Pair& pair, const Simplex& s, double unit) {
     const int added = static_cast<int>(e.vert.size());
     e.vert.push_back(w);
     carve(e, static_cast<int>(best), w.w);
-    if (!cap(e, added, roundNo, unit)) return {};
+    if (!cap(e, added, unit)) return {};
   }
 }
 
