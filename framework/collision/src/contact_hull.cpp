@@ -426,16 +426,18 @@ Axis solidLeastOverlap(const HullShape& sa, const HullShape& sb, HullScratch& w)
   return best;
 }
 
-/// The contact of two hulls by their Gauss maps, or nullopt where one is not solid enough for them.
+/// The contact of two hulls by their Gauss maps, or nullopt where one is not solid enough for them;
+/// `gjk` is hullPenetration's answer, which certifiedHullContact could not use: the cores within
+/// kTouching (Apart) or meeting (Deep or Unsure: touching, or EPA not certain).
 std::optional<Contact> solidHullContact(const PlacedHull& ha, const PlacedHull& hb, const PlacedCollider::Form& fa,
-                                        const PlacedCollider::Form& fb) {
+                                        const PlacedCollider::Form& fb, const HullPenetration& gjk) {
   thread_local HullScratch w;
   const double s = unitScale(std::max(ha.hull->magnitude, hb.hull->magnitude));
   scaledInto(ha, s, w.a);
   scaledInto(hb, s, w.b);
-  const CoreClosest closest = closestCorePoints(w.a, w.b);
-  if (!closest.overlap && closest.distance >= kTouching)
-    return withVerdict(closestContact(closest, 0.0, 0.0), fa, fb, s);
+  CoreClosest closest;
+  closest.overlap = gjk.kind != HullPenetration::Kind::Apart;
+  closest.distance = closest.overlap ? 0.0 : gjk.value * s;  // exact: s is a power of two
   const HullShape &sa = *ha.hull->shape, &sb = *hb.hull->shape;
   if (sb.faces.size() > 64) return std::nullopt;  // the face bits of offerEdgePairs
   if (!gaussMap(sa, w.a.vertices(), false, w.normalsA, w.sagsA) ||
@@ -449,13 +451,14 @@ std::optional<Contact> solidHullContact(const PlacedHull& ha, const PlacedHull& 
 }
 
 /// The contact of two hulls by GJK and the certified EPA (hull_epa.hpp), or nullopt where that is
-/// unsure (touching within kTouching, a flat difference, rounding): the separating-axis test decides then.
+/// unsure (touching within kTouching, a flat difference, rounding): the separating-axis test decides then,
+/// from hullPenetration's answer, left in `p`.
 std::optional<Contact> certifiedHullContact(const PlacedHull& ha, const PlacedHull& hb, const PlacedCollider::Form& fa,
-                                            const PlacedCollider::Form& fb) {
+                                            const PlacedCollider::Form& fb, HullPenetration& p) {
   const double m = std::max(ha.hull->magnitude, hb.hull->magnitude), s = unitScale(m);
   // Run at the world's size (the tolerances scaled instead): scaling by s is exact, so the answer
   // is the scaled pair's, brought to unit magnitude for withVerdict by exact products.
-  const HullPenetration p = hullPenetration(*ha.hull, *hb.hull, hb.hull->centroid - ha.hull->centroid, m, 1.0 / s);
+  p = hullPenetration(*ha.hull, *hb.hull, hb.hull->centroid - ha.hull->centroid, m, 1.0 / s);
   if (p.kind == HullPenetration::Kind::Apart && p.value * s >= kTouching)
     return withVerdict(closestContact({false, p.value * s, p.pointA * s, p.pointB * s}, 0.0, 0.0), fa, fb, s);
   if (p.kind != HullPenetration::Kind::Deep) return std::nullopt;
@@ -473,8 +476,9 @@ Contact orderedContact(const PlacedCollider::Form& fa, const PlacedCollider::For
   const auto* ha = std::get_if<PlacedHull>(&fa);
   const auto* hb = std::get_if<PlacedHull>(&fb);
   if (ha != nullptr && hb != nullptr) {
-    if (const std::optional<Contact> c = certifiedHullContact(*ha, *hb, fa, fb)) return *c;
-    if (const std::optional<Contact> c = solidHullContact(*ha, *hb, fa, fb)) return *c;
+    HullPenetration gjk;
+    if (const std::optional<Contact> c = certifiedHullContact(*ha, *hb, fa, fb, gjk)) return *c;
+    if (const std::optional<Contact> c = solidHullContact(*ha, *hb, fa, fb, gjk)) return *c;
   }
   Polytope a = polytopeOf(fa), b = polytopeOf(fb);
   const double m = std::max(magnitude(a), magnitude(b));

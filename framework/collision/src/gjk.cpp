@@ -211,6 +211,14 @@ double maxMagnitude(const ConvexHull& a, const ConvexHull& b) {
 
 }  // namespace
 
+bool intersects(const PlacedHull& a, const PlacedHull& b) {
+  // As hullsWithin(toHull(a), toHull(b)), on the same vertices: storage reused, contents set here.
+  thread_local ConvexHull ha, hb;
+  ha.many.assign(a.hull->vertices.begin(), a.hull->vertices.end());
+  hb.many.assign(b.hull->vertices.begin(), b.hull->vertices.end());
+  return hullsWithin(ha, hb);
+}
+
 bool hullsWithin(const ConvexHull& a, const ConvexHull& b) {
   const double radius = a.radius + b.radius;
   double longest = 0.0;

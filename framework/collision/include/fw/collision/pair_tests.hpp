@@ -132,6 +132,9 @@ struct PlacedObb {
 /// The aabb as an axis-aligned placed box, then as above.
 [[nodiscard]] bool intersects(const WorldAabb& a, const WorldCapsule& s);
 
+/// Two hulls: hullsWithin on their world vertices (copied into per-thread scratch, not allocated per call).
+[[nodiscard]] bool intersects(const PlacedHull& a, const PlacedHull& b);
+
 /// Everything else: dist(core A, core B) <= rA + rB via hullsWithin (exact closest points on the
 /// parallelepiped or segment, no orthonormal-frame clamping).
 template <class A, class B>
