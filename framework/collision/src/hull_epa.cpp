@@ -366,27 +366,28 @@ HullPenetration hullPenetration(const WorldHull& a, const WorldHull& b, const gl
   s.p[0] = supportD(pair, start);
   s.l[0] = 1.0;
   s.n = 1;
-  Simplex best = s;
+  HullPenetration out;  // its points: those of the nearest simplex so far
   double bestVV = std::numeric_limits<double>::infinity();
   for (int iter = 0; iter < 128; ++iter) {
     const glm::dvec3 v = pointOf(s);
     const double vv = glm::dot(v, v);
     if (!(vv < bestVV)) break;  // no progress: rounding has reached the nearest point
     bestVV = vv;
-    best = s;
-    if (std::sqrt(vv) <= tolerance) return {};  // touching
+    out.pointA = glm::dvec3(0.0);
+    out.pointB = glm::dvec3(0.0);
+    for (int i = 0; i < s.n; ++i) {
+      out.pointA += s.l[i] * s.p[i].a;
+      out.pointB += s.l[i] * s.p[i].b;
+    }
+    const double length = std::sqrt(vv);
+    if (length <= tolerance) return {};  // touching
     const Vert w = supportD(pair, -v);
-    if (vv - glm::dot(v, w.w) <= std::max(1e-12 * vv, tolerance * std::sqrt(vv))) break;
+    if (vv - glm::dot(v, w.w) <= std::max(1e-12 * vv, tolerance * length)) break;
     bool repeat = false;
     for (int i = 0; i < s.n; ++i) repeat = repeat || s.p[i].w == w.w;
     if (repeat) break;
     s.p[s.n++] = w;
     if (nearest(s)) return expand(pair, s, unit);
-  }
-  HullPenetration out;
-  for (int i = 0; i < best.n; ++i) {
-    out.pointA += best.l[i] * best.p[i].a;
-    out.pointB += best.l[i] * best.p[i].b;
   }
   out.value = glm::length(out.pointB - out.pointA);
   if (!(out.value > 0.0)) return {};
