@@ -22,6 +22,8 @@ fw_add_module(collision
 # bit: none may fuse a product into a sum (FMA) where another does not.
 set_source_files_properties(src/robust.cpp src/batch_exact.cpp src/batch_sphere.cpp PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
+# The hull supports (hull_support.cpp) pick the same vertex on every SIMD target: no FMA either.
+set_source_files_properties(src/hull_support.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # batch_kernel.cpp re-includes itself once per SIMD target (HWY_TARGET_INCLUDE names it from src/).
 target_include_directories(fw_collision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The parallel BVH build (BroadPhase, BuildOptions::threads) runs on fw::forEachTask (fw_tasks).

@@ -1,6 +1,7 @@
 // Hull–hull contacts by GJK and the certified EPA (src/hull_epa.cpp): hand-computed depths of hull
 // cubes and an octahedron (also rotated), and deep, shallow and near-parallel random hull pairs
-// judged by the exact oracle (depth and normal within the band), with the bit-exact mirror.
+// judged by the exact oracle (depth and normal within the band), with the bit-exact mirror; the
+// SIMD supports (src/hull_support.cpp) give the same contacts on every target.
 #include "contact_checks.hpp"
 
 #include "fw/cases/cases.hpp"
@@ -10,9 +11,13 @@
 #include "oracle/cgal/contact.hpp"
 
 #include <gtest/gtest.h>
+#include <hwy/targets.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -116,6 +121,44 @@ TEST(HullEpa, DeepShallowAndNearParallelPairsAreRightAgainstTheExactOracle) {
     for (glm::vec3& v : small) v *= glm::vec3(0.6f, 0.6f, 1.0f);
     expectRight(a, Collider::convexHull(small, world));
   }
+}
+
+// Hull pairs of 5 to 40 points (so from fewer vertices than one block of support lanes to several
+// blocks and a partial one), apart, touching and overlapping: every SIMD target Highway compiled the
+// supports for that this CPU has gives the same contacts bit for bit (the supports are computed
+// without FMA: the same vertex on every target), and they are right against the exact oracle.
+TEST(HullEpa, EverySimdTargetGivesTheSameContactsAndTheyAreRight) {
+  fw::cases::RandomSource d(977);
+  std::vector<std::pair<Collider, Collider>> pairs;
+  for (int i = 0; i < 36; ++i) {
+    const glm::vec3 sa(d.uniform(0.4, 1.4), d.uniform(0.4, 1.4), d.uniform(0.4, 1.4));
+    const glm::vec3 sb(d.uniform(0.4, 1.4), d.uniform(0.4, 1.4), d.uniform(0.4, 1.4));
+    const float reach = static_cast<float>(d.uniform(0.0, 2.5)) * std::max({sa.x, sa.y, sa.z});
+    const glm::vec3 dir = glm::normalize(glm::vec3(d.uniform(-1, 1), d.uniform(-1, 1), d.uniform(-1, 1) + 1e-3));
+    pairs.emplace_back(Collider::convexHull(blob(d, 5 + i, sa), randomFrame(d, glm::vec3(0.0f))),
+                       Collider::convexHull(blob(d, 40 - i, sb), randomFrame(d, reach * dir)));
+  }
+  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  ASSERT_FALSE(targets.empty());
+  std::vector<Contact> first;
+  int overlapping = 0;
+  for (const std::int64_t target : targets) {
+    SCOPED_TRACE(hwy::TargetName(target));
+    hwy::SetSupportedTargetsForTest(target);
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const Contact c = fw::collision::contact(pairs[i].first, pairs[i].second);
+      if (first.size() < pairs.size()) {
+        first.push_back(c);
+        overlapping += c.overlap ? 1 : 0;
+      } else {
+        EXPECT_TRUE(sameBits(c, first[i])) << "pair " << i;
+      }
+    }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  EXPECT_GT(overlapping, 8);
+  EXPECT_LT(overlapping, 30);
+  for (const auto& [a, b] : pairs) expectRight(a, b);
 }
 
 }  // namespace

@@ -4,8 +4,9 @@
 // The vertices are read as they are stored (glm::dvec3, packed) and split into coordinate lanes
 // (LoadInterleaved3). Up to four lanes of dot products at a time, in two independent
 // accumulators, keep the largest value and its index without a branch; the lanes are reduced at
-// the end, the lowest index of equal values winning. A count that is not a multiple of the block
-// ends with a block overlapping the one before (a vertex seen twice changes nothing).
+// the end, the lowest index of equal values winning. The file is compiled without FMA contraction
+// (CMakeLists.txt), so every target computes glm::dot's products and sums and picks the same vertex. A count that is
+// not a multiple of the block ends with a block overlapping the one before (a vertex seen twice changes nothing).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "hull_support.cpp"
 #include <hwy/foreach_target.h>  // re-includes this file once per target (must precede highway.h)
