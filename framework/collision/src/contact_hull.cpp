@@ -34,6 +34,11 @@ namespace {
 constexpr double kTouching = 1e-7;  // as contact.cpp: core distances below it take the axis method
 constexpr double kPushGap = 1e-9;   // the gap the witness search pushes the cores to
 constexpr double kDecided = 1e-6;   // separations beyond it need no verdict check
+// Two hulls apart by at least kGjkApart take GJK's closest points (hull_epa.cpp). GJK stops within
+// ~1e-13 of the distance d, so its direction is within sqrt(2e-13 / d) of the true one: 0.014 rad
+// at 1e-9 (collide --generate 100000 --seed 14 over the hull families: largest normal error
+// 0.008 delta, against 0.002 delta when 1e-7 was the bound). Nearer pairs take the separating-axis test.
+constexpr double kGjkApart = 1e-9;
 
 /// A polytope core swept by a ball.
 struct Polytope {
@@ -184,7 +189,7 @@ Contact pushedContact(const ConvexHull& a, double ra, const ConvexHull& b, doubl
   return out;
 }
 
-/// The contact of cores apart by at least kTouching, from their closest points.
+/// The contact of cores apart by at least kTouching (two hulls: kGjkApart), from their closest points.
 Contact closestContact(const CoreClosest& closest, double ra, double rb) {
   const glm::dvec3 u = (closest.pointB - closest.pointA) / closest.distance;
   Contact out;
@@ -428,7 +433,7 @@ Axis solidLeastOverlap(const HullShape& sa, const HullShape& sb, HullScratch& w)
 
 /// The contact of two hulls by their Gauss maps, or nullopt where one is not solid enough for them;
 /// `gjk` is hullPenetration's answer, which certifiedHullContact could not use: the cores within
-/// kTouching (Apart) or meeting (Deep or Unsure: touching, or EPA not certain).
+/// kGjkApart (Apart) or meeting (Deep or Unsure: touching, or EPA not certain).
 std::optional<Contact> solidHullContact(const PlacedHull& ha, const PlacedHull& hb, const PlacedCollider::Form& fa,
                                         const PlacedCollider::Form& fb, const HullPenetration& gjk) {
   thread_local HullScratch w;
@@ -451,7 +456,7 @@ std::optional<Contact> solidHullContact(const PlacedHull& ha, const PlacedHull& 
 }
 
 /// The contact of two hulls by GJK and the certified EPA (hull_epa.hpp), or nullopt where that is
-/// unsure (touching within kTouching, a flat difference, rounding): the separating-axis test decides then,
+/// unsure (touching within kGjkApart, a flat difference, rounding): the separating-axis test decides then,
 /// from hullPenetration's answer, left in `p`.
 std::optional<Contact> certifiedHullContact(const PlacedHull& ha, const PlacedHull& hb, const PlacedCollider::Form& fa,
                                             const PlacedCollider::Form& fb, HullPenetration& p) {
@@ -459,7 +464,7 @@ std::optional<Contact> certifiedHullContact(const PlacedHull& ha, const PlacedHu
   // Run at the world's size (the tolerances scaled instead): scaling by s is exact, so the answer
   // is the scaled pair's, brought to unit magnitude for withVerdict by exact products.
   p = hullPenetration(*ha.hull, *hb.hull, hb.hull->centroid - ha.hull->centroid, m, 1.0 / s);
-  if (p.kind == HullPenetration::Kind::Apart && p.value * s >= kTouching)
+  if (p.kind == HullPenetration::Kind::Apart && p.value * s >= kGjkApart)
     return withVerdict(closestContact({false, p.value * s, p.pointA * s, p.pointB * s}, 0.0, 0.0), fa, fb, s);
   if (p.kind != HullPenetration::Kind::Deep) return std::nullopt;
   Contact c;
