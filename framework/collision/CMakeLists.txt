@@ -10,7 +10,7 @@ find_package(hwy REQUIRED)
 find_package(Qhull REQUIRED)
 fw_add_module(collision
   SOURCES src/collider.cpp src/dispatch.cpp src/robust.cpp src/gjk.cpp src/legacy.cpp src/fit.cpp
-          src/collider_children.cpp src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp src/hull.cpp src/contact_hull.cpp src/hull_epa.cpp
+          src/collider_children.cpp src/ray.cpp src/shape_layout.cpp src/shape_codec.cpp src/hull.cpp src/contact_hull.cpp src/hull_epa.cpp src/hull_support.cpp
           src/contact_cylinder.cpp src/support_epa.cpp
           src/placed.cpp src/batch.cpp src/batch_kernel.cpp src/batch_exact.cpp src/batch_sphere.cpp src/contact.cpp
           src/contact_box.cpp src/closest_zonotope.cpp src/contact_manifold.cpp src/penetration.cpp
@@ -22,6 +22,8 @@ fw_add_module(collision
 # bit: none may fuse a product into a sum (FMA) where another does not.
 set_source_files_properties(src/robust.cpp src/batch_exact.cpp src/batch_sphere.cpp PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
+# The hull supports (hull_support.cpp) pick the same vertex on every SIMD target: no FMA either.
+set_source_files_properties(src/hull_support.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # batch_kernel.cpp re-includes itself once per SIMD target (HWY_TARGET_INCLUDE names it from src/).
 target_include_directories(fw_collision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The parallel BVH build (BroadPhase, BuildOptions::threads) runs on fw::forEachTask (fw_tasks).

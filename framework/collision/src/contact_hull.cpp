@@ -34,6 +34,11 @@ namespace {
 constexpr double kTouching = 1e-7;  // as contact.cpp: core distances below it take the axis method
 constexpr double kPushGap = 1e-9;   // the gap the witness search pushes the cores to
 constexpr double kDecided = 1e-6;   // separations beyond it need no verdict check
+// Two hulls apart by at least kGjkApart take GJK's closest points (hull_epa.cpp). GJK stops within
+// ~1e-13 of the distance d, so its direction is within sqrt(2e-13 / d) of the true one: 0.014 rad
+// at 1e-9 (collide --generate 100000 --seed 14 over the hull families: largest normal error
+// 0.008 delta, against 0.002 delta when 1e-7 was the bound). Nearer pairs take the separating-axis test.
+constexpr double kGjkApart = 1e-9;
 
 /// A polytope core swept by a ball.
 struct Polytope {
@@ -184,7 +189,7 @@ Contact pushedContact(const ConvexHull& a, double ra, const ConvexHull& b, doubl
   return out;
 }
 
-/// The contact of cores apart by at least kTouching, from their closest points.
+/// The contact of cores apart by at least kTouching (two hulls: kGjkApart), from their closest points.
 Contact closestContact(const CoreClosest& closest, double ra, double rb) {
   const glm::dvec3 u = (closest.pointB - closest.pointA) / closest.distance;
   Contact out;
@@ -426,16 +431,18 @@ Axis solidLeastOverlap(const HullShape& sa, const HullShape& sb, HullScratch& w)
   return best;
 }
 
-/// The contact of two hulls by their Gauss maps, or nullopt where one is not solid enough for them.
+/// The contact of two hulls by their Gauss maps, or nullopt where one is not solid enough for them;
+/// `gjk` is hullPenetration's answer, which certifiedHullContact could not use: the cores within
+/// kGjkApart (Apart) or meeting (Deep or Unsure: touching, or EPA not certain).
 std::optional<Contact> solidHullContact(const PlacedHull& ha, const PlacedHull& hb, const PlacedCollider::Form& fa,
-                                        const PlacedCollider::Form& fb) {
+                                        const PlacedCollider::Form& fb, const HullPenetration& gjk) {
   thread_local HullScratch w;
   const double s = unitScale(std::max(ha.hull->magnitude, hb.hull->magnitude));
   scaledInto(ha, s, w.a);
   scaledInto(hb, s, w.b);
-  const CoreClosest closest = closestCorePoints(w.a, w.b);
-  if (!closest.overlap && closest.distance >= kTouching)
-    return withVerdict(closestContact(closest, 0.0, 0.0), fa, fb, s);
+  CoreClosest closest;
+  closest.overlap = gjk.kind != HullPenetration::Kind::Apart;
+  closest.distance = closest.overlap ? 0.0 : gjk.value * s;  // exact: s is a power of two
   const HullShape &sa = *ha.hull->shape, &sb = *hb.hull->shape;
   if (sb.faces.size() > 64) return std::nullopt;  // the face bits of offerEdgePairs
   if (!gaussMap(sa, w.a.vertices(), false, w.normalsA, w.sagsA) ||
@@ -449,15 +456,15 @@ std::optional<Contact> solidHullContact(const PlacedHull& ha, const PlacedHull& 
 }
 
 /// The contact of two hulls by GJK and the certified EPA (hull_epa.hpp), or nullopt where that is
-/// unsure (touching within kTouching, a flat difference, rounding): the separating-axis test decides then.
+/// unsure (touching within kGjkApart, a flat difference, rounding): the separating-axis test decides then,
+/// from hullPenetration's answer, left in `p`.
 std::optional<Contact> certifiedHullContact(const PlacedHull& ha, const PlacedHull& hb, const PlacedCollider::Form& fa,
-                                            const PlacedCollider::Form& fb) {
+                                            const PlacedCollider::Form& fb, HullPenetration& p) {
   const double m = std::max(ha.hull->magnitude, hb.hull->magnitude), s = unitScale(m);
   // Run at the world's size (the tolerances scaled instead): scaling by s is exact, so the answer
   // is the scaled pair's, brought to unit magnitude for withVerdict by exact products.
-  const HullPenetration p =
-      hullPenetration(ha.hull->vertices, hb.hull->vertices, hb.hull->centroid - ha.hull->centroid, m, 1.0 / s);
-  if (p.kind == HullPenetration::Kind::Apart && p.value * s >= kTouching)
+  p = hullPenetration(*ha.hull, *hb.hull, hb.hull->centroid - ha.hull->centroid, m, 1.0 / s);
+  if (p.kind == HullPenetration::Kind::Apart && p.value * s >= kGjkApart)
     return withVerdict(closestContact({false, p.value * s, p.pointA * s, p.pointB * s}, 0.0, 0.0), fa, fb, s);
   if (p.kind != HullPenetration::Kind::Deep) return std::nullopt;
   Contact c;
@@ -474,8 +481,9 @@ Contact orderedContact(const PlacedCollider::Form& fa, const PlacedCollider::For
   const auto* ha = std::get_if<PlacedHull>(&fa);
   const auto* hb = std::get_if<PlacedHull>(&fb);
   if (ha != nullptr && hb != nullptr) {
-    if (const std::optional<Contact> c = certifiedHullContact(*ha, *hb, fa, fb)) return *c;
-    if (const std::optional<Contact> c = solidHullContact(*ha, *hb, fa, fb)) return *c;
+    HullPenetration gjk;
+    if (const std::optional<Contact> c = certifiedHullContact(*ha, *hb, fa, fb, gjk)) return *c;
+    if (const std::optional<Contact> c = solidHullContact(*ha, *hb, fa, fb, gjk)) return *c;
   }
   Polytope a = polytopeOf(fa), b = polytopeOf(fb);
   const double m = std::max(magnitude(a), magnitude(b));
@@ -485,7 +493,8 @@ Contact orderedContact(const PlacedCollider::Form& fa, const PlacedCollider::For
   return withVerdict(coreContact(a, b), fa, fb, s);
 }
 
-/// Whether form y comes before form x: the lower type first, two hulls by their vertices' bytes.
+/// Whether form y comes before form x: the lower type first, two hulls by their vertex counts,
+/// centroids' bytes and vertices' bytes.
 bool formBefore(const PlacedCollider::Form& y, const PlacedCollider::Form& x) {
   if (y.index() != x.index()) return y.index() < x.index();
   const auto* hy = std::get_if<PlacedHull>(&y);
@@ -494,6 +503,8 @@ bool formBefore(const PlacedCollider::Form& y, const PlacedCollider::Form& x) {
   const std::vector<glm::dvec3>& vy = hy->hull->vertices;
   const std::vector<glm::dvec3>& vx = hx->hull->vertices;
   if (vy.size() != vx.size()) return vy.size() < vx.size();
+  // The centroids (beside the count: the vertices are read only when they tie), then the vertices.
+  if (const int c = std::memcmp(&hy->hull->centroid, &hx->hull->centroid, sizeof(glm::dvec3)); c != 0) return c < 0;
   return std::memcmp(vy.data(), vx.data(), vy.size() * sizeof(glm::dvec3)) < 0;
 }
 
