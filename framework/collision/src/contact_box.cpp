@@ -61,36 +61,21 @@ struct Box {
   int count = 3;  // generators: 3, or 1 for a segment
 };
 
-/// A form's core as a parallelepiped where it is (a placed obb's own box, read in place; an
-/// aabb's with axis half edges, or a capsule's segment with one, in `own`), its radius and the
-/// magnitude of its numbers (magnitude() below).
-struct Core {
-  const WorldObb* box = nullptr;
-  WorldObb own;
-  double radius = 0.0;
-  double magnitude = 0.0;
-};
-
-double magnitude(const WorldObb& core, double radius);
-
-/// The core of an aabb, obb or capsule form; false for every other form.
-bool coreOf(const PlacedCollider::Form& f, Core& core) {
+/// A form's core as a parallelepiped (an aabb's with axis half edges, a capsule's segment with
+/// one), and its radius; false for every other form.
+bool coreOf(const PlacedCollider::Form& f, WorldObb& core, double& radius) {
+  radius = 0.0;
   if (const auto* o = std::get_if<PlacedObb>(&f)) {
-    core.box = &o->box;
-    core.magnitude = o->magnitude;  // prepare()'s, the same sum
-    return true;
-  }
-  if (const auto* a = std::get_if<WorldAabb>(&f)) {
-    core.own = asBox(*a);
+    core = o->box;
+  } else if (const auto* a = std::get_if<WorldAabb>(&f)) {
+    core = asBox(*a);
   } else if (const auto* c = std::get_if<WorldCapsule>(&f)) {
-    core.own.centre = (c->p1 + c->p2) * 0.5;
-    core.own.halfEdges = {(c->p2 - c->p1) * 0.5, glm::dvec3(0.0), glm::dvec3(0.0)};
-    core.radius = c->radius;
+    core.centre = (c->p1 + c->p2) * 0.5;
+    core.halfEdges = {(c->p2 - c->p1) * 0.5, glm::dvec3(0.0), glm::dvec3(0.0)};
+    radius = c->radius;
   } else {
     return false;
   }
-  core.box = &core.own;
-  core.magnitude = magnitude(core.own, core.radius);
   return true;
 }
 
@@ -113,9 +98,15 @@ bool keyBefore(std::size_t ty, const WorldObb& y, double ry, std::size_t tx, con
   return false;
 }
 
-/// The largest |coordinate| of a core point (|c| + sum |g_i| per axis), or the radius if larger
-/// (fw::collision::boxMagnitude, which a placed obb keeps).
-double magnitude(const WorldObb& core, double radius) { return std::max(radius, boxMagnitude(core)); }
+/// The largest |coordinate| of a core point (|c| + sum |g_i| per axis), or the radius if larger.
+double magnitude(const WorldObb& core, double radius) {
+  double m = radius;
+  for (int k = 0; k < 3; ++k) {
+    m = std::max(m, std::abs(core.centre[k]) + std::abs(core.halfEdges[0][k]) + std::abs(core.halfEdges[1][k]) +
+                        std::abs(core.halfEdges[2][k]));
+  }
+  return m;
+}
 
 /// The power of two 2^-e that brings m (>= 0) to [1, 2), e = ilogb(m); 1 for m = 0. Read from the
 /// exponent bits where m and the scale are normal numbers (the libm calls cost more than the rest of
@@ -168,89 +159,10 @@ struct Axis {
   int index = -1;
 };
 
-/// The least overlap of two boxes, measured in A's face frame (as robust.cpp's fastSat): with
-/// T_i = nA_i . t, R_ij = nA_i . b_j and d = det(a), b_j = sum_k (R_kj / d) a_k, so that for
-/// L = a_i x b_j (i1 = i + 1, i2 = i + 2 mod 3)
-///   d L = R_{i1 j} nA_{i2} - R_{i2 j} nA_{i1},   d (t . L) = T_{i2} R_{i1 j} - T_{i1} R_{i2 j},
-///   d^2 |L|^2 = R_{i1 j}^2 |nA_{i2}|^2 + R_{i2 j}^2 |nA_{i1}|^2 - 2 R_{i1 j} R_{i2 j} nA_{i1} . nA_{i2}
-/// (no cross product, and no cancellation for a rectangular a, whose normals are orthogonal), its
-/// reach |R_{i1 j}| + |R_{i2 j}| + |S_{i j1}| + |S_{i j2}| (S_ij = a_i . nB_j). Every axis is
-/// measured into an array, then the least x |x| / |L|^2 is taken by one pass of min (the first
-/// of equals): no comparison waits on a selection before it.
-Axis boxesLeastOverlap(const Box& a, const Box& b) {
-  const glm::dvec3 t = b.centre - a.centre;
-  std::array<double, 3> T, U, nn, ga, gb;  // uninitialised: every entry is written before it is read
-  std::array<std::array<double, 3>, 3> R, absR, absS;
-  for (int i = 0; i < 3; ++i) {
-    T[i] = glm::dot(a.n[i], t);
-    U[i] = glm::dot(b.n[i], t);
-    nn[i] = glm::dot(a.n[i], a.n[i]);
-    ga[i] = glm::dot(a.g[i], a.g[i]);
-    gb[i] = glm::dot(b.g[i], b.g[i]);
-    for (int j = 0; j < 3; ++j) {
-      R[i][j] = glm::dot(a.n[i], b.g[j]);
-      absR[i][j] = std::abs(R[i][j]);
-      absS[i][j] = std::abs(glm::dot(a.g[i], b.n[j]));
-    }
-  }
-  // normalDots[i] = nA_{i1} . nA_{i2}
-  const std::array<double, 3> normalDots{glm::dot(a.n[1], a.n[2]), glm::dot(a.n[2], a.n[0]), glm::dot(a.n[0], a.n[1])};
-  const double d = a.det[0], absD = std::abs(d);
-  // x (reach - |t . L|), |L|^2 and the least |L|^2 kept, per axis (edge axes in units of d); slot
-  // 15 is left out. `least` is 1e-280 for a face (so that 1 / |L| is finite) and kParallel
-  // |a_i|^2 |b_j|^2 for an edge (see kParallel).
-  std::array<double, 16> x, l2, least, q;
-  for (int i = 0; i < 3; ++i) {
-    x[i] = std::abs(a.det[i]) + absR[i][0] + absR[i][1] + absR[i][2] - std::abs(T[i]);
-    l2[i] = nn[i];
-    x[3 + i] = std::abs(b.det[i]) + absS[0][i] + absS[1][i] + absS[2][i] - std::abs(U[i]);
-    l2[3 + i] = glm::dot(b.n[i], b.n[i]);
-    least[i] = least[3 + i] = 1e-280;
-  }
-  for (int i = 0; i < 3; ++i) {
-    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-    for (int j = 0; j < 3; ++j) {
-      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3, k = 6 + 3 * i + j;
-      const double r1 = R[i1][j], r2 = R[i2][j];
-      x[k] = absD * (absR[i1][j] + absR[i2][j] + absS[i][j1] + absS[i][j2]) - std::abs(T[i2] * r1 - T[i1] * r2);
-      l2[k] = r1 * r1 * nn[i2] + r2 * r2 * nn[i1] - 2.0 * r1 * r2 * normalDots[i];
-      least[k] = kParallel * ga[i] * gb[j] * (d * d);
-    }
-  }
-  x[15] = 0.0;
-  l2[15] = 0.0;
-  least[15] = 1.0;
-  for (int k = 0; k < 16; ++k) {
-    const bool kept = (l2[k] > 1e-280) & (l2[k] > least[k]);
-    q[k] = kept ? x[k] * std::abs(x[k]) / l2[k] : std::numeric_limits<double>::infinity();
-  }
-  double m = q[0];
-  for (int k = 1; k < 16; ++k) m = std::min(m, q[k]);
-  if (!(m < std::numeric_limits<double>::infinity())) return {};
-  int best = 0;
-  while (!(q[best] == m)) ++best;
-  glm::dvec3 L;
-  bool negative = false;  // t . L < 0
-  if (best < 3) {
-    L = a.n[best];
-    negative = T[best] < 0.0;
-  } else if (best < 6) {
-    L = b.n[best - 3];
-    negative = U[best - 3] < 0.0;
-  } else {
-    const int i = (best - 6) / 3, j = (best - 6) % 3, i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-    L = glm::cross(a.g[i], b.g[j]);
-    negative = (T[i2] * R[i1][j] - T[i1] * R[i2][j] < 0.0) != (d < 0.0);
-  }
-  return {x[best] / std::sqrt(l2[best]), (negative ? -1.0 : 1.0) / glm::length(L) * L, best};
-}
-
-/// The least overlap with every axis formed (its cross product, |L|^2 and t . L computed directly),
-/// for a b of kCount generators (3: a box, 1: a segment), so that every loop below has a constant
-/// trip count and unrolls with constant indices: a segment's axes, and those of a box whose face
-/// frame is ill-conditioned (framed()).
+/// leastOverlap for a b of kCount generators (3: a box, 1: a segment), so that every loop below
+/// has a constant trip count and unrolls with constant indices.
 template <int kCount>
-Axis directLeastOverlap(const Box& a, const Box& b) {
+Axis leastOverlapOf(const Box& a, const Box& b) {
   const glm::dvec3 t = b.centre - a.centre;
   // ma[i][j] = |nA_i . b_j|, mb[i][j] = |a_i . nB_j| (a segment b: b_0 alone, no face normals).
   std::array<std::array<double, 3>, 3> ma{}, mb{};
@@ -299,18 +211,8 @@ Axis directLeastOverlap(const Box& a, const Box& b) {
   return {bestX * inverse, (bestAlong < 0.0 ? -inverse : inverse) * L, best};
 }
 
-/// Whether box a's face frame is well-conditioned enough for boxesLeastOverlap: its errors there
-/// grow as 1 / c, c = |det| / (|a_0| |a_1| |a_2|) (1 for a rectangular box); kept for c >= 1/2 (a
-/// box sheared as the generators' sheared family is, c >= 0.55), where they stay within twice those
-/// of the direct axes. A nearly flat box (c -> 0) takes directLeastOverlap.
-bool framed(const Box& a) {
-  const double product = glm::dot(a.g[0], a.g[0]) * glm::dot(a.g[1], a.g[1]) * glm::dot(a.g[2], a.g[2]);
-  return a.det[0] * a.det[0] >= 0.25 * product;
-}
-
 Axis leastOverlap(const Box& a, const Box& b) {
-  if (b.count != 3) return directLeastOverlap<1>(a, b);
-  return framed(a) ? boxesLeastOverlap(a, b) : directLeastOverlap<3>(a, b);
+  return b.count == 3 ? leastOverlapOf<3>(a, b) : leastOverlapOf<1>(a, b);
 }
 
 /// The box's vertex extremal along d (ties to the + side), leaving out generator `skip`.
@@ -488,11 +390,12 @@ std::optional<Contact> unitContact(const Box& a, const Box& b, int& index) {
 }
 
 /// The contact of the two forms in the given (canonical) order: a a box, b a box or a capsule.
-std::optional<Contact> orderedBoxContact(const PlacedCollider::Form& fa, const Core& ca, const PlacedCollider::Form& fb,
-                                         const Core& cb, int& index) {
+std::optional<Contact> orderedBoxContact(const PlacedCollider::Form& fa, const WorldObb& ca,
+                                         const PlacedCollider::Form& fb, const WorldObb& cb, double rb, int& index) {
   index = -1;
-  const double scale = unitScale(std::max(ca.magnitude, cb.magnitude));  // a power of two: exact
-  const Box a = prepared(fa, *ca.box, 0.0, scale), b = prepared(fb, *cb.box, cb.radius, scale);
+  const double m = std::max(magnitude(ca, 0.0), magnitude(cb, rb));
+  const double scale = unitScale(m);  // a power of two: exact
+  const Box a = prepared(fa, ca, 0.0, scale), b = prepared(fb, cb, rb, scale);
   const bool segment = fb.index() == static_cast<std::size_t>(ShapeType::Capsule);
   if (!solid(a) || (!segment && !solid(b))) return std::nullopt;
   std::optional<Contact> c = unitContact(a, b, index);
@@ -518,18 +421,18 @@ std::optional<Contact> orderedBoxContact(const PlacedCollider::Form& fa, const C
 /// orderedBoxContact in it.
 std::optional<Contact> orderedOrMirrored(const PlacedCollider::Form& fa, const PlacedCollider::Form& fb, bool& swapped,
                                          int& axis) {
-  Core ca, cb;
+  WorldObb ca, cb;
+  double ra = 0.0, rb = 0.0;
   const auto capsule = static_cast<std::size_t>(ShapeType::Capsule);
-  if ((fa.index() == capsule && fb.index() == capsule) || !coreOf(fa, ca) || !coreOf(fb, cb)) return std::nullopt;
+  if ((fa.index() == capsule && fb.index() == capsule) || !coreOf(fa, ca, ra) || !coreOf(fb, cb, rb))
+    return std::nullopt;
   // In canonical order a box (aabb, obb) comes before a capsule (contact.cpp's key starts with the type).
-  // The order picks the arguments by index rather than a branch (mirroredIf).
-  swapped = keyBefore(fb.index(), *cb.box, cb.radius, fa.index(), *ca.box, ca.radius);
-  const std::array<const PlacedCollider::Form*, 2> forms{&fa, &fb};
-  const std::array<const Core*, 2> cores{&ca, &cb};
-  const auto first = static_cast<std::size_t>(swapped), second = static_cast<std::size_t>(!swapped);
-  std::optional<Contact> c = orderedBoxContact(*forms[first], *cores[first], *forms[second], *cores[second], axis);
-  if (c) *c = mirroredIf(*c, swapped);
-  return c;
+  swapped = keyBefore(fb.index(), cb, rb, fa.index(), ca, ra);
+  if (swapped) {
+    const std::optional<Contact> c = orderedBoxContact(fb, cb, fa, ca, ra, axis);
+    return c ? std::optional<Contact>(mirrored(*c)) : std::nullopt;
+  }
+  return orderedBoxContact(fa, ca, fb, cb, rb, axis);
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 
 #include "fw/collision/contact.hpp"
 
-#include <array>
 #include <optional>
 
 namespace fw::collision {
@@ -23,25 +22,6 @@ struct BoxContact {
   /// second), or -1 (clamped points, or no contact).
   int axis = -1;
 };
-
-/// Whether the forms are two obbs whose inner balls overlap (innerBallsOverlap): a verdict known
-/// without an axis, which penetration() and penetrationManifold() need not ask.
-[[nodiscard]] inline bool surelyOverlapping(const PlacedCollider& a, const PlacedCollider& b) {
-  const auto* oa = std::get_if<PlacedObb>(&a.form());
-  const auto* ob = std::get_if<PlacedObb>(&b.form());
-  return oa != nullptr && ob != nullptr && innerBallsOverlap(*oa, *ob);
-}
-
-/// mirrored(c) where `mirror`, else c, bit for bit, without a branch: the canonical order is a coin
-/// flip per pair, which a branch mispredicts half the time.
-[[nodiscard]] inline Contact mirroredIf(const Contact& c, bool mirror) {
-  const std::array<glm::dvec3, 2> points{c.pointA, c.pointB};
-  Contact out = c;
-  out.normal = c.normal * (1.0 - 2.0 * static_cast<double>(mirror));  // -1 or 1: exact
-  out.pointA = points[static_cast<std::size_t>(mirror)];
-  out.pointB = points[static_cast<std::size_t>(!mirror)];
-  return out;
-}
 
 /// boxContact(a, b) with the canonical order and the axis behind it.
 [[nodiscard]] BoxContact boxContactOf(const PlacedCollider::Form& a, const PlacedCollider::Form& b);

@@ -278,11 +278,9 @@ Manifold manifoldOf(const PlacedCollider& a, const PlacedCollider& b, const std:
   if (!boxA || !boxB || !(c.depth > 0.0)) return m;
   // In the contact's canonical order (contact_box.cpp), so that contactManifold(b, a) is the mirror
   // of contactManifold(a, b) bit for bit and a tie between the two boxes' faces picks one face.
-  // The order picks the boxes by index rather than a branch (a coin flip per pair, as mirroredIf).
   std::array<Candidate, 8> all;
-  const std::array<const Box*, 2> pair{&*boxA, &*boxB};
-  const auto first = static_cast<std::size_t>(boxes.swapped), second = static_cast<std::size_t>(!boxes.swapped);
-  const int n = facePoints(*pair[first], *pair[second], mirroredIf(c, boxes.swapped), boxes.axis, all);
+  const int n = boxes.swapped ? facePoints(*boxB, *boxA, mirrored(c), boxes.axis, all)
+                              : facePoints(*boxA, *boxB, c, boxes.axis, all);
   if (n == 0) return m;
   // The region's deepest point is the contact's: where it is not (a flat or rank-one box whose
   // face or side planes lose the contact's place), the contact's one point stands.
@@ -297,10 +295,8 @@ Manifold manifoldOf(const PlacedCollider& a, const PlacedCollider& b, const std:
   } else {
     keepFour(all, n, m);
   }
-  for (int i = 0; i < m.count; ++i) {
-    const std::array<glm::dvec3, 2> points{m.points[i].pointA, m.points[i].pointB};
-    m.points[i].pointA = points[first];
-    m.points[i].pointB = points[second];
+  if (boxes.swapped) {
+    for (int i = 0; i < m.count; ++i) std::swap(m.points[i].pointA, m.points[i].pointB);
   }
   return m;
 }
@@ -317,7 +313,7 @@ std::optional<Manifold> penetrationManifold(const PlacedCollider& a, const Place
   BoxData storageA, storageB;
   const std::optional<Box> boxA = boxOf(a, storageA), boxB = boxOf(b, storageB);
   // Two boxes ask the verdict first (as penetration()): it stops at the first separating axis.
-  if (boxA && boxB && !surelyOverlapping(a, b) && !collides(a, b)) return std::nullopt;
+  if (boxA && boxB && !collides(a, b)) return std::nullopt;
   Manifold m = manifoldOf(a, b, boxA, boxB, boxA && boxB ? boxContactOf(a.form(), b.form()) : BoxContact{});
   if (!m.contact.overlap) return std::nullopt;
   return m;

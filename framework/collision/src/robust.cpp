@@ -383,34 +383,7 @@ PlacedObb prepare(const WorldObb& box) {
     }
   }
   p.radius = std::sqrt(corner2) * (1.0 + 8.0 * kU) + 8.0 * kU * p.edgeScale;
-  p.magnitude = boxMagnitude(box);
-  // The ball of radius min_i |det| / |n_i| (the least distance from the centre to a face plane;
-  // the three dets are one triple product) lies in the box. For a box with det^2 >= |e_0|^2 |e_1|^2
-  // |e_2|^2 / 4 the computed det and |n_i| are within 16 u of theirs, and the ball is shrunk by
-  // 64 u; a flatter box (its det's rounding unbounded relative to it), or numbers that overflow or
-  // vanish, keep 0.
-  const double nn = std::max({glm::dot(p.normals[0], p.normals[0]), glm::dot(p.normals[1], p.normals[1]),
-                              glm::dot(p.normals[2], p.normals[2])});
-  const double det2 = p.dets[0] * p.dets[0];
-  const bool conditioned = det2 >= 0.25 * glm::dot(e[0], e[0]) * glm::dot(e[1], e[1]) * glm::dot(e[2], e[2]);
-  const double inner2 = det2 / nn;
-  p.inner = conditioned && std::isfinite(inner2) ? std::sqrt(inner2) * (1.0 - 64.0 * kU) : 0.0;
   return p;
-}
-
-bool innerBallsOverlap(const PlacedObb& a, const PlacedObb& b) {
-  const glm::dvec3 t = b.box.centre - a.box.centre;
-  const double reach = a.inner + b.inner;
-  return glm::dot(t, t) * (1.0 + 8.0 * kU) < reach * reach * (1.0 - 8.0 * kU);
-}
-
-double boxMagnitude(const WorldObb& box) {
-  double m = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    m = std::max(m, std::abs(box.centre[k]) + std::abs(box.halfEdges[0][k]) + std::abs(box.halfEdges[1][k]) +
-                        std::abs(box.halfEdges[2][k]));
-  }
-  return m;
 }
 
 ConvexHull toHull(const PlacedObb& s) { return toHull(s.box); }

@@ -98,14 +98,7 @@ struct PlacedObb {
   glm::dvec3 dets{0.0};                 ///< normals[i] . halfEdges[i]
   double edgeScale = 0.0;               ///< max_i |halfEdges[i]|_1
   double radius = 0.0;                  ///< >= the largest centre-to-corner distance
-  double magnitude = 0.0;               ///< boxMagnitude(box): the contacts' unit scale (contact_box.cpp)
-  double inner = 0.0;                   ///< <= the radius of the largest ball about the centre inside the box
 };
-/// Whether two placed obbs surely overlap because their inner balls do (no axis needed): the test
-/// penetration() and penetrationManifold() make before asking the verdict.
-[[nodiscard]] bool innerBallsOverlap(const PlacedObb& a, const PlacedObb& b);
-/// The largest |coordinate| of a point of the box: max over k of |centre_k| + sum_i |halfEdges_i[k]|.
-[[nodiscard]] double boxMagnitude(const WorldObb& box);
 /// The face normals, determinants and scale of a box.
 [[nodiscard]] PlacedObb prepare(const WorldObb& box);
 /// The box's 8 corners.
