@@ -191,8 +191,9 @@ double sqrtRatio(const NT& num, const NT& den) {
   if (CGAL::is_zero(num)) return 0.0;
   // The ratio in lowest terms first (the mantissas' gcd divided out), so that one value written
   // two ways (the distance to two triangles of one facet) gives one double.
-  const CGAL::Gmpz g = CGAL::gcd(CGAL::Gmpz(num.man()), CGAL::Gmpz(den.man()));
-  const CGAL::Gmpz mn = CGAL::Gmpz(num.man()) / g, md = CGAL::Gmpz(den.man()) / g;
+  const CGAL::Gmpz n(num.man()), d(den.man());
+  const CGAL::Gmpz g = CGAL::gcd(n, d);
+  const CGAL::Gmpz mn = n / g, md = d / g;
   long en = 0, ed = 0;
   const double fn = mpz_get_d_2exp(&en, mn.mpz()), fd = mpz_get_d_2exp(&ed, md.mpz());
   double q = fn / fd;
